@@ -1,0 +1,11 @@
+//! The FMI 2.0 Co-Simulation layer shared by every FMU of the project.
+//!
+//! Models implement [`FmuModel`] in safe Rust and list their variables once in
+//! a [`Variable`] table; `export_fmu!(Model)` emits the 34 `fmi2*` C
+//! functions. All `unsafe` code of the project lives in this crate.
+
+pub mod model;
+pub mod variables;
+
+pub use model::{DefaultExperiment, EventLog, FmuModel, NoLog};
+pub use variables::*;

@@ -1,0 +1,308 @@
+//! The variable table: the single source of truth for value references,
+//! names, causality, variability, units and start values of an FMU.
+//!
+//! A model lists its variables once, as a `static` slice of [`Variable`].
+//! The C ABI reads and writes values through the accessors, the packaging
+//! tool writes modelDescription.xml and the HTML documentation from the same
+//! table, and the start value in the XML is read from `M::default()` through
+//! the getter, so code and XML cannot drift apart.
+
+/// FMI 2.0 causality (the subset the project uses).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Causality {
+    /// Settable before and during initialization; fixed afterwards.
+    Parameter,
+    /// Set by the master at every communication point.
+    Input,
+    /// Computed by the model, read by the master.
+    Output,
+    /// Internal value exposed for inspection.
+    Local,
+}
+
+/// FMI 2.0 variability (the subset the project uses).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Variability {
+    /// Parameter fixed after initialization.
+    Fixed,
+    /// Parameter that may also be changed between steps.
+    Tunable,
+    /// Changes only at communication points (Integer/Boolean signals).
+    Discrete,
+    /// Real signal.
+    Continuous,
+}
+
+/// How the ABI reads and writes the value inside the model struct.
+/// `set` is `None` for outputs and locals.
+pub enum Accessor<M> {
+    Real { get: fn(&M) -> f64, set: Option<fn(&mut M, f64)> },
+    Integer { get: fn(&M) -> i32, set: Option<fn(&mut M, i32)> },
+    Boolean { get: fn(&M) -> bool, set: Option<fn(&mut M, bool)> },
+}
+
+/// The FMI base type of a variable.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum VarType {
+    Real,
+    Integer,
+    Boolean,
+}
+
+/// One entry of the variable table.
+pub struct Variable<M> {
+    /// FMI name (the contract names of DESIGN.md section 2 are kept exactly).
+    pub name: &'static str,
+    /// Value reference, unique over the whole table (all types).
+    pub vr: u32,
+    pub causality: Causality,
+    pub variability: Variability,
+    /// Unit name as declared in UnitDefinitions ("" for none).
+    pub unit: &'static str,
+    /// Meaning, and for parameters the source or reason of the default.
+    pub description: &'static str,
+    /// Optional lower bound, checked when the master sets the value.
+    pub min: Option<f64>,
+    /// Optional upper bound, checked when the master sets the value.
+    pub max: Option<f64>,
+    pub access: Accessor<M>,
+}
+
+impl<M> Variable<M> {
+    pub fn var_type(&self) -> VarType {
+        match self.access {
+            Accessor::Real { .. } => VarType::Real,
+            Accessor::Integer { .. } => VarType::Integer,
+            Accessor::Boolean { .. } => VarType::Boolean,
+        }
+    }
+
+    /// Current value as f64 (Integer and Boolean converted), for XML start
+    /// values and documentation.
+    pub fn value_f64(&self, m: &M) -> f64 {
+        match self.access {
+            Accessor::Real { get, .. } => get(m),
+            Accessor::Integer { get, .. } => get(m) as f64,
+            Accessor::Boolean { get, .. } => {
+                if get(m) {
+                    1.0
+                } else {
+                    0.0
+                }
+            }
+        }
+    }
+
+    pub fn is_settable(&self) -> bool {
+        match self.access {
+            Accessor::Real { set, .. } => set.is_some(),
+            Accessor::Integer { set, .. } => set.is_some(),
+            Accessor::Boolean { set, .. } => set.is_some(),
+        }
+    }
+}
+
+/// A Real parameter (fixed), with its unit, bounds and documented default.
+/// The default itself is whatever `M::default()` holds.
+pub const fn real_param<M>(
+    name: &'static str,
+    vr: u32,
+    unit: &'static str,
+    min: Option<f64>,
+    max: Option<f64>,
+    description: &'static str,
+    get: fn(&M) -> f64,
+    set: fn(&mut M, f64),
+) -> Variable<M> {
+    Variable {
+        name,
+        vr,
+        causality: Causality::Parameter,
+        variability: Variability::Fixed,
+        unit,
+        description,
+        min,
+        max,
+        access: Accessor::Real { get, set: Some(set) },
+    }
+}
+
+/// A continuous Real input.
+pub const fn real_input<M>(
+    name: &'static str,
+    vr: u32,
+    unit: &'static str,
+    description: &'static str,
+    get: fn(&M) -> f64,
+    set: fn(&mut M, f64),
+) -> Variable<M> {
+    Variable {
+        name,
+        vr,
+        causality: Causality::Input,
+        variability: Variability::Continuous,
+        unit,
+        description,
+        min: None,
+        max: None,
+        access: Accessor::Real { get, set: Some(set) },
+    }
+}
+
+/// A continuous Real output.
+pub const fn real_output<M>(
+    name: &'static str,
+    vr: u32,
+    unit: &'static str,
+    description: &'static str,
+    get: fn(&M) -> f64,
+) -> Variable<M> {
+    Variable {
+        name,
+        vr,
+        causality: Causality::Output,
+        variability: Variability::Continuous,
+        unit,
+        description,
+        min: None,
+        max: None,
+        access: Accessor::Real { get, set: None },
+    }
+}
+
+/// A discrete Integer input (for example a synchronizer command).
+pub const fn int_input<M>(
+    name: &'static str,
+    vr: u32,
+    min: Option<f64>,
+    max: Option<f64>,
+    description: &'static str,
+    get: fn(&M) -> i32,
+    set: fn(&mut M, i32),
+) -> Variable<M> {
+    Variable {
+        name,
+        vr,
+        causality: Causality::Input,
+        variability: Variability::Discrete,
+        unit: "",
+        description,
+        min,
+        max,
+        access: Accessor::Integer { get, set: Some(set) },
+    }
+}
+
+/// A discrete Integer output (for example a mode or state code).
+pub const fn int_output<M>(
+    name: &'static str,
+    vr: u32,
+    description: &'static str,
+    get: fn(&M) -> i32,
+) -> Variable<M> {
+    Variable {
+        name,
+        vr,
+        causality: Causality::Output,
+        variability: Variability::Discrete,
+        unit: "",
+        description,
+        min: None,
+        max: None,
+        access: Accessor::Integer { get, set: None },
+    }
+}
+
+/// An Integer parameter (fixed).
+pub const fn int_param<M>(
+    name: &'static str,
+    vr: u32,
+    min: Option<f64>,
+    max: Option<f64>,
+    description: &'static str,
+    get: fn(&M) -> i32,
+    set: fn(&mut M, i32),
+) -> Variable<M> {
+    Variable {
+        name,
+        vr,
+        causality: Causality::Parameter,
+        variability: Variability::Fixed,
+        unit: "",
+        description,
+        min,
+        max,
+        access: Accessor::Integer { get, set: Some(set) },
+    }
+}
+
+/// A discrete Boolean input.
+pub const fn bool_input<M>(
+    name: &'static str,
+    vr: u32,
+    description: &'static str,
+    get: fn(&M) -> bool,
+    set: fn(&mut M, bool),
+) -> Variable<M> {
+    Variable {
+        name,
+        vr,
+        causality: Causality::Input,
+        variability: Variability::Discrete,
+        unit: "",
+        description,
+        min: None,
+        max: None,
+        access: Accessor::Boolean { get, set: Some(set) },
+    }
+}
+
+/// A discrete Boolean output.
+pub const fn bool_output<M>(
+    name: &'static str,
+    vr: u32,
+    description: &'static str,
+    get: fn(&M) -> bool,
+) -> Variable<M> {
+    Variable {
+        name,
+        vr,
+        causality: Causality::Output,
+        variability: Variability::Discrete,
+        unit: "",
+        description,
+        min: None,
+        max: None,
+        access: Accessor::Boolean { get, set: None },
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[derive(Default)]
+    struct Toy {
+        k: f64,
+        y: f64,
+    }
+
+    static TOY_VARS: &[Variable<Toy>] = &[
+        real_param("k", 1, "N.m/rad", Some(0.0), None, "stiffness", |m| m.k, |m, v| m.k = v),
+        real_output("y", 2, "rad", "angle", |m| m.y),
+    ];
+
+    #[test]
+    fn table_reads_and_writes_through_accessors() {
+        let mut toy = Toy::default();
+        if let Accessor::Real { set: Some(set), .. } = TOY_VARS[0].access {
+            set(&mut toy, 3.5);
+        }
+        assert_eq!(TOY_VARS[0].value_f64(&toy), 3.5);
+        assert!(TOY_VARS[0].is_settable());
+        assert!(!TOY_VARS[1].is_settable());
+        assert_eq!(TOY_VARS[1].var_type(), VarType::Real);
+        toy.y = -1.0;
+        assert_eq!(TOY_VARS[1].value_f64(&toy), -1.0);
+    }
+}

@@ -1,0 +1,1 @@
+// baseline controller cdylib

@@ -1,0 +1,1 @@
+// coordinated controller cdylib

@@ -1,0 +1,1 @@
+// DhtPlant.fmu cdylib: dht_fmi::export_fmu!(dht_plant::DhtPlant);
