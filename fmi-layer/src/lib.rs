@@ -4,8 +4,10 @@
 //! a [`Variable`] table; `export_fmu!(Model)` emits the 34 `fmi2*` C
 //! functions. All `unsafe` code of the project lives in this crate.
 
+pub mod docs;
 pub mod model;
 pub mod variables;
+pub mod xml;
 
 pub use model::{DefaultExperiment, EventLog, FmuModel, NoLog};
 pub use variables::*;

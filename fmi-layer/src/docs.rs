@@ -1,0 +1,1 @@
+//! documentation/index.html generation from the variable table.
