@@ -1,1 +1,176 @@
 //! documentation/index.html generation from the variable table.
+//!
+//! [`documentation_html`] writes one self-contained HTML page (inline CSS, no
+//! external resources): the model's identity and capabilities, the model
+//! author's equations fragment (`M::documentation_html()`), a table of every
+//! variable with the same start values, bounds and units as
+//! modelDescription.xml, and the unit definitions.
+
+use crate::model::FmuModel;
+use crate::variables::{Accessor, VarType};
+use crate::xml::{
+    causality_name, escape, format_real, has_start, initial_for, type_name, used_units, variability_name,
+    GENERATION_TOOL,
+};
+use std::fmt::Write;
+
+const STYLE: &str = "body{font-family:system-ui,-apple-system,'Segoe UI',sans-serif;max-width:75em;margin:2em auto;padding:0 1em;line-height:1.45;color:#222}\
+h1,h2{border-bottom:1px solid #ccc;padding-bottom:.2em}\
+table{border-collapse:collapse;margin:1em 0;font-size:.92em}\
+th,td{border:1px solid #ccc;padding:.25em .5em;text-align:left;vertical-align:top}\
+th{background:#f3f3f3}\
+td.num{text-align:right;font-family:ui-monospace,monospace;white-space:nowrap}\
+code,td.name{font-family:ui-monospace,monospace}\
+tr.parameter td.name{color:#064}tr.input td.name{color:#036}tr.output td.name{color:#630}";
+
+fn bound_text(ty: VarType, b: Option<f64>) -> String {
+    match b {
+        None => String::new(),
+        Some(x) if ty == VarType::Integer && x.fract() == 0.0 => format!("{}", x as i64),
+        Some(x) => format_real(x),
+    }
+}
+
+/// The documentation page of `M` (documentation/index.html in the FMU).
+pub fn documentation_html<M: FmuModel>() -> String {
+    let vars = M::variables();
+    let model = M::default();
+    let exp = M::default_experiment();
+    let mut h = String::with_capacity(512 * vars.len() + 8192);
+
+    let title = escape(M::MODEL_NAME);
+    let _ = write!(
+        h,
+        "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>{title}</title>\n<style>{STYLE}</style>\n</head>\n<body>\n<h1>{title}</h1>\n<p>{}</p>\n",
+        escape(M::DESCRIPTION)
+    );
+
+    h.push_str("<table>\n");
+    let exp_text = format!(
+        "start {} s, stop {} s, communication step {} s",
+        format_real(exp.start_time),
+        format_real(exp.stop_time),
+        format_real(exp.step_size)
+    );
+    for (k, v) in [
+        ("FMI version", "2.0 Co-Simulation".to_string()),
+        ("modelIdentifier", M::MODEL_IDENTIFIER.to_string()),
+        ("GUID", M::GUID.to_string()),
+        ("generation tool", GENERATION_TOOL.to_string()),
+        ("default experiment", exp_text),
+        (
+            "capabilities",
+            "variable communication step size, get/set and serialize FMU state; no input interpolation, no directional derivatives"
+                .to_string(),
+        ),
+        ("log categories", "logEvents, logStatusWarning, logStatusError, logAll".to_string()),
+    ] {
+        let _ = writeln!(h, "<tr><th>{}</th><td>{}</td></tr>", escape(k), escape(&v));
+    }
+    h.push_str("</table>\n");
+
+    h.push_str("<h2>Model</h2>\n");
+    h.push_str(M::documentation_html());
+    if !M::documentation_html().ends_with('\n') {
+        h.push('\n');
+    }
+
+    let count = |c| vars.iter().filter(|v| v.causality == c).count();
+    use crate::variables::Causality as C;
+    let _ = writeln!(
+        h,
+        "<h2>Variables</h2>\n<p>{} variables: {} parameters, {} inputs, {} outputs, {} locals. Value references are unique over all types. \
+Start values are those of modelDescription.xml; outputs and locals are calculated by the model during initialization.</p>",
+        vars.len(),
+        count(C::Parameter),
+        count(C::Input),
+        count(C::Output),
+        count(C::Local)
+    );
+    h.push_str("<table>\n<tr><th>name</th><th>value reference</th><th>causality</th><th>variability</th><th>type</th><th>unit</th><th>start</th><th>min</th><th>max</th><th>description</th></tr>\n");
+    for v in vars {
+        let ty = v.var_type();
+        let start = if has_start(v.causality) {
+            match v.access {
+                Accessor::Real { get, .. } => format_real(get(&model)),
+                Accessor::Integer { get, .. } => format!("{}", get(&model)),
+                Accessor::Boolean { get, .. } => (if get(&model) { "true" } else { "false" }).to_string(),
+            }
+        } else {
+            match initial_for(v.causality, v.variability) {
+                Ok(Some(initial)) => format!("({initial})"),
+                _ => String::new(),
+            }
+        };
+        let causality = causality_name(v.causality);
+        let _ = writeln!(
+            h,
+            "<tr class=\"{causality}\"><td class=\"name\">{}</td><td class=\"num\">{}</td><td>{causality}</td><td>{}</td><td>{}</td><td>{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td><td>{}</td></tr>",
+            escape(v.name),
+            v.vr,
+            variability_name(v.variability),
+            type_name(ty),
+            escape(v.unit),
+            escape(&start),
+            bound_text(ty, v.min),
+            bound_text(ty, v.max),
+            escape(v.description).replace("&#10;", "<br>"),
+        );
+    }
+    h.push_str("</table>\n");
+
+    let units = used_units(vars);
+    if !units.is_empty() {
+        h.push_str("<h2>Units</h2>\n<table>\n<tr><th>unit</th><th>in SI base units</th></tr>\n");
+        for u in units {
+            let mut parts = Vec::new();
+            if u.factor != 1.0 {
+                parts.push(format_real(u.factor));
+            }
+            for (sym, e) in [("kg", u.kg), ("m", u.m), ("s", u.s), ("A", u.a), ("K", u.k), ("rad", u.rad)] {
+                match e {
+                    0 => {}
+                    1 => parts.push(sym.to_string()),
+                    e => parts.push(format!("{sym}<sup>{e}</sup>")),
+                }
+            }
+            let si = if parts.is_empty() { "1".to_string() } else { parts.join(" &middot; ") };
+            let _ = writeln!(h, "<tr><td><code>{}</code></td><td>{si}</td></tr>", escape(u.name));
+        }
+        h.push_str("</table>\n");
+    }
+
+    h.push_str("</body>\n</html>\n");
+    h
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::xml::tests::Toy;
+
+    #[test]
+    fn page_is_self_contained_and_lists_every_variable() {
+        let html = documentation_html::<Toy>();
+        assert!(html.starts_with("<!DOCTYPE html>"));
+        assert!(html.ends_with("</html>\n"));
+        assert!(!html.contains("src=") && !html.contains("href="), "no external resources");
+        assert!(html.contains("<title>Toy &amp; Co</title>"));
+        assert!(html.contains("<p>y = k u</p>"), "model fragment included verbatim");
+        for v in Toy::variables() {
+            assert!(html.contains(&format!("<td class=\"name\">{}</td>", v.name)), "{}", v.name);
+        }
+        assert!(html.contains(
+            "<td class=\"name\">k</td><td class=\"num\">10</td><td>parameter</td><td>fixed</td><td>Real</td><td>N.m/rad</td><td class=\"num\">0.1</td><td class=\"num\">0.0</td><td class=\"num\">1000000.0</td><td>stiffness &lt;k&gt; &amp; &quot;friends&quot;</td>"
+        ));
+        assert!(html.contains("<td class=\"num\">(calculated)</td>"));
+        assert!(html.contains("<td class=\"num\">1</td><td class=\"num\">9</td>"), "integer bounds");
+        assert!(html.contains("speed<br>second line"));
+        assert!(html.contains("<code>r/min</code></td><td>0.10471975511965977 &middot; s<sup>-1</sup> &middot; rad</td>"));
+    }
+
+    #[test]
+    fn page_is_deterministic() {
+        assert_eq!(documentation_html::<Toy>(), documentation_html::<Toy>());
+    }
+}

@@ -1,1 +1,751 @@
 //! modelDescription.xml generation from the variable table.
+//!
+//! [`model_description`] writes a complete FMI 2.0 Co-Simulation
+//! modelDescription.xml for a model: identity, capability flags, the unit
+//! definitions of every unit the table uses, log categories, the default
+//! experiment, one ScalarVariable per table entry (start values read from
+//! `M::default()` through the getters) and the ModelStructure.
+//!
+//! The output is deterministic (no generation date), so the copies committed
+//! under `modelDescription/` can be compared with what the code generates.
+//!
+//! Everything the FMI 2.0 standard forbids and that the table could express
+//! (an unknown unit, an illegal causality/variability pair, a start value
+//! outside its bounds, a non-finite number, a duplicate name or value
+//! reference) is refused with a panic naming the variable, so a wrong table
+//! fails the unit tests and the packaging tool instead of producing an FMU
+//! that a master rejects.
+
+use crate::model::FmuModel;
+use crate::variables::{Accessor, Causality, Variability, VarType, Variable};
+use std::collections::HashSet;
+use std::fmt::Write;
+
+/// Version of the generating crate, written into `generationTool`.
+pub const GENERATION_TOOL: &str = concat!("dht-fmi ", env!("CARGO_PKG_VERSION"));
+
+/// Log categories declared in modelDescription.xml (name, description).
+/// The ABI forwards model events under `logEvents`.
+pub const LOG_CATEGORIES: &[(&str, &str)] = &[
+    ("logEvents", "Model events: engine fired or stopped, clutch locked or opened, gear engaged, mode changes"),
+    ("logStatusWarning", "Calls that return fmi2Warning"),
+    ("logStatusError", "Calls that return fmi2Error or fmi2Fatal, with the reason"),
+    ("logAll", "Every message of every category"),
+];
+
+/// A unit known to the generator, with its SI base-unit exponents.
+/// A value `v` in this unit is `factor * v` in the base units.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct UnitDef {
+    pub name: &'static str,
+    pub kg: i32,
+    pub m: i32,
+    pub s: i32,
+    pub a: i32,
+    pub k: i32,
+    pub rad: i32,
+    pub factor: f64,
+}
+
+const fn unit(name: &'static str, kg: i32, m: i32, s: i32, a: i32, k: i32, rad: i32) -> UnitDef {
+    UnitDef { name, kg, m, s, a, k, rad, factor: 1.0 }
+}
+
+const fn scaled(name: &'static str, kg: i32, m: i32, s: i32, rad: i32, factor: f64) -> UnitDef {
+    UnitDef { name, kg, m, s, a: 0, k: 0, rad, factor }
+}
+
+/// Every unit a variable table may use. A unit missing here makes
+/// [`model_description`] panic: add it with its exponents rather than
+/// leaving it undeclared. Angles carry the `rad` exponent (FMI 2.0 keeps
+/// radians as a base unit so rad/s and 1/s stay distinct).
+pub const UNITS: &[UnitDef] = &[
+    //    name          kg  m   s   A  K  rad
+    unit("1", 0, 0, 0, 0, 0, 0),
+    unit("rad", 0, 0, 0, 0, 0, 1),
+    scaled("deg", 0, 0, 0, 1, std::f64::consts::PI / 180.0),
+    unit("rad/s", 0, 0, -1, 0, 0, 1),
+    scaled("r/min", 0, 0, -1, 1, 2.0 * std::f64::consts::PI / 60.0),
+    unit("rad/s2", 0, 0, -2, 0, 0, 1),
+    unit("s", 0, 0, 1, 0, 0, 0),
+    unit("1/s", 0, 0, -1, 0, 0, 0),
+    unit("Hz", 0, 0, -1, 0, 0, 0),
+    unit("m", 0, 1, 0, 0, 0, 0),
+    unit("m2", 0, 2, 0, 0, 0, 0),
+    unit("m3", 0, 3, 0, 0, 0, 0),
+    unit("m/s", 0, 1, -1, 0, 0, 0),
+    scaled("km/h", 0, 1, -1, 0, 1.0 / 3.6),
+    unit("m/s2", 0, 1, -2, 0, 0, 0),
+    unit("m/s3", 0, 1, -3, 0, 0, 0),
+    unit("kg", 1, 0, 0, 0, 0, 0),
+    unit("kg/s", 1, 0, -1, 0, 0, 0),
+    unit("kg/m3", 1, -3, 0, 0, 0, 0),
+    unit("kg.m2", 1, 2, 0, 0, 0, 0),
+    unit("N", 1, 1, -2, 0, 0, 0),
+    unit("N/m", 1, 0, -2, 0, 0, 0),
+    unit("N.s/m", 1, 0, -1, 0, 0, 0),
+    unit("N.m", 1, 2, -2, 0, 0, 0),
+    unit("N.m/s", 1, 2, -3, 0, 0, 0),
+    unit("N.m/rad", 1, 2, -2, 0, 0, -1),
+    unit("N.m.s/rad", 1, 2, -1, 0, 0, -1),
+    unit("N.m/Pa", 0, 3, 0, 0, 0, 0),
+    unit("Pa", 1, -1, -2, 0, 0, 0),
+    unit("Pa/s", 1, -1, -3, 0, 0, 0),
+    scaled("bar", 1, -1, -2, 0, 1.0e5),
+    unit("J", 1, 2, -2, 0, 0, 0),
+    unit("J/kg", 0, 2, -2, 0, 0, 0),
+    unit("kg/J", 0, -2, 2, 0, 0, 0),
+    scaled("g/kWh", 0, -2, 2, 0, 1.0e-3 / 3.6e6),
+    unit("W", 1, 2, -3, 0, 0, 0),
+    unit("V", 1, 2, -3, -1, 0, 0),
+    unit("A", 0, 0, 0, 1, 0, 0),
+    unit("Ohm", 1, 2, -3, -2, 0, 0),
+    unit("K", 0, 0, 0, 0, 1, 0),
+];
+
+/// The definition of `name` in [`UNITS`], if any.
+pub fn unit_def(name: &str) -> Option<&'static UnitDef> {
+    UNITS.iter().find(|u| u.name == name)
+}
+
+/// FMI spelling of a causality.
+pub fn causality_name(c: Causality) -> &'static str {
+    match c {
+        Causality::Parameter => "parameter",
+        Causality::Input => "input",
+        Causality::Output => "output",
+        Causality::Local => "local",
+    }
+}
+
+/// FMI spelling of a variability.
+pub fn variability_name(v: Variability) -> &'static str {
+    match v {
+        Variability::Fixed => "fixed",
+        Variability::Tunable => "tunable",
+        Variability::Discrete => "discrete",
+        Variability::Continuous => "continuous",
+    }
+}
+
+/// FMI element name of a type.
+pub fn type_name(t: VarType) -> &'static str {
+    match t {
+        VarType::Real => "Real",
+        VarType::Integer => "Integer",
+        VarType::Boolean => "Boolean",
+    }
+}
+
+/// The `initial` attribute the generator writes for a causality/variability
+/// pair (FMI 2.0 section 2.2.7), or an error for a pair the standard forbids.
+///
+/// - parameter (fixed, tunable): `exact`, start required;
+/// - input (discrete, continuous): no `initial` attribute allowed, start
+///   required;
+/// - output, local (discrete, continuous; local also fixed, tunable):
+///   `calculated`, no start: the model computes them in
+///   fmi2ExitInitializationMode.
+pub fn initial_for(c: Causality, v: Variability) -> Result<Option<&'static str>, String> {
+    use Causality as C;
+    use Variability as V;
+    match (c, v) {
+        (C::Parameter, V::Fixed | V::Tunable) => Ok(Some("exact")),
+        (C::Input, V::Discrete | V::Continuous) => Ok(None),
+        (C::Output, V::Discrete | V::Continuous) => Ok(Some("calculated")),
+        (C::Local, _) => Ok(Some("calculated")),
+        _ => Err(format!(
+            "causality=\"{}\" with variability=\"{}\" is not allowed by FMI 2.0",
+            causality_name(c),
+            variability_name(v)
+        )),
+    }
+}
+
+/// Whether the generator writes a start value for this causality: parameters
+/// and inputs (required there), never outputs and locals (initial="calculated"
+/// forbids one).
+pub fn has_start(c: Causality) -> bool {
+    matches!(c, Causality::Parameter | Causality::Input)
+}
+
+/// Shortest text that parses back to exactly `x` (an xs:double without
+/// INF/NaN). Panics on a non-finite value: the table must not declare one.
+pub fn format_real(x: f64) -> String {
+    assert!(x.is_finite(), "non-finite value {x} cannot be written to modelDescription.xml");
+    // `{:?}` is the shortest round-trip representation ("0.1", "1e-7",
+    // "100.0"), all valid xs:double lexical forms.
+    let s = format!("{x:?}");
+    if s == "-0.0" {
+        "0.0".to_string()
+    } else {
+        s
+    }
+}
+
+/// An f64 bound of an Integer variable as i32 text; panics unless integral.
+fn format_int_bound(name: &str, what: &str, x: f64) -> String {
+    assert!(
+        x.is_finite() && x.fract() == 0.0 && x >= i32::MIN as f64 && x <= i32::MAX as f64,
+        "Integer variable \"{name}\": {what} {x} is not an i32"
+    );
+    format!("{}", x as i32)
+}
+
+/// Escape text for an XML attribute value or element content. Line breaks
+/// and tabs become character references (attribute-value normalisation
+/// would otherwise turn them into spaces); other control characters are not
+/// allowed in XML 1.0 and panic.
+pub fn escape(s: &str) -> String {
+    let mut out = String::with_capacity(s.len());
+    for ch in s.chars() {
+        match ch {
+            '&' => out.push_str("&amp;"),
+            '<' => out.push_str("&lt;"),
+            '>' => out.push_str("&gt;"),
+            '"' => out.push_str("&quot;"),
+            '\'' => out.push_str("&apos;"),
+            '\n' => out.push_str("&#10;"),
+            '\r' => out.push_str("&#13;"),
+            '\t' => out.push_str("&#9;"),
+            c if (c as u32) < 0x20 || c == '\u{FFFE}' || c == '\u{FFFF}' => {
+                panic!("character U+{:04X} is not allowed in XML 1.0 (in {s:?})", c as u32)
+            }
+            c => out.push(c),
+        }
+    }
+    out
+}
+
+/// Check the table of `M` against the FMI 2.0 rules the generator relies on.
+/// Panics naming the offending variable.
+fn check_table<M: FmuModel>(vars: &[Variable<M>]) {
+    let mut names = HashSet::new();
+    let mut vrs = HashSet::new();
+    for v in vars {
+        assert!(!v.name.is_empty(), "a variable of {} has an empty name", M::MODEL_IDENTIFIER);
+        assert!(
+            !v.name.chars().any(|c| c == '\n' || c == '\r' || c == '\t'),
+            "variable name {:?} contains a line break or tab (not allowed with variableNamingConvention=\"flat\")",
+            v.name
+        );
+        assert!(names.insert(v.name), "variable name \"{}\" is used twice", v.name);
+        assert!(vrs.insert(v.vr), "value reference {} is used twice (second time by \"{}\")", v.vr, v.name);
+        if let Err(e) = initial_for(v.causality, v.variability) {
+            panic!("variable \"{}\": {e}", v.name);
+        }
+        let ty = v.var_type();
+        if ty != VarType::Real {
+            assert!(
+                v.variability != Variability::Continuous,
+                "variable \"{}\" is {} and must not be continuous",
+                v.name,
+                type_name(ty)
+            );
+            assert!(v.unit.is_empty(), "variable \"{}\" is {} and cannot carry a unit", v.name, type_name(ty));
+        }
+        if ty == VarType::Boolean {
+            assert!(v.min.is_none() && v.max.is_none(), "Boolean variable \"{}\" cannot have min/max", v.name);
+        }
+        if !v.unit.is_empty() && unit_def(v.unit).is_none() {
+            panic!(
+                "variable \"{}\" uses unit \"{}\" which is not in dht_fmi::xml::UNITS; add it with its base-unit exponents",
+                v.name, v.unit
+            );
+        }
+        if let (Some(lo), Some(hi)) = (v.min, v.max) {
+            assert!(lo <= hi, "variable \"{}\": min {lo} > max {hi}", v.name);
+        }
+        let settable = v.is_settable();
+        match v.causality {
+            Causality::Parameter | Causality::Input => {
+                assert!(settable, "{} \"{}\" needs a setter", causality_name(v.causality), v.name)
+            }
+            Causality::Output | Causality::Local => {
+                assert!(!settable, "{} \"{}\" must not have a setter", causality_name(v.causality), v.name)
+            }
+        }
+    }
+}
+
+fn write_bounds<M>(out: &mut String, v: &Variable<M>) {
+    let ty = v.var_type();
+    for (attr, bound) in [("min", v.min), ("max", v.max)] {
+        if let Some(b) = bound {
+            let text = match ty {
+                VarType::Integer => format_int_bound(v.name, attr, b),
+                _ => format_real(b),
+            };
+            let _ = write!(out, " {attr}=\"{text}\"");
+        }
+    }
+}
+
+fn start_text<M>(v: &Variable<M>, model: &M) -> String {
+    let x = v.value_f64(model);
+    assert!(x.is_finite(), "variable \"{}\": start value {x} is not finite", v.name);
+    if let Some(lo) = v.min {
+        assert!(x >= lo, "variable \"{}\": start value {x} is below min {lo}", v.name);
+    }
+    if let Some(hi) = v.max {
+        assert!(x <= hi, "variable \"{}\": start value {x} is above max {hi}", v.name);
+    }
+    match v.access {
+        Accessor::Real { get, .. } => format_real(get(model)),
+        Accessor::Integer { get, .. } => format!("{}", get(model)),
+        Accessor::Boolean { get, .. } => (if get(model) { "true" } else { "false" }).to_string(),
+    }
+}
+
+/// The units used by the table, in the order of [`UNITS`].
+pub fn used_units<M>(vars: &[Variable<M>]) -> Vec<&'static UnitDef> {
+    UNITS.iter().filter(|u| vars.iter().any(|v| v.unit == u.name)).collect()
+}
+
+/// The complete modelDescription.xml of `M` (FMI 2.0 Co-Simulation).
+///
+/// ScalarVariables are written in table order, so the index used in
+/// ModelStructure is the 1-based position in `M::variables()`.
+/// Panics when the table breaks an FMI 2.0 rule (see the module docs).
+pub fn model_description<M: FmuModel>() -> String {
+    let vars = M::variables();
+    check_table::<M>(vars);
+    let model = M::default();
+    let exp = M::default_experiment();
+    let mut x = String::with_capacity(256 * vars.len() + 4096);
+
+    x.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
+    let _ = writeln!(
+        x,
+        "<fmiModelDescription\n  fmiVersion=\"2.0\"\n  modelName=\"{}\"\n  guid=\"{}\"\n  description=\"{}\"\n  version=\"{}\"\n  generationTool=\"{}\"\n  variableNamingConvention=\"flat\"\n  numberOfEventIndicators=\"0\">",
+        escape(M::MODEL_NAME),
+        escape(M::GUID),
+        escape(M::DESCRIPTION),
+        env!("CARGO_PKG_VERSION"),
+        escape(GENERATION_TOOL),
+    );
+
+    let _ = writeln!(
+        x,
+        "\n  <CoSimulation\n    modelIdentifier=\"{}\"\n    canHandleVariableCommunicationStepSize=\"true\"\n    canInterpolateInputs=\"false\"\n    maxOutputDerivativeOrder=\"0\"\n    canRunAsynchronuously=\"false\"\n    canBeInstantiatedOnlyOncePerProcess=\"false\"\n    canNotUseMemoryManagementFunctions=\"true\"\n    canGetAndSetFMUstate=\"true\"\n    canSerializeFMUstate=\"true\"\n    providesDirectionalDerivative=\"false\"/>",
+        escape(M::MODEL_IDENTIFIER)
+    );
+
+    let units = used_units(vars);
+    if !units.is_empty() {
+        x.push_str("\n  <UnitDefinitions>\n");
+        for u in units {
+            let _ = write!(x, "    <Unit name=\"{}\">\n      <BaseUnit", escape(u.name));
+            for (attr, e) in [("kg", u.kg), ("m", u.m), ("s", u.s), ("A", u.a), ("K", u.k), ("rad", u.rad)] {
+                if e != 0 {
+                    let _ = write!(x, " {attr}=\"{e}\"");
+                }
+            }
+            if u.factor != 1.0 {
+                let _ = write!(x, " factor=\"{}\"", format_real(u.factor));
+            }
+            x.push_str("/>\n    </Unit>\n");
+        }
+        x.push_str("  </UnitDefinitions>\n");
+    }
+
+    x.push_str("\n  <LogCategories>\n");
+    for (name, description) in LOG_CATEGORIES {
+        let _ = writeln!(x, "    <Category name=\"{}\" description=\"{}\"/>", escape(name), escape(description));
+    }
+    x.push_str("  </LogCategories>\n");
+
+    assert!(
+        exp.start_time < exp.stop_time && exp.step_size > 0.0,
+        "{}: default experiment needs start < stop and step > 0",
+        M::MODEL_IDENTIFIER
+    );
+    let _ = writeln!(
+        x,
+        "\n  <DefaultExperiment startTime=\"{}\" stopTime=\"{}\" stepSize=\"{}\"/>",
+        format_real(exp.start_time),
+        format_real(exp.stop_time),
+        format_real(exp.step_size)
+    );
+
+    x.push_str("\n  <ModelVariables>\n");
+    for (i, v) in vars.iter().enumerate() {
+        let index = i + 1;
+        let _ = write!(
+            x,
+            "    <!-- {index} -->\n    <ScalarVariable name=\"{}\" valueReference=\"{}\"",
+            escape(v.name),
+            v.vr
+        );
+        if !v.description.is_empty() {
+            let _ = write!(x, " description=\"{}\"", escape(v.description));
+        }
+        let _ = write!(
+            x,
+            " causality=\"{}\" variability=\"{}\"",
+            causality_name(v.causality),
+            variability_name(v.variability)
+        );
+        if let Ok(Some(initial)) = initial_for(v.causality, v.variability) {
+            let _ = write!(x, " initial=\"{initial}\"");
+        }
+        let _ = write!(x, ">\n      <{}", type_name(v.var_type()));
+        if !v.unit.is_empty() {
+            let _ = write!(x, " unit=\"{}\"", escape(v.unit));
+        }
+        write_bounds(&mut x, v);
+        if has_start(v.causality) {
+            let _ = write!(x, " start=\"{}\"", start_text(v, &model));
+        }
+        x.push_str("/>\n    </ScalarVariable>\n");
+    }
+    x.push_str("  </ModelVariables>\n");
+
+    // Outputs: exactly the outputs, by index. InitialUnknowns: FMI 2.0
+    // requires every output with initial="calculated" there (FMPy's
+    // validate_fmu checks it); dependencies are omitted (= may depend on all
+    // knowns). Neither list may be empty, so both are left out when the model
+    // has no outputs.
+    let outputs: Vec<usize> = vars
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| v.causality == Causality::Output)
+        .map(|(i, _)| i + 1)
+        .collect();
+    if outputs.is_empty() {
+        x.push_str("\n  <ModelStructure/>\n");
+    } else {
+        x.push_str("\n  <ModelStructure>\n");
+        for element in ["Outputs", "InitialUnknowns"] {
+            let _ = writeln!(x, "    <{element}>");
+            for index in &outputs {
+                let _ = writeln!(x, "      <Unknown index=\"{index}\"/>");
+            }
+            let _ = writeln!(x, "    </{element}>");
+        }
+        x.push_str("  </ModelStructure>\n");
+    }
+
+    x.push_str("\n</fmiModelDescription>\n");
+    x
+}
+
+#[cfg(test)]
+pub(crate) mod tests {
+    use super::*;
+    use crate::model::{DefaultExperiment, EventLog};
+    use crate::variables::*;
+    use serde::{Deserialize, Serialize};
+
+    /// A small model using every kind of table entry.
+    #[derive(Debug, Clone, Serialize, Deserialize)]
+    pub(crate) struct Toy {
+        k: f64,
+        n: i32,
+        u: f64,
+        cmd: i32,
+        on: bool,
+        y: f64,
+        state: i32,
+        locked: bool,
+        e: f64,
+    }
+
+    impl Default for Toy {
+        fn default() -> Self {
+            Toy { k: 0.1, n: 3, u: -2.5e-7, cmd: 1, on: true, y: 0.0, state: 0, locked: false, e: 0.0 }
+        }
+    }
+
+    static TOY_VARS: &[Variable<Toy>] = &[
+        real_param("k", 10, "N.m/rad", Some(0.0), Some(1e6), "stiffness <k> & \"friends\"", |m| m.k, |m, v| m.k = v),
+        int_param("n", 11, Some(1.0), Some(9.0), "count", |m| m.n, |m, v| m.n = v),
+        real_input("u", 1, "r/min", "speed 'request'", |m| m.u, |m, v| m.u = v),
+        int_input("cmd", 2, Some(0.0), Some(2.0), "command", |m| m.cmd, |m, v| m.cmd = v),
+        bool_input("on", 3, "enable", |m| m.on, |m, v| m.on = v),
+        real_output("y", 20, "rad/s", "speed\nsecond line", |m| m.y),
+        int_output("state", 21, "state", |m| m.state),
+        bool_output("locked", 22, "", |m| m.locked),
+        Variable {
+            name: "e",
+            vr: 30,
+            causality: Causality::Local,
+            variability: Variability::Continuous,
+            unit: "J",
+            description: "energy",
+            min: None,
+            max: None,
+            access: Accessor::Real { get: |m: &Toy| m.e, set: None },
+        },
+    ];
+
+    impl FmuModel for Toy {
+        const MODEL_NAME: &'static str = "Toy & Co";
+        const MODEL_IDENTIFIER: &'static str = "Toy";
+        const GUID: &'static str = "{00000000-0000-0000-0000-000000000001}";
+        const DESCRIPTION: &'static str = "toy <model>";
+        fn variables() -> &'static [Variable<Self>] {
+            TOY_VARS
+        }
+        fn default_experiment() -> DefaultExperiment {
+            DefaultExperiment { start_time: 0.0, stop_time: 10.0, step_size: 0.01 }
+        }
+        fn documentation_html() -> &'static str {
+            "<p>y = k u</p>"
+        }
+        fn initialize(&mut self, _t: f64, _log: &mut dyn EventLog) -> Result<(), String> {
+            Ok(())
+        }
+        fn do_step(&mut self, _t: f64, _h: f64, _log: &mut dyn EventLog) -> Result<(), String> {
+            Ok(())
+        }
+    }
+
+    fn element_order(xml: &str) -> Vec<&str> {
+        let order = [
+            "<CoSimulation",
+            "<UnitDefinitions>",
+            "<LogCategories>",
+            "<DefaultExperiment",
+            "<ModelVariables>",
+            "<ModelStructure>",
+            "<Outputs>",
+            "<InitialUnknowns>",
+        ];
+        let mut found: Vec<(usize, &str)> = order.iter().map(|e| (xml.find(e).expect(e), *e)).collect();
+        found.sort();
+        found.into_iter().map(|(_, e)| e).collect()
+    }
+
+    #[test]
+    fn writes_header_capabilities_and_xsd_order() {
+        let xml = model_description::<Toy>();
+        assert!(xml.starts_with("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<fmiModelDescription"));
+        assert!(xml.contains("fmiVersion=\"2.0\""));
+        assert!(xml.contains("modelName=\"Toy &amp; Co\""));
+        assert!(xml.contains("description=\"toy &lt;model&gt;\""));
+        assert!(xml.contains(&format!("generationTool=\"dht-fmi {}\"", env!("CARGO_PKG_VERSION"))));
+        assert!(!xml.contains("generationDateAndTime"));
+        for flag in [
+            "modelIdentifier=\"Toy\"",
+            "canHandleVariableCommunicationStepSize=\"true\"",
+            "canGetAndSetFMUstate=\"true\"",
+            "canSerializeFMUstate=\"true\"",
+            "canNotUseMemoryManagementFunctions=\"true\"",
+            "canInterpolateInputs=\"false\"",
+            "maxOutputDerivativeOrder=\"0\"",
+            "canRunAsynchronuously=\"false\"",
+            "providesDirectionalDerivative=\"false\"",
+        ] {
+            assert!(xml.contains(flag), "{flag}");
+        }
+        assert_eq!(
+            element_order(&xml),
+            [
+                "<CoSimulation",
+                "<UnitDefinitions>",
+                "<LogCategories>",
+                "<DefaultExperiment",
+                "<ModelVariables>",
+                "<ModelStructure>",
+                "<Outputs>",
+                "<InitialUnknowns>"
+            ]
+        );
+        assert!(xml.contains("<DefaultExperiment startTime=\"0.0\" stopTime=\"10.0\" stepSize=\"0.01\"/>"));
+        for cat in ["logEvents", "logStatusWarning", "logStatusError", "logAll"] {
+            assert!(xml.contains(&format!("<Category name=\"{cat}\"")));
+        }
+    }
+
+    #[test]
+    fn generation_is_deterministic() {
+        assert_eq!(model_description::<Toy>(), model_description::<Toy>());
+    }
+
+    #[test]
+    fn declares_exactly_the_used_units_with_exponents() {
+        let xml = model_description::<Toy>();
+        assert!(xml.contains("<Unit name=\"N.m/rad\">\n      <BaseUnit kg=\"1\" m=\"2\" s=\"-2\" rad=\"-1\"/>"));
+        assert!(xml.contains("<Unit name=\"rad/s\">\n      <BaseUnit s=\"-1\" rad=\"1\"/>"));
+        assert!(xml.contains("<Unit name=\"r/min\">\n      <BaseUnit s=\"-1\" rad=\"1\" factor=\"0.10471975511965977\"/>"));
+        assert!(xml.contains("<Unit name=\"J\">\n      <BaseUnit kg=\"1\" m=\"2\" s=\"-2\"/>"));
+        assert_eq!(xml.matches("<Unit name=").count(), 4);
+    }
+
+    #[test]
+    fn scalar_variables_follow_the_fmi2_initial_table() {
+        let xml = model_description::<Toy>();
+        assert!(xml.contains(
+            "<ScalarVariable name=\"k\" valueReference=\"10\" description=\"stiffness &lt;k&gt; &amp; &quot;friends&quot;\" causality=\"parameter\" variability=\"fixed\" initial=\"exact\">\n      <Real unit=\"N.m/rad\" min=\"0.0\" max=\"1000000.0\" start=\"0.1\"/>"
+        ));
+        assert!(xml.contains("causality=\"parameter\" variability=\"fixed\" initial=\"exact\">\n      <Integer min=\"1\" max=\"9\" start=\"3\"/>"));
+        assert!(xml.contains(
+            "name=\"u\" valueReference=\"1\" description=\"speed &apos;request&apos;\" causality=\"input\" variability=\"continuous\">\n      <Real unit=\"r/min\" start=\"-2.5e-7\"/>"
+        ));
+        assert!(xml.contains("name=\"cmd\" valueReference=\"2\" description=\"command\" causality=\"input\" variability=\"discrete\">\n      <Integer min=\"0\" max=\"2\" start=\"1\"/>"));
+        assert!(xml.contains("causality=\"input\" variability=\"discrete\">\n      <Boolean start=\"true\"/>"));
+        assert!(xml.contains(
+            "name=\"y\" valueReference=\"20\" description=\"speed&#10;second line\" causality=\"output\" variability=\"continuous\" initial=\"calculated\">\n      <Real unit=\"rad/s\"/>"
+        ));
+        assert!(xml.contains("name=\"locked\" valueReference=\"22\" causality=\"output\" variability=\"discrete\" initial=\"calculated\">\n      <Boolean/>"));
+        assert!(xml.contains("name=\"e\" valueReference=\"30\" description=\"energy\" causality=\"local\" variability=\"continuous\" initial=\"calculated\">\n      <Real unit=\"J\"/>"));
+        // inputs never carry initial; outputs and locals never carry start
+        for block in xml.split("<ScalarVariable").skip(1) {
+            let block = &block[..block.find("</ScalarVariable>").unwrap()];
+            if block.contains("causality=\"input\"") {
+                assert!(!block.contains("initial="), "{block}");
+                assert!(block.contains("start="), "{block}");
+            }
+            if block.contains("initial=\"calculated\"") {
+                assert!(!block.contains("start="), "{block}");
+            }
+        }
+    }
+
+    #[test]
+    fn model_structure_lists_every_output_by_index() {
+        let xml = model_description::<Toy>();
+        let ms = &xml[xml.find("<ModelStructure>").unwrap()..];
+        let expected = "<Unknown index=\"6\"/>\n      <Unknown index=\"7\"/>\n      <Unknown index=\"8\"/>\n";
+        assert_eq!(ms.matches(expected).count(), 2, "{ms}");
+        assert_eq!(ms.matches("<Unknown").count(), 6);
+    }
+
+    #[test]
+    fn reals_round_trip() {
+        for x in [0.0, -0.0, 0.1, 1.0 / 3.0, -2.5e-7, 1e300, 5e-324, 123456789.0, std::f64::consts::PI] {
+            let s = format_real(x);
+            assert_eq!(s.parse::<f64>().unwrap(), x, "{s}");
+            assert!(!s.contains("inf") && !s.contains("NaN"));
+        }
+        assert_eq!(format_real(-0.0), "0.0");
+        assert_eq!(format_real(100.0), "100.0");
+    }
+
+    #[test]
+    #[should_panic(expected = "non-finite")]
+    fn refuses_infinity() {
+        format_real(f64::INFINITY);
+    }
+
+    #[test]
+    fn escapes_markup_and_line_breaks() {
+        assert_eq!(escape("a<b>&\"c'\n\t"), "a&lt;b&gt;&amp;&quot;c&apos;&#10;&#9;");
+        assert_eq!(escape("N.m · ω"), "N.m · ω");
+    }
+
+    #[test]
+    fn every_unit_is_unique_and_sane() {
+        let mut names = HashSet::new();
+        for u in UNITS {
+            assert!(names.insert(u.name), "{} twice", u.name);
+            assert!(u.factor > 0.0 && u.factor.is_finite());
+            assert_eq!(escape(u.name), u.name);
+        }
+        let rpm = unit_def("r/min").unwrap();
+        assert!((rpm.factor * 60.0 - 2.0 * std::f64::consts::PI).abs() < 1e-15);
+        assert_eq!(unit_def("N.m").map(|u| (u.kg, u.m, u.s, u.rad)), Some((1, 2, -2, 0)));
+        assert!(unit_def("furlong/fortnight").is_none());
+    }
+
+    #[test]
+    fn initial_table_refuses_illegal_pairs() {
+        assert!(initial_for(Causality::Parameter, Variability::Continuous).is_err());
+        assert!(initial_for(Causality::Parameter, Variability::Discrete).is_err());
+        assert!(initial_for(Causality::Input, Variability::Fixed).is_err());
+        assert!(initial_for(Causality::Output, Variability::Tunable).is_err());
+        assert_eq!(initial_for(Causality::Input, Variability::Continuous), Ok(None));
+        assert_eq!(initial_for(Causality::Parameter, Variability::Tunable), Ok(Some("exact")));
+    }
+
+    // A model whose table is wrong in one chosen way; `BAD` selects it.
+    macro_rules! bad_model {
+        ($name:ident, $vars:expr) => {
+            #[derive(Debug, Clone, Default, Serialize, Deserialize)]
+            struct $name {
+                a: f64,
+                b: f64,
+            }
+            impl FmuModel for $name {
+                const MODEL_NAME: &'static str = "bad";
+                const MODEL_IDENTIFIER: &'static str = "Bad";
+                const GUID: &'static str = "{bad}";
+                const DESCRIPTION: &'static str = "";
+                fn variables() -> &'static [Variable<Self>] {
+                    static V: &[Variable<$name>] = $vars;
+                    V
+                }
+                fn default_experiment() -> DefaultExperiment {
+                    DefaultExperiment { start_time: 0.0, stop_time: 1.0, step_size: 0.1 }
+                }
+                fn documentation_html() -> &'static str {
+                    ""
+                }
+                fn initialize(&mut self, _t: f64, _l: &mut dyn EventLog) -> Result<(), String> {
+                    Ok(())
+                }
+                fn do_step(&mut self, _t: f64, _h: f64, _l: &mut dyn EventLog) -> Result<(), String> {
+                    Ok(())
+                }
+            }
+        };
+    }
+
+    #[test]
+    #[should_panic(expected = "uses unit \"furlong\" which is not in dht_fmi::xml::UNITS")]
+    fn refuses_unknown_unit() {
+        bad_model!(UnknownUnit, &[real_output("a", 1, "furlong", "", |m| m.a)]);
+        model_description::<UnknownUnit>();
+    }
+
+    #[test]
+    #[should_panic(expected = "value reference 1 is used twice")]
+    fn refuses_duplicate_value_reference() {
+        bad_model!(DupVr, &[real_output("a", 1, "m", "", |m| m.a), real_output("b", 1, "m", "", |m| m.b)]);
+        model_description::<DupVr>();
+    }
+
+    #[test]
+    #[should_panic(expected = "variable name \"a\" is used twice")]
+    fn refuses_duplicate_name() {
+        bad_model!(DupName, &[real_output("a", 1, "m", "", |m| m.a), real_output("a", 2, "m", "", |m| m.b)]);
+        model_description::<DupName>();
+    }
+
+    #[test]
+    #[should_panic(expected = "start value 0 is below min 1")]
+    fn refuses_start_outside_bounds() {
+        bad_model!(OutOfBounds, &[real_param("a", 1, "m", Some(1.0), None, "", |m| m.a, |m, v| m.a = v)]);
+        model_description::<OutOfBounds>();
+    }
+
+    #[test]
+    #[should_panic(expected = "is not allowed by FMI 2.0")]
+    fn refuses_continuous_parameter() {
+        bad_model!(
+            ContParam,
+            &[Variable {
+                name: "a",
+                vr: 1,
+                causality: Causality::Parameter,
+                variability: Variability::Continuous,
+                unit: "",
+                description: "",
+                min: None,
+                max: None,
+                access: Accessor::Real { get: |m: &ContParam| m.a, set: Some(|m: &mut ContParam, v| m.a = v) },
+            }]
+        );
+        model_description::<ContParam>();
+    }
+
+    #[test]
+    fn model_without_outputs_has_empty_model_structure_element() {
+        bad_model!(NoOutputs, &[real_param("a", 1, "", None, None, "", |m| m.a, |m, v| m.a = v)]);
+        let xml = model_description::<NoOutputs>();
+        assert!(xml.contains("<ModelStructure/>"));
+        assert!(!xml.contains("<Outputs>") && !xml.contains("<InitialUnknowns>"));
+        assert!(!xml.contains("<UnitDefinitions>"));
+    }
+}
