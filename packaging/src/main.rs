@@ -1,1 +1,257 @@
-fn main() {}
+//! `cargo run --release -p packaging -- [options]`: build the release
+//! cdylibs and write the `.fmu` archives into `dist/`.
+
+use packaging::{
+    check_model_descriptions, fmu_entries, selected_fmus, workspace_root_from_manifest, write_fmu,
+    write_model_descriptions, FmuSpec, Platform,
+};
+use std::path::{Path, PathBuf};
+use std::process::{Command, ExitCode};
+
+const HELP: &str = "\
+packaging: build the release cdylibs and write the FMI 2.0 Co-Simulation FMUs
+
+USAGE:
+    cargo run --release -p packaging -- [OPTIONS]
+
+Writes DhtPlant.fmu, DhtCoordinatedController.fmu and DhtBaselineController.fmu
+(modelDescription.xml, binaries/<platform>/<modelIdentifier>.<ext>,
+documentation/index.html) into dist/ at the workspace root.
+
+OPTIONS:
+    --out-dir <DIR>               write the .fmu files into DIR instead of dist/
+    --skip-build                  package the libraries already built in the
+                                  target directory (no cargo build)
+    --target <TRIPLE>             build and package for TRIPLE (default: host)
+    --include-test-fmus           also package the test FMUs (DhtPassthrough)
+    --check                       compare the generated modelDescription.xml of
+                                  every FMU with modelDescription/<id>.xml and
+                                  exit with status 1 if any differs (no build)
+    --write-model-descriptions    rewrite modelDescription/<id>.xml from the
+                                  code (no build)
+    -h, --help                    print this help
+
+The target directory is taken from `cargo metadata` (CARGO_TARGET_DIR and
+.cargo/config are honoured).";
+
+#[derive(Default)]
+struct Options {
+    out_dir: Option<PathBuf>,
+    skip_build: bool,
+    target: Option<String>,
+    include_test_fmus: bool,
+    check: bool,
+    write_model_descriptions: bool,
+}
+
+fn parse_args(args: impl Iterator<Item = String>) -> Result<Option<Options>, String> {
+    let mut o = Options::default();
+    let mut args = args.peekable();
+    while let Some(arg) = args.next() {
+        let (key, inline) = match arg.split_once('=') {
+            Some((k, v)) if k.starts_with("--") => (k.to_string(), Some(v.to_string())),
+            _ => (arg.clone(), None),
+        };
+        let mut value = |name: &str| -> Result<String, String> {
+            inline.clone().or_else(|| args.next()).ok_or_else(|| format!("{name} needs a value"))
+        };
+        match key.as_str() {
+            "-h" | "--help" => return Ok(None),
+            "--out-dir" => o.out_dir = Some(PathBuf::from(value("--out-dir")?)),
+            "--target" => o.target = Some(value("--target")?),
+            "--skip-build" => o.skip_build = true,
+            "--include-test-fmus" => o.include_test_fmus = true,
+            "--check" => o.check = true,
+            "--write-model-descriptions" => o.write_model_descriptions = true,
+            other => return Err(format!("unknown argument {other:?} (see --help)")),
+        }
+    }
+    if o.check && o.write_model_descriptions {
+        return Err("--check and --write-model-descriptions exclude each other".into());
+    }
+    Ok(Some(o))
+}
+
+fn cargo() -> Command {
+    Command::new(std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into()))
+}
+
+/// What the packaging needs from `cargo metadata`.
+struct Metadata {
+    target_directory: PathBuf,
+    /// (package name, cdylib target name)
+    cdylibs: Vec<(String, String)>,
+}
+
+fn cargo_metadata(root: &Path) -> Result<Metadata, String> {
+    let out = cargo()
+        .args(["metadata", "--format-version", "1", "--no-deps", "--manifest-path"])
+        .arg(root.join("Cargo.toml"))
+        .output()
+        .map_err(|e| format!("cannot run cargo metadata: {e}"))?;
+    if !out.status.success() {
+        return Err(format!("cargo metadata failed:\n{}", String::from_utf8_lossy(&out.stderr)));
+    }
+    let v: serde_json::Value =
+        serde_json::from_slice(&out.stdout).map_err(|e| format!("cannot parse cargo metadata: {e}"))?;
+    let target_directory = v["target_directory"]
+        .as_str()
+        .ok_or("cargo metadata has no target_directory")?
+        .into();
+    let mut cdylibs = Vec::new();
+    for p in v["packages"].as_array().into_iter().flatten() {
+        for t in p["targets"].as_array().into_iter().flatten() {
+            let is_cdylib = t["kind"].as_array().into_iter().flatten().any(|k| k == "cdylib");
+            if let (true, Some(pkg), Some(name)) = (is_cdylib, p["name"].as_str(), t["name"].as_str()) {
+                cdylibs.push((pkg.to_string(), name.replace('-', "_")));
+            }
+        }
+    }
+    Ok(Metadata { target_directory, cdylibs })
+}
+
+fn host_triple() -> Result<String, String> {
+    let rustc = std::env::var_os("RUSTC").unwrap_or_else(|| "rustc".into());
+    let out = Command::new(rustc).arg("-vV").output().map_err(|e| format!("cannot run rustc -vV: {e}"))?;
+    String::from_utf8_lossy(&out.stdout)
+        .lines()
+        .find_map(|l| l.strip_prefix("host: ").map(str::to_string))
+        .ok_or_else(|| "rustc -vV printed no host triple".to_string())
+}
+
+fn build(fmus: &[FmuSpec], target: Option<&str>) -> Result<(), String> {
+    let mut cmd = cargo();
+    cmd.args(["build", "--release"]);
+    for f in fmus {
+        cmd.args(["-p", f.package]);
+    }
+    if let Some(t) = target {
+        cmd.args(["--target", t]);
+    }
+    eprintln!("packaging: running {cmd:?}");
+    let status = cmd.status().map_err(|e| format!("cannot run cargo build: {e}"))?;
+    if status.success() {
+        Ok(())
+    } else {
+        Err(format!("cargo build failed ({status})"))
+    }
+}
+
+fn package(o: &Options, root: &Path) -> Result<(), String> {
+    let fmus = selected_fmus(o.include_test_fmus);
+    if fmus.is_empty() {
+        return Err("no FMU is registered in packaging::FMUS yet".into());
+    }
+    let triple = match &o.target {
+        Some(t) => t.clone(),
+        None => host_triple()?,
+    };
+    let platform = Platform::from_target_triple(&triple)?;
+    let meta = cargo_metadata(root)?;
+    if !o.skip_build {
+        build(&fmus, o.target.as_deref())?;
+    }
+    let mut release = meta.target_directory.clone();
+    if let Some(t) = &o.target {
+        release.push(t);
+    }
+    release.push("release");
+
+    let out_dir = o.out_dir.clone().unwrap_or_else(|| root.join("dist"));
+    std::fs::create_dir_all(&out_dir).map_err(|e| format!("cannot create {}: {e}", out_dir.display()))?;
+    for spec in &fmus {
+        let lib_name = meta
+            .cdylibs
+            .iter()
+            .find(|(pkg, _)| pkg == spec.package)
+            .map(|(_, name)| name.clone())
+            .ok_or_else(|| format!("package {} has no cdylib target", spec.package))?;
+        let lib_path = release.join(platform.built_library_name(&lib_name));
+        let library = std::fs::read(&lib_path).map_err(|e| {
+            format!(
+                "cannot read {} ({e}){}",
+                lib_path.display(),
+                if o.skip_build { "; build it first or drop --skip-build" } else { "" }
+            )
+        })?;
+        let fmu_path = out_dir.join(format!("{}.fmu", spec.model_identifier));
+        write_fmu(&fmu_path, fmu_entries(spec, &platform, library))
+            .map_err(|e| format!("cannot write {}: {e}", fmu_path.display()))?;
+        let size = std::fs::metadata(&fmu_path).map(|m| m.len()).unwrap_or(0);
+        println!("{} ({} kB, {})", fmu_path.display(), size.div_ceil(1024), platform.folder);
+    }
+    for problem in check_model_descriptions(root) {
+        eprintln!(
+            "packaging: warning: {problem}  (run `cargo run --release -p packaging -- --write-model-descriptions` and commit)"
+        );
+    }
+    Ok(())
+}
+
+fn run() -> Result<ExitCode, String> {
+    let Some(o) = parse_args(std::env::args().skip(1))? else {
+        println!("{HELP}");
+        return Ok(ExitCode::SUCCESS);
+    };
+    let root = workspace_root_from_manifest();
+    if o.check {
+        let problems = check_model_descriptions(&root);
+        for p in &problems {
+            eprintln!("{p}");
+        }
+        if problems.is_empty() {
+            println!("modelDescription/: all {} committed copies match the code", selected_fmus(false).len());
+            return Ok(ExitCode::SUCCESS);
+        }
+        eprintln!(
+            "{} modelDescription file(s) out of date: run `cargo run --release -p packaging -- --write-model-descriptions`",
+            problems.len()
+        );
+        return Ok(ExitCode::FAILURE);
+    }
+    if o.write_model_descriptions {
+        let changed = write_model_descriptions(&root).map_err(|e| format!("cannot write modelDescription/: {e}"))?;
+        for p in &changed {
+            println!("wrote {}", p.display());
+        }
+        if changed.is_empty() {
+            println!("modelDescription/ already up to date");
+        }
+        return Ok(ExitCode::SUCCESS);
+    }
+    package(&o, &root)?;
+    Ok(ExitCode::SUCCESS)
+}
+
+fn main() -> ExitCode {
+    match run() {
+        Ok(code) => code,
+        Err(e) => {
+            eprintln!("packaging: error: {e}");
+            ExitCode::from(2)
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::parse_args;
+
+    fn parse(args: &[&str]) -> Result<Option<super::Options>, String> {
+        parse_args(args.iter().map(|s| s.to_string()))
+    }
+
+    #[test]
+    fn parses_options() {
+        let o = parse(&["--out-dir", "/tmp/x", "--skip-build", "--include-test-fmus", "--target=x86_64-pc-windows-gnu"])
+            .unwrap()
+            .unwrap();
+        assert_eq!(o.out_dir.as_deref(), Some(std::path::Path::new("/tmp/x")));
+        assert!(o.skip_build && o.include_test_fmus && !o.check);
+        assert_eq!(o.target.as_deref(), Some("x86_64-pc-windows-gnu"));
+        assert!(parse(&["--help"]).unwrap().is_none());
+        assert!(parse(&["--out-dir"]).is_err());
+        assert!(parse(&["--bogus"]).is_err());
+        assert!(parse(&["--check", "--write-model-descriptions"]).is_err());
+    }
+}
