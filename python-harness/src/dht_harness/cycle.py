@@ -1,0 +1,217 @@
+"""Driving cycles: the WLTC class 3b trace shipped with the project and user traces.
+
+A trace is a CSV file with a header line holding the columns ``time_s`` and
+``speed_kmh`` (other columns are ignored), one sample a line. Lines that are
+blank or start with ``#`` are skipped. The loader refuses a malformed file with
+a :class:`CycleError` whose message names the problem and the line number
+(line 1 is the header).
+
+The target speed between samples is the linear interpolation of the trace
+(the regulation's trace is piecewise linear), in m/s; before the first and
+after the last sample it is held.
+"""
+from __future__ import annotations
+
+import csv
+import math
+import os
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Dict, Optional, Tuple, Union
+
+import numpy as np
+
+KMH = 1.0 / 3.6  # km/h -> m/s
+
+#: Checksum facts of the WLTC class 3b trace (data/README.md).
+WLTC_SAMPLES = 1801
+WLTC_SPEED_SUM_KMH = 83758.6
+WLTC_DT_S = 1.0
+
+#: Phases of WLTC class 3b as inclusive sample-index (= second) ranges.
+WLTC_PHASES: Dict[str, Tuple[int, int]] = {
+    "low": (0, 589),
+    "medium": (590, 1022),
+    "high": (1023, 1477),
+    "extra-high": (1478, 1800),
+}
+
+WLTC_FILENAME = "wltc_class3b.csv"
+
+
+class CycleError(ValueError):
+    """A trace file is missing or malformed, or fails its checksum."""
+
+
+@dataclass(frozen=True)
+class Cycle:
+    """A speed trace: sample times [s] and speeds [km/h]."""
+
+    name: str
+    time_s: np.ndarray
+    speed_kmh: np.ndarray
+    source: str = ""
+    phases: Dict[str, Tuple[int, int]] = field(default_factory=dict)
+
+    @property
+    def duration(self) -> float:
+        return float(self.time_s[-1] - self.time_s[0])
+
+    @property
+    def t_end(self) -> float:
+        return float(self.time_s[-1])
+
+    @property
+    def speed_ms(self) -> np.ndarray:
+        return self.speed_kmh * KMH
+
+    def v_target(self, t):
+        """Target speed [m/s] at time(s) t by linear interpolation (held outside the trace)."""
+        res = np.interp(t, self.time_s, self.speed_ms)
+        return float(res) if np.ndim(res) == 0 else res
+
+    def phase_times(self) -> Dict[str, Tuple[float, float]]:
+        """Phase boundaries in seconds (start of first sample, time of last sample)."""
+        return {k: (float(self.time_s[a]), float(self.time_s[b])) for k, (a, b) in self.phases.items()}
+
+    def phase_of(self, t: float) -> Optional[str]:
+        """Name of the phase holding time t (the interval between two phases belongs to the later one)."""
+        if not self.phases or t < self.time_s[0] or t > self.time_s[-1]:
+            return None
+        for name, (_a, b) in self.phases.items():
+            if t <= self.time_s[b]:
+                return name
+        return None
+
+    def speed_sum_kmh(self) -> float:
+        return float(np.sum(self.speed_kmh))
+
+    def distance_km(self) -> float:
+        v = self.speed_ms
+        return float(np.sum(0.5 * (v[1:] + v[:-1]) * np.diff(self.time_s)) / 1000.0)
+
+
+def _parse_float(text: str, line: int, column: str, path: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise CycleError(f"{path}, line {line}: column '{column}' is not a number: {text.strip()!r}") from None
+    if math.isnan(value):
+        raise CycleError(f"{path}, line {line}: column '{column}' is NaN")
+    if math.isinf(value):
+        raise CycleError(f"{path}, line {line}: column '{column}' is infinite")
+    return value
+
+
+def read_trace_csv(path: Union[str, os.PathLike], name: Optional[str] = None) -> Cycle:
+    """Read and check a speed trace CSV (columns time_s, speed_kmh).
+
+    Raises CycleError for a missing file, an empty file, missing columns, a
+    row with too few fields, a value that is not a finite number, a negative
+    speed, a time that does not increase strictly, or fewer than two samples.
+    """
+    path = os.fspath(path)
+    if not os.path.exists(path):
+        raise CycleError(f"{path}: file not found")
+    if os.path.isdir(path):
+        raise CycleError(f"{path}: is a directory, not a CSV file")
+    times, speeds = [], []
+    header = None
+    i_t = i_v = -1
+    try:
+        fh = open(path, newline="", encoding="utf-8-sig")
+    except OSError as e:
+        raise CycleError(f"{path}: cannot open: {e.strerror}") from None
+    with fh:
+        try:
+            for line_no, row in enumerate(csv.reader(fh), start=1):
+                if not row or all(not c.strip() for c in row) or row[0].lstrip().startswith("#"):
+                    continue
+                if header is None:
+                    header = [c.strip() for c in row]
+                    missing = [c for c in ("time_s", "speed_kmh") if c not in header]
+                    if missing:
+                        raise CycleError(
+                            f"{path}, line {line_no}: header {','.join(header)!r} lacks column(s) "
+                            f"{', '.join(missing)} (expected time_s,speed_kmh)")
+                    i_t, i_v = header.index("time_s"), header.index("speed_kmh")
+                    continue
+                if len(row) <= max(i_t, i_v):
+                    raise CycleError(f"{path}, line {line_no}: expected {len(header)} fields, found {len(row)}")
+                t = _parse_float(row[i_t], line_no, "time_s", path)
+                v = _parse_float(row[i_v], line_no, "speed_kmh", path)
+                if v < 0.0:
+                    raise CycleError(f"{path}, line {line_no}: negative speed {v} km/h")
+                if times and t <= times[-1][0]:
+                    raise CycleError(
+                        f"{path}, line {line_no}: time {t} s does not increase "
+                        f"(previous sample {times[-1][0]} s on line {times[-1][1]})")
+                times.append((t, line_no))
+                speeds.append(v)
+        except UnicodeDecodeError:
+            raise CycleError(f"{path}: not a text (UTF-8) file") from None
+        except csv.Error as e:
+            raise CycleError(f"{path}: CSV syntax error: {e}") from None
+    if header is None:
+        raise CycleError(f"{path}: empty file (expected a header time_s,speed_kmh and samples)")
+    if len(times) < 2:
+        raise CycleError(f"{path}: {len(times)} sample(s); a trace needs at least two")
+    return Cycle(
+        name=name or Path(path).stem,
+        time_s=np.array([t for t, _ in times], dtype=float),
+        speed_kmh=np.array(speeds, dtype=float),
+        source=os.path.abspath(path),
+    )
+
+
+def locate_wltc_csv() -> Path:
+    """Find the project's copy of the WLTC class 3b trace.
+
+    Order: the copy inside the installed package (put there by the build), then
+    the repository's data/ folder found by walking up from this file (source
+    tree and editable installs).
+    """
+    here = Path(__file__).resolve().parent
+    candidate = here / "data" / WLTC_FILENAME
+    if candidate.is_file():
+        return candidate
+    for parent in here.parents:
+        candidate = parent / "data" / WLTC_FILENAME
+        if candidate.is_file():
+            return candidate
+    raise CycleError(
+        f"cannot find {WLTC_FILENAME}: neither in the package (dht_harness/data/) nor in a data/ "
+        f"folder above {here}; reinstall the package from the repository checkout")
+
+
+def check_wltc(cycle: Cycle) -> None:
+    """Check a trace against the WLTC class 3b checksum facts (data/README.md)."""
+    where = cycle.source or cycle.name
+    n = len(cycle.time_s)
+    if n != WLTC_SAMPLES:
+        raise CycleError(f"{where}: WLTC class 3b has {WLTC_SAMPLES} samples, found {n}")
+    dt = np.diff(cycle.time_s)
+    if not np.allclose(dt, WLTC_DT_S, rtol=0, atol=1e-9) or cycle.time_s[0] != 0.0:
+        k = int(np.argmax(np.abs(dt - WLTC_DT_S) > 1e-9))
+        raise CycleError(f"{where}: WLTC class 3b is sampled at 1 Hz from t = 0; "
+                         f"sample {k + 1} is at {cycle.time_s[k + 1]} s")
+    s = cycle.speed_sum_kmh()
+    if abs(s - WLTC_SPEED_SUM_KMH) > 0.05:
+        raise CycleError(f"{where}: checksum mismatch: sum of speeds {s:.1f} km/h, "
+                         f"expected {WLTC_SPEED_SUM_KMH} km/h")
+
+
+def load_wltc(path: Union[str, os.PathLike, None] = None) -> Cycle:
+    """Load the WLTC class 3b trace and check its checksum (1801 samples, 1 Hz, sum 83758.6 km/h)."""
+    p = Path(path) if path is not None else locate_wltc_csv()
+    cyc = read_trace_csv(p, name="WLTC class 3b")
+    check_wltc(cyc)
+    return Cycle(name=cyc.name, time_s=cyc.time_s, speed_kmh=cyc.speed_kmh,
+                 source=cyc.source, phases=dict(WLTC_PHASES))
+
+
+def load_cycle(path: Union[str, os.PathLike, None] = None) -> Cycle:
+    """The WLTC class 3b trace when path is None, else a user trace (checked for form only)."""
+    if path is None:
+        return load_wltc()
+    return read_trace_csv(path)

@@ -1,0 +1,523 @@
+"""Co-simulation master for DhtPlant.fmu and a controller FMU (FMI 2.0 Co-Simulation, through FMPy).
+
+Connections are made by name (docs/interface.md): every controller input whose
+name equals a plant output is fed from it, every plant input whose name equals
+a controller output is fed from it; the master supplies only ``v_target``.
+
+Step order at each communication point t_k = k h (h = 10 ms):
+read plant outputs at t_k -> set controller inputs (and v_target(t_k)) ->
+controller doStep(t_k, h) -> read controller outputs -> set plant inputs ->
+plant doStep(t_k, h).
+
+Row k of the recording holds the plant outputs at t_k, v_target(t_k) and the
+controller outputs computed from them at t_k (the commands applied over
+[t_k, t_k + h]). Every output of both FMUs is recorded, so every connected
+signal and the plant-only outputs (T_clutch, T_eng, T_isg, T_tm, energies...)
+are in it.
+
+Value references are batched: one fmi2Get/fmi2Set call per FMU, per type
+(Real, Integer, Boolean) and per step, into ctypes arrays allocated once; the
+raw fmi2 functions of the FMPy FMU2Slave object are called directly with those
+arrays and every returned status is checked.
+
+Windows: the plant starts at rest at t = 0, so a run for a window
+[t_start, t_stop] simulates from 0 to t_stop and crops the record to the
+window afterwards (:meth:`SimulationResult.crop`); metrics should be computed
+on the whole record and then selected, which :func:`dht_harness.report`
+does.
+"""
+from __future__ import annotations
+
+import ctypes
+import logging
+import os
+import shutil
+import time as _time
+from collections import deque
+from dataclasses import dataclass, field
+from typing import Callable, Dict, List, Mapping, Optional, Sequence, Tuple
+
+import numpy as np
+
+from fmpy import extract, read_model_description
+from fmpy.fmi2 import (FMU2Slave, fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE,
+                       fmi2CallbackFunctions, fmi2CallbackLoggerTYPE)
+
+try:  # FMPy's native proxy formats the variadic log message before it reaches Python
+    from fmpy.logging import addLoggerProxy
+except Exception:  # pragma: no cover - platform without the proxy library
+    addLoggerProxy = None
+
+from fmpy import calloc, free
+
+from .metrics import DEFAULT_ROAD_LOAD
+
+log = logging.getLogger("dht_harness.master")
+
+STEP_S = 0.01
+V_TARGET = "v_target"
+
+_STATUS = ["OK", "Warning", "Discard", "Error", "Fatal", "Pending"]
+_LEVEL = [logging.INFO, logging.WARNING, logging.WARNING, logging.ERROR, logging.CRITICAL, logging.INFO]
+
+#: Candidate names of the plant's road-load parameters (first match wins).
+ROAD_LOAD_NAMES = {
+    "m": ("m", "m_veh", "m_vehicle", "mass", "vehicle_mass"),
+    "Cd": ("Cd", "C_d", "cd", "c_d", "c_w", "Cd_air"),
+    "A": ("A", "A_f", "A_front", "A_frontal", "A_veh", "area_front"),
+    "f": ("f", "f_roll", "f_r", "fr", "f_rr", "c_roll", "mu_roll"),
+    "rho": ("rho", "rho_air", "air_density"),
+    "g": ("g", "g_grav", "gravity"),
+}
+
+
+class FmuError(RuntimeError):
+    """An FMU could not be loaded, refused a call or failed a step; carries its recent log messages."""
+
+    def __init__(self, message: str, fmu: str = "", log_messages: Sequence[str] = ()):
+        self.fmu = fmu
+        self.log_messages = list(log_messages)
+        text = message
+        if self.log_messages:
+            text += "\n  last log messages of " + (fmu or "the FMU") + ":\n    " + "\n    ".join(self.log_messages[-15:])
+        super().__init__(text)
+
+
+class ConnectionError_(FmuError):
+    """The two FMUs cannot be connected by name."""
+
+
+_ctype = {"Real": ctypes.c_double, "Integer": ctypes.c_int, "Boolean": ctypes.c_int}
+_nptype = {"Real": np.float64, "Integer": np.int32, "Boolean": np.int32}
+TYPES = ("Real", "Integer", "Boolean")
+
+
+class _Batch:
+    """Value references and a value buffer (ctypes array with a NumPy view) for one type."""
+
+    def __init__(self, typ: str, names: List[str], vrs: List[int]):
+        self.typ = typ
+        self.names = list(names)
+        self.n = len(names)
+        self.vr = (ctypes.c_uint * max(self.n, 1))(*vrs)
+        self.buf = (_ctype[typ] * max(self.n, 1))()
+        self.np = np.ctypeslib.as_array(self.buf)[: self.n]
+        self.index = {nm: i for i, nm in enumerate(names)}
+
+
+class Slave:
+    """One FMI 2.0 Co-Simulation FMU loaded with FMPy: model description, instance, logger, raw calls."""
+
+    def __init__(self, path: str, instance_name: str, debug_logging: bool = False):
+        self.path = os.path.abspath(path)
+        self.instance_name = instance_name
+        self.messages: deque = deque(maxlen=200)
+        self.log = logging.getLogger(f"dht_harness.fmu.{instance_name}")
+        self.unzipdir = None
+        self.fmu = None
+        self.instantiated = False
+        self.initialized = False
+        if not os.path.isfile(self.path):
+            raise FmuError(f"FMU not found: {self.path}", instance_name)
+        try:
+            self.md = read_model_description(self.path, validate=False)
+        except Exception as e:
+            raise FmuError(f"{self.path}: cannot read modelDescription.xml: {e}", instance_name) from None
+        if self.md.fmiVersion != "2.0":
+            raise FmuError(f"{self.path}: FMI version {self.md.fmiVersion}, this master runs FMI 2.0", instance_name)
+        if self.md.coSimulation is None:
+            raise FmuError(f"{self.path}: the FMU does not support Co-Simulation", instance_name)
+        self.vars = {v.name: v for v in self.md.modelVariables}
+        try:
+            self.unzipdir = extract(self.path)
+            self.fmu = FMU2Slave(guid=self.md.guid, unzipDirectory=self.unzipdir,
+                                 modelIdentifier=self.md.coSimulation.modelIdentifier,
+                                 instanceName=instance_name)
+        except Exception as e:
+            self.free()
+            raise FmuError(f"{self.path}: cannot load the FMU's binary: {e}", instance_name) from None
+        fns = getattr(self.fmu, "_functions", {})
+        raw = lambda name: fns.get(name) or getattr(self.fmu.dll, name)  # noqa: E731
+        self.f_get = {"Real": raw("fmi2GetReal"), "Integer": raw("fmi2GetInteger"), "Boolean": raw("fmi2GetBoolean")}
+        self.f_set = {"Real": raw("fmi2SetReal"), "Integer": raw("fmi2SetInteger"), "Boolean": raw("fmi2SetBoolean")}
+        self.f_doStep = raw("fmi2DoStep")
+        # callbacks: keep references on self so ctypes does not collect them
+        cb = fmi2CallbackFunctions()
+        cb.logger = fmi2CallbackLoggerTYPE(self._logger)
+        cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+        cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+        if addLoggerProxy is not None:
+            addLoggerProxy(ctypes.byref(cb))
+        self.callbacks = cb
+        try:
+            self.fmu.instantiate(callbacks=cb, loggingOn=debug_logging)
+        except Exception as e:
+            self.free()
+            raise FmuError(f"{self.path}: fmi2Instantiate failed: {e}", instance_name, self.messages) from None
+        self.instantiated = True
+
+    # -- logging
+    def _logger(self, env, instance_name, status, category, message):
+        try:
+            msg = message.decode("utf-8", "replace") if message else ""
+            cat = category.decode("utf-8", "replace") if category else ""
+            st = _STATUS[status] if 0 <= status < len(_STATUS) else str(status)
+            self.messages.append(f"[{st}] {cat}: {msg}" if cat else f"[{st}] {msg}")
+            self.log.log(_LEVEL[status] if 0 <= status < len(_LEVEL) else logging.ERROR, "%s%s", f"{cat}: " if cat else "", msg)
+        except Exception:  # never let an exception cross into the FMU
+            pass
+
+    def fail(self, what: str, status: int):
+        st = _STATUS[status] if 0 <= status < len(_STATUS) else str(status)
+        raise FmuError(f"{self.instance_name} ({os.path.basename(self.path)}): {what} returned {st}",
+                       self.instance_name, self.messages)
+
+    def check(self, what: str, status) -> None:
+        if status is None:
+            return
+        status = int(status)
+        if status == 0:
+            return
+        if status == 1:
+            self.log.warning("%s returned Warning", what)
+            return
+        self.fail(what, status)
+
+    def call(self, what: str, fn: Callable, *args):
+        """Call an FMPy wrapper, turning its exceptions and statuses into FmuError."""
+        try:
+            res = fn(*args)
+        except FmuError:
+            raise
+        except Exception as e:
+            status = getattr(e, "status", 3)
+            self.fail(f"{what} ({e})", status)
+        else:
+            if isinstance(res, int):
+                self.check(what, res)
+            return res
+
+    # -- variables
+    def names(self, causality: str) -> List[str]:
+        return [v.name for v in self.md.modelVariables if v.causality == causality]
+
+    def batch(self, typ: str, names: Sequence[str]) -> _Batch:
+        return _Batch(typ, list(names), [self.vars[n].valueReference for n in names])
+
+    def by_type(self, names: Sequence[str]) -> Dict[str, List[str]]:
+        out = {t: [] for t in TYPES}
+        for n in names:
+            typ = self.vars[n].type
+            if typ == "Enumeration":
+                typ = "Integer"
+            if typ not in out:
+                raise FmuError(f"{self.instance_name}: variable {n} has unsupported type {typ}", self.instance_name)
+            out[typ].append(n)
+        return out
+
+    def set_start_values(self, values: Mapping[str, object]) -> None:
+        """Set start values by name (before initialization): parameters and inputs."""
+        for name, value in values.items():
+            v = self.vars.get(name)
+            if v is None:
+                raise FmuError(f"{self.instance_name}: no variable named {name!r} in {os.path.basename(self.path)}",
+                               self.instance_name)
+            if v.causality not in ("parameter", "input") and v.variability != "tunable":
+                raise FmuError(f"{self.instance_name}: {name} has causality {v.causality}; only parameters "
+                               f"and inputs can be given start values", self.instance_name)
+            typ = "Integer" if v.type == "Enumeration" else v.type
+            if typ == "Real":
+                self.call(f"fmi2SetReal({name})", self.fmu.setReal, [v.valueReference], [float(value)])
+            elif typ == "Integer":
+                self.call(f"fmi2SetInteger({name})", self.fmu.setInteger, [v.valueReference], [int(value)])
+            elif typ == "Boolean":
+                b = value if isinstance(value, bool) else str(value).lower() in ("1", "true", "yes", "on")
+                self.call(f"fmi2SetBoolean({name})", self.fmu.setBoolean, [v.valueReference], [bool(b)])
+            else:
+                raise FmuError(f"{self.instance_name}: cannot set {name} of type {v.type}", self.instance_name)
+
+    def start_value(self, name: str, overrides: Optional[Mapping[str, object]] = None):
+        if overrides and name in overrides:
+            return overrides[name]
+        v = self.vars.get(name)
+        if v is None or v.start is None:
+            return None
+        try:
+            return float(v.start)
+        except (TypeError, ValueError):
+            return v.start
+
+    # -- lifecycle
+    def initialize(self, start_time: float, stop_time: Optional[float], params: Mapping[str, object]):
+        self.call("fmi2SetupExperiment", self.fmu.setupExperiment, None, start_time, stop_time)
+        if params:
+            self.set_start_values(params)
+        self.call("fmi2EnterInitializationMode", self.fmu.enterInitializationMode)
+        self.call("fmi2ExitInitializationMode", self.fmu.exitInitializationMode)
+        self.initialized = True
+
+    def free(self):
+        if self.fmu is not None and self.instantiated:
+            if self.initialized:
+                try:
+                    st = self.fmu.terminate()
+                    if st not in (0, 1, None):
+                        self.log.error("fmi2Terminate returned %s", st)
+                except Exception as e:
+                    self.log.error("fmi2Terminate failed: %s", e)
+            try:
+                self.fmu.freeInstance()
+            except Exception as e:
+                self.log.error("fmi2FreeInstance failed: %s", e)
+            self.instantiated = self.initialized = False
+        if self.unzipdir:
+            shutil.rmtree(self.unzipdir, ignore_errors=True)
+            self.unzipdir = None
+
+
+@dataclass
+class Connection:
+    name: str
+    typ: str
+    source: str       # "plant", "controller" or "master"
+    target: str
+
+
+@dataclass
+class SimulationResult:
+    data: np.ndarray                      # structured array, one row per communication step
+    h: float
+    plant_path: str
+    controller_path: str
+    connections: List[Connection]
+    road_load: Dict[str, float]
+    road_load_source: Dict[str, str]
+    elapsed_s: float                      # wall time of the stepping loop
+    setup_s: float                        # wall time to load, instantiate and initialize
+    plant_params: Dict[str, object] = field(default_factory=dict)
+    controller_params: Dict[str, object] = field(default_factory=dict)
+    controller_name: str = ""
+    window: Optional[Tuple[float, float]] = None
+
+    @property
+    def name(self) -> str:
+        return self.controller_name
+
+    def crop(self, t_start: float, t_stop: float) -> "SimulationResult":
+        t = self.data["time"]
+        sel = (t >= t_start - 1e-9) & (t <= t_stop + 1e-9)
+        r = SimulationResult(**{**self.__dict__})
+        r.data = self.data[sel]
+        r.window = (t_start, t_stop)
+        return r
+
+
+def connect_by_name(plant: Slave, ctrl: Slave) -> Tuple[List[Connection], List[str]]:
+    """The connection rule of docs/interface.md; returns the connections and warnings."""
+    p_out, p_in = plant.names("output"), plant.names("input")
+    c_out, c_in = ctrl.names("output"), ctrl.names("input")
+    conns, warnings = [], []
+    if V_TARGET not in c_in:
+        raise ConnectionError_(f"{os.path.basename(ctrl.path)} has no input {V_TARGET!r}; it cannot follow a cycle",
+                               ctrl.instance_name)
+    for n in c_in:
+        if n == V_TARGET:
+            conns.append(Connection(n, ctrl.vars[n].type, "master", "controller"))
+        elif n in p_out:
+            conns.append(Connection(n, ctrl.vars[n].type, "plant", "controller"))
+            if n == "T_clutch":
+                warnings.append("the controller reads T_clutch, which the contract reserves for evaluation")
+        else:
+            warnings.append(f"controller input {n} has no plant output of that name; it keeps its start value")
+    for n in p_in:
+        if n in c_out:
+            conns.append(Connection(n, plant.vars[n].type, "controller", "plant"))
+        else:
+            warnings.append(f"plant input {n} has no controller output of that name; it keeps its start value")
+    for c in conns:
+        src = plant if c.source == "plant" else ctrl if c.source == "controller" else None
+        dst = ctrl if c.target == "controller" else plant
+        if src is not None:
+            ts, td = src.vars[c.name].type, dst.vars[c.name].type
+            norm = lambda x: "Integer" if x == "Enumeration" else x  # noqa: E731
+            if norm(ts) != norm(td):
+                raise ConnectionError_(f"type mismatch on {c.name}: {c.source} {ts} -> {c.target} {td}")
+    return conns, warnings
+
+
+def resolve_road_load(plant: Slave, overrides: Optional[Mapping[str, object]] = None):
+    """Road-load parameters from the plant's start values (and overrides); defaults where the plant has none."""
+    values, source = {}, {}
+    for key, candidates in ROAD_LOAD_NAMES.items():
+        for cand in candidates:
+            v = plant.vars.get(cand)
+            if v is not None and v.causality == "parameter" and v.type == "Real":
+                val = plant.start_value(cand, overrides)
+                if val is not None:
+                    values[key] = float(val)
+                    source[key] = f"plant parameter {cand}" + (" (override)" if overrides and cand in overrides else "")
+                    break
+        else:
+            values[key] = DEFAULT_ROAD_LOAD[key]
+            source[key] = "default (not a plant parameter)"
+    return values, source
+
+
+def simulate(plant_path: str, controller_path: str, v_target: Callable, t_stop: float,
+             h: float = STEP_S, plant_params: Optional[Mapping[str, object]] = None,
+             controller_params: Optional[Mapping[str, object]] = None,
+             progress: Optional[Callable[[int, int, float], None]] = None,
+             debug_logging: bool = False) -> SimulationResult:
+    """Co-simulate plant and controller from t = 0 to t_stop with step h.
+
+    v_target: function of time (array) -> m/s, e.g. ``Cycle.v_target``.
+    plant_params / controller_params: start values by name, set before initialization.
+    progress(k, n, t): called about 200 times during the run.
+    The run always starts at t = 0 with the plant at rest; for a window use
+    ``simulate(..., t_stop=window[1]).crop(*window)`` (compute metrics first).
+    """
+    n = int(round(t_stop / h))
+    if n <= 0:
+        raise ValueError(f"stop time {t_stop} s gives no step of {h} s")
+    plant_params = dict(plant_params or {})
+    controller_params = dict(controller_params or {})
+    t_setup = _time.perf_counter()
+    slaves: List[Slave] = []
+    try:
+        plant = Slave(plant_path, "plant", debug_logging)
+        slaves.append(plant)
+        ctrl = Slave(controller_path, "controller", debug_logging)
+        slaves.append(ctrl)
+        conns, warnings = connect_by_name(plant, ctrl)
+        for w in warnings:
+            log.warning(w)
+        road, road_src = resolve_road_load(plant, plant_params)
+
+        # batches: all plant outputs (read), controller inputs (write), all controller outputs (read), plant inputs (write)
+        p_out = plant.by_type(plant.names("output"))
+        c_in = ctrl.by_type([c.name for c in conns if c.target == "controller"])
+        c_out = ctrl.by_type(ctrl.names("output"))
+        p_in = plant.by_type([c.name for c in conns if c.target == "plant"])
+        bp_out = {t: plant.batch(t, p_out[t]) for t in TYPES}
+        bc_in = {t: ctrl.batch(t, c_in[t]) for t in TYPES}
+        bc_out = {t: ctrl.batch(t, c_out[t]) for t in TYPES}
+        bp_in = {t: plant.batch(t, p_in[t]) for t in TYPES}
+        # index maps for the copies (source type = destination type, checked in connect_by_name)
+        copy_pc = []   # (dst numpy, src numpy, src index array)
+        for t in TYPES:
+            names = [nm for nm in bc_in[t].names if nm != V_TARGET]
+            if names:
+                dst_idx = np.array([bc_in[t].index[nm] for nm in names])
+                src_idx = np.array([bp_out[t].index[nm] for nm in names])
+                copy_pc.append((bc_in[t].np, dst_idx, bp_out[t].np, src_idx))
+        copy_cp = []
+        for t in TYPES:
+            if bp_in[t].n:
+                src_idx = np.array([bc_out[t].index[nm] for nm in bp_in[t].names])
+                copy_cp.append((bp_in[t].np, bc_out[t].np, src_idx))
+        vt_idx = bc_in["Real"].index[V_TARGET]
+        vt_buf = bc_in["Real"].np
+
+        plant.initialize(0.0, t_stop, plant_params)
+        ctrl.initialize(0.0, t_stop, controller_params)
+        setup_s = _time.perf_counter() - t_setup
+
+        # recording buffers
+        times = np.arange(n) * h
+        vt = np.asarray(v_target(times), dtype=float)
+        real_cols = bp_out["Real"].names + [nm for nm in bc_out["Real"].names]
+        int_cols = bp_out["Integer"].names + bp_out["Boolean"].names + bc_out["Integer"].names + bc_out["Boolean"].names
+        rec_r = np.empty((n, len(real_cols)))
+        rec_i = np.empty((n, len(int_cols)), dtype=np.int32)
+        # column slices
+        o = 0
+        sl_r = []
+        for b in (bp_out["Real"], bc_out["Real"]):
+            sl_r.append((b.np, o, o + b.n)); o += b.n
+        o = 0
+        sl_i = []
+        for b in (bp_out["Integer"], bp_out["Boolean"], bc_out["Integer"], bc_out["Boolean"]):
+            sl_i.append((b.np, o, o + b.n)); o += b.n
+        sl_r = [s for s in sl_r if s[2] > s[1]]
+        sl_i = [s for s in sl_i if s[2] > s[1]]
+
+        # raw calls, prebound
+        pc, cc = plant.fmu.component, ctrl.fmu.component
+        p_gets = [(plant.f_get[t], bp_out[t].vr, bp_out[t].n, bp_out[t].buf, t) for t in TYPES if bp_out[t].n]
+        c_sets = [(ctrl.f_set[t], bc_in[t].vr, bc_in[t].n, bc_in[t].buf, t) for t in TYPES if bc_in[t].n]
+        c_gets = [(ctrl.f_get[t], bc_out[t].vr, bc_out[t].n, bc_out[t].buf, t) for t in TYPES if bc_out[t].n]
+        p_sets = [(plant.f_set[t], bp_in[t].vr, bp_in[t].n, bp_in[t].buf, t) for t in TYPES if bp_in[t].n]
+        p_step, c_step = plant.f_doStep, ctrl.f_doStep
+        take = np.take
+        every = max(1, n // 200)
+        tl = times.tolist()
+        vtl = vt.tolist()
+
+        t0 = _time.perf_counter()
+        for k in range(n):
+            tk = tl[k]
+            for f, vr, m, buf, typ in p_gets:
+                st = f(pc, vr, m, buf)
+                if st:
+                    plant.check(f"fmi2Get{typ} at t = {tk:.2f} s", st)
+            for dst, di, src, si in copy_pc:
+                dst[di] = src[si]
+            vt_buf[vt_idx] = vtl[k]
+            for f, vr, m, buf, typ in c_sets:
+                st = f(cc, vr, m, buf)
+                if st:
+                    ctrl.check(f"fmi2Set{typ} at t = {tk:.2f} s", st)
+            st = c_step(cc, tk, h, 1)
+            if st:
+                ctrl.check(f"fmi2DoStep(t = {tk:.2f} s, h = {h} s)", st)
+            for f, vr, m, buf, typ in c_gets:
+                st = f(cc, vr, m, buf)
+                if st:
+                    ctrl.check(f"fmi2Get{typ} at t = {tk:.2f} s", st)
+            for dst, src, si in copy_cp:
+                take(src, si, out=dst)
+            for f, vr, m, buf, typ in p_sets:
+                st = f(pc, vr, m, buf)
+                if st:
+                    plant.check(f"fmi2Set{typ} at t = {tk:.2f} s", st)
+            st = p_step(pc, tk, h, 1)
+            if st:
+                plant.check(f"fmi2DoStep(t = {tk:.2f} s, h = {h} s)", st)
+            row_r = rec_r[k]
+            for src, a, b in sl_r:
+                row_r[a:b] = src
+            row_i = rec_i[k]
+            for src, a, b in sl_i:
+                row_i[a:b] = src
+            if progress is not None and k % every == 0:
+                progress(k, n, tk)
+        elapsed = _time.perf_counter() - t0
+        if progress is not None:
+            progress(n, n, n * h)
+    finally:
+        for s in reversed(slaves):
+            s.free()
+
+    # structured array
+    dtype = [("time", np.float64), (V_TARGET, np.float64)]
+    seen = {"time", V_TARGET}
+    fields = []
+    for i, nm in enumerate(real_cols):
+        key = nm if nm not in seen else f"controller.{nm}"
+        seen.add(key)
+        dtype.append((key, np.float64)); fields.append((key, rec_r, i))
+    for i, nm in enumerate(int_cols):
+        key = nm if nm not in seen else f"controller.{nm}"
+        seen.add(key)
+        dtype.append((key, np.int32)); fields.append((key, rec_i, i))
+    data = np.empty(n, dtype=dtype)
+    data["time"] = times
+    data[V_TARGET] = vt
+    for key, arr, i in fields:
+        data[key] = arr[:, i]
+    res = SimulationResult(
+        data=data, h=h, plant_path=os.path.abspath(plant_path), controller_path=os.path.abspath(controller_path),
+        connections=conns, road_load=road, road_load_source=road_src, elapsed_s=elapsed, setup_s=setup_s,
+        plant_params=plant_params, controller_params=controller_params,
+        controller_name=os.path.splitext(os.path.basename(controller_path))[0])
+    return res
