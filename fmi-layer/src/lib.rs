@@ -4,10 +4,17 @@
 //! a [`Variable`] table; `export_fmu!(Model)` emits the 34 `fmi2*` C
 //! functions. All `unsafe` code of the project lives in this crate.
 
+pub mod abi;
 pub mod docs;
+mod export;
+pub mod ffi;
+pub mod instance;
 pub mod model;
+pub mod state;
 pub mod variables;
 pub mod xml;
 
 pub use model::{DefaultExperiment, EventLog, FmuModel, NoLog};
 pub use variables::*;
+pub use instance::{Instance, LOG_CATEGORIES, STATE_FORMAT, STATE_FORMAT_VERSION};
+pub use state::{FmiFn, State};

@@ -1,0 +1,648 @@
+//! One FMU instance: the model plus everything the layer keeps around it
+//! (call-sequence state, time, logger, value-reference lookup). The C entry
+//! points in [`crate::abi`] convert pointers to slices and call the safe
+//! methods here.
+
+use crate::ffi::*;
+use crate::model::{EventLog, FmuModel};
+use crate::state::{FmiFn, State};
+use crate::variables::{Accessor, Causality, Variability, Variable};
+use serde::{Deserialize, Serialize};
+use std::ffi::{CStr, CString};
+use std::fmt;
+
+/// Marks a live `Instance` (checked on every call to catch foreign or freed
+/// component pointers early).
+pub(crate) const INSTANCE_MAGIC: u64 = 0x4448_5446_4d49_3249;
+/// Marks a live `Snapshot` (an fmi2FMUstate).
+pub(crate) const SNAPSHOT_MAGIC: u64 = 0x4448_5446_4d49_3253;
+
+/// Format name and version written at the start of a serialized FMU state.
+pub const STATE_FORMAT: &str = "dht-fmi-fmustate";
+pub const STATE_FORMAT_VERSION: u32 = 1;
+
+/// The log categories of every FMU of the project, for modelDescription.xml:
+/// (name, description).
+pub const LOG_CATEGORIES: [(&str, &str); 4] = [
+    ("logEvents", "Model events (state changes of the model during a step)"),
+    ("logStatusWarning", "Messages with status fmi2Warning"),
+    (
+        "logStatusError",
+        "Messages with status fmi2Error or fmi2Fatal (always passed to the logger)",
+    ),
+    ("logAll", "Every category, plus a trace of the FMI function calls"),
+];
+
+pub(crate) const CAT_EVENTS: u8 = 1;
+pub(crate) const CAT_WARNING: u8 = 2;
+pub(crate) const CAT_ERROR: u8 = 4;
+pub(crate) const CAT_ALL: u8 = 8;
+pub(crate) const CAT_EVERY: u8 = CAT_EVENTS | CAT_WARNING | CAT_ERROR | CAT_ALL;
+
+/// Bit of a category name, `None` when unknown.
+pub(crate) fn category_bit(name: &[u8]) -> Option<u8> {
+    match name {
+        b"logEvents" => Some(CAT_EVENTS),
+        b"logStatusWarning" => Some(CAT_WARNING),
+        b"logStatusError" => Some(CAT_ERROR),
+        b"logAll" => Some(CAT_ALL),
+        _ => None,
+    }
+}
+
+/// Relative tolerance for comparing communication points.
+pub(crate) fn same_time(a: f64, b: f64) -> bool {
+    (a - b).abs() <= 1e-9 * a.abs().max(b.abs()).max(1.0)
+}
+
+/// The host's logger with its environment and our copy of the instance
+/// name.
+pub(crate) struct Logger {
+    func: fmi2CallbackLogger,
+    env: fmi2ComponentEnvironment,
+    name: CString,
+    /// Enabled categories (`CAT_*` bits); 0 = debug logging off.
+    pub(crate) categories: u8,
+}
+
+impl Logger {
+    pub(crate) fn new(
+        func: fmi2CallbackLogger,
+        env: fmi2ComponentEnvironment,
+        name: &CStr,
+        logging_on: bool,
+    ) -> Logger {
+        Logger {
+            func,
+            env,
+            name: name.to_owned(),
+            categories: if logging_on { CAT_EVERY } else { 0 },
+        }
+    }
+
+    /// Debug logging enabled for `cat` (`logAll` enables everything).
+    #[inline]
+    pub(crate) fn enabled(&self, cat: u8) -> bool {
+        self.categories & (cat | CAT_ALL) != 0
+    }
+
+    /// Pass one message to the host. '%' is doubled because the logger is
+    /// printf-like and the message is passed as its format; NUL bytes are
+    /// replaced.
+    pub(crate) fn emit(&self, status: fmi2Status, category: &CStr, msg: &str) {
+        emit_raw(self.func, self.env, &self.name, status, category, msg);
+    }
+
+    /// Errors are always passed to the logger, whatever the debug settings.
+    pub(crate) fn error(&self, msg: &str) {
+        self.emit(FMI2_ERROR, c"logStatusError", msg);
+    }
+
+    pub(crate) fn fatal(&self, msg: &str) {
+        self.emit(FMI2_FATAL, c"logStatusError", msg);
+    }
+}
+
+pub(crate) fn emit_raw(
+    func: fmi2CallbackLogger,
+    env: fmi2ComponentEnvironment,
+    name: &CStr,
+    status: fmi2Status,
+    category: &CStr,
+    msg: &str,
+) {
+    let mut buf = Vec::with_capacity(msg.len() + 8);
+    for &b in msg.as_bytes() {
+        match b {
+            b'%' => buf.extend_from_slice(b"%%"),
+            0 => buf.push(b'?'),
+            _ => buf.push(b),
+        }
+    }
+    buf.push(0);
+    // SAFETY: `func` is the non-null logger given at instantiate; every
+    // string is NUL-terminated and outlives the call; the message contains
+    // no conversion specification, so no variadic argument is read.
+    unsafe {
+        func(env, name.as_ptr(), status, category.as_ptr(), buf.as_ptr().cast());
+    }
+}
+
+/// Model events forwarded to the logger under `logEvents`.
+struct Events<'a> {
+    log: &'a Logger,
+    on: bool,
+}
+
+impl EventLog for Events<'_> {
+    fn event(&mut self, msg: fmt::Arguments<'_>) {
+        if self.on {
+            let text = msg.to_string();
+            self.log.emit(FMI2_OK, c"logEvents", &text);
+        }
+    }
+}
+
+/// Value reference -> index into `M::variables()`.
+enum Lookup {
+    /// `table[vr]`, `u32::MAX` for no variable (value references are small).
+    Dense(Box<[u32]>),
+    /// Sorted by value reference.
+    Sorted(Box<[(u32, u32)]>),
+}
+
+impl Lookup {
+    fn build<M>(vars: &[Variable<M>]) -> Result<Lookup, String> {
+        let mut pairs: Vec<(u32, u32)> =
+            vars.iter().enumerate().map(|(i, v)| (v.vr, i as u32)).collect();
+        pairs.sort_unstable();
+        for w in pairs.windows(2) {
+            if w[0].0 == w[1].0 {
+                return Err(format!(
+                    "value reference {} used by '{}' and '{}'",
+                    w[0].0, vars[w[0].1 as usize].name, vars[w[1].1 as usize].name
+                ));
+            }
+        }
+        let max_vr = pairs.last().map_or(0, |p| p.0 as usize);
+        if max_vr <= 4 * pairs.len() + 1024 {
+            let mut table = vec![u32::MAX; max_vr + 1];
+            for &(vr, i) in &pairs {
+                table[vr as usize] = i;
+            }
+            Ok(Lookup::Dense(table.into_boxed_slice()))
+        } else {
+            Ok(Lookup::Sorted(pairs.into_boxed_slice()))
+        }
+    }
+
+    #[inline]
+    fn find(&self, vr: u32) -> Option<usize> {
+        match self {
+            Lookup::Dense(t) => match t.get(vr as usize) {
+                Some(&i) if i != u32::MAX => Some(i as usize),
+                _ => None,
+            },
+            Lookup::Sorted(p) => p.binary_search_by_key(&vr, |e| e.0).ok().map(|k| p[k].1 as usize),
+        }
+    }
+}
+
+/// The layer's own part of the instance state (saved with FMU states).
+#[derive(Debug, Clone, Copy, Serialize, Deserialize)]
+pub(crate) struct Layer {
+    pub(crate) state: State,
+    /// Where the last step ended (or the start time) [s].
+    pub(crate) time: f64,
+    pub(crate) start_time: f64,
+    pub(crate) stop_time: Option<f64>,
+}
+
+impl Layer {
+    fn new() -> Layer {
+        Layer { state: State::Instantiated, time: 0.0, start_time: 0.0, stop_time: None }
+    }
+}
+
+/// An fmi2FMUstate: a copy of the model and of the layer state.
+#[repr(C)]
+pub(crate) struct Snapshot<M> {
+    pub(crate) magic: u64,
+    /// GUID of the model that made it (checked before use).
+    pub(crate) guid: &'static str,
+    pub(crate) layer: Layer,
+    pub(crate) model: M,
+}
+
+#[derive(Serialize)]
+struct BlobOut<'a, M> {
+    format: &'static str,
+    version: u32,
+    model_identifier: &'static str,
+    guid: &'static str,
+    layer: Layer,
+    model: &'a M,
+}
+
+#[derive(Deserialize)]
+struct BlobHeader {
+    format: String,
+    version: u32,
+    model_identifier: String,
+    guid: String,
+}
+
+#[derive(Deserialize)]
+struct BlobBody<M> {
+    layer: Layer,
+    model: M,
+}
+
+/// The `fmi2Component` behind the C API.
+#[repr(C)]
+pub struct Instance<M: FmuModel> {
+    pub(crate) magic: u64,
+    pub(crate) layer: Layer,
+    pub(crate) log: Logger,
+    lookup: Lookup,
+    pub(crate) model: M,
+}
+
+impl<M: FmuModel> Instance<M> {
+    pub(crate) fn new(log: Logger) -> Result<Box<Instance<M>>, (Logger, String)> {
+        let lookup = match Lookup::build(M::variables()) {
+            Ok(l) => l,
+            Err(e) => return Err((log, e)),
+        };
+        Ok(Box::new(Instance {
+            magic: INSTANCE_MAGIC,
+            layer: Layer::new(),
+            log,
+            lookup,
+            model: M::default(),
+        }))
+    }
+
+    pub fn state(&self) -> State {
+        self.layer.state
+    }
+
+    /// Log `"<function>: <message>"` as an error and return fmi2Error.
+    #[cold]
+    pub(crate) fn fail(&self, f: FmiFn, msg: fmt::Arguments<'_>) -> fmi2Status {
+        self.log.error(&format!("{}: {}", f.name(), msg));
+        FMI2_ERROR
+    }
+
+    /// Like [`Instance::fail`], and the instance goes to the error state.
+    #[cold]
+    fn fail_to_error(&mut self, f: FmiFn, msg: fmt::Arguments<'_>) -> fmi2Status {
+        self.layer.state = State::Error;
+        self.fail(f, msg)
+    }
+
+    #[cold]
+    pub(crate) fn illegal_call(&self, f: FmiFn) -> fmi2Status {
+        self.fail(f, format_args!("illegal call sequence in state {}", self.layer.state))
+    }
+
+    #[inline]
+    pub(crate) fn trace(&self, f: FmiFn) {
+        if self.log.categories & CAT_ALL != 0 {
+            self.log.emit(FMI2_OK, c"logAll", f.name());
+        }
+    }
+
+    pub(crate) fn set_debug_logging(&mut self, on: bool, bits: u8) {
+        if on {
+            self.log.categories |= bits;
+        } else {
+            self.log.categories &= !bits;
+        }
+    }
+
+    pub(crate) fn setup_experiment(
+        &mut self,
+        start: f64,
+        stop_defined: bool,
+        stop: f64,
+    ) -> fmi2Status {
+        let f = FmiFn::SetupExperiment;
+        if !start.is_finite() {
+            return self.fail(f, format_args!("startTime {start} is not finite"));
+        }
+        if stop_defined && !(stop.is_finite() && stop >= start) {
+            return self.fail(
+                f,
+                format_args!("stopTime {stop} must be finite and not before startTime {start}"),
+            );
+        }
+        self.layer.start_time = start;
+        self.layer.time = start;
+        self.layer.stop_time = if stop_defined { Some(stop) } else { None };
+        FMI2_OK
+    }
+
+    pub(crate) fn enter_initialization_mode(&mut self) -> fmi2Status {
+        self.layer.state = State::InitializationMode;
+        FMI2_OK
+    }
+
+    pub(crate) fn exit_initialization_mode(&mut self) -> fmi2Status {
+        let start = self.layer.start_time;
+        let mut ev = Events { log: &self.log, on: self.log.enabled(CAT_EVENTS) };
+        match self.model.initialize(start, &mut ev) {
+            Ok(()) => {
+                self.layer.time = start;
+                self.layer.state = State::StepComplete;
+                FMI2_OK
+            }
+            Err(msg) => self.fail_to_error(FmiFn::ExitInitializationMode, format_args!("{msg}")),
+        }
+    }
+
+    pub(crate) fn terminate(&mut self) -> fmi2Status {
+        self.layer.state = State::Terminated;
+        FMI2_OK
+    }
+
+    pub(crate) fn reset(&mut self) -> fmi2Status {
+        self.model = M::default();
+        self.layer = Layer::new();
+        FMI2_OK
+    }
+
+    pub(crate) fn do_step(&mut self, t: f64, h: f64) -> fmi2Status {
+        let f = FmiFn::DoStep;
+        if !t.is_finite() {
+            return self.fail(f, format_args!("currentCommunicationPoint {t} is not finite"));
+        }
+        if !(h.is_finite() && h > 0.0) {
+            return self.fail(
+                f,
+                format_args!("communicationStepSize {h} must be finite and greater than 0"),
+            );
+        }
+        if !same_time(t, self.layer.time) {
+            return self.fail(
+                f,
+                format_args!(
+                    "currentCommunicationPoint {t} differs from the end of the last step {}",
+                    self.layer.time
+                ),
+            );
+        }
+        let end = t + h;
+        if let Some(stop) = self.layer.stop_time {
+            if end > stop && !same_time(end, stop) {
+                return self.fail(
+                    f,
+                    format_args!("step from {t} to {end} ends after the stop time {stop}"),
+                );
+            }
+        }
+        let mut ev = Events { log: &self.log, on: self.log.enabled(CAT_EVENTS) };
+        match self.model.do_step(t, h, &mut ev) {
+            Ok(()) => {
+                self.layer.time = end;
+                FMI2_OK
+            }
+            Err(msg) => self.fail_to_error(
+                f,
+                format_args!("step from {t} with size {h} failed: {msg}"),
+            ),
+        }
+    }
+
+    #[inline]
+    fn var(&self, vr: u32) -> Option<&'static Variable<M>> {
+        self.lookup.find(vr).map(|i| &M::variables()[i])
+    }
+
+    #[cold]
+    fn unknown_vr(&self, f: FmiFn, vr: u32) -> fmi2Status {
+        self.fail(f, format_args!("unknown value reference {vr}"))
+    }
+
+    #[cold]
+    fn wrong_type(&self, f: FmiFn, v: &Variable<M>, wanted: &str) -> fmi2Status {
+        self.fail(
+            f,
+            format_args!(
+                "value reference {} is the {:?} variable '{}', not a {wanted}",
+                v.vr,
+                v.var_type(),
+                v.name
+            ),
+        )
+    }
+
+    pub(crate) fn get_real(&self, vrs: &[u32], out: &mut [f64]) -> fmi2Status {
+        for (&vr, o) in vrs.iter().zip(out.iter_mut()) {
+            match self.var(vr) {
+                Some(v) => match v.access {
+                    Accessor::Real { get, .. } => *o = get(&self.model),
+                    _ => return self.wrong_type(FmiFn::GetReal, v, "Real"),
+                },
+                None => return self.unknown_vr(FmiFn::GetReal, vr),
+            }
+        }
+        FMI2_OK
+    }
+
+    pub(crate) fn get_integer(&self, vrs: &[u32], out: &mut [i32]) -> fmi2Status {
+        for (&vr, o) in vrs.iter().zip(out.iter_mut()) {
+            match self.var(vr) {
+                Some(v) => match v.access {
+                    Accessor::Integer { get, .. } => *o = get(&self.model),
+                    _ => return self.wrong_type(FmiFn::GetInteger, v, "Integer"),
+                },
+                None => return self.unknown_vr(FmiFn::GetInteger, vr),
+            }
+        }
+        FMI2_OK
+    }
+
+    pub(crate) fn get_boolean(&self, vrs: &[u32], out: &mut [fmi2Boolean]) -> fmi2Status {
+        for (&vr, o) in vrs.iter().zip(out.iter_mut()) {
+            match self.var(vr) {
+                Some(v) => match v.access {
+                    Accessor::Boolean { get, .. } => {
+                        *o = if get(&self.model) { FMI2_TRUE } else { FMI2_FALSE }
+                    }
+                    _ => return self.wrong_type(FmiFn::GetBoolean, v, "Boolean"),
+                },
+                None => return self.unknown_vr(FmiFn::GetBoolean, vr),
+            }
+        }
+        FMI2_OK
+    }
+
+    /// There are no String variables: any value reference is an error.
+    pub(crate) fn string_access(&self, f: FmiFn, vrs: &[u32]) -> fmi2Status {
+        match vrs.first() {
+            None => FMI2_OK,
+            Some(&vr) => match self.var(vr) {
+                Some(v) => self.wrong_type(f, v, "String"),
+                None => self.unknown_vr(f, vr),
+            },
+        }
+    }
+
+    /// May variable `v` be set now? Checks causality and variability against
+    /// the state (the function mask has already been checked).
+    fn check_settable(&self, f: FmiFn, v: &Variable<M>) -> Result<(), fmi2Status> {
+        let state = self.layer.state;
+        let ok = match v.causality {
+            Causality::Input => true,
+            Causality::Parameter => {
+                v.variability == Variability::Tunable
+                    || matches!(state, State::Instantiated | State::InitializationMode)
+            }
+            Causality::Output | Causality::Local => false,
+        };
+        if ok && v.is_settable() {
+            return Ok(());
+        }
+        let what = match (v.causality, v.variability) {
+            (Causality::Parameter, Variability::Fixed) => "a fixed parameter",
+            (Causality::Parameter, _) => "a parameter",
+            (Causality::Input, _) => "an input",
+            (Causality::Output, _) => "an output",
+            (Causality::Local, _) => "a local variable",
+        };
+        Err(self.fail(
+            f,
+            format_args!(
+                "variable '{}' (value reference {}) is {what} and cannot be set in state {state}",
+                v.name, v.vr
+            ),
+        ))
+    }
+
+    fn check_bounds(&self, f: FmiFn, v: &Variable<M>, x: f64) -> Result<(), fmi2Status> {
+        if let Some(min) = v.min {
+            if x < min {
+                return Err(self.fail(
+                    f,
+                    format_args!(
+                        "value {x} for '{}' (value reference {}) is below its minimum {min}",
+                        v.name, v.vr
+                    ),
+                ));
+            }
+        }
+        if let Some(max) = v.max {
+            if x > max {
+                return Err(self.fail(
+                    f,
+                    format_args!(
+                        "value {x} for '{}' (value reference {}) is above its maximum {max}",
+                        v.name, v.vr
+                    ),
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    /// Validate every value first, then apply all: a refused call changes
+    /// nothing.
+    pub(crate) fn set_real(&mut self, vrs: &[u32], vals: &[f64]) -> fmi2Status {
+        let f = FmiFn::SetReal;
+        for (&vr, &x) in vrs.iter().zip(vals) {
+            let Some(v) = self.var(vr) else { return self.unknown_vr(f, vr) };
+            if !matches!(v.access, Accessor::Real { .. }) {
+                return self.wrong_type(f, v, "Real");
+            }
+            if let Err(s) = self.check_settable(f, v) {
+                return s;
+            }
+            if !x.is_finite() {
+                return self.fail(
+                    f,
+                    format_args!(
+                        "value {x} for '{}' (value reference {}) is not finite",
+                        v.name, v.vr
+                    ),
+                );
+            }
+            if let Err(s) = self.check_bounds(f, v, x) {
+                return s;
+            }
+        }
+        for (&vr, &x) in vrs.iter().zip(vals) {
+            if let Some(Accessor::Real { set: Some(set), .. }) = self.var(vr).map(|v| &v.access) {
+                set(&mut self.model, x);
+            }
+        }
+        FMI2_OK
+    }
+
+    pub(crate) fn set_integer(&mut self, vrs: &[u32], vals: &[i32]) -> fmi2Status {
+        let f = FmiFn::SetInteger;
+        for (&vr, &x) in vrs.iter().zip(vals) {
+            let Some(v) = self.var(vr) else { return self.unknown_vr(f, vr) };
+            if !matches!(v.access, Accessor::Integer { .. }) {
+                return self.wrong_type(f, v, "Integer");
+            }
+            if let Err(s) = self.check_settable(f, v) {
+                return s;
+            }
+            if let Err(s) = self.check_bounds(f, v, x as f64) {
+                return s;
+            }
+        }
+        for (&vr, &x) in vrs.iter().zip(vals) {
+            if let Some(Accessor::Integer { set: Some(set), .. }) = self.var(vr).map(|v| &v.access)
+            {
+                set(&mut self.model, x);
+            }
+        }
+        FMI2_OK
+    }
+
+    pub(crate) fn set_boolean(&mut self, vrs: &[u32], vals: &[fmi2Boolean]) -> fmi2Status {
+        let f = FmiFn::SetBoolean;
+        for &vr in vrs {
+            let Some(v) = self.var(vr) else { return self.unknown_vr(f, vr) };
+            if !matches!(v.access, Accessor::Boolean { .. }) {
+                return self.wrong_type(f, v, "Boolean");
+            }
+            if let Err(s) = self.check_settable(f, v) {
+                return s;
+            }
+        }
+        for (&vr, &x) in vrs.iter().zip(vals) {
+            if let Some(Accessor::Boolean { set: Some(set), .. }) = self.var(vr).map(|v| &v.access)
+            {
+                set(&mut self.model, x != FMI2_FALSE);
+            }
+        }
+        FMI2_OK
+    }
+
+    pub(crate) fn snapshot(&self) -> Snapshot<M> {
+        Snapshot { magic: SNAPSHOT_MAGIC, guid: M::GUID, layer: self.layer, model: self.model.clone() }
+    }
+
+    pub(crate) fn restore(&mut self, s: &Snapshot<M>) {
+        self.layer = s.layer;
+        self.model.clone_from(&s.model);
+    }
+
+    pub(crate) fn serialize(s: &Snapshot<M>) -> Result<Vec<u8>, String> {
+        let blob = BlobOut {
+            format: STATE_FORMAT,
+            version: STATE_FORMAT_VERSION,
+            model_identifier: M::MODEL_IDENTIFIER,
+            guid: M::GUID,
+            layer: s.layer,
+            model: &s.model,
+        };
+        serde_json::to_vec(&blob).map_err(|e| format!("cannot serialize the model state: {e}"))
+    }
+
+    pub(crate) fn deserialize(bytes: &[u8]) -> Result<Snapshot<M>, String> {
+        let header: BlobHeader = serde_json::from_slice(bytes)
+            .map_err(|e| format!("not a serialized FMU state of this layer (truncated or corrupt: {e})"))?;
+        if header.format != STATE_FORMAT || header.version != STATE_FORMAT_VERSION {
+            return Err(format!(
+                "state format '{}' version {} is not '{STATE_FORMAT}' version {STATE_FORMAT_VERSION}",
+                header.format, header.version
+            ));
+        }
+        if header.guid != M::GUID || header.model_identifier != M::MODEL_IDENTIFIER {
+            return Err(format!(
+                "state belongs to model '{}' (GUID {}), this is '{}' (GUID {})",
+                header.model_identifier,
+                header.guid,
+                M::MODEL_IDENTIFIER,
+                M::GUID
+            ));
+        }
+        let body: BlobBody<M> = serde_json::from_slice(bytes)
+            .map_err(|e| format!("corrupt serialized FMU state: {e}"))?;
+        Ok(Snapshot { magic: SNAPSHOT_MAGIC, guid: M::GUID, layer: body.layer, model: body.model })
+    }
+}
