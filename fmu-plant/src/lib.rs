@@ -1,1 +1,618 @@
+//! DhtPlant: the P2+P3 two-speed dedicated hybrid transmission vehicle of
+//! Zhang et al. (Actuators 2026, 15(4), 217), Section 2, with the
+//! corrections of DESIGN.md section 3.
+//!
+//! Engine -- wet clutch C0 -- AMT input shaft (ISG through i1) --
+//! synchronizer S0 (neutral / 1.553 / 0.873) -- output shaft (TM through
+//! i2) -- final drive i0 -- compliant half shafts -- wheels and vehicle.
+//!
+//! One module per component (`engine`, `clutch`, `motor`, `synchronizer`,
+//! `driveline`, `vehicle`, `energy`), each with its parameters, state and
+//! update; this file holds the model struct, the substep loop and the
+//! mode logic. Direct Rust use:
+//!
+//! ```
+//! use dht_fmi::FmuModel;
+//! let mut p = dht_plant::DhtPlant::default();
+//! p.initialize(0.0, &mut dht_fmi::NoLog).unwrap();
+//! p.u.t_tm_req = 50.0;
+//! p.do_step(0.0, 0.01, &mut dht_fmi::NoLog).unwrap();
+//! assert!(p.y.v_veh > 0.0);
+//! ```
 #![forbid(unsafe_code)]
+
+pub mod actuator;
+pub mod clutch;
+pub mod driveline;
+mod docs;
+pub mod energy;
+pub mod engine;
+pub mod motor;
+pub mod synchronizer;
+mod variables;
+pub mod vehicle;
+
+use actuator::{sanitize, RPM};
+use clutch::{ClutchMode, ClutchParams, ClutchState};
+use dht_fmi::{DefaultExperiment, EventLog, FmuModel, Variable};
+use driveline::{DrivelineParams, DrivelineState, Link, Loads, Segments, Solution};
+use energy::EnergyState;
+use engine::{EngineParams, EngineState};
+use motor::{MotorParams, MotorState};
+use serde::{Deserialize, Serialize};
+use synchronizer::{SyncAction, SyncParams, SyncState};
+use vehicle::{VehicleParams, VehicleState};
+
+/// All parameters of the plant (each one is an FMI parameter; sources in
+/// the variable table).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct PlantParams {
+    pub engine: EngineParams,
+    pub clutch: ClutchParams,
+    pub isg: MotorParams,
+    pub tm: MotorParams,
+    pub sync: SyncParams,
+    pub driveline: DrivelineParams,
+    pub vehicle: VehicleParams,
+    /// Internal fixed step [s], 0 < h_int <= 1e-3.
+    pub h_int: f64,
+    /// Vehicle speed at the start time [m/s] (driveline turning with it).
+    pub v_start: f64,
+    /// Synchronizer state at the start time: 0 neutral, 1 or 2.
+    pub sync_start: i32,
+}
+
+impl Default for PlantParams {
+    fn default() -> Self {
+        PlantParams {
+            engine: EngineParams {
+                t_max: 210.0,
+                n_ign: 751.0,
+                n_stall: 400.0,
+                n_max: 6500.0,
+                t_fric0: 12.0,
+                c_fric: 0.02,
+                t_breakaway: 30.0,
+                w_breakaway: 3.0,
+                t_comp: 20.0,
+                dead_time: 0.05,
+                tau: 0.1,
+                t_surge: 30.0,
+                tau_surge: 0.08,
+            },
+            clutch: ClutchParams {
+                mu_d: 0.12,
+                mu_s: 0.138,
+                r_c: 0.085,
+                n_f: 6.0,
+                a_p: 8e-3,
+                p_max: 1.2e6,
+                dead_time: 0.02,
+                tau: 0.03,
+                p_open: 1.0e3,
+            },
+            isg: MotorParams { t_max: 150.0, p_max: 55e3, n_max: 12000.0, tau: 0.01 },
+            tm: MotorParams { t_max: 225.0, p_max: 130e3, n_max: 12000.0, tau: 0.01 },
+            sync: SyncParams { ratio_gear1: 1.553, ratio_gear2: 0.873, dn_sync: 20.0 },
+            driveline: DrivelineParams {
+                j_e: 0.15,
+                j_cl: 0.015,
+                j_cr: 0.008,
+                j_m1: 0.035,
+                j_si_ti: 0.01,
+                j_to_so: 0.018,
+                j_m2: 0.05,
+                j_ra: 0.08,
+                j_w: 4.4,
+                i1: 1.644,
+                i2: 2.024,
+                i0: 3.941,
+                k0: 12000.0,
+                c0: 60.0,
+            },
+            vehicle: VehicleParams { m: 1889.0, r: 0.371, cd: 0.395, a_front: 2.705, f_roll: 0.014, rho: 1.2, g: 9.81 },
+            h_int: 1e-3,
+            v_start: 0.0,
+            sync_start: 1,
+        }
+    }
+}
+
+/// Inputs set by the controller (SI units; see docs/interface.md).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct PlantInputs {
+    /// Engine combustion torque request [N.m].
+    pub t_eng_req: f64,
+    /// Ignition / fuel enabled.
+    pub ign_enable: bool,
+    /// ISG torque request at its shaft [N.m].
+    pub t_isg_req: f64,
+    /// TM torque request at its shaft [N.m].
+    pub t_tm_req: f64,
+    /// Clutch pressure command [Pa].
+    pub p_clutch_cmd: f64,
+    /// Synchronizer command: 0 neutral, 1 gear 1, 2 gear 2.
+    pub sync_cmd: i32,
+    /// Friction brake torque request at the wheels [N.m], >= 0.
+    pub t_brake_req: f64,
+}
+
+impl Default for PlantInputs {
+    fn default() -> Self {
+        PlantInputs { t_eng_req: 0.0, ign_enable: false, t_isg_req: 0.0, t_tm_req: 0.0, p_clutch_cmd: 0.0, sync_cmd: 1, t_brake_req: 0.0 }
+    }
+}
+
+/// Outputs (SI units; see docs/interface.md).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+pub struct PlantOutputs {
+    pub v_veh: f64,
+    pub a_veh: f64,
+    pub x_veh: f64,
+    pub w_eng: f64,
+    pub w_in: f64,
+    pub w_out: f64,
+    pub w_wheel: f64,
+    pub w_isg: f64,
+    pub w_tm: f64,
+    pub t_clutch: f64,
+    pub t_eng: f64,
+    pub t_isg: f64,
+    pub t_tm: f64,
+    pub t_brake: f64,
+    pub t_shaft: f64,
+    pub p_clutch: f64,
+    pub clutch_state: i32,
+    pub sync_state: i32,
+    pub engine_state: i32,
+    pub n_stall: i32,
+    pub e_eng: f64,
+    pub e_isg: f64,
+    pub e_tm: f64,
+    pub e_stored: f64,
+    pub e_road: f64,
+    pub e_brake: f64,
+    pub e_slip: f64,
+    pub e_damp: f64,
+    pub e_merge: f64,
+    pub e_residual: f64,
+}
+
+/// Private state of the plant.
+#[derive(Debug, Clone, Default, Serialize, Deserialize)]
+struct PlantState {
+    initialized: bool,
+    engine: EngineState,
+    clutch: ClutchState,
+    isg: MotorState,
+    tm: MotorState,
+    sync: SyncState,
+    drive: DrivelineState,
+    vehicle: VehicleState,
+    energy: EnergyState,
+    /// Sanitized inputs in use.
+    u: PlantInputs,
+    /// Synchronizer torque at the input shaft of the last substep [N.m].
+    t_sync: f64,
+    /// Brake torque applied in the last substep (magnitude) [N.m].
+    t_brake: f64,
+}
+
+/// The plant model.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct DhtPlant {
+    pub p: PlantParams,
+    pub u: PlantInputs,
+    pub y: PlantOutputs,
+    s: PlantState,
+    /// Segment inertias derived from `p` at initialization.
+    pub(crate) seg: Segments,
+}
+
+impl Default for DhtPlant {
+    fn default() -> Self {
+        let p = PlantParams::default();
+        let mut m = DhtPlant { p, u: PlantInputs::default(), y: PlantOutputs::default(), s: PlantState::default(), seg: Segments::new(&p.driveline, &p.vehicle) };
+        m.s.sync.gear = p.sync_start;
+        m.s.u = m.u;
+        m.update_outputs(0.0, 1.0);
+        m.y.a_veh = 0.0;
+        m
+    }
+}
+
+fn positive(name: &str, v: f64) -> Result<(), String> {
+    if v.is_finite() && v > 0.0 {
+        Ok(())
+    } else {
+        Err(format!("parameter {name} = {v} must be positive and finite"))
+    }
+}
+
+fn non_negative(name: &str, v: f64) -> Result<(), String> {
+    if v.is_finite() && v >= 0.0 {
+        Ok(())
+    } else {
+        Err(format!("parameter {name} = {v} must be >= 0 and finite"))
+    }
+}
+
+impl DhtPlant {
+    /// Check every parameter; the message names the FMI parameter.
+    pub fn validate(&self) -> Result<(), String> {
+        let p = &self.p;
+        let d = &p.driveline;
+        for (n, v) in [
+            ("J_e", d.j_e),
+            ("J_cl", d.j_cl),
+            ("J_cr", d.j_cr),
+            ("J_isg", d.j_m1),
+            ("J_si_ti", d.j_si_ti),
+            ("J_to_so", d.j_to_so),
+            ("J_tm", d.j_m2),
+            ("J_ra", d.j_ra),
+            ("J_w", d.j_w),
+            ("i1", d.i1),
+            ("i2", d.i2),
+            ("i0", d.i0),
+            ("k0", d.k0),
+            ("i_g1", p.sync.ratio_gear1),
+            ("i_g2", p.sync.ratio_gear2),
+            ("m", p.vehicle.m),
+            ("r", p.vehicle.r),
+            ("T_eng_max", p.engine.t_max),
+            ("n_ign", p.engine.n_ign),
+            ("n_eng_max", p.engine.n_max),
+            ("w_eng_breakaway", p.engine.w_breakaway),
+            ("T_isg_max", p.isg.t_max),
+            ("P_isg_max", p.isg.p_max),
+            ("n_isg_max", p.isg.n_max),
+            ("T_tm_max", p.tm.t_max),
+            ("P_tm_max", p.tm.p_max),
+            ("n_tm_max", p.tm.n_max),
+            ("mu_d", p.clutch.mu_d),
+            ("mu_s", p.clutch.mu_s),
+            ("R_c", p.clutch.r_c),
+            ("N_c", p.clutch.n_f),
+            ("A_c", p.clutch.a_p),
+            ("p_clutch_max", p.clutch.p_max),
+            ("p_clutch_open", p.clutch.p_open),
+            ("dn_sync", p.sync.dn_sync),
+            ("h_int", p.h_int),
+        ] {
+            positive(n, v)?;
+        }
+        for (n, v) in [
+            ("c0", d.c0),
+            ("Cd", p.vehicle.cd),
+            ("A_front", p.vehicle.a_front),
+            ("f_roll", p.vehicle.f_roll),
+            ("rho_air", p.vehicle.rho),
+            ("g", p.vehicle.g),
+            ("n_stall_limit", p.engine.n_stall),
+            ("T_eng_fric0", p.engine.t_fric0),
+            ("c_eng_fric", p.engine.c_fric),
+            ("T_eng_comp", p.engine.t_comp),
+            ("t_eng_dead", p.engine.dead_time),
+            ("tau_eng", p.engine.tau),
+            ("T_eng_surge", p.engine.t_surge),
+            ("tau_eng_surge", p.engine.tau_surge),
+            ("tau_isg", p.isg.tau),
+            ("tau_tm", p.tm.tau),
+            ("t_clutch_dead", p.clutch.dead_time),
+            ("tau_clutch", p.clutch.tau),
+        ] {
+            non_negative(n, v)?;
+        }
+        if p.h_int > 1e-3 {
+            return Err(format!("parameter h_int = {} must be <= 1e-3 s", p.h_int));
+        }
+        if p.clutch.mu_s < p.clutch.mu_d {
+            return Err(format!("parameter mu_s = {} must be >= mu_d = {}", p.clutch.mu_s, p.clutch.mu_d));
+        }
+        if p.engine.t_breakaway < p.engine.t_fric0 || !p.engine.t_breakaway.is_finite() {
+            return Err(format!("parameter T_eng_breakaway = {} must be >= T_eng_fric0 = {}", p.engine.t_breakaway, p.engine.t_fric0));
+        }
+        if p.engine.n_stall >= p.engine.n_ign {
+            return Err(format!("parameter n_stall_limit = {} must be below n_ign = {}", p.engine.n_stall, p.engine.n_ign));
+        }
+        if !p.v_start.is_finite() || p.v_start < 0.0 {
+            return Err(format!("parameter v_start = {} must be >= 0 and finite", p.v_start));
+        }
+        if !(0..=2).contains(&p.sync_start) {
+            return Err(format!("parameter sync_start = {} must be 0, 1 or 2", p.sync_start));
+        }
+        Ok(())
+    }
+
+    /// Read the inputs, replacing non-finite values by the last good ones
+    /// and clamping to the physical ranges, and feed the dead times.
+    fn take_inputs(&mut self, t: f64, log: &mut dyn EventLog) {
+        let p = &self.p;
+        let old = self.s.u;
+        let u = self.u;
+        let big = 1e6;
+        let mut c = PlantInputs {
+            t_eng_req: sanitize(u.t_eng_req, old.t_eng_req, 0.0, p.engine.t_max),
+            ign_enable: u.ign_enable,
+            t_isg_req: sanitize(u.t_isg_req, old.t_isg_req, -big, big),
+            t_tm_req: sanitize(u.t_tm_req, old.t_tm_req, -big, big),
+            p_clutch_cmd: sanitize(u.p_clutch_cmd, old.p_clutch_cmd, 0.0, p.clutch.p_max),
+            sync_cmd: u.sync_cmd,
+            t_brake_req: sanitize(u.t_brake_req, old.t_brake_req, 0.0, f64::MAX),
+        };
+        if !(0..=2).contains(&c.sync_cmd) {
+            log.event(format_args!("t={t:.4} s: invalid sync_cmd {} ignored", c.sync_cmd));
+            c.sync_cmd = old.sync_cmd;
+        }
+        if !(u.t_eng_req.is_finite() && u.t_isg_req.is_finite() && u.t_tm_req.is_finite() && u.p_clutch_cmd.is_finite() && u.t_brake_req.is_finite()) {
+            log.event(format_args!("t={t:.4} s: non-finite input replaced by its last value"));
+        }
+        self.s.u = c;
+        self.s.engine.req.push(t, c.t_eng_req);
+        self.s.clutch.cmd.push(t, c.p_clutch_cmd);
+    }
+
+    /// Apply the synchronizer command at the start of a substep.
+    fn sync_update(&mut self, t: f64, log: &mut dyn EventLog) {
+        let st = &mut self.s;
+        let seg = &self.seg;
+        match st.sync.action(&self.p.sync, st.u.sync_cmd, st.drive.w2, st.drive.w3) {
+            SyncAction::Stay => {}
+            SyncAction::Disengage => {
+                log.event(format_args!("t={t:.4} s: synchronizer to neutral (from gear {})", st.sync.gear));
+                st.sync.gear = 0;
+            }
+            SyncAction::Engage { gear, ratio } => {
+                let locked = st.clutch.mode == ClutchMode::Locked;
+                let j_in = seg.i2 + if locked { seg.i1 } else { 0.0 };
+                let dn = (st.drive.w2 - ratio * st.drive.w3) / RPM;
+                let (w3, de) = synchronizer::merge(j_in, st.drive.w2, seg.i3, st.drive.w3, ratio);
+                st.drive.w3 = w3;
+                st.drive.w2 = ratio * w3;
+                if locked {
+                    st.drive.w1 = st.drive.w2;
+                }
+                st.energy.e_merge += de;
+                st.sync.gear = gear;
+                log.event(format_args!("t={t:.4} s: synchronizer engaged gear {gear} at dn = {dn:.1} r/min"));
+            }
+        }
+    }
+
+    /// One internal substep from `t` of length `h`.
+    fn substep(&mut self, t: f64, h: f64, log: &mut dyn EventLog) {
+        self.sync_update(t, log);
+        let p = self.p;
+        let seg = self.seg;
+        let d = p.driveline;
+        let st0 = self.s.drive;
+        let u = self.s.u;
+
+        // Actuators (values frozen over the substep).
+        let el = self.s.engine.load(&p.engine, t, h, st0.w1);
+        let t_isg = self.s.isg.update(&p.isg, u.t_isg_req, d.i1 * st0.w2, h);
+        let t_tm = self.s.tm.update(&p.tm, u.t_tm_req, d.i2 * st0.w3, h);
+        self.s.clutch.update_pressure(&p.clutch, t, h);
+        let c_roll = p.vehicle.rolling_torque();
+        let loads = Loads {
+            t1: el.t_src,
+            c1: el.c_fric,
+            t2: d.i1 * t_isg,
+            t3: d.i2 * t_tm,
+            t4: -p.vehicle.aero_torque(st0.w4),
+            c4: u.t_brake_req + c_roll,
+        };
+        let ratio = p.sync.ratio(self.s.sync.gear);
+
+        // Clutch stick/slip: try, check, fall back.
+        let cl = &self.s.clutch;
+        let cap_d = cl.cap_dynamic(&p.clutch);
+        let cap_s = cl.cap_static(&p.clutch);
+        let mut mode = cl.trial_mode(&p.clutch, st0.w1 - st0.w2);
+        let slip_link = |dir: i8| Link { locked: false, t_c: dir as f64 * cap_d, ratio };
+        let mut sol: Solution = match mode {
+            ClutchMode::Open => driveline::solve(&seg, &d, &st0, &loads, &Link { locked: false, t_c: 0.0, ratio }, h),
+            ClutchMode::Slip(dir) => driveline::solve(&seg, &d, &st0, &loads, &slip_link(dir), h),
+            ClutchMode::Locked => {
+                let s = driveline::solve(&seg, &d, &st0, &loads, &Link { locked: true, t_c: 0.0, ratio }, h);
+                if s.t_c.abs() <= cap_s {
+                    s
+                } else {
+                    let dir = if s.t_c > 0.0 { 1 } else { -1 };
+                    mode = ClutchMode::Slip(dir);
+                    driveline::solve(&seg, &d, &st0, &loads, &slip_link(dir), h)
+                }
+            }
+        };
+
+        // Book the work with the midpoint speeds (exact for the integrator).
+        let [w1m, w2m, w3m, w4m] = sol.wm;
+        let e = &mut self.s.energy;
+        e.e_eng += (loads.t1 + sol.tf1) * w1m * h;
+        e.e_isg += loads.t2 * w2m * h;
+        e.e_tm += loads.t3 * w3m * h;
+        let wheel_fric_loss = -sol.tf4 * w4m * h;
+        let brake_share = if loads.c4 > 0.0 { u.t_brake_req / loads.c4 } else { 0.0 };
+        e.e_brake += brake_share * wheel_fric_loss;
+        e.e_road += (1.0 - brake_share) * wheel_fric_loss - loads.t4 * w4m * h;
+        if !matches!(mode, ClutchMode::Locked) {
+            e.e_slip += sol.t_c * (w1m - w2m) * h;
+        }
+        e.e_damp += d.c0 * sol.d_mid * sol.d_mid * h;
+        self.s.engine.rotate(w1m * h);
+        self.s.vehicle.advance(&p.vehicle, w4m, h);
+
+        // Slip that reached zero or changed sign: lock with a momentum merge.
+        if let ClutchMode::Slip(dir) = mode {
+            let dw = sol.next.w1 - sol.next.w2;
+            if dir as f64 * dw <= 0.0 {
+                let n = &mut sol.next;
+                let j2 = match ratio {
+                    Some(r) => seg.i2 + seg.i3 / (r * r),
+                    None => seg.i2,
+                };
+                let w = (seg.i1 * n.w1 + j2 * n.w2) / (seg.i1 + j2);
+                let de = 0.5 * (seg.i1 * n.w1 * n.w1 + j2 * n.w2 * n.w2) - 0.5 * (seg.i1 + j2) * w * w;
+                n.w1 = w;
+                n.w2 = w;
+                if let Some(r) = ratio {
+                    n.w3 = w / r;
+                }
+                self.s.energy.e_merge += de;
+                mode = ClutchMode::Locked;
+            }
+        }
+        let old_mode = self.s.clutch.mode;
+        if mode != old_mode {
+            let te = t + h;
+            match mode {
+                ClutchMode::Locked => log.event(format_args!("t={te:.4} s: clutch locked at {:.0} r/min", sol.next.w1 / RPM)),
+                ClutchMode::Open => log.event(format_args!("t={te:.4} s: clutch open")),
+                ClutchMode::Slip(_) => {
+                    if old_mode == ClutchMode::Locked {
+                        log.event(format_args!("t={te:.4} s: clutch unlocked, slipping (torque above static capacity)"));
+                    } else if !matches!(old_mode, ClutchMode::Slip(_)) {
+                        log.event(format_args!("t={te:.4} s: clutch slipping"));
+                    }
+                }
+            }
+        }
+        self.s.clutch.mode = mode;
+        self.s.drive = sol.next;
+        self.s.t_sync = sol.t_s;
+        self.s.t_brake = (brake_share * sol.tf4).abs();
+        self.s.engine.after_substep(&p.engine, t + h, sol.next.w1, u.ign_enable, log);
+
+        // Instantaneous outputs of the last substep.
+        self.y.t_clutch = sol.t_c;
+        self.y.t_eng = loads.t1 + sol.tf1;
+        self.y.t_isg = t_isg;
+        self.y.t_tm = t_tm;
+    }
+
+    /// Compute the outputs from the state; `w4_prev` and `h` give a_veh.
+    fn update_outputs(&mut self, w4_prev: f64, h: f64) {
+        let p = &self.p;
+        let s = &self.s;
+        let dr = &s.drive;
+        let y = &mut self.y;
+        y.v_veh = p.vehicle.r * dr.w4;
+        y.a_veh = p.vehicle.r * (dr.w4 - w4_prev) / h;
+        y.x_veh = s.vehicle.x;
+        y.w_eng = dr.w1;
+        y.w_in = dr.w2;
+        y.w_out = dr.w3;
+        y.w_wheel = dr.w4;
+        y.w_isg = p.driveline.i1 * dr.w2;
+        y.w_tm = p.driveline.i2 * dr.w3;
+        y.t_brake = s.t_brake;
+        y.t_shaft = dr.shaft_torque(&p.driveline);
+        y.p_clutch = s.clutch.p;
+        y.clutch_state = s.clutch.mode.code();
+        y.sync_state = s.sync.gear;
+        y.engine_state = s.engine.state_code(dr.w1);
+        y.n_stall = s.engine.n_stall;
+        let e = &s.energy;
+        y.e_eng = e.e_eng;
+        y.e_isg = e.e_isg;
+        y.e_tm = e.e_tm;
+        y.e_stored = dr.energy(&self.seg, p.driveline.k0);
+        y.e_road = e.e_road;
+        y.e_brake = e.e_brake;
+        y.e_slip = e.e_slip;
+        y.e_damp = e.e_damp;
+        y.e_merge = e.e_merge;
+        y.e_residual = e.residual(y.e_stored);
+    }
+
+    /// Synchronizer torque at the input shaft in the last substep [N.m]
+    /// (0 in neutral).
+    pub fn t_sync(&self) -> f64 {
+        self.s.t_sync
+    }
+
+    #[cfg(test)]
+    pub(crate) fn set_speeds_for_test(&mut self, w_eng: f64, w_in: f64) {
+        self.s.drive.w1 = w_eng;
+        self.s.drive.w2 = w_in;
+        self.s.energy.e_stored0 = self.s.drive.energy(&self.seg, self.p.driveline.k0) - (self.s.energy.sources() - self.s.energy.losses());
+        self.update_outputs(self.s.drive.w4, 1.0);
+    }
+
+    #[cfg(test)]
+    pub(crate) fn force_clutch_for_test(&mut self, mode: ClutchMode, p: f64) {
+        self.s.clutch.mode = mode;
+        self.s.clutch.p = p;
+        self.s.clutch.cmd.reset(p);
+        self.u.p_clutch_cmd = p;
+        self.s.u.p_clutch_cmd = p;
+        self.update_outputs(self.s.drive.w4, 1.0);
+    }
+}
+
+impl FmuModel for DhtPlant {
+    const MODEL_NAME: &'static str = "DhtPlant";
+    const MODEL_IDENTIFIER: &'static str = "DhtPlant";
+    const GUID: &'static str = "{5b0f4a8e-2c71-4d3a-9e61-7a2d8c4f1b01}";
+    const DESCRIPTION: &'static str = "P2+P3 two-speed DHT hybrid vehicle: engine, wet clutch C0, ISG, synchronizer S0, TM, final drive, compliant half shafts, road load, friction brake";
+
+    fn variables() -> &'static [Variable<Self>] {
+        variables::VARIABLES
+    }
+
+    fn default_experiment() -> DefaultExperiment {
+        DefaultExperiment { start_time: 0.0, stop_time: 1800.0, step_size: 0.01 }
+    }
+
+    fn documentation_html() -> &'static str {
+        docs::HTML
+    }
+
+    fn initialize(&mut self, _start_time: f64, _log: &mut dyn EventLog) -> Result<(), String> {
+        self.validate()?;
+        let p = self.p;
+        self.seg = Segments::new(&p.driveline, &p.vehicle);
+        let mut s = PlantState::default();
+        let w4 = p.v_start / p.vehicle.r;
+        s.drive = DrivelineState { w1: 0.0, w2: 0.0, w3: p.driveline.i0 * w4, w4, theta: 0.0 };
+        s.sync.gear = p.sync_start;
+        if let Some(r) = p.sync.ratio(p.sync_start) {
+            s.drive.w2 = r * s.drive.w3;
+        }
+        s.energy.e_stored0 = s.drive.energy(&self.seg, p.driveline.k0);
+        s.u = PlantInputs { sync_cmd: p.sync_start, ..PlantInputs::default() };
+        s.initialized = true;
+        self.s = s;
+        self.y = PlantOutputs::default();
+        self.update_outputs(w4, 1.0);
+        self.y.a_veh = 0.0;
+        Ok(())
+    }
+
+    fn do_step(&mut self, t: f64, h: f64, log: &mut dyn EventLog) -> Result<(), String> {
+        if !self.s.initialized {
+            self.initialize(t, log)?;
+        }
+        if !(h.is_finite() && h > 0.0 && t.is_finite()) {
+            return Err(format!("invalid step t = {t}, h = {h}"));
+        }
+        self.take_inputs(t, log);
+        let w4_prev = self.s.drive.w4;
+        let h_int = self.p.h_int;
+        let n_full = (h / h_int * (1.0 + 1e-12)).floor();
+        let mut rem = h - n_full * h_int;
+        if rem < 1e-9 * h_int {
+            rem = 0.0;
+        }
+        let n = n_full as u64;
+        for k in 0..n {
+            self.substep(t + k as f64 * h_int, h_int, log);
+        }
+        if rem > 0.0 {
+            self.substep(t + n as f64 * h_int, rem, log);
+        }
+        self.update_outputs(w4_prev, h);
+        Ok(())
+    }
+}

@@ -1,0 +1,261 @@
+//! Wet clutch C0 between the engine (segment 1) and the AMT input shaft
+//! (segment 2).
+//!
+//! - hydraulics: pressure command -> dead time -> first-order lag;
+//! - capacity (paper Section 2, T_c = mu*F_c*R_c*N*A*sign(dw), F_c read as
+//!   the piston pressure p [Pa]): T_cap = mu*p*A*R_c*N [N.m];
+//! - stick/slip state machine (Karnopp / Modelica `Rotational.Clutch`
+//!   style): `Locked` transmits the constraint torque that keeps both sides
+//!   together while it stays within the static capacity (mu_s); otherwise
+//!   `Slip` with the dynamic capacity (mu_d) against the relative speed; a
+//!   slip whose relative speed reaches zero or changes sign inside a substep
+//!   locks at the end of it, the speeds merged with angular momentum
+//!   conserved; `Open` below `p_open`. The static/dynamic gap (mu_s > mu_d)
+//!   is the hysteresis that keeps a fixed-step simulation from chattering.
+
+use crate::actuator::{lag_step, DeadTime};
+use serde::{Deserialize, Serialize};
+
+/// Clutch parameters.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct ClutchParams {
+    /// Dynamic friction coefficient [-].
+    pub mu_d: f64,
+    /// Static friction coefficient [-].
+    pub mu_s: f64,
+    /// Equivalent friction radius [m].
+    pub r_c: f64,
+    /// Number of friction pairs [-].
+    pub n_f: f64,
+    /// Piston area [m^2].
+    pub a_p: f64,
+    /// Maximum pressure [Pa].
+    pub p_max: f64,
+    /// Hydraulic dead time [s].
+    pub dead_time: f64,
+    /// Hydraulic first-order lag [s].
+    pub tau: f64,
+    /// Pressure below which the plates are apart (clutch open) [Pa].
+    pub p_open: f64,
+}
+
+impl ClutchParams {
+    /// Torque per unit friction coefficient and pressure: A*R_c*N [m^3].
+    #[inline]
+    pub fn gain(&self) -> f64 {
+        self.a_p * self.r_c * self.n_f
+    }
+}
+
+/// Stick/slip mode of the clutch.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum ClutchMode {
+    /// No pressure: transmits nothing.
+    Open,
+    /// Slipping; +1: engine side faster (torque from engine to input shaft),
+    /// -1: input shaft faster.
+    Slip(i8),
+    /// Both sides stuck together.
+    Locked,
+}
+
+impl ClutchMode {
+    /// Output code: 0 open, 1 slipping, 2 locked.
+    pub fn code(self) -> i32 {
+        match self {
+            ClutchMode::Open => 0,
+            ClutchMode::Slip(_) => 1,
+            ClutchMode::Locked => 2,
+        }
+    }
+}
+
+/// Clutch state.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct ClutchState {
+    pub mode: ClutchMode,
+    /// Actual pressure [Pa].
+    pub p: f64,
+    /// Dead time of the pressure command.
+    pub cmd: DeadTime,
+}
+
+impl Default for ClutchState {
+    fn default() -> Self {
+        ClutchState { mode: ClutchMode::Open, p: 0.0, cmd: DeadTime::new(0.0) }
+    }
+}
+
+/// Relative speed below which a slipping or newly pressed clutch is tried
+/// as locked [rad/s].
+pub const W_LOCK_EPS: f64 = 1e-3;
+
+impl ClutchState {
+    /// Advance the hydraulics over the substep starting at `t` [s] of
+    /// length `h` [s]; returns the pressure used in the substep [Pa].
+    #[inline]
+    pub fn update_pressure(&mut self, p: &ClutchParams, t: f64, h: f64) -> f64 {
+        let cmd = self.cmd.value_at(t, p.dead_time).clamp(0.0, p.p_max);
+        self.p = lag_step(self.p, cmd, p.tau, h).max(0.0);
+        self.p
+    }
+
+    /// Mode to try first in a substep, given the relative speed
+    /// `dw` = w_eng - w_in [rad/s]. A `Locked` trial is confirmed or
+    /// refused by the caller against the static capacity.
+    #[inline]
+    pub fn trial_mode(&self, p: &ClutchParams, dw: f64) -> ClutchMode {
+        if self.p < p.p_open {
+            return ClutchMode::Open;
+        }
+        match self.mode {
+            ClutchMode::Locked => ClutchMode::Locked,
+            _ if dw.abs() < W_LOCK_EPS => ClutchMode::Locked,
+            _ => ClutchMode::Slip(if dw > 0.0 { 1 } else { -1 }),
+        }
+    }
+
+    /// Static capacity [N.m] at the current pressure.
+    #[inline]
+    pub fn cap_static(&self, p: &ClutchParams) -> f64 {
+        p.mu_s * self.p * p.gain()
+    }
+
+    /// Dynamic capacity [N.m] at the current pressure.
+    #[inline]
+    pub fn cap_dynamic(&self, p: &ClutchParams) -> f64 {
+        p.mu_d * self.p * p.gain()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::actuator::RPM;
+    use crate::DhtPlant;
+    use dht_fmi::{FmuModel, NoLog};
+
+    #[test]
+    fn capacity_matches_design_numbers() {
+        let p = DhtPlant::default().p.clutch;
+        let full = p.mu_d * p.p_max * p.gain();
+        assert!((full - 587.5).abs() < 1.0, "{full}");
+        let tenth = 0.1 * full;
+        assert!((tenth - 58.75).abs() < 0.1, "{tenth}");
+    }
+
+    /// Engine idling free at 1500 r/min (flywheel only), input shaft at
+    /// 1000 r/min in neutral; the clutch closes: it must lock once, stay
+    /// locked without chatter at a fixed 1 ms step, and the lock must
+    /// conserve the angular momentum of both sides.
+    #[test]
+    fn locks_without_chatter_and_conserves_momentum() {
+        let mut pl = DhtPlant::default();
+        // no engine friction or compression: nothing but the clutch acts
+        pl.p.engine.t_fric0 = 0.0;
+        pl.p.engine.c_fric = 0.0;
+        pl.p.engine.t_breakaway = 0.0;
+        pl.p.engine.t_comp = 0.0;
+        pl.initialize(0.0, &mut NoLog).unwrap();
+        pl.u.sync_cmd = 0;
+        pl.do_step(0.0, 0.01, &mut NoLog).unwrap();
+        pl.set_speeds_for_test(1500.0 * RPM, 1000.0 * RPM);
+        pl.u.p_clutch_cmd = 0.3 * pl.p.clutch.p_max;
+        let (i1, i2) = (pl.seg.i1, pl.seg.i2);
+        let l0 = i1 * pl.y.w_eng + i2 * pl.y.w_in;
+        let mut t = 0.01;
+        let mut transitions = 0;
+        let mut last = pl.y.clutch_state;
+        let mut t_lock = None;
+        while t < 1.5 {
+            pl.do_step(t, 0.01, &mut NoLog).unwrap();
+            t += 0.01;
+            if pl.y.clutch_state != last {
+                transitions += 1;
+                last = pl.y.clutch_state;
+                if last == 2 && t_lock.is_none() {
+                    t_lock = Some(t);
+                }
+            }
+        }
+        assert!(t_lock.is_some(), "never locked");
+        // open -> slip -> locked: two transitions, no chatter afterwards
+        assert_eq!(transitions, 2, "clutch chattered");
+        assert_eq!(pl.y.w_eng, pl.y.w_in);
+        // no external torque on segments 1 and 2: momentum is conserved
+        let l1 = (i1 + i2) * pl.y.w_in;
+        assert!((l1 - l0).abs() < 1e-9 * l0, "momentum {l0} -> {l1}");
+        assert!(pl.y.e_merge >= 0.0);
+        assert!(pl.y.e_residual.abs() < 1e-6 * pl.y.e_slip.max(1.0));
+    }
+
+    /// A momentum merge at lock: from a slip substep the speeds cross and
+    /// the clutch locks at the momentum-weighted mean speed.
+    #[test]
+    fn merge_at_lock_is_momentum_weighted() {
+        let mut pl = DhtPlant::default();
+        pl.p.h_int = 1e-3;
+        pl.initialize(0.0, &mut NoLog).unwrap();
+        pl.u.sync_cmd = 0;
+        pl.do_step(0.0, 0.001, &mut NoLog).unwrap();
+        // tiny relative speed, full pressure: crossing within one substep
+        pl.set_speeds_for_test(100.0 + 1e-2, 100.0);
+        pl.force_clutch_for_test(ClutchMode::Slip(1), pl.p.clutch.p_max);
+        pl.p.engine.t_fric0 = 0.0;
+        pl.p.engine.c_fric = 0.0;
+        pl.p.engine.t_breakaway = 0.0;
+        pl.p.engine.t_comp = 0.0;
+        pl.u.p_clutch_cmd = pl.p.clutch.p_max;
+        let l0 = pl.seg.i1 * pl.y.w_eng + pl.seg.i2 * pl.y.w_in;
+        pl.do_step(0.001, 0.001, &mut NoLog).unwrap();
+        assert_eq!(pl.y.clutch_state, 2);
+        let l1 = (pl.seg.i1 + pl.seg.i2) * pl.y.w_in;
+        assert!((l1 - l0).abs() < 1e-12 * l0, "{l0} {l1}");
+        assert!(pl.y.e_merge > 0.0);
+    }
+
+    /// Clutch drag with the synchronizer in gear 1: the vehicle coasting at
+    /// 40 km/h decelerates harder once the clutch drags the stopped engine
+    /// (ignition off), and the extra deceleration matches the clutch torque
+    /// reflected to the wheels.
+    #[test]
+    fn clutch_drag_decelerates_the_vehicle() {
+        let mut pl = DhtPlant::default();
+        pl.p.v_start = 40.0 / 3.6;
+        pl.initialize(0.0, &mut NoLog).unwrap();
+        pl.u.sync_cmd = 1;
+        let h = 0.01;
+        let mut t = 0.0;
+        while t < 0.5 {
+            pl.do_step(t, h, &mut NoLog).unwrap();
+            t += h;
+        }
+        let a_free = pl.y.a_veh;
+        pl.u.p_clutch_cmd = 0.04 * pl.p.clutch.p_max;
+        while t < 0.65 {
+            pl.do_step(t, h, &mut NoLog).unwrap();
+            t += h;
+        }
+        // average over 0.2 s to wash out the shuffle oscillation
+        let v0 = pl.y.v_veh;
+        let mut tc_sum = 0.0;
+        let n = 20;
+        for _ in 0..n {
+            pl.do_step(t, h, &mut NoLog).unwrap();
+            t += h;
+            tc_sum += pl.y.t_clutch;
+        }
+        let a_drag = (pl.y.v_veh - v0) / (n as f64 * h);
+        assert_eq!(pl.y.clutch_state, 1, "clutch should slip (engine far slower)");
+        let tc = tc_sum / n as f64;
+        assert!(tc < -20.0, "clutch torque {tc}");
+        let ig = pl.p.sync.ratio_gear1;
+        let i0 = pl.p.driveline.i0;
+        // equivalent inertia at the wheel with S0 in gear, clutch slipping
+        let j_eq = pl.seg.i4 + (pl.seg.i3 + ig * ig * pl.seg.i2) * i0 * i0;
+        let a_expected = a_free + tc * ig * i0 / j_eq * pl.p.vehicle.r;
+        eprintln!("a_free {a_free:.4} m/s2, a_drag {a_drag:.4} m/s2, expected {a_expected:.4} m/s2, T_clutch {tc:.2} N.m");
+        assert!(a_drag < a_free - 0.05);
+        assert!((a_drag - a_expected).abs() < 0.1 * (a_expected - a_free).abs(), "drag deceleration {a_drag} vs {a_expected}");
+    }
+}

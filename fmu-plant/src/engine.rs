@@ -1,0 +1,270 @@
+//! Engine (paper Section 2: I1*dw_e/dt = T_e - T_c; Table 1: 210 N.m).
+//!
+//! Mean-value model with a cranking model below ignition:
+//! - drag: Coulomb-type friction T_fric(w) = T_fric0 + c_fric*|w|
+//!   + (T_breakaway - T_fric0)*exp(-|w|/w_breakaway) [N.m] (breakaway near
+//!   standstill, about 13-14 N.m at 750 r/min, pumping loss rising with
+//!   speed), always acting, also on a running engine, so a fuel-cut engine
+//!   runs down; it holds the crankshaft at standstill up to T_breakaway;
+//! - compression pulses twice a revolution while not firing:
+//!   T_comp = -T_comp_amp*sin(2*phi), phi the crank angle [rad];
+//! - fires when turning faster than n_ign with ignition enabled; the
+//!   combustion torque then follows the request through a dead time and a
+//!   first-order lag, limited to 0..T_max, plus an ignition surge
+//!   T_surge*exp(-(t - t_fire)/tau_surge) over the first firings;
+//! - fuel cut (ignition disabled) or a rev limiter above n_max: no
+//!   combustion torque;
+//! - stall: a running engine falling below n_stall stops firing.
+
+use crate::actuator::{lag_step, DeadTime, RPM};
+use dht_fmi::EventLog;
+use serde::{Deserialize, Serialize};
+
+/// Engine parameters (inertia J_e lives in the driveline parameters).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct EngineParams {
+    /// Maximum combustion torque [N.m].
+    pub t_max: f64,
+    /// Ignition speed [r/min].
+    pub n_ign: f64,
+    /// Stall speed: a running engine below it stops firing [r/min].
+    pub n_stall: f64,
+    /// Rev limiter: no combustion torque above it [r/min].
+    pub n_max: f64,
+    /// Friction torque at low speed [N.m].
+    pub t_fric0: f64,
+    /// Speed-proportional friction / pumping loss [N.m.s/rad].
+    pub c_fric: f64,
+    /// Breakaway (static) friction at standstill [N.m], >= t_fric0.
+    pub t_breakaway: f64,
+    /// Speed over which the breakaway excess decays [rad/s].
+    pub w_breakaway: f64,
+    /// Amplitude of the compression torque pulses while not firing [N.m].
+    pub t_comp: f64,
+    /// Torque response dead time [s].
+    pub dead_time: f64,
+    /// Torque response first-order lag [s].
+    pub tau: f64,
+    /// Ignition torque surge at the first firing [N.m].
+    pub t_surge: f64,
+    /// Decay time of the ignition surge [s].
+    pub tau_surge: f64,
+}
+
+impl EngineParams {
+    /// Magnitude of the friction torque [N.m] at speed `w` [rad/s].
+    #[inline]
+    pub fn friction(&self, w: f64) -> f64 {
+        let wa = w.abs();
+        let mut c = self.t_fric0 + self.c_fric * wa;
+        let excess = self.t_breakaway - self.t_fric0;
+        if excess > 0.0 && wa < 30.0 * self.w_breakaway {
+            c += excess * (-wa / self.w_breakaway).exp();
+        }
+        c
+    }
+}
+
+/// Engine state.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct EngineState {
+    /// Firing (true) or not.
+    pub running: bool,
+    /// Crank angle [rad], wrapped to [0, 2*pi).
+    pub phi: f64,
+    /// Lagged combustion torque [N.m].
+    pub t_lag: f64,
+    /// Time of the last firing [s].
+    pub t_fire: f64,
+    /// Number of stalls since start.
+    pub n_stall: i32,
+    /// Combustion torque of the last substep [N.m].
+    pub t_comb: f64,
+    /// Dead time of the torque request.
+    pub req: DeadTime,
+}
+
+impl Default for EngineState {
+    fn default() -> Self {
+        EngineState { running: false, phi: 0.0, t_lag: 0.0, t_fire: -1.0e300, n_stall: 0, t_comb: 0.0, req: DeadTime::new(0.0) }
+    }
+}
+
+/// Engine loads on segment 1 for one substep (frozen inside the substep).
+#[derive(Debug, Clone, Copy)]
+pub struct EngineLoad {
+    /// Combustion plus compression torque [N.m] (a source, any sign).
+    pub t_src: f64,
+    /// Friction capacity [N.m] (opposes motion, holds at standstill).
+    pub c_fric: f64,
+}
+
+impl EngineState {
+    /// Torques for the substep starting at `t` [s] of length `h` [s] at crank
+    /// speed `w` [rad/s]; advances the torque lag.
+    #[inline]
+    pub fn load(&mut self, p: &EngineParams, t: f64, h: f64, w: f64) -> EngineLoad {
+        let req = self.req.value_at(t, p.dead_time).clamp(0.0, p.t_max);
+        let mut t_src = 0.0;
+        if self.running {
+            self.t_lag = lag_step(self.t_lag, req, p.tau, h);
+            let mut tc = self.t_lag;
+            let age = t - self.t_fire;
+            if p.tau_surge > 0.0 && age < 20.0 * p.tau_surge {
+                tc += p.t_surge * (-age / p.tau_surge).exp();
+            }
+            if w > p.n_max * RPM {
+                tc = 0.0;
+            }
+            self.t_comb = tc.clamp(0.0, p.t_max);
+            t_src = self.t_comb;
+        } else {
+            self.t_lag = 0.0;
+            self.t_comb = 0.0;
+            if p.t_comp != 0.0 {
+                t_src = -p.t_comp * (2.0 * self.phi).sin();
+            }
+        }
+        EngineLoad { t_src, c_fric: p.friction(w) }
+    }
+
+    /// Advance the crank angle by `dphi` [rad].
+    #[inline]
+    pub fn rotate(&mut self, dphi: f64) {
+        let two_pi = 2.0 * std::f64::consts::PI;
+        self.phi = (self.phi + dphi).rem_euclid(two_pi);
+    }
+
+    /// Firing, fuel cut and stall decisions at the end of a substep (time
+    /// `t` [s], crank speed `w` [rad/s]).
+    pub fn after_substep(&mut self, p: &EngineParams, t: f64, w: f64, ign: bool, log: &mut dyn EventLog) {
+        if self.running {
+            if !ign {
+                self.running = false;
+                log.event(format_args!("t={t:.4} s: engine fuel cut at {:.0} r/min", w / RPM));
+            } else if w < p.n_stall * RPM {
+                self.running = false;
+                self.n_stall += 1;
+                log.event(format_args!("t={t:.4} s: engine stalled at {:.0} r/min (stall #{})", w / RPM, self.n_stall));
+            }
+        } else if ign && w >= p.n_ign * RPM {
+            self.running = true;
+            self.t_fire = t;
+            self.t_lag = 0.0;
+            log.event(format_args!("t={t:.4} s: engine fired at {:.0} r/min", w / RPM));
+        }
+    }
+
+    /// 0 stopped, 1 turning without combustion, 2 running.
+    pub fn state_code(&self, w: f64) -> i32 {
+        if self.running {
+            2
+        } else if w.abs() > 1e-6 {
+            1
+        } else {
+            0
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::DhtPlant;
+    use dht_fmi::{FmuModel, NoLog};
+
+    fn params() -> EngineParams {
+        DhtPlant::default().p.engine
+    }
+
+    #[test]
+    fn fires_at_751_only_with_ignition() {
+        let p = params();
+        let mut s = EngineState::default();
+        s.after_substep(&p, 0.0, 750.0 * RPM, true, &mut NoLog);
+        assert!(!s.running, "fired below n_ign");
+        s.after_substep(&p, 0.0, 800.0 * RPM, false, &mut NoLog);
+        assert!(!s.running, "fired without ignition");
+        s.after_substep(&p, 0.1, 751.0 * RPM, true, &mut NoLog);
+        assert!(s.running, "did not fire at 751 r/min");
+        assert_eq!(s.t_fire, 0.1);
+        s.after_substep(&p, 0.2, 300.0 * RPM, true, &mut NoLog);
+        assert!(!s.running);
+        assert_eq!(s.n_stall, 1);
+    }
+
+    #[test]
+    fn friction_has_breakaway_and_low_speed_level() {
+        let p = params();
+        assert!((p.friction(0.0) - p.t_breakaway).abs() < 1e-12);
+        let f750 = p.friction(750.0 * RPM);
+        assert!(f750 > 12.0 && f750 < 14.0, "{f750}");
+    }
+
+    /// Ignition torque follows the request after the dead time.
+    #[test]
+    fn torque_dead_time_and_lag() {
+        let p = params();
+        let mut s = EngineState { running: true, t_fire: -100.0, ..Default::default() };
+        s.req.push(0.0, 100.0);
+        let h = 1e-3;
+        let mut t = 0.0;
+        let mut first = None;
+        while t < 1.0 {
+            let l = s.load(&p, t, h, 150.0);
+            if first.is_none() && l.t_src > 1.0 {
+                first = Some(t);
+            }
+            t += h;
+        }
+        let t0 = first.unwrap();
+        assert!((t0 - p.dead_time).abs() < 2e-3, "torque started at {t0}");
+        assert!((s.t_comb - 100.0).abs() < 0.5);
+    }
+
+    /// Open-loop engine start in the plant: synchronizer in neutral, 10 % of
+    /// p_max on the clutch, the ISG holds the input shaft near 1076 r/min with
+    /// a P controller, ignition enabled. The crank 0 -> 751 r/min takes
+    /// 0.2-0.5 s; afterwards the clutch locks.
+    #[test]
+    fn open_loop_engine_start_cranks_and_locks() {
+        let mut pl = DhtPlant::default();
+        pl.initialize(0.0, &mut NoLog).unwrap();
+        pl.u.sync_cmd = 0;
+        // spin the input shaft up to 1076 r/min first
+        let w_target = 1076.0 * RPM;
+        let mut t = 0.0;
+        let h = 0.01;
+        let mut step = |pl: &mut DhtPlant, t: &mut f64| {
+            let e = w_target - pl.y.w_in;
+            pl.u.t_isg_req = (8.0 * e).clamp(-150.0, 150.0);
+            pl.do_step(*t, h, &mut NoLog).unwrap();
+            *t += h;
+        };
+        while t < 2.0 {
+            step(&mut pl, &mut t);
+        }
+        assert!((pl.y.w_in - w_target).abs() < 3.0, "input shaft at {}", pl.y.w_in / RPM);
+        assert_eq!(pl.y.w_eng, 0.0);
+        let t_start = t;
+        pl.u.p_clutch_cmd = 0.1 * pl.p.clutch.p_max;
+        pl.u.ign_enable = true;
+        let mut t_fire = None;
+        let mut t_lock = None;
+        while t < t_start + 3.0 {
+            step(&mut pl, &mut t);
+            if t_fire.is_none() && pl.y.engine_state == 2 {
+                t_fire = Some(t - t_start);
+            }
+            if t_fire.is_some() && t_lock.is_none() && pl.y.clutch_state == 2 {
+                t_lock = Some(t - t_start);
+            }
+        }
+        let tf = t_fire.expect("engine never fired");
+        eprintln!("crank time 0 -> 751 r/min: {tf:.3} s, clutch locked after {:?} s", t_lock);
+        assert!(tf > 0.2 && tf < 0.5, "crank time {tf}");
+        assert!(t_lock.is_some(), "clutch never locked");
+        assert_eq!(pl.y.n_stall, 0);
+        assert!((pl.y.w_eng - pl.y.w_in).abs() < 1e-9);
+    }
+}

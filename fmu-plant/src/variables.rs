@@ -1,0 +1,187 @@
+//! The variable table of DhtPlant.fmu: value references, names, units,
+//! descriptions (with the source of every parameter default).
+//! VR ranges: inputs 1-99, outputs 100-199, locals 200-299, parameters 1000+.
+
+use crate::DhtPlant;
+use dht_fmi::*;
+
+type M = DhtPlant;
+
+pub static VARIABLES: &[Variable<M>] = &[
+    // ---- inputs ----
+    real_input("T_eng_req", 1, "N.m", "engine combustion torque request (effective after firing, dead time + lag, limited to 0..T_eng_max; the engine's own friction is subtracted)", |m| m.u.t_eng_req, |m, v| m.u.t_eng_req = v),
+    bool_input("ign_enable", 2, "ignition/fuel enabled: the engine fires once faster than n_ign; false = fuel cut", |m| m.u.ign_enable, |m, v| m.u.ign_enable = v),
+    real_input("T_isg_req", 3, "N.m", "ISG torque request at the ISG shaft", |m| m.u.t_isg_req, |m, v| m.u.t_isg_req = v),
+    real_input("T_tm_req", 4, "N.m", "TM torque request at the TM shaft", |m| m.u.t_tm_req, |m, v| m.u.t_tm_req = v),
+    real_input("p_clutch_cmd", 5, "Pa", "clutch C0 pressure command (0 .. p_clutch_max)", |m| m.u.p_clutch_cmd, |m, v| m.u.p_clutch_cmd = v),
+    int_input("sync_cmd", 6, Some(0.0), Some(2.0), "synchronizer S0 command: 0 neutral, 1 gear 1, 2 gear 2", |m| m.u.sync_cmd, |m, v| m.u.sync_cmd = v),
+    real_input("T_brake_req", 7, "N.m", "friction brake torque request at the wheels (total, >= 0)", |m| m.u.t_brake_req, |m, v| m.u.t_brake_req = v),
+    // ---- outputs ----
+    real_output("v_veh", 100, "m/s", "vehicle speed r*w_wheel", |m| m.y.v_veh),
+    real_output("a_veh", 101, "m/s2", "vehicle acceleration: mean wheel acceleration over the last communication step, r*(w_wheel(t+h) - w_wheel(t))/h", |m| m.y.a_veh),
+    real_output("x_veh", 102, "m", "distance travelled", |m| m.y.x_veh),
+    real_output("w_eng", 103, "rad/s", "engine / clutch driving side speed", |m| m.y.w_eng),
+    real_output("w_in", 104, "rad/s", "AMT input shaft / clutch driven side speed", |m| m.y.w_in),
+    real_output("w_out", 105, "rad/s", "AMT output shaft speed", |m| m.y.w_out),
+    real_output("w_wheel", 106, "rad/s", "wheel speed", |m| m.y.w_wheel),
+    real_output("w_isg", 107, "rad/s", "ISG rotor speed i1*w_in", |m| m.y.w_isg),
+    real_output("w_tm", 108, "rad/s", "TM rotor speed i2*w_out", |m| m.y.w_tm),
+    real_output("T_clutch", 109, "N.m", "torque transmitted by C0, positive from engine to input shaft (evaluation only)", |m| m.y.t_clutch),
+    real_output("T_eng", 110, "N.m", "engine crankshaft torque delivered (combustion minus friction and compression; negative while cranking)", |m| m.y.t_eng),
+    real_output("T_isg", 111, "N.m", "ISG torque delivered at its shaft", |m| m.y.t_isg),
+    real_output("T_tm", 112, "N.m", "TM torque delivered at its shaft", |m| m.y.t_tm),
+    real_output("T_brake", 113, "N.m", "friction brake torque applied at the wheels (magnitude)", |m| m.y.t_brake),
+    real_output("T_shaft", 114, "N.m", "half-shaft torque (both shafts) k0*theta0 + c0*dtheta0/dt", |m| m.y.t_shaft),
+    real_output("p_clutch", 115, "Pa", "actual clutch pressure after dead time and lag", |m| m.y.p_clutch),
+    int_output("clutch_state", 116, "clutch C0: 0 open, 1 slipping, 2 locked", |m| m.y.clutch_state),
+    int_output("sync_state", 117, "synchronizer S0: 0 neutral, 1 gear 1, 2 gear 2", |m| m.y.sync_state),
+    int_output("engine_state", 118, "engine: 0 stopped, 1 turning without combustion, 2 running", |m| m.y.engine_state),
+    int_output("n_stall", 119, "number of engine stalls since start", |m| m.y.n_stall),
+    real_output("E_eng", 120, "J", "cumulative engine crankshaft work", |m| m.y.e_eng),
+    real_output("E_isg", 121, "J", "cumulative ISG shaft work", |m| m.y.e_isg),
+    real_output("E_tm", 122, "J", "cumulative TM shaft work", |m| m.y.e_tm),
+    real_output("E_stored", 123, "J", "kinetic energy of all inertias and the vehicle plus half-shaft spring energy", |m| m.y.e_stored),
+    real_output("E_road", 124, "J", "cumulative road-load loss (aerodynamic drag and rolling resistance)", |m| m.y.e_road),
+    real_output("E_brake", 125, "J", "cumulative friction brake loss", |m| m.y.e_brake),
+    real_output("E_slip", 126, "J", "cumulative clutch slip loss", |m| m.y.e_slip),
+    real_output("E_damp", 127, "J", "cumulative half-shaft damping loss", |m| m.y.e_damp),
+    real_output("E_merge", 128, "J", "cumulative loss of the speed merges at clutch lock and synchronizer engagement", |m| m.y.e_merge),
+    real_output("E_residual", 129, "J", "energy audit residual: sources - (E_stored - E_stored(start)) - losses", |m| m.y.e_residual),
+    // ---- locals ----
+    Variable {
+        name: "T_sync",
+        vr: 200,
+        causality: Causality::Local,
+        variability: Variability::Continuous,
+        unit: "N.m",
+        description: "synchronizer S0 torque at the input shaft (0 in neutral)",
+        min: None,
+        max: None,
+        access: Accessor::Real { get: |m| m.t_sync(), set: None },
+    },
+    // ---- parameters: engine ----
+    real_param("T_eng_max", 1000, "N.m", Some(0.0), None, "engine maximum torque; paper Table 1", |m| m.p.engine.t_max, |m, v| m.p.engine.t_max = v),
+    real_param("n_ign", 1001, "rpm", Some(0.0), None, "ignition speed; paper Section 3.4 (751 r/min)", |m| m.p.engine.n_ign, |m, v| m.p.engine.n_ign = v),
+    real_param("n_stall_limit", 1002, "rpm", Some(0.0), None, "a running engine below this speed stalls; assumption: typical stall speed of a passenger-car gasoline engine", |m| m.p.engine.n_stall, |m, v| m.p.engine.n_stall = v),
+    real_param("n_eng_max", 1003, "rpm", Some(0.0), None, "rev limiter: no combustion torque above; assumption: usual gasoline engine limit", |m| m.p.engine.n_max, |m, v| m.p.engine.n_max = v),
+    real_param("T_eng_fric0", 1004, "N.m", Some(0.0), None, "engine friction at low speed; DESIGN.md suggestion: 12-14 N.m below 750 r/min", |m| m.p.engine.t_fric0, |m, v| m.p.engine.t_fric0 = v),
+    real_param("c_eng_fric", 1005, "N.m.s/rad", Some(0.0), None, "speed-proportional engine friction/pumping loss; assumption: gives 13.6 N.m at 750 r/min and about 25 N.m at 6000 r/min", |m| m.p.engine.c_fric, |m, v| m.p.engine.c_fric = v),
+    real_param("T_eng_breakaway", 1006, "N.m", Some(0.0), None, "engine breakaway friction at standstill (total); DESIGN.md suggestion: 20-40 N.m, middle chosen", |m| m.p.engine.t_breakaway, |m, v| m.p.engine.t_breakaway = v),
+    real_param("w_eng_breakaway", 1007, "rad/s", Some(0.0), None, "speed over which the breakaway excess decays; assumption: about 30 r/min", |m| m.p.engine.w_breakaway, |m, v| m.p.engine.w_breakaway = v),
+    real_param("T_eng_comp", 1008, "N.m", Some(0.0), None, "amplitude of the compression pulses (twice a revolution) while not firing; assumption: four-cylinder engine, mean-zero pulses of about 20 N.m", |m| m.p.engine.t_comp, |m, v| m.p.engine.t_comp = v),
+    real_param("t_eng_dead", 1009, "s", Some(0.0), None, "engine torque dead time; DESIGN.md suggestion: 50-100 ms, lower end (intake-to-power delay at idle speeds)", |m| m.p.engine.dead_time, |m, v| m.p.engine.dead_time = v),
+    real_param("tau_eng", 1010, "s", Some(0.0), None, "engine torque first-order lag; DESIGN.md suggestion: 0.1 s", |m| m.p.engine.tau, |m, v| m.p.engine.tau = v),
+    real_param("T_eng_surge", 1011, "N.m", Some(0.0), None, "ignition torque surge at the first firing, decaying exponentially; assumption: start enrichment of the first firings (the paper's test shows a surge at ignition)", |m| m.p.engine.t_surge, |m, v| m.p.engine.t_surge = v),
+    real_param("tau_eng_surge", 1012, "s", Some(0.0), None, "decay time of the ignition surge; assumption: the first few firings at 750-1000 r/min", |m| m.p.engine.tau_surge, |m, v| m.p.engine.tau_surge = v),
+    // ---- parameters: clutch ----
+    real_param("mu_d", 1020, "1", Some(0.0), None, "clutch dynamic friction coefficient; DESIGN.md suggestion: wet clutch", |m| m.p.clutch.mu_d, |m, v| m.p.clutch.mu_d = v),
+    real_param("mu_s", 1021, "1", Some(0.0), None, "clutch static friction coefficient; DESIGN.md suggestion: 1.15*mu_d", |m| m.p.clutch.mu_s, |m, v| m.p.clutch.mu_s = v),
+    real_param("R_c", 1022, "m", Some(0.0), None, "clutch equivalent friction radius; DESIGN.md suggestion", |m| m.p.clutch.r_c, |m, v| m.p.clutch.r_c = v),
+    real_param("N_c", 1023, "1", Some(0.0), None, "number of clutch friction pairs; DESIGN.md suggestion", |m| m.p.clutch.n_f, |m, v| m.p.clutch.n_f = v),
+    real_param("A_c", 1024, "m2", Some(0.0), None, "clutch piston area; DESIGN.md suggestion (capacity about 580 N.m at p_max)", |m| m.p.clutch.a_p, |m, v| m.p.clutch.a_p = v),
+    real_param("p_clutch_max", 1025, "Pa", Some(0.0), None, "maximum clutch pressure; DESIGN.md suggestion", |m| m.p.clutch.p_max, |m, v| m.p.clutch.p_max = v),
+    real_param("t_clutch_dead", 1026, "s", Some(0.0), None, "clutch hydraulic dead time; DESIGN.md suggestion: 20 ms", |m| m.p.clutch.dead_time, |m, v| m.p.clutch.dead_time = v),
+    real_param("tau_clutch", 1027, "s", Some(0.0), None, "clutch hydraulic first-order lag; DESIGN.md suggestion: 30 ms", |m| m.p.clutch.tau, |m, v| m.p.clutch.tau = v),
+    real_param("p_clutch_open", 1028, "Pa", Some(0.0), None, "pressure below which the clutch is open; assumption: pressure taken as effective above the return spring, 1 kPa is about 0.05 N.m", |m| m.p.clutch.p_open, |m, v| m.p.clutch.p_open = v),
+    // ---- parameters: motors ----
+    real_param("T_isg_max", 1040, "N.m", Some(0.0), None, "ISG maximum torque; paper Table 1", |m| m.p.isg.t_max, |m, v| m.p.isg.t_max = v),
+    real_param("P_isg_max", 1041, "W", Some(0.0), None, "ISG maximum power; assumption: 55 kW, base speed 3500 r/min, typical P2 ISG of this torque class", |m| m.p.isg.p_max, |m, v| m.p.isg.p_max = v),
+    real_param("n_isg_max", 1042, "rpm", Some(0.0), None, "ISG maximum speed (zero torque above); paper Table 1", |m| m.p.isg.n_max, |m, v| m.p.isg.n_max = v),
+    real_param("tau_isg", 1043, "s", Some(0.0), None, "ISG torque lag; DESIGN.md suggestion: 10 ms", |m| m.p.isg.tau, |m, v| m.p.isg.tau = v),
+    real_param("T_tm_max", 1044, "N.m", Some(0.0), None, "TM maximum torque; paper Table 1", |m| m.p.tm.t_max, |m, v| m.p.tm.t_max = v),
+    real_param("P_tm_max", 1045, "W", Some(0.0), None, "TM maximum power; assumption: 130 kW, base speed about 5500 r/min, typical P3 traction motor of this torque class", |m| m.p.tm.p_max, |m, v| m.p.tm.p_max = v),
+    real_param("n_tm_max", 1046, "rpm", Some(0.0), None, "TM maximum speed (zero torque above); paper Table 1", |m| m.p.tm.n_max, |m, v| m.p.tm.n_max = v),
+    real_param("tau_tm", 1047, "s", Some(0.0), None, "TM torque lag; DESIGN.md suggestion: 10 ms", |m| m.p.tm.tau, |m, v| m.p.tm.tau = v),
+    // ---- parameters: transmission ----
+    real_param("i_g1", 1060, "1", Some(0.0), None, "AMT gear 1 ratio; paper Table 1", |m| m.p.sync.ratio_gear1, |m, v| m.p.sync.ratio_gear1 = v),
+    real_param("i_g2", 1061, "1", Some(0.0), None, "AMT gear 2 ratio; paper Table 1", |m| m.p.sync.ratio_gear2, |m, v| m.p.sync.ratio_gear2 = v),
+    real_param("dn_sync", 1062, "rpm", Some(0.0), None, "largest speed difference across S0 at which a gear engages; paper Section 3.4 (20 r/min)", |m| m.p.sync.dn_sync, |m, v| m.p.sync.dn_sync = v),
+    real_param("i1", 1063, "1", Some(0.0), None, "ISG reduction ratio; paper Table 1", |m| m.p.driveline.i1, |m, v| m.p.driveline.i1 = v),
+    real_param("i2", 1064, "1", Some(0.0), None, "TM reduction ratio; paper Table 1", |m| m.p.driveline.i2, |m, v| m.p.driveline.i2 = v),
+    real_param("i0", 1065, "1", Some(0.0), None, "final drive ratio; paper Table 2", |m| m.p.driveline.i0, |m, v| m.p.driveline.i0 = v),
+    // ---- parameters: inertias and shafts ----
+    real_param("J_e", 1080, "kg.m2", Some(0.0), None, "engine and flywheel inertia; DESIGN.md suggestion: cranks 0-751 r/min in about 0.3 s at 58 N.m", |m| m.p.driveline.j_e, |m, v| m.p.driveline.j_e = v),
+    real_param("J_cl", 1081, "kg.m2", Some(0.0), None, "clutch driving disc inertia; DESIGN.md suggestion", |m| m.p.driveline.j_cl, |m, v| m.p.driveline.j_cl = v),
+    real_param("J_cr", 1082, "kg.m2", Some(0.0), None, "clutch driven disc inertia; DESIGN.md suggestion", |m| m.p.driveline.j_cr, |m, v| m.p.driveline.j_cr = v),
+    real_param("J_isg", 1083, "kg.m2", Some(0.0), None, "ISG rotor inertia (J_m1, reflected with i1^2); DESIGN.md suggestion", |m| m.p.driveline.j_m1, |m, v| m.p.driveline.j_m1 = v),
+    real_param("J_si_ti", 1084, "kg.m2", Some(0.0), None, "input shaft plus transmission input inertia J_si + J_ti; DESIGN.md suggestion", |m| m.p.driveline.j_si_ti, |m, v| m.p.driveline.j_si_ti = v),
+    real_param("J_to_so", 1085, "kg.m2", Some(0.0), None, "transmission output plus output shaft inertia J_to + J_so; DESIGN.md suggestion", |m| m.p.driveline.j_to_so, |m, v| m.p.driveline.j_to_so = v),
+    real_param("J_tm", 1086, "kg.m2", Some(0.0), None, "TM rotor inertia (J_m2, reflected with i2^2); DESIGN.md suggestion", |m| m.p.driveline.j_m2, |m, v| m.p.driveline.j_m2 = v),
+    real_param("J_ra", 1087, "kg.m2", Some(0.0), None, "rear axle / differential inertia; DESIGN.md suggestion", |m| m.p.driveline.j_ra, |m, v| m.p.driveline.j_ra = v),
+    real_param("J_w", 1088, "kg.m2", Some(0.0), None, "inertia of the four wheels; DESIGN.md suggestion: 4 x 1.1", |m| m.p.driveline.j_w, |m, v| m.p.driveline.j_w = v),
+    real_param("k0", 1089, "N.m/rad", Some(0.0), None, "half-shaft stiffness (both shafts); DESIGN.md suggestion: shuffle mode 5-9 Hz", |m| m.p.driveline.k0, |m, v| m.p.driveline.k0 = v),
+    real_param("c0", 1090, "N.m.s/rad", Some(0.0), None, "half-shaft damping (both shafts); DESIGN.md suggestion: damping ratio about 0.1", |m| m.p.driveline.c0, |m, v| m.p.driveline.c0 = v),
+    // ---- parameters: vehicle ----
+    real_param("m", 1100, "kg", Some(0.0), None, "total vehicle mass; paper Table 2", |m| m.p.vehicle.m, |m, v| m.p.vehicle.m = v),
+    real_param("r", 1101, "m", Some(0.0), None, "wheel rolling radius; paper Table 2", |m| m.p.vehicle.r, |m, v| m.p.vehicle.r = v),
+    real_param("Cd", 1102, "1", Some(0.0), None, "aerodynamic drag coefficient; paper Table 2", |m| m.p.vehicle.cd, |m, v| m.p.vehicle.cd = v),
+    real_param("A_front", 1103, "m2", Some(0.0), None, "frontal area; paper Table 2", |m| m.p.vehicle.a_front, |m, v| m.p.vehicle.a_front = v),
+    real_param("f_roll", 1104, "1", Some(0.0), None, "rolling resistance coefficient; paper Table 2", |m| m.p.vehicle.f_roll, |m, v| m.p.vehicle.f_roll = v),
+    real_param("rho_air", 1105, "kg/m3", Some(0.0), None, "air density; DESIGN.md suggestion", |m| m.p.vehicle.rho, |m, v| m.p.vehicle.rho = v),
+    real_param("g", 1106, "m/s2", Some(0.0), None, "gravitational acceleration; standard value", |m| m.p.vehicle.g, |m, v| m.p.vehicle.g = v),
+    // ---- parameters: simulation ----
+    real_param("h_int", 1120, "s", Some(0.0), Some(1e-3), "internal fixed step (a communication step that is not a multiple gets a shorter last substep); DESIGN.md: 1 ms or less", |m| m.p.h_int, |m, v| m.p.h_int = v),
+    real_param("v_start", 1121, "m/s", Some(0.0), None, "vehicle speed at the start time (driveline turning with it, half shaft untwisted); assumption: at rest", |m| m.p.v_start, |m, v| m.p.v_start = v),
+    int_param("sync_start", 1122, Some(0.0), Some(2.0), "synchronizer state at the start time (0 neutral, 1, 2); assumption: gear 1 as in electric drive", |m| m.p.sync_start, |m, v| m.p.sync_start = v),
+];
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use dht_fmi::FmuModel;
+
+    #[test]
+    fn value_references_unique_and_grouped() {
+        let vars = DhtPlant::variables();
+        let mut vrs: Vec<u32> = vars.iter().map(|v| v.vr).collect();
+        vrs.sort();
+        let n = vrs.len();
+        vrs.dedup();
+        assert_eq!(vrs.len(), n, "duplicate value reference");
+        let mut names: Vec<&str> = vars.iter().map(|v| v.name).collect();
+        names.sort();
+        names.dedup();
+        assert_eq!(names.len(), n, "duplicate name");
+        for v in vars {
+            let ok = match v.causality {
+                Causality::Input => (1..100).contains(&v.vr),
+                Causality::Output => (100..200).contains(&v.vr),
+                Causality::Local => (200..300).contains(&v.vr),
+                Causality::Parameter => v.vr >= 1000,
+            };
+            assert!(ok, "{} has VR {} outside its group", v.name, v.vr);
+        }
+    }
+
+    #[test]
+    fn interface_names_present() {
+        let names: Vec<&str> = DhtPlant::variables().iter().map(|v| v.name).collect();
+        for n in [
+            "T_eng_req", "ign_enable", "T_isg_req", "T_tm_req", "p_clutch_cmd", "sync_cmd", "T_brake_req", "v_veh", "a_veh", "x_veh", "w_eng", "w_in", "w_out", "w_wheel", "w_isg", "w_tm", "T_clutch", "T_eng", "T_isg", "T_tm", "T_brake", "T_shaft", "p_clutch", "clutch_state", "sync_state", "engine_state", "n_stall", "E_eng", "E_isg", "E_tm", "E_stored", "E_road", "E_brake", "E_slip", "E_damp", "E_merge", "E_residual",
+        ] {
+            assert!(names.contains(&n), "missing {n}");
+        }
+    }
+
+    /// Every parameter setter writes what the getter reads, and the
+    /// validation names the parameter it refuses.
+    #[test]
+    fn parameters_round_trip_and_validate() {
+        for v in DhtPlant::variables().iter().filter(|v| v.causality == Causality::Parameter) {
+            let mut m = DhtPlant::default();
+            if let Accessor::Real { get, set: Some(set) } = v.access {
+                let x = get(&m);
+                set(&mut m, x * 0.5 + 1e-4);
+                assert_eq!(get(&m), x * 0.5 + 1e-4, "{}", v.name);
+                if v.min == Some(0.0) && v.name != "v_start" {
+                    set(&mut m, -1.0);
+                    let e = m.initialize(0.0, &mut NoLog).expect_err(v.name);
+                    assert!(e.contains(v.name), "{e} does not name {}", v.name);
+                }
+            }
+        }
+        let mut m = DhtPlant::default();
+        m.p.h_int = 2e-3;
+        assert!(m.initialize(0.0, &mut NoLog).unwrap_err().contains("h_int"));
+    }
+}
