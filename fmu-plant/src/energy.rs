@@ -63,7 +63,7 @@ mod tests {
         let h = 0.01;
         let mut t = 0.0;
         let mut phases = [false; 4];
-        while t < 40.0 {
+        while t < 45.0 {
             let u = &mut pl.u;
             if t < 8.0 {
                 // E drive
@@ -86,13 +86,13 @@ mod tests {
             } else if t < 16.0 {
                 // ISG synchronizes the input shaft with gear 1, then engage
                 let w_sync = pl.p.sync.ratio_gear1 * pl.y.w_out;
-                u.t_isg_req = (3.0 * (w_sync - pl.y.w_in)).clamp(-150.0, 150.0);
+                u.t_isg_req = (10.0 * (w_sync - pl.y.w_in) + 15.0).clamp(-150.0, 150.0);
                 u.t_eng_req = 14.0;
                 u.sync_cmd = 1;
                 if pl.y.sync_state == 1 {
                     phases[1] = true;
                 }
-            } else if t < 30.0 {
+            } else if t < 24.0 {
                 // hybrid drive
                 u.t_eng_req = 120.0;
                 u.t_isg_req = 20.0;
@@ -105,13 +105,17 @@ mod tests {
                 u.p_clutch_cmd = 0.0;
                 u.t_isg_req = 0.0;
                 u.t_tm_req = if pl.y.v_veh > 1.0 { -80.0 } else { 0.0 };
-                u.t_brake_req = 1500.0;
+                u.t_brake_req = 3000.0;
                 if pl.y.v_veh == 0.0 {
                     phases[3] = true;
                 }
             }
             pl.do_step(t, h, &mut NoLog).unwrap();
             t += h;
+            if std::env::var("PLANT_TRACE").is_ok() && ((t * 100.0).round() as i64) % 25 == 0 {
+                let y = &pl.y;
+                eprintln!("{t:6.2} v {:6.2} we {:7.1} wi {:7.1} wo*ig {:7.1} c{} s{} e{} Tc {:6.1} Te {:6.1} Tisg {:6.1} p {:.0}", y.v_veh, y.w_eng / RPM, y.w_in / RPM, y.w_out * 1.553 / RPM, y.clutch_state, y.sync_state, y.engine_state, y.t_clutch, y.t_eng, y.t_isg, y.p_clutch);
+            }
         }
         let y = &pl.y;
         let moved = y.e_eng.abs() + y.e_isg.abs() + y.e_tm.abs() + y.e_road + y.e_brake + y.e_slip + y.e_damp + y.e_merge;

@@ -235,7 +235,7 @@ mod tests {
         let w_target = 1076.0 * RPM;
         let mut t = 0.0;
         let h = 0.01;
-        let mut step = |pl: &mut DhtPlant, t: &mut f64| {
+        let step = |pl: &mut DhtPlant, t: &mut f64| {
             let e = w_target - pl.y.w_in;
             pl.u.t_isg_req = (8.0 * e).clamp(-150.0, 150.0);
             pl.do_step(*t, h, &mut NoLog).unwrap();

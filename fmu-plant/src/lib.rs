@@ -16,8 +16,10 @@
 //! let mut p = dht_plant::DhtPlant::default();
 //! p.initialize(0.0, &mut dht_fmi::NoLog).unwrap();
 //! p.u.t_tm_req = 50.0;
-//! p.do_step(0.0, 0.01, &mut dht_fmi::NoLog).unwrap();
-//! assert!(p.y.v_veh > 0.0);
+//! for k in 0..100 {
+//!     p.do_step(k as f64 * 0.01, 0.01, &mut dht_fmi::NoLog).unwrap();
+//! }
+//! assert!(p.y.v_veh > 0.1);
 //! ```
 #![forbid(unsafe_code)]
 

@@ -65,7 +65,6 @@ impl VehicleState {
 
 #[cfg(test)]
 mod tests {
-    use super::*;
     use crate::DhtPlant;
     use dht_fmi::{FmuModel, NoLog};
 

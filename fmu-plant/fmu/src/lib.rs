@@ -1,1 +1,6 @@
-// DhtPlant.fmu cdylib: dht_fmi::export_fmu!(dht_plant::DhtPlant);
+//! DhtPlant.fmu binary: the FMI 2.0 Co-Simulation C ABI of
+//! [`dht_plant::DhtPlant`], emitted by `dht_fmi::export_fmu!`. The only
+//! `unsafe` code is inside the macro's wrappers (allowed there locally).
+#![deny(unsafe_code)]
+
+dht_fmi::export_fmu!(dht_plant::DhtPlant);
