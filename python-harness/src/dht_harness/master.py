@@ -297,6 +297,7 @@ class SimulationResult:
     plant_params: Dict[str, object] = field(default_factory=dict)
     controller_params: Dict[str, object] = field(default_factory=dict)
     controller_name: str = ""
+    plant_start: Dict[str, object] = field(default_factory=dict)   # plant parameter values used (start or override)
     window: Optional[Tuple[float, float]] = None
 
     @property
@@ -392,6 +393,7 @@ def simulate(plant_path: str, controller_path: str, v_target: Callable, t_stop: 
         for w in warnings:
             log.warning(w)
         road, road_src = resolve_road_load(plant, plant_params)
+        plant_start = {nm: plant.start_value(nm, plant_params) for nm in plant.names("parameter")}
 
         # batches: all plant outputs (read), controller inputs (write), all controller outputs (read), plant inputs (write)
         p_out = plant.by_type(plant.names("output"))
@@ -422,8 +424,13 @@ def simulate(plant_path: str, controller_path: str, v_target: Callable, t_stop: 
         ctrl.initialize(0.0, t_stop, controller_params)
         setup_s = _time.perf_counter() - t_setup
 
-        # recording buffers
-        times = np.arange(n) * h
+        # recording buffers; communication points accumulated as t_k = t_(k-1) + h, the way the
+        # FMUs advance their own time, so currentCommunicationPoint always equals the end of the last step
+        times = np.empty(n)
+        acc = 0.0
+        for k in range(n):
+            times[k] = acc
+            acc += h
         vt = np.asarray(v_target(times), dtype=float)
         real_cols = bp_out["Real"].names + [nm for nm in bc_out["Real"].names]
         int_cols = bp_out["Integer"].names + bp_out["Boolean"].names + bc_out["Integer"].names + bc_out["Boolean"].names
@@ -519,5 +526,6 @@ def simulate(plant_path: str, controller_path: str, v_target: Callable, t_stop: 
         data=data, h=h, plant_path=os.path.abspath(plant_path), controller_path=os.path.abspath(controller_path),
         connections=conns, road_load=road, road_load_source=road_src, elapsed_s=elapsed, setup_s=setup_s,
         plant_params=plant_params, controller_params=controller_params,
-        controller_name=os.path.splitext(os.path.basename(controller_path))[0])
+        controller_name=os.path.splitext(os.path.basename(controller_path))[0],
+        plant_start=plant_start)
     return res

@@ -299,8 +299,13 @@ def positive_tractive_energy(t: np.ndarray, v: np.ndarray, p: Mapping[str, float
 
 def evaluate(data: np.ndarray, h: float, road_load: Mapping[str, float] = DEFAULT_ROAD_LOAD,
              trace_t: Optional[np.ndarray] = None, trace_v_kmh: Optional[np.ndarray] = None,
-             t_paper: float = PAPER_EVENT_TIME_S) -> dict:
-    """All metrics of one recording (a structured array with time, v_veh, v_target, mode, T_clutch, w_eng, w_in)."""
+             t_paper: float = PAPER_EVENT_TIME_S, window: Optional[Sequence[float]] = None) -> dict:
+    """All metrics of one recording (a structured array with time, v_veh, v_target, mode, T_clutch, w_eng, w_in).
+
+    The jerk filter and the event search run over the whole record; with a
+    window (t_start, t_stop) only the events starting inside it are reported
+    and the speed band and tractive energy are computed over the window.
+    """
     names = data.dtype.names
     t = data["time"]
     v = data["v_veh"]
@@ -309,24 +314,31 @@ def evaluate(data: np.ndarray, h: float, road_load: Mapping[str, float] = DEFAUL
     E_slip = data["E_slip"] if "E_slip" in names else None
     evs = find_events(data["mode"], t)
     ems = [event_metrics(e, t, v, j, data["T_clutch"], data["w_eng"], data["w_in"], a, E_slip) for e in evs]
+    if window is not None:
+        ems = [e for e in ems if window[0] - 1e-9 <= e.t_start <= window[1] + 1e-9]
+        sel = (t >= window[0] - 1e-9) & (t <= window[1] + 1e-9)
+    else:
+        sel = np.ones(len(t), dtype=bool)
     paper = nearest_event(ems, t_paper)
+    ts, vs = t[sel], v[sel]
     out = {
         "step_s": h,
-        "t_first_s": float(t[0]), "t_last_s": float(t[-1]),
+        "window_s": list(window) if window is not None else None,
+        "t_first_s": float(ts[0]), "t_last_s": float(ts[-1]),
         "events": [e.to_dict() for e in ems],
         "paper_event": paper.to_dict() if paper is not None else None,
         "summary": summarize(ems),
         "road_load": dict(road_load),
-        "positive_tractive_energy_kWh": positive_tractive_energy(t, v, road_load),
+        "positive_tractive_energy_kWh": positive_tractive_energy(ts, vs, road_load),
     }
     if "v_target" in names:
-        out["speed_band"] = speed_band(t, v, data["v_target"], trace_t=trace_t, trace_v_kmh=trace_v_kmh)
+        out["speed_band"] = speed_band(ts, vs, data["v_target"][sel], trace_t=trace_t, trace_v_kmh=trace_v_kmh)
     if trace_t is not None and trace_v_kmh is not None:
         tt = np.asarray(trace_t, float)
-        sel = (tt >= t[0] - 1e-9) & (tt <= t[-1] + 1e-9)
-        if sel.sum() >= 2:
+        tsel = (tt >= ts[0] - 1e-9) & (tt <= ts[-1] + 1e-9)
+        if tsel.sum() >= 2:
             out["positive_tractive_energy_trace_kWh"] = positive_tractive_energy(
-                tt[sel], np.asarray(trace_v_kmh, float)[sel] / 3.6, road_load)
+                tt[tsel], np.asarray(trace_v_kmh, float)[tsel] / 3.6, road_load)
     return out
 
 

@@ -1,0 +1,230 @@
+"""Figures (Matplotlib, Agg backend, PNG): per-event panels after the paper's Figures 13/14,
+the whole-cycle overview, and the side-by-side comparison on the paper's event."""
+from __future__ import annotations
+
+import os
+from typing import Mapping, Optional, Sequence
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from .metrics import PAPER  # noqa: E402
+
+RPM = 30.0 / np.pi
+GEAR_RATIOS = {1: 1.553, 2: 0.873}
+COMFORT_JERK = 10.0  # m/s^3, a common comfort limit for longitudinal jerk
+STAGE_NAMES = {1: "1 EV", 2: "2 trigger", 3: "3 fire/speed", 4: "4 C0 locked", 5: "5 S0 in gear",
+               6: "6 torque handover", 7: "7 hybrid"}
+PRE_S, POST_S = 1.0, 1.5
+
+COLORS = {"eng": "tab:red", "in": "tab:blue", "out": "tab:green", "isg": "tab:orange", "tm": "tab:purple",
+          "clutch": "black"}
+
+
+def _has(data, name):
+    return name in data.dtype.names
+
+
+def _gear_ratio(data, sel):
+    key = "sync_state" if _has(data, "sync_state") else ("sync_cmd" if _has(data, "sync_cmd") else None)
+    if key is None:
+        return np.full(sel.sum(), GEAR_RATIOS[1])
+    s = data[key][sel]
+    # while in neutral, show the ratio of the gear last engaged/commanded
+    g = np.where(s == 2, GEAR_RATIOS[2], np.where(s == 1, GEAR_RATIOS[1], np.nan))
+    if np.isnan(g).all():
+        if _has(data, "sync_cmd"):
+            c = data["sync_cmd"][sel]
+            g = np.where(c == 2, GEAR_RATIOS[2], GEAR_RATIOS[1]).astype(float)
+        else:
+            g = np.full(sel.sum(), GEAR_RATIOS[1])
+    # fill neutral gaps with the nearest defined value
+    idx = np.where(~np.isnan(g), np.arange(len(g)), 0)
+    np.maximum.accumulate(idx, out=idx)
+    g = g[idx]
+    if np.isnan(g[0]):
+        first = np.flatnonzero(~np.isnan(g))
+        g[np.isnan(g)] = g[first[0]] if len(first) else GEAR_RATIOS[1]
+    return g
+
+
+def _stage_lines(axes, em, t0=0.0):
+    st = {int(k): v for k, v in (em.get("stage_times") or {}).items()}
+    for k, tv in sorted(st.items()):
+        for ax in axes:
+            ax.axvline(tv - t0, color="0.6", lw=0.7, ls=":", zorder=0)
+        axes[0].annotate(str(k), (tv - t0, 1.0), xycoords=("data", "axes fraction"), xytext=(2, -10),
+                         textcoords="offset points", fontsize=8, color="0.3")
+
+
+def _event_panels(axes, data, j, em, sel, t0=0.0, p_max=1.2e6, paper_ref=None, legend=True):
+    t = data["time"][sel] - t0
+    ax = axes[0]
+    ax.plot(t, data["w_eng"][sel] * RPM, color=COLORS["eng"], label="engine")
+    ax.plot(t, data["w_in"][sel] * RPM, color=COLORS["in"], label="input shaft")
+    if _has(data, "w_out"):
+        ax.plot(t, data["w_out"][sel] * _gear_ratio(data, sel) * RPM, color=COLORS["out"], ls="--",
+                label="output shaft x ig")
+    if _has(data, "w_isg"):
+        ax.plot(t, data["w_isg"][sel] * RPM, color=COLORS["isg"], label="ISG")
+    if _has(data, "w_tm"):
+        ax.plot(t, data["w_tm"][sel] * RPM, color=COLORS["tm"], label="TM")
+    ax.set_ylabel("speed [r/min]")
+
+    ax = axes[1]
+    for name, key, lab in (("T_eng", "eng", "engine"), ("T_isg", "isg", "ISG"), ("T_tm", "tm", "TM"),
+                           ("T_clutch", "clutch", "clutch C0")):
+        if _has(data, name):
+            ax.plot(t, data[name][sel], color=COLORS[key], label=lab)
+    if _has(data, "T_eng_req"):
+        ax.plot(t, data["T_eng_req"][sel], color=COLORS["eng"], lw=0.8, ls=":", label="engine request")
+    ax.set_ylabel("torque [N.m]")
+
+    ax = axes[2]
+    if _has(data, "p_clutch_cmd"):
+        ax.plot(t, 100 * data["p_clutch_cmd"][sel] / p_max, color="0.4", ls="--", label="command")
+    if _has(data, "p_clutch"):
+        ax.plot(t, 100 * data["p_clutch"][sel] / p_max, color="black", label="actual")
+    ax.set_ylabel("C0 pressure\n[% of p_max]")
+
+    ax = axes[3]
+    ax.step(t, data["mode"][sel], where="post", color="tab:brown")
+    ax.set_yticks(range(1, 8))
+    ax.set_ylim(0.5, 7.5)
+    ax.set_ylabel("mode\n(stage)")
+
+    ax = axes[4]
+    ax.plot(t, j[sel], color="tab:blue", label="jerk (10 Hz filtered)")
+    for y in (COMFORT_JERK, -COMFORT_JERK):
+        ax.axhline(y, color="tab:red", lw=0.8, ls="--")
+    ax.annotate(f"±{COMFORT_JERK:.0f} m/s³ comfort limit", (0.005, 0.97), xycoords="axes fraction",
+                fontsize=7, color="tab:red", va="top")
+    if paper_ref:
+        for y in paper_ref["lines"]:
+            ax.axhline(y, color="tab:green", lw=0.8, ls="-.")
+        ax.annotate(paper_ref["label"], (0.995, 0.97), xycoords="axes fraction", fontsize=7,
+                    color="tab:green", va="top", ha="right")
+    ax.set_ylabel("jerk [m/s³]")
+
+    ax = axes[5]
+    ax.plot(t, data["v_veh"][sel] * 3.6, color="black", label="vehicle")
+    if _has(data, "v_target"):
+        ax.plot(t, data["v_target"][sel] * 3.6, color="0.5", ls="--", label="target")
+    ax.set_ylabel("speed [km/h]")
+    for a in axes:
+        a.grid(True, lw=0.3, alpha=0.6)
+        if legend and a.get_legend_handles_labels()[0]:
+            a.legend(fontsize=7, loc="center left", bbox_to_anchor=(1.005, 0.5), frameon=False)
+    _stage_lines(axes, em, t0)
+
+
+def paper_reference(controller_kind: Optional[str]):
+    if controller_kind == "baseline":
+        v = PAPER["baseline"]["max_abs_jerk"]
+        return {"lines": (v, -v), "label": f"paper Fig. 13: max |j| {v} m/s³"}
+    if controller_kind == "coordinated":
+        c = PAPER["coordinated"]
+        return {"lines": (c["jerk_min"], c["jerk_max"]), "label": f"paper Fig. 14: [{c['jerk_min']}, {c['jerk_max']}] m/s³"}
+    return None
+
+
+def controller_kind(name: str) -> Optional[str]:
+    n = name.lower()
+    if "baseline" in n:
+        return "baseline"
+    if "coordinated" in n:
+        return "coordinated"
+    return None
+
+
+def _title_metrics(em):
+    return (f"switch {em['switch_time_s']:.2f} s, jerk [{em['jerk_min']:.2f}, {em['jerk_max']:.2f}] m/s³ "
+            f"(max |j| {em['max_abs_jerk']:.2f}), slip work {em['slip_work_J']:.0f} J, "
+            f"max accel {em['max_accel']:.2f} m/s²" + ("" if em["complete"] else "  [INCOMPLETE]"))
+
+
+def event_figure(data, j, em: Mapping, name: str, path: str, p_max: float = 1.2e6):
+    """Stacked panels for one E-to-H event, time axis shared."""
+    t = data["time"]
+    sel = (t >= em["t_start"] - PRE_S) & (t <= em["t_end"] + POST_S)
+    fig, axes = plt.subplots(6, 1, sharex=True, figsize=(10, 12.5),
+                             gridspec_kw={"height_ratios": [1.3, 1.3, 0.8, 0.8, 1.1, 0.9]})
+    _event_panels(axes, data, j, em, sel, 0.0, p_max, paper_reference(controller_kind(name)))
+    axes[-1].set_xlabel("time [s]")
+    fig.suptitle(f"{name}: E-to-H event {em['index'] + 1} at {em['t_start']:.2f} s "
+                 f"({em['v_start_kmh']:.1f} km/h)\n{_title_metrics(em)}", fontsize=10)
+    fig.tight_layout(rect=(0, 0, 1, 0.97))
+    _save(fig, path)
+
+
+def comparison_figure(runs: Sequence, path: str, p_max: float = 1.2e6):
+    """Side by side (one column per run) for the paper's event; time relative to the event start.
+
+    runs: sequence of (name, data, jerk, event-metrics dict).
+    """
+    n = len(runs)
+    fig, axes = plt.subplots(6, n, sharex=True, sharey="row", figsize=(6.5 * n, 12.5), squeeze=False,
+                             gridspec_kw={"height_ratios": [1.3, 1.3, 0.8, 0.8, 1.1, 0.9]})
+    tmax = max(em["t_end"] - em["t_start"] for _, _, _, em in runs)
+    for c, (name, data, j, em) in enumerate(runs):
+        t = data["time"]
+        sel = (t >= em["t_start"] - PRE_S) & (t <= em["t_start"] + tmax + POST_S)
+        _event_panels(axes[:, c], data, j, em, sel, em["t_start"], p_max, paper_reference(controller_kind(name)),
+                      legend=(c == n - 1))
+        axes[0, c].set_title(f"{name} (event at {em['t_start']:.2f} s)\n{_title_metrics(em)}", fontsize=8.5)
+        axes[-1, c].set_xlabel("time from switch trigger [s]")
+        if c > 0:
+            for a in axes[:, c]:
+                a.set_ylabel("")
+    fig.suptitle("E-to-H switch nearest 606.85 s (the paper's event): baseline vs coordinated", fontsize=11)
+    fig.tight_layout(rect=(0, 0, 1, 0.975))
+    _save(fig, path)
+
+
+def overview_figure(data, ems: Sequence[Mapping], name: str, path: str, band_kmh: float = 2.0):
+    """Whole cycle: target and achieved speed with the band, deviation, mode, the E-to-H events marked."""
+    t = data["time"]
+    fig, axes = plt.subplots(3, 1, sharex=True, figsize=(14, 8), gridspec_kw={"height_ratios": [2.2, 1, 1]})
+    vt = data["v_target"] * 3.6
+    vv = data["v_veh"] * 3.6
+    ax = axes[0]
+    ax.fill_between(t, vt - band_kmh, vt + band_kmh, color="tab:green", alpha=0.25, lw=0,
+                    label=f"target ±{band_kmh:g} km/h")
+    ax.plot(t, vt, color="tab:green", lw=0.8, label="target")
+    ax.plot(t, vv, color="black", lw=0.7, label="vehicle")
+    ax.set_ylabel("speed [km/h]")
+    ax = axes[1]
+    dev = vv - vt
+    ax.plot(t, dev, color="black", lw=0.6)
+    ax.axhline(band_kmh, color="tab:red", lw=0.8, ls="--")
+    ax.axhline(-band_kmh, color="tab:red", lw=0.8, ls="--")
+    ax.set_ylabel("v - v_target\n[km/h]")
+    ax = axes[2]
+    ax.step(t, data["mode"], where="post", color="tab:brown", lw=0.7)
+    ax.set_yticks(range(0, int(max(8, data["mode"].max() + 1))))
+    ax.set_ylabel("mode")
+    ax.set_xlabel("time [s]")
+    for em in ems:
+        for a in axes:
+            a.axvspan(em["t_start"], em["t_end"], color="tab:orange" if em["complete"] else "tab:red", alpha=0.35, lw=0)
+            a.axvline(em["t_start"], color="tab:orange", lw=0.6, alpha=0.8)
+        axes[0].annotate(f"E→H {em['index'] + 1}", (em["t_start"], 1.0), xycoords=("data", "axes fraction"),
+                         xytext=(0, 2), textcoords="offset points", fontsize=7, rotation=90, va="bottom",
+                         color="tab:orange")
+    for a in axes:
+        a.grid(True, lw=0.3, alpha=0.6)
+    axes[0].legend(fontsize=8, loc="upper left")
+    ncomp = sum(1 for e in ems if e["complete"])
+    fig.suptitle(f"{name}: WLTC class 3b, {len(ems)} E-to-H events ({ncomp} complete), "
+                 f"max |v - v_target| {np.max(np.abs(dev)):.2f} km/h", fontsize=11, y=0.995)
+    fig.tight_layout(rect=(0, 0, 1, 0.97))
+    _save(fig, path)
+
+
+def _save(fig, path):
+    os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
+    fig.savefig(path, dpi=110)
+    plt.close(fig)

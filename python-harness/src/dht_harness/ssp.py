@@ -1,0 +1,201 @@
+"""Write DhtSystem.ssp: the plant and a controller wired by name as an SSP 1.0 system.
+
+The archive holds SystemStructure.ssd and the two FMUs under resources/. The
+system has one top-level input connector ``v_target`` [m/s] (the cycle's
+target speed, wired to the controller's input of that name) and a few
+top-level outputs for inspection (vehicle speed and acceleration, mode,
+clutch torque and speeds). Every controller input that has a plant output of
+the same name, and every plant input that has a controller output of the same
+name, is a Connection; the plant's evaluation outputs (T_clutch, E_slip) are
+declared as component connectors so that SSP tools record them.
+
+FMPy runs it with no code of ours::
+
+    import numpy as np
+    from fmpy.ssp.simulation import simulate_ssp
+    t, v = np.loadtxt('data/wltc_class3b.csv', delimiter=',', skiprows=1, unpack=True)
+    res = simulate_ssp('dist/DhtSystem.ssp', stop_time=620.0, step_size=0.01,
+                       input={'v_target': lambda time: np.interp(time, t, v / 3.6)})
+
+What FMPy's simulate_ssp does (fmpy/ssp/simulation.py): it steps the
+components in the order of the Elements (controller, then plant), each one
+reading its inputs from the connector values, and copies outputs along the
+connections only after all components have stepped (Jacobi exchange). So each
+component sees the other's outputs one communication step late: compared to
+the harness's Gauss-Seidel order (controller, then plant with the fresh
+commands), the plant receives the commands 10 ms later and the controller
+gets v_target one step late. Row k of its result holds the values after the
+step that starts at ``time`` (i.e. at time + h). It ignores ParameterBindings
+in the SSD (parameters go through its parameter_set argument), so none are
+written.
+"""
+from __future__ import annotations
+
+import os
+import zipfile
+from typing import Dict, List, Optional, Sequence, Tuple
+from xml.sax.saxutils import quoteattr
+
+from fmpy import read_model_description
+
+SSD_NS = "http://ssp-standard.org/SSP1/SystemStructureDescription"
+SSC_NS = "http://ssp-standard.org/SSP1/SystemStructureCommon"
+
+SYSTEM_NAME = "DhtSystem"
+PLANT = "plant"
+CONTROLLER = "controller"
+#: plant outputs exposed as component connectors although the controller does not read them
+PLANT_EVALUATION_OUTPUTS = ("T_clutch", "E_slip", "T_eng", "T_isg", "T_tm")
+#: top-level outputs (element, connector)
+SYSTEM_OUTPUTS = ((PLANT, "v_veh"), (PLANT, "a_veh"), (CONTROLLER, "mode"), (PLANT, "T_clutch"),
+                  (PLANT, "w_eng"), (PLANT, "w_in"))
+
+
+def _vars(md, causality):
+    return {v.name: v for v in md.modelVariables if v.causality == causality}
+
+
+def _typ(v):
+    return "Integer" if v.type == "Enumeration" else v.type
+
+
+def connections_by_name(plant_md, ctrl_md) -> List[Tuple[str, str, str, str]]:
+    """(start element, start connector, end element, end connector) by the contract's name rule."""
+    p_out, p_in = _vars(plant_md, "output"), _vars(plant_md, "input")
+    c_out, c_in = _vars(ctrl_md, "output"), _vars(ctrl_md, "input")
+    cons = []
+    for name, v in c_in.items():
+        if name == "v_target":
+            cons.append(("", "v_target", CONTROLLER, name))
+        elif name in p_out:
+            if _typ(p_out[name]) != _typ(v):
+                raise ValueError(f"type mismatch on {name}: plant {p_out[name].type}, controller {v.type}")
+            cons.append((PLANT, name, CONTROLLER, name))
+    for name, v in p_in.items():
+        if name in c_out:
+            if _typ(c_out[name]) != _typ(v):
+                raise ValueError(f"type mismatch on {name}: controller {c_out[name].type}, plant {v.type}")
+            cons.append((CONTROLLER, name, PLANT, name))
+    if not any(c[1] == "v_target" for c in cons):
+        raise ValueError("the controller has no input v_target")
+    return cons
+
+
+def _connector(name, kind, v, unit_ok=True, indent="        "):
+    typ = _typ(v)
+    unit = getattr(v, "unit", None) or (getattr(v, "declaredType", None) and getattr(v.declaredType, "unit", None))
+    attr = f" unit={quoteattr(unit)}" if (typ == "Real" and unit and unit_ok) else ""
+    return f'{indent}<ssd:Connector name={quoteattr(name)} kind="{kind}"><ssc:{typ}{attr}/></ssd:Connector>'
+
+
+def build_ssd(plant_md, ctrl_md, plant_res: str, ctrl_res: str, stop_time: float = 1800.0) -> str:
+    cons = connections_by_name(plant_md, ctrl_md)
+    p_all = {v.name: v for v in plant_md.modelVariables}
+    c_all = {v.name: v for v in ctrl_md.modelVariables}
+    units = set()
+    # component connectors: everything that takes part in a connection, plus evaluation outputs
+    comp_conn: Dict[str, List[Tuple[str, str]]] = {PLANT: [], CONTROLLER: []}
+    for se, sc, ee, ec in cons:
+        if se:
+            comp_conn[se].append((sc, "output"))
+        comp_conn[ee].append((ec, "input"))
+    for name in PLANT_EVALUATION_OUTPUTS:
+        if name in p_all and p_all[name].causality == "output" and (name, "output") not in comp_conn[PLANT]:
+            comp_conn[PLANT].append((name, "output"))
+    sys_outputs = []
+    for elem, name in SYSTEM_OUTPUTS:
+        md_vars = p_all if elem == PLANT else c_all
+        if name in md_vars and md_vars[name].causality == "output":
+            sys_outputs.append((elem, name, md_vars[name]))
+            if (name, "output") not in comp_conn[elem]:
+                comp_conn[elem].append((name, "output"))
+
+    def unit_of(v):
+        u = getattr(v, "unit", None)
+        if not u and getattr(v, "declaredType", None) is not None:
+            u = getattr(v.declaredType, "unit", None)
+        return u
+
+    for md in (plant_md, ctrl_md):
+        for v in md.modelVariables:
+            if v.type == "Real" and unit_of(v):
+                units.add(unit_of(v))
+    unit_defs = {u.name: u for u in getattr(plant_md, "unitDefinitions", []) + getattr(ctrl_md, "unitDefinitions", [])}
+
+    L = ['<?xml version="1.0" encoding="UTF-8"?>',
+         f'<ssd:SystemStructureDescription xmlns:ssc="{SSC_NS}" xmlns:ssd="{SSD_NS}" version="1.0" '
+         f'name="{SYSTEM_NAME}" generationTool="dht-harness">',
+         f'  <ssd:System name="{SYSTEM_NAME}" description="DHT plant and hybrid control unit, connected by name; '
+         f'input v_target [m/s] is the cycle target speed">',
+         '    <ssd:Connectors>',
+         _connector("v_target", "input", c_all["v_target"], indent="      ")]
+    for elem, name, v in sys_outputs:
+        L.append(_connector(name, "output", v, indent="      "))
+    L.append('    </ssd:Connectors>')
+    L.append('    <ssd:Elements>')
+    for elem, res, md_vars in ((CONTROLLER, ctrl_res, c_all), (PLANT, plant_res, p_all)):
+        L.append(f'      <ssd:Component name="{elem}" type="application/x-fmu-sharedlibrary" source={quoteattr(res)}>')
+        L.append('        <ssd:Connectors>')
+        for name, kind in comp_conn[elem]:
+            L.append(_connector(name, kind, md_vars[name], indent="          "))
+        L.append('        </ssd:Connectors>')
+        L.append('      </ssd:Component>')
+    L.append('    </ssd:Elements>')
+    L.append('    <ssd:Connections>')
+    for se, sc, ee, ec in cons:
+        start = f'startElement="{se}" ' if se else ""
+        L.append(f'      <ssd:Connection {start}startConnector="{sc}" endElement="{ee}" endConnector="{ec}"/>')
+    for elem, name, _v in sys_outputs:
+        L.append(f'      <ssd:Connection startElement="{elem}" startConnector="{name}" endConnector="{name}"/>')
+    L.append('    </ssd:Connections>')
+    L.append('  </ssd:System>')
+    if units:
+        L.append('  <ssd:Units>')
+        for u in sorted(units):
+            d = unit_defs.get(u)
+            bu = getattr(d, "baseUnit", None) if d is not None else None
+            attrs = ""
+            if bu is not None:
+                for key in ("kg", "m", "s", "A", "K", "mol", "cd", "rad"):
+                    val = getattr(bu, key, 0)
+                    if val:
+                        attrs += f' {key}="{int(val)}"'
+                for key in ("factor", "offset"):
+                    val = getattr(bu, key, None)
+                    if val not in (None, 1.0 if key == "factor" else 0.0):
+                        attrs += f' {key}="{val}"'
+            L.append(f'    <ssc:Unit name={quoteattr(u)}><ssc:BaseUnit{attrs}/></ssc:Unit>')
+        L.append('  </ssd:Units>')
+    L.append(f'  <ssd:DefaultExperiment startTime="0.0" stopTime="{float(stop_time)}"/>')
+    L.append('</ssd:SystemStructureDescription>')
+    return "\n".join(L) + "\n"
+
+
+def write_ssp(plant_fmu: str, controller_fmu: str, out_path: str, stop_time: float = 1800.0) -> str:
+    """Write the SSP archive; returns its path."""
+    for p in (plant_fmu, controller_fmu):
+        if not os.path.isfile(p):
+            raise FileNotFoundError(f"FMU not found: {p}")
+    plant_md = read_model_description(plant_fmu, validate=False)
+    ctrl_md = read_model_description(controller_fmu, validate=False)
+    plant_res = "resources/" + os.path.basename(plant_fmu)
+    ctrl_res = "resources/" + os.path.basename(controller_fmu)
+    ssd = build_ssd(plant_md, ctrl_md, plant_res, ctrl_res, stop_time)
+    os.makedirs(os.path.dirname(os.path.abspath(out_path)), exist_ok=True)
+    tmp = out_path + ".tmp"
+    with zipfile.ZipFile(tmp, "w", zipfile.ZIP_DEFLATED) as z:
+        z.writestr("SystemStructure.ssd", ssd)
+        z.write(plant_fmu, plant_res)
+        z.write(controller_fmu, ctrl_res)
+    os.replace(tmp, out_path)
+    # check it the way FMPy reads it (schema validation included)
+    from fmpy.ssp.ssd import read_ssd
+    read_ssd(out_path, validate=True)
+    return out_path
+
+
+def simulate(ssp_path: str, v_target, stop_time: float, step_size: float = 0.01, start_time: float = 0.0):
+    """Run the SSP with FMPy's simulate_ssp (a thin convenience; the archive does not need it)."""
+    from fmpy.ssp.simulation import simulate_ssp
+    return simulate_ssp(ssp_path, start_time=start_time, stop_time=stop_time, step_size=step_size,
+                        input={"v_target": v_target})
