@@ -61,9 +61,9 @@ pub static VARIABLES: &[Variable<M>] = &[
     },
     // ---- parameters: engine ----
     real_param("T_eng_max", 1000, "N.m", Some(0.0), None, "engine maximum torque; paper Table 1", |m| m.p.engine.t_max, |m, v| m.p.engine.t_max = v),
-    real_param("n_ign", 1001, "rpm", Some(0.0), None, "ignition speed; paper Section 3.4 (751 r/min)", |m| m.p.engine.n_ign, |m, v| m.p.engine.n_ign = v),
-    real_param("n_stall_limit", 1002, "rpm", Some(0.0), None, "a running engine below this speed stalls; assumption: typical stall speed of a passenger-car gasoline engine", |m| m.p.engine.n_stall, |m, v| m.p.engine.n_stall = v),
-    real_param("n_eng_max", 1003, "rpm", Some(0.0), None, "rev limiter: no combustion torque above; assumption: usual gasoline engine limit", |m| m.p.engine.n_max, |m, v| m.p.engine.n_max = v),
+    real_param("n_ign", 1001, "r/min", Some(0.0), None, "ignition speed; paper Section 3.4 (751 r/min)", |m| m.p.engine.n_ign, |m, v| m.p.engine.n_ign = v),
+    real_param("n_stall_limit", 1002, "r/min", Some(0.0), None, "a running engine below this speed stalls; assumption: typical stall speed of a passenger-car gasoline engine", |m| m.p.engine.n_stall, |m, v| m.p.engine.n_stall = v),
+    real_param("n_eng_max", 1003, "r/min", Some(0.0), None, "rev limiter: no combustion torque above; assumption: usual gasoline engine limit", |m| m.p.engine.n_max, |m, v| m.p.engine.n_max = v),
     real_param("T_eng_fric0", 1004, "N.m", Some(0.0), None, "engine friction at low speed; DESIGN.md suggestion: 12-14 N.m below 750 r/min", |m| m.p.engine.t_fric0, |m, v| m.p.engine.t_fric0 = v),
     real_param("c_eng_fric", 1005, "N.m.s/rad", Some(0.0), None, "speed-proportional engine friction/pumping loss; assumption: gives 13.6 N.m at 750 r/min and about 25 N.m at 6000 r/min", |m| m.p.engine.c_fric, |m, v| m.p.engine.c_fric = v),
     real_param("T_eng_breakaway", 1006, "N.m", Some(0.0), None, "engine breakaway friction at standstill (total); DESIGN.md suggestion: 20-40 N.m, middle chosen", |m| m.p.engine.t_breakaway, |m, v| m.p.engine.t_breakaway = v),
@@ -86,16 +86,16 @@ pub static VARIABLES: &[Variable<M>] = &[
     // ---- parameters: motors ----
     real_param("T_isg_max", 1040, "N.m", Some(0.0), None, "ISG maximum torque; paper Table 1", |m| m.p.isg.t_max, |m, v| m.p.isg.t_max = v),
     real_param("P_isg_max", 1041, "W", Some(0.0), None, "ISG maximum power; assumption: 55 kW, base speed 3500 r/min, typical P2 ISG of this torque class", |m| m.p.isg.p_max, |m, v| m.p.isg.p_max = v),
-    real_param("n_isg_max", 1042, "rpm", Some(0.0), None, "ISG maximum speed (zero torque above); paper Table 1", |m| m.p.isg.n_max, |m, v| m.p.isg.n_max = v),
+    real_param("n_isg_max", 1042, "r/min", Some(0.0), None, "ISG maximum speed (zero torque above); paper Table 1", |m| m.p.isg.n_max, |m, v| m.p.isg.n_max = v),
     real_param("tau_isg", 1043, "s", Some(0.0), None, "ISG torque lag; DESIGN.md suggestion: 10 ms", |m| m.p.isg.tau, |m, v| m.p.isg.tau = v),
     real_param("T_tm_max", 1044, "N.m", Some(0.0), None, "TM maximum torque; paper Table 1", |m| m.p.tm.t_max, |m, v| m.p.tm.t_max = v),
     real_param("P_tm_max", 1045, "W", Some(0.0), None, "TM maximum power; assumption: 130 kW, base speed about 5500 r/min, typical P3 traction motor of this torque class", |m| m.p.tm.p_max, |m, v| m.p.tm.p_max = v),
-    real_param("n_tm_max", 1046, "rpm", Some(0.0), None, "TM maximum speed (zero torque above); paper Table 1", |m| m.p.tm.n_max, |m, v| m.p.tm.n_max = v),
+    real_param("n_tm_max", 1046, "r/min", Some(0.0), None, "TM maximum speed (zero torque above); paper Table 1", |m| m.p.tm.n_max, |m, v| m.p.tm.n_max = v),
     real_param("tau_tm", 1047, "s", Some(0.0), None, "TM torque lag; DESIGN.md suggestion: 10 ms", |m| m.p.tm.tau, |m, v| m.p.tm.tau = v),
     // ---- parameters: transmission ----
     real_param("i_g1", 1060, "1", Some(0.0), None, "AMT gear 1 ratio; paper Table 1", |m| m.p.sync.ratio_gear1, |m, v| m.p.sync.ratio_gear1 = v),
     real_param("i_g2", 1061, "1", Some(0.0), None, "AMT gear 2 ratio; paper Table 1", |m| m.p.sync.ratio_gear2, |m, v| m.p.sync.ratio_gear2 = v),
-    real_param("dn_sync", 1062, "rpm", Some(0.0), None, "largest speed difference across S0 at which a gear engages; paper Section 3.4 (20 r/min)", |m| m.p.sync.dn_sync, |m, v| m.p.sync.dn_sync = v),
+    real_param("dn_sync", 1062, "r/min", Some(0.0), None, "largest speed difference across S0 at which a gear engages; paper Section 3.4 (20 r/min)", |m| m.p.sync.dn_sync, |m, v| m.p.sync.dn_sync = v),
     real_param("i1", 1063, "1", Some(0.0), None, "ISG reduction ratio; paper Table 1", |m| m.p.driveline.i1, |m, v| m.p.driveline.i1 = v),
     real_param("i2", 1064, "1", Some(0.0), None, "TM reduction ratio; paper Table 1", |m| m.p.driveline.i2, |m, v| m.p.driveline.i2 = v),
     real_param("i0", 1065, "1", Some(0.0), None, "final drive ratio; paper Table 2", |m| m.p.driveline.i0, |m, v| m.p.driveline.i0 = v),
@@ -151,6 +151,16 @@ mod tests {
             };
             assert!(ok, "{} has VR {} outside its group", v.name, v.vr);
         }
+    }
+
+    /// The generator knows every unit and accepts every
+    /// causality/variability pair of the table.
+    #[test]
+    fn model_description_generates() {
+        let xml = dht_fmi::xml::model_description::<DhtPlant>();
+        assert!(xml.contains("modelName=\"DhtPlant\""));
+        assert!(xml.contains("name=\"T_clutch\""));
+        assert!(xml.contains("r/min"));
     }
 
     #[test]
