@@ -618,3 +618,111 @@ impl FmuModel for DhtPlant {
         Ok(())
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use dht_fmi::NoLog;
+
+    /// Collects the event messages.
+    #[derive(Default)]
+    struct Events(Vec<String>);
+    impl EventLog for Events {
+        fn event(&mut self, msg: std::fmt::Arguments<'_>) {
+            self.0.push(msg.to_string());
+        }
+    }
+
+    /// A short E-to-H sequence driven open loop; returns the plant.
+    fn scripted(h: f64, t_end: f64, log: &mut dyn EventLog) -> DhtPlant {
+        let mut pl = DhtPlant::default();
+        pl.initialize(0.0, log).unwrap();
+        let mut t = 0.0;
+        while t < t_end - 1e-9 {
+            let step = h.min(t_end - t);
+            let u = &mut pl.u;
+            u.t_tm_req = 100.0;
+            if t > 2.0 {
+                u.sync_cmd = 0;
+                u.p_clutch_cmd = 0.1 * pl.p.clutch.p_max;
+                u.ign_enable = true;
+                u.t_isg_req = (5.0 * (1100.0 * RPM - pl.y.w_in)).clamp(-150.0, 150.0);
+            }
+            if t > 3.0 {
+                u.p_clutch_cmd = pl.p.clutch.p_max;
+                u.t_eng_req = 14.0;
+                u.sync_cmd = 1;
+                u.t_isg_req = (10.0 * (pl.p.sync.ratio_gear1 * pl.y.w_out - pl.y.w_in) + 15.0).clamp(-150.0, 150.0);
+            }
+            pl.do_step(t, step, log).unwrap();
+            t += step;
+        }
+        pl
+    }
+
+    #[test]
+    fn events_are_logged() {
+        let mut ev = Events::default();
+        let pl = scripted(0.01, 5.0, &mut ev);
+        let all = ev.0.join("\n");
+        for what in ["synchronizer to neutral", "clutch slipping", "engine fired", "clutch locked", "synchronizer engaged gear 1"] {
+            assert!(all.contains(what), "no '{what}' event in:\n{all}");
+        }
+        assert_eq!(pl.y.sync_state, 1);
+        assert_eq!(pl.y.clutch_state, 2);
+        assert_eq!(pl.y.engine_state, 2);
+    }
+
+    /// A communication step that is not a multiple of h_int gets a shorter
+    /// last substep: the trajectory matches the 10 ms run closely and the
+    /// audit still closes.
+    #[test]
+    fn odd_communication_step() {
+        let a = scripted(0.01, 5.0, &mut NoLog);
+        let b = scripted(0.0037, 5.0, &mut NoLog);
+        assert!((a.y.v_veh - b.y.v_veh).abs() < 0.01 * a.y.v_veh, "{} vs {}", a.y.v_veh, b.y.v_veh);
+        assert!((a.y.x_veh - b.y.x_veh).abs() < 0.01 * a.y.x_veh);
+        assert!(b.y.e_residual.abs() < 1e-9 * b.y.e_tm);
+    }
+
+    #[test]
+    fn nan_inputs_never_reach_the_state() {
+        let mut pl = DhtPlant::default();
+        pl.initialize(0.0, &mut NoLog).unwrap();
+        pl.u.t_tm_req = 50.0;
+        pl.do_step(0.0, 0.01, &mut NoLog).unwrap();
+        pl.u.t_tm_req = f64::NAN;
+        pl.u.p_clutch_cmd = f64::INFINITY;
+        pl.u.t_brake_req = f64::NAN;
+        pl.u.sync_cmd = 7;
+        let mut ev = Events::default();
+        let mut t = 0.01;
+        for _ in 0..100 {
+            pl.do_step(t, 0.01, &mut ev).unwrap();
+            t += 0.01;
+        }
+        let vals: Vec<f64> = DhtPlant::variables().iter().filter(|v| v.causality != dht_fmi::Causality::Input).map(|v| v.value_f64(&pl)).collect();
+        assert!(vals.iter().all(|x| x.is_finite()));
+        assert!((pl.y.t_tm - 50.0).abs() < 1e-6, "last good request kept");
+        assert_eq!(pl.y.sync_state, 1);
+        assert!(ev.0.iter().any(|m| m.contains("non-finite")));
+    }
+
+    /// FMU state: a serialized and restored plant continues identically.
+    #[test]
+    fn serde_round_trip_continues_identically() {
+        let mut a = scripted(0.01, 2.5, &mut NoLog);
+        let json = serde_json::to_string(&a).unwrap();
+        let mut b: DhtPlant = serde_json::from_str(&json).unwrap();
+        let mut c = a.clone();
+        let mut t = 2.5;
+        for _ in 0..100 {
+            for pl in [&mut a, &mut b, &mut c] {
+                pl.do_step(t, 0.01, &mut NoLog).unwrap();
+            }
+            t += 0.01;
+        }
+        assert_eq!(a.y, b.y);
+        assert_eq!(a.y, c.y);
+    }
+}
