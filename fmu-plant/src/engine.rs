@@ -1,8 +1,8 @@
 //! Engine (paper Section 2: I1*dw_e/dt = T_e - T_c; Table 1: 210 N.m).
 //!
 //! Mean-value model with a cranking model below ignition:
-//! - drag: Coulomb-type friction T_fric(w) = T_fric0 + c_fric*|w|
-//!   + (T_breakaway - T_fric0)*exp(-|w|/w_breakaway) [N.m] (breakaway near
+//! - drag: Coulomb-type friction T_fric(w) = T_fric0 + c_fric*|w| +
+//!   (T_breakaway - T_fric0)*exp(-|w|/w_breakaway) [N.m] (breakaway near
 //!   standstill, about 13-14 N.m at 750 r/min, pumping loss rising with
 //!   speed), always acting, also on a running engine, so a fuel-cut engine
 //!   runs down; it holds the crankshaft at standstill up to T_breakaway;
