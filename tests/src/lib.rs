@@ -411,13 +411,7 @@ impl Fmu {
         logging_on: bool,
     ) -> Result<Instance, LoadError> {
         let sink = Box::new(LogSink::new());
-        let callbacks = Box::new(CallbackFunctions {
-            logger: Some(log_callback),
-            allocateMemory: Some(calloc_callback),
-            freeMemory: Some(free_callback),
-            stepFinished: None,
-            componentEnvironment: &*sink as *const LogSink as *mut c_void,
-        });
+        let callbacks = Box::new(sink.callbacks());
         let guid_c = CString::new(guid).map_err(|e| LoadError::Instantiate(e.to_string()))?;
         // The FMU must copy the name: the buffer is scribbled over and freed
         // right after the call.
@@ -477,6 +471,18 @@ impl LogSink {
 
     pub fn take(&self) -> Vec<LogRecord> {
         std::mem::take(&mut *self.records.lock().unwrap_or_else(|e| e.into_inner()))
+    }
+
+    /// Callback functions whose logger records into this sink (for raw
+    /// calls of fmi2Instantiate).
+    pub fn callbacks(&self) -> CallbackFunctions {
+        CallbackFunctions {
+            logger: Some(log_callback),
+            allocateMemory: Some(calloc_callback),
+            freeMemory: Some(free_callback),
+            stepFinished: None,
+            componentEnvironment: self as *const LogSink as *mut c_void,
+        }
     }
 
     fn push(&self, r: LogRecord) {
