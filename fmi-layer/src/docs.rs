@@ -10,7 +10,7 @@ use crate::model::FmuModel;
 use crate::variables::{Accessor, VarType};
 use crate::xml::{
     causality_name, escape, format_real, has_start, initial_for, type_name, used_units, variability_name,
-    GENERATION_TOOL,
+    GENERATION_TOOL, LOG_CATEGORIES,
 };
 use std::fmt::Write;
 
@@ -63,7 +63,7 @@ pub fn documentation_html<M: FmuModel>() -> String {
             "variable communication step size, get/set and serialize FMU state; no input interpolation, no directional derivatives"
                 .to_string(),
         ),
-        ("log categories", "logEvents, logStatusWarning, logStatusError, logAll".to_string()),
+        ("log categories", LOG_CATEGORIES.iter().map(|(name, _)| *name).collect::<Vec<_>>().join(", ")),
     ] {
         let _ = writeln!(h, "<tr><th>{}</th><td>{}</td></tr>", escape(k), escape(&v));
     }

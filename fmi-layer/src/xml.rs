@@ -24,14 +24,9 @@ use std::fmt::Write;
 /// Version of the generating crate, written into `generationTool`.
 pub const GENERATION_TOOL: &str = concat!("dht-fmi ", env!("CARGO_PKG_VERSION"));
 
-/// Log categories declared in modelDescription.xml (name, description).
-/// The ABI forwards model events under `logEvents`.
-pub const LOG_CATEGORIES: &[(&str, &str)] = &[
-    ("logEvents", "Model events: engine fired or stopped, clutch locked or opened, gear engaged, mode changes"),
-    ("logStatusWarning", "Calls that return fmi2Warning"),
-    ("logStatusError", "Calls that return fmi2Error or fmi2Fatal, with the reason"),
-    ("logAll", "Every message of every category"),
-];
+/// Log categories declared in modelDescription.xml (name, description):
+/// exactly those the ABI filters on.
+pub use crate::instance::LOG_CATEGORIES;
 
 /// A unit known to the generator, with its SI base-unit exponents.
 /// A value `v` in this unit is `factor * v` in the base units.
@@ -350,7 +345,7 @@ pub fn model_description<M: FmuModel>() -> String {
     }
 
     x.push_str("\n  <LogCategories>\n");
-    for (name, description) in LOG_CATEGORIES {
+    for (name, description) in LOG_CATEGORIES.iter() {
         let _ = writeln!(x, "    <Category name=\"{}\" description=\"{}\"/>", escape(name), escape(description));
     }
     x.push_str("  </LogCategories>\n");

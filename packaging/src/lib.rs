@@ -44,12 +44,11 @@ impl FmuSpec {
 /// Every FMU the workspace ships, in packaging order. This is the only list
 /// of models in the packaging tool.
 ///
-/// Still to add as soon as their crates export them (each needs
-/// `dht-plant` / `dht-controller` as dependencies of this crate):
-/// - `FmuSpec::of::<dht_plant::DhtPlant>("dht-plant-fmu", false)`
+/// Still to add as soon as their crate exports them (needs `dht-controller`
+/// as a dependency of this crate):
 /// - `FmuSpec::of::<dht_controller::CoordinatedController>("dht-coordinated-controller", false)`
 /// - `FmuSpec::of::<dht_controller::BaselineController>("dht-baseline-controller", false)`
-pub const FMUS: &[FmuSpec] = &[];
+pub const FMUS: &[FmuSpec] = &[FmuSpec::of::<dht_plant::DhtPlant>("dht-plant-fmu", false)];
 
 /// The FMUs to package: the shipped ones, plus the test FMUs on request.
 pub fn selected_fmus(include_test_fmus: bool) -> Vec<FmuSpec> {

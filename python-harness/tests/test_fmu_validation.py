@@ -93,10 +93,24 @@ def test_plant_moves_forward_under_tm_torque():
     for name in ["v_veh", "a_veh", "x_veh", "w_out", "E_residual"]:
         assert var(md, name).causality == "output"
 
-    # TM torque ramp 0 -> 120 N.m in 1 s, then held; engine off, clutch open.
+    # TM torque ramp 0 -> 120 N.m in 1 s, then held; engine off (no
+    # ignition, no torque), clutch open, synchronizer neutral, no brake.
+    # The TM sits on the AMT output shaft, so it drives the wheels alone.
+    fields = [
+        ("time", np.float64),
+        ("T_tm_req", np.float64),
+        ("T_eng_req", np.float64),
+        ("ign_enable", np.bool_),
+        ("T_isg_req", np.float64),
+        ("p_clutch_cmd", np.float64),
+        ("sync_cmd", np.int32),
+        ("T_brake_req", np.float64),
+    ]
     signals = np.array(
-        [(0.0, 0.0), (1.0, 120.0), (4.0, 120.0)],
-        dtype=[("time", np.float64), ("T_tm_req", np.float64)],
+        [(0.0, 0.0, 0.0, False, 0.0, 0.0, 0, 0.0),
+         (1.0, 120.0, 0.0, False, 0.0, 0.0, 0, 0.0),
+         (4.0, 120.0, 0.0, False, 0.0, 0.0, 0, 0.0)],
+        dtype=fields,
     )
     result = simulate_fmu(
         path,

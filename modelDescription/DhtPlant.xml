@@ -1,0 +1,537 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription
+  fmiVersion="2.0"
+  modelName="DhtPlant"
+  guid="{5b0f4a8e-2c71-4d3a-9e61-7a2d8c4f1b01}"
+  description="P2+P3 two-speed DHT hybrid vehicle: engine, wet clutch C0, ISG, synchronizer S0, TM, final drive, compliant half shafts, road load, friction brake"
+  version="0.1.0"
+  generationTool="dht-fmi 0.1.0"
+  variableNamingConvention="flat"
+  numberOfEventIndicators="0">
+
+  <CoSimulation
+    modelIdentifier="DhtPlant"
+    canHandleVariableCommunicationStepSize="true"
+    canInterpolateInputs="false"
+    maxOutputDerivativeOrder="0"
+    canRunAsynchronuously="false"
+    canBeInstantiatedOnlyOncePerProcess="false"
+    canNotUseMemoryManagementFunctions="true"
+    canGetAndSetFMUstate="true"
+    canSerializeFMUstate="true"
+    providesDirectionalDerivative="false"/>
+
+  <UnitDefinitions>
+    <Unit name="1">
+      <BaseUnit/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+    </Unit>
+    <Unit name="r/min">
+      <BaseUnit s="-1" rad="1" factor="0.10471975511965977"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="m2">
+      <BaseUnit m="2"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="kg/m3">
+      <BaseUnit kg="1" m="-3"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="N.m/rad">
+      <BaseUnit kg="1" m="2" s="-2" rad="-1"/>
+    </Unit>
+    <Unit name="N.m.s/rad">
+      <BaseUnit kg="1" m="2" s="-1" rad="-1"/>
+    </Unit>
+    <Unit name="Pa">
+      <BaseUnit kg="1" m="-1" s="-2"/>
+    </Unit>
+    <Unit name="J">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="W">
+      <BaseUnit kg="1" m="2" s="-3"/>
+    </Unit>
+  </UnitDefinitions>
+
+  <LogCategories>
+    <Category name="logEvents" description="Model events (state changes of the model during a step)"/>
+    <Category name="logStatusWarning" description="Messages with status fmi2Warning"/>
+    <Category name="logStatusError" description="Messages with status fmi2Error or fmi2Fatal (always passed to the logger)"/>
+    <Category name="logAll" description="Every category, plus a trace of the FMI function calls"/>
+  </LogCategories>
+
+  <DefaultExperiment startTime="0.0" stopTime="1800.0" stepSize="0.01"/>
+
+  <ModelVariables>
+    <!-- 1 -->
+    <ScalarVariable name="T_eng_req" valueReference="1" description="engine combustion torque request (effective after firing, dead time + lag, limited to 0..T_eng_max; the engine&apos;s own friction is subtracted)" causality="input" variability="continuous">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <!-- 2 -->
+    <ScalarVariable name="ign_enable" valueReference="2" description="ignition/fuel enabled: the engine fires once faster than n_ign; false = fuel cut" causality="input" variability="discrete">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- 3 -->
+    <ScalarVariable name="T_isg_req" valueReference="3" description="ISG torque request at the ISG shaft" causality="input" variability="continuous">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <!-- 4 -->
+    <ScalarVariable name="T_tm_req" valueReference="4" description="TM torque request at the TM shaft" causality="input" variability="continuous">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <!-- 5 -->
+    <ScalarVariable name="p_clutch_cmd" valueReference="5" description="clutch C0 pressure command (0 .. p_clutch_max)" causality="input" variability="continuous">
+      <Real unit="Pa" start="0.0"/>
+    </ScalarVariable>
+    <!-- 6 -->
+    <ScalarVariable name="sync_cmd" valueReference="6" description="synchronizer S0 command: 0 neutral, 1 gear 1, 2 gear 2" causality="input" variability="discrete">
+      <Integer min="0" max="2" start="1"/>
+    </ScalarVariable>
+    <!-- 7 -->
+    <ScalarVariable name="T_brake_req" valueReference="7" description="friction brake torque request at the wheels (total, &gt;= 0)" causality="input" variability="continuous">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <!-- 8 -->
+    <ScalarVariable name="v_veh" valueReference="100" description="vehicle speed r*w_wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 9 -->
+    <ScalarVariable name="a_veh" valueReference="101" description="vehicle acceleration: mean wheel acceleration over the last communication step, r*(w_wheel(t+h) - w_wheel(t))/h" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- 10 -->
+    <ScalarVariable name="x_veh" valueReference="102" description="distance travelled" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 11 -->
+    <ScalarVariable name="w_eng" valueReference="103" description="engine / clutch driving side speed" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- 12 -->
+    <ScalarVariable name="w_in" valueReference="104" description="AMT input shaft / clutch driven side speed" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- 13 -->
+    <ScalarVariable name="w_out" valueReference="105" description="AMT output shaft speed" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- 14 -->
+    <ScalarVariable name="w_wheel" valueReference="106" description="wheel speed" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- 15 -->
+    <ScalarVariable name="w_isg" valueReference="107" description="ISG rotor speed i1*w_in" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- 16 -->
+    <ScalarVariable name="w_tm" valueReference="108" description="TM rotor speed i2*w_out" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- 17 -->
+    <ScalarVariable name="T_clutch" valueReference="109" description="torque transmitted by C0, positive from engine to input shaft (evaluation only)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- 18 -->
+    <ScalarVariable name="T_eng" valueReference="110" description="engine crankshaft torque delivered (combustion minus friction and compression; negative while cranking)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- 19 -->
+    <ScalarVariable name="T_isg" valueReference="111" description="ISG torque delivered at its shaft" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- 20 -->
+    <ScalarVariable name="T_tm" valueReference="112" description="TM torque delivered at its shaft" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- 21 -->
+    <ScalarVariable name="T_brake" valueReference="113" description="friction brake torque applied at the wheels (magnitude)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- 22 -->
+    <ScalarVariable name="T_shaft" valueReference="114" description="half-shaft torque (both shafts) k0*theta0 + c0*dtheta0/dt" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- 23 -->
+    <ScalarVariable name="p_clutch" valueReference="115" description="actual clutch pressure after dead time and lag" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa"/>
+    </ScalarVariable>
+    <!-- 24 -->
+    <ScalarVariable name="clutch_state" valueReference="116" description="clutch C0: 0 open, 1 slipping, 2 locked" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- 25 -->
+    <ScalarVariable name="sync_state" valueReference="117" description="synchronizer S0: 0 neutral, 1 gear 1, 2 gear 2" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- 26 -->
+    <ScalarVariable name="engine_state" valueReference="118" description="engine: 0 stopped, 1 turning without combustion, 2 running" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- 27 -->
+    <ScalarVariable name="n_stall" valueReference="119" description="number of engine stalls since start" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- 28 -->
+    <ScalarVariable name="E_eng" valueReference="120" description="cumulative engine crankshaft work" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- 29 -->
+    <ScalarVariable name="E_isg" valueReference="121" description="cumulative ISG shaft work" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- 30 -->
+    <ScalarVariable name="E_tm" valueReference="122" description="cumulative TM shaft work" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- 31 -->
+    <ScalarVariable name="E_stored" valueReference="123" description="kinetic energy of all inertias and the vehicle plus half-shaft spring energy" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- 32 -->
+    <ScalarVariable name="E_road" valueReference="124" description="cumulative road-load loss (aerodynamic drag and rolling resistance)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- 33 -->
+    <ScalarVariable name="E_brake" valueReference="125" description="cumulative friction brake loss" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- 34 -->
+    <ScalarVariable name="E_slip" valueReference="126" description="cumulative clutch slip loss" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- 35 -->
+    <ScalarVariable name="E_damp" valueReference="127" description="cumulative half-shaft damping loss" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- 36 -->
+    <ScalarVariable name="E_merge" valueReference="128" description="cumulative loss of the speed merges at clutch lock and synchronizer engagement" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- 37 -->
+    <ScalarVariable name="E_residual" valueReference="129" description="energy audit residual: sources - (E_stored - E_stored(start)) - losses" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- 38 -->
+    <ScalarVariable name="T_sync" valueReference="200" description="synchronizer S0 torque at the input shaft (0 in neutral)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- 39 -->
+    <ScalarVariable name="T_eng_max" valueReference="1000" description="engine maximum torque; paper Table 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0.0" start="210.0"/>
+    </ScalarVariable>
+    <!-- 40 -->
+    <ScalarVariable name="n_ign" valueReference="1001" description="ignition speed; paper Section 3.4 (751 r/min)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="r/min" min="0.0" start="751.0"/>
+    </ScalarVariable>
+    <!-- 41 -->
+    <ScalarVariable name="n_stall_limit" valueReference="1002" description="a running engine below this speed stalls; assumption: typical stall speed of a passenger-car gasoline engine" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="r/min" min="0.0" start="400.0"/>
+    </ScalarVariable>
+    <!-- 42 -->
+    <ScalarVariable name="n_eng_max" valueReference="1003" description="rev limiter: no combustion torque above; assumption: usual gasoline engine limit" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="r/min" min="0.0" start="6500.0"/>
+    </ScalarVariable>
+    <!-- 43 -->
+    <ScalarVariable name="T_eng_fric0" valueReference="1004" description="engine friction at low speed; DESIGN.md suggestion: 12-14 N.m below 750 r/min" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0.0" start="12.0"/>
+    </ScalarVariable>
+    <!-- 44 -->
+    <ScalarVariable name="c_eng_fric" valueReference="1005" description="speed-proportional engine friction/pumping loss; assumption: gives 13.6 N.m at 750 r/min and about 25 N.m at 6000 r/min" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s/rad" min="0.0" start="0.02"/>
+    </ScalarVariable>
+    <!-- 45 -->
+    <ScalarVariable name="T_eng_breakaway" valueReference="1006" description="engine breakaway friction at standstill (total); DESIGN.md suggestion: 20-40 N.m, middle chosen" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0.0" start="30.0"/>
+    </ScalarVariable>
+    <!-- 46 -->
+    <ScalarVariable name="w_eng_breakaway" valueReference="1007" description="speed over which the breakaway excess decays; assumption: about 30 r/min" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="0.0" start="3.0"/>
+    </ScalarVariable>
+    <!-- 47 -->
+    <ScalarVariable name="T_eng_comp" valueReference="1008" description="amplitude of the compression pulses (twice a revolution) while not firing; assumption: four-cylinder engine, mean-zero pulses of about 20 N.m" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0.0" start="20.0"/>
+    </ScalarVariable>
+    <!-- 48 -->
+    <ScalarVariable name="t_eng_dead" valueReference="1009" description="engine torque dead time; DESIGN.md suggestion: 50-100 ms, lower end (intake-to-power delay at idle speeds)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.0" start="0.05"/>
+    </ScalarVariable>
+    <!-- 49 -->
+    <ScalarVariable name="tau_eng" valueReference="1010" description="engine torque first-order lag; DESIGN.md suggestion: 0.1 s" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.0" start="0.1"/>
+    </ScalarVariable>
+    <!-- 50 -->
+    <ScalarVariable name="T_eng_surge" valueReference="1011" description="ignition torque surge at the first firing, decaying exponentially; assumption: start enrichment of the first firings (the paper&apos;s test shows a surge at ignition)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0.0" start="30.0"/>
+    </ScalarVariable>
+    <!-- 51 -->
+    <ScalarVariable name="tau_eng_surge" valueReference="1012" description="decay time of the ignition surge; assumption: the first few firings at 750-1000 r/min" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.0" start="0.08"/>
+    </ScalarVariable>
+    <!-- 52 -->
+    <ScalarVariable name="mu_d" valueReference="1020" description="clutch dynamic friction coefficient; DESIGN.md suggestion: wet clutch" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" start="0.12"/>
+    </ScalarVariable>
+    <!-- 53 -->
+    <ScalarVariable name="mu_s" valueReference="1021" description="clutch static friction coefficient; DESIGN.md suggestion: 1.15*mu_d" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" start="0.138"/>
+    </ScalarVariable>
+    <!-- 54 -->
+    <ScalarVariable name="R_c" valueReference="1022" description="clutch equivalent friction radius; DESIGN.md suggestion" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" start="0.085"/>
+    </ScalarVariable>
+    <!-- 55 -->
+    <ScalarVariable name="N_c" valueReference="1023" description="number of clutch friction pairs; DESIGN.md suggestion" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" start="6.0"/>
+    </ScalarVariable>
+    <!-- 56 -->
+    <ScalarVariable name="A_c" valueReference="1024" description="clutch piston area; DESIGN.md suggestion (capacity about 580 N.m at p_max)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m2" min="0.0" start="0.008"/>
+    </ScalarVariable>
+    <!-- 57 -->
+    <ScalarVariable name="p_clutch_max" valueReference="1025" description="maximum clutch pressure; DESIGN.md suggestion" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" min="0.0" start="1200000.0"/>
+    </ScalarVariable>
+    <!-- 58 -->
+    <ScalarVariable name="t_clutch_dead" valueReference="1026" description="clutch hydraulic dead time; DESIGN.md suggestion: 20 ms" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.0" start="0.02"/>
+    </ScalarVariable>
+    <!-- 59 -->
+    <ScalarVariable name="tau_clutch" valueReference="1027" description="clutch hydraulic first-order lag; DESIGN.md suggestion: 30 ms" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.0" start="0.03"/>
+    </ScalarVariable>
+    <!-- 60 -->
+    <ScalarVariable name="p_clutch_open" valueReference="1028" description="pressure below which the clutch is open; assumption: pressure taken as effective above the return spring, 1 kPa is about 0.05 N.m" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" min="0.0" start="1000.0"/>
+    </ScalarVariable>
+    <!-- 61 -->
+    <ScalarVariable name="T_isg_max" valueReference="1040" description="ISG maximum torque; paper Table 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0.0" start="150.0"/>
+    </ScalarVariable>
+    <!-- 62 -->
+    <ScalarVariable name="P_isg_max" valueReference="1041" description="ISG maximum power; assumption: 55 kW, base speed 3500 r/min, typical P2 ISG of this torque class" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="W" min="0.0" start="55000.0"/>
+    </ScalarVariable>
+    <!-- 63 -->
+    <ScalarVariable name="n_isg_max" valueReference="1042" description="ISG maximum speed (zero torque above); paper Table 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="r/min" min="0.0" start="12000.0"/>
+    </ScalarVariable>
+    <!-- 64 -->
+    <ScalarVariable name="tau_isg" valueReference="1043" description="ISG torque lag; DESIGN.md suggestion: 10 ms" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.0" start="0.01"/>
+    </ScalarVariable>
+    <!-- 65 -->
+    <ScalarVariable name="T_tm_max" valueReference="1044" description="TM maximum torque; paper Table 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0.0" start="225.0"/>
+    </ScalarVariable>
+    <!-- 66 -->
+    <ScalarVariable name="P_tm_max" valueReference="1045" description="TM maximum power; assumption: 130 kW, base speed about 5500 r/min, typical P3 traction motor of this torque class" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="W" min="0.0" start="130000.0"/>
+    </ScalarVariable>
+    <!-- 67 -->
+    <ScalarVariable name="n_tm_max" valueReference="1046" description="TM maximum speed (zero torque above); paper Table 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="r/min" min="0.0" start="12000.0"/>
+    </ScalarVariable>
+    <!-- 68 -->
+    <ScalarVariable name="tau_tm" valueReference="1047" description="TM torque lag; DESIGN.md suggestion: 10 ms" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.0" start="0.01"/>
+    </ScalarVariable>
+    <!-- 69 -->
+    <ScalarVariable name="i_g1" valueReference="1060" description="AMT gear 1 ratio; paper Table 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" start="1.553"/>
+    </ScalarVariable>
+    <!-- 70 -->
+    <ScalarVariable name="i_g2" valueReference="1061" description="AMT gear 2 ratio; paper Table 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" start="0.873"/>
+    </ScalarVariable>
+    <!-- 71 -->
+    <ScalarVariable name="dn_sync" valueReference="1062" description="largest speed difference across S0 at which a gear engages; paper Section 3.4 (20 r/min)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="r/min" min="0.0" start="20.0"/>
+    </ScalarVariable>
+    <!-- 72 -->
+    <ScalarVariable name="i1" valueReference="1063" description="ISG reduction ratio; paper Table 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" start="1.644"/>
+    </ScalarVariable>
+    <!-- 73 -->
+    <ScalarVariable name="i2" valueReference="1064" description="TM reduction ratio; paper Table 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" start="2.024"/>
+    </ScalarVariable>
+    <!-- 74 -->
+    <ScalarVariable name="i0" valueReference="1065" description="final drive ratio; paper Table 2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" start="3.941"/>
+    </ScalarVariable>
+    <!-- 75 -->
+    <ScalarVariable name="J_e" valueReference="1080" description="engine and flywheel inertia; DESIGN.md suggestion: cranks 0-751 r/min in about 0.3 s at 58 N.m" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0.0" start="0.15"/>
+    </ScalarVariable>
+    <!-- 76 -->
+    <ScalarVariable name="J_cl" valueReference="1081" description="clutch driving disc inertia; DESIGN.md suggestion" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0.0" start="0.015"/>
+    </ScalarVariable>
+    <!-- 77 -->
+    <ScalarVariable name="J_cr" valueReference="1082" description="clutch driven disc inertia; DESIGN.md suggestion" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0.0" start="0.008"/>
+    </ScalarVariable>
+    <!-- 78 -->
+    <ScalarVariable name="J_isg" valueReference="1083" description="ISG rotor inertia (J_m1, reflected with i1^2); DESIGN.md suggestion" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0.0" start="0.035"/>
+    </ScalarVariable>
+    <!-- 79 -->
+    <ScalarVariable name="J_si_ti" valueReference="1084" description="input shaft plus transmission input inertia J_si + J_ti; DESIGN.md suggestion" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0.0" start="0.01"/>
+    </ScalarVariable>
+    <!-- 80 -->
+    <ScalarVariable name="J_to_so" valueReference="1085" description="transmission output plus output shaft inertia J_to + J_so; DESIGN.md suggestion" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0.0" start="0.018"/>
+    </ScalarVariable>
+    <!-- 81 -->
+    <ScalarVariable name="J_tm" valueReference="1086" description="TM rotor inertia (J_m2, reflected with i2^2); DESIGN.md suggestion" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0.0" start="0.05"/>
+    </ScalarVariable>
+    <!-- 82 -->
+    <ScalarVariable name="J_ra" valueReference="1087" description="rear axle / differential inertia; DESIGN.md suggestion" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0.0" start="0.08"/>
+    </ScalarVariable>
+    <!-- 83 -->
+    <ScalarVariable name="J_w" valueReference="1088" description="inertia of the four wheels; DESIGN.md suggestion: 4 x 1.1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0.0" start="4.4"/>
+    </ScalarVariable>
+    <!-- 84 -->
+    <ScalarVariable name="k0" valueReference="1089" description="half-shaft stiffness (both shafts); DESIGN.md suggestion: shuffle mode 5-9 Hz" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m/rad" min="0.0" start="12000.0"/>
+    </ScalarVariable>
+    <!-- 85 -->
+    <ScalarVariable name="c0" valueReference="1090" description="half-shaft damping (both shafts); DESIGN.md suggestion: damping ratio about 0.1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s/rad" min="0.0" start="60.0"/>
+    </ScalarVariable>
+    <!-- 86 -->
+    <ScalarVariable name="m" valueReference="1100" description="total vehicle mass; paper Table 2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0.0" start="1889.0"/>
+    </ScalarVariable>
+    <!-- 87 -->
+    <ScalarVariable name="r" valueReference="1101" description="wheel rolling radius; paper Table 2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" start="0.371"/>
+    </ScalarVariable>
+    <!-- 88 -->
+    <ScalarVariable name="Cd" valueReference="1102" description="aerodynamic drag coefficient; paper Table 2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" start="0.395"/>
+    </ScalarVariable>
+    <!-- 89 -->
+    <ScalarVariable name="A_front" valueReference="1103" description="frontal area; paper Table 2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m2" min="0.0" start="2.705"/>
+    </ScalarVariable>
+    <!-- 90 -->
+    <ScalarVariable name="f_roll" valueReference="1104" description="rolling resistance coefficient; paper Table 2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" start="0.014"/>
+    </ScalarVariable>
+    <!-- 91 -->
+    <ScalarVariable name="rho_air" valueReference="1105" description="air density; DESIGN.md suggestion" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg/m3" min="0.0" start="1.2"/>
+    </ScalarVariable>
+    <!-- 92 -->
+    <ScalarVariable name="g" valueReference="1106" description="gravitational acceleration; standard value" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" min="0.0" start="9.81"/>
+    </ScalarVariable>
+    <!-- 93 -->
+    <ScalarVariable name="h_int" valueReference="1120" description="internal fixed step (a communication step that is not a multiple gets a shorter last substep); DESIGN.md: 1 ms or less" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.0" max="0.001" start="0.001"/>
+    </ScalarVariable>
+    <!-- 94 -->
+    <ScalarVariable name="v_start" valueReference="1121" description="vehicle speed at the start time (driveline turning with it, half shaft untwisted); assumption: at rest" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- 95 -->
+    <ScalarVariable name="sync_start" valueReference="1122" description="synchronizer state at the start time (0 neutral, 1, 2); assumption: gear 1 as in electric drive" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="2" start="1"/>
+    </ScalarVariable>
+  </ModelVariables>
+
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="8"/>
+      <Unknown index="9"/>
+      <Unknown index="10"/>
+      <Unknown index="11"/>
+      <Unknown index="12"/>
+      <Unknown index="13"/>
+      <Unknown index="14"/>
+      <Unknown index="15"/>
+      <Unknown index="16"/>
+      <Unknown index="17"/>
+      <Unknown index="18"/>
+      <Unknown index="19"/>
+      <Unknown index="20"/>
+      <Unknown index="21"/>
+      <Unknown index="22"/>
+      <Unknown index="23"/>
+      <Unknown index="24"/>
+      <Unknown index="25"/>
+      <Unknown index="26"/>
+      <Unknown index="27"/>
+      <Unknown index="28"/>
+      <Unknown index="29"/>
+      <Unknown index="30"/>
+      <Unknown index="31"/>
+      <Unknown index="32"/>
+      <Unknown index="33"/>
+      <Unknown index="34"/>
+      <Unknown index="35"/>
+      <Unknown index="36"/>
+      <Unknown index="37"/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="8"/>
+      <Unknown index="9"/>
+      <Unknown index="10"/>
+      <Unknown index="11"/>
+      <Unknown index="12"/>
+      <Unknown index="13"/>
+      <Unknown index="14"/>
+      <Unknown index="15"/>
+      <Unknown index="16"/>
+      <Unknown index="17"/>
+      <Unknown index="18"/>
+      <Unknown index="19"/>
+      <Unknown index="20"/>
+      <Unknown index="21"/>
+      <Unknown index="22"/>
+      <Unknown index="23"/>
+      <Unknown index="24"/>
+      <Unknown index="25"/>
+      <Unknown index="26"/>
+      <Unknown index="27"/>
+      <Unknown index="28"/>
+      <Unknown index="29"/>
+      <Unknown index="30"/>
+      <Unknown index="31"/>
+      <Unknown index="32"/>
+      <Unknown index="33"/>
+      <Unknown index="34"/>
+      <Unknown index="35"/>
+      <Unknown index="36"/>
+      <Unknown index="37"/>
+    </InitialUnknowns>
+  </ModelStructure>
+
+</fmiModelDescription>
