@@ -48,7 +48,19 @@ impl FmuSpec {
 /// as a dependency of this crate):
 /// - `FmuSpec::of::<dht_controller::CoordinatedController>("dht-coordinated-controller", false)`
 /// - `FmuSpec::of::<dht_controller::BaselineController>("dht-baseline-controller", false)`
-pub const FMUS: &[FmuSpec] = &[FmuSpec::of::<dht_plant::DhtPlant>("dht-plant-fmu", false)];
+pub const FMUS: &[FmuSpec] = &[
+    FmuSpec::of::<dht_plant::DhtPlant>("dht-plant-fmu", false),
+    FmuSpec::of::<passthrough::Passthrough>("dht-passthrough-fmu", true),
+];
+
+/// The pass-through test model. `dht-passthrough-fmu` builds only a cdylib,
+/// which cargo cannot link as a dependency, so its source is compiled here
+/// as a module to read the variable table (the `fmi2*` symbols its
+/// `export_fmu!` emits are unused in this binary). Replace by a dependency
+/// if that crate ever builds an rlib too.
+#[allow(dead_code)]
+#[path = "../../tests/passthrough-fmu/src/lib.rs"]
+mod passthrough;
 
 /// The FMUs to package: the shipped ones, plus the test FMUs on request.
 pub fn selected_fmus(include_test_fmus: bool) -> Vec<FmuSpec> {
