@@ -104,6 +104,7 @@ impl<M> Variable<M> {
 
 /// A Real parameter (fixed), with its unit, bounds and documented default.
 /// The default itself is whatever `M::default()` holds.
+#[allow(clippy::too_many_arguments)]
 pub const fn real_param<M>(
     name: &'static str,
     vr: u32,

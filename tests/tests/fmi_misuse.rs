@@ -86,7 +86,7 @@ fn set_inputs(inst: &mut Instance, k: usize) {
     let x = k as f64;
     inst.set_real(&[vr::U1, vr::U2, vr::U3], &[0.5 + 0.01 * x, (0.1 * x).sin(), -x]).unwrap();
     inst.set_integer(&[vr::I_IN], &[(k % 7) as i32]).unwrap();
-    inst.set_boolean(&[vr::B_IN], &[k % 3 == 0]).unwrap();
+    inst.set_boolean(&[vr::B_IN], &[k % 3 < 1]).unwrap();
 }
 
 fn output_bits(inst: &mut Instance) -> Vec<u64> {
