@@ -69,11 +69,13 @@ pub fn documentation_html<M: FmuModel>() -> String {
     }
     h.push_str("</table>\n");
 
-    h.push_str("<h2>Model</h2>\n");
+    // The author's fragment brings its own headings.
+    h.push_str("<section class=\"model\">\n");
     h.push_str(M::documentation_html());
     if !M::documentation_html().ends_with('\n') {
         h.push('\n');
     }
+    h.push_str("</section>\n");
 
     let count = |c| vars.iter().filter(|v| v.causality == c).count();
     use crate::variables::Causality as C;
