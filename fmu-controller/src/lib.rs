@@ -1,1 +1,85 @@
+//! DHT hybrid control unit: driver model, torque split and the E-to-H mode
+//! switch of a P2+P3 two-speed DHT, after Zhang et al., Actuators 2026,
+//! 15(4), 217, in two strategies that share everything but the strategy:
+//!
+//! - [`CoordinatedController`] (`DhtCoordinatedController`): the paper's
+//!   coordinated switch (adaptive fuzzy PI on the engine, ADRC on the ISG,
+//!   TM torque feedforward), `coordinated.rs`;
+//! - [`BaselineController`] (`DhtBaselineController`): the paper's
+//!   "traditional" switch (clutch-only engine start, fixed-gain PI, S0 in
+//!   gear, no ADRC, no TM fill), `baseline.rs`.
+//!
+//! # Modes (`mode` output)
+//! 1 electric drive; 2 trigger / cranking; 3 engine speed regulation;
+//! 4 clutch locking and input-shaft synchronization; 5 synchronizer
+//! engaging; 6 torque redistribution; 7 hybrid drive; 8 hybrid to electric
+//! (engine torque ramped out, fuel cut, clutch open); 9 upshift 1-2 in
+//! hybrid; 10 downshift 2-1 in hybrid. An E-to-H event runs from the first
+//! sample with mode 2 to the first with mode 7.
+//!
+//! # Shift points and thresholds (defaults)
+//! E-to-H at v >= 24.6 km/h with demand >= 300 N.m and reference
+//! acceleration >= 0.1 m/s^2 (the WLTC class 3b crossing at 606.85 s);
+//! H-to-E below 22 km/h in gear 1 (engine 960 r/min); upshift 1-2 above
+//! 50 km/h (2187 -> 1229 r/min), downshift 2-1 below 40 km/h
+//! (983 -> 1749 r/min); at least 1 s in hybrid between shifts, 2 s in
+//! electric between events.
+//!
+//! # Sampling
+//! One sample per `Ts` (10 ms); a doStep of n*Ts runs n samples with held
+//! inputs, other step sizes are refused. The controller reads only what a
+//! hybrid control unit measures (never the plant's clutch torque).
 #![forbid(unsafe_code)]
+
+pub mod adrc;
+pub mod baseline;
+pub mod clutch_pressure;
+pub mod controller;
+pub mod coordinated;
+pub mod driveline;
+pub mod driver;
+pub mod fmu;
+pub mod fuzzy_pi;
+pub mod mode;
+pub mod split;
+pub mod tm_feedforward;
+
+pub use controller::{CommonParams, Controller, ControllerInputs, ControllerOutputs, Strategy};
+pub use fmu::{BaselineController, CoordinatedController};
+pub use mode::Mode;
+
+const DOC_COMMON: &str = "<h2>Modes</h2><table><tr><th>mode</th><th>meaning</th></tr>\
+<tr><td>1</td><td>electric drive: C0 open, S0 in gear 1, TM first, ISG for the rest</td></tr>\
+<tr><td>2</td><td>E-to-H trigger / cranking</td></tr>\
+<tr><td>3</td><td>engine fired, engine speed regulation toward the input shaft</td></tr>\
+<tr><td>4</td><td>C0 locking; input shaft brought to ig*w_out</td></tr>\
+<tr><td>5</td><td>S0 engaging</td></tr>\
+<tr><td>6</td><td>torque redistribution to engine + ISG + TM</td></tr>\
+<tr><td>7</td><td>hybrid drive</td></tr>\
+<tr><td>8</td><td>hybrid to electric: engine torque ramped out, fuel cut, C0 open</td></tr>\
+<tr><td>9</td><td>upshift 1-2 in hybrid (C0 locked, TM fills, ISG synchronizes)</td></tr>\
+<tr><td>10</td><td>downshift 2-1 in hybrid</td></tr></table>\
+<h2>Thresholds</h2><p>E-to-H at v &gt;= v_e2h = 24.6 km/h with T_dem &gt;= 300 N.m and a_ref &gt;= 0.1 m/s2; H-to-E below v_h2e = 22 km/h in gear 1 (engine 960 r/min); \
+upshift above v_up = 50 km/h (2187 to 1229 r/min), downshift below v_down = 40 km/h (983 to 1749 r/min); abort of an unfinished switch below 15 km/h.</p>\
+<h2>Driver</h2><p>Critically damped second-order reference filter (tau_ref) of the target with a lead on its low-passed slope, PI on the speed error plus road-load and inertia feedforward, giving the wheel-torque demand T_dem.</p>\
+<h2>Split</h2><p>Electric: TM first, ISG for the rest. Hybrid: engine eng_share of the demand (capped at T_eng_cap), TM fills from the engine torque report, ISG assists. Braking: TM regeneration first, friction brake for the rest.</p>\
+<p>Sampling: one sample per Ts; doStep accepts integer multiples of Ts. The controller never reads the plant's clutch torque.</p>";
+
+/// Documentation fragment of the coordinated controller.
+pub const DOC_COORDINATED_HTML: &str = concat!(
+    "<h1>DhtCoordinatedController</h1><p>Coordinated E-to-H switch after Zhang et al., Actuators 2026, 15(4), 217, Sections 3.1-3.4: ",
+    "stage 2 unloads the ISG, puts S0 in neutral, lets the TM carry the demand (feedforward) and cranks the engine with C0 at 10 % of p_max while the ISG (ADRC) lowers and holds the input shaft; ",
+    "stage 3 regulates the engine speed with an adaptive fuzzy PI (7 sets, Mamdani, centroid); stage 4 locks C0 and the ADRC (TD with fhan, third-order ESO with fal, NLSEF; output = ISG torque rate, b0 = i1/I2) brings w_in - ig*w_out to zero; ",
+    "stage 5 engages S0; stage 6 redistributes torque at limited rates. The ADRC runs at the 10 ms sample with Han's gains for h = 0.01 s.</p>"
+);
+
+/// Documentation fragment of the baseline controller.
+pub const DOC_BASELINE_HTML: &str = concat!(
+    "<h1>DhtBaselineController</h1><p>Traditional E-to-H switch (paper Section 3.4): S0 stays in gear, the clutch alone drags the engine up to the input-shaft speed (pressure ramp to p_crank_frac), ",
+    "a fixed-gain PI regulates the engine speed after firing, C0 locks at 20 r/min; no ADRC, no TM torque fill; torque redistribution afterwards.</p>"
+);
+
+#[doc(hidden)]
+pub fn common_doc() -> &'static str {
+    DOC_COMMON
+}

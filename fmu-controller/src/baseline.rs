@@ -1,0 +1,127 @@
+//! The baseline ("traditional") E-to-H strategy of the paper's Section 3.4:
+//! the same driver, split and trigger; S0 stays in gear; the clutch alone
+//! drags the engine from standstill up to the input-shaft speed and then
+//! locks; a fixed-gain PI regulates the engine speed after firing; no ADRC
+//! on the ISG and no TM torque fill (the ISG and TM keep the electric split
+//! of the demand, so the clutch drag reaches the wheels and the driver's
+//! speed loop corrects it); torque redistribution afterwards.
+//!
+//! Tuned as a careful traditional calibration: the crank pressure is
+//! ramped (not stepped) to `p_crank_frac` to soften the drag onset, at a
+//! level that still cranks to 751 r/min in about 0.3 s; the engine PI is
+//! fast but stable with the engine's dead time; lock by a pressure ramp.
+//!
+//! Gear shifts in hybrid synchronize the input shaft with a fixed-gain PI on
+//! the ISG (S0 in neutral, C0 locked) while the TM carries the demand.
+
+use crate::controller::{redistribute, CommonParams, ControllerInputs, Core, Strategy};
+use crate::mode::Mode;
+use crate::split;
+use serde::{Deserialize, Serialize};
+
+/// Parameters of the baseline strategy.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Params {
+    /// Crank pressure, fraction of p_max.
+    pub p_crank_frac: f64,
+    /// Crank pressure ramp rate [fraction of p_max per s].
+    pub p_crank_rate: f64,
+    /// Engine speed PI: proportional [N.m per rad/s], integral [N.m per rad].
+    pub kp_eng: f64,
+    pub ki_eng: f64,
+    /// Engine request preset at ignition [N.m].
+    pub t_eng_start: f64,
+    /// Engine request limit of the speed PI [N.m].
+    pub t_eng_pi_max: f64,
+    /// ISG speed-synchronization PI for shifts [N.m per rad/s], [N.m per rad].
+    pub kp_isg: f64,
+    pub ki_isg: f64,
+}
+
+impl Default for Params {
+    fn default() -> Self {
+        Params { p_crank_frac: 0.12, p_crank_rate: 1.0, kp_eng: 1.0, ki_eng: 6.0, t_eng_start: 20.0, t_eng_pi_max: 120.0, kp_isg: 3.0, ki_isg: 20.0 }
+    }
+}
+
+/// State of the baseline strategy.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+pub struct State {
+    /// Engine PI integral [N.m].
+    pub i_eng: f64,
+    /// ISG PI integral [N.m].
+    pub i_isg: f64,
+}
+
+/// Baseline strategy: parameters and state.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct Baseline {
+    pub p: Params,
+    pub st: State,
+}
+
+impl Strategy for Baseline {
+    fn validate(&self) -> Result<(), String> {
+        let q = &self.p;
+        if !(q.p_crank_frac > 0.0 && q.p_crank_frac <= 1.0 && q.p_crank_rate > 0.0) {
+            return Err("baseline: p_crank_frac in (0, 1] and p_crank_rate > 0 required".into());
+        }
+        if q.kp_eng < 0.0 || q.ki_eng < 0.0 || q.kp_isg < 0.0 || q.ki_isg < 0.0 {
+            return Err("baseline: PI gains must be >= 0".into());
+        }
+        Ok(())
+    }
+
+    fn e2h_step(&mut self, core: &mut Core, p: &CommonParams, u: &ControllerInputs, h: f64) {
+        let dl = &p.driveline;
+        let g = core.gear_target;
+        core.cmd.ign = true;
+        core.cmd.sync = g;
+        match core.mode {
+            Mode::Trigger => {
+                if core.entered {
+                    self.st.i_eng = self.p.t_eng_start;
+                }
+                core.cmd.t_eng = self.p.t_eng_start;
+                core.clutch.update(&p.clutch, self.p.p_crank_frac, self.p.p_crank_rate, h);
+            }
+            Mode::SpeedRegulation | Mode::ClutchLock | Mode::SyncEngage => {
+                // fixed-gain PI on the engine speed toward w_in
+                let e = u.w_in - u.w_eng;
+                let un = self.p.kp_eng * e + self.st.i_eng;
+                if !((un >= self.p.t_eng_pi_max && e > 0.0) || (un <= 0.0 && e < 0.0)) {
+                    self.st.i_eng += self.p.ki_eng * e * h;
+                }
+                core.cmd.t_eng = (self.p.kp_eng * e + self.st.i_eng).clamp(0.0, self.p.t_eng_pi_max);
+                if core.mode == Mode::SpeedRegulation {
+                    core.clutch.update(&p.clutch, self.p.p_crank_frac, self.p.p_crank_rate, h);
+                } else {
+                    core.clutch.update(&p.clutch, p.ramp.p_lock_frac, p.ramp.p_lock_rate, h);
+                }
+            }
+            Mode::TorqueRedistribution => {
+                core.clutch.update(&p.clutch, p.ramp.p_lock_frac, p.ramp.p_lock_rate, h);
+                core.redistributed = redistribute(core, p, u, h);
+                return;
+            }
+            _ => {}
+        }
+        // no TM fill: ISG and TM keep the electric split of the demand
+        let t = split::electric(dl, core.t_dem, g, u.w_in, u.w_out);
+        core.cmd.t_isg = t.t_isg;
+        core.cmd.t_tm = t.t_tm;
+        core.cmd.t_brake = t.t_brake;
+    }
+
+    fn isg_sync(&mut self, core: &Core, p: &CommonParams, u: &ControllerInputs, dw2: f64, start: bool, h: f64) -> f64 {
+        if start {
+            self.st.i_isg = core.cmd.t_isg;
+        }
+        let lim = p.driveline.isg_limit(u.w_in);
+        let un = -self.p.kp_isg * dw2 + self.st.i_isg;
+        if un.abs() < lim {
+            self.st.i_isg -= self.p.ki_isg * dw2 * h;
+        }
+        (-self.p.kp_isg * dw2 + self.st.i_isg).clamp(-lim, lim)
+    }
+}

@@ -1,0 +1,530 @@
+//! The shared core of both controllers: inputs, outputs, common parameters,
+//! the sample loop, the driver, the mode machine and the modes that do not
+//! depend on the strategy (1 electric, 7 hybrid, 8 hybrid-to-electric,
+//! 9/10 gear shifts). The strategy ([`Strategy`], `coordinated.rs` and
+//! `baseline.rs`) provides the E-to-H stages 2..6 and the ISG speed
+//! synchronization used by the shifts.
+
+use crate::clutch_pressure;
+use crate::driveline::{self, rate_limit, RPM};
+use crate::driver;
+use crate::mode::{self, Mode, Observations};
+use crate::split;
+use dht_fmi::EventLog;
+use serde::{de::DeserializeOwned, Deserialize, Serialize};
+
+/// Controller inputs (FMI names in docs/interface.md).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+pub struct ControllerInputs {
+    /// Cycle target speed [m/s] (from the master).
+    pub v_target: f64,
+    /// Vehicle speed [m/s].
+    pub v_veh: f64,
+    /// Vehicle acceleration [m/s^2].
+    pub a_veh: f64,
+    /// Engine / clutch driving side speed [rad/s].
+    pub w_eng: f64,
+    /// AMT input shaft / clutch driven side speed [rad/s].
+    pub w_in: f64,
+    /// AMT output shaft speed [rad/s].
+    pub w_out: f64,
+    /// Clutch pressure [Pa].
+    pub p_clutch: f64,
+    /// Engine torque report of the ECU [N.m].
+    pub t_eng: f64,
+    /// Clutch 0 open, 1 slipping, 2 locked.
+    pub clutch_state: i32,
+    /// Synchronizer 0 neutral, 1 gear 1, 2 gear 2.
+    pub sync_state: i32,
+    /// Engine 0 stopped, 1 turning without combustion, 2 running.
+    pub engine_state: i32,
+}
+
+/// Controller outputs (FMI names in docs/interface.md).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct ControllerOutputs {
+    /// Engine torque request [N.m].
+    pub t_eng_req: f64,
+    /// Ignition / fuel enable.
+    pub ign_enable: bool,
+    /// ISG torque request at its shaft [N.m].
+    pub t_isg_req: f64,
+    /// TM torque request at its shaft [N.m].
+    pub t_tm_req: f64,
+    /// Clutch pressure command [Pa].
+    pub p_clutch_cmd: f64,
+    /// Synchronizer command 0 neutral, 1 gear 1, 2 gear 2.
+    pub sync_cmd: i32,
+    /// Friction brake torque request at the wheels [N.m].
+    pub t_brake_req: f64,
+    /// Mode value (see `mode.rs`).
+    pub mode: i32,
+    /// Driver's wheel-torque demand [N.m].
+    pub t_dem: f64,
+    /// Smoothed target speed [m/s].
+    pub v_ref: f64,
+}
+
+impl Default for ControllerOutputs {
+    fn default() -> Self {
+        ControllerOutputs { t_eng_req: 0.0, ign_enable: false, t_isg_req: 0.0, t_tm_req: 0.0, p_clutch_cmd: 0.0, sync_cmd: 1, t_brake_req: 0.0, mode: 1, t_dem: 0.0, v_ref: 0.0 }
+    }
+}
+
+/// Rates and tolerances of torque hand-overs shared by both strategies.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct RampParams {
+    /// Engine request rate in redistribution and hybrid [N.m/s].
+    pub t_eng_rate: f64,
+    /// ISG request rate in redistribution and hybrid [N.m/s].
+    pub t_isg_rate: f64,
+    /// Engine request rate when ramping out (H-to-E, shift unload) [N.m/s].
+    pub t_eng_out_rate: f64,
+    /// Engine torque settled when its report changes slower than this [N.m/s].
+    pub t_eng_settle_rate: f64,
+    /// Torque through S0 below which it may go to neutral [N.m] (input side).
+    pub t_unload_tol: f64,
+    /// ISG unloading rate before S0 goes to neutral [N.m/s].
+    pub t_isg_unload_rate: f64,
+    /// Clutch pressure once locked (fraction of p_max).
+    pub p_lock_frac: f64,
+    /// Rate of the pressure rise to lock (fraction of p_max per s).
+    pub p_lock_rate: f64,
+}
+
+impl Default for RampParams {
+    fn default() -> Self {
+        RampParams {
+            t_eng_rate: 300.0,
+            t_isg_rate: 300.0,
+            t_eng_out_rate: 400.0,
+            t_eng_settle_rate: 40.0,
+            t_unload_tol: 5.0,
+            t_isg_unload_rate: 3000.0,
+            p_lock_frac: 1.0,
+            p_lock_rate: 4.0,
+        }
+    }
+}
+
+/// Parameters shared by both strategies.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct CommonParams {
+    /// Sample period Ts [s] (the 10 ms communication step).
+    pub ts: f64,
+    pub driveline: driveline::Params,
+    pub clutch: clutch_pressure::Params,
+    pub driver: driver::Params,
+    pub split: split::Params,
+    pub mode: mode::Params,
+    pub ramp: RampParams,
+}
+
+impl Default for CommonParams {
+    fn default() -> Self {
+        CommonParams {
+            ts: 0.01,
+            driveline: Default::default(),
+            clutch: Default::default(),
+            driver: Default::default(),
+            split: Default::default(),
+            mode: Default::default(),
+            ramp: Default::default(),
+        }
+    }
+}
+
+impl CommonParams {
+    pub fn validate(&self) -> Result<(), String> {
+        if !(self.ts > 0.0 && self.ts.is_finite()) {
+            return Err(format!("parameter Ts must be > 0 (got {})", self.ts));
+        }
+        self.driveline.validate()?;
+        self.clutch.validate()?;
+        self.driver.validate()?;
+        self.split.validate()?;
+        self.mode.validate()?;
+        let r = &self.ramp;
+        for (n, v) in [("T_eng_rate", r.t_eng_rate), ("T_isg_rate", r.t_isg_rate), ("T_eng_out_rate", r.t_eng_out_rate), ("T_isg_unload_rate", r.t_isg_unload_rate), ("p_lock_rate", r.p_lock_rate)] {
+            if !(v > 0.0) {
+                return Err(format!("parameter {n} must be > 0 (got {v})"));
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Actuator commands of one sample.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+pub struct Commands {
+    pub t_eng: f64,
+    pub ign: bool,
+    pub t_isg: f64,
+    pub t_tm: f64,
+    pub sync: i32,
+    pub t_brake: f64,
+}
+
+/// Phases of a gear shift in hybrid (modes 9, 10) and of re-engaging S0.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub enum ShiftPhase {
+    /// Torque through S0 brought to zero (ISG absorbs the engine torque).
+    #[default]
+    Unload,
+    /// S0 in neutral, the ISG synchronizes the input shaft.
+    Synchronize,
+    /// S0 commanded into the new gear.
+    Engage,
+    /// Torque redistribution back to the hybrid split.
+    Reload,
+}
+
+/// State shared by both strategies.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Core {
+    pub driver: driver::State,
+    pub mode: Mode,
+    /// Time in the current mode [s].
+    pub t_in_mode: f64,
+    /// True on the first sample of a mode.
+    pub entered: bool,
+    /// Gear the switch or shift aims at.
+    pub gear_target: i32,
+    /// Wheel-torque demand of this sample [N.m].
+    pub t_dem: f64,
+    pub cmd: Commands,
+    pub clutch: clutch_pressure::State,
+    /// Redistribution / shift completion flags (from the last sample).
+    pub redistributed: bool,
+    pub shift_done: bool,
+    pub shift_phase: ShiftPhase,
+    /// Engine report of the previous sample [N.m].
+    pub t_eng_prev: f64,
+    /// Time [s] of the controller (start of the next sample).
+    pub time: f64,
+}
+
+impl Default for Core {
+    fn default() -> Self {
+        Core {
+            driver: Default::default(),
+            mode: Mode::Electric,
+            t_in_mode: 0.0,
+            entered: true,
+            gear_target: 1,
+            t_dem: 0.0,
+            cmd: Commands { sync: 1, ..Default::default() },
+            clutch: Default::default(),
+            redistributed: false,
+            shift_done: false,
+            shift_phase: ShiftPhase::Unload,
+            t_eng_prev: 0.0,
+            time: 0.0,
+        }
+    }
+}
+
+/// What a strategy provides. Everything else is shared.
+pub trait Strategy: Default + Clone + Send + Serialize + DeserializeOwned + 'static {
+    /// Validate the strategy's parameters.
+    fn validate(&self) -> Result<(), String>;
+    /// Commands of the E-to-H stages 2..6 (`core.mode`), written into
+    /// `core.cmd` and `core.clutch`; set `core.redistributed` in stage 6.
+    fn e2h_step(&mut self, core: &mut Core, p: &CommonParams, u: &ControllerInputs, h: f64);
+    /// ISG torque [N.m] that brings `dw2 = w_in - ig*w_out` [rad/s] to zero
+    /// with S0 in neutral and C0 locked (gear shifts); `start` on the first
+    /// sample of a synchronization.
+    fn isg_sync(&mut self, core: &Core, p: &CommonParams, u: &ControllerInputs, dw2: f64, start: bool, h: f64) -> f64;
+}
+
+/// Gear for hybrid drive at speed `v` [m/s] (shift points of `mode.rs`).
+#[inline]
+pub fn gear_for_speed(p: &mode::Params, v: f64) -> i32 {
+    if v > p.v_up {
+        2
+    } else {
+        1
+    }
+}
+
+/// Torque redistribution toward the hybrid split (stage 6 and shift
+/// reload): engine and ISG requests move to their split targets at limited
+/// rates, the TM fills from the engine's torque report and the ISG command.
+/// Returns true when the requests have reached the targets and the engine
+/// torque has settled.
+pub fn redistribute(core: &mut Core, p: &CommonParams, u: &ControllerInputs, h: f64) -> bool {
+    let dl = &p.driveline;
+    let gear = core.gear_target;
+    let ig = dl.ig(gear);
+    let tgt = split::hybrid(&p.split, dl, core.t_dem, gear, u.t_eng, u.w_in, u.w_out);
+    core.cmd.t_eng = rate_limit(core.cmd.t_eng, tgt.t_eng, p.ramp.t_eng_rate, h);
+    core.cmd.t_isg = rate_limit(core.cmd.t_isg, tgt.t_isg, p.ramp.t_isg_rate, h);
+    let engaged_ig = if u.sync_state == gear { ig } else { 0.0 };
+    let t_eng_in = if u.clutch_state == 2 { u.t_eng } else { 0.0 };
+    let f = split::fill_motors_and_brake(dl, core.t_dem, engaged_ig, t_eng_in, core.cmd.t_isg, false, u.w_in, u.w_out);
+    core.cmd.t_tm = f.t_tm;
+    core.cmd.t_brake = f.t_brake;
+    core.cmd.ign = true;
+    core.cmd.sync = gear;
+    let settled = ((u.t_eng - core.t_eng_prev) / h).abs() < p.ramp.t_eng_settle_rate;
+    (core.cmd.t_eng - tgt.t_eng).abs() < 1e-6 && (core.cmd.t_isg - tgt.t_isg).abs() < 1e-6 && settled && core.t_in_mode > 0.0
+}
+
+/// The controller: shared core plus a strategy.
+#[derive(Debug, Clone, Default, Serialize, Deserialize)]
+#[serde(bound = "S: Strategy")]
+pub struct Controller<S: Strategy> {
+    /// Parameters shared by both strategies.
+    pub p: CommonParams,
+    /// The strategy with its parameters and state.
+    pub s: S,
+    pub u: ControllerInputs,
+    pub y: ControllerOutputs,
+    pub core: Core,
+}
+
+impl<S: Strategy> Controller<S> {
+    /// Validate parameters and set the initial outputs.
+    pub fn init(&mut self, log: &mut dyn EventLog) -> Result<(), String> {
+        self.p.validate()?;
+        self.s.validate()?;
+        self.core = Core::default();
+        self.core.driver.reset(self.u.v_target, self.u.v_veh);
+        self.write_outputs();
+        log.event(format_args!("controller initialized, Ts = {} s", self.p.ts));
+        Ok(())
+    }
+
+    /// Advance from `t` by `h` [s]: `h` must be an integer multiple of Ts;
+    /// that many samples run with the inputs held.
+    pub fn step(&mut self, t: f64, h: f64, log: &mut dyn EventLog) -> Result<(), String> {
+        let ts = self.p.ts;
+        let n = (h / ts).round();
+        if n < 1.0 || (n * ts - h).abs() > 1e-9 * h.max(ts) {
+            return Err(format!("step size {h} s is not an integer multiple of the sample period Ts = {ts} s"));
+        }
+        for k in 0..n as usize {
+            self.sample(t + k as f64 * ts, log);
+        }
+        self.core.time = t + h;
+        Ok(())
+    }
+
+    /// One controller sample at time `t` [s].
+    pub fn sample(&mut self, t: f64, log: &mut dyn EventLog) {
+        let h = self.p.ts;
+        let p = self.p;
+        let u = self.u;
+        let dl = &p.driveline;
+        let d = self.core.driver.update(&p.driver, h, u.v_target, u.v_veh);
+        self.core.t_dem = d.t_dem;
+
+        // mode machine (pure transition)
+        let ig_t = dl.ig(self.core.gear_target);
+        let obs = Observations {
+            v: u.v_veh,
+            a_ref: self.core.driver.a_ref,
+            t_dem: d.t_dem,
+            t_in_mode: self.core.t_in_mode,
+            engine_state: u.engine_state,
+            clutch_state: u.clutch_state,
+            sync_state: u.sync_state,
+            gear_target: self.core.gear_target,
+            dn_c0: (u.w_eng - u.w_in).abs() / RPM,
+            dn_s0: (u.w_in - ig_t * u.w_out).abs() / RPM,
+            redistributed: self.core.redistributed,
+            shift_done: self.core.shift_done,
+        };
+        let next = mode::next(self.core.mode, &obs, &p.mode);
+        if next != self.core.mode {
+            log.event(format_args!("t={t:.2} s: mode {} -> {} at {:.2} km/h", self.core.mode.code(), next.code(), u.v_veh * 3.6));
+            self.enter(next);
+        } else {
+            self.core.entered = false;
+        }
+
+        match self.core.mode {
+            Mode::Electric => self.electric(h),
+            Mode::Hybrid => self.hybrid(h),
+            Mode::HybridToElectric => self.hybrid_to_electric(h),
+            Mode::Upshift | Mode::Downshift => self.shift(h),
+            _ => self.s.e2h_step(&mut self.core, &p, &u, h),
+        }
+        self.core.t_in_mode += h;
+        self.core.t_eng_prev = u.t_eng;
+        self.write_outputs();
+    }
+
+    fn enter(&mut self, m: Mode) {
+        let c = &mut self.core;
+        c.mode = m;
+        c.t_in_mode = 0.0;
+        c.entered = true;
+        c.redistributed = false;
+        c.shift_done = false;
+        match m {
+            Mode::Trigger => c.gear_target = gear_for_speed(&self.p.mode, self.u.v_veh),
+            Mode::Upshift => {
+                c.gear_target = 2;
+                c.shift_phase = ShiftPhase::Unload;
+            }
+            Mode::Downshift => {
+                c.gear_target = 1;
+                c.shift_phase = ShiftPhase::Unload;
+            }
+            Mode::HybridToElectric => {
+                c.gear_target = 1;
+                c.shift_phase = ShiftPhase::Unload;
+            }
+            _ => {}
+        }
+    }
+
+    fn electric(&mut self, h: f64) {
+        let (p, u) = (&self.p, &self.u);
+        let t = split::electric(&p.driveline, self.core.t_dem, 1, u.w_in, u.w_out);
+        let c = &mut self.core;
+        c.gear_target = 1;
+        c.cmd = Commands { t_eng: 0.0, ign: false, t_isg: t.t_isg, t_tm: t.t_tm, sync: 1, t_brake: t.t_brake };
+        c.clutch.update(&p.clutch, 0.0, f64::INFINITY, h);
+    }
+
+    fn hybrid(&mut self, h: f64) {
+        let (p, u) = (self.p, self.u);
+        let c = &mut self.core;
+        let gear = u.sync_state.max(1);
+        c.gear_target = gear;
+        let tgt = split::hybrid(&p.split, &p.driveline, c.t_dem, gear, u.t_eng, u.w_in, u.w_out);
+        c.cmd.t_eng = rate_limit(c.cmd.t_eng, tgt.t_eng, p.ramp.t_eng_rate, h);
+        c.cmd.t_isg = rate_limit(c.cmd.t_isg, tgt.t_isg, p.ramp.t_isg_rate, h);
+        let f = split::fill_motors_and_brake(&p.driveline, c.t_dem, p.driveline.ig(gear), u.t_eng, c.cmd.t_isg, false, u.w_in, u.w_out);
+        c.cmd.t_tm = f.t_tm;
+        c.cmd.t_brake = f.t_brake;
+        c.cmd.ign = true;
+        c.cmd.sync = gear;
+        c.clutch.update(&p.clutch, p.ramp.p_lock_frac, p.ramp.p_lock_rate, h);
+    }
+
+    /// S0 into gear `g` with C0 locked or open: neutral, ISG speed
+    /// synchronization by the strategy, engage at abs(dn) < dn_s0. Sets the
+    /// ISG and S0 commands; returns true once S0 reports gear `g`.
+    fn sync_to_gear(&mut self, g: i32, h: f64) -> bool {
+        let (p, u) = (self.p, self.u);
+        let dw2 = u.w_in - p.driveline.ig(g) * u.w_out;
+        if u.sync_state == g && self.core.shift_phase == ShiftPhase::Engage {
+            return true;
+        }
+        if u.sync_state == 0 {
+            let start = self.core.shift_phase == ShiftPhase::Unload;
+            if start {
+                self.core.shift_phase = ShiftPhase::Synchronize;
+            }
+            self.core.cmd.t_isg = self.s.isg_sync(&self.core, &p, &u, dw2, start, h);
+            let near = dw2.abs() < p.mode.dn_s0 * RPM;
+            if near {
+                self.core.shift_phase = ShiftPhase::Engage;
+            } else if dw2.abs() > 2.0 * p.mode.dn_s0 * RPM {
+                self.core.shift_phase = ShiftPhase::Synchronize;
+            }
+        }
+        self.core.cmd.sync = if self.core.shift_phase == ShiftPhase::Engage { g } else { 0 };
+        false
+    }
+
+    /// Mode 8: engine torque ramped out (TM fills from the torque report),
+    /// then fuel cut and C0 opened; S0 re-engaged in gear 1 first if an
+    /// aborted switch left it in neutral.
+    fn hybrid_to_electric(&mut self, h: f64) {
+        let (p, u) = (self.p, self.u);
+        let dl = &p.driveline;
+        if u.sync_state != 1 && self.core.shift_phase != ShiftPhase::Reload {
+            // aborted switch: C0 open, fuel cut, the ISG synchronizes gear 1
+            let c = &mut self.core;
+            c.cmd.t_eng = 0.0;
+            c.cmd.ign = false;
+            c.clutch.update(&p.clutch, 0.0, f64::INFINITY, h);
+            self.sync_to_gear(1, h);
+            let c = &mut self.core;
+            let f = split::fill_motors_and_brake(dl, c.t_dem, 0.0, 0.0, 0.0, false, u.w_in, u.w_out);
+            c.cmd.t_tm = f.t_tm;
+            c.cmd.t_brake = f.t_brake;
+            return;
+        }
+        let c = &mut self.core;
+        c.shift_phase = ShiftPhase::Reload;
+        c.cmd.t_eng = rate_limit(c.cmd.t_eng, 0.0, p.ramp.t_eng_out_rate, h);
+        c.cmd.t_isg = rate_limit(c.cmd.t_isg, 0.0, p.ramp.t_isg_rate, h);
+        let out = c.cmd.t_eng <= 0.0 && u.t_eng < 5.0;
+        if out || c.t_in_mode > 1.0 {
+            c.cmd.ign = false;
+            c.clutch.update(&p.clutch, 0.0, f64::INFINITY, h);
+        } else {
+            c.cmd.ign = true;
+            c.clutch.update(&p.clutch, p.ramp.p_lock_frac, p.ramp.p_lock_rate, h);
+        }
+        let t_eng_in = if u.clutch_state == 2 { u.t_eng } else { 0.0 };
+        let ig = dl.ig(u.sync_state);
+        let f = split::fill_motors_and_brake(dl, c.t_dem, ig, t_eng_in, c.cmd.t_isg, false, u.w_in, u.w_out);
+        c.cmd.t_tm = f.t_tm;
+        c.cmd.t_brake = f.t_brake;
+        c.cmd.sync = 1;
+    }
+
+    /// Modes 9/10: unload S0 (the ISG absorbs the engine torque, the TM
+    /// fills), neutral, ISG speed synchronization (strategy), engage,
+    /// reload (redistribution). C0 stays locked.
+    fn shift(&mut self, h: f64) {
+        let (p, u) = (self.p, self.u);
+        let dl = &p.driveline;
+        let g_new = self.core.gear_target;
+        if self.core.entered {
+            self.core.shift_phase = ShiftPhase::Unload;
+        }
+        let c = &mut self.core;
+        c.cmd.ign = true;
+        c.clutch.update(&p.clutch, p.ramp.p_lock_frac, p.ramp.p_lock_rate, h);
+        if c.shift_phase == ShiftPhase::Reload || (u.sync_state == g_new && c.shift_phase == ShiftPhase::Engage) {
+            c.shift_phase = ShiftPhase::Reload;
+            c.shift_done = redistribute(c, &p, &u, h);
+            return;
+        }
+        c.cmd.t_eng = rate_limit(c.cmd.t_eng, 0.0, p.ramp.t_eng_out_rate, h);
+        if u.sync_state != 0 && u.sync_state != g_new {
+            // unload: the ISG cancels the engine torque at the input shaft
+            let g_old = u.sync_state;
+            let lim = dl.isg_limit(u.w_in);
+            let t_isg_tgt = (-u.t_eng / dl.i1).clamp(-lim, lim);
+            c.cmd.t_isg = rate_limit(c.cmd.t_isg, t_isg_tgt, p.ramp.t_isg_unload_rate, h);
+            let f = split::fill_motors_and_brake(dl, c.t_dem, dl.ig(g_old), u.t_eng, c.cmd.t_isg, false, u.w_in, u.w_out);
+            c.cmd.t_tm = f.t_tm;
+            c.cmd.t_brake = f.t_brake;
+            c.cmd.sync = if (u.t_eng + dl.i1 * c.cmd.t_isg).abs() < p.ramp.t_unload_tol { 0 } else { g_old };
+            return;
+        }
+        self.sync_to_gear(g_new, h);
+        let c = &mut self.core;
+        let ig = if u.sync_state == g_new { dl.ig(g_new) } else { 0.0 };
+        let f = split::fill_motors_and_brake(dl, c.t_dem, ig, u.t_eng, c.cmd.t_isg, false, u.w_in, u.w_out);
+        c.cmd.t_tm = f.t_tm;
+        c.cmd.t_brake = f.t_brake;
+    }
+
+    fn write_outputs(&mut self) {
+        let dl = &self.p.driveline;
+        let c = &self.core;
+        let lim_isg = dl.isg_limit(self.u.w_in);
+        let lim_tm = dl.tm_limit(self.u.w_out);
+        self.y = ControllerOutputs {
+            t_eng_req: c.cmd.t_eng.clamp(0.0, dl.t_eng_max),
+            ign_enable: c.cmd.ign,
+            t_isg_req: c.cmd.t_isg.clamp(-lim_isg, lim_isg),
+            t_tm_req: c.cmd.t_tm.clamp(-lim_tm, lim_tm),
+            p_clutch_cmd: c.clutch.p_cmd.clamp(0.0, self.p.clutch.p_max),
+            sync_cmd: c.cmd.sync,
+            t_brake_req: c.cmd.t_brake.max(0.0),
+            mode: c.mode.code(),
+            t_dem: c.t_dem,
+            v_ref: c.driver.v_ref,
+        };
+    }
+}

@@ -1,0 +1,122 @@
+//! What the control unit knows about the driveline (paper Tables 1 and 2,
+//! DESIGN.md section 3): ratios, inertias and actuator limits, used for
+//! torque conversion, feedforward and limits. The defaults equal the plant's
+//! defaults; a user who loads another vehicle into the plant sets these too.
+
+use serde::{Deserialize, Serialize};
+
+/// r/min to rad/s.
+pub const RPM: f64 = std::f64::consts::PI / 30.0;
+
+/// Driveline knowledge of the controller.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Params {
+    /// ISG reduction i1 [-] (ISG speed = i1*w_in).
+    pub i1: f64,
+    /// TM reduction i2 [-] (TM speed = i2*w_out).
+    pub i2: f64,
+    /// AMT gear 1 ratio [-].
+    pub ig1: f64,
+    /// AMT gear 2 ratio [-].
+    pub ig2: f64,
+    /// Final drive i0 [-].
+    pub i0: f64,
+    /// Engine side inertia I1 = J_e + J_cl [kg.m^2].
+    pub inertia_1: f64,
+    /// Input shaft side inertia I2 = J_cr + J_m1*i1^2 + J_si + J_ti [kg.m^2].
+    pub inertia_2: f64,
+    /// Engine torque limit [N.m].
+    pub t_eng_max: f64,
+    /// ISG torque limit [N.m] and power limit [W].
+    pub t_isg_max: f64,
+    pub p_isg_max: f64,
+    /// TM torque limit [N.m] and power limit [W].
+    pub t_tm_max: f64,
+    pub p_tm_max: f64,
+    /// Motor speed limit [rad/s] (12000 r/min).
+    pub w_motor_max: f64,
+}
+
+impl Default for Params {
+    fn default() -> Self {
+        Params {
+            i1: 1.644,
+            i2: 2.024,
+            ig1: 1.553,
+            ig2: 0.873,
+            i0: 3.941,
+            inertia_1: 0.15 + 0.015,
+            inertia_2: 0.008 + 0.035 * 1.644 * 1.644 + 0.01,
+            t_eng_max: 210.0,
+            t_isg_max: 150.0,
+            p_isg_max: 70e3,
+            t_tm_max: 225.0,
+            p_tm_max: 130e3,
+            w_motor_max: 12000.0 * RPM,
+        }
+    }
+}
+
+impl Params {
+    pub fn validate(&self) -> Result<(), String> {
+        let pos = [
+            ("i1", self.i1),
+            ("i2", self.i2),
+            ("ig1", self.ig1),
+            ("ig2", self.ig2),
+            ("i0", self.i0),
+            ("I1", self.inertia_1),
+            ("I2", self.inertia_2),
+            ("T_eng_max", self.t_eng_max),
+            ("T_isg_max", self.t_isg_max),
+            ("P_isg_max", self.p_isg_max),
+            ("T_tm_max", self.t_tm_max),
+            ("P_tm_max", self.p_tm_max),
+        ];
+        for (n, v) in pos {
+            if !(v > 0.0 && v.is_finite()) {
+                return Err(format!("parameter {n} must be > 0 (got {v})"));
+            }
+        }
+        Ok(())
+    }
+
+    /// Gear ratio of synchronizer position `gear` (1 or 2), 0 in neutral.
+    #[inline]
+    pub fn ig(&self, gear: i32) -> f64 {
+        match gear {
+            1 => self.ig1,
+            2 => self.ig2,
+            _ => 0.0,
+        }
+    }
+
+    /// ISG torque limit [N.m] at input-shaft speed `w_in` [rad/s].
+    #[inline]
+    pub fn isg_limit(&self, w_in: f64) -> f64 {
+        motor_limit(self.t_isg_max, self.p_isg_max, (self.i1 * w_in).abs())
+    }
+
+    /// TM torque limit [N.m] at output-shaft speed `w_out` [rad/s].
+    #[inline]
+    pub fn tm_limit(&self, w_out: f64) -> f64 {
+        motor_limit(self.t_tm_max, self.p_tm_max, (self.i2 * w_out).abs())
+    }
+}
+
+/// min(t_max, p_max/|w|) [N.m].
+#[inline]
+pub fn motor_limit(t_max: f64, p_max: f64, w: f64) -> f64 {
+    if w * t_max > p_max {
+        p_max / w
+    } else {
+        t_max
+    }
+}
+
+/// Move `x` toward `target` by at most `rate*h`.
+#[inline]
+pub fn rate_limit(x: f64, target: f64, rate: f64, h: f64) -> f64 {
+    let dx = rate * h;
+    x + (target - x).clamp(-dx, dx)
+}

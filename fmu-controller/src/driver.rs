@@ -1,0 +1,224 @@
+//! Driver model: follows the cycle's target speed and produces the
+//! wheel-torque demand `T_dem` (paper Section 3.4, "driver model" block of
+//! Figure 11; DESIGN.md section 4).
+//!
+//! 1. Reference: the 1 Hz WLTC trace is piecewise linear; chasing its corners
+//!    makes jerk unrelated to the mode switch. The target slope is estimated by
+//!    a backward difference, low-passed (`tau_slope_s`), and used as a lead
+//!    (`t_lead_s` times the slope) into a critically damped second-order filter
+//!    with time constant `tau_ref_s`:
+//!    `v_ref'' = (v_target + t_lead*a_slope - v_ref - 2*tau*v_ref')/tau^2`.
+//!    With `t_lead = 2*tau` a ramp is followed without lag.
+//! 2. Demand: `T_dem = r*(m_eq*a_ref + F_road(v_ref)) + Kp*(v_ref - v) + I`,
+//!    with the integral clamped (anti-windup).
+
+use serde::{Deserialize, Serialize};
+
+/// Driver parameters.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Params {
+    /// Reference filter time constant [s] (critically damped, two poles).
+    pub tau_ref_s: f64,
+    /// Low-pass time constant of the target-slope estimate [s].
+    pub tau_slope_s: f64,
+    /// Lead time applied to the target slope [s] (2*tau_ref: no ramp lag).
+    pub t_lead_s: f64,
+    /// Proportional gain on speed error [N.m per m/s] (wheel torque).
+    pub kp: f64,
+    /// Integral gain [N.m per m] (wheel torque per integrated m/s error).
+    pub ki: f64,
+    /// Integral clamp [N.m].
+    pub t_int_max: f64,
+    /// Equivalent vehicle mass for the inertia feedforward [kg]
+    /// (m plus rotating inertias reflected to the wheel).
+    pub m_eq_kg: f64,
+    /// Vehicle mass for the rolling-resistance feedforward [kg].
+    pub m_kg: f64,
+    /// Wheel rolling radius [m].
+    pub r_wheel_m: f64,
+    /// Rolling-resistance coefficient [-].
+    pub f_roll: f64,
+    /// Drag coefficient times frontal area [m^2].
+    pub cda_m2: f64,
+    /// Air density [kg/m^3].
+    pub rho_air: f64,
+    /// Holding brake torque demanded at standstill [N.m] (>= 0).
+    pub t_hold: f64,
+}
+
+impl Default for Params {
+    fn default() -> Self {
+        Params {
+            tau_ref_s: 0.35,
+            tau_slope_s: 0.2,
+            t_lead_s: 0.7,
+            kp: 700.0,
+            ki: 350.0,
+            t_int_max: 600.0,
+            // 1889 kg + wheels 4.48/r^2 (33 kg) + output side 0.223*i0^2/r^2
+            // (25 kg) + input side in gear 1 (about 30 kg).
+            m_eq_kg: 1975.0,
+            m_kg: 1889.0,
+            r_wheel_m: 0.371,
+            f_roll: 0.014,
+            cda_m2: 0.395 * 2.705,
+            rho_air: 1.2,
+            t_hold: 300.0,
+        }
+    }
+}
+
+impl Params {
+    pub fn validate(&self) -> Result<(), String> {
+        let pos = [
+            ("tau_ref", self.tau_ref_s),
+            ("tau_slope", self.tau_slope_s),
+            ("m_eq", self.m_eq_kg),
+            ("m_veh", self.m_kg),
+            ("r_wheel", self.r_wheel_m),
+        ];
+        for (n, v) in pos {
+            if !(v > 0.0 && v.is_finite()) {
+                return Err(format!("parameter {n} must be > 0 (got {v})"));
+            }
+        }
+        if self.kp < 0.0 || self.ki < 0.0 || self.t_int_max < 0.0 || self.t_lead_s < 0.0 {
+            return Err("driver gains, t_lead and T_int_max must be >= 0".into());
+        }
+        Ok(())
+    }
+
+    /// Road-load force [N] at speed `v` [m/s] (flat road).
+    #[inline]
+    pub fn road_load(&self, v: f64) -> f64 {
+        let roll = if v > 0.05 { self.m_kg * 9.81 * self.f_roll } else { self.m_kg * 9.81 * self.f_roll * (v / 0.05).max(0.0) };
+        roll + 0.5 * self.rho_air * self.cda_m2 * v * v.abs()
+    }
+}
+
+/// Driver state.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+pub struct State {
+    /// Smoothed reference speed [m/s].
+    pub v_ref: f64,
+    /// Reference acceleration [m/s^2].
+    pub a_ref: f64,
+    /// Low-passed target slope [m/s^2].
+    pub a_slope: f64,
+    /// Previous target sample [m/s].
+    pub v_target_prev: f64,
+    /// Integral term [N.m].
+    pub t_int: f64,
+    /// False until the first sample.
+    pub started: bool,
+}
+
+/// Driver output of one sample.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Output {
+    /// Wheel-torque demand [N.m].
+    pub t_dem: f64,
+    /// Feedforward part [N.m].
+    pub t_ff: f64,
+}
+
+impl State {
+    /// Reset to the vehicle speed `v` [m/s].
+    pub fn reset(&mut self, v_target: f64, v: f64) {
+        *self = State { v_ref: v.max(0.0), a_ref: 0.0, a_slope: 0.0, v_target_prev: v_target, t_int: 0.0, started: true };
+    }
+
+    /// One sample of length `h` [s]: target `v_target` [m/s], measured speed
+    /// `v` [m/s]; returns the wheel-torque demand.
+    pub fn update(&mut self, p: &Params, h: f64, v_target: f64, v: f64) -> Output {
+        if !self.started {
+            self.reset(v_target, v);
+        }
+        // target slope (backward difference, low-passed)
+        let slope = (v_target - self.v_target_prev) / h;
+        self.v_target_prev = v_target;
+        self.a_slope += (h / (p.tau_slope_s + h)) * (slope - self.a_slope);
+        // critically damped second-order reference with lead
+        let u = v_target + p.t_lead_s * self.a_slope;
+        let tau = p.tau_ref_s;
+        let jerk = (u - self.v_ref - 2.0 * tau * self.a_ref) / (tau * tau);
+        self.a_ref += h * jerk;
+        self.v_ref += h * self.a_ref;
+        if self.v_ref <= 0.0 {
+            self.v_ref = 0.0;
+            self.a_ref = self.a_ref.max(0.0);
+        }
+        let standstill = v_target <= 1e-3 && self.v_ref < 0.05;
+        if standstill {
+            self.v_ref = 0.0;
+            self.a_ref = 0.0;
+            self.t_int = 0.0;
+            return Output { t_dem: -p.t_hold, t_ff: 0.0 };
+        }
+        let t_ff = p.r_wheel_m * (p.m_eq_kg * self.a_ref + p.road_load(self.v_ref));
+        let e = self.v_ref - v;
+        self.t_int = (self.t_int + h * p.ki * e).clamp(-p.t_int_max, p.t_int_max);
+        Output { t_dem: t_ff + p.kp * e + self.t_int, t_ff }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Point-mass vehicle: m*dv/dt = T/r - F_road.
+    fn run_ramp(p: &Params, accel: f64, t_end: f64) -> (f64, f64) {
+        let h = 0.01;
+        let m = 1975.0;
+        let mut s = State::default();
+        let mut v = 0.0;
+        let mut max_err: f64 = 0.0;
+        let mut t = 0.0;
+        while t < t_end {
+            let target = if t < 1.0 { 0.0 } else { accel * (t - 1.0) };
+            let o = s.update(p, h, target, v);
+            let f = (o.t_dem / p.r_wheel_m - p.road_load(v)).max(if v > 0.0 { f64::NEG_INFINITY } else { 0.0 });
+            v = (v + h * f / m).max(0.0);
+            t += h;
+            if t > 3.0 {
+                max_err = max_err.max((v - accel * (t - 1.0)).abs());
+            }
+        }
+        (v, max_err)
+    }
+
+    #[test]
+    fn follows_a_ramp_on_a_point_mass() {
+        let p = Params::default();
+        let (v, err) = run_ramp(&p, 1.5, 12.0);
+        assert!((v - 16.5).abs() < 0.1, "v = {v}");
+        // well inside the regulation's +-2 km/h
+        assert!(err * 3.6 < 0.3, "max error {} km/h", err * 3.6);
+    }
+
+    #[test]
+    fn reference_is_smooth_at_a_corner() {
+        let p = Params::default();
+        let mut s = State::default();
+        let h = 0.01;
+        let mut a_prev = 0.0;
+        let mut jmax: f64 = 0.0;
+        for k in 0..500 {
+            let t = k as f64 * h;
+            let target = if t < 1.0 { 0.0 } else { 1.0 * (t - 1.0) };
+            s.update(&p, h, target, s.v_ref);
+            jmax = jmax.max(((s.a_ref - a_prev) / h).abs());
+            a_prev = s.a_ref;
+        }
+        assert!(jmax < 4.0, "reference jerk {jmax}");
+        assert!((s.a_ref - 1.0).abs() < 0.02);
+    }
+
+    #[test]
+    fn standstill_holds_the_brake() {
+        let p = Params::default();
+        let mut s = State::default();
+        let o = s.update(&p, 0.01, 0.0, 0.0);
+        assert_eq!(o.t_dem, -p.t_hold);
+    }
+}

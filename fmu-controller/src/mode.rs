@@ -1,0 +1,297 @@
+//! The mode machine: a plain enum and a pure transition function
+//! (paper Section 3.4 list of stages; DESIGN.md sections 2 and 4).
+//!
+//! | value | mode | leaves when |
+//! | --- | --- | --- |
+//! | 1 | electric drive: C0 open, S0 in gear 1, TM (+ISG) | v >= v_e2h, a_ref >= a_e2h, T_dem >= T_dem_e2h, after t_min_electric -> 2 |
+//! | 2 | trigger / cranking: C0 at low pressure drags the engine | engine fired -> 3 |
+//! | 3 | engine speed regulation toward w_in | abs(dn across C0) < dn_c0 -> 4 |
+//! | 4 | C0 locking, input shaft brought to ig*w_out | C0 locked and abs(dn across S0) < dn_s0 -> 5 |
+//! | 5 | S0 engaging | S0 engaged in the target gear for t_sync_settle -> 6 |
+//! | 6 | torque redistribution to engine + ISG + TM | redistribution done or t_redist_max -> 7 |
+//! | 7 | hybrid drive: C0 locked, S0 in gear | v < v_h2e (gear 1) -> 8; gear 1 and v > v_up -> 9; gear 2 and v < v_down -> 10 |
+//! | 8 | hybrid to electric: engine torque ramped out, fuel cut, C0 open, S0 in gear 1 | done -> 1 |
+//! | 9 | upshift 1 -> 2 in hybrid (C0 stays locked) | shift done -> 7 |
+//! | 10 | downshift 2 -> 1 in hybrid (C0 stays locked) | shift done -> 7 |
+//!
+//! Modes 2..6 abort to 8 when the vehicle slows below v_abort.
+
+use serde::{Deserialize, Serialize};
+
+/// Operating mode; `as i32` gives the FMI `mode` value.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[repr(i32)]
+pub enum Mode {
+    Electric = 1,
+    Trigger = 2,
+    SpeedRegulation = 3,
+    ClutchLock = 4,
+    SyncEngage = 5,
+    TorqueRedistribution = 6,
+    Hybrid = 7,
+    HybridToElectric = 8,
+    Upshift = 9,
+    Downshift = 10,
+}
+
+impl Mode {
+    pub fn code(self) -> i32 {
+        self as i32
+    }
+    /// True in the E-to-H stages 2..6.
+    pub fn is_e2h(self) -> bool {
+        matches!(self, Mode::Trigger | Mode::SpeedRegulation | Mode::ClutchLock | Mode::SyncEngage | Mode::TorqueRedistribution)
+    }
+}
+
+/// Thresholds of the transitions.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Params {
+    /// E-to-H speed threshold [m/s] (24.6 km/h: the WLTC class 3b crossing
+    /// at t = 606.85 s, paper Section 3.4).
+    pub v_e2h: f64,
+    /// Minimum reference acceleration for E-to-H [m/s^2].
+    pub a_e2h: f64,
+    /// Minimum wheel-torque demand for E-to-H [N.m].
+    pub t_dem_e2h: f64,
+    /// Minimum time in electric drive before a new E-to-H [s].
+    pub t_min_electric: f64,
+    /// H-to-E speed threshold in gear 1 [m/s] (22 km/h: engine at 960 r/min).
+    pub v_h2e: f64,
+    /// Abort an unfinished E-to-H below this speed [m/s].
+    pub v_abort: f64,
+    /// Upshift 1 -> 2 above this speed [m/s] (50 km/h: 2187 -> 1229 r/min).
+    pub v_up: f64,
+    /// Downshift 2 -> 1 below this speed [m/s] (40 km/h: 983 -> 1749 r/min).
+    pub v_down: f64,
+    /// Minimum time in hybrid before a shift or H-to-E [s].
+    pub t_min_hybrid: f64,
+    /// Clutch lock threshold on abs(w_eng - w_in) [r/min] (paper: 20).
+    pub dn_c0: f64,
+    /// Synchronizer threshold on abs(w_in - ig*w_out) [r/min] (paper: 20).
+    pub dn_s0: f64,
+    /// Time S0 must be reported engaged before redistribution [s].
+    pub t_sync_settle: f64,
+    /// Maximum duration of the redistribution stage [s].
+    pub t_redist_max: f64,
+}
+
+impl Default for Params {
+    fn default() -> Self {
+        Params {
+            v_e2h: 24.6 / 3.6,
+            a_e2h: 0.1,
+            t_dem_e2h: 300.0,
+            t_min_electric: 2.0,
+            v_h2e: 22.0 / 3.6,
+            v_abort: 15.0 / 3.6,
+            v_up: 50.0 / 3.6,
+            v_down: 40.0 / 3.6,
+            t_min_hybrid: 1.0,
+            dn_c0: 20.0,
+            dn_s0: 20.0,
+            t_sync_settle: 0.02,
+            t_redist_max: 1.5,
+        }
+    }
+}
+
+impl Params {
+    pub fn validate(&self) -> Result<(), String> {
+        if !(self.v_e2h > self.v_h2e && self.v_h2e > self.v_abort && self.v_abort >= 0.0) {
+            return Err("mode thresholds need v_e2h > v_h2e > v_abort >= 0".into());
+        }
+        if !(self.v_up > self.v_down && self.v_down > self.v_h2e) {
+            return Err("shift points need v_up > v_down > v_h2e".into());
+        }
+        if self.dn_c0 <= 0.0 || self.dn_s0 <= 0.0 || self.t_redist_max <= 0.0 {
+            return Err("dn_c0, dn_s0 and t_redist_max must be > 0".into());
+        }
+        Ok(())
+    }
+}
+
+/// What the transition function looks at.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Observations {
+    /// Vehicle speed [m/s].
+    pub v: f64,
+    /// Reference acceleration [m/s^2].
+    pub a_ref: f64,
+    /// Wheel-torque demand [N.m].
+    pub t_dem: f64,
+    /// Time spent in the current mode [s].
+    pub t_in_mode: f64,
+    /// Plant states: engine 0/1/2, clutch 0/1/2, synchronizer 0/1/2.
+    pub engine_state: i32,
+    pub clutch_state: i32,
+    pub sync_state: i32,
+    /// Gear the running E-to-H switch or shift aims at (1 or 2).
+    pub gear_target: i32,
+    /// abs(w_eng - w_in) [r/min].
+    pub dn_c0: f64,
+    /// abs(w_in - ig_target*w_out) [r/min].
+    pub dn_s0: f64,
+    /// The strategy reports the torque redistribution complete.
+    pub redistributed: bool,
+    /// The strategy reports the gear shift complete.
+    pub shift_done: bool,
+}
+
+/// The transition function (pure).
+pub fn next(mode: Mode, o: &Observations, p: &Params) -> Mode {
+    use Mode::*;
+    if mode.is_e2h() && o.v < p.v_abort {
+        return HybridToElectric;
+    }
+    match mode {
+        Electric => {
+            if o.t_in_mode >= p.t_min_electric && o.v >= p.v_e2h && o.a_ref >= p.a_e2h && o.t_dem >= p.t_dem_e2h {
+                Trigger
+            } else {
+                Electric
+            }
+        }
+        Trigger => {
+            if o.engine_state == 2 {
+                SpeedRegulation
+            } else {
+                Trigger
+            }
+        }
+        SpeedRegulation => {
+            if o.engine_state == 2 && o.dn_c0 < p.dn_c0 {
+                ClutchLock
+            } else {
+                SpeedRegulation
+            }
+        }
+        ClutchLock => {
+            if o.clutch_state == 2 && o.dn_s0 < p.dn_s0 {
+                SyncEngage
+            } else {
+                ClutchLock
+            }
+        }
+        SyncEngage => {
+            if o.sync_state == o.gear_target && o.t_in_mode >= p.t_sync_settle {
+                TorqueRedistribution
+            } else {
+                SyncEngage
+            }
+        }
+        TorqueRedistribution => {
+            if o.redistributed || o.t_in_mode >= p.t_redist_max {
+                Hybrid
+            } else {
+                TorqueRedistribution
+            }
+        }
+        Hybrid => {
+            if o.t_in_mode < p.t_min_hybrid {
+                Hybrid
+            } else if o.sync_state == 1 && o.v < p.v_h2e {
+                HybridToElectric
+            } else if o.sync_state == 1 && o.v > p.v_up {
+                Upshift
+            } else if o.sync_state == 2 && o.v < p.v_down {
+                Downshift
+            } else {
+                Hybrid
+            }
+        }
+        HybridToElectric => {
+            if o.engine_state != 2 && o.clutch_state == 0 && o.sync_state == 1 {
+                Electric
+            } else {
+                HybridToElectric
+            }
+        }
+        Upshift | Downshift => {
+            if o.shift_done {
+                Hybrid
+            } else {
+                mode
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Mode::*;
+    use super::*;
+
+    fn obs() -> Observations {
+        Observations { v: 7.0, a_ref: 1.0, t_dem: 1000.0, t_in_mode: 5.0, engine_state: 0, clutch_state: 0, sync_state: 1, gear_target: 1, dn_c0: 1000.0, dn_s0: 1000.0, ..Default::default() }
+    }
+
+    #[test]
+    fn electric_to_trigger_needs_speed_demand_acceleration_and_dwell() {
+        let p = Params::default();
+        assert_eq!(next(Electric, &obs(), &p), Trigger);
+        assert_eq!(next(Electric, &Observations { v: 6.0, ..obs() }, &p), Electric);
+        assert_eq!(next(Electric, &Observations { t_dem: 100.0, ..obs() }, &p), Electric);
+        assert_eq!(next(Electric, &Observations { a_ref: -0.5, ..obs() }, &p), Electric);
+        assert_eq!(next(Electric, &Observations { t_in_mode: 1.0, ..obs() }, &p), Electric);
+    }
+
+    #[test]
+    fn e2h_stages_in_order() {
+        let p = Params::default();
+        assert_eq!(next(Trigger, &obs(), &p), Trigger);
+        assert_eq!(next(Trigger, &Observations { engine_state: 2, ..obs() }, &p), SpeedRegulation);
+        let fired = Observations { engine_state: 2, ..obs() };
+        assert_eq!(next(SpeedRegulation, &fired, &p), SpeedRegulation);
+        assert_eq!(next(SpeedRegulation, &Observations { dn_c0: 19.0, ..fired }, &p), ClutchLock);
+        // not fired: no lock even at small dn
+        assert_eq!(next(SpeedRegulation, &Observations { dn_c0: 5.0, ..obs() }, &p), SpeedRegulation);
+        let locked = Observations { clutch_state: 2, ..fired };
+        assert_eq!(next(ClutchLock, &locked, &p), ClutchLock);
+        assert_eq!(next(ClutchLock, &Observations { dn_s0: 19.0, clutch_state: 1, ..fired }, &p), ClutchLock);
+        assert_eq!(next(ClutchLock, &Observations { dn_s0: 19.0, ..locked }, &p), SyncEngage);
+        let neutral = Observations { sync_state: 0, t_in_mode: 1.0, ..locked };
+        assert_eq!(next(SyncEngage, &neutral, &p), SyncEngage);
+        assert_eq!(next(SyncEngage, &Observations { sync_state: 1, t_in_mode: 0.0, ..locked }, &p), SyncEngage);
+        assert_eq!(next(SyncEngage, &Observations { sync_state: 1, t_in_mode: 0.02, ..locked }, &p), TorqueRedistribution);
+        assert_eq!(next(TorqueRedistribution, &Observations { t_in_mode: 0.1, ..locked }, &p), TorqueRedistribution);
+        assert_eq!(next(TorqueRedistribution, &Observations { t_in_mode: 0.1, redistributed: true, ..locked }, &p), Hybrid);
+        assert_eq!(next(TorqueRedistribution, &Observations { t_in_mode: 1.5, ..locked }, &p), Hybrid);
+    }
+
+    #[test]
+    fn abort_below_v_abort() {
+        let p = Params::default();
+        for m in [Trigger, SpeedRegulation, ClutchLock, SyncEngage, TorqueRedistribution] {
+            assert_eq!(next(m, &Observations { v: 3.0, ..obs() }, &p), HybridToElectric);
+        }
+        assert_eq!(next(Electric, &Observations { v: 3.0, ..obs() }, &p), Electric);
+    }
+
+    #[test]
+    fn hybrid_exits() {
+        let p = Params::default();
+        let h = Observations { engine_state: 2, clutch_state: 2, sync_state: 1, ..obs() };
+        assert_eq!(next(Hybrid, &h, &p), Hybrid);
+        assert_eq!(next(Hybrid, &Observations { v: 5.0, ..h }, &p), HybridToElectric);
+        assert_eq!(next(Hybrid, &Observations { v: 5.0, t_in_mode: 0.5, ..h }, &p), Hybrid);
+        assert_eq!(next(Hybrid, &Observations { v: 14.0, ..h }, &p), Upshift);
+        assert_eq!(next(Hybrid, &Observations { v: 12.0, sync_state: 2, ..h }, &p), Hybrid);
+        assert_eq!(next(Hybrid, &Observations { v: 11.0, sync_state: 2, ..h }, &p), Downshift);
+        // gear 2 never goes straight to electric
+        assert_eq!(next(Hybrid, &Observations { v: 5.0, sync_state: 2, ..h }, &p), Downshift);
+    }
+
+    #[test]
+    fn shifts_and_h2e_complete() {
+        let p = Params::default();
+        assert_eq!(next(Upshift, &obs(), &p), Upshift);
+        assert_eq!(next(Upshift, &Observations { shift_done: true, ..obs() }, &p), Hybrid);
+        assert_eq!(next(Downshift, &Observations { shift_done: true, ..obs() }, &p), Hybrid);
+        let h2e = Observations { engine_state: 2, clutch_state: 2, ..obs() };
+        assert_eq!(next(HybridToElectric, &h2e, &p), HybridToElectric);
+        assert_eq!(next(HybridToElectric, &Observations { engine_state: 1, clutch_state: 1, ..obs() }, &p), HybridToElectric);
+        assert_eq!(next(HybridToElectric, &Observations { engine_state: 1, clutch_state: 0, sync_state: 0, ..obs() }, &p), HybridToElectric);
+        assert_eq!(next(HybridToElectric, &Observations { engine_state: 1, clutch_state: 0, ..obs() }, &p), Electric);
+    }
+}

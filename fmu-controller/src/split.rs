@@ -1,0 +1,134 @@
+//! Torque split between engine, ISG and TM (the paper's "torque distribution
+//! control unit", Figure 11 block 3). A simple documented rule:
+//!
+//! - Electric (clutch open, S0 in gear): traction on the TM first (shortest
+//!   path to the wheels, paper Section 2) up to its torque/power limit, the
+//!   ISG supplies the rest through S0.
+//! - Hybrid (clutch locked, S0 in gear): engine target
+//!   `T_eng* = clamp(eng_share*T_dem/(ig*i0), 0, T_eng_cap)` (an efficient
+//!   part-load share, capped below full load); the TM fills what the engine
+//!   actually delivers (its torque report) short of the demand
+//!   (`tm_feedforward::tm_fill`), the ISG adds what the TM cannot.
+//! - Braking (T_dem < 0): regenerative on the TM first within its limits,
+//!   the friction brake for the rest; the engine request is zero.
+
+use crate::driveline::Params as Driveline;
+use crate::tm_feedforward::{input_side_wheel_torque, tm_fill};
+use serde::{Deserialize, Serialize};
+
+/// Split parameters.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Params {
+    /// Share of the positive demand assigned to the engine in hybrid [-].
+    pub eng_share: f64,
+    /// Engine torque cap in the split [N.m] (efficient region).
+    pub t_eng_cap: f64,
+}
+
+impl Default for Params {
+    fn default() -> Self {
+        Params { eng_share: 0.8, t_eng_cap: 180.0 }
+    }
+}
+
+impl Params {
+    pub fn validate(&self) -> Result<(), String> {
+        if !(0.0..=1.0).contains(&self.eng_share) || self.t_eng_cap < 0.0 {
+            return Err("split: 0 <= eng_share <= 1 and T_eng_cap >= 0 required".into());
+        }
+        Ok(())
+    }
+}
+
+/// Actuator torque targets of one sample.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Targets {
+    /// Engine request [N.m].
+    pub t_eng: f64,
+    /// ISG request [N.m].
+    pub t_isg: f64,
+    /// TM request [N.m].
+    pub t_tm: f64,
+    /// Friction brake [N.m] at the wheels (>= 0).
+    pub t_brake: f64,
+}
+
+/// Distribute the wheel demand `t_dem` [N.m] left after the input side
+/// (which delivers `ig*i0*(t_eng_actual + i1*t_isg_fixed)`) to TM, then ISG
+/// (unless `isg_free` is false), then the brake.
+pub fn fill_motors_and_brake(dl: &Driveline, t_dem: f64, ig: f64, t_eng_actual: f64, t_isg_fixed: f64, isg_free: bool, w_in: f64, w_out: f64) -> Targets {
+    let lim_tm = dl.tm_limit(w_out);
+    let lim_isg = dl.isg_limit(w_in);
+    let t_tm_raw = tm_fill(dl, t_dem, ig, t_eng_actual, t_isg_fixed);
+    let t_tm = t_tm_raw.clamp(-lim_tm, lim_tm);
+    let mut rest = t_dem - t_tm * dl.i2 * dl.i0 - input_side_wheel_torque(dl, ig, t_eng_actual, t_isg_fixed);
+    let mut t_isg = t_isg_fixed;
+    if isg_free && ig > 0.0 && rest > 0.0 {
+        let add = (rest / (ig * dl.i0 * dl.i1)).min(lim_isg - t_isg).max(0.0);
+        t_isg += add;
+        rest -= add * ig * dl.i0 * dl.i1;
+    }
+    let t_brake = if rest < 0.0 { -rest } else { 0.0 };
+    Targets { t_eng: 0.0, t_isg, t_tm, t_brake }
+}
+
+/// Electric drive: TM first, ISG for the rest, regen on the TM, brake.
+pub fn electric(dl: &Driveline, t_dem: f64, gear: i32, w_in: f64, w_out: f64) -> Targets {
+    fill_motors_and_brake(dl, t_dem, dl.ig(gear), 0.0, 0.0, true, w_in, w_out)
+}
+
+/// Engine torque target [N.m] in hybrid for demand `t_dem` in gear `gear`.
+#[inline]
+pub fn engine_target(p: &Params, dl: &Driveline, t_dem: f64, gear: i32) -> f64 {
+    let ig = dl.ig(gear);
+    if t_dem <= 0.0 || ig <= 0.0 {
+        return 0.0;
+    }
+    (p.eng_share * t_dem / (ig * dl.i0)).clamp(0.0, p.t_eng_cap.min(dl.t_eng_max))
+}
+
+/// Hybrid drive: engine target from the share rule, TM fills the rest of
+/// what the engine actually delivers (`t_eng_actual`, its torque report),
+/// ISG assists, brake for what regen cannot take.
+pub fn hybrid(p: &Params, dl: &Driveline, t_dem: f64, gear: i32, t_eng_actual: f64, w_in: f64, w_out: f64) -> Targets {
+    let mut t = fill_motors_and_brake(dl, t_dem, dl.ig(gear), t_eng_actual, 0.0, true, w_in, w_out);
+    t.t_eng = engine_target(p, dl, t_dem, gear);
+    t
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn electric_tm_first_then_isg() {
+        let dl = Driveline::default();
+        let t = electric(&dl, 1000.0, 1, 100.0, 60.0);
+        assert!((t.t_tm * dl.i2 * dl.i0 - 1000.0).abs() < 1e-9);
+        assert_eq!(t.t_isg, 0.0);
+        // beyond the TM limit the ISG helps
+        let t = electric(&dl, 2500.0, 1, 100.0, 60.0);
+        assert_eq!(t.t_tm, 225.0);
+        let total = t.t_tm * dl.i2 * dl.i0 + t.t_isg * dl.i1 * dl.ig1 * dl.i0;
+        assert!((total - 2500.0).abs() < 1e-6 && t.t_isg > 0.0);
+    }
+
+    #[test]
+    fn braking_regen_first_then_friction() {
+        let dl = Driveline::default();
+        let t = electric(&dl, -500.0, 1, 100.0, 60.0);
+        assert!(t.t_tm < 0.0 && t.t_brake == 0.0);
+        let t = electric(&dl, -3000.0, 1, 100.0, 60.0);
+        assert_eq!(t.t_tm, -225.0);
+        assert!((t.t_brake - (3000.0 - 225.0 * dl.i2 * dl.i0)).abs() < 1e-6);
+    }
+
+    #[test]
+    fn hybrid_engine_share_and_fill() {
+        let (p, dl) = (Params::default(), Driveline::default());
+        let t = hybrid(&p, &dl, 1200.0, 1, 100.0, 120.0, 75.0);
+        assert!((t.t_eng - 0.8 * 1200.0 / (dl.ig1 * dl.i0)).abs() < 1e-9);
+        let total = t.t_tm * dl.i2 * dl.i0 + 100.0 * dl.ig1 * dl.i0;
+        assert!((total - 1200.0).abs() < 1e-6);
+    }
+}
