@@ -109,11 +109,21 @@ def _simulate(plant, controller, cycle, t_stop, args, label):
                     progress=prog, debug_logging=args.fmu_debug)
 
 
+def plot_params(res):
+    """p_max and gear ratios from the plant's parameters (defaults where absent)."""
+    ps = res.plant_start
+    num = lambda k, d: float(ps[k]) if isinstance(ps.get(k), (int, float)) else d  # noqa: E731
+    return num("p_clutch_max", 1.2e6), {1: num("i_g1", 1.553), 2: num("i_g2", 0.873)}
+
+
 def _run_one(plant, controller, cycle, window, args, name=None):
     """Simulate, evaluate, write CSV and plots for one controller; returns (result, metrics, jerk)."""
     from . import metrics, plots, report
     name = name or Path(controller).stem
-    t_stop = window[1] if window else cycle.t_end
+    from .master import STEP_S
+    # a window is simulated from 0 (the plant starts at rest) one step beyond its end, so that the
+    # record includes t = T1, and cropped
+    t_stop = window[1] + STEP_S if window else cycle.t_end
     res = _simulate(plant, controller, cycle, t_stop, args, name)
     m = metrics.evaluate(res.data, res.h, res.road_load, cycle.time_s, cycle.speed_kmh, window=window)
     m["controller"] = res.controller_path
@@ -129,11 +139,11 @@ def _run_one(plant, controller, cycle, window, args, name=None):
     if not args.no_csv:
         report.write_csv(data, str(out / f"{name}.csv"))
     if not args.no_plots:
-        p_max = float(res.plant_start.get("p_clutch_max") or 1.2e6)
+        p_max, ratios = plot_params(res)
         pdir = out / "plots"
         for em in m["events"]:
             plots.event_figure(res.data, jerk, em, name,
-                               str(pdir / f"{name}_event{em['index'] + 1:02d}_{em['t_start']:.0f}s.png"), p_max)
+                               str(pdir / f"{name}_event{em['index'] + 1:02d}_{em['t_start']:.0f}s.png"), p_max, ratios)
         plots.overview_figure(data, m["events"], name, str(pdir / f"{name}_overview.png"))
     return res, m, jerk
 
@@ -175,10 +185,10 @@ def cmd_compare(args) -> int:
     out = Path(args.out)
     report.write_json(doc, str(out / "metrics.json"))
     if not args.no_plots and pb and pc:
-        p_max = float(runs["coordinated"][0].plant_start.get("p_clutch_max") or 1.2e6)
+        p_max, ratios = plot_params(runs["coordinated"][0])
         plots.comparison_figure([(names["baseline"], runs["baseline"][0].data, runs["baseline"][2], pb),
                                  (names["coordinated"], runs["coordinated"][0].data, runs["coordinated"][2], pc)],
-                                str(out / "plots" / "paper_event_comparison.png"), p_max)
+                                str(out / "plots" / "paper_event_comparison.png"), p_max, ratios)
     print()
     for k in ("baseline", "coordinated"):
         print(report.format_run_summary(names[k], runs[k][1], runs[k][0].elapsed_s))

@@ -92,6 +92,30 @@ _nptype = {"Real": np.float64, "Integer": np.int32, "Boolean": np.int32}
 TYPES = ("Real", "Integer", "Boolean")
 
 
+# FMPy's native logger proxy keeps a single static target (the last callback registered), so all
+# FMUs log through one Python function that routes each message by its componentEnvironment
+# (a per-instance id given at instantiate) to the Slave it belongs to.
+_SLAVES: "Dict[int, Slave]" = {}
+_next_env = [1]
+
+
+def _dispatch_log(env, instance_name, status, category, message):
+    try:
+        slave = _SLAVES.get(int(env)) if env else None
+        if slave is not None:
+            slave._logger(env, instance_name, status, category, message)
+        else:
+            name = instance_name.decode("utf-8", "replace") if instance_name else "fmu"
+            msg = message.decode("utf-8", "replace") if message else ""
+            logging.getLogger(f"dht_harness.fmu.{name}").log(
+                _LEVEL[status] if 0 <= status < len(_LEVEL) else logging.ERROR, "%s", msg)
+    except Exception:  # never let an exception cross into the FMU
+        pass
+
+
+_LOGGER_CALLBACK = fmi2CallbackLoggerTYPE(_dispatch_log)
+
+
 class _Batch:
     """Value references and a value buffer (ctypes array with a NumPy view) for one type."""
 
@@ -143,7 +167,11 @@ class Slave:
         self.f_doStep = raw("fmi2DoStep")
         # callbacks: keep references on self so ctypes does not collect them
         cb = fmi2CallbackFunctions()
-        cb.logger = fmi2CallbackLoggerTYPE(self._logger)
+        self.env_id = _next_env[0]
+        _next_env[0] += 1
+        _SLAVES[self.env_id] = self
+        cb.logger = _LOGGER_CALLBACK
+        cb.componentEnvironment = self.env_id
         cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
         cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
         if addLoggerProxy is not None:
@@ -273,6 +301,7 @@ class Slave:
         if self.unzipdir:
             shutil.rmtree(self.unzipdir, ignore_errors=True)
             self.unzipdir = None
+        _SLAVES.pop(getattr(self, "env_id", None), None)
 
 
 @dataclass

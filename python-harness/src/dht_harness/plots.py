@@ -28,26 +28,27 @@ def _has(data, name):
     return name in data.dtype.names
 
 
-def _gear_ratio(data, sel):
+def _gear_ratio(data, sel, ratios=None):
+    ratios = ratios or GEAR_RATIOS
     key = "sync_state" if _has(data, "sync_state") else ("sync_cmd" if _has(data, "sync_cmd") else None)
     if key is None:
-        return np.full(sel.sum(), GEAR_RATIOS[1])
+        return np.full(sel.sum(), ratios[1])
     s = data[key][sel]
     # while in neutral, show the ratio of the gear last engaged/commanded
-    g = np.where(s == 2, GEAR_RATIOS[2], np.where(s == 1, GEAR_RATIOS[1], np.nan))
+    g = np.where(s == 2, ratios[2], np.where(s == 1, ratios[1], np.nan))
     if np.isnan(g).all():
         if _has(data, "sync_cmd"):
             c = data["sync_cmd"][sel]
-            g = np.where(c == 2, GEAR_RATIOS[2], GEAR_RATIOS[1]).astype(float)
+            g = np.where(c == 2, ratios[2], ratios[1]).astype(float)
         else:
-            g = np.full(sel.sum(), GEAR_RATIOS[1])
+            g = np.full(sel.sum(), ratios[1])
     # fill neutral gaps with the nearest defined value
     idx = np.where(~np.isnan(g), np.arange(len(g)), 0)
     np.maximum.accumulate(idx, out=idx)
     g = g[idx]
     if np.isnan(g[0]):
         first = np.flatnonzero(~np.isnan(g))
-        g[np.isnan(g)] = g[first[0]] if len(first) else GEAR_RATIOS[1]
+        g[np.isnan(g)] = g[first[0]] if len(first) else ratios[1]
     return g
 
 
@@ -60,13 +61,13 @@ def _stage_lines(axes, em, t0=0.0):
                          textcoords="offset points", fontsize=8, color="0.3")
 
 
-def _event_panels(axes, data, j, em, sel, t0=0.0, p_max=1.2e6, paper_ref=None, legend=True):
+def _event_panels(axes, data, j, em, sel, t0=0.0, p_max=1.2e6, paper_ref=None, legend=True, ratios=None):
     t = data["time"][sel] - t0
     ax = axes[0]
     ax.plot(t, data["w_eng"][sel] * RPM, color=COLORS["eng"], label="engine")
     ax.plot(t, data["w_in"][sel] * RPM, color=COLORS["in"], label="input shaft")
     if _has(data, "w_out"):
-        ax.plot(t, data["w_out"][sel] * _gear_ratio(data, sel) * RPM, color=COLORS["out"], ls="--",
+        ax.plot(t, data["w_out"][sel] * _gear_ratio(data, sel, ratios) * RPM, color=COLORS["out"], ls="--",
                 label="output shaft x ig")
     if _has(data, "w_isg"):
         ax.plot(t, data["w_isg"][sel] * RPM, color=COLORS["isg"], label="ISG")
@@ -146,13 +147,13 @@ def _title_metrics(em):
             f"max accel {em['max_accel']:.2f} m/s²" + ("" if em["complete"] else "  [INCOMPLETE]"))
 
 
-def event_figure(data, j, em: Mapping, name: str, path: str, p_max: float = 1.2e6):
+def event_figure(data, j, em: Mapping, name: str, path: str, p_max: float = 1.2e6, ratios=None):
     """Stacked panels for one E-to-H event, time axis shared."""
     t = data["time"]
     sel = (t >= em["t_start"] - PRE_S) & (t <= em["t_end"] + POST_S)
     fig, axes = plt.subplots(6, 1, sharex=True, figsize=(10, 12.5),
                              gridspec_kw={"height_ratios": [1.3, 1.3, 0.8, 0.8, 1.1, 0.9]})
-    _event_panels(axes, data, j, em, sel, 0.0, p_max, paper_reference(controller_kind(name)))
+    _event_panels(axes, data, j, em, sel, 0.0, p_max, paper_reference(controller_kind(name)), ratios=ratios)
     axes[-1].set_xlabel("time [s]")
     fig.suptitle(f"{name}: E-to-H event {em['index'] + 1} at {em['t_start']:.2f} s "
                  f"({em['v_start_kmh']:.1f} km/h)\n{_title_metrics(em)}", fontsize=10)
@@ -160,7 +161,7 @@ def event_figure(data, j, em: Mapping, name: str, path: str, p_max: float = 1.2e
     _save(fig, path)
 
 
-def comparison_figure(runs: Sequence, path: str, p_max: float = 1.2e6):
+def comparison_figure(runs: Sequence, path: str, p_max: float = 1.2e6, ratios=None):
     """Side by side (one column per run) for the paper's event; time relative to the event start.
 
     runs: sequence of (name, data, jerk, event-metrics dict).
@@ -173,7 +174,7 @@ def comparison_figure(runs: Sequence, path: str, p_max: float = 1.2e6):
         t = data["time"]
         sel = (t >= em["t_start"] - PRE_S) & (t <= em["t_start"] + tmax + POST_S)
         _event_panels(axes[:, c], data, j, em, sel, em["t_start"], p_max, paper_reference(controller_kind(name)),
-                      legend=(c == n - 1))
+                      legend=(c == n - 1), ratios=ratios)
         axes[0, c].set_title(f"{name} (event at {em['t_start']:.2f} s)\n{_title_metrics(em)}", fontsize=8.5)
         axes[-1, c].set_xlabel("time from switch trigger [s]")
         if c > 0:

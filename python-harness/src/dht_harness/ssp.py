@@ -199,3 +199,24 @@ def simulate(ssp_path: str, v_target, stop_time: float, step_size: float = 0.01,
     from fmpy.ssp.simulation import simulate_ssp
     return simulate_ssp(ssp_path, start_time=start_time, stop_time=stop_time, step_size=step_size,
                         input={"v_target": v_target})
+
+
+def record_from_result(res, h: float = 0.01):
+    """A structured array in the harness's layout from simulate_ssp's result, for dht_harness.metrics.
+
+    simulate_ssp stores, in the row labelled ``time``, the values after the step
+    that starts there; they are placed at time + h here.
+    """
+    import numpy as np
+    cols = {"v_veh": "plant.v_veh", "a_veh": "plant.a_veh", "w_eng": "plant.w_eng", "w_in": "plant.w_in",
+            "T_clutch": "plant.T_clutch", "E_slip": "plant.E_slip", "mode": "controller.mode",
+            "v_target": "controller.v_target", "p_clutch": "plant.p_clutch", "T_eng": "plant.T_eng",
+            "T_isg": "plant.T_isg", "T_tm": "plant.T_tm"}
+    names = res.dtype.names
+    present = {k: v for k, v in cols.items() if v in names}
+    dtype = [("time", np.float64)] + [(k, np.int32 if k == "mode" else np.float64) for k in present]
+    out = np.empty(len(res), dtype=dtype)
+    out["time"] = np.round((res["time"] + h) / h) * h
+    for k, v in present.items():
+        out[k] = res[v]
+    return out

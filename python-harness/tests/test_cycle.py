@@ -1,0 +1,97 @@
+"""Cycle loading: the shipped WLTC class 3b trace, its checksum and phases, user traces and their refusal."""
+import numpy as np
+import pytest
+
+from dht_harness import cycle
+from dht_harness.cycle import CycleError, load_cycle, load_wltc, read_trace_csv
+
+
+def test_wltc_checksum_facts():
+    c = load_wltc()
+    assert len(c.time_s) == 1801
+    assert c.speed_sum_kmh() == pytest.approx(83758.6, abs=0.05)
+    assert np.all(np.diff(c.time_s) == 1.0) and c.time_s[0] == 0 and c.t_end == 1800
+    assert c.distance_km() == pytest.approx(23.266, abs=0.001)
+    assert c.speed_kmh.max() == pytest.approx(131.3) and c.time_s[np.argmax(c.speed_kmh)] == 1724
+    a = np.diff(c.speed_ms)
+    assert a.max() == pytest.approx(1.667, abs=0.001) and a.min() == pytest.approx(-1.5, abs=0.001)
+
+
+def test_wltc_phases():
+    c = load_wltc()
+    assert c.phases == {"low": (0, 589), "medium": (590, 1022), "high": (1023, 1477), "extra-high": (1478, 1800)}
+    assert c.phase_of(0.0) == "low" and c.phase_of(589.0) == "low"
+    assert c.phase_of(606.85) == "medium" and c.phase_of(1022.0) == "medium"
+    assert c.phase_of(1023.0) == "high" and c.phase_of(1800.0) == "extra-high"
+    assert c.phase_of(1800.5) is None
+
+
+def test_v_target_interpolates_linearly_in_ms():
+    c = load_wltc()
+    k = 606
+    t = k + 0.85
+    expected = (c.speed_kmh[k] + 0.85 * (c.speed_kmh[k + 1] - c.speed_kmh[k])) / 3.6
+    assert c.v_target(t) == pytest.approx(expected)
+    assert c.v_target(606.84) * 3.6 == pytest.approx(24.6, abs=0.05)   # data/README.md
+    tt = np.array([0.0, 606.85, 1800.0, 1900.0])
+    vv = c.v_target(tt)
+    assert vv.shape == (4,) and vv[-1] == vv[-2]
+
+
+def test_locate_and_default():
+    p = cycle.locate_wltc_csv()
+    assert p.name == "wltc_class3b.csv" and p.is_file()
+    assert load_cycle(None).name == "WLTC class 3b"
+
+
+def test_checksum_mismatch_refused(tmp_path):
+    src = cycle.locate_wltc_csv().read_text().splitlines()
+    src[607] = src[607].split(",")[0] + ",25.0"   # change one speed
+    f = tmp_path / "wltc_bad.csv"
+    f.write_text("\n".join(src) + "\n")
+    with pytest.raises(CycleError, match="checksum"):
+        load_wltc(f)
+
+
+def test_user_trace_accepted(tmp_path):
+    f = tmp_path / "own.csv"
+    f.write_text("# my trace\nspeed_kmh,time_s,comment\n0,0,start\n\n10.5,2,x\n20,4.5,y\n")
+    c = load_cycle(f)
+    np.testing.assert_array_equal(c.time_s, [0, 2, 4.5])
+    np.testing.assert_array_equal(c.speed_kmh, [0, 10.5, 20])
+    assert c.v_target(1.0) == pytest.approx(5.25 / 3.6)
+    assert c.phases == {}
+
+
+@pytest.mark.parametrize("content, message", [
+    ("", "empty file"),
+    ("\n\n", "empty file"),
+    ("time_s,speed_kmh\n", "0 sample"),
+    ("time_s,speed_kmh\n0,1\n", "1 sample"),
+    ("time,speed\n0,0\n1,1\n", "line 1: .*lacks column.*time_s, speed_kmh"),
+    ("time_s,velocity\n0,0\n1,1\n", "line 1: .*lacks column.*speed_kmh"),
+    ("time_s,speed_kmh\n0,0\n1,abc\n2,3\n", "line 3: column 'speed_kmh' is not a number"),
+    ("time_s,speed_kmh\n0,0\nx,1\n", "line 3: column 'time_s' is not a number"),
+    ("time_s,speed_kmh\n0,0\n1,1\n1,2\n", "line 4: time 1.0 s does not increase .*line 3"),
+    ("time_s,speed_kmh\n0,0\n2,1\n1,2\n", "line 4: time 1.0 s does not increase"),
+    ("time_s,speed_kmh\n0,0\n1,-3\n", "line 3: negative speed"),
+    ("time_s,speed_kmh\n0,0\n1,nan\n", "line 3: column 'speed_kmh' is NaN"),
+    ("time_s,speed_kmh\n0,0\n1,inf\n", "line 3: column 'speed_kmh' is infinite"),
+    ("time_s,speed_kmh\n0,0\n1\n", "line 3: expected 2 fields, found 1"),
+])
+def test_broken_trace_refused_with_line(tmp_path, content, message):
+    f = tmp_path / "broken.csv"
+    f.write_text(content)
+    with pytest.raises(CycleError, match=message):
+        read_trace_csv(f)
+
+
+def test_missing_and_binary_files_refused(tmp_path):
+    with pytest.raises(CycleError, match="file not found"):
+        read_trace_csv(tmp_path / "nope.csv")
+    with pytest.raises(CycleError, match="directory"):
+        read_trace_csv(tmp_path)
+    b = tmp_path / "bin.csv"
+    b.write_bytes(b"\xff\xfe\x00\x81\x00garbage")
+    with pytest.raises(CycleError):
+        read_trace_csv(b)
