@@ -23,6 +23,10 @@ use std::sync::{Arc, Mutex};
 
 /// The C types and the table of function pointers.
 #[allow(non_camel_case_types, non_snake_case)]
+pub mod model_description;
+pub use model_description::{BaseType, ScalarVariable};
+
+#[allow(non_snake_case)]
 pub mod raw {
     use std::ffi::{c_char, c_int, c_uint, c_void};
 
@@ -309,6 +313,7 @@ pub struct Fmu {
     guid: Option<String>,
     resource_uri: Option<CString>,
     binary: PathBuf,
+    variables: Vec<ScalarVariable>,
 }
 
 impl Fmu {
@@ -339,10 +344,13 @@ impl Fmu {
         })?;
         let guid = xml_attr(&xml, "fmiModelDescription", "guid")
             .ok_or_else(|| LoadError::ModelDescription("no guid attribute".into()))?;
+        let variables = model_description::scalar_variables(&xml).map_err(LoadError::ModelDescription)?;
         let so = dir.0.join("binaries").join("linux64").join(format!("{id}.so"));
         let res = dir.0.join("resources");
         let uri = CString::new(format!("file://{}/", res.display())).ok();
-        Self::open(so, Some(guid), id, uri, Some(dir))
+        let mut fmu = Self::open(so, Some(guid), id, uri, Some(dir))?;
+        Arc::get_mut(&mut fmu).expect("fresh Arc").variables = variables;
+        Ok(fmu)
     }
 
     fn open(
@@ -365,6 +373,7 @@ impl Fmu {
             guid,
             resource_uri,
             binary: so,
+            variables: Vec::new(),
         }))
     }
 
@@ -379,6 +388,24 @@ impl Fmu {
     /// The GUID from modelDescription.xml (`None` for a bare library).
     pub fn guid(&self) -> Option<&str> {
         self.guid.as_deref()
+    }
+
+    /// The ScalarVariables of the modelDescription (empty for a bare library).
+    pub fn variables(&self) -> &[ScalarVariable] {
+        &self.variables
+    }
+
+    /// The variable called `name`, if the modelDescription has one.
+    pub fn variable(&self, name: &str) -> Option<&ScalarVariable> {
+        self.variables.iter().find(|v| v.name == name)
+    }
+
+    /// Value reference of `name`; panics with the FMU's identifier when the
+    /// name is unknown (for tests and masters wiring by name).
+    pub fn vr(&self, name: &str) -> u32 {
+        self.variable(name)
+            .unwrap_or_else(|| panic!("{} has no variable {name}", self.model_identifier))
+            .vr
     }
 
     pub fn binary_path(&self) -> &Path {
@@ -863,4 +890,33 @@ mod tests {
         assert!(check("f", 1).is_ok());
         assert_eq!(check("f", 2).unwrap_err().status, Status::Discard);
     }
+}
+
+/// Path of the packaged `dist/<model_identifier>.fmu` of this workspace
+/// (or of `$DHT_DIST/<model_identifier>.fmu`). When the archive is missing,
+/// the packaging tool is run once (`cargo run --release -p packaging`) so
+/// that `cargo test --workspace` works from a fresh clone.
+pub fn packaged_fmu(model_identifier: &str) -> PathBuf {
+    static PACKAGED: Mutex<bool> = Mutex::new(false);
+    let dist = std::env::var_os("DHT_DIST")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("..").join("dist"));
+    let fmu = dist.join(format!("{model_identifier}.fmu"));
+    let mut packaged = PACKAGED.lock().unwrap_or_else(|e| e.into_inner());
+    if !fmu.exists() && !*packaged {
+        let manifest = Path::new(env!("CARGO_MANIFEST_DIR")).join("..").join("Cargo.toml");
+        let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
+        let status = std::process::Command::new(cargo)
+            .args(["run", "--quiet", "--release", "-p", "packaging", "--manifest-path"])
+            .arg(&manifest)
+            .arg("--")
+            .arg("--out-dir")
+            .arg(&dist)
+            .status()
+            .expect("run the packaging tool");
+        assert!(status.success(), "the packaging tool failed");
+        *packaged = true;
+    }
+    assert!(fmu.exists(), "{} not found (run `cargo run --release -p packaging`)", fmu.display());
+    fmu
 }
