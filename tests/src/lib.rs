@@ -26,7 +26,7 @@ use std::sync::{Arc, Mutex};
 pub mod model_description;
 pub use model_description::{BaseType, ScalarVariable};
 
-#[allow(non_snake_case)]
+#[allow(non_snake_case, non_camel_case_types)]
 pub mod raw {
     use std::ffi::{c_char, c_int, c_uint, c_void};
 
