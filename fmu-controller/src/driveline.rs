@@ -49,7 +49,7 @@ impl Default for Params {
             inertia_2: 0.008 + 0.035 * 1.644 * 1.644 + 0.01,
             t_eng_max: 210.0,
             t_isg_max: 150.0,
-            p_isg_max: 70e3,
+            p_isg_max: 55e3,
             t_tm_max: 225.0,
             p_tm_max: 130e3,
             w_motor_max: 12000.0 * RPM,
