@@ -116,10 +116,15 @@ def build_ssd(plant_md, ctrl_md, plant_res: str, ctrl_res: str, stop_time: float
             u = getattr(v.declaredType, "unit", None)
         return u
 
-    for md in (plant_md, ctrl_md):
-        for v in md.modelVariables:
-            if v.type == "Real" and unit_of(v):
+    # units referenced by the connectors written below
+    for elem, lst in comp_conn.items():
+        md_vars = p_all if elem == PLANT else c_all
+        for name, _kind in lst:
+            v = md_vars[name]
+            if _typ(v) == "Real" and unit_of(v):
                 units.add(unit_of(v))
+    if unit_of(c_all["v_target"]):
+        units.add(unit_of(c_all["v_target"]))
     unit_defs = {u.name: u for u in getattr(plant_md, "unitDefinitions", []) + getattr(ctrl_md, "unitDefinitions", [])}
 
     L = ['<?xml version="1.0" encoding="UTF-8"?>',
