@@ -95,10 +95,10 @@ pub struct RampParams {
 impl Default for RampParams {
     fn default() -> Self {
         RampParams {
-            t_eng_rate: 300.0,
+            t_eng_rate: 600.0,
             t_isg_rate: 300.0,
             t_eng_out_rate: 400.0,
-            t_eng_settle_rate: 40.0,
+            t_eng_settle_rate: 80.0,
             t_unload_tol: 5.0,
             t_isg_unload_rate: 3000.0,
             p_lock_frac: 1.0,

@@ -58,7 +58,7 @@ impl Default for Params {
             b0_locked: dl.i1 / (dl.inertia_1 + dl.inertia_2),
             t_isg_rate_max: 5000.0,
             p_crank_frac: 0.10,
-            n_in_crank: 850.0,
+            n_in_crank: 800.0,
             k_ff_clutch: 1.0,
             t_eng_start: 20.0,
         }

@@ -16,6 +16,10 @@ use crate::driveline::Params as Driveline;
 use crate::tm_feedforward::{input_side_wheel_torque, tm_fill};
 use serde::{Deserialize, Serialize};
 
+/// Output-shaft speed [rad/s] (about 0.9 m/s) below which the TM's
+/// regenerative torque limit fades linearly to zero.
+pub const REGEN_FADE_W: f64 = 10.0;
+
 /// Split parameters.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Params {
@@ -60,7 +64,10 @@ pub fn fill_motors_and_brake(dl: &Driveline, t_dem: f64, ig: f64, t_eng_actual: 
     let lim_tm = dl.tm_limit(w_out);
     let lim_isg = dl.isg_limit(w_in);
     let t_tm_raw = tm_fill(dl, t_dem, ig, t_eng_actual, t_isg_fixed);
-    let t_tm = t_tm_raw.clamp(-lim_tm, lim_tm);
+    // regeneration fades out near standstill (w_out below REGEN_FADE_W), so
+    // a holding demand at rest goes to the friction brake, never backwards
+    let lim_regen = lim_tm * (w_out / REGEN_FADE_W).clamp(0.0, 1.0);
+    let t_tm = t_tm_raw.clamp(-lim_regen, lim_tm);
     let mut rest = t_dem - t_tm * dl.i2 * dl.i0 - input_side_wheel_torque(dl, ig, t_eng_actual, t_isg_fixed);
     let mut t_isg = t_isg_fixed;
     if isg_free && ig > 0.0 && rest > 0.0 {
@@ -118,6 +125,10 @@ mod tests {
         let dl = Driveline::default();
         let t = electric(&dl, -500.0, 1, 100.0, 60.0);
         assert!(t.t_tm < 0.0 && t.t_brake == 0.0);
+        // at standstill the holding demand goes to the brake only
+        let t = electric(&dl, -300.0, 1, 0.0, 0.0);
+        assert_eq!(t.t_tm, 0.0);
+        assert!((t.t_brake - 300.0).abs() < 1e-9);
         let t = electric(&dl, -3000.0, 1, 100.0, 60.0);
         assert_eq!(t.t_tm, -225.0);
         assert!((t.t_brake - (3000.0 - 225.0 * dl.i2 * dl.i0)).abs() < 1e-6);

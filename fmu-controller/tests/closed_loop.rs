@@ -115,3 +115,10 @@ fn whole_cycle_baseline() {
     let e = event_near(&evs, T_PAPER);
     print_event("baseline 606.85 s", &e);
 }
+
+#[test]
+#[ignore]
+fn dump_500() {
+    let log = cosim(CoordinatedController::default(), 515.0);
+    dump(&log, 495.0, 513.0);
+}
