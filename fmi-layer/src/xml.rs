@@ -61,7 +61,11 @@ pub const UNITS: &[UnitDef] = &[
     scaled("deg", 0, 0, 0, 1, std::f64::consts::PI / 180.0),
     unit("rad/s", 0, 0, -1, 0, 0, 1),
     scaled("r/min", 0, 0, -1, 1, 2.0 * std::f64::consts::PI / 60.0),
+    scaled("rpm", 0, 0, -1, 1, 2.0 * std::f64::consts::PI / 60.0),
     unit("rad/s2", 0, 0, -2, 0, 0, 1),
+    unit("rad/s3", 0, 0, -3, 0, 0, 1),
+    unit("s/rad", 0, 0, 1, 0, 0, -1),
+    unit("s2/rad", 0, 0, 2, 0, 0, -1),
     unit("s", 0, 0, 1, 0, 0, 0),
     unit("1/s", 0, 0, -1, 0, 0, 0),
     unit("Hz", 0, 0, -1, 0, 0, 0),
@@ -81,6 +85,9 @@ pub const UNITS: &[UnitDef] = &[
     unit("N.s/m", 1, 0, -1, 0, 0, 0),
     unit("N.m", 1, 2, -2, 0, 0, 0),
     unit("N.m/s", 1, 2, -3, 0, 0, 0),
+    unit("N.m/m", 1, 1, -2, 0, 0, 0),
+    unit("N.m.s/m", 1, 1, -1, 0, 0, 0),
+    unit("rad/s2/N.m", -1, -2, 0, 0, 0, 1),
     unit("N.m/rad", 1, 2, -2, 0, 0, -1),
     unit("N.m.s/rad", 1, 2, -1, 0, 0, -1),
     unit("N.m/Pa", 0, 3, 0, 0, 0, 0),
@@ -641,6 +648,9 @@ pub(crate) mod tests {
         let rpm = unit_def("r/min").unwrap();
         assert!((rpm.factor * 60.0 - 2.0 * std::f64::consts::PI).abs() < 1e-15);
         assert_eq!(unit_def("N.m").map(|u| (u.kg, u.m, u.s, u.rad)), Some((1, 2, -2, 0)));
+        assert_eq!(unit_def("rpm").map(|u| u.factor), Some(rpm.factor));
+        // inverse inertia: (rad/s2) / (N.m) = rad kg-1 m-2
+        assert_eq!(unit_def("rad/s2/N.m").map(|u| (u.kg, u.m, u.s, u.rad)), Some((-1, -2, 0, 1)));
         assert!(unit_def("furlong/fortnight").is_none());
     }
 

@@ -41,15 +41,13 @@ impl FmuSpec {
     }
 }
 
-/// Every FMU the workspace ships, in packaging order. This is the only list
-/// of models in the packaging tool.
-///
-/// Still to add as soon as their crate exports them (needs `dht-controller`
-/// as a dependency of this crate):
-/// - `FmuSpec::of::<dht_controller::CoordinatedController>("dht-coordinated-controller", false)`
-/// - `FmuSpec::of::<dht_controller::BaselineController>("dht-baseline-controller", false)`
+/// Every FMU the workspace builds, in packaging order: the three shipped
+/// FMUs, then the test FMUs. This is the only list of models in the
+/// packaging tool.
 pub const FMUS: &[FmuSpec] = &[
     FmuSpec::of::<dht_plant::DhtPlant>("dht-plant-fmu", false),
+    FmuSpec::of::<dht_controller::CoordinatedController>("dht-coordinated-controller", false),
+    FmuSpec::of::<dht_controller::BaselineController>("dht-baseline-controller", false),
     FmuSpec::of::<passthrough::Passthrough>("dht-passthrough-fmu", true),
 ];
 

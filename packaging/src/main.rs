@@ -174,6 +174,14 @@ fn package(o: &Options, root: &Path) -> Result<(), String> {
                 if o.skip_build { "; build it first or drop --skip-build" } else { "" }
             )
         })?;
+        // A cdylib without `export_fmu!` builds fine but is no FMU.
+        if !library.windows(b"fmi2DoStep\0".len()).any(|w| w == b"fmi2DoStep\0") {
+            return Err(format!(
+                "{} exports no fmi2DoStep: does package {} invoke dht_fmi::export_fmu!?",
+                lib_path.display(),
+                spec.package
+            ));
+        }
         let fmu_path = out_dir.join(format!("{}.fmu", spec.model_identifier));
         write_fmu(&fmu_path, fmu_entries(spec, &platform, library))
             .map_err(|e| format!("cannot write {}: {e}", fmu_path.display()))?;
