@@ -54,10 +54,14 @@ def _gear_ratio(data, sel, ratios=None):
 
 def _stage_lines(axes, em, t0=0.0):
     st = {int(k): v for k, v in (em.get("stage_times") or {}).items()}
-    for k, tv in sorted(st.items()):
+    last, level = None, 0
+    for k, tv in sorted(st.items(), key=lambda kv: kv[1]):
         for ax in axes:
             ax.axvline(tv - t0, color="0.6", lw=0.7, ls=":", zorder=0)
-        axes[0].annotate(str(k), (tv - t0, 1.0), xycoords=("data", "axes fraction"), xytext=(2, -10),
+        # stagger the labels of stages that follow each other closely
+        level = (level + 1) % 3 if last is not None and tv - last < 0.08 else 0
+        last = tv
+        axes[0].annotate(str(k), (tv - t0, 1.0), xycoords=("data", "axes fraction"), xytext=(2, -10 - 9 * level),
                          textcoords="offset points", fontsize=8, color="0.3")
 
 
@@ -147,6 +151,11 @@ def _title_metrics(em):
             f"max accel {em['max_accel']:.2f} m/s²" + ("" if em["complete"] else "  [INCOMPLETE]"))
 
 
+def _short_metrics(em):
+    return (f"switch {em['switch_time_s']:.2f} s, jerk [{em['jerk_min']:.2f}, {em['jerk_max']:.2f}] m/s³, "
+            f"W {em['slip_work_J']:.0f} J" + ("" if em["complete"] else " [INCOMPLETE]"))
+
+
 def event_figure(data, j, em: Mapping, name: str, path: str, p_max: float = 1.2e6, ratios=None):
     """Stacked panels for one E-to-H event, time axis shared."""
     t = data["time"]
@@ -175,7 +184,7 @@ def comparison_figure(runs: Sequence, path: str, p_max: float = 1.2e6, ratios=No
         sel = (t >= em["t_start"] - PRE_S) & (t <= em["t_start"] + tmax + POST_S)
         _event_panels(axes[:, c], data, j, em, sel, em["t_start"], p_max, paper_reference(controller_kind(name)),
                       legend=(c == n - 1), ratios=ratios)
-        axes[0, c].set_title(f"{name} (event at {em['t_start']:.2f} s)\n{_title_metrics(em)}", fontsize=8.5)
+        axes[0, c].set_title(f"{name}: event at {em['t_start']:.2f} s\n{_short_metrics(em)}", fontsize=9)
         axes[-1, c].set_xlabel("time from switch trigger [s]")
         if c > 0:
             for a in axes[:, c]:
