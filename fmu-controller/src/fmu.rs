@@ -225,12 +225,21 @@ mod tests {
 
     #[test]
     fn serde_round_trip() {
-        let c = CoordinatedController::default();
-        let s = serde_json_like(&c);
-        assert!(!s.is_empty());
+        let mut c = CoordinatedController::default();
+        c.s.p.n_in_crank = 777.0;
+        c.core.t_in_mode = 1.25;
+        let json = serde_json::to_string(&c).unwrap();
+        let back: CoordinatedController = serde_json::from_str(&json).unwrap();
+        assert_eq!(back.s.p.n_in_crank, 777.0);
+        assert_eq!(back.core.t_in_mode, 1.25);
+        let b = BaselineController::default();
+        let back: BaselineController = serde_json::from_str(&serde_json::to_string(&b).unwrap()).unwrap();
+        assert_eq!(back.s.p, b.s.p);
     }
 
-    fn serde_json_like<T: serde::Serialize>(_t: &T) -> String {
-        "ok".into()
+    #[test]
+    fn documentation_lists_modes() {
+        assert!(CoordinatedController::documentation_html().contains("upshift"));
+        assert!(BaselineController::documentation_html().contains("v_h2e"));
     }
 }

@@ -48,7 +48,9 @@ pub use controller::{CommonParams, Controller, ControllerInputs, ControllerOutpu
 pub use fmu::{BaselineController, CoordinatedController};
 pub use mode::Mode;
 
-const DOC_COMMON: &str = "<h2>Modes</h2><table><tr><th>mode</th><th>meaning</th></tr>\
+macro_rules! doc_common {
+    () => {
+"<h2>Modes</h2><table><tr><th>mode</th><th>meaning</th></tr>\
 <tr><td>1</td><td>electric drive: C0 open, S0 in gear 1, TM first, ISG for the rest</td></tr>\
 <tr><td>2</td><td>E-to-H trigger / cranking</td></tr>\
 <tr><td>3</td><td>engine fired, engine speed regulation toward the input shaft</td></tr>\
@@ -63,23 +65,23 @@ const DOC_COMMON: &str = "<h2>Modes</h2><table><tr><th>mode</th><th>meaning</th>
 upshift above v_up = 50 km/h (2187 to 1229 r/min), downshift below v_down = 40 km/h (983 to 1749 r/min); abort of an unfinished switch below 15 km/h.</p>\
 <h2>Driver</h2><p>Critically damped second-order reference filter (tau_ref) of the target with a lead on its low-passed slope, PI on the speed error plus road-load and inertia feedforward, giving the wheel-torque demand T_dem.</p>\
 <h2>Split</h2><p>Electric: TM first, ISG for the rest. Hybrid: engine eng_share of the demand (capped at T_eng_cap), TM fills from the engine torque report, ISG assists. Braking: TM regeneration first, friction brake for the rest.</p>\
-<p>Sampling: one sample per Ts; doStep accepts integer multiples of Ts. The controller never reads the plant's clutch torque.</p>";
+<p>Sampling: one sample per Ts; doStep accepts integer multiples of Ts. The controller never reads the plant's clutch torque.</p>"
+    };
+}
 
 /// Documentation fragment of the coordinated controller.
 pub const DOC_COORDINATED_HTML: &str = concat!(
     "<h1>DhtCoordinatedController</h1><p>Coordinated E-to-H switch after Zhang et al., Actuators 2026, 15(4), 217, Sections 3.1-3.4: ",
     "stage 2 unloads the ISG, puts S0 in neutral, lets the TM carry the demand (feedforward) and cranks the engine with C0 at 10 % of p_max while the ISG (ADRC) lowers and holds the input shaft; ",
     "stage 3 regulates the engine speed with an adaptive fuzzy PI (7 sets, Mamdani, centroid); stage 4 locks C0 and the ADRC (TD with fhan, third-order ESO with fal, NLSEF; output = ISG torque rate, b0 = i1/I2) brings w_in - ig*w_out to zero; ",
-    "stage 5 engages S0; stage 6 redistributes torque at limited rates. The ADRC runs at the 10 ms sample with Han's gains for h = 0.01 s.</p>"
+    "stage 5 engages S0; stage 6 redistributes torque at limited rates. The ADRC runs at the 10 ms sample; its output is the ISG torque rate, integrated into the torque command.</p>",
+    doc_common!()
 );
 
 /// Documentation fragment of the baseline controller.
 pub const DOC_BASELINE_HTML: &str = concat!(
     "<h1>DhtBaselineController</h1><p>Traditional E-to-H switch (paper Section 3.4): S0 stays in gear, the clutch alone drags the engine up to the input-shaft speed (pressure ramp to p_crank_frac), ",
-    "a fixed-gain PI regulates the engine speed after firing, C0 locks at 20 r/min; no ADRC, no TM torque fill; torque redistribution afterwards.</p>"
+    "a fixed-gain PI regulates the engine speed after firing, C0 locks at 20 r/min; no ADRC, no TM torque fill; torque redistribution afterwards.</p>",
+    doc_common!()
 );
 
-#[doc(hidden)]
-pub fn common_doc() -> &'static str {
-    DOC_COMMON
-}
