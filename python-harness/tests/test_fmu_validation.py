@@ -139,7 +139,21 @@ def test_controller_simulates_with_constant_target_speed(model_identifier):
     for name in ["mode", "T_dem", "T_tm_req", "T_eng_req", "p_clutch_cmd", "sync_cmd", "ign_enable"]:
         assert var(md, name).causality == "output"
 
-    signals = np.array([(0.0, 10.0), (3.0, 10.0)], dtype=[("time", np.float64), ("v_target", np.float64)])
+    # v_target = 10 m/s from the master; every plant-fed input held at its
+    # start value (a standing vehicle).
+    inputs = [v for v in md.modelVariables if v.causality == "input"]
+    dtype = {"Real": np.float64, "Integer": np.int32, "Boolean": np.bool_}
+    fields = [("time", np.float64)] + [(v.name, dtype[v.type]) for v in inputs]
+
+    def start(v):
+        if v.name == "v_target":
+            return 10.0
+        if v.type == "Boolean":
+            return v.start in (True, "true", "1")
+        return dtype[v.type](v.start)
+
+    row = tuple(start(v) for v in inputs)
+    signals = np.array([(0.0,) + row, (3.0,) + row], dtype=fields)
     result = simulate_fmu(
         path,
         start_time=0.0,
