@@ -4,6 +4,8 @@
 #   2. check the committed modelDescription/ copies against the code,
 #   3. run every Rust test of the workspace in release mode,
 #   4. run the Python tests (FMPy validation and co-simulation of dist/*.fmu).
+# DHT_CARGO_TEST_ARGS replaces `--workspace` in step 3 (for example
+# "-p dht-fmi -p packaging" to test a few crates). Arguments go to pytest.
 # Python: $PYTHON if set, else .venv-ci/bin/python or .venv/bin/python at the
 # repository root, else python3 (it needs fmpy, numpy and pytest).
 set -euo pipefail
@@ -24,8 +26,9 @@ cargo run --release -p packaging
 step "checking modelDescription/ against the code"
 cargo run --release -p packaging -- --check
 
-step "cargo test --workspace --release"
-cargo test --workspace --release
+read -r -a cargo_test_args <<<"${DHT_CARGO_TEST_ARGS:---workspace}"
+step "cargo test ${cargo_test_args[*]} --release"
+cargo test "${cargo_test_args[@]}" --release
 
 step "pytest python-harness/tests ($PYTHON)"
 DHT_REQUIRE_FMUS=1 "$PYTHON" -m pytest python-harness/tests "$@"
