@@ -486,7 +486,8 @@ def simulate(plant_path: str, controller_path: str, v_target: Callable, t_stop: 
         p_step, c_step = plant.f_doStep, ctrl.f_doStep
         take = np.take
         every = max(1, n // 200)
-        tl = times.tolist()
+        tl = times.tolist()          # the communication points passed to the FMUs
+        times = np.round(np.arange(n) * h, 9)   # the recorded time axis (same values to 1e-9 s, tidy)
         vtl = vt.tolist()
 
         t0 = _time.perf_counter()

@@ -16,8 +16,7 @@ from .metrics import PAPER  # noqa: E402
 RPM = 30.0 / np.pi
 GEAR_RATIOS = {1: 1.553, 2: 0.873}
 COMFORT_JERK = 10.0  # m/s^3, a common comfort limit for longitudinal jerk
-STAGE_NAMES = {1: "1 EV", 2: "2 trigger", 3: "3 fire/speed", 4: "4 C0 locked", 5: "5 S0 in gear",
-               6: "6 torque handover", 7: "7 hybrid"}
+STAGE_NAMES = {1: "1 EV", 2: "2 crank", 3: "3 fired", 4: "4 C0 lock", 5: "5 S0 in", 6: "6 torque", 7: "7 HEV"}
 PRE_S, POST_S = 1.0, 1.5
 
 COLORS = {"eng": "tab:red", "in": "tab:blue", "out": "tab:green", "isg": "tab:orange", "tm": "tab:purple",
@@ -98,20 +97,20 @@ def _event_panels(axes, data, j, em, sel, t0=0.0, p_max=1.2e6, paper_ref=None, l
     ax = axes[3]
     ax.step(t, data["mode"][sel], where="post", color="tab:brown")
     ax.set_yticks(range(1, 8))
-    ax.set_ylim(0.5, 7.5)
+    ax.set_yticklabels([STAGE_NAMES[k] for k in range(1, 8)], fontsize=6.5)
+    ax.set_ylim(0.5, max(7.5, float(np.max(data["mode"][sel])) + 0.5))
     ax.set_ylabel("mode\n(stage)")
 
     ax = axes[4]
     ax.plot(t, j[sel], color="tab:blue", label="jerk (10 Hz filtered)")
-    for y in (COMFORT_JERK, -COMFORT_JERK):
-        ax.axhline(y, color="tab:red", lw=0.8, ls="--")
-    ax.annotate(f"±{COMFORT_JERK:.0f} m/s³ comfort limit", (0.005, 0.97), xycoords="axes fraction",
-                fontsize=7, color="tab:red", va="top")
+    ax.axhline(COMFORT_JERK, color="tab:red", lw=0.8, ls="--", label=f"±{COMFORT_JERK:.0f} m/s³ comfort limit")
+    ax.axhline(-COMFORT_JERK, color="tab:red", lw=0.8, ls="--")
     if paper_ref:
-        for y in paper_ref["lines"]:
-            ax.axhline(y, color="tab:green", lw=0.8, ls="-.")
-        ax.annotate(paper_ref["label"], (0.995, 0.97), xycoords="axes fraction", fontsize=7,
-                    color="tab:green", va="top", ha="right")
+        for i, y in enumerate(paper_ref["lines"]):
+            ax.axhline(y, color="tab:green", lw=0.9, ls="-.", label=paper_ref["label"] if i == 0 else None)
+    lim = max(COMFORT_JERK, *(abs(y) for y in (paper_ref or {}).get("lines", ())),
+              float(np.nanmax(np.abs(j[sel]))) if np.isfinite(j[sel]).any() else 0.0)
+    ax.set_ylim(-1.15 * lim, 1.15 * lim)
     ax.set_ylabel("jerk [m/s³]")
 
     ax = axes[5]
@@ -129,10 +128,11 @@ def _event_panels(axes, data, j, em, sel, t0=0.0, p_max=1.2e6, paper_ref=None, l
 def paper_reference(controller_kind: Optional[str]):
     if controller_kind == "baseline":
         v = PAPER["baseline"]["max_abs_jerk"]
-        return {"lines": (v, -v), "label": f"paper Fig. 13: max |j| {v} m/s³"}
+        return {"lines": (v, -v), "label": f"paper Fig. 13: max |j|\n{v} m/s³"}
     if controller_kind == "coordinated":
         c = PAPER["coordinated"]
-        return {"lines": (c["jerk_min"], c["jerk_max"]), "label": f"paper Fig. 14: [{c['jerk_min']}, {c['jerk_max']}] m/s³"}
+        return {"lines": (c["jerk_min"], c["jerk_max"]),
+                "label": f"paper Fig. 14:\n[{c['jerk_min']}, {c['jerk_max']}] m/s³"}
     return None
 
 
