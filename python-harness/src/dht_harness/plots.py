@@ -68,7 +68,7 @@ def _event_panels(axes, data, j, em, sel, t0=0.0, p_max=1.2e6, paper_ref=None, l
     t = data["time"][sel] - t0
     ax = axes[0]
     ax.plot(t, data["w_eng"][sel] * RPM, color=COLORS["eng"], label="engine")
-    ax.plot(t, data["w_in"][sel] * RPM, color=COLORS["in"], label="input shaft")
+    ax.plot(t, data["w_in"][sel] * RPM, color=COLORS["in"], lw=2.2, label="input shaft")
     if _has(data, "w_out"):
         ax.plot(t, data["w_out"][sel] * _gear_ratio(data, sel, ratios) * RPM, color=COLORS["out"], ls="--",
                 label="output shaft x ig")
