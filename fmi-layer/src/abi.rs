@@ -112,8 +112,9 @@ fn null_arg<M: FmuModel>(inst: &Instance<M>, f: FmiFn, arg: &str) -> fmi2Status 
     inst.fail(f, format_args!("argument '{arg}' is a null pointer"))
 }
 
-/// The snapshot behind an fmi2FMUstate, if it carries the marker and was
-/// made by this model.
+/// The snapshot behind an fmi2FMUstate, if it is a live state made by
+/// this instance. Membership is checked before the pointer is read, so a
+/// freed, foreign or garbage pointer is refused without being dereferenced.
 unsafe fn snapshot_ptr<M: FmuModel>(
     inst: &Instance<M>,
     f: FmiFn,
@@ -123,8 +124,14 @@ unsafe fn snapshot_ptr<M: FmuModel>(
     if p.is_null() {
         return Err(null_arg(inst, f, "FMUstate"));
     }
-    if (*p).magic != SNAPSHOT_MAGIC {
-        return Err(inst.fail(f, format_args!("FMUstate is not a live FMU state of this FMU")));
+    if !inst.owns(p) || (*p).magic != SNAPSHOT_MAGIC {
+        return Err(inst.fail(
+            f,
+            format_args!(
+                "FMUstate is not a live FMU state of this FMU instance (freed, made by another \
+                 instance, or not an FMU state)"
+            ),
+        ));
     }
     if (*p).guid != M::GUID {
         return Err(inst.fail(
@@ -408,7 +415,8 @@ pub unsafe fn get_fmu_state<M: FmuModel>(c: fmi2Component, state: *mut fmi2FMUst
             return null_arg(inst, f, "FMUstate");
         }
         if (*state).is_null() {
-            *state = Box::into_raw(Box::new(inst.snapshot())) as fmi2FMUstate;
+            let snap = inst.snapshot();
+            *state = inst.adopt(snap) as fmi2FMUstate;
         } else {
             // A state returned earlier: overwrite it in place.
             match snapshot_ptr(inst, f, *state) {
@@ -445,8 +453,7 @@ pub unsafe fn free_fmu_state<M: FmuModel>(c: fmi2Component, state: *mut fmi2FMUs
         }
         match snapshot_ptr(inst, f, *state) {
             Ok(p) => {
-                (*p).magic = 0;
-                drop(Box::from_raw(p));
+                inst.release(p);
                 *state = ptr::null_mut();
                 FMI2_OK
             }
@@ -535,7 +542,7 @@ pub unsafe fn de_serialize_fmu_state<M: FmuModel>(
             Err(e) => return inst.fail(f, format_args!("{e}")),
         };
         if (*state).is_null() {
-            *state = Box::into_raw(Box::new(snap)) as fmi2FMUstate;
+            *state = inst.adopt(snap) as fmi2FMUstate;
         } else {
             match snapshot_ptr(inst, f, *state) {
                 Ok(p) => *p = snap,

@@ -246,6 +246,26 @@ pub struct Instance<M: FmuModel> {
     pub(crate) log: Logger,
     lookup: Lookup,
     pub(crate) model: M,
+    /// Addresses of the live FMU states this instance made
+    /// (fmi2GetFMUstate, fmi2DeSerializeFMUstate). An fmi2FMUstate is
+    /// accepted only when it is in this list, so a freed, foreign or
+    /// garbage pointer is refused without being dereferenced; the states
+    /// still alive at fmi2FreeInstance are freed with the instance.
+    snapshots: Vec<usize>,
+}
+
+impl<M: FmuModel> Drop for Instance<M> {
+    fn drop(&mut self) {
+        for addr in std::mem::take(&mut self.snapshots) {
+            let p = addr as *mut Snapshot<M>;
+            // SAFETY: every address in the list came from Box::into_raw of
+            // a Snapshot<M> and was removed from the list when freed.
+            unsafe {
+                (*p).magic = 0;
+                drop(Box::from_raw(p));
+            }
+        }
+    }
 }
 
 impl<M: FmuModel> Instance<M> {
@@ -260,7 +280,32 @@ impl<M: FmuModel> Instance<M> {
             log,
             lookup,
             model: M::default(),
+            snapshots: Vec::new(),
         }))
+    }
+
+    /// Take ownership of a new FMU state; returns the fmi2FMUstate.
+    pub(crate) fn adopt(&mut self, s: Snapshot<M>) -> *mut Snapshot<M> {
+        let p = Box::into_raw(Box::new(s));
+        self.snapshots.push(p as usize);
+        p
+    }
+
+    /// Whether `p` is a live FMU state of this instance.
+    pub(crate) fn owns(&self, p: *const Snapshot<M>) -> bool {
+        self.snapshots.contains(&(p as usize))
+    }
+
+    /// Free a live FMU state of this instance (`owns(p)` must hold).
+    pub(crate) fn release(&mut self, p: *mut Snapshot<M>) {
+        if let Some(k) = self.snapshots.iter().position(|&a| a == p as usize) {
+            self.snapshots.swap_remove(k);
+            // SAFETY: the address was in the list, so it is a live box.
+            unsafe {
+                (*p).magic = 0;
+                drop(Box::from_raw(p));
+            }
+        }
     }
 
     pub fn state(&self) -> State {
@@ -620,7 +665,18 @@ impl<M: FmuModel> Instance<M> {
             layer: s.layer,
             model: &s.model,
         };
-        serde_json::to_vec(&blob).map_err(|e| format!("cannot serialize the model state: {e}"))
+        let bytes =
+            serde_json::to_vec(&blob).map_err(|e| format!("cannot serialize the model state: {e}"))?;
+        // serde_json writes NaN and infinities as `null`, which does not read
+        // back: refuse such a state instead of handing out a blob that
+        // fmi2DeSerializeFMUstate would reject.
+        if let Err(e) = Self::deserialize(&bytes) {
+            return Err(format!(
+                "the model state holds a non-finite Real (NaN or infinity), which the serialized \
+                 format cannot carry ({e})"
+            ));
+        }
+        Ok(bytes)
     }
 
     pub(crate) fn deserialize(bytes: &[u8]) -> Result<Snapshot<M>, String> {
@@ -643,6 +699,20 @@ impl<M: FmuModel> Instance<M> {
         }
         let body: BlobBody<M> = serde_json::from_slice(bytes)
             .map_err(|e| format!("corrupt serialized FMU state: {e}"))?;
+        // Only states an instance can be in when fmi2GetFMUstate is allowed.
+        if body.layer.state == State::Fatal {
+            return Err("corrupt serialized FMU state: it claims the state Fatal, which no FMU state \
+                        can be taken in"
+                .into());
+        }
+        if let Some(stop) = body.layer.stop_time {
+            if stop < body.layer.start_time {
+                return Err(format!(
+                    "corrupt serialized FMU state: stop time {stop} is before the start time {}",
+                    body.layer.start_time
+                ));
+            }
+        }
         Ok(Snapshot { magic: SNAPSHOT_MAGIC, guid: M::GUID, layer: body.layer, model: body.model })
     }
 }
