@@ -1,0 +1,524 @@
+//! Shared pieces of the conformance tests (random_calls, rollback,
+//! many_instances, determinism, comm_step): loading the four FMUs with
+//! their variable tables (including min/max, read from the archive's
+//! modelDescription.xml), a seeded PRNG, the plant's open-loop excitation
+//! and a plant + controller co-simulation wired by name (docs/interface.md).
+
+#![allow(dead_code)]
+
+use dht_tests::{packaged_fmu, workspace_cdylib, Fmu, Instance};
+use std::io::Read;
+use std::path::Path;
+use std::sync::{Arc, Mutex, OnceLock};
+
+pub const PASSTHROUGH: &str = "DhtPassthrough";
+pub const PLANT: &str = "DhtPlant";
+pub const COORDINATED: &str = "DhtCoordinatedController";
+pub const BASELINE: &str = "DhtBaselineController";
+pub const CONTROLLERS: [&str; 2] = [COORDINATED, BASELINE];
+pub const ALL: [&str; 4] = [PASSTHROUGH, PLANT, COORDINATED, BASELINE];
+
+/// GUID of DhtPassthrough (tests/passthrough-fmu/src/lib.rs).
+pub const PASSTHROUGH_GUID: &str = "{5d3c7f0e-2a61-4b8e-9f14-0c6e8a2b7d51}";
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Ty {
+    Real,
+    Integer,
+    Boolean,
+    String,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Causality {
+    Parameter,
+    Input,
+    Output,
+    Local,
+    Other,
+}
+
+/// One ScalarVariable with what the shadow model of the tests needs.
+#[derive(Debug, Clone)]
+pub struct Var {
+    pub name: String,
+    pub vr: u32,
+    pub ty: Ty,
+    pub causality: Causality,
+    /// variability="fixed" (settable only before initialization ends).
+    pub fixed: bool,
+    pub min: Option<f64>,
+    pub max: Option<f64>,
+    pub start: Option<f64>,
+}
+
+fn attr(tag: &str, name: &str) -> Option<String> {
+    let mut rest = tag;
+    loop {
+        let i = rest.find(name)?;
+        let ok_before = i == 0 || rest.as_bytes()[i - 1].is_ascii_whitespace();
+        let after = &rest[i + name.len()..];
+        if ok_before && after.starts_with("=\"") {
+            let v = &after[2..];
+            return Some(v[..v.find('"')?].to_string());
+        }
+        rest = after;
+    }
+}
+
+/// The ScalarVariables of a modelDescription.xml with type, causality,
+/// variability, min, max and numeric start.
+pub fn parse_vars(xml: &str) -> Vec<Var> {
+    let mut out = Vec::new();
+    let mut rest = xml;
+    while let Some(i) = rest.find("<ScalarVariable") {
+        rest = &rest[i..];
+        let end = rest.find("</ScalarVariable>").expect("unterminated ScalarVariable");
+        let block = &rest[..end];
+        let head = &block[..block.find('>').unwrap()];
+        let body = &block[head.len()..];
+        let (ty, tag) = [(Ty::Real, "<Real"), (Ty::Integer, "<Integer"), (Ty::Boolean, "<Boolean"), (Ty::String, "<String")]
+            .into_iter()
+            .find_map(|(t, tag)| body.find(tag).map(|j| (t, &body[j..j + body[j..].find('>').unwrap()])))
+            .expect("type element");
+        let causality = match attr(head, "causality").as_deref() {
+            Some("parameter") => Causality::Parameter,
+            Some("input") => Causality::Input,
+            Some("output") => Causality::Output,
+            Some("local") | None => Causality::Local,
+            Some(_) => Causality::Other,
+        };
+        let num = |s: Option<String>| {
+            s.and_then(|v| match v.as_str() {
+                "true" => Some(1.0),
+                "false" => Some(0.0),
+                _ => v.parse::<f64>().ok(),
+            })
+        };
+        out.push(Var {
+            name: attr(head, "name").unwrap(),
+            vr: attr(head, "valueReference").unwrap().parse().unwrap(),
+            ty,
+            causality,
+            fixed: attr(head, "variability").as_deref() == Some("fixed"),
+            min: num(attr(tag, "min")),
+            max: num(attr(tag, "max")),
+            start: num(attr(tag, "start")),
+        });
+        rest = &rest[end..];
+    }
+    out
+}
+
+/// The variable table of DhtPassthrough (tests/passthrough-fmu/src/lib.rs),
+/// which is loaded as a bare library without modelDescription.xml.
+fn passthrough_vars() -> Vec<Var> {
+    let v = |name: &str, vr, ty, causality, fixed, min, max, start| Var {
+        name: name.into(),
+        vr,
+        ty,
+        causality,
+        fixed,
+        min,
+        max,
+        start,
+    };
+    use Causality::*;
+    vec![
+        v("k", 1, Ty::Real, Parameter, true, Some(-10.0), Some(10.0), Some(1.0)),
+        v("debug_panic_at_step", 2, Ty::Integer, Parameter, true, Some(0.0), None, Some(0.0)),
+        v("debug_fail_at_step", 3, Ty::Integer, Parameter, true, Some(0.0), None, Some(0.0)),
+        v("u1", 10, Ty::Real, Input, false, None, None, Some(0.0)),
+        v("u2", 11, Ty::Real, Input, false, None, None, Some(0.0)),
+        v("u3", 12, Ty::Real, Input, false, None, None, Some(0.0)),
+        v("i_in", 13, Ty::Integer, Input, false, Some(-1000.0), Some(1000.0), Some(0.0)),
+        v("b_in", 14, Ty::Boolean, Input, false, None, None, Some(0.0)),
+        v("y1", 20, Ty::Real, Output, false, None, None, None),
+        v("y2", 21, Ty::Real, Output, false, None, None, None),
+        v("y3", 22, Ty::Real, Output, false, None, None, None),
+        v("y_k", 23, Ty::Real, Output, false, None, None, None),
+        v("i_out", 24, Ty::Integer, Output, false, None, None, None),
+        v("b_out", 25, Ty::Boolean, Output, false, None, None, None),
+        v("x_int", 26, Ty::Real, Output, false, None, None, None),
+        v("t_end", 27, Ty::Real, Output, false, None, None, None),
+        v("n_steps", 28, Ty::Integer, Output, false, None, None, None),
+        v("u_sum", 30, Ty::Real, Local, false, None, None, None),
+    ]
+}
+
+/// A loaded FMU with its GUID and variables.
+pub struct Loaded {
+    pub id: &'static str,
+    pub fmu: Arc<Fmu>,
+    pub guid: String,
+    pub vars: Vec<Var>,
+}
+
+impl Loaded {
+    pub fn instantiate(&self, name: &str) -> Instance {
+        self.fmu.instantiate_with(name, &self.guid, false).expect("instantiate")
+    }
+
+    pub fn var(&self, name: &str) -> &Var {
+        self.vars
+            .iter()
+            .find(|v| v.name == name)
+            .unwrap_or_else(|| panic!("{} has no variable {name}", self.id))
+    }
+
+    pub fn vr(&self, name: &str) -> u32 {
+        self.var(name).vr
+    }
+
+    pub fn outputs(&self, ty: Ty) -> Vec<u32> {
+        self.vars.iter().filter(|v| v.ty == ty && v.causality == Causality::Output).map(|v| v.vr).collect()
+    }
+
+    pub fn is_controller(&self) -> bool {
+        CONTROLLERS.contains(&self.id)
+    }
+}
+
+fn read_xml(fmu: &Path) -> String {
+    let file = std::fs::File::open(fmu).expect("open the .fmu");
+    let mut zip = zip::ZipArchive::new(file).expect("unzip the .fmu");
+    let mut xml = String::new();
+    zip.by_name("modelDescription.xml").expect("modelDescription.xml").read_to_string(&mut xml).unwrap();
+    xml
+}
+
+/// Load one of the four FMUs (once per process): the pass-through FMU as
+/// the workspace cdylib, the others as dist/<id>.fmu (packaged on demand).
+pub fn load(id: &'static str) -> Arc<Loaded> {
+    static CACHE: Mutex<Vec<Arc<Loaded>>> = Mutex::new(Vec::new());
+    // Serialize the loading: packaging runs at most once.
+    let mut cache = CACHE.lock().unwrap_or_else(|e| e.into_inner());
+    if let Some(l) = cache.iter().find(|l| l.id == id) {
+        return Arc::clone(l);
+    }
+    let loaded = if id == PASSTHROUGH {
+        let so = workspace_cdylib("dht-passthrough-fmu", "dht_passthrough_fmu");
+        Loaded {
+            id,
+            fmu: Fmu::load(so).expect("load the pass-through FMU"),
+            guid: PASSTHROUGH_GUID.into(),
+            vars: passthrough_vars(),
+        }
+    } else {
+        let path = packaged_fmu(id);
+        let fmu = Fmu::load(&path).unwrap_or_else(|e| panic!("load {}: {e}", path.display()));
+        let guid = fmu.guid().expect("GUID").to_string();
+        Loaded { id, fmu, guid, vars: parse_vars(&read_xml(&path)) }
+    };
+    let l = Arc::new(loaded);
+    cache.push(Arc::clone(&l));
+    l
+}
+
+/// splitmix64: small, seeded, reproducible.
+#[derive(Clone)]
+pub struct Rng(u64);
+
+impl Rng {
+    pub fn new(seed: u64) -> Rng {
+        Rng(seed ^ 0x6a09_e667_f3bc_c909)
+    }
+    pub fn next_u64(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+        z ^ (z >> 31)
+    }
+    /// Uniform in 0..n (n > 0).
+    pub fn below(&mut self, n: usize) -> usize {
+        ((self.next_u64() >> 11) as u128 * n as u128 >> 53) as usize
+    }
+    /// Uniform in [0, 1).
+    pub fn unit(&mut self) -> f64 {
+        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
+    }
+    pub fn range(&mut self, a: f64, b: f64) -> f64 {
+        a + (b - a) * self.unit()
+    }
+    pub fn chance(&mut self, p: f64) -> bool {
+        self.unit() < p
+    }
+    pub fn pick<'a, T>(&mut self, xs: &'a [T]) -> &'a T {
+        &xs[self.below(xs.len())]
+    }
+}
+
+/// Environment variable as a number, or `default`.
+pub fn env_u64(name: &str, default: u64) -> u64 {
+    std::env::var(name).ok().and_then(|v| v.trim().parse().ok()).unwrap_or(default)
+}
+
+// ---------------------------------------------------------------------------
+// Plant excitation
+
+/// Plant inputs of the open-loop excitation at time `t` [s], piecewise
+/// constant on a 20 ms grid: rolling off at 20 km/h in gear 1, the TM
+/// ramps its torque up and down, the clutch gets a pressure pulse (slip,
+/// the engine cranks), ignition is enabled (the engine fires), then full
+/// pressure locks the clutch and the engine delivers torque, then a fuel
+/// cut and a brake pulse.
+pub struct PlantInputs {
+    pub t_eng_req: f64,
+    pub ign: bool,
+    pub t_isg_req: f64,
+    pub t_tm_req: f64,
+    pub p_clutch_cmd: f64,
+    pub sync_cmd: i32,
+    pub t_brake_req: f64,
+}
+
+pub fn plant_excitation(t: f64, p_max: f64) -> PlantInputs {
+    let tg = (t / 0.02 + 1e-9).floor() * 0.02;
+    let ramp = |a: f64, b: f64| ((tg - a) / (b - a)).clamp(0.0, 1.0);
+    let t_tm = 150.0 * ramp(0.0, 2.0) - 120.0 * ramp(7.0, 9.0);
+    let p = if (2.0..2.6).contains(&tg) {
+        0.25 * p_max
+    } else if (2.6..4.0).contains(&tg) {
+        0.12 * p_max
+    } else if (4.0..7.5).contains(&tg) {
+        p_max
+    } else {
+        0.0
+    };
+    PlantInputs {
+        t_eng_req: if (3.0..7.5).contains(&tg) { 60.0 } else { 0.0 },
+        ign: (2.0..7.5).contains(&tg),
+        t_isg_req: if (2.0..2.4).contains(&tg) { 40.0 } else { 0.0 },
+        t_tm_req: t_tm,
+        p_clutch_cmd: p,
+        sync_cmd: 1,
+        t_brake_req: if (8.5..9.5).contains(&tg) { 600.0 } else { 0.0 },
+    }
+}
+
+/// A plant instance driven by [`plant_excitation`].
+pub struct OpenLoopPlant {
+    pub inst: Instance,
+    u_real: [u32; 5],
+    ign: u32,
+    sync: u32,
+    p_max: f64,
+    y_real: Vec<u32>,
+    y_int: Vec<u32>,
+}
+
+impl OpenLoopPlant {
+    pub fn new(l: &Loaded, name: &str) -> OpenLoopPlant {
+        let mut inst = l.instantiate(name);
+        inst.set_real(&[l.vr("v_start")], &[20.0 / 3.6]).unwrap();
+        inst.initialize(0.0, None).unwrap();
+        OpenLoopPlant {
+            inst,
+            u_real: ["T_eng_req", "T_isg_req", "T_tm_req", "p_clutch_cmd", "T_brake_req"].map(|n| l.vr(n)),
+            ign: l.vr("ign_enable"),
+            sync: l.vr("sync_cmd"),
+            p_max: l.var("p_clutch_max").start.unwrap(),
+            y_real: l.outputs(Ty::Real),
+            y_int: l.outputs(Ty::Integer),
+        }
+    }
+
+    /// Set the inputs for time `t` and step by `h`.
+    pub fn step(&mut self, t: f64, h: f64) {
+        let u = plant_excitation(t, self.p_max);
+        self.inst
+            .set_real(&self.u_real, &[u.t_eng_req, u.t_isg_req, u.t_tm_req, u.p_clutch_cmd, u.t_brake_req])
+            .unwrap();
+        self.inst.set_boolean(&[self.ign], &[u.ign]).unwrap();
+        self.inst.set_integer(&[self.sync], &[u.sync_cmd]).unwrap();
+        self.inst.do_step(t, h).unwrap();
+    }
+
+    /// All outputs as bit patterns (Reals, then Integers).
+    pub fn outputs(&mut self) -> Vec<u64> {
+        let mut r = vec![0.0; self.y_real.len()];
+        let mut i = vec![0; self.y_int.len()];
+        self.inst.get_real(&self.y_real, &mut r).unwrap();
+        self.inst.get_integer(&self.y_int, &mut i).unwrap();
+        r.iter().map(|x| x.to_bits()).chain(i.iter().map(|&x| x as u64)).collect()
+    }
+
+    pub fn real(&mut self, l: &Loaded, name: &str) -> f64 {
+        self.inst.real(l.vr(name)).unwrap()
+    }
+}
+
+// ---------------------------------------------------------------------------
+// Cycle and co-simulation
+
+/// WLTC class 3b (data/wltc_class3b.csv) as (t [s], v [m/s]).
+pub fn wltc() -> &'static [(f64, f64)] {
+    static CYCLE: OnceLock<Vec<(f64, f64)>> = OnceLock::new();
+    CYCLE.get_or_init(|| {
+        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../data/wltc_class3b.csv");
+        std::fs::read_to_string(path)
+            .expect("read data/wltc_class3b.csv")
+            .lines()
+            .skip(1)
+            .filter(|l| !l.trim().is_empty())
+            .map(|l| {
+                let mut it = l.split(',');
+                let t: f64 = it.next().unwrap().trim().parse().unwrap();
+                let v: f64 = it.next().unwrap().trim().parse().unwrap();
+                (t, v / 3.6)
+            })
+            .collect()
+    })
+}
+
+/// Target speed of the cycle at `t`, linearly interpolated.
+pub fn v_target(t: f64) -> f64 {
+    let c = wltc();
+    let k = c.partition_point(|p| p.0 <= t);
+    if k == 0 {
+        return c[0].1;
+    }
+    if k >= c.len() {
+        return c[c.len() - 1].1;
+    }
+    let (a, b) = (c[k - 1], c[k]);
+    a.1 + (b.1 - a.1) * (t - a.0) / (b.0 - a.0)
+}
+
+/// Connections of one type: (from VR, to VR).
+#[derive(Clone, Default)]
+struct Links {
+    real: (Vec<u32>, Vec<u32>),
+    int: (Vec<u32>, Vec<u32>),
+    boolean: (Vec<u32>, Vec<u32>),
+}
+
+fn link(from: &Loaded, to: &Loaded) -> Links {
+    let mut l = Links::default();
+    for v in to.vars.iter().filter(|v| v.causality == Causality::Input) {
+        if let Some(src) = from.vars.iter().find(|s| s.name == v.name && s.causality == Causality::Output) {
+            assert_eq!(src.ty, v.ty, "{} has different types in {} and {}", v.name, from.id, to.id);
+            let pair = match v.ty {
+                Ty::Real => &mut l.real,
+                Ty::Integer => &mut l.int,
+                Ty::Boolean => &mut l.boolean,
+                Ty::String => continue,
+            };
+            pair.0.push(src.vr);
+            pair.1.push(v.vr);
+        }
+    }
+    l
+}
+
+fn transfer(a: &mut Instance, b: &mut Instance, l: &Links, buf: &mut (Vec<f64>, Vec<i32>, Vec<bool>)) {
+    buf.0.resize(l.real.0.len(), 0.0);
+    buf.1.resize(l.int.0.len(), 0);
+    buf.2.resize(l.boolean.0.len(), false);
+    a.get_real(&l.real.0, &mut buf.0).unwrap();
+    a.get_integer(&l.int.0, &mut buf.1).unwrap();
+    a.get_boolean(&l.boolean.0, &mut buf.2).unwrap();
+    b.set_real(&l.real.1, &buf.0).unwrap();
+    b.set_integer(&l.int.1, &buf.1).unwrap();
+    b.set_boolean(&l.boolean.1, &buf.2).unwrap();
+}
+
+/// Plant + controller at a 10 ms communication step, in the order of
+/// docs/interface.md; the master feeds `v_target` from the WLTC.
+pub struct CoSim {
+    pub plant: Instance,
+    pub ctrl: Instance,
+    p2c: Links,
+    c2p: Links,
+    v_target: u32,
+    rec_plant: (Vec<u32>, Vec<u32>, Vec<u32>),
+    rec_ctrl: (Vec<u32>, Vec<u32>, Vec<u32>),
+    buf: (Vec<f64>, Vec<i32>, Vec<bool>),
+    pub t: f64,
+    pub h: f64,
+}
+
+fn outputs_of(l: &Loaded) -> (Vec<u32>, Vec<u32>, Vec<u32>) {
+    (l.outputs(Ty::Real), l.outputs(Ty::Integer), l.outputs(Ty::Boolean))
+}
+
+impl CoSim {
+    /// Both instances initialized at `t0` = 0 with the vehicle at rest.
+    pub fn new(plant: &Loaded, ctrl: &Loaded, name: &str) -> CoSim {
+        let mut p = plant.instantiate(&format!("{name}-plant"));
+        let mut c = ctrl.instantiate(&format!("{name}-ctrl"));
+        p.initialize(0.0, None).unwrap();
+        c.initialize(0.0, None).unwrap();
+        let p2c = link(plant, ctrl);
+        let c2p = link(ctrl, plant);
+        assert!(p2c.real.0.len() >= 7 && c2p.real.0.len() >= 5, "too few connections by name");
+        CoSim {
+            plant: p,
+            ctrl: c,
+            p2c,
+            c2p,
+            v_target: ctrl.vr("v_target"),
+            rec_plant: outputs_of(plant),
+            rec_ctrl: outputs_of(ctrl),
+            buf: Default::default(),
+            t: 0.0,
+            h: 0.01,
+        }
+    }
+
+    /// One communication step (plant outputs -> controller -> plant).
+    pub fn step(&mut self) {
+        let (t, h) = (self.t, self.h);
+        transfer(&mut self.plant, &mut self.ctrl, &self.p2c, &mut self.buf);
+        self.ctrl.set_real(&[self.v_target], &[v_target(t)]).unwrap();
+        self.ctrl.do_step(t, h).unwrap();
+        transfer(&mut self.ctrl, &mut self.plant, &self.c2p, &mut self.buf);
+        self.plant.do_step(t, h).unwrap();
+        self.t = t + h;
+    }
+
+    /// Every output of both instances as bits.
+    pub fn record(&mut self) -> Vec<u64> {
+        let mut out = Vec::new();
+        for (inst, rec) in [(&mut self.plant, &self.rec_plant), (&mut self.ctrl, &self.rec_ctrl)] {
+            let mut r = vec![0.0; rec.0.len()];
+            let mut i = vec![0; rec.1.len()];
+            let mut b = vec![false; rec.2.len()];
+            inst.get_real(&rec.0, &mut r).unwrap();
+            inst.get_integer(&rec.1, &mut i).unwrap();
+            inst.get_boolean(&rec.2, &mut b).unwrap();
+            out.extend(r.iter().map(|x| x.to_bits()));
+            out.extend(i.iter().map(|&x| x as u32 as u64));
+            out.extend(b.iter().map(|&x| x as u64));
+        }
+        out
+    }
+
+    /// Step `n` times and return one hash of the record per step.
+    pub fn run_hashed(&mut self, n: usize) -> Vec<u64> {
+        (0..n)
+            .map(|_| {
+                self.step();
+                hash(&self.record())
+            })
+            .collect()
+    }
+}
+
+/// FNV-1a over the words (a digest of a record, for comparing long runs).
+pub fn hash(words: &[u64]) -> u64 {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for w in words {
+        for b in w.to_le_bytes() {
+            h ^= b as u64;
+            h = h.wrapping_mul(0x0100_0000_01b3);
+        }
+    }
+    h
+}
+
+/// Index of the first element where two traces differ.
+pub fn first_difference<T: PartialEq>(a: &[T], b: &[T]) -> Option<usize> {
+    a.iter().zip(b).position(|(x, y)| x != y).or(if a.len() == b.len() { None } else { Some(a.len().min(b.len())) })
+}
