@@ -105,25 +105,50 @@ def test_paper_event_switch_time(runs):
         f"switch time {pb['switch_time_s']:.2f} s (baseline) vs {pc['switch_time_s']:.2f} s (coordinated)")
 
 
-# The SSP run exchanges values Jacobi-style (fmpy.ssp.simulation): the plant gets the commands
-# one 10 ms step later than in the harness and the controller sees v_target one step late. The
-# plant starts at rest, so the run goes from 0 to 620 s and the event nearest 606.85 s is compared.
-# Tolerances (see the README of the harness and the report): start and switch time within
-# 0.05 s (a few steps of delay), slip work within 15 %, max |jerk| within 30 %, jerk being a second
-# derivative and most sensitive to a shifted command.
-SSP_TOL = {"t_start": 0.05, "switch_time_s": 0.05, "slip_work_rel": 0.15, "jerk_rel": 0.30}
+# FMPy's simulate_ssp exchanges values Jacobi-style (fmpy/ssp/simulation.py): the plant gets the
+# commands one 10 ms step later than in the harness and the controller sees v_target one step late.
+# Tolerances against the harness's event, from what that delay can do:
+# - start and switch time within 0.05 s: the trigger and each stage transition are detected on
+#   10 ms steps, and the extra step of delay in the loop can move each by one or two steps;
+# - slip work within 20 %: during cranking the clutch dissipates about 6 kW (about 58 N.m at
+#   about 100 rad/s of slip), so each 10 ms by which the firing or the lock moves changes W by
+#   about 60 J, some 5 % of W; the crank angle the engine starts from (compression pulses) moves
+#   the firing by a few steps as well;
+# - max |jerk| within 30 %: jerk is a second derivative of the speed, the quantity most sensitive
+#   to a command shifted by one step.
+SSP_TOL = {"t_start": 0.05, "switch_time_s": 0.05, "slip_work_rel": 0.20, "jerk_rel": 0.30}
 
 
-def test_ssp_runs_the_paper_event(runs, wltc, tmp_path):
-    path = ssp.write_ssp(str(PLANT), str(CONTROLLERS["coordinated"]), str(tmp_path / "DhtSystem.ssp"))
-    res = ssp.simulate(path, wltc.v_target, 620.0)
-    rec = ssp.record_from_result(res)
-    m = metrics.evaluate(rec, 0.01, runs["coordinated"][0].road_load)
-    pe = m["paper_event"]
-    ref = runs["coordinated"][1]["paper_event"]
-    print(f"\nSSP: {pe}\nharness: {ref}")
+def _check_ssp_event(pe, ref):
+    print(f"\nSSP: t_start {pe['t_start']:.2f} s, switch {pe['switch_time_s']:.2f} s, W {pe['slip_work_J']:.0f} J, "
+          f"max|j| {pe['max_abs_jerk']:.2f} m/s^3\nharness: t_start {ref['t_start']:.2f} s, switch "
+          f"{ref['switch_time_s']:.2f} s, W {ref['slip_work_J']:.0f} J, max|j| {ref['max_abs_jerk']:.2f} m/s^3")
     assert pe is not None and pe["complete"]
     assert abs(pe["t_start"] - ref["t_start"]) <= SSP_TOL["t_start"]
     assert abs(pe["switch_time_s"] - ref["switch_time_s"]) <= SSP_TOL["switch_time_s"]
     assert pe["slip_work_J"] == pytest.approx(ref["slip_work_J"], rel=SSP_TOL["slip_work_rel"])
     assert pe["max_abs_jerk"] == pytest.approx(ref["max_abs_jerk"], rel=SSP_TOL["jerk_rel"])
+
+
+@pytest.fixture(scope="module")
+def ssp_file(tmp_path_factory):
+    d = tmp_path_factory.mktemp("ssp")
+    return ssp.write_ssp(str(PLANT), str(CONTROLLERS["coordinated"]), str(d / "DhtSystem.ssp"))
+
+
+def test_ssp_from_zero_runs_the_paper_event(runs, wltc, ssp_file):
+    # simulated 0..620 s: the plant starts at rest at t = 0, as in the harness
+    res = ssp.simulate(ssp_file, wltc.v_target, 620.0)
+    m = metrics.evaluate(ssp.record_from_result(res), 0.01, runs["coordinated"][0].road_load)
+    _check_ssp_event(m["paper_event"], runs["coordinated"][1]["paper_event"])
+
+
+def test_ssp_window_590_620(runs, wltc, ssp_file):
+    # the trace is at standstill from before 590 s to 598 s, so a run that starts at 590 s with the
+    # plant at rest (start_time=590) is a consistent initial state, and the window is meaningful
+    assert np.all(wltc.speed_kmh[(wltc.time_s >= 585) & (wltc.time_s <= 598)] == 0.0)
+    res = ssp.simulate(ssp_file, wltc.v_target, 620.0, start_time=590.0)
+    rec = ssp.record_from_result(res)
+    assert rec["time"][0] == pytest.approx(590.01) and rec["time"][-1] == pytest.approx(620.0, abs=0.011)
+    m = metrics.evaluate(rec, 0.01, runs["coordinated"][0].road_load)
+    _check_ssp_event(m["paper_event"], runs["coordinated"][1]["paper_event"])
