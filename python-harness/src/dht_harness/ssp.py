@@ -27,7 +27,8 @@ commands), the plant receives the commands 10 ms later and the controller
 gets v_target one step late. Row k of its result holds the values after the
 step that starts at ``time`` (i.e. at time + h). It ignores ParameterBindings
 in the SSD (parameters go through its parameter_set argument), so none are
-written.
+written. It starts every FMU at rest at start_time, which is consistent only
+where the trace stands still (t = 0, or 590 s before the paper's event).
 """
 from __future__ import annotations
 
