@@ -748,6 +748,24 @@ impl Instance {
         Ok(())
     }
 
+    /// Booleans as fmi2Boolean (C int) values, without conversion.
+    #[inline]
+    pub fn get_boolean_raw(&mut self, vr: &[u32], out: &mut [fmi2Boolean]) -> FmiResult {
+        assert_eq!(vr.len(), out.len(), "value references and values differ in length");
+        check("fmi2GetBoolean", unsafe {
+            (self.fmu.api.fmi2GetBoolean)(self.c, vr.as_ptr(), vr.len(), out.as_mut_ptr())
+        })
+    }
+
+    /// Booleans given as fmi2Boolean (C int) values, without conversion.
+    #[inline]
+    pub fn set_boolean_raw(&mut self, vr: &[u32], vals: &[fmi2Boolean]) -> FmiResult {
+        assert_eq!(vr.len(), vals.len(), "value references and values differ in length");
+        check("fmi2SetBoolean", unsafe {
+            (self.fmu.api.fmi2SetBoolean)(self.c, vr.as_ptr(), vr.len(), vals.as_ptr())
+        })
+    }
+
     pub fn real(&mut self, vr: u32) -> FmiResult<f64> {
         let mut v = [0.0];
         self.get_real(&[vr], &mut v)?;

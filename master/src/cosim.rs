@@ -1,0 +1,696 @@
+//! Co-simulation of DhtPlant.fmu and a controller FMU through the FMI 2.0
+//! C ABI (the host of `dht_tests`), mirroring `dht_harness.master`:
+//!
+//! - connections by name (docs/interface.md): every controller input whose
+//!   name equals a plant output is fed from it, every plant input whose name
+//!   equals a controller output is fed from it; the master supplies only
+//!   `v_target`;
+//! - step order at t_k: read plant outputs -> set controller inputs (and
+//!   v_target(t_k)) -> controller doStep(t_k, h) -> read controller outputs
+//!   -> set plant inputs -> plant doStep(t_k, h);
+//! - value references batched: one fmi2Get/fmi2Set call per FMU, per type
+//!   and per step, into buffers allocated once (the stepping loop does not
+//!   allocate);
+//! - communication points accumulated as t_k = t_(k-1) + h, as the FMUs
+//!   advance their own time;
+//! - row k of the record holds the plant outputs at t_k, v_target(t_k) and
+//!   the controller outputs computed from them (all outputs of both FMUs).
+
+use crate::cycle::Cycle;
+use dht_tests::{BaseType, Fmu, FmiError, Instance, ScalarVariable};
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+use std::time::Instant;
+
+pub const STEP_S: f64 = 0.01;
+pub const V_TARGET: &str = "v_target";
+
+/// Candidate names of the plant's road-load parameters (first match wins),
+/// the table of the Python harness.
+pub const ROAD_LOAD_NAMES: [(&str, &[&str]); 6] = [
+    ("m", &["m", "m_veh", "m_vehicle", "mass", "vehicle_mass"]),
+    ("Cd", &["Cd", "C_d", "cd", "c_d", "c_w", "Cd_air"]),
+    ("A", &["A", "A_f", "A_front", "A_frontal", "A_veh", "area_front"]),
+    ("f", &["f", "f_roll", "f_r", "fr", "f_rr", "c_roll", "mu_roll"]),
+    ("rho", &["rho", "rho_air", "air_density"]),
+    ("g", &["g", "g_grav", "gravity"]),
+];
+
+/// Road-load parameters of the paper's vehicle, used where the plant has none.
+pub const DEFAULT_ROAD_LOAD: RoadLoad = RoadLoad { m: 1889.0, cd: 0.395, a: 2.705, f: 0.014, rho: 1.2, g: 9.81 };
+
+/// Road-load parameters (metrics.road_force).
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct RoadLoad {
+    pub m: f64,
+    #[serde(rename = "Cd")]
+    pub cd: f64,
+    #[serde(rename = "A")]
+    pub a: f64,
+    pub f: f64,
+    pub rho: f64,
+    pub g: f64,
+}
+
+impl RoadLoad {
+    fn slot(&mut self, key: &str) -> &mut f64 {
+        match key {
+            "m" => &mut self.m,
+            "Cd" => &mut self.cd,
+            "A" => &mut self.a,
+            "f" => &mut self.f,
+            "rho" => &mut self.rho,
+            _ => &mut self.g,
+        }
+    }
+}
+
+/// A start value given on the command line (`NAME=VALUE`).
+#[derive(Debug, Clone, PartialEq)]
+pub enum ParamValue {
+    Bool(bool),
+    Int(i64),
+    Real(f64),
+}
+
+impl ParamValue {
+    /// `true`/`false`, an integer, or a float (the harness's `parse_params`).
+    pub fn parse(v: &str) -> Result<ParamValue, String> {
+        let v = v.trim();
+        if v.eq_ignore_ascii_case("true") || v.eq_ignore_ascii_case("false") {
+            return Ok(ParamValue::Bool(v.eq_ignore_ascii_case("true")));
+        }
+        let digits = v.trim_start_matches(['+', '-']);
+        if !digits.is_empty() && digits.bytes().all(|b| b.is_ascii_digit()) {
+            if let Ok(i) = v.parse::<i64>() {
+                return Ok(ParamValue::Int(i));
+            }
+        }
+        v.parse::<f64>().map(ParamValue::Real).map_err(|_| format!("{v:?} is not a number or true/false"))
+    }
+
+    fn as_f64(&self) -> f64 {
+        match *self {
+            ParamValue::Bool(b) => f64::from(u8::from(b)),
+            ParamValue::Int(i) => i as f64,
+            ParamValue::Real(x) => x,
+        }
+    }
+}
+
+/// Options of a run.
+#[derive(Debug, Clone)]
+pub struct Options {
+    pub h: f64,
+    pub plant_params: Vec<(String, ParamValue)>,
+    pub controller_params: Vec<(String, ParamValue)>,
+    /// Instantiate with loggingOn.
+    pub debug_logging: bool,
+    /// Time every controller doStep (nanoseconds into `SimResult::ctrl_step_ns`).
+    pub time_controller_steps: bool,
+}
+
+impl Default for Options {
+    fn default() -> Self {
+        Options {
+            h: STEP_S,
+            plant_params: Vec::new(),
+            controller_params: Vec::new(),
+            debug_logging: false,
+            time_controller_steps: false,
+        }
+    }
+}
+
+/// One connection of the by-name rule.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Connection {
+    pub name: String,
+    pub typ: BaseType,
+    /// "plant", "controller" or "master".
+    pub source: &'static str,
+    pub target: &'static str,
+}
+
+/// The recording: one row per communication step.
+#[derive(Debug, Clone, Default)]
+pub struct Record {
+    pub time: Vec<f64>,
+    pub v_target: Vec<f64>,
+    /// Names of the Real columns after `time` and `v_target`: plant outputs
+    /// then controller outputs (a name already taken gets the prefix
+    /// `controller.`).
+    pub real_names: Vec<String>,
+    /// Names of the Integer/Boolean columns: plant Integer, plant Boolean,
+    /// controller Integer, controller Boolean outputs.
+    pub int_names: Vec<String>,
+    /// Row-major, `real_names.len()` values per row.
+    pub reals: Vec<f64>,
+    /// Row-major, `int_names.len()` values per row.
+    pub ints: Vec<i32>,
+}
+
+impl Record {
+    pub fn len(&self) -> usize {
+        self.time.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.time.is_empty()
+    }
+
+    /// The Real column `name` (also `time` and `v_target`).
+    pub fn real(&self, name: &str) -> Option<Vec<f64>> {
+        match name {
+            "time" => return Some(self.time.clone()),
+            V_TARGET => return Some(self.v_target.clone()),
+            _ => {}
+        }
+        let j = self.real_names.iter().position(|n| n == name)?;
+        let m = self.real_names.len();
+        Some(self.reals.iter().skip(j).step_by(m).copied().collect())
+    }
+
+    /// The Integer/Boolean column `name`.
+    pub fn int(&self, name: &str) -> Option<Vec<i32>> {
+        let j = self.int_names.iter().position(|n| n == name)?;
+        let m = self.int_names.len();
+        Some(self.ints.iter().skip(j).step_by(m).copied().collect())
+    }
+
+    /// Rows with `t0 - 1e-9 <= time <= t1 + 1e-9`.
+    pub fn crop(&self, t0: f64, t1: f64) -> Record {
+        let sel: Vec<usize> =
+            (0..self.len()).filter(|&k| self.time[k] >= t0 - 1e-9 && self.time[k] <= t1 + 1e-9).collect();
+        let (mr, mi) = (self.real_names.len(), self.int_names.len());
+        Record {
+            time: sel.iter().map(|&k| self.time[k]).collect(),
+            v_target: sel.iter().map(|&k| self.v_target[k]).collect(),
+            real_names: self.real_names.clone(),
+            int_names: self.int_names.clone(),
+            reals: sel.iter().flat_map(|&k| self.reals[k * mr..(k + 1) * mr].iter().copied()).collect(),
+            ints: sel.iter().flat_map(|&k| self.ints[k * mi..(k + 1) * mi].iter().copied()).collect(),
+        }
+    }
+}
+
+/// The outcome of [`simulate`].
+#[derive(Debug, Clone)]
+pub struct SimResult {
+    pub record: Record,
+    pub h: f64,
+    pub plant_path: String,
+    pub controller_path: String,
+    pub controller_name: String,
+    pub connections: Vec<Connection>,
+    pub warnings: Vec<String>,
+    pub road_load: RoadLoad,
+    /// (key, where the value came from), in the order m, Cd, A, f, rho, g.
+    pub road_load_source: Vec<(String, String)>,
+    /// Wall time of the stepping loop [s].
+    pub elapsed_s: f64,
+    /// Wall time to load, instantiate and initialize [s].
+    pub setup_s: f64,
+    /// Controller doStep durations [ns] when `Options::time_controller_steps`.
+    pub ctrl_step_ns: Vec<u32>,
+}
+
+fn base_type(v: &ScalarVariable) -> Result<BaseType, String> {
+    match v.base_type {
+        BaseType::Enumeration | BaseType::Integer => Ok(BaseType::Integer),
+        BaseType::Real => Ok(BaseType::Real),
+        BaseType::Boolean => Ok(BaseType::Boolean),
+        BaseType::String => Err(format!("variable {} has unsupported type String", v.name)),
+    }
+}
+
+fn names(fmu: &Fmu, causality: &str) -> Vec<String> {
+    fmu.variables().iter().filter(|v| v.causality == causality).map(|v| v.name.clone()).collect()
+}
+
+/// The connection rule of docs/interface.md: (connections, warnings).
+pub fn connect_by_name(plant: &Fmu, ctrl: &Fmu) -> Result<(Vec<Connection>, Vec<String>), String> {
+    let (p_out, p_in) = (names(plant, "output"), names(plant, "input"));
+    let (c_out, c_in) = (names(ctrl, "output"), names(ctrl, "input"));
+    let (mut conns, mut warnings) = (Vec::new(), Vec::new());
+    if !c_in.iter().any(|n| n == V_TARGET) {
+        return Err(format!("the controller has no input {V_TARGET:?}; it cannot follow a cycle"));
+    }
+    let ty = |f: &Fmu, n: &str| base_type(f.variable(n).expect("listed variable"));
+    for n in &c_in {
+        if n == V_TARGET {
+            conns.push(Connection { name: n.clone(), typ: ty(ctrl, n)?, source: "master", target: "controller" });
+        } else if p_out.contains(n) {
+            conns.push(Connection { name: n.clone(), typ: ty(ctrl, n)?, source: "plant", target: "controller" });
+            if n == "T_clutch" {
+                warnings.push("the controller reads T_clutch, which the contract reserves for evaluation".into());
+            }
+        } else {
+            warnings.push(format!("controller input {n} has no plant output of that name; it keeps its start value"));
+        }
+    }
+    for n in &p_in {
+        if c_out.contains(n) {
+            conns.push(Connection { name: n.clone(), typ: ty(plant, n)?, source: "controller", target: "plant" });
+        } else {
+            warnings.push(format!("plant input {n} has no controller output of that name; it keeps its start value"));
+        }
+    }
+    for c in &conns {
+        let (src, dst) = match (c.source, c.target) {
+            ("plant", _) => (plant, ctrl),
+            ("controller", _) => (ctrl, plant),
+            _ => continue,
+        };
+        let (ts, td) = (ty(src, &c.name)?, ty(dst, &c.name)?);
+        if ts != td {
+            return Err(format!("type mismatch on {}: {} {ts:?} -> {} {td:?}", c.name, c.source, c.target));
+        }
+    }
+    Ok((conns, warnings))
+}
+
+/// Road-load parameters from the plant's start values (and overrides).
+pub fn resolve_road_load(plant: &Fmu, overrides: &[(String, ParamValue)]) -> (RoadLoad, Vec<(String, String)>) {
+    let mut rl = DEFAULT_ROAD_LOAD;
+    let mut src = Vec::new();
+    for (key, cands) in ROAD_LOAD_NAMES {
+        let mut found = None;
+        for cand in cands {
+            let Some(v) = plant.variable(cand) else { continue };
+            if v.causality != "parameter" || v.base_type != BaseType::Real {
+                continue;
+            }
+            if let Some((_, o)) = overrides.iter().find(|(n, _)| n == cand) {
+                found = Some((o.as_f64(), format!("plant parameter {cand} (override)")));
+                break;
+            }
+            if let Some(x) = v.start.as_deref().and_then(|s| s.trim().parse::<f64>().ok()) {
+                found = Some((x, format!("plant parameter {cand}")));
+                break;
+            }
+        }
+        match found {
+            Some((x, s)) => {
+                *rl.slot(key) = x;
+                src.push((key.to_string(), s));
+            }
+            None => src.push((key.to_string(), "default (not a plant parameter)".to_string())),
+        }
+    }
+    (rl, src)
+}
+
+/// Value references and a value buffer of one type.
+#[derive(Default)]
+struct Batch<T> {
+    names: Vec<String>,
+    vr: Vec<u32>,
+    buf: Vec<T>,
+}
+
+impl<T: Default + Copy> Batch<T> {
+    fn new(fmu: &Fmu, names: &[String]) -> Batch<T> {
+        Batch {
+            names: names.to_vec(),
+            vr: names.iter().map(|n| fmu.vr(n)).collect(),
+            buf: vec![T::default(); names.len()],
+        }
+    }
+}
+
+impl<T> Batch<T> {
+    fn index(&self, name: &str) -> usize {
+        self.names.iter().position(|n| n == name).expect("name in batch")
+    }
+}
+
+/// The three batches (Real, Integer, Boolean) of one direction.
+struct Batches {
+    real: Batch<f64>,
+    int: Batch<i32>,
+    boolean: Batch<i32>,
+}
+
+impl Batches {
+    fn new(fmu: &Fmu, names: &[String]) -> Result<Batches, String> {
+        let (mut r, mut i, mut b) = (Vec::new(), Vec::new(), Vec::new());
+        for n in names {
+            let v = fmu.variable(n).ok_or_else(|| format!("{} has no variable {n}", fmu.model_identifier()))?;
+            match base_type(v)? {
+                BaseType::Real => r.push(n.clone()),
+                BaseType::Integer => i.push(n.clone()),
+                _ => b.push(n.clone()),
+            }
+        }
+        Ok(Batches { real: Batch::new(fmu, &r), int: Batch::new(fmu, &i), boolean: Batch::new(fmu, &b) })
+    }
+
+    #[inline]
+    fn get(&mut self, inst: &mut Instance) -> Result<(), FmiError> {
+        if !self.real.vr.is_empty() {
+            inst.get_real(&self.real.vr, &mut self.real.buf)?;
+        }
+        if !self.int.vr.is_empty() {
+            inst.get_integer(&self.int.vr, &mut self.int.buf)?;
+        }
+        if !self.boolean.vr.is_empty() {
+            inst.get_boolean_raw(&self.boolean.vr, &mut self.boolean.buf)?;
+        }
+        Ok(())
+    }
+
+    #[inline]
+    fn set(&self, inst: &mut Instance) -> Result<(), FmiError> {
+        if !self.real.vr.is_empty() {
+            inst.set_real(&self.real.vr, &self.real.buf)?;
+        }
+        if !self.int.vr.is_empty() {
+            inst.set_integer(&self.int.vr, &self.int.buf)?;
+        }
+        if !self.boolean.vr.is_empty() {
+            inst.set_boolean_raw(&self.boolean.vr, &self.boolean.buf)?;
+        }
+        Ok(())
+    }
+}
+
+/// Index pairs (destination, source) of copies between batches of one type.
+struct Copies {
+    real: Vec<(usize, usize)>,
+    int: Vec<(usize, usize)>,
+    boolean: Vec<(usize, usize)>,
+}
+
+impl Copies {
+    fn new(dst: &Batches, src: &Batches) -> Copies {
+        fn pairs<T>(d: &Batch<T>, s: &Batch<T>) -> Vec<(usize, usize)> {
+            d.names.iter().enumerate().filter(|(_, n)| *n != V_TARGET).map(|(i, n)| (i, s.index(n))).collect()
+        }
+        Copies { real: pairs(&dst.real, &src.real), int: pairs(&dst.int, &src.int), boolean: pairs(&dst.boolean, &src.boolean) }
+    }
+
+    #[inline]
+    fn apply(&self, dst: &mut Batches, src: &Batches) {
+        for &(d, s) in &self.real {
+            dst.real.buf[d] = src.real.buf[s];
+        }
+        for &(d, s) in &self.int {
+            dst.int.buf[d] = src.int.buf[s];
+        }
+        for &(d, s) in &self.boolean {
+            dst.boolean.buf[d] = src.boolean.buf[s];
+        }
+    }
+}
+
+fn fmi_failure(inst: &Instance, what: &str, e: FmiError) -> String {
+    let mut msg = format!("{} ({}): {what}: {e}", inst.fmu().model_identifier(), inst.fmu().binary_path().display());
+    let log = inst.log();
+    if !log.is_empty() {
+        msg.push_str("\n  last log messages:");
+        for r in log.iter().rev().take(15).rev() {
+            msg.push_str(&format!("\n    [{:?}] {}: {}", r.status, r.category, r.message));
+        }
+    }
+    msg
+}
+
+fn set_start_values(inst: &mut Instance, values: &[(String, ParamValue)]) -> Result<(), String> {
+    let fmu = Arc::clone(inst.fmu());
+    for (name, value) in values {
+        let v = fmu
+            .variable(name)
+            .ok_or_else(|| format!("no variable named {name:?} in {}", fmu.model_identifier()))?;
+        if v.causality != "parameter" && v.causality != "input" && v.variability != "tunable" {
+            return Err(format!(
+                "{name} has causality {}; only parameters and inputs can be given start values",
+                v.causality
+            ));
+        }
+        let r = match base_type(v)? {
+            BaseType::Real => inst.set_real(&[v.vr], &[value.as_f64()]),
+            BaseType::Integer => inst.set_integer(&[v.vr], &[value.as_f64() as i32]),
+            _ => {
+                let b = match value {
+                    ParamValue::Bool(b) => *b,
+                    other => other.as_f64() != 0.0,
+                };
+                inst.set_boolean_raw(&[v.vr], &[i32::from(b)])
+            }
+        };
+        r.map_err(|e| fmi_failure(inst, &format!("setting {name}"), e))?;
+    }
+    Ok(())
+}
+
+fn initialize(inst: &mut Instance, stop: f64, params: &[(String, ParamValue)]) -> Result<(), String> {
+    inst.setup_experiment(0.0, Some(stop)).map_err(|e| fmi_failure(inst, "fmi2SetupExperiment", e))?;
+    set_start_values(inst, params)?;
+    inst.enter_initialization_mode().map_err(|e| fmi_failure(inst, "fmi2EnterInitializationMode", e))?;
+    inst.exit_initialization_mode().map_err(|e| fmi_failure(inst, "fmi2ExitInitializationMode", e))
+}
+
+/// Number of steps of h from 0 to t_stop (Python's `int(round(t_stop / h))`).
+pub fn step_count(t_stop: f64, h: f64) -> usize {
+    let n = (t_stop / h).round_ties_even();
+    if n > 0.0 {
+        n as usize
+    } else {
+        0
+    }
+}
+
+/// Communication points t_k accumulated as t_(k-1) + h.
+pub fn communication_points(n: usize, h: f64) -> Vec<f64> {
+    let mut acc = 0.0;
+    (0..n)
+        .map(|_| {
+            let t = acc;
+            acc += h;
+            t
+        })
+        .collect()
+}
+
+fn absolute(p: &Path) -> String {
+    std::path::absolute(p).unwrap_or_else(|_| PathBuf::from(p)).display().to_string()
+}
+
+/// Two instances wired by name, ready to step.
+pub struct Cosim {
+    pub plant: Instance,
+    pub ctrl: Instance,
+    pub connections: Vec<Connection>,
+    pub warnings: Vec<String>,
+    pub road_load: RoadLoad,
+    pub road_load_source: Vec<(String, String)>,
+    p_out: Batches,
+    c_in: Batches,
+    c_out: Batches,
+    p_in: Batches,
+    copy_pc: Copies,
+    copy_cp: Copies,
+    vt_idx: usize,
+    real_names: Vec<String>,
+    int_names: Vec<String>,
+}
+
+impl Cosim {
+    /// Load both FMUs, instantiate ("plant", "controller") and connect them.
+    pub fn new(plant_path: &Path, controller_path: &Path, debug_logging: bool) -> Result<Cosim, String> {
+        let load = |p: &Path| Fmu::load(p).map_err(|e| format!("{}: {e}", p.display()));
+        let pf = load(plant_path)?;
+        let cf = load(controller_path)?;
+        let inst = |f: &Arc<Fmu>, name: &str, p: &Path| {
+            let guid = f.guid().ok_or_else(|| format!("{}: no GUID", p.display()))?.to_string();
+            f.instantiate_with(name, &guid, debug_logging).map_err(|e| format!("{}: {e}", p.display()))
+        };
+        let plant = inst(&pf, "plant", plant_path)?;
+        let ctrl = inst(&cf, "controller", controller_path)?;
+        let (connections, warnings) = connect_by_name(&pf, &cf)?;
+        let (road_load, road_load_source) = resolve_road_load(&pf, &[]);
+        let into = |t: &str| -> Vec<String> {
+            connections.iter().filter(|c| c.target == t).map(|c| c.name.clone()).collect()
+        };
+        let p_out = Batches::new(&pf, &names(&pf, "output"))?;
+        let c_in = Batches::new(&cf, &into("controller"))?;
+        let c_out = Batches::new(&cf, &names(&cf, "output"))?;
+        let p_in = Batches::new(&pf, &into("plant"))?;
+        let copy_pc = Copies::new(&c_in, &p_out);
+        let copy_cp = Copies::new(&p_in, &c_out);
+        let vt_idx = c_in.real.index(V_TARGET);
+        let mut seen: Vec<String> = vec!["time".into(), V_TARGET.into()];
+        let mut unique = |n: &String| {
+            let key = if seen.contains(n) { format!("controller.{n}") } else { n.clone() };
+            seen.push(key.clone());
+            key
+        };
+        let real_names: Vec<String> = p_out.real.names.iter().chain(&c_out.real.names).map(&mut unique).collect();
+        let int_names: Vec<String> = p_out
+            .int
+            .names
+            .iter()
+            .chain(&p_out.boolean.names)
+            .chain(&c_out.int.names)
+            .chain(&c_out.boolean.names)
+            .map(&mut unique)
+            .collect();
+        Ok(Cosim {
+            plant,
+            ctrl,
+            connections,
+            warnings,
+            road_load,
+            road_load_source,
+            p_out,
+            c_in,
+            c_out,
+            p_in,
+            copy_pc,
+            copy_cp,
+            vt_idx,
+            real_names,
+            int_names,
+        })
+    }
+
+    /// Set start values and initialize both instances for a run to `t_stop`.
+    pub fn initialize(&mut self, t_stop: f64, opts: &Options) -> Result<(), String> {
+        let (rl, src) = resolve_road_load(self.plant.fmu(), &opts.plant_params);
+        self.road_load = rl;
+        self.road_load_source = src;
+        initialize(&mut self.plant, t_stop, &opts.plant_params)?;
+        initialize(&mut self.ctrl, t_stop, &opts.controller_params)
+    }
+
+    /// Number of Real and Integer/Boolean columns of a record row.
+    pub fn row_widths(&self) -> (usize, usize) {
+        (self.real_names.len(), self.int_names.len())
+    }
+
+    /// One communication step at `t` with target speed `vt`; appends the
+    /// row to `reals`/`ints` (which must have the capacity: no allocation).
+    #[inline]
+    pub fn step(&mut self, t: f64, h: f64, vt: f64, reals: &mut Vec<f64>, ints: &mut Vec<i32>) -> Result<(), String> {
+        self.exchange_and_step_controller(t, h, vt, |c, t, h| c.do_step(t, h))?;
+        self.finish_step(t, h, reals, ints)
+    }
+
+    /// First half of a step: read the plant, feed and step the controller
+    /// (through `ctrl_step`, so that callers can time it), read it.
+    #[inline]
+    pub fn exchange_and_step_controller(
+        &mut self,
+        t: f64,
+        h: f64,
+        vt: f64,
+        ctrl_step: impl FnOnce(&mut Instance, f64, f64) -> Result<(), FmiError>,
+    ) -> Result<(), String> {
+        if let Err(e) = self.p_out.get(&mut self.plant) {
+            return Err(fmi_failure(&self.plant, &format!("fmi2Get at t = {t:.2} s"), e));
+        }
+        self.copy_pc.apply(&mut self.c_in, &self.p_out);
+        self.c_in.real.buf[self.vt_idx] = vt;
+        if let Err(e) = self.c_in.set(&mut self.ctrl) {
+            return Err(fmi_failure(&self.ctrl, &format!("fmi2Set at t = {t:.2} s"), e));
+        }
+        if let Err(e) = ctrl_step(&mut self.ctrl, t, h) {
+            return Err(fmi_failure(&self.ctrl, &format!("fmi2DoStep(t = {t:.2} s, h = {h} s)"), e));
+        }
+        if let Err(e) = self.c_out.get(&mut self.ctrl) {
+            return Err(fmi_failure(&self.ctrl, &format!("fmi2Get at t = {t:.2} s"), e));
+        }
+        Ok(())
+    }
+
+    /// Second half of a step: feed and step the plant, record the row.
+    #[inline]
+    pub fn finish_step(&mut self, t: f64, h: f64, reals: &mut Vec<f64>, ints: &mut Vec<i32>) -> Result<(), String> {
+        self.copy_cp.apply(&mut self.p_in, &self.c_out);
+        if let Err(e) = self.p_in.set(&mut self.plant) {
+            return Err(fmi_failure(&self.plant, &format!("fmi2Set at t = {t:.2} s"), e));
+        }
+        if let Err(e) = self.plant.do_step(t, h) {
+            return Err(fmi_failure(&self.plant, &format!("fmi2DoStep(t = {t:.2} s, h = {h} s)"), e));
+        }
+        reals.extend_from_slice(&self.p_out.real.buf);
+        reals.extend_from_slice(&self.c_out.real.buf);
+        ints.extend_from_slice(&self.p_out.int.buf);
+        ints.extend_from_slice(&self.p_out.boolean.buf);
+        ints.extend_from_slice(&self.c_out.int.buf);
+        ints.extend_from_slice(&self.c_out.boolean.buf);
+        Ok(())
+    }
+
+    /// Terminate both instances (errors are reported, not fatal).
+    pub fn terminate(&mut self) -> Vec<String> {
+        let mut errs = Vec::new();
+        if let Err(e) = self.ctrl.terminate() {
+            errs.push(format!("controller: {e}"));
+        }
+        if let Err(e) = self.plant.terminate() {
+            errs.push(format!("plant: {e}"));
+        }
+        errs
+    }
+}
+
+/// Co-simulate plant and controller from t = 0 to `t_stop` with step
+/// `opts.h`, the controller following `cycle`.
+pub fn simulate(plant_path: &Path, controller_path: &Path, cycle: &Cycle, t_stop: f64, opts: &Options) -> Result<SimResult, String> {
+    let h = opts.h;
+    let n = step_count(t_stop, h);
+    if n == 0 {
+        return Err(format!("stop time {t_stop} s gives no step of {h} s"));
+    }
+    let t_setup = Instant::now();
+    let mut cs = Cosim::new(plant_path, controller_path, opts.debug_logging)?;
+    cs.initialize(t_stop, opts)?;
+    let setup_s = t_setup.elapsed().as_secs_f64();
+
+    let times = communication_points(n, h);
+    let vt: Vec<f64> = times.iter().map(|&t| cycle.v_target(t)).collect();
+    let (mr, mi) = cs.row_widths();
+    let mut reals = Vec::with_capacity(n * mr);
+    let mut ints = Vec::with_capacity(n * mi);
+    let mut ctrl_ns = if opts.time_controller_steps { Vec::with_capacity(n) } else { Vec::new() };
+
+    let t0 = Instant::now();
+    if opts.time_controller_steps {
+        for k in 0..n {
+            let slot = &mut ctrl_ns;
+            cs.exchange_and_step_controller(times[k], h, vt[k], |c, t, h| {
+                let s = Instant::now();
+                let r = c.do_step(t, h);
+                slot.push(s.elapsed().as_nanos().min(u32::MAX as u128) as u32);
+                r
+            })?;
+            cs.finish_step(times[k], h, &mut reals, &mut ints)?;
+        }
+    } else {
+        for k in 0..n {
+            cs.step(times[k], h, vt[k], &mut reals, &mut ints)?;
+        }
+    }
+    let elapsed_s = t0.elapsed().as_secs_f64();
+    for e in cs.terminate() {
+        eprintln!("dht-master: warning: fmi2Terminate failed: {e}");
+    }
+
+    let controller_name = controller_path.file_stem().and_then(|s| s.to_str()).unwrap_or("controller").to_string();
+    Ok(SimResult {
+        record: Record { time: times, v_target: vt, real_names: cs.real_names.clone(), int_names: cs.int_names.clone(), reals, ints },
+        h,
+        plant_path: absolute(plant_path),
+        controller_path: absolute(controller_path),
+        controller_name,
+        connections: cs.connections.clone(),
+        warnings: cs.warnings.clone(),
+        road_load: cs.road_load,
+        road_load_source: cs.road_load_source.clone(),
+        elapsed_s,
+        setup_s,
+        ctrl_step_ns: ctrl_ns,
+    })
+}

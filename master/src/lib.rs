@@ -1,0 +1,126 @@
+//! dht-master: a native co-simulation master for the project's FMUs.
+//!
+//! It loads `DhtPlant.fmu` and a controller FMU through the FMI 2.0 C ABI
+//! (the host of [`dht_tests`]), connects them by name, runs WLTC class 3b
+//! (or a window of it) at 10 ms and writes the same result CSV and metrics
+//! JSON as the Python harness (`dht-harness run`), with the same
+//! definitions computed to the same floating-point results.
+//!
+//! - [`cycle`]: trace loading and checks, v_target by linear interpolation;
+//! - [`cosim`]: the by-name wiring and the batched, allocation-free step loop;
+//! - [`metrics`]: jerk, E-to-H events, slip work, summary, speed band,
+//!   positive tractive energy;
+//! - [`numeric`]: the NumPy/SciPy routines the metrics need, reimplemented;
+//! - [`report`]: CSV and JSON writers;
+//! - [`run`]: one run from options to files (the `run` subcommand).
+
+pub mod cosim;
+pub mod cycle;
+pub mod metrics;
+pub mod numeric;
+pub mod report;
+
+use std::path::{Path, PathBuf};
+
+pub use cosim::{simulate, Options, SimResult, STEP_S};
+pub use metrics::{evaluate, Metrics};
+
+/// `--window T0:T1` as the harness parses it.
+pub fn parse_window(text: &str) -> Result<(f64, f64), String> {
+    let parts: Vec<&str> = text.split([':', ',']).collect();
+    let bad = || format!("--window {text:?}: expected T_START:T_STOP in seconds, e.g. 590:620");
+    if parts.len() != 2 {
+        return Err(bad());
+    }
+    let a: f64 = parts[0].trim().parse().map_err(|_| bad())?;
+    let b: f64 = parts[1].trim().parse().map_err(|_| bad())?;
+    if !(0.0 <= a && a < b) {
+        return Err(format!("--window {text:?}: need 0 <= T_START < T_STOP"));
+    }
+    Ok((a, b))
+}
+
+/// What a run needs.
+#[derive(Debug, Clone)]
+pub struct RunConfig {
+    pub plant: PathBuf,
+    pub controller: PathBuf,
+    /// None: the project's WLTC class 3b (checksum checked).
+    pub cycle: Option<PathBuf>,
+    pub window: Option<(f64, f64)>,
+    pub out: PathBuf,
+    /// Output stem (default: the controller file's stem).
+    pub name: Option<String>,
+    pub write_csv: bool,
+    pub options: Options,
+}
+
+/// The outcome of [`run`].
+pub struct RunOutput {
+    pub result: SimResult,
+    pub metrics: Metrics,
+    pub name: String,
+    pub csv: Option<PathBuf>,
+    pub json: PathBuf,
+    pub summary: String,
+}
+
+/// Simulate, evaluate and write `<out>/<name>.csv` and
+/// `<out>/<name>.metrics.json` like `dht-harness run --no-plots`.
+pub fn run(cfg: &RunConfig) -> Result<RunOutput, String> {
+    let cycle = cycle::load_cycle(cfg.cycle.as_deref())?;
+    // a window is simulated from 0 (the plant starts at rest) one step
+    // beyond its end, so that the record includes t = T1, and cropped
+    let t_stop = match cfg.window {
+        Some((_, t1)) => t1 + STEP_S,
+        None => cycle.t_end(),
+    };
+    let res = simulate(&cfg.plant, &cfg.controller, &cycle, t_stop, &cfg.options)?;
+    for w in &res.warnings {
+        eprintln!("dht-master: warning: {w}");
+    }
+    let m = evaluate(&res.record, res.h, &res.road_load, Some((&cycle.time_s, &cycle.speed_kmh)), cfg.window)?;
+    let name = cfg.name.clone().unwrap_or_else(|| res.controller_name.clone());
+    let csv = if cfg.write_csv {
+        let p = cfg.out.join(format!("{name}.csv"));
+        let rec = match cfg.window {
+            Some((a, b)) => res.record.crop(a, b),
+            None => res.record.clone(),
+        };
+        report::write_csv(&rec, &p).map_err(|e| format!("{}: {e}", p.display()))?;
+        Some(p)
+    } else {
+        None
+    };
+    let json = cfg.out.join(format!("{name}.metrics.json"));
+    let doc = report::RunDocument::new(&m, &res, &cycle.name, &cycle.source);
+    report::write_json(&doc, &json).map_err(|e| format!("{}: {e}", json.display()))?;
+    let mut summary = report::format_run_summary(&name, &m, Some(res.elapsed_s));
+    if let Some(pe) = &m.paper_event {
+        summary.push_str(&format!(
+            "\n  event nearest 606.85 s: start {:.2} s, switch {:.2} s, jerk [{:.2}, {:.2}] m/s^3, slip work {:.1} J, max accel {:.2} m/s^2",
+            pe.t_start, pe.switch_time_s, pe.jerk_min, pe.jerk_max, pe.slip_work_j, pe.max_accel
+        ));
+    }
+    Ok(RunOutput { result: res, metrics: m, name, csv, json, summary })
+}
+
+/// The checkout this crate belongs to (for default paths).
+pub fn repo_root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).parent().map(Path::to_path_buf).unwrap_or_default()
+}
+
+/// `rel` under the current directory if it exists there, else under the
+/// repository root (the harness's `default_path`).
+pub fn default_path(rel: &str) -> PathBuf {
+    let p = PathBuf::from(rel);
+    if p.exists() {
+        return p;
+    }
+    let r = repo_root().join(rel);
+    if r.exists() {
+        r
+    } else {
+        p
+    }
+}

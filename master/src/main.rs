@@ -1,0 +1,131 @@
+//! `dht-master`: co-simulate DhtPlant.fmu with a controller FMU over WLTC
+//! class 3b through the FMI 2.0 C ABI; see `dht-master --help`.
+
+use dht_master::cosim::ParamValue;
+use dht_master::{default_path, parse_window, run, Options, RunConfig};
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+const HELP: &str = "\
+dht-master: native co-simulation master for the DHT FMUs (FMI 2.0 Co-Simulation, C ABI)
+
+Loads DhtPlant.fmu and a controller FMU, connects them by name
+(docs/interface.md), runs WLTC class 3b (data/wltc_class3b.csv, checksum
+checked) at 10 ms and writes the same outputs as `dht-harness run --no-plots`:
+<out>/<name>.csv (every output of both FMUs at every step) and
+<out>/<name>.metrics.json (E-to-H events, jerk, slip work, switch time, max
+acceleration, summary, speed band, positive tractive energy).
+
+USAGE:
+    dht-master run [OPTIONS]
+    dht-master --help | --version
+
+OPTIONS (run):
+    --plant <FMU>                 plant FMU (default: dist/DhtPlant.fmu)
+    --controller <FMU>            controller FMU (default: dist/DhtCoordinatedController.fmu)
+    --cycle <CSV>                 own speed trace (columns time_s, speed_kmh) instead of WLTC class 3b
+    --window <T0:T1>              record only T0..T1 s (the run starts at t = 0 with the plant at
+                                  rest and is cropped afterwards; metrics of the events starting
+                                  inside the window)
+    --out <DIR>                   output folder (default: results)
+    --name <NAME>                 output stem (default: the controller file's stem)
+    --plant-param <NAME=VALUE>    plant start value set before initialization (repeatable)
+    --controller-param <NAME=VALUE>
+                                  controller start value set before initialization (repeatable)
+    --no-csv                      skip the CSV of the recording
+    --fmu-debug                   instantiate the FMUs with loggingOn (messages on stderr with DHT_FMU_LOG=1)
+    -q, --quiet                   print nothing but errors
+
+Benchmarks: `cargo bench -p dht-master` (see master/BENCHMARKS.md).
+";
+
+fn parse_param(s: &str) -> Result<(String, ParamValue), String> {
+    let (k, v) = s.split_once('=').ok_or_else(|| format!("parameter override {s:?} is not NAME=VALUE"))?;
+    Ok((k.trim().to_string(), ParamValue::parse(v).map_err(|e| format!("parameter override {s:?}: {e}"))?))
+}
+
+fn parse_run(args: &[String]) -> Result<(RunConfig, bool), String> {
+    let mut cfg = RunConfig {
+        plant: default_path("dist/DhtPlant.fmu"),
+        controller: default_path("dist/DhtCoordinatedController.fmu"),
+        cycle: None,
+        window: None,
+        out: PathBuf::from("results"),
+        name: None,
+        write_csv: true,
+        options: Options::default(),
+    };
+    let mut quiet = false;
+    let mut it = args.iter();
+    while let Some(a) = it.next() {
+        let (key, inline) = match a.split_once('=') {
+            Some((k, v)) if k.starts_with("--") => (k, Some(v.to_string())),
+            _ => (a.as_str(), None),
+        };
+        let mut value = || -> Result<String, String> {
+            inline.clone().or_else(|| it.next().cloned()).ok_or_else(|| format!("{key} needs a value"))
+        };
+        match key {
+            "--plant" => cfg.plant = PathBuf::from(value()?),
+            "--controller" => cfg.controller = PathBuf::from(value()?),
+            "--cycle" => cfg.cycle = Some(PathBuf::from(value()?)),
+            "--window" => cfg.window = Some(parse_window(&value()?)?),
+            "--out" => cfg.out = PathBuf::from(value()?),
+            "--name" => cfg.name = Some(value()?),
+            "--plant-param" => cfg.options.plant_params.push(parse_param(&value()?)?),
+            "--controller-param" => cfg.options.controller_params.push(parse_param(&value()?)?),
+            "--no-csv" => cfg.write_csv = false,
+            "--no-plots" => {} // accepted for command-line compatibility with dht-harness
+            "--fmu-debug" => cfg.options.debug_logging = true,
+            "-q" | "--quiet" => quiet = true,
+            other => return Err(format!("unknown argument {other:?} (see --help)")),
+        }
+    }
+    Ok((cfg, quiet))
+}
+
+fn main() -> ExitCode {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    match args.first().map(String::as_str) {
+        None | Some("-h") | Some("--help") | Some("help") => {
+            print!("{HELP}");
+            if args.is_empty() {
+                return ExitCode::from(2);
+            }
+            return ExitCode::SUCCESS;
+        }
+        Some("-V") | Some("--version") => {
+            println!("dht-master {}", env!("CARGO_PKG_VERSION"));
+            return ExitCode::SUCCESS;
+        }
+        Some("run") => {}
+        Some(other) => {
+            eprintln!("dht-master: error: unknown command {other:?} (see --help)");
+            return ExitCode::from(2);
+        }
+    }
+    if args[1..].iter().any(|a| a == "-h" || a == "--help") {
+        print!("{HELP}");
+        return ExitCode::SUCCESS;
+    }
+    let (cfg, quiet) = match parse_run(&args[1..]) {
+        Ok(x) => x,
+        Err(e) => {
+            eprintln!("dht-master: error: {e}");
+            return ExitCode::from(2);
+        }
+    };
+    match run(&cfg) {
+        Ok(out) => {
+            if !quiet {
+                println!("{}", out.summary);
+                println!("  results in {}", std::path::absolute(&cfg.out).unwrap_or(cfg.out.clone()).display());
+            }
+            ExitCode::SUCCESS
+        }
+        Err(e) => {
+            eprintln!("dht-master: error: {e}");
+            ExitCode::from(1)
+        }
+    }
+}

@@ -1,0 +1,223 @@
+//! Outputs of a run, in the formats of `dht_harness.report`: the CSV of the
+//! recording (header = FMI names; `time` as `%.3f`, Reals as `%.7g`,
+//! Integers and Booleans as `%d`, like `numpy.savetxt`) and the metrics
+//! JSON (the document of `dht-harness run`).
+
+use crate::cosim::{Record, SimResult};
+use crate::metrics::Metrics;
+use serde::ser::{Serialize, SerializeMap, Serializer};
+use std::fmt::Write as _;
+use std::io::Write;
+use std::path::Path;
+
+/// C's `printf("%.{p}g", x)` (no `#` flag: trailing zeros removed).
+pub fn fmt_g(out: &mut String, x: f64, p: usize) {
+    if x.is_nan() {
+        out.push_str(if x.is_sign_negative() { "-nan" } else { "nan" });
+        return;
+    }
+    if x.is_infinite() {
+        out.push_str(if x < 0.0 { "-inf" } else { "inf" });
+        return;
+    }
+    if x == 0.0 {
+        out.push_str(if x.is_sign_negative() { "-0" } else { "0" });
+        return;
+    }
+    let p = p.max(1);
+    // exponent after rounding to p significant digits
+    let mut e = String::with_capacity(24);
+    let _ = write!(e, "{:.*e}", p - 1, x);
+    let epos = e.rfind('e').expect("exponent");
+    let exp: i32 = e[epos + 1..].parse().expect("exponent digits");
+    if exp < -4 || exp >= p as i32 {
+        let mant = trim_zeros(&e[..epos]);
+        out.push_str(mant);
+        out.push('e');
+        out.push(if exp < 0 { '-' } else { '+' });
+        let _ = write!(out, "{:02}", exp.unsigned_abs());
+    } else {
+        let prec = (p as i32 - 1 - exp) as usize;
+        let mut f = String::with_capacity(24);
+        let _ = write!(f, "{:.*}", prec, x);
+        out.push_str(trim_zeros(&f));
+    }
+}
+
+fn trim_zeros(s: &str) -> &str {
+    if s.contains('.') {
+        s.trim_end_matches('0').trim_end_matches('.')
+    } else {
+        s
+    }
+}
+
+/// Write the record as CSV.
+pub fn write_csv(rec: &Record, path: &Path) -> std::io::Result<()> {
+    if let Some(d) = path.parent() {
+        std::fs::create_dir_all(d)?;
+    }
+    let f = std::fs::File::create(path)?;
+    let mut w = std::io::BufWriter::with_capacity(1 << 20, f);
+    let mut head = vec!["time".to_string(), "v_target".to_string()];
+    head.extend(rec.real_names.iter().cloned());
+    head.extend(rec.int_names.iter().cloned());
+    writeln!(w, "{}", head.join(","))?;
+    let (mr, mi) = (rec.real_names.len(), rec.int_names.len());
+    let mut line = String::with_capacity(1024);
+    for k in 0..rec.len() {
+        line.clear();
+        let _ = write!(line, "{:.3}", rec.time[k]);
+        line.push(',');
+        fmt_g(&mut line, rec.v_target[k], 7);
+        for &x in &rec.reals[k * mr..(k + 1) * mr] {
+            line.push(',');
+            fmt_g(&mut line, x, 7);
+        }
+        for &i in &rec.ints[k * mi..(k + 1) * mi] {
+            let _ = write!(line, ",{i}");
+        }
+        line.push('\n');
+        w.write_all(line.as_bytes())?;
+    }
+    w.flush()
+}
+
+/// Pairs serialized as a JSON object in their order.
+pub struct Ordered<'a, V>(pub &'a [(String, V)]);
+
+impl<V: Serialize> Serialize for Ordered<'_, V> {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        let mut m = s.serialize_map(Some(self.0.len()))?;
+        for (k, v) in self.0 {
+            m.serialize_entry(k, v)?;
+        }
+        m.end()
+    }
+}
+
+#[derive(serde::Serialize)]
+struct WallTime {
+    setup: f64,
+    stepping: f64,
+    steps: usize,
+}
+
+#[derive(serde::Serialize)]
+struct CycleInfo<'a> {
+    name: &'a str,
+    source: &'a str,
+}
+
+/// The document `dht-harness run` writes to `<name>.metrics.json`.
+#[derive(serde::Serialize)]
+pub struct RunDocument<'a> {
+    #[serde(flatten)]
+    metrics: &'a Metrics,
+    controller: &'a str,
+    plant: &'a str,
+    road_load_source: Ordered<'a, String>,
+    wall_time_s: WallTime,
+    cycle: CycleInfo<'a>,
+}
+
+impl<'a> RunDocument<'a> {
+    pub fn new(m: &'a Metrics, res: &'a SimResult, cycle_name: &'a str, cycle_source: &'a str) -> RunDocument<'a> {
+        RunDocument {
+            metrics: m,
+            controller: &res.controller_path,
+            plant: &res.plant_path,
+            road_load_source: Ordered(&res.road_load_source),
+            wall_time_s: WallTime { setup: res.setup_s, stepping: res.elapsed_s, steps: res.record.len() },
+            cycle: CycleInfo { name: cycle_name, source: cycle_source },
+        }
+    }
+}
+
+/// Write a JSON document (2-space indent, NaN as null, newline at the end).
+pub fn write_json<T: Serialize>(doc: &T, path: &Path) -> std::io::Result<()> {
+    if let Some(d) = path.parent() {
+        std::fs::create_dir_all(d)?;
+    }
+    let mut w = std::io::BufWriter::new(std::fs::File::create(path)?);
+    serde_json::to_writer_pretty(&mut w, doc).map_err(std::io::Error::other)?;
+    w.write_all(b"\n")?;
+    w.flush()
+}
+
+fn opt(x: Option<f64>, prec: usize) -> String {
+    match x {
+        Some(v) if v.is_finite() => format!("{v:.prec$}"),
+        _ => "-".into(),
+    }
+}
+
+/// The summary `dht-harness run` prints.
+pub fn format_run_summary(name: &str, m: &Metrics, elapsed_s: Option<f64>) -> String {
+    let s = &m.summary;
+    let mut out = format!("{name}: {} E-to-H events, {} complete", s.count, s.complete);
+    if !s.incomplete_at_s.is_empty() {
+        out.push_str(&format!(" (incomplete at {:?} s)", s.incomplete_at_s));
+    }
+    for (label, st, p) in [
+        ("max |jerk| [m/s^3]", &s.max_abs_jerk, 2),
+        ("slip work [J]", &s.slip_work_j, 0),
+        ("switch time [s]", &s.switch_time_s, 2),
+    ] {
+        out.push_str(&format!(
+            "\n  {label}: median {}, worst {} (event at {} s)",
+            opt(st.median, p),
+            opt(st.worst, p),
+            opt(st.worst_at_s, 2)
+        ));
+    }
+    let b = &m.speed_band;
+    out.push_str(&format!("\n  speed: max |v - v_target| = {:.2} km/h at {:.2} s", b.max_dev_kmh, b.t_max_dev_s));
+    if let (Some(ex), Some(te), Some(inside)) = (b.max_excess_kmh, b.t_max_excess_s, b.inside_regulation_band) {
+        if inside {
+            out.push_str("; regulation band (+-2 km/h, +-1 s): inside");
+        } else {
+            out.push_str(&format!("; regulation band (+-2 km/h, +-1 s): OUTSIDE by {ex:.2} km/h at {te:.2} s"));
+        }
+    }
+    out.push_str(&format!("\n  positive tractive energy at the wheels: {:.3} kWh", m.positive_tractive_energy_kwh));
+    if let Some(r) = m.positive_tractive_energy_trace_kwh {
+        out.push_str(&format!(
+            " (target trace {r:.3} kWh, {:+.1} %)",
+            100.0 * (m.positive_tractive_energy_kwh / r - 1.0)
+        ));
+    }
+    if let Some(e) = elapsed_s {
+        out.push_str(&format!("\n  co-simulation wall time: {e:.3} s"));
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn g(x: f64) -> String {
+        let mut s = String::new();
+        fmt_g(&mut s, x, 7);
+        s
+    }
+
+    #[test]
+    fn percent_g_like_c() {
+        assert_eq!(g(0.0), "0");
+        assert_eq!(g(-0.0), "-0");
+        assert_eq!(g(300.0), "300");
+        assert_eq!(g(-300.0), "-300");
+        assert_eq!(g(1.0 / 3.0), "0.3333333");
+        assert_eq!(g(1234567.0), "1234567");
+        assert_eq!(g(12345678.0), "1.234568e+07");
+        assert_eq!(g(0.0001), "0.0001");
+        assert_eq!(g(0.00001234), "1.234e-05");
+        assert_eq!(g(9.9999999), "10");
+        assert_eq!(g(999999.95), "999999.9"); // 999999.949999... in binary
+        assert_eq!(g(9999999.5), "1e+07");
+        assert_eq!(g(1e100), "1e+100");
+        assert_eq!(g(f64::NAN), "nan");
+    }
+}
