@@ -1,0 +1,150 @@
+//! FMU state rollback and serialization, bit for bit, through the C ABI of
+//! the packaged FMUs (the pass-through FMU is covered by fmi_misuse.rs).
+//!
+//! Plant (open loop, common::plant_excitation): states saved while the
+//! clutch slips and the engine cranks (t = 2.10 s), slipping with the
+//! engine just fired (2.18 s), locked with the engine running (5.50 s) and
+//! open with the engine coasting after the fuel cut (7.80 s); simulate on, restore, simulate again: identical
+//! outputs; serialize, deserialize into a fresh instance, continue:
+//! identical outputs.
+//!
+//! Controllers: plant + controller co-simulated on the WLTC; both states
+//! saved in the middle of an E-to-H mode switch (mode 2..6), same checks
+//! for the pair.
+
+mod common;
+
+use common::*;
+use dht_tests::Instance;
+
+const H: f64 = 0.01;
+
+/// Steps `from..to` of the open-loop plant, outputs after each.
+fn run_plant(p: &mut OpenLoopPlant, from: usize, to: usize) -> Vec<Vec<u64>> {
+    (from..to)
+        .map(|k| {
+            p.step(k as f64 * H, H);
+            p.outputs()
+        })
+        .collect()
+}
+
+fn assert_same(what: &str, a: &[Vec<u64>], b: &[Vec<u64>]) {
+    if let Some(k) = first_difference(a, b) {
+        let i = first_difference(&a[k], &b[k]).unwrap_or(0);
+        panic!("{what}: records differ first at step {k}, value {i}: {:?} vs {:?}", a[k].get(i).map(|x| f64::from_bits(*x)), b[k].get(i).map(|x| f64::from_bits(*x)));
+    }
+    assert_eq!(a.len(), b.len());
+}
+
+/// Serialize the current state of `inst` and load it into a fresh instance
+/// of the same FMU.
+fn transplant(l: &Loaded, inst: &mut Instance, name: &str) -> Instance {
+    let s = inst.get_fmu_state().unwrap();
+    let bytes = inst.serialize_fmu_state(&s).unwrap();
+    inst.free_fmu_state(s).unwrap();
+    let mut fresh = l.instantiate(name);
+    let s = fresh.deserialize_fmu_state(&bytes).unwrap();
+    fresh.set_fmu_state(&s).unwrap();
+    fresh.free_fmu_state(s).unwrap();
+    fresh
+}
+
+#[test]
+fn plant_rollback_and_serialization_are_bit_identical() {
+    let l = load(PLANT);
+    let (clutch, engine) = (l.vr("clutch_state"), l.vr("engine_state"));
+    // (save at step, expected clutch state, expected engine state)
+    for (k_save, want_clutch, want_engine) in [(210usize, 1, 1), (218, 1, 2), (550, 2, 2), (780, 0, 1)] {
+        let mut p = OpenLoopPlant::new(&l, "rollback");
+        run_plant(&mut p, 0, k_save);
+        let (c, e) = (p.inst.integer(clutch).unwrap(), p.inst.integer(engine).unwrap());
+        assert_eq!((c, e), (want_clutch, want_engine), "clutch/engine state at t = {} s", k_save as f64 * H);
+        let state = p.inst.get_fmu_state().unwrap();
+        let first = run_plant(&mut p, k_save, k_save + 300);
+        p.inst.set_fmu_state(&state).unwrap();
+        assert_eq!(p.inst.last_successful_time().unwrap(), (k_save - 1) as f64 * H + H);
+        let again = run_plant(&mut p, k_save, k_save + 300);
+        assert_same(&format!("plant rollback at step {k_save}"), &first, &again);
+
+        // Serialized into a fresh instance.
+        p.inst.set_fmu_state(&state).unwrap();
+        p.inst.free_fmu_state(state).unwrap();
+        let fresh = transplant(&l, &mut p.inst, "rollback-fresh");
+        let mut q = OpenLoopPlant::new(&l, "unused");
+        q.inst = fresh;
+        let third = run_plant(&mut q, k_save, k_save + 300);
+        assert_same(&format!("plant deserialized at step {k_save}"), &first, &third);
+        // The window must move something: the state is not trivial.
+        assert_ne!(first[0], first[first.len() - 1]);
+    }
+}
+
+/// First step at which the controller's mode is in 3..=6 (inside an
+/// E-to-H switch), from a co-simulation from 0.
+fn e2h_step(plant: &Loaded, ctrl: &Loaded, limit: usize) -> usize {
+    let mode = ctrl.vr("mode");
+    let mut cs = CoSim::new(plant, ctrl, "probe");
+    for k in 0..limit {
+        cs.step();
+        let m = cs.ctrl.integer(mode).unwrap();
+        if (3..=6).contains(&m) {
+            return k + 1;
+        }
+    }
+    panic!("{}: no E-to-H switch within {} s of the WLTC", ctrl.id, limit as f64 * H);
+}
+
+fn run_cosim(cs: &mut CoSim, n: usize) -> Vec<Vec<u64>> {
+    (0..n)
+        .map(|_| {
+            cs.step();
+            cs.record()
+        })
+        .collect()
+}
+
+fn controller_rollback(id: &'static str) {
+    let plant = load(PLANT);
+    let ctrl = load(id);
+    let k_save = e2h_step(&plant, &ctrl, 60_000);
+    let mut cs = CoSim::new(&plant, &ctrl, "rb");
+    for _ in 0..k_save {
+        cs.step();
+    }
+    let t_save = cs.t;
+    let mode = cs.ctrl.integer(ctrl.vr("mode")).unwrap();
+    eprintln!("{id}: states saved at t = {t_save:.2} s in mode {mode}");
+    let sp = cs.plant.get_fmu_state().unwrap();
+    let sc = cs.ctrl.get_fmu_state().unwrap();
+    let first = run_cosim(&mut cs, 500);
+    cs.plant.set_fmu_state(&sp).unwrap();
+    cs.ctrl.set_fmu_state(&sc).unwrap();
+    cs.t = t_save;
+    let again = run_cosim(&mut cs, 500);
+    assert_same(&format!("{id}: co-simulation rollback"), &first, &again);
+
+    // Serialized into fresh instances of both.
+    cs.plant.set_fmu_state(&sp).unwrap();
+    cs.ctrl.set_fmu_state(&sc).unwrap();
+    cs.plant.free_fmu_state(sp).unwrap();
+    cs.ctrl.free_fmu_state(sc).unwrap();
+    let fp = transplant(&plant, &mut cs.plant, "rb-plant-fresh");
+    let fc = transplant(&ctrl, &mut cs.ctrl, "rb-ctrl-fresh");
+    cs.plant = fp;
+    cs.ctrl = fc;
+    cs.t = t_save;
+    let third = run_cosim(&mut cs, 500);
+    assert_same(&format!("{id}: co-simulation deserialized"), &first, &third);
+}
+
+#[test]
+fn coordinated_controller_rollback_and_serialization_are_bit_identical() {
+    controller_rollback(COORDINATED);
+}
+
+#[test]
+fn baseline_controller_rollback_and_serialization_are_bit_identical() {
+    controller_rollback(BASELINE);
+}
+
