@@ -66,7 +66,8 @@ pub fn fal(e: f64, alpha: f64, delta: f64) -> f64 {
 pub struct Params {
     /// TD speed factor r [units of y per s^2].
     pub r: f64,
-    /// TD / fhan filter factor h0 [s] (paper: about 6 sampling intervals).
+    /// TD / fhan filter factor h0 [s] (paper: about 6 sampling intervals;
+    /// default 3, see `Default`).
     pub h0: f64,
     /// ESO gains (Han for h = 0.01 s: 1/h, 1/(1.6 h^1.5), 2/(8.6 h^2.2)).
     pub beta01: f64,
@@ -95,9 +96,20 @@ impl Default for Params {
         // 5843 for h = 0.01 s) assume unit-scale errors; with the tens of
         // rad/s of this loop they make the observer several times too slow.
         let w_o: f64 = 40.0;
+        // TD: r = 5000 rad/s^3 and h0 = 3 h. Near the setpoint fhan is linear
+        // and the TD a critically damped filter of time constant h0; with the
+        // paper's h0 = 6 h (60 ms) that tail alone takes about 0.26 s to
+        // bring the locked input shaft from 37 rad/s below ig*w_out to the
+        // 20 r/min engagement window of S0, most of stage 4. With h0 = 3 h the
+        // tail is halved while the ISG torque that is still accelerating the
+        // shaft when S0 engages stays small (a faster approach, h0 = 2 h with
+        // larger r, engages S0 with tens of N.m on the ISG and jerks the car);
+        // r = 5000 bounds the TD's peak rate, about sqrt(r*|dw2|) = 430
+        // rad/s^2 from 37 rad/s, i.e. about 73 N.m of ISG torque on the
+        // locked shaft (limit 150 N.m).
         Params {
-            r: 3000.0,
-            h0: 6.0 * h,
+            r: 5000.0,
+            h0: 3.0 * h,
             beta01: 3.0 * w_o,
             beta02: 3.0 * w_o * w_o,
             beta03: w_o * w_o * w_o,

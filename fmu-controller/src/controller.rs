@@ -248,17 +248,32 @@ pub fn gear_for_speed(p: &mode::Params, v: f64) -> i32 {
 }
 
 /// Torque redistribution toward the hybrid split (stage 6 and shift
-/// reload): engine and ISG requests move to their split targets at limited
-/// rates, the TM fills from the engine's torque report and the ISG command.
-/// Returns true when the requests have reached the targets and the engine
-/// torque has settled.
+/// reload) at the shared rates of [`RampParams`]: see [`redistribute_at`]
+/// with `eng_tol = 0`.
 pub fn redistribute(core: &mut Core, p: &CommonParams, u: &ControllerInputs, h: f64) -> bool {
+    redistribute_at(core, p, u, h, p.ramp.t_eng_rate, p.ramp.t_isg_rate, 0.0, 0.0)
+}
+
+/// Torque redistribution toward the hybrid split: engine and ISG requests
+/// move to their split targets at `eng_rate`, `isg_rate` [N.m/s], the TM
+/// fills from the engine's torque report and the ISG command (so the wheel
+/// torque follows the demand however fast the engine ramps). Returns true
+/// when the requests have reached the targets and the engine torque has
+/// arrived: with `eng_tol > 0` when its report (crankshaft torque, the
+/// engine's own friction `eng_loss` [N.m] below the combustion request) is
+/// within `eng_tol*T_eng* + 3 N.m` of `T_eng* - eng_loss`, `T_eng*` its
+/// target share (the 3 N.m cover the spread of the engine's friction
+/// between idle and about 2300 r/min around a constant estimate, which
+/// matters when the target share is small or zero); with `eng_tol = 0` when its report changes slower than
+/// `T_eng_settle_rate`.
+#[allow(clippy::too_many_arguments)]
+pub fn redistribute_at(core: &mut Core, p: &CommonParams, u: &ControllerInputs, h: f64, eng_rate: f64, isg_rate: f64, eng_tol: f64, eng_loss: f64) -> bool {
     let dl = &p.driveline;
     let gear = core.gear_target;
     let ig = dl.ig(gear);
     let tgt = split::hybrid(&p.split, dl, core.t_dem, gear, u.t_eng, u.w_in, u.w_out);
-    core.cmd.t_eng = rate_limit(core.cmd.t_eng, tgt.t_eng, p.ramp.t_eng_rate, h);
-    core.cmd.t_isg = rate_limit(core.cmd.t_isg, tgt.t_isg, p.ramp.t_isg_rate, h);
+    core.cmd.t_eng = rate_limit(core.cmd.t_eng, tgt.t_eng, eng_rate, h);
+    core.cmd.t_isg = rate_limit(core.cmd.t_isg, tgt.t_isg, isg_rate, h);
     let engaged_ig = if u.sync_state == gear { ig } else { 0.0 };
     let t_eng_in = if u.clutch_state == 2 { u.t_eng } else { 0.0 };
     let f = split::fill_motors_and_brake(dl, core.t_dem, engaged_ig, t_eng_in, core.cmd.t_isg, false, u.w_in, u.w_out);
@@ -266,8 +281,12 @@ pub fn redistribute(core: &mut Core, p: &CommonParams, u: &ControllerInputs, h: 
     core.cmd.t_brake = f.t_brake;
     core.cmd.ign = true;
     core.cmd.sync = gear;
-    let settled = ((u.t_eng - core.t_eng_prev) / h).abs() < p.ramp.t_eng_settle_rate;
-    (core.cmd.t_eng - tgt.t_eng).abs() < 1e-6 && (core.cmd.t_isg - tgt.t_isg).abs() < 1e-6 && settled && core.t_in_mode > 0.0
+    let arrived = if eng_tol > 0.0 {
+        (u.t_eng - (tgt.t_eng - eng_loss)).abs() <= eng_tol * tgt.t_eng.abs() + 3.0
+    } else {
+        ((u.t_eng - core.t_eng_prev) / h).abs() < p.ramp.t_eng_settle_rate
+    };
+    (core.cmd.t_eng - tgt.t_eng).abs() < 1e-6 && (core.cmd.t_isg - tgt.t_isg).abs() < 1e-6 && arrived && core.t_in_mode > 0.0
 }
 
 /// The controller: shared core plus a strategy.

@@ -5,23 +5,35 @@
 //!    carries the whole demand by feedforward (Section 3.3), C0 is set to
 //!    `p_crank_frac` (10 %) of p_max to crank the engine; the ISG under ADRC
 //!    lowers the input shaft to `n_in_crank` (the paper's "ISG speed dropped
-//!    rapidly"), which cuts slip speed and slip work, and holds it against
+//!    rapidly"; TD speed factor `r_crank`, faster than in stage 4 because
+//!    the shaft alone is light), which cuts slip speed and slip work, and
+//!    holds it against
 //!    the clutch drag (Section 3.2; feedforward of the clutch torque
 //!    estimated from the measured pressure, the paper's "feedforward
 //!    compensation" of T0);
 //! 3. the engine fires at 751 r/min; the adaptive fuzzy PI (Section 3.1)
 //!    drives w_eng toward w_in;
 //! 4. abs(dn across C0) < 20 r/min: C0 locks (pressure ramp); the ADRC
-//!    brings dw2 = w_in - ig*w_out to zero;
+//!    brings dw2 = w_in - ig*w_out to zero (TD h0 = 3 Ts, r = 5000); once
+//!    C0 is locked the fuzzy PI drives the engine toward ig*w_out, the speed
+//!    the gear needs (`eng_sync_assist`), so engine and ISG accelerate the
+//!    shaft together (the ADRC's ESO takes the engine torque as part of the
+//!    total disturbance) and the engine enters stage 6 already loaded;
 //! 5. abs(dn across S0) < 20 r/min: S0 engages, the ISG command is held;
-//! 6. torques redistributed to engine + ISG + TM at limited rates
-//!    (`controller::redistribute`).
+//! 6. torques redistributed to engine + ISG + TM (`controller::
+//!    redistribute_at`): the engine request rises at `t_eng_redist_rate`
+//!    (1200 N.m/s), the TM fills the demand minus the engine's torque
+//!    report and the ISG command, so the wheel torque stays on the demand
+//!    however the engine responds; the stage ends when the requests are at
+//!    their split targets and the engine report is within `t_eng_done_tol`
+//!    (10 %) of its target share minus the friction estimate
+//!    `t_eng_loss_est` (the ECU reports crankshaft torque).
 //!
 //! Gear shifts in hybrid use the same ADRC for the ISG speed
 //! synchronization (with C0 locked: `b0_locked`).
 
 use crate::adrc;
-use crate::controller::{redistribute, CommonParams, ControllerInputs, Core, Strategy};
+use crate::controller::{redistribute_at, CommonParams, ControllerInputs, Core, Strategy};
 use crate::driveline::{rate_limit, RPM};
 use crate::fuzzy_pi;
 use crate::mode::Mode;
@@ -43,10 +55,45 @@ pub struct Params {
     pub p_crank_frac: f64,
     /// Input-shaft speed held while cranking [r/min] (at most ig*w_out).
     pub n_in_crank: f64,
+    /// ADRC TD speed factor r in stages 2-3 [rad/s^3], while the ISG lowers
+    /// and holds the input shaft with S0 in neutral and C0 slipping: the
+    /// shaft alone (I2) is light, so the ISG can bring it down to
+    /// `n_in_crank` much faster than it can raise the locked shaft in
+    /// stage 4 (`adrc.r`); the sooner the slip speed falls, the less slip
+    /// work the cranking makes. Default 30000: the TD's peak rate for the
+    /// usual drop of about 29 rad/s, sqrt(r*29) = 930 rad/s^2, needs about
+    /// 64 N.m of ISG torque on I2 on top of the about 36 N.m that hold the
+    /// shaft against the 10 % clutch drag (limit 150 N.m); half of the slip
+    /// work of a crank with r = 5000 was made while the shaft was still
+    /// coming down.
+    pub r_crank: f64,
     /// Weight of the clutch-torque feedforward on the ISG [-].
     pub k_ff_clutch: f64,
     /// Engine request preset at ignition [N.m].
     pub t_eng_start: f64,
+    /// Engine assists the stage-4 synchronization: once C0 is locked the
+    /// fuzzy PI regulates w_eng toward the speed the gear needs, ig*w_out
+    /// (1), instead of w_in (0). Default 1: the engine's torque adds to the
+    /// ISG's in accelerating the locked input shaft, and the engine enters
+    /// stage 6 already loaded (paper 3.4: "due to the existence of automatic
+    /// speed regulation control, the speed of the three-stage engine was
+    /// accelerated").
+    pub eng_sync_assist: f64,
+    /// Engine request rate in stage 6 [N.m/s]. Default 1200 (the shared
+    /// hybrid rate is 600): the TM fills demand minus the engine's torque
+    /// report and the ISG command, so the wheel torque does not follow the
+    /// engine's ramp; the plant's engine lag smooths the request.
+    pub t_eng_redist_rate: f64,
+    /// Stage 6 ends when the requests have reached their split targets and
+    /// the engine's torque report is within this fraction of its target
+    /// share (minus `t_eng_loss_est`), i.e. when the engine has "increased
+    /// gradually to meet the demand torque" (paper 3.4). Default 0.1; 0
+    /// selects the shared criterion (report changing slower than
+    /// T_eng_settle_rate).
+    pub t_eng_done_tol: f64,
+    /// Engine friction and pumping loss estimate [N.m]: the ECU's torque
+    /// report is crankshaft torque, this much below the combustion request.
+    pub t_eng_loss_est: f64,
 }
 
 impl Default for Params {
@@ -59,8 +106,13 @@ impl Default for Params {
             t_isg_rate_max: 5000.0,
             p_crank_frac: 0.10,
             n_in_crank: 800.0,
+            r_crank: 30000.0,
             k_ff_clutch: 1.0,
             t_eng_start: 20.0,
+            eng_sync_assist: 1.0,
+            t_eng_redist_rate: 1200.0,
+            t_eng_done_tol: 0.1,
+            t_eng_loss_est: 15.0,
         }
     }
 }
@@ -88,8 +140,15 @@ pub struct Coordinated {
 impl Coordinated {
     /// ISG torque from the ADRC tracking `setpoint` for dw2 [rad/s].
     fn adrc_isg(&mut self, p: &CommonParams, u: &ControllerInputs, dw2: f64, setpoint: f64, h: f64) -> f64 {
+        let r = self.p.adrc.r;
+        self.adrc_isg_r(p, u, dw2, setpoint, r, h)
+    }
+
+    /// As [`Self::adrc_isg`] with TD speed factor `r`.
+    fn adrc_isg_r(&mut self, p: &CommonParams, u: &ControllerInputs, dw2: f64, setpoint: f64, r: f64, h: f64) -> f64 {
         let dl = &p.driveline;
         let mut ap = self.p.adrc;
+        ap.r = r;
         if u.clutch_state == 2 {
             ap.b0 = self.p.b0_locked;
         }
@@ -132,6 +191,15 @@ impl Strategy for Coordinated {
         if !(self.p.p_crank_frac > 0.0 && self.p.p_crank_frac <= 1.0) {
             return Err("p_crank_frac must be in (0, 1]".into());
         }
+        if !(self.p.r_crank > 0.0) {
+            return Err(format!("adrc_r_crank must be > 0 (got {})", self.p.r_crank));
+        }
+        if !(self.p.t_eng_redist_rate > 0.0) {
+            return Err(format!("T_eng_redist_rate must be > 0 (got {})", self.p.t_eng_redist_rate));
+        }
+        if !(self.p.t_eng_done_tol >= 0.0 && self.p.t_eng_loss_est >= 0.0) {
+            return Err("T_eng_done_tol and T_eng_loss_est must be >= 0".into());
+        }
         Ok(())
     }
 
@@ -163,7 +231,7 @@ impl Strategy for Coordinated {
                     self.start_adrc(dw2, core.cmd.t_isg);
                 }
                 core.clutch.update(&p.clutch, self.p.p_crank_frac, f64::INFINITY, h);
-                core.cmd.t_isg = self.adrc_isg(p, u, dw2, dw2_crank, h);
+                core.cmd.t_isg = self.adrc_isg_r(p, u, dw2, dw2_crank, self.p.r_crank, h);
             }
             Mode::SpeedRegulation => {
                 if !self.st.adrc_on {
@@ -171,10 +239,11 @@ impl Strategy for Coordinated {
                 }
                 core.cmd.t_eng = self.st.fuzzy.update(&self.p.fuzzy, u.w_in - u.w_eng, 0.0, h);
                 core.clutch.update(&p.clutch, self.p.p_crank_frac, f64::INFINITY, h);
-                core.cmd.t_isg = self.adrc_isg(p, u, dw2, dw2_crank, h);
+                core.cmd.t_isg = self.adrc_isg_r(p, u, dw2, dw2_crank, self.p.r_crank, h);
             }
             Mode::ClutchLock => {
-                core.cmd.t_eng = self.st.fuzzy.update(&self.p.fuzzy, u.w_in - u.w_eng, 0.0, h);
+                let w_ref = if u.clutch_state == 2 && self.p.eng_sync_assist > 0.5 { ig * u.w_out } else { u.w_in };
+                core.cmd.t_eng = self.st.fuzzy.update(&self.p.fuzzy, w_ref - u.w_eng, 0.0, h);
                 core.clutch.update(&p.clutch, p.ramp.p_lock_frac, p.ramp.p_lock_rate, h);
                 let sp = if u.clutch_state == 2 { 0.0 } else { dw2_crank };
                 core.cmd.t_isg = self.adrc_isg(p, u, dw2, sp, h);
@@ -188,7 +257,7 @@ impl Strategy for Coordinated {
             }
             Mode::TorqueRedistribution => {
                 core.clutch.update(&p.clutch, p.ramp.p_lock_frac, p.ramp.p_lock_rate, h);
-                core.redistributed = redistribute(core, p, u, h);
+                core.redistributed = redistribute_at(core, p, u, h, self.p.t_eng_redist_rate, p.ramp.t_isg_rate, self.p.t_eng_done_tol, self.p.t_eng_loss_est);
                 return;
             }
             _ => {}

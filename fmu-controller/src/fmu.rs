@@ -110,7 +110,7 @@ static COORDINATED_VARS: &[Variable<CoordinatedController>] = controller_vars![
     rp!("T_eng_fpi_min", 206, "N.m", "fuzzy PI output lower limit", s.p.fuzzy.u_min),
     rp!("T_eng_fpi_max", 207, "N.m", "fuzzy PI output upper limit", s.p.fuzzy.u_max),
     rp!("adrc_r", 210, "rad/s3", "ADRC TD speed factor r", s.p.adrc.r),
-    rp!("adrc_h0", 211, "s", "ADRC TD filter factor h0 (about 6 Ts)", s.p.adrc.h0),
+    rp!("adrc_h0", 211, "s", "ADRC TD filter factor h0 (3 Ts: halves the stage-4 synchronization tail of the paper's 6 Ts)", s.p.adrc.h0),
     rp!("adrc_beta01", 212, "1/s", "ESO gain beta01 (3 w_o, w_o = 40 rad/s)", s.p.adrc.beta01),
     rp!("adrc_beta02", 213, "", "ESO gain beta02 (3 w_o^2)", s.p.adrc.beta02),
     rp!("adrc_beta03", 214, "", "ESO gain beta03 (w_o^3)", s.p.adrc.beta03),
@@ -127,6 +127,11 @@ static COORDINATED_VARS: &[Variable<CoordinatedController>] = controller_vars![
     rp!("n_in_crank", 225, "rpm", "input-shaft speed held by the ISG while cranking", s.p.n_in_crank),
     rp!("k_ff_clutch", 226, "", "weight of the clutch-torque feedforward on the ISG", s.p.k_ff_clutch),
     rp!("T_eng_start", 227, "N.m", "engine request preset at ignition", s.p.t_eng_start),
+    rp!("adrc_r_crank", 240, "rad/s3", "ADRC TD speed factor r in stages 2-3 (S0 neutral, C0 slipping: the light input shaft is brought down to n_in_crank fast to cut slip work)", s.p.r_crank),
+    rp!("eng_sync_assist", 236, "", "1: once C0 is locked the fuzzy PI drives the engine toward ig*w_out (helps the ISG synchronize); 0: toward w_in", s.p.eng_sync_assist),
+    rp!("T_eng_redist_rate", 237, "N.m/s", "engine request rate in stage 6 (the TM fills from the engine torque report)", s.p.t_eng_redist_rate),
+    rp!("T_eng_done_tol", 238, "", "stage 6 ends when the engine report is within this fraction of its target share minus T_eng_loss_est (0: report settled below T_eng_settle_rate)", s.p.t_eng_done_tol),
+    rp!("T_eng_loss_est", 239, "N.m", "engine friction estimate: the ECU report (crankshaft torque) lies this much below the combustion request", s.p.t_eng_loss_est),
 ];
 
 static BASELINE_VARS: &[Variable<BaselineController>] = controller_vars![

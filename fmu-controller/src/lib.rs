@@ -4,7 +4,8 @@
 //!
 //! - [`CoordinatedController`] (`DhtCoordinatedController`): the paper's
 //!   coordinated switch (adaptive fuzzy PI on the engine, ADRC on the ISG,
-//!   TM torque feedforward), `coordinated.rs`;
+//!   TM torque feedforward; engine-assisted input-shaft synchronization and
+//!   a stage-6 end on the engine's reported torque), `coordinated.rs`;
 //! - [`BaselineController`] (`DhtBaselineController`): the paper's
 //!   "traditional" switch (clutch-only engine start, fixed-gain PI, S0 in
 //!   gear, no ADRC, no TM fill), `baseline.rs`.
@@ -72,9 +73,11 @@ upshift above v_up = 50 km/h (2187 to 1229 r/min), downshift below v_down = 40 k
 /// Documentation fragment of the coordinated controller.
 pub const DOC_COORDINATED_HTML: &str = concat!(
     "<h1>DhtCoordinatedController</h1><p>Coordinated E-to-H switch after Zhang et al., Actuators 2026, 15(4), 217, Sections 3.1-3.4: ",
-    "stage 2 unloads the ISG, puts S0 in neutral, lets the TM carry the demand (feedforward) and cranks the engine with C0 at 10 % of p_max while the ISG (ADRC) lowers and holds the input shaft; ",
-    "stage 3 regulates the engine speed with an adaptive fuzzy PI (7 sets, Mamdani, centroid); stage 4 locks C0 and the ADRC (TD with fhan, third-order ESO with fal, NLSEF; output = ISG torque rate, b0 = i1/I2) brings w_in - ig*w_out to zero; ",
-    "stage 5 engages S0; stage 6 redistributes torque at limited rates. The ADRC runs at the 10 ms sample; its output is the ISG torque rate, integrated into the torque command.</p>",
+    "stage 2 unloads the ISG, puts S0 in neutral, lets the TM carry the demand (feedforward) and cranks the engine with C0 at 10 % of p_max while the ISG (ADRC, TD r = adrc_r_crank = 30000 rad/s3) lowers the input shaft fast to n_in_crank = 800 r/min and holds it; ",
+    "stage 3 regulates the engine speed with an adaptive fuzzy PI (7 sets, Mamdani, centroid); stage 4 locks C0 and the ADRC (TD with fhan, h0 = 3 Ts, r = 5000 rad/s3; third-order ESO with fal; NLSEF; output = ISG torque rate, b0 = i1/I2) brings w_in - ig*w_out to zero, ",
+    "while the fuzzy PI drives the engine toward ig*w_out once C0 is locked (eng_sync_assist = 1), so engine and ISG accelerate the input shaft together; ",
+    "stage 5 engages S0; stage 6 raises the engine request at T_eng_redist_rate = 1200 N.m/s while the TM fills the demand minus the ECU torque report and the ISG command, and ends when the requests are at their targets and the engine report is within T_eng_done_tol = 10 % of its target share minus T_eng_loss_est = 15 N.m (engine friction: the report is crankshaft torque). ",
+    "The ADRC runs at the 10 ms sample; its output is the ISG torque rate, integrated into the torque command.</p>",
     doc_common!()
 );
 

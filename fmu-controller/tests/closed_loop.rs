@@ -5,6 +5,78 @@ use dht_controller::{BaselineController, CoordinatedController};
 
 const T_PAPER: f64 = 606.85;
 
+/// Paper Figure 14 / Section 3.4 targets for the coordinated switch at
+/// 606.85 s, and its reductions against the traditional method.
+const PAPER_JERK_MAX: f64 = 5.39;
+const PAPER_SLIP_WORK: f64 = 1340.7;
+const PAPER_SWITCH_TIME: f64 = 1.16;
+const MAX_SWITCH_TIME_EXCESS: f64 = 0.1;
+const MIN_JERK_REDUCTION: f64 = 0.738;
+const MIN_SLIP_REDUCTION: f64 = 0.386;
+
+/// Times [s] the event spends in modes 2..6 (index 0 = mode 2).
+fn stage_times(log: &[Rec], e: &Event) -> [f64; 5] {
+    let mut t = [0.0; 5];
+    for r in log.iter().filter(|r| r.t >= e.t_start - 1e-9 && r.t < e.t_end - 1e-9) {
+        if (2..=6).contains(&r.mode) {
+            t[(r.mode - 2) as usize] += H;
+        }
+    }
+    t
+}
+
+fn print_table(rows: &[(&str, Event, [f64; 5])]) {
+    println!("| controller | start [s] | switch [s] | jerk min | jerk max | max abs jerk [m/s3] | slip work [J] | a_max [m/s2] | stage 2 | 3 | 4 | 5 | 6 [s] |");
+    println!("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |");
+    for (name, e, st) in rows {
+        println!(
+            "| {name} | {:.2} | {:.2} | {:.2} | {:.2} | {:.2} | {:.1} | {:.2} | {:.2} | {:.2} | {:.2} | {:.2} | {:.2} |",
+            e.t_start,
+            e.switch_time(),
+            e.jerk_min,
+            e.jerk_max,
+            e.jerk_abs(),
+            e.slip_work,
+            e.a_max,
+            st[0],
+            st[1],
+            st[2],
+            st[3],
+            st[4]
+        );
+    }
+}
+
+/// The paper's event (606.85 s): both controllers side by side; the
+/// coordinated switch meets the Figure 14 numbers (max abs jerk <= 5.39
+/// m/s3, slip work <= 1340.7 J, switch time <= 1.16 s), is at most 0.1 s
+/// longer than the baseline's and reduces jerk and slip work by at least the
+/// paper's 73.8 % and 38.6 %; the baseline stays in the paper's regime of a
+/// traditional switch.
+#[test]
+fn paper_event_metrics() {
+    let lc = cosim(CoordinatedController::default(), 612.0);
+    let lb = cosim(BaselineController::default(), 612.0);
+    let c = event_near(&events(&lc), T_PAPER);
+    let b = event_near(&events(&lb), T_PAPER);
+    print_table(&[("coordinated", c, stage_times(&lc, &c)), ("baseline", b, stage_times(&lb, &b))]);
+    let red_j = 1.0 - c.jerk_abs() / b.jerk_abs();
+    let red_w = 1.0 - c.slip_work / b.slip_work;
+    let dt = c.switch_time() - b.switch_time();
+    println!("reductions: jerk {:.1} %, slip work {:.1} %; switch time difference {dt:+.2} s", 100.0 * red_j, 100.0 * red_w);
+    assert!(c.complete && b.complete, "switch incomplete");
+    assert!((c.t_start - T_PAPER).abs() <= 0.5 && (b.t_start - T_PAPER).abs() <= 0.5, "events start at {:.2} / {:.2} s", c.t_start, b.t_start);
+    assert!(c.jerk_abs() <= PAPER_JERK_MAX, "coordinated max abs jerk {:.2} > {PAPER_JERK_MAX}", c.jerk_abs());
+    assert!(c.slip_work <= PAPER_SLIP_WORK, "coordinated slip work {:.1} J > {PAPER_SLIP_WORK}", c.slip_work);
+    assert!(c.switch_time() <= PAPER_SWITCH_TIME + 1e-9, "coordinated switch time {:.2} s > {PAPER_SWITCH_TIME}", c.switch_time());
+    assert!(dt <= MAX_SWITCH_TIME_EXCESS + 1e-9, "coordinated switch {:.2} s is {dt:.2} s longer than the baseline's {:.2} s", c.switch_time(), b.switch_time());
+    assert!(red_j >= MIN_JERK_REDUCTION, "jerk reduction {:.1} % < 73.8 %", 100.0 * red_j);
+    assert!(red_w >= MIN_SLIP_REDUCTION, "slip work reduction {:.1} % < 38.6 %", 100.0 * red_w);
+    // the baseline is a traditional switch as in the paper's Figure 13
+    assert!((10.0..=40.0).contains(&b.jerk_abs()), "baseline max abs jerk {:.2} outside 10-40 m/s3", b.jerk_abs());
+    assert!((1500.0..=3500.0).contains(&b.slip_work), "baseline slip work {:.1} J outside 1.5-3.5 kJ", b.slip_work);
+}
+
 fn event_near(evs: &[Event], t: f64) -> Event {
     *evs.iter().min_by(|a, b| (a.t_start - t).abs().partial_cmp(&(b.t_start - t).abs()).unwrap()).expect("no E-to-H event")
 }
@@ -99,12 +171,27 @@ fn whole_cycle<C: FnOnce() -> Vec<Rec>>(name: &str, run: C) -> Vec<Event> {
     evs
 }
 
+/// Whole WLTC with the coordinated controller: every E-to-H event
+/// completes with max abs jerk below 10 m/s3 (plus the checks of
+/// `whole_cycle`); prints the per-event summary.
 #[test]
 fn whole_cycle_coordinated() {
     let evs = whole_cycle("coordinated", || cosim(CoordinatedController::default(), 1800.0));
     for e in &evs {
         assert!(e.jerk_abs() < 10.0, "coordinated: jerk {:.2} at event {:.2} s", e.jerk_abs(), e.t_start);
     }
+    let n = evs.len() as f64;
+    let st: Vec<f64> = evs.iter().map(|e| e.switch_time()).collect();
+    let jm = evs.iter().map(|e| e.jerk_abs()).fold(0.0, f64::max);
+    let wm = evs.iter().map(|e| e.slip_work).fold(0.0, f64::max);
+    println!(
+        "coordinated summary: {} events, switch time {:.2}..{:.2} s (mean {:.2}), max abs jerk up to {jm:.2} m/s3, slip work up to {wm:.1} J, {} above {PAPER_SLIP_WORK} J",
+        evs.len(),
+        st.iter().cloned().fold(f64::INFINITY, f64::min),
+        st.iter().cloned().fold(0.0, f64::max),
+        st.iter().sum::<f64>() / n,
+        evs.iter().filter(|e| e.slip_work > PAPER_SLIP_WORK).count()
+    );
     let e = event_near(&evs, T_PAPER);
     print_event("coordinated 606.85 s", &e);
 }
