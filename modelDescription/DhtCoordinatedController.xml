@@ -437,11 +437,11 @@
     </ScalarVariable>
     <!-- 84 -->
     <ScalarVariable name="adrc_r" valueReference="210" description="ADRC TD speed factor r" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s3" start="3000.0"/>
+      <Real unit="rad/s3" start="5000.0"/>
     </ScalarVariable>
     <!-- 85 -->
-    <ScalarVariable name="adrc_h0" valueReference="211" description="ADRC TD filter factor h0 (about 6 Ts)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0.06"/>
+    <ScalarVariable name="adrc_h0" valueReference="211" description="ADRC TD filter factor h0 (3 Ts: halves the stage-4 synchronization tail of the paper&apos;s 6 Ts)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.03"/>
     </ScalarVariable>
     <!-- 86 -->
     <ScalarVariable name="adrc_beta01" valueReference="212" description="ESO gain beta01 (3 w_o, w_o = 40 rad/s)" causality="parameter" variability="fixed" initial="exact">
@@ -506,6 +506,26 @@
     <!-- 101 -->
     <ScalarVariable name="T_eng_start" valueReference="227" description="engine request preset at ignition" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" start="20.0"/>
+    </ScalarVariable>
+    <!-- 102 -->
+    <ScalarVariable name="adrc_r_crank" valueReference="240" description="ADRC TD speed factor r in stages 2-3 (S0 neutral, C0 slipping: the light input shaft is brought down to n_in_crank fast to cut slip work)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s3" start="30000.0"/>
+    </ScalarVariable>
+    <!-- 103 -->
+    <ScalarVariable name="eng_sync_assist" valueReference="236" description="1: once C0 is locked the fuzzy PI drives the engine toward ig*w_out (helps the ISG synchronize); 0: toward w_in" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1.0"/>
+    </ScalarVariable>
+    <!-- 104 -->
+    <ScalarVariable name="T_eng_redist_rate" valueReference="237" description="engine request rate in stage 6 (the TM fills from the engine torque report)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m/s" start="1200.0"/>
+    </ScalarVariable>
+    <!-- 105 -->
+    <ScalarVariable name="T_eng_done_tol" valueReference="238" description="stage 6 ends when the engine report is within this fraction of its target share minus T_eng_loss_est (0: report settled below T_eng_settle_rate)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.1"/>
+    </ScalarVariable>
+    <!-- 106 -->
+    <ScalarVariable name="T_eng_loss_est" valueReference="239" description="engine friction estimate: the ECU report (crankshaft torque) lies this much below the combustion request" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" start="15.0"/>
     </ScalarVariable>
   </ModelVariables>
 
