@@ -460,6 +460,8 @@ def simulate(plant_path: str, controller_path: str, v_target: Callable, t_stop: 
         for k in range(n):
             times[k] = acc
             acc += h
+        tl = times.tolist()          # the communication points passed to the FMUs
+        times = np.round(np.arange(n) * h, 9)   # the recorded time axis (the same to 1e-9 s, tidy)
         vt = np.asarray(v_target(times), dtype=float)
         real_cols = bp_out["Real"].names + [nm for nm in bc_out["Real"].names]
         int_cols = bp_out["Integer"].names + bp_out["Boolean"].names + bc_out["Integer"].names + bc_out["Boolean"].names
@@ -486,8 +488,6 @@ def simulate(plant_path: str, controller_path: str, v_target: Callable, t_stop: 
         p_step, c_step = plant.f_doStep, ctrl.f_doStep
         take = np.take
         every = max(1, n // 200)
-        tl = times.tolist()          # the communication points passed to the FMUs
-        times = np.round(np.arange(n) * h, 9)   # the recorded time axis (same values to 1e-9 s, tidy)
         vtl = vt.tolist()
 
         t0 = _time.perf_counter()

@@ -1,0 +1,162 @@
+"""FMPy floor benchmark: the whole WLTC class 3b through the Python harness against the
+cheapest loop FMPy allows for the same call pattern.
+
+* harness: ``dht_harness.master.simulate`` of DhtPlant.fmu + a controller FMU over the whole
+  cycle (180,000 steps of 10 ms); its ``elapsed_s`` (the stepping loop, recording included).
+* floor: two DhtPassthrough.fmu instances stepped by a bare Python loop that makes, per step,
+  exactly the FMI calls the harness makes (the same functions, the same number of
+  fmi2Get/fmi2Set calls per FMU and type, the same vector lengths, two fmi2DoStep), through the
+  same raw ctypes functions of FMPy's FMU2Slave, into ctypes arrays allocated once, checking
+  every status; nothing else (no copies between the FMUs, no recording). The vector lengths come
+  from the real FMUs' model descriptions with the harness's own connection rule, and the value
+  references of the pass-through are repeated to reach them.
+
+The two are interleaved in one process (harness, floor, harness, floor, ...; the order
+alternates) and the median of N repetitions is reported. Prints a JSON document on stdout.
+
+    .venv/bin/python python-harness/benchmarks/fmpy_floor.py --dist dist --reps 5
+"""
+from __future__ import annotations
+
+import argparse
+import ctypes
+import json
+import os
+import statistics
+import sys
+import time
+from itertools import cycle as _cycle, islice
+
+from dht_harness.cycle import load_wltc
+from dht_harness.master import STEP_S, TYPES, V_TARGET, Slave, connect_by_name, simulate
+
+# value references of DhtPassthrough (tests/passthrough-fmu/src/lib.rs)
+PT_OUT = {"Real": [20, 21, 22, 23, 26, 27], "Integer": [24, 28], "Boolean": [25]}
+PT_IN = {"Real": [10, 11, 12], "Integer": [13], "Boolean": [14]}
+_CT = {"Real": ctypes.c_double, "Integer": ctypes.c_int, "Boolean": ctypes.c_int}
+
+
+def call_pattern(plant_path: str, controller_path: str) -> dict:
+    """Vector lengths per step of the harness: {direction: {type: n}} (empty types are not called)."""
+    plant = Slave(plant_path, "plant")
+    ctrl = Slave(controller_path, "controller")
+    try:
+        conns, _ = connect_by_name(plant, ctrl)
+        p_out = plant.by_type(plant.names("output"))
+        c_in = ctrl.by_type([c.name for c in conns if c.target == "controller"])
+        c_out = ctrl.by_type(ctrl.names("output"))
+        p_in = plant.by_type([c.name for c in conns if c.target == "plant"])
+        assert V_TARGET in c_in["Real"]
+        return {d: {t: len(b[t]) for t in TYPES if b[t]} for d, b in
+                (("plant_get", p_out), ("controller_set", c_in), ("controller_get", c_out), ("plant_set", p_in))}
+    finally:
+        ctrl.free()
+        plant.free()
+
+
+def _batch(slave: Slave, kind: str, typ: str, n: int):
+    src = PT_OUT if kind == "get" else PT_IN
+    vr = (ctypes.c_uint * n)(*islice(_cycle(src[typ]), n))
+    buf = (_CT[typ] * n)()
+    f = slave.f_get[typ] if kind == "get" else slave.f_set[typ]
+    return f, vr, n, buf
+
+
+def floor_run(passthrough: str, pattern: dict, n_steps: int, h: float = STEP_S) -> float:
+    """Seconds of the bare loop over n_steps with the harness's call pattern on two pass-through FMUs."""
+    a = Slave(passthrough, "plant")
+    b = Slave(passthrough, "controller")
+    try:
+        a.initialize(0.0, n_steps * h, {})
+        b.initialize(0.0, n_steps * h, {})
+        p_gets = [_batch(a, "get", t, n) for t, n in pattern["plant_get"].items()]
+        c_sets = [_batch(b, "set", t, n) for t, n in pattern["controller_set"].items()]
+        c_gets = [_batch(b, "get", t, n) for t, n in pattern["controller_get"].items()]
+        p_sets = [_batch(a, "set", t, n) for t, n in pattern["plant_set"].items()]
+        pc, cc = a.fmu.component, b.fmu.component
+        p_step, c_step = a.f_doStep, b.f_doStep
+        times = []
+        acc = 0.0
+        for _ in range(n_steps):
+            times.append(acc)
+            acc += h
+        t0 = time.perf_counter()
+        for tk in times:
+            for f, vr, m, buf in p_gets:
+                if f(pc, vr, m, buf):
+                    a.fail("fmi2Get", 3)
+            for f, vr, m, buf in c_sets:
+                if f(cc, vr, m, buf):
+                    b.fail("fmi2Set", 3)
+            if c_step(cc, tk, h, 1):
+                b.fail("fmi2DoStep", 3)
+            for f, vr, m, buf in c_gets:
+                if f(cc, vr, m, buf):
+                    b.fail("fmi2Get", 3)
+            for f, vr, m, buf in p_sets:
+                if f(pc, vr, m, buf):
+                    a.fail("fmi2Set", 3)
+            if p_step(pc, tk, h, 1):
+                a.fail("fmi2DoStep", 3)
+        return time.perf_counter() - t0
+    finally:
+        b.free()
+        a.free()
+
+
+def main(argv=None) -> int:
+    here = os.path.dirname(os.path.abspath(__file__))
+    root = os.path.dirname(os.path.dirname(here))
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    p.add_argument("--dist", default=os.path.join(root, "dist"), help="folder of the .fmu files (default: %(default)s)")
+    p.add_argument("--controller", default="DhtCoordinatedController.fmu", help="controller FMU in --dist")
+    p.add_argument("--reps", type=int, default=5, help="repetitions of each (default: %(default)s)")
+    p.add_argument("--steps", type=int, default=None, help="steps per run (default: the whole WLTC, 180000)")
+    args = p.parse_args(argv)
+    plant = os.path.join(args.dist, "DhtPlant.fmu")
+    ctrl = os.path.join(args.dist, args.controller)
+    pt = os.path.join(args.dist, "DhtPassthrough.fmu")
+    for f in (plant, ctrl, pt):
+        if not os.path.isfile(f):
+            print(f"fmpy_floor: {f} not found (cargo run --release -p packaging -- --include-test-fmus)",
+                  file=sys.stderr)
+            return 2
+    cyc = load_wltc()
+    t_stop = cyc.t_end if args.steps is None else args.steps * STEP_S
+    n_steps = int(round(t_stop / STEP_S))
+    pattern = call_pattern(plant, ctrl)
+    harness, floor = [], []
+    for r in range(args.reps):
+        order = ("harness", "floor") if r % 2 == 0 else ("floor", "harness")
+        for what in order:
+            if what == "harness":
+                res = simulate(plant, ctrl, cyc.v_target, t_stop)
+                harness.append(res.elapsed_s)
+            else:
+                floor.append(floor_run(pt, pattern, n_steps))
+        print(f"  rep {r + 1}/{args.reps}: harness {harness[-1]:.3f} s, floor {floor[-1]:.3f} s",
+              file=sys.stderr)
+    calls = sum(len(v) for v in pattern.values()) + 2
+    out = {
+        "steps": n_steps,
+        "reps": args.reps,
+        "call_pattern": pattern,
+        "calls_per_step": calls,
+        "harness_s": harness,
+        "floor_s": floor,
+        "harness_median_s": statistics.median(harness),
+        "floor_median_s": statistics.median(floor),
+        "ratio": statistics.median(harness) / statistics.median(floor),
+        "python": sys.version.split()[0],
+    }
+    try:
+        import fmpy
+        out["fmpy"] = fmpy.__version__
+    except Exception:
+        pass
+    print(json.dumps(out))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
