@@ -190,8 +190,8 @@ struct Campaign {
     junk: Box<[u64; 32]>,
     /// Freed FMU states (their addresses, never dereferenced by the layer).
     dead: Vec<raw::fmi2FMUstate>,
-    /// A second instance of the same FMU and a live state of it.
-    other: Instance,
+    /// A second instance of the same FMU (kept alive) and a live state of it.
+    _other: Instance,
     other_state: raw::fmi2FMUstate,
     findings: Vec<String>,
 }
@@ -230,7 +230,7 @@ impl Campaign {
             counts: Default::default(),
             junk: Box::new([0u64; 32]),
             dead: Vec::new(),
-            other,
+            _other: other,
             other_state,
             findings: Vec::new(),
         };
@@ -1163,7 +1163,9 @@ impl Campaign {
         let (bytes, exp_parse, shadow): (Vec<u8>, Option<&str>, Option<Shadow>) = match (variant, own) {
             (0, Some(k)) => {
                 let b = &self.blobs[k].bytes;
-                let cut = self.rng.below(b.len().max(1));
+                // Cut inside the JSON, not in the padding of a larger buffer.
+                let json_len = b.len() - b.iter().rev().take_while(|&&c| c == b' ').count();
+                let cut = self.rng.below(json_len.max(1));
                 (b[..cut].to_vec(), Some("truncated or corrupt"), None)
             }
             (1, _) => {
