@@ -418,6 +418,16 @@ impl<M: FmuModel> Instance<M> {
             );
         }
         let end = t + h;
+        if end <= t {
+            // At a large time a small step is absorbed by rounding: the
+            // model would integrate while the time stands still.
+            return self.fail(
+                f,
+                format_args!(
+                    "communicationStepSize {h} does not advance the time from {t} (t + h rounds to t)"
+                ),
+            );
+        }
         if let Some(stop) = self.layer.stop_time {
             if end > stop && !same_time(end, stop) {
                 return self.fail(

@@ -908,6 +908,8 @@ impl Campaign {
                 refused("communicationStepSize")
             } else if !same_time(t, self.sh.time) {
                 refused("differs from the end of the last step")
+            } else if t + h <= t {
+                refused("does not advance the time")
             } else if let Some(stop) = self.sh.stop.filter(|&s| t + h > s && !same_time(t + h, s)) {
                 let _ = stop;
                 refused("ends after the stop time")
