@@ -7,17 +7,10 @@
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
-VENV="${DHT_VENV:-.venv}"
-PY="${PYTHON_BOOTSTRAP:-python3}"
-
 echo "==> packaging the release FMUs into dist/"
 cargo run --release -p packaging
 
-if [[ ! -x "$VENV/bin/dht-harness" ]]; then
-    echo "==> setting up the Python harness in $VENV"
-    [[ -x "$VENV/bin/python" ]] || "$PY" -m venv "$VENV"
-    "$VENV/bin/python" -m pip install --disable-pip-version-check --quiet -e 'python-harness[test]'
-fi
+source scripts/setup-venv.sh
 
 echo "==> WLTC class 3b: baseline vs coordinated"
-exec "$VENV/bin/dht-harness" compare "$@"
+exec "$PYTHON" -m dht_harness compare "$@"

@@ -6,17 +6,12 @@
 #   4. run the Python tests (FMPy validation and co-simulation of dist/*.fmu).
 # DHT_CARGO_TEST_ARGS replaces `--workspace` in step 3 (for example
 # "-p dht-fmi -p packaging" to test a few crates). Arguments go to pytest.
-# Python: $PYTHON if set, else .venv-ci/bin/python or .venv/bin/python at the
-# repository root, else python3 (it needs fmpy, numpy and pytest).
+# Python: $PYTHON if set, else the venv of scripts/setup-venv.sh (.venv at the
+# repository root, created with the harness and its test extras if missing).
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
-if [[ -z "${PYTHON:-}" ]]; then
-    for candidate in .venv-ci/bin/python .venv/bin/python; do
-        if [[ -x "$candidate" ]]; then PYTHON="$candidate"; break; fi
-    done
-fi
-PYTHON="${PYTHON:-python3}"
+source scripts/setup-venv.sh
 
 step() { printf '\n==> %s\n' "$*"; }
 
