@@ -86,6 +86,19 @@ fn dump(log: &[Rec], t0: f64, t1: f64) {
     for (k, r) in log.iter().enumerate() {
         if r.t >= t0 && r.t <= t1 {
             println!(
+                "{:.2} m{} v{:.3} a{:.2} j{:.1} ne{:.0} ni{:.0} ngo{:.0} tw{:.2} Tsh{:.0} Tc{:.1} Te{:.1}/{:.1} Ti{:.1}/{:.1} Tt{:.1}/{:.1} cs{} ss{} Td{:.0}",
+                r.t, r.mode, r.v, r.a, j[k], r.w_eng * 9.5493, r.w_in * 9.5493, r.w_out * 9.5493 * 1.553, r.w_out / 3.941 - r.w_wheel, r.t_shaft, r.t_clutch, r.t_eng_req, r.t_eng, r.t_isg_req, r.t_isg, r.t_tm_req, r.t_tm, r.clutch_state, r.sync_state, r.t_dem
+            );
+        }
+    }
+}
+
+#[allow(dead_code)]
+fn dump_old(log: &[Rec], t0: f64, t1: f64) {
+    let j = jerk(log);
+    for (k, r) in log.iter().enumerate() {
+        if r.t >= t0 && r.t <= t1 {
+            println!(
                 "{:.2} m{} v{:.3} vt{:.3} a{:.2} j{:.1} ne{:.0} ni{:.0} ngo{:.0} Tc{:.1} Te{:.1}/{:.1} Ti{:.1}/{:.1} Tt{:.1}/{:.1} p{:.0} cs{} ss{} es{} Td{:.0}",
                 r.t, r.mode, r.v, r.v_target, r.a, j[k], r.w_eng * 9.5493, r.w_in * 9.5493, r.w_out * 9.5493 * 1.553, r.t_clutch, r.t_eng_req, r.t_eng, r.t_isg_req, r.t_isg, r.t_tm_req, r.t_tm, r.p_clutch / 1e3, r.clutch_state, r.sync_state, r.engine_state, r.t_dem
             );
@@ -100,6 +113,46 @@ fn dump_event_coordinated() {
     dump(&log, 606.0, 611.0);
     for e in events(&log) {
         print_event("coordinated", &e);
+    }
+}
+
+#[test]
+#[ignore]
+fn dump_event_coordinated_jacobi() {
+    let log = cosim_with(CoordinatedController::default(), 612.0, Master::Jacobi);
+    dump(&log, 606.0, 611.0);
+    for e in events(&log) {
+        print_event("coordinated jacobi", &e);
+    }
+}
+
+/// Metrics of both controllers in both master styles: the paper's event and
+/// the worst over every E-to-H event of the cycle.
+#[test]
+#[ignore]
+fn master_style_table() {
+    for (mname, m) in [("Gauss-Seidel", Master::GaussSeidel), ("Jacobi", Master::Jacobi)] {
+        let runs: [(&str, Vec<Rec>); 2] = [("coordinated", cosim_with(CoordinatedController::default(), 1800.0, m)), ("baseline", cosim_with(BaselineController::default(), 1800.0, m))];
+        for (name, log) in &runs {
+            let evs = events(log);
+            let e = event_near(&evs, T_PAPER);
+            print_event(&format!("{mname} {name} paper"), &e);
+            let worst = evs.iter().cloned().max_by(|a, b| a.jerk_abs().partial_cmp(&b.jerk_abs()).unwrap()).unwrap();
+            let wm = evs.iter().map(|e| e.slip_work).fold(0.0, f64::max);
+            let stm = evs.iter().map(|e| e.switch_time()).fold(0.0, f64::max);
+            let (viol, _) = band_violation(log);
+            println!(
+                "{mname} {name}: {} events, all complete {}, worst max|j| {:.2} at {:.2} s, slip up to {wm:.1} J, switch up to {stm:.2} s, band {viol:.2} km/h, stalls {}",
+                evs.len(),
+                evs.iter().all(|e| e.complete),
+                worst.jerk_abs(),
+                worst.t_start,
+                log.last().unwrap().n_stall
+            );
+            for e in &evs {
+                print_event(&format!("  {mname} {name}"), e);
+            }
+        }
     }
 }
 

@@ -50,11 +50,36 @@ pub struct Rec {
     pub t_isg_req: f64,
     pub t_tm_req: f64,
     pub t_eng_req: f64,
+    /// Half-shaft torque [N.m] and wheel speed [rad/s] (plant outputs).
+    pub t_shaft: f64,
+    pub w_wheel: f64,
+}
+
+/// How the master exchanges values between the two FMUs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Master {
+    /// Gauss-Seidel (docs/interface.md): the controller steps on the plant
+    /// outputs at t, then the plant steps on the controller outputs of that
+    /// step.
+    GaussSeidel,
+    /// Jacobi, as `fmpy.ssp.simulate_ssp`: at each step both FMUs are set
+    /// from the outputs read after the previous step, then both step, so the
+    /// plant receives the controller outputs one communication step later
+    /// (one extra step of loop delay, like a CAN bus).
+    Jacobi,
 }
 
 /// Co-simulate from 0 to `t_end` [s]: plant outputs -> controller inputs ->
 /// controller doStep -> plant inputs -> plant doStep (docs/interface.md).
-pub fn cosim<S: Strategy>(mut ctrl: Controller<S>, t_end: f64) -> Vec<Rec>
+pub fn cosim<S: Strategy>(ctrl: Controller<S>, t_end: f64) -> Vec<Rec>
+where
+    Controller<S>: FmuModel,
+{
+    cosim_with(ctrl, t_end, Master::GaussSeidel)
+}
+
+/// Co-simulate from 0 to `t_end` [s] with the exchange of `master`.
+pub fn cosim_with<S: Strategy>(mut ctrl: Controller<S>, t_end: f64, master: Master) -> Vec<Rec>
 where
     Controller<S>: FmuModel,
 {
@@ -80,15 +105,19 @@ where
         if k == 0 {
             ctrl.initialize(0.0, &mut NoLog).unwrap();
         }
+        // Jacobi: the plant is set from the controller outputs read after the
+        // previous step (the initial outputs at k = 0), before either steps
+        let c_prev = ctrl.y;
         ctrl.do_step(t, H, &mut NoLog).unwrap();
         let c = ctrl.y;
-        plant.u.t_eng_req = c.t_eng_req;
-        plant.u.ign_enable = c.ign_enable;
-        plant.u.t_isg_req = c.t_isg_req;
-        plant.u.t_tm_req = c.t_tm_req;
-        plant.u.p_clutch_cmd = c.p_clutch_cmd;
-        plant.u.sync_cmd = c.sync_cmd;
-        plant.u.t_brake_req = c.t_brake_req;
+        let cp = if master == Master::Jacobi { c_prev } else { c };
+        plant.u.t_eng_req = cp.t_eng_req;
+        plant.u.ign_enable = cp.ign_enable;
+        plant.u.t_isg_req = cp.t_isg_req;
+        plant.u.t_tm_req = cp.t_tm_req;
+        plant.u.p_clutch_cmd = cp.p_clutch_cmd;
+        plant.u.sync_cmd = cp.sync_cmd;
+        plant.u.t_brake_req = cp.t_brake_req;
         log.push(Rec {
             t,
             mode: c.mode,
@@ -112,6 +141,8 @@ where
             t_isg_req: c.t_isg_req,
             t_tm_req: c.t_tm_req,
             t_eng_req: c.t_eng_req,
+            t_shaft: y.t_shaft,
+            w_wheel: y.w_wheel,
         });
         plant.do_step(t, H, &mut NoLog).unwrap();
     }
