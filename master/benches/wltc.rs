@@ -1,1 +1,637 @@
-fn main(){}
+//! Benchmarks of the whole WLTC class 3b (180,000 steps of 10 ms), plant +
+//! coordinated controller, reported side by side in one run
+//! (`cargo bench -p dht-master`; method in master/BENCHMARKS.md):
+//!
+//! a. native master through the C ABI (the packaged .fmu files, dlopen'ed)
+//!    against the same models stepped by direct Rust calls (dht-plant and
+//!    dht-controller as rlibs, same wiring, same recording), interleaved,
+//!    median of N;
+//! b. the Python harness (FMPy) against FMPy's floor for the same call
+//!    pattern (python-harness/benchmarks/fmpy_floor.py, run as a child
+//!    process);
+//! c. the distribution of the controller's doStep time through the C ABI
+//!    (every call timed with `Instant`), and of the same model called
+//!    directly;
+//! d. heap allocations per step after initialization, counted by the
+//!    counting global allocator of this binary: in the direct rlib models,
+//!    in the FMI layer + models run in-process through the generic ABI
+//!    functions of dht-fmi (the code the .so files export), and in the
+//!    native master's own loop.
+//!
+//! Options (after `--`): `--reps N` (default 7), `--python-reps N`
+//! (default 5), `--no-python`, `--dist DIR` (default: $DHT_DIST or
+//! <repo>/dist), `--python PATH` (default: $DHT_PYTHON or <repo>/.venv/bin/python);
+//! `--only native|direct|abi --steps N` runs one loop once (for callgrind).
+
+use dht_controller::CoordinatedController;
+use dht_fmi::ffi::*;
+use dht_fmi::{abi, FmuModel, NoLog};
+use dht_master::cosim::{communication_points, nominal_times, simulate, Options, STEP_S};
+use dht_master::cycle::{load_wltc, Cycle};
+use dht_plant::DhtPlant;
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::ffi::{c_char, c_int, c_void, CString};
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicU64, Ordering::Relaxed};
+use std::time::Instant;
+
+// ----------------------------------------------------------------------------- allocation counter
+
+struct Counting;
+static ALLOCS: AtomicU64 = AtomicU64::new(0);
+
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, l: Layout) -> *mut u8 {
+        ALLOCS.fetch_add(1, Relaxed);
+        System.alloc(l)
+    }
+    unsafe fn alloc_zeroed(&self, l: Layout) -> *mut u8 {
+        ALLOCS.fetch_add(1, Relaxed);
+        System.alloc_zeroed(l)
+    }
+    unsafe fn dealloc(&self, p: *mut u8, l: Layout) {
+        System.dealloc(p, l)
+    }
+    unsafe fn realloc(&self, p: *mut u8, l: Layout, n: usize) -> *mut u8 {
+        ALLOCS.fetch_add(1, Relaxed);
+        System.realloc(p, l, n)
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+fn allocs() -> u64 {
+    ALLOCS.load(Relaxed)
+}
+
+// ----------------------------------------------------------------------------- direct Rust models
+
+/// Values per row of the native record (26 + 7 Reals, 7 Integers/Booleans).
+const ROW_REALS: usize = 33;
+const ROW_INTS: usize = 7;
+
+#[inline]
+fn record_row(p: &DhtPlant, c: &CoordinatedController, reals: &mut Vec<f64>, ints: &mut Vec<i32>) {
+    let y = &p.y;
+    reals.extend_from_slice(&[
+        y.v_veh, y.a_veh, y.x_veh, y.w_eng, y.w_in, y.w_out, y.w_wheel, y.w_isg, y.w_tm, y.t_clutch, y.t_eng,
+        y.t_isg, y.t_tm, y.t_brake, y.t_shaft, y.p_clutch, y.e_eng, y.e_isg, y.e_tm, y.e_stored, y.e_road,
+        y.e_brake, y.e_slip, y.e_damp, y.e_merge, y.e_residual,
+    ]);
+    let o = &c.y;
+    reals.extend_from_slice(&[o.t_eng_req, o.t_isg_req, o.t_tm_req, o.p_clutch_cmd, o.t_brake_req, o.t_dem, o.v_ref]);
+    ints.extend_from_slice(&[
+        y.clutch_state,
+        y.sync_state,
+        y.engine_state,
+        y.n_stall,
+        o.sync_cmd,
+        o.mode,
+        i32::from(o.ign_enable),
+    ]);
+}
+
+struct DirectRun {
+    seconds: f64,
+    allocs: u64,
+    /// v_veh after the last step.
+    v_end: f64,
+    /// v_veh and x_veh of the last recorded row.
+    v_last_row: f64,
+    x_last_row: f64,
+    ctrl_ns: Vec<u32>,
+}
+
+/// The co-simulation by direct calls: the same wiring, order and recording
+/// as the native master, without FMI.
+#[inline(never)]
+fn direct_run(times: &[f64], vt: &[f64], time_ctrl: bool) -> DirectRun {
+    let h = STEP_S;
+    let mut p = DhtPlant::default();
+    let mut c = CoordinatedController::default();
+    p.initialize(0.0, &mut NoLog).expect("plant initialize");
+    c.initialize(0.0, &mut NoLog).expect("controller initialize");
+    let n = times.len();
+    let mut reals = Vec::with_capacity(n * ROW_REALS);
+    let mut ints = Vec::with_capacity(n * ROW_INTS);
+    let mut ctrl_ns = Vec::with_capacity(if time_ctrl { n } else { 0 });
+    let a0 = allocs();
+    let t0 = Instant::now();
+    for k in 0..n {
+        let t = times[k];
+        let u = &mut c.u;
+        u.v_target = vt[k];
+        u.v_veh = p.y.v_veh;
+        u.a_veh = p.y.a_veh;
+        u.w_eng = p.y.w_eng;
+        u.w_in = p.y.w_in;
+        u.w_out = p.y.w_out;
+        u.p_clutch = p.y.p_clutch;
+        u.t_eng = p.y.t_eng;
+        u.clutch_state = p.y.clutch_state;
+        u.sync_state = p.y.sync_state;
+        u.engine_state = p.y.engine_state;
+        if time_ctrl {
+            let s = Instant::now();
+            c.do_step(t, h, &mut NoLog).expect("controller step");
+            ctrl_ns.push(s.elapsed().as_nanos() as u32);
+        } else {
+            c.do_step(t, h, &mut NoLog).expect("controller step");
+        }
+        // row k: plant outputs at t_k, controller outputs from them
+        record_row(&p, &c, &mut reals, &mut ints);
+        p.u.t_eng_req = c.y.t_eng_req;
+        p.u.ign_enable = c.y.ign_enable;
+        p.u.t_isg_req = c.y.t_isg_req;
+        p.u.t_tm_req = c.y.t_tm_req;
+        p.u.p_clutch_cmd = c.y.p_clutch_cmd;
+        p.u.sync_cmd = c.y.sync_cmd;
+        p.u.t_brake_req = c.y.t_brake_req;
+        p.do_step(t, h, &mut NoLog).expect("plant step");
+    }
+    let seconds = t0.elapsed().as_secs_f64();
+    let allocs = allocs() - a0;
+    std::hint::black_box((&reals, &ints));
+    let last = (n - 1) * ROW_REALS;
+    DirectRun { seconds, allocs, v_end: p.y.v_veh, v_last_row: reals[last], x_last_row: reals[last + 2], ctrl_ns }
+}
+
+// ----------------------------------------------------------------------------- in-process ABI
+
+type Plain = unsafe extern "C" fn(*mut c_void, *const c_char, c_int, *const c_char, *const c_char);
+
+unsafe extern "C" fn quiet_logger(_: *mut c_void, _: *const c_char, status: c_int, _: *const c_char, msg: *const c_char) {
+    if status >= FMI2_ERROR {
+        eprintln!("FMU error: {}", std::ffi::CStr::from_ptr(msg).to_string_lossy());
+    }
+}
+
+fn callbacks() -> fmi2CallbackFunctions {
+    // The layer never passes variadic arguments, so a non-variadic logger is
+    // called correctly (as by every ctypes host).
+    let l: fmi2CallbackLogger = unsafe { std::mem::transmute::<Plain, fmi2CallbackLogger>(quiet_logger) };
+    fmi2CallbackFunctions {
+        logger: Some(l),
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: std::ptr::null_mut(),
+    }
+}
+
+fn vrs<M: FmuModel>(names: &[&str]) -> Vec<u32> {
+    names
+        .iter()
+        .map(|n| M::variables().iter().find(|v| v.name == *n).unwrap_or_else(|| panic!("no variable {n}")).vr)
+        .collect()
+}
+
+unsafe fn instantiate<M: FmuModel>(cb: &fmi2CallbackFunctions, name: &str) -> fmi2Component {
+    let name = CString::new(name).unwrap();
+    let guid = CString::new(M::GUID).unwrap();
+    let c = abi::instantiate::<M>(name.as_ptr(), FMI2_CO_SIMULATION, guid.as_ptr(), std::ptr::null(), cb, 0, 0);
+    assert!(!c.is_null());
+    assert_eq!(abi::setup_experiment::<M>(c, 0, 0.0, 0.0, 1, 1800.0), FMI2_OK);
+    assert_eq!(abi::enter_initialization_mode::<M>(c), FMI2_OK);
+    assert_eq!(abi::exit_initialization_mode::<M>(c), FMI2_OK);
+    c
+}
+
+const P_OUT_R: [&str; 26] = [
+    "v_veh", "a_veh", "x_veh", "w_eng", "w_in", "w_out", "w_wheel", "w_isg", "w_tm", "T_clutch", "T_eng", "T_isg",
+    "T_tm", "T_brake", "T_shaft", "p_clutch", "E_eng", "E_isg", "E_tm", "E_stored", "E_road", "E_brake", "E_slip",
+    "E_damp", "E_merge", "E_residual",
+];
+const P_OUT_I: [&str; 4] = ["clutch_state", "sync_state", "engine_state", "n_stall"];
+const C_IN_R: [&str; 8] = ["v_target", "v_veh", "a_veh", "w_eng", "w_in", "w_out", "p_clutch", "T_eng"];
+const C_IN_I: [&str; 3] = ["clutch_state", "sync_state", "engine_state"];
+const C_OUT_R: [&str; 7] = ["T_eng_req", "T_isg_req", "T_tm_req", "p_clutch_cmd", "T_brake_req", "T_dem", "v_ref"];
+const C_OUT_I: [&str; 2] = ["sync_cmd", "mode"];
+const C_OUT_B: [&str; 1] = ["ign_enable"];
+const P_IN_R: [&str; 5] = ["T_eng_req", "T_isg_req", "T_tm_req", "p_clutch_cmd", "T_brake_req"];
+const P_IN_I: [&str; 1] = ["sync_cmd"];
+const P_IN_B: [&str; 1] = ["ign_enable"];
+
+struct AbiRun {
+    seconds: f64,
+    allocs: u64,
+    v_end: f64,
+}
+
+/// The co-simulation through the generic ABI functions of dht-fmi in this
+/// process (the code behind the exported fmi2* symbols, without dlopen).
+#[inline(never)]
+fn abi_run(times: &[f64], vt: &[f64]) -> AbiRun {
+    type P = DhtPlant;
+    type C = CoordinatedController;
+    let h = STEP_S;
+    let cb = callbacks();
+    let (p_out_r, p_out_i) = (vrs::<P>(&P_OUT_R), vrs::<P>(&P_OUT_I));
+    let (c_in_r, c_in_i) = (vrs::<C>(&C_IN_R), vrs::<C>(&C_IN_I));
+    let (c_out_r, c_out_i, c_out_b) = (vrs::<C>(&C_OUT_R), vrs::<C>(&C_OUT_I), vrs::<C>(&C_OUT_B));
+    let (p_in_r, p_in_i, p_in_b) = (vrs::<P>(&P_IN_R), vrs::<P>(&P_IN_I), vrs::<P>(&P_IN_B));
+    let (mut por, mut poi) = ([0.0f64; 26], [0i32; 4]);
+    let (mut cir, mut cii) = ([0.0f64; 8], [0i32; 3]);
+    let (mut cor, mut coi, mut cob) = ([0.0f64; 7], [0i32; 2], [0i32; 1]);
+    let (mut pir, mut pii, mut pib) = ([0.0f64; 5], [0i32; 1], [0i32; 1]);
+    let n = times.len();
+    let mut reals = Vec::with_capacity(n * ROW_REALS);
+    let mut ints = Vec::with_capacity(n * ROW_INTS);
+    unsafe {
+        let pc = instantiate::<P>(&cb, "plant");
+        let cc = instantiate::<C>(&cb, "controller");
+        let a0 = allocs();
+        let t0 = Instant::now();
+        for k in 0..n {
+            let t = times[k];
+            assert_eq!(abi::get_real::<P>(pc, p_out_r.as_ptr(), 26, por.as_mut_ptr()), FMI2_OK);
+            assert_eq!(abi::get_integer::<P>(pc, p_out_i.as_ptr(), 4, poi.as_mut_ptr()), FMI2_OK);
+            cir[0] = vt[k];
+            cir[1] = por[0]; // v_veh
+            cir[2] = por[1]; // a_veh
+            cir[3..6].copy_from_slice(&por[3..6]); // w_eng, w_in, w_out
+            cir[6] = por[15]; // p_clutch
+            cir[7] = por[10]; // T_eng
+            cii.copy_from_slice(&poi[0..3]);
+            assert_eq!(abi::set_real::<C>(cc, c_in_r.as_ptr(), 8, cir.as_ptr()), FMI2_OK);
+            assert_eq!(abi::set_integer::<C>(cc, c_in_i.as_ptr(), 3, cii.as_ptr()), FMI2_OK);
+            assert_eq!(abi::do_step::<C>(cc, t, h, 1), FMI2_OK);
+            assert_eq!(abi::get_real::<C>(cc, c_out_r.as_ptr(), 7, cor.as_mut_ptr()), FMI2_OK);
+            assert_eq!(abi::get_integer::<C>(cc, c_out_i.as_ptr(), 2, coi.as_mut_ptr()), FMI2_OK);
+            assert_eq!(abi::get_boolean::<C>(cc, c_out_b.as_ptr(), 1, cob.as_mut_ptr()), FMI2_OK);
+            pir.copy_from_slice(&cor[0..5]);
+            pii[0] = coi[0];
+            pib[0] = cob[0];
+            assert_eq!(abi::set_real::<P>(pc, p_in_r.as_ptr(), 5, pir.as_ptr()), FMI2_OK);
+            assert_eq!(abi::set_integer::<P>(pc, p_in_i.as_ptr(), 1, pii.as_ptr()), FMI2_OK);
+            assert_eq!(abi::set_boolean::<P>(pc, p_in_b.as_ptr(), 1, pib.as_ptr()), FMI2_OK);
+            assert_eq!(abi::do_step::<P>(pc, t, h, 1), FMI2_OK);
+            reals.extend_from_slice(&por);
+            reals.extend_from_slice(&cor);
+            ints.extend_from_slice(&poi);
+            ints.extend_from_slice(&coi);
+            ints.extend_from_slice(&cob);
+        }
+        let seconds = t0.elapsed().as_secs_f64();
+        let allocs = allocs() - a0;
+        let mut v = [0.0];
+        assert_eq!(abi::get_real::<P>(pc, p_out_r.as_ptr(), 1, v.as_mut_ptr()), FMI2_OK);
+        abi::free_instance::<C>(cc);
+        abi::free_instance::<P>(pc);
+        std::hint::black_box((&reals, &ints));
+        AbiRun { seconds, allocs, v_end: v[0] }
+    }
+}
+
+// ----------------------------------------------------------------------------- statistics
+
+fn median(v: &[f64]) -> f64 {
+    let mut s = v.to_vec();
+    s.sort_by(|a, b| a.total_cmp(b));
+    let n = s.len();
+    if n % 2 == 1 {
+        s[n / 2]
+    } else {
+        0.5 * (s[n / 2 - 1] + s[n / 2])
+    }
+}
+
+/// Nearest-rank percentile of sorted values.
+fn pct(sorted: &[u32], q: f64) -> u32 {
+    let k = ((q * sorted.len() as f64).ceil() as usize).clamp(1, sorted.len());
+    sorted[k - 1]
+}
+
+struct Dist {
+    n: usize,
+    median: u32,
+    p99: u32,
+    p999: u32,
+    max: u32,
+    over_5us: usize,
+}
+
+fn dist(ns: &[u32]) -> Dist {
+    let mut s = ns.to_vec();
+    s.sort_unstable();
+    Dist {
+        n: s.len(),
+        median: pct(&s, 0.5),
+        p99: pct(&s, 0.99),
+        p999: pct(&s, 0.999),
+        max: *s.last().unwrap(),
+        over_5us: s.iter().filter(|&&x| x > 5000).count(),
+    }
+}
+
+fn us(ns: u32) -> String {
+    format!("{:.2}", ns as f64 / 1000.0)
+}
+
+// ----------------------------------------------------------------------------- main
+
+struct Args {
+    reps: usize,
+    python_reps: usize,
+    python: bool,
+    dist: PathBuf,
+    python_bin: PathBuf,
+    only: Option<String>,
+    steps: usize,
+}
+
+fn args() -> Args {
+    let root = dht_master::repo_root();
+    let mut a = Args {
+        reps: 7,
+        python_reps: 5,
+        python: true,
+        dist: std::env::var_os("DHT_DIST").map(PathBuf::from).unwrap_or_else(|| root.join("dist")),
+        python_bin: std::env::var_os("DHT_PYTHON").map(PathBuf::from).unwrap_or_else(|| root.join(".venv/bin/python")),
+        only: None,
+        steps: 180_000,
+    };
+    let v: Vec<String> = std::env::args().skip(1).collect();
+    let mut i = 0;
+    while i < v.len() {
+        let next = |i: usize| v.get(i + 1).cloned().unwrap_or_else(|| panic!("{} needs a value", v[i]));
+        match v[i].as_str() {
+            "--reps" => {
+                a.reps = next(i).parse().expect("--reps N");
+                i += 1;
+            }
+            "--python-reps" => {
+                a.python_reps = next(i).parse().expect("--python-reps N");
+                i += 1;
+            }
+            "--no-python" => a.python = false,
+            "--only" => {
+                a.only = Some(next(i));
+                i += 1;
+            }
+            "--steps" => {
+                a.steps = next(i).parse().expect("--steps N");
+                i += 1;
+            }
+            "--dist" => {
+                a.dist = PathBuf::from(next(i));
+                i += 1;
+            }
+            "--python" => {
+                a.python_bin = PathBuf::from(next(i));
+                i += 1;
+            }
+            "--bench" => {} // passed by `cargo bench`
+            other => eprintln!("wltc bench: ignoring argument {other:?}"),
+        }
+        i += 1;
+    }
+    a
+}
+
+fn load_avg() -> String {
+    std::fs::read_to_string("/proc/loadavg").map(|s| s.split_whitespace().take(3).collect::<Vec<_>>().join(" ")).unwrap_or_default()
+}
+
+fn native(plant: &Path, ctrl: &Path, cycle: &Cycle, time_ctrl: bool) -> dht_master::SimResult {
+    let opts = Options { time_controller_steps: time_ctrl, ..Options::default() };
+    simulate(plant, ctrl, cycle, cycle.t_end(), &opts).unwrap_or_else(|e| panic!("native master: {e}"))
+}
+
+/// The native master's stepping loop over `times` on an initialized Cosim
+/// (returns the allocations made).
+#[inline(never)]
+fn native_loop(cs: &mut dht_master::cosim::Cosim, times: &[f64], vt: &[f64]) -> u64 {
+    let (mr, mi) = cs.row_widths();
+    let n = times.len();
+    let mut reals = Vec::with_capacity(n * mr);
+    let mut ints = Vec::with_capacity(n * mi);
+    let b = allocs();
+    for k in 0..n {
+        cs.step(times[k], STEP_S, vt[k], &mut reals, &mut ints).unwrap();
+    }
+    let made = allocs() - b;
+    std::hint::black_box((&reals, &ints));
+    made
+}
+
+/// One loop, once, for instruction counting:
+/// `valgrind --tool=callgrind --toggle-collect='wltc::*_loop*' ... --only native --steps N`.
+fn only(which: &str, steps: usize, dist: &Path) {
+    let cycle = load_wltc(None).expect("WLTC class 3b");
+    let times = communication_points(steps, STEP_S);
+    let vt: Vec<f64> = nominal_times(times.len(), STEP_S).iter().map(|&t| cycle.v_target(t)).collect();
+    match which {
+        "native" => {
+            let mut cs = dht_master::cosim::Cosim::new(&dist.join("DhtPlant.fmu"), &dist.join("DhtCoordinatedController.fmu"), false).unwrap();
+            cs.initialize(cycle.t_end(), &Options::default()).unwrap();
+            native_loop(&mut cs, &times, &vt);
+        }
+        "direct" => {
+            direct_run(&times, &vt, false);
+        }
+        "abi" => {
+            abi_run(&times, &vt);
+        }
+        other => panic!("--only native|direct|abi, not {other}"),
+    }
+}
+
+fn main() {
+    let a = args();
+    if let Some(w) = &a.only {
+        only(w, a.steps, &a.dist);
+        return;
+    }
+    let plant = a.dist.join("DhtPlant.fmu");
+    let ctrl = a.dist.join("DhtCoordinatedController.fmu");
+    for f in [&plant, &ctrl] {
+        assert!(f.is_file(), "{} not found: cargo run --release -p packaging -- --include-test-fmus", f.display());
+    }
+    let cycle = load_wltc(None).expect("WLTC class 3b");
+    let n = dht_master::cosim::step_count(cycle.t_end(), STEP_S);
+    let times = communication_points(n, STEP_S);
+    let vt: Vec<f64> = nominal_times(times.len(), STEP_S).iter().map(|&t| cycle.v_target(t)).collect();
+    let cpus = std::thread::available_parallelism().map_or(0, |n| n.get());
+    eprintln!("wltc bench: {n} steps, {} reps, load average {} on {cpus} CPUs", a.reps, load_avg());
+    let load_before = load_avg();
+
+    // a. interleaved: native master (C ABI) vs direct Rust calls
+    let (mut t_native, mut t_direct, mut t_abi) = (Vec::new(), Vec::new(), Vec::new());
+    let mut check = None;
+    // warm-up (page cache, CPU frequency)
+    let _ = direct_run(&times[..20_000], &vt[..20_000], false);
+    for r in 0..a.reps {
+        let mut order = [0, 1, 2];
+        order.rotate_left(r % 3);
+        for w in order {
+            match w {
+                0 => {
+                    let res = native(&plant, &ctrl, &cycle, false);
+                    let v = res.record.real("v_veh").unwrap();
+                    check.get_or_insert((v[v.len() - 1], res.record.real("x_veh").unwrap()[v.len() - 1]));
+                    t_native.push(res.elapsed_s);
+                }
+                1 => {
+                    let d = direct_run(&times, &vt, false);
+                    t_direct.push(d.seconds);
+                }
+                _ => t_abi.push(abi_run(&times, &vt).seconds),
+            }
+        }
+        eprintln!(
+            "  rep {}/{}: native {:.3} s, direct {:.3} s, in-process ABI {:.3} s",
+            r + 1,
+            a.reps,
+            t_native[r],
+            t_direct[r],
+            t_abi[r]
+        );
+    }
+    // same trajectory through both paths (the record of row k holds the
+    // plant outputs before step k, so compare the last recorded row)
+    let d = direct_run(&times, &vt, false);
+    let (mn, md, mabi) = (median(&t_native), median(&t_direct), median(&t_abi));
+
+    // c. controller doStep distribution
+    let mut ns_abi = Vec::new();
+    let mut ns_direct = Vec::new();
+    for _ in 0..3 {
+        ns_abi.extend(native(&plant, &ctrl, &cycle, true).ctrl_step_ns);
+        ns_direct.extend(direct_run(&times, &vt, true).ctrl_ns);
+    }
+    let (da, dd) = (dist(&ns_abi), dist(&ns_direct));
+
+    // d. allocations
+    let abi = abi_run(&times, &vt);
+    let a0 = allocs();
+    let res = native(&plant, &ctrl, &cycle, false);
+    let native_total = allocs() - a0;
+    let native_loop = {
+        // the master's stepping loop alone: a Cosim stepped by hand
+        let mut cs = dht_master::cosim::Cosim::new(&plant, &ctrl, false).unwrap();
+        cs.initialize(cycle.t_end(), &Options::default()).unwrap();
+        native_loop(&mut cs, &times, &vt)
+    };
+    let load_after = load_avg();
+
+    // b. Python
+    let py = if a.python {
+        let script = dht_master::repo_root().join("python-harness/benchmarks/fmpy_floor.py");
+        eprintln!("wltc bench: {} {} --reps {}", a.python_bin.display(), script.display(), a.python_reps);
+        let out = std::process::Command::new(&a.python_bin)
+            .arg(&script)
+            .arg("--dist")
+            .arg(&a.dist)
+            .arg("--reps")
+            .arg(a.python_reps.to_string())
+            .stderr(std::process::Stdio::inherit())
+            .output();
+        match out {
+            Ok(o) if o.status.success() => {
+                let text = String::from_utf8_lossy(&o.stdout);
+                serde_json::from_str::<serde_json::Value>(text.lines().last().unwrap_or("")).ok()
+            }
+            Ok(o) => {
+                eprintln!("wltc bench: fmpy_floor.py failed ({})", o.status);
+                None
+            }
+            Err(e) => {
+                eprintln!("wltc bench: cannot run {}: {e}", a.python_bin.display());
+                None
+            }
+        }
+    } else {
+        None
+    };
+
+    // report
+    let (v_native, x_native) = check.unwrap();
+    println!("\n## WLTC class 3b, {n} steps of 10 ms, DhtPlant + DhtCoordinatedController\n");
+    println!("load average before/after: {load_before} / {load_after} ({cpus} CPUs, shared)\n");
+    println!("| measurement | median | runs | target | ratio / result |");
+    println!("| --- | ---: | ---: | --- | --- |");
+    println!(
+        "| a. native master, C ABI (.fmu, dlopen), stepping loop | {mn:.3} s ({:.2} us/step) | {} | <= 0.5 s | {} |",
+        mn / n as f64 * 1e6,
+        t_native.len(),
+        if mn <= 0.5 { "met" } else { "NOT met" }
+    );
+    println!(
+        "| a. direct Rust calls (rlibs, same wiring and recording) | {md:.3} s ({:.2} us/step) | {} | | C ABI / direct = **{:.3}** (aim <= 1.1) |",
+        md / n as f64 * 1e6,
+        t_direct.len(),
+        mn / md
+    );
+    println!(
+        "| a. FMI layer in-process (dht_fmi::abi generics, no dlopen) | {mabi:.3} s | {} | | in-process ABI / direct = {:.3} |",
+        t_abi.len(),
+        mabi / md
+    );
+    if let Some(p) = &py {
+        let hm = p["harness_median_s"].as_f64().unwrap_or(f64::NAN);
+        let fm = p["floor_median_s"].as_f64().unwrap_or(f64::NAN);
+        println!(
+            "| b. Python harness (FMPy), stepping loop | {hm:.3} s | {} | <= 10 s | {} |",
+            p["reps"],
+            if hm <= 10.0 { "met" } else { "NOT met" }
+        );
+        println!(
+            "| b. FMPy floor, same {} calls/step on DhtPassthrough | {fm:.3} s | {} | | harness / floor = **{:.3}** (aim <= 1.3) |",
+            p["calls_per_step"], p["reps"], hm / fm
+        );
+    } else {
+        println!("| b. Python harness / FMPy floor | not run | | | |");
+    }
+    println!(
+        "| c. controller doStep via C ABI (median / 99th / 99.9th / max) | {} / {} / {} / {} us | {} calls | 99.9th <= 5 us | {} ({} calls > 5 us) |",
+        us(da.median),
+        us(da.p99),
+        us(da.p999),
+        us(da.max),
+        da.n,
+        if da.p999 <= 5000 { "met" } else { "NOT met" },
+        da.over_5us
+    );
+    println!(
+        "| c. controller do_step direct (median / 99th / 99.9th / max) | {} / {} / {} / {} us | {} calls | | {} calls > 5 us |",
+        us(dd.median),
+        us(dd.p99),
+        us(dd.p999),
+        us(dd.max),
+        dd.n,
+        dd.over_5us
+    );
+    println!(
+        "| d. heap allocations, direct models (plant + controller do_step) | {} in {n} steps | 1 | 0 | {:.4} per step |",
+        d.allocs,
+        d.allocs as f64 / n as f64
+    );
+    println!(
+        "| d. heap allocations, FMI layer + models in-process (get/set/doStep) | {} in {n} steps | 1 | 0 | {:.4} per step |",
+        abi.allocs,
+        abi.allocs as f64 / n as f64
+    );
+    println!(
+        "| d. heap allocations, native master loop (host side; FMU side in the .so, see d. above) | {native_loop} in {n} steps | 1 | 0 | whole `simulate` incl. setup and record: {native_total} |",
+    );
+    println!();
+    let same = v_native.to_bits() == d.v_last_row.to_bits()
+        && x_native.to_bits() == d.x_last_row.to_bits()
+        && abi.v_end.to_bits() == d.v_end.to_bits();
+    println!(
+        "trajectory check: last recorded v_veh {v_native} (C ABI) / {} (direct), x_veh {x_native} / {}; final v_veh {} (in-process ABI) / {} (direct): {}",
+        d.v_last_row,
+        d.x_last_row,
+        abi.v_end,
+        d.v_end,
+        if same { "identical" } else { "DIFFERENT" }
+    );
+    println!("runs (s): native {t_native:.3?}; direct {t_direct:.3?}; in-process ABI {t_abi:.3?}");
+    if let Some(p) = &py {
+        println!("runs (s): harness {}; floor {}", p["harness_s"], p["floor_s"]);
+        println!("FMPy {} on Python {}; call pattern {}", p["fmpy"], p["python"], p["call_pattern"]);
+    }
+    drop(res);
+}

@@ -12,7 +12,8 @@
 //!   and per step, into buffers allocated once (the stepping loop does not
 //!   allocate);
 //! - communication points accumulated as t_k = t_(k-1) + h, as the FMUs
-//!   advance their own time;
+//!   advance their own time; the recorded time axis and v_target use the
+//!   nominal times round(k h, 9 decimals);
 //! - row k of the record holds the plant outputs at t_k, v_target(t_k) and
 //!   the controller outputs computed from them (all outputs of both FMUs).
 
@@ -461,6 +462,12 @@ pub fn step_count(t_stop: f64, h: f64) -> usize {
     }
 }
 
+/// The recorded time axis: `numpy.round(numpy.arange(n) * h, 9)` (equal to
+/// the communication points to 1e-9 s; v_target is sampled on it).
+pub fn nominal_times(n: usize, h: f64) -> Vec<f64> {
+    (0..n).map(|k| ((k as f64 * h) * 1e9).round_ties_even() / 1e9).collect()
+}
+
 /// Communication points t_k accumulated as t_(k-1) + h.
 pub fn communication_points(n: usize, h: f64) -> Vec<f64> {
     let mut acc = 0.0;
@@ -650,7 +657,8 @@ pub fn simulate(plant_path: &Path, controller_path: &Path, cycle: &Cycle, t_stop
     let setup_s = t_setup.elapsed().as_secs_f64();
 
     let times = communication_points(n, h);
-    let vt: Vec<f64> = times.iter().map(|&t| cycle.v_target(t)).collect();
+    let record_times = nominal_times(n, h);
+    let vt: Vec<f64> = record_times.iter().map(|&t| cycle.v_target(t)).collect();
     let (mr, mi) = cs.row_widths();
     let mut reals = Vec::with_capacity(n * mr);
     let mut ints = Vec::with_capacity(n * mi);
@@ -680,7 +688,7 @@ pub fn simulate(plant_path: &Path, controller_path: &Path, cycle: &Cycle, t_stop
 
     let controller_name = controller_path.file_stem().and_then(|s| s.to_str()).unwrap_or("controller").to_string();
     Ok(SimResult {
-        record: Record { time: times, v_target: vt, real_names: cs.real_names.clone(), int_names: cs.int_names.clone(), reals, ints },
+        record: Record { time: record_times, v_target: vt, real_names: cs.real_names.clone(), int_names: cs.int_names.clone(), reals, ints },
         h,
         plant_path: absolute(plant_path),
         controller_path: absolute(controller_path),

@@ -1,0 +1,141 @@
+"""The native Rust master (``dht-master``, crate master/) against this harness.
+
+Both masters drive the same deterministic FMUs (dist/) with the same inputs (v_target by linear
+interpolation of the same trace at the same communication points, the same step order and
+connections), so their records and metrics must agree to rounding: metrics to 1e-9 relative
+(jerk with an absolute floor of 1e-9 m/s^3), the CSV with the same header and the same values
+(as written, 7 significant digits).
+
+The binary is $DHT_MASTER, or built with ``cargo build --release -p dht-master`` (honouring
+$CARGO_TARGET_DIR). FMUs from $DHT_DIST (default dist/); tests skip when they or cargo are
+missing.
+"""
+import json
+import math
+import os
+import shutil
+import subprocess
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from dht_harness import metrics, report
+from dht_harness.cycle import load_wltc
+from dht_harness.master import STEP_S, simulate
+
+ROOT = Path(__file__).resolve().parents[2]
+DIST = Path(os.environ.get("DHT_DIST", os.environ.get("DHT_FMU_DIR", ROOT / "dist")))
+PLANT = DIST / "DhtPlant.fmu"
+CONTROLLERS = {"coordinated": DIST / "DhtCoordinatedController.fmu", "baseline": DIST / "DhtBaselineController.fmu"}
+WINDOW = (590.0, 625.0)  # holds the paper's event at 606.85 s
+REL = 1e-9
+ABS = 1e-9
+
+_missing = [p.name for p in [PLANT, *CONTROLLERS.values()] if not p.is_file()]
+pytestmark = [pytest.mark.cosim,
+              pytest.mark.skipif(bool(_missing), reason=f"{', '.join(_missing)} absent from {DIST}: "
+                                 "cargo run --release -p packaging")]
+
+
+@pytest.fixture(scope="module")
+def master_bin():
+    env = os.environ.get("DHT_MASTER")
+    if env:
+        return env
+    cargo = shutil.which("cargo")
+    if cargo is None:
+        pytest.skip("cargo not found and DHT_MASTER not set")
+    out = subprocess.run([cargo, "build", "--release", "-q", "-p", "dht-master", "--message-format=json",
+                          "--manifest-path", str(ROOT / "Cargo.toml")],
+                         capture_output=True, text=True, check=True)
+    for line in out.stdout.splitlines():
+        try:
+            msg = json.loads(line)
+        except ValueError:
+            continue
+        if msg.get("reason") == "compiler-artifact" and msg.get("executable") and \
+                msg["target"]["name"] == "dht-master":
+            return msg["executable"]
+    pytest.fail("cargo build -p dht-master produced no dht-master executable")
+
+
+@pytest.fixture(scope="module")
+def wltc():
+    return load_wltc()
+
+
+def run_native(binary, controller, out_dir, window=None, csv=True):
+    args = [binary, "run", "--plant", str(PLANT), "--controller", str(controller), "--out", str(out_dir),
+            "--name", "native", "-q"]
+    if window:
+        args += ["--window", f"{window[0]}:{window[1]}"]
+    if not csv:
+        args.append("--no-csv")
+    subprocess.run(args, check=True)
+    with open(out_dir / "native.metrics.json") as fh:
+        return json.load(fh)
+
+
+def run_python(controller, cycle, out_dir, window=None, csv=True):
+    t_stop = window[1] + STEP_S if window else cycle.t_end
+    res = simulate(str(PLANT), str(controller), cycle.v_target, t_stop)
+    m = metrics.evaluate(res.data, res.h, res.road_load, cycle.time_s, cycle.speed_kmh, window=window)
+    if csv:
+        data = res.crop(*window).data if window else res.data
+        report.write_csv(data, str(out_dir / "python.csv"))
+    # through JSON like the files the CLI writes (NaN -> null)
+    return json.loads(json.dumps(report._clean(m)))
+
+
+def assert_same(native, py, path="", tol=REL):
+    """Same keys, same structure, numbers equal to tol relative (abs floor ABS), others equal."""
+    if isinstance(py, dict):
+        assert isinstance(native, dict), path
+        assert set(native) == set(py), f"{path}: keys {sorted(set(native) ^ set(py))} differ"
+        for k in py:
+            assert_same(native[k], py[k], f"{path}/{k}", tol)
+    elif isinstance(py, list):
+        assert isinstance(native, list) and len(native) == len(py), f"{path}: lengths differ"
+        for i, (a, b) in enumerate(zip(native, py)):
+            assert_same(a, b, f"{path}[{i}]", tol)
+    elif isinstance(py, bool) or py is None or isinstance(py, str):
+        assert native == py, f"{path}: {native!r} != {py!r}"
+    elif isinstance(py, (int, float)):
+        assert isinstance(native, (int, float)) and not isinstance(native, bool), f"{path}: {native!r}"
+        assert math.isclose(native, py, rel_tol=tol, abs_tol=ABS), f"{path}: native {native!r} != python {py!r}"
+    else:
+        assert native == py, path
+
+
+@pytest.mark.parametrize("kind", ["coordinated", "baseline"])
+def test_window_metrics_and_csv_agree(master_bin, wltc, tmp_path, kind):
+    ctrl = CONTROLLERS[kind]
+    native = run_native(master_bin, ctrl, tmp_path, WINDOW)
+    py = run_python(ctrl, wltc, tmp_path, WINDOW)
+    for k in ("controller", "plant", "road_load_source", "wall_time_s", "cycle"):
+        assert k in native, k
+    assert native["wall_time_s"]["steps"] == int(round((WINDOW[1] + STEP_S) / STEP_S))
+    assert native["cycle"]["name"] == "WLTC class 3b"
+    assert_same({k: native[k] for k in py}, py)
+    assert py["events"], "the window should hold an E-to-H event"
+
+    with open(tmp_path / "native.csv") as a, open(tmp_path / "python.csv") as b:
+        ha, hb = a.readline(), b.readline()
+        assert ha == hb, "CSV headers differ"
+    na = np.loadtxt(tmp_path / "native.csv", delimiter=",", skiprows=1)
+    nb = np.loadtxt(tmp_path / "python.csv", delimiter=",", skiprows=1)
+    assert na.shape == nb.shape
+    assert na[0, 0] == WINDOW[0] and na[-1, 0] == WINDOW[1]
+    # as written with %.7g: equal to the 7th significant digit
+    np.testing.assert_allclose(na, nb, rtol=5e-7, atol=1e-12)
+
+
+@pytest.mark.parametrize("kind", ["coordinated", "baseline"])
+def test_whole_cycle_metrics_agree(master_bin, wltc, tmp_path, kind):
+    ctrl = CONTROLLERS[kind]
+    native = run_native(master_bin, ctrl, tmp_path, csv=False)
+    py = run_python(ctrl, wltc, tmp_path, csv=False)
+    assert native["wall_time_s"]["steps"] == 180000
+    assert_same({k: native[k] for k in py}, py)
+    assert native["summary"]["count"] >= 1
