@@ -418,13 +418,16 @@ impl<M: FmuModel> Instance<M> {
             );
         }
         let end = t + h;
-        if end <= t {
-            // At a large time a small step is absorbed by rounding: the
-            // model would integrate while the time stands still.
+        if !(end > t && end.is_finite()) {
+            // At a large time a small step is absorbed by rounding (the
+            // model would integrate while the time stands still); a huge
+            // one overflows to infinity (which compares "equal" to any stop
+            // time within the relative tolerance).
             return self.fail(
                 f,
                 format_args!(
-                    "communicationStepSize {h} does not advance the time from {t} (t + h rounds to t)"
+                    "communicationStepSize {h} does not advance the time from {t} to a finite \
+                     later time (t + h = {end})"
                 ),
             );
         }

@@ -908,7 +908,7 @@ impl Campaign {
                 refused("communicationStepSize")
             } else if !same_time(t, self.sh.time) {
                 refused("differs from the end of the last step")
-            } else if t + h <= t {
+            } else if !(t + h > t && (t + h).is_finite()) {
                 refused("does not advance the time")
             } else if let Some(stop) = self.sh.stop.filter(|&s| t + h > s && !same_time(t + h, s)) {
                 let _ = stop;
