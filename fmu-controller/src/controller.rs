@@ -235,6 +235,12 @@ pub trait Strategy: Default + Clone + Send + Serialize + DeserializeOwned + 'sta
     /// with S0 in neutral and C0 locked (gear shifts); `start` on the first
     /// sample of a synchronization.
     fn isg_sync(&mut self, core: &Core, p: &CommonParams, u: &ControllerInputs, dw2: f64, start: bool, h: f64) -> f64;
+    /// Extra TM torque [N.m] in hybrid drive (mode 7), added to the split's
+    /// TM command (for example driveline-oscillation damping after a
+    /// switch). Default: none.
+    fn hybrid_tm_extra(&mut self, _core: &Core, _p: &CommonParams, _u: &ControllerInputs, _h: f64) -> f64 {
+        0.0
+    }
 }
 
 /// Gear for hybrid drive at speed `v` [m/s] (shift points of `mode.rs`).
@@ -422,6 +428,8 @@ impl<S: Strategy> Controller<S> {
         c.cmd.ign = true;
         c.cmd.sync = gear;
         c.clutch.update(&p.clutch, p.ramp.p_lock_frac, p.ramp.p_lock_rate, h);
+        let extra = self.s.hybrid_tm_extra(&self.core, &p, &u, h);
+        self.core.cmd.t_tm += extra;
     }
 
     /// S0 into gear `g` with C0 locked or open: neutral, ISG speed

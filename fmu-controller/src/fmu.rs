@@ -131,6 +131,10 @@ static COORDINATED_VARS: &[Variable<CoordinatedController>] = controller_vars![
     rp!("eng_sync_assist", 236, "", "1: once C0 is locked the fuzzy PI drives the engine toward ig*w_out (helps the ISG synchronize); 0: toward w_in", s.p.eng_sync_assist),
     rp!("T_eng_redist_rate", 237, "N.m/s", "engine request rate in stage 6 (the TM fills from the engine torque report)", s.p.t_eng_redist_rate),
     rp!("T_eng_done_tol", 238, "", "stage 6 ends when the engine report is within this fraction of its target share minus T_eng_loss_est (0: report settled below T_eng_settle_rate)", s.p.t_eng_done_tol),
+    rp!("k_ad", 241, "N.m.s/rad", "active driveline damping on the TM (wheel side): T_tm += -k_ad*(w_out/i0 - v_veh/r_wheel)/(i2*i0) in stage 6 and the first t_ad_hold s of hybrid; 0 off", s.p.k_ad),
+    rp!("t_ad_lead", 242, "s", "phase lead of the active damping signal (extrapolation of the twist rate by its backward difference)", s.p.t_ad_lead),
+    rp!("t_ad_hold", 243, "s", "active damping stays on this long in hybrid after an E-to-H switch (linear fade over the last half)", s.p.t_ad_hold),
+    rp!("T_ad_max", 244, "N.m", "limit of the active damping torque at the TM shaft", s.p.t_ad_max),
     rp!("T_eng_loss_est", 239, "N.m", "engine friction estimate: the ECU report (crankshaft torque) lies this much below the combustion request", s.p.t_eng_loss_est),
 ];
 

@@ -5,7 +5,9 @@
 //! - [`CoordinatedController`] (`DhtCoordinatedController`): the paper's
 //!   coordinated switch (adaptive fuzzy PI on the engine, ADRC on the ISG,
 //!   TM torque feedforward; engine-assisted input-shaft synchronization and
-//!   a stage-6 end on the engine's reported torque), `coordinated.rs`;
+//!   a stage-6 end on the engine's reported torque; active driveline
+//!   damping on the TM from S0 engagement to 1.5 s into hybrid drive),
+//!   `coordinated.rs`;
 //! - [`BaselineController`] (`DhtBaselineController`): the paper's
 //!   "traditional" switch (clutch-only engine start, fixed-gain PI, S0 in
 //!   gear, no ADRC, no TM fill), `baseline.rs`.
@@ -77,7 +79,10 @@ pub const DOC_COORDINATED_HTML: &str = concat!(
     "stage 3 regulates the engine speed with an adaptive fuzzy PI (7 sets, Mamdani, centroid); stage 4 locks C0 and the ADRC (TD with fhan, h0 = 3 Ts, r = 5000 rad/s3; third-order ESO with fal; NLSEF; output = ISG torque rate, b0 = i1/I2) brings w_in - ig*w_out to zero, ",
     "while the fuzzy PI drives the engine toward ig*w_out once C0 is locked (eng_sync_assist = 1), so engine and ISG accelerate the input shaft together; ",
     "stage 5 engages S0; stage 6 raises the engine request at T_eng_redist_rate = 1200 N.m/s while the TM fills the demand minus the ECU torque report and the ISG command, and ends when the requests are at their targets and the engine report is within T_eng_done_tol = 10 % of its target share minus T_eng_loss_est = 15 N.m (engine friction: the report is crankshaft torque). ",
-    "The ADRC runs at the 10 ms sample; its output is the ISG torque rate, integrated into the torque command.</p>",
+    "The ADRC runs at the 10 ms sample; its output is the ISG torque rate, integrated into the torque command. ",
+    "Active driveline damping: from S0 engagement (stage 6) until t_ad_hold = 1.5 s into hybrid drive (linear fade over the last half) the TM adds -k_ad*(w_out/i0 - v_veh/r_wheel)/(i2*i0), limited to T_ad_max = 30 N.m, ",
+    "with k_ad = 500 N.m.s/rad at the wheels and the twist-rate signal led by t_ad_lead = 0.02 s (measured speeds only); it damps the 5 Hz shuffle mode that the S0 engagement and the engine-to-TM handover excite, ",
+    "and keeps the switch smooth with one more communication step of loop delay (Jacobi master such as fmpy.ssp, CAN bus): max |jerk| at 606.85 s 0.72 m/s3 Gauss-Seidel, 2.16 m/s3 Jacobi (2.94 / 5.59 without it).</p>",
     doc_common!()
 );
 

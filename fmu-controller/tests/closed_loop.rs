@@ -249,6 +249,32 @@ fn whole_cycle_coordinated() {
     print_event("coordinated 606.85 s", &e);
 }
 
+/// One extra communication step of loop delay (Jacobi master, as
+/// `fmpy.ssp.simulate_ssp`, or a CAN bus): the coordinated switch at the
+/// paper's event still meets the Figure 14 jerk (max abs jerk <= 5.39
+/// m/s3), every E-to-H event of the cycle completes below 10 m/s3, speed
+/// stays in the band, no stall.
+#[test]
+fn one_step_delay_coordinated() {
+    let log = cosim_with(CoordinatedController::default(), 1800.0, Master::Jacobi);
+    let evs = events(&log);
+    for e in &evs {
+        print_event("coordinated jacobi", e);
+    }
+    let e = event_near(&evs, T_PAPER);
+    print_event("coordinated jacobi 606.85 s", &e);
+    assert!((e.t_start - T_PAPER).abs() <= 0.5 && e.complete, "paper event at {:.2} s complete {}", e.t_start, e.complete);
+    assert!(e.jerk_abs() <= PAPER_JERK_MAX, "one-step delay: max abs jerk {:.2} > {PAPER_JERK_MAX} at the paper's event", e.jerk_abs());
+    assert!(evs.len() >= 3, "too few E-to-H events");
+    for e in &evs {
+        assert!(e.complete, "one-step delay: event at {:.2} s incomplete", e.t_start);
+        assert!(e.jerk_abs() < 10.0, "one-step delay: jerk {:.2} at event {:.2} s", e.jerk_abs(), e.t_start);
+    }
+    let (viol, tv) = band_violation(&log);
+    assert!(viol <= 0.0, "one-step delay: speed band violated by {viol:.2} km/h at {tv:.2} s");
+    assert_eq!(log.last().unwrap().n_stall, 0, "one-step delay: engine stalled");
+}
+
 #[test]
 fn whole_cycle_baseline() {
     let evs = whole_cycle("baseline", || cosim(BaselineController::default(), 1800.0));
@@ -261,4 +287,45 @@ fn whole_cycle_baseline() {
 fn dump_500() {
     let log = cosim(CoordinatedController::default(), 515.0);
     dump(&log, 495.0, 513.0);
+}
+
+/// Parameter study: `DHT_SET="name=value,..."` (coordinated parameters by
+/// FMI name) on the paper's event and, with `DHT_CYCLE=1`, the whole cycle,
+/// in both master styles.
+#[test]
+#[ignore]
+fn parameter_study() {
+    use dht_fmi::FmuModel;
+    let set = std::env::var("DHT_SET").unwrap_or_default();
+    let cycle = std::env::var("DHT_CYCLE").is_ok();
+    let mk = || {
+        let mut c = CoordinatedController::default();
+        for kv in set.split(',').filter(|s| !s.is_empty()) {
+            let (k, v) = kv.split_once('=').unwrap();
+            let var = CoordinatedController::variables().iter().find(|x| x.name == k).unwrap_or_else(|| panic!("no variable {k}"));
+            match var.access {
+                dht_fmi::Accessor::Real { set: Some(f), .. } => f(&mut c, v.parse().unwrap()),
+                _ => panic!("{k} is not a settable real"),
+            }
+        }
+        c
+    };
+    for (mname, m) in [("GS", Master::GaussSeidel), ("J", Master::Jacobi)] {
+        let log = cosim_with(mk(), if cycle { 1800.0 } else { 612.0 }, m);
+        let evs = events(&log);
+        let e = event_near(&evs, T_PAPER);
+        let worst = evs.iter().map(|e| e.jerk_abs()).fold(0.0, f64::max);
+        let (viol, _) = band_violation(&log);
+        println!(
+            "{mname}: paper max|j| {:.2} [{:.2}, {:.2}] slip {:.1} switch {:.2} | {} events worst {worst:.2} complete {} band {viol:.2} stall {}",
+            e.jerk_abs(),
+            e.jerk_min,
+            e.jerk_max,
+            e.slip_work,
+            e.switch_time(),
+            evs.len(),
+            evs.iter().all(|e| e.complete),
+            log.last().unwrap().n_stall
+        );
+    }
 }
