@@ -524,6 +524,22 @@
       <Real start="0.1"/>
     </ScalarVariable>
     <!-- 106 -->
+    <ScalarVariable name="k_ad" valueReference="241" description="active driveline damping on the TM (wheel side): T_tm += -k_ad*(w_out/i0 - v_veh/r_wheel)/(i2*i0) in stage 6 and the first t_ad_hold s of hybrid; 0 off" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s/rad" start="500.0"/>
+    </ScalarVariable>
+    <!-- 107 -->
+    <ScalarVariable name="t_ad_lead" valueReference="242" description="phase lead of the active damping signal (extrapolation of the twist rate by its backward difference)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.02"/>
+    </ScalarVariable>
+    <!-- 108 -->
+    <ScalarVariable name="t_ad_hold" valueReference="243" description="active damping stays on this long in hybrid after an E-to-H switch (linear fade over the last half)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="1.5"/>
+    </ScalarVariable>
+    <!-- 109 -->
+    <ScalarVariable name="T_ad_max" valueReference="244" description="limit of the active damping torque at the TM shaft" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" start="30.0"/>
+    </ScalarVariable>
+    <!-- 110 -->
     <ScalarVariable name="T_eng_loss_est" valueReference="239" description="engine friction estimate: the ECU report (crankshaft torque) lies this much below the combustion request" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" start="15.0"/>
     </ScalarVariable>
