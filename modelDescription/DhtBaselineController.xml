@@ -176,8 +176,8 @@
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 22 -->
-    <ScalarVariable name="Ts" valueReference="100" description="sample period = communication step; doStep accepts integer multiples" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0.01"/>
+    <ScalarVariable name="Ts" valueReference="100" description="sample period = communication step (the gains are designed for 10 ms); doStep accepts integer multiples, any other step is a model error (fmi2Error, the instance then needs fmi2Reset)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.001" max="0.1" start="0.01"/>
     </ScalarVariable>
     <!-- 23 -->
     <ScalarVariable name="i1" valueReference="101" description="ISG reduction (paper Table 1)" causality="parameter" variability="fixed" initial="exact">

@@ -454,8 +454,8 @@
       <Real unit="m/s2" min="0.0" start="9.81"/>
     </ScalarVariable>
     <!-- 93 -->
-    <ScalarVariable name="h_int" valueReference="1120" description="internal fixed step (a communication step that is not a multiple gets a shorter last substep); DESIGN.md: 1 ms or less" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0.0" max="0.001" start="0.001"/>
+    <ScalarVariable name="h_int" valueReference="1120" description="internal fixed step (a communication step that is not a multiple gets a shorter last substep); DESIGN.md: 1 ms or less; at least 10 us so a step cannot turn into an endless loop" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="1e-5" max="0.001" start="0.001"/>
     </ScalarVariable>
     <!-- 94 -->
     <ScalarVariable name="v_start" valueReference="1121" description="vehicle speed at the start time (driveline turning with it, half shaft untwisted); assumption: at rest" causality="parameter" variability="fixed" initial="exact">

@@ -136,8 +136,8 @@ impl Default for CommonParams {
 
 impl CommonParams {
     pub fn validate(&self) -> Result<(), String> {
-        if !(self.ts > 0.0 && self.ts.is_finite()) {
-            return Err(format!("parameter Ts must be > 0 (got {})", self.ts));
+        if !(1e-3..=0.1).contains(&self.ts) {
+            return Err(format!("parameter Ts must be within 1e-3 ..= 0.1 s (got {})", self.ts));
         }
         self.driveline.validate()?;
         self.clutch.validate()?;

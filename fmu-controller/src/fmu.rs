@@ -41,7 +41,7 @@ macro_rules! controller_vars {
             int_output("mode", 27, "1 electric; 2..6 E-to-H stages (paper 3.4); 7 hybrid; 8 hybrid-to-electric; 9 upshift 1-2; 10 downshift 2-1", |m| m.y.mode),
             real_output("T_dem", 28, "N.m", "driver's wheel-torque demand", |m| m.y.t_dem),
             real_output("v_ref", 29, "m/s", "smoothed target speed the driver follows", |m| m.y.v_ref),
-            rp!("Ts", 100, "s", "sample period = communication step; doStep accepts integer multiples", p.ts),
+            real_param("Ts", 100, "s", Some(1e-3), Some(0.1), "sample period = communication step (the gains are designed for 10 ms); doStep accepts integer multiples, any other step is a model error (fmi2Error, the instance then needs fmi2Reset)", |m| m.p.ts, |m, v| m.p.ts = v),
             rp!("i1", 101, "", "ISG reduction (paper Table 1)", p.driveline.i1),
             rp!("i2", 102, "", "TM reduction (paper Table 1)", p.driveline.i2),
             rp!("ig1", 103, "", "AMT gear 1 (paper Table 1)", p.driveline.ig1),

@@ -29,8 +29,10 @@
 //! electric between events.
 //!
 //! # Sampling
-//! One sample per `Ts` (10 ms); a doStep of n*Ts runs n samples with held
-//! inputs, other step sizes are refused. The controller reads only what a
+//! One sample per `Ts` (10 ms by default, 1 ms to 100 ms allowed); a doStep
+//! of n*Ts runs n samples with held inputs; any other step size is refused
+//! as a model error (fmi2Error with a message; the instance then needs
+//! fmi2Reset, as the FMI 2.0 error state prescribes). The controller reads only what a
 //! hybrid control unit measures (never the plant's clutch torque).
 #![forbid(unsafe_code)]
 
@@ -68,7 +70,7 @@ macro_rules! doc_common {
 upshift above v_up = 50 km/h (2187 to 1229 r/min), downshift below v_down = 40 km/h (983 to 1749 r/min); abort of an unfinished switch below 15 km/h.</p>\
 <h2>Driver</h2><p>Critically damped second-order reference filter (tau_ref) of the target with a lead on its low-passed slope, PI on the speed error plus road-load and inertia feedforward, giving the wheel-torque demand T_dem.</p>\
 <h2>Split</h2><p>Electric: TM first, ISG for the rest. Hybrid: engine eng_share of the demand (capped at T_eng_cap), TM fills from the engine torque report, ISG assists. Braking: TM regeneration first, friction brake for the rest.</p>\
-<p>Sampling: one sample per Ts; doStep accepts integer multiples of Ts. The controller never reads the plant's clutch torque.</p>"
+<p>Sampling: one sample per Ts (1 ms to 100 ms, default 10 ms); doStep accepts integer multiples of Ts; any other step size is refused as a model error (fmi2Error; the instance then needs fmi2Reset). The controller never reads the plant's clutch torque.</p>"
     };
 }
 

@@ -56,7 +56,7 @@ pub struct PlantParams {
     pub sync: SyncParams,
     pub driveline: DrivelineParams,
     pub vehicle: VehicleParams,
-    /// Internal fixed step [s], 0 < h_int <= 1e-3.
+    /// Internal fixed step [s], 1e-5 <= h_int <= 1e-3.
     pub h_int: f64,
     /// Vehicle speed at the start time [m/s] (driveline turning with it).
     pub v_start: f64,
@@ -306,8 +306,8 @@ impl DhtPlant {
         ] {
             non_negative(n, v)?;
         }
-        if p.h_int > 1e-3 {
-            return Err(format!("parameter h_int = {} must be <= 1e-3 s", p.h_int));
+        if !(1e-5..=1e-3).contains(&p.h_int) {
+            return Err(format!("parameter h_int = {} must be within 1e-5 ..= 1e-3 s", p.h_int));
         }
         if p.clutch.mu_s < p.clutch.mu_d {
             return Err(format!("parameter mu_s = {} must be >= mu_d = {}", p.clutch.mu_s, p.clutch.mu_d));

@@ -120,7 +120,7 @@ pub static VARIABLES: &[Variable<M>] = &[
     real_param("rho_air", 1105, "kg/m3", Some(0.0), None, "air density; DESIGN.md suggestion", |m| m.p.vehicle.rho, |m, v| m.p.vehicle.rho = v),
     real_param("g", 1106, "m/s2", Some(0.0), None, "gravitational acceleration; standard value", |m| m.p.vehicle.g, |m, v| m.p.vehicle.g = v),
     // ---- parameters: simulation ----
-    real_param("h_int", 1120, "s", Some(0.0), Some(1e-3), "internal fixed step (a communication step that is not a multiple gets a shorter last substep); DESIGN.md: 1 ms or less", |m| m.p.h_int, |m, v| m.p.h_int = v),
+    real_param("h_int", 1120, "s", Some(1e-5), Some(1e-3), "internal fixed step (a communication step that is not a multiple gets a shorter last substep); DESIGN.md: 1 ms or less; at least 10 us so a step cannot turn into an endless loop", |m| m.p.h_int, |m, v| m.p.h_int = v),
     real_param("v_start", 1121, "m/s", Some(0.0), None, "vehicle speed at the start time (driveline turning with it, half shaft untwisted); assumption: at rest", |m| m.p.v_start, |m, v| m.p.v_start = v),
     int_param("sync_start", 1122, Some(0.0), Some(2.0), "synchronizer state at the start time (0 neutral, 1, 2); assumption: gear 1 as in electric drive", |m| m.p.sync_start, |m, v| m.p.sync_start = v),
 ];
@@ -192,6 +192,8 @@ mod tests {
         }
         let mut m = DhtPlant::default();
         m.p.h_int = 2e-3;
+        assert!(m.initialize(0.0, &mut NoLog).unwrap_err().contains("h_int"));
+        m.p.h_int = 1e-12;
         assert!(m.initialize(0.0, &mut NoLog).unwrap_err().contains("h_int"));
     }
 }
