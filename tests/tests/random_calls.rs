@@ -29,11 +29,11 @@
 //! seed (the failure message names seed and call index; the same seed
 //! replays the same sequence). `DHT_RANDOM_TRACE=1` prints every call.
 //!
-//! Two parameters are drawn from a restricted set: the plant's `h_int` and
-//! the controllers' `Ts` are never given tiny positive values, because the
-//! models accept any positive value and then run `h / h_int` (or `h / Ts`)
-//! substeps per communication step, i.e. a practically endless step (see
-//! tests/README.md). Legal step sizes are at most 2 s for the same reason;
+//! Two parameters are drawn from a set of their own: the plant's `h_int`
+//! (allowed 1e-5 ..= 1e-3 s) and the controllers' `Ts` (1e-3 ..= 0.1 s),
+//! including tiny positive values that the bounds must refuse, since a
+//! model runs `h / h_int` (or `h / Ts`) substeps per communication step.
+//! Legal step sizes are at most 2 s so that a run stays bounded in time;
 //! huge steps are sent only when a stop time makes them illegal.
 
 mod common;
@@ -382,10 +382,10 @@ impl Campaign {
     /// A Real for `v`: mostly plausible, sometimes extreme or non-finite.
     fn real_for(&mut self, v: &Var) -> f64 {
         if v.name == "h_int" && self.l.id == PLANT {
-            return *self.rng.pick(&[1e-3, 5e-4, 2.5e-4, 1e-4, 2e-3, 0.0, -1e-3, f64::NAN, f64::INFINITY, 1e300]);
+            return *self.rng.pick(&[1e-3, 5e-4, 2.5e-4, 1e-4, 2e-3, 1e-12, 1e-300, 0.0, -1e-3, f64::NAN, f64::INFINITY, 1e300]);
         }
         if v.name == "Ts" && self.l.is_controller() {
-            return *self.rng.pick(&[0.01, 0.01, 0.005, 0.02, 0.03, 0.0, -0.01, f64::NAN, f64::NEG_INFINITY, 1e300]);
+            return *self.rng.pick(&[0.01, 0.01, 0.005, 0.02, 0.03, 1e-12, 1e-300, 0.0, -0.01, f64::NAN, f64::NEG_INFINITY, 1e300]);
         }
         let start = v.start.unwrap_or(0.0);
         match self.rng.below(20) {
