@@ -3,7 +3,8 @@
 #   1. build the release cdylibs and package dist/*.fmu,
 #   2. check the committed modelDescription/ copies against the code,
 #   3. run every Rust test of the workspace in release mode,
-#   4. run the Python tests (FMPy validation and co-simulation of dist/*.fmu).
+#   4. run a short valgrind memory check of the four FMUs (scripts/memcheck.sh),
+#   5. run the Python tests (FMPy validation and co-simulation of dist/*.fmu).
 # DHT_CARGO_TEST_ARGS replaces `--workspace` in step 3 (for example
 # "-p dht-fmi -p packaging" to test a few crates). Arguments go to pytest.
 # Python: $PYTHON if set, else the venv of scripts/setup-venv.sh (.venv at the
@@ -24,6 +25,9 @@ cargo run --release -p packaging -- --check
 read -r -a cargo_test_args <<<"${DHT_CARGO_TEST_ARGS:---workspace}"
 step "cargo test ${cargo_test_args[*]} --release"
 cargo test "${cargo_test_args[@]}" --release
+
+step "memory check under valgrind (short run: scripts/memcheck.sh 200)"
+scripts/memcheck.sh 200
 
 step "pytest python-harness/tests ($PYTHON)"
 DHT_REQUIRE_FMUS=1 "$PYTHON" -m pytest python-harness/tests "$@"
