@@ -188,6 +188,95 @@ impl Lookup {
     }
 }
 
+/// A setter with what the fast path of fmi2Set* checks: settable always
+/// (inputs, tunable parameters) or only before initialization ends (fixed
+/// parameters), and the bounds (infinite when absent).
+struct SetSlot<F> {
+    set: Option<F>,
+    always: bool,
+    before_init: bool,
+    min: f64,
+    max: f64,
+}
+
+impl<F: Copy> Clone for SetSlot<F> {
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+impl<F: Copy> Copy for SetSlot<F> {}
+
+impl<F> SetSlot<F> {
+    const NONE: SetSlot<F> =
+        SetSlot { set: None, always: false, before_init: false, min: f64::NEG_INFINITY, max: f64::INFINITY };
+
+    /// May a value x be set in a state where `before` (Instantiated or
+    /// InitializationMode) holds? Everything the checked path tests.
+    #[inline(always)]
+    fn accepts(&self, before: bool, x: f64) -> bool {
+        self.set.is_some() && (self.always || (before && self.before_init)) && x >= self.min && x <= self.max
+    }
+}
+
+/// Value reference -> getter / setter tables for the fast paths of
+/// fmi2Get* and fmi2Set*: one indexed load and one call per value. A value
+/// reference the tables do not cover (other type, not settable now, out of
+/// bounds, or a model whose value references are too sparse for dense
+/// tables) sends the whole call to the checked path, which reports the
+/// error exactly as before.
+struct FastPath<M> {
+    real_get: Box<[Option<fn(&M) -> f64>]>,
+    int_get: Box<[Option<fn(&M) -> i32>]>,
+    bool_get: Box<[Option<fn(&M) -> bool>]>,
+    real_set: Box<[SetSlot<fn(&mut M, f64)>]>,
+    int_set: Box<[SetSlot<fn(&mut M, i32)>]>,
+    bool_set: Box<[SetSlot<fn(&mut M, bool)>]>,
+}
+
+impl<M> FastPath<M> {
+    fn build(vars: &[Variable<M>], lookup: &Lookup) -> FastPath<M> {
+        let n = match lookup {
+            Lookup::Dense(t) => t.len(),
+            Lookup::Sorted(_) => 0,
+        };
+        let mut f = FastPath {
+            real_get: vec![None; n].into_boxed_slice(),
+            int_get: vec![None; n].into_boxed_slice(),
+            bool_get: vec![None; n].into_boxed_slice(),
+            real_set: vec![SetSlot::NONE; n].into_boxed_slice(),
+            int_set: vec![SetSlot::NONE; n].into_boxed_slice(),
+            bool_set: vec![SetSlot::NONE; n].into_boxed_slice(),
+        };
+        if n == 0 {
+            return f;
+        }
+        for v in vars {
+            let i = v.vr as usize;
+            let (always, before_init) = match v.causality {
+                Causality::Input => (true, true),
+                Causality::Parameter => (v.variability == Variability::Tunable, true),
+                Causality::Output | Causality::Local => (false, false),
+            };
+            let (min, max) = (v.min.unwrap_or(f64::NEG_INFINITY), v.max.unwrap_or(f64::INFINITY));
+            match v.access {
+                Accessor::Real { get, set } => {
+                    f.real_get[i] = Some(get);
+                    f.real_set[i] = SetSlot { set, always, before_init, min, max };
+                }
+                Accessor::Integer { get, set } => {
+                    f.int_get[i] = Some(get);
+                    f.int_set[i] = SetSlot { set, always, before_init, min, max };
+                }
+                Accessor::Boolean { get, set } => {
+                    f.bool_get[i] = Some(get);
+                    f.bool_set[i] = SetSlot { set, always, before_init, min, max };
+                }
+            }
+        }
+        f
+    }
+}
+
 /// The layer's own part of the instance state (saved with FMU states).
 #[derive(Debug, Clone, Copy, Serialize, Deserialize)]
 pub(crate) struct Layer {
@@ -245,6 +334,7 @@ pub struct Instance<M: FmuModel> {
     pub(crate) layer: Layer,
     pub(crate) log: Logger,
     lookup: Lookup,
+    fast: FastPath<M>,
     pub(crate) model: M,
     /// Addresses of the live FMU states this instance made
     /// (fmi2GetFMUstate, fmi2DeSerializeFMUstate). An fmi2FMUstate is
@@ -274,11 +364,13 @@ impl<M: FmuModel> Instance<M> {
             Ok(l) => l,
             Err(e) => return Err((log, e)),
         };
+        let fast = FastPath::build(M::variables(), &lookup);
         Ok(Box::new(Instance {
             magic: INSTANCE_MAGIC,
             layer: Layer::new(),
             log,
             lookup,
+            fast,
             model: M::default(),
             snapshots: Vec::new(),
         }))
@@ -475,7 +567,21 @@ impl<M: FmuModel> Instance<M> {
         )
     }
 
+    #[inline]
     pub(crate) fn get_real(&self, vrs: &[u32], out: &mut [f64]) -> fmi2Status {
+        let t = &self.fast.real_get;
+        for (&vr, o) in vrs.iter().zip(out.iter_mut()) {
+            match t.get(vr as usize) {
+                Some(&Some(g)) => *o = g(&self.model),
+                _ => return self.get_real_checked(vrs, out),
+            }
+        }
+        FMI2_OK
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn get_real_checked(&self, vrs: &[u32], out: &mut [f64]) -> fmi2Status {
         for (&vr, o) in vrs.iter().zip(out.iter_mut()) {
             match self.var(vr) {
                 Some(v) => match v.access {
@@ -488,7 +594,21 @@ impl<M: FmuModel> Instance<M> {
         FMI2_OK
     }
 
+    #[inline]
     pub(crate) fn get_integer(&self, vrs: &[u32], out: &mut [i32]) -> fmi2Status {
+        let t = &self.fast.int_get;
+        for (&vr, o) in vrs.iter().zip(out.iter_mut()) {
+            match t.get(vr as usize) {
+                Some(&Some(g)) => *o = g(&self.model),
+                _ => return self.get_integer_checked(vrs, out),
+            }
+        }
+        FMI2_OK
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn get_integer_checked(&self, vrs: &[u32], out: &mut [i32]) -> fmi2Status {
         for (&vr, o) in vrs.iter().zip(out.iter_mut()) {
             match self.var(vr) {
                 Some(v) => match v.access {
@@ -501,7 +621,21 @@ impl<M: FmuModel> Instance<M> {
         FMI2_OK
     }
 
+    #[inline]
     pub(crate) fn get_boolean(&self, vrs: &[u32], out: &mut [fmi2Boolean]) -> fmi2Status {
+        let t = &self.fast.bool_get;
+        for (&vr, o) in vrs.iter().zip(out.iter_mut()) {
+            match t.get(vr as usize) {
+                Some(&Some(g)) => *o = if g(&self.model) { FMI2_TRUE } else { FMI2_FALSE },
+                _ => return self.get_boolean_checked(vrs, out),
+            }
+        }
+        FMI2_OK
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn get_boolean_checked(&self, vrs: &[u32], out: &mut [fmi2Boolean]) -> fmi2Status {
         for (&vr, o) in vrs.iter().zip(out.iter_mut()) {
             match self.var(vr) {
                 Some(v) => match v.access {
@@ -584,9 +718,34 @@ impl<M: FmuModel> Instance<M> {
         Ok(())
     }
 
+    /// Fast path: every value reference known, of this type, settable now,
+    /// the value finite and inside its bounds; otherwise the checked path.
+    #[inline]
+    pub(crate) fn set_real(&mut self, vrs: &[u32], vals: &[f64]) -> fmi2Status {
+        let before = matches!(self.layer.state, State::Instantiated | State::InitializationMode);
+        for (&vr, &x) in vrs.iter().zip(vals) {
+            let ok = match self.fast.real_set.get(vr as usize) {
+                Some(s) => s.accepts(before, x) && x.is_finite(),
+                None => false,
+            };
+            if !ok {
+                return self.set_real_checked(vrs, vals);
+            }
+        }
+        let t = &self.fast.real_set;
+        for (&vr, &x) in vrs.iter().zip(vals) {
+            if let Some(SetSlot { set: Some(set), .. }) = t.get(vr as usize) {
+                set(&mut self.model, x);
+            }
+        }
+        FMI2_OK
+    }
+
     /// Validate every value first, then apply all: a refused call changes
     /// nothing.
-    pub(crate) fn set_real(&mut self, vrs: &[u32], vals: &[f64]) -> fmi2Status {
+    #[cold]
+    #[inline(never)]
+    fn set_real_checked(&mut self, vrs: &[u32], vals: &[f64]) -> fmi2Status {
         let f = FmiFn::SetReal;
         for (&vr, &x) in vrs.iter().zip(vals) {
             let Some(v) = self.var(vr) else { return self.unknown_vr(f, vr) };
@@ -617,7 +776,34 @@ impl<M: FmuModel> Instance<M> {
         FMI2_OK
     }
 
+    /// Fast path: every value reference known, of this type, settable now,
+    /// the value finite and inside its bounds; otherwise the checked path.
+    #[inline]
     pub(crate) fn set_integer(&mut self, vrs: &[u32], vals: &[i32]) -> fmi2Status {
+        let before = matches!(self.layer.state, State::Instantiated | State::InitializationMode);
+        for (&vr, &x) in vrs.iter().zip(vals) {
+            let ok = match self.fast.int_set.get(vr as usize) {
+                Some(s) => s.accepts(before, x as f64),
+                None => false,
+            };
+            if !ok {
+                return self.set_integer_checked(vrs, vals);
+            }
+        }
+        let t = &self.fast.int_set;
+        for (&vr, &x) in vrs.iter().zip(vals) {
+            if let Some(SetSlot { set: Some(set), .. }) = t.get(vr as usize) {
+                set(&mut self.model, x);
+            }
+        }
+        FMI2_OK
+    }
+
+    /// Validate every value first, then apply all: a refused call changes
+    /// nothing.
+    #[cold]
+    #[inline(never)]
+    fn set_integer_checked(&mut self, vrs: &[u32], vals: &[i32]) -> fmi2Status {
         let f = FmiFn::SetInteger;
         for (&vr, &x) in vrs.iter().zip(vals) {
             let Some(v) = self.var(vr) else { return self.unknown_vr(f, vr) };
@@ -640,7 +826,34 @@ impl<M: FmuModel> Instance<M> {
         FMI2_OK
     }
 
+    /// Fast path: every value reference known, of this type, settable now,
+    /// the value finite and inside its bounds; otherwise the checked path.
+    #[inline]
     pub(crate) fn set_boolean(&mut self, vrs: &[u32], vals: &[fmi2Boolean]) -> fmi2Status {
+        let before = matches!(self.layer.state, State::Instantiated | State::InitializationMode);
+        for &vr in vrs {
+            let ok = match self.fast.bool_set.get(vr as usize) {
+                Some(s) => s.accepts(before, 0.0),
+                None => false,
+            };
+            if !ok {
+                return self.set_boolean_checked(vrs, vals);
+            }
+        }
+        let t = &self.fast.bool_set;
+        for (&vr, &x) in vrs.iter().zip(vals) {
+            if let Some(SetSlot { set: Some(set), .. }) = t.get(vr as usize) {
+                set(&mut self.model, x != FMI2_FALSE);
+            }
+        }
+        FMI2_OK
+    }
+
+    /// Validate every value first, then apply all: a refused call changes
+    /// nothing.
+    #[cold]
+    #[inline(never)]
+    fn set_boolean_checked(&mut self, vrs: &[u32], vals: &[fmi2Boolean]) -> fmi2Status {
         let f = FmiFn::SetBoolean;
         for &vr in vrs {
             let Some(v) = self.var(vr) else { return self.unknown_vr(f, vr) };

@@ -26,6 +26,7 @@ pub enum State {
 }
 
 impl State {
+    #[inline]
     pub const fn bit(self) -> u8 {
         match self {
             State::Instantiated => 1 << 0,
@@ -185,6 +186,7 @@ impl FmiFn {
     /// Deviations from the standard's table, both on the side of not
     /// leaking memory: `fmi2FreeInstance` and `fmi2FreeFMUstate` are also
     /// accepted in `Fatal`.
+    #[inline]
     pub const fn mask(self) -> u8 {
         match self {
             // No component: always callable.
@@ -222,6 +224,7 @@ impl FmiFn {
         }
     }
 
+    #[inline]
     pub const fn allowed_in(self, s: State) -> bool {
         self.mask() & s.bit() != 0
     }

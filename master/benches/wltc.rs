@@ -65,6 +65,36 @@ fn allocs() -> u64 {
     ALLOCS.load(Relaxed)
 }
 
+// ----------------------------------------------------------------------------- clocks
+
+/// CPU time of the calling thread [s] (CLOCK_THREAD_CPUTIME_ID): unlike the
+/// wall clock it does not count the time the thread waits for a core, which
+/// on a shared, loaded machine is most of the noise.
+fn thread_cpu() -> f64 {
+    let mut ts = libc::timespec { tv_sec: 0, tv_nsec: 0 };
+    // SAFETY: clock_gettime writes the timespec it is given.
+    unsafe { libc::clock_gettime(libc::CLOCK_THREAD_CPUTIME_ID, &mut ts) };
+    ts.tv_sec as f64 + ts.tv_nsec as f64 * 1e-9
+}
+
+/// Wall and thread-CPU seconds of one loop.
+#[derive(Clone, Copy, Default)]
+struct Timing {
+    wall: f64,
+    cpu: f64,
+}
+
+struct Clock(Instant, f64);
+
+impl Clock {
+    fn start() -> Clock {
+        Clock(Instant::now(), thread_cpu())
+    }
+    fn stop(&self) -> Timing {
+        Timing { wall: self.0.elapsed().as_secs_f64(), cpu: thread_cpu() - self.1 }
+    }
+}
+
 // ----------------------------------------------------------------------------- direct Rust models
 
 /// Values per row of the native record (26 + 7 Reals, 7 Integers/Booleans).
@@ -93,7 +123,7 @@ fn record_row(p: &DhtPlant, c: &CoordinatedController, reals: &mut Vec<f64>, int
 }
 
 struct DirectRun {
-    seconds: f64,
+    time: Timing,
     allocs: u64,
     /// v_veh after the last step.
     v_end: f64,
@@ -117,7 +147,7 @@ fn direct_run(times: &[f64], vt: &[f64], time_ctrl: bool) -> DirectRun {
     let mut ints = Vec::with_capacity(n * ROW_INTS);
     let mut ctrl_ns = Vec::with_capacity(if time_ctrl { n } else { 0 });
     let a0 = allocs();
-    let t0 = Instant::now();
+    let clock = Clock::start();
     for k in 0..n {
         let t = times[k];
         let u = &mut c.u;
@@ -150,11 +180,11 @@ fn direct_run(times: &[f64], vt: &[f64], time_ctrl: bool) -> DirectRun {
         p.u.t_brake_req = c.y.t_brake_req;
         p.do_step(t, h, &mut NoLog).expect("plant step");
     }
-    let seconds = t0.elapsed().as_secs_f64();
+    let time = clock.stop();
     let allocs = allocs() - a0;
     std::hint::black_box((&reals, &ints));
     let last = (n - 1) * ROW_REALS;
-    DirectRun { seconds, allocs, v_end: p.y.v_veh, v_last_row: reals[last], x_last_row: reals[last + 2], ctrl_ns }
+    DirectRun { time, allocs, v_end: p.y.v_veh, v_last_row: reals[last], x_last_row: reals[last + 2], ctrl_ns }
 }
 
 // ----------------------------------------------------------------------------- in-process ABI
@@ -214,7 +244,7 @@ const P_IN_I: [&str; 1] = ["sync_cmd"];
 const P_IN_B: [&str; 1] = ["ign_enable"];
 
 struct AbiRun {
-    seconds: f64,
+    time: Timing,
     allocs: u64,
     v_end: f64,
 }
@@ -242,7 +272,7 @@ fn abi_run(times: &[f64], vt: &[f64]) -> AbiRun {
         let pc = instantiate::<P>(&cb, "plant");
         let cc = instantiate::<C>(&cb, "controller");
         let a0 = allocs();
-        let t0 = Instant::now();
+        let clock = Clock::start();
         for k in 0..n {
             let t = times[k];
             assert_eq!(abi::get_real::<P>(pc, p_out_r.as_ptr(), 26, por.as_mut_ptr()), FMI2_OK);
@@ -273,14 +303,14 @@ fn abi_run(times: &[f64], vt: &[f64]) -> AbiRun {
             ints.extend_from_slice(&coi);
             ints.extend_from_slice(&cob);
         }
-        let seconds = t0.elapsed().as_secs_f64();
+        let time = clock.stop();
         let allocs = allocs() - a0;
         let mut v = [0.0];
         assert_eq!(abi::get_real::<P>(pc, p_out_r.as_ptr(), 1, v.as_mut_ptr()), FMI2_OK);
         abi::free_instance::<C>(cc);
         abi::free_instance::<P>(pc);
         std::hint::black_box((&reals, &ints));
-        AbiRun { seconds, allocs, v_end: v[0] }
+        AbiRun { time, allocs, v_end: v[0] }
     }
 }
 
@@ -399,21 +429,32 @@ fn native(plant: &Path, ctrl: &Path, cycle: &Cycle, time_ctrl: bool) -> dht_mast
     simulate(plant, ctrl, cycle, cycle.t_end(), &opts).unwrap_or_else(|e| panic!("native master: {e}"))
 }
 
-/// The native master's stepping loop over `times` on an initialized Cosim
-/// (returns the allocations made).
+/// The native master's stepping loop (`Cosim::step`, the loop of
+/// `dht_master::simulate`) over `times` on an initialized Cosim: (timing,
+/// allocations made, last recorded v_veh and x_veh).
 #[inline(never)]
-fn native_loop(cs: &mut dht_master::cosim::Cosim, times: &[f64], vt: &[f64]) -> u64 {
+fn native_loop(cs: &mut dht_master::cosim::Cosim, times: &[f64], vt: &[f64]) -> (Timing, u64, f64, f64) {
     let (mr, mi) = cs.row_widths();
     let n = times.len();
     let mut reals = Vec::with_capacity(n * mr);
     let mut ints = Vec::with_capacity(n * mi);
     let b = allocs();
+    let clock = Clock::start();
     for k in 0..n {
         cs.step(times[k], STEP_S, vt[k], &mut reals, &mut ints).unwrap();
     }
+    let time = clock.stop();
     let made = allocs() - b;
-    std::hint::black_box((&reals, &ints));
-    made
+    let last = (n - 1) * mr;
+    (time, made, reals[last], reals[last + 2])
+}
+
+/// A fresh native co-simulation (load, instantiate, initialize) stepped over
+/// the whole cycle.
+fn native_run(plant: &Path, ctrl: &Path, cycle: &Cycle, times: &[f64], vt: &[f64]) -> (Timing, u64, f64, f64) {
+    let mut cs = dht_master::cosim::Cosim::new(plant, ctrl, false).unwrap_or_else(|e| panic!("{e}"));
+    cs.initialize(cycle.t_end(), &Options::default()).unwrap_or_else(|e| panic!("{e}"));
+    native_loop(&mut cs, times, vt)
 }
 
 /// One loop, once, for instruction counting:
@@ -424,9 +465,7 @@ fn only(which: &str, steps: usize, dist: &Path) {
     let vt: Vec<f64> = nominal_times(times.len(), STEP_S).iter().map(|&t| cycle.v_target(t)).collect();
     match which {
         "native" => {
-            let mut cs = dht_master::cosim::Cosim::new(&dist.join("DhtPlant.fmu"), &dist.join("DhtCoordinatedController.fmu"), false).unwrap();
-            cs.initialize(cycle.t_end(), &Options::default()).unwrap();
-            native_loop(&mut cs, &times, &vt);
+            native_run(&dist.join("DhtPlant.fmu"), &dist.join("DhtCoordinatedController.fmu"), &cycle, &times, &vt);
         }
         "direct" => {
             direct_run(&times, &vt, false);
@@ -457,8 +496,8 @@ fn main() {
     eprintln!("wltc bench: {n} steps, {} reps, load average {} on {cpus} CPUs", a.reps, load_avg());
     let load_before = load_avg();
 
-    // a. interleaved: native master (C ABI) vs direct Rust calls
-    let (mut t_native, mut t_direct, mut t_abi) = (Vec::new(), Vec::new(), Vec::new());
+    // a. interleaved: native master (C ABI) vs direct Rust calls vs in-process ABI
+    let (mut t_native, mut t_direct, mut t_abi) = (Vec::<Timing>::new(), Vec::<Timing>::new(), Vec::<Timing>::new());
     let mut check = None;
     // warm-up (page cache, CPU frequency)
     let _ = direct_run(&times[..20_000], &vt[..20_000], false);
@@ -468,31 +507,34 @@ fn main() {
         for w in order {
             match w {
                 0 => {
-                    let res = native(&plant, &ctrl, &cycle, false);
-                    let v = res.record.real("v_veh").unwrap();
-                    check.get_or_insert((v[v.len() - 1], res.record.real("x_veh").unwrap()[v.len() - 1]));
-                    t_native.push(res.elapsed_s);
+                    let (t, _, v, x) = native_run(&plant, &ctrl, &cycle, &times, &vt);
+                    check.get_or_insert((v, x));
+                    t_native.push(t);
                 }
-                1 => {
-                    let d = direct_run(&times, &vt, false);
-                    t_direct.push(d.seconds);
-                }
-                _ => t_abi.push(abi_run(&times, &vt).seconds),
+                1 => t_direct.push(direct_run(&times, &vt, false).time),
+                _ => t_abi.push(abi_run(&times, &vt).time),
             }
         }
         eprintln!(
-            "  rep {}/{}: native {:.3} s, direct {:.3} s, in-process ABI {:.3} s",
+            "  rep {}/{}: native {:.3} s (cpu {:.3}), direct {:.3} s (cpu {:.3}), in-process ABI {:.3} s (cpu {:.3})",
             r + 1,
             a.reps,
-            t_native[r],
-            t_direct[r],
-            t_abi[r]
+            t_native[r].wall,
+            t_native[r].cpu,
+            t_direct[r].wall,
+            t_direct[r].cpu,
+            t_abi[r].wall,
+            t_abi[r].cpu
         );
     }
-    // same trajectory through both paths (the record of row k holds the
-    // plant outputs before step k, so compare the last recorded row)
     let d = direct_run(&times, &vt, false);
-    let (mn, md, mabi) = (median(&t_native), median(&t_direct), median(&t_abi));
+    let wall = |v: &[Timing]| median(&v.iter().map(|t| t.wall).collect::<Vec<_>>());
+    let cpu = |v: &[Timing]| median(&v.iter().map(|t| t.cpu).collect::<Vec<_>>());
+    let (mn, md, mabi) = (wall(&t_native), wall(&t_direct), wall(&t_abi));
+    let (cn, cd, cabi) = (cpu(&t_native), cpu(&t_direct), cpu(&t_abi));
+    // ratio per repetition (the three loops of one repetition ran close together)
+    let per_rep: Vec<f64> = t_native.iter().zip(&t_direct).map(|(a, b)| a.cpu / b.cpu).collect();
+    let ratio_rep = median(&per_rep);
 
     // c. controller doStep distribution
     let mut ns_abi = Vec::new();
@@ -508,12 +550,7 @@ fn main() {
     let a0 = allocs();
     let res = native(&plant, &ctrl, &cycle, false);
     let native_total = allocs() - a0;
-    let native_loop = {
-        // the master's stepping loop alone: a Cosim stepped by hand
-        let mut cs = dht_master::cosim::Cosim::new(&plant, &ctrl, false).unwrap();
-        cs.initialize(cycle.t_end(), &Options::default()).unwrap();
-        native_loop(&mut cs, &times, &vt)
-    };
+    let native_loop = native_run(&plant, &ctrl, &cycle, &times, &vt).1;
     let load_after = load_avg();
 
     // b. Python
@@ -553,21 +590,23 @@ fn main() {
     println!("| measurement | median | runs | target | ratio / result |");
     println!("| --- | ---: | ---: | --- | --- |");
     println!(
-        "| a. native master, C ABI (.fmu, dlopen), stepping loop | {mn:.3} s ({:.2} us/step) | {} | <= 0.5 s | {} |",
-        mn / n as f64 * 1e6,
+        "| a. native master, C ABI (.fmu, dlopen): stepping loop, wall / thread CPU | {mn:.3} s / {cn:.3} s ({:.2} us/step CPU) | {} | <= 0.5 s | {} |",
+        cn / n as f64 * 1e6,
         t_native.len(),
-        if mn <= 0.5 { "met" } else { "NOT met" }
+        if mn <= 0.5 { "met (wall)" } else if cn <= 0.5 { "met in CPU time, not in wall time" } else { "NOT met" }
     );
     println!(
-        "| a. direct Rust calls (rlibs, same wiring and recording) | {md:.3} s ({:.2} us/step) | {} | | C ABI / direct = **{:.3}** (aim <= 1.1) |",
-        md / n as f64 * 1e6,
+        "| a. direct Rust calls (rlibs, same wiring and recording), wall / CPU | {md:.3} s / {cd:.3} s ({:.2} us/step CPU) | {} | | C ABI / direct = **{:.3}** CPU ({:.3} wall; per-repetition CPU ratio {:.3}) (aim <= 1.1) |",
+        cd / n as f64 * 1e6,
         t_direct.len(),
-        mn / md
+        cn / cd,
+        mn / md,
+        ratio_rep
     );
     println!(
-        "| a. FMI layer in-process (dht_fmi::abi generics, no dlopen) | {mabi:.3} s | {} | | in-process ABI / direct = {:.3} |",
+        "| a. FMI layer in-process (dht_fmi::abi generics, no dlopen), wall / CPU | {mabi:.3} s / {cabi:.3} s | {} | | in-process ABI / direct = {:.3} CPU |",
         t_abi.len(),
-        mabi / md
+        cabi / cd
     );
     if let Some(p) = &py {
         let hm = p["harness_median_s"].as_f64().unwrap_or(f64::NAN);
@@ -628,7 +667,8 @@ fn main() {
         d.v_end,
         if same { "identical" } else { "DIFFERENT" }
     );
-    println!("runs (s): native {t_native:.3?}; direct {t_direct:.3?}; in-process ABI {t_abi:.3?}");
+    let list = |v: &[Timing]| v.iter().map(|t| format!("{:.3}/{:.3}", t.wall, t.cpu)).collect::<Vec<_>>().join(" ");
+    println!("runs (wall/CPU s): native {}; direct {}; in-process ABI {}", list(&t_native), list(&t_direct), list(&t_abi));
     if let Some(p) = &py {
         println!("runs (s): harness {}; floor {}", p["harness_s"], p["floor_s"]);
         println!("FMPy {} on Python {}; call pattern {}", p["fmpy"], p["python"], p["call_pattern"]);
