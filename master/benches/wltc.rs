@@ -21,6 +21,7 @@
 //! Options (after `--`): `--reps N` (default 7), `--python-reps N`
 //! (default 5), `--no-python`, `--dist DIR` (default: $DHT_DIST or
 //! <repo>/dist), `--python PATH` (default: $DHT_PYTHON or <repo>/.venv/bin/python);
+//! `--no-breakdown` (skip python-harness/benchmarks/harness_breakdown.py);
 //! `--only native|direct|abi --steps N` runs one loop once (for callgrind).
 
 use dht_controller::CoordinatedController;
@@ -369,6 +370,7 @@ struct Args {
     python_bin: PathBuf,
     only: Option<String>,
     steps: usize,
+    breakdown: bool,
 }
 
 fn args() -> Args {
@@ -381,6 +383,7 @@ fn args() -> Args {
         python_bin: std::env::var_os("DHT_PYTHON").map(PathBuf::from).unwrap_or_else(|| root.join(".venv/bin/python")),
         only: None,
         steps: 180_000,
+        breakdown: true,
     };
     let v: Vec<String> = std::env::args().skip(1).collect();
     let mut i = 0;
@@ -396,6 +399,7 @@ fn args() -> Args {
                 i += 1;
             }
             "--no-python" => a.python = false,
+            "--no-breakdown" => a.breakdown = false,
             "--only" => {
                 a.only = Some(next(i));
                 i += 1;
@@ -554,15 +558,15 @@ fn main() {
     let load_after = load_avg();
 
     // b. Python
-    let py = if a.python {
-        let script = dht_master::repo_root().join("python-harness/benchmarks/fmpy_floor.py");
-        eprintln!("wltc bench: {} {} --reps {}", a.python_bin.display(), script.display(), a.python_reps);
+    let run_py = |script: &str, reps: usize| -> Option<serde_json::Value> {
+        let script = dht_master::repo_root().join("python-harness/benchmarks").join(script);
+        eprintln!("wltc bench: {} {} --reps {reps}", a.python_bin.display(), script.display());
         let out = std::process::Command::new(&a.python_bin)
             .arg(&script)
             .arg("--dist")
             .arg(&a.dist)
             .arg("--reps")
-            .arg(a.python_reps.to_string())
+            .arg(reps.to_string())
             .stderr(std::process::Stdio::inherit())
             .output();
         match out {
@@ -571,7 +575,7 @@ fn main() {
                 serde_json::from_str::<serde_json::Value>(text.lines().last().unwrap_or("")).ok()
             }
             Ok(o) => {
-                eprintln!("wltc bench: fmpy_floor.py failed ({})", o.status);
+                eprintln!("wltc bench: {} failed ({})", script.display(), o.status);
                 None
             }
             Err(e) => {
@@ -579,9 +583,9 @@ fn main() {
                 None
             }
         }
-    } else {
-        None
     };
+    let py = if a.python { run_py("fmpy_floor.py", a.python_reps) } else { None };
+    let breakdown = if a.python && a.breakdown { run_py("harness_breakdown.py", a.python_reps) } else { None };
 
     // report
     let (v_native, x_native) = check.unwrap();
@@ -620,6 +624,33 @@ fn main() {
             "| b. FMPy floor, same {} calls/step on DhtPassthrough | {fm:.3} s | {} | | harness / floor = **{:.3}** (aim <= 1.3) |",
             p["calls_per_step"], p["reps"], hm / fm
         );
+        if let Some(b) = &breakdown {
+            let g = |k: &str| b[k].as_f64().unwrap_or(f64::NAN);
+            println!(
+                "| b'. breakdown run (harness_breakdown.py, one process, interleaved): FMPy floor | {:.3} s | {} | | 1 |",
+                g("floor_median_s"),
+                b["reps"]
+            );
+            println!(
+                "| b'. the harness's FMI calls alone on the real FMUs (no copies, no recording) | {:.3} s | {} | | calls / floor = {:.3} |",
+                g("calls_median_s"),
+                b["reps"],
+                g("calls_median_s") / g("floor_median_s")
+            );
+            println!(
+                "| b'. the harness (simulate) | {:.3} s | {} | | harness / floor = {:.3} |",
+                g("harness_median_s"),
+                b["reps"],
+                g("harness_median_s") / g("floor_median_s")
+            );
+            println!(
+                "| b'. copy-free prototype loop (shared buffers, 2 row copies; record identical to the harness: {}) | {:.3} s | {} | | prototype / floor = {:.3} |",
+                b["shared_record_identical_to_harness"],
+                g("shared_median_s"),
+                b["reps"],
+                g("shared_median_s") / g("floor_median_s")
+            );
+        }
     } else {
         println!("| b. Python harness / FMPy floor | not run | | | |");
     }
