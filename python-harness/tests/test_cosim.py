@@ -105,34 +105,47 @@ def test_paper_event_switch_time(runs):
         f"switch time {pb['switch_time_s']:.2f} s (baseline) vs {pc['switch_time_s']:.2f} s (coordinated)")
 
 
-# FMPy's simulate_ssp exchanges values Jacobi-style (fmpy/ssp/simulation.py): the plant gets the
-# commands one 10 ms step later than in the harness and the controller sees v_target one step late.
-# Tolerances against the harness's event, from what that delay can do:
-# - start and switch time within 0.05 s: the trigger and each stage transition are detected on
-#   10 ms steps, and the extra step of delay in the loop can move each by one or two steps;
-# - slip work within 20 %: during cranking the clutch dissipates about 6 kW (about 58 N.m at
-#   about 100 rad/s of slip), so each 10 ms by which the firing or the lock moves changes W by
-#   about 60 J, some 5 % of W; the crank angle the engine starts from (compression pulses) moves
-#   the firing by a few steps as well;
-# - max |jerk| within a factor of 2: the jerk after the torque handover is the driveline's shuffle
-#   (about 6 Hz, lightly damped) that the controller's torque commands excite and damp; one more
-#   10 ms step in the loop shifts their phase by about 20 degrees of that oscillation, which can
-#   change the residual oscillation's amplitude by a large factor. Measured with the FMUs of this
-#   writing: 2.9 m/s^3 in the harness, 5.6 (from 0) and 5.4 (from 590 s) through simulate_ssp.
-#   The factor bounds that sensitivity; it is a finding about the controller, not noise.
-SSP_TOL = {"t_start": 0.05, "switch_time_s": 0.05, "slip_work_rel": 0.20, "jerk_ratio": 2.0}
+# FMPy's simulate_ssp exchanges values Jacobi-style (fmpy/ssp/simulation.py): both FMUs are set
+# from the outputs read after the previous step, then both step, so the plant applies the
+# controller's commands one 10 ms step later than in the harness's default (Gauss-Seidel) order,
+# and the controller sees v_target one step late. The harness runs the same exchange with
+# simulate(..., jacobi=True), and the SSP run is compared with that reference:
+# - from t = 0, the same FMUs, the same exchange and the same inputs: the events must agree to one
+#   step in time, and slip work and max |jerk| to 1 % / 2 % (what remains is the order of the
+#   floating-point operations in v_target's interpolation; measured: 0.01 % and 0.13 %);
+# - from t = 590 s the plant starts at rest with the engine at crank angle 0 instead of where the
+#   previous event left it, and the controller's driver starts without the history of the first
+#   590 s; the crank angle moves the firing by a few 10 ms steps, and each step moves the slip
+#   work by about 60 J (some 6 % of W: about 58 N.m at about 100 rad/s of slip), so: start and
+#   switch time within 0.05 s, W within 15 %, max |jerk| within 25 %.
+# The default Gauss-Seidel run of the harness gives a different, lower jerk on the same event
+# (the controller's torque commands reach the plant one step earlier); the tests check that both
+# stay within the paper's coordinated figure.
+SSP_TOL_FROM_ZERO = {"t_start": 0.011, "switch_time_s": 0.011, "slip_work_rel": 0.01, "jerk_rel": 0.02}
+SSP_TOL_WINDOW = {"t_start": 0.05, "switch_time_s": 0.05, "slip_work_rel": 0.15, "jerk_rel": 0.25}
 
 
-def _check_ssp_event(pe, ref):
+@pytest.fixture(scope="module")
+def jacobi_run(wltc):
+    r = simulate(str(PLANT), str(CONTROLLERS["coordinated"]), wltc.v_target, 620.0, jacobi=True)
+    return metrics.evaluate(r.data, r.h, r.road_load)
+
+
+def _check_ssp_event(pe, ref, tol):
     print(f"\nSSP: t_start {pe['t_start']:.2f} s, switch {pe['switch_time_s']:.2f} s, W {pe['slip_work_J']:.0f} J, "
-          f"max|j| {pe['max_abs_jerk']:.2f} m/s^3\nharness: t_start {ref['t_start']:.2f} s, switch "
+          f"max|j| {pe['max_abs_jerk']:.2f} m/s^3\nharness (Jacobi): t_start {ref['t_start']:.2f} s, switch "
           f"{ref['switch_time_s']:.2f} s, W {ref['slip_work_J']:.0f} J, max|j| {ref['max_abs_jerk']:.2f} m/s^3")
     assert pe is not None and pe["complete"]
-    assert abs(pe["t_start"] - ref["t_start"]) <= SSP_TOL["t_start"]
-    assert abs(pe["switch_time_s"] - ref["switch_time_s"]) <= SSP_TOL["switch_time_s"]
-    assert pe["slip_work_J"] == pytest.approx(ref["slip_work_J"], rel=SSP_TOL["slip_work_rel"])
-    ratio = pe["max_abs_jerk"] / ref["max_abs_jerk"]
-    assert 1 / SSP_TOL["jerk_ratio"] <= ratio <= SSP_TOL["jerk_ratio"]
+    assert abs(pe["t_start"] - ref["t_start"]) <= tol["t_start"]
+    assert abs(pe["switch_time_s"] - ref["switch_time_s"]) <= tol["switch_time_s"]
+    assert pe["slip_work_J"] == pytest.approx(ref["slip_work_J"], rel=tol["slip_work_rel"])
+    assert pe["max_abs_jerk"] == pytest.approx(ref["max_abs_jerk"], rel=tol["jerk_rel"])
+
+
+def test_jacobi_exchange_keeps_the_paper_figure(runs, jacobi_run):
+    # one more step of delay in the loop must not push the coordinated switch past the paper's jerk
+    for pe in (runs["coordinated"][1]["paper_event"], jacobi_run["paper_event"]):
+        assert pe["complete"] and pe["max_abs_jerk"] <= 5.39, pe
 
 
 @pytest.fixture(scope="module")
@@ -141,14 +154,14 @@ def ssp_file(tmp_path_factory):
     return ssp.write_ssp(str(PLANT), str(CONTROLLERS["coordinated"]), str(d / "DhtSystem.ssp"))
 
 
-def test_ssp_from_zero_runs_the_paper_event(runs, wltc, ssp_file):
+def test_ssp_from_zero_runs_the_paper_event(runs, jacobi_run, wltc, ssp_file):
     # simulated 0..620 s: the plant starts at rest at t = 0, as in the harness
     res = ssp.simulate(ssp_file, wltc.v_target, 620.0)
     m = metrics.evaluate(ssp.record_from_result(res), 0.01, runs["coordinated"][0].road_load)
-    _check_ssp_event(m["paper_event"], runs["coordinated"][1]["paper_event"])
+    _check_ssp_event(m["paper_event"], jacobi_run["paper_event"], SSP_TOL_FROM_ZERO)
 
 
-def test_ssp_window_590_620(runs, wltc, ssp_file):
+def test_ssp_window_590_620(runs, jacobi_run, wltc, ssp_file):
     # the trace is at standstill from before 590 s to 598 s, so a run that starts at 590 s with the
     # plant at rest (start_time=590) is a consistent initial state, and the window is meaningful
     assert np.all(wltc.speed_kmh[(wltc.time_s >= 585) & (wltc.time_s <= 598)] == 0.0)
@@ -156,4 +169,4 @@ def test_ssp_window_590_620(runs, wltc, ssp_file):
     rec = ssp.record_from_result(res)
     assert rec["time"][0] == pytest.approx(590.01) and rec["time"][-1] == pytest.approx(620.0, abs=0.011)
     m = metrics.evaluate(rec, 0.01, runs["coordinated"][0].road_load)
-    _check_ssp_event(m["paper_event"], runs["coordinated"][1]["paper_event"])
+    _check_ssp_event(m["paper_event"], jacobi_run["paper_event"], SSP_TOL_WINDOW)

@@ -106,7 +106,7 @@ def _simulate(plant, controller, cycle, t_stop, args, label):
     return simulate(plant, controller, cycle.v_target, t_stop,
                     plant_params=parse_params(args.plant_param),
                     controller_params=parse_params(args.controller_param),
-                    progress=prog, debug_logging=args.fmu_debug)
+                    progress=prog, debug_logging=args.fmu_debug, jacobi=args.jacobi)
 
 
 def plot_params(res):
@@ -248,6 +248,9 @@ def build_parser() -> argparse.ArgumentParser:
         sp.add_argument("--no-plots", action="store_true", help="skip the PNG figures")
         sp.add_argument("--no-csv", action="store_true", help="skip the CSV of the recording")
         sp.add_argument("--fmu-debug", action="store_true", help="instantiate the FMUs with loggingOn")
+        sp.add_argument("--jacobi", action="store_true",
+                        help="exchange values Jacobi-style like fmpy.ssp.simulate_ssp (the plant gets the "
+                             "commands one step late) instead of controller-then-plant")
 
     r = sub.add_parser("run", help="co-simulate one controller", description="Co-simulate the plant with one "
                        "controller FMU; write <out>/<name>.csv, <name>.metrics.json and plots.")

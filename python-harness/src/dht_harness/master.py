@@ -397,8 +397,15 @@ def simulate(plant_path: str, controller_path: str, v_target: Callable, t_stop: 
              h: float = STEP_S, plant_params: Optional[Mapping[str, object]] = None,
              controller_params: Optional[Mapping[str, object]] = None,
              progress: Optional[Callable[[int, int, float], None]] = None,
-             debug_logging: bool = False) -> SimulationResult:
+             debug_logging: bool = False, jacobi: bool = False) -> SimulationResult:
     """Co-simulate plant and controller from t = 0 to t_stop with step h.
+
+    jacobi: exchange values Jacobi-style, as FMPy's ``simulate_ssp`` does:
+    at each communication point both FMUs are set from the outputs read
+    after the previous step and then both step, so the plant applies the
+    controller's commands one step late, and the controller gets v_target
+    one step late too. The default (False) is Gauss-Seidel: controller
+    first, then the plant on the commands just computed.
 
     v_target: function of time (array) -> m/s, e.g. ``Cycle.v_target``.
     plant_params / controller_params: start values by name, set before initialization.
@@ -462,7 +469,7 @@ def simulate(plant_path: str, controller_path: str, v_target: Callable, t_stop: 
             acc += h
         tl = times.tolist()          # the communication points passed to the FMUs
         times = np.round(np.arange(n) * h, 9)   # the recorded time axis (the same to 1e-9 s, tidy)
-        vt = np.asarray(v_target(times), dtype=float)
+        vt = np.asarray(v_target(np.maximum(times - h, 0.0) if jacobi else times), dtype=float)
         real_cols = bp_out["Real"].names + [nm for nm in bc_out["Real"].names]
         int_cols = bp_out["Integer"].names + bp_out["Boolean"].names + bc_out["Integer"].names + bc_out["Boolean"].names
         rec_r = np.empty((n, len(real_cols)))
@@ -504,9 +511,10 @@ def simulate(plant_path: str, controller_path: str, v_target: Callable, t_stop: 
                 st = f(cc, vr, m, buf)
                 if st:
                     ctrl.check(f"fmi2Set{typ} at t = {tk:.2f} s", st)
-            st = c_step(cc, tk, h, 1)
-            if st:
-                ctrl.check(f"fmi2DoStep(t = {tk:.2f} s, h = {h} s)", st)
+            if not jacobi:
+                st = c_step(cc, tk, h, 1)
+                if st:
+                    ctrl.check(f"fmi2DoStep(t = {tk:.2f} s, h = {h} s)", st)
             for f, vr, m, buf, typ in c_gets:
                 st = f(cc, vr, m, buf)
                 if st:
@@ -517,6 +525,10 @@ def simulate(plant_path: str, controller_path: str, v_target: Callable, t_stop: 
                 st = f(pc, vr, m, buf)
                 if st:
                     plant.check(f"fmi2Set{typ} at t = {tk:.2f} s", st)
+            if jacobi:
+                st = c_step(cc, tk, h, 1)
+                if st:
+                    ctrl.check(f"fmi2DoStep(t = {tk:.2f} s, h = {h} s)", st)
             st = p_step(pc, tk, h, 1)
             if st:
                 plant.check(f"fmi2DoStep(t = {tk:.2f} s, h = {h} s)", st)
