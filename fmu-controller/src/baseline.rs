@@ -10,6 +10,10 @@
 //! ramped (not stepped) to `p_crank_frac` to soften the drag onset, at a
 //! level that still cranks to 751 r/min in about 0.3 s; the engine PI is
 //! fast but stable with the engine's dead time; lock by a pressure ramp.
+//! The crank pressure is adapted like the coordinated one (shared
+//! `clutch_pressure::State::crank`: raised while the engine does not turn
+//! `t_crank_wait` after the ramp reached `p_crank_frac`), and the crank
+//! times out to mode 8 after `t_crank_max`.
 //!
 //! Gear shifts in hybrid synchronize the input shaft with a fixed-gain PI on
 //! the ISG (S0 in neutral, C0 locked) while the TM carries the demand.
@@ -83,7 +87,7 @@ impl Strategy for Baseline {
                     self.st.i_eng = self.p.t_eng_start;
                 }
                 core.cmd.t_eng = self.p.t_eng_start;
-                core.clutch.update(&p.clutch, self.p.p_crank_frac, self.p.p_crank_rate, h);
+                core.clutch.crank(&p.clutch, &p.crank, self.p.p_crank_frac, self.p.p_crank_rate, u.w_eng, h);
             }
             Mode::SpeedRegulation | Mode::ClutchLock | Mode::SyncEngage => {
                 // fixed-gain PI on the engine speed toward w_in
@@ -94,7 +98,7 @@ impl Strategy for Baseline {
                 }
                 core.cmd.t_eng = (self.p.kp_eng * e + self.st.i_eng).clamp(0.0, self.p.t_eng_pi_max);
                 if core.mode == Mode::SpeedRegulation {
-                    core.clutch.update(&p.clutch, self.p.p_crank_frac, self.p.p_crank_rate, h);
+                    core.clutch.crank(&p.clutch, &p.crank, self.p.p_crank_frac, self.p.p_crank_rate, u.w_eng, h);
                 } else {
                     core.clutch.update(&p.clutch, p.ramp.p_lock_frac, p.ramp.p_lock_rate, h);
                 }

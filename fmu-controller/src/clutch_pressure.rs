@@ -3,11 +3,28 @@
 //! engine fires and the speeds across C0 converge; zero to open.
 //!
 //! The command moves toward a target fraction of p_max with a rate limit
-//! (infinite rate = step). The capacity estimate `mu*p*A*R_c*N` (paper
+//! (infinite rate = step).
+//!
+//! # Crank-pressure adaptation ([`CrankParams`], [`State::crank`])
+//! Both strategies crank through [`State::crank`]: the command goes to the
+//! strategy's crank level (coordinated 10 %, baseline 12 % of p_max). The
+//! engine needs its standstill breakaway friction plus the compression
+//! torque at its resting crank angle (together up to about 50 N.m) before it
+//! turns, and the crank level transmits `mu*p*A*R_c*N` with the true,
+//! unknown friction coefficient: 58.75 N.m at 10 % with the nominal
+//! mu = 0.12, but only 47 N.m if mu is 20 % lower. So, if the measured
+//! engine speed is still below `n_turn` (30 r/min) `t_wait` (0.12 s) after
+//! the command reached the crank level, the target rises at `rate`
+//! (0.2 p_max/s) toward `frac_max` (25 %) for as long as the engine does
+//! not turn, and holds wherever it is once the engine turns. With the
+//! nominal plant the engine breaks away well inside `t_wait`, so the
+//! adaptation does not act. The crank timeout that aborts a switch whose
+//! engine never reaches ignition speed is the mode machine's
+//! (`mode::Params::t_crank_max`). The capacity estimate `mu*p*A*R_c*N` (paper
 //! eq. for T_c) is model knowledge used for feedforward only; the controller
 //! never reads the plant's clutch torque.
 
-use crate::driveline::rate_limit;
+use crate::driveline::{rate_limit, RPM};
 use serde::{Deserialize, Serialize};
 
 /// Clutch parameters known to the controller.
@@ -48,21 +65,122 @@ impl Params {
     }
 }
 
+/// Crank-pressure adaptation, shared by both strategies (see the module
+/// docs). The defaults keep the nominal crank untouched and cover a clutch
+/// friction coefficient down to well below 80 % of nominal.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct CrankParams {
+    /// Time [s] the engine may take to start turning after the command
+    /// reached the crank level, before the pressure rises. Default 0.15:
+    /// longer than the hydraulics need to build the crank pressure (20 ms
+    /// dead time + 3 x 30 ms lag to 95 %) plus the time the nominal engine
+    /// takes from breakaway to `n_turn`: over the 22 E-to-H switches of the
+    /// nominal WLTC the engine reaches 30 r/min 0.05-0.14 s after the
+    /// command (depending on its resting crank angle, i.e. on the
+    /// compression torque to overcome), so the adaptation does not act on a
+    /// nominal plant (0.12 s would act once); short enough that a stuck
+    /// engine costs little slip work (about 4 kW at the input-shaft speed
+    /// of 800 r/min).
+    pub t_wait: f64,
+    /// Engine speed [r/min] (measured `w_eng`) from which the engine counts
+    /// as turning. Default 30: clearly above standstill and the speed noise
+    /// of a rocking crankshaft, far below the 751 r/min ignition speed.
+    pub n_turn: f64,
+    /// Rise rate of the crank pressure target while the engine does not
+    /// turn [fraction of p_max per s]. Default 0.2: 1 % of p_max (about
+    /// 6 N.m of clutch capacity) per 50 ms, the hydraulic delay, so the
+    /// pressure overshoots the breakaway level by only about 2 % of p_max
+    /// (detection and hydraulic delay together about 0.1 s), and 10 % ->
+    /// 25 % takes 0.75 s, well inside the crank timeout.
+    pub rate: f64,
+    /// Ceiling of the adapted crank pressure [fraction of p_max]. Default
+    /// 0.25: 147 N.m with the nominal friction coefficient, three times the
+    /// worst breakaway torque (30 N.m breakaway + 20 N.m compression) and
+    /// still 2.3 times at 60 % of nominal friction; the ISG holds the input
+    /// shaft against it with about 90 N.m of its 150 N.m.
+    pub frac_max: f64,
+}
+
+impl Default for CrankParams {
+    fn default() -> Self {
+        CrankParams { t_wait: 0.15, n_turn: 30.0, rate: 0.2, frac_max: 0.25 }
+    }
+}
+
+impl CrankParams {
+    pub fn validate(&self) -> Result<(), String> {
+        for (n, v) in [("t_crank_wait", self.t_wait), ("n_crank_turn", self.n_turn), ("p_crank_rise_rate", self.rate)] {
+            if !(v >= 0.0 && v.is_finite()) {
+                return Err(format!("parameter {n} must be finite and >= 0 (got {v})"));
+            }
+        }
+        if !(self.frac_max > 0.0 && self.frac_max <= 1.0) {
+            return Err(format!("parameter p_crank_max_frac must be in (0, 1] (got {})", self.frac_max));
+        }
+        Ok(())
+    }
+}
+
 /// Pressure command state.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
 pub struct State {
     /// Pressure command [Pa].
     pub p_cmd: f64,
+    /// A crank is running ([`State::crank`] since the last [`State::update`]).
+    pub cranking: bool,
+    /// Crank pressure target, fraction of p_max (the strategy's crank level,
+    /// raised by the adaptation).
+    pub crank_frac: f64,
+    /// Time since the command reached the crank level [s] (negative before).
+    pub t_at_level: f64,
+    /// The adaptation has raised the crank pressure in this crank.
+    pub adapted: bool,
 }
 
 impl State {
     /// Move the command toward `frac` of p_max at `rate_frac` [1/s] of p_max
     /// per second (use f64::INFINITY for a step). Returns the command [Pa].
+    /// Ends a crank (the next [`State::crank`] starts a new one).
     #[inline]
     pub fn update(&mut self, p: &Params, frac: f64, rate_frac: f64, h: f64) -> f64 {
+        self.cranking = false;
+        self.adapted = false;
+        self.move_to(p, frac, rate_frac, h)
+    }
+
+    #[inline]
+    fn move_to(&mut self, p: &Params, frac: f64, rate_frac: f64, h: f64) -> f64 {
         let target = frac.clamp(0.0, 1.0) * p.p_max;
         self.p_cmd = if rate_frac.is_finite() { rate_limit(self.p_cmd, target, rate_frac * p.p_max, h) } else { target };
         self.p_cmd
+    }
+
+    /// Crank pressure with adaptation: toward the strategy's crank level
+    /// `frac` at `rate_frac` (as [`State::update`]); once the command is at
+    /// that level, if the measured engine speed `w_eng` [rad/s] is still
+    /// below `c.n_turn` after `c.t_wait`, the target rises at `c.rate` up to
+    /// `c.frac_max` while the engine does not turn and holds while it turns.
+    /// Returns the command [Pa].
+    pub fn crank(&mut self, p: &Params, c: &CrankParams, frac: f64, rate_frac: f64, w_eng: f64, h: f64) -> f64 {
+        if !self.cranking {
+            self.cranking = true;
+            self.adapted = false;
+            self.crank_frac = frac;
+            self.t_at_level = -1.0;
+        }
+        if self.t_at_level < 0.0 && self.p_cmd >= frac.clamp(0.0, 1.0) * p.p_max * (1.0 - 1e-9) {
+            self.t_at_level = 0.0;
+        }
+        let turning = w_eng.abs() >= c.n_turn * RPM;
+        if self.t_at_level >= c.t_wait - 1e-9 && !turning && self.crank_frac < c.frac_max {
+            self.crank_frac = (self.crank_frac + c.rate * h).min(c.frac_max);
+            self.adapted = true;
+        }
+        if self.t_at_level >= 0.0 {
+            self.t_at_level += h;
+        }
+        let f = self.crank_frac;
+        self.move_to(p, f, rate_frac, h)
     }
 }
 
@@ -86,5 +204,61 @@ mod tests {
         let v = s.update(&p, 1.0, 1.0, 0.01);
         assert!((v - 0.11 * p.p_max).abs() < 1e-6);
         assert_eq!(s.update(&p, 0.0, f64::INFINITY, 0.01), 0.0);
+    }
+
+    /// Samples of 10 ms until the adapted target reaches `frac`.
+    fn run_crank(s: &mut State, w_eng: impl Fn(usize) -> f64, n: usize) -> Vec<f64> {
+        let (p, c) = (Params::default(), CrankParams::default());
+        (0..n).map(|k| s.crank(&p, &c, 0.10, f64::INFINITY, w_eng(k), 0.01) / p.p_max).collect()
+    }
+
+    #[test]
+    fn crank_holds_the_level_when_the_engine_turns() {
+        let mut s = State::default();
+        // the engine turns 80 ms after the command
+        let v = run_crank(&mut s, |k| if k >= 8 { 10.0 } else { 0.0 }, 100);
+        assert!(v.iter().all(|&x| (x - 0.10).abs() < 1e-12), "{v:?}");
+        assert!(!s.adapted);
+    }
+
+    #[test]
+    fn crank_rises_while_the_engine_does_not_turn_then_holds() {
+        let mut s = State::default();
+        let c = CrankParams::default();
+        // stuck for 0.3 s, then turning
+        let v = run_crank(&mut s, |k| if k >= 30 { 10.0 } else { 0.0 }, 100);
+        let k_wait = (c.t_wait / 0.01).round() as usize;
+        assert!((v[k_wait - 1] - 0.10).abs() < 1e-12, "{v:?}");
+        assert!(v[k_wait + 1] > 0.10);
+        let held = v[30];
+        assert!(v[30..].iter().all(|&x| (x - held).abs() < 1e-12), "{v:?}");
+        assert!((held - (0.10 + c.rate * 0.01 * (30 - k_wait) as f64)).abs() < 0.003, "{held}");
+        assert!(s.adapted);
+        // never stuck: rises to the ceiling and stays there
+        let mut s = State::default();
+        let v = run_crank(&mut s, |_| 0.0, 200);
+        assert!((v[199] - c.frac_max).abs() < 1e-12, "{}", v[199]);
+        // a new crank starts again at the crank level
+        s.update(&Params::default(), 0.0, f64::INFINITY, 0.01);
+        let v = run_crank(&mut s, |_| 0.0, 5);
+        assert!((v[4] - 0.10).abs() < 1e-12);
+    }
+
+    #[test]
+    fn crank_waits_for_a_ramped_command_to_reach_the_level() {
+        let (p, c) = (Params::default(), CrankParams::default());
+        let mut s = State::default();
+        // ramp at 1 p_max/s to 12 %: the level is reached after 0.12 s, the
+        // wait runs from there
+        let mut last = 0.0;
+        for k in 0..24 {
+            last = s.crank(&p, &c, 0.12, 1.0, 0.0, 0.01) / p.p_max;
+            assert!(last <= 0.12 + 1e-12, "k {k}: {last}");
+        }
+        assert!((last - 0.12).abs() < 1e-9);
+        for _ in 0..4 {
+            last = s.crank(&p, &c, 0.12, 1.0, 0.0, 0.01) / p.p_max;
+        }
+        assert!(last > 0.12);
     }
 }

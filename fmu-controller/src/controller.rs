@@ -114,6 +114,8 @@ pub struct CommonParams {
     pub ts: f64,
     pub driveline: driveline::Params,
     pub clutch: clutch_pressure::Params,
+    /// Crank-pressure adaptation (both strategies).
+    pub crank: clutch_pressure::CrankParams,
     pub driver: driver::Params,
     pub split: split::Params,
     pub mode: mode::Params,
@@ -126,6 +128,7 @@ impl Default for CommonParams {
             ts: 0.01,
             driveline: Default::default(),
             clutch: Default::default(),
+            crank: Default::default(),
             driver: Default::default(),
             split: Default::default(),
             mode: Default::default(),
@@ -141,6 +144,7 @@ impl CommonParams {
         }
         self.driveline.validate()?;
         self.clutch.validate()?;
+        self.crank.validate()?;
         self.driver.validate()?;
         self.split.validate()?;
         self.mode.validate()?;
@@ -202,6 +206,10 @@ pub struct Core {
     pub t_eng_prev: f64,
     /// Time [s] of the controller (start of the next sample).
     pub time: f64,
+    /// Mode 8 was entered from mode 2 (crank timeout or v_abort): the engine
+    /// never ran, so C0 opens and the fuel stays cut at once.
+    #[serde(default)]
+    pub crank_aborted: bool,
 }
 
 impl Default for Core {
@@ -220,6 +228,7 @@ impl Default for Core {
             shift_phase: ShiftPhase::Unload,
             t_eng_prev: 0.0,
             time: 0.0,
+            crank_aborted: false,
         }
     }
 }
@@ -361,6 +370,14 @@ impl<S: Strategy> Controller<S> {
             shift_done: self.core.shift_done,
         };
         let next = mode::next(self.core.mode, &obs, &p.mode);
+        if self.core.mode == Mode::Trigger && next == Mode::HybridToElectric && u.v_veh >= p.mode.v_abort {
+            log.event(format_args!(
+                "t={t:.2} s: crank timeout: the engine did not fire within t_crank_max = {} s (w_eng {:.0} r/min, clutch pressure command {:.0} kPa); E-to-H aborted, clutch open, engine off, back to electric drive",
+                p.mode.t_crank_max,
+                u.w_eng / RPM,
+                self.core.clutch.p_cmd / 1e3
+            ));
+        }
         if next != self.core.mode {
             log.event(format_args!("t={t:.2} s: mode {} -> {} at {:.2} km/h", self.core.mode.code(), next.code(), u.v_veh * 3.6));
             self.enter(next);
@@ -368,12 +385,23 @@ impl<S: Strategy> Controller<S> {
             self.core.entered = false;
         }
 
+        let adapted_before = self.core.clutch.adapted;
         match self.core.mode {
             Mode::Electric => self.electric(h),
             Mode::Hybrid => self.hybrid(h),
             Mode::HybridToElectric => self.hybrid_to_electric(h),
             Mode::Upshift | Mode::Downshift => self.shift(h),
             _ => self.s.e2h_step(&mut self.core, &p, &u, h),
+        }
+        if self.core.clutch.adapted && !adapted_before {
+            log.event(format_args!(
+                "t={t:.2} s: engine not turning (w_eng {:.0} r/min < n_crank_turn = {} r/min) {} s after the crank pressure command; crank pressure rising at {} p_max/s up to {} p_max",
+                u.w_eng / RPM,
+                p.crank.n_turn,
+                p.crank.t_wait,
+                p.crank.rate,
+                p.crank.frac_max
+            ));
         }
         self.core.t_in_mode += h;
         self.core.t_eng_prev = u.t_eng;
@@ -382,6 +410,7 @@ impl<S: Strategy> Controller<S> {
 
     fn enter(&mut self, m: Mode) {
         let c = &mut self.core;
+        c.crank_aborted = m == Mode::HybridToElectric && c.mode == Mode::Trigger;
         c.mode = m;
         c.t_in_mode = 0.0;
         c.entered = true;
@@ -481,7 +510,13 @@ impl<S: Strategy> Controller<S> {
         c.shift_phase = ShiftPhase::Reload;
         c.cmd.t_eng = rate_limit(c.cmd.t_eng, 0.0, p.ramp.t_eng_out_rate, h);
         c.cmd.t_isg = rate_limit(c.cmd.t_isg, 0.0, p.ramp.t_isg_rate, h);
-        let out = c.cmd.t_eng <= 0.0 && u.t_eng < 5.0;
+        // a switch aborted in mode 2 (crank timeout, v_abort) has no engine
+        // torque to ramp out: fuel cut and C0 open at once, the lock
+        // pressure would only drag the stopped engine
+        if c.crank_aborted {
+            c.cmd.t_eng = 0.0;
+        }
+        let out = (c.cmd.t_eng <= 0.0 && u.t_eng < 5.0) || c.crank_aborted;
         if out || c.t_in_mode > 1.0 {
             c.cmd.ign = false;
             c.clutch.update(&p.clutch, 0.0, f64::INFINITY, h);

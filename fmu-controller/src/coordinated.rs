@@ -3,7 +3,11 @@
 //!
 //! 2. trigger: the ISG is unloaded (the TM fills), S0 goes to neutral, the TM
 //!    carries the whole demand by feedforward (Section 3.3), C0 is set to
-//!    `p_crank_frac` (10 %) of p_max to crank the engine; the ISG under ADRC
+//!    `p_crank_frac` (10 %) of p_max to crank the engine (raised by the
+//!    shared crank-pressure adaptation of `clutch_pressure.rs` if the engine
+//!    has not started turning `t_crank_wait` after the command, for example
+//!    with a clutch friction coefficient below nominal; the crank times out
+//!    to mode 8 after `t_crank_max`); the ISG under ADRC
 //!    lowers the input shaft to `n_in_crank` (the paper's "ISG speed dropped
 //!    rapidly"; TD speed factor `r_crank`, faster than in stage 4 because
 //!    the shaft alone is light), which cuts slip speed and slip work, and
@@ -283,7 +287,7 @@ impl Strategy for Coordinated {
                 if !self.st.adrc_on {
                     self.start_adrc(dw2, core.cmd.t_isg);
                 }
-                core.clutch.update(&p.clutch, self.p.p_crank_frac, f64::INFINITY, h);
+                core.clutch.crank(&p.clutch, &p.crank, self.p.p_crank_frac, f64::INFINITY, u.w_eng, h);
                 core.cmd.t_isg = self.adrc_isg_r(p, u, dw2, dw2_crank, self.p.r_crank, h);
             }
             Mode::SpeedRegulation => {
@@ -291,7 +295,9 @@ impl Strategy for Coordinated {
                     self.start_adrc(dw2, core.cmd.t_isg);
                 }
                 core.cmd.t_eng = self.st.fuzzy.update(&self.p.fuzzy, u.w_in - u.w_eng, 0.0, h);
-                core.clutch.update(&p.clutch, self.p.p_crank_frac, f64::INFINITY, h);
+                // the crank level (adapted in stage 2 if the engine was slow
+                // to turn) is held until C0 locks
+                core.clutch.crank(&p.clutch, &p.crank, self.p.p_crank_frac, f64::INFINITY, u.w_eng, h);
                 core.cmd.t_isg = self.adrc_isg_r(p, u, dw2, dw2_crank, self.p.r_crank, h);
             }
             Mode::ClutchLock => {

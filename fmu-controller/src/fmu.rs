@@ -87,6 +87,7 @@ macro_rules! controller_vars {
             rp!("dn_s0", 160, "rpm", "synchronizer engage threshold (paper: 20 r/min)", p.mode.dn_s0),
             rp!("t_sync_settle", 161, "s", "S0 engaged this long before redistribution", p.mode.t_sync_settle),
             rp!("t_redist_max", 162, "s", "maximum duration of the redistribution", p.mode.t_redist_max),
+            rp!("t_crank_max", 163, "s", "crank timeout: mode 2 aborts to mode 8 (clutch open, engine off, back to electric) when the engine has not fired this long after the trigger (nominal stage 2 about 0.45 s; bounds a failed crank to about 10 kJ of slip work)", p.mode.t_crank_max),
             rp!("T_eng_rate", 170, "N.m/s", "engine request rate in redistribution and hybrid", p.ramp.t_eng_rate),
             rp!("T_isg_rate", 171, "N.m/s", "ISG request rate in redistribution and hybrid", p.ramp.t_isg_rate),
             rp!("T_eng_out_rate", 172, "N.m/s", "engine request rate when ramping out", p.ramp.t_eng_out_rate),
@@ -95,6 +96,10 @@ macro_rules! controller_vars {
             rp!("T_isg_unload_rate", 175, "N.m/s", "ISG unloading rate before neutral", p.ramp.t_isg_unload_rate),
             rp!("p_lock_frac", 176, "", "clutch pressure when locked, fraction of p_max", p.ramp.p_lock_frac),
             rp!("p_lock_rate", 177, "1/s", "pressure rise rate to lock, fraction of p_max per s", p.ramp.p_lock_rate),
+            rp!("t_crank_wait", 178, "s", "crank-pressure adaptation: time after the command reached p_crank_frac before the pressure rises if the engine is not turning (nominal engine turns within 0.05-0.14 s; hydraulics 20 ms dead time + 30 ms lag)", p.crank.t_wait),
+            rp!("n_crank_turn", 179, "rpm", "crank-pressure adaptation: engine counts as turning from this measured speed (far below the 751 r/min ignition speed)", p.crank.n_turn),
+            rp!("p_crank_rise_rate", 180, "1/s", "crank-pressure adaptation: rise rate of the crank pressure while the engine does not turn, fraction of p_max per s (1 % per 50 ms hydraulic delay: small overshoot of the breakaway level)", p.crank.rate),
+            rp!("p_crank_max_frac", 181, "", "crank-pressure adaptation: ceiling of the adapted crank pressure, fraction of p_max (25 %: 147 N.m nominal, about 3 x the 50 N.m breakaway + compression torque)", p.crank.frac_max),
             $($extra),*
         ]
     };

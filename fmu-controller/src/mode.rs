@@ -4,7 +4,7 @@
 //! | value | mode | leaves when |
 //! | --- | --- | --- |
 //! | 1 | electric drive: C0 open, S0 in gear 1, TM (+ISG) | v >= v_e2h, a_ref >= a_e2h, T_dem >= T_dem_e2h, after t_min_electric -> 2 |
-//! | 2 | trigger / cranking: C0 at low pressure drags the engine | engine fired -> 3 |
+//! | 2 | trigger / cranking: C0 at low pressure drags the engine | engine fired -> 3; not fired within t_crank_max -> 8 (crank timeout) |
 //! | 3 | engine speed regulation toward w_in | abs(dn across C0) < dn_c0 -> 4 |
 //! | 4 | C0 locking, input shaft brought to ig*w_out | C0 locked and abs(dn across S0) < dn_s0 -> 5 |
 //! | 5 | S0 engaging | S0 engaged in the target gear for t_sync_settle -> 6 |
@@ -14,7 +14,12 @@
 //! | 9 | upshift 1 -> 2 in hybrid (C0 stays locked) | shift done -> 7 |
 //! | 10 | downshift 2 -> 1 in hybrid (C0 stays locked) | shift done -> 7 |
 //!
-//! Modes 2..6 abort to 8 when the vehicle slows below v_abort.
+//! Modes 2..6 abort to 8 when the vehicle slows below v_abort. Mode 2 also
+//! aborts to 8 when the engine has not fired `t_crank_max` after the
+//! trigger (crank timeout: the clutch pressure adaptation of
+//! `clutch_pressure.rs` could not turn it, so the clutch opens, the engine
+//! stays off and the vehicle returns to electric drive instead of slipping
+//! the clutch until it burns).
 
 use serde::{Deserialize, Serialize};
 
@@ -74,6 +79,16 @@ pub struct Params {
     pub t_sync_settle: f64,
     /// Maximum duration of the redistribution stage [s].
     pub t_redist_max: f64,
+    /// Crank timeout [s]: mode 2 aborts to 8 (hybrid to electric: clutch
+    /// open, engine off) when the engine has not fired this long after the
+    /// trigger. Default 1.5: a nominal stage 2 takes about 0.45 s (S0 to
+    /// neutral, then ignition speed about 0.35-0.4 s after the crank
+    /// command), a crank that needs the whole pressure adaptation (0.2 s
+    /// wait, then 10 % -> 25 % of p_max in 0.5 s) about 1.2 s; a clutch
+    /// slipping at the input-shaft speed of 800 r/min with the adapted
+    /// pressure dissipates 5-12 kW, so the timeout bounds a failed attempt
+    /// to about 10 kJ instead of the 50 kJ of a 13 s crank.
+    pub t_crank_max: f64,
 }
 
 impl Default for Params {
@@ -92,6 +107,7 @@ impl Default for Params {
             dn_s0: 20.0,
             t_sync_settle: 0.02,
             t_redist_max: 1.5,
+            t_crank_max: 1.5,
         }
     }
 }
@@ -106,6 +122,9 @@ impl Params {
         }
         if self.dn_c0 <= 0.0 || self.dn_s0 <= 0.0 || self.t_redist_max <= 0.0 {
             return Err("dn_c0, dn_s0 and t_redist_max must be > 0".into());
+        }
+        if !(self.t_crank_max > 0.0) {
+            return Err(format!("parameter t_crank_max must be > 0 (got {})", self.t_crank_max));
         }
         Ok(())
     }
@@ -155,6 +174,8 @@ pub fn next(mode: Mode, o: &Observations, p: &Params) -> Mode {
         Trigger => {
             if o.engine_state == 2 {
                 SpeedRegulation
+            } else if o.t_in_mode >= p.t_crank_max {
+                HybridToElectric
             } else {
                 Trigger
             }
@@ -239,7 +260,8 @@ mod tests {
     #[test]
     fn e2h_stages_in_order() {
         let p = Params::default();
-        assert_eq!(next(Trigger, &obs(), &p), Trigger);
+        // (within the crank timeout t_crank_max; see crank_timeout_...)
+        assert_eq!(next(Trigger, &Observations { t_in_mode: 0.5, ..obs() }, &p), Trigger);
         assert_eq!(next(Trigger, &Observations { engine_state: 2, ..obs() }, &p), SpeedRegulation);
         let fired = Observations { engine_state: 2, ..obs() };
         assert_eq!(next(SpeedRegulation, &fired, &p), SpeedRegulation);
@@ -257,6 +279,28 @@ mod tests {
         assert_eq!(next(TorqueRedistribution, &Observations { t_in_mode: 0.1, ..locked }, &p), TorqueRedistribution);
         assert_eq!(next(TorqueRedistribution, &Observations { t_in_mode: 0.1, redistributed: true, ..locked }, &p), Hybrid);
         assert_eq!(next(TorqueRedistribution, &Observations { t_in_mode: 1.5, ..locked }, &p), Hybrid);
+    }
+
+    #[test]
+    fn crank_timeout_aborts_to_hybrid_to_electric() {
+        let p = Params::default();
+        let cranking = Observations { t_in_mode: 1.0, engine_state: 1, sync_state: 0, ..obs() };
+        assert_eq!(next(Trigger, &cranking, &p), Trigger);
+        assert_eq!(next(Trigger, &Observations { t_in_mode: p.t_crank_max - 0.01, engine_state: 0, ..cranking }, &p), Trigger);
+        // engine stopped or turning but not fired at the timeout: abort
+        assert_eq!(next(Trigger, &Observations { t_in_mode: p.t_crank_max, engine_state: 0, ..cranking }, &p), HybridToElectric);
+        assert_eq!(next(Trigger, &Observations { t_in_mode: p.t_crank_max, ..cranking }, &p), HybridToElectric);
+        // fired at the same sample: the switch goes on
+        assert_eq!(next(Trigger, &Observations { t_in_mode: p.t_crank_max, engine_state: 2, ..cranking }, &p), SpeedRegulation);
+        // the timeout is a mode-2 rule only
+        assert_eq!(next(SpeedRegulation, &Observations { t_in_mode: 5.0, engine_state: 2, ..cranking }, &p), SpeedRegulation);
+        // after the abort the way back to electric is the usual one
+        let aborted = Observations { engine_state: 0, clutch_state: 0, sync_state: 1, ..obs() };
+        assert_eq!(next(HybridToElectric, &Observations { sync_state: 0, ..aborted }, &p), HybridToElectric);
+        assert_eq!(next(HybridToElectric, &aborted, &p), Electric);
+        let short = Params { t_crank_max: 0.5, ..p };
+        assert_eq!(next(Trigger, &Observations { t_in_mode: 0.5, ..cranking }, &short), HybridToElectric);
+        assert!(Params { t_crank_max: 0.0, ..p }.validate().is_err());
     }
 
     #[test]
