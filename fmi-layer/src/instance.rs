@@ -225,13 +225,16 @@ impl<F> SetSlot<F> {
 /// tables) sends the whole call to the checked path, which reports the
 /// error exactly as before.
 struct FastPath<M> {
-    real_get: Box<[Option<fn(&M) -> f64>]>,
-    int_get: Box<[Option<fn(&M) -> i32>]>,
-    bool_get: Box<[Option<fn(&M) -> bool>]>,
-    real_set: Box<[SetSlot<fn(&mut M, f64)>]>,
-    int_set: Box<[SetSlot<fn(&mut M, i32)>]>,
-    bool_set: Box<[SetSlot<fn(&mut M, bool)>]>,
+    real_get: Box<[Getter<M, f64>]>,
+    int_get: Box<[Getter<M, i32>]>,
+    bool_get: Box<[Getter<M, bool>]>,
+    real_set: Box<[Setter<M, f64>]>,
+    int_set: Box<[Setter<M, i32>]>,
+    bool_set: Box<[Setter<M, bool>]>,
 }
+
+type Getter<M, T> = Option<fn(&M) -> T>;
+type Setter<M, T> = SetSlot<fn(&mut M, T)>;
 
 impl<M> FastPath<M> {
     fn build(vars: &[Variable<M>], lookup: &Lookup) -> FastPath<M> {

@@ -109,6 +109,11 @@ pub struct Options {
     pub debug_logging: bool,
     /// Time every controller doStep (nanoseconds into `SimResult::ctrl_step_ns`).
     pub time_controller_steps: bool,
+    /// Exchange values Jacobi-style, as the harness's `jacobi=True` (and
+    /// `fmpy.ssp.simulate_ssp`): both FMUs step from the values of the last
+    /// communication point, so the plant receives the controller outputs one
+    /// step later and v_target is sampled at t_k - h.
+    pub jacobi: bool,
 }
 
 impl Default for Options {
@@ -119,6 +124,7 @@ impl Default for Options {
             controller_params: Vec::new(),
             debug_logging: false,
             time_controller_steps: false,
+            jacobi: false,
         }
     }
 }
@@ -611,6 +617,46 @@ impl Cosim {
         Ok(())
     }
 
+    /// One Jacobi-style step at `t`: read the plant, feed the controller, read
+    /// its outputs of the last step, feed the plant, then step the controller
+    /// and the plant; appends the row.
+    #[inline]
+    pub fn step_jacobi(&mut self, t: f64, h: f64, vt: f64, reals: &mut Vec<f64>, ints: &mut Vec<i32>) -> Result<(), String> {
+        if let Err(e) = self.p_out.get(&mut self.plant) {
+            return Err(fmi_failure(&self.plant, &format!("fmi2Get at t = {t:.2} s"), e));
+        }
+        self.copy_pc.apply(&mut self.c_in, &self.p_out);
+        self.c_in.real.buf[self.vt_idx] = vt;
+        if let Err(e) = self.c_in.set(&mut self.ctrl) {
+            return Err(fmi_failure(&self.ctrl, &format!("fmi2Set at t = {t:.2} s"), e));
+        }
+        if let Err(e) = self.c_out.get(&mut self.ctrl) {
+            return Err(fmi_failure(&self.ctrl, &format!("fmi2Get at t = {t:.2} s"), e));
+        }
+        self.copy_cp.apply(&mut self.p_in, &self.c_out);
+        if let Err(e) = self.p_in.set(&mut self.plant) {
+            return Err(fmi_failure(&self.plant, &format!("fmi2Set at t = {t:.2} s"), e));
+        }
+        if let Err(e) = self.ctrl.do_step(t, h) {
+            return Err(fmi_failure(&self.ctrl, &format!("fmi2DoStep(t = {t:.2} s, h = {h} s)"), e));
+        }
+        if let Err(e) = self.plant.do_step(t, h) {
+            return Err(fmi_failure(&self.plant, &format!("fmi2DoStep(t = {t:.2} s, h = {h} s)"), e));
+        }
+        self.record(reals, ints);
+        Ok(())
+    }
+
+    #[inline]
+    fn record(&self, reals: &mut Vec<f64>, ints: &mut Vec<i32>) {
+        reals.extend_from_slice(&self.p_out.real.buf);
+        reals.extend_from_slice(&self.c_out.real.buf);
+        ints.extend_from_slice(&self.p_out.int.buf);
+        ints.extend_from_slice(&self.p_out.boolean.buf);
+        ints.extend_from_slice(&self.c_out.int.buf);
+        ints.extend_from_slice(&self.c_out.boolean.buf);
+    }
+
     /// Second half of a step: feed and step the plant, record the row.
     #[inline]
     pub fn finish_step(&mut self, t: f64, h: f64, reals: &mut Vec<f64>, ints: &mut Vec<i32>) -> Result<(), String> {
@@ -621,12 +667,7 @@ impl Cosim {
         if let Err(e) = self.plant.do_step(t, h) {
             return Err(fmi_failure(&self.plant, &format!("fmi2DoStep(t = {t:.2} s, h = {h} s)"), e));
         }
-        reals.extend_from_slice(&self.p_out.real.buf);
-        reals.extend_from_slice(&self.c_out.real.buf);
-        ints.extend_from_slice(&self.p_out.int.buf);
-        ints.extend_from_slice(&self.p_out.boolean.buf);
-        ints.extend_from_slice(&self.c_out.int.buf);
-        ints.extend_from_slice(&self.c_out.boolean.buf);
+        self.record(reals, ints);
         Ok(())
     }
 
@@ -658,14 +699,21 @@ pub fn simulate(plant_path: &Path, controller_path: &Path, cycle: &Cycle, t_stop
 
     let times = communication_points(n, h);
     let record_times = nominal_times(n, h);
-    let vt: Vec<f64> = record_times.iter().map(|&t| cycle.v_target(t)).collect();
+    let vt: Vec<f64> = record_times
+        .iter()
+        .map(|&t| cycle.v_target(if opts.jacobi { (t - h).max(0.0) } else { t }))
+        .collect();
     let (mr, mi) = cs.row_widths();
     let mut reals = Vec::with_capacity(n * mr);
     let mut ints = Vec::with_capacity(n * mi);
     let mut ctrl_ns = if opts.time_controller_steps { Vec::with_capacity(n) } else { Vec::new() };
 
     let t0 = Instant::now();
-    if opts.time_controller_steps {
+    if opts.jacobi {
+        for k in 0..n {
+            cs.step_jacobi(times[k], h, vt[k], &mut reals, &mut ints)?;
+        }
+    } else if opts.time_controller_steps {
         for k in 0..n {
             let slot = &mut ctrl_ns;
             cs.exchange_and_step_controller(times[k], h, vt[k], |c, t, h| {

@@ -32,6 +32,8 @@ OPTIONS (run):
     --plant-param <NAME=VALUE>    plant start value set before initialization (repeatable)
     --controller-param <NAME=VALUE>
                                   controller start value set before initialization (repeatable)
+    --jacobi                      exchange values Jacobi-style like fmpy.ssp.simulate_ssp (both FMUs
+                                  step from the last communication point's values; dht-harness --jacobi)
     --no-csv                      skip the CSV of the recording
     --fmu-debug                   instantiate the FMUs with loggingOn (messages on stderr with DHT_FMU_LOG=1)
     -q, --quiet                   print nothing but errors
@@ -77,6 +79,7 @@ fn parse_run(args: &[String]) -> Result<(RunConfig, bool), String> {
             "--no-csv" => cfg.write_csv = false,
             "--no-plots" => {} // accepted for command-line compatibility with dht-harness
             "--fmu-debug" => cfg.options.debug_logging = true,
+            "--jacobi" => cfg.options.jacobi = true,
             "-q" | "--quiet" => quiet = true,
             other => return Err(format!("unknown argument {other:?} (see --help)")),
         }

@@ -239,7 +239,11 @@ pub fn event_metrics(ev: &Event, s: &Signals) -> EventMetrics {
 pub fn nearest_event(events: &[EventMetrics], t_ref: f64) -> Option<&EventMetrics> {
     let mut best: Option<&EventMetrics> = None;
     for e in events {
-        if best.map_or(true, |b| (e.t_start - t_ref).abs() < (b.t_start - t_ref).abs()) {
+        let nearer = match best {
+            None => true,
+            Some(b) => (e.t_start - t_ref).abs() < (b.t_start - t_ref).abs(),
+        };
+        if nearer {
             best = Some(e);
         }
     }

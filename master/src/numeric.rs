@@ -12,7 +12,8 @@
 //!   the direct form II transposed of `scipy.signal.lfilter` and
 //!   `scipy.signal.filtfilt` with its defaults (odd extension of
 //!   `3 * max(len(a), len(b))` samples, initial conditions `zi * x[0]`);
-//! - [`median`]: `numpy.median`.
+//!
+//! and [`median`], `numpy.median`.
 
 /// `numpy.interp(x, xp, fp)` for increasing `xp` (values held outside).
 pub fn interp(x: f64, xp: &[f64], fp: &[f64]) -> f64 {

@@ -65,9 +65,11 @@ def wltc():
     return load_wltc()
 
 
-def run_native(binary, controller, out_dir, window=None, csv=True):
+def run_native(binary, controller, out_dir, window=None, csv=True, jacobi=False):
     args = [binary, "run", "--plant", str(PLANT), "--controller", str(controller), "--out", str(out_dir),
             "--name", "native", "-q"]
+    if jacobi:
+        args.append("--jacobi")
     if window:
         args += ["--window", f"{window[0]}:{window[1]}"]
     if not csv:
@@ -77,9 +79,9 @@ def run_native(binary, controller, out_dir, window=None, csv=True):
         return json.load(fh)
 
 
-def run_python(controller, cycle, out_dir, window=None, csv=True):
+def run_python(controller, cycle, out_dir, window=None, csv=True, jacobi=False):
     t_stop = window[1] + STEP_S if window else cycle.t_end
-    res = simulate(str(PLANT), str(controller), cycle.v_target, t_stop)
+    res = simulate(str(PLANT), str(controller), cycle.v_target, t_stop, **({"jacobi": True} if jacobi else {}))
     m = metrics.evaluate(res.data, res.h, res.road_load, cycle.time_s, cycle.speed_kmh, window=window)
     if csv:
         data = res.crop(*window).data if window else res.data
@@ -108,11 +110,13 @@ def assert_same(native, py, path="", tol=REL):
         assert native == py, path
 
 
-@pytest.mark.parametrize("kind", ["coordinated", "baseline"])
-def test_window_metrics_and_csv_agree(master_bin, wltc, tmp_path, kind):
+@pytest.mark.parametrize("kind,jacobi", [("coordinated", False), ("baseline", False), ("coordinated", True)])
+def test_window_metrics_and_csv_agree(master_bin, wltc, tmp_path, kind, jacobi):
+    if jacobi and "jacobi" not in simulate.__code__.co_varnames:
+        pytest.skip("this harness has no Jacobi exchange")
     ctrl = CONTROLLERS[kind]
-    native = run_native(master_bin, ctrl, tmp_path, WINDOW)
-    py = run_python(ctrl, wltc, tmp_path, WINDOW)
+    native = run_native(master_bin, ctrl, tmp_path, WINDOW, jacobi=jacobi)
+    py = run_python(ctrl, wltc, tmp_path, WINDOW, jacobi=jacobi)
     for k in ("controller", "plant", "road_load_source", "wall_time_s", "cycle"):
         assert k in native, k
     assert native["wall_time_s"]["steps"] == int(round((WINDOW[1] + STEP_S) / STEP_S))
