@@ -360,66 +360,90 @@
       <Real unit="s" start="1.5"/>
     </ScalarVariable>
     <!-- 68 -->
+    <ScalarVariable name="t_crank_max" valueReference="163" description="crank timeout: mode 2 aborts to mode 8 (clutch open, engine off, back to electric) when the engine has not fired this long after the trigger (nominal stage 2 about 0.45 s; bounds a failed crank to about 10 kJ of slip work)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="1.5"/>
+    </ScalarVariable>
+    <!-- 69 -->
+    <ScalarVariable name="t_crank_retry" valueReference="164" description="minimum dwell in electric after a crank timeout before the next E-to-H attempt (instead of t_min_electric): a stuck engine costs up to 15-20 kJ of slip work per attempt" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="20.0"/>
+    </ScalarVariable>
+    <!-- 70 -->
     <ScalarVariable name="T_eng_rate" valueReference="170" description="engine request rate in redistribution and hybrid" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/s" start="600.0"/>
     </ScalarVariable>
-    <!-- 69 -->
+    <!-- 71 -->
     <ScalarVariable name="T_isg_rate" valueReference="171" description="ISG request rate in redistribution and hybrid" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/s" start="300.0"/>
     </ScalarVariable>
-    <!-- 70 -->
+    <!-- 72 -->
     <ScalarVariable name="T_eng_out_rate" valueReference="172" description="engine request rate when ramping out" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/s" start="400.0"/>
     </ScalarVariable>
-    <!-- 71 -->
+    <!-- 73 -->
     <ScalarVariable name="T_eng_settle_rate" valueReference="173" description="engine torque settled below this rate of its report" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/s" start="80.0"/>
     </ScalarVariable>
-    <!-- 72 -->
+    <!-- 74 -->
     <ScalarVariable name="T_unload_tol" valueReference="174" description="S0 to neutral when the input-side torque is below this" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" start="5.0"/>
     </ScalarVariable>
-    <!-- 73 -->
+    <!-- 75 -->
     <ScalarVariable name="T_isg_unload_rate" valueReference="175" description="ISG unloading rate before neutral" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/s" start="3000.0"/>
     </ScalarVariable>
-    <!-- 74 -->
+    <!-- 76 -->
     <ScalarVariable name="p_lock_frac" valueReference="176" description="clutch pressure when locked, fraction of p_max" causality="parameter" variability="fixed" initial="exact">
       <Real start="1.0"/>
     </ScalarVariable>
-    <!-- 75 -->
+    <!-- 77 -->
     <ScalarVariable name="p_lock_rate" valueReference="177" description="pressure rise rate to lock, fraction of p_max per s" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" start="4.0"/>
     </ScalarVariable>
-    <!-- 76 -->
+    <!-- 78 -->
+    <ScalarVariable name="t_crank_wait" valueReference="178" description="crank-pressure adaptation: time after the command reached p_crank_frac before the pressure rises if the engine is not turning (nominal engine turns within 0.05-0.14 s; hydraulics 20 ms dead time + 30 ms lag)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.15"/>
+    </ScalarVariable>
+    <!-- 79 -->
+    <ScalarVariable name="n_crank_turn" valueReference="179" description="crank-pressure adaptation: engine counts as turning from this measured speed (far below the 751 r/min ignition speed)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rpm" start="30.0"/>
+    </ScalarVariable>
+    <!-- 80 -->
+    <ScalarVariable name="p_crank_rise_rate" valueReference="180" description="crank-pressure adaptation: rise rate of the crank pressure while the engine does not turn, fraction of p_max per s (1.5 % per 50 ms hydraulic delay: small overshoot of the breakaway level; 10 % to 25 % in 0.5 s)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" start="0.3"/>
+    </ScalarVariable>
+    <!-- 81 -->
+    <ScalarVariable name="p_crank_max_frac" valueReference="181" description="crank-pressure adaptation: ceiling of the adapted crank pressure, fraction of p_max (25 %: 147 N.m nominal, about 3 x the 50 N.m breakaway + compression torque)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.25"/>
+    </ScalarVariable>
+    <!-- 82 -->
     <ScalarVariable name="p_crank_frac" valueReference="224" description="clutch crank pressure, fraction of p_max" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.12"/>
     </ScalarVariable>
-    <!-- 77 -->
+    <!-- 83 -->
     <ScalarVariable name="p_crank_rate" valueReference="230" description="crank pressure ramp rate, fraction of p_max per s" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" start="1.0"/>
     </ScalarVariable>
-    <!-- 78 -->
+    <!-- 84 -->
     <ScalarVariable name="kp_eng" valueReference="231" description="engine speed PI proportional gain" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" start="1.0"/>
     </ScalarVariable>
-    <!-- 79 -->
+    <!-- 85 -->
     <ScalarVariable name="ki_eng" valueReference="232" description="engine speed PI integral gain" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" start="6.0"/>
     </ScalarVariable>
-    <!-- 80 -->
+    <!-- 86 -->
     <ScalarVariable name="T_eng_start" valueReference="227" description="engine request preset at ignition" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" start="20.0"/>
     </ScalarVariable>
-    <!-- 81 -->
+    <!-- 87 -->
     <ScalarVariable name="T_eng_pi_max" valueReference="233" description="engine speed PI output limit" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" start="120.0"/>
     </ScalarVariable>
-    <!-- 82 -->
+    <!-- 88 -->
     <ScalarVariable name="kp_isg" valueReference="234" description="ISG speed-sync PI proportional gain (shifts)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" start="3.0"/>
     </ScalarVariable>
-    <!-- 83 -->
+    <!-- 89 -->
     <ScalarVariable name="ki_isg" valueReference="235" description="ISG speed-sync PI integral gain (shifts)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" start="20.0"/>
     </ScalarVariable>

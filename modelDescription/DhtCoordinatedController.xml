@@ -372,174 +372,198 @@
       <Real unit="s" start="1.5"/>
     </ScalarVariable>
     <!-- 68 -->
+    <ScalarVariable name="t_crank_max" valueReference="163" description="crank timeout: mode 2 aborts to mode 8 (clutch open, engine off, back to electric) when the engine has not fired this long after the trigger (nominal stage 2 about 0.45 s; bounds a failed crank to about 10 kJ of slip work)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="1.5"/>
+    </ScalarVariable>
+    <!-- 69 -->
+    <ScalarVariable name="t_crank_retry" valueReference="164" description="minimum dwell in electric after a crank timeout before the next E-to-H attempt (instead of t_min_electric): a stuck engine costs up to 15-20 kJ of slip work per attempt" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="20.0"/>
+    </ScalarVariable>
+    <!-- 70 -->
     <ScalarVariable name="T_eng_rate" valueReference="170" description="engine request rate in redistribution and hybrid" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/s" start="600.0"/>
     </ScalarVariable>
-    <!-- 69 -->
+    <!-- 71 -->
     <ScalarVariable name="T_isg_rate" valueReference="171" description="ISG request rate in redistribution and hybrid" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/s" start="300.0"/>
     </ScalarVariable>
-    <!-- 70 -->
+    <!-- 72 -->
     <ScalarVariable name="T_eng_out_rate" valueReference="172" description="engine request rate when ramping out" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/s" start="400.0"/>
     </ScalarVariable>
-    <!-- 71 -->
+    <!-- 73 -->
     <ScalarVariable name="T_eng_settle_rate" valueReference="173" description="engine torque settled below this rate of its report" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/s" start="80.0"/>
     </ScalarVariable>
-    <!-- 72 -->
+    <!-- 74 -->
     <ScalarVariable name="T_unload_tol" valueReference="174" description="S0 to neutral when the input-side torque is below this" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" start="5.0"/>
     </ScalarVariable>
-    <!-- 73 -->
+    <!-- 75 -->
     <ScalarVariable name="T_isg_unload_rate" valueReference="175" description="ISG unloading rate before neutral" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/s" start="3000.0"/>
     </ScalarVariable>
-    <!-- 74 -->
+    <!-- 76 -->
     <ScalarVariable name="p_lock_frac" valueReference="176" description="clutch pressure when locked, fraction of p_max" causality="parameter" variability="fixed" initial="exact">
       <Real start="1.0"/>
     </ScalarVariable>
-    <!-- 75 -->
+    <!-- 77 -->
     <ScalarVariable name="p_lock_rate" valueReference="177" description="pressure rise rate to lock, fraction of p_max per s" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" start="4.0"/>
     </ScalarVariable>
-    <!-- 76 -->
+    <!-- 78 -->
+    <ScalarVariable name="t_crank_wait" valueReference="178" description="crank-pressure adaptation: time after the command reached p_crank_frac before the pressure rises if the engine is not turning (nominal engine turns within 0.05-0.14 s; hydraulics 20 ms dead time + 30 ms lag)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.15"/>
+    </ScalarVariable>
+    <!-- 79 -->
+    <ScalarVariable name="n_crank_turn" valueReference="179" description="crank-pressure adaptation: engine counts as turning from this measured speed (far below the 751 r/min ignition speed)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rpm" start="30.0"/>
+    </ScalarVariable>
+    <!-- 80 -->
+    <ScalarVariable name="p_crank_rise_rate" valueReference="180" description="crank-pressure adaptation: rise rate of the crank pressure while the engine does not turn, fraction of p_max per s (1.5 % per 50 ms hydraulic delay: small overshoot of the breakaway level; 10 % to 25 % in 0.5 s)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" start="0.3"/>
+    </ScalarVariable>
+    <!-- 81 -->
+    <ScalarVariable name="p_crank_max_frac" valueReference="181" description="crank-pressure adaptation: ceiling of the adapted crank pressure, fraction of p_max (25 %: 147 N.m nominal, about 3 x the 50 N.m breakaway + compression torque)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.25"/>
+    </ScalarVariable>
+    <!-- 82 -->
     <ScalarVariable name="kp0" valueReference="200" description="fuzzy PI base proportional gain Kp0" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" start="1.0"/>
     </ScalarVariable>
-    <!-- 77 -->
+    <!-- 83 -->
     <ScalarVariable name="ki0" valueReference="201" description="fuzzy PI base integral gain Ki0" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" start="6.0"/>
     </ScalarVariable>
-    <!-- 78 -->
+    <!-- 84 -->
     <ScalarVariable name="beta_p" valueReference="202" description="fuzzy PI: Kp = Kp0 + beta_p*dKp" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" start="0.1"/>
     </ScalarVariable>
-    <!-- 79 -->
+    <!-- 85 -->
     <ScalarVariable name="beta_i" valueReference="203" description="fuzzy PI: Ki = Ki0 + beta_i*dKi" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" start="0.5"/>
     </ScalarVariable>
-    <!-- 80 -->
+    <!-- 86 -->
     <ScalarVariable name="k_e" valueReference="204" description="fuzzy quantization factor of e onto [-6, 6]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s/rad" start="0.2"/>
     </ScalarVariable>
-    <!-- 81 -->
+    <!-- 87 -->
     <ScalarVariable name="k_ec" valueReference="205" description="fuzzy quantization factor of ec onto [-6, 6]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s2/rad" start="0.02"/>
     </ScalarVariable>
-    <!-- 82 -->
+    <!-- 88 -->
     <ScalarVariable name="T_eng_fpi_min" valueReference="206" description="fuzzy PI output lower limit" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" start="0.0"/>
     </ScalarVariable>
-    <!-- 83 -->
+    <!-- 89 -->
     <ScalarVariable name="T_eng_fpi_max" valueReference="207" description="fuzzy PI output upper limit" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" start="120.0"/>
     </ScalarVariable>
-    <!-- 84 -->
+    <!-- 90 -->
     <ScalarVariable name="adrc_r" valueReference="210" description="ADRC TD speed factor r" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s3" start="5000.0"/>
     </ScalarVariable>
-    <!-- 85 -->
+    <!-- 91 -->
     <ScalarVariable name="adrc_h0" valueReference="211" description="ADRC TD filter factor h0 (3 Ts: halves the stage-4 synchronization tail of the paper&apos;s 6 Ts)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.03"/>
     </ScalarVariable>
-    <!-- 86 -->
+    <!-- 92 -->
     <ScalarVariable name="adrc_beta01" valueReference="212" description="ESO gain beta01 (3 w_o, w_o = 40 rad/s)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" start="120.0"/>
     </ScalarVariable>
-    <!-- 87 -->
+    <!-- 93 -->
     <ScalarVariable name="adrc_beta02" valueReference="213" description="ESO gain beta02 (3 w_o^2)" causality="parameter" variability="fixed" initial="exact">
       <Real start="4800.0"/>
     </ScalarVariable>
-    <!-- 88 -->
+    <!-- 94 -->
     <ScalarVariable name="adrc_beta03" valueReference="214" description="ESO gain beta03 (w_o^3)" causality="parameter" variability="fixed" initial="exact">
       <Real start="64000.0"/>
     </ScalarVariable>
-    <!-- 89 -->
+    <!-- 95 -->
     <ScalarVariable name="adrc_delta_eso" valueReference="215" description="ESO fal linear segment" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" start="1.0"/>
     </ScalarVariable>
-    <!-- 90 -->
+    <!-- 96 -->
     <ScalarVariable name="adrc_beta1" valueReference="216" description="NLSEF gain on e1" causality="parameter" variability="fixed" initial="exact">
       <Real start="200.0"/>
     </ScalarVariable>
-    <!-- 91 -->
+    <!-- 97 -->
     <ScalarVariable name="adrc_beta2" valueReference="217" description="NLSEF gain on e2" causality="parameter" variability="fixed" initial="exact">
       <Real start="25.0"/>
     </ScalarVariable>
-    <!-- 92 -->
+    <!-- 98 -->
     <ScalarVariable name="adrc_a1" valueReference="218" description="NLSEF exponent a1 (0 &lt; a1 &lt; 1)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.75"/>
     </ScalarVariable>
-    <!-- 93 -->
+    <!-- 99 -->
     <ScalarVariable name="adrc_a2" valueReference="219" description="NLSEF exponent a2 (&gt; 1)" causality="parameter" variability="fixed" initial="exact">
       <Real start="1.25"/>
     </ScalarVariable>
-    <!-- 94 -->
+    <!-- 100 -->
     <ScalarVariable name="adrc_delta" valueReference="220" description="NLSEF fal linear segment" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" start="1.0"/>
     </ScalarVariable>
-    <!-- 95 -->
+    <!-- 101 -->
     <ScalarVariable name="adrc_b0" valueReference="221" description="ADRC b0 with C0 open: i1/I2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s2/N.m" start="14.600905042960765"/>
     </ScalarVariable>
-    <!-- 96 -->
+    <!-- 102 -->
     <ScalarVariable name="adrc_b0_locked" valueReference="222" description="ADRC b0 with C0 locked: i1/(I1+I2)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s2/N.m" start="5.922280657312633"/>
     </ScalarVariable>
-    <!-- 97 -->
+    <!-- 103 -->
     <ScalarVariable name="T_isg_rate_max" valueReference="223" description="limit of the ADRC output (ISG torque rate)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/s" start="5000.0"/>
     </ScalarVariable>
-    <!-- 98 -->
+    <!-- 104 -->
     <ScalarVariable name="p_crank_frac" valueReference="224" description="clutch pressure while cranking, fraction of p_max (paper: 10 %)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.1"/>
     </ScalarVariable>
-    <!-- 99 -->
+    <!-- 105 -->
     <ScalarVariable name="n_in_crank" valueReference="225" description="input-shaft speed held by the ISG while cranking" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rpm" start="800.0"/>
     </ScalarVariable>
-    <!-- 100 -->
+    <!-- 106 -->
     <ScalarVariable name="k_ff_clutch" valueReference="226" description="weight of the clutch-torque feedforward on the ISG" causality="parameter" variability="fixed" initial="exact">
       <Real start="1.0"/>
     </ScalarVariable>
-    <!-- 101 -->
+    <!-- 107 -->
     <ScalarVariable name="T_eng_start" valueReference="227" description="engine request preset at ignition" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" start="20.0"/>
     </ScalarVariable>
-    <!-- 102 -->
+    <!-- 108 -->
     <ScalarVariable name="adrc_r_crank" valueReference="240" description="ADRC TD speed factor r in stages 2-3 (S0 neutral, C0 slipping: the light input shaft is brought down to n_in_crank fast to cut slip work)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s3" start="30000.0"/>
     </ScalarVariable>
-    <!-- 103 -->
+    <!-- 109 -->
     <ScalarVariable name="eng_sync_assist" valueReference="236" description="1: once C0 is locked the fuzzy PI drives the engine toward ig*w_out (helps the ISG synchronize); 0: toward w_in" causality="parameter" variability="fixed" initial="exact">
       <Real start="1.0"/>
     </ScalarVariable>
-    <!-- 104 -->
+    <!-- 110 -->
     <ScalarVariable name="T_eng_redist_rate" valueReference="237" description="engine request rate in stage 6 (the TM fills from the engine torque report)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/s" start="1200.0"/>
     </ScalarVariable>
-    <!-- 105 -->
+    <!-- 111 -->
     <ScalarVariable name="T_eng_done_tol" valueReference="238" description="stage 6 ends when the engine report is within this fraction of its target share minus T_eng_loss_est (0: report settled below T_eng_settle_rate)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.1"/>
     </ScalarVariable>
-    <!-- 106 -->
+    <!-- 112 -->
     <ScalarVariable name="k_ad" valueReference="241" description="active driveline damping on the TM (wheel side): T_tm += -k_ad*(w_out/i0 - v_veh/r_wheel)/(i2*i0) in stage 6 and the first t_ad_hold s of hybrid; 0 off" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" start="500.0"/>
     </ScalarVariable>
-    <!-- 107 -->
+    <!-- 113 -->
     <ScalarVariable name="t_ad_lead" valueReference="242" description="phase lead of the active damping signal (extrapolation of the twist rate by its backward difference)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.02"/>
     </ScalarVariable>
-    <!-- 108 -->
+    <!-- 114 -->
     <ScalarVariable name="t_ad_hold" valueReference="243" description="active damping stays on this long in hybrid after an E-to-H switch (linear fade over the last half)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="1.5"/>
     </ScalarVariable>
-    <!-- 109 -->
+    <!-- 115 -->
     <ScalarVariable name="T_ad_max" valueReference="244" description="limit of the active damping torque at the TM shaft" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" start="30.0"/>
     </ScalarVariable>
-    <!-- 110 -->
+    <!-- 116 -->
     <ScalarVariable name="T_eng_loss_est" valueReference="239" description="engine friction estimate: the ECU report (crankshaft torque) lies this much below the combustion request" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" start="15.0"/>
     </ScalarVariable>

@@ -210,6 +210,10 @@ pub struct Core {
     /// never ran, so C0 opens and the fuel stays cut at once.
     #[serde(default)]
     pub crank_aborted: bool,
+    /// The last E-to-H attempt ended in a crank timeout (the next one waits
+    /// `t_crank_retry` in electric drive).
+    #[serde(default)]
+    pub crank_timed_out: bool,
 }
 
 impl Default for Core {
@@ -229,6 +233,7 @@ impl Default for Core {
             t_eng_prev: 0.0,
             time: 0.0,
             crank_aborted: false,
+            crank_timed_out: false,
         }
     }
 }
@@ -368,14 +373,17 @@ impl<S: Strategy> Controller<S> {
             dn_s0: (u.w_in - ig_t * u.w_out).abs() / RPM,
             redistributed: self.core.redistributed,
             shift_done: self.core.shift_done,
+            crank_timed_out: self.core.crank_timed_out,
         };
         let next = mode::next(self.core.mode, &obs, &p.mode);
         if self.core.mode == Mode::Trigger && next == Mode::HybridToElectric && u.v_veh >= p.mode.v_abort {
+            self.core.crank_timed_out = true;
             log.event(format_args!(
-                "t={t:.2} s: crank timeout: the engine did not fire within t_crank_max = {} s (w_eng {:.0} r/min, clutch pressure command {:.0} kPa); E-to-H aborted, clutch open, engine off, back to electric drive",
+                "t={t:.2} s: crank timeout: the engine did not fire within t_crank_max = {} s (w_eng {:.0} r/min, clutch pressure command {:.0} kPa); E-to-H aborted, clutch open, engine off, back to electric drive; next attempt after t_crank_retry = {} s",
                 p.mode.t_crank_max,
                 u.w_eng / RPM,
-                self.core.clutch.p_cmd / 1e3
+                self.core.clutch.p_cmd / 1e3,
+                p.mode.t_crank_retry
             ));
         }
         if next != self.core.mode {
@@ -417,7 +425,10 @@ impl<S: Strategy> Controller<S> {
         c.redistributed = false;
         c.shift_done = false;
         match m {
-            Mode::Trigger => c.gear_target = gear_for_speed(&self.p.mode, self.u.v_veh),
+            Mode::Trigger => {
+                c.gear_target = gear_for_speed(&self.p.mode, self.u.v_veh);
+                c.crank_timed_out = false;
+            }
             Mode::Upshift => {
                 c.gear_target = 2;
                 c.shift_phase = ShiftPhase::Unload;

@@ -88,6 +88,7 @@ macro_rules! controller_vars {
             rp!("t_sync_settle", 161, "s", "S0 engaged this long before redistribution", p.mode.t_sync_settle),
             rp!("t_redist_max", 162, "s", "maximum duration of the redistribution", p.mode.t_redist_max),
             rp!("t_crank_max", 163, "s", "crank timeout: mode 2 aborts to mode 8 (clutch open, engine off, back to electric) when the engine has not fired this long after the trigger (nominal stage 2 about 0.45 s; bounds a failed crank to about 10 kJ of slip work)", p.mode.t_crank_max),
+            rp!("t_crank_retry", 164, "s", "minimum dwell in electric after a crank timeout before the next E-to-H attempt (instead of t_min_electric): a stuck engine costs up to 15-20 kJ of slip work per attempt", p.mode.t_crank_retry),
             rp!("T_eng_rate", 170, "N.m/s", "engine request rate in redistribution and hybrid", p.ramp.t_eng_rate),
             rp!("T_isg_rate", 171, "N.m/s", "ISG request rate in redistribution and hybrid", p.ramp.t_isg_rate),
             rp!("T_eng_out_rate", 172, "N.m/s", "engine request rate when ramping out", p.ramp.t_eng_out_rate),
@@ -98,7 +99,7 @@ macro_rules! controller_vars {
             rp!("p_lock_rate", 177, "1/s", "pressure rise rate to lock, fraction of p_max per s", p.ramp.p_lock_rate),
             rp!("t_crank_wait", 178, "s", "crank-pressure adaptation: time after the command reached p_crank_frac before the pressure rises if the engine is not turning (nominal engine turns within 0.05-0.14 s; hydraulics 20 ms dead time + 30 ms lag)", p.crank.t_wait),
             rp!("n_crank_turn", 179, "rpm", "crank-pressure adaptation: engine counts as turning from this measured speed (far below the 751 r/min ignition speed)", p.crank.n_turn),
-            rp!("p_crank_rise_rate", 180, "1/s", "crank-pressure adaptation: rise rate of the crank pressure while the engine does not turn, fraction of p_max per s (1 % per 50 ms hydraulic delay: small overshoot of the breakaway level)", p.crank.rate),
+            rp!("p_crank_rise_rate", 180, "1/s", "crank-pressure adaptation: rise rate of the crank pressure while the engine does not turn, fraction of p_max per s (1.5 % per 50 ms hydraulic delay: small overshoot of the breakaway level; 10 % to 25 % in 0.5 s)", p.crank.rate),
             rp!("p_crank_max_frac", 181, "", "crank-pressure adaptation: ceiling of the adapted crank pressure, fraction of p_max (25 %: 147 N.m nominal, about 3 x the 50 N.m breakaway + compression torque)", p.crank.frac_max),
             $($extra),*
         ]
@@ -255,5 +256,10 @@ mod tests {
     fn documentation_lists_modes() {
         assert!(CoordinatedController::documentation_html().contains("upshift"));
         assert!(BaselineController::documentation_html().contains("v_h2e"));
+        for d in [CoordinatedController::documentation_html(), BaselineController::documentation_html()] {
+            for n in ["t_crank_wait", "n_crank_turn", "p_crank_rise_rate", "p_crank_max_frac", "t_crank_max", "t_crank_retry"] {
+                assert!(d.contains(n), "documentation misses {n}");
+            }
+        }
     }
 }

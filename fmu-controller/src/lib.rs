@@ -13,7 +13,8 @@
 //!   gear, no ADRC, no TM fill), `baseline.rs`.
 //!
 //! # Modes (`mode` output)
-//! 1 electric drive; 2 trigger / cranking; 3 engine speed regulation;
+//! 1 electric drive; 2 trigger / cranking (aborts to 8 if the engine has
+//! not fired after `t_crank_max`); 3 engine speed regulation;
 //! 4 clutch locking and input-shaft synchronization; 5 synchronizer
 //! engaging; 6 torque redistribution; 7 hybrid drive; 8 hybrid to electric
 //! (engine torque ramped out, fuel cut, clutch open); 9 upshift 1-2 in
@@ -27,6 +28,25 @@
 //! 50 km/h (2187 -> 1229 r/min), downshift 2-1 below 40 km/h
 //! (983 -> 1749 r/min); at least 1 s in hybrid between shifts, 2 s in
 //! electric between events.
+//!
+//! # Crank-pressure adaptation and crank timeout (both strategies)
+//! The engine needs up to about 50 N.m (30 N.m breakaway friction plus the
+//! compression torque at its resting angle) before it turns; the crank
+//! pressure transmits `mu*p*A*R*N` with the true friction coefficient,
+//! which the controller does not know (58.75 N.m at 10 % of p_max with the
+//! nominal mu, 47 N.m at 80 % of it). So the crank pressure
+//! (`clutch_pressure.rs`) starts at the strategy's level (coordinated
+//! `p_crank_frac` = 10 %, the paper's value; baseline 12 %) and, if the
+//! measured engine speed is still below `n_crank_turn` = 30 r/min
+//! `t_crank_wait` = 0.15 s after the command reached that level, rises at
+//! `p_crank_rise_rate` = 0.3 p_max/s up to `p_crank_max_frac` = 25 % while
+//! the engine does not turn, and is held once it turns (until C0 locks).
+//! With the nominal plant the engine turns within 0.14 s and the
+//! adaptation does not act. If the engine has not fired `t_crank_max` =
+//! 1.5 s after the trigger, mode 2 aborts to mode 8 (C0 opened and fuel
+//! cut at once, S0 back in gear 1) and the vehicle returns to electric
+//! drive; both events are logged, and the next attempt waits
+//! `t_crank_retry` = 20 s (instead of 2 s) in electric drive.
 //!
 //! # Sampling
 //! One sample per `Ts` (10 ms by default, 1 ms to 100 ms allowed); a doStep
@@ -57,7 +77,7 @@ macro_rules! doc_common {
     () => {
 "<h2>Modes</h2><table><tr><th>mode</th><th>meaning</th></tr>\
 <tr><td>1</td><td>electric drive: C0 open, S0 in gear 1, TM first, ISG for the rest</td></tr>\
-<tr><td>2</td><td>E-to-H trigger / cranking</td></tr>\
+<tr><td>2</td><td>E-to-H trigger / cranking (engine not fired within t_crank_max: abort to 8)</td></tr>\
 <tr><td>3</td><td>engine fired, engine speed regulation toward the input shaft</td></tr>\
 <tr><td>4</td><td>C0 locking; input shaft brought to ig*w_out</td></tr>\
 <tr><td>5</td><td>S0 engaging</td></tr>\
@@ -68,6 +88,8 @@ macro_rules! doc_common {
 <tr><td>10</td><td>downshift 2-1 in hybrid</td></tr></table>\
 <h2>Thresholds</h2><p>E-to-H at v &gt;= v_e2h = 24.6 km/h with T_dem &gt;= 300 N.m and a_ref &gt;= 0.1 m/s2; H-to-E below v_h2e = 22 km/h in gear 1 (engine 960 r/min); \
 upshift above v_up = 50 km/h (2187 to 1229 r/min), downshift below v_down = 40 km/h (983 to 1749 r/min); abort of an unfinished switch below 15 km/h.</p>\
+<h2>Crank-pressure adaptation and crank timeout</h2><p>The crank pressure starts at the strategy's p_crank_frac; if the measured engine speed is still below n_crank_turn = 30 r/min t_crank_wait = 0.15 s after the command reached that level (nominal engine: 0.05-0.14 s; hydraulics 20 ms dead time + 30 ms lag), it rises at p_crank_rise_rate = 0.3 p_max/s up to p_crank_max_frac = 25 % of p_max while the engine does not turn, and is held once it turns (until C0 locks). It covers a clutch friction coefficient below nominal (10 % of p_max transmits 58.75 N.m nominal, 47 N.m at 80 % of mu, against up to 50 N.m breakaway plus compression torque). \
+If the engine has not fired t_crank_max = 1.5 s after the trigger, mode 2 aborts to mode 8 (C0 open and fuel cut at once) and back to electric drive, with a logged event, so a crank that cannot succeed does not burn the clutch; the next attempt waits t_crank_retry = 20 s in electric drive (instead of t_min_electric).</p>\
 <h2>Driver</h2><p>Critically damped second-order reference filter (tau_ref) of the target with a lead on its low-passed slope, PI on the speed error plus road-load and inertia feedforward, giving the wheel-torque demand T_dem.</p>\
 <h2>Split</h2><p>Electric: TM first, ISG for the rest. Hybrid: engine eng_share of the demand (capped at T_eng_cap), TM fills from the engine torque report, ISG assists. Braking: TM regeneration first, friction brake for the rest.</p>\
 <p>Sampling: one sample per Ts (1 ms to 100 ms, default 10 ms); doStep accepts integer multiples of Ts; any other step size is refused as a model error (fmi2Error; the instance then needs fmi2Reset). The controller never reads the plant's clutch torque.</p>"

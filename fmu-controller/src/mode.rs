@@ -3,7 +3,7 @@
 //!
 //! | value | mode | leaves when |
 //! | --- | --- | --- |
-//! | 1 | electric drive: C0 open, S0 in gear 1, TM (+ISG) | v >= v_e2h, a_ref >= a_e2h, T_dem >= T_dem_e2h, after t_min_electric -> 2 |
+//! | 1 | electric drive: C0 open, S0 in gear 1, TM (+ISG) | v >= v_e2h, a_ref >= a_e2h, T_dem >= T_dem_e2h, after t_min_electric (t_crank_retry after a crank timeout) -> 2 |
 //! | 2 | trigger / cranking: C0 at low pressure drags the engine | engine fired -> 3; not fired within t_crank_max -> 8 (crank timeout) |
 //! | 3 | engine speed regulation toward w_in | abs(dn across C0) < dn_c0 -> 4 |
 //! | 4 | C0 locking, input shaft brought to ig*w_out | C0 locked and abs(dn across S0) < dn_s0 -> 5 |
@@ -89,6 +89,14 @@ pub struct Params {
     /// pressure dissipates 5-12 kW, so the timeout bounds a failed attempt
     /// to about 10 kJ instead of the 50 kJ of a 13 s crank.
     pub t_crank_max: f64,
+    /// Minimum time in electric drive after a crank timeout before the next
+    /// E-to-H attempt [s] (instead of `t_min_electric`). Default 20: an
+    /// engine that does not turn costs up to about 15-20 kJ of slip work per
+    /// attempt (the adapted pressure at the ceiling for the rest of
+    /// `t_crank_max`); with the usual 2 s the clutch would see an attempt
+    /// every 3.5 s, with 20 s at most about 1 kW on average, which the
+    /// clutch's cooling carries.
+    pub t_crank_retry: f64,
 }
 
 impl Default for Params {
@@ -108,6 +116,7 @@ impl Default for Params {
             t_sync_settle: 0.02,
             t_redist_max: 1.5,
             t_crank_max: 1.5,
+            t_crank_retry: 20.0,
         }
     }
 }
@@ -125,6 +134,9 @@ impl Params {
         }
         if !(self.t_crank_max > 0.0) {
             return Err(format!("parameter t_crank_max must be > 0 (got {})", self.t_crank_max));
+        }
+        if !(self.t_crank_retry >= 0.0) {
+            return Err(format!("parameter t_crank_retry must be >= 0 (got {})", self.t_crank_retry));
         }
         Ok(())
     }
@@ -155,6 +167,8 @@ pub struct Observations {
     pub redistributed: bool,
     /// The strategy reports the gear shift complete.
     pub shift_done: bool,
+    /// The last E-to-H attempt ended in a crank timeout.
+    pub crank_timed_out: bool,
 }
 
 /// The transition function (pure).
@@ -165,7 +179,8 @@ pub fn next(mode: Mode, o: &Observations, p: &Params) -> Mode {
     }
     match mode {
         Electric => {
-            if o.t_in_mode >= p.t_min_electric && o.v >= p.v_e2h && o.a_ref >= p.a_e2h && o.t_dem >= p.t_dem_e2h {
+            let t_min = if o.crank_timed_out { p.t_crank_retry } else { p.t_min_electric };
+            if o.t_in_mode >= t_min && o.v >= p.v_e2h && o.a_ref >= p.a_e2h && o.t_dem >= p.t_dem_e2h {
                 Trigger
             } else {
                 Electric
@@ -298,6 +313,9 @@ mod tests {
         let aborted = Observations { engine_state: 0, clutch_state: 0, sync_state: 1, ..obs() };
         assert_eq!(next(HybridToElectric, &Observations { sync_state: 0, ..aborted }, &p), HybridToElectric);
         assert_eq!(next(HybridToElectric, &aborted, &p), Electric);
+        // the next attempt waits t_crank_retry in electric drive
+        assert_eq!(next(Electric, &Observations { t_in_mode: 5.0, crank_timed_out: true, ..obs() }, &p), Electric);
+        assert_eq!(next(Electric, &Observations { t_in_mode: p.t_crank_retry, crank_timed_out: true, ..obs() }, &p), Trigger);
         let short = Params { t_crank_max: 0.5, ..p };
         assert_eq!(next(Trigger, &Observations { t_in_mode: 0.5, ..cranking }, &short), HybridToElectric);
         assert!(Params { t_crank_max: 0.0, ..p }.validate().is_err());

@@ -329,3 +329,81 @@ fn parameter_study() {
         );
     }
 }
+
+/// A plant with the clutch friction coefficient scaled by `f` (mu_d and
+/// mu_s) and the engine's breakaway friction set to `t_breakaway` [N.m].
+fn plant_off_nominal(f: f64, t_breakaway: f64) -> dht_plant::DhtPlant {
+    let mut p = dht_plant::DhtPlant::default();
+    p.p.clutch.mu_d *= f;
+    p.p.clutch.mu_s *= f;
+    p.p.engine.t_breakaway = t_breakaway;
+    p
+}
+
+/// Clutch friction 20 % below what the controller assumes (the low end of
+/// the Monte-Carlo spread): the 10 % crank pressure transmits 47 N.m, less
+/// than the breakaway plus compression torque at some crank angles; the
+/// crank-pressure adaptation raises it, and every switch of the first 700 s
+/// of the cycle completes, without a stall, with max |jerk| < 10 m/s^3
+/// (coordinated) and a bounded switch time.
+#[test]
+fn low_clutch_friction_crank_adapts() {
+    let lc = cosim_plant(CoordinatedController::default(), plant_off_nominal(0.8, 30.0), 700.0, Master::GaussSeidel);
+    let lb = cosim_plant(BaselineController::default(), plant_off_nominal(0.8, 30.0), 700.0, Master::GaussSeidel);
+    for (name, log) in [("coordinated", &lc), ("baseline", &lb)] {
+        let evs = events(log);
+        assert!(evs.len() >= 10, "{name}: {} events", evs.len());
+        for e in &evs {
+            print_event(name, e);
+            assert!(e.complete, "{name}: switch at {:.2} s incomplete", e.t_start);
+            assert!(e.switch_time() <= 1.3, "{name}: switch at {:.2} s took {:.2} s", e.t_start, e.switch_time());
+            assert!(e.slip_work <= 3000.0, "{name}: switch at {:.2} s slip work {:.0} J", e.t_start, e.slip_work);
+            if name == "coordinated" {
+                assert!(e.jerk_abs() < 10.0, "{name}: switch at {:.2} s max |jerk| {:.2}", e.t_start, e.jerk_abs());
+            }
+        }
+        assert_eq!(log.last().unwrap().n_stall, 0, "{name}: stall");
+    }
+}
+
+/// An engine that cannot be turned (breakaway friction far above what the
+/// adapted crank pressure transmits): each attempt is aborted by the crank
+/// timeout to mode 8 with C0 opened and back to electric drive, instead of
+/// slipping the clutch until the end; the vehicle keeps following the
+/// cycle electrically.
+#[test]
+fn stuck_engine_crank_times_out() {
+    for (name, log) in [
+        ("coordinated", cosim_plant(CoordinatedController::default(), plant_off_nominal(1.0, 400.0), 150.0, Master::GaussSeidel)),
+        ("baseline", cosim_plant(BaselineController::default(), plant_off_nominal(1.0, 400.0), 150.0, Master::GaussSeidel)),
+    ] {
+        let p_max = dht_controller::CommonParams::default().clutch.p_max;
+        let t_crank_max = dht_controller::CommonParams::default().mode.t_crank_max;
+        let evs = events(&log);
+        assert!(!evs.is_empty(), "{name}: no E-to-H attempt");
+        for e in &evs {
+            // from mode 2 to mode 8 within the timeout (+ the S0 unload)
+            assert!(!e.complete, "{name}: switch at {:.2} s completed", e.t_start);
+            assert!(e.switch_time() <= t_crank_max + 0.02, "{name}: attempt at {:.2} s ran {:.2} s", e.t_start, e.switch_time());
+            // the pressure reaches the 25 % ceiling: at most about 20 kJ
+            assert!(e.slip_work < 25e3, "{name}: attempt at {:.2} s slip work {:.0} J", e.t_start, e.slip_work);
+            // back in electric drive within 1.5 s of the abort, C0 open
+            let k8 = log.iter().position(|r| r.t >= e.t_end - 1e-9).unwrap();
+            assert_eq!(log[k8].mode, 8, "{name}");
+            let k1 = (k8..log.len()).find(|&k| log[k].mode == 1).expect("back to electric");
+            assert!(log[k1].t - log[k8].t <= 1.5, "{name}: mode 8 for {:.2} s", log[k1].t - log[k8].t);
+            assert!(log[k8 + 5..=k1].iter().all(|r| r.p_clutch < 0.3 * p_max), "{name}: clutch not opened");
+            println!("{name}: attempt at {:.2} s aborted after {:.2} s, slip work {:.0} J, electric again at {:.2} s", e.t_start, e.switch_time(), e.slip_work, log[k1].t);
+        }
+        // at most one attempt per t_crank_retry
+        let t_retry = dht_controller::CommonParams::default().mode.t_crank_retry;
+        for w in evs.windows(2) {
+            assert!(w[1].t_start - w[0].t_end >= t_retry, "{name}: attempts at {:.2} and {:.2} s", w[0].t_start, w[1].t_start);
+        }
+        assert!(evs.len() >= 2, "{name}: {} attempts in 150 s", evs.len());
+        let last = log.last().unwrap();
+        assert_eq!(last.engine_state, 0, "{name}");
+        let (viol, t) = band_violation(&log);
+        assert!(viol <= 0.0, "{name}: speed band violated by {viol:.2} km/h at {t:.2} s");
+    }
+}

@@ -79,12 +79,20 @@ where
 }
 
 /// Co-simulate from 0 to `t_end` [s] with the exchange of `master`.
-pub fn cosim_with<S: Strategy>(mut ctrl: Controller<S>, t_end: f64, master: Master) -> Vec<Rec>
+pub fn cosim_with<S: Strategy>(ctrl: Controller<S>, t_end: f64, master: Master) -> Vec<Rec>
+where
+    Controller<S>: FmuModel,
+{
+    cosim_plant(ctrl, DhtPlant::default(), t_end, master)
+}
+
+/// Co-simulate from 0 to `t_end` [s] with a given (uninitialized) plant,
+/// for example with parameters off nominal.
+pub fn cosim_plant<S: Strategy>(mut ctrl: Controller<S>, mut plant: DhtPlant, t_end: f64, master: Master) -> Vec<Rec>
 where
     Controller<S>: FmuModel,
 {
     let trace = wltc();
-    let mut plant = DhtPlant::default();
     plant.initialize(0.0, &mut NoLog).unwrap();
     let n = (t_end / H).round() as usize;
     let mut log = Vec::with_capacity(n + 1);
