@@ -431,37 +431,65 @@ def simulate(plant_path: str, controller_path: str, v_target: Callable, t_stop: 
         road, road_src = resolve_road_load(plant, plant_params)
         plant_start = {nm: plant.start_value(nm, plant_params) for nm in plant.names("parameter")}
 
-        # batches: all plant outputs (read), controller inputs (write), all controller outputs (read), plant inputs (write)
+        # Batches, one fmi2Get/fmi2Set per FMU, type and step: all plant outputs (read), v_target
+        # and the connected controller inputs (write), all controller outputs (read), the connected
+        # plant inputs (write). Nothing is copied between the FMUs: every batch reads or writes a
+        # slice of one row buffer, and the outputs are fetched in an order that puts each connected
+        # signal where the receiving FMU's batch reads it (the plant outputs that feed the
+        # controller first, in the controller's order, right behind v_target; the controller
+        # outputs that feed the plant first, in the plant's order). The row buffer is recorded
+        # with one copy per step.
         p_out = plant.by_type(plant.names("output"))
-        c_in = ctrl.by_type([c.name for c in conns if c.target == "controller"])
         c_out = ctrl.by_type(ctrl.names("output"))
+        c_in = ctrl.by_type([c.name for c in conns if c.target == "controller"])
         p_in = plant.by_type([c.name for c in conns if c.target == "plant"])
-        bp_out = {t: plant.batch(t, p_out[t]) for t in TYPES}
-        bc_in = {t: ctrl.batch(t, c_in[t]) for t in TYPES}
-        bc_out = {t: ctrl.batch(t, c_out[t]) for t in TYPES}
-        bp_in = {t: plant.batch(t, p_in[t]) for t in TYPES}
-        # index maps for the copies (source type = destination type, checked in connect_by_name)
-        copy_pc = []   # (dst numpy, src numpy, src index array)
-        for t in TYPES:
-            names = [nm for nm in bc_in[t].names if nm != V_TARGET]
-            if names:
-                dst_idx = np.array([bc_in[t].index[nm] for nm in names])
-                src_idx = np.array([bp_out[t].index[nm] for nm in names])
-                copy_pc.append((bc_in[t].np, dst_idx, bp_out[t].np, src_idx))
-        copy_cp = []
-        for t in TYPES:
-            if bp_in[t].n:
-                src_idx = np.array([bc_out[t].index[nm] for nm in bp_in[t].names])
-                copy_cp.append((bp_in[t].np, bc_out[t].np, src_idx))
-        vt_idx = bc_in["Real"].index[V_TARGET]
-        vt_buf = bc_in["Real"].np
+        if V_TARGET not in c_in["Real"]:
+            raise ConnectionError_(f"{os.path.basename(ctrl.path)}: input {V_TARGET!r} is not a Real",
+                                   ctrl.instance_name)
+        to_c = {t: [nm for nm in c_in[t] if nm != V_TARGET] for t in TYPES}
+
+        def lead(names, first):
+            return [x for x in first if x in names] + [x for x in names if x not in first]
+
+        po = {t: lead(p_out[t], to_c[t]) for t in TYPES}   # plant outputs, fetch order
+        co = {t: lead(c_out[t], p_in[t]) for t in TYPES}   # controller outputs, fetch order
+        for t in TYPES:   # guaranteed by connect_by_name (same names, same types)
+            assert po[t][:len(to_c[t])] == to_c[t] and co[t][:len(p_in[t])] == p_in[t]
+        # Row: Reals [v_target | plant outputs | controller outputs], then C ints (Integers and
+        # Booleans) [plant Integers | plant Booleans | controller Integers | controller Booleans]
+        off = {("plant", "Real"): 1, ("controller", "Real"): 1 + len(po["Real"])}
+        nr = 1 + len(po["Real"]) + len(co["Real"])
+        ni = 0
+        for who, b in (("plant", po), ("controller", co)):
+            for t in ("Integer", "Boolean"):
+                off[who, t] = ni
+                ni += len(b[t])
+        row = (ctypes.c_double * (nr + (ni + 1) // 2))()
+        sz = ctypes.sizeof(row)
+
+        def batch(s, fn, t, names, start):
+            vr = (ctypes.c_uint * len(names))(*[s.vars[x].valueReference for x in names])
+            byte = start * 8 if t == "Real" else 8 * nr + start * 4
+            return fn[t], vr, len(names), (_ctype[t] * len(names)).from_buffer(row, byte)
+
+        p_gets = [batch(plant, plant.f_get, t, po[t], off["plant", t]) for t in TYPES if po[t]]
+        c_sets = [batch(ctrl, ctrl.f_set, t, [V_TARGET] + to_c[t], 0) if t == "Real" else
+                  batch(ctrl, ctrl.f_set, t, to_c[t], off["plant", t]) for t in TYPES if c_in[t]]
+        c_gets = [batch(ctrl, ctrl.f_get, t, co[t], off["controller", t]) for t in TYPES if co[t]]
+        p_sets = [batch(plant, plant.f_set, t, p_in[t], off["controller", t]) for t in TYPES if p_in[t]]
+        # the call's name for a status message, by function object (looked up only when a status is not OK)
+        what = {}
+        for s in (plant, ctrl):
+            for t in TYPES:
+                what[id(s.f_get[t])] = f"fmi2Get{t}"
+                what[id(s.f_set[t])] = f"fmi2Set{t}"
 
         plant.initialize(0.0, t_stop, plant_params)
         ctrl.initialize(0.0, t_stop, controller_params)
         setup_s = _time.perf_counter() - t_setup
 
-        # recording buffers; communication points accumulated as t_k = t_(k-1) + h, the way the
-        # FMUs advance their own time, so currentCommunicationPoint always equals the end of the last step
+        # communication points accumulated as t_k = t_(k-1) + h, the way the FMUs advance their own
+        # time, so currentCommunicationPoint always equals the end of the last step
         times = np.empty(n)
         acc = 0.0
         for k in range(n):
@@ -470,76 +498,51 @@ def simulate(plant_path: str, controller_path: str, v_target: Callable, t_stop: 
         tl = times.tolist()          # the communication points passed to the FMUs
         times = np.round(np.arange(n) * h, 9)   # the recorded time axis (the same to 1e-9 s, tidy)
         vt = np.asarray(v_target(np.maximum(times - h, 0.0) if jacobi else times), dtype=float)
-        real_cols = bp_out["Real"].names + [nm for nm in bc_out["Real"].names]
-        int_cols = bp_out["Integer"].names + bp_out["Boolean"].names + bc_out["Integer"].names + bc_out["Boolean"].names
-        rec_r = np.empty((n, len(real_cols)))
-        rec_i = np.empty((n, len(int_cols)), dtype=np.int32)
-        # column slices
-        o = 0
-        sl_r = []
-        for b in (bp_out["Real"], bc_out["Real"]):
-            sl_r.append((b.np, o, o + b.n)); o += b.n
-        o = 0
-        sl_i = []
-        for b in (bp_out["Integer"], bp_out["Boolean"], bc_out["Integer"], bc_out["Boolean"]):
-            sl_i.append((b.np, o, o + b.n)); o += b.n
-        sl_r = [s for s in sl_r if s[2] > s[1]]
-        sl_i = [s for s in sl_i if s[2] > s[1]]
-
-        # raw calls, prebound
-        pc, cc = plant.fmu.component, ctrl.fmu.component
-        p_gets = [(plant.f_get[t], bp_out[t].vr, bp_out[t].n, bp_out[t].buf, t) for t in TYPES if bp_out[t].n]
-        c_sets = [(ctrl.f_set[t], bc_in[t].vr, bc_in[t].n, bc_in[t].buf, t) for t in TYPES if bc_in[t].n]
-        c_gets = [(ctrl.f_get[t], bc_out[t].vr, bc_out[t].n, bc_out[t].buf, t) for t in TYPES if bc_out[t].n]
-        p_sets = [(plant.f_set[t], bp_in[t].vr, bp_in[t].n, bp_in[t].buf, t) for t in TYPES if bp_in[t].n]
-        p_step, c_step = plant.f_doStep, ctrl.f_doStep
-        take = np.take
-        every = max(1, n // 200)
         vtl = vt.tolist()
+        rec = np.empty(n * sz, dtype=np.uint8)   # row k at bytes [k sz, (k + 1) sz)
+        rec_mv = memoryview(rec)
+        row_mv = memoryview(row).cast("B")
+
+        pc, cc = plant.fmu.component, ctrl.fmu.component
+        p_step, c_step = plant.f_doStep, ctrl.f_doStep
+        chunk = max(1, n // 200) if progress is not None else n
+        o = 0
 
         t0 = _time.perf_counter()
-        for k in range(n):
-            tk = tl[k]
-            for f, vr, m, buf, typ in p_gets:
-                st = f(pc, vr, m, buf)
+        for k0 in range(0, n, chunk):
+            if progress is not None:
+                progress(k0, n, tl[k0])
+            for tk, vk in zip(tl[k0:k0 + chunk], vtl[k0:k0 + chunk]):
+                for f, vr, m, buf in p_gets:
+                    st = f(pc, vr, m, buf)
+                    if st:
+                        plant.check(f"{what[id(f)]} at t = {tk:.2f} s", st)
+                row[0] = vk
+                for f, vr, m, buf in c_sets:
+                    st = f(cc, vr, m, buf)
+                    if st:
+                        ctrl.check(f"{what[id(f)]} at t = {tk:.2f} s", st)
+                if not jacobi:
+                    st = c_step(cc, tk, h, 1)
+                    if st:
+                        ctrl.check(f"fmi2DoStep(t = {tk:.2f} s, h = {h} s)", st)
+                for f, vr, m, buf in c_gets:
+                    st = f(cc, vr, m, buf)
+                    if st:
+                        ctrl.check(f"{what[id(f)]} at t = {tk:.2f} s", st)
+                for f, vr, m, buf in p_sets:
+                    st = f(pc, vr, m, buf)
+                    if st:
+                        plant.check(f"{what[id(f)]} at t = {tk:.2f} s", st)
+                if jacobi:
+                    st = c_step(cc, tk, h, 1)
+                    if st:
+                        ctrl.check(f"fmi2DoStep(t = {tk:.2f} s, h = {h} s)", st)
+                st = p_step(pc, tk, h, 1)
                 if st:
-                    plant.check(f"fmi2Get{typ} at t = {tk:.2f} s", st)
-            for dst, di, src, si in copy_pc:
-                dst[di] = src[si]
-            vt_buf[vt_idx] = vtl[k]
-            for f, vr, m, buf, typ in c_sets:
-                st = f(cc, vr, m, buf)
-                if st:
-                    ctrl.check(f"fmi2Set{typ} at t = {tk:.2f} s", st)
-            if not jacobi:
-                st = c_step(cc, tk, h, 1)
-                if st:
-                    ctrl.check(f"fmi2DoStep(t = {tk:.2f} s, h = {h} s)", st)
-            for f, vr, m, buf, typ in c_gets:
-                st = f(cc, vr, m, buf)
-                if st:
-                    ctrl.check(f"fmi2Get{typ} at t = {tk:.2f} s", st)
-            for dst, src, si in copy_cp:
-                take(src, si, out=dst)
-            for f, vr, m, buf, typ in p_sets:
-                st = f(pc, vr, m, buf)
-                if st:
-                    plant.check(f"fmi2Set{typ} at t = {tk:.2f} s", st)
-            if jacobi:
-                st = c_step(cc, tk, h, 1)
-                if st:
-                    ctrl.check(f"fmi2DoStep(t = {tk:.2f} s, h = {h} s)", st)
-            st = p_step(pc, tk, h, 1)
-            if st:
-                plant.check(f"fmi2DoStep(t = {tk:.2f} s, h = {h} s)", st)
-            row_r = rec_r[k]
-            for src, a, b in sl_r:
-                row_r[a:b] = src
-            row_i = rec_i[k]
-            for src, a, b in sl_i:
-                row_i[a:b] = src
-            if progress is not None and k % every == 0:
-                progress(k, n, tk)
+                    plant.check(f"fmi2DoStep(t = {tk:.2f} s, h = {h} s)", st)
+                rec_mv[o:o + sz] = row_mv
+                o += sz
         elapsed = _time.perf_counter() - t0
         if progress is not None:
             progress(n, n, n * h)
@@ -547,18 +550,26 @@ def simulate(plant_path: str, controller_path: str, v_target: Callable, t_stop: 
         for s in reversed(slaves):
             s.free()
 
-    # structured array
+    # structured array, columns in the model descriptions' order: time, v_target, plant Reals,
+    # controller Reals, plant Integers, plant Booleans, controller Integers, controller Booleans
+    rec_r = np.ndarray((n, nr), np.float64, buffer=rec, strides=(sz, 8))
+    rec_i = np.ndarray((n, ni), np.int32, buffer=rec, offset=8 * nr, strides=(sz, 4))
+    pos = {}
+    for who, fetch in (("plant", po), ("controller", co)):
+        for t in TYPES:
+            for i, nm in enumerate(fetch[t]):
+                pos[who, nm] = off[who, t] + i
+    real_cols = [("plant", nm) for nm in p_out["Real"]] + [("controller", nm) for nm in c_out["Real"]]
+    int_cols = ([("plant", nm) for nm in p_out["Integer"] + p_out["Boolean"]] +
+                [("controller", nm) for nm in c_out["Integer"] + c_out["Boolean"]])
     dtype = [("time", np.float64), (V_TARGET, np.float64)]
     seen = {"time", V_TARGET}
     fields = []
-    for i, nm in enumerate(real_cols):
-        key = nm if nm not in seen else f"controller.{nm}"
-        seen.add(key)
-        dtype.append((key, np.float64)); fields.append((key, rec_r, i))
-    for i, nm in enumerate(int_cols):
-        key = nm if nm not in seen else f"controller.{nm}"
-        seen.add(key)
-        dtype.append((key, np.int32)); fields.append((key, rec_i, i))
+    for cols, arr, typ in ((real_cols, rec_r, np.float64), (int_cols, rec_i, np.int32)):
+        for who, nm in cols:
+            key = nm if nm not in seen else f"controller.{nm}"
+            seen.add(key)
+            dtype.append((key, typ)); fields.append((key, arr, pos[who, nm]))
     data = np.empty(n, dtype=dtype)
     data["time"] = times
     data[V_TARGET] = vt
