@@ -2,7 +2,8 @@
 cheapest loop FMPy allows for the same call pattern.
 
 * harness: ``dht_harness.master.simulate`` of DhtPlant.fmu + a controller FMU over the whole
-  cycle (180,000 steps of 10 ms); its ``elapsed_s`` (the stepping loop, recording included).
+  cycle (180,000 steps of 10 ms); its ``elapsed_s`` (the stepping loop, recording included) and
+  ``elapsed_cpu_s`` (the same loop in CPU time of the thread).
 * floor: two DhtPassthrough.fmu instances stepped by a bare Python loop that makes, per step,
   exactly the FMI calls the harness makes (the same functions, the same number of
   fmi2Get/fmi2Set calls per FMU and type, the same vector lengths, two fmi2DoStep), through the
@@ -12,7 +13,9 @@ cheapest loop FMPy allows for the same call pattern.
   references of the pass-through are repeated to reach them.
 
 The two are interleaved in one process (harness, floor, harness, floor, ...; the order
-alternates) and the median of N repetitions is reported. Prints a JSON document on stdout.
+alternates) and the median of N repetitions is reported, by the wall clock and by the
+thread's CPU clock (``time.thread_time``, which does not count the time spent waiting for a
+core on a loaded machine). Prints a JSON document on stdout.
 
     .venv/bin/python python-harness/benchmarks/fmpy_floor.py --dist dist --reps 5
 """
@@ -62,8 +65,9 @@ def _batch(slave: Slave, kind: str, typ: str, n: int):
     return f, vr, n, buf
 
 
-def floor_run(passthrough: str, pattern: dict, n_steps: int, h: float = STEP_S) -> float:
-    """Seconds of the bare loop over n_steps with the harness's call pattern on two pass-through FMUs."""
+def floor_run(passthrough: str, pattern: dict, n_steps: int, h: float = STEP_S):
+    """(wall s, thread CPU s) of the bare loop over n_steps with the harness's call pattern on two
+    pass-through FMUs."""
     a = Slave(passthrough, "plant")
     b = Slave(passthrough, "controller")
     try:
@@ -80,6 +84,7 @@ def floor_run(passthrough: str, pattern: dict, n_steps: int, h: float = STEP_S) 
         for _ in range(n_steps):
             times.append(acc)
             acc += h
+        c0 = time.thread_time()
         t0 = time.perf_counter()
         for tk in times:
             for f, vr, m, buf in p_gets:
@@ -98,7 +103,8 @@ def floor_run(passthrough: str, pattern: dict, n_steps: int, h: float = STEP_S) 
                     a.fail("fmi2Set", 3)
             if p_step(pc, tk, h, 1):
                 a.fail("fmi2DoStep", 3)
-        return time.perf_counter() - t0
+        wall = time.perf_counter() - t0
+        return wall, time.thread_time() - c0
     finally:
         b.free()
         a.free()
@@ -125,16 +131,20 @@ def main(argv=None) -> int:
     t_stop = cyc.t_end if args.steps is None else args.steps * STEP_S
     n_steps = int(round(t_stop / STEP_S))
     pattern = call_pattern(plant, ctrl)
-    harness, floor = [], []
+    harness, floor, harness_cpu, floor_cpu = [], [], [], []
     for r in range(args.reps):
         order = ("harness", "floor") if r % 2 == 0 else ("floor", "harness")
         for what in order:
             if what == "harness":
                 res = simulate(plant, ctrl, cyc.v_target, t_stop)
                 harness.append(res.elapsed_s)
+                harness_cpu.append(res.elapsed_cpu_s)
             else:
-                floor.append(floor_run(pt, pattern, n_steps))
-        print(f"  rep {r + 1}/{args.reps}: harness {harness[-1]:.3f} s, floor {floor[-1]:.3f} s",
+                wall, cpu = floor_run(pt, pattern, n_steps)
+                floor.append(wall)
+                floor_cpu.append(cpu)
+        print(f"  rep {r + 1}/{args.reps}: harness {harness[-1]:.3f} s (CPU {harness_cpu[-1]:.3f} s), "
+              f"floor {floor[-1]:.3f} s (CPU {floor_cpu[-1]:.3f} s)",
               file=sys.stderr)
     calls = sum(len(v) for v in pattern.values()) + 2
     out = {
@@ -147,6 +157,11 @@ def main(argv=None) -> int:
         "harness_median_s": statistics.median(harness),
         "floor_median_s": statistics.median(floor),
         "ratio": statistics.median(harness) / statistics.median(floor),
+        "harness_cpu_s": harness_cpu,
+        "floor_cpu_s": floor_cpu,
+        "harness_cpu_median_s": statistics.median(harness_cpu),
+        "floor_cpu_median_s": statistics.median(floor_cpu),
+        "ratio_cpu": statistics.median(harness_cpu) / statistics.median(floor_cpu),
         "python": sys.version.split()[0],
     }
     try:

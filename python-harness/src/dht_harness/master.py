@@ -328,6 +328,7 @@ class SimulationResult:
     controller_name: str = ""
     plant_start: Dict[str, object] = field(default_factory=dict)   # plant parameter values used (start or override)
     window: Optional[Tuple[float, float]] = None
+    elapsed_cpu_s: float = 0.0            # CPU time of the calling thread in the stepping loop
 
     @property
     def name(self) -> str:
@@ -508,6 +509,7 @@ def simulate(plant_path: str, controller_path: str, v_target: Callable, t_stop: 
         chunk = max(1, n // 200) if progress is not None else n
         o = 0
 
+        c0 = _time.thread_time()
         t0 = _time.perf_counter()
         for k0 in range(0, n, chunk):
             if progress is not None:
@@ -544,6 +546,7 @@ def simulate(plant_path: str, controller_path: str, v_target: Callable, t_stop: 
                 rec_mv[o:o + sz] = row_mv
                 o += sz
         elapsed = _time.perf_counter() - t0
+        elapsed_cpu = _time.thread_time() - c0
         if progress is not None:
             progress(n, n, n * h)
     finally:
@@ -580,5 +583,5 @@ def simulate(plant_path: str, controller_path: str, v_target: Callable, t_stop: 
         connections=conns, road_load=road, road_load_source=road_src, elapsed_s=elapsed, setup_s=setup_s,
         plant_params=plant_params, controller_params=controller_params,
         controller_name=os.path.splitext(os.path.basename(controller_path))[0],
-        plant_start=plant_start)
+        plant_start=plant_start, elapsed_cpu_s=elapsed_cpu)
     return res
