@@ -82,11 +82,29 @@ pub struct EngineState {
     pub t_comb: f64,
     /// Dead time of the torque request.
     pub req: DeadTime,
+    /// sin(2*phi) for the crank angle with the bits `.0`, reused while the
+    /// crank does not turn (not part of the state: a cache of a pure
+    /// function of `phi`; NaN bits, never a valid key after a restore).
+    #[serde(skip, default = "no_sin_cache")]
+    sin2phi: (u64, f64),
+}
+
+fn no_sin_cache() -> (u64, f64) {
+    (f64::NAN.to_bits(), f64::NAN)
 }
 
 impl Default for EngineState {
     fn default() -> Self {
-        EngineState { running: false, phi: 0.0, t_lag: 0.0, t_fire: -1.0e300, n_stall: 0, t_comb: 0.0, req: DeadTime::new(0.0) }
+        EngineState {
+            running: false,
+            phi: 0.0,
+            t_lag: 0.0,
+            t_fire: -1.0e300,
+            n_stall: 0,
+            t_comb: 0.0,
+            req: DeadTime::new(0.0),
+            sin2phi: no_sin_cache(),
+        }
     }
 }
 
@@ -97,6 +115,29 @@ pub struct EngineLoad {
     pub t_src: f64,
     /// Friction capacity [N.m] (opposes motion, holds at standstill).
     pub c_fric: f64,
+}
+
+/// `x.rem_euclid(2*pi)`, bit for bit, without the software `fmod` for the
+/// angles a substep produces (`x` in (-2*pi, 4*pi)):
+/// - `0 <= x < 2*pi`: fmod(x, 2*pi) is x, and so is rem_euclid;
+/// - `2*pi <= x < 4*pi`: fmod is exact and gives x - 2*pi, and x - 2*pi is
+///   exact too (Sterbenz: y <= x <= 2y), so both are the same number;
+/// - `-2*pi < x < 0`: fmod gives x (|x| < 2*pi), and rem_euclid then
+///   returns the rounded x + 2*pi, the same operation as here;
+/// - anything else (|x| larger, x = -2*pi, NaN, infinities) takes
+///   rem_euclid itself.
+#[inline]
+fn wrap_two_pi(x: f64) -> f64 {
+    const TWO_PI: f64 = 2.0 * std::f64::consts::PI;
+    if (0.0..TWO_PI).contains(&x) {
+        x
+    } else if (TWO_PI..2.0 * TWO_PI).contains(&x) {
+        x - TWO_PI
+    } else if x < 0.0 && x > -TWO_PI {
+        x + TWO_PI
+    } else {
+        x.rem_euclid(TWO_PI)
+    }
 }
 
 impl EngineState {
@@ -122,17 +163,27 @@ impl EngineState {
             self.t_lag = 0.0;
             self.t_comb = 0.0;
             if p.t_comp != 0.0 {
-                t_src = -p.t_comp * (2.0 * self.phi).sin();
+                t_src = -p.t_comp * self.sin_2phi();
             }
         }
         EngineLoad { t_src, c_fric: p.friction(w) }
     }
 
+    /// sin(2*phi), computed again only when `phi` changed (a stopped
+    /// engine keeps its angle, bit for bit, over many substeps).
+    #[inline]
+    fn sin_2phi(&mut self) -> f64 {
+        let key = self.phi.to_bits();
+        if self.sin2phi.0 != key {
+            self.sin2phi = (key, (2.0 * self.phi).sin());
+        }
+        self.sin2phi.1
+    }
+
     /// Advance the crank angle by `dphi` [rad].
     #[inline]
     pub fn rotate(&mut self, dphi: f64) {
-        let two_pi = 2.0 * std::f64::consts::PI;
-        self.phi = (self.phi + dphi).rem_euclid(two_pi);
+        self.phi = wrap_two_pi(self.phi + dphi);
     }
 
     /// Firing, fuel cut and stall decisions at the end of a substep (time
@@ -266,5 +317,39 @@ mod tests {
         assert!(t_lock.is_some(), "clutch never locked");
         assert_eq!(pl.y.n_stall, 0);
         assert!((pl.y.w_eng - pl.y.w_in).abs() < 1e-9);
+    }
+
+    #[test]
+    fn wrap_two_pi_is_rem_euclid_bit_for_bit() {
+        let two_pi = 2.0 * std::f64::consts::PI;
+        let same = |x: f64| {
+            let (a, b) = (wrap_two_pi(x), x.rem_euclid(two_pi));
+            assert!(a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan()), "x = {x:e}: {a:e} vs {b:e}");
+        };
+        let edges = [0.0, -0.0, two_pi, -two_pi, 2.0 * two_pi, -2.0 * two_pi, 3.0 * two_pi, 1e-300, -1e-300,
+            f64::MIN_POSITIVE, -f64::MIN_POSITIVE, 5e-324, -5e-324, f64::INFINITY, f64::NEG_INFINITY, f64::NAN, 1e300, -1e300];
+        for &e in &edges {
+            for d in [-2.0, -1.0, 0.0, 1.0, 2.0] {
+                let mut x = e;
+                for _ in 0..4 {
+                    same(x);
+                    x = if d > 0.0 { f64::from_bits(x.to_bits() + 1) } else if d < 0.0 && x.to_bits() > 0 { f64::from_bits(x.to_bits() - 1) } else { x };
+                }
+            }
+        }
+        // crank angles in [0, 2 pi) plus substep increments of either sign, as in rotate()
+        let mut r: u64 = 0x9E37_79B9_7F4A_7C15;
+        let mut next = || {
+            r ^= r << 13;
+            r ^= r >> 7;
+            r ^= r << 17;
+            (r >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for i in 0..2_000_000 {
+            let phi = next() * two_pi;
+            let scale = [two_pi, 1.0, 1e-3, 1e-9][i % 4];
+            let dphi = (2.0 * next() - 1.0) * scale;
+            same(phi + dphi);
+        }
     }
 }
