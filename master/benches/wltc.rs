@@ -615,40 +615,40 @@ fn main() {
     if let Some(p) = &py {
         let hm = p["harness_median_s"].as_f64().unwrap_or(f64::NAN);
         let fm = p["floor_median_s"].as_f64().unwrap_or(f64::NAN);
+        let hc = p["harness_cpu_median_s"].as_f64().unwrap_or(f64::NAN);
+        let fc = p["floor_cpu_median_s"].as_f64().unwrap_or(f64::NAN);
         println!(
-            "| b. Python harness (FMPy), stepping loop | {hm:.3} s | {} | <= 10 s | {} |",
+            "| b. Python harness (FMPy), stepping loop, wall / CPU | {hm:.3} s / {hc:.3} s | {} | <= 10 s | {} |",
             p["reps"],
             if hm <= 10.0 { "met" } else { "NOT met" }
         );
         println!(
-            "| b. FMPy floor, same {} calls/step on DhtPassthrough | {fm:.3} s | {} | | harness / floor = **{:.3}** (aim <= 1.3) |",
-            p["calls_per_step"], p["reps"], hm / fm
+            "| b. FMPy floor, same {} calls/step on DhtPassthrough, wall / CPU | {fm:.3} s / {fc:.3} s | {} | | harness / floor = **{:.3}** wall, {:.3} CPU (aim <= 1.3) |",
+            p["calls_per_step"], p["reps"], hm / fm, hc / fc
         );
         if let Some(b) = &breakdown {
             let g = |k: &str| b[k].as_f64().unwrap_or(f64::NAN);
             println!(
-                "| b'. breakdown run (harness_breakdown.py, one process, interleaved): FMPy floor | {:.3} s | {} | | 1 |",
+                "| b'. breakdown run (harness_breakdown.py, one process, interleaved): FMPy floor, wall / CPU | {:.3} s / {:.3} s | {} | | 1 |",
                 g("floor_median_s"),
+                g("floor_cpu_median_s"),
                 b["reps"]
             );
             println!(
-                "| b'. the harness's FMI calls alone on the real FMUs (no copies, no recording) | {:.3} s | {} | | calls / floor = {:.3} |",
+                "| b'. the harness's FMI calls alone on the real FMUs (no copies, no recording), wall / CPU | {:.3} s / {:.3} s | {} | | calls / floor = {:.3} wall, {:.3} CPU |",
                 g("calls_median_s"),
+                g("calls_cpu_median_s"),
                 b["reps"],
-                g("calls_median_s") / g("floor_median_s")
+                g("calls_median_s") / g("floor_median_s"),
+                g("calls_cpu_median_s") / g("floor_cpu_median_s")
             );
             println!(
-                "| b'. the harness (simulate) | {:.3} s | {} | | harness / floor = {:.3} |",
+                "| b'. the harness (simulate), wall / CPU | {:.3} s / {:.3} s | {} | | harness / floor = {:.3} wall, {:.3} CPU |",
                 g("harness_median_s"),
+                g("harness_cpu_median_s"),
                 b["reps"],
-                g("harness_median_s") / g("floor_median_s")
-            );
-            println!(
-                "| b'. copy-free prototype loop (shared buffers, 2 row copies; record identical to the harness: {}) | {:.3} s | {} | | prototype / floor = {:.3} |",
-                b["shared_record_identical_to_harness"],
-                g("shared_median_s"),
-                b["reps"],
-                g("shared_median_s") / g("floor_median_s")
+                g("harness_median_s") / g("floor_median_s"),
+                g("harness_cpu_median_s") / g("floor_cpu_median_s")
             );
         }
     } else {
@@ -702,6 +702,7 @@ fn main() {
     println!("runs (wall/CPU s): native {}; direct {}; in-process ABI {}", list(&t_native), list(&t_direct), list(&t_abi));
     if let Some(p) = &py {
         println!("runs (s): harness {}; floor {}", p["harness_s"], p["floor_s"]);
+        println!("runs (CPU s): harness {}; floor {}", p["harness_cpu_s"], p["floor_cpu_s"]);
         println!("FMPy {} on Python {}; call pattern {}", p["fmpy"], p["python"], p["call_pattern"]);
     }
     drop(res);
