@@ -179,9 +179,12 @@ def comparison_figure(runs: Sequence, path: str, p_max: float = 1.2e6, ratios=No
     fig, axes = plt.subplots(6, n, sharex=True, sharey="row", figsize=(6.5 * n, 12.5), squeeze=False,
                              gridspec_kw={"height_ratios": [1.3, 1.3, 0.8, 0.8, 1.1, 0.9]})
     tmax = max(em["t_end"] - em["t_start"] for _, _, _, em in runs)
+    jerk_lim = 0.0
     for c, (name, data, j, em) in enumerate(runs):
         t = data["time"]
         sel = (t >= em["t_start"] - PRE_S) & (t <= em["t_start"] + tmax + POST_S)
+        if np.isfinite(j[sel]).any():
+            jerk_lim = max(jerk_lim, float(np.nanmax(np.abs(j[sel]))))
         _event_panels(axes[:, c], data, j, em, sel, em["t_start"], p_max, paper_reference(controller_kind(name)),
                       legend=(c == n - 1), ratios=ratios)
         axes[0, c].set_title(f"{name}: event at {em['t_start']:.2f} s\n{_short_metrics(em)}", fontsize=9)
@@ -189,6 +192,10 @@ def comparison_figure(runs: Sequence, path: str, p_max: float = 1.2e6, ratios=No
         if c > 0:
             for a in axes[:, c]:
                 a.set_ylabel("")
+    # the jerk row is shared: scale it to the largest jerk of all columns, not the last one drawn
+    lo, hi = axes[4, 0].get_ylim()
+    lim = max(abs(lo), abs(hi), 1.15 * jerk_lim)
+    axes[4, 0].set_ylim(-lim, lim)
     fig.suptitle("E-to-H switch nearest 606.85 s (the paper's event): baseline vs coordinated", fontsize=11)
     fig.tight_layout(rect=(0, 0, 1, 0.975))
     _save(fig, path)
