@@ -188,15 +188,19 @@ impl Lookup {
     }
 }
 
-/// A setter with what the fast path of fmi2Set* checks: settable always
-/// (inputs, tunable parameters) or only before initialization ends (fixed
-/// parameters), and the bounds (infinite when absent).
+/// A setter with what the fast path of fmi2Set* checks, precomputed: the
+/// states in which the variable may be set (`State::bit` mask: every state
+/// for inputs and tunable parameters, Instantiated and InitializationMode
+/// for fixed parameters, none for outputs, locals and variables without a
+/// setter), and the bounds clamped to the finite range, so that one pair of
+/// comparisons tests "finite and inside the bounds" (NaN and the
+/// infinities fail it, exactly the values the checked path refuses as not
+/// finite or out of bounds; the checked path produces the message).
 struct SetSlot<F> {
     set: Option<F>,
-    always: bool,
-    before_init: bool,
-    min: f64,
-    max: f64,
+    states: u8,
+    lo: f64,
+    hi: f64,
 }
 
 impl<F: Copy> Clone for SetSlot<F> {
@@ -207,14 +211,30 @@ impl<F: Copy> Clone for SetSlot<F> {
 impl<F: Copy> Copy for SetSlot<F> {}
 
 impl<F> SetSlot<F> {
-    const NONE: SetSlot<F> =
-        SetSlot { set: None, always: false, before_init: false, min: f64::NEG_INFINITY, max: f64::INFINITY };
+    const NONE: SetSlot<F> = SetSlot { set: None, states: 0, lo: -f64::MAX, hi: f64::MAX };
 
-    /// May a value x be set in a state where `before` (Instantiated or
-    /// InitializationMode) holds? Everything the checked path tests.
+    fn new(set: Option<F>, states: u8, min: Option<f64>, max: Option<f64>) -> SetSlot<F> {
+        let states = if set.is_some() { states } else { 0 };
+        // f64::max/min return the other operand for NaN: a NaN bound (which
+        // the checked path's `x < min` / `x > max` never trips) is no bound.
+        let lo = min.unwrap_or(f64::NEG_INFINITY).max(-f64::MAX);
+        let hi = max.unwrap_or(f64::INFINITY).min(f64::MAX);
+        SetSlot { set, states, lo, hi }
+    }
+
+    /// May the value x be set in the state with bit `state`, and is it
+    /// finite and inside the bounds? Everything the checked path tests.
     #[inline(always)]
-    fn accepts(&self, before: bool, x: f64) -> bool {
-        self.set.is_some() && (self.always || (before && self.before_init)) && x >= self.min && x <= self.max
+    fn accepts(&self, state: u8, x: f64) -> bool {
+        (self.states & state != 0) & (x >= self.lo) & (x <= self.hi)
+    }
+
+    /// The setter of a slot that [`SetSlot::accepts`] a value.
+    #[inline(always)]
+    fn setter(&self) -> &F {
+        // SAFETY: `states` is non-zero only when `set` is Some (`new`), and
+        // `accepts` (called before) requires a non-zero `states`.
+        unsafe { self.set.as_ref().unwrap_unchecked() }
     }
 }
 
@@ -255,24 +275,28 @@ impl<M> FastPath<M> {
         }
         for v in vars {
             let i = v.vr as usize;
-            let (always, before_init) = match v.causality {
-                Causality::Input => (true, true),
-                Causality::Parameter => (v.variability == Variability::Tunable, true),
-                Causality::Output | Causality::Local => (false, false),
+            let before_init = State::Instantiated.bit() | State::InitializationMode.bit();
+            let every = State::ALL.iter().fold(0, |m, s| m | s.bit());
+            let states = match v.causality {
+                Causality::Input => every,
+                Causality::Parameter if v.variability == Variability::Tunable => every,
+                Causality::Parameter => before_init,
+                Causality::Output | Causality::Local => 0,
             };
-            let (min, max) = (v.min.unwrap_or(f64::NEG_INFINITY), v.max.unwrap_or(f64::INFINITY));
+            let (min, max) = (v.min, v.max);
             match v.access {
                 Accessor::Real { get, set } => {
                     f.real_get[i] = Some(get);
-                    f.real_set[i] = SetSlot { set, always, before_init, min, max };
+                    f.real_set[i] = SetSlot::new(set, states, min, max);
                 }
                 Accessor::Integer { get, set } => {
                     f.int_get[i] = Some(get);
-                    f.int_set[i] = SetSlot { set, always, before_init, min, max };
+                    f.int_set[i] = SetSlot::new(set, states, min, max);
                 }
                 Accessor::Boolean { get, set } => {
                     f.bool_get[i] = Some(get);
-                    f.bool_set[i] = SetSlot { set, always, before_init, min, max };
+                    // the checked path tests no bounds for Booleans
+                    f.bool_set[i] = SetSlot::new(set, states, None, None);
                 }
             }
         }
@@ -725,21 +749,18 @@ impl<M: FmuModel> Instance<M> {
     /// the value finite and inside its bounds; otherwise the checked path.
     #[inline]
     pub(crate) fn set_real(&mut self, vrs: &[u32], vals: &[f64]) -> fmi2Status {
-        let before = matches!(self.layer.state, State::Instantiated | State::InitializationMode);
-        for (&vr, &x) in vrs.iter().zip(vals) {
-            let ok = match self.fast.real_set.get(vr as usize) {
-                Some(s) => s.accepts(before, x) && x.is_finite(),
-                None => false,
-            };
-            if !ok {
-                return self.set_real_checked(vrs, vals);
-            }
-        }
+        let state = self.layer.state.bit();
         let t = &self.fast.real_set;
         for (&vr, &x) in vrs.iter().zip(vals) {
-            if let Some(SetSlot { set: Some(set), .. }) = t.get(vr as usize) {
-                set(&mut self.model, x);
+            match t.get(vr as usize) {
+                Some(s) if s.accepts(state, x) => {}
+                _ => return self.set_real_checked(vrs, vals),
             }
+        }
+        for (&vr, &x) in vrs.iter().zip(vals) {
+            // SAFETY: the loop above found every value reference in the table.
+            let s = unsafe { t.get_unchecked(vr as usize) };
+            (s.setter())(&mut self.model, x);
         }
         FMI2_OK
     }
@@ -783,21 +804,18 @@ impl<M: FmuModel> Instance<M> {
     /// the value finite and inside its bounds; otherwise the checked path.
     #[inline]
     pub(crate) fn set_integer(&mut self, vrs: &[u32], vals: &[i32]) -> fmi2Status {
-        let before = matches!(self.layer.state, State::Instantiated | State::InitializationMode);
-        for (&vr, &x) in vrs.iter().zip(vals) {
-            let ok = match self.fast.int_set.get(vr as usize) {
-                Some(s) => s.accepts(before, x as f64),
-                None => false,
-            };
-            if !ok {
-                return self.set_integer_checked(vrs, vals);
-            }
-        }
+        let state = self.layer.state.bit();
         let t = &self.fast.int_set;
         for (&vr, &x) in vrs.iter().zip(vals) {
-            if let Some(SetSlot { set: Some(set), .. }) = t.get(vr as usize) {
-                set(&mut self.model, x);
+            match t.get(vr as usize) {
+                Some(s) if s.accepts(state, x as f64) => {}
+                _ => return self.set_integer_checked(vrs, vals),
             }
+        }
+        for (&vr, &x) in vrs.iter().zip(vals) {
+            // SAFETY: the loop above found every value reference in the table.
+            let s = unsafe { t.get_unchecked(vr as usize) };
+            (s.setter())(&mut self.model, x);
         }
         FMI2_OK
     }
@@ -833,21 +851,19 @@ impl<M: FmuModel> Instance<M> {
     /// the value finite and inside its bounds; otherwise the checked path.
     #[inline]
     pub(crate) fn set_boolean(&mut self, vrs: &[u32], vals: &[fmi2Boolean]) -> fmi2Status {
-        let before = matches!(self.layer.state, State::Instantiated | State::InitializationMode);
+        let state = self.layer.state.bit();
+        let t = &self.fast.bool_set;
         for &vr in vrs {
-            let ok = match self.fast.bool_set.get(vr as usize) {
-                Some(s) => s.accepts(before, 0.0),
-                None => false,
-            };
-            if !ok {
-                return self.set_boolean_checked(vrs, vals);
+            match t.get(vr as usize) {
+                Some(s) if s.states & state != 0 => {}
+                _ => return self.set_boolean_checked(vrs, vals),
             }
         }
-        let t = &self.fast.bool_set;
         for (&vr, &x) in vrs.iter().zip(vals) {
-            if let Some(SetSlot { set: Some(set), .. }) = t.get(vr as usize) {
-                set(&mut self.model, x != FMI2_FALSE);
-            }
+            // SAFETY: the loop above found every value reference in the table
+            // with a non-zero `states`, so with a setter.
+            let s = unsafe { t.get_unchecked(vr as usize) };
+            (s.setter())(&mut self.model, x != FMI2_FALSE);
         }
         FMI2_OK
     }

@@ -449,8 +449,9 @@ fn native_loop(cs: &mut dht_master::cosim::Cosim, times: &[f64], vt: &[f64]) -> 
     }
     let time = clock.stop();
     let made = allocs() - b;
+    // the rows are in the master's fetch order (`Cosim::reorder` puts them in the record's)
     let last = (n - 1) * mr;
-    (time, made, reals[last], reals[last + 2])
+    (time, made, reals[last + cs.appended_real_index(0)], reals[last + cs.appended_real_index(2)])
 }
 
 /// A fresh native co-simulation (load, instantiate, initialize) stepped over

@@ -308,106 +308,90 @@ pub fn resolve_road_load(plant: &Fmu, overrides: &[(String, ParamValue)]) -> (Ro
     (rl, src)
 }
 
-/// Value references and a value buffer of one type.
+/// Value references of one batch and where its values sit in the row
+/// buffer of their type (`off..off + vr.len()`).
 #[derive(Default)]
-struct Batch<T> {
-    names: Vec<String>,
+struct Batch {
     vr: Vec<u32>,
-    buf: Vec<T>,
+    off: usize,
 }
 
-impl<T: Default + Copy> Batch<T> {
-    fn new(fmu: &Fmu, names: &[String]) -> Batch<T> {
-        Batch {
-            names: names.to_vec(),
-            vr: names.iter().map(|n| fmu.vr(n)).collect(),
-            buf: vec![T::default(); names.len()],
-        }
+impl Batch {
+    fn new(fmu: &Fmu, names: &[String], off: usize) -> Batch {
+        Batch { vr: names.iter().map(|n| fmu.vr(n)).collect(), off }
+    }
+
+    #[inline(always)]
+    fn range(&self) -> std::ops::Range<usize> {
+        self.off..self.off + self.vr.len()
     }
 }
 
-impl<T> Batch<T> {
-    fn index(&self, name: &str) -> usize {
-        self.names.iter().position(|n| n == name).expect("name in batch")
+/// Names of one direction split by type (Real, Integer, Boolean), in the
+/// given order.
+fn split_by_type(fmu: &Fmu, names: &[String]) -> Result<[Vec<String>; 3], String> {
+    let mut out: [Vec<String>; 3] = Default::default();
+    for n in names {
+        let v = fmu.variable(n).ok_or_else(|| format!("{} has no variable {n}", fmu.model_identifier()))?;
+        let k = match base_type(v)? {
+            BaseType::Real => 0,
+            BaseType::Integer => 1,
+            _ => 2,
+        };
+        out[k].push(n.clone());
     }
+    Ok(out)
 }
 
-/// The three batches (Real, Integer, Boolean) of one direction.
+/// `first` (those of them in `names`) followed by the rest of `names`.
+fn lead(names: &[String], first: &[String]) -> Vec<String> {
+    first.iter().filter(|x| names.contains(x)).chain(names.iter().filter(|x| !first.contains(x))).cloned().collect()
+}
+
+/// The three batches (Real, Integer, Boolean) of one direction; Reals are
+/// read from / written to the Real row buffer, Integers and Booleans to the
+/// C int row buffer.
 struct Batches {
-    real: Batch<f64>,
-    int: Batch<i32>,
-    boolean: Batch<i32>,
+    real: Batch,
+    int: Batch,
+    boolean: Batch,
 }
 
 impl Batches {
-    fn new(fmu: &Fmu, names: &[String]) -> Result<Batches, String> {
-        let (mut r, mut i, mut b) = (Vec::new(), Vec::new(), Vec::new());
-        for n in names {
-            let v = fmu.variable(n).ok_or_else(|| format!("{} has no variable {n}", fmu.model_identifier()))?;
-            match base_type(v)? {
-                BaseType::Real => r.push(n.clone()),
-                BaseType::Integer => i.push(n.clone()),
-                _ => b.push(n.clone()),
-            }
+    fn new(fmu: &Fmu, names: &[Vec<String>; 3], offs: [usize; 3]) -> Batches {
+        Batches {
+            real: Batch::new(fmu, &names[0], offs[0]),
+            int: Batch::new(fmu, &names[1], offs[1]),
+            boolean: Batch::new(fmu, &names[2], offs[2]),
         }
-        Ok(Batches { real: Batch::new(fmu, &r), int: Batch::new(fmu, &i), boolean: Batch::new(fmu, &b) })
     }
 
     #[inline]
-    fn get(&mut self, inst: &mut Instance) -> Result<(), FmiError> {
+    fn get(&self, inst: &mut Instance, row_r: &mut [f64], row_i: &mut [i32]) -> Result<(), FmiError> {
         if !self.real.vr.is_empty() {
-            inst.get_real(&self.real.vr, &mut self.real.buf)?;
+            inst.get_real(&self.real.vr, &mut row_r[self.real.range()])?;
         }
         if !self.int.vr.is_empty() {
-            inst.get_integer(&self.int.vr, &mut self.int.buf)?;
+            inst.get_integer(&self.int.vr, &mut row_i[self.int.range()])?;
         }
         if !self.boolean.vr.is_empty() {
-            inst.get_boolean_raw(&self.boolean.vr, &mut self.boolean.buf)?;
+            inst.get_boolean_raw(&self.boolean.vr, &mut row_i[self.boolean.range()])?;
         }
         Ok(())
     }
 
     #[inline]
-    fn set(&self, inst: &mut Instance) -> Result<(), FmiError> {
+    fn set(&self, inst: &mut Instance, row_r: &[f64], row_i: &[i32]) -> Result<(), FmiError> {
         if !self.real.vr.is_empty() {
-            inst.set_real(&self.real.vr, &self.real.buf)?;
+            inst.set_real(&self.real.vr, &row_r[self.real.range()])?;
         }
         if !self.int.vr.is_empty() {
-            inst.set_integer(&self.int.vr, &self.int.buf)?;
+            inst.set_integer(&self.int.vr, &row_i[self.int.range()])?;
         }
         if !self.boolean.vr.is_empty() {
-            inst.set_boolean_raw(&self.boolean.vr, &self.boolean.buf)?;
+            inst.set_boolean_raw(&self.boolean.vr, &row_i[self.boolean.range()])?;
         }
         Ok(())
-    }
-}
-
-/// Index pairs (destination, source) of copies between batches of one type.
-struct Copies {
-    real: Vec<(usize, usize)>,
-    int: Vec<(usize, usize)>,
-    boolean: Vec<(usize, usize)>,
-}
-
-impl Copies {
-    fn new(dst: &Batches, src: &Batches) -> Copies {
-        fn pairs<T>(d: &Batch<T>, s: &Batch<T>) -> Vec<(usize, usize)> {
-            d.names.iter().enumerate().filter(|(_, n)| *n != V_TARGET).map(|(i, n)| (i, s.index(n))).collect()
-        }
-        Copies { real: pairs(&dst.real, &src.real), int: pairs(&dst.int, &src.int), boolean: pairs(&dst.boolean, &src.boolean) }
-    }
-
-    #[inline]
-    fn apply(&self, dst: &mut Batches, src: &Batches) {
-        for &(d, s) in &self.real {
-            dst.real.buf[d] = src.real.buf[s];
-        }
-        for &(d, s) in &self.int {
-            dst.int.buf[d] = src.int.buf[s];
-        }
-        for &(d, s) in &self.boolean {
-            dst.boolean.buf[d] = src.boolean.buf[s];
-        }
     }
 }
 
@@ -491,6 +475,18 @@ fn absolute(p: &Path) -> String {
 }
 
 /// Two instances wired by name, ready to step.
+///
+/// Nothing is copied between the FMUs: every batch reads or writes a slice
+/// of one row buffer per type, and the outputs are fetched in an order that
+/// puts each connected signal where the receiving FMU's batch reads it (the
+/// plant outputs that feed the controller first, in the controller's order,
+/// right behind v_target; the controller outputs that feed the plant first,
+/// in the plant's order), as in the Python harness. Reals
+/// `[v_target | plant outputs | controller outputs]`, C ints
+/// `[plant Integers | plant Booleans | controller Integers | controller
+/// Booleans]`, each in fetch order. A step appends the row (without
+/// v_target) to the record with one copy per type; [`Cosim::reorder`] puts
+/// the columns of the recorded rows in the record's order afterwards.
 pub struct Cosim {
     pub plant: Instance,
     pub ctrl: Instance,
@@ -502,9 +498,12 @@ pub struct Cosim {
     c_in: Batches,
     c_out: Batches,
     p_in: Batches,
-    copy_pc: Copies,
-    copy_cp: Copies,
-    vt_idx: usize,
+    row_r: Vec<f64>,
+    row_i: Vec<i32>,
+    /// Record column j (in `real_names` / `int_names` order) -> position in
+    /// an appended row.
+    perm_r: Vec<usize>,
+    perm_i: Vec<usize>,
     real_names: Vec<String>,
     int_names: Vec<String>,
 }
@@ -526,29 +525,61 @@ impl Cosim {
         let into = |t: &str| -> Vec<String> {
             connections.iter().filter(|c| c.target == t).map(|c| c.name.clone()).collect()
         };
-        let p_out = Batches::new(&pf, &names(&pf, "output"))?;
-        let c_in = Batches::new(&cf, &into("controller"))?;
-        let c_out = Batches::new(&cf, &names(&cf, "output"))?;
-        let p_in = Batches::new(&pf, &into("plant"))?;
-        let copy_pc = Copies::new(&c_in, &p_out);
-        let copy_cp = Copies::new(&p_in, &c_out);
-        let vt_idx = c_in.real.index(V_TARGET);
+        // by type, in the model descriptions' order
+        let p_out_m = split_by_type(&pf, &names(&pf, "output"))?;
+        let c_out_m = split_by_type(&cf, &names(&cf, "output"))?;
+        let c_in_m = split_by_type(&cf, &into("controller"))?;
+        let p_in_m = split_by_type(&pf, &into("plant"))?;
+        if !c_in_m[0].iter().any(|n| n == V_TARGET) {
+            return Err(format!("{}: input {V_TARGET:?} is not a Real", controller_path.display()));
+        }
+        let to_c: [Vec<String>; 3] =
+            std::array::from_fn(|t| c_in_m[t].iter().filter(|n| *n != V_TARGET).cloned().collect());
+        // fetch orders
+        let po: [Vec<String>; 3] = std::array::from_fn(|t| lead(&p_out_m[t], &to_c[t]));
+        let co: [Vec<String>; 3] = std::array::from_fn(|t| lead(&c_out_m[t], &p_in_m[t]));
+        for t in 0..3 {
+            // guaranteed by connect_by_name (same names, same types)
+            if po[t][..to_c[t].len().min(po[t].len())] != to_c[t][..] || co[t][..p_in_m[t].len().min(co[t].len())] != p_in_m[t][..] {
+                return Err("internal error: a connected signal is not an output of its source".into());
+            }
+        }
+        // offsets: Reals [v_target | plant | controller]; ints [p Int | p Bool | c Int | c Bool]
+        let (pr, cr) = (1, 1 + po[0].len());
+        let nr = cr + co[0].len();
+        let (pi, pb) = (0, po[1].len());
+        let (ci, cb) = (pb + po[2].len(), pb + po[2].len() + co[1].len());
+        let ni = cb + co[2].len();
+        let p_out = Batches::new(&pf, &po, [pr, pi, pb]);
+        let c_out = Batches::new(&cf, &co, [cr, ci, cb]);
+        let c_in_r: Vec<String> = std::iter::once(V_TARGET.to_string()).chain(to_c[0].iter().cloned()).collect();
+        let c_in = Batches::new(&cf, &[c_in_r, to_c[1].clone(), to_c[2].clone()], [0, pi, pb]);
+        let p_in = Batches::new(&pf, &p_in_m, [cr, ci, cb]);
+
         let mut seen: Vec<String> = vec!["time".into(), V_TARGET.into()];
         let mut unique = |n: &String| {
             let key = if seen.contains(n) { format!("controller.{n}") } else { n.clone() };
             seen.push(key.clone());
             key
         };
-        let real_names: Vec<String> = p_out.real.names.iter().chain(&c_out.real.names).map(&mut unique).collect();
-        let int_names: Vec<String> = p_out
-            .int
-            .names
+        let real_names: Vec<String> = p_out_m[0].iter().chain(&c_out_m[0]).map(&mut unique).collect();
+        let int_names: Vec<String> =
+            p_out_m[1].iter().chain(&p_out_m[2]).chain(&c_out_m[1]).chain(&c_out_m[2]).map(&mut unique).collect();
+        // positions in an appended row (the Real row without v_target)
+        let pos = |fetch: &[String], n: &String, off: usize| off + fetch.iter().position(|x| x == n).expect("fetched");
+        let perm_r: Vec<usize> = p_out_m[0]
             .iter()
-            .chain(&p_out.boolean.names)
-            .chain(&c_out.int.names)
-            .chain(&c_out.boolean.names)
-            .map(&mut unique)
+            .map(|n| pos(&po[0], n, pr - 1))
+            .chain(c_out_m[0].iter().map(|n| pos(&co[0], n, cr - 1)))
             .collect();
+        let perm_i: Vec<usize> = p_out_m[1]
+            .iter()
+            .map(|n| pos(&po[1], n, pi))
+            .chain(p_out_m[2].iter().map(|n| pos(&po[2], n, pb)))
+            .chain(c_out_m[1].iter().map(|n| pos(&co[1], n, ci)))
+            .chain(c_out_m[2].iter().map(|n| pos(&co[2], n, cb)))
+            .collect();
+        debug_assert_eq!((perm_r.len(), perm_i.len()), (nr - 1, ni));
         Ok(Cosim {
             plant,
             ctrl,
@@ -560,9 +591,10 @@ impl Cosim {
             c_in,
             c_out,
             p_in,
-            copy_pc,
-            copy_cp,
-            vt_idx,
+            row_r: vec![0.0; nr],
+            row_i: vec![0; ni],
+            perm_r,
+            perm_i,
             real_names,
             int_names,
         })
@@ -582,8 +614,34 @@ impl Cosim {
         (self.real_names.len(), self.int_names.len())
     }
 
+    /// Position, in a row appended by the step functions, of the Real
+    /// record column `j` (the order of the record's `real_names`).
+    pub fn appended_real_index(&self, j: usize) -> usize {
+        self.perm_r[j]
+    }
+
+    /// Put the columns of rows appended by the step functions in the order
+    /// of the record (`real_names`, `int_names`), in place.
+    pub fn reorder(&self, reals: &mut [f64], ints: &mut [i32]) {
+        fn permute<T: Copy + Default>(rows: &mut [T], perm: &[usize]) {
+            if perm.is_empty() || perm.iter().enumerate().all(|(j, &p)| j == p) {
+                return;
+            }
+            let mut tmp = vec![T::default(); perm.len()];
+            for row in rows.chunks_exact_mut(perm.len()) {
+                tmp.copy_from_slice(row);
+                for (o, &p) in row.iter_mut().zip(perm) {
+                    *o = tmp[p];
+                }
+            }
+        }
+        permute(reals, &self.perm_r);
+        permute(ints, &self.perm_i);
+    }
+
     /// One communication step at `t` with target speed `vt`; appends the
-    /// row to `reals`/`ints` (which must have the capacity: no allocation).
+    /// row to `reals`/`ints` (which must have the capacity: no allocation)
+    /// in the fetch order ([`Cosim::reorder`]).
     #[inline]
     pub fn step(&mut self, t: f64, h: f64, vt: f64, reals: &mut Vec<f64>, ints: &mut Vec<i32>) -> Result<(), String> {
         self.exchange_and_step_controller(t, h, vt, |c, t, h| c.do_step(t, h))?;
@@ -600,18 +658,17 @@ impl Cosim {
         vt: f64,
         ctrl_step: impl FnOnce(&mut Instance, f64, f64) -> Result<(), FmiError>,
     ) -> Result<(), String> {
-        if let Err(e) = self.p_out.get(&mut self.plant) {
+        if let Err(e) = self.p_out.get(&mut self.plant, &mut self.row_r, &mut self.row_i) {
             return Err(fmi_failure(&self.plant, &format!("fmi2Get at t = {t:.2} s"), e));
         }
-        self.copy_pc.apply(&mut self.c_in, &self.p_out);
-        self.c_in.real.buf[self.vt_idx] = vt;
-        if let Err(e) = self.c_in.set(&mut self.ctrl) {
+        self.row_r[0] = vt;
+        if let Err(e) = self.c_in.set(&mut self.ctrl, &self.row_r, &self.row_i) {
             return Err(fmi_failure(&self.ctrl, &format!("fmi2Set at t = {t:.2} s"), e));
         }
         if let Err(e) = ctrl_step(&mut self.ctrl, t, h) {
             return Err(fmi_failure(&self.ctrl, &format!("fmi2DoStep(t = {t:.2} s, h = {h} s)"), e));
         }
-        if let Err(e) = self.c_out.get(&mut self.ctrl) {
+        if let Err(e) = self.c_out.get(&mut self.ctrl, &mut self.row_r, &mut self.row_i) {
             return Err(fmi_failure(&self.ctrl, &format!("fmi2Get at t = {t:.2} s"), e));
         }
         Ok(())
@@ -619,22 +676,20 @@ impl Cosim {
 
     /// One Jacobi-style step at `t`: read the plant, feed the controller, read
     /// its outputs of the last step, feed the plant, then step the controller
-    /// and the plant; appends the row.
+    /// and the plant; appends the row (fetch order).
     #[inline]
     pub fn step_jacobi(&mut self, t: f64, h: f64, vt: f64, reals: &mut Vec<f64>, ints: &mut Vec<i32>) -> Result<(), String> {
-        if let Err(e) = self.p_out.get(&mut self.plant) {
+        if let Err(e) = self.p_out.get(&mut self.plant, &mut self.row_r, &mut self.row_i) {
             return Err(fmi_failure(&self.plant, &format!("fmi2Get at t = {t:.2} s"), e));
         }
-        self.copy_pc.apply(&mut self.c_in, &self.p_out);
-        self.c_in.real.buf[self.vt_idx] = vt;
-        if let Err(e) = self.c_in.set(&mut self.ctrl) {
+        self.row_r[0] = vt;
+        if let Err(e) = self.c_in.set(&mut self.ctrl, &self.row_r, &self.row_i) {
             return Err(fmi_failure(&self.ctrl, &format!("fmi2Set at t = {t:.2} s"), e));
         }
-        if let Err(e) = self.c_out.get(&mut self.ctrl) {
+        if let Err(e) = self.c_out.get(&mut self.ctrl, &mut self.row_r, &mut self.row_i) {
             return Err(fmi_failure(&self.ctrl, &format!("fmi2Get at t = {t:.2} s"), e));
         }
-        self.copy_cp.apply(&mut self.p_in, &self.c_out);
-        if let Err(e) = self.p_in.set(&mut self.plant) {
+        if let Err(e) = self.p_in.set(&mut self.plant, &self.row_r, &self.row_i) {
             return Err(fmi_failure(&self.plant, &format!("fmi2Set at t = {t:.2} s"), e));
         }
         if let Err(e) = self.ctrl.do_step(t, h) {
@@ -649,19 +704,14 @@ impl Cosim {
 
     #[inline]
     fn record(&self, reals: &mut Vec<f64>, ints: &mut Vec<i32>) {
-        reals.extend_from_slice(&self.p_out.real.buf);
-        reals.extend_from_slice(&self.c_out.real.buf);
-        ints.extend_from_slice(&self.p_out.int.buf);
-        ints.extend_from_slice(&self.p_out.boolean.buf);
-        ints.extend_from_slice(&self.c_out.int.buf);
-        ints.extend_from_slice(&self.c_out.boolean.buf);
+        reals.extend_from_slice(&self.row_r[1..]);
+        ints.extend_from_slice(&self.row_i);
     }
 
     /// Second half of a step: feed and step the plant, record the row.
     #[inline]
     pub fn finish_step(&mut self, t: f64, h: f64, reals: &mut Vec<f64>, ints: &mut Vec<i32>) -> Result<(), String> {
-        self.copy_cp.apply(&mut self.p_in, &self.c_out);
-        if let Err(e) = self.p_in.set(&mut self.plant) {
+        if let Err(e) = self.p_in.set(&mut self.plant, &self.row_r, &self.row_i) {
             return Err(fmi_failure(&self.plant, &format!("fmi2Set at t = {t:.2} s"), e));
         }
         if let Err(e) = self.plant.do_step(t, h) {
@@ -730,6 +780,7 @@ pub fn simulate(plant_path: &Path, controller_path: &Path, cycle: &Cycle, t_stop
         }
     }
     let elapsed_s = t0.elapsed().as_secs_f64();
+    cs.reorder(&mut reals, &mut ints);
     for e in cs.terminate() {
         eprintln!("dht-master: warning: fmi2Terminate failed: {e}");
     }
