@@ -362,14 +362,14 @@ setter!(set_integer, FmiFn::SetInteger, fmi2Integer, set_integer);
 setter!(set_boolean, FmiFn::SetBoolean, fmi2Boolean, set_boolean);
 
 /// There are no String variables: nvr = 0 is fine, any value reference is
-/// an error.
-pub unsafe fn get_string<M: FmuModel>(
+/// an error. Get and Set share the checks; only the function name differs.
+unsafe fn string_access<M: FmuModel>(
     c: fmi2Component,
+    f: FmiFn,
     vr: *const fmi2ValueReference,
     nvr: usize,
-    value: *mut fmi2String,
+    value_is_null: bool,
 ) -> fmi2Status {
-    let f = FmiFn::GetString;
     with_instance::<M>(c, f, |inst| {
         if nvr == 0 {
             return FMI2_OK;
@@ -377,11 +377,20 @@ pub unsafe fn get_string<M: FmuModel>(
         if vr.is_null() {
             return null_arg(inst, f, "vr");
         }
-        if value.is_null() {
+        if value_is_null {
             return null_arg(inst, f, "value");
         }
         inst.string_access(f, slice(vr, nvr))
     })
+}
+
+pub unsafe fn get_string<M: FmuModel>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2String,
+) -> fmi2Status {
+    string_access::<M>(c, FmiFn::GetString, vr, nvr, value.is_null())
 }
 
 pub unsafe fn set_string<M: FmuModel>(
@@ -390,19 +399,7 @@ pub unsafe fn set_string<M: FmuModel>(
     nvr: usize,
     value: *const fmi2String,
 ) -> fmi2Status {
-    let f = FmiFn::SetString;
-    with_instance::<M>(c, f, |inst| {
-        if nvr == 0 {
-            return FMI2_OK;
-        }
-        if vr.is_null() {
-            return null_arg(inst, f, "vr");
-        }
-        if value.is_null() {
-            return null_arg(inst, f, "value");
-        }
-        inst.string_access(f, slice(vr, nvr))
-    })
+    string_access::<M>(c, FmiFn::SetString, vr, nvr, value.is_null())
 }
 
 // ---------------------------------------------------------------------------
