@@ -65,6 +65,35 @@ def _batch(slave: Slave, kind: str, typ: str, n: int):
     return f, vr, n, buf
 
 
+def timed_call_loop(plant: Slave, ctrl: Slave, p_gets, c_sets, c_gets, p_sets, times, h: float):
+    """The harness's per-step call pattern, nothing else: get plant outputs, set controller
+    inputs, controller doStep, get controller outputs, set plant inputs, plant doStep.
+    Each batch is (raw fmi2 function, vr array, n, value buffer). Returns (wall s, CPU s)."""
+    pc, cc = plant.fmu.component, ctrl.fmu.component
+    p_step, c_step = plant.f_doStep, ctrl.f_doStep
+    c0 = time.thread_time()
+    t0 = time.perf_counter()
+    for tk in times:
+        for f, vr, m, buf in p_gets:
+            if f(pc, vr, m, buf):
+                plant.fail("fmi2Get", 3)
+        for f, vr, m, buf in c_sets:
+            if f(cc, vr, m, buf):
+                ctrl.fail("fmi2Set", 3)
+        if c_step(cc, tk, h, 1):
+            ctrl.fail("fmi2DoStep", 3)
+        for f, vr, m, buf in c_gets:
+            if f(cc, vr, m, buf):
+                ctrl.fail("fmi2Get", 3)
+        for f, vr, m, buf in p_sets:
+            if f(pc, vr, m, buf):
+                plant.fail("fmi2Set", 3)
+        if p_step(pc, tk, h, 1):
+            plant.fail("fmi2DoStep", 3)
+    wall = time.perf_counter() - t0
+    return wall, time.thread_time() - c0
+
+
 def floor_run(passthrough: str, pattern: dict, n_steps: int, h: float = STEP_S):
     """(wall s, thread CPU s) of the bare loop over n_steps with the harness's call pattern on two
     pass-through FMUs."""
@@ -77,34 +106,12 @@ def floor_run(passthrough: str, pattern: dict, n_steps: int, h: float = STEP_S):
         c_sets = [_batch(b, "set", t, n) for t, n in pattern["controller_set"].items()]
         c_gets = [_batch(b, "get", t, n) for t, n in pattern["controller_get"].items()]
         p_sets = [_batch(a, "set", t, n) for t, n in pattern["plant_set"].items()]
-        pc, cc = a.fmu.component, b.fmu.component
-        p_step, c_step = a.f_doStep, b.f_doStep
         times = []
         acc = 0.0
         for _ in range(n_steps):
             times.append(acc)
             acc += h
-        c0 = time.thread_time()
-        t0 = time.perf_counter()
-        for tk in times:
-            for f, vr, m, buf in p_gets:
-                if f(pc, vr, m, buf):
-                    a.fail("fmi2Get", 3)
-            for f, vr, m, buf in c_sets:
-                if f(cc, vr, m, buf):
-                    b.fail("fmi2Set", 3)
-            if c_step(cc, tk, h, 1):
-                b.fail("fmi2DoStep", 3)
-            for f, vr, m, buf in c_gets:
-                if f(cc, vr, m, buf):
-                    b.fail("fmi2Get", 3)
-            for f, vr, m, buf in p_sets:
-                if f(pc, vr, m, buf):
-                    a.fail("fmi2Set", 3)
-            if p_step(pc, tk, h, 1):
-                a.fail("fmi2DoStep", 3)
-        wall = time.perf_counter() - t0
-        return wall, time.thread_time() - c0
+        return timed_call_loop(a, b, p_gets, c_sets, c_gets, p_sets, times, h)
     finally:
         b.free()
         a.free()

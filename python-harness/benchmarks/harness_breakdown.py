@@ -30,7 +30,7 @@ from dht_harness.cycle import load_wltc
 from dht_harness.master import STEP_S, TYPES, Slave, connect_by_name, simulate
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from fmpy_floor import call_pattern, floor_run  # noqa: E402
+from fmpy_floor import call_pattern, floor_run, timed_call_loop  # noqa: E402
 
 def _setup(plant_path, ctrl_path, t_stop):
     plant = Slave(plant_path, "plant")
@@ -60,30 +60,8 @@ def calls_only(plant_path, ctrl_path, cycle, n, h=STEP_S):
                                       len(names[t]), s.batch(t, names[t]).buf) for t in TYPES if names[t]]
         p_gets, c_sets = mk(plant, p_out, "get"), mk(ctrl, c_in, "set")
         c_gets, p_sets = mk(ctrl, c_out, "get"), mk(plant, p_in, "set")
-        pc, cc = plant.fmu.component, ctrl.fmu.component
-        ps, cs = plant.f_doStep, ctrl.f_doStep
         tl, _ = _times(n, h)
-        c0 = time.thread_time()
-        t0 = time.perf_counter()
-        for tk in tl:
-            for f, vr, m, buf in p_gets:
-                if f(pc, vr, m, buf):
-                    plant.fail("get", 3)
-            for f, vr, m, buf in c_sets:
-                if f(cc, vr, m, buf):
-                    ctrl.fail("set", 3)
-            if cs(cc, tk, h, 1):
-                ctrl.fail("doStep", 3)
-            for f, vr, m, buf in c_gets:
-                if f(cc, vr, m, buf):
-                    ctrl.fail("get", 3)
-            for f, vr, m, buf in p_sets:
-                if f(pc, vr, m, buf):
-                    plant.fail("set", 3)
-            if ps(pc, tk, h, 1):
-                plant.fail("doStep", 3)
-        wall = time.perf_counter() - t0
-        return wall, time.thread_time() - c0
+        return timed_call_loop(plant, ctrl, p_gets, c_sets, c_gets, p_sets, tl, h)
     finally:
         ctrl.free()
         plant.free()
