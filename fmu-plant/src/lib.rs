@@ -30,6 +30,7 @@ mod docs;
 pub mod energy;
 pub mod engine;
 pub mod motor;
+pub mod presets;
 pub mod synchronizer;
 mod variables;
 pub mod vehicle;
