@@ -1,7 +1,8 @@
 //! The packaging tool's library: the list of FMUs the workspace builds, the
-//! FMI 2.0 platform of a target triple, deterministic `.fmu` archives and
-//! the comparison of generated modelDescription.xml with the copies
-//! committed under `modelDescription/`.
+//! FMI 2.0 platform of a target triple, deterministic `.fmu` archives, the
+//! comparison of generated modelDescription.xml with the copies committed
+//! under `modelDescription/`, and the plant's parameter presets as SSP
+//! parameter-value files ([`presets`]).
 //!
 //! The binary (`cargo run --release -p packaging -- --help`) drives it.
 
@@ -9,6 +10,8 @@ use dht_fmi::FmuModel;
 use std::fmt::Write as _;
 use std::io::Write as _;
 use std::path::{Path, PathBuf};
+
+pub mod presets;
 
 /// One FMU of the workspace: which model it exports and which cargo package
 /// builds its cdylib.

@@ -1,6 +1,8 @@
 //! `cargo run --release -p packaging -- [options]`: build the release
-//! cdylibs and write the `.fmu` archives into `dist/`.
+//! cdylibs and write the `.fmu` archives into `dist/`, and the plant's
+//! parameter presets into `dist/presets/`.
 
+use packaging::presets::{self, check_presets, plant_preset_files};
 use packaging::{
     check_model_descriptions, fmu_entries, selected_fmus, workspace_root_from_manifest, write_fmu,
     write_model_descriptions, FmuSpec, Platform,
@@ -16,7 +18,9 @@ USAGE:
 
 Writes DhtPlant.fmu, DhtCoordinatedController.fmu and DhtBaselineController.fmu
 (modelDescription.xml, binaries/<platform>/<modelIdentifier>.<ext>,
-documentation/index.html) into dist/ at the workspace root.
+documentation/index.html) into dist/ at the workspace root, and the plant's
+parameter presets as SSP 1.0 parameter-value files (ideal.ssv, realistic.ssv)
+into dist/presets/.
 
 OPTIONS:
     --out-dir <DIR>               write the .fmu files into DIR instead of dist/
@@ -26,9 +30,12 @@ OPTIONS:
     --include-test-fmus           also package the test FMUs (DhtPassthrough)
     --check                       compare the generated modelDescription.xml of
                                   every FMU with modelDescription/<id>.xml and
+                                  the generated presets with the copies in
+                                  python-harness/src/dht_harness/presets/, and
                                   exit with status 1 if any differs (no build)
-    --write-model-descriptions    rewrite modelDescription/<id>.xml from the
-                                  code (no build)
+    --write-model-descriptions    rewrite modelDescription/<id>.xml and the
+                                  committed preset copies from the code (no
+                                  build)
     -h, --help                    print this help
 
 The target directory is taken from `cargo metadata` (CARGO_TARGET_DIR and
@@ -188,7 +195,14 @@ fn package(o: &Options, root: &Path) -> Result<(), String> {
         let size = std::fs::metadata(&fmu_path).map(|m| m.len()).unwrap_or(0);
         println!("{} ({} kB, {})", fmu_path.display(), size.div_ceil(1024), platform.folder);
     }
-    for problem in check_model_descriptions(root) {
+    let preset_dir = out_dir.join(presets::DIST_SUBDIR);
+    let preset_files = plant_preset_files()?;
+    presets::write_files(&preset_dir, &preset_files)
+        .map_err(|e| format!("cannot write {}: {e}", preset_dir.display()))?;
+    for (name, _) in &preset_files {
+        println!("{}", preset_dir.join(name).display());
+    }
+    for problem in check_model_descriptions(root).into_iter().chain(check_presets(root)) {
         eprintln!(
             "packaging: warning: {problem}  (run `cargo run --release -p packaging -- --write-model-descriptions` and commit)"
         );
@@ -204,26 +218,40 @@ fn run() -> Result<ExitCode, String> {
     let root = workspace_root_from_manifest();
     if o.check {
         let problems = check_model_descriptions(&root);
-        for p in &problems {
+        let preset_problems = check_presets(&root);
+        for p in problems.iter().chain(&preset_problems) {
             eprintln!("{p}");
         }
         if problems.is_empty() {
             println!("modelDescription/: all {} committed copies match the code", selected_fmus(false).len());
+        }
+        if preset_problems.is_empty() {
+            println!("{}/: all {} committed presets match the code", presets::COMMITTED_DIR, plant_preset_files()?.len());
+        }
+        if problems.is_empty() && preset_problems.is_empty() {
             return Ok(ExitCode::SUCCESS);
         }
         eprintln!(
-            "{} modelDescription file(s) out of date: run `cargo run --release -p packaging -- --write-model-descriptions`",
-            problems.len()
+            "{} modelDescription file(s) and {} preset file(s) out of date: run `cargo run --release -p packaging -- --write-model-descriptions`",
+            problems.len(),
+            preset_problems.len()
         );
         return Ok(ExitCode::FAILURE);
     }
     if o.write_model_descriptions {
-        let changed = write_model_descriptions(&root).map_err(|e| format!("cannot write modelDescription/: {e}"))?;
-        for p in &changed {
-            println!("wrote {}", p.display());
-        }
+        let mut changed = write_model_descriptions(&root).map_err(|e| format!("cannot write modelDescription/: {e}"))?;
         if changed.is_empty() {
             println!("modelDescription/ already up to date");
+        }
+        let dir = presets::committed_dir(&root);
+        let preset_changed = presets::write_files(&dir, &plant_preset_files()?)
+            .map_err(|e| format!("cannot write {}: {e}", dir.display()))?;
+        if preset_changed.is_empty() {
+            println!("{}/ already up to date", presets::COMMITTED_DIR);
+        }
+        changed.extend(preset_changed);
+        for p in &changed {
+            println!("{} {}", if p.exists() { "wrote" } else { "removed" }, p.display());
         }
         return Ok(ExitCode::SUCCESS);
     }

@@ -1,0 +1,404 @@
+//! The plant's parameter presets ([`dht_plant::presets::presets`]) as SSP
+//! 1.0 parameter-value files (SSV, `SystemStructureParameterValues`): one
+//! `<name>.ssv` per preset, written into `dist/presets/` by every packaging
+//! run and committed under [`COMMITTED_DIR`] (the copies the Python harness
+//! ships), where `--check` compares them with the code like the
+//! modelDescription copies.
+//!
+//! Reals are written in Rust's shortest round-trip form, so a reader that
+//! parses the text as an IEEE double gets the preset's value bit for bit.
+//! Every unit a Real names is declared in `ssv:Units` with its SI base-unit
+//! exponents (the definitions of [`dht_fmi::xml::UNITS`], the same as in
+//! modelDescription.xml).
+
+use dht_fmi::xml::{escape, unit_def, UNITS};
+use dht_plant::presets::{ParamValue, Preset};
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+/// Namespace of SSV files.
+pub const SSV_NS: &str = "http://ssp-standard.org/SSP1/SystemStructureParameterValues";
+/// Namespace of the SSP common elements (units).
+pub const SSC_NS: &str = "http://ssp-standard.org/SSP1/SystemStructureCommon";
+/// The committed copies, relative to the workspace root (package data of
+/// the Python harness).
+pub const COMMITTED_DIR: &str = "python-harness/src/dht_harness/presets";
+/// Sub-folder of the output directory the packaging run writes them to.
+pub const DIST_SUBDIR: &str = "presets";
+
+/// Text of a Real that parses back to exactly `x` (an xs:double lexical
+/// form: "0.01", "1e-7", "1889.0", "-0.0"); non-finite values are refused.
+pub fn format_real(x: f64) -> Result<String, String> {
+    if !x.is_finite() {
+        return Err(format!("non-finite value {x}"));
+    }
+    Ok(format!("{x:?}"))
+}
+
+/// The SSV document of one preset.
+pub fn preset_ssv(preset: &Preset) -> Result<String, String> {
+    let mut x = String::new();
+    x.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
+    let _ = writeln!(
+        x,
+        "<ssv:ParameterSet xmlns:ssv=\"{SSV_NS}\" xmlns:ssc=\"{SSC_NS}\" version=\"1.0\" name=\"{}\" description=\"{}\" generationTool=\"dht packaging {}\">",
+        escape(preset.name),
+        escape(preset.description),
+        env!("CARGO_PKG_VERSION")
+    );
+    x.push_str("  <ssv:Parameters>\n");
+    let mut seen = std::collections::HashSet::new();
+    let mut units = Vec::new();
+    for (name, value, unit) in &preset.values {
+        if !seen.insert(*name) {
+            return Err(format!("preset {}: parameter {name} listed twice", preset.name));
+        }
+        let _ = writeln!(x, "    <ssv:Parameter name=\"{}\">", escape(name));
+        match *value {
+            ParamValue::Real(v) => {
+                let text = format_real(v).map_err(|e| format!("preset {}: {name}: {e}", preset.name))?;
+                if unit.is_empty() {
+                    let _ = writeln!(x, "      <ssv:Real value=\"{text}\"/>");
+                } else {
+                    if unit_def(unit).is_none() {
+                        return Err(format!(
+                            "preset {}: {name}: unit {unit:?} is not in dht_fmi::xml::UNITS",
+                            preset.name
+                        ));
+                    }
+                    units.push(*unit);
+                    let _ = writeln!(x, "      <ssv:Real value=\"{text}\" unit=\"{}\"/>", escape(unit));
+                }
+            }
+            ParamValue::Integer(v) => {
+                let _ = writeln!(x, "      <ssv:Integer value=\"{v}\"/>");
+            }
+            ParamValue::Boolean(v) => {
+                let _ = writeln!(x, "      <ssv:Boolean value=\"{v}\"/>");
+            }
+        }
+        x.push_str("    </ssv:Parameter>\n");
+    }
+    x.push_str("  </ssv:Parameters>\n");
+    // the units the Reals name, in the order of UNITS (as in modelDescription.xml)
+    let used: Vec<_> = UNITS.iter().filter(|u| units.contains(&u.name)).collect();
+    if !used.is_empty() {
+        x.push_str("  <ssv:Units>\n");
+        for u in used {
+            let _ = write!(x, "    <ssc:Unit name=\"{}\">\n      <ssc:BaseUnit", escape(u.name));
+            for (attr, e) in [("kg", u.kg), ("m", u.m), ("s", u.s), ("A", u.a), ("K", u.k), ("rad", u.rad)] {
+                if e != 0 {
+                    let _ = write!(x, " {attr}=\"{e}\"");
+                }
+            }
+            if u.factor != 1.0 {
+                let _ = write!(x, " factor=\"{}\"", format_real(u.factor)?);
+            }
+            x.push_str("/>\n    </ssc:Unit>\n");
+        }
+        x.push_str("  </ssv:Units>\n");
+    }
+    x.push_str("</ssv:ParameterSet>\n");
+    Ok(x)
+}
+
+/// (file name, SSV text) of every preset, in the order of `presets`.
+pub fn preset_files(presets: &[Preset]) -> Result<Vec<(String, String)>, String> {
+    let mut out: Vec<(String, String)> = Vec::new();
+    for p in presets {
+        if p.name.is_empty() || !p.name.bytes().all(|b| b.is_ascii_alphanumeric() || b == b'_' || b == b'-') {
+            return Err(format!("preset name {:?} is not a plain file stem", p.name));
+        }
+        let file = format!("{}.ssv", p.name);
+        if out.iter().any(|(f, _)| *f == file) {
+            return Err(format!("two presets named {}", p.name));
+        }
+        out.push((file, preset_ssv(p)?));
+    }
+    Ok(out)
+}
+
+/// The plant's presets as files.
+pub fn plant_preset_files() -> Result<Vec<(String, String)>, String> {
+    preset_files(&dht_plant::presets::presets())
+}
+
+/// The `.ssv` files in `dir` (empty when it does not exist).
+fn ssv_files_in(dir: &Path) -> Vec<String> {
+    let mut names: Vec<String> = std::fs::read_dir(dir)
+        .into_iter()
+        .flatten()
+        .flatten()
+        .filter_map(|e| e.file_name().into_string().ok())
+        .filter(|n| n.ends_with(".ssv"))
+        .collect();
+    names.sort();
+    names
+}
+
+/// Compare the files with the copies in `dir`: one message per file that
+/// is missing or differs, and per `.ssv` file there that no preset
+/// generates any more.
+pub fn check_files(dir: &Path, files: &[(String, String)]) -> Vec<String> {
+    let mut problems = Vec::new();
+    for (name, text) in files {
+        let path = dir.join(name);
+        match std::fs::read_to_string(&path) {
+            Err(e) => problems.push(format!("{}: cannot read the committed copy: {e}", path.display())),
+            Ok(committed) => {
+                if let Some(d) = crate::diff_summary(&committed, text, 20) {
+                    problems.push(format!("{} differs from the preset generated from the code:\n{d}", path.display()));
+                }
+            }
+        }
+    }
+    for stray in ssv_files_in(dir) {
+        if !files.iter().any(|(n, _)| *n == stray) {
+            problems.push(format!("{}: no preset of the code has this name", dir.join(stray).display()));
+        }
+    }
+    problems
+}
+
+/// Write the files into `dir` (created if needed) and remove the `.ssv`
+/// files there that no preset generates; returns the paths written or
+/// removed (files already up to date are left alone).
+pub fn write_files(dir: &Path, files: &[(String, String)]) -> std::io::Result<Vec<PathBuf>> {
+    std::fs::create_dir_all(dir)?;
+    let mut changed = Vec::new();
+    for (name, text) in files {
+        let path = dir.join(name);
+        if std::fs::read_to_string(&path).ok().as_deref() != Some(text.as_str()) {
+            std::fs::write(&path, text)?;
+            changed.push(path);
+        }
+    }
+    for stray in ssv_files_in(dir) {
+        if !files.iter().any(|(n, _)| *n == stray) {
+            let path = dir.join(stray);
+            std::fs::remove_file(&path)?;
+            changed.push(path);
+        }
+    }
+    Ok(changed)
+}
+
+/// The committed copies' folder.
+pub fn committed_dir(workspace_root: &Path) -> PathBuf {
+    workspace_root.join(COMMITTED_DIR)
+}
+
+/// [`check_files`] of the plant's presets against the committed copies.
+pub fn check_presets(workspace_root: &Path) -> Vec<String> {
+    match plant_preset_files() {
+        Ok(files) => check_files(&committed_dir(workspace_root), &files),
+        Err(e) => vec![format!("cannot generate the presets: {e}")],
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use dht_fmi::{Causality, FmuModel, VarType};
+    use dht_plant::DhtPlant;
+
+    fn preset(values: Vec<(&'static str, ParamValue, &'static str)>) -> Preset {
+        Preset { name: "test", description: "a <test> & \"quotes\"", values }
+    }
+
+    /// (name, type, value text, unit) of every ssv:Parameter, and the
+    /// declared unit names, read with an XML parser.
+    #[allow(clippy::type_complexity)]
+    fn read_back(text: &str) -> (Vec<(String, String, String, Option<String>)>, Vec<String>) {
+        let doc = roxmltree::Document::parse(text).expect("well-formed XML");
+        let root = doc.root_element();
+        assert_eq!(root.tag_name().namespace(), Some(SSV_NS));
+        assert_eq!(root.tag_name().name(), "ParameterSet");
+        assert_eq!(root.attribute("version"), Some("1.0"));
+        let mut params = Vec::new();
+        let mut units = Vec::new();
+        for child in root.children().filter(|n| n.is_element()) {
+            match child.tag_name().name() {
+                "Parameters" => {
+                    for p in child.children().filter(|n| n.is_element()) {
+                        assert_eq!(p.tag_name().name(), "Parameter");
+                        let v = p.children().find(|n| n.is_element()).expect("a value element");
+                        assert_eq!(v.tag_name().namespace(), Some(SSV_NS));
+                        params.push((
+                            p.attribute("name").unwrap().to_string(),
+                            v.tag_name().name().to_string(),
+                            v.attribute("value").unwrap().to_string(),
+                            v.attribute("unit").map(str::to_string),
+                        ));
+                    }
+                }
+                "Units" => {
+                    for u in child.children().filter(|n| n.is_element()) {
+                        assert_eq!(u.tag_name().namespace(), Some(SSC_NS));
+                        assert_eq!(u.tag_name().name(), "Unit");
+                        let base = u.children().find(|n| n.is_element()).unwrap();
+                        assert_eq!(base.tag_name().name(), "BaseUnit");
+                        units.push(u.attribute("name").unwrap().to_string());
+                    }
+                }
+                other => panic!("unexpected element {other}"),
+            }
+        }
+        (params, units)
+    }
+
+    #[test]
+    fn reals_read_back_bit_for_bit() {
+        let xs = [
+            0.01,
+            0.1,
+            1.0 / 3.0,
+            1889.0,
+            -0.0,
+            0.0,
+            1e-7,
+            5e-324,
+            f64::MIN_POSITIVE,
+            f64::MAX,
+            -f64::MAX,
+            2.0 * std::f64::consts::PI / 60.0,
+            123456789.12345679,
+        ];
+        let names = ["a", "b", "c", "d", "e", "f", "g", "h", "i", "j", "k", "l", "n"];
+        let values = names.iter().zip(xs).map(|(n, x)| (*n, ParamValue::Real(x), "s")).collect();
+        let text = preset_ssv(&preset(values)).unwrap();
+        let (params, units) = read_back(&text);
+        assert_eq!(params.len(), xs.len());
+        for ((_, typ, value, unit), x) in params.iter().zip(xs) {
+            assert_eq!(typ, "Real");
+            assert_eq!(unit.as_deref(), Some("s"));
+            let back: f64 = value.parse().unwrap();
+            assert_eq!(back.to_bits(), x.to_bits(), "{value} is not {x:e}");
+        }
+        assert_eq!(units, ["s"]);
+    }
+
+    #[test]
+    fn writes_every_type_and_declares_the_units_used() {
+        let text = preset_ssv(&preset(vec![
+            ("tau", ParamValue::Real(0.05), "s"),
+            ("w", ParamValue::Real(800.0), "r/min"),
+            ("count", ParamValue::Integer(-3), ""),
+            ("on", ParamValue::Boolean(true), ""),
+            ("off", ParamValue::Boolean(false), ""),
+            ("k", ParamValue::Real(2.0), ""),
+            ("t2", ParamValue::Real(0.1), "s"),
+        ]))
+        .unwrap();
+        let (params, units) = read_back(&text);
+        let short: Vec<(&str, &str, &str)> =
+            params.iter().map(|(n, t, v, _)| (n.as_str(), t.as_str(), v.as_str())).collect();
+        assert_eq!(
+            short,
+            [
+                ("tau", "Real", "0.05"),
+                ("w", "Real", "800.0"),
+                ("count", "Integer", "-3"),
+                ("on", "Boolean", "true"),
+                ("off", "Boolean", "false"),
+                ("k", "Real", "2.0"),
+                ("t2", "Real", "0.1"),
+            ]
+        );
+        assert_eq!(params[5].3, None, "a Real without unit has no unit attribute");
+        // in the order of UNITS, each once
+        assert_eq!(units, ["r/min", "s"]);
+        assert!(text.contains("<ssc:Unit name=\"r/min\">\n      <ssc:BaseUnit s=\"-1\" rad=\"1\" factor=\"0.10471975511965977\"/>"));
+        assert!(text.contains("description=\"a &lt;test&gt; &amp; &quot;quotes&quot;\""), "{text}");
+        let doc = roxmltree::Document::parse(&text).unwrap();
+        assert_eq!(doc.root_element().attribute("description"), Some("a <test> & \"quotes\""));
+        // no units: no Units element (the schema wants at least one Unit inside)
+        let text = preset_ssv(&preset(vec![("on", ParamValue::Boolean(true), "")])).unwrap();
+        assert!(!text.contains("Units"), "{text}");
+    }
+
+    #[test]
+    fn refuses_what_cannot_be_written() {
+        for x in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+            let e = preset_ssv(&preset(vec![("x", ParamValue::Real(x), "s")])).unwrap_err();
+            assert!(e.contains("x") && e.contains("non-finite"), "{e}");
+        }
+        let e = preset_ssv(&preset(vec![("x", ParamValue::Real(1.0), "furlong")])).unwrap_err();
+        assert!(e.contains("furlong"), "{e}");
+        let twice = vec![("x", ParamValue::Real(1.0), "s"), ("x", ParamValue::Real(2.0), "s")];
+        assert!(preset_ssv(&preset(twice)).unwrap_err().contains("twice"));
+        let mut bad = preset(vec![]);
+        bad.name = "../x";
+        assert!(preset_files(&[bad]).is_err());
+        assert!(preset_files(&[preset(vec![]), preset(vec![])]).unwrap_err().contains("two presets"));
+    }
+
+    /// The files generated from the plant: one per preset, every value a
+    /// parameter of DhtPlant with the table's type, unit and bounds, read
+    /// back to the preset's value; both presets list the same names.
+    #[test]
+    fn plant_presets_are_valid_for_the_plant() {
+        let presets = dht_plant::presets::presets();
+        let files = plant_preset_files().unwrap();
+        let stems: Vec<&str> = files.iter().map(|(f, _)| f.strip_suffix(".ssv").unwrap()).collect();
+        assert!(stems.contains(&"ideal") && stems.contains(&"realistic"), "{stems:?}");
+        for (p, (_, text)) in presets.iter().zip(&files) {
+            let (params, _) = read_back(text);
+            assert_eq!(params.len(), p.values.len(), "{}", p.name);
+            assert!(!params.is_empty(), "{}: empty preset", p.name);
+            for ((name, typ, value, unit), (pname, pvalue, punit)) in params.iter().zip(&p.values) {
+                assert_eq!(name, pname);
+                let v = DhtPlant::variables().iter().find(|v| v.name == name).unwrap_or_else(|| panic!("{name}"));
+                assert_eq!(v.causality, Causality::Parameter, "{name}");
+                assert!(v.is_settable(), "{name}");
+                assert_eq!(unit.as_deref().unwrap_or(""), if v.var_type() == VarType::Real { v.unit } else { "" });
+                assert_eq!(*punit, v.unit, "{name}");
+                let x = match (v.var_type(), pvalue) {
+                    (VarType::Real, ParamValue::Real(x)) => {
+                        assert_eq!(typ, "Real");
+                        assert_eq!(value.parse::<f64>().unwrap().to_bits(), x.to_bits(), "{name}");
+                        *x
+                    }
+                    (VarType::Integer, ParamValue::Integer(i)) => {
+                        assert_eq!((typ.as_str(), value.parse::<i32>().unwrap()), ("Integer", *i), "{name}");
+                        *i as f64
+                    }
+                    (VarType::Boolean, ParamValue::Boolean(b)) => {
+                        assert_eq!((typ.as_str(), value.as_str()), ("Boolean", if *b { "true" } else { "false" }));
+                        continue;
+                    }
+                    other => panic!("{name}: table type and preset value differ: {other:?}"),
+                };
+                assert!(!v.min.is_some_and(|m| x < m) && !v.max.is_some_and(|m| x > m), "{name} = {x} out of bounds");
+            }
+        }
+        let names = |i: usize| presets[i].values.iter().map(|v| v.0).collect::<Vec<_>>();
+        assert_eq!(names(0), names(1), "ideal and realistic list the same parameters");
+    }
+
+    #[test]
+    fn check_and_write_committed_copies() {
+        let dir = std::env::temp_dir().join(format!("dht-packaging-presets-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        let files = plant_preset_files().unwrap();
+        let missing = check_files(&dir, &files);
+        assert_eq!(missing.len(), files.len(), "{missing:?}");
+        let written = write_files(&dir, &files).unwrap();
+        assert_eq!(written.len(), files.len());
+        assert!(check_files(&dir, &files).is_empty());
+        assert!(write_files(&dir, &files).unwrap().is_empty(), "up-to-date files are not rewritten");
+        // an edited copy and a stray file are reported, and rewriting fixes both
+        let first = dir.join(&files[0].0);
+        std::fs::write(&first, files[0].1.replace("<ssv:Parameters>", "<ssv:Parameters><!-- x -->")).unwrap();
+        std::fs::write(dir.join("old.ssv"), "<x/>").unwrap();
+        std::fs::write(dir.join("README.txt"), "kept").unwrap();
+        let problems = check_files(&dir, &files);
+        assert_eq!(problems.len(), 2, "{problems:?}");
+        assert!(problems[0].contains("differs") && problems[1].contains("old.ssv"), "{problems:?}");
+        let changed = write_files(&dir, &files).unwrap();
+        assert_eq!(changed.len(), 2, "{changed:?}");
+        assert!(check_files(&dir, &files).is_empty());
+        assert!(dir.join("README.txt").is_file() && !dir.join("old.ssv").exists());
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+}
