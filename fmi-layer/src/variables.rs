@@ -237,6 +237,21 @@ pub const fn int_param<M>(
     }
 }
 
+/// A Boolean parameter (fixed).
+pub const fn bool_param<M>(name: &'static str, vr: u32, description: &'static str, get: fn(&M) -> bool, set: fn(&mut M, bool)) -> Variable<M> {
+    Variable {
+        name,
+        vr,
+        causality: Causality::Parameter,
+        variability: Variability::Fixed,
+        unit: "",
+        description,
+        min: None,
+        max: None,
+        access: Accessor::Boolean { get, set: Some(set) },
+    }
+}
+
 /// A discrete Boolean input.
 pub const fn bool_input<M>(
     name: &'static str,
@@ -306,4 +321,26 @@ mod tests {
         toy.y = -1.0;
         assert_eq!(TOY_VARS[1].value_f64(&toy), -1.0);
     }
+}
+
+/// Check every Real and Integer parameter of `m` against the bounds of the
+/// variable table: finite, and within min/max where the table gives them.
+/// The message names the FMI parameter.
+pub fn check_parameter_bounds<M: crate::FmuModel>(m: &M) -> Result<(), String> {
+    for v in M::variables().iter().filter(|v| v.causality == Causality::Parameter) {
+        let x = match v.access {
+            Accessor::Real { get, .. } => get(m),
+            Accessor::Integer { get, .. } => get(m) as f64,
+            Accessor::Boolean { .. } => continue,
+        };
+        let below = v.min.is_some_and(|lo| x < lo);
+        let above = v.max.is_some_and(|hi| x > hi);
+        if !x.is_finite() || below || above {
+            let lo = v.min.map_or("-inf".to_string(), |b| b.to_string());
+            let hi = v.max.map_or("+inf".to_string(), |b| b.to_string());
+            let unit = if v.unit.is_empty() || v.unit == "1" { String::new() } else { format!(" {}", v.unit) };
+            return Err(format!("parameter {} = {x}{unit} must be finite and within [{lo}, {hi}]", v.name));
+        }
+    }
+    Ok(())
 }

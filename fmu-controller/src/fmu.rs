@@ -21,16 +21,16 @@ macro_rules! controller_vars {
     ($($extra:expr),* $(,)?) => {
         &[
             real_input("v_target", 1, "m/s", "cycle target speed (from the master)", |m| m.u.v_target, |m, v| m.u.v_target = v),
-            real_input("v_veh", 2, "m/s", "vehicle speed", |m| m.u.v_veh, |m, v| m.u.v_veh = v),
-            real_input("a_veh", 3, "m/s2", "vehicle acceleration", |m| m.u.a_veh, |m, v| m.u.a_veh = v),
-            real_input("w_eng", 4, "rad/s", "engine / clutch driving side speed", |m| m.u.w_eng, |m, v| m.u.w_eng = v),
-            real_input("w_in", 5, "rad/s", "AMT input shaft / clutch driven side speed", |m| m.u.w_in, |m, v| m.u.w_in = v),
-            real_input("w_out", 6, "rad/s", "AMT output shaft speed", |m| m.u.w_out, |m, v| m.u.w_out = v),
-            real_input("p_clutch", 7, "Pa", "clutch C0 pressure", |m| m.u.p_clutch, |m, v| m.u.p_clutch = v),
-            real_input("T_eng", 8, "N.m", "engine torque report of the ECU", |m| m.u.t_eng, |m, v| m.u.t_eng = v),
-            int_input("clutch_state", 9, Some(0.0), Some(2.0), "C0: 0 open, 1 slipping, 2 locked", |m| m.u.clutch_state, |m, v| m.u.clutch_state = v),
-            int_input("sync_state", 10, Some(0.0), Some(2.0), "S0: 0 neutral, 1 gear 1, 2 gear 2", |m| m.u.sync_state, |m, v| m.u.sync_state = v),
-            int_input("engine_state", 11, Some(0.0), Some(2.0), "engine: 0 stopped, 1 turning unfired, 2 running", |m| m.u.engine_state, |m, v| m.u.engine_state = v),
+            real_input("v_veh_meas", 2, "m/s", "measured vehicle speed (plant v_veh_meas)", |m| m.u.v_veh, |m, v| m.u.v_veh = v),
+            real_input("a_veh_meas", 3, "m/s2", "measured vehicle acceleration (plant a_veh_meas)", |m| m.u.a_veh, |m, v| m.u.a_veh = v),
+            real_input("w_eng_meas", 4, "rad/s", "measured engine / clutch driving side speed", |m| m.u.w_eng, |m, v| m.u.w_eng = v),
+            real_input("w_in_meas", 5, "rad/s", "measured AMT input shaft / clutch driven side speed", |m| m.u.w_in, |m, v| m.u.w_in = v),
+            real_input("w_out_meas", 6, "rad/s", "measured AMT output shaft speed", |m| m.u.w_out, |m, v| m.u.w_out = v),
+            real_input("p_clutch_meas", 7, "Pa", "measured clutch C0 pressure", |m| m.u.p_clutch, |m, v| m.u.p_clutch = v),
+            real_input("T_eng_meas", 8, "N.m", "engine torque report of the ECU", |m| m.u.t_eng, |m, v| m.u.t_eng = v),
+            int_input("clutch_state_meas", 9, Some(0.0), Some(2.0), "measured C0 state: 0 open, 1 slipping, 2 locked", |m| m.u.clutch_state, |m, v| m.u.clutch_state = v),
+            int_input("sync_state_meas", 10, Some(0.0), Some(2.0), "measured S0 state: 0 neutral, 1 gear 1, 2 gear 2", |m| m.u.sync_state, |m, v| m.u.sync_state = v),
+            int_input("engine_state_meas", 11, Some(0.0), Some(2.0), "measured engine state: 0 stopped, 1 turning unfired, 2 running", |m| m.u.engine_state, |m, v| m.u.engine_state = v),
             real_output("T_eng_req", 20, "N.m", "engine torque request", |m| m.y.t_eng_req),
             bool_output("ign_enable", 21, "ignition / fuel enable", |m| m.y.ign_enable),
             real_output("T_isg_req", 22, "N.m", "ISG torque request at its shaft", |m| m.y.t_isg_req),
@@ -214,7 +214,7 @@ mod tests {
             assert!(vrs.insert(v.vr), "duplicate value reference {}", v.vr);
             assert!(names.insert(v.name), "duplicate name {}", v.name);
         }
-        for n in ["v_target", "v_veh", "a_veh", "w_eng", "w_in", "w_out", "p_clutch", "T_eng", "clutch_state", "sync_state", "engine_state", "T_eng_req", "ign_enable", "T_isg_req", "T_tm_req", "p_clutch_cmd", "sync_cmd", "T_brake_req", "mode", "T_dem", "v_ref"] {
+        for n in ["v_target", "v_veh_meas", "a_veh_meas", "w_eng_meas", "w_in_meas", "w_out_meas", "p_clutch_meas", "T_eng_meas", "clutch_state_meas", "sync_state_meas", "engine_state_meas", "T_eng_req", "ign_enable", "T_isg_req", "T_tm_req", "p_clutch_cmd", "sync_cmd", "T_brake_req", "mode", "T_dem", "v_ref"] {
             assert!(names.contains(n), "missing {n}");
         }
         assert!(!names.contains("T_clutch"), "the controller must not read T_clutch");

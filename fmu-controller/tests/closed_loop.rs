@@ -333,7 +333,7 @@ fn parameter_study() {
 /// A plant with the clutch friction coefficient scaled by `f` (mu_d and
 /// mu_s) and the engine's breakaway friction set to `t_breakaway` [N.m].
 fn plant_off_nominal(f: f64, t_breakaway: f64) -> dht_plant::DhtPlant {
-    let mut p = dht_plant::DhtPlant::default();
+    let mut p = dht_plant::DhtPlant::ideal();
     p.p.clutch.mu_d *= f;
     p.p.clutch.mu_s *= f;
     p.p.engine.t_breakaway = t_breakaway;

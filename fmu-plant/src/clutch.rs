@@ -1,9 +1,17 @@
 //! Wet clutch C0 between the engine (segment 1) and the AMT input shaft
 //! (segment 2).
 //!
-//! - hydraulics: pressure command -> dead time -> first-order lag;
+//! - hydraulics: pressure command -> dead time -> fill -> first-order lag.
+//!   Fill (DESIGN section 3a): an empty piston chamber must fill before the
+//!   plates touch; while the command is at or above `p_open` the fill
+//!   fraction rises by h/t_fill per substep, and until it reaches 1 the
+//!   pressure on the plates stays at zero; below `p_open` the chamber
+//!   drains at the same rate. `t_fill` = 0: no fill phase;
 //! - capacity (paper Section 2, T_c = mu*F_c*R_c*N*A*sign(dw), F_c read as
-//!   the piston pressure p [Pa]): T_cap = mu*p*A*R_c*N [N.m];
+//!   the piston pressure p [Pa]): T_cap = mu*p*A*R_c*N [N.m], with the
+//!   slipping coefficient rising with the slip speed as a wet clutch's does
+//!   (positive gradient, no shudder):
+//!   mu(dw) = mu_d * (1 + k_mu * (1 - exp(-|dw|/w_mu)));
 //! - stick/slip state machine (Karnopp / Modelica `Rotational.Clutch`
 //!   style): `Locked` transmits the constraint torque that keeps both sides
 //!   together while it stays within the static capacity (mu_s); otherwise
@@ -37,6 +45,14 @@ pub struct ClutchParams {
     pub tau: f64,
     /// Pressure below which the plates are apart (clutch open) [Pa].
     pub p_open: f64,
+    /// Fill time of the empty piston chamber [s].
+    pub t_fill: f64,
+    /// Relative rise of the slipping friction coefficient at high slip [-].
+    pub k_mu: f64,
+    /// Slip speed over which the friction coefficient rises [rad/s].
+    pub w_mu: f64,
+    /// Fault: the clutch carries no torque whatever the pressure.
+    pub fault_stuck_open: bool,
 }
 
 impl ClutchParams {
@@ -44,6 +60,16 @@ impl ClutchParams {
     #[inline]
     pub fn gain(&self) -> f64 {
         self.a_p * self.r_c * self.n_f
+    }
+
+    /// Slipping friction coefficient at slip speed `dw` [rad/s].
+    #[inline]
+    pub fn mu(&self, dw: f64) -> f64 {
+        if self.k_mu == 0.0 {
+            self.mu_d
+        } else {
+            self.mu_d * (1.0 + self.k_mu * (1.0 - (-dw.abs() / self.w_mu).exp()))
+        }
     }
 }
 
@@ -78,11 +104,15 @@ pub struct ClutchState {
     pub p: f64,
     /// Dead time of the pressure command.
     pub cmd: DeadTime,
+    /// Fill fraction of the piston chamber [-], 1 = plates touching.
+    pub fill: f64,
+    /// The stuck-open fault has been logged.
+    pub fault_logged: bool,
 }
 
 impl Default for ClutchState {
     fn default() -> Self {
-        ClutchState { mode: ClutchMode::Open, p: 0.0, cmd: DeadTime::new(0.0) }
+        ClutchState { mode: ClutchMode::Open, p: 0.0, cmd: DeadTime::new(0.0), fill: 0.0, fault_logged: false }
     }
 }
 
@@ -96,7 +126,17 @@ impl ClutchState {
     #[inline]
     pub fn update_pressure(&mut self, p: &ClutchParams, t: f64, h: f64) -> f64 {
         let cmd = self.cmd.value_at(t, p.dead_time).clamp(0.0, p.p_max);
-        self.p = lag_step(self.p, cmd, p.tau, h).max(0.0);
+        let filling = cmd >= p.p_open;
+        let dfill = if filling { h } else { -h };
+        self.fill = if p.t_fill > 0.0 {
+            (self.fill + dfill / p.t_fill).clamp(0.0, 1.0)
+        } else if filling {
+            1.0
+        } else {
+            0.0
+        };
+        let target = if filling && self.fill < 1.0 { 0.0 } else { cmd };
+        self.p = lag_step(self.p, target, p.tau, h).max(0.0);
         self.p
     }
 
@@ -105,7 +145,7 @@ impl ClutchState {
     /// refused by the caller against the static capacity.
     #[inline]
     pub fn trial_mode(&self, p: &ClutchParams, dw: f64) -> ClutchMode {
-        if self.p < p.p_open {
+        if self.p < p.p_open || p.fault_stuck_open {
             return ClutchMode::Open;
         }
         match self.mode {
@@ -121,10 +161,11 @@ impl ClutchState {
         p.mu_s * self.p * p.gain()
     }
 
-    /// Dynamic capacity [N.m] at the current pressure.
+    /// Dynamic capacity [N.m] at the current pressure and the slip speed
+    /// `dw` [rad/s].
     #[inline]
-    pub fn cap_dynamic(&self, p: &ClutchParams) -> f64 {
-        p.mu_d * self.p * p.gain()
+    pub fn cap_dynamic(&self, p: &ClutchParams, dw: f64) -> f64 {
+        p.mu(dw) * self.p * p.gain()
     }
 }
 
@@ -150,7 +191,16 @@ mod tests {
     /// conserve the angular momentum of both sides.
     #[test]
     fn locks_without_chatter_and_conserves_momentum() {
-        let mut pl = DhtPlant::default();
+        // the ideal clutch, and the realistic one (fill, mu rising with slip)
+        let ideal = DhtPlant::ideal();
+        let mut real_clutch = DhtPlant::ideal();
+        real_clutch.p.clutch = DhtPlant::default().p.clutch;
+        for pl in [ideal, real_clutch] {
+            lock_without_chatter(pl);
+        }
+    }
+
+    fn lock_without_chatter(mut pl: DhtPlant) {
         // no engine friction or compression: nothing but the clutch acts
         pl.p.engine.t_fric0 = 0.0;
         pl.p.engine.c_fric = 0.0;
@@ -193,7 +243,7 @@ mod tests {
     /// the clutch locks at the momentum-weighted mean speed.
     #[test]
     fn merge_at_lock_is_momentum_weighted() {
-        let mut pl = DhtPlant::default();
+        let mut pl = DhtPlant::ideal();
         pl.p.h_int = 1e-3;
         pl.initialize(0.0, &mut NoLog).unwrap();
         pl.u.sync_cmd = 0;

@@ -15,6 +15,18 @@
 //! - I4*dw4/dt = T_sh - T_road - T_brake
 //! - dtheta0/dt = w3/i0 - w4, T_sh = k0*theta0 + c0*(w3/i0 - w4)
 //!
+//! Backlash (DESIGN section 3a) between the output shaft and the wheels:
+//! theta0 is the relative angle, with a free zone of `backlash` [rad] at
+//! the wheel side. Free: T_sh = 0. In contact on one flank the shaft acts
+//! as spring and damper on the deflection from the contact angle; a
+//! contact is entered when the free angle reaches an edge while closing
+//! (the spring starts undeflected at that substep's angle) and left when
+//! the deflection changes sign or the spring-damper would pull (a flank
+//! can only push); the spring energy left at that moment is booked as
+//! damping loss. Contact modes are frozen inside a substep and switched
+//! between substeps, like the clutch modes. `backlash` = 0: always in
+//! contact, the linear shaft.
+//!
 //! A locked clutch (w1 = w2) and an engaged synchronizer (w2 = i_g*w3) merge
 //! segments into rigid bodies; T_c and T_s are then constraint torques
 //! computed from the segment equations after the solve.
@@ -65,6 +77,9 @@ pub struct DrivelineParams {
     pub k0: f64,
     /// Half-shaft damping (both shafts) at the wheel side.
     pub c0: f64,
+    /// Backlash between output shaft and wheels, total free angle at the
+    /// wheel side [rad].
+    pub backlash: f64,
 }
 
 /// Segment inertias [kg.m^2] derived from the parameters.
@@ -98,25 +113,45 @@ pub struct DrivelineState {
     pub w3: f64,
     /// Wheel speed [rad/s].
     pub w4: f64,
-    /// Half-shaft twist at the wheel side [rad].
+    /// Half-shaft relative angle at the wheel side [rad] (twist plus the
+    /// angle in the backlash).
     pub theta: f64,
+    /// Backlash contact: +1 drive flank, -1 coast flank, 0 free.
+    pub contact: i8,
+    /// Angle at which the current contact began (spring undeflected) [rad].
+    pub offset: f64,
 }
 
 impl DrivelineState {
+    /// Spring deflection of the half shaft [rad] (0 when free).
+    #[inline]
+    pub fn deflection(&self) -> f64 {
+        if self.contact != 0 {
+            self.theta - self.offset
+        } else {
+            0.0
+        }
+    }
+
     /// Kinetic energy of all segments plus spring energy [J].
     #[inline]
     pub fn energy(&self, s: &Segments, k0: f64) -> f64 {
+        let d = self.deflection();
         0.5 * (s.i1 * self.w1 * self.w1
             + s.i2 * self.w2 * self.w2
             + s.i3 * self.w3 * self.w3
             + s.i4 * self.w4 * self.w4
-            + k0 * self.theta * self.theta)
+            + k0 * d * d)
     }
 
     /// Half-shaft torque [N.m].
     #[inline]
     pub fn shaft_torque(&self, d: &DrivelineParams) -> f64 {
-        d.k0 * self.theta + d.c0 * (self.w3 / d.i0 - self.w4)
+        if self.contact != 0 {
+            d.k0 * self.deflection() + d.c0 * (self.w3 / d.i0 - self.w4)
+        } else {
+            0.0
+        }
     }
 }
 
@@ -146,6 +181,9 @@ pub struct Link {
     pub t_c: f64,
     /// Engaged gear ratio, `None` in neutral.
     pub ratio: Option<f64>,
+    /// Synchronizer cone in neutral: (ratio of the target gear, cone torque
+    /// at the input shaft [N.m], positive braking the input shaft).
+    pub cone: Option<(f64, f64)>,
 }
 
 /// Result of one substep.
@@ -164,6 +202,22 @@ pub struct Solution {
     pub t_s: f64,
     /// Midpoint half-shaft relative speed w3/i0 - w4 [rad/s].
     pub d_mid: f64,
+    /// Midpoint half-shaft torque [N.m].
+    pub t_sh: f64,
+    /// Half-shaft damping loss of the substep [J] (with the spring energy
+    /// absorbed when a backlash contact opens).
+    pub e_damp: f64,
+    /// Cone slip work of the substep [J].
+    pub e_cone: f64,
+}
+
+/// Spring and damper of the half shaft in one substep: stiffness [N.m/rad],
+/// damping [N.m.s/rad] and the deflection at the substep start [rad].
+#[derive(Debug, Clone, Copy)]
+struct Shaft {
+    k: f64,
+    c: f64,
+    th: f64,
 }
 
 /// Engine friction regularization speed used only when the engine is part
@@ -189,23 +243,67 @@ fn free_body(j: f64, w: f64, f: f64, c: f64, h: f64) -> (f64, f64) {
 /// coupled through the half shaft to the wheel (inertia `i4`, torque
 /// `f4`). Returns midpoint speeds (a, b) and the midpoint relative speed.
 #[inline]
-fn shaft_mid(d: &DrivelineParams, j3: f64, f3: f64, i4: f64, f4: f64, st: &DrivelineState, h: f64) -> (f64, f64, f64) {
-    let i0 = d.i0;
+fn shaft_mid(i0: f64, sh: &Shaft, j3: f64, f3: f64, i4: f64, f4: f64, st: &DrivelineState, h: f64) -> (f64, f64, f64, f64) {
     let hh = 0.5 * h;
     let d0 = st.w3 / i0 - st.w4 + hh / (j3 * i0) * f3 - hh / i4 * f4;
     let beta = hh * (1.0 / (j3 * i0 * i0) + 1.0 / i4);
-    let g = d.k0 * hh + d.c0;
-    let tm = (d.k0 * st.theta + g * d0) / (1.0 + g * beta);
+    let g = sh.k * hh + sh.c;
+    let tm = (sh.k * sh.th + g * d0) / (1.0 + g * beta);
     let a = st.w3 + hh / j3 * (f3 - tm / i0);
     let b = st.w4 + hh / i4 * (f4 + tm);
-    (a, b, a / i0 - b)
+    (a, b, a / i0 - b, tm)
 }
 
-/// Solve one substep of length `h` [s].
+/// Solve one substep of length `h` [s], with the backlash contact modes.
 pub fn solve(seg: &Segments, d: &DrivelineParams, st: &DrivelineState, ld: &Loads, link: &Link, h: f64) -> Solution {
+    if d.backlash <= 0.0 {
+        let sh = Shaft { k: d.k0, c: d.c0, th: st.theta };
+        let mut sol = solve_mode(seg, d, &sh, st, ld, link, h);
+        sol.e_damp = d.c0 * sol.d_mid * sol.d_mid * h;
+        return sol;
+    }
+    let s = st.contact as f64;
+    if st.contact != 0 {
+        let sh = Shaft { k: d.k0, c: d.c0, th: st.theta - st.offset };
+        let mut sol = solve_mode(seg, d, &sh, st, ld, link, h);
+        if sol.t_sh * s >= 0.0 {
+            sol.e_damp = d.c0 * sol.d_mid * sol.d_mid * h;
+            let defl = sol.next.theta - st.offset;
+            if defl * s < 0.0 {
+                // the flank opens inside the substep: its spring energy is lost
+                sol.next.contact = 0;
+                sol.e_damp += 0.5 * d.k0 * defl * defl;
+            }
+            return sol;
+        }
+    }
+    // free flight through the backlash (or a contact that would pull)
+    let sh = Shaft { k: 0.0, c: 0.0, th: 0.0 };
+    let mut sol = solve_mode(seg, d, &sh, st, ld, link, h);
+    sol.next.contact = 0;
+    sol.next.offset = 0.0;
+    if st.contact != 0 {
+        let d0 = st.theta - st.offset;
+        sol.e_damp = 0.5 * d.k0 * d0 * d0;
+    }
+    let half = 0.5 * d.backlash;
+    let closing = sol.d_mid;
+    if (sol.next.theta >= half && closing > 0.0) || (sol.next.theta <= -half && closing < 0.0) {
+        sol.next.contact = if closing > 0.0 { 1 } else { -1 };
+        sol.next.offset = sol.next.theta;
+    }
+    sol
+}
+
+/// Solve one substep of length `h` [s] with the half-shaft mode `sh`.
+fn solve_mode(seg: &Segments, d: &DrivelineParams, sh: &Shaft, st: &DrivelineState, ld: &Loads, link: &Link, h: f64) -> Solution {
     let mut n = *st;
     let mut wm = [0.0; 4];
     let tf1;
+    let (r_cone, t_cone) = match (link.ratio, link.cone) {
+        (None, Some(c)) => c,
+        _ => (0.0, 0.0),
+    };
     // Output-side body: inertia and torque referred to w3.
     let (j3, f3);
     match (link.locked, link.ratio) {
@@ -213,9 +311,9 @@ pub fn solve(seg: &Segments, d: &DrivelineParams, st: &DrivelineState, ld: &Load
             let (w1n, tf) = free_body(seg.i1, st.w1, ld.t1 - link.t_c, ld.c1, h);
             tf1 = tf;
             n.w1 = w1n;
-            n.w2 = st.w2 + h * (ld.t2 + link.t_c) / seg.i2;
+            n.w2 = st.w2 + h * (ld.t2 + link.t_c - t_cone) / seg.i2;
             j3 = seg.i3;
-            f3 = ld.t3;
+            f3 = ld.t3 + r_cone * t_cone;
         }
         (false, Some(r)) => {
             let (w1n, tf) = free_body(seg.i1, st.w1, ld.t1 - link.t_c, ld.c1, h);
@@ -225,12 +323,12 @@ pub fn solve(seg: &Segments, d: &DrivelineParams, st: &DrivelineState, ld: &Load
             f3 = ld.t3 + r * (ld.t2 + link.t_c);
         }
         (true, None) => {
-            let (w12n, tf) = free_body(seg.i1 + seg.i2, st.w1, ld.t1 + ld.t2, ld.c1, h);
+            let (w12n, tf) = free_body(seg.i1 + seg.i2, st.w1, ld.t1 + ld.t2 - t_cone, ld.c1, h);
             tf1 = tf;
             n.w1 = w12n;
             n.w2 = w12n;
             j3 = seg.i3;
-            f3 = ld.t3;
+            f3 = ld.t3 + r_cone * t_cone;
         }
         (true, Some(r)) => {
             tf1 = -ld.c1 * (st.w1 / W_REG_ENGINE).clamp(-1.0, 1.0);
@@ -241,15 +339,15 @@ pub fn solve(seg: &Segments, d: &DrivelineParams, st: &DrivelineState, ld: &Load
     // Half shaft and wheel with implicit wheel friction: w4_new is affine
     // in the wheel torque; first without friction, then with the clamped
     // torque that would stop the wheel.
-    let (_, b_free, _) = shaft_mid(d, j3, f3, seg.i4, ld.t4, st, h);
+    let (_, b_free, _, _) = shaft_mid(d.i0, sh, j3, f3, seg.i4, ld.t4, st, h);
     let w4_free = 2.0 * b_free - st.w4;
     let hh = 0.5 * h;
     let beta = hh * (1.0 / (j3 * d.i0 * d.i0) + 1.0 / seg.i4);
-    let g = d.k0 * hh + d.c0;
+    let g = sh.k * hh + sh.c;
     let db_df = hh / seg.i4 * (1.0 - g * hh / seg.i4 / (1.0 + g * beta));
     let t_stop = -w4_free / (2.0 * db_df);
     let (tf4, stuck) = if t_stop.abs() <= ld.c4 { (t_stop, true) } else { (ld.c4.copysign(t_stop), false) };
-    let (a, b, dm) = shaft_mid(d, j3, f3, seg.i4, ld.t4 + tf4, st, h);
+    let (a, b, dm, t_sh) = shaft_mid(d.i0, sh, j3, f3, seg.i4, ld.t4 + tf4, st, h);
     n.w3 = 2.0 * a - st.w3;
     n.w4 = if stuck { 0.0 } else { 2.0 * b - st.w4 };
     n.theta = st.theta + h * dm;
@@ -265,8 +363,9 @@ pub fn solve(seg: &Segments, d: &DrivelineParams, st: &DrivelineState, ld: &Load
     wm[1] = 0.5 * (st.w2 + n.w2);
     // Constraint torques from the segment equations.
     let t_c = if link.locked { ld.t1 + tf1 - seg.i1 * (n.w1 - st.w1) / h } else { link.t_c };
-    let t_s = if link.ratio.is_some() { ld.t2 + t_c - seg.i2 * (n.w2 - st.w2) / h } else { 0.0 };
-    Solution { next: n, wm, tf1, tf4, t_c, t_s, d_mid: dm }
+    let t_s = if link.ratio.is_some() { ld.t2 + t_c - seg.i2 * (n.w2 - st.w2) / h } else { t_cone };
+    let e_cone = t_cone * (wm[1] - r_cone * wm[2]) * h;
+    Solution { next: n, wm, tf1, tf4, t_c, t_s, d_mid: dm, t_sh, e_damp: 0.0, e_cone }
 }
 
 #[cfg(test)]
@@ -293,8 +392,9 @@ mod tests {
     fn shuffle_mode_energy_and_frequency() {
         let (s, mut d) = setup();
         d.c0 = 0.0;
-        let st0 = DrivelineState { w3: 100.0, w4: 100.0 / d.i0 + 0.5, ..Default::default() };
-        let link = Link { locked: false, t_c: 0.0, ratio: None };
+        d.backlash = 0.0;
+        let st0 = DrivelineState { w3: 100.0, w4: 100.0 / d.i0 + 0.5, contact: 1, ..Default::default() };
+        let link = Link { locked: false, t_c: 0.0, ratio: None, cone: None };
         let ld = Loads::default();
         let mut st = st0;
         let e0 = st.energy(&s, d.k0);

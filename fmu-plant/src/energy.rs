@@ -4,8 +4,9 @@
 //! compression included), E_isg, E_tm (motor shaft work). Stored: kinetic
 //! energy of the four segments (vehicle translation in I4) plus half-shaft
 //! spring energy. Losses: road load (aerodynamic drag and rolling
-//! resistance), friction brake, clutch slip, half-shaft damping, speed
-//! merges (clutch lock, synchronizer engagement).
+//! resistance), friction brake, clutch slip, half-shaft damping (with the
+//! spring energy a backlash contact absorbs as it opens), synchronizer cone
+//! slip, speed merges (clutch lock, synchronizer engagement).
 //! E_residual = sources - (E_stored - E_stored(t0)) - losses.
 //! Every work term is booked with the midpoint speeds of the integrator, so
 //! the residual is round-off for any step (see `driveline`).
@@ -23,6 +24,8 @@ pub struct EnergyState {
     pub e_slip: f64,
     pub e_damp: f64,
     pub e_merge: f64,
+    /// Synchronizer cone slip work [J].
+    pub e_sync: f64,
     /// Stored energy at the start time [J].
     pub e_stored0: f64,
 }
@@ -37,7 +40,7 @@ impl EnergyState {
     /// Sum of the losses [J].
     #[inline]
     pub fn losses(&self) -> f64 {
-        self.e_road + self.e_brake + self.e_slip + self.e_damp + self.e_merge
+        self.e_road + self.e_brake + self.e_slip + self.e_damp + self.e_merge + self.e_sync
     }
 
     /// Audit residual [J] given the current stored energy.

@@ -49,6 +49,13 @@ pub struct EngineParams {
     pub t_surge: f64,
     /// Decay time of the ignition surge [s].
     pub tau_surge: f64,
+    /// `T_eng_meas` is the ECU's model-based estimate (true) or the true
+    /// crankshaft torque (false, the ideal report).
+    pub report_estimated: bool,
+    /// Relative error of the ECU's combustion torque estimate [-].
+    pub report_err: f64,
+    /// Fault: the engine turns but never fires.
+    pub fault_no_fire: bool,
 }
 
 impl EngineParams {
@@ -82,6 +89,9 @@ pub struct EngineState {
     pub t_comb: f64,
     /// Dead time of the torque request.
     pub req: DeadTime,
+    /// The no-fire fault has been logged.
+    #[serde(default)]
+    pub fault_logged: bool,
     /// sin(2*phi) for the crank angle with the bits `.0`, reused while the
     /// crank does not turn (not part of the state: a cache of a pure
     /// function of `phi`; NaN bits, never a valid key after a restore).
@@ -103,6 +113,7 @@ impl Default for EngineState {
             n_stall: 0,
             t_comb: 0.0,
             req: DeadTime::new(0.0),
+            fault_logged: false,
             sin2phi: no_sin_cache(),
         }
     }
@@ -198,12 +209,29 @@ impl EngineState {
                 self.n_stall += 1;
                 log.event(format_args!("t={t:.4} s: engine stalled at {:.0} r/min (stall #{})", w / RPM, self.n_stall));
             }
+        } else if ign && w >= p.n_ign * RPM && p.fault_no_fire {
+            if !self.fault_logged {
+                self.fault_logged = true;
+                log.event(format_args!("t={t:.4} s: fault_engine_no_fire: engine at {:.0} r/min with ignition on does not fire", w / RPM));
+            }
         } else if ign && w >= p.n_ign * RPM {
             self.running = true;
             self.t_fire = t;
             self.t_lag = 0.0;
             log.event(format_args!("t={t:.4} s: engine fired at {:.0} r/min", w / RPM));
         }
+    }
+
+    /// The ECU's torque report [N.m] at crank speed `w` [rad/s] (DESIGN
+    /// section 3a): its combustion torque model (the lagged request, without
+    /// the ignition surge, zero above the rev limiter) scaled by
+    /// (1 + report_err), minus its friction model; drag only while not
+    /// firing, 0 at standstill. No compression pulses.
+    #[inline]
+    pub fn torque_estimate(&self, p: &EngineParams, w: f64) -> f64 {
+        let fric = if w.abs() > 1e-6 { p.friction(w).copysign(w) } else { 0.0 };
+        let comb = if self.running && w <= p.n_max * RPM { self.t_lag * (1.0 + p.report_err) } else { 0.0 };
+        comb - fric
     }
 
     /// 0 stopped, 1 turning without combustion, 2 running.
@@ -279,7 +307,8 @@ mod tests {
     /// 0.2-0.5 s; afterwards the clutch locks.
     #[test]
     fn open_loop_engine_start_cranks_and_locks() {
-        let mut pl = DhtPlant::default();
+        // ideal plant: the P controller on the ISG assumes no loop delay
+        let mut pl = DhtPlant::ideal();
         pl.initialize(0.0, &mut NoLog).unwrap();
         pl.u.sync_cmd = 0;
         // spin the input shaft up to 1076 r/min first

@@ -6,10 +6,11 @@
 //! synchronizer S0 (neutral / 1.553 / 0.873) -- output shaft (TM through
 //! i2) -- final drive i0 -- compliant half shafts -- wheels and vehicle.
 //!
-//! One module per component (`engine`, `clutch`, `motor`, `synchronizer`,
-//! `driveline`, `vehicle`, `energy`), each with its parameters, state and
-//! update; this file holds the model struct, the substep loop and the
-//! mode logic. Direct Rust use:
+//! One module per component (`bus`, `engine`, `clutch`, `motor`,
+//! `synchronizer`, `driveline`, `vehicle`, `energy`), each with its
+//! parameters, state and update; `presets` holds the `ideal` and
+//! `realistic` parameter sets; this file holds the model struct, the
+//! substep loop and the mode logic. Direct Rust use:
 //!
 //! ```
 //! use dht_fmi::FmuModel;
@@ -24,6 +25,7 @@
 #![forbid(unsafe_code)]
 
 pub mod actuator;
+pub mod bus;
 pub mod clutch;
 pub mod driveline;
 mod docs;
@@ -36,6 +38,7 @@ mod variables;
 pub mod vehicle;
 
 use actuator::{sanitize, RPM};
+use bus::{BusParams, DelayLine, Measured};
 use clutch::{ClutchMode, ClutchParams, ClutchState};
 use dht_fmi::{DefaultExperiment, EventLog, FmuModel, Variable};
 use driveline::{DrivelineParams, DrivelineState, Link, Loads, Segments, Solution};
@@ -57,6 +60,9 @@ pub struct PlantParams {
     pub sync: SyncParams,
     pub driveline: DrivelineParams,
     pub vehicle: VehicleParams,
+    pub bus: BusParams,
+    /// Fault: ISG torque capability factor [-] (1 healthy).
+    pub fault_isg_derate: f64,
     /// Internal fixed step [s], 1e-5 <= h_int <= 1e-3.
     pub h_int: f64,
     /// Vehicle speed at the start time [m/s] (driveline turning with it).
@@ -82,10 +88,13 @@ impl Default for PlantParams {
                 tau: 0.1,
                 t_surge: 30.0,
                 tau_surge: 0.08,
+                report_estimated: true,
+                report_err: 0.03,
+                fault_no_fire: false,
             },
             clutch: ClutchParams {
                 mu_d: 0.12,
-                mu_s: 0.138,
+                mu_s: 0.126,
                 r_c: 0.085,
                 n_f: 6.0,
                 a_p: 8e-3,
@@ -93,10 +102,24 @@ impl Default for PlantParams {
                 dead_time: 0.02,
                 tau: 0.03,
                 p_open: 1.0e3,
+                t_fill: 0.08,
+                k_mu: 0.15,
+                w_mu: 50.0,
+                fault_stuck_open: false,
             },
-            isg: MotorParams { t_max: 150.0, p_max: 55e3, n_max: 12000.0, tau: 0.01 },
-            tm: MotorParams { t_max: 225.0, p_max: 130e3, n_max: 12000.0, tau: 0.01 },
-            sync: SyncParams { ratio_gear1: 1.553, ratio_gear2: 0.873, dn_sync: 20.0 },
+            isg: MotorParams { t_max: 150.0, p_max: 55e3, n_max: 12000.0, tau: 0.01, dead_time: 0.005, rate_max: 8000.0 },
+            tm: MotorParams { t_max: 225.0, p_max: 130e3, n_max: 12000.0, tau: 0.01, dead_time: 0.005, rate_max: 8000.0 },
+            sync: SyncParams {
+                ratio_gear1: 1.553,
+                ratio_gear2: 0.873,
+                dn_sync: 20.0,
+                t_travel: 0.08,
+                t_cone: 30.0,
+                t_dog: 0.04,
+                t_release: 10.0,
+                t_out: 0.02,
+                fault_blocked: false,
+            },
             driveline: DrivelineParams {
                 j_e: 0.15,
                 j_cl: 0.015,
@@ -112,8 +135,11 @@ impl Default for PlantParams {
                 i0: 3.941,
                 k0: 12000.0,
                 c0: 60.0,
+                backlash: 1.0f64.to_radians(),
             },
             vehicle: VehicleParams { m: 1889.0, r: 0.371, cd: 0.395, a_front: 2.705, f_roll: 0.014, rho: 1.2, g: 9.81 },
+            bus: BusParams { t_cmd_delay: 0.01, t_meas_delay: 0.01, fault_meas_dropout_t: -1.0 },
+            fault_isg_derate: 1.0,
             h_int: 1e-3,
             v_start: 0.0,
             sync_start: 1,
@@ -178,7 +204,10 @@ pub struct PlantOutputs {
     pub e_slip: f64,
     pub e_damp: f64,
     pub e_merge: f64,
+    pub e_sync: f64,
     pub e_residual: f64,
+    /// What the controller reads over the bus (`*_meas` outputs).
+    pub meas: Measured,
 }
 
 /// Private state of the plant.
@@ -193,8 +222,21 @@ struct PlantState {
     drive: DrivelineState,
     vehicle: VehicleState,
     energy: EnergyState,
-    /// Sanitized inputs in use.
+    /// Sanitized inputs as set at the last communication point.
     u: PlantInputs,
+    /// Command latency line (inputs as they reach the ECU/MCUs/TCU).
+    cmd_line: DelayLine<PlantInputs>,
+    /// Measurement latency line (values as they reach the HCU).
+    meas_line: DelayLine<Measured>,
+    /// Measurement leaving the line at the last substep.
+    meas_out: Measured,
+    /// Measured wheel speed at the last communication point [rad/s].
+    w_meas_prev: f64,
+    /// Speeds held since a measurement dropout (fault), if active.
+    meas_frozen: Option<Measured>,
+    /// Faults logged once: ISG derate, clutch stuck open.
+    isg_derate_logged: bool,
+    clutch_fault_logged: bool,
     /// Synchronizer torque at the input shaft of the last substep [N.m].
     t_sync: f64,
     /// Brake torque applied in the last substep (magnitude) [N.m].
@@ -216,7 +258,7 @@ impl Default for DhtPlant {
     fn default() -> Self {
         let p = PlantParams::default();
         let mut m = DhtPlant { p, u: PlantInputs::default(), y: PlantOutputs::default(), s: PlantState::default(), seg: Segments::new(&p.driveline, &p.vehicle) };
-        m.s.sync.gear = p.sync_start;
+        m.s.sync = SyncState::at_start(p.sync_start);
         m.s.u = m.u;
         m.update_outputs(0.0, 1.0);
         m.y.a_veh = 0.0;
@@ -241,8 +283,14 @@ fn non_negative(name: &str, v: f64) -> Result<(), String> {
 }
 
 impl DhtPlant {
+    /// The plant with the `ideal` preset (see [`presets`]).
+    pub fn ideal() -> Self {
+        DhtPlant { p: PlantParams::ideal(), ..DhtPlant::default() }
+    }
+
     /// Check every parameter; the message names the FMI parameter.
     pub fn validate(&self) -> Result<(), String> {
+        dht_fmi::check_parameter_bounds(self)?;
         let p = &self.p;
         let d = &p.driveline;
         for (n, v) in [
@@ -329,7 +377,7 @@ impl DhtPlant {
     }
 
     /// Read the inputs, replacing non-finite values by the last good ones
-    /// and clamping to the physical ranges, and feed the dead times.
+    /// and clamping to the physical ranges.
     fn take_inputs(&mut self, t: f64, log: &mut dyn EventLog) {
         let p = &self.p;
         let old = self.s.u;
@@ -352,21 +400,22 @@ impl DhtPlant {
             log.event(format_args!("t={t:.4} s: non-finite input replaced by its last value"));
         }
         self.s.u = c;
-        self.s.engine.req.push(t, c.t_eng_req);
-        self.s.clutch.cmd.push(t, c.p_clutch_cmd);
     }
 
-    /// Apply the synchronizer command at the start of a substep.
-    fn sync_update(&mut self, t: f64, log: &mut dyn EventLog) {
+    /// Advance the synchronizer phases at the start of a substep for the
+    /// command `cmd` as it reaches the TCU.
+    fn sync_update(&mut self, t: f64, h: f64, cmd: i32, log: &mut dyn EventLog) {
         let st = &mut self.s;
         let seg = &self.seg;
-        match st.sync.action(&self.p.sync, st.u.sync_cmd, st.drive.w2, st.drive.w3) {
+        let p = &self.p.sync;
+        let from = st.sync.target;
+        match st.sync.begin_substep(p, cmd, st.drive.w2, st.drive.w3, st.t_sync, h) {
             SyncAction::Stay => {}
-            SyncAction::Disengage => {
-                log.event(format_args!("t={t:.4} s: synchronizer to neutral (from gear {})", st.sync.gear));
-                st.sync.gear = 0;
-            }
-            SyncAction::Engage { gear, ratio } => {
+            SyncAction::Disengage => log.event(format_args!("t={t:.4} s: synchronizer to neutral (from gear {from})")),
+            SyncAction::Held { torque } => log.event(format_args!("t={t:.4} s: synchronizer held in gear {from}: {torque:.1} N.m through S0 above T_sync_release = {} N.m", p.t_release)),
+            SyncAction::Blocked { gear } => log.event(format_args!("t={t:.4} s: fault_sync_blocked: gear {gear} does not engage")),
+            SyncAction::Engaged { gear } => log.event(format_args!("t={t:.4} s: synchronizer engaged gear {gear}")),
+            SyncAction::Merge { gear, ratio, engaged } => {
                 let locked = st.clutch.mode == ClutchMode::Locked;
                 let j_in = seg.i2 + if locked { seg.i1 } else { 0.0 };
                 let dn = (st.drive.w2 - ratio * st.drive.w3) / RPM;
@@ -377,26 +426,79 @@ impl DhtPlant {
                     st.drive.w1 = st.drive.w2;
                 }
                 st.energy.e_merge += de;
-                st.sync.gear = gear;
-                log.event(format_args!("t={t:.4} s: synchronizer engaged gear {gear} at dn = {dn:.1} r/min"));
+                if engaged {
+                    log.event(format_args!("t={t:.4} s: synchronizer engaged gear {gear} at dn = {dn:.1} r/min"));
+                } else {
+                    log.event(format_args!("t={t:.4} s: synchronizer synchronous with gear {gear} at dn = {dn:.1} r/min, dog engaging"));
+                }
             }
+        }
+    }
+
+    /// The inputs as they reach the ECU/MCUs/TCU in the substep from `t`:
+    /// through the bus latency line, into the actuators' dead times.
+    fn delayed_inputs(&mut self, t: f64) -> PlantInputs {
+        let ud = self.s.cmd_line.push(self.s.u);
+        self.s.engine.req.push(t, ud.t_eng_req);
+        self.s.clutch.cmd.push(t, ud.p_clutch_cmd);
+        self.s.isg.req.push(t, ud.t_isg_req);
+        self.s.tm.req.push(t, ud.t_tm_req);
+        ud
+    }
+
+    /// Log the faults of ISG and clutch the first time they act.
+    fn log_faults(&mut self, t: f64, ud: &PlantInputs, w_isg: f64, log: &mut dyn EventLog) {
+        let p = &self.p;
+        if p.fault_isg_derate < 1.0 && !self.s.isg_derate_logged {
+            let lim = p.isg.torque_limit(w_isg) * p.fault_isg_derate;
+            if ud.t_isg_req.abs() > lim {
+                self.s.isg_derate_logged = true;
+                log.event(format_args!("t={t:.4} s: fault_isg_derate = {}: ISG torque limited to {lim:.1} N.m (request {:.1} N.m)", p.fault_isg_derate, ud.t_isg_req));
+            }
+        }
+        if p.clutch.fault_stuck_open && !self.s.clutch_fault_logged && self.s.clutch.p >= p.clutch.p_open {
+            self.s.clutch_fault_logged = true;
+            log.event(format_args!("t={t:.4} s: fault_clutch_stuck_open: clutch carries no torque at {:.0} kPa", self.s.clutch.p / 1e3));
+        }
+    }
+
+    /// The measurement the HCU would read now (before the bus latency).
+    fn measure(&self, t_eng_true: f64) -> Measured {
+        let s = &self.s;
+        let dr = &s.drive;
+        let p = &self.p;
+        Measured {
+            w_wheel: dr.w4,
+            v_veh: p.vehicle.r * dr.w4,
+            a_veh: 0.0,
+            w_eng: dr.w1,
+            w_in: dr.w2,
+            w_out: dr.w3,
+            p_clutch: s.clutch.p,
+            t_eng: if p.engine.report_estimated { s.engine.torque_estimate(&p.engine, dr.w1) } else { t_eng_true },
+            t_isg: s.isg.t,
+            t_tm: s.tm.t,
+            clutch_state: s.clutch.mode.code(),
+            sync_state: s.sync.gear,
+            engine_state: s.engine.state_code(dr.w1),
         }
     }
 
     /// One internal substep from `t` of length `h`.
     fn substep(&mut self, t: f64, h: f64, log: &mut dyn EventLog) {
-        self.sync_update(t, log);
+        let u = self.delayed_inputs(t);
+        self.sync_update(t, h, u.sync_cmd, log);
         let p = self.p;
         let seg = self.seg;
         let d = p.driveline;
         let st0 = self.s.drive;
-        let u = self.s.u;
 
         // Actuators (values frozen over the substep).
         let el = self.s.engine.load(&p.engine, t, h, st0.w1);
-        let t_isg = self.s.isg.update(&p.isg, u.t_isg_req, d.i1 * st0.w2, h);
-        let t_tm = self.s.tm.update(&p.tm, u.t_tm_req, d.i2 * st0.w3, h);
+        let t_isg = self.s.isg.update(&p.isg, t, d.i1 * st0.w2, h, p.fault_isg_derate);
+        let t_tm = self.s.tm.update(&p.tm, t, d.i2 * st0.w3, h, 1.0);
         self.s.clutch.update_pressure(&p.clutch, t, h);
+        self.log_faults(t, &u, d.i1 * st0.w2, log);
         let c_roll = p.vehicle.rolling_torque();
         let loads = Loads {
             t1: el.t_src,
@@ -406,19 +508,20 @@ impl DhtPlant {
             t4: -p.vehicle.aero_torque(st0.w4),
             c4: u.t_brake_req + c_roll,
         };
-        let ratio = p.sync.ratio(self.s.sync.gear);
+        let ratio = self.s.sync.coupled_ratio(&p.sync);
+        let cone = self.s.sync.cone_torque(&p.sync);
 
         // Clutch stick/slip: try, check, fall back.
         let cl = &self.s.clutch;
-        let cap_d = cl.cap_dynamic(&p.clutch);
+        let cap_d = cl.cap_dynamic(&p.clutch, st0.w1 - st0.w2);
         let cap_s = cl.cap_static(&p.clutch);
         let mut mode = cl.trial_mode(&p.clutch, st0.w1 - st0.w2);
-        let slip_link = |dir: i8| Link { locked: false, t_c: dir as f64 * cap_d, ratio };
+        let slip_link = |dir: i8| Link { locked: false, t_c: dir as f64 * cap_d, ratio, cone };
         let mut sol: Solution = match mode {
-            ClutchMode::Open => driveline::solve(&seg, &d, &st0, &loads, &Link { locked: false, t_c: 0.0, ratio }, h),
+            ClutchMode::Open => driveline::solve(&seg, &d, &st0, &loads, &Link { locked: false, t_c: 0.0, ratio, cone }, h),
             ClutchMode::Slip(dir) => driveline::solve(&seg, &d, &st0, &loads, &slip_link(dir), h),
             ClutchMode::Locked => {
-                let s = driveline::solve(&seg, &d, &st0, &loads, &Link { locked: true, t_c: 0.0, ratio }, h);
+                let s = driveline::solve(&seg, &d, &st0, &loads, &Link { locked: true, t_c: 0.0, ratio, cone }, h);
                 if s.t_c.abs() <= cap_s {
                     s
                 } else {
@@ -442,7 +545,8 @@ impl DhtPlant {
         if !matches!(mode, ClutchMode::Locked) {
             e.e_slip += sol.t_c * (w1m - w2m) * h;
         }
-        e.e_damp += d.c0 * sol.d_mid * sol.d_mid * h;
+        e.e_damp += sol.e_damp;
+        e.e_sync += sol.e_cone;
         self.s.engine.rotate(w1m * h);
         self.s.vehicle.advance(&p.vehicle, w4m, h);
 
@@ -492,6 +596,8 @@ impl DhtPlant {
         self.y.t_eng = loads.t1 + sol.tf1;
         self.y.t_isg = t_isg;
         self.y.t_tm = t_tm;
+        let m = self.measure(self.y.t_eng);
+        self.s.meas_out = self.s.meas_line.push(m);
     }
 
     /// Compute the outputs from the state; `w4_prev` and `h` give a_veh.
@@ -526,11 +632,43 @@ impl DhtPlant {
         y.e_slip = e.e_slip;
         y.e_damp = e.e_damp;
         y.e_merge = e.e_merge;
+        y.e_sync = e.e_sync;
         y.e_residual = e.residual(y.e_stored);
     }
 
+    /// The `*_meas` outputs at the end of a communication step of length
+    /// `h` [s] ending at `t_end` [s]: the measurement leaving the latency
+    /// line, with the speeds frozen after a dropout (fault).
+    fn update_measurements(&mut self, t_end: f64, h: f64, log: &mut dyn EventLog) {
+        let mut m = self.s.meas_out;
+        let t_drop = self.p.bus.fault_meas_dropout_t;
+        if t_drop >= 0.0 && t_end >= t_drop {
+            match &self.s.meas_frozen {
+                Some(f) => m.freeze_speeds(f),
+                None => {
+                    self.s.meas_frozen = Some(self.y.meas);
+                    m.freeze_speeds(&self.y.meas);
+                    log.event(format_args!("t={t_end:.4} s: fault_meas_dropout_t: measured speeds frozen (v_veh_meas {:.3} m/s, w_eng_meas {:.1} rad/s)", m.v_veh, m.w_eng));
+                }
+            }
+        }
+        m.a_veh = self.p.vehicle.r * (m.w_wheel - self.s.w_meas_prev) / h;
+        self.s.w_meas_prev = m.w_wheel;
+        self.y.meas = m;
+    }
+
+    /// Synchronizer phase code (see `synchronizer::SyncPhase::code`).
+    pub fn sync_phase(&self) -> i32 {
+        self.s.sync.phase.code()
+    }
+
+    /// Fill fraction of the clutch piston chamber [-].
+    pub fn clutch_fill(&self) -> f64 {
+        self.s.clutch.fill
+    }
+
     /// Synchronizer torque at the input shaft in the last substep [N.m]
-    /// (0 in neutral).
+    /// (the cone torque in the cone phase, 0 in neutral).
     pub fn t_sync(&self) -> f64 {
         self.s.t_sync
     }
@@ -578,18 +716,26 @@ impl FmuModel for DhtPlant {
         self.seg = Segments::new(&p.driveline, &p.vehicle);
         let mut s = PlantState::default();
         let w4 = p.v_start / p.vehicle.r;
-        s.drive = DrivelineState { w1: 0.0, w2: 0.0, w3: p.driveline.i0 * w4, w4, theta: 0.0 };
-        s.sync.gear = p.sync_start;
+        // without backlash the shaft is always in contact
+        let contact = if p.driveline.backlash > 0.0 { 0 } else { 1 };
+        s.drive = DrivelineState { w1: 0.0, w2: 0.0, w3: p.driveline.i0 * w4, w4, theta: 0.0, contact, offset: 0.0 };
+        s.sync = SyncState::at_start(p.sync_start);
         if let Some(r) = p.sync.ratio(p.sync_start) {
             s.drive.w2 = r * s.drive.w3;
         }
         s.energy.e_stored0 = s.drive.energy(&self.seg, p.driveline.k0);
         s.u = PlantInputs { sync_cmd: p.sync_start, ..PlantInputs::default() };
+        s.cmd_line = DelayLine::new(BusParams::substeps(p.bus.t_cmd_delay, p.h_int), s.u);
         s.initialized = true;
         self.s = s;
         self.y = PlantOutputs::default();
         self.update_outputs(w4, 1.0);
         self.y.a_veh = 0.0;
+        let m0 = Measured { a_veh: 0.0, ..self.measure(0.0) };
+        self.s.meas_line = DelayLine::new(BusParams::substeps(p.bus.t_meas_delay, p.h_int), m0);
+        self.s.meas_out = m0;
+        self.s.w_meas_prev = m0.w_wheel;
+        self.y.meas = m0;
         Ok(())
     }
 
@@ -616,6 +762,7 @@ impl FmuModel for DhtPlant {
             self.substep(t + n as f64 * h_int, rem, log);
         }
         self.update_outputs(w4_prev, h);
+        self.update_measurements(t + h, h, log);
         Ok(())
     }
 }
@@ -634,9 +781,10 @@ mod tests {
         }
     }
 
-    /// A short E-to-H sequence driven open loop; returns the plant.
+    /// A short E-to-H sequence driven open loop on the ideal plant (its
+    /// P controllers assume no loop delay); returns the plant.
     fn scripted(h: f64, t_end: f64, log: &mut dyn EventLog) -> DhtPlant {
-        let mut pl = DhtPlant::default();
+        let mut pl = DhtPlant::ideal();
         pl.initialize(0.0, log).unwrap();
         let mut t = 0.0;
         while t < t_end - 1e-9 {

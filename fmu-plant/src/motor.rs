@@ -1,9 +1,12 @@
 //! ISG (P2, on the AMT input shaft through i1) and TM (P3, on the output
-//! shaft through i2): torque follows the request with a first-order lag and
-//! stays inside the torque / power / speed envelope (paper Table 1 for the
+//! shaft through i2): the torque follows the request through the MCU's
+//! response (DESIGN section 3a): dead time, torque-rate limit, first-order
+//! lag, inside the torque / power / speed envelope (paper Table 1 for the
 //! torque and speed limits; power limits are assumptions, see the params).
+//!
+//! request -> dead time -> envelope clamp -> rate limit -> lag -> envelope.
 
-use crate::actuator::{lag_step, RPM};
+use crate::actuator::{lag_step, DeadTime, RPM};
 use serde::{Deserialize, Serialize};
 
 /// Electric machine parameters.
@@ -17,6 +20,10 @@ pub struct MotorParams {
     pub n_max: f64,
     /// Torque response time constant [s].
     pub tau: f64,
+    /// Dead time between the request and the start of the response [s].
+    pub dead_time: f64,
+    /// Largest rate of change of the torque setpoint [N.m/s].
+    pub rate_max: f64,
 }
 
 impl MotorParams {
@@ -36,20 +43,34 @@ impl MotorParams {
 }
 
 /// Electric machine state.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct MotorState {
     /// Torque delivered at the motor shaft [N.m].
     pub t: f64,
+    /// Rate-limited torque setpoint [N.m].
+    pub t_set: f64,
+    /// Dead time of the request.
+    pub req: DeadTime,
+}
+
+impl Default for MotorState {
+    fn default() -> Self {
+        MotorState { t: 0.0, t_set: 0.0, req: DeadTime::new(0.0) }
+    }
 }
 
 impl MotorState {
-    /// Advance the torque lag over `h` [s] toward the request `t_req` [N.m]
-    /// at motor speed `w` [rad/s]; returns the delivered torque [N.m].
+    /// Advance the response over the substep from `t_now` [s] of length
+    /// `h` [s] at motor speed `w` [rad/s], with the torque capability scaled
+    /// by `derate` (1 = healthy); the request enters the dead time through
+    /// `req.push`. Returns the delivered torque [N.m].
     #[inline]
-    pub fn update(&mut self, p: &MotorParams, t_req: f64, w: f64, h: f64) -> f64 {
-        let lim = p.torque_limit(w);
-        let target = t_req.clamp(-lim, lim);
-        self.t = lag_step(self.t, target, p.tau, h).clamp(-lim, lim);
+    pub fn update(&mut self, p: &MotorParams, t_now: f64, w: f64, h: f64, derate: f64) -> f64 {
+        let lim = p.torque_limit(w) * derate;
+        let target = self.req.value_at(t_now, p.dead_time).clamp(-lim, lim);
+        let dt_max = p.rate_max * h;
+        self.t_set = target.clamp(self.t_set - dt_max, self.t_set + dt_max);
+        self.t = lag_step(self.t, self.t_set, p.tau, h).clamp(-lim, lim);
         self.t
     }
 }
@@ -59,7 +80,16 @@ mod tests {
     use super::*;
 
     fn tm() -> MotorParams {
-        MotorParams { t_max: 225.0, p_max: 130e3, n_max: 12000.0, tau: 0.01 }
+        MotorParams { t_max: 225.0, p_max: 130e3, n_max: 12000.0, tau: 0.01, dead_time: 0.0, rate_max: 1e9 }
+    }
+
+    fn run(p: &MotorParams, s: &mut MotorState, req: f64, t0: f64, n: usize) -> f64 {
+        s.req.push(t0, req);
+        let mut t = 0.0;
+        for k in 0..n {
+            t = s.update(p, t0 + k as f64 * 1e-3, 50.0, 1e-3, 1.0);
+        }
+        t
     }
 
     #[test]
@@ -75,15 +105,25 @@ mod tests {
     fn lag_reaches_request_in_a_few_time_constants() {
         let p = tm();
         let mut s = MotorState::default();
-        let mut t = 0.0;
-        for _ in 0..10 {
-            t = s.update(&p, 100.0, 50.0, 1e-3);
-        }
+        let t = run(&p, &mut s, 100.0, 0.0, 10);
         // after one time constant about 63 % (backward Euler: a bit less)
         assert!(t > 55.0 && t < 66.0, "{t}");
-        for _ in 0..300 {
-            t = s.update(&p, 400.0, 50.0, 1e-3);
-        }
+        let t = run(&p, &mut s, 400.0, 0.01, 300);
         assert!((t - 225.0).abs() < 1e-6);
+    }
+
+    /// Dead time: nothing moves before it; rate limit: the setpoint rises
+    /// no faster than rate_max.
+    #[test]
+    fn dead_time_and_rate_limit() {
+        let p = MotorParams { dead_time: 0.005, rate_max: 8000.0, ..tm() };
+        let mut s = MotorState::default();
+        assert_eq!(run(&p, &mut s, 100.0, 0.0, 5), 0.0);
+        let mut s = MotorState::default();
+        run(&p, &mut s, 100.0, 0.0, 10);
+        assert!((s.t_set - 5.0 * 8.0).abs() < 1e-9, "{}", s.t_set);
+        let mut s = MotorState::default();
+        s.req.push(0.0, 100.0);
+        assert_eq!(s.update(&p, 0.006, 50.0, 1e-3, 0.5), 8.0 * 1e-3 / 0.011);
     }
 }

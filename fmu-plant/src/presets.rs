@@ -32,13 +32,61 @@ pub struct Preset {
 
 /// The parameters that tell the two presets apart (every timing and
 /// hardware parameter of DESIGN section 3a and the fault switches).
-pub const PRESET_NAMES: &[&str] = &["tau_isg", "tau_tm"];
+pub const PRESET_NAMES: &[&str] = &[
+    "t_cmd_delay",
+    "t_meas_delay",
+    "t_isg_dead",
+    "dTdt_isg_max",
+    "tau_isg",
+    "t_tm_dead",
+    "dTdt_tm_max",
+    "tau_tm",
+    "T_eng_report_estimated",
+    "T_eng_report_err",
+    "t_sync_travel",
+    "T_sync_cone",
+    "t_sync_dog",
+    "T_sync_release",
+    "t_sync_out",
+    "t_clutch_fill",
+    "mu_s",
+    "k_mu_clutch",
+    "backlash",
+    "fault_engine_no_fire",
+    "fault_sync_blocked",
+    "fault_clutch_stuck_open",
+    "fault_meas_dropout_t",
+    "fault_isg_derate",
+];
+
+/// Torque-rate limit that no request reaches: no limit [N.m/s].
+const NO_RATE_LIMIT: f64 = 1e9;
+/// Release torque that no drive reaches: leaves gear under any torque [N.m].
+const ANY_TORQUE: f64 = 1e6;
 
 impl PlantParams {
     /// The idealised plant: the defaults with every realism parameter of
-    /// [`PRESET_NAMES`] at its ideal value.
+    /// [`PRESET_NAMES`] at its ideal value (the faults stay off).
     pub fn ideal() -> Self {
-        PlantParams::default()
+        let mut p = PlantParams::default();
+        p.bus.t_cmd_delay = 0.0;
+        p.bus.t_meas_delay = 0.0;
+        for m in [&mut p.isg, &mut p.tm] {
+            m.dead_time = 0.0;
+            m.rate_max = NO_RATE_LIMIT;
+        }
+        p.engine.report_estimated = false;
+        p.engine.report_err = 0.0;
+        p.sync.t_travel = 0.0;
+        p.sync.t_cone = 0.0;
+        p.sync.t_dog = 0.0;
+        p.sync.t_release = ANY_TORQUE;
+        p.sync.t_out = 0.0;
+        p.clutch.t_fill = 0.0;
+        p.clutch.mu_s = 1.15 * p.clutch.mu_d;
+        p.clutch.k_mu = 0.0;
+        p.driveline.backlash = 0.0;
+        p
     }
 }
 

@@ -1,10 +1,26 @@
-//! Synchronizer S0 of the two-speed AMT (paper Table 1: 1.553 / 0.873).
+//! Synchronizer S0 of the two-speed AMT (paper Table 1: 1.553 / 0.873),
+//! with the phases of a real cone synchronizer (DESIGN section 3a):
 //!
-//! Neutral transmits nothing. A commanded gear engages only when the speed
-//! difference across S0, |w_in - i_g*w_out|, is below `dn_sync`; the two
-//! sides are then merged with angular momentum conserved (an impulsive
-//! engagement; the kinetic energy lost is booked as merge loss). Going to
-//! neutral, or away from an engaged gear, is immediate.
+//! 1. travel: the fork moves the sleeve from neutral to the blocker ring
+//!    (`t_sync_travel`); nothing is transmitted;
+//! 2. cone: the cone's friction torque, at most `T_sync_cone` at the input
+//!    shaft and opposing the speed difference, closes the speed difference
+//!    while the blocker ring keeps the dog out; once |dn| < `dn_sync` (or
+//!    the difference changes sign in a substep) the blocker releases and the
+//!    two sides are merged with angular momentum conserved (the kinetic
+//!    energy lost is booked as merge loss, the cone's slip work as E_sync);
+//! 3. dog: the sleeve slides through the dog teeth (`t_sync_dog`), the two
+//!    sides turning together; then `sync_state` reports the gear engaged.
+//!
+//! Leaving a gear needs the torque through S0 near zero: while more than
+//! `T_sync_release` passes at the input shaft the dog teeth stay locked
+//! and `sync_state` keeps the gear; once below it for `t_sync_out` the
+//! sleeve is out and S0 is in neutral.
+//!
+//! With `T_sync_cone` = 0 there is no cone: the gear engages when the
+//! speed difference is below `dn_sync` (the idealised synchronizer, with
+//! `t_sync_travel` = `t_sync_dog` = `t_sync_out` = 0 and a release torque
+//! that no drive reaches).
 
 use crate::actuator::RPM;
 use serde::{Deserialize, Serialize};
@@ -16,8 +32,21 @@ pub struct SyncParams {
     pub ratio_gear1: f64,
     /// Gear 2 ratio w_in/w_out [-].
     pub ratio_gear2: f64,
-    /// Largest speed difference across S0 at which a gear engages [r/min].
+    /// Speed difference across S0 below which the blocker releases [r/min].
     pub dn_sync: f64,
+    /// Fork travel from neutral to the cone [s].
+    pub t_travel: f64,
+    /// Cone friction torque capacity at the input shaft [N.m].
+    pub t_cone: f64,
+    /// Dog engagement time after synchronism [s].
+    pub t_dog: f64,
+    /// Largest torque through S0 (input shaft) at which the dog can leave
+    /// gear [N.m].
+    pub t_release: f64,
+    /// Sleeve travel out of gear once unloaded [s].
+    pub t_out: f64,
+    /// Fault: the sleeve never passes the blocker (no gear engages).
+    pub fault_blocked: bool,
 }
 
 impl SyncParams {
@@ -32,42 +61,179 @@ impl SyncParams {
     }
 }
 
-/// Synchronizer state: 0 neutral, 1 or 2 the engaged gear.
+/// Phase of the synchronizer.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
-pub struct SyncState {
-    pub gear: i32,
+pub enum SyncPhase {
+    /// Sleeve in neutral.
+    #[default]
+    Neutral,
+    /// Fork travelling toward the target gear's cone.
+    Travel,
+    /// Cone slipping, blocker holding the dog out.
+    Cone,
+    /// Synchronous, dog teeth engaging (the two sides turn together).
+    Dog,
+    /// Gear engaged.
+    Engaged,
 }
+
+impl SyncPhase {
+    /// Output code of `sync_phase`.
+    pub fn code(self) -> i32 {
+        match self {
+            SyncPhase::Neutral => 0,
+            SyncPhase::Travel => 1,
+            SyncPhase::Cone => 2,
+            SyncPhase::Dog => 3,
+            SyncPhase::Engaged => 4,
+        }
+    }
+}
+
+/// Synchronizer state.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+pub struct SyncState {
+    /// Engaged gear as `sync_state` reports it: 0 neutral (or engaging),
+    /// 1 or 2.
+    pub gear: i32,
+    pub phase: SyncPhase,
+    /// Gear the sleeve moves to or sits in (0 in neutral).
+    pub target: i32,
+    /// Time spent in the current phase, or unloaded while leaving gear [s].
+    pub timer: f64,
+    /// Sign of the speed difference when the cone phase began.
+    pub cone_dir: f64,
+    /// A refusal to leave gear or a blocked engagement has been logged.
+    pub logged: bool,
+}
+
+/// Time tolerance of the phase timers [s].
+const T_EPS: f64 = 1e-9;
 
 /// What the synchronizer does at the start of a substep.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum SyncAction {
     /// Nothing changes.
     Stay,
-    /// Go to neutral now.
+    /// The sleeve is out of gear: neutral from now on.
     Disengage,
-    /// Engage gear `gear` with ratio `ratio` (merge the speeds).
-    Engage { gear: i32, ratio: f64 },
+    /// Leaving gear is refused: this much torque [N.m] passes (logged once).
+    Held { torque: f64 },
+    /// Synchronous: merge the speeds through `ratio`; `engaged` when the
+    /// gear is engaged at once (no dog phase).
+    Merge { gear: i32, ratio: f64, engaged: bool },
+    /// The dog phase ended: gear engaged.
+    Engaged { gear: i32 },
+    /// The sleeve cannot pass the blocker (fault), logged once.
+    Blocked { gear: i32 },
 }
 
 impl SyncState {
-    /// Decide the action for the command `cmd` with the current input and
-    /// output shaft speeds [rad/s]. Pure: the caller applies it.
+    /// Synchronizer in `gear` (0 neutral) at the start time.
+    pub fn at_start(gear: i32) -> Self {
+        let phase = if gear == 0 { SyncPhase::Neutral } else { SyncPhase::Engaged };
+        SyncState { gear, phase, target: gear, ..Default::default() }
+    }
+
+    /// Ratio through which the two sides turn together (dog engaging or
+    /// gear engaged), `None` otherwise.
     #[inline]
-    pub fn action(&self, p: &SyncParams, cmd: i32, w_in: f64, w_out: f64) -> SyncAction {
-        if self.gear != 0 {
-            if cmd != self.gear {
+    pub fn coupled_ratio(&self, p: &SyncParams) -> Option<f64> {
+        match self.phase {
+            SyncPhase::Dog | SyncPhase::Engaged => p.ratio(self.target),
+            _ => None,
+        }
+    }
+
+    /// Cone torque at the input shaft for this substep [N.m] and the ratio
+    /// it acts through (positive: the input shaft is braked), in the cone
+    /// phase only.
+    #[inline]
+    pub fn cone_torque(&self, p: &SyncParams) -> Option<(f64, f64)> {
+        match (self.phase, p.ratio(self.target)) {
+            (SyncPhase::Cone, Some(r)) if p.t_cone > 0.0 => Some((r, p.t_cone * self.cone_dir)),
+            _ => None,
+        }
+    }
+
+    /// Advance the phases at the start of a substep of length `h` [s] for
+    /// the command `cmd`, the shaft speeds `w_in`, `w_out` [rad/s] and the
+    /// torque `t_through` [N.m] S0 carried in the last substep.
+    pub fn begin_substep(&mut self, p: &SyncParams, cmd: i32, w_in: f64, w_out: f64, t_through: f64, h: f64) -> SyncAction {
+        let cmd = if p.ratio(cmd).is_some() { cmd } else { 0 };
+        match self.phase {
+            SyncPhase::Engaged => {
+                if cmd == self.target {
+                    self.timer = 0.0;
+                    self.logged = false;
+                    return SyncAction::Stay;
+                }
+                if t_through.abs() > p.t_release {
+                    if self.logged {
+                        return SyncAction::Stay;
+                    }
+                    self.logged = true;
+                    return SyncAction::Held { torque: t_through };
+                }
+                self.timer += h;
+                if self.timer + T_EPS < p.t_out {
+                    return SyncAction::Stay;
+                }
+                *self = SyncState::at_start(0);
                 SyncAction::Disengage
-            } else {
+            }
+            SyncPhase::Dog => {
+                self.timer += h;
+                if self.timer + T_EPS < p.t_dog {
+                    return SyncAction::Stay;
+                }
+                self.phase = SyncPhase::Engaged;
+                self.gear = self.target;
+                self.timer = 0.0;
+                SyncAction::Engaged { gear: self.target }
+            }
+            SyncPhase::Neutral | SyncPhase::Travel | SyncPhase::Cone => {
+                if cmd != self.target {
+                    // new command: back to neutral, then toward the new gear
+                    *self = SyncState::at_start(0);
+                    if cmd == 0 {
+                        return SyncAction::Stay;
+                    }
+                    self.phase = SyncPhase::Travel;
+                    self.target = cmd;
+                }
+                if self.phase == SyncPhase::Neutral {
+                    return SyncAction::Stay;
+                }
+                let r = p.ratio(self.target).unwrap_or(1.0);
+                if self.phase == SyncPhase::Travel {
+                    if p.fault_blocked {
+                        if self.logged {
+                            return SyncAction::Stay;
+                        }
+                        self.logged = true;
+                        return SyncAction::Blocked { gear: self.target };
+                    }
+                    if self.timer + T_EPS < p.t_travel {
+                        self.timer += h;
+                        return SyncAction::Stay;
+                    }
+                    self.phase = SyncPhase::Cone;
+                    self.timer = 0.0;
+                    self.cone_dir = (w_in - r * w_out).signum();
+                }
+                let dw = w_in - r * w_out;
+                let crossed = p.t_cone > 0.0 && dw * self.cone_dir <= 0.0;
+                if dw.abs() < p.dn_sync * RPM || crossed {
+                    let engaged = p.t_dog <= 0.0;
+                    self.phase = if engaged { SyncPhase::Engaged } else { SyncPhase::Dog };
+                    self.gear = if engaged { self.target } else { 0 };
+                    self.timer = 0.0;
+                    return SyncAction::Merge { gear: self.target, ratio: r, engaged };
+                }
+                self.timer += h;
                 SyncAction::Stay
             }
-        } else if let Some(r) = p.ratio(cmd) {
-            if (w_in - r * w_out).abs() < p.dn_sync * RPM {
-                SyncAction::Engage { gear: cmd, ratio: r }
-            } else {
-                SyncAction::Stay
-            }
-        } else {
-            SyncAction::Stay
         }
     }
 }
@@ -91,19 +257,55 @@ mod tests {
     use dht_fmi::{FmuModel, NoLog};
 
     #[test]
-    fn refuses_above_20_rpm_and_engages_below() {
-        let p = DhtPlant::default().p.sync;
-        let s = SyncState { gear: 0 };
+    fn ideal_refuses_above_20_rpm_and_engages_below() {
+        let p = crate::PlantParams::ideal().sync;
         let w_out = 100.0;
         let r = p.ratio_gear1;
-        assert_eq!(s.action(&p, 1, r * w_out + 21.0 * RPM, w_out), SyncAction::Stay);
-        assert_eq!(s.action(&p, 1, r * w_out - 21.0 * RPM, w_out), SyncAction::Stay);
-        assert_eq!(s.action(&p, 1, r * w_out + 19.0 * RPM, w_out), SyncAction::Engage { gear: 1, ratio: r });
-        assert_eq!(s.action(&p, 0, r * w_out, w_out), SyncAction::Stay);
-        let g1 = SyncState { gear: 1 };
-        assert_eq!(g1.action(&p, 0, 0.0, w_out), SyncAction::Disengage);
-        assert_eq!(g1.action(&p, 2, 0.0, w_out), SyncAction::Disengage);
-        assert_eq!(g1.action(&p, 1, 0.0, w_out), SyncAction::Stay);
+        let mut s = SyncState::at_start(0);
+        assert_eq!(s.begin_substep(&p, 1, r * w_out + 21.0 * RPM, w_out, 0.0, 1e-3), SyncAction::Stay);
+        assert_eq!(s.begin_substep(&p, 1, r * w_out - 21.0 * RPM, w_out, 0.0, 1e-3), SyncAction::Stay);
+        assert_eq!(s.begin_substep(&p, 1, r * w_out + 19.0 * RPM, w_out, 0.0, 1e-3), SyncAction::Merge { gear: 1, ratio: r, engaged: true });
+        assert_eq!(s.gear, 1);
+        assert_eq!(s.begin_substep(&p, 1, 0.0, w_out, 500.0, 1e-3), SyncAction::Stay);
+        assert_eq!(s.begin_substep(&p, 0, 0.0, w_out, 500.0, 1e-3), SyncAction::Disengage);
+        let mut g1 = SyncState::at_start(1);
+        assert_eq!(g1.begin_substep(&p, 2, 0.0, w_out, 0.0, 1e-3), SyncAction::Disengage);
+    }
+
+    /// Realistic default: travel, then the cone, then the dog; leaving gear
+    /// waits for the torque to fall below the release threshold.
+    #[test]
+    fn phases_and_release_threshold() {
+        let p = crate::PlantParams::default().sync;
+        let mut s = SyncState::at_start(0);
+        let (w_in, w_out) = (100.0 * p.ratio_gear1 + 10.0, 100.0);
+        let mut n = 0;
+        while s.phase != SyncPhase::Cone {
+            s.begin_substep(&p, 1, w_in, w_out, 0.0, 1e-3);
+            n += 1;
+        }
+        assert_eq!(n, (p.t_travel / 1e-3).round() as usize + 1);
+        assert_eq!(s.cone_torque(&p), Some((p.ratio_gear1, p.t_cone)));
+        let a = s.begin_substep(&p, 1, 100.0 * p.ratio_gear1 + 0.5 * p.dn_sync * RPM, w_out, 0.0, 1e-3);
+        assert_eq!(a, SyncAction::Merge { gear: 1, ratio: p.ratio_gear1, engaged: false });
+        assert_eq!(s.gear, 0, "dog engaging: not reported yet");
+        let mut m = 0;
+        while s.gear == 0 {
+            s.begin_substep(&p, 1, 0.0, 0.0, 0.0, 1e-3);
+            m += 1;
+        }
+        assert_eq!(m, (p.t_dog / 1e-3).round() as usize);
+        assert_eq!(s.begin_substep(&p, 0, 0.0, 0.0, 50.0, 1e-3), SyncAction::Held { torque: 50.0 });
+        for _ in 0..100 {
+            assert_eq!(s.begin_substep(&p, 0, 0.0, 0.0, 50.0, 1e-3), SyncAction::Stay);
+        }
+        assert_eq!(s.gear, 1);
+        let mut k = 0;
+        while s.begin_substep(&p, 0, 0.0, 0.0, 0.5 * p.t_release, 1e-3) != SyncAction::Disengage {
+            k += 1;
+        }
+        assert_eq!(k + 1, (p.t_out / 1e-3).round() as usize);
+        assert_eq!(s, SyncState::at_start(0));
     }
 
     #[test]
@@ -118,14 +320,13 @@ mod tests {
         assert!(de > 0.0);
     }
 
-    /// In the plant: with 30 r/min across S0 the gear stays out; the ISG
+    /// In the ideal plant: with 30 r/min across S0 the gear stays out; the ISG
     /// brings the input shaft within 20 r/min and the gear engages, with
     /// the merge loss booked.
     #[test]
     fn plant_engages_only_when_synchronous() {
         let mut pl = DhtPlant::default();
-        pl.p.v_start = 5.0;
-        pl.p.sync_start = 0;
+        pl.p = crate::PlantParams { v_start: 5.0, sync_start: 0, ..crate::PlantParams::ideal() };
         pl.initialize(0.0, &mut NoLog).unwrap();
         pl.u.sync_cmd = 0;
         pl.do_step(0.0, 0.01, &mut NoLog).unwrap();

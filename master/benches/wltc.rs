@@ -153,16 +153,17 @@ fn direct_run(times: &[f64], vt: &[f64], time_ctrl: bool) -> DirectRun {
         let t = times[k];
         let u = &mut c.u;
         u.v_target = vt[k];
-        u.v_veh = p.y.v_veh;
-        u.a_veh = p.y.a_veh;
-        u.w_eng = p.y.w_eng;
-        u.w_in = p.y.w_in;
-        u.w_out = p.y.w_out;
-        u.p_clutch = p.y.p_clutch;
-        u.t_eng = p.y.t_eng;
-        u.clutch_state = p.y.clutch_state;
-        u.sync_state = p.y.sync_state;
-        u.engine_state = p.y.engine_state;
+        let m = &p.y.meas;
+        u.v_veh = m.v_veh;
+        u.a_veh = m.a_veh;
+        u.w_eng = m.w_eng;
+        u.w_in = m.w_in;
+        u.w_out = m.w_out;
+        u.p_clutch = m.p_clutch;
+        u.t_eng = m.t_eng;
+        u.clutch_state = m.clutch_state;
+        u.sync_state = m.sync_state;
+        u.engine_state = m.engine_state;
         if time_ctrl {
             let s = Instant::now();
             c.do_step(t, h, &mut NoLog).expect("controller step");
@@ -235,8 +236,10 @@ const P_OUT_R: [&str; 26] = [
     "E_damp", "E_merge", "E_residual",
 ];
 const P_OUT_I: [&str; 4] = ["clutch_state", "sync_state", "engine_state", "n_stall"];
-const C_IN_R: [&str; 8] = ["v_target", "v_veh", "a_veh", "w_eng", "w_in", "w_out", "p_clutch", "T_eng"];
-const C_IN_I: [&str; 3] = ["clutch_state", "sync_state", "engine_state"];
+const P_MEAS_R: [&str; 7] = ["v_veh_meas", "a_veh_meas", "w_eng_meas", "w_in_meas", "w_out_meas", "p_clutch_meas", "T_eng_meas"];
+const P_MEAS_I: [&str; 3] = ["clutch_state_meas", "sync_state_meas", "engine_state_meas"];
+const C_IN_R: [&str; 8] = ["v_target", "v_veh_meas", "a_veh_meas", "w_eng_meas", "w_in_meas", "w_out_meas", "p_clutch_meas", "T_eng_meas"];
+const C_IN_I: [&str; 3] = ["clutch_state_meas", "sync_state_meas", "engine_state_meas"];
 const C_OUT_R: [&str; 7] = ["T_eng_req", "T_isg_req", "T_tm_req", "p_clutch_cmd", "T_brake_req", "T_dem", "v_ref"];
 const C_OUT_I: [&str; 2] = ["sync_cmd", "mode"];
 const C_OUT_B: [&str; 1] = ["ign_enable"];
@@ -260,6 +263,7 @@ fn abi_run(times: &[f64], vt: &[f64]) -> AbiRun {
     let cb = callbacks();
     let (p_out_r, p_out_i) = (vrs::<P>(&P_OUT_R), vrs::<P>(&P_OUT_I));
     let (c_in_r, c_in_i) = (vrs::<C>(&C_IN_R), vrs::<C>(&C_IN_I));
+    let (p_meas_r, p_meas_i) = (vrs::<P>(&P_MEAS_R), vrs::<P>(&P_MEAS_I));
     let (c_out_r, c_out_i, c_out_b) = (vrs::<C>(&C_OUT_R), vrs::<C>(&C_OUT_I), vrs::<C>(&C_OUT_B));
     let (p_in_r, p_in_i, p_in_b) = (vrs::<P>(&P_IN_R), vrs::<P>(&P_IN_I), vrs::<P>(&P_IN_B));
     let (mut por, mut poi) = ([0.0f64; 26], [0i32; 4]);
@@ -279,12 +283,8 @@ fn abi_run(times: &[f64], vt: &[f64]) -> AbiRun {
             assert_eq!(abi::get_real::<P>(pc, p_out_r.as_ptr(), 26, por.as_mut_ptr()), FMI2_OK);
             assert_eq!(abi::get_integer::<P>(pc, p_out_i.as_ptr(), 4, poi.as_mut_ptr()), FMI2_OK);
             cir[0] = vt[k];
-            cir[1] = por[0]; // v_veh
-            cir[2] = por[1]; // a_veh
-            cir[3..6].copy_from_slice(&por[3..6]); // w_eng, w_in, w_out
-            cir[6] = por[15]; // p_clutch
-            cir[7] = por[10]; // T_eng
-            cii.copy_from_slice(&poi[0..3]);
+            assert_eq!(abi::get_real::<P>(pc, p_meas_r.as_ptr(), 7, cir[1..].as_mut_ptr()), FMI2_OK);
+            assert_eq!(abi::get_integer::<P>(pc, p_meas_i.as_ptr(), 3, cii.as_mut_ptr()), FMI2_OK);
             assert_eq!(abi::set_real::<C>(cc, c_in_r.as_ptr(), 8, cir.as_ptr()), FMI2_OK);
             assert_eq!(abi::set_integer::<C>(cc, c_in_i.as_ptr(), 3, cii.as_ptr()), FMI2_OK);
             assert_eq!(abi::do_step::<C>(cc, t, h, 1), FMI2_OK);

@@ -78,12 +78,14 @@ where
     cosim_with(ctrl, t_end, Master::GaussSeidel)
 }
 
-/// Co-simulate from 0 to `t_end` [s] with the exchange of `master`.
+/// Co-simulate from 0 to `t_end` [s] with the exchange of `master`, on the
+/// ideal plant preset (the conditions the controllers are tuned for; the
+/// realistic plant is run with `cosim_plant`).
 pub fn cosim_with<S: Strategy>(ctrl: Controller<S>, t_end: f64, master: Master) -> Vec<Rec>
 where
     Controller<S>: FmuModel,
 {
-    cosim_plant(ctrl, DhtPlant::default(), t_end, master)
+    cosim_plant(ctrl, DhtPlant::ideal(), t_end, master)
 }
 
 /// Co-simulate from 0 to `t_end` [s] with a given (uninitialized) plant,
@@ -100,16 +102,16 @@ where
         let t = k as f64 * H;
         let y = plant.y;
         ctrl.u.v_target = target_at(&trace, t);
-        ctrl.u.v_veh = y.v_veh;
-        ctrl.u.a_veh = y.a_veh;
-        ctrl.u.w_eng = y.w_eng;
-        ctrl.u.w_in = y.w_in;
-        ctrl.u.w_out = y.w_out;
-        ctrl.u.p_clutch = y.p_clutch;
-        ctrl.u.t_eng = y.t_eng;
-        ctrl.u.clutch_state = y.clutch_state;
-        ctrl.u.sync_state = y.sync_state;
-        ctrl.u.engine_state = y.engine_state;
+        ctrl.u.v_veh = y.meas.v_veh;
+        ctrl.u.a_veh = y.meas.a_veh;
+        ctrl.u.w_eng = y.meas.w_eng;
+        ctrl.u.w_in = y.meas.w_in;
+        ctrl.u.w_out = y.meas.w_out;
+        ctrl.u.p_clutch = y.meas.p_clutch;
+        ctrl.u.t_eng = y.meas.t_eng;
+        ctrl.u.clutch_state = y.meas.clutch_state;
+        ctrl.u.sync_state = y.meas.sync_state;
+        ctrl.u.engine_state = y.meas.engine_state;
         if k == 0 {
             ctrl.initialize(0.0, &mut NoLog).unwrap();
         }
