@@ -108,43 +108,43 @@
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 2 -->
-    <ScalarVariable name="v_veh" valueReference="2" description="vehicle speed" causality="input" variability="continuous">
+    <ScalarVariable name="v_veh_meas" valueReference="2" description="measured vehicle speed (plant v_veh_meas)" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 3 -->
-    <ScalarVariable name="a_veh" valueReference="3" description="vehicle acceleration" causality="input" variability="continuous">
+    <ScalarVariable name="a_veh_meas" valueReference="3" description="measured vehicle acceleration (plant a_veh_meas)" causality="input" variability="continuous">
       <Real unit="m/s2" start="0.0"/>
     </ScalarVariable>
     <!-- 4 -->
-    <ScalarVariable name="w_eng" valueReference="4" description="engine / clutch driving side speed" causality="input" variability="continuous">
+    <ScalarVariable name="w_eng_meas" valueReference="4" description="measured engine / clutch driving side speed" causality="input" variability="continuous">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- 5 -->
-    <ScalarVariable name="w_in" valueReference="5" description="AMT input shaft / clutch driven side speed" causality="input" variability="continuous">
+    <ScalarVariable name="w_in_meas" valueReference="5" description="measured AMT input shaft / clutch driven side speed" causality="input" variability="continuous">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- 6 -->
-    <ScalarVariable name="w_out" valueReference="6" description="AMT output shaft speed" causality="input" variability="continuous">
+    <ScalarVariable name="w_out_meas" valueReference="6" description="measured AMT output shaft speed" causality="input" variability="continuous">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- 7 -->
-    <ScalarVariable name="p_clutch" valueReference="7" description="clutch C0 pressure" causality="input" variability="continuous">
+    <ScalarVariable name="p_clutch_meas" valueReference="7" description="measured clutch C0 pressure" causality="input" variability="continuous">
       <Real unit="Pa" start="0.0"/>
     </ScalarVariable>
     <!-- 8 -->
-    <ScalarVariable name="T_eng" valueReference="8" description="engine torque report of the ECU" causality="input" variability="continuous">
+    <ScalarVariable name="T_eng_meas" valueReference="8" description="engine torque report of the ECU" causality="input" variability="continuous">
       <Real unit="N.m" start="0.0"/>
     </ScalarVariable>
     <!-- 9 -->
-    <ScalarVariable name="clutch_state" valueReference="9" description="C0: 0 open, 1 slipping, 2 locked" causality="input" variability="discrete">
+    <ScalarVariable name="clutch_state_meas" valueReference="9" description="measured C0 state: 0 open, 1 slipping, 2 locked" causality="input" variability="discrete">
       <Integer min="0" max="2" start="0"/>
     </ScalarVariable>
     <!-- 10 -->
-    <ScalarVariable name="sync_state" valueReference="10" description="S0: 0 neutral, 1 gear 1, 2 gear 2" causality="input" variability="discrete">
+    <ScalarVariable name="sync_state_meas" valueReference="10" description="measured S0 state: 0 neutral, 1 gear 1, 2 gear 2" causality="input" variability="discrete">
       <Integer min="0" max="2" start="0"/>
     </ScalarVariable>
     <!-- 11 -->
-    <ScalarVariable name="engine_state" valueReference="11" description="engine: 0 stopped, 1 turning unfired, 2 running" causality="input" variability="discrete">
+    <ScalarVariable name="engine_state_meas" valueReference="11" description="measured engine state: 0 stopped, 1 turning unfired, 2 running" causality="input" variability="discrete">
       <Integer min="0" max="2" start="0"/>
     </ScalarVariable>
     <!-- 12 -->
