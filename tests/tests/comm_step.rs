@@ -60,7 +60,7 @@ fn plant_results_agree_across_communication_steps() {
         assert_eq!(other.len(), base.len());
         let mut worst = (0.0f64, String::new(), 0usize);
         for (i, name) in reals.iter().enumerate() {
-            if name == "a_veh" {
+            if name == "a_veh" || name == "a_veh_meas" {
                 continue;
             }
             // E_residual is a cancellation of the energies (about 1e5 J),

@@ -2,7 +2,8 @@
 //!
 //! Synchronizer in neutral, the ISG holds the input shaft near the speed of
 //! the paper's event (1076 r/min, 24.6 km/h in gear 1) with a P law written
-//! here, the clutch gets 10 % of its maximum pressure, ignition is enabled;
+//! here (a gain low enough for the bus and MCU delays of the realistic
+//! default plant), the clutch gets 10 % of its maximum pressure, ignition is enabled;
 //! the engine must crank to 751 r/min, fire, and the clutch must lock.
 
 use dht_tests::{packaged_fmu, Fmu};
@@ -54,7 +55,7 @@ fn open_loop_engine_start_through_the_c_abi() {
             w_in_min = w_in_min.min(w_in);
         }
         // ISG P control on the input shaft, engine asked for a speed-matching torque.
-        let t_isg = (20.0 * (w_hold - w_in)).clamp(-150.0, 150.0);
+        let t_isg = (3.0 * (w_hold - w_in)).clamp(-150.0, 150.0);
         let t_eng = if s[0] == 2 { (0.5 * (w_in - w_eng) + 15.0).clamp(0.0, 80.0) } else { 0.0 };
         let p = if t_lock.is_some() { p_max } else { 0.1 * p_max };
         plant.set_real(&u_real, &[t_isg, p, t_eng]).unwrap();
@@ -64,7 +65,7 @@ fn open_loop_engine_start_through_the_c_abi() {
     let t_fire = t_fire.expect("the engine never fired");
     let t_lock = t_lock.expect("the clutch never locked");
     eprintln!("crank 0 -> 751 r/min: {t_fire:.2} s, clutch locked at {t_lock:.2} s");
-    // about 20 ms hydraulic dead time + lag before the clutch bites
+    // bus latency, 20 ms hydraulic dead time, 80 ms fill and the lag before the clutch bites
     assert!((0.2..=0.5).contains(&t_fire), "crank to 751 r/min took {t_fire:.3} s");
     assert!(t_lock > t_fire && t_lock < 2.5, "clutch locked at {t_lock:.2} s (fired at {t_fire:.2} s)");
     plant.get_real(&y_real, &mut y).unwrap();

@@ -1,0 +1,328 @@
+//! The realistic DhtPlant.fmu through the C ABI: bus latency, motor
+//! response, synchronizer phases and release threshold, the fault
+//! parameters and their log lines, and the parameter checks.
+//!
+//! Every run uses 1 ms communication steps (the internal step), so the
+//! delays can be read off sample by sample.
+
+use dht_plant::presets::{presets, ParamValue};
+use dht_tests::{packaged_fmu, Fmu, Instance};
+use std::sync::Arc;
+
+const RPM: f64 = std::f64::consts::PI / 30.0;
+const H: f64 = 1e-3;
+
+fn fmu() -> Arc<Fmu> {
+    Fmu::load(packaged_fmu("DhtPlant")).expect("load DhtPlant.fmu")
+}
+
+fn start(fmu: &Arc<Fmu>, name: &str) -> Instance {
+    let mut p = fmu.instantiate(name).expect("instantiate");
+    p.set_debug_logging(true, &[]).unwrap();
+    p
+}
+
+fn real(fmu: &Fmu, p: &mut Instance, name: &str) -> f64 {
+    let mut v = [0.0];
+    p.get_real(&[fmu.vr(name)], &mut v).unwrap();
+    v[0]
+}
+
+fn int(fmu: &Fmu, p: &mut Instance, name: &str) -> i32 {
+    let mut v = [0];
+    p.get_integer(&[fmu.vr(name)], &mut v).unwrap();
+    v[0]
+}
+
+fn set_real(fmu: &Fmu, p: &mut Instance, name: &str, v: f64) {
+    p.set_real(&[fmu.vr(name)], &[v]).unwrap_or_else(|e| panic!("set {name}: {e:?}"));
+}
+
+/// Set every parameter of the preset `name` by its FMI name.
+fn apply_preset(fmu: &Fmu, p: &mut Instance, name: &str) {
+    let preset = presets().into_iter().find(|s| s.name == name).expect("preset");
+    for (n, v, _) in preset.values {
+        match v {
+            ParamValue::Real(x) => set_real(fmu, p, n, x),
+            ParamValue::Integer(i) => p.set_integer(&[fmu.vr(n)], &[i]).unwrap(),
+            ParamValue::Boolean(b) => p.set_boolean(&[fmu.vr(n)], &[b]).unwrap(),
+        }
+    }
+}
+
+/// Start in gear 1 at `v` [m/s], realistic defaults plus `setup`.
+fn rolling(fmu: &Arc<Fmu>, name: &str, v: f64, setup: impl FnOnce(&mut Instance)) -> Instance {
+    let mut p = start(fmu, name);
+    set_real(fmu, &mut p, "v_start", v);
+    setup(&mut p);
+    p.initialize(0.0, None).unwrap();
+    p
+}
+
+/// A TM torque step at 0.1 s: no motor torque and no wheel-torque change
+/// before t_cmd_delay + t_tm_dead after the step, motor torque right after.
+#[test]
+fn tm_step_waits_for_bus_and_mcu_dead_time() {
+    let fmu = fmu();
+    let mut p = rolling(&fmu, "tm", 10.0, |_| {});
+    let delay = real(&fmu, &mut p, "t_cmd_delay") + real(&fmu, &mut p, "t_tm_dead");
+    assert!((delay - 0.015).abs() < 1e-12, "defaults: 10 ms bus + 5 ms MCU, got {delay}");
+    let mut t: f64 = 0.0;
+    let (mut shaft0, mut first_torque): (Option<f64>, Option<f64>) = (None, None);
+    while t < 0.3 - 1e-9 {
+        if (t - 0.1).abs() < 1e-9 {
+            set_real(&fmu, &mut p, "T_tm_req", 100.0);
+        }
+        p.do_step(t, H).unwrap();
+        t += H;
+        let (t_tm, t_sh) = (real(&fmu, &mut p, "T_tm"), real(&fmu, &mut p, "T_shaft"));
+        if (t - 0.1).abs() < 1e-9 {
+            shaft0 = Some(t_sh);
+        }
+        if t <= 0.1 + delay + 1e-9 {
+            assert_eq!(t_tm, 0.0, "TM torque {t_tm} at t = {t:.3} s, before bus + MCU dead time");
+            if let Some(s0) = shaft0 {
+                assert!((t_sh - s0).abs() < 1e-6, "wheel torque moved at {t:.3} s");
+            }
+        } else if first_torque.is_none() && t_tm > 0.0 {
+            first_torque = Some(t);
+        }
+    }
+    let t1 = first_torque.expect("the TM never delivered torque");
+    assert!(t1 <= 0.1 + delay + 2.0 * H + 1e-9, "first TM torque at {t1:.3} s");
+    // rate limit: 100 N.m needs at least 100/8000 = 12.5 ms of ramp
+    assert!(real(&fmu, &mut p, "T_tm") > 90.0);
+}
+
+/// Measured speeds are exactly the true speeds t_meas_delay earlier.
+#[test]
+fn measured_speed_lags_by_t_meas_delay() {
+    let fmu = fmu();
+    let mut p = rolling(&fmu, "meas", 5.0, |_| {});
+    let n = (real(&fmu, &mut p, "t_meas_delay") / H).round() as usize;
+    assert_eq!(n, 10);
+    let (mut w_true, mut w_meas) = (vec![real(&fmu, &mut p, "w_out")], vec![real(&fmu, &mut p, "w_out_meas")]);
+    set_real(&fmu, &mut p, "T_tm_req", 150.0);
+    let mut t: f64 = 0.0;
+    for _ in 0..300 {
+        p.do_step(t, H).unwrap();
+        t += H;
+        w_true.push(real(&fmu, &mut p, "w_out"));
+        w_meas.push(real(&fmu, &mut p, "w_out_meas"));
+    }
+    let moved = w_true.iter().map(|w| (w - w_true[0]).abs()).fold(0.0, f64::max);
+    assert!(moved > 1.0, "the output shaft speed did not move");
+    for k in n..w_true.len() {
+        assert_eq!(w_meas[k].to_bits(), w_true[k - n].to_bits(), "w_out_meas at step {k}");
+    }
+    assert!(w_meas[n - 1] == w_true[0], "before the delay: the start value");
+}
+
+/// From neutral at 15 r/min across S0 a gear-1 command engages in 0.1-0.3 s
+/// (fork travel, cone, dog); the cone's loss is in the audit.
+#[test]
+fn synchronizer_engages_from_neutral_in_0_1_to_0_3_s() {
+    let fmu = fmu();
+    let mut p = rolling(&fmu, "sync", 20.0 / 3.6, |_| {});
+    let ig = real(&fmu, &mut p, "i_g1");
+    p.set_integer(&[fmu.vr("sync_cmd")], &[0]).unwrap();
+    let mut t: f64 = 0.0;
+    // coast in neutral until the input shaft runs 15 r/min above the gear
+    loop {
+        p.do_step(t, H).unwrap();
+        t += H;
+        let dn = (real(&fmu, &mut p, "w_in") - ig * real(&fmu, &mut p, "w_out")) / RPM;
+        if int(&fmu, &mut p, "sync_state") == 0 && dn >= 15.0 {
+            break;
+        }
+        assert!(t < 5.0, "never reached 15 r/min in neutral");
+    }
+    let t_cmd = t;
+    p.set_integer(&[fmu.vr("sync_cmd")], &[1]).unwrap();
+    while int(&fmu, &mut p, "sync_state") != 1 {
+        p.do_step(t, H).unwrap();
+        t += H;
+        assert!(t < t_cmd + 1.0, "not engaged 1 s after the command");
+    }
+    let dt = t - t_cmd;
+    eprintln!("engagement from 15 r/min: {dt:.3} s");
+    assert!((0.1..=0.3).contains(&dt), "engagement took {dt:.3} s");
+    assert!(real(&fmu, &mut p, "E_residual").abs() < 1e-6 * real(&fmu, &mut p, "E_stored"));
+    assert!(p.log_contains("dog engaging"), "{:?}", p.log());
+}
+
+/// A large speed difference: the cone closes it with its limited torque,
+/// then the gear engages; the cone's slip work is booked in E_sync.
+#[test]
+fn cone_synchronizes_a_large_speed_difference() {
+    let fmu = fmu();
+    let mut p = rolling(&fmu, "cone", 30.0 / 3.6, |p| p.set_integer(&[fmu.vr("sync_start")], &[0]).unwrap());
+    // the input shaft is at rest: about 1300 r/min below the gear
+    p.set_integer(&[fmu.vr("sync_cmd")], &[1]).unwrap();
+    let mut t: f64 = 0.0;
+    while int(&fmu, &mut p, "sync_state") != 1 {
+        p.do_step(t, H).unwrap();
+        t += H;
+        assert!(t < 3.0, "not engaged after 3 s");
+    }
+    let e_sync = real(&fmu, &mut p, "E_sync");
+    eprintln!("engagement from standstill of the input shaft: {t:.3} s, cone loss {e_sync:.1} J");
+    assert!(e_sync > 10.0);
+    assert!(real(&fmu, &mut p, "E_residual").abs() < 1e-6 * (e_sync + real(&fmu, &mut p, "E_stored")));
+}
+
+/// A neutral command while 50 N.m pass S0: the dog stays in gear until the
+/// torque falls below T_sync_release, then S0 goes to neutral.
+#[test]
+fn loaded_synchronizer_stays_in_gear() {
+    let fmu = fmu();
+    let mut p = rolling(&fmu, "held", 30.0 / 3.6, |_| {});
+    let i1 = real(&fmu, &mut p, "i1");
+    let mut t: f64 = 0.0;
+    // ramp to 50 N.m at the input shaft over 1 s (no shuffle excitation)
+    while t < 2.0 {
+        set_real(&fmu, &mut p, "T_isg_req", 50.0 / i1 * t.min(1.0));
+        p.do_step(t, H).unwrap();
+        t += H;
+    }
+    let t_s = real(&fmu, &mut p, "T_sync");
+    assert!((t_s - 50.0).abs() < 5.0, "torque through S0 {t_s}");
+    p.set_integer(&[fmu.vr("sync_cmd")], &[0]).unwrap();
+    while t < 2.5 {
+        p.do_step(t, H).unwrap();
+        t += H;
+        assert_eq!(int(&fmu, &mut p, "sync_state"), 1, "left gear under {:.1} N.m at {t:.3} s", real(&fmu, &mut p, "T_sync"));
+    }
+    assert!(p.log_contains("held in gear 1"), "{:?}", p.log());
+    set_real(&fmu, &mut p, "T_isg_req", 0.0);
+    let t_unload = t;
+    while int(&fmu, &mut p, "sync_state") != 0 {
+        p.do_step(t, H).unwrap();
+        t += H;
+        assert!(t < t_unload + 0.3, "still in gear 0.3 s after unloading");
+    }
+    eprintln!("neutral {:.3} s after the ISG request went to zero", t - t_unload);
+    assert!(real(&fmu, &mut p, "T_sync").abs() <= 10.0);
+}
+
+/// In gear at 40 km/h, the clutch closed on the stopped engine with the
+/// ignition on: returns (engine_state, w_eng, max |T_clutch|) after 1.5 s.
+fn drag_start(fmu: &Arc<Fmu>, name: &str, fault: Option<&str>) -> (i32, f64, f64, Instance) {
+    let mut p = rolling(fmu, name, 40.0 / 3.6, |p| {
+        if let Some(f) = fault {
+            p.set_boolean(&[fmu.vr(f)], &[true]).unwrap();
+        }
+    });
+    p.set_boolean(&[fmu.vr("ign_enable")], &[true]).unwrap();
+    set_real(fmu, &mut p, "p_clutch_cmd", 0.3e6);
+    let (mut t, mut tc_max) = (0.0, 0.0f64);
+    while t < 1.5 {
+        p.do_step(t, 0.01).unwrap();
+        t += 0.01;
+        tc_max = tc_max.max(real(fmu, &mut p, "T_clutch").abs());
+    }
+    (int(fmu, &mut p, "engine_state"), real(fmu, &mut p, "w_eng"), tc_max, p)
+}
+
+#[test]
+fn fault_engine_no_fire() {
+    let fmu = fmu();
+    let (state, w, _, _) = drag_start(&fmu, "healthy", None);
+    assert_eq!(state, 2, "the healthy engine fires");
+    assert!(w > 751.0 * RPM);
+    let (state, w, _, p) = drag_start(&fmu, "no_fire", Some("fault_engine_no_fire"));
+    assert_eq!(state, 1, "turning, never firing");
+    assert!(w > 751.0 * RPM, "dragged above the ignition speed: {:.0} r/min", w / RPM);
+    assert!(p.log_contains("fault_engine_no_fire"), "{:?}", p.log());
+}
+
+#[test]
+fn fault_clutch_stuck_open() {
+    let fmu = fmu();
+    let (_, w, tc, p) = drag_start(&fmu, "stuck", Some("fault_clutch_stuck_open"));
+    assert_eq!(w, 0.0, "the engine must not turn");
+    assert_eq!(tc, 0.0, "no clutch torque");
+    assert!(real(&fmu, &mut { p }, "p_clutch") > 0.2e6, "pressure still builds");
+    let (_, _, _, p) = drag_start(&fmu, "stuck2", Some("fault_clutch_stuck_open"));
+    assert!(p.log_contains("fault_clutch_stuck_open"), "{:?}", p.log());
+}
+
+#[test]
+fn fault_sync_blocked() {
+    let fmu = fmu();
+    let mut p = rolling(&fmu, "blocked", 20.0 / 3.6, |p| {
+        p.set_integer(&[fmu.vr("sync_start")], &[0]).unwrap();
+        p.set_boolean(&[fmu.vr("fault_sync_blocked")], &[true]).unwrap();
+    });
+    p.set_integer(&[fmu.vr("sync_cmd")], &[1]).unwrap();
+    let mut t: f64 = 0.0;
+    while t < 2.0 {
+        p.do_step(t, 0.01).unwrap();
+        t += 0.01;
+        assert_eq!(int(&fmu, &mut p, "sync_state"), 0, "engaged at {t:.2} s");
+    }
+    assert!(p.log_contains("fault_sync_blocked"), "{:?}", p.log());
+}
+
+#[test]
+fn fault_meas_dropout_freezes_the_measured_speeds() {
+    let fmu = fmu();
+    let mut p = rolling(&fmu, "dropout", 5.0, |p| set_real(&fmu, p, "fault_meas_dropout_t", 0.5));
+    set_real(&fmu, &mut p, "T_tm_req", 150.0);
+    let mut t: f64 = 0.0;
+    let (mut frozen, mut moved) = (None, 0.0f64);
+    while t < 1.0 - 1e-9 {
+        p.do_step(t, 0.01).unwrap();
+        t += 0.01;
+        let (w, wm) = (real(&fmu, &mut p, "w_out"), real(&fmu, &mut p, "w_out_meas"));
+        if t >= 0.5 {
+            let f = *frozen.get_or_insert(wm);
+            assert_eq!(wm, f, "w_out_meas moved after the dropout at {t:.2} s");
+            assert_eq!(real(&fmu, &mut p, "a_veh_meas"), 0.0, "frozen speed: zero measured acceleration");
+            moved = moved.max((w - f).abs());
+        }
+    }
+    assert!(moved > 1.0, "the true speed must keep moving: {moved}");
+    assert!(p.log_contains("fault_meas_dropout_t"), "{:?}", p.log());
+}
+
+#[test]
+fn fault_isg_derate_limits_the_isg() {
+    let fmu = fmu();
+    let mut p = rolling(&fmu, "derate", 5.0, |p| set_real(&fmu, p, "fault_isg_derate", 0.5));
+    set_real(&fmu, &mut p, "T_isg_req", 150.0);
+    let mut t: f64 = 0.0;
+    while t < 0.3 {
+        p.do_step(t, 0.01).unwrap();
+        t += 0.01;
+    }
+    let t_isg = real(&fmu, &mut p, "T_isg");
+    assert!((t_isg - 75.0).abs() < 1e-6, "derated ISG torque {t_isg}");
+    assert!(p.log_contains("fault_isg_derate"), "{:?}", p.log());
+}
+
+/// Bad values of the new parameters: refused when set (outside min/max) and
+/// the run does not start.
+#[test]
+fn bad_realism_parameters_are_refused() {
+    let fmu = fmu();
+    for (name, bad) in [("t_cmd_delay", -0.01), ("t_meas_delay", -1e-3), ("t_clutch_fill", 1.5), ("fault_isg_derate", 1.2), ("T_sync_cone", f64::NAN)] {
+        let mut p = start(&fmu, name);
+        assert!(p.set_real(&[fmu.vr(name)], &[bad]).is_err(), "{name} = {bad} accepted");
+        p.initialize(0.0, None).expect("the refused value left the default in place");
+    }
+}
+
+/// The ideal preset set by name through the C ABI is the idealised plant:
+/// the measurement is the true value at once, and a gear engages as soon
+/// as it is synchronous.
+#[test]
+fn ideal_preset_through_the_c_abi() {
+    let fmu = fmu();
+    let mut p = rolling(&fmu, "ideal", 10.0, |p| apply_preset(&fmu, p, "ideal"));
+    set_real(&fmu, &mut p, "T_tm_req", 100.0);
+    p.do_step(0.0, 0.01).unwrap();
+    assert_eq!(real(&fmu, &mut p, "w_out_meas"), real(&fmu, &mut p, "w_out"));
+    assert_eq!(real(&fmu, &mut p, "T_eng_meas"), real(&fmu, &mut p, "T_eng"));
+    assert!(real(&fmu, &mut p, "T_tm") > 50.0, "no dead time: torque within one step");
+}
