@@ -875,25 +875,3 @@ mod tests {
         assert_eq!(a.y, c.y);
     }
 }
-#[cfg(test)]
-mod dbg_tests {
-    use super::*;
-    struct P;
-    impl EventLog for P { fn event(&mut self, m: std::fmt::Arguments<'_>) { eprintln!("{m}"); } }
-    #[test]
-    fn dbg_start() {
-        let mut pl = DhtPlant::default();
-        pl.p.sync_start = 0; pl.p.v_start = 24.6/3.6;
-        pl.initialize(0.0, &mut P).unwrap();
-        pl.u.sync_cmd = 0; pl.u.ign_enable = true;
-        let mut t = 0.0; let mut lock=false;
-        while t < 1.0 {
-            pl.u.t_isg_req = (20.0 * (1076.0*RPM - pl.y.w_in)).clamp(-150.0, 150.0);
-            pl.u.p_clutch_cmd = if lock {1.2e6} else {0.12e6};
-            if pl.y.clutch_state == 2 { lock = true; }
-            pl.do_step(t, 0.01, &mut P).unwrap();
-            t += 0.01;
-            eprintln!("{t:.2} w_eng {:.0} w_in {:.0} p {:.0} st {} {}", pl.y.w_eng/RPM, pl.y.w_in/RPM, pl.y.p_clutch, pl.y.clutch_state, pl.y.engine_state);
-        }
-    }
-}
