@@ -249,6 +249,21 @@ fn whole_cycle_coordinated() {
     print_event("coordinated 606.85 s", &e);
 }
 
+/// The plant's energy audit over the whole WLTC with the coordinated
+/// controller, on both plant presets: |E_residual| below 1e-6 of the energy
+/// moved (the sum of all losses) at every step.
+#[test]
+fn energy_audit_closes_over_the_wltc_on_both_presets() {
+    for (name, plant) in [("ideal", dht_plant::DhtPlant::ideal()), ("realistic", dht_plant::DhtPlant::default())] {
+        let log = cosim_plant(CoordinatedController::default(), plant, 1800.0, Master::GaussSeidel);
+        let last = log.last().unwrap();
+        let worst = log.iter().map(|r| r.e_residual.abs() / r.e_losses.max(1.0)).fold(0.0, f64::max);
+        println!("{name}: E_residual {:.3e} J of {:.4e} J moved, worst ratio {worst:.2e}", last.e_residual, last.e_losses);
+        assert!(last.e_losses > 1e6, "{name}: a whole cycle moves megajoules");
+        assert!(worst < 1e-6, "{name}: audit residual ratio {worst:e}");
+    }
+}
+
 /// One extra communication step of loop delay (Jacobi master, as
 /// `fmpy.ssp.simulate_ssp`, or a CAN bus): the coordinated switch at the
 /// paper's event still meets the Figure 14 jerk (max abs jerk <= 5.39

@@ -53,6 +53,9 @@ pub struct Rec {
     /// Half-shaft torque [N.m] and wheel speed [rad/s] (plant outputs).
     pub t_shaft: f64,
     pub w_wheel: f64,
+    /// Energy audit residual and the sum of all losses [J] (plant outputs).
+    pub e_residual: f64,
+    pub e_losses: f64,
 }
 
 /// How the master exchanges values between the two FMUs.
@@ -153,6 +156,8 @@ where
             t_eng_req: c.t_eng_req,
             t_shaft: y.t_shaft,
             w_wheel: y.w_wheel,
+            e_residual: y.e_residual,
+            e_losses: y.e_road + y.e_brake + y.e_slip + y.e_damp + y.e_merge + y.e_sync,
         });
         plant.do_step(t, H, &mut NoLog).unwrap();
     }
