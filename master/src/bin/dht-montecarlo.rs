@@ -6,7 +6,7 @@ use dht_master::cosim::{ParamValue, SimResult};
 use dht_master::cycle::{load_wltc, Cycle};
 use dht_master::metrics::{Metrics, PAPER_EVENT_TIME_S};
 use dht_master::report::{format_run_summary, write_csv, write_json};
-use dht_master::{default_path, evaluate, simulate, Options, STEP_S};
+use dht_master::{default_path, evaluate, plant_preset, simulate, Options, STEP_S};
 use dht_tests::Fmu;
 use serde::Serialize;
 use std::path::{Path, PathBuf};
@@ -50,6 +50,10 @@ OPTIONS:
     --controller <FMU>    controller FMU (repeatable; default: dist/DhtCoordinatedController.fmu
                           and dist/DhtBaselineController.fmu)
     --plant <FMU>         plant FMU (default: dist/DhtPlant.fmu)
+    --plant-preset <NAME> plant preset the draws spread around: ideal (default, the
+                          conditions the controllers are tuned for) or realistic (the
+                          plant's defaults: bus latency, motor and ECU dynamics,
+                          synchronizer phases, clutch fill, backlash)
     --out <JSON>          result document (default: results/montecarlo.json)
     --jobs <N>            worker threads (default 2)
     --only <I>            simulate only draw I (same factors as in the full run), print its
@@ -129,12 +133,17 @@ fn draw(seed: u64, run: usize) -> [f64; 5] {
     f
 }
 
-/// Nominal start values of the scaled plant parameters.
-fn nominal_values(plant: &Path) -> Result<Vec<(String, f64)>, String> {
+/// Nominal values of the scaled plant parameters: the preset's value where
+/// the preset sets the parameter, else the FMU's start value.
+fn nominal_values(plant: &Path, preset: &[(String, ParamValue)]) -> Result<Vec<(String, f64)>, String> {
     let fmu = Fmu::load(plant).map_err(|e| format!("{}: {e}", plant.display()))?;
     let mut out = Vec::new();
     for fac in &FACTORS {
         for &p in fac.params {
+            if let Some((_, ParamValue::Real(x))) = preset.iter().find(|(n, _)| n == p) {
+                out.push((p.to_string(), *x));
+                continue;
+            }
             let v = fmu.variable(p).ok_or_else(|| format!("{}: no parameter {p}", plant.display()))?;
             let x: f64 = v
                 .start
@@ -306,12 +315,16 @@ struct Setup {
     plant: PathBuf,
     cycle: Cycle,
     nominal: Vec<(String, f64)>,
+    /// Start values of the plant preset, set before the draw's factors.
+    preset: Vec<(String, ParamValue)>,
     seed: u64,
 }
 
 fn simulate_draw(s: &Setup, ctrl: &Path, run: usize) -> (RunResult, Option<(SimResult, Metrics)>) {
     let f = draw(s.seed, run);
-    let opts = Options { plant_params: overrides(&s.nominal, &f), ..Options::default() };
+    let mut params = s.preset.clone();
+    params.extend(overrides(&s.nominal, &f));
+    let opts = Options { plant_params: params, ..Options::default() };
     // one step beyond the window's end, so that the record holds t = 620 s
     let res = match simulate(&s.plant, ctrl, &s.cycle, T_STOP + STEP_S, &opts) {
         Ok(r) => r,
@@ -555,6 +568,7 @@ struct Args {
     only: Option<usize>,
     csv: Option<PathBuf>,
     quiet: bool,
+    plant_preset: String,
 }
 
 fn parse_args(argv: &[String]) -> Result<Option<Args>, String> {
@@ -568,6 +582,7 @@ fn parse_args(argv: &[String]) -> Result<Option<Args>, String> {
         only: None,
         csv: None,
         quiet: false,
+        plant_preset: "ideal".to_string(),
     };
     let mut it = argv.iter();
     while let Some(arg) = it.next() {
@@ -589,6 +604,7 @@ fn parse_args(argv: &[String]) -> Result<Option<Args>, String> {
             "--only" => a.only = Some(num(key, value(key)?)? as usize),
             "--controller" => a.controllers.push(PathBuf::from(value(key)?)),
             "--plant" => a.plant = PathBuf::from(value(key)?),
+            "--plant-preset" => a.plant_preset = value(key)?,
             "--out" => a.out = PathBuf::from(value(key)?),
             "--csv" => a.csv = Some(PathBuf::from(value(key)?)),
             "-q" | "--quiet" => a.quiet = true,
@@ -673,7 +689,8 @@ fn main() -> ExitCode {
 }
 
 fn run(a: &Args) -> Result<bool, String> {
-    let setup = Setup { plant: a.plant.clone(), cycle: load_wltc(None)?, nominal: nominal_values(&a.plant)?, seed: a.seed };
+    let preset = plant_preset(&a.plant_preset)?;
+    let setup = Setup { plant: a.plant.clone(), cycle: load_wltc(None)?, nominal: nominal_values(&a.plant, &preset)?, preset, seed: a.seed };
     if let Some(i) = a.only {
         only(a, &setup, i)?;
         return Ok(true);
