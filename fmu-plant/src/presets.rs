@@ -83,7 +83,7 @@ impl PlantParams {
         p.sync.t_release = ANY_TORQUE;
         p.sync.t_out = 0.0;
         p.clutch.t_fill = 0.0;
-        p.clutch.mu_s = 1.15 * p.clutch.mu_d;
+        p.clutch.mu_s = 0.138; // 1.15*mu_d, the idealised dry-clutch-like hysteresis
         p.clutch.k_mu = 0.0;
         p.driveline.backlash = 0.0;
         p

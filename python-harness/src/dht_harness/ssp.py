@@ -200,11 +200,19 @@ def write_ssp(plant_fmu: str, controller_fmu: str, out_path: str, stop_time: flo
     return out_path
 
 
-def simulate(ssp_path: str, v_target, stop_time: float, step_size: float = 0.01, start_time: float = 0.0):
-    """Run the SSP with FMPy's simulate_ssp (a thin convenience; the archive does not need it)."""
+def simulate(ssp_path: str, v_target, stop_time: float, step_size: float = 0.01, start_time: float = 0.0,
+             plant_params=None):
+    """Run the SSP with FMPy's simulate_ssp (a thin convenience; the archive does not need it).
+
+    plant_params: start values of the plant by name, handed to simulate_ssp as its parameter_set.
+    """
+    from types import SimpleNamespace
     from fmpy.ssp.simulation import simulate_ssp
+    pset = None
+    if plant_params:
+        pset = SimpleNamespace(parameters=[SimpleNamespace(name=f"{PLANT}.{k}", value=v) for k, v in plant_params.items()])
     return simulate_ssp(ssp_path, start_time=start_time, stop_time=stop_time, step_size=step_size,
-                        input={"v_target": v_target})
+                        input={"v_target": v_target}, parameter_set=pset)
 
 
 def record_from_result(res, h: float = 0.01):
