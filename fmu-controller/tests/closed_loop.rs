@@ -422,3 +422,36 @@ fn stuck_engine_crank_times_out() {
         assert!(viol <= 0.0, "{name}: speed band violated by {viol:.2} km/h at {t:.2} s");
     }
 }
+
+/// Both controllers over the whole WLTC on both plant presets: the figures
+/// of the README's "realistic plant" paragraph. The baseline must complete
+/// every event without a stall on the realistic plant; the coordinated
+/// controller's figures there are reported, not asserted (its ISG speed
+/// loop is not yet designed for the bus latency).
+/// `cargo test --release -p dht-controller --test closed_loop -- --ignored preset_report --nocapture`
+#[test]
+#[ignore = "report: prints the whole-cycle figures on both presets"]
+fn preset_report() {
+    fn report(name: &str, log: &[Rec]) -> (usize, i32) {
+        let evs = events(log);
+        let stalls = log.last().map_or(0, |r| r.n_stall);
+        let mut j: Vec<f64> = evs.iter().map(|e| e.jerk_abs()).collect();
+        j.sort_by(|a, b| a.total_cmp(b));
+        let worst_w = evs.iter().map(|e| e.slip_work).fold(0.0, f64::max);
+        let done = evs.iter().filter(|e| e.complete).count();
+        println!(
+            "{name}: {} E-to-H events ({done} complete), {stalls} engine stalls, max |jerk| median {:.2} / worst {:.2} m/s3, slip work worst {worst_w:.0} J",
+            evs.len(),
+            j.get(j.len() / 2).copied().unwrap_or(f64::NAN),
+            j.last().copied().unwrap_or(f64::NAN)
+        );
+        print_event(&format!("{name}, event nearest 606.85 s"), &event_near(&evs, T_PAPER));
+        (evs.len() - done, stalls)
+    }
+    let presets: [(&str, fn() -> dht_plant::DhtPlant); 2] = [("ideal", dht_plant::DhtPlant::ideal), ("realistic", dht_plant::DhtPlant::default)];
+    for (preset, plant) in presets {
+        report(&format!("coordinated, {preset} plant"), &cosim_plant(CoordinatedController::default(), plant(), 1800.0, Master::GaussSeidel));
+        let (open, stalls) = report(&format!("baseline, {preset} plant"), &cosim_plant(BaselineController::default(), plant(), 1800.0, Master::GaussSeidel));
+        assert_eq!((open, stalls), (0, 0), "baseline on the {preset} plant");
+    }
+}
