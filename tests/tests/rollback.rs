@@ -2,9 +2,10 @@
 //! the packaged FMUs (the pass-through FMU is covered by fmi_misuse.rs).
 //!
 //! Plant (open loop, common::plant_excitation): states saved while the
-//! clutch slips and the engine cranks (t = 2.10 s), slipping with the
-//! engine just fired (2.18 s), locked with the engine running (5.50 s) and
-//! open with the engine coasting after the fuel cut (7.80 s); simulate on, restore, simulate again: identical
+//! clutch slips and the engine cranks (first step after 2.05 s in that
+//! state), slipping with the engine just fired (likewise), locked with the
+//! engine running (5.50 s or later) and open with the engine coasting after
+//! the fuel cut (7.80 s or later); simulate on, restore, simulate again: identical
 //! outputs; serialize, deserialize into a fresh instance, continue:
 //! identical outputs.
 //!
@@ -54,8 +55,18 @@ fn transplant(l: &Loaded, inst: &mut Instance, name: &str) -> Instance {
 fn plant_rollback_and_serialization_are_bit_identical() {
     let l = load(PLANT);
     let (clutch, engine) = (l.vr("clutch_state"), l.vr("engine_state"));
-    // (save at step, expected clutch state, expected engine state)
-    for (k_save, want_clutch, want_engine) in [(210usize, 1, 1), (218, 1, 2), (550, 2, 2), (780, 0, 1)] {
+    // (first step at or after which to save, wanted clutch state, wanted
+    // engine state); the save step is the first one from there in that
+    // state (the fill, dead times and bus latency set when it comes)
+    let mut probe = OpenLoopPlant::new(&l, "probe");
+    let states: Vec<(i32, i32)> = (0..800)
+        .map(|k| {
+            probe.step(k as f64 * H, H);
+            (probe.inst.integer(clutch).unwrap(), probe.inst.integer(engine).unwrap())
+        })
+        .collect();
+    for (k_from, want_clutch, want_engine) in [(205usize, 1, 1), (205, 1, 2), (550, 2, 2), (780, 0, 1)] {
+        let k_save = k_from + 1 + states[k_from..].iter().position(|&s| s == (want_clutch, want_engine)).unwrap_or_else(|| panic!("never in state ({want_clutch}, {want_engine}) after step {k_from}"));
         let mut p = OpenLoopPlant::new(&l, "rollback");
         run_plant(&mut p, 0, k_save);
         let (c, e) = (p.inst.integer(clutch).unwrap(), p.inst.integer(engine).unwrap());
