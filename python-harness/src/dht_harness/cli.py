@@ -100,11 +100,29 @@ class Progress:
                 sys.stderr.flush()
 
 
-def _simulate(plant, controller, cycle, t_stop, args, label):
+class PlantStart:
+    """The plant's start values of a run: the preset of --plant-params, then the --plant-param overrides."""
+
+    def __init__(self, args, plant):
+        from . import ssv
+        self.overrides = parse_params(getattr(args, "plant_param", None))
+        file_or_name = getattr(args, "plant_params", None)
+        self.preset = ssv.load(file_or_name, plant) if file_or_name else None
+        self.values = dict(self.preset.values) if self.preset else {}
+        self.values.update(self.overrides)       # explicit overrides win over the preset
+
+    def record(self, m, args):
+        """Record the preset (file, SHA-256, values) and the overrides in a metrics document."""
+        m["plant_preset"] = self.preset.record() if self.preset else None
+        m["plant_param_overrides"] = dict(self.overrides)
+        m["controller_param_overrides"] = parse_params(args.controller_param)
+
+
+def _simulate(plant, controller, cycle, t_stop, args, label, plant_values):
     from .master import simulate
     prog = Progress(label, enabled=not args.quiet)
     return simulate(plant, controller, cycle.v_target, t_stop,
-                    plant_params=parse_params(args.plant_param),
+                    plant_params=plant_values,
                     controller_params=parse_params(args.controller_param),
                     progress=prog, debug_logging=args.fmu_debug, jacobi=args.jacobi)
 
@@ -116,19 +134,21 @@ def plot_params(res):
     return num("p_clutch_max", 1.2e6), {1: num("i_g1", 1.553), 2: num("i_g2", 0.873)}
 
 
-def _run_one(plant, controller, cycle, window, args, name=None):
+def _run_one(plant, controller, cycle, window, args, name=None, start=None):
     """Simulate, evaluate, write CSV and plots for one controller; returns (result, metrics, jerk)."""
     from . import metrics, plots, report
     name = name or Path(controller).stem
     from .master import STEP_S
+    start = start if start is not None else PlantStart(args, plant)
     # a window is simulated from 0 (the plant starts at rest) one step beyond its end, so that the
     # record includes t = T1, and cropped
     t_stop = window[1] + STEP_S if window else cycle.t_end
-    res = _simulate(plant, controller, cycle, t_stop, args, name)
+    res = _simulate(plant, controller, cycle, t_stop, args, name, start.values)
     m = metrics.evaluate(res.data, res.h, res.road_load, cycle.time_s, cycle.speed_kmh, window=window)
     m["controller"] = res.controller_path
     m["plant"] = res.plant_path
     m["road_load_source"] = res.road_load_source
+    start.record(m, args)
     m["wall_time_s"] = {"setup": res.setup_s, "stepping": res.elapsed_s, "steps": int(len(res.data))}
     jerk = metrics.jerk(res.data["v_veh"], res.h)
     data, jj = res.data, jerk
@@ -151,9 +171,10 @@ def _run_one(plant, controller, cycle, window, args, name=None):
 def cmd_run(args) -> int:
     from . import report
     from .cycle import load_cycle
+    start = PlantStart(args, args.plant)      # a bad parameter file stops here, before any run
     cycle = load_cycle(args.cycle)
     window = parse_window(args.window)
-    res, m, _ = _run_one(args.plant, args.controller, cycle, window, args, args.name)
+    res, m, _ = _run_one(args.plant, args.controller, cycle, window, args, args.name, start)
     m["cycle"] = {"name": cycle.name, "source": cycle.source}
     name = args.name or Path(args.controller).stem
     report.write_json(m, str(Path(args.out) / f"{name}.metrics.json"))
@@ -170,15 +191,17 @@ def cmd_run(args) -> int:
 def cmd_compare(args) -> int:
     from . import plots, report
     from .cycle import load_cycle
+    start = PlantStart(args, args.plant)      # a bad parameter file stops here, before any run
     cycle = load_cycle(args.cycle)
     window = parse_window(args.window)
     runs = {}
     for kind, path in (("baseline", args.baseline), ("coordinated", args.coordinated)):
-        runs[kind] = _run_one(args.plant, path, cycle, window, args)
+        runs[kind] = _run_one(args.plant, path, cycle, window, args, start=start)
     names = {k: Path(p).stem for k, p in (("baseline", args.baseline), ("coordinated", args.coordinated))}
     pb, pc = runs["baseline"][1]["paper_event"], runs["coordinated"][1]["paper_event"]
     doc = {
         "cycle": {"name": cycle.name, "source": cycle.source, "window_s": list(window) if window else None},
+        "plant_preset": start.preset.record() if start.preset else None,
         "runs": {names[k]: runs[k][1] for k in runs},
         "paper_event_comparison": {"baseline": pb, "coordinated": pc, **report.comparison(pb, pc)},
     }
@@ -199,16 +222,18 @@ def cmd_compare(args) -> int:
 
 
 def cmd_ssp(args) -> int:
-    from . import ssp
-    path = ssp.write_ssp(args.plant, args.controller, args.out)
-    print(f"wrote {path}")
+    from . import ssp, ssv
+    preset = ssv.load(args.plant_params, args.plant) if args.plant_params else None
+    path = ssp.write_ssp(args.plant, args.controller, args.out, plant_preset=preset)
+    print(f"wrote {path}" + (f" (plant parameters bound to {ssp.preset_resource(preset)})" if preset else ""))
     if args.check:
         from .cycle import load_cycle
         cycle = load_cycle(None)
         t0 = time.perf_counter()
         res = ssp.simulate(path, cycle.v_target, args.check)
         print(f"fmpy.ssp.simulate_ssp ran 0..{args.check:g} s in {time.perf_counter() - t0:.1f} s "
-              f"({len(res)} rows, {len(res.dtype.names)} columns)")
+              f"({len(res)} rows, {len(res.dtype.names)} columns"
+              + (", the parameter binding passed as its parameter_set)" if preset else ")"))
     return 0
 
 
@@ -221,6 +246,7 @@ def build_parser() -> argparse.ArgumentParser:
                "  dht-harness compare                      both controllers, whole cycle, table + plots\n"
                "  dht-harness run --window 590:620         coordinated controller, record 590..620 s\n"
                "  dht-harness run --controller dist/DhtBaselineController.fmu\n"
+               "  dht-harness compare --plant-params ideal  both controllers on the idealised plant\n"
                "  dht-harness ssp --check 620              write dist/DhtSystem.ssp and run it with FMPy",
         formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--version", action="version", version=f"%(prog)s {__version__}")
@@ -235,14 +261,21 @@ def build_parser() -> argparse.ArgumentParser:
             sp.add_argument("--controller", default=default_path(COORDINATED),
                             help="controller FMU (default: %(default)s)")
 
+    def plant_params_opt(sp):
+        sp.add_argument("--plant-params", metavar="FILE_OR_NAME",
+                        help="SSP 1.0 parameter-value file (.ssv) whose values are set as plant start values "
+                             "before initialization, or the name of a preset shipped with the harness "
+                             "(ideal, realistic); checked against the plant's modelDescription first")
+
     def sim_opts(sp, default_out="results"):
         sp.add_argument("--cycle", metavar="CSV", help="own speed trace (columns time_s, speed_kmh) "
                         "instead of the WLTC class 3b trace shipped with the project")
         sp.add_argument("--window", metavar="T0:T1", help="record only T0..T1 s (the run starts at t = 0 "
                         "with the plant at rest and is cropped afterwards)")
         sp.add_argument("--out", default=default_out, help="output folder (default: %(default)s)")
+        plant_params_opt(sp)
         sp.add_argument("--plant-param", action="append", metavar="NAME=VALUE",
-                        help="plant start value set before initialization (repeatable)")
+                        help="plant start value set before initialization (repeatable; wins over --plant-params)")
         sp.add_argument("--controller-param", action="append", metavar="NAME=VALUE",
                         help="controller start value set before initialization (repeatable)")
         sp.add_argument("--no-plots", action="store_true", help="skip the PNG figures")
@@ -274,6 +307,7 @@ def build_parser() -> argparse.ArgumentParser:
     common(s)
     s.add_argument("--out", default=default_path("dist") + "/DhtSystem.ssp", help="default: %(default)s")
     s.add_argument("--check", type=float, metavar="T_STOP", help="then run it with FMPy from 0 to T_STOP s")
+    plant_params_opt(s)
     s.set_defaults(func=cmd_ssp)
     return p
 

@@ -25,15 +25,27 @@ component sees the other's outputs one communication step late: compared to
 the harness's Gauss-Seidel order (controller, then plant with the fresh
 commands), the plant receives the commands 10 ms later and the controller
 gets v_target one step late. Row k of its result holds the values after the
-step that starts at ``time`` (i.e. at time + h). It ignores ParameterBindings
-in the SSD (parameters go through its parameter_set argument), so none are
-written. It starts every FMU at rest at start_time, which is consistent only
-where the trace stands still (t = 0, or 590 s before the paper's event).
+step that starts at ``time`` (i.e. at time + h). It starts every FMU at rest
+at start_time, which is consistent only where the trace stands still (t = 0,
+or 590 s before the paper's event).
+
+Plant parameters (``write_ssp(..., plant_preset=...)``, ``dht-harness ssp
+--plant-params``): the SSV file goes into the archive as
+``resources/<stem>.ssv`` and the plant component gets an SSP 1.0 parameter
+binding to it (``ssd:ParameterBindings/ssd:ParameterBinding source=...``).
+FMPy's ``read_ssd`` reads the binding and validates the file against the SSV
+schema, but ``simulate_ssp`` does not apply bindings: it sets only the
+values of its ``parameter_set`` argument (names prefixed with the
+component, ``plant.m``). :func:`simulate` therefore passes the bound values
+as that argument (:func:`binding_parameter_set`); a plain ``simulate_ssp``
+call on such an archive runs with the FMUs' own start values.
 """
 from __future__ import annotations
 
 import os
+import re
 import zipfile
+from pathlib import Path
 from typing import Dict, List, Optional, Sequence, Tuple
 from xml.sax.saxutils import quoteattr
 
@@ -89,7 +101,15 @@ def _connector(name, kind, v, unit_ok=True, indent="        "):
     return f'{indent}<ssd:Connector name={quoteattr(name)} kind="{kind}"><ssc:{typ}{attr}/></ssd:Connector>'
 
 
-def build_ssd(plant_md, ctrl_md, plant_res: str, ctrl_res: str, stop_time: float = 1800.0) -> str:
+def preset_resource(preset) -> str:
+    """Where the archive holds the SSV file of a preset (``dht_harness.ssv.Preset``)."""
+    stem = re.sub(r"[^A-Za-z0-9._-]", "_", Path(preset.path).stem) or "plant"
+    return f"resources/{stem}.ssv"
+
+
+def build_ssd(plant_md, ctrl_md, plant_res: str, ctrl_res: str, stop_time: float = 1800.0,
+              plant_binding: Optional[str] = None) -> str:
+    """The SSD text; plant_binding: archive path of an SSV file bound to the plant component."""
     cons = connections_by_name(plant_md, ctrl_md)
     p_all = {v.name: v for v in plant_md.modelVariables}
     c_all = {v.name: v for v in ctrl_md.modelVariables}
@@ -145,6 +165,11 @@ def build_ssd(plant_md, ctrl_md, plant_res: str, ctrl_res: str, stop_time: float
         for name, kind in comp_conn[elem]:
             L.append(_connector(name, kind, md_vars[name], indent="          "))
         L.append('        </ssd:Connectors>')
+        if elem == PLANT and plant_binding:
+            L.append('        <ssd:ParameterBindings>')
+            L.append(f'          <ssd:ParameterBinding type="application/x-ssp-parameter-set" '
+                     f'source={quoteattr(plant_binding)}/>')
+            L.append('        </ssd:ParameterBindings>')
         L.append('      </ssd:Component>')
     L.append('    </ssd:Elements>')
     L.append('    <ssd:Connections>')
@@ -177,8 +202,13 @@ def build_ssd(plant_md, ctrl_md, plant_res: str, ctrl_res: str, stop_time: float
     return "\n".join(L) + "\n"
 
 
-def write_ssp(plant_fmu: str, controller_fmu: str, out_path: str, stop_time: float = 1800.0) -> str:
-    """Write the SSP archive; returns its path."""
+def write_ssp(plant_fmu: str, controller_fmu: str, out_path: str, stop_time: float = 1800.0,
+              plant_preset=None) -> str:
+    """Write the SSP archive; returns its path.
+
+    plant_preset: a checked ``dht_harness.ssv.Preset`` (``ssv.load``); its file is stored
+    as :func:`preset_resource` and bound to the plant component.
+    """
     for p in (plant_fmu, controller_fmu):
         if not os.path.isfile(p):
             raise FileNotFoundError(f"FMU not found: {p}")
@@ -186,31 +216,77 @@ def write_ssp(plant_fmu: str, controller_fmu: str, out_path: str, stop_time: flo
     ctrl_md = read_model_description(controller_fmu, validate=False)
     plant_res = "resources/" + os.path.basename(plant_fmu)
     ctrl_res = "resources/" + os.path.basename(controller_fmu)
-    ssd = build_ssd(plant_md, ctrl_md, plant_res, ctrl_res, stop_time)
+    binding = preset_resource(plant_preset) if plant_preset is not None else None
+    ssd = build_ssd(plant_md, ctrl_md, plant_res, ctrl_res, stop_time, plant_binding=binding)
     os.makedirs(os.path.dirname(os.path.abspath(out_path)), exist_ok=True)
     tmp = out_path + ".tmp"
-    with zipfile.ZipFile(tmp, "w", zipfile.ZIP_DEFLATED) as z:
-        z.writestr("SystemStructure.ssd", ssd)
-        z.write(plant_fmu, plant_res)
-        z.write(controller_fmu, ctrl_res)
-    os.replace(tmp, out_path)
-    # check it the way FMPy reads it (schema validation included)
-    from fmpy.ssp.ssd import read_ssd
-    read_ssd(out_path, validate=True)
+    try:
+        with zipfile.ZipFile(tmp, "w", zipfile.ZIP_DEFLATED) as z:
+            z.writestr("SystemStructure.ssd", ssd)
+            z.write(plant_fmu, plant_res)
+            z.write(controller_fmu, ctrl_res)
+            if binding:
+                z.write(plant_preset.path, binding)
+        # check it the way FMPy reads it (schema validation of the SSD and the bound SSV included)
+        from fmpy.ssp.ssd import read_ssd
+        try:
+            read_ssd(tmp, validate=True)
+        except Exception as e:
+            raise ValueError(f"{out_path}: FMPy refuses the archive: {e}") from None
+        os.replace(tmp, out_path)
+    finally:
+        if os.path.exists(tmp):
+            os.remove(tmp)
     return out_path
+
+
+def binding_parameter_set(ssp_path: str):
+    """The values bound by the SSD's ParameterBindings as an FMPy ParameterSet for simulate_ssp's
+    parameter_set argument (names prefixed with the component path, values converted from the SSV
+    text), or None when the SSD binds none. simulate_ssp reads bindings but does not apply them."""
+    from fmpy.ssp.ssd import Parameter, ParameterSet, read_ssd
+    ssd = read_ssd(ssp_path, validate=False)
+    out = []
+
+    def walk(element, path):
+        for b in getattr(element, "parameterBindings", []):
+            prefix = path + (b.prefix or "")
+            for ps in b.parameterValues:
+                for p in ps.parameters:
+                    if p.type == "Real":
+                        value = float(p.value)
+                    elif p.type in ("Integer", "Enumeration"):
+                        value = int(p.value)
+                    elif p.type == "Boolean":
+                        value = p.value.strip() in ("true", "1")
+                    else:
+                        raise ValueError(f"{ssp_path}: parameter {p.name} of type {p.type} cannot be passed to "
+                                         "simulate_ssp")
+                    out.append(Parameter(name=prefix + p.name, type=p.type, value=value))
+        for child in getattr(element, "elements", []):
+            walk(child, path + child.name + ".")
+
+    walk(ssd.system, "")
+    return ParameterSet(name="bindings", parameters=out) if out else None
 
 
 def simulate(ssp_path: str, v_target, stop_time: float, step_size: float = 0.01, start_time: float = 0.0,
              plant_params=None):
     """Run the SSP with FMPy's simulate_ssp (a thin convenience; the archive does not need it).
 
-    plant_params: start values of the plant by name, handed to simulate_ssp as its parameter_set.
+    simulate_ssp does not apply the SSD's parameter bindings, so their values are handed to it as
+    its parameter_set (:func:`binding_parameter_set`), followed by plant_params: start values of
+    the plant by name, which win over a bound value of the same name.
     """
-    from types import SimpleNamespace
+    from fmpy.ssp.ssd import Parameter, ParameterSet
     from fmpy.ssp.simulation import simulate_ssp
-    pset = None
+    bound = binding_parameter_set(ssp_path)
+    params = list(bound.parameters) if bound is not None else []
     if plant_params:
-        pset = SimpleNamespace(parameters=[SimpleNamespace(name=f"{PLANT}.{k}", value=v) for k, v in plant_params.items()])
+        names = {f"{PLANT}.{k}" for k in plant_params}
+        params = [p for p in params if p.name not in names]
+        params += [Parameter(name=f"{PLANT}.{k}", value=v) for k, v in plant_params.items()]
+    pset = ParameterSet(name="start values", parameters=params) if params else None
     return simulate_ssp(ssp_path, start_time=start_time, stop_time=stop_time, step_size=step_size,
                         input={"v_target": v_target}, parameter_set=pset)
 

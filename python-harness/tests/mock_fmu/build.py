@@ -19,8 +19,11 @@ PLANT = {
     "in": [("T_eng_req", "Real", 30), ("T_isg_req", "Real", 31), ("T_tm_req", "Real", 32),
            ("p_clutch_cmd", "Real", 33), ("T_brake_req", "Real", 34), ("sync_cmd", "Integer", 110),
            ("ign_enable", "Boolean", 200)],
-    "par": [("m", "Real", 40, 1889.0), ("Cd", "Real", 41, 0.395), ("A", "Real", 42, 2.705),
-            ("f", "Real", 43, 0.014), ("rho", "Real", 44, 1.2), ("g", "Real", 45, 9.81)],
+    # (name, type, vr, start[, min, max]); gear_max and fault_flag are read by nothing (they give the
+    # parameter-file checks an Integer with bounds and a Boolean)
+    "par": [("m", "Real", 40, 1889.0, 0.0), ("Cd", "Real", 41, 0.395), ("A", "Real", 42, 2.705),
+            ("f", "Real", 43, 0.014), ("rho", "Real", 44, 1.2), ("g", "Real", 45, 9.81),
+            ("gear_max", "Integer", 112, 2, 1, 2), ("fault_flag", "Boolean", 203, "false")],
 }
 CONTROLLER = {
     "in": [("v_target", "Real", 0), ("v_veh", "Real", 1), ("a_veh", "Real", 2), ("w_eng", "Real", 3),
@@ -47,7 +50,8 @@ def _xml(model_id, spec):
             name, typ, vr = item[:3]
             idx += 1
             if caus == "parameter":
-                attr, start = 'variability="fixed" initial="exact"', f' start="{item[3]}"'
+                bounds = "".join(f' {k}="{x}"' for k, x in zip(("min", "max"), item[4:6]))
+                attr, start = 'variability="fixed" initial="exact"', f'{bounds} start="{item[3]}"'
             elif caus == "input":
                 attr = 'variability="continuous"' if typ == "Real" else 'variability="discrete"'
                 start = ' start="false"' if typ == "Boolean" else ' start="0"'
