@@ -66,8 +66,10 @@ impl RoadLoad {
     }
 }
 
-/// A start value given on the command line (`NAME=VALUE`).
-#[derive(Debug, Clone, PartialEq)]
+/// A start value given on the command line (`NAME=VALUE`) or by a
+/// parameter file ([`crate::ssv`]); in JSON the bare value.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+#[serde(untagged)]
 pub enum ParamValue {
     Bool(bool),
     Int(i64),

@@ -12,6 +12,8 @@
 //!   positive tractive energy;
 //! - [`numeric`]: the NumPy/SciPy routines the metrics need, reimplemented;
 //! - [`report`]: CSV and JSON writers;
+//! - [`ssv`]: plant parameter files (SSP 1.0 SSV, the packaging tool's
+//!   presets), read and checked against the plant's modelDescription;
 //! - [`run`]: one run from options to files (the `run` subcommand).
 
 pub mod cosim;
@@ -19,6 +21,8 @@ pub mod cycle;
 pub mod metrics;
 pub mod numeric;
 pub mod report;
+pub mod sha256;
+pub mod ssv;
 
 use std::path::{Path, PathBuf};
 
@@ -52,7 +56,12 @@ pub struct RunConfig {
     /// Output stem (default: the controller file's stem).
     pub name: Option<String>,
     pub write_csv: bool,
+    /// Options; `options.plant_params` are the explicit overrides, which
+    /// win over the preset.
     pub options: Options,
+    /// A parameter file checked against the plant ([`ssv::load`]): its
+    /// values are set as plant start values before the overrides.
+    pub plant_preset: Option<ssv::Preset>,
 }
 
 /// The outcome of [`run`].
@@ -75,7 +84,11 @@ pub fn run(cfg: &RunConfig) -> Result<RunOutput, String> {
         Some((_, t1)) => t1 + STEP_S,
         None => cycle.t_end(),
     };
-    let res = simulate(&cfg.plant, &cfg.controller, &cycle, t_stop, &cfg.options)?;
+    let mut opts = cfg.options.clone();
+    if let Some(p) = &cfg.plant_preset {
+        opts.plant_params = ssv::merge(&p.values, &cfg.options.plant_params);
+    }
+    let res = simulate(&cfg.plant, &cfg.controller, &cycle, t_stop, &opts)?;
     for w in &res.warnings {
         eprintln!("dht-master: warning: {w}");
     }
@@ -93,7 +106,8 @@ pub fn run(cfg: &RunConfig) -> Result<RunOutput, String> {
         None
     };
     let json = cfg.out.join(format!("{name}.metrics.json"));
-    let doc = report::RunDocument::new(&m, &res, &cycle.name, &cycle.source);
+    let doc = report::RunDocument::new(&m, &res, &cycle.name, &cycle.source)
+        .with_parameters(cfg.plant_preset.as_ref(), &cfg.options.plant_params, &cfg.options.controller_params);
     report::write_json(&doc, &json).map_err(|e| format!("{}: {e}", json.display()))?;
     let mut summary = report::format_run_summary(&name, &m, Some(res.elapsed_s));
     if let Some(pe) = &m.paper_event {

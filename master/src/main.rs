@@ -2,7 +2,7 @@
 //! class 3b through the FMI 2.0 C ABI; see `dht-master --help`.
 
 use dht_master::cosim::ParamValue;
-use dht_master::{default_path, parse_window, run, Options, RunConfig};
+use dht_master::{default_path, parse_window, run, ssv, Options, RunConfig};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -29,7 +29,13 @@ OPTIONS (run):
                                   inside the window)
     --out <DIR>                   output folder (default: results)
     --name <NAME>                 output stem (default: the controller file's stem)
-    --plant-param <NAME=VALUE>    plant start value set before initialization (repeatable)
+    --plant-params <FILE_OR_NAME> SSP 1.0 parameter-value file (.ssv) whose values are set as plant
+                                  start values before initialization, or the name of a preset of
+                                  the packaging tool (ideal, realistic: dist/presets/<name>.ssv, else
+                                  the harness's copy); checked against the plant's modelDescription
+                                  (names, types, min/max) before the run
+    --plant-param <NAME=VALUE>    plant start value set before initialization (repeatable; wins
+                                  over --plant-params)
     --controller-param <NAME=VALUE>
                                   controller start value set before initialization (repeatable)
     --jacobi                      exchange values Jacobi-style like fmpy.ssp.simulate_ssp (both FMUs
@@ -46,7 +52,8 @@ fn parse_param(s: &str) -> Result<(String, ParamValue), String> {
     Ok((k.trim().to_string(), ParamValue::parse(v).map_err(|e| format!("parameter override {s:?}: {e}"))?))
 }
 
-fn parse_run(args: &[String]) -> Result<(RunConfig, bool), String> {
+/// The parsed `run` arguments: the configuration, quiet, the `--plant-params` value.
+fn parse_run(args: &[String]) -> Result<(RunConfig, bool, Option<String>), String> {
     let mut cfg = RunConfig {
         plant: default_path("dist/DhtPlant.fmu"),
         controller: default_path("dist/DhtCoordinatedController.fmu"),
@@ -56,8 +63,10 @@ fn parse_run(args: &[String]) -> Result<(RunConfig, bool), String> {
         name: None,
         write_csv: true,
         options: Options::default(),
+        plant_preset: None,
     };
     let mut quiet = false;
+    let mut plant_params = None;
     let mut it = args.iter();
     while let Some(a) = it.next() {
         let (key, inline) = match a.split_once('=') {
@@ -74,6 +83,7 @@ fn parse_run(args: &[String]) -> Result<(RunConfig, bool), String> {
             "--window" => cfg.window = Some(parse_window(&value()?)?),
             "--out" => cfg.out = PathBuf::from(value()?),
             "--name" => cfg.name = Some(value()?),
+            "--plant-params" => plant_params = Some(value()?),
             "--plant-param" => cfg.options.plant_params.push(parse_param(&value()?)?),
             "--controller-param" => cfg.options.controller_params.push(parse_param(&value()?)?),
             "--no-csv" => cfg.write_csv = false,
@@ -84,7 +94,7 @@ fn parse_run(args: &[String]) -> Result<(RunConfig, bool), String> {
             other => return Err(format!("unknown argument {other:?} (see --help)")),
         }
     }
-    Ok((cfg, quiet))
+    Ok((cfg, quiet, plant_params))
 }
 
 fn main() -> ExitCode {
@@ -111,13 +121,23 @@ fn main() -> ExitCode {
         print!("{HELP}");
         return ExitCode::SUCCESS;
     }
-    let (cfg, quiet) = match parse_run(&args[1..]) {
+    let (mut cfg, quiet, plant_params) = match parse_run(&args[1..]) {
         Ok(x) => x,
         Err(e) => {
             eprintln!("dht-master: error: {e}");
             return ExitCode::from(2);
         }
     };
+    // a parameter file that does not fit the plant stops here, before the run
+    if let Some(p) = plant_params {
+        match ssv::load(&p, &cfg.plant) {
+            Ok(preset) => cfg.plant_preset = Some(preset),
+            Err(e) => {
+                eprintln!("dht-master: error: {e}");
+                return ExitCode::from(2);
+            }
+        }
+    }
     match run(&cfg) {
         Ok(out) => {
             if !quiet {

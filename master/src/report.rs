@@ -3,8 +3,9 @@
 //! Integers and Booleans as `%d`, like `numpy.savetxt`) and the metrics
 //! JSON (the document of `dht-harness run`).
 
-use crate::cosim::{Record, SimResult};
+use crate::cosim::{ParamValue, Record, SimResult};
 use crate::metrics::Metrics;
+use crate::ssv::Preset;
 use serde::ser::{Serialize, SerializeMap, Serializer};
 use std::fmt::Write as _;
 use std::io::Write;
@@ -117,6 +118,10 @@ pub struct RunDocument<'a> {
     controller: &'a str,
     plant: &'a str,
     road_load_source: Ordered<'a, String>,
+    /// The parameter file of `--plant-params` (null without one).
+    plant_preset: Option<&'a Preset>,
+    plant_param_overrides: Ordered<'a, ParamValue>,
+    controller_param_overrides: Ordered<'a, ParamValue>,
     wall_time_s: WallTime,
     cycle: CycleInfo<'a>,
 }
@@ -128,9 +133,27 @@ impl<'a> RunDocument<'a> {
             controller: &res.controller_path,
             plant: &res.plant_path,
             road_load_source: Ordered(&res.road_load_source),
+            plant_preset: None,
+            plant_param_overrides: Ordered(&[]),
+            controller_param_overrides: Ordered(&[]),
             wall_time_s: WallTime { setup: res.setup_s, stepping: res.elapsed_s, steps: res.record.len() },
             cycle: CycleInfo { name: cycle_name, source: cycle_source },
         }
+    }
+
+    /// Record the parameter file and the explicit overrides (as the harness
+    /// does: `plant_preset`, `plant_param_overrides`,
+    /// `controller_param_overrides`).
+    pub fn with_parameters(
+        mut self,
+        preset: Option<&'a Preset>,
+        plant_overrides: &'a [(String, ParamValue)],
+        controller_overrides: &'a [(String, ParamValue)],
+    ) -> Self {
+        self.plant_preset = preset;
+        self.plant_param_overrides = Ordered(plant_overrides);
+        self.controller_param_overrides = Ordered(controller_overrides);
+        self
     }
 }
 

@@ -65,11 +65,13 @@ def wltc():
     return load_wltc()
 
 
-def run_native(binary, controller, out_dir, window=None, csv=True, jacobi=False):
+def run_native(binary, controller, out_dir, window=None, csv=True, jacobi=False, plant_params=None):
     args = [binary, "run", "--plant", str(PLANT), "--controller", str(controller), "--out", str(out_dir),
             "--name", "native", "-q"]
     if jacobi:
         args.append("--jacobi")
+    if plant_params:
+        args += ["--plant-params", plant_params]
     if window:
         args += ["--window", f"{window[0]}:{window[1]}"]
     if not csv:
@@ -79,9 +81,12 @@ def run_native(binary, controller, out_dir, window=None, csv=True, jacobi=False)
         return json.load(fh)
 
 
-def run_python(controller, cycle, out_dir, window=None, csv=True, jacobi=False):
+def run_python(controller, cycle, out_dir, window=None, csv=True, jacobi=False, plant_params=None):
     t_stop = window[1] + STEP_S if window else cycle.t_end
-    res = simulate(str(PLANT), str(controller), cycle.v_target, t_stop, **({"jacobi": True} if jacobi else {}))
+    kw = {"jacobi": True} if jacobi else {}
+    if plant_params:
+        kw["plant_params"] = plant_params
+    res = simulate(str(PLANT), str(controller), cycle.v_target, t_stop, **kw)
     m = metrics.evaluate(res.data, res.h, res.road_load, cycle.time_s, cycle.speed_kmh, window=window)
     if csv:
         data = res.crop(*window).data if window else res.data
@@ -143,3 +148,16 @@ def test_whole_cycle_metrics_agree(master_bin, wltc, tmp_path, kind):
     assert native["wall_time_s"]["steps"] == 180000
     assert_same({k: native[k] for k in py}, py)
     assert native["summary"]["count"] >= 1
+
+
+@pytest.mark.parametrize("preset", ["ideal", "realistic"])
+def test_preset_runs_agree(master_bin, wltc, tmp_path, preset):
+    """--plant-params NAME: the same checked values, the same checksum, the same metrics."""
+    from dht_harness import ssv
+    p = ssv.load(preset, str(PLANT))
+    native = run_native(master_bin, CONTROLLERS["coordinated"], tmp_path, WINDOW, csv=False, plant_params=preset)
+    py = run_python(CONTROLLERS["coordinated"], wltc, tmp_path, WINDOW, csv=False, plant_params=p.values)
+    rec = native["plant_preset"]
+    assert (rec["name"], rec["sha256"], rec["values"]) == (p.name, p.sha256, p.values)
+    assert Path(rec["file"]).read_bytes() == Path(p.path).read_bytes()
+    assert_same({k: native[k] for k in py}, py)

@@ -23,6 +23,10 @@ pub struct ScalarVariable {
     /// The `start` attribute as written, if any.
     pub start: Option<String>,
     pub unit: Option<String>,
+    /// The `min` and `max` attributes of the type element as written, if
+    /// any (Real, Integer and Enumeration variables).
+    pub min: Option<String>,
+    pub max: Option<String>,
 }
 
 /// Value of attribute `name` inside one tag's text (`<X a="1" b="2">`).
@@ -82,6 +86,8 @@ pub fn scalar_variables(xml: &str) -> Result<Vec<ScalarVariable>, String> {
             base_type,
             start: attr(tag, "start"),
             unit: attr(tag, "unit"),
+            min: attr(tag, "min"),
+            max: attr(tag, "max"),
         });
         rest = &rest[end..];
     }
@@ -111,5 +117,7 @@ mod tests {
         assert_eq!(v[1].base_type, BaseType::Integer);
         assert_eq!(v[1].start.as_deref(), Some("1"));
         assert_eq!(v[1].causality, "input");
+        assert_eq!((v[0].min.as_deref(), v[0].max.as_deref()), (None, None));
+        assert_eq!((v[1].min.as_deref(), v[1].max.as_deref()), (Some("0"), Some("2")));
     }
 }
