@@ -427,13 +427,13 @@ mod tests {
     fn load_text(text: &str) -> Result<(SsvFile, Vec<(String, ParamValue)>), String> {
         use std::sync::atomic::{AtomicUsize, Ordering};
         static N: AtomicUsize = AtomicUsize::new(0);
-        let dir = std::env::temp_dir().join(format!("dht-master-ssv-{}", std::process::id()));
+        // one folder per call: tests run in parallel threads
+        let dir = std::env::temp_dir().join(format!("dht-master-ssv-{}-{}", std::process::id(), N.fetch_add(1, Ordering::Relaxed)));
         std::fs::create_dir_all(&dir).unwrap();
-        let path = dir.join(format!("f{}.ssv", N.fetch_add(1, Ordering::Relaxed)));
+        let path = dir.join("f.ssv");
         std::fs::write(&path, text).unwrap();
         let f = read_ssv(&path);
-        std::fs::remove_file(&path).unwrap();
-        let _ = std::fs::remove_dir(&dir); // fails while another test's file is there
+        std::fs::remove_dir_all(&dir).unwrap();
         let f = f?;
         let v = check(&f, &plant(), "P")?;
         Ok((f, v))
