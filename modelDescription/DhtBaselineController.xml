@@ -136,314 +136,354 @@
       <Integer min="0" max="2" start="0"/>
     </ScalarVariable>
     <!-- 12 -->
+    <ScalarVariable name="T_isg_meas" valueReference="12" description="ISG torque report of its MCU" causality="input" variability="continuous">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <!-- 13 -->
+    <ScalarVariable name="T_tm_meas" valueReference="13" description="TM torque report of its MCU" causality="input" variability="continuous">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <!-- 14 -->
     <ScalarVariable name="T_eng_req" valueReference="20" description="engine torque request" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- 13 -->
+    <!-- 15 -->
     <ScalarVariable name="ign_enable" valueReference="21" description="ignition / fuel enable" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- 14 -->
+    <!-- 16 -->
     <ScalarVariable name="T_isg_req" valueReference="22" description="ISG torque request at its shaft" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- 15 -->
+    <!-- 17 -->
     <ScalarVariable name="T_tm_req" valueReference="23" description="TM torque request at its shaft" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- 16 -->
+    <!-- 18 -->
     <ScalarVariable name="p_clutch_cmd" valueReference="24" description="clutch C0 pressure command" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <!-- 17 -->
+    <!-- 19 -->
     <ScalarVariable name="sync_cmd" valueReference="25" description="S0 command: 0 neutral, 1 gear 1, 2 gear 2" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- 18 -->
+    <!-- 20 -->
     <ScalarVariable name="T_brake_req" valueReference="26" description="friction brake torque request at the wheels" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- 19 -->
+    <!-- 21 -->
     <ScalarVariable name="mode" valueReference="27" description="1 electric; 2..6 E-to-H stages (paper 3.4); 7 hybrid; 8 hybrid-to-electric; 9 upshift 1-2; 10 downshift 2-1" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- 20 -->
+    <!-- 22 -->
     <ScalarVariable name="T_dem" valueReference="28" description="driver&apos;s wheel-torque demand" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- 21 -->
+    <!-- 23 -->
     <ScalarVariable name="v_ref" valueReference="29" description="smoothed target speed the driver follows" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 22 -->
+    <!-- 24 -->
     <ScalarVariable name="Ts" valueReference="100" description="sample period = communication step (the gains are designed for 10 ms); doStep accepts integer multiples, any other step is a model error (fmi2Error, the instance then needs fmi2Reset)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.001" max="0.1" start="0.01"/>
     </ScalarVariable>
-    <!-- 23 -->
+    <!-- 25 -->
     <ScalarVariable name="i1" valueReference="101" description="ISG reduction (paper Table 1)" causality="parameter" variability="fixed" initial="exact">
       <Real start="1.644"/>
     </ScalarVariable>
-    <!-- 24 -->
+    <!-- 26 -->
     <ScalarVariable name="i2" valueReference="102" description="TM reduction (paper Table 1)" causality="parameter" variability="fixed" initial="exact">
       <Real start="2.024"/>
     </ScalarVariable>
-    <!-- 25 -->
+    <!-- 27 -->
     <ScalarVariable name="ig1" valueReference="103" description="AMT gear 1 (paper Table 1)" causality="parameter" variability="fixed" initial="exact">
       <Real start="1.553"/>
     </ScalarVariable>
-    <!-- 26 -->
+    <!-- 28 -->
     <ScalarVariable name="ig2" valueReference="104" description="AMT gear 2 (paper Table 1)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.873"/>
     </ScalarVariable>
-    <!-- 27 -->
+    <!-- 29 -->
     <ScalarVariable name="i0" valueReference="105" description="final drive (paper Table 2)" causality="parameter" variability="fixed" initial="exact">
       <Real start="3.941"/>
     </ScalarVariable>
-    <!-- 28 -->
+    <!-- 30 -->
     <ScalarVariable name="I1" valueReference="106" description="engine side inertia J_e + J_cl (plant default)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" start="0.16499999999999998"/>
     </ScalarVariable>
-    <!-- 29 -->
+    <!-- 31 -->
     <ScalarVariable name="I2" valueReference="107" description="input side inertia J_cr + J_m1*i1^2 + J_si + J_ti (plant default)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" start="0.11259576"/>
     </ScalarVariable>
-    <!-- 30 -->
+    <!-- 32 -->
     <ScalarVariable name="T_eng_max" valueReference="108" description="engine torque limit (paper Table 1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" start="210.0"/>
     </ScalarVariable>
-    <!-- 31 -->
+    <!-- 33 -->
     <ScalarVariable name="T_isg_max" valueReference="109" description="ISG torque limit (paper Table 1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" start="150.0"/>
     </ScalarVariable>
-    <!-- 32 -->
+    <!-- 34 -->
     <ScalarVariable name="P_isg_max" valueReference="110" description="ISG power limit (plant assumption)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="W" start="55000.0"/>
     </ScalarVariable>
-    <!-- 33 -->
+    <!-- 35 -->
     <ScalarVariable name="T_tm_max" valueReference="111" description="TM torque limit (paper Table 1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" start="225.0"/>
     </ScalarVariable>
-    <!-- 34 -->
+    <!-- 36 -->
     <ScalarVariable name="P_tm_max" valueReference="112" description="TM power limit (plant assumption)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="W" start="130000.0"/>
     </ScalarVariable>
-    <!-- 35 -->
+    <!-- 37 -->
     <ScalarVariable name="p_clutch_max" valueReference="113" description="clutch maximum pressure" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" start="1200000.0"/>
     </ScalarVariable>
-    <!-- 36 -->
+    <!-- 38 -->
     <ScalarVariable name="mu_clutch" valueReference="114" description="clutch friction coefficient for the capacity estimate" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.12"/>
     </ScalarVariable>
-    <!-- 37 -->
+    <!-- 39 -->
     <ScalarVariable name="A_clutch" valueReference="115" description="clutch piston area" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m2" start="0.008"/>
     </ScalarVariable>
-    <!-- 38 -->
+    <!-- 40 -->
     <ScalarVariable name="R_clutch" valueReference="116" description="clutch mean friction radius" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.085"/>
     </ScalarVariable>
-    <!-- 39 -->
+    <!-- 41 -->
     <ScalarVariable name="N_clutch" valueReference="117" description="number of clutch friction surfaces" causality="parameter" variability="fixed" initial="exact">
       <Real start="6.0"/>
     </ScalarVariable>
-    <!-- 40 -->
+    <!-- 42 -->
     <ScalarVariable name="tau_ref" valueReference="120" description="driver reference filter time constant (critically damped)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.35"/>
     </ScalarVariable>
-    <!-- 41 -->
+    <!-- 43 -->
     <ScalarVariable name="tau_slope" valueReference="121" description="low-pass of the target slope estimate" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.2"/>
     </ScalarVariable>
-    <!-- 42 -->
+    <!-- 44 -->
     <ScalarVariable name="t_lead" valueReference="122" description="lead on the target slope (2*tau_ref: no ramp lag)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.7"/>
     </ScalarVariable>
-    <!-- 43 -->
+    <!-- 45 -->
     <ScalarVariable name="kp_drv" valueReference="123" description="driver speed PI proportional gain (wheel torque)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/m" start="700.0"/>
     </ScalarVariable>
-    <!-- 44 -->
+    <!-- 46 -->
     <ScalarVariable name="ki_drv" valueReference="124" description="driver speed PI integral gain (wheel torque)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/m" start="350.0"/>
     </ScalarVariable>
-    <!-- 45 -->
+    <!-- 47 -->
     <ScalarVariable name="T_int_max_drv" valueReference="125" description="driver integral clamp" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" start="600.0"/>
     </ScalarVariable>
-    <!-- 46 -->
+    <!-- 48 -->
     <ScalarVariable name="m_eq" valueReference="126" description="equivalent mass of the inertia feedforward" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" start="1975.0"/>
     </ScalarVariable>
-    <!-- 47 -->
+    <!-- 49 -->
     <ScalarVariable name="m_veh" valueReference="127" description="vehicle mass for the road-load feedforward (paper Table 2)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" start="1889.0"/>
     </ScalarVariable>
-    <!-- 48 -->
+    <!-- 50 -->
     <ScalarVariable name="r_wheel" valueReference="128" description="wheel radius (paper Table 2)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.371"/>
     </ScalarVariable>
-    <!-- 49 -->
+    <!-- 51 -->
     <ScalarVariable name="f_roll" valueReference="129" description="rolling resistance coefficient (paper Table 2)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.014"/>
     </ScalarVariable>
-    <!-- 50 -->
+    <!-- 52 -->
     <ScalarVariable name="CdA" valueReference="130" description="drag coefficient times frontal area (paper Table 2)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m2" start="1.068475"/>
     </ScalarVariable>
-    <!-- 51 -->
+    <!-- 53 -->
     <ScalarVariable name="rho_air" valueReference="131" description="air density" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg/m3" start="1.2"/>
     </ScalarVariable>
-    <!-- 52 -->
+    <!-- 54 -->
     <ScalarVariable name="T_hold" valueReference="132" description="holding brake torque at standstill" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" start="300.0"/>
     </ScalarVariable>
-    <!-- 53 -->
+    <!-- 55 -->
     <ScalarVariable name="eng_share" valueReference="140" description="hybrid split: engine share of the positive demand" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.8"/>
     </ScalarVariable>
-    <!-- 54 -->
+    <!-- 56 -->
     <ScalarVariable name="T_eng_cap" valueReference="141" description="hybrid split: engine torque cap" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" start="180.0"/>
     </ScalarVariable>
-    <!-- 55 -->
+    <!-- 57 -->
     <ScalarVariable name="v_e2h" valueReference="150" description="E-to-H speed threshold (24.6 km/h: WLTC crossing at 606.85 s)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="6.833333333333334"/>
     </ScalarVariable>
-    <!-- 56 -->
+    <!-- 58 -->
     <ScalarVariable name="a_e2h" valueReference="151" description="E-to-H minimum reference acceleration" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" start="0.1"/>
     </ScalarVariable>
-    <!-- 57 -->
+    <!-- 59 -->
     <ScalarVariable name="T_dem_e2h" valueReference="152" description="E-to-H minimum wheel-torque demand" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" start="300.0"/>
     </ScalarVariable>
-    <!-- 58 -->
+    <!-- 60 -->
     <ScalarVariable name="t_min_electric" valueReference="153" description="minimum dwell in electric before E-to-H" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="2.0"/>
     </ScalarVariable>
-    <!-- 59 -->
+    <!-- 61 -->
     <ScalarVariable name="v_h2e" valueReference="154" description="H-to-E below this speed in gear 1 (22 km/h, engine 960 r/min)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="6.111111111111111"/>
     </ScalarVariable>
-    <!-- 60 -->
+    <!-- 62 -->
     <ScalarVariable name="v_abort" valueReference="155" description="abort an unfinished E-to-H below this speed" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="4.166666666666667"/>
     </ScalarVariable>
-    <!-- 61 -->
+    <!-- 63 -->
     <ScalarVariable name="v_up" valueReference="156" description="upshift 1-2 above this speed (50 km/h)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="13.88888888888889"/>
     </ScalarVariable>
-    <!-- 62 -->
+    <!-- 64 -->
     <ScalarVariable name="v_down" valueReference="157" description="downshift 2-1 below this speed (40 km/h)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="11.11111111111111"/>
     </ScalarVariable>
-    <!-- 63 -->
+    <!-- 65 -->
     <ScalarVariable name="t_min_hybrid" valueReference="158" description="minimum dwell in hybrid before a shift or H-to-E" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="1.0"/>
     </ScalarVariable>
-    <!-- 64 -->
+    <!-- 66 -->
     <ScalarVariable name="dn_c0" valueReference="159" description="clutch lock threshold (paper: 20 r/min)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rpm" start="20.0"/>
     </ScalarVariable>
-    <!-- 65 -->
+    <!-- 67 -->
     <ScalarVariable name="dn_s0" valueReference="160" description="synchronizer engage threshold (paper: 20 r/min)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rpm" start="20.0"/>
     </ScalarVariable>
-    <!-- 66 -->
+    <!-- 68 -->
     <ScalarVariable name="t_sync_settle" valueReference="161" description="S0 engaged this long before redistribution" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.02"/>
     </ScalarVariable>
-    <!-- 67 -->
+    <!-- 69 -->
     <ScalarVariable name="t_redist_max" valueReference="162" description="maximum duration of the redistribution" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="1.5"/>
     </ScalarVariable>
-    <!-- 68 -->
+    <!-- 70 -->
     <ScalarVariable name="t_crank_max" valueReference="163" description="crank timeout: mode 2 aborts to mode 8 (clutch open, engine off, back to electric) when the engine has not fired this long after the trigger (nominal stage 2 about 0.45 s; bounds a failed crank to about 10 kJ of slip work)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="1.5"/>
     </ScalarVariable>
-    <!-- 69 -->
+    <!-- 71 -->
     <ScalarVariable name="t_crank_retry" valueReference="164" description="minimum dwell in electric after a crank timeout before the next E-to-H attempt (instead of t_min_electric): a stuck engine costs up to 15-20 kJ of slip work per attempt" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="20.0"/>
     </ScalarVariable>
-    <!-- 70 -->
+    <!-- 72 -->
     <ScalarVariable name="T_eng_rate" valueReference="170" description="engine request rate in redistribution and hybrid" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/s" start="600.0"/>
     </ScalarVariable>
-    <!-- 71 -->
+    <!-- 73 -->
     <ScalarVariable name="T_isg_rate" valueReference="171" description="ISG request rate in redistribution and hybrid" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/s" start="300.0"/>
     </ScalarVariable>
-    <!-- 72 -->
+    <!-- 74 -->
     <ScalarVariable name="T_eng_out_rate" valueReference="172" description="engine request rate when ramping out" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/s" start="400.0"/>
     </ScalarVariable>
-    <!-- 73 -->
+    <!-- 75 -->
     <ScalarVariable name="T_eng_settle_rate" valueReference="173" description="engine torque settled below this rate of its report" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/s" start="80.0"/>
     </ScalarVariable>
-    <!-- 74 -->
+    <!-- 76 -->
     <ScalarVariable name="T_unload_tol" valueReference="174" description="S0 to neutral when the input-side torque is below this" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" start="5.0"/>
     </ScalarVariable>
-    <!-- 75 -->
+    <!-- 77 -->
     <ScalarVariable name="T_isg_unload_rate" valueReference="175" description="ISG unloading rate before neutral" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/s" start="3000.0"/>
     </ScalarVariable>
-    <!-- 76 -->
+    <!-- 78 -->
     <ScalarVariable name="p_lock_frac" valueReference="176" description="clutch pressure when locked, fraction of p_max" causality="parameter" variability="fixed" initial="exact">
       <Real start="1.0"/>
     </ScalarVariable>
-    <!-- 77 -->
+    <!-- 79 -->
     <ScalarVariable name="p_lock_rate" valueReference="177" description="pressure rise rate to lock, fraction of p_max per s" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" start="4.0"/>
     </ScalarVariable>
-    <!-- 78 -->
+    <!-- 80 -->
     <ScalarVariable name="t_crank_wait" valueReference="178" description="crank-pressure adaptation: time after the command reached p_crank_frac before the pressure rises if the engine is not turning (nominal engine turns within 0.05-0.14 s; hydraulics 20 ms dead time + 30 ms lag)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.15"/>
     </ScalarVariable>
-    <!-- 79 -->
+    <!-- 81 -->
     <ScalarVariable name="n_crank_turn" valueReference="179" description="crank-pressure adaptation: engine counts as turning from this measured speed (far below the 751 r/min ignition speed)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rpm" start="30.0"/>
     </ScalarVariable>
-    <!-- 80 -->
+    <!-- 82 -->
     <ScalarVariable name="p_crank_rise_rate" valueReference="180" description="crank-pressure adaptation: rise rate of the crank pressure while the engine does not turn, fraction of p_max per s (1.5 % per 50 ms hydraulic delay: small overshoot of the breakaway level; 10 % to 25 % in 0.5 s)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" start="0.3"/>
     </ScalarVariable>
-    <!-- 81 -->
+    <!-- 83 -->
     <ScalarVariable name="p_crank_max_frac" valueReference="181" description="crank-pressure adaptation: ceiling of the adapted crank pressure, fraction of p_max (25 %: 147 N.m nominal, about 3 x the 50 N.m breakaway + compression torque)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.25"/>
     </ScalarVariable>
-    <!-- 82 -->
+    <!-- 84 -->
+    <ScalarVariable name="k_ad" valueReference="182" description="active driveline damping on the TM, both strategies alike (wheel side): T_tm += -k_ad*(w_out/i0 - v_veh/r_wheel)/(i2*i0) from S0 engagement in stage 6 until t_ad_hold into hybrid; 0 off (default: designed for no loop delay it sustains the shuffle beyond about 20 ms of extra command delay)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s/rad" start="0.0"/>
+    </ScalarVariable>
+    <!-- 85 -->
+    <ScalarVariable name="t_ad_lead" valueReference="183" description="phase lead of the active damping signal (extrapolation of the twist rate by its backward difference)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.02"/>
+    </ScalarVariable>
+    <!-- 86 -->
+    <ScalarVariable name="t_ad_hold" valueReference="184" description="active damping stays on this long in hybrid after an E-to-H switch (linear fade over the last half)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="1.5"/>
+    </ScalarVariable>
+    <!-- 87 -->
+    <ScalarVariable name="T_ad_max" valueReference="185" description="limit of the active damping torque at the TM shaft" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" start="30.0"/>
+    </ScalarVariable>
+    <!-- 88 -->
+    <ScalarVariable name="t_eng_model_dead" valueReference="186" description="engine model of the TM fill: request-to-torque dead time (10 ms CAN + the engine&apos;s 50 ms)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.06"/>
+    </ScalarVariable>
+    <!-- 89 -->
+    <ScalarVariable name="tau_eng_model" valueReference="187" description="engine model of the TM fill: first-order lag of the engine torque" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.1"/>
+    </ScalarVariable>
+    <!-- 90 -->
+    <ScalarVariable name="t_fill_ahead" valueReference="188" description="TM fill horizon: the fill counts on the model&apos;s engine torque this long after the sample, when the TM command acts (10 ms CAN + 5 ms MCU dead time + half its lag)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.02"/>
+    </ScalarVariable>
+    <!-- 91 -->
+    <ScalarVariable name="t_report_age" valueReference="189" description="age of the ECU&apos;s torque report when the HCU reads it (the fill corrects the model by the report at that age)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.01"/>
+    </ScalarVariable>
+    <!-- 92 -->
     <ScalarVariable name="p_crank_frac" valueReference="224" description="clutch crank pressure, fraction of p_max" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.12"/>
     </ScalarVariable>
-    <!-- 83 -->
+    <!-- 93 -->
     <ScalarVariable name="p_crank_rate" valueReference="230" description="crank pressure ramp rate, fraction of p_max per s" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" start="1.0"/>
     </ScalarVariable>
-    <!-- 84 -->
+    <!-- 94 -->
     <ScalarVariable name="kp_eng" valueReference="231" description="engine speed PI proportional gain" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" start="1.0"/>
     </ScalarVariable>
-    <!-- 85 -->
+    <!-- 95 -->
     <ScalarVariable name="ki_eng" valueReference="232" description="engine speed PI integral gain" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" start="6.0"/>
     </ScalarVariable>
-    <!-- 86 -->
+    <!-- 96 -->
     <ScalarVariable name="T_eng_start" valueReference="227" description="engine request preset at ignition" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" start="20.0"/>
     </ScalarVariable>
-    <!-- 87 -->
+    <!-- 97 -->
     <ScalarVariable name="T_eng_pi_max" valueReference="233" description="engine speed PI output limit" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" start="120.0"/>
     </ScalarVariable>
-    <!-- 88 -->
+    <!-- 98 -->
     <ScalarVariable name="kp_isg" valueReference="234" description="ISG speed-sync PI proportional gain (shifts)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" start="3.0"/>
     </ScalarVariable>
-    <!-- 89 -->
+    <!-- 99 -->
     <ScalarVariable name="ki_isg" valueReference="235" description="ISG speed-sync PI integral gain (shifts)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" start="20.0"/>
     </ScalarVariable>
@@ -451,8 +491,6 @@
 
   <ModelStructure>
     <Outputs>
-      <Unknown index="12"/>
-      <Unknown index="13"/>
       <Unknown index="14"/>
       <Unknown index="15"/>
       <Unknown index="16"/>
@@ -461,10 +499,10 @@
       <Unknown index="19"/>
       <Unknown index="20"/>
       <Unknown index="21"/>
+      <Unknown index="22"/>
+      <Unknown index="23"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="12"/>
-      <Unknown index="13"/>
       <Unknown index="14"/>
       <Unknown index="15"/>
       <Unknown index="16"/>
@@ -473,6 +511,8 @@
       <Unknown index="19"/>
       <Unknown index="20"/>
       <Unknown index="21"/>
+      <Unknown index="22"/>
+      <Unknown index="23"/>
     </InitialUnknowns>
   </ModelStructure>
 

@@ -85,7 +85,19 @@ pub struct Params {
     pub delta: f64,
     /// Plant gain b0 [d2y/dt2 per unit of u].
     pub b0: f64,
+    /// Loop delay the observer compensates [s] (whole samples, at most
+    /// `MAX_DELAY_SAMPLES`): the measurement is this much behind the
+    /// control's effect (bus latency both ways, actuator dead time and lag).
+    /// The ESO is fed the control of that many samples ago, so its model
+    /// matches the delayed measurement, and the feedback acts on the state
+    /// predicted forward through the controls still in the pipeline (a
+    /// predictor on the ESO's own model). 0: the classical ADRC.
+    #[serde(default)]
+    pub t_delay: f64,
 }
+
+/// Largest loop delay the observer compensates, in samples.
+pub const MAX_DELAY_SAMPLES: usize = 16;
 
 impl Default for Params {
     fn default() -> Self {
@@ -120,6 +132,7 @@ impl Default for Params {
             a2: 1.25,
             delta: 1.0,
             b0: 14.6,
+            t_delay: 0.0,
         }
     }
 }
@@ -144,7 +157,16 @@ impl Params {
         if !(self.a1 > 0.0 && self.a1 < 1.0 && self.a2 > 1.0) {
             return Err("ADRC exponents need 0 < adrc_a1 < 1 < adrc_a2".into());
         }
+        if !(self.t_delay >= 0.0 && self.t_delay.is_finite()) {
+            return Err(format!("parameter adrc_t_delay must be >= 0 (got {})", self.t_delay));
+        }
         Ok(())
+    }
+
+    /// The loop delay in whole samples of `h` [s].
+    #[inline]
+    pub fn delay_samples(&self, h: f64) -> usize {
+        ((self.t_delay / h).round() as usize).min(MAX_DELAY_SAMPLES)
     }
 }
 
@@ -195,12 +217,30 @@ pub struct State {
     pub eso: Eso,
     /// Last NLSEF output u0.
     pub u0: f64,
+    /// Controls applied but not yet seen in the measurement, oldest first
+    /// (`n_pipe` of them; see `Params::t_delay`).
+    #[serde(default)]
+    pub pipe: [f64; MAX_DELAY_SAMPLES],
+    #[serde(default)]
+    pub n_pipe: usize,
 }
 
 impl State {
     /// Start from measurement `y` with rate estimate `dy` (bumpless).
     pub fn reset(&mut self, y: f64, dy: f64) {
-        *self = State { td: Td { v1: y, v2: dy }, eso: Eso { z1: y, z2: dy, z3: 0.0 }, u0: 0.0 };
+        *self = State { td: Td { v1: y, v2: dy }, eso: Eso { z1: y, z2: dy, z3: 0.0 }, ..Default::default() };
+    }
+
+    /// The observer's state carried forward through the controls still in
+    /// the pipeline: (y, dy/dt) at the time the newest of them acts.
+    #[inline]
+    pub fn predicted(&self, p: &Params, h: f64) -> (f64, f64) {
+        let (mut z1, mut z2) = (self.eso.z1, self.eso.z2);
+        for &u in &self.pipe[..self.n_pipe] {
+            z1 += h * z2;
+            z2 += h * (self.eso.z3 + p.b0 * u);
+        }
+        (z1, z2)
     }
 
     /// TD and NLSEF for this sample: returns the raw control
@@ -208,16 +248,33 @@ impl State {
     /// (possibly limited) `u_applied` and then calls [`State::observe`].
     pub fn control(&mut self, p: &Params, setpoint: f64, h: f64) -> f64 {
         self.td.update(setpoint, p.r, p.h0, h);
-        let e1 = self.td.v1 - self.eso.z1;
-        let e2 = self.td.v2 - self.eso.z2;
+        let (z1, z2) = self.predicted(p, h);
+        let e1 = self.td.v1 - z1;
+        let e2 = self.td.v2 - z2;
         self.u0 = p.beta1 * fal(e1, p.a1, p.delta) + p.beta2 * fal(e2, p.a2, p.delta);
         (self.u0 - self.eso.z3) / p.b0
     }
 
-    /// ESO step with measurement `y` and the control actually applied.
+    /// ESO step with measurement `y` and the control actually applied:
+    /// the control enters the pipeline and the ESO is fed the one that
+    /// leaves it (the control of `t_delay` ago; with no delay, this one).
     #[inline]
     pub fn observe(&mut self, p: &Params, y: f64, u_applied: f64, h: f64) {
-        self.eso.update(p, y, u_applied, h);
+        let n = p.delay_samples(h);
+        let mut u_eso = u_applied;
+        if n > 0 {
+            if self.n_pipe < n {
+                // filling after a reset: the ESO sees no control yet
+                self.pipe[self.n_pipe] = u_applied;
+                self.n_pipe += 1;
+                u_eso = 0.0;
+            } else {
+                u_eso = self.pipe[0];
+                self.pipe.copy_within(1..n, 0);
+                self.pipe[n - 1] = u_applied;
+            }
+        }
+        self.eso.update(p, y, u_eso, h);
     }
 }
 

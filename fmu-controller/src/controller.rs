@@ -7,7 +7,10 @@
 
 use crate::clutch_pressure;
 use crate::driveline::{self, rate_limit, RPM};
+use crate::damping;
 use crate::driver;
+use crate::engine_model;
+use crate::lash;
 use crate::mode::{self, Mode, Observations};
 use crate::split;
 use dht_fmi::EventLog;
@@ -38,6 +41,12 @@ pub struct ControllerInputs {
     pub sync_state: i32,
     /// Engine 0 stopped, 1 turning without combustion, 2 running.
     pub engine_state: i32,
+    /// ISG torque report of its MCU [N.m].
+    #[serde(default)]
+    pub t_isg: f64,
+    /// TM torque report of its MCU [N.m].
+    #[serde(default)]
+    pub t_tm: f64,
 }
 
 /// Controller outputs (FMI names in docs/interface.md).
@@ -120,6 +129,15 @@ pub struct CommonParams {
     pub split: split::Params,
     pub mode: mode::Params,
     pub ramp: RampParams,
+    /// Engine response model of the TM fill (`engine_model.rs`).
+    #[serde(default)]
+    pub engine_model: engine_model::Params,
+    /// Active driveline damping on the TM (`damping.rs`).
+    #[serde(default)]
+    pub damping: damping::Params,
+    /// Backlash crossing of the demand (`lash.rs`).
+    #[serde(default)]
+    pub lash: lash::Params,
 }
 
 impl Default for CommonParams {
@@ -133,6 +151,9 @@ impl Default for CommonParams {
             split: Default::default(),
             mode: Default::default(),
             ramp: Default::default(),
+            engine_model: Default::default(),
+            damping: Default::default(),
+            lash: Default::default(),
         }
     }
 }
@@ -148,6 +169,9 @@ impl CommonParams {
         self.driver.validate()?;
         self.split.validate()?;
         self.mode.validate()?;
+        self.engine_model.validate()?;
+        self.damping.validate()?;
+        self.lash.validate()?;
         let r = &self.ramp;
         for (n, v) in [("T_eng_rate", r.t_eng_rate), ("T_isg_rate", r.t_isg_rate), ("T_eng_out_rate", r.t_eng_out_rate), ("T_isg_unload_rate", r.t_isg_unload_rate), ("p_lock_rate", r.p_lock_rate)] {
             if !(v > 0.0) {
@@ -214,6 +238,12 @@ pub struct Core {
     /// `t_crank_retry` in electric drive).
     #[serde(default)]
     pub crank_timed_out: bool,
+    /// Model of the engine's torque response (TM fill).
+    #[serde(default)]
+    pub eng_model: engine_model::State,
+    /// Active driveline damping.
+    #[serde(default)]
+    pub damper: damping::State,
 }
 
 impl Default for Core {
@@ -234,6 +264,8 @@ impl Default for Core {
             time: 0.0,
             crank_aborted: false,
             crank_timed_out: false,
+            eng_model: Default::default(),
+            damper: Default::default(),
         }
     }
 }
@@ -249,12 +281,44 @@ pub trait Strategy: Default + Clone + Send + Serialize + DeserializeOwned + 'sta
     /// with S0 in neutral and C0 locked (gear shifts); `start` on the first
     /// sample of a synchronization.
     fn isg_sync(&mut self, core: &Core, p: &CommonParams, u: &ControllerInputs, dw2: f64, start: bool, h: f64) -> f64;
-    /// Extra TM torque [N.m] in hybrid drive (mode 7), added to the split's
-    /// TM command (for example driveline-oscillation damping after a
-    /// switch). Default: none.
-    fn hybrid_tm_extra(&mut self, _core: &Core, _p: &CommonParams, _u: &ControllerInputs, _h: f64) -> f64 {
-        0.0
+}
+
+impl Core {
+    /// Active damping torque [N.m] at the TM shaft with weight `w`.
+    fn damping(&mut self, p: &CommonParams, u: &ControllerInputs, w: f64, h: f64) -> f64 {
+        let dl = &p.driveline;
+        let tw = u.w_out / dl.i0 - u.v_veh / p.driver.r_wheel_m;
+        self.damper.torque(&p.damping, tw, dl.i2 * dl.i0, w, h)
     }
+
+    /// Engine torque the TM fill counts on at the input shaft [N.m]: the
+    /// model's torque when the TM command acts, corrected by the ECU report
+    /// (`engine_model.rs`); 0 unless C0 is locked.
+    #[inline]
+    pub fn eng_fill(&self, p: &CommonParams, u: &ControllerInputs) -> f64 {
+        if u.clutch_state == 2 {
+            self.eng_model.fill_torque(&p.engine_model, u.t_eng, p.ts)
+        } else {
+            0.0
+        }
+    }
+}
+
+/// Output-shaft acceleration [rad/s^2] from the measured vehicle
+/// acceleration.
+#[inline]
+pub fn output_shaft_accel(p: &CommonParams, u: &ControllerInputs) -> f64 {
+    u.a_veh * p.driveline.i0 / p.driver.r_wheel_m
+}
+
+/// ISG command while S0 engages gear `g`: ramped at `T_isg_unload_rate`
+/// toward the torque that passes nothing across S0
+/// (`driveline::Params::isg_hold_torque`), within the ISG's limit.
+pub fn isg_engage_hold(core: &Core, p: &CommonParams, u: &ControllerInputs, g: i32, h: f64) -> f64 {
+    let dl = &p.driveline;
+    let lim = dl.isg_limit(u.w_in);
+    let hold = dl.isg_hold_torque(dl.ig(g), output_shaft_accel(p, u), u.clutch_state == 2, u.t_eng).clamp(-lim, lim);
+    rate_limit(core.cmd.t_isg, hold, p.ramp.t_isg_unload_rate, h)
 }
 
 /// Gear for hybrid drive at speed `v` [m/s] (shift points of `mode.rs`).
@@ -295,7 +359,7 @@ pub fn redistribute_at(core: &mut Core, p: &CommonParams, u: &ControllerInputs, 
     core.cmd.t_eng = rate_limit(core.cmd.t_eng, tgt.t_eng, eng_rate, h);
     core.cmd.t_isg = rate_limit(core.cmd.t_isg, tgt.t_isg, isg_rate, h);
     let engaged_ig = if u.sync_state == gear { ig } else { 0.0 };
-    let t_eng_in = if u.clutch_state == 2 { u.t_eng } else { 0.0 };
+    let t_eng_in = core.eng_fill(p, u);
     let f = split::fill_motors_and_brake(dl, core.t_dem, engaged_ig, t_eng_in, core.cmd.t_isg, false, u.w_in, u.w_out);
     core.cmd.t_tm = f.t_tm;
     core.cmd.t_brake = f.t_brake;
@@ -356,7 +420,7 @@ impl<S: Strategy> Controller<S> {
         let u = self.u;
         let dl = &p.driveline;
         let d = self.core.driver.update(&p.driver, h, u.v_target, u.v_veh);
-        self.core.t_dem = d.t_dem;
+        self.core.t_dem = p.lash.limit(self.core.t_dem, d.t_dem, h);
 
         // mode machine (pure transition)
         let ig_t = dl.ig(self.core.gear_target);
@@ -399,7 +463,13 @@ impl<S: Strategy> Controller<S> {
             Mode::Hybrid => self.hybrid(h),
             Mode::HybridToElectric => self.hybrid_to_electric(h),
             Mode::Upshift | Mode::Downshift => self.shift(h),
-            _ => self.s.e2h_step(&mut self.core, &p, &u, h),
+            _ => {
+                self.s.e2h_step(&mut self.core, &p, &u, h);
+                // active damping from S0 engagement on (both strategies)
+                if self.core.mode == Mode::TorqueRedistribution && u.sync_state == self.core.gear_target && p.damping.k > 0.0 {
+                    self.core.cmd.t_tm += self.core.damping(&p, &u, 1.0, h);
+                }
+            }
         }
         if self.core.clutch.adapted && !adapted_before {
             log.event(format_args!(
@@ -414,6 +484,8 @@ impl<S: Strategy> Controller<S> {
         self.core.t_in_mode += h;
         self.core.t_eng_prev = u.t_eng;
         self.write_outputs();
+        let sent = if self.y.ign_enable { self.y.t_eng_req } else { 0.0 };
+        self.core.eng_model.update(&p.engine_model, sent, h);
     }
 
     fn enter(&mut self, m: Mode) {
@@ -462,14 +534,18 @@ impl<S: Strategy> Controller<S> {
         let tgt = split::hybrid(&p.split, &p.driveline, c.t_dem, gear, u.t_eng, u.w_in, u.w_out);
         c.cmd.t_eng = rate_limit(c.cmd.t_eng, tgt.t_eng, p.ramp.t_eng_rate, h);
         c.cmd.t_isg = rate_limit(c.cmd.t_isg, tgt.t_isg, p.ramp.t_isg_rate, h);
-        let f = split::fill_motors_and_brake(&p.driveline, c.t_dem, p.driveline.ig(gear), u.t_eng, c.cmd.t_isg, false, u.w_in, u.w_out);
+        let t_eng_in = c.eng_fill(&p, &u);
+        let f = split::fill_motors_and_brake(&p.driveline, c.t_dem, p.driveline.ig(gear), t_eng_in, c.cmd.t_isg, false, u.w_in, u.w_out);
         c.cmd.t_tm = f.t_tm;
         c.cmd.t_brake = f.t_brake;
         c.cmd.ign = true;
         c.cmd.sync = gear;
         c.clutch.update(&p.clutch, p.ramp.p_lock_frac, p.ramp.p_lock_rate, h);
-        let extra = self.s.hybrid_tm_extra(&self.core, &p, &u, h);
-        self.core.cmd.t_tm += extra;
+        let c = &mut self.core;
+        match c.damper.hold_weight(&p.damping, c.t_in_mode) {
+            Some(w) if u.sync_state == c.gear_target => c.cmd.t_tm += c.damping(&p, &u, w, h),
+            _ => c.damper.on = false,
+        }
     }
 
     /// S0 into gear `g` with C0 locked or open: neutral, ISG speed
@@ -486,7 +562,11 @@ impl<S: Strategy> Controller<S> {
             if start {
                 self.core.shift_phase = ShiftPhase::Synchronize;
             }
-            self.core.cmd.t_isg = self.s.isg_sync(&self.core, &p, &u, dw2, start, h);
+            self.core.cmd.t_isg = if self.core.shift_phase == ShiftPhase::Engage {
+                isg_engage_hold(&self.core, &p, &u, g, h)
+            } else {
+                self.s.isg_sync(&self.core, &p, &u, dw2, start, h)
+            };
             let near = dw2.abs() < p.mode.dn_s0 * RPM;
             if near {
                 self.core.shift_phase = ShiftPhase::Engage;
@@ -535,7 +615,7 @@ impl<S: Strategy> Controller<S> {
             c.cmd.ign = true;
             c.clutch.update(&p.clutch, p.ramp.p_lock_frac, p.ramp.p_lock_rate, h);
         }
-        let t_eng_in = if u.clutch_state == 2 { u.t_eng } else { 0.0 };
+        let t_eng_in = c.eng_fill(&p, &u);
         let ig = dl.ig(u.sync_state);
         let f = split::fill_motors_and_brake(dl, c.t_dem, ig, t_eng_in, c.cmd.t_isg, false, u.w_in, u.w_out);
         c.cmd.t_tm = f.t_tm;
@@ -568,7 +648,7 @@ impl<S: Strategy> Controller<S> {
             let lim = dl.isg_limit(u.w_in);
             let t_isg_tgt = (-u.t_eng / dl.i1).clamp(-lim, lim);
             c.cmd.t_isg = rate_limit(c.cmd.t_isg, t_isg_tgt, p.ramp.t_isg_unload_rate, h);
-            let f = split::fill_motors_and_brake(dl, c.t_dem, dl.ig(g_old), u.t_eng, c.cmd.t_isg, false, u.w_in, u.w_out);
+            let f = split::fill_motors_and_brake(dl, c.t_dem, dl.ig(g_old), c.eng_fill(&p, &u), c.cmd.t_isg, false, u.w_in, u.w_out);
             c.cmd.t_tm = f.t_tm;
             c.cmd.t_brake = f.t_brake;
             c.cmd.sync = if (u.t_eng + dl.i1 * c.cmd.t_isg).abs() < p.ramp.t_unload_tol { 0 } else { g_old };
@@ -577,7 +657,7 @@ impl<S: Strategy> Controller<S> {
         self.sync_to_gear(g_new, h);
         let c = &mut self.core;
         let ig = if u.sync_state == g_new { dl.ig(g_new) } else { 0.0 };
-        let f = split::fill_motors_and_brake(dl, c.t_dem, ig, u.t_eng, c.cmd.t_isg, false, u.w_in, u.w_out);
+        let f = split::fill_motors_and_brake(dl, c.t_dem, ig, c.eng_fill(&p, &u), c.cmd.t_isg, false, u.w_in, u.w_out);
         c.cmd.t_tm = f.t_tm;
         c.cmd.t_brake = f.t_brake;
     }

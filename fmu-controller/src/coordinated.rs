@@ -44,7 +44,7 @@
 //! synchronization (with C0 locked: `b0_locked`).
 
 use crate::adrc;
-use crate::controller::{redistribute_at, CommonParams, ControllerInputs, Core, Strategy};
+use crate::controller::{isg_engage_hold, redistribute_at, CommonParams, ControllerInputs, Core, Strategy};
 use crate::driveline::{rate_limit, RPM};
 use crate::fuzzy_pi;
 use crate::mode::Mode;
@@ -105,29 +105,6 @@ pub struct Params {
     /// Engine friction and pumping loss estimate [N.m]: the ECU's torque
     /// report is crankshaft torque, this much below the combustion request.
     pub t_eng_loss_est: f64,
-    /// Active driveline damping on the TM [N.m.s/rad, wheel side]: once S0
-    /// is engaged (stage 6 and the first `t_ad_hold` s of hybrid drive) the
-    /// TM adds `-k_ad*(w_out/i0 - v_veh/r_wheel)/(i2*i0)`, a damper on the
-    /// half-shaft twist rate (the shuffle mode, about 5 Hz with S0 engaged
-    /// and C0 locked), built from measured speeds only. 0 disables it.
-    /// Default 500 (the half shaft's own damping c0 is 60, a damping ratio
-    /// of the shuffle mode of about 0.08; the TM term adds several times
-    /// that, less the part its delay costs):
-    /// without it the handover's shuffle rings at 5 Hz and one extra
-    /// communication step of delay (Jacobi master, CAN bus) almost doubles
-    /// the jerk (2.94 -> 5.59 m/s^3 at 606.85 s); with it 0.72 / 2.16.
-    pub k_ad: f64,
-    /// Phase lead of the damping signal [s]: the twist rate is extrapolated
-    /// this far ahead by its backward difference, to offset the
-    /// communication and actuator delay (about 2-3 Ts). Default 0.02 s
-    /// (2 Ts: about 32 degrees of lead at 5 Hz).
-    pub t_ad_lead: f64,
-    /// Time in hybrid drive after an E-to-H switch during which the active
-    /// damping stays on [s]; it fades out linearly over the last half.
-    /// Default 1.5 (the jerk window ends 1 s after the switch).
-    pub t_ad_hold: f64,
-    /// Limit of the damping torque at the TM shaft [N.m]. Default 30.
-    pub t_ad_max: f64,
 }
 
 impl Default for Params {
@@ -135,7 +112,7 @@ impl Default for Params {
         let dl = crate::driveline::Params::default();
         Params {
             fuzzy: fuzzy_pi::Params { kp0: 1.0, ki0: 6.0, beta_p: 0.1, beta_i: 0.5, k_e: 0.2, k_ec: 0.02, u_min: 0.0, u_max: 120.0 },
-            adrc: adrc::Params { b0: dl.i1 / dl.inertia_2, ..Default::default() },
+            adrc: adrc::Params { b0: dl.i1 / dl.inertia_2, t_delay: 0.03, ..Default::default() },
             b0_locked: dl.i1 / (dl.inertia_1 + dl.inertia_2),
             t_isg_rate_max: 5000.0,
             p_crank_frac: 0.10,
@@ -147,10 +124,6 @@ impl Default for Params {
             t_eng_redist_rate: 1200.0,
             t_eng_done_tol: 0.1,
             t_eng_loss_est: 15.0,
-            k_ad: 500.0,
-            t_ad_lead: 0.02,
-            t_ad_hold: 1.5,
-            t_ad_max: 30.0,
         }
     }
 }
@@ -166,10 +139,6 @@ pub struct State {
     pub t_ff: f64,
     /// ADRC running.
     pub adrc_on: bool,
-    /// Half-shaft twist rate of the previous sample [rad/s] (active damping).
-    pub tw_prev: f64,
-    /// Active damping armed by the E-to-H switch (stage 6 and after).
-    pub ad_on: bool,
 }
 
 /// Coordinated strategy: parameters and state.
@@ -215,18 +184,6 @@ impl Coordinated {
         (self.st.t_int + ff).clamp(-lim, lim)
     }
 
-    /// Active damping torque [N.m] at the TM shaft with weight `w` (0..1).
-    fn damping(&mut self, p: &CommonParams, u: &ControllerInputs, w: f64, h: f64) -> f64 {
-        let dl = &p.driveline;
-        let tw = u.w_out / dl.i0 - u.v_veh / p.driver.r_wheel_m;
-        let first = !self.st.ad_on;
-        let tw_prev = if first { tw } else { self.st.tw_prev };
-        self.st.tw_prev = tw;
-        self.st.ad_on = true;
-        let tw_lead = tw + self.p.t_ad_lead * (tw - tw_prev) / h;
-        (-w * self.p.k_ad * tw_lead / (dl.i2 * dl.i0)).clamp(-self.p.t_ad_max, self.p.t_ad_max)
-    }
-
     fn start_adrc(&mut self, dw2: f64, t_isg_now: f64) {
         self.st.adrc.reset(dw2, 0.0);
         self.st.t_int = t_isg_now;
@@ -253,9 +210,6 @@ impl Strategy for Coordinated {
         }
         if !(self.p.t_eng_done_tol >= 0.0 && self.p.t_eng_loss_est >= 0.0) {
             return Err("T_eng_done_tol and T_eng_loss_est must be >= 0".into());
-        }
-        if !(self.p.k_ad >= 0.0 && self.p.t_ad_lead >= 0.0 && self.p.t_ad_hold >= 0.0 && self.p.t_ad_max >= 0.0) {
-            return Err("k_ad, t_ad_lead, t_ad_hold and T_ad_max must be >= 0".into());
         }
         Ok(())
     }
@@ -310,16 +264,18 @@ impl Strategy for Coordinated {
             Mode::SyncEngage => {
                 core.clutch.update(&p.clutch, p.ramp.p_lock_frac, p.ramp.p_lock_rate, h);
                 if u.sync_state != g {
-                    core.cmd.t_isg = self.adrc_isg(p, u, dw2, 0.0, h);
+                    // the ADRC has brought dn within the window; while the
+                    // sleeve travels and the dog engages the ISG holds the
+                    // torque that passes nothing across S0 (the cone closes
+                    // what remains), so the engagement puts no torque step
+                    // on the wheels however late the bus delivers it
+                    core.cmd.t_isg = isg_engage_hold(core, p, u, g, h);
                 }
                 core.cmd.sync = g;
             }
             Mode::TorqueRedistribution => {
                 core.clutch.update(&p.clutch, p.ramp.p_lock_frac, p.ramp.p_lock_rate, h);
                 core.redistributed = redistribute_at(core, p, u, h, self.p.t_eng_redist_rate, p.ramp.t_isg_rate, self.p.t_eng_done_tol, self.p.t_eng_loss_est);
-                if u.sync_state == g && self.p.k_ad > 0.0 {
-                    core.cmd.t_tm += self.damping(p, u, 1.0, h);
-                }
                 return;
             }
             _ => {}
@@ -328,20 +284,10 @@ impl Strategy for Coordinated {
             core.cmd.sync = 0;
         }
         // TM feedforward: whole demand in neutral, fill once S0 is engaged
-        let (ig_e, t_e) = if u.sync_state == g { (ig, if u.clutch_state == 2 { u.t_eng } else { 0.0 }) } else { (0.0, 0.0) };
+        let (ig_e, t_e) = if u.sync_state == g { (ig, core.eng_fill(p, u)) } else { (0.0, 0.0) };
         let f = split::fill_motors_and_brake(dl, core.t_dem, ig_e, t_e, core.cmd.t_isg, false, u.w_in, u.w_out);
         core.cmd.t_tm = f.t_tm;
         core.cmd.t_brake = f.t_brake;
-    }
-
-    fn hybrid_tm_extra(&mut self, core: &Core, p: &CommonParams, u: &ControllerInputs, h: f64) -> f64 {
-        let hold = self.p.t_ad_hold;
-        if !self.st.ad_on || self.p.k_ad <= 0.0 || core.t_in_mode >= hold || u.sync_state != core.gear_target {
-            self.st.ad_on = false;
-            return 0.0;
-        }
-        let w = (2.0 * (hold - core.t_in_mode) / hold).min(1.0);
-        self.damping(p, u, w, h)
     }
 
     fn isg_sync(&mut self, core: &Core, p: &CommonParams, u: &ControllerInputs, dw2: f64, start: bool, h: f64) -> f64 {

@@ -58,6 +58,21 @@ impl Default for Params {
 }
 
 impl Params {
+    /// ISG torque [N.m] that lets the input side follow the output shaft
+    /// through gear ratio `ig` with no torque across S0: the input side
+    /// (inertia I2, plus I1 with C0 locked) then accelerates at
+    /// ig*dw_out/dt [rad/s^2] on the ISG torque plus `t_eng_in` [N.m], the
+    /// engine torque that reaches the input shaft through a locked C0 (the
+    /// ECU's report). With this torque held while the dog engages, the
+    /// engagement passes no torque step to the wheels (DESIGN 3a: unload the
+    /// ISG before the dog can engage).
+    #[inline]
+    pub fn isg_hold_torque(&self, ig: f64, dw_out_dt: f64, clutch_locked: bool, t_eng_in: f64) -> f64 {
+        let j_in = self.inertia_2 + if clutch_locked { self.inertia_1 } else { 0.0 };
+        let t_eng = if clutch_locked { t_eng_in } else { 0.0 };
+        (j_in * ig * dw_out_dt - t_eng) / self.i1
+    }
+
     pub fn validate(&self) -> Result<(), String> {
         let pos = [
             ("i1", self.i1),

@@ -31,6 +31,8 @@ macro_rules! controller_vars {
             int_input("clutch_state_meas", 9, Some(0.0), Some(2.0), "measured C0 state: 0 open, 1 slipping, 2 locked", |m| m.u.clutch_state, |m, v| m.u.clutch_state = v),
             int_input("sync_state_meas", 10, Some(0.0), Some(2.0), "measured S0 state: 0 neutral, 1 gear 1, 2 gear 2", |m| m.u.sync_state, |m, v| m.u.sync_state = v),
             int_input("engine_state_meas", 11, Some(0.0), Some(2.0), "measured engine state: 0 stopped, 1 turning unfired, 2 running", |m| m.u.engine_state, |m, v| m.u.engine_state = v),
+            real_input("T_isg_meas", 12, "N.m", "ISG torque report of its MCU", |m| m.u.t_isg, |m, v| m.u.t_isg = v),
+            real_input("T_tm_meas", 13, "N.m", "TM torque report of its MCU", |m| m.u.t_tm, |m, v| m.u.t_tm = v),
             real_output("T_eng_req", 20, "N.m", "engine torque request", |m| m.y.t_eng_req),
             bool_output("ign_enable", 21, "ignition / fuel enable", |m| m.y.ign_enable),
             real_output("T_isg_req", 22, "N.m", "ISG torque request at its shaft", |m| m.y.t_isg_req),
@@ -101,6 +103,14 @@ macro_rules! controller_vars {
             rp!("n_crank_turn", 179, "rpm", "crank-pressure adaptation: engine counts as turning from this measured speed (far below the 751 r/min ignition speed)", p.crank.n_turn),
             rp!("p_crank_rise_rate", 180, "1/s", "crank-pressure adaptation: rise rate of the crank pressure while the engine does not turn, fraction of p_max per s (1.5 % per 50 ms hydraulic delay: small overshoot of the breakaway level; 10 % to 25 % in 0.5 s)", p.crank.rate),
             rp!("p_crank_max_frac", 181, "", "crank-pressure adaptation: ceiling of the adapted crank pressure, fraction of p_max (25 %: 147 N.m nominal, about 3 x the 50 N.m breakaway + compression torque)", p.crank.frac_max),
+            rp!("k_ad", 182, "N.m.s/rad", "active driveline damping on the TM, both strategies alike (wheel side): T_tm += -k_ad*(w_out/i0 - v_veh/r_wheel)/(i2*i0) from S0 engagement in stage 6 until t_ad_hold into hybrid; 0 off (default: designed for no loop delay it sustains the shuffle beyond about 20 ms of extra command delay)", p.damping.k),
+            rp!("t_ad_lead", 183, "s", "phase lead of the active damping signal (extrapolation of the twist rate by its backward difference)", p.damping.t_lead),
+            rp!("t_ad_hold", 184, "s", "active damping stays on this long in hybrid after an E-to-H switch (linear fade over the last half)", p.damping.t_hold),
+            rp!("T_ad_max", 185, "N.m", "limit of the active damping torque at the TM shaft", p.damping.t_max),
+            rp!("t_eng_model_dead", 186, "s", "engine model of the TM fill: request-to-torque dead time (10 ms CAN + the engine's 50 ms)", p.engine_model.t_dead),
+            rp!("tau_eng_model", 187, "s", "engine model of the TM fill: first-order lag of the engine torque", p.engine_model.tau),
+            rp!("t_fill_ahead", 188, "s", "TM fill horizon: the fill counts on the model's engine torque this long after the sample, when the TM command acts (10 ms CAN + 5 ms MCU dead time + half its lag)", p.engine_model.t_ahead),
+            rp!("t_report_age", 189, "s", "age of the ECU's torque report when the HCU reads it (the fill corrects the model by the report at that age)", p.engine_model.t_report_age),
             $($extra),*
         ]
     };
@@ -137,10 +147,7 @@ static COORDINATED_VARS: &[Variable<CoordinatedController>] = controller_vars![
     rp!("eng_sync_assist", 236, "", "1: once C0 is locked the fuzzy PI drives the engine toward ig*w_out (helps the ISG synchronize); 0: toward w_in", s.p.eng_sync_assist),
     rp!("T_eng_redist_rate", 237, "N.m/s", "engine request rate in stage 6 (the TM fills from the engine torque report)", s.p.t_eng_redist_rate),
     rp!("T_eng_done_tol", 238, "", "stage 6 ends when the engine report is within this fraction of its target share minus T_eng_loss_est (0: report settled below T_eng_settle_rate)", s.p.t_eng_done_tol),
-    rp!("k_ad", 241, "N.m.s/rad", "active driveline damping on the TM (wheel side): T_tm += -k_ad*(w_out/i0 - v_veh/r_wheel)/(i2*i0) in stage 6 and the first t_ad_hold s of hybrid; 0 off", s.p.k_ad),
-    rp!("t_ad_lead", 242, "s", "phase lead of the active damping signal (extrapolation of the twist rate by its backward difference)", s.p.t_ad_lead),
-    rp!("t_ad_hold", 243, "s", "active damping stays on this long in hybrid after an E-to-H switch (linear fade over the last half)", s.p.t_ad_hold),
-    rp!("T_ad_max", 244, "N.m", "limit of the active damping torque at the TM shaft", s.p.t_ad_max),
+    rp!("adrc_t_delay", 245, "s", "loop delay the ADRC's observer compensates (whole samples, at most 16): the ESO is fed the control of that long ago and the feedback acts on the state predicted through the controls since; 0: the classical ADRC", s.p.adrc.t_delay),
     rp!("T_eng_loss_est", 239, "N.m", "engine friction estimate: the ECU report (crankshaft torque) lies this much below the combustion request", s.p.t_eng_loss_est),
 ];
 
@@ -214,7 +221,7 @@ mod tests {
             assert!(vrs.insert(v.vr), "duplicate value reference {}", v.vr);
             assert!(names.insert(v.name), "duplicate name {}", v.name);
         }
-        for n in ["v_target", "v_veh_meas", "a_veh_meas", "w_eng_meas", "w_in_meas", "w_out_meas", "p_clutch_meas", "T_eng_meas", "clutch_state_meas", "sync_state_meas", "engine_state_meas", "T_eng_req", "ign_enable", "T_isg_req", "T_tm_req", "p_clutch_cmd", "sync_cmd", "T_brake_req", "mode", "T_dem", "v_ref"] {
+        for n in ["v_target", "v_veh_meas", "a_veh_meas", "w_eng_meas", "w_in_meas", "w_out_meas", "p_clutch_meas", "T_eng_meas", "clutch_state_meas", "sync_state_meas", "engine_state_meas", "T_isg_meas", "T_tm_meas", "T_eng_req", "ign_enable", "T_isg_req", "T_tm_req", "p_clutch_cmd", "sync_cmd", "T_brake_req", "mode", "T_dem", "v_ref"] {
             assert!(names.contains(n), "missing {n}");
         }
         assert!(!names.contains("T_clutch"), "the controller must not read T_clutch");

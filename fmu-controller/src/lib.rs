@@ -61,13 +61,25 @@ pub mod baseline;
 pub mod clutch_pressure;
 pub mod controller;
 pub mod coordinated;
+pub mod damping;
 pub mod driveline;
 pub mod driver;
+pub mod engine_model;
 pub mod fmu;
 pub mod fuzzy_pi;
+pub mod lash;
 pub mod mode;
 pub mod split;
 pub mod tm_feedforward;
+
+/// Check that each named parameter is finite and >= 0; the message names
+/// the first that is not.
+pub(crate) fn check_non_negative(params: &[(&str, f64)]) -> Result<(), String> {
+    match params.iter().find(|(_, v)| !(*v >= 0.0 && v.is_finite())) {
+        Some((n, v)) => Err(format!("parameter {n} must be >= 0 (got {v})")),
+        None => Ok(()),
+    }
+}
 
 pub use controller::{CommonParams, Controller, ControllerInputs, ControllerOutputs, Strategy};
 pub use fmu::{BaselineController, CoordinatedController};

@@ -164,6 +164,8 @@ fn direct_run(times: &[f64], vt: &[f64], time_ctrl: bool) -> DirectRun {
         u.clutch_state = m.clutch_state;
         u.sync_state = m.sync_state;
         u.engine_state = m.engine_state;
+        u.t_isg = m.t_isg;
+        u.t_tm = m.t_tm;
         if time_ctrl {
             let s = Instant::now();
             c.do_step(t, h, &mut NoLog).expect("controller step");
@@ -236,9 +238,9 @@ const P_OUT_R: [&str; 26] = [
     "E_damp", "E_merge", "E_residual",
 ];
 const P_OUT_I: [&str; 4] = ["clutch_state", "sync_state", "engine_state", "n_stall"];
-const P_MEAS_R: [&str; 7] = ["v_veh_meas", "a_veh_meas", "w_eng_meas", "w_in_meas", "w_out_meas", "p_clutch_meas", "T_eng_meas"];
+const P_MEAS_R: [&str; 9] = ["v_veh_meas", "a_veh_meas", "w_eng_meas", "w_in_meas", "w_out_meas", "p_clutch_meas", "T_eng_meas", "T_isg_meas", "T_tm_meas"];
 const P_MEAS_I: [&str; 3] = ["clutch_state_meas", "sync_state_meas", "engine_state_meas"];
-const C_IN_R: [&str; 8] = ["v_target", "v_veh_meas", "a_veh_meas", "w_eng_meas", "w_in_meas", "w_out_meas", "p_clutch_meas", "T_eng_meas"];
+const C_IN_R: [&str; 10] = ["v_target", "v_veh_meas", "a_veh_meas", "w_eng_meas", "w_in_meas", "w_out_meas", "p_clutch_meas", "T_eng_meas", "T_isg_meas", "T_tm_meas"];
 const C_IN_I: [&str; 3] = ["clutch_state_meas", "sync_state_meas", "engine_state_meas"];
 const C_OUT_R: [&str; 7] = ["T_eng_req", "T_isg_req", "T_tm_req", "p_clutch_cmd", "T_brake_req", "T_dem", "v_ref"];
 const C_OUT_I: [&str; 2] = ["sync_cmd", "mode"];
@@ -267,7 +269,7 @@ fn abi_run(times: &[f64], vt: &[f64]) -> AbiRun {
     let (c_out_r, c_out_i, c_out_b) = (vrs::<C>(&C_OUT_R), vrs::<C>(&C_OUT_I), vrs::<C>(&C_OUT_B));
     let (p_in_r, p_in_i, p_in_b) = (vrs::<P>(&P_IN_R), vrs::<P>(&P_IN_I), vrs::<P>(&P_IN_B));
     let (mut por, mut poi) = ([0.0f64; 26], [0i32; 4]);
-    let (mut cir, mut cii) = ([0.0f64; 8], [0i32; 3]);
+    let (mut cir, mut cii) = ([0.0f64; 10], [0i32; 3]);
     let (mut cor, mut coi, mut cob) = ([0.0f64; 7], [0i32; 2], [0i32; 1]);
     let (mut pir, mut pii, mut pib) = ([0.0f64; 5], [0i32; 1], [0i32; 1]);
     let n = times.len();
@@ -283,9 +285,9 @@ fn abi_run(times: &[f64], vt: &[f64]) -> AbiRun {
             assert_eq!(abi::get_real::<P>(pc, p_out_r.as_ptr(), 26, por.as_mut_ptr()), FMI2_OK);
             assert_eq!(abi::get_integer::<P>(pc, p_out_i.as_ptr(), 4, poi.as_mut_ptr()), FMI2_OK);
             cir[0] = vt[k];
-            assert_eq!(abi::get_real::<P>(pc, p_meas_r.as_ptr(), 7, cir[1..].as_mut_ptr()), FMI2_OK);
+            assert_eq!(abi::get_real::<P>(pc, p_meas_r.as_ptr(), 9, cir[1..].as_mut_ptr()), FMI2_OK);
             assert_eq!(abi::get_integer::<P>(pc, p_meas_i.as_ptr(), 3, cii.as_mut_ptr()), FMI2_OK);
-            assert_eq!(abi::set_real::<C>(cc, c_in_r.as_ptr(), 8, cir.as_ptr()), FMI2_OK);
+            assert_eq!(abi::set_real::<C>(cc, c_in_r.as_ptr(), 10, cir.as_ptr()), FMI2_OK);
             assert_eq!(abi::set_integer::<C>(cc, c_in_i.as_ptr(), 3, cii.as_ptr()), FMI2_OK);
             assert_eq!(abi::do_step::<C>(cc, t, h, 1), FMI2_OK);
             assert_eq!(abi::get_real::<C>(cc, c_out_r.as_ptr(), 7, cor.as_mut_ptr()), FMI2_OK);

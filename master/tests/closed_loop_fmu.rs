@@ -13,10 +13,8 @@
 //!   engine, ISG and TM speeds and torques inside their limits, no stall;
 //!   the per-event metrics are printed.
 //!
-//! Both runs use the plant's `ideal` preset (set as start values): the
-//! conditions the controllers are tuned for. On the realistic default the
-//! baseline completes the cycle without stall; the coordinated controller
-//! does not yet (its ISG speed loop is not designed for the bus latency).
+//! The plant runs on its realistic default (bus latency, motor and ECU
+//! dynamics, synchronizer phases, clutch fill, backlash).
 //!
 //! The FMUs are release builds either way, so the tests run in a few
 //! seconds in debug too.
@@ -25,7 +23,7 @@ use dht_master::cosim::SimResult;
 use dht_master::cycle::{load_wltc, Cycle};
 use dht_master::metrics::{Metrics, PAPER_EVENT_TIME_S};
 use dht_master::report::format_run_summary;
-use dht_master::{evaluate, plant_preset, simulate, Options, STEP_S};
+use dht_master::{evaluate, simulate, Options, STEP_S};
 use dht_tests::{packaged_fmu, Fmu};
 
 const PLANT: &str = "DhtPlant";
@@ -55,9 +53,7 @@ fn wltc() -> Cycle {
 fn cosim(ctrl: &str, t_stop: f64, window: Option<(f64, f64)>) -> Run {
     let cycle = wltc();
     let (plant, ctrl_path) = (packaged_fmu(PLANT), packaged_fmu(ctrl));
-    // the ideal plant preset: the conditions the controllers are tuned for
-    let opts = Options { plant_params: plant_preset("ideal").unwrap(), ..Options::default() };
-    let res = simulate(&plant, &ctrl_path, &cycle, t_stop, &opts).expect("co-simulation");
+    let res = simulate(&plant, &ctrl_path, &cycle, t_stop, &Options::default()).expect("co-simulation");
     assert!(res.warnings.is_empty(), "{ctrl}: wiring warnings {:?}", res.warnings);
     let m = evaluate(&res.record, res.h, &res.road_load, Some((&cycle.time_s, &cycle.speed_kmh)), window).expect("metrics");
     println!("{}", format_run_summary(ctrl, &m, Some(res.elapsed_s)));

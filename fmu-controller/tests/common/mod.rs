@@ -88,7 +88,7 @@ pub fn cosim_with<S: Strategy>(ctrl: Controller<S>, t_end: f64, master: Master) 
 where
     Controller<S>: FmuModel,
 {
-    cosim_plant(ctrl, DhtPlant::ideal(), t_end, master)
+    cosim_plant(ctrl, DhtPlant::default(), t_end, master)
 }
 
 /// Co-simulate from 0 to `t_end` [s] with a given (uninitialized) plant,
@@ -115,6 +115,8 @@ where
         ctrl.u.clutch_state = y.meas.clutch_state;
         ctrl.u.sync_state = y.meas.sync_state;
         ctrl.u.engine_state = y.meas.engine_state;
+        ctrl.u.t_isg = y.meas.t_isg;
+        ctrl.u.t_tm = y.meas.t_tm;
         if k == 0 {
             ctrl.initialize(0.0, &mut NoLog).unwrap();
         }
@@ -318,4 +320,26 @@ fn butterworth_matches_reference_coefficients() {
     assert!((c[0] - 0.067_455_273_889_071_9).abs() < 1e-9);
     assert!((c[3] + 1.142_980_502_539_901).abs() < 1e-9);
     assert!((c[4] - 0.412_801_598_096_188_8).abs() < 1e-9);
+}
+
+/// Start of the paper's E-to-H event in WLTC class 3b [s].
+pub const T_PAPER: f64 = 606.85;
+
+/// The event starting nearest `t` [s].
+pub fn event_near(evs: &[Event], t: f64) -> Event {
+    *evs.iter().min_by(|a, b| (a.t_start - t).abs().partial_cmp(&(b.t_start - t).abs()).unwrap()).expect("no E-to-H event")
+}
+
+/// Print the record between `t0` and `t1` [s], one line per step.
+#[allow(dead_code)]
+pub fn dump(log: &[Rec], t0: f64, t1: f64) {
+    let j = jerk(log);
+    for (k, r) in log.iter().enumerate() {
+        if r.t >= t0 && r.t <= t1 {
+            println!(
+                "{:.2} m{} v{:.3} a{:.2} j{:.1} ne{:.0} ni{:.0} ngo{:.0} tw{:.2} Tsh{:.0} Tc{:.1} Te{:.1}/{:.1} Ti{:.1}/{:.1} Tt{:.1}/{:.1} cs{} ss{} Td{:.0}",
+                r.t, r.mode, r.v, r.a, j[k], r.w_eng * 9.5493, r.w_in * 9.5493, r.w_out * 9.5493 * 1.553, r.w_out / 3.941 - r.w_wheel, r.t_shaft, r.t_clutch, r.t_eng_req, r.t_eng, r.t_isg_req, r.t_isg, r.t_tm_req, r.t_tm, r.clutch_state, r.sync_state, r.t_dem
+            );
+        }
+    }
 }

@@ -50,10 +50,10 @@ OPTIONS:
     --controller <FMU>    controller FMU (repeatable; default: dist/DhtCoordinatedController.fmu
                           and dist/DhtBaselineController.fmu)
     --plant <FMU>         plant FMU (default: dist/DhtPlant.fmu)
-    --plant-preset <NAME> plant preset the draws spread around: ideal (default, the
-                          conditions the controllers are tuned for) or realistic (the
+    --plant-preset <NAME> plant preset the draws spread around: realistic (default, the
                           plant's defaults: bus latency, motor and ECU dynamics,
-                          synchronizer phases, clutch fill, backlash)
+                          synchronizer phases, clutch fill, backlash) or ideal (the
+                          idealised plant of the paper's simulation)
     --out <JSON>          result document (default: results/montecarlo.json)
     --jobs <N>            worker threads (default 2)
     --only <I>            simulate only draw I (same factors as in the full run), print its
@@ -582,7 +582,7 @@ fn parse_args(argv: &[String]) -> Result<Option<Args>, String> {
         only: None,
         csv: None,
         quiet: false,
-        plant_preset: "ideal".to_string(),
+        plant_preset: "realistic".to_string(),
     };
     let mut it = argv.iter();
     while let Some(arg) = it.next() {
