@@ -328,270 +328,282 @@
       <Real unit="N.m" start="180.0"/>
     </ScalarVariable>
     <!-- 57 -->
+    <ScalarVariable name="isg_share_e" valueReference="142" description="electric split: share of the positive demand the ISG carries through S0 (paper stage 1: ISG and TM drive); the TM the rest, the ISG what the TM cannot" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.2"/>
+    </ScalarVariable>
+    <!-- 58 -->
     <ScalarVariable name="v_e2h" valueReference="150" description="E-to-H speed threshold (24.6 km/h: WLTC crossing at 606.85 s)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="6.833333333333334"/>
     </ScalarVariable>
-    <!-- 58 -->
+    <!-- 59 -->
     <ScalarVariable name="a_e2h" valueReference="151" description="E-to-H minimum reference acceleration" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" start="0.1"/>
     </ScalarVariable>
-    <!-- 59 -->
+    <!-- 60 -->
     <ScalarVariable name="T_dem_e2h" valueReference="152" description="E-to-H minimum wheel-torque demand" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" start="300.0"/>
     </ScalarVariable>
-    <!-- 60 -->
+    <!-- 61 -->
     <ScalarVariable name="t_min_electric" valueReference="153" description="minimum dwell in electric before E-to-H" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="2.0"/>
     </ScalarVariable>
-    <!-- 61 -->
+    <!-- 62 -->
     <ScalarVariable name="v_h2e" valueReference="154" description="H-to-E below this speed in gear 1 (22 km/h, engine 960 r/min)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="6.111111111111111"/>
     </ScalarVariable>
-    <!-- 62 -->
+    <!-- 63 -->
     <ScalarVariable name="v_abort" valueReference="155" description="abort an unfinished E-to-H below this speed" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="4.166666666666667"/>
     </ScalarVariable>
-    <!-- 63 -->
+    <!-- 64 -->
     <ScalarVariable name="v_up" valueReference="156" description="upshift 1-2 above this speed (50 km/h)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="13.88888888888889"/>
     </ScalarVariable>
-    <!-- 64 -->
+    <!-- 65 -->
     <ScalarVariable name="v_down" valueReference="157" description="downshift 2-1 below this speed (40 km/h)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="11.11111111111111"/>
     </ScalarVariable>
-    <!-- 65 -->
+    <!-- 66 -->
     <ScalarVariable name="t_min_hybrid" valueReference="158" description="minimum dwell in hybrid before a shift or H-to-E" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="1.0"/>
     </ScalarVariable>
-    <!-- 66 -->
+    <!-- 67 -->
     <ScalarVariable name="dn_c0" valueReference="159" description="clutch lock threshold (paper: 20 r/min)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rpm" start="20.0"/>
     </ScalarVariable>
-    <!-- 67 -->
+    <!-- 68 -->
     <ScalarVariable name="dn_s0" valueReference="160" description="synchronizer engage threshold (paper: 20 r/min)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rpm" start="20.0"/>
     </ScalarVariable>
-    <!-- 68 -->
+    <!-- 69 -->
     <ScalarVariable name="t_sync_settle" valueReference="161" description="S0 engaged this long before redistribution" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.02"/>
     </ScalarVariable>
-    <!-- 69 -->
+    <!-- 70 -->
     <ScalarVariable name="t_redist_max" valueReference="162" description="maximum duration of the redistribution" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="1.5"/>
     </ScalarVariable>
-    <!-- 70 -->
+    <!-- 71 -->
     <ScalarVariable name="t_crank_max" valueReference="163" description="crank timeout: mode 2 aborts to mode 8 (clutch open, engine off, back to electric) when the engine has not fired this long after the trigger (nominal stage 2 about 0.45 s; bounds a failed crank to about 10 kJ of slip work)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="1.5"/>
     </ScalarVariable>
-    <!-- 71 -->
+    <!-- 72 -->
     <ScalarVariable name="t_crank_retry" valueReference="164" description="minimum dwell in electric after a crank timeout before the next E-to-H attempt (instead of t_min_electric): a stuck engine costs up to 15-20 kJ of slip work per attempt" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="20.0"/>
     </ScalarVariable>
-    <!-- 72 -->
+    <!-- 73 -->
     <ScalarVariable name="T_eng_rate" valueReference="170" description="engine request rate in redistribution and hybrid" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/s" start="600.0"/>
     </ScalarVariable>
-    <!-- 73 -->
+    <!-- 74 -->
     <ScalarVariable name="T_isg_rate" valueReference="171" description="ISG request rate in redistribution and hybrid" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/s" start="300.0"/>
     </ScalarVariable>
-    <!-- 74 -->
+    <!-- 75 -->
     <ScalarVariable name="T_eng_out_rate" valueReference="172" description="engine request rate when ramping out" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/s" start="400.0"/>
     </ScalarVariable>
-    <!-- 75 -->
+    <!-- 76 -->
     <ScalarVariable name="T_eng_settle_rate" valueReference="173" description="engine torque settled below this rate of its report" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/s" start="80.0"/>
     </ScalarVariable>
-    <!-- 76 -->
+    <!-- 77 -->
     <ScalarVariable name="T_unload_tol" valueReference="174" description="S0 to neutral when the input-side torque is below this" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" start="5.0"/>
     </ScalarVariable>
-    <!-- 77 -->
+    <!-- 78 -->
     <ScalarVariable name="T_isg_unload_rate" valueReference="175" description="ISG unloading rate before neutral" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/s" start="3000.0"/>
     </ScalarVariable>
-    <!-- 78 -->
+    <!-- 79 -->
     <ScalarVariable name="p_lock_frac" valueReference="176" description="clutch pressure when locked, fraction of p_max" causality="parameter" variability="fixed" initial="exact">
       <Real start="1.0"/>
     </ScalarVariable>
-    <!-- 79 -->
+    <!-- 80 -->
     <ScalarVariable name="p_lock_rate" valueReference="177" description="pressure rise rate to lock, fraction of p_max per s" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" start="4.0"/>
     </ScalarVariable>
-    <!-- 80 -->
+    <!-- 81 -->
     <ScalarVariable name="t_crank_wait" valueReference="178" description="crank-pressure adaptation: time after the command reached p_crank_frac before the pressure rises if the engine is not turning (nominal engine turns within 0.05-0.14 s; hydraulics 20 ms dead time + 30 ms lag)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.15"/>
     </ScalarVariable>
-    <!-- 81 -->
+    <!-- 82 -->
     <ScalarVariable name="n_crank_turn" valueReference="179" description="crank-pressure adaptation: engine counts as turning from this measured speed (far below the 751 r/min ignition speed)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rpm" start="30.0"/>
     </ScalarVariable>
-    <!-- 82 -->
+    <!-- 83 -->
     <ScalarVariable name="p_crank_rise_rate" valueReference="180" description="crank-pressure adaptation: rise rate of the crank pressure while the engine does not turn, fraction of p_max per s (1.5 % per 50 ms hydraulic delay: small overshoot of the breakaway level; 10 % to 25 % in 0.5 s)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" start="0.3"/>
     </ScalarVariable>
-    <!-- 83 -->
+    <!-- 84 -->
     <ScalarVariable name="p_crank_max_frac" valueReference="181" description="crank-pressure adaptation: ceiling of the adapted crank pressure, fraction of p_max (25 %: 147 N.m nominal, about 3 x the 50 N.m breakaway + compression torque)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.25"/>
     </ScalarVariable>
-    <!-- 84 -->
+    <!-- 85 -->
     <ScalarVariable name="k_ad" valueReference="182" description="active driveline damping on the TM, both strategies alike (wheel side): T_tm += -k_ad*(w_out/i0 - v_veh/r_wheel)/(i2*i0) from S0 engagement in stage 6 until t_ad_hold into hybrid; 0 off (default: designed for no loop delay it sustains the shuffle beyond about 20 ms of extra command delay)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" start="0.0"/>
     </ScalarVariable>
-    <!-- 85 -->
+    <!-- 86 -->
     <ScalarVariable name="t_ad_lead" valueReference="183" description="phase lead of the active damping signal (extrapolation of the twist rate by its backward difference)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.02"/>
     </ScalarVariable>
-    <!-- 86 -->
+    <!-- 87 -->
     <ScalarVariable name="t_ad_hold" valueReference="184" description="active damping stays on this long in hybrid after an E-to-H switch (linear fade over the last half)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="1.5"/>
     </ScalarVariable>
-    <!-- 87 -->
+    <!-- 88 -->
     <ScalarVariable name="T_ad_max" valueReference="185" description="limit of the active damping torque at the TM shaft" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" start="30.0"/>
     </ScalarVariable>
-    <!-- 88 -->
+    <!-- 89 -->
     <ScalarVariable name="t_eng_model_dead" valueReference="186" description="engine model of the TM fill: request-to-torque dead time (10 ms CAN + the engine&apos;s 50 ms)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.06"/>
     </ScalarVariable>
-    <!-- 89 -->
+    <!-- 90 -->
     <ScalarVariable name="tau_eng_model" valueReference="187" description="engine model of the TM fill: first-order lag of the engine torque" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.1"/>
     </ScalarVariable>
-    <!-- 90 -->
+    <!-- 91 -->
     <ScalarVariable name="t_fill_ahead" valueReference="188" description="TM fill horizon: the fill counts on the model&apos;s engine torque this long after the sample, when the TM command acts (10 ms CAN + 5 ms MCU dead time + half its lag)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.02"/>
     </ScalarVariable>
-    <!-- 91 -->
+    <!-- 92 -->
     <ScalarVariable name="t_report_age" valueReference="189" description="age of the ECU&apos;s torque report when the HCU reads it (the fill corrects the model by the report at that age)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.01"/>
     </ScalarVariable>
-    <!-- 92 -->
+    <!-- 93 -->
     <ScalarVariable name="kp0" valueReference="200" description="fuzzy PI base proportional gain Kp0" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" start="1.0"/>
     </ScalarVariable>
-    <!-- 93 -->
+    <!-- 94 -->
     <ScalarVariable name="ki0" valueReference="201" description="fuzzy PI base integral gain Ki0" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" start="6.0"/>
     </ScalarVariable>
-    <!-- 94 -->
+    <!-- 95 -->
     <ScalarVariable name="beta_p" valueReference="202" description="fuzzy PI: Kp = Kp0 + beta_p*dKp" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" start="0.1"/>
     </ScalarVariable>
-    <!-- 95 -->
+    <!-- 96 -->
     <ScalarVariable name="beta_i" valueReference="203" description="fuzzy PI: Ki = Ki0 + beta_i*dKi" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" start="0.5"/>
     </ScalarVariable>
-    <!-- 96 -->
+    <!-- 97 -->
     <ScalarVariable name="k_e" valueReference="204" description="fuzzy quantization factor of e onto [-6, 6]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s/rad" start="0.2"/>
     </ScalarVariable>
-    <!-- 97 -->
+    <!-- 98 -->
     <ScalarVariable name="k_ec" valueReference="205" description="fuzzy quantization factor of ec onto [-6, 6]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s2/rad" start="0.02"/>
     </ScalarVariable>
-    <!-- 98 -->
+    <!-- 99 -->
     <ScalarVariable name="T_eng_fpi_min" valueReference="206" description="fuzzy PI output lower limit" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" start="0.0"/>
     </ScalarVariable>
-    <!-- 99 -->
+    <!-- 100 -->
     <ScalarVariable name="T_eng_fpi_max" valueReference="207" description="fuzzy PI output upper limit" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" start="120.0"/>
     </ScalarVariable>
-    <!-- 100 -->
+    <!-- 101 -->
     <ScalarVariable name="adrc_r" valueReference="210" description="ADRC TD speed factor r" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s3" start="5000.0"/>
     </ScalarVariable>
-    <!-- 101 -->
+    <!-- 102 -->
     <ScalarVariable name="adrc_h0" valueReference="211" description="ADRC TD filter factor h0 (3 Ts: halves the stage-4 synchronization tail of the paper&apos;s 6 Ts)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.03"/>
     </ScalarVariable>
-    <!-- 102 -->
+    <!-- 103 -->
     <ScalarVariable name="adrc_beta01" valueReference="212" description="ESO gain beta01 (3 w_o, w_o = 40 rad/s)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" start="120.0"/>
     </ScalarVariable>
-    <!-- 103 -->
+    <!-- 104 -->
     <ScalarVariable name="adrc_beta02" valueReference="213" description="ESO gain beta02 (3 w_o^2)" causality="parameter" variability="fixed" initial="exact">
       <Real start="4800.0"/>
     </ScalarVariable>
-    <!-- 104 -->
+    <!-- 105 -->
     <ScalarVariable name="adrc_beta03" valueReference="214" description="ESO gain beta03 (w_o^3)" causality="parameter" variability="fixed" initial="exact">
       <Real start="64000.0"/>
     </ScalarVariable>
-    <!-- 105 -->
+    <!-- 106 -->
     <ScalarVariable name="adrc_delta_eso" valueReference="215" description="ESO fal linear segment" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" start="1.0"/>
     </ScalarVariable>
-    <!-- 106 -->
+    <!-- 107 -->
     <ScalarVariable name="adrc_beta1" valueReference="216" description="NLSEF gain on e1" causality="parameter" variability="fixed" initial="exact">
       <Real start="200.0"/>
     </ScalarVariable>
-    <!-- 107 -->
+    <!-- 108 -->
     <ScalarVariable name="adrc_beta2" valueReference="217" description="NLSEF gain on e2" causality="parameter" variability="fixed" initial="exact">
       <Real start="25.0"/>
     </ScalarVariable>
-    <!-- 108 -->
+    <!-- 109 -->
     <ScalarVariable name="adrc_a1" valueReference="218" description="NLSEF exponent a1 (0 &lt; a1 &lt; 1)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.75"/>
     </ScalarVariable>
-    <!-- 109 -->
+    <!-- 110 -->
     <ScalarVariable name="adrc_a2" valueReference="219" description="NLSEF exponent a2 (&gt; 1)" causality="parameter" variability="fixed" initial="exact">
       <Real start="1.25"/>
     </ScalarVariable>
-    <!-- 110 -->
+    <!-- 111 -->
     <ScalarVariable name="adrc_delta" valueReference="220" description="NLSEF fal linear segment" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" start="1.0"/>
     </ScalarVariable>
-    <!-- 111 -->
+    <!-- 112 -->
     <ScalarVariable name="adrc_b0" valueReference="221" description="ADRC b0 with C0 open: i1/I2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s2/N.m" start="14.600905042960765"/>
     </ScalarVariable>
-    <!-- 112 -->
+    <!-- 113 -->
     <ScalarVariable name="adrc_b0_locked" valueReference="222" description="ADRC b0 with C0 locked: i1/(I1+I2)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s2/N.m" start="5.922280657312633"/>
     </ScalarVariable>
-    <!-- 113 -->
+    <!-- 114 -->
     <ScalarVariable name="T_isg_rate_max" valueReference="223" description="limit of the ADRC output (ISG torque rate)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/s" start="5000.0"/>
     </ScalarVariable>
-    <!-- 114 -->
+    <!-- 115 -->
     <ScalarVariable name="p_crank_frac" valueReference="224" description="clutch pressure while cranking, fraction of p_max (paper: 10 %)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.1"/>
     </ScalarVariable>
-    <!-- 115 -->
+    <!-- 116 -->
     <ScalarVariable name="n_in_crank" valueReference="225" description="input-shaft speed held by the ISG while cranking" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rpm" start="800.0"/>
     </ScalarVariable>
-    <!-- 116 -->
+    <!-- 117 -->
     <ScalarVariable name="k_ff_clutch" valueReference="226" description="weight of the clutch-torque feedforward on the ISG" causality="parameter" variability="fixed" initial="exact">
       <Real start="1.0"/>
     </ScalarVariable>
-    <!-- 117 -->
+    <!-- 118 -->
     <ScalarVariable name="T_eng_start" valueReference="227" description="engine request preset at ignition" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" start="20.0"/>
     </ScalarVariable>
-    <!-- 118 -->
+    <!-- 119 -->
+    <ScalarVariable name="T_isg_neutral_tol" valueReference="246" description="stage 2: S0 is commanded to neutral once the ISG&apos;s own torque report is below this (the TM has taken its share over)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" start="2.0"/>
+    </ScalarVariable>
+    <!-- 120 -->
+    <ScalarVariable name="t_unload_max" valueReference="247" description="stage 2: S0 is commanded to neutral after this long even if the ISG report is not yet low (fallback: the dog stays in until the torque through S0 is small)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.3"/>
+    </ScalarVariable>
+    <!-- 121 -->
     <ScalarVariable name="adrc_r_crank" valueReference="240" description="ADRC TD speed factor r in stages 2-3 (S0 neutral, C0 slipping: the light input shaft is brought down to n_in_crank fast to cut slip work)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s3" start="30000.0"/>
     </ScalarVariable>
-    <!-- 119 -->
+    <!-- 122 -->
     <ScalarVariable name="eng_sync_assist" valueReference="236" description="1: once C0 is locked the fuzzy PI drives the engine toward ig*w_out (helps the ISG synchronize); 0: toward w_in" causality="parameter" variability="fixed" initial="exact">
       <Real start="1.0"/>
     </ScalarVariable>
-    <!-- 120 -->
+    <!-- 123 -->
     <ScalarVariable name="T_eng_redist_rate" valueReference="237" description="engine request rate in stage 6 (the TM fills from the engine torque report)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m/s" start="1200.0"/>
+      <Real unit="N.m/s" start="800.0"/>
     </ScalarVariable>
-    <!-- 121 -->
+    <!-- 124 -->
     <ScalarVariable name="T_eng_done_tol" valueReference="238" description="stage 6 ends when the engine report is within this fraction of its target share minus T_eng_loss_est (0: report settled below T_eng_settle_rate)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.1"/>
     </ScalarVariable>
-    <!-- 122 -->
+    <!-- 125 -->
     <ScalarVariable name="adrc_t_delay" valueReference="245" description="loop delay the ADRC&apos;s observer compensates (whole samples, at most 16): the ESO is fed the control of that long ago and the feedback acts on the state predicted through the controls since; 0: the classical ADRC" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.03"/>
     </ScalarVariable>
-    <!-- 123 -->
+    <!-- 126 -->
     <ScalarVariable name="T_eng_loss_est" valueReference="239" description="engine friction estimate: the ECU report (crankshaft torque) lies this much below the combustion request" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" start="15.0"/>
     </ScalarVariable>

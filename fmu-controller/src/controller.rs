@@ -244,6 +244,9 @@ pub struct Core {
     /// Active driveline damping.
     #[serde(default)]
     pub damper: damping::State,
+    /// Mode 8: the fuel is cut for the rest of the mode (latched).
+    #[serde(default)]
+    pub fuel_cut: bool,
 }
 
 impl Default for Core {
@@ -266,6 +269,7 @@ impl Default for Core {
             crank_timed_out: false,
             eng_model: Default::default(),
             damper: Default::default(),
+            fuel_cut: false,
         }
     }
 }
@@ -512,6 +516,7 @@ impl<S: Strategy> Controller<S> {
             Mode::HybridToElectric => {
                 c.gear_target = 1;
                 c.shift_phase = ShiftPhase::Unload;
+                c.fuel_cut = false;
             }
             _ => {}
         }
@@ -519,7 +524,7 @@ impl<S: Strategy> Controller<S> {
 
     fn electric(&mut self, h: f64) {
         let (p, u) = (&self.p, &self.u);
-        let t = split::electric(&p.driveline, self.core.t_dem, 1, u.w_in, u.w_out);
+        let t = split::electric(&p.split, &p.driveline, self.core.t_dem, 1, u.w_in, u.w_out);
         let c = &mut self.core;
         c.gear_target = 1;
         c.cmd = Commands { t_eng: 0.0, ign: false, t_isg: t.t_isg, t_tm: t.t_tm, sync: 1, t_brake: t.t_brake };
@@ -607,9 +612,15 @@ impl<S: Strategy> Controller<S> {
         if c.crank_aborted {
             c.cmd.t_eng = 0.0;
         }
-        let out = (c.cmd.t_eng <= 0.0 && u.t_eng < 5.0) || c.crank_aborted;
-        if out || c.t_in_mode > 1.0 {
+        // the engine is out once its request is ramped out and the engine
+        // model says its torque has decayed (not from the report, which may
+        // carry compression pulses); the fuel cut is latched for the rest of
+        // the mode, so the engine never fires again on the way out
+        let out = (c.cmd.t_eng <= 0.0 && c.eng_model.torque < 5.0) || c.crank_aborted || c.t_in_mode > 1.0;
+        c.fuel_cut |= out;
+        if c.fuel_cut {
             c.cmd.ign = false;
+            c.cmd.t_eng = 0.0;
             c.clutch.update(&p.clutch, 0.0, f64::INFINITY, h);
         } else {
             c.cmd.ign = true;

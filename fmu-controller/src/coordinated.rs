@@ -26,7 +26,7 @@
 //! 5. abs(dn across S0) < 20 r/min: S0 engages, the ISG command is held;
 //! 6. torques redistributed to engine + ISG + TM (`controller::
 //!    redistribute_at`): the engine request rises at `t_eng_redist_rate`
-//!    (1200 N.m/s), the TM fills the demand minus the engine's torque
+//!    (800 N.m/s), the TM fills the demand minus the engine's torque
 //!    report and the ISG command, so the wheel torque stays on the demand
 //!    however the engine responds; the stage ends when the requests are at
 //!    their split targets and the engine report is within `t_eng_done_tol`
@@ -82,6 +82,12 @@ pub struct Params {
     pub k_ff_clutch: f64,
     /// Engine request preset at ignition [N.m].
     pub t_eng_start: f64,
+    /// Stage 2: S0 goes to neutral once the ISG's torque report is below
+    /// this [N.m] (its share handed over to the TM).
+    pub t_isg_neutral_tol: f64,
+    /// Stage 2: S0 is commanded to neutral after this long in any case [s]
+    /// (the plant keeps the dog in while it carries torque).
+    pub t_unload_max: f64,
     /// Engine assists the stage-4 synchronization: once C0 is locked the
     /// fuzzy PI regulates w_eng toward the speed the gear needs, ig*w_out
     /// (1), instead of w_in (0). Default 1: the engine's torque adds to the
@@ -90,10 +96,12 @@ pub struct Params {
     /// speed regulation control, the speed of the three-stage engine was
     /// accelerated").
     pub eng_sync_assist: f64,
-    /// Engine request rate in stage 6 [N.m/s]. Default 1200 (the shared
-    /// hybrid rate is 600): the TM fills demand minus the engine's torque
-    /// report and the ISG command, so the wheel torque does not follow the
-    /// engine's ramp; the plant's engine lag smooths the request.
+    /// Engine request rate in stage 6 [N.m/s]. Default 800 (the shared
+    /// hybrid rate is 600): the TM fills demand minus the engine torque the
+    /// engine model expects when the TM command acts and the ISG command, so
+    /// the wheel torque does not follow the engine's ramp; what the model
+    /// misses grows with the rate (the whole-cycle median of max |jerk| is
+    /// lower at 800 than at 1200 on the realistic plant).
     pub t_eng_redist_rate: f64,
     /// Stage 6 ends when the requests have reached their split targets and
     /// the engine's torque report is within this fraction of its target
@@ -120,8 +128,10 @@ impl Default for Params {
             r_crank: 30000.0,
             k_ff_clutch: 1.0,
             t_eng_start: 20.0,
+            t_isg_neutral_tol: 2.0,
+            t_unload_max: 0.3,
             eng_sync_assist: 1.0,
-            t_eng_redist_rate: 1200.0,
+            t_eng_redist_rate: 800.0,
             t_eng_done_tol: 0.1,
             t_eng_loss_est: 15.0,
         }
@@ -202,6 +212,7 @@ impl Strategy for Coordinated {
         if !(self.p.p_crank_frac > 0.0 && self.p.p_crank_frac <= 1.0) {
             return Err("p_crank_frac must be in (0, 1]".into());
         }
+        crate::check_non_negative(&[("T_isg_neutral_tol", self.p.t_isg_neutral_tol), ("t_unload_max", self.p.t_unload_max)])?;
         if !(self.p.r_crank > 0.0) {
             return Err(format!("adrc_r_crank must be > 0 (got {})", self.p.r_crank));
         }
@@ -234,7 +245,9 @@ impl Strategy for Coordinated {
                     let f = split::fill_motors_and_brake(dl, core.t_dem, dl.ig(u.sync_state), 0.0, core.cmd.t_isg, false, u.w_in, u.w_out);
                     core.cmd.t_tm = f.t_tm;
                     core.cmd.t_brake = f.t_brake;
-                    core.cmd.sync = if core.cmd.t_isg.abs() < 1.0 { 0 } else { u.sync_state };
+                    // neutral on the torque the ISG reports, not on its command
+                    let unloaded = core.cmd.t_isg == 0.0 && u.t_isg.abs() < self.p.t_isg_neutral_tol;
+                    core.cmd.sync = if unloaded || core.t_in_mode >= self.p.t_unload_max { 0 } else { u.sync_state };
                     core.clutch.update(&p.clutch, 0.0, f64::INFINITY, h);
                     return;
                 }

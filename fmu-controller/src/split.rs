@@ -1,9 +1,10 @@
 //! Torque split between engine, ISG and TM (the paper's "torque distribution
 //! control unit", Figure 11 block 3). A simple documented rule:
 //!
-//! - Electric (clutch open, S0 in gear): traction on the TM first (shortest
-//!   path to the wheels, paper Section 2) up to its torque/power limit, the
-//!   ISG supplies the rest through S0.
+//! - Electric (clutch open, S0 in gear; paper Section 3.4 stage 1: "ISG and
+//!   TM drive"): the ISG carries `isg_share_e` of the positive demand
+//!   through S0 (within its limit), the TM the rest up to its
+//!   torque/power limit, the ISG again what the TM cannot.
 //! - Hybrid (clutch locked, S0 in gear): engine target
 //!   `T_eng* = clamp(eng_share*T_dem/(ig*i0), 0, T_eng_cap)` (an efficient
 //!   part-load share, capped below full load); the TM fills what the engine
@@ -27,11 +28,16 @@ pub struct Params {
     pub eng_share: f64,
     /// Engine torque cap in the split [N.m] (efficient region).
     pub t_eng_cap: f64,
+    /// Share of the positive demand the ISG carries in electric drive [-].
+    #[serde(default)]
+    pub isg_share_e: f64,
 }
 
 impl Default for Params {
     fn default() -> Self {
-        Params { eng_share: 0.8, t_eng_cap: 180.0 }
+        // ISG share 0.2: both machines drive in electric as the paper's
+        // stage 1 has it, the TM (shortest path, larger machine) most
+        Params { eng_share: 0.8, t_eng_cap: 180.0, isg_share_e: 0.2 }
     }
 }
 
@@ -39,6 +45,9 @@ impl Params {
     pub fn validate(&self) -> Result<(), String> {
         if !(0.0..=1.0).contains(&self.eng_share) || self.t_eng_cap < 0.0 {
             return Err("split: 0 <= eng_share <= 1 and T_eng_cap >= 0 required".into());
+        }
+        if !(0.0..=1.0).contains(&self.isg_share_e) {
+            return Err(format!("parameter isg_share_e must be within 0..1 (got {})", self.isg_share_e));
         }
         Ok(())
     }
@@ -79,9 +88,12 @@ pub fn fill_motors_and_brake(dl: &Driveline, t_dem: f64, ig: f64, t_eng_actual: 
     Targets { t_eng: 0.0, t_isg, t_tm, t_brake }
 }
 
-/// Electric drive: TM first, ISG for the rest, regen on the TM, brake.
-pub fn electric(dl: &Driveline, t_dem: f64, gear: i32, w_in: f64, w_out: f64) -> Targets {
-    fill_motors_and_brake(dl, t_dem, dl.ig(gear), 0.0, 0.0, true, w_in, w_out)
+/// Electric drive: the ISG's share of a positive demand through S0, the TM
+/// the rest, the ISG what the TM cannot; regen on the TM, brake.
+pub fn electric(p: &Params, dl: &Driveline, t_dem: f64, gear: i32, w_in: f64, w_out: f64) -> Targets {
+    let ig = dl.ig(gear);
+    let t_isg = if t_dem > 0.0 && ig > 0.0 { (p.isg_share_e * t_dem / (ig * dl.i0 * dl.i1)).min(dl.isg_limit(w_in)) } else { 0.0 };
+    fill_motors_and_brake(dl, t_dem, ig, 0.0, t_isg, true, w_in, w_out)
 }
 
 /// Engine torque target [N.m] in hybrid for demand `t_dem` in gear `gear`.
@@ -110,26 +122,35 @@ mod tests {
     #[test]
     fn electric_tm_first_then_isg() {
         let dl = Driveline::default();
-        let t = electric(&dl, 1000.0, 1, 100.0, 60.0);
+        let t = electric(&Params { isg_share_e: 0.0, ..Params::default() }, &dl, 1000.0, 1, 100.0, 60.0);
         assert!((t.t_tm * dl.i2 * dl.i0 - 1000.0).abs() < 1e-9);
         assert_eq!(t.t_isg, 0.0);
         // beyond the TM limit the ISG helps
-        let t = electric(&dl, 2500.0, 1, 100.0, 60.0);
+        let t = electric(&Params { isg_share_e: 0.0, ..Params::default() }, &dl, 2500.0, 1, 100.0, 60.0);
         assert_eq!(t.t_tm, 225.0);
         let total = t.t_tm * dl.i2 * dl.i0 + t.t_isg * dl.i1 * dl.ig1 * dl.i0;
         assert!((total - 2500.0).abs() < 1e-6 && t.t_isg > 0.0);
     }
 
     #[test]
+    fn electric_isg_share() {
+        let (p, dl) = (Params::default(), Driveline::default());
+        let t = electric(&p, &dl, 1000.0, 1, 100.0, 60.0);
+        let isg_wheel = t.t_isg * dl.i1 * dl.ig1 * dl.i0;
+        assert!((isg_wheel - 200.0).abs() < 1e-9, "{isg_wheel}");
+        assert!((t.t_tm * dl.i2 * dl.i0 + isg_wheel - 1000.0).abs() < 1e-9);
+    }
+
+    #[test]
     fn braking_regen_first_then_friction() {
         let dl = Driveline::default();
-        let t = electric(&dl, -500.0, 1, 100.0, 60.0);
+        let t = electric(&Params { isg_share_e: 0.0, ..Params::default() }, &dl, -500.0, 1, 100.0, 60.0);
         assert!(t.t_tm < 0.0 && t.t_brake == 0.0);
         // at standstill the holding demand goes to the brake only
-        let t = electric(&dl, -300.0, 1, 0.0, 0.0);
+        let t = electric(&Params { isg_share_e: 0.0, ..Params::default() }, &dl, -300.0, 1, 0.0, 0.0);
         assert_eq!(t.t_tm, 0.0);
         assert!((t.t_brake - 300.0).abs() < 1e-9);
-        let t = electric(&dl, -3000.0, 1, 100.0, 60.0);
+        let t = electric(&Params { isg_share_e: 0.0, ..Params::default() }, &dl, -3000.0, 1, 100.0, 60.0);
         assert_eq!(t.t_tm, -225.0);
         assert!((t.t_brake - (3000.0 - 225.0 * dl.i2 * dl.i0)).abs() < 1e-6);
     }

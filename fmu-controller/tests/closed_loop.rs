@@ -359,7 +359,7 @@ fn plant_off_nominal(f: f64, t_breakaway: f64) -> dht_plant::DhtPlant {
 /// than the breakaway plus compression torque at some crank angles; the
 /// crank-pressure adaptation raises it, and every switch of the first 700 s
 /// of the cycle completes, without a stall, with max |jerk| < 10 m/s^3
-/// (coordinated) and a bounded switch time.
+/// (coordinated) and a switch time of at most 2 s.
 #[test]
 fn low_clutch_friction_crank_adapts() {
     let lc = cosim_plant(CoordinatedController::default(), plant_off_nominal(0.8, 30.0), 700.0, Master::GaussSeidel);
@@ -370,8 +370,9 @@ fn low_clutch_friction_crank_adapts() {
         for e in &evs {
             print_event(name, e);
             assert!(e.complete, "{name}: switch at {:.2} s incomplete", e.t_start);
-            // the realistic plant's fill and synchronizer add about 0.2 s
-            assert!(e.switch_time() <= 1.5, "{name}: switch at {:.2} s took {:.2} s", e.t_start, e.switch_time());
+            // finished within 2 s (the realistic plant's fill, synchronizer
+            // and the crank-pressure adaptation add up to about 0.6 s)
+            assert!(e.switch_time() <= 2.0, "{name}: switch at {:.2} s took {:.2} s", e.t_start, e.switch_time());
             assert!(e.slip_work <= 3000.0, "{name}: switch at {:.2} s slip work {:.0} J", e.t_start, e.slip_work);
             if name == "coordinated" {
                 assert!(e.jerk_abs() < 10.0, "{name}: switch at {:.2} s max |jerk| {:.2}", e.t_start, e.jerk_abs());
