@@ -14,6 +14,7 @@ pub mod state;
 pub mod variables;
 pub mod xml;
 
+pub mod presets;
 pub use model::{DefaultExperiment, EventLog, FmuModel, NoLog};
 pub use variables::*;
 pub use instance::{Instance, LOG_CATEGORIES, STATE_FORMAT, STATE_FORMAT_VERSION};

@@ -69,6 +69,7 @@ pub mod fmu;
 pub mod fuzzy_pi;
 pub mod lash;
 pub mod mode;
+pub mod profiles;
 pub mod split;
 pub mod tm_feedforward;
 

@@ -457,3 +457,53 @@ fn preset_report() {
         assert_eq!((open, stalls), (0, 0), "baseline on the {preset} plant");
     }
 }
+
+/// Extra command delay on top of the realistic plant's bus latency (0, 10,
+/// ..., 50 ms, set in the plant's `t_cmd_delay`), both controllers with
+/// their default settings (not told the extra delay): at the paper's event
+/// the coordinated switch's max |jerk| is below the baseline's at every
+/// delay. Prints the README's table.
+#[test]
+fn coordinated_ahead_under_extra_command_delay() {
+    println!("| extra command delay [ms] | baseline max abs jerk [m/s3] | coordinated max abs jerk [m/s3] | baseline slip work [J] | coordinated slip work [J] | coordinated switch time [s] |");
+    println!("| --- | --- | --- | --- | --- | --- |");
+    for extra_ms in [0, 10, 20, 30, 40, 50] {
+        let plant = || {
+            let mut p = dht_plant::DhtPlant::default();
+            p.p.bus.t_cmd_delay += extra_ms as f64 * 1e-3;
+            p
+        };
+        let c = event_near(&events(&cosim_plant(CoordinatedController::default(), plant(), 620.0, Master::GaussSeidel)), T_PAPER);
+        let b = event_near(&events(&cosim_plant(BaselineController::default(), plant(), 620.0, Master::GaussSeidel)), T_PAPER);
+        println!("| {extra_ms} | {:.2} | {:.2} | {:.0} | {:.0} | {:.2} |", b.jerk_abs(), c.jerk_abs(), b.slip_work, c.slip_work, c.switch_time());
+        assert!(c.complete && b.complete, "{extra_ms} ms: incomplete switch");
+        assert!(c.jerk_abs() < b.jerk_abs(), "{extra_ms} ms: coordinated {:.2} not below baseline {:.2}", c.jerk_abs(), b.jerk_abs());
+    }
+}
+
+/// The `paper` profile of the coordinated strategy on both plant presets,
+/// beside the default profile: figures for the README (reported, not
+/// asserted beyond completion).
+/// `cargo test --release -p dht-controller --test closed_loop -- --ignored profile_report --nocapture`
+#[test]
+#[ignore = "report: prints the paper profile's figures"]
+fn profile_report() {
+    let presets: [(&str, fn() -> dht_plant::DhtPlant); 2] = [("ideal", dht_plant::DhtPlant::ideal), ("realistic", dht_plant::DhtPlant::default)];
+    for (preset, plant) in presets {
+        for (name, ctrl) in [("paper", dht_controller::profiles::paper()), ("default", CoordinatedController::default())] {
+            let log = cosim_plant(ctrl, plant(), 1800.0, Master::GaussSeidel);
+            let evs = events(&log);
+            let mut j: Vec<f64> = evs.iter().map(|e| e.jerk_abs()).collect();
+            j.sort_by(|a, b| a.total_cmp(b));
+            let done = evs.iter().filter(|e| e.complete).count();
+            println!(
+                "{name} profile, {preset} plant: {} events ({done} complete), {} stalls, max |jerk| median {:.2} / worst {:.2}",
+                evs.len(),
+                log.last().map_or(0, |r| r.n_stall),
+                j.get(j.len() / 2).copied().unwrap_or(f64::NAN),
+                j.last().copied().unwrap_or(f64::NAN)
+            );
+            print_event(&format!("{name} profile, {preset} plant, 606.85 s"), &event_near(&evs, T_PAPER));
+        }
+    }
+}

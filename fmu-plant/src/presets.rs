@@ -9,26 +9,7 @@
 //! so loading one after the other switches cleanly between them.
 
 use crate::{DhtPlant, PlantParams};
-use dht_fmi::{Accessor, FmuModel};
-
-/// A parameter value of a preset, typed as in modelDescription.xml.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum ParamValue {
-    Real(f64),
-    Integer(i32),
-    Boolean(bool),
-}
-
-/// One named preset.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Preset {
-    /// File stem of the SSV file (`ideal`, `realistic`).
-    pub name: &'static str,
-    /// One-line meaning (written into the SSV file).
-    pub description: &'static str,
-    /// (FMI parameter name, value, unit) in [`PRESET_NAMES`] order.
-    pub values: Vec<(&'static str, ParamValue, &'static str)>,
-}
+pub use dht_fmi::presets::{ParamValue, Preset};
 
 /// The parameters that tell the two presets apart (every timing and
 /// hardware parameter of DESIGN section 3a and the fault switches).
@@ -92,19 +73,7 @@ impl PlantParams {
 
 /// Read the preset parameters of `params` through the variable table.
 fn values_of(params: PlantParams) -> Vec<(&'static str, ParamValue, &'static str)> {
-    let m = DhtPlant { p: params, ..DhtPlant::default() };
-    PRESET_NAMES
-        .iter()
-        .map(|name| {
-            let v = DhtPlant::variables().iter().find(|v| v.name == *name).unwrap_or_else(|| panic!("preset parameter {name} not in the variable table"));
-            let val = match v.access {
-                Accessor::Real { get, .. } => ParamValue::Real(get(&m)),
-                Accessor::Integer { get, .. } => ParamValue::Integer(get(&m)),
-                Accessor::Boolean { get, .. } => ParamValue::Boolean(get(&m)),
-            };
-            (v.name, val, v.unit)
-        })
-        .collect()
+    dht_fmi::presets::values_of(&DhtPlant { p: params, ..DhtPlant::default() }, PRESET_NAMES)
 }
 
 /// Both presets, `ideal` first.

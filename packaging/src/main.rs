@@ -2,7 +2,7 @@
 //! cdylibs and write the `.fmu` archives into `dist/`, and the plant's
 //! parameter presets into `dist/presets/`.
 
-use packaging::presets::{self, check_presets, plant_preset_files};
+use packaging::presets::{self, check_presets, shipped_preset_files};
 use packaging::{
     check_model_descriptions, fmu_entries, selected_fmus, workspace_root_from_manifest, write_fmu,
     write_model_descriptions, FmuSpec, Platform,
@@ -19,8 +19,9 @@ USAGE:
 Writes DhtPlant.fmu, DhtCoordinatedController.fmu and DhtBaselineController.fmu
 (modelDescription.xml, binaries/<platform>/<modelIdentifier>.<ext>,
 documentation/index.html) into dist/ at the workspace root, and the plant's
-parameter presets as SSP 1.0 parameter-value files (ideal.ssv, realistic.ssv)
-into dist/presets/.
+parameter presets as SSP 1.0 parameter-value files (the plant's ideal.ssv and
+realistic.ssv, the coordinated controller's DhtCoordinatedController-paper.ssv and
+-default.ssv) into dist/presets/.
 
 OPTIONS:
     --out-dir <DIR>               write the .fmu files into DIR instead of dist/
@@ -196,7 +197,7 @@ fn package(o: &Options, root: &Path) -> Result<(), String> {
         println!("{} ({} kB, {})", fmu_path.display(), size.div_ceil(1024), platform.folder);
     }
     let preset_dir = out_dir.join(presets::DIST_SUBDIR);
-    let preset_files = plant_preset_files()?;
+    let preset_files = shipped_preset_files()?;
     presets::write_files(&preset_dir, &preset_files)
         .map_err(|e| format!("cannot write {}: {e}", preset_dir.display()))?;
     for (name, _) in &preset_files {
@@ -226,7 +227,7 @@ fn run() -> Result<ExitCode, String> {
             println!("modelDescription/: all {} committed copies match the code", selected_fmus(false).len());
         }
         if preset_problems.is_empty() {
-            println!("{}/: all {} committed presets match the code", presets::COMMITTED_DIR, plant_preset_files()?.len());
+            println!("{}/: all {} committed presets match the code", presets::COMMITTED_DIR, shipped_preset_files()?.len());
         }
         if problems.is_empty() && preset_problems.is_empty() {
             return Ok(ExitCode::SUCCESS);
@@ -244,7 +245,7 @@ fn run() -> Result<ExitCode, String> {
             println!("modelDescription/ already up to date");
         }
         let dir = presets::committed_dir(&root);
-        let preset_changed = presets::write_files(&dir, &plant_preset_files()?)
+        let preset_changed = presets::write_files(&dir, &shipped_preset_files()?)
             .map_err(|e| format!("cannot write {}: {e}", dir.display()))?;
         if preset_changed.is_empty() {
             println!("{}/ already up to date", presets::COMMITTED_DIR);

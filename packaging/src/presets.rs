@@ -123,6 +123,19 @@ pub fn plant_preset_files() -> Result<Vec<(String, String)>, String> {
     preset_files(&dht_plant::presets::presets())
 }
 
+/// The coordinated controller's profiles as files.
+pub fn controller_profile_files() -> Result<Vec<(String, String)>, String> {
+    preset_files(&dht_controller::profiles::profiles())
+}
+
+/// Every parameter file the project ships: the plant's presets and the
+/// coordinated controller's profiles.
+pub fn shipped_preset_files() -> Result<Vec<(String, String)>, String> {
+    let mut all = plant_preset_files()?;
+    all.extend(controller_profile_files()?);
+    Ok(all)
+}
+
 /// The `.ssv` files in `dir` (empty when it does not exist).
 fn ssv_files_in(dir: &Path) -> Vec<String> {
     let mut names: Vec<String> = std::fs::read_dir(dir)
@@ -188,9 +201,9 @@ pub fn committed_dir(workspace_root: &Path) -> PathBuf {
     workspace_root.join(COMMITTED_DIR)
 }
 
-/// [`check_files`] of the plant's presets against the committed copies.
+/// [`check_files`] of the shipped presets against the committed copies.
 pub fn check_presets(workspace_root: &Path) -> Vec<String> {
-    match plant_preset_files() {
+    match shipped_preset_files() {
         Ok(files) => check_files(&committed_dir(workspace_root), &files),
         Err(e) => vec![format!("cannot generate the presets: {e}")],
     }

@@ -1,0 +1,70 @@
+//! Profiles of the coordinated strategy, as SSP parameter-value files the
+//! packaging tool writes beside the FMU (`DhtCoordinatedController-paper.ssv`,
+//! `DhtCoordinatedController-default.ssv`):
+//!
+//! - `paper`: the paper's sequence and settings as its Section 3.4 and
+//!   Figure 14 give them: classical ADRC (no loop-delay compensation), TD
+//!   filter factor h0 = 6 Ts, no engine assist in the synchronization, the
+//!   input shaft held at the speed the paper regulates the engine to
+//!   (about 1034 r/min) while cranking;
+//! - `default` (the shipped defaults): our extensions, each a parameter:
+//!   the observer compensates a 30 ms loop delay (`adrc_t_delay`), h0 = 3 Ts
+//!   (a shorter synchronization tail), the engine assists the ISG once C0 is
+//!   locked (`eng_sync_assist`), the input shaft held at 800 r/min while
+//!   cranking (less slip work).
+//!
+//! Both profiles share everything else (the driver, the split, the engine
+//! model of the TM fill, the backlash crossing, the damping switch, which
+//! the baseline has too).
+
+use crate::CoordinatedController;
+pub use dht_fmi::presets::{ParamValue, Preset};
+
+/// The parameters that tell the two profiles apart.
+pub const PROFILE_NAMES: &[&str] = &["adrc_t_delay", "adrc_h0", "eng_sync_assist", "n_in_crank"];
+
+/// Ts of the paper's ADRC [s].
+const TS: f64 = 0.01;
+
+/// The coordinated controller with the `paper` profile.
+pub fn paper() -> CoordinatedController {
+    let mut c = CoordinatedController::default();
+    c.s.p.adrc.t_delay = 0.0;
+    c.s.p.adrc.h0 = 6.0 * TS;
+    c.s.p.eng_sync_assist = 0.0;
+    c.s.p.n_in_crank = 1034.0;
+    c
+}
+
+/// Both profiles, `paper` first.
+pub fn profiles() -> Vec<Preset> {
+    let names = PROFILE_NAMES;
+    vec![
+        Preset {
+            name: "DhtCoordinatedController-paper",
+            description: "the paper's coordinated switch as written: classical ADRC, h0 = 6 Ts, no engine assist, input shaft held at about 1034 r/min while cranking",
+            values: dht_fmi::presets::values_of(&paper(), names),
+        },
+        Preset {
+            name: "DhtCoordinatedController-default",
+            description: "the shipped defaults: ADRC observer compensating a 30 ms loop delay, h0 = 3 Ts, engine-assisted synchronization, input shaft held at 800 r/min while cranking",
+            values: dht_fmi::presets::values_of(&CoordinatedController::default(), names),
+        },
+    ]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use dht_fmi::FmuModel;
+
+    #[test]
+    fn profiles_differ_and_validate() {
+        let p = profiles();
+        assert_eq!(p.len(), 2);
+        assert_ne!(p[0].values, p[1].values);
+        let mut c = paper();
+        assert!(c.init(&mut dht_fmi::NoLog).is_ok());
+        assert!(CoordinatedController::variables().iter().any(|v| v.name == "adrc_t_delay"));
+    }
+}
