@@ -460,34 +460,58 @@
       <Real unit="s" start="0.01"/>
     </ScalarVariable>
     <!-- 93 -->
+    <ScalarVariable name="t_loop_nominal" valueReference="190" description="loop round trip (TM command to its torque report) the delay-compensation parameters (adrc_t_delay, t_fill_ahead) are set for; the online estimate&apos;s excess over it is added to them" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.04"/>
+    </ScalarVariable>
+    <!-- 94 -->
+    <ScalarVariable name="t_loop_forget" valueReference="191" description="forgetting time of the online loop-delay estimate (matches the TM&apos;s torque report against the commands sent); 0 turns the adaptation off" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="2.0"/>
+    </ScalarVariable>
+    <!-- 95 -->
+    <ScalarVariable name="T_lash_zone" valueReference="192" description="backlash crossing: half width of the band around zero wheel torque in which the demand&apos;s rate is limited" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" start="150.0"/>
+    </ScalarVariable>
+    <!-- 96 -->
+    <ScalarVariable name="dTdt_lash" valueReference="193" description="backlash crossing: largest rate of the wheel-torque demand inside the band; 0 off" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m/s" start="1000.0"/>
+    </ScalarVariable>
+    <!-- 97 -->
+    <ScalarVariable name="t_switch_max" valueReference="194" description="a switch still in stages 3-5, or a shift not done, this long after its start aborts to mode 11" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="1.6"/>
+    </ScalarVariable>
+    <!-- 98 -->
+    <ScalarVariable name="t_sync_max" valueReference="195" description="mode 11 gives up re-engaging S0 after this long and returns to electric drive on the TM alone" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.4"/>
+    </ScalarVariable>
+    <!-- 99 -->
     <ScalarVariable name="p_crank_frac" valueReference="224" description="clutch crank pressure, fraction of p_max" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.12"/>
     </ScalarVariable>
-    <!-- 94 -->
+    <!-- 100 -->
     <ScalarVariable name="p_crank_rate" valueReference="230" description="crank pressure ramp rate, fraction of p_max per s" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" start="1.0"/>
     </ScalarVariable>
-    <!-- 95 -->
+    <!-- 101 -->
     <ScalarVariable name="kp_eng" valueReference="231" description="engine speed PI proportional gain" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" start="1.0"/>
     </ScalarVariable>
-    <!-- 96 -->
+    <!-- 102 -->
     <ScalarVariable name="ki_eng" valueReference="232" description="engine speed PI integral gain" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" start="6.0"/>
     </ScalarVariable>
-    <!-- 97 -->
+    <!-- 103 -->
     <ScalarVariable name="T_eng_start" valueReference="227" description="engine request preset at ignition" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" start="20.0"/>
     </ScalarVariable>
-    <!-- 98 -->
+    <!-- 104 -->
     <ScalarVariable name="T_eng_pi_max" valueReference="233" description="engine speed PI output limit" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" start="120.0"/>
     </ScalarVariable>
-    <!-- 99 -->
+    <!-- 105 -->
     <ScalarVariable name="kp_isg" valueReference="234" description="ISG speed-sync PI proportional gain (shifts)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" start="3.0"/>
     </ScalarVariable>
-    <!-- 100 -->
+    <!-- 106 -->
     <ScalarVariable name="ki_isg" valueReference="235" description="ISG speed-sync PI integral gain (shifts)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" start="20.0"/>
     </ScalarVariable>

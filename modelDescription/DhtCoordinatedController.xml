@@ -472,138 +472,162 @@
       <Real unit="s" start="0.01"/>
     </ScalarVariable>
     <!-- 93 -->
+    <ScalarVariable name="t_loop_nominal" valueReference="190" description="loop round trip (TM command to its torque report) the delay-compensation parameters (adrc_t_delay, t_fill_ahead) are set for; the online estimate&apos;s excess over it is added to them" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.04"/>
+    </ScalarVariable>
+    <!-- 94 -->
+    <ScalarVariable name="t_loop_forget" valueReference="191" description="forgetting time of the online loop-delay estimate (matches the TM&apos;s torque report against the commands sent); 0 turns the adaptation off" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="2.0"/>
+    </ScalarVariable>
+    <!-- 95 -->
+    <ScalarVariable name="T_lash_zone" valueReference="192" description="backlash crossing: half width of the band around zero wheel torque in which the demand&apos;s rate is limited" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" start="150.0"/>
+    </ScalarVariable>
+    <!-- 96 -->
+    <ScalarVariable name="dTdt_lash" valueReference="193" description="backlash crossing: largest rate of the wheel-torque demand inside the band; 0 off" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m/s" start="1000.0"/>
+    </ScalarVariable>
+    <!-- 97 -->
+    <ScalarVariable name="t_switch_max" valueReference="194" description="a switch still in stages 3-5, or a shift not done, this long after its start aborts to mode 11" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="1.6"/>
+    </ScalarVariable>
+    <!-- 98 -->
+    <ScalarVariable name="t_sync_max" valueReference="195" description="mode 11 gives up re-engaging S0 after this long and returns to electric drive on the TM alone" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.4"/>
+    </ScalarVariable>
+    <!-- 99 -->
     <ScalarVariable name="kp0" valueReference="200" description="fuzzy PI base proportional gain Kp0" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" start="1.0"/>
     </ScalarVariable>
-    <!-- 94 -->
+    <!-- 100 -->
     <ScalarVariable name="ki0" valueReference="201" description="fuzzy PI base integral gain Ki0" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" start="6.0"/>
     </ScalarVariable>
-    <!-- 95 -->
+    <!-- 101 -->
     <ScalarVariable name="beta_p" valueReference="202" description="fuzzy PI: Kp = Kp0 + beta_p*dKp" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" start="0.1"/>
     </ScalarVariable>
-    <!-- 96 -->
+    <!-- 102 -->
     <ScalarVariable name="beta_i" valueReference="203" description="fuzzy PI: Ki = Ki0 + beta_i*dKi" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" start="0.5"/>
     </ScalarVariable>
-    <!-- 97 -->
+    <!-- 103 -->
     <ScalarVariable name="k_e" valueReference="204" description="fuzzy quantization factor of e onto [-6, 6]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s/rad" start="0.2"/>
     </ScalarVariable>
-    <!-- 98 -->
+    <!-- 104 -->
     <ScalarVariable name="k_ec" valueReference="205" description="fuzzy quantization factor of ec onto [-6, 6]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s2/rad" start="0.02"/>
     </ScalarVariable>
-    <!-- 99 -->
+    <!-- 105 -->
     <ScalarVariable name="T_eng_fpi_min" valueReference="206" description="fuzzy PI output lower limit" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" start="0.0"/>
     </ScalarVariable>
-    <!-- 100 -->
+    <!-- 106 -->
     <ScalarVariable name="T_eng_fpi_max" valueReference="207" description="fuzzy PI output upper limit" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" start="120.0"/>
     </ScalarVariable>
-    <!-- 101 -->
+    <!-- 107 -->
     <ScalarVariable name="adrc_r" valueReference="210" description="ADRC TD speed factor r" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s3" start="5000.0"/>
     </ScalarVariable>
-    <!-- 102 -->
+    <!-- 108 -->
     <ScalarVariable name="adrc_h0" valueReference="211" description="ADRC TD filter factor h0 (3 Ts: halves the stage-4 synchronization tail of the paper&apos;s 6 Ts)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.03"/>
     </ScalarVariable>
-    <!-- 103 -->
+    <!-- 109 -->
     <ScalarVariable name="adrc_beta01" valueReference="212" description="ESO gain beta01 (3 w_o, w_o = 40 rad/s)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" start="120.0"/>
     </ScalarVariable>
-    <!-- 104 -->
+    <!-- 110 -->
     <ScalarVariable name="adrc_beta02" valueReference="213" description="ESO gain beta02 (3 w_o^2)" causality="parameter" variability="fixed" initial="exact">
       <Real start="4800.0"/>
     </ScalarVariable>
-    <!-- 105 -->
+    <!-- 111 -->
     <ScalarVariable name="adrc_beta03" valueReference="214" description="ESO gain beta03 (w_o^3)" causality="parameter" variability="fixed" initial="exact">
       <Real start="64000.0"/>
     </ScalarVariable>
-    <!-- 106 -->
+    <!-- 112 -->
     <ScalarVariable name="adrc_delta_eso" valueReference="215" description="ESO fal linear segment" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" start="1.0"/>
     </ScalarVariable>
-    <!-- 107 -->
+    <!-- 113 -->
     <ScalarVariable name="adrc_beta1" valueReference="216" description="NLSEF gain on e1" causality="parameter" variability="fixed" initial="exact">
       <Real start="200.0"/>
     </ScalarVariable>
-    <!-- 108 -->
+    <!-- 114 -->
     <ScalarVariable name="adrc_beta2" valueReference="217" description="NLSEF gain on e2" causality="parameter" variability="fixed" initial="exact">
       <Real start="25.0"/>
     </ScalarVariable>
-    <!-- 109 -->
+    <!-- 115 -->
     <ScalarVariable name="adrc_a1" valueReference="218" description="NLSEF exponent a1 (0 &lt; a1 &lt; 1)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.75"/>
     </ScalarVariable>
-    <!-- 110 -->
+    <!-- 116 -->
     <ScalarVariable name="adrc_a2" valueReference="219" description="NLSEF exponent a2 (&gt; 1)" causality="parameter" variability="fixed" initial="exact">
       <Real start="1.25"/>
     </ScalarVariable>
-    <!-- 111 -->
+    <!-- 117 -->
     <ScalarVariable name="adrc_delta" valueReference="220" description="NLSEF fal linear segment" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" start="1.0"/>
     </ScalarVariable>
-    <!-- 112 -->
+    <!-- 118 -->
     <ScalarVariable name="adrc_b0" valueReference="221" description="ADRC b0 with C0 open: i1/I2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s2/N.m" start="14.600905042960765"/>
     </ScalarVariable>
-    <!-- 113 -->
+    <!-- 119 -->
     <ScalarVariable name="adrc_b0_locked" valueReference="222" description="ADRC b0 with C0 locked: i1/(I1+I2)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s2/N.m" start="5.922280657312633"/>
     </ScalarVariable>
-    <!-- 114 -->
+    <!-- 120 -->
     <ScalarVariable name="T_isg_rate_max" valueReference="223" description="limit of the ADRC output (ISG torque rate)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/s" start="5000.0"/>
     </ScalarVariable>
-    <!-- 115 -->
+    <!-- 121 -->
     <ScalarVariable name="p_crank_frac" valueReference="224" description="clutch pressure while cranking, fraction of p_max (paper: 10 %)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.1"/>
     </ScalarVariable>
-    <!-- 116 -->
+    <!-- 122 -->
     <ScalarVariable name="n_in_crank" valueReference="225" description="input-shaft speed held by the ISG while cranking" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rpm" start="800.0"/>
     </ScalarVariable>
-    <!-- 117 -->
+    <!-- 123 -->
     <ScalarVariable name="k_ff_clutch" valueReference="226" description="weight of the clutch-torque feedforward on the ISG" causality="parameter" variability="fixed" initial="exact">
       <Real start="1.0"/>
     </ScalarVariable>
-    <!-- 118 -->
+    <!-- 124 -->
     <ScalarVariable name="T_eng_start" valueReference="227" description="engine request preset at ignition" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" start="20.0"/>
     </ScalarVariable>
-    <!-- 119 -->
+    <!-- 125 -->
     <ScalarVariable name="T_isg_neutral_tol" valueReference="246" description="stage 2: S0 is commanded to neutral once the ISG&apos;s own torque report is below this (the TM has taken its share over)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" start="2.0"/>
     </ScalarVariable>
-    <!-- 120 -->
+    <!-- 126 -->
     <ScalarVariable name="t_unload_max" valueReference="247" description="stage 2: S0 is commanded to neutral after this long even if the ISG report is not yet low (fallback: the dog stays in until the torque through S0 is small)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.3"/>
     </ScalarVariable>
-    <!-- 121 -->
+    <!-- 127 -->
     <ScalarVariable name="adrc_r_crank" valueReference="240" description="ADRC TD speed factor r in stages 2-3 (S0 neutral, C0 slipping: the light input shaft is brought down to n_in_crank fast to cut slip work)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s3" start="30000.0"/>
     </ScalarVariable>
-    <!-- 122 -->
+    <!-- 128 -->
     <ScalarVariable name="eng_sync_assist" valueReference="236" description="1: once C0 is locked the fuzzy PI drives the engine toward ig*w_out (helps the ISG synchronize); 0: toward w_in" causality="parameter" variability="fixed" initial="exact">
       <Real start="1.0"/>
     </ScalarVariable>
-    <!-- 123 -->
+    <!-- 129 -->
     <ScalarVariable name="T_eng_redist_rate" valueReference="237" description="engine request rate in stage 6 (the TM fills from the engine torque report)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/s" start="800.0"/>
     </ScalarVariable>
-    <!-- 124 -->
+    <!-- 130 -->
     <ScalarVariable name="T_eng_done_tol" valueReference="238" description="stage 6 ends when the engine report is within this fraction of its target share minus T_eng_loss_est (0: report settled below T_eng_settle_rate)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.1"/>
     </ScalarVariable>
-    <!-- 125 -->
+    <!-- 131 -->
     <ScalarVariable name="adrc_t_delay" valueReference="245" description="loop delay the ADRC&apos;s observer compensates (whole samples, at most 16): the ESO is fed the control of that long ago and the feedback acts on the state predicted through the controls since; 0: the classical ADRC" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.03"/>
     </ScalarVariable>
-    <!-- 126 -->
+    <!-- 132 -->
     <ScalarVariable name="T_eng_loss_est" valueReference="239" description="engine friction estimate: the ECU report (crankshaft torque) lies this much below the combustion request" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" start="15.0"/>
     </ScalarVariable>

@@ -11,6 +11,7 @@ use crate::damping;
 use crate::driver;
 use crate::engine_model;
 use crate::lash;
+use crate::loop_delay;
 use crate::mode::{self, Mode, Observations};
 use crate::split;
 use dht_fmi::EventLog;
@@ -138,6 +139,9 @@ pub struct CommonParams {
     /// Backlash crossing of the demand (`lash.rs`).
     #[serde(default)]
     pub lash: lash::Params,
+    /// Online loop-delay estimate (`loop_delay.rs`).
+    #[serde(default)]
+    pub loop_delay: loop_delay::Params,
 }
 
 impl Default for CommonParams {
@@ -154,6 +158,7 @@ impl Default for CommonParams {
             engine_model: Default::default(),
             damping: Default::default(),
             lash: Default::default(),
+            loop_delay: Default::default(),
         }
     }
 }
@@ -172,6 +177,7 @@ impl CommonParams {
         self.engine_model.validate()?;
         self.damping.validate()?;
         self.lash.validate()?;
+        self.loop_delay.validate()?;
         let r = &self.ramp;
         for (n, v) in [("T_eng_rate", r.t_eng_rate), ("T_isg_rate", r.t_isg_rate), ("T_eng_out_rate", r.t_eng_out_rate), ("T_isg_unload_rate", r.t_isg_unload_rate), ("p_lock_rate", r.p_lock_rate)] {
             if !(v > 0.0) {
@@ -247,7 +253,44 @@ pub struct Core {
     /// Mode 8: the fuel is cut for the rest of the mode (latched).
     #[serde(default)]
     pub fuel_cut: bool,
+    /// Time since the running switch or shift started [s].
+    #[serde(default)]
+    pub t_switch: f64,
+    /// Watch on the measured speeds (lost CAN frames).
+    #[serde(default)]
+    pub meas_watch: MeasWatch,
+    /// Online loop-delay estimate.
+    #[serde(default)]
+    pub loop_delay: loop_delay::State,
 }
+
+/// Lost measurements: the measured speeds repeat bit for bit while the car
+/// is driven (real sensors never do), for longer than `T_MEAS_STALE`.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+pub struct MeasWatch {
+    /// Speeds of the previous sample: v_veh, w_in, w_out.
+    pub prev: [f64; 3],
+    /// Time they have been repeating [s].
+    pub t_frozen: f64,
+}
+
+/// Measured speeds repeating this long while driven count as lost [s].
+pub const T_MEAS_STALE: f64 = 0.1;
+/// Driven: reference speed above this [m/s] (at rest speeds are constant).
+const V_REF_DRIVEN: f64 = 0.5;
+
+impl MeasWatch {
+    /// Update with this sample's measured speeds; true when they count as
+    /// lost.
+    pub fn update(&mut self, u: &ControllerInputs, v_ref: f64, h: f64) -> bool {
+        let now = [u.v_veh, u.w_in, u.w_out];
+        let same = now.iter().zip(&self.prev).all(|(a, b)| a.to_bits() == b.to_bits());
+        self.prev = now;
+        self.t_frozen = if same && v_ref > V_REF_DRIVEN { self.t_frozen + h } else { 0.0 };
+        self.t_frozen >= T_MEAS_STALE
+    }
+}
+
 
 impl Default for Core {
     fn default() -> Self {
@@ -270,6 +313,9 @@ impl Default for Core {
             eng_model: Default::default(),
             damper: Default::default(),
             fuel_cut: false,
+            t_switch: 0.0,
+            meas_watch: Default::default(),
+            loop_delay: Default::default(),
         }
     }
 }
@@ -288,6 +334,13 @@ pub trait Strategy: Default + Clone + Send + Serialize + DeserializeOwned + 'sta
 }
 
 impl Core {
+    /// The estimated loop delay's excess over the one the parameters are
+    /// set for [s] (`loop_delay.rs`).
+    #[inline]
+    pub fn delay_excess(&self, p: &CommonParams) -> f64 {
+        self.loop_delay.excess(&p.loop_delay, p.ts)
+    }
+
     /// Active damping torque [N.m] at the TM shaft with weight `w`.
     fn damping(&mut self, p: &CommonParams, u: &ControllerInputs, w: f64, h: f64) -> f64 {
         let dl = &p.driveline;
@@ -301,7 +354,9 @@ impl Core {
     #[inline]
     pub fn eng_fill(&self, p: &CommonParams, u: &ControllerInputs) -> f64 {
         if u.clutch_state == 2 {
-            self.eng_model.fill_torque(&p.engine_model, u.t_eng, p.ts)
+            let mut em = p.engine_model;
+            em.t_ahead += self.delay_excess(p);
+            self.eng_model.fill_torque(&em, u.t_eng, p.ts)
         } else {
             0.0
         }
@@ -427,6 +482,7 @@ impl<S: Strategy> Controller<S> {
         self.core.t_dem = p.lash.limit(self.core.t_dem, d.t_dem, h);
 
         // mode machine (pure transition)
+        let meas_lost = self.core.meas_watch.update(&u, self.core.driver.v_ref, h);
         let ig_t = dl.ig(self.core.gear_target);
         let obs = Observations {
             v: u.v_veh,
@@ -442,17 +498,38 @@ impl<S: Strategy> Controller<S> {
             redistributed: self.core.redistributed,
             shift_done: self.core.shift_done,
             crank_timed_out: self.core.crank_timed_out,
+            t_switch: self.core.t_switch,
+            meas_lost,
         };
         let next = mode::next(self.core.mode, &obs, &p.mode);
-        if self.core.mode == Mode::Trigger && next == Mode::HybridToElectric && u.v_veh >= p.mode.v_abort {
-            self.core.crank_timed_out = true;
+        if next == Mode::Abort && self.core.mode != Mode::Abort {
+            if self.core.mode == Mode::Trigger {
+                log.event(format_args!(
+                    "t={t:.2} s: crank timeout: the engine did not fire within t_crank_max = {} s (w_eng {:.0} r/min, clutch pressure command {:.0} kPa); E-to-H aborted (mode 11), clutch open, engine off, back to electric drive; next attempt after t_crank_retry = {} s",
+                    p.mode.t_crank_max,
+                    u.w_eng / RPM,
+                    self.core.clutch.p_cmd / 1e3,
+                    p.mode.t_crank_retry
+                ));
+            } else {
+                log.event(format_args!(
+                    "t={t:.2} s: mode {} not done t_switch_max = {} s after its start (S0 {} for gear {}, dn across S0 {:.0} r/min); aborted (mode 11): fuel cut, clutch open, back to electric drive; next attempt after t_crank_retry = {} s",
+                    self.core.mode.code(),
+                    p.mode.t_switch_max,
+                    u.sync_state,
+                    self.core.gear_target,
+                    obs.dn_s0,
+                    p.mode.t_crank_retry
+                ));
+            }
+        }
+        if next == Mode::MeasurementLost && self.core.mode != Mode::MeasurementLost {
             log.event(format_args!(
-                "t={t:.2} s: crank timeout: the engine did not fire within t_crank_max = {} s (w_eng {:.0} r/min, clutch pressure command {:.0} kPa); E-to-H aborted, clutch open, engine off, back to electric drive; next attempt after t_crank_retry = {} s",
-                p.mode.t_crank_max,
-                u.w_eng / RPM,
-                self.core.clutch.p_cmd / 1e3,
-                p.mode.t_crank_retry
+                "t={t:.2} s: measured speeds frozen for {T_MEAS_STALE} s (lost CAN frames): mode 12, engine off, clutch open, the TM drives on the driver's feedforward alone"
             ));
+        }
+        if self.core.mode == Mode::MeasurementLost && next != Mode::MeasurementLost {
+            log.event(format_args!("t={t:.2} s: measured speeds moving again: back to electric drive"));
         }
         if next != self.core.mode {
             log.event(format_args!("t={t:.2} s: mode {} -> {} at {:.2} km/h", self.core.mode.code(), next.code(), u.v_veh * 3.6));
@@ -465,7 +542,8 @@ impl<S: Strategy> Controller<S> {
         match self.core.mode {
             Mode::Electric => self.electric(h),
             Mode::Hybrid => self.hybrid(h),
-            Mode::HybridToElectric => self.hybrid_to_electric(h),
+            Mode::HybridToElectric | Mode::Abort => self.hybrid_to_electric(h),
+            Mode::MeasurementLost => self.measurement_lost(d.t_ff, h),
             Mode::Upshift | Mode::Downshift => self.shift(h),
             _ => {
                 self.s.e2h_step(&mut self.core, &p, &u, h);
@@ -486,15 +564,23 @@ impl<S: Strategy> Controller<S> {
             ));
         }
         self.core.t_in_mode += h;
+        self.core.t_switch += h;
         self.core.t_eng_prev = u.t_eng;
         self.write_outputs();
         let sent = if self.y.ign_enable { self.y.t_eng_req } else { 0.0 };
         self.core.eng_model.update(&p.engine_model, sent, h);
+        self.core.loop_delay.update(&p.loop_delay, u.t_tm, self.y.t_tm_req, h);
     }
 
     fn enter(&mut self, m: Mode) {
         let c = &mut self.core;
-        c.crank_aborted = m == Mode::HybridToElectric && c.mode == Mode::Trigger;
+        c.crank_aborted = matches!(m, Mode::Abort | Mode::MeasurementLost) || (m == Mode::HybridToElectric && c.mode == Mode::Trigger);
+        if matches!(m, Mode::Trigger | Mode::Upshift | Mode::Downshift) {
+            c.t_switch = 0.0;
+        }
+        if m == Mode::Abort {
+            c.crank_timed_out = true;
+        }
         c.mode = m;
         c.t_in_mode = 0.0;
         c.entered = true;
@@ -513,7 +599,7 @@ impl<S: Strategy> Controller<S> {
                 c.gear_target = 1;
                 c.shift_phase = ShiftPhase::Unload;
             }
-            Mode::HybridToElectric => {
+            Mode::HybridToElectric | Mode::Abort => {
                 c.gear_target = 1;
                 c.shift_phase = ShiftPhase::Unload;
                 c.fuel_cut = false;
@@ -524,7 +610,10 @@ impl<S: Strategy> Controller<S> {
 
     fn electric(&mut self, h: f64) {
         let (p, u) = (&self.p, &self.u);
-        let t = split::electric(&p.split, &p.driveline, self.core.t_dem, 1, u.w_in, u.w_out);
+        // the ISG drives only through an engaged S0 (after an abort S0 may
+        // be in neutral: the TM drives alone)
+        let gear = if u.sync_state == 1 { 1 } else { 0 };
+        let t = split::electric(&p.split, &p.driveline, self.core.t_dem, gear, u.w_in, u.w_out);
         let c = &mut self.core;
         c.gear_target = 1;
         c.cmd = Commands { t_eng: 0.0, ign: false, t_isg: t.t_isg, t_tm: t.t_tm, sync: 1, t_brake: t.t_brake };
@@ -581,6 +670,18 @@ impl<S: Strategy> Controller<S> {
         }
         self.core.cmd.sync = if self.core.shift_phase == ShiftPhase::Engage { g } else { 0 };
         false
+    }
+
+    /// Mode 12: the measured speeds are lost; engine off, C0 open, the TM
+    /// alone drives the car on the driver's feedforward `t_ff` [N.m] (road
+    /// load and inertia of the reference speed), S0 left as it is.
+    fn measurement_lost(&mut self, t_ff: f64, h: f64) {
+        let p = self.p;
+        let c = &mut self.core;
+        c.t_dem = t_ff;
+        let f = split::fill_motors_and_brake(&p.driveline, t_ff, 0.0, 0.0, 0.0, false, self.u.w_in, self.u.w_out);
+        c.cmd = Commands { t_eng: 0.0, ign: false, t_isg: 0.0, t_tm: f.t_tm, sync: self.u.sync_state.max(1), t_brake: f.t_brake };
+        c.clutch.update(&p.clutch, 0.0, f64::INFINITY, h);
     }
 
     /// Mode 8: engine torque ramped out (TM fills from the torque report),

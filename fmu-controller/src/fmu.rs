@@ -112,6 +112,12 @@ macro_rules! controller_vars {
             rp!("tau_eng_model", 187, "s", "engine model of the TM fill: first-order lag of the engine torque", p.engine_model.tau),
             rp!("t_fill_ahead", 188, "s", "TM fill horizon: the fill counts on the model's engine torque this long after the sample, when the TM command acts (10 ms CAN + 5 ms MCU dead time + half its lag)", p.engine_model.t_ahead),
             rp!("t_report_age", 189, "s", "age of the ECU's torque report when the HCU reads it (the fill corrects the model by the report at that age)", p.engine_model.t_report_age),
+            rp!("t_loop_nominal", 190, "s", "loop round trip (TM command to its torque report) the delay-compensation parameters (adrc_t_delay, t_fill_ahead) are set for; the online estimate's excess over it is added to them", p.loop_delay.t_nominal),
+            rp!("t_loop_forget", 191, "s", "forgetting time of the online loop-delay estimate (matches the TM's torque report against the commands sent); 0 turns the adaptation off", p.loop_delay.t_forget),
+            rp!("T_lash_zone", 192, "N.m", "backlash crossing: half width of the band around zero wheel torque in which the demand's rate is limited", p.lash.t_zone),
+            rp!("dTdt_lash", 193, "N.m/s", "backlash crossing: largest rate of the wheel-torque demand inside the band; 0 off", p.lash.rate),
+            rp!("t_switch_max", 194, "s", "a switch still in stages 3-5, or a shift not done, this long after its start aborts to mode 11", p.mode.t_switch_max),
+            rp!("t_sync_max", 195, "s", "mode 11 gives up re-engaging S0 after this long and returns to electric drive on the TM alone", p.mode.t_sync_max),
             $($extra),*
         ]
     };

@@ -68,6 +68,7 @@ pub mod engine_model;
 pub mod fmu;
 pub mod fuzzy_pi;
 pub mod lash;
+pub mod loop_delay;
 pub mod mode;
 pub mod profiles;
 pub mod split;

@@ -3,8 +3,8 @@
 //!
 //! | value | mode | leaves when |
 //! | --- | --- | --- |
-//! | 1 | electric drive: C0 open, S0 in gear 1, TM (+ISG) | v >= v_e2h, a_ref >= a_e2h, T_dem >= T_dem_e2h, after t_min_electric (t_crank_retry after a crank timeout) -> 2 |
-//! | 2 | trigger / cranking: C0 at low pressure drags the engine | engine fired -> 3; not fired within t_crank_max -> 8 (crank timeout) |
+//! | 1 | electric drive: C0 open, S0 in gear 1, TM (+ISG) | v >= v_e2h, a_ref >= a_e2h, T_dem >= T_dem_e2h, after t_min_electric (t_crank_retry after an abort) -> 2 |
+//! | 2 | trigger / cranking: C0 at low pressure drags the engine | engine fired -> 3; not fired within t_crank_max -> 11 (crank timeout) |
 //! | 3 | engine speed regulation toward w_in | abs(dn across C0) < dn_c0 -> 4 |
 //! | 4 | C0 locking, input shaft brought to ig*w_out | C0 locked and abs(dn across S0) < dn_s0 -> 5 |
 //! | 5 | S0 engaging | S0 engaged in the target gear for t_sync_settle -> 6 |
@@ -13,13 +13,19 @@
 //! | 8 | hybrid to electric: engine torque ramped out, fuel cut, C0 open, S0 in gear 1 | done -> 1 |
 //! | 9 | upshift 1 -> 2 in hybrid (C0 stays locked) | shift done -> 7 |
 //! | 10 | downshift 2 -> 1 in hybrid (C0 stays locked) | shift done -> 7 |
+//! | 11 | switch or shift aborted: fuel cut and C0 opened at once, S0 back to gear 1 (given up after t_sync_max: the TM drives alone) | engine off, C0 open, S0 in gear 1 or given up -> 1 |
+//! | 12 | measurements lost (the measured speeds frozen, as after a lost CAN frame): engine off, C0 open, the TM drives on the driver's feedforward alone | measurements moving again -> 1 |
 //!
-//! Modes 2..6 abort to 8 when the vehicle slows below v_abort. Mode 2 also
-//! aborts to 8 when the engine has not fired `t_crank_max` after the
-//! trigger (crank timeout: the clutch pressure adaptation of
-//! `clutch_pressure.rs` could not turn it, so the clutch opens, the engine
-//! stays off and the vehicle returns to electric drive instead of slipping
-//! the clutch until it burns).
+//! Modes 2..6 go to 8 when the vehicle slows below v_abort. The others
+//! abort to 11, so that a fault never leaves the car without drive: mode 2
+//! when the engine has not fired `t_crank_max` after the trigger (crank
+//! timeout: the clutch pressure adaptation of `clutch_pressure.rs` could
+//! not turn it, so the clutch opens and the engine stays off instead of the
+//! clutch slipping until it burns); modes 3..5 when the switch has not
+//! reached stage 6 `t_switch_max` after the trigger (for example a
+//! synchronizer that does not engage); modes 9 and 10 when the shift has not
+//! finished within `t_switch_max`. Any mode goes to 12 when the measured
+//! speeds freeze (`meas_lost`).
 
 use serde::{Deserialize, Serialize};
 
@@ -37,6 +43,8 @@ pub enum Mode {
     HybridToElectric = 8,
     Upshift = 9,
     Downshift = 10,
+    Abort = 11,
+    MeasurementLost = 12,
 }
 
 impl Mode {
@@ -97,6 +105,24 @@ pub struct Params {
     /// every 3.5 s, with 20 s at most about 1 kW on average, which the
     /// clutch's cooling carries.
     pub t_crank_retry: f64,
+    /// A switch still in stages 3..5, or a shift not done, this long after
+    /// its start aborts to mode 11 [s]. Default 1.6: a nominal switch reaches
+    /// stage 6 within about 1 s; with mode 11's at most 0.4 s back to
+    /// electric drive a fault costs at most 2 s.
+    #[serde(default = "default_t_switch_max")]
+    pub t_switch_max: f64,
+    /// Mode 11 gives up re-engaging S0 after this long and returns to
+    /// electric drive on the TM alone [s].
+    #[serde(default = "default_t_sync_max")]
+    pub t_sync_max: f64,
+}
+
+fn default_t_switch_max() -> f64 {
+    1.6
+}
+
+fn default_t_sync_max() -> f64 {
+    0.4
 }
 
 impl Default for Params {
@@ -117,6 +143,8 @@ impl Default for Params {
             t_redist_max: 1.5,
             t_crank_max: 1.5,
             t_crank_retry: 20.0,
+            t_switch_max: default_t_switch_max(),
+            t_sync_max: default_t_sync_max(),
         }
     }
 }
@@ -134,6 +162,9 @@ impl Params {
         }
         if !(self.t_crank_max > 0.0) {
             return Err(format!("parameter t_crank_max must be > 0 (got {})", self.t_crank_max));
+        }
+        if !(self.t_switch_max > 0.0 && self.t_sync_max >= 0.0) {
+            return Err(format!("parameters t_switch_max must be > 0 and t_sync_max >= 0 (got {}, {})", self.t_switch_max, self.t_sync_max));
         }
         if !(self.t_crank_retry >= 0.0) {
             return Err(format!("parameter t_crank_retry must be >= 0 (got {})", self.t_crank_retry));
@@ -167,15 +198,26 @@ pub struct Observations {
     pub redistributed: bool,
     /// The strategy reports the gear shift complete.
     pub shift_done: bool,
-    /// The last E-to-H attempt ended in a crank timeout.
+    /// The last E-to-H attempt was aborted (crank timeout or mode 11).
     pub crank_timed_out: bool,
+    /// Time since the running switch or shift started [s].
+    pub t_switch: f64,
+    /// The measured speeds are frozen (lost CAN frames).
+    pub meas_lost: bool,
 }
 
 /// The transition function (pure).
 pub fn next(mode: Mode, o: &Observations, p: &Params) -> Mode {
     use Mode::*;
+    if o.meas_lost {
+        return MeasurementLost;
+    }
     if mode.is_e2h() && o.v < p.v_abort {
         return HybridToElectric;
+    }
+    let switch_late = o.t_switch >= p.t_switch_max;
+    if switch_late && matches!(mode, SpeedRegulation | ClutchLock | SyncEngage | Upshift | Downshift) {
+        return Abort;
     }
     match mode {
         Electric => {
@@ -190,7 +232,7 @@ pub fn next(mode: Mode, o: &Observations, p: &Params) -> Mode {
             if o.engine_state == 2 {
                 SpeedRegulation
             } else if o.t_in_mode >= p.t_crank_max {
-                HybridToElectric
+                Abort
             } else {
                 Trigger
             }
@@ -250,6 +292,14 @@ pub fn next(mode: Mode, o: &Observations, p: &Params) -> Mode {
                 mode
             }
         }
+        Abort => {
+            if o.engine_state != 2 && o.clutch_state == 0 && (o.sync_state == 1 || o.t_in_mode >= p.t_sync_max) {
+                Electric
+            } else {
+                Abort
+            }
+        }
+        MeasurementLost => Electric,
     }
 }
 
@@ -297,28 +347,45 @@ mod tests {
     }
 
     #[test]
-    fn crank_timeout_aborts_to_hybrid_to_electric() {
+    fn crank_timeout_aborts() {
         let p = Params::default();
-        let cranking = Observations { t_in_mode: 1.0, engine_state: 1, sync_state: 0, ..obs() };
+        let cranking = Observations { t_in_mode: 1.0, t_switch: 1.0, engine_state: 1, sync_state: 0, ..obs() };
         assert_eq!(next(Trigger, &cranking, &p), Trigger);
         assert_eq!(next(Trigger, &Observations { t_in_mode: p.t_crank_max - 0.01, engine_state: 0, ..cranking }, &p), Trigger);
         // engine stopped or turning but not fired at the timeout: abort
-        assert_eq!(next(Trigger, &Observations { t_in_mode: p.t_crank_max, engine_state: 0, ..cranking }, &p), HybridToElectric);
-        assert_eq!(next(Trigger, &Observations { t_in_mode: p.t_crank_max, ..cranking }, &p), HybridToElectric);
+        assert_eq!(next(Trigger, &Observations { t_in_mode: p.t_crank_max, engine_state: 0, ..cranking }, &p), Abort);
+        assert_eq!(next(Trigger, &Observations { t_in_mode: p.t_crank_max, ..cranking }, &p), Abort);
         // fired at the same sample: the switch goes on
         assert_eq!(next(Trigger, &Observations { t_in_mode: p.t_crank_max, engine_state: 2, ..cranking }, &p), SpeedRegulation);
-        // the timeout is a mode-2 rule only
-        assert_eq!(next(SpeedRegulation, &Observations { t_in_mode: 5.0, engine_state: 2, ..cranking }, &p), SpeedRegulation);
-        // after the abort the way back to electric is the usual one
-        let aborted = Observations { engine_state: 0, clutch_state: 0, sync_state: 1, ..obs() };
-        assert_eq!(next(HybridToElectric, &Observations { sync_state: 0, ..aborted }, &p), HybridToElectric);
-        assert_eq!(next(HybridToElectric, &aborted, &p), Electric);
+        // back to electric once the engine is off, C0 open and S0 in gear 1,
+        // or without S0 after t_sync_max
+        let aborted = Observations { engine_state: 0, clutch_state: 0, sync_state: 1, t_in_mode: 0.1, ..obs() };
+        assert_eq!(next(Abort, &Observations { sync_state: 0, ..aborted }, &p), Abort);
+        assert_eq!(next(Abort, &Observations { sync_state: 0, t_in_mode: p.t_sync_max, ..aborted }, &p), Electric);
+        assert_eq!(next(Abort, &aborted, &p), Electric);
         // the next attempt waits t_crank_retry in electric drive
         assert_eq!(next(Electric, &Observations { t_in_mode: 5.0, crank_timed_out: true, ..obs() }, &p), Electric);
         assert_eq!(next(Electric, &Observations { t_in_mode: p.t_crank_retry, crank_timed_out: true, ..obs() }, &p), Trigger);
         let short = Params { t_crank_max: 0.5, ..p };
-        assert_eq!(next(Trigger, &Observations { t_in_mode: 0.5, ..cranking }, &short), HybridToElectric);
+        assert_eq!(next(Trigger, &Observations { t_in_mode: 0.5, ..cranking }, &short), Abort);
         assert!(Params { t_crank_max: 0.0, ..p }.validate().is_err());
+    }
+
+    /// A switch that does not reach stage 6, or a shift that does not
+    /// finish, within t_switch_max aborts; lost measurements win over all.
+    #[test]
+    fn switch_timeout_and_lost_measurements() {
+        let p = Params::default();
+        let late = Observations { t_switch: p.t_switch_max, engine_state: 2, clutch_state: 2, ..obs() };
+        for m in [SpeedRegulation, ClutchLock, SyncEngage, Upshift, Downshift] {
+            assert_eq!(next(m, &late, &p), Abort, "{m:?}");
+            assert_ne!(next(m, &Observations { t_switch: p.t_switch_max - 0.01, ..late }, &p), Abort, "{m:?}");
+        }
+        assert_ne!(next(TorqueRedistribution, &late, &p), Abort);
+        for m in [Electric, Trigger, Hybrid, Upshift, HybridToElectric, Abort] {
+            assert_eq!(next(m, &Observations { meas_lost: true, ..obs() }, &p), MeasurementLost);
+        }
+        assert_eq!(next(MeasurementLost, &obs(), &p), Electric);
     }
 
     #[test]

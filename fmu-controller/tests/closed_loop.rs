@@ -253,21 +253,13 @@ fn energy_audit_closes_over_the_wltc_on_both_presets() {
 }
 
 /// One extra communication step of loop delay on top of the plant's bus
-/// latency (Jacobi master, as `fmpy.ssp.simulate_ssp`): the coordinated
-/// switch at the paper's event stays below the Figure 14 jerk with the
-/// controller's loop-delay settings for this exchange (`adrc_t_delay` and
-/// `t_fill_ahead` one step longer), and below the baseline's with the
-/// default settings; every
-/// E-to-H event of the cycle completes below 10 m/s3, speed stays in the
-/// band, no stall.
+/// latency (Jacobi master, as `fmpy.ssp.simulate_ssp`), default settings
+/// (the online loop-delay estimate takes the extra step into account): the
+/// coordinated switch at the paper's event stays below the Figure 14 jerk
+/// and below the baseline's; every E-to-H event of the cycle completes
+/// below 10 m/s3, speed stays in the band, no stall.
 #[test]
 fn one_step_delay_coordinated() {
-    let mut tuned = CoordinatedController::default();
-    tuned.s.p.adrc.t_delay += H;
-    tuned.p.engine_model.t_ahead += H;
-    let e_tuned = event_near(&events(&cosim_with(tuned, 620.0, Master::Jacobi)), T_PAPER);
-    print_event("coordinated jacobi, adrc_t_delay + 10 ms", &e_tuned);
-    assert!(e_tuned.complete && e_tuned.jerk_abs() <= PAPER_JERK_MAX, "one-step delay, matched: max abs jerk {:.2} > {PAPER_JERK_MAX}", e_tuned.jerk_abs());
     let eb = event_near(&events(&cosim_with(BaselineController::default(), 620.0, Master::Jacobi)), T_PAPER);
     let log = cosim_with(CoordinatedController::default(), 1800.0, Master::Jacobi);
     let evs = events(&log);
@@ -278,6 +270,7 @@ fn one_step_delay_coordinated() {
     print_event("coordinated jacobi 606.85 s", &e);
     print_event("baseline jacobi 606.85 s", &eb);
     assert!((e.t_start - T_PAPER).abs() <= 0.5 && e.complete, "paper event at {:.2} s complete {}", e.t_start, e.complete);
+    assert!(e.jerk_abs() <= PAPER_JERK_MAX, "one-step delay: max abs jerk {:.2} > {PAPER_JERK_MAX}", e.jerk_abs());
     assert!(e.jerk_abs() < eb.jerk_abs(), "one-step delay: max abs jerk {:.2} not below the baseline's {:.2}", e.jerk_abs(), eb.jerk_abs());
     assert!(evs.len() >= 3, "too few E-to-H events");
     for e in &evs {
@@ -384,7 +377,7 @@ fn low_clutch_friction_crank_adapts() {
 
 /// An engine that cannot be turned (breakaway friction far above what the
 /// adapted crank pressure transmits): each attempt is aborted by the crank
-/// timeout to mode 8 with C0 opened and back to electric drive, instead of
+/// timeout to mode 11 with C0 opened and back to electric drive, instead of
 /// slipping the clutch until the end; the vehicle keeps following the
 /// cycle electrically.
 #[test]
@@ -406,7 +399,7 @@ fn stuck_engine_crank_times_out() {
             assert!(e.slip_work < 25e3, "{name}: attempt at {:.2} s slip work {:.0} J", e.t_start, e.slip_work);
             // back in electric drive within 2 s of the abort, C0 open
             let k8 = log.iter().position(|r| r.t >= e.t_end - 1e-9).unwrap();
-            assert_eq!(log[k8].mode, 8, "{name}");
+            assert_eq!(log[k8].mode, 11, "{name}: the abort is mode 11");
             let k1 = (k8..log.len()).find(|&k| log[k].mode == 1).expect("back to electric");
             assert!(log[k1].t - log[k8].t <= 2.0, "{name}: mode 8 for {:.2} s", log[k1].t - log[k8].t);
             assert!(log[k8 + 5..=k1].iter().all(|r| r.p_clutch < 0.3 * p_max), "{name}: clutch not opened");
@@ -504,6 +497,58 @@ fn profile_report() {
                 j.last().copied().unwrap_or(f64::NAN)
             );
             print_event(&format!("{name} profile, {preset} plant, 606.85 s"), &event_near(&evs, T_PAPER));
+        }
+    }
+}
+
+/// The plant's faults, each on alone over the first 800 s of the cycle,
+/// both controllers: every switch or shift completes or aborts (mode 11,
+/// or 12 for lost measurements) and the car is in a drivable mode (1, 7 or
+/// 12) within 2 s of the switch's start; the engine never stalls; the
+/// speed stays within 5 km/h of the trace.
+#[test]
+fn faults_degrade_safely() {
+    let faults: [(&str, fn(&mut dht_plant::PlantParams)); 5] = [
+        ("fault_engine_no_fire", |p| p.engine.fault_no_fire = true),
+        ("fault_sync_blocked", |p| p.sync.fault_blocked = true),
+        ("fault_clutch_stuck_open", |p| p.clutch.fault_stuck_open = true),
+        ("fault_meas_dropout_t = 600 s", |p| p.bus.fault_meas_dropout_t = 600.0),
+        ("fault_isg_derate = 0.3", |p| p.fault_isg_derate = 0.3),
+    ];
+    for (fault, set) in faults {
+        let mut plant = dht_plant::DhtPlant::default();
+        set(&mut plant.p);
+        for (name, log) in [
+            ("coordinated", cosim_plant(CoordinatedController::default(), plant.clone(), 800.0, Master::GaussSeidel)),
+            ("baseline", cosim_plant(BaselineController::default(), plant.clone(), 800.0, Master::GaussSeidel)),
+        ] {
+            let drivable = |m: i32| matches!(m, 1 | 7 | 12);
+            let mut start = None;
+            let (mut worst, mut aborts) = (0.0f64, 0);
+            for w in log.windows(2) {
+                if drivable(w[0].mode) && !drivable(w[1].mode) && w[1].mode != 8 {
+                    start = Some(w[1].t);
+                }
+                if w[1].mode == 11 && w[0].mode != 11 {
+                    aborts += 1;
+                }
+                if let (Some(t0), true) = (start, drivable(w[1].mode)) {
+                    worst = worst.max(w[1].t - t0);
+                    start = None;
+                }
+            }
+            assert!(start.is_none(), "{fault}, {name}: ends in mode {}", log.last().unwrap().mode);
+            let err = log.iter().map(|r| (r.v - r.v_target).abs() * 3.6).fold(0.0, f64::max);
+            let stalls = log.last().unwrap().n_stall;
+            println!("{fault}, {name}: longest switch or abort {worst:.2} s, {aborts} aborts (mode 11), max |v - v_target| {err:.1} km/h, {stalls} stalls");
+            assert!(worst <= 2.0 + 1e-9, "{fault}, {name}: {worst:.2} s to a drivable mode");
+            assert_eq!(stalls, 0, "{fault}, {name}: engine stalled");
+            assert!(err < 5.0, "{fault}, {name}: speed {err:.1} km/h off the trace");
+            if fault.starts_with("fault_meas") {
+                assert!(log.iter().any(|r| r.mode == 12), "{fault}, {name}: lost measurements not reported in mode 12");
+            } else if fault != "fault_isg_derate = 0.3" {
+                assert!(aborts > 0, "{fault}, {name}: no abort reported in mode 11");
+            }
         }
     }
 }

@@ -245,7 +245,9 @@ pub fn events(log: &[Rec]) -> Vec<Event> {
         if log[k].mode == 2 && log[k - 1].mode != 2 {
             let s = k;
             let mut e = s;
-            while e < log.len() && log[e].mode != 7 && log[e].mode != 8 && !(e > s && log[e].mode == 1) {
+            // the event ends at the first sample outside stages 2..6: mode 7
+            // (complete), 8 or 11 (aborted), 12 (measurements lost)
+            while e < log.len() && (2..=6).contains(&log[e].mode) {
                 e += 1;
             }
             let complete = e < log.len() && log[e].mode == 7;
