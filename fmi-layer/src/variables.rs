@@ -49,6 +49,41 @@ pub enum VarType {
     Boolean,
 }
 
+/// What the initial value of an output (computed in
+/// fmi2ExitInitializationMode) is computed from: the `dependencies` of its
+/// `<Unknown>` in ModelStructure/InitialUnknowns. The knowns of
+/// Initialization Mode are the inputs and the parameters (all
+/// `initial="exact"`). Listing a known that the value does not use is
+/// harmless for a master (it only orders the initialization); leaving out
+/// one it uses is wrong, so the default of the output constructors is the
+/// conservative [`InitialDeps::PARAMETERS`]. `tests/tests/model_structure.rs`
+/// probes the declaration through the C ABI.
+///
+/// Outputs have no such declaration for Step Mode: every output of the
+/// project is computed in fmi2DoStep (or fmi2ExitInitializationMode) and
+/// only read by its getter, so none depends directly on an input
+/// (`dependencies=""` under ModelStructure/Outputs). A getter of an output
+/// must therefore read stored values, never compute from an input.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct InitialDeps {
+    /// Names of the inputs and parameters the initial value is computed from.
+    pub knowns: &'static [&'static str],
+    /// Computed from (possibly) every parameter: all are listed.
+    pub all_parameters: bool,
+}
+
+impl InitialDeps {
+    /// Computed from the parameters only (for example the initial state of
+    /// a plant), not from any input.
+    pub const PARAMETERS: InitialDeps = InitialDeps { knowns: &[], all_parameters: true };
+    /// A constant: depends on no known (`dependencies=""`).
+    pub const NONE: InitialDeps = InitialDeps { knowns: &[], all_parameters: false };
+    /// Computed from exactly these inputs and parameters.
+    pub const fn on(knowns: &'static [&'static str]) -> InitialDeps {
+        InitialDeps { knowns, all_parameters: false }
+    }
+}
+
 /// One entry of the variable table.
 pub struct Variable<M> {
     /// FMI name (the contract names of DESIGN.md section 2 are kept exactly).
@@ -65,6 +100,9 @@ pub struct Variable<M> {
     pub min: Option<f64>,
     /// Optional upper bound, checked when the master sets the value.
     pub max: Option<f64>,
+    /// Outputs only: what the initial value is computed from
+    /// (ModelStructure/InitialUnknowns); ignored for other causalities.
+    pub initial_deps: InitialDeps,
     pub access: Accessor<M>,
 }
 
@@ -102,6 +140,13 @@ impl<M> Variable<M> {
     }
 }
 
+/// `v` with the [`InitialDeps`] `deps`, in a table:
+/// `with_initial_deps(InitialDeps::NONE, real_output(...))`.
+pub const fn with_initial_deps<M>(deps: InitialDeps, mut v: Variable<M>) -> Variable<M> {
+    v.initial_deps = deps;
+    v
+}
+
 /// A Real parameter (fixed), with its unit, bounds and documented default.
 /// The default itself is whatever `M::default()` holds.
 #[allow(clippy::too_many_arguments)]
@@ -124,6 +169,7 @@ pub const fn real_param<M>(
         description,
         min,
         max,
+        initial_deps: InitialDeps::PARAMETERS,
         access: Accessor::Real { get, set: Some(set) },
     }
 }
@@ -146,6 +192,7 @@ pub const fn real_input<M>(
         description,
         min: None,
         max: None,
+        initial_deps: InitialDeps::PARAMETERS,
         access: Accessor::Real { get, set: Some(set) },
     }
 }
@@ -167,6 +214,7 @@ pub const fn real_output<M>(
         description,
         min: None,
         max: None,
+        initial_deps: InitialDeps::PARAMETERS,
         access: Accessor::Real { get, set: None },
     }
 }
@@ -190,6 +238,7 @@ pub const fn int_input<M>(
         description,
         min,
         max,
+        initial_deps: InitialDeps::PARAMETERS,
         access: Accessor::Integer { get, set: Some(set) },
     }
 }
@@ -210,6 +259,7 @@ pub const fn int_output<M>(
         description,
         min: None,
         max: None,
+        initial_deps: InitialDeps::PARAMETERS,
         access: Accessor::Integer { get, set: None },
     }
 }
@@ -233,6 +283,7 @@ pub const fn int_param<M>(
         description,
         min,
         max,
+        initial_deps: InitialDeps::PARAMETERS,
         access: Accessor::Integer { get, set: Some(set) },
     }
 }
@@ -248,6 +299,7 @@ pub const fn bool_param<M>(name: &'static str, vr: u32, description: &'static st
         description,
         min: None,
         max: None,
+        initial_deps: InitialDeps::PARAMETERS,
         access: Accessor::Boolean { get, set: Some(set) },
     }
 }
@@ -269,6 +321,7 @@ pub const fn bool_input<M>(
         description,
         min: None,
         max: None,
+        initial_deps: InitialDeps::PARAMETERS,
         access: Accessor::Boolean { get, set: Some(set) },
     }
 }
@@ -289,6 +342,7 @@ pub const fn bool_output<M>(
         description,
         min: None,
         max: None,
+        initial_deps: InitialDeps::PARAMETERS,
         access: Accessor::Boolean { get, set: None },
     }
 }

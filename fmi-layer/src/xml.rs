@@ -304,6 +304,32 @@ pub fn used_units<M>(vars: &[Variable<M>]) -> Vec<&'static UnitDef> {
     UNITS.iter().filter(|u| vars.iter().any(|v| v.unit == u.name)).collect()
 }
 
+/// The 1-based indices (ascending) of the knowns the initial value of
+/// output `v` is computed from, by its [`InitialDeps`]: the named inputs
+/// and parameters, and every parameter with `all_parameters`. Panics on a
+/// name that is not an input or parameter of the table.
+pub fn initial_dependencies<M>(vars: &[Variable<M>], v: &Variable<M>) -> Vec<usize> {
+    let deps = v.initial_deps;
+    for name in deps.knowns {
+        let known = vars.iter().find(|k| k.name == *name).unwrap_or_else(|| {
+            panic!("output \"{}\": initial dependency \"{name}\" is not a variable of the table", v.name)
+        });
+        assert!(
+            matches!(known.causality, Causality::Input | Causality::Parameter),
+            "output \"{}\": initial dependency \"{name}\" is {}, not an input or parameter",
+            v.name,
+            causality_name(known.causality)
+        );
+    }
+    vars.iter()
+        .enumerate()
+        .filter(|(_, k)| {
+            deps.knowns.contains(&k.name) || (deps.all_parameters && k.causality == Causality::Parameter)
+        })
+        .map(|(i, _)| i + 1)
+        .collect()
+}
+
 /// The complete modelDescription.xml of `M` (FMI 2.0 Co-Simulation).
 ///
 /// ScalarVariables are written in table order, so the index used in
@@ -403,11 +429,12 @@ pub fn model_description<M: FmuModel>() -> String {
     }
     x.push_str("  </ModelVariables>\n");
 
-    // Outputs: exactly the outputs, by index. InitialUnknowns: FMI 2.0
-    // requires every output with initial="calculated" there (FMPy's
-    // validate_fmu checks it); dependencies are omitted (= may depend on all
-    // knowns). Neither list may be empty, so both are left out when the model
-    // has no outputs.
+    // Outputs: exactly the outputs, by index, each with dependencies=""
+    // (computed in fmi2DoStep, none depends directly on an input; see
+    // `InitialDeps`). InitialUnknowns: FMI 2.0 requires every output with
+    // initial="calculated" there (FMPy's validate_fmu checks it), each
+    // with the knowns its initial value is computed from. Neither list may
+    // be empty, so both are left out when the model has no outputs.
     let outputs: Vec<usize> = vars
         .iter()
         .enumerate()
@@ -417,15 +444,17 @@ pub fn model_description<M: FmuModel>() -> String {
     if outputs.is_empty() {
         x.push_str("\n  <ModelStructure/>\n");
     } else {
-        x.push_str("\n  <ModelStructure>\n");
-        for element in ["Outputs", "InitialUnknowns"] {
-            let _ = writeln!(x, "    <{element}>");
-            for index in &outputs {
-                let _ = writeln!(x, "      <Unknown index=\"{index}\"/>");
-            }
-            let _ = writeln!(x, "    </{element}>");
+        x.push_str("\n  <ModelStructure>\n    <Outputs>\n");
+        for index in &outputs {
+            let _ = writeln!(x, "      <Unknown index=\"{index}\" dependencies=\"\"/>");
         }
-        x.push_str("  </ModelStructure>\n");
+        x.push_str("    </Outputs>\n    <InitialUnknowns>\n");
+        for index in &outputs {
+            let deps = initial_dependencies(vars, &vars[index - 1]);
+            let list: Vec<String> = deps.iter().map(|i| i.to_string()).collect();
+            let _ = writeln!(x, "      <Unknown index=\"{index}\" dependencies=\"{}\"/>", list.join(" "));
+        }
+        x.push_str("    </InitialUnknowns>\n  </ModelStructure>\n");
     }
 
     x.push_str("\n</fmiModelDescription>\n");
@@ -465,8 +494,8 @@ pub(crate) mod tests {
         real_input("u", 1, "r/min", "speed 'request'", |m| m.u, |m, v| m.u = v),
         int_input("cmd", 2, Some(0.0), Some(2.0), "command", |m| m.cmd, |m, v| m.cmd = v),
         bool_input("on", 3, "enable", |m| m.on, |m, v| m.on = v),
-        real_output("y", 20, "rad/s", "speed\nsecond line", |m| m.y),
-        int_output("state", 21, "state", |m| m.state),
+        with_initial_deps(InitialDeps::on(&["u", "k"]), real_output("y", 20, "rad/s", "speed\nsecond line", |m| m.y)),
+        with_initial_deps(InitialDeps::NONE, int_output("state", 21, "state", |m| m.state)),
         bool_output("locked", 22, "", |m| m.locked),
         Variable {
             name: "e",
@@ -477,6 +506,7 @@ pub(crate) mod tests {
             description: "energy",
             min: None,
             max: None,
+            initial_deps: InitialDeps::NONE,
             access: Accessor::Real { get: |m: &Toy| m.e, set: None },
         },
     ];
@@ -606,11 +636,16 @@ pub(crate) mod tests {
     }
 
     #[test]
-    fn model_structure_lists_every_output_by_index() {
+    fn model_structure_lists_every_output_with_its_dependencies() {
         let xml = model_description::<Toy>();
         let ms = &xml[xml.find("<ModelStructure>").unwrap()..];
-        let expected = "<Unknown index=\"6\"/>\n      <Unknown index=\"7\"/>\n      <Unknown index=\"8\"/>\n";
-        assert_eq!(ms.matches(expected).count(), 2, "{ms}");
+        // Step Mode: computed in doStep, no direct dependency on an input.
+        let outputs = "<Outputs>\n      <Unknown index=\"6\" dependencies=\"\"/>\n      <Unknown index=\"7\" dependencies=\"\"/>\n      <Unknown index=\"8\" dependencies=\"\"/>\n    </Outputs>";
+        assert!(ms.contains(outputs), "{ms}");
+        // Initialization: y from u and k (ascending), state constant,
+        // locked (default) from every parameter (k, n).
+        let initial = "<InitialUnknowns>\n      <Unknown index=\"6\" dependencies=\"1 3\"/>\n      <Unknown index=\"7\" dependencies=\"\"/>\n      <Unknown index=\"8\" dependencies=\"1 2\"/>\n    </InitialUnknowns>";
+        assert!(ms.contains(initial), "{ms}");
         assert_eq!(ms.matches("<Unknown").count(), 6);
     }
 
@@ -739,6 +774,7 @@ pub(crate) mod tests {
                 description: "",
                 min: None,
                 max: None,
+                initial_deps: InitialDeps::PARAMETERS,
                 access: Accessor::Real { get: |m: &ContParam| m.a, set: Some(|m: &mut ContParam, v| m.a = v) },
             }]
         );
@@ -752,5 +788,22 @@ pub(crate) mod tests {
         assert!(xml.contains("<ModelStructure/>"));
         assert!(!xml.contains("<Outputs>") && !xml.contains("<InitialUnknowns>"));
         assert!(!xml.contains("<UnitDefinitions>"));
+    }
+
+    #[test]
+    #[should_panic(expected = "initial dependency \"b\" is output, not an input or parameter")]
+    fn refuses_initial_dependency_on_an_output() {
+        bad_model!(DepOnOutput, &[
+            with_initial_deps(InitialDeps::on(&["b"]), real_output("a", 1, "m", "", |m| m.a)),
+            real_output("b", 2, "m", "", |m| m.b)
+        ]);
+        model_description::<DepOnOutput>();
+    }
+
+    #[test]
+    #[should_panic(expected = "initial dependency \"c\" is not a variable of the table")]
+    fn refuses_initial_dependency_on_an_unknown_name() {
+        bad_model!(DepOnNothing, &[with_initial_deps(InitialDeps::on(&["c"]), real_output("a", 1, "m", "", |m| m.a))]);
+        model_description::<DepOnNothing>();
     }
 }

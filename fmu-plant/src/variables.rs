@@ -71,6 +71,7 @@ pub static VARIABLES: &[Variable<M>] = &[
         description: "synchronizer S0 torque at the input shaft (0 in neutral)",
         min: None,
         max: None,
+        initial_deps: InitialDeps::PARAMETERS,
         access: Accessor::Real { get: |m| m.t_sync(), set: None },
     },
     Variable {
@@ -82,6 +83,7 @@ pub static VARIABLES: &[Variable<M>] = &[
         description: "synchronizer S0 phase: 0 neutral, 1 fork travel, 2 cone synchronizing, 3 dog engaging, 4 engaged",
         min: None,
         max: None,
+        initial_deps: InitialDeps::PARAMETERS,
         access: Accessor::Integer { get: |m| m.sync_phase(), set: None },
     },
     Variable {
@@ -93,6 +95,7 @@ pub static VARIABLES: &[Variable<M>] = &[
         description: "fill fraction of the clutch C0 piston chamber (1: plates touching, pressure acts)",
         min: None,
         max: None,
+        initial_deps: InitialDeps::PARAMETERS,
         access: Accessor::Real { get: |m| m.clutch_fill(), set: None },
     },
     // ---- parameters: engine ----

@@ -314,6 +314,7 @@ pub struct Fmu {
     resource_uri: Option<CString>,
     binary: PathBuf,
     variables: Vec<ScalarVariable>,
+    model_structure: model_description::ModelStructure,
 }
 
 impl Fmu {
@@ -345,11 +346,14 @@ impl Fmu {
         let guid = xml_attr(&xml, "fmiModelDescription", "guid")
             .ok_or_else(|| LoadError::ModelDescription("no guid attribute".into()))?;
         let variables = model_description::scalar_variables(&xml).map_err(LoadError::ModelDescription)?;
+        let model_structure = model_description::model_structure(&xml).map_err(LoadError::ModelDescription)?;
         let so = dir.0.join("binaries").join("linux64").join(format!("{id}.so"));
         let res = dir.0.join("resources");
         let uri = CString::new(format!("file://{}/", res.display())).ok();
         let mut fmu = Self::open(so, Some(guid), id, uri, Some(dir))?;
-        Arc::get_mut(&mut fmu).expect("fresh Arc").variables = variables;
+        let f = Arc::get_mut(&mut fmu).expect("fresh Arc");
+        f.variables = variables;
+        f.model_structure = model_structure;
         Ok(fmu)
     }
 
@@ -374,6 +378,7 @@ impl Fmu {
             resource_uri,
             binary: so,
             variables: Vec::new(),
+            model_structure: Default::default(),
         }))
     }
 
@@ -393,6 +398,11 @@ impl Fmu {
     /// The ScalarVariables of the modelDescription (empty for a bare library).
     pub fn variables(&self) -> &[ScalarVariable] {
         &self.variables
+    }
+
+    /// The ModelStructure of the modelDescription (empty for a bare library).
+    pub fn model_structure(&self) -> &model_description::ModelStructure {
+        &self.model_structure
     }
 
     /// The variable called `name`, if the modelDescription has one.

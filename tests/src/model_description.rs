@@ -94,6 +94,55 @@ pub fn scalar_variables(xml: &str) -> Result<Vec<ScalarVariable>, String> {
     Ok(out)
 }
 
+/// One `<Unknown>` of ModelStructure: the 1-based index of the variable in
+/// ModelVariables and its `dependencies` (`None` when the attribute is
+/// absent, which FMI 2.0 reads as "depends on every known").
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Unknown {
+    pub index: usize,
+    pub dependencies: Option<Vec<usize>>,
+}
+
+/// The Outputs and InitialUnknowns lists of ModelStructure.
+#[derive(Debug, Clone, Default, PartialEq, Eq)]
+pub struct ModelStructure {
+    pub outputs: Vec<Unknown>,
+    pub initial_unknowns: Vec<Unknown>,
+}
+
+/// The `<Unknown>` elements inside `<element>...</element>` of `xml`.
+fn unknowns(xml: &str, element: &str) -> Result<Vec<Unknown>, String> {
+    let open = format!("<{element}>");
+    let Some(i) = xml.find(&open) else { return Ok(Vec::new()) };
+    let body = &xml[i + open.len()..];
+    let body = &body[..body.find(&format!("</{element}>")).ok_or_else(|| format!("unterminated {element}"))?];
+    let mut out = Vec::new();
+    for piece in body.split("<Unknown").skip(1) {
+        let tag = &piece[..piece.find('>').ok_or("unterminated Unknown")?];
+        let index = attr(tag, "index")
+            .ok_or_else(|| format!("{element}: Unknown without index"))?
+            .parse::<usize>()
+            .map_err(|e| format!("{element}: index: {e}"))?;
+        let dependencies = match attr(tag, "dependencies") {
+            None => None,
+            Some(list) => Some(
+                list.split_whitespace()
+                    .map(|d| d.parse::<usize>().map_err(|e| format!("{element}: Unknown {index}: dependency {d:?}: {e}")))
+                    .collect::<Result<Vec<_>, _>>()?,
+            ),
+        };
+        out.push(Unknown { index, dependencies });
+    }
+    Ok(out)
+}
+
+/// The ModelStructure of `xml` (empty lists when there is none).
+pub fn model_structure(xml: &str) -> Result<ModelStructure, String> {
+    let Some(i) = xml.find("<ModelStructure") else { return Ok(ModelStructure::default()) };
+    let ms = &xml[i..];
+    Ok(ModelStructure { outputs: unknowns(ms, "Outputs")?, initial_unknowns: unknowns(ms, "InitialUnknowns")? })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -119,5 +168,23 @@ mod tests {
         assert_eq!(v[1].causality, "input");
         assert_eq!((v[0].min.as_deref(), v[0].max.as_deref()), (None, None));
         assert_eq!((v[1].min.as_deref(), v[1].max.as_deref()), (Some("0"), Some("2")));
+    }
+
+    #[test]
+    fn reads_model_structure() {
+        let xml = r#"<ModelStructure>
+    <Outputs>
+      <Unknown index="3" dependencies=""/>
+      <Unknown index="4"/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="3" dependencies="1 2"/>
+    </InitialUnknowns>
+  </ModelStructure>"#;
+        let ms = model_structure(xml).unwrap();
+        assert_eq!(ms.outputs, [Unknown { index: 3, dependencies: Some(vec![]) }, Unknown { index: 4, dependencies: None }]);
+        assert_eq!(ms.initial_unknowns, [Unknown { index: 3, dependencies: Some(vec![1, 2]) }]);
+        assert!(model_structure("<x/>").unwrap().outputs.is_empty());
+        assert!(model_structure(r#"<ModelStructure><Outputs><Unknown index="a"/></Outputs></ModelStructure>"#).is_err());
     }
 }

@@ -15,8 +15,8 @@
 
 use dht_fmi::{
     bool_input, bool_output, int_input, int_output, int_param, real_input, real_output,
-    real_param, Accessor, Causality, DefaultExperiment, EventLog, FmuModel, Variability,
-    Variable,
+    real_param, Accessor, Causality, DefaultExperiment, EventLog, FmuModel, InitialDeps,
+    Variability, Variable, with_initial_deps,
 };
 use serde::{Deserialize, Serialize};
 
@@ -127,15 +127,15 @@ static VARIABLES: &[Variable<Passthrough>] = &[
     real_input("u3", vr::U3, "1", "Real input 3", |m| m.u3, |m, v| m.u3 = v),
     int_input("i_in", vr::I_IN, Some(-1000.0), Some(1000.0), "Integer input", |m| m.i_in, |m, v| m.i_in = v),
     bool_input("b_in", vr::B_IN, "Boolean input", |m| m.b_in, |m, v| m.b_in = v),
-    real_output("y1", vr::Y1, "1", "u1", |m| m.y1),
-    real_output("y2", vr::Y2, "1", "u2", |m| m.y2),
-    real_output("y3", vr::Y3, "1", "u3", |m| m.y3),
-    real_output("y_k", vr::Y_K, "1", "k*u1", |m| m.y_k),
-    int_output("i_out", vr::I_OUT, "i_in", |m| m.i_out),
-    bool_output("b_out", vr::B_OUT, "b_in", |m| m.b_out),
-    real_output("x_int", vr::X_INT, "s", "integral of u1 over time", |m| m.x_int),
-    real_output("t_end", vr::T_END, "s", "time at the end of the last step", |m| m.t_end),
-    int_output("n_steps", vr::N_STEPS, "number of steps taken", |m| m.n_steps),
+    with_initial_deps(InitialDeps::on(&["u1"]), real_output("y1", vr::Y1, "1", "u1", |m| m.y1)),
+    with_initial_deps(InitialDeps::on(&["u2"]), real_output("y2", vr::Y2, "1", "u2", |m| m.y2)),
+    with_initial_deps(InitialDeps::on(&["u3"]), real_output("y3", vr::Y3, "1", "u3", |m| m.y3)),
+    with_initial_deps(InitialDeps::on(&["k", "u1"]), real_output("y_k", vr::Y_K, "1", "k*u1", |m| m.y_k)),
+    with_initial_deps(InitialDeps::on(&["i_in"]), int_output("i_out", vr::I_OUT, "i_in", |m| m.i_out)),
+    with_initial_deps(InitialDeps::on(&["b_in"]), bool_output("b_out", vr::B_OUT, "b_in", |m| m.b_out)),
+    with_initial_deps(InitialDeps::NONE, real_output("x_int", vr::X_INT, "s", "integral of u1 over time", |m| m.x_int)),
+    with_initial_deps(InitialDeps::NONE, real_output("t_end", vr::T_END, "s", "time at the end of the last step", |m| m.t_end)),
+    with_initial_deps(InitialDeps::NONE, int_output("n_steps", vr::N_STEPS, "number of steps taken", |m| m.n_steps)),
     Variable {
         name: "u_sum",
         vr: vr::U_SUM,
@@ -145,6 +145,7 @@ static VARIABLES: &[Variable<Passthrough>] = &[
         description: "u1 + u2 + u3 (a local variable, readable, never settable)",
         min: None,
         max: None,
+        initial_deps: InitialDeps::PARAMETERS,
         access: Accessor::Real { get: |m| m.u1 + m.u2 + m.u3, set: None },
     },
 ];
