@@ -75,6 +75,15 @@ fn get(inst: &mut Instance, v: &ScalarVariable) -> f64 {
     }
 }
 
+/// `n` steps of 10 ms from `t`; returns the time reached.
+fn steps(inst: &mut Instance, mut t: f64, n: usize) -> f64 {
+    for _ in 0..n {
+        inst.do_step(t, 0.01).unwrap();
+        t += 0.01;
+    }
+    t
+}
+
 fn outputs_independent_of_inputs(id: &'static str) {
     let l = load(id);
     let vars = l.fmu.variables();
@@ -88,30 +97,21 @@ fn outputs_independent_of_inputs(id: &'static str) {
     let inputs: Vec<&ScalarVariable> = vars.iter().filter(|v| v.causality == "input").collect();
     assert!(!inputs.is_empty(), "{id}: no inputs");
 
-    let mut inst = l.instantiate("outputs");
-    inst.initialize(0.0, None).unwrap();
-    if l.is_controller() {
-        inst.set_real(&[l.vr("v_target")], &[5.0]).unwrap();
-    }
-    let mut t = 0.0;
-    for _ in 0..5 {
-        inst.do_step(t, 0.01).unwrap();
-        t += 0.01;
-    }
-    let before = read(&mut inst, vars, &ms.outputs);
-    let unchanged_step = {
-        let mut twin = l.instantiate("twin");
-        twin.initialize(0.0, None).unwrap();
+    // Initialized and 5 steps of 10 ms taken (controllers: v_target 5 m/s).
+    let start = |name: &str| {
+        let mut inst = l.instantiate(name);
+        inst.initialize(0.0, None).unwrap();
         if l.is_controller() {
-            twin.set_real(&[l.vr("v_target")], &[5.0]).unwrap();
+            inst.set_real(&[l.vr("v_target")], &[5.0]).unwrap();
         }
-        let mut tt = 0.0;
-        for _ in 0..15 {
-            twin.do_step(tt, 0.01).unwrap();
-            tt += 0.01;
-        }
-        read(&mut twin, vars, &ms.outputs)
+        let t = steps(&mut inst, 0.0, 5);
+        (inst, t)
     };
+    let (mut inst, t) = start("outputs");
+    let before = read(&mut inst, vars, &ms.outputs);
+    let (mut twin, tt) = start("twin");
+    steps(&mut twin, tt, 10);
+    let unperturbed = read(&mut twin, vars, &ms.outputs);
     for v in &inputs {
         let x = get(&mut inst, v);
         let y = other_value(v, x).unwrap_or_else(|| panic!("{id}: no other value for input {}", v.name));
@@ -127,12 +127,9 @@ fn outputs_independent_of_inputs(id: &'static str) {
     }
     // The inputs reach the model in the following steps (the plant's
     // command bus delays them by t_cmd_delay).
-    for _ in 0..10 {
-        inst.do_step(t, 0.01).unwrap();
-        t += 0.01;
-    }
+    steps(&mut inst, t, 10);
     let after = read(&mut inst, vars, &ms.outputs);
-    assert_ne!(after, unchanged_step, "{id}: the perturbed inputs changed no output even after a doStep (the probe is vacuous)");
+    assert_ne!(after, unperturbed, "{id}: the perturbed inputs changed no output even after a doStep (the probe is vacuous)");
     eprintln!("{id}: {} outputs unchanged by setting each of {} inputs", ms.outputs.len(), inputs.len());
 }
 
