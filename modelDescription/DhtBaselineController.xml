@@ -184,7 +184,7 @@
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 24 -->
-    <ScalarVariable name="Ts" valueReference="100" description="sample period = communication step (the gains are designed for 10 ms); doStep accepts integer multiples, any other step is a model error (fmi2Error, the instance then needs fmi2Reset)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Ts" valueReference="100" description="sample period of the control law (the gains are designed for 10 ms); any communication step is accepted: a doStep runs every sample due in [t, t+h) at start time + k*Ts with the inputs held (several in a long step, none in a short one), the outputs hold the last sample" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.001" max="0.1" start="0.01"/>
     </ScalarVariable>
     <!-- 25 -->

@@ -50,9 +50,15 @@ pub(crate) fn category_bit(name: &[u8]) -> Option<u8> {
     }
 }
 
-/// Relative tolerance for comparing communication points.
+/// Tolerance for comparing times near `t` [s]: `1e-9 * max(1, |t|)`.
+pub fn time_tolerance(t: f64) -> f64 {
+    1e-9 * t.abs().max(1.0)
+}
+
+/// Whether two communication points are the same (within
+/// [`time_tolerance`] of the larger).
 pub(crate) fn same_time(a: f64, b: f64) -> bool {
-    (a - b).abs() <= 1e-9 * a.abs().max(b.abs()).max(1.0)
+    (a - b).abs() <= time_tolerance(a.abs().max(b.abs()))
 }
 
 /// The host's logger with its environment and our copy of the instance

@@ -10,12 +10,14 @@ mod export;
 pub mod ffi;
 pub mod instance;
 pub mod model;
+pub mod sample;
 pub mod state;
 pub mod variables;
 pub mod xml;
 
 pub mod presets;
 pub use model::{DefaultExperiment, EventLog, FmuModel, NoLog};
+pub use sample::SampleClock;
 pub use variables::*;
 pub use instance::{Instance, LOG_CATEGORIES, STATE_FORMAT, STATE_FORMAT_VERSION};
 pub use state::{FmiFn, State};

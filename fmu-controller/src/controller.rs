@@ -14,7 +14,7 @@ use crate::lash;
 use crate::loop_delay;
 use crate::mode::{self, Mode, Observations};
 use crate::split;
-use dht_fmi::EventLog;
+use dht_fmi::{EventLog, SampleClock};
 use serde::{de::DeserializeOwned, Deserialize, Serialize};
 
 /// Controller inputs (FMI names in docs/interface.md).
@@ -234,8 +234,9 @@ pub struct Core {
     pub shift_phase: ShiftPhase,
     /// Engine report of the previous sample [N.m].
     pub t_eng_prev: f64,
-    /// Time [s] of the controller (start of the next sample).
-    pub time: f64,
+    /// Sample clock: sample k at start time + k*Ts.
+    #[serde(default)]
+    pub clock: SampleClock,
     /// Mode 8 was entered from mode 2 (crank timeout or v_abort): the engine
     /// never ran, so C0 opens and the fuel stays cut at once.
     #[serde(default)]
@@ -307,7 +308,7 @@ impl Default for Core {
             shift_done: false,
             shift_phase: ShiftPhase::Unload,
             t_eng_prev: 0.0,
-            time: 0.0,
+            clock: SampleClock::default(),
             crank_aborted: false,
             crank_timed_out: false,
             eng_model: Default::default(),
@@ -446,29 +447,31 @@ pub struct Controller<S: Strategy> {
 }
 
 impl<S: Strategy> Controller<S> {
-    /// Validate parameters and set the initial outputs.
-    pub fn init(&mut self, log: &mut dyn EventLog) -> Result<(), String> {
+    /// Validate parameters and set the initial outputs; sample 0 is due at
+    /// `start_time` [s].
+    pub fn init(&mut self, start_time: f64, log: &mut dyn EventLog) -> Result<(), String> {
         self.p.validate()?;
         self.s.validate()?;
         self.core = Core::default();
+        self.core.clock = SampleClock::new(start_time);
         self.core.driver.reset(self.u.v_target, self.u.v_veh);
         self.write_outputs();
         log.event(format_args!("controller initialized, Ts = {} s", self.p.ts));
         Ok(())
     }
 
-    /// Advance from `t` by `h` [s]: `h` must be an integer multiple of Ts;
-    /// that many samples run with the inputs held.
+    /// Advance from `t` by any `h` > 0 [s] as a sampled-data system: every
+    /// sample due in `[t, t + h)` runs, in order, with the inputs held (none
+    /// for a step that crosses no sample instant, several for a long one);
+    /// the outputs hold the last sample's values. A sample instant within
+    /// round-off of `t + h` belongs to the next step
+    /// ([`dht_fmi::sample::sample_tolerance`]).
     pub fn step(&mut self, t: f64, h: f64, log: &mut dyn EventLog) -> Result<(), String> {
         let ts = self.p.ts;
-        let n = (h / ts).round();
-        if n < 1.0 || (n * ts - h).abs() > 1e-9 * h.max(ts) {
-            return Err(format!("step size {h} s is not an integer multiple of the sample period Ts = {ts} s"));
+        for k in self.core.clock.advance(t + h, ts)? {
+            let tk = self.core.clock.time(k, ts);
+            self.sample(tk, log);
         }
-        for k in 0..n as usize {
-            self.sample(t + k as f64 * ts, log);
-        }
-        self.core.time = t + h;
         Ok(())
     }
 

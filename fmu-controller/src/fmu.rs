@@ -46,7 +46,7 @@ macro_rules! controller_vars {
             with_initial_deps(InitialDeps::NONE, int_output("mode", 27, "1 electric; 2..6 E-to-H stages (paper 3.4); 7 hybrid; 8 hybrid-to-electric; 9 upshift 1-2; 10 downshift 2-1", |m| m.y.mode)),
             with_initial_deps(InitialDeps::NONE, real_output("T_dem", 28, "N.m", "driver's wheel-torque demand", |m| m.y.t_dem)),
             with_initial_deps(InitialDeps::on(&["v_veh_meas"]), real_output("v_ref", 29, "m/s", "smoothed target speed the driver follows", |m| m.y.v_ref)),
-            real_param("Ts", 100, "s", Some(1e-3), Some(0.1), "sample period = communication step (the gains are designed for 10 ms); doStep accepts integer multiples, any other step is a model error (fmi2Error, the instance then needs fmi2Reset)", |m| m.p.ts, |m, v| m.p.ts = v),
+            real_param("Ts", 100, "s", Some(1e-3), Some(0.1), "sample period of the control law (the gains are designed for 10 ms); any communication step is accepted: a doStep runs every sample due in [t, t+h) at start time + k*Ts with the inputs held (several in a long step, none in a short one), the outputs hold the last sample", |m| m.p.ts, |m, v| m.p.ts = v),
             rp!("i1", 101, "", "ISG reduction (paper Table 1)", p.driveline.i1),
             rp!("i2", 102, "", "TM reduction (paper Table 1)", p.driveline.i2),
             rp!("ig1", 103, "", "AMT gear 1 (paper Table 1)", p.driveline.ig1),
@@ -190,8 +190,8 @@ impl FmuModel for CoordinatedController {
     fn documentation_html() -> &'static str {
         crate::DOC_COORDINATED_HTML
     }
-    fn initialize(&mut self, _start_time: f64, log: &mut dyn EventLog) -> Result<(), String> {
-        self.init(log)
+    fn initialize(&mut self, start_time: f64, log: &mut dyn EventLog) -> Result<(), String> {
+        self.init(start_time, log)
     }
     fn do_step(&mut self, t: f64, h: f64, log: &mut dyn EventLog) -> Result<(), String> {
         self.step(t, h, log)
@@ -212,8 +212,8 @@ impl FmuModel for BaselineController {
     fn documentation_html() -> &'static str {
         crate::DOC_BASELINE_HTML
     }
-    fn initialize(&mut self, _start_time: f64, log: &mut dyn EventLog) -> Result<(), String> {
-        self.init(log)
+    fn initialize(&mut self, start_time: f64, log: &mut dyn EventLog) -> Result<(), String> {
+        self.init(start_time, log)
     }
     fn do_step(&mut self, t: f64, h: f64, log: &mut dyn EventLog) -> Result<(), String> {
         self.step(t, h, log)
@@ -246,15 +246,38 @@ mod tests {
     }
 
     #[test]
-    fn step_must_be_a_multiple_of_ts() {
-        let mut c = CoordinatedController::default();
+    fn any_step_runs_the_samples_it_crosses() {
+        // 10 ms steps against 4 ms, 15 ms and 50 ms steps and a 3.4e-12 s
+        // one: with the inputs unchanged the same samples run, so the
+        // outputs agree wherever both runs have a communication point.
+        let run = |steps: &[f64]| {
+            let mut c = CoordinatedController::default();
+            c.u.v_target = 8.0;
+            c.initialize(0.0, &mut NoLog).unwrap();
+            let mut t = 0.0;
+            for &h in steps {
+                c.do_step(t, h, &mut NoLog).unwrap();
+                t += h;
+            }
+            (c.y, c.core.clock.next)
+        };
+        let reference = run(&[0.01; 6]);
+        assert_eq!(reference.1, 6);
+        for steps in [&[0.004; 15][..], &[0.015; 4][..], &[0.05, 0.01][..], &[0.02, 3.4e-12, 0.04 - 3.4e-12][..]] {
+            assert_eq!(run(steps), reference, "{steps:?}");
+        }
+        // a short step crossing no instant leaves the outputs as they were
+        let mut c = BaselineController::default();
+        c.u.v_target = 8.0;
         c.initialize(0.0, &mut NoLog).unwrap();
-        assert!(c.do_step(0.0, 0.02, &mut NoLog).is_ok());
-        let e = c.do_step(0.02, 0.015, &mut NoLog).unwrap_err();
-        assert!(e.contains("integer multiple"), "{e}");
-        let mut b = BaselineController::default();
-        b.initialize(0.0, &mut NoLog).unwrap();
-        assert!(b.do_step(0.0, 0.01, &mut NoLog).is_ok());
+        c.do_step(0.0, 0.004, &mut NoLog).unwrap(); // sample 0 at 0
+        c.u.v_target = 20.0;
+        let y = c.y;
+        c.do_step(0.004, 0.004, &mut NoLog).unwrap(); // none
+        assert_eq!((c.y, c.core.clock.next), (y, 1));
+        c.do_step(0.008, 0.004, &mut NoLog).unwrap(); // sample 1 at 0.01
+        assert_ne!(c.y, y);
+        assert_eq!(c.core.clock.next, 2);
     }
 
     #[test]

@@ -49,11 +49,21 @@
 //! `t_crank_retry` = 20 s (instead of 2 s) in electric drive.
 //!
 //! # Sampling
-//! One sample per `Ts` (10 ms by default, 1 ms to 100 ms allowed); a doStep
-//! of n*Ts runs n samples with held inputs; any other step size is refused
-//! as a model error (fmi2Error with a message; the instance then needs
-//! fmi2Reset, as the FMI 2.0 error state prescribes). The controller reads only what a
-//! hybrid control unit measures (never the plant's clutch torque).
+//! A sampled-data system with its own sample clock
+//! ([`dht_fmi::SampleClock`]): sample k of the control law is due at
+//! start time + k*`Ts` (10 ms by default, 1 ms to 100 ms allowed), and any
+//! communication step is accepted (`canHandleVariableCommunicationStepSize`
+//! holds in fact): a doStep from t to t + h runs every sample due in
+//! [t, t + h), in order, with the inputs set before the step held over it;
+//! a step that crosses no sample instant runs none, a long one (100 Ts and
+//! more) several; the outputs hold the last sample's values. A sample
+//! instant within round-off of t + h (`1e-9 * max(1, |t|)`, at most Ts/100)
+//! belongs to the next step, so a master that accumulates t += h, and its
+//! last step of a few 1e-12 s to the stop time, meet the same samples as
+//! the 10 ms run. Step sizes <= 0, NaN or infinite are refused by the FMI
+//! layer (fmi2Error); a step ending beyond 2^53 samples is a model error.
+//! The controller reads only what a hybrid control unit measures (never
+//! the plant's clutch torque).
 #![forbid(unsafe_code)]
 
 pub mod adrc;
@@ -106,7 +116,7 @@ upshift above v_up = 50 km/h (2187 to 1229 r/min), downshift below v_down = 40 k
 If the engine has not fired t_crank_max = 1.5 s after the trigger, mode 2 aborts to mode 8 (C0 open and fuel cut at once) and back to electric drive, with a logged event, so a crank that cannot succeed does not burn the clutch; the next attempt waits t_crank_retry = 20 s in electric drive (instead of t_min_electric).</p>\
 <h2>Driver</h2><p>Critically damped second-order reference filter (tau_ref) of the target with a lead on its low-passed slope, PI on the speed error plus road-load and inertia feedforward, giving the wheel-torque demand T_dem.</p>\
 <h2>Split</h2><p>Electric: TM first, ISG for the rest. Hybrid: engine eng_share of the demand (capped at T_eng_cap), TM fills from the engine torque report, ISG assists. Braking: TM regeneration first, friction brake for the rest.</p>\
-<p>Sampling: one sample per Ts (1 ms to 100 ms, default 10 ms); doStep accepts integer multiples of Ts; any other step size is refused as a model error (fmi2Error; the instance then needs fmi2Reset). The controller never reads the plant's clutch torque.</p>"
+<h2>Sampling</h2><p>A sampled-data system: sample k of the control law is due at start time + k*Ts (Ts 1 ms to 100 ms, default 10 ms), and any communication step is accepted. A doStep from t to t+h runs every sample due in [t, t+h), in order, with the inputs set before the step held over it: none for a step that crosses no sample instant, several for a long one; between samples the outputs hold the last sample's values. A sample instant within round-off of t+h (1e-9*max(1,|t|), at most Ts/100) belongs to the next step, so a master accumulating t += h, and a last step of a few 1e-12 s to the stop time, meet the same samples as the 10 ms run. The controller never reads the plant's clutch torque.</p>"
     };
 }
 

@@ -3,7 +3,8 @@
 //! DhtBaselineController), legal and illegal, with random arguments: every
 //! fmi2 function, null component / array / value / state pointers, NaN,
 //! +-inf and huge values, unknown and mistyped value references, zero,
-//! negative, NaN and non-multiple steps, wrong communication points, FMU
+//! negative and NaN steps, steps that are not multiples of the controllers'
+//! sample period (accepted), wrong communication points, FMU
 //! state get/set/free/serialize/deserialize of valid and garbage blobs,
 //! reset, terminate, free and re-instantiate.
 //!
@@ -12,8 +13,8 @@
 //! refused call returns fmi2Error with a log line "<fmi2X>: ..." and
 //! changes nothing; a model failure moves to Error; a panic to Fatal), the
 //! time, start and stop time, the FMU states alive and, per model, what
-//! makes a step fail (the pass-through FMU's debug parameters, the
-//! controllers' sample period Ts). The expected status of each call is
+//! makes a step fail (the pass-through FMU's debug parameters; the
+//! controllers accept any step size). The expected status of each call is
 //! derived from the shadow state and the arguments; refused calls must log
 //! a message naming the function with the reason. The process must not
 //! crash or abort.
@@ -829,7 +830,7 @@ impl Campaign {
     }
 
     /// Expected model outcome of a legal step from the shadow.
-    fn model_step(&self, h: f64) -> Exp {
+    fn model_step(&self) -> Exp {
         if self.l.id == PASSTHROUGH {
             let step = self.sh.n_steps + 1;
             if self.sh.panic_at == step {
@@ -839,13 +840,9 @@ impl Campaign {
                 return Exp::ModelError(format!("failed: debug_fail_at_step = {step}"));
             }
         }
-        if self.l.is_controller() {
-            let ts = self.sh.ts;
-            let n = (h / ts).round();
-            if n < 1.0 || (n * ts - h).abs() > 1e-9 * h.max(ts) {
-                return Exp::ModelError("is not an integer multiple of the sample period".into());
-            }
-        }
+        // The controllers accept any step (sampled-data: the samples due in
+        // the step run), so a legal step is a model error only for the
+        // pass-through FMU's debug parameters.
         Exp::Ok
     }
 
@@ -914,7 +911,7 @@ impl Campaign {
                 let _ = stop;
                 refused("ends after the stop time")
             } else {
-                self.model_step(h)
+                self.model_step()
             }
         });
         let ok = matches!(exp, Exp::Ok);
