@@ -242,13 +242,10 @@ fn controller_matches_10ms_run(id: &'static str) {
 }
 
 #[test]
-fn coordinated_controller_any_step_matches_the_10ms_run() {
-    controller_matches_10ms_run(COORDINATED);
-}
-
-#[test]
-fn baseline_controller_any_step_matches_the_10ms_run() {
-    controller_matches_10ms_run(BASELINE);
+fn controllers_any_step_matches_the_10ms_run() {
+    for id in CONTROLLERS {
+        controller_matches_10ms_run(id);
+    }
 }
 
 /// The last step of a 60 s run at t += 0.01 (from 59.99999999999663 s, of
@@ -289,13 +286,10 @@ fn round_off_steps(id: &'static str) {
 }
 
 #[test]
-fn coordinated_controller_round_off_steps() {
-    round_off_steps(COORDINATED);
-}
-
-#[test]
-fn baseline_controller_round_off_steps() {
-    round_off_steps(BASELINE);
+fn controllers_round_off_steps() {
+    for id in CONTROLLERS {
+        round_off_steps(id);
+    }
 }
 
 fn controller_steps(id: &'static str) {
@@ -342,11 +336,8 @@ fn controller_steps(id: &'static str) {
 }
 
 #[test]
-fn coordinated_controller_accepts_any_step() {
-    controller_steps(COORDINATED);
-}
-
-#[test]
-fn baseline_controller_accepts_any_step() {
-    controller_steps(BASELINE);
+fn controllers_accepts_any_step() {
+    for id in CONTROLLERS {
+        controller_steps(id);
+    }
 }
