@@ -243,9 +243,7 @@ fn controller_matches_10ms_run(id: &'static str) {
 
 #[test]
 fn controllers_any_step_matches_the_10ms_run() {
-    for id in CONTROLLERS {
-        controller_matches_10ms_run(id);
-    }
+    CONTROLLERS.map(controller_matches_10ms_run);
 }
 
 /// The last step of a 60 s run at t += 0.01 (from 59.99999999999663 s, of
@@ -287,9 +285,7 @@ fn round_off_steps(id: &'static str) {
 
 #[test]
 fn controllers_round_off_steps() {
-    for id in CONTROLLERS {
-        round_off_steps(id);
-    }
+    CONTROLLERS.map(round_off_steps);
 }
 
 fn controller_steps(id: &'static str) {
@@ -337,7 +333,5 @@ fn controller_steps(id: &'static str) {
 
 #[test]
 fn controllers_accepts_any_step() {
-    for id in CONTROLLERS {
-        controller_steps(id);
-    }
+    CONTROLLERS.map(controller_steps);
 }
