@@ -243,7 +243,7 @@ fn controller_matches_10ms_run(id: &'static str) {
 
 #[test]
 fn controllers_any_step_matches_the_10ms_run() {
-    CONTROLLERS.map(controller_matches_10ms_run);
+    CONTROLLERS.into_iter().for_each(controller_matches_10ms_run);
 }
 
 /// The last step of a 60 s run at t += 0.01 (from 59.99999999999663 s, of
@@ -285,7 +285,7 @@ fn round_off_steps(id: &'static str) {
 
 #[test]
 fn controllers_round_off_steps() {
-    CONTROLLERS.map(round_off_steps);
+    CONTROLLERS.into_iter().for_each(round_off_steps);
 }
 
 fn controller_steps(id: &'static str) {
@@ -333,5 +333,5 @@ fn controller_steps(id: &'static str) {
 
 #[test]
 fn controllers_accepts_any_step() {
-    CONTROLLERS.map(controller_steps);
+    CONTROLLERS.into_iter().for_each(controller_steps);
 }
