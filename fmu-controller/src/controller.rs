@@ -448,8 +448,13 @@ pub struct Controller<S: Strategy> {
 
 impl<S: Strategy> Controller<S> {
     /// Validate parameters and set the initial outputs; sample 0 is due at
-    /// `start_time` [s].
-    pub fn init(&mut self, start_time: f64, log: &mut dyn EventLog) -> Result<(), String> {
+    /// time 0.
+    pub fn init(&mut self, log: &mut dyn EventLog) -> Result<(), String> {
+        self.init_at(0.0, log)
+    }
+
+    /// [`Controller::init`] with sample 0 due at `start_time` [s].
+    pub fn init_at(&mut self, start_time: f64, log: &mut dyn EventLog) -> Result<(), String> {
         self.p.validate()?;
         self.s.validate()?;
         self.core = Core::default();

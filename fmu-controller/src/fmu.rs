@@ -191,7 +191,7 @@ impl FmuModel for CoordinatedController {
         crate::DOC_COORDINATED_HTML
     }
     fn initialize(&mut self, start_time: f64, log: &mut dyn EventLog) -> Result<(), String> {
-        self.init(start_time, log)
+        self.init_at(start_time, log)
     }
     fn do_step(&mut self, t: f64, h: f64, log: &mut dyn EventLog) -> Result<(), String> {
         self.step(t, h, log)
@@ -213,7 +213,7 @@ impl FmuModel for BaselineController {
         crate::DOC_BASELINE_HTML
     }
     fn initialize(&mut self, start_time: f64, log: &mut dyn EventLog) -> Result<(), String> {
-        self.init(start_time, log)
+        self.init_at(start_time, log)
     }
     fn do_step(&mut self, t: f64, h: f64, log: &mut dyn EventLog) -> Result<(), String> {
         self.step(t, h, log)
