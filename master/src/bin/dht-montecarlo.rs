@@ -26,6 +26,10 @@ start values (read from the plant FMU's modelDescription) with them:
                                          the dead time t_eng_dead stays nominal)
     clutch hydraulic delay  [0.8, 1.2]   t_clutch_dead and tau_clutch (same factor)
     vehicle mass            [0.9, 1.1]   m
+    bus latency             [0.0, 3.0]   t_cmd_delay and t_meas_delay (same factor: 0-30 ms)
+    motor lag               [0.5, 1.5]   tau_isg and tau_tm (same factor)
+    cone capacity           [0.7, 1.3]   T_sync_cone
+    clutch fill time        [0.7, 1.3]   t_clutch_fill
 
 The controllers keep their nominal defaults (they do not know the true
 plant). Each run co-simulates 0..620 s through the FMI 2.0 C ABI (the plant
@@ -36,7 +40,7 @@ Every controller gets the same draws (paired comparison).
 
 Random numbers: splitmix64 (Steele, Lea, Flood 2014). Output k (k = 0, 1, ...)
 of the stream of seed S is mix(S + (k + 1) * 0x9E3779B97F4A7C15); run i uses
-outputs 5i .. 5i+4 in the order of the table above, as u = (x >> 11) * 2^-53
+outputs 9i .. 9i+8 in the order of the table above, as u = (x >> 11) * 2^-53
 in [0, 1), factor = lo + (hi - lo) * u. The draws depend only on the seed and
 the run number (never on the thread schedule); --runs N is a prefix of any
 larger --runs with the same seed.
@@ -109,7 +113,7 @@ struct Factor {
     params: &'static [&'static str],
 }
 
-const FACTORS: [Factor; 5] = [
+const FACTORS: [Factor; 9] = [
     Factor { key: "clutch_friction", label: "clutch friction", lo: 0.8, hi: 1.2, params: &["mu_d", "mu_s"] },
     Factor { key: "engine_inertia", label: "engine inertia", lo: 0.8, hi: 1.2, params: &["J_e"] },
     Factor { key: "engine_torque_lag", label: "engine torque lag", lo: 0.8, hi: 1.2, params: &["tau_eng"] },
@@ -121,11 +125,21 @@ const FACTORS: [Factor; 5] = [
         params: &["t_clutch_dead", "tau_clutch"],
     },
     Factor { key: "vehicle_mass", label: "vehicle mass", lo: 0.9, hi: 1.1, params: &["m"] },
+    // the realistic plant's timing and hardware: bus latency 0-30 ms (both
+    // ways, from the 10 ms nominal), motor lag +-50 %, cone capacity and
+    // clutch fill time +-30 %
+    Factor { key: "bus_latency", label: "bus latency", lo: 0.0, hi: 3.0, params: &["t_cmd_delay", "t_meas_delay"] },
+    Factor { key: "motor_lag", label: "motor lag", lo: 0.5, hi: 1.5, params: &["tau_isg", "tau_tm"] },
+    Factor { key: "cone_capacity", label: "synchronizer cone capacity", lo: 0.7, hi: 1.3, params: &["T_sync_cone"] },
+    Factor { key: "clutch_fill", label: "clutch fill time", lo: 0.7, hi: 1.3, params: &["t_clutch_fill"] },
 ];
 
+/// Number of factors of a draw.
+const N_FACTORS: usize = FACTORS.len();
+
 /// The factors of draw `run` (in the order of [`FACTORS`]).
-fn draw(seed: u64, run: usize) -> [f64; 5] {
-    let mut f = [0.0; 5];
+fn draw(seed: u64, run: usize) -> [f64; N_FACTORS] {
+    let mut f = [0.0; N_FACTORS];
     for (j, fac) in FACTORS.iter().enumerate() {
         let k = run as u64 * FACTORS.len() as u64 + j as u64;
         f[j] = fac.lo + (fac.hi - fac.lo) * unit(splitmix64_at(seed, k));
@@ -157,7 +171,7 @@ fn nominal_values(plant: &Path, preset: &[(String, ParamValue)]) -> Result<Vec<(
 }
 
 /// The plant start values of a draw.
-fn overrides(nominal: &[(String, f64)], f: &[f64; 5]) -> Vec<(String, ParamValue)> {
+fn overrides(nominal: &[(String, f64)], f: &[f64; N_FACTORS]) -> Vec<(String, ParamValue)> {
     let mut out = Vec::new();
     for (j, fac) in FACTORS.iter().enumerate() {
         for &p in fac.params {
@@ -175,23 +189,39 @@ struct Factors {
     engine_torque_lag: f64,
     clutch_hydraulic_delay: f64,
     vehicle_mass: f64,
+    bus_latency: f64,
+    motor_lag: f64,
+    cone_capacity: f64,
+    clutch_fill: f64,
 }
 
 impl Factors {
-    fn new(f: &[f64; 5]) -> Factors {
+    fn new(f: &[f64; N_FACTORS]) -> Factors {
         Factors {
             clutch_friction: f[0],
             engine_inertia: f[1],
             engine_torque_lag: f[2],
             clutch_hydraulic_delay: f[3],
             vehicle_mass: f[4],
+            bus_latency: f[5],
+            motor_lag: f[6],
+            cone_capacity: f[7],
+            clutch_fill: f[8],
         }
     }
 
     fn describe(&self) -> String {
         format!(
-            "friction x{:.3}, J_e x{:.3}, tau_eng x{:.3}, clutch delay x{:.3}, mass x{:.3}",
-            self.clutch_friction, self.engine_inertia, self.engine_torque_lag, self.clutch_hydraulic_delay, self.vehicle_mass
+            "friction x{:.3}, J_e x{:.3}, tau_eng x{:.3}, clutch delay x{:.3}, mass x{:.3}, bus latency x{:.3}, motor lag x{:.3}, cone x{:.3}, fill x{:.3}",
+            self.clutch_friction,
+            self.engine_inertia,
+            self.engine_torque_lag,
+            self.clutch_hydraulic_delay,
+            self.vehicle_mass,
+            self.bus_latency,
+            self.motor_lag,
+            self.cone_capacity,
+            self.clutch_fill
         )
     }
 }
@@ -231,7 +261,7 @@ fn finite(x: f64) -> Option<f64> {
 }
 
 impl RunResult {
-    fn failed(run: usize, f: &[f64; 5], err: String) -> RunResult {
+    fn failed(run: usize, f: &[f64; N_FACTORS], err: String) -> RunResult {
         RunResult {
             run,
             factors: Factors::new(f),
@@ -253,7 +283,7 @@ impl RunResult {
         }
     }
 
-    fn from_metrics(run: usize, f: &[f64; 5], res: &SimResult, m: &Metrics) -> RunResult {
+    fn from_metrics(run: usize, f: &[f64; N_FACTORS], res: &SimResult, m: &Metrics) -> RunResult {
         let n_stall = res.record.int("n_stall").and_then(|v| v.into_iter().max()).unwrap_or(0);
         let b = &m.speed_band;
         let mut r = RunResult {
@@ -753,7 +783,7 @@ fn run(a: &Args) -> Result<bool, String> {
         tool: concat!("dht-montecarlo ", env!("CARGO_PKG_VERSION")),
         seed: a.seed,
         runs: a.runs,
-        prng: "splitmix64; run i uses outputs 5i..5i+4 of the stream of the seed, in the order of `factors`",
+        prng: "splitmix64; run i uses outputs 9i..9i+8 of the stream of the seed, in the order of `factors`",
         t_stop_s: T_STOP,
         window_s: [WINDOW.0, WINDOW.1],
         event_reference_s: PAPER_EVENT_TIME_S,
