@@ -95,7 +95,7 @@ pub fn presets() -> Vec<Preset> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use dht_fmi::Causality;
+    use dht_fmi::{Causality, FmuModel};
 
     #[test]
     fn preset_names_are_parameters_and_unique() {
