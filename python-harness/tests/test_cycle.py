@@ -78,6 +78,12 @@ def test_user_trace_accepted(tmp_path):
     ("time_s,speed_kmh\n0,0\n1,nan\n", "line 3: column 'speed_kmh' is NaN"),
     ("time_s,speed_kmh\n0,0\n1,inf\n", "line 3: column 'speed_kmh' is infinite"),
     ("time_s,speed_kmh\n0,0\n1\n", "line 3: expected 2 fields, found 1"),
+    # not drivable: the line and the value named
+    ("time_s,speed_kmh\n0,0\n1,500\n", "line 3: speed 500.0 km/h is above 250 km/h"),
+    ("time_s,speed_kmh\n0,0\n10,100\n20,251\n", "line 4: speed 251.0 km/h is above 250 km/h"),
+    ("time_s,speed_kmh\n0,0\n1,40\n", r"line 3: acceleration of 11.1 m/s\^2 from line 2 \(0.0 km/h at 0.0 s to 40.0 km/h at 1.0 s\)"),
+    ("time_s,speed_kmh\n0,50\n1,10\n", r"line 3: deceleration of 11.1 m/s\^2"),
+    ("# c\ntime_s,speed_kmh\n0,0\n0.01,0.37\n", r"line 4: acceleration of 10.3 m/s\^2"),
 ])
 def test_broken_trace_refused_with_line(tmp_path, content, message):
     f = tmp_path / "broken.csv"
@@ -95,3 +101,29 @@ def test_missing_and_binary_files_refused(tmp_path):
     b.write_bytes(b"\xff\xfe\x00\x81\x00garbage")
     with pytest.raises(CycleError):
         read_trace_csv(b)
+
+
+def test_limits_are_inclusive(tmp_path):
+    f = tmp_path / "edge.csv"
+    f.write_text("time_s,speed_kmh\n0,0\n1,36\n100,250\n")      # exactly 10 m/s^2, exactly 250 km/h
+    c = read_trace_csv(f)
+    assert c.speed_kmh.max() == 250.0
+
+
+def test_wltc_recognised_by_its_samples_not_its_name(tmp_path):
+    src = cycle.locate_wltc_csv().read_text().splitlines()
+    # the same samples, columns swapped, a comment, another file name
+    swapped = ["# my copy", "speed_kmh,time_s"] + [",".join(reversed(line.split(","))) for line in src[1:]]
+    f = tmp_path / "my_trace.csv"
+    f.write_text("\n".join(swapped) + "\n")
+    c = load_cycle(f)
+    assert c.is_wltc_class3b and c.name == "WLTC class 3b" and c.phases and c.source == str(f)
+    # one speed changed, under the project's file name: not WLTC class 3b
+    src2 = list(src)
+    src2[607] = src2[607].split(",")[0] + ",25.0"
+    g = tmp_path / "wltc_class3b.csv"
+    g.write_text("\n".join(src2) + "\n")
+    c2 = load_cycle(g)
+    assert not c2.is_wltc_class3b and c2.name == "wltc_class3b" and c2.phases == {}
+    assert load_wltc().is_wltc_class3b
+    assert load_wltc().values_sha256 == cycle.WLTC_VALUES_SHA256

@@ -6,13 +6,23 @@ blank or start with ``#`` are skipped. The loader refuses a malformed file with
 a :class:`CycleError` whose message names the problem and the line number
 (line 1 is the header).
 
+A trace must also be drivable: no speed above 250 km/h and no acceleration
+or deceleration between two samples above 10 m/s^2 (about 1 g, more than
+any tyre transmits); anything beyond is refused naming the line and value.
+
 The target speed between samples is the linear interpolation of the trace
 (the regulation's trace is piecewise linear), in m/s; before the first and
 after the last sample it is held.
+
+WLTC class 3b is recognised by its content, not by a file name: a trace whose
+samples are the project's trace (same times and speeds, whatever the file
+is called, the column order or the comments) is :attr:`Cycle.is_wltc_class3b`,
+and only then do the harness's outputs compare with the paper.
 """
 from __future__ import annotations
 
 import csv
+import hashlib
 import math
 import os
 from dataclasses import dataclass, field
@@ -37,6 +47,13 @@ WLTC_PHASES: Dict[str, Tuple[int, int]] = {
 }
 
 WLTC_FILENAME = "wltc_class3b.csv"
+WLTC_NAME = "WLTC class 3b"
+#: SHA-256 of the trace's samples (:attr:`Cycle.values_sha256`) of data/wltc_class3b.csv
+WLTC_VALUES_SHA256 = "17e58f0639f3ae03d597a25317cce21bfbbd70dc82450c29f961db716970d118"
+
+#: Limits of a drivable trace (read_trace_csv refuses anything beyond).
+MAX_SPEED_KMH = 250.0
+MAX_ACCEL_MS2 = 10.0
 
 
 class CycleError(ValueError):
@@ -52,6 +69,24 @@ class Cycle:
     speed_kmh: np.ndarray
     source: str = ""
     phases: Dict[str, Tuple[int, int]] = field(default_factory=dict)
+    file_sha256: str = ""      # of the file's bytes ("" when not read from a file)
+
+    @property
+    def values_sha256(self) -> str:
+        """SHA-256 of the samples (times, then speeds, as little-endian float64)."""
+        return hashlib.sha256(np.ascontiguousarray(self.time_s, "<f8").tobytes()
+                              + np.ascontiguousarray(self.speed_kmh, "<f8").tobytes()).hexdigest()
+
+    @property
+    def is_wltc_class3b(self) -> bool:
+        """The samples are those of WLTC class 3b (by checksum, not by name)."""
+        return len(self.time_s) == WLTC_SAMPLES and self.values_sha256 == WLTC_VALUES_SHA256
+
+    def record(self) -> Dict[str, object]:
+        """What a result's provenance records of the cycle."""
+        return {"name": self.name, "source": self.source, "file_sha256": self.file_sha256 or None,
+                "values_sha256": self.values_sha256, "is_wltc_class3b": self.is_wltc_class3b,
+                "samples": int(len(self.time_s)), "t_start_s": float(self.time_s[0]), "t_end_s": self.t_end}
 
     @property
     def duration(self) -> float:
@@ -108,7 +143,9 @@ def read_trace_csv(path: Union[str, os.PathLike], name: Optional[str] = None) ->
 
     Raises CycleError for a missing file, an empty file, missing columns, a
     row with too few fields, a value that is not a finite number, a negative
-    speed, a time that does not increase strictly, or fewer than two samples.
+    speed or one above MAX_SPEED_KMH, a time that does not increase strictly,
+    an acceleration or deceleration between two samples above MAX_ACCEL_MS2,
+    or fewer than two samples.
     """
     path = os.fspath(path)
     if not os.path.exists(path):
@@ -142,10 +179,21 @@ def read_trace_csv(path: Union[str, os.PathLike], name: Optional[str] = None) ->
                 v = _parse_float(row[i_v], line_no, "speed_kmh", path)
                 if v < 0.0:
                     raise CycleError(f"{path}, line {line_no}: negative speed {v} km/h")
+                if v > MAX_SPEED_KMH:
+                    raise CycleError(f"{path}, line {line_no}: speed {v} km/h is above {MAX_SPEED_KMH:g} km/h "
+                                     "(not a drivable trace)")
                 if times and t <= times[-1][0]:
                     raise CycleError(
                         f"{path}, line {line_no}: time {t} s does not increase "
                         f"(previous sample {times[-1][0]} s on line {times[-1][1]})")
+                if times:
+                    (t0, line0), v0 = times[-1], speeds[-1]
+                    a = (v - v0) / 3.6 / (t - t0)
+                    if abs(a) > MAX_ACCEL_MS2:
+                        raise CycleError(
+                            f"{path}, line {line_no}: {'acceleration' if a > 0 else 'deceleration'} of "
+                            f"{abs(a):.3g} m/s^2 from line {line0} ({v0} km/h at {t0} s to {v} km/h at {t} s) "
+                            f"is above {MAX_ACCEL_MS2:g} m/s^2 (not a drivable trace)")
                 times.append((t, line_no))
                 speeds.append(v)
         except UnicodeDecodeError:
@@ -154,6 +202,8 @@ def read_trace_csv(path: Union[str, os.PathLike], name: Optional[str] = None) ->
             raise CycleError(f"{path}: CSV syntax error: {e}") from None
     if header is None:
         raise CycleError(f"{path}: empty file (expected a header time_s,speed_kmh and samples)")
+    with open(path, "rb") as fh:
+        digest = hashlib.sha256(fh.read()).hexdigest()
     if len(times) < 2:
         raise CycleError(f"{path}: {len(times)} sample(s); a trace needs at least two")
     return Cycle(
@@ -161,6 +211,7 @@ def read_trace_csv(path: Union[str, os.PathLike], name: Optional[str] = None) ->
         time_s=np.array([t for t, _ in times], dtype=float),
         speed_kmh=np.array(speeds, dtype=float),
         source=os.path.abspath(path),
+        file_sha256=digest,
     )
 
 
@@ -204,14 +255,23 @@ def check_wltc(cycle: Cycle) -> None:
 def load_wltc(path: Union[str, os.PathLike, None] = None) -> Cycle:
     """Load the WLTC class 3b trace and check its checksum (1801 samples, 1 Hz, sum 83758.6 km/h)."""
     p = Path(path) if path is not None else locate_wltc_csv()
-    cyc = read_trace_csv(p, name="WLTC class 3b")
+    cyc = read_trace_csv(p, name=WLTC_NAME)
     check_wltc(cyc)
-    return Cycle(name=cyc.name, time_s=cyc.time_s, speed_kmh=cyc.speed_kmh,
-                 source=cyc.source, phases=dict(WLTC_PHASES))
+    return _as_wltc(cyc)
+
+
+def _as_wltc(cyc: Cycle) -> Cycle:
+    return Cycle(name=WLTC_NAME, time_s=cyc.time_s, speed_kmh=cyc.speed_kmh,
+                 source=cyc.source, phases=dict(WLTC_PHASES), file_sha256=cyc.file_sha256)
 
 
 def load_cycle(path: Union[str, os.PathLike, None] = None) -> Cycle:
-    """The WLTC class 3b trace when path is None, else a user trace (checked for form only)."""
+    """The WLTC class 3b trace when path is None, else a user trace (checked for form and drivability).
+
+    A user file whose samples are WLTC class 3b's (:attr:`Cycle.is_wltc_class3b`) is
+    returned as that cycle (its name and phases), whatever the file is called.
+    """
     if path is None:
         return load_wltc()
-    return read_trace_csv(path)
+    cyc = read_trace_csv(path)
+    return _as_wltc(cyc) if cyc.is_wltc_class3b else cyc
