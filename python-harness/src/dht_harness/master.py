@@ -4,7 +4,7 @@ Connections are made by name (docs/interface.md): every controller input whose
 name equals a plant output is fed from it, every plant input whose name equals
 a controller output is fed from it; the master supplies only ``v_target``.
 
-Step order at each communication point t_k = k h (h = 10 ms):
+Step order at each communication point t_k = t_0 + k h (h = 10 ms, t_0 the start time):
 read plant outputs at t_k -> set controller inputs (and v_target(t_k)) ->
 controller doStep(t_k, h) -> read controller outputs -> set plant inputs ->
 plant doStep(t_k, h).
@@ -20,11 +20,22 @@ Value references are batched: one fmi2Get/fmi2Set call per FMU, per type
 raw fmi2 functions of the FMPy FMU2Slave object are called directly with those
 arrays and every returned status is checked.
 
-Windows: the plant starts at rest at t = 0, so a run for a window
-[t_start, t_stop] simulates from 0 to t_stop and crops the record to the
-window afterwards (:meth:`SimulationResult.crop`); metrics should be computed
-on the whole record and then selected, which :func:`dht_harness.report`
-does.
+Windows: the plant starts at rest at the start time (0 by default), so a run
+for a window [t_start, t_stop] simulates from 0 to t_stop and crops the record
+to the window afterwards (:meth:`SimulationResult.crop`); metrics should be
+computed on the whole record and then selected (``metrics.evaluate(...,
+window=...)``).
+
+FMU logging: ``log_categories`` (names of the FMUs' LogCategories, e.g.
+``["logEvents", "logStatusError"]``) instantiates the FMUs with logging off and
+then enables exactly those categories with fmi2SetDebugLogging;
+``debug_logging=True`` is FMPy's switch (loggingOn at instantiate: every
+category). Every message goes to Python ``logging`` (``dht_harness.fmu.plant``
+/ ``.controller``), to ``log_sink(role, status, category, message)`` when given,
+and is counted per category in :attr:`SimulationResult.fmu_log`.
+
+After an FMU returned fmi2Error or fmi2Fatal it is only freed (fmi2FreeInstance),
+never terminated: FMI 2.0 allows no fmi2Terminate in those states.
 """
 from __future__ import annotations
 
@@ -35,6 +46,7 @@ import shutil
 import time as _time
 from collections import deque
 from dataclasses import dataclass, field
+from functools import lru_cache
 from typing import Callable, Dict, List, Mapping, Optional, Sequence, Tuple
 
 import numpy as np
@@ -87,6 +99,43 @@ class ConnectionError_(FmuError):
     """The two FMUs cannot be connected by name."""
 
 
+@lru_cache(maxsize=32)
+def _read_md(path: str, mtime: float, size: int):
+    return read_model_description(path, validate=False)
+
+
+def model_description(path: str, role: str = "fmu"):
+    """FMPy's model description of the FMU at ``path`` (read once per file version); FmuError when the
+    file is missing or its modelDescription.xml cannot be read."""
+    path = os.path.abspath(path)
+    if not os.path.isfile(path):
+        raise FmuError(f"FMU not found: {path}", role)
+    st = os.stat(path)
+    try:
+        return _read_md(path, st.st_mtime, st.st_size)
+    except Exception as e:
+        raise FmuError(f"{path}: cannot read modelDescription.xml: {e}", role) from None
+
+
+def unit_of(v) -> str:
+    """The unit of an FMPy ModelVariable (its own, else its declared type's; "" when none)."""
+    u = getattr(v, "unit", None)
+    if not u and getattr(v, "declaredType", None) is not None:
+        u = getattr(v.declaredType, "unit", None)
+    return u or ""
+
+
+def check_log_categories(md, categories: Sequence[str], path: str = "") -> List[str]:
+    """The categories, checked against the FMU's LogCategories (FmuError naming the valid ones)."""
+    known = [c.name for c in getattr(md, "logCategories", []) or []]
+    bad = [c for c in categories if c not in known]
+    if bad:
+        where = os.path.basename(path) if path else md.modelName
+        raise FmuError(f"{where}: unknown log categor{'y' if len(bad) == 1 else 'ies'} {', '.join(bad)}; "
+                       f"the FMU declares {', '.join(known) if known else 'no LogCategories'}", md.modelName)
+    return list(categories)
+
+
 _ctype = {"Real": ctypes.c_double, "Integer": ctypes.c_int, "Boolean": ctypes.c_int}
 _nptype = {"Real": np.float64, "Integer": np.int32, "Boolean": np.int32}
 TYPES = ("Real", "Integer", "Boolean")
@@ -132,25 +181,26 @@ class _Batch:
 class Slave:
     """One FMI 2.0 Co-Simulation FMU loaded with FMPy: model description, instance, logger, raw calls."""
 
-    def __init__(self, path: str, instance_name: str, debug_logging: bool = False):
+    def __init__(self, path: str, instance_name: str, debug_logging: bool = False,
+                 log_categories: Optional[Sequence[str]] = None, log_sink: Optional[Callable] = None):
         self.path = os.path.abspath(path)
         self.instance_name = instance_name
         self.messages: deque = deque(maxlen=200)
+        self.log_sink = log_sink
+        self.log_counts: Dict[str, int] = {}      # "category" (or "status" without one) -> messages
+        self.last_status = 0                       # worst status returned by a call so far
         self.log = logging.getLogger(f"dht_harness.fmu.{instance_name}")
         self.unzipdir = None
         self.fmu = None
         self.instantiated = False
         self.initialized = False
-        if not os.path.isfile(self.path):
-            raise FmuError(f"FMU not found: {self.path}", instance_name)
-        try:
-            self.md = read_model_description(self.path, validate=False)
-        except Exception as e:
-            raise FmuError(f"{self.path}: cannot read modelDescription.xml: {e}", instance_name) from None
+        self.md = model_description(self.path, instance_name)
         if self.md.fmiVersion != "2.0":
             raise FmuError(f"{self.path}: FMI version {self.md.fmiVersion}, this master runs FMI 2.0", instance_name)
         if self.md.coSimulation is None:
             raise FmuError(f"{self.path}: the FMU does not support Co-Simulation", instance_name)
+        if log_categories:
+            check_log_categories(self.md, log_categories, self.path)
         self.vars = {v.name: v for v in self.md.modelVariables}
         try:
             self.unzipdir = extract(self.path)
@@ -183,6 +233,8 @@ class Slave:
             self.free()
             raise FmuError(f"{self.path}: fmi2Instantiate failed: {e}", instance_name, self.messages) from None
         self.instantiated = True
+        if log_categories and not debug_logging:
+            self.call("fmi2SetDebugLogging", self.fmu.setDebugLogging, True, list(log_categories))
 
     # -- logging
     def _logger(self, env, instance_name, status, category, message):
@@ -191,11 +243,16 @@ class Slave:
             cat = category.decode("utf-8", "replace") if category else ""
             st = _STATUS[status] if 0 <= status < len(_STATUS) else str(status)
             self.messages.append(f"[{st}] {cat}: {msg}" if cat else f"[{st}] {msg}")
+            key = cat or st
+            self.log_counts[key] = self.log_counts.get(key, 0) + 1
             self.log.log(_LEVEL[status] if 0 <= status < len(_LEVEL) else logging.ERROR, "%s%s", f"{cat}: " if cat else "", msg)
+            if self.log_sink is not None:
+                self.log_sink(self.instance_name, st, cat, msg)
         except Exception:  # never let an exception cross into the FMU
             pass
 
     def fail(self, what: str, status: int):
+        self.last_status = max(self.last_status, int(status))
         st = _STATUS[status] if 0 <= status < len(_STATUS) else str(status)
         raise FmuError(f"{self.instance_name} ({os.path.basename(self.path)}): {what} returned {st}",
                        self.instance_name, self.messages)
@@ -218,8 +275,10 @@ class Slave:
         except FmuError:
             raise
         except Exception as e:
-            status = getattr(e, "status", 3)
-            self.fail(f"{what} ({e})", status)
+            status = getattr(e, "status", None)
+            if isinstance(status, int):      # FMPy's FMICallException: the status says it all
+                self.fail(what, status)
+            self.fail(f"{what} ({type(e).__name__}: {e})", 3)
         else:
             if isinstance(res, int):
                 self.check(what, res)
@@ -286,17 +345,24 @@ class Slave:
 
     def free(self):
         if self.fmu is not None and self.instantiated:
-            if self.initialized:
+            # fmi2Terminate is not allowed after fmi2Error / fmi2Fatal (FMI 2.0 state machine):
+            # such an instance is only freed
+            if self.last_status >= 4:
+                # fmi2Fatal: no further call of any kind is allowed, not even fmi2FreeInstance
+                self.log.debug("not freed: the FMU returned fmi2Fatal")
+                self.instantiated = self.initialized = False
+            elif self.initialized and self.last_status < 3:
                 try:
                     st = self.fmu.terminate()
                     if st not in (0, 1, None):
                         self.log.error("fmi2Terminate returned %s", st)
                 except Exception as e:
                     self.log.error("fmi2Terminate failed: %s", e)
-            try:
-                self.fmu.freeInstance()
-            except Exception as e:
-                self.log.error("fmi2FreeInstance failed: %s", e)
+            if self.instantiated:
+                try:
+                    self.fmu.freeInstance()
+                except Exception as e:
+                    self.log.error("fmi2FreeInstance failed: %s", e)
             self.instantiated = self.initialized = False
         if self.unzipdir:
             shutil.rmtree(self.unzipdir, ignore_errors=True)
@@ -329,6 +395,14 @@ class SimulationResult:
     plant_start: Dict[str, object] = field(default_factory=dict)   # plant parameter values used (start or override)
     window: Optional[Tuple[float, float]] = None
     elapsed_cpu_s: float = 0.0            # CPU time of the calling thread in the stepping loop
+    t_start: float = 0.0                  # start time of the co-simulation (plant at rest)
+    plant_model: str = ""                 # modelName of each FMU
+    controller_model: str = ""
+    plant_guid: str = ""
+    controller_guid: str = ""
+    log_categories: Optional[Dict[str, Optional[List[str]]]] = None   # role -> enabled categories (None: off)
+    fmu_log: Dict[str, Dict[str, int]] = field(default_factory=dict)   # role -> category -> messages
+    units: Dict[str, str] = field(default_factory=dict)   # column of data -> unit ("" when none)
 
     @property
     def name(self) -> str:
@@ -398,8 +472,10 @@ def simulate(plant_path: str, controller_path: str, v_target: Callable, t_stop: 
              h: float = STEP_S, plant_params: Optional[Mapping[str, object]] = None,
              controller_params: Optional[Mapping[str, object]] = None,
              progress: Optional[Callable[[int, int, float], None]] = None,
-             debug_logging: bool = False, jacobi: bool = False) -> SimulationResult:
-    """Co-simulate plant and controller from t = 0 to t_stop with step h.
+             debug_logging: bool = False, jacobi: bool = False, t_start: float = 0.0,
+             log_categories=None,
+             log_sink: Optional[Callable[[str, str, str, str], None]] = None) -> SimulationResult:
+    """Co-simulate plant and controller from t_start (default 0) to t_stop with step h.
 
     jacobi: exchange values Jacobi-style, as FMPy's ``simulate_ssp`` does:
     at each communication point both FMUs are set from the outputs read
@@ -411,20 +487,27 @@ def simulate(plant_path: str, controller_path: str, v_target: Callable, t_stop: 
     v_target: function of time (array) -> m/s, e.g. ``Cycle.v_target``.
     plant_params / controller_params: start values by name, set before initialization.
     progress(k, n, t): called about 200 times during the run.
-    The run always starts at t = 0 with the plant at rest; for a window use
-    ``simulate(..., t_stop=window[1]).crop(*window)`` (compute metrics first).
+    The plant starts at rest at t_start (its own rule; fmi2SetupExperiment passes t_start);
+    for a window use ``simulate(..., t_stop=window[1]).crop(*window)`` (compute metrics first).
+    log_categories / log_sink / debug_logging: see the module's documentation; log_categories is a
+    list for both FMUs or a mapping {"plant": [...], "controller": [...]}.
     """
-    n = int(round(t_stop / h))
+    if not h > 0:
+        raise ValueError(f"step size {h} s: must be > 0")
+    n = int(round((t_stop - t_start) / h))
     if n <= 0:
-        raise ValueError(f"stop time {t_stop} s gives no step of {h} s")
+        raise ValueError(f"start time {t_start} s to stop time {t_stop} s gives no step of {h} s")
     plant_params = dict(plant_params or {})
     controller_params = dict(controller_params or {})
     t_setup = _time.perf_counter()
     slaves: List[Slave] = []
     try:
-        plant = Slave(plant_path, "plant", debug_logging)
+        cats = log_categories if isinstance(log_categories, Mapping) else \
+            {"plant": log_categories, "controller": log_categories}
+        cats = {k: list(v) if v else None for k, v in cats.items()}
+        plant = Slave(plant_path, "plant", debug_logging, cats.get("plant"), log_sink)
         slaves.append(plant)
-        ctrl = Slave(controller_path, "controller", debug_logging)
+        ctrl = Slave(controller_path, "controller", debug_logging, cats.get("controller"), log_sink)
         slaves.append(ctrl)
         conns, warnings = connect_by_name(plant, ctrl)
         for w in warnings:
@@ -485,20 +568,20 @@ def simulate(plant_path: str, controller_path: str, v_target: Callable, t_stop: 
                 what[id(s.f_get[t])] = f"fmi2Get{t}"
                 what[id(s.f_set[t])] = f"fmi2Set{t}"
 
-        plant.initialize(0.0, t_stop, plant_params)
-        ctrl.initialize(0.0, t_stop, controller_params)
+        plant.initialize(t_start, t_stop, plant_params)
+        ctrl.initialize(t_start, t_stop, controller_params)
         setup_s = _time.perf_counter() - t_setup
 
         # communication points accumulated as t_k = t_(k-1) + h, the way the FMUs advance their own
         # time, so currentCommunicationPoint always equals the end of the last step
         times = np.empty(n)
-        acc = 0.0
+        acc = float(t_start)
         for k in range(n):
             times[k] = acc
             acc += h
         tl = times.tolist()          # the communication points passed to the FMUs
-        times = np.round(np.arange(n) * h, 9)   # the recorded time axis (the same to 1e-9 s, tidy)
-        vt = np.asarray(v_target(np.maximum(times - h, 0.0) if jacobi else times), dtype=float)
+        times = np.round(t_start + np.arange(n) * h, 9)   # the recorded time axis (the same to 1e-9 s, tidy)
+        vt = np.asarray(v_target(np.maximum(times - h, t_start) if jacobi else times), dtype=float)
         vtl = vt.tolist()
         rec = np.empty(n * sz, dtype=np.uint8)   # row k at bytes [k sz, (k + 1) sz)
         rec_mv = memoryview(rec)
@@ -548,10 +631,11 @@ def simulate(plant_path: str, controller_path: str, v_target: Callable, t_stop: 
         elapsed = _time.perf_counter() - t0
         elapsed_cpu = _time.thread_time() - c0
         if progress is not None:
-            progress(n, n, n * h)
+            progress(n, n, t_start + n * h)
     finally:
         for s in reversed(slaves):
             s.free()
+    fmu_log = {s.instance_name: dict(s.log_counts) for s in slaves}
 
     # structured array, columns in the model descriptions' order: time, v_target, plant Reals,
     # controller Reals, plant Integers, plant Booleans, controller Integers, controller Booleans
@@ -567,11 +651,13 @@ def simulate(plant_path: str, controller_path: str, v_target: Callable, t_stop: 
                 [("controller", nm) for nm in c_out["Integer"] + c_out["Boolean"]])
     dtype = [("time", np.float64), (V_TARGET, np.float64)]
     seen = {"time", V_TARGET}
+    units = {"time": "s", V_TARGET: unit_of(ctrl.vars[V_TARGET])}
     fields = []
     for cols, arr, typ in ((real_cols, rec_r, np.float64), (int_cols, rec_i, np.int32)):
         for who, nm in cols:
             key = nm if nm not in seen else f"controller.{nm}"
             seen.add(key)
+            units[key] = unit_of((plant if who == "plant" else ctrl).vars[nm])
             dtype.append((key, typ)); fields.append((key, arr, pos[who, nm]))
     data = np.empty(n, dtype=dtype)
     data["time"] = times
@@ -583,5 +669,7 @@ def simulate(plant_path: str, controller_path: str, v_target: Callable, t_stop: 
         connections=conns, road_load=road, road_load_source=road_src, elapsed_s=elapsed, setup_s=setup_s,
         plant_params=plant_params, controller_params=controller_params,
         controller_name=os.path.splitext(os.path.basename(controller_path))[0],
-        plant_start=plant_start, elapsed_cpu_s=elapsed_cpu)
+        plant_start=plant_start, elapsed_cpu_s=elapsed_cpu, t_start=float(t_start),
+        plant_model=plant.md.modelName, controller_model=ctrl.md.modelName,
+        plant_guid=plant.md.guid, controller_guid=ctrl.md.guid, log_categories=cats, fmu_log=fmu_log, units=units)
     return res

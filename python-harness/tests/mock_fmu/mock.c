@@ -15,7 +15,7 @@ typedef struct {
     int i[16];
     int b[8];
     double time;
-    int state; /* 0 instantiated, 1 init, 2 step */
+    int state; /* 0 instantiated, 1 init, 2 step, 3 error */
     const fmi2CallbackFunctions *cb;
     char name[64];
     double aux[8];
@@ -149,7 +149,12 @@ fmi2Status fmi2SetupExperiment(fmi2Component c, fmi2Boolean a, fmi2Real b, fmi2R
 }
 fmi2Status fmi2EnterInitializationMode(fmi2Component c) { ((Model *)c)->state = 1; return fmi2OK; }
 fmi2Status fmi2ExitInitializationMode(fmi2Component c) { ((Model *)c)->state = 2; return fmi2OK; }
-fmi2Status fmi2Terminate(fmi2Component c) { return fmi2OK; }
+/* like the project's FMUs: fmi2Terminate is refused after fmi2Error (state 3) */
+fmi2Status fmi2Terminate(fmi2Component c) {
+    Model *m = c;
+    if (m->state == 3) { logf_(m, fmi2Error, "fmi2Terminate: illegal call sequence in state Error"); return fmi2Error; }
+    return fmi2OK;
+}
 fmi2Status fmi2Reset(fmi2Component c) { return fmi2Error; }
 #define CHECKVR(lo, hi) if (vr[k] < lo || vr[k] >= hi) { logf_(m, fmi2Error, "bad value reference"); return fmi2Error; }
 fmi2Status fmi2GetReal(fmi2Component c, const fmi2ValueReference vr[], size_t n, fmi2Real v[]) {
@@ -184,10 +189,11 @@ fmi2Status fmi2DoStep(fmi2Component c, fmi2Real t, fmi2Real h, fmi2Boolean nos) 
         char buf[128];
         snprintf(buf, sizeof buf, "doStep refused at t = %.6f (expected %.6f, h = %g)", t, m->time, h);
         logf_(m, fmi2Error, buf);
+        m->state = 3;
         return fmi2Error;
     }
 #ifdef MOCK_PLANT
-    if (m->r[33] < 0) { logf_(m, fmi2Error, "negative clutch pressure command"); return fmi2Error; }
+    if (m->r[33] < 0) { logf_(m, fmi2Error, "negative clutch pressure command"); m->state = 3; return fmi2Error; }
 #endif
     step_model(m, h);
     m->time = t + h;
