@@ -186,44 +186,51 @@ def _convert(path: str, p: SsvParameter, v) -> object:
         return _BOOL[text]
     else:
         raise PresetError(f"{where}: the plant's variable has type {v.type}, which presets cannot set")
+    check_bounds(where, p.text, value, v)
+    return value
+
+
+def check_bounds(where: str, text: str, value, v) -> None:
+    """PresetError unless value lies inside the variable's min/max (declared type's when absent)."""
     lo, hi = _bound(v, "min"), _bound(v, "max")
     if lo is not None and value < float(lo):
-        raise PresetError(f"{where}: value {p.text} is below the variable's min {lo}")
+        raise PresetError(f"{where}: value {text} is below the variable's min {lo}")
     if hi is not None and value > float(hi):
-        raise PresetError(f"{where}: value {p.text} is above the variable's max {hi}")
-    return value
+        raise PresetError(f"{where}: value {text} is above the variable's max {hi}")
+
+
+def plant_parameter(path: str, name: str, model_description):
+    """The plant's variable ``name``, which must be a (non-constant) parameter, else PresetError."""
+    v = {x.name: x for x in model_description.modelVariables}.get(name)
+    model = model_description.modelName
+    if v is None:
+        raise PresetError(f"{path}: {name!r} is not a variable of the plant {model}")
+    if v.causality != "parameter" or v.variability == "constant":
+        raise PresetError(f"{path}: {name!r} is not a parameter of the plant {model} "
+                          f"(causality {v.causality}, variability {v.variability})")
+    return v
 
 
 def check(path, params: List[SsvParameter], model_description) -> Dict[str, object]:
     """name -> value of every parameter, checked against the plant's model description (FMPy's)."""
     path = str(path)
-    variables = {v.name: v for v in model_description.modelVariables}
-    model = model_description.modelName
     out: Dict[str, object] = {}
     for p in params:
-        v = variables.get(p.name)
-        if v is None:
-            raise PresetError(f"{path}: {p.name!r} is not a variable of the plant {model}")
-        if v.causality != "parameter" or v.variability == "constant":
-            raise PresetError(f"{path}: {p.name!r} is not a parameter of the plant {model} "
-                              f"(causality {v.causality}, variability {v.variability})")
-        out[p.name] = _convert(path, p, v)
+        out[p.name] = _convert(path, p, plant_parameter(path, p.name, model_description))
     return out
+
+
+def plant_model_description(plant):
+    """FMPy's model description of ``plant`` (a path of an FMU, or a model description already read)."""
+    if not isinstance(plant, (str, os.PathLike)):
+        return plant
+    from .master import model_description
+    return model_description(str(plant), "plant")
 
 
 def load(file_or_name: str, plant) -> Preset:
     """Resolve, read and check a parameter file for the plant FMU at ``plant`` (a path, or a model description)."""
     path = resolve(file_or_name)
     name, params, digest = read_ssv(path)
-    md = plant
-    if isinstance(plant, (str, os.PathLike)):
-        from fmpy import read_model_description
-        from .master import FmuError
-        if not os.path.isfile(plant):
-            raise FmuError(f"FMU not found: {os.path.abspath(plant)}", "plant")
-        try:
-            md = read_model_description(str(plant), validate=False)
-        except Exception as e:
-            raise FmuError(f"{os.path.abspath(plant)}: cannot read modelDescription.xml: {e}", "plant") from None
-    values = check(path, params, md)
+    values = check(path, params, plant_model_description(plant))
     return Preset(path=str(Path(path).resolve()), name=name, sha256=digest, values=values)
