@@ -1,4 +1,4 @@
-"""Mode-switch quality metrics (DESIGN.md section 5; paper Section 3.4, equations 18-19).
+"""Mode-switch quality metrics (docs/design.md, "Metrics"; paper Section 3.4, equations 18-19).
 
 All functions work on plain NumPy arrays sampled at the communication step h
 (10 ms), so they can be tested on synthetic signals and applied to the
@@ -37,14 +37,14 @@ SPEED_BAND_KMH = 2.0
 
 #: The paper's figures (Figure 13 baseline, Figure 14 coordinated, Table 3 vehicle test).
 PAPER = {
-    "baseline": {"max_abs_jerk": 20.61, "slip_work_J": 2185.2, "switch_time_s": 1.14},
-    "coordinated": {"jerk_min": -2.65, "jerk_max": 5.39, "max_abs_jerk": 5.39,
+    "baseline": {"t_start": 606.84, "max_abs_jerk": 20.61, "slip_work_J": 2185.2, "switch_time_s": 1.14},
+    "coordinated": {"t_start": 606.85, "jerk_min": -2.65, "jerk_max": 5.39, "max_abs_jerk": 5.39,
                     "slip_work_J": 1340.7, "switch_time_s": 1.16},
     "reduction_pct": {"jerk": 73.8, "slip_work": 38.6},
     "vehicle_test": {"switch_time_s": 1.26, "slip_work_J": 1540.0, "max_accel": 2.59, "max_abs_jerk": 7.54},
 }
 
-#: Road-load parameters of the paper's vehicle (Table 2, DESIGN.md section 3).
+#: Road-load parameters of the paper's vehicle (Table 2; docs/design.md).
 DEFAULT_ROAD_LOAD = {"m": 1889.0, "Cd": 0.395, "A": 2.705, "f": 0.014, "rho": 1.2, "g": 9.81}
 
 
@@ -299,8 +299,11 @@ def positive_tractive_energy(t: np.ndarray, v: np.ndarray, p: Mapping[str, float
 
 def evaluate(data: np.ndarray, h: float, road_load: Mapping[str, float] = DEFAULT_ROAD_LOAD,
              trace_t: Optional[np.ndarray] = None, trace_v_kmh: Optional[np.ndarray] = None,
-             t_paper: float = PAPER_EVENT_TIME_S, window: Optional[Sequence[float]] = None) -> dict:
+             t_paper: Optional[float] = PAPER_EVENT_TIME_S, window: Optional[Sequence[float]] = None) -> dict:
     """All metrics of one recording (a structured array with time, v_veh, v_target, mode, T_clutch, w_eng, w_in).
+
+    ``paper_event`` is the event nearest t_paper (the paper's event on WLTC class 3b); None when
+    t_paper is None (any other cycle) or there is no event.
 
     The jerk filter and the event search run over the whole record; with a
     window (t_start, t_stop) only the events starting inside it are reported
@@ -319,7 +322,7 @@ def evaluate(data: np.ndarray, h: float, road_load: Mapping[str, float] = DEFAUL
         sel = (t >= window[0] - 1e-9) & (t <= window[1] + 1e-9)
     else:
         sel = np.ones(len(t), dtype=bool)
-    paper = nearest_event(ems, t_paper)
+    paper = nearest_event(ems, t_paper) if t_paper is not None else None
     ts, vs = t[sel], v[sel]
     out = {
         "step_s": h,

@@ -1,5 +1,10 @@
-"""Figures (Matplotlib, Agg backend, PNG): per-event panels after the paper's Figures 13/14,
-the whole-cycle overview, and the side-by-side comparison on the paper's event."""
+"""Figures (Matplotlib, Agg backend; PNG, SVG or PDF by the file's extension): per-event panels
+after the paper's Figures 13/14, the whole-cycle overview, and the side-by-side comparison of one
+event across controllers. Files are written atomically (:func:`dht_harness.report.atomic_open`).
+
+The paper's jerk band (Fig. 13 / Fig. 14) is drawn only when the caller passes it
+(:func:`paper_reference`): the command line does so for WLTC class 3b, for the controllers whose
+modelName is one of the paper's two strategies."""
 from __future__ import annotations
 
 import os
@@ -12,6 +17,12 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from .metrics import PAPER  # noqa: E402
+from .report import BASELINE_MODEL, COORDINATED_MODEL, atomic_open  # noqa: E402
+
+FORMATS = ("png", "svg", "pdf")
+#: the recorded columns the event panels draw (the rest of a record may be dropped before plotting)
+FIGURE_COLUMNS = ("time", "v_target", "v_veh", "mode", "w_eng", "w_in", "w_out", "w_isg", "w_tm", "sync_state",
+                  "sync_cmd", "T_eng", "T_isg", "T_tm", "T_clutch", "T_eng_req", "p_clutch_cmd", "p_clutch")
 
 RPM = 30.0 / np.pi
 GEAR_RATIOS = {1: 1.553, 2: 0.873}
@@ -125,23 +136,15 @@ def _event_panels(axes, data, j, em, sel, t0=0.0, p_max=1.2e6, paper_ref=None, l
     _stage_lines(axes, em, t0)
 
 
-def paper_reference(controller_kind: Optional[str]):
-    if controller_kind == "baseline":
+def paper_reference(model_name: Optional[str]):
+    """The paper's jerk band for one of its two strategies (by the FMU's modelName), else None."""
+    if model_name == BASELINE_MODEL:
         v = PAPER["baseline"]["max_abs_jerk"]
         return {"lines": (v, -v), "label": f"paper Fig. 13: max |j|\n{v} m/s³"}
-    if controller_kind == "coordinated":
+    if model_name == COORDINATED_MODEL:
         c = PAPER["coordinated"]
         return {"lines": (c["jerk_min"], c["jerk_max"]),
                 "label": f"paper Fig. 14:\n[{c['jerk_min']}, {c['jerk_max']}] m/s³"}
-    return None
-
-
-def controller_kind(name: str) -> Optional[str]:
-    n = name.lower()
-    if "baseline" in n:
-        return "baseline"
-    if "coordinated" in n:
-        return "coordinated"
     return None
 
 
@@ -156,13 +159,13 @@ def _short_metrics(em):
             f"W {em['slip_work_J']:.0f} J" + ("" if em["complete"] else " [INCOMPLETE]"))
 
 
-def event_figure(data, j, em: Mapping, name: str, path: str, p_max: float = 1.2e6, ratios=None):
-    """Stacked panels for one E-to-H event, time axis shared."""
+def event_figure(data, j, em: Mapping, name: str, path: str, p_max: float = 1.2e6, ratios=None, paper_ref=None):
+    """Stacked panels for one E-to-H event, time axis shared; paper_ref: :func:`paper_reference` or None."""
     t = data["time"]
     sel = (t >= em["t_start"] - PRE_S) & (t <= em["t_end"] + POST_S)
     fig, axes = plt.subplots(6, 1, sharex=True, figsize=(10, 12.5),
                              gridspec_kw={"height_ratios": [1.3, 1.3, 0.8, 0.8, 1.1, 0.9]})
-    _event_panels(axes, data, j, em, sel, 0.0, p_max, paper_reference(controller_kind(name)), ratios=ratios)
+    _event_panels(axes, data, j, em, sel, 0.0, p_max, paper_ref, ratios=ratios)
     axes[-1].set_xlabel("time [s]")
     fig.suptitle(f"{name}: E-to-H event {em['index'] + 1} at {em['t_start']:.2f} s "
                  f"({em['v_start_kmh']:.1f} km/h)\n{_title_metrics(em)}", fontsize=10)
@@ -170,22 +173,22 @@ def event_figure(data, j, em: Mapping, name: str, path: str, p_max: float = 1.2e
     _save(fig, path)
 
 
-def comparison_figure(runs: Sequence, path: str, p_max: float = 1.2e6, ratios=None):
-    """Side by side (one column per run) for the paper's event; time relative to the event start.
+def comparison_figure(runs: Sequence, path: str, p_max: float = 1.2e6, ratios=None, title: str = ""):
+    """Side by side (one column per run) for one event; time relative to the event start.
 
-    runs: sequence of (name, data, jerk, event-metrics dict).
+    runs: sequence of (name, data, jerk, event-metrics dict, paper_ref or None).
     """
     n = len(runs)
     fig, axes = plt.subplots(6, n, sharex=True, sharey="row", figsize=(6.5 * n, 12.5), squeeze=False,
                              gridspec_kw={"height_ratios": [1.3, 1.3, 0.8, 0.8, 1.1, 0.9]})
-    tmax = max(em["t_end"] - em["t_start"] for _, _, _, em in runs)
+    tmax = max(em["t_end"] - em["t_start"] for _, _, _, em, _ in runs)
     jerk_lim = 0.0
-    for c, (name, data, j, em) in enumerate(runs):
+    for c, (name, data, j, em, paper_ref) in enumerate(runs):
         t = data["time"]
         sel = (t >= em["t_start"] - PRE_S) & (t <= em["t_start"] + tmax + POST_S)
         if np.isfinite(j[sel]).any():
             jerk_lim = max(jerk_lim, float(np.nanmax(np.abs(j[sel]))))
-        _event_panels(axes[:, c], data, j, em, sel, em["t_start"], p_max, paper_reference(controller_kind(name)),
+        _event_panels(axes[:, c], data, j, em, sel, em["t_start"], p_max, paper_ref,
                       legend=(c == n - 1), ratios=ratios)
         axes[0, c].set_title(f"{name}: event at {em['t_start']:.2f} s\n{_short_metrics(em)}", fontsize=9)
         axes[-1, c].set_xlabel("time from switch trigger [s]")
@@ -196,12 +199,13 @@ def comparison_figure(runs: Sequence, path: str, p_max: float = 1.2e6, ratios=No
     lo, hi = axes[4, 0].get_ylim()
     lim = max(abs(lo), abs(hi), 1.15 * jerk_lim)
     axes[4, 0].set_ylim(-lim, lim)
-    fig.suptitle("E-to-H switch nearest 606.85 s (the paper's event): baseline vs coordinated", fontsize=11)
+    fig.suptitle(title or "E-to-H switch: " + " vs ".join(r[0] for r in runs), fontsize=11)
     fig.tight_layout(rect=(0, 0, 1, 0.975))
     _save(fig, path)
 
 
-def overview_figure(data, ems: Sequence[Mapping], name: str, path: str, band_kmh: float = 2.0):
+def overview_figure(data, ems: Sequence[Mapping], name: str, path: str, band_kmh: float = 2.0,
+                    cycle_name: str = ""):
     """Whole cycle: target and achieved speed with the band, deviation, mode, the E-to-H events marked."""
     t = data["time"]
     fig, axes = plt.subplots(3, 1, sharex=True, figsize=(14, 8), gridspec_kw={"height_ratios": [2.2, 1, 1]})
@@ -235,13 +239,19 @@ def overview_figure(data, ems: Sequence[Mapping], name: str, path: str, band_kmh
         a.grid(True, lw=0.3, alpha=0.6)
     axes[0].legend(fontsize=8, loc="upper left")
     ncomp = sum(1 for e in ems if e["complete"])
-    fig.suptitle(f"{name}: WLTC class 3b, {len(ems)} E-to-H events ({ncomp} complete), "
+    fig.suptitle(f"{name}: {cycle_name + ', ' if cycle_name else ''}{len(ems)} E-to-H events ({ncomp} complete), "
                  f"max |v - v_target| {np.max(np.abs(dev)):.2f} km/h", fontsize=11, y=0.995)
     fig.tight_layout(rect=(0, 0, 1, 0.97))
     _save(fig, path)
 
 
 def _save(fig, path):
-    os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    fmt = os.path.splitext(path)[1].lstrip(".").lower() or "png"
+    if fmt not in FORMATS:
+        plt.close(fig)
+        raise ValueError(f"{path}: figure format {fmt!r}, expected one of {', '.join(FORMATS)}")
+    try:
+        with atomic_open(path, "wb") as fh:
+            fig.savefig(fh, format=fmt, dpi=110)
+    finally:
+        plt.close(fig)
