@@ -13,7 +13,7 @@ import zipfile
 import numpy as np
 import pytest
 
-from dht_harness import cli, metrics, ssp
+from dht_harness import cli, metrics, report, ssp
 from dht_harness.cycle import load_wltc
 from dht_harness.master import FmuError, simulate
 
@@ -133,12 +133,17 @@ def test_cli_run_window(mocks, tmp_path, capsys):
     out = capsys.readouterr().out
     assert "E-to-H events" in out and "event nearest 606.85 s" in out
     csv = tmp_path / "MockController.csv"
-    header = csv.read_text().splitlines()[0].split(",")
-    rows = np.loadtxt(csv, delimiter=",", skiprows=1)
-    assert header[0] == "time" and rows[0, 0] == pytest.approx(590.0) and rows[-1, 0] == pytest.approx(620.0)
+    data, meta = report.read_csv(str(csv))
+    assert data.dtype.names[0] == "time" and data["time"][0] == pytest.approx(590.0)
+    assert data["time"][-1] == pytest.approx(620.0)
+    # the default output interval: a row every 0.1 s (the metrics use every 10 ms step)
+    assert len(data) == 301 and np.allclose(np.diff(data["time"]), 0.1)
+    assert meta["units"]["time"] == "s" and set(meta["units"]) == set(data.dtype.names)
     assert (tmp_path / "MockController.metrics.json").is_file()
     pngs = sorted(p.name for p in (tmp_path / "plots").iterdir())
-    assert "MockController_overview.png" in pngs and any("event" in p for p in pngs)
+    # the report figures: the overview and the paper's event (the trace is WLTC class 3b)
+    assert "MockController_overview.png" in pngs and any("event" in p for p in pngs) and len(pngs) == 2
+    assert not [p for p in tmp_path.rglob("*.partial")]
 
 
 def test_cli_errors_are_messages(mocks, tmp_path, capsys):

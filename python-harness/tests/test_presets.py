@@ -15,7 +15,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from dht_harness import cli, ssp, ssv
+from dht_harness import cli, report, ssp, ssv
 from dht_harness.cycle import load_wltc
 from dht_harness.master import Slave
 
@@ -241,8 +241,8 @@ def test_the_same_file_drives_the_simulation(mocks, tmp_path):
     for name, extra in (("nominal", []), ("heavy", ["--plant-params", str(heavy)])):
         assert cli.main(["-q", "run", "--plant", mocks[0], "--controller", mocks[1], "--window", "0:30",
                          "--no-plots", "--out", str(tmp_path), "--name", name, *extra]) == 0
-    a = np.genfromtxt(tmp_path / "nominal.csv", delimiter=",", names=True)
-    b = np.genfromtxt(tmp_path / "heavy.csv", delimiter=",", names=True)
+    a = report.read_csv(str(tmp_path / "nominal.csv"))[0]
+    b = report.read_csv(str(tmp_path / "heavy.csv"))[0]
     assert np.max(np.abs(a["v_veh"] - b["v_veh"])) > 0.01
 
 
@@ -267,7 +267,7 @@ def test_cli_refuses_bad_files_before_running(mocks, tmp_path, capsys, case):
         arg = str(write(tmp_path, texts[case]))
     out = tmp_path / "out"
     for command in (["run", "--controller", mocks[1], "--window", "0:1"],
-                    ["compare", "--baseline", mocks[1], "--coordinated", mocks[1], "--window", "0:1"],
+                    ["compare", "--controller", mocks[1], "--controller", mocks[1], "--window", "0:1"],
                     ["ssp", "--controller", mocks[1], "--out", str(out / "x.ssp")]):
         rc = cli.main(["-q", command[0], "--plant", mocks[0], *command[1:], "--plant-params", arg,
                        *(["--out", str(out)] if command[0] != "ssp" else [])])

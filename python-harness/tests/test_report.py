@@ -31,8 +31,72 @@ def test_json_nan_becomes_null(tmp_path):
 
 
 def test_table_has_paper_and_our_figures():
-    t = report.format_table(BASE, COORD, title="T")
+    t = report.paper_table([("base", "DhtBaselineController", BASE), ("coord", "DhtCoordinatedController", COORD)])
     assert "20.61" in t and "2185.2" in t and "1340.7" in t and "[-2.65, 5.39]" in t and "73.8 %" in t
     assert "38.6 %" in t and "1.26" in t and "7.54" in t and "2.59" in t and "1540" in t
     assert "88.8 %" in t and "33.6 %" in t and "+0.20 s" in t and "[-15.25, 16.82]" in t
-    assert "-" in report.format_table(None, COORD)
+    assert "coord vs base" in t.splitlines()[0]
+    t = report.paper_table([("base", "DhtBaselineController", None), ("coord", "DhtCoordinatedController", COORD)])
+    row = [c.strip() for c in t.splitlines()[4].strip("|").split("|")]      # max |jerk|
+    assert row[-3:] == ["-", "1.89", "-"]
+
+
+def test_paper_table_reference_is_the_baseline_model_for_any_order():
+    t = report.paper_table([("coord", "DhtCoordinatedController", COORD), ("x", "Other", COORD),
+                            ("base", "DhtBaselineController", BASE)])
+    head = [c.strip() for c in t.splitlines()[0].strip("|").split("|")]
+    assert head[-2:] == ["coord vs base", "x vs base"]
+    assert "88.8 %" in t
+
+
+def test_markdown_table_is_well_formed():
+    t = report.md_table(["a", "b|c"], [["1", "2"], ["long cell", "x"]])
+    lines = t.splitlines()
+    assert lines[0].startswith("| a") and "b\\|c" in lines[0]
+    assert set(lines[1].replace("|", "").replace(" ", "")) <= {"-", ":"}
+    assert len({len(x) for x in lines}) == 1
+
+
+def test_events_are_matched_across_runs_by_start():
+    def ev(t, i):
+        return {"t_start": t, "index": i, "complete": True, "max_abs_jerk": 1.0, "slip_work_J": 100.0,
+                "switch_time_s": 0.8}
+    runs = [("a", {"events": [ev(10.0, 0), ev(50.0, 1)]}), ("b", {"events": [ev(10.5, 0), ev(80.0, 1)]})]
+    rows = report.match_events(runs)
+    assert [[e and e["t_start"] for e in r] for r in rows] == [[10.0, 10.5], [50.0, None], [None, 80.0]]
+    t = report.event_table(runs)
+    assert len(t.splitlines()) == 2 + 3
+
+
+def test_atomic_open_leaves_nothing_on_interrupt(tmp_path):
+    target = tmp_path / "r.csv"
+    target.write_text("old, complete\n")
+    try:
+        with report.atomic_open(str(target)) as fh:
+            fh.write("half")
+            raise KeyboardInterrupt
+    except KeyboardInterrupt:
+        pass
+    assert target.read_text() == "old, complete\n"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["r.csv"]
+    with report.atomic_open(str(tmp_path / "new.txt")) as fh:
+        fh.write("done")
+    assert (tmp_path / "new.txt").read_text() == "done"
+    assert oct((tmp_path / "new.txt").stat().st_mode & 0o777) != oct(0o600)
+
+
+def test_csv_with_comments_and_units_reads_back(tmp_path):
+    d = np.zeros(3, dtype=[("time", float), ("v_veh", float), ("mode", np.int32)])
+    d["time"] = [0.0, 0.1, 0.2]
+    d["v_veh"] = [0.0, 1.5, 3.0]
+    d["mode"] = [1, 2, 7]
+    p = report.write_csv(d, str(tmp_path / "r.csv"), comments=["made by a test", "second line"],
+                         units={"time": "s", "v_veh": "m/s"})
+    lines = open(p).read().splitlines()
+    assert lines[:4] == ["# made by a test", "# second line", "# units: s,m/s,", "time,v_veh,mode"]
+    back, meta = report.read_csv(p)
+    assert back.dtype.names == ("time", "v_veh", "mode") and list(back["mode"]) == [1, 2, 7]
+    assert meta["units"] == {"time": "s", "v_veh": "m/s", "mode": ""}
+    assert meta["comments"][0] == "made by a test"
+    sel = report.every(d, 0.2)
+    assert list(sel["time"]) == [0.0, 0.2]

@@ -1,27 +1,57 @@
-"""Command line: dht-harness run | compare | ssp."""
+"""Command line: dht-harness run | compare | params | ssp (``dht-harness --help``).
+
+Options follow FMPy's names where FMPy has them (``--start-time``, ``--stop-time``,
+``--step-size``, ``--output-interval``, ``--output-variables``, ``--start-values``,
+``--debug-logging``); ``-v``, ``-q`` and ``--debug`` may stand before or after the
+command. Every error in the input (files, options, parameters, an FMU that refuses a
+call) is one message on stderr and exit status 2, found before the co-simulation
+starts wherever it can be; Ctrl-C exits with 130 and SIGTERM with 143, leaving no
+result file under its final name that is not complete.
+"""
 from __future__ import annotations
 
 import argparse
+import difflib
 import logging
 import os
+import re
+import signal
 import sys
 import time
+from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Dict, List, Optional, Sequence, Tuple
+from typing import Dict, List, Mapping, Optional, Sequence, Tuple
 
 from . import __version__
 
 log = logging.getLogger("dht_harness")
 
-PLANT = "dist/DhtPlant.fmu"
-COORDINATED = "dist/DhtCoordinatedController.fmu"
-BASELINE = "dist/DhtBaselineController.fmu"
-SSP = "dist/DhtSystem.ssp"
+#: the FMUs of this project, by role
+FMU_FILES = {"plant": "DhtPlant.fmu", "coordinated": "DhtCoordinatedController.fmu",
+             "baseline": "DhtBaselineController.fmu"}
+ENV_FMU_DIR = "DHT_FMU_DIR"
+STEP_DEFAULT_S = 0.01
+OUTPUT_INTERVAL_DEFAULT_S = 0.1
+LOG_CATEGORIES_DEFAULT = "logEvents,logStatusWarning,logStatusError"
+PLOT_SETS = ("none", "report", "all")
+#: messages kept in memory for the FMU log file of a run (the rest are counted)
+LOG_LINES_KEPT = 200_000
 
 
 class UsageError(Exception):
     pass
 
+
+def warn(message: str) -> None:
+    """A warning about the input, on stderr (also recorded in the results' provenance by the caller)."""
+    print(f"dht-harness: warning: {message}", file=sys.stderr)
+
+
+class Terminated(KeyboardInterrupt):
+    """SIGTERM, handled like Ctrl-C (results not complete are not left behind)."""
+
+
+# ----------------------------------------------------------------------------- where the FMUs are
 
 def repo_root() -> Optional[Path]:
     """The checkout this package lives in (a folder holding Cargo.toml and data/), if any."""
@@ -31,14 +61,52 @@ def repo_root() -> Optional[Path]:
     return None
 
 
-def default_path(rel: str) -> str:
-    """rel under the current directory if it exists there, else under the repository root."""
-    if os.path.exists(rel):
-        return rel
+def fmu_search_path() -> List[Tuple[Path, str]]:
+    """Folders searched for the project's FMUs, in order, with why each is searched."""
+    out = []
+    env = os.environ.get(ENV_FMU_DIR)
+    if env:
+        out.append((Path(env), f"${ENV_FMU_DIR}"))
+    out.append((Path("dist"), "dist/ in the current folder"))
     root = repo_root()
-    if root is not None and (root / rel).exists():
-        return str(root / rel)
-    return rel
+    if root is not None:
+        out.append((root / "dist", "the checkout's dist/"))
+    out.append((Path(__file__).resolve().parent / "fmus", "installed with the package"))
+    return out
+
+
+def find_fmu(role: str) -> str:
+    """The project FMU of a role (plant, coordinated, baseline) from :func:`fmu_search_path`."""
+    name = FMU_FILES[role]
+    tried = []
+    for folder, why in fmu_search_path():
+        p = folder / name
+        if p.is_file():
+            return str(p)
+        tried.append(f"{p} ({why})")
+    raise UsageError(f"{name} not found; looked in:\n  " + "\n  ".join(tried) +
+                     f"\nbuild it with `cargo run --release -p packaging` in the checkout, set ${ENV_FMU_DIR} to "
+                     "the folder holding it, or give the file (--plant / --controller)")
+
+
+def default_dist() -> str:
+    """Where `ssp` writes DhtSystem.ssp by default: next to the plant FMU found."""
+    try:
+        return str(Path(find_fmu("plant")).parent)
+    except UsageError:
+        return "dist"
+
+
+# ----------------------------------------------------------------------------- small parsers
+
+def parse_value(text: str, what: str):
+    v = text.strip()
+    if v.lower() in ("true", "false"):
+        return v.lower() == "true"
+    try:
+        return int(v) if v.lstrip("+-").isdigit() else float(v)
+    except ValueError:
+        raise UsageError(f"{what}: {v!r} is not a number or true/false") from None
 
 
 def parse_params(items: Optional[Sequence[str]]) -> Dict[str, object]:
@@ -47,15 +115,16 @@ def parse_params(items: Optional[Sequence[str]]) -> Dict[str, object]:
         if "=" not in item:
             raise UsageError(f"parameter override {item!r} is not NAME=VALUE")
         k, v = item.split("=", 1)
-        k, v = k.strip(), v.strip()
-        if v.lower() in ("true", "false"):
-            out[k] = v.lower() == "true"
-        else:
-            try:
-                out[k] = int(v) if v.lstrip("+-").isdigit() else float(v)
-            except ValueError:
-                raise UsageError(f"parameter override {item!r}: {v!r} is not a number or true/false") from None
+        out[k.strip()] = parse_value(v, f"parameter override {item!r}")
     return out
+
+
+def parse_start_values(items: Optional[Sequence[str]]) -> List[Tuple[str, object]]:
+    """FMPy's --start-values NAME VALUE [NAME VALUE ...]."""
+    items = list(items or [])
+    if len(items) % 2:
+        raise UsageError(f"--start-values takes NAME VALUE pairs; {items[-1]!r} has no value")
+    return [(n, parse_value(v, f"--start-values {n}")) for n, v in zip(items[::2], items[1::2])]
 
 
 def parse_window(text: Optional[str]) -> Optional[Tuple[float, float]]:
@@ -69,6 +138,12 @@ def parse_window(text: Optional[str]) -> Optional[Tuple[float, float]]:
     if not (0 <= a < b):
         raise UsageError(f"--window {text!r}: need 0 <= T_START < T_STOP")
     return a, b
+
+
+def parse_categories(text: Optional[str]) -> Optional[List[str]]:
+    if text is None or text.strip().lower() in ("", "none"):
+        return None
+    return [c.strip() for c in text.split(",") if c.strip()]
 
 
 class Progress:
@@ -100,166 +175,619 @@ class Progress:
                 sys.stderr.flush()
 
 
+# ----------------------------------------------------------------------------- start values
+
+@dataclass
+class StartValues:
+    """Start values of one FMU with the source of each (for the provenance block)."""
+    values: Dict[str, object] = field(default_factory=dict)
+    sources: Dict[str, str] = field(default_factory=dict)
+
+    def set(self, items: Mapping[str, object], source: str):
+        for k, v in items.items():
+            self.values[k] = v
+            self.sources[k] = source
+
+
 class PlantStart:
-    """The plant's start values of a run: the preset of --plant-params, then the --plant-param overrides."""
+    """The plant's start values of a run, in this order (the last wins): the preset of --plant-params,
+    the vehicle file of --vehicle, --plant-param, --start-values plant.NAME."""
 
     def __init__(self, args, plant):
-        from . import ssv
+        from . import ssv, vehicle
         self.overrides = parse_params(getattr(args, "plant_param", None))
         file_or_name = getattr(args, "plant_params", None)
         self.preset = ssv.load(file_or_name, plant) if file_or_name else None
-        self.values = dict(self.preset.values) if self.preset else {}
-        self.values.update(self.overrides)       # explicit overrides win over the preset
+        vfile = getattr(args, "vehicle", None)
+        self.vehicle = vehicle.load(vfile, plant) if vfile else None
+        self.start = StartValues()
+        if self.preset:
+            self.start.set(self.preset.values, f"--plant-params {file_or_name}")
+        if self.vehicle:
+            self.start.set(self.vehicle.plant_values, f"--vehicle {vfile}")
+        self.start.set(self.overrides, "--plant-param")
+
+    @property
+    def values(self) -> Dict[str, object]:
+        return self.start.values
 
     def record(self, m, args):
-        """Record the preset (file, SHA-256, values) and the overrides in a metrics document."""
+        """Record the preset (file, SHA-256, values), the vehicle file and the overrides in a metrics document."""
         m["plant_preset"] = self.preset.record() if self.preset else None
+        m["vehicle"] = self.vehicle.record() if self.vehicle else None
         m["plant_param_overrides"] = dict(self.overrides)
         m["controller_param_overrides"] = parse_params(args.controller_param)
 
 
-def _simulate(plant, controller, cycle, t_stop, args, label, plant_values):
-    from .master import simulate
-    prog = Progress(label, enabled=not args.quiet)
-    return simulate(plant, controller, cycle.v_target, t_stop,
-                    plant_params=plant_values,
-                    controller_params=parse_params(args.controller_param),
-                    progress=prog, debug_logging=args.fmu_debug, jacobi=args.jacobi)
+def _check_names(md, names: Sequence[str], what: str, role: str):
+    variables = {v.name: v for v in md.modelVariables}
+    for n in names:
+        v = variables.get(n)
+        if v is None:
+            close = difflib.get_close_matches(n, list(variables), 3)
+            raise UsageError(f"{what}: {md.modelName} has no variable {n!r}"
+                             + (f" (did you mean {', '.join(close)}?)" if close else "")
+                             + f"; `dht-harness params` lists the {role}'s parameters")
+        if v.causality not in ("parameter", "input"):
+            raise UsageError(f"{what}: {n} is an {v.causality} of {md.modelName}; only parameters and inputs "
+                             "take start values")
 
 
-def plot_params(res):
+# ----------------------------------------------------------------------------- a run's set-up
+
+@dataclass
+class Setup:
+    """Everything a run or comparison needs, checked before the first co-simulation."""
+    args: argparse.Namespace
+    plant: str
+    controllers: List[str]
+    labels: List[str]
+    models: List[str]
+    cycle: object
+    t_start: float
+    t_stop: float
+    window: Optional[Tuple[float, float]]
+    h: float
+    output_interval: float
+    output_variables: Optional[List[str]]
+    plant_start: PlantStart
+    controller_starts: List[StartValues]
+    warnings: List[str]
+    log_categories: Optional[Dict[str, List[str]]]      # controller i -> {"plant": [...], "controller": [...]}
+    plots: str
+    plot_format: str
+    out: Path
+
+    @property
+    def wltc(self) -> bool:
+        return bool(self.cycle.is_wltc_class3b)
+
+    def experiment(self) -> Dict[str, object]:
+        return {"start_time_s": self.t_start, "stop_time_s": self.t_stop, "step_size_s": self.h,
+                "window_s": list(self.window) if self.window else None,
+                "output_interval_s": self.output_interval,
+                "exchange": "Jacobi (both FMUs on the previous step's values)" if self.args.jacobi
+                else "Gauss-Seidel (controller, then the plant on the new commands)",
+                "log_categories": None if self.args.debug_logging else (self.args.log_categories or "default")}
+
+
+def _labels(models: Sequence[str]) -> List[str]:
+    """Model names, with -1, -2, ... on the names that occur more than once."""
+    seen: Dict[str, int] = {}
+    out = []
+    for m in models:
+        seen[m] = seen.get(m, 0) + 1
+        out.append(m if models.count(m) == 1 else f"{m}-{seen[m]}")
+    return out
+
+
+def _expected_columns(plant_md, ctrl_md) -> List[str]:
+    p_out = [v.name for v in plant_md.modelVariables if v.causality == "output"]
+    c_out = [v.name for v in ctrl_md.modelVariables if v.causality == "output"]
+    return ["time", "v_target"] + p_out + [n if n not in p_out and n != "v_target" else f"controller.{n}"
+                                           for n in c_out]
+
+
+def prepare(args, controllers: Sequence[str], labels: Optional[Sequence[str]] = None) -> Setup:
+    """Check every input of a run before anything is simulated (UsageError and friends: exit status 2)."""
+    from . import vehicle
+    from .cycle import load_cycle
+    from .master import check_log_categories, model_description
+    plant = args.plant or find_fmu("plant")
+    plant_md = model_description(plant, "plant")
+    ctrl_mds = [model_description(c, "controller") for c in controllers]
+    models = [md.modelName for md in ctrl_mds]
+    labels = list(labels) if labels else _labels(models)
+
+    pstart = PlantStart(args, plant_md)       # a bad parameter or vehicle file stops here, before any run
+    cycle = load_cycle(args.cycle)
+    # -- times
+    window = parse_window(args.window)
+    t_first, t_last = float(cycle.time_s[0]), cycle.t_end
+    t_start = float(args.start_time) if args.start_time is not None else max(0.0, t_first)
+    if t_start < t_first - 1e-9:
+        raise UsageError(f"--start-time {t_start:g} s is before the cycle's first sample ({t_first:g} s)")
+    if window and args.stop_time is not None:
+        raise UsageError("give either --window T0:T1 (record T0..T1) or --stop-time, not both")
+    if window:
+        if window[0] < t_start - 1e-9:
+            raise UsageError(f"--window {args.window}: starts before the start time {t_start:g} s "
+                             "(the co-simulation starts there with the plant at rest)")
+        if window[1] > t_last + 1e-9:
+            raise UsageError(f"--window {args.window}: ends after the end of the cycle ({t_last:g} s, {cycle.name})")
+    t_stop = window[1] if window else (float(args.stop_time) if args.stop_time is not None else t_last)
+    if t_stop > t_last + 1e-9:
+        raise UsageError(f"--stop-time {t_stop:g} s is after the end of the cycle ({t_last:g} s, {cycle.name})")
+    if t_stop <= t_start:
+        raise UsageError(f"the stop time {t_stop:g} s is not after the start time {t_start:g} s")
+    h = float(args.step_size) if args.step_size is not None else STEP_DEFAULT_S
+    if not h > 0 or h > t_stop - t_start:
+        raise UsageError(f"--step-size {h:g} s: must be > 0 and at most the simulated span")
+    dt_out = float(args.output_interval) if args.output_interval is not None else \
+        h * max(1, round(OUTPUT_INTERVAL_DEFAULT_S / h))
+    ratio = dt_out / h
+    if dt_out <= 0 or abs(ratio - round(ratio)) > 1e-6 or round(ratio) < 1:
+        raise UsageError(f"--output-interval {dt_out:g} s: must be a whole multiple of the step size {h:g} s")
+    if t_start > t_first + 1e-9 and cycle.v_target(t_start) > 0.01:
+        warn(f"the plant starts at rest at {t_start:g} s, where the trace asks for "
+             f"{3.6 * cycle.v_target(t_start):.1f} km/h")
+    # -- outputs selected
+    outvars = list(args.output_variables) if args.output_variables else None
+    if outvars:
+        for c, md in zip(controllers, ctrl_mds):
+            cols = _expected_columns(plant_md, md)
+            bad = [n for n in outvars if n not in cols]
+            if bad:
+                close = difflib.get_close_matches(bad[0], cols, 3)
+                raise UsageError(f"--output-variables: {', '.join(bad)} not recorded with {os.path.basename(c)}"
+                                 + (f" (did you mean {', '.join(close)}?)" if close else "")
+                                 + "; the outputs of both FMUs and v_target are recorded")
+    # -- start values: --start-values NAME VALUE with plant. / controller. or a name only one side has
+    cparams = parse_params(args.controller_param)
+    p_names = {v.name for v in plant_md.modelVariables if v.causality == "parameter"}
+    sv_plant, sv_ctrl = {}, {}
+    for name, value in parse_start_values(args.start_values):
+        if name.startswith("plant."):
+            sv_plant[name[6:]] = value
+        elif name.startswith("controller."):
+            sv_ctrl[name[11:]] = value
+        else:
+            in_c = [md.modelName for md in ctrl_mds
+                    if any(v.name == name and v.causality == "parameter" for v in md.modelVariables)]
+            if name in p_names and in_c:
+                raise UsageError(f"--start-values {name}: both the plant and {', '.join(in_c)} have a parameter "
+                                 f"{name!r}; write plant.{name} or controller.{name} (or set both with --vehicle)")
+            (sv_ctrl if in_c else sv_plant)[name] = value
+    pstart.start.set(sv_plant, "--start-values")
+    _check_names(plant_md, list(pstart.values), "plant start value", "plant")
+    ctrl_given = {**cparams, **sv_ctrl}
+    for name in ctrl_given:
+        if not any(any(v.name == name for v in md.modelVariables) for md in ctrl_mds):
+            _check_names(ctrl_mds[0], [name], "controller start value", "controller")
+    starts, warnings = [], []
+    for c, md, label in zip(controllers, ctrl_mds, labels):
+        sv = StartValues()
+        if pstart.vehicle:
+            base = {k: v for k, v in pstart.values.items()
+                    if pstart.start.sources.get(k, "").startswith(("--plant-params", "--vehicle"))}
+            sv.set(vehicle.controller_values(base, plant_md, md), f"--vehicle {args.vehicle} (linked copy)")
+        names = {v.name for v in md.modelVariables}
+        given = {k: v for k, v in cparams.items() if k in names}
+        sv.set(given, "--controller-param")
+        sv.set({k: v for k, v in sv_ctrl.items() if k in names}, "--start-values")
+        _check_names(md, list(sv.values), f"start value of {label}", "controller")
+        skipped = [k for k in ctrl_given if k not in names]
+        if skipped:
+            warnings.append(f"{label} has no parameter {', '.join(skipped)}; set for the other controllers only")
+        warnings += vehicle.check_links(plant_md, pstart.values, md, sv.values, label)
+        starts.append(sv)
+    for w in warnings:
+        warn(w)
+    # -- logging: the categories given (each FMU must declare them), else the default ones each FMU declares
+    cats = parse_categories(args.log_categories if args.log_categories is not None else LOG_CATEGORIES_DEFAULT)
+    if cats and args.log_categories is not None:
+        for md in [plant_md, *ctrl_mds]:
+            check_log_categories(md, cats)
+    declared = lambda md: [c for c in (cats or []) if c in {x.name for x in md.logCategories or []}]  # noqa: E731
+    log_cats = [{"plant": declared(plant_md), "controller": declared(md)} for md in ctrl_mds] if cats else None
+    plots = "none" if args.no_plots else args.plots
+    from .report import check_out_dir
+    out = Path(check_out_dir(args.out))
+    return Setup(args=args, plant=plant, controllers=list(controllers), labels=labels, models=models, cycle=cycle,
+                 t_start=t_start, t_stop=t_stop, window=window, h=h, output_interval=dt_out,
+                 output_variables=outvars, plant_start=pstart, controller_starts=starts, warnings=warnings,
+                 log_categories=log_cats, plots=plots, plot_format=args.plot_format, out=out)
+
+
+# ----------------------------------------------------------------------------- one co-simulation
+
+class FmuLog:
+    """Collects the FMUs' log messages of one run: counts by FMU, category and kind, and the lines."""
+
+    def __init__(self):
+        self.lines: List[str] = []
+        self.dropped = 0
+        self.kinds: Dict[Tuple[str, str], Dict[str, int]] = {}
+
+    def __call__(self, role: str, status: str, category: str, message: str):
+        if len(self.lines) < LOG_LINES_KEPT:
+            self.lines.append(f"{role} [{status}] {category}: {message}")
+        else:
+            self.dropped += 1
+        kind = re.sub(r"[-+]?\d+(\.\d+)?(e[-+]?\d+)?", "#", re.sub(r"^t\s*=\s*[-+0-9.e]+\s*s:\s*", "", message))
+        d = self.kinds.setdefault((role, category or status), {})
+        d[kind] = d.get(kind, 0) + 1
+
+    @property
+    def count(self) -> int:
+        return len(self.lines) + self.dropped
+
+    def text(self) -> str:
+        tail = [f"# {self.dropped} further messages not kept (the first {LOG_LINES_KEPT} are above)"] \
+            if self.dropped else []
+        return "\n".join(self.lines + tail) + "\n"
+
+    def summary(self, indent: str = "  ") -> List[str]:
+        out = []
+        for (role, cat), kinds in sorted(self.kinds.items()):
+            n = sum(kinds.values())
+            top = sorted(kinds.items(), key=lambda kv: -kv[1])[:6]
+            shown = "; ".join(f"{c} x {k}" for k, c in top) + ("; ..." if len(kinds) > len(top) else "")
+            out.append(f"{indent}{role} {cat}: {n} message(s): {shown}")
+        return out
+
+
+@dataclass
+class RunOutcome:
+    label: str
+    doc: Dict[str, object]
+    res: object            # SimulationResult with the figure columns only (see plots.FIGURE_COLUMNS)
+    jerk: object
+    fmu_log: FmuLog
+    files: List[str]
+
+
+def _plot_params(res):
     """p_max and gear ratios from the plant's parameters (defaults where absent)."""
     ps = res.plant_start
     num = lambda k, d: float(ps[k]) if isinstance(ps.get(k), (int, float)) else d  # noqa: E731
     return num("p_clutch_max", 1.2e6), {1: num("i_g1", 1.553), 2: num("i_g2", 0.873)}
 
 
-def _run_one(plant, controller, cycle, window, args, name=None, start=None):
-    """Simulate, evaluate, write CSV and plots for one controller; returns (result, metrics, jerk)."""
+def _paper_ref(setup: Setup, model: str):
+    from . import plots
+    return plots.paper_reference(model) if setup.wltc else None
+
+
+def _focus_event(setup: Setup, m) -> Optional[dict]:
+    """The event a report figure shows: the paper's on WLTC class 3b, else the one with the largest max |jerk|."""
+    if m.get("paper_event"):
+        return m["paper_event"]
+    evs = [e for e in m["events"] if e.get("max_abs_jerk") is not None]
+    return max(evs, key=lambda e: e["max_abs_jerk"]) if evs else (m["events"][0] if m["events"] else None)
+
+
+def _provenance(setup: Setup, i: int):
+    from . import provenance
+    ctrl_sv = setup.controller_starts[i]
+    fmus = {"plant": provenance.fmu_record(setup.plant, setup.plant_start.values, setup.plant_start.start.sources),
+            "controller": provenance.fmu_record(setup.controllers[i], ctrl_sv.values, ctrl_sv.sources)}
+    return provenance.collect(fmus, setup.cycle.record(), setup.experiment(), setup.warnings,
+                              argv=getattr(setup.args, "argv", None))
+
+
+def run_one(setup: Setup, i: int, name: str, quiet: bool, event_figure: bool = False) -> RunOutcome:
+    """Simulate controller i, evaluate, write its CSV, figures and FMU log; returns the outcome.
+
+    Figures: the overview, with event_figure the one of the report's event (:func:`_focus_event`),
+    with --plots all one per event."""
     from . import metrics, plots, report
-    name = name or Path(controller).stem
-    from .master import STEP_S
-    start = start if start is not None else PlantStart(args, plant)
-    # a window is simulated from 0 (the plant starts at rest) one step beyond its end, so that the
-    # record includes t = T1, and cropped
-    t_stop = window[1] + STEP_S if window else cycle.t_end
-    res = _simulate(plant, controller, cycle, t_stop, args, name, start.values)
-    m = metrics.evaluate(res.data, res.h, res.road_load, cycle.time_s, cycle.speed_kmh, window=window)
+    from .master import simulate
+    args = setup.args
+    controller, label, model = setup.controllers[i], setup.labels[i], setup.models[i]
+    # a window is simulated from the start time one step beyond its end, so that the record
+    # includes t = T1, and cropped
+    t_stop = setup.window[1] + setup.h if setup.window else setup.t_stop
+    fmu_log = FmuLog()
+    res = simulate(setup.plant, controller, setup.cycle.v_target, t_stop, h=setup.h,
+                   plant_params=setup.plant_start.values, controller_params=setup.controller_starts[i].values,
+                   progress=Progress(label, enabled=not quiet), debug_logging=args.debug_logging,
+                   jacobi=args.jacobi, t_start=setup.t_start,
+                   log_categories=setup.log_categories[i] if setup.log_categories else None, log_sink=fmu_log)
+    m = metrics.evaluate(res.data, res.h, res.road_load, setup.cycle.time_s, setup.cycle.speed_kmh,
+                         t_paper=metrics.PAPER_EVENT_TIME_S if setup.wltc else None, window=setup.window)
+    data = res.data
+    jerk = metrics.jerk(data["v_veh"], res.h)
+    if setup.window:
+        data = data[(data["time"] >= setup.window[0] - 1e-9) & (data["time"] <= setup.window[1] + 1e-9)]
+    m["label"] = label
     m["controller"] = res.controller_path
+    m["controller_model"] = model
     m["plant"] = res.plant_path
     m["road_load_source"] = res.road_load_source
-    start.record(m, args)
+    setup.plant_start.record(m, args)
+    m["controller_param_overrides"] = {k: v for k, v in setup.controller_starts[i].values.items()
+                                       if setup.controller_starts[i].sources[k] == "--controller-param"}
+    m["engine_stalls"] = int(data["n_stall"][-1] - data["n_stall"][0]) if "n_stall" in data.dtype.names else None
     m["wall_time_s"] = {"setup": res.setup_s, "stepping": res.elapsed_s, "steps": int(len(res.data))}
-    jerk = metrics.jerk(res.data["v_veh"], res.h)
-    data, jj = res.data, jerk
-    if window:
-        sel = (data["time"] >= window[0] - 1e-9) & (data["time"] <= window[1] + 1e-9)
-        data, jj = data[sel], jerk[sel]
-    out = Path(args.out)
+    m["fmu_log"] = {"categories": "every category (--debug-logging)" if args.debug_logging else
+                    (setup.log_categories[i] if setup.log_categories else None), "messages": res.fmu_log}
+    m["provenance"] = _provenance(setup, i)
+    files = []
+    out = setup.out
     if not args.no_csv:
-        report.write_csv(data, str(out / f"{name}.csv"))
-    if not args.no_plots:
-        p_max, ratios = plot_params(res)
-        pdir = out / "plots"
-        for em in m["events"]:
-            plots.event_figure(res.data, jerk, em, name,
-                               str(pdir / f"{name}_event{em['index'] + 1:02d}_{em['t_start']:.0f}s.png"), p_max, ratios)
-        plots.overview_figure(data, m["events"], name, str(pdir / f"{name}_overview.png"))
-    return res, m, jerk
+        from . import provenance
+        rows = report.every(data, setup.output_interval, setup.window[0] if setup.window else setup.t_start)
+        if setup.output_variables:
+            cols = ["time"] + [c for c in setup.output_variables if c != "time"]
+            rows = rows[cols]
+        head = [f"dht-harness result: {label} ({os.path.basename(controller)}) with "
+                f"{os.path.basename(setup.plant)} on {setup.cycle.name}; one row every {setup.output_interval:g} s "
+                f"of a co-simulation at {setup.h:g} s"] + provenance.header_lines(m["provenance"])
+        files.append(report.write_csv(rows, str(out / f"{name}.csv"), comments=head, units=res.units))
+    if setup.plots != "none":
+        p_max, ratios = _plot_params(res)
+        ext = setup.plot_format
+        ref = _paper_ref(setup, model)
+        focus = _focus_event(setup, m)
+        evs = m["events"] if setup.plots == "all" else ([focus] if focus and event_figure else [])
+        for em in evs:
+            path = out / "plots" / f"{name}_event{em['index'] + 1:02d}_{em['t_start']:.0f}s.{ext}"
+            plots.event_figure(res.data, jerk, em, name, str(path), p_max, ratios, paper_ref=ref)
+            files.append(str(path))
+        path = out / "plots" / f"{name}_overview.{ext}"
+        plots.overview_figure(data, m["events"], name, str(path), cycle_name=setup.cycle.name)
+        files.append(str(path))
+    if fmu_log.count:
+        files.append(report.write_text(fmu_log.text(), str(out / f"{name}.fmu.log")))
+    # keep only what a comparison figure needs
+    cols = [c for c in plots.FIGURE_COLUMNS if c in res.data.dtype.names]
+    res.data = res.data[cols].copy()
+    return RunOutcome(label, m, res, jerk, fmu_log, files)
+
+
+def _log_lines(outcome: RunOutcome) -> List[str]:
+    if not outcome.fmu_log.count:
+        return []
+    return [f"  FMU log ({outcome.fmu_log.count} messages):"] + outcome.fmu_log.summary("    ")
+
+
+def _files_line(out: Path, files: Sequence[str]) -> str:
+    rel = [os.path.relpath(f, out) for f in files]
+    return f"results in {out}: " + ", ".join(rel)
 
 
 def cmd_run(args) -> int:
     from . import report
-    from .cycle import load_cycle
-    start = PlantStart(args, args.plant)      # a bad parameter file stops here, before any run
-    cycle = load_cycle(args.cycle)
-    window = parse_window(args.window)
-    res, m, _ = _run_one(args.plant, args.controller, cycle, window, args, args.name, start)
-    m["cycle"] = {"name": cycle.name, "source": cycle.source}
-    name = args.name or Path(args.controller).stem
-    report.write_json(m, str(Path(args.out) / f"{name}.metrics.json"))
-    print(report.format_run_summary(name, m, res.elapsed_s))
+    controller = args.controller or find_fmu("coordinated")
+    name = args.name or Path(controller).stem
+    if not re.fullmatch(r"[^/\\\0]+", name) or name in (".", ".."):
+        raise UsageError(f"--name {name!r}: must be a file name (no folder)")
+    setup = prepare(args, [controller], [name])
+    o = run_one(setup, 0, name, args.quiet, event_figure=True)
+    m = o.doc
+    m["cycle"] = {"name": setup.cycle.name, "source": setup.cycle.source}
+    files = o.files + [report.write_json(m, str(setup.out / f"{name}.metrics.json"))]
+    print(report.format_run_summary(name, m, o.res.elapsed_s))
     if m["paper_event"]:
-        pe = m["paper_event"]
-        print(f"  event nearest 606.85 s: start {pe['t_start']:.2f} s, switch {pe['switch_time_s']:.2f} s, "
-              f"jerk [{pe['jerk_min']:.2f}, {pe['jerk_max']:.2f}] m/s^3, slip work {pe['slip_work_J']:.1f} J, "
-              f"max accel {pe['max_accel']:.2f} m/s^2")
-    print(f"  results in {Path(args.out).resolve()}")
+        from .metrics import PAPER_EVENT_TIME_S
+        print(f"  event nearest {PAPER_EVENT_TIME_S} s (the paper's): {report.format_event(m['paper_event'])}")
+    for line in _log_lines(o):
+        print(line)
+    print(_files_line(setup.out, files))
     return 0
 
 
 def cmd_compare(args) -> int:
-    from . import plots, report
-    from .cycle import load_cycle
-    start = PlantStart(args, args.plant)      # a bad parameter file stops here, before any run
-    cycle = load_cycle(args.cycle)
-    window = parse_window(args.window)
-    runs = {}
-    for kind, path in (("baseline", args.baseline), ("coordinated", args.coordinated)):
-        runs[kind] = _run_one(args.plant, path, cycle, window, args, start=start)
-    names = {k: Path(p).stem for k, p in (("baseline", args.baseline), ("coordinated", args.coordinated))}
-    pb, pc = runs["baseline"][1]["paper_event"], runs["coordinated"][1]["paper_event"]
+    from . import metrics, plots, report
+    from .metrics import PAPER_EVENT_TIME_S
+    controllers = args.controllers or [find_fmu("baseline"), find_fmu("coordinated")]
+    setup = prepare(args, controllers)
+    n = len(controllers)
+    if not args.quiet:
+        for k, (label, c) in enumerate(zip(setup.labels, controllers), 1):
+            print(f"==> {k}/{n} {label}: {c}", file=sys.stderr)
+    outcomes = [run_one(setup, i, setup.labels[i], args.quiet) for i in range(n)]
+    runs = [(o.label, o.doc) for o in outcomes]
+    files = [f for o in outcomes for f in o.files]
+    sections = [(f"Whole cycle ({setup.cycle.name}{', window %g..%g s' % setup.window if setup.window else ''}), "
+                 f"{n} controller{'s' if n > 1 else ''}", report.whole_cycle_table(runs))]
+    if setup.wltc:
+        sections.append((f"The paper's E-to-H event (WLTC class 3b, the event nearest {PAPER_EVENT_TIME_S} s)",
+                         report.paper_table([(o.label, m, o.doc["paper_event"])
+                                             for o, m in zip(outcomes, setup.models)])))
+    sections.append(("Every E-to-H event (events within 2 s of each other side by side)", report.event_table(runs)))
+    ref = report.reference_index(setup.models)
+    prov = _provenance(setup, ref)
+    prov["fmus"] = {"plant": prov["fmus"]["plant"],
+                    **{f"controller {o.label}": o.doc["provenance"]["fmus"]["controller"] for o in outcomes}}
     doc = {
-        "cycle": {"name": cycle.name, "source": cycle.source, "window_s": list(window) if window else None},
-        "plant_preset": start.preset.record() if start.preset else None,
-        "runs": {names[k]: runs[k][1] for k in runs},
-        "paper_event_comparison": {"baseline": pb, "coordinated": pc, **report.comparison(pb, pc)},
+        "provenance": prov,
+        "cycle": {"name": setup.cycle.name, "source": setup.cycle.source,
+                  "window_s": list(setup.window) if setup.window else None,
+                  "is_wltc_class3b": setup.wltc},
+        "plant_preset": setup.plant_start.preset.record() if setup.plant_start.preset else None,
+        "vehicle": setup.plant_start.vehicle.record() if setup.plant_start.vehicle else None,
+        "labels": {o.label: o.doc["controller"] for o in outcomes},
+        "runs": {o.label: o.doc for o in outcomes},
     }
-    out = Path(args.out)
-    report.write_json(doc, str(out / "metrics.json"))
-    if not args.no_plots and pb and pc:
-        p_max, ratios = plot_params(runs["coordinated"][0])
-        plots.comparison_figure([(names["baseline"], runs["baseline"][0].data, runs["baseline"][2], pb),
-                                 (names["coordinated"], runs["coordinated"][0].data, runs["coordinated"][2], pc)],
-                                str(out / "plots" / "paper_event_comparison.png"), p_max, ratios)
+    if setup.wltc:
+        r_ev = outcomes[ref].doc["paper_event"]
+        doc["paper_event_comparison"] = {
+            "reference": outcomes[ref].label, "paper": metrics.PAPER,
+            "events": {o.label: o.doc["paper_event"] for o in outcomes},
+            "ours": {o.label: metrics.compare_events(r_ev, o.doc["paper_event"])
+                     for k, o in enumerate(outcomes) if k != ref and r_ev and o.doc["paper_event"]}}
+    if setup.plots != "none":
+        focus = _focus_event(setup, outcomes[ref].doc)
+        if focus is not None:
+            cols = []
+            for o, model in zip(outcomes, setup.models):
+                em = focus if o is outcomes[ref] else min(o.doc["events"] or [None],
+                                                           key=lambda e: abs(e["t_start"] - focus["t_start"])
+                                                           if e else 0)
+                if em is not None and abs(em["t_start"] - focus["t_start"]) <= 2.0:
+                    cols.append((o.label, o.res.data, o.jerk, em, _paper_ref(setup, model)))
+            p_max, ratios = _plot_params(outcomes[ref].res)
+            stem = "paper_event_comparison" if setup.wltc else "event_comparison"
+            title = (f"E-to-H switch nearest {PAPER_EVENT_TIME_S} s (the paper's event)" if setup.wltc else
+                     f"E-to-H switch at {focus['t_start']:.2f} s ({setup.cycle.name}, the largest max |jerk| of "
+                     f"{outcomes[ref].label})") + ": " + " vs ".join(c[0] for c in cols)
+            path = setup.out / "plots" / f"{stem}.{setup.plot_format}"
+            plots.comparison_figure(cols, str(path), p_max, ratios, title=title)
+            files.append(str(path))
+    text = "\n\n".join(f"## {title}\n\n{table}" for title, table in sections)
+    md = (f"# dht-harness compare\n\n`{prov['command']}` ({prov['created_utc']}, {prov['host']['name']}; "
+          f"dht-harness {__version__}, FMPy {prov['versions']['fmpy']})\n\n"
+          + "".join(f"- {k}: `{os.path.basename(f['file'])}` sha256 {f['sha256'][:16]}...\n"
+                    for k, f in prov["fmus"].items())
+          + (f"- plant parameters: {doc['plant_preset']['name']} ({doc['plant_preset']['file']})\n"
+             if doc["plant_preset"] else "")
+          + "".join(f"- warning: {w}\n" for w in setup.warnings) + "\n" + text + "\n")
+    files.append(report.write_text(md, str(setup.out / "summary.md")))
+    files.append(report.write_json(doc, str(setup.out / "metrics.json")))
     print()
-    for k in ("baseline", "coordinated"):
-        print(report.format_run_summary(names[k], runs[k][1], runs[k][0].elapsed_s))
+    print(text.replace("## ", ""))
+    for o in outcomes:
+        lines = _log_lines(o)
+        if lines:
+            print(f"\n{o.label}:" + "\n".join([""] + lines))
     print()
-    print(report.format_table(pb, pc, title="Paper's E-to-H event (WLTC class 3b, nearest 606.85 s)"))
-    print(f"\nresults in {out.resolve()} (CSV per controller, metrics.json, plots/)")
+    print(_files_line(setup.out, files))
     return 0
 
+
+# ----------------------------------------------------------------------------- params
+
+def cmd_params(args) -> int:
+    from . import vehicle
+    from .master import model_description, unit_of
+    paths = args.fmus or [find_fmu(r) for r in ("plant", "coordinated", "baseline")]
+    if args.vehicle_template:
+        plant = args.fmus[0] if args.fmus else find_fmu("plant")
+        sys.stdout.write(vehicle.template(model_description(plant, "plant")))
+        return 0
+    for k, p in enumerate(paths):
+        md = model_description(p)
+        # the contract: a controller reads v_target, the plant does not
+        side = "controller" if any(v.name == "v_target" and v.causality == "input" for v in md.modelVariables) \
+            else "plant"
+        ps = [v for v in md.modelVariables if v.causality == "parameter"]
+        if args.filter:
+            ps = [v for v in ps if args.filter.lower() in (v.name + " " + (v.description or "")).lower()]
+        rows = []
+        for v in ps:
+            links = vehicle.links_of(v.name, side)
+            note = ""
+            if links:
+                note = (f" [controllers' copies: {', '.join(links)}]" if side == "plant"
+                        else f" [copy of the plant's {links[0]}]")
+            lo = getattr(v, "min", None)
+            hi = getattr(v, "max", None)
+            rows.append((v.name, v.type, unit_of(v) or "-", "-" if v.start is None else str(v.start),
+                         "-" if lo is None else str(lo), "-" if hi is None else str(hi),
+                         (v.description or "") + note))
+        head = ("name", "type", "unit", "start", "min", "max", "description")
+        w = [max(len(r[i]) for r in rows + [head]) for i in range(6)]
+        if k:
+            print()
+        print(f"{md.modelName} ({os.path.abspath(p)}, guid {md.guid}): {len(rows)} parameter(s)"
+              + (f" matching {args.filter!r}" if args.filter else ""))
+        for r in [head] + rows:
+            print("  ".join(c.ljust(w[i]) for i, c in enumerate(r[:6])) + "  " + r[6])
+    return 0
+
+
+# ----------------------------------------------------------------------------- ssp
 
 def cmd_ssp(args) -> int:
     from . import ssp, ssv
-    preset = ssv.load(args.plant_params, args.plant) if args.plant_params else None
-    path = ssp.write_ssp(args.plant, args.controller, args.out, plant_preset=preset)
+    plant = args.plant or find_fmu("plant")
+    controller = args.controller or find_fmu("coordinated")
+    preset = ssv.load(args.plant_params, plant) if args.plant_params else None
+    out = args.out or str(Path(default_dist()) / "DhtSystem.ssp")
+    path = ssp.write_ssp(plant, controller, out, plant_preset=preset)
     print(f"wrote {path}" + (f" (plant parameters bound to {ssp.preset_resource(preset)})" if preset else ""))
     if args.check:
-        from .cycle import load_cycle
-        cycle = load_cycle(None)
-        t0 = time.perf_counter()
-        res = ssp.simulate(path, cycle.v_target, args.check)
-        print(f"fmpy.ssp.simulate_ssp ran 0..{args.check:g} s in {time.perf_counter() - t0:.1f} s "
-              f"({len(res)} rows, {len(res.dtype.names)} columns"
-              + (", the parameter binding passed as its parameter_set)" if preset else ")"))
+        _ssp_check(args, path, plant, controller, preset)
     return 0
+
+
+def _ssp_check(args, path, plant, controller, preset):
+    """Run the archive with fmpy.ssp.simulate_ssp and compare the event nearest 606.85 s with the harness."""
+    from . import metrics, report, ssp
+    from .cycle import load_cycle
+    from .master import simulate
+    cycle = load_cycle(None)
+    t_stop = float(args.check)
+    if not 0 < t_stop <= cycle.t_end:
+        raise UsageError(f"--check {t_stop:g}: must be inside the cycle (0..{cycle.t_end:g} s)")
+    values = preset.values if preset else {}
+    rows = []
+
+    def add(label, rec, road, seconds):
+        m = metrics.evaluate(rec, STEP_DEFAULT_S, road)
+        e = m["paper_event"]
+        rows.append([label, f"{seconds:.1f}"] + (["-"] * 4 if e is None else
+                    [f"{e['t_start']:.2f}", f"{e['switch_time_s']:.2f}", f"{e['slip_work_J']:.0f}",
+                     f"{e['max_abs_jerk']:.2f}"]))
+
+    road = None
+    for jacobi in (False, True):
+        r = simulate(plant, controller, cycle.v_target, t_stop, plant_params=values, jacobi=jacobi)
+        road = r.road_load
+        add(f"dht-harness, {'Jacobi (like simulate_ssp)' if jacobi else 'Gauss-Seidel'}, from 0 s", r.data, road,
+            r.elapsed_s)
+    for t0 in [0.0] + [float(x) for x in (args.check_from or [])]:
+        t = time.perf_counter()
+        res = ssp.simulate(path, cycle.v_target, t_stop, start_time=t0)
+        add(f"fmpy.ssp.simulate_ssp from {t0:g} s", ssp.record_from_result(res), road, time.perf_counter() - t)
+    print(f"\nEvent nearest {metrics.PAPER_EVENT_TIME_S} s, 0..{t_stop:g} s, {os.path.basename(controller)}"
+          + (f", plant parameters {preset.name}" if preset else ", the plant's own start values") + ":\n")
+    print(report.md_table(["run", "wall time [s]", "event start [s]", "switch time [s]", "slip work [J]",
+                           "max |jerk| [m/s^3]"], rows))
+
+
+# ----------------------------------------------------------------------------- the parser
+
+def _global_options(p: argparse.ArgumentParser, top: bool):
+    """-v, -q, --debug: on the main parser and on every command (defaults only on the main one)."""
+    d = (lambda x: x) if top else (lambda x: argparse.SUPPRESS)
+    p.add_argument("-v", "--verbose", action="count", default=d(0),
+                   help="more log output (-v: the FMUs' log messages as they come, -vv: debug)")
+    p.add_argument("-q", "--quiet", action="store_true", default=d(False), help="no progress output")
+    p.add_argument("--debug", action="store_true", default=d(False), help="show tracebacks and debug messages")
 
 
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(
         prog="dht-harness",
-        description="Co-simulate DhtPlant.fmu with a DHT controller FMU over WLTC class 3b through FMPy, "
-                    "evaluate the E-to-H mode switches (jerk, slip work, switch time) and compare with the paper.",
+        description="Co-simulate DhtPlant.fmu with DHT controller FMUs through FMPy over a drive cycle "
+                    "(WLTC class 3b by default), evaluate every electric-to-hybrid mode switch (jerk, slip work, "
+                    "switch time) and compare the controllers (and, on WLTC class 3b, the paper's figures).",
         epilog="Examples:\n"
-               "  dht-harness compare                      both controllers, whole cycle, table + plots\n"
-               "  dht-harness run --window 590:620         coordinated controller, record 590..620 s\n"
-               "  dht-harness run --controller dist/DhtBaselineController.fmu\n"
-               "  dht-harness compare --plant-params ideal  both controllers on the idealised plant\n"
-               "  dht-harness ssp --check 620              write dist/DhtSystem.ssp and run it with FMPy",
+               "  dht-harness compare                          both controllers, whole WLTC: tables, results/\n"
+               "  dht-harness compare --plant-params ideal     ... on the idealised plant (the README's tables)\n"
+               "  dht-harness compare --controller a.fmu --controller b.fmu --controller c.fmu\n"
+               "  dht-harness run --window 590:620 --output-interval 0.01   one controller, the paper's event\n"
+               "  dht-harness run --cycle ramp.csv --vehicle car.toml       own trace and vehicle\n"
+               "  dht-harness run --start-values plant.m 2100 controller.m_veh 2100\n"
+               "  dht-harness params dist/DhtPlant.fmu         every parameter with unit, start, min, max\n"
+               "  dht-harness ssp --check 620 --plant-params ideal   write dist/DhtSystem.ssp, run it with FMPy\n\n"
+               f"FMUs: --plant/--controller, else ${ENV_FMU_DIR}, ./dist, the checkout's dist/ or the package's "
+               "copy. Exit status: 0 done, 2 bad input or an FMU error, 130 interrupted.",
         formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--version", action="version", version=f"%(prog)s {__version__}")
-    p.add_argument("--debug", action="store_true", help="show tracebacks and debug log messages")
-    p.add_argument("-v", "--verbose", action="count", default=0, help="more log output (FMU messages at -v)")
-    p.add_argument("-q", "--quiet", action="store_true", help="no progress line")
+    _global_options(p, top=True)
     sub = p.add_subparsers(dest="command", metavar="COMMAND")
 
-    def common(sp, controller=True):
-        sp.add_argument("--plant", default=default_path(PLANT), help="plant FMU (default: %(default)s)")
-        if controller:
-            sp.add_argument("--controller", default=default_path(COORDINATED),
-                            help="controller FMU (default: %(default)s)")
+    def command(name, **kw):
+        sp = sub.add_parser(name, formatter_class=argparse.RawDescriptionHelpFormatter, **kw)
+        _global_options(sp, top=False)
+        return sp
+
+    def plant_opt(sp):
+        sp.add_argument("--plant", metavar="FMU", help=f"plant FMU (default: {FMU_FILES['plant']} found as below)")
 
     def plant_params_opt(sp):
         sp.add_argument("--plant-params", metavar="FILE_OR_NAME",
@@ -267,65 +795,152 @@ def build_parser() -> argparse.ArgumentParser:
                              "before initialization, or the name of a preset shipped with the harness "
                              "(ideal, realistic); checked against the plant's modelDescription first")
 
-    def sim_opts(sp, default_out="results"):
-        sp.add_argument("--cycle", metavar="CSV", help="own speed trace (columns time_s, speed_kmh) "
-                        "instead of the WLTC class 3b trace shipped with the project")
-        sp.add_argument("--window", metavar="T0:T1", help="record only T0..T1 s (the run starts at t = 0 "
-                        "with the plant at rest and is cropped afterwards)")
-        sp.add_argument("--out", default=default_out, help="output folder (default: %(default)s)")
-        plant_params_opt(sp)
-        sp.add_argument("--plant-param", action="append", metavar="NAME=VALUE",
-                        help="plant start value set before initialization (repeatable; wins over --plant-params)")
-        sp.add_argument("--controller-param", action="append", metavar="NAME=VALUE",
-                        help="controller start value set before initialization (repeatable)")
-        sp.add_argument("--no-plots", action="store_true", help="skip the PNG figures")
-        sp.add_argument("--no-csv", action="store_true", help="skip the CSV of the recording")
-        sp.add_argument("--fmu-debug", action="store_true", help="instantiate the FMUs with loggingOn")
-        sp.add_argument("--jacobi", action="store_true",
-                        help="exchange values Jacobi-style like fmpy.ssp.simulate_ssp (the plant gets the "
-                             "commands one step late) instead of controller-then-plant")
+    def sim_opts(sp):
+        g = sp.add_argument_group("cycle and experiment (FMPy's option names)")
+        g.add_argument("--cycle", metavar="CSV", help="own speed trace (columns time_s, speed_kmh) instead of the "
+                       "WLTC class 3b trace shipped with the project; the paper's figures are shown only for "
+                       "WLTC class 3b, recognised by its samples' checksum")
+        g.add_argument("--start-time", type=float, metavar="T0",
+                       help="start of the co-simulation [s]; the plant starts there at rest (default: the cycle's "
+                            "first sample, 0)")
+        g.add_argument("--stop-time", type=float, metavar="T1", help="end [s] (default: the cycle's last sample)")
+        g.add_argument("--window", metavar="T0:T1", help="simulate from the start time to T1 and record only "
+                       "T0..T1 [s] (events starting inside it)")
+        g.add_argument("--step-size", type=float, metavar="H",
+                       help=f"communication step [s] (default {STEP_DEFAULT_S:g}; the controllers take whole "
+                            "multiples of their 10 ms sample)")
+        g.add_argument("--jacobi", action="store_true",
+                       help="exchange values Jacobi-style like fmpy.ssp.simulate_ssp (the plant gets the "
+                            "commands one step late) instead of controller-then-plant")
+        g = sp.add_argument_group("start values (the last wins: --plant-params, --vehicle, --plant-param / "
+                                  "--controller-param, --start-values)")
+        plant_params_opt(g)
+        g.add_argument("--vehicle", metavar="TOML", help="vehicle description file: plant parameters, set together "
+                       "with the controllers' copies of them (mass, ratios, clutch, inertias); "
+                       "`dht-harness params --vehicle-template` writes one")
+        g.add_argument("--plant-param", action="append", metavar="NAME=VALUE",
+                       help="plant start value set before initialization (repeatable)")
+        g.add_argument("--controller-param", action="append", metavar="NAME=VALUE",
+                       help="controller start value (repeatable; in compare, for every controller that has it)")
+        g.add_argument("--start-values", nargs="+", metavar="NAME VALUE",
+                       help="FMPy style: name-value pairs, names as plant.NAME, controller.NAME or a name only "
+                            "one side has")
+        g = sp.add_argument_group("outputs")
+        g.add_argument("--out", default="results", metavar="DIR", help="output folder, checked before the run "
+                       "(default: %(default)s)")
+        g.add_argument("--output-interval", type=float, metavar="DT",
+                       help=f"CSV row interval [s], a multiple of the step size (default {OUTPUT_INTERVAL_DEFAULT_S:g}; "
+                            "the step size for every step); the metrics always use every step")
+        g.add_argument("--output-variables", nargs="+", metavar="NAME",
+                       help="CSV columns (default: every output of both FMUs and v_target); time is always first")
+        g.add_argument("--no-csv", action="store_true", help="no CSV of the recording")
+        g.add_argument("--plots", choices=PLOT_SETS, default="report",
+                       help="figures: none; report (default: the whole-cycle overview per controller and the "
+                            "comparison of one event); all (plus one figure per E-to-H event and controller)")
+        g.add_argument("--no-plots", action="store_true", help="same as --plots none")
+        g.add_argument("--plot-format", choices=("png", "svg", "pdf"), default="png",
+                       help="figure file format (default: %(default)s)")
+        g.add_argument("--log-categories", metavar="CATS",
+                       help="FMU log categories to enable with fmi2SetDebugLogging, comma-separated, or none "
+                            f"(default: those of {LOG_CATEGORIES_DEFAULT} that each FMU declares); the messages "
+                            "go to <out>/<name>.fmu.log and are summarised after the run")
+        g.add_argument("--debug-logging", action="store_true",
+                       help="FMPy's switch: instantiate the FMUs with loggingOn (every category, including "
+                            "logAll's trace of every FMI call)")
+        g.add_argument("--fmu-debug", action="store_true", dest="debug_logging", help=argparse.SUPPRESS)
 
-    r = sub.add_parser("run", help="co-simulate one controller", description="Co-simulate the plant with one "
-                       "controller FMU; write <out>/<name>.csv, <name>.metrics.json and plots.")
-    common(r)
-    sim_opts(r)
+    r = command("run", help="co-simulate one controller",
+                description="Co-simulate the plant with one controller FMU; write <out>/<name>.csv, "
+                            "<name>.metrics.json, <name>.fmu.log and the figures.")
+    plant_opt(r)
+    r.add_argument("--controller", metavar="FMU",
+                   help=f"controller FMU (default: {FMU_FILES['coordinated']} found as for the plant)")
     r.add_argument("--name", help="name of the outputs (default: the controller file's stem)")
+    sim_opts(r)
     r.set_defaults(func=cmd_run)
 
-    c = sub.add_parser("compare", help="both controllers over the whole cycle, table vs the paper",
-                       description="Run the baseline and the coordinated controller, write <out>/<name>.csv, "
-                                   "<out>/metrics.json, <out>/plots/*.png and print the comparison table.")
-    common(c, controller=False)
-    c.add_argument("--coordinated", default=default_path(COORDINATED), help="default: %(default)s")
-    c.add_argument("--baseline", default=default_path(BASELINE), help="default: %(default)s")
+    c = command("compare", help="any number of controllers over the same cycle, side by side",
+                description="Run each controller with the same plant, cycle and start values; write "
+                            "<out>/<label>.csv, <out>/metrics.json, <out>/summary.md (the printed tables) and "
+                            "the figures. Labels are the controllers' model names (-1, -2 when two coincide). "
+                            "On WLTC class 3b the paper's figures are compared too.")
+    plant_opt(c)
+    c.add_argument("--controller", action="append", dest="controllers", metavar="FMU",
+                   help="a controller FMU (repeatable; default: the baseline and the coordinated controller; "
+                        "reductions are given against the baseline's model, else the first)")
+    c.add_argument("--baseline", "--coordinated", action="append", dest="controllers", help=argparse.SUPPRESS)
     sim_opts(c)
     c.set_defaults(func=cmd_compare)
 
-    s = sub.add_parser("ssp", help="write the SSP system (plant + controller)",
-                       description="Write an SSP 1.0 archive wiring the plant and a controller by name, with a "
-                                   "top-level input v_target, runnable by fmpy.ssp.simulate_ssp.")
-    common(s)
-    s.add_argument("--out", default=default_path("dist") + "/DhtSystem.ssp", help="default: %(default)s")
-    s.add_argument("--check", type=float, metavar="T_STOP", help="then run it with FMPy from 0 to T_STOP s")
+    pa = command("params", help="list the parameters of FMUs",
+                 description="Every parameter of each FMU with type, unit, start value, min, max and description "
+                             "(and, for values the plant and the controllers both carry, the linked copies).")
+    pa.add_argument("fmus", nargs="*", metavar="FMU", help="FMU files (default: the project's three)")
+    pa.add_argument("--filter", metavar="TEXT", help="only parameters whose name or description contains TEXT")
+    pa.add_argument("--vehicle-template", action="store_true",
+                    help="print a vehicle file (TOML) with the plant's linked parameters at their defaults")
+    pa.set_defaults(func=cmd_params)
+
+    s = command("ssp", help="write the SSP system (plant + controller)",
+                description="Write an SSP 1.0 archive wiring the plant and a controller by name, with a "
+                            "top-level input v_target, runnable by fmpy.ssp.simulate_ssp.")
+    plant_opt(s)
+    s.add_argument("--controller", metavar="FMU", help=f"default: {FMU_FILES['coordinated']}")
+    s.add_argument("--out", metavar="FILE", help="default: DhtSystem.ssp next to the plant FMU found")
+    s.add_argument("--check", type=float, metavar="T_STOP",
+                   help="then run it with FMPy from 0 to T_STOP s and compare the event nearest 606.85 s with "
+                        "the harness's runs (both exchange orders)")
+    s.add_argument("--check-from", type=float, action="append", metavar="T0",
+                   help="with --check: also run the archive from T0 (the plant at rest there; repeatable)")
     plant_params_opt(s)
     s.set_defaults(func=cmd_ssp)
     return p
 
 
+def _preprocess(argv: Sequence[str]) -> List[str]:
+    """'--window -5:10' as '--window=-5:10' (argparse would take the value for an option)."""
+    out, argv, i = [], list(argv), 0
+    while i < len(argv):
+        a = argv[i]
+        if a == "--window" and i + 1 < len(argv) and argv[i + 1].startswith("-") and len(argv[i + 1]) > 1 \
+                and argv[i + 1][1] in "0123456789.":
+            out.append(f"--window={argv[i + 1]}")
+            i += 2
+            continue
+        out.append(a)
+        i += 1
+    return out
+
+
 def main(argv: Optional[List[str]] = None) -> int:
+    argv = list(sys.argv[1:] if argv is None else argv)
     parser = build_parser()
-    args = parser.parse_args(argv)
+    args = parser.parse_args(_preprocess(argv))
+    args.argv = ["dht-harness", *argv]
     level = logging.DEBUG if args.debug or args.verbose >= 2 else logging.INFO if args.verbose == 1 else logging.WARNING
     logging.basicConfig(level=level, format="%(levelname)s %(name)s: %(message)s")
+    logging.getLogger("dht_harness").setLevel(level)
     if args.command is None:
         parser.print_help()
         return 2
     from .cycle import CycleError
     from .master import FmuError
+
+    def on_term(signum, frame):
+        raise Terminated()
+
+    previous = None
+    try:
+        previous = signal.signal(signal.SIGTERM, on_term)
+    except ValueError:      # not the main thread
+        pass
     try:
         return args.func(args)
+    except Terminated:
+        print("\ndht-harness: terminated (SIGTERM); results not complete were not written", file=sys.stderr)
+        return 143
     except KeyboardInterrupt:
-        print("\ndht-harness: interrupted", file=sys.stderr)
+        print("\ndht-harness: interrupted; results not complete were not written", file=sys.stderr)
         return 130
     except (CycleError, FmuError, UsageError, FileNotFoundError, OSError, ValueError) as e:
         if args.debug:
@@ -337,6 +952,9 @@ def main(argv: Optional[List[str]] = None) -> int:
             raise
         print(f"dht-harness: error: {type(e).__name__}: {e} (run with --debug for the traceback)", file=sys.stderr)
         return 1
+    finally:
+        if previous is not None:
+            signal.signal(signal.SIGTERM, previous)
 
 
 if __name__ == "__main__":
