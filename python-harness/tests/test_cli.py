@@ -215,10 +215,12 @@ def test_sigint_leaves_no_result_file_under_its_final_name(mocks, tmp_path):
 
 def test_sigterm_is_handled_like_sigint(mocks, tmp_path):
     out = tmp_path / "out"
-    proc = subprocess.Popen([sys.executable, "-m", "dht_harness", "-q", "run", "--plant", mocks[0], "--controller",
+    proc = subprocess.Popen([sys.executable, "-m", "dht_harness", "run", "--plant", mocks[0], "--controller",
                              mocks[1], "--out", str(out), "--plots", "none"],
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    time.sleep(1.5)          # inside the co-simulation of the whole cycle
+    # the progress lines (stderr is not a terminal: one every 10 %) say the co-simulation runs
+    first = proc.stderr.readline()
+    assert "MockController:" in first and "%" in first, first
     proc.send_signal(signal.SIGTERM)
     _, err = proc.communicate(timeout=60)
     assert proc.returncode == 143, err

@@ -536,7 +536,9 @@ def run_one(setup: Setup, i: int, name: str, quiet: bool, event_figure: bool = F
             plots.event_figure(res.data, jerk, em, name, str(path), p_max, ratios, paper_ref=ref)
             files.append(str(path))
         path = out / "plots" / f"{name}_overview.{ext}"
-        plots.overview_figure(data, m["events"], name, str(path), cycle_name=setup.cycle.name)
+        # the whole-cycle overview at 0.1 s (a 14-inch figure shows no finer detail; 10 times faster)
+        view = report.every(data, setup.h * max(1, round(0.1 / setup.h)))
+        plots.overview_figure(view, m["events"], name, str(path), cycle_name=setup.cycle.name)
         files.append(str(path))
     if fmu_log.count:
         files.append(report.write_text(fmu_log.text(), str(out / f"{name}.fmu.log")))
@@ -549,7 +551,7 @@ def run_one(setup: Setup, i: int, name: str, quiet: bool, event_figure: bool = F
 def _log_lines(outcome: RunOutcome) -> List[str]:
     if not outcome.fmu_log.count:
         return []
-    return [f"  FMU log ({outcome.fmu_log.count} messages):"] + outcome.fmu_log.summary("    ")
+    return [f"  FMU log ({outcome.fmu_log.count} message(s)):"] + outcome.fmu_log.summary("    ")
 
 
 def _files_line(out: Path, files: Sequence[str]) -> str:
@@ -654,6 +656,8 @@ def cmd_compare(args) -> int:
             print(f"\n{o.label}:" + "\n".join([""] + lines))
     print()
     print(_files_line(setup.out, files))
+    cosim = sum(o.res.elapsed_s for o in outcomes)
+    print(f"wall time {time.perf_counter() - args.t0:.1f} s, of which co-simulation through FMPy {cosim:.1f} s")
     return 0
 
 
@@ -913,10 +917,12 @@ def _preprocess(argv: Sequence[str]) -> List[str]:
 
 
 def main(argv: Optional[List[str]] = None) -> int:
+    t0 = time.perf_counter()
     argv = list(sys.argv[1:] if argv is None else argv)
     parser = build_parser()
     args = parser.parse_args(_preprocess(argv))
     args.argv = ["dht-harness", *argv]
+    args.t0 = t0
     level = logging.DEBUG if args.debug or args.verbose >= 2 else logging.INFO if args.verbose == 1 else logging.WARNING
     logging.basicConfig(level=level, format="%(levelname)s %(name)s: %(message)s")
     logging.getLogger("dht_harness").setLevel(level)

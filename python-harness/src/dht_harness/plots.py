@@ -169,7 +169,7 @@ def event_figure(data, j, em: Mapping, name: str, path: str, p_max: float = 1.2e
     axes[-1].set_xlabel("time [s]")
     fig.suptitle(f"{name}: E-to-H event {em['index'] + 1} at {em['t_start']:.2f} s "
                  f"({em['v_start_kmh']:.1f} km/h)\n{_title_metrics(em)}", fontsize=10)
-    fig.tight_layout(rect=(0, 0, 1, 0.97))
+    fig.subplots_adjust(left=0.09, right=0.80, bottom=0.045, top=0.93, hspace=0.12)
     _save(fig, path)
 
 
@@ -188,6 +188,7 @@ def comparison_figure(runs: Sequence, path: str, p_max: float = 1.2e6, ratios=No
         sel = (t >= em["t_start"] - PRE_S) & (t <= em["t_start"] + tmax + POST_S)
         if np.isfinite(j[sel]).any():
             jerk_lim = max(jerk_lim, float(np.nanmax(np.abs(j[sel]))))
+        jerk_lim = max(jerk_lim, *(abs(y) for y in (paper_ref or {}).get("lines", (0.0,))))
         _event_panels(axes[:, c], data, j, em, sel, em["t_start"], p_max, paper_ref,
                       legend=(c == n - 1), ratios=ratios)
         axes[0, c].set_title(f"{name}: event at {em['t_start']:.2f} s\n{_short_metrics(em)}", fontsize=9)
@@ -195,12 +196,13 @@ def comparison_figure(runs: Sequence, path: str, p_max: float = 1.2e6, ratios=No
         if c > 0:
             for a in axes[:, c]:
                 a.set_ylabel("")
-    # the jerk row is shared: scale it to the largest jerk of all columns, not the last one drawn
+    # the jerk row is shared: scale it to the largest jerk (and paper band) of all columns, not the last drawn
     lo, hi = axes[4, 0].get_ylim()
     lim = max(abs(lo), abs(hi), 1.15 * jerk_lim)
     axes[4, 0].set_ylim(-lim, lim)
     fig.suptitle(title or "E-to-H switch: " + " vs ".join(r[0] for r in runs), fontsize=11)
-    fig.tight_layout(rect=(0, 0, 1, 0.975))
+    width = 6.5 * n      # inches: 1.0 for the y labels on the left, 1.9 for the legends on the right
+    fig.subplots_adjust(left=1.0 / width, right=1 - 1.9 / width, bottom=0.045, top=0.92, hspace=0.12, wspace=0.06)
     _save(fig, path)
 
 
@@ -241,7 +243,7 @@ def overview_figure(data, ems: Sequence[Mapping], name: str, path: str, band_kmh
     ncomp = sum(1 for e in ems if e["complete"])
     fig.suptitle(f"{name}: {cycle_name + ', ' if cycle_name else ''}{len(ems)} E-to-H events ({ncomp} complete), "
                  f"max |v - v_target| {np.max(np.abs(dev)):.2f} km/h", fontsize=11, y=0.995)
-    fig.tight_layout(rect=(0, 0, 1, 0.97))
+    fig.subplots_adjust(left=0.06, right=0.99, bottom=0.07, top=0.93, hspace=0.08)
     _save(fig, path)
 
 
