@@ -684,8 +684,7 @@ def cmd_params(args) -> int:
             links = vehicle.links_of(v.name, side)
             note = ""
             if links:
-                note = (f" [controllers' copies: {', '.join(links)}]" if side == "plant"
-                        else f" [copy of the plant's {links[0]}]")
+                note = f" [controllers' copies: {', '.join(links)}]" if side == "plant" else f" [{links[0]}]"
             lo = getattr(v, "min", None)
             hi = getattr(v, "max", None)
             rows.append((v.name, v.type, unit_of(v) or "-", "-" if v.start is None else str(v.start),

@@ -263,7 +263,8 @@ def links_of(name: str, side: str) -> List[str]:
     """Short notes for ``params``: what a parameter is linked to (side 'plant' or 'controller')."""
     if side == "plant":
         return [lk.controller for lk in LINKS if name in lk.plant]
-    return [lk.text for lk in LINKS if lk.controller == name]
+    return [f"copy of the plant's {lk.text}" if lk.exact else f"follows the plant's {lk.text}"
+            for lk in LINKS if lk.controller == name]
 
 
 def template(plant) -> str:
