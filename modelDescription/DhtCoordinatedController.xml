@@ -184,7 +184,7 @@
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- 21 -->
-    <ScalarVariable name="mode" valueReference="27" description="1 electric; 2..6 E-to-H stages (paper 3.4); 7 hybrid; 8 hybrid-to-electric; 9 upshift 1-2; 10 downshift 2-1" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="mode" valueReference="27" description="1 electric; 2..6 E-to-H stages (paper 3.4); 7 hybrid; 8 hybrid-to-electric; 9 upshift 1-2; 10 downshift 2-1; 11 switch or shift aborted (fault, timeout); 12 measurements lost" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
     <!-- 22 -->
@@ -384,7 +384,7 @@
       <Real unit="s" start="1.5"/>
     </ScalarVariable>
     <!-- 71 -->
-    <ScalarVariable name="t_crank_max" valueReference="163" description="crank timeout: mode 2 aborts to mode 8 (clutch open, engine off, back to electric) when the engine has not fired this long after the trigger (nominal stage 2 about 0.45 s; bounds a failed crank to about 10 kJ of slip work)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="t_crank_max" valueReference="163" description="crank timeout: mode 2 aborts to mode 11 (clutch open, engine off, back to electric) when the engine has not fired this long after the trigger (nominal stage 2 about 0.45 s; bounds a failed crank to about 10 kJ of slip work)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="1.5"/>
     </ScalarVariable>
     <!-- 72 -->

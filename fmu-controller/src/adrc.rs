@@ -13,10 +13,15 @@
 //! integral action against the clutch torque, and `z2` estimates `dy/dt`, so
 //! `(i1*T_isg - I2*z2)` estimates the clutch torque without reading it.
 //!
-//! The ADRC runs at the 10 ms sample with Han's gains for h = 0.01 s: the
-//! plant input is held over the communication step and the measurement is
-//! refreshed only once per step, so internal substeps would only integrate a
-//! staircase measurement and could not act on the plant between samples.
+//! The ADRC runs at the 10 ms sample (the plant input is held over the
+//! communication step and the measurement is refreshed only once per step,
+//! so internal substeps would only integrate a staircase measurement). The
+//! ESO gains come from an observer bandwidth (see `Params::default`), not
+//! from Han's step-size formulas. With `t_delay` > 0 the observer is fed the
+//! control of that long ago (the measurement is that much behind the
+//! control's effect: bus latency both ways, the MCU's dead time and lag)
+//! and the feedback acts on the observer's state predicted forward through
+//! the controls still in flight.
 
 use serde::{Deserialize, Serialize};
 

@@ -13,7 +13,7 @@
 //! The crank pressure is adapted like the coordinated one (shared
 //! `clutch_pressure::State::crank`: raised while the engine does not turn
 //! `t_crank_wait` after the ramp reached `p_crank_frac`), and the crank
-//! times out to mode 8 after `t_crank_max`.
+//! times out to mode 11 after `t_crank_max`.
 //!
 //! Gear shifts in hybrid synchronize the input shaft with a fixed-gain PI on
 //! the ISG (S0 in neutral, C0 locked) while the TM carries the demand.

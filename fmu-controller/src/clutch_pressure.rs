@@ -13,7 +13,7 @@
 //! turns, and the crank level transmits `mu*p*A*R_c*N` with the true,
 //! unknown friction coefficient: 58.75 N.m at 10 % with the nominal
 //! mu = 0.12, but only 47 N.m if mu is 20 % lower. So, if the measured
-//! engine speed is still below `n_turn` (30 r/min) `t_wait` (0.12 s) after
+//! engine speed is still below `n_turn` (30 r/min) `t_wait` (0.15 s) after
 //! the command reached the crank level, the target rises at `rate`
 //! (0.3 p_max/s) toward `frac_max` (25 %) for as long as the engine does
 //! not turn, and holds wherever it is once the engine turns (holding

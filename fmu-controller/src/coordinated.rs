@@ -7,7 +7,7 @@
 //!    shared crank-pressure adaptation of `clutch_pressure.rs` if the engine
 //!    has not started turning `t_crank_wait` after the command, for example
 //!    with a clutch friction coefficient below nominal; the crank times out
-//!    to mode 8 after `t_crank_max`); the ISG under ADRC
+//!    to mode 11 after `t_crank_max`); the ISG under ADRC
 //!    lowers the input shaft to `n_in_crank` (the paper's "ISG speed dropped
 //!    rapidly"; TD speed factor `r_crank`, faster than in stage 4 because
 //!    the shaft alone is light), which cuts slip speed and slip work, and

@@ -552,3 +552,32 @@ fn faults_degrade_safely() {
         }
     }
 }
+
+/// Both controllers with and without the shared active damping (k_ad =
+/// 500 N.m.s/rad, the same parameters for both) on the realistic plant:
+/// the README's damping table.
+/// `cargo test --release -p dht-controller --test closed_loop -- --ignored damping_report --nocapture`
+#[test]
+#[ignore = "report: prints both controllers with and without active damping"]
+fn damping_report() {
+    for k_ad in [0.0, 500.0] {
+        let mut c = CoordinatedController::default();
+        let mut b = BaselineController::default();
+        c.p.damping.k = k_ad;
+        b.p.damping.k = k_ad;
+        for (name, log) in [("coordinated", cosim(c, 1800.0)), ("baseline", cosim(b, 1800.0))] {
+            let evs = events(&log);
+            let mut j: Vec<f64> = evs.iter().map(|e| e.jerk_abs()).collect();
+            j.sort_by(|a, b| a.total_cmp(b));
+            let e = event_near(&evs, T_PAPER);
+            println!(
+                "k_ad {k_ad}: {name}: paper event max |jerk| {:.2} m/s3, slip work {:.0} J; whole cycle max |jerk| median {:.2} / worst {:.2}, {} stalls",
+                e.jerk_abs(),
+                e.slip_work,
+                j.get(j.len() / 2).copied().unwrap_or(f64::NAN),
+                j.last().copied().unwrap_or(f64::NAN),
+                log.last().map_or(0, |r| r.n_stall)
+            );
+        }
+    }
+}
