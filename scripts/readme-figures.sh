@@ -1,22 +1,22 @@
 #!/usr/bin/env bash
 # Regenerates every figure the READMEs quote from the current FMUs, so that
 # none is typed by hand:
-#   1. scripts/main.sh --plant-params ideal: builds dist/, runs both
-#      controllers over the whole WLTC class 3b on the ideal plant and writes
+#   1. scripts/main.sh: builds dist/, runs both controllers over the whole
+#      WLTC class 3b on the plant's realistic default and writes
 #      results/summary.md; its whole-cycle table and the paper's table go
 #      between the "BEGIN generated" / "END generated" markers of README.md,
 #      and results/plots/paper_event_comparison.png and
 #      DhtCoordinatedController_overview.png to docs/img/;
-#   2. dht-harness ssp --check 620 --check-from 590 --plant-params ideal: its
-#      table goes between the markers of python-harness/README.md.
+#   2. dht-harness ssp --check 620 --check-from 590: its table goes between
+#      the markers of python-harness/README.md.
 # Arguments are passed on to scripts/main.sh. Review the diff and commit.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
-scripts/main.sh --plant-params ideal "$@"
+scripts/main.sh "$@"
 source scripts/setup-venv.sh
 ssp_table="$("$PYTHON" -m dht_harness -q ssp --out "${TMPDIR:-/tmp}/dht-readme-figures.ssp" \
-    --check 620 --check-from 590 --plant-params ideal | sed -n '/^|/,$p')"
+    --check 620 --check-from 590 | sed -n '/^|/,$p')"
 cp results/plots/paper_event_comparison.png results/plots/DhtCoordinatedController_overview.png docs/img/
 
 SSP_TABLE="$ssp_table" "$PYTHON" - <<'EOF'
