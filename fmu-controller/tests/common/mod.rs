@@ -56,6 +56,8 @@ pub struct Rec {
     /// Energy audit residual and the sum of all losses [J] (plant outputs).
     pub e_residual: f64,
     pub e_losses: f64,
+    /// Ignition / fuel enable commanded (controller output).
+    pub ign: bool,
 }
 
 /// How the master exchanges values between the two FMUs.
@@ -159,6 +161,7 @@ where
             t_shaft: y.t_shaft,
             w_wheel: y.w_wheel,
             e_residual: y.e_residual,
+            ign: c.ign_enable,
             e_losses: y.e_road + y.e_brake + y.e_slip + y.e_damp + y.e_merge + y.e_sync,
         });
         plant.do_step(t, H, &mut NoLog).unwrap();
