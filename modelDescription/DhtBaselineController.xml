@@ -24,6 +24,7 @@
   <UnitDefinitions>
     <Unit name="rad/s">
       <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="rpm" factor="9.54929658551372"/>
     </Unit>
     <Unit name="rpm">
       <BaseUnit s="-1" rad="1" factor="0.10471975511965977"/>
@@ -42,6 +43,7 @@
     </Unit>
     <Unit name="m/s">
       <BaseUnit m="1" s="-1"/>
+      <DisplayUnit name="km/h" factor="3.6"/>
     </Unit>
     <Unit name="m/s2">
       <BaseUnit m="1" s="-2"/>
@@ -75,11 +77,75 @@
     </Unit>
     <Unit name="Pa">
       <BaseUnit kg="1" m="-1" s="-2"/>
+      <DisplayUnit name="bar" factor="1e-5"/>
     </Unit>
     <Unit name="W">
       <BaseUnit kg="1" m="2" s="-3"/>
     </Unit>
   </UnitDefinitions>
+
+  <TypeDefinitions>
+    <SimpleType name="AngularVelocity">
+      <Real quantity="AngularVelocity" unit="rad/s" displayUnit="rpm"/>
+    </SimpleType>
+    <SimpleType name="AngularVelocity_rpm">
+      <Real quantity="AngularVelocity" unit="rpm"/>
+    </SimpleType>
+    <SimpleType name="Time">
+      <Real quantity="Time" unit="s"/>
+    </SimpleType>
+    <SimpleType name="Length">
+      <Real quantity="Length" unit="m"/>
+    </SimpleType>
+    <SimpleType name="Area">
+      <Real quantity="Area" unit="m2"/>
+    </SimpleType>
+    <SimpleType name="Velocity">
+      <Real quantity="Velocity" unit="m/s" displayUnit="km/h"/>
+    </SimpleType>
+    <SimpleType name="Acceleration">
+      <Real quantity="Acceleration" unit="m/s2"/>
+    </SimpleType>
+    <SimpleType name="Mass">
+      <Real quantity="Mass" unit="kg" nominal="1000.0"/>
+    </SimpleType>
+    <SimpleType name="Density">
+      <Real quantity="Density" unit="kg/m3"/>
+    </SimpleType>
+    <SimpleType name="MomentOfInertia">
+      <Real quantity="MomentOfInertia" unit="kg.m2"/>
+    </SimpleType>
+    <SimpleType name="Torque">
+      <Real quantity="Torque" unit="N.m" nominal="100.0"/>
+    </SimpleType>
+    <SimpleType name="TorqueRate">
+      <Real quantity="TorqueRate" unit="N.m/s" nominal="1000.0"/>
+    </SimpleType>
+    <SimpleType name="RotationalSpringConstant">
+      <Real quantity="RotationalSpringConstant" unit="N.m/rad" nominal="10000.0"/>
+    </SimpleType>
+    <SimpleType name="RotationalDampingConstant">
+      <Real quantity="RotationalDampingConstant" unit="N.m.s/rad"/>
+    </SimpleType>
+    <SimpleType name="Pressure">
+      <Real quantity="Pressure" unit="Pa" displayUnit="bar" nominal="1000000.0"/>
+    </SimpleType>
+    <SimpleType name="Power">
+      <Real quantity="Power" unit="W" nominal="100000.0"/>
+    </SimpleType>
+    <SimpleType name="ClutchState" description="clutch C0 state: 0 open, 1 slipping, 2 locked">
+      <Integer min="0" max="2"/>
+    </SimpleType>
+    <SimpleType name="SyncState" description="synchronizer S0 position: 0 neutral, 1 gear 1, 2 gear 2">
+      <Integer min="0" max="2"/>
+    </SimpleType>
+    <SimpleType name="EngineState" description="engine state: 0 stopped, 1 turning without combustion, 2 running">
+      <Integer min="0" max="2"/>
+    </SimpleType>
+    <SimpleType name="ControllerMode" description="operating mode: 1 electric drive; 2 E-to-H trigger and engine cranking; 3 engine speed regulation; 4 clutch C0 locking and input-shaft synchronization; 5 synchronizer S0 engaging; 6 torque redistribution; 7 hybrid drive; 8 hybrid to electric; 9 upshift 1-2 in hybrid; 10 downshift 2-1 in hybrid; 11 switch or shift aborted (fuel cut, C0 open, S0 back to gear 1); 12 measurements lost (the TM drives on the driver&apos;s feedforward)">
+      <Integer min="1" max="12"/>
+    </SimpleType>
+  </TypeDefinitions>
 
   <LogCategories>
     <Category name="logEvents" description="Model events (state changes of the model during a step)"/>
@@ -93,59 +159,59 @@
   <ModelVariables>
     <!-- 1 -->
     <ScalarVariable name="v_target" valueReference="1" description="cycle target speed (from the master)" causality="input" variability="continuous">
-      <Real unit="m/s" start="0.0"/>
+      <Real declaredType="Velocity" unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 2 -->
     <ScalarVariable name="v_veh_meas" valueReference="2" description="measured vehicle speed (plant v_veh_meas)" causality="input" variability="continuous">
-      <Real unit="m/s" start="0.0"/>
+      <Real declaredType="Velocity" unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 3 -->
     <ScalarVariable name="a_veh_meas" valueReference="3" description="measured vehicle acceleration (plant a_veh_meas)" causality="input" variability="continuous">
-      <Real unit="m/s2" start="0.0"/>
+      <Real declaredType="Acceleration" unit="m/s2" start="0.0"/>
     </ScalarVariable>
     <!-- 4 -->
     <ScalarVariable name="w_eng_meas" valueReference="4" description="measured engine / clutch driving side speed" causality="input" variability="continuous">
-      <Real unit="rad/s" start="0.0"/>
+      <Real declaredType="AngularVelocity" unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- 5 -->
     <ScalarVariable name="w_in_meas" valueReference="5" description="measured AMT input shaft / clutch driven side speed" causality="input" variability="continuous">
-      <Real unit="rad/s" start="0.0"/>
+      <Real declaredType="AngularVelocity" unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- 6 -->
     <ScalarVariable name="w_out_meas" valueReference="6" description="measured AMT output shaft speed" causality="input" variability="continuous">
-      <Real unit="rad/s" start="0.0"/>
+      <Real declaredType="AngularVelocity" unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- 7 -->
     <ScalarVariable name="p_clutch_meas" valueReference="7" description="measured clutch C0 pressure" causality="input" variability="continuous">
-      <Real unit="Pa" start="0.0"/>
+      <Real declaredType="Pressure" unit="Pa" start="0.0"/>
     </ScalarVariable>
     <!-- 8 -->
     <ScalarVariable name="T_eng_meas" valueReference="8" description="engine torque report of the ECU" causality="input" variability="continuous">
-      <Real unit="N.m" start="0.0"/>
+      <Real declaredType="Torque" unit="N.m" start="0.0"/>
     </ScalarVariable>
     <!-- 9 -->
     <ScalarVariable name="clutch_state_meas" valueReference="9" description="measured C0 state: 0 open, 1 slipping, 2 locked" causality="input" variability="discrete">
-      <Integer min="0" max="2" start="0"/>
+      <Integer declaredType="ClutchState" min="0" max="2" start="0"/>
     </ScalarVariable>
     <!-- 10 -->
     <ScalarVariable name="sync_state_meas" valueReference="10" description="measured S0 state: 0 neutral, 1 gear 1, 2 gear 2" causality="input" variability="discrete">
-      <Integer min="0" max="2" start="0"/>
+      <Integer declaredType="SyncState" min="0" max="2" start="0"/>
     </ScalarVariable>
     <!-- 11 -->
     <ScalarVariable name="engine_state_meas" valueReference="11" description="measured engine state: 0 stopped, 1 turning unfired, 2 running" causality="input" variability="discrete">
-      <Integer min="0" max="2" start="0"/>
+      <Integer declaredType="EngineState" min="0" max="2" start="0"/>
     </ScalarVariable>
     <!-- 12 -->
     <ScalarVariable name="T_isg_meas" valueReference="12" description="ISG torque report of its MCU" causality="input" variability="continuous">
-      <Real unit="N.m" start="0.0"/>
+      <Real declaredType="Torque" unit="N.m" start="0.0"/>
     </ScalarVariable>
     <!-- 13 -->
     <ScalarVariable name="T_tm_meas" valueReference="13" description="TM torque report of its MCU" causality="input" variability="continuous">
-      <Real unit="N.m" start="0.0"/>
+      <Real declaredType="Torque" unit="N.m" start="0.0"/>
     </ScalarVariable>
     <!-- 14 -->
     <ScalarVariable name="T_eng_req" valueReference="20" description="engine torque request" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+      <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <!-- 15 -->
     <ScalarVariable name="ign_enable" valueReference="21" description="ignition / fuel enable" causality="output" variability="discrete" initial="calculated">
@@ -153,367 +219,367 @@
     </ScalarVariable>
     <!-- 16 -->
     <ScalarVariable name="T_isg_req" valueReference="22" description="ISG torque request at its shaft" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+      <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <!-- 17 -->
     <ScalarVariable name="T_tm_req" valueReference="23" description="TM torque request at its shaft" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+      <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <!-- 18 -->
     <ScalarVariable name="p_clutch_cmd" valueReference="24" description="clutch C0 pressure command" causality="output" variability="continuous" initial="calculated">
-      <Real unit="Pa"/>
+      <Real declaredType="Pressure" unit="Pa"/>
     </ScalarVariable>
     <!-- 19 -->
     <ScalarVariable name="sync_cmd" valueReference="25" description="S0 command: 0 neutral, 1 gear 1, 2 gear 2" causality="output" variability="discrete" initial="calculated">
-      <Integer/>
+      <Integer declaredType="SyncState" min="0" max="2"/>
     </ScalarVariable>
     <!-- 20 -->
     <ScalarVariable name="T_brake_req" valueReference="26" description="friction brake torque request at the wheels" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+      <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <!-- 21 -->
-    <ScalarVariable name="mode" valueReference="27" description="1 electric; 2..6 E-to-H stages (paper 3.4); 7 hybrid; 8 hybrid-to-electric; 9 upshift 1-2; 10 downshift 2-1; 11 switch or shift aborted (fault, timeout); 12 measurements lost" causality="output" variability="discrete" initial="calculated">
-      <Integer/>
+    <ScalarVariable name="mode" valueReference="27" description="operating mode (codes of the type ControllerMode)" causality="output" variability="discrete" initial="calculated">
+      <Integer declaredType="ControllerMode" min="1" max="12"/>
     </ScalarVariable>
     <!-- 22 -->
     <ScalarVariable name="T_dem" valueReference="28" description="driver&apos;s wheel-torque demand" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+      <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <!-- 23 -->
     <ScalarVariable name="v_ref" valueReference="29" description="smoothed target speed the driver follows" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+      <Real declaredType="Velocity" unit="m/s"/>
     </ScalarVariable>
     <!-- 24 -->
     <ScalarVariable name="Ts" valueReference="100" description="sample period of the control law (the gains are designed for 10 ms); any communication step is accepted: a doStep runs every sample due in [t, t+h) at start time + k*Ts with the inputs held (several in a long step, none in a short one), the outputs hold the last sample" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0.001" max="0.1" start="0.01"/>
+      <Real declaredType="Time" unit="s" min="0.001" max="0.1" start="0.01"/>
     </ScalarVariable>
     <!-- 25 -->
     <ScalarVariable name="i1" valueReference="101" description="ISG reduction (paper Table 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="1.644"/>
+      <Real min="0.1" max="20.0" start="1.644"/>
     </ScalarVariable>
     <!-- 26 -->
     <ScalarVariable name="i2" valueReference="102" description="TM reduction (paper Table 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="2.024"/>
+      <Real min="0.1" max="20.0" start="2.024"/>
     </ScalarVariable>
     <!-- 27 -->
     <ScalarVariable name="ig1" valueReference="103" description="AMT gear 1 (paper Table 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="1.553"/>
+      <Real min="0.1" max="20.0" start="1.553"/>
     </ScalarVariable>
     <!-- 28 -->
     <ScalarVariable name="ig2" valueReference="104" description="AMT gear 2 (paper Table 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.873"/>
+      <Real min="0.1" max="20.0" start="0.873"/>
     </ScalarVariable>
     <!-- 29 -->
     <ScalarVariable name="i0" valueReference="105" description="final drive (paper Table 2)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="3.941"/>
+      <Real min="0.1" max="20.0" start="3.941"/>
     </ScalarVariable>
     <!-- 30 -->
     <ScalarVariable name="I1" valueReference="106" description="engine side inertia J_e + J_cl (plant default)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="0.16499999999999998"/>
+      <Real declaredType="MomentOfInertia" unit="kg.m2" min="0.0001" max="10.0" start="0.16499999999999998"/>
     </ScalarVariable>
     <!-- 31 -->
     <ScalarVariable name="I2" valueReference="107" description="input side inertia J_cr + J_m1*i1^2 + J_si + J_ti (plant default)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="0.11259576"/>
+      <Real declaredType="MomentOfInertia" unit="kg.m2" min="0.0001" max="10.0" start="0.11259576"/>
     </ScalarVariable>
     <!-- 32 -->
     <ScalarVariable name="T_eng_max" valueReference="108" description="engine torque limit (paper Table 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" start="210.0"/>
+      <Real declaredType="Torque" unit="N.m" min="1.0" max="2000.0" start="210.0"/>
     </ScalarVariable>
     <!-- 33 -->
     <ScalarVariable name="T_isg_max" valueReference="109" description="ISG torque limit (paper Table 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" start="150.0"/>
+      <Real declaredType="Torque" unit="N.m" min="1.0" max="2000.0" start="150.0"/>
     </ScalarVariable>
     <!-- 34 -->
     <ScalarVariable name="P_isg_max" valueReference="110" description="ISG power limit (plant assumption)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="W" start="55000.0"/>
+      <Real declaredType="Power" unit="W" min="1000.0" max="1000000.0" start="55000.0"/>
     </ScalarVariable>
     <!-- 35 -->
     <ScalarVariable name="T_tm_max" valueReference="111" description="TM torque limit (paper Table 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" start="225.0"/>
+      <Real declaredType="Torque" unit="N.m" min="1.0" max="2000.0" start="225.0"/>
     </ScalarVariable>
     <!-- 36 -->
     <ScalarVariable name="P_tm_max" valueReference="112" description="TM power limit (plant assumption)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="W" start="130000.0"/>
+      <Real declaredType="Power" unit="W" min="1000.0" max="1000000.0" start="130000.0"/>
     </ScalarVariable>
     <!-- 37 -->
     <ScalarVariable name="p_clutch_max" valueReference="113" description="clutch maximum pressure" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Pa" start="1200000.0"/>
+      <Real declaredType="Pressure" unit="Pa" min="10000.0" max="10000000.0" start="1200000.0"/>
     </ScalarVariable>
     <!-- 38 -->
     <ScalarVariable name="mu_clutch" valueReference="114" description="clutch friction coefficient for the capacity estimate" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.12"/>
+      <Real min="0.01" max="1.0" start="0.12"/>
     </ScalarVariable>
     <!-- 39 -->
     <ScalarVariable name="A_clutch" valueReference="115" description="clutch piston area" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m2" start="0.008"/>
+      <Real declaredType="Area" unit="m2" min="0.0001" max="0.1" start="0.008"/>
     </ScalarVariable>
     <!-- 40 -->
     <ScalarVariable name="R_clutch" valueReference="116" description="clutch mean friction radius" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.085"/>
+      <Real declaredType="Length" unit="m" min="0.01" max="0.5" start="0.085"/>
     </ScalarVariable>
     <!-- 41 -->
     <ScalarVariable name="N_clutch" valueReference="117" description="number of clutch friction surfaces" causality="parameter" variability="fixed" initial="exact">
-      <Real start="6.0"/>
+      <Real min="1.0" max="20.0" start="6.0"/>
     </ScalarVariable>
     <!-- 42 -->
     <ScalarVariable name="tau_ref" valueReference="120" description="driver reference filter time constant (critically damped)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0.35"/>
+      <Real declaredType="Time" unit="s" min="0.01" max="10.0" start="0.35"/>
     </ScalarVariable>
     <!-- 43 -->
     <ScalarVariable name="tau_slope" valueReference="121" description="low-pass of the target slope estimate" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0.2"/>
+      <Real declaredType="Time" unit="s" min="0.001" max="10.0" start="0.2"/>
     </ScalarVariable>
     <!-- 44 -->
     <ScalarVariable name="t_lead" valueReference="122" description="lead on the target slope (2*tau_ref: no ramp lag)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0.7"/>
+      <Real declaredType="Time" unit="s" min="0.0" max="10.0" start="0.7"/>
     </ScalarVariable>
     <!-- 45 -->
     <ScalarVariable name="kp_drv" valueReference="123" description="driver speed PI proportional gain (wheel torque)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m.s/m" start="700.0"/>
+      <Real unit="N.m.s/m" min="0.0" max="100000.0" start="700.0"/>
     </ScalarVariable>
     <!-- 46 -->
     <ScalarVariable name="ki_drv" valueReference="124" description="driver speed PI integral gain (wheel torque)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m/m" start="350.0"/>
+      <Real unit="N.m/m" min="0.0" max="100000.0" start="350.0"/>
     </ScalarVariable>
     <!-- 47 -->
     <ScalarVariable name="T_int_max_drv" valueReference="125" description="driver integral clamp" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" start="600.0"/>
+      <Real declaredType="Torque" unit="N.m" min="0.0" max="10000.0" start="600.0"/>
     </ScalarVariable>
     <!-- 48 -->
     <ScalarVariable name="m_eq" valueReference="126" description="equivalent mass of the inertia feedforward" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="1975.0"/>
+      <Real declaredType="Mass" unit="kg" min="100.0" max="100000.0" start="1975.0"/>
     </ScalarVariable>
     <!-- 49 -->
     <ScalarVariable name="m_veh" valueReference="127" description="vehicle mass for the road-load feedforward (paper Table 2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="1889.0"/>
+      <Real declaredType="Mass" unit="kg" min="100.0" max="100000.0" start="1889.0"/>
     </ScalarVariable>
     <!-- 50 -->
     <ScalarVariable name="r_wheel" valueReference="128" description="wheel radius (paper Table 2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.371"/>
+      <Real declaredType="Length" unit="m" min="0.1" max="2.0" start="0.371"/>
     </ScalarVariable>
     <!-- 51 -->
     <ScalarVariable name="f_roll" valueReference="129" description="rolling resistance coefficient (paper Table 2)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.014"/>
+      <Real min="0.0" max="0.5" start="0.014"/>
     </ScalarVariable>
     <!-- 52 -->
     <ScalarVariable name="CdA" valueReference="130" description="drag coefficient times frontal area (paper Table 2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m2" start="1.068475"/>
+      <Real declaredType="Area" unit="m2" min="0.0" max="20.0" start="1.068475"/>
     </ScalarVariable>
     <!-- 53 -->
     <ScalarVariable name="rho_air" valueReference="131" description="air density" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg/m3" start="1.2"/>
+      <Real declaredType="Density" unit="kg/m3" min="0.5" max="2.0" start="1.2"/>
     </ScalarVariable>
     <!-- 54 -->
     <ScalarVariable name="T_hold" valueReference="132" description="holding brake torque at standstill" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" start="300.0"/>
+      <Real declaredType="Torque" unit="N.m" min="0.0" max="10000.0" start="300.0"/>
     </ScalarVariable>
     <!-- 55 -->
     <ScalarVariable name="eng_share" valueReference="140" description="hybrid split: engine share of the positive demand" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.8"/>
+      <Real min="0.0" max="1.0" start="0.8"/>
     </ScalarVariable>
     <!-- 56 -->
     <ScalarVariable name="T_eng_cap" valueReference="141" description="hybrid split: engine torque cap" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" start="180.0"/>
+      <Real declaredType="Torque" unit="N.m" min="0.0" max="2000.0" start="180.0"/>
     </ScalarVariable>
     <!-- 57 -->
     <ScalarVariable name="isg_share_e" valueReference="142" description="electric split: share of the positive demand the ISG carries through S0 (paper stage 1: ISG and TM drive); the TM the rest, the ISG what the TM cannot" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.2"/>
+      <Real min="0.0" max="1.0" start="0.2"/>
     </ScalarVariable>
     <!-- 58 -->
     <ScalarVariable name="v_e2h" valueReference="150" description="E-to-H speed threshold (24.6 km/h: WLTC crossing at 606.85 s)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="6.833333333333334"/>
+      <Real declaredType="Velocity" unit="m/s" min="0.0" max="25.0" start="6.833333333333334"/>
     </ScalarVariable>
     <!-- 59 -->
     <ScalarVariable name="a_e2h" valueReference="151" description="E-to-H minimum reference acceleration" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s2" start="0.1"/>
+      <Real declaredType="Acceleration" unit="m/s2" min="-5.0" max="5.0" start="0.1"/>
     </ScalarVariable>
     <!-- 60 -->
     <ScalarVariable name="T_dem_e2h" valueReference="152" description="E-to-H minimum wheel-torque demand" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" start="300.0"/>
+      <Real declaredType="Torque" unit="N.m" min="0.0" max="10000.0" start="300.0"/>
     </ScalarVariable>
     <!-- 61 -->
     <ScalarVariable name="t_min_electric" valueReference="153" description="minimum dwell in electric before E-to-H" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="2.0"/>
+      <Real declaredType="Time" unit="s" min="0.0" max="600.0" start="2.0"/>
     </ScalarVariable>
     <!-- 62 -->
-    <ScalarVariable name="v_h2e" valueReference="154" description="H-to-E below this speed in gear 1 (22 km/h, engine 960 r/min)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="6.111111111111111"/>
+    <ScalarVariable name="v_h2e" valueReference="154" description="H-to-E below this speed in gear 1 (22 km/h, engine 960 rpm)" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Velocity" unit="m/s" min="0.0" max="25.0" start="6.111111111111111"/>
     </ScalarVariable>
     <!-- 63 -->
     <ScalarVariable name="v_abort" valueReference="155" description="abort an unfinished E-to-H below this speed" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="4.166666666666667"/>
+      <Real declaredType="Velocity" unit="m/s" min="0.0" max="25.0" start="4.166666666666667"/>
     </ScalarVariable>
     <!-- 64 -->
     <ScalarVariable name="v_up" valueReference="156" description="upshift 1-2 above this speed (50 km/h)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="13.88888888888889"/>
+      <Real declaredType="Velocity" unit="m/s" min="0.0" max="35.0" start="13.88888888888889"/>
     </ScalarVariable>
     <!-- 65 -->
     <ScalarVariable name="v_down" valueReference="157" description="downshift 2-1 below this speed (40 km/h)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="11.11111111111111"/>
+      <Real declaredType="Velocity" unit="m/s" min="0.0" max="35.0" start="11.11111111111111"/>
     </ScalarVariable>
     <!-- 66 -->
     <ScalarVariable name="t_min_hybrid" valueReference="158" description="minimum dwell in hybrid before a shift or H-to-E" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="1.0"/>
+      <Real declaredType="Time" unit="s" min="0.0" max="600.0" start="1.0"/>
     </ScalarVariable>
     <!-- 67 -->
-    <ScalarVariable name="dn_c0" valueReference="159" description="clutch lock threshold (paper: 20 r/min)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rpm" start="20.0"/>
+    <ScalarVariable name="dn_c0" valueReference="159" description="clutch lock threshold (paper: 20 rpm)" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="AngularVelocity_rpm" unit="rpm" min="1.0" max="500.0" start="20.0"/>
     </ScalarVariable>
     <!-- 68 -->
-    <ScalarVariable name="dn_s0" valueReference="160" description="synchronizer engage threshold (paper: 20 r/min)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rpm" start="20.0"/>
+    <ScalarVariable name="dn_s0" valueReference="160" description="synchronizer engage threshold (paper: 20 rpm)" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="AngularVelocity_rpm" unit="rpm" min="1.0" max="500.0" start="20.0"/>
     </ScalarVariable>
     <!-- 69 -->
     <ScalarVariable name="t_sync_settle" valueReference="161" description="S0 engaged this long before redistribution" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0.02"/>
+      <Real declaredType="Time" unit="s" min="0.0" max="5.0" start="0.02"/>
     </ScalarVariable>
     <!-- 70 -->
     <ScalarVariable name="t_redist_max" valueReference="162" description="maximum duration of the redistribution" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="1.5"/>
+      <Real declaredType="Time" unit="s" min="0.01" max="30.0" start="1.5"/>
     </ScalarVariable>
     <!-- 71 -->
     <ScalarVariable name="t_crank_max" valueReference="163" description="crank timeout: mode 2 aborts to mode 11 (clutch open, engine off, back to electric) when the engine has not fired this long after the trigger (nominal stage 2 about 0.45 s; bounds a failed crank to about 10 kJ of slip work)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="1.5"/>
+      <Real declaredType="Time" unit="s" min="0.1" max="30.0" start="1.5"/>
     </ScalarVariable>
     <!-- 72 -->
     <ScalarVariable name="t_crank_retry" valueReference="164" description="minimum dwell in electric after a crank timeout before the next E-to-H attempt (instead of t_min_electric): a stuck engine costs up to 15-20 kJ of slip work per attempt" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="20.0"/>
+      <Real declaredType="Time" unit="s" min="0.0" max="600.0" start="20.0"/>
     </ScalarVariable>
     <!-- 73 -->
     <ScalarVariable name="T_eng_rate" valueReference="170" description="engine request rate in redistribution and hybrid" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m/s" start="600.0"/>
+      <Real declaredType="TorqueRate" unit="N.m/s" min="1.0" max="1000000.0" start="600.0"/>
     </ScalarVariable>
     <!-- 74 -->
     <ScalarVariable name="T_isg_rate" valueReference="171" description="ISG request rate in redistribution and hybrid" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m/s" start="300.0"/>
+      <Real declaredType="TorqueRate" unit="N.m/s" min="1.0" max="1000000.0" start="300.0"/>
     </ScalarVariable>
     <!-- 75 -->
     <ScalarVariable name="T_eng_out_rate" valueReference="172" description="engine request rate when ramping out" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m/s" start="400.0"/>
+      <Real declaredType="TorqueRate" unit="N.m/s" min="1.0" max="1000000.0" start="400.0"/>
     </ScalarVariable>
     <!-- 76 -->
     <ScalarVariable name="T_eng_settle_rate" valueReference="173" description="engine torque settled below this rate of its report" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m/s" start="80.0"/>
+      <Real declaredType="TorqueRate" unit="N.m/s" min="0.0" max="100000.0" start="80.0"/>
     </ScalarVariable>
     <!-- 77 -->
     <ScalarVariable name="T_unload_tol" valueReference="174" description="S0 to neutral when the input-side torque is below this" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" start="5.0"/>
+      <Real declaredType="Torque" unit="N.m" min="0.0" max="500.0" start="5.0"/>
     </ScalarVariable>
     <!-- 78 -->
     <ScalarVariable name="T_isg_unload_rate" valueReference="175" description="ISG unloading rate before neutral" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m/s" start="3000.0"/>
+      <Real declaredType="TorqueRate" unit="N.m/s" min="1.0" max="1000000.0" start="3000.0"/>
     </ScalarVariable>
     <!-- 79 -->
     <ScalarVariable name="p_lock_frac" valueReference="176" description="clutch pressure when locked, fraction of p_max" causality="parameter" variability="fixed" initial="exact">
-      <Real start="1.0"/>
+      <Real min="0.0" max="1.0" start="1.0"/>
     </ScalarVariable>
     <!-- 80 -->
     <ScalarVariable name="p_lock_rate" valueReference="177" description="pressure rise rate to lock, fraction of p_max per s" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="4.0"/>
+      <Real unit="1/s" min="0.01" max="1000.0" start="4.0"/>
     </ScalarVariable>
     <!-- 81 -->
     <ScalarVariable name="t_crank_wait" valueReference="178" description="crank-pressure adaptation: time after the command reached p_crank_frac before the pressure rises if the engine is not turning (nominal engine turns within 0.05-0.14 s; hydraulics 20 ms dead time + 30 ms lag)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0.15"/>
+      <Real declaredType="Time" unit="s" min="0.0" max="5.0" start="0.15"/>
     </ScalarVariable>
     <!-- 82 -->
-    <ScalarVariable name="n_crank_turn" valueReference="179" description="crank-pressure adaptation: engine counts as turning from this measured speed (far below the 751 r/min ignition speed)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rpm" start="30.0"/>
+    <ScalarVariable name="n_crank_turn" valueReference="179" description="crank-pressure adaptation: engine counts as turning from this measured speed (far below the 751 rpm ignition speed)" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="AngularVelocity_rpm" unit="rpm" min="0.0" max="1000.0" start="30.0"/>
     </ScalarVariable>
     <!-- 83 -->
     <ScalarVariable name="p_crank_rise_rate" valueReference="180" description="crank-pressure adaptation: rise rate of the crank pressure while the engine does not turn, fraction of p_max per s (1.5 % per 50 ms hydraulic delay: small overshoot of the breakaway level; 10 % to 25 % in 0.5 s)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="0.3"/>
+      <Real unit="1/s" min="0.0" max="100.0" start="0.3"/>
     </ScalarVariable>
     <!-- 84 -->
     <ScalarVariable name="p_crank_max_frac" valueReference="181" description="crank-pressure adaptation: ceiling of the adapted crank pressure, fraction of p_max (25 %: 147 N.m nominal, about 3 x the 50 N.m breakaway + compression torque)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.25"/>
+      <Real min="0.0" max="1.0" start="0.25"/>
     </ScalarVariable>
     <!-- 85 -->
     <ScalarVariable name="k_ad" valueReference="182" description="active driveline damping on the TM, both strategies alike (wheel side): T_tm += -k_ad*(w_out/i0 - v_veh/r_wheel)/(i2*i0) from S0 engagement in stage 6 until t_ad_hold into hybrid; 0 off (default: designed for no loop delay it sustains the shuffle beyond about 20 ms of extra command delay)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m.s/rad" start="0.0"/>
+      <Real declaredType="RotationalDampingConstant" unit="N.m.s/rad" min="0.0" max="10000.0" start="0.0"/>
     </ScalarVariable>
     <!-- 86 -->
     <ScalarVariable name="t_ad_lead" valueReference="183" description="phase lead of the active damping signal (extrapolation of the twist rate by its backward difference)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0.02"/>
+      <Real declaredType="Time" unit="s" min="0.0" max="1.0" start="0.02"/>
     </ScalarVariable>
     <!-- 87 -->
     <ScalarVariable name="t_ad_hold" valueReference="184" description="active damping stays on this long in hybrid after an E-to-H switch (linear fade over the last half)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="1.5"/>
+      <Real declaredType="Time" unit="s" min="0.0" max="10.0" start="1.5"/>
     </ScalarVariable>
     <!-- 88 -->
     <ScalarVariable name="T_ad_max" valueReference="185" description="limit of the active damping torque at the TM shaft" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" start="30.0"/>
+      <Real declaredType="Torque" unit="N.m" min="0.0" max="500.0" start="30.0"/>
     </ScalarVariable>
     <!-- 89 -->
     <ScalarVariable name="t_eng_model_dead" valueReference="186" description="engine model of the TM fill: request-to-torque dead time (10 ms CAN + the engine&apos;s 50 ms)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0.06"/>
+      <Real declaredType="Time" unit="s" min="0.0" max="1.0" start="0.06"/>
     </ScalarVariable>
     <!-- 90 -->
     <ScalarVariable name="tau_eng_model" valueReference="187" description="engine model of the TM fill: first-order lag of the engine torque" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0.1"/>
+      <Real declaredType="Time" unit="s" min="0.0" max="2.0" start="0.1"/>
     </ScalarVariable>
     <!-- 91 -->
     <ScalarVariable name="t_fill_ahead" valueReference="188" description="TM fill horizon: the fill counts on the model&apos;s engine torque this long after the sample, when the TM command acts (10 ms CAN + 5 ms MCU dead time + half its lag)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0.02"/>
+      <Real declaredType="Time" unit="s" min="0.0" max="1.0" start="0.02"/>
     </ScalarVariable>
     <!-- 92 -->
     <ScalarVariable name="t_report_age" valueReference="189" description="age of the ECU&apos;s torque report when the HCU reads it (the fill corrects the model by the report at that age)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0.01"/>
+      <Real declaredType="Time" unit="s" min="0.0" max="1.0" start="0.01"/>
     </ScalarVariable>
     <!-- 93 -->
     <ScalarVariable name="t_loop_nominal" valueReference="190" description="loop round trip (TM command to its torque report) the delay-compensation parameters (adrc_t_delay, t_fill_ahead) are set for; the online estimate&apos;s excess over it is added to them" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0.04"/>
+      <Real declaredType="Time" unit="s" min="0.0" max="1.0" start="0.04"/>
     </ScalarVariable>
     <!-- 94 -->
     <ScalarVariable name="t_loop_forget" valueReference="191" description="forgetting time of the online loop-delay estimate (matches the TM&apos;s torque report against the commands sent); 0 turns the adaptation off" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="2.0"/>
+      <Real declaredType="Time" unit="s" min="0.01" max="1000.0" start="2.0"/>
     </ScalarVariable>
     <!-- 95 -->
     <ScalarVariable name="T_lash_zone" valueReference="192" description="backlash crossing: half width of the band around zero wheel torque in which the demand&apos;s rate is limited" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" start="150.0"/>
+      <Real declaredType="Torque" unit="N.m" min="0.0" max="1000.0" start="150.0"/>
     </ScalarVariable>
     <!-- 96 -->
     <ScalarVariable name="dTdt_lash" valueReference="193" description="backlash crossing: largest rate of the wheel-torque demand inside the band; 0 off" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m/s" start="1000.0"/>
+      <Real declaredType="TorqueRate" unit="N.m/s" min="0.0" max="1000000.0" start="1000.0"/>
     </ScalarVariable>
     <!-- 97 -->
     <ScalarVariable name="t_switch_max" valueReference="194" description="a switch still in stages 3-5, or a shift not done, this long after its start aborts to mode 11" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="1.6"/>
+      <Real declaredType="Time" unit="s" min="0.1" max="60.0" start="1.6"/>
     </ScalarVariable>
     <!-- 98 -->
     <ScalarVariable name="t_sync_max" valueReference="195" description="mode 11 gives up re-engaging S0 after this long and returns to electric drive on the TM alone" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0.4"/>
+      <Real declaredType="Time" unit="s" min="0.0" max="10.0" start="0.4"/>
     </ScalarVariable>
     <!-- 99 -->
     <ScalarVariable name="p_crank_frac" valueReference="224" description="clutch crank pressure, fraction of p_max" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.12"/>
+      <Real min="0.0" max="1.0" start="0.12"/>
     </ScalarVariable>
     <!-- 100 -->
     <ScalarVariable name="p_crank_rate" valueReference="230" description="crank pressure ramp rate, fraction of p_max per s" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="1.0"/>
+      <Real unit="1/s" min="0.0" max="100.0" start="1.0"/>
     </ScalarVariable>
     <!-- 101 -->
     <ScalarVariable name="kp_eng" valueReference="231" description="engine speed PI proportional gain" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m.s/rad" start="1.0"/>
+      <Real declaredType="RotationalDampingConstant" unit="N.m.s/rad" min="0.0" max="100.0" start="1.0"/>
     </ScalarVariable>
     <!-- 102 -->
     <ScalarVariable name="ki_eng" valueReference="232" description="engine speed PI integral gain" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m/rad" start="6.0"/>
+      <Real declaredType="RotationalSpringConstant" unit="N.m/rad" min="0.0" max="1000.0" start="6.0"/>
     </ScalarVariable>
     <!-- 103 -->
     <ScalarVariable name="T_eng_start" valueReference="227" description="engine request preset at ignition" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" start="20.0"/>
+      <Real declaredType="Torque" unit="N.m" min="0.0" max="500.0" start="20.0"/>
     </ScalarVariable>
     <!-- 104 -->
     <ScalarVariable name="T_eng_pi_max" valueReference="233" description="engine speed PI output limit" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" start="120.0"/>
+      <Real declaredType="Torque" unit="N.m" min="0.0" max="1000.0" start="120.0"/>
     </ScalarVariable>
     <!-- 105 -->
     <ScalarVariable name="kp_isg" valueReference="234" description="ISG speed-sync PI proportional gain (shifts)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m.s/rad" start="3.0"/>
+      <Real declaredType="RotationalDampingConstant" unit="N.m.s/rad" min="0.0" max="1000.0" start="3.0"/>
     </ScalarVariable>
     <!-- 106 -->
     <ScalarVariable name="ki_isg" valueReference="235" description="ISG speed-sync PI integral gain (shifts)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m/rad" start="20.0"/>
+      <Real declaredType="RotationalSpringConstant" unit="N.m/rad" min="0.0" max="10000.0" start="20.0"/>
     </ScalarVariable>
   </ModelVariables>
 

@@ -27,11 +27,13 @@
     </Unit>
     <Unit name="rad">
       <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.2957795130823"/>
     </Unit>
     <Unit name="rad/s">
       <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="rpm" factor="9.54929658551372"/>
     </Unit>
-    <Unit name="r/min">
+    <Unit name="rpm">
       <BaseUnit s="-1" rad="1" factor="0.10471975511965977"/>
     </Unit>
     <Unit name="s">
@@ -45,6 +47,7 @@
     </Unit>
     <Unit name="m/s">
       <BaseUnit m="1" s="-1"/>
+      <DisplayUnit name="km/h" factor="3.6"/>
     </Unit>
     <Unit name="m/s2">
       <BaseUnit m="1" s="-2"/>
@@ -72,6 +75,7 @@
     </Unit>
     <Unit name="Pa">
       <BaseUnit kg="1" m="-1" s="-2"/>
+      <DisplayUnit name="bar" factor="1e-5"/>
     </Unit>
     <Unit name="J">
       <BaseUnit kg="1" m="2" s="-2"/>
@@ -80,6 +84,75 @@
       <BaseUnit kg="1" m="2" s="-3"/>
     </Unit>
   </UnitDefinitions>
+
+  <TypeDefinitions>
+    <SimpleType name="Angle">
+      <Real quantity="Angle" unit="rad" displayUnit="deg"/>
+    </SimpleType>
+    <SimpleType name="AngularVelocity">
+      <Real quantity="AngularVelocity" unit="rad/s" displayUnit="rpm"/>
+    </SimpleType>
+    <SimpleType name="AngularVelocity_rpm">
+      <Real quantity="AngularVelocity" unit="rpm"/>
+    </SimpleType>
+    <SimpleType name="Time">
+      <Real quantity="Time" unit="s"/>
+    </SimpleType>
+    <SimpleType name="Length">
+      <Real quantity="Length" unit="m"/>
+    </SimpleType>
+    <SimpleType name="Area">
+      <Real quantity="Area" unit="m2"/>
+    </SimpleType>
+    <SimpleType name="Velocity">
+      <Real quantity="Velocity" unit="m/s" displayUnit="km/h"/>
+    </SimpleType>
+    <SimpleType name="Acceleration">
+      <Real quantity="Acceleration" unit="m/s2"/>
+    </SimpleType>
+    <SimpleType name="Mass">
+      <Real quantity="Mass" unit="kg" nominal="1000.0"/>
+    </SimpleType>
+    <SimpleType name="Density">
+      <Real quantity="Density" unit="kg/m3"/>
+    </SimpleType>
+    <SimpleType name="MomentOfInertia">
+      <Real quantity="MomentOfInertia" unit="kg.m2"/>
+    </SimpleType>
+    <SimpleType name="Torque">
+      <Real quantity="Torque" unit="N.m" nominal="100.0"/>
+    </SimpleType>
+    <SimpleType name="TorqueRate">
+      <Real quantity="TorqueRate" unit="N.m/s" nominal="1000.0"/>
+    </SimpleType>
+    <SimpleType name="RotationalSpringConstant">
+      <Real quantity="RotationalSpringConstant" unit="N.m/rad" nominal="10000.0"/>
+    </SimpleType>
+    <SimpleType name="RotationalDampingConstant">
+      <Real quantity="RotationalDampingConstant" unit="N.m.s/rad"/>
+    </SimpleType>
+    <SimpleType name="Pressure">
+      <Real quantity="Pressure" unit="Pa" displayUnit="bar" nominal="1000000.0"/>
+    </SimpleType>
+    <SimpleType name="Energy">
+      <Real quantity="Energy" unit="J" nominal="1000000.0"/>
+    </SimpleType>
+    <SimpleType name="Power">
+      <Real quantity="Power" unit="W" nominal="100000.0"/>
+    </SimpleType>
+    <SimpleType name="SyncState" description="synchronizer S0 position: 0 neutral, 1 gear 1, 2 gear 2">
+      <Integer min="0" max="2"/>
+    </SimpleType>
+    <SimpleType name="ClutchState" description="clutch C0 state: 0 open, 1 slipping, 2 locked">
+      <Integer min="0" max="2"/>
+    </SimpleType>
+    <SimpleType name="EngineState" description="engine state: 0 stopped, 1 turning without combustion, 2 running">
+      <Integer min="0" max="2"/>
+    </SimpleType>
+    <SimpleType name="SyncPhase" description="synchronizer S0 phase: 0 neutral, 1 fork travel, 2 cone synchronizing, 3 dog engaging, 4 engaged">
+      <Integer min="0" max="4"/>
+    </SimpleType>
+  </TypeDefinitions>
 
   <LogCategories>
     <Category name="logEvents" description="Model events (state changes of the model during a step)"/>
@@ -93,7 +166,7 @@
   <ModelVariables>
     <!-- 1 -->
     <ScalarVariable name="T_eng_req" valueReference="1" description="engine combustion torque request (effective after firing, dead time + lag, limited to 0..T_eng_max; the engine&apos;s own friction is subtracted)" causality="input" variability="continuous">
-      <Real unit="N.m" start="0.0"/>
+      <Real declaredType="Torque" unit="N.m" start="0.0"/>
     </ScalarVariable>
     <!-- 2 -->
     <ScalarVariable name="ign_enable" valueReference="2" description="ignition/fuel enabled: the engine fires once faster than n_ign; false = fuel cut" causality="input" variability="discrete">
@@ -101,99 +174,99 @@
     </ScalarVariable>
     <!-- 3 -->
     <ScalarVariable name="T_isg_req" valueReference="3" description="ISG torque request at the ISG shaft" causality="input" variability="continuous">
-      <Real unit="N.m" start="0.0"/>
+      <Real declaredType="Torque" unit="N.m" start="0.0"/>
     </ScalarVariable>
     <!-- 4 -->
     <ScalarVariable name="T_tm_req" valueReference="4" description="TM torque request at the TM shaft" causality="input" variability="continuous">
-      <Real unit="N.m" start="0.0"/>
+      <Real declaredType="Torque" unit="N.m" start="0.0"/>
     </ScalarVariable>
     <!-- 5 -->
     <ScalarVariable name="p_clutch_cmd" valueReference="5" description="clutch C0 pressure command (0 .. p_clutch_max)" causality="input" variability="continuous">
-      <Real unit="Pa" start="0.0"/>
+      <Real declaredType="Pressure" unit="Pa" start="0.0"/>
     </ScalarVariable>
     <!-- 6 -->
     <ScalarVariable name="sync_cmd" valueReference="6" description="synchronizer S0 command: 0 neutral, 1 gear 1, 2 gear 2" causality="input" variability="discrete">
-      <Integer min="0" max="2" start="1"/>
+      <Integer declaredType="SyncState" min="0" max="2" start="1"/>
     </ScalarVariable>
     <!-- 7 -->
     <ScalarVariable name="T_brake_req" valueReference="7" description="friction brake torque request at the wheels (total, &gt;= 0)" causality="input" variability="continuous">
-      <Real unit="N.m" start="0.0"/>
+      <Real declaredType="Torque" unit="N.m" start="0.0"/>
     </ScalarVariable>
     <!-- 8 -->
     <ScalarVariable name="v_veh" valueReference="100" description="vehicle speed r*w_wheel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+      <Real declaredType="Velocity" unit="m/s"/>
     </ScalarVariable>
     <!-- 9 -->
     <ScalarVariable name="a_veh" valueReference="101" description="vehicle acceleration: mean wheel acceleration over the last communication step, r*(w_wheel(t+h) - w_wheel(t))/h" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
+      <Real declaredType="Acceleration" unit="m/s2"/>
     </ScalarVariable>
     <!-- 10 -->
     <ScalarVariable name="x_veh" valueReference="102" description="distance travelled" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+      <Real declaredType="Length" unit="m"/>
     </ScalarVariable>
     <!-- 11 -->
     <ScalarVariable name="w_eng" valueReference="103" description="engine / clutch driving side speed" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+      <Real declaredType="AngularVelocity" unit="rad/s"/>
     </ScalarVariable>
     <!-- 12 -->
     <ScalarVariable name="w_in" valueReference="104" description="AMT input shaft / clutch driven side speed" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+      <Real declaredType="AngularVelocity" unit="rad/s"/>
     </ScalarVariable>
     <!-- 13 -->
     <ScalarVariable name="w_out" valueReference="105" description="AMT output shaft speed" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+      <Real declaredType="AngularVelocity" unit="rad/s"/>
     </ScalarVariable>
     <!-- 14 -->
     <ScalarVariable name="w_wheel" valueReference="106" description="wheel speed" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+      <Real declaredType="AngularVelocity" unit="rad/s"/>
     </ScalarVariable>
     <!-- 15 -->
     <ScalarVariable name="w_isg" valueReference="107" description="ISG rotor speed i1*w_in" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+      <Real declaredType="AngularVelocity" unit="rad/s"/>
     </ScalarVariable>
     <!-- 16 -->
     <ScalarVariable name="w_tm" valueReference="108" description="TM rotor speed i2*w_out" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+      <Real declaredType="AngularVelocity" unit="rad/s"/>
     </ScalarVariable>
     <!-- 17 -->
     <ScalarVariable name="T_clutch" valueReference="109" description="torque transmitted by C0, positive from engine to input shaft (evaluation only)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+      <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <!-- 18 -->
     <ScalarVariable name="T_eng" valueReference="110" description="true engine crankshaft torque delivered (combustion minus friction and compression; negative while cranking; evaluation only: the controller reads the ECU&apos;s report T_eng_meas)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+      <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <!-- 19 -->
     <ScalarVariable name="T_isg" valueReference="111" description="ISG torque delivered at its shaft" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+      <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <!-- 20 -->
     <ScalarVariable name="T_tm" valueReference="112" description="TM torque delivered at its shaft" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+      <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <!-- 21 -->
     <ScalarVariable name="T_brake" valueReference="113" description="friction brake torque applied at the wheels (magnitude)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+      <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <!-- 22 -->
     <ScalarVariable name="T_shaft" valueReference="114" description="half-shaft torque (both shafts) k0*theta0 + c0*dtheta0/dt" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+      <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <!-- 23 -->
     <ScalarVariable name="p_clutch" valueReference="115" description="actual clutch pressure after dead time and lag" causality="output" variability="continuous" initial="calculated">
-      <Real unit="Pa"/>
+      <Real declaredType="Pressure" unit="Pa"/>
     </ScalarVariable>
     <!-- 24 -->
     <ScalarVariable name="clutch_state" valueReference="116" description="clutch C0: 0 open, 1 slipping, 2 locked" causality="output" variability="discrete" initial="calculated">
-      <Integer/>
+      <Integer declaredType="ClutchState" min="0" max="2"/>
     </ScalarVariable>
     <!-- 25 -->
     <ScalarVariable name="sync_state" valueReference="117" description="synchronizer S0: 0 neutral, 1 gear 1, 2 gear 2" causality="output" variability="discrete" initial="calculated">
-      <Integer/>
+      <Integer declaredType="SyncState" min="0" max="2"/>
     </ScalarVariable>
     <!-- 26 -->
     <ScalarVariable name="engine_state" valueReference="118" description="engine: 0 stopped, 1 turning without combustion, 2 running" causality="output" variability="discrete" initial="calculated">
-      <Integer/>
+      <Integer declaredType="EngineState" min="0" max="2"/>
     </ScalarVariable>
     <!-- 27 -->
     <ScalarVariable name="n_stall" valueReference="119" description="number of engine stalls since start" causality="output" variability="discrete" initial="calculated">
@@ -201,103 +274,103 @@
     </ScalarVariable>
     <!-- 28 -->
     <ScalarVariable name="E_eng" valueReference="120" description="cumulative engine crankshaft work" causality="output" variability="continuous" initial="calculated">
-      <Real unit="J"/>
+      <Real declaredType="Energy" unit="J"/>
     </ScalarVariable>
     <!-- 29 -->
     <ScalarVariable name="E_isg" valueReference="121" description="cumulative ISG shaft work" causality="output" variability="continuous" initial="calculated">
-      <Real unit="J"/>
+      <Real declaredType="Energy" unit="J"/>
     </ScalarVariable>
     <!-- 30 -->
     <ScalarVariable name="E_tm" valueReference="122" description="cumulative TM shaft work" causality="output" variability="continuous" initial="calculated">
-      <Real unit="J"/>
+      <Real declaredType="Energy" unit="J"/>
     </ScalarVariable>
     <!-- 31 -->
     <ScalarVariable name="E_stored" valueReference="123" description="kinetic energy of all inertias and the vehicle plus half-shaft spring energy" causality="output" variability="continuous" initial="calculated">
-      <Real unit="J"/>
+      <Real declaredType="Energy" unit="J"/>
     </ScalarVariable>
     <!-- 32 -->
     <ScalarVariable name="E_road" valueReference="124" description="cumulative road-load loss (aerodynamic drag and rolling resistance)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="J"/>
+      <Real declaredType="Energy" unit="J"/>
     </ScalarVariable>
     <!-- 33 -->
     <ScalarVariable name="E_brake" valueReference="125" description="cumulative friction brake loss" causality="output" variability="continuous" initial="calculated">
-      <Real unit="J"/>
+      <Real declaredType="Energy" unit="J"/>
     </ScalarVariable>
     <!-- 34 -->
     <ScalarVariable name="E_slip" valueReference="126" description="cumulative clutch slip loss" causality="output" variability="continuous" initial="calculated">
-      <Real unit="J"/>
+      <Real declaredType="Energy" unit="J"/>
     </ScalarVariable>
     <!-- 35 -->
     <ScalarVariable name="E_damp" valueReference="127" description="cumulative half-shaft damping loss" causality="output" variability="continuous" initial="calculated">
-      <Real unit="J"/>
+      <Real declaredType="Energy" unit="J"/>
     </ScalarVariable>
     <!-- 36 -->
     <ScalarVariable name="E_merge" valueReference="128" description="cumulative loss of the speed merges at clutch lock and synchronizer engagement" causality="output" variability="continuous" initial="calculated">
-      <Real unit="J"/>
+      <Real declaredType="Energy" unit="J"/>
     </ScalarVariable>
     <!-- 37 -->
     <ScalarVariable name="E_residual" valueReference="129" description="energy audit residual: sources - (E_stored - E_stored(start)) - losses" causality="output" variability="continuous" initial="calculated">
-      <Real unit="J"/>
+      <Real declaredType="Energy" unit="J"/>
     </ScalarVariable>
     <!-- 38 -->
     <ScalarVariable name="E_sync" valueReference="130" description="cumulative synchronizer cone slip loss" causality="output" variability="continuous" initial="calculated">
-      <Real unit="J"/>
+      <Real declaredType="Energy" unit="J"/>
     </ScalarVariable>
     <!-- 39 -->
     <ScalarVariable name="v_veh_meas" valueReference="140" description="measured vehicle speed (wheel speed sensors), t_meas_delay old" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+      <Real declaredType="Velocity" unit="m/s"/>
     </ScalarVariable>
     <!-- 40 -->
     <ScalarVariable name="a_veh_meas" valueReference="141" description="measured vehicle acceleration: difference quotient of the measured wheel speed over the communication step" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
+      <Real declaredType="Acceleration" unit="m/s2"/>
     </ScalarVariable>
     <!-- 41 -->
     <ScalarVariable name="w_eng_meas" valueReference="142" description="measured engine speed (ECU), t_meas_delay old" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+      <Real declaredType="AngularVelocity" unit="rad/s"/>
     </ScalarVariable>
     <!-- 42 -->
     <ScalarVariable name="w_in_meas" valueReference="143" description="measured AMT input shaft speed (TCU), t_meas_delay old" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+      <Real declaredType="AngularVelocity" unit="rad/s"/>
     </ScalarVariable>
     <!-- 43 -->
     <ScalarVariable name="w_out_meas" valueReference="144" description="measured AMT output shaft speed (TCU), t_meas_delay old" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+      <Real declaredType="AngularVelocity" unit="rad/s"/>
     </ScalarVariable>
     <!-- 44 -->
     <ScalarVariable name="p_clutch_meas" valueReference="145" description="measured clutch pressure (TCU), t_meas_delay old" causality="output" variability="continuous" initial="calculated">
-      <Real unit="Pa"/>
+      <Real declaredType="Pressure" unit="Pa"/>
     </ScalarVariable>
     <!-- 45 -->
     <ScalarVariable name="T_eng_meas" valueReference="146" description="ECU engine torque report, t_meas_delay old: model-based estimate (combustion torque model times 1 + T_eng_report_err, minus friction model, no compression pulses) or, with T_eng_report_estimated = false, the true crankshaft torque" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+      <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <!-- 46 -->
     <ScalarVariable name="T_isg_meas" valueReference="147" description="ISG torque report of its MCU, t_meas_delay old" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+      <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <!-- 47 -->
     <ScalarVariable name="T_tm_meas" valueReference="148" description="TM torque report of its MCU, t_meas_delay old" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+      <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <!-- 48 -->
     <ScalarVariable name="clutch_state_meas" valueReference="149" description="measured clutch state (codes of clutch_state), t_meas_delay old" causality="output" variability="discrete" initial="calculated">
-      <Integer/>
+      <Integer declaredType="ClutchState" min="0" max="2"/>
     </ScalarVariable>
     <!-- 49 -->
     <ScalarVariable name="sync_state_meas" valueReference="150" description="measured synchronizer state (codes of sync_state), t_meas_delay old" causality="output" variability="discrete" initial="calculated">
-      <Integer/>
+      <Integer declaredType="SyncState" min="0" max="2"/>
     </ScalarVariable>
     <!-- 50 -->
     <ScalarVariable name="engine_state_meas" valueReference="151" description="measured engine state (codes of engine_state), t_meas_delay old" causality="output" variability="discrete" initial="calculated">
-      <Integer/>
+      <Integer declaredType="EngineState" min="0" max="2"/>
     </ScalarVariable>
     <!-- 51 -->
     <ScalarVariable name="T_sync" valueReference="200" description="synchronizer S0 torque at the input shaft (0 in neutral)" causality="local" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+      <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <!-- 52 -->
     <ScalarVariable name="sync_phase" valueReference="201" description="synchronizer S0 phase: 0 neutral, 1 fork travel, 2 cone synchronizing, 3 dog engaging, 4 engaged" causality="local" variability="discrete" initial="calculated">
-      <Integer/>
+      <Integer declaredType="SyncPhase" min="0" max="4"/>
     </ScalarVariable>
     <!-- 53 -->
     <ScalarVariable name="clutch_fill" valueReference="202" description="fill fraction of the clutch C0 piston chamber (1: plates touching, pressure acts)" causality="local" variability="continuous" initial="calculated">
@@ -305,51 +378,51 @@
     </ScalarVariable>
     <!-- 54 -->
     <ScalarVariable name="T_eng_max" valueReference="1000" description="engine maximum torque; paper Table 1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" min="0.0" start="210.0"/>
+      <Real declaredType="Torque" unit="N.m" min="0.0" max="1000.0" start="210.0"/>
     </ScalarVariable>
     <!-- 55 -->
-    <ScalarVariable name="n_ign" valueReference="1001" description="ignition speed; paper Section 3.4 (751 r/min)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="r/min" min="0.0" start="751.0"/>
+    <ScalarVariable name="n_ign" valueReference="1001" description="ignition speed; paper Section 3.4 (751 rpm)" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="AngularVelocity_rpm" unit="rpm" min="0.0" max="3000.0" start="751.0"/>
     </ScalarVariable>
     <!-- 56 -->
     <ScalarVariable name="n_stall_limit" valueReference="1002" description="a running engine below this speed stalls; assumption: typical stall speed of a passenger-car gasoline engine" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="r/min" min="0.0" start="400.0"/>
+      <Real declaredType="AngularVelocity_rpm" unit="rpm" min="0.0" max="2000.0" start="400.0"/>
     </ScalarVariable>
     <!-- 57 -->
     <ScalarVariable name="n_eng_max" valueReference="1003" description="rev limiter: no combustion torque above; assumption: usual gasoline engine limit" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="r/min" min="0.0" start="6500.0"/>
+      <Real declaredType="AngularVelocity_rpm" unit="rpm" min="0.0" max="12000.0" start="6500.0"/>
     </ScalarVariable>
     <!-- 58 -->
-    <ScalarVariable name="T_eng_fric0" valueReference="1004" description="engine friction at low speed; DESIGN.md suggestion: 12-14 N.m below 750 r/min" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" min="0.0" start="12.0"/>
+    <ScalarVariable name="T_eng_fric0" valueReference="1004" description="engine friction at low speed; DESIGN.md suggestion: 12-14 N.m below 750 rpm" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Torque" unit="N.m" min="0.0" max="200.0" start="12.0"/>
     </ScalarVariable>
     <!-- 59 -->
-    <ScalarVariable name="c_eng_fric" valueReference="1005" description="speed-proportional engine friction/pumping loss; assumption: gives 13.6 N.m at 750 r/min and about 25 N.m at 6000 r/min" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m.s/rad" min="0.0" start="0.02"/>
+    <ScalarVariable name="c_eng_fric" valueReference="1005" description="speed-proportional engine friction/pumping loss; assumption: gives 13.6 N.m at 750 rpm and about 25 N.m at 6000 rpm" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="RotationalDampingConstant" unit="N.m.s/rad" min="0.0" max="10.0" start="0.02"/>
     </ScalarVariable>
     <!-- 60 -->
     <ScalarVariable name="T_eng_breakaway" valueReference="1006" description="engine breakaway friction at standstill (total); DESIGN.md suggestion: 20-40 N.m, middle chosen" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" min="0.0" start="30.0"/>
+      <Real declaredType="Torque" unit="N.m" min="0.0" max="500.0" start="30.0"/>
     </ScalarVariable>
     <!-- 61 -->
-    <ScalarVariable name="w_eng_breakaway" valueReference="1007" description="speed over which the breakaway excess decays; assumption: about 30 r/min" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" min="0.0" start="3.0"/>
+    <ScalarVariable name="w_eng_breakaway" valueReference="1007" description="speed over which the breakaway excess decays; assumption: about 30 rpm" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="AngularVelocity" unit="rad/s" min="0.0" max="100.0" start="3.0"/>
     </ScalarVariable>
     <!-- 62 -->
     <ScalarVariable name="T_eng_comp" valueReference="1008" description="amplitude of the compression pulses (twice a revolution) while not firing; assumption: four-cylinder engine, mean-zero pulses of about 20 N.m" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" min="0.0" start="20.0"/>
+      <Real declaredType="Torque" unit="N.m" min="0.0" max="200.0" start="20.0"/>
     </ScalarVariable>
     <!-- 63 -->
     <ScalarVariable name="t_eng_dead" valueReference="1009" description="engine torque dead time; DESIGN.md suggestion: 50-100 ms, lower end (intake-to-power delay at idle speeds)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0.0" start="0.05"/>
+      <Real declaredType="Time" unit="s" min="0.0" max="1.0" start="0.05"/>
     </ScalarVariable>
     <!-- 64 -->
     <ScalarVariable name="tau_eng" valueReference="1010" description="engine torque first-order lag; DESIGN.md suggestion: 0.1 s" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0.0" start="0.1"/>
+      <Real declaredType="Time" unit="s" min="0.0" max="2.0" start="0.1"/>
     </ScalarVariable>
     <!-- 65 -->
     <ScalarVariable name="T_eng_surge" valueReference="1011" description="ignition torque surge at the first firing, decaying exponentially; assumption: start enrichment of the first firings (the paper&apos;s test shows a surge at ignition)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" min="0.0" start="30.0"/>
+      <Real declaredType="Torque" unit="N.m" min="0.0" max="500.0" start="30.0"/>
     </ScalarVariable>
     <!-- 66 -->
     <ScalarVariable name="T_eng_report_err" valueReference="1013" description="relative error of the ECU&apos;s combustion torque estimate in T_eng_meas; assumption: an ECU torque model is accurate to a few percent, a 3 % overestimate" causality="parameter" variability="fixed" initial="exact">
@@ -364,52 +437,52 @@
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- 69 -->
-    <ScalarVariable name="tau_eng_surge" valueReference="1012" description="decay time of the ignition surge; assumption: the first few firings at 750-1000 r/min" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0.0" start="0.08"/>
+    <ScalarVariable name="tau_eng_surge" valueReference="1012" description="decay time of the ignition surge; assumption: the first few firings at 750-1000 rpm" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Time" unit="s" min="0.0" max="2.0" start="0.08"/>
     </ScalarVariable>
     <!-- 70 -->
     <ScalarVariable name="mu_d" valueReference="1020" description="clutch dynamic friction coefficient; DESIGN.md suggestion: wet clutch" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0.0" start="0.12"/>
+      <Real unit="1" min="0.0" max="1.0" start="0.12"/>
     </ScalarVariable>
     <!-- 71 -->
     <ScalarVariable name="mu_s" valueReference="1021" description="clutch static friction coefficient (&gt;= mu_d); assumption: a wet clutch&apos;s static coefficient is close to its low-slip dynamic one, 1.05*mu_d (ideal preset: 1.15*mu_d)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0.0" start="0.126"/>
+      <Real unit="1" min="0.0" max="1.0" start="0.126"/>
     </ScalarVariable>
     <!-- 72 -->
     <ScalarVariable name="R_c" valueReference="1022" description="clutch equivalent friction radius; DESIGN.md suggestion" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.0" start="0.085"/>
+      <Real declaredType="Length" unit="m" min="0.0" max="0.5" start="0.085"/>
     </ScalarVariable>
     <!-- 73 -->
     <ScalarVariable name="N_c" valueReference="1023" description="number of clutch friction pairs; DESIGN.md suggestion" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0.0" start="6.0"/>
+      <Real unit="1" min="0.0" max="20.0" start="6.0"/>
     </ScalarVariable>
     <!-- 74 -->
     <ScalarVariable name="A_c" valueReference="1024" description="clutch piston area; DESIGN.md suggestion (capacity about 580 N.m at p_max)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m2" min="0.0" start="0.008"/>
+      <Real declaredType="Area" unit="m2" min="0.0" max="0.1" start="0.008"/>
     </ScalarVariable>
     <!-- 75 -->
     <ScalarVariable name="p_clutch_max" valueReference="1025" description="maximum clutch pressure; DESIGN.md suggestion" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Pa" min="0.0" start="1200000.0"/>
+      <Real declaredType="Pressure" unit="Pa" min="0.0" max="10000000.0" start="1200000.0"/>
     </ScalarVariable>
     <!-- 76 -->
     <ScalarVariable name="t_clutch_dead" valueReference="1026" description="clutch hydraulic dead time; DESIGN.md suggestion: 20 ms" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0.0" start="0.02"/>
+      <Real declaredType="Time" unit="s" min="0.0" max="1.0" start="0.02"/>
     </ScalarVariable>
     <!-- 77 -->
     <ScalarVariable name="tau_clutch" valueReference="1027" description="clutch hydraulic first-order lag; DESIGN.md suggestion: 30 ms" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0.0" start="0.03"/>
+      <Real declaredType="Time" unit="s" min="0.0" max="1.0" start="0.03"/>
     </ScalarVariable>
     <!-- 78 -->
     <ScalarVariable name="t_clutch_fill" valueReference="1029" description="fill time of the empty clutch piston chamber: no torque until filled, drains at the same rate below p_clutch_open; assumption: 50-150 ms for a wet clutch without a fast-fill pulse, 80 ms" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0.0" max="1.0" start="0.08"/>
+      <Real declaredType="Time" unit="s" min="0.0" max="1.0" start="0.08"/>
     </ScalarVariable>
     <!-- 79 -->
     <ScalarVariable name="k_mu_clutch" valueReference="1030" description="relative rise of the slipping friction coefficient from zero to high slip, mu(dw) = mu_d*(1 + k_mu_clutch*(1 - exp(-|dw|/w_mu_clutch))); assumption: wet paper friction material in ATF has a positive mu-slip gradient, +15 %" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.0" max="2.0" start="0.15"/>
     </ScalarVariable>
     <!-- 80 -->
-    <ScalarVariable name="w_mu_clutch" valueReference="1031" description="slip speed over which the friction coefficient rises; assumption: about 500 r/min" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" min="0.001" max="10000.0" start="50.0"/>
+    <ScalarVariable name="w_mu_clutch" valueReference="1031" description="slip speed over which the friction coefficient rises; assumption: about 500 rpm" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="AngularVelocity" unit="rad/s" min="0.001" max="10000.0" start="50.0"/>
     </ScalarVariable>
     <!-- 81 -->
     <ScalarVariable name="fault_clutch_stuck_open" valueReference="1032" description="fault: the clutch carries no torque whatever the pressure (logged when pressure first acts); off by default" causality="parameter" variability="fixed" initial="exact">
@@ -417,31 +490,31 @@
     </ScalarVariable>
     <!-- 82 -->
     <ScalarVariable name="p_clutch_open" valueReference="1028" description="pressure below which the clutch is open; assumption: pressure taken as effective above the return spring, 1 kPa is about 0.05 N.m" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Pa" min="0.0" start="1000.0"/>
+      <Real declaredType="Pressure" unit="Pa" min="0.0" max="100000.0" start="1000.0"/>
     </ScalarVariable>
     <!-- 83 -->
     <ScalarVariable name="T_isg_max" valueReference="1040" description="ISG maximum torque; paper Table 1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" min="0.0" start="150.0"/>
+      <Real declaredType="Torque" unit="N.m" min="0.0" max="2000.0" start="150.0"/>
     </ScalarVariable>
     <!-- 84 -->
-    <ScalarVariable name="P_isg_max" valueReference="1041" description="ISG maximum power; assumption: 55 kW, base speed 3500 r/min, typical P2 ISG of this torque class" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="W" min="0.0" start="55000.0"/>
+    <ScalarVariable name="P_isg_max" valueReference="1041" description="ISG maximum power; assumption: 55 kW, base speed 3500 rpm, typical P2 ISG of this torque class" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Power" unit="W" min="0.0" max="1000000.0" start="55000.0"/>
     </ScalarVariable>
     <!-- 85 -->
     <ScalarVariable name="n_isg_max" valueReference="1042" description="ISG maximum speed (zero torque above); paper Table 1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="r/min" min="0.0" start="12000.0"/>
+      <Real declaredType="AngularVelocity_rpm" unit="rpm" min="0.0" max="30000.0" start="12000.0"/>
     </ScalarVariable>
     <!-- 86 -->
     <ScalarVariable name="tau_isg" valueReference="1043" description="ISG torque lag; DESIGN.md suggestion: 10 ms" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0.0" start="0.01"/>
+      <Real declaredType="Time" unit="s" min="0.0" max="1.0" start="0.01"/>
     </ScalarVariable>
     <!-- 87 -->
     <ScalarVariable name="t_isg_dead" valueReference="1048" description="ISG torque dead time in its MCU; assumption: half a 10 ms MCU/CAN task period (vehicle-level torque commands run at 5-10 ms periods, Walters et al., SAE 2014-01-0305)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0.0" max="0.1" start="0.005"/>
+      <Real declaredType="Time" unit="s" min="0.0" max="0.1" start="0.005"/>
     </ScalarVariable>
     <!-- 88 -->
     <ScalarVariable name="dTdt_isg_max" valueReference="1049" description="ISG torque-rate limit of its MCU; assumption: 8000 N.m/s, within the 5000-10000 N.m/s of PMSM drives (ideal preset: 1e9, no limit)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m/s" min="1.0" max="1000000000.0" start="8000.0"/>
+      <Real declaredType="TorqueRate" unit="N.m/s" min="1.0" max="1000000000.0" start="8000.0"/>
     </ScalarVariable>
     <!-- 89 -->
     <ScalarVariable name="fault_isg_derate" valueReference="1050" description="fault: ISG torque capability factor (1 healthy; logged when it first limits a request)" causality="parameter" variability="fixed" initial="exact">
@@ -449,59 +522,59 @@
     </ScalarVariable>
     <!-- 90 -->
     <ScalarVariable name="T_tm_max" valueReference="1044" description="TM maximum torque; paper Table 1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" min="0.0" start="225.0"/>
+      <Real declaredType="Torque" unit="N.m" min="0.0" max="2000.0" start="225.0"/>
     </ScalarVariable>
     <!-- 91 -->
-    <ScalarVariable name="P_tm_max" valueReference="1045" description="TM maximum power; assumption: 130 kW, base speed about 5500 r/min, typical P3 traction motor of this torque class" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="W" min="0.0" start="130000.0"/>
+    <ScalarVariable name="P_tm_max" valueReference="1045" description="TM maximum power; assumption: 130 kW, base speed about 5500 rpm, typical P3 traction motor of this torque class" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Power" unit="W" min="0.0" max="1000000.0" start="130000.0"/>
     </ScalarVariable>
     <!-- 92 -->
     <ScalarVariable name="n_tm_max" valueReference="1046" description="TM maximum speed (zero torque above); paper Table 1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="r/min" min="0.0" start="12000.0"/>
+      <Real declaredType="AngularVelocity_rpm" unit="rpm" min="0.0" max="30000.0" start="12000.0"/>
     </ScalarVariable>
     <!-- 93 -->
     <ScalarVariable name="tau_tm" valueReference="1047" description="TM torque lag; DESIGN.md suggestion: 10 ms" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0.0" start="0.01"/>
+      <Real declaredType="Time" unit="s" min="0.0" max="1.0" start="0.01"/>
     </ScalarVariable>
     <!-- 94 -->
     <ScalarVariable name="t_tm_dead" valueReference="1051" description="TM torque dead time in its MCU; assumption as t_isg_dead" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0.0" max="0.1" start="0.005"/>
+      <Real declaredType="Time" unit="s" min="0.0" max="0.1" start="0.005"/>
     </ScalarVariable>
     <!-- 95 -->
     <ScalarVariable name="dTdt_tm_max" valueReference="1052" description="TM torque-rate limit of its MCU; assumption as dTdt_isg_max" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m/s" min="1.0" max="1000000000.0" start="8000.0"/>
+      <Real declaredType="TorqueRate" unit="N.m/s" min="1.0" max="1000000000.0" start="8000.0"/>
     </ScalarVariable>
     <!-- 96 -->
     <ScalarVariable name="i_g1" valueReference="1060" description="AMT gear 1 ratio; paper Table 1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0.0" start="1.553"/>
+      <Real unit="1" min="0.0" max="20.0" start="1.553"/>
     </ScalarVariable>
     <!-- 97 -->
     <ScalarVariable name="i_g2" valueReference="1061" description="AMT gear 2 ratio; paper Table 1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0.0" start="0.873"/>
+      <Real unit="1" min="0.0" max="20.0" start="0.873"/>
     </ScalarVariable>
     <!-- 98 -->
-    <ScalarVariable name="dn_sync" valueReference="1062" description="largest speed difference across S0 at which a gear engages; paper Section 3.4 (20 r/min)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="r/min" min="0.0" start="20.0"/>
+    <ScalarVariable name="dn_sync" valueReference="1062" description="largest speed difference across S0 at which a gear engages; paper Section 3.4 (20 rpm)" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="AngularVelocity_rpm" unit="rpm" min="0.0" max="1000.0" start="20.0"/>
     </ScalarVariable>
     <!-- 99 -->
     <ScalarVariable name="t_sync_travel" valueReference="1066" description="fork travel of S0 from neutral to the cone; assumption: a synchronizer shift takes 0.1-0.3 s in all, 80 ms of it fork travel" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0.0" max="1.0" start="0.08"/>
+      <Real declaredType="Time" unit="s" min="0.0" max="1.0" start="0.08"/>
     </ScalarVariable>
     <!-- 100 -->
     <ScalarVariable name="T_sync_cone" valueReference="1067" description="cone friction torque capacity of S0 at the input shaft (0: no cone, the gear engages below dn_sync); assumption: single cone, 800 N axial force, mu 0.1, 40 mm radius, 6.5 deg cone angle: about 30 N.m" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" min="0.0" max="1000.0" start="30.0"/>
+      <Real declaredType="Torque" unit="N.m" min="0.0" max="1000.0" start="30.0"/>
     </ScalarVariable>
     <!-- 101 -->
     <ScalarVariable name="t_sync_dog" valueReference="1068" description="dog engagement time of S0 after synchronism; assumption: 40 ms" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0.0" max="1.0" start="0.04"/>
+      <Real declaredType="Time" unit="s" min="0.0" max="1.0" start="0.04"/>
     </ScalarVariable>
     <!-- 102 -->
     <ScalarVariable name="T_sync_release" valueReference="1069" description="largest torque through S0 (at the input shaft) at which the dog can leave gear; assumption: 10 N.m (ideal preset: 1e6, any torque)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" min="0.0" max="1000000.0" start="10.0"/>
+      <Real declaredType="Torque" unit="N.m" min="0.0" max="1000000.0" start="10.0"/>
     </ScalarVariable>
     <!-- 103 -->
     <ScalarVariable name="t_sync_out" valueReference="1070" description="sleeve travel out of gear once unloaded; assumption: 20 ms" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0.0" max="1.0" start="0.02"/>
+      <Real declaredType="Time" unit="s" min="0.0" max="1.0" start="0.02"/>
     </ScalarVariable>
     <!-- 104 -->
     <ScalarVariable name="fault_sync_blocked" valueReference="1071" description="fault: the S0 sleeve never passes the blocker, no gear engages (logged); off by default" causality="parameter" variability="fixed" initial="exact">
@@ -509,115 +582,115 @@
     </ScalarVariable>
     <!-- 105 -->
     <ScalarVariable name="i1" valueReference="1063" description="ISG reduction ratio; paper Table 1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0.0" start="1.644"/>
+      <Real unit="1" min="0.0" max="20.0" start="1.644"/>
     </ScalarVariable>
     <!-- 106 -->
     <ScalarVariable name="i2" valueReference="1064" description="TM reduction ratio; paper Table 1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0.0" start="2.024"/>
+      <Real unit="1" min="0.0" max="20.0" start="2.024"/>
     </ScalarVariable>
     <!-- 107 -->
     <ScalarVariable name="i0" valueReference="1065" description="final drive ratio; paper Table 2" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0.0" start="3.941"/>
+      <Real unit="1" min="0.0" max="20.0" start="3.941"/>
     </ScalarVariable>
     <!-- 108 -->
-    <ScalarVariable name="J_e" valueReference="1080" description="engine and flywheel inertia; DESIGN.md suggestion: cranks 0-751 r/min in about 0.3 s at 58 N.m" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="0.0" start="0.15"/>
+    <ScalarVariable name="J_e" valueReference="1080" description="engine and flywheel inertia; DESIGN.md suggestion: cranks 0-751 rpm in about 0.3 s at 58 N.m" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="MomentOfInertia" unit="kg.m2" min="0.0" max="100.0" start="0.15"/>
     </ScalarVariable>
     <!-- 109 -->
     <ScalarVariable name="J_cl" valueReference="1081" description="clutch driving disc inertia; DESIGN.md suggestion" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="0.0" start="0.015"/>
+      <Real declaredType="MomentOfInertia" unit="kg.m2" min="0.0" max="100.0" start="0.015"/>
     </ScalarVariable>
     <!-- 110 -->
     <ScalarVariable name="J_cr" valueReference="1082" description="clutch driven disc inertia; DESIGN.md suggestion" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="0.0" start="0.008"/>
+      <Real declaredType="MomentOfInertia" unit="kg.m2" min="0.0" max="100.0" start="0.008"/>
     </ScalarVariable>
     <!-- 111 -->
     <ScalarVariable name="J_isg" valueReference="1083" description="ISG rotor inertia (J_m1, reflected with i1^2); DESIGN.md suggestion" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="0.0" start="0.035"/>
+      <Real declaredType="MomentOfInertia" unit="kg.m2" min="0.0" max="100.0" start="0.035"/>
     </ScalarVariable>
     <!-- 112 -->
     <ScalarVariable name="J_si_ti" valueReference="1084" description="input shaft plus transmission input inertia J_si + J_ti; DESIGN.md suggestion" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="0.0" start="0.01"/>
+      <Real declaredType="MomentOfInertia" unit="kg.m2" min="0.0" max="100.0" start="0.01"/>
     </ScalarVariable>
     <!-- 113 -->
     <ScalarVariable name="J_to_so" valueReference="1085" description="transmission output plus output shaft inertia J_to + J_so; DESIGN.md suggestion" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="0.0" start="0.018"/>
+      <Real declaredType="MomentOfInertia" unit="kg.m2" min="0.0" max="100.0" start="0.018"/>
     </ScalarVariable>
     <!-- 114 -->
     <ScalarVariable name="J_tm" valueReference="1086" description="TM rotor inertia (J_m2, reflected with i2^2); DESIGN.md suggestion" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="0.0" start="0.05"/>
+      <Real declaredType="MomentOfInertia" unit="kg.m2" min="0.0" max="100.0" start="0.05"/>
     </ScalarVariable>
     <!-- 115 -->
     <ScalarVariable name="J_ra" valueReference="1087" description="rear axle / differential inertia; DESIGN.md suggestion" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="0.0" start="0.08"/>
+      <Real declaredType="MomentOfInertia" unit="kg.m2" min="0.0" max="100.0" start="0.08"/>
     </ScalarVariable>
     <!-- 116 -->
     <ScalarVariable name="J_w" valueReference="1088" description="inertia of the four wheels; DESIGN.md suggestion: 4 x 1.1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="0.0" start="4.4"/>
+      <Real declaredType="MomentOfInertia" unit="kg.m2" min="0.0" max="100.0" start="4.4"/>
     </ScalarVariable>
     <!-- 117 -->
     <ScalarVariable name="k0" valueReference="1089" description="half-shaft stiffness (both shafts); DESIGN.md suggestion: shuffle mode 5-9 Hz" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m/rad" min="0.0" start="12000.0"/>
+      <Real declaredType="RotationalSpringConstant" unit="N.m/rad" min="0.0" max="10000000.0" start="12000.0"/>
     </ScalarVariable>
     <!-- 118 -->
     <ScalarVariable name="c0" valueReference="1090" description="half-shaft damping (both shafts); DESIGN.md suggestion: damping ratio about 0.1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m.s/rad" min="0.0" start="60.0"/>
+      <Real declaredType="RotationalDampingConstant" unit="N.m.s/rad" min="0.0" max="100000.0" start="60.0"/>
     </ScalarVariable>
     <!-- 119 -->
     <ScalarVariable name="backlash" valueReference="1091" description="driveline backlash between output shaft and wheels, total free angle at the wheel side; assumption: about 1 deg for gears, differential and joints of a passenger-car driveline" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" min="0.0" max="0.2" start="0.017453292519943295"/>
+      <Real declaredType="Angle" unit="rad" min="0.0" max="0.2" start="0.017453292519943295"/>
     </ScalarVariable>
     <!-- 120 -->
     <ScalarVariable name="m" valueReference="1100" description="total vehicle mass; paper Table 2" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="0.0" start="1889.0"/>
+      <Real declaredType="Mass" unit="kg" min="0.0" max="100000.0" start="1889.0"/>
     </ScalarVariable>
     <!-- 121 -->
     <ScalarVariable name="r" valueReference="1101" description="wheel rolling radius; paper Table 2" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.0" start="0.371"/>
+      <Real declaredType="Length" unit="m" min="0.0" max="2.0" start="0.371"/>
     </ScalarVariable>
     <!-- 122 -->
     <ScalarVariable name="Cd" valueReference="1102" description="aerodynamic drag coefficient; paper Table 2" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0.0" start="0.395"/>
+      <Real unit="1" min="0.0" max="2.0" start="0.395"/>
     </ScalarVariable>
     <!-- 123 -->
     <ScalarVariable name="A_front" valueReference="1103" description="frontal area; paper Table 2" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m2" min="0.0" start="2.705"/>
+      <Real declaredType="Area" unit="m2" min="0.0" max="20.0" start="2.705"/>
     </ScalarVariable>
     <!-- 124 -->
     <ScalarVariable name="f_roll" valueReference="1104" description="rolling resistance coefficient; paper Table 2" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0.0" start="0.014"/>
+      <Real unit="1" min="0.0" max="0.5" start="0.014"/>
     </ScalarVariable>
     <!-- 125 -->
     <ScalarVariable name="rho_air" valueReference="1105" description="air density; DESIGN.md suggestion" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg/m3" min="0.0" start="1.2"/>
+      <Real declaredType="Density" unit="kg/m3" min="0.0" max="2.0" start="1.2"/>
     </ScalarVariable>
     <!-- 126 -->
     <ScalarVariable name="g" valueReference="1106" description="gravitational acceleration; standard value" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s2" min="0.0" start="9.81"/>
+      <Real declaredType="Acceleration" unit="m/s2" min="0.0" max="20.0" start="9.81"/>
     </ScalarVariable>
     <!-- 127 -->
     <ScalarVariable name="t_cmd_delay" valueReference="1110" description="latency of every command from the HCU to the ECU/MCUs/TCU over CAN, in whole internal substeps; assumption: one 10 ms bus cycle" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0.0" max="0.2" start="0.01"/>
+      <Real declaredType="Time" unit="s" min="0.0" max="0.2" start="0.01"/>
     </ScalarVariable>
     <!-- 128 -->
     <ScalarVariable name="t_meas_delay" valueReference="1111" description="age of every *_meas output the HCU reads over CAN, in whole internal substeps; assumption: one 10 ms bus cycle" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0.0" max="0.2" start="0.01"/>
+      <Real declaredType="Time" unit="s" min="0.0" max="0.2" start="0.01"/>
     </ScalarVariable>
     <!-- 129 -->
     <ScalarVariable name="fault_meas_dropout_t" valueReference="1112" description="fault: from this time on the measured speeds (v_veh_meas, a_veh_meas, w_eng_meas, w_in_meas, w_out_meas) freeze at their last value, as after a lost CAN frame (logged); negative: off (default -1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="-1.0" max="1000000.0" start="-1.0"/>
+      <Real declaredType="Time" unit="s" min="-1.0" max="1000000.0" start="-1.0"/>
     </ScalarVariable>
     <!-- 130 -->
     <ScalarVariable name="h_int" valueReference="1120" description="internal fixed step (a communication step that is not a multiple gets a shorter last substep); DESIGN.md: 1 ms or less; at least 10 us so a step cannot turn into an endless loop" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="1e-5" max="0.001" start="0.001"/>
+      <Real declaredType="Time" unit="s" min="1e-5" max="0.001" start="0.001"/>
     </ScalarVariable>
     <!-- 131 -->
     <ScalarVariable name="v_start" valueReference="1121" description="vehicle speed at the start time (driveline turning with it, half shaft untwisted); assumption: at rest" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" min="0.0" start="0.0"/>
+      <Real declaredType="Velocity" unit="m/s" min="0.0" max="70.0" start="0.0"/>
     </ScalarVariable>
     <!-- 132 -->
     <ScalarVariable name="sync_start" valueReference="1122" description="synchronizer state at the start time (0 neutral, 1, 2); assumption: gear 1 as in electric drive" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="2" start="1"/>
+      <Integer declaredType="SyncState" min="0" max="2" start="1"/>
     </ScalarVariable>
   </ModelVariables>
 

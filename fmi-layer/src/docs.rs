@@ -168,7 +168,7 @@ mod tests {
         assert!(html.contains("<td class=\"num\">(calculated)</td>"));
         assert!(html.contains("<td class=\"num\">1</td><td class=\"num\">9</td>"), "integer bounds");
         assert!(html.contains("speed<br>second line"));
-        assert!(html.contains("<code>r/min</code></td><td>0.10471975511965977 &middot; s<sup>-1</sup> &middot; rad</td>"));
+        assert!(html.contains("<code>rpm</code></td><td>0.10471975511965977 &middot; s<sup>-1</sup> &middot; rad</td>"));
     }
 
     #[test]

@@ -9,6 +9,7 @@ pub mod docs;
 mod export;
 pub mod ffi;
 pub mod instance;
+pub mod interface;
 pub mod model;
 pub mod sample;
 pub mod state;

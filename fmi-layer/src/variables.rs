@@ -84,6 +84,18 @@ impl InitialDeps {
     }
 }
 
+/// An Integer type whose values are codes (a mode, a state): written to
+/// TypeDefinitions as `<SimpleType name description><Integer min max/>`
+/// and used by the variables declared with it ([`with_int_type`]). The
+/// description gives the meaning of every code.
+#[derive(Debug, PartialEq, Eq)]
+pub struct IntegerType {
+    pub name: &'static str,
+    pub description: &'static str,
+    pub min: i32,
+    pub max: i32,
+}
+
 /// One entry of the variable table.
 pub struct Variable<M> {
     /// FMI name (the contract names of DESIGN.md section 2 are kept exactly).
@@ -103,6 +115,9 @@ pub struct Variable<M> {
     /// Outputs only: what the initial value is computed from
     /// (ModelStructure/InitialUnknowns); ignored for other causalities.
     pub initial_deps: InitialDeps,
+    /// Integer variables: the code type they are declared with
+    /// ([`with_int_type`]), `None` for a plain Integer.
+    pub int_type: Option<&'static IntegerType>,
     pub access: Accessor<M>,
 }
 
@@ -147,6 +162,24 @@ pub const fn with_initial_deps<M>(deps: InitialDeps, mut v: Variable<M>) -> Vari
     v
 }
 
+/// `v` typed with the Integer code type `t`: the variable's bounds become
+/// the type's (`t.min ..= t.max`), checked when it is set, and
+/// modelDescription.xml declares it with `declaredType` (TypeDefinitions
+/// carry the meaning of the codes).
+pub const fn with_int_type<M>(t: &'static IntegerType, mut v: Variable<M>) -> Variable<M> {
+    v.int_type = Some(t);
+    v.min = Some(t.min as f64);
+    v.max = Some(t.max as f64);
+    v
+}
+
+/// `v` (an output from [`real_output`], [`int_output`] or [`bool_output`])
+/// as a local variable: readable, never settable, not in ModelStructure.
+pub const fn as_local<M>(mut v: Variable<M>) -> Variable<M> {
+    v.causality = Causality::Local;
+    v
+}
+
 /// A Real parameter (fixed), with its unit, bounds and documented default.
 /// The default itself is whatever `M::default()` holds.
 #[allow(clippy::too_many_arguments)]
@@ -160,18 +193,7 @@ pub const fn real_param<M>(
     get: fn(&M) -> f64,
     set: fn(&mut M, f64),
 ) -> Variable<M> {
-    Variable {
-        name,
-        vr,
-        causality: Causality::Parameter,
-        variability: Variability::Fixed,
-        unit,
-        description,
-        min,
-        max,
-        initial_deps: InitialDeps::PARAMETERS,
-        access: Accessor::Real { get, set: Some(set) },
-    }
+    entry(name, vr, Causality::Parameter, Variability::Fixed, unit, min, max, description, Accessor::Real { get, set: Some(set) })
 }
 
 /// A continuous Real input.
@@ -183,18 +205,7 @@ pub const fn real_input<M>(
     get: fn(&M) -> f64,
     set: fn(&mut M, f64),
 ) -> Variable<M> {
-    Variable {
-        name,
-        vr,
-        causality: Causality::Input,
-        variability: Variability::Continuous,
-        unit,
-        description,
-        min: None,
-        max: None,
-        initial_deps: InitialDeps::PARAMETERS,
-        access: Accessor::Real { get, set: Some(set) },
-    }
+    entry(name, vr, Causality::Input, Variability::Continuous, unit, None, None, description, Accessor::Real { get, set: Some(set) })
 }
 
 /// A continuous Real output.
@@ -205,18 +216,7 @@ pub const fn real_output<M>(
     description: &'static str,
     get: fn(&M) -> f64,
 ) -> Variable<M> {
-    Variable {
-        name,
-        vr,
-        causality: Causality::Output,
-        variability: Variability::Continuous,
-        unit,
-        description,
-        min: None,
-        max: None,
-        initial_deps: InitialDeps::PARAMETERS,
-        access: Accessor::Real { get, set: None },
-    }
+    entry(name, vr, Causality::Output, Variability::Continuous, unit, None, None, description, Accessor::Real { get, set: None })
 }
 
 /// A discrete Integer input (for example a synchronizer command).
@@ -229,18 +229,7 @@ pub const fn int_input<M>(
     get: fn(&M) -> i32,
     set: fn(&mut M, i32),
 ) -> Variable<M> {
-    Variable {
-        name,
-        vr,
-        causality: Causality::Input,
-        variability: Variability::Discrete,
-        unit: "",
-        description,
-        min,
-        max,
-        initial_deps: InitialDeps::PARAMETERS,
-        access: Accessor::Integer { get, set: Some(set) },
-    }
+    entry(name, vr, Causality::Input, Variability::Discrete, "", min, max, description, Accessor::Integer { get, set: Some(set) })
 }
 
 /// A discrete Integer output (for example a mode or state code).
@@ -250,18 +239,7 @@ pub const fn int_output<M>(
     description: &'static str,
     get: fn(&M) -> i32,
 ) -> Variable<M> {
-    Variable {
-        name,
-        vr,
-        causality: Causality::Output,
-        variability: Variability::Discrete,
-        unit: "",
-        description,
-        min: None,
-        max: None,
-        initial_deps: InitialDeps::PARAMETERS,
-        access: Accessor::Integer { get, set: None },
-    }
+    entry(name, vr, Causality::Output, Variability::Discrete, "", None, None, description, Accessor::Integer { get, set: None })
 }
 
 /// An Integer parameter (fixed).
@@ -274,34 +252,12 @@ pub const fn int_param<M>(
     get: fn(&M) -> i32,
     set: fn(&mut M, i32),
 ) -> Variable<M> {
-    Variable {
-        name,
-        vr,
-        causality: Causality::Parameter,
-        variability: Variability::Fixed,
-        unit: "",
-        description,
-        min,
-        max,
-        initial_deps: InitialDeps::PARAMETERS,
-        access: Accessor::Integer { get, set: Some(set) },
-    }
+    entry(name, vr, Causality::Parameter, Variability::Fixed, "", min, max, description, Accessor::Integer { get, set: Some(set) })
 }
 
 /// A Boolean parameter (fixed).
 pub const fn bool_param<M>(name: &'static str, vr: u32, description: &'static str, get: fn(&M) -> bool, set: fn(&mut M, bool)) -> Variable<M> {
-    Variable {
-        name,
-        vr,
-        causality: Causality::Parameter,
-        variability: Variability::Fixed,
-        unit: "",
-        description,
-        min: None,
-        max: None,
-        initial_deps: InitialDeps::PARAMETERS,
-        access: Accessor::Boolean { get, set: Some(set) },
-    }
+    entry(name, vr, Causality::Parameter, Variability::Fixed, "", None, None, description, Accessor::Boolean { get, set: Some(set) })
 }
 
 /// A discrete Boolean input.
@@ -312,18 +268,7 @@ pub const fn bool_input<M>(
     get: fn(&M) -> bool,
     set: fn(&mut M, bool),
 ) -> Variable<M> {
-    Variable {
-        name,
-        vr,
-        causality: Causality::Input,
-        variability: Variability::Discrete,
-        unit: "",
-        description,
-        min: None,
-        max: None,
-        initial_deps: InitialDeps::PARAMETERS,
-        access: Accessor::Boolean { get, set: Some(set) },
-    }
+    entry(name, vr, Causality::Input, Variability::Discrete, "", None, None, description, Accessor::Boolean { get, set: Some(set) })
 }
 
 /// A discrete Boolean output.
@@ -333,17 +278,34 @@ pub const fn bool_output<M>(
     description: &'static str,
     get: fn(&M) -> bool,
 ) -> Variable<M> {
+    entry(name, vr, Causality::Output, Variability::Discrete, "", None, None, description, Accessor::Boolean { get, set: None })
+}
+
+/// Every constructor's entry: no Integer type, the default [`InitialDeps`].
+#[allow(clippy::too_many_arguments)]
+const fn entry<M>(
+    name: &'static str,
+    vr: u32,
+    causality: Causality,
+    variability: Variability,
+    unit: &'static str,
+    min: Option<f64>,
+    max: Option<f64>,
+    description: &'static str,
+    access: Accessor<M>,
+) -> Variable<M> {
     Variable {
         name,
         vr,
-        causality: Causality::Output,
-        variability: Variability::Discrete,
-        unit: "",
+        causality,
+        variability,
+        unit,
         description,
-        min: None,
-        max: None,
+        min,
+        max,
         initial_deps: InitialDeps::PARAMETERS,
-        access: Accessor::Boolean { get, set: None },
+        int_type: None,
+        access,
     }
 }
 

@@ -17,7 +17,7 @@
 //! that a master rejects.
 
 use crate::model::FmuModel;
-use crate::variables::{Accessor, Causality, Variability, VarType, Variable};
+use crate::variables::{Accessor, Causality, IntegerType, Variability, VarType, Variable};
 use std::collections::HashSet;
 use std::fmt::Write;
 
@@ -60,7 +60,6 @@ pub const UNITS: &[UnitDef] = &[
     unit("rad", 0, 0, 0, 0, 0, 1),
     scaled("deg", 0, 0, 0, 1, std::f64::consts::PI / 180.0),
     unit("rad/s", 0, 0, -1, 0, 0, 1),
-    scaled("r/min", 0, 0, -1, 1, 2.0 * std::f64::consts::PI / 60.0),
     scaled("rpm", 0, 0, -1, 1, 2.0 * std::f64::consts::PI / 60.0),
     unit("rad/s2", 0, 0, -2, 0, 0, 1),
     unit("rad/s3", 0, 0, -3, 0, 0, 1),
@@ -108,6 +107,86 @@ pub const UNITS: &[UnitDef] = &[
 /// The definition of `name` in [`UNITS`], if any.
 pub fn unit_def(name: &str) -> Option<&'static UnitDef> {
     UNITS.iter().find(|u| u.name == name)
+}
+
+/// The declared type of the Real variables with a given unit, written to
+/// TypeDefinitions as `<SimpleType name><Real quantity unit displayUnit
+/// nominal/></SimpleType>` (the variables refer to it with
+/// `declaredType`, and keep their own `unit` for readers that do not
+/// resolve types). The display unit is declared as a `<DisplayUnit>` of the
+/// unit, with the factor from the two units' definitions in [`UNITS`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RealType {
+    pub unit: &'static str,
+    /// Type name (unique).
+    pub name: &'static str,
+    /// Physical quantity (Modelica.Units.SI naming).
+    pub quantity: &'static str,
+    /// Unit a tool shows the values in, `""` for the unit itself.
+    pub display_unit: &'static str,
+    /// Typical magnitude where it is far from 1 (scaling for tools).
+    pub nominal: Option<f64>,
+}
+
+const fn rt(unit: &'static str, name: &'static str, quantity: &'static str, display_unit: &'static str, nominal: Option<f64>) -> RealType {
+    RealType { unit, name, quantity, display_unit, nominal }
+}
+
+/// The declared types by unit. Vehicle speeds (m/s) show in km/h, shaft
+/// speeds (rad/s) in rpm, pressures in bar, angles in deg. A unit without
+/// an entry (dimensionless, or a compound unit of a controller gain)
+/// gets no declared type.
+pub const REAL_TYPES: &[RealType] = &[
+    rt("rad", "Angle", "Angle", "deg", None),
+    rt("rad/s", "AngularVelocity", "AngularVelocity", "rpm", None),
+    rt("rpm", "AngularVelocity_rpm", "AngularVelocity", "", None),
+    rt("rad/s2", "AngularAcceleration", "AngularAcceleration", "", None),
+    rt("rad/s3", "AngularJerk", "AngularJerk", "", None),
+    rt("s", "Time", "Time", "", None),
+    rt("m", "Length", "Length", "", None),
+    rt("m2", "Area", "Area", "", None),
+    rt("m3", "Volume", "Volume", "", None),
+    rt("m/s", "Velocity", "Velocity", "km/h", None),
+    rt("km/h", "Velocity_kmh", "Velocity", "", None),
+    rt("m/s2", "Acceleration", "Acceleration", "", None),
+    rt("m/s3", "Jerk", "Jerk", "", None),
+    rt("kg", "Mass", "Mass", "", Some(1e3)),
+    rt("kg/s", "MassFlowRate", "MassFlowRate", "", None),
+    rt("kg/m3", "Density", "Density", "", None),
+    rt("kg.m2", "MomentOfInertia", "MomentOfInertia", "", None),
+    rt("N", "Force", "Force", "", None),
+    rt("N/m", "TranslationalSpringConstant", "TranslationalSpringConstant", "", None),
+    rt("N.s/m", "TranslationalDampingConstant", "TranslationalDampingConstant", "", None),
+    rt("N.m", "Torque", "Torque", "", Some(1e2)),
+    rt("N.m/s", "TorqueRate", "TorqueRate", "", Some(1e3)),
+    rt("N.m/rad", "RotationalSpringConstant", "RotationalSpringConstant", "", Some(1e4)),
+    rt("N.m.s/rad", "RotationalDampingConstant", "RotationalDampingConstant", "", None),
+    rt("Pa", "Pressure", "Pressure", "bar", Some(1e6)),
+    rt("Pa/s", "PressureRate", "PressureRate", "", Some(1e6)),
+    rt("bar", "Pressure_bar", "Pressure", "", None),
+    rt("J", "Energy", "Energy", "", Some(1e6)),
+    rt("W", "Power", "Power", "", Some(1e5)),
+    rt("V", "Voltage", "ElectricPotential", "", None),
+    rt("A", "Current", "ElectricCurrent", "", None),
+    rt("Ohm", "Resistance", "Resistance", "", None),
+    rt("K", "Temperature", "ThermodynamicTemperature", "", None),
+];
+
+/// The declared type of the Real variables with unit `unit`, if any.
+pub fn real_type(unit: &str) -> Option<&'static RealType> {
+    REAL_TYPES.iter().find(|t| t.unit == unit)
+}
+
+/// Factor of the display unit of `t`: a value in the display unit is this
+/// factor times the value in the type's unit (FMI 2.0 DisplayUnit).
+pub fn display_factor(t: &RealType) -> Option<f64> {
+    if t.display_unit.is_empty() {
+        return None;
+    }
+    let (u, d) = (unit_def(t.unit)?, unit_def(t.display_unit)?);
+    // rounded to 15 significant digits: 1 / (1 / 3.6) is 3.6, not
+    // 3.5999999999999996
+    format!("{:.14e}", u.factor / d.factor).parse().ok()
 }
 
 /// FMI spelling of a causality.
@@ -249,6 +328,10 @@ fn check_table<M: FmuModel>(vars: &[Variable<M>]) {
         if ty == VarType::Boolean {
             assert!(v.min.is_none() && v.max.is_none(), "Boolean variable \"{}\" cannot have min/max", v.name);
         }
+        if let Some(t) = v.int_type {
+            assert!(ty == VarType::Integer, "variable \"{}\" has the Integer type {} but is {}", v.name, t.name, type_name(ty));
+            assert!(t.min <= t.max, "Integer type {}: min {} > max {}", t.name, t.min, t.max);
+        }
         if !v.unit.is_empty() && unit_def(v.unit).is_none() {
             panic!(
                 "variable \"{}\" uses unit \"{}\" which is not in dht_fmi::xml::UNITS; add it with its base-unit exponents",
@@ -297,6 +380,28 @@ fn start_text<M>(v: &Variable<M>, model: &M) -> String {
         Accessor::Integer { get, .. } => format!("{}", get(model)),
         Accessor::Boolean { get, .. } => (if get(model) { "true" } else { "false" }).to_string(),
     }
+}
+
+/// The Integer code types used by the table, in table order, each once.
+/// Panics when two different types share a name.
+pub fn used_int_types<M>(vars: &[Variable<M>]) -> Vec<&'static IntegerType> {
+    let mut out: Vec<&'static IntegerType> = Vec::new();
+    for t in vars.iter().filter_map(|v| v.int_type) {
+        match out.iter().find(|u| u.name == t.name) {
+            Some(u) => assert!(*u == t, "two Integer types are named {}", t.name),
+            None => out.push(t),
+        }
+    }
+    out
+}
+
+/// The declared types of the Real variables of the table, in the order of
+/// [`REAL_TYPES`].
+pub fn used_real_types<M>(vars: &[Variable<M>]) -> Vec<&'static RealType> {
+    REAL_TYPES
+        .iter()
+        .filter(|t| vars.iter().any(|v| v.var_type() == VarType::Real && v.unit == t.unit))
+        .collect()
 }
 
 /// The units used by the table, in the order of [`UNITS`].
@@ -372,9 +477,43 @@ pub fn model_description<M: FmuModel>() -> String {
             if u.factor != 1.0 {
                 let _ = write!(x, " factor=\"{}\"", format_real(u.factor));
             }
-            x.push_str("/>\n    </Unit>\n");
+            x.push_str("/>\n");
+            if let Some(t) = real_type(u.name) {
+                if let Some(f) = display_factor(t) {
+                    let _ = writeln!(x, "      <DisplayUnit name=\"{}\" factor=\"{}\"/>", escape(t.display_unit), format_real(f));
+                }
+            }
+            x.push_str("    </Unit>\n");
         }
         x.push_str("  </UnitDefinitions>\n");
+    }
+
+    // TypeDefinitions: (name, description, the type element with its
+    // attributes) of the Real types, then the Integer code types
+    let mut types: Vec<(&str, &str, String)> = Vec::new();
+    for t in used_real_types(vars) {
+        let mut element = format!("Real quantity=\"{}\" unit=\"{}\"", escape(t.quantity), escape(t.unit));
+        if display_factor(t).is_some() {
+            let _ = write!(element, " displayUnit=\"{}\"", escape(t.display_unit));
+        }
+        if let Some(n) = t.nominal {
+            let _ = write!(element, " nominal=\"{}\"", format_real(n));
+        }
+        types.push((t.name, "", element));
+    }
+    for t in used_int_types(vars) {
+        types.push((t.name, t.description, format!("Integer min=\"{}\" max=\"{}\"", t.min, t.max)));
+    }
+    if !types.is_empty() {
+        x.push_str("\n  <TypeDefinitions>\n");
+        for (name, description, element) in &types {
+            let _ = write!(x, "    <SimpleType name=\"{}\"", escape(name));
+            if !description.is_empty() {
+                let _ = write!(x, " description=\"{}\"", escape(description));
+            }
+            let _ = writeln!(x, ">\n      <{element}/>\n    </SimpleType>");
+        }
+        x.push_str("  </TypeDefinitions>\n");
     }
 
     x.push_str("\n  <LogCategories>\n");
@@ -418,6 +557,14 @@ pub fn model_description<M: FmuModel>() -> String {
             let _ = write!(x, " initial=\"{initial}\"");
         }
         let _ = write!(x, ">\n      <{}", type_name(v.var_type()));
+        let declared = match v.var_type() {
+            VarType::Real => real_type(v.unit).map(|t| t.name),
+            VarType::Integer => v.int_type.map(|t| t.name),
+            VarType::Boolean => None,
+        };
+        if let Some(name) = declared {
+            let _ = write!(x, " declaredType=\"{}\"", escape(name));
+        }
         if !v.unit.is_empty() {
             let _ = write!(x, " unit=\"{}\"", escape(v.unit));
         }
@@ -488,27 +635,18 @@ pub(crate) mod tests {
         }
     }
 
+    static TOY_STATE: IntegerType = IntegerType { name: "ToyState", description: "0 off, 1 on, 2 broken", min: 0, max: 2 };
+
     static TOY_VARS: &[Variable<Toy>] = &[
         real_param("k", 10, "N.m/rad", Some(0.0), Some(1e6), "stiffness <k> & \"friends\"", |m| m.k, |m, v| m.k = v),
         int_param("n", 11, Some(1.0), Some(9.0), "count", |m| m.n, |m, v| m.n = v),
-        real_input("u", 1, "r/min", "speed 'request'", |m| m.u, |m, v| m.u = v),
+        real_input("u", 1, "rpm", "speed 'request'", |m| m.u, |m, v| m.u = v),
         int_input("cmd", 2, Some(0.0), Some(2.0), "command", |m| m.cmd, |m, v| m.cmd = v),
         bool_input("on", 3, "enable", |m| m.on, |m, v| m.on = v),
         with_initial_deps(InitialDeps::on(&["u", "k"]), real_output("y", 20, "rad/s", "speed\nsecond line", |m| m.y)),
-        with_initial_deps(InitialDeps::NONE, int_output("state", 21, "state", |m| m.state)),
+        with_initial_deps(InitialDeps::NONE, with_int_type(&TOY_STATE, int_output("state", 21, "state", |m| m.state))),
         bool_output("locked", 22, "", |m| m.locked),
-        Variable {
-            name: "e",
-            vr: 30,
-            causality: Causality::Local,
-            variability: Variability::Continuous,
-            unit: "J",
-            description: "energy",
-            min: None,
-            max: None,
-            initial_deps: InitialDeps::NONE,
-            access: Accessor::Real { get: |m: &Toy| m.e, set: None },
-        },
+        as_local(real_output("e", 30, "J", "energy", |m| m.e)),
     ];
 
     impl FmuModel for Toy {
@@ -599,8 +737,8 @@ pub(crate) mod tests {
     fn declares_exactly_the_used_units_with_exponents() {
         let xml = model_description::<Toy>();
         assert!(xml.contains("<Unit name=\"N.m/rad\">\n      <BaseUnit kg=\"1\" m=\"2\" s=\"-2\" rad=\"-1\"/>"));
-        assert!(xml.contains("<Unit name=\"rad/s\">\n      <BaseUnit s=\"-1\" rad=\"1\"/>"));
-        assert!(xml.contains("<Unit name=\"r/min\">\n      <BaseUnit s=\"-1\" rad=\"1\" factor=\"0.10471975511965977\"/>"));
+        assert!(xml.contains("<Unit name=\"rad/s\">\n      <BaseUnit s=\"-1\" rad=\"1\"/>\n      <DisplayUnit name=\"rpm\" factor=\"9.54929658551372\"/>\n    </Unit>"));
+        assert!(xml.contains("<Unit name=\"rpm\">\n      <BaseUnit s=\"-1\" rad=\"1\" factor=\"0.10471975511965977\"/>\n    </Unit>"));
         assert!(xml.contains("<Unit name=\"J\">\n      <BaseUnit kg=\"1\" m=\"2\" s=\"-2\"/>"));
         assert_eq!(xml.matches("<Unit name=").count(), 4);
     }
@@ -609,19 +747,20 @@ pub(crate) mod tests {
     fn scalar_variables_follow_the_fmi2_initial_table() {
         let xml = model_description::<Toy>();
         assert!(xml.contains(
-            "<ScalarVariable name=\"k\" valueReference=\"10\" description=\"stiffness &lt;k&gt; &amp; &quot;friends&quot;\" causality=\"parameter\" variability=\"fixed\" initial=\"exact\">\n      <Real unit=\"N.m/rad\" min=\"0.0\" max=\"1000000.0\" start=\"0.1\"/>"
+            "<ScalarVariable name=\"k\" valueReference=\"10\" description=\"stiffness &lt;k&gt; &amp; &quot;friends&quot;\" causality=\"parameter\" variability=\"fixed\" initial=\"exact\">\n      <Real declaredType=\"RotationalSpringConstant\" unit=\"N.m/rad\" min=\"0.0\" max=\"1000000.0\" start=\"0.1\"/>"
         ));
         assert!(xml.contains("causality=\"parameter\" variability=\"fixed\" initial=\"exact\">\n      <Integer min=\"1\" max=\"9\" start=\"3\"/>"));
         assert!(xml.contains(
-            "name=\"u\" valueReference=\"1\" description=\"speed &apos;request&apos;\" causality=\"input\" variability=\"continuous\">\n      <Real unit=\"r/min\" start=\"-2.5e-7\"/>"
+            "name=\"u\" valueReference=\"1\" description=\"speed &apos;request&apos;\" causality=\"input\" variability=\"continuous\">\n      <Real declaredType=\"AngularVelocity_rpm\" unit=\"rpm\" start=\"-2.5e-7\"/>"
         ));
         assert!(xml.contains("name=\"cmd\" valueReference=\"2\" description=\"command\" causality=\"input\" variability=\"discrete\">\n      <Integer min=\"0\" max=\"2\" start=\"1\"/>"));
         assert!(xml.contains("causality=\"input\" variability=\"discrete\">\n      <Boolean start=\"true\"/>"));
         assert!(xml.contains(
-            "name=\"y\" valueReference=\"20\" description=\"speed&#10;second line\" causality=\"output\" variability=\"continuous\" initial=\"calculated\">\n      <Real unit=\"rad/s\"/>"
+            "name=\"y\" valueReference=\"20\" description=\"speed&#10;second line\" causality=\"output\" variability=\"continuous\" initial=\"calculated\">\n      <Real declaredType=\"AngularVelocity\" unit=\"rad/s\"/>"
         ));
+        assert!(xml.contains("name=\"state\" valueReference=\"21\" description=\"state\" causality=\"output\" variability=\"discrete\" initial=\"calculated\">\n      <Integer declaredType=\"ToyState\" min=\"0\" max=\"2\"/>"));
         assert!(xml.contains("name=\"locked\" valueReference=\"22\" causality=\"output\" variability=\"discrete\" initial=\"calculated\">\n      <Boolean/>"));
-        assert!(xml.contains("name=\"e\" valueReference=\"30\" description=\"energy\" causality=\"local\" variability=\"continuous\" initial=\"calculated\">\n      <Real unit=\"J\"/>"));
+        assert!(xml.contains("name=\"e\" valueReference=\"30\" description=\"energy\" causality=\"local\" variability=\"continuous\" initial=\"calculated\">\n      <Real declaredType=\"Energy\" unit=\"J\"/>"));
         // inputs never carry initial; outputs and locals never carry start
         for block in xml.split("<ScalarVariable").skip(1) {
             let block = &block[..block.find("</ScalarVariable>").unwrap()];
@@ -680,13 +819,56 @@ pub(crate) mod tests {
             assert!(u.factor > 0.0 && u.factor.is_finite());
             assert_eq!(escape(u.name), u.name);
         }
-        let rpm = unit_def("r/min").unwrap();
+        let rpm = unit_def("rpm").unwrap();
         assert!((rpm.factor * 60.0 - 2.0 * std::f64::consts::PI).abs() < 1e-15);
         assert_eq!(unit_def("N.m").map(|u| (u.kg, u.m, u.s, u.rad)), Some((1, 2, -2, 0)));
-        assert_eq!(unit_def("rpm").map(|u| u.factor), Some(rpm.factor));
+        assert!(unit_def("r/min").is_none(), "one spelling: rpm");
         // inverse inertia: (rad/s2) / (N.m) = rad kg-1 m-2
         assert_eq!(unit_def("rad/s2/N.m").map(|u| (u.kg, u.m, u.s, u.rad)), Some((-1, -2, 0, 1)));
         assert!(unit_def("furlong/fortnight").is_none());
+    }
+
+    #[test]
+    fn real_types_and_display_units_are_consistent() {
+        let mut names = HashSet::new();
+        let mut units = HashSet::new();
+        for t in REAL_TYPES {
+            assert!(names.insert(t.name), "type {} twice", t.name);
+            assert!(units.insert(t.unit), "unit {} has two types", t.unit);
+            let u = unit_def(t.unit).unwrap_or_else(|| panic!("type {}: unit {} not in UNITS", t.name, t.unit));
+            if !t.display_unit.is_empty() {
+                let d = unit_def(t.display_unit).unwrap_or_else(|| panic!("display unit {} not in UNITS", t.display_unit));
+                assert_eq!((u.kg, u.m, u.s, u.a, u.k, u.rad), (d.kg, d.m, d.s, d.a, d.k, d.rad), "{}: display unit of another dimension", t.name);
+            }
+            assert!(t.nominal.is_none_or(|n| n > 0.0 && n.is_finite()));
+        }
+        // one spelling per unit: no two units of the same quantity and
+        // definition
+        for (i, a) in REAL_TYPES.iter().enumerate() {
+            for b in &REAL_TYPES[i + 1..] {
+                let (ua, ub) = (unit_def(a.unit).unwrap(), unit_def(b.unit).unwrap());
+                assert!(!(a.quantity == b.quantity && *ua == UnitDef { name: ua.name, ..*ub }), "{} and {} are the same unit", a.unit, b.unit);
+            }
+        }
+        let f = |u| display_factor(real_type(u).unwrap()).unwrap();
+        assert_eq!(f("m/s"), 3.6);
+        assert_eq!(f("Pa"), 1e-5);
+        assert!((f("rad/s") - 60.0 / (2.0 * std::f64::consts::PI)).abs() < 1e-12);
+        assert!((f("rad") - 180.0 / std::f64::consts::PI).abs() < 1e-12);
+        assert_eq!(display_factor(real_type("N.m").unwrap()), None);
+    }
+
+    #[test]
+    fn type_definitions_carry_quantity_display_unit_nominal_and_codes() {
+        let xml = model_description::<Toy>();
+        let td = &xml[xml.find("<TypeDefinitions>").unwrap()..xml.find("</TypeDefinitions>").unwrap()];
+        assert!(td.contains("<SimpleType name=\"AngularVelocity\">\n      <Real quantity=\"AngularVelocity\" unit=\"rad/s\" displayUnit=\"rpm\"/>\n    </SimpleType>"), "{td}");
+        assert!(td.contains("<SimpleType name=\"Energy\">\n      <Real quantity=\"Energy\" unit=\"J\" nominal=\"1000000.0\"/>"), "{td}");
+        assert!(td.contains("<SimpleType name=\"ToyState\" description=\"0 off, 1 on, 2 broken\">\n      <Integer min=\"0\" max=\"2\"/>\n    </SimpleType>"), "{td}");
+        assert_eq!(td.matches("<SimpleType").count(), 5, "{td}");
+        let order = ["</UnitDefinitions>", "<TypeDefinitions>", "<LogCategories>"];
+        let pos: Vec<usize> = order.iter().map(|e| xml.find(e).unwrap()).collect();
+        assert!(pos.windows(2).all(|w| w[0] < w[1]));
     }
 
     #[test]
@@ -775,6 +957,7 @@ pub(crate) mod tests {
                 min: None,
                 max: None,
                 initial_deps: InitialDeps::PARAMETERS,
+                int_type: None,
                 access: Accessor::Real { get: |m: &ContParam| m.a, set: Some(|m: &mut ContParam, v| m.a = v) },
             }]
         );

@@ -50,6 +50,14 @@
 //! drive; both events are logged, and the next attempt waits
 //! `t_crank_retry` = 20 s (instead of 2 s) in electric drive.
 //!
+//! # Parameters
+//! Every parameter has a min and a max in the variable table (`fmu.rs`,
+//! physically sensible ranges: speed thresholds at most 25 m/s or 35 m/s,
+//! so a value meant in km/h is refused); fmi2ExitInitializationMode refuses
+//! a value outside them (`dht_fmi::check_parameter_bounds`) before the
+//! strategy's own cross-checks. `mode` is the typed Integer
+//! `ControllerMode` (1..12, every code described).
+//!
 //! # Sampling
 //! A sampled-data system with its own sample clock
 //! ([`dht_fmi::SampleClock`]): sample k of the control law is due at

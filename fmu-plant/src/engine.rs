@@ -203,22 +203,22 @@ impl EngineState {
         if self.running {
             if !ign {
                 self.running = false;
-                log.event(format_args!("t={t:.4} s: engine fuel cut at {:.0} r/min", w / RPM));
+                log.event(format_args!("t={t:.4} s: engine fuel cut at {:.0} rpm", w / RPM));
             } else if w < p.n_stall * RPM {
                 self.running = false;
                 self.n_stall += 1;
-                log.event(format_args!("t={t:.4} s: engine stalled at {:.0} r/min (stall #{})", w / RPM, self.n_stall));
+                log.event(format_args!("t={t:.4} s: engine stalled at {:.0} rpm (stall #{})", w / RPM, self.n_stall));
             }
         } else if ign && w >= p.n_ign * RPM && p.fault_no_fire {
             if !self.fault_logged {
                 self.fault_logged = true;
-                log.event(format_args!("t={t:.4} s: fault_engine_no_fire: engine at {:.0} r/min with ignition on does not fire", w / RPM));
+                log.event(format_args!("t={t:.4} s: fault_engine_no_fire: engine at {:.0} rpm with ignition on does not fire", w / RPM));
             }
         } else if ign && w >= p.n_ign * RPM {
             self.running = true;
             self.t_fire = t;
             self.t_lag = 0.0;
-            log.event(format_args!("t={t:.4} s: engine fired at {:.0} r/min", w / RPM));
+            log.event(format_args!("t={t:.4} s: engine fired at {:.0} rpm", w / RPM));
         }
     }
 

@@ -427,9 +427,9 @@ impl DhtPlant {
                 }
                 st.energy.e_merge += de;
                 if engaged {
-                    log.event(format_args!("t={t:.4} s: synchronizer engaged gear {gear} at dn = {dn:.1} r/min"));
+                    log.event(format_args!("t={t:.4} s: synchronizer engaged gear {gear} at dn = {dn:.1} rpm"));
                 } else {
-                    log.event(format_args!("t={t:.4} s: synchronizer synchronous with gear {gear} at dn = {dn:.1} r/min, dog engaging"));
+                    log.event(format_args!("t={t:.4} s: synchronizer synchronous with gear {gear} at dn = {dn:.1} rpm, dog engaging"));
                 }
             }
         }
@@ -574,7 +574,7 @@ impl DhtPlant {
         if mode != old_mode {
             let te = t + h;
             match mode {
-                ClutchMode::Locked => log.event(format_args!("t={te:.4} s: clutch locked at {:.0} r/min", sol.next.w1 / RPM)),
+                ClutchMode::Locked => log.event(format_args!("t={te:.4} s: clutch locked at {:.0} rpm", sol.next.w1 / RPM)),
                 ClutchMode::Open => log.event(format_args!("t={te:.4} s: clutch open")),
                 ClutchMode::Slip(_) => {
                     if old_mode == ClutchMode::Locked {

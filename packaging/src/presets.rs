@@ -295,7 +295,7 @@ mod tests {
     fn writes_every_type_and_declares_the_units_used() {
         let text = preset_ssv(&preset(vec![
             ("tau", ParamValue::Real(0.05), "s"),
-            ("w", ParamValue::Real(800.0), "r/min"),
+            ("w", ParamValue::Real(800.0), "rpm"),
             ("count", ParamValue::Integer(-3), ""),
             ("on", ParamValue::Boolean(true), ""),
             ("off", ParamValue::Boolean(false), ""),
@@ -320,8 +320,8 @@ mod tests {
         );
         assert_eq!(params[5].3, None, "a Real without unit has no unit attribute");
         // in the order of UNITS, each once
-        assert_eq!(units, ["r/min", "s"]);
-        assert!(text.contains("<ssc:Unit name=\"r/min\">\n      <ssc:BaseUnit s=\"-1\" rad=\"1\" factor=\"0.10471975511965977\"/>"));
+        assert_eq!(units, ["rpm", "s"]);
+        assert!(text.contains("<ssc:Unit name=\"rpm\">\n      <ssc:BaseUnit s=\"-1\" rad=\"1\" factor=\"0.10471975511965977\"/>"));
         assert!(text.contains("description=\"a &lt;test&gt; &amp; &quot;quotes&quot;\""), "{text}");
         let doc = roxmltree::Document::parse(&text).unwrap();
         assert_eq!(doc.root_element().attribute("description"), Some("a <test> & \"quotes\""));

@@ -14,9 +14,9 @@
 #![deny(unsafe_code)]
 
 use dht_fmi::{
-    bool_input, bool_output, int_input, int_output, int_param, real_input, real_output,
-    real_param, Accessor, Causality, DefaultExperiment, EventLog, FmuModel, InitialDeps,
-    Variability, Variable, with_initial_deps,
+    bool_input, bool_output, int_input, int_output, int_param, real_input,
+    real_output, as_local, real_param, with_initial_deps, DefaultExperiment, EventLog, FmuModel,
+    InitialDeps, Variable,
 };
 use serde::{Deserialize, Serialize};
 
@@ -136,18 +136,7 @@ static VARIABLES: &[Variable<Passthrough>] = &[
     with_initial_deps(InitialDeps::NONE, real_output("x_int", vr::X_INT, "s", "integral of u1 over time", |m| m.x_int)),
     with_initial_deps(InitialDeps::NONE, real_output("t_end", vr::T_END, "s", "time at the end of the last step", |m| m.t_end)),
     with_initial_deps(InitialDeps::NONE, int_output("n_steps", vr::N_STEPS, "number of steps taken", |m| m.n_steps)),
-    Variable {
-        name: "u_sum",
-        vr: vr::U_SUM,
-        causality: Causality::Local,
-        variability: Variability::Continuous,
-        unit: "1",
-        description: "u1 + u2 + u3 (a local variable, readable, never settable)",
-        min: None,
-        max: None,
-        initial_deps: InitialDeps::PARAMETERS,
-        access: Accessor::Real { get: |m| m.u1 + m.u2 + m.u3, set: None },
-    },
+    as_local(real_output("u_sum", vr::U_SUM, "1", "u1 + u2 + u3 (a local variable, readable, never settable)", |m| m.u1 + m.u2 + m.u3)),
 ];
 
 impl FmuModel for Passthrough {
