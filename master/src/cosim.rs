@@ -99,6 +99,41 @@ impl ParamValue {
             ParamValue::Real(x) => x,
         }
     }
+
+    /// The value for a Real variable: a number (`true`/`false` is refused).
+    fn as_real(&self) -> Result<f64, String> {
+        match self {
+            ParamValue::Bool(b) => Err(format!("{b} is not a number (the variable is a Real)")),
+            other => Ok(other.as_f64()),
+        }
+    }
+
+    /// The value for an Integer variable: a whole number that fits 32 bits
+    /// (1.5 is refused, not truncated; 2.0 is 2).
+    fn as_integer(&self) -> Result<i32, String> {
+        if let ParamValue::Bool(b) = self {
+            return Err(format!("{b} is not an integer (the variable is an Integer)"));
+        }
+        let x = self.as_f64();
+        if x.fract() != 0.0 || !x.is_finite() {
+            return Err(format!("{x} is not an integer (the variable is an Integer)"));
+        }
+        if !(i32::MIN as f64..=i32::MAX as f64).contains(&x) {
+            return Err(format!("{x} does not fit a 32-bit Integer"));
+        }
+        Ok(x as i32)
+    }
+
+    /// The value for a Boolean variable: `true`/`false`, 1 or 0.
+    fn as_boolean(&self) -> Result<bool, String> {
+        match *self {
+            ParamValue::Bool(b) => Ok(b),
+            ParamValue::Int(0) => Ok(false),
+            ParamValue::Int(1) => Ok(true),
+            ParamValue::Int(i) => Err(format!("{i} is not a Boolean (true, false, 1 or 0)")),
+            ParamValue::Real(x) => Err(format!("{x} is not a Boolean (true, false, 1 or 0)")),
+        }
+    }
 }
 
 /// Options of a run.
@@ -409,28 +444,65 @@ fn fmi_failure(inst: &Instance, what: &str, e: FmiError) -> String {
     msg
 }
 
+/// A start value converted to the type of its variable.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum StartValue {
+    Real(f64),
+    Integer(i32),
+    Boolean(bool),
+}
+
+/// The start value `value` gives the variable `v`: `v` must take start
+/// values (a parameter or an input) and `value` must fit its type (an
+/// Integer refuses 1.5 instead of truncating it); the message names the
+/// variable.
+pub fn start_value(v: &ScalarVariable, value: &ParamValue) -> Result<StartValue, String> {
+    if v.causality != "parameter" && v.causality != "input" && v.variability != "tunable" {
+        return Err(format!(
+            "{} has causality {}; only parameters and inputs can be given start values",
+            v.name, v.causality
+        ));
+    }
+    let bad = |e: String| format!("{} {}: {e}", v.causality, v.name);
+    Ok(match base_type(v)? {
+        BaseType::Real => StartValue::Real(value.as_real().map_err(bad)?),
+        BaseType::Integer => StartValue::Integer(value.as_integer().map_err(bad)?),
+        _ => StartValue::Boolean(value.as_boolean().map_err(bad)?),
+    })
+}
+
+/// Check start values against the variables of an FMU before a run: every
+/// name a variable that takes start values, the value of its type and
+/// inside its min/max. `model` names the FMU in the message.
+pub fn check_start_values(vars: &[ScalarVariable], values: &[(String, ParamValue)], model: &str) -> Result<(), String> {
+    for (name, value) in values {
+        let v = vars.iter().find(|v| v.name == *name).ok_or_else(|| format!("no variable named {name:?} in {model}"))?;
+        let x = match start_value(v, value)? {
+            StartValue::Real(x) => x,
+            StartValue::Integer(i) => i as f64,
+            StartValue::Boolean(_) => continue,
+        };
+        let bound = |b: &Option<String>| b.as_deref().and_then(|s| s.trim().parse::<f64>().ok());
+        if let Some(lo) = bound(&v.min).filter(|lo| x < *lo) {
+            return Err(format!("{} {name} = {x} is below its min {lo} in {model}", v.causality));
+        }
+        if let Some(hi) = bound(&v.max).filter(|hi| x > *hi) {
+            return Err(format!("{} {name} = {x} is above its max {hi} in {model}", v.causality));
+        }
+    }
+    Ok(())
+}
+
 fn set_start_values(inst: &mut Instance, values: &[(String, ParamValue)]) -> Result<(), String> {
     let fmu = Arc::clone(inst.fmu());
     for (name, value) in values {
         let v = fmu
             .variable(name)
             .ok_or_else(|| format!("no variable named {name:?} in {}", fmu.model_identifier()))?;
-        if v.causality != "parameter" && v.causality != "input" && v.variability != "tunable" {
-            return Err(format!(
-                "{name} has causality {}; only parameters and inputs can be given start values",
-                v.causality
-            ));
-        }
-        let r = match base_type(v)? {
-            BaseType::Real => inst.set_real(&[v.vr], &[value.as_f64()]),
-            BaseType::Integer => inst.set_integer(&[v.vr], &[value.as_f64() as i32]),
-            _ => {
-                let b = match value {
-                    ParamValue::Bool(b) => *b,
-                    other => other.as_f64() != 0.0,
-                };
-                inst.set_boolean_raw(&[v.vr], &[i32::from(b)])
-            }
+        let r = match start_value(v, value)? {
+            StartValue::Real(x) => inst.set_real(&[v.vr], &[x]),
+            StartValue::Integer(i) => inst.set_integer(&[v.vr], &[i]),
+            StartValue::Boolean(b) => inst.set_boolean_raw(&[v.vr], &[i32::from(b)]),
         };
         r.map_err(|e| fmi_failure(inst, &format!("setting {name}"), e))?;
     }

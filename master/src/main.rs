@@ -1,7 +1,7 @@
 //! `dht-master`: co-simulate DhtPlant.fmu with a controller FMU over WLTC
 //! class 3b through the FMI 2.0 C ABI; see `dht-master --help`.
 
-use dht_master::cosim::ParamValue;
+use dht_master::cosim::{self, ParamValue};
 use dht_master::{default_path, parse_window, run, ssv, Options, RunConfig};
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -136,6 +136,17 @@ fn main() -> ExitCode {
                 eprintln!("dht-master: error: {e}");
                 return ExitCode::from(2);
             }
+        }
+    }
+    // start values of the wrong type or outside the bounds stop here too
+    for (fmu, values) in [(&cfg.plant, &cfg.options.plant_params), (&cfg.controller, &cfg.options.controller_params)] {
+        if values.is_empty() {
+            continue;
+        }
+        let model = fmu.file_stem().and_then(|s| s.to_str()).unwrap_or("the FMU");
+        if let Err(e) = ssv::fmu_variables(fmu).and_then(|vars| cosim::check_start_values(&vars, values, model)) {
+            eprintln!("dht-master: error: {e}");
+            return ExitCode::from(2);
         }
     }
     match run(&cfg) {

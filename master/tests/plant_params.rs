@@ -157,3 +157,30 @@ fn bad_files_stop_the_command_before_the_run() {
     assert!(err.contains("not the name of a shipped preset (") && err.contains("ideal"), "{err}");
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn overrides_of_the_wrong_type_stop_the_command() {
+    let plant = packaged_fmu("DhtPlant");
+    let dir = temp_dir("override-types");
+    for (arg, msg) in [
+        ("sync_start=1.5", "parameter sync_start: 1.5 is not an integer (the variable is an Integer)"),
+        ("sync_start=true", "parameter sync_start: true is not an integer"),
+        ("sync_start=1e10", "does not fit a 32-bit Integer"),
+        ("T_eng_report_estimated=2", "parameter T_eng_report_estimated: 2 is not a Boolean"),
+        ("m=true", "parameter m: true is not a number (the variable is a Real)"),
+        ("m=-5", "parameter m = -5 is below its min 0"),
+        ("no_such=1", "no variable named \"no_such\" in DhtPlant"),
+        ("v_veh=1", "v_veh has causality output"),
+    ] {
+        let out = dir.join("out");
+        let o = dht_master(&["--plant-param", arg], &plant, &out);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{arg}: {err}");
+        assert!(err.contains(msg) && err.starts_with("dht-master: error: "), "{arg}: {err}");
+        assert!(!out.exists(), "{arg}: the run started");
+    }
+    // a whole number written as a float is that integer
+    let o = dht_master(&["--plant-param", "sync_start=2.0"], &plant, &dir.join("out"));
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    std::fs::remove_dir_all(&dir).ok();
+}
