@@ -41,6 +41,7 @@ from __future__ import annotations
 
 import ctypes
 import logging
+import math
 import os
 import shutil
 import time as _time
@@ -312,15 +313,43 @@ class Slave:
                 raise FmuError(f"{self.instance_name}: {name} has causality {v.causality}; only parameters "
                                f"and inputs can be given start values", self.instance_name)
             typ = "Integer" if v.type == "Enumeration" else v.type
+            x = self._typed(v, typ, value)
             if typ == "Real":
-                self.call(f"fmi2SetReal({name})", self.fmu.setReal, [v.valueReference], [float(value)])
+                self.call(f"fmi2SetReal({name})", self.fmu.setReal, [v.valueReference], [x])
             elif typ == "Integer":
-                self.call(f"fmi2SetInteger({name})", self.fmu.setInteger, [v.valueReference], [int(value)])
-            elif typ == "Boolean":
-                b = value if isinstance(value, bool) else str(value).lower() in ("1", "true", "yes", "on")
-                self.call(f"fmi2SetBoolean({name})", self.fmu.setBoolean, [v.valueReference], [bool(b)])
+                self.call(f"fmi2SetInteger({name})", self.fmu.setInteger, [v.valueReference], [x])
             else:
-                raise FmuError(f"{self.instance_name}: cannot set {name} of type {v.type}", self.instance_name)
+                self.call(f"fmi2SetBoolean({name})", self.fmu.setBoolean, [v.valueReference], [x])
+
+    def _typed(self, v, typ: str, value):
+        """``value`` as the type of ``v``: a Real a number, an Integer a whole number of 32 bits (1.5 is
+        refused, not truncated; 2.0 is 2), a Boolean true/false or 1/0; otherwise an FmuError naming it."""
+        def bad(what):
+            return FmuError(f"{self.instance_name}: {v.causality} {v.name}: {value!r} is {what}", self.instance_name)
+        if typ == "Boolean":
+            if isinstance(value, bool):
+                return value
+            text = str(value).strip().lower()
+            if text in ("true", "1"):
+                return True
+            if text in ("false", "0"):
+                return False
+            raise bad("not a Boolean (true, false, 1 or 0)")
+        if isinstance(value, bool):
+            raise bad(f"not a number (the variable is {typ})")
+        try:
+            x = float(value)
+        except (TypeError, ValueError):
+            raise bad(f"not a number (the variable is {typ})") from None
+        if typ == "Real":
+            return x
+        if typ != "Integer":
+            raise FmuError(f"{self.instance_name}: cannot set {v.name} of type {v.type}", self.instance_name)
+        if not (math.isfinite(x) and x.is_integer()):
+            raise bad("not an integer (the variable is an Integer)")
+        if not -2**31 <= x <= 2**31 - 1:
+            raise bad("outside the range of a 32-bit Integer")
+        return int(x)
 
     def start_value(self, name: str, overrides: Optional[Mapping[str, object]] = None):
         if overrides and name in overrides:
