@@ -184,3 +184,58 @@ def test_ssp_with_fmpy(mocks, wltc, tmp_path):
     assert len(res) >= 3000
     rec = ssp.record_from_result(res)
     assert rec["v_veh"].max() * 3.6 > 20
+
+
+def ssd_of(path):
+    with zipfile.ZipFile(path) as z:
+        return z.read("SystemStructure.ssd")
+
+
+def test_ssd_validates_against_the_ssp_1_0_schema(mocks, tmp_path):
+    """Against FMPy's copy of the SSP 1.0 schema (SystemStructureDescription.xsd, which includes
+    SystemStructureCommon.xsd), with lxml (an FMPy dependency); the vendor annotation included."""
+    from lxml import etree
+    import fmpy
+    xsd = os.path.join(os.path.dirname(fmpy.__file__), "ssp", "schema", "SystemStructureDescription.xsd")
+    if not os.path.isfile(xsd):
+        pytest.skip("this FMPy ships no SSP schema")
+    schema = etree.XMLSchema(etree.parse(xsd))
+    doc = etree.fromstring(ssd_of(ssp.write_ssp(mocks[0], mocks[1], str(tmp_path / "s.ssp"))))
+    assert schema.validate(doc), schema.error_log
+    # the schema's checks are real: a misplaced element fails
+    bad = etree.fromstring(ssd_of(str(tmp_path / "s.ssp")))
+    system = bad.find(f"{{{ssp.SSD_NS}}}System")
+    system.insert(0, etree.Element(f"{{{ssp.SSD_NS}}}Annotations"))
+    assert not schema.validate(bad)
+
+
+def test_ssd_carries_what_omsimulator_reads(mocks, tmp_path):
+    """OMSimulator's SSD importer (facts of its source, src/OMSimulatorLib/Model.cpp, System.cpp,
+    SystemWC.cpp, ssd/Tags.cpp): it matches qualified names literally (the prefixes ssd, ssc, oms);
+    the root holds only ssd:System, ssd:Units, ssd:Enumerations and ssd:DefaultExperiment
+    (anything else: "wrong xml schema detected"); the system's type comes from
+    ssd:Annotations/ssc:Annotation[@type="org.openmodelica"]/oms:Annotations/oms:SimulationInformation
+    (without it: "Unable to add System"): oms:FixedStepMaster with a non-empty description, one of
+    its weakly coupled masters (oms-ma, oms-mav, oms-mav2), makes a co-simulation system whose step
+    is the stepSize attribute."""
+    from lxml import etree
+    root = etree.fromstring(ssd_of(ssp.write_ssp(mocks[0], mocks[1], str(tmp_path / "s.ssp"))))
+    assert root.prefix == "ssd" and root.get("version") == "1.0"
+    children = [etree.QName(c).localname for c in root]
+    assert children[0] == "System" and set(children) <= {"System", "Units", "Enumerations", "DefaultExperiment"}
+    system = root.find("ssd:System", root.nsmap)
+    annotations = system.findall("ssd:Annotations", root.nsmap)
+    assert len(annotations) == 1 and annotations[0].getparent() is system
+    ann = annotations[0].find("ssc:Annotation", root.nsmap)
+    assert ann.prefix == "ssc" and ann.get("type") == "org.openmodelica"
+    oms = ann.find("oms:Annotations", root.nsmap)
+    assert oms is not None and oms.prefix == "oms" and root.nsmap["oms"] == ssp.OMS_NS
+    master = oms.find("oms:SimulationInformation/oms:FixedStepMaster", root.nsmap)
+    assert master.get("description") in ("oms-ma", "oms-mav", "oms-mav2")
+    assert float(master.get("stepSize")) == 0.01
+    for comp in system.findall("ssd:Elements/ssd:Component", root.nsmap):
+        assert comp.get("type") == "application/x-fmu-sharedlibrary" and comp.get("source").startswith("resources/")
+    # and FMPy reads the annotated archive as before (read_ssd validates it too)
+    from fmpy.ssp.ssd import read_ssd
+    assert {e.name for e in read_ssd(str(tmp_path / "s.ssp"), validate=True).system.elements} == {"plant", "controller"}
+

@@ -29,6 +29,11 @@ step that starts at ``time`` (i.e. at time + h). It starts every FMU at rest
 at start_time, which is consistent only where the trace stands still (t = 0,
 or 590 s before the paper's event).
 
+OMSimulator: the system carries the vendor annotation its SSD importer reads the system type
+from (:func:`oms_annotation`: a weakly coupled system with the fixed-step master ``oms-ma`` at
+:data:`STEP_SIZE`); the SSD stays valid SSP 1.0 (``ssc:Annotation`` may hold any element) and
+its root holds only the elements that importer accepts there (System, Units, DefaultExperiment).
+
 Plant parameters (``write_ssp(..., plant_preset=...)``, ``dht-harness ssp
 --plant-params``): the SSV file goes into the archive as
 ``resources/<stem>.ssv`` and the plant component gets an SSP 1.0 parameter
@@ -53,6 +58,14 @@ from fmpy import read_model_description
 
 SSD_NS = "http://ssp-standard.org/SSP1/SystemStructureDescription"
 SSC_NS = "http://ssp-standard.org/SSP1/SystemStructureCommon"
+#: OMSimulator's namespace for its vendor annotations (the URI its own exports declare)
+OMS_NS = "https://raw.githubusercontent.com/OpenModelica/OMSimulator/master/schema/oms.xsd"
+#: the type of OMSimulator's vendor annotation (reverse domain name, as SSP 1.0 asks)
+OMS_ANNOTATION_TYPE = "org.openmodelica"
+#: OMSimulator's fixed-step master algorithm
+OMS_FIXED_STEP_MASTER = "oms-ma"
+#: communication step of the system [s] (the controllers' sample period; they accept any step)
+STEP_SIZE = 0.01
 
 SYSTEM_NAME = "DhtSystem"
 PLANT = "plant"
@@ -107,9 +120,29 @@ def preset_resource(preset) -> str:
     return f"resources/{stem}.ssv"
 
 
+def oms_annotation(step_size: float = STEP_SIZE, indent: str = "    ") -> List[str]:
+    """The system's vendor annotation for OMSimulator: its SSD importer takes the type of a system
+    (weakly coupled co-simulation, a fixed-step master) from
+    ``ssd:Annotations/ssc:Annotation[@type="org.openmodelica"]/oms:Annotations/oms:SimulationInformation``
+    and refuses a system without it; ``oms:FixedStepMaster`` names the algorithm (``oms-ma``) and
+    the communication step. SSP 1.0 allows any element inside ``ssc:Annotation`` (lax), so the SSD
+    still validates against the SSP schema; other tools skip the annotation."""
+    i = indent
+    return [f'{i}<ssd:Annotations>',
+            f'{i}  <ssc:Annotation type="{OMS_ANNOTATION_TYPE}">',
+            f'{i}    <oms:Annotations>',
+            f'{i}      <oms:SimulationInformation>',
+            f'{i}        <oms:FixedStepMaster description="{OMS_FIXED_STEP_MASTER}" stepSize="{float(step_size)!r}"/>',
+            f'{i}      </oms:SimulationInformation>',
+            f'{i}    </oms:Annotations>',
+            f'{i}  </ssc:Annotation>',
+            f'{i}</ssd:Annotations>']
+
+
 def build_ssd(plant_md, ctrl_md, plant_res: str, ctrl_res: str, stop_time: float = 1800.0,
-              plant_binding: Optional[str] = None) -> str:
-    """The SSD text; plant_binding: archive path of an SSV file bound to the plant component."""
+              plant_binding: Optional[str] = None, step_size: float = STEP_SIZE) -> str:
+    """The SSD text; plant_binding: archive path of an SSV file bound to the plant component;
+    step_size: the communication step of OMSimulator's master (:func:`oms_annotation`)."""
     cons = connections_by_name(plant_md, ctrl_md)
     p_all = {v.name: v for v in plant_md.modelVariables}
     c_all = {v.name: v for v in ctrl_md.modelVariables}
@@ -149,7 +182,7 @@ def build_ssd(plant_md, ctrl_md, plant_res: str, ctrl_res: str, stop_time: float
     unit_defs = {u.name: u for u in getattr(plant_md, "unitDefinitions", []) + getattr(ctrl_md, "unitDefinitions", [])}
 
     L = ['<?xml version="1.0" encoding="UTF-8"?>',
-         f'<ssd:SystemStructureDescription xmlns:ssc="{SSC_NS}" xmlns:ssd="{SSD_NS}" version="1.0" '
+         f'<ssd:SystemStructureDescription xmlns:ssc="{SSC_NS}" xmlns:ssd="{SSD_NS}" xmlns:oms="{OMS_NS}" version="1.0" '
          f'name="{SYSTEM_NAME}" generationTool="dht-harness">',
          f'  <ssd:System name="{SYSTEM_NAME}" description="DHT plant and hybrid control unit, connected by name; '
          f'input v_target [m/s] is the cycle target speed">',
@@ -179,6 +212,7 @@ def build_ssd(plant_md, ctrl_md, plant_res: str, ctrl_res: str, stop_time: float
     for elem, name, _v in sys_outputs:
         L.append(f'      <ssd:Connection startElement="{elem}" startConnector="{name}" endConnector="{name}"/>')
     L.append('    </ssd:Connections>')
+    L.extend(oms_annotation(step_size))
     L.append('  </ssd:System>')
     if units:
         L.append('  <ssd:Units>')
