@@ -380,3 +380,38 @@ def test_shipped_presets_fit_the_packaged_plant(name):
         s.initialize(0.0, 1.0, preset.values)       # the FMU accepts every value
     finally:
         s.free()
+
+
+# -- controller profiles (--controller-params), with the packaged FMUs
+
+DIST = Path(__file__).resolve().parents[2] / "dist"
+_real = [DIST / f for f in ("DhtPlant.fmu", "DhtCoordinatedController.fmu", "DhtBaselineController.fmu")]
+needs_fmus = pytest.mark.skipif(not all(p.is_file() for p in _real), reason="packaged FMUs absent from dist/")
+
+
+@pytest.mark.parametrize("name", ["DhtCoordinatedController-paper", "DhtCoordinatedController-default"])
+def test_controller_profiles_are_shipped_and_valid(name):
+    path = ssv.resolve(name, "--controller-params")
+    xsd_validate(path)
+    set_name, params, _ = ssv.read_ssv(path)
+    assert set_name == name and {p.name for p in params} >= {"adrc_t_delay", "adrc_h0"}
+
+
+@needs_fmus
+def test_controller_profile_applied_and_recorded(tmp_path):
+    args = ["-q", "run", "--plant", str(_real[0]), "--controller", str(_real[1]), "--window", "0:1", "--no-plots",
+            "--no-csv", "--out", str(tmp_path / "a"), "--controller-params", "DhtCoordinatedController-paper"]
+    assert cli.main(args) == 0
+    (m,) = [json.loads(p.read_text()) for p in (tmp_path / "a").glob("*.metrics.json")]
+    sv = m["provenance"]["fmus"]["controller"]["start_values"]
+    assert sv["adrc_h0"]["value"] == 0.06 and sv["adrc_t_delay"]["value"] == 0.0
+    assert sv["adrc_h0"]["source"] == "--controller-params DhtCoordinatedController-paper"
+
+
+@needs_fmus
+def test_controller_profile_refused_for_a_controller_without_its_parameters(tmp_path, capsys):
+    args = ["-q", "run", "--plant", str(_real[0]), "--controller", str(_real[2]), "--window", "0:1", "--no-plots",
+            "--no-csv", "--out", str(tmp_path / "b"), "--controller-params", "DhtCoordinatedController-paper"]
+    assert cli.main(args) == 2
+    assert "DhtBaselineController has no parameter" in capsys.readouterr().err
+    assert cli.main([*args[:-1], str(tmp_path / "missing.ssv")]) == 2

@@ -364,9 +364,23 @@ def prepare(args, controllers: Sequence[str], labels: Optional[Sequence[str]] = 
     for name in ctrl_given:
         if not any(any(v.name == name for v in md.modelVariables) for md in ctrl_mds):
             _check_names(ctrl_mds[0], [name], "controller start value", "controller")
+    from . import ssv as ssv_mod
+    profile = ssv_mod.read_for_controllers(args.controller_params) if getattr(args, "controller_params", None) else None
     starts, warnings = [], []
     for c, md, label in zip(controllers, ctrl_mds, labels):
         sv = StartValues()
+        if profile:
+            ppath, _, pparams, _ = profile
+            names_md = {v.name for v in md.modelVariables}
+            if all(p.name in names_md for p in pparams):
+                sv.set(ssv_mod.check(ppath, pparams, md, "controller"), f"--controller-params {args.controller_params}")
+            elif len(controllers) == 1:
+                missing = [p.name for p in pparams if p.name not in names_md]
+                raise UsageError(f"--controller-params {args.controller_params}: {md.modelName} has no parameter "
+                                 f"{', '.join(missing)}")
+            else:
+                warnings.append(f"--controller-params {args.controller_params}: not for {label} "
+                                "(it lacks some of its parameters); its defaults are used")
         if pstart.vehicle:
             base = {k: v for k, v in pstart.values.items()
                     if pstart.start.sources.get(k, "").startswith(("--plant-params", "--vehicle"))}
@@ -823,6 +837,11 @@ def build_parser() -> argparse.ArgumentParser:
                        "`dht-harness params --vehicle-template` writes one")
         g.add_argument("--plant-param", action="append", metavar="NAME=VALUE",
                        help="plant start value set before initialization (repeatable)")
+        g.add_argument("--controller-params", metavar="FILE_OR_NAME",
+                       help="SSP 1.0 parameter-value file (.ssv) of controller start values, or the name of one "
+                            "shipped with the harness (DhtCoordinatedController-paper, "
+                            "DhtCoordinatedController-default); in compare, for every controller that has all "
+                            "its parameters")
         g.add_argument("--controller-param", action="append", metavar="NAME=VALUE",
                        help="controller start value (repeatable; in compare, for every controller that has it)")
         g.add_argument("--start-values", nargs="+", metavar="NAME VALUE",

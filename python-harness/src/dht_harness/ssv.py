@@ -79,18 +79,18 @@ def shipped() -> Dict[str, Path]:
     return {p.stem: p for p in sorted(PRESET_DIR.glob("*.ssv"))}
 
 
-def resolve(file_or_name: str) -> Path:
+def resolve(file_or_name: str, option: str = "--plant-params") -> Path:
     """The file ``file_or_name`` names: an existing path, else a shipped preset of that name."""
     p = Path(file_or_name)
     if p.is_file():
         return p
     if p.exists():
-        raise PresetError(f"--plant-params {file_or_name!r}: not a file")
+        raise PresetError(f"{option} {file_or_name!r}: not a file")
     known = shipped()
     if file_or_name in known:
         return known[file_or_name]
     names = ", ".join(known) or "none installed"
-    raise PresetError(f"--plant-params {file_or_name!r}: no such file, and not the name of a shipped preset "
+    raise PresetError(f"{option} {file_or_name!r}: no such file, and not the name of a shipped preset "
                       f"({names})")
 
 
@@ -199,24 +199,25 @@ def check_bounds(where: str, text: str, value, v) -> None:
         raise PresetError(f"{where}: value {text} is above the variable's max {hi}")
 
 
-def plant_parameter(path: str, name: str, model_description):
-    """The plant's variable ``name``, which must be a (non-constant) parameter, else PresetError."""
+def plant_parameter(path: str, name: str, model_description, role: str = "plant"):
+    """The variable ``name`` of the FMU (the plant, or the ``role`` given), which must be a (non-constant)
+    parameter, else PresetError."""
     v = {x.name: x for x in model_description.modelVariables}.get(name)
     model = model_description.modelName
     if v is None:
-        raise PresetError(f"{path}: {name!r} is not a variable of the plant {model}")
+        raise PresetError(f"{path}: {name!r} is not a variable of the {role} {model}")
     if v.causality != "parameter" or v.variability == "constant":
-        raise PresetError(f"{path}: {name!r} is not a parameter of the plant {model} "
+        raise PresetError(f"{path}: {name!r} is not a parameter of the {role} {model} "
                           f"(causality {v.causality}, variability {v.variability})")
     return v
 
 
-def check(path, params: List[SsvParameter], model_description) -> Dict[str, object]:
-    """name -> value of every parameter, checked against the plant's model description (FMPy's)."""
+def check(path, params: List[SsvParameter], model_description, role: str = "plant") -> Dict[str, object]:
+    """name -> value of every parameter, checked against the FMU's model description (FMPy's)."""
     path = str(path)
     out: Dict[str, object] = {}
     for p in params:
-        out[p.name] = _convert(path, p, plant_parameter(path, p.name, model_description))
+        out[p.name] = _convert(path, p, plant_parameter(path, p.name, model_description, role))
     return out
 
 
@@ -234,3 +235,11 @@ def load(file_or_name: str, plant) -> Preset:
     name, params, digest = read_ssv(path)
     values = check(path, params, plant_model_description(plant))
     return Preset(path=str(Path(path).resolve()), name=name, sha256=digest, values=values)
+
+
+def read_for_controllers(file_or_name: str):
+    """Resolve and read a controller parameter file (a profile) once: (path, name, parameters, SHA-256); each
+    controller checks it with ``check(path, params, md, "controller")``."""
+    path = resolve(file_or_name, "--controller-params")
+    name, params, digest = read_ssv(path)
+    return str(Path(path).resolve()), name, params, digest
