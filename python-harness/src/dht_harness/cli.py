@@ -1,4 +1,4 @@
-"""Command line: dht-harness run | compare | params | ssp (``dht-harness --help``).
+"""Command line: dht-harness run | compare | params | ssp | study (``dht-harness --help``).
 
 Options follow FMPy's names where FMPy has them (``--start-time``, ``--stop-time``,
 ``--step-size``, ``--output-interval``, ``--output-variables``, ``--start-values``,
@@ -765,6 +765,29 @@ def _ssp_check(args, path, plant, controller, preset):
                            "max |jerk| [m/s^3]"], rows))
 
 
+# ----------------------------------------------------------------------------- study
+
+def cmd_study(args) -> int:
+    from . import study as st
+    study = st.load(args.spec)          # every check of the specification, before anything runs
+    if args.scheduler and not re.match(r"^(tcp|tls|inproc|ucx|ws|wss)://", args.scheduler):
+        raise UsageError(f"--scheduler {args.scheduler!r}: expected an address such as tcp://HOST:PORT")
+    if args.workers is not None and args.workers < 1:
+        raise UsageError(f"--workers {args.workers}: must be at least 1")
+    if args.check:
+        print(f"{study.path}: {len(study.tasks)} task(s) = {len(study.controllers)} controller(s) x "
+              f"{len(study.scenarios)} scenario(s) x {len(study.samples)} sample(s) ({study.method})")
+        return 0
+    doc = st.run(study, args.out, scheduler=args.scheduler, workers=args.workers,
+                 dashboard_address=args.dashboard_address, quiet=args.quiet, argv=getattr(args, "argv", None),
+                 verbose=bool(args.verbose))
+    c = doc["counts"]
+    print(f"study {study.name}: {c['tasks']} task(s): {c['done']} run now, {c['cached']} from the cache, "
+          f"{c['ok']} ok, {c['failed']} failed; {doc['wall_time_s']:.1f} s")
+    print(f"results in {os.path.abspath(args.out)}: results.csv, study.json, cache/")
+    return 0
+
+
 # ----------------------------------------------------------------------------- the parser
 
 def _global_options(p: argparse.ArgumentParser, top: bool):
@@ -916,6 +939,26 @@ def build_parser() -> argparse.ArgumentParser:
                    help="with --check: also run the archive from T0 (the plant at rest there; repeatable)")
     plant_params_opt(s)
     s.set_defaults(func=cmd_ssp)
+
+    st = command("study", help="a study (controllers x scenarios x parameter samples) on Dask distributed",
+                 description="Expand SPEC.toml into tasks (one co-simulation each), check them all, run them on a "
+                             "Dask LocalCluster (one worker process per core, on 127.0.0.1) or on an existing "
+                             "cluster (--scheduler), and write <out>/results.csv (one row per task), "
+                             "<out>/study.json (provenance, counts, the specification) and <out>/cache/ (a "
+                             "rerun recomputes no finished task). The SPEC format: python-harness/README.md, "
+                             "the examples in studies/.")
+    st.add_argument("spec", metavar="SPEC.toml", help="the study specification (TOML)")
+    st.add_argument("--out", default=os.path.join("results", "study"), metavar="DIR",
+                    help="output folder (default: %(default)s)")
+    st.add_argument("--scheduler", metavar="ADDRESS",
+                    help="run on an existing Dask cluster, e.g. tcp://10.0.0.5:8786 (started with `dask scheduler` "
+                         "and `dask worker`); default: a LocalCluster on this machine")
+    st.add_argument("--workers", type=int, metavar="N",
+                    help="LocalCluster worker processes (default: one per core)")
+    st.add_argument("--dashboard-address", default="127.0.0.1:8787", metavar="HOST:PORT",
+                    help="LocalCluster dashboard address (default: %(default)s; another free port when taken)")
+    st.add_argument("--check", action="store_true", help="check the specification, print the task count, run nothing")
+    st.set_defaults(func=cmd_study)
     return p
 
 

@@ -145,20 +145,28 @@ def _value(where: str, name: str, value, v) -> object:
     return out
 
 
+def read_toml(path: str, what: str, error=None):
+    """(bytes, parsed document) of a TOML file; ``error`` (VehicleError by default) naming ``what`` (when the
+    file is missing) or the path (when it is not UTF-8 or not TOML)."""
+    error = error or VehicleError
+    p = Path(path)
+    if not p.is_file():
+        raise error(f"{what}: " + ("not a file" if p.exists() else "no such file"))
+    raw = p.read_bytes()
+    tomllib = _toml()
+    try:
+        return raw, tomllib.loads(raw.decode("utf-8"))
+    except UnicodeDecodeError:
+        raise error(f"{path}: not a text (UTF-8) file") from None
+    except tomllib.TOMLDecodeError as e:
+        raise error(f"{path}: not valid TOML: {e}") from None
+
+
 def load(path, plant) -> Vehicle:
     """Read and check a vehicle file against the plant (an FMU path or its model description)."""
     path = str(path)
     p = Path(path)
-    if not p.is_file():
-        raise VehicleError(f"--vehicle {path!r}: " + ("not a file" if p.exists() else "no such file"))
-    raw = p.read_bytes()
-    tomllib = _toml()
-    try:
-        doc = tomllib.loads(raw.decode("utf-8"))
-    except UnicodeDecodeError:
-        raise VehicleError(f"{path}: not a text (UTF-8) file") from None
-    except tomllib.TOMLDecodeError as e:
-        raise VehicleError(f"{path}: not valid TOML: {e}") from None
+    raw, doc = read_toml(path, f"--vehicle {path!r}", VehicleError)
     extra = sorted(set(doc) - {"name", "description", "plant"})
     if extra:
         raise VehicleError(f"{path}: unknown key(s) {', '.join(extra)}; a vehicle file holds name, description "
