@@ -221,3 +221,66 @@ def test_failing_task_recorded_once(tmp_path):
     assert doc["counts"] == {"tasks": 2, "done": 0, "failed": 1, "cached": 2, "ok": 1}
     assert rows(out)[0]["message"] == bad["message"]
     shutil.rmtree(out)
+
+
+# ----------------------------------------------------------------------------- a real cluster, a worker killed
+
+def test_worker_killed_mid_study(tmp_path):
+    """`dask scheduler` and two `dask worker` processes (no nanny) on localhost; one worker is killed while the
+    smoke study runs on them; the study completes on the other with every task's row exactly once."""
+    import signal
+    import subprocess
+    import sys
+    import time
+    from distributed import Client
+    dask_cmd = Path(sys.executable).with_name("dask")
+    if not dask_cmd.is_file():
+        pytest.skip(f"no {dask_cmd}")
+    harness = Path(sys.executable).with_name("dht-harness")
+    sched_file = tmp_path / "scheduler.json"
+    logs = open(tmp_path / "cluster.log", "w")
+    procs = []
+
+    def start(*args):
+        procs.append(subprocess.Popen([str(dask_cmd), *args], stdout=logs, stderr=subprocess.STDOUT))
+        return procs[-1]
+
+    out = tmp_path / "out"
+    try:
+        start("scheduler", "--host", "127.0.0.1", "--port", "0", "--no-dashboard", "--scheduler-file", str(sched_file))
+        t0 = time.time()
+        while not sched_file.is_file() and time.time() - t0 < 60:
+            time.sleep(0.2)
+        address = json.loads(sched_file.read_text())["address"]
+        workers = [start("worker", address, "--nthreads", "1", "--no-nanny", "--no-dashboard",
+                         "--host", "127.0.0.1", "--name", f"w{k}") for k in range(2)]
+        with Client(address, timeout="30s") as c:
+            c.wait_for_workers(2, timeout=60)
+        study = subprocess.Popen([str(harness), "study", str(SMOKE), "--out", str(out), "--scheduler", address,
+                                  "-q"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+        procs.append(study)
+        t0 = time.time()
+        while len(list((out / "cache").glob("*.json"))) < 2 and time.time() - t0 < 120 and study.poll() is None:
+            time.sleep(0.1)
+        assert study.poll() is None, study.communicate()[0]
+        workers[0].send_signal(signal.SIGKILL)
+        workers[0].wait(30)
+        text = study.communicate(timeout=240)[0]
+        assert study.returncode == 0, text
+    finally:
+        for p in procs:
+            if p.poll() is None:
+                p.terminate()
+        for p in procs:
+            try:
+                p.wait(20)
+            except subprocess.TimeoutExpired:
+                p.kill()
+        logs.close()
+    r = rows(out)
+    n = len(st.load(str(SMOKE)).tasks)
+    assert sorted(int(x["task"]) for x in r) == list(range(n))          # every row exactly once
+    assert all(x["status"] == "ok" for x in r), [x["message"] for x in r]
+    doc = json.loads((out / "study.json").read_text())
+    assert doc["counts"]["done"] == n and doc["counts"]["ok"] == n
+    assert doc["provenance"]["experiment"]["cluster"]["local_cluster"] is False
