@@ -393,7 +393,7 @@
       <Real declaredType="AngularVelocity_rpm" unit="rpm" min="0.0" max="12000.0" start="6500.0"/>
     </ScalarVariable>
     <!-- 58 -->
-    <ScalarVariable name="T_eng_fric0" valueReference="1004" description="engine friction at low speed; DESIGN.md suggestion: 12-14 N.m below 750 rpm" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="T_eng_fric0" valueReference="1004" description="engine friction at low speed; design suggestion (docs/design.md section 3): 12-14 N.m below 750 rpm" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Torque" unit="N.m" min="0.0" max="200.0" start="12.0"/>
     </ScalarVariable>
     <!-- 59 -->
@@ -401,7 +401,7 @@
       <Real declaredType="RotationalDampingConstant" unit="N.m.s/rad" min="0.0" max="10.0" start="0.02"/>
     </ScalarVariable>
     <!-- 60 -->
-    <ScalarVariable name="T_eng_breakaway" valueReference="1006" description="engine breakaway friction at standstill (total); DESIGN.md suggestion: 20-40 N.m, middle chosen" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="T_eng_breakaway" valueReference="1006" description="engine breakaway friction at standstill (total); design suggestion (docs/design.md section 3): 20-40 N.m, middle chosen" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Torque" unit="N.m" min="0.0" max="500.0" start="30.0"/>
     </ScalarVariable>
     <!-- 61 -->
@@ -413,11 +413,11 @@
       <Real declaredType="Torque" unit="N.m" min="0.0" max="200.0" start="20.0"/>
     </ScalarVariable>
     <!-- 63 -->
-    <ScalarVariable name="t_eng_dead" valueReference="1009" description="engine torque dead time; DESIGN.md suggestion: 50-100 ms, lower end (intake-to-power delay at idle speeds)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="t_eng_dead" valueReference="1009" description="engine torque dead time; design suggestion (docs/design.md section 3): 50-100 ms, lower end (intake-to-power delay at idle speeds)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Time" unit="s" min="0.0" max="1.0" start="0.05"/>
     </ScalarVariable>
     <!-- 64 -->
-    <ScalarVariable name="tau_eng" valueReference="1010" description="engine torque first-order lag; DESIGN.md suggestion: 0.1 s" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tau_eng" valueReference="1010" description="engine torque first-order lag; design suggestion (docs/design.md section 3): 0.1 s" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Time" unit="s" min="0.0" max="2.0" start="0.1"/>
     </ScalarVariable>
     <!-- 65 -->
@@ -441,7 +441,7 @@
       <Real declaredType="Time" unit="s" min="0.0" max="2.0" start="0.08"/>
     </ScalarVariable>
     <!-- 70 -->
-    <ScalarVariable name="mu_d" valueReference="1020" description="clutch dynamic friction coefficient; DESIGN.md suggestion: wet clutch" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mu_d" valueReference="1020" description="clutch dynamic friction coefficient; design suggestion (docs/design.md section 3): wet clutch" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.0" max="1.0" start="0.12"/>
     </ScalarVariable>
     <!-- 71 -->
@@ -449,27 +449,27 @@
       <Real unit="1" min="0.0" max="1.0" start="0.126"/>
     </ScalarVariable>
     <!-- 72 -->
-    <ScalarVariable name="R_c" valueReference="1022" description="clutch equivalent friction radius; DESIGN.md suggestion" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="R_c" valueReference="1022" description="clutch equivalent friction radius; design suggestion (docs/design.md section 3)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Length" unit="m" min="0.0" max="0.5" start="0.085"/>
     </ScalarVariable>
     <!-- 73 -->
-    <ScalarVariable name="N_c" valueReference="1023" description="number of clutch friction pairs; DESIGN.md suggestion" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="N_c" valueReference="1023" description="number of clutch friction pairs; design suggestion (docs/design.md section 3)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.0" max="20.0" start="6.0"/>
     </ScalarVariable>
     <!-- 74 -->
-    <ScalarVariable name="A_c" valueReference="1024" description="clutch piston area; DESIGN.md suggestion (capacity about 580 N.m at p_max)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="A_c" valueReference="1024" description="clutch piston area; design suggestion (docs/design.md section 3) (capacity about 580 N.m at p_max)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Area" unit="m2" min="0.0" max="0.1" start="0.008"/>
     </ScalarVariable>
     <!-- 75 -->
-    <ScalarVariable name="p_clutch_max" valueReference="1025" description="maximum clutch pressure; DESIGN.md suggestion" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="p_clutch_max" valueReference="1025" description="maximum clutch pressure; design suggestion (docs/design.md section 3)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Pressure" unit="Pa" min="0.0" max="10000000.0" start="1200000.0"/>
     </ScalarVariable>
     <!-- 76 -->
-    <ScalarVariable name="t_clutch_dead" valueReference="1026" description="clutch hydraulic dead time; DESIGN.md suggestion: 20 ms" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="t_clutch_dead" valueReference="1026" description="clutch hydraulic dead time; design suggestion (docs/design.md section 3): 20 ms" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Time" unit="s" min="0.0" max="1.0" start="0.02"/>
     </ScalarVariable>
     <!-- 77 -->
-    <ScalarVariable name="tau_clutch" valueReference="1027" description="clutch hydraulic first-order lag; DESIGN.md suggestion: 30 ms" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tau_clutch" valueReference="1027" description="clutch hydraulic first-order lag; design suggestion (docs/design.md section 3): 30 ms" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Time" unit="s" min="0.0" max="1.0" start="0.03"/>
     </ScalarVariable>
     <!-- 78 -->
@@ -505,7 +505,7 @@
       <Real declaredType="AngularVelocity_rpm" unit="rpm" min="0.0" max="30000.0" start="12000.0"/>
     </ScalarVariable>
     <!-- 86 -->
-    <ScalarVariable name="tau_isg" valueReference="1043" description="ISG torque lag; DESIGN.md suggestion: 10 ms" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tau_isg" valueReference="1043" description="ISG torque lag; design suggestion (docs/design.md section 3): 10 ms" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Time" unit="s" min="0.0" max="1.0" start="0.01"/>
     </ScalarVariable>
     <!-- 87 -->
@@ -533,7 +533,7 @@
       <Real declaredType="AngularVelocity_rpm" unit="rpm" min="0.0" max="30000.0" start="12000.0"/>
     </ScalarVariable>
     <!-- 93 -->
-    <ScalarVariable name="tau_tm" valueReference="1047" description="TM torque lag; DESIGN.md suggestion: 10 ms" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tau_tm" valueReference="1047" description="TM torque lag; design suggestion (docs/design.md section 3): 10 ms" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Time" unit="s" min="0.0" max="1.0" start="0.01"/>
     </ScalarVariable>
     <!-- 94 -->
@@ -593,47 +593,47 @@
       <Real unit="1" min="0.0" max="20.0" start="3.941"/>
     </ScalarVariable>
     <!-- 108 -->
-    <ScalarVariable name="J_e" valueReference="1080" description="engine and flywheel inertia; DESIGN.md suggestion: cranks 0-751 rpm in about 0.3 s at 58 N.m" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="J_e" valueReference="1080" description="engine and flywheel inertia; design suggestion (docs/design.md section 3): cranks 0-751 rpm in about 0.3 s at 58 N.m" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="MomentOfInertia" unit="kg.m2" min="0.0" max="100.0" start="0.15"/>
     </ScalarVariable>
     <!-- 109 -->
-    <ScalarVariable name="J_cl" valueReference="1081" description="clutch driving disc inertia; DESIGN.md suggestion" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="J_cl" valueReference="1081" description="clutch driving disc inertia; design suggestion (docs/design.md section 3)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="MomentOfInertia" unit="kg.m2" min="0.0" max="100.0" start="0.015"/>
     </ScalarVariable>
     <!-- 110 -->
-    <ScalarVariable name="J_cr" valueReference="1082" description="clutch driven disc inertia; DESIGN.md suggestion" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="J_cr" valueReference="1082" description="clutch driven disc inertia; design suggestion (docs/design.md section 3)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="MomentOfInertia" unit="kg.m2" min="0.0" max="100.0" start="0.008"/>
     </ScalarVariable>
     <!-- 111 -->
-    <ScalarVariable name="J_isg" valueReference="1083" description="ISG rotor inertia (J_m1, reflected with i1^2); DESIGN.md suggestion" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="J_isg" valueReference="1083" description="ISG rotor inertia (J_m1, reflected with i1^2); design suggestion (docs/design.md section 3)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="MomentOfInertia" unit="kg.m2" min="0.0" max="100.0" start="0.035"/>
     </ScalarVariable>
     <!-- 112 -->
-    <ScalarVariable name="J_si_ti" valueReference="1084" description="input shaft plus transmission input inertia J_si + J_ti; DESIGN.md suggestion" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="J_si_ti" valueReference="1084" description="input shaft plus transmission input inertia J_si + J_ti; design suggestion (docs/design.md section 3)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="MomentOfInertia" unit="kg.m2" min="0.0" max="100.0" start="0.01"/>
     </ScalarVariable>
     <!-- 113 -->
-    <ScalarVariable name="J_to_so" valueReference="1085" description="transmission output plus output shaft inertia J_to + J_so; DESIGN.md suggestion" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="J_to_so" valueReference="1085" description="transmission output plus output shaft inertia J_to + J_so; design suggestion (docs/design.md section 3)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="MomentOfInertia" unit="kg.m2" min="0.0" max="100.0" start="0.018"/>
     </ScalarVariable>
     <!-- 114 -->
-    <ScalarVariable name="J_tm" valueReference="1086" description="TM rotor inertia (J_m2, reflected with i2^2); DESIGN.md suggestion" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="J_tm" valueReference="1086" description="TM rotor inertia (J_m2, reflected with i2^2); design suggestion (docs/design.md section 3)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="MomentOfInertia" unit="kg.m2" min="0.0" max="100.0" start="0.05"/>
     </ScalarVariable>
     <!-- 115 -->
-    <ScalarVariable name="J_ra" valueReference="1087" description="rear axle / differential inertia; DESIGN.md suggestion" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="J_ra" valueReference="1087" description="rear axle / differential inertia; design suggestion (docs/design.md section 3)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="MomentOfInertia" unit="kg.m2" min="0.0" max="100.0" start="0.08"/>
     </ScalarVariable>
     <!-- 116 -->
-    <ScalarVariable name="J_w" valueReference="1088" description="inertia of the four wheels; DESIGN.md suggestion: 4 x 1.1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="J_w" valueReference="1088" description="inertia of the four wheels; design suggestion (docs/design.md section 3): 4 x 1.1" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="MomentOfInertia" unit="kg.m2" min="0.0" max="100.0" start="4.4"/>
     </ScalarVariable>
     <!-- 117 -->
-    <ScalarVariable name="k0" valueReference="1089" description="half-shaft stiffness (both shafts); DESIGN.md suggestion: shuffle mode 5-9 Hz" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="k0" valueReference="1089" description="half-shaft stiffness (both shafts); design suggestion (docs/design.md section 3): shuffle mode 5-9 Hz" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="RotationalSpringConstant" unit="N.m/rad" min="0.0" max="10000000.0" start="12000.0"/>
     </ScalarVariable>
     <!-- 118 -->
-    <ScalarVariable name="c0" valueReference="1090" description="half-shaft damping (both shafts); DESIGN.md suggestion: damping ratio about 0.1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="c0" valueReference="1090" description="half-shaft damping (both shafts); design suggestion (docs/design.md section 3): damping ratio about 0.1" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="RotationalDampingConstant" unit="N.m.s/rad" min="0.0" max="100000.0" start="60.0"/>
     </ScalarVariable>
     <!-- 119 -->
@@ -661,7 +661,7 @@
       <Real unit="1" min="0.0" max="0.5" start="0.014"/>
     </ScalarVariable>
     <!-- 125 -->
-    <ScalarVariable name="rho_air" valueReference="1105" description="air density; DESIGN.md suggestion" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rho_air" valueReference="1105" description="air density; design suggestion (docs/design.md section 3)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Density" unit="kg/m3" min="0.0" max="2.0" start="1.2"/>
     </ScalarVariable>
     <!-- 126 -->
@@ -681,7 +681,7 @@
       <Real declaredType="Time" unit="s" min="-1.0" max="1000000.0" start="-1.0"/>
     </ScalarVariable>
     <!-- 130 -->
-    <ScalarVariable name="h_int" valueReference="1120" description="internal fixed step (a communication step that is not a multiple gets a shorter last substep); DESIGN.md: 1 ms or less; at least 10 us so a step cannot turn into an endless loop" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="h_int" valueReference="1120" description="internal fixed step (a communication step that is not a multiple gets a shorter last substep); docs/design.md: 1 ms or less; at least 10 us so a step cannot turn into an endless loop" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Time" unit="s" min="1e-5" max="0.001" start="0.001"/>
     </ScalarVariable>
     <!-- 131 -->

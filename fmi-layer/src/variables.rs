@@ -98,7 +98,7 @@ pub struct IntegerType {
 
 /// One entry of the variable table.
 pub struct Variable<M> {
-    /// FMI name (the contract names of DESIGN.md section 2 are kept exactly).
+    /// FMI name (the contract names of docs/design.md section 2 are kept exactly).
     pub name: &'static str,
     /// Value reference, unique over the whole table (all types).
     pub vr: u32,

@@ -1,5 +1,5 @@
 //! Han's active disturbance rejection control (paper Section 3.2, Figures 7-8;
-//! DESIGN.md section 4): tracking differentiator (TD) with `fhan`, third-order
+//! docs/design.md section 4): tracking differentiator (TD) with `fhan`, third-order
 //! nonlinear extended state observer (ESO) with `fal`, nonlinear state error
 //! feedback (NLSEF), `u = (u0 - z3)/b0`.
 //!
@@ -37,7 +37,7 @@ fn sgn(x: f64) -> f64 {
     }
 }
 
-/// Han's time-optimal synthesis function (paper eq. for fhan; DESIGN.md 4):
+/// Han's time-optimal synthesis function (paper eq. for fhan; docs/design.md section 4):
 /// d = r*h0; d0 = h0*d; y = x1 + h0*x2; a0 = sqrt(d^2 + 8*r*|y|);
 /// a = x2 + (a0 - d)/2*sign(y) if |y| > d0 else x2 + y/h0;
 /// fhan = -r*sign(a) if |a| > d else -r*a/d.

@@ -87,18 +87,18 @@ impl Strategy for Baseline {
                     self.st.i_eng = self.p.t_eng_start;
                 }
                 core.cmd.t_eng = self.p.t_eng_start;
-                core.clutch.crank(&p.clutch, &p.crank, self.p.p_crank_frac, self.p.p_crank_rate, u.w_eng, h);
+                core.clutch.crank(&p.clutch, &p.crank, self.p.p_crank_frac, self.p.p_crank_rate, u.bus.w_eng, h);
             }
             Mode::SpeedRegulation | Mode::ClutchLock | Mode::SyncEngage => {
                 // fixed-gain PI on the engine speed toward w_in
-                let e = u.w_in - u.w_eng;
+                let e = u.bus.w_in - u.bus.w_eng;
                 let un = self.p.kp_eng * e + self.st.i_eng;
                 if !((un >= self.p.t_eng_pi_max && e > 0.0) || (un <= 0.0 && e < 0.0)) {
                     self.st.i_eng += self.p.ki_eng * e * h;
                 }
                 core.cmd.t_eng = (self.p.kp_eng * e + self.st.i_eng).clamp(0.0, self.p.t_eng_pi_max);
                 if core.mode == Mode::SpeedRegulation {
-                    core.clutch.crank(&p.clutch, &p.crank, self.p.p_crank_frac, self.p.p_crank_rate, u.w_eng, h);
+                    core.clutch.crank(&p.clutch, &p.crank, self.p.p_crank_frac, self.p.p_crank_rate, u.bus.w_eng, h);
                 } else {
                     core.clutch.update(&p.clutch, p.ramp.p_lock_frac, p.ramp.p_lock_rate, h);
                 }
@@ -111,7 +111,7 @@ impl Strategy for Baseline {
             _ => {}
         }
         // no TM fill: ISG and TM keep the electric split of the demand
-        let t = split::electric(&p.split, dl, core.t_dem, g, u.w_in, u.w_out);
+        let t = split::electric(&p.split, dl, core.t_dem, g, u.bus.w_in, u.bus.w_out);
         core.cmd.t_isg = t.t_isg;
         core.cmd.t_tm = t.t_tm;
         core.cmd.t_brake = t.t_brake;
@@ -121,7 +121,7 @@ impl Strategy for Baseline {
         if start {
             self.st.i_isg = core.cmd.t_isg;
         }
-        let lim = p.driveline.isg_limit(u.w_in);
+        let lim = p.driveline.isg_limit(u.bus.w_in);
         let un = -self.p.kp_isg * dw2 + self.st.i_isg;
         if un.abs() < lim {
             self.st.i_isg -= self.p.ki_isg * dw2 * h;

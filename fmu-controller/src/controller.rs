@@ -15,39 +15,17 @@ use crate::loop_delay;
 use crate::mode::{self, Mode, Observations};
 use crate::split;
 use dht_fmi::{EventLog, SampleClock};
+use dht_fmi::interface::BusSignals;
 use serde::{de::DeserializeOwned, Deserialize, Serialize};
 
-/// Controller inputs (FMI names in docs/interface.md).
+/// Controller inputs (FMI names in docs/interface.md): the master's target
+/// speed and what the plant sends over the bus.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
 pub struct ControllerInputs {
     /// Cycle target speed [m/s] (from the master).
     pub v_target: f64,
-    /// Vehicle speed [m/s].
-    pub v_veh: f64,
-    /// Vehicle acceleration [m/s^2].
-    pub a_veh: f64,
-    /// Engine / clutch driving side speed [rad/s].
-    pub w_eng: f64,
-    /// AMT input shaft / clutch driven side speed [rad/s].
-    pub w_in: f64,
-    /// AMT output shaft speed [rad/s].
-    pub w_out: f64,
-    /// Clutch pressure [Pa].
-    pub p_clutch: f64,
-    /// Engine torque report of the ECU [N.m].
-    pub t_eng: f64,
-    /// Clutch 0 open, 1 slipping, 2 locked.
-    pub clutch_state: i32,
-    /// Synchronizer 0 neutral, 1 gear 1, 2 gear 2.
-    pub sync_state: i32,
-    /// Engine 0 stopped, 1 turning without combustion, 2 running.
-    pub engine_state: i32,
-    /// ISG torque report of its MCU [N.m].
-    #[serde(default)]
-    pub t_isg: f64,
-    /// TM torque report of its MCU [N.m].
-    #[serde(default)]
-    pub t_tm: f64,
+    /// The plant's `*_meas` outputs.
+    pub bus: BusSignals,
 }
 
 /// Controller outputs (FMI names in docs/interface.md).
@@ -284,7 +262,7 @@ impl MeasWatch {
     /// Update with this sample's measured speeds; true when they count as
     /// lost.
     pub fn update(&mut self, u: &ControllerInputs, v_ref: f64, h: f64) -> bool {
-        let now = [u.v_veh, u.w_in, u.w_out];
+        let now = [u.bus.v_veh, u.bus.w_in, u.bus.w_out];
         let same = now.iter().zip(&self.prev).all(|(a, b)| a.to_bits() == b.to_bits());
         self.prev = now;
         self.t_frozen = if same && v_ref > V_REF_DRIVEN { self.t_frozen + h } else { 0.0 };
@@ -345,7 +323,7 @@ impl Core {
     /// Active damping torque [N.m] at the TM shaft with weight `w`.
     fn damping(&mut self, p: &CommonParams, u: &ControllerInputs, w: f64, h: f64) -> f64 {
         let dl = &p.driveline;
-        let tw = u.w_out / dl.i0 - u.v_veh / p.driver.r_wheel_m;
+        let tw = u.bus.w_out / dl.i0 - u.bus.v_veh / p.driver.r_wheel_m;
         self.damper.torque(&p.damping, tw, dl.i2 * dl.i0, w, h)
     }
 
@@ -354,10 +332,10 @@ impl Core {
     /// (`engine_model.rs`); 0 unless C0 is locked.
     #[inline]
     pub fn eng_fill(&self, p: &CommonParams, u: &ControllerInputs) -> f64 {
-        if u.clutch_state == 2 {
+        if u.bus.clutch_state == 2 {
             let mut em = p.engine_model;
             em.t_ahead += self.delay_excess(p);
-            self.eng_model.fill_torque(&em, u.t_eng, p.ts)
+            self.eng_model.fill_torque(&em, u.bus.t_eng, p.ts)
         } else {
             0.0
         }
@@ -368,7 +346,7 @@ impl Core {
 /// acceleration.
 #[inline]
 pub fn output_shaft_accel(p: &CommonParams, u: &ControllerInputs) -> f64 {
-    u.a_veh * p.driveline.i0 / p.driver.r_wheel_m
+    u.bus.a_veh * p.driveline.i0 / p.driver.r_wheel_m
 }
 
 /// ISG command while S0 engages gear `g`: ramped at `T_isg_unload_rate`
@@ -376,8 +354,8 @@ pub fn output_shaft_accel(p: &CommonParams, u: &ControllerInputs) -> f64 {
 /// (`driveline::Params::isg_hold_torque`), within the ISG's limit.
 pub fn isg_engage_hold(core: &Core, p: &CommonParams, u: &ControllerInputs, g: i32, h: f64) -> f64 {
     let dl = &p.driveline;
-    let lim = dl.isg_limit(u.w_in);
-    let hold = dl.isg_hold_torque(dl.ig(g), output_shaft_accel(p, u), u.clutch_state == 2, u.t_eng).clamp(-lim, lim);
+    let lim = dl.isg_limit(u.bus.w_in);
+    let hold = dl.isg_hold_torque(dl.ig(g), output_shaft_accel(p, u), u.bus.clutch_state == 2, u.bus.t_eng).clamp(-lim, lim);
     rate_limit(core.cmd.t_isg, hold, p.ramp.t_isg_unload_rate, h)
 }
 
@@ -415,20 +393,20 @@ pub fn redistribute_at(core: &mut Core, p: &CommonParams, u: &ControllerInputs, 
     let dl = &p.driveline;
     let gear = core.gear_target;
     let ig = dl.ig(gear);
-    let tgt = split::hybrid(&p.split, dl, core.t_dem, gear, u.t_eng, u.w_in, u.w_out);
+    let tgt = split::hybrid(&p.split, dl, core.t_dem, gear, u.bus.t_eng, u.bus.w_in, u.bus.w_out);
     core.cmd.t_eng = rate_limit(core.cmd.t_eng, tgt.t_eng, eng_rate, h);
     core.cmd.t_isg = rate_limit(core.cmd.t_isg, tgt.t_isg, isg_rate, h);
-    let engaged_ig = if u.sync_state == gear { ig } else { 0.0 };
+    let engaged_ig = if u.bus.sync_state == gear { ig } else { 0.0 };
     let t_eng_in = core.eng_fill(p, u);
-    let f = split::fill_motors_and_brake(dl, core.t_dem, engaged_ig, t_eng_in, core.cmd.t_isg, false, u.w_in, u.w_out);
+    let f = split::fill_motors_and_brake(dl, core.t_dem, engaged_ig, t_eng_in, core.cmd.t_isg, false, u.bus.w_in, u.bus.w_out);
     core.cmd.t_tm = f.t_tm;
     core.cmd.t_brake = f.t_brake;
     core.cmd.ign = true;
     core.cmd.sync = gear;
     let arrived = if eng_tol > 0.0 {
-        (u.t_eng - (tgt.t_eng - eng_loss)).abs() <= eng_tol * tgt.t_eng.abs() + 3.0
+        (u.bus.t_eng - (tgt.t_eng - eng_loss)).abs() <= eng_tol * tgt.t_eng.abs() + 3.0
     } else {
-        ((u.t_eng - core.t_eng_prev) / h).abs() < p.ramp.t_eng_settle_rate
+        ((u.bus.t_eng - core.t_eng_prev) / h).abs() < p.ramp.t_eng_settle_rate
     };
     (core.cmd.t_eng - tgt.t_eng).abs() < 1e-6 && (core.cmd.t_isg - tgt.t_isg).abs() < 1e-6 && arrived && core.t_in_mode > 0.0
 }
@@ -459,7 +437,7 @@ impl<S: Strategy> Controller<S> {
         self.s.validate()?;
         self.core = Core::default();
         self.core.clock = SampleClock::new(start_time);
-        self.core.driver.reset(self.u.v_target, self.u.v_veh);
+        self.core.driver.reset(self.u.v_target, self.u.bus.v_veh);
         self.write_outputs();
         log.event(format_args!("controller initialized, Ts = {} s", self.p.ts));
         Ok(())
@@ -486,23 +464,23 @@ impl<S: Strategy> Controller<S> {
         let p = self.p;
         let u = self.u;
         let dl = &p.driveline;
-        let d = self.core.driver.update(&p.driver, h, u.v_target, u.v_veh);
+        let d = self.core.driver.update(&p.driver, h, u.v_target, u.bus.v_veh);
         self.core.t_dem = p.lash.limit(self.core.t_dem, d.t_dem, h);
 
         // mode machine (pure transition)
         let meas_lost = self.core.meas_watch.update(&u, self.core.driver.v_ref, h);
         let ig_t = dl.ig(self.core.gear_target);
         let obs = Observations {
-            v: u.v_veh,
+            v: u.bus.v_veh,
             a_ref: self.core.driver.a_ref,
             t_dem: d.t_dem,
             t_in_mode: self.core.t_in_mode,
-            engine_state: u.engine_state,
-            clutch_state: u.clutch_state,
-            sync_state: u.sync_state,
+            engine_state: u.bus.engine_state,
+            clutch_state: u.bus.clutch_state,
+            sync_state: u.bus.sync_state,
             gear_target: self.core.gear_target,
-            dn_c0: (u.w_eng - u.w_in).abs() / RPM,
-            dn_s0: (u.w_in - ig_t * u.w_out).abs() / RPM,
+            dn_c0: (u.bus.w_eng - u.bus.w_in).abs() / RPM,
+            dn_s0: (u.bus.w_in - ig_t * u.bus.w_out).abs() / RPM,
             redistributed: self.core.redistributed,
             shift_done: self.core.shift_done,
             crank_timed_out: self.core.crank_timed_out,
@@ -515,7 +493,7 @@ impl<S: Strategy> Controller<S> {
                 log.event(format_args!(
                     "t={t:.2} s: crank timeout: the engine did not fire within t_crank_max = {} s (w_eng {:.0} r/min, clutch pressure command {:.0} kPa); E-to-H aborted (mode 11), clutch open, engine off, back to electric drive; next attempt after t_crank_retry = {} s",
                     p.mode.t_crank_max,
-                    u.w_eng / RPM,
+                    u.bus.w_eng / RPM,
                     self.core.clutch.p_cmd / 1e3,
                     p.mode.t_crank_retry
                 ));
@@ -524,7 +502,7 @@ impl<S: Strategy> Controller<S> {
                     "t={t:.2} s: mode {} not done t_switch_max = {} s after its start (S0 {} for gear {}, dn across S0 {:.0} r/min); aborted (mode 11): fuel cut, clutch open, back to electric drive; next attempt after t_crank_retry = {} s",
                     self.core.mode.code(),
                     p.mode.t_switch_max,
-                    u.sync_state,
+                    u.bus.sync_state,
                     self.core.gear_target,
                     obs.dn_s0,
                     p.mode.t_crank_retry
@@ -540,7 +518,7 @@ impl<S: Strategy> Controller<S> {
             log.event(format_args!("t={t:.2} s: measured speeds moving again: back to electric drive"));
         }
         if next != self.core.mode {
-            log.event(format_args!("t={t:.2} s: mode {} -> {} at {:.2} km/h", self.core.mode.code(), next.code(), u.v_veh * 3.6));
+            log.event(format_args!("t={t:.2} s: mode {} -> {} at {:.2} km/h", self.core.mode.code(), next.code(), u.bus.v_veh * 3.6));
             self.enter(next);
         } else {
             self.core.entered = false;
@@ -556,7 +534,7 @@ impl<S: Strategy> Controller<S> {
             _ => {
                 self.s.e2h_step(&mut self.core, &p, &u, h);
                 // active damping from S0 engagement on (both strategies)
-                if self.core.mode == Mode::TorqueRedistribution && u.sync_state == self.core.gear_target && p.damping.k > 0.0 {
+                if self.core.mode == Mode::TorqueRedistribution && u.bus.sync_state == self.core.gear_target && p.damping.k > 0.0 {
                     self.core.cmd.t_tm += self.core.damping(&p, &u, 1.0, h);
                 }
             }
@@ -564,7 +542,7 @@ impl<S: Strategy> Controller<S> {
         if self.core.clutch.adapted && !adapted_before {
             log.event(format_args!(
                 "t={t:.2} s: engine not turning (w_eng {:.0} r/min < n_crank_turn = {} r/min) {} s after the crank pressure command; crank pressure rising at {} p_max/s up to {} p_max",
-                u.w_eng / RPM,
+                u.bus.w_eng / RPM,
                 p.crank.n_turn,
                 p.crank.t_wait,
                 p.crank.rate,
@@ -573,11 +551,11 @@ impl<S: Strategy> Controller<S> {
         }
         self.core.t_in_mode += h;
         self.core.t_switch += h;
-        self.core.t_eng_prev = u.t_eng;
+        self.core.t_eng_prev = u.bus.t_eng;
         self.write_outputs();
         let sent = if self.y.ign_enable { self.y.t_eng_req } else { 0.0 };
         self.core.eng_model.update(&p.engine_model, sent, h);
-        self.core.loop_delay.update(&p.loop_delay, u.t_tm, self.y.t_tm_req, h);
+        self.core.loop_delay.update(&p.loop_delay, u.bus.t_tm, self.y.t_tm_req, h);
     }
 
     fn enter(&mut self, m: Mode) {
@@ -596,7 +574,7 @@ impl<S: Strategy> Controller<S> {
         c.shift_done = false;
         match m {
             Mode::Trigger => {
-                c.gear_target = gear_for_speed(&self.p.mode, self.u.v_veh);
+                c.gear_target = gear_for_speed(&self.p.mode, self.u.bus.v_veh);
                 c.crank_timed_out = false;
             }
             Mode::Upshift => {
@@ -620,8 +598,8 @@ impl<S: Strategy> Controller<S> {
         let (p, u) = (&self.p, &self.u);
         // the ISG drives only through an engaged S0 (after an abort S0 may
         // be in neutral: the TM drives alone)
-        let gear = if u.sync_state == 1 { 1 } else { 0 };
-        let t = split::electric(&p.split, &p.driveline, self.core.t_dem, gear, u.w_in, u.w_out);
+        let gear = if u.bus.sync_state == 1 { 1 } else { 0 };
+        let t = split::electric(&p.split, &p.driveline, self.core.t_dem, gear, u.bus.w_in, u.bus.w_out);
         let c = &mut self.core;
         c.gear_target = 1;
         c.cmd = Commands { t_eng: 0.0, ign: false, t_isg: t.t_isg, t_tm: t.t_tm, sync: 1, t_brake: t.t_brake };
@@ -631,13 +609,13 @@ impl<S: Strategy> Controller<S> {
     fn hybrid(&mut self, h: f64) {
         let (p, u) = (self.p, self.u);
         let c = &mut self.core;
-        let gear = u.sync_state.max(1);
+        let gear = u.bus.sync_state.max(1);
         c.gear_target = gear;
-        let tgt = split::hybrid(&p.split, &p.driveline, c.t_dem, gear, u.t_eng, u.w_in, u.w_out);
+        let tgt = split::hybrid(&p.split, &p.driveline, c.t_dem, gear, u.bus.t_eng, u.bus.w_in, u.bus.w_out);
         c.cmd.t_eng = rate_limit(c.cmd.t_eng, tgt.t_eng, p.ramp.t_eng_rate, h);
         c.cmd.t_isg = rate_limit(c.cmd.t_isg, tgt.t_isg, p.ramp.t_isg_rate, h);
         let t_eng_in = c.eng_fill(&p, &u);
-        let f = split::fill_motors_and_brake(&p.driveline, c.t_dem, p.driveline.ig(gear), t_eng_in, c.cmd.t_isg, false, u.w_in, u.w_out);
+        let f = split::fill_motors_and_brake(&p.driveline, c.t_dem, p.driveline.ig(gear), t_eng_in, c.cmd.t_isg, false, u.bus.w_in, u.bus.w_out);
         c.cmd.t_tm = f.t_tm;
         c.cmd.t_brake = f.t_brake;
         c.cmd.ign = true;
@@ -645,7 +623,7 @@ impl<S: Strategy> Controller<S> {
         c.clutch.update(&p.clutch, p.ramp.p_lock_frac, p.ramp.p_lock_rate, h);
         let c = &mut self.core;
         match c.damper.hold_weight(&p.damping, c.t_in_mode) {
-            Some(w) if u.sync_state == c.gear_target => c.cmd.t_tm += c.damping(&p, &u, w, h),
+            Some(w) if u.bus.sync_state == c.gear_target => c.cmd.t_tm += c.damping(&p, &u, w, h),
             _ => c.damper.on = false,
         }
     }
@@ -655,11 +633,11 @@ impl<S: Strategy> Controller<S> {
     /// ISG and S0 commands; returns true once S0 reports gear `g`.
     fn sync_to_gear(&mut self, g: i32, h: f64) -> bool {
         let (p, u) = (self.p, self.u);
-        let dw2 = u.w_in - p.driveline.ig(g) * u.w_out;
-        if u.sync_state == g && self.core.shift_phase == ShiftPhase::Engage {
+        let dw2 = u.bus.w_in - p.driveline.ig(g) * u.bus.w_out;
+        if u.bus.sync_state == g && self.core.shift_phase == ShiftPhase::Engage {
             return true;
         }
-        if u.sync_state == 0 {
+        if u.bus.sync_state == 0 {
             let start = self.core.shift_phase == ShiftPhase::Unload;
             if start {
                 self.core.shift_phase = ShiftPhase::Synchronize;
@@ -687,8 +665,8 @@ impl<S: Strategy> Controller<S> {
         let p = self.p;
         let c = &mut self.core;
         c.t_dem = t_ff;
-        let f = split::fill_motors_and_brake(&p.driveline, t_ff, 0.0, 0.0, 0.0, false, self.u.w_in, self.u.w_out);
-        c.cmd = Commands { t_eng: 0.0, ign: false, t_isg: 0.0, t_tm: f.t_tm, sync: self.u.sync_state.max(1), t_brake: f.t_brake };
+        let f = split::fill_motors_and_brake(&p.driveline, t_ff, 0.0, 0.0, 0.0, false, self.u.bus.w_in, self.u.bus.w_out);
+        c.cmd = Commands { t_eng: 0.0, ign: false, t_isg: 0.0, t_tm: f.t_tm, sync: self.u.bus.sync_state.max(1), t_brake: f.t_brake };
         c.clutch.update(&p.clutch, 0.0, f64::INFINITY, h);
     }
 
@@ -698,7 +676,7 @@ impl<S: Strategy> Controller<S> {
     fn hybrid_to_electric(&mut self, h: f64) {
         let (p, u) = (self.p, self.u);
         let dl = &p.driveline;
-        if u.sync_state != 1 && self.core.shift_phase != ShiftPhase::Reload {
+        if u.bus.sync_state != 1 && self.core.shift_phase != ShiftPhase::Reload {
             // aborted switch: C0 open, fuel cut, the ISG synchronizes gear 1
             let c = &mut self.core;
             c.cmd.t_eng = 0.0;
@@ -706,7 +684,7 @@ impl<S: Strategy> Controller<S> {
             c.clutch.update(&p.clutch, 0.0, f64::INFINITY, h);
             self.sync_to_gear(1, h);
             let c = &mut self.core;
-            let f = split::fill_motors_and_brake(dl, c.t_dem, 0.0, 0.0, 0.0, false, u.w_in, u.w_out);
+            let f = split::fill_motors_and_brake(dl, c.t_dem, 0.0, 0.0, 0.0, false, u.bus.w_in, u.bus.w_out);
             c.cmd.t_tm = f.t_tm;
             c.cmd.t_brake = f.t_brake;
             return;
@@ -736,8 +714,8 @@ impl<S: Strategy> Controller<S> {
             c.clutch.update(&p.clutch, p.ramp.p_lock_frac, p.ramp.p_lock_rate, h);
         }
         let t_eng_in = c.eng_fill(&p, &u);
-        let ig = dl.ig(u.sync_state);
-        let f = split::fill_motors_and_brake(dl, c.t_dem, ig, t_eng_in, c.cmd.t_isg, false, u.w_in, u.w_out);
+        let ig = dl.ig(u.bus.sync_state);
+        let f = split::fill_motors_and_brake(dl, c.t_dem, ig, t_eng_in, c.cmd.t_isg, false, u.bus.w_in, u.bus.w_out);
         c.cmd.t_tm = f.t_tm;
         c.cmd.t_brake = f.t_brake;
         c.cmd.sync = 1;
@@ -756,28 +734,28 @@ impl<S: Strategy> Controller<S> {
         let c = &mut self.core;
         c.cmd.ign = true;
         c.clutch.update(&p.clutch, p.ramp.p_lock_frac, p.ramp.p_lock_rate, h);
-        if c.shift_phase == ShiftPhase::Reload || (u.sync_state == g_new && c.shift_phase == ShiftPhase::Engage) {
+        if c.shift_phase == ShiftPhase::Reload || (u.bus.sync_state == g_new && c.shift_phase == ShiftPhase::Engage) {
             c.shift_phase = ShiftPhase::Reload;
             c.shift_done = redistribute(c, &p, &u, h);
             return;
         }
         c.cmd.t_eng = rate_limit(c.cmd.t_eng, 0.0, p.ramp.t_eng_out_rate, h);
-        if u.sync_state != 0 && u.sync_state != g_new {
+        if u.bus.sync_state != 0 && u.bus.sync_state != g_new {
             // unload: the ISG cancels the engine torque at the input shaft
-            let g_old = u.sync_state;
-            let lim = dl.isg_limit(u.w_in);
-            let t_isg_tgt = (-u.t_eng / dl.i1).clamp(-lim, lim);
+            let g_old = u.bus.sync_state;
+            let lim = dl.isg_limit(u.bus.w_in);
+            let t_isg_tgt = (-u.bus.t_eng / dl.i1).clamp(-lim, lim);
             c.cmd.t_isg = rate_limit(c.cmd.t_isg, t_isg_tgt, p.ramp.t_isg_unload_rate, h);
-            let f = split::fill_motors_and_brake(dl, c.t_dem, dl.ig(g_old), c.eng_fill(&p, &u), c.cmd.t_isg, false, u.w_in, u.w_out);
+            let f = split::fill_motors_and_brake(dl, c.t_dem, dl.ig(g_old), c.eng_fill(&p, &u), c.cmd.t_isg, false, u.bus.w_in, u.bus.w_out);
             c.cmd.t_tm = f.t_tm;
             c.cmd.t_brake = f.t_brake;
-            c.cmd.sync = if (u.t_eng + dl.i1 * c.cmd.t_isg).abs() < p.ramp.t_unload_tol { 0 } else { g_old };
+            c.cmd.sync = if (u.bus.t_eng + dl.i1 * c.cmd.t_isg).abs() < p.ramp.t_unload_tol { 0 } else { g_old };
             return;
         }
         self.sync_to_gear(g_new, h);
         let c = &mut self.core;
-        let ig = if u.sync_state == g_new { dl.ig(g_new) } else { 0.0 };
-        let f = split::fill_motors_and_brake(dl, c.t_dem, ig, c.eng_fill(&p, &u), c.cmd.t_isg, false, u.w_in, u.w_out);
+        let ig = if u.bus.sync_state == g_new { dl.ig(g_new) } else { 0.0 };
+        let f = split::fill_motors_and_brake(dl, c.t_dem, ig, c.eng_fill(&p, &u), c.cmd.t_isg, false, u.bus.w_in, u.bus.w_out);
         c.cmd.t_tm = f.t_tm;
         c.cmd.t_brake = f.t_brake;
     }
@@ -785,8 +763,8 @@ impl<S: Strategy> Controller<S> {
     fn write_outputs(&mut self) {
         let dl = &self.p.driveline;
         let c = &self.core;
-        let lim_isg = dl.isg_limit(self.u.w_in);
-        let lim_tm = dl.tm_limit(self.u.w_out);
+        let lim_isg = dl.isg_limit(self.u.bus.w_in);
+        let lim_tm = dl.tm_limit(self.u.bus.w_out);
         self.y = ControllerOutputs {
             t_eng_req: c.cmd.t_eng.clamp(0.0, dl.t_eng_max),
             ign_enable: c.cmd.ign,

@@ -1,4 +1,4 @@
-//! The coordinated E-to-H strategy (paper Sections 3.1-3.4, DESIGN.md
+//! The coordinated E-to-H strategy (paper Sections 3.1-3.4, docs/design.md
 //! section 4). Stages:
 //!
 //! 2. trigger: the ISG is unloaded (the TM fills), S0 goes to neutral, the TM
@@ -174,18 +174,18 @@ impl Coordinated {
         let mut ap = self.p.adrc;
         ap.r = r;
         ap.t_delay += self.st.delay_excess;
-        if u.clutch_state == 2 {
+        if u.bus.clutch_state == 2 {
             ap.b0 = self.p.b0_locked;
         }
-        let lim = dl.isg_limit(u.w_in);
+        let lim = dl.isg_limit(u.bus.w_in);
         // clutch torque on the input shaft ~ capacity*sign(w_eng - w_in)
-        let ff = if u.clutch_state == 1 {
-            let t_c = p.clutch.capacity(u.p_clutch) * (u.w_eng - u.w_in).signum();
+        let ff = if u.bus.clutch_state == 1 {
+            let t_c = p.clutch.capacity(u.bus.p_clutch) * (u.bus.w_eng - u.bus.w_in).signum();
             -self.p.k_ff_clutch * t_c / dl.i1
         } else {
             0.0
         };
-        if u.clutch_state == 2 && self.st.t_ff != 0.0 {
+        if u.bus.clutch_state == 2 && self.st.t_ff != 0.0 {
             // bumpless at lock: the feedforward moves into the integrator
             self.st.t_int += self.st.t_ff;
         }
@@ -234,8 +234,8 @@ impl Strategy for Coordinated {
         let dl = &p.driveline;
         let g = core.gear_target;
         let ig = dl.ig(g);
-        let dw2 = u.w_in - ig * u.w_out;
-        let dw2_crank = (self.p.n_in_crank * RPM - ig * u.w_out).min(0.0);
+        let dw2 = u.bus.w_in - ig * u.bus.w_out;
+        let dw2_crank = (self.p.n_in_crank * RPM - ig * u.bus.w_out).min(0.0);
         core.cmd.ign = true;
         match core.mode {
             Mode::Trigger => {
@@ -244,44 +244,44 @@ impl Strategy for Coordinated {
                     self.st.fuzzy.reset(self.p.t_eng_start);
                 }
                 core.cmd.t_eng = self.p.t_eng_start;
-                if u.sync_state != 0 {
+                if u.bus.sync_state != 0 {
                     // unload the ISG in gear, the TM takes over, then neutral
                     core.cmd.t_isg = rate_limit(core.cmd.t_isg, 0.0, p.ramp.t_isg_unload_rate, h);
-                    let f = split::fill_motors_and_brake(dl, core.t_dem, dl.ig(u.sync_state), 0.0, core.cmd.t_isg, false, u.w_in, u.w_out);
+                    let f = split::fill_motors_and_brake(dl, core.t_dem, dl.ig(u.bus.sync_state), 0.0, core.cmd.t_isg, false, u.bus.w_in, u.bus.w_out);
                     core.cmd.t_tm = f.t_tm;
                     core.cmd.t_brake = f.t_brake;
                     // neutral on the torque the ISG reports, not on its command
-                    let unloaded = core.cmd.t_isg == 0.0 && u.t_isg.abs() < self.p.t_isg_neutral_tol;
-                    core.cmd.sync = if unloaded || core.t_in_mode >= self.p.t_unload_max { 0 } else { u.sync_state };
+                    let unloaded = core.cmd.t_isg == 0.0 && u.bus.t_isg.abs() < self.p.t_isg_neutral_tol;
+                    core.cmd.sync = if unloaded || core.t_in_mode >= self.p.t_unload_max { 0 } else { u.bus.sync_state };
                     core.clutch.update(&p.clutch, 0.0, f64::INFINITY, h);
                     return;
                 }
                 if !self.st.adrc_on {
                     self.start_adrc(dw2, core.cmd.t_isg);
                 }
-                core.clutch.crank(&p.clutch, &p.crank, self.p.p_crank_frac, f64::INFINITY, u.w_eng, h);
+                core.clutch.crank(&p.clutch, &p.crank, self.p.p_crank_frac, f64::INFINITY, u.bus.w_eng, h);
                 core.cmd.t_isg = self.adrc_isg_r(p, u, dw2, dw2_crank, self.p.r_crank, h);
             }
             Mode::SpeedRegulation => {
                 if !self.st.adrc_on {
                     self.start_adrc(dw2, core.cmd.t_isg);
                 }
-                core.cmd.t_eng = self.st.fuzzy.update(&self.p.fuzzy, u.w_in - u.w_eng, 0.0, h);
+                core.cmd.t_eng = self.st.fuzzy.update(&self.p.fuzzy, u.bus.w_in - u.bus.w_eng, 0.0, h);
                 // the crank level (adapted in stage 2 if the engine was slow
                 // to turn) is held until C0 locks
-                core.clutch.crank(&p.clutch, &p.crank, self.p.p_crank_frac, f64::INFINITY, u.w_eng, h);
+                core.clutch.crank(&p.clutch, &p.crank, self.p.p_crank_frac, f64::INFINITY, u.bus.w_eng, h);
                 core.cmd.t_isg = self.adrc_isg_r(p, u, dw2, dw2_crank, self.p.r_crank, h);
             }
             Mode::ClutchLock => {
-                let w_ref = if u.clutch_state == 2 && self.p.eng_sync_assist > 0.5 { ig * u.w_out } else { u.w_in };
-                core.cmd.t_eng = self.st.fuzzy.update(&self.p.fuzzy, w_ref - u.w_eng, 0.0, h);
+                let w_ref = if u.bus.clutch_state == 2 && self.p.eng_sync_assist > 0.5 { ig * u.bus.w_out } else { u.bus.w_in };
+                core.cmd.t_eng = self.st.fuzzy.update(&self.p.fuzzy, w_ref - u.bus.w_eng, 0.0, h);
                 core.clutch.update(&p.clutch, p.ramp.p_lock_frac, p.ramp.p_lock_rate, h);
-                let sp = if u.clutch_state == 2 { 0.0 } else { dw2_crank };
+                let sp = if u.bus.clutch_state == 2 { 0.0 } else { dw2_crank };
                 core.cmd.t_isg = self.adrc_isg(p, u, dw2, sp, h);
             }
             Mode::SyncEngage => {
                 core.clutch.update(&p.clutch, p.ramp.p_lock_frac, p.ramp.p_lock_rate, h);
-                if u.sync_state != g {
+                if u.bus.sync_state != g {
                     // the ADRC has brought dn within the window; while the
                     // sleeve travels and the dog engages the ISG holds the
                     // torque that passes nothing across S0 (the cone closes
@@ -302,8 +302,8 @@ impl Strategy for Coordinated {
             core.cmd.sync = 0;
         }
         // TM feedforward: whole demand in neutral, fill once S0 is engaged
-        let (ig_e, t_e) = if u.sync_state == g { (ig, core.eng_fill(p, u)) } else { (0.0, 0.0) };
-        let f = split::fill_motors_and_brake(dl, core.t_dem, ig_e, t_e, core.cmd.t_isg, false, u.w_in, u.w_out);
+        let (ig_e, t_e) = if u.bus.sync_state == g { (ig, core.eng_fill(p, u)) } else { (0.0, 0.0) };
+        let f = split::fill_motors_and_brake(dl, core.t_dem, ig_e, t_e, core.cmd.t_isg, false, u.bus.w_in, u.bus.w_out);
         core.cmd.t_tm = f.t_tm;
         core.cmd.t_brake = f.t_brake;
     }

@@ -1,5 +1,5 @@
 //! What the control unit knows about the driveline (paper Tables 1 and 2,
-//! DESIGN.md section 3): ratios, inertias and actuator limits, used for
+//! docs/design.md section 3): ratios, inertias and actuator limits, used for
 //! torque conversion, feedforward and limits. The defaults equal the plant's
 //! defaults; a user who loads another vehicle into the plant sets these too.
 

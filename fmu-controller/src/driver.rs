@@ -1,6 +1,6 @@
 //! Driver model: follows the cycle's target speed and produces the
 //! wheel-torque demand `T_dem` (paper Section 3.4, "driver model" block of
-//! Figure 11; DESIGN.md section 4).
+//! Figure 11; docs/design.md section 4).
 //!
 //! 1. Reference: the 1 Hz WLTC trace is piecewise linear; chasing its corners
 //!    makes jerk unrelated to the mode switch. The target slope is estimated by

@@ -31,18 +31,18 @@ macro_rules! controller_vars {
     ($($extra:expr),* $(,)?) => {
         &[
             real_input("v_target", 1, "m/s", "cycle target speed (from the master)", |m| m.u.v_target, |m, v| m.u.v_target = v),
-            real_input("v_veh_meas", 2, "m/s", "measured vehicle speed (plant v_veh_meas)", |m| m.u.v_veh, |m, v| m.u.v_veh = v),
-            real_input("a_veh_meas", 3, "m/s2", "measured vehicle acceleration (plant a_veh_meas)", |m| m.u.a_veh, |m, v| m.u.a_veh = v),
-            real_input("w_eng_meas", 4, "rad/s", "measured engine / clutch driving side speed", |m| m.u.w_eng, |m, v| m.u.w_eng = v),
-            real_input("w_in_meas", 5, "rad/s", "measured AMT input shaft / clutch driven side speed", |m| m.u.w_in, |m, v| m.u.w_in = v),
-            real_input("w_out_meas", 6, "rad/s", "measured AMT output shaft speed", |m| m.u.w_out, |m, v| m.u.w_out = v),
-            real_input("p_clutch_meas", 7, "Pa", "measured clutch C0 pressure", |m| m.u.p_clutch, |m, v| m.u.p_clutch = v),
-            real_input("T_eng_meas", 8, "N.m", "engine torque report of the ECU", |m| m.u.t_eng, |m, v| m.u.t_eng = v),
-            with_int_type(&interface::CLUTCH_STATE, int_input("clutch_state_meas", 9, None, None, "measured C0 state: 0 open, 1 slipping, 2 locked", |m| m.u.clutch_state, |m, v| m.u.clutch_state = v)),
-            with_int_type(&interface::SYNC_STATE, int_input("sync_state_meas", 10, None, None, "measured S0 state: 0 neutral, 1 gear 1, 2 gear 2", |m| m.u.sync_state, |m, v| m.u.sync_state = v)),
-            with_int_type(&interface::ENGINE_STATE, int_input("engine_state_meas", 11, None, None, "measured engine state: 0 stopped, 1 turning unfired, 2 running", |m| m.u.engine_state, |m, v| m.u.engine_state = v)),
-            real_input("T_isg_meas", 12, "N.m", "ISG torque report of its MCU", |m| m.u.t_isg, |m, v| m.u.t_isg = v),
-            real_input("T_tm_meas", 13, "N.m", "TM torque report of its MCU", |m| m.u.t_tm, |m, v| m.u.t_tm = v),
+            real_input("v_veh_meas", 2, "m/s", "measured vehicle speed (plant v_veh_meas)", |m| m.u.bus.v_veh, |m, v| m.u.bus.v_veh = v),
+            real_input("a_veh_meas", 3, "m/s2", "measured vehicle acceleration (plant a_veh_meas)", |m| m.u.bus.a_veh, |m, v| m.u.bus.a_veh = v),
+            real_input("w_eng_meas", 4, "rad/s", "measured engine / clutch driving side speed", |m| m.u.bus.w_eng, |m, v| m.u.bus.w_eng = v),
+            real_input("w_in_meas", 5, "rad/s", "measured AMT input shaft / clutch driven side speed", |m| m.u.bus.w_in, |m, v| m.u.bus.w_in = v),
+            real_input("w_out_meas", 6, "rad/s", "measured AMT output shaft speed", |m| m.u.bus.w_out, |m, v| m.u.bus.w_out = v),
+            real_input("p_clutch_meas", 7, "Pa", "measured clutch C0 pressure", |m| m.u.bus.p_clutch, |m, v| m.u.bus.p_clutch = v),
+            real_input("T_eng_meas", 8, "N.m", "engine torque report of the ECU", |m| m.u.bus.t_eng, |m, v| m.u.bus.t_eng = v),
+            with_int_type(&interface::CLUTCH_STATE, int_input("clutch_state_meas", 9, None, None, "measured C0 state: 0 open, 1 slipping, 2 locked", |m| m.u.bus.clutch_state, |m, v| m.u.bus.clutch_state = v)),
+            with_int_type(&interface::SYNC_STATE, int_input("sync_state_meas", 10, None, None, "measured S0 state: 0 neutral, 1 gear 1, 2 gear 2", |m| m.u.bus.sync_state, |m, v| m.u.bus.sync_state = v)),
+            with_int_type(&interface::ENGINE_STATE, int_input("engine_state_meas", 11, None, None, "measured engine state: 0 stopped, 1 turning unfired, 2 running", |m| m.u.bus.engine_state, |m, v| m.u.bus.engine_state = v)),
+            real_input("T_isg_meas", 12, "N.m", "ISG torque report of its MCU", |m| m.u.bus.t_isg, |m, v| m.u.bus.t_isg = v),
+            real_input("T_tm_meas", 13, "N.m", "TM torque report of its MCU", |m| m.u.bus.t_tm, |m, v| m.u.bus.t_tm = v),
             // Initial outputs (fmi2ExitInitializationMode): the commands of
             // electric drive at rest, constants; v_ref starts at the measured
             // speed (ModelStructure/InitialUnknowns).

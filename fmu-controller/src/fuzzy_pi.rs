@@ -1,4 +1,4 @@
-//! Adaptive fuzzy PI (paper Section 3.1, Figures 4-6; DESIGN.md section 4).
+//! Adaptive fuzzy PI (paper Section 3.1, Figures 4-6; docs/design.md section 4).
 //!
 //! Inputs: error `e` and its change `ec = de/dt`, quantized by `k_e`, `k_ec`
 //! onto the universe [-6, 6]. Seven sets NB NM NS ZO PS PM PB: triangles with
@@ -22,7 +22,7 @@ pub const PS: usize = 4;
 pub const PM: usize = 5;
 pub const PB: usize = 6;
 
-/// dKp rules, rows e NB..PB, columns ec NB..PB (DESIGN.md section 4).
+/// dKp rules, rows e NB..PB, columns ec NB..PB (docs/design.md section 4).
 pub const RULES_KP: [[usize; 7]; 7] = [
     [PB, PB, PM, PM, PS, ZO, ZO],
     [PB, PB, PM, PS, PS, ZO, NS],
@@ -33,7 +33,7 @@ pub const RULES_KP: [[usize; 7]; 7] = [
     [ZO, ZO, NM, NM, NM, NB, NB],
 ];
 
-/// dKi rules, rows e NB..PB, columns ec NB..PB (DESIGN.md section 4).
+/// dKi rules, rows e NB..PB, columns ec NB..PB (docs/design.md section 4).
 pub const RULES_KI: [[usize; 7]; 7] = [
     [NB, NB, NM, NM, NS, ZO, ZO],
     [NB, NB, NM, NS, NS, ZO, ZO],
@@ -188,7 +188,7 @@ mod tests {
 
     #[test]
     fn rule_table_entries() {
-        // spot checks against DESIGN.md section 4
+        // spot checks against docs/design.md section 4
         assert_eq!(RULES_KP[NB][NB], PB);
         assert_eq!(RULES_KP[ZO][ZO], ZO);
         assert_eq!(RULES_KP[PB][PB], NB);

@@ -1,5 +1,5 @@
 //! The mode machine: a plain enum and a pure transition function
-//! (paper Section 3.4 list of stages; DESIGN.md sections 2 and 4).
+//! (paper Section 3.4 list of stages; docs/design.md sections 2 and 4).
 //!
 //! | value | mode | leaves when |
 //! | --- | --- | --- |

@@ -12,6 +12,7 @@
 //! The physical outputs (`v_veh`, `w_eng`, `T_clutch`, energies, ...) are
 //! never delayed: evaluation uses them.
 
+pub use dht_fmi::interface::BusSignals;
 use serde::{Deserialize, Serialize};
 
 /// Bus parameters.
@@ -68,36 +69,14 @@ impl<T: Copy + Default> Default for DelayLine<T> {
     }
 }
 
-/// The signals the HCU reads over the bus.
+/// What the HCU reads over the bus ([`BusSignals`], the controllers'
+/// inputs), with the wheel speed the measured vehicle speed and
+/// acceleration come from.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
 pub struct Measured {
     /// Wheel speed sensors [rad/s].
     pub w_wheel: f64,
-    /// Vehicle speed from the wheel speed [m/s].
-    pub v_veh: f64,
-    /// Vehicle acceleration [m/s^2] (difference quotient of the wheel
-    /// speed over the communication step, times the wheel radius).
-    pub a_veh: f64,
-    /// Engine speed (ECU) [rad/s].
-    pub w_eng: f64,
-    /// Input shaft speed (TCU) [rad/s].
-    pub w_in: f64,
-    /// Output shaft speed (TCU) [rad/s].
-    pub w_out: f64,
-    /// Clutch pressure sensor [Pa].
-    pub p_clutch: f64,
-    /// ECU engine torque report [N.m].
-    pub t_eng: f64,
-    /// ISG torque report of its MCU [N.m].
-    pub t_isg: f64,
-    /// TM torque report of its MCU [N.m].
-    pub t_tm: f64,
-    /// Clutch state code (see `clutch_state`).
-    pub clutch_state: i32,
-    /// Synchronizer state code (see `sync_state`).
-    pub sync_state: i32,
-    /// Engine state code (see `engine_state`).
-    pub engine_state: i32,
+    pub bus: BusSignals,
 }
 
 impl Measured {
@@ -106,10 +85,11 @@ impl Measured {
     #[inline]
     pub fn freeze_speeds(&mut self, last: &Measured) {
         self.w_wheel = last.w_wheel;
-        self.v_veh = last.v_veh;
-        self.w_eng = last.w_eng;
-        self.w_in = last.w_in;
-        self.w_out = last.w_out;
+        let (b, l) = (&mut self.bus, &last.bus);
+        b.v_veh = l.v_veh;
+        b.w_eng = l.w_eng;
+        b.w_in = l.w_in;
+        b.w_out = l.w_out;
     }
 }
 

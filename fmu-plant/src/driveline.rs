@@ -1,5 +1,5 @@
 //! Driveline: the four inertia segments of paper Section 2 (corrected as in
-//! DESIGN.md section 3), the compliant half shafts and the substep solver.
+//! docs/design.md section 3), the compliant half shafts and the substep solver.
 //!
 //! Segments and their speeds:
 //! - I1 = J_e + J_cl, w1 = w_eng

@@ -1,6 +1,6 @@
 //! DhtPlant: the P2+P3 two-speed dedicated hybrid transmission vehicle of
 //! Zhang et al. (Actuators 2026, 15(4), 217), Section 2, with the
-//! corrections of DESIGN.md section 3.
+//! corrections of docs/design.md section 3.
 //!
 //! Engine -- wet clutch C0 -- AMT input shaft (ISG through i1) --
 //! synchronizer S0 (neutral / 1.553 / 0.873) -- output shaft (TM through
@@ -38,7 +38,7 @@ mod variables;
 pub mod vehicle;
 
 use actuator::{sanitize, RPM};
-use bus::{BusParams, DelayLine, Measured};
+use bus::{BusParams, BusSignals, DelayLine, Measured};
 use clutch::{ClutchMode, ClutchParams, ClutchState};
 use dht_fmi::{DefaultExperiment, EventLog, FmuModel, Variable};
 use driveline::{DrivelineParams, DrivelineState, Link, Loads, Segments, Solution};
@@ -469,18 +469,20 @@ impl DhtPlant {
         let p = &self.p;
         Measured {
             w_wheel: dr.w4,
-            v_veh: p.vehicle.r * dr.w4,
-            a_veh: 0.0,
-            w_eng: dr.w1,
-            w_in: dr.w2,
-            w_out: dr.w3,
-            p_clutch: s.clutch.p,
-            t_eng: if p.engine.report_estimated { s.engine.torque_estimate(&p.engine, dr.w1) } else { t_eng_true },
-            t_isg: s.isg.t,
-            t_tm: s.tm.t,
-            clutch_state: s.clutch.mode.code(),
-            sync_state: s.sync.gear,
-            engine_state: s.engine.state_code(dr.w1),
+            bus: BusSignals {
+                v_veh: p.vehicle.r * dr.w4,
+                a_veh: 0.0,
+                w_eng: dr.w1,
+                w_in: dr.w2,
+                w_out: dr.w3,
+                p_clutch: s.clutch.p,
+                t_eng: if p.engine.report_estimated { s.engine.torque_estimate(&p.engine, dr.w1) } else { t_eng_true },
+                t_isg: s.isg.t,
+                t_tm: s.tm.t,
+                clutch_state: s.clutch.mode.code(),
+                sync_state: s.sync.gear,
+                engine_state: s.engine.state_code(dr.w1),
+            },
         }
     }
 
@@ -648,11 +650,11 @@ impl DhtPlant {
                 None => {
                     self.s.meas_frozen = Some(self.y.meas);
                     m.freeze_speeds(&self.y.meas);
-                    log.event(format_args!("t={t_end:.4} s: fault_meas_dropout_t: measured speeds frozen (v_veh_meas {:.3} m/s, w_eng_meas {:.1} rad/s)", m.v_veh, m.w_eng));
+                    log.event(format_args!("t={t_end:.4} s: fault_meas_dropout_t: measured speeds frozen (v_veh_meas {:.3} m/s, w_eng_meas {:.1} rad/s)", m.bus.v_veh, m.bus.w_eng));
                 }
             }
         }
-        m.a_veh = self.p.vehicle.r * (m.w_wheel - self.s.w_meas_prev) / h;
+        m.bus.a_veh = self.p.vehicle.r * (m.w_wheel - self.s.w_meas_prev) / h;
         self.s.w_meas_prev = m.w_wheel;
         self.y.meas = m;
     }
@@ -731,7 +733,7 @@ impl FmuModel for DhtPlant {
         self.y = PlantOutputs::default();
         self.update_outputs(w4, 1.0);
         self.y.a_veh = 0.0;
-        let m0 = Measured { a_veh: 0.0, ..self.measure(0.0) };
+        let m0 = self.measure(0.0);
         self.s.meas_line = DelayLine::new(BusParams::substeps(p.bus.t_meas_delay, p.h_int), m0);
         self.s.meas_out = m0;
         self.s.w_meas_prev = m0.w_wheel;

@@ -153,19 +153,7 @@ fn direct_run(times: &[f64], vt: &[f64], time_ctrl: bool) -> DirectRun {
         let t = times[k];
         let u = &mut c.u;
         u.v_target = vt[k];
-        let m = &p.y.meas;
-        u.v_veh = m.v_veh;
-        u.a_veh = m.a_veh;
-        u.w_eng = m.w_eng;
-        u.w_in = m.w_in;
-        u.w_out = m.w_out;
-        u.p_clutch = m.p_clutch;
-        u.t_eng = m.t_eng;
-        u.clutch_state = m.clutch_state;
-        u.sync_state = m.sync_state;
-        u.engine_state = m.engine_state;
-        u.t_isg = m.t_isg;
-        u.t_tm = m.t_tm;
+        u.bus = p.y.meas.bus;
         if time_ctrl {
             let s = Instant::now();
             c.do_step(t, h, &mut NoLog).expect("controller step");

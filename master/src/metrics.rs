@@ -1,5 +1,5 @@
 //! Mode-switch quality metrics, the definitions of `dht_harness.metrics`
-//! (DESIGN.md section 5; paper Section 3.4):
+//! (docs/design.md section 5; paper Section 3.4):
 //!
 //! - jerk: v_veh sampled at h (10 ms), 2nd-order Butterworth 10 Hz
 //!   low-pass applied forward and backward (scipy.signal.filtfilt with its

@@ -32,7 +32,7 @@ const BASELINE: &str = "DhtBaselineController";
 const WINDOW: (f64, f64) = (590.0, 620.0);
 const RPM: f64 = 30.0 / std::f64::consts::PI;
 
-/// Limits from DESIGN.md section 3 (paper Tables 1 and 2).
+/// Limits from docs/design.md section 3 (paper Tables 1 and 2).
 const T_ENG_MAX: f64 = 210.0;
 const T_ISG_MAX: f64 = 150.0;
 const T_TM_MAX: f64 = 225.0;

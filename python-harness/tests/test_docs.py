@@ -21,9 +21,9 @@ def markdown_files():
 
 
 def test_no_document_cites_design_md():
-    """DESIGN.md is not part of the repository; docs/design.md is (and explains the old references)."""
-    offenders = [str(p.relative_to(ROOT)) for p in markdown_files()
-                 if p.name != "design.md" and "DESIGN.md" in p.read_text(encoding="utf-8")]
+    """The design notes live in docs/design.md; no document cites a design file outside the repository."""
+    outside = "DESIGN" + ".md"
+    offenders = [str(p.relative_to(ROOT)) for p in markdown_files() if outside in p.read_text(encoding="utf-8")]
     assert offenders == []
     assert (ROOT / "docs" / "design.md").is_file()
 

@@ -1,5 +1,5 @@
 //! Co-simulation of a controller with dht-plant in Rust and the metrics of
-//! DESIGN.md section 5 (jerk by 10 Hz Butterworth filtfilt and second
+//! docs/design.md section 5 (jerk by 10 Hz Butterworth filtfilt and second
 //! difference, slip work, switch time, max acceleration).
 #![allow(dead_code)]
 
@@ -107,18 +107,7 @@ where
         let t = k as f64 * H;
         let y = plant.y;
         ctrl.u.v_target = target_at(&trace, t);
-        ctrl.u.v_veh = y.meas.v_veh;
-        ctrl.u.a_veh = y.meas.a_veh;
-        ctrl.u.w_eng = y.meas.w_eng;
-        ctrl.u.w_in = y.meas.w_in;
-        ctrl.u.w_out = y.meas.w_out;
-        ctrl.u.p_clutch = y.meas.p_clutch;
-        ctrl.u.t_eng = y.meas.t_eng;
-        ctrl.u.clutch_state = y.meas.clutch_state;
-        ctrl.u.sync_state = y.meas.sync_state;
-        ctrl.u.engine_state = y.meas.engine_state;
-        ctrl.u.t_isg = y.meas.t_isg;
-        ctrl.u.t_tm = y.meas.t_tm;
+        ctrl.u.bus = y.meas.bus;
         if k == 0 {
             ctrl.initialize(0.0, &mut NoLog).unwrap();
         }
