@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The project's test command (README and .ci/run call this script):
 #   1. build the release cdylibs and package dist/*.fmu,
-#   2. check the committed modelDescription/ copies against the code,
+#   2. check the committed modelDescription/ copies against the code and the
+#      formatting of the Rust sources (cargo fmt --all --check),
 #   3. run every Rust test of the workspace in release mode,
 #   4. run a short valgrind memory check of the four FMUs (scripts/memcheck.sh),
 #   5. run the Python tests (FMPy validation and co-simulation of dist/*.fmu).
@@ -21,6 +22,9 @@ cargo run --release -p packaging
 
 step "checking modelDescription/ against the code"
 cargo run --release -p packaging -- --check
+
+step "cargo fmt --all --check (rustfmt.toml)"
+cargo fmt --all --check
 
 read -r -a cargo_test_args <<<"${DHT_CARGO_TEST_ARGS:---workspace}"
 step "cargo test ${cargo_test_args[*]} --release"

@@ -18,10 +18,7 @@
 #![allow(clippy::missing_safety_doc)]
 
 use crate::ffi::*;
-use crate::instance::{
-    category_bit, emit_raw, Instance, Logger, Snapshot, CAT_EVERY, CAT_WARNING, INSTANCE_MAGIC,
-    SNAPSHOT_MAGIC,
-};
+use crate::instance::{category_bit, emit_raw, Instance, Logger, Snapshot, CAT_EVERY, CAT_WARNING, INSTANCE_MAGIC, SNAPSHOT_MAGIC};
 use crate::model::FmuModel;
 use crate::state::{FmiFn, State};
 use std::any::Any;
@@ -52,11 +49,7 @@ fn panic_message(payload: &(dyn Any + Send)) -> &str {
 }
 
 #[cold]
-unsafe fn on_panic<M: FmuModel>(
-    p: *mut Instance<M>,
-    f: FmiFn,
-    payload: Box<dyn Any + Send>,
-) -> fmi2Status {
+unsafe fn on_panic<M: FmuModel>(p: *mut Instance<M>, f: FmiFn, payload: Box<dyn Any + Send>) -> fmi2Status {
     let _ = catch_unwind(AssertUnwindSafe(|| {
         let inst = &mut *p;
         inst.layer.state = State::Fatal;
@@ -69,11 +62,7 @@ unsafe fn on_panic<M: FmuModel>(
 /// Check the component and the call sequence, then run `body` under
 /// `catch_unwind`.
 #[inline]
-unsafe fn with_instance<M: FmuModel>(
-    c: fmi2Component,
-    f: FmiFn,
-    body: impl FnOnce(&mut Instance<M>) -> fmi2Status,
-) -> fmi2Status {
+unsafe fn with_instance<M: FmuModel>(c: fmi2Component, f: FmiFn, body: impl FnOnce(&mut Instance<M>) -> fmi2Status) -> fmi2Status {
     let Some(p) = instance_ptr::<M>(c) else { return FMI2_ERROR };
     let r = catch_unwind(AssertUnwindSafe(|| {
         let inst = &mut *p;
@@ -115,11 +104,7 @@ fn null_arg<M: FmuModel>(inst: &Instance<M>, f: FmiFn, arg: &str) -> fmi2Status 
 /// The snapshot behind an fmi2FMUstate, if it is a live state made by
 /// this instance. Membership is checked before the pointer is read, so a
 /// freed, foreign or garbage pointer is refused without being dereferenced.
-unsafe fn snapshot_ptr<M: FmuModel>(
-    inst: &Instance<M>,
-    f: FmiFn,
-    s: fmi2FMUstate,
-) -> Result<*mut Snapshot<M>, fmi2Status> {
+unsafe fn snapshot_ptr<M: FmuModel>(inst: &Instance<M>, f: FmiFn, s: fmi2FMUstate) -> Result<*mut Snapshot<M>, fmi2Status> {
     let p = s as *mut Snapshot<M>;
     if p.is_null() {
         return Err(null_arg(inst, f, "FMUstate"));
@@ -134,10 +119,7 @@ unsafe fn snapshot_ptr<M: FmuModel>(
         ));
     }
     if (*p).guid != M::GUID {
-        return Err(inst.fail(
-            f,
-            format_args!("FMUstate was made by another model (GUID {})", (*p).guid),
-        ));
+        return Err(inst.fail(f, format_args!("FMUstate was made by another model (GUID {})", (*p).guid)));
     }
     Ok(p)
 }
@@ -153,12 +135,7 @@ pub fn get_version() -> fmi2String {
     c"2.0".as_ptr()
 }
 
-pub unsafe fn set_debug_logging<M: FmuModel>(
-    c: fmi2Component,
-    logging_on: fmi2Boolean,
-    n_categories: usize,
-    categories: *const fmi2String,
-) -> fmi2Status {
+pub unsafe fn set_debug_logging<M: FmuModel>(c: fmi2Component, logging_on: fmi2Boolean, n_categories: usize, categories: *const fmi2String) -> fmi2Status {
     let f = FmiFn::SetDebugLogging;
     with_instance::<M>(c, f, |inst| {
         let bits = if n_categories == 0 {
@@ -175,12 +152,7 @@ pub unsafe fn set_debug_logging<M: FmuModel>(
                 let name = CStr::from_ptr(name);
                 match category_bit(name.to_bytes()) {
                     Some(b) => bits |= b,
-                    None => {
-                        return inst.fail(
-                            f,
-                            format_args!("unknown log category '{}'", name.to_string_lossy()),
-                        )
-                    }
+                    None => return inst.fail(f, format_args!("unknown log category '{}'", name.to_string_lossy())),
                 }
             }
             bits
@@ -223,18 +195,8 @@ pub unsafe fn instantiate<M: FmuModel>(
             return refuse(name, "fmi2Instantiate: argument 'instanceName' is empty".into());
         }
         if fmu_type != FMI2_CO_SIMULATION {
-            let what = if fmu_type == FMI2_MODEL_EXCHANGE {
-                "fmi2ModelExchange".to_string()
-            } else {
-                format!("the invalid value {fmu_type}")
-            };
-            return refuse(
-                name,
-                format!(
-                    "fmi2Instantiate: fmuType is {what}; {} supports Co-Simulation only",
-                    M::MODEL_IDENTIFIER
-                ),
-            );
+            let what = if fmu_type == FMI2_MODEL_EXCHANGE { "fmi2ModelExchange".to_string() } else { format!("the invalid value {fmu_type}") };
+            return refuse(name, format!("fmi2Instantiate: fmuType is {what}; {} supports Co-Simulation only", M::MODEL_IDENTIFIER));
         }
         if guid.is_null() {
             return refuse(name, "fmi2Instantiate: argument 'fmuGUID' is a null pointer".into());
@@ -243,12 +205,7 @@ pub unsafe fn instantiate<M: FmuModel>(
         if guid.to_bytes() != M::GUID.as_bytes() {
             return refuse(
                 name,
-                format!(
-                    "fmi2Instantiate: GUID '{}' does not match the GUID '{}' of {}",
-                    guid.to_string_lossy(),
-                    M::GUID,
-                    M::MODEL_IDENTIFIER
-                ),
+                format!("fmi2Instantiate: GUID '{}' does not match the GUID '{}' of {}", guid.to_string_lossy(), M::GUID, M::MODEL_IDENTIFIER),
             );
         }
         let log = Logger::new(logger, env, name, logging_on != FMI2_FALSE);
@@ -282,9 +239,7 @@ pub unsafe fn setup_experiment<M: FmuModel>(
     stop_time_defined: fmi2Boolean,
     stop_time: fmi2Real,
 ) -> fmi2Status {
-    with_instance::<M>(c, FmiFn::SetupExperiment, |inst| {
-        inst.setup_experiment(start_time, stop_time_defined != FMI2_FALSE, stop_time)
-    })
+    with_instance::<M>(c, FmiFn::SetupExperiment, |inst| inst.setup_experiment(start_time, stop_time_defined != FMI2_FALSE, stop_time))
 }
 
 pub unsafe fn enter_initialization_mode<M: FmuModel>(c: fmi2Component) -> fmi2Status {
@@ -308,12 +263,7 @@ pub unsafe fn reset<M: FmuModel>(c: fmi2Component) -> fmi2Status {
 
 macro_rules! getter {
     ($name:ident, $f:expr, $t:ty, $method:ident) => {
-        pub unsafe fn $name<M: FmuModel>(
-            c: fmi2Component,
-            vr: *const fmi2ValueReference,
-            nvr: usize,
-            value: *mut $t,
-        ) -> fmi2Status {
+        pub unsafe fn $name<M: FmuModel>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut $t) -> fmi2Status {
             with_instance::<M>(c, $f, |inst| {
                 if nvr == 0 {
                     return FMI2_OK;
@@ -332,12 +282,7 @@ macro_rules! getter {
 
 macro_rules! setter {
     ($name:ident, $f:expr, $t:ty, $method:ident) => {
-        pub unsafe fn $name<M: FmuModel>(
-            c: fmi2Component,
-            vr: *const fmi2ValueReference,
-            nvr: usize,
-            value: *const $t,
-        ) -> fmi2Status {
+        pub unsafe fn $name<M: FmuModel>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const $t) -> fmi2Status {
             with_instance::<M>(c, $f, |inst| {
                 if nvr == 0 {
                     return FMI2_OK;
@@ -363,13 +308,7 @@ setter!(set_boolean, FmiFn::SetBoolean, fmi2Boolean, set_boolean);
 
 /// There are no String variables: nvr = 0 is fine, any value reference is
 /// an error. Get and Set share the checks; only the function name differs.
-unsafe fn string_access<M: FmuModel>(
-    c: fmi2Component,
-    f: FmiFn,
-    vr: *const fmi2ValueReference,
-    nvr: usize,
-    value_is_null: bool,
-) -> fmi2Status {
+unsafe fn string_access<M: FmuModel>(c: fmi2Component, f: FmiFn, vr: *const fmi2ValueReference, nvr: usize, value_is_null: bool) -> fmi2Status {
     with_instance::<M>(c, f, |inst| {
         if nvr == 0 {
             return FMI2_OK;
@@ -384,21 +323,11 @@ unsafe fn string_access<M: FmuModel>(
     })
 }
 
-pub unsafe fn get_string<M: FmuModel>(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    nvr: usize,
-    value: *mut fmi2String,
-) -> fmi2Status {
+pub unsafe fn get_string<M: FmuModel>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2String) -> fmi2Status {
     string_access::<M>(c, FmiFn::GetString, vr, nvr, value.is_null())
 }
 
-pub unsafe fn set_string<M: FmuModel>(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    nvr: usize,
-    value: *const fmi2String,
-) -> fmi2Status {
+pub unsafe fn set_string<M: FmuModel>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2String) -> fmi2Status {
     string_access::<M>(c, FmiFn::SetString, vr, nvr, value.is_null())
 }
 
@@ -459,11 +388,7 @@ pub unsafe fn free_fmu_state<M: FmuModel>(c: fmi2Component, state: *mut fmi2FMUs
     })
 }
 
-pub unsafe fn serialized_fmu_state_size<M: FmuModel>(
-    c: fmi2Component,
-    state: fmi2FMUstate,
-    size: *mut usize,
-) -> fmi2Status {
+pub unsafe fn serialized_fmu_state_size<M: FmuModel>(c: fmi2Component, state: fmi2FMUstate, size: *mut usize) -> fmi2Status {
     let f = FmiFn::SerializedFMUstateSize;
     with_instance::<M>(c, f, |inst| {
         if size.is_null() {
@@ -483,12 +408,7 @@ pub unsafe fn serialized_fmu_state_size<M: FmuModel>(
     })
 }
 
-pub unsafe fn serialize_fmu_state<M: FmuModel>(
-    c: fmi2Component,
-    state: fmi2FMUstate,
-    serialized_state: *mut fmi2Byte,
-    size: usize,
-) -> fmi2Status {
+pub unsafe fn serialize_fmu_state<M: FmuModel>(c: fmi2Component, state: fmi2FMUstate, serialized_state: *mut fmi2Byte, size: usize) -> fmi2Status {
     let f = FmiFn::SerializeFMUstate;
     with_instance::<M>(c, f, |inst| {
         if serialized_state.is_null() {
@@ -520,12 +440,7 @@ pub unsafe fn serialize_fmu_state<M: FmuModel>(
     })
 }
 
-pub unsafe fn de_serialize_fmu_state<M: FmuModel>(
-    c: fmi2Component,
-    serialized_state: *const fmi2Byte,
-    size: usize,
-    state: *mut fmi2FMUstate,
-) -> fmi2Status {
+pub unsafe fn de_serialize_fmu_state<M: FmuModel>(c: fmi2Component, serialized_state: *const fmi2Byte, size: usize, state: *mut fmi2FMUstate) -> fmi2Status {
     let f = FmiFn::DeSerializeFMUstate;
     with_instance::<M>(c, f, |inst| {
         if serialized_state.is_null() {
@@ -573,11 +488,7 @@ pub unsafe fn get_directional_derivative<M: FmuModel>(
     _dv_known: *const fmi2Real,
     _dv_unknown: *mut fmi2Real,
 ) -> fmi2Status {
-    unsupported::<M>(
-        c,
-        FmiFn::GetDirectionalDerivative,
-        "the FMU does not provide directional derivatives (providesDirectionalDerivative=false)",
-    )
+    unsupported::<M>(c, FmiFn::GetDirectionalDerivative, "the FMU does not provide directional derivatives (providesDirectionalDerivative=false)")
 }
 
 pub unsafe fn set_real_input_derivatives<M: FmuModel>(
@@ -587,11 +498,7 @@ pub unsafe fn set_real_input_derivatives<M: FmuModel>(
     _order: *const fmi2Integer,
     _value: *const fmi2Real,
 ) -> fmi2Status {
-    unsupported::<M>(
-        c,
-        FmiFn::SetRealInputDerivatives,
-        "inputs are held constant over a step (canInterpolateInputs=false)",
-    )
+    unsupported::<M>(c, FmiFn::SetRealInputDerivatives, "inputs are held constant over a step (canInterpolateInputs=false)")
 }
 
 pub unsafe fn get_real_output_derivatives<M: FmuModel>(
@@ -601,19 +508,11 @@ pub unsafe fn get_real_output_derivatives<M: FmuModel>(
     _order: *const fmi2Integer,
     _value: *mut fmi2Real,
 ) -> fmi2Status {
-    unsupported::<M>(
-        c,
-        FmiFn::GetRealOutputDerivatives,
-        "output derivatives are not provided (maxOutputDerivativeOrder=0)",
-    )
+    unsupported::<M>(c, FmiFn::GetRealOutputDerivatives, "output derivatives are not provided (maxOutputDerivativeOrder=0)")
 }
 
 pub unsafe fn cancel_step<M: FmuModel>(c: fmi2Component) -> fmi2Status {
-    unsupported::<M>(
-        c,
-        FmiFn::CancelStep,
-        "fmi2DoStep is synchronous and never returns fmi2Pending (canRunAsynchronuously=false)",
-    )
+    unsupported::<M>(c, FmiFn::CancelStep, "fmi2DoStep is synchronous and never returns fmi2Pending (canRunAsynchronuously=false)")
 }
 
 // ---------------------------------------------------------------------------
@@ -625,9 +524,7 @@ pub unsafe fn do_step<M: FmuModel>(
     communication_step_size: fmi2Real,
     _no_set_fmu_state_prior_to_current_point: fmi2Boolean,
 ) -> fmi2Status {
-    with_instance::<M>(c, FmiFn::DoStep, |inst| {
-        inst.do_step(current_communication_point, communication_step_size)
-    })
+    with_instance::<M>(c, FmiFn::DoStep, |inst| inst.do_step(current_communication_point, communication_step_size))
 }
 
 fn status_kind_name(kind: fmi2StatusKind) -> &'static str {
@@ -648,11 +545,7 @@ fn not_available<M: FmuModel>(inst: &Instance<M>, f: FmiFn, kind: fmi2StatusKind
         inst.log.emit(
             FMI2_DISCARD,
             c"logStatusWarning",
-            &format!(
-                "{}: {} is not available: fmi2DoStep is synchronous and never returns fmi2Pending",
-                f.name(),
-                status_kind_name(kind)
-            ),
+            &format!("{}: {} is not available: fmi2DoStep is synchronous and never returns fmi2Pending", f.name(), status_kind_name(kind)),
         );
     }
     FMI2_DISCARD
@@ -663,11 +556,7 @@ fn wrong_kind<M: FmuModel>(inst: &Instance<M>, f: FmiFn, kind: fmi2StatusKind) -
     inst.fail(f, format_args!("status kind {kind} ({}) is not defined for this function", status_kind_name(kind)))
 }
 
-pub unsafe fn get_status<M: FmuModel>(
-    c: fmi2Component,
-    kind: fmi2StatusKind,
-    value: *mut fmi2Status,
-) -> fmi2Status {
+pub unsafe fn get_status<M: FmuModel>(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Status) -> fmi2Status {
     let f = FmiFn::GetStatus;
     with_instance::<M>(c, f, |inst| {
         if value.is_null() {
@@ -680,11 +569,7 @@ pub unsafe fn get_status<M: FmuModel>(
     })
 }
 
-pub unsafe fn get_real_status<M: FmuModel>(
-    c: fmi2Component,
-    kind: fmi2StatusKind,
-    value: *mut fmi2Real,
-) -> fmi2Status {
+pub unsafe fn get_real_status<M: FmuModel>(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Real) -> fmi2Status {
     let f = FmiFn::GetRealStatus;
     with_instance::<M>(c, f, |inst| {
         if value.is_null() {
@@ -700,11 +585,7 @@ pub unsafe fn get_real_status<M: FmuModel>(
     })
 }
 
-pub unsafe fn get_integer_status<M: FmuModel>(
-    c: fmi2Component,
-    kind: fmi2StatusKind,
-    value: *mut fmi2Integer,
-) -> fmi2Status {
+pub unsafe fn get_integer_status<M: FmuModel>(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Integer) -> fmi2Status {
     let f = FmiFn::GetIntegerStatus;
     with_instance::<M>(c, f, |inst| {
         if value.is_null() {
@@ -714,11 +595,7 @@ pub unsafe fn get_integer_status<M: FmuModel>(
     })
 }
 
-pub unsafe fn get_boolean_status<M: FmuModel>(
-    c: fmi2Component,
-    kind: fmi2StatusKind,
-    value: *mut fmi2Boolean,
-) -> fmi2Status {
+pub unsafe fn get_boolean_status<M: FmuModel>(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Boolean) -> fmi2Status {
     let f = FmiFn::GetBooleanStatus;
     with_instance::<M>(c, f, |inst| {
         if value.is_null() {
@@ -735,11 +612,7 @@ pub unsafe fn get_boolean_status<M: FmuModel>(
     })
 }
 
-pub unsafe fn get_string_status<M: FmuModel>(
-    c: fmi2Component,
-    kind: fmi2StatusKind,
-    value: *mut fmi2String,
-) -> fmi2Status {
+pub unsafe fn get_string_status<M: FmuModel>(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2String) -> fmi2Status {
     let f = FmiFn::GetStringStatus;
     with_instance::<M>(c, f, |inst| {
         if value.is_null() {

@@ -8,10 +8,7 @@
 
 use crate::model::FmuModel;
 use crate::variables::{Accessor, VarType};
-use crate::xml::{
-    causality_name, escape, format_real, has_start, initial_for, type_name, used_units, variability_name,
-    GENERATION_TOOL, LOG_CATEGORIES,
-};
+use crate::xml::{causality_name, escape, format_real, has_start, initial_for, type_name, used_units, variability_name, GENERATION_TOOL, LOG_CATEGORIES};
 use std::fmt::Write;
 
 const STYLE: &str = "body{font-family:system-ui,-apple-system,'Segoe UI',sans-serif;max-width:75em;margin:2em auto;padding:0 1em;line-height:1.45;color:#222}\
@@ -46,23 +43,15 @@ pub fn documentation_html<M: FmuModel>() -> String {
     );
 
     h.push_str("<table>\n");
-    let exp_text = format!(
-        "start {} s, stop {} s, communication step {} s",
-        format_real(exp.start_time),
-        format_real(exp.stop_time),
-        format_real(exp.step_size)
-    );
+    let exp_text =
+        format!("start {} s, stop {} s, communication step {} s", format_real(exp.start_time), format_real(exp.stop_time), format_real(exp.step_size));
     for (k, v) in [
         ("FMI version", "2.0 Co-Simulation".to_string()),
         ("modelIdentifier", M::MODEL_IDENTIFIER.to_string()),
         ("GUID", M::GUID.to_string()),
         ("generation tool", GENERATION_TOOL.to_string()),
         ("default experiment", exp_text),
-        (
-            "capabilities",
-            "variable communication step size, get/set and serialize FMU state; no input interpolation, no directional derivatives"
-                .to_string(),
-        ),
+        ("capabilities", "variable communication step size, get/set and serialize FMU state; no input interpolation, no directional derivatives".to_string()),
         ("log categories", LOG_CATEGORIES.iter().map(|(name, _)| *name).collect::<Vec<_>>().join(", ")),
     ] {
         let _ = writeln!(h, "<tr><th>{}</th><td>{}</td></tr>", escape(k), escape(&v));

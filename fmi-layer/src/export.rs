@@ -16,9 +16,8 @@ macro_rules! export_fmu {
     ($model:ty) => {
         const _: () = {
             use $crate::ffi::{
-                fmi2Boolean, fmi2Byte, fmi2CallbackFunctions, fmi2Component, fmi2FMUstate,
-                fmi2Integer, fmi2Real, fmi2Status, fmi2StatusKind, fmi2String, fmi2Type,
-                fmi2ValueReference,
+                fmi2Boolean, fmi2Byte, fmi2CallbackFunctions, fmi2Component, fmi2FMUstate, fmi2Integer, fmi2Real, fmi2Status, fmi2StatusKind, fmi2String,
+                fmi2Type, fmi2ValueReference,
             };
 
             #[no_mangle]
@@ -35,15 +34,8 @@ macro_rules! export_fmu {
 
             #[no_mangle]
             #[allow(non_snake_case, unsafe_code, clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2SetDebugLogging(
-                c: fmi2Component,
-                loggingOn: fmi2Boolean,
-                nCategories: usize,
-                categories: *const fmi2String,
-            ) -> fmi2Status {
-                unsafe {
-                    $crate::abi::set_debug_logging::<$model>(c, loggingOn, nCategories, categories)
-                }
+            pub extern "C" fn fmi2SetDebugLogging(c: fmi2Component, loggingOn: fmi2Boolean, nCategories: usize, categories: *const fmi2String) -> fmi2Status {
+                unsafe { $crate::abi::set_debug_logging::<$model>(c, loggingOn, nCategories, categories) }
             }
 
             #[no_mangle]
@@ -57,17 +49,7 @@ macro_rules! export_fmu {
                 visible: fmi2Boolean,
                 loggingOn: fmi2Boolean,
             ) -> fmi2Component {
-                unsafe {
-                    $crate::abi::instantiate::<$model>(
-                        instanceName,
-                        fmuType,
-                        fmuGUID,
-                        fmuResourceLocation,
-                        functions,
-                        visible,
-                        loggingOn,
-                    )
-                }
+                unsafe { $crate::abi::instantiate::<$model>(instanceName, fmuType, fmuGUID, fmuResourceLocation, functions, visible, loggingOn) }
             }
 
             #[no_mangle]
@@ -86,16 +68,7 @@ macro_rules! export_fmu {
                 stopTimeDefined: fmi2Boolean,
                 stopTime: fmi2Real,
             ) -> fmi2Status {
-                unsafe {
-                    $crate::abi::setup_experiment::<$model>(
-                        c,
-                        toleranceDefined,
-                        tolerance,
-                        startTime,
-                        stopTimeDefined,
-                        stopTime,
-                    )
-                }
+                unsafe { $crate::abi::setup_experiment::<$model>(c, toleranceDefined, tolerance, startTime, stopTimeDefined, stopTime) }
             }
 
             #[no_mangle]
@@ -124,140 +97,80 @@ macro_rules! export_fmu {
 
             #[no_mangle]
             #[allow(non_snake_case, unsafe_code, clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2GetReal(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                nvr: usize,
-                value: *mut fmi2Real,
-            ) -> fmi2Status {
+            pub extern "C" fn fmi2GetReal(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Real) -> fmi2Status {
                 unsafe { $crate::abi::get_real::<$model>(c, vr, nvr, value) }
             }
 
             #[no_mangle]
             #[allow(non_snake_case, unsafe_code, clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2GetInteger(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                nvr: usize,
-                value: *mut fmi2Integer,
-            ) -> fmi2Status {
+            pub extern "C" fn fmi2GetInteger(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Integer) -> fmi2Status {
                 unsafe { $crate::abi::get_integer::<$model>(c, vr, nvr, value) }
             }
 
             #[no_mangle]
             #[allow(non_snake_case, unsafe_code, clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2GetBoolean(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                nvr: usize,
-                value: *mut fmi2Boolean,
-            ) -> fmi2Status {
+            pub extern "C" fn fmi2GetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Boolean) -> fmi2Status {
                 unsafe { $crate::abi::get_boolean::<$model>(c, vr, nvr, value) }
             }
 
             #[no_mangle]
             #[allow(non_snake_case, unsafe_code, clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2GetString(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                nvr: usize,
-                value: *mut fmi2String,
-            ) -> fmi2Status {
+            pub extern "C" fn fmi2GetString(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2String) -> fmi2Status {
                 unsafe { $crate::abi::get_string::<$model>(c, vr, nvr, value) }
             }
 
             #[no_mangle]
             #[allow(non_snake_case, unsafe_code, clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2SetReal(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                nvr: usize,
-                value: *const fmi2Real,
-            ) -> fmi2Status {
+            pub extern "C" fn fmi2SetReal(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Real) -> fmi2Status {
                 unsafe { $crate::abi::set_real::<$model>(c, vr, nvr, value) }
             }
 
             #[no_mangle]
             #[allow(non_snake_case, unsafe_code, clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2SetInteger(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                nvr: usize,
-                value: *const fmi2Integer,
-            ) -> fmi2Status {
+            pub extern "C" fn fmi2SetInteger(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Integer) -> fmi2Status {
                 unsafe { $crate::abi::set_integer::<$model>(c, vr, nvr, value) }
             }
 
             #[no_mangle]
             #[allow(non_snake_case, unsafe_code, clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2SetBoolean(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                nvr: usize,
-                value: *const fmi2Boolean,
-            ) -> fmi2Status {
+            pub extern "C" fn fmi2SetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Boolean) -> fmi2Status {
                 unsafe { $crate::abi::set_boolean::<$model>(c, vr, nvr, value) }
             }
 
             #[no_mangle]
             #[allow(non_snake_case, unsafe_code, clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2SetString(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                nvr: usize,
-                value: *const fmi2String,
-            ) -> fmi2Status {
+            pub extern "C" fn fmi2SetString(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2String) -> fmi2Status {
                 unsafe { $crate::abi::set_string::<$model>(c, vr, nvr, value) }
             }
 
             #[no_mangle]
             #[allow(non_snake_case, unsafe_code, clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2GetFMUstate(
-                c: fmi2Component,
-                FMUstate: *mut fmi2FMUstate,
-            ) -> fmi2Status {
+            pub extern "C" fn fmi2GetFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
                 unsafe { $crate::abi::get_fmu_state::<$model>(c, FMUstate) }
             }
 
             #[no_mangle]
             #[allow(non_snake_case, unsafe_code, clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2SetFMUstate(
-                c: fmi2Component,
-                FMUstate: fmi2FMUstate,
-            ) -> fmi2Status {
+            pub extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
                 unsafe { $crate::abi::set_fmu_state::<$model>(c, FMUstate) }
             }
 
             #[no_mangle]
             #[allow(non_snake_case, unsafe_code, clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2FreeFMUstate(
-                c: fmi2Component,
-                FMUstate: *mut fmi2FMUstate,
-            ) -> fmi2Status {
+            pub extern "C" fn fmi2FreeFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
                 unsafe { $crate::abi::free_fmu_state::<$model>(c, FMUstate) }
             }
 
             #[no_mangle]
             #[allow(non_snake_case, unsafe_code, clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2SerializedFMUstateSize(
-                c: fmi2Component,
-                FMUstate: fmi2FMUstate,
-                size: *mut usize,
-            ) -> fmi2Status {
+            pub extern "C" fn fmi2SerializedFMUstateSize(c: fmi2Component, FMUstate: fmi2FMUstate, size: *mut usize) -> fmi2Status {
                 unsafe { $crate::abi::serialized_fmu_state_size::<$model>(c, FMUstate, size) }
             }
 
             #[no_mangle]
             #[allow(non_snake_case, unsafe_code, clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2SerializeFMUstate(
-                c: fmi2Component,
-                FMUstate: fmi2FMUstate,
-                serializedState: *mut fmi2Byte,
-                size: usize,
-            ) -> fmi2Status {
-                unsafe {
-                    $crate::abi::serialize_fmu_state::<$model>(c, FMUstate, serializedState, size)
-                }
+            pub extern "C" fn fmi2SerializeFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate, serializedState: *mut fmi2Byte, size: usize) -> fmi2Status {
+                unsafe { $crate::abi::serialize_fmu_state::<$model>(c, FMUstate, serializedState, size) }
             }
 
             #[no_mangle]
@@ -268,9 +181,7 @@ macro_rules! export_fmu {
                 size: usize,
                 FMUstate: *mut fmi2FMUstate,
             ) -> fmi2Status {
-                unsafe {
-                    $crate::abi::de_serialize_fmu_state::<$model>(c, serializedState, size, FMUstate)
-                }
+                unsafe { $crate::abi::de_serialize_fmu_state::<$model>(c, serializedState, size, FMUstate) }
             }
 
             #[no_mangle]
@@ -284,17 +195,7 @@ macro_rules! export_fmu {
                 dvKnown: *const fmi2Real,
                 dvUnknown: *mut fmi2Real,
             ) -> fmi2Status {
-                unsafe {
-                    $crate::abi::get_directional_derivative::<$model>(
-                        c,
-                        vUnknown_ref,
-                        nUnknown,
-                        vKnown_ref,
-                        nKnown,
-                        dvKnown,
-                        dvUnknown,
-                    )
-                }
+                unsafe { $crate::abi::get_directional_derivative::<$model>(c, vUnknown_ref, nUnknown, vKnown_ref, nKnown, dvKnown, dvUnknown) }
             }
 
             #[no_mangle]
@@ -318,9 +219,7 @@ macro_rules! export_fmu {
                 order: *const fmi2Integer,
                 value: *mut fmi2Real,
             ) -> fmi2Status {
-                unsafe {
-                    $crate::abi::get_real_output_derivatives::<$model>(c, vr, nvr, order, value)
-                }
+                unsafe { $crate::abi::get_real_output_derivatives::<$model>(c, vr, nvr, order, value) }
             }
 
             #[no_mangle]
@@ -331,14 +230,7 @@ macro_rules! export_fmu {
                 communicationStepSize: fmi2Real,
                 noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
             ) -> fmi2Status {
-                unsafe {
-                    $crate::abi::do_step::<$model>(
-                        c,
-                        currentCommunicationPoint,
-                        communicationStepSize,
-                        noSetFMUStatePriorToCurrentPoint,
-                    )
-                }
+                unsafe { $crate::abi::do_step::<$model>(c, currentCommunicationPoint, communicationStepSize, noSetFMUStatePriorToCurrentPoint) }
             }
 
             #[no_mangle]
@@ -349,51 +241,31 @@ macro_rules! export_fmu {
 
             #[no_mangle]
             #[allow(non_snake_case, unsafe_code, clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2GetStatus(
-                c: fmi2Component,
-                s: fmi2StatusKind,
-                value: *mut fmi2Status,
-            ) -> fmi2Status {
+            pub extern "C" fn fmi2GetStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Status) -> fmi2Status {
                 unsafe { $crate::abi::get_status::<$model>(c, s, value) }
             }
 
             #[no_mangle]
             #[allow(non_snake_case, unsafe_code, clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2GetRealStatus(
-                c: fmi2Component,
-                s: fmi2StatusKind,
-                value: *mut fmi2Real,
-            ) -> fmi2Status {
+            pub extern "C" fn fmi2GetRealStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Real) -> fmi2Status {
                 unsafe { $crate::abi::get_real_status::<$model>(c, s, value) }
             }
 
             #[no_mangle]
             #[allow(non_snake_case, unsafe_code, clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2GetIntegerStatus(
-                c: fmi2Component,
-                s: fmi2StatusKind,
-                value: *mut fmi2Integer,
-            ) -> fmi2Status {
+            pub extern "C" fn fmi2GetIntegerStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Integer) -> fmi2Status {
                 unsafe { $crate::abi::get_integer_status::<$model>(c, s, value) }
             }
 
             #[no_mangle]
             #[allow(non_snake_case, unsafe_code, clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2GetBooleanStatus(
-                c: fmi2Component,
-                s: fmi2StatusKind,
-                value: *mut fmi2Boolean,
-            ) -> fmi2Status {
+            pub extern "C" fn fmi2GetBooleanStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Boolean) -> fmi2Status {
                 unsafe { $crate::abi::get_boolean_status::<$model>(c, s, value) }
             }
 
             #[no_mangle]
             #[allow(non_snake_case, unsafe_code, clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2GetStringStatus(
-                c: fmi2Component,
-                s: fmi2StatusKind,
-                value: *mut fmi2String,
-            ) -> fmi2Status {
+            pub extern "C" fn fmi2GetStringStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2String) -> fmi2Status {
                 unsafe { $crate::abi::get_string_status::<$model>(c, s, value) }
             }
         };

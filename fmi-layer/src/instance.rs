@@ -26,10 +26,7 @@ pub const STATE_FORMAT_VERSION: u32 = 1;
 pub const LOG_CATEGORIES: [(&str, &str); 4] = [
     ("logEvents", "Model events (state changes of the model during a step)"),
     ("logStatusWarning", "Messages with status fmi2Warning"),
-    (
-        "logStatusError",
-        "Messages with status fmi2Error or fmi2Fatal (always passed to the logger)",
-    ),
+    ("logStatusError", "Messages with status fmi2Error or fmi2Fatal (always passed to the logger)"),
     ("logAll", "Every category, plus a trace of the FMI function calls"),
 ];
 
@@ -72,18 +69,8 @@ pub(crate) struct Logger {
 }
 
 impl Logger {
-    pub(crate) fn new(
-        func: fmi2CallbackLogger,
-        env: fmi2ComponentEnvironment,
-        name: &CStr,
-        logging_on: bool,
-    ) -> Logger {
-        Logger {
-            func,
-            env,
-            name: name.to_owned(),
-            categories: if logging_on { CAT_EVERY } else { 0 },
-        }
+    pub(crate) fn new(func: fmi2CallbackLogger, env: fmi2ComponentEnvironment, name: &CStr, logging_on: bool) -> Logger {
+        Logger { func, env, name: name.to_owned(), categories: if logging_on { CAT_EVERY } else { 0 } }
     }
 
     /// Debug logging enabled for `cat` (`logAll` enables everything).
@@ -109,14 +96,7 @@ impl Logger {
     }
 }
 
-pub(crate) fn emit_raw(
-    func: fmi2CallbackLogger,
-    env: fmi2ComponentEnvironment,
-    name: &CStr,
-    status: fmi2Status,
-    category: &CStr,
-    msg: &str,
-) {
+pub(crate) fn emit_raw(func: fmi2CallbackLogger, env: fmi2ComponentEnvironment, name: &CStr, status: fmi2Status, category: &CStr, msg: &str) {
     let mut buf = Vec::with_capacity(msg.len() + 8);
     for &b in msg.as_bytes() {
         match b {
@@ -159,15 +139,11 @@ enum Lookup {
 
 impl Lookup {
     fn build<M>(vars: &[Variable<M>]) -> Result<Lookup, String> {
-        let mut pairs: Vec<(u32, u32)> =
-            vars.iter().enumerate().map(|(i, v)| (v.vr, i as u32)).collect();
+        let mut pairs: Vec<(u32, u32)> = vars.iter().enumerate().map(|(i, v)| (v.vr, i as u32)).collect();
         pairs.sort_unstable();
         for w in pairs.windows(2) {
             if w[0].0 == w[1].0 {
-                return Err(format!(
-                    "value reference {} used by '{}' and '{}'",
-                    w[0].0, vars[w[0].1 as usize].name, vars[w[1].1 as usize].name
-                ));
+                return Err(format!("value reference {} used by '{}' and '{}'", w[0].0, vars[w[0].1 as usize].name, vars[w[1].1 as usize].name));
             }
         }
         let max_vr = pairs.last().map_or(0, |p| p.0 as usize);
@@ -398,15 +374,7 @@ impl<M: FmuModel> Instance<M> {
             Err(e) => return Err((log, e)),
         };
         let fast = FastPath::build(M::variables(), &lookup);
-        Ok(Box::new(Instance {
-            magic: INSTANCE_MAGIC,
-            layer: Layer::new(),
-            log,
-            lookup,
-            fast,
-            model: M::default(),
-            snapshots: Vec::new(),
-        }))
+        Ok(Box::new(Instance { magic: INSTANCE_MAGIC, layer: Layer::new(), log, lookup, fast, model: M::default(), snapshots: Vec::new() }))
     }
 
     /// Take ownership of a new FMU state; returns the fmi2FMUstate.
@@ -471,21 +439,13 @@ impl<M: FmuModel> Instance<M> {
         }
     }
 
-    pub(crate) fn setup_experiment(
-        &mut self,
-        start: f64,
-        stop_defined: bool,
-        stop: f64,
-    ) -> fmi2Status {
+    pub(crate) fn setup_experiment(&mut self, start: f64, stop_defined: bool, stop: f64) -> fmi2Status {
         let f = FmiFn::SetupExperiment;
         if !start.is_finite() {
             return self.fail(f, format_args!("startTime {start} is not finite"));
         }
         if stop_defined && !(stop.is_finite() && stop >= start) {
-            return self.fail(
-                f,
-                format_args!("stopTime {stop} must be finite and not before startTime {start}"),
-            );
+            return self.fail(f, format_args!("stopTime {stop} must be finite and not before startTime {start}"));
         }
         self.layer.start_time = start;
         self.layer.time = start;
@@ -528,19 +488,10 @@ impl<M: FmuModel> Instance<M> {
             return self.fail(f, format_args!("currentCommunicationPoint {t} is not finite"));
         }
         if !(h.is_finite() && h > 0.0) {
-            return self.fail(
-                f,
-                format_args!("communicationStepSize {h} must be finite and greater than 0"),
-            );
+            return self.fail(f, format_args!("communicationStepSize {h} must be finite and greater than 0"));
         }
         if !same_time(t, self.layer.time) {
-            return self.fail(
-                f,
-                format_args!(
-                    "currentCommunicationPoint {t} differs from the end of the last step {}",
-                    self.layer.time
-                ),
-            );
+            return self.fail(f, format_args!("currentCommunicationPoint {t} differs from the end of the last step {}", self.layer.time));
         }
         let end = t + h;
         if !(end > t && end.is_finite()) {
@@ -558,10 +509,7 @@ impl<M: FmuModel> Instance<M> {
         }
         if let Some(stop) = self.layer.stop_time {
             if end > stop && !same_time(end, stop) {
-                return self.fail(
-                    f,
-                    format_args!("step from {t} to {end} ends after the stop time {stop}"),
-                );
+                return self.fail(f, format_args!("step from {t} to {end} ends after the stop time {stop}"));
             }
         }
         let mut ev = Events { log: &self.log, on: self.log.enabled(CAT_EVENTS) };
@@ -570,10 +518,7 @@ impl<M: FmuModel> Instance<M> {
                 self.layer.time = end;
                 FMI2_OK
             }
-            Err(msg) => self.fail_to_error(
-                f,
-                format_args!("step from {t} with size {h} failed: {msg}"),
-            ),
+            Err(msg) => self.fail_to_error(f, format_args!("step from {t} with size {h} failed: {msg}")),
         }
     }
 
@@ -589,15 +534,7 @@ impl<M: FmuModel> Instance<M> {
 
     #[cold]
     fn wrong_type(&self, f: FmiFn, v: &Variable<M>, wanted: &str) -> fmi2Status {
-        self.fail(
-            f,
-            format_args!(
-                "value reference {} is the {:?} variable '{}', not a {wanted}",
-                v.vr,
-                v.var_type(),
-                v.name
-            ),
-        )
+        self.fail(f, format_args!("value reference {} is the {:?} variable '{}', not a {wanted}", v.vr, v.var_type(), v.name))
     }
 
     #[inline]
@@ -672,9 +609,7 @@ impl<M: FmuModel> Instance<M> {
         for (&vr, o) in vrs.iter().zip(out.iter_mut()) {
             match self.var(vr) {
                 Some(v) => match v.access {
-                    Accessor::Boolean { get, .. } => {
-                        *o = if get(&self.model) { FMI2_TRUE } else { FMI2_FALSE }
-                    }
+                    Accessor::Boolean { get, .. } => *o = if get(&self.model) { FMI2_TRUE } else { FMI2_FALSE },
                     _ => return self.wrong_type(FmiFn::GetBoolean, v, "Boolean"),
                 },
                 None => return self.unknown_vr(FmiFn::GetBoolean, vr),
@@ -700,10 +635,7 @@ impl<M: FmuModel> Instance<M> {
         let state = self.layer.state;
         let ok = match v.causality {
             Causality::Input => true,
-            Causality::Parameter => {
-                v.variability == Variability::Tunable
-                    || matches!(state, State::Instantiated | State::InitializationMode)
-            }
+            Causality::Parameter => v.variability == Variability::Tunable || matches!(state, State::Instantiated | State::InitializationMode),
             Causality::Output | Causality::Local => false,
         };
         if ok && v.is_settable() {
@@ -716,36 +648,18 @@ impl<M: FmuModel> Instance<M> {
             (Causality::Output, _) => "an output",
             (Causality::Local, _) => "a local variable",
         };
-        Err(self.fail(
-            f,
-            format_args!(
-                "variable '{}' (value reference {}) is {what} and cannot be set in state {state}",
-                v.name, v.vr
-            ),
-        ))
+        Err(self.fail(f, format_args!("variable '{}' (value reference {}) is {what} and cannot be set in state {state}", v.name, v.vr)))
     }
 
     fn check_bounds(&self, f: FmiFn, v: &Variable<M>, x: f64) -> Result<(), fmi2Status> {
         if let Some(min) = v.min {
             if x < min {
-                return Err(self.fail(
-                    f,
-                    format_args!(
-                        "value {x} for '{}' (value reference {}) is below its minimum {min}",
-                        v.name, v.vr
-                    ),
-                ));
+                return Err(self.fail(f, format_args!("value {x} for '{}' (value reference {}) is below its minimum {min}", v.name, v.vr)));
             }
         }
         if let Some(max) = v.max {
             if x > max {
-                return Err(self.fail(
-                    f,
-                    format_args!(
-                        "value {x} for '{}' (value reference {}) is above its maximum {max}",
-                        v.name, v.vr
-                    ),
-                ));
+                return Err(self.fail(f, format_args!("value {x} for '{}' (value reference {}) is above its maximum {max}", v.name, v.vr)));
             }
         }
         Ok(())
@@ -786,13 +700,7 @@ impl<M: FmuModel> Instance<M> {
                 return s;
             }
             if !x.is_finite() {
-                return self.fail(
-                    f,
-                    format_args!(
-                        "value {x} for '{}' (value reference {}) is not finite",
-                        v.name, v.vr
-                    ),
-                );
+                return self.fail(f, format_args!("value {x} for '{}' (value reference {}) is not finite", v.name, v.vr));
             }
             if let Err(s) = self.check_bounds(f, v, x) {
                 return s;
@@ -845,8 +753,7 @@ impl<M: FmuModel> Instance<M> {
             }
         }
         for (&vr, &x) in vrs.iter().zip(vals) {
-            if let Some(Accessor::Integer { set: Some(set), .. }) = self.var(vr).map(|v| &v.access)
-            {
+            if let Some(Accessor::Integer { set: Some(set), .. }) = self.var(vr).map(|v| &v.access) {
                 set(&mut self.model, x);
             }
         }
@@ -890,8 +797,7 @@ impl<M: FmuModel> Instance<M> {
             }
         }
         for (&vr, &x) in vrs.iter().zip(vals) {
-            if let Some(Accessor::Boolean { set: Some(set), .. }) = self.var(vr).map(|v| &v.access)
-            {
+            if let Some(Accessor::Boolean { set: Some(set), .. }) = self.var(vr).map(|v| &v.access) {
                 set(&mut self.model, x != FMI2_FALSE);
             }
         }
@@ -916,8 +822,7 @@ impl<M: FmuModel> Instance<M> {
             layer: s.layer,
             model: &s.model,
         };
-        let bytes =
-            serde_json::to_vec(&blob).map_err(|e| format!("cannot serialize the model state: {e}"))?;
+        let bytes = serde_json::to_vec(&blob).map_err(|e| format!("cannot serialize the model state: {e}"))?;
         // serde_json writes NaN and infinities as `null`, which does not read
         // back: refuse such a state instead of handing out a blob that
         // fmi2DeSerializeFMUstate would reject.
@@ -931,13 +836,9 @@ impl<M: FmuModel> Instance<M> {
     }
 
     pub(crate) fn deserialize(bytes: &[u8]) -> Result<Snapshot<M>, String> {
-        let header: BlobHeader = serde_json::from_slice(bytes)
-            .map_err(|e| format!("not a serialized FMU state of this layer (truncated or corrupt: {e})"))?;
+        let header: BlobHeader = serde_json::from_slice(bytes).map_err(|e| format!("not a serialized FMU state of this layer (truncated or corrupt: {e})"))?;
         if header.format != STATE_FORMAT || header.version != STATE_FORMAT_VERSION {
-            return Err(format!(
-                "state format '{}' version {} is not '{STATE_FORMAT}' version {STATE_FORMAT_VERSION}",
-                header.format, header.version
-            ));
+            return Err(format!("state format '{}' version {} is not '{STATE_FORMAT}' version {STATE_FORMAT_VERSION}", header.format, header.version));
         }
         if header.guid != M::GUID || header.model_identifier != M::MODEL_IDENTIFIER {
             return Err(format!(
@@ -948,8 +849,7 @@ impl<M: FmuModel> Instance<M> {
                 M::GUID
             ));
         }
-        let body: BlobBody<M> = serde_json::from_slice(bytes)
-            .map_err(|e| format!("corrupt serialized FMU state: {e}"))?;
+        let body: BlobBody<M> = serde_json::from_slice(bytes).map_err(|e| format!("corrupt serialized FMU state: {e}"))?;
         // Only states an instance can be in when fmi2GetFMUstate is allowed.
         if body.layer.state == State::Fatal {
             return Err("corrupt serialized FMU state: it claims the state Fatal, which no FMU state \
@@ -958,10 +858,7 @@ impl<M: FmuModel> Instance<M> {
         }
         if let Some(stop) = body.layer.stop_time {
             if stop < body.layer.start_time {
-                return Err(format!(
-                    "corrupt serialized FMU state: stop time {stop} is before the start time {}",
-                    body.layer.start_time
-                ));
+                return Err(format!("corrupt serialized FMU state: stop time {stop} is before the start time {}", body.layer.start_time));
             }
         }
         Ok(Snapshot { magic: SNAPSHOT_MAGIC, guid: M::GUID, layer: body.layer, model: body.model })

@@ -17,8 +17,8 @@ pub mod variables;
 pub mod xml;
 
 pub mod presets;
+pub use instance::{Instance, LOG_CATEGORIES, STATE_FORMAT, STATE_FORMAT_VERSION};
 pub use model::{DefaultExperiment, EventLog, FmuModel, NoLog};
 pub use sample::SampleClock;
-pub use variables::*;
-pub use instance::{Instance, LOG_CATEGORIES, STATE_FORMAT, STATE_FORMAT_VERSION};
 pub use state::{FmiFn, State};
+pub use variables::*;

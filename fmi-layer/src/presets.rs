@@ -30,7 +30,10 @@ pub fn values_of<M: FmuModel>(m: &M, names: &[&str]) -> Vec<(&'static str, Param
     names
         .iter()
         .map(|name| {
-            let v = M::variables().iter().find(|v| v.name == *name).unwrap_or_else(|| panic!("preset parameter {name} not in the variable table of {}", M::MODEL_NAME));
+            let v = M::variables()
+                .iter()
+                .find(|v| v.name == *name)
+                .unwrap_or_else(|| panic!("preset parameter {name} not in the variable table of {}", M::MODEL_NAME));
             let val = match v.access {
                 Accessor::Real { get, .. } => ParamValue::Real(get(m)),
                 Accessor::Integer { get, .. } => ParamValue::Integer(get(m)),

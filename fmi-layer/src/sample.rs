@@ -101,7 +101,7 @@ mod tests {
         assert_eq!(c.advance(0.05, ts).unwrap(), 2..5);
         assert_eq!(c.advance(0.05 + 3.4e-12, ts).unwrap(), 5..5); // sample 5 at 0.05 is at the end
         assert_eq!(c.advance(1.2, ts).unwrap(), 5..120); // 115 samples in one step
-        // a step that ends a little before an instant by round-off
+                                                         // a step that ends a little before an instant by round-off
         assert_eq!(c.advance(1.21 - 1e-12, ts).unwrap(), 120..121);
         assert_eq!(c.advance(1.22, ts).unwrap(), 121..122);
         assert_eq!(c.time(121, ts), 1.21);

@@ -38,14 +38,7 @@ impl State {
         }
     }
 
-    pub const ALL: [State; 6] = [
-        State::Instantiated,
-        State::InitializationMode,
-        State::StepComplete,
-        State::Terminated,
-        State::Error,
-        State::Fatal,
-    ];
+    pub const ALL: [State; 6] = [State::Instantiated, State::InitializationMode, State::StepComplete, State::Terminated, State::Error, State::Fatal];
 }
 
 impl fmt::Display for State {
@@ -198,17 +191,9 @@ impl FmiFn {
             FmiFn::ExitInitializationMode => INIT,
             FmiFn::Terminate => STEP,
             FmiFn::Reset => NOT_FATAL,
-            FmiFn::GetReal | FmiFn::GetInteger | FmiFn::GetBoolean | FmiFn::GetString => {
-                INIT | STEP | TERM | ERR
-            }
-            FmiFn::SetReal | FmiFn::SetInteger | FmiFn::SetBoolean | FmiFn::SetString => {
-                INST | INIT | STEP
-            }
-            FmiFn::GetFMUstate
-            | FmiFn::SetFMUstate
-            | FmiFn::SerializedFMUstateSize
-            | FmiFn::SerializeFMUstate
-            | FmiFn::DeSerializeFMUstate => NOT_FATAL,
+            FmiFn::GetReal | FmiFn::GetInteger | FmiFn::GetBoolean | FmiFn::GetString => INIT | STEP | TERM | ERR,
+            FmiFn::SetReal | FmiFn::SetInteger | FmiFn::SetBoolean | FmiFn::SetString => INST | INIT | STEP,
+            FmiFn::GetFMUstate | FmiFn::SetFMUstate | FmiFn::SerializedFMUstateSize | FmiFn::SerializeFMUstate | FmiFn::DeSerializeFMUstate => NOT_FATAL,
             FmiFn::FreeFMUstate => NOT_FATAL | FATAL,
             FmiFn::GetDirectionalDerivative => INIT | STEP | TERM | ERR,
             FmiFn::SetRealInputDerivatives => INST | INIT | STEP,
@@ -216,11 +201,7 @@ impl FmiFn {
             FmiFn::DoStep => STEP,
             // Only in stepInProgress, which never occurs.
             FmiFn::CancelStep => 0,
-            FmiFn::GetStatus
-            | FmiFn::GetRealStatus
-            | FmiFn::GetIntegerStatus
-            | FmiFn::GetBooleanStatus
-            | FmiFn::GetStringStatus => STEP | TERM,
+            FmiFn::GetStatus | FmiFn::GetRealStatus | FmiFn::GetIntegerStatus | FmiFn::GetBooleanStatus | FmiFn::GetStringStatus => STEP | TERM,
         }
     }
 
@@ -303,8 +284,7 @@ mod tests {
 
     #[test]
     fn error_state_allows_only_inspection_and_recovery() {
-        let allowed: Vec<&str> =
-            FmiFn::ALL.iter().filter(|f| f.allowed_in(State::Error)).map(|f| f.name()).collect();
+        let allowed: Vec<&str> = FmiFn::ALL.iter().filter(|f| f.allowed_in(State::Error)).map(|f| f.name()).collect();
         let expected = [
             "fmi2GetTypesPlatform",
             "fmi2GetVersion",

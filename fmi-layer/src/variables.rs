@@ -209,13 +209,7 @@ pub const fn real_input<M>(
 }
 
 /// A continuous Real output.
-pub const fn real_output<M>(
-    name: &'static str,
-    vr: u32,
-    unit: &'static str,
-    description: &'static str,
-    get: fn(&M) -> f64,
-) -> Variable<M> {
+pub const fn real_output<M>(name: &'static str, vr: u32, unit: &'static str, description: &'static str, get: fn(&M) -> f64) -> Variable<M> {
     entry(name, vr, Causality::Output, Variability::Continuous, unit, None, None, description, Accessor::Real { get, set: None })
 }
 
@@ -233,12 +227,7 @@ pub const fn int_input<M>(
 }
 
 /// A discrete Integer output (for example a mode or state code).
-pub const fn int_output<M>(
-    name: &'static str,
-    vr: u32,
-    description: &'static str,
-    get: fn(&M) -> i32,
-) -> Variable<M> {
+pub const fn int_output<M>(name: &'static str, vr: u32, description: &'static str, get: fn(&M) -> i32) -> Variable<M> {
     entry(name, vr, Causality::Output, Variability::Discrete, "", None, None, description, Accessor::Integer { get, set: None })
 }
 
@@ -261,23 +250,12 @@ pub const fn bool_param<M>(name: &'static str, vr: u32, description: &'static st
 }
 
 /// A discrete Boolean input.
-pub const fn bool_input<M>(
-    name: &'static str,
-    vr: u32,
-    description: &'static str,
-    get: fn(&M) -> bool,
-    set: fn(&mut M, bool),
-) -> Variable<M> {
+pub const fn bool_input<M>(name: &'static str, vr: u32, description: &'static str, get: fn(&M) -> bool, set: fn(&mut M, bool)) -> Variable<M> {
     entry(name, vr, Causality::Input, Variability::Discrete, "", None, None, description, Accessor::Boolean { get, set: Some(set) })
 }
 
 /// A discrete Boolean output.
-pub const fn bool_output<M>(
-    name: &'static str,
-    vr: u32,
-    description: &'static str,
-    get: fn(&M) -> bool,
-) -> Variable<M> {
+pub const fn bool_output<M>(name: &'static str, vr: u32, description: &'static str, get: fn(&M) -> bool) -> Variable<M> {
     entry(name, vr, Causality::Output, Variability::Discrete, "", None, None, description, Accessor::Boolean { get, set: None })
 }
 
@@ -294,19 +272,7 @@ const fn entry<M>(
     description: &'static str,
     access: Accessor<M>,
 ) -> Variable<M> {
-    Variable {
-        name,
-        vr,
-        causality,
-        variability,
-        unit,
-        description,
-        min,
-        max,
-        initial_deps: InitialDeps::PARAMETERS,
-        int_type: None,
-        access,
-    }
+    Variable { name, vr, causality, variability, unit, description, min, max, initial_deps: InitialDeps::PARAMETERS, int_type: None, access }
 }
 
 #[cfg(test)]
@@ -319,10 +285,8 @@ mod tests {
         y: f64,
     }
 
-    static TOY_VARS: &[Variable<Toy>] = &[
-        real_param("k", 1, "N.m/rad", Some(0.0), None, "stiffness", |m| m.k, |m, v| m.k = v),
-        real_output("y", 2, "rad", "angle", |m| m.y),
-    ];
+    static TOY_VARS: &[Variable<Toy>] =
+        &[real_param("k", 1, "N.m/rad", Some(0.0), None, "stiffness", |m| m.k, |m, v| m.k = v), real_output("y", 2, "rad", "angle", |m| m.y)];
 
     #[test]
     fn table_reads_and_writes_through_accessors() {

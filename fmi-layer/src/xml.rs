@@ -17,7 +17,7 @@
 //! that a master rejects.
 
 use crate::model::FmuModel;
-use crate::variables::{Accessor, Causality, IntegerType, Variability, VarType, Variable};
+use crate::variables::{Accessor, Causality, IntegerType, VarType, Variability, Variable};
 use std::collections::HashSet;
 use std::fmt::Write;
 
@@ -235,11 +235,7 @@ pub fn initial_for(c: Causality, v: Variability) -> Result<Option<&'static str>,
         (C::Input, V::Discrete | V::Continuous) => Ok(None),
         (C::Output, V::Discrete | V::Continuous) => Ok(Some("calculated")),
         (C::Local, _) => Ok(Some("calculated")),
-        _ => Err(format!(
-            "causality=\"{}\" with variability=\"{}\" is not allowed by FMI 2.0",
-            causality_name(c),
-            variability_name(v)
-        )),
+        _ => Err(format!("causality=\"{}\" with variability=\"{}\" is not allowed by FMI 2.0", causality_name(c), variability_name(v))),
     }
 }
 
@@ -266,10 +262,7 @@ pub fn format_real(x: f64) -> String {
 
 /// An f64 bound of an Integer variable as i32 text; panics unless integral.
 fn format_int_bound(name: &str, what: &str, x: f64) -> String {
-    assert!(
-        x.is_finite() && x.fract() == 0.0 && x >= i32::MIN as f64 && x <= i32::MAX as f64,
-        "Integer variable \"{name}\": {what} {x} is not an i32"
-    );
+    assert!(x.is_finite() && x.fract() == 0.0 && x >= i32::MIN as f64 && x <= i32::MAX as f64, "Integer variable \"{name}\": {what} {x} is not an i32");
     format!("{}", x as i32)
 }
 
@@ -317,12 +310,7 @@ fn check_table<M: FmuModel>(vars: &[Variable<M>]) {
         }
         let ty = v.var_type();
         if ty != VarType::Real {
-            assert!(
-                v.variability != Variability::Continuous,
-                "variable \"{}\" is {} and must not be continuous",
-                v.name,
-                type_name(ty)
-            );
+            assert!(v.variability != Variability::Continuous, "variable \"{}\" is {} and must not be continuous", v.name, type_name(ty));
             assert!(v.unit.is_empty(), "variable \"{}\" is {} and cannot carry a unit", v.name, type_name(ty));
         }
         if ty == VarType::Boolean {
@@ -333,10 +321,7 @@ fn check_table<M: FmuModel>(vars: &[Variable<M>]) {
             assert!(t.min <= t.max, "Integer type {}: min {} > max {}", t.name, t.min, t.max);
         }
         if !v.unit.is_empty() && unit_def(v.unit).is_none() {
-            panic!(
-                "variable \"{}\" uses unit \"{}\" which is not in dht_fmi::xml::UNITS; add it with its base-unit exponents",
-                v.name, v.unit
-            );
+            panic!("variable \"{}\" uses unit \"{}\" which is not in dht_fmi::xml::UNITS; add it with its base-unit exponents", v.name, v.unit);
         }
         if let (Some(lo), Some(hi)) = (v.min, v.max) {
             assert!(lo <= hi, "variable \"{}\": min {lo} > max {hi}", v.name);
@@ -398,10 +383,7 @@ pub fn used_int_types<M>(vars: &[Variable<M>]) -> Vec<&'static IntegerType> {
 /// The declared types of the Real variables of the table, in the order of
 /// [`REAL_TYPES`].
 pub fn used_real_types<M>(vars: &[Variable<M>]) -> Vec<&'static RealType> {
-    REAL_TYPES
-        .iter()
-        .filter(|t| vars.iter().any(|v| v.var_type() == VarType::Real && v.unit == t.unit))
-        .collect()
+    REAL_TYPES.iter().filter(|t| vars.iter().any(|v| v.var_type() == VarType::Real && v.unit == t.unit)).collect()
 }
 
 /// The units used by the table, in the order of [`UNITS`].
@@ -416,9 +398,10 @@ pub fn used_units<M>(vars: &[Variable<M>]) -> Vec<&'static UnitDef> {
 pub fn initial_dependencies<M>(vars: &[Variable<M>], v: &Variable<M>) -> Vec<usize> {
     let deps = v.initial_deps;
     for name in deps.knowns {
-        let known = vars.iter().find(|k| k.name == *name).unwrap_or_else(|| {
-            panic!("output \"{}\": initial dependency \"{name}\" is not a variable of the table", v.name)
-        });
+        let known = vars
+            .iter()
+            .find(|k| k.name == *name)
+            .unwrap_or_else(|| panic!("output \"{}\": initial dependency \"{name}\" is not a variable of the table", v.name));
         assert!(
             matches!(known.causality, Causality::Input | Causality::Parameter),
             "output \"{}\": initial dependency \"{name}\" is {}, not an input or parameter",
@@ -428,9 +411,7 @@ pub fn initial_dependencies<M>(vars: &[Variable<M>], v: &Variable<M>) -> Vec<usi
     }
     vars.iter()
         .enumerate()
-        .filter(|(_, k)| {
-            deps.knowns.contains(&k.name) || (deps.all_parameters && k.causality == Causality::Parameter)
-        })
+        .filter(|(_, k)| deps.knowns.contains(&k.name) || (deps.all_parameters && k.causality == Causality::Parameter))
         .map(|(i, _)| i + 1)
         .collect()
 }
@@ -522,11 +503,7 @@ pub fn model_description<M: FmuModel>() -> String {
     }
     x.push_str("  </LogCategories>\n");
 
-    assert!(
-        exp.start_time < exp.stop_time && exp.step_size > 0.0,
-        "{}: default experiment needs start < stop and step > 0",
-        M::MODEL_IDENTIFIER
-    );
+    assert!(exp.start_time < exp.stop_time && exp.step_size > 0.0, "{}: default experiment needs start < stop and step > 0", M::MODEL_IDENTIFIER);
     let _ = writeln!(
         x,
         "\n  <DefaultExperiment startTime=\"{}\" stopTime=\"{}\" stepSize=\"{}\"/>",
@@ -538,21 +515,11 @@ pub fn model_description<M: FmuModel>() -> String {
     x.push_str("\n  <ModelVariables>\n");
     for (i, v) in vars.iter().enumerate() {
         let index = i + 1;
-        let _ = write!(
-            x,
-            "    <!-- {index} -->\n    <ScalarVariable name=\"{}\" valueReference=\"{}\"",
-            escape(v.name),
-            v.vr
-        );
+        let _ = write!(x, "    <!-- {index} -->\n    <ScalarVariable name=\"{}\" valueReference=\"{}\"", escape(v.name), v.vr);
         if !v.description.is_empty() {
             let _ = write!(x, " description=\"{}\"", escape(v.description));
         }
-        let _ = write!(
-            x,
-            " causality=\"{}\" variability=\"{}\"",
-            causality_name(v.causality),
-            variability_name(v.variability)
-        );
+        let _ = write!(x, " causality=\"{}\" variability=\"{}\"", causality_name(v.causality), variability_name(v.variability));
         if let Ok(Some(initial)) = initial_for(v.causality, v.variability) {
             let _ = write!(x, " initial=\"{initial}\"");
         }
@@ -582,12 +549,7 @@ pub fn model_description<M: FmuModel>() -> String {
     // initial="calculated" there (FMPy's validate_fmu checks it), each
     // with the knowns its initial value is computed from. Neither list may
     // be empty, so both are left out when the model has no outputs.
-    let outputs: Vec<usize> = vars
-        .iter()
-        .enumerate()
-        .filter(|(_, v)| v.causality == Causality::Output)
-        .map(|(i, _)| i + 1)
-        .collect();
+    let outputs: Vec<usize> = vars.iter().enumerate().filter(|(_, v)| v.causality == Causality::Output).map(|(i, _)| i + 1).collect();
     if outputs.is_empty() {
         x.push_str("\n  <ModelStructure/>\n");
     } else {
@@ -737,7 +699,9 @@ pub(crate) mod tests {
     fn declares_exactly_the_used_units_with_exponents() {
         let xml = model_description::<Toy>();
         assert!(xml.contains("<Unit name=\"N.m/rad\">\n      <BaseUnit kg=\"1\" m=\"2\" s=\"-2\" rad=\"-1\"/>"));
-        assert!(xml.contains("<Unit name=\"rad/s\">\n      <BaseUnit s=\"-1\" rad=\"1\"/>\n      <DisplayUnit name=\"rpm\" factor=\"9.54929658551372\"/>\n    </Unit>"));
+        assert!(xml.contains(
+            "<Unit name=\"rad/s\">\n      <BaseUnit s=\"-1\" rad=\"1\"/>\n      <DisplayUnit name=\"rpm\" factor=\"9.54929658551372\"/>\n    </Unit>"
+        ));
         assert!(xml.contains("<Unit name=\"rpm\">\n      <BaseUnit s=\"-1\" rad=\"1\" factor=\"0.10471975511965977\"/>\n    </Unit>"));
         assert!(xml.contains("<Unit name=\"J\">\n      <BaseUnit kg=\"1\" m=\"2\" s=\"-2\"/>"));
         assert_eq!(xml.matches("<Unit name=").count(), 4);
@@ -862,9 +826,17 @@ pub(crate) mod tests {
     fn type_definitions_carry_quantity_display_unit_nominal_and_codes() {
         let xml = model_description::<Toy>();
         let td = &xml[xml.find("<TypeDefinitions>").unwrap()..xml.find("</TypeDefinitions>").unwrap()];
-        assert!(td.contains("<SimpleType name=\"AngularVelocity\">\n      <Real quantity=\"AngularVelocity\" unit=\"rad/s\" displayUnit=\"rpm\"/>\n    </SimpleType>"), "{td}");
+        assert!(
+            td.contains(
+                "<SimpleType name=\"AngularVelocity\">\n      <Real quantity=\"AngularVelocity\" unit=\"rad/s\" displayUnit=\"rpm\"/>\n    </SimpleType>"
+            ),
+            "{td}"
+        );
         assert!(td.contains("<SimpleType name=\"Energy\">\n      <Real quantity=\"Energy\" unit=\"J\" nominal=\"1000000.0\"/>"), "{td}");
-        assert!(td.contains("<SimpleType name=\"ToyState\" description=\"0 off, 1 on, 2 broken\">\n      <Integer min=\"0\" max=\"2\"/>\n    </SimpleType>"), "{td}");
+        assert!(
+            td.contains("<SimpleType name=\"ToyState\" description=\"0 off, 1 on, 2 broken\">\n      <Integer min=\"0\" max=\"2\"/>\n    </SimpleType>"),
+            "{td}"
+        );
         assert_eq!(td.matches("<SimpleType").count(), 5, "{td}");
         let order = ["</UnitDefinitions>", "<TypeDefinitions>", "<LogCategories>"];
         let pos: Vec<usize> = order.iter().map(|e| xml.find(e).unwrap()).collect();
@@ -976,10 +948,7 @@ pub(crate) mod tests {
     #[test]
     #[should_panic(expected = "initial dependency \"b\" is output, not an input or parameter")]
     fn refuses_initial_dependency_on_an_output() {
-        bad_model!(DepOnOutput, &[
-            with_initial_deps(InitialDeps::on(&["b"]), real_output("a", 1, "m", "", |m| m.a)),
-            real_output("b", 2, "m", "", |m| m.b)
-        ]);
+        bad_model!(DepOnOutput, &[with_initial_deps(InitialDeps::on(&["b"]), real_output("a", 1, "m", "", |m| m.a)), real_output("b", 2, "m", "", |m| m.b)]);
         model_description::<DepOnOutput>();
     }
 

@@ -4,7 +4,7 @@
 
 use dht_fmi::abi;
 use dht_fmi::ffi::*;
-use dht_fmi::{real_input, real_output, int_output, DefaultExperiment, EventLog, FmuModel, Variable};
+use dht_fmi::{int_output, real_input, real_output, DefaultExperiment, EventLog, FmuModel, Variable};
 use serde::{Deserialize, Serialize};
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
@@ -45,11 +45,8 @@ struct Toy {
     n: i32,
 }
 
-static TOY_VARS: &[Variable<Toy>] = &[
-    real_input("u", 0, "1", "input", |m| m.u, |m, v| m.u = v),
-    real_output("y", 1, "1", "integral of u", |m| m.y),
-    int_output("n", 2, "steps", |m| m.n),
-];
+static TOY_VARS: &[Variable<Toy>] =
+    &[real_input("u", 0, "1", "input", |m| m.u, |m, v| m.u = v), real_output("y", 1, "1", "integral of u", |m| m.y), int_output("n", 2, "steps", |m| m.n)];
 
 impl FmuModel for Toy {
     const MODEL_NAME: &'static str = "Toy";
@@ -80,13 +77,7 @@ impl FmuModel for Toy {
 
 static MESSAGES: std::sync::Mutex<Vec<String>> = std::sync::Mutex::new(Vec::new());
 
-unsafe extern "C" fn logger(
-    _env: *mut c_void,
-    _name: *const c_char,
-    _status: c_int,
-    _category: *const c_char,
-    message: *const c_char,
-) {
+unsafe extern "C" fn logger(_env: *mut c_void, _name: *const c_char, _status: c_int, _category: *const c_char, message: *const c_char) {
     MESSAGES.lock().unwrap().push(CStr::from_ptr(message).to_string_lossy().into_owned());
 }
 
@@ -95,28 +86,14 @@ fn callbacks() -> fmi2CallbackFunctions {
     // The layer never passes variadic arguments, so a non-variadic logger
     // is called correctly (as by every ctypes host).
     let l: fmi2CallbackLogger = unsafe { std::mem::transmute::<Plain, fmi2CallbackLogger>(logger) };
-    fmi2CallbackFunctions {
-        logger: Some(l),
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: std::ptr::null_mut(),
-    }
+    fmi2CallbackFunctions { logger: Some(l), allocateMemory: None, freeMemory: None, stepFinished: None, componentEnvironment: std::ptr::null_mut() }
 }
 
 #[test]
 fn step_get_and_set_do_not_allocate_with_logging_off() {
     let cb = callbacks();
     unsafe {
-        let c = abi::instantiate::<Toy>(
-            c"toy".as_ptr(),
-            FMI2_CO_SIMULATION,
-            c"{toy}".as_ptr(),
-            null(),
-            &cb,
-            0,
-            0,
-        );
+        let c = abi::instantiate::<Toy>(c"toy".as_ptr(), FMI2_CO_SIMULATION, c"{toy}".as_ptr(), null(), &cb, 0, 0);
         assert!(!c.is_null());
         assert_eq!(abi::setup_experiment::<Toy>(c, 0, 0.0, 0.0, 0, 0.0), FMI2_OK);
         assert_eq!(abi::enter_initialization_mode::<Toy>(c), FMI2_OK);
@@ -158,11 +135,7 @@ fn error_messages_reach_the_logger_with_percent_escaped() {
         let c = abi::instantiate::<Toy>(c"t%d".as_ptr(), FMI2_CO_SIMULATION, c"{toy}".as_ptr(), null(), &cb, 0, 0);
         let cats = [c"100%".as_ptr()];
         assert_eq!(abi::set_debug_logging::<Toy>(c, 1, 1, cats.as_ptr()), FMI2_ERROR);
-        assert!(MESSAGES
-            .lock()
-            .unwrap()
-            .iter()
-            .any(|m| m == "fmi2SetDebugLogging: unknown log category '100%%'"));
+        assert!(MESSAGES.lock().unwrap().iter().any(|m| m == "fmi2SetDebugLogging: unknown log category '100%%'"));
         abi::free_instance::<Toy>(c);
     }
 }

@@ -6,16 +6,16 @@
 //! synchronization used by the shifts.
 
 use crate::clutch_pressure;
-use crate::driveline::{self, rate_limit, RPM};
 use crate::damping;
+use crate::driveline::{self, rate_limit, RPM};
 use crate::driver;
 use crate::engine_model;
 use crate::lash;
 use crate::loop_delay;
 use crate::mode::{self, Mode, Observations};
 use crate::split;
-use dht_fmi::{EventLog, SampleClock};
 use dht_fmi::interface::BusSignals;
+use dht_fmi::{EventLog, SampleClock};
 use serde::{de::DeserializeOwned, Deserialize, Serialize};
 
 /// Controller inputs (FMI names in docs/interface.md): the master's target
@@ -55,7 +55,18 @@ pub struct ControllerOutputs {
 
 impl Default for ControllerOutputs {
     fn default() -> Self {
-        ControllerOutputs { t_eng_req: 0.0, ign_enable: false, t_isg_req: 0.0, t_tm_req: 0.0, p_clutch_cmd: 0.0, sync_cmd: 1, t_brake_req: 0.0, mode: 1, t_dem: 0.0, v_ref: 0.0 }
+        ControllerOutputs {
+            t_eng_req: 0.0,
+            ign_enable: false,
+            t_isg_req: 0.0,
+            t_tm_req: 0.0,
+            p_clutch_cmd: 0.0,
+            sync_cmd: 1,
+            t_brake_req: 0.0,
+            mode: 1,
+            t_dem: 0.0,
+            v_ref: 0.0,
+        }
     }
 }
 
@@ -157,7 +168,13 @@ impl CommonParams {
         self.lash.validate()?;
         self.loop_delay.validate()?;
         let r = &self.ramp;
-        for (n, v) in [("T_eng_rate", r.t_eng_rate), ("T_isg_rate", r.t_isg_rate), ("T_eng_out_rate", r.t_eng_out_rate), ("T_isg_unload_rate", r.t_isg_unload_rate), ("p_lock_rate", r.p_lock_rate)] {
+        for (n, v) in [
+            ("T_eng_rate", r.t_eng_rate),
+            ("T_isg_rate", r.t_isg_rate),
+            ("T_eng_out_rate", r.t_eng_out_rate),
+            ("T_isg_unload_rate", r.t_isg_unload_rate),
+            ("p_lock_rate", r.p_lock_rate),
+        ] {
             if !(v > 0.0) {
                 return Err(format!("parameter {n} must be > 0 (got {v})"));
             }
@@ -269,7 +286,6 @@ impl MeasWatch {
         self.t_frozen >= T_MEAS_STALE
     }
 }
-
 
 impl Default for Core {
     fn default() -> Self {

@@ -213,7 +213,8 @@ impl FmuModel for BaselineController {
     const MODEL_NAME: &'static str = "DhtBaselineController";
     const MODEL_IDENTIFIER: &'static str = "DhtBaselineController";
     const GUID: &'static str = "{3f8a1b6d-0c4e-4a27-b5d9-6e2f7a8c4d03}";
-    const DESCRIPTION: &'static str = "DHT hybrid control unit: driver model, torque split and the traditional (baseline) E-to-H mode switch (clutch-only engine start, fixed-gain PI)";
+    const DESCRIPTION: &'static str =
+        "DHT hybrid control unit: driver model, torque split and the traditional (baseline) E-to-H mode switch (clutch-only engine start, fixed-gain PI)";
     fn variables() -> &'static [Variable<Self>] {
         BASELINE_VARS
     }
@@ -246,7 +247,31 @@ mod tests {
             assert!(vrs.insert(v.vr), "duplicate value reference {}", v.vr);
             assert!(names.insert(v.name), "duplicate name {}", v.name);
         }
-        for n in ["v_target", "v_veh_meas", "a_veh_meas", "w_eng_meas", "w_in_meas", "w_out_meas", "p_clutch_meas", "T_eng_meas", "clutch_state_meas", "sync_state_meas", "engine_state_meas", "T_isg_meas", "T_tm_meas", "T_eng_req", "ign_enable", "T_isg_req", "T_tm_req", "p_clutch_cmd", "sync_cmd", "T_brake_req", "mode", "T_dem", "v_ref"] {
+        for n in [
+            "v_target",
+            "v_veh_meas",
+            "a_veh_meas",
+            "w_eng_meas",
+            "w_in_meas",
+            "w_out_meas",
+            "p_clutch_meas",
+            "T_eng_meas",
+            "clutch_state_meas",
+            "sync_state_meas",
+            "engine_state_meas",
+            "T_isg_meas",
+            "T_tm_meas",
+            "T_eng_req",
+            "ign_enable",
+            "T_isg_req",
+            "T_tm_req",
+            "p_clutch_cmd",
+            "sync_cmd",
+            "T_brake_req",
+            "mode",
+            "T_dem",
+            "v_ref",
+        ] {
             assert!(names.contains(n), "missing {n}");
         }
         assert!(!names.contains("T_clutch"), "the controller must not read T_clutch");

@@ -153,4 +153,3 @@ pub const DOC_BASELINE_HTML: &str = concat!(
     "a fixed-gain PI regulates the engine speed after firing, C0 locks at 20 r/min; no ADRC, no TM torque fill; torque redistribution afterwards.</p>",
     doc_common!()
 );
-

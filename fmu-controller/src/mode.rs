@@ -309,7 +309,19 @@ mod tests {
     use super::*;
 
     fn obs() -> Observations {
-        Observations { v: 7.0, a_ref: 1.0, t_dem: 1000.0, t_in_mode: 5.0, engine_state: 0, clutch_state: 0, sync_state: 1, gear_target: 1, dn_c0: 1000.0, dn_s0: 1000.0, ..Default::default() }
+        Observations {
+            v: 7.0,
+            a_ref: 1.0,
+            t_dem: 1000.0,
+            t_in_mode: 5.0,
+            engine_state: 0,
+            clutch_state: 0,
+            sync_state: 1,
+            gear_target: 1,
+            dn_c0: 1000.0,
+            dn_s0: 1000.0,
+            ..Default::default()
+        }
     }
 
     #[test]

@@ -29,7 +29,9 @@ fn stage_times(log: &[Rec], e: &Event) -> [f64; 5] {
 }
 
 fn print_table(rows: &[(&str, Event, [f64; 5])]) {
-    println!("| controller | start [s] | switch [s] | jerk min | jerk max | max abs jerk [m/s3] | slip work [J] | a_max [m/s2] | stage 2 | 3 | 4 | 5 | 6 [s] |");
+    println!(
+        "| controller | start [s] | switch [s] | jerk min | jerk max | max abs jerk [m/s3] | slip work [J] | a_max [m/s2] | stage 2 | 3 | 4 | 5 | 6 [s] |"
+    );
     println!("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |");
     for (name, e, st) in rows {
         println!(
@@ -80,7 +82,6 @@ fn paper_event_metrics() {
     assert!((1500.0..=3500.0).contains(&b.slip_work), "baseline slip work {:.1} J outside 1.5-3.5 kJ", b.slip_work);
 }
 
-
 #[allow(dead_code)]
 fn dump_old(log: &[Rec], t0: f64, t1: f64) {
     let j = jerk(log);
@@ -120,7 +121,8 @@ fn dump_event_coordinated_jacobi() {
 #[ignore]
 fn master_style_table() {
     for (mname, m) in [("Gauss-Seidel", Master::GaussSeidel), ("Jacobi", Master::Jacobi)] {
-        let runs: [(&str, Vec<Rec>); 2] = [("coordinated", cosim_with(CoordinatedController::default(), 1800.0, m)), ("baseline", cosim_with(BaselineController::default(), 1800.0, m))];
+        let runs: [(&str, Vec<Rec>); 2] =
+            [("coordinated", cosim_with(CoordinatedController::default(), 1800.0, m)), ("baseline", cosim_with(BaselineController::default(), 1800.0, m))];
         for (name, log) in &runs {
             let evs = events(log);
             let e = event_near(&evs, T_PAPER);
@@ -403,7 +405,13 @@ fn stuck_engine_crank_times_out() {
             let k1 = (k8..log.len()).find(|&k| log[k].mode == 1).expect("back to electric");
             assert!(log[k1].t - log[k8].t <= 2.0, "{name}: mode 8 for {:.2} s", log[k1].t - log[k8].t);
             assert!(log[k8 + 5..=k1].iter().all(|r| r.p_clutch < 0.3 * p_max), "{name}: clutch not opened");
-            println!("{name}: attempt at {:.2} s aborted after {:.2} s, slip work {:.0} J, electric again at {:.2} s", e.t_start, e.switch_time(), e.slip_work, log[k1].t);
+            println!(
+                "{name}: attempt at {:.2} s aborted after {:.2} s, slip work {:.0} J, electric again at {:.2} s",
+                e.t_start,
+                e.switch_time(),
+                e.slip_work,
+                log[k1].t
+            );
         }
         // at most one attempt per t_crank_retry
         let t_retry = dht_controller::CommonParams::default().mode.t_crank_retry;

@@ -117,7 +117,20 @@ mod tests {
             t += h;
             if std::env::var("PLANT_TRACE").is_ok() && ((t * 100.0).round() as i64) % 25 == 0 {
                 let y = &pl.y;
-                eprintln!("{t:6.2} v {:6.2} we {:7.1} wi {:7.1} wo*ig {:7.1} c{} s{} e{} Tc {:6.1} Te {:6.1} Tisg {:6.1} p {:.0}", y.v_veh, y.w_eng / RPM, y.w_in / RPM, y.w_out * 1.553 / RPM, y.clutch_state, y.sync_state, y.engine_state, y.t_clutch, y.t_eng, y.t_isg, y.p_clutch);
+                eprintln!(
+                    "{t:6.2} v {:6.2} we {:7.1} wi {:7.1} wo*ig {:7.1} c{} s{} e{} Tc {:6.1} Te {:6.1} Tisg {:6.1} p {:.0}",
+                    y.v_veh,
+                    y.w_eng / RPM,
+                    y.w_in / RPM,
+                    y.w_out * 1.553 / RPM,
+                    y.clutch_state,
+                    y.sync_state,
+                    y.engine_state,
+                    y.t_clutch,
+                    y.t_eng,
+                    y.t_isg,
+                    y.p_clutch
+                );
             }
         }
         let y = &pl.y;

@@ -355,14 +355,38 @@ mod tests {
             let (a, b) = (wrap_two_pi(x), x.rem_euclid(two_pi));
             assert!(a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan()), "x = {x:e}: {a:e} vs {b:e}");
         };
-        let edges = [0.0, -0.0, two_pi, -two_pi, 2.0 * two_pi, -2.0 * two_pi, 3.0 * two_pi, 1e-300, -1e-300,
-            f64::MIN_POSITIVE, -f64::MIN_POSITIVE, 5e-324, -5e-324, f64::INFINITY, f64::NEG_INFINITY, f64::NAN, 1e300, -1e300];
+        let edges = [
+            0.0,
+            -0.0,
+            two_pi,
+            -two_pi,
+            2.0 * two_pi,
+            -2.0 * two_pi,
+            3.0 * two_pi,
+            1e-300,
+            -1e-300,
+            f64::MIN_POSITIVE,
+            -f64::MIN_POSITIVE,
+            5e-324,
+            -5e-324,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NAN,
+            1e300,
+            -1e300,
+        ];
         for &e in &edges {
             for d in [-2.0, -1.0, 0.0, 1.0, 2.0] {
                 let mut x = e;
                 for _ in 0..4 {
                     same(x);
-                    x = if d > 0.0 { f64::from_bits(x.to_bits() + 1) } else if d < 0.0 && x.to_bits() > 0 { f64::from_bits(x.to_bits() - 1) } else { x };
+                    x = if d > 0.0 {
+                        f64::from_bits(x.to_bits() + 1)
+                    } else if d < 0.0 && x.to_bits() > 0 {
+                        f64::from_bits(x.to_bits() - 1)
+                    } else {
+                        x
+                    };
                 }
             }
         }

@@ -27,8 +27,8 @@
 pub mod actuator;
 pub mod bus;
 pub mod clutch;
-pub mod driveline;
 mod docs;
+pub mod driveline;
 pub mod energy;
 pub mod engine;
 pub mod motor;
@@ -257,7 +257,8 @@ pub struct DhtPlant {
 impl Default for DhtPlant {
     fn default() -> Self {
         let p = PlantParams::default();
-        let mut m = DhtPlant { p, u: PlantInputs::default(), y: PlantOutputs::default(), s: PlantState::default(), seg: Segments::new(&p.driveline, &p.vehicle) };
+        let mut m =
+            DhtPlant { p, u: PlantInputs::default(), y: PlantOutputs::default(), s: PlantState::default(), seg: Segments::new(&p.driveline, &p.vehicle) };
         m.s.sync = SyncState::at_start(p.sync_start);
         m.s.u = m.u;
         m.update_outputs(0.0, 1.0);
@@ -412,7 +413,9 @@ impl DhtPlant {
         match st.sync.begin_substep(p, cmd, st.drive.w2, st.drive.w3, st.t_sync, h) {
             SyncAction::Stay => {}
             SyncAction::Disengage => log.event(format_args!("t={t:.4} s: synchronizer to neutral (from gear {from})")),
-            SyncAction::Held { torque } => log.event(format_args!("t={t:.4} s: synchronizer held in gear {from}: {torque:.1} N.m through S0 above T_sync_release = {} N.m", p.t_release)),
+            SyncAction::Held { torque } => {
+                log.event(format_args!("t={t:.4} s: synchronizer held in gear {from}: {torque:.1} N.m through S0 above T_sync_release = {} N.m", p.t_release))
+            }
             SyncAction::Blocked { gear } => log.event(format_args!("t={t:.4} s: fault_sync_blocked: gear {gear} does not engage")),
             SyncAction::Engaged { gear } => log.event(format_args!("t={t:.4} s: synchronizer engaged gear {gear}")),
             SyncAction::Merge { gear, ratio, engaged } => {
@@ -453,7 +456,10 @@ impl DhtPlant {
             let lim = p.isg.torque_limit(w_isg) * p.fault_isg_derate;
             if ud.t_isg_req.abs() > lim {
                 self.s.isg_derate_logged = true;
-                log.event(format_args!("t={t:.4} s: fault_isg_derate = {}: ISG torque limited to {lim:.1} N.m (request {:.1} N.m)", p.fault_isg_derate, ud.t_isg_req));
+                log.event(format_args!(
+                    "t={t:.4} s: fault_isg_derate = {}: ISG torque limited to {lim:.1} N.m (request {:.1} N.m)",
+                    p.fault_isg_derate, ud.t_isg_req
+                ));
             }
         }
         if p.clutch.fault_stuck_open && !self.s.clutch_fault_logged && self.s.clutch.p >= p.clutch.p_open {
@@ -502,14 +508,7 @@ impl DhtPlant {
         self.s.clutch.update_pressure(&p.clutch, t, h);
         self.log_faults(t, &u, d.i1 * st0.w2, log);
         let c_roll = p.vehicle.rolling_torque();
-        let loads = Loads {
-            t1: el.t_src,
-            c1: el.c_fric,
-            t2: d.i1 * t_isg,
-            t3: d.i2 * t_tm,
-            t4: -p.vehicle.aero_torque(st0.w4),
-            c4: u.t_brake_req + c_roll,
-        };
+        let loads = Loads { t1: el.t_src, c1: el.c_fric, t2: d.i1 * t_isg, t3: d.i2 * t_tm, t4: -p.vehicle.aero_torque(st0.w4), c4: u.t_brake_req + c_roll };
         let ratio = self.s.sync.coupled_ratio(&p.sync);
         let cone = self.s.sync.cone_torque(&p.sync);
 
@@ -650,7 +649,10 @@ impl DhtPlant {
                 None => {
                     self.s.meas_frozen = Some(self.y.meas);
                     m.freeze_speeds(&self.y.meas);
-                    log.event(format_args!("t={t_end:.4} s: fault_meas_dropout_t: measured speeds frozen (v_veh_meas {:.3} m/s, w_eng_meas {:.1} rad/s)", m.bus.v_veh, m.bus.w_eng));
+                    log.event(format_args!(
+                        "t={t_end:.4} s: fault_meas_dropout_t: measured speeds frozen (v_veh_meas {:.3} m/s, w_eng_meas {:.1} rad/s)",
+                        m.bus.v_veh, m.bus.w_eng
+                    ));
                 }
             }
         }
@@ -698,7 +700,8 @@ impl FmuModel for DhtPlant {
     const MODEL_NAME: &'static str = "DhtPlant";
     const MODEL_IDENTIFIER: &'static str = "DhtPlant";
     const GUID: &'static str = "{5b0f4a8e-2c71-4d3a-9e61-7a2d8c4f1b01}";
-    const DESCRIPTION: &'static str = "P2+P3 two-speed DHT hybrid vehicle: engine, wet clutch C0, ISG, synchronizer S0, TM, final drive, compliant half shafts, road load, friction brake";
+    const DESCRIPTION: &'static str =
+        "P2+P3 two-speed DHT hybrid vehicle: engine, wet clutch C0, ISG, synchronizer S0, TM, final drive, compliant half shafts, road load, friction brake";
 
     fn variables() -> &'static [Variable<Self>] {
         variables::VARIABLES

@@ -118,8 +118,7 @@ fn value_of<'a>(side: &'a Side, row: &'a [f64]) -> impl Fn(&str) -> Option<f64> 
 /// or before it (Jacobi), as dht-master records them.
 fn run_fmi_crate(jacobi: bool) -> (Vec<String>, Vec<String>, Vec<Vec<f64>>, Vec<Vec<f64>>) {
     let plant_import: Fmi2Import = fmi::import::from_path(packaged_fmu("DhtPlant")).expect("fmi crate: import the plant");
-    let ctrl_import: Fmi2Import =
-        fmi::import::from_path(packaged_fmu("DhtCoordinatedController")).expect("fmi crate: import the controller");
+    let ctrl_import: Fmi2Import = fmi::import::from_path(packaged_fmu("DhtCoordinatedController")).expect("fmi crate: import the controller");
     let mut plant = Side::load(&plant_import, "plant");
     let mut ctrl = Side::load(&ctrl_import, "controller");
     // connected by name, of the same type
@@ -165,8 +164,7 @@ fn agrees_with_dht_master(jacobi: bool) {
     let (p_names, c_names, p_rows, c_rows) = run_fmi_crate(jacobi);
     let cycle = load_wltc(None).unwrap();
     let opts = Options { jacobi, ..Options::default() };
-    let ours = simulate(&packaged_fmu("DhtPlant"), &packaged_fmu("DhtCoordinatedController"), &cycle, T_STOP, &opts)
-        .expect("dht-master run");
+    let ours = simulate(&packaged_fmu("DhtPlant"), &packaged_fmu("DhtCoordinatedController"), &cycle, T_STOP, &opts).expect("dht-master run");
     let rec = &ours.record;
     assert_eq!(rec.len(), p_rows.len());
     let order = if jacobi { "Jacobi" } else { "Gauss-Seidel" };

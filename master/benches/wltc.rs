@@ -106,21 +106,36 @@ const ROW_INTS: usize = 7;
 fn record_row(p: &DhtPlant, c: &CoordinatedController, reals: &mut Vec<f64>, ints: &mut Vec<i32>) {
     let y = &p.y;
     reals.extend_from_slice(&[
-        y.v_veh, y.a_veh, y.x_veh, y.w_eng, y.w_in, y.w_out, y.w_wheel, y.w_isg, y.w_tm, y.t_clutch, y.t_eng,
-        y.t_isg, y.t_tm, y.t_brake, y.t_shaft, y.p_clutch, y.e_eng, y.e_isg, y.e_tm, y.e_stored, y.e_road,
-        y.e_brake, y.e_slip, y.e_damp, y.e_merge, y.e_residual,
+        y.v_veh,
+        y.a_veh,
+        y.x_veh,
+        y.w_eng,
+        y.w_in,
+        y.w_out,
+        y.w_wheel,
+        y.w_isg,
+        y.w_tm,
+        y.t_clutch,
+        y.t_eng,
+        y.t_isg,
+        y.t_tm,
+        y.t_brake,
+        y.t_shaft,
+        y.p_clutch,
+        y.e_eng,
+        y.e_isg,
+        y.e_tm,
+        y.e_stored,
+        y.e_road,
+        y.e_brake,
+        y.e_slip,
+        y.e_damp,
+        y.e_merge,
+        y.e_residual,
     ]);
     let o = &c.y;
     reals.extend_from_slice(&[o.t_eng_req, o.t_isg_req, o.t_tm_req, o.p_clutch_cmd, o.t_brake_req, o.t_dem, o.v_ref]);
-    ints.extend_from_slice(&[
-        y.clutch_state,
-        y.sync_state,
-        y.engine_state,
-        y.n_stall,
-        o.sync_cmd,
-        o.mode,
-        i32::from(o.ign_enable),
-    ]);
+    ints.extend_from_slice(&[y.clutch_state, y.sync_state, y.engine_state, y.n_stall, o.sync_cmd, o.mode, i32::from(o.ign_enable)]);
 }
 
 struct DirectRun {
@@ -193,20 +208,11 @@ fn callbacks() -> fmi2CallbackFunctions {
     // The layer never passes variadic arguments, so a non-variadic logger is
     // called correctly (as by every ctypes host).
     let l: fmi2CallbackLogger = unsafe { std::mem::transmute::<Plain, fmi2CallbackLogger>(quiet_logger) };
-    fmi2CallbackFunctions {
-        logger: Some(l),
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: std::ptr::null_mut(),
-    }
+    fmi2CallbackFunctions { logger: Some(l), allocateMemory: None, freeMemory: None, stepFinished: None, componentEnvironment: std::ptr::null_mut() }
 }
 
 fn vrs<M: FmuModel>(names: &[&str]) -> Vec<u32> {
-    names
-        .iter()
-        .map(|n| M::variables().iter().find(|v| v.name == *n).unwrap_or_else(|| panic!("no variable {n}")).vr)
-        .collect()
+    names.iter().map(|n| M::variables().iter().find(|v| v.name == *n).unwrap_or_else(|| panic!("no variable {n}")).vr).collect()
 }
 
 unsafe fn instantiate<M: FmuModel>(cb: &fmi2CallbackFunctions, name: &str) -> fmi2Component {
@@ -221,14 +227,38 @@ unsafe fn instantiate<M: FmuModel>(cb: &fmi2CallbackFunctions, name: &str) -> fm
 }
 
 const P_OUT_R: [&str; 26] = [
-    "v_veh", "a_veh", "x_veh", "w_eng", "w_in", "w_out", "w_wheel", "w_isg", "w_tm", "T_clutch", "T_eng", "T_isg",
-    "T_tm", "T_brake", "T_shaft", "p_clutch", "E_eng", "E_isg", "E_tm", "E_stored", "E_road", "E_brake", "E_slip",
-    "E_damp", "E_merge", "E_residual",
+    "v_veh",
+    "a_veh",
+    "x_veh",
+    "w_eng",
+    "w_in",
+    "w_out",
+    "w_wheel",
+    "w_isg",
+    "w_tm",
+    "T_clutch",
+    "T_eng",
+    "T_isg",
+    "T_tm",
+    "T_brake",
+    "T_shaft",
+    "p_clutch",
+    "E_eng",
+    "E_isg",
+    "E_tm",
+    "E_stored",
+    "E_road",
+    "E_brake",
+    "E_slip",
+    "E_damp",
+    "E_merge",
+    "E_residual",
 ];
 const P_OUT_I: [&str; 4] = ["clutch_state", "sync_state", "engine_state", "n_stall"];
 const P_MEAS_R: [&str; 9] = ["v_veh_meas", "a_veh_meas", "w_eng_meas", "w_in_meas", "w_out_meas", "p_clutch_meas", "T_eng_meas", "T_isg_meas", "T_tm_meas"];
 const P_MEAS_I: [&str; 3] = ["clutch_state_meas", "sync_state_meas", "engine_state_meas"];
-const C_IN_R: [&str; 10] = ["v_target", "v_veh_meas", "a_veh_meas", "w_eng_meas", "w_in_meas", "w_out_meas", "p_clutch_meas", "T_eng_meas", "T_isg_meas", "T_tm_meas"];
+const C_IN_R: [&str; 10] =
+    ["v_target", "v_veh_meas", "a_veh_meas", "w_eng_meas", "w_in_meas", "w_out_meas", "p_clutch_meas", "T_eng_meas", "T_isg_meas", "T_tm_meas"];
 const C_IN_I: [&str; 3] = ["clutch_state_meas", "sync_state_meas", "engine_state_meas"];
 const C_OUT_R: [&str; 7] = ["T_eng_req", "T_isg_req", "T_tm_req", "p_clutch_cmd", "T_brake_req", "T_dem", "v_ref"];
 const C_OUT_I: [&str; 2] = ["sync_cmd", "mode"];
@@ -588,7 +618,13 @@ fn main() {
         "| a. native master, C ABI (.fmu, dlopen): stepping loop, wall / thread CPU | {mn:.3} s / {cn:.3} s ({:.2} us/step CPU) | {} | <= 0.5 s | {} |",
         cn / n as f64 * 1e6,
         t_native.len(),
-        if mn <= 0.5 { "met (wall)" } else if cn <= 0.5 { "met in CPU time, not in wall time" } else { "NOT met" }
+        if mn <= 0.5 {
+            "met (wall)"
+        } else if cn <= 0.5 {
+            "met in CPU time, not in wall time"
+        } else {
+            "NOT met"
+        }
     );
     println!(
         "| a. direct Rust calls (rlibs, same wiring and recording), wall / CPU | {md:.3} s / {cd:.3} s ({:.2} us/step CPU) | {} | | C ABI / direct = **{:.3}** CPU ({:.3} wall; per-repetition CPU ratio {:.3}) (aim <= 1.1) |",
@@ -678,9 +714,7 @@ fn main() {
         "| d. heap allocations, native master loop (host side; FMU side in the .so, see d. above) | {native_loop} in {n} steps | 1 | 0 | whole `simulate` incl. setup and record: {native_total} |",
     );
     println!();
-    let same = v_native.to_bits() == d.v_last_row.to_bits()
-        && x_native.to_bits() == d.x_last_row.to_bits()
-        && abi.v_end.to_bits() == d.v_end.to_bits();
+    let same = v_native.to_bits() == d.v_last_row.to_bits() && x_native.to_bits() == d.x_last_row.to_bits() && abi.v_end.to_bits() == d.v_end.to_bits();
     println!(
         "trajectory check: last recorded v_veh {v_native} (C ABI) / {} (direct), x_veh {x_native} / {}; final v_veh {} (in-process ABI) / {} (direct): {}",
         d.v_last_row,

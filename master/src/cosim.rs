@@ -18,7 +18,7 @@
 //!   the controller outputs computed from them (all outputs of both FMUs).
 
 use crate::cycle::Cycle;
-use dht_tests::{BaseType, Fmu, FmiError, Instance, ScalarVariable};
+use dht_tests::{BaseType, FmiError, Fmu, Instance, ScalarVariable};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 use std::time::Instant;
@@ -155,14 +155,7 @@ pub struct Options {
 
 impl Default for Options {
     fn default() -> Self {
-        Options {
-            h: STEP_S,
-            plant_params: Vec::new(),
-            controller_params: Vec::new(),
-            debug_logging: false,
-            time_controller_steps: false,
-            jacobi: false,
-        }
+        Options { h: STEP_S, plant_params: Vec::new(), controller_params: Vec::new(), debug_logging: false, time_controller_steps: false, jacobi: false }
     }
 }
 
@@ -224,8 +217,7 @@ impl Record {
 
     /// Rows with `t0 - 1e-9 <= time <= t1 + 1e-9`.
     pub fn crop(&self, t0: f64, t1: f64) -> Record {
-        let sel: Vec<usize> =
-            (0..self.len()).filter(|&k| self.time[k] >= t0 - 1e-9 && self.time[k] <= t1 + 1e-9).collect();
+        let sel: Vec<usize> = (0..self.len()).filter(|&k| self.time[k] >= t0 - 1e-9 && self.time[k] <= t1 + 1e-9).collect();
         let (mr, mi) = (self.real_names.len(), self.int_names.len());
         Record {
             time: sel.iter().map(|&k| self.time[k]).collect(),
@@ -396,11 +388,7 @@ struct Batches {
 
 impl Batches {
     fn new(fmu: &Fmu, names: &[Vec<String>; 3], offs: [usize; 3]) -> Batches {
-        Batches {
-            real: Batch::new(fmu, &names[0], offs[0]),
-            int: Batch::new(fmu, &names[1], offs[1]),
-            boolean: Batch::new(fmu, &names[2], offs[2]),
-        }
+        Batches { real: Batch::new(fmu, &names[0], offs[0]), int: Batch::new(fmu, &names[1], offs[1]), boolean: Batch::new(fmu, &names[2], offs[2]) }
     }
 
     #[inline]
@@ -458,10 +446,7 @@ pub enum StartValue {
 /// variable.
 pub fn start_value(v: &ScalarVariable, value: &ParamValue) -> Result<StartValue, String> {
     if v.causality != "parameter" && v.causality != "input" && v.variability != "tunable" {
-        return Err(format!(
-            "{} has causality {}; only parameters and inputs can be given start values",
-            v.name, v.causality
-        ));
+        return Err(format!("{} has causality {}; only parameters and inputs can be given start values", v.name, v.causality));
     }
     let bad = |e: String| format!("{} {}: {e}", v.causality, v.name);
     Ok(match base_type(v)? {
@@ -496,9 +481,7 @@ pub fn check_start_values(vars: &[ScalarVariable], values: &[(String, ParamValue
 fn set_start_values(inst: &mut Instance, values: &[(String, ParamValue)]) -> Result<(), String> {
     let fmu = Arc::clone(inst.fmu());
     for (name, value) in values {
-        let v = fmu
-            .variable(name)
-            .ok_or_else(|| format!("no variable named {name:?} in {}", fmu.model_identifier()))?;
+        let v = fmu.variable(name).ok_or_else(|| format!("no variable named {name:?} in {}", fmu.model_identifier()))?;
         let r = match start_value(v, value)? {
             StartValue::Real(x) => inst.set_real(&[v.vr], &[x]),
             StartValue::Integer(i) => inst.set_integer(&[v.vr], &[i]),
@@ -596,9 +579,7 @@ impl Cosim {
         let ctrl = inst(&cf, "controller", controller_path)?;
         let (connections, warnings) = connect_by_name(&pf, &cf)?;
         let (road_load, road_load_source) = resolve_road_load(&pf, &[]);
-        let into = |t: &str| -> Vec<String> {
-            connections.iter().filter(|c| c.target == t).map(|c| c.name.clone()).collect()
-        };
+        let into = |t: &str| -> Vec<String> { connections.iter().filter(|c| c.target == t).map(|c| c.name.clone()).collect() };
         // by type, in the model descriptions' order
         let p_out_m = split_by_type(&pf, &names(&pf, "output"))?;
         let c_out_m = split_by_type(&cf, &names(&cf, "output"))?;
@@ -607,8 +588,7 @@ impl Cosim {
         if !c_in_m[0].iter().any(|n| n == V_TARGET) {
             return Err(format!("{}: input {V_TARGET:?} is not a Real", controller_path.display()));
         }
-        let to_c: [Vec<String>; 3] =
-            std::array::from_fn(|t| c_in_m[t].iter().filter(|n| *n != V_TARGET).cloned().collect());
+        let to_c: [Vec<String>; 3] = std::array::from_fn(|t| c_in_m[t].iter().filter(|n| *n != V_TARGET).cloned().collect());
         // fetch orders
         let po: [Vec<String>; 3] = std::array::from_fn(|t| lead(&p_out_m[t], &to_c[t]));
         let co: [Vec<String>; 3] = std::array::from_fn(|t| lead(&c_out_m[t], &p_in_m[t]));
@@ -637,15 +617,10 @@ impl Cosim {
             key
         };
         let real_names: Vec<String> = p_out_m[0].iter().chain(&c_out_m[0]).map(&mut unique).collect();
-        let int_names: Vec<String> =
-            p_out_m[1].iter().chain(&p_out_m[2]).chain(&c_out_m[1]).chain(&c_out_m[2]).map(&mut unique).collect();
+        let int_names: Vec<String> = p_out_m[1].iter().chain(&p_out_m[2]).chain(&c_out_m[1]).chain(&c_out_m[2]).map(&mut unique).collect();
         // positions in an appended row (the Real row without v_target)
         let pos = |fetch: &[String], n: &String, off: usize| off + fetch.iter().position(|x| x == n).expect("fetched");
-        let perm_r: Vec<usize> = p_out_m[0]
-            .iter()
-            .map(|n| pos(&po[0], n, pr - 1))
-            .chain(c_out_m[0].iter().map(|n| pos(&co[0], n, cr - 1)))
-            .collect();
+        let perm_r: Vec<usize> = p_out_m[0].iter().map(|n| pos(&po[0], n, pr - 1)).chain(c_out_m[0].iter().map(|n| pos(&co[0], n, cr - 1))).collect();
         let perm_i: Vec<usize> = p_out_m[1]
             .iter()
             .map(|n| pos(&po[1], n, pi))
@@ -823,10 +798,7 @@ pub fn simulate(plant_path: &Path, controller_path: &Path, cycle: &Cycle, t_stop
 
     let times = communication_points(n, h);
     let record_times = nominal_times(n, h);
-    let vt: Vec<f64> = record_times
-        .iter()
-        .map(|&t| cycle.v_target(if opts.jacobi { (t - h).max(0.0) } else { t }))
-        .collect();
+    let vt: Vec<f64> = record_times.iter().map(|&t| cycle.v_target(if opts.jacobi { (t - h).max(0.0) } else { t })).collect();
     let (mr, mi) = cs.row_widths();
     let mut reals = Vec::with_capacity(n * mr);
     let mut ints = Vec::with_capacity(n * mi);

@@ -48,10 +48,7 @@ impl Cycle {
 }
 
 fn parse_num(text: &str, line: usize, col: &str, path: &str) -> Result<f64, String> {
-    let v: f64 = text
-        .trim()
-        .parse()
-        .map_err(|_| format!("{path}, line {line}: column '{col}' is not a number: {:?}", text.trim()))?;
+    let v: f64 = text.trim().parse().map_err(|_| format!("{path}, line {line}: column '{col}' is not a number: {:?}", text.trim()))?;
     if v.is_nan() {
         return Err(format!("{path}, line {line}: column '{col}' is NaN"));
     }
@@ -79,12 +76,7 @@ pub fn read_trace_csv(path: &Path, name: Option<&str>) -> Result<Cycle, String> 
             let find = |n: &str| cols.iter().position(|c| *c == n);
             match (find("time_s"), find("speed_kmh")) {
                 (Some(a), Some(b)) => header = Some((a, b, cols.len())),
-                _ => {
-                    return Err(format!(
-                        "{p}, line {line_no}: header {:?} lacks column time_s or speed_kmh (expected time_s,speed_kmh)",
-                        cols.join(",")
-                    ))
-                }
+                _ => return Err(format!("{p}, line {line_no}: header {:?} lacks column time_s or speed_kmh (expected time_s,speed_kmh)", cols.join(","))),
             }
             continue;
         };
@@ -98,9 +90,7 @@ pub fn read_trace_csv(path: &Path, name: Option<&str>) -> Result<Cycle, String> 
         }
         if let (Some(&tl), Some(&ll)) = (times.last(), lines.last()) {
             if t <= tl {
-                return Err(format!(
-                    "{p}, line {line_no}: time {t} s does not increase (previous sample {tl} s on line {ll})"
-                ));
+                return Err(format!("{p}, line {line_no}: time {t} s does not increase (previous sample {tl} s on line {ll})"));
             }
         }
         times.push(t);
@@ -128,19 +118,11 @@ pub fn check_wltc(c: &Cycle) -> Result<(), String> {
         return Err(format!("{}: WLTC class 3b starts at t = 0", c.source));
     }
     if let Some(k) = c.time_s.windows(2).position(|w| ((w[1] - w[0]) - 1.0).abs() > 1e-9) {
-        return Err(format!(
-            "{}: WLTC class 3b is sampled at 1 Hz from t = 0; sample {} is at {} s",
-            c.source,
-            k + 1,
-            c.time_s[k + 1]
-        ));
+        return Err(format!("{}: WLTC class 3b is sampled at 1 Hz from t = 0; sample {} is at {} s", c.source, k + 1, c.time_s[k + 1]));
     }
     let s = c.speed_sum_kmh();
     if (s - WLTC_SPEED_SUM_KMH).abs() > 0.05 {
-        return Err(format!(
-            "{}: checksum mismatch: sum of speeds {s:.1} km/h, expected {WLTC_SPEED_SUM_KMH} km/h",
-            c.source
-        ));
+        return Err(format!("{}: checksum mismatch: sum of speeds {s:.1} km/h, expected {WLTC_SPEED_SUM_KMH} km/h", c.source));
     }
     Ok(())
 }

@@ -106,8 +106,11 @@ pub fn run(cfg: &RunConfig) -> Result<RunOutput, String> {
         None
     };
     let json = cfg.out.join(format!("{name}.metrics.json"));
-    let doc = report::RunDocument::new(&m, &res, &cycle.name, &cycle.source)
-        .with_parameters(cfg.plant_preset.as_ref(), &cfg.options.plant_params, &cfg.options.controller_params);
+    let doc = report::RunDocument::new(&m, &res, &cycle.name, &cycle.source).with_parameters(
+        cfg.plant_preset.as_ref(),
+        &cfg.options.plant_params,
+        &cfg.options.controller_params,
+    );
     report::write_json(&doc, &json).map_err(|e| format!("{}: {e}", json.display()))?;
     let mut summary = report::format_run_summary(&name, &m, Some(res.elapsed_s));
     if let Some(pe) = &m.paper_event {

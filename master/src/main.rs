@@ -73,9 +73,7 @@ fn parse_run(args: &[String]) -> Result<(RunConfig, bool, Option<String>), Strin
             Some((k, v)) if k.starts_with("--") => (k, Some(v.to_string())),
             _ => (a.as_str(), None),
         };
-        let mut value = || -> Result<String, String> {
-            inline.clone().or_else(|| it.next().cloned()).ok_or_else(|| format!("{key} needs a value"))
-        };
+        let mut value = || -> Result<String, String> { inline.clone().or_else(|| it.next().cloned()).ok_or_else(|| format!("{key} needs a value")) };
         match key {
             "--plant" => cfg.plant = PathBuf::from(value()?),
             "--controller" => cfg.controller = PathBuf::from(value()?),

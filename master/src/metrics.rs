@@ -94,7 +94,16 @@ pub fn find_events(mode: &[i32], t: &[f64]) -> Vec<Event> {
         let index = events.len();
         if j < n && mode[j] == MODE_HYBRID {
             st.insert(MODE_HYBRID, t[j]);
-            events.push(Event { index, k_start: start, k_end: j, complete: true, t_start: t[start], t_end: t[j], stage_times: st, end_reason: "mode 7".into() });
+            events.push(Event {
+                index,
+                k_start: start,
+                k_end: j,
+                complete: true,
+                t_start: t[start],
+                t_end: t[j],
+                stage_times: st,
+                end_reason: "mode 7".into(),
+            });
             k = j + 1;
         } else if j < n {
             events.push(Event {
@@ -429,13 +438,7 @@ pub struct Metrics {
 /// Evaluate a record: jerk filter and event search over the whole record;
 /// with a window only events starting inside it are reported and the speed
 /// band and tractive energy use the window.
-pub fn evaluate(
-    rec: &Record,
-    h: f64,
-    road_load: &RoadLoad,
-    trace: Option<(&[f64], &[f64])>,
-    window: Option<(f64, f64)>,
-) -> Result<Metrics, String> {
+pub fn evaluate(rec: &Record, h: f64, road_load: &RoadLoad, trace: Option<(&[f64], &[f64])>, window: Option<(f64, f64)>) -> Result<Metrics, String> {
     let col = |n: &str| rec.real(n).ok_or_else(|| format!("the record has no column {n}"));
     let t = &rec.time;
     let v = col("v_veh")?;

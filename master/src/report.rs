@@ -182,17 +182,8 @@ pub fn format_run_summary(name: &str, m: &Metrics, elapsed_s: Option<f64>) -> St
     if !s.incomplete_at_s.is_empty() {
         out.push_str(&format!(" (incomplete at {:?} s)", s.incomplete_at_s));
     }
-    for (label, st, p) in [
-        ("max |jerk| [m/s^3]", &s.max_abs_jerk, 2),
-        ("slip work [J]", &s.slip_work_j, 0),
-        ("switch time [s]", &s.switch_time_s, 2),
-    ] {
-        out.push_str(&format!(
-            "\n  {label}: median {}, worst {} (event at {} s)",
-            opt(st.median, p),
-            opt(st.worst, p),
-            opt(st.worst_at_s, 2)
-        ));
+    for (label, st, p) in [("max |jerk| [m/s^3]", &s.max_abs_jerk, 2), ("slip work [J]", &s.slip_work_j, 0), ("switch time [s]", &s.switch_time_s, 2)] {
+        out.push_str(&format!("\n  {label}: median {}, worst {} (event at {} s)", opt(st.median, p), opt(st.worst, p), opt(st.worst_at_s, 2)));
     }
     let b = &m.speed_band;
     out.push_str(&format!("\n  speed: max |v - v_target| = {:.2} km/h at {:.2} s", b.max_dev_kmh, b.t_max_dev_s));
@@ -205,10 +196,7 @@ pub fn format_run_summary(name: &str, m: &Metrics, elapsed_s: Option<f64>) -> St
     }
     out.push_str(&format!("\n  positive tractive energy at the wheels: {:.3} kWh", m.positive_tractive_energy_kwh));
     if let Some(r) = m.positive_tractive_energy_trace_kwh {
-        out.push_str(&format!(
-            " (target trace {r:.3} kWh, {:+.1} %)",
-            100.0 * (m.positive_tractive_energy_kwh / r - 1.0)
-        ));
+        out.push_str(&format!(" (target trace {r:.3} kWh, {:+.1} %)", 100.0 * (m.positive_tractive_energy_kwh / r - 1.0)));
     }
     if let Some(e) = elapsed_s {
         out.push_str(&format!("\n  co-simulation wall time: {e:.3} s"));

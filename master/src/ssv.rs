@@ -78,22 +78,14 @@ pub fn read_ssv(path: &Path) -> Result<SsvFile, String> {
     let doc = roxmltree::Document::parse(text).map_err(|e| bad(path, format!("not well-formed XML: {e}")))?;
     let root = doc.root_element();
     if root.tag_name().namespace() != Some(SSV_NS) || root.tag_name().name() != "ParameterSet" {
-        return Err(bad(
-            path,
-            format!("the root element is {}, not an SSP 1.0 ssv:ParameterSet (namespace {SSV_NS})", pretty(root)),
-        ));
+        return Err(bad(path, format!("the root element is {}, not an SSP 1.0 ssv:ParameterSet (namespace {SSV_NS})", pretty(root))));
     }
     let version = root.attribute("version").unwrap_or("").trim();
     if !is_version_1(version) {
-        return Err(bad(
-            path,
-            format!("ssv:ParameterSet version {:?}; this reader takes SSP 1.x", root.attribute("version").unwrap_or("")),
-        ));
+        return Err(bad(path, format!("ssv:ParameterSet version {:?}; this reader takes SSP 1.x", root.attribute("version").unwrap_or(""))));
     }
     let name = root.attribute("name").ok_or_else(|| bad(path, "ssv:ParameterSet has no name attribute"))?.to_string();
-    let is_ssv = |n: &roxmltree::Node, local: &str| {
-        n.is_element() && n.tag_name().namespace() == Some(SSV_NS) && n.tag_name().name() == local
-    };
+    let is_ssv = |n: &roxmltree::Node, local: &str| n.is_element() && n.tag_name().namespace() == Some(SSV_NS) && n.tag_name().name() == local;
     let blocks: Vec<_> = root.children().filter(|n| is_ssv(n, "Parameters")).collect();
     if blocks.len() != 1 {
         return Err(bad(path, format!("ssv:ParameterSet needs exactly one ssv:Parameters element, has {}", blocks.len())));
@@ -103,18 +95,13 @@ pub fn read_ssv(path: &Path) -> Result<SsvFile, String> {
         if !is_ssv(&el, "Parameter") {
             return Err(bad(path, format!("unexpected element {} in ssv:Parameters", pretty(el))));
         }
-        let pname = el
-            .attribute("name")
-            .filter(|n| !n.is_empty())
-            .ok_or_else(|| bad(path, format!("ssv:Parameter number {} has no name", i + 1)))?;
+        let pname = el.attribute("name").filter(|n| !n.is_empty()).ok_or_else(|| bad(path, format!("ssv:Parameter number {} has no name", i + 1)))?;
         if parameters.iter().any(|p| p.name == pname) {
             return Err(bad(path, format!("parameter {pname:?} is listed twice")));
         }
         let values: Vec<_> = el.children().filter(|n| n.is_element() && !is_ssv(n, "Annotations")).collect();
         let kind = match values.as_slice() {
-            [v] if v.tag_name().namespace() == Some(SSV_NS) => {
-                VALUE_TYPES.iter().copied().find(|t| *t == v.tag_name().name())
-            }
+            [v] if v.tag_name().namespace() == Some(SSV_NS) => VALUE_TYPES.iter().copied().find(|t| *t == v.tag_name().name()),
             _ => None,
         };
         let Some(kind) = kind else {
@@ -128,15 +115,8 @@ pub fn read_ssv(path: &Path) -> Result<SsvFile, String> {
             ));
         };
         let v = values[0];
-        let text = v
-            .attribute("value")
-            .ok_or_else(|| bad(path, format!("parameter {pname:?}: ssv:{kind} has no value attribute")))?;
-        parameters.push(SsvParameter {
-            name: pname.to_string(),
-            kind,
-            text: text.to_string(),
-            unit: v.attribute("unit").map(str::to_string),
-        });
+        let text = v.attribute("value").ok_or_else(|| bad(path, format!("parameter {pname:?}: ssv:{kind} has no value attribute")))?;
+        parameters.push(SsvParameter { name: pname.to_string(), kind, text: text.to_string(), unit: v.attribute("unit").map(str::to_string) });
     }
     Ok(SsvFile { path: path.to_path_buf(), name, sha256, parameters })
 }
@@ -205,10 +185,7 @@ fn convert(path: &Path, p: &SsvParameter, v: &ScalarVariable) -> Result<ParamVal
     if p.kind != typ {
         return Err(bad(
             path,
-            format!(
-                "{where_}: the plant declares it {declared}, the file gives ssv:{} (value {:?}); write it as ssv:{typ}",
-                p.kind, p.text
-            ),
+            format!("{where_}: the plant declares it {declared}, the file gives ssv:{} (value {:?}); write it as ssv:{typ}", p.kind, p.text),
         ));
     }
     let text = p.text.trim_matches([' ', '\t', '\n', '\r']);
@@ -222,10 +199,7 @@ fn convert(path: &Path, p: &SsvParameter, v: &ScalarVariable) -> Result<ParamVal
             }
             let x: f64 = text.parse().map_err(|_| bad(path, format!("{where_}: value {:?} is not a number", p.text)))?;
             if !x.is_finite() {
-                return Err(bad(
-                    path,
-                    format!("{where_}: value {:?} is not finite (outside the range of a double)", p.text),
-                ));
+                return Err(bad(path, format!("{where_}: value {:?} is not finite (outside the range of a double)", p.text)));
             }
             ParamValue::Real(x)
         }
@@ -245,9 +219,7 @@ fn convert(path: &Path, p: &SsvParameter, v: &ScalarVariable) -> Result<ParamVal
                 _ => Err(bad(path, format!("{where_}: value {:?} is not a Boolean (true, false, 1 or 0)", p.text))),
             }
         }
-        _ => {
-            return Err(bad(path, format!("{where_}: the plant's variable has type {declared}, which presets cannot set")))
-        }
+        _ => return Err(bad(path, format!("{where_}: the plant's variable has type {declared}, which presets cannot set"))),
     };
     let x = match value {
         ParamValue::Real(x) => x,
@@ -274,18 +246,9 @@ pub fn check(file: &SsvFile, variables: &[ScalarVariable], model: &str) -> Resul
     let path = &file.path;
     let mut out = Vec::with_capacity(file.parameters.len());
     for p in &file.parameters {
-        let v = variables
-            .iter()
-            .find(|v| v.name == p.name)
-            .ok_or_else(|| bad(path, format!("{:?} is not a variable of the plant {model}", p.name)))?;
+        let v = variables.iter().find(|v| v.name == p.name).ok_or_else(|| bad(path, format!("{:?} is not a variable of the plant {model}", p.name)))?;
         if v.causality != "parameter" || v.variability == "constant" {
-            return Err(bad(
-                path,
-                format!(
-                    "{:?} is not a parameter of the plant {model} (causality {}, variability {})",
-                    p.name, v.causality, v.variability
-                ),
-            ));
+            return Err(bad(path, format!("{:?} is not a parameter of the plant {model} (causality {}, variability {})", p.name, v.causality, v.variability)));
         }
         out.push((p.name.clone(), convert(path, p, v)?));
     }
@@ -342,8 +305,7 @@ pub fn fmu_variables(fmu: &Path) -> Result<Vec<ScalarVariable>, String> {
         .map_err(|e| format!("{}: no modelDescription.xml: {e}", fmu.display()))?
         .read_to_string(&mut xml)
         .map_err(|e| format!("{}: cannot read modelDescription.xml: {e}", fmu.display()))?;
-    dht_tests::model_description::scalar_variables(&xml)
-        .map_err(|e| format!("{}: modelDescription.xml: {e}", fmu.display()))
+    dht_tests::model_description::scalar_variables(&xml).map_err(|e| format!("{}: modelDescription.xml: {e}", fmu.display()))
 }
 
 /// Resolve, read and check a parameter file for the plant FMU at `plant`.
@@ -360,11 +322,7 @@ pub fn load(file_or_name: &str, plant: &Path) -> Result<Preset, String> {
 /// The start values of a run: the preset's, each replaced by an override of
 /// the same name, then the other overrides (explicit values win).
 pub fn merge(preset: &[(String, ParamValue)], overrides: &[(String, ParamValue)]) -> Vec<(String, ParamValue)> {
-    let mut out: Vec<(String, ParamValue)> = preset
-        .iter()
-        .filter(|(n, _)| !overrides.iter().any(|(o, _)| o == n))
-        .cloned()
-        .collect();
+    let mut out: Vec<(String, ParamValue)> = preset.iter().filter(|(n, _)| !overrides.iter().any(|(o, _)| o == n)).cloned().collect();
     out.extend(overrides.iter().cloned());
     out
 }
@@ -441,14 +399,9 @@ mod tests {
 
     #[test]
     fn good_file_gives_typed_values_in_file_order() {
-        let text = doc(&[
-            ("tau", "Real", "0.025"),
-            ("m", "Real", " 1.5E3 "),
-            ("gear", "Integer", "+1"),
-            ("mode", "Integer", "2"),
-            ("fault", "Boolean", "true"),
-        ])
-        .replace("<ssv:Parameters>\n", "<ssv:Parameters>\n<!-- a comment -->\n");
+        let text =
+            doc(&[("tau", "Real", "0.025"), ("m", "Real", " 1.5E3 "), ("gear", "Integer", "+1"), ("mode", "Integer", "2"), ("fault", "Boolean", "true")])
+                .replace("<ssv:Parameters>\n", "<ssv:Parameters>\n<!-- a comment -->\n");
         let (f, v) = load_text(&text).unwrap();
         assert_eq!(f.name, "t");
         assert_eq!(f.sha256, sha256_hex(text.as_bytes()));
@@ -506,7 +459,10 @@ mod tests {
         let cases = [
             (String::new(), "not well-formed XML"),
             (p("<ssv:Parameter name=\"m\"><ssv:Real value=\"1\"/>\n"), "not well-formed XML"),
-            ("<ParameterSet version=\"1.0\" name=\"x\"><Parameters/></ParameterSet>".to_string(), "the root element is ParameterSet, not an SSP 1.0 ssv:ParameterSet"),
+            (
+                "<ParameterSet version=\"1.0\" name=\"x\"><Parameters/></ParameterSet>".to_string(),
+                "the root element is ParameterSet, not an SSP 1.0 ssv:ParameterSet",
+            ),
             (HEAD.replace("version=\"1.0\"", "version=\"2.0\"") + TAIL, "version \"2.0\""),
             (HEAD.replace(" name=\"t\"", "") + TAIL, "has no name attribute"),
             (HEAD.replace("<ssv:Parameters>\n", "") + "</ssv:ParameterSet>", "exactly one ssv:Parameters element, has 0"),

@@ -164,7 +164,9 @@ fn assert_limits(name: &str, r: &Run) {
 }
 
 fn print_events(name: &str, m: &Metrics) {
-    println!("| {name} event | start [s] | complete | switch [s] | jerk min | jerk max | max abs jerk [m/s3] | slip work [J] | max accel [m/s2] | v start [km/h] |");
+    println!(
+        "| {name} event | start [s] | complete | switch [s] | jerk min | jerk max | max abs jerk [m/s3] | slip work [J] | max accel [m/s2] | v start [km/h] |"
+    );
     println!("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |");
     for e in &m.events {
         println!(

@@ -129,7 +129,11 @@ fn coordinated_robust_to_parameter_spread() {
         100.0 * under_test as f64 / RUNS as f64
     );
     if frac_below < MIN_FRACTION_BELOW_BASELINE {
-        failures.push(format!("{name}: below the baseline in only {:.0} % of the paired draws (required {:.0} %)", 100.0 * frac_below, 100.0 * MIN_FRACTION_BELOW_BASELINE));
+        failures.push(format!(
+            "{name}: below the baseline in only {:.0} % of the paired draws (required {:.0} %)",
+            100.0 * frac_below,
+            100.0 * MIN_FRACTION_BELOW_BASELINE
+        ));
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }

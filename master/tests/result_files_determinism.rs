@@ -45,9 +45,7 @@ fn two_whole_cycle_runs_write_identical_result_files() {
         let csv_b = std::fs::read(b.join("run.csv")).unwrap();
         assert!(csv_a.len() > 1_000_000, "{id}: CSV of {} bytes is too short for the whole cycle", csv_a.len());
         assert!(csv_a == csv_b, "{id}: the two result CSVs differ");
-        let json = |p: &Path| -> serde_json::Value {
-            without_timings(serde_json::from_slice(&std::fs::read(p.join("run.metrics.json")).unwrap()).unwrap())
-        };
+        let json = |p: &Path| -> serde_json::Value { without_timings(serde_json::from_slice(&std::fs::read(p.join("run.metrics.json")).unwrap()).unwrap()) };
         let (ja, jb) = (json(&a), json(&b));
         assert!(ja.get("events").is_some() || ja.get("summary").is_some(), "{id}: metrics JSON has no events");
         assert_eq!(ja, jb, "{id}: the two metrics files differ beyond their timings");

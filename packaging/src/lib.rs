@@ -103,9 +103,7 @@ impl Platform {
         } else if triple.contains("-windows") {
             ("win", "", "dll")
         } else {
-            return Err(format!(
-                "target {triple}: operating system has no FMI 2.0 platform name (only Windows, Linux and macOS are defined)"
-            ));
+            return Err(format!("target {triple}: operating system has no FMI 2.0 platform name (only Windows, Linux and macOS are defined)"));
         };
         let folder = match (os, bits) {
             ("linux", 64) => "linux64",

@@ -3,10 +3,7 @@
 //! parameter presets into `dist/presets/`.
 
 use packaging::presets::{self, check_presets, shipped_preset_files};
-use packaging::{
-    check_model_descriptions, fmu_entries, selected_fmus, workspace_root_from_manifest, write_fmu,
-    write_model_descriptions, FmuSpec, Platform,
-};
+use packaging::{check_model_descriptions, fmu_entries, selected_fmus, workspace_root_from_manifest, write_fmu, write_model_descriptions, FmuSpec, Platform};
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
 
@@ -60,9 +57,7 @@ fn parse_args(args: impl Iterator<Item = String>) -> Result<Option<Options>, Str
             Some((k, v)) if k.starts_with("--") => (k.to_string(), Some(v.to_string())),
             _ => (arg.clone(), None),
         };
-        let mut value = |name: &str| -> Result<String, String> {
-            inline.clone().or_else(|| args.next()).ok_or_else(|| format!("{name} needs a value"))
-        };
+        let mut value = |name: &str| -> Result<String, String> { inline.clone().or_else(|| args.next()).ok_or_else(|| format!("{name} needs a value")) };
         match key.as_str() {
             "-h" | "--help" => return Ok(None),
             "--out-dir" => o.out_dir = Some(PathBuf::from(value("--out-dir")?)),
@@ -100,12 +95,8 @@ fn cargo_metadata(root: &Path) -> Result<Metadata, String> {
     if !out.status.success() {
         return Err(format!("cargo metadata failed:\n{}", String::from_utf8_lossy(&out.stderr)));
     }
-    let v: serde_json::Value =
-        serde_json::from_slice(&out.stdout).map_err(|e| format!("cannot parse cargo metadata: {e}"))?;
-    let target_directory = v["target_directory"]
-        .as_str()
-        .ok_or("cargo metadata has no target_directory")?
-        .into();
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).map_err(|e| format!("cannot parse cargo metadata: {e}"))?;
+    let target_directory = v["target_directory"].as_str().ok_or("cargo metadata has no target_directory")?.into();
     let mut cdylibs = Vec::new();
     for p in v["packages"].as_array().into_iter().flatten() {
         for t in p["targets"].as_array().into_iter().flatten() {
@@ -175,38 +166,25 @@ fn package(o: &Options, root: &Path) -> Result<(), String> {
             .map(|(_, name)| name.clone())
             .ok_or_else(|| format!("package {} has no cdylib target", spec.package))?;
         let lib_path = release.join(platform.built_library_name(&lib_name));
-        let library = std::fs::read(&lib_path).map_err(|e| {
-            format!(
-                "cannot read {} ({e}){}",
-                lib_path.display(),
-                if o.skip_build { "; build it first or drop --skip-build" } else { "" }
-            )
-        })?;
+        let library = std::fs::read(&lib_path)
+            .map_err(|e| format!("cannot read {} ({e}){}", lib_path.display(), if o.skip_build { "; build it first or drop --skip-build" } else { "" }))?;
         // A cdylib without `export_fmu!` builds fine but is no FMU.
         if !library.windows(b"fmi2DoStep\0".len()).any(|w| w == b"fmi2DoStep\0") {
-            return Err(format!(
-                "{} exports no fmi2DoStep: does package {} invoke dht_fmi::export_fmu!?",
-                lib_path.display(),
-                spec.package
-            ));
+            return Err(format!("{} exports no fmi2DoStep: does package {} invoke dht_fmi::export_fmu!?", lib_path.display(), spec.package));
         }
         let fmu_path = out_dir.join(format!("{}.fmu", spec.model_identifier));
-        write_fmu(&fmu_path, fmu_entries(spec, &platform, library))
-            .map_err(|e| format!("cannot write {}: {e}", fmu_path.display()))?;
+        write_fmu(&fmu_path, fmu_entries(spec, &platform, library)).map_err(|e| format!("cannot write {}: {e}", fmu_path.display()))?;
         let size = std::fs::metadata(&fmu_path).map(|m| m.len()).unwrap_or(0);
         println!("{} ({} kB, {})", fmu_path.display(), size.div_ceil(1024), platform.folder);
     }
     let preset_dir = out_dir.join(presets::DIST_SUBDIR);
     let preset_files = shipped_preset_files()?;
-    presets::write_files(&preset_dir, &preset_files)
-        .map_err(|e| format!("cannot write {}: {e}", preset_dir.display()))?;
+    presets::write_files(&preset_dir, &preset_files).map_err(|e| format!("cannot write {}: {e}", preset_dir.display()))?;
     for (name, _) in &preset_files {
         println!("{}", preset_dir.join(name).display());
     }
     for problem in check_model_descriptions(root).into_iter().chain(check_presets(root)) {
-        eprintln!(
-            "packaging: warning: {problem}  (run `cargo run --release -p packaging -- --write-model-descriptions` and commit)"
-        );
+        eprintln!("packaging: warning: {problem}  (run `cargo run --release -p packaging -- --write-model-descriptions` and commit)");
     }
     Ok(())
 }
@@ -245,8 +223,7 @@ fn run() -> Result<ExitCode, String> {
             println!("modelDescription/ already up to date");
         }
         let dir = presets::committed_dir(&root);
-        let preset_changed = presets::write_files(&dir, &shipped_preset_files()?)
-            .map_err(|e| format!("cannot write {}: {e}", dir.display()))?;
+        let preset_changed = presets::write_files(&dir, &shipped_preset_files()?).map_err(|e| format!("cannot write {}: {e}", dir.display()))?;
         if preset_changed.is_empty() {
             println!("{}/ already up to date", presets::COMMITTED_DIR);
         }
@@ -280,9 +257,7 @@ mod tests {
 
     #[test]
     fn parses_options() {
-        let o = parse(&["--out-dir", "/tmp/x", "--skip-build", "--include-test-fmus", "--target=x86_64-pc-windows-gnu"])
-            .unwrap()
-            .unwrap();
+        let o = parse(&["--out-dir", "/tmp/x", "--skip-build", "--include-test-fmus", "--target=x86_64-pc-windows-gnu"]).unwrap().unwrap();
         assert_eq!(o.out_dir.as_deref(), Some(std::path::Path::new("/tmp/x")));
         assert!(o.skip_build && o.include_test_fmus && !o.check);
         assert_eq!(o.target.as_deref(), Some("x86_64-pc-windows-gnu"));

@@ -61,10 +61,7 @@ pub fn preset_ssv(preset: &Preset) -> Result<String, String> {
                     let _ = writeln!(x, "      <ssv:Real value=\"{text}\"/>");
                 } else {
                     if unit_def(unit).is_none() {
-                        return Err(format!(
-                            "preset {}: {name}: unit {unit:?} is not in dht_fmi::xml::UNITS",
-                            preset.name
-                        ));
+                        return Err(format!("preset {}: {name}: unit {unit:?} is not in dht_fmi::xml::UNITS", preset.name));
                     }
                     units.push(*unit);
                     let _ = writeln!(x, "      <ssv:Real value=\"{text}\" unit=\"{}\"/>", escape(unit));
@@ -138,13 +135,8 @@ pub fn shipped_preset_files() -> Result<Vec<(String, String)>, String> {
 
 /// The `.ssv` files in `dir` (empty when it does not exist).
 fn ssv_files_in(dir: &Path) -> Vec<String> {
-    let mut names: Vec<String> = std::fs::read_dir(dir)
-        .into_iter()
-        .flatten()
-        .flatten()
-        .filter_map(|e| e.file_name().into_string().ok())
-        .filter(|n| n.ends_with(".ssv"))
-        .collect();
+    let mut names: Vec<String> =
+        std::fs::read_dir(dir).into_iter().flatten().flatten().filter_map(|e| e.file_name().into_string().ok()).filter(|n| n.ends_with(".ssv")).collect();
     names.sort();
     names
 }
@@ -304,8 +296,7 @@ mod tests {
         ]))
         .unwrap();
         let (params, units) = read_back(&text);
-        let short: Vec<(&str, &str, &str)> =
-            params.iter().map(|(n, t, v, _)| (n.as_str(), t.as_str(), v.as_str())).collect();
+        let short: Vec<(&str, &str, &str)> = params.iter().map(|(n, t, v, _)| (n.as_str(), t.as_str(), v.as_str())).collect();
         assert_eq!(
             short,
             [

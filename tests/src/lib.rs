@@ -51,13 +51,7 @@ pub mod raw {
     pub const FMI2_TERMINATED: fmi2StatusKind = 3;
 
     /// The logger as this host defines it (see the crate note on varargs).
-    pub type Logger = unsafe extern "C" fn(
-        fmi2ComponentEnvironment,
-        fmi2String,
-        fmi2Status,
-        fmi2String,
-        fmi2String,
-    );
+    pub type Logger = unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String);
 
     #[repr(C)]
     pub struct CallbackFunctions {
@@ -78,18 +72,9 @@ pub mod raw {
         pub fmi2GetTypesPlatform: unsafe extern "C" fn() -> fmi2String,
         pub fmi2GetVersion: unsafe extern "C" fn() -> fmi2String,
         pub fmi2SetDebugLogging: unsafe extern "C" fn(C, fmi2Boolean, usize, *const fmi2String) -> St,
-        pub fmi2Instantiate: unsafe extern "C" fn(
-            fmi2String,
-            fmi2Type,
-            fmi2String,
-            fmi2String,
-            *const CallbackFunctions,
-            fmi2Boolean,
-            fmi2Boolean,
-        ) -> C,
+        pub fmi2Instantiate: unsafe extern "C" fn(fmi2String, fmi2Type, fmi2String, fmi2String, *const CallbackFunctions, fmi2Boolean, fmi2Boolean) -> C,
         pub fmi2FreeInstance: unsafe extern "C" fn(C),
-        pub fmi2SetupExperiment:
-            unsafe extern "C" fn(C, fmi2Boolean, fmi2Real, fmi2Real, fmi2Boolean, fmi2Real) -> St,
+        pub fmi2SetupExperiment: unsafe extern "C" fn(C, fmi2Boolean, fmi2Real, fmi2Real, fmi2Boolean, fmi2Real) -> St,
         pub fmi2EnterInitializationMode: unsafe extern "C" fn(C) -> St,
         pub fmi2ExitInitializationMode: unsafe extern "C" fn(C) -> St,
         pub fmi2Terminate: unsafe extern "C" fn(C) -> St,
@@ -107,21 +92,10 @@ pub mod raw {
         pub fmi2FreeFMUstate: unsafe extern "C" fn(C, *mut fmi2FMUstate) -> St,
         pub fmi2SerializedFMUstateSize: unsafe extern "C" fn(C, fmi2FMUstate, *mut usize) -> St,
         pub fmi2SerializeFMUstate: unsafe extern "C" fn(C, fmi2FMUstate, *mut fmi2Byte, usize) -> St,
-        pub fmi2DeSerializeFMUstate:
-            unsafe extern "C" fn(C, *const fmi2Byte, usize, *mut fmi2FMUstate) -> St,
-        pub fmi2GetDirectionalDerivative: unsafe extern "C" fn(
-            C,
-            Vr,
-            usize,
-            Vr,
-            usize,
-            *const fmi2Real,
-            *mut fmi2Real,
-        ) -> St,
-        pub fmi2SetRealInputDerivatives:
-            unsafe extern "C" fn(C, Vr, usize, *const fmi2Integer, *const fmi2Real) -> St,
-        pub fmi2GetRealOutputDerivatives:
-            unsafe extern "C" fn(C, Vr, usize, *const fmi2Integer, *mut fmi2Real) -> St,
+        pub fmi2DeSerializeFMUstate: unsafe extern "C" fn(C, *const fmi2Byte, usize, *mut fmi2FMUstate) -> St,
+        pub fmi2GetDirectionalDerivative: unsafe extern "C" fn(C, Vr, usize, Vr, usize, *const fmi2Real, *mut fmi2Real) -> St,
+        pub fmi2SetRealInputDerivatives: unsafe extern "C" fn(C, Vr, usize, *const fmi2Integer, *const fmi2Real) -> St,
+        pub fmi2GetRealOutputDerivatives: unsafe extern "C" fn(C, Vr, usize, *const fmi2Integer, *mut fmi2Real) -> St,
         pub fmi2DoStep: unsafe extern "C" fn(C, fmi2Real, fmi2Real, fmi2Boolean) -> St,
         pub fmi2CancelStep: unsafe extern "C" fn(C) -> St,
         pub fmi2GetStatus: unsafe extern "C" fn(C, fmi2StatusKind, *mut fmi2Status) -> St,
@@ -273,14 +247,8 @@ struct TempDir(PathBuf);
 impl TempDir {
     fn new(stem: &str) -> std::io::Result<TempDir> {
         static COUNTER: AtomicU64 = AtomicU64::new(0);
-        let nanos = std::time::SystemTime::now()
-            .duration_since(std::time::UNIX_EPOCH)
-            .map_or(0, |d| d.subsec_nanos());
-        let dir = std::env::temp_dir().join(format!(
-            "dht-fmu-{stem}-{}-{}-{nanos}",
-            std::process::id(),
-            COUNTER.fetch_add(1, Ordering::Relaxed)
-        ));
+        let nanos = std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map_or(0, |d| d.subsec_nanos());
+        let dir = std::env::temp_dir().join(format!("dht-fmu-{stem}-{}-{}-{nanos}", std::process::id(), COUNTER.fetch_add(1, Ordering::Relaxed)));
         std::fs::create_dir_all(&dir)?;
         Ok(TempDir(dir))
     }
@@ -340,11 +308,9 @@ impl Fmu {
         let mut zip = zip::ZipArchive::new(file).map_err(LoadError::Zip)?;
         zip.extract(&dir.0).map_err(LoadError::Zip)?;
         let xml = std::fs::read_to_string(dir.0.join("modelDescription.xml"))?;
-        let id = xml_attr(&xml, "CoSimulation", "modelIdentifier").ok_or_else(|| {
-            LoadError::ModelDescription("no CoSimulation element with a modelIdentifier".into())
-        })?;
-        let guid = xml_attr(&xml, "fmiModelDescription", "guid")
-            .ok_or_else(|| LoadError::ModelDescription("no guid attribute".into()))?;
+        let id = xml_attr(&xml, "CoSimulation", "modelIdentifier")
+            .ok_or_else(|| LoadError::ModelDescription("no CoSimulation element with a modelIdentifier".into()))?;
+        let guid = xml_attr(&xml, "fmiModelDescription", "guid").ok_or_else(|| LoadError::ModelDescription("no guid attribute".into()))?;
         let variables = model_description::scalar_variables(&xml).map_err(LoadError::ModelDescription)?;
         let model_structure = model_description::model_structure(&xml).map_err(LoadError::ModelDescription)?;
         let so = dir.0.join("binaries").join("linux64").join(format!("{id}.so"));
@@ -357,13 +323,7 @@ impl Fmu {
         Ok(fmu)
     }
 
-    fn open(
-        so: PathBuf,
-        guid: Option<String>,
-        model_identifier: String,
-        resource_uri: Option<CString>,
-        dir: Option<TempDir>,
-    ) -> Result<Arc<Fmu>, LoadError> {
+    fn open(so: PathBuf, guid: Option<String>, model_identifier: String, resource_uri: Option<CString>, dir: Option<TempDir>) -> Result<Arc<Fmu>, LoadError> {
         // SAFETY: loading an FMU binary runs its initialisers; FMUs are
         // trusted code here. The symbols are checked against the standard
         // names, their signatures are the standard's.
@@ -413,9 +373,7 @@ impl Fmu {
     /// Value reference of `name`; panics with the FMU's identifier when the
     /// name is unknown (for tests and masters wiring by name).
     pub fn vr(&self, name: &str) -> u32 {
-        self.variable(name)
-            .unwrap_or_else(|| panic!("{} has no variable {name}", self.model_identifier))
-            .vr
+        self.variable(name).unwrap_or_else(|| panic!("{} has no variable {name}", self.model_identifier)).vr
     }
 
     pub fn binary_path(&self) -> &Path {
@@ -433,40 +391,21 @@ impl Fmu {
     /// Instantiate for Co-Simulation with the GUID of the modelDescription,
     /// debug logging off.
     pub fn instantiate(self: &Arc<Self>, name: &str) -> Result<Instance, LoadError> {
-        let guid = self
-            .guid
-            .clone()
-            .ok_or_else(|| LoadError::Instantiate("GUID unknown for a bare library".into()))?;
+        let guid = self.guid.clone().ok_or_else(|| LoadError::Instantiate("GUID unknown for a bare library".into()))?;
         self.instantiate_with(name, &guid, false)
     }
 
     /// Instantiate for Co-Simulation with an explicit GUID.
-    pub fn instantiate_with(
-        self: &Arc<Self>,
-        name: &str,
-        guid: &str,
-        logging_on: bool,
-    ) -> Result<Instance, LoadError> {
+    pub fn instantiate_with(self: &Arc<Self>, name: &str, guid: &str, logging_on: bool) -> Result<Instance, LoadError> {
         let sink = Box::new(LogSink::new());
         let callbacks = Box::new(sink.callbacks());
         let guid_c = CString::new(guid).map_err(|e| LoadError::Instantiate(e.to_string()))?;
         // The FMU must copy the name: the buffer is scribbled over and freed
         // right after the call.
-        let mut name_buf = CString::new(name)
-            .map_err(|e| LoadError::Instantiate(e.to_string()))?
-            .into_bytes_with_nul();
+        let mut name_buf = CString::new(name).map_err(|e| LoadError::Instantiate(e.to_string()))?.into_bytes_with_nul();
         let res = self.resource_uri.as_ref().map_or(std::ptr::null(), |u| u.as_ptr());
-        let c = unsafe {
-            (self.api.fmi2Instantiate)(
-                name_buf.as_ptr().cast(),
-                FMI2_CO_SIMULATION,
-                guid_c.as_ptr(),
-                res,
-                &*callbacks,
-                0,
-                c_int::from(logging_on),
-            )
-        };
+        let c =
+            unsafe { (self.api.fmi2Instantiate)(name_buf.as_ptr().cast(), FMI2_CO_SIMULATION, guid_c.as_ptr(), res, &*callbacks, 0, c_int::from(logging_on)) };
         let n = name_buf.len();
         name_buf[..n - 1].fill(b'#');
         drop(name_buf);
@@ -549,13 +488,7 @@ fn lossy(p: *const c_char) -> String {
     }
 }
 
-unsafe extern "C" fn log_callback(
-    env: fmi2ComponentEnvironment,
-    instance_name: fmi2String,
-    status: fmi2Status,
-    category: fmi2String,
-    message: fmi2String,
-) {
+unsafe extern "C" fn log_callback(env: fmi2ComponentEnvironment, instance_name: fmi2String, status: fmi2Status, category: fmi2String, message: fmi2String) {
     let r = LogRecord {
         env: env as usize,
         instance_name: lossy(instance_name),
@@ -643,38 +576,22 @@ impl Instance {
     }
 
     pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> FmiResult {
-        let owned: Vec<CString> =
-            categories.iter().map(|c| CString::new(*c).expect("category without NUL")).collect();
+        let owned: Vec<CString> = categories.iter().map(|c| CString::new(*c).expect("category without NUL")).collect();
         let ptrs: Vec<*const c_char> = owned.iter().map(|c| c.as_ptr()).collect();
         let p = if ptrs.is_empty() { std::ptr::null() } else { ptrs.as_ptr() };
-        check("fmi2SetDebugLogging", unsafe {
-            (self.fmu.api.fmi2SetDebugLogging)(self.c, c_int::from(on), ptrs.len(), p)
-        })
+        check("fmi2SetDebugLogging", unsafe { (self.fmu.api.fmi2SetDebugLogging)(self.c, c_int::from(on), ptrs.len(), p) })
     }
 
     pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> FmiResult {
-        check("fmi2SetupExperiment", unsafe {
-            (self.fmu.api.fmi2SetupExperiment)(
-                self.c,
-                0,
-                0.0,
-                start,
-                c_int::from(stop.is_some()),
-                stop.unwrap_or(0.0),
-            )
-        })
+        check("fmi2SetupExperiment", unsafe { (self.fmu.api.fmi2SetupExperiment)(self.c, 0, 0.0, start, c_int::from(stop.is_some()), stop.unwrap_or(0.0)) })
     }
 
     pub fn enter_initialization_mode(&mut self) -> FmiResult {
-        check("fmi2EnterInitializationMode", unsafe {
-            (self.fmu.api.fmi2EnterInitializationMode)(self.c)
-        })
+        check("fmi2EnterInitializationMode", unsafe { (self.fmu.api.fmi2EnterInitializationMode)(self.c) })
     }
 
     pub fn exit_initialization_mode(&mut self) -> FmiResult {
-        check("fmi2ExitInitializationMode", unsafe {
-            (self.fmu.api.fmi2ExitInitializationMode)(self.c)
-        })
+        check("fmi2ExitInitializationMode", unsafe { (self.fmu.api.fmi2ExitInitializationMode)(self.c) })
     }
 
     /// SetupExperiment, EnterInitializationMode, ExitInitializationMode.
@@ -700,33 +617,25 @@ impl Instance {
     #[inline]
     pub fn get_real(&mut self, vr: &[u32], out: &mut [f64]) -> FmiResult {
         assert_eq!(vr.len(), out.len(), "value references and values differ in length");
-        check("fmi2GetReal", unsafe {
-            (self.fmu.api.fmi2GetReal)(self.c, vr.as_ptr(), vr.len(), out.as_mut_ptr())
-        })
+        check("fmi2GetReal", unsafe { (self.fmu.api.fmi2GetReal)(self.c, vr.as_ptr(), vr.len(), out.as_mut_ptr()) })
     }
 
     #[inline]
     pub fn set_real(&mut self, vr: &[u32], vals: &[f64]) -> FmiResult {
         assert_eq!(vr.len(), vals.len(), "value references and values differ in length");
-        check("fmi2SetReal", unsafe {
-            (self.fmu.api.fmi2SetReal)(self.c, vr.as_ptr(), vr.len(), vals.as_ptr())
-        })
+        check("fmi2SetReal", unsafe { (self.fmu.api.fmi2SetReal)(self.c, vr.as_ptr(), vr.len(), vals.as_ptr()) })
     }
 
     #[inline]
     pub fn get_integer(&mut self, vr: &[u32], out: &mut [i32]) -> FmiResult {
         assert_eq!(vr.len(), out.len(), "value references and values differ in length");
-        check("fmi2GetInteger", unsafe {
-            (self.fmu.api.fmi2GetInteger)(self.c, vr.as_ptr(), vr.len(), out.as_mut_ptr())
-        })
+        check("fmi2GetInteger", unsafe { (self.fmu.api.fmi2GetInteger)(self.c, vr.as_ptr(), vr.len(), out.as_mut_ptr()) })
     }
 
     #[inline]
     pub fn set_integer(&mut self, vr: &[u32], vals: &[i32]) -> FmiResult {
         assert_eq!(vr.len(), vals.len(), "value references and values differ in length");
-        check("fmi2SetInteger", unsafe {
-            (self.fmu.api.fmi2SetInteger)(self.c, vr.as_ptr(), vr.len(), vals.as_ptr())
-        })
+        check("fmi2SetInteger", unsafe { (self.fmu.api.fmi2SetInteger)(self.c, vr.as_ptr(), vr.len(), vals.as_ptr()) })
     }
 
     /// Booleans, converted through a stack buffer (no allocation).
@@ -734,9 +643,7 @@ impl Instance {
         assert_eq!(vr.len(), out.len(), "value references and values differ in length");
         let mut buf = [0 as fmi2Boolean; BOOL_CHUNK];
         for (vrs, outs) in vr.chunks(BOOL_CHUNK).zip(out.chunks_mut(BOOL_CHUNK)) {
-            check("fmi2GetBoolean", unsafe {
-                (self.fmu.api.fmi2GetBoolean)(self.c, vrs.as_ptr(), vrs.len(), buf.as_mut_ptr())
-            })?;
+            check("fmi2GetBoolean", unsafe { (self.fmu.api.fmi2GetBoolean)(self.c, vrs.as_ptr(), vrs.len(), buf.as_mut_ptr()) })?;
             for (o, &b) in outs.iter_mut().zip(&buf) {
                 *o = b != 0;
             }
@@ -751,9 +658,7 @@ impl Instance {
             for (b, &v) in buf.iter_mut().zip(ins) {
                 *b = c_int::from(v);
             }
-            check("fmi2SetBoolean", unsafe {
-                (self.fmu.api.fmi2SetBoolean)(self.c, vrs.as_ptr(), vrs.len(), buf.as_ptr())
-            })?;
+            check("fmi2SetBoolean", unsafe { (self.fmu.api.fmi2SetBoolean)(self.c, vrs.as_ptr(), vrs.len(), buf.as_ptr()) })?;
         }
         Ok(())
     }
@@ -762,18 +667,14 @@ impl Instance {
     #[inline]
     pub fn get_boolean_raw(&mut self, vr: &[u32], out: &mut [fmi2Boolean]) -> FmiResult {
         assert_eq!(vr.len(), out.len(), "value references and values differ in length");
-        check("fmi2GetBoolean", unsafe {
-            (self.fmu.api.fmi2GetBoolean)(self.c, vr.as_ptr(), vr.len(), out.as_mut_ptr())
-        })
+        check("fmi2GetBoolean", unsafe { (self.fmu.api.fmi2GetBoolean)(self.c, vr.as_ptr(), vr.len(), out.as_mut_ptr()) })
     }
 
     /// Booleans given as fmi2Boolean (C int) values, without conversion.
     #[inline]
     pub fn set_boolean_raw(&mut self, vr: &[u32], vals: &[fmi2Boolean]) -> FmiResult {
         assert_eq!(vr.len(), vals.len(), "value references and values differ in length");
-        check("fmi2SetBoolean", unsafe {
-            (self.fmu.api.fmi2SetBoolean)(self.c, vr.as_ptr(), vr.len(), vals.as_ptr())
-        })
+        check("fmi2SetBoolean", unsafe { (self.fmu.api.fmi2SetBoolean)(self.c, vr.as_ptr(), vr.len(), vals.as_ptr()) })
     }
 
     pub fn real(&mut self, vr: u32) -> FmiResult<f64> {
@@ -815,29 +716,21 @@ impl Instance {
 
     pub fn serialize_fmu_state(&mut self, state: &FmuState) -> FmiResult<Vec<u8>> {
         let mut size = 0usize;
-        check("fmi2SerializedFMUstateSize", unsafe {
-            (self.fmu.api.fmi2SerializedFMUstateSize)(self.c, state.0, &mut size)
-        })?;
+        check("fmi2SerializedFMUstateSize", unsafe { (self.fmu.api.fmi2SerializedFMUstateSize)(self.c, state.0, &mut size) })?;
         let mut buf = vec![0u8; size];
-        check("fmi2SerializeFMUstate", unsafe {
-            (self.fmu.api.fmi2SerializeFMUstate)(self.c, state.0, buf.as_mut_ptr().cast(), size)
-        })?;
+        check("fmi2SerializeFMUstate", unsafe { (self.fmu.api.fmi2SerializeFMUstate)(self.c, state.0, buf.as_mut_ptr().cast(), size) })?;
         Ok(buf)
     }
 
     pub fn deserialize_fmu_state(&mut self, bytes: &[u8]) -> FmiResult<FmuState> {
         let mut s: fmi2FMUstate = std::ptr::null_mut();
-        check("fmi2DeSerializeFMUstate", unsafe {
-            (self.fmu.api.fmi2DeSerializeFMUstate)(self.c, bytes.as_ptr().cast(), bytes.len(), &mut s)
-        })?;
+        check("fmi2DeSerializeFMUstate", unsafe { (self.fmu.api.fmi2DeSerializeFMUstate)(self.c, bytes.as_ptr().cast(), bytes.len(), &mut s) })?;
         Ok(FmuState(s))
     }
 
     pub fn last_successful_time(&mut self) -> FmiResult<f64> {
         let mut t = 0.0;
-        check("fmi2GetRealStatus", unsafe {
-            (self.fmu.api.fmi2GetRealStatus)(self.c, FMI2_LAST_SUCCESSFUL_TIME, &mut t)
-        })?;
+        check("fmi2GetRealStatus", unsafe { (self.fmu.api.fmi2GetRealStatus)(self.c, FMI2_LAST_SUCCESSFUL_TIME, &mut t) })?;
         Ok(t)
     }
 }
@@ -866,24 +759,13 @@ pub fn workspace_cdylib(package: &str, lib_name: &str) -> PathBuf {
     }
     // <target>/<profile>/deps/<test executable>
     let exe = std::env::current_exe().expect("path of the test executable");
-    let profile_dir = exe
-        .parent()
-        .and_then(|d| if d.ends_with("deps") { d.parent() } else { Some(d) })
-        .expect("target directory")
-        .to_path_buf();
+    let profile_dir = exe.parent().and_then(|d| if d.ends_with("deps") { d.parent() } else { Some(d) }).expect("target directory").to_path_buf();
     let target_dir = profile_dir.parent().expect("target directory").to_path_buf();
     let release = profile_dir.file_name().is_some_and(|n| n == "release");
     let manifest = Path::new(env!("CARGO_MANIFEST_DIR")).join("..").join("Cargo.toml");
     let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
     let mut cmd = std::process::Command::new(cargo);
-    cmd.arg("build")
-        .arg("--quiet")
-        .arg("-p")
-        .arg(package)
-        .arg("--manifest-path")
-        .arg(&manifest)
-        .arg("--target-dir")
-        .arg(&target_dir);
+    cmd.arg("build").arg("--quiet").arg("-p").arg(package).arg("--manifest-path").arg(&manifest).arg("--target-dir").arg(&target_dir);
     if release {
         cmd.arg("--release");
     }
@@ -926,9 +808,7 @@ mod tests {
 /// that `cargo test --workspace` works from a fresh clone.
 pub fn packaged_fmu(model_identifier: &str) -> PathBuf {
     static PACKAGED: Mutex<bool> = Mutex::new(false);
-    let dist = std::env::var_os("DHT_DIST")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("..").join("dist"));
+    let dist = std::env::var_os("DHT_DIST").map(PathBuf::from).unwrap_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("..").join("dist"));
     let fmu = dist.join(format!("{model_identifier}.fmu"));
     let mut packaged = PACKAGED.lock().unwrap_or_else(|e| e.into_inner());
     if !fmu.exists() && !*packaged {

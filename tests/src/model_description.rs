@@ -45,11 +45,7 @@ fn attr(tag: &str, name: &str) -> Option<String> {
 }
 
 fn unescape(s: &str) -> String {
-    s.replace("&lt;", "<")
-        .replace("&gt;", ">")
-        .replace("&quot;", "\"")
-        .replace("&apos;", "'")
-        .replace("&amp;", "&")
+    s.replace("&lt;", "<").replace("&gt;", ">").replace("&quot;", "\"").replace("&apos;", "'").replace("&amp;", "&")
 }
 
 /// Every ScalarVariable of `xml`, in document order.
@@ -119,10 +115,8 @@ fn unknowns(xml: &str, element: &str) -> Result<Vec<Unknown>, String> {
     let mut out = Vec::new();
     for piece in body.split("<Unknown").skip(1) {
         let tag = &piece[..piece.find('>').ok_or("unterminated Unknown")?];
-        let index = attr(tag, "index")
-            .ok_or_else(|| format!("{element}: Unknown without index"))?
-            .parse::<usize>()
-            .map_err(|e| format!("{element}: index: {e}"))?;
+        let index =
+            attr(tag, "index").ok_or_else(|| format!("{element}: Unknown without index"))?.parse::<usize>().map_err(|e| format!("{element}: index: {e}"))?;
         let dependencies = match attr(tag, "dependencies") {
             None => None,
             Some(list) => Some(

@@ -289,13 +289,7 @@ fn null_arguments_are_refused_with_a_message() {
     inst.do_step(0.0, 0.1).unwrap();
 }
 
-fn raw_instantiate(
-    sink: &LogSink,
-    name: *const c_char,
-    fmu_type: i32,
-    guid: *const c_char,
-    callbacks: *const CallbackFunctions,
-) -> raw::fmi2Component {
+fn raw_instantiate(sink: &LogSink, name: *const c_char, fmu_type: i32, guid: *const c_char, callbacks: *const CallbackFunctions) -> raw::fmi2Component {
     let fmu = fmu();
     let _ = sink;
     unsafe { (fmu.api().fmi2Instantiate)(name, fmu_type, guid, null(), callbacks, 0, 0) }
@@ -358,7 +352,12 @@ fn unknown_and_mistyped_value_references_are_refused() {
     unsafe {
         assert_refused(&inst, (api.fmi2GetReal)(c, &99, 1, r.as_mut_ptr()), "fmi2GetReal", "unknown value reference 99");
         assert_refused(&inst, (api.fmi2SetReal)(c, &1_000_000, 1, r.as_ptr()), "fmi2SetReal", "unknown value reference 1000000");
-        assert_refused(&inst, (api.fmi2GetReal)(c, &vr::I_OUT, 1, r.as_mut_ptr()), "fmi2GetReal", "value reference 24 is the Integer variable 'i_out', not a Real");
+        assert_refused(
+            &inst,
+            (api.fmi2GetReal)(c, &vr::I_OUT, 1, r.as_mut_ptr()),
+            "fmi2GetReal",
+            "value reference 24 is the Integer variable 'i_out', not a Real",
+        );
         assert_refused(&inst, (api.fmi2GetInteger)(c, &vr::Y1, 1, i.as_mut_ptr()), "fmi2GetInteger", "the Real variable 'y1', not a Integer");
         assert_refused(&inst, (api.fmi2GetBoolean)(c, &vr::I_OUT, 1, i.as_mut_ptr()), "fmi2GetBoolean", "'i_out', not a Boolean");
         assert_refused(&inst, (api.fmi2SetReal)(c, &vr::I_IN, 1, &1.0), "fmi2SetReal", "Integer variable 'i_in'");
@@ -381,12 +380,22 @@ fn setting_follows_causality_variability_and_state() {
     inst.exit_initialization_mode().unwrap();
     let (api, c) = (*inst.api(), inst.component());
     unsafe {
-        assert_refused(&inst, (api.fmi2SetReal)(c, &vr::K, 1, &5.0), "fmi2SetReal", "variable 'k' (value reference 1) is a fixed parameter and cannot be set in state StepComplete");
+        assert_refused(
+            &inst,
+            (api.fmi2SetReal)(c, &vr::K, 1, &5.0),
+            "fmi2SetReal",
+            "variable 'k' (value reference 1) is a fixed parameter and cannot be set in state StepComplete",
+        );
         assert_refused(&inst, (api.fmi2SetReal)(c, &vr::Y1, 1, &5.0), "fmi2SetReal", "variable 'y1' (value reference 20) is an output");
         assert_refused(&inst, (api.fmi2SetReal)(c, &vr::U_SUM, 1, &5.0), "fmi2SetReal", "variable 'u_sum' (value reference 30) is a local variable");
         assert_refused(&inst, (api.fmi2SetInteger)(c, &vr::I_OUT, 1, &5), "fmi2SetInteger", "'i_out' (value reference 24) is an output");
         assert_refused(&inst, (api.fmi2SetBoolean)(c, &vr::B_OUT, 1, &1), "fmi2SetBoolean", "'b_out' (value reference 25) is an output");
-        assert_refused(&inst, (api.fmi2SetInteger)(c, &vr::DEBUG_PANIC_AT_STEP, 1, &1), "fmi2SetInteger", "'debug_panic_at_step' (value reference 2) is a fixed parameter");
+        assert_refused(
+            &inst,
+            (api.fmi2SetInteger)(c, &vr::DEBUG_PANIC_AT_STEP, 1, &1),
+            "fmi2SetInteger",
+            "'debug_panic_at_step' (value reference 2) is a fixed parameter",
+        );
     }
     inst.set_real(&[vr::U1], &[2.0]).unwrap();
     inst.do_step(0.0, 0.1).unwrap();
@@ -401,7 +410,12 @@ fn bounds_and_non_finite_values_are_refused_atomically() {
     unsafe {
         assert_refused(&inst, (api.fmi2SetReal)(c, &vr::K, 1, &10.5), "fmi2SetReal", "value 10.5 for 'k' (value reference 1) is above its maximum 10");
         assert_refused(&inst, (api.fmi2SetReal)(c, &vr::K, 1, &-11.0), "fmi2SetReal", "is below its minimum -10");
-        assert_refused(&inst, (api.fmi2SetInteger)(c, &vr::I_IN, 1, &1001), "fmi2SetInteger", "value 1001 for 'i_in' (value reference 13) is above its maximum 1000");
+        assert_refused(
+            &inst,
+            (api.fmi2SetInteger)(c, &vr::I_IN, 1, &1001),
+            "fmi2SetInteger",
+            "value 1001 for 'i_in' (value reference 13) is above its maximum 1000",
+        );
         assert_refused(&inst, (api.fmi2SetInteger)(c, &vr::DEBUG_FAIL_AT_STEP, 1, &-1), "fmi2SetInteger", "below its minimum 0");
         assert_refused(&inst, (api.fmi2SetReal)(c, &vr::U1, 1, &f64::NAN), "fmi2SetReal", "value NaN for 'u1' (value reference 10) is not finite");
         assert_refused(&inst, (api.fmi2SetReal)(c, &vr::U2, 1, &f64::INFINITY), "fmi2SetReal", "value inf for 'u2'");
@@ -489,11 +503,7 @@ fn panic_inside_the_model_is_fatal_and_the_process_lives() {
     assert_eq!(e.status, Status::Fatal);
     let last = inst.log().pop().unwrap();
     assert_eq!(last.status, Status::Fatal);
-    assert!(
-        last.message.starts_with("internal error in fmi2DoStep: debug_panic_at_step = 3 reached"),
-        "{}",
-        last.message
-    );
+    assert!(last.message.starts_with("internal error in fmi2DoStep: debug_panic_at_step = 3 reached"), "{}", last.message);
     // Nothing but freeing is allowed any more.
     assert_eq!(inst.real(vr::Y1).unwrap_err().status, Status::Error);
     assert_logged(&inst, "fmi2GetReal", "illegal call sequence in state Fatal");
@@ -642,7 +652,12 @@ fn serialized_state_continues_bit_identically_in_a_fresh_instance() {
         let mut s2: raw::fmi2FMUstate = null_mut();
         assert_eq!((api.fmi2DeSerializeFMUstate)(c, buf.as_ptr(), size + 16, &mut s2), OK);
         assert_eq!((api.fmi2FreeFMUstate)(c, &mut s2), OK);
-        assert_refused(&b, (api.fmi2SerializeFMUstate)(c, s.as_ptr(), buf.as_mut_ptr(), size - 1), "fmi2SerializeFMUstate", "is smaller than the serialized state");
+        assert_refused(
+            &b,
+            (api.fmi2SerializeFMUstate)(c, s.as_ptr(), buf.as_mut_ptr(), size - 1),
+            "fmi2SerializeFMUstate",
+            "is smaller than the serialized state",
+        );
     }
     b.free_fmu_state(s).unwrap();
 }
@@ -696,9 +711,19 @@ fn unsupported_functions_log_why_and_return_error() {
     let mut r = [0.0];
     let order = [1];
     unsafe {
-        assert_refused(&inst, (api.fmi2GetDirectionalDerivative)(c, v.as_ptr(), 1, v.as_ptr(), 1, r.as_ptr(), r.as_mut_ptr()), "fmi2GetDirectionalDerivative", "not supported");
+        assert_refused(
+            &inst,
+            (api.fmi2GetDirectionalDerivative)(c, v.as_ptr(), 1, v.as_ptr(), 1, r.as_ptr(), r.as_mut_ptr()),
+            "fmi2GetDirectionalDerivative",
+            "not supported",
+        );
         assert_refused(&inst, (api.fmi2SetRealInputDerivatives)(c, v.as_ptr(), 1, order.as_ptr(), r.as_ptr()), "fmi2SetRealInputDerivatives", "not supported");
-        assert_refused(&inst, (api.fmi2GetRealOutputDerivatives)(c, v.as_ptr(), 1, order.as_ptr(), r.as_mut_ptr()), "fmi2GetRealOutputDerivatives", "not supported");
+        assert_refused(
+            &inst,
+            (api.fmi2GetRealOutputDerivatives)(c, v.as_ptr(), 1, order.as_ptr(), r.as_mut_ptr()),
+            "fmi2GetRealOutputDerivatives",
+            "not supported",
+        );
         assert_refused(&inst, (api.fmi2CancelStep)(c), "fmi2CancelStep", "not supported: fmi2DoStep is synchronous");
     }
     inst.do_step(0.0, 0.1).unwrap();
@@ -721,7 +746,12 @@ fn status_queries() {
         let mut s: *const c_char = null();
         assert_eq!((api.fmi2GetStringStatus)(c, raw::FMI2_PENDING_STATUS, &mut s), DISCARD);
         let mut i = 0;
-        assert_refused(&inst, (api.fmi2GetIntegerStatus)(c, raw::FMI2_DO_STEP_STATUS, &mut i), "fmi2GetIntegerStatus", "status kind 0 (fmi2DoStepStatus) is not defined");
+        assert_refused(
+            &inst,
+            (api.fmi2GetIntegerStatus)(c, raw::FMI2_DO_STEP_STATUS, &mut i),
+            "fmi2GetIntegerStatus",
+            "status kind 0 (fmi2DoStepStatus) is not defined",
+        );
         let mut r = 0.0;
         assert_refused(&inst, (api.fmi2GetRealStatus)(c, 42, &mut r), "fmi2GetRealStatus", "status kind 42 (an invalid fmi2StatusKind)");
         assert_refused(&inst, (api.fmi2GetStatus)(c, raw::FMI2_TERMINATED, &mut st), "fmi2GetStatus", "fmi2Terminated");

@@ -28,8 +28,7 @@ fn open_loop_reference(l: &Loaded, name: &str) -> Vec<u64> {
 fn instances_in_threads_match_a_lone_instance_bit_for_bit() {
     let plant = load(PLANT);
     let ctrls = [load(COORDINATED), load(BASELINE)];
-    let reference: Vec<Vec<u64>> =
-        ctrls.iter().map(|c| CoSim::new(&plant, c, "alone").run_hashed(STEPS)).collect();
+    let reference: Vec<Vec<u64>> = ctrls.iter().map(|c| CoSim::new(&plant, c, "alone").run_hashed(STEPS)).collect();
     let open_ref = open_loop_reference(&plant, "alone-open");
     let reference = Arc::new(reference);
     let open_ref = Arc::new(open_ref);
@@ -40,8 +39,7 @@ fn instances_in_threads_match_a_lone_instance_bit_for_bit() {
             let (plant, ctrls) = (Arc::clone(&plant), ctrls.clone());
             let (reference, open_ref, barrier) = (Arc::clone(&reference), Arc::clone(&open_ref), Arc::clone(&barrier));
             std::thread::spawn(move || {
-                let mut sims: Vec<CoSim> =
-                    ctrls.iter().map(|c| CoSim::new(&plant, c, &format!("t{n}-{}", c.id))).collect();
+                let mut sims: Vec<CoSim> = ctrls.iter().map(|c| CoSim::new(&plant, c, &format!("t{n}-{}", c.id))).collect();
                 let mut open = OpenLoopPlant::new(&plant, &format!("t{n}-open"));
                 barrier.wait();
                 for k in 0..STEPS {
@@ -66,10 +64,7 @@ fn instances_in_threads_match_a_lone_instance_bit_for_bit() {
     for h in handles {
         h.join().expect("a thread failed");
     }
-    eprintln!(
-        "{THREADS} threads x (2 plant+controller pairs + 1 open-loop plant), {STEPS} steps each: {:.2} s",
-        t0.elapsed().as_secs_f64()
-    );
+    eprintln!("{THREADS} threads x (2 plant+controller pairs + 1 open-loop plant), {STEPS} steps each: {:.2} s", t0.elapsed().as_secs_f64());
 }
 
 /// The pass-through FMU: 8 instances in 4 threads with inputs depending on

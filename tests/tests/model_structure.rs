@@ -119,9 +119,11 @@ fn outputs_independent_of_inputs(id: &'static str) {
         let now = read(&mut inst, vars, &ms.outputs);
         for (k, u) in ms.outputs.iter().enumerate() {
             assert_eq!(
-                now[k], before[k],
+                now[k],
+                before[k],
                 "{id}: output {} changed when input {} was set to {y} without a doStep, but is declared dependencies=\"\"",
-                vars[u.index - 1].name, v.name
+                vars[u.index - 1].name,
+                v.name
             );
         }
     }
@@ -141,11 +143,7 @@ fn initial_unknowns_list_their_knowns(id: &'static str) {
     let deps: Vec<&[usize]> = ms
         .initial_unknowns
         .iter()
-        .map(|u| {
-            u.dependencies
-                .as_deref()
-                .unwrap_or_else(|| panic!("{id}: initial unknown {} has no dependencies attribute", vars[u.index - 1].name))
-        })
+        .map(|u| u.dependencies.as_deref().unwrap_or_else(|| panic!("{id}: initial unknown {} has no dependencies attribute", vars[u.index - 1].name)))
         .collect();
     for d in &deps {
         for &k in d.iter() {

@@ -81,8 +81,13 @@ use St::*;
 fn allowed(f: &str, s: St) -> bool {
     let not_fatal = s != Fatal;
     match f {
-        "fmi2SetDebugLogging" | "fmi2Reset" | "fmi2GetFMUstate" | "fmi2SetFMUstate" | "fmi2SerializedFMUstateSize"
-        | "fmi2SerializeFMUstate" | "fmi2DeSerializeFMUstate" => not_fatal,
+        "fmi2SetDebugLogging"
+        | "fmi2Reset"
+        | "fmi2GetFMUstate"
+        | "fmi2SetFMUstate"
+        | "fmi2SerializedFMUstateSize"
+        | "fmi2SerializeFMUstate"
+        | "fmi2DeSerializeFMUstate" => not_fatal,
         "fmi2FreeInstance" | "fmi2FreeFMUstate" => true,
         "fmi2SetupExperiment" | "fmi2EnterInitializationMode" => s == Instantiated,
         "fmi2ExitInitializationMode" => s == InitializationMode,
@@ -93,8 +98,9 @@ fn allowed(f: &str, s: St) -> bool {
         "fmi2SetReal" | "fmi2SetInteger" | "fmi2SetBoolean" | "fmi2SetString" => {
             matches!(s, Instantiated | InitializationMode | StepComplete)
         }
-        "fmi2GetStatus" | "fmi2GetRealStatus" | "fmi2GetIntegerStatus" | "fmi2GetBooleanStatus"
-        | "fmi2GetStringStatus" => matches!(s, StepComplete | Terminated),
+        "fmi2GetStatus" | "fmi2GetRealStatus" | "fmi2GetIntegerStatus" | "fmi2GetBooleanStatus" | "fmi2GetStringStatus" => {
+            matches!(s, StepComplete | Terminated)
+        }
         _ => panic!("no mask for {f}"),
     }
 }
@@ -124,17 +130,7 @@ struct Shadow {
 
 impl Shadow {
     fn fresh(ts: f64) -> Shadow {
-        Shadow {
-            st: Instantiated,
-            time: 0.0,
-            start: 0.0,
-            stop: None,
-            ts,
-            n_steps: 0,
-            panic_at: 0,
-            fail_at: 0,
-            params_changed: false,
-        }
+        Shadow { st: Instantiated, time: 0.0, start: 0.0, stop: None, ts, n_steps: 0, panic_at: 0, fail_at: 0, params_changed: false }
     }
 }
 
@@ -298,9 +294,7 @@ impl Campaign {
             }
             Exp::Refused(text) | Exp::ModelError(text) if matches!(got, ERROR) => {
                 let prefix = format!("{f}: ");
-                let hit = errors
-                    .iter()
-                    .any(|r| r.status == Status::Error && r.message.starts_with(&prefix) && r.message.contains(&text));
+                let hit = errors.iter().any(|r| r.status == Status::Error && r.message.starts_with(&prefix) && r.message.contains(&text));
                 if !hit {
                     fail!(self, "{f} returned fmi2Error but no logStatusError message '{prefix}...{text}...': {log:?}");
                 }
@@ -462,7 +456,13 @@ impl Campaign {
         for (k, v) in vars.iter().enumerate() {
             let v = v.as_ref().unwrap();
             if v.causality == Causality::Parameter {
-                let x = if v.ty == Ty::Real { reals[k] } else if v.ty == Ty::Integer { ints[k] as f64 } else { f64::NAN };
+                let x = if v.ty == Ty::Real {
+                    reals[k]
+                } else if v.ty == Ty::Integer {
+                    ints[k] as f64
+                } else {
+                    f64::NAN
+                };
                 if v.start.map_or(true, |s| s.to_bits() != x.to_bits()) {
                     self.sh.params_changed = true;
                 }
@@ -557,9 +557,7 @@ impl Campaign {
             } else if null_array {
                 refused("argument 'categories' is a null pointer")
             } else if let Some(i) = ptrs.iter().position(|p| p.is_null()) {
-                let first_bad = ptrs[..i].iter().position(|&p| {
-                    !names[..4].contains(&unsafe { CStr::from_ptr(p) }.to_str().unwrap())
-                });
+                let first_bad = ptrs[..i].iter().position(|&p| !names[..4].contains(&unsafe { CStr::from_ptr(p) }.to_str().unwrap()));
                 match first_bad {
                     Some(_) => refused("unknown log category"),
                     None => refused(format!("categories[{i}] is a null pointer")),
@@ -572,9 +570,7 @@ impl Campaign {
         });
         let arr = if null_array { null() } else { ptrs.as_ptr() };
         let arr = if n == 0 && self.rng.chance(0.5) { null() } else { arr };
-        self.call(f, format!("on={on} n={n} null_array={null_array} {owned:?}"), exp, |s| unsafe {
-            (s.api().fmi2SetDebugLogging)(s.c(), on, n, arr)
-        });
+        self.call(f, format!("on={on} n={n} null_array={null_array} {owned:?}"), exp, |s| unsafe { (s.api().fmi2SetDebugLogging)(s.c(), on, n, arr) });
     }
 
     fn setup_experiment(&mut self) {
@@ -916,9 +912,7 @@ impl Campaign {
         });
         let ok = matches!(exp, Exp::Ok);
         let nsp = self.rng.chance(0.5) as c_int;
-        let got = self.call(f, format!("t={t:e} h={h:e} (time {:e})", self.sh.time), exp, |s| unsafe {
-            (s.api().fmi2DoStep)(s.c(), t, h, nsp)
-        });
+        let got = self.call(f, format!("t={t:e} h={h:e} (time {:e})", self.sh.time), exp, |s| unsafe { (s.api().fmi2DoStep)(s.c(), t, h, nsp) });
         if ok && got == OK {
             self.sh.time = t + h;
             self.sh.n_steps += 1;
@@ -1001,9 +995,7 @@ impl Campaign {
         });
         let ok = matches!(exp, Exp::Ok);
         let pp: *mut raw::fmi2FMUstate = if null_ptr { null_mut() } else { &mut p };
-        let got = self.call(f, format!("null_ptr={null_ptr} live={live:?}"), exp, |s| unsafe {
-            (s.api().fmi2GetFMUstate)(s.c(), pp)
-        });
+        let got = self.call(f, format!("null_ptr={null_ptr} live={live:?}"), exp, |s| unsafe { (s.api().fmi2GetFMUstate)(s.c(), pp) });
         if ok && got == OK {
             match live {
                 Some(k) => {
@@ -1062,9 +1054,7 @@ impl Campaign {
         });
         let ok = matches!(exp, Exp::Ok);
         let pp: *mut raw::fmi2FMUstate = if null_ptr { null_mut() } else { &mut p };
-        let got = self.call(f, format!("null_ptr={null_ptr} live={live:?}"), exp, |s| unsafe {
-            (s.api().fmi2FreeFMUstate)(s.c(), pp)
-        });
+        let got = self.call(f, format!("null_ptr={null_ptr} live={live:?}"), exp, |s| unsafe { (s.api().fmi2FreeFMUstate)(s.c(), pp) });
         if ok && got == OK {
             if !p.is_null() {
                 fail!(self, "fmi2FreeFMUstate did not set *FMUstate to NULL");
@@ -1084,19 +1074,21 @@ impl Campaign {
         // Size first.
         let f = "fmi2SerializedFMUstateSize";
         let null_size = self.rng.chance(0.05);
-        let exp = self.illegal(f).unwrap_or_else(|| {
-            if null_size {
-                refused("argument 'size' is a null pointer")
-            } else {
-                Self::state_exp(p, live).unwrap_or(Exp::Ok)
-            }
-        });
+        let exp =
+            self.illegal(f).unwrap_or_else(
+                || {
+                    if null_size {
+                        refused("argument 'size' is a null pointer")
+                    } else {
+                        Self::state_exp(p, live).unwrap_or(Exp::Ok)
+                    }
+                },
+            );
         let ok = matches!(exp, Exp::Ok);
         let mut size = usize::MAX;
         let sp: *mut usize = if null_size { null_mut() } else { &mut size };
-        let got = self.call_serialize(f, format!("live={live:?} null_size={null_size}"), exp, |s| unsafe {
-            (s.api().fmi2SerializedFMUstateSize)(s.c(), p, sp)
-        });
+        let got =
+            self.call_serialize(f, format!("live={live:?} null_size={null_size}"), exp, |s| unsafe { (s.api().fmi2SerializedFMUstateSize)(s.c(), p, sp) });
         if !(ok && got == OK) {
             return;
         }
@@ -1120,9 +1112,8 @@ impl Campaign {
         });
         let ok = matches!(exp, Exp::Ok);
         let bp: *mut c_char = if null_buf { null_mut() } else { buf.as_mut_ptr().cast() };
-        let got = self.call_serialize(f, format!("size={size} len={len} null_buf={null_buf}"), exp, |s| unsafe {
-            (s.api().fmi2SerializeFMUstate)(s.c(), p, bp, len)
-        });
+        let got = self
+            .call_serialize(f, format!("size={size} len={len} null_buf={null_buf}"), exp, |s| unsafe { (s.api().fmi2SerializeFMUstate)(s.c(), p, bp, len) });
         if ok && got == OK {
             let shadow = self.states[live.unwrap()].shadow.clone();
             self.blobs.push(Blob { bytes: buf, shadow });
@@ -1428,11 +1419,8 @@ fn campaign(id: &'static str) {
     }
     c.inst = None;
     assert!(dht_tests::stray_log_records().is_empty(), "log records with a wrong componentEnvironment");
-    let per: Vec<String> = c
-        .counts
-        .iter()
-        .map(|(f, n)| format!("{}: {}", f.trim_start_matches("fmi2"), n.iter().map(|x| x.to_string()).collect::<Vec<_>>().join("/")))
-        .collect();
+    let per: Vec<String> =
+        c.counts.iter().map(|(f, n)| format!("{}: {}", f.trim_start_matches("fmi2"), n.iter().map(|x| x.to_string()).collect::<Vec<_>>().join("/"))).collect();
     eprintln!(
         "{id}: {} calls (seed {seed:#x}) in {:.2} s, {} instances; per function ok/warning/discard/error/fatal: {}",
         c.calls,

@@ -33,7 +33,11 @@ fn run_plant(p: &mut OpenLoopPlant, from: usize, to: usize) -> Vec<Vec<u64>> {
 fn assert_same(what: &str, a: &[Vec<u64>], b: &[Vec<u64>]) {
     if let Some(k) = first_difference(a, b) {
         let i = first_difference(&a[k], &b[k]).unwrap_or(0);
-        panic!("{what}: records differ first at step {k}, value {i}: {:?} vs {:?}", a[k].get(i).map(|x| f64::from_bits(*x)), b[k].get(i).map(|x| f64::from_bits(*x)));
+        panic!(
+            "{what}: records differ first at step {k}, value {i}: {:?} vs {:?}",
+            a[k].get(i).map(|x| f64::from_bits(*x)),
+            b[k].get(i).map(|x| f64::from_bits(*x))
+        );
     }
     assert_eq!(a.len(), b.len());
 }
@@ -66,7 +70,12 @@ fn plant_rollback_and_serialization_are_bit_identical() {
         })
         .collect();
     for (k_from, want_clutch, want_engine) in [(205usize, 1, 1), (205, 1, 2), (550, 2, 2), (780, 0, 1)] {
-        let k_save = k_from + 1 + states[k_from..].iter().position(|&s| s == (want_clutch, want_engine)).unwrap_or_else(|| panic!("never in state ({want_clutch}, {want_engine}) after step {k_from}"));
+        let k_save = k_from
+            + 1
+            + states[k_from..]
+                .iter()
+                .position(|&s| s == (want_clutch, want_engine))
+                .unwrap_or_else(|| panic!("never in state ({want_clutch}, {want_engine}) after step {k_from}"));
         let mut p = OpenLoopPlant::new(&l, "rollback");
         run_plant(&mut p, 0, k_save);
         let (c, e) = (p.inst.integer(clutch).unwrap(), p.inst.integer(engine).unwrap());
@@ -158,4 +167,3 @@ fn coordinated_controller_rollback_and_serialization_are_bit_identical() {
 fn baseline_controller_rollback_and_serialization_are_bit_identical() {
     controller_rollback(BASELINE);
 }
-

@@ -332,7 +332,26 @@ pub fn dump(log: &[Rec], t0: f64, t1: f64) {
         if r.t >= t0 && r.t <= t1 {
             println!(
                 "{:.2} m{} v{:.3} a{:.2} j{:.1} ne{:.0} ni{:.0} ngo{:.0} tw{:.2} Tsh{:.0} Tc{:.1} Te{:.1}/{:.1} Ti{:.1}/{:.1} Tt{:.1}/{:.1} cs{} ss{} Td{:.0}",
-                r.t, r.mode, r.v, r.a, j[k], r.w_eng * 9.5493, r.w_in * 9.5493, r.w_out * 9.5493 * 1.553, r.w_out / 3.941 - r.w_wheel, r.t_shaft, r.t_clutch, r.t_eng_req, r.t_eng, r.t_isg_req, r.t_isg, r.t_tm_req, r.t_tm, r.clutch_state, r.sync_state, r.t_dem
+                r.t,
+                r.mode,
+                r.v,
+                r.a,
+                j[k],
+                r.w_eng * 9.5493,
+                r.w_in * 9.5493,
+                r.w_out * 9.5493 * 1.553,
+                r.w_out / 3.941 - r.w_wheel,
+                r.t_shaft,
+                r.t_clutch,
+                r.t_eng_req,
+                r.t_eng,
+                r.t_isg_req,
+                r.t_isg,
+                r.t_tm_req,
+                r.t_tm,
+                r.clutch_state,
+                r.sync_state,
+                r.t_dem
             );
         }
     }

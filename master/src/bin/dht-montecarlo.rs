@@ -117,13 +117,7 @@ const FACTORS: [Factor; 9] = [
     Factor { key: "clutch_friction", label: "clutch friction", lo: 0.8, hi: 1.2, params: &["mu_d", "mu_s"] },
     Factor { key: "engine_inertia", label: "engine inertia", lo: 0.8, hi: 1.2, params: &["J_e"] },
     Factor { key: "engine_torque_lag", label: "engine torque lag", lo: 0.8, hi: 1.2, params: &["tau_eng"] },
-    Factor {
-        key: "clutch_hydraulic_delay",
-        label: "clutch hydraulic delay",
-        lo: 0.8,
-        hi: 1.2,
-        params: &["t_clutch_dead", "tau_clutch"],
-    },
+    Factor { key: "clutch_hydraulic_delay", label: "clutch hydraulic delay", lo: 0.8, hi: 1.2, params: &["t_clutch_dead", "tau_clutch"] },
     Factor { key: "vehicle_mass", label: "vehicle mass", lo: 0.9, hi: 1.1, params: &["m"] },
     // the realistic plant's timing and hardware: bus latency 0-30 ms (both
     // ways, from the 10 ms nominal), motor lag +-50 %, cone capacity and
@@ -529,10 +523,7 @@ fn opt(x: Option<f64>, p: usize) -> String {
 
 fn markdown(doc: &Document) -> String {
     let mut s = String::new();
-    s.push_str(&format!(
-        "Monte-Carlo of the E-to-H switch nearest 606.85 s: {} runs per controller, seed {}\n\n",
-        doc.runs, doc.seed
-    ));
+    s.push_str(&format!("Monte-Carlo of the E-to-H switch nearest 606.85 s: {} runs per controller, seed {}\n\n", doc.runs, doc.seed));
     let fl: Vec<String> = FACTORS.iter().map(|f| format!("{} x[{}, {}] ({})", f.label, f.lo, f.hi, f.params.join(", "))).collect();
     s.push_str(&format!("Factors (uniform): {}\n\n", fl.join("; ")));
     s.push_str("| controller | runs | completed | stalls | max abs jerk < 10 m/s3 | max abs jerk [m/s3] median / p95 / worst | slip work [J] median / p95 / worst | switch time [s] median / p95 / worst |\n");
@@ -620,12 +611,9 @@ fn parse_args(argv: &[String]) -> Result<Option<Args>, String> {
             Some((k, v)) if k.starts_with("--") => (k, Some(v.to_string())),
             _ => (arg.as_str(), None),
         };
-        let mut value = |name: &str| -> Result<String, String> {
-            inline.clone().or_else(|| it.next().cloned()).ok_or_else(|| format!("{name} needs a value"))
-        };
-        let num = |name: &str, v: String| -> Result<u64, String> {
-            v.trim().parse::<u64>().map_err(|_| format!("{name} {v:?}: expected a non-negative integer"))
-        };
+        let mut value = |name: &str| -> Result<String, String> { inline.clone().or_else(|| it.next().cloned()).ok_or_else(|| format!("{name} needs a value")) };
+        let num =
+            |name: &str, v: String| -> Result<u64, String> { v.trim().parse::<u64>().map_err(|_| format!("{name} {v:?}: expected a non-negative integer")) };
         match key {
             "-h" | "--help" => return Ok(None),
             "--runs" => a.runs = num(key, value(key)?)? as usize,

@@ -14,9 +14,8 @@
 #![deny(unsafe_code)]
 
 use dht_fmi::{
-    bool_input, bool_output, int_input, int_output, int_param, real_input,
-    real_output, as_local, real_param, with_initial_deps, DefaultExperiment, EventLog, FmuModel,
-    InitialDeps, Variable,
+    as_local, bool_input, bool_output, int_input, int_output, int_param, real_input, real_output, real_param, with_initial_deps, DefaultExperiment, EventLog,
+    FmuModel, InitialDeps, Variable,
 };
 use serde::{Deserialize, Serialize};
 
@@ -143,8 +142,7 @@ impl FmuModel for Passthrough {
     const MODEL_NAME: &'static str = "DhtPassthrough";
     const MODEL_IDENTIFIER: &'static str = "DhtPassthrough";
     const GUID: &'static str = "{5d3c7f0e-2a61-4b8e-9f14-0c6e8a2b7d51}";
-    const DESCRIPTION: &'static str =
-        "Pass-through test model: inputs copied to outputs (FMI layer tests and call-overhead floor)";
+    const DESCRIPTION: &'static str = "Pass-through test model: inputs copied to outputs (FMI layer tests and call-overhead floor)";
 
     fn variables() -> &'static [Variable<Self>] {
         VARIABLES

@@ -113,16 +113,7 @@ pub fn parse_vars(xml: &str) -> Vec<Var> {
 /// The variable table of DhtPassthrough (tests/passthrough-fmu/src/lib.rs),
 /// which is loaded as a bare library without modelDescription.xml.
 fn passthrough_vars() -> Vec<Var> {
-    let v = |name: &str, vr, ty, causality, fixed, min, max, start| Var {
-        name: name.into(),
-        vr,
-        ty,
-        causality,
-        fixed,
-        min,
-        max,
-        start,
-    };
+    let v = |name: &str, vr, ty, causality, fixed, min, max, start| Var { name: name.into(), vr, ty, causality, fixed, min, max, start };
     use Causality::*;
     vec![
         v("k", 1, Ty::Real, Parameter, true, Some(-10.0), Some(10.0), Some(1.0)),
@@ -160,10 +151,7 @@ impl Loaded {
     }
 
     pub fn var(&self, name: &str) -> &Var {
-        self.vars
-            .iter()
-            .find(|v| v.name == name)
-            .unwrap_or_else(|| panic!("{} has no variable {name}", self.id))
+        self.vars.iter().find(|v| v.name == name).unwrap_or_else(|| panic!("{} has no variable {name}", self.id))
     }
 
     pub fn vr(&self, name: &str) -> u32 {
@@ -198,12 +186,7 @@ pub fn load(id: &'static str) -> Arc<Loaded> {
     }
     let loaded = if id == PASSTHROUGH {
         let so = workspace_cdylib("dht-passthrough-fmu", "dht_passthrough_fmu");
-        Loaded {
-            id,
-            fmu: Fmu::load(so).expect("load the pass-through FMU"),
-            guid: PASSTHROUGH_GUID.into(),
-            vars: passthrough_vars(),
-        }
+        Loaded { id, fmu: Fmu::load(so).expect("load the pass-through FMU"), guid: PASSTHROUGH_GUID.into(), vars: passthrough_vars() }
     } else {
         let path = packaged_fmu(id);
         let fmu = Fmu::load(&path).unwrap_or_else(|e| panic!("load {}: {e}", path.display()));
@@ -327,9 +310,7 @@ impl OpenLoopPlant {
     /// Set the inputs for time `t` and step by `h`.
     pub fn step(&mut self, t: f64, h: f64) {
         let u = plant_excitation(t, self.p_max);
-        self.inst
-            .set_real(&self.u_real, &[u.t_eng_req, u.t_isg_req, u.t_tm_req, u.p_clutch_cmd, u.t_brake_req])
-            .unwrap();
+        self.inst.set_real(&self.u_real, &[u.t_eng_req, u.t_isg_req, u.t_tm_req, u.p_clutch_cmd, u.t_brake_req]).unwrap();
         self.inst.set_boolean(&[self.ign], &[u.ign]).unwrap();
         self.inst.set_integer(&[self.sync], &[u.sync_cmd]).unwrap();
         self.inst.do_step(t, h).unwrap();
