@@ -486,7 +486,7 @@ impl DhtPlant {
                 t_isg: s.isg.t,
                 t_tm: s.tm.t,
                 clutch_state: s.clutch.mode.code(),
-                sync_state: s.sync.gear,
+                sync_state: s.sync.gear(),
                 engine_state: s.engine.state_code(dr.w1),
             },
         }
@@ -620,7 +620,7 @@ impl DhtPlant {
         y.t_shaft = dr.shaft_torque(&p.driveline);
         y.p_clutch = s.clutch.p;
         y.clutch_state = s.clutch.mode.code();
-        y.sync_state = s.sync.gear;
+        y.sync_state = s.sync.gear();
         y.engine_state = s.engine.state_code(dr.w1);
         y.n_stall = s.engine.n_stall;
         let e = &s.energy;

@@ -93,9 +93,6 @@ impl SyncPhase {
 /// Synchronizer state.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
 pub struct SyncState {
-    /// Engaged gear as `sync_state` reports it: 0 neutral (or engaging),
-    /// 1 or 2.
-    pub gear: i32,
     pub phase: SyncPhase,
     /// Gear the sleeve moves to or sits in (0 in neutral).
     pub target: i32,
@@ -132,7 +129,18 @@ impl SyncState {
     /// Synchronizer in `gear` (0 neutral) at the start time.
     pub fn at_start(gear: i32) -> Self {
         let phase = if gear == 0 { SyncPhase::Neutral } else { SyncPhase::Engaged };
-        SyncState { gear, phase, target: gear, ..Default::default() }
+        SyncState { phase, target: gear, ..Default::default() }
+    }
+
+    /// Engaged gear as `sync_state` reports it: 1 or 2 once the dog is in,
+    /// 0 in neutral and while engaging.
+    #[inline]
+    pub fn gear(&self) -> i32 {
+        if self.phase == SyncPhase::Engaged {
+            self.target
+        } else {
+            0
+        }
     }
 
     /// Ratio through which the two sides turn together (dog engaging or
@@ -188,7 +196,6 @@ impl SyncState {
                     return SyncAction::Stay;
                 }
                 self.phase = SyncPhase::Engaged;
-                self.gear = self.target;
                 self.timer = 0.0;
                 SyncAction::Engaged { gear: self.target }
             }
@@ -227,7 +234,6 @@ impl SyncState {
                 if dw.abs() < p.dn_sync * RPM || crossed {
                     let engaged = p.t_dog <= 0.0;
                     self.phase = if engaged { SyncPhase::Engaged } else { SyncPhase::Dog };
-                    self.gear = if engaged { self.target } else { 0 };
                     self.timer = 0.0;
                     return SyncAction::Merge { gear: self.target, ratio: r, engaged };
                 }
@@ -265,7 +271,7 @@ mod tests {
         assert_eq!(s.begin_substep(&p, 1, r * w_out + 21.0 * RPM, w_out, 0.0, 1e-3), SyncAction::Stay);
         assert_eq!(s.begin_substep(&p, 1, r * w_out - 21.0 * RPM, w_out, 0.0, 1e-3), SyncAction::Stay);
         assert_eq!(s.begin_substep(&p, 1, r * w_out + 19.0 * RPM, w_out, 0.0, 1e-3), SyncAction::Merge { gear: 1, ratio: r, engaged: true });
-        assert_eq!(s.gear, 1);
+        assert_eq!(s.gear(), 1);
         assert_eq!(s.begin_substep(&p, 1, 0.0, w_out, 500.0, 1e-3), SyncAction::Stay);
         assert_eq!(s.begin_substep(&p, 0, 0.0, w_out, 500.0, 1e-3), SyncAction::Disengage);
         let mut g1 = SyncState::at_start(1);
@@ -288,9 +294,9 @@ mod tests {
         assert_eq!(s.cone_torque(&p), Some((p.ratio_gear1, p.t_cone)));
         let a = s.begin_substep(&p, 1, 100.0 * p.ratio_gear1 + 0.5 * p.dn_sync * RPM, w_out, 0.0, 1e-3);
         assert_eq!(a, SyncAction::Merge { gear: 1, ratio: p.ratio_gear1, engaged: false });
-        assert_eq!(s.gear, 0, "dog engaging: not reported yet");
+        assert_eq!(s.gear(), 0, "dog engaging: not reported yet");
         let mut m = 0;
-        while s.gear == 0 {
+        while s.gear() == 0 {
             s.begin_substep(&p, 1, 0.0, 0.0, 0.0, 1e-3);
             m += 1;
         }
@@ -299,7 +305,7 @@ mod tests {
         for _ in 0..100 {
             assert_eq!(s.begin_substep(&p, 0, 0.0, 0.0, 50.0, 1e-3), SyncAction::Stay);
         }
-        assert_eq!(s.gear, 1);
+        assert_eq!(s.gear(), 1);
         let mut k = 0;
         while s.begin_substep(&p, 0, 0.0, 0.0, 0.5 * p.t_release, 1e-3) != SyncAction::Disengage {
             k += 1;
