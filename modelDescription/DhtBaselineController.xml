@@ -22,6 +22,9 @@
     providesDirectionalDerivative="false"/>
 
   <UnitDefinitions>
+    <Unit name="deg">
+      <BaseUnit rad="1" factor="0.017453292519943295"/>
+    </Unit>
     <Unit name="rad/s">
       <BaseUnit s="-1" rad="1"/>
       <DisplayUnit name="rpm" factor="9.54929658551372"/>
@@ -550,34 +553,42 @@
       <Real declaredType="Time" unit="s" min="0.0" max="10.0" start="0.4"/>
     </ScalarVariable>
     <!-- 99 -->
+    <ScalarVariable name="t_sync_hold_loop" valueReference="196" description="S0 engagement: delay of the ISG speed hold&apos;s loop from the speed sample to the ISG torque (10 ms CAN in + 10 ms CAN out + 5 ms MCU dead time + 10 ms MCU lag + half a sample); with pm_sync_hold it sets the gain of the slip feedback" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Time" unit="s" min="0.001" max="1.0" start="0.04"/>
+    </ScalarVariable>
+    <!-- 100 -->
+    <ScalarVariable name="pm_sync_hold" valueReference="197" description="S0 engagement: phase margin of the ISG speed hold (slip feedback on top of the torque that passes nothing across S0, gain (90 deg - pm)/t_sync_hold_loop * J_in/i1); 90 turns the feedback off" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="deg" min="0.0" max="90.0" start="45.0"/>
+    </ScalarVariable>
+    <!-- 101 -->
     <ScalarVariable name="p_crank_frac" valueReference="224" description="clutch crank pressure, fraction of p_max" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="1.0" start="0.12"/>
     </ScalarVariable>
-    <!-- 100 -->
+    <!-- 102 -->
     <ScalarVariable name="p_crank_rate" valueReference="230" description="crank pressure ramp rate, fraction of p_max per s" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" max="100.0" start="1.0"/>
     </ScalarVariable>
-    <!-- 101 -->
+    <!-- 103 -->
     <ScalarVariable name="kp_eng" valueReference="231" description="engine speed PI proportional gain" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="RotationalDampingConstant" unit="N.m.s/rad" min="0.0" max="100.0" start="1.0"/>
     </ScalarVariable>
-    <!-- 102 -->
+    <!-- 104 -->
     <ScalarVariable name="ki_eng" valueReference="232" description="engine speed PI integral gain" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="RotationalSpringConstant" unit="N.m/rad" min="0.0" max="1000.0" start="6.0"/>
     </ScalarVariable>
-    <!-- 103 -->
+    <!-- 105 -->
     <ScalarVariable name="T_eng_start" valueReference="227" description="engine request preset at ignition" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Torque" unit="N.m" min="0.0" max="500.0" start="20.0"/>
     </ScalarVariable>
-    <!-- 104 -->
+    <!-- 106 -->
     <ScalarVariable name="T_eng_pi_max" valueReference="233" description="engine speed PI output limit" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Torque" unit="N.m" min="0.0" max="1000.0" start="120.0"/>
     </ScalarVariable>
-    <!-- 105 -->
+    <!-- 107 -->
     <ScalarVariable name="kp_isg" valueReference="234" description="ISG speed-sync PI proportional gain (shifts)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="RotationalDampingConstant" unit="N.m.s/rad" min="0.0" max="1000.0" start="3.0"/>
     </ScalarVariable>
-    <!-- 106 -->
+    <!-- 108 -->
     <ScalarVariable name="ki_isg" valueReference="235" description="ISG speed-sync PI integral gain (shifts)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="RotationalSpringConstant" unit="N.m/rad" min="0.0" max="10000.0" start="20.0"/>
     </ScalarVariable>

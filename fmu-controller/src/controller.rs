@@ -14,6 +14,7 @@ use crate::lash;
 use crate::loop_delay;
 use crate::mode::{self, Mode, Observations};
 use crate::split;
+use crate::sync_hold;
 use dht_fmi::interface::BusSignals;
 use dht_fmi::{EventLog, SampleClock};
 use serde::{de::DeserializeOwned, Deserialize, Serialize};
@@ -131,6 +132,9 @@ pub struct CommonParams {
     /// Online loop-delay estimate (`loop_delay.rs`).
     #[serde(default)]
     pub loop_delay: loop_delay::Params,
+    /// Input-shaft speed hold while S0 engages (`sync_hold.rs`).
+    #[serde(default)]
+    pub sync_hold: sync_hold::Params,
 }
 
 impl Default for CommonParams {
@@ -148,6 +152,7 @@ impl Default for CommonParams {
             damping: Default::default(),
             lash: Default::default(),
             loop_delay: Default::default(),
+            sync_hold: Default::default(),
         }
     }
 }
@@ -167,6 +172,7 @@ impl CommonParams {
         self.damping.validate()?;
         self.lash.validate()?;
         self.loop_delay.validate()?;
+        self.sync_hold.validate()?;
         let r = &self.ramp;
         for (n, v) in [
             ("T_eng_rate", r.t_eng_rate),
@@ -367,12 +373,16 @@ pub fn output_shaft_accel(p: &CommonParams, u: &ControllerInputs) -> f64 {
 
 /// ISG command while S0 engages gear `g`: ramped at `T_isg_unload_rate`
 /// toward the torque that passes nothing across S0
-/// (`driveline::Params::isg_hold_torque`), within the ISG's limit.
+/// (`driveline::Params::isg_hold_torque`) with the slip held near zero
+/// until S0 is in (`sync_hold.rs`), within the ISG's limit.
 pub fn isg_engage_hold(core: &Core, p: &CommonParams, u: &ControllerInputs, g: i32, h: f64) -> f64 {
     let dl = &p.driveline;
     let lim = dl.isg_limit(u.bus.w_in);
-    let hold = dl.isg_hold_torque(dl.ig(g), output_shaft_accel(p, u), u.bus.clutch_state == 2, u.bus.t_eng).clamp(-lim, lim);
-    rate_limit(core.cmd.t_isg, hold, p.ramp.t_isg_unload_rate, h)
+    let locked = u.bus.clutch_state == 2;
+    let hold = dl.isg_hold_torque(dl.ig(g), output_shaft_accel(p, u), locked, u.bus.t_eng);
+    let slip = u.bus.w_in - dl.ig(g) * u.bus.w_out;
+    let k = p.sync_hold.gain(dl.input_inertia(locked), dl.i1, core.delay_excess(p));
+    rate_limit(core.cmd.t_isg, (hold - k * slip).clamp(-lim, lim), p.ramp.t_isg_unload_rate, h)
 }
 
 /// Gear for hybrid drive at speed `v` [m/s] (shift points of `mode.rs`).

@@ -68,9 +68,14 @@ impl Params {
     /// ISG before the dog can engage).
     #[inline]
     pub fn isg_hold_torque(&self, ig: f64, dw_out_dt: f64, clutch_locked: bool, t_eng_in: f64) -> f64 {
-        let j_in = self.inertia_2 + if clutch_locked { self.inertia_1 } else { 0.0 };
         let t_eng = if clutch_locked { t_eng_in } else { 0.0 };
-        (j_in * ig * dw_out_dt - t_eng) / self.i1
+        (self.input_inertia(clutch_locked) * ig * dw_out_dt - t_eng) / self.i1
+    }
+
+    /// Inertia of the input side [kg.m2]: I2, plus I1 with C0 locked.
+    #[inline]
+    pub fn input_inertia(&self, clutch_locked: bool) -> f64 {
+        self.inertia_2 + if clutch_locked { self.inertia_1 } else { 0.0 }
     }
 
     pub fn validate(&self) -> Result<(), String> {

@@ -131,6 +131,8 @@ macro_rules! controller_vars {
             rp!("dTdt_lash", 193, "N.m/s", 0.0, 1000000.0, "backlash crossing: largest rate of the wheel-torque demand inside the band; 0 off", p.lash.rate),
             rp!("t_switch_max", 194, "s", 0.1, 60.0, "a switch still in stages 3-5, or a shift not done, this long after its start aborts to mode 11", p.mode.t_switch_max),
             rp!("t_sync_max", 195, "s", 0.0, 10.0, "mode 11 gives up re-engaging S0 after this long and returns to electric drive on the TM alone", p.mode.t_sync_max),
+            rp!("t_sync_hold_loop", 196, "s", 0.001, 1.0, "S0 engagement: delay of the ISG speed hold's loop from the speed sample to the ISG torque (10 ms CAN in + 10 ms CAN out + 5 ms MCU dead time + 10 ms MCU lag + half a sample); with pm_sync_hold it sets the gain of the slip feedback", p.sync_hold.t_loop),
+            rp!("pm_sync_hold", 197, "deg", 0.0, 90.0, "S0 engagement: phase margin of the ISG speed hold (slip feedback on top of the torque that passes nothing across S0, gain (90 deg - pm)/t_sync_hold_loop * J_in/i1); 90 turns the feedback off", p.sync_hold.pm_deg),
             $($extra),*
         ]
     };

@@ -92,6 +92,7 @@ pub mod loop_delay;
 pub mod mode;
 pub mod profiles;
 pub mod split;
+pub mod sync_hold;
 pub mod tm_feedforward;
 
 /// Check that each named parameter is finite and >= 0; the message names

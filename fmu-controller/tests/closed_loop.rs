@@ -291,11 +291,16 @@ fn whole_cycle_baseline() {
     print_event("baseline 606.85 s", &e);
 }
 
+/// Dump of the coordinated run over `DHT_DUMP="T0:T1"` (default 495:513 s),
+/// Jacobi with `DHT_JACOBI=1`.
 #[test]
 #[ignore]
-fn dump_500() {
-    let log = cosim(CoordinatedController::default(), 515.0);
-    dump(&log, 495.0, 513.0);
+fn dump_window() {
+    let w = std::env::var("DHT_DUMP").unwrap_or_else(|_| "495:513".into());
+    let (t0, t1) = w.split_once(':').map(|(a, b)| (a.parse::<f64>().unwrap(), b.parse::<f64>().unwrap())).expect("DHT_DUMP=T0:T1");
+    let m = if std::env::var("DHT_JACOBI").is_ok() { Master::Jacobi } else { Master::GaussSeidel };
+    let log = cosim_with(CoordinatedController::default(), t1 + 2.0, m);
+    dump(&log, t0, t1);
 }
 
 /// Parameter study: `DHT_SET="name=value,..."` (coordinated parameters by
@@ -325,8 +330,16 @@ fn parameter_study() {
         let e = event_near(&evs, T_PAPER);
         let worst = evs.iter().map(|e| e.jerk_abs()).fold(0.0, f64::max);
         let (viol, _) = band_violation(&log);
+        let mut js: Vec<f64> = evs.iter().map(|e| e.jerk_abs()).collect();
+        js.sort_by(|a, b| a.partial_cmp(b).unwrap());
+        let median = if js.len() % 2 == 1 { js[js.len() / 2] } else { 0.5 * (js[js.len() / 2 - 1] + js[js.len() / 2]) };
+        let j = jerk(&log);
+        let j8 = log.iter().zip(&j).filter(|(r, _)| r.mode == 8).map(|(_, j)| j.abs()).fold(0.0, f64::max);
+        let worst_at = evs.iter().max_by(|a, b| a.jerk_abs().partial_cmp(&b.jerk_abs()).unwrap()).map_or(0.0, |e| e.t_start);
+        let wmax = evs.iter().map(|e| e.slip_work).fold(0.0, f64::max);
+        let tmax = evs.iter().map(|e| e.switch_time()).fold(0.0, f64::max);
         println!(
-            "{mname}: paper max|j| {:.2} [{:.2}, {:.2}] slip {:.1} switch {:.2} | {} events worst {worst:.2} complete {} band {viol:.2} stall {}",
+            "{mname}: paper max|j| {:.2} [{:.2}, {:.2}] slip {:.1} switch {:.2} | {} events median {median:.2} worst {worst:.2} at {worst_at:.1} slip<={wmax:.0} t<={tmax:.2} mode8 {j8:.2} complete {} band {viol:.2} stall {}",
             e.jerk_abs(),
             e.jerk_min,
             e.jerk_max,

@@ -1,0 +1,82 @@
+//! Input-shaft speed hold while S0 engages (both strategies alike: the
+//! coordinated E-to-H switch and every shift).
+//!
+//! Once the ISG has brought the slip across S0 inside the `dn_s0` window
+//! the sleeve travels, the cone closes what remains and the dog engages.
+//! The ISG then holds the torque that lets the input side follow the
+//! output shaft with nothing across S0 (`driveline::Params::isg_hold_torque`),
+//! but the shaft arrives in the window still accelerating relative to the
+//! output shaft, and an open hold lets it drift through the window: the
+//! cone then closes tens of r/min against the output shaft and kicks the
+//! half shafts into their shuffle. A proportional term on the slip keeps it
+//! near zero during the sleeve travel:
+//!
+//! T_isg = T_hold - k * (w_in - ig*w_out),
+//!
+//! with `k` set from the loop delay, not fitted: the loop ISG torque ->
+//! input-side inertia `J` (I2, plus I1 with C0 locked) -> measured slip is an
+//! integrator `i1*k/(J*s)` with dead time `t_loop`; it crosses over at
+//! `w_c = i1*k/J`, where the dead time costs `w_c*t_loop` of phase, so a
+//! phase margin `pm` gives `w_c = (pi/2 - pm)/t_loop` and
+//! `k = w_c*J/i1` (for the realistic plant's 40 ms and 45 deg, about
+//! 20 rad/s: 3.4 N.m per rad/s with C0 locked, 1.4 with it open). The
+//! online loop-delay estimate's excess over nominal lengthens `t_loop`.
+
+use serde::{Deserialize, Serialize};
+
+/// Loop timing and margin of the hold.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Params {
+    /// Delay from the speed sample to the ISG torque [s]: measurement and
+    /// command latency, MCU dead time and lag, half a sample of hold.
+    pub t_loop: f64,
+    /// Phase margin of the speed loop [deg]; 90 turns the feedback off.
+    pub pm_deg: f64,
+}
+
+impl Default for Params {
+    fn default() -> Self {
+        // 10 ms CAN in + 10 ms CAN out + 5 ms MCU dead time + 10 ms MCU lag
+        // + 5 ms (half the 10 ms sample)
+        Params { t_loop: 0.04, pm_deg: 45.0 }
+    }
+}
+
+impl Params {
+    pub fn validate(&self) -> Result<(), String> {
+        if !(self.t_loop > 0.0 && self.t_loop.is_finite()) {
+            return Err(format!("parameter t_sync_hold_loop must be > 0 (got {})", self.t_loop));
+        }
+        if !(0.0..=90.0).contains(&self.pm_deg) {
+            return Err(format!("parameter pm_sync_hold must be within 0 ..= 90 deg (got {})", self.pm_deg));
+        }
+        Ok(())
+    }
+
+    /// Feedback gain [N.m per rad/s of slip] at the ISG shaft for the
+    /// input-side inertia `j_in` [kg.m2], ISG ratio `i1` and `t_extra` [s]
+    /// of loop delay beyond `t_loop`.
+    #[inline]
+    pub fn gain(&self, j_in: f64, i1: f64, t_extra: f64) -> f64 {
+        let w_c = (90.0 - self.pm_deg).to_radians() / (self.t_loop + t_extra.max(0.0));
+        w_c * j_in / i1
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The crossover follows the margin and the delay; a longer loop gets a
+    /// proportionally smaller gain; 90 deg is off.
+    #[test]
+    fn gain_from_delay_and_margin() {
+        let p = Params::default();
+        let k = p.gain(0.28, 1.644, 0.0);
+        assert!((k * 1.644 / 0.28 - std::f64::consts::FRAC_PI_4 / 0.04).abs() < 1e-9, "{k}");
+        assert!((p.gain(0.28, 1.644, 0.04) - 0.5 * k).abs() < 1e-12);
+        assert_eq!(Params { pm_deg: 90.0, ..p }.gain(0.28, 1.644, 0.0), 0.0);
+        assert!(Params { t_loop: 0.0, ..p }.validate().is_err());
+        assert!(Params { pm_deg: 95.0, ..p }.validate().is_err());
+    }
+}
