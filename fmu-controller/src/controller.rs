@@ -227,6 +227,9 @@ pub struct Core {
     pub gear_target: i32,
     /// Wheel-torque demand of this sample [N.m].
     pub t_dem: f64,
+    /// Backlash crossing of the demand (`lash.rs`).
+    #[serde(default)]
+    pub lash: lash::State,
     pub cmd: Commands,
     pub clutch: clutch_pressure::State,
     /// Redistribution / shift completion flags (from the last sample).
@@ -302,6 +305,7 @@ impl Default for Core {
             entered: true,
             gear_target: 1,
             t_dem: 0.0,
+            lash: Default::default(),
             cmd: Commands { sync: 1, ..Default::default() },
             clutch: Default::default(),
             redistributed: false,
@@ -491,7 +495,7 @@ impl<S: Strategy> Controller<S> {
         let u = self.u;
         let dl = &p.driveline;
         let d = self.core.driver.update(&p.driver, h, u.v_target, u.bus.v_veh);
-        self.core.t_dem = p.lash.limit(self.core.t_dem, d.t_dem, h);
+        self.core.t_dem = p.lash.limit(&mut self.core.lash, self.core.t_dem, d.t_dem, h);
 
         // mode machine (pure transition)
         let meas_lost = self.core.meas_watch.update(&u, self.core.driver.v_ref, h);

@@ -334,12 +334,12 @@ fn parameter_study() {
         js.sort_by(|a, b| a.partial_cmp(b).unwrap());
         let median = if js.len() % 2 == 1 { js[js.len() / 2] } else { 0.5 * (js[js.len() / 2 - 1] + js[js.len() / 2]) };
         let j = jerk(&log);
-        let j8 = log.iter().zip(&j).filter(|(r, _)| r.mode == 8).map(|(_, j)| j.abs()).fold(0.0, f64::max);
+        let (j8, t8) = log.iter().zip(&j).filter(|(r, _)| r.mode == 8).map(|(r, j)| (j.abs(), r.t)).fold((0.0, 0.0), |a, b| if b.0 > a.0 { b } else { a });
         let worst_at = evs.iter().max_by(|a, b| a.jerk_abs().partial_cmp(&b.jerk_abs()).unwrap()).map_or(0.0, |e| e.t_start);
         let wmax = evs.iter().map(|e| e.slip_work).fold(0.0, f64::max);
         let tmax = evs.iter().map(|e| e.switch_time()).fold(0.0, f64::max);
         println!(
-            "{mname}: paper max|j| {:.2} [{:.2}, {:.2}] slip {:.1} switch {:.2} | {} events median {median:.2} worst {worst:.2} at {worst_at:.1} slip<={wmax:.0} t<={tmax:.2} mode8 {j8:.2} complete {} band {viol:.2} stall {}",
+            "{mname}: paper max|j| {:.2} [{:.2}, {:.2}] slip {:.1} switch {:.2} | {} events median {median:.2} worst {worst:.2} at {worst_at:.1} slip<={wmax:.0} t<={tmax:.2} mode8 {j8:.2} at {t8:.2} complete {} band {viol:.2} stall {}",
             e.jerk_abs(),
             e.jerk_min,
             e.jerk_max,
