@@ -556,8 +556,8 @@
       <Real declaredType="Torque" unit="N.m" min="0.0" max="1000.0" start="150.0"/>
     </ScalarVariable>
     <!-- 96 -->
-    <ScalarVariable name="dTdt_lash" valueReference="193" description="backlash crossing: largest rate of the wheel-torque demand inside the band; 0 off" causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="TorqueRate" unit="N.m/s" min="0.0" max="1000000.0" start="1000.0"/>
+    <ScalarVariable name="dTdt_lash" valueReference="193" description="backlash crossing: largest rate of the wheel-torque demand inside the band and of its catching up with the driver&apos;s after the band (600 N.m/s: the 1 deg free angle is crossed in about 85 ms); 0 off" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="TorqueRate" unit="N.m/s" min="0.0" max="1000000.0" start="600.0"/>
     </ScalarVariable>
     <!-- 97 -->
     <ScalarVariable name="t_switch_max" valueReference="194" description="a switch still in stages 3-5, or a shift not done, this long after its start aborts to mode 11" causality="parameter" variability="fixed" initial="exact">

@@ -355,16 +355,19 @@ impl Core {
 
     /// Engine torque the TM fill counts on at the input shaft [N.m]: the
     /// model's torque when the TM command acts, corrected by the ECU report
-    /// (`engine_model.rs`); 0 unless C0 is locked.
+    /// (`engine_model.rs`), within the clutch's capacity at the measured
+    /// pressure while C0 is locked or slipping (so the fill hands over as a
+    /// releasing clutch's pressure falls, not in one step when it starts
+    /// to slip); 0 with C0 open.
     #[inline]
     pub fn eng_fill(&self, p: &CommonParams, u: &ControllerInputs) -> f64 {
-        if u.bus.clutch_state == 2 {
-            let mut em = p.engine_model;
-            em.t_ahead += self.delay_excess(p);
-            self.eng_model.fill_torque(&em, u.bus.t_eng, p.ts)
-        } else {
-            0.0
+        if u.bus.clutch_state == 0 {
+            return 0.0;
         }
+        let cap = p.clutch.capacity(u.bus.p_clutch);
+        let mut em = p.engine_model;
+        em.t_ahead += self.delay_excess(p);
+        self.eng_model.fill_torque(&em, u.bus.t_eng, p.ts).clamp(-cap, cap)
     }
 }
 

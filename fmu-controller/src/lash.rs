@@ -22,7 +22,7 @@ pub struct Params {
 
 impl Default for Params {
     fn default() -> Self {
-        Params { t_zone: 150.0, rate: 1000.0 }
+        Params { t_zone: 150.0, rate: 600.0 }
     }
 }
 

@@ -11,11 +11,14 @@ const PAPER_JERK_MAX: f64 = 5.39;
 const PAPER_SLIP_WORK: f64 = 1340.7;
 const MIN_JERK_REDUCTION: f64 = 0.738;
 /// Targets on the realistic plant: max abs jerk, switch time (the paper's
-/// vehicle test: 1.26 s) and slip-work reduction (the paper's 38.6 % is not
-/// reached there).
+/// vehicle test: 1.26 s) and the paper's slip-work reduction.
 const REALISTIC_JERK_MAX: f64 = 4.0;
 const REALISTIC_SWITCH_TIME: f64 = 1.3;
-const MIN_SLIP_REDUCTION_REALISTIC: f64 = 0.30;
+const MIN_SLIP_REDUCTION_REALISTIC: f64 = 0.386;
+/// Whole cycle: every event's max abs jerk (the paper's 5.39 m/s^3) and
+/// the median over the events.
+const CYCLE_JERK_MAX: f64 = PAPER_JERK_MAX;
+const CYCLE_JERK_MEDIAN: f64 = 3.0;
 
 /// Times [s] the event spends in modes 2..6 (index 0 = mode 2).
 fn stage_times(log: &[Rec], e: &Event) -> [f64; 5] {
@@ -53,16 +56,22 @@ fn print_table(rows: &[(&str, Event, [f64; 5])]) {
 }
 
 /// The paper's event (606.85 s) on the realistic plant: both controllers
-/// side by side; the coordinated switch has max abs jerk <= 4.0 m/s3, slip
+/// side by side, in both exchange orders; the coordinated switch has max abs jerk <= 4.0 m/s3, slip
 /// work <= 1340.7 J (the paper's Figure 14) and a switch time <= 1.3 s (the
 /// paper's vehicle test took 1.26 s), and reduces jerk by at least the
-/// paper's 73.8 % and slip work by at least 30 % (the paper's 38.6 % is not
-/// reached on this plant: measured about 36 %); the baseline stays in the
+/// paper's 73.8 % and slip work by at least the paper's 38.6 %; the baseline stays in the
 /// paper's regime of a traditional switch.
 #[test]
 fn paper_event_metrics() {
-    let lc = cosim(CoordinatedController::default(), 612.0);
-    let lb = cosim(BaselineController::default(), 612.0);
+    for m in [Master::GaussSeidel, Master::Jacobi] {
+        println!("{m:?}");
+        paper_event_metrics_with(m);
+    }
+}
+
+fn paper_event_metrics_with(m: Master) {
+    let lc = cosim_with(CoordinatedController::default(), 612.0, m);
+    let lb = cosim_with(BaselineController::default(), 612.0, m);
     let c = event_near(&events(&lc), T_PAPER);
     let b = event_near(&events(&lb), T_PAPER);
     print_table(&[("coordinated", c, stage_times(&lc, &c)), ("baseline", b, stage_times(&lb, &b))]);
@@ -76,7 +85,7 @@ fn paper_event_metrics() {
     assert!(c.slip_work <= PAPER_SLIP_WORK, "coordinated slip work {:.1} J > {PAPER_SLIP_WORK}", c.slip_work);
     assert!(c.switch_time() <= REALISTIC_SWITCH_TIME + 1e-9, "coordinated switch time {:.2} s > {REALISTIC_SWITCH_TIME}", c.switch_time());
     assert!(red_j >= MIN_JERK_REDUCTION, "jerk reduction {:.1} % < 73.8 %", 100.0 * red_j);
-    assert!(red_w >= MIN_SLIP_REDUCTION_REALISTIC, "slip work reduction {:.1} % < 30 %", 100.0 * red_w);
+    assert!(red_w >= MIN_SLIP_REDUCTION_REALISTIC, "slip work reduction {:.1} % < 38.6 %", 100.0 * red_w);
     // the baseline is a traditional switch as in the paper's Figure 13
     assert!((10.0..=40.0).contains(&b.jerk_abs()), "baseline max abs jerk {:.2} outside 10-40 m/s3", b.jerk_abs());
     assert!((1500.0..=3500.0).contains(&b.slip_work), "baseline slip work {:.1} J outside 1.5-3.5 kJ", b.slip_work);
@@ -214,29 +223,39 @@ fn whole_cycle<C: FnOnce() -> Vec<Rec>>(name: &str, run: C) -> Vec<Event> {
     evs
 }
 
-/// Whole WLTC with the coordinated controller: every E-to-H event
-/// completes with max abs jerk below 10 m/s3 (plus the checks of
-/// `whole_cycle`); prints the per-event summary.
+/// Whole WLTC with the coordinated controller in both exchange orders:
+/// every E-to-H event completes (plus the checks of `whole_cycle`) with max
+/// abs jerk <= 5.39 m/s^3 (the paper's figure) and below the baseline's at
+/// the same event, and the median over the events is <= 3 m/s^3; prints
+/// the per-event summary.
 #[test]
 fn whole_cycle_coordinated() {
-    let evs = whole_cycle("coordinated", || cosim(CoordinatedController::default(), 1800.0));
-    for e in &evs {
-        assert!(e.jerk_abs() < 10.0, "coordinated: jerk {:.2} at event {:.2} s", e.jerk_abs(), e.t_start);
+    for (mname, m) in [("Gauss-Seidel", Master::GaussSeidel), ("Jacobi", Master::Jacobi)] {
+        let evs = whole_cycle(&format!("coordinated {mname}"), || cosim_with(CoordinatedController::default(), 1800.0, m));
+        let base = events(&cosim_with(BaselineController::default(), 1800.0, m));
+        for e in &evs {
+            let b = event_near(&base, e.t_start);
+            assert!(e.jerk_abs() <= CYCLE_JERK_MAX, "coordinated {mname}: jerk {:.2} at event {:.2} s", e.jerk_abs(), e.t_start);
+            if (b.t_start - e.t_start).abs() < 0.5 {
+                assert!(e.jerk_abs() < b.jerk_abs(), "{mname}: event {:.2} s: coordinated {:.2} >= baseline {:.2}", e.t_start, e.jerk_abs(), b.jerk_abs());
+            }
+        }
+        let mut js: Vec<f64> = evs.iter().map(|e| e.jerk_abs()).collect();
+        js.sort_by(|a, b| a.partial_cmp(b).unwrap());
+        let median = if js.len() % 2 == 1 { js[js.len() / 2] } else { 0.5 * (js[js.len() / 2 - 1] + js[js.len() / 2]) };
+        let st: Vec<f64> = evs.iter().map(|e| e.switch_time()).collect();
+        let wm = evs.iter().map(|e| e.slip_work).fold(0.0, f64::max);
+        println!(
+            "coordinated {mname} summary: {} events, switch time {:.2}..{:.2} s (mean {:.2}), max abs jerk median {median:.2} up to {:.2} m/s3, slip work up to {wm:.1} J, {} above {PAPER_SLIP_WORK} J",
+            evs.len(),
+            st.iter().cloned().fold(f64::INFINITY, f64::min),
+            st.iter().cloned().fold(0.0, f64::max),
+            st.iter().sum::<f64>() / evs.len() as f64,
+            js.last().unwrap(),
+            evs.iter().filter(|e| e.slip_work > PAPER_SLIP_WORK).count()
+        );
+        assert!(median <= CYCLE_JERK_MEDIAN, "coordinated {mname}: median max abs jerk {median:.2} > {CYCLE_JERK_MEDIAN}");
     }
-    let n = evs.len() as f64;
-    let st: Vec<f64> = evs.iter().map(|e| e.switch_time()).collect();
-    let jm = evs.iter().map(|e| e.jerk_abs()).fold(0.0, f64::max);
-    let wm = evs.iter().map(|e| e.slip_work).fold(0.0, f64::max);
-    println!(
-        "coordinated summary: {} events, switch time {:.2}..{:.2} s (mean {:.2}), max abs jerk up to {jm:.2} m/s3, slip work up to {wm:.1} J, {} above {PAPER_SLIP_WORK} J",
-        evs.len(),
-        st.iter().cloned().fold(f64::INFINITY, f64::min),
-        st.iter().cloned().fold(0.0, f64::max),
-        st.iter().sum::<f64>() / n,
-        evs.iter().filter(|e| e.slip_work > PAPER_SLIP_WORK).count()
-    );
-    let e = event_near(&evs, T_PAPER);
-    print_event("coordinated 606.85 s", &e);
 }
 
 /// The plant's energy audit over the whole WLTC with the coordinated
