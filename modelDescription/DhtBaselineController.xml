@@ -529,7 +529,7 @@
       <Real declaredType="Time" unit="s" min="0.0" max="1.0" start="0.01"/>
     </ScalarVariable>
     <!-- 93 -->
-    <ScalarVariable name="t_loop_nominal" valueReference="190" description="loop round trip (TM command to its torque report) the delay-compensation parameters (adrc_t_delay, t_fill_ahead) are set for; the online estimate&apos;s excess over it is added to them" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="t_loop_nominal" valueReference="190" description="loop round trip (TM command to its torque report) the delay-compensation parameters (adrc_t_delay, t_fill_ahead) are set for; the online estimate&apos;s offset from it (either sign) is added to them" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Time" unit="s" min="0.0" max="1.0" start="0.04"/>
     </ScalarVariable>
     <!-- 94 -->

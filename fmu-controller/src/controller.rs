@@ -339,11 +339,11 @@ pub trait Strategy: Default + Clone + Send + Serialize + DeserializeOwned + 'sta
 }
 
 impl Core {
-    /// The estimated loop delay's excess over the one the parameters are
-    /// set for [s] (`loop_delay.rs`).
+    /// The estimated loop delay's offset from the one the parameters are
+    /// set for [s], negative when the loop is faster (`loop_delay.rs`).
     #[inline]
-    pub fn delay_excess(&self, p: &CommonParams) -> f64 {
-        self.loop_delay.excess(&p.loop_delay, p.ts)
+    pub fn delay_offset(&self, p: &CommonParams) -> f64 {
+        self.loop_delay.offset(&p.loop_delay, p.ts)
     }
 
     /// Active damping torque [N.m] at the TM shaft with weight `w`.
@@ -366,7 +366,7 @@ impl Core {
         }
         let cap = p.clutch.capacity(u.bus.p_clutch);
         let mut em = p.engine_model;
-        em.t_ahead += self.delay_excess(p);
+        em.t_ahead = (em.t_ahead + self.delay_offset(p)).max(0.0);
         self.eng_model.fill_torque(&em, u.bus.t_eng, p.ts).clamp(-cap, cap)
     }
 }
@@ -388,7 +388,7 @@ pub fn isg_engage_hold(core: &Core, p: &CommonParams, u: &ControllerInputs, g: i
     let locked = u.bus.clutch_state == 2;
     let hold = dl.isg_hold_torque(dl.ig(g), output_shaft_accel(p, u), locked, u.bus.t_eng);
     let slip = u.bus.w_in - dl.ig(g) * u.bus.w_out;
-    let k = p.sync_hold.gain(dl.input_inertia(locked), dl.i1, core.delay_excess(p));
+    let k = p.sync_hold.gain(dl.input_inertia(locked), dl.i1, core.delay_offset(p));
     rate_limit(core.cmd.t_isg, (hold - k * slip).clamp(-lim, lim), p.ramp.t_isg_unload_rate, h)
 }
 

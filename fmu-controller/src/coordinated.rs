@@ -151,7 +151,7 @@ pub struct State {
     pub adrc_on: bool,
     /// Loop delay beyond the ADRC's `t_delay` this sample [s].
     #[serde(default)]
-    pub delay_excess: f64,
+    pub delay_offset: f64,
 }
 
 /// Coordinated strategy: parameters and state.
@@ -173,7 +173,7 @@ impl Coordinated {
         let dl = &p.driveline;
         let mut ap = self.p.adrc;
         ap.r = r;
-        ap.t_delay += self.st.delay_excess;
+        ap.t_delay = (ap.t_delay + self.st.delay_offset).max(0.0);
         if u.bus.clutch_state == 2 {
             ap.b0 = self.p.b0_locked;
         }
@@ -230,7 +230,7 @@ impl Strategy for Coordinated {
     }
 
     fn e2h_step(&mut self, core: &mut Core, p: &CommonParams, u: &ControllerInputs, h: f64) {
-        self.st.delay_excess = core.delay_excess(p);
+        self.st.delay_offset = core.delay_offset(p);
         let dl = &p.driveline;
         let g = core.gear_target;
         let ig = dl.ig(g);
@@ -240,7 +240,7 @@ impl Strategy for Coordinated {
         match core.mode {
             Mode::Trigger => {
                 if core.entered {
-                    self.st = State { delay_excess: self.st.delay_excess, ..State::default() };
+                    self.st = State { delay_offset: self.st.delay_offset, ..State::default() };
                     self.st.fuzzy.reset(self.p.t_eng_start);
                 }
                 core.cmd.t_eng = self.p.t_eng_start;
@@ -309,7 +309,7 @@ impl Strategy for Coordinated {
     }
 
     fn isg_sync(&mut self, core: &Core, p: &CommonParams, u: &ControllerInputs, dw2: f64, start: bool, h: f64) -> f64 {
-        self.st.delay_excess = core.delay_excess(p);
+        self.st.delay_offset = core.delay_offset(p);
         if start {
             self.start_adrc(dw2, core.cmd.t_isg);
         }

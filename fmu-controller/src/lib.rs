@@ -142,7 +142,7 @@ pub const DOC_COORDINATED_HTML: &str = concat!(
     "while the fuzzy PI drives the engine toward ig*w_out once C0 is locked (eng_sync_assist = 1), so engine and ISG accelerate the input shaft together; ",
     "stage 5 engages S0 with the ISG held at the torque that passes nothing across it; stage 6 raises the engine request at T_eng_redist_rate = 800 N.m/s while the TM fills the demand minus the engine torque of the engine model and the ISG command, and ends when the requests are at their targets and the engine report is within T_eng_done_tol = 10 % of its target share minus T_eng_loss_est = 15 N.m (engine friction: the report is crankshaft torque). ",
     "The ADRC runs at the 10 ms sample; its output is the ISG torque rate, integrated into the torque command. ",
-    "Its observer compensates the loop delay (adrc_t_delay = 30 ms, plus the online estimate's excess): the ESO is fed the control of that long ago and the feedback acts on the state predicted through the controls still in flight. ",
+    "Its observer compensates the loop delay (adrc_t_delay = 30 ms, plus the online estimate's offset from the nominal loop, either sign): the ESO is fed the control of that long ago and the feedback acts on the state predicted through the controls still in flight. ",
     "Stage 2 hands the ISG's share over to the TM and commands S0 to neutral once the ISG's own torque report is below T_isg_neutral_tol (after t_unload_max at the latest). ",
     "Profiles (SSP parameter files beside the FMU): DhtCoordinatedController-paper.ssv (the paper's settings: classical ADRC, h0 = 6 Ts, no engine assist, input shaft at 1034 r/min while cranking) and DhtCoordinatedController-default.ssv (these defaults).</p>",
     doc_common!()

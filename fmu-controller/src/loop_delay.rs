@@ -5,7 +5,7 @@
 //! latency). For each candidate delay L (in samples) a forgetting average
 //! of (report - command L samples ago)^2 is kept; the estimate is the L
 //! with the least. The delay-compensating parts (the ADRC's observer, the
-//! TM fill's horizon) add the estimate's excess over the round trip their
+//! TM fill's horizon) add the estimate's offset from the round trip their
 //! parameters are set for, so a slower bus than calibrated does not make
 //! them unstable (no gain table: the physics of a longer dead time).
 
@@ -83,13 +83,14 @@ impl State {
         self.n = (self.n + 1).min(MAX_SAMPLES);
     }
 
-    /// The estimate's excess over the nominal round trip [s] (0 until an
-    /// estimate exists or with the adaptation off; never negative).
-    pub fn excess(&self, p: &Params, h: f64) -> f64 {
+    /// The estimate's offset from the nominal round trip [s], negative when
+    /// the loop is faster than nominal (0 until an estimate exists or with
+    /// the adaptation off).
+    pub fn offset(&self, p: &Params, h: f64) -> f64 {
         if p.t_forget <= 0.0 || self.samples == 0 {
             0.0
         } else {
-            (self.samples as f64 * h - p.t_nominal).max(0.0)
+            self.samples as f64 * h - p.t_nominal
         }
     }
 }
@@ -110,8 +111,16 @@ mod tests {
             s.update(&p, report, cmds[k], h);
         }
         assert_eq!(s.samples, 6);
-        assert!((s.excess(&p, h) - 0.02).abs() < 1e-12);
+        assert!((s.offset(&p, h) - 0.02).abs() < 1e-12);
+        // a faster loop than nominal gives a negative offset
+        let mut f = State::default();
+        for k in 0..cmds.len() {
+            let report = if k >= 2 { cmds[k - 2] } else { 0.0 };
+            f.update(&p, report, cmds[k], h);
+        }
+        assert_eq!(f.samples, 2);
+        assert!((f.offset(&p, h) + 0.02).abs() < 1e-12);
         let off = Params { t_forget: 0.0, ..p };
-        assert_eq!(s.excess(&off, h), 0.0);
+        assert_eq!(s.offset(&off, h), 0.0);
     }
 }

@@ -20,7 +20,8 @@
 //! phase margin `pm` gives `w_c = (pi/2 - pm)/t_loop` and
 //! `k = w_c*J/i1` (for the realistic plant's 40 ms and 45 deg, about
 //! 20 rad/s: 3.4 N.m per rad/s with C0 locked, 1.4 with it open). The
-//! online loop-delay estimate's excess over nominal lengthens `t_loop`.
+//! online loop-delay estimate's offset from nominal lengthens or shortens
+//! `t_loop` (to no less than half of it).
 
 use serde::{Deserialize, Serialize};
 
@@ -54,11 +55,11 @@ impl Params {
     }
 
     /// Feedback gain [N.m per rad/s of slip] at the ISG shaft for the
-    /// input-side inertia `j_in` [kg.m2], ISG ratio `i1` and `t_extra` [s]
-    /// of loop delay beyond `t_loop`.
+    /// input-side inertia `j_in` [kg.m2], ISG ratio `i1` and the loop
+    /// delay's offset `t_offset` [s] from `t_loop` (the online estimate's).
     #[inline]
-    pub fn gain(&self, j_in: f64, i1: f64, t_extra: f64) -> f64 {
-        let w_c = (90.0 - self.pm_deg).to_radians() / (self.t_loop + t_extra.max(0.0));
+    pub fn gain(&self, j_in: f64, i1: f64, t_offset: f64) -> f64 {
+        let w_c = (90.0 - self.pm_deg).to_radians() / (self.t_loop + t_offset).max(0.5 * self.t_loop);
         w_c * j_in / i1
     }
 }
@@ -75,6 +76,7 @@ mod tests {
         let k = p.gain(0.28, 1.644, 0.0);
         assert!((k * 1.644 / 0.28 - std::f64::consts::FRAC_PI_4 / 0.04).abs() < 1e-9, "{k}");
         assert!((p.gain(0.28, 1.644, 0.04) - 0.5 * k).abs() < 1e-12);
+        assert!((p.gain(0.28, 1.644, -0.1) - 2.0 * k).abs() < 1e-12, "at most twice the gain for a fast loop");
         assert_eq!(Params { pm_deg: 90.0, ..p }.gain(0.28, 1.644, 0.0), 0.0);
         assert!(Params { t_loop: 0.0, ..p }.validate().is_err());
         assert!(Params { pm_deg: 95.0, ..p }.validate().is_err());
