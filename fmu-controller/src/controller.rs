@@ -683,7 +683,7 @@ impl<S: Strategy> Controller<S> {
             let near = dw2.abs() < p.mode.dn_s0 * RPM;
             if near {
                 self.core.shift_phase = ShiftPhase::Engage;
-            } else if dw2.abs() > 2.0 * p.mode.dn_s0 * RPM {
+            } else if dw2.abs() > mode::DN_S0_RESYNC * p.mode.dn_s0 * RPM {
                 self.core.shift_phase = ShiftPhase::Synchronize;
             }
         }

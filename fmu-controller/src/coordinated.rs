@@ -149,6 +149,10 @@ pub struct State {
     pub t_ff: f64,
     /// ADRC running.
     pub adrc_on: bool,
+    /// S0 was engaging (stage 5) in the last sample: the ADRC, idle then,
+    /// restarts if the slip sends the switch back to stage 4.
+    #[serde(default)]
+    pub engaging: bool,
     /// Loop delay beyond the ADRC's `t_delay` this sample [s].
     #[serde(default)]
     pub delay_offset: f64,
@@ -273,6 +277,9 @@ impl Strategy for Coordinated {
                 core.cmd.t_isg = self.adrc_isg_r(p, u, dw2, dw2_crank, self.p.r_crank, h);
             }
             Mode::ClutchLock => {
+                if std::mem::take(&mut self.st.engaging) {
+                    self.start_adrc(dw2, core.cmd.t_isg);
+                }
                 let w_ref = if u.bus.clutch_state == 2 && self.p.eng_sync_assist > 0.5 { ig * u.bus.w_out } else { u.bus.w_in };
                 core.cmd.t_eng = self.st.fuzzy.update(&self.p.fuzzy, w_ref - u.bus.w_eng, 0.0, h);
                 core.clutch.update(&p.clutch, p.ramp.p_lock_frac, p.ramp.p_lock_rate, h);
@@ -280,6 +287,7 @@ impl Strategy for Coordinated {
                 core.cmd.t_isg = self.adrc_isg(p, u, dw2, sp, h);
             }
             Mode::SyncEngage => {
+                self.st.engaging = true;
                 core.clutch.update(&p.clutch, p.ramp.p_lock_frac, p.ramp.p_lock_rate, h);
                 if u.bus.sync_state != g {
                     // the ADRC has brought dn within the window; while the

@@ -16,7 +16,8 @@
 //! 1 electric drive; 2 trigger / cranking (aborts to 11 if the engine has
 //! not fired after `t_crank_max`); 3 engine speed regulation;
 //! 4 clutch locking and input-shaft synchronization; 5 synchronizer
-//! engaging; 6 torque redistribution; 7 hybrid drive; 8 hybrid to electric
+//! engaging (back to 4 if the slip across S0 leaves twice the `dn_s0`
+//! window before S0 is in); 6 torque redistribution; 7 hybrid drive; 8 hybrid to electric
 //! (engine torque ramped out, fuel cut, clutch open); 9 upshift 1-2 in
 //! hybrid; 10 downshift 2-1 in hybrid; 11 switch or shift aborted (crank
 //! timeout, or not done within `t_switch_max`); 12 measurements lost. An

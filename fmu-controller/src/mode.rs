@@ -57,6 +57,10 @@ impl Mode {
     }
 }
 
+/// S0 goes back from engaging to synchronizing when the slip exceeds this
+/// multiple of `dn_s0` before it is in (the engagement window's hysteresis).
+pub const DN_S0_RESYNC: f64 = 2.0;
+
 /// Thresholds of the transitions.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Params {
@@ -254,6 +258,10 @@ pub fn next(mode: Mode, o: &Observations, p: &Params) -> Mode {
         SyncEngage => {
             if o.sync_state == o.gear_target && o.t_in_mode >= p.t_sync_settle {
                 TorqueRedistribution
+            } else if o.sync_state != o.gear_target && o.dn_s0 > DN_S0_RESYNC * p.dn_s0 {
+                // the slip has left the window before S0 is in: back to
+                // synchronizing (the sleeve returns to neutral)
+                ClutchLock
             } else {
                 SyncEngage
             }
@@ -349,10 +357,13 @@ mod tests {
         assert_eq!(next(ClutchLock, &locked, &p), ClutchLock);
         assert_eq!(next(ClutchLock, &Observations { dn_s0: 19.0, clutch_state: 1, ..fired }, &p), ClutchLock);
         assert_eq!(next(ClutchLock, &Observations { dn_s0: 19.0, ..locked }, &p), SyncEngage);
-        let neutral = Observations { sync_state: 0, t_in_mode: 1.0, ..locked };
+        let neutral = Observations { sync_state: 0, t_in_mode: 1.0, dn_s0: 10.0, ..locked };
         assert_eq!(next(SyncEngage, &neutral, &p), SyncEngage);
         assert_eq!(next(SyncEngage, &Observations { sync_state: 1, t_in_mode: 0.0, ..locked }, &p), SyncEngage);
         assert_eq!(next(SyncEngage, &Observations { sync_state: 1, t_in_mode: 0.02, ..locked }, &p), TorqueRedistribution);
+        // the slip leaves the window (hysteresis DN_S0_RESYNC) before S0 is in: back to synchronizing
+        assert_eq!(next(SyncEngage, &Observations { sync_state: 0, dn_s0: 39.0, ..locked }, &p), SyncEngage);
+        assert_eq!(next(SyncEngage, &Observations { sync_state: 0, dn_s0: 41.0, ..locked }, &p), ClutchLock);
         assert_eq!(next(TorqueRedistribution, &Observations { t_in_mode: 0.1, ..locked }, &p), TorqueRedistribution);
         assert_eq!(next(TorqueRedistribution, &Observations { t_in_mode: 0.1, redistributed: true, ..locked }, &p), Hybrid);
         assert_eq!(next(TorqueRedistribution, &Observations { t_in_mode: 1.5, ..locked }, &p), Hybrid);
