@@ -493,25 +493,30 @@ fn preset_report() {
 
 /// Extra command delay on top of the realistic plant's bus latency (0, 10,
 /// ..., 50 ms, set in the plant's `t_cmd_delay`), both controllers with
-/// their default settings (not told the extra delay): at the paper's event
-/// the coordinated switch's max |jerk| is below the baseline's at every
-/// delay. Prints the README's table.
+/// their default settings (not told the extra delay), under a
+/// Gauss-Seidel and, on top, a Jacobi master (one more step of delay each
+/// way): at the paper's event the coordinated switch's max |jerk| is below
+/// the baseline's at every delay. Prints the README's table.
 #[test]
 fn coordinated_ahead_under_extra_command_delay() {
-    println!("| extra command delay [ms] | baseline max abs jerk [m/s3] | coordinated max abs jerk [m/s3] | baseline slip work [J] | coordinated slip work [J] | coordinated switch time [s] |");
-    println!("| --- | --- | --- | --- | --- | --- |");
+    let mut table = String::from(
+        "| extra command delay [ms] | master | baseline max abs jerk [m/s3] | coordinated max abs jerk [m/s3] | baseline slip work [J] | coordinated slip work [J] | coordinated switch time [s] |\n| --- | --- | --- | --- | --- | --- | --- |\n",
+    );
     for extra_ms in [0, 10, 20, 30, 40, 50] {
-        let plant = || {
-            let mut p = dht_plant::DhtPlant::default();
-            p.p.bus.t_cmd_delay += extra_ms as f64 * 1e-3;
-            p
-        };
-        let c = event_near(&events(&cosim_plant(CoordinatedController::default(), plant(), 620.0, Master::GaussSeidel)), T_PAPER);
-        let b = event_near(&events(&cosim_plant(BaselineController::default(), plant(), 620.0, Master::GaussSeidel)), T_PAPER);
-        println!("| {extra_ms} | {:.2} | {:.2} | {:.0} | {:.0} | {:.2} |", b.jerk_abs(), c.jerk_abs(), b.slip_work, c.slip_work, c.switch_time());
-        assert!(c.complete && b.complete, "{extra_ms} ms: incomplete switch");
-        assert!(c.jerk_abs() < b.jerk_abs(), "{extra_ms} ms: coordinated {:.2} not below baseline {:.2}", c.jerk_abs(), b.jerk_abs());
+        for (mname, m) in [("Gauss-Seidel", Master::GaussSeidel), ("Jacobi", Master::Jacobi)] {
+            let plant = || {
+                let mut p = dht_plant::DhtPlant::default();
+                p.p.bus.t_cmd_delay += extra_ms as f64 * 1e-3;
+                p
+            };
+            let c = event_near(&events(&cosim_plant(CoordinatedController::default(), plant(), 620.0, m)), T_PAPER);
+            let b = event_near(&events(&cosim_plant(BaselineController::default(), plant(), 620.0, m)), T_PAPER);
+            table += &format!("| {extra_ms} | {mname} | {:.2} | {:.2} | {:.0} | {:.0} | {:.2} |\n", b.jerk_abs(), c.jerk_abs(), b.slip_work, c.slip_work, c.switch_time());
+            assert!(c.complete && b.complete, "{extra_ms} ms {mname}: incomplete switch");
+            assert!(c.jerk_abs() < b.jerk_abs(), "{extra_ms} ms {mname}: coordinated {:.2} not below baseline {:.2}", c.jerk_abs(), b.jerk_abs());
+        }
     }
+    print!("{table}");
 }
 
 /// The `paper` profile of the coordinated strategy on both plant presets,
