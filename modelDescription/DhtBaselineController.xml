@@ -541,54 +541,58 @@
       <Real declaredType="Torque" unit="N.m" min="0.0" max="1000.0" start="150.0"/>
     </ScalarVariable>
     <!-- 96 -->
-    <ScalarVariable name="dTdt_lash" valueReference="193" description="backlash crossing: largest rate of the wheel-torque demand inside the band and of its catching up with the driver&apos;s after the band (600 N.m/s: the 1 deg free angle is crossed in about 85 ms); 0 off" causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="TorqueRate" unit="N.m/s" min="0.0" max="1000000.0" start="600.0"/>
+    <ScalarVariable name="dTdt_lash" valueReference="193" description="backlash crossing: largest rate of the wheel-torque demand inside the band (1000 N.m/s: the 1 deg free angle is crossed in about 70 ms); 0 off" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="TorqueRate" unit="N.m/s" min="0.0" max="1000000.0" start="1000.0"/>
     </ScalarVariable>
     <!-- 97 -->
+    <ScalarVariable name="dTdt_lash_exit" valueReference="198" description="backlash crossing: largest rate at which the limited demand catches up with the driver&apos;s after leaving the band (instead of a step onto the flanks that have just met)" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="TorqueRate" unit="N.m/s" min="1.0" max="1000000.0" start="3000.0"/>
+    </ScalarVariable>
+    <!-- 98 -->
     <ScalarVariable name="t_switch_max" valueReference="194" description="a switch still in stages 3-5, or a shift not done, this long after its start aborts to mode 11" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Time" unit="s" min="0.1" max="60.0" start="1.6"/>
     </ScalarVariable>
-    <!-- 98 -->
+    <!-- 99 -->
     <ScalarVariable name="t_sync_max" valueReference="195" description="mode 11 gives up re-engaging S0 after this long and returns to electric drive on the TM alone" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Time" unit="s" min="0.0" max="10.0" start="0.4"/>
     </ScalarVariable>
-    <!-- 99 -->
+    <!-- 100 -->
     <ScalarVariable name="t_sync_hold_loop" valueReference="196" description="S0 engagement: delay of the ISG speed hold&apos;s loop from the speed sample to the ISG torque (10 ms CAN in + 10 ms CAN out + 5 ms MCU dead time + 10 ms MCU lag + half a sample); with pm_sync_hold it sets the gain of the slip feedback" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Time" unit="s" min="0.001" max="1.0" start="0.04"/>
     </ScalarVariable>
-    <!-- 100 -->
+    <!-- 101 -->
     <ScalarVariable name="pm_sync_hold" valueReference="197" description="S0 engagement: phase margin of the ISG speed hold (slip feedback on top of the torque that passes nothing across S0, gain (90 deg - pm)/t_sync_hold_loop * J_in/i1); 90 turns the feedback off" causality="parameter" variability="fixed" initial="exact">
       <Real unit="deg" min="0.0" max="90.0" start="45.0"/>
     </ScalarVariable>
-    <!-- 101 -->
+    <!-- 102 -->
     <ScalarVariable name="p_crank_frac" valueReference="224" description="clutch crank pressure, fraction of p_max" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="1.0" start="0.12"/>
     </ScalarVariable>
-    <!-- 102 -->
+    <!-- 103 -->
     <ScalarVariable name="p_crank_rate" valueReference="230" description="crank pressure ramp rate, fraction of p_max per s" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" max="100.0" start="1.0"/>
     </ScalarVariable>
-    <!-- 103 -->
+    <!-- 104 -->
     <ScalarVariable name="kp_eng" valueReference="231" description="engine speed PI proportional gain" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="RotationalDampingConstant" unit="N.m.s/rad" min="0.0" max="100.0" start="1.0"/>
     </ScalarVariable>
-    <!-- 104 -->
+    <!-- 105 -->
     <ScalarVariable name="ki_eng" valueReference="232" description="engine speed PI integral gain" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="RotationalSpringConstant" unit="N.m/rad" min="0.0" max="1000.0" start="6.0"/>
     </ScalarVariable>
-    <!-- 105 -->
+    <!-- 106 -->
     <ScalarVariable name="T_eng_start" valueReference="227" description="engine request preset at ignition" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Torque" unit="N.m" min="0.0" max="500.0" start="20.0"/>
     </ScalarVariable>
-    <!-- 106 -->
+    <!-- 107 -->
     <ScalarVariable name="T_eng_pi_max" valueReference="233" description="engine speed PI output limit" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Torque" unit="N.m" min="0.0" max="1000.0" start="120.0"/>
     </ScalarVariable>
-    <!-- 107 -->
+    <!-- 108 -->
     <ScalarVariable name="kp_isg" valueReference="234" description="ISG speed-sync PI proportional gain (shifts)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="RotationalDampingConstant" unit="N.m.s/rad" min="0.0" max="1000.0" start="3.0"/>
     </ScalarVariable>
-    <!-- 108 -->
+    <!-- 109 -->
     <ScalarVariable name="ki_isg" valueReference="235" description="ISG speed-sync PI integral gain (shifts)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="RotationalSpringConstant" unit="N.m/rad" min="0.0" max="10000.0" start="20.0"/>
     </ScalarVariable>

@@ -15,14 +15,26 @@ use serde::{Deserialize, Serialize};
 pub struct Params {
     /// Half width of the band around zero wheel torque [N.m].
     pub t_zone: f64,
-    /// Largest rate of the demand inside the band, and of its catching up
-    /// with the driver's after leaving the band [N.m/s]; 0 off.
+    /// Largest rate of the demand inside the band [N.m/s]; 0 off.
     pub rate: f64,
+    /// Largest rate at which the limited demand catches up with the
+    /// driver's after leaving the band [N.m/s].
+    #[serde(default = "default_rate_exit")]
+    pub rate_exit: f64,
+}
+
+fn default_rate_exit() -> f64 {
+    3000.0
 }
 
 impl Default for Params {
     fn default() -> Self {
-        Params { t_zone: 150.0, rate: 600.0 }
+        // 1000 N.m/s: the 1 deg free angle is crossed in about 70 ms; slower
+        // crossings (600 N.m/s) meet the flanks more gently but hold the
+        // demand back long enough to leave the +-2 km/h speed band at the
+        // WLTC's quick brake-to-throttle transitions; 3000 N.m/s after the
+        // band: the flanks are in contact again
+        Params { t_zone: 150.0, rate: 1000.0, rate_exit: default_rate_exit() }
     }
 }
 
@@ -34,7 +46,11 @@ pub struct State {
 
 impl Params {
     pub fn validate(&self) -> Result<(), String> {
-        crate::check_non_negative(&[("T_lash_zone", self.t_zone), ("dTdt_lash", self.rate)])
+        crate::check_non_negative(&[("T_lash_zone", self.t_zone), ("dTdt_lash", self.rate)])?;
+        if !(self.rate_exit > 0.0) {
+            return Err(format!("parameter dTdt_lash_exit must be > 0 (got {})", self.rate_exit));
+        }
+        Ok(())
     }
 
     /// The demand [N.m] after the crossing limit, from the previous
@@ -47,11 +63,11 @@ impl Params {
             st.lagging = false;
             return t_dem;
         }
-        // free up to the band's edge, at the limited rate inside it and on
-        // beyond its far edge until the driver's demand is reached (a step
-        // there would knock the flanks that have just met)
+        // free up to the band's edge, at the limited rate inside it, then at
+        // the exit rate beyond its far edge until the driver's demand is
+        // reached (a step there would knock the flanks that have just met)
         let start = if same_side_outside { prev } else { prev.clamp(-z, z) };
-        let step = self.rate * h;
+        let step = if same_side_outside { self.rate_exit } else { self.rate } * h;
         let moved = t_dem.clamp(start - step, start + step);
         st.lagging = moved != t_dem;
         moved
@@ -75,9 +91,11 @@ mod tests {
         while t > -400.0 {
             let next = p.limit(&mut st, t, -400.0, h);
             // free down to the band's edge, then never more than rate*h a
-            // sample, also beyond the far edge (no step onto the flanks)
+            // sample inside it and rate_exit*h beyond the far edge (no step
+            // onto the flanks)
             if t <= p.t_zone {
-                assert!(t - next <= p.rate * h + 1e-9, "{t} -> {next}");
+                let max = if t <= -p.t_zone { p.rate_exit } else { p.rate };
+                assert!(t - next <= max * h + 1e-9, "{t} -> {next}");
             }
             t = next;
             n += 1;
