@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The project's test command (README and .ci/run call this script):
 #   1. build the release cdylibs and package dist/*.fmu,
-#   2. check the committed modelDescription/ copies against the code and the
-#      formatting of the Rust sources (cargo fmt --all --check),
+#   2. check the committed modelDescription/ copies against the code, the
+#      formatting of the Rust sources (cargo fmt --all --check) and the lints
+#      (cargo clippy --workspace --all-targets -- -D warnings: any finding fails),
 #   3. run every Rust test of the workspace in release mode,
 #   4. run a short valgrind memory check of the four FMUs (scripts/memcheck.sh),
 #   5. run the Python tests (FMPy validation and co-simulation of dist/*.fmu).
@@ -25,6 +26,9 @@ cargo run --release -p packaging -- --check
 
 step "cargo fmt --all --check (rustfmt.toml)"
 cargo fmt --all --check
+
+step "cargo clippy --workspace --all-targets -- -D warnings"
+cargo clippy --workspace --all-targets -- -D warnings
 
 read -r -a cargo_test_args <<<"${DHT_CARGO_TEST_ARGS:---workspace}"
 step "cargo test ${cargo_test_args[*]} --release"

@@ -62,7 +62,7 @@ impl SampleClock {
         let x = (end - self.t0) / ts - sample_tolerance(end, ts) / ts;
         // first index whose instant is not before end - tolerance
         let upto = x.ceil();
-        if !(upto <= MAX_SAMPLE_INDEX as f64) {
+        if upto.is_nan() || upto > MAX_SAMPLE_INDEX as f64 {
             return Err(format!(
                 "a step ending at {end} s would reach sample {upto} of Ts = {ts} s from {} s, beyond the {MAX_SAMPLE_INDEX} samples the clock counts",
                 self.t0

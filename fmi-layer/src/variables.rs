@@ -110,6 +110,12 @@ pub struct Variable<M> {
     pub description: &'static str,
     /// Optional lower bound, checked when the master sets the value.
     pub min: Option<f64>,
+    /// The lower bound itself is refused too (a strictly positive
+    /// quantity such as an inertia or a ratio, [`above_min`]). FMI 2.0 has
+    /// no exclusive bound: modelDescription.xml declares `min`, a setter
+    /// accepts the bound, and [`check_parameter_bounds`] refuses it at
+    /// initialization.
+    pub min_exclusive: bool,
     /// Optional upper bound, checked when the master sets the value.
     pub max: Option<f64>,
     /// Outputs only: what the initial value is computed from
@@ -170,6 +176,15 @@ pub const fn with_int_type<M>(t: &'static IntegerType, mut v: Variable<M>) -> Va
     v.int_type = Some(t);
     v.min = Some(t.min as f64);
     v.max = Some(t.max as f64);
+    v
+}
+
+/// `v` (a parameter with a lower bound) refusing its lower bound itself at
+/// initialization: `above_min(real_param("J_e", .., Some(0.0), ..))` is a
+/// positive inertia.
+pub const fn above_min<M>(mut v: Variable<M>) -> Variable<M> {
+    assert!(v.min.is_some(), "above_min needs a lower bound");
+    v.min_exclusive = true;
     v
 }
 
@@ -272,7 +287,44 @@ const fn entry<M>(
     description: &'static str,
     access: Accessor<M>,
 ) -> Variable<M> {
-    Variable { name, vr, causality, variability, unit, description, min, max, initial_deps: InitialDeps::PARAMETERS, int_type: None, access }
+    Variable {
+        name,
+        vr,
+        causality,
+        variability,
+        unit,
+        description,
+        min,
+        min_exclusive: false,
+        max,
+        initial_deps: InitialDeps::PARAMETERS,
+        int_type: None,
+        access,
+    }
+}
+
+/// Check every Real and Integer parameter of `m` against the bounds of the
+/// variable table: finite, and within min/max where the table gives them
+/// (above min for a [`above_min`] variable). The message names the FMI
+/// parameter.
+pub fn check_parameter_bounds<M: crate::FmuModel>(m: &M) -> Result<(), String> {
+    for v in M::variables().iter().filter(|v| v.causality == Causality::Parameter) {
+        let x = match v.access {
+            Accessor::Real { get, .. } => get(m),
+            Accessor::Integer { get, .. } => get(m) as f64,
+            Accessor::Boolean { .. } => continue,
+        };
+        let below = v.min.is_some_and(|lo| x < lo || (v.min_exclusive && x == lo));
+        let above = v.max.is_some_and(|hi| x > hi);
+        if !x.is_finite() || below || above {
+            let lo = v.min.map_or("-inf".to_string(), |b| b.to_string());
+            let hi = v.max.map_or("+inf".to_string(), |b| b.to_string());
+            let unit = if v.unit.is_empty() || v.unit == "1" { String::new() } else { format!(" {}", v.unit) };
+            let open = if v.min_exclusive { '(' } else { '[' };
+            return Err(format!("parameter {} = {x}{unit} must be finite and within {open}{lo}, {hi}]", v.name));
+        }
+    }
+    Ok(())
 }
 
 #[cfg(test)]
@@ -301,26 +353,4 @@ mod tests {
         toy.y = -1.0;
         assert_eq!(TOY_VARS[1].value_f64(&toy), -1.0);
     }
-}
-
-/// Check every Real and Integer parameter of `m` against the bounds of the
-/// variable table: finite, and within min/max where the table gives them.
-/// The message names the FMI parameter.
-pub fn check_parameter_bounds<M: crate::FmuModel>(m: &M) -> Result<(), String> {
-    for v in M::variables().iter().filter(|v| v.causality == Causality::Parameter) {
-        let x = match v.access {
-            Accessor::Real { get, .. } => get(m),
-            Accessor::Integer { get, .. } => get(m) as f64,
-            Accessor::Boolean { .. } => continue,
-        };
-        let below = v.min.is_some_and(|lo| x < lo);
-        let above = v.max.is_some_and(|hi| x > hi);
-        if !x.is_finite() || below || above {
-            let lo = v.min.map_or("-inf".to_string(), |b| b.to_string());
-            let hi = v.max.map_or("+inf".to_string(), |b| b.to_string());
-            let unit = if v.unit.is_empty() || v.unit == "1" { String::new() } else { format!(" {}", v.unit) };
-            return Err(format!("parameter {} = {x}{unit} must be finite and within [{lo}, {hi}]", v.name));
-        }
-    }
-    Ok(())
 }

@@ -927,6 +927,7 @@ pub(crate) mod tests {
                 unit: "",
                 description: "",
                 min: None,
+                min_exclusive: false,
                 max: None,
                 initial_deps: InitialDeps::PARAMETERS,
                 int_type: None,

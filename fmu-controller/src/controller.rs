@@ -158,33 +158,14 @@ impl Default for CommonParams {
 }
 
 impl CommonParams {
+    /// The relations between parameters (the bounds of each are in the
+    /// variable table, `fmu.rs`, checked by `dht_fmi::check_parameter_bounds`).
     pub fn validate(&self) -> Result<(), String> {
-        if !(1e-3..=0.1).contains(&self.ts) {
-            return Err(format!("parameter Ts must be within 1e-3 ..= 0.1 s (got {})", self.ts));
-        }
-        self.driveline.validate()?;
         self.clutch.validate()?;
         self.crank.validate()?;
         self.driver.validate()?;
         self.split.validate()?;
         self.mode.validate()?;
-        self.engine_model.validate()?;
-        self.damping.validate()?;
-        self.lash.validate()?;
-        self.loop_delay.validate()?;
-        self.sync_hold.validate()?;
-        let r = &self.ramp;
-        for (n, v) in [
-            ("T_eng_rate", r.t_eng_rate),
-            ("T_isg_rate", r.t_isg_rate),
-            ("T_eng_out_rate", r.t_eng_out_rate),
-            ("T_isg_unload_rate", r.t_isg_unload_rate),
-            ("p_lock_rate", r.p_lock_rate),
-        ] {
-            if !(v > 0.0) {
-                return Err(format!("parameter {n} must be > 0 (got {v})"));
-            }
-        }
         Ok(())
     }
 }
@@ -431,7 +412,7 @@ pub fn redistribute_at(core: &mut Core, p: &CommonParams, u: &ControllerInputs, 
     core.cmd.t_isg = rate_limit(core.cmd.t_isg, tgt.t_isg, isg_rate, h);
     let engaged_ig = if u.bus.sync_state == gear { ig } else { 0.0 };
     let t_eng_in = core.eng_fill(p, u);
-    let f = split::fill_motors_and_brake(dl, core.t_dem, engaged_ig, t_eng_in, core.cmd.t_isg, false, u.bus.w_in, u.bus.w_out);
+    let f = split::fill_tm_and_brake(dl, core.t_dem, engaged_ig, t_eng_in, core.cmd.t_isg, u.bus.w_out);
     core.cmd.t_tm = f.t_tm;
     core.cmd.t_brake = f.t_brake;
     core.cmd.ign = true;
@@ -648,7 +629,7 @@ impl<S: Strategy> Controller<S> {
         c.cmd.t_eng = rate_limit(c.cmd.t_eng, tgt.t_eng, p.ramp.t_eng_rate, h);
         c.cmd.t_isg = rate_limit(c.cmd.t_isg, tgt.t_isg, p.ramp.t_isg_rate, h);
         let t_eng_in = c.eng_fill(&p, &u);
-        let f = split::fill_motors_and_brake(&p.driveline, c.t_dem, p.driveline.ig(gear), t_eng_in, c.cmd.t_isg, false, u.bus.w_in, u.bus.w_out);
+        let f = split::fill_tm_and_brake(&p.driveline, c.t_dem, p.driveline.ig(gear), t_eng_in, c.cmd.t_isg, u.bus.w_out);
         c.cmd.t_tm = f.t_tm;
         c.cmd.t_brake = f.t_brake;
         c.cmd.ign = true;
@@ -698,7 +679,7 @@ impl<S: Strategy> Controller<S> {
         let p = self.p;
         let c = &mut self.core;
         c.t_dem = t_ff;
-        let f = split::fill_motors_and_brake(&p.driveline, t_ff, 0.0, 0.0, 0.0, false, self.u.bus.w_in, self.u.bus.w_out);
+        let f = split::fill_tm_and_brake(&p.driveline, t_ff, 0.0, 0.0, 0.0, self.u.bus.w_out);
         c.cmd = Commands { t_eng: 0.0, ign: false, t_isg: 0.0, t_tm: f.t_tm, sync: self.u.bus.sync_state.max(1), t_brake: f.t_brake };
         c.clutch.update(&p.clutch, 0.0, f64::INFINITY, h);
     }
@@ -717,7 +698,7 @@ impl<S: Strategy> Controller<S> {
             c.clutch.update(&p.clutch, 0.0, f64::INFINITY, h);
             self.sync_to_gear(1, h);
             let c = &mut self.core;
-            let f = split::fill_motors_and_brake(dl, c.t_dem, 0.0, 0.0, 0.0, false, u.bus.w_in, u.bus.w_out);
+            let f = split::fill_tm_and_brake(dl, c.t_dem, 0.0, 0.0, 0.0, u.bus.w_out);
             c.cmd.t_tm = f.t_tm;
             c.cmd.t_brake = f.t_brake;
             return;
@@ -748,7 +729,7 @@ impl<S: Strategy> Controller<S> {
         }
         let t_eng_in = c.eng_fill(&p, &u);
         let ig = dl.ig(u.bus.sync_state);
-        let f = split::fill_motors_and_brake(dl, c.t_dem, ig, t_eng_in, c.cmd.t_isg, false, u.bus.w_in, u.bus.w_out);
+        let f = split::fill_tm_and_brake(dl, c.t_dem, ig, t_eng_in, c.cmd.t_isg, u.bus.w_out);
         c.cmd.t_tm = f.t_tm;
         c.cmd.t_brake = f.t_brake;
         c.cmd.sync = 1;
@@ -779,7 +760,7 @@ impl<S: Strategy> Controller<S> {
             let lim = dl.isg_limit(u.bus.w_in);
             let t_isg_tgt = (-u.bus.t_eng / dl.i1).clamp(-lim, lim);
             c.cmd.t_isg = rate_limit(c.cmd.t_isg, t_isg_tgt, p.ramp.t_isg_unload_rate, h);
-            let f = split::fill_motors_and_brake(dl, c.t_dem, dl.ig(g_old), c.eng_fill(&p, &u), c.cmd.t_isg, false, u.bus.w_in, u.bus.w_out);
+            let f = split::fill_tm_and_brake(dl, c.t_dem, dl.ig(g_old), c.eng_fill(&p, &u), c.cmd.t_isg, u.bus.w_out);
             c.cmd.t_tm = f.t_tm;
             c.cmd.t_brake = f.t_brake;
             c.cmd.sync = if (u.bus.t_eng + dl.i1 * c.cmd.t_isg).abs() < p.ramp.t_unload_tol { 0 } else { g_old };
@@ -788,7 +769,7 @@ impl<S: Strategy> Controller<S> {
         self.sync_to_gear(g_new, h);
         let c = &mut self.core;
         let ig = if u.bus.sync_state == g_new { dl.ig(g_new) } else { 0.0 };
-        let f = split::fill_motors_and_brake(dl, c.t_dem, ig, c.eng_fill(&p, &u), c.cmd.t_isg, false, u.bus.w_in, u.bus.w_out);
+        let f = split::fill_tm_and_brake(dl, c.t_dem, ig, c.eng_fill(&p, &u), c.cmd.t_isg, u.bus.w_out);
         c.cmd.t_tm = f.t_tm;
         c.cmd.t_brake = f.t_brake;
     }

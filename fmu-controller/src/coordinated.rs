@@ -220,13 +220,6 @@ impl Strategy for Coordinated {
         if !(self.p.p_crank_frac > 0.0 && self.p.p_crank_frac <= 1.0) {
             return Err("p_crank_frac must be in (0, 1]".into());
         }
-        crate::check_non_negative(&[("T_isg_neutral_tol", self.p.t_isg_neutral_tol), ("t_unload_max", self.p.t_unload_max)])?;
-        if !(self.p.r_crank > 0.0) {
-            return Err(format!("adrc_r_crank must be > 0 (got {})", self.p.r_crank));
-        }
-        if !(self.p.t_eng_redist_rate > 0.0) {
-            return Err(format!("T_eng_redist_rate must be > 0 (got {})", self.p.t_eng_redist_rate));
-        }
         if !(self.p.t_eng_done_tol >= 0.0 && self.p.t_eng_loss_est >= 0.0) {
             return Err("T_eng_done_tol and T_eng_loss_est must be >= 0".into());
         }
@@ -251,7 +244,7 @@ impl Strategy for Coordinated {
                 if u.bus.sync_state != 0 {
                     // unload the ISG in gear, the TM takes over, then neutral
                     core.cmd.t_isg = rate_limit(core.cmd.t_isg, 0.0, p.ramp.t_isg_unload_rate, h);
-                    let f = split::fill_motors_and_brake(dl, core.t_dem, dl.ig(u.bus.sync_state), 0.0, core.cmd.t_isg, false, u.bus.w_in, u.bus.w_out);
+                    let f = split::fill_tm_and_brake(dl, core.t_dem, dl.ig(u.bus.sync_state), 0.0, core.cmd.t_isg, u.bus.w_out);
                     core.cmd.t_tm = f.t_tm;
                     core.cmd.t_brake = f.t_brake;
                     // neutral on the torque the ISG reports, not on its command
@@ -311,7 +304,7 @@ impl Strategy for Coordinated {
         }
         // TM feedforward: whole demand in neutral, fill once S0 is engaged
         let (ig_e, t_e) = if u.bus.sync_state == g { (ig, core.eng_fill(p, u)) } else { (0.0, 0.0) };
-        let f = split::fill_motors_and_brake(dl, core.t_dem, ig_e, t_e, core.cmd.t_isg, false, u.bus.w_in, u.bus.w_out);
+        let f = split::fill_tm_and_brake(dl, core.t_dem, ig_e, t_e, core.cmd.t_isg, u.bus.w_out);
         core.cmd.t_tm = f.t_tm;
         core.cmd.t_brake = f.t_brake;
     }

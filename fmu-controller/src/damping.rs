@@ -38,12 +38,6 @@ impl Default for Params {
     }
 }
 
-impl Params {
-    pub fn validate(&self) -> Result<(), String> {
-        crate::check_non_negative(&[("k_ad", self.k), ("t_ad_lead", self.t_lead), ("t_ad_hold", self.t_hold), ("T_ad_max", self.t_max)])
-    }
-}
-
 /// Damper state.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
 pub struct State {

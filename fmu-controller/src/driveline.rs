@@ -78,29 +78,6 @@ impl Params {
         self.inertia_2 + if clutch_locked { self.inertia_1 } else { 0.0 }
     }
 
-    pub fn validate(&self) -> Result<(), String> {
-        let pos = [
-            ("i1", self.i1),
-            ("i2", self.i2),
-            ("ig1", self.ig1),
-            ("ig2", self.ig2),
-            ("i0", self.i0),
-            ("I1", self.inertia_1),
-            ("I2", self.inertia_2),
-            ("T_eng_max", self.t_eng_max),
-            ("T_isg_max", self.t_isg_max),
-            ("P_isg_max", self.p_isg_max),
-            ("T_tm_max", self.t_tm_max),
-            ("P_tm_max", self.p_tm_max),
-        ];
-        for (n, v) in pos {
-            if !(v > 0.0 && v.is_finite()) {
-                return Err(format!("parameter {n} must be > 0 (got {v})"));
-            }
-        }
-        Ok(())
-    }
-
     /// Gear ratio of synchronizer position `gear` (1 or 2), 0 in neutral.
     #[inline]
     pub fn ig(&self, gear: i32) -> f64 {

@@ -49,15 +49,6 @@ impl Default for Params {
 }
 
 impl Params {
-    pub fn validate(&self) -> Result<(), String> {
-        crate::check_non_negative(&[
-            ("t_eng_model_dead", self.t_dead),
-            ("tau_eng_model", self.tau),
-            ("t_fill_ahead", self.t_ahead),
-            ("t_report_age", self.t_report_age),
-        ])
-    }
-
     /// A time [s] in whole samples of `h` [s], within the model's length.
     #[inline]
     fn samples(t: f64, h: f64) -> usize {

@@ -122,7 +122,7 @@ pub struct Params {
 
 impl Params {
     pub fn validate(&self, name: &str) -> Result<(), String> {
-        if !(self.u_max > self.u_min) {
+        if self.u_max.partial_cmp(&self.u_min) != Some(std::cmp::Ordering::Greater) {
             return Err(format!("{name}: u_max must exceed u_min"));
         }
         if self.kp0 < 0.0 || self.ki0 < 0.0 || self.k_e <= 0.0 || self.k_ec <= 0.0 {

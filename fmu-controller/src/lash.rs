@@ -45,14 +45,6 @@ pub struct State {
 }
 
 impl Params {
-    pub fn validate(&self) -> Result<(), String> {
-        crate::check_non_negative(&[("T_lash_zone", self.t_zone), ("dTdt_lash", self.rate)])?;
-        if !(self.rate_exit > 0.0) {
-            return Err(format!("parameter dTdt_lash_exit must be > 0 (got {})", self.rate_exit));
-        }
-        Ok(())
-    }
-
     /// The demand [N.m] after the crossing limit, from the previous
     /// sample's `prev` toward the driver's `t_dem`, over `h` [s].
     #[inline]

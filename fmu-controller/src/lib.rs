@@ -96,15 +96,6 @@ pub mod split;
 pub mod sync_hold;
 pub mod tm_feedforward;
 
-/// Check that each named parameter is finite and >= 0; the message names
-/// the first that is not.
-pub(crate) fn check_non_negative(params: &[(&str, f64)]) -> Result<(), String> {
-    match params.iter().find(|(_, v)| !(*v >= 0.0 && v.is_finite())) {
-        Some((n, v)) => Err(format!("parameter {n} must be >= 0 (got {v})")),
-        None => Ok(()),
-    }
-}
-
 pub use controller::{CommonParams, Controller, ControllerInputs, ControllerOutputs, Strategy};
 pub use fmu::{BaselineController, CoordinatedController};
 pub use mode::Mode;

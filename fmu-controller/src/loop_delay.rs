@@ -32,12 +32,6 @@ impl Default for Params {
     }
 }
 
-impl Params {
-    pub fn validate(&self) -> Result<(), String> {
-        crate::check_non_negative(&[("t_loop_nominal", self.t_nominal), ("t_loop_forget", self.t_forget)])
-    }
-}
-
 /// Estimator state.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct State {

@@ -164,14 +164,8 @@ impl Params {
         if self.dn_c0 <= 0.0 || self.dn_s0 <= 0.0 || self.t_redist_max <= 0.0 {
             return Err("dn_c0, dn_s0 and t_redist_max must be > 0".into());
         }
-        if !(self.t_crank_max > 0.0) {
-            return Err(format!("parameter t_crank_max must be > 0 (got {})", self.t_crank_max));
-        }
         if !(self.t_switch_max > 0.0 && self.t_sync_max >= 0.0) {
             return Err(format!("parameters t_switch_max must be > 0 and t_sync_max >= 0 (got {}, {})", self.t_switch_max, self.t_sync_max));
-        }
-        if !(self.t_crank_retry >= 0.0) {
-            return Err(format!("parameter t_crank_retry must be >= 0 (got {})", self.t_crank_retry));
         }
         Ok(())
     }
@@ -391,7 +385,6 @@ mod tests {
         assert_eq!(next(Electric, &Observations { t_in_mode: p.t_crank_retry, crank_timed_out: true, ..obs() }, &p), Trigger);
         let short = Params { t_crank_max: 0.5, ..p };
         assert_eq!(next(Trigger, &Observations { t_in_mode: 0.5, ..cranking }, &short), Abort);
-        assert!(Params { t_crank_max: 0.0, ..p }.validate().is_err());
     }
 
     /// A switch that does not reach stage 6, or a shift that does not

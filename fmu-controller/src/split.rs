@@ -66,26 +66,52 @@ pub struct Targets {
     pub t_brake: f64,
 }
 
-/// Distribute the wheel demand `t_dem` [N.m] left after the input side
-/// (which delivers `ig*i0*(t_eng_actual + i1*t_isg_fixed)`) to TM, then ISG
-/// (unless `isg_free` is false), then the brake.
-pub fn fill_motors_and_brake(dl: &Driveline, t_dem: f64, ig: f64, t_eng_actual: f64, t_isg_fixed: f64, isg_free: bool, w_in: f64, w_out: f64) -> Targets {
+/// The TM torque [N.m] that fills the wheel demand `t_dem` [N.m] left
+/// after the input side (which delivers `ig*i0*(t_eng_actual +
+/// i1*t_isg)`), within its limits at `w_out` [rad/s], and the wheel torque
+/// [N.m] still missing after it (negative: to brake).
+fn tm_and_rest(dl: &Driveline, t_dem: f64, ig: f64, t_eng_actual: f64, t_isg: f64, w_out: f64) -> (f64, f64) {
     let lim_tm = dl.tm_limit(w_out);
-    let lim_isg = dl.isg_limit(w_in);
-    let t_tm_raw = tm_fill(dl, t_dem, ig, t_eng_actual, t_isg_fixed);
+    let t_tm_raw = tm_fill(dl, t_dem, ig, t_eng_actual, t_isg);
     // regeneration fades out near standstill (w_out below REGEN_FADE_W), so
     // a holding demand at rest goes to the friction brake, never backwards
     let lim_regen = lim_tm * (w_out / REGEN_FADE_W).clamp(0.0, 1.0);
     let t_tm = t_tm_raw.clamp(-lim_regen, lim_tm);
-    let mut rest = t_dem - t_tm * dl.i2 * dl.i0 - input_side_wheel_torque(dl, ig, t_eng_actual, t_isg_fixed);
-    let mut t_isg = t_isg_fixed;
-    if isg_free && ig > 0.0 && rest > 0.0 {
-        let add = (rest / (ig * dl.i0 * dl.i1)).min(lim_isg - t_isg).max(0.0);
+    (t_tm, t_dem - t_tm * dl.i2 * dl.i0 - input_side_wheel_torque(dl, ig, t_eng_actual, t_isg))
+}
+
+/// The friction brake torque [N.m] for the wheel torque `rest` [N.m] still
+/// missing (what is left to take when it is negative).
+fn brake_for(rest: f64) -> f64 {
+    if rest < 0.0 {
+        -rest
+    } else {
+        0.0
+    }
+}
+
+/// Distribute the wheel demand `t_dem` [N.m] left after the input side
+/// (which delivers `ig*i0*(t_eng_actual + i1*t_isg_fixed)`) to the TM, then
+/// the brake (the TM's limits at `w_out` [rad/s]); the ISG stays at
+/// `t_isg_fixed`.
+pub fn fill_tm_and_brake(dl: &Driveline, t_dem: f64, ig: f64, t_eng_actual: f64, t_isg_fixed: f64, w_out: f64) -> Targets {
+    let (t_tm, rest) = tm_and_rest(dl, t_dem, ig, t_eng_actual, t_isg_fixed, w_out);
+    Targets { t_eng: 0.0, t_isg: t_isg_fixed, t_tm, t_brake: brake_for(rest) }
+}
+
+/// Distribute the wheel demand `t_dem` [N.m] left after the input side
+/// (which delivers `ig*i0*(t_eng_actual + i1*t_isg)`) to the TM, then the
+/// ISG on top of `t_isg` (within its limit at `w_in` [rad/s]), then the
+/// brake (the TM's limits at `w_out` [rad/s]).
+pub fn fill_motors_and_brake(dl: &Driveline, t_dem: f64, ig: f64, t_eng_actual: f64, t_isg: f64, w_in: f64, w_out: f64) -> Targets {
+    let (t_tm, mut rest) = tm_and_rest(dl, t_dem, ig, t_eng_actual, t_isg, w_out);
+    let mut t_isg = t_isg;
+    if ig > 0.0 && rest > 0.0 {
+        let add = (rest / (ig * dl.i0 * dl.i1)).min(dl.isg_limit(w_in) - t_isg).max(0.0);
         t_isg += add;
         rest -= add * ig * dl.i0 * dl.i1;
     }
-    let t_brake = if rest < 0.0 { -rest } else { 0.0 };
-    Targets { t_eng: 0.0, t_isg, t_tm, t_brake }
+    Targets { t_eng: 0.0, t_isg, t_tm, t_brake: brake_for(rest) }
 }
 
 /// Electric drive: the ISG's share of a positive demand through S0, the TM
@@ -93,7 +119,7 @@ pub fn fill_motors_and_brake(dl: &Driveline, t_dem: f64, ig: f64, t_eng_actual: 
 pub fn electric(p: &Params, dl: &Driveline, t_dem: f64, gear: i32, w_in: f64, w_out: f64) -> Targets {
     let ig = dl.ig(gear);
     let t_isg = if t_dem > 0.0 && ig > 0.0 { (p.isg_share_e * t_dem / (ig * dl.i0 * dl.i1)).min(dl.isg_limit(w_in)) } else { 0.0 };
-    fill_motors_and_brake(dl, t_dem, ig, 0.0, t_isg, true, w_in, w_out)
+    fill_motors_and_brake(dl, t_dem, ig, 0.0, t_isg, w_in, w_out)
 }
 
 /// Engine torque target [N.m] in hybrid for demand `t_dem` in gear `gear`.
@@ -110,7 +136,7 @@ pub fn engine_target(p: &Params, dl: &Driveline, t_dem: f64, gear: i32) -> f64 {
 /// what the engine actually delivers (`t_eng_actual`, its torque report),
 /// ISG assists, brake for what regen cannot take.
 pub fn hybrid(p: &Params, dl: &Driveline, t_dem: f64, gear: i32, t_eng_actual: f64, w_in: f64, w_out: f64) -> Targets {
-    let mut t = fill_motors_and_brake(dl, t_dem, dl.ig(gear), t_eng_actual, 0.0, true, w_in, w_out);
+    let mut t = fill_motors_and_brake(dl, t_dem, dl.ig(gear), t_eng_actual, 0.0, w_in, w_out);
     t.t_eng = engine_target(p, dl, t_dem, gear);
     t
 }

@@ -44,16 +44,6 @@ impl Default for Params {
 }
 
 impl Params {
-    pub fn validate(&self) -> Result<(), String> {
-        if !(self.t_loop > 0.0 && self.t_loop.is_finite()) {
-            return Err(format!("parameter t_sync_hold_loop must be > 0 (got {})", self.t_loop));
-        }
-        if !(0.0..=90.0).contains(&self.pm_deg) {
-            return Err(format!("parameter pm_sync_hold must be within 0 ..= 90 deg (got {})", self.pm_deg));
-        }
-        Ok(())
-    }
-
     /// Feedback gain [N.m per rad/s of slip] at the ISG shaft for the
     /// input-side inertia `j_in` [kg.m2], ISG ratio `i1` and the loop
     /// delay's offset `t_offset` [s] from `t_loop` (the online estimate's).
@@ -78,7 +68,5 @@ mod tests {
         assert!((p.gain(0.28, 1.644, 0.04) - 0.5 * k).abs() < 1e-12);
         assert!((p.gain(0.28, 1.644, -0.1) - 2.0 * k).abs() < 1e-12, "at most twice the gain for a fast loop");
         assert_eq!(Params { pm_deg: 90.0, ..p }.gain(0.28, 1.644, 0.0), 0.0);
-        assert!(Params { t_loop: 0.0, ..p }.validate().is_err());
-        assert!(Params { pm_deg: 95.0, ..p }.validate().is_err());
     }
 }

@@ -470,6 +470,9 @@ fn stuck_engine_crank_times_out() {
 /// every event without a stall on the realistic plant; the coordinated
 /// controller's figures there are reported, not asserted (its ISG speed
 /// loop is not yet designed for the bus latency).
+/// A plant preset: its name and its constructor.
+type Preset = (&'static str, fn() -> dht_plant::DhtPlant);
+
 /// `cargo test --release -p dht-controller --test closed_loop -- --ignored preset_report --nocapture`
 #[test]
 #[ignore = "report: prints the whole-cycle figures on both presets"]
@@ -490,7 +493,7 @@ fn preset_report() {
         print_event(&format!("{name}, event nearest 606.85 s"), &event_near(&evs, T_PAPER));
         (evs.len() - done, stalls)
     }
-    let presets: [(&str, fn() -> dht_plant::DhtPlant); 2] = [("ideal", dht_plant::DhtPlant::ideal), ("realistic", dht_plant::DhtPlant::default)];
+    let presets: [Preset; 2] = [("ideal", dht_plant::DhtPlant::ideal), ("realistic", dht_plant::DhtPlant::default)];
     for (preset, plant) in presets {
         report(&format!("coordinated, {preset} plant"), &cosim_plant(CoordinatedController::default(), plant(), 1800.0, Master::GaussSeidel));
         let (open, stalls) = report(&format!("baseline, {preset} plant"), &cosim_plant(BaselineController::default(), plant(), 1800.0, Master::GaussSeidel));
@@ -540,7 +543,7 @@ fn coordinated_ahead_under_extra_command_delay() {
 #[test]
 #[ignore = "report: prints the paper profile's figures"]
 fn profile_report() {
-    let presets: [(&str, fn() -> dht_plant::DhtPlant); 2] = [("ideal", dht_plant::DhtPlant::ideal), ("realistic", dht_plant::DhtPlant::default)];
+    let presets: [Preset; 2] = [("ideal", dht_plant::DhtPlant::ideal), ("realistic", dht_plant::DhtPlant::default)];
     for (preset, plant) in presets {
         for (name, ctrl) in [("paper", dht_controller::profiles::paper()), ("default", CoordinatedController::default())] {
             let log = cosim_plant(ctrl, plant(), 1800.0, Master::GaussSeidel);
@@ -560,6 +563,9 @@ fn profile_report() {
     }
 }
 
+/// A plant fault: its name and how it changes the plant's parameters.
+type Fault = (&'static str, fn(&mut dht_plant::PlantParams));
+
 /// The plant's faults, each on alone over the first 800 s of the cycle,
 /// both controllers: every switch or shift completes or aborts (mode 11,
 /// or 12 for lost measurements) and the car is in a drivable mode (1, 7 or
@@ -567,7 +573,7 @@ fn profile_report() {
 /// speed stays within 5 km/h of the trace.
 #[test]
 fn faults_degrade_safely() {
-    let faults: [(&str, fn(&mut dht_plant::PlantParams)); 5] = [
+    let faults: [Fault; 5] = [
         ("fault_engine_no_fire", |p| p.engine.fault_no_fire = true),
         ("fault_sync_blocked", |p| p.sync.fault_blocked = true),
         ("fault_clutch_stuck_open", |p| p.clutch.fault_stuck_open = true),

@@ -235,11 +235,21 @@ fn free_body(j: f64, w: f64, f: f64, c: f64, h: f64) -> (f64, f64) {
     }
 }
 
-/// Midpoint solve of the output-side body (inertia `j3`, torque `f3`)
-/// coupled through the half shaft to the wheel (inertia `i4`, torque
-/// `f4`). Returns midpoint speeds (a, b) and the midpoint relative speed.
+/// A body of one substep: its inertia [kg.m^2] and the torque on it [N.m]
+/// (without the half-shaft torque).
+#[derive(Debug, Clone, Copy)]
+struct Body {
+    j: f64,
+    t: f64,
+}
+
+/// Midpoint solve of the output-side body `out` coupled through the half
+/// shaft (final drive `i0`) to the wheel body `wheel`. Returns midpoint
+/// speeds (a, b), the midpoint relative speed and the half-shaft torque.
 #[inline]
-fn shaft_mid(i0: f64, sh: &Shaft, j3: f64, f3: f64, i4: f64, f4: f64, st: &DrivelineState, h: f64) -> (f64, f64, f64, f64) {
+fn shaft_mid(i0: f64, sh: &Shaft, out: Body, wheel: Body, st: &DrivelineState, h: f64) -> (f64, f64, f64, f64) {
+    let Body { j: j3, t: f3 } = out;
+    let Body { j: i4, t: f4 } = wheel;
     let hh = 0.5 * h;
     let d0 = st.w3 / i0 - st.w4 + hh / (j3 * i0) * f3 - hh / i4 * f4;
     let beta = hh * (1.0 / (j3 * i0 * i0) + 1.0 / i4);
@@ -335,7 +345,7 @@ fn solve_mode(seg: &Segments, d: &DrivelineParams, sh: &Shaft, st: &DrivelineSta
     // Half shaft and wheel with implicit wheel friction: w4_new is affine
     // in the wheel torque; first without friction, then with the clamped
     // torque that would stop the wheel.
-    let (_, b_free, _, _) = shaft_mid(d.i0, sh, j3, f3, seg.i4, ld.t4, st, h);
+    let (_, b_free, _, _) = shaft_mid(d.i0, sh, Body { j: j3, t: f3 }, Body { j: seg.i4, t: ld.t4 }, st, h);
     let w4_free = 2.0 * b_free - st.w4;
     let hh = 0.5 * h;
     let beta = hh * (1.0 / (j3 * d.i0 * d.i0) + 1.0 / seg.i4);
@@ -343,7 +353,7 @@ fn solve_mode(seg: &Segments, d: &DrivelineParams, sh: &Shaft, st: &DrivelineSta
     let db_df = hh / seg.i4 * (1.0 - g * hh / seg.i4 / (1.0 + g * beta));
     let t_stop = -w4_free / (2.0 * db_df);
     let (tf4, stuck) = if t_stop.abs() <= ld.c4 { (t_stop, true) } else { (ld.c4.copysign(t_stop), false) };
-    let (a, b, dm, t_sh) = shaft_mid(d.i0, sh, j3, f3, seg.i4, ld.t4 + tf4, st, h);
+    let (a, b, dm, t_sh) = shaft_mid(d.i0, sh, Body { j: j3, t: f3 }, Body { j: seg.i4, t: ld.t4 + tf4 }, st, h);
     n.w3 = 2.0 * a - st.w3;
     n.w4 = if stuck { 0.0 } else { 2.0 * b - st.w4 };
     n.theta = st.theta + h * dm;

@@ -267,98 +267,18 @@ impl Default for DhtPlant {
     }
 }
 
-fn positive(name: &str, v: f64) -> Result<(), String> {
-    if v.is_finite() && v > 0.0 {
-        Ok(())
-    } else {
-        Err(format!("parameter {name} = {v} must be positive and finite"))
-    }
-}
-
-fn non_negative(name: &str, v: f64) -> Result<(), String> {
-    if v.is_finite() && v >= 0.0 {
-        Ok(())
-    } else {
-        Err(format!("parameter {name} = {v} must be >= 0 and finite"))
-    }
-}
-
 impl DhtPlant {
     /// The plant with the `ideal` preset (see [`presets`]).
     pub fn ideal() -> Self {
         DhtPlant { p: PlantParams::ideal(), ..DhtPlant::default() }
     }
 
-    /// Check every parameter; the message names the FMI parameter.
+    /// Check every parameter: the bounds of the variable table
+    /// (`variables.rs`), then the relations between parameters;
+    /// the message names the FMI parameter.
     pub fn validate(&self) -> Result<(), String> {
         dht_fmi::check_parameter_bounds(self)?;
         let p = &self.p;
-        let d = &p.driveline;
-        for (n, v) in [
-            ("J_e", d.j_e),
-            ("J_cl", d.j_cl),
-            ("J_cr", d.j_cr),
-            ("J_isg", d.j_m1),
-            ("J_si_ti", d.j_si_ti),
-            ("J_to_so", d.j_to_so),
-            ("J_tm", d.j_m2),
-            ("J_ra", d.j_ra),
-            ("J_w", d.j_w),
-            ("i1", d.i1),
-            ("i2", d.i2),
-            ("i0", d.i0),
-            ("k0", d.k0),
-            ("i_g1", p.sync.ratio_gear1),
-            ("i_g2", p.sync.ratio_gear2),
-            ("m", p.vehicle.m),
-            ("r", p.vehicle.r),
-            ("T_eng_max", p.engine.t_max),
-            ("n_ign", p.engine.n_ign),
-            ("n_eng_max", p.engine.n_max),
-            ("w_eng_breakaway", p.engine.w_breakaway),
-            ("T_isg_max", p.isg.t_max),
-            ("P_isg_max", p.isg.p_max),
-            ("n_isg_max", p.isg.n_max),
-            ("T_tm_max", p.tm.t_max),
-            ("P_tm_max", p.tm.p_max),
-            ("n_tm_max", p.tm.n_max),
-            ("mu_d", p.clutch.mu_d),
-            ("mu_s", p.clutch.mu_s),
-            ("R_c", p.clutch.r_c),
-            ("N_c", p.clutch.n_f),
-            ("A_c", p.clutch.a_p),
-            ("p_clutch_max", p.clutch.p_max),
-            ("p_clutch_open", p.clutch.p_open),
-            ("dn_sync", p.sync.dn_sync),
-            ("h_int", p.h_int),
-        ] {
-            positive(n, v)?;
-        }
-        for (n, v) in [
-            ("c0", d.c0),
-            ("Cd", p.vehicle.cd),
-            ("A_front", p.vehicle.a_front),
-            ("f_roll", p.vehicle.f_roll),
-            ("rho_air", p.vehicle.rho),
-            ("g", p.vehicle.g),
-            ("n_stall_limit", p.engine.n_stall),
-            ("T_eng_fric0", p.engine.t_fric0),
-            ("c_eng_fric", p.engine.c_fric),
-            ("T_eng_comp", p.engine.t_comp),
-            ("t_eng_dead", p.engine.dead_time),
-            ("tau_eng", p.engine.tau),
-            ("T_eng_surge", p.engine.t_surge),
-            ("tau_eng_surge", p.engine.tau_surge),
-            ("tau_isg", p.isg.tau),
-            ("tau_tm", p.tm.tau),
-            ("t_clutch_dead", p.clutch.dead_time),
-            ("tau_clutch", p.clutch.tau),
-        ] {
-            non_negative(n, v)?;
-        }
-        if !(1e-5..=1e-3).contains(&p.h_int) {
-            return Err(format!("parameter h_int = {} must be within 1e-5 ..= 1e-3 s", p.h_int));
-        }
         if p.clutch.mu_s < p.clutch.mu_d {
             return Err(format!("parameter mu_s = {} must be >= mu_d = {}", p.clutch.mu_s, p.clutch.mu_d));
         }
@@ -367,12 +287,6 @@ impl DhtPlant {
         }
         if p.engine.n_stall >= p.engine.n_ign {
             return Err(format!("parameter n_stall_limit = {} must be below n_ign = {}", p.engine.n_stall, p.engine.n_ign));
-        }
-        if !p.v_start.is_finite() || p.v_start < 0.0 {
-            return Err(format!("parameter v_start = {} must be >= 0 and finite", p.v_start));
-        }
-        if !(0..=2).contains(&p.sync_start) {
-            return Err(format!("parameter sync_start = {} must be 0, 1 or 2", p.sync_start));
         }
         Ok(())
     }

@@ -331,8 +331,7 @@ mod tests {
     /// the merge loss booked.
     #[test]
     fn plant_engages_only_when_synchronous() {
-        let mut pl = DhtPlant::default();
-        pl.p = crate::PlantParams { v_start: 5.0, sync_start: 0, ..crate::PlantParams::ideal() };
+        let mut pl = DhtPlant { p: crate::PlantParams { v_start: 5.0, sync_start: 0, ..crate::PlantParams::ideal() }, ..DhtPlant::default() };
         pl.initialize(0.0, &mut NoLog).unwrap();
         pl.u.sync_cmd = 0;
         pl.do_step(0.0, 0.01, &mut NoLog).unwrap();

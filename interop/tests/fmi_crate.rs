@@ -113,10 +113,22 @@ fn value_of<'a>(side: &'a Side, row: &'a [f64]) -> impl Fn(&str) -> Option<f64> 
     move |name| side.outputs.iter().position(|o| o.0 == name).map(|i| row[i])
 }
 
+/// What the run through the fmi crate recorded.
+struct Recording {
+    /// Output names of the plant, in the order of its rows.
+    plant_names: Vec<String>,
+    /// Output names of the controller, in the order of its rows.
+    ctrl_names: Vec<String>,
+    /// The plant's outputs at every communication point.
+    plant_rows: Vec<Vec<f64>>,
+    /// The controller's outputs at every communication point.
+    ctrl_rows: Vec<Vec<f64>>,
+}
+
 /// The run through the fmi crate: per step, the plant's outputs at the
 /// communication point and the controller's after its step (Gauss-Seidel)
 /// or before it (Jacobi), as dht-master records them.
-fn run_fmi_crate(jacobi: bool) -> (Vec<String>, Vec<String>, Vec<Vec<f64>>, Vec<Vec<f64>>) {
+fn run_fmi_crate(jacobi: bool) -> Recording {
     let plant_import: Fmi2Import = fmi::import::from_path(packaged_fmu("DhtPlant")).expect("fmi crate: import the plant");
     let ctrl_import: Fmi2Import = fmi::import::from_path(packaged_fmu("DhtCoordinatedController")).expect("fmi crate: import the controller");
     let mut plant = Side::load(&plant_import, "plant");
@@ -157,11 +169,11 @@ fn run_fmi_crate(jacobi: bool) -> (Vec<String>, Vec<String>, Vec<Vec<f64>>, Vec<
     plant.inst.terminate().expect("fmi2Terminate plant");
     ctrl.inst.terminate().expect("fmi2Terminate controller");
     let names = |s: &Side| s.outputs.iter().map(|o| o.0.clone()).collect::<Vec<_>>();
-    (names(&plant), names(&ctrl), p_rows, c_rows)
+    Recording { plant_names: names(&plant), ctrl_names: names(&ctrl), plant_rows: p_rows, ctrl_rows: c_rows }
 }
 
 fn agrees_with_dht_master(jacobi: bool) {
-    let (p_names, c_names, p_rows, c_rows) = run_fmi_crate(jacobi);
+    let Recording { plant_names: p_names, ctrl_names: c_names, plant_rows: p_rows, ctrl_rows: c_rows } = run_fmi_crate(jacobi);
     let cycle = load_wltc(None).unwrap();
     let opts = Options { jacobi, ..Options::default() };
     let ours = simulate(&packaged_fmu("DhtPlant"), &packaged_fmu("DhtCoordinatedController"), &cycle, T_STOP, &opts).expect("dht-master run");

@@ -99,7 +99,7 @@ fn mode_sequence(r: &Run, (t0, t1): (f64, f64)) -> Vec<(i32, f64)> {
     let t = &r.res.record.time;
     let mut seq: Vec<(i32, f64)> = Vec::new();
     for k in (0..t.len()).filter(|&k| t[k] >= t0 - 1e-9 && t[k] <= t1 + 1e-9) {
-        if seq.last().map_or(true, |&(m, _)| m != mode[k]) {
+        if seq.last().is_none_or(|&(m, _)| m != mode[k]) {
             seq.push((mode[k], t[k]));
         }
     }

@@ -46,7 +46,7 @@ fn describe(run: &Value) -> String {
     )
 }
 
-fn runs_where<'a>(c: &'a Value, pred: impl Fn(&Value) -> bool) -> Vec<&'a Value> {
+fn runs_where(c: &Value, pred: impl Fn(&Value) -> bool) -> Vec<&Value> {
     c["runs"].as_array().expect("runs").iter().filter(|r| pred(r)).collect()
 }
 

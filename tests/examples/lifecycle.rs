@@ -52,7 +52,7 @@ fn cycle(l: &Loaded, k: usize) {
     let mut s1 = s1;
     inst.update_fmu_state(&mut s1).unwrap();
     inst.free_fmu_state(s2).unwrap();
-    if k % 10 == 0 {
+    if k.is_multiple_of(10) {
         assert!(inst.deserialize_fmu_state(b"{\"format\":\"dht-fmi-fmustate\",\"version\":1,garbage").is_err());
         let sink = dht_tests::LogSink::new();
         let cb = sink.callbacks();

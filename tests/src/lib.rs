@@ -777,31 +777,6 @@ pub fn workspace_cdylib(package: &str, lib_name: &str) -> PathBuf {
     so
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn reads_attributes_of_the_first_matching_tag() {
-        let xml = r#"<?xml version="1.0"?>
-<fmiModelDescription fmiVersion="2.0" modelName="X" guid="{abc}">
-  <CoSimulation modelIdentifier="DhtPlant" canGetAndSetFMUstate="true"/>"#;
-        assert_eq!(xml_attr(xml, "fmiModelDescription", "guid").as_deref(), Some("{abc}"));
-        assert_eq!(xml_attr(xml, "CoSimulation", "modelIdentifier").as_deref(), Some("DhtPlant"));
-        assert_eq!(xml_attr(xml, "CoSimulation", "guid"), None);
-    }
-
-    #[test]
-    fn status_maps_every_value() {
-        assert_eq!(Status::from_raw(0), Status::Ok);
-        assert_eq!(Status::from_raw(3), Status::Error);
-        assert_eq!(Status::from_raw(4), Status::Fatal);
-        assert_eq!(Status::from_raw(9), Status::Invalid(9));
-        assert!(check("f", 1).is_ok());
-        assert_eq!(check("f", 2).unwrap_err().status, Status::Discard);
-    }
-}
-
 /// Path of the packaged `dist/<model_identifier>.fmu` of this workspace
 /// (or of `$DHT_DIST/<model_identifier>.fmu`). When the archive is missing,
 /// the packaging tool is run once (`cargo run --release -p packaging`) so
@@ -827,4 +802,29 @@ pub fn packaged_fmu(model_identifier: &str) -> PathBuf {
     }
     assert!(fmu.exists(), "{} not found (run `cargo run --release -p packaging`)", fmu.display());
     fmu
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn reads_attributes_of_the_first_matching_tag() {
+        let xml = r#"<?xml version="1.0"?>
+<fmiModelDescription fmiVersion="2.0" modelName="X" guid="{abc}">
+  <CoSimulation modelIdentifier="DhtPlant" canGetAndSetFMUstate="true"/>"#;
+        assert_eq!(xml_attr(xml, "fmiModelDescription", "guid").as_deref(), Some("{abc}"));
+        assert_eq!(xml_attr(xml, "CoSimulation", "modelIdentifier").as_deref(), Some("DhtPlant"));
+        assert_eq!(xml_attr(xml, "CoSimulation", "guid"), None);
+    }
+
+    #[test]
+    fn status_maps_every_value() {
+        assert_eq!(Status::from_raw(0), Status::Ok);
+        assert_eq!(Status::from_raw(3), Status::Error);
+        assert_eq!(Status::from_raw(4), Status::Fatal);
+        assert_eq!(Status::from_raw(9), Status::Invalid(9));
+        assert!(check("f", 1).is_ok());
+        assert_eq!(check("f", 2).unwrap_err().status, Status::Discard);
+    }
 }

@@ -31,7 +31,7 @@
 //! step; the outputs hold the last sample. Checked against the 10 ms run:
 //!
 //! - the controller inputs of a closed-loop run over the whole WLTC (plant
-//!   + controller at 10 ms) are replayed, held constant over blocks of
+//!   and controller at 10 ms) are replayed, held constant over blocks of
 //!   G = lcm(h, 10 ms) (so that both runs give every sample the same
 //!   inputs), at h = 4, 10, 15 and 50 ms with the time accumulated as
 //!   t += h (as OMSimulator and fmusim do; the 10 ms run's communication

@@ -463,7 +463,7 @@ impl Campaign {
                 } else {
                     f64::NAN
                 };
-                if v.start.map_or(true, |s| s.to_bits() != x.to_bits()) {
+                if v.start.is_none_or(|s| s.to_bits() != x.to_bits()) {
                     self.sh.params_changed = true;
                 }
             }
@@ -738,14 +738,14 @@ impl Campaign {
             if ty == Ty::Boolean && ints.iter().any(|&b| b != 0 && b != 1) {
                 fail!(self, "fmi2GetBoolean returned {ints:?} (not fmi2True/fmi2False)");
             }
-            if ty == Ty::Integer && ints.iter().any(|&i| i == 0x5a5a_5a5a) {
+            if ty == Ty::Integer && ints.contains(&0x5a5a_5a5a) {
                 fail!(self, "fmi2GetInteger left a value unwritten: {ints:?}");
             }
             if ty == Ty::Real && reals.iter().any(|r| r.to_bits() == 0x7ff4_dead_beef_0000) {
                 fail!(self, "fmi2GetReal left a value unwritten");
             }
         }
-        if !legal || !matches!(self.last_exp_ok(got), true) {
+        if !legal || !self.last_exp_ok(got) {
             self.recovery_probe();
         }
     }

@@ -186,9 +186,9 @@ fn lfilter(c: &[f64; 5], x: &[f64]) -> Vec<f64> {
 pub fn filtfilt(c: &[f64; 5], x: &[f64]) -> Vec<f64> {
     let pad = 200.min(x.len());
     let mut ext = Vec::with_capacity(x.len() + 2 * pad);
-    ext.extend(std::iter::repeat(x[0]).take(pad));
+    ext.extend(std::iter::repeat_n(x[0], pad));
     ext.extend_from_slice(x);
-    ext.extend(std::iter::repeat(*x.last().unwrap()).take(pad));
+    ext.extend(std::iter::repeat_n(*x.last().unwrap(), pad));
     let mut y = lfilter(c, &ext);
     y.reverse();
     let mut y = lfilter(c, &y);

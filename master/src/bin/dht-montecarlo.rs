@@ -735,7 +735,7 @@ fn run(a: &Args) -> Result<bool, String> {
                 // every problem run, and the first jerk excess of each controller
                 let first_excess = r.complete && !r.jerk_ok() && !warned[c].swap(true, Ordering::Relaxed);
                 let notable = r.problem() || first_excess;
-                if !a.quiet && (notable || k % 20 == 0 || k == total) {
+                if !a.quiet && (notable || k.is_multiple_of(20) || k == total) {
                     eprintln!(
                         "[{k:>4}/{total}] {:.0} s  {} run {run}: {}{}",
                         t0.elapsed().as_secs_f64(),
