@@ -7,15 +7,15 @@
 //! orders (Gauss-Seidel: controller, then plant with the fresh commands;
 //! Jacobi: both on the values of the last step), with the communication
 //! points accumulated as t += h, and every output is compared with the
-//! same run of `dht-master` (the project's own host, `dht_tests`, under
+//! same run of `dht-master` (the project's own host, `dht_host`, under
 //! the same schedule): they must agree to 1e-9 (relative to max(1, |x|)).
 //!
 //! Building the `fmi` crate needs libclang (Debian: libclang-dev), for the
 //! bindings of its `fmi-sys` dependency.
 
+use dht_host::packaged_fmu;
 use dht_master::cosim::{communication_points, nominal_times, simulate, step_count, Options, STEP_S, V_TARGET};
 use dht_master::cycle::load_wltc;
-use dht_tests::packaged_fmu;
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
 use fmi::fmi2::schema::{Causality, ScalarVariableElement};

@@ -1,5 +1,5 @@
 //! Co-simulation of DhtPlant.fmu and a controller FMU through the FMI 2.0
-//! C ABI (the host of `dht_tests`), mirroring `dht_harness.master`:
+//! C ABI (the importer `dht_host`), mirroring `dht_harness.master`:
 //!
 //! - connections by name (docs/interface.md): every controller input whose
 //!   name equals a plant output is fed from it, every plant input whose name
@@ -18,7 +18,7 @@
 //!   the controller outputs computed from them (all outputs of both FMUs).
 
 use crate::cycle::Cycle;
-use dht_tests::{BaseType, FmiError, Fmu, Instance, ScalarVariable};
+use dht_host::{BaseType, FmiError, Fmu, Instance, ScalarVariable};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 use std::time::Instant;
@@ -251,56 +251,38 @@ pub struct SimResult {
     pub ctrl_step_ns: Vec<u32>,
 }
 
-fn base_type(v: &ScalarVariable) -> Result<BaseType, String> {
-    match v.base_type {
-        BaseType::Enumeration | BaseType::Integer => Ok(BaseType::Integer),
-        BaseType::Real => Ok(BaseType::Real),
-        BaseType::Boolean => Ok(BaseType::Boolean),
-        BaseType::String => Err(format!("variable {} has unsupported type String", v.name)),
-    }
-}
+use dht_host::connect::exchange_type as base_type;
 
 fn names(fmu: &Fmu, causality: &str) -> Vec<String> {
     fmu.variables().iter().filter(|v| v.causality == causality).map(|v| v.name.clone()).collect()
 }
 
-/// The connection rule of docs/interface.md: (connections, warnings).
+/// The connection rule of docs/interface.md (dht_host's rule in both
+/// directions; the master feeds `v_target`): (connections, warnings).
 pub fn connect_by_name(plant: &Fmu, ctrl: &Fmu) -> Result<(Vec<Connection>, Vec<String>), String> {
-    let (p_out, p_in) = (names(plant, "output"), names(plant, "input"));
-    let (c_out, c_in) = (names(ctrl, "output"), names(ctrl, "input"));
+    let (c_in, p_in) = (dht_host::connect_by_name(plant.variables(), ctrl.variables()), dht_host::connect_by_name(ctrl.variables(), plant.variables()));
+    let (c_in, p_in) = (c_in.map_err(|e| format!("plant -> controller: {e}"))?, p_in.map_err(|e| format!("controller -> plant: {e}"))?);
     let (mut conns, mut warnings) = (Vec::new(), Vec::new());
-    if !c_in.iter().any(|n| n == V_TARGET) {
+    if !c_in.iter().any(|i| i.name == V_TARGET) {
         return Err(format!("the controller has no input {V_TARGET:?}; it cannot follow a cycle"));
     }
-    let ty = |f: &Fmu, n: &str| base_type(f.variable(n).expect("listed variable"));
-    for n in &c_in {
-        if n == V_TARGET {
-            conns.push(Connection { name: n.clone(), typ: ty(ctrl, n)?, source: "master", target: "controller" });
-        } else if p_out.contains(n) {
-            conns.push(Connection { name: n.clone(), typ: ty(ctrl, n)?, source: "plant", target: "controller" });
-            if n == "T_clutch" {
+    for i in &c_in {
+        if i.name == V_TARGET {
+            conns.push(Connection { name: i.name.clone(), typ: i.base_type, source: "master", target: "controller" });
+        } else if i.source_vr.is_some() {
+            conns.push(Connection { name: i.name.clone(), typ: i.base_type, source: "plant", target: "controller" });
+            if i.name == "T_clutch" {
                 warnings.push("the controller reads T_clutch, which the contract reserves for evaluation".into());
             }
         } else {
-            warnings.push(format!("controller input {n} has no plant output of that name; it keeps its start value"));
+            warnings.push(format!("controller input {} has no plant output of that name; it keeps its start value", i.name));
         }
     }
-    for n in &p_in {
-        if c_out.contains(n) {
-            conns.push(Connection { name: n.clone(), typ: ty(plant, n)?, source: "controller", target: "plant" });
+    for i in &p_in {
+        if i.source_vr.is_some() {
+            conns.push(Connection { name: i.name.clone(), typ: i.base_type, source: "controller", target: "plant" });
         } else {
-            warnings.push(format!("plant input {n} has no controller output of that name; it keeps its start value"));
-        }
-    }
-    for c in &conns {
-        let (src, dst) = match (c.source, c.target) {
-            ("plant", _) => (plant, ctrl),
-            ("controller", _) => (ctrl, plant),
-            _ => continue,
-        };
-        let (ts, td) = (ty(src, &c.name)?, ty(dst, &c.name)?);
-        if ts != td {
-            return Err(format!("type mismatch on {}: {} {ts:?} -> {} {td:?}", c.name, c.source, c.target));
+            warnings.push(format!("plant input {} has no controller output of that name; it keeps its start value", i.name));
         }
     }
     Ok((conns, warnings))

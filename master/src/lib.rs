@@ -1,7 +1,7 @@
 //! dht-master: a native co-simulation master for the project's FMUs.
 //!
 //! It loads `DhtPlant.fmu` and a controller FMU through the FMI 2.0 C ABI
-//! (the host of [`dht_tests`]), connects them by name, runs WLTC class 3b
+//! (the importer [`dht_host`]), connects them by name, runs WLTC class 3b
 //! (or a window of it) at 10 ms and writes the same result CSV and metrics
 //! JSON as the Python harness (`dht-harness run`), with the same
 //! definitions computed to the same floating-point results.

@@ -15,7 +15,7 @@
 
 use crate::cosim::ParamValue;
 use crate::sha256::sha256_hex;
-use dht_tests::{BaseType, ScalarVariable};
+use dht_host::{BaseType, ScalarVariable};
 use std::io::Read;
 use std::path::{Path, PathBuf};
 
@@ -296,7 +296,7 @@ pub fn resolve(file_or_name: &str) -> Result<PathBuf, String> {
 }
 
 /// The ScalarVariables of the modelDescription.xml inside a `.fmu` (the
-/// reader `dht_tests` loads FMUs with), without loading its binary.
+/// reader `dht_host` loads FMUs with), without loading its binary.
 pub fn fmu_variables(fmu: &Path) -> Result<Vec<ScalarVariable>, String> {
     let file = std::fs::File::open(fmu).map_err(|e| format!("FMU not found: {} ({e})", fmu.display()))?;
     let mut zip = zip::ZipArchive::new(file).map_err(|e| format!("{}: not an FMU archive: {e}", fmu.display()))?;
@@ -305,7 +305,7 @@ pub fn fmu_variables(fmu: &Path) -> Result<Vec<ScalarVariable>, String> {
         .map_err(|e| format!("{}: no modelDescription.xml: {e}", fmu.display()))?
         .read_to_string(&mut xml)
         .map_err(|e| format!("{}: cannot read modelDescription.xml: {e}", fmu.display()))?;
-    dht_tests::model_description::scalar_variables(&xml).map_err(|e| format!("{}: modelDescription.xml: {e}", fmu.display()))
+    dht_host::model_description::scalar_variables(&xml).map_err(|e| format!("{}: modelDescription.xml: {e}", fmu.display()))
 }
 
 /// Resolve, read and check a parameter file for the plant FMU at `plant`.

@@ -19,12 +19,12 @@
 //! The FMUs are release builds either way, so the tests run in a few
 //! seconds in debug too.
 
+use dht_host::{packaged_fmu, Fmu};
 use dht_master::cosim::SimResult;
 use dht_master::cycle::{load_wltc, Cycle};
 use dht_master::metrics::{Metrics, PAPER_EVENT_TIME_S};
 use dht_master::report::format_run_summary;
 use dht_master::{evaluate, simulate, Options, STEP_S};
-use dht_tests::{packaged_fmu, Fmu};
 
 const PLANT: &str = "DhtPlant";
 const COORDINATED: &str = "DhtCoordinatedController";

@@ -10,7 +10,7 @@
 //! below the paper's vehicle-test 7.54 m/s^3 is reported. The baseline
 //! must complete without stalls; its jerk distribution is only reported.
 
-use dht_tests::packaged_fmu;
+use dht_host::packaged_fmu;
 use serde_json::Value;
 use std::path::PathBuf;
 use std::process::Command;

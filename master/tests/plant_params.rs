@@ -5,10 +5,10 @@
 //! presets load by name, and a file that does not fit the plant's
 //! modelDescription stops the command with status 2 before any run.
 
+use dht_host::packaged_fmu;
 use dht_master::cosim::{Cosim, ParamValue};
 use dht_master::ssv;
 use dht_master::Options;
-use dht_tests::packaged_fmu;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 

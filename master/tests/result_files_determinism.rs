@@ -34,9 +34,9 @@ fn without_timings(v: serde_json::Value) -> serde_json::Value {
 
 #[test]
 fn two_whole_cycle_runs_write_identical_result_files() {
-    let plant = dht_tests::packaged_fmu("DhtPlant");
+    let plant = dht_host::packaged_fmu("DhtPlant");
     for id in ["DhtCoordinatedController", "DhtBaselineController"] {
-        let controller = dht_tests::packaged_fmu(id);
+        let controller = dht_host::packaged_fmu(id);
         let base: PathBuf = std::env::temp_dir().join(format!("dht-determinism-{}-{id}", std::process::id()));
         let (a, b) = (base.join("a"), base.join("b"));
         run(&a, &controller, &plant);

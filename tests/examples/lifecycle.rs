@@ -18,7 +18,7 @@
 mod common;
 
 use common::*;
-use dht_tests::raw;
+use dht_host::raw;
 
 fn cycle(l: &Loaded, k: usize) {
     let mut inst = l.instantiate(&format!("cycle-{k}"));
@@ -30,7 +30,7 @@ fn cycle(l: &Loaded, k: usize) {
     let mut y = vec![0.0; outs.len()];
     let mut t = 0.0;
     let h = 0.01;
-    let mut step = |inst: &mut dht_tests::Instance, n: usize, t: &mut f64| {
+    let mut step = |inst: &mut dht_host::Instance, n: usize, t: &mut f64| {
         for j in 0..n {
             let u: Vec<f64> = inputs.iter().enumerate().map(|(i, _)| ((j + i) as f64 * 0.1).sin().abs() * 5.0).collect();
             inst.set_real(&inputs, &u).unwrap();
@@ -54,7 +54,7 @@ fn cycle(l: &Loaded, k: usize) {
     inst.free_fmu_state(s2).unwrap();
     if k.is_multiple_of(10) {
         assert!(inst.deserialize_fmu_state(b"{\"format\":\"dht-fmi-fmustate\",\"version\":1,garbage").is_err());
-        let sink = dht_tests::LogSink::new();
+        let sink = dht_host::LogSink::new();
         let cb = sink.callbacks();
         let api = *l.fmu.api();
         let c = unsafe { (api.fmi2Instantiate)(c"bad".as_ptr(), raw::FMI2_CO_SIMULATION, c"{wrong}".as_ptr(), std::ptr::null(), &cb, 0, 0) };

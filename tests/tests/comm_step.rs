@@ -136,7 +136,7 @@ fn closed_loop_inputs(ctrl: &Loaded, t_end: f64) -> Trace {
 
 /// A controller instance fed from a [`Trace`].
 struct Replay {
-    inst: dht_tests::Instance,
+    inst: dht_host::Instance,
     outs: (Vec<u32>, Vec<u32>, Vec<u32>),
 }
 
@@ -309,7 +309,7 @@ fn controller_steps(id: &'static str) {
         c.initialize(0.0, None).unwrap();
         c.do_step(0.0, 0.01).unwrap();
         let e = c.do_step(0.01, h).unwrap_err();
-        assert_eq!(e.status, dht_tests::Status::Error, "{id}: h = {h}");
+        assert_eq!(e.status, dht_host::Status::Error, "{id}: h = {h}");
         let last = c.log().pop().expect("a log line");
         assert!(last.message.starts_with("fmi2DoStep: ") && last.message.contains("communicationStepSize"), "{id}: h = {h}: {}", last.message);
         assert_eq!(last.category, "logStatusError");
@@ -321,7 +321,7 @@ fn controller_steps(id: &'static str) {
     c.initialize(0.0, None).unwrap();
     c.do_step(0.0, 0.01).unwrap();
     let e = c.do_step(0.01, f64::MAX).unwrap_err();
-    assert_eq!(e.status, dht_tests::Status::Error);
+    assert_eq!(e.status, dht_host::Status::Error);
     let last = c.log().pop().expect("a log line");
     assert!(last.message.starts_with("fmi2DoStep: ") && last.message.contains("samples"), "{id}: {}", last.message);
     c.do_step(0.01, 0.01).unwrap_err();

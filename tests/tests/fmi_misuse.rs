@@ -4,8 +4,8 @@
 //! log line naming the function, the process lives on, and legal calls
 //! still work afterwards.
 
-use dht_tests::raw::{self, CallbackFunctions};
-use dht_tests::{workspace_cdylib, Fmu, Instance, LogSink, Status};
+use dht_host::raw::{self, CallbackFunctions};
+use dht_host::{workspace_cdylib, Fmu, Instance, LogSink, Status};
 use std::ffi::{c_char, CString};
 use std::ptr::{null, null_mut};
 use std::sync::{Arc, OnceLock};
@@ -537,7 +537,7 @@ fn logger_gets_the_exact_environment_and_a_copied_name() {
     }
     assert!(log.iter().any(|r| r.message == "fmi2SetDebugLogging: unknown log category 'no-such-category 5%'"), "{log:?}");
     assert!(log.iter().any(|r| r.category == "logEvents" && r.message.contains("b_in changed to true")), "{log:?}");
-    assert!(dht_tests::stray_log_records().is_empty());
+    assert!(dht_host::stray_log_records().is_empty());
 }
 
 #[test]

@@ -18,8 +18,8 @@
 mod common;
 
 use common::*;
-use dht_tests::model_description::Unknown;
-use dht_tests::{BaseType, Instance, ScalarVariable};
+use dht_host::model_description::Unknown;
+use dht_host::{BaseType, Instance, ScalarVariable};
 
 /// Every output (by ModelStructure index) as bits.
 fn read(inst: &mut Instance, vars: &[ScalarVariable], unknowns: &[Unknown]) -> Vec<u64> {

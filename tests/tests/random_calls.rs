@@ -40,8 +40,8 @@
 mod common;
 
 use common::*;
-use dht_tests::raw::{self, CallbackFunctions};
-use dht_tests::{Instance, LogRecord, LogSink, Status};
+use dht_host::raw::{self, CallbackFunctions};
+use dht_host::{Instance, LogRecord, LogSink, Status};
 use std::ffi::{c_char, c_int, CStr, CString};
 use std::ptr::{null, null_mut};
 use std::sync::Arc;
@@ -1418,7 +1418,7 @@ fn campaign(id: &'static str) {
         assert_eq!(unsafe { (c.api().fmi2FreeFMUstate)(c.c(), &mut p) }, OK);
     }
     c.inst = None;
-    assert!(dht_tests::stray_log_records().is_empty(), "log records with a wrong componentEnvironment");
+    assert!(dht_host::stray_log_records().is_empty(), "log records with a wrong componentEnvironment");
     let per: Vec<String> =
         c.counts.iter().map(|(f, n)| format!("{}: {}", f.trim_start_matches("fmi2"), n.iter().map(|x| x.to_string()).collect::<Vec<_>>().join("/"))).collect();
     eprintln!(

@@ -16,7 +16,7 @@
 mod common;
 
 use common::*;
-use dht_tests::Instance;
+use dht_host::Instance;
 
 const H: f64 = 0.01;
 

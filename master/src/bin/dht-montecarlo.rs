@@ -2,12 +2,12 @@
 //! event (606.85 s of WLTC class 3b) through the packaged FMUs; see
 //! `dht-montecarlo --help` and master/MONTECARLO.md.
 
+use dht_host::Fmu;
 use dht_master::cosim::{ParamValue, SimResult};
 use dht_master::cycle::{load_wltc, Cycle};
 use dht_master::metrics::{Metrics, PAPER_EVENT_TIME_S};
 use dht_master::report::{format_run_summary, write_csv, write_json};
 use dht_master::{default_path, evaluate, plant_preset, simulate, Options, STEP_S};
-use dht_tests::Fmu;
 use serde::Serialize;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;

@@ -1,13 +1,12 @@
 //! Shared pieces of the conformance tests (random_calls, rollback,
 //! many_instances, determinism, comm_step): loading the four FMUs with
-//! their variable tables (including min/max, read from the archive's
-//! modelDescription.xml), a seeded PRNG, the plant's open-loop excitation
+//! their variable tables (including min/max, from the archive's
+//! modelDescription.xml as dht_host reads it), a seeded PRNG, the plant's open-loop excitation
 //! and a plant + controller co-simulation wired by name (docs/interface.md).
 
 #![allow(dead_code)]
 
-use dht_tests::{packaged_fmu, workspace_cdylib, Fmu, Instance};
-use std::io::Read;
+use dht_host::{packaged_fmu, workspace_cdylib, BaseType, Fmu, Instance, ScalarVariable};
 use std::path::Path;
 use std::sync::{Arc, Mutex, OnceLock};
 
@@ -52,62 +51,40 @@ pub struct Var {
     pub start: Option<f64>,
 }
 
-fn attr(tag: &str, name: &str) -> Option<String> {
-    let mut rest = tag;
-    loop {
-        let i = rest.find(name)?;
-        let ok_before = i == 0 || rest.as_bytes()[i - 1].is_ascii_whitespace();
-        let after = &rest[i + name.len()..];
-        if ok_before && after.starts_with("=\"") {
-            let v = &after[2..];
-            return Some(v[..v.find('"')?].to_string());
-        }
-        rest = after;
-    }
-}
-
-/// The ScalarVariables of a modelDescription.xml with type, causality,
+/// The variables of a model description (as dht_host reads it) with the
+/// numbers the shadow model of the tests needs: type, causality,
 /// variability, min, max and numeric start.
-pub fn parse_vars(xml: &str) -> Vec<Var> {
-    let mut out = Vec::new();
-    let mut rest = xml;
-    while let Some(i) = rest.find("<ScalarVariable") {
-        rest = &rest[i..];
-        let end = rest.find("</ScalarVariable>").expect("unterminated ScalarVariable");
-        let block = &rest[..end];
-        let head = &block[..block.find('>').unwrap()];
-        let body = &block[head.len()..];
-        let (ty, tag) = [(Ty::Real, "<Real"), (Ty::Integer, "<Integer"), (Ty::Boolean, "<Boolean"), (Ty::String, "<String")]
-            .into_iter()
-            .find_map(|(t, tag)| body.find(tag).map(|j| (t, &body[j..j + body[j..].find('>').unwrap()])))
-            .expect("type element");
-        let causality = match attr(head, "causality").as_deref() {
-            Some("parameter") => Causality::Parameter,
-            Some("input") => Causality::Input,
-            Some("output") => Causality::Output,
-            Some("local") | None => Causality::Local,
-            Some(_) => Causality::Other,
-        };
-        let num = |s: Option<String>| {
-            s.and_then(|v| match v.as_str() {
-                "true" => Some(1.0),
-                "false" => Some(0.0),
-                _ => v.parse::<f64>().ok(),
-            })
-        };
-        out.push(Var {
-            name: attr(head, "name").unwrap(),
-            vr: attr(head, "valueReference").unwrap().parse().unwrap(),
-            ty,
-            causality,
-            fixed: attr(head, "variability").as_deref() == Some("fixed"),
-            min: num(attr(tag, "min")),
-            max: num(attr(tag, "max")),
-            start: num(attr(tag, "start")),
-        });
-        rest = &rest[end..];
-    }
-    out
+pub fn vars_of(vars: &[ScalarVariable]) -> Vec<Var> {
+    let num = |s: &Option<String>| {
+        s.as_deref().and_then(|v| match v {
+            "true" => Some(1.0),
+            "false" => Some(0.0),
+            _ => v.parse::<f64>().ok(),
+        })
+    };
+    vars.iter()
+        .map(|v| Var {
+            name: v.name.clone(),
+            vr: v.vr,
+            ty: match v.base_type {
+                BaseType::Real => Ty::Real,
+                BaseType::Integer | BaseType::Enumeration => Ty::Integer,
+                BaseType::Boolean => Ty::Boolean,
+                BaseType::String => Ty::String,
+            },
+            causality: match v.causality.as_str() {
+                "parameter" => Causality::Parameter,
+                "input" => Causality::Input,
+                "output" => Causality::Output,
+                "local" => Causality::Local,
+                _ => Causality::Other,
+            },
+            fixed: v.variability == "fixed",
+            min: num(&v.min),
+            max: num(&v.max),
+            start: num(&v.start),
+        })
+        .collect()
 }
 
 /// The variable table of DhtPassthrough (tests/passthrough-fmu/src/lib.rs),
@@ -167,14 +144,6 @@ impl Loaded {
     }
 }
 
-fn read_xml(fmu: &Path) -> String {
-    let file = std::fs::File::open(fmu).expect("open the .fmu");
-    let mut zip = zip::ZipArchive::new(file).expect("unzip the .fmu");
-    let mut xml = String::new();
-    zip.by_name("modelDescription.xml").expect("modelDescription.xml").read_to_string(&mut xml).unwrap();
-    xml
-}
-
 /// Load one of the four FMUs (once per process): the pass-through FMU as
 /// the workspace cdylib, the others as dist/<id>.fmu (packaged on demand).
 pub fn load(id: &'static str) -> Arc<Loaded> {
@@ -191,7 +160,8 @@ pub fn load(id: &'static str) -> Arc<Loaded> {
         let path = packaged_fmu(id);
         let fmu = Fmu::load(&path).unwrap_or_else(|e| panic!("load {}: {e}", path.display()));
         let guid = fmu.guid().expect("GUID").to_string();
-        Loaded { id, fmu, guid, vars: parse_vars(&read_xml(&path)) }
+        let vars = vars_of(fmu.variables());
+        Loaded { id, fmu, guid, vars }
     };
     let l = Arc::new(loaded);
     cache.push(Arc::clone(&l));
@@ -375,20 +345,19 @@ struct Links {
     boolean: (Vec<u32>, Vec<u32>),
 }
 
+/// The connections by name (dht_host's rule) from `from` to `to`.
 fn link(from: &Loaded, to: &Loaded) -> Links {
     let mut l = Links::default();
-    for v in to.vars.iter().filter(|v| v.causality == Causality::Input) {
-        if let Some(src) = from.vars.iter().find(|s| s.name == v.name && s.causality == Causality::Output) {
-            assert_eq!(src.ty, v.ty, "{} has different types in {} and {}", v.name, from.id, to.id);
-            let pair = match v.ty {
-                Ty::Real => &mut l.real,
-                Ty::Integer => &mut l.int,
-                Ty::Boolean => &mut l.boolean,
-                Ty::String => continue,
-            };
-            pair.0.push(src.vr);
-            pair.1.push(v.vr);
-        }
+    let inputs = dht_host::connect_by_name(from.fmu.variables(), to.fmu.variables()).unwrap_or_else(|e| panic!("{} -> {}: {e}", from.id, to.id));
+    for i in inputs {
+        let Some(src) = i.source_vr else { continue };
+        let pair = match i.base_type {
+            BaseType::Real => &mut l.real,
+            BaseType::Integer => &mut l.int,
+            _ => &mut l.boolean,
+        };
+        pair.0.push(src);
+        pair.1.push(i.vr);
     }
     l
 }

@@ -1,4 +1,9 @@
-//! A small FMI 2.0 Co-Simulation host over `libloading`.
+//! `dht-host`: a small FMI 2.0 Co-Simulation importer over `libloading`.
+//!
+//! Its C declarations ([`raw`]) are its own, written from the FMI 2.0
+//! standard headers, not taken from the exporter (`dht-fmi`): the tests
+//! that load the project's FMUs through this host check the exporter's C
+//! types against an independent reading of the standard.
 //!
 //! [`Fmu::load`] opens a `.fmu` (unzipped into a temporary directory) or a
 //! shared library directly and resolves the 34 `fmi2*` functions;
@@ -21,11 +26,14 @@ use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::{Arc, Mutex};
 
-/// The C types and the table of function pointers.
-#[allow(non_camel_case_types, non_snake_case)]
+pub mod connect;
 pub mod model_description;
+pub mod workspace;
+pub use connect::{connect_by_name, Input};
 pub use model_description::{BaseType, ScalarVariable};
+pub use workspace::{packaged_fmu, workspace_cdylib};
 
+/// The C types and the table of function pointers.
 #[allow(non_snake_case, non_camel_case_types)]
 pub mod raw {
     use std::ffi::{c_char, c_int, c_uint, c_void};
@@ -739,69 +747,6 @@ impl Drop for Instance {
     fn drop(&mut self) {
         unsafe { (self.fmu.api.fmi2FreeInstance)(self.c) };
     }
-}
-
-/// Path of the cdylib of workspace package `package` (library name
-/// `lib_name`), built with `cargo build -p <package>` into the target
-/// directory of the running test executable (once per process). Override
-/// with the environment variable `DHT_<LIB_NAME>_SO` (upper case).
-///
-/// Meant for tests and benchmarks of this workspace.
-pub fn workspace_cdylib(package: &str, lib_name: &str) -> PathBuf {
-    let key = format!("DHT_{}_SO", lib_name.to_uppercase());
-    if let Some(p) = std::env::var_os(&key) {
-        return PathBuf::from(p);
-    }
-    static BUILT: Mutex<Vec<(String, PathBuf)>> = Mutex::new(Vec::new());
-    let mut built = BUILT.lock().unwrap_or_else(|e| e.into_inner());
-    if let Some((_, p)) = built.iter().find(|(k, _)| k == package) {
-        return p.clone();
-    }
-    // <target>/<profile>/deps/<test executable>
-    let exe = std::env::current_exe().expect("path of the test executable");
-    let profile_dir = exe.parent().and_then(|d| if d.ends_with("deps") { d.parent() } else { Some(d) }).expect("target directory").to_path_buf();
-    let target_dir = profile_dir.parent().expect("target directory").to_path_buf();
-    let release = profile_dir.file_name().is_some_and(|n| n == "release");
-    let manifest = Path::new(env!("CARGO_MANIFEST_DIR")).join("..").join("Cargo.toml");
-    let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
-    let mut cmd = std::process::Command::new(cargo);
-    cmd.arg("build").arg("--quiet").arg("-p").arg(package).arg("--manifest-path").arg(&manifest).arg("--target-dir").arg(&target_dir);
-    if release {
-        cmd.arg("--release");
-    }
-    let status = cmd.status().expect("run cargo build");
-    assert!(status.success(), "cargo build -p {package} failed");
-    let so = profile_dir.join(format!("lib{lib_name}.so"));
-    assert!(so.exists(), "{} not found after cargo build", so.display());
-    built.push((package.to_string(), so.clone()));
-    so
-}
-
-/// Path of the packaged `dist/<model_identifier>.fmu` of this workspace
-/// (or of `$DHT_DIST/<model_identifier>.fmu`). When the archive is missing,
-/// the packaging tool is run once (`cargo run --release -p packaging`) so
-/// that `cargo test --workspace` works from a fresh clone.
-pub fn packaged_fmu(model_identifier: &str) -> PathBuf {
-    static PACKAGED: Mutex<bool> = Mutex::new(false);
-    let dist = std::env::var_os("DHT_DIST").map(PathBuf::from).unwrap_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("..").join("dist"));
-    let fmu = dist.join(format!("{model_identifier}.fmu"));
-    let mut packaged = PACKAGED.lock().unwrap_or_else(|e| e.into_inner());
-    if !fmu.exists() && !*packaged {
-        let manifest = Path::new(env!("CARGO_MANIFEST_DIR")).join("..").join("Cargo.toml");
-        let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
-        let status = std::process::Command::new(cargo)
-            .args(["run", "--quiet", "--release", "-p", "packaging", "--manifest-path"])
-            .arg(&manifest)
-            .arg("--")
-            .arg("--out-dir")
-            .arg(&dist)
-            .status()
-            .expect("run the packaging tool");
-        assert!(status.success(), "the packaging tool failed");
-        *packaged = true;
-    }
-    assert!(fmu.exists(), "{} not found (run `cargo run --release -p packaging`)", fmu.display());
-    fmu
 }
 
 #[cfg(test)]
