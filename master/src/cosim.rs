@@ -37,34 +37,7 @@ pub const ROAD_LOAD_NAMES: [(&str, &[&str]); 6] = [
     ("g", &["g", "g_grav", "gravity"]),
 ];
 
-/// Road-load parameters of the paper's vehicle, used where the plant has none.
-pub const DEFAULT_ROAD_LOAD: RoadLoad = RoadLoad { m: 1889.0, cd: 0.395, a: 2.705, f: 0.014, rho: 1.2, g: 9.81 };
-
-/// Road-load parameters (metrics.road_force).
-#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
-pub struct RoadLoad {
-    pub m: f64,
-    #[serde(rename = "Cd")]
-    pub cd: f64,
-    #[serde(rename = "A")]
-    pub a: f64,
-    pub f: f64,
-    pub rho: f64,
-    pub g: f64,
-}
-
-impl RoadLoad {
-    fn slot(&mut self, key: &str) -> &mut f64 {
-        match key {
-            "m" => &mut self.m,
-            "Cd" => &mut self.cd,
-            "A" => &mut self.a,
-            "f" => &mut self.f,
-            "rho" => &mut self.rho,
-            _ => &mut self.g,
-        }
-    }
-}
+pub use dht_eval::metrics::{RoadLoad, DEFAULT_ROAD_LOAD};
 
 /// A start value given on the command line (`NAME=VALUE`) or by a
 /// parameter file ([`crate::ssv`]); in JSON the bare value.

@@ -17,9 +17,8 @@
 //! - [`run`]: one run from options to files (the `run` subcommand).
 
 pub mod cosim;
-pub mod cycle;
+pub use dht_eval::{cycle, numeric};
 pub mod metrics;
-pub mod numeric;
 pub mod report;
 pub mod sha256;
 pub mod ssv;

@@ -223,7 +223,7 @@ fn replay_against_10ms(l: &Loaded, trace: &Trace, h_ms: usize) -> usize {
 
 fn controller_matches_10ms_run(id: &'static str) {
     let l = load(id);
-    let t_end = wltc().last().unwrap().0;
+    let t_end = wltc().t_end();
     let trace = closed_loop_inputs(&l, t_end);
     let modes: std::collections::BTreeSet<i32> = {
         let mut r = Replay::new(&l, "modes", 0.01);

@@ -13,7 +13,7 @@ use dht_host::Fmu;
 use std::sync::Arc;
 
 fn whole_cycle(plant: &Loaded, ctrl: &Loaded, name: &str) -> Vec<u64> {
-    let t_end = wltc().last().unwrap().0;
+    let t_end = wltc().t_end();
     let n = (t_end / 0.01).round() as usize;
     let mut cs = CoSim::new(plant, ctrl, name);
     cs.run_hashed(n)

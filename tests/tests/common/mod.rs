@@ -6,8 +6,8 @@
 
 #![allow(dead_code)]
 
+use dht_eval::cycle::{load_wltc, Cycle};
 use dht_host::{packaged_fmu, workspace_cdylib, BaseType, Fmu, Instance, ScalarVariable};
-use std::path::Path;
 use std::sync::{Arc, Mutex, OnceLock};
 
 pub const PASSTHROUGH: &str = "DhtPassthrough";
@@ -303,38 +303,15 @@ impl OpenLoopPlant {
 // ---------------------------------------------------------------------------
 // Cycle and co-simulation
 
-/// WLTC class 3b (data/wltc_class3b.csv) as (t [s], v [m/s]).
-pub fn wltc() -> &'static [(f64, f64)] {
-    static CYCLE: OnceLock<Vec<(f64, f64)>> = OnceLock::new();
-    CYCLE.get_or_init(|| {
-        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../data/wltc_class3b.csv");
-        std::fs::read_to_string(path)
-            .expect("read data/wltc_class3b.csv")
-            .lines()
-            .skip(1)
-            .filter(|l| !l.trim().is_empty())
-            .map(|l| {
-                let mut it = l.split(',');
-                let t: f64 = it.next().unwrap().trim().parse().unwrap();
-                let v: f64 = it.next().unwrap().trim().parse().unwrap();
-                (t, v / 3.6)
-            })
-            .collect()
-    })
+/// WLTC class 3b (data/wltc_class3b.csv, checked), read once.
+pub fn wltc() -> &'static Cycle {
+    static CYCLE: OnceLock<Cycle> = OnceLock::new();
+    CYCLE.get_or_init(|| load_wltc(None).expect("WLTC class 3b"))
 }
 
-/// Target speed of the cycle at `t`, linearly interpolated.
+/// Target speed [m/s] of the cycle at `t` [s], linearly interpolated.
 pub fn v_target(t: f64) -> f64 {
-    let c = wltc();
-    let k = c.partition_point(|p| p.0 <= t);
-    if k == 0 {
-        return c[0].1;
-    }
-    if k >= c.len() {
-        return c[c.len() - 1].1;
-    }
-    let (a, b) = (c[k - 1], c[k]);
-    a.1 + (b.1 - a.1) * (t - a.0) / (b.0 - a.0)
+    wltc().v_target(t)
 }
 
 /// Connections of one type: (from VR, to VR).
