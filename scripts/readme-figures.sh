@@ -8,7 +8,12 @@
 #      and results/plots/paper_event_comparison.png and
 #      DhtCoordinatedController_overview.png to docs/img/;
 #   2. dht-harness ssp --check 620 --check-from 590: its table goes between
-#      the markers of python-harness/README.md.
+#      the markers of python-harness/README.md;
+#   3. the report tests of the controller crate (both presets, both profiles,
+#      damping on and off, extra command delay) and the Monte-Carlo
+#      (target/release/dht-montecarlo --runs 200): each table goes between
+#      the README's markers of the same key, and the Monte-Carlo's tables
+#      between those of master/MONTECARLO.md.
 # Arguments are passed on to scripts/main.sh. Review the diff and commit.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
@@ -19,7 +24,18 @@ ssp_table="$("$PYTHON" -m dht_harness -q ssp --out "${TMPDIR:-/tmp}/dht-readme-f
     --check 620 --check-from 590 | sed -n '/^|/,$p')"
 cp results/plots/paper_event_comparison.png results/plots/DhtCoordinatedController_overview.png docs/img/
 
-SSP_TABLE="$ssp_table" "$PYTHON" - <<'EOF'
+report() { cargo test --release -p dht-controller --test closed_loop -- --nocapture --test-threads 1 "$@"; }
+report_dir="$(mktemp -d)"
+trap 'rm -rf "$report_dir"' EXIT
+report --ignored --exact preset_report >"$report_dir/preset_report"
+report --ignored --exact profile_report >"$report_dir/profile_report"
+report --ignored --exact damping_report >"$report_dir/damping_report"
+report --exact coordinated_ahead_under_extra_command_delay >"$report_dir/delay_sweep"
+cargo build --release -p dht-master
+target="${CARGO_TARGET_DIR:-target}"
+"$target/release/dht-montecarlo" --runs 200 --seed 2026 --out "$report_dir/montecarlo.json" -q >"$report_dir/montecarlo"
+
+REPORT_DIR="$report_dir" SSP_TABLE="$ssp_table" "$PYTHON" - <<'EOF'
 import os
 import re
 
@@ -31,19 +47,42 @@ def sections(md):
         out[head.strip()] = "\n".join(line for line in body.splitlines() if line.startswith("|"))
     return out
 
-def splice(path, generated):
+def splice(path, generated, key=""):
+    """Replace the block between the first BEGIN marker whose text starts
+    with `key` and the END marker after it."""
     text = open(path).read()
-    pat = re.compile(r"(<!-- BEGIN generated: [^>]*-->\n).*?(<!-- END generated -->)", re.S)
+    pat = re.compile(r"(<!-- BEGIN generated: " + re.escape(key) + r"[^>]*-->\n).*?(<!-- END generated -->)", re.S)
     if not pat.search(text):
-        raise SystemExit(f"{path}: no BEGIN/END generated markers")
+        raise SystemExit(f"{path}: no BEGIN/END generated markers for {key!r}")
     text = pat.sub(lambda m: m.group(1) + generated.strip() + "\n" + m.group(2), text, count=1)
     with open(path, "w") as fh:
         fh.write(text)
-    print(f"updated {path}")
+    print(f"updated {path} ({key or 'first block'})")
+
+def tables(path):
+    """The Markdown tables of a command's output (runs of lines starting with |)."""
+    out, cur = [], []
+    for line in open(path).read().splitlines():
+        if line.startswith("|"):
+            cur.append(line)
+        elif cur:
+            out.append("\n".join(cur))
+            cur = []
+    if cur:
+        out.append("\n".join(cur))
+    if not out:
+        raise SystemExit(f"{path}: no table in the output")
+    return out
 
 s = sections(open("results/summary.md").read())
 paper = next(v for k, v in s.items() if k.startswith("The paper's"))
 whole = next(v for k, v in s.items() if k.startswith("Whole cycle"))
-splice("README.md", f"{paper}\n\nWhole cycle, both controllers:\n\n{whole}\n")
+splice("README.md", f"{paper}\n\nWhole cycle, both controllers:\n\n{whole}\n", "scripts/readme-figures.sh")
 splice("python-harness/README.md", os.environ["SSP_TABLE"])
+rd = os.environ["REPORT_DIR"]
+for key in ("preset_report", "profile_report", "damping_report", "delay_sweep"):
+    splice("README.md", tables(os.path.join(rd, key))[0], key)
+mc = tables(os.path.join(rd, "montecarlo"))
+splice("README.md", "\n\n".join(mc), "montecarlo")
+splice("master/MONTECARLO.md", "\n\n".join(mc), "montecarlo")
 EOF

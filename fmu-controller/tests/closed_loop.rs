@@ -477,28 +477,69 @@ type Preset = (&'static str, fn() -> dht_plant::DhtPlant);
 #[test]
 #[ignore = "report: prints the whole-cycle figures on both presets"]
 fn preset_report() {
-    fn report(name: &str, log: &[Rec]) -> (usize, i32) {
+    let presets: [Preset; 2] = [("realistic", dht_plant::DhtPlant::default), ("ideal", dht_plant::DhtPlant::ideal)];
+    let mut cols = Vec::new();
+    for (preset, plant) in presets {
+        cols.push((format!("baseline, {preset}"), CycleSummary::of(&cosim_plant(BaselineController::default(), plant(), 1800.0, Master::GaussSeidel))));
+        cols.push((format!("coordinated, {preset}"), CycleSummary::of(&cosim_plant(CoordinatedController::default(), plant(), 1800.0, Master::GaussSeidel))));
+    }
+    print_summary_table("whole WLTC", &cols);
+    for (name, c) in &cols {
+        if name.starts_with("baseline") {
+            assert_eq!((c.events - c.complete, c.stalls), (0, 0), "{name}");
+        }
+    }
+}
+
+/// Whole-cycle figures of one run: E-to-H events, stalls, the median and
+/// worst max |jerk| over the events, and the paper's event.
+struct CycleSummary {
+    events: usize,
+    complete: usize,
+    stalls: i32,
+    median: f64,
+    worst: f64,
+    paper: Event,
+}
+
+impl CycleSummary {
+    fn of(log: &[Rec]) -> CycleSummary {
         let evs = events(log);
-        let stalls = log.last().map_or(0, |r| r.n_stall);
         let mut j: Vec<f64> = evs.iter().map(|e| e.jerk_abs()).collect();
         j.sort_by(|a, b| a.total_cmp(b));
-        let worst_w = evs.iter().map(|e| e.slip_work).fold(0.0, f64::max);
-        let done = evs.iter().filter(|e| e.complete).count();
-        println!(
-            "{name}: {} E-to-H events ({done} complete), {stalls} engine stalls, max |jerk| median {:.2} / worst {:.2} m/s3, slip work worst {worst_w:.0} J",
-            evs.len(),
-            j.get(j.len() / 2).copied().unwrap_or(f64::NAN),
-            j.last().copied().unwrap_or(f64::NAN)
-        );
-        print_event(&format!("{name}, event nearest 606.85 s"), &event_near(&evs, T_PAPER));
-        (evs.len() - done, stalls)
+        let n = j.len();
+        let median = if n == 0 {
+            f64::NAN
+        } else if n % 2 == 1 {
+            j[n / 2]
+        } else {
+            0.5 * (j[n / 2 - 1] + j[n / 2])
+        };
+        CycleSummary {
+            events: evs.len(),
+            complete: evs.iter().filter(|e| e.complete).count(),
+            stalls: log.last().map_or(0, |r| r.n_stall),
+            median,
+            worst: j.last().copied().unwrap_or(f64::NAN),
+            paper: event_near(&evs, T_PAPER),
+        }
     }
-    let presets: [Preset; 2] = [("ideal", dht_plant::DhtPlant::ideal), ("realistic", dht_plant::DhtPlant::default)];
-    for (preset, plant) in presets {
-        report(&format!("coordinated, {preset} plant"), &cosim_plant(CoordinatedController::default(), plant(), 1800.0, Master::GaussSeidel));
-        let (open, stalls) = report(&format!("baseline, {preset} plant"), &cosim_plant(BaselineController::default(), plant(), 1800.0, Master::GaussSeidel));
-        assert_eq!((open, stalls), (0, 0), "baseline on the {preset} plant");
-    }
+}
+
+/// A Markdown table of whole-cycle summaries, one column per run.
+fn print_summary_table(corner: &str, cols: &[(String, CycleSummary)]) {
+    println!();
+    let row = |label: &str, cell: &dyn Fn(&CycleSummary) -> String| {
+        println!("| {label} | {} |", cols.iter().map(|(_, c)| cell(c)).collect::<Vec<_>>().join(" | "));
+    };
+    println!("| {corner} | {} |", cols.iter().map(|(n, _)| n.as_str()).collect::<Vec<_>>().join(" | "));
+    println!("| --- |{}", " --- |".repeat(cols.len()));
+    row("E-to-H events (complete)", &|c| format!("{} ({})", c.events, c.complete));
+    row("engine stalls", &|c| c.stalls.to_string());
+    row("max \\|jerk\\| median / worst [m/s^3]", &|c| format!("{:.2} / {:.2}", c.median, c.worst));
+    row("paper's event: max \\|jerk\\| [m/s^3], slip work [J], switch time [s]", &|c| {
+        format!("{:.2}, {:.1}, {:.2}", c.paper.jerk_abs(), c.paper.slip_work, c.paper.switch_time())
+    });
 }
 
 /// Extra command delay on top of the realistic plant's bus latency (0, 10,
@@ -510,7 +551,7 @@ fn preset_report() {
 #[test]
 fn coordinated_ahead_under_extra_command_delay() {
     let mut table = String::from(
-        "| extra command delay [ms] | master | baseline max abs jerk [m/s3] | coordinated max abs jerk [m/s3] | baseline slip work [J] | coordinated slip work [J] | coordinated switch time [s] |\n| --- | --- | --- | --- | --- | --- | --- |\n",
+        "\n| extra command delay [ms] | master | baseline max abs jerk [m/s3] | coordinated max abs jerk [m/s3] | baseline slip work [J] | coordinated slip work [J] | coordinated switch time [s] |\n| --- | --- | --- | --- | --- | --- | --- |\n",
     );
     for extra_ms in [0, 10, 20, 30, 40, 50] {
         for (mname, m) in [("Gauss-Seidel", Master::GaussSeidel), ("Jacobi", Master::Jacobi)] {
@@ -544,23 +585,13 @@ fn coordinated_ahead_under_extra_command_delay() {
 #[ignore = "report: prints the paper profile's figures"]
 fn profile_report() {
     let presets: [Preset; 2] = [("ideal", dht_plant::DhtPlant::ideal), ("realistic", dht_plant::DhtPlant::default)];
+    let mut cols = Vec::new();
     for (preset, plant) in presets {
         for (name, ctrl) in [("paper", dht_controller::profiles::paper()), ("default", CoordinatedController::default())] {
-            let log = cosim_plant(ctrl, plant(), 1800.0, Master::GaussSeidel);
-            let evs = events(&log);
-            let mut j: Vec<f64> = evs.iter().map(|e| e.jerk_abs()).collect();
-            j.sort_by(|a, b| a.total_cmp(b));
-            let done = evs.iter().filter(|e| e.complete).count();
-            println!(
-                "{name} profile, {preset} plant: {} events ({done} complete), {} stalls, max |jerk| median {:.2} / worst {:.2}",
-                evs.len(),
-                log.last().map_or(0, |r| r.n_stall),
-                j.get(j.len() / 2).copied().unwrap_or(f64::NAN),
-                j.last().copied().unwrap_or(f64::NAN)
-            );
-            print_event(&format!("{name} profile, {preset} plant, 606.85 s"), &event_near(&evs, T_PAPER));
+            cols.push((format!("{name} profile, {preset} plant"), CycleSummary::of(&cosim_plant(ctrl, plant(), 1800.0, Master::GaussSeidel))));
         }
     }
+    print_summary_table("coordinated controller", &cols);
 }
 
 /// A plant fault: its name and how it changes the plant's parameters.
@@ -625,26 +656,17 @@ fn faults_degrade_safely() {
 #[test]
 #[ignore = "report: prints both controllers with and without active damping"]
 fn damping_report() {
+    let mut cols = Vec::new();
     for k_ad in [0.0, 500.0] {
         let mut c = CoordinatedController::default();
         let mut b = BaselineController::default();
         c.p.damping.k = k_ad;
         b.p.damping.k = k_ad;
-        for (name, log) in [("coordinated", cosim(c, 1800.0)), ("baseline", cosim(b, 1800.0))] {
-            let evs = events(&log);
-            let mut j: Vec<f64> = evs.iter().map(|e| e.jerk_abs()).collect();
-            j.sort_by(|a, b| a.total_cmp(b));
-            let e = event_near(&evs, T_PAPER);
-            println!(
-                "k_ad {k_ad}: {name}: paper event max |jerk| {:.2} m/s3, slip work {:.0} J; whole cycle max |jerk| median {:.2} / worst {:.2}, {} stalls",
-                e.jerk_abs(),
-                e.slip_work,
-                j.get(j.len() / 2).copied().unwrap_or(f64::NAN),
-                j.last().copied().unwrap_or(f64::NAN),
-                log.last().map_or(0, |r| r.n_stall)
-            );
-        }
+        let label = if k_ad > 0.0 { format!("k_ad = {k_ad}") } else { "damping off".to_string() };
+        cols.push((format!("baseline, {label}"), CycleSummary::of(&cosim(b, 1800.0))));
+        cols.push((format!("coordinated, {label}"), CycleSummary::of(&cosim(c, 1800.0))));
     }
+    print_summary_table("realistic plant, whole WLTC", &cols);
 }
 
 /// Hybrid to electric (mode 8) over the whole WLTC on the realistic plant,

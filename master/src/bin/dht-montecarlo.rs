@@ -68,7 +68,7 @@ OPTIONS:
 
 OUTPUT:
     stdout: a Markdown table per controller (count, completed, stalls, fraction with
-    max |jerk| < 10 m/s^3, median / 95th percentile / worst of max |jerk|, slip work and
+    max |jerk| < 7.54 m/s^3 (the paper's vehicle test), median / 95th percentile / worst of max |jerk|, slip work and
     switch time over the completed runs) and, for two controllers, the paired comparison;
     the JSON document holds the same summary and every run's factors and metrics.
     Percentiles interpolate linearly between order statistics (numpy's default).
@@ -77,7 +77,9 @@ OUTPUT:
 
 const T_STOP: f64 = 620.0;
 const WINDOW: (f64, f64) = (590.0, 620.0);
-const JERK_LIMIT: f64 = 10.0;
+/// Max |jerk| the summary counts draws under [m/s^3]: the paper's vehicle
+/// test (Zhang et al. 2026, Table 3).
+const JERK_LIMIT: f64 = 7.54;
 const DEFAULT_RUNS: usize = 200;
 const DEFAULT_SEED: u64 = 2026;
 
@@ -402,7 +404,7 @@ struct Summary {
     /// Runs in which the engine stalled at least once (n_stall > 0).
     stalls: usize,
     jerk_below_limit: usize,
-    /// Fraction of all runs that completed with max |jerk| < 10 m/s^3.
+    /// Fraction of all runs that completed with max |jerk| < JERK_LIMIT.
     fraction_jerk_below_limit: f64,
     outside_speed_band: usize,
     errors: usize,
@@ -412,7 +414,7 @@ struct Summary {
     switch_time_s: Dist,
     /// Runs that did not complete, stalled or failed.
     problem_runs: Vec<usize>,
-    /// Completed runs with max |jerk| >= 10 m/s^3.
+    /// Completed runs with max |jerk| >= JERK_LIMIT.
     jerk_over_limit_runs: Vec<usize>,
 }
 
@@ -526,7 +528,7 @@ fn markdown(doc: &Document) -> String {
     s.push_str(&format!("Monte-Carlo of the E-to-H switch nearest 606.85 s: {} runs per controller, seed {}\n\n", doc.runs, doc.seed));
     let fl: Vec<String> = FACTORS.iter().map(|f| format!("{} x[{}, {}] ({})", f.label, f.lo, f.hi, f.params.join(", "))).collect();
     s.push_str(&format!("Factors (uniform): {}\n\n", fl.join("; ")));
-    s.push_str("| controller | runs | completed | stalls | max abs jerk < 10 m/s3 | max abs jerk [m/s3] median / p95 / worst | slip work [J] median / p95 / worst | switch time [s] median / p95 / worst |\n");
+    s.push_str(&format!("| controller | runs | completed | stalls | max abs jerk < {JERK_LIMIT} m/s3 | max abs jerk [m/s3] median / p95 / worst | slip work [J] median / p95 / worst | switch time [s] median / p95 / worst |\n"));
     s.push_str("| --- | --- | --- | --- | --- | --- | --- | --- |\n");
     for c in &doc.controllers {
         let m = &c.summary;
@@ -560,9 +562,9 @@ fn markdown(doc: &Document) -> String {
         }
         let over = &m.jerk_over_limit_runs;
         if !over.is_empty() && over.len() <= 20 {
-            s.push_str(&format!("; max |jerk| >= 10 m/s3 in runs {over:?}"));
+            s.push_str(&format!("; max |jerk| >= {JERK_LIMIT} m/s3 in runs {over:?}"));
         } else if !over.is_empty() {
-            s.push_str(&format!("; max |jerk| >= 10 m/s3 in {} runs", over.len()));
+            s.push_str(&format!("; max |jerk| >= {JERK_LIMIT} m/s3 in {} runs", over.len()));
         }
     }
     s.push('\n');
