@@ -477,122 +477,130 @@
       <Real min="0.0" max="1.0" start="1.0"/>
     </ScalarVariable>
     <!-- 80 -->
+    <ScalarVariable name="T_release_rate" valueReference="165" description="mode 8 after the fuel cut: rate at which the clutch capacity falls once it has dropped to release_margin times the engine&apos;s reported drag (plus 10 N.m), so the TM takes the drag over as the clutch lets go" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="TorqueRate" unit="N.m/s" min="1.0" max="1000000.0" start="200.0"/>
+    </ScalarVariable>
+    <!-- 81 -->
+    <ScalarVariable name="release_margin" valueReference="166" description="mode 8 after the fuel cut: multiple of the engine&apos;s reported drag the clutch still carries when the release ramp starts" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.0" max="100.0" start="3.0"/>
+    </ScalarVariable>
+    <!-- 82 -->
     <ScalarVariable name="p_lock_rate" valueReference="177" description="pressure rise rate to lock, fraction of p_max per s" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.01" max="1000.0" start="4.0"/>
     </ScalarVariable>
-    <!-- 81 -->
+    <!-- 83 -->
     <ScalarVariable name="t_crank_wait" valueReference="178" description="crank-pressure adaptation: time after the command reached p_crank_frac before the pressure rises if the engine is not turning (nominal engine turns within 0.05-0.14 s; hydraulics 20 ms dead time + 30 ms lag)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Time" unit="s" min="0.0" max="5.0" start="0.15"/>
     </ScalarVariable>
-    <!-- 82 -->
+    <!-- 84 -->
     <ScalarVariable name="n_crank_turn" valueReference="179" description="crank-pressure adaptation: engine counts as turning from this measured speed (far below the 751 rpm ignition speed)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="AngularVelocity_rpm" unit="rpm" min="0.0" max="1000.0" start="30.0"/>
     </ScalarVariable>
-    <!-- 83 -->
+    <!-- 85 -->
     <ScalarVariable name="p_crank_rise_rate" valueReference="180" description="crank-pressure adaptation: rise rate of the crank pressure while the engine does not turn, fraction of p_max per s (1.5 % per 50 ms hydraulic delay: small overshoot of the breakaway level; 10 % to 25 % in 0.5 s)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" max="100.0" start="0.3"/>
     </ScalarVariable>
-    <!-- 84 -->
+    <!-- 86 -->
     <ScalarVariable name="p_crank_max_frac" valueReference="181" description="crank-pressure adaptation: ceiling of the adapted crank pressure, fraction of p_max (25 %: 147 N.m nominal, about 3 x the 50 N.m breakaway + compression torque)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="1.0" start="0.25"/>
     </ScalarVariable>
-    <!-- 85 -->
+    <!-- 87 -->
     <ScalarVariable name="k_ad" valueReference="182" description="active driveline damping on the TM, both strategies alike (wheel side): T_tm += -k_ad*(w_out/i0 - v_veh/r_wheel)/(i2*i0) from S0 engagement in stage 6 until t_ad_hold into hybrid; 0 off (default: designed for no loop delay it sustains the shuffle beyond about 20 ms of extra command delay)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="RotationalDampingConstant" unit="N.m.s/rad" min="0.0" max="10000.0" start="0.0"/>
     </ScalarVariable>
-    <!-- 86 -->
+    <!-- 88 -->
     <ScalarVariable name="t_ad_lead" valueReference="183" description="phase lead of the active damping signal (extrapolation of the twist rate by its backward difference)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Time" unit="s" min="0.0" max="1.0" start="0.02"/>
     </ScalarVariable>
-    <!-- 87 -->
+    <!-- 89 -->
     <ScalarVariable name="t_ad_hold" valueReference="184" description="active damping stays on this long in hybrid after an E-to-H switch (linear fade over the last half)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Time" unit="s" min="0.0" max="10.0" start="1.5"/>
     </ScalarVariable>
-    <!-- 88 -->
+    <!-- 90 -->
     <ScalarVariable name="T_ad_max" valueReference="185" description="limit of the active damping torque at the TM shaft" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Torque" unit="N.m" min="0.0" max="500.0" start="30.0"/>
     </ScalarVariable>
-    <!-- 89 -->
+    <!-- 91 -->
     <ScalarVariable name="t_eng_model_dead" valueReference="186" description="engine model of the TM fill: request-to-torque dead time (10 ms CAN + the engine&apos;s 50 ms)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Time" unit="s" min="0.0" max="1.0" start="0.06"/>
     </ScalarVariable>
-    <!-- 90 -->
+    <!-- 92 -->
     <ScalarVariable name="tau_eng_model" valueReference="187" description="engine model of the TM fill: first-order lag of the engine torque" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Time" unit="s" min="0.0" max="2.0" start="0.1"/>
     </ScalarVariable>
-    <!-- 91 -->
+    <!-- 93 -->
     <ScalarVariable name="t_fill_ahead" valueReference="188" description="TM fill horizon: the fill counts on the model&apos;s engine torque this long after the sample, when the TM command acts (10 ms CAN + 5 ms MCU dead time + half its lag)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Time" unit="s" min="0.0" max="1.0" start="0.02"/>
     </ScalarVariable>
-    <!-- 92 -->
+    <!-- 94 -->
     <ScalarVariable name="t_report_age" valueReference="189" description="age of the ECU&apos;s torque report when the HCU reads it (the fill corrects the model by the report at that age)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Time" unit="s" min="0.0" max="1.0" start="0.01"/>
     </ScalarVariable>
-    <!-- 93 -->
+    <!-- 95 -->
     <ScalarVariable name="t_loop_nominal" valueReference="190" description="loop round trip (TM command to its torque report) the delay-compensation parameters (adrc_t_delay, t_fill_ahead) are set for; the online estimate&apos;s offset from it (either sign) is added to them" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Time" unit="s" min="0.0" max="1.0" start="0.04"/>
     </ScalarVariable>
-    <!-- 94 -->
+    <!-- 96 -->
     <ScalarVariable name="t_loop_forget" valueReference="191" description="forgetting time of the online loop-delay estimate (matches the TM&apos;s torque report against the commands sent); 0 turns the adaptation off" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Time" unit="s" min="0.01" max="1000.0" start="2.0"/>
     </ScalarVariable>
-    <!-- 95 -->
+    <!-- 97 -->
     <ScalarVariable name="T_lash_zone" valueReference="192" description="backlash crossing: half width of the band around zero wheel torque in which the demand&apos;s rate is limited" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Torque" unit="N.m" min="0.0" max="1000.0" start="150.0"/>
     </ScalarVariable>
-    <!-- 96 -->
+    <!-- 98 -->
     <ScalarVariable name="dTdt_lash" valueReference="193" description="backlash crossing: largest rate of the wheel-torque demand inside the band (1000 N.m/s: the 1 deg free angle is crossed in about 70 ms); 0 off" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="TorqueRate" unit="N.m/s" min="0.0" max="1000000.0" start="1000.0"/>
     </ScalarVariable>
-    <!-- 97 -->
+    <!-- 99 -->
     <ScalarVariable name="dTdt_lash_exit" valueReference="198" description="backlash crossing: largest rate at which the limited demand catches up with the driver&apos;s after leaving the band (instead of a step onto the flanks that have just met)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="TorqueRate" unit="N.m/s" min="1.0" max="1000000.0" start="3000.0"/>
     </ScalarVariable>
-    <!-- 98 -->
+    <!-- 100 -->
     <ScalarVariable name="t_switch_max" valueReference="194" description="a switch still in stages 3-5, or a shift not done, this long after its start aborts to mode 11" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Time" unit="s" min="0.1" max="60.0" start="1.6"/>
     </ScalarVariable>
-    <!-- 99 -->
+    <!-- 101 -->
     <ScalarVariable name="t_sync_max" valueReference="195" description="mode 11 gives up re-engaging S0 after this long and returns to electric drive on the TM alone" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Time" unit="s" min="0.0" max="10.0" start="0.4"/>
     </ScalarVariable>
-    <!-- 100 -->
+    <!-- 102 -->
     <ScalarVariable name="t_sync_hold_loop" valueReference="196" description="S0 engagement: delay of the ISG speed hold&apos;s loop from the speed sample to the ISG torque (10 ms CAN in + 10 ms CAN out + 5 ms MCU dead time + 10 ms MCU lag + half a sample); with pm_sync_hold it sets the gain of the slip feedback" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Time" unit="s" min="0.001" max="1.0" start="0.04"/>
     </ScalarVariable>
-    <!-- 101 -->
+    <!-- 103 -->
     <ScalarVariable name="pm_sync_hold" valueReference="197" description="S0 engagement: phase margin of the ISG speed hold (slip feedback on top of the torque that passes nothing across S0, gain (90 deg - pm)/t_sync_hold_loop * J_in/i1); 90 turns the feedback off" causality="parameter" variability="fixed" initial="exact">
       <Real unit="deg" min="0.0" max="90.0" start="45.0"/>
     </ScalarVariable>
-    <!-- 102 -->
+    <!-- 104 -->
     <ScalarVariable name="p_crank_frac" valueReference="224" description="clutch crank pressure, fraction of p_max" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="1.0" start="0.12"/>
     </ScalarVariable>
-    <!-- 103 -->
+    <!-- 105 -->
     <ScalarVariable name="p_crank_rate" valueReference="230" description="crank pressure ramp rate, fraction of p_max per s" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" max="100.0" start="1.0"/>
     </ScalarVariable>
-    <!-- 104 -->
+    <!-- 106 -->
     <ScalarVariable name="kp_eng" valueReference="231" description="engine speed PI proportional gain" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="RotationalDampingConstant" unit="N.m.s/rad" min="0.0" max="100.0" start="1.0"/>
     </ScalarVariable>
-    <!-- 105 -->
+    <!-- 107 -->
     <ScalarVariable name="ki_eng" valueReference="232" description="engine speed PI integral gain" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="RotationalSpringConstant" unit="N.m/rad" min="0.0" max="1000.0" start="6.0"/>
     </ScalarVariable>
-    <!-- 106 -->
+    <!-- 108 -->
     <ScalarVariable name="T_eng_start" valueReference="227" description="engine request preset at ignition" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Torque" unit="N.m" min="0.0" max="500.0" start="20.0"/>
     </ScalarVariable>
-    <!-- 107 -->
+    <!-- 109 -->
     <ScalarVariable name="T_eng_pi_max" valueReference="233" description="engine speed PI output limit" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Torque" unit="N.m" min="0.0" max="1000.0" start="120.0"/>
     </ScalarVariable>
-    <!-- 108 -->
+    <!-- 110 -->
     <ScalarVariable name="kp_isg" valueReference="234" description="ISG speed-sync PI proportional gain (shifts)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="RotationalDampingConstant" unit="N.m.s/rad" min="0.0" max="1000.0" start="3.0"/>
     </ScalarVariable>
-    <!-- 109 -->
+    <!-- 111 -->
     <ScalarVariable name="ki_isg" valueReference="235" description="ISG speed-sync PI integral gain (shifts)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="RotationalSpringConstant" unit="N.m/rad" min="0.0" max="10000.0" start="20.0"/>
     </ScalarVariable>

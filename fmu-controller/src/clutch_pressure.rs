@@ -159,6 +159,15 @@ impl State {
         self.move_to(p, frac, rate_frac, h)
     }
 
+    /// Release toward open: the capacity drops at once to `t_start` [N.m]
+    /// (if it is above), then falls at `rate` [N.m/s] (capacities at the
+    /// controller's friction estimate).
+    pub fn release(&mut self, p: &Params, t_start: f64, rate: f64, h: f64) -> f64 {
+        let per_p_max = p.capacity(p.p_max);
+        self.p_cmd = self.p_cmd.min(t_start / per_p_max * p.p_max);
+        self.update(p, 0.0, rate / per_p_max, h)
+    }
+
     #[inline]
     fn move_to(&mut self, p: &Params, frac: f64, rate_frac: f64, h: f64) -> f64 {
         let target = frac.clamp(0.0, 1.0) * p.p_max;

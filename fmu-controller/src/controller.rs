@@ -90,6 +90,28 @@ pub struct RampParams {
     pub p_lock_frac: f64,
     /// Rate of the pressure rise to lock (fraction of p_max per s).
     pub p_lock_rate: f64,
+    /// Mode 8 after the fuel cut: the clutch capacity drops at once to
+    /// `release_margin` times the engine's reported drag plus
+    /// [`RELEASE_OFFSET_NM`], then falls at this rate [N.m/s], so the TM
+    /// takes the drag over as the clutch lets go.
+    #[serde(default = "default_release_rate")]
+    pub t_release_rate: f64,
+    /// Multiple of the engine's drag the clutch still carries when the
+    /// release ramp starts [-].
+    #[serde(default = "default_release_margin")]
+    pub release_margin: f64,
+}
+
+/// Capacity [N.m] the release ramp starts above the engine's drag, so a
+/// drag report near zero still starts it from a locked clutch.
+pub const RELEASE_OFFSET_NM: f64 = 10.0;
+
+fn default_release_rate() -> f64 {
+    200.0
+}
+
+fn default_release_margin() -> f64 {
+    3.0
 }
 
 impl Default for RampParams {
@@ -103,6 +125,8 @@ impl Default for RampParams {
             t_isg_unload_rate: 3000.0,
             p_lock_frac: 1.0,
             p_lock_rate: 4.0,
+            t_release_rate: default_release_rate(),
+            release_margin: default_release_margin(),
         }
     }
 }
@@ -685,8 +709,9 @@ impl<S: Strategy> Controller<S> {
     }
 
     /// Mode 8: engine torque ramped out (TM fills from the torque report),
-    /// then fuel cut and C0 opened; S0 re-engaged in gear 1 first if an
-    /// aborted switch left it in neutral.
+    /// then fuel cut and C0 released along a capacity ramp
+    /// (`clutch_pressure::State::release`); S0 re-engaged in gear 1 first if
+    /// an aborted switch left it in neutral.
     fn hybrid_to_electric(&mut self, h: f64) {
         let (p, u) = (self.p, self.u);
         let dl = &p.driveline;
@@ -722,7 +747,11 @@ impl<S: Strategy> Controller<S> {
         if c.fuel_cut {
             c.cmd.ign = false;
             c.cmd.t_eng = 0.0;
-            c.clutch.update(&p.clutch, 0.0, f64::INFINITY, h);
+            if c.crank_aborted {
+                c.clutch.update(&p.clutch, 0.0, f64::INFINITY, h);
+            } else {
+                c.clutch.release(&p.clutch, p.ramp.release_margin * u.bus.t_eng.abs() + RELEASE_OFFSET_NM, p.ramp.t_release_rate, h);
+            }
         } else {
             c.cmd.ign = true;
             c.clutch.update(&p.clutch, p.ramp.p_lock_frac, p.ramp.p_lock_rate, h);

@@ -112,6 +112,8 @@ macro_rules! controller_vars {
             rp!("T_unload_tol", 174, "N.m", 0.0, 500.0, "S0 to neutral when the input-side torque is below this", p.ramp.t_unload_tol),
             rp!("T_isg_unload_rate", 175, "N.m/s", 1.0, 1000000.0, "ISG unloading rate before neutral", p.ramp.t_isg_unload_rate),
             rp!("p_lock_frac", 176, "", 0.0, 1.0, "clutch pressure when locked, fraction of p_max", p.ramp.p_lock_frac),
+            rp!("T_release_rate", 165, "N.m/s", 1.0, 1000000.0, "mode 8 after the fuel cut: rate at which the clutch capacity falls once it has dropped to release_margin times the engine's reported drag (plus 10 N.m), so the TM takes the drag over as the clutch lets go", p.ramp.t_release_rate),
+            rp!("release_margin", 166, "", 0.0, 100.0, "mode 8 after the fuel cut: multiple of the engine's reported drag the clutch still carries when the release ramp starts", p.ramp.release_margin),
             rp!("p_lock_rate", 177, "1/s", 0.01, 1000.0, "pressure rise rate to lock, fraction of p_max per s", p.ramp.p_lock_rate),
             rp!("t_crank_wait", 178, "s", 0.0, 5.0, "crank-pressure adaptation: time after the command reached p_crank_frac before the pressure rises if the engine is not turning (nominal engine turns within 0.05-0.14 s; hydraulics 20 ms dead time + 30 ms lag)", p.crank.t_wait),
             rp!("n_crank_turn", 179, "rpm", 0.0, 1000.0, "crank-pressure adaptation: engine counts as turning from this measured speed (far below the 751 rpm ignition speed)", p.crank.n_turn),

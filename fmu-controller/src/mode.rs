@@ -59,7 +59,7 @@ impl Mode {
 
 /// S0 goes back from engaging to synchronizing when the slip exceeds this
 /// multiple of `dn_s0` before it is in (the engagement window's hysteresis).
-pub const DN_S0_RESYNC: f64 = 2.0;
+pub const DN_S0_RESYNC: f64 = 3.0;
 
 /// Thresholds of the transitions.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -356,8 +356,9 @@ mod tests {
         assert_eq!(next(SyncEngage, &Observations { sync_state: 1, t_in_mode: 0.0, ..locked }, &p), SyncEngage);
         assert_eq!(next(SyncEngage, &Observations { sync_state: 1, t_in_mode: 0.02, ..locked }, &p), TorqueRedistribution);
         // the slip leaves the window (hysteresis DN_S0_RESYNC) before S0 is in: back to synchronizing
-        assert_eq!(next(SyncEngage, &Observations { sync_state: 0, dn_s0: 39.0, ..locked }, &p), SyncEngage);
-        assert_eq!(next(SyncEngage, &Observations { sync_state: 0, dn_s0: 41.0, ..locked }, &p), ClutchLock);
+        let edge = DN_S0_RESYNC * p.dn_s0;
+        assert_eq!(next(SyncEngage, &Observations { sync_state: 0, dn_s0: edge - 1.0, ..locked }, &p), SyncEngage);
+        assert_eq!(next(SyncEngage, &Observations { sync_state: 0, dn_s0: edge + 1.0, ..locked }, &p), ClutchLock);
         assert_eq!(next(TorqueRedistribution, &Observations { t_in_mode: 0.1, ..locked }, &p), TorqueRedistribution);
         assert_eq!(next(TorqueRedistribution, &Observations { t_in_mode: 0.1, redistributed: true, ..locked }, &p), Hybrid);
         assert_eq!(next(TorqueRedistribution, &Observations { t_in_mode: 1.5, ..locked }, &p), Hybrid);
