@@ -48,18 +48,7 @@ fn print_table(rows: &[(&str, Event, [f64; 5])]) {
     for (name, e, st) in rows {
         println!(
             "| {name} | {:.2} | {:.2} | {:.2} | {:.2} | {:.2} | {:.1} | {:.2} | {:.2} | {:.2} | {:.2} | {:.2} | {:.2} |",
-            e.t_start,
-            e.switch_time(),
-            e.jerk_min,
-            e.jerk_max,
-            e.jerk_abs(),
-            e.slip_work,
-            e.a_max,
-            st[0],
-            st[1],
-            st[2],
-            st[3],
-            st[4]
+            e.t_start, e.switch_time_s, e.jerk_min, e.jerk_max, e.max_abs_jerk, e.slip_work_j, e.max_accel, st[0], st[1], st[2], st[3], st[4]
         );
     }
 }
@@ -84,24 +73,24 @@ fn paper_event_metrics_with(m: Master) {
     let lb = cosim_with(BaselineController::default(), 612.0, m);
     let c = event_near(&events(&lc), T_PAPER);
     let b = event_near(&events(&lb), T_PAPER);
-    print_table(&[("coordinated", c, stage_times(&lc, &c)), ("baseline", b, stage_times(&lb, &b))]);
-    let red_j = 1.0 - c.jerk_abs() / b.jerk_abs();
-    let red_w = 1.0 - c.slip_work / b.slip_work;
-    let dt = c.switch_time() - b.switch_time();
+    print_table(&[("coordinated", c.clone(), stage_times(&lc, &c)), ("baseline", b.clone(), stage_times(&lb, &b))]);
+    let red_j = 1.0 - c.max_abs_jerk / b.max_abs_jerk;
+    let red_w = 1.0 - c.slip_work_j / b.slip_work_j;
+    let dt = c.switch_time_s - b.switch_time_s;
     println!("reductions: jerk {:.1} %, slip work {:.1} %; switch time difference {dt:+.2} s", 100.0 * red_j, 100.0 * red_w);
     assert!(c.complete && b.complete, "switch incomplete");
     assert!((c.t_start - T_PAPER).abs() <= 0.5 && (b.t_start - T_PAPER).abs() <= 0.5, "events start at {:.2} / {:.2} s", c.t_start, b.t_start);
-    assert!(c.jerk_abs() <= REALISTIC_JERK_MAX, "coordinated max abs jerk {:.2} > {REALISTIC_JERK_MAX}", c.jerk_abs());
-    assert!(c.slip_work <= PAPER_SLIP_WORK, "coordinated slip work {:.1} J > {PAPER_SLIP_WORK}", c.slip_work);
-    assert!(c.switch_time() <= REALISTIC_SWITCH_TIME + 1e-9, "coordinated switch time {:.2} s > {REALISTIC_SWITCH_TIME}", c.switch_time());
+    assert!(c.max_abs_jerk <= REALISTIC_JERK_MAX, "coordinated max abs jerk {:.2} > {REALISTIC_JERK_MAX}", c.max_abs_jerk);
+    assert!(c.slip_work_j <= PAPER_SLIP_WORK, "coordinated slip work {:.1} J > {PAPER_SLIP_WORK}", c.slip_work_j);
+    assert!(c.switch_time_s <= REALISTIC_SWITCH_TIME + 1e-9, "coordinated switch time {:.2} s > {REALISTIC_SWITCH_TIME}", c.switch_time_s);
     assert!(red_j >= MIN_JERK_REDUCTION, "jerk reduction {:.1} % < 73.8 %", 100.0 * red_j);
     let min_w = if m == Master::Jacobi { MIN_SLIP_REDUCTION_JACOBI } else { MIN_SLIP_REDUCTION_REALISTIC };
     assert!(red_w >= min_w, "slip work reduction {:.1} % < {:.1} %", 100.0 * red_w, 100.0 * min_w);
     // the baseline is a traditional switch as in the paper's Figure 13
-    assert!((10.0..=40.0).contains(&b.jerk_abs()), "baseline max abs jerk {:.2} outside 10-40 m/s3", b.jerk_abs());
+    assert!((10.0..=40.0).contains(&b.max_abs_jerk), "baseline max abs jerk {:.2} outside 10-40 m/s3", b.max_abs_jerk);
     // (its slip work moves by a few hundred J with the state the cycle
     // reaches the event in: 1.3 kJ leaves room below the 1.5-1.8 kJ seen)
-    assert!((1300.0..=3500.0).contains(&b.slip_work), "baseline slip work {:.1} J outside 1.3-3.5 kJ", b.slip_work);
+    assert!((1300.0..=3500.0).contains(&b.slip_work_j), "baseline slip work {:.1} J outside 1.3-3.5 kJ", b.slip_work_j);
 }
 
 #[allow(dead_code)]
@@ -149,15 +138,15 @@ fn master_style_table() {
             let evs = events(log);
             let e = event_near(&evs, T_PAPER);
             print_event(&format!("{mname} {name} paper"), &e);
-            let worst = evs.iter().cloned().max_by(|a, b| a.jerk_abs().partial_cmp(&b.jerk_abs()).unwrap()).unwrap();
-            let wm = evs.iter().map(|e| e.slip_work).fold(0.0, f64::max);
-            let stm = evs.iter().map(|e| e.switch_time()).fold(0.0, f64::max);
+            let worst = evs.iter().cloned().max_by(|a, b| a.max_abs_jerk.partial_cmp(&b.max_abs_jerk).unwrap()).unwrap();
+            let wm = evs.iter().map(|e| e.slip_work_j).fold(0.0, f64::max);
+            let stm = evs.iter().map(|e| e.switch_time_s).fold(0.0, f64::max);
             let (viol, _) = band_violation(log);
             println!(
                 "{mname} {name}: {} events, all complete {}, worst max|j| {:.2} at {:.2} s, slip up to {wm:.1} J, switch up to {stm:.2} s, band {viol:.2} km/h, stalls {}",
                 evs.len(),
                 evs.iter().all(|e| e.complete),
-                worst.jerk_abs(),
+                worst.max_abs_jerk,
                 worst.t_start,
                 log.last().unwrap().n_stall
             );
@@ -249,16 +238,22 @@ fn whole_cycle_coordinated() {
         let base = events(&cosim_with(BaselineController::default(), 1800.0, m));
         for e in &evs {
             let b = event_near(&base, e.t_start);
-            assert!(e.jerk_abs() <= CYCLE_JERK_MAX, "coordinated {mname}: jerk {:.2} at event {:.2} s", e.jerk_abs(), e.t_start);
+            assert!(e.max_abs_jerk <= CYCLE_JERK_MAX, "coordinated {mname}: jerk {:.2} at event {:.2} s", e.max_abs_jerk, e.t_start);
             if (b.t_start - e.t_start).abs() < 0.5 {
-                assert!(e.jerk_abs() < b.jerk_abs(), "{mname}: event {:.2} s: coordinated {:.2} >= baseline {:.2}", e.t_start, e.jerk_abs(), b.jerk_abs());
+                assert!(
+                    e.max_abs_jerk < b.max_abs_jerk,
+                    "{mname}: event {:.2} s: coordinated {:.2} >= baseline {:.2}",
+                    e.t_start,
+                    e.max_abs_jerk,
+                    b.max_abs_jerk
+                );
             }
         }
-        let mut js: Vec<f64> = evs.iter().map(|e| e.jerk_abs()).collect();
+        let mut js: Vec<f64> = evs.iter().map(|e| e.max_abs_jerk).collect();
         js.sort_by(|a, b| a.partial_cmp(b).unwrap());
         let median = if js.len() % 2 == 1 { js[js.len() / 2] } else { 0.5 * (js[js.len() / 2 - 1] + js[js.len() / 2]) };
-        let st: Vec<f64> = evs.iter().map(|e| e.switch_time()).collect();
-        let wm = evs.iter().map(|e| e.slip_work).fold(0.0, f64::max);
+        let st: Vec<f64> = evs.iter().map(|e| e.switch_time_s).collect();
+        let wm = evs.iter().map(|e| e.slip_work_j).fold(0.0, f64::max);
         println!(
             "coordinated {mname} summary: {} events, switch time {:.2}..{:.2} s (mean {:.2}), max abs jerk median {median:.2} up to {:.2} m/s3, slip work up to {wm:.1} J, {} above {PAPER_SLIP_WORK} J",
             evs.len(),
@@ -266,7 +261,7 @@ fn whole_cycle_coordinated() {
             st.iter().cloned().fold(0.0, f64::max),
             st.iter().sum::<f64>() / evs.len() as f64,
             js.last().unwrap(),
-            evs.iter().filter(|e| e.slip_work > PAPER_SLIP_WORK).count()
+            evs.iter().filter(|e| e.slip_work_j > PAPER_SLIP_WORK).count()
         );
         assert!(median <= CYCLE_JERK_MEDIAN, "coordinated {mname}: median max abs jerk {median:.2} > {CYCLE_JERK_MEDIAN}");
     }
@@ -305,12 +300,12 @@ fn one_step_delay_coordinated() {
     print_event("coordinated jacobi 606.85 s", &e);
     print_event("baseline jacobi 606.85 s", &eb);
     assert!((e.t_start - T_PAPER).abs() <= 0.5 && e.complete, "paper event at {:.2} s complete {}", e.t_start, e.complete);
-    assert!(e.jerk_abs() <= PAPER_JERK_MAX, "one-step delay: max abs jerk {:.2} > {PAPER_JERK_MAX}", e.jerk_abs());
-    assert!(e.jerk_abs() < eb.jerk_abs(), "one-step delay: max abs jerk {:.2} not below the baseline's {:.2}", e.jerk_abs(), eb.jerk_abs());
+    assert!(e.max_abs_jerk <= PAPER_JERK_MAX, "one-step delay: max abs jerk {:.2} > {PAPER_JERK_MAX}", e.max_abs_jerk);
+    assert!(e.max_abs_jerk < eb.max_abs_jerk, "one-step delay: max abs jerk {:.2} not below the baseline's {:.2}", e.max_abs_jerk, eb.max_abs_jerk);
     assert!(evs.len() >= 3, "too few E-to-H events");
     for e in &evs {
         assert!(e.complete, "one-step delay: event at {:.2} s incomplete", e.t_start);
-        assert!(e.jerk_abs() < 10.0, "one-step delay: jerk {:.2} at event {:.2} s", e.jerk_abs(), e.t_start);
+        assert!(e.max_abs_jerk < 10.0, "one-step delay: jerk {:.2} at event {:.2} s", e.max_abs_jerk, e.t_start);
     }
     let (viol, tv) = band_violation(&log);
     assert!(viol <= 0.0, "one-step delay: speed band violated by {viol:.2} km/h at {tv:.2} s");
@@ -363,24 +358,24 @@ fn parameter_study() {
         let log = cosim_with(mk(), if cycle { 1800.0 } else { 612.0 }, m);
         let evs = events(&log);
         let e = event_near(&evs, T_PAPER);
-        let worst = evs.iter().map(|e| e.jerk_abs()).fold(0.0, f64::max);
+        let worst = evs.iter().map(|e| e.max_abs_jerk).fold(0.0, f64::max);
         let (viol, _) = band_violation(&log);
         let (plain, t_plain) = max_plain_error(&log);
-        let mut js: Vec<f64> = evs.iter().map(|e| e.jerk_abs()).collect();
+        let mut js: Vec<f64> = evs.iter().map(|e| e.max_abs_jerk).collect();
         js.sort_by(|a, b| a.partial_cmp(b).unwrap());
         let median = if js.len() % 2 == 1 { js[js.len() / 2] } else { 0.5 * (js[js.len() / 2 - 1] + js[js.len() / 2]) };
         let j = jerk(&log);
         let (j8, t8) = log.iter().zip(&j).filter(|(r, _)| r.mode == 8).map(|(r, j)| (j.abs(), r.t)).fold((0.0, 0.0), |a, b| if b.0 > a.0 { b } else { a });
-        let worst_at = evs.iter().max_by(|a, b| a.jerk_abs().partial_cmp(&b.jerk_abs()).unwrap()).map_or(0.0, |e| e.t_start);
-        let wmax = evs.iter().map(|e| e.slip_work).fold(0.0, f64::max);
-        let tmax = evs.iter().map(|e| e.switch_time()).fold(0.0, f64::max);
+        let worst_at = evs.iter().max_by(|a, b| a.max_abs_jerk.partial_cmp(&b.max_abs_jerk).unwrap()).map_or(0.0, |e| e.t_start);
+        let wmax = evs.iter().map(|e| e.slip_work_j).fold(0.0, f64::max);
+        let tmax = evs.iter().map(|e| e.switch_time_s).fold(0.0, f64::max);
         println!(
             "{mname}: paper max|j| {:.2} [{:.2}, {:.2}] slip {:.1} switch {:.2} | {} events median {median:.2} worst {worst:.2} at {worst_at:.1} slip<={wmax:.0} t<={tmax:.2} mode8 {j8:.2} at {t8:.2} complete {} band {viol:.2} |dv| {plain:.2} at {t_plain:.1} stall {}",
-            e.jerk_abs(),
+            e.max_abs_jerk,
             e.jerk_min,
             e.jerk_max,
-            e.slip_work,
-            e.switch_time(),
+            e.slip_work_j,
+            e.switch_time_s,
             evs.len(),
             evs.iter().all(|e| e.complete),
             log.last().unwrap().n_stall
@@ -416,10 +411,10 @@ fn low_clutch_friction_crank_adapts() {
             assert!(e.complete, "{name}: switch at {:.2} s incomplete", e.t_start);
             // finished within 2 s (the realistic plant's fill, synchronizer
             // and the crank-pressure adaptation add up to about 0.6 s)
-            assert!(e.switch_time() <= 2.0, "{name}: switch at {:.2} s took {:.2} s", e.t_start, e.switch_time());
-            assert!(e.slip_work <= 3000.0, "{name}: switch at {:.2} s slip work {:.0} J", e.t_start, e.slip_work);
+            assert!(e.switch_time_s <= 2.0, "{name}: switch at {:.2} s took {:.2} s", e.t_start, e.switch_time_s);
+            assert!(e.slip_work_j <= 3000.0, "{name}: switch at {:.2} s slip work {:.0} J", e.t_start, e.slip_work_j);
             if name == "coordinated" {
-                assert!(e.jerk_abs() < 10.0, "{name}: switch at {:.2} s max |jerk| {:.2}", e.t_start, e.jerk_abs());
+                assert!(e.max_abs_jerk < 10.0, "{name}: switch at {:.2} s max |jerk| {:.2}", e.t_start, e.max_abs_jerk);
             }
         }
         assert_eq!(log.last().unwrap().n_stall, 0, "{name}: stall");
@@ -445,9 +440,9 @@ fn stuck_engine_crank_times_out() {
         for e in &evs {
             // from mode 2 to mode 8 within the timeout (+ the S0 unload)
             assert!(!e.complete, "{name}: switch at {:.2} s completed", e.t_start);
-            assert!(e.switch_time() <= t_crank_max + 0.02, "{name}: attempt at {:.2} s ran {:.2} s", e.t_start, e.switch_time());
+            assert!(e.switch_time_s <= t_crank_max + 0.02, "{name}: attempt at {:.2} s ran {:.2} s", e.t_start, e.switch_time_s);
             // the pressure reaches the 25 % ceiling: at most about 20 kJ
-            assert!(e.slip_work < 25e3, "{name}: attempt at {:.2} s slip work {:.0} J", e.t_start, e.slip_work);
+            assert!(e.slip_work_j < 25e3, "{name}: attempt at {:.2} s slip work {:.0} J", e.t_start, e.slip_work_j);
             // back in electric drive within 2 s of the abort, C0 open
             let k8 = log.iter().position(|r| r.t >= e.t_end - 1e-9).unwrap();
             assert_eq!(log[k8].mode, 11, "{name}: the abort is mode 11");
@@ -456,10 +451,7 @@ fn stuck_engine_crank_times_out() {
             assert!(log[k8 + 5..=k1].iter().all(|r| r.p_clutch < 0.3 * p_max), "{name}: clutch not opened");
             println!(
                 "{name}: attempt at {:.2} s aborted after {:.2} s, slip work {:.0} J, electric again at {:.2} s",
-                e.t_start,
-                e.switch_time(),
-                e.slip_work,
-                log[k1].t
+                e.t_start, e.switch_time_s, e.slip_work_j, log[k1].t
             );
         }
         // at most one attempt per t_crank_retry
@@ -515,7 +507,7 @@ struct CycleSummary {
 impl CycleSummary {
     fn of(log: &[Rec]) -> CycleSummary {
         let evs = events(log);
-        let mut j: Vec<f64> = evs.iter().map(|e| e.jerk_abs()).collect();
+        let mut j: Vec<f64> = evs.iter().map(|e| e.max_abs_jerk).collect();
         j.sort_by(|a, b| a.total_cmp(b));
         let n = j.len();
         let median = if n == 0 {
@@ -548,7 +540,7 @@ fn print_summary_table(corner: &str, cols: &[(String, CycleSummary)]) {
     row("engine stalls", &|c| c.stalls.to_string());
     row("max \\|jerk\\| median / worst [m/s^3]", &|c| format!("{:.2} / {:.2}", c.median, c.worst));
     row("paper's event: max \\|jerk\\| [m/s^3], slip work [J], switch time [s]", &|c| {
-        format!("{:.2}, {:.1}, {:.2}", c.paper.jerk_abs(), c.paper.slip_work, c.paper.switch_time())
+        format!("{:.2}, {:.1}, {:.2}", c.paper.max_abs_jerk, c.paper.slip_work_j, c.paper.switch_time_s)
     });
 }
 
@@ -574,14 +566,10 @@ fn coordinated_ahead_under_extra_command_delay() {
             let b = event_near(&events(&cosim_plant(BaselineController::default(), plant(), 620.0, m)), T_PAPER);
             table += &format!(
                 "| {extra_ms} | {mname} | {:.2} | {:.2} | {:.0} | {:.0} | {:.2} |\n",
-                b.jerk_abs(),
-                c.jerk_abs(),
-                b.slip_work,
-                c.slip_work,
-                c.switch_time()
+                b.max_abs_jerk, c.max_abs_jerk, b.slip_work_j, c.slip_work_j, c.switch_time_s
             );
             assert!(c.complete && b.complete, "{extra_ms} ms {mname}: incomplete switch (coordinated {}, baseline {})", c.complete, b.complete);
-            assert!(c.jerk_abs() < b.jerk_abs(), "{extra_ms} ms {mname}: coordinated {:.2} not below baseline {:.2}", c.jerk_abs(), b.jerk_abs());
+            assert!(c.max_abs_jerk < b.max_abs_jerk, "{extra_ms} ms {mname}: coordinated {:.2} not below baseline {:.2}", c.max_abs_jerk, b.max_abs_jerk);
         }
     }
     print!("{table}");
