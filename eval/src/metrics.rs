@@ -15,10 +15,10 @@
 //!   positive tractive energy at the wheels.
 
 use crate::numeric;
+use dht_fmi::interface::Mode;
 use serde::Serialize;
 use std::collections::BTreeMap;
 
-pub const MODE_HYBRID: i32 = 7;
 pub const JERK_CUTOFF_HZ: f64 = 10.0;
 pub const WINDOW_BEFORE_S: f64 = 0.5;
 pub const WINDOW_AFTER_S: f64 = 1.0;
@@ -76,23 +76,23 @@ pub fn find_events(mode: &[i32], t: &[f64]) -> Vec<Event> {
     let n = mode.len();
     let mut events = Vec::new();
     let mut k = 0;
-    let stage = |m: i32| (2..=6).contains(&m);
+    let stage = Mode::is_e2h_code;
     while k < n {
-        if mode[k] != 2 {
+        if mode[k] != Mode::Trigger {
             k += 1;
             continue;
         }
         let start = k;
         let mut st = BTreeMap::new();
-        st.insert(2, t[k]);
+        st.insert(Mode::Trigger.code(), t[k]);
         let mut j = k + 1;
         while j < n && stage(mode[j]) {
             st.entry(mode[j]).or_insert(t[j]);
             j += 1;
         }
         let index = events.len();
-        if j < n && mode[j] == MODE_HYBRID {
-            st.insert(MODE_HYBRID, t[j]);
+        if j < n && mode[j] == Mode::Hybrid {
+            st.insert(Mode::Hybrid.code(), t[j]);
             events.push(Event {
                 index,
                 k_start: start,

@@ -1,9 +1,136 @@
 //! The Integer codes of the interface between the plant and the
-//! controllers (docs/interface.md), declared once here as typed Integers
+//! controllers (docs/interface.md), declared once here: as typed Integers
 //! ([`IntegerType`]) so that both FMUs write the same TypeDefinitions and
-//! a master sees one meaning per code.
+//! a master sees one meaning per code, and as Rust enums ([`ClutchState`],
+//! [`SyncState`], [`EngineState`], [`Mode`]) that plant, controllers,
+//! evaluation and master compare and produce instead of the raw values.
+//!
+//! Each enum converts to its FMI value with `code()` (or `i32::from`) and
+//! from it with `TryFrom<i32>` (an unknown value is an error carrying it);
+//! `value == Enum::Variant` compares an FMI value with a variant directly,
+//! so a bus field keeps the value as received and an unknown value matches
+//! no variant.
 
 use crate::variables::IntegerType;
+
+/// An FMI Integer value that is no code of the type `type_name`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct UnknownCode {
+    pub type_name: &'static str,
+    pub value: i32,
+}
+
+impl std::fmt::Display for UnknownCode {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{} is no {} code", self.value, self.type_name)
+    }
+}
+
+impl std::error::Error for UnknownCode {}
+
+/// A fieldless enum with explicit FMI Integer codes: `code()`,
+/// `From<Enum> for i32`, `TryFrom<i32>`, `i32 == Enum`.
+macro_rules! coded_enum {
+    ($(#[$meta:meta])* $name:ident { $($(#[$vmeta:meta])* $variant:ident = $code:literal),+ $(,)? }) => {
+        $(#[$meta])*
+        #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
+        #[repr(i32)]
+        pub enum $name {
+            $($(#[$vmeta])* $variant = $code),+
+        }
+
+        impl $name {
+            /// Every variant, in the order of the codes.
+            pub const ALL: &'static [$name] = &[$($name::$variant),+];
+
+            /// The FMI Integer value.
+            #[inline]
+            pub const fn code(self) -> i32 {
+                self as i32
+            }
+        }
+
+        impl From<$name> for i32 {
+            #[inline]
+            fn from(x: $name) -> i32 {
+                x.code()
+            }
+        }
+
+        impl TryFrom<i32> for $name {
+            type Error = UnknownCode;
+            #[inline]
+            fn try_from(value: i32) -> Result<$name, UnknownCode> {
+                match value {
+                    $($code => Ok($name::$variant),)+
+                    _ => Err(UnknownCode { type_name: stringify!($name), value }),
+                }
+            }
+        }
+
+        impl PartialEq<$name> for i32 {
+            #[inline]
+            fn eq(&self, other: &$name) -> bool {
+                *self == other.code()
+            }
+        }
+    };
+}
+
+coded_enum! {
+    /// Clutch C0 state (type [`CLUTCH_STATE`]).
+    ClutchState { Open = 0, Slipping = 1, Locked = 2 }
+}
+
+coded_enum! {
+    /// Synchronizer S0 position or command (type [`SYNC_STATE`]); the codes
+    /// of the gears are their numbers.
+    SyncState { Neutral = 0, Gear1 = 1, Gear2 = 2 }
+}
+
+coded_enum! {
+    /// Engine state (type [`ENGINE_STATE`]).
+    EngineState { Stopped = 0, Turning = 1, Running = 2 }
+}
+
+coded_enum! {
+    /// The controllers' operating mode (type [`CONTROLLER_MODE`]; the
+    /// transitions are the controller's `mode` module).
+    Mode {
+        Electric = 1,
+        Trigger = 2,
+        SpeedRegulation = 3,
+        ClutchLock = 4,
+        SyncEngage = 5,
+        TorqueRedistribution = 6,
+        Hybrid = 7,
+        HybridToElectric = 8,
+        Upshift = 9,
+        Downshift = 10,
+        Abort = 11,
+        MeasurementLost = 12,
+    }
+}
+
+impl Mode {
+    /// True in the E-to-H stages 2..6.
+    pub fn is_e2h(self) -> bool {
+        matches!(self, Mode::Trigger | Mode::SpeedRegulation | Mode::ClutchLock | Mode::SyncEngage | Mode::TorqueRedistribution)
+    }
+
+    /// True for the FMI value of an E-to-H stage (2..6).
+    pub fn is_e2h_code(code: i32) -> bool {
+        Mode::try_from(code).is_ok_and(Mode::is_e2h)
+    }
+}
+
+/// The controller's operating mode (`mode` output).
+pub static CONTROLLER_MODE: IntegerType = IntegerType {
+    name: "ControllerMode",
+    description: "operating mode: 1 electric drive; 2 E-to-H trigger and engine cranking; 3 engine speed regulation; 4 clutch C0 locking and input-shaft synchronization; 5 synchronizer S0 engaging; 6 torque redistribution; 7 hybrid drive; 8 hybrid to electric; 9 upshift 1-2 in hybrid; 10 downshift 2-1 in hybrid; 11 switch or shift aborted (fuel cut, C0 open, S0 back to gear 1); 12 measurements lost (the TM drives on the driver's feedforward)",
+    min: 1,
+    max: 12,
+};
 
 /// Clutch C0 state (plant `clutch_state`, controller `clutch_state_meas`).
 pub static CLUTCH_STATE: IntegerType = IntegerType { name: "ClutchState", description: "clutch C0 state: 0 open, 1 slipping, 2 locked", min: 0, max: 2 };
@@ -45,4 +172,37 @@ pub struct BusSignals {
     pub sync_state: i32,
     /// Engine 0 stopped, 1 turning without combustion, 2 running.
     pub engine_state: i32,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Each enum's codes are the range of its IntegerType, and the type's
+    /// description names every code.
+    #[test]
+    fn codes_match_the_integer_types() {
+        fn check<E: Copy + Into<i32>>(all: &[E], t: &IntegerType) {
+            let codes: Vec<i32> = all.iter().map(|&e| e.into()).collect();
+            assert_eq!(codes, (t.min..=t.max).collect::<Vec<_>>(), "{}", t.name);
+            for k in t.min..=t.max {
+                assert!(t.description.contains(&format!(" {k} ")), "{}: code {k} is not described", t.name);
+            }
+        }
+        check(ClutchState::ALL, &CLUTCH_STATE);
+        check(SyncState::ALL, &SYNC_STATE);
+        check(EngineState::ALL, &ENGINE_STATE);
+        check(Mode::ALL, &CONTROLLER_MODE);
+    }
+
+    #[test]
+    fn conversions_round_trip_and_reject_unknown_values() {
+        for &m in Mode::ALL {
+            assert_eq!(Mode::try_from(m.code()), Ok(m));
+            assert!(m.code() == m);
+        }
+        assert_eq!(ClutchState::try_from(3), Err(UnknownCode { type_name: "ClutchState", value: 3 }));
+        assert!(3 != ClutchState::Locked && 2 == ClutchState::Locked);
+        assert!(Mode::is_e2h_code(2) && Mode::is_e2h_code(6) && !Mode::is_e2h_code(7) && !Mode::is_e2h_code(0));
+    }
 }

@@ -15,7 +15,7 @@ use crate::loop_delay;
 use crate::mode::{self, Mode, Observations};
 use crate::split;
 use crate::sync_hold;
-use dht_fmi::interface::BusSignals;
+use dht_fmi::interface::{BusSignals, ClutchState, SyncState};
 use dht_fmi::{EventLog, SampleClock};
 use serde::{de::DeserializeOwned, Deserialize, Serialize};
 
@@ -366,7 +366,7 @@ impl Core {
     /// to slip); 0 with C0 open.
     #[inline]
     pub fn eng_fill(&self, p: &CommonParams, u: &ControllerInputs) -> f64 {
-        if u.bus.clutch_state == 0 {
+        if u.bus.clutch_state == ClutchState::Open {
             return 0.0;
         }
         let cap = p.clutch.capacity(u.bus.p_clutch);
@@ -390,7 +390,7 @@ pub fn output_shaft_accel(p: &CommonParams, u: &ControllerInputs) -> f64 {
 pub fn isg_engage_hold(core: &Core, p: &CommonParams, u: &ControllerInputs, g: i32, h: f64) -> f64 {
     let dl = &p.driveline;
     let lim = dl.isg_limit(u.bus.w_in);
-    let locked = u.bus.clutch_state == 2;
+    let locked = u.bus.clutch_state == ClutchState::Locked;
     let hold = dl.isg_hold_torque(dl.ig(g), output_shaft_accel(p, u), locked, u.bus.t_eng);
     let slip = u.bus.w_in - dl.ig(g) * u.bus.w_out;
     let k = p.sync_hold.gain(dl.input_inertia(locked), dl.i1, core.delay_offset(p));
@@ -636,7 +636,7 @@ impl<S: Strategy> Controller<S> {
         let (p, u) = (&self.p, &self.u);
         // the ISG drives only through an engaged S0 (after an abort S0 may
         // be in neutral: the TM drives alone)
-        let gear = if u.bus.sync_state == 1 { 1 } else { 0 };
+        let gear = if u.bus.sync_state == SyncState::Gear1 { 1 } else { 0 };
         let t = split::electric(&p.split, &p.driveline, self.core.t_dem, gear, u.bus.w_in, u.bus.w_out);
         let c = &mut self.core;
         c.gear_target = 1;
@@ -675,7 +675,7 @@ impl<S: Strategy> Controller<S> {
         if u.bus.sync_state == g && self.core.shift_phase == ShiftPhase::Engage {
             return true;
         }
-        if u.bus.sync_state == 0 {
+        if u.bus.sync_state == SyncState::Neutral {
             let start = self.core.shift_phase == ShiftPhase::Unload;
             if start {
                 self.core.shift_phase = ShiftPhase::Synchronize;
@@ -692,7 +692,7 @@ impl<S: Strategy> Controller<S> {
                 self.core.shift_phase = ShiftPhase::Synchronize;
             }
         }
-        self.core.cmd.sync = if self.core.shift_phase == ShiftPhase::Engage { g } else { 0 };
+        self.core.cmd.sync = if self.core.shift_phase == ShiftPhase::Engage { g } else { SyncState::Neutral.code() };
         false
     }
 
@@ -715,7 +715,7 @@ impl<S: Strategy> Controller<S> {
     fn hybrid_to_electric(&mut self, h: f64) {
         let (p, u) = (self.p, self.u);
         let dl = &p.driveline;
-        if u.bus.sync_state != 1 && self.core.shift_phase != ShiftPhase::Reload {
+        if u.bus.sync_state != SyncState::Gear1 && self.core.shift_phase != ShiftPhase::Reload {
             // aborted switch: C0 open, fuel cut, the ISG synchronizes gear 1
             let c = &mut self.core;
             c.cmd.t_eng = 0.0;
@@ -783,7 +783,7 @@ impl<S: Strategy> Controller<S> {
             return;
         }
         c.cmd.t_eng = rate_limit(c.cmd.t_eng, 0.0, p.ramp.t_eng_out_rate, h);
-        if u.bus.sync_state != 0 && u.bus.sync_state != g_new {
+        if u.bus.sync_state != SyncState::Neutral && u.bus.sync_state != g_new {
             // unload: the ISG cancels the engine torque at the input shaft
             let g_old = u.bus.sync_state;
             let lim = dl.isg_limit(u.bus.w_in);
@@ -792,7 +792,7 @@ impl<S: Strategy> Controller<S> {
             let f = split::fill_tm_and_brake(dl, c.t_dem, dl.ig(g_old), c.eng_fill(&p, &u), c.cmd.t_isg, u.bus.w_out);
             c.cmd.t_tm = f.t_tm;
             c.cmd.t_brake = f.t_brake;
-            c.cmd.sync = if (u.bus.t_eng + dl.i1 * c.cmd.t_isg).abs() < p.ramp.t_unload_tol { 0 } else { g_old };
+            c.cmd.sync = if (u.bus.t_eng + dl.i1 * c.cmd.t_isg).abs() < p.ramp.t_unload_tol { SyncState::Neutral.code() } else { g_old };
             return;
         }
         self.sync_to_gear(g_new, h);

@@ -49,6 +49,7 @@ use crate::driveline::{rate_limit, RPM};
 use crate::fuzzy_pi;
 use crate::mode::Mode;
 use crate::split;
+use dht_fmi::interface::{ClutchState, SyncState};
 use serde::{Deserialize, Serialize};
 
 /// Parameters of the coordinated strategy.
@@ -178,18 +179,18 @@ impl Coordinated {
         let mut ap = self.p.adrc;
         ap.r = r;
         ap.t_delay = (ap.t_delay + self.st.delay_offset).max(0.0);
-        if u.bus.clutch_state == 2 {
+        if u.bus.clutch_state == ClutchState::Locked {
             ap.b0 = self.p.b0_locked;
         }
         let lim = dl.isg_limit(u.bus.w_in);
         // clutch torque on the input shaft ~ capacity*sign(w_eng - w_in)
-        let ff = if u.bus.clutch_state == 1 {
+        let ff = if u.bus.clutch_state == ClutchState::Slipping {
             let t_c = p.clutch.capacity(u.bus.p_clutch) * (u.bus.w_eng - u.bus.w_in).signum();
             -self.p.k_ff_clutch * t_c / dl.i1
         } else {
             0.0
         };
-        if u.bus.clutch_state == 2 && self.st.t_ff != 0.0 {
+        if u.bus.clutch_state == ClutchState::Locked && self.st.t_ff != 0.0 {
             // bumpless at lock: the feedforward moves into the integrator
             self.st.t_int += self.st.t_ff;
         }
@@ -241,7 +242,7 @@ impl Strategy for Coordinated {
                     self.st.fuzzy.reset(self.p.t_eng_start);
                 }
                 core.cmd.t_eng = self.p.t_eng_start;
-                if u.bus.sync_state != 0 {
+                if u.bus.sync_state != SyncState::Neutral {
                     // unload the ISG in gear, the TM takes over, then neutral
                     core.cmd.t_isg = rate_limit(core.cmd.t_isg, 0.0, p.ramp.t_isg_unload_rate, h);
                     let f = split::fill_tm_and_brake(dl, core.t_dem, dl.ig(u.bus.sync_state), 0.0, core.cmd.t_isg, u.bus.w_out);
@@ -249,7 +250,7 @@ impl Strategy for Coordinated {
                     core.cmd.t_brake = f.t_brake;
                     // neutral on the torque the ISG reports, not on its command
                     let unloaded = core.cmd.t_isg == 0.0 && u.bus.t_isg.abs() < self.p.t_isg_neutral_tol;
-                    core.cmd.sync = if unloaded || core.t_in_mode >= self.p.t_unload_max { 0 } else { u.bus.sync_state };
+                    core.cmd.sync = if unloaded || core.t_in_mode >= self.p.t_unload_max { SyncState::Neutral.code() } else { u.bus.sync_state };
                     core.clutch.update(&p.clutch, 0.0, f64::INFINITY, h);
                     return;
                 }
@@ -273,10 +274,10 @@ impl Strategy for Coordinated {
                 if std::mem::take(&mut self.st.engaging) {
                     self.start_adrc(dw2, core.cmd.t_isg);
                 }
-                let w_ref = if u.bus.clutch_state == 2 && self.p.eng_sync_assist > 0.5 { ig * u.bus.w_out } else { u.bus.w_in };
+                let w_ref = if u.bus.clutch_state == ClutchState::Locked && self.p.eng_sync_assist > 0.5 { ig * u.bus.w_out } else { u.bus.w_in };
                 core.cmd.t_eng = self.st.fuzzy.update(&self.p.fuzzy, w_ref - u.bus.w_eng, 0.0, h);
                 core.clutch.update(&p.clutch, p.ramp.p_lock_frac, p.ramp.p_lock_rate, h);
-                let sp = if u.bus.clutch_state == 2 { 0.0 } else { dw2_crank };
+                let sp = if u.bus.clutch_state == ClutchState::Locked { 0.0 } else { dw2_crank };
                 core.cmd.t_isg = self.adrc_isg(p, u, dw2, sp, h);
             }
             Mode::SyncEngage => {
@@ -300,7 +301,7 @@ impl Strategy for Coordinated {
             _ => {}
         }
         if core.mode != Mode::SyncEngage {
-            core.cmd.sync = 0;
+            core.cmd.sync = SyncState::Neutral.code();
         }
         // TM feedforward: whole demand in neutral, fill once S0 is engaged
         let (ig_e, t_e) = if u.bus.sync_state == g { (ig, core.eng_fill(p, u)) } else { (0.0, 0.0) };

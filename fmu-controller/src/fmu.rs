@@ -19,14 +19,6 @@ macro_rules! rp {
     };
 }
 
-/// The controller's operating mode (`mode` output, `mode.rs`).
-pub static CONTROLLER_MODE: IntegerType = IntegerType {
-    name: "ControllerMode",
-    description: "operating mode: 1 electric drive; 2 E-to-H trigger and engine cranking; 3 engine speed regulation; 4 clutch C0 locking and input-shaft synchronization; 5 synchronizer S0 engaging; 6 torque redistribution; 7 hybrid drive; 8 hybrid to electric; 9 upshift 1-2 in hybrid; 10 downshift 2-1 in hybrid; 11 switch or shift aborted (fuel cut, C0 open, S0 back to gear 1); 12 measurements lost (the TM drives on the driver's feedforward)",
-    min: 1,
-    max: 12,
-};
-
 macro_rules! controller_vars {
     ($($extra:expr),* $(,)?) => {
         &[
@@ -53,7 +45,7 @@ macro_rules! controller_vars {
             with_initial_deps(InitialDeps::NONE, real_output("p_clutch_cmd", 24, "Pa", "clutch C0 pressure command", |m| m.y.p_clutch_cmd)),
             with_initial_deps(InitialDeps::NONE, with_int_type(&interface::SYNC_STATE, int_output("sync_cmd", 25, "S0 command: 0 neutral, 1 gear 1, 2 gear 2", |m| m.y.sync_cmd))),
             with_initial_deps(InitialDeps::NONE, real_output("T_brake_req", 26, "N.m", "friction brake torque request at the wheels", |m| m.y.t_brake_req)),
-            with_initial_deps(InitialDeps::NONE, with_int_type(&CONTROLLER_MODE, int_output("mode", 27, "operating mode (codes of the type ControllerMode)", |m| m.y.mode))),
+            with_initial_deps(InitialDeps::NONE, with_int_type(&interface::CONTROLLER_MODE, int_output("mode", 27, "operating mode (codes of the type ControllerMode)", |m| m.y.mode))),
             with_initial_deps(InitialDeps::NONE, real_output("T_dem", 28, "N.m", "driver's wheel-torque demand", |m| m.y.t_dem)),
             with_initial_deps(InitialDeps::on(&["v_veh_meas"]), real_output("v_ref", 29, "m/s", "smoothed target speed the driver follows", |m| m.y.v_ref)),
             real_param("Ts", 100, "s", Some(1e-3), Some(0.1), "sample period of the control law (the gains are designed for 10 ms); any communication step is accepted: a doStep runs every sample due in [t, t+h) at start time + k*Ts with the inputs held (several in a long step, none in a short one), the outputs hold the last sample", |m| m.p.ts, |m, v| m.p.ts = v),
@@ -241,7 +233,6 @@ impl FmuModel for BaselineController {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::Mode;
     use std::collections::HashSet;
 
     fn check<M: FmuModel>() {
@@ -298,14 +289,6 @@ mod tests {
         let mut b = BaselineController::default();
         b.s.p.kp_eng = -1.0;
         assert!(b.initialize(0.0, &mut NoLog).unwrap_err().contains("kp_eng"));
-    }
-
-    #[test]
-    fn mode_type_covers_every_mode() {
-        assert_eq!((CONTROLLER_MODE.min, CONTROLLER_MODE.max), (Mode::Electric.code(), Mode::MeasurementLost.code()));
-        for k in CONTROLLER_MODE.min..=CONTROLLER_MODE.max {
-            assert!(CONTROLLER_MODE.description.contains(&format!(" {k} ")), "mode {k} is not described");
-        }
     }
 
     #[test]

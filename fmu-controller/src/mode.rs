@@ -27,35 +27,12 @@
 //! finished within `t_switch_max`. Any mode goes to 12 when the measured
 //! speeds freeze (`meas_lost`).
 
+use dht_fmi::interface::{ClutchState, EngineState, SyncState};
 use serde::{Deserialize, Serialize};
 
-/// Operating mode; `as i32` gives the FMI `mode` value.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[repr(i32)]
-pub enum Mode {
-    Electric = 1,
-    Trigger = 2,
-    SpeedRegulation = 3,
-    ClutchLock = 4,
-    SyncEngage = 5,
-    TorqueRedistribution = 6,
-    Hybrid = 7,
-    HybridToElectric = 8,
-    Upshift = 9,
-    Downshift = 10,
-    Abort = 11,
-    MeasurementLost = 12,
-}
-
-impl Mode {
-    pub fn code(self) -> i32 {
-        self as i32
-    }
-    /// True in the E-to-H stages 2..6.
-    pub fn is_e2h(self) -> bool {
-        matches!(self, Mode::Trigger | Mode::SpeedRegulation | Mode::ClutchLock | Mode::SyncEngage | Mode::TorqueRedistribution)
-    }
-}
+/// Operating mode: the interface's vocabulary (`code()` gives the FMI
+/// `mode` value).
+pub use dht_fmi::interface::Mode;
 
 /// S0 goes back from engaging to synchronizing when the slip exceeds this
 /// multiple of `dn_s0` before it is in (the engagement window's hysteresis).
@@ -227,7 +204,7 @@ pub fn next(mode: Mode, o: &Observations, p: &Params) -> Mode {
             }
         }
         Trigger => {
-            if o.engine_state == 2 {
+            if o.engine_state == EngineState::Running {
                 SpeedRegulation
             } else if o.t_in_mode >= p.t_crank_max {
                 Abort
@@ -236,14 +213,14 @@ pub fn next(mode: Mode, o: &Observations, p: &Params) -> Mode {
             }
         }
         SpeedRegulation => {
-            if o.engine_state == 2 && o.dn_c0 < p.dn_c0 {
+            if o.engine_state == EngineState::Running && o.dn_c0 < p.dn_c0 {
                 ClutchLock
             } else {
                 SpeedRegulation
             }
         }
         ClutchLock => {
-            if o.clutch_state == 2 && o.dn_s0 < p.dn_s0 {
+            if o.clutch_state == ClutchState::Locked && o.dn_s0 < p.dn_s0 {
                 SyncEngage
             } else {
                 ClutchLock
@@ -270,18 +247,18 @@ pub fn next(mode: Mode, o: &Observations, p: &Params) -> Mode {
         Hybrid => {
             if o.t_in_mode < p.t_min_hybrid {
                 Hybrid
-            } else if o.sync_state == 1 && o.v < p.v_h2e {
+            } else if o.sync_state == SyncState::Gear1 && o.v < p.v_h2e {
                 HybridToElectric
-            } else if o.sync_state == 1 && o.v > p.v_up {
+            } else if o.sync_state == SyncState::Gear1 && o.v > p.v_up {
                 Upshift
-            } else if o.sync_state == 2 && o.v < p.v_down {
+            } else if o.sync_state == SyncState::Gear2 && o.v < p.v_down {
                 Downshift
             } else {
                 Hybrid
             }
         }
         HybridToElectric => {
-            if o.engine_state != 2 && o.clutch_state == 0 && o.sync_state == 1 {
+            if o.engine_state != EngineState::Running && o.clutch_state == ClutchState::Open && o.sync_state == SyncState::Gear1 {
                 Electric
             } else {
                 HybridToElectric
@@ -295,7 +272,10 @@ pub fn next(mode: Mode, o: &Observations, p: &Params) -> Mode {
             }
         }
         Abort => {
-            if o.engine_state != 2 && o.clutch_state == 0 && (o.sync_state == 1 || o.t_in_mode >= p.t_sync_max) {
+            if o.engine_state != EngineState::Running
+                && o.clutch_state == ClutchState::Open
+                && (o.sync_state == SyncState::Gear1 || o.t_in_mode >= p.t_sync_max)
+            {
                 Electric
             } else {
                 Abort

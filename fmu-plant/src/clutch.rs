@@ -22,6 +22,7 @@
 //!   is the hysteresis that keeps a fixed-step simulation from chattering.
 
 use crate::actuator::{lag_step, DeadTime};
+use dht_fmi::interface;
 use serde::{Deserialize, Serialize};
 
 /// Clutch parameters.
@@ -86,12 +87,12 @@ pub enum ClutchMode {
 }
 
 impl ClutchMode {
-    /// Output code: 0 open, 1 slipping, 2 locked.
-    pub fn code(self) -> i32 {
+    /// The state the plant reports (`clutch_state`).
+    pub fn state(self) -> interface::ClutchState {
         match self {
-            ClutchMode::Open => 0,
-            ClutchMode::Slip(_) => 1,
-            ClutchMode::Locked => 2,
+            ClutchMode::Open => interface::ClutchState::Open,
+            ClutchMode::Slip(_) => interface::ClutchState::Slipping,
+            ClutchMode::Locked => interface::ClutchState::Locked,
         }
     }
 }

@@ -81,8 +81,8 @@ mod tests {
                 u.ign_enable = true;
                 let w_in_target = 1100.0 * RPM;
                 u.t_isg_req = (5.0 * (w_in_target - pl.y.w_in)).clamp(-150.0, 150.0);
-                u.t_eng_req = if pl.y.engine_state == 2 { 20.0 } else { 0.0 };
-                if pl.y.clutch_state == 2 {
+                u.t_eng_req = if pl.y.engine_state == dht_fmi::interface::EngineState::Running { 20.0 } else { 0.0 };
+                if pl.y.clutch_state == dht_fmi::interface::ClutchState::Locked {
                     phases[0] = true;
                     u.p_clutch_cmd = pl.p.clutch.p_max;
                 }
@@ -92,7 +92,7 @@ mod tests {
                 u.t_isg_req = (10.0 * (w_sync - pl.y.w_in) + 15.0).clamp(-150.0, 150.0);
                 u.t_eng_req = 14.0;
                 u.sync_cmd = 1;
-                if pl.y.sync_state == 1 {
+                if pl.y.sync_state == dht_fmi::interface::SyncState::Gear1 {
                     phases[1] = true;
                 }
             } else if t < 24.0 {

@@ -17,8 +17,12 @@
 //! - stall: a running engine falling below n_stall stops firing.
 
 use crate::actuator::{lag_step, DeadTime, RPM};
-use dht_fmi::EventLog;
+use dht_fmi::{interface, EventLog};
 use serde::{Deserialize, Serialize};
+
+/// Crankshaft speed [rad/s] above which the engine counts as turning: its
+/// friction acts and an unfired engine reports `Turning`.
+const W_TURNING: f64 = 1e-6;
 
 /// Engine parameters (inertia J_e lives in the driveline parameters).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -229,19 +233,20 @@ impl EngineState {
     /// firing, 0 at standstill. No compression pulses.
     #[inline]
     pub fn torque_estimate(&self, p: &EngineParams, w: f64) -> f64 {
-        let fric = if w.abs() > 1e-6 { p.friction(w).copysign(w) } else { 0.0 };
+        let fric = if w.abs() > W_TURNING { p.friction(w).copysign(w) } else { 0.0 };
         let comb = if self.running && w <= p.n_max * RPM { self.t_lag * (1.0 + p.report_err) } else { 0.0 };
         comb - fric
     }
 
-    /// 0 stopped, 1 turning without combustion, 2 running.
-    pub fn state_code(&self, w: f64) -> i32 {
+    /// The state the plant reports (`engine_state`) at crankshaft speed
+    /// `w` [rad/s].
+    pub fn report(&self, w: f64) -> interface::EngineState {
         if self.running {
-            2
-        } else if w.abs() > 1e-6 {
-            1
+            interface::EngineState::Running
+        } else if w.abs() > W_TURNING {
+            interface::EngineState::Turning
         } else {
-            0
+            interface::EngineState::Stopped
         }
     }
 }
@@ -333,10 +338,10 @@ mod tests {
         let mut t_lock = None;
         while t < t_start + 3.0 {
             step(&mut pl, &mut t);
-            if t_fire.is_none() && pl.y.engine_state == 2 {
+            if t_fire.is_none() && pl.y.engine_state == dht_fmi::interface::EngineState::Running {
                 t_fire = Some(t - t_start);
             }
-            if t_fire.is_some() && t_lock.is_none() && pl.y.clutch_state == 2 {
+            if t_fire.is_some() && t_lock.is_none() && pl.y.clutch_state == dht_fmi::interface::ClutchState::Locked {
                 t_lock = Some(t - t_start);
             }
         }

@@ -40,7 +40,7 @@ pub mod vehicle;
 use actuator::{sanitize, RPM};
 use bus::{BusParams, BusSignals, DelayLine, Measured};
 use clutch::{ClutchMode, ClutchParams, ClutchState};
-use dht_fmi::{DefaultExperiment, EventLog, FmuModel, Variable};
+use dht_fmi::{interface, DefaultExperiment, EventLog, FmuModel, Variable};
 use driveline::{DrivelineParams, DrivelineState, Link, Loads, Segments, Solution};
 use energy::EnergyState;
 use engine::{EngineParams, EngineState};
@@ -307,7 +307,7 @@ impl DhtPlant {
             sync_cmd: u.sync_cmd,
             t_brake_req: sanitize(u.t_brake_req, old.t_brake_req, 0.0, f64::MAX),
         };
-        if !(0..=2).contains(&c.sync_cmd) {
+        if interface::SyncState::try_from(c.sync_cmd).is_err() {
             log.event(format_args!("t={t:.4} s: invalid sync_cmd {} ignored", c.sync_cmd));
             c.sync_cmd = old.sync_cmd;
         }
@@ -399,9 +399,9 @@ impl DhtPlant {
                 t_eng: if p.engine.report_estimated { s.engine.torque_estimate(&p.engine, dr.w1) } else { t_eng_true },
                 t_isg: s.isg.t,
                 t_tm: s.tm.t,
-                clutch_state: s.clutch.mode.code(),
+                clutch_state: s.clutch.mode.state().code(),
                 sync_state: s.sync.gear(),
-                engine_state: s.engine.state_code(dr.w1),
+                engine_state: s.engine.report(dr.w1).code(),
             },
         }
     }
@@ -533,9 +533,9 @@ impl DhtPlant {
         y.t_brake = s.t_brake;
         y.t_shaft = dr.shaft_torque(&p.driveline);
         y.p_clutch = s.clutch.p;
-        y.clutch_state = s.clutch.mode.code();
+        y.clutch_state = s.clutch.mode.state().code();
         y.sync_state = s.sync.gear();
-        y.engine_state = s.engine.state_code(dr.w1);
+        y.engine_state = s.engine.report(dr.w1).code();
         y.n_stall = s.engine.n_stall;
         let e = &s.energy;
         y.e_eng = e.e_eng;

@@ -351,7 +351,7 @@ mod tests {
         for _ in 0..200 {
             pl.do_step(t, 0.01, &mut NoLog).unwrap();
             t += 0.01;
-            if pl.y.sync_state == 1 {
+            if pl.y.sync_state == dht_fmi::interface::SyncState::Gear1 {
                 engaged_at = Some(t);
                 break;
             }
