@@ -496,6 +496,41 @@ impl<S: Strategy> Controller<S> {
         Ok(())
     }
 
+    /// Log what a transition from the current mode to `next` at `t` [s]
+    /// means: an abort (crank timeout or late switch), lost measurements
+    /// and their return.
+    fn log_mode_events(&self, t: f64, next: Mode, obs: &Observations, log: &mut dyn EventLog) {
+        if next == Mode::Abort && self.core.mode != Mode::Abort {
+            if self.core.mode == Mode::Trigger {
+                log.event(format_args!(
+                    "t={t:.2} s: crank timeout: the engine did not fire within t_crank_max = {} s (w_eng {:.0} r/min, clutch pressure command {:.0} kPa); E-to-H aborted (mode 11), clutch open, engine off, back to electric drive; next attempt after t_crank_retry = {} s",
+                    self.p.mode.t_crank_max,
+                    self.u.bus.w_eng / RPM,
+                    self.core.clutch.p_cmd / 1e3,
+                    self.p.mode.t_crank_retry
+                ));
+            } else {
+                log.event(format_args!(
+                    "t={t:.2} s: mode {} not done t_switch_max = {} s after its start (S0 {} for gear {}, dn across S0 {:.0} r/min); aborted (mode 11): fuel cut, clutch open, back to electric drive; next attempt after t_crank_retry = {} s",
+                    self.core.mode.code(),
+                    self.p.mode.t_switch_max,
+                    self.u.bus.sync_state,
+                    self.core.gear_target,
+                    obs.dn_s0,
+                    self.p.mode.t_crank_retry
+                ));
+            }
+        }
+        if next == Mode::MeasurementLost && self.core.mode != Mode::MeasurementLost {
+            log.event(format_args!(
+                "t={t:.2} s: measured speeds frozen for {T_MEAS_STALE} s (lost CAN frames): mode 12, engine off, clutch open, the TM drives on the driver's feedforward alone"
+            ));
+        }
+        if self.core.mode == Mode::MeasurementLost && next != Mode::MeasurementLost {
+            log.event(format_args!("t={t:.2} s: measured speeds moving again: back to electric drive"));
+        }
+    }
+
     /// One controller sample at time `t` [s].
     pub fn sample(&mut self, t: f64, log: &mut dyn EventLog) {
         let h = self.p.ts;
@@ -526,35 +561,7 @@ impl<S: Strategy> Controller<S> {
             meas_lost,
         };
         let next = mode::next(self.core.mode, &obs, &p.mode);
-        if next == Mode::Abort && self.core.mode != Mode::Abort {
-            if self.core.mode == Mode::Trigger {
-                log.event(format_args!(
-                    "t={t:.2} s: crank timeout: the engine did not fire within t_crank_max = {} s (w_eng {:.0} r/min, clutch pressure command {:.0} kPa); E-to-H aborted (mode 11), clutch open, engine off, back to electric drive; next attempt after t_crank_retry = {} s",
-                    p.mode.t_crank_max,
-                    u.bus.w_eng / RPM,
-                    self.core.clutch.p_cmd / 1e3,
-                    p.mode.t_crank_retry
-                ));
-            } else {
-                log.event(format_args!(
-                    "t={t:.2} s: mode {} not done t_switch_max = {} s after its start (S0 {} for gear {}, dn across S0 {:.0} r/min); aborted (mode 11): fuel cut, clutch open, back to electric drive; next attempt after t_crank_retry = {} s",
-                    self.core.mode.code(),
-                    p.mode.t_switch_max,
-                    u.bus.sync_state,
-                    self.core.gear_target,
-                    obs.dn_s0,
-                    p.mode.t_crank_retry
-                ));
-            }
-        }
-        if next == Mode::MeasurementLost && self.core.mode != Mode::MeasurementLost {
-            log.event(format_args!(
-                "t={t:.2} s: measured speeds frozen for {T_MEAS_STALE} s (lost CAN frames): mode 12, engine off, clutch open, the TM drives on the driver's feedforward alone"
-            ));
-        }
-        if self.core.mode == Mode::MeasurementLost && next != Mode::MeasurementLost {
-            log.event(format_args!("t={t:.2} s: measured speeds moving again: back to electric drive"));
-        }
+        self.log_mode_events(t, next, &obs, log);
         if next != self.core.mode {
             log.event(format_args!("t={t:.2} s: mode {} -> {} at {:.2} km/h", self.core.mode.code(), next.code(), u.bus.v_veh * 3.6));
             self.enter(next);

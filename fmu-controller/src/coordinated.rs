@@ -116,6 +116,14 @@ pub struct Params {
     pub t_eng_loss_est: f64,
 }
 
+impl Params {
+    /// `eng_sync_assist` as the switch it is (the FMI parameter is a Real,
+    /// 1 on, 0 off).
+    pub fn eng_sync_assist(&self) -> bool {
+        self.eng_sync_assist > 0.5
+    }
+}
+
 impl Default for Params {
     fn default() -> Self {
         let dl = crate::driveline::Params::default();
@@ -211,6 +219,22 @@ impl Coordinated {
     }
 }
 
+impl Coordinated {
+    /// Stage 2 with S0 still in gear: the ISG unloads, the TM takes over
+    /// the demand, then S0 goes to neutral on the torque the ISG reports
+    /// (not on its command), or after `t_unload_max`.
+    fn unload_to_neutral(&self, core: &mut Core, p: &CommonParams, u: &ControllerInputs, h: f64) {
+        let dl = &p.driveline;
+        core.cmd.t_isg = rate_limit(core.cmd.t_isg, 0.0, p.ramp.t_isg_unload_rate, h);
+        let f = split::fill_tm_and_brake(dl, core.t_dem, dl.ig(u.bus.sync_state), 0.0, core.cmd.t_isg, u.bus.w_out);
+        core.cmd.t_tm = f.t_tm;
+        core.cmd.t_brake = f.t_brake;
+        let unloaded = core.cmd.t_isg == 0.0 && u.bus.t_isg.abs() < self.p.t_isg_neutral_tol;
+        core.cmd.sync = if unloaded || core.t_in_mode >= self.p.t_unload_max { SyncState::Neutral.code() } else { u.bus.sync_state };
+        core.clutch.update(&p.clutch, 0.0, f64::INFINITY, h);
+    }
+}
+
 impl Strategy for Coordinated {
     fn validate(&self) -> Result<(), String> {
         self.p.fuzzy.validate("fuzzy PI")?;
@@ -243,15 +267,7 @@ impl Strategy for Coordinated {
                 }
                 core.cmd.t_eng = self.p.t_eng_start;
                 if u.bus.sync_state != SyncState::Neutral {
-                    // unload the ISG in gear, the TM takes over, then neutral
-                    core.cmd.t_isg = rate_limit(core.cmd.t_isg, 0.0, p.ramp.t_isg_unload_rate, h);
-                    let f = split::fill_tm_and_brake(dl, core.t_dem, dl.ig(u.bus.sync_state), 0.0, core.cmd.t_isg, u.bus.w_out);
-                    core.cmd.t_tm = f.t_tm;
-                    core.cmd.t_brake = f.t_brake;
-                    // neutral on the torque the ISG reports, not on its command
-                    let unloaded = core.cmd.t_isg == 0.0 && u.bus.t_isg.abs() < self.p.t_isg_neutral_tol;
-                    core.cmd.sync = if unloaded || core.t_in_mode >= self.p.t_unload_max { SyncState::Neutral.code() } else { u.bus.sync_state };
-                    core.clutch.update(&p.clutch, 0.0, f64::INFINITY, h);
+                    self.unload_to_neutral(core, p, u, h);
                     return;
                 }
                 if !self.st.adrc_on {
@@ -274,7 +290,7 @@ impl Strategy for Coordinated {
                 if std::mem::take(&mut self.st.engaging) {
                     self.start_adrc(dw2, core.cmd.t_isg);
                 }
-                let w_ref = if u.bus.clutch_state == ClutchState::Locked && self.p.eng_sync_assist > 0.5 { ig * u.bus.w_out } else { u.bus.w_in };
+                let w_ref = if u.bus.clutch_state == ClutchState::Locked && self.p.eng_sync_assist() { ig * u.bus.w_out } else { u.bus.w_in };
                 core.cmd.t_eng = self.st.fuzzy.update(&self.p.fuzzy, w_ref - u.bus.w_eng, 0.0, h);
                 core.clutch.update(&p.clutch, p.ramp.p_lock_frac, p.ramp.p_lock_rate, h);
                 let sp = if u.bus.clutch_state == ClutchState::Locked { 0.0 } else { dw2_crank };

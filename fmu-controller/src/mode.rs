@@ -203,6 +203,54 @@ pub fn next(mode: Mode, o: &Observations, p: &Params) -> Mode {
                 Electric
             }
         }
+        Trigger | SpeedRegulation | ClutchLock | SyncEngage | TorqueRedistribution => next_e2h(mode, o, p),
+        Hybrid => {
+            if o.t_in_mode < p.t_min_hybrid {
+                Hybrid
+            } else if o.sync_state == SyncState::Gear1 && o.v < p.v_h2e {
+                HybridToElectric
+            } else if o.sync_state == SyncState::Gear1 && o.v > p.v_up {
+                Upshift
+            } else if o.sync_state == SyncState::Gear2 && o.v < p.v_down {
+                Downshift
+            } else {
+                Hybrid
+            }
+        }
+        HybridToElectric => {
+            if o.engine_state != EngineState::Running && o.clutch_state == ClutchState::Open && o.sync_state == SyncState::Gear1 {
+                Electric
+            } else {
+                HybridToElectric
+            }
+        }
+        Upshift | Downshift => {
+            if o.shift_done {
+                Hybrid
+            } else {
+                mode
+            }
+        }
+        Abort => {
+            if o.engine_state != EngineState::Running
+                && o.clutch_state == ClutchState::Open
+                && (o.sync_state == SyncState::Gear1 || o.t_in_mode >= p.t_sync_max)
+            {
+                Electric
+            } else {
+                Abort
+            }
+        }
+        MeasurementLost => Electric,
+    }
+}
+
+/// The transitions out of the E-to-H stages 2..6 once the checks common to
+/// every mode (lost measurements, abort below `v_abort`, late switch) have
+/// passed.
+fn next_e2h(mode: Mode, o: &Observations, p: &Params) -> Mode {
+    use Mode::*;
+    match mode {
         Trigger => {
             if o.engine_state == EngineState::Running {
                 SpeedRegulation
@@ -244,44 +292,7 @@ pub fn next(mode: Mode, o: &Observations, p: &Params) -> Mode {
                 TorqueRedistribution
             }
         }
-        Hybrid => {
-            if o.t_in_mode < p.t_min_hybrid {
-                Hybrid
-            } else if o.sync_state == SyncState::Gear1 && o.v < p.v_h2e {
-                HybridToElectric
-            } else if o.sync_state == SyncState::Gear1 && o.v > p.v_up {
-                Upshift
-            } else if o.sync_state == SyncState::Gear2 && o.v < p.v_down {
-                Downshift
-            } else {
-                Hybrid
-            }
-        }
-        HybridToElectric => {
-            if o.engine_state != EngineState::Running && o.clutch_state == ClutchState::Open && o.sync_state == SyncState::Gear1 {
-                Electric
-            } else {
-                HybridToElectric
-            }
-        }
-        Upshift | Downshift => {
-            if o.shift_done {
-                Hybrid
-            } else {
-                mode
-            }
-        }
-        Abort => {
-            if o.engine_state != EngineState::Running
-                && o.clutch_state == ClutchState::Open
-                && (o.sync_state == SyncState::Gear1 || o.t_in_mode >= p.t_sync_max)
-            {
-                Electric
-            } else {
-                Abort
-            }
-        }
-        MeasurementLost => Electric,
+        _ => mode,
     }
 }
 

@@ -21,8 +21,10 @@
 //!   conserved; `Open` below `p_open`. The static/dynamic gap (mu_s > mu_d)
 //!   is the hysteresis that keeps a fixed-step simulation from chattering.
 
-use crate::actuator::{lag_step, DeadTime};
+use crate::actuator::{lag_step, DeadTime, RPM};
+use crate::driveline::{DrivelineState, Segments};
 use dht_fmi::interface;
+use dht_fmi::EventLog;
 use serde::{Deserialize, Serialize};
 
 /// Clutch parameters.
@@ -93,6 +95,52 @@ impl ClutchMode {
             ClutchMode::Open => interface::ClutchState::Open,
             ClutchMode::Slip(_) => interface::ClutchState::Slipping,
             ClutchMode::Locked => interface::ClutchState::Locked,
+        }
+    }
+}
+
+/// A clutch slipping in direction `mode` whose slip reached zero or changed
+/// sign over the substep (`next` the speeds after it) locks: the engine side
+/// and the input side (with the output shaft when the synchronizer couples
+/// it through `ratio`) are merged at constant angular momentum. Returns the
+/// kinetic energy the merge dissipates [J], `None` when the clutch does not
+/// lock.
+pub fn lock_on_zero_slip(mode: ClutchMode, seg: &Segments, ratio: Option<f64>, next: &mut DrivelineState) -> Option<f64> {
+    let ClutchMode::Slip(dir) = mode else { return None };
+    let dw = next.w1 - next.w2;
+    let crossed = dir as f64 * dw <= 0.0;
+    if !crossed {
+        return None;
+    }
+    let j2 = match ratio {
+        Some(r) => seg.i2 + seg.i3 / (r * r),
+        None => seg.i2,
+    };
+    let w = (seg.i1 * next.w1 + j2 * next.w2) / (seg.i1 + j2);
+    let de = 0.5 * (seg.i1 * next.w1 * next.w1 + j2 * next.w2 * next.w2) - 0.5 * (seg.i1 + j2) * w * w;
+    next.w1 = w;
+    next.w2 = w;
+    if let Some(r) = ratio {
+        next.w3 = w / r;
+    }
+    Some(de)
+}
+
+/// Log a change of the clutch mode from `old` to `new` at `t` [s]
+/// (`w1` the engine speed [rad/s] after the substep).
+pub fn log_transition(old: ClutchMode, new: ClutchMode, t: f64, w1: f64, log: &mut dyn EventLog) {
+    if new == old {
+        return;
+    }
+    match new {
+        ClutchMode::Locked => log.event(format_args!("t={t:.4} s: clutch locked at {:.0} rpm", w1 / RPM)),
+        ClutchMode::Open => log.event(format_args!("t={t:.4} s: clutch open")),
+        ClutchMode::Slip(_) => {
+            if old == ClutchMode::Locked {
+                log.event(format_args!("t={t:.4} s: clutch unlocked, slipping (torque above static capacity)"));
+            } else if !matches!(old, ClutchMode::Slip(_)) {
+                log.event(format_args!("t={t:.4} s: clutch slipping"));
+            }
         }
     }
 }

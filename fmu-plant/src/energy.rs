@@ -11,6 +11,7 @@
 //! Every work term is booked with the midpoint speeds of the integrator, so
 //! the residual is round-off for any step (see `driveline`).
 
+use crate::driveline::{Loads, Solution};
 use serde::{Deserialize, Serialize};
 
 /// Cumulative energies [J].
@@ -31,6 +32,29 @@ pub struct EnergyState {
 }
 
 impl EnergyState {
+    /// Book the work of one substep of length `h` [s] with the midpoint
+    /// speeds of `sol` (exact for the integrator): the sources, the wheel
+    /// friction split between the brake (`t_brake_req` [N.m] of the wheel
+    /// friction capacity) and the road, the clutch slip when `slipping`,
+    /// damping and cone work. Returns the brake's share of the wheel
+    /// friction.
+    pub fn book(&mut self, loads: &Loads, sol: &Solution, t_brake_req: f64, slipping: bool, h: f64) -> f64 {
+        let [w1m, w2m, w3m, w4m] = sol.wm;
+        self.e_eng += (loads.t1 + sol.tf1) * w1m * h;
+        self.e_isg += loads.t2 * w2m * h;
+        self.e_tm += loads.t3 * w3m * h;
+        let wheel_fric_loss = -sol.tf4 * w4m * h;
+        let brake_share = if loads.c4 > 0.0 { t_brake_req / loads.c4 } else { 0.0 };
+        self.e_brake += brake_share * wheel_fric_loss;
+        self.e_road += (1.0 - brake_share) * wheel_fric_loss - loads.t4 * w4m * h;
+        if slipping {
+            self.e_slip += sol.t_c * (w1m - w2m) * h;
+        }
+        self.e_damp += sol.e_damp;
+        self.e_sync += sol.e_cone;
+        brake_share
+    }
+
     /// Sum of the sources [J].
     #[inline]
     pub fn sources(&self) -> f64 {
@@ -56,6 +80,76 @@ mod tests {
     use crate::DhtPlant;
     use dht_fmi::{FmuModel, NoLog};
 
+    /// The inputs of the scripted run at `t` [s]; marks in `phases` the
+    /// phases reached (C0 locked, S0 in gear 1, hybrid drive, stopped).
+    fn script(pl: &mut DhtPlant, t: f64, phases: &mut [bool; 4]) {
+        let u = &mut pl.u;
+        if t < 8.0 {
+            // E drive
+            u.sync_cmd = 1;
+            u.t_tm_req = 120.0;
+            u.t_isg_req = 40.0;
+        } else if t < 12.0 {
+            // S0 to neutral, TM alone, crank with the clutch, ISG holds
+            u.sync_cmd = 0;
+            u.t_tm_req = 150.0;
+            u.p_clutch_cmd = 0.1 * pl.p.clutch.p_max;
+            u.ign_enable = true;
+            let w_in_target = 1100.0 * RPM;
+            u.t_isg_req = (5.0 * (w_in_target - pl.y.w_in)).clamp(-150.0, 150.0);
+            u.t_eng_req = if pl.y.engine_state == dht_fmi::interface::EngineState::Running { 20.0 } else { 0.0 };
+            if pl.y.clutch_state == dht_fmi::interface::ClutchState::Locked {
+                phases[0] = true;
+                u.p_clutch_cmd = pl.p.clutch.p_max;
+            }
+        } else if t < 16.0 {
+            // ISG synchronizes the input shaft with gear 1, then engage
+            let w_sync = pl.p.sync.ratio_gear1 * pl.y.w_out;
+            u.t_isg_req = (10.0 * (w_sync - pl.y.w_in) + 15.0).clamp(-150.0, 150.0);
+            u.t_eng_req = 14.0;
+            u.sync_cmd = 1;
+            if pl.y.sync_state == dht_fmi::interface::SyncState::Gear1 {
+                phases[1] = true;
+            }
+        } else if t < 24.0 {
+            // hybrid drive
+            u.t_eng_req = 120.0;
+            u.t_isg_req = 20.0;
+            u.t_tm_req = 60.0;
+            phases[2] = true;
+        } else {
+            // brake to a stop, regen on the TM, fuel cut, clutch open
+            u.t_eng_req = 0.0;
+            u.ign_enable = false;
+            u.p_clutch_cmd = 0.0;
+            u.t_isg_req = 0.0;
+            u.t_tm_req = if pl.y.v_veh > 1.0 { -80.0 } else { 0.0 };
+            u.t_brake_req = 3000.0;
+            if pl.y.v_veh == 0.0 {
+                phases[3] = true;
+            }
+        }
+    }
+
+    /// One line of the scripted run's trace (with PLANT_TRACE set).
+    fn trace(t: f64, pl: &DhtPlant) {
+        let y = &pl.y;
+        eprintln!(
+            "{t:6.2} v {:6.2} we {:7.1} wi {:7.1} wo*ig {:7.1} c{} s{} e{} Tc {:6.1} Te {:6.1} Tisg {:6.1} p {:.0}",
+            y.v_veh,
+            y.w_eng / RPM,
+            y.w_in / RPM,
+            y.w_out * 1.553 / RPM,
+            y.clutch_state,
+            y.sync_state,
+            y.engine_state,
+            y.t_clutch,
+            y.t_eng,
+            y.t_isg,
+            y.p_clutch
+        );
+    }
+
     /// Scripted run: electric drive with TM and ISG, crank the engine with
     /// S0 in neutral, fire, lock, engage, drive hybrid, brake to a stop.
     /// The audit must close to better than 0.1 % of the energy moved.
@@ -67,70 +161,11 @@ mod tests {
         let mut t = 0.0;
         let mut phases = [false; 4];
         while t < 45.0 {
-            let u = &mut pl.u;
-            if t < 8.0 {
-                // E drive
-                u.sync_cmd = 1;
-                u.t_tm_req = 120.0;
-                u.t_isg_req = 40.0;
-            } else if t < 12.0 {
-                // S0 to neutral, TM alone, crank with the clutch, ISG holds
-                u.sync_cmd = 0;
-                u.t_tm_req = 150.0;
-                u.p_clutch_cmd = 0.1 * pl.p.clutch.p_max;
-                u.ign_enable = true;
-                let w_in_target = 1100.0 * RPM;
-                u.t_isg_req = (5.0 * (w_in_target - pl.y.w_in)).clamp(-150.0, 150.0);
-                u.t_eng_req = if pl.y.engine_state == dht_fmi::interface::EngineState::Running { 20.0 } else { 0.0 };
-                if pl.y.clutch_state == dht_fmi::interface::ClutchState::Locked {
-                    phases[0] = true;
-                    u.p_clutch_cmd = pl.p.clutch.p_max;
-                }
-            } else if t < 16.0 {
-                // ISG synchronizes the input shaft with gear 1, then engage
-                let w_sync = pl.p.sync.ratio_gear1 * pl.y.w_out;
-                u.t_isg_req = (10.0 * (w_sync - pl.y.w_in) + 15.0).clamp(-150.0, 150.0);
-                u.t_eng_req = 14.0;
-                u.sync_cmd = 1;
-                if pl.y.sync_state == dht_fmi::interface::SyncState::Gear1 {
-                    phases[1] = true;
-                }
-            } else if t < 24.0 {
-                // hybrid drive
-                u.t_eng_req = 120.0;
-                u.t_isg_req = 20.0;
-                u.t_tm_req = 60.0;
-                phases[2] = true;
-            } else {
-                // brake to a stop, regen on the TM, fuel cut, clutch open
-                u.t_eng_req = 0.0;
-                u.ign_enable = false;
-                u.p_clutch_cmd = 0.0;
-                u.t_isg_req = 0.0;
-                u.t_tm_req = if pl.y.v_veh > 1.0 { -80.0 } else { 0.0 };
-                u.t_brake_req = 3000.0;
-                if pl.y.v_veh == 0.0 {
-                    phases[3] = true;
-                }
-            }
+            script(&mut pl, t, &mut phases);
             pl.do_step(t, h, &mut NoLog).unwrap();
             t += h;
             if std::env::var("PLANT_TRACE").is_ok() && ((t * 100.0).round() as i64) % 25 == 0 {
-                let y = &pl.y;
-                eprintln!(
-                    "{t:6.2} v {:6.2} we {:7.1} wi {:7.1} wo*ig {:7.1} c{} s{} e{} Tc {:6.1} Te {:6.1} Tisg {:6.1} p {:.0}",
-                    y.v_veh,
-                    y.w_eng / RPM,
-                    y.w_in / RPM,
-                    y.w_out * 1.553 / RPM,
-                    y.clutch_state,
-                    y.sync_state,
-                    y.engine_state,
-                    y.t_clutch,
-                    y.t_eng,
-                    y.t_isg,
-                    y.p_clutch
-                );
+                trace(t, &pl);
             }
         }
         let y = &pl.y;

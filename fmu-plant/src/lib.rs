@@ -447,59 +447,16 @@ impl DhtPlant {
             }
         };
 
-        // Book the work with the midpoint speeds (exact for the integrator).
-        let [w1m, w2m, w3m, w4m] = sol.wm;
-        let e = &mut self.s.energy;
-        e.e_eng += (loads.t1 + sol.tf1) * w1m * h;
-        e.e_isg += loads.t2 * w2m * h;
-        e.e_tm += loads.t3 * w3m * h;
-        let wheel_fric_loss = -sol.tf4 * w4m * h;
-        let brake_share = if loads.c4 > 0.0 { u.t_brake_req / loads.c4 } else { 0.0 };
-        e.e_brake += brake_share * wheel_fric_loss;
-        e.e_road += (1.0 - brake_share) * wheel_fric_loss - loads.t4 * w4m * h;
-        if !matches!(mode, ClutchMode::Locked) {
-            e.e_slip += sol.t_c * (w1m - w2m) * h;
-        }
-        e.e_damp += sol.e_damp;
-        e.e_sync += sol.e_cone;
+        let brake_share = self.s.energy.book(&loads, &sol, u.t_brake_req, !matches!(mode, ClutchMode::Locked), h);
+        let [w1m, _, _, w4m] = sol.wm;
         self.s.engine.rotate(w1m * h);
         self.s.vehicle.advance(&p.vehicle, w4m, h);
 
-        // Slip that reached zero or changed sign: lock with a momentum merge.
-        if let ClutchMode::Slip(dir) = mode {
-            let dw = sol.next.w1 - sol.next.w2;
-            if dir as f64 * dw <= 0.0 {
-                let n = &mut sol.next;
-                let j2 = match ratio {
-                    Some(r) => seg.i2 + seg.i3 / (r * r),
-                    None => seg.i2,
-                };
-                let w = (seg.i1 * n.w1 + j2 * n.w2) / (seg.i1 + j2);
-                let de = 0.5 * (seg.i1 * n.w1 * n.w1 + j2 * n.w2 * n.w2) - 0.5 * (seg.i1 + j2) * w * w;
-                n.w1 = w;
-                n.w2 = w;
-                if let Some(r) = ratio {
-                    n.w3 = w / r;
-                }
-                self.s.energy.e_merge += de;
-                mode = ClutchMode::Locked;
-            }
+        if let Some(de) = clutch::lock_on_zero_slip(mode, &seg, ratio, &mut sol.next) {
+            self.s.energy.e_merge += de;
+            mode = ClutchMode::Locked;
         }
-        let old_mode = self.s.clutch.mode;
-        if mode != old_mode {
-            let te = t + h;
-            match mode {
-                ClutchMode::Locked => log.event(format_args!("t={te:.4} s: clutch locked at {:.0} rpm", sol.next.w1 / RPM)),
-                ClutchMode::Open => log.event(format_args!("t={te:.4} s: clutch open")),
-                ClutchMode::Slip(_) => {
-                    if old_mode == ClutchMode::Locked {
-                        log.event(format_args!("t={te:.4} s: clutch unlocked, slipping (torque above static capacity)"));
-                    } else if !matches!(old_mode, ClutchMode::Slip(_)) {
-                        log.event(format_args!("t={te:.4} s: clutch slipping"));
-                    }
-                }
-            }
-        }
+        clutch::log_transition(self.s.clutch.mode, mode, t + h, sol.next.w1, log);
         self.s.clutch.mode = mode;
         self.s.drive = sol.next;
         self.s.t_sync = sol.t_s;
