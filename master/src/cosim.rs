@@ -748,6 +748,27 @@ pub fn simulate(plant_path: &Path, controller_path: &Path, cycle: &Cycle, t_stop
     }
     let t_setup = Instant::now();
     let mut cs = Cosim::new(plant_path, controller_path, opts.debug_logging)?;
+    run_instances(&mut cs, plant_path, controller_path, cycle, t_stop, opts, t_setup)
+}
+
+/// Initialize the instances of `cs` (freshly instantiated, or after
+/// fmi2Reset), run them from t = 0 to `t_stop` and terminate them; the body
+/// of [`simulate`], for masters that keep their instances between runs
+/// (`dht-master serve`). `t_setup` is when the setup began.
+pub fn run_instances(
+    cs: &mut Cosim,
+    plant_path: &Path,
+    controller_path: &Path,
+    cycle: &Cycle,
+    t_stop: f64,
+    opts: &Options,
+    t_setup: Instant,
+) -> Result<SimResult, String> {
+    let h = opts.h;
+    let n = step_count(t_stop, h);
+    if n == 0 {
+        return Err(format!("stop time {t_stop} s gives no step of {h} s"));
+    }
     cs.initialize(t_stop, opts)?;
     let setup_s = t_setup.elapsed().as_secs_f64();
 

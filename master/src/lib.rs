@@ -14,12 +14,15 @@
 //! - [`report`]: CSV and JSON writers;
 //! - [`ssv`]: plant parameter files (SSP 1.0 SSV, the packaging tool's
 //!   presets), read and checked against the plant's modelDescription;
-//! - [`run`]: one run from options to files (the `run` subcommand).
+//! - [`run`]: one run from options to files (the `run` subcommand);
+//! - [`serve`]: JSON-lines evaluation server for studies (the `serve`
+//!   subcommand), instances kept between requests and reset.
 
 pub mod cosim;
 pub use dht_eval::{cycle, numeric};
 pub mod metrics;
 pub mod report;
+pub mod serve;
 pub mod sha256;
 pub mod ssv;
 

@@ -18,6 +18,7 @@ acceleration, summary, speed band, positive tractive energy).
 
 USAGE:
     dht-master run [OPTIONS]
+    dht-master serve
     dht-master --help | --version
 
 OPTIONS (run):
@@ -43,6 +44,14 @@ OPTIONS (run):
     --no-csv                      skip the CSV of the recording
     --fmu-debug                   instantiate the FMUs with loggingOn (messages on stderr with DHT_FMU_LOG=1)
     -q, --quiet                   print nothing but errors
+
+SERVE:
+    dht-master serve reads one JSON request per line on stdin (FMU paths, start values, cycle,
+    window, exchange order) and answers each with one JSON line on stdout: the metrics document
+    of `run` or status \"failed\" with the message. The FMUs of a plant/controller pair are
+    loaded once and their instances reused with fmi2Reset; a failed request frees them. The
+    request format is in master/src/serve.rs. `dht-harness study` starts one per Dask worker
+    (engine = \"native\").
 
 Benchmarks: `cargo bench -p dht-master` (see master/BENCHMARKS.md).
 ";
@@ -110,6 +119,19 @@ fn main() -> ExitCode {
             return ExitCode::SUCCESS;
         }
         Some("run") => {}
+        Some("serve") => {
+            if args.len() > 1 {
+                eprintln!("dht-master: error: serve takes no arguments (requests come on stdin)");
+                return ExitCode::from(2);
+            }
+            return match dht_master::serve::serve_stdio() {
+                Ok(()) => ExitCode::SUCCESS,
+                Err(e) => {
+                    eprintln!("dht-master: error: serve: {e}");
+                    ExitCode::from(1)
+                }
+            };
+        }
         Some(other) => {
             eprintln!("dht-master: error: unknown command {other:?} (see --help)");
             return ExitCode::from(2);
