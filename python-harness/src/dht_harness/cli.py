@@ -769,23 +769,60 @@ def _ssp_check(args, path, plant, controller, preset):
 
 def cmd_study(args) -> int:
     from . import study as st
-    study = st.load(args.spec)          # every check of the specification, before anything runs
-    if args.scheduler and not re.match(r"^(tcp|tls|inproc|ucx|ws|wss)://", args.scheduler):
-        raise UsageError(f"--scheduler {args.scheduler!r}: expected an address such as tcp://HOST:PORT")
-    if args.workers is not None and args.workers < 1:
-        raise UsageError(f"--workers {args.workers}: must be at least 1")
+    security = check_cluster_options(args)
+    study = st.load(args.spec, args.engine)   # every check of the specification, before anything runs
+    study.timeout_s = args.task_timeout
+    for w in study.warnings:
+        print(f"dht-harness: warning: {w}", file=sys.stderr)
     if args.check:
         print(f"{study.path}: {len(study.tasks)} task(s) = {len(study.controllers)} controller(s) x "
               f"{len(study.scenarios)} scenario(s) x {len(study.samples)} sample(s) ({study.method})")
         return 0
     doc = st.run(study, args.out, scheduler=args.scheduler, workers=args.workers,
                  dashboard_address=args.dashboard_address, quiet=args.quiet, argv=getattr(args, "argv", None),
-                 verbose=bool(args.verbose))
+                 verbose=bool(args.verbose), fmt=args.format, security_=security)
     c = doc["counts"]
-    print(f"study {study.name}: {c['tasks']} task(s): {c['done']} run now, {c['cached']} from the cache, "
-          f"{c['ok']} ok, {c['failed']} failed; {doc['wall_time_s']:.1f} s")
-    print(f"results in {os.path.abspath(args.out)}: results.csv, study.json, cache/")
+    print(f"study {study.name}: {c['tasks']} task(s) on {study.engine}: {c['done']} run now, {c['cached']} "
+          f"from the cache, {c['ok']} ok, {c['failed']} failed; {doc['wall_time_s']:.1f} s")
+    print(f"results in {os.path.abspath(args.out)}: {doc['results']}, study.json, cache/")
     return 0
+
+
+def check_cluster_options(args):
+    """The checks of the cluster options study and calibrate share (UsageError); Dask's Security or None."""
+    from . import study as st
+    if args.scheduler and not re.match(r"^(tcp|tls|inproc|ucx|ws|wss)://", args.scheduler):
+        raise UsageError(f"--scheduler {args.scheduler!r}: expected an address such as tcp://HOST:PORT")
+    if args.workers is not None and args.workers < 1:
+        raise UsageError(f"--workers {args.workers}: must be at least 1")
+    if args.task_timeout is not None and not args.task_timeout > 0:
+        raise UsageError(f"--task-timeout {args.task_timeout:g}: must be > 0 s")
+    if getattr(args, "format", "csv") == "parquet":
+        st.need_pyarrow()
+    return st.security(args.scheduler, args.tls_ca_file, args.tls_cert, args.tls_key)
+
+
+def cluster_options(p):
+    """The options of a run on Dask (study, calibrate)."""
+    from .native import TIMEOUT_DEFAULT_S
+    p.add_argument("--scheduler", metavar="ADDRESS",
+                   help="run on an existing Dask cluster, e.g. tcp://10.0.0.5:8786 or tls://10.0.0.5:8786 "
+                        "(started with `dask scheduler` and `dask worker`); default: a LocalCluster on this machine")
+    p.add_argument("--tls-ca-file", metavar="PEM", help="with a tls:// scheduler: the CA certificate")
+    p.add_argument("--tls-cert", metavar="PEM", help="with a tls:// scheduler: this client's certificate")
+    p.add_argument("--tls-key", metavar="PEM", help="with a tls:// scheduler: this client's private key "
+                   "(without the three options: Dask's configuration, distributed.comm.tls)")
+    p.add_argument("--workers", type=int, metavar="N",
+                   help="LocalCluster worker processes (default: one per core)")
+    p.add_argument("--dashboard-address", default="127.0.0.1:8787", metavar="HOST:PORT",
+                   help="LocalCluster dashboard address (default: %(default)s; another free port when taken)")
+    p.add_argument("--engine", choices=("auto", "native", "fmpy"),
+                   help="co-simulation engine of the tasks (default: the SPEC's engine key, else auto): native "
+                        "= dht-master serve, one per worker (about 10x faster), fmpy = this harness's FMPy "
+                        "master (the reference); auto = native when the dht-master binary is found")
+    p.add_argument("--task-timeout", type=float, metavar="S",
+                   help=f"native engine: a task that takes longer fails and its process is restarted "
+                        f"(default {TIMEOUT_DEFAULT_S:g} s)")
 
 
 # ----------------------------------------------------------------------------- the parser
@@ -950,13 +987,9 @@ def build_parser() -> argparse.ArgumentParser:
     st.add_argument("spec", metavar="SPEC.toml", help="the study specification (TOML)")
     st.add_argument("--out", default=os.path.join("results", "study"), metavar="DIR",
                     help="output folder (default: %(default)s)")
-    st.add_argument("--scheduler", metavar="ADDRESS",
-                    help="run on an existing Dask cluster, e.g. tcp://10.0.0.5:8786 (started with `dask scheduler` "
-                         "and `dask worker`); default: a LocalCluster on this machine")
-    st.add_argument("--workers", type=int, metavar="N",
-                    help="LocalCluster worker processes (default: one per core)")
-    st.add_argument("--dashboard-address", default="127.0.0.1:8787", metavar="HOST:PORT",
-                    help="LocalCluster dashboard address (default: %(default)s; another free port when taken)")
+    cluster_options(st)
+    st.add_argument("--format", choices=("csv", "parquet"), default="csv",
+                    help="results.csv (default) or results.parquet (needs pyarrow)")
     st.add_argument("--check", action="store_true", help="check the specification, print the task count, run nothing")
     st.set_defaults(func=cmd_study)
     return p

@@ -78,6 +78,7 @@ log = logging.getLogger("dht_harness.study")
 CACHE_FORMAT = 1
 METHODS = ("grid", "random", "lhs", "table")
 MASTERS = ("gauss-seidel", "jacobi")
+ENGINES = ("auto", "native", "fmpy")
 #: the event metrics given as columns of results.csv
 EVENT_COLUMNS = ("t_start", "t_end", "complete", "switch_time_s", "max_abs_jerk", "jerk_min", "jerk_max",
                  "slip_work_J", "max_accel", "v_start_kmh", "end_reason")
@@ -139,6 +140,13 @@ class Study:
     method: str
     tasks: List[Task] = field(default_factory=list)
     warnings: List[str] = field(default_factory=list)
+    columns: List["Column"] = field(default_factory=list)
+    link_copies: bool = True             # sampled plant values set the controllers' copies too
+    engine: str = "fmpy"                 # "native" (dht-master serve) or "fmpy"
+    master_binary: Optional[str] = None  # the dht-master binary of the native engine
+    timeout_s: Optional[float] = None   # a native task's limit [s] (None: native.TIMEOUT_DEFAULT_S)
+    plant_md: object = None
+    ctrl_mds: List[object] = field(default_factory=list)
 
 
 def _keys(where: str, table: Mapping, allowed: Sequence[str]):
@@ -274,8 +282,51 @@ def _scenarios(where: str, base: Path, items, plant_md) -> List[Scenario]:
     return out
 
 
-def _samples(where: str, s, plant_md, ctrl_mds) -> Tuple[str, List[str], List[Dict[str, object]]]:
-    """(method, the parameters' addresses, the samples: address -> value)."""
+@dataclass
+class Column:
+    """One sampled quantity: its name (the key under [samples.parameters], a column of results.csv), the
+    parameters it sets and how: ``value`` sets each to the sampled number, ``factor`` multiplies each one's
+    nominal value (the scenario's preset value, else the FMU's start value) by it."""
+    name: str
+    targets: List[str]                   # "plant.NAME" / "controller.NAME"
+    kind: str = "value"                  # "value" | "factor"
+
+    def record(self) -> Dict[str, object]:
+        return {"name": self.name, "sets": self.targets, "kind": self.kind}
+
+
+def _address(where: str, a: str, plant_md, ctrl_mds) -> List[object]:
+    """The variables an address names (the plant's, or every controller's)."""
+    side, _, nm = a.partition(".")
+    if side == "plant" and nm:
+        return [_variable(f"{where}: {a}", plant_md, nm, "plant")]
+    if side == "controller" and nm:
+        return [_variable(f"{where}: {a}", md, nm, "controller") for md in ctrl_mds]
+    raise StudyError(f"{where}: parameter {a!r}: address it as plant.NAME or controller.NAME")
+
+
+def _column(w: str, key: str, spec, plant_md, ctrl_mds) -> Tuple[Column, object]:
+    """(the column, its spec without ``sets``) of one [samples.parameters] entry."""
+    targets = [key]
+    if isinstance(spec, dict) and "sets" in spec:
+        sets = spec["sets"]
+        if not isinstance(sets, list) or not sets or not all(isinstance(x, str) for x in sets):
+            raise StudyError(f"{w}: {key}: sets must be a list of plant.NAME / controller.NAME")
+        if len(set(sets)) != len(sets):
+            raise StudyError(f"{w}: {key}: a parameter is listed twice in sets")
+        targets = list(sets)
+        spec = {k: v for k, v in spec.items() if k != "sets"}
+    elif not key.startswith(("plant.", "controller.")):
+        raise StudyError(f"{w}: parameter {key!r}: address it as plant.NAME or controller.NAME, or name a "
+                         "group and give the parameters it sets with sets = [...]")
+    for a in targets:
+        _address(f"{w}: {key}", a, plant_md, ctrl_mds)
+    kind = "factor" if isinstance(spec, dict) and "factor" in spec else "value"
+    return Column(key, targets, kind), spec
+
+
+def _samples(where: str, s, plant_md, ctrl_mds) -> Tuple[str, List[Column], List[Dict[str, object]]]:
+    """(method, the sampled columns, the samples: column name -> number)."""
     if s is None:
         return "none", [], [{}]
     if not isinstance(s, dict):
@@ -286,7 +337,7 @@ def _samples(where: str, s, plant_md, ctrl_mds) -> Tuple[str, List[str], List[Di
         raise StudyError(f"{w}: method {method!r}: expected one of {', '.join(METHODS)}")
     allowed = {"grid": ("method", "parameters"), "random": ("method", "parameters", "n", "seed"),
                "lhs": ("method", "parameters", "n", "seed"), "table": ("method", "parameters", "rows")}[method]
-    _keys(f"{w} ({method})", s, allowed)
+    _keys(f"{w} ({method})", s, allowed + ("link_copies",))
     params = s.get("parameters")
     if method == "table":
         if not isinstance(params, list) or not params or not all(isinstance(p, str) for p in params):
@@ -298,17 +349,10 @@ def _samples(where: str, s, plant_md, ctrl_mds) -> Tuple[str, List[str], List[Di
         names = list(params)
     if len(set(names)) != len(names):
         raise StudyError(f"{w}: a parameter is listed twice")
-    variables = {}
-    for a in names:
-        side, _, nm = a.partition(".")
-        if side == "plant" and nm:
-            variables[a] = _variable(f"{w}: {a}", plant_md, nm, "plant")
-        elif side == "controller" and nm:
-            for md in ctrl_mds:
-                variables[a] = _variable(f"{w}: {a}", md, nm, "controller")
-        else:
-            raise StudyError(f"{w}: parameter {a!r}: address it as plant.NAME or controller.NAME")
     if method == "table":
+        cols = [Column(a, [a]) for a in names]
+        for a in names:
+            _address(w, a, plant_md, ctrl_mds)
         rows = s.get("rows")
         if not isinstance(rows, list) or not rows:
             raise StudyError(f"{w}: rows: no samples (a sample count of zero); give rows = [[...], ...]")
@@ -317,13 +361,29 @@ def _samples(where: str, s, plant_md, ctrl_mds) -> Tuple[str, List[str], List[Di
             if not isinstance(r, list) or len(r) != len(names):
                 raise StudyError(f"{w}: row {i} must be a list of {len(names)} value(s) ({', '.join(names)})")
             out.append(dict(zip(names, r)))
-        return method, names, out
+        return method, cols, out
+    specs = {}
+    cols = []
+    for a in names:
+        col, specs[a] = _column(w, a, params[a], plant_md, ctrl_mds)
+        cols.append(col)
+    all_vars = {c.name: [v for a in c.targets for v in _address(w, a, plant_md, ctrl_mds)] for c in cols}
     if method == "grid":
         axes = []
-        for a in names:
-            spec = params[a]
+        for c in cols:
+            a, spec = c.name, specs[c.name]
+            if isinstance(spec, dict) and c.kind == "factor":
+                _keys(f"{w}: {a}", spec, ("factor",))
+                spec = spec["factor"]
+                if not isinstance(spec, list):
+                    raise StudyError(f"{w}: {a}: a grid's factor is a list of factors, e.g. [0.8, 1.0, 1.2]")
+            elif isinstance(spec, dict) and "values" in spec:
+                _keys(f"{w}: {a}", spec, ("values",))
+                spec = spec["values"]
+                if not isinstance(spec, list):
+                    raise StudyError(f"{w}: {a}: values must be a list")
             if isinstance(spec, dict):
-                _keys(f"{w}: {a}", spec, ("min", "max", "n"))
+                _keys(f"{w}: {a}", spec, ("min", "max", "n", "values", "factor"))
                 if not all(k in spec for k in ("min", "max", "n")):
                     raise StudyError(f"{w}: {a}: a grid range needs min, max and n")
                 n = spec["n"]
@@ -334,11 +394,13 @@ def _samples(where: str, s, plant_md, ctrl_mds) -> Tuple[str, List[str], List[Di
             elif isinstance(spec, list):
                 if not spec:
                     raise StudyError(f"{w}: {a}: no values (a sample count of zero)")
+                if c.kind == "factor":
+                    spec = [_number(f"{w}: {a}: factor", x) for x in spec]
                 axes.append(list(spec))
             else:
-                raise StudyError(f"{w}: {a}: a grid takes a list of values or {{min, max, n}}")
-        return method, names, [dict(zip(names, combo)) for combo in itertools.product(*axes)]
-    # random / lhs: uniform over [min, max] per parameter
+                raise StudyError(f"{w}: {a}: a grid takes a list of values, {{min, max, n}} or {{factor = [...]}}")
+        return method, cols, [dict(zip(names, combo)) for combo in itertools.product(*axes)]
+    # random / lhs: uniform over [min, max] (a value) or [lo, hi] (a factor) per column
     n = s.get("n")
     if isinstance(n, bool) or not isinstance(n, int) or n < 1:
         raise StudyError(f"{w}: n = {n!r}: the sample count must be a whole number >= 1")
@@ -346,18 +408,27 @@ def _samples(where: str, s, plant_md, ctrl_mds) -> Tuple[str, List[str], List[Di
     if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
         raise StudyError(f"{w}: seed = {seed!r}: must be a whole number >= 0")
     lo, hi = [], []
-    for a in names:
-        spec = params[a]
+    for c in cols:
+        a, spec = c.name, specs[c.name]
         if not isinstance(spec, dict):
-            raise StudyError(f"{w}: {a}: {method} takes {{min = .., max = ..}}")
-        _keys(f"{w}: {a}", spec, ("min", "max"))
-        if "min" not in spec or "max" not in spec:
-            raise StudyError(f"{w}: {a}: give min and max")
-        a_lo, a_hi = _number(f"{w}: {a}: min", spec["min"]), _number(f"{w}: {a}: max", spec["max"])
+            raise StudyError(f"{w}: {a}: {method} takes {{min = .., max = ..}} or {{factor = [LO, HI]}}")
+        if c.kind == "factor":
+            _keys(f"{w}: {a}", spec, ("factor",))
+            f = spec["factor"]
+            if not isinstance(f, list) or len(f) != 2:
+                raise StudyError(f"{w}: {a}: factor = {f!r}: give the range [LO, HI]")
+            a_lo, a_hi = _number(f"{w}: {a}: factor", f[0]), _number(f"{w}: {a}: factor", f[1])
+        else:
+            _keys(f"{w}: {a}", spec, ("min", "max"))
+            if "min" not in spec or "max" not in spec:
+                raise StudyError(f"{w}: {a}: give min and max")
+            a_lo, a_hi = _number(f"{w}: {a}: min", spec["min"]), _number(f"{w}: {a}: max", spec["max"])
         if not a_lo < a_hi:
             raise StudyError(f"{w}: {a}: min {a_lo:g} must be below max {a_hi:g}")
-        for x in (a_lo, a_hi):
-            _checked(f"{w}: {a}", variables[a], x)
+        if c.kind == "value":     # a factor's values are checked per task (they depend on the nominal)
+            for v in all_vars[a]:
+                for x in (a_lo, a_hi):
+                    _checked(f"{w}: {a}", v, x)
         lo.append(a_lo)
         hi.append(a_hi)
     import numpy as np
@@ -370,13 +441,13 @@ def _samples(where: str, s, plant_md, ctrl_mds) -> Tuple[str, List[str], List[Di
     out = []
     for row in x:
         smp = {}
-        for a, val in zip(names, row):
+        for c, val in zip(cols, row):
             val = float(val)
-            if variables[a].type in ("Integer", "Enumeration"):
+            if c.kind == "value" and all(v.type in ("Integer", "Enumeration") for v in all_vars[c.name]):
                 val = int(round(val))
-            smp[a] = val
+            smp[c.name] = val
         out.append(smp)
-    return method, names, out
+    return method, cols, out
 
 
 def _labels(mds) -> List[str]:
@@ -384,7 +455,7 @@ def _labels(mds) -> List[str]:
     return lab([md.modelName for md in mds])
 
 
-def load(path: str) -> Study:
+def load(path: str, engine_override: Optional[str] = None) -> Study:
     """Read, expand and check a specification (StudyError on anything wrong)."""
     from . import vehicle
     from .master import FmuError, model_description
@@ -394,7 +465,7 @@ def load(path: str) -> Study:
         raw, doc = vehicle.read_toml(str(path), where, StudyError)
     except vehicle.VehicleError as e:     # tomllib missing
         raise StudyError(f"{where}: {e}") from None
-    _keys(where, doc, ("name", "description", "plant", "controllers", "scenarios", "samples"))
+    _keys(where, doc, ("name", "description", "plant", "controllers", "engine", "scenarios", "samples"))
     base = p.resolve().parent
     for k in ("name", "description"):
         if k in doc:
@@ -415,44 +486,104 @@ def load(path: str) -> Study:
     except UsageError as e:
         raise StudyError(f"{where}: {str(e).splitlines()[0]}") from None
     scenarios = _scenarios(where, base, doc.get("scenarios"), plant_md)
-    method, names, samples = _samples(where, doc.get("samples"), plant_md, ctrl_mds)
+    method, columns, samples = _samples(where, doc.get("samples"), plant_md, ctrl_mds)
+    link = (doc.get("samples") or {}).get("link_copies", True)
+    if not isinstance(link, bool):
+        raise StudyError(f"{where}: samples: link_copies = {link!r}: give true or false")
+    engine = _engine(where, doc.get("engine", "auto"), engine_override)
     study = Study(path=str(p.resolve()), sha256=hashlib.sha256(raw).hexdigest(), doc=doc,
                   name=doc.get("name", p.stem), plant=plant, plant_sha256=_sha256(plant),
                   controllers=controllers, controller_sha256=[_sha256(c) for c in controllers],
-                  labels=_labels(ctrl_mds), scenarios=scenarios, parameters=names, samples=samples, method=method)
-    pvars = {v.name: v for v in plant_md.modelVariables}
-    delay = _variable(where, plant_md, "t_cmd_delay", "plant") if any(s.extra_cmd_delay_s for s in scenarios) \
-        else None
-    idx = 0
-    for si, sc in enumerate(scenarios):
-        for ki, smp in enumerate(samples):
-            sp = {a[6:]: v for a, v in smp.items() if a.startswith("plant.")}
-            sctrl = {a[11:]: v for a, v in smp.items() if a.startswith("controller.")}
-            w = f"{where}: scenario {sc.name}, sample {ki + 1}"
-            plant_values = dict(sc.preset.values) if sc.preset else {}
-            for nm, v in sp.items():
-                plant_values[nm] = _checked(f"{w}: plant.{nm}", pvars[nm], v)
-            if delay is not None and sc.extra_cmd_delay_s:
-                base_delay = float(plant_values.get("t_cmd_delay", delay.start))
-                plant_values["t_cmd_delay"] = _checked(f"{w}: t_cmd_delay {base_delay:g} s + extra_cmd_delay_s",
-                                                       delay, base_delay + sc.extra_cmd_delay_s)
-            for ci, md in enumerate(ctrl_mds):
-                cvars = {v.name: v for v in md.modelVariables}
-                cv = {}
-                for nm, v in vehicle.controller_values(plant_values, plant_md, md).items():
-                    cv[nm] = _checked(f"{w}: {study.labels[ci]}'s {nm} (the copy of the plant's value)",
-                                      cvars[nm], v)
-                for nm, v in sctrl.items():
-                    cv[nm] = _checked(f"{w}: controller.{nm} of {study.labels[ci]}", cvars[nm], v)
-                t = Task(idx, ci, si, ki, plant_values, cv)
-                t.key = task_key(study, t)
-                study.tasks.append(t)
-                idx += 1
-    # order: controller, scenario, sample (as the table reads)
+                  labels=_labels(ctrl_mds), scenarios=scenarios, parameters=[c.name for c in columns],
+                  samples=samples, method=method, columns=columns, link_copies=link, engine=engine[0],
+                  master_binary=engine[1])
+    if engine[2]:
+        study.warnings.append(engine[2])
+    study.plant_md, study.ctrl_mds = plant_md, ctrl_mds
+    for si in range(len(scenarios)):
+        for ki in range(len(samples)):
+            add_tasks(study, si, ki)
+    order_tasks(study)
+    return study
+
+
+def order_tasks(study: Study):
+    """Tasks in the order controller, scenario, sample (as the table reads), numbered."""
     study.tasks.sort(key=lambda t: (t.controller, t.scenario, t.sample))
     for i, t in enumerate(study.tasks):
         t.index = i
-    return study
+
+
+def _nominal(v, base: Mapping[str, object]) -> float:
+    x = base.get(v.name, v.start)
+    if x is None:
+        raise StudyError(f"{v.name} has no start value to scale (give a value, not a factor)")
+    return float(x)
+
+
+def add_tasks(study: Study, si: int, ki: int, extra: Optional[Mapping[str, object]] = None):
+    """The tasks of scenario si and sample ki, one per controller (checked, keyed), appended to study.tasks;
+    ``extra``: controller start values set on top (calibration candidates)."""
+    from . import vehicle
+    sc, smp = study.scenarios[si], study.samples[ki]
+    plant_md, ctrl_mds = study.plant_md, study.ctrl_mds
+    w = f"SPEC {study.path}: scenario {sc.name}, sample {ki + 1}"
+    pvars = {v.name: v for v in plant_md.modelVariables}
+    cvars = [{v.name: v for v in md.modelVariables} for md in ctrl_mds]
+    base = dict(sc.preset.values) if sc.preset else {}
+    plant_values = dict(base)
+    ctrl_set: List[Dict[str, object]] = [{} for _ in ctrl_mds]
+
+    def value(c: Column, v, x, base_values):
+        y = x if c.kind == "value" else x * _nominal(v, base_values)
+        if c.kind == "factor" and v.type in ("Integer", "Enumeration"):
+            y = int(round(y))
+        how = f"{c.name} = {x!r}" + (f" x nominal {_nominal(v, base_values):g}" if c.kind == "factor" else "")
+        return _checked(f"{w}: {how}: {v.name}", v, y)
+
+    for c in study.columns:
+        x = smp[c.name]
+        for a in c.targets:
+            side, _, nm = a.partition(".")
+            if side == "plant":
+                plant_values[nm] = value(c, pvars[nm], x, base)
+            else:
+                for ci in range(len(ctrl_mds)):
+                    ctrl_set[ci][nm] = value(c, cvars[ci][nm], x, {})
+    if sc.extra_cmd_delay_s:
+        delay = _variable(w, plant_md, "t_cmd_delay", "plant")
+        base_delay = float(plant_values.get("t_cmd_delay", delay.start))
+        plant_values["t_cmd_delay"] = _checked(f"{w}: t_cmd_delay {base_delay:g} s + extra_cmd_delay_s",
+                                               delay, base_delay + sc.extra_cmd_delay_s)
+    for ci, md in enumerate(ctrl_mds):
+        cv = {}
+        for nm, v in vehicle.controller_values(plant_values if study.link_copies else base, plant_md, md).items():
+            cv[nm] = _checked(f"{w}: {study.labels[ci]}'s {nm} (the copy of the plant's value)", cvars[ci][nm], v)
+        cv.update(ctrl_set[ci])
+        for nm, v in (extra or {}).items():
+            cv[nm] = _checked(f"{w}: controller.{nm} of {study.labels[ci]}", cvars[ci][nm], v)
+        t = Task(len(study.tasks), ci, si, ki, plant_values, cv)
+        t.key = task_key(study, t)
+        study.tasks.append(t)
+
+
+def _engine(where: str, value, override: Optional[str]) -> Tuple[str, Optional[str], str]:
+    """(engine, dht-master binary or None, a warning or ""): ``native`` needs the binary; ``auto`` takes
+    it when there is one, else FMPy."""
+    from . import native
+    e = override or value
+    if e not in ENGINES:
+        raise StudyError(f"{where}: engine {e!r}: expected one of {', '.join(ENGINES)}")
+    binary = native.find_master() if e in ("native", "auto") else None
+    if e == "native" and binary is None:
+        raise StudyError(f"{where}: engine native: no dht-master binary (cargo build --release -p dht-master); "
+                         f"looked at {native.where_looked()}")
+    if e == "auto":
+        if binary is None:
+            return "fmpy", None, ("engine auto: no dht-master binary found, the study runs on FMPy "
+                                  "(cargo build --release -p dht-master for the native engine)")
+        return "native", binary, ""
+    return e, binary, ""
 
 
 def task_key(study: Study, t: Task) -> str:
@@ -463,6 +594,8 @@ def task_key(study: Study, t: Task) -> str:
            "controller_values": t.controller_values, "cycle_values_sha256": sc.cycle.values_sha256,
            "window_s": list(sc.window) if sc.window else None, "jacobi": sc.master == "jacobi",
            "step_s": STEP_DEFAULT_S}
+    if study.engine != "fmpy":     # the engines agree to 1e-9, not bit for bit: each has its own results
+        doc["engine"] = study.engine
     return hashlib.sha256(json.dumps(doc, sort_keys=True).encode()).hexdigest()
 
 
@@ -482,34 +615,66 @@ def _fmu_on_worker(path: str, sha256: str) -> str:
 
 def run_task(spec: Mapping[str, object]) -> Dict[str, object]:
     """One co-simulation and its metrics; failures are returned as status 'failed' with the message."""
-    from . import metrics
-    from .master import simulate
     t0 = time.perf_counter()
-    out: Dict[str, object] = {"key": spec["key"], "host": os.uname().nodename, "pid": os.getpid()}
+    out: Dict[str, object] = {"key": spec["key"], "host": os.uname().nodename, "pid": os.getpid(),
+                              "engine": spec.get("engine", "fmpy")}
     try:
         plant = _fmu_on_worker(spec["plant"], spec["plant_sha256"])
         ctrl = _fmu_on_worker(spec["controller"], spec["controller_sha256"])
-        cycle = spec["cycle"]
-        window = spec["window"]
-        h = STEP_DEFAULT_S
-        t_stop = window[1] + h if window else cycle.t_end
-        res = simulate(plant, ctrl, cycle.v_target, t_stop, h=h, plant_params=spec["plant_values"],
-                       controller_params=spec["controller_values"], jacobi=spec["jacobi"],
-                       log_categories=spec.get("log_categories"))
-        m = metrics.evaluate(res.data, res.h, res.road_load, cycle.time_s, cycle.speed_kmh,
-                             t_paper=metrics.PAPER_EVENT_TIME_S if cycle.is_wltc_class3b else None,
-                             window=window)
-        data = res.data
-        if window:
-            data = data[(data["time"] >= window[0] - 1e-9) & (data["time"] <= window[1] + 1e-9)]
-        stalls = int(data["n_stall"][-1] - data["n_stall"][0]) if "n_stall" in data.dtype.names else None
-        out.update(status="ok", message="", events=m["events"], paper_event=m["paper_event"],
-                   summary=m["summary"], engine_stalls=stalls, cosim_s=res.elapsed_s)
+        if out["engine"] == "native":
+            out.update(_run_native(spec, plant, ctrl))
+        else:
+            out.update(_run_fmpy(spec, plant, ctrl))
     except Exception as e:   # the FMU's (or the master's) message, recorded with the task
         out.update(status="failed", message=f"{type(e).__name__}: {e}" if not str(e) else str(e),
                    events=[], paper_event=None, summary=None, engine_stalls=None, cosim_s=None)
     out["wall_s"] = time.perf_counter() - t0
     return out
+
+
+def _run_native(spec: Mapping[str, object], plant: str, ctrl: str) -> Dict[str, object]:
+    """One task on this process's ``dht-master serve`` (:mod:`dht_harness.native`)."""
+    from . import native
+    binary = spec.get("master_binary")
+    if not binary or not os.path.isfile(binary):
+        binary = native.find_master()
+        if binary is None:
+            raise native.NativeError(f"no dht-master binary on worker host {os.uname().nodename}; looked at "
+                                     f"{native.where_looked()}")
+    cycle, window = spec["cycle"], spec["window"]
+    wltc = cycle.is_wltc_class3b
+    req = {"id": spec["key"], "plant": plant, "controller": ctrl, "cycle": None if wltc else cycle.source,
+           "window": list(window) if window else None, "jacobi": spec["jacobi"], "h": STEP_DEFAULT_S,
+           "plant_values": spec["plant_values"], "controller_values": spec["controller_values"],
+           "paper_event": wltc}
+    r = native.evaluate(binary, req, float(spec.get("timeout_s") or native.TIMEOUT_DEFAULT_S))
+    if r.get("status") != "ok":
+        raise RuntimeError(r.get("message") or f"dht-master serve: {r}")
+    m = r["metrics"]
+    return dict(status="ok", message="", events=m["events"], paper_event=m["paper_event"], summary=m["summary"],
+                engine_stalls=r.get("engine_stalls"), cosim_s=r.get("cosim_s"))
+
+
+def _run_fmpy(spec: Mapping[str, object], plant: str, ctrl: str) -> Dict[str, object]:
+    """One task through FMPy (:func:`dht_harness.master.simulate`) and :func:`dht_harness.metrics.evaluate`."""
+    from . import metrics
+    from .master import simulate
+    cycle = spec["cycle"]
+    window = spec["window"]
+    h = STEP_DEFAULT_S
+    t_stop = window[1] + h if window else cycle.t_end
+    res = simulate(plant, ctrl, cycle.v_target, t_stop, h=h, plant_params=spec["plant_values"],
+                   controller_params=spec["controller_values"], jacobi=spec["jacobi"],
+                   log_categories=spec.get("log_categories"))
+    m = metrics.evaluate(res.data, res.h, res.road_load, cycle.time_s, cycle.speed_kmh,
+                         t_paper=metrics.PAPER_EVENT_TIME_S if cycle.is_wltc_class3b else None,
+                         window=window)
+    data = res.data
+    if window:
+        data = data[(data["time"] >= window[0] - 1e-9) & (data["time"] <= window[1] + 1e-9)]
+    stalls = int(data["n_stall"][-1] - data["n_stall"][0]) if "n_stall" in data.dtype.names else None
+    return dict(status="ok", message="", events=m["events"], paper_event=m["paper_event"],
+                summary=m["summary"], engine_stalls=stalls, cosim_s=res.elapsed_s)
 
 
 def _log_categories(path: str) -> List[str]:
@@ -525,10 +690,14 @@ def task_payload(study: Study, t: Task) -> Dict[str, object]:
             "key": t.key, "plant": study.plant, "plant_sha256": study.plant_sha256,
             "controller": study.controllers[t.controller], "controller_sha256": study.controller_sha256[t.controller],
             "cycle": sc.cycle, "window": sc.window, "jacobi": sc.master == "jacobi",
-            "plant_values": t.plant_values, "controller_values": t.controller_values}
+            "plant_values": t.plant_values, "controller_values": t.controller_values,
+            "engine": study.engine, "master_binary": study.master_binary, "timeout_s": study.timeout_s}
 
 
 # ----------------------------------------------------------------------------- results
+
+FORMATS = ("csv", "parquet")
+
 
 def _cell(x) -> str:
     if x is None:
@@ -543,11 +712,12 @@ def _cell(x) -> str:
 def result_columns(study: Study) -> List[str]:
     return (["task", "key", "controller", "scenario", "cycle", "window", "plant_params", "extra_cmd_delay_s",
              "master", "sample"] + list(study.parameters)
-            + ["status", "message", "cached", "event", "events"] + [f"event_{c}" for c in EVENT_COLUMNS]
+            + ["status", "message", "cached", "engine", "event", "events"] + [f"event_{c}" for c in EVENT_COLUMNS]
             + [f"worst_{k}" for k in WORST_KEYS] + ["engine_stalls", "wall_s", "start_values_json", "events_json"])
 
 
-def result_row(study: Study, t: Task, r: Mapping[str, object], cached: bool) -> Dict[str, str]:
+def result_values(study: Study, t: Task, r: Mapping[str, object], cached: bool) -> Dict[str, object]:
+    """One row of results, typed (None where there is no value)."""
     from .report import _clean
     sc = study.scenarios[t.scenario]
     smp = study.samples[t.sample]
@@ -561,27 +731,70 @@ def result_row(study: Study, t: Task, r: Mapping[str, object], cached: bool) -> 
            "cycle": sc.cycle.name, "window": f"{sc.window[0]:g}:{sc.window[1]:g}" if sc.window else "whole",
            "plant_params": sc.plant_params or "", "extra_cmd_delay_s": sc.extra_cmd_delay_s, "master": sc.master,
            "sample": t.sample + 1, **{a: smp[a] for a in study.parameters},
-           "status": r["status"], "message": r.get("message", ""), "cached": cached, "event": which,
-           "events": len(r.get("events") or []),
+           "status": r["status"], "message": r.get("message", ""), "cached": cached,
+           "engine": r.get("engine", "fmpy"), "event": which, "events": len(r.get("events") or []),
            **{f"event_{c}": (ev or {}).get(c) for c in EVENT_COLUMNS},
            **{f"worst_{k}": (summ.get(k) or {}).get("worst") for k in WORST_KEYS},
            "engine_stalls": r.get("engine_stalls"), "wall_s": r.get("wall_s"),
            "start_values_json": json.dumps({"plant": t.plant_values, "controller": t.controller_values},
                                            sort_keys=True),
            "events_json": json.dumps(_clean(r.get("events") or []))}
-    return {k: _cell(v) for k, v in row.items()}
+    for k, v in row.items():
+        if isinstance(v, float) and not math.isfinite(v):
+            row[k] = None
+    return row
 
 
-def write_results_csv(study: Study, rows: Sequence[Mapping[str, str]], path: str) -> str:
+def result_row(study: Study, t: Task, r: Mapping[str, object], cached: bool) -> Dict[str, str]:
+    """One row of results.csv (text cells)."""
+    return {k: _cell(v) for k, v in result_values(study, t, r, cached).items()}
+
+
+def write_results_csv(study: Study, rows: Sequence[Mapping[str, object]], path: str) -> str:
     from .report import atomic_open
     buf = io.StringIO()
     w = csv.DictWriter(buf, fieldnames=result_columns(study), lineterminator="\n")
     w.writeheader()
     for r in rows:
-        w.writerow(r)
+        w.writerow({k: _cell(v) for k, v in r.items()})
     with atomic_open(path, "w", newline="") as fh:
         fh.write(buf.getvalue())
     return path
+
+
+def need_pyarrow():
+    """pyarrow, or a StudyError saying how to install it."""
+    try:
+        import pyarrow  # noqa: F401
+        import pyarrow.parquet  # noqa: F401
+    except ImportError:
+        raise StudyError("--format parquet needs pyarrow: pip install pyarrow "
+                         "(or pip install './python-harness[parquet]'); --format csv needs nothing") from None
+
+
+def write_results_parquet(study: Study, rows: Sequence[Mapping[str, object]], path: str) -> str:
+    """results.parquet: the columns of results.csv, typed (a column of numbers with a float is float64)."""
+    need_pyarrow()
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+    from .report import atomic_open
+    cols = result_columns(study)
+    data = {c: [r.get(c) for r in rows] for c in cols}
+    for c, xs in data.items():
+        nums = [x for x in xs if x is not None]
+        if nums and all(isinstance(x, (int, float)) and not isinstance(x, bool) for x in nums) \
+                and any(isinstance(x, float) for x in nums):
+            data[c] = [None if x is None else float(x) for x in xs]
+    table = pa.table(data)
+    with atomic_open(path, "wb") as fh:
+        pq.write_table(table, fh)
+    return path
+
+
+def write_results(study: Study, rows: Sequence[Mapping[str, object]], outdir: Path, fmt: str = "csv") -> str:
+    if fmt == "parquet":
+        return write_results_parquet(study, rows, str(outdir / "results.parquet"))
+    return write_results_csv(study, rows, str(outdir / "results.csv"))
 
 
 def read_cache(folder: Path, key: str) -> Optional[Dict[str, object]]:
@@ -604,7 +817,30 @@ def _dashboard(client) -> str:
     return client.dashboard_link or "not served"
 
 
-def connect(scheduler: Optional[str], workers: Optional[int], dashboard_address: str, verbose: bool = False):
+def security(scheduler: Optional[str], ca_file: Optional[str] = None, cert: Optional[str] = None,
+             key: Optional[str] = None):
+    """Dask's Security for a tls:// scheduler from certificate files (None: Dask's configuration,
+    distributed.comm.tls.*); StudyError for options that do not fit."""
+    given = {"--tls-ca-file": ca_file, "--tls-cert": cert, "--tls-key": key}
+    if not any(given.values()):
+        return None
+    if not scheduler or not scheduler.startswith("tls://"):
+        raise StudyError("--tls-ca-file / --tls-cert / --tls-key go with a --scheduler tls://HOST:PORT address")
+    for opt, f in given.items():
+        if f is None:
+            raise StudyError(f"{opt} missing: a TLS connection needs --tls-ca-file, --tls-cert and --tls-key")
+        if not os.path.isfile(f):
+            raise StudyError(f"{opt} {f}: no such file")
+    try:
+        from distributed.security import Security
+    except ImportError:
+        raise StudyError("a study needs Dask distributed (Python 3.10 or later): pip install 'dask[distributed]'") \
+            from None
+    return Security(tls_ca_file=ca_file, tls_client_cert=cert, tls_client_key=key, require_encryption=True)
+
+
+def connect(scheduler: Optional[str], workers: Optional[int], dashboard_address: str, verbose: bool = False,
+            security_=None):
     """(client, cluster or None): a LocalCluster on 127.0.0.1, or the existing scheduler (StudyError when it
     cannot be reached)."""
     try:
@@ -616,8 +852,9 @@ def connect(scheduler: Optional[str], workers: Optional[int], dashboard_address:
         logging.getLogger("distributed").setLevel(logging.WARNING)
     if scheduler:
         try:
-            client = Client(scheduler, timeout="5s")
-        except (OSError, TimeoutError, ValueError) as e:
+            kw = {"security": security_} if security_ is not None else {}
+            client = Client(scheduler, timeout="5s", **kw)
+        except (OSError, TimeoutError, ValueError, TypeError) as e:
             raise StudyError(f"--scheduler {scheduler}: cannot reach the scheduler ({e})".replace("\n", " ")) \
                 from None
         return client, None
@@ -630,8 +867,8 @@ def connect(scheduler: Optional[str], workers: Optional[int], dashboard_address:
 class Counter:
     """Progress of a study on stderr: one line, rewritten on a terminal; every 10 % otherwise."""
 
-    def __init__(self, total: int, enabled: bool):
-        self.total, self.enabled, self.tty = total, enabled, sys.stderr.isatty()
+    def __init__(self, total: int, enabled: bool, what: str = "study"):
+        self.total, self.enabled, self.tty, self.what = total, enabled, sys.stderr.isatty(), what
         self.t0 = time.perf_counter()
         self.last = -1
 
@@ -639,7 +876,7 @@ class Counter:
         if not self.enabled or not self.total:
             return
         n = done + cached
-        text = (f"  study: {n}/{self.total} tasks ({cached} cached, {failed} failed) "
+        text = (f"  {self.what}: {n}/{self.total} tasks ({cached} cached, {failed} failed) "
                 f"{time.perf_counter() - self.t0:6.1f} s")
         if self.tty:
             sys.stderr.write("\r" + text + ("\n" if n >= self.total else ""))
@@ -649,44 +886,54 @@ class Counter:
         sys.stderr.flush()
 
 
-def run(study: Study, out: str, scheduler: Optional[str] = None, workers: Optional[int] = None,
-        dashboard_address: str = "127.0.0.1:8787", quiet: bool = False, argv=None,
-        verbose: bool = False) -> Dict[str, object]:
-    """Run the study's tasks not in the cache; write results.csv and study.json; return study.json's content."""
-    from . import provenance, report
-    t_start = time.perf_counter()
-    outdir = Path(report.check_out_dir(out))
-    cache = outdir / "cache"
-    cache.mkdir(exist_ok=True)
-    results: Dict[str, Dict[str, object]] = {}
-    from_cache = set()
-    for t in study.tasks:
-        if t.key not in results:
-            r = read_cache(cache, t.key)
+class Runner:
+    """Runs tasks on one Dask client (started on first use, kept until :meth:`close`) with the cache of a
+    folder; the study and the calibration (every generation) use the same one."""
+
+    def __init__(self, cache: Path, scheduler: Optional[str] = None, workers: Optional[int] = None,
+                 dashboard_address: str = "127.0.0.1:8787", quiet: bool = False, verbose: bool = False,
+                 security_=None):
+        self.cache = cache
+        self.cache.mkdir(exist_ok=True)
+        self.scheduler, self.workers, self.dashboard_address = scheduler, workers, dashboard_address
+        self.quiet, self.verbose, self.security = quiet, verbose, security_
+        self.client = self.cluster = None
+        self.info: Dict[str, object] = {"scheduler": scheduler or "LocalCluster", "workers": None}
+
+    def _connect(self, name: str, n_tasks: int, n_todo: int, n_cached: int):
+        if self.client is None:
+            self.client, self.cluster = connect(self.scheduler, self.workers, self.dashboard_address,
+                                                self.verbose, self.security)
+            info = self.client.scheduler_info()
+            self.info = {"scheduler": self.client.scheduler.address, "dashboard": _dashboard(self.client),
+                         "workers": len(info.get("workers", {})), "local_cluster": self.cluster is not None}
+            if not self.quiet:
+                print(f"dht-harness {name}: {n_tasks} task(s), {n_todo} to run, {n_cached} cached; scheduler "
+                      f"{self.info['scheduler']} with {self.info['workers']} worker(s); dashboard "
+                      f"{self.info['dashboard']}", file=sys.stderr)
+
+    def results(self, study: Study, tasks: Sequence[Task], name: str = "study"):
+        """(key -> result, keys taken from the cache, tasks run now, tasks failed now) for these tasks."""
+        from . import report
+        results: Dict[str, Dict[str, object]] = {}
+        from_cache = set()
+        todo: Dict[str, Task] = {}
+        for t in tasks:
+            if t.key in results or t.key in todo:
+                continue
+            r = read_cache(self.cache, t.key)
             if r is not None:
                 results[t.key] = r
                 from_cache.add(t.key)
-    todo = {}
-    for t in study.tasks:
-        if t.key not in results and t.key not in todo:
-            todo[t.key] = t
-    n_cached = sum(1 for t in study.tasks if t.key in from_cache)
-    done = failed = 0
-    progress = Counter(len(study.tasks), not quiet)
-    cluster_info: Dict[str, object] = {"scheduler": scheduler or "LocalCluster", "workers": None}
-    if todo:
-        client, cluster = connect(scheduler, workers, dashboard_address, verbose)
-        try:
-            info = client.scheduler_info()
-            cluster_info = {"scheduler": client.scheduler.address, "dashboard": _dashboard(client),
-                            "workers": len(info.get("workers", {})),
-                            "local_cluster": cluster is not None}
-            if not quiet:
-                print(f"dht-harness study {study.name}: {len(study.tasks)} task(s), {len(todo)} to run, "
-                      f"{n_cached} cached; scheduler {cluster_info['scheduler']} with {cluster_info['workers']} "
-                      f"worker(s); dashboard {cluster_info['dashboard']}", file=sys.stderr)
+            else:
+                todo[t.key] = t
+        n_cached = sum(1 for t in tasks if t.key in from_cache)
+        done = failed = 0
+        progress = Counter(len(tasks), not self.quiet, name)
+        if todo:
+            self._connect(name, len(tasks), len(todo), n_cached)
             from distributed import as_completed
-            futures = {client.submit(run_task, task_payload(study, t), key=f"dht-task-{k}", pure=False): k
+            futures = {self.client.submit(run_task, task_payload(study, t), key=f"dht-task-{k}", pure=False): k
                        for k, t in todo.items()}
             progress(0, 0, n_cached)
             for fut in as_completed(list(futures)):
@@ -696,34 +943,74 @@ def run(study: Study, out: str, scheduler: Optional[str] = None, workers: Option
                 else:
                     exc = fut.exception()
                     r = {"key": k, "status": "failed", "message": f"{type(exc).__name__}: {exc}", "events": [],
-                         "paper_event": None, "summary": None}
-                report.write_json(r, str(cache / f"{k}.json"))
+                         "paper_event": None, "summary": None, "engine": study.engine}
+                report.write_json(r, str(self.cache / f"{k}.json"))
                 results[k] = r
-                n = sum(1 for t in study.tasks if t.key == k)
+                n = sum(1 for t in tasks if t.key == k)
                 done += n
                 failed += n if r["status"] == "failed" else 0
                 progress(done, failed, n_cached)
                 fut.release()
-        finally:
-            client.close()
-            if cluster is not None:
-                cluster.close()
-    rows = [result_row(study, t, results[t.key], t.key in from_cache) for t in study.tasks]
-    failed_total = sum(1 for t in study.tasks if results[t.key]["status"] == "failed")
-    report_csv = write_results_csv(study, rows, str(outdir / "results.csv"))
+        return results, from_cache, done, failed
+
+    def close(self):
+        if self.client is not None:
+            self.client.close()
+        if self.cluster is not None:
+            self.cluster.close()
+        self.client = self.cluster = None
+
+
+def engine_record(study: Study) -> Dict[str, object]:
+    """What study.json records of the engine."""
+    from .provenance import sha256_file
+    rec: Dict[str, object] = {"engine": study.engine}
+    if study.engine == "native" and study.master_binary:
+        rec["dht_master"] = {"path": study.master_binary, "sha256": sha256_file(study.master_binary)}
+        rec["task_timeout_s"] = study.timeout_s
+    return rec
+
+
+def provenance_of(study: Study, cluster_info: Mapping[str, object], argv=None) -> Dict[str, object]:
+    from . import provenance
     fmus = {"plant": provenance.fmu_record(study.plant)}
     for label, c in zip(study.labels, study.controllers):
         fmus[f"controller {label}"] = provenance.fmu_record(c)
     cycles = {s.cycle.values_sha256: s.cycle for s in study.scenarios}
-    prov = provenance.collect(fmus, next(iter(cycles.values())).record() if len(cycles) == 1 else None,
-                              {"step_size_s": STEP_DEFAULT_S, "cluster": cluster_info}, study.warnings, argv=argv)
-    doc = {"provenance": prov,
+    return provenance.collect(fmus, next(iter(cycles.values())).record() if len(cycles) == 1 else None,
+                              {"step_size_s": STEP_DEFAULT_S, "cluster": dict(cluster_info),
+                               **engine_record(study)}, study.warnings, argv=argv)
+
+
+def run(study: Study, out: str, scheduler: Optional[str] = None, workers: Optional[int] = None,
+        dashboard_address: str = "127.0.0.1:8787", quiet: bool = False, argv=None,
+        verbose: bool = False, fmt: str = "csv", security_=None) -> Dict[str, object]:
+    """Run the study's tasks not in the cache; write results.csv (or .parquet) and study.json; return
+    study.json's content."""
+    from . import report
+    if fmt not in FORMATS:
+        raise StudyError(f"--format {fmt!r}: expected one of {', '.join(FORMATS)}")
+    if fmt == "parquet":
+        need_pyarrow()
+    t_start = time.perf_counter()
+    outdir = Path(report.check_out_dir(out))
+    runner = Runner(outdir / "cache", scheduler, workers, dashboard_address, quiet, verbose, security_)
+    try:
+        results, from_cache, done, _ = runner.results(study, study.tasks, f"study {study.name}")
+    finally:
+        runner.close()
+    rows = [result_values(study, t, results[t.key], t.key in from_cache) for t in study.tasks]
+    failed_total = sum(1 for t in study.tasks if results[t.key]["status"] == "failed")
+    n_cached = sum(1 for t in study.tasks if t.key in from_cache)
+    path = write_results(study, rows, outdir, fmt)
+    doc = {"provenance": provenance_of(study, runner.info, argv),
            "counts": {"tasks": len(study.tasks), "done": done, "failed": failed_total, "cached": n_cached,
                       "ok": len(study.tasks) - failed_total},
            "wall_time_s": time.perf_counter() - t_start,
            "spec": {"file": study.path, "sha256": study.sha256, "content": study.doc},
            "scenarios": [s.record() for s in study.scenarios], "sampling": study.method,
-           "parameters": study.parameters, "samples": study.samples,
-           "results": os.path.relpath(report_csv, outdir)}
+           "parameters": study.parameters, "columns": [c.record() for c in study.columns],
+           "link_copies": study.link_copies, "samples": study.samples,
+           "results": os.path.relpath(path, outdir)}
     report.write_json(doc, str(outdir / "study.json"))
     return doc
