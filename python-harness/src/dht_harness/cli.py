@@ -1,4 +1,4 @@
-"""Command line: dht-harness run | compare | params | ssp | study (``dht-harness --help``).
+"""Command line: dht-harness run | compare | params | ssp | study | calibrate | front (``dht-harness --help``).
 
 Options follow FMPy's names where FMPy has them (``--start-time``, ``--stop-time``,
 ``--step-size``, ``--output-interval``, ``--output-variables``, ``--start-values``,
@@ -788,6 +788,68 @@ def cmd_study(args) -> int:
     return 0
 
 
+def cmd_calibrate(args) -> int:
+    from . import calibrate as cb
+    security = check_cluster_options(args)
+    if args.compare_front:
+        cb.study_points(args.compare_front)      # a file that is no study's results: one line, exit 2
+    cal = cb.load(args.spec, args.engine)       # every check of the specification, before anything runs
+    cal.study.timeout_s = args.task_timeout
+    for w in cal.study.warnings:
+        print(f"dht-harness: warning: {w}", file=sys.stderr)
+    per = len(cal.study.scenarios) * len(cal.study.samples)
+    if args.check:
+        print(f"{cal.study.path}: {len(cal.variables)} variable(s), {per} task(s) per candidate, "
+              f"NSGA-II {cal.pop_size} x {cal.generations} generation(s): up to {per * cal.pop_size * cal.generations}"
+              f" task(s) + {per} for the defaults + {2 * len(cal.heldout.scenarios) if cal.heldout else 0} held-out")
+        return 0
+    doc = cb.run(cal, args.out, scheduler=args.scheduler, workers=args.workers,
+                 dashboard_address=args.dashboard_address, quiet=args.quiet, verbose=bool(args.verbose),
+                 security_=security, compare_front=args.compare_front, argv=getattr(args, "argv", None))
+    names = [c for _, c in cb.OBJECTIVES]
+    d, c = doc["defaults"]["objectives"], doc["chosen"]["objectives"]
+    print(f"calibrate {cal.study.name}: {doc['candidates']} candidate(s), {doc['feasible']} feasible, front of "
+          f"{doc['front_points']}; tasks {doc['task_counts']['run']} run, {doc['task_counts']['cached']} cached; "
+          f"{doc['wall_time_s']:.1f} s")
+    print(f"  {cal.aggregate} over the scenario set: " + ", ".join(
+        f"{n} {a:.4g} (defaults) -> {b:.4g} (chosen)" for n, a, b in zip(names, d, c)))
+    print(f"  chosen by {doc['chosen']['rule']}: " + ", ".join(f"{k} = {v:.6g}" for k, v in doc["chosen"]["values"].items()))
+    if doc["heldout"]:
+        print(cb.heldout_table(doc["heldout"]))
+    if doc["compare_front"]:
+        cf = doc["compare_front"]
+        print(f"  compared front: {cf['front_points_dominated']} of its {cf['front_points']} non-dominated point(s) "
+              f"dominated in (max |jerk|, slip work) by the calibration front")
+    print(f"results in {os.path.abspath(args.out)}: front.csv, front.png, chosen.ssv, heldout.csv, calibration.json")
+    return 0
+
+
+def cmd_front(args) -> int:
+    from . import calibrate as cb
+    from .report import md_table
+    pts = cb.study_points(args.results, args.aggregate, args.controller)
+    ok = [p for p in pts if p[4] == 0]
+    if not ok:
+        raise UsageError(f"{args.results}: no point without a failed task or an incomplete switch")
+    F = [p[3] for p in ok]
+    nd = sorted(cb.non_dominated([f[:2] for f in F]), key=lambda i: F[i][0])
+    cal = cb.read_front_csv(args.calibration) if args.calibration else []
+    dom = cb.dominance_2d(cal, [F[i] for i in nd]) if cal else [None] * len(nd)
+    rows = [[", ".join(f"{k} = {v:.4g}" for k, v in ok[i][2].items()) or f"sample {ok[i][1]}", f"{F[i][0]:.2f}",
+             f"{F[i][1]:.0f}", f"{F[i][2]:.2f}", "" if d is None else ("yes" if d else "no")]
+            for i, d in zip(nd, dom)]
+    print(md_table(["non-dominated point (jerk, slip work)", f"max |jerk| [m/s^3] ({args.aggregate})",
+                    "slip work [J]", "switch time [s]", "dominated by the calibration front"], rows))
+    if cal:
+        print(f"{sum(bool(d) for d in dom)} of {len(nd)} non-dominated point(s) of {args.results} are dominated in "
+              f"(max |jerk|, slip work) by {args.calibration} ({len(cal)} point(s))")
+    if args.out:
+        cb.front_figure(args.out, cal, None, None, F, compare_label=cb._compare_label(ok, args.results),
+                        label="calibration front" if cal else "")
+        print(f"figure: {os.path.abspath(args.out)}")
+    return 0
+
+
 def check_cluster_options(args):
     """The checks of the cluster options study and calibrate share (UsageError); Dask's Security or None."""
     from . import study as st
@@ -992,6 +1054,34 @@ def build_parser() -> argparse.ArgumentParser:
                     help="results.csv (default) or results.parquet (needs pyarrow)")
     st.add_argument("--check", action="store_true", help="check the specification, print the task count, run nothing")
     st.set_defaults(func=cmd_study)
+
+    cb = command("calibrate", help="multi-objective calibration of a controller's parameters (NSGA-II) on Dask",
+                 description="Optimise the [calibration.variables] of the SPEC's one controller with pymoo's NSGA-II "
+                             "over its scenarios x plant samples (objectives max |jerk|, slip work, switch time, "
+                             "each the worst or the 95th percentile over the tasks), on the study machinery (same "
+                             "engines, cluster and cache), and write <out>/front.csv, front.png, chosen.ssv, "
+                             "heldout.csv, heldout.md, calibration.json. Format: python-harness/README.md.")
+    cb.add_argument("spec", metavar="SPEC.toml", help="the calibration specification (TOML)")
+    cb.add_argument("--out", default=os.path.join("results", "calibrate"), metavar="DIR",
+                    help="output folder (default: %(default)s)")
+    cluster_options(cb)
+    cb.add_argument("--compare-front", metavar="RESULTS.csv",
+                    help="a study's results.csv (e.g. studies/baseline-front.toml's) drawn with its non-dominated "
+                         "front on the axes of front.png")
+    cb.add_argument("--check", action="store_true", help="check the specification, print the task counts, run nothing")
+    cb.set_defaults(func=cmd_calibrate)
+
+    fr = command("front", help="a study's jerk / slip-work points and their non-dominated front",
+                 description="Reduce a study's results.csv to one point per controller and sample (the worst, or "
+                             "the 95th percentile, over its scenarios, as calibrate does), print the non-dominated "
+                             "points in (max |jerk|, slip work) and, with --calibration, whether a calibration's "
+                             "front.csv dominates each; --out draws them.")
+    fr.add_argument("results", metavar="RESULTS.csv", help="a study's results.csv")
+    fr.add_argument("--calibration", metavar="FRONT.csv", help="a calibration's front.csv")
+    fr.add_argument("--aggregate", choices=("worst", "p95"), default="worst")
+    fr.add_argument("--controller", metavar="LABEL", help="only this controller's rows")
+    fr.add_argument("--out", metavar="FIG.png", help="write the figure (png, svg or pdf)")
+    fr.set_defaults(func=cmd_front)
     return p
 
 

@@ -243,3 +243,37 @@ def read_for_controllers(file_or_name: str):
     path = resolve(file_or_name, "--controller-params")
     name, params, digest = read_ssv(path)
     return str(Path(path).resolve()), name, params, digest
+
+
+def write_ssv(path: str, name: str, values: Dict[str, object], model_description, role: str = "plant",
+              description: str = "", generation_tool: str = "") -> str:
+    """Write ``values`` (parameter name -> value) as an SSP 1.0 parameter-value file for the FMU of
+    ``model_description``, each checked as :func:`check` reads it back (a parameter, inside its min/max;
+    the value element of its type, the unit of the model description), atomically."""
+    from .master import unit_of
+    from .report import atomic_open
+    ET.register_namespace("ssv", SSV_NS)
+    attrs = {"version": "1.0", "name": name}
+    if description:
+        attrs["description"] = description
+    if generation_tool:
+        attrs["generationTool"] = generation_tool
+    root = ET.Element(_Q + "ParameterSet", attrs)
+    ps = ET.SubElement(root, _Q + "Parameters")
+    for n, x in values.items():
+        v = plant_parameter(path, n, model_description, role)
+        typ = "Integer" if v.type == "Enumeration" else v.type
+        if typ == "Boolean":
+            text = "true" if x else "false"
+        else:
+            text = str(int(x)) if typ == "Integer" else repr(float(x))
+            check_bounds(f"{path}: {n}", text, float(x), v)
+        a = {"value": text}
+        if typ == "Real" and unit_of(v):
+            a["unit"] = unit_of(v)
+        ET.SubElement(ET.SubElement(ps, _Q + "Parameter", {"name": n}), _Q + typ, a)
+    ET.indent(root, "  ")
+    data = b'<?xml version="1.0" encoding="UTF-8"?>\n' + ET.tostring(root, encoding="utf-8") + b"\n"
+    with atomic_open(path, "wb") as fh:
+        fh.write(data)
+    return path

@@ -455,8 +455,9 @@ def _labels(mds) -> List[str]:
     return lab([md.modelName for md in mds])
 
 
-def load(path: str, engine_override: Optional[str] = None) -> Study:
-    """Read, expand and check a specification (StudyError on anything wrong)."""
+def load(path: str, engine_override: Optional[str] = None, extra_keys: Sequence[str] = ()) -> Study:
+    """Read, expand and check a specification (StudyError on anything wrong); ``extra_keys``: further
+    top-level keys the caller reads from ``Study.doc`` (the calibration's)."""
     from . import vehicle
     from .master import FmuError, model_description
     p = Path(path)
@@ -465,7 +466,8 @@ def load(path: str, engine_override: Optional[str] = None) -> Study:
         raw, doc = vehicle.read_toml(str(path), where, StudyError)
     except vehicle.VehicleError as e:     # tomllib missing
         raise StudyError(f"{where}: {e}") from None
-    _keys(where, doc, ("name", "description", "plant", "controllers", "engine", "scenarios", "samples"))
+    _keys(where, doc, ("name", "description", "plant", "controllers", "engine", "scenarios", "samples")
+          + tuple(extra_keys))
     base = p.resolve().parent
     for k in ("name", "description"):
         if k in doc:
@@ -521,9 +523,13 @@ def _nominal(v, base: Mapping[str, object]) -> float:
     return float(x)
 
 
-def add_tasks(study: Study, si: int, ki: int, extra: Optional[Mapping[str, object]] = None):
-    """The tasks of scenario si and sample ki, one per controller (checked, keyed), appended to study.tasks;
-    ``extra``: controller start values set on top (calibration candidates)."""
+def add_tasks(study: Study, si: int, ki: int, extra: Optional[Mapping[str, object]] = None,
+              into: Optional[List[Task]] = None) -> List[Task]:
+    """The tasks of scenario si and sample ki, one per controller (checked, keyed), appended to ``into``
+    (default study.tasks) and returned; ``extra``: controller start values set on top (calibration
+    candidates)."""
+    into = study.tasks if into is None else into
+    new: List[Task] = []
     from . import vehicle
     sc, smp = study.scenarios[si], study.samples[ki]
     plant_md, ctrl_mds = study.plant_md, study.ctrl_mds
@@ -562,9 +568,11 @@ def add_tasks(study: Study, si: int, ki: int, extra: Optional[Mapping[str, objec
         cv.update(ctrl_set[ci])
         for nm, v in (extra or {}).items():
             cv[nm] = _checked(f"{w}: controller.{nm} of {study.labels[ci]}", cvars[ci][nm], v)
-        t = Task(len(study.tasks), ci, si, ki, plant_values, cv)
+        t = Task(len(into), ci, si, ki, plant_values, cv)
         t.key = task_key(study, t)
-        study.tasks.append(t)
+        into.append(t)
+        new.append(t)
+    return new
 
 
 def _engine(where: str, value, override: Optional[str]) -> Tuple[str, Optional[str], str]:
