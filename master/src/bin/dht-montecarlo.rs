@@ -17,6 +17,10 @@ use std::sync::Mutex;
 const HELP: &str = "\
 dht-montecarlo: parameter-spread Monte-Carlo of the E-to-H switch at 606.85 s (WLTC class 3b)
 
+Legacy engine with a fixed list of factors (master/MONTECARLO.md). The user tool is
+`dht-harness study SPEC.toml` (studies/montecarlo-wltc.toml draws the same nine factors),
+with any parameters, cycles, windows, a cluster and one result format.
+
 Every run draws independent uniform factors and scales the plant's nominal
 start values (read from the plant FMU's modelDescription) with them:
 

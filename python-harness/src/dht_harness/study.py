@@ -16,6 +16,7 @@ A specification::
     description = "..."                    # optional
     plant = "dist/DhtPlant.fmu"            # optional: default the project's plant
     controllers = ["baseline", "coordinated", "my/controller.fmu"]   # shipped names or FMU files
+    engine = "auto"                        # optional: auto (default) | native | fmpy (--engine wins)
 
     [[scenarios]]                          # any number; default: one, the whole WLTC class 3b
     name = "paper-window"                  # optional
@@ -31,6 +32,25 @@ A specification::
     "plant.m" = [1700.0, 1889.0, 2100.0]   # grid: values, or {min, max, n} (evenly spaced)
     # random / lhs: n = 16, seed = 1 under [samples], and {min = .., max = ..} per parameter
     # table: parameters = ["plant.m", "plant.mu_d"] and rows = [[1800.0, 0.11], ...] under [samples]
+    "plant.J_e" = {factor = [0.8, 1.2]}    # a factor of the nominal value (random / lhs: the range;
+                                           #   grid: the factors, e.g. [0.9, 1.0, 1.1])
+    clutch_friction = {factor = [0.8, 1.2], sets = ["plant.mu_d", "plant.mu_s"]}   # one draw, several
+    bus_latency = {min = 0.0, max = 0.03, sets = ["plant.t_cmd_delay", "plant.t_meas_delay"]}
+    # link_copies = false under [samples]: sampled plant values do not set the controllers' copies
+
+A key under [samples.parameters] is a column of results.csv. ``plant.NAME`` / ``controller.NAME`` sets
+that parameter; any other name is a group and needs ``sets = [...]``, the parameters its one draw sets.
+``{factor = ...}`` draws a factor (the column holds the factor) that multiplies each parameter's nominal
+value: the scenario's preset value where the preset sets it, else the FMU's start value (an Integer is
+rounded); otherwise the drawn number is the value. Every value a factor gives is checked against the
+variable's min/max, task by task, before anything runs.
+
+Engines: ``native`` runs each task on a ``dht-master serve`` process (:mod:`dht_harness.native`), one per
+worker process, its FMU instances reused with fmi2Reset (about ten times faster than FMPy; metrics equal
+to FMPy's to 1e-9); ``fmpy`` on :func:`dht_harness.master.simulate`; ``auto`` is native when the
+dht-master binary is found, else FMPy (with a warning). A native task that takes longer than the task
+timeout (``--task-timeout``, default 120 s), or whose process dies, fails with the message; the process
+is started again for the next task.
 
 Paths are relative to the specification's folder. Parameters are addressed
 ``plant.NAME`` or ``controller.NAME`` (a parameter of every controller of the
@@ -42,14 +62,16 @@ Every error in a specification (unknown key, parameter or file, a value outside
 the variable's min/max, a sample count of zero) is a :class:`StudyError`, one
 line, found before any task runs (exit status 2).
 
-Results in ``OUT`` (``--out``, default ``results/study``): ``results.csv``, one
+Results in ``OUT`` (``--out``, default ``results/study``): ``results.csv`` (``--format parquet``:
+``results.parquet``, the same columns typed, with pyarrow), one
 row per task (inputs, the metrics of the paper's event on WLTC class 3b or
 else the first event, the worst values over all events, ``events_json`` with
 every event's metrics, ``status`` ok/failed and ``message``), ``study.json``
 (the provenance block, the counts, the specification), and ``cache/KEY.json``
 per task, KEY the SHA-256 of its inputs (FMU hashes, every start value set,
-scenario, step): a rerun takes every finished task from there, and a task that
-failed is recorded once as failed and not run again.
+scenario, step, and the engine unless it is FMPy): a rerun takes every finished task from there, and a
+task that failed is recorded once as failed and not run again. :class:`Runner` runs batches of tasks on one
+client with this cache; :mod:`dht_harness.calibrate` runs its generations through it.
 """
 from __future__ import annotations
 
