@@ -8,6 +8,20 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
+DIST = Path(os.environ.get("DHT_DIST", os.environ.get("DHT_FMU_DIR", ROOT / "dist")))
+FMUS = ("DhtPlant.fmu", "DhtCoordinatedController.fmu", "DhtBaselineController.fmu")
+
+
+@pytest.fixture(scope="session")
+def dist_fmus():
+    """The folder of the three FMUs; the test is skipped when one is absent (failed with DHT_REQUIRE_FMUS=1)."""
+    missing = [n for n in FMUS if not (DIST / n).is_file()]
+    if missing:
+        msg = f"{', '.join(missing)} absent from {DIST}: cargo run --release -p packaging"
+        if os.environ.get("DHT_REQUIRE_FMUS") == "1":
+            pytest.fail(msg)
+        pytest.skip(msg)
+    return DIST
 
 
 @pytest.fixture(scope="session")

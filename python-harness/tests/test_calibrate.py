@@ -19,14 +19,6 @@ DIST = Path(os.environ.get("DHT_DIST", os.environ.get("DHT_FMU_DIR", ROOT / "dis
 TINY = ROOT / "studies" / "calibrate-tiny.toml"
 
 
-def need_fmus():
-    missing = [n for n in ("DhtPlant.fmu", "DhtCoordinatedController.fmu", "DhtBaselineController.fmu")
-               if not (DIST / n).is_file()]
-    if missing:
-        msg = f"{', '.join(missing)} absent from {DIST}: cargo run --release -p packaging"
-        if os.environ.get("DHT_REQUIRE_FMUS") == "1":
-            pytest.fail(msg)
-        pytest.skip(msg)
 
 
 # ----------------------------------------------------------------------------- the definitions
@@ -59,8 +51,7 @@ def test_front_choice_and_dominance():
 # ----------------------------------------------------------------------------- end to end
 
 @pytest.fixture(scope="module")
-def tiny(tmp_path_factory):
-    need_fmus()
+def tiny(tmp_path_factory, dist_fmus):
     pytest.importorskip("pymoo")
     out = tmp_path_factory.mktemp("cal") / "tiny"
     assert cli.main(["calibrate", str(TINY), "--out", str(out), "-q", "--dashboard-address", "127.0.0.1:0"]) == 0
@@ -157,8 +148,7 @@ def test_front_command_against_the_calibration(tiny, tmp_path, capsys):
      "unknown key 'windwo'"),
     ('[calibration]\npopsize = 3\n', "unknown key 'popsize'"),
 ])
-def test_bad_calibration_spec_exit_2(tmp_path, capsys, text, message):
-    need_fmus()
+def test_bad_calibration_spec_exit_2(tmp_path, capsys, text, message, dist_fmus):
     p = tmp_path / "c.toml"
     p.write_text('controllers = ["coordinated"]\n[[scenarios]]\nwindow = "0:40"\n' + text)
     out = tmp_path / "out"
@@ -169,8 +159,7 @@ def test_bad_calibration_spec_exit_2(tmp_path, capsys, text, message):
     assert not out.exists()
 
 
-def test_bad_calibrate_options_exit_2(tmp_path, capsys):
-    need_fmus()
+def test_bad_calibrate_options_exit_2(tmp_path, capsys, dist_fmus):
     two = tmp_path / "two.toml"
     two.write_text('controllers = ["coordinated", "baseline"]\n[calibration]\n[calibration.variables]\n'
                    'p_lock_rate = {min = 1.0, max = 5.0}\n')

@@ -19,14 +19,8 @@ SMOKE = ROOT / "studies" / "smoke.toml"
 
 
 @pytest.fixture(autouse=True)
-def need_fmus():
-    missing = [n for n in ("DhtPlant.fmu", "DhtCoordinatedController.fmu", "DhtBaselineController.fmu")
-               if not (DIST / n).is_file()]
-    if missing:
-        msg = f"{', '.join(missing)} absent from {DIST}: cargo run --release -p packaging"
-        if os.environ.get("DHT_REQUIRE_FMUS") == "1":
-            pytest.fail(msg)
-        pytest.skip(msg)
+def need_fmus(dist_fmus):
+    return dist_fmus
 
 
 def spec(tmp_path, text, name="s.toml"):
