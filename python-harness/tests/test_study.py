@@ -41,10 +41,15 @@ def rows(out):
 # ----------------------------------------------------------------------------- specifications
 
 def test_shipped_specs_expand():
-    for name, n in (("smoke", 12), ("sweep", 45), ("montecarlo", 384)):
+    for name, n in (("smoke", 12), ("sweep", 45), ("montecarlo", 384), ("montecarlo-wltc", 400),
+                    ("baseline-front", 216)):
         s = st.load(str(ROOT / "studies" / f"{name}.toml"))
         assert len(s.tasks) == n, name
         assert len({t.index for t in s.tasks}) == n
+    from dht_harness import calibrate
+    for name in ("calibrate", "calibrate-tiny"):
+        c = calibrate.load(str(ROOT / "studies" / f"{name}.toml"))
+        assert c.variables and c.heldout is not None and len(c.study.controllers) == 1
     s = st.load(str(SMOKE))
     assert len(s.tasks) <= 12 and {sc.window for sc in s.scenarios} == {(590.0, 620.0)}
     assert len(s.controllers) == 2 and any(sc.extra_cmd_delay_s for sc in s.scenarios)
