@@ -298,7 +298,7 @@ def front_figure(path: str, F: Sequence[Sequence[float]], chosen: Optional[int] 
     if fmt_title:
         ax.set_title(fmt_title, fontsize=9)
     ax.grid(True, alpha=0.3)
-    ax.legend(fontsize=8)
+    ax.legend(fontsize=8, loc="upper left")   # both fronts lie low (small slip work) or right
     fig.tight_layout()
     fmt = os.path.splitext(path)[1].lstrip(".") or "png"
     with atomic_open(path, "wb") as fh:
