@@ -4,7 +4,7 @@
 //! request line is answered with an error reply, the server going on.
 
 use dht_master::serve::{serve, Request, Server};
-use dht_tests::packaged_fmu;
+use dht_host::packaged_fmu;
 use serde_json::Value;
 use std::io::Cursor;
 use std::process::{Command, Stdio};
