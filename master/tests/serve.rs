@@ -3,8 +3,8 @@
 //! other start values in between, and after a failed request), and a bad
 //! request line is answered with an error reply, the server going on.
 
-use dht_master::serve::{serve, Request, Server};
 use dht_host::packaged_fmu;
+use dht_master::serve::{serve, Request, Server};
 use serde_json::Value;
 use std::io::Cursor;
 use std::process::{Command, Stdio};
