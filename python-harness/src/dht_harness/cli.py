@@ -771,16 +771,12 @@ def cmd_study(args) -> int:
     from . import study as st
     security = check_cluster_options(args)
     study = st.load(args.spec, args.engine)   # every check of the specification, before anything runs
-    study.timeout_s = args.task_timeout
-    for w in study.warnings:
-        print(f"dht-harness: warning: {w}", file=sys.stderr)
+    _prepare(study, args)
     if args.check:
         print(f"{study.path}: {len(study.tasks)} task(s) = {len(study.controllers)} controller(s) x "
               f"{len(study.scenarios)} scenario(s) x {len(study.samples)} sample(s) ({study.method})")
         return 0
-    doc = st.run(study, args.out, scheduler=args.scheduler, workers=args.workers,
-                 dashboard_address=args.dashboard_address, quiet=args.quiet, argv=getattr(args, "argv", None),
-                 verbose=bool(args.verbose), fmt=args.format, security_=security)
+    doc = st.run(study, args.out, fmt=args.format, **_cluster_kwargs(args, security))
     c = doc["counts"]
     print(f"study {study.name}: {c['tasks']} task(s) on {study.engine}: {c['done']} run now, {c['cached']} "
           f"from the cache, {c['ok']} ok, {c['failed']} failed; {doc['wall_time_s']:.1f} s")
@@ -794,18 +790,14 @@ def cmd_calibrate(args) -> int:
     if args.compare_front:
         cb.study_points(args.compare_front)      # a file that is no study's results: one line, exit 2
     cal = cb.load(args.spec, args.engine)       # every check of the specification, before anything runs
-    cal.study.timeout_s = args.task_timeout
-    for w in cal.study.warnings:
-        print(f"dht-harness: warning: {w}", file=sys.stderr)
+    _prepare(cal.study, args)
     per = len(cal.study.scenarios) * len(cal.study.samples)
     if args.check:
         print(f"{cal.study.path}: {len(cal.variables)} variable(s), {per} task(s) per candidate, "
               f"NSGA-II {cal.pop_size} x {cal.generations} generation(s): up to {per * cal.pop_size * cal.generations}"
               f" task(s) + {per} for the defaults + {2 * len(cal.heldout.scenarios) if cal.heldout else 0} held-out")
         return 0
-    doc = cb.run(cal, args.out, scheduler=args.scheduler, workers=args.workers,
-                 dashboard_address=args.dashboard_address, quiet=args.quiet, verbose=bool(args.verbose),
-                 security_=security, compare_front=args.compare_front, argv=getattr(args, "argv", None))
+    doc = cb.run(cal, args.out, compare_front=args.compare_front, **_cluster_kwargs(args, security))
     names = [c for _, c in cb.OBJECTIVES]
     d, c = doc["defaults"]["objectives"], doc["chosen"]["objectives"]
     print(f"calibrate {cal.study.name}: {doc['candidates']} candidate(s), {doc['feasible']} feasible, front of "
@@ -848,6 +840,19 @@ def cmd_front(args) -> int:
                         label="calibration front" if cal else "")
         print(f"figure: {os.path.abspath(args.out)}")
     return 0
+
+
+def _prepare(study, args):
+    """The task timeout of the options on a loaded study; its warnings on stderr."""
+    study.timeout_s = args.task_timeout
+    for w in study.warnings:
+        print(f"dht-harness: warning: {w}", file=sys.stderr)
+
+
+def _cluster_kwargs(args, security) -> dict:
+    """The keyword arguments of study.run and calibrate.run from the cluster options."""
+    return dict(scheduler=args.scheduler, workers=args.workers, dashboard_address=args.dashboard_address,
+                quiet=args.quiet, verbose=bool(args.verbose), security_=security, argv=getattr(args, "argv", None))
 
 
 def check_cluster_options(args):
