@@ -27,7 +27,9 @@
 use dht_controller::CoordinatedController;
 use dht_fmi::ffi::*;
 use dht_fmi::{abi, FmuModel, NoLog};
-use dht_master::cosim::{communication_points, nominal_times, simulate, Options, STEP_S};
+use dht_host::connect::exchange_type;
+use dht_host::{connect_by_name, BaseType, Input, ScalarVariable};
+use dht_master::cosim::{communication_points, nominal_times, simulate, Options, STEP_S, V_TARGET};
 use dht_master::cycle::{load_wltc, Cycle};
 use dht_plant::DhtPlant;
 use std::alloc::{GlobalAlloc, Layout, System};
@@ -98,8 +100,8 @@ impl Clock {
 
 // ----------------------------------------------------------------------------- direct Rust models
 
-/// Values per row of the native record (26 + 7 Reals, 7 Integers/Booleans).
-const ROW_REALS: usize = 33;
+/// Values per row of the direct record (27 + 7 Reals, 7 Integers/Booleans).
+const ROW_REALS: usize = 34;
 const ROW_INTS: usize = 7;
 
 #[inline]
@@ -132,6 +134,7 @@ fn record_row(p: &DhtPlant, c: &CoordinatedController, reals: &mut Vec<f64>, int
         y.e_damp,
         y.e_merge,
         y.e_residual,
+        y.e_sync,
     ]);
     let o = &c.y;
     reals.extend_from_slice(&[o.t_eng_req, o.t_isg_req, o.t_tm_req, o.p_clutch_cmd, o.t_brake_req, o.t_dem, o.v_ref]);
@@ -211,10 +214,6 @@ fn callbacks() -> fmi2CallbackFunctions {
     fmi2CallbackFunctions { logger: Some(l), allocateMemory: None, freeMemory: None, stepFinished: None, componentEnvironment: std::ptr::null_mut() }
 }
 
-fn vrs<M: FmuModel>(names: &[&str]) -> Vec<u32> {
-    names.iter().map(|n| M::variables().iter().find(|v| v.name == *n).unwrap_or_else(|| panic!("no variable {n}")).vr).collect()
-}
-
 unsafe fn instantiate<M: FmuModel>(cb: &fmi2CallbackFunctions, name: &str) -> fmi2Component {
     let name = CString::new(name).unwrap();
     let guid = CString::new(M::GUID).unwrap();
@@ -226,46 +225,75 @@ unsafe fn instantiate<M: FmuModel>(cb: &fmi2CallbackFunctions, name: &str) -> fm
     c
 }
 
-const P_OUT_R: [&str; 26] = [
-    "v_veh",
-    "a_veh",
-    "x_veh",
-    "w_eng",
-    "w_in",
-    "w_out",
-    "w_wheel",
-    "w_isg",
-    "w_tm",
-    "T_clutch",
-    "T_eng",
-    "T_isg",
-    "T_tm",
-    "T_brake",
-    "T_shaft",
-    "p_clutch",
-    "E_eng",
-    "E_isg",
-    "E_tm",
-    "E_stored",
-    "E_road",
-    "E_brake",
-    "E_slip",
-    "E_damp",
-    "E_merge",
-    "E_residual",
-];
-const P_OUT_I: [&str; 4] = ["clutch_state", "sync_state", "engine_state", "n_stall"];
-const P_MEAS_R: [&str; 9] = ["v_veh_meas", "a_veh_meas", "w_eng_meas", "w_in_meas", "w_out_meas", "p_clutch_meas", "T_eng_meas", "T_isg_meas", "T_tm_meas"];
-const P_MEAS_I: [&str; 3] = ["clutch_state_meas", "sync_state_meas", "engine_state_meas"];
-const C_IN_R: [&str; 10] =
-    ["v_target", "v_veh_meas", "a_veh_meas", "w_eng_meas", "w_in_meas", "w_out_meas", "p_clutch_meas", "T_eng_meas", "T_isg_meas", "T_tm_meas"];
-const C_IN_I: [&str; 3] = ["clutch_state_meas", "sync_state_meas", "engine_state_meas"];
-const C_OUT_R: [&str; 7] = ["T_eng_req", "T_isg_req", "T_tm_req", "p_clutch_cmd", "T_brake_req", "T_dem", "v_ref"];
-const C_OUT_I: [&str; 2] = ["sync_cmd", "mode"];
-const C_OUT_B: [&str; 1] = ["ign_enable"];
-const P_IN_R: [&str; 5] = ["T_eng_req", "T_isg_req", "T_tm_req", "p_clutch_cmd", "T_brake_req"];
-const P_IN_I: [&str; 1] = ["sync_cmd"];
-const P_IN_B: [&str; 1] = ["ign_enable"];
+/// Value references of the in-process ABI run, from the models' own
+/// modelDescription.xml (dht_fmi's generator) and dht_host's connection
+/// rule: what the plant sends the controller, what the controller sends
+/// back, and the plant's other outputs (recorded).
+struct AbiWiring {
+    /// Plant outputs the controller does not read (recorded), Real / Integer.
+    p_out_r: Vec<u32>,
+    p_out_i: Vec<u32>,
+    /// Plant outputs the controller reads, in the order of `c_in_r[1..]` / `c_in_i`.
+    p_meas_r: Vec<u32>,
+    p_meas_i: Vec<u32>,
+    /// Controller inputs: Real (v_target first, then those fed by the plant), Integer.
+    c_in_r: Vec<u32>,
+    c_in_i: Vec<u32>,
+    /// Controller outputs (recorded), those feeding the plant first, in the
+    /// order of `p_in_*`.
+    c_out_r: Vec<u32>,
+    c_out_i: Vec<u32>,
+    c_out_b: Vec<u32>,
+    /// Plant inputs, every one fed by the controller.
+    p_in_r: Vec<u32>,
+    p_in_i: Vec<u32>,
+    p_in_b: Vec<u32>,
+}
+
+fn scalar_variables<M: FmuModel>() -> Vec<ScalarVariable> {
+    dht_host::model_description::scalar_variables(&dht_fmi::xml::model_description::<M>()).unwrap_or_else(|e| panic!("{}: {e}", M::MODEL_IDENTIFIER))
+}
+
+fn is_output_of(v: &ScalarVariable, t: BaseType) -> bool {
+    v.causality == "output" && exchange_type(v) == Ok(t)
+}
+
+impl AbiWiring {
+    fn new<P: FmuModel, C: FmuModel>() -> AbiWiring {
+        let (p, c) = (scalar_variables::<P>(), scalar_variables::<C>());
+        let to_c = connect_by_name(&p, &c).expect("plant -> controller");
+        let to_p = connect_by_name(&c, &p).expect("controller -> plant");
+        let of = |inputs: &[Input], t: BaseType| -> Vec<Input> { inputs.iter().filter(|i| i.base_type == t).cloned().collect() };
+        let fed = |inputs: &[Input]| -> Vec<u32> { inputs.iter().map(|i| i.source_vr.unwrap_or_else(|| panic!("input {} has no source", i.name))).collect() };
+        let (c_in_r, c_in_i) = (of(&to_c, BaseType::Real), of(&to_c, BaseType::Integer));
+        assert!(of(&to_c, BaseType::Boolean).is_empty(), "the loop feeds the controller no Boolean");
+        let (master, from_plant): (Vec<Input>, Vec<Input>) = c_in_r.into_iter().partition(|i| i.source_vr.is_none());
+        assert!(master.len() == 1 && master[0].name == V_TARGET, "the master feeds the controller {V_TARGET} only");
+        let p_in: [Vec<Input>; 3] = [BaseType::Real, BaseType::Integer, BaseType::Boolean].map(|t| of(&to_p, t));
+        let read: Vec<u32> = to_c.iter().filter_map(|i| i.source_vr).collect();
+        let p_out = |t: BaseType| -> Vec<u32> { p.iter().filter(|v| is_output_of(v, t) && !read.contains(&v.vr)).map(|v| v.vr).collect() };
+        let c_out = |inputs: &[Input], t: BaseType| -> Vec<u32> {
+            let first = fed(inputs);
+            first.iter().copied().chain(c.iter().filter(|v| is_output_of(v, t) && !first.contains(&v.vr)).map(|v| v.vr)).collect()
+        };
+        let p_out_r = p_out(BaseType::Real);
+        assert_eq!(p.iter().find(|v| v.vr == p_out_r[0]).map(|v| v.name.as_str()), Some("v_veh"), "v_end reads the first recorded Real");
+        AbiWiring {
+            p_out_i: p_out(BaseType::Integer),
+            p_out_r,
+            p_meas_r: fed(&from_plant),
+            p_meas_i: fed(&c_in_i),
+            c_in_r: master.iter().chain(&from_plant).map(|i| i.vr).collect(),
+            c_in_i: c_in_i.iter().map(|i| i.vr).collect(),
+            c_out_r: c_out(&p_in[0], BaseType::Real),
+            c_out_i: c_out(&p_in[1], BaseType::Integer),
+            c_out_b: c_out(&p_in[2], BaseType::Boolean),
+            p_in_r: p_in[0].iter().map(|i| i.vr).collect(),
+            p_in_i: p_in[1].iter().map(|i| i.vr).collect(),
+            p_in_b: p_in[2].iter().map(|i| i.vr).collect(),
+        }
+    }
+}
 
 struct AbiRun {
     time: Timing,
@@ -281,18 +309,14 @@ fn abi_run(times: &[f64], vt: &[f64]) -> AbiRun {
     type C = CoordinatedController;
     let h = STEP_S;
     let cb = callbacks();
-    let (p_out_r, p_out_i) = (vrs::<P>(&P_OUT_R), vrs::<P>(&P_OUT_I));
-    let (c_in_r, c_in_i) = (vrs::<C>(&C_IN_R), vrs::<C>(&C_IN_I));
-    let (p_meas_r, p_meas_i) = (vrs::<P>(&P_MEAS_R), vrs::<P>(&P_MEAS_I));
-    let (c_out_r, c_out_i, c_out_b) = (vrs::<C>(&C_OUT_R), vrs::<C>(&C_OUT_I), vrs::<C>(&C_OUT_B));
-    let (p_in_r, p_in_i, p_in_b) = (vrs::<P>(&P_IN_R), vrs::<P>(&P_IN_I), vrs::<P>(&P_IN_B));
-    let (mut por, mut poi) = ([0.0f64; 26], [0i32; 4]);
-    let (mut cir, mut cii) = ([0.0f64; 10], [0i32; 3]);
-    let (mut cor, mut coi, mut cob) = ([0.0f64; 7], [0i32; 2], [0i32; 1]);
-    let (mut pir, mut pii, mut pib) = ([0.0f64; 5], [0i32; 1], [0i32; 1]);
+    let w = AbiWiring::new::<P, C>();
+    let (mut por, mut poi) = (vec![0.0f64; w.p_out_r.len()], vec![0i32; w.p_out_i.len()]);
+    let (mut cir, mut cii) = (vec![0.0f64; w.c_in_r.len()], vec![0i32; w.c_in_i.len()]);
+    let (mut cor, mut coi, mut cob) = (vec![0.0f64; w.c_out_r.len()], vec![0i32; w.c_out_i.len()], vec![0i32; w.c_out_b.len()]);
+    let (mut pir, mut pii, mut pib) = (vec![0.0f64; w.p_in_r.len()], vec![0i32; w.p_in_i.len()], vec![0i32; w.p_in_b.len()]);
     let n = times.len();
-    let mut reals = Vec::with_capacity(n * ROW_REALS);
-    let mut ints = Vec::with_capacity(n * ROW_INTS);
+    let mut reals = Vec::with_capacity(n * (por.len() + cor.len()));
+    let mut ints = Vec::with_capacity(n * (poi.len() + coi.len() + cob.len()));
     unsafe {
         let pc = instantiate::<P>(&cb, "plant");
         let cc = instantiate::<C>(&cb, "controller");
@@ -300,23 +324,23 @@ fn abi_run(times: &[f64], vt: &[f64]) -> AbiRun {
         let clock = Clock::start();
         for k in 0..n {
             let t = times[k];
-            assert_eq!(abi::get_real::<P>(pc, p_out_r.as_ptr(), 26, por.as_mut_ptr()), FMI2_OK);
-            assert_eq!(abi::get_integer::<P>(pc, p_out_i.as_ptr(), 4, poi.as_mut_ptr()), FMI2_OK);
+            assert_eq!(abi::get_real::<P>(pc, w.p_out_r.as_ptr(), por.len(), por.as_mut_ptr()), FMI2_OK);
+            assert_eq!(abi::get_integer::<P>(pc, w.p_out_i.as_ptr(), poi.len(), poi.as_mut_ptr()), FMI2_OK);
             cir[0] = vt[k];
-            assert_eq!(abi::get_real::<P>(pc, p_meas_r.as_ptr(), 9, cir[1..].as_mut_ptr()), FMI2_OK);
-            assert_eq!(abi::get_integer::<P>(pc, p_meas_i.as_ptr(), 3, cii.as_mut_ptr()), FMI2_OK);
-            assert_eq!(abi::set_real::<C>(cc, c_in_r.as_ptr(), 10, cir.as_ptr()), FMI2_OK);
-            assert_eq!(abi::set_integer::<C>(cc, c_in_i.as_ptr(), 3, cii.as_ptr()), FMI2_OK);
+            assert_eq!(abi::get_real::<P>(pc, w.p_meas_r.as_ptr(), w.p_meas_r.len(), cir[1..].as_mut_ptr()), FMI2_OK);
+            assert_eq!(abi::get_integer::<P>(pc, w.p_meas_i.as_ptr(), cii.len(), cii.as_mut_ptr()), FMI2_OK);
+            assert_eq!(abi::set_real::<C>(cc, w.c_in_r.as_ptr(), cir.len(), cir.as_ptr()), FMI2_OK);
+            assert_eq!(abi::set_integer::<C>(cc, w.c_in_i.as_ptr(), cii.len(), cii.as_ptr()), FMI2_OK);
             assert_eq!(abi::do_step::<C>(cc, t, h, 1), FMI2_OK);
-            assert_eq!(abi::get_real::<C>(cc, c_out_r.as_ptr(), 7, cor.as_mut_ptr()), FMI2_OK);
-            assert_eq!(abi::get_integer::<C>(cc, c_out_i.as_ptr(), 2, coi.as_mut_ptr()), FMI2_OK);
-            assert_eq!(abi::get_boolean::<C>(cc, c_out_b.as_ptr(), 1, cob.as_mut_ptr()), FMI2_OK);
-            pir.copy_from_slice(&cor[0..5]);
-            pii[0] = coi[0];
-            pib[0] = cob[0];
-            assert_eq!(abi::set_real::<P>(pc, p_in_r.as_ptr(), 5, pir.as_ptr()), FMI2_OK);
-            assert_eq!(abi::set_integer::<P>(pc, p_in_i.as_ptr(), 1, pii.as_ptr()), FMI2_OK);
-            assert_eq!(abi::set_boolean::<P>(pc, p_in_b.as_ptr(), 1, pib.as_ptr()), FMI2_OK);
+            assert_eq!(abi::get_real::<C>(cc, w.c_out_r.as_ptr(), cor.len(), cor.as_mut_ptr()), FMI2_OK);
+            assert_eq!(abi::get_integer::<C>(cc, w.c_out_i.as_ptr(), coi.len(), coi.as_mut_ptr()), FMI2_OK);
+            assert_eq!(abi::get_boolean::<C>(cc, w.c_out_b.as_ptr(), cob.len(), cob.as_mut_ptr()), FMI2_OK);
+            pir.copy_from_slice(&cor[..w.p_in_r.len()]);
+            pii.copy_from_slice(&coi[..w.p_in_i.len()]);
+            pib.copy_from_slice(&cob[..w.p_in_b.len()]);
+            assert_eq!(abi::set_real::<P>(pc, w.p_in_r.as_ptr(), pir.len(), pir.as_ptr()), FMI2_OK);
+            assert_eq!(abi::set_integer::<P>(pc, w.p_in_i.as_ptr(), pii.len(), pii.as_ptr()), FMI2_OK);
+            assert_eq!(abi::set_boolean::<P>(pc, w.p_in_b.as_ptr(), pib.len(), pib.as_ptr()), FMI2_OK);
             assert_eq!(abi::do_step::<P>(pc, t, h, 1), FMI2_OK);
             reals.extend_from_slice(&por);
             reals.extend_from_slice(&cor);
@@ -327,7 +351,7 @@ fn abi_run(times: &[f64], vt: &[f64]) -> AbiRun {
         let time = clock.stop();
         let allocs = allocs() - a0;
         let mut v = [0.0];
-        assert_eq!(abi::get_real::<P>(pc, p_out_r.as_ptr(), 1, v.as_mut_ptr()), FMI2_OK);
+        assert_eq!(abi::get_real::<P>(pc, w.p_out_r.as_ptr(), 1, v.as_mut_ptr()), FMI2_OK);
         abi::free_instance::<C>(cc);
         abi::free_instance::<P>(pc);
         std::hint::black_box((&reals, &ints));
@@ -502,14 +526,20 @@ fn only(which: &str, steps: usize, dist: &Path) {
     }
 }
 
-fn main() {
-    let a = args();
-    if let Some(w) = &a.only {
-        only(w, a.steps, &a.dist);
-        return;
-    }
-    let plant = a.dist.join("DhtPlant.fmu");
-    let ctrl = a.dist.join("DhtCoordinatedController.fmu");
+/// The packaged FMUs and the cycle at the communication points.
+struct Setup {
+    plant: PathBuf,
+    ctrl: PathBuf,
+    cycle: Cycle,
+    n: usize,
+    times: Vec<f64>,
+    vt: Vec<f64>,
+    cpus: usize,
+}
+
+fn setup(dist: &Path) -> Setup {
+    let plant = dist.join("DhtPlant.fmu");
+    let ctrl = dist.join("DhtCoordinatedController.fmu");
     for f in [&plant, &ctrl] {
         assert!(f.is_file(), "{} not found: cargo run --release -p packaging -- --include-test-fmus", f.display());
     }
@@ -518,32 +548,41 @@ fn main() {
     let times = communication_points(n, STEP_S);
     let vt: Vec<f64> = nominal_times(times.len(), STEP_S).iter().map(|&t| cycle.v_target(t)).collect();
     let cpus = std::thread::available_parallelism().map_or(0, |n| n.get());
-    eprintln!("wltc bench: {n} steps, {} reps, load average {} on {cpus} CPUs", a.reps, load_avg());
-    let load_before = load_avg();
+    Setup { plant, ctrl, cycle, n, times, vt, cpus }
+}
 
-    // a. interleaved: native master (C ABI) vs direct Rust calls vs in-process ABI
+/// a. The three loops timed, interleaved (the order rotates per repetition).
+struct Interleaved {
+    native: Vec<Timing>,
+    direct: Vec<Timing>,
+    abi: Vec<Timing>,
+    /// Last recorded v_veh and x_veh of the first native run.
+    check: (f64, f64),
+}
+
+fn interleaved(s: &Setup, reps: usize) -> Interleaved {
     let (mut t_native, mut t_direct, mut t_abi) = (Vec::<Timing>::new(), Vec::<Timing>::new(), Vec::<Timing>::new());
     let mut check = None;
     // warm-up (page cache, CPU frequency)
-    let _ = direct_run(&times[..20_000], &vt[..20_000], false);
-    for r in 0..a.reps {
+    let _ = direct_run(&s.times[..20_000], &s.vt[..20_000], false);
+    for r in 0..reps {
         let mut order = [0, 1, 2];
         order.rotate_left(r % 3);
         for w in order {
             match w {
                 0 => {
-                    let (t, _, v, x) = native_run(&plant, &ctrl, &cycle, &times, &vt);
+                    let (t, _, v, x) = native_run(&s.plant, &s.ctrl, &s.cycle, &s.times, &s.vt);
                     check.get_or_insert((v, x));
                     t_native.push(t);
                 }
-                1 => t_direct.push(direct_run(&times, &vt, false).time),
-                _ => t_abi.push(abi_run(&times, &vt).time),
+                1 => t_direct.push(direct_run(&s.times, &s.vt, false).time),
+                _ => t_abi.push(abi_run(&s.times, &s.vt).time),
             }
         }
         eprintln!(
             "  rep {}/{}: native {:.3} s (cpu {:.3}), direct {:.3} s (cpu {:.3}), in-process ABI {:.3} s (cpu {:.3})",
             r + 1,
-            a.reps,
+            reps,
             t_native[r].wall,
             t_native[r].cpu,
             t_direct[r].wall,
@@ -552,68 +591,84 @@ fn main() {
             t_abi[r].cpu
         );
     }
-    let d = direct_run(&times, &vt, false);
-    let wall = |v: &[Timing]| median(&v.iter().map(|t| t.wall).collect::<Vec<_>>());
-    let cpu = |v: &[Timing]| median(&v.iter().map(|t| t.cpu).collect::<Vec<_>>());
-    let (mn, md, mabi) = (wall(&t_native), wall(&t_direct), wall(&t_abi));
-    let (cn, cd, cabi) = (cpu(&t_native), cpu(&t_direct), cpu(&t_abi));
-    // ratio per repetition (the three loops of one repetition ran close together)
-    let per_rep: Vec<f64> = t_native.iter().zip(&t_direct).map(|(a, b)| a.cpu / b.cpu).collect();
-    let ratio_rep = median(&per_rep);
+    Interleaved { native: t_native, direct: t_direct, abi: t_abi, check: check.expect("at least one repetition") }
+}
 
-    // c. controller doStep distribution
+fn median_wall(v: &[Timing]) -> f64 {
+    median(&v.iter().map(|t| t.wall).collect::<Vec<_>>())
+}
+
+fn median_cpu(v: &[Timing]) -> f64 {
+    median(&v.iter().map(|t| t.cpu).collect::<Vec<_>>())
+}
+
+/// c. The controller's doStep times through the C ABI and called directly
+/// (three whole cycles each).
+fn ctrl_step_dists(s: &Setup) -> (Dist, Dist) {
     let mut ns_abi = Vec::new();
     let mut ns_direct = Vec::new();
     for _ in 0..3 {
-        ns_abi.extend(native(&plant, &ctrl, &cycle, true).ctrl_step_ns);
-        ns_direct.extend(direct_run(&times, &vt, true).ctrl_ns);
+        ns_abi.extend(native(&s.plant, &s.ctrl, &s.cycle, true).ctrl_step_ns);
+        ns_direct.extend(direct_run(&s.times, &s.vt, true).ctrl_ns);
     }
-    let (da, dd) = (dist(&ns_abi), dist(&ns_direct));
+    (dist(&ns_abi), dist(&ns_direct))
+}
 
-    // d. allocations
-    let abi = abi_run(&times, &vt);
+/// d. Heap allocations of the in-process ABI run and of the native master
+/// (the whole `simulate`, and its stepping loop alone).
+struct NativeAllocs {
+    abi: AbiRun,
+    total: u64,
+    in_loop: u64,
+    /// The result of the counted `simulate`, dropped at the end of the bench.
+    res: dht_master::SimResult,
+}
+
+fn native_allocs(s: &Setup) -> NativeAllocs {
+    let abi = abi_run(&s.times, &s.vt);
     let a0 = allocs();
-    let res = native(&plant, &ctrl, &cycle, false);
-    let native_total = allocs() - a0;
-    let native_loop = native_run(&plant, &ctrl, &cycle, &times, &vt).1;
-    let load_after = load_avg();
+    let res = native(&s.plant, &s.ctrl, &s.cycle, false);
+    let total = allocs() - a0;
+    let in_loop = native_run(&s.plant, &s.ctrl, &s.cycle, &s.times, &s.vt).1;
+    NativeAllocs { abi, total, in_loop, res }
+}
 
-    // b. Python
-    let run_py = |script: &str, reps: usize| -> Option<serde_json::Value> {
-        let script = dht_master::repo_root().join("python-harness/benchmarks").join(script);
-        eprintln!("wltc bench: {} {} --reps {reps}", a.python_bin.display(), script.display());
-        let out = std::process::Command::new(&a.python_bin)
-            .arg(&script)
-            .arg("--dist")
-            .arg(&a.dist)
-            .arg("--reps")
-            .arg(reps.to_string())
-            .stderr(std::process::Stdio::inherit())
-            .output();
-        match out {
-            Ok(o) if o.status.success() => {
-                let text = String::from_utf8_lossy(&o.stdout);
-                serde_json::from_str::<serde_json::Value>(text.lines().last().unwrap_or("")).ok()
-            }
-            Ok(o) => {
-                eprintln!("wltc bench: {} failed ({})", script.display(), o.status);
-                None
-            }
-            Err(e) => {
-                eprintln!("wltc bench: cannot run {}: {e}", a.python_bin.display());
-                None
-            }
+/// b. One script of python-harness/benchmarks run as a child process: the
+/// JSON of its last stdout line.
+fn run_py(a: &Args, script: &str, reps: usize) -> Option<serde_json::Value> {
+    let script = dht_master::repo_root().join("python-harness/benchmarks").join(script);
+    eprintln!("wltc bench: {} {} --reps {reps}", a.python_bin.display(), script.display());
+    let out = std::process::Command::new(&a.python_bin)
+        .arg(&script)
+        .arg("--dist")
+        .arg(&a.dist)
+        .arg("--reps")
+        .arg(reps.to_string())
+        .stderr(std::process::Stdio::inherit())
+        .output();
+    match out {
+        Ok(o) if o.status.success() => {
+            let text = String::from_utf8_lossy(&o.stdout);
+            serde_json::from_str::<serde_json::Value>(text.lines().last().unwrap_or("")).ok()
         }
-    };
-    let py = if a.python { run_py("fmpy_floor.py", a.python_reps) } else { None };
-    let breakdown = if a.python && a.breakdown { run_py("harness_breakdown.py", a.python_reps) } else { None };
+        Ok(o) => {
+            eprintln!("wltc bench: {} failed ({})", script.display(), o.status);
+            None
+        }
+        Err(e) => {
+            eprintln!("wltc bench: cannot run {}: {e}", a.python_bin.display());
+            None
+        }
+    }
+}
 
-    // report
-    let (v_native, x_native) = check.unwrap();
-    println!("\n## WLTC class 3b, {n} steps of 10 ms, DhtPlant + DhtCoordinatedController\n");
-    println!("load average before/after: {load_before} / {load_after} ({cpus} CPUs, shared)\n");
-    println!("| measurement | median | runs | target | ratio / result |");
-    println!("| --- | ---: | ---: | --- | --- |");
+fn report_a(n: usize, il: &Interleaved) {
+    let (t_native, t_direct, t_abi) = (&il.native, &il.direct, &il.abi);
+    let (mn, md, mabi) = (median_wall(t_native), median_wall(t_direct), median_wall(t_abi));
+    let (cn, cd, cabi) = (median_cpu(t_native), median_cpu(t_direct), median_cpu(t_abi));
+    // ratio per repetition (the three loops of one repetition ran close together)
+    let per_rep: Vec<f64> = t_native.iter().zip(t_direct).map(|(a, b)| a.cpu / b.cpu).collect();
+    let ratio_rep = median(&per_rep);
     println!(
         "| a. native master, C ABI (.fmu, dlopen): stepping loop, wall / thread CPU | {mn:.3} s / {cn:.3} s ({:.2} us/step CPU) | {} | <= 0.5 s | {} |",
         cn / n as f64 * 1e6,
@@ -639,48 +694,57 @@ fn main() {
         t_abi.len(),
         cabi / cd
     );
-    if let Some(p) = &py {
-        let hm = p["harness_median_s"].as_f64().unwrap_or(f64::NAN);
-        let fm = p["floor_median_s"].as_f64().unwrap_or(f64::NAN);
-        let hc = p["harness_cpu_median_s"].as_f64().unwrap_or(f64::NAN);
-        let fc = p["floor_cpu_median_s"].as_f64().unwrap_or(f64::NAN);
-        println!(
-            "| b. Python harness (FMPy), stepping loop, wall / CPU | {hm:.3} s / {hc:.3} s | {} | <= 10 s | {} |",
-            p["reps"],
-            if hm <= 10.0 { "met" } else { "NOT met" }
-        );
-        println!(
-            "| b. FMPy floor, same {} calls/step on DhtPassthrough, wall / CPU | {fm:.3} s / {fc:.3} s | {} | | harness / floor = **{:.3}** wall, {:.3} CPU (aim <= 1.3) |",
-            p["calls_per_step"], p["reps"], hm / fm, hc / fc
-        );
-        if let Some(b) = &breakdown {
-            let g = |k: &str| b[k].as_f64().unwrap_or(f64::NAN);
-            println!(
-                "| b'. breakdown run (harness_breakdown.py, one process, interleaved): FMPy floor, wall / CPU | {:.3} s / {:.3} s | {} | | 1 |",
-                g("floor_median_s"),
-                g("floor_cpu_median_s"),
-                b["reps"]
-            );
-            println!(
-                "| b'. the harness's FMI calls alone on the real FMUs (no copies, no recording), wall / CPU | {:.3} s / {:.3} s | {} | | calls / floor = {:.3} wall, {:.3} CPU |",
-                g("calls_median_s"),
-                g("calls_cpu_median_s"),
-                b["reps"],
-                g("calls_median_s") / g("floor_median_s"),
-                g("calls_cpu_median_s") / g("floor_cpu_median_s")
-            );
-            println!(
-                "| b'. the harness (simulate), wall / CPU | {:.3} s / {:.3} s | {} | | harness / floor = {:.3} wall, {:.3} CPU |",
-                g("harness_median_s"),
-                g("harness_cpu_median_s"),
-                b["reps"],
-                g("harness_median_s") / g("floor_median_s"),
-                g("harness_cpu_median_s") / g("floor_cpu_median_s")
-            );
-        }
-    } else {
+}
+
+fn report_b(py: Option<&serde_json::Value>, breakdown: Option<&serde_json::Value>) {
+    let Some(p) = py else {
         println!("| b. Python harness / FMPy floor | not run | | | |");
+        return;
+    };
+    let hm = p["harness_median_s"].as_f64().unwrap_or(f64::NAN);
+    let fm = p["floor_median_s"].as_f64().unwrap_or(f64::NAN);
+    let hc = p["harness_cpu_median_s"].as_f64().unwrap_or(f64::NAN);
+    let fc = p["floor_cpu_median_s"].as_f64().unwrap_or(f64::NAN);
+    println!(
+        "| b. Python harness (FMPy), stepping loop, wall / CPU | {hm:.3} s / {hc:.3} s | {} | <= 10 s | {} |",
+        p["reps"],
+        if hm <= 10.0 { "met" } else { "NOT met" }
+    );
+    println!(
+        "| b. FMPy floor, same {} calls/step on DhtPassthrough, wall / CPU | {fm:.3} s / {fc:.3} s | {} | | harness / floor = **{:.3}** wall, {:.3} CPU (aim <= 1.3) |",
+        p["calls_per_step"], p["reps"], hm / fm, hc / fc
+    );
+    if let Some(b) = breakdown {
+        report_breakdown(b);
     }
+}
+
+fn report_breakdown(b: &serde_json::Value) {
+    let g = |k: &str| b[k].as_f64().unwrap_or(f64::NAN);
+    println!(
+        "| b'. breakdown run (harness_breakdown.py, one process, interleaved): FMPy floor, wall / CPU | {:.3} s / {:.3} s | {} | | 1 |",
+        g("floor_median_s"),
+        g("floor_cpu_median_s"),
+        b["reps"]
+    );
+    breakdown_vs_floor(b, "the harness's FMI calls alone on the real FMUs (no copies, no recording)", "calls");
+    breakdown_vs_floor(b, "the harness (simulate)", "harness");
+}
+
+/// One row of the breakdown: `{key}_median_s` and `{key}_cpu_median_s`
+/// against the floor's.
+fn breakdown_vs_floor(b: &serde_json::Value, label: &str, key: &str) {
+    let g = |k: &str| b[k].as_f64().unwrap_or(f64::NAN);
+    let (wall, cpu) = (g(&format!("{key}_median_s")), g(&format!("{key}_cpu_median_s")));
+    println!(
+        "| b'. {label}, wall / CPU | {wall:.3} s / {cpu:.3} s | {} | | {key} / floor = {:.3} wall, {:.3} CPU |",
+        b["reps"],
+        wall / g("floor_median_s"),
+        cpu / g("floor_cpu_median_s")
+    );
+}
+
+fn report_c(da: &Dist, dd: &Dist) {
     println!(
         "| c. controller doStep via C ABI (median / 99th / 99.9th / max) | {} / {} / {} / {} us | {} calls | 99.9th <= 5 us | {} ({} calls > 5 us) |",
         us(da.median),
@@ -700,6 +764,9 @@ fn main() {
         dd.n,
         dd.over_5us
     );
+}
+
+fn report_d(n: usize, d: &DirectRun, na: &NativeAllocs) {
     println!(
         "| d. heap allocations, direct models (plant + controller do_step) | {} in {n} steps | 1 | 0 | {:.4} per step |",
         d.allocs,
@@ -707,13 +774,19 @@ fn main() {
     );
     println!(
         "| d. heap allocations, FMI layer + models in-process (get/set/doStep) | {} in {n} steps | 1 | 0 | {:.4} per step |",
-        abi.allocs,
-        abi.allocs as f64 / n as f64
+        na.abi.allocs,
+        na.abi.allocs as f64 / n as f64
     );
     println!(
-        "| d. heap allocations, native master loop (host side; FMU side in the .so, see d. above) | {native_loop} in {n} steps | 1 | 0 | whole `simulate` incl. setup and record: {native_total} |",
+        "| d. heap allocations, native master loop (host side; FMU side in the .so, see d. above) | {} in {n} steps | 1 | 0 | whole `simulate` incl. setup and record: {} |",
+        na.in_loop, na.total,
     );
-    println!();
+}
+
+/// The trajectory check (C ABI, direct and in-process ABI runs end alike)
+/// and the single runs.
+fn report_runs(il: &Interleaved, d: &DirectRun, abi: &AbiRun, py: Option<&serde_json::Value>) {
+    let (v_native, x_native) = il.check;
     let same = v_native.to_bits() == d.v_last_row.to_bits() && x_native.to_bits() == d.x_last_row.to_bits() && abi.v_end.to_bits() == d.v_end.to_bits();
     println!(
         "trajectory check: last recorded v_veh {v_native} (C ABI) / {} (direct), x_veh {x_native} / {}; final v_veh {} (in-process ABI) / {} (direct): {}",
@@ -724,11 +797,41 @@ fn main() {
         if same { "identical" } else { "DIFFERENT" }
     );
     let list = |v: &[Timing]| v.iter().map(|t| format!("{:.3}/{:.3}", t.wall, t.cpu)).collect::<Vec<_>>().join(" ");
-    println!("runs (wall/CPU s): native {}; direct {}; in-process ABI {}", list(&t_native), list(&t_direct), list(&t_abi));
-    if let Some(p) = &py {
+    println!("runs (wall/CPU s): native {}; direct {}; in-process ABI {}", list(&il.native), list(&il.direct), list(&il.abi));
+    if let Some(p) = py {
         println!("runs (s): harness {}; floor {}", p["harness_s"], p["floor_s"]);
         println!("runs (CPU s): harness {}; floor {}", p["harness_cpu_s"], p["floor_cpu_s"]);
         println!("FMPy {} on Python {}; call pattern {}", p["fmpy"], p["python"], p["call_pattern"]);
     }
-    drop(res);
+}
+
+fn main() {
+    let a = args();
+    if let Some(w) = &a.only {
+        only(w, a.steps, &a.dist);
+        return;
+    }
+    let s = setup(&a.dist);
+    let n = s.n;
+    eprintln!("wltc bench: {n} steps, {} reps, load average {} on {} CPUs", a.reps, load_avg(), s.cpus);
+    let load_before = load_avg();
+    let il = interleaved(&s, a.reps);
+    let d = direct_run(&s.times, &s.vt, false);
+    let (da, dd) = ctrl_step_dists(&s);
+    let na = native_allocs(&s);
+    let load_after = load_avg();
+    let py = if a.python { run_py(&a, "fmpy_floor.py", a.python_reps) } else { None };
+    let breakdown = if a.python && a.breakdown { run_py(&a, "harness_breakdown.py", a.python_reps) } else { None };
+
+    println!("\n## WLTC class 3b, {n} steps of 10 ms, DhtPlant + DhtCoordinatedController\n");
+    println!("load average before/after: {load_before} / {load_after} ({} CPUs, shared)\n", s.cpus);
+    println!("| measurement | median | runs | target | ratio / result |");
+    println!("| --- | ---: | ---: | --- | --- |");
+    report_a(n, &il);
+    report_b(py.as_ref(), breakdown.as_ref());
+    report_c(&da, &dd);
+    report_d(n, &d, &na);
+    println!();
+    report_runs(&il, &d, &na.abi, py.as_ref());
+    drop(na.res);
 }
