@@ -7,8 +7,10 @@
 //! modelDescription.xml, and the unit definitions.
 
 use crate::model::FmuModel;
-use crate::variables::{Accessor, VarType};
-use crate::xml::{causality_name, escape, format_real, has_start, initial_for, type_name, used_units, variability_name, GENERATION_TOOL, LOG_CATEGORIES};
+use crate::variables::{VarType, Variable};
+use crate::xml::{
+    causality_name, escape, format_real, has_start, initial_for, type_name, used_units, value_text, variability_name, GENERATION_TOOL, LOG_CATEGORIES,
+};
 use std::fmt::Write;
 
 const STYLE: &str = "body{font-family:system-ui,-apple-system,'Segoe UI',sans-serif;max-width:75em;margin:2em auto;padding:0 1em;line-height:1.45;color:#222}\
@@ -32,16 +34,31 @@ fn bound_text(ty: VarType, b: Option<f64>) -> String {
 pub fn documentation_html<M: FmuModel>() -> String {
     let vars = M::variables();
     let model = M::default();
-    let exp = M::default_experiment();
     let mut h = String::with_capacity(512 * vars.len() + 8192);
+    write_head::<M>(&mut h);
+    write_identity::<M>(&mut h);
+    write_model_fragment::<M>(&mut h);
+    write_variables(&mut h, vars, &model);
+    write_units(&mut h, vars);
+    h.push_str("</body>\n</html>\n");
+    h
+}
 
+/// The document head (title, inline style) and the page title with the
+/// model's description.
+fn write_head<M: FmuModel>(h: &mut String) {
     let title = escape(M::MODEL_NAME);
     let _ = write!(
         h,
         "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>{title}</title>\n<style>{STYLE}</style>\n</head>\n<body>\n<h1>{title}</h1>\n<p>{}</p>\n",
         escape(M::DESCRIPTION)
     );
+}
 
+/// The table of the model's identity, default experiment, capabilities and
+/// log categories.
+fn write_identity<M: FmuModel>(h: &mut String) {
+    let exp = M::default_experiment();
     h.push_str("<table>\n");
     let exp_text =
         format!("start {} s, stop {} s, communication step {} s", format_real(exp.start_time), format_real(exp.stop_time), format_real(exp.step_size));
@@ -57,15 +74,21 @@ pub fn documentation_html<M: FmuModel>() -> String {
         let _ = writeln!(h, "<tr><th>{}</th><td>{}</td></tr>", escape(k), escape(&v));
     }
     h.push_str("</table>\n");
+}
 
-    // The author's fragment brings its own headings.
+/// The model author's fragment (`M::documentation_html()`), which brings
+/// its own headings.
+fn write_model_fragment<M: FmuModel>(h: &mut String) {
     h.push_str("<section class=\"model\">\n");
     h.push_str(M::documentation_html());
     if !M::documentation_html().ends_with('\n') {
         h.push('\n');
     }
     h.push_str("</section>\n");
+}
 
+/// The variable counts and the table of every variable.
+fn write_variables<M>(h: &mut String, vars: &[Variable<M>], model: &M) {
     let count = |c| vars.iter().filter(|v| v.causality == c).count();
     use crate::variables::Causality as C;
     let _ = writeln!(
@@ -81,18 +104,7 @@ Start values are those of modelDescription.xml; outputs and locals are calculate
     h.push_str("<table>\n<tr><th>name</th><th>value reference</th><th>causality</th><th>variability</th><th>type</th><th>unit</th><th>start</th><th>min</th><th>max</th><th>description</th></tr>\n");
     for v in vars {
         let ty = v.var_type();
-        let start = if has_start(v.causality) {
-            match v.access {
-                Accessor::Real { get, .. } => format_real(get(&model)),
-                Accessor::Integer { get, .. } => format!("{}", get(&model)),
-                Accessor::Boolean { get, .. } => (if get(&model) { "true" } else { "false" }).to_string(),
-            }
-        } else {
-            match initial_for(v.causality, v.variability) {
-                Ok(Some(initial)) => format!("({initial})"),
-                _ => String::new(),
-            }
-        };
+        let start = start_cell(v, model);
         let causality = causality_name(v.causality);
         let _ = writeln!(
             h,
@@ -109,7 +121,24 @@ Start values are those of modelDescription.xml; outputs and locals are calculate
         );
     }
     h.push_str("</table>\n");
+}
 
+/// The start column: the start value of `model` where modelDescription.xml
+/// has one, else the `initial` attribute in parentheses.
+fn start_cell<M>(v: &Variable<M>, model: &M) -> String {
+    if has_start(v.causality) {
+        value_text(v, model)
+    } else {
+        match initial_for(v.causality, v.variability) {
+            Ok(Some(initial)) => format!("({initial})"),
+            _ => String::new(),
+        }
+    }
+}
+
+/// The units of the table in SI base units (nothing when no variable has a
+/// unit).
+fn write_units<M>(h: &mut String, vars: &[Variable<M>]) {
     let units = used_units(vars);
     if !units.is_empty() {
         h.push_str("<h2>Units</h2>\n<table>\n<tr><th>unit</th><th>in SI base units</th></tr>\n");
@@ -130,9 +159,6 @@ Start values are those of modelDescription.xml; outputs and locals are calculate
         }
         h.push_str("</table>\n");
     }
-
-    h.push_str("</body>\n</html>\n");
-    h
 }
 
 #[cfg(test)]

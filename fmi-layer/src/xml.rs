@@ -360,6 +360,12 @@ fn start_text<M>(v: &Variable<M>, model: &M) -> String {
     if let Some(hi) = v.max {
         assert!(x <= hi, "variable \"{}\": start value {x} is above max {hi}", v.name);
     }
+    value_text(v, model)
+}
+
+/// The value of `v` in `model` as modelDescription.xml writes a start
+/// value (Reals by [`format_real`], Booleans `true`/`false`).
+pub(crate) fn value_text<M>(v: &Variable<M>, model: &M) -> String {
     match v.access {
         Accessor::Real { get, .. } => format_real(get(model)),
         Accessor::Integer { get, .. } => format!("{}", get(model)),
@@ -425,9 +431,21 @@ pub fn model_description<M: FmuModel>() -> String {
     let vars = M::variables();
     check_table::<M>(vars);
     let model = M::default();
-    let exp = M::default_experiment();
     let mut x = String::with_capacity(256 * vars.len() + 4096);
+    write_header::<M>(&mut x);
+    write_unit_definitions(&mut x, vars);
+    write_type_definitions(&mut x, vars);
+    write_log_categories(&mut x);
+    write_default_experiment::<M>(&mut x);
+    write_model_variables(&mut x, vars, &model);
+    write_model_structure(&mut x, vars);
+    x.push_str("\n</fmiModelDescription>\n");
+    x
+}
 
+/// The XML declaration, the fmiModelDescription start tag and the
+/// CoSimulation element.
+fn write_header<M: FmuModel>(x: &mut String) {
     x.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
     let _ = writeln!(
         x,
@@ -444,7 +462,11 @@ pub fn model_description<M: FmuModel>() -> String {
         "\n  <CoSimulation\n    modelIdentifier=\"{}\"\n    canHandleVariableCommunicationStepSize=\"true\"\n    canInterpolateInputs=\"false\"\n    maxOutputDerivativeOrder=\"0\"\n    canRunAsynchronuously=\"false\"\n    canBeInstantiatedOnlyOncePerProcess=\"false\"\n    canNotUseMemoryManagementFunctions=\"true\"\n    canGetAndSetFMUstate=\"true\"\n    canSerializeFMUstate=\"true\"\n    providesDirectionalDerivative=\"false\"/>",
         escape(M::MODEL_IDENTIFIER)
     );
+}
 
+/// UnitDefinitions: every unit of the table with its base units and the
+/// display unit of its Real type (nothing when no variable has a unit).
+fn write_unit_definitions<M>(x: &mut String, vars: &[Variable<M>]) {
     let units = used_units(vars);
     if !units.is_empty() {
         x.push_str("\n  <UnitDefinitions>\n");
@@ -468,9 +490,11 @@ pub fn model_description<M: FmuModel>() -> String {
         }
         x.push_str("  </UnitDefinitions>\n");
     }
+}
 
-    // TypeDefinitions: (name, description, the type element with its
-    // attributes) of the Real types, then the Integer code types
+/// TypeDefinitions: (name, description, the type element with its
+/// attributes) of the Real types, then the Integer code types.
+fn write_type_definitions<M>(x: &mut String, vars: &[Variable<M>]) {
     let mut types: Vec<(&str, &str, String)> = Vec::new();
     for t in used_real_types(vars) {
         let mut element = format!("Real quantity=\"{}\" unit=\"{}\"", escape(t.quantity), escape(t.unit));
@@ -496,13 +520,20 @@ pub fn model_description<M: FmuModel>() -> String {
         }
         x.push_str("  </TypeDefinitions>\n");
     }
+}
 
+/// LogCategories: the layer's [`LOG_CATEGORIES`].
+fn write_log_categories(x: &mut String) {
     x.push_str("\n  <LogCategories>\n");
     for (name, description) in LOG_CATEGORIES.iter() {
         let _ = writeln!(x, "    <Category name=\"{}\" description=\"{}\"/>", escape(name), escape(description));
     }
     x.push_str("  </LogCategories>\n");
+}
 
+/// DefaultExperiment of `M`; panics unless start < stop and step > 0.
+fn write_default_experiment<M: FmuModel>(x: &mut String) {
+    let exp = M::default_experiment();
     assert!(exp.start_time < exp.stop_time && exp.step_size > 0.0, "{}: default experiment needs start < stop and step > 0", M::MODEL_IDENTIFIER);
     let _ = writeln!(
         x,
@@ -511,7 +542,11 @@ pub fn model_description<M: FmuModel>() -> String {
         format_real(exp.stop_time),
         format_real(exp.step_size)
     );
+}
 
+/// ModelVariables: every variable in table order (index = 1-based
+/// position), with the start value of `model` where FMI 2.0 wants one.
+fn write_model_variables<M>(x: &mut String, vars: &[Variable<M>], model: &M) {
     x.push_str("\n  <ModelVariables>\n");
     for (i, v) in vars.iter().enumerate() {
         let index = i + 1;
@@ -535,20 +570,22 @@ pub fn model_description<M: FmuModel>() -> String {
         if !v.unit.is_empty() {
             let _ = write!(x, " unit=\"{}\"", escape(v.unit));
         }
-        write_bounds(&mut x, v);
+        write_bounds(x, v);
         if has_start(v.causality) {
-            let _ = write!(x, " start=\"{}\"", start_text(v, &model));
+            let _ = write!(x, " start=\"{}\"", start_text(v, model));
         }
         x.push_str("/>\n    </ScalarVariable>\n");
     }
     x.push_str("  </ModelVariables>\n");
+}
 
-    // Outputs: exactly the outputs, by index, each with dependencies=""
-    // (computed in fmi2DoStep, none depends directly on an input; see
-    // `InitialDeps`). InitialUnknowns: FMI 2.0 requires every output with
-    // initial="calculated" there (FMPy's validate_fmu checks it), each
-    // with the knowns its initial value is computed from. Neither list may
-    // be empty, so both are left out when the model has no outputs.
+/// ModelStructure. Outputs: exactly the outputs, by index, each with dependencies=""
+/// (computed in fmi2DoStep, none depends directly on an input; see
+/// `InitialDeps`). InitialUnknowns: FMI 2.0 requires every output with
+/// initial="calculated" there (FMPy's validate_fmu checks it), each
+/// with the knowns its initial value is computed from. Neither list may
+/// be empty, so both are left out when the model has no outputs.
+fn write_model_structure<M>(x: &mut String, vars: &[Variable<M>]) {
     let outputs: Vec<usize> = vars.iter().enumerate().filter(|(_, v)| v.causality == Causality::Output).map(|(i, _)| i + 1).collect();
     if outputs.is_empty() {
         x.push_str("\n  <ModelStructure/>\n");
@@ -565,9 +602,6 @@ pub fn model_description<M: FmuModel>() -> String {
         }
         x.push_str("    </InitialUnknowns>\n  </ModelStructure>\n");
     }
-
-    x.push_str("\n</fmiModelDescription>\n");
-    x
 }
 
 #[cfg(test)]
