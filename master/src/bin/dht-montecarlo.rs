@@ -720,6 +720,20 @@ fn run(a: &Args) -> Result<bool, String> {
         return Ok(true);
     }
     let t0 = std::time::Instant::now();
+    let results = simulate_all(a, &setup, t0);
+    let doc = document(a, &setup, &results, t0);
+    write_json(&doc, &a.out).map_err(|e| format!("{}: {e}", a.out.display()))?;
+    print!("{}", markdown(&doc));
+    if !a.quiet {
+        eprintln!("dht-montecarlo: {} simulations in {:.1} s; results in {}", results.len(), doc.wall_time_s, a.out.display());
+    }
+    let errors: usize = doc.controllers.iter().map(|c| c.summary.errors).sum();
+    Ok(errors == 0)
+}
+
+/// Every draw with every controller on `a.jobs` threads, progress on
+/// stderr: the results by job (job j is draw j / nc with controller j % nc).
+fn simulate_all(a: &Args, setup: &Setup, t0: std::time::Instant) -> Vec<RunResult> {
     let nc = a.controllers.len();
     let total = a.runs * nc;
     // job j: draw j / nc with controller j % nc; results indexed by job
@@ -736,7 +750,7 @@ fn run(a: &Args) -> Result<bool, String> {
                     break;
                 }
                 let (run, c) = (j / nc, j % nc);
-                let (r, _) = simulate_draw(&setup, &a.controllers[c], run);
+                let (r, _) = simulate_draw(setup, &a.controllers[c], run);
                 let k = done.fetch_add(1, Ordering::Relaxed) + 1;
                 // every problem run, and the first jerk excess of each controller
                 let first_excess = r.complete && !r.jerk_ok() && !warned[c].swap(true, Ordering::Relaxed);
@@ -754,7 +768,14 @@ fn run(a: &Args) -> Result<bool, String> {
             });
         }
     });
-    let results: Vec<RunResult> = results.into_inner().unwrap_or_else(|e| e.into_inner()).into_iter().map(|r| r.expect("every job ran")).collect();
+    results.into_inner().unwrap_or_else(|e| e.into_inner()).into_iter().map(|r| r.expect("every job ran")).collect()
+}
+
+/// The results document: the set-up, each controller's runs and summary,
+/// and the paired comparison of two controllers.
+fn document(a: &Args, setup: &Setup, results: &[RunResult], t0: std::time::Instant) -> Document {
+    let nc = a.controllers.len();
+    let names: Vec<String> = a.controllers.iter().map(|c| stem(c)).collect();
     let per: Vec<Vec<RunResult>> = (0..nc).map(|c| results.iter().skip(c).step_by(nc).cloned().collect()).collect();
     let controllers: Vec<ControllerDoc> = per
         .iter()
@@ -773,7 +794,7 @@ fn run(a: &Args) -> Result<bool, String> {
         slip_work_j: paired_metric(&per[0], &per[1], |r| r.slip_work_j),
         switch_time_s: paired_metric(&per[0], &per[1], |r| r.switch_time_s),
     });
-    let doc = Document {
+    Document {
         tool: concat!("dht-montecarlo ", env!("CARGO_PKG_VERSION")),
         seed: a.seed,
         runs: a.runs,
@@ -795,14 +816,7 @@ fn run(a: &Args) -> Result<bool, String> {
         controllers,
         paired,
         wall_time_s: t0.elapsed().as_secs_f64(),
-    };
-    write_json(&doc, &a.out).map_err(|e| format!("{}: {e}", a.out.display()))?;
-    print!("{}", markdown(&doc));
-    if !a.quiet {
-        eprintln!("dht-montecarlo: {} simulations in {:.1} s; results in {}", total, doc.wall_time_s, a.out.display());
     }
-    let errors: usize = doc.controllers.iter().map(|c| c.summary.errors).sum();
-    Ok(errors == 0)
 }
 
 #[cfg(test)]
