@@ -486,6 +486,43 @@ fn absolute(p: &Path) -> String {
     std::path::absolute(p).unwrap_or_else(|_| PathBuf::from(p)).display().to_string()
 }
 
+/// One FMU's outputs as [`record_columns`] needs them: by type (Real,
+/// Integer, Boolean) in the model description's order (the record's), the
+/// same in fetch order, and the offsets of the three batches in the row
+/// buffers (the Real row with v_target at 0).
+struct FetchedOutputs<'a> {
+    by_type: &'a [Vec<String>; 3],
+    fetched: &'a [Vec<String>; 3],
+    offs: [usize; 3],
+}
+
+/// The record's columns, plant outputs then controller outputs, and where
+/// each sits in an appended row: (Real names, Integer/Boolean names, Real
+/// positions, Integer/Boolean positions).
+fn record_columns(p: FetchedOutputs, c: FetchedOutputs) -> (Vec<String>, Vec<String>, Vec<usize>, Vec<usize>) {
+    let (p_out, c_out, po, co) = (p.by_type, c.by_type, p.fetched, c.fetched);
+    let ([pr, pi, pb], [cr, ci, cb]) = (p.offs, c.offs);
+    let mut seen: Vec<String> = vec!["time".into(), V_TARGET.into()];
+    let mut unique = |n: &String| {
+        let key = if seen.contains(n) { format!("controller.{n}") } else { n.clone() };
+        seen.push(key.clone());
+        key
+    };
+    let real_names: Vec<String> = p_out[0].iter().chain(&c_out[0]).map(&mut unique).collect();
+    let int_names: Vec<String> = p_out[1].iter().chain(&p_out[2]).chain(&c_out[1]).chain(&c_out[2]).map(&mut unique).collect();
+    // positions in an appended row (the Real row without v_target)
+    let pos = |fetch: &[String], n: &String, off: usize| off + fetch.iter().position(|x| x == n).expect("fetched");
+    let perm_r: Vec<usize> = p_out[0].iter().map(|n| pos(&po[0], n, pr - 1)).chain(c_out[0].iter().map(|n| pos(&co[0], n, cr - 1))).collect();
+    let perm_i: Vec<usize> = p_out[1]
+        .iter()
+        .map(|n| pos(&po[1], n, pi))
+        .chain(p_out[2].iter().map(|n| pos(&po[2], n, pb)))
+        .chain(c_out[1].iter().map(|n| pos(&co[1], n, ci)))
+        .chain(c_out[2].iter().map(|n| pos(&co[2], n, cb)))
+        .collect();
+    (real_names, int_names, perm_r, perm_i)
+}
+
 /// Two instances wired by name, ready to step.
 ///
 /// Nothing is copied between the FMUs: every batch reads or writes a slice
@@ -565,24 +602,10 @@ impl Cosim {
         let c_in = Batches::new(&cf, &[c_in_r, to_c[1].clone(), to_c[2].clone()], [0, pi, pb]);
         let p_in = Batches::new(&pf, &p_in_m, [cr, ci, cb]);
 
-        let mut seen: Vec<String> = vec!["time".into(), V_TARGET.into()];
-        let mut unique = |n: &String| {
-            let key = if seen.contains(n) { format!("controller.{n}") } else { n.clone() };
-            seen.push(key.clone());
-            key
-        };
-        let real_names: Vec<String> = p_out_m[0].iter().chain(&c_out_m[0]).map(&mut unique).collect();
-        let int_names: Vec<String> = p_out_m[1].iter().chain(&p_out_m[2]).chain(&c_out_m[1]).chain(&c_out_m[2]).map(&mut unique).collect();
-        // positions in an appended row (the Real row without v_target)
-        let pos = |fetch: &[String], n: &String, off: usize| off + fetch.iter().position(|x| x == n).expect("fetched");
-        let perm_r: Vec<usize> = p_out_m[0].iter().map(|n| pos(&po[0], n, pr - 1)).chain(c_out_m[0].iter().map(|n| pos(&co[0], n, cr - 1))).collect();
-        let perm_i: Vec<usize> = p_out_m[1]
-            .iter()
-            .map(|n| pos(&po[1], n, pi))
-            .chain(p_out_m[2].iter().map(|n| pos(&po[2], n, pb)))
-            .chain(c_out_m[1].iter().map(|n| pos(&co[1], n, ci)))
-            .chain(c_out_m[2].iter().map(|n| pos(&co[2], n, cb)))
-            .collect();
+        let (real_names, int_names, perm_r, perm_i) = record_columns(
+            FetchedOutputs { by_type: &p_out_m, fetched: &po, offs: [pr, pi, pb] },
+            FetchedOutputs { by_type: &c_out_m, fetched: &co, offs: [cr, ci, cb] },
+        );
         debug_assert_eq!((perm_r.len(), perm_i.len()), (nr - 1, ni));
         Ok(Cosim {
             plant,
