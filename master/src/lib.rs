@@ -6,11 +6,15 @@
 //! JSON as the Python harness (`dht-harness run`), with the same
 //! definitions computed to the same floating-point results.
 //!
-//! - [`cycle`]: trace loading and checks, v_target by linear interpolation;
 //! - [`cosim`]: the by-name wiring and the batched, allocation-free step loop;
-//! - [`metrics`]: jerk, E-to-H events, slip work, summary, speed band,
-//!   positive tractive energy;
-//! - [`numeric`]: the NumPy/SciPy routines the metrics need, reimplemented;
+//! - [`metrics`]: [`evaluate`], which maps a run's [`cosim::Record`] onto the
+//!   metric definitions of `dht_eval::metrics` (jerk, E-to-H events, slip
+//!   work, summary, speed band, positive tractive energy; re-exported here)
+//!   into [`Metrics`];
+//! - [`cycle`], [`numeric`]: `dht_eval::cycle` (trace loading and checks,
+//!   v_target by linear interpolation) and `dht_eval::numeric` (the
+//!   NumPy/SciPy routines the metrics need), re-exported; the master owns
+//!   neither;
 //! - [`report`]: CSV and JSON writers;
 //! - [`ssv`]: plant parameter files (SSP 1.0 SSV, the packaging tool's
 //!   presets), read and checked against the plant's modelDescription;
