@@ -4,6 +4,7 @@
 mod common;
 use common::*;
 use dht_controller::{BaselineController, CoordinatedController};
+use dht_fmi::interface::{EngineState, Mode};
 
 /// Paper Figure 14 / Section 3.4 figures for the coordinated switch at
 /// 606.85 s, and its reductions against the traditional method.
@@ -33,8 +34,8 @@ const CYCLE_JERK_MEDIAN: f64 = 3.0;
 fn stage_times(log: &[Rec], e: &Event) -> [f64; 5] {
     let mut t = [0.0; 5];
     for r in log.iter().filter(|r| r.t >= e.t_start - 1e-9 && r.t < e.t_end - 1e-9) {
-        if (2..=6).contains(&r.mode) {
-            t[(r.mode - 2) as usize] += H;
+        if Mode::is_e2h_code(r.mode) {
+            t[(r.mode - Mode::Trigger.code()) as usize] += H;
         }
     }
     t
@@ -91,19 +92,6 @@ fn paper_event_metrics_with(m: Master) {
     // (its slip work moves by a few hundred J with the state the cycle
     // reaches the event in: 1.3 kJ leaves room below the 1.5-1.8 kJ seen)
     assert!((1300.0..=3500.0).contains(&b.slip_work_j), "baseline slip work {:.1} J outside 1.3-3.5 kJ", b.slip_work_j);
-}
-
-#[allow(dead_code)]
-fn dump_old(log: &[Rec], t0: f64, t1: f64) {
-    let j = jerk(log);
-    for (k, r) in log.iter().enumerate() {
-        if r.t >= t0 && r.t <= t1 {
-            println!(
-                "{:.2} m{} v{:.3} vt{:.3} a{:.2} j{:.1} ne{:.0} ni{:.0} ngo{:.0} Tc{:.1} Te{:.1}/{:.1} Ti{:.1}/{:.1} Tt{:.1}/{:.1} p{:.0} cs{} ss{} es{} Td{:.0}",
-                r.t, r.mode, r.v, r.v_target, r.a, j[k], r.w_eng * 9.5493, r.w_in * 9.5493, r.w_out * 9.5493 * 1.553, r.t_clutch, r.t_eng_req, r.t_eng, r.t_isg_req, r.t_isg, r.t_tm_req, r.t_tm, r.p_clutch / 1e3, r.clutch_state, r.sync_state, r.engine_state, r.t_dem
-            );
-        }
-    }
 }
 
 #[test]
@@ -185,11 +173,12 @@ fn coordinated_window_to_620s() {
         if *seq.last().unwrap() != r.mode {
             seq.push(r.mode);
         }
-        if r.mode == 7 {
+        if r.mode == Mode::Hybrid {
             break;
         }
     }
-    assert_eq!(seq, vec![1, 2, 3, 4, 5, 6, 7], "mode sequence");
+    let expected = [Mode::Electric, Mode::Trigger, Mode::SpeedRegulation, Mode::ClutchLock, Mode::SyncEngage, Mode::TorqueRedistribution, Mode::Hybrid];
+    assert_eq!(seq, expected.map(Mode::code), "mode sequence");
     assert_eq!(log.last().unwrap().n_stall, 0, "engine stalled");
     let (viol, tv) = band_violation(&log);
     assert!(viol <= 0.0, "speed band violated by {viol:.2} km/h at {tv:.2} s");
@@ -365,7 +354,12 @@ fn parameter_study() {
         js.sort_by(|a, b| a.partial_cmp(b).unwrap());
         let median = if js.len() % 2 == 1 { js[js.len() / 2] } else { 0.5 * (js[js.len() / 2 - 1] + js[js.len() / 2]) };
         let j = jerk(&log);
-        let (j8, t8) = log.iter().zip(&j).filter(|(r, _)| r.mode == 8).map(|(r, j)| (j.abs(), r.t)).fold((0.0, 0.0), |a, b| if b.0 > a.0 { b } else { a });
+        let (j8, t8) =
+            log.iter()
+                .zip(&j)
+                .filter(|(r, _)| r.mode == Mode::HybridToElectric)
+                .map(|(r, j)| (j.abs(), r.t))
+                .fold((0.0, 0.0), |a, b| if b.0 > a.0 { b } else { a });
         let worst_at = evs.iter().max_by(|a, b| a.max_abs_jerk.partial_cmp(&b.max_abs_jerk).unwrap()).map_or(0.0, |e| e.t_start);
         let wmax = evs.iter().map(|e| e.slip_work_j).fold(0.0, f64::max);
         let tmax = evs.iter().map(|e| e.switch_time_s).fold(0.0, f64::max);
@@ -445,8 +439,8 @@ fn stuck_engine_crank_times_out() {
             assert!(e.slip_work_j < 25e3, "{name}: attempt at {:.2} s slip work {:.0} J", e.t_start, e.slip_work_j);
             // back in electric drive within 2 s of the abort, C0 open
             let k8 = log.iter().position(|r| r.t >= e.t_end - 1e-9).unwrap();
-            assert_eq!(log[k8].mode, 11, "{name}: the abort is mode 11");
-            let k1 = (k8..log.len()).find(|&k| log[k].mode == 1).expect("back to electric");
+            assert_eq!(log[k8].mode, Mode::Abort.code(), "{name}: the abort is mode 11");
+            let k1 = (k8..log.len()).find(|&k| log[k].mode == Mode::Electric).expect("back to electric");
             assert!(log[k1].t - log[k8].t <= 2.0, "{name}: mode 8 for {:.2} s", log[k1].t - log[k8].t);
             assert!(log[k8 + 5..=k1].iter().all(|r| r.p_clutch < 0.3 * p_max), "{name}: clutch not opened");
             println!(
@@ -461,7 +455,7 @@ fn stuck_engine_crank_times_out() {
         }
         assert!(evs.len() >= 2, "{name}: {} attempts in 150 s", evs.len());
         let last = log.last().unwrap();
-        assert_eq!(last.engine_state, 0, "{name}");
+        assert_eq!(last.engine_state, EngineState::Stopped.code(), "{name}");
         let (viol, t) = band_violation(&log);
         assert!(viol <= 0.0, "{name}: speed band violated by {viol:.2} km/h at {t:.2} s");
     }
@@ -616,14 +610,14 @@ fn faults_degrade_safely() {
             ("coordinated", cosim_plant(CoordinatedController::default(), plant.clone(), 800.0, Master::GaussSeidel)),
             ("baseline", cosim_plant(BaselineController::default(), plant.clone(), 800.0, Master::GaussSeidel)),
         ] {
-            let drivable = |m: i32| matches!(m, 1 | 7 | 12);
+            let drivable = |m: i32| Mode::try_from(m).is_ok_and(|m| matches!(m, Mode::Electric | Mode::Hybrid | Mode::MeasurementLost));
             let mut start = None;
             let (mut worst, mut aborts) = (0.0f64, 0);
             for w in log.windows(2) {
-                if drivable(w[0].mode) && !drivable(w[1].mode) && w[1].mode != 8 {
+                if drivable(w[0].mode) && !drivable(w[1].mode) && w[1].mode != Mode::HybridToElectric {
                     start = Some(w[1].t);
                 }
-                if w[1].mode == 11 && w[0].mode != 11 {
+                if w[1].mode == Mode::Abort && w[0].mode != Mode::Abort {
                     aborts += 1;
                 }
                 if let (Some(t0), true) = (start, drivable(w[1].mode)) {
@@ -639,7 +633,7 @@ fn faults_degrade_safely() {
             assert_eq!(stalls, 0, "{fault}, {name}: engine stalled");
             assert!(err < 5.0, "{fault}, {name}: speed {err:.1} km/h off the trace");
             if fault.starts_with("fault_meas") {
-                assert!(log.iter().any(|r| r.mode == 12), "{fault}, {name}: lost measurements not reported in mode 12");
+                assert!(log.iter().any(|r| r.mode == Mode::MeasurementLost), "{fault}, {name}: lost measurements not reported in mode 12");
             } else if fault != "fault_isg_derate = 0.3" {
                 assert!(aborts > 0, "{fault}, {name}: no abort reported in mode 11");
             }
@@ -685,19 +679,19 @@ fn hybrid_to_electric_cuts_fuel_once() {
         let (mut entries, mut cuts, mut refires, mut jmax) = (0, 0, 0, 0.0f64);
         for k in 1..log.len() {
             let (a, b) = (&log[k - 1], &log[k]);
-            if b.mode != 8 {
+            if b.mode != Mode::HybridToElectric {
                 continue;
             }
-            if a.mode != 8 {
+            if a.mode != Mode::HybridToElectric {
                 entries += 1;
             }
             if a.ign && !b.ign {
                 cuts += 1;
             }
-            if a.mode == 8 && !a.ign && b.ign {
+            if a.mode == Mode::HybridToElectric && !a.ign && b.ign {
                 panic!("{name}: ignition enabled again in mode 8 at {:.2} s", b.t);
             }
-            if b.engine_state == 2 && a.engine_state != 2 {
+            if b.engine_state == EngineState::Running && a.engine_state != EngineState::Running {
                 refires += 1;
             }
             jmax = jmax.max(j[k].abs());
