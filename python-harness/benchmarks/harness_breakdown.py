@@ -22,7 +22,6 @@ import json
 import os
 import statistics
 import sys
-import time
 
 import numpy as np
 
@@ -31,6 +30,7 @@ from dht_harness.master import STEP_S, TYPES, Slave, connect_by_name, simulate
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from fmpy_floor import call_pattern, floor_run, timed_call_loop  # noqa: E402
+
 
 def _setup(plant_path, ctrl_path, t_stop):
     plant = Slave(plant_path, "plant")

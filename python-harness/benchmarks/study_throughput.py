@@ -70,7 +70,9 @@ def montecarlo_summary(path: str) -> str:
     percentile / worst over the runs; and the paired comparison (same sample, both controllers)."""
     import csv
     import json
+
     import numpy as np
+
     from dht_harness.calibrate import task_point
     with open(path, newline="") as fh:
         rows = list(csv.DictReader(fh))

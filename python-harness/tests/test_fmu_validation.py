@@ -14,10 +14,9 @@ import os
 import zipfile
 from pathlib import Path
 
+import fmpy
 import numpy as np
 import pytest
-
-import fmpy
 from fmpy import read_model_description, simulate_fmu
 from fmpy.validation import validate_fmu
 

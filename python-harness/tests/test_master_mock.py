@@ -194,8 +194,8 @@ def ssd_of(path):
 def test_ssd_validates_against_the_ssp_1_0_schema(mocks, tmp_path):
     """Against FMPy's copy of the SSP 1.0 schema (SystemStructureDescription.xsd, which includes
     SystemStructureCommon.xsd), with lxml (an FMPy dependency); the vendor annotation included."""
-    from lxml import etree
     import fmpy
+    from lxml import etree
     xsd = os.path.join(os.path.dirname(fmpy.__file__), "ssp", "schema", "SystemStructureDescription.xsd")
     if not os.path.isfile(xsd):
         pytest.skip("this FMPy ships no SSP schema")

@@ -6,8 +6,8 @@ FMUs), the display units and quantities of the TypeDefinitions, the typed Intege
 harness refuses a non-integer value for an Integer parameter (exit status 2).
 """
 import os
-import zipfile
 import xml.etree.ElementTree as ET
+import zipfile
 from pathlib import Path
 
 import pytest

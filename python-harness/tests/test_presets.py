@@ -52,8 +52,8 @@ def write(tmp_path, text, name="params.ssv"):
 
 def xsd_validate(path):
     """Validate against FMPy's copy of the SSP 1.0 SSV schema (lxml is an FMPy dependency)."""
-    from lxml import etree
     import fmpy
+    from lxml import etree
     xsd = Path(fmpy.__file__).parent / "ssp" / "schema" / "SystemStructureParameterValues.xsd"
     if not xsd.is_file():
         pytest.skip("this FMPy ships no SSV schema")

@@ -231,6 +231,7 @@ def test_worker_killed_mid_study(tmp_path):
     import subprocess
     import sys
     import time
+
     from distributed import Client
     dask_cmd = Path(sys.executable).with_name("dask")
     if not dask_cmd.is_file():

@@ -275,6 +275,7 @@ def front_figure(path: str, F: Sequence[Sequence[float]], chosen: Optional[int] 
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+
     from .report import atomic_open
     fig, ax = plt.subplots(figsize=(7.5, 5.0))
     if compare:
@@ -485,7 +486,7 @@ def heldout_table(held: Sequence[Mapping[str, object]]) -> str:
     from .report import md_table
     rows = []
     for h in held:
-        def g(k, fmt):
+        def g(k, fmt, h=h):
             x = h.get(k)
             return "" if x is None else format(x, fmt)
         rows.append([h["scenario"], h["point"], f"{h['complete']} ({h['events']})" if h["events"] is not None

@@ -367,7 +367,7 @@ def prepare(args, controllers: Sequence[str], labels: Optional[Sequence[str]] = 
     from . import ssv as ssv_mod
     profile = ssv_mod.read_for_controllers(args.controller_params) if getattr(args, "controller_params", None) else None
     starts, warnings = [], []
-    for c, md, label in zip(controllers, ctrl_mds, labels):
+    for md, label in zip(ctrl_mds, labels):
         sv = StartValues()
         if profile:
             ppath, _, pparams, _ = profile
@@ -606,7 +606,7 @@ def cmd_compare(args) -> int:
     outcomes = [run_one(setup, i, setup.labels[i], args.quiet) for i in range(n)]
     runs = [(o.label, o.doc) for o in outcomes]
     files = [f for o in outcomes for f in o.files]
-    sections = [(f"Whole cycle ({setup.cycle.name}{', window %g..%g s' % setup.window if setup.window else ''}), "
+    sections = [(f"Whole cycle ({setup.cycle.name}{f', window {setup.window[0]:g}..{setup.window[1]:g} s' if setup.window else ''}), "
                  f"{n} controller{'s' if n > 1 else ''}", report.whole_cycle_table(runs))]
     if setup.wltc:
         sections.append((f"The paper's E-to-H event (WLTC class 3b, the event nearest {PAPER_EVENT_TIME_S} s)",

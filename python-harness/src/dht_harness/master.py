@@ -51,10 +51,14 @@ from functools import lru_cache
 from typing import Callable, Dict, List, Mapping, Optional, Sequence, Tuple
 
 import numpy as np
-
 from fmpy import extract, read_model_description
-from fmpy.fmi2 import (FMU2Slave, fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE,
-                       fmi2CallbackFunctions, fmi2CallbackLoggerTYPE)
+from fmpy.fmi2 import (
+    FMU2Slave,
+    fmi2CallbackAllocateMemoryTYPE,
+    fmi2CallbackFreeMemoryTYPE,
+    fmi2CallbackFunctions,
+    fmi2CallbackLoggerTYPE,
+)
 
 try:  # FMPy's native proxy formats the variadic log message before it reaches Python
     from fmpy.logging import addLoggerProxy
@@ -62,7 +66,6 @@ except Exception:  # pragma: no cover - platform without the proxy library
     addLoggerProxy = None
 
 from fmpy import calloc, free
-
 
 log = logging.getLogger("dht_harness.master")
 
@@ -144,7 +147,7 @@ TYPES = ("Real", "Integer", "Boolean")
 # FMPy's native logger proxy keeps a single static target (the last callback registered), so all
 # FMUs log through one Python function that routes each message by its componentEnvironment
 # (a per-instance id given at instantiate) to the Slave it belongs to.
-_SLAVES: "Dict[int, Slave]" = {}
+_SLAVES: Dict[int, Slave] = {}
 _next_env = [1]
 
 
@@ -436,7 +439,7 @@ class SimulationResult:
     def name(self) -> str:
         return self.controller_name
 
-    def crop(self, t_start: float, t_stop: float) -> "SimulationResult":
+    def crop(self, t_start: float, t_stop: float) -> SimulationResult:
         t = self.data["time"]
         sel = (t >= t_start - 1e-9) & (t <= t_stop + 1e-9)
         r = SimulationResult(**{**self.__dict__})

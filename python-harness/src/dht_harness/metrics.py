@@ -19,7 +19,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import asdict, dataclass, field
-from typing import Dict, Iterable, List, Mapping, Optional, Sequence
+from typing import Dict, List, Mapping, Optional, Sequence
 
 import numpy as np
 
@@ -55,7 +55,7 @@ def lowpass(v: np.ndarray, h: float, cutoff_hz: float = JERK_CUTOFF_HZ, order: i
     nyquist = 0.5 / h
     if cutoff_hz >= nyquist:
         return v.copy()
-    from scipy import signal     # here, not at import: the commands that compute no metric start faster
+    from scipy import signal  # here, not at import: the commands that compute no metric start faster
     b, a = signal.butter(order, cutoff_hz / nyquist)
     padlen = 3 * max(len(a), len(b))
     if len(v) <= padlen:

@@ -351,8 +351,9 @@ def format_run_summary(name: str, m: Mapping, elapsed_s: Optional[float] = None)
         txt = (f"  speed: max |v - v_target| = {b['max_dev_kmh']:.2f} km/h at {b['t_max_dev_s']:.2f} s, "
                f"{100 * b['fraction_outside']:.1f} % of the time outside +-{b['band_kmh']:g} km/h")
         if "max_excess_kmh" in b:
-            txt += (f"; regulation band (+-2 km/h, +-1 s): "
-                    f"{'inside' if b['inside_regulation_band'] else 'OUTSIDE by %.2f km/h at %.2f s' % (b['max_excess_kmh'], b['t_max_excess_s'])}")
+            txt += ("; regulation band (+-2 km/h, +-1 s): "
+                    + ("inside" if b["inside_regulation_band"]
+                       else f"OUTSIDE by {b['max_excess_kmh']:.2f} km/h at {b['t_max_excess_s']:.2f} s"))
         lines.append(txt)
     e = m.get("positive_tractive_energy_kWh")
     if e is not None:

@@ -51,7 +51,7 @@ import os
 import re
 import zipfile
 from pathlib import Path
-from typing import Dict, List, Optional, Sequence, Tuple
+from typing import Dict, List, Optional, Tuple
 from xml.sax.saxutils import quoteattr
 
 from fmpy import read_model_description
@@ -188,7 +188,7 @@ def build_ssd(plant_md, ctrl_md, plant_res: str, ctrl_res: str, stop_time: float
          f'input v_target [m/s] is the cycle target speed">',
          '    <ssd:Connectors>',
          _connector("v_target", "input", c_all["v_target"], indent="      ")]
-    for elem, name, v in sys_outputs:
+    for _elem, name, v in sys_outputs:
         L.append(_connector(name, "output", v, indent="      "))
     L.append('    </ssd:Connectors>')
     L.append('    <ssd:Elements>')
@@ -312,8 +312,8 @@ def simulate(ssp_path: str, v_target, stop_time: float, step_size: float = 0.01,
     its parameter_set (:func:`binding_parameter_set`), followed by plant_params: start values of
     the plant by name, which win over a bound value of the same name.
     """
-    from fmpy.ssp.ssd import Parameter, ParameterSet
     from fmpy.ssp.simulation import simulate_ssp
+    from fmpy.ssp.ssd import Parameter, ParameterSet
     bound = binding_parameter_set(ssp_path)
     params = list(bound.parameters) if bound is not None else []
     if plant_params:

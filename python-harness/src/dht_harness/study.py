@@ -162,7 +162,7 @@ class Study:
     method: str
     tasks: List[Task] = field(default_factory=list)
     warnings: List[str] = field(default_factory=list)
-    columns: List["Column"] = field(default_factory=list)
+    columns: List[Column] = field(default_factory=list)
     link_copies: bool = True             # sampled plant values set the controllers' copies too
     engine: str = "fmpy"                 # "native" (dht-master serve) or "fmpy"
     master_binary: Optional[str] = None  # the dht-master binary of the native engine
@@ -807,6 +807,7 @@ def write_results_parquet(study: Study, rows: Sequence[Mapping[str, object]], pa
     need_pyarrow()
     import pyarrow as pa
     import pyarrow.parquet as pq
+
     from .report import atomic_open
     cols = result_columns(study)
     data = {c: [r.get(c) for r in rows] for c in cols}

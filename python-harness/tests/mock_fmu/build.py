@@ -38,7 +38,7 @@ CONTROLLER = {
 
 def _xml(model_id, spec):
     guid = "{" + str(uuid.uuid5(uuid.NAMESPACE_URL, model_id)) + "}"
-    lines = [f'<?xml version="1.0" encoding="UTF-8"?>',
+    lines = ['<?xml version="1.0" encoding="UTF-8"?>',
              f'<fmiModelDescription fmiVersion="2.0" modelName="{model_id}" guid="{guid}" '
              f'variableNamingConvention="flat" numberOfEventIndicators="0">',
              f'  <CoSimulation modelIdentifier="{model_id}" canHandleVariableCommunicationStepSize="true"/>',
@@ -78,7 +78,7 @@ def build(outdir):
     out = []
     for model_id, define, spec in (("MockPlant", "MOCK_PLANT", PLANT), ("MockController", "MOCK_CONTROLLER", CONTROLLER)):
         so = os.path.join(outdir, model_id + ".so")
-        subprocess.run([cc, "-O2", "-shared", "-fPIC", f"-D{define}", f"-DFMI2_FUNCTION_PREFIX=",
+        subprocess.run([cc, "-O2", "-shared", "-fPIC", f"-D{define}", "-DFMI2_FUNCTION_PREFIX=",
                         "-I", include, os.path.join(HERE, "mock.c"), "-o", so, "-lm"], check=True)
         fmu = os.path.join(outdir, model_id + ".fmu")
         with zipfile.ZipFile(fmu, "w", zipfile.ZIP_DEFLATED) as z:
