@@ -11,6 +11,7 @@ into ../dist/, are copied into dht_harness/fmus/: the installed package's
 default FMUs (dht_harness.cli.fmu_search_path; $DHT_FMU_DIR and ./dist come
 first).
 """
+
 import os
 import shutil
 

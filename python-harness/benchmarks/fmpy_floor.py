@@ -19,6 +19,7 @@ core on a loaded machine). Prints a JSON document on stdout.
 
     .venv/bin/python python-harness/benchmarks/fmpy_floor.py --dist dist --reps 5
 """
+
 from __future__ import annotations
 
 import argparse
@@ -50,8 +51,10 @@ def call_pattern(plant_path: str, controller_path: str) -> dict:
         c_out = ctrl.by_type(ctrl.names("output"))
         p_in = plant.by_type([c.name for c in conns if c.target == "plant"])
         assert V_TARGET in c_in["Real"]
-        return {d: {t: len(b[t]) for t in TYPES if b[t]} for d, b in
-                (("plant_get", p_out), ("controller_set", c_in), ("controller_get", c_out), ("plant_set", p_in))}
+        return {
+            d: {t: len(b[t]) for t in TYPES if b[t]}
+            for d, b in (("plant_get", p_out), ("controller_set", c_in), ("controller_get", c_out), ("plant_set", p_in))
+        }
     finally:
         ctrl.free()
         plant.free()
@@ -131,8 +134,9 @@ def main(argv=None) -> int:
     pt = os.path.join(args.dist, "DhtPassthrough.fmu")
     for f in (plant, ctrl, pt):
         if not os.path.isfile(f):
-            print(f"fmpy_floor: {f} not found (cargo run --release -p packaging -- --include-test-fmus)",
-                  file=sys.stderr)
+            print(
+                f"fmpy_floor: {f} not found (cargo run --release -p packaging -- --include-test-fmus)", file=sys.stderr
+            )
             return 2
     cyc = load_wltc()
     t_stop = cyc.t_end if args.steps is None else args.steps * STEP_S
@@ -150,9 +154,11 @@ def main(argv=None) -> int:
                 wall, cpu = floor_run(pt, pattern, n_steps)
                 floor.append(wall)
                 floor_cpu.append(cpu)
-        print(f"  rep {r + 1}/{args.reps}: harness {harness[-1]:.3f} s (CPU {harness_cpu[-1]:.3f} s), "
-              f"floor {floor[-1]:.3f} s (CPU {floor_cpu[-1]:.3f} s)",
-              file=sys.stderr)
+        print(
+            f"  rep {r + 1}/{args.reps}: harness {harness[-1]:.3f} s (CPU {harness_cpu[-1]:.3f} s), "
+            f"floor {floor[-1]:.3f} s (CPU {floor_cpu[-1]:.3f} s)",
+            file=sys.stderr,
+        )
     calls = sum(len(v) for v in pattern.values()) + 2
     out = {
         "steps": n_steps,
@@ -173,6 +179,7 @@ def main(argv=None) -> int:
     }
     try:
         import fmpy
+
         out["fmpy"] = fmpy.__version__
     except Exception:
         pass

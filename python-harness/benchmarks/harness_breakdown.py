@@ -15,6 +15,7 @@ and by the thread's CPU clock (``time.thread_time``).
 
     .venv/bin/python python-harness/benchmarks/harness_breakdown.py --dist dist --reps 3
 """
+
 from __future__ import annotations
 
 import argparse
@@ -56,8 +57,16 @@ def calls_only(plant_path, ctrl_path, cycle, n, h=STEP_S):
         c_in = ctrl.by_type([c.name for c in conns if c.target == "controller"])
         c_out = ctrl.by_type(ctrl.names("output"))
         p_in = plant.by_type([c.name for c in conns if c.target == "plant"])
-        mk = lambda s, names, kind: [((s.f_get if kind == "get" else s.f_set)[t], s.batch(t, names[t]).vr,  # noqa: E731
-                                      len(names[t]), s.batch(t, names[t]).buf) for t in TYPES if names[t]]
+        mk = lambda s, names, kind: [
+            (
+                (s.f_get if kind == "get" else s.f_set)[t],
+                s.batch(t, names[t]).vr,  # noqa: E731
+                len(names[t]),
+                s.batch(t, names[t]).buf,
+            )
+            for t in TYPES
+            if names[t]
+        ]
         p_gets, c_sets = mk(plant, p_out, "get"), mk(ctrl, c_in, "set")
         c_gets, p_sets = mk(ctrl, c_out, "get"), mk(plant, p_in, "set")
         tl, _ = _times(n, h)
@@ -85,7 +94,7 @@ def main(argv=None) -> int:
     pt = os.path.join(a.dist, "DhtPassthrough.fmu")
     kinds = ["floor", "calls", "harness"]
     for r in range(a.reps):
-        for what in kinds[r % 3:] + kinds[:r % 3]:
+        for what in kinds[r % 3 :] + kinds[: r % 3]:
             if what == "floor":
                 wall, c = floor_run(pt, pattern, n)
             elif what == "calls":
@@ -95,13 +104,23 @@ def main(argv=None) -> int:
                 wall, c = hr.elapsed_s, hr.elapsed_cpu_s
             res[what].append(wall)
             cpu[what].append(c)
-        print(f"  rep {r + 1}/{a.reps}: " + ", ".join(f"{k} {v[-1]:.3f} s (CPU {cpu[k][-1]:.3f} s)"
-                                                     for k, v in res.items()), file=sys.stderr)
+        print(
+            f"  rep {r + 1}/{a.reps}: "
+            + ", ".join(f"{k} {v[-1]:.3f} s (CPU {cpu[k][-1]:.3f} s)" for k, v in res.items()),
+            file=sys.stderr,
+        )
     out = {k + "_median_s": statistics.median(v) for k, v in res.items()}
     out.update({k + "_cpu_median_s": statistics.median(v) for k, v in cpu.items()})
-    out.update({k + "_over_floor": statistics.median(v) / out["floor_median_s"] for k, v in res.items() if k != "floor"})
-    out.update({k + "_cpu_over_floor": statistics.median(v) / out["floor_cpu_median_s"]
-                for k, v in cpu.items() if k != "floor"})
+    out.update(
+        {k + "_over_floor": statistics.median(v) / out["floor_median_s"] for k, v in res.items() if k != "floor"}
+    )
+    out.update(
+        {
+            k + "_cpu_over_floor": statistics.median(v) / out["floor_cpu_median_s"]
+            for k, v in cpu.items()
+            if k != "floor"
+        }
+    )
     out.update({"steps": n, "reps": a.reps, "runs_s": res, "runs_cpu_s": cpu})
     print(json.dumps(out))
     return 0

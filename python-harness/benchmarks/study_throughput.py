@@ -15,6 +15,7 @@ the markers of benchmarks/STUDIES.md.
 
     .venv/bin/python python-harness/benchmarks/study_throughput.py --write-report
 """
+
 from __future__ import annotations
 
 import argparse
@@ -41,27 +42,41 @@ def load_average() -> str:
 
 def window_spec(folder: Path, n: int, engine: str) -> Path:
     p = folder / f"window-{n}-{engine}.toml"
-    p.write_text(f'name = "window-{n}"\ncontrollers = ["coordinated"]\nengine = "{engine}"\n'
-                 '[[scenarios]]\nname = "paper-window"\nwindow = "590:620"\n'
-                 f'[samples]\nmethod = "random"\nn = {n}\nseed = 1\n'
-                 '[samples.parameters]\n"plant.m" = {min = 1750.0, max = 2050.0}\n')
+    p.write_text(
+        f'name = "window-{n}"\ncontrollers = ["coordinated"]\nengine = "{engine}"\n'
+        '[[scenarios]]\nname = "paper-window"\nwindow = "590:620"\n'
+        f'[samples]\nmethod = "random"\nn = {n}\nseed = 1\n'
+        '[samples.parameters]\n"plant.m" = {min = 1750.0, max = 2050.0}\n'
+    )
     return p
 
 
 def run_study(harness: str, spec: Path, out: Path, *extra: str) -> dict:
     load_before = load_average()
     t0 = time.perf_counter()
-    r = subprocess.run([harness, "study", str(spec), "--out", str(out), "-q", "--dashboard-address", "127.0.0.1:0",
-                        *extra], capture_output=True, text=True)
+    r = subprocess.run(
+        [harness, "study", str(spec), "--out", str(out), "-q", "--dashboard-address", "127.0.0.1:0", *extra],
+        capture_output=True,
+        text=True,
+    )
     wall = time.perf_counter() - t0
     if r.returncode != 0:
         sys.exit(f"{spec}: exit status {r.returncode}\n{r.stderr}")
     doc = json.loads((out / "study.json").read_text())
     c = doc["counts"]
-    return {"spec": spec.name, "tasks": c["tasks"], "ok": c["ok"], "failed": c["failed"], "cached": c["cached"],
-            "workers": doc["provenance"]["experiment"]["cluster"]["workers"],
-            "engine": doc["provenance"]["experiment"]["engine"], "wall_s": wall,
-            "study_wall_s": doc["wall_time_s"], "load_before": load_before, "load_after": load_average()}
+    return {
+        "spec": spec.name,
+        "tasks": c["tasks"],
+        "ok": c["ok"],
+        "failed": c["failed"],
+        "cached": c["cached"],
+        "workers": doc["provenance"]["experiment"]["cluster"]["workers"],
+        "engine": doc["provenance"]["experiment"]["engine"],
+        "wall_s": wall,
+        "study_wall_s": doc["wall_time_s"],
+        "load_before": load_before,
+        "load_after": load_average(),
+    }
 
 
 def montecarlo_summary(path: str) -> str:
@@ -74,28 +89,42 @@ def montecarlo_summary(path: str) -> str:
     import numpy as np
 
     from dht_harness.calibrate import task_point
+
     with open(path, newline="") as fh:
         rows = list(csv.DictReader(fh))
     by = {}
     for r in rows:
         p, bad = task_point(r["status"], json.loads(r["events_json"] or "[]"))
-        by.setdefault(r["controller"], {})[r["scenario"], r["sample"]] = (p, bad, int(r["engine_stalls"] or 0),
-                                                          len(json.loads(r["events_json"] or "[]")))
-    out = ["| controller | runs | runs with every switch complete | E-to-H events (incomplete) | runs with a stall "
-           "| worst max abs jerk per run [m/s3] median / p95 / worst | worst slip work per run [J] median / p95 / "
-           "worst | worst switch time per run [s] median / p95 / worst |",
-           "| --- | --- | --- | --- | --- | --- | --- | --- |"]
+        by.setdefault(r["controller"], {})[r["scenario"], r["sample"]] = (
+            p,
+            bad,
+            int(r["engine_stalls"] or 0),
+            len(json.loads(r["events_json"] or "[]")),
+        )
+    out = [
+        "| controller | runs | runs with every switch complete | E-to-H events (incomplete) | runs with a stall "
+        "| worst max abs jerk per run [m/s3] median / p95 / worst | worst slip work per run [J] median / p95 / "
+        "worst | worst switch time per run [s] median / p95 / worst |",
+        "| --- | --- | --- | --- | --- | --- | --- | --- |",
+    ]
     for c, runs in by.items():
         ok = [v for v in runs.values() if v[1] == 0]
         cells = []
         for j in range(3):
             xs = np.array([v[0][j] for v in runs.values()], float)
             xs = xs[np.isfinite(xs)]
-            cells.append(" / ".join(f"{x:.2f}" if j != 1 else f"{x:.0f}"
-                                    for x in (np.median(xs), np.percentile(xs, 95), xs.max())) if len(xs) else "")
+            cells.append(
+                " / ".join(
+                    f"{x:.2f}" if j != 1 else f"{x:.0f}" for x in (np.median(xs), np.percentile(xs, 95), xs.max())
+                )
+                if len(xs)
+                else ""
+            )
         n_ev = sum(v[3] for v in runs.values())
-        out.append(f"| {c} | {len(runs)} | {len(ok)} | {n_ev} ({sum(v[1] for v in runs.values())}) | "
-                   f"{sum(1 for v in runs.values() if v[2] > 0)} | {cells[0]} | {cells[1]} | {cells[2]} |")
+        out.append(
+            f"| {c} | {len(runs)} | {len(ok)} | {n_ev} ({sum(v[1] for v in runs.values())}) | "
+            f"{sum(1 for v in runs.values() if v[2] > 0)} | {cells[0]} | {cells[1]} | {cells[2]} |"
+        )
     labels = list(by)
     if len(labels) == 2:
         a, b = by[labels[0]], by[labels[1]]
@@ -103,8 +132,10 @@ def montecarlo_summary(path: str) -> str:
         for j, name in ((0, "worst max abs jerk"), (1, "worst slip work")):
             smaller = sum(1 for k in both if b[k][0][j] < a[k][0][j])
             out.append("")
-            out.append(f"Paired, {name}: {labels[1]} below {labels[0]} in {smaller} of the {len(both)} draws "
-                       "where both completed every switch.")
+            out.append(
+                f"Paired, {name}: {labels[1]} below {labels[0]} in {smaller} of the {len(both)} draws "
+                "where both completed every switch."
+            )
     return "\n".join(out)
 
 
@@ -115,10 +146,14 @@ def main(argv=None) -> int:
     ap.add_argument("--fmpy-tasks", type=int, default=100)
     ap.add_argument("--only", choices=("window", "scaling", "montecarlo", "fmpy"), action="append")
     ap.add_argument("--write-report", action="store_true", help=f"write the table into {REPORT.name}")
-    ap.add_argument("--keep", metavar="DIR", help="write the studies' outputs into DIR (kept) instead of a "
-                    "temporary folder")
-    ap.add_argument("--montecarlo-summary", metavar="RESULTS.csv",
-                    help="only print the per-controller summary of a Monte-Carlo study's results.csv")
+    ap.add_argument(
+        "--keep", metavar="DIR", help="write the studies' outputs into DIR (kept) instead of a temporary folder"
+    )
+    ap.add_argument(
+        "--montecarlo-summary",
+        metavar="RESULTS.csv",
+        help="only print the per-controller summary of a Monte-Carlo study's results.csv",
+    )
     args = ap.parse_args(argv)
     if args.montecarlo_summary:
         print(montecarlo_summary(args.montecarlo_summary))
@@ -141,23 +176,31 @@ def main(argv=None) -> int:
             mc_table = montecarlo_summary(str(tmp / "mc" / "results.csv"))
         if "fmpy" in todo:
             runs.append(("fmpy", run_study(harness, window_spec(tmp, args.fmpy_tasks, "fmpy"), tmp / "f")))
-    lines = ["| run | engine | tasks (ok) | workers | wall time of the command [s] | of which the study [s] "
-             "| tasks/s | load average before -> after |",
-             "| --- | --- | --- | --- | ---: | ---: | ---: | --- |"]
+    lines = [
+        "| run | engine | tasks (ok) | workers | wall time of the command [s] | of which the study [s] "
+        "| tasks/s | load average before -> after |",
+        "| --- | --- | --- | --- | ---: | ---: | ---: | --- |",
+    ]
     for name, r in runs:
-        lines.append(f"| {name}: {r['spec']} | {r['engine']} | {r['tasks']} ({r['ok']}) | {r['workers']} | "
-                     f"{r['wall_s']:.1f} | {r['study_wall_s']:.1f} | {r['tasks'] / r['wall_s']:.1f} | "
-                     f"{r['load_before']} -> {r['load_after']} |")
+        lines.append(
+            f"| {name}: {r['spec']} | {r['engine']} | {r['tasks']} ({r['ok']}) | {r['workers']} | "
+            f"{r['wall_s']:.1f} | {r['study_wall_s']:.1f} | {r['tasks'] / r['wall_s']:.1f} | "
+            f"{r['load_before']} -> {r['load_after']} |"
+        )
     sc = {n: r for n, r in runs if n.startswith("scaling")}
     if len(sc) == 2:
         one, two = sc["scaling, 1 worker(s)"], sc["scaling, 2 worker(s)"]
         lines.append("")
-        lines.append(f"Scaling: 2 workers / 1 worker = {one['wall_s'] / two['wall_s']:.2f}x on the whole command, "
-                     f"{one['study_wall_s'] / two['study_wall_s']:.2f}x on the study's own wall time.")
+        lines.append(
+            f"Scaling: 2 workers / 1 worker = {one['wall_s'] / two['wall_s']:.2f}x on the whole command, "
+            f"{one['study_wall_s'] / two['study_wall_s']:.2f}x on the study's own wall time."
+        )
     host = os.uname()
     lines.append("")
-    lines.append(f"Machine: {host.nodename}, {os.cpu_count()} CPU(s), {host.sysname} {host.release}; "
-                 f"measured {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}.")
+    lines.append(
+        f"Machine: {host.nodename}, {os.cpu_count()} CPU(s), {host.sysname} {host.release}; "
+        f"measured {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}."
+    )
     if mc_table:
         lines += ["", "Monte-Carlo (studies/montecarlo-wltc.toml, the run above):", "", mc_table]
     table = "\n".join(lines)

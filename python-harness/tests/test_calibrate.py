@@ -4,6 +4,7 @@ a rerun from the cache), a study's front against it, and bad input (exit 2 befor
 
 Needs the FMUs in dist/ (skipped when absent, failed with DHT_REQUIRE_FMUS=1), dask[distributed] and pymoo.
 """
+
 import csv
 import json
 import math
@@ -19,9 +20,8 @@ DIST = Path(os.environ.get("DHT_DIST", os.environ.get("DHT_FMU_DIR", ROOT / "dis
 TINY = ROOT / "studies" / "calibrate-tiny.toml"
 
 
-
-
 # ----------------------------------------------------------------------------- the definitions
+
 
 def test_task_point_and_aggregate():
     ev = lambda j, w, s, c=True: {"max_abs_jerk": j, "slip_work_J": w, "switch_time_s": s, "complete": c}  # noqa: E731
@@ -38,7 +38,7 @@ def test_task_point_and_aggregate():
 
 def test_front_choice_and_dominance():
     F = [[1.0, 10.0, 1.0], [2.0, 5.0, 1.0], [3.0, 3.0, 1.0], [3.0, 11.0, 2.0], [2.0, 5.0, 1.0]]
-    assert cb.non_dominated(F) == [0, 1, 2, 4]                    # [3] is dominated by [0]; equal points kept
+    assert cb.non_dominated(F) == [0, 1, 2, 4]  # [3] is dominated by [0]; equal points kept
     front = [F[i] for i in (0, 1, 2)]
     assert cb.choose(front, "utopia", [9.0, 9.0, 9.0]) == (1, "utopia")
     # the smallest jerk with slip work at most the defaults' 6 J
@@ -49,6 +49,7 @@ def test_front_choice_and_dominance():
 
 
 # ----------------------------------------------------------------------------- end to end
+
 
 @pytest.fixture(scope="module")
 def tiny(tmp_path_factory, dist_fmus):
@@ -66,13 +67,13 @@ def read(path):
 def test_tiny_calibration_outputs(tiny):
     doc = json.loads((tiny / "calibration.json").read_text())
     assert doc["optimizer"]["algorithm"] == "NSGA2" and doc["optimizer"]["pop_size"] == 4
-    assert doc["candidates"] == 8 and doc["task_counts"]["tasks"] == 16      # 4 x 2 generations x 2 scenarios
+    assert doc["candidates"] == 8 and doc["task_counts"]["tasks"] == 16  # 4 x 2 generations x 2 scenarios
     assert doc["provenance"]["fmus"]["controller DhtCoordinatedController"]["sha256"]
     front = read(tiny / "front.csv")
     assert len(front) == doc["front_points"] >= 1
     assert [r["chosen"] for r in front].count("true") == 1
     F = [[float(r[c]) for _, c in cb.OBJECTIVES] for r in front]
-    assert cb.non_dominated(F) == list(range(len(F)))                          # nothing on it dominated
+    assert cb.non_dominated(F) == list(range(len(F)))  # nothing on it dominated
     bounds = {v["name"]: (v["min"], v["max"]) for v in doc["variables"]}
     for r in front:
         for n, (lo, hi) in bounds.items():
@@ -90,18 +91,36 @@ def test_tiny_calibration_outputs(tiny):
 
 def test_chosen_ssv_is_accepted_by_the_fmu(tiny, tmp_path):
     from dht_harness.master import model_description
+
     md = model_description(str(DIST / "DhtCoordinatedController.fmu"))
     name, params, _ = ssv.read_ssv(str(tiny / "chosen.ssv"))
     values = ssv.check(str(tiny / "chosen.ssv"), params, md, "controller")
     doc = json.loads((tiny / "calibration.json").read_text())
     assert values == doc["chosen"]["values"] and name == "DhtCoordinatedController-calibrated"
     out = tmp_path / "run"
-    assert cli.main(["run", "--window", "0:40", "--controller-params", str(tiny / "chosen.ssv"), "--out", str(out),
-                     "--no-plots", "--no-csv", "-q"]) == 0
+    assert (
+        cli.main(
+            [
+                "run",
+                "--window",
+                "0:40",
+                "--controller-params",
+                str(tiny / "chosen.ssv"),
+                "--out",
+                str(out),
+                "--no-plots",
+                "--no-csv",
+                "-q",
+            ]
+        )
+        == 0
+    )
     m = json.loads(next(out.glob("*.metrics.json")).read_text())
     # the run with the file gives the event of the calibration's task of these values on the nominal scenario
     cal = cb.load(str(TINY))
-    task = next(t for t in cb.candidate_tasks(cal.study, values) if cal.study.scenarios[t.scenario].extra_cmd_delay_s == 0)
+    task = next(
+        t for t in cb.candidate_tasks(cal.study, values) if cal.study.scenarios[t.scenario].extra_cmd_delay_s == 0
+    )
     cached = json.loads((tiny / "cache" / f"{task.key}.json").read_text())
     assert m["events"] and cached["events"]
     for k in ("t_start", "max_abs_jerk", "slip_work_J", "switch_time_s"):
@@ -118,15 +137,18 @@ def test_rerun_takes_everything_from_the_cache(tiny, capsys):
 
 def test_front_command_against_the_calibration(tiny, tmp_path, capsys):
     spec = tmp_path / "b.toml"
-    spec.write_text('controllers = ["baseline"]\n[[scenarios]]\nwindow = "0:40"\nplant_params = "realistic"\n'
-                    'extra_cmd_delay_s = [0.0, 0.015]\n[samples]\nmethod = "grid"\n[samples.parameters]\n'
-                    '"controller.p_lock_rate" = [2.0, 6.0]\n')
+    spec.write_text(
+        'controllers = ["baseline"]\n[[scenarios]]\nwindow = "0:40"\nplant_params = "realistic"\n'
+        'extra_cmd_delay_s = [0.0, 0.015]\n[samples]\nmethod = "grid"\n[samples.parameters]\n'
+        '"controller.p_lock_rate" = [2.0, 6.0]\n'
+    )
     out = tmp_path / "study"
     assert cli.main(["study", str(spec), "--out", str(out), "-q", "--dashboard-address", "127.0.0.1:0"]) == 0
     capsys.readouterr()
     fig = tmp_path / "front.svg"
-    assert cli.main(["front", str(out / "results.csv"), "--calibration", str(tiny / "front.csv"),
-                     "--out", str(fig)]) == 0
+    assert (
+        cli.main(["front", str(out / "results.csv"), "--calibration", str(tiny / "front.csv"), "--out", str(fig)]) == 0
+    )
     text = capsys.readouterr().out
     assert "controller.p_lock_rate = 2" in text or "controller.p_lock_rate = 6" in text
     assert "non-dominated point(s) of" in text and fig.read_text().lstrip().startswith("<?xml")
@@ -134,20 +156,31 @@ def test_front_command_against_the_calibration(tiny, tmp_path, capsys):
     assert sorted(p[2]["controller.p_lock_rate"] for p in pts) == [2.0, 6.0]
 
 
-@pytest.mark.parametrize("text, message", [
-    ("", "no [calibration] table"),
-    ('[calibration]\n[calibration.variables]\nadrc_beta9 = {min = 1.0, max = 2.0}\n',
-     "has no parameter 'adrc_beta9'"),
-    ('[calibration]\n[calibration.variables]\nadrc_a1 = {min = 0.5, max = 1.5}\n', "above the variable's max"),
-    ('[calibration]\n[calibration.variables]\nadrc_beta1 = {min = 300.0, max = 100.0}\n', "must be below max"),
-    ('[calibration]\npop_size = 0\n[calibration.variables]\nadrc_beta1 = {min = 100.0, max = 300.0}\n',
-     "pop_size: 0: expected a whole number >= 2"),
-    ('[calibration]\naggregate = "mean"\n[calibration.variables]\nadrc_beta1 = {min = 100.0, max = 300.0}\n',
-     "aggregate 'mean'"),
-    ('[calibration]\n[calibration.variables]\nadrc_beta1 = {min = 100.0, max = 300.0}\n[[heldout]]\nwindwo = "1"\n',
-     "unknown key 'windwo'"),
-    ('[calibration]\npopsize = 3\n', "unknown key 'popsize'"),
-])
+@pytest.mark.parametrize(
+    "text, message",
+    [
+        ("", "no [calibration] table"),
+        (
+            "[calibration]\n[calibration.variables]\nadrc_beta9 = {min = 1.0, max = 2.0}\n",
+            "has no parameter 'adrc_beta9'",
+        ),
+        ("[calibration]\n[calibration.variables]\nadrc_a1 = {min = 0.5, max = 1.5}\n", "above the variable's max"),
+        ("[calibration]\n[calibration.variables]\nadrc_beta1 = {min = 300.0, max = 100.0}\n", "must be below max"),
+        (
+            "[calibration]\npop_size = 0\n[calibration.variables]\nadrc_beta1 = {min = 100.0, max = 300.0}\n",
+            "pop_size: 0: expected a whole number >= 2",
+        ),
+        (
+            '[calibration]\naggregate = "mean"\n[calibration.variables]\nadrc_beta1 = {min = 100.0, max = 300.0}\n',
+            "aggregate 'mean'",
+        ),
+        (
+            '[calibration]\n[calibration.variables]\nadrc_beta1 = {min = 100.0, max = 300.0}\n[[heldout]]\nwindwo = "1"\n',
+            "unknown key 'windwo'",
+        ),
+        ("[calibration]\npopsize = 3\n", "unknown key 'popsize'"),
+    ],
+)
 def test_bad_calibration_spec_exit_2(tmp_path, capsys, text, message, dist_fmus):
     p = tmp_path / "c.toml"
     p.write_text('controllers = ["coordinated"]\n[[scenarios]]\nwindow = "0:40"\n' + text)
@@ -161,11 +194,15 @@ def test_bad_calibration_spec_exit_2(tmp_path, capsys, text, message, dist_fmus)
 
 def test_bad_calibrate_options_exit_2(tmp_path, capsys, dist_fmus):
     two = tmp_path / "two.toml"
-    two.write_text('controllers = ["coordinated", "baseline"]\n[calibration]\n[calibration.variables]\n'
-                   'p_lock_rate = {min = 1.0, max = 5.0}\n')
-    for args, message in (([str(two)], "tunes one controller"),
-                          ([str(TINY), "--compare-front", str(tmp_path / "none.csv")], "none.csv"),
-                          ([str(TINY), "--scheduler", "tcp://127.0.0.1:9"], "cannot reach the scheduler")):
+    two.write_text(
+        'controllers = ["coordinated", "baseline"]\n[calibration]\n[calibration.variables]\n'
+        "p_lock_rate = {min = 1.0, max = 5.0}\n"
+    )
+    for args, message in (
+        ([str(two)], "tunes one controller"),
+        ([str(TINY), "--compare-front", str(tmp_path / "none.csv")], "none.csv"),
+        ([str(TINY), "--scheduler", "tcp://127.0.0.1:9"], "cannot reach the scheduler"),
+    ):
         out = tmp_path / "out"
         assert cli.main(["calibrate", *args, "--out", str(out), "-q"]) == 2, args
         err = capsys.readouterr().err

@@ -4,6 +4,7 @@ FMPy-style options, FMU lookup, vehicle files, parameter listing, FMU errors and
 Most tests use the stand-in FMUs of tests/mock_fmu (skipped without a C compiler); those marked
 cosim use the project's FMUs in dist/ (skipped when absent, failed with DHT_REQUIRE_FMUS=1).
 """
+
 import datetime as dt
 import hashlib
 import json
@@ -66,6 +67,7 @@ def mock_run(mocks, out, *extra, command="run"):
 
 # ----------------------------------------------------------------------------- 1: own cycles
 
+
 def test_custom_cycle_gets_no_paper_labels(mocks, tmp_path, capsys, monkeypatch):
     seen = []
     real = plots.event_figure
@@ -79,8 +81,7 @@ def test_custom_cycle_gets_no_paper_labels(mocks, tmp_path, capsys, monkeypatch)
     assert m["provenance"]["cycle"]["is_wltc_class3b"] is False and m["provenance"]["cycle"]["name"] == "ramp60"
     assert seen == [None]
     # compare: the neutral tables, no paper table, no paper band, the comparison figure of the worst event
-    assert mock_run(mocks, tmp_path / "c", "--cycle", str(cyc), "--controller", mocks[1],
-                    command="compare") == 0
+    assert mock_run(mocks, tmp_path / "c", "--cycle", str(cyc), "--controller", mocks[1], command="compare") == 0
     out = capsys.readouterr().out
     assert "Whole cycle (ramp60" in out and "Every E-to-H event" in out
     assert "paper" not in out.lower() and "606.85" not in out
@@ -93,8 +94,22 @@ def test_custom_cycle_gets_no_paper_labels(mocks, tmp_path, capsys, monkeypatch)
 def test_the_wltc_trace_under_another_name_gets_the_paper_table(mocks, tmp_path, capsys):
     f = tmp_path / "copy_of_the_trace.csv"
     shutil.copyfile(locate_wltc_csv(), f)
-    assert mock_run(mocks, tmp_path / "c", "--cycle", str(f), "--window", "590:620", "--controller", mocks[1],
-                    "--plots", "none", command="compare") == 0
+    assert (
+        mock_run(
+            mocks,
+            tmp_path / "c",
+            "--cycle",
+            str(f),
+            "--window",
+            "590:620",
+            "--controller",
+            mocks[1],
+            "--plots",
+            "none",
+            command="compare",
+        )
+        == 0
+    )
     out = capsys.readouterr().out
     assert "The paper's E-to-H event" in out and "paper baseline (Fig. 13)" in out
 
@@ -113,17 +128,36 @@ def test_paper_band_drawn_only_on_wltc_for_the_papers_models(tmp_path, monkeypat
     shutil.copyfile(BASE, other)
     assert cli.main(common + ["--controller", str(other), "--window", "590:620", "--out", str(tmp_path / "b")]) == 0
     assert "Fig. 13" in seen[-1]["label"]
-    assert cli.main(common + ["--controller", str(COORD), "--cycle", str(ramp60(tmp_path)),
-                              "--out", str(tmp_path / "c")]) == 0
+    assert (
+        cli.main(common + ["--controller", str(COORD), "--cycle", str(ramp60(tmp_path)), "--out", str(tmp_path / "c")])
+        == 0
+    )
     assert seen[-1] is None
 
 
 # ----------------------------------------------------------------------------- 2: provenance
 
+
 def test_provenance_in_metrics_and_csv(mocks, tmp_path):
     t0 = dt.datetime.now(dt.timezone.utc).replace(microsecond=0)
-    assert mock_run(mocks, tmp_path, "--window", "0:5", "--plant-param", "m=2100", "--controller-param",
-                    "p_start=0.12", "--start-values", "Cd", "0.3", "--plots", "none") == 0
+    assert (
+        mock_run(
+            mocks,
+            tmp_path,
+            "--window",
+            "0:5",
+            "--plant-param",
+            "m=2100",
+            "--controller-param",
+            "p_start=0.12",
+            "--start-values",
+            "Cd",
+            "0.3",
+            "--plots",
+            "none",
+        )
+        == 0
+    )
     m = json.loads((tmp_path / "MockController.metrics.json").read_text())
     p = m["provenance"]
     made = dt.datetime.fromisoformat(p["created_utc"].replace("Z", "+00:00"))
@@ -131,6 +165,7 @@ def test_provenance_in_metrics_and_csv(mocks, tmp_path):
     assert p["host"]["name"] == platform.node()
     assert "--plant-param m=2100" in p["command"] and p["command"].startswith("dht-harness -q run")
     import fmpy
+
     assert p["versions"]["fmpy"] == fmpy.__version__ and p["versions"]["numpy"] == np.__version__
     assert p["versions"]["dht-harness"]
     for role, path in (("plant", mocks[0]), ("controller", mocks[1])):
@@ -146,28 +181,51 @@ def test_provenance_in_metrics_and_csv(mocks, tmp_path):
     assert p["cycle"]["is_wltc_class3b"] and p["experiment"]["step_size_s"] == 0.01
     head = [line for line in (tmp_path / "MockController.csv").read_text().splitlines() if line.startswith("#")]
     text = "\n".join(head)
-    for needle in (p["fmus"]["plant"]["sha256"], p["fmus"]["controller"]["guid"], "plant.m = 2100",
-                   "controller.p_start = 0.12", p["created_utc"], "fmpy " + fmpy.__version__, "command: dht-harness"):
+    for needle in (
+        p["fmus"]["plant"]["sha256"],
+        p["fmus"]["controller"]["guid"],
+        "plant.m = 2100",
+        "controller.p_start = 0.12",
+        p["created_utc"],
+        "fmpy " + fmpy.__version__,
+        "command: dht-harness",
+    ):
         assert needle in text, needle
     assert head[-1].startswith("# units: ")
 
 
 def test_default_values_given_explicitly_are_not_listed(mocks, tmp_path):
-    assert mock_run(mocks, tmp_path, "--window", "0:1", "--plant-param", "m=1889", "--plots", "none",
-                    "--no-csv") == 0
+    assert mock_run(mocks, tmp_path, "--window", "0:1", "--plant-param", "m=1889", "--plots", "none", "--no-csv") == 0
     m = json.loads((tmp_path / "MockController.metrics.json").read_text())
     assert m["provenance"]["fmus"]["plant"]["start_values"] == {}
 
 
 # ----------------------------------------------------------------------------- 3: N controllers
 
+
 def test_three_controllers_in_one_compare(mocks, tmp_path, capsys):
     second = tmp_path / "fmus" / "same_model_other_file.fmu"
     second.parent.mkdir()
     shutil.copyfile(mocks[1], second)
     out = tmp_path / "out"
-    rc = cli.main(["-q", "compare", "--plant", mocks[0], "--controller", mocks[1], "--controller", str(second),
-                   "--controller", mocks[1], "--window", "590:620", "--out", str(out)])
+    rc = cli.main(
+        [
+            "-q",
+            "compare",
+            "--plant",
+            mocks[0],
+            "--controller",
+            mocks[1],
+            "--controller",
+            str(second),
+            "--controller",
+            mocks[1],
+            "--window",
+            "590:620",
+            "--out",
+            str(out),
+        ]
+    )
     assert rc == 0
     labels = ["MockController-1", "MockController-2", "MockController-3"]
     doc = json.loads((out / "metrics.json").read_text())
@@ -191,13 +249,34 @@ def test_labels_get_suffixes_only_when_names_collide():
 
 # ----------------------------------------------------------------------------- 4: atomic results
 
+
 def test_sigint_leaves_no_result_file_under_its_final_name(mocks, tmp_path):
     out = tmp_path / "out"
     env = dict(os.environ, PYTHONUNBUFFERED="1")
     # every step in the CSV of the whole cycle: a few seconds of writing, interrupted while it writes
-    proc = subprocess.Popen([sys.executable, "-m", "dht_harness", "-q", "run", "--plant", mocks[0], "--controller",
-                             mocks[1], "--out", str(out), "--output-interval", "0.01", "--plots", "none"],
-                            env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    proc = subprocess.Popen(
+        [
+            sys.executable,
+            "-m",
+            "dht_harness",
+            "-q",
+            "run",
+            "--plant",
+            mocks[0],
+            "--controller",
+            mocks[1],
+            "--out",
+            str(out),
+            "--output-interval",
+            "0.01",
+            "--plots",
+            "none",
+        ],
+        env=env,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
     t0 = time.monotonic()
     partial = []
     while time.monotonic() - t0 < 120 and proc.poll() is None:
@@ -215,9 +294,25 @@ def test_sigint_leaves_no_result_file_under_its_final_name(mocks, tmp_path):
 
 def test_sigterm_is_handled_like_sigint(mocks, tmp_path):
     out = tmp_path / "out"
-    proc = subprocess.Popen([sys.executable, "-m", "dht_harness", "run", "--plant", mocks[0], "--controller",
-                             mocks[1], "--out", str(out), "--plots", "none"],
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    proc = subprocess.Popen(
+        [
+            sys.executable,
+            "-m",
+            "dht_harness",
+            "run",
+            "--plant",
+            mocks[0],
+            "--controller",
+            mocks[1],
+            "--out",
+            str(out),
+            "--plots",
+            "none",
+        ],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
     # the progress lines (stderr is not a terminal: one every 10 %) say the co-simulation runs
     first = proc.stderr.readline()
     assert "MockController:" in first and "%" in first, first
@@ -229,6 +324,7 @@ def test_sigterm_is_handled_like_sigint(mocks, tmp_path):
 
 def test_bad_out_is_refused_before_the_run(mocks, tmp_path, capsys, monkeypatch):
     import dht_harness.master as master
+
     monkeypatch.setattr(master, "simulate", lambda *a, **k: pytest.fail("simulated although --out is bad"))
     f = tmp_path / "a_file"
     f.write_text("x")
@@ -242,10 +338,27 @@ def test_bad_out_is_refused_before_the_run(mocks, tmp_path, capsys, monkeypatch)
 
 # ----------------------------------------------------------------------------- 5: options
 
+
 @pytest.mark.parametrize("before,after", [(["-q"], []), ([], ["-q"]), (["-v"], ["-q"]), ([], ["-q", "--debug"])])
 def test_options_before_and_after_the_command(mocks, tmp_path, before, after):
-    rc = cli.main([*before, "run", "--plant", mocks[0], "--controller", mocks[1], "--window", "0:1", "--no-csv",
-                   "--plots", "none", "--out", str(tmp_path), *after])
+    rc = cli.main(
+        [
+            *before,
+            "run",
+            "--plant",
+            mocks[0],
+            "--controller",
+            mocks[1],
+            "--window",
+            "0:1",
+            "--no-csv",
+            "--plots",
+            "none",
+            "--out",
+            str(tmp_path),
+            *after,
+        ]
+    )
     assert rc == 0
     args = cli.build_parser().parse_args([*before, "run", *after])
     assert args.quiet is ("-q" in before + after)
@@ -254,9 +367,26 @@ def test_options_before_and_after_the_command(mocks, tmp_path, before, after):
 
 
 def test_fmpy_style_options(mocks, tmp_path):
-    rc = mock_run(mocks, tmp_path, "--start-time", "590", "--stop-time", "620", "--step-size", "0.02",
-                  "--output-interval", "0.04", "--output-variables", "v_veh", "mode", "--start-values", "m", "2000",
-                  "--plots", "none")
+    rc = mock_run(
+        mocks,
+        tmp_path,
+        "--start-time",
+        "590",
+        "--stop-time",
+        "620",
+        "--step-size",
+        "0.02",
+        "--output-interval",
+        "0.04",
+        "--output-variables",
+        "v_veh",
+        "mode",
+        "--start-values",
+        "m",
+        "2000",
+        "--plots",
+        "none",
+    )
     assert rc == 0
     data, meta = report.read_csv(str(tmp_path / "MockController.csv"))
     assert data.dtype.names == ("time", "v_veh", "mode")
@@ -268,24 +398,28 @@ def test_fmpy_style_options(mocks, tmp_path):
     assert m["provenance"]["experiment"]["start_time_s"] == 590.0
 
 
-@pytest.mark.parametrize("extra,message", [
-    (["--window", "-5:10"], "need 0 <= T_START < T_STOP"),
-    (["--window", "1790:5000"], "ends after the end of the cycle (1800 s"),
-    (["--stop-time", "2000"], "after the end of the cycle (1800 s"),
-    (["--window", "10:20", "--stop-time", "30"], "not both"),
-    (["--start-time", "20", "--window", "10:30"], "starts before the start time"),
-    (["--output-interval", "0.015"], "whole multiple of the step size"),
-    (["--step-size", "0"], "must be > 0"),
-    (["--output-variables", "v_vehh"], "did you mean v_veh"),
-    (["--start-values", "m"], "NAME VALUE pairs"),
-    (["--start-values", "nope", "1"], "has no variable 'nope'"),
-    (["--plant-param", "v_veh=1"], "v_veh is an output"),
-    (["--controller-param", "p_strat=1"], "did you mean p_start"),
-    (["--log-categories", "logEvents"], "unknown log category logEvents"),
-    (["--name", "a/b"], "must be a file name"),
-])
+@pytest.mark.parametrize(
+    "extra,message",
+    [
+        (["--window", "-5:10"], "need 0 <= T_START < T_STOP"),
+        (["--window", "1790:5000"], "ends after the end of the cycle (1800 s"),
+        (["--stop-time", "2000"], "after the end of the cycle (1800 s"),
+        (["--window", "10:20", "--stop-time", "30"], "not both"),
+        (["--start-time", "20", "--window", "10:30"], "starts before the start time"),
+        (["--output-interval", "0.015"], "whole multiple of the step size"),
+        (["--step-size", "0"], "must be > 0"),
+        (["--output-variables", "v_vehh"], "did you mean v_veh"),
+        (["--start-values", "m"], "NAME VALUE pairs"),
+        (["--start-values", "nope", "1"], "has no variable 'nope'"),
+        (["--plant-param", "v_veh=1"], "v_veh is an output"),
+        (["--controller-param", "p_strat=1"], "did you mean p_start"),
+        (["--log-categories", "logEvents"], "unknown log category logEvents"),
+        (["--name", "a/b"], "must be a file name"),
+    ],
+)
 def test_bad_options_are_one_message_and_status_2(mocks, tmp_path, capsys, monkeypatch, extra, message):
     import dht_harness.master as master
+
     monkeypatch.setattr(master, "simulate", lambda *a, **k: pytest.fail("simulated although an option is bad"))
     assert mock_run(mocks, tmp_path / "out", *extra) == 2
     err = capsys.readouterr().err
@@ -298,12 +432,23 @@ def test_help_of_every_command(capsys):
             cli.main([*cmd, "--help"])
         assert ei.value.code == 0
     out = capsys.readouterr().out
-    for opt in ("--start-time", "--stop-time", "--step-size", "--output-interval", "--output-variables",
-                "--start-values", "--log-categories", "--vehicle", "--plot-format", "--debug-logging"):
+    for opt in (
+        "--start-time",
+        "--stop-time",
+        "--step-size",
+        "--output-interval",
+        "--output-variables",
+        "--start-values",
+        "--log-categories",
+        "--vehicle",
+        "--plot-format",
+        "--debug-logging",
+    ):
         assert opt in out, opt
 
 
 # ----------------------------------------------------------------------------- 6: FMU lookup
+
 
 def test_fmus_found_from_another_folder_through_the_environment(mocks, tmp_path, monkeypatch, capsys):
     fmus = tmp_path / "my_fmus"
@@ -332,6 +477,7 @@ def test_missing_fmus_name_every_place_looked(tmp_path, monkeypatch, capsys):
 
 # ----------------------------------------------------------------------------- 7: vehicle file
 
+
 def write_vehicle(tmp_path, body, name="car.toml"):
     p = tmp_path / name
     p.write_text(body)
@@ -342,28 +488,54 @@ def write_vehicle(tmp_path, body, name="car.toml"):
 def test_vehicle_file_sets_both_copies(tmp_path, capsys):
     need_fmus()
     car = write_vehicle(tmp_path, 'name = "heavy"\n[plant]\nm = 2100.0\nmu_d = 0.10\nmu_s = 0.115\nJ_isg = 0.04\n')
-    rc = cli.main(["-q", "compare", "--plant", str(PLANT), "--controller", str(BASE), "--controller", str(COORD),
-                   "--vehicle", str(car), "--window", "0:1", "--no-csv", "--plots", "none", "--out", str(tmp_path)])
+    rc = cli.main(
+        [
+            "-q",
+            "compare",
+            "--plant",
+            str(PLANT),
+            "--controller",
+            str(BASE),
+            "--controller",
+            str(COORD),
+            "--vehicle",
+            str(car),
+            "--window",
+            "0:1",
+            "--no-csv",
+            "--plots",
+            "none",
+            "--out",
+            str(tmp_path),
+        ]
+    )
     assert rc == 0
     assert "stays" not in capsys.readouterr().err, "no warning: both copies set"
     doc = json.loads((tmp_path / "metrics.json").read_text())
     assert doc["vehicle"]["plant_values"] == {"m": 2100.0, "mu_d": 0.10, "mu_s": 0.115, "J_isg": 0.04}
     for label in ("DhtBaselineController", "DhtCoordinatedController"):
         prov = doc["runs"][label]["provenance"]
-        assert {k: v["value"] for k, v in prov["fmus"]["plant"]["start_values"].items()} == \
-            {"m": 2100.0, "mu_d": 0.10, "mu_s": 0.115, "J_isg": 0.04}
+        assert {k: v["value"] for k, v in prov["fmus"]["plant"]["start_values"].items()} == {
+            "m": 2100.0,
+            "mu_d": 0.10,
+            "mu_s": 0.115,
+            "J_isg": 0.04,
+        }
         c = {k: v["value"] for k, v in prov["fmus"]["controller"]["start_values"].items()}
         assert c["m_veh"] == 2100.0 and c["mu_clutch"] == 0.10
-        assert c["I2"] == pytest.approx(0.008 + 0.04 * 1.644 ** 2 + 0.01)
-        assert c["m_eq"] == pytest.approx(1975.0 + 211.0 + (0.04 - 0.035) * 1.644 ** 2 * 1.553 ** 2 * 3.941 ** 2
-                                          / 0.371 ** 2)
+        assert c["I2"] == pytest.approx(0.008 + 0.04 * 1.644**2 + 0.01)
+        assert c["m_eq"] == pytest.approx(1975.0 + 211.0 + (0.04 - 0.035) * 1.644**2 * 1.553**2 * 3.941**2 / 0.371**2)
         assert prov["warnings"] == []
-    assert "adrc_b0" in {k for k in doc["runs"]["DhtCoordinatedController"]["provenance"]["fmus"]["controller"]
-                         ["start_values"]}
+    assert "adrc_b0" in {
+        k for k in doc["runs"]["DhtCoordinatedController"]["provenance"]["fmus"]["controller"]["start_values"]
+    }
     # the values reach the FMU
     from dht_harness.master import Slave
-    c = {k: v["value"] for k, v in doc["runs"]["DhtCoordinatedController"]["provenance"]["fmus"]["controller"]
-         ["start_values"].items()}
+
+    c = {
+        k: v["value"]
+        for k, v in doc["runs"]["DhtCoordinatedController"]["provenance"]["fmus"]["controller"]["start_values"].items()
+    }
     s = Slave(str(COORD), "controller")
     try:
         s.initialize(0.0, 1.0, c)
@@ -375,9 +547,31 @@ def test_vehicle_file_sets_both_copies(tmp_path, capsys):
 @pytest.mark.cosim
 def test_one_copy_set_gives_a_warning(tmp_path, capsys):
     need_fmus()
-    rc = cli.main(["-q", "run", "--plant", str(PLANT), "--controller", str(COORD), "--plant-param", "m=2100",
-                   "--plant-param", "mu_d=0.10", "--plant-param", "mu_s=0.115", "--controller-param", "kp0=2",
-                   "--window", "0:1", "--no-csv", "--plots", "none", "--out", str(tmp_path)])
+    rc = cli.main(
+        [
+            "-q",
+            "run",
+            "--plant",
+            str(PLANT),
+            "--controller",
+            str(COORD),
+            "--plant-param",
+            "m=2100",
+            "--plant-param",
+            "mu_d=0.10",
+            "--plant-param",
+            "mu_s=0.115",
+            "--controller-param",
+            "kp0=2",
+            "--window",
+            "0:1",
+            "--no-csv",
+            "--plots",
+            "none",
+            "--out",
+            str(tmp_path),
+        ]
+    )
     assert rc == 0
     err = capsys.readouterr().err
     assert "copy m_veh stays 1889 kg (expected 2100 kg" in err and "mu_clutch stays 0.12" in err
@@ -385,8 +579,25 @@ def test_one_copy_set_gives_a_warning(tmp_path, capsys):
     m = json.loads((tmp_path / "DhtCoordinatedController.metrics.json").read_text())
     assert any("m_veh" in w for w in m["provenance"]["warnings"])
     # and the other way round
-    rc = cli.main(["-q", "run", "--plant", str(PLANT), "--controller", str(COORD), "--controller-param",
-                   "m_veh=2000", "--window", "0:1", "--no-csv", "--plots", "none", "--out", str(tmp_path)])
+    rc = cli.main(
+        [
+            "-q",
+            "run",
+            "--plant",
+            str(PLANT),
+            "--controller",
+            str(COORD),
+            "--controller-param",
+            "m_veh=2000",
+            "--window",
+            "0:1",
+            "--no-csv",
+            "--plots",
+            "none",
+            "--out",
+            str(tmp_path),
+        ]
+    )
     assert rc == 0 and "but the plant keeps m = 1889 kg" in capsys.readouterr().err
 
 
@@ -400,31 +611,49 @@ def test_the_links_agree_with_the_fmus_defaults():
         # at the FMUs' own defaults every copy matches its plant value (the link table fits the FMUs)
         names = [lk.controller for lk in vehicle.applicable(p, md)]
         from dht_harness.provenance import defaults
+
         assert vehicle.check_links(p, {}, md, {n: defaults(md)[n] for n in names}) == []
 
 
 @pytest.mark.cosim
 def test_ambiguous_start_value_asks_for_a_prefix(tmp_path, capsys):
     need_fmus()
-    rc = cli.main(["-q", "run", "--plant", str(PLANT), "--controller", str(COORD), "--start-values", "i1", "1.7",
-                   "--out", str(tmp_path)])
+    rc = cli.main(
+        [
+            "-q",
+            "run",
+            "--plant",
+            str(PLANT),
+            "--controller",
+            str(COORD),
+            "--start-values",
+            "i1",
+            "1.7",
+            "--out",
+            str(tmp_path),
+        ]
+    )
     assert rc == 2 and "write plant.i1 or controller.i1" in capsys.readouterr().err
 
 
-@pytest.mark.parametrize("body,message", [
-    ("[plant]\nno_such = 1.0\n", "'no_such' is not a variable of the plant"),
-    ("[plant]\nv_veh = 1.0\n", "'v_veh' is not a parameter"),
-    ("[plant]\nm = -1.0\n", "below the variable's min 0.0"),
-    ("[plant]\ngear_max = 1.5\n", "write a whole number"),
-    ("[plant]\nfault_flag = 1\n", "write true or false"),
-    ("[plant]\nm = \"heavy\"\n", "is not a number"),
-    ("[plant]\nm = nan\n", "is not finite"),
-    ("mass = 2000\n[plant]\nm = 1.0\n", "unknown key(s) mass"),
-    ("name = 'x'\n", "no [plant] table"),
-    ("[plant\nm = 1\n", "not valid TOML"),
-])
+@pytest.mark.parametrize(
+    "body,message",
+    [
+        ("[plant]\nno_such = 1.0\n", "'no_such' is not a variable of the plant"),
+        ("[plant]\nv_veh = 1.0\n", "'v_veh' is not a parameter"),
+        ("[plant]\nm = -1.0\n", "below the variable's min 0.0"),
+        ("[plant]\ngear_max = 1.5\n", "write a whole number"),
+        ("[plant]\nfault_flag = 1\n", "write true or false"),
+        ('[plant]\nm = "heavy"\n', "is not a number"),
+        ("[plant]\nm = nan\n", "is not finite"),
+        ("mass = 2000\n[plant]\nm = 1.0\n", "unknown key(s) mass"),
+        ("name = 'x'\n", "no [plant] table"),
+        ("[plant\nm = 1\n", "not valid TOML"),
+    ],
+)
 def test_bad_vehicle_files_are_refused_before_running(mocks, tmp_path, capsys, monkeypatch, body, message):
     import dht_harness.master as master
+
     monkeypatch.setattr(master, "simulate", lambda *a, **k: pytest.fail("simulated although the file is bad"))
     car = write_vehicle(tmp_path, body)
     assert mock_run(mocks, tmp_path / "out", "--vehicle", str(car)) == 2
@@ -439,6 +668,7 @@ def test_missing_vehicle_file(mocks, tmp_path, capsys):
 
 
 # ----------------------------------------------------------------------------- 8: params
+
 
 def test_params_lists_every_parameter(mocks, capsys):
     assert cli.main(["params", mocks[0], mocks[1]]) == 0
@@ -466,11 +696,13 @@ def test_params_of_the_project_fmus_show_units_and_links(capsys):
     assert cli.main(["params", str(PLANT), "--vehicle-template"]) == 0
     text = capsys.readouterr().out
     import tomllib
+
     doc = tomllib.loads(text)
     assert doc["plant"]["m"] == 1889.0 and "mu_d" in doc["plant"]
 
 
 # ----------------------------------------------------------------------------- 9: FMU errors
+
 
 def test_failed_fmu_is_freed_not_terminated(mocks, tmp_path, caplog):
     wltc = load_wltc()
@@ -486,14 +718,42 @@ def test_failed_fmu_is_freed_not_terminated(mocks, tmp_path, caplog):
 def test_fmu_error_message_says_it_once(tmp_path, capsys, caplog):
     need_fmus()
     with caplog.at_level(logging.DEBUG, logger="dht_harness"):
-        rc = cli.main(["-q", "run", "--plant", str(PLANT), "--controller", str(COORD), "--plant-param", "m=-5",
-                       "--window", "0:1", "--out", str(tmp_path)])
+        rc = cli.main(
+            [
+                "-q",
+                "run",
+                "--plant",
+                str(PLANT),
+                "--controller",
+                str(COORD),
+                "--plant-param",
+                "m=-5",
+                "--window",
+                "0:1",
+                "--out",
+                str(tmp_path),
+            ]
+        )
     err = capsys.readouterr().err
     assert rc == 2 and "fmi2SetReal(m) returned Error" in err
     assert "failed with status" not in err and err.count("returned Error") == 1
     # a step the controller refuses (not a multiple of its 10 ms sample): freed without fmi2Terminate
-    rc = cli.main(["-q", "run", "--plant", str(PLANT), "--controller", str(COORD), "--step-size", "0.015",
-                   "--window", "0:1", "--out", str(tmp_path)])
+    rc = cli.main(
+        [
+            "-q",
+            "run",
+            "--plant",
+            str(PLANT),
+            "--controller",
+            str(COORD),
+            "--step-size",
+            "0.015",
+            "--window",
+            "0:1",
+            "--out",
+            str(tmp_path),
+        ]
+    )
     err = capsys.readouterr().err
     assert rc == 2 and "fmi2DoStep" in err and "returned Error" in err
     assert "illegal call sequence" not in err + caplog.text
@@ -501,17 +761,31 @@ def test_fmu_error_message_says_it_once(tmp_path, capsys, caplog):
 
 # ----------------------------------------------------------------------------- 10: log categories
 
+
 @pytest.mark.cosim
 def test_log_categories_selected_and_summarised(tmp_path, capsys):
     need_fmus()
-    base = ["-q", "run", "--plant", str(PLANT), "--controller", str(COORD), "--plant-params", "ideal",
-            "--window", "0:25", "--no-csv", "--plots", "none"]
+    base = [
+        "-q",
+        "run",
+        "--plant",
+        str(PLANT),
+        "--controller",
+        str(COORD),
+        "--plant-params",
+        "ideal",
+        "--window",
+        "0:25",
+        "--no-csv",
+        "--plots",
+        "none",
+    ]
     assert cli.main(base + ["--out", str(tmp_path / "a"), "--log-categories", "logEvents"]) == 0
     out = capsys.readouterr().out
     assert "FMU log" in out and "mode # -> # at # km/h" in out
     log_text = (tmp_path / "a" / "DhtCoordinatedController.fmu.log").read_text()
     assert "controller [OK] logEvents: t=18.65 s: mode 1 -> 2" in log_text
-    assert "engine fired" in log_text and "fmi2DoStep" not in log_text      # no logAll call trace
+    assert "engine fired" in log_text and "fmi2DoStep" not in log_text  # no logAll call trace
     m = json.loads((tmp_path / "a" / "DhtCoordinatedController.metrics.json").read_text())
     assert m["fmu_log"]["categories"] == {"plant": ["logEvents"], "controller": ["logEvents"]}
     assert m["fmu_log"]["messages"]["controller"]["logEvents"] >= 6
@@ -524,16 +798,33 @@ def test_log_categories_selected_and_summarised(tmp_path, capsys):
 
 # ----------------------------------------------------------------------------- 11: outputs
 
+
 def test_default_outputs_are_light_and_all_on_request(mocks, tmp_path):
     assert mock_run(mocks, tmp_path / "d", "--controller", mocks[1], "--controller", mocks[1], command="compare") == 0
     d = tmp_path / "d"
     assert sorted(p.name for p in (d / "plots").iterdir()) == [
-        "MockController-1_overview.png", "MockController-2_overview.png", "paper_event_comparison.png"]
+        "MockController-1_overview.png",
+        "MockController-2_overview.png",
+        "paper_event_comparison.png",
+    ]
     data, _ = report.read_csv(str(d / "MockController-1.csv"))
     assert len(data) == 18000, "one row every 0.1 s over 1800 s"
     assert (d / "summary.md").is_file() and (d / "metrics.json").is_file()
-    assert mock_run(mocks, tmp_path / "a", "--window", "0:700", "--plots", "all", "--plot-format", "svg",
-                    "--output-interval", "0.01") == 0
+    assert (
+        mock_run(
+            mocks,
+            tmp_path / "a",
+            "--window",
+            "0:700",
+            "--plots",
+            "all",
+            "--plot-format",
+            "svg",
+            "--output-interval",
+            "0.01",
+        )
+        == 0
+    )
     svgs = sorted(p.name for p in (tmp_path / "a" / "plots").iterdir())
     assert all(n.endswith(".svg") for n in svgs) and sum("event" in n for n in svgs) >= 2
     data, _ = report.read_csv(str(tmp_path / "a" / "MockController.csv"))
@@ -541,6 +832,7 @@ def test_default_outputs_are_light_and_all_on_request(mocks, tmp_path):
 
 
 # ----------------------------------------------------------------------------- 12: traces
+
 
 def test_impossible_trace_refused_by_the_command(mocks, tmp_path, capsys):
     f = tmp_path / "jump.csv"

@@ -4,6 +4,7 @@ Needs dist/DhtPlant.fmu, dist/DhtCoordinatedController.fmu and dist/DhtBaselineC
 (`cargo run --release -p packaging`; the CI builds them first). Each controller runs once per
 session (module-scoped fixture).
 """
+
 import os
 from pathlib import Path
 
@@ -23,9 +24,14 @@ PLANT = DIST / "DhtPlant.fmu"
 CONTROLLERS = {"baseline": DIST / "DhtBaselineController.fmu", "coordinated": DIST / "DhtCoordinatedController.fmu"}
 _missing = [p.name for p in [PLANT, *CONTROLLERS.values()] if not p.is_file()]
 
-pytestmark = [pytest.mark.cosim,
-              pytest.mark.skipif(bool(_missing), reason=f"{', '.join(_missing)} absent from {DIST}: build the "
-                                 f"FMUs with `cargo run --release -p packaging` (the CI does this first)")]
+pytestmark = [
+    pytest.mark.cosim,
+    pytest.mark.skipif(
+        bool(_missing),
+        reason=f"{', '.join(_missing)} absent from {DIST}: build the "
+        f"FMUs with `cargo run --release -p packaging` (the CI does this first)",
+    ),
+]
 
 PAPER_T = metrics.PAPER_EVENT_TIME_S
 
@@ -71,8 +77,11 @@ def test_every_e_to_h_event_completes(runs, kind):
 def test_speed_within_band(runs, kind):
     b = runs[kind][1]["speed_band"]
     assert b["inside_regulation_band"], (
-        f"{kind}: {b['max_excess_kmh']:.2f} km/h beyond +-2 km/h / +-1 s at {b['t_max_excess_s']:.2f} s")
-    assert b["max_dev_kmh"] <= 2.0, f"{kind}: max |v - v_target| {b['max_dev_kmh']:.2f} km/h at {b['t_max_dev_s']:.2f} s"
+        f"{kind}: {b['max_excess_kmh']:.2f} km/h beyond +-2 km/h / +-1 s at {b['t_max_excess_s']:.2f} s"
+    )
+    assert b["max_dev_kmh"] <= 2.0, (
+        f"{kind}: max |v - v_target| {b['max_dev_kmh']:.2f} km/h at {b['t_max_dev_s']:.2f} s"
+    )
 
 
 @pytest.mark.parametrize("kind", ["baseline", "coordinated"])
@@ -101,14 +110,16 @@ def test_paper_event_slip_work_reduction(runs):
     pb, pc = _paper_events(runs)
     red = metrics.reduction_pct(pb["slip_work_J"], pc["slip_work_J"])
     assert pc["slip_work_J"] <= 1340.7 and red >= 30.0, (
-        f"slip work {pb['slip_work_J']:.0f} -> {pc['slip_work_J']:.0f} J: {red:.1f} %")
+        f"slip work {pb['slip_work_J']:.0f} -> {pc['slip_work_J']:.0f} J: {red:.1f} %"
+    )
 
 
 def test_paper_event_switch_time(runs):
     # the paper's vehicle test took 1.26 s
     pb, pc = _paper_events(runs)
     assert pc["switch_time_s"] <= 1.3 + 1e-9, (
-        f"switch time {pb['switch_time_s']:.2f} s (baseline) vs {pc['switch_time_s']:.2f} s (coordinated)")
+        f"switch time {pb['switch_time_s']:.2f} s (baseline) vs {pc['switch_time_s']:.2f} s (coordinated)"
+    )
 
 
 # FMPy's simulate_ssp exchanges values Jacobi-style (fmpy/ssp/simulation.py): both FMUs are set
@@ -140,9 +151,11 @@ def jacobi_run(wltc):
 
 
 def _check_ssp_event(pe, ref, tol):
-    print(f"\nSSP: t_start {pe['t_start']:.2f} s, switch {pe['switch_time_s']:.2f} s, W {pe['slip_work_J']:.0f} J, "
-          f"max|j| {pe['max_abs_jerk']:.2f} m/s^3\nharness (Jacobi): t_start {ref['t_start']:.2f} s, switch "
-          f"{ref['switch_time_s']:.2f} s, W {ref['slip_work_J']:.0f} J, max|j| {ref['max_abs_jerk']:.2f} m/s^3")
+    print(
+        f"\nSSP: t_start {pe['t_start']:.2f} s, switch {pe['switch_time_s']:.2f} s, W {pe['slip_work_J']:.0f} J, "
+        f"max|j| {pe['max_abs_jerk']:.2f} m/s^3\nharness (Jacobi): t_start {ref['t_start']:.2f} s, switch "
+        f"{ref['switch_time_s']:.2f} s, W {ref['slip_work_J']:.0f} J, max|j| {ref['max_abs_jerk']:.2f} m/s^3"
+    )
     assert pe is not None and pe["complete"]
     assert abs(pe["t_start"] - ref["t_start"]) <= tol["t_start"]
     assert abs(pe["switch_time_s"] - ref["switch_time_s"]) <= tol["switch_time_s"]

@@ -1,4 +1,5 @@
 """Cycle loading: the shipped WLTC class 3b trace, its checksum and phases, user traces and their refusal."""
+
 import numpy as np
 import pytest
 
@@ -32,7 +33,7 @@ def test_v_target_interpolates_linearly_in_ms():
     t = k + 0.85
     expected = (c.speed_kmh[k] + 0.85 * (c.speed_kmh[k + 1] - c.speed_kmh[k])) / 3.6
     assert c.v_target(t) == pytest.approx(expected)
-    assert c.v_target(606.84) * 3.6 == pytest.approx(24.6, abs=0.05)   # data/README.md
+    assert c.v_target(606.84) * 3.6 == pytest.approx(24.6, abs=0.05)  # data/README.md
     tt = np.array([0.0, 606.85, 1800.0, 1900.0])
     vv = c.v_target(tt)
     assert vv.shape == (4,) and vv[-1] == vv[-2]
@@ -46,7 +47,7 @@ def test_locate_and_default():
 
 def test_checksum_mismatch_refused(tmp_path):
     src = cycle.locate_wltc_csv().read_text().splitlines()
-    src[607] = src[607].split(",")[0] + ",25.0"   # change one speed
+    src[607] = src[607].split(",")[0] + ",25.0"  # change one speed
     f = tmp_path / "wltc_bad.csv"
     f.write_text("\n".join(src) + "\n")
     with pytest.raises(CycleError, match="checksum"):
@@ -63,28 +64,34 @@ def test_user_trace_accepted(tmp_path):
     assert c.phases == {}
 
 
-@pytest.mark.parametrize("content, message", [
-    ("", "empty file"),
-    ("\n\n", "empty file"),
-    ("time_s,speed_kmh\n", "0 sample"),
-    ("time_s,speed_kmh\n0,1\n", "1 sample"),
-    ("time,speed\n0,0\n1,1\n", "line 1: .*lacks column.*time_s, speed_kmh"),
-    ("time_s,velocity\n0,0\n1,1\n", "line 1: .*lacks column.*speed_kmh"),
-    ("time_s,speed_kmh\n0,0\n1,abc\n2,3\n", "line 3: column 'speed_kmh' is not a number"),
-    ("time_s,speed_kmh\n0,0\nx,1\n", "line 3: column 'time_s' is not a number"),
-    ("time_s,speed_kmh\n0,0\n1,1\n1,2\n", "line 4: time 1.0 s does not increase .*line 3"),
-    ("time_s,speed_kmh\n0,0\n2,1\n1,2\n", "line 4: time 1.0 s does not increase"),
-    ("time_s,speed_kmh\n0,0\n1,-3\n", "line 3: negative speed"),
-    ("time_s,speed_kmh\n0,0\n1,nan\n", "line 3: column 'speed_kmh' is NaN"),
-    ("time_s,speed_kmh\n0,0\n1,inf\n", "line 3: column 'speed_kmh' is infinite"),
-    ("time_s,speed_kmh\n0,0\n1\n", "line 3: expected 2 fields, found 1"),
-    # not drivable: the line and the value named
-    ("time_s,speed_kmh\n0,0\n1,500\n", "line 3: speed 500.0 km/h is above 250 km/h"),
-    ("time_s,speed_kmh\n0,0\n10,100\n20,251\n", "line 4: speed 251.0 km/h is above 250 km/h"),
-    ("time_s,speed_kmh\n0,0\n1,40\n", r"line 3: acceleration of 11.1 m/s\^2 from line 2 \(0.0 km/h at 0.0 s to 40.0 km/h at 1.0 s\)"),
-    ("time_s,speed_kmh\n0,50\n1,10\n", r"line 3: deceleration of 11.1 m/s\^2"),
-    ("# c\ntime_s,speed_kmh\n0,0\n0.01,0.37\n", r"line 4: acceleration of 10.3 m/s\^2"),
-])
+@pytest.mark.parametrize(
+    "content, message",
+    [
+        ("", "empty file"),
+        ("\n\n", "empty file"),
+        ("time_s,speed_kmh\n", "0 sample"),
+        ("time_s,speed_kmh\n0,1\n", "1 sample"),
+        ("time,speed\n0,0\n1,1\n", "line 1: .*lacks column.*time_s, speed_kmh"),
+        ("time_s,velocity\n0,0\n1,1\n", "line 1: .*lacks column.*speed_kmh"),
+        ("time_s,speed_kmh\n0,0\n1,abc\n2,3\n", "line 3: column 'speed_kmh' is not a number"),
+        ("time_s,speed_kmh\n0,0\nx,1\n", "line 3: column 'time_s' is not a number"),
+        ("time_s,speed_kmh\n0,0\n1,1\n1,2\n", "line 4: time 1.0 s does not increase .*line 3"),
+        ("time_s,speed_kmh\n0,0\n2,1\n1,2\n", "line 4: time 1.0 s does not increase"),
+        ("time_s,speed_kmh\n0,0\n1,-3\n", "line 3: negative speed"),
+        ("time_s,speed_kmh\n0,0\n1,nan\n", "line 3: column 'speed_kmh' is NaN"),
+        ("time_s,speed_kmh\n0,0\n1,inf\n", "line 3: column 'speed_kmh' is infinite"),
+        ("time_s,speed_kmh\n0,0\n1\n", "line 3: expected 2 fields, found 1"),
+        # not drivable: the line and the value named
+        ("time_s,speed_kmh\n0,0\n1,500\n", "line 3: speed 500.0 km/h is above 250 km/h"),
+        ("time_s,speed_kmh\n0,0\n10,100\n20,251\n", "line 4: speed 251.0 km/h is above 250 km/h"),
+        (
+            "time_s,speed_kmh\n0,0\n1,40\n",
+            r"line 3: acceleration of 11.1 m/s\^2 from line 2 \(0.0 km/h at 0.0 s to 40.0 km/h at 1.0 s\)",
+        ),
+        ("time_s,speed_kmh\n0,50\n1,10\n", r"line 3: deceleration of 11.1 m/s\^2"),
+        ("# c\ntime_s,speed_kmh\n0,0\n0.01,0.37\n", r"line 4: acceleration of 10.3 m/s\^2"),
+    ],
+)
 def test_broken_trace_refused_with_line(tmp_path, content, message):
     f = tmp_path / "broken.csv"
     f.write_text(content)
@@ -105,7 +112,7 @@ def test_missing_and_binary_files_refused(tmp_path):
 
 def test_limits_are_inclusive(tmp_path):
     f = tmp_path / "edge.csv"
-    f.write_text("time_s,speed_kmh\n0,0\n1,36\n100,250\n")      # exactly 10 m/s^2, exactly 250 km/h
+    f.write_text("time_s,speed_kmh\n0,0\n1,36\n100,250\n")  # exactly 10 m/s^2, exactly 250 km/h
     c = read_trace_csv(f)
     assert c.speed_kmh.max() == 250.0
 

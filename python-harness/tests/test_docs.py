@@ -1,5 +1,6 @@
 """The documentation: self-contained (no document cites a file outside the repository), the
 generated blocks present, and the examples that can run, run."""
+
 import os
 import re
 import subprocess
@@ -13,8 +14,9 @@ DIST = Path(os.environ.get("DHT_DIST", os.environ.get("DHT_FMU_DIR", ROOT / "dis
 
 def markdown_files():
     try:
-        out = subprocess.run(["git", "-C", str(ROOT), "ls-files", "*.md"], capture_output=True, text=True,
-                             check=True).stdout.split()
+        out = subprocess.run(
+            ["git", "-C", str(ROOT), "ls-files", "*.md"], capture_output=True, text=True, check=True
+        ).stdout.split()
     except (OSError, subprocess.CalledProcessError):
         pytest.skip("not a git checkout")
     return [ROOT / p for p in out]
@@ -29,16 +31,22 @@ def test_no_document_cites_design_md():
 
 
 def test_relative_links_of_the_readmes_resolve():
-    for p in [ROOT / "README.md", ROOT / "python-harness" / "README.md", ROOT / "docs" / "design.md",
-              ROOT / "docs" / "interface.md"]:
+    for p in [
+        ROOT / "README.md",
+        ROOT / "python-harness" / "README.md",
+        ROOT / "docs" / "design.md",
+        ROOT / "docs" / "interface.md",
+    ]:
         for target in re.findall(r"\]\(([^)#]+)\)", p.read_text(encoding="utf-8")):
             if "://" in target:
                 continue
             assert (p.parent / target).exists(), f"{p.relative_to(ROOT)}: link {target} does not resolve"
 
 
-@pytest.mark.parametrize("readme,needle", [("README.md", "paper baseline (Fig. 13)"),
-                                           ("python-harness/README.md", "fmpy.ssp.simulate_ssp from 0 s")])
+@pytest.mark.parametrize(
+    "readme,needle",
+    [("README.md", "paper baseline (Fig. 13)"), ("python-harness/README.md", "fmpy.ssp.simulate_ssp from 0 s")],
+)
 def test_generated_blocks_are_filled(readme, needle):
     text = (ROOT / readme).read_text(encoding="utf-8")
     m = re.search(r"<!-- BEGIN generated: [^>]*-->\n(.*?)<!-- END generated -->", text, re.S)
@@ -54,6 +62,7 @@ def test_the_parameter_set_example_of_the_harness_readme_runs(tmp_path, monkeypa
             pytest.fail(f"FMUs absent from {DIST}")
         pytest.skip(f"FMUs absent from {DIST}")
     from dht_harness import ssp
+
     (tmp_path / "dist").mkdir()
     ssp.write_ssp(str(plant), str(ctrl), str(tmp_path / "dist" / "DhtSystem.ssp"))
     (tmp_path / "data").mkdir()

@@ -10,6 +10,7 @@ does it before running pytest). A missing file skips its tests with a message
 naming the command, unless DHT_REQUIRE_FMUS=1 (set by scripts/test.sh), which
 turns it into a failure. DHT_FMU_DIR overrides the dist/ location.
 """
+
 import os
 import zipfile
 from pathlib import Path
@@ -106,9 +107,11 @@ def test_plant_moves_forward_under_tm_torque():
         ("T_brake_req", np.float64),
     ]
     signals = np.array(
-        [(0.0, 0.0, 0.0, False, 0.0, 0.0, 0, 0.0),
-         (1.0, 120.0, 0.0, False, 0.0, 0.0, 0, 0.0),
-         (4.0, 120.0, 0.0, False, 0.0, 0.0, 0, 0.0)],
+        [
+            (0.0, 0.0, 0.0, False, 0.0, 0.0, 0, 0.0),
+            (1.0, 120.0, 0.0, False, 0.0, 0.0, 0, 0.0),
+            (4.0, 120.0, 0.0, False, 0.0, 0.0, 0, 0.0),
+        ],
         dtype=fields,
     )
     result = simulate_fmu(

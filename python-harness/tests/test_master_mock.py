@@ -4,6 +4,7 @@ These run without the project's FMUs: the stand-ins have the contract's
 variable names and types and are compiled from C with the system compiler
 (skipped when there is none).
 """
+
 import logging
 import os
 import shutil
@@ -43,8 +44,18 @@ def run700(mocks, wltc):
 def test_connections_by_name(run700):
     conns = {(c.name, c.source, c.target) for c in run700.connections}
     assert ("v_target", "master", "controller") in conns
-    for n in ("v_veh", "a_veh", "w_eng", "w_in", "w_out", "p_clutch", "T_eng", "clutch_state", "sync_state",
-              "engine_state"):
+    for n in (
+        "v_veh",
+        "a_veh",
+        "w_eng",
+        "w_in",
+        "w_out",
+        "p_clutch",
+        "T_eng",
+        "clutch_state",
+        "sync_state",
+        "engine_state",
+    ):
         assert (n, "plant", "controller") in conns
     for n in ("T_eng_req", "ign_enable", "T_isg_req", "T_tm_req", "p_clutch_cmd", "sync_cmd", "T_brake_req"):
         assert (n, "controller", "plant") in conns
@@ -57,8 +68,23 @@ def test_recording(run700, wltc):
     assert len(d) == 70000
     np.testing.assert_allclose(d["time"][:3], [0.0, 0.01, 0.02])
     assert d["time"][-1] == pytest.approx(699.99)
-    for n in ("v_target", "v_veh", "w_eng", "w_in", "T_clutch", "T_eng", "T_isg", "T_tm", "E_slip", "mode",
-              "sync_cmd", "ign_enable", "clutch_state", "T_dem", "v_ref"):
+    for n in (
+        "v_target",
+        "v_veh",
+        "w_eng",
+        "w_in",
+        "T_clutch",
+        "T_eng",
+        "T_isg",
+        "T_tm",
+        "E_slip",
+        "mode",
+        "sync_cmd",
+        "ign_enable",
+        "clutch_state",
+        "T_dem",
+        "v_ref",
+    ):
         assert n in d.dtype.names
     assert d["mode"].dtype == np.int32 and d["v_veh"].dtype == np.float64
     np.testing.assert_allclose(d["v_target"], wltc.v_target(d["time"]))
@@ -91,8 +117,9 @@ def test_logger_forwards_fmu_messages(mocks, wltc, caplog):
 
 
 def test_parameter_overrides(mocks, wltc):
-    r = simulate(mocks[0], mocks[1], wltc.v_target, 700.0, plant_params={"m": 1500.0},
-                 controller_params={"v_switch": 40.0 / 3.6})
+    r = simulate(
+        mocks[0], mocks[1], wltc.v_target, 700.0, plant_params={"m": 1500.0}, controller_params={"v_switch": 40.0 / 3.6}
+    )
     assert r.road_load["m"] == 1500.0 and "override" in r.road_load_source["m"]
     ev = metrics.find_events(r.data["mode"], r.data["time"])
     assert ev and all(r.data["v_ref"][e.k_start] * 3.6 > 40.0 for e in ev)
@@ -123,12 +150,13 @@ def test_full_cycle_speed_of_the_master(mocks, wltc):
     r = simulate(mocks[0], mocks[1], wltc.v_target, 1800.0)
     assert len(r.data) == 180000
     print(f"\nstand-in FMUs, 180000 steps: {r.elapsed_s:.2f} s ({1e6 * r.elapsed_s / 180000:.1f} us/step)")
-    assert r.elapsed_s < 20.0   # ~3-4 s on an idle core; generous for a shared machine
+    assert r.elapsed_s < 20.0  # ~3-4 s on an idle core; generous for a shared machine
 
 
 def test_cli_run_window(mocks, tmp_path, capsys):
-    rc = cli.main(["-q", "run", "--plant", mocks[0], "--controller", mocks[1], "--window", "590:620",
-                   "--out", str(tmp_path)])
+    rc = cli.main(
+        ["-q", "run", "--plant", mocks[0], "--controller", mocks[1], "--window", "590:620", "--out", str(tmp_path)]
+    )
     assert rc == 0
     out = capsys.readouterr().out
     assert "E-to-H events" in out and "event nearest 606.85 s" in out
@@ -149,16 +177,32 @@ def test_cli_run_window(mocks, tmp_path, capsys):
 def test_cli_errors_are_messages(mocks, tmp_path, capsys):
     bad = tmp_path / "bad.csv"
     bad.write_text("time_s,speed_kmh\n0,0\n1,-4\n")
-    rc = cli.main(["-q", "run", "--plant", mocks[0], "--controller", mocks[1], "--cycle", str(bad),
-                   "--out", str(tmp_path)])
+    rc = cli.main(
+        ["-q", "run", "--plant", mocks[0], "--controller", mocks[1], "--cycle", str(bad), "--out", str(tmp_path)]
+    )
     err = capsys.readouterr().err
     assert rc == 2 and "line 3: negative speed" in err and "Traceback" not in err
-    rc = cli.main(["-q", "run", "--plant", str(tmp_path / "missing.fmu"), "--controller", mocks[1],
-                   "--out", str(tmp_path)])
+    rc = cli.main(
+        ["-q", "run", "--plant", str(tmp_path / "missing.fmu"), "--controller", mocks[1], "--out", str(tmp_path)]
+    )
     err = capsys.readouterr().err
     assert rc == 2 and "FMU not found" in err
-    rc = cli.main(["-q", "run", "--plant", mocks[0], "--controller", mocks[1], "--out", str(tmp_path),
-                   "--controller-param", "p_start=-0.5", "--no-plots", "--no-csv"])
+    rc = cli.main(
+        [
+            "-q",
+            "run",
+            "--plant",
+            mocks[0],
+            "--controller",
+            mocks[1],
+            "--out",
+            str(tmp_path),
+            "--controller-param",
+            "p_start=-0.5",
+            "--no-plots",
+            "--no-csv",
+        ]
+    )
     err = capsys.readouterr().err
     assert rc == 2 and "negative clutch pressure command" in err and "Traceback" not in err
     rc = cli.main(["-q", "run", "--plant", mocks[0], "--controller", mocks[1], "--window", "620:590"])
@@ -196,6 +240,7 @@ def test_ssd_validates_against_the_ssp_1_0_schema(mocks, tmp_path):
     SystemStructureCommon.xsd), with lxml (an FMPy dependency); the vendor annotation included."""
     import fmpy
     from lxml import etree
+
     xsd = os.path.join(os.path.dirname(fmpy.__file__), "ssp", "schema", "SystemStructureDescription.xsd")
     if not os.path.isfile(xsd):
         pytest.skip("this FMPy ships no SSP schema")
@@ -219,6 +264,7 @@ def test_ssd_carries_what_omsimulator_reads(mocks, tmp_path):
     its weakly coupled masters (oms-ma, oms-mav, oms-mav2), makes a co-simulation system whose step
     is the stepSize attribute."""
     from lxml import etree
+
     root = etree.fromstring(ssd_of(ssp.write_ssp(mocks[0], mocks[1], str(tmp_path / "s.ssp"))))
     assert root.prefix == "ssd" and root.get("version") == "1.0"
     children = [etree.QName(c).localname for c in root]
@@ -237,5 +283,5 @@ def test_ssd_carries_what_omsimulator_reads(mocks, tmp_path):
         assert comp.get("type") == "application/x-fmu-sharedlibrary" and comp.get("source").startswith("resources/")
     # and FMPy reads the annotated archive as before (read_ssd validates it too)
     from fmpy.ssp.ssd import read_ssd
-    assert {e.name for e in read_ssd(str(tmp_path / "s.ssp"), validate=True).system.elements} == {"plant", "controller"}
 
+    assert {e.name for e in read_ssd(str(tmp_path / "s.ssp"), validate=True).system.elements} == {"plant", "controller"}

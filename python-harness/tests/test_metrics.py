@@ -1,4 +1,5 @@
 """Metric functions on synthetic signals with known answers."""
+
 import numpy as np
 import pytest
 
@@ -13,7 +14,7 @@ def test_jerk_of_cubic_speed_is_linear():
     # leaves the second derivative of a cubic unchanged, so away from the edges j = 6 c t
     c = 0.05
     t = np.arange(0, 10 + H / 2, H)
-    j = metrics.jerk(c * t ** 3, H)
+    j = metrics.jerk(c * t**3, H)
     inner = (t > 1.5) & (t < 8.5)
     np.testing.assert_allclose(j[inner], 6 * c * t[inner], rtol=1e-3, atol=1e-3)
 
@@ -21,7 +22,7 @@ def test_jerk_of_cubic_speed_is_linear():
 def test_jerk_of_quadratic_speed_is_constant():
     j0 = 2.5  # v = j0 t^2 / 2 -> constant jerk j0
     t = np.arange(0, 8, H)
-    j = metrics.jerk(0.5 * j0 * t ** 2 + 3.0, H)
+    j = metrics.jerk(0.5 * j0 * t**2 + 3.0, H)
     inner = (t > 1.0) & (t < 7.0)
     np.testing.assert_allclose(j[inner], j0, rtol=1e-4)
 
@@ -31,7 +32,7 @@ def test_second_difference_edges_and_scaling():
     d = metrics.second_difference(x, 1.0)
     assert np.isnan(d[0]) and np.isnan(d[-1])
     np.testing.assert_allclose(d[1:-1], 2.0)
-    np.testing.assert_allclose(metrics.second_difference(x * 0.01 ** 2, 0.01)[1:-1], 2.0)
+    np.testing.assert_allclose(metrics.second_difference(x * 0.01**2, 0.01)[1:-1], 2.0)
 
 
 def test_lowpass_attenuates_above_cutoff():
@@ -58,9 +59,9 @@ def test_slip_work_known_traces():
 
 
 def _modes():
-    m = [1] * 10 + [2] * 5 + [3] * 5 + [4] * 3 + [5] * 2 + [6] * 4 + [7] * 10   # complete, starts k=10, ends k=29
-    m += [1] * 5 + [2] * 3 + [3] * 2 + [1] * 5                                   # aborted back to 1
-    m += [2] * 4 + [3] * 3                                                       # still running at the end
+    m = [1] * 10 + [2] * 5 + [3] * 5 + [4] * 3 + [5] * 2 + [6] * 4 + [7] * 10  # complete, starts k=10, ends k=29
+    m += [1] * 5 + [2] * 3 + [3] * 2 + [1] * 5  # aborted back to 1
+    m += [2] * 4 + [3] * 3  # still running at the end
     return np.array(m)
 
 
@@ -95,10 +96,10 @@ def test_event_metrics_window_and_values():
     mode[300:] = 7
     v = np.full(n, 10.0)
     j = np.zeros(n)
-    j[200 - 40] = -4.0    # 0.4 s before the start: inside the window
-    j[200 - 60] = -50.0   # 0.6 s before: outside
-    j[300 + 90] = 6.0     # 0.9 s after the end: inside
-    j[300 + 110] = 60.0   # 1.1 s after: outside
+    j[200 - 40] = -4.0  # 0.4 s before the start: inside the window
+    j[200 - 60] = -50.0  # 0.6 s before: outside
+    j[300 + 90] = 6.0  # 0.9 s after the end: inside
+    j[300 + 110] = 60.0  # 1.1 s after: outside
     T = np.zeros(n)
     T[200:300] = -50.0
     w_in = np.full(n, 100.0)
@@ -122,9 +123,9 @@ def test_nearest_event_and_summary():
     mode = np.ones(len(t), int)
     for start, dur in ((100.0, 1.0), (606.0, 1.2), (620.0, 0.8)):
         k = int(round(start / H))
-        mode[k:k + int(round(dur / H))] = 2
+        mode[k : k + int(round(dur / H))] = 2
         mode[k + int(round(dur / H))] = 7
-    mode[int(900 / H):int(900 / H) + 30] = 2  # incomplete (back to 1)
+    mode[int(900 / H) : int(900 / H) + 30] = 2  # incomplete (back to 1)
     ev = metrics.find_events(mode, t)
     assert len(ev) == 4
     assert metrics.nearest_event(ev, 606.85).t_start == pytest.approx(606.0)
@@ -142,7 +143,7 @@ def test_nearest_event_and_summary():
 def test_positive_tractive_energy_of_the_wltc_trace():
     c = load_wltc()
     e = metrics.positive_tractive_energy(c.time_s, c.speed_ms)
-    assert e == pytest.approx(4.77, rel=0.002)   # data/README.md
+    assert e == pytest.approx(4.77, rel=0.002)  # data/README.md
     # the same trace interpolated to 10 ms gives the same figure
     t = np.arange(0, 1800 + H / 2, H)
     assert metrics.positive_tractive_energy(t, c.v_target(t)) == pytest.approx(e, rel=0.002)
@@ -186,8 +187,10 @@ def test_regulation_band_allows_one_second_shift():
 def test_reduction_and_compare():
     assert metrics.reduction_pct(20.61, 5.39) == pytest.approx(73.85, abs=0.01)
     assert metrics.reduction_pct(2185.2, 1340.7) == pytest.approx(38.65, abs=0.01)
-    c = metrics.compare_events({"max_abs_jerk": 20.0, "slip_work_J": 2000.0, "switch_time_s": 1.14},
-                               {"max_abs_jerk": 5.0, "slip_work_J": 1000.0, "switch_time_s": 1.16})
+    c = metrics.compare_events(
+        {"max_abs_jerk": 20.0, "slip_work_J": 2000.0, "switch_time_s": 1.14},
+        {"max_abs_jerk": 5.0, "slip_work_J": 1000.0, "switch_time_s": 1.16},
+    )
     assert c["jerk_reduction_pct"] == pytest.approx(75.0)
     assert c["slip_work_reduction_pct"] == pytest.approx(50.0)
     assert c["switch_time_increase_s"] == pytest.approx(0.02)

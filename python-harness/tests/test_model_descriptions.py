@@ -5,6 +5,7 @@ Integer parameter has min and max, every unit is declared once (one name per uni
 FMUs), the display units and quantities of the TypeDefinitions, the typed Integer codes; and the
 harness refuses a non-integer value for an Integer parameter (exit status 2).
 """
+
 import os
 import xml.etree.ElementTree as ET
 import zipfile
@@ -113,8 +114,12 @@ def test_display_units_and_quantities(md):
     model, root = md
     units = units_of(root)
     types = simple_types(root)
-    expect = {"m/s": ("Velocity", "km/h", 3.6), "rad/s": ("AngularVelocity", "rpm", 9.54929658551372),
-              "Pa": ("Pressure", "bar", 1e-5), "rad": ("Angle", "deg", 57.2957795130823)}
+    expect = {
+        "m/s": ("Velocity", "km/h", 3.6),
+        "rad/s": ("AngularVelocity", "rpm", 9.54929658551372),
+        "Pa": ("Pressure", "bar", 1e-5),
+        "rad": ("Angle", "deg", 57.2957795130823),
+    }
     for unit, (quantity, display, factor) in expect.items():
         if unit not in units:
             continue
@@ -135,9 +140,17 @@ def test_display_units_and_quantities(md):
 def test_codes_are_typed_integers_with_their_meaning(md):
     model, root = md
     types = simple_types(root)
-    codes = {"clutch_state": "ClutchState", "clutch_state_meas": "ClutchState", "sync_state": "SyncState",
-             "sync_state_meas": "SyncState", "sync_cmd": "SyncState", "sync_start": "SyncState",
-             "engine_state": "EngineState", "engine_state_meas": "EngineState", "mode": "ControllerMode"}
+    codes = {
+        "clutch_state": "ClutchState",
+        "clutch_state_meas": "ClutchState",
+        "sync_state": "SyncState",
+        "sync_state_meas": "SyncState",
+        "sync_cmd": "SyncState",
+        "sync_start": "SyncState",
+        "engine_state": "EngineState",
+        "engine_state_meas": "EngineState",
+        "mode": "ControllerMode",
+    }
     found = 0
     for sv in variables(root):
         name = sv.get("name")
@@ -168,23 +181,60 @@ def test_packaged_fmus_carry_the_committed_description(model):
 
 
 @pytest.mark.cosim
-@pytest.mark.parametrize("value, message", [
-    ("1.5", "sync_start: 1.5 is not an integer"),
-    ("true", "sync_start: True is not a number"),
-    ("1e10", "outside the range of a 32-bit Integer"),
-])
+@pytest.mark.parametrize(
+    "value, message",
+    [
+        ("1.5", "sync_start: 1.5 is not an integer"),
+        ("true", "sync_start: True is not a number"),
+        ("1e10", "outside the range of a 32-bit Integer"),
+    ],
+)
 def test_integer_parameter_refuses_a_non_integer(tmp_path, capsys, value, message):
     plant, controller = DIST / "DhtPlant.fmu", DIST / "DhtCoordinatedController.fmu"
     if not (plant.is_file() and controller.is_file()):
         pytest.skip(f"FMUs absent from {DIST}: cargo run --release -p packaging")
-    rc = cli.main(["-q", "run", "--plant", str(plant), "--controller", str(controller), "--window", "0:1",
-                   "--no-plots", "--no-csv", "--out", str(tmp_path / "out"), "--name", "r",
-                   "--plant-param", f"sync_start={value}"])
+    rc = cli.main(
+        [
+            "-q",
+            "run",
+            "--plant",
+            str(plant),
+            "--controller",
+            str(controller),
+            "--window",
+            "0:1",
+            "--no-plots",
+            "--no-csv",
+            "--out",
+            str(tmp_path / "out"),
+            "--name",
+            "r",
+            "--plant-param",
+            f"sync_start={value}",
+        ]
+    )
     err = capsys.readouterr().err
     assert rc == 2, err
     assert message in err and err.startswith("dht-harness: error: "), err
     # a whole number is accepted, also written as a float
-    rc = cli.main(["-q", "run", "--plant", str(plant), "--controller", str(controller), "--window", "0:1",
-                   "--no-plots", "--no-csv", "--out", str(tmp_path / "ok"), "--name", "r",
-                   "--plant-param", "sync_start=2.0"])
+    rc = cli.main(
+        [
+            "-q",
+            "run",
+            "--plant",
+            str(plant),
+            "--controller",
+            str(controller),
+            "--window",
+            "0:1",
+            "--no-plots",
+            "--no-csv",
+            "--out",
+            str(tmp_path / "ok"),
+            "--name",
+            "r",
+            "--plant-param",
+            "sync_start=2.0",
+        ]
+    )
     assert rc == 0, capsys.readouterr().err

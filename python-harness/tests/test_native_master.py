@@ -10,6 +10,7 @@ The binary is $DHT_MASTER, or built with ``cargo build --release -p dht-master``
 $CARGO_TARGET_DIR). FMUs from $DHT_DIST (default dist/); tests skip when they or cargo are
 missing.
 """
+
 import json
 import math
 import os
@@ -32,9 +33,12 @@ REL = 1e-9
 ABS = 1e-9
 
 _missing = [p.name for p in [PLANT, *CONTROLLERS.values()] if not p.is_file()]
-pytestmark = [pytest.mark.cosim,
-              pytest.mark.skipif(bool(_missing), reason=f"{', '.join(_missing)} absent from {DIST}: "
-                                 "cargo run --release -p packaging")]
+pytestmark = [
+    pytest.mark.cosim,
+    pytest.mark.skipif(
+        bool(_missing), reason=f"{', '.join(_missing)} absent from {DIST}: cargo run --release -p packaging"
+    ),
+]
 
 
 @pytest.fixture(scope="module")
@@ -43,8 +47,19 @@ def wltc():
 
 
 def run_native(binary, controller, out_dir, window=None, csv=True, jacobi=False, plant_params=None):
-    args = [binary, "run", "--plant", str(PLANT), "--controller", str(controller), "--out", str(out_dir),
-            "--name", "native", "-q"]
+    args = [
+        binary,
+        "run",
+        "--plant",
+        str(PLANT),
+        "--controller",
+        str(controller),
+        "--out",
+        str(out_dir),
+        "--name",
+        "native",
+        "-q",
+    ]
     if jacobi:
         args.append("--jacobi")
     if plant_params:
@@ -131,6 +146,7 @@ def test_whole_cycle_metrics_agree(master_bin, wltc, tmp_path, kind):
 def test_preset_runs_agree(master_bin, wltc, tmp_path, preset):
     """--plant-params NAME: the same checked values, the same checksum, the same metrics."""
     from dht_harness import ssv
+
     p = ssv.load(preset, str(PLANT))
     native = run_native(master_bin, CONTROLLERS["coordinated"], tmp_path, WINDOW, csv=False, plant_params=preset)
     py = run_python(CONTROLLERS["coordinated"], wltc, tmp_path, WINDOW, csv=False, plant_params=p.values)

@@ -4,6 +4,7 @@ the command line (applied values, refused files, the record in metrics.json) and
 The command-line and SSP tests use the stand-in FMUs of tests/mock_fmu (skipped without a C
 compiler); the tests marked cosim use dist/DhtPlant.fmu (skipped when it is absent).
 """
+
 import hashlib
 import json
 import os
@@ -28,11 +29,13 @@ PLANT_FMU = DIST / "DhtPlant.fmu"
 CONTROLLER_FMU = DIST / "DhtCoordinatedController.fmu"
 COMMITTED_MD = ROOT / "modelDescription" / "DhtPlant.xml"
 
-HEAD = ('<?xml version="1.0" encoding="UTF-8"?>\n'
-        '<ssv:ParameterSet xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues" '
-        'xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon" version="1.0" name="{name}">\n'
-        '  <ssv:Parameters>\n')
-TAIL = '  </ssv:Parameters>\n</ssv:ParameterSet>\n'
+HEAD = (
+    '<?xml version="1.0" encoding="UTF-8"?>\n'
+    '<ssv:ParameterSet xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues" '
+    'xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon" version="1.0" name="{name}">\n'
+    "  <ssv:Parameters>\n"
+)
+TAIL = "  </ssv:Parameters>\n</ssv:ParameterSet>\n"
 
 
 def ssv_text(params, name="handmade"):
@@ -54,6 +57,7 @@ def xsd_validate(path):
     """Validate against FMPy's copy of the SSP 1.0 SSV schema (lxml is an FMPy dependency)."""
     import fmpy
     from lxml import etree
+
     xsd = Path(fmpy.__file__).parent / "ssp" / "schema" / "SystemStructureParameterValues.xsd"
     if not xsd.is_file():
         pytest.skip("this FMPy ships no SSV schema")
@@ -72,10 +76,12 @@ def mocks(tmp_path_factory):
 @pytest.fixture(scope="module")
 def mock_md(mocks):
     from fmpy import read_model_description
+
     return read_model_description(mocks[0], validate=False)
 
 
 # -- the shipped presets
+
 
 def test_ideal_and_realistic_are_shipped():
     shipped = ssv.shipped()
@@ -94,6 +100,7 @@ def test_shipped_presets_validate_against_the_ssv_schema(name):
     assert digest == hashlib.sha256(path.read_bytes()).hexdigest()
     # FMPy's own reader agrees on names and types
     from fmpy.ssp.ssd import read_ssv
+
     fm = read_ssv(str(path), validate=True)
     assert [(p.name, p.type) for p in fm.parameters] == [(p.name, p.type) for p in params]
 
@@ -103,6 +110,7 @@ def test_shipped_presets_fit_the_committed_model_description(name):
     if not COMMITTED_MD.is_file():
         pytest.skip("not in a checkout (modelDescription/DhtPlant.xml absent)")
     from fmpy import read_model_description
+
     md = read_model_description(str(COMMITTED_MD), validate=False)
     preset = ssv.load(name, md)
     assert preset.name == name and len(preset.values) >= 2
@@ -116,9 +124,19 @@ def test_both_presets_list_the_same_parameters():
 
 # -- the reader's checks, against the stand-in plant's model description
 
+
 def test_good_file_gives_typed_values(tmp_path, mock_md):
-    p = write(tmp_path, ssv_text([("m", "Real", "1500.5", "kg"), ("gear_max", "Integer", "+1"),
-                                  ("fault_flag", "Boolean", "1"), ("Cd", "Real", " 3E-1 ")]))
+    p = write(
+        tmp_path,
+        ssv_text(
+            [
+                ("m", "Real", "1500.5", "kg"),
+                ("gear_max", "Integer", "+1"),
+                ("fault_flag", "Boolean", "1"),
+                ("Cd", "Real", " 3E-1 "),
+            ]
+        ),
+    )
     preset = ssv.load(str(p), mock_md)
     assert preset.values == {"m": 1500.5, "gear_max": 1, "fault_flag": True, "Cd": 0.3}
     assert type(preset.values["gear_max"]) is int and type(preset.values["fault_flag"]) is bool
@@ -135,27 +153,30 @@ def test_reals_are_read_bit_for_bit(tmp_path, mock_md):
         assert ssv.load(str(p), mock_md).values["m"] == x
 
 
-@pytest.mark.parametrize("params,message", [
-    ([("no_such", "Real", "1")], "'no_such' is not a variable of the plant"),
-    ([("v_veh", "Real", "1")], "'v_veh' is not a parameter of the plant"),
-    ([("sync_cmd", "Integer", "1")], "'sync_cmd' is not a parameter"),
-    ([("fault_flag", "Real", "1.0")], "the plant declares it Boolean, the file gives ssv:Real"),
-    ([("m", "Boolean", "true")], "the plant declares it Real, the file gives ssv:Boolean"),
-    ([("gear_max", "Real", "2.0")], "the plant declares it Integer, the file gives ssv:Real"),
-    ([("m", "Integer", "1500")], "the plant declares it Real, the file gives ssv:Integer"),
-    ([("gear_max", "Integer", "1.5")], "'1.5' is not an integer"),
-    ([("gear_max", "Integer", "4294967297")], "does not fit a 32-bit Integer"),
-    ([("fault_flag", "Boolean", "yes")], "'yes' is not a Boolean"),
-    ([("m", "Real", "INF")], "'INF' is not finite"),
-    ([("m", "Real", "NaN")], "'NaN' is not finite"),
-    ([("m", "Real", "1e999")], "is not finite"),
-    ([("m", "Real", "1,5")], "'1,5' is not a number"),
-    ([("m", "Real", "1_000")], "'1_000' is not a number"),
-    ([("m", "Real", "-1.0")], "below the variable's min 0.0"),
-    ([("gear_max", "Integer", "0")], "below the variable's min 1"),
-    ([("gear_max", "Integer", "3")], "above the variable's max 2"),
-    ([("m", "Real", "1"), ("m", "Real", "2")], "'m' is listed twice"),
-])
+@pytest.mark.parametrize(
+    "params,message",
+    [
+        ([("no_such", "Real", "1")], "'no_such' is not a variable of the plant"),
+        ([("v_veh", "Real", "1")], "'v_veh' is not a parameter of the plant"),
+        ([("sync_cmd", "Integer", "1")], "'sync_cmd' is not a parameter"),
+        ([("fault_flag", "Real", "1.0")], "the plant declares it Boolean, the file gives ssv:Real"),
+        ([("m", "Boolean", "true")], "the plant declares it Real, the file gives ssv:Boolean"),
+        ([("gear_max", "Real", "2.0")], "the plant declares it Integer, the file gives ssv:Real"),
+        ([("m", "Integer", "1500")], "the plant declares it Real, the file gives ssv:Integer"),
+        ([("gear_max", "Integer", "1.5")], "'1.5' is not an integer"),
+        ([("gear_max", "Integer", "4294967297")], "does not fit a 32-bit Integer"),
+        ([("fault_flag", "Boolean", "yes")], "'yes' is not a Boolean"),
+        ([("m", "Real", "INF")], "'INF' is not finite"),
+        ([("m", "Real", "NaN")], "'NaN' is not finite"),
+        ([("m", "Real", "1e999")], "is not finite"),
+        ([("m", "Real", "1,5")], "'1,5' is not a number"),
+        ([("m", "Real", "1_000")], "'1_000' is not a number"),
+        ([("m", "Real", "-1.0")], "below the variable's min 0.0"),
+        ([("gear_max", "Integer", "0")], "below the variable's min 1"),
+        ([("gear_max", "Integer", "3")], "above the variable's max 2"),
+        ([("m", "Real", "1"), ("m", "Real", "2")], "'m' is listed twice"),
+    ],
+)
 def test_bad_values_are_refused(tmp_path, mock_md, params, message):
     p = write(tmp_path, ssv_text(params))
     with pytest.raises(ssv.PresetError) as ei:
@@ -163,20 +184,27 @@ def test_bad_values_are_refused(tmp_path, mock_md, params, message):
     assert message in str(ei.value) and str(p) in str(ei.value)
 
 
-@pytest.mark.parametrize("text,message", [
-    ("", "not well-formed XML"),
-    (HEAD.format(name="x") + '    <ssv:Parameter name="m"><ssv:Real value="1"/>\n' + TAIL, "not well-formed XML"),
-    ('<ParameterSet version="1.0" name="x"><Parameters/></ParameterSet>', "not an SSP 1.0 ssv:ParameterSet"),
-    (HEAD.format(name="x").replace('version="1.0"', 'version="2.0"') + TAIL, "version '2.0'"),
-    (HEAD.format(name="x").replace(' name="x"', '') + TAIL, "has no name attribute"),
-    (HEAD.format(name="x") + '    <ssv:Parameter><ssv:Real value="1"/></ssv:Parameter>\n' + TAIL, "has no name"),
-    (HEAD.format(name="x") + '    <ssv:Parameter name="m"/>\n' + TAIL, "expected one value element"),
-    (HEAD.format(name="x") + '    <ssv:Parameter name="m"><ssv:Real/></ssv:Parameter>\n' + TAIL,
-     "has no value attribute"),
-    (HEAD.format(name="x") + '    <ssv:Parameter name="m"><ssv:String value="a"/></ssv:Parameter>\n' + TAIL,
-     "the file gives ssv:String"),
-    (HEAD.format(name="x") + '    <ssv:Thing name="m"/>\n' + TAIL, "unexpected element ssv:Thing"),
-])
+@pytest.mark.parametrize(
+    "text,message",
+    [
+        ("", "not well-formed XML"),
+        (HEAD.format(name="x") + '    <ssv:Parameter name="m"><ssv:Real value="1"/>\n' + TAIL, "not well-formed XML"),
+        ('<ParameterSet version="1.0" name="x"><Parameters/></ParameterSet>', "not an SSP 1.0 ssv:ParameterSet"),
+        (HEAD.format(name="x").replace('version="1.0"', 'version="2.0"') + TAIL, "version '2.0'"),
+        (HEAD.format(name="x").replace(' name="x"', "") + TAIL, "has no name attribute"),
+        (HEAD.format(name="x") + '    <ssv:Parameter><ssv:Real value="1"/></ssv:Parameter>\n' + TAIL, "has no name"),
+        (HEAD.format(name="x") + '    <ssv:Parameter name="m"/>\n' + TAIL, "expected one value element"),
+        (
+            HEAD.format(name="x") + '    <ssv:Parameter name="m"><ssv:Real/></ssv:Parameter>\n' + TAIL,
+            "has no value attribute",
+        ),
+        (
+            HEAD.format(name="x") + '    <ssv:Parameter name="m"><ssv:String value="a"/></ssv:Parameter>\n' + TAIL,
+            "the file gives ssv:String",
+        ),
+        (HEAD.format(name="x") + '    <ssv:Thing name="m"/>\n' + TAIL, "unexpected element ssv:Thing"),
+    ],
+)
 def test_broken_files_are_refused(tmp_path, mock_md, text, message):
     p = write(tmp_path, text)
     with pytest.raises(ssv.PresetError, match=message.replace("(", r"\(")):
@@ -194,18 +222,39 @@ def test_missing_file_or_unknown_name(tmp_path):
 
 # -- the command line with the stand-in FMUs
 
+
 def run_cli(mocks, out, *extra):
-    return cli.main(["-q", "run", "--plant", mocks[0], "--controller", mocks[1], "--window", "0:2",
-                     "--no-plots", "--no-csv", "--out", str(out), "--name", "r", *extra])
+    return cli.main(
+        [
+            "-q",
+            "run",
+            "--plant",
+            mocks[0],
+            "--controller",
+            mocks[1],
+            "--window",
+            "0:2",
+            "--no-plots",
+            "--no-csv",
+            "--out",
+            str(out),
+            "--name",
+            "r",
+            *extra,
+        ]
+    )
 
 
 def test_cli_applies_the_file_and_records_it(mocks, tmp_path, capsys):
     p = write(tmp_path, ssv_text([("m", "Real", "1500.0", "kg"), ("Cd", "Real", "0.3")]))
     assert run_cli(mocks, tmp_path / "a", "--plant-params", str(p)) == 0
     m = json.loads((tmp_path / "a" / "r.metrics.json").read_text())
-    assert m["plant_preset"] == {"file": str(p.resolve()), "name": "handmade",
-                                 "sha256": hashlib.sha256(p.read_bytes()).hexdigest(),
-                                 "values": {"m": 1500.0, "Cd": 0.3}}
+    assert m["plant_preset"] == {
+        "file": str(p.resolve()),
+        "name": "handmade",
+        "sha256": hashlib.sha256(p.read_bytes()).hexdigest(),
+        "values": {"m": 1500.0, "Cd": 0.3},
+    }
     assert m["plant_param_overrides"] == {} and m["controller_param_overrides"] == {}
     assert m["road_load_source"]["m"] == "plant parameter m (override)"
     # an explicit --plant-param wins over the file
@@ -219,10 +268,23 @@ def test_cli_applies_the_file_and_records_it(mocks, tmp_path, capsys):
 
 
 def test_values_reach_the_fmu_and_overrides_win(mocks, tmp_path):
-    p = write(tmp_path, ssv_text([("m", "Real", "1234.5"), ("gear_max", "Integer", "1"),
-                                  ("fault_flag", "Boolean", "true"), ("g", "Real", "9.80665")]))
-    start = cli.PlantStart(cli.build_parser().parse_args(
-        ["run", "--plant", mocks[0], "--plant-params", str(p), "--plant-param", "g=9.81"]), mocks[0])
+    p = write(
+        tmp_path,
+        ssv_text(
+            [
+                ("m", "Real", "1234.5"),
+                ("gear_max", "Integer", "1"),
+                ("fault_flag", "Boolean", "true"),
+                ("g", "Real", "9.80665"),
+            ]
+        ),
+    )
+    start = cli.PlantStart(
+        cli.build_parser().parse_args(
+            ["run", "--plant", mocks[0], "--plant-params", str(p), "--plant-param", "g=9.81"]
+        ),
+        mocks[0],
+    )
     assert start.values == {"m": 1234.5, "gear_max": 1, "fault_flag": True, "g": 9.81}
     s = Slave(mocks[0], "plant")
     try:
@@ -239,15 +301,35 @@ def test_the_same_file_drives_the_simulation(mocks, tmp_path):
     """A heavier vehicle accelerates less under the same commands."""
     heavy = write(tmp_path, ssv_text([("m", "Real", "3000.0")]), "heavy.ssv")
     for name, extra in (("nominal", []), ("heavy", ["--plant-params", str(heavy)])):
-        assert cli.main(["-q", "run", "--plant", mocks[0], "--controller", mocks[1], "--window", "0:30",
-                         "--no-plots", "--out", str(tmp_path), "--name", name, *extra]) == 0
+        assert (
+            cli.main(
+                [
+                    "-q",
+                    "run",
+                    "--plant",
+                    mocks[0],
+                    "--controller",
+                    mocks[1],
+                    "--window",
+                    "0:30",
+                    "--no-plots",
+                    "--out",
+                    str(tmp_path),
+                    "--name",
+                    name,
+                    *extra,
+                ]
+            )
+            == 0
+        )
     a = report.read_csv(str(tmp_path / "nominal.csv"))[0]
     b = report.read_csv(str(tmp_path / "heavy.csv"))[0]
     assert np.max(np.abs(a["v_veh"] - b["v_veh"])) > 0.01
 
 
-@pytest.mark.parametrize("case", ["missing", "broken", "unknown", "output", "type", "nonint", "nonfinite",
-                                  "bounds", "badname"])
+@pytest.mark.parametrize(
+    "case", ["missing", "broken", "unknown", "output", "type", "nonint", "nonfinite", "bounds", "badname"]
+)
 def test_cli_refuses_bad_files_before_running(mocks, tmp_path, capsys, case):
     texts = {
         "broken": "<ssv:ParameterSet",
@@ -258,19 +340,38 @@ def test_cli_refuses_bad_files_before_running(mocks, tmp_path, capsys, case):
         "nonfinite": ssv_text([("m", "Real", "-INF")]),
         "bounds": ssv_text([("gear_max", "Integer", "5")]),
     }
-    messages = {"missing": "no such file", "broken": "not well-formed XML", "unknown": "not a variable",
-                "output": "not a parameter", "type": "the file gives ssv:Real", "nonint": "not an integer",
-                "nonfinite": "not finite", "bounds": "above the variable's max 2",
-                "badname": "not the name of a shipped preset"}
+    messages = {
+        "missing": "no such file",
+        "broken": "not well-formed XML",
+        "unknown": "not a variable",
+        "output": "not a parameter",
+        "type": "the file gives ssv:Real",
+        "nonint": "not an integer",
+        "nonfinite": "not finite",
+        "bounds": "above the variable's max 2",
+        "badname": "not the name of a shipped preset",
+    }
     arg = {"missing": str(tmp_path / "missing.ssv"), "badname": "unreal"}.get(case)
     if arg is None:
         arg = str(write(tmp_path, texts[case]))
     out = tmp_path / "out"
-    for command in (["run", "--controller", mocks[1], "--window", "0:1"],
-                    ["compare", "--controller", mocks[1], "--controller", mocks[1], "--window", "0:1"],
-                    ["ssp", "--controller", mocks[1], "--out", str(out / "x.ssp")]):
-        rc = cli.main(["-q", command[0], "--plant", mocks[0], *command[1:], "--plant-params", arg,
-                       *(["--out", str(out)] if command[0] != "ssp" else [])])
+    for command in (
+        ["run", "--controller", mocks[1], "--window", "0:1"],
+        ["compare", "--controller", mocks[1], "--controller", mocks[1], "--window", "0:1"],
+        ["ssp", "--controller", mocks[1], "--out", str(out / "x.ssp")],
+    ):
+        rc = cli.main(
+            [
+                "-q",
+                command[0],
+                "--plant",
+                mocks[0],
+                *command[1:],
+                "--plant-params",
+                arg,
+                *(["--out", str(out)] if command[0] != "ssp" else []),
+            ]
+        )
         err = capsys.readouterr().err
         assert rc == 2, (command[0], err)
         assert messages[case] in err and "Traceback" not in err, err
@@ -286,10 +387,17 @@ def test_cli_help_names_the_option(capsys):
 
 # -- SSP
 
+
 def test_ssp_binds_the_file_to_the_plant(mocks, tmp_path):
-    p = write(tmp_path, ssv_text([("m", "Real", "3000.0", "kg")]).replace(
-        TAIL, '  </ssv:Parameters>\n  <ssv:Units><ssc:Unit name="kg"><ssc:BaseUnit kg="1"/></ssc:Unit></ssv:Units>\n'
-        '</ssv:ParameterSet>\n'), "my heavy car.ssv")
+    p = write(
+        tmp_path,
+        ssv_text([("m", "Real", "3000.0", "kg")]).replace(
+            TAIL,
+            '  </ssv:Parameters>\n  <ssv:Units><ssc:Unit name="kg"><ssc:BaseUnit kg="1"/></ssc:Unit></ssv:Units>\n'
+            "</ssv:ParameterSet>\n",
+        ),
+        "my heavy car.ssv",
+    )
     preset = ssv.load(str(p), mocks[0])
     path = ssp.write_ssp(mocks[0], mocks[1], str(tmp_path / "bound.ssp"), plant_preset=preset)
     with zipfile.ZipFile(path) as z:
@@ -297,13 +405,16 @@ def test_ssp_binds_the_file_to_the_plant(mocks, tmp_path):
         text = z.read("SystemStructure.ssd").decode()
         assert z.read("resources/my_heavy_car.ssv") == p.read_bytes()
     assert "resources/my_heavy_car.ssv" in names
-    plant_block = text[text.index('<ssd:Component name="plant"'):]
-    plant_block = plant_block[:plant_block.index("</ssd:Component>")]
-    assert ('<ssd:ParameterBinding type="application/x-ssp-parameter-set" source="resources/my_heavy_car.ssv"/>'
-            in plant_block)
+    plant_block = text[text.index('<ssd:Component name="plant"') :]
+    plant_block = plant_block[: plant_block.index("</ssd:Component>")]
+    assert (
+        '<ssd:ParameterBinding type="application/x-ssp-parameter-set" source="resources/my_heavy_car.ssv"/>'
+        in plant_block
+    )
     assert text.count("ParameterBinding ") == 1
     # FMPy reads the binding (and validates the bound file)
     from fmpy.ssp.ssd import read_ssd
+
     comps = {c.name: c for c in read_ssd(path, validate=True).system.elements}
     [binding] = comps["plant"].parameterBindings
     assert binding.source == "resources/my_heavy_car.ssv"
@@ -320,6 +431,7 @@ def test_simulate_ssp_runs_with_a_binding_and_the_helper_applies_it(mocks, tmp_p
     bound = ssp.write_ssp(mocks[0], mocks[1], str(tmp_path / "bound.ssp"), plant_preset=preset)
     assert ssp.binding_parameter_set(plain) is None
     from fmpy.ssp.simulation import simulate_ssp
+
     kw = dict(stop_time=30.0, step_size=0.01, input={"v_target": wltc.v_target})
     # FMPy's simulate_ssp reads the binding but does not apply it: the same result as without
     r_fmpy = simulate_ssp(bound, **kw)
@@ -335,14 +447,29 @@ def test_cli_ssp_with_a_shipped_preset(tmp_path, capsys):
     if not (PLANT_FMU.is_file() and CONTROLLER_FMU.is_file()):
         pytest.skip(f"{PLANT_FMU.name} or {CONTROLLER_FMU.name} absent from {DIST}")
     out = tmp_path / "DhtSystem.ssp"
-    assert cli.main(["ssp", "--plant", str(PLANT_FMU), "--controller", str(CONTROLLER_FMU), "--out", str(out),
-                     "--plant-params", "ideal"]) == 0
+    assert (
+        cli.main(
+            [
+                "ssp",
+                "--plant",
+                str(PLANT_FMU),
+                "--controller",
+                str(CONTROLLER_FMU),
+                "--out",
+                str(out),
+                "--plant-params",
+                "ideal",
+            ]
+        )
+        == 0
+    )
     assert "resources/ideal.ssv" in capsys.readouterr().out
     with zipfile.ZipFile(out) as z:
         assert z.read("resources/ideal.ssv") == ssv.resolve("ideal").read_bytes()
 
 
 # -- the project's plant
+
 
 @pytest.mark.cosim
 def test_handmade_file_on_the_project_plant(tmp_path):
@@ -357,8 +484,26 @@ def test_handmade_file_on_the_project_plant(tmp_path):
         assert s.fmu.getReal([s.vars["m"].valueReference, s.vars["tau_tm"].valueReference]) == [2100.0, 0.025]
     finally:
         s.free()
-    rc = cli.main(["-q", "run", "--plant", str(PLANT_FMU), "--controller", str(CONTROLLER_FMU), "--window", "0:1",
-                   "--no-plots", "--no-csv", "--out", str(tmp_path / "out"), "--name", "r", "--plant-params", str(p)])
+    rc = cli.main(
+        [
+            "-q",
+            "run",
+            "--plant",
+            str(PLANT_FMU),
+            "--controller",
+            str(CONTROLLER_FMU),
+            "--window",
+            "0:1",
+            "--no-plots",
+            "--no-csv",
+            "--out",
+            str(tmp_path / "out"),
+            "--name",
+            "r",
+            "--plant-params",
+            str(p),
+        ]
+    )
     assert rc == 0
     m = json.loads((tmp_path / "out" / "r.metrics.json").read_text())
     assert m["plant_preset"]["values"] == {"m": 2100.0, "tau_tm": 0.025}
@@ -377,7 +522,7 @@ def test_shipped_presets_fit_the_packaged_plant(name):
     preset = ssv.load(name, str(PLANT_FMU))
     s = Slave(str(PLANT_FMU), "plant")
     try:
-        s.initialize(0.0, 1.0, preset.values)       # the FMU accepts every value
+        s.initialize(0.0, 1.0, preset.values)  # the FMU accepts every value
     finally:
         s.free()
 
@@ -399,8 +544,22 @@ def test_controller_profiles_are_shipped_and_valid(name):
 
 @needs_fmus
 def test_controller_profile_applied_and_recorded(tmp_path):
-    args = ["-q", "run", "--plant", str(_real[0]), "--controller", str(_real[1]), "--window", "0:1", "--no-plots",
-            "--no-csv", "--out", str(tmp_path / "a"), "--controller-params", "DhtCoordinatedController-paper"]
+    args = [
+        "-q",
+        "run",
+        "--plant",
+        str(_real[0]),
+        "--controller",
+        str(_real[1]),
+        "--window",
+        "0:1",
+        "--no-plots",
+        "--no-csv",
+        "--out",
+        str(tmp_path / "a"),
+        "--controller-params",
+        "DhtCoordinatedController-paper",
+    ]
     assert cli.main(args) == 0
     (m,) = [json.loads(p.read_text()) for p in (tmp_path / "a").glob("*.metrics.json")]
     sv = m["provenance"]["fmus"]["controller"]["start_values"]
@@ -410,8 +569,22 @@ def test_controller_profile_applied_and_recorded(tmp_path):
 
 @needs_fmus
 def test_controller_profile_refused_for_a_controller_without_its_parameters(tmp_path, capsys):
-    args = ["-q", "run", "--plant", str(_real[0]), "--controller", str(_real[2]), "--window", "0:1", "--no-plots",
-            "--no-csv", "--out", str(tmp_path / "b"), "--controller-params", "DhtCoordinatedController-paper"]
+    args = [
+        "-q",
+        "run",
+        "--plant",
+        str(_real[0]),
+        "--controller",
+        str(_real[2]),
+        "--window",
+        "0:1",
+        "--no-plots",
+        "--no-csv",
+        "--out",
+        str(tmp_path / "b"),
+        "--controller-params",
+        "DhtCoordinatedController-paper",
+    ]
     assert cli.main(args) == 2
     assert "DhtBaselineController has no parameter" in capsys.readouterr().err
     assert cli.main([*args[:-1], str(tmp_path / "missing.ssv")]) == 2

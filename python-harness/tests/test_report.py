@@ -1,14 +1,29 @@
 """Report outputs: CSV round trip, JSON cleaning, the comparison table."""
+
 import json
 
 import numpy as np
 
 from dht_harness import report
 
-BASE = {"t_start": 606.84, "jerk_min": -15.25, "jerk_max": 16.82, "max_abs_jerk": 16.82, "slip_work_J": 1953.5,
-        "switch_time_s": 0.98, "max_accel": 2.15}
-COORD = {"t_start": 606.84, "jerk_min": -1.89, "jerk_max": 1.49, "max_abs_jerk": 1.89, "slip_work_J": 1296.4,
-         "switch_time_s": 1.18, "max_accel": 1.64}
+BASE = {
+    "t_start": 606.84,
+    "jerk_min": -15.25,
+    "jerk_max": 16.82,
+    "max_abs_jerk": 16.82,
+    "slip_work_J": 1953.5,
+    "switch_time_s": 0.98,
+    "max_accel": 2.15,
+}
+COORD = {
+    "t_start": 606.84,
+    "jerk_min": -1.89,
+    "jerk_max": 1.49,
+    "max_abs_jerk": 1.89,
+    "slip_work_J": 1296.4,
+    "switch_time_s": 1.18,
+    "max_accel": 1.64,
+}
 
 
 def test_csv_round_trip(tmp_path):
@@ -25,8 +40,9 @@ def test_csv_round_trip(tmp_path):
 
 
 def test_json_nan_becomes_null(tmp_path):
-    p = report.write_json({"a": float("nan"), "b": [np.float64(1.5), np.int32(2), np.bool_(True)]},
-                          str(tmp_path / "m.json"))
+    p = report.write_json(
+        {"a": float("nan"), "b": [np.float64(1.5), np.int32(2), np.bool_(True)]}, str(tmp_path / "m.json")
+    )
     assert json.load(open(p)) == {"a": None, "b": [1.5, 2, True]}
 
 
@@ -37,13 +53,14 @@ def test_table_has_paper_and_our_figures():
     assert "88.8 %" in t and "33.6 %" in t and "+0.20 s" in t and "[-15.25, 16.82]" in t
     assert "coord vs base" in t.splitlines()[0]
     t = report.paper_table([("base", "DhtBaselineController", None), ("coord", "DhtCoordinatedController", COORD)])
-    row = [c.strip() for c in t.splitlines()[4].strip("|").split("|")]      # max |jerk|
+    row = [c.strip() for c in t.splitlines()[4].strip("|").split("|")]  # max |jerk|
     assert row[-3:] == ["-", "1.89", "-"]
 
 
 def test_paper_table_reference_is_the_baseline_model_for_any_order():
-    t = report.paper_table([("coord", "DhtCoordinatedController", COORD), ("x", "Other", COORD),
-                            ("base", "DhtBaselineController", BASE)])
+    t = report.paper_table(
+        [("coord", "DhtCoordinatedController", COORD), ("x", "Other", COORD), ("base", "DhtBaselineController", BASE)]
+    )
     head = [c.strip() for c in t.splitlines()[0].strip("|").split("|")]
     assert head[-2:] == ["coord vs base", "x vs base"]
     assert "88.8 %" in t
@@ -59,8 +76,15 @@ def test_markdown_table_is_well_formed():
 
 def test_events_are_matched_across_runs_by_start():
     def ev(t, i):
-        return {"t_start": t, "index": i, "complete": True, "max_abs_jerk": 1.0, "slip_work_J": 100.0,
-                "switch_time_s": 0.8}
+        return {
+            "t_start": t,
+            "index": i,
+            "complete": True,
+            "max_abs_jerk": 1.0,
+            "slip_work_J": 100.0,
+            "switch_time_s": 0.8,
+        }
+
     runs = [("a", {"events": [ev(10.0, 0), ev(50.0, 1)]}), ("b", {"events": [ev(10.5, 0), ev(80.0, 1)]})]
     rows = report.match_events(runs)
     assert [[e and e["t_start"] for e in r] for r in rows] == [[10.0, 10.5], [50.0, None], [None, 80.0]]
@@ -90,8 +114,9 @@ def test_csv_with_comments_and_units_reads_back(tmp_path):
     d["time"] = [0.0, 0.1, 0.2]
     d["v_veh"] = [0.0, 1.5, 3.0]
     d["mode"] = [1, 2, 7]
-    p = report.write_csv(d, str(tmp_path / "r.csv"), comments=["made by a test", "second line"],
-                         units={"time": "s", "v_veh": "m/s"})
+    p = report.write_csv(
+        d, str(tmp_path / "r.csv"), comments=["made by a test", "second line"], units={"time": "s", "v_veh": "m/s"}
+    )
     lines = open(p).read().splitlines()
     assert lines[:4] == ["# made by a test", "# second line", "# units: s,m/s,", "time,v_veh,mode"]
     back, meta = report.read_csv(p)

@@ -3,6 +3,7 @@
 
 Needs the FMUs in dist/ (skipped when absent, failed with DHT_REQUIRE_FMUS=1) and dask[distributed].
 """
+
 import csv
 import json
 import os
@@ -40,13 +41,20 @@ def rows(out):
 
 # ----------------------------------------------------------------------------- specifications
 
+
 def test_shipped_specs_expand():
-    for name, n in (("smoke", 12), ("sweep", 45), ("montecarlo", 384), ("montecarlo-wltc", 400),
-                    ("baseline-front", 216)):
+    for name, n in (
+        ("smoke", 12),
+        ("sweep", 45),
+        ("montecarlo", 384),
+        ("montecarlo-wltc", 400),
+        ("baseline-front", 216),
+    ):
         s = st.load(str(ROOT / "studies" / f"{name}.toml"))
         assert len(s.tasks) == n, name
         assert len({t.index for t in s.tasks}) == n
     from dht_harness import calibrate
+
     for name in ("calibrate", "calibrate-tiny"):
         c = calibrate.load(str(ROOT / "studies" / f"{name}.toml"))
         assert c.variables and c.heldout is not None and len(c.study.controllers) == 1
@@ -56,10 +64,20 @@ def test_shipped_specs_expand():
 
 
 def test_grid_counts_and_values(tmp_path):
-    s = st.load(str(spec(tmp_path, CTRLS + EVENT + '[samples]\nmethod = "grid"\n[samples.parameters]\n'
-                                   '"plant.m" = [1700.0, 2100.0]\n'
-                                   '"controller.kp_scale" = {min = 0.5, max = 1.5, n = 3}\n'
-                         .replace("kp_scale", _common_controller_parameter()))))
+    s = st.load(
+        str(
+            spec(
+                tmp_path,
+                CTRLS
+                + EVENT
+                + '[samples]\nmethod = "grid"\n[samples.parameters]\n'
+                '"plant.m" = [1700.0, 2100.0]\n'
+                '"controller.kp_scale" = {min = 0.5, max = 1.5, n = 3}\n'.replace(
+                    "kp_scale", _common_controller_parameter()
+                ),
+            )
+        )
+    )
     assert len(s.samples) == 6 and len(s.tasks) == 2 * 1 * 6
     assert sorted({x["plant.m"] for x in s.samples}) == [1700.0, 2100.0]
     name = "controller." + _common_controller_parameter()
@@ -70,11 +88,21 @@ def _common_controller_parameter():
     """A Real parameter both controllers have, that is no copy of a plant value."""
     from dht_harness import vehicle
     from dht_harness.master import model_description
+
     mds = [model_description(str(DIST / f)) for f in ("DhtBaselineController.fmu", "DhtCoordinatedController.fmu")]
     copies = {lk.controller for lk in vehicle.LINKS}
-    names = [{v.name for v in md.modelVariables if v.causality == "parameter" and v.type == "Real"
-              and v.variability != "constant" and (v.min is None or float(v.min) <= 0.5)
-              and (v.max is None or float(v.max) >= 1.5)} for md in mds]
+    names = [
+        {
+            v.name
+            for v in md.modelVariables
+            if v.causality == "parameter"
+            and v.type == "Real"
+            and v.variability != "constant"
+            and (v.min is None or float(v.min) <= 0.5)
+            and (v.max is None or float(v.max) >= 1.5)
+        }
+        for md in mds
+    ]
     common = sorted((names[0] & names[1]) - copies)
     assert common
     return common[0]
@@ -82,27 +110,36 @@ def _common_controller_parameter():
 
 @pytest.mark.parametrize("method", ["random", "lhs"])
 def test_random_and_lhs(tmp_path, method):
-    text = (CTRLS + EVENT + f'[samples]\nmethod = "{method}"\nn = 10\nseed = 7\n[samples.parameters]\n'
-            '"plant.m" = {min = 1700.0, max = 2100.0}\n"plant.mu_d" = {min = 0.10, max = 0.12}\n')
+    text = (
+        CTRLS + EVENT + f'[samples]\nmethod = "{method}"\nn = 10\nseed = 7\n[samples.parameters]\n'
+        '"plant.m" = {min = 1700.0, max = 2100.0}\n"plant.mu_d" = {min = 0.10, max = 0.12}\n'
+    )
     s = st.load(str(spec(tmp_path, text)))
     assert len(s.samples) == 10 and len(s.tasks) == 20
     m = [x["plant.m"] for x in s.samples]
     mu = [x["plant.mu_d"] for x in s.samples]
     assert all(1700.0 <= x <= 2100.0 for x in m) and all(0.10 <= x <= 0.12 for x in mu)
     assert len(set(m)) == 10
-    if method == "lhs":   # one draw in each tenth of each range
+    if method == "lhs":  # one draw in each tenth of each range
         assert sorted(int((x - 1700.0) / 40.0) for x in m) == list(range(10))
         assert sorted(int((x - 0.10) / 0.002) for x in mu) == list(range(10))
     again = st.load(str(spec(tmp_path, text, "again.toml")))
-    assert again.samples == s.samples                         # seeded
+    assert again.samples == s.samples  # seeded
     other = st.load(str(spec(tmp_path, text.replace("seed = 7", "seed = 8"), "other.toml")))
     assert other.samples != s.samples
 
 
 def test_table_and_linked_copies(tmp_path):
-    s = st.load(str(spec(tmp_path, CTRLS + EVENT + '[samples]\nmethod = "table"\n'
-                                   'parameters = ["plant.m", "plant.mu_d", "controller.m_veh"]\n'
-                                   'rows = [[2000.0, 0.11, 1500.0], [1800.0, 0.10, 1800.0]]\n')))
+    s = st.load(
+        str(
+            spec(
+                tmp_path,
+                CTRLS + EVENT + '[samples]\nmethod = "table"\n'
+                'parameters = ["plant.m", "plant.mu_d", "controller.m_veh"]\n'
+                "rows = [[2000.0, 0.11, 1500.0], [1800.0, 0.10, 1800.0]]\n",
+            )
+        )
+    )
     assert len(s.samples) == 2 and len(s.tasks) == 4
     for t in s.tasks:
         smp = s.samples[t.sample]
@@ -111,16 +148,30 @@ def test_table_and_linked_copies(tmp_path):
         assert t.controller_values["mu_clutch"] == smp["plant.mu_d"]
         assert t.controller_values["m_veh"] == smp["controller.m_veh"]
         assert "m_eq" in t.controller_values
-    grid = st.load(str(spec(tmp_path, CTRLS + EVENT + '[samples]\nmethod = "grid"\n[samples.parameters]\n'
-                                      '"plant.m" = [2000.0]\n', "g.toml")))
+    grid = st.load(
+        str(
+            spec(
+                tmp_path,
+                CTRLS + EVENT + '[samples]\nmethod = "grid"\n[samples.parameters]\n"plant.m" = [2000.0]\n',
+                "g.toml",
+            )
+        )
+    )
     for t in grid.tasks:
         assert t.controller_values["m_veh"] == 2000.0 == t.plant_values["m"]
     assert len({t.key for t in grid.tasks}) == len(grid.tasks)
 
 
 def test_extra_delay_and_preset(tmp_path):
-    s = st.load(str(spec(tmp_path, CTRLS + '[[scenarios]]\nwindow = "590:620"\nplant_params = "ideal"\n'
-                                   'extra_cmd_delay_s = [0.0, 0.02]\nmaster = ["gauss-seidel", "jacobi"]\n')))
+    s = st.load(
+        str(
+            spec(
+                tmp_path,
+                CTRLS + '[[scenarios]]\nwindow = "590:620"\nplant_params = "ideal"\n'
+                'extra_cmd_delay_s = [0.0, 0.02]\nmaster = ["gauss-seidel", "jacobi"]\n',
+            )
+        )
+    )
     assert len(s.scenarios) == 4 and len(s.tasks) == 8
     base = s.scenarios[0].preset.values["t_cmd_delay"]
     for t in s.tasks:
@@ -129,21 +180,30 @@ def test_extra_delay_and_preset(tmp_path):
     assert {sc.master for sc in s.scenarios} == {"gauss-seidel", "jacobi"}
 
 
-@pytest.mark.parametrize("text, message", [
-    ('[samples]\nmethod = "grid"\n[samples.parameters]\n"plant.mm" = [1.0]\n', "DhtPlant has no parameter 'mm'"),
-    ('[samples]\nmethod = "grid"\n[samples.parameters]\n"plant.m" = [-5.0]\n', "below the variable's min"),
-    ('[samples]\nmethod = "lhs"\nn = 2\n[samples.parameters]\n"plant.mu_d" = {min = 0.5, max = 1.5}\n',
-     "above the variable's max"),
-    ('[samples]\nmethod = "random"\nn = 0\n[samples.parameters]\n"plant.m" = {min = 1.0, max = 2.0}\n',
-     "sample count"),
-    ('[samples]\nmethod = "grid"\n[samples.parameters]\n"plant.m" = []\n', "sample count of zero"),
-    ('colour = "red"\n', "unknown key 'colour'"),
-    ('[[scenarios]]\nwindwo = "1:2"\n', "unknown key 'windwo' (did you mean 'window'?)"),
-    ('[samples]\nmethod = "grid"\n[samples.parameters]\n"controller.adrc_b0" = [1.0]\n',
-     "DhtBaselineController has no parameter 'adrc_b0'"),
-    ('[[scenarios]]\nextra_cmd_delay_s = 0.5\n', "above the variable's max"),
-    ('[[scenarios]]\nmaster = "newton"\n', "master 'newton'"),
-])
+@pytest.mark.parametrize(
+    "text, message",
+    [
+        ('[samples]\nmethod = "grid"\n[samples.parameters]\n"plant.mm" = [1.0]\n', "DhtPlant has no parameter 'mm'"),
+        ('[samples]\nmethod = "grid"\n[samples.parameters]\n"plant.m" = [-5.0]\n', "below the variable's min"),
+        (
+            '[samples]\nmethod = "lhs"\nn = 2\n[samples.parameters]\n"plant.mu_d" = {min = 0.5, max = 1.5}\n',
+            "above the variable's max",
+        ),
+        (
+            '[samples]\nmethod = "random"\nn = 0\n[samples.parameters]\n"plant.m" = {min = 1.0, max = 2.0}\n',
+            "sample count",
+        ),
+        ('[samples]\nmethod = "grid"\n[samples.parameters]\n"plant.m" = []\n', "sample count of zero"),
+        ('colour = "red"\n', "unknown key 'colour'"),
+        ('[[scenarios]]\nwindwo = "1:2"\n', "unknown key 'windwo' (did you mean 'window'?)"),
+        (
+            '[samples]\nmethod = "grid"\n[samples.parameters]\n"controller.adrc_b0" = [1.0]\n',
+            "DhtBaselineController has no parameter 'adrc_b0'",
+        ),
+        ("[[scenarios]]\nextra_cmd_delay_s = 0.5\n", "above the variable's max"),
+        ('[[scenarios]]\nmaster = "newton"\n', "master 'newton'"),
+    ],
+)
 def test_bad_spec_exit_2(tmp_path, capsys, text, message):
     out = tmp_path / "out"
     rc = cli.main(["study", str(spec(tmp_path, CTRLS + text)), "--out", str(out)])
@@ -151,7 +211,7 @@ def test_bad_spec_exit_2(tmp_path, capsys, text, message):
     assert rc == 2
     lines = [x for x in err.splitlines() if x.strip()]
     assert len(lines) == 1 and lines[0].startswith("dht-harness: error: SPEC ") and message in lines[0], err
-    assert not out.exists()                                    # before any task runs
+    assert not out.exists()  # before any task runs
 
 
 def test_unreachable_scheduler_exit_2(tmp_path, capsys):
@@ -165,12 +225,13 @@ def test_unreachable_scheduler_exit_2(tmp_path, capsys):
 
 # ----------------------------------------------------------------------------- studies on a LocalCluster
 
+
 def test_smoke_study_and_rerun_from_cache(tmp_path, capsys):
     out = tmp_path / "smoke"
     assert cli.main(["study", str(SMOKE), "--out", str(out), "-q", "--dashboard-address", "127.0.0.1:0"]) == 0
     s = st.load(str(SMOKE))
     r = rows(out)
-    assert [int(x["task"]) for x in r] == list(range(len(s.tasks)))         # every row once, in order
+    assert [int(x["task"]) for x in r] == list(range(len(s.tasks)))  # every row once, in order
     assert len({x["key"] for x in r}) == len(r)
     assert all(x["status"] == "ok" and x["cached"] == "false" for x in r), [x["message"] for x in r]
     assert {x["controller"] for x in r} == {"DhtBaselineController", "DhtCoordinatedController"}
@@ -178,8 +239,9 @@ def test_smoke_study_and_rerun_from_cache(tmp_path, capsys):
         assert x["event"] == "paper" and 606.0 < float(x["event_t_start"]) < 608.0
         evs = json.loads(x["events_json"])
         assert len(evs) == int(x["events"]) >= 1
-        assert float(x["event_max_abs_jerk"]) == pytest.approx(max(e["max_abs_jerk"] for e in evs
-                                                                   if abs(e["t_start"] - 606.85) < 1))
+        assert float(x["event_max_abs_jerk"]) == pytest.approx(
+            max(e["max_abs_jerk"] for e in evs if abs(e["t_start"] - 606.85) < 1)
+        )
         sv = json.loads(x["start_values_json"])
         assert sv["plant"]["m"] == float(x["plant.m"]) == sv["controller"]["m_veh"]
     # the coordinated controller beats the baseline on the paper's event at every sample
@@ -207,8 +269,12 @@ def test_smoke_study_and_rerun_from_cache(tmp_path, capsys):
 
 def test_failing_task_recorded_once(tmp_path):
     # mu_d above the plant's mu_s: the plant refuses it at initialization (its own check)
-    p = spec(tmp_path, f'controllers = ["{DIST / "DhtCoordinatedController.fmu"}"]\n' + EVENT.replace("590", "600")
-             + '[samples]\nmethod = "table"\nparameters = ["plant.mu_d"]\nrows = [[0.5], [0.12]]\n')
+    p = spec(
+        tmp_path,
+        f'controllers = ["{DIST / "DhtCoordinatedController.fmu"}"]\n'
+        + EVENT.replace("590", "600")
+        + '[samples]\nmethod = "table"\nparameters = ["plant.mu_d"]\nrows = [[0.5], [0.12]]\n',
+    )
     out = tmp_path / "out"
     doc = st.run(st.load(str(p)), str(out), workers=1, dashboard_address="127.0.0.1:0", quiet=True)
     assert doc["counts"] == {"tasks": 2, "done": 2, "failed": 1, "cached": 0, "ok": 1}
@@ -224,6 +290,7 @@ def test_failing_task_recorded_once(tmp_path):
 
 # ----------------------------------------------------------------------------- a real cluster, a worker killed
 
+
 def test_worker_killed_mid_study(tmp_path):
     """`dask scheduler` and two `dask worker` processes (no nanny) on localhost; one worker is killed while the
     smoke study runs on them; the study completes on the other with every task's row exactly once."""
@@ -233,6 +300,7 @@ def test_worker_killed_mid_study(tmp_path):
     import time
 
     from distributed import Client
+
     dask_cmd = Path(sys.executable).with_name("dask")
     if not dask_cmd.is_file():
         pytest.skip(f"no {dask_cmd}")
@@ -252,12 +320,29 @@ def test_worker_killed_mid_study(tmp_path):
         while not sched_file.is_file() and time.time() - t0 < 60:
             time.sleep(0.2)
         address = json.loads(sched_file.read_text())["address"]
-        workers = [start("worker", address, "--nthreads", "1", "--no-nanny", "--no-dashboard",
-                         "--host", "127.0.0.1", "--name", f"w{k}") for k in range(2)]
+        workers = [
+            start(
+                "worker",
+                address,
+                "--nthreads",
+                "1",
+                "--no-nanny",
+                "--no-dashboard",
+                "--host",
+                "127.0.0.1",
+                "--name",
+                f"w{k}",
+            )
+            for k in range(2)
+        ]
         with Client(address, timeout="30s") as c:
             c.wait_for_workers(2, timeout=60)
-        study = subprocess.Popen([str(harness), "study", str(SMOKE), "--out", str(out), "--scheduler", address,
-                                  "-q"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+        study = subprocess.Popen(
+            [str(harness), "study", str(SMOKE), "--out", str(out), "--scheduler", address, "-q"],
+            stdout=subprocess.PIPE,
+            stderr=subprocess.STDOUT,
+            text=True,
+        )
         procs.append(study)
         t0 = time.time()
         while len(list((out / "cache").glob("*.json"))) < 2 and time.time() - t0 < 120 and study.poll() is None:
@@ -279,7 +364,7 @@ def test_worker_killed_mid_study(tmp_path):
         logs.close()
     r = rows(out)
     n = len(st.load(str(SMOKE)).tasks)
-    assert sorted(int(x["task"]) for x in r) == list(range(n))          # every row exactly once
+    assert sorted(int(x["task"]) for x in r) == list(range(n))  # every row exactly once
     assert all(x["status"] == "ok" for x in r), [x["message"] for x in r]
     doc = json.loads((out / "study.json").read_text())
     assert doc["counts"]["done"] == n and doc["counts"]["ok"] == n

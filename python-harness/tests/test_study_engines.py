@@ -5,6 +5,7 @@ a hang; the engine choice and the cluster options are checked before any task ru
 Needs the FMUs in dist/ (skipped when absent, failed with DHT_REQUIRE_FMUS=1), dask[distributed] and the
 dht-master binary (the session fixture master_bin builds it with cargo).
 """
+
 import csv
 import json
 import math
@@ -28,16 +29,19 @@ def need_fmus(dist_fmus):
 
 def spec(tmp_path, text, name="s.toml"):
     p = tmp_path / name
-    p.write_text(f'plant = "{DIST / "DhtPlant.fmu"}"\n'
-                 f'controllers = ["{DIST / "DhtBaselineController.fmu"}", "{DIST / "DhtCoordinatedController.fmu"}"]\n'
-                 + text)
+    p.write_text(
+        f'plant = "{DIST / "DhtPlant.fmu"}"\n'
+        f'controllers = ["{DIST / "DhtBaselineController.fmu"}", "{DIST / "DhtCoordinatedController.fmu"}"]\n' + text
+    )
     return p
 
 
 # both exchange orders, a factor group and a sampled controller gain: 2 x 2 x 2 = 8 tasks
-PARITY = ('[[scenarios]]\nwindow = "595:615"\nmaster = ["gauss-seidel", "jacobi"]\n'
-          '[samples]\nmethod = "table"\nparameters = ["plant.m", "plant.mu_d"]\nrows = [[1800.0, 0.115], '
-          '[2000.0, 0.12]]\n')
+PARITY = (
+    '[[scenarios]]\nwindow = "595:615"\nmaster = ["gauss-seidel", "jacobi"]\n'
+    '[samples]\nmethod = "table"\nparameters = ["plant.m", "plant.mu_d"]\nrows = [[1800.0, 0.115], '
+    "[2000.0, 0.12]]\n"
+)
 
 
 def rows(out):
@@ -80,7 +84,7 @@ def test_native_rows_equal_fmpy_rows(tmp_path, master_bin):
         assert doc["counts"]["ok"] == 8, [r["message"] for r in rows(tmp_path / engine)]
         assert doc["provenance"]["experiment"]["engine"] == engine
         out[engine] = rows(tmp_path / engine)
-    assert out["native"][0]["key"] != out["fmpy"][0]["key"]          # each engine has its own cache entries
+    assert out["native"][0]["key"] != out["fmpy"][0]["key"]  # each engine has its own cache entries
     for a, b in zip(out["native"], out["fmpy"]):
         assert (a["engine"], b["engine"]) == ("native", "fmpy")
         for k in b:
@@ -99,11 +103,17 @@ def fake_master(tmp_path, body: str) -> str:
     return str(p)
 
 
-@pytest.mark.parametrize("body, message", [
-    ("read line; echo 'native engine broke' >&2; exit 3", "dht-master serve exited with status 3: native engine broke"),
-    ("read line; sleep 30", "no reply within 1 s"),
-    ("read line; echo 'this is not json'", "not JSON"),
-])
+@pytest.mark.parametrize(
+    "body, message",
+    [
+        (
+            "read line; echo 'native engine broke' >&2; exit 3",
+            "dht-master serve exited with status 3: native engine broke",
+        ),
+        ("read line; sleep 30", "no reply within 1 s"),
+        ("read line; echo 'this is not json'", "not JSON"),
+    ],
+)
 def test_native_crash_or_silence_fails_the_task(tmp_path, body, message):
     s = st.load(str(spec(tmp_path, '[[scenarios]]\nwindow = "0:1"\n')), "fmpy")
     s.engine, s.master_binary, s.timeout_s = "native", fake_master(tmp_path, body), 1.0
@@ -122,8 +132,15 @@ def test_server_survives_bad_requests_in_process(master_bin):
     bad = native.evaluate(master_bin, {"id": 1, "plant": "/nonexistent.fmu", "controller": "/nonexistent.fmu"})
     assert bad["status"] == "failed" and "nonexistent" in bad["message"]
     pid = native._SERVERS[master_bin].proc.pid
-    good = native.evaluate(master_bin, {"id": 2, "plant": str(DIST / "DhtPlant.fmu"),
-                                        "controller": str(DIST / "DhtBaselineController.fmu"), "window": [0.0, 2.0]})
+    good = native.evaluate(
+        master_bin,
+        {
+            "id": 2,
+            "plant": str(DIST / "DhtPlant.fmu"),
+            "controller": str(DIST / "DhtBaselineController.fmu"),
+            "window": [0.0, 2.0],
+        },
+    )
     assert good["status"] == "ok" and good["id"] == 2 and native._SERVERS[master_bin].proc.pid == pid
 
 
@@ -135,20 +152,25 @@ def test_engine_choice_checked_before_running(tmp_path, capsys, monkeypatch):
     err = capsys.readouterr().err
     assert "engine native: no dht-master binary" in err and len(err.strip().splitlines()) == 1
     assert not out.exists()
-    s = st.load(str(p))                                    # auto without a binary: FMPy, with a warning
+    s = st.load(str(p))  # auto without a binary: FMPy, with a warning
     assert s.engine == "fmpy" and any("runs on FMPy" in w for w in s.warnings)
     bad = spec(tmp_path, 'engine = "gpu"\n', "bad.toml")
     assert cli.main(["study", str(bad), "--out", str(out)]) == 2
     assert "engine 'gpu': expected one of auto, native, fmpy" in capsys.readouterr().err
 
 
-@pytest.mark.parametrize("args, message", [
-    (["--tls-cert", "c.pem"], "go with a --scheduler tls://HOST:PORT address"),
-    (["--scheduler", "tls://127.0.0.1:9", "--tls-cert", "c.pem", "--tls-key", "k.pem"], "--tls-ca-file missing"),
-    (["--scheduler", "tls://127.0.0.1:9", "--tls-ca-file", "nope.pem", "--tls-cert", "c", "--tls-key", "k"],
-     "--tls-ca-file nope.pem: no such file"),
-    (["--task-timeout", "0"], "--task-timeout 0: must be > 0 s"),
-])
+@pytest.mark.parametrize(
+    "args, message",
+    [
+        (["--tls-cert", "c.pem"], "go with a --scheduler tls://HOST:PORT address"),
+        (["--scheduler", "tls://127.0.0.1:9", "--tls-cert", "c.pem", "--tls-key", "k.pem"], "--tls-ca-file missing"),
+        (
+            ["--scheduler", "tls://127.0.0.1:9", "--tls-ca-file", "nope.pem", "--tls-cert", "c", "--tls-key", "k"],
+            "--tls-ca-file nope.pem: no such file",
+        ),
+        (["--task-timeout", "0"], "--task-timeout 0: must be > 0 s"),
+    ],
+)
 def test_cluster_options_exit_2(tmp_path, capsys, args, message):
     out = tmp_path / "out"
     rc = cli.main(["study", str(ROOT / "studies" / "smoke.toml"), "--out", str(out), *args])
@@ -158,18 +180,22 @@ def test_cluster_options_exit_2(tmp_path, capsys, args, message):
 
 
 def test_factors_and_groups(tmp_path):
-    text = ('[[scenarios]]\nwindow = "0:1"\nplant_params = "ideal"\n[samples]\nmethod = "lhs"\nn = 4\nseed = 3\n'
-            'link_copies = false\n[samples.parameters]\n'
-            'friction = {factor = [0.8, 1.2], sets = ["plant.mu_d", "plant.mu_s"]}\n'
-            '"plant.J_e" = {factor = [0.5, 0.6]}\n'
-            'latency = {min = 0.0, max = 0.03, sets = ["plant.t_cmd_delay", "plant.t_meas_delay"]}\n')
+    text = (
+        '[[scenarios]]\nwindow = "0:1"\nplant_params = "ideal"\n[samples]\nmethod = "lhs"\nn = 4\nseed = 3\n'
+        "link_copies = false\n[samples.parameters]\n"
+        'friction = {factor = [0.8, 1.2], sets = ["plant.mu_d", "plant.mu_s"]}\n'
+        '"plant.J_e" = {factor = [0.5, 0.6]}\n'
+        'latency = {min = 0.0, max = 0.03, sets = ["plant.t_cmd_delay", "plant.t_meas_delay"]}\n'
+    )
     s = st.load(str(spec(tmp_path, text)))
     ideal = s.scenarios[0].preset.values
     from dht_harness.master import model_description
+
     starts = {v.name: v.start for v in model_description(str(DIST / "DhtPlant.fmu")).modelVariables}
 
-    def nominal(n):       # the preset's value, else the FMU's start value
+    def nominal(n):  # the preset's value, else the FMU's start value
         return float(ideal.get(n, starts[n]))
+
     assert s.parameters == ["friction", "plant.J_e", "latency"] and len(s.tasks) == 8
     for t in s.tasks:
         x = s.samples[t.sample]
@@ -177,25 +203,37 @@ def test_factors_and_groups(tmp_path):
         assert t.plant_values["mu_s"] == pytest.approx(x["friction"] * nominal("mu_s"))
         assert t.plant_values["J_e"] == pytest.approx(x["plant.J_e"] * nominal("J_e"))
         assert t.plant_values["t_cmd_delay"] == t.plant_values["t_meas_delay"] == x["latency"]
-        assert "mu_clutch" not in t.controller_values and "I1" not in t.controller_values   # link_copies = false
+        assert "mu_clutch" not in t.controller_values and "I1" not in t.controller_values  # link_copies = false
     linked = st.load(str(spec(tmp_path, text.replace("link_copies = false\n", ""), "linked.toml")))
     assert all("mu_clutch" in t.controller_values for t in linked.tasks)
-    grid = st.load(str(spec(tmp_path, '[[scenarios]]\nwindow = "0:1"\n[samples]\nmethod = "grid"\n'
-                                      '[samples.parameters]\n"plant.m" = {factor = [0.9, 1.1]}\n'
-                                      'bus = {values = [0.0, 0.02], sets = ["plant.t_cmd_delay"]}\n', "g.toml")))
+    grid = st.load(
+        str(
+            spec(
+                tmp_path,
+                '[[scenarios]]\nwindow = "0:1"\n[samples]\nmethod = "grid"\n'
+                '[samples.parameters]\n"plant.m" = {factor = [0.9, 1.1]}\n'
+                'bus = {values = [0.0, 0.02], sets = ["plant.t_cmd_delay"]}\n',
+                "g.toml",
+            )
+        )
+    )
     assert sorted({t.plant_values["m"] for t in grid.tasks}) == pytest.approx([0.9 * 1889.0, 1.1 * 1889.0])
 
 
-@pytest.mark.parametrize("text, message", [
-    ('x = {factor = [0.8, 1.2]}\n', "or name a group and give the parameters it sets with sets = [...]"),
-    ('x = {factor = [0.8, 1.2], sets = ["plant.nope"]}\n', "DhtPlant has no parameter 'nope'"),
-    ('x = {factor = [0.8, 1.2], sets = []}\n', "sets must be a list"),
-    ('x = {factor = [0.8], sets = ["plant.m"]}\n', "give the range [LO, HI]"),
-    ('x = {factor = [0.0, 200.0], sets = ["plant.mu_d"]}\n', "above the variable's max"),
-])
+@pytest.mark.parametrize(
+    "text, message",
+    [
+        ("x = {factor = [0.8, 1.2]}\n", "or name a group and give the parameters it sets with sets = [...]"),
+        ('x = {factor = [0.8, 1.2], sets = ["plant.nope"]}\n', "DhtPlant has no parameter 'nope'"),
+        ("x = {factor = [0.8, 1.2], sets = []}\n", "sets must be a list"),
+        ('x = {factor = [0.8], sets = ["plant.m"]}\n', "give the range [LO, HI]"),
+        ('x = {factor = [0.0, 200.0], sets = ["plant.mu_d"]}\n', "above the variable's max"),
+    ],
+)
 def test_bad_factor_exit_2(tmp_path, capsys, text, message):
-    p = spec(tmp_path, '[[scenarios]]\nwindow = "0:1"\n[samples]\nmethod = "random"\nn = 3\n[samples.parameters]\n'
-             + text)
+    p = spec(
+        tmp_path, '[[scenarios]]\nwindow = "0:1"\n[samples]\nmethod = "random"\nn = 3\n[samples.parameters]\n' + text
+    )
     assert cli.main(["study", str(p), "--out", str(tmp_path / "out")]) == 2
     err = capsys.readouterr().err
     assert message in err and len(err.strip().splitlines()) == 1, err
@@ -203,11 +241,17 @@ def test_bad_factor_exit_2(tmp_path, capsys, text, message):
 
 def test_parquet_results(tmp_path):
     pq = pytest.importorskip("pyarrow.parquet")
-    p = spec(tmp_path, '[[scenarios]]\nwindow = "0:2"\n[samples]\nmethod = "grid"\n[samples.parameters]\n'
-                       '"plant.m" = [1800, 1900.0]\n')
+    p = spec(
+        tmp_path,
+        '[[scenarios]]\nwindow = "0:2"\n[samples]\nmethod = "grid"\n[samples.parameters]\n"plant.m" = [1800, 1900.0]\n',
+    )
     out = tmp_path / "out"
-    assert cli.main(["study", str(p), "--out", str(out), "-q", "--format", "parquet",
-                     "--dashboard-address", "127.0.0.1:0"]) == 0
+    assert (
+        cli.main(
+            ["study", str(p), "--out", str(out), "-q", "--format", "parquet", "--dashboard-address", "127.0.0.1:0"]
+        )
+        == 0
+    )
     assert not (out / "results.csv").exists()
     t = pq.read_table(out / "results.parquet").to_pylist()
     assert [r["task"] for r in t] == [0, 1, 2, 3] and all(r["status"] == "ok" for r in t)
@@ -217,5 +261,6 @@ def test_parquet_results(tmp_path):
     # the same study as CSV: the same values, from the cache
     assert cli.main(["study", str(p), "--out", str(out), "-q"]) == 0
     for a, b in zip(rows(out), t):
-        assert float(a["worst_max_abs_jerk"] or "nan") == pytest.approx(b["worst_max_abs_jerk"] or float("nan"),
-                                                                        nan_ok=True)
+        assert float(a["worst_max_abs_jerk"] or "nan") == pytest.approx(
+            b["worst_max_abs_jerk"] or float("nan"), nan_ok=True
+        )

@@ -42,6 +42,7 @@ against slip work, colour the switch time; the shipped defaults and the chosen p
 scenarios), ``calibration.json`` (provenance, specification, settings, every figure) and ``cache/``
 (the study cache: a rerun with the same seed recomputes nothing).
 """
+
 from __future__ import annotations
 
 import csv
@@ -60,14 +61,13 @@ from .study import StudyError
 AGGREGATES = ("worst", "p95")
 CHOICES = ("utopia", "jerk-within-default-slip")
 #: the objectives, in order: (key of the event metrics, column name with unit)
-OBJECTIVES = (("max_abs_jerk", "max_abs_jerk_m_s3"), ("slip_work_J", "slip_work_J"),
-              ("switch_time_s", "switch_time_s"))
+OBJECTIVES = (("max_abs_jerk", "max_abs_jerk_m_s3"), ("slip_work_J", "slip_work_J"), ("switch_time_s", "switch_time_s"))
 
 
 @dataclass
 class Calibration:
-    study: st.Study                      # the optimisation's scenarios x samples, the one controller
-    heldout: Optional[st.Study]          # the held-out scenarios (nominal plant), or None
+    study: st.Study  # the optimisation's scenarios x samples, the one controller
+    heldout: Optional[st.Study]  # the held-out scenarios (nominal plant), or None
     variables: List[str]
     lower: List[float]
     upper: List[float]
@@ -79,6 +79,7 @@ class Calibration:
 
 
 # ----------------------------------------------------------------------------- objectives (one owner)
+
 
 def task_point(status: str, events: Sequence[Mapping[str, object]]) -> Tuple[List[float], int]:
     """(the worst max |jerk|, slip work and switch time over a task's complete events, the number of faults:
@@ -98,6 +99,7 @@ def aggregate(points: Sequence[Sequence[float]], how: str) -> List[float]:
     """Each objective over tasks: the worst (max) or the 95th percentile (NumPy's linear interpolation);
     NaN values (tasks without a complete event) are left out (they count as faults)."""
     import numpy as np
+
     out = []
     for j in range(len(OBJECTIVES)):
         xs = np.array([p[j] for p in points], dtype=float)
@@ -123,8 +125,11 @@ def non_dominated(F: Sequence[Sequence[float]]) -> List[int]:
     """Indices of the points no other point dominates (minimisation; equal points all kept)."""
     idx = []
     for i, a in enumerate(F):
-        if not any(all(b[k] <= a[k] for k in range(len(a))) and any(b[k] < a[k] for k in range(len(a)))
-                   for j, b in enumerate(F) if j != i):
+        if not any(
+            all(b[k] <= a[k] for k in range(len(a))) and any(b[k] < a[k] for k in range(len(a)))
+            for j, b in enumerate(F)
+            if j != i
+        ):
             idx.append(i)
     return idx
 
@@ -140,12 +145,13 @@ def choose(F: Sequence[Sequence[float]], rule: str, default: Sequence[float]) ->
     hi = [max(f[k] for f in F) for k in range(len(OBJECTIVES))]
 
     def dist(f):
-        return math.sqrt(sum(((f[k] - lo[k]) / (hi[k] - lo[k]) if hi[k] > lo[k] else 0.0) ** 2
-                             for k in range(len(f))))
+        return math.sqrt(sum(((f[k] - lo[k]) / (hi[k] - lo[k]) if hi[k] > lo[k] else 0.0) ** 2 for k in range(len(f))))
+
     return min(range(len(F)), key=lambda i: dist(F[i])), "utopia" if rule.startswith("utopia") else rule
 
 
 # ----------------------------------------------------------------------------- the specification
+
 
 def _int(where: str, x, lo: int) -> int:
     if isinstance(x, bool) or not isinstance(x, int) or x < lo:
@@ -214,8 +220,10 @@ def candidate_tasks(study: st.Study, values: Mapping[str, float]) -> List[st.Tas
 
 # ----------------------------------------------------------------------------- outputs
 
+
 def _write_csv(path: Path, header: Sequence[str], rows: Sequence[Sequence[object]]) -> str:
     from .report import atomic_open
+
     buf = io.StringIO()
     w = csv.writer(buf, lineterminator="\n")
     w.writerow(header)
@@ -244,7 +252,7 @@ def study_points(path: str, how: str = "worst", controller: Optional[str] = None
     if missing:
         raise StudyError(f"{path}: not a study's results.csv (no column {sorted(missing)[0]})")
     head = list(rows[0])
-    params = head[head.index("sample") + 1:head.index("status")] if "sample" in head and "status" in head else []
+    params = head[head.index("sample") + 1 : head.index("status")] if "sample" in head and "status" in head else []
     groups: Dict[Tuple[str, str], List[dict]] = {}
     for r in rows:
         if controller and r["controller"] != controller:
@@ -267,39 +275,65 @@ def dominance_2d(front: Sequence[Sequence[float]], other: Sequence[Sequence[floa
     return [any(f[0] <= o[0] and f[1] <= o[1] and (f[0] < o[0] or f[1] < o[1]) for f in front) for o in other]
 
 
-def front_figure(path: str, F: Sequence[Sequence[float]], chosen: Optional[int] = None,
-                 default: Optional[Sequence[float]] = None, compare: Optional[Sequence[Sequence[float]]] = None,
-                 compare_label: str = "study", label: str = "calibration front", fmt_title: str = ""):
+def front_figure(
+    path: str,
+    F: Sequence[Sequence[float]],
+    chosen: Optional[int] = None,
+    default: Optional[Sequence[float]] = None,
+    compare: Optional[Sequence[Sequence[float]]] = None,
+    compare_label: str = "study",
+    label: str = "calibration front",
+    fmt_title: str = "",
+):
     """max |jerk| against slip work: the front's points coloured by switch time, the defaults and the
     chosen point marked; a study's points and their non-dominated front (in these two objectives) in grey."""
     import matplotlib
+
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     from .report import atomic_open
+
     fig, ax = plt.subplots(figsize=(7.5, 5.0))
     if compare:
         cx = [p[0] for p in compare]
         cy = [p[1] for p in compare]
         ax.scatter(cx, cy, s=14, c="0.6", marker="s", label=f"{compare_label}: every point")
         nd = sorted(non_dominated([p[:2] for p in compare]), key=lambda i: compare[i][0])
-        ax.plot([compare[i][0] for i in nd], [compare[i][1] for i in nd], "-", color="0.3", marker="s", ms=5,
-                label=f"{compare_label}: non-dominated (jerk, slip work)")
+        ax.plot(
+            [compare[i][0] for i in nd],
+            [compare[i][1] for i in nd],
+            "-",
+            color="0.3",
+            marker="s",
+            ms=5,
+            label=f"{compare_label}: non-dominated (jerk, slip work)",
+        )
     if F:
-        sc = ax.scatter([f[0] for f in F], [f[1] for f in F], c=[f[2] for f in F], cmap="viridis", s=30,
-                        label=label, zorder=3)
+        sc = ax.scatter(
+            [f[0] for f in F], [f[1] for f in F], c=[f[2] for f in F], cmap="viridis", s=30, label=label, zorder=3
+        )
         fig.colorbar(sc, ax=ax, label="switch time [s]")
     if default is not None and all(math.isfinite(x) for x in default[:2]):
         ax.scatter([default[0]], [default[1]], marker="*", s=160, c="tab:red", label="shipped defaults", zorder=4)
     if chosen is not None and F:
-        ax.scatter([F[chosen][0]], [F[chosen][1]], marker="o", s=140, facecolors="none", edgecolors="k",
-                   linewidths=1.8, label="chosen", zorder=5)
+        ax.scatter(
+            [F[chosen][0]],
+            [F[chosen][1]],
+            marker="o",
+            s=140,
+            facecolors="none",
+            edgecolors="k",
+            linewidths=1.8,
+            label="chosen",
+            zorder=5,
+        )
     ax.set_xlabel("max |jerk| [m/s^3]")
     ax.set_ylabel("slip work [J]")
     if fmt_title:
         ax.set_title(fmt_title, fontsize=9)
     ax.grid(True, alpha=0.3)
-    ax.legend(fontsize=8, loc="upper left")   # both fronts lie low (small slip work) or right
+    ax.legend(fontsize=8, loc="upper left")  # both fronts lie low (small slip work) or right
     fig.tight_layout()
     fmt = os.path.splitext(path)[1].lstrip(".") or "png"
     with atomic_open(path, "wb") as fh:
@@ -310,11 +344,22 @@ def front_figure(path: str, F: Sequence[Sequence[float]], chosen: Optional[int] 
 
 # ----------------------------------------------------------------------------- the run
 
-def run(cal: Calibration, out: str, scheduler: Optional[str] = None, workers: Optional[int] = None,
-        dashboard_address: str = "127.0.0.1:8787", quiet: bool = False, verbose: bool = False, security_=None,
-        compare_front: Optional[str] = None, argv=None) -> Dict[str, object]:
+
+def run(
+    cal: Calibration,
+    out: str,
+    scheduler: Optional[str] = None,
+    workers: Optional[int] = None,
+    dashboard_address: str = "127.0.0.1:8787",
+    quiet: bool = False,
+    verbose: bool = False,
+    security_=None,
+    compare_front: Optional[str] = None,
+    argv=None,
+) -> Dict[str, object]:
     """Optimise, choose, evaluate on the held-out scenarios, write OUT; return calibration.json's content."""
     import numpy as np
+
     try:
         from pymoo.algorithms.moo.nsga2 import NSGA2
         from pymoo.core.evaluator import Evaluator
@@ -323,6 +368,7 @@ def run(cal: Calibration, out: str, scheduler: Optional[str] = None, workers: Op
     except ImportError:
         raise StudyError("dht-harness calibrate needs pymoo: pip install pymoo") from None
     from . import report
+
     t_start = time.perf_counter()
     compare = None
     if compare_front:
@@ -331,7 +377,7 @@ def run(cal: Calibration, out: str, scheduler: Optional[str] = None, workers: Op
     study = cal.study
     runner = st.Runner(outdir / "cache", scheduler, workers, dashboard_address, quiet, verbose, security_)
     counts = {"tasks": 0, "run": 0, "cached": 0, "failed": 0}
-    evaluated: List[Tuple[int, List[float], List[float], int]] = []    # (generation, x, objectives, faults)
+    evaluated: List[Tuple[int, List[float], List[float], int]] = []  # (generation, x, objectives, faults)
 
     def evaluate(X: Sequence[Sequence[float]], tag: str, record_gen: Optional[int]):
         cands = [dict(zip(cal.variables, map(float, x))) for x in X]
@@ -352,8 +398,13 @@ def run(cal: Calibration, out: str, scheduler: Optional[str] = None, workers: Op
 
     try:
         default_f, default_bad = _defaults(runner, study, cal)
-        problem = Problem(n_var=len(cal.variables), n_obj=len(OBJECTIVES), n_ieq_constr=1,
-                          xl=np.array(cal.lower), xu=np.array(cal.upper))
+        problem = Problem(
+            n_var=len(cal.variables),
+            n_obj=len(OBJECTIVES),
+            n_ieq_constr=1,
+            xl=np.array(cal.lower),
+            xu=np.array(cal.upper),
+        )
         algo = NSGA2(pop_size=cal.pop_size)
         algo.setup(problem, termination=("n_gen", cal.generations), seed=cal.seed, verbose=False)
         gen = 0
@@ -362,15 +413,17 @@ def run(cal: Calibration, out: str, scheduler: Optional[str] = None, workers: Op
             X = pop.get("X")
             gen += 1
             fs = evaluate(X, f"calibration: generation {gen}/{cal.generations}", gen)
-            big = 1e9       # objectives of a candidate without a complete event: the constraint decides
+            big = 1e9  # objectives of a candidate without a complete event: the constraint decides
             F = np.array([[x if math.isfinite(x) else big for x in f] for f, _ in fs])
             G = np.array([[float(b)] for _, b in fs])
             Evaluator().eval(StaticProblem(problem, F=F, G=G), pop)
             algo.tell(infills=pop)
         feas = [e for e in evaluated if e[3] == 0 and all(math.isfinite(v) for v in e[2])]
         if not feas:
-            raise StudyError(f"SPEC {study.path}: no feasible candidate in {len(evaluated)} evaluated (every one "
-                             "had a failed task or an incomplete switch); widen the bounds or run longer")
+            raise StudyError(
+                f"SPEC {study.path}: no feasible candidate in {len(evaluated)} evaluated (every one "
+                "had a failed task or an incomplete switch); widen the bounds or run longer"
+            )
         # the front: non-dominated among every feasible candidate (a candidate met twice counts once)
         uniq: Dict[Tuple[float, ...], Tuple[int, List[float], List[float], int]] = {}
         for e in feas:
@@ -386,24 +439,53 @@ def run(cal: Calibration, out: str, scheduler: Optional[str] = None, workers: Op
         runner.close()
 
     cols = list(cal.variables) + [c for _, c in OBJECTIVES]
-    _write_csv(outdir / "front.csv", cols + ["generation", "chosen"],
-               [e[1] + e[2] + [e[0], i == k] for i, e in enumerate(front)])
-    _write_csv(outdir / "candidates.csv", cols + ["generation", "faults", "feasible"],
-               [e[1] + e[2] + [e[0], e[3], e[3] == 0] for e in evaluated])
+    _write_csv(
+        outdir / "front.csv",
+        cols + ["generation", "chosen"],
+        [e[1] + e[2] + [e[0], i == k] for i, e in enumerate(front)],
+    )
+    _write_csv(
+        outdir / "candidates.csv",
+        cols + ["generation", "faults", "feasible"],
+        [e[1] + e[2] + [e[0], e[3], e[3] == 0] for e in evaluated],
+    )
     label = study.labels[0]
-    front_figure(str(outdir / "front.png"), [e[2] for e in front], k, default_f,
-                 [p[3] for p in compare] if compare else None,
-                 compare_label=_compare_label(compare, compare_front), label=f"{label} front",
-                 fmt_title=f"{study.name}: {cal.aggregate} over {len(study.scenarios)} scenario(s) x "
-                           f"{len(study.samples)} plant sample(s)")
+    front_figure(
+        str(outdir / "front.png"),
+        [e[2] for e in front],
+        k,
+        default_f,
+        [p[3] for p in compare] if compare else None,
+        compare_label=_compare_label(compare, compare_front),
+        label=f"{label} front",
+        fmt_title=f"{study.name}: {cal.aggregate} over {len(study.scenarios)} scenario(s) x "
+        f"{len(study.samples)} plant sample(s)",
+    )
     from . import ssv
-    ssv.write_ssv(str(outdir / "chosen.ssv"), f"{label}-calibrated", chosen, study.ctrl_mds[0], role="controller",
-                  description=f"dht-harness calibrate {os.path.basename(study.path)}: rule {rule}, "
-                              f"{cal.aggregate} over the scenario set",
-                  generation_tool=f"dht-harness {st.__version__}")
-    held_cols = ["scenario", "point", "status", "events", "complete", "worst_max_abs_jerk_m_s3",
-                 "median_max_abs_jerk_m_s3", "worst_slip_work_J", "median_slip_work_J", "worst_switch_time_s",
-                 "median_switch_time_s"]
+
+    ssv.write_ssv(
+        str(outdir / "chosen.ssv"),
+        f"{label}-calibrated",
+        chosen,
+        study.ctrl_mds[0],
+        role="controller",
+        description=f"dht-harness calibrate {os.path.basename(study.path)}: rule {rule}, "
+        f"{cal.aggregate} over the scenario set",
+        generation_tool=f"dht-harness {st.__version__}",
+    )
+    held_cols = [
+        "scenario",
+        "point",
+        "status",
+        "events",
+        "complete",
+        "worst_max_abs_jerk_m_s3",
+        "median_max_abs_jerk_m_s3",
+        "worst_slip_work_J",
+        "median_slip_work_J",
+        "worst_switch_time_s",
+        "median_switch_time_s",
+    ]
     _write_csv(outdir / "heldout.csv", held_cols, [[h[c] for c in held_cols] for h in held])
     md = heldout_table(held)
     with report.atomic_open(str(outdir / "heldout.md"), "w") as fh:
@@ -413,24 +495,48 @@ def run(cal: Calibration, out: str, scheduler: Optional[str] = None, workers: Op
         cf = [p[3] for p in compare]
         ndc = non_dominated([p[:2] for p in cf])
         dom = dominance_2d([e[2] for e in front], [cf[i] for i in ndc])
-        comparison = {"file": os.path.abspath(compare_front), "points": len(cf), "front_points": len(ndc),
-                      "front_points_dominated": int(sum(dom)),
-                      "not_dominated": [dict(zip(("max_abs_jerk_m_s3", "slip_work_J", "switch_time_s"), cf[i]),
-                                             **compare[i][2]) for i, d in zip(ndc, dom) if not d]}
-    doc = {"provenance": st.provenance_of(study, cluster, argv),
-           "spec": {"file": study.path, "sha256": study.sha256, "content": study.doc},
-           "scenarios": [s.record() for s in study.scenarios], "samples": study.samples,
-           "heldout_scenarios": [s.record() for s in cal.heldout.scenarios] if cal.heldout else [],
-           "optimizer": {"library": "pymoo", "version": _version("pymoo"), "algorithm": "NSGA2",
-                         "pop_size": cal.pop_size, "generations": cal.generations, "seed": cal.seed},
-           "variables": [{"name": n, "min": a, "max": b} for n, a, b in zip(cal.variables, cal.lower, cal.upper)],
-           "objectives": [c for _, c in OBJECTIVES], "aggregate": cal.aggregate,
-           "candidates": len(evaluated), "feasible": len(feas), "front_points": len(front),
-           "defaults": {"objectives": default_f, "faults": default_bad,
-                        "values": {n: _start(study.ctrl_mds[0], n) for n in cal.variables}},
-           "chosen": {"rule": rule, "values": chosen, "objectives": front[k][2]},
-           "heldout": held, "compare_front": comparison, "task_counts": counts,
-           "wall_time_s": time.perf_counter() - t_start}
+        comparison = {
+            "file": os.path.abspath(compare_front),
+            "points": len(cf),
+            "front_points": len(ndc),
+            "front_points_dominated": int(sum(dom)),
+            "not_dominated": [
+                dict(zip(("max_abs_jerk_m_s3", "slip_work_J", "switch_time_s"), cf[i]), **compare[i][2])
+                for i, d in zip(ndc, dom)
+                if not d
+            ],
+        }
+    doc = {
+        "provenance": st.provenance_of(study, cluster, argv),
+        "spec": {"file": study.path, "sha256": study.sha256, "content": study.doc},
+        "scenarios": [s.record() for s in study.scenarios],
+        "samples": study.samples,
+        "heldout_scenarios": [s.record() for s in cal.heldout.scenarios] if cal.heldout else [],
+        "optimizer": {
+            "library": "pymoo",
+            "version": _version("pymoo"),
+            "algorithm": "NSGA2",
+            "pop_size": cal.pop_size,
+            "generations": cal.generations,
+            "seed": cal.seed,
+        },
+        "variables": [{"name": n, "min": a, "max": b} for n, a, b in zip(cal.variables, cal.lower, cal.upper)],
+        "objectives": [c for _, c in OBJECTIVES],
+        "aggregate": cal.aggregate,
+        "candidates": len(evaluated),
+        "feasible": len(feas),
+        "front_points": len(front),
+        "defaults": {
+            "objectives": default_f,
+            "faults": default_bad,
+            "values": {n: _start(study.ctrl_mds[0], n) for n in cal.variables},
+        },
+        "chosen": {"rule": rule, "values": chosen, "objectives": front[k][2]},
+        "heldout": held,
+        "compare_front": comparison,
+        "task_counts": counts,
+        "wall_time_s": time.perf_counter() - t_start,
+    }
     report.write_json(doc, str(outdir / "calibration.json"))
     return doc
 
@@ -445,6 +551,7 @@ def _compare_label(compare, path) -> str:
 def _version(mod: str) -> Optional[str]:
     try:
         from importlib.metadata import version
+
         return version(mod)
     except Exception:
         return None
@@ -472,8 +579,13 @@ def _heldout(runner: st.Runner, cal: Calibration, chosen: Mapping[str, float]) -
             t = next(t for t in tasks[name] if t.scenario == si)
             r = res[t.key]
             summ = r.get("summary") or {}
-            row = {"scenario": sc.name, "point": name, "status": r["status"], "events": summ.get("count"),
-                   "complete": summ.get("complete")}
+            row = {
+                "scenario": sc.name,
+                "point": name,
+                "status": r["status"],
+                "events": summ.get("count"),
+                "complete": summ.get("complete"),
+            }
             for key, col in OBJECTIVES:
                 m = summ.get(key) or {}
                 row[f"worst_{col}"] = m.get("worst")
@@ -484,14 +596,32 @@ def _heldout(runner: st.Runner, cal: Calibration, chosen: Mapping[str, float]) -
 
 def heldout_table(held: Sequence[Mapping[str, object]]) -> str:
     from .report import md_table
+
     rows = []
     for h in held:
+
         def g(k, fmt, h=h):
             x = h.get(k)
             return "" if x is None else format(x, fmt)
-        rows.append([h["scenario"], h["point"], f"{h['complete']} ({h['events']})" if h["events"] is not None
-                     else h["status"], f"{g('median_max_abs_jerk_m_s3', '.2f')} / {g('worst_max_abs_jerk_m_s3', '.2f')}",
-                     f"{g('median_slip_work_J', '.0f')} / {g('worst_slip_work_J', '.0f')}",
-                     f"{g('median_switch_time_s', '.2f')} / {g('worst_switch_time_s', '.2f')}"])
-    return md_table(["held-out scenario", "point", "complete (events)", "max |jerk| [m/s^3] median / worst",
-                           "slip work [J] median / worst", "switch time [s] median / worst"], rows)
+
+        rows.append(
+            [
+                h["scenario"],
+                h["point"],
+                f"{h['complete']} ({h['events']})" if h["events"] is not None else h["status"],
+                f"{g('median_max_abs_jerk_m_s3', '.2f')} / {g('worst_max_abs_jerk_m_s3', '.2f')}",
+                f"{g('median_slip_work_J', '.0f')} / {g('worst_slip_work_J', '.0f')}",
+                f"{g('median_switch_time_s', '.2f')} / {g('worst_switch_time_s', '.2f')}",
+            ]
+        )
+    return md_table(
+        [
+            "held-out scenario",
+            "point",
+            "complete (events)",
+            "max |jerk| [m/s^3] median / worst",
+            "slip work [J] median / worst",
+            "switch time [s] median / worst",
+        ],
+        rows,
+    )

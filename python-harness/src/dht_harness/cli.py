@@ -8,6 +8,7 @@ call) is one message on stderr and exit status 2, found before the co-simulation
 starts wherever it can be; Ctrl-C exits with 130 and SIGTERM with 143, leaving no
 result file under its final name that is not complete.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -27,8 +28,11 @@ from . import __version__
 log = logging.getLogger("dht_harness")
 
 #: the FMUs of this project, by role
-FMU_FILES = {"plant": "DhtPlant.fmu", "coordinated": "DhtCoordinatedController.fmu",
-             "baseline": "DhtBaselineController.fmu"}
+FMU_FILES = {
+    "plant": "DhtPlant.fmu",
+    "coordinated": "DhtCoordinatedController.fmu",
+    "baseline": "DhtBaselineController.fmu",
+}
 ENV_FMU_DIR = "DHT_FMU_DIR"
 STEP_DEFAULT_S = 0.01
 OUTPUT_INTERVAL_DEFAULT_S = 0.1
@@ -52,6 +56,7 @@ class Terminated(KeyboardInterrupt):
 
 
 # ----------------------------------------------------------------------------- where the FMUs are
+
 
 def repo_root() -> Optional[Path]:
     """The checkout this package lives in (a folder holding Cargo.toml and data/), if any."""
@@ -84,9 +89,12 @@ def find_fmu(role: str) -> str:
         if p.is_file():
             return str(p)
         tried.append(f"{p} ({why})")
-    raise UsageError(f"{name} not found; looked in:\n  " + "\n  ".join(tried) +
-                     f"\nbuild it with `cargo run --release -p packaging` in the checkout, set ${ENV_FMU_DIR} to "
-                     "the folder holding it, or give the file (--plant / --controller)")
+    raise UsageError(
+        f"{name} not found; looked in:\n  "
+        + "\n  ".join(tried)
+        + f"\nbuild it with `cargo run --release -p packaging` in the checkout, set ${ENV_FMU_DIR} to "
+        "the folder holding it, or give the file (--plant / --controller)"
+    )
 
 
 def default_dist() -> str:
@@ -98,6 +106,7 @@ def default_dist() -> str:
 
 
 # ----------------------------------------------------------------------------- small parsers
+
 
 def parse_value(text: str, what: str):
     v = text.strip()
@@ -177,9 +186,11 @@ class Progress:
 
 # ----------------------------------------------------------------------------- start values
 
+
 @dataclass
 class StartValues:
     """Start values of one FMU with the source of each (for the provenance block)."""
+
     values: Dict[str, object] = field(default_factory=dict)
     sources: Dict[str, str] = field(default_factory=dict)
 
@@ -195,6 +206,7 @@ class PlantStart:
 
     def __init__(self, args, plant):
         from . import ssv, vehicle
+
         self.overrides = parse_params(getattr(args, "plant_param", None))
         file_or_name = getattr(args, "plant_params", None)
         self.preset = ssv.load(file_or_name, plant) if file_or_name else None
@@ -225,19 +237,24 @@ def _check_names(md, names: Sequence[str], what: str, role: str):
         v = variables.get(n)
         if v is None:
             close = difflib.get_close_matches(n, list(variables), 3)
-            raise UsageError(f"{what}: {md.modelName} has no variable {n!r}"
-                             + (f" (did you mean {', '.join(close)}?)" if close else "")
-                             + f"; `dht-harness params` lists the {role}'s parameters")
+            raise UsageError(
+                f"{what}: {md.modelName} has no variable {n!r}"
+                + (f" (did you mean {', '.join(close)}?)" if close else "")
+                + f"; `dht-harness params` lists the {role}'s parameters"
+            )
         if v.causality not in ("parameter", "input"):
-            raise UsageError(f"{what}: {n} is an {v.causality} of {md.modelName}; only parameters and inputs "
-                             "take start values")
+            raise UsageError(
+                f"{what}: {n} is an {v.causality} of {md.modelName}; only parameters and inputs take start values"
+            )
 
 
 # ----------------------------------------------------------------------------- a run's set-up
 
+
 @dataclass
 class Setup:
     """Everything a run or comparison needs, checked before the first co-simulation."""
+
     args: argparse.Namespace
     plant: str
     controllers: List[str]
@@ -253,7 +270,7 @@ class Setup:
     plant_start: PlantStart
     controller_starts: List[StartValues]
     warnings: List[str]
-    log_categories: Optional[Dict[str, List[str]]]      # controller i -> {"plant": [...], "controller": [...]}
+    log_categories: Optional[Dict[str, List[str]]]  # controller i -> {"plant": [...], "controller": [...]}
     plots: str
     plot_format: str
     out: Path
@@ -263,12 +280,17 @@ class Setup:
         return bool(self.cycle.is_wltc_class3b)
 
     def experiment(self) -> Dict[str, object]:
-        return {"start_time_s": self.t_start, "stop_time_s": self.t_stop, "step_size_s": self.h,
-                "window_s": list(self.window) if self.window else None,
-                "output_interval_s": self.output_interval,
-                "exchange": "Jacobi (both FMUs on the previous step's values)" if self.args.jacobi
-                else "Gauss-Seidel (controller, then the plant on the new commands)",
-                "log_categories": None if self.args.debug_logging else (self.args.log_categories or "default")}
+        return {
+            "start_time_s": self.t_start,
+            "stop_time_s": self.t_stop,
+            "step_size_s": self.h,
+            "window_s": list(self.window) if self.window else None,
+            "output_interval_s": self.output_interval,
+            "exchange": "Jacobi (both FMUs on the previous step's values)"
+            if self.args.jacobi
+            else "Gauss-Seidel (controller, then the plant on the new commands)",
+            "log_categories": None if self.args.debug_logging else (self.args.log_categories or "default"),
+        }
 
 
 def _labels(models: Sequence[str]) -> List[str]:
@@ -284,8 +306,9 @@ def _labels(models: Sequence[str]) -> List[str]:
 def _expected_columns(plant_md, ctrl_md) -> List[str]:
     p_out = [v.name for v in plant_md.modelVariables if v.causality == "output"]
     c_out = [v.name for v in ctrl_md.modelVariables if v.causality == "output"]
-    return ["time", "v_target"] + p_out + [n if n not in p_out and n != "v_target" else f"controller.{n}"
-                                           for n in c_out]
+    return (
+        ["time", "v_target"] + p_out + [n if n not in p_out and n != "v_target" else f"controller.{n}" for n in c_out]
+    )
 
 
 def prepare(args, controllers: Sequence[str], labels: Optional[Sequence[str]] = None) -> Setup:
@@ -293,13 +316,14 @@ def prepare(args, controllers: Sequence[str], labels: Optional[Sequence[str]] = 
     from . import vehicle
     from .cycle import load_cycle
     from .master import check_log_categories, model_description
+
     plant = args.plant or find_fmu("plant")
     plant_md = model_description(plant, "plant")
     ctrl_mds = [model_description(c, "controller") for c in controllers]
     models = [md.modelName for md in ctrl_mds]
     labels = list(labels) if labels else _labels(models)
 
-    pstart = PlantStart(args, plant_md)       # a bad parameter or vehicle file stops here, before any run
+    pstart = PlantStart(args, plant_md)  # a bad parameter or vehicle file stops here, before any run
     cycle = load_cycle(args.cycle)
     # -- times
     window = parse_window(args.window)
@@ -311,8 +335,10 @@ def prepare(args, controllers: Sequence[str], labels: Optional[Sequence[str]] = 
         raise UsageError("give either --window T0:T1 (record T0..T1) or --stop-time, not both")
     if window:
         if window[0] < t_start - 1e-9:
-            raise UsageError(f"--window {args.window}: starts before the start time {t_start:g} s "
-                             "(the co-simulation starts there with the plant at rest)")
+            raise UsageError(
+                f"--window {args.window}: starts before the start time {t_start:g} s "
+                "(the co-simulation starts there with the plant at rest)"
+            )
         if window[1] > t_last + 1e-9:
             raise UsageError(f"--window {args.window}: ends after the end of the cycle ({t_last:g} s, {cycle.name})")
     t_stop = window[1] if window else (float(args.stop_time) if args.stop_time is not None else t_last)
@@ -323,14 +349,19 @@ def prepare(args, controllers: Sequence[str], labels: Optional[Sequence[str]] = 
     h = float(args.step_size) if args.step_size is not None else STEP_DEFAULT_S
     if not h > 0 or h > t_stop - t_start:
         raise UsageError(f"--step-size {h:g} s: must be > 0 and at most the simulated span")
-    dt_out = float(args.output_interval) if args.output_interval is not None else \
-        h * max(1, round(OUTPUT_INTERVAL_DEFAULT_S / h))
+    dt_out = (
+        float(args.output_interval)
+        if args.output_interval is not None
+        else h * max(1, round(OUTPUT_INTERVAL_DEFAULT_S / h))
+    )
     ratio = dt_out / h
     if dt_out <= 0 or abs(ratio - round(ratio)) > 1e-6 or round(ratio) < 1:
         raise UsageError(f"--output-interval {dt_out:g} s: must be a whole multiple of the step size {h:g} s")
     if t_start > t_first + 1e-9 and cycle.v_target(t_start) > 0.01:
-        warn(f"the plant starts at rest at {t_start:g} s, where the trace asks for "
-             f"{3.6 * cycle.v_target(t_start):.1f} km/h")
+        warn(
+            f"the plant starts at rest at {t_start:g} s, where the trace asks for "
+            f"{3.6 * cycle.v_target(t_start):.1f} km/h"
+        )
     # -- outputs selected
     outvars = list(args.output_variables) if args.output_variables else None
     if outvars:
@@ -339,9 +370,11 @@ def prepare(args, controllers: Sequence[str], labels: Optional[Sequence[str]] = 
             bad = [n for n in outvars if n not in cols]
             if bad:
                 close = difflib.get_close_matches(bad[0], cols, 3)
-                raise UsageError(f"--output-variables: {', '.join(bad)} not recorded with {os.path.basename(c)}"
-                                 + (f" (did you mean {', '.join(close)}?)" if close else "")
-                                 + "; the outputs of both FMUs and v_target are recorded")
+                raise UsageError(
+                    f"--output-variables: {', '.join(bad)} not recorded with {os.path.basename(c)}"
+                    + (f" (did you mean {', '.join(close)}?)" if close else "")
+                    + "; the outputs of both FMUs and v_target are recorded"
+                )
     # -- start values: --start-values NAME VALUE with plant. / controller. or a name only one side has
     cparams = parse_params(args.controller_param)
     p_names = {v.name for v in plant_md.modelVariables if v.causality == "parameter"}
@@ -352,11 +385,16 @@ def prepare(args, controllers: Sequence[str], labels: Optional[Sequence[str]] = 
         elif name.startswith("controller."):
             sv_ctrl[name[11:]] = value
         else:
-            in_c = [md.modelName for md in ctrl_mds
-                    if any(v.name == name and v.causality == "parameter" for v in md.modelVariables)]
+            in_c = [
+                md.modelName
+                for md in ctrl_mds
+                if any(v.name == name and v.causality == "parameter" for v in md.modelVariables)
+            ]
             if name in p_names and in_c:
-                raise UsageError(f"--start-values {name}: both the plant and {', '.join(in_c)} have a parameter "
-                                 f"{name!r}; write plant.{name} or controller.{name} (or set both with --vehicle)")
+                raise UsageError(
+                    f"--start-values {name}: both the plant and {', '.join(in_c)} have a parameter "
+                    f"{name!r}; write plant.{name} or controller.{name} (or set both with --vehicle)"
+                )
             (sv_ctrl if in_c else sv_plant)[name] = value
     pstart.start.set(sv_plant, "--start-values")
     _check_names(plant_md, list(pstart.values), "plant start value", "plant")
@@ -365,6 +403,7 @@ def prepare(args, controllers: Sequence[str], labels: Optional[Sequence[str]] = 
         if not any(any(v.name == name for v in md.modelVariables) for md in ctrl_mds):
             _check_names(ctrl_mds[0], [name], "controller start value", "controller")
     from . import ssv as ssv_mod
+
     profile = ssv_mod.read_for_controllers(args.controller_params) if getattr(args, "controller_params", None) else None
     starts, warnings = [], []
     for md, label in zip(ctrl_mds, labels):
@@ -376,14 +415,21 @@ def prepare(args, controllers: Sequence[str], labels: Optional[Sequence[str]] = 
                 sv.set(ssv_mod.check(ppath, pparams, md, "controller"), f"--controller-params {args.controller_params}")
             elif len(controllers) == 1:
                 missing = [p.name for p in pparams if p.name not in names_md]
-                raise UsageError(f"--controller-params {args.controller_params}: {md.modelName} has no parameter "
-                                 f"{', '.join(missing)}")
+                raise UsageError(
+                    f"--controller-params {args.controller_params}: {md.modelName} has no parameter "
+                    f"{', '.join(missing)}"
+                )
             else:
-                warnings.append(f"--controller-params {args.controller_params}: not for {label} "
-                                "(it lacks some of its parameters); its defaults are used")
+                warnings.append(
+                    f"--controller-params {args.controller_params}: not for {label} "
+                    "(it lacks some of its parameters); its defaults are used"
+                )
         if pstart.vehicle:
-            base = {k: v for k, v in pstart.values.items()
-                    if pstart.start.sources.get(k, "").startswith(("--plant-params", "--vehicle"))}
+            base = {
+                k: v
+                for k, v in pstart.values.items()
+                if pstart.start.sources.get(k, "").startswith(("--plant-params", "--vehicle"))
+            }
             sv.set(vehicle.controller_values(base, plant_md, md), f"--vehicle {args.vehicle} (linked copy)")
         names = {v.name for v in md.modelVariables}
         given = {k: v for k, v in cparams.items() if k in names}
@@ -406,14 +452,33 @@ def prepare(args, controllers: Sequence[str], labels: Optional[Sequence[str]] = 
     log_cats = [{"plant": declared(plant_md), "controller": declared(md)} for md in ctrl_mds] if cats else None
     plots = "none" if args.no_plots else args.plots
     from .report import check_out_dir
+
     out = Path(check_out_dir(args.out))
-    return Setup(args=args, plant=plant, controllers=list(controllers), labels=labels, models=models, cycle=cycle,
-                 t_start=t_start, t_stop=t_stop, window=window, h=h, output_interval=dt_out,
-                 output_variables=outvars, plant_start=pstart, controller_starts=starts, warnings=warnings,
-                 log_categories=log_cats, plots=plots, plot_format=args.plot_format, out=out)
+    return Setup(
+        args=args,
+        plant=plant,
+        controllers=list(controllers),
+        labels=labels,
+        models=models,
+        cycle=cycle,
+        t_start=t_start,
+        t_stop=t_stop,
+        window=window,
+        h=h,
+        output_interval=dt_out,
+        output_variables=outvars,
+        plant_start=pstart,
+        controller_starts=starts,
+        warnings=warnings,
+        log_categories=log_cats,
+        plots=plots,
+        plot_format=args.plot_format,
+        out=out,
+    )
 
 
 # ----------------------------------------------------------------------------- one co-simulation
+
 
 class FmuLog:
     """Collects the FMUs' log messages of one run: counts by FMU, category and kind, and the lines."""
@@ -437,8 +502,11 @@ class FmuLog:
         return len(self.lines) + self.dropped
 
     def text(self) -> str:
-        tail = [f"# {self.dropped} further messages not kept (the first {LOG_LINES_KEPT} are above)"] \
-            if self.dropped else []
+        tail = (
+            [f"# {self.dropped} further messages not kept (the first {LOG_LINES_KEPT} are above)"]
+            if self.dropped
+            else []
+        )
         return "\n".join(self.lines + tail) + "\n"
 
     def summary(self, indent: str = "  ") -> List[str]:
@@ -455,7 +523,7 @@ class FmuLog:
 class RunOutcome:
     label: str
     doc: Dict[str, object]
-    res: object            # SimulationResult with the figure columns only (see plots.FIGURE_COLUMNS)
+    res: object  # SimulationResult with the figure columns only (see plots.FIGURE_COLUMNS)
     jerk: object
     fmu_log: FmuLog
     files: List[str]
@@ -470,6 +538,7 @@ def _plot_params(res):
 
 def _paper_ref(setup: Setup, model: str):
     from . import plots
+
     return plots.paper_reference(model) if setup.wltc else None
 
 
@@ -483,11 +552,15 @@ def _focus_event(setup: Setup, m) -> Optional[dict]:
 
 def _provenance(setup: Setup, i: int):
     from . import provenance
+
     ctrl_sv = setup.controller_starts[i]
-    fmus = {"plant": provenance.fmu_record(setup.plant, setup.plant_start.values, setup.plant_start.start.sources),
-            "controller": provenance.fmu_record(setup.controllers[i], ctrl_sv.values, ctrl_sv.sources)}
-    return provenance.collect(fmus, setup.cycle.record(), setup.experiment(), setup.warnings,
-                              argv=getattr(setup.args, "argv", None))
+    fmus = {
+        "plant": provenance.fmu_record(setup.plant, setup.plant_start.values, setup.plant_start.start.sources),
+        "controller": provenance.fmu_record(setup.controllers[i], ctrl_sv.values, ctrl_sv.sources),
+    }
+    return provenance.collect(
+        fmus, setup.cycle.record(), setup.experiment(), setup.warnings, argv=getattr(setup.args, "argv", None)
+    )
 
 
 def run_one(setup: Setup, i: int, name: str, quiet: bool, event_figure: bool = False) -> RunOutcome:
@@ -497,19 +570,37 @@ def run_one(setup: Setup, i: int, name: str, quiet: bool, event_figure: bool = F
     with --plots all one per event."""
     from . import metrics, plots, report
     from .master import simulate
+
     args = setup.args
     controller, label, model = setup.controllers[i], setup.labels[i], setup.models[i]
     # a window is simulated from the start time one step beyond its end, so that the record
     # includes t = T1, and cropped
     t_stop = setup.window[1] + setup.h if setup.window else setup.t_stop
     fmu_log = FmuLog()
-    res = simulate(setup.plant, controller, setup.cycle.v_target, t_stop, h=setup.h,
-                   plant_params=setup.plant_start.values, controller_params=setup.controller_starts[i].values,
-                   progress=Progress(label, enabled=not quiet), debug_logging=args.debug_logging,
-                   jacobi=args.jacobi, t_start=setup.t_start,
-                   log_categories=setup.log_categories[i] if setup.log_categories else None, log_sink=fmu_log)
-    m = metrics.evaluate(res.data, res.h, res.road_load, setup.cycle.time_s, setup.cycle.speed_kmh,
-                         t_paper=metrics.PAPER_EVENT_TIME_S if setup.wltc else None, window=setup.window)
+    res = simulate(
+        setup.plant,
+        controller,
+        setup.cycle.v_target,
+        t_stop,
+        h=setup.h,
+        plant_params=setup.plant_start.values,
+        controller_params=setup.controller_starts[i].values,
+        progress=Progress(label, enabled=not quiet),
+        debug_logging=args.debug_logging,
+        jacobi=args.jacobi,
+        t_start=setup.t_start,
+        log_categories=setup.log_categories[i] if setup.log_categories else None,
+        log_sink=fmu_log,
+    )
+    m = metrics.evaluate(
+        res.data,
+        res.h,
+        res.road_load,
+        setup.cycle.time_s,
+        setup.cycle.speed_kmh,
+        t_paper=metrics.PAPER_EVENT_TIME_S if setup.wltc else None,
+        window=setup.window,
+    )
     data = res.data
     jerk = metrics.jerk(data["v_veh"], res.h)
     if setup.window:
@@ -520,24 +611,34 @@ def run_one(setup: Setup, i: int, name: str, quiet: bool, event_figure: bool = F
     m["plant"] = res.plant_path
     m["road_load_source"] = res.road_load_source
     setup.plant_start.record(m, args)
-    m["controller_param_overrides"] = {k: v for k, v in setup.controller_starts[i].values.items()
-                                       if setup.controller_starts[i].sources[k] == "--controller-param"}
+    m["controller_param_overrides"] = {
+        k: v
+        for k, v in setup.controller_starts[i].values.items()
+        if setup.controller_starts[i].sources[k] == "--controller-param"
+    }
     m["engine_stalls"] = int(data["n_stall"][-1] - data["n_stall"][0]) if "n_stall" in data.dtype.names else None
     m["wall_time_s"] = {"setup": res.setup_s, "stepping": res.elapsed_s, "steps": int(len(res.data))}
-    m["fmu_log"] = {"categories": "every category (--debug-logging)" if args.debug_logging else
-                    (setup.log_categories[i] if setup.log_categories else None), "messages": res.fmu_log}
+    m["fmu_log"] = {
+        "categories": "every category (--debug-logging)"
+        if args.debug_logging
+        else (setup.log_categories[i] if setup.log_categories else None),
+        "messages": res.fmu_log,
+    }
     m["provenance"] = _provenance(setup, i)
     files = []
     out = setup.out
     if not args.no_csv:
         from . import provenance
+
         rows = report.every(data, setup.output_interval, setup.window[0] if setup.window else setup.t_start)
         if setup.output_variables:
             cols = ["time"] + [c for c in setup.output_variables if c != "time"]
             rows = rows[cols]
-        head = [f"dht-harness result: {label} ({os.path.basename(controller)}) with "
-                f"{os.path.basename(setup.plant)} on {setup.cycle.name}; one row every {setup.output_interval:g} s "
-                f"of a co-simulation at {setup.h:g} s"] + provenance.header_lines(m["provenance"])
+        head = [
+            f"dht-harness result: {label} ({os.path.basename(controller)}) with "
+            f"{os.path.basename(setup.plant)} on {setup.cycle.name}; one row every {setup.output_interval:g} s "
+            f"of a co-simulation at {setup.h:g} s"
+        ] + provenance.header_lines(m["provenance"])
         files.append(report.write_csv(rows, str(out / f"{name}.csv"), comments=head, units=res.units))
     if setup.plots != "none":
         p_max, ratios = _plot_params(res)
@@ -575,6 +676,7 @@ def _files_line(out: Path, files: Sequence[str]) -> str:
 
 def cmd_run(args) -> int:
     from . import report
+
     controller = args.controller or find_fmu("coordinated")
     name = args.name or Path(controller).stem
     if not re.fullmatch(r"[^/\\\0]+", name) or name in (".", ".."):
@@ -587,6 +689,7 @@ def cmd_run(args) -> int:
     print(report.format_run_summary(name, m, o.res.elapsed_s))
     if m["paper_event"]:
         from .metrics import PAPER_EVENT_TIME_S
+
         print(f"  event nearest {PAPER_EVENT_TIME_S} s (the paper's): {report.format_event(m['paper_event'])}")
     for line in _log_lines(o):
         print(line)
@@ -597,6 +700,7 @@ def cmd_run(args) -> int:
 def cmd_compare(args) -> int:
     from . import metrics, plots, report
     from .metrics import PAPER_EVENT_TIME_S
+
     controllers = args.controllers or [find_fmu("baseline"), find_fmu("coordinated")]
     setup = prepare(args, controllers)
     n = len(controllers)
@@ -606,22 +710,35 @@ def cmd_compare(args) -> int:
     outcomes = [run_one(setup, i, setup.labels[i], args.quiet) for i in range(n)]
     runs = [(o.label, o.doc) for o in outcomes]
     files = [f for o in outcomes for f in o.files]
-    sections = [(f"Whole cycle ({setup.cycle.name}{f', window {setup.window[0]:g}..{setup.window[1]:g} s' if setup.window else ''}), "
-                 f"{n} controller{'s' if n > 1 else ''}", report.whole_cycle_table(runs))]
+    sections = [
+        (
+            f"Whole cycle ({setup.cycle.name}{f', window {setup.window[0]:g}..{setup.window[1]:g} s' if setup.window else ''}), "
+            f"{n} controller{'s' if n > 1 else ''}",
+            report.whole_cycle_table(runs),
+        )
+    ]
     if setup.wltc:
-        sections.append((f"The paper's E-to-H event (WLTC class 3b, the event nearest {PAPER_EVENT_TIME_S} s)",
-                         report.paper_table([(o.label, m, o.doc["paper_event"])
-                                             for o, m in zip(outcomes, setup.models)])))
+        sections.append(
+            (
+                f"The paper's E-to-H event (WLTC class 3b, the event nearest {PAPER_EVENT_TIME_S} s)",
+                report.paper_table([(o.label, m, o.doc["paper_event"]) for o, m in zip(outcomes, setup.models)]),
+            )
+        )
     sections.append(("Every E-to-H event (events within 2 s of each other side by side)", report.event_table(runs)))
     ref = report.reference_index(setup.models)
     prov = _provenance(setup, ref)
-    prov["fmus"] = {"plant": prov["fmus"]["plant"],
-                    **{f"controller {o.label}": o.doc["provenance"]["fmus"]["controller"] for o in outcomes}}
+    prov["fmus"] = {
+        "plant": prov["fmus"]["plant"],
+        **{f"controller {o.label}": o.doc["provenance"]["fmus"]["controller"] for o in outcomes},
+    }
     doc = {
         "provenance": prov,
-        "cycle": {"name": setup.cycle.name, "source": setup.cycle.source,
-                  "window_s": list(setup.window) if setup.window else None,
-                  "is_wltc_class3b": setup.wltc},
+        "cycle": {
+            "name": setup.cycle.name,
+            "source": setup.cycle.source,
+            "window_s": list(setup.window) if setup.window else None,
+            "is_wltc_class3b": setup.wltc,
+        },
         "plant_preset": setup.plant_start.preset.record() if setup.plant_start.preset else None,
         "vehicle": setup.plant_start.vehicle.record() if setup.plant_start.vehicle else None,
         "labels": {o.label: o.doc["controller"] for o in outcomes},
@@ -630,36 +747,59 @@ def cmd_compare(args) -> int:
     if setup.wltc:
         r_ev = outcomes[ref].doc["paper_event"]
         doc["paper_event_comparison"] = {
-            "reference": outcomes[ref].label, "paper": metrics.PAPER,
+            "reference": outcomes[ref].label,
+            "paper": metrics.PAPER,
             "events": {o.label: o.doc["paper_event"] for o in outcomes},
-            "ours": {o.label: metrics.compare_events(r_ev, o.doc["paper_event"])
-                     for k, o in enumerate(outcomes) if k != ref and r_ev and o.doc["paper_event"]}}
+            "ours": {
+                o.label: metrics.compare_events(r_ev, o.doc["paper_event"])
+                for k, o in enumerate(outcomes)
+                if k != ref and r_ev and o.doc["paper_event"]
+            },
+        }
     if setup.plots != "none":
         focus = _focus_event(setup, outcomes[ref].doc)
         if focus is not None:
             cols = []
             for o, model in zip(outcomes, setup.models):
-                em = focus if o is outcomes[ref] else min(o.doc["events"] or [None],
-                                                           key=lambda e: abs(e["t_start"] - focus["t_start"])
-                                                           if e else 0)
+                em = (
+                    focus
+                    if o is outcomes[ref]
+                    else min(o.doc["events"] or [None], key=lambda e: abs(e["t_start"] - focus["t_start"]) if e else 0)
+                )
                 if em is not None and abs(em["t_start"] - focus["t_start"]) <= 2.0:
                     cols.append((o.label, o.res.data, o.jerk, em, _paper_ref(setup, model)))
             p_max, ratios = _plot_params(outcomes[ref].res)
             stem = "paper_event_comparison" if setup.wltc else "event_comparison"
-            title = (f"E-to-H switch nearest {PAPER_EVENT_TIME_S} s (the paper's event)" if setup.wltc else
-                     f"E-to-H switch at {focus['t_start']:.2f} s ({setup.cycle.name}, the largest max |jerk| of "
-                     f"{outcomes[ref].label})") + ": " + " vs ".join(c[0] for c in cols)
+            title = (
+                (
+                    f"E-to-H switch nearest {PAPER_EVENT_TIME_S} s (the paper's event)"
+                    if setup.wltc
+                    else f"E-to-H switch at {focus['t_start']:.2f} s ({setup.cycle.name}, the largest max |jerk| of "
+                    f"{outcomes[ref].label})"
+                )
+                + ": "
+                + " vs ".join(c[0] for c in cols)
+            )
             path = setup.out / "plots" / f"{stem}.{setup.plot_format}"
             plots.comparison_figure(cols, str(path), p_max, ratios, title=title)
             files.append(str(path))
     text = "\n\n".join(f"## {title}\n\n{table}" for title, table in sections)
-    md = (f"# dht-harness compare\n\n`{prov['command']}` ({prov['created_utc']}, {prov['host']['name']}; "
-          f"dht-harness {__version__}, FMPy {prov['versions']['fmpy']})\n\n"
-          + "".join(f"- {k}: `{os.path.basename(f['file'])}` sha256 {f['sha256'][:16]}...\n"
-                    for k, f in prov["fmus"].items())
-          + (f"- plant parameters: {doc['plant_preset']['name']} ({doc['plant_preset']['file']})\n"
-             if doc["plant_preset"] else "")
-          + "".join(f"- warning: {w}\n" for w in setup.warnings) + "\n" + text + "\n")
+    md = (
+        f"# dht-harness compare\n\n`{prov['command']}` ({prov['created_utc']}, {prov['host']['name']}; "
+        f"dht-harness {__version__}, FMPy {prov['versions']['fmpy']})\n\n"
+        + "".join(
+            f"- {k}: `{os.path.basename(f['file'])}` sha256 {f['sha256'][:16]}...\n" for k, f in prov["fmus"].items()
+        )
+        + (
+            f"- plant parameters: {doc['plant_preset']['name']} ({doc['plant_preset']['file']})\n"
+            if doc["plant_preset"]
+            else ""
+        )
+        + "".join(f"- warning: {w}\n" for w in setup.warnings)
+        + "\n"
+        + text
+        + "\n"
+    )
     files.append(report.write_text(md, str(setup.out / "summary.md")))
     files.append(report.write_json(doc, str(setup.out / "metrics.json")))
     print()
@@ -677,9 +817,11 @@ def cmd_compare(args) -> int:
 
 # ----------------------------------------------------------------------------- params
 
+
 def cmd_params(args) -> int:
     from . import vehicle
     from .master import model_description, unit_of
+
     paths = args.fmus or [find_fmu(r) for r in ("plant", "coordinated", "baseline")]
     if args.vehicle_template:
         plant = args.fmus[0] if args.fmus else find_fmu("plant")
@@ -688,8 +830,9 @@ def cmd_params(args) -> int:
     for k, p in enumerate(paths):
         md = model_description(p)
         # the contract: a controller reads v_target, the plant does not
-        side = "controller" if any(v.name == "v_target" and v.causality == "input" for v in md.modelVariables) \
-            else "plant"
+        side = (
+            "controller" if any(v.name == "v_target" and v.causality == "input" for v in md.modelVariables) else "plant"
+        )
         ps = [v for v in md.modelVariables if v.causality == "parameter"]
         if args.filter:
             ps = [v for v in ps if args.filter.lower() in (v.name + " " + (v.description or "")).lower()]
@@ -701,15 +844,25 @@ def cmd_params(args) -> int:
                 note = f" [controllers' copies: {', '.join(links)}]" if side == "plant" else f" [{links[0]}]"
             lo = getattr(v, "min", None)
             hi = getattr(v, "max", None)
-            rows.append((v.name, v.type, unit_of(v) or "-", "-" if v.start is None else str(v.start),
-                         "-" if lo is None else str(lo), "-" if hi is None else str(hi),
-                         (v.description or "") + note))
+            rows.append(
+                (
+                    v.name,
+                    v.type,
+                    unit_of(v) or "-",
+                    "-" if v.start is None else str(v.start),
+                    "-" if lo is None else str(lo),
+                    "-" if hi is None else str(hi),
+                    (v.description or "") + note,
+                )
+            )
         head = ("name", "type", "unit", "start", "min", "max", "description")
         w = [max(len(r[i]) for r in rows + [head]) for i in range(6)]
         if k:
             print()
-        print(f"{md.modelName} ({os.path.abspath(p)}, guid {md.guid}): {len(rows)} parameter(s)"
-              + (f" matching {args.filter!r}" if args.filter else ""))
+        print(
+            f"{md.modelName} ({os.path.abspath(p)}, guid {md.guid}): {len(rows)} parameter(s)"
+            + (f" matching {args.filter!r}" if args.filter else "")
+        )
         for r in [head] + rows:
             print("  ".join(c.ljust(w[i]) for i, c in enumerate(r[:6])) + "  " + r[6])
     return 0
@@ -717,8 +870,10 @@ def cmd_params(args) -> int:
 
 # ----------------------------------------------------------------------------- ssp
 
+
 def cmd_ssp(args) -> int:
     from . import ssp, ssv
+
     plant = args.plant or find_fmu("plant")
     controller = args.controller or find_fmu("coordinated")
     preset = ssv.load(args.plant_params, plant) if args.plant_params else None
@@ -735,6 +890,7 @@ def _ssp_check(args, path, plant, controller, preset):
     from . import metrics, report, ssp
     from .cycle import load_cycle
     from .master import simulate
+
     cycle = load_cycle(None)
     t_stop = float(args.check)
     if not 0 < t_stop <= cycle.t_end:
@@ -745,73 +901,111 @@ def _ssp_check(args, path, plant, controller, preset):
     def add(label, rec, road, seconds):
         m = metrics.evaluate(rec, STEP_DEFAULT_S, road)
         e = m["paper_event"]
-        rows.append([label, f"{seconds:.1f}"] + (["-"] * 4 if e is None else
-                    [f"{e['t_start']:.2f}", f"{e['switch_time_s']:.2f}", f"{e['slip_work_J']:.0f}",
-                     f"{e['max_abs_jerk']:.2f}"]))
+        rows.append(
+            [label, f"{seconds:.1f}"]
+            + (
+                ["-"] * 4
+                if e is None
+                else [
+                    f"{e['t_start']:.2f}",
+                    f"{e['switch_time_s']:.2f}",
+                    f"{e['slip_work_J']:.0f}",
+                    f"{e['max_abs_jerk']:.2f}",
+                ]
+            )
+        )
 
     road = None
     for jacobi in (False, True):
         r = simulate(plant, controller, cycle.v_target, t_stop, plant_params=values, jacobi=jacobi)
         road = r.road_load
-        add(f"dht-harness, {'Jacobi (like simulate_ssp)' if jacobi else 'Gauss-Seidel'}, from 0 s", r.data, road,
-            r.elapsed_s)
+        add(
+            f"dht-harness, {'Jacobi (like simulate_ssp)' if jacobi else 'Gauss-Seidel'}, from 0 s",
+            r.data,
+            road,
+            r.elapsed_s,
+        )
     for t0 in [0.0] + [float(x) for x in (args.check_from or [])]:
         t = time.perf_counter()
         res = ssp.simulate(path, cycle.v_target, t_stop, start_time=t0)
         add(f"fmpy.ssp.simulate_ssp from {t0:g} s", ssp.record_from_result(res), road, time.perf_counter() - t)
-    print(f"\nEvent nearest {metrics.PAPER_EVENT_TIME_S} s, 0..{t_stop:g} s, {os.path.basename(controller)}"
-          + (f", plant parameters {preset.name}" if preset else ", the plant's own start values") + ":\n")
-    print(report.md_table(["run", "wall time [s]", "event start [s]", "switch time [s]", "slip work [J]",
-                           "max |jerk| [m/s^3]"], rows))
+    print(
+        f"\nEvent nearest {metrics.PAPER_EVENT_TIME_S} s, 0..{t_stop:g} s, {os.path.basename(controller)}"
+        + (f", plant parameters {preset.name}" if preset else ", the plant's own start values")
+        + ":\n"
+    )
+    print(
+        report.md_table(
+            ["run", "wall time [s]", "event start [s]", "switch time [s]", "slip work [J]", "max |jerk| [m/s^3]"], rows
+        )
+    )
 
 
 # ----------------------------------------------------------------------------- study
 
+
 def cmd_study(args) -> int:
     from . import study as st
+
     security = check_cluster_options(args)
-    study = st.load(args.spec, args.engine)   # every check of the specification, before anything runs
+    study = st.load(args.spec, args.engine)  # every check of the specification, before anything runs
     _prepare(study, args)
     if args.check:
-        print(f"{study.path}: {len(study.tasks)} task(s) = {len(study.controllers)} controller(s) x "
-              f"{len(study.scenarios)} scenario(s) x {len(study.samples)} sample(s) ({study.method})")
+        print(
+            f"{study.path}: {len(study.tasks)} task(s) = {len(study.controllers)} controller(s) x "
+            f"{len(study.scenarios)} scenario(s) x {len(study.samples)} sample(s) ({study.method})"
+        )
         return 0
     doc = st.run(study, args.out, fmt=args.format, **_cluster_kwargs(args, security))
     c = doc["counts"]
-    print(f"study {study.name}: {c['tasks']} task(s) on {study.engine}: {c['done']} run now, {c['cached']} "
-          f"from the cache, {c['ok']} ok, {c['failed']} failed; {doc['wall_time_s']:.1f} s")
+    print(
+        f"study {study.name}: {c['tasks']} task(s) on {study.engine}: {c['done']} run now, {c['cached']} "
+        f"from the cache, {c['ok']} ok, {c['failed']} failed; {doc['wall_time_s']:.1f} s"
+    )
     print(f"results in {os.path.abspath(args.out)}: {doc['results']}, study.json, cache/")
     return 0
 
 
 def cmd_calibrate(args) -> int:
     from . import calibrate as cb
+
     security = check_cluster_options(args)
     if args.compare_front:
-        cb.study_points(args.compare_front)      # a file that is no study's results: one line, exit 2
-    cal = cb.load(args.spec, args.engine)       # every check of the specification, before anything runs
+        cb.study_points(args.compare_front)  # a file that is no study's results: one line, exit 2
+    cal = cb.load(args.spec, args.engine)  # every check of the specification, before anything runs
     _prepare(cal.study, args)
     per = len(cal.study.scenarios) * len(cal.study.samples)
     if args.check:
-        print(f"{cal.study.path}: {len(cal.variables)} variable(s), {per} task(s) per candidate, "
-              f"NSGA-II {cal.pop_size} x {cal.generations} generation(s): up to {per * cal.pop_size * cal.generations}"
-              f" task(s) + {per} for the defaults + {2 * len(cal.heldout.scenarios) if cal.heldout else 0} held-out")
+        print(
+            f"{cal.study.path}: {len(cal.variables)} variable(s), {per} task(s) per candidate, "
+            f"NSGA-II {cal.pop_size} x {cal.generations} generation(s): up to {per * cal.pop_size * cal.generations}"
+            f" task(s) + {per} for the defaults + {2 * len(cal.heldout.scenarios) if cal.heldout else 0} held-out"
+        )
         return 0
     doc = cb.run(cal, args.out, compare_front=args.compare_front, **_cluster_kwargs(args, security))
     names = [c for _, c in cb.OBJECTIVES]
     d, c = doc["defaults"]["objectives"], doc["chosen"]["objectives"]
-    print(f"calibrate {cal.study.name}: {doc['candidates']} candidate(s), {doc['feasible']} feasible, front of "
-          f"{doc['front_points']}; tasks {doc['task_counts']['run']} run, {doc['task_counts']['cached']} cached; "
-          f"{doc['wall_time_s']:.1f} s")
-    print(f"  {cal.aggregate} over the scenario set: " + ", ".join(
-        f"{n} {a:.4g} (defaults) -> {b:.4g} (chosen)" for n, a, b in zip(names, d, c)))
-    print(f"  chosen by {doc['chosen']['rule']}: " + ", ".join(f"{k} = {v:.6g}" for k, v in doc["chosen"]["values"].items()))
+    print(
+        f"calibrate {cal.study.name}: {doc['candidates']} candidate(s), {doc['feasible']} feasible, front of "
+        f"{doc['front_points']}; tasks {doc['task_counts']['run']} run, {doc['task_counts']['cached']} cached; "
+        f"{doc['wall_time_s']:.1f} s"
+    )
+    print(
+        f"  {cal.aggregate} over the scenario set: "
+        + ", ".join(f"{n} {a:.4g} (defaults) -> {b:.4g} (chosen)" for n, a, b in zip(names, d, c))
+    )
+    print(
+        f"  chosen by {doc['chosen']['rule']}: "
+        + ", ".join(f"{k} = {v:.6g}" for k, v in doc["chosen"]["values"].items())
+    )
     if doc["heldout"]:
         print(cb.heldout_table(doc["heldout"]))
     if doc["compare_front"]:
         cf = doc["compare_front"]
-        print(f"  compared front: {cf['front_points_dominated']} of its {cf['front_points']} non-dominated point(s) "
-              f"dominated in (max |jerk|, slip work) by the calibration front")
+        print(
+            f"  compared front: {cf['front_points_dominated']} of its {cf['front_points']} non-dominated point(s) "
+            f"dominated in (max |jerk|, slip work) by the calibration front"
+        )
     print(f"results in {os.path.abspath(args.out)}: front.csv, front.png, chosen.ssv, heldout.csv, calibration.json")
     return 0
 
@@ -819,6 +1013,7 @@ def cmd_calibrate(args) -> int:
 def cmd_front(args) -> int:
     from . import calibrate as cb
     from .report import md_table
+
     pts = cb.study_points(args.results, args.aggregate, args.controller)
     ok = [p for p in pts if p[4] == 0]
     if not ok:
@@ -827,17 +1022,43 @@ def cmd_front(args) -> int:
     nd = sorted(cb.non_dominated([f[:2] for f in F]), key=lambda i: F[i][0])
     cal = cb.read_front_csv(args.calibration) if args.calibration else []
     dom = cb.dominance_2d(cal, [F[i] for i in nd]) if cal else [None] * len(nd)
-    rows = [[", ".join(f"{k} = {v:.4g}" for k, v in ok[i][2].items()) or f"sample {ok[i][1]}", f"{F[i][0]:.2f}",
-             f"{F[i][1]:.0f}", f"{F[i][2]:.2f}", "" if d is None else ("yes" if d else "no")]
-            for i, d in zip(nd, dom)]
-    print(md_table(["non-dominated point (jerk, slip work)", f"max |jerk| [m/s^3] ({args.aggregate})",
-                    "slip work [J]", "switch time [s]", "dominated by the calibration front"], rows))
+    rows = [
+        [
+            ", ".join(f"{k} = {v:.4g}" for k, v in ok[i][2].items()) or f"sample {ok[i][1]}",
+            f"{F[i][0]:.2f}",
+            f"{F[i][1]:.0f}",
+            f"{F[i][2]:.2f}",
+            "" if d is None else ("yes" if d else "no"),
+        ]
+        for i, d in zip(nd, dom)
+    ]
+    print(
+        md_table(
+            [
+                "non-dominated point (jerk, slip work)",
+                f"max |jerk| [m/s^3] ({args.aggregate})",
+                "slip work [J]",
+                "switch time [s]",
+                "dominated by the calibration front",
+            ],
+            rows,
+        )
+    )
     if cal:
-        print(f"{sum(bool(d) for d in dom)} of {len(nd)} non-dominated point(s) of {args.results} are dominated in "
-              f"(max |jerk|, slip work) by {args.calibration} ({len(cal)} point(s))")
+        print(
+            f"{sum(bool(d) for d in dom)} of {len(nd)} non-dominated point(s) of {args.results} are dominated in "
+            f"(max |jerk|, slip work) by {args.calibration} ({len(cal)} point(s))"
+        )
     if args.out:
-        cb.front_figure(args.out, cal, None, None, F, compare_label=cb._compare_label(ok, args.results),
-                        label="calibration front" if cal else "")
+        cb.front_figure(
+            args.out,
+            cal,
+            None,
+            None,
+            F,
+            compare_label=cb._compare_label(ok, args.results),
+            label="calibration front" if cal else "",
+        )
         print(f"figure: {os.path.abspath(args.out)}")
     return 0
 
@@ -851,13 +1072,21 @@ def _prepare(study, args):
 
 def _cluster_kwargs(args, security) -> dict:
     """The keyword arguments of study.run and calibrate.run from the cluster options."""
-    return dict(scheduler=args.scheduler, workers=args.workers, dashboard_address=args.dashboard_address,
-                quiet=args.quiet, verbose=bool(args.verbose), security_=security, argv=getattr(args, "argv", None))
+    return dict(
+        scheduler=args.scheduler,
+        workers=args.workers,
+        dashboard_address=args.dashboard_address,
+        quiet=args.quiet,
+        verbose=bool(args.verbose),
+        security_=security,
+        argv=getattr(args, "argv", None),
+    )
 
 
 def check_cluster_options(args):
     """The checks of the cluster options study and calibrate share (UsageError); Dask's Security or None."""
     from . import study as st
+
     if args.scheduler and not re.match(r"^(tcp|tls|inproc|ucx|ws|wss)://", args.scheduler):
         raise UsageError(f"--scheduler {args.scheduler!r}: expected an address such as tcp://HOST:PORT")
     if args.workers is not None and args.workers < 1:
@@ -872,33 +1101,57 @@ def check_cluster_options(args):
 def cluster_options(p):
     """The options of a run on Dask (study, calibrate)."""
     from .native import TIMEOUT_DEFAULT_S
-    p.add_argument("--scheduler", metavar="ADDRESS",
-                   help="run on an existing Dask cluster, e.g. tcp://10.0.0.5:8786 or tls://10.0.0.5:8786 "
-                        "(started with `dask scheduler` and `dask worker`); default: a LocalCluster on this machine")
+
+    p.add_argument(
+        "--scheduler",
+        metavar="ADDRESS",
+        help="run on an existing Dask cluster, e.g. tcp://10.0.0.5:8786 or tls://10.0.0.5:8786 "
+        "(started with `dask scheduler` and `dask worker`); default: a LocalCluster on this machine",
+    )
     p.add_argument("--tls-ca-file", metavar="PEM", help="with a tls:// scheduler: the CA certificate")
     p.add_argument("--tls-cert", metavar="PEM", help="with a tls:// scheduler: this client's certificate")
-    p.add_argument("--tls-key", metavar="PEM", help="with a tls:// scheduler: this client's private key "
-                   "(without the three options: Dask's configuration, distributed.comm.tls)")
-    p.add_argument("--workers", type=int, metavar="N",
-                   help="LocalCluster worker processes (default: one per core)")
-    p.add_argument("--dashboard-address", default="127.0.0.1:8787", metavar="HOST:PORT",
-                   help="LocalCluster dashboard address (default: %(default)s; another free port when taken)")
-    p.add_argument("--engine", choices=("auto", "native", "fmpy"),
-                   help="co-simulation engine of the tasks (default: the SPEC's engine key, else auto): native "
-                        "= dht-master serve, one per worker (about 10x faster), fmpy = this harness's FMPy "
-                        "master (the reference); auto = native when the dht-master binary is found")
-    p.add_argument("--task-timeout", type=float, metavar="S",
-                   help=f"native engine: a task that takes longer fails and its process is restarted "
-                        f"(default {TIMEOUT_DEFAULT_S:g} s)")
+    p.add_argument(
+        "--tls-key",
+        metavar="PEM",
+        help="with a tls:// scheduler: this client's private key "
+        "(without the three options: Dask's configuration, distributed.comm.tls)",
+    )
+    p.add_argument("--workers", type=int, metavar="N", help="LocalCluster worker processes (default: one per core)")
+    p.add_argument(
+        "--dashboard-address",
+        default="127.0.0.1:8787",
+        metavar="HOST:PORT",
+        help="LocalCluster dashboard address (default: %(default)s; another free port when taken)",
+    )
+    p.add_argument(
+        "--engine",
+        choices=("auto", "native", "fmpy"),
+        help="co-simulation engine of the tasks (default: the SPEC's engine key, else auto): native "
+        "= dht-master serve, one per worker (about 10x faster), fmpy = this harness's FMPy "
+        "master (the reference); auto = native when the dht-master binary is found",
+    )
+    p.add_argument(
+        "--task-timeout",
+        type=float,
+        metavar="S",
+        help=f"native engine: a task that takes longer fails and its process is restarted "
+        f"(default {TIMEOUT_DEFAULT_S:g} s)",
+    )
 
 
 # ----------------------------------------------------------------------------- the parser
 
+
 def _global_options(p: argparse.ArgumentParser, top: bool):
     """-v, -q, --debug: on the main parser and on every command (defaults only on the main one)."""
     d = (lambda x: x) if top else (lambda x: argparse.SUPPRESS)
-    p.add_argument("-v", "--verbose", action="count", default=d(0),
-                   help="more log output (-v: the FMUs' log messages as they come, -vv: debug)")
+    p.add_argument(
+        "-v",
+        "--verbose",
+        action="count",
+        default=d(0),
+        help="more log output (-v: the FMUs' log messages as they come, -vv: debug)",
+    )
     p.add_argument("-q", "--quiet", action="store_true", default=d(False), help="no progress output")
     p.add_argument("--debug", action="store_true", default=d(False), help="show tracebacks and debug messages")
 
@@ -907,20 +1160,21 @@ def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(
         prog="dht-harness",
         description="Co-simulate DhtPlant.fmu with DHT controller FMUs through FMPy over a drive cycle "
-                    "(WLTC class 3b by default), evaluate every electric-to-hybrid mode switch (jerk, slip work, "
-                    "switch time) and compare the controllers (and, on WLTC class 3b, the paper's figures).",
+        "(WLTC class 3b by default), evaluate every electric-to-hybrid mode switch (jerk, slip work, "
+        "switch time) and compare the controllers (and, on WLTC class 3b, the paper's figures).",
         epilog="Examples:\n"
-               "  dht-harness compare                          both controllers, whole WLTC: tables, results/\n"
-               "  dht-harness compare --plant-params ideal     ... on the idealised plant (the README's tables)\n"
-               "  dht-harness compare --controller a.fmu --controller b.fmu --controller c.fmu\n"
-               "  dht-harness run --window 590:620 --output-interval 0.01   one controller, the paper's event\n"
-               "  dht-harness run --cycle ramp.csv --vehicle car.toml       own trace and vehicle\n"
-               "  dht-harness run --start-values plant.m 2100 controller.m_veh 2100\n"
-               "  dht-harness params dist/DhtPlant.fmu         every parameter with unit, start, min, max\n"
-               "  dht-harness ssp --check 620 --plant-params ideal   write dist/DhtSystem.ssp, run it with FMPy\n\n"
-               f"FMUs: --plant/--controller, else ${ENV_FMU_DIR}, ./dist, the checkout's dist/ or the package's "
-               "copy. Exit status: 0 done, 2 bad input or an FMU error, 130 interrupted.",
-        formatter_class=argparse.RawDescriptionHelpFormatter)
+        "  dht-harness compare                          both controllers, whole WLTC: tables, results/\n"
+        "  dht-harness compare --plant-params ideal     ... on the idealised plant (the README's tables)\n"
+        "  dht-harness compare --controller a.fmu --controller b.fmu --controller c.fmu\n"
+        "  dht-harness run --window 590:620 --output-interval 0.01   one controller, the paper's event\n"
+        "  dht-harness run --cycle ramp.csv --vehicle car.toml       own trace and vehicle\n"
+        "  dht-harness run --start-values plant.m 2100 controller.m_veh 2100\n"
+        "  dht-harness params dist/DhtPlant.fmu         every parameter with unit, start, min, max\n"
+        "  dht-harness ssp --check 620 --plant-params ideal   write dist/DhtSystem.ssp, run it with FMPy\n\n"
+        f"FMUs: --plant/--controller, else ${ENV_FMU_DIR}, ./dist, the checkout's dist/ or the package's "
+        "copy. Exit status: 0 done, 2 bad input or an FMU error, 130 interrupted.",
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
     p.add_argument("--version", action="version", version=f"%(prog)s {__version__}")
     _global_options(p, top=True)
     sub = p.add_subparsers(dest="command", metavar="COMMAND")
@@ -934,153 +1188,273 @@ def build_parser() -> argparse.ArgumentParser:
         sp.add_argument("--plant", metavar="FMU", help=f"plant FMU (default: {FMU_FILES['plant']} found as below)")
 
     def plant_params_opt(sp):
-        sp.add_argument("--plant-params", metavar="FILE_OR_NAME",
-                        help="SSP 1.0 parameter-value file (.ssv) whose values are set as plant start values "
-                             "before initialization, or the name of a preset shipped with the harness "
-                             "(ideal, realistic); checked against the plant's modelDescription first")
+        sp.add_argument(
+            "--plant-params",
+            metavar="FILE_OR_NAME",
+            help="SSP 1.0 parameter-value file (.ssv) whose values are set as plant start values "
+            "before initialization, or the name of a preset shipped with the harness "
+            "(ideal, realistic); checked against the plant's modelDescription first",
+        )
 
     def sim_opts(sp):
         g = sp.add_argument_group("cycle and experiment (FMPy's option names)")
-        g.add_argument("--cycle", metavar="CSV", help="own speed trace (columns time_s, speed_kmh) instead of the "
-                       "WLTC class 3b trace shipped with the project; the paper's figures are shown only for "
-                       "WLTC class 3b, recognised by its samples' checksum")
-        g.add_argument("--start-time", type=float, metavar="T0",
-                       help="start of the co-simulation [s]; the plant starts there at rest (default: the cycle's "
-                            "first sample, 0)")
+        g.add_argument(
+            "--cycle",
+            metavar="CSV",
+            help="own speed trace (columns time_s, speed_kmh) instead of the "
+            "WLTC class 3b trace shipped with the project; the paper's figures are shown only for "
+            "WLTC class 3b, recognised by its samples' checksum",
+        )
+        g.add_argument(
+            "--start-time",
+            type=float,
+            metavar="T0",
+            help="start of the co-simulation [s]; the plant starts there at rest (default: the cycle's "
+            "first sample, 0)",
+        )
         g.add_argument("--stop-time", type=float, metavar="T1", help="end [s] (default: the cycle's last sample)")
-        g.add_argument("--window", metavar="T0:T1", help="simulate from the start time to T1 and record only "
-                       "T0..T1 [s] (events starting inside it)")
-        g.add_argument("--step-size", type=float, metavar="H",
-                       help=f"communication step [s] (default {STEP_DEFAULT_S:g}; the controllers take whole "
-                            "multiples of their 10 ms sample)")
-        g.add_argument("--jacobi", action="store_true",
-                       help="exchange values Jacobi-style like fmpy.ssp.simulate_ssp (the plant gets the "
-                            "commands one step late) instead of controller-then-plant")
-        g = sp.add_argument_group("start values (the last wins: --plant-params, --vehicle, --plant-param / "
-                                  "--controller-param, --start-values)")
+        g.add_argument(
+            "--window",
+            metavar="T0:T1",
+            help="simulate from the start time to T1 and record only T0..T1 [s] (events starting inside it)",
+        )
+        g.add_argument(
+            "--step-size",
+            type=float,
+            metavar="H",
+            help=f"communication step [s] (default {STEP_DEFAULT_S:g}; the controllers take whole "
+            "multiples of their 10 ms sample)",
+        )
+        g.add_argument(
+            "--jacobi",
+            action="store_true",
+            help="exchange values Jacobi-style like fmpy.ssp.simulate_ssp (the plant gets the "
+            "commands one step late) instead of controller-then-plant",
+        )
+        g = sp.add_argument_group(
+            "start values (the last wins: --plant-params, --vehicle, --plant-param / "
+            "--controller-param, --start-values)"
+        )
         plant_params_opt(g)
-        g.add_argument("--vehicle", metavar="TOML", help="vehicle description file: plant parameters, set together "
-                       "with the controllers' copies of them (mass, ratios, clutch, inertias); "
-                       "`dht-harness params --vehicle-template` writes one")
-        g.add_argument("--plant-param", action="append", metavar="NAME=VALUE",
-                       help="plant start value set before initialization (repeatable)")
-        g.add_argument("--controller-params", metavar="FILE_OR_NAME",
-                       help="SSP 1.0 parameter-value file (.ssv) of controller start values, or the name of one "
-                            "shipped with the harness (DhtCoordinatedController-paper, "
-                            "DhtCoordinatedController-default); in compare, for every controller that has all "
-                            "its parameters")
-        g.add_argument("--controller-param", action="append", metavar="NAME=VALUE",
-                       help="controller start value (repeatable; in compare, for every controller that has it)")
-        g.add_argument("--start-values", nargs="+", metavar="NAME VALUE",
-                       help="FMPy style: name-value pairs, names as plant.NAME, controller.NAME or a name only "
-                            "one side has")
+        g.add_argument(
+            "--vehicle",
+            metavar="TOML",
+            help="vehicle description file: plant parameters, set together "
+            "with the controllers' copies of them (mass, ratios, clutch, inertias); "
+            "`dht-harness params --vehicle-template` writes one",
+        )
+        g.add_argument(
+            "--plant-param",
+            action="append",
+            metavar="NAME=VALUE",
+            help="plant start value set before initialization (repeatable)",
+        )
+        g.add_argument(
+            "--controller-params",
+            metavar="FILE_OR_NAME",
+            help="SSP 1.0 parameter-value file (.ssv) of controller start values, or the name of one "
+            "shipped with the harness (DhtCoordinatedController-paper, "
+            "DhtCoordinatedController-default); in compare, for every controller that has all "
+            "its parameters",
+        )
+        g.add_argument(
+            "--controller-param",
+            action="append",
+            metavar="NAME=VALUE",
+            help="controller start value (repeatable; in compare, for every controller that has it)",
+        )
+        g.add_argument(
+            "--start-values",
+            nargs="+",
+            metavar="NAME VALUE",
+            help="FMPy style: name-value pairs, names as plant.NAME, controller.NAME or a name only one side has",
+        )
         g = sp.add_argument_group("outputs")
-        g.add_argument("--out", default="results", metavar="DIR", help="output folder, checked before the run "
-                       "(default: %(default)s)")
-        g.add_argument("--output-interval", type=float, metavar="DT",
-                       help=f"CSV row interval [s], a multiple of the step size (default {OUTPUT_INTERVAL_DEFAULT_S:g}; "
-                            "the step size for every step); the metrics always use every step")
-        g.add_argument("--output-variables", nargs="+", metavar="NAME",
-                       help="CSV columns (default: every output of both FMUs and v_target); time is always first")
+        g.add_argument(
+            "--out",
+            default="results",
+            metavar="DIR",
+            help="output folder, checked before the run (default: %(default)s)",
+        )
+        g.add_argument(
+            "--output-interval",
+            type=float,
+            metavar="DT",
+            help=f"CSV row interval [s], a multiple of the step size (default {OUTPUT_INTERVAL_DEFAULT_S:g}; "
+            "the step size for every step); the metrics always use every step",
+        )
+        g.add_argument(
+            "--output-variables",
+            nargs="+",
+            metavar="NAME",
+            help="CSV columns (default: every output of both FMUs and v_target); time is always first",
+        )
         g.add_argument("--no-csv", action="store_true", help="no CSV of the recording")
-        g.add_argument("--plots", choices=PLOT_SETS, default="report",
-                       help="figures: none; report (default: the whole-cycle overview per controller and the "
-                            "comparison of one event); all (plus one figure per E-to-H event and controller)")
+        g.add_argument(
+            "--plots",
+            choices=PLOT_SETS,
+            default="report",
+            help="figures: none; report (default: the whole-cycle overview per controller and the "
+            "comparison of one event); all (plus one figure per E-to-H event and controller)",
+        )
         g.add_argument("--no-plots", action="store_true", help="same as --plots none")
-        g.add_argument("--plot-format", choices=("png", "svg", "pdf"), default="png",
-                       help="figure file format (default: %(default)s)")
-        g.add_argument("--log-categories", metavar="CATS",
-                       help="FMU log categories to enable with fmi2SetDebugLogging, comma-separated, or none "
-                            f"(default: those of {LOG_CATEGORIES_DEFAULT} that each FMU declares); the messages "
-                            "go to <out>/<name>.fmu.log and are summarised after the run")
-        g.add_argument("--debug-logging", action="store_true",
-                       help="FMPy's switch: instantiate the FMUs with loggingOn (every category, including "
-                            "logAll's trace of every FMI call)")
+        g.add_argument(
+            "--plot-format",
+            choices=("png", "svg", "pdf"),
+            default="png",
+            help="figure file format (default: %(default)s)",
+        )
+        g.add_argument(
+            "--log-categories",
+            metavar="CATS",
+            help="FMU log categories to enable with fmi2SetDebugLogging, comma-separated, or none "
+            f"(default: those of {LOG_CATEGORIES_DEFAULT} that each FMU declares); the messages "
+            "go to <out>/<name>.fmu.log and are summarised after the run",
+        )
+        g.add_argument(
+            "--debug-logging",
+            action="store_true",
+            help="FMPy's switch: instantiate the FMUs with loggingOn (every category, including "
+            "logAll's trace of every FMI call)",
+        )
         g.add_argument("--fmu-debug", action="store_true", dest="debug_logging", help=argparse.SUPPRESS)
 
-    r = command("run", help="co-simulate one controller",
-                description="Co-simulate the plant with one controller FMU; write <out>/<name>.csv, "
-                            "<name>.metrics.json, <name>.fmu.log and the figures.")
+    r = command(
+        "run",
+        help="co-simulate one controller",
+        description="Co-simulate the plant with one controller FMU; write <out>/<name>.csv, "
+        "<name>.metrics.json, <name>.fmu.log and the figures.",
+    )
     plant_opt(r)
-    r.add_argument("--controller", metavar="FMU",
-                   help=f"controller FMU (default: {FMU_FILES['coordinated']} found as for the plant)")
+    r.add_argument(
+        "--controller",
+        metavar="FMU",
+        help=f"controller FMU (default: {FMU_FILES['coordinated']} found as for the plant)",
+    )
     r.add_argument("--name", help="name of the outputs (default: the controller file's stem)")
     sim_opts(r)
     r.set_defaults(func=cmd_run)
 
-    c = command("compare", help="any number of controllers over the same cycle, side by side",
-                description="Run each controller with the same plant, cycle and start values; write "
-                            "<out>/<label>.csv, <out>/metrics.json, <out>/summary.md (the printed tables) and "
-                            "the figures. Labels are the controllers' model names (-1, -2 when two coincide). "
-                            "On WLTC class 3b the paper's figures are compared too.")
+    c = command(
+        "compare",
+        help="any number of controllers over the same cycle, side by side",
+        description="Run each controller with the same plant, cycle and start values; write "
+        "<out>/<label>.csv, <out>/metrics.json, <out>/summary.md (the printed tables) and "
+        "the figures. Labels are the controllers' model names (-1, -2 when two coincide). "
+        "On WLTC class 3b the paper's figures are compared too.",
+    )
     plant_opt(c)
-    c.add_argument("--controller", action="append", dest="controllers", metavar="FMU",
-                   help="a controller FMU (repeatable; default: the baseline and the coordinated controller; "
-                        "reductions are given against the baseline's model, else the first)")
+    c.add_argument(
+        "--controller",
+        action="append",
+        dest="controllers",
+        metavar="FMU",
+        help="a controller FMU (repeatable; default: the baseline and the coordinated controller; "
+        "reductions are given against the baseline's model, else the first)",
+    )
     c.add_argument("--baseline", "--coordinated", action="append", dest="controllers", help=argparse.SUPPRESS)
     sim_opts(c)
     c.set_defaults(func=cmd_compare)
 
-    pa = command("params", help="list the parameters of FMUs",
-                 description="Every parameter of each FMU with type, unit, start value, min, max and description "
-                             "(and, for values the plant and the controllers both carry, the linked copies).")
+    pa = command(
+        "params",
+        help="list the parameters of FMUs",
+        description="Every parameter of each FMU with type, unit, start value, min, max and description "
+        "(and, for values the plant and the controllers both carry, the linked copies).",
+    )
     pa.add_argument("fmus", nargs="*", metavar="FMU", help="FMU files (default: the project's three)")
     pa.add_argument("--filter", metavar="TEXT", help="only parameters whose name or description contains TEXT")
-    pa.add_argument("--vehicle-template", action="store_true",
-                    help="print a vehicle file (TOML) with the plant's linked parameters at their defaults")
+    pa.add_argument(
+        "--vehicle-template",
+        action="store_true",
+        help="print a vehicle file (TOML) with the plant's linked parameters at their defaults",
+    )
     pa.set_defaults(func=cmd_params)
 
-    s = command("ssp", help="write the SSP system (plant + controller)",
-                description="Write an SSP 1.0 archive wiring the plant and a controller by name, with a "
-                            "top-level input v_target, runnable by fmpy.ssp.simulate_ssp.")
+    s = command(
+        "ssp",
+        help="write the SSP system (plant + controller)",
+        description="Write an SSP 1.0 archive wiring the plant and a controller by name, with a "
+        "top-level input v_target, runnable by fmpy.ssp.simulate_ssp.",
+    )
     plant_opt(s)
     s.add_argument("--controller", metavar="FMU", help=f"default: {FMU_FILES['coordinated']}")
     s.add_argument("--out", metavar="FILE", help="default: DhtSystem.ssp next to the plant FMU found")
-    s.add_argument("--check", type=float, metavar="T_STOP",
-                   help="then run it with FMPy from 0 to T_STOP s and compare the event nearest 606.85 s with "
-                        "the harness's runs (both exchange orders)")
-    s.add_argument("--check-from", type=float, action="append", metavar="T0",
-                   help="with --check: also run the archive from T0 (the plant at rest there; repeatable)")
+    s.add_argument(
+        "--check",
+        type=float,
+        metavar="T_STOP",
+        help="then run it with FMPy from 0 to T_STOP s and compare the event nearest 606.85 s with "
+        "the harness's runs (both exchange orders)",
+    )
+    s.add_argument(
+        "--check-from",
+        type=float,
+        action="append",
+        metavar="T0",
+        help="with --check: also run the archive from T0 (the plant at rest there; repeatable)",
+    )
     plant_params_opt(s)
     s.set_defaults(func=cmd_ssp)
 
-    st = command("study", help="a study (controllers x scenarios x parameter samples) on Dask distributed",
-                 description="Expand SPEC.toml into tasks (one co-simulation each), check them all, run them on a "
-                             "Dask LocalCluster (one worker process per core, on 127.0.0.1) or on an existing "
-                             "cluster (--scheduler), and write <out>/results.csv (one row per task), "
-                             "<out>/study.json (provenance, counts, the specification) and <out>/cache/ (a "
-                             "rerun recomputes no finished task). The SPEC format: python-harness/README.md, "
-                             "the examples in studies/.")
+    st = command(
+        "study",
+        help="a study (controllers x scenarios x parameter samples) on Dask distributed",
+        description="Expand SPEC.toml into tasks (one co-simulation each), check them all, run them on a "
+        "Dask LocalCluster (one worker process per core, on 127.0.0.1) or on an existing "
+        "cluster (--scheduler), and write <out>/results.csv (one row per task), "
+        "<out>/study.json (provenance, counts, the specification) and <out>/cache/ (a "
+        "rerun recomputes no finished task). The SPEC format: python-harness/README.md, "
+        "the examples in studies/.",
+    )
     st.add_argument("spec", metavar="SPEC.toml", help="the study specification (TOML)")
-    st.add_argument("--out", default=os.path.join("results", "study"), metavar="DIR",
-                    help="output folder (default: %(default)s)")
+    st.add_argument(
+        "--out", default=os.path.join("results", "study"), metavar="DIR", help="output folder (default: %(default)s)"
+    )
     cluster_options(st)
-    st.add_argument("--format", choices=("csv", "parquet"), default="csv",
-                    help="results.csv (default) or results.parquet (needs pyarrow)")
+    st.add_argument(
+        "--format",
+        choices=("csv", "parquet"),
+        default="csv",
+        help="results.csv (default) or results.parquet (needs pyarrow)",
+    )
     st.add_argument("--check", action="store_true", help="check the specification, print the task count, run nothing")
     st.set_defaults(func=cmd_study)
 
-    cb = command("calibrate", help="multi-objective calibration of a controller's parameters (NSGA-II) on Dask",
-                 description="Optimise the [calibration.variables] of the SPEC's one controller with pymoo's NSGA-II "
-                             "over its scenarios x plant samples (objectives max |jerk|, slip work, switch time, "
-                             "each the worst or the 95th percentile over the tasks), on the study machinery (same "
-                             "engines, cluster and cache), and write <out>/front.csv, front.png, chosen.ssv, "
-                             "heldout.csv, heldout.md, calibration.json. Format: python-harness/README.md.")
+    cb = command(
+        "calibrate",
+        help="multi-objective calibration of a controller's parameters (NSGA-II) on Dask",
+        description="Optimise the [calibration.variables] of the SPEC's one controller with pymoo's NSGA-II "
+        "over its scenarios x plant samples (objectives max |jerk|, slip work, switch time, "
+        "each the worst or the 95th percentile over the tasks), on the study machinery (same "
+        "engines, cluster and cache), and write <out>/front.csv, front.png, chosen.ssv, "
+        "heldout.csv, heldout.md, calibration.json. Format: python-harness/README.md.",
+    )
     cb.add_argument("spec", metavar="SPEC.toml", help="the calibration specification (TOML)")
-    cb.add_argument("--out", default=os.path.join("results", "calibrate"), metavar="DIR",
-                    help="output folder (default: %(default)s)")
+    cb.add_argument(
+        "--out",
+        default=os.path.join("results", "calibrate"),
+        metavar="DIR",
+        help="output folder (default: %(default)s)",
+    )
     cluster_options(cb)
-    cb.add_argument("--compare-front", metavar="RESULTS.csv",
-                    help="a study's results.csv (e.g. studies/baseline-front.toml's) drawn with its non-dominated "
-                         "front on the axes of front.png")
+    cb.add_argument(
+        "--compare-front",
+        metavar="RESULTS.csv",
+        help="a study's results.csv (e.g. studies/baseline-front.toml's) drawn with its non-dominated "
+        "front on the axes of front.png",
+    )
     cb.add_argument("--check", action="store_true", help="check the specification, print the task counts, run nothing")
     cb.set_defaults(func=cmd_calibrate)
 
-    fr = command("front", help="a study's jerk / slip-work points and their non-dominated front",
-                 description="Reduce a study's results.csv to one point per controller and sample (the worst, or "
-                             "the 95th percentile, over its scenarios, as calibrate does), print the non-dominated "
-                             "points in (max |jerk|, slip work) and, with --calibration, whether a calibration's "
-                             "front.csv dominates each; --out draws them.")
+    fr = command(
+        "front",
+        help="a study's jerk / slip-work points and their non-dominated front",
+        description="Reduce a study's results.csv to one point per controller and sample (the worst, or "
+        "the 95th percentile, over its scenarios, as calibrate does), print the non-dominated "
+        "points in (max |jerk|, slip work) and, with --calibration, whether a calibration's "
+        "front.csv dominates each; --out draws them.",
+    )
     fr.add_argument("results", metavar="RESULTS.csv", help="a study's results.csv")
     fr.add_argument("--calibration", metavar="FRONT.csv", help="a calibration's front.csv")
     fr.add_argument("--aggregate", choices=("worst", "p95"), default="worst")
@@ -1095,8 +1469,13 @@ def _preprocess(argv: Sequence[str]) -> List[str]:
     out, argv, i = [], list(argv), 0
     while i < len(argv):
         a = argv[i]
-        if a == "--window" and i + 1 < len(argv) and argv[i + 1].startswith("-") and len(argv[i + 1]) > 1 \
-                and argv[i + 1][1] in "0123456789.":
+        if (
+            a == "--window"
+            and i + 1 < len(argv)
+            and argv[i + 1].startswith("-")
+            and len(argv[i + 1]) > 1
+            and argv[i + 1][1] in "0123456789."
+        ):
             out.append(f"--window={argv[i + 1]}")
             i += 2
             continue
@@ -1127,7 +1506,7 @@ def main(argv: Optional[List[str]] = None) -> int:
     previous = None
     try:
         previous = signal.signal(signal.SIGTERM, on_term)
-    except ValueError:      # not the main thread
+    except ValueError:  # not the main thread
         pass
     try:
         return args.func(args)

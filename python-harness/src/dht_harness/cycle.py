@@ -19,6 +19,7 @@ samples are the project's trace (same times and speeds, whatever the file
 is called, the column order or the comments) is :attr:`Cycle.is_wltc_class3b`,
 and only then do the harness's outputs compare with the paper.
 """
+
 from __future__ import annotations
 
 import csv
@@ -69,13 +70,14 @@ class Cycle:
     speed_kmh: np.ndarray
     source: str = ""
     phases: Dict[str, Tuple[int, int]] = field(default_factory=dict)
-    file_sha256: str = ""      # of the file's bytes ("" when not read from a file)
+    file_sha256: str = ""  # of the file's bytes ("" when not read from a file)
 
     @property
     def values_sha256(self) -> str:
         """SHA-256 of the samples (times, then speeds, as little-endian float64)."""
-        return hashlib.sha256(np.ascontiguousarray(self.time_s, "<f8").tobytes()
-                              + np.ascontiguousarray(self.speed_kmh, "<f8").tobytes()).hexdigest()
+        return hashlib.sha256(
+            np.ascontiguousarray(self.time_s, "<f8").tobytes() + np.ascontiguousarray(self.speed_kmh, "<f8").tobytes()
+        ).hexdigest()
 
     @property
     def is_wltc_class3b(self) -> bool:
@@ -84,9 +86,16 @@ class Cycle:
 
     def record(self) -> Dict[str, object]:
         """What a result's provenance records of the cycle."""
-        return {"name": self.name, "source": self.source, "file_sha256": self.file_sha256 or None,
-                "values_sha256": self.values_sha256, "is_wltc_class3b": self.is_wltc_class3b,
-                "samples": int(len(self.time_s)), "t_start_s": float(self.time_s[0]), "t_end_s": self.t_end}
+        return {
+            "name": self.name,
+            "source": self.source,
+            "file_sha256": self.file_sha256 or None,
+            "values_sha256": self.values_sha256,
+            "is_wltc_class3b": self.is_wltc_class3b,
+            "samples": int(len(self.time_s)),
+            "t_start_s": float(self.time_s[0]),
+            "t_end_s": self.t_end,
+        }
 
     @property
     def duration(self) -> float:
@@ -170,7 +179,8 @@ def read_trace_csv(path: Union[str, os.PathLike], name: Optional[str] = None) ->
                     if missing:
                         raise CycleError(
                             f"{path}, line {line_no}: header {','.join(header)!r} lacks column(s) "
-                            f"{', '.join(missing)} (expected time_s,speed_kmh)")
+                            f"{', '.join(missing)} (expected time_s,speed_kmh)"
+                        )
                     i_t, i_v = header.index("time_s"), header.index("speed_kmh")
                     continue
                 if len(row) <= max(i_t, i_v):
@@ -180,12 +190,14 @@ def read_trace_csv(path: Union[str, os.PathLike], name: Optional[str] = None) ->
                 if v < 0.0:
                     raise CycleError(f"{path}, line {line_no}: negative speed {v} km/h")
                 if v > MAX_SPEED_KMH:
-                    raise CycleError(f"{path}, line {line_no}: speed {v} km/h is above {MAX_SPEED_KMH:g} km/h "
-                                     "(not a drivable trace)")
+                    raise CycleError(
+                        f"{path}, line {line_no}: speed {v} km/h is above {MAX_SPEED_KMH:g} km/h (not a drivable trace)"
+                    )
                 if times and t <= times[-1][0]:
                     raise CycleError(
                         f"{path}, line {line_no}: time {t} s does not increase "
-                        f"(previous sample {times[-1][0]} s on line {times[-1][1]})")
+                        f"(previous sample {times[-1][0]} s on line {times[-1][1]})"
+                    )
                 if times:
                     (t0, line0), v0 = times[-1], speeds[-1]
                     a = (v - v0) / 3.6 / (t - t0)
@@ -193,7 +205,8 @@ def read_trace_csv(path: Union[str, os.PathLike], name: Optional[str] = None) ->
                         raise CycleError(
                             f"{path}, line {line_no}: {'acceleration' if a > 0 else 'deceleration'} of "
                             f"{abs(a):.3g} m/s^2 from line {line0} ({v0} km/h at {t0} s to {v} km/h at {t} s) "
-                            f"is above {MAX_ACCEL_MS2:g} m/s^2 (not a drivable trace)")
+                            f"is above {MAX_ACCEL_MS2:g} m/s^2 (not a drivable trace)"
+                        )
                 times.append((t, line_no))
                 speeds.append(v)
         except UnicodeDecodeError:
@@ -232,7 +245,8 @@ def locate_wltc_csv() -> Path:
             return candidate
     raise CycleError(
         f"cannot find {WLTC_FILENAME}: neither in the package (dht_harness/data/) nor in a data/ "
-        f"folder above {here}; reinstall the package from the repository checkout")
+        f"folder above {here}; reinstall the package from the repository checkout"
+    )
 
 
 def check_wltc(cycle: Cycle) -> None:
@@ -244,12 +258,12 @@ def check_wltc(cycle: Cycle) -> None:
     dt = np.diff(cycle.time_s)
     if not np.allclose(dt, WLTC_DT_S, rtol=0, atol=1e-9) or cycle.time_s[0] != 0.0:
         k = int(np.argmax(np.abs(dt - WLTC_DT_S) > 1e-9))
-        raise CycleError(f"{where}: WLTC class 3b is sampled at 1 Hz from t = 0; "
-                         f"sample {k + 1} is at {cycle.time_s[k + 1]} s")
+        raise CycleError(
+            f"{where}: WLTC class 3b is sampled at 1 Hz from t = 0; sample {k + 1} is at {cycle.time_s[k + 1]} s"
+        )
     s = cycle.speed_sum_kmh()
     if abs(s - WLTC_SPEED_SUM_KMH) > 0.05:
-        raise CycleError(f"{where}: checksum mismatch: sum of speeds {s:.1f} km/h, "
-                         f"expected {WLTC_SPEED_SUM_KMH} km/h")
+        raise CycleError(f"{where}: checksum mismatch: sum of speeds {s:.1f} km/h, expected {WLTC_SPEED_SUM_KMH} km/h")
 
 
 def load_wltc(path: Union[str, os.PathLike, None] = None) -> Cycle:
@@ -261,8 +275,14 @@ def load_wltc(path: Union[str, os.PathLike, None] = None) -> Cycle:
 
 
 def _as_wltc(cyc: Cycle) -> Cycle:
-    return Cycle(name=WLTC_NAME, time_s=cyc.time_s, speed_kmh=cyc.speed_kmh,
-                 source=cyc.source, phases=dict(WLTC_PHASES), file_sha256=cyc.file_sha256)
+    return Cycle(
+        name=WLTC_NAME,
+        time_s=cyc.time_s,
+        speed_kmh=cyc.speed_kmh,
+        source=cyc.source,
+        phases=dict(WLTC_PHASES),
+        file_sha256=cyc.file_sha256,
+    )
 
 
 def load_cycle(path: Union[str, os.PathLike, None] = None) -> Cycle:

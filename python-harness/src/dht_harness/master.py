@@ -37,6 +37,7 @@ and is counted per category in :attr:`SimulationResult.fmu_log`.
 After an FMU returned fmi2Error or fmi2Fatal it is only freed (fmi2FreeInstance),
 never terminated: FMI 2.0 allows no fmi2Terminate in those states.
 """
+
 from __future__ import annotations
 
 import ctypes
@@ -94,7 +95,9 @@ class FmuError(RuntimeError):
         self.log_messages = list(log_messages)
         text = message
         if self.log_messages:
-            text += "\n  last log messages of " + (fmu or "the FMU") + ":\n    " + "\n    ".join(self.log_messages[-15:])
+            text += (
+                "\n  last log messages of " + (fmu or "the FMU") + ":\n    " + "\n    ".join(self.log_messages[-15:])
+            )
         super().__init__(text)
 
 
@@ -134,8 +137,11 @@ def check_log_categories(md, categories: Sequence[str], path: str = "") -> List[
     bad = [c for c in categories if c not in known]
     if bad:
         where = os.path.basename(path) if path else md.modelName
-        raise FmuError(f"{where}: unknown log categor{'y' if len(bad) == 1 else 'ies'} {', '.join(bad)}; "
-                       f"the FMU declares {', '.join(known) if known else 'no LogCategories'}", md.modelName)
+        raise FmuError(
+            f"{where}: unknown log categor{'y' if len(bad) == 1 else 'ies'} {', '.join(bad)}; "
+            f"the FMU declares {', '.join(known) if known else 'no LogCategories'}",
+            md.modelName,
+        )
     return list(categories)
 
 
@@ -160,7 +166,8 @@ def _dispatch_log(env, instance_name, status, category, message):
             name = instance_name.decode("utf-8", "replace") if instance_name else "fmu"
             msg = message.decode("utf-8", "replace") if message else ""
             logging.getLogger(f"dht_harness.fmu.{name}").log(
-                _LEVEL[status] if 0 <= status < len(_LEVEL) else logging.ERROR, "%s", msg)
+                _LEVEL[status] if 0 <= status < len(_LEVEL) else logging.ERROR, "%s", msg
+            )
     except Exception:  # never let an exception cross into the FMU
         pass
 
@@ -184,14 +191,20 @@ class _Batch:
 class Slave:
     """One FMI 2.0 Co-Simulation FMU loaded with FMPy: model description, instance, logger, raw calls."""
 
-    def __init__(self, path: str, instance_name: str, debug_logging: bool = False,
-                 log_categories: Optional[Sequence[str]] = None, log_sink: Optional[Callable] = None):
+    def __init__(
+        self,
+        path: str,
+        instance_name: str,
+        debug_logging: bool = False,
+        log_categories: Optional[Sequence[str]] = None,
+        log_sink: Optional[Callable] = None,
+    ):
         self.path = os.path.abspath(path)
         self.instance_name = instance_name
         self.messages: deque = deque(maxlen=200)
         self.log_sink = log_sink
-        self.log_counts: Dict[str, int] = {}      # "category" (or "status" without one) -> messages
-        self.last_status = 0                       # worst status returned by a call so far
+        self.log_counts: Dict[str, int] = {}  # "category" (or "status" without one) -> messages
+        self.last_status = 0  # worst status returned by a call so far
         self.log = logging.getLogger(f"dht_harness.fmu.{instance_name}")
         self.unzipdir = None
         self.fmu = None
@@ -207,9 +220,12 @@ class Slave:
         self.vars = {v.name: v for v in self.md.modelVariables}
         try:
             self.unzipdir = extract(self.path)
-            self.fmu = FMU2Slave(guid=self.md.guid, unzipDirectory=self.unzipdir,
-                                 modelIdentifier=self.md.coSimulation.modelIdentifier,
-                                 instanceName=instance_name)
+            self.fmu = FMU2Slave(
+                guid=self.md.guid,
+                unzipDirectory=self.unzipdir,
+                modelIdentifier=self.md.coSimulation.modelIdentifier,
+                instanceName=instance_name,
+            )
         except Exception as e:
             self.free()
             raise FmuError(f"{self.path}: cannot load the FMU's binary: {e}", instance_name) from None
@@ -248,7 +264,9 @@ class Slave:
             self.messages.append(f"[{st}] {cat}: {msg}" if cat else f"[{st}] {msg}")
             key = cat or st
             self.log_counts[key] = self.log_counts.get(key, 0) + 1
-            self.log.log(_LEVEL[status] if 0 <= status < len(_LEVEL) else logging.ERROR, "%s%s", f"{cat}: " if cat else "", msg)
+            self.log.log(
+                _LEVEL[status] if 0 <= status < len(_LEVEL) else logging.ERROR, "%s%s", f"{cat}: " if cat else "", msg
+            )
             if self.log_sink is not None:
                 self.log_sink(self.instance_name, st, cat, msg)
         except Exception:  # never let an exception cross into the FMU
@@ -257,8 +275,11 @@ class Slave:
     def fail(self, what: str, status: int):
         self.last_status = max(self.last_status, int(status))
         st = _STATUS[status] if 0 <= status < len(_STATUS) else str(status)
-        raise FmuError(f"{self.instance_name} ({os.path.basename(self.path)}): {what} returned {st}",
-                       self.instance_name, self.messages)
+        raise FmuError(
+            f"{self.instance_name} ({os.path.basename(self.path)}): {what} returned {st}",
+            self.instance_name,
+            self.messages,
+        )
 
     def check(self, what: str, status) -> None:
         if status is None:
@@ -279,7 +300,7 @@ class Slave:
             raise
         except Exception as e:
             status = getattr(e, "status", None)
-            if isinstance(status, int):      # FMPy's FMICallException: the status says it all
+            if isinstance(status, int):  # FMPy's FMICallException: the status says it all
                 self.fail(what, status)
             self.fail(f"{what} ({type(e).__name__}: {e})", 3)
         else:
@@ -310,11 +331,16 @@ class Slave:
         for name, value in values.items():
             v = self.vars.get(name)
             if v is None:
-                raise FmuError(f"{self.instance_name}: no variable named {name!r} in {os.path.basename(self.path)}",
-                               self.instance_name)
+                raise FmuError(
+                    f"{self.instance_name}: no variable named {name!r} in {os.path.basename(self.path)}",
+                    self.instance_name,
+                )
             if v.causality not in ("parameter", "input") and v.variability != "tunable":
-                raise FmuError(f"{self.instance_name}: {name} has causality {v.causality}; only parameters "
-                               f"and inputs can be given start values", self.instance_name)
+                raise FmuError(
+                    f"{self.instance_name}: {name} has causality {v.causality}; only parameters "
+                    f"and inputs can be given start values",
+                    self.instance_name,
+                )
             typ = "Integer" if v.type == "Enumeration" else v.type
             x = self._typed(v, typ, value)
             if typ == "Real":
@@ -327,8 +353,10 @@ class Slave:
     def _typed(self, v, typ: str, value):
         """``value`` as the type of ``v``: a Real a number, an Integer a whole number of 32 bits (1.5 is
         refused, not truncated; 2.0 is 2), a Boolean true/false or 1/0; otherwise an FmuError naming it."""
+
         def bad(what):
             return FmuError(f"{self.instance_name}: {v.causality} {v.name}: {value!r} is {what}", self.instance_name)
+
         if typ == "Boolean":
             if isinstance(value, bool):
                 return value
@@ -350,7 +378,7 @@ class Slave:
             raise FmuError(f"{self.instance_name}: cannot set {v.name} of type {v.type}", self.instance_name)
         if not (math.isfinite(x) and x.is_integer()):
             raise bad("not an integer (the variable is an Integer)")
-        if not -2**31 <= x <= 2**31 - 1:
+        if not -(2**31) <= x <= 2**31 - 1:
             raise bad("outside the range of a 32-bit Integer")
         return int(x)
 
@@ -405,35 +433,35 @@ class Slave:
 class Connection:
     name: str
     typ: str
-    source: str       # "plant", "controller" or "master"
+    source: str  # "plant", "controller" or "master"
     target: str
 
 
 @dataclass
 class SimulationResult:
-    data: np.ndarray                      # structured array, one row per communication step
+    data: np.ndarray  # structured array, one row per communication step
     h: float
     plant_path: str
     controller_path: str
     connections: List[Connection]
     road_load: Dict[str, float]
     road_load_source: Dict[str, str]
-    elapsed_s: float                      # wall time of the stepping loop
-    setup_s: float                        # wall time to load, instantiate and initialize
+    elapsed_s: float  # wall time of the stepping loop
+    setup_s: float  # wall time to load, instantiate and initialize
     plant_params: Dict[str, object] = field(default_factory=dict)
     controller_params: Dict[str, object] = field(default_factory=dict)
     controller_name: str = ""
-    plant_start: Dict[str, object] = field(default_factory=dict)   # plant parameter values used (start or override)
+    plant_start: Dict[str, object] = field(default_factory=dict)  # plant parameter values used (start or override)
     window: Optional[Tuple[float, float]] = None
-    elapsed_cpu_s: float = 0.0            # CPU time of the calling thread in the stepping loop
-    t_start: float = 0.0                  # start time of the co-simulation (plant at rest)
-    plant_model: str = ""                 # modelName of each FMU
+    elapsed_cpu_s: float = 0.0  # CPU time of the calling thread in the stepping loop
+    t_start: float = 0.0  # start time of the co-simulation (plant at rest)
+    plant_model: str = ""  # modelName of each FMU
     controller_model: str = ""
     plant_guid: str = ""
     controller_guid: str = ""
-    log_categories: Optional[Dict[str, Optional[List[str]]]] = None   # role -> enabled categories (None: off)
-    fmu_log: Dict[str, Dict[str, int]] = field(default_factory=dict)   # role -> category -> messages
-    units: Dict[str, str] = field(default_factory=dict)   # column of data -> unit ("" when none)
+    log_categories: Optional[Dict[str, Optional[List[str]]]] = None  # role -> enabled categories (None: off)
+    fmu_log: Dict[str, Dict[str, int]] = field(default_factory=dict)  # role -> category -> messages
+    units: Dict[str, str] = field(default_factory=dict)  # column of data -> unit ("" when none)
 
     @property
     def name(self) -> str:
@@ -454,8 +482,9 @@ def connect_by_name(plant: Slave, ctrl: Slave) -> Tuple[List[Connection], List[s
     c_out, c_in = ctrl.names("output"), ctrl.names("input")
     conns, warnings = [], []
     if V_TARGET not in c_in:
-        raise ConnectionError_(f"{os.path.basename(ctrl.path)} has no input {V_TARGET!r}; it cannot follow a cycle",
-                               ctrl.instance_name)
+        raise ConnectionError_(
+            f"{os.path.basename(ctrl.path)} has no input {V_TARGET!r}; it cannot follow a cycle", ctrl.instance_name
+        )
     for n in c_in:
         if n == V_TARGET:
             conns.append(Connection(n, ctrl.vars[n].type, "master", "controller"))
@@ -495,18 +524,27 @@ def resolve_road_load(plant: Slave, overrides: Optional[Mapping[str, object]] = 
                     break
         else:
             from .metrics import DEFAULT_ROAD_LOAD
+
             values[key] = DEFAULT_ROAD_LOAD[key]
             source[key] = "default (not a plant parameter)"
     return values, source
 
 
-def simulate(plant_path: str, controller_path: str, v_target: Callable, t_stop: float,
-             h: float = STEP_S, plant_params: Optional[Mapping[str, object]] = None,
-             controller_params: Optional[Mapping[str, object]] = None,
-             progress: Optional[Callable[[int, int, float], None]] = None,
-             debug_logging: bool = False, jacobi: bool = False, t_start: float = 0.0,
-             log_categories=None,
-             log_sink: Optional[Callable[[str, str, str, str], None]] = None) -> SimulationResult:
+def simulate(
+    plant_path: str,
+    controller_path: str,
+    v_target: Callable,
+    t_stop: float,
+    h: float = STEP_S,
+    plant_params: Optional[Mapping[str, object]] = None,
+    controller_params: Optional[Mapping[str, object]] = None,
+    progress: Optional[Callable[[int, int, float], None]] = None,
+    debug_logging: bool = False,
+    jacobi: bool = False,
+    t_start: float = 0.0,
+    log_categories=None,
+    log_sink: Optional[Callable[[str, str, str, str], None]] = None,
+) -> SimulationResult:
     """Co-simulate plant and controller from t_start (default 0) to t_stop with step h.
 
     jacobi: exchange values Jacobi-style, as FMPy's ``simulate_ssp`` does:
@@ -534,8 +572,11 @@ def simulate(plant_path: str, controller_path: str, v_target: Callable, t_stop: 
     t_setup = _time.perf_counter()
     slaves: List[Slave] = []
     try:
-        cats = log_categories if isinstance(log_categories, Mapping) else \
-            {"plant": log_categories, "controller": log_categories}
+        cats = (
+            log_categories
+            if isinstance(log_categories, Mapping)
+            else {"plant": log_categories, "controller": log_categories}
+        )
         cats = {k: list(v) if v else None for k, v in cats.items()}
         plant = Slave(plant_path, "plant", debug_logging, cats.get("plant"), log_sink)
         slaves.append(plant)
@@ -560,17 +601,18 @@ def simulate(plant_path: str, controller_path: str, v_target: Callable, t_stop: 
         c_in = ctrl.by_type([c.name for c in conns if c.target == "controller"])
         p_in = plant.by_type([c.name for c in conns if c.target == "plant"])
         if V_TARGET not in c_in["Real"]:
-            raise ConnectionError_(f"{os.path.basename(ctrl.path)}: input {V_TARGET!r} is not a Real",
-                                   ctrl.instance_name)
+            raise ConnectionError_(
+                f"{os.path.basename(ctrl.path)}: input {V_TARGET!r} is not a Real", ctrl.instance_name
+            )
         to_c = {t: [nm for nm in c_in[t] if nm != V_TARGET] for t in TYPES}
 
         def lead(names, first):
             return [x for x in first if x in names] + [x for x in names if x not in first]
 
-        po = {t: lead(p_out[t], to_c[t]) for t in TYPES}   # plant outputs, fetch order
-        co = {t: lead(c_out[t], p_in[t]) for t in TYPES}   # controller outputs, fetch order
-        for t in TYPES:   # guaranteed by connect_by_name (same names, same types)
-            assert po[t][:len(to_c[t])] == to_c[t] and co[t][:len(p_in[t])] == p_in[t]
+        po = {t: lead(p_out[t], to_c[t]) for t in TYPES}  # plant outputs, fetch order
+        co = {t: lead(c_out[t], p_in[t]) for t in TYPES}  # controller outputs, fetch order
+        for t in TYPES:  # guaranteed by connect_by_name (same names, same types)
+            assert po[t][: len(to_c[t])] == to_c[t] and co[t][: len(p_in[t])] == p_in[t]
         # Row: Reals [v_target | plant outputs | controller outputs], then C ints (Integers and
         # Booleans) [plant Integers | plant Booleans | controller Integers | controller Booleans]
         off = {("plant", "Real"): 1, ("controller", "Real"): 1 + len(po["Real"])}
@@ -589,8 +631,13 @@ def simulate(plant_path: str, controller_path: str, v_target: Callable, t_stop: 
             return fn[t], vr, len(names), (_ctype[t] * len(names)).from_buffer(row, byte)
 
         p_gets = [batch(plant, plant.f_get, t, po[t], off["plant", t]) for t in TYPES if po[t]]
-        c_sets = [batch(ctrl, ctrl.f_set, t, [V_TARGET] + to_c[t], 0) if t == "Real" else
-                  batch(ctrl, ctrl.f_set, t, to_c[t], off["plant", t]) for t in TYPES if c_in[t]]
+        c_sets = [
+            batch(ctrl, ctrl.f_set, t, [V_TARGET] + to_c[t], 0)
+            if t == "Real"
+            else batch(ctrl, ctrl.f_set, t, to_c[t], off["plant", t])
+            for t in TYPES
+            if c_in[t]
+        ]
         c_gets = [batch(ctrl, ctrl.f_get, t, co[t], off["controller", t]) for t in TYPES if co[t]]
         p_sets = [batch(plant, plant.f_set, t, p_in[t], off["controller", t]) for t in TYPES if p_in[t]]
         # the call's name for a status message, by function object (looked up only when a status is not OK)
@@ -611,11 +658,11 @@ def simulate(plant_path: str, controller_path: str, v_target: Callable, t_stop: 
         for k in range(n):
             times[k] = acc
             acc += h
-        tl = times.tolist()          # the communication points passed to the FMUs
-        times = np.round(t_start + np.arange(n) * h, 9)   # the recorded time axis (the same to 1e-9 s, tidy)
+        tl = times.tolist()  # the communication points passed to the FMUs
+        times = np.round(t_start + np.arange(n) * h, 9)  # the recorded time axis (the same to 1e-9 s, tidy)
         vt = np.asarray(v_target(np.maximum(times - h, t_start) if jacobi else times), dtype=float)
         vtl = vt.tolist()
-        rec = np.empty(n * sz, dtype=np.uint8)   # row k at bytes [k sz, (k + 1) sz)
+        rec = np.empty(n * sz, dtype=np.uint8)  # row k at bytes [k sz, (k + 1) sz)
         rec_mv = memoryview(rec)
         row_mv = memoryview(row).cast("B")
 
@@ -629,7 +676,7 @@ def simulate(plant_path: str, controller_path: str, v_target: Callable, t_stop: 
         for k0 in range(0, n, chunk):
             if progress is not None:
                 progress(k0, n, tl[k0])
-            for tk, vk in zip(tl[k0:k0 + chunk], vtl[k0:k0 + chunk]):
+            for tk, vk in zip(tl[k0 : k0 + chunk], vtl[k0 : k0 + chunk]):
                 for f, vr, m, buf in p_gets:
                     st = f(pc, vr, m, buf)
                     if st:
@@ -658,7 +705,7 @@ def simulate(plant_path: str, controller_path: str, v_target: Callable, t_stop: 
                 st = p_step(pc, tk, h, 1)
                 if st:
                     plant.check(f"fmi2DoStep(t = {tk:.2f} s, h = {h} s)", st)
-                rec_mv[o:o + sz] = row_mv
+                rec_mv[o : o + sz] = row_mv
                 o += sz
         elapsed = _time.perf_counter() - t0
         elapsed_cpu = _time.thread_time() - c0
@@ -679,8 +726,9 @@ def simulate(plant_path: str, controller_path: str, v_target: Callable, t_stop: 
             for i, nm in enumerate(fetch[t]):
                 pos[who, nm] = off[who, t] + i
     real_cols = [("plant", nm) for nm in p_out["Real"]] + [("controller", nm) for nm in c_out["Real"]]
-    int_cols = ([("plant", nm) for nm in p_out["Integer"] + p_out["Boolean"]] +
-                [("controller", nm) for nm in c_out["Integer"] + c_out["Boolean"]])
+    int_cols = [("plant", nm) for nm in p_out["Integer"] + p_out["Boolean"]] + [
+        ("controller", nm) for nm in c_out["Integer"] + c_out["Boolean"]
+    ]
     dtype = [("time", np.float64), (V_TARGET, np.float64)]
     seen = {"time", V_TARGET}
     units = {"time": "s", V_TARGET: unit_of(ctrl.vars[V_TARGET])}
@@ -690,18 +738,35 @@ def simulate(plant_path: str, controller_path: str, v_target: Callable, t_stop: 
             key = nm if nm not in seen else f"controller.{nm}"
             seen.add(key)
             units[key] = unit_of((plant if who == "plant" else ctrl).vars[nm])
-            dtype.append((key, typ)); fields.append((key, arr, pos[who, nm]))
+            dtype.append((key, typ))
+            fields.append((key, arr, pos[who, nm]))
     data = np.empty(n, dtype=dtype)
     data["time"] = times
     data[V_TARGET] = vt
     for key, arr, i in fields:
         data[key] = arr[:, i]
     res = SimulationResult(
-        data=data, h=h, plant_path=os.path.abspath(plant_path), controller_path=os.path.abspath(controller_path),
-        connections=conns, road_load=road, road_load_source=road_src, elapsed_s=elapsed, setup_s=setup_s,
-        plant_params=plant_params, controller_params=controller_params,
+        data=data,
+        h=h,
+        plant_path=os.path.abspath(plant_path),
+        controller_path=os.path.abspath(controller_path),
+        connections=conns,
+        road_load=road,
+        road_load_source=road_src,
+        elapsed_s=elapsed,
+        setup_s=setup_s,
+        plant_params=plant_params,
+        controller_params=controller_params,
         controller_name=os.path.splitext(os.path.basename(controller_path))[0],
-        plant_start=plant_start, elapsed_cpu_s=elapsed_cpu, t_start=float(t_start),
-        plant_model=plant.md.modelName, controller_model=ctrl.md.modelName,
-        plant_guid=plant.md.guid, controller_guid=ctrl.md.guid, log_categories=cats, fmu_log=fmu_log, units=units)
+        plant_start=plant_start,
+        elapsed_cpu_s=elapsed_cpu,
+        t_start=float(t_start),
+        plant_model=plant.md.modelName,
+        controller_model=ctrl.md.modelName,
+        plant_guid=plant.md.guid,
+        controller_guid=ctrl.md.guid,
+        log_categories=cats,
+        fmu_log=fmu_log,
+        units=units,
+    )
     return res

@@ -15,6 +15,7 @@ recording of :mod:`dht_harness.master` alike.
   W = integral of |T_clutch (w_eng - w_in)| dt over [start, end] (trapezoidal);
   switch time = end - start; max acceleration over [start, end].
 """
+
 from __future__ import annotations
 
 import math
@@ -37,8 +38,14 @@ SPEED_BAND_KMH = 2.0
 #: The paper's figures (Figure 13 baseline, Figure 14 coordinated, Table 3 vehicle test).
 PAPER = {
     "baseline": {"t_start": 606.84, "max_abs_jerk": 20.61, "slip_work_J": 2185.2, "switch_time_s": 1.14},
-    "coordinated": {"t_start": 606.85, "jerk_min": -2.65, "jerk_max": 5.39, "max_abs_jerk": 5.39,
-                    "slip_work_J": 1340.7, "switch_time_s": 1.16},
+    "coordinated": {
+        "t_start": 606.85,
+        "jerk_min": -2.65,
+        "jerk_max": 5.39,
+        "max_abs_jerk": 5.39,
+        "slip_work_J": 1340.7,
+        "switch_time_s": 1.16,
+    },
     "reduction_pct": {"jerk": 73.8, "slip_work": 38.6},
     "vehicle_test": {"switch_time_s": 1.26, "slip_work_J": 1540.0, "max_accel": 2.59, "max_abs_jerk": 7.54},
 }
@@ -49,6 +56,7 @@ DEFAULT_ROAD_LOAD = {"m": 1889.0, "Cd": 0.395, "A": 2.705, "f": 0.014, "rho": 1.
 
 # ----------------------------------------------------------------------------- jerk
 
+
 def lowpass(v: np.ndarray, h: float, cutoff_hz: float = JERK_CUTOFF_HZ, order: int = JERK_ORDER) -> np.ndarray:
     """Zero-phase Butterworth low-pass (filtfilt) of a signal sampled every h seconds."""
     v = np.asarray(v, dtype=float)
@@ -56,6 +64,7 @@ def lowpass(v: np.ndarray, h: float, cutoff_hz: float = JERK_CUTOFF_HZ, order: i
     if cutoff_hz >= nyquist:
         return v.copy()
     from scipy import signal  # here, not at import: the commands that compute no metric start faster
+
     b, a = signal.butter(order, cutoff_hz / nyquist)
     padlen = 3 * max(len(a), len(b))
     if len(v) <= padlen:
@@ -79,13 +88,14 @@ def jerk(v: np.ndarray, h: float, cutoff_hz: float = JERK_CUTOFF_HZ, order: int 
 
 # ----------------------------------------------------------------------------- events
 
+
 @dataclass
 class Event:
     """One E-to-H switch found in a mode trace (indices into the record)."""
 
-    index: int               # number of the event in the record (0-based)
-    k_start: int             # first step with mode 2
-    k_end: int               # first step with mode 7 (complete) or the step that ended it
+    index: int  # number of the event in the record (0-based)
+    k_start: int  # first step with mode 2
+    k_end: int  # first step with mode 7 (complete) or the step that ended it
     complete: bool
     t_start: float
     t_end: float
@@ -122,12 +132,32 @@ def find_events(mode: Sequence[int], t: Sequence[float]) -> List[Event]:
                 events.append(Event(len(events), start, j, True, float(t[start]), float(t[j]), stage_times))
                 k = j + 1
             elif j < n:
-                events.append(Event(len(events), start, j, False, float(t[start]), float(t[j]), stage_times,
-                                    end_reason=f"aborted: mode {int(mode[j])} at t = {t[j]:.2f} s"))
+                events.append(
+                    Event(
+                        len(events),
+                        start,
+                        j,
+                        False,
+                        float(t[start]),
+                        float(t[j]),
+                        stage_times,
+                        end_reason=f"aborted: mode {int(mode[j])} at t = {t[j]:.2f} s",
+                    )
+                )
                 k = j
             else:
-                events.append(Event(len(events), start, n - 1, False, float(t[start]), float(t[n - 1]),
-                                    stage_times, end_reason="record ended before mode 7"))
+                events.append(
+                    Event(
+                        len(events),
+                        start,
+                        n - 1,
+                        False,
+                        float(t[start]),
+                        float(t[n - 1]),
+                        stage_times,
+                        end_reason="record ended before mode 7",
+                    )
+                )
                 k = n
         else:
             k += 1
@@ -135,6 +165,7 @@ def find_events(mode: Sequence[int], t: Sequence[float]) -> List[Event]:
 
 
 # ----------------------------------------------------------------------------- per-event metrics
+
 
 def _trapz(y: np.ndarray, x: np.ndarray) -> float:
     if len(y) < 2:
@@ -175,9 +206,17 @@ def _nanfix(x: float) -> float:
     return float("nan") if x is None else float(x)
 
 
-def event_metrics(ev: Event, t: np.ndarray, v: np.ndarray, j: np.ndarray, T_clutch: np.ndarray,
-                  w_eng: np.ndarray, w_in: np.ndarray, a: Optional[np.ndarray] = None,
-                  E_slip: Optional[np.ndarray] = None) -> EventMetrics:
+def event_metrics(
+    ev: Event,
+    t: np.ndarray,
+    v: np.ndarray,
+    j: np.ndarray,
+    T_clutch: np.ndarray,
+    w_eng: np.ndarray,
+    w_in: np.ndarray,
+    a: Optional[np.ndarray] = None,
+    E_slip: Optional[np.ndarray] = None,
+) -> EventMetrics:
     """Metrics of one event from the whole-record arrays (j = jerk(v, h) over the whole record)."""
     t = np.asarray(t, float)
     win = (t >= ev.t_start - WINDOW_BEFORE_S - 1e-9) & (t <= ev.t_end + WINDOW_AFTER_S + 1e-9)
@@ -197,10 +236,19 @@ def event_metrics(ev: Event, t: np.ndarray, v: np.ndarray, j: np.ndarray, T_clut
         a = np.gradient(np.asarray(v, float), t)
     a_ev = np.asarray(a, float)[sl]
     return EventMetrics(
-        index=ev.index, complete=ev.complete, t_start=ev.t_start, t_end=ev.t_end,
-        switch_time_s=ev.switch_time, jerk_min=jmin, jerk_max=jmax, max_abs_jerk=jabs, t_max_abs_jerk=tj,
-        slip_work_J=W, slip_work_plant_J=W_plant,
-        max_accel=float(np.max(a_ev)), max_abs_accel=float(np.max(np.abs(a_ev))),
+        index=ev.index,
+        complete=ev.complete,
+        t_start=ev.t_start,
+        t_end=ev.t_end,
+        switch_time_s=ev.switch_time,
+        jerk_min=jmin,
+        jerk_max=jmax,
+        max_abs_jerk=jabs,
+        t_max_abs_jerk=tj,
+        slip_work_J=W,
+        slip_work_plant_J=W_plant,
+        max_accel=float(np.max(a_ev)),
+        max_abs_accel=float(np.max(np.abs(a_ev))),
         v_start_kmh=float(v[ev.k_start] * 3.6),
         stage_times={str(k): val for k, val in sorted(ev.stage_times.items())},
         end_reason=ev.end_reason,
@@ -216,8 +264,11 @@ def nearest_event(events: Sequence, t_ref: float = PAPER_EVENT_TIME_S):
 
 def summarize(ems: Sequence[EventMetrics]) -> dict:
     """Count, complete count, worst and median of max|j|, slip work, switch time, max acceleration."""
-    out = {"count": len(ems), "complete": sum(1 for e in ems if e.complete),
-           "incomplete_at_s": [round(e.t_start, 2) for e in ems if not e.complete]}
+    out = {
+        "count": len(ems),
+        "complete": sum(1 for e in ems if e.complete),
+        "incomplete_at_s": [round(e.t_start, 2) for e in ems if not e.complete],
+    }
     keys = ("max_abs_jerk", "slip_work_J", "switch_time_s", "max_accel")
     comp = [e for e in ems if e.complete]
     for key in keys:
@@ -226,16 +277,26 @@ def summarize(ems: Sequence[EventMetrics]) -> dict:
             out[key] = {"worst": None, "worst_at_s": None, "median": None}
             continue
         kw = int(np.nanargmax(vals))
-        out[key] = {"worst": float(vals[kw]), "worst_at_s": round(comp[kw].t_start, 2),
-                    "median": float(np.nanmedian(vals))}
+        out[key] = {
+            "worst": float(vals[kw]),
+            "worst_at_s": round(comp[kw].t_start, 2),
+            "median": float(np.nanmedian(vals)),
+        }
     return out
 
 
 # ----------------------------------------------------------------------------- whole-cycle checks
 
-def speed_band(t: np.ndarray, v: np.ndarray, v_target: np.ndarray, band_kmh: float = SPEED_BAND_KMH,
-               trace_t: Optional[np.ndarray] = None, trace_v_kmh: Optional[np.ndarray] = None,
-               time_tol_s: float = 1.0) -> dict:
+
+def speed_band(
+    t: np.ndarray,
+    v: np.ndarray,
+    v_target: np.ndarray,
+    band_kmh: float = SPEED_BAND_KMH,
+    trace_t: Optional[np.ndarray] = None,
+    trace_v_kmh: Optional[np.ndarray] = None,
+    time_tol_s: float = 1.0,
+) -> dict:
     """Deviation of the achieved speed from the target.
 
     ``max_dev_kmh`` is max |v - v_target| (both at the same instant).
@@ -247,9 +308,13 @@ def speed_band(t: np.ndarray, v: np.ndarray, v_target: np.ndarray, band_kmh: flo
     t = np.asarray(t, float)
     dev = (np.asarray(v, float) - np.asarray(v_target, float)) * 3.6
     k = int(np.argmax(np.abs(dev)))
-    out = {"max_dev_kmh": float(abs(dev[k])), "t_max_dev_s": float(t[k]),
-           "band_kmh": band_kmh, "fraction_outside": float(np.mean(np.abs(dev) > band_kmh)),
-           "inside": bool(abs(dev[k]) <= band_kmh)}
+    out = {
+        "max_dev_kmh": float(abs(dev[k])),
+        "t_max_dev_s": float(t[k]),
+        "band_kmh": band_kmh,
+        "fraction_outside": float(np.mean(np.abs(dev) > band_kmh)),
+        "inside": bool(abs(dev[k]) <= band_kmh),
+    }
     if trace_t is not None and trace_v_kmh is not None:
         trace_t = np.asarray(trace_t, float)
         trace_v = np.asarray(trace_v_kmh, float)
@@ -268,8 +333,13 @@ def speed_band(t: np.ndarray, v: np.ndarray, v_target: np.ndarray, band_kmh: flo
         vk = np.asarray(v, float) * 3.6
         excess = np.maximum(np.maximum(vk - (hi + band_kmh), (lo - band_kmh) - vk), 0.0)
         ke = int(np.argmax(excess))
-        out.update({"max_excess_kmh": float(excess[ke]), "t_max_excess_s": float(t[ke]),
-                    "inside_regulation_band": bool(excess[ke] <= 1e-9)})
+        out.update(
+            {
+                "max_excess_kmh": float(excess[ke]),
+                "t_max_excess_s": float(t[ke]),
+                "inside_regulation_band": bool(excess[ke] <= 1e-9),
+            }
+        )
     return out
 
 
@@ -297,9 +367,16 @@ def positive_tractive_energy(t: np.ndarray, v: np.ndarray, p: Mapping[str, float
 
 # ----------------------------------------------------------------------------- all together
 
-def evaluate(data: np.ndarray, h: float, road_load: Mapping[str, float] = DEFAULT_ROAD_LOAD,
-             trace_t: Optional[np.ndarray] = None, trace_v_kmh: Optional[np.ndarray] = None,
-             t_paper: Optional[float] = PAPER_EVENT_TIME_S, window: Optional[Sequence[float]] = None) -> dict:
+
+def evaluate(
+    data: np.ndarray,
+    h: float,
+    road_load: Mapping[str, float] = DEFAULT_ROAD_LOAD,
+    trace_t: Optional[np.ndarray] = None,
+    trace_v_kmh: Optional[np.ndarray] = None,
+    t_paper: Optional[float] = PAPER_EVENT_TIME_S,
+    window: Optional[Sequence[float]] = None,
+) -> dict:
     """All metrics of one recording (a structured array with time, v_veh, v_target, mode, T_clutch, w_eng, w_in).
 
     ``paper_event`` is the event nearest t_paper (the paper's event on WLTC class 3b); None when
@@ -327,7 +404,8 @@ def evaluate(data: np.ndarray, h: float, road_load: Mapping[str, float] = DEFAUL
     out = {
         "step_s": h,
         "window_s": list(window) if window is not None else None,
-        "t_first_s": float(ts[0]), "t_last_s": float(ts[-1]),
+        "t_first_s": float(ts[0]),
+        "t_last_s": float(ts[-1]),
         "events": [e.to_dict() for e in ems],
         "paper_event": paper.to_dict() if paper is not None else None,
         "summary": summarize(ems),
@@ -341,7 +419,8 @@ def evaluate(data: np.ndarray, h: float, road_load: Mapping[str, float] = DEFAUL
         tsel = (tt >= ts[0] - 1e-9) & (tt <= ts[-1] + 1e-9)
         if tsel.sum() >= 2:
             out["positive_tractive_energy_trace_kWh"] = positive_tractive_energy(
-                tt[tsel], np.asarray(trace_v_kmh, float)[tsel] / 3.6, road_load)
+                tt[tsel], np.asarray(trace_v_kmh, float)[tsel] / 3.6, road_load
+            )
     return out
 
 

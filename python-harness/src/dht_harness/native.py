@@ -12,6 +12,7 @@ message (the process is killed and the next task starts a new one): never a hang
 The binary: ``$DHT_MASTER``, else ``dht-master`` in ``$CARGO_TARGET_DIR/release/``, in the
 checkout's ``target/release/`` (after ``cargo build --release -p dht-master``), or on ``PATH``.
 """
+
 from __future__ import annotations
 
 import atexit
@@ -37,6 +38,7 @@ class NativeError(RuntimeError):
 def search_path() -> List[Tuple[Path, str]]:
     """Candidate dht-master binaries, in order, with why each is looked at."""
     from .cli import repo_root
+
     out = []
     env = os.environ.get(ENV_MASTER)
     if env:
@@ -72,8 +74,9 @@ class Server:
         self.binary = binary
         self.stderr = tempfile.TemporaryFile()
         try:
-            self.proc = subprocess.Popen([binary, "serve"], stdin=subprocess.PIPE, stdout=subprocess.PIPE,
-                                         stderr=self.stderr)
+            self.proc = subprocess.Popen(
+                [binary, "serve"], stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=self.stderr
+            )
         except OSError as e:
             self.stderr.close()
             raise NativeError(f"cannot start {binary} serve: {e}") from None
@@ -103,8 +106,9 @@ class Server:
             left = deadline - time.monotonic()
             if left <= 0:
                 self.close()
-                raise NativeError(f"dht-master serve gave no reply within {timeout_s:g} s (task timeout); "
-                                  "process killed")
+                raise NativeError(
+                    f"dht-master serve gave no reply within {timeout_s:g} s (task timeout); process killed"
+                )
             ready, _, _ = select.select([fd], [], [], left)
             if not ready:
                 continue
@@ -126,8 +130,11 @@ class Server:
             rc = None
         tail = self._stderr_tail()
         self.close()
-        how = f"exited with status {rc}" if rc is not None and rc >= 0 else \
-            (f"was killed by signal {-rc}" if rc is not None else "stopped answering")
+        how = (
+            f"exited with status {rc}"
+            if rc is not None and rc >= 0
+            else (f"was killed by signal {-rc}" if rc is not None else "stopped answering")
+        )
         return NativeError(f"dht-master serve {how}" + (f": {tail}" if tail else ""))
 
     def close(self):

@@ -5,6 +5,7 @@ event across controllers. Files are written atomically (:func:`dht_harness.repor
 The paper's jerk band (Fig. 13 / Fig. 14) is drawn only when the caller passes it
 (:func:`paper_reference`): the command line does so for WLTC class 3b, for the controllers whose
 modelName is one of the paper's two strategies."""
+
 from __future__ import annotations
 
 import os
@@ -21,8 +22,26 @@ from .report import BASELINE_MODEL, COORDINATED_MODEL, atomic_open  # noqa: E402
 
 FORMATS = ("png", "svg", "pdf")
 #: the recorded columns the event panels draw (the rest of a record may be dropped before plotting)
-FIGURE_COLUMNS = ("time", "v_target", "v_veh", "mode", "w_eng", "w_in", "w_out", "w_isg", "w_tm", "sync_state",
-                  "sync_cmd", "T_eng", "T_isg", "T_tm", "T_clutch", "T_eng_req", "p_clutch_cmd", "p_clutch")
+FIGURE_COLUMNS = (
+    "time",
+    "v_target",
+    "v_veh",
+    "mode",
+    "w_eng",
+    "w_in",
+    "w_out",
+    "w_isg",
+    "w_tm",
+    "sync_state",
+    "sync_cmd",
+    "T_eng",
+    "T_isg",
+    "T_tm",
+    "T_clutch",
+    "T_eng_req",
+    "p_clutch_cmd",
+    "p_clutch",
+)
 
 RPM = 30.0 / np.pi
 GEAR_RATIOS = {1: 1.553, 2: 0.873}
@@ -30,8 +49,14 @@ COMFORT_JERK = 10.0  # m/s^3, a common comfort limit for longitudinal jerk
 STAGE_NAMES = {1: "1 EV", 2: "2 crank", 3: "3 fired", 4: "4 C0 lock", 5: "5 S0 in", 6: "6 torque", 7: "7 HEV"}
 PRE_S, POST_S = 1.0, 1.5
 
-COLORS = {"eng": "tab:red", "in": "tab:blue", "out": "tab:green", "isg": "tab:orange", "tm": "tab:purple",
-          "clutch": "black"}
+COLORS = {
+    "eng": "tab:red",
+    "in": "tab:blue",
+    "out": "tab:green",
+    "isg": "tab:orange",
+    "tm": "tab:purple",
+    "clutch": "black",
+}
 
 
 def _has(data, name):
@@ -71,8 +96,15 @@ def _stage_lines(axes, em, t0=0.0):
         # stagger the labels of stages that follow each other closely
         level = (level + 1) % 3 if last is not None and tv - last < 0.08 else 0
         last = tv
-        axes[0].annotate(str(k), (tv - t0, 1.0), xycoords=("data", "axes fraction"), xytext=(2, -10 - 9 * level),
-                         textcoords="offset points", fontsize=8, color="0.3")
+        axes[0].annotate(
+            str(k),
+            (tv - t0, 1.0),
+            xycoords=("data", "axes fraction"),
+            xytext=(2, -10 - 9 * level),
+            textcoords="offset points",
+            fontsize=8,
+            color="0.3",
+        )
 
 
 def _event_panels(axes, data, j, em, sel, t0=0.0, p_max=1.2e6, paper_ref=None, legend=True, ratios=None):
@@ -81,8 +113,13 @@ def _event_panels(axes, data, j, em, sel, t0=0.0, p_max=1.2e6, paper_ref=None, l
     ax.plot(t, data["w_eng"][sel] * RPM, color=COLORS["eng"], label="engine")
     ax.plot(t, data["w_in"][sel] * RPM, color=COLORS["in"], lw=2.2, label="input shaft")
     if _has(data, "w_out"):
-        ax.plot(t, data["w_out"][sel] * _gear_ratio(data, sel, ratios) * RPM, color=COLORS["out"], ls="--",
-                label="output shaft x ig")
+        ax.plot(
+            t,
+            data["w_out"][sel] * _gear_ratio(data, sel, ratios) * RPM,
+            color=COLORS["out"],
+            ls="--",
+            label="output shaft x ig",
+        )
     if _has(data, "w_isg"):
         ax.plot(t, data["w_isg"][sel] * RPM, color=COLORS["isg"], label="ISG")
     if _has(data, "w_tm"):
@@ -90,8 +127,12 @@ def _event_panels(axes, data, j, em, sel, t0=0.0, p_max=1.2e6, paper_ref=None, l
     ax.set_ylabel("speed [r/min]")
 
     ax = axes[1]
-    for name, key, lab in (("T_eng", "eng", "engine"), ("T_isg", "isg", "ISG"), ("T_tm", "tm", "TM"),
-                           ("T_clutch", "clutch", "clutch C0")):
+    for name, key, lab in (
+        ("T_eng", "eng", "engine"),
+        ("T_isg", "isg", "ISG"),
+        ("T_tm", "tm", "TM"),
+        ("T_clutch", "clutch", "clutch C0"),
+    ):
         if _has(data, name):
             ax.plot(t, data[name][sel], color=COLORS[key], label=lab)
     if _has(data, "T_eng_req"):
@@ -119,8 +160,11 @@ def _event_panels(axes, data, j, em, sel, t0=0.0, p_max=1.2e6, paper_ref=None, l
     if paper_ref:
         for i, y in enumerate(paper_ref["lines"]):
             ax.axhline(y, color="tab:green", lw=0.9, ls="-.", label=paper_ref["label"] if i == 0 else None)
-    lim = max(COMFORT_JERK, *(abs(y) for y in (paper_ref or {}).get("lines", ())),
-              float(np.nanmax(np.abs(j[sel]))) if np.isfinite(j[sel]).any() else 0.0)
+    lim = max(
+        COMFORT_JERK,
+        *(abs(y) for y in (paper_ref or {}).get("lines", ())),
+        float(np.nanmax(np.abs(j[sel]))) if np.isfinite(j[sel]).any() else 0.0,
+    )
     ax.set_ylim(-1.15 * lim, 1.15 * lim)
     ax.set_ylabel("jerk [m/s³]")
 
@@ -143,32 +187,42 @@ def paper_reference(model_name: Optional[str]):
         return {"lines": (v, -v), "label": f"paper Fig. 13: max |j|\n{v} m/s³"}
     if model_name == COORDINATED_MODEL:
         c = PAPER["coordinated"]
-        return {"lines": (c["jerk_min"], c["jerk_max"]),
-                "label": f"paper Fig. 14:\n[{c['jerk_min']}, {c['jerk_max']}] m/s³"}
+        return {
+            "lines": (c["jerk_min"], c["jerk_max"]),
+            "label": f"paper Fig. 14:\n[{c['jerk_min']}, {c['jerk_max']}] m/s³",
+        }
     return None
 
 
 def _title_metrics(em):
-    return (f"switch {em['switch_time_s']:.2f} s, jerk [{em['jerk_min']:.2f}, {em['jerk_max']:.2f}] m/s³ "
-            f"(max |j| {em['max_abs_jerk']:.2f}), slip work {em['slip_work_J']:.0f} J, "
-            f"max accel {em['max_accel']:.2f} m/s²" + ("" if em["complete"] else "  [INCOMPLETE]"))
+    return (
+        f"switch {em['switch_time_s']:.2f} s, jerk [{em['jerk_min']:.2f}, {em['jerk_max']:.2f}] m/s³ "
+        f"(max |j| {em['max_abs_jerk']:.2f}), slip work {em['slip_work_J']:.0f} J, "
+        f"max accel {em['max_accel']:.2f} m/s²" + ("" if em["complete"] else "  [INCOMPLETE]")
+    )
 
 
 def _short_metrics(em):
-    return (f"switch {em['switch_time_s']:.2f} s, jerk [{em['jerk_min']:.2f}, {em['jerk_max']:.2f}] m/s³, "
-            f"W {em['slip_work_J']:.0f} J" + ("" if em["complete"] else " [INCOMPLETE]"))
+    return (
+        f"switch {em['switch_time_s']:.2f} s, jerk [{em['jerk_min']:.2f}, {em['jerk_max']:.2f}] m/s³, "
+        f"W {em['slip_work_J']:.0f} J" + ("" if em["complete"] else " [INCOMPLETE]")
+    )
 
 
 def event_figure(data, j, em: Mapping, name: str, path: str, p_max: float = 1.2e6, ratios=None, paper_ref=None):
     """Stacked panels for one E-to-H event, time axis shared; paper_ref: :func:`paper_reference` or None."""
     t = data["time"]
     sel = (t >= em["t_start"] - PRE_S) & (t <= em["t_end"] + POST_S)
-    fig, axes = plt.subplots(6, 1, sharex=True, figsize=(10, 12.5),
-                             gridspec_kw={"height_ratios": [1.3, 1.3, 0.8, 0.8, 1.1, 0.9]})
+    fig, axes = plt.subplots(
+        6, 1, sharex=True, figsize=(10, 12.5), gridspec_kw={"height_ratios": [1.3, 1.3, 0.8, 0.8, 1.1, 0.9]}
+    )
     _event_panels(axes, data, j, em, sel, 0.0, p_max, paper_ref, ratios=ratios)
     axes[-1].set_xlabel("time [s]")
-    fig.suptitle(f"{name}: E-to-H event {em['index'] + 1} at {em['t_start']:.2f} s "
-                 f"({em['v_start_kmh']:.1f} km/h)\n{_title_metrics(em)}", fontsize=10)
+    fig.suptitle(
+        f"{name}: E-to-H event {em['index'] + 1} at {em['t_start']:.2f} s "
+        f"({em['v_start_kmh']:.1f} km/h)\n{_title_metrics(em)}",
+        fontsize=10,
+    )
     fig.subplots_adjust(left=0.09, right=0.80, bottom=0.045, top=0.93, hspace=0.12)
     _save(fig, path)
 
@@ -179,8 +233,15 @@ def comparison_figure(runs: Sequence, path: str, p_max: float = 1.2e6, ratios=No
     runs: sequence of (name, data, jerk, event-metrics dict, paper_ref or None).
     """
     n = len(runs)
-    fig, axes = plt.subplots(6, n, sharex=True, sharey="row", figsize=(6.5 * n, 12.5), squeeze=False,
-                             gridspec_kw={"height_ratios": [1.3, 1.3, 0.8, 0.8, 1.1, 0.9]})
+    fig, axes = plt.subplots(
+        6,
+        n,
+        sharex=True,
+        sharey="row",
+        figsize=(6.5 * n, 12.5),
+        squeeze=False,
+        gridspec_kw={"height_ratios": [1.3, 1.3, 0.8, 0.8, 1.1, 0.9]},
+    )
     tmax = max(em["t_end"] - em["t_start"] for _, _, _, em, _ in runs)
     jerk_lim = 0.0
     for c, (name, data, j, em, paper_ref) in enumerate(runs):
@@ -189,8 +250,7 @@ def comparison_figure(runs: Sequence, path: str, p_max: float = 1.2e6, ratios=No
         if np.isfinite(j[sel]).any():
             jerk_lim = max(jerk_lim, float(np.nanmax(np.abs(j[sel]))))
         jerk_lim = max(jerk_lim, *(abs(y) for y in (paper_ref or {}).get("lines", (0.0,))))
-        _event_panels(axes[:, c], data, j, em, sel, em["t_start"], p_max, paper_ref,
-                      legend=(c == n - 1), ratios=ratios)
+        _event_panels(axes[:, c], data, j, em, sel, em["t_start"], p_max, paper_ref, legend=(c == n - 1), ratios=ratios)
         axes[0, c].set_title(f"{name}: event at {em['t_start']:.2f} s\n{_short_metrics(em)}", fontsize=9)
         axes[-1, c].set_xlabel("time from switch trigger [s]")
         if c > 0:
@@ -201,21 +261,21 @@ def comparison_figure(runs: Sequence, path: str, p_max: float = 1.2e6, ratios=No
     lim = max(abs(lo), abs(hi), 1.15 * jerk_lim)
     axes[4, 0].set_ylim(-lim, lim)
     fig.suptitle(title or "E-to-H switch: " + " vs ".join(r[0] for r in runs), fontsize=11)
-    width = 6.5 * n      # inches: 1.0 for the y labels on the left, 1.9 for the legends on the right
+    width = 6.5 * n  # inches: 1.0 for the y labels on the left, 1.9 for the legends on the right
     fig.subplots_adjust(left=1.0 / width, right=1 - 1.9 / width, bottom=0.045, top=0.92, hspace=0.12, wspace=0.06)
     _save(fig, path)
 
 
-def overview_figure(data, ems: Sequence[Mapping], name: str, path: str, band_kmh: float = 2.0,
-                    cycle_name: str = ""):
+def overview_figure(data, ems: Sequence[Mapping], name: str, path: str, band_kmh: float = 2.0, cycle_name: str = ""):
     """Whole cycle: target and achieved speed with the band, deviation, mode, the E-to-H events marked."""
     t = data["time"]
     fig, axes = plt.subplots(3, 1, sharex=True, figsize=(14, 8), gridspec_kw={"height_ratios": [2.2, 1, 1]})
     vt = data["v_target"] * 3.6
     vv = data["v_veh"] * 3.6
     ax = axes[0]
-    ax.fill_between(t, vt - band_kmh, vt + band_kmh, color="tab:green", alpha=0.25, lw=0,
-                    label=f"target ±{band_kmh:g} km/h")
+    ax.fill_between(
+        t, vt - band_kmh, vt + band_kmh, color="tab:green", alpha=0.25, lw=0, label=f"target ±{band_kmh:g} km/h"
+    )
     ax.plot(t, vt, color="tab:green", lw=0.8, label="target")
     ax.plot(t, vv, color="black", lw=0.7, label="vehicle")
     ax.set_ylabel("speed [km/h]")
@@ -234,15 +294,27 @@ def overview_figure(data, ems: Sequence[Mapping], name: str, path: str, band_kmh
         for a in axes:
             a.axvspan(em["t_start"], em["t_end"], color="tab:orange" if em["complete"] else "tab:red", alpha=0.35, lw=0)
             a.axvline(em["t_start"], color="tab:orange", lw=0.6, alpha=0.8)
-        axes[0].annotate(f"E→H {em['index'] + 1}", (em["t_start"], 1.0), xycoords=("data", "axes fraction"),
-                         xytext=(0, 2), textcoords="offset points", fontsize=7, rotation=90, va="bottom",
-                         color="tab:orange")
+        axes[0].annotate(
+            f"E→H {em['index'] + 1}",
+            (em["t_start"], 1.0),
+            xycoords=("data", "axes fraction"),
+            xytext=(0, 2),
+            textcoords="offset points",
+            fontsize=7,
+            rotation=90,
+            va="bottom",
+            color="tab:orange",
+        )
     for a in axes:
         a.grid(True, lw=0.3, alpha=0.6)
     axes[0].legend(fontsize=8, loc="upper left")
     ncomp = sum(1 for e in ems if e["complete"])
-    fig.suptitle(f"{name}: {cycle_name + ', ' if cycle_name else ''}{len(ems)} E-to-H events ({ncomp} complete), "
-                 f"max |v - v_target| {np.max(np.abs(dev)):.2f} km/h", fontsize=11, y=0.995)
+    fig.suptitle(
+        f"{name}: {cycle_name + ', ' if cycle_name else ''}{len(ems)} E-to-H events ({ncomp} complete), "
+        f"max |v - v_target| {np.max(np.abs(dev)):.2f} km/h",
+        fontsize=11,
+        y=0.995,
+    )
     fig.subplots_adjust(left=0.06, right=0.99, bottom=0.07, top=0.93, hspace=0.08)
     _save(fig, path)
 

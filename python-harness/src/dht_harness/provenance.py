@@ -16,6 +16,7 @@
 :func:`header_lines` turns the block into the ``#`` comment lines at the top
 of a result CSV.
 """
+
 from __future__ import annotations
 
 import datetime as _dt
@@ -51,8 +52,11 @@ def _typed(v, text):
 
 def defaults(md) -> Dict[str, object]:
     """Start values of the FMU's parameters and inputs, typed, by name."""
-    return {v.name: _typed(v, v.start) for v in md.modelVariables
-            if v.causality in ("parameter", "input") and v.start is not None}
+    return {
+        v.name: _typed(v, v.start)
+        for v in md.modelVariables
+        if v.causality in ("parameter", "input") and v.start is not None
+    }
 
 
 def _same(a, b) -> bool:
@@ -64,10 +68,12 @@ def _same(a, b) -> bool:
         return a == b
 
 
-def fmu_record(path: str, start_values: Optional[Mapping[str, object]] = None,
-               sources: Optional[Mapping[str, str]] = None) -> Dict[str, object]:
+def fmu_record(
+    path: str, start_values: Optional[Mapping[str, object]] = None, sources: Optional[Mapping[str, str]] = None
+) -> Dict[str, object]:
     """File, SHA-256, GUID, model name and the start values that differ from the FMU's defaults."""
     from .master import model_description, unit_of
+
     md = model_description(path)
     dflt = defaults(md)
     variables = {v.name: v for v in md.modelVariables}
@@ -76,11 +82,20 @@ def fmu_record(path: str, start_values: Optional[Mapping[str, object]] = None,
         if name in dflt and _same(value, dflt[name]):
             continue
         v = variables.get(name)
-        changed[name] = {"value": value, "default": dflt.get(name), "unit": unit_of(v) if v is not None else "",
-                         "source": (sources or {}).get(name, "")}
-    return {"file": os.path.abspath(path), "sha256": sha256_file(path), "guid": md.guid,
-            "model_name": md.modelName, "generation_tool": md.generationTool,
-            "start_values": changed}
+        changed[name] = {
+            "value": value,
+            "default": dflt.get(name),
+            "unit": unit_of(v) if v is not None else "",
+            "source": (sources or {}).get(name, ""),
+        }
+    return {
+        "file": os.path.abspath(path),
+        "sha256": sha256_file(path),
+        "guid": md.guid,
+        "model_name": md.modelName,
+        "generation_tool": md.generationTool,
+        "start_values": changed,
+    }
 
 
 def versions() -> Dict[str, str]:
@@ -90,7 +105,7 @@ def versions() -> Dict[str, str]:
         if m is None:
             try:
                 m = __import__(mod)
-            except Exception:     # pragma: no cover - a dependency missing
+            except Exception:  # pragma: no cover - a dependency missing
                 out[key] = "not installed"
                 continue
         out[key] = getattr(m, "__version__", "unknown")
@@ -105,9 +120,13 @@ def command_line(argv: Optional[Sequence[str]] = None) -> str:
     return " ".join(shlex.quote(a) for a in [prog, *argv[1:]])
 
 
-def collect(fmus: Mapping[str, Mapping[str, object]], cycle: Optional[Mapping[str, object]] = None,
-            experiment: Optional[Mapping[str, object]] = None, warnings: Sequence[str] = (),
-            argv: Optional[Sequence[str]] = None) -> Dict[str, object]:
+def collect(
+    fmus: Mapping[str, Mapping[str, object]],
+    cycle: Optional[Mapping[str, object]] = None,
+    experiment: Optional[Mapping[str, object]] = None,
+    warnings: Sequence[str] = (),
+    argv: Optional[Sequence[str]] = None,
+) -> Dict[str, object]:
     """The provenance block (see the module's documentation); fmus: role -> :func:`fmu_record`."""
     return {
         "created_utc": _dt.datetime.now(_dt.timezone.utc).replace(microsecond=0).isoformat().replace("+00:00", "Z"),
@@ -134,23 +153,30 @@ def _fmt(x) -> str:
 def header_lines(prov: Mapping[str, object]) -> List[str]:
     """The provenance block as '# ' comment lines (without the '# ' prefix and newline)."""
     v = prov["versions"]
-    out = [f"created: {prov['created_utc']} on {prov['host']['name']} ({prov['host']['platform']})",
-           f"command: {prov['command']}",
-           f"working directory: {prov['working_directory']}",
-           "versions: " + ", ".join(f"{k} {val}" for k, val in v.items())]
+    out = [
+        f"created: {prov['created_utc']} on {prov['host']['name']} ({prov['host']['platform']})",
+        f"command: {prov['command']}",
+        f"working directory: {prov['working_directory']}",
+        "versions: " + ", ".join(f"{k} {val}" for k, val in v.items()),
+    ]
     for role, f in prov["fmus"].items():
-        out.append(f"{role}: {os.path.basename(f['file'])} ({f['model_name']}, guid {f['guid']}, "
-                   f"sha256 {f['sha256']}) {f['file']}")
+        out.append(
+            f"{role}: {os.path.basename(f['file'])} ({f['model_name']}, guid {f['guid']}, "
+            f"sha256 {f['sha256']}) {f['file']}"
+        )
         for name, sv in f["start_values"].items():
             unit = f" {sv['unit']}" if sv.get("unit") not in ("", "1", None) else ""
             src = f", from {sv['source']}" if sv.get("source") else ""
             out.append(f"  {role}.{name} = {_fmt(sv['value'])}{unit} (FMU default {_fmt(sv['default'])}{src})")
     c = prov.get("cycle")
     if c:
-        out.append(f"cycle: {c['name']} ({c['samples']} samples, {c['t_start_s']:g}..{c['t_end_s']:g} s, "
-                   f"sha256 of the samples {c['values_sha256']}"
-                   + (", WLTC class 3b" if c.get("is_wltc_class3b") else ", not WLTC class 3b") + ")"
-                   + (f" {c['source']}" if c.get("source") else ""))
+        out.append(
+            f"cycle: {c['name']} ({c['samples']} samples, {c['t_start_s']:g}..{c['t_end_s']:g} s, "
+            f"sha256 of the samples {c['values_sha256']}"
+            + (", WLTC class 3b" if c.get("is_wltc_class3b") else ", not WLTC class 3b")
+            + ")"
+            + (f" {c['source']}" if c.get("source") else "")
+        )
     e = prov.get("experiment")
     if e:
         out.append("experiment: " + ", ".join(f"{k} {_fmt(val)}" for k, val in e.items() if val is not None))

@@ -18,6 +18,7 @@ Tables are Markdown (pipe tables, padded so they read in a terminal too):
 for WLTC class 3b only, :func:`paper_table` (the paper's figures against ours
 on the event nearest 606.85 s).
 """
+
 from __future__ import annotations
 
 import contextlib
@@ -40,6 +41,7 @@ COORDINATED_MODEL = "DhtCoordinatedController"
 
 
 # ----------------------------------------------------------------------------- atomic files
+
 
 @contextlib.contextmanager
 def atomic_open(path: str, mode: str = "w", **kw):
@@ -80,6 +82,7 @@ def check_out_dir(path: str) -> str:
 
 # ----------------------------------------------------------------------------- CSV
 
+
 def _csv_table(data: np.ndarray):
     names = data.dtype.names
     fmts = []
@@ -93,8 +96,9 @@ def _csv_table(data: np.ndarray):
     return names, fmts, table
 
 
-def write_csv(data: np.ndarray, path: str, comments: Sequence[str] = (),
-              units: Optional[Mapping[str, str]] = None) -> str:
+def write_csv(
+    data: np.ndarray, path: str, comments: Sequence[str] = (), units: Optional[Mapping[str, str]] = None
+) -> str:
     """The recorded signals (header = FMI names), written atomically.
 
     comments: lines written first, each prefixed with '# '; units: column -> unit, written
@@ -131,7 +135,7 @@ def read_csv(path: str) -> Tuple[np.ndarray, Dict[str, object]]:
     units = {}
     for c in comments:
         if c.startswith("units:"):
-            units = dict(zip(header, (u.strip() for u in c[len("units:"):].strip().split(","))))
+            units = dict(zip(header, (u.strip() for u in c[len("units:") :].strip().split(","))))
     return data, {"units": units, "comments": comments}
 
 
@@ -146,6 +150,7 @@ def every(data: np.ndarray, interval: float, t0: Optional[float] = None) -> np.n
 
 
 # ----------------------------------------------------------------------------- JSON
+
 
 def _clean(obj):
     """JSON-safe copy: NaN/inf -> None, NumPy scalars -> Python."""
@@ -177,6 +182,7 @@ def write_text(text: str, path: str) -> str:
 
 
 # ----------------------------------------------------------------------------- tables
+
 
 def _f(x, fmt="{:.2f}"):
     if x is None or (isinstance(x, float) and not math.isfinite(x)):
@@ -228,21 +234,45 @@ def paper_table(runs: Sequence[Tuple[str, str, Optional[Mapping]]]) -> str:
         return _f(d.get(key), fmt) if key in d else ""
 
     spec = [
-        ("event start [s]", (paper(pb, "t_start"), paper(pc, "t_start"), "", ""),
-         lambda d: _f(g(d, "t_start")), None),
+        ("event start [s]", (paper(pb, "t_start"), paper(pc, "t_start"), "", ""), lambda d: _f(g(d, "t_start")), None),
         ("jerk range [m/s^3]", ("", _jr(pc), "", ""), _jr, None),
-        ("max |jerk| [m/s^3]", (paper(pb, "max_abs_jerk"), paper(pc, "max_abs_jerk"), f"{pr['jerk']:.1f} %",
-                                paper(pt, "max_abs_jerk")), lambda d: _f(g(d, "max_abs_jerk")), ("max_abs_jerk", "pct")),
-        ("slip work [J]", (paper(pb, "slip_work_J", "{:.1f}"), paper(pc, "slip_work_J", "{:.1f}"),
-                           f"{pr['slip_work']:.1f} %", paper(pt, "slip_work_J", "{:.0f}")),
-         lambda d: _f(g(d, "slip_work_J"), "{:.1f}"), ("slip_work_J", "pct")),
-        ("switch time [s]", (paper(pb, "switch_time_s"), paper(pc, "switch_time_s"),
-                             f"{pc['switch_time_s'] - pb['switch_time_s']:+.2f} s", paper(pt, "switch_time_s")),
-         lambda d: _f(g(d, "switch_time_s")), ("switch_time_s", "time")),
+        (
+            "max |jerk| [m/s^3]",
+            (paper(pb, "max_abs_jerk"), paper(pc, "max_abs_jerk"), f"{pr['jerk']:.1f} %", paper(pt, "max_abs_jerk")),
+            lambda d: _f(g(d, "max_abs_jerk")),
+            ("max_abs_jerk", "pct"),
+        ),
+        (
+            "slip work [J]",
+            (
+                paper(pb, "slip_work_J", "{:.1f}"),
+                paper(pc, "slip_work_J", "{:.1f}"),
+                f"{pr['slip_work']:.1f} %",
+                paper(pt, "slip_work_J", "{:.0f}"),
+            ),
+            lambda d: _f(g(d, "slip_work_J"), "{:.1f}"),
+            ("slip_work_J", "pct"),
+        ),
+        (
+            "switch time [s]",
+            (
+                paper(pb, "switch_time_s"),
+                paper(pc, "switch_time_s"),
+                f"{pc['switch_time_s'] - pb['switch_time_s']:+.2f} s",
+                paper(pt, "switch_time_s"),
+            ),
+            lambda d: _f(g(d, "switch_time_s")),
+            ("switch_time_s", "time"),
+        ),
         ("max acceleration [m/s^2]", ("", "", "", paper(pt, "max_accel")), lambda d: _f(g(d, "max_accel")), None),
     ]
-    head = [f"paper's event (nearest {PAPER_EVENT_TIME_S} s)", "paper baseline (Fig. 13)",
-            "paper coordinated (Fig. 14)", "paper reduction", "paper vehicle test (Table 3)"]
+    head = [
+        f"paper's event (nearest {PAPER_EVENT_TIME_S} s)",
+        "paper baseline (Fig. 13)",
+        "paper coordinated (Fig. 14)",
+        "paper reduction",
+        "paper vehicle test (Table 3)",
+    ]
     head += [label for label, _, _ in runs]
     head += [f"{runs[i][0]} vs {rl}" for i in others]
     rows = []
@@ -260,14 +290,18 @@ def _median_worst(s: Mapping, key: str, fmt: str) -> str:
 
 def whole_cycle_table(runs: Sequence[Tuple[str, Mapping]]) -> str:
     """One column per run (label, run document with the metrics of :func:`metrics.evaluate`)."""
+
     def band(m):
         b = m.get("speed_band") or {}
         if not b:
             return "-"
         txt = f"{b['max_dev_kmh']:.2f}"
         if "inside_regulation_band" in b:
-            txt += ", inside" if b["inside_regulation_band"] else \
-                f", outside by {b['max_excess_kmh']:.2f} at {b['t_max_excess_s']:.1f} s"
+            txt += (
+                ", inside"
+                if b["inside_regulation_band"]
+                else f", outside by {b['max_excess_kmh']:.2f} at {b['t_max_excess_s']:.1f} s"
+            )
         return txt
 
     def energy(m):
@@ -276,29 +310,31 @@ def whole_cycle_table(runs: Sequence[Tuple[str, Mapping]]) -> str:
             return "-"
         return f"{e:.3f}" + (f" ({100 * (e / ref - 1):+.1f} %)" if ref else "")
 
-    trace = next((m.get("positive_tractive_energy_trace_kWh") for _, m in runs
-                  if m.get("positive_tractive_energy_trace_kWh")), None)
+    trace = next(
+        (m.get("positive_tractive_energy_trace_kWh") for _, m in runs if m.get("positive_tractive_energy_trace_kWh")),
+        None,
+    )
     rows = [
         ["E-to-H events (complete)"] + [f"{m['summary']['count']} ({m['summary']['complete']})" for _, m in runs],
     ]
     if any(m.get("engine_stalls") is not None for _, m in runs):
         rows.append(["engine stalls"] + [_f(m.get("engine_stalls"), "{:d}") for _, m in runs])
     rows += [
-        ["max |jerk| [m/s^3], median / worst"] + [_median_worst(m["summary"], "max_abs_jerk", "{:.2f}") for _, m in runs],
+        ["max |jerk| [m/s^3], median / worst"]
+        + [_median_worst(m["summary"], "max_abs_jerk", "{:.2f}") for _, m in runs],
         ["slip work [J], median / worst"] + [_median_worst(m["summary"], "slip_work_J", "{:.0f}") for _, m in runs],
         ["switch time [s], median / worst"] + [_median_worst(m["summary"], "switch_time_s", "{:.2f}") for _, m in runs],
         ["max |v - v_target| [km/h] (band +-2 km/h, +-1 s)"] + [band(m) for _, m in runs],
         [f"positive tractive energy at the wheels [kWh] (trace: {_f(trace, '{:.2f}')})"] + [energy(m) for _, m in runs],
-        ["co-simulation wall time through FMPy [s]"] + [_f((m.get("wall_time_s") or {}).get("stepping"), "{:.1f}")
-                                                        for _, m in runs],
+        ["co-simulation wall time through FMPy [s]"]
+        + [_f((m.get("wall_time_s") or {}).get("stepping"), "{:.1f}") for _, m in runs],
     ]
     return md_table([""] + [label for label, _ in runs], rows)
 
 
 def match_events(runs: Sequence[Tuple[str, Mapping]], tol_s: float = 2.0) -> List[List[Optional[Mapping]]]:
     """Rows of events, one column per run: events whose starts lie within tol_s of the row's first."""
-    allev = sorted(((e["t_start"], j, e) for j, (_, m) in enumerate(runs) for e in m["events"]),
-                   key=lambda x: x[0])
+    allev = sorted(((e["t_start"], j, e) for j, (_, m) in enumerate(runs) for e in m["events"]), key=lambda x: x[0])
     rows: List[List[Optional[Mapping]]] = []
     starts: List[float] = []
     for t, j, e in allev:
@@ -335,37 +371,53 @@ def event_table(runs: Sequence[Tuple[str, Mapping]]) -> str:
 
 # ----------------------------------------------------------------------------- text summaries
 
+
 def format_run_summary(name: str, m: Mapping, elapsed_s: Optional[float] = None) -> str:
     s = m["summary"]
-    lines = [f"{name}: {s['count']} E-to-H events, {s['complete']} complete"
-             + (f" (incomplete at {s['incomplete_at_s']} s)" if s["incomplete_at_s"] else "")]
+    lines = [
+        f"{name}: {s['count']} E-to-H events, {s['complete']} complete"
+        + (f" (incomplete at {s['incomplete_at_s']} s)" if s["incomplete_at_s"] else "")
+    ]
     if m.get("engine_stalls"):
         lines[0] += f", {m['engine_stalls']} engine stall(s)"
-    for key, label, fmt in (("max_abs_jerk", "max |jerk| [m/s^3]", "{:.2f}"), ("slip_work_J", "slip work [J]", "{:.0f}"),
-                            ("switch_time_s", "switch time [s]", "{:.2f}")):
+    for key, label, fmt in (
+        ("max_abs_jerk", "max |jerk| [m/s^3]", "{:.2f}"),
+        ("slip_work_J", "slip work [J]", "{:.0f}"),
+        ("switch_time_s", "switch time [s]", "{:.2f}"),
+    ):
         d = s.get(key) or {}
-        lines.append(f"  {label}: median {_f(d.get('median'), fmt)}, worst {_f(d.get('worst'), fmt)}"
-                     f" (event at {_f(d.get('worst_at_s'), '{:.2f}')} s)")
+        lines.append(
+            f"  {label}: median {_f(d.get('median'), fmt)}, worst {_f(d.get('worst'), fmt)}"
+            f" (event at {_f(d.get('worst_at_s'), '{:.2f}')} s)"
+        )
     b = m.get("speed_band")
     if b:
-        txt = (f"  speed: max |v - v_target| = {b['max_dev_kmh']:.2f} km/h at {b['t_max_dev_s']:.2f} s, "
-               f"{100 * b['fraction_outside']:.1f} % of the time outside +-{b['band_kmh']:g} km/h")
+        txt = (
+            f"  speed: max |v - v_target| = {b['max_dev_kmh']:.2f} km/h at {b['t_max_dev_s']:.2f} s, "
+            f"{100 * b['fraction_outside']:.1f} % of the time outside +-{b['band_kmh']:g} km/h"
+        )
         if "max_excess_kmh" in b:
-            txt += ("; regulation band (+-2 km/h, +-1 s): "
-                    + ("inside" if b["inside_regulation_band"]
-                       else f"OUTSIDE by {b['max_excess_kmh']:.2f} km/h at {b['t_max_excess_s']:.2f} s"))
+            txt += "; regulation band (+-2 km/h, +-1 s): " + (
+                "inside"
+                if b["inside_regulation_band"]
+                else f"OUTSIDE by {b['max_excess_kmh']:.2f} km/h at {b['t_max_excess_s']:.2f} s"
+            )
         lines.append(txt)
     e = m.get("positive_tractive_energy_kWh")
     if e is not None:
         ref = m.get("positive_tractive_energy_trace_kWh")
-        lines.append(f"  positive tractive energy at the wheels: {e:.3f} kWh"
-                     + (f" (target trace {ref:.3f} kWh, {100 * (e / ref - 1):+.1f} %)" if ref else ""))
+        lines.append(
+            f"  positive tractive energy at the wheels: {e:.3f} kWh"
+            + (f" (target trace {ref:.3f} kWh, {100 * (e / ref - 1):+.1f} %)" if ref else "")
+        )
     if elapsed_s is not None:
         lines.append(f"  co-simulation wall time: {elapsed_s:.2f} s")
     return "\n".join(lines)
 
 
 def format_event(em: Mapping) -> str:
-    return (f"start {em['t_start']:.2f} s, switch {em['switch_time_s']:.2f} s, "
-            f"jerk [{em['jerk_min']:.2f}, {em['jerk_max']:.2f}] m/s^3, slip work {em['slip_work_J']:.1f} J, "
-            f"max accel {em['max_accel']:.2f} m/s^2" + ("" if em["complete"] else f" (incomplete: {em['end_reason']})"))
+    return (
+        f"start {em['t_start']:.2f} s, switch {em['switch_time_s']:.2f} s, "
+        f"jerk [{em['jerk_min']:.2f}, {em['jerk_max']:.2f}] m/s^3, slip work {em['slip_work_J']:.1f} J, "
+        f"max accel {em['max_accel']:.2f} m/s^2" + ("" if em["complete"] else f" (incomplete: {em['end_reason']})")
+    )

@@ -45,6 +45,7 @@ component, ``plant.m``). :func:`simulate` therefore passes the bound values
 as that argument (:func:`binding_parameter_set`); a plain ``simulate_ssp``
 call on such an archive runs with the FMUs' own start values.
 """
+
 from __future__ import annotations
 
 import os
@@ -73,8 +74,14 @@ CONTROLLER = "controller"
 #: plant outputs exposed as component connectors although the controller does not read them
 PLANT_EVALUATION_OUTPUTS = ("T_clutch", "E_slip", "T_eng", "T_isg", "T_tm")
 #: top-level outputs (element, connector)
-SYSTEM_OUTPUTS = ((PLANT, "v_veh"), (PLANT, "a_veh"), (CONTROLLER, "mode"), (PLANT, "T_clutch"),
-                  (PLANT, "w_eng"), (PLANT, "w_in"))
+SYSTEM_OUTPUTS = (
+    (PLANT, "v_veh"),
+    (PLANT, "a_veh"),
+    (CONTROLLER, "mode"),
+    (PLANT, "T_clutch"),
+    (PLANT, "w_eng"),
+    (PLANT, "w_in"),
+)
 
 
 def _vars(md, causality):
@@ -128,19 +135,28 @@ def oms_annotation(step_size: float = STEP_SIZE, indent: str = "    ") -> List[s
     the communication step. SSP 1.0 allows any element inside ``ssc:Annotation`` (lax), so the SSD
     still validates against the SSP schema; other tools skip the annotation."""
     i = indent
-    return [f'{i}<ssd:Annotations>',
-            f'{i}  <ssc:Annotation type="{OMS_ANNOTATION_TYPE}">',
-            f'{i}    <oms:Annotations>',
-            f'{i}      <oms:SimulationInformation>',
-            f'{i}        <oms:FixedStepMaster description="{OMS_FIXED_STEP_MASTER}" stepSize="{float(step_size)!r}"/>',
-            f'{i}      </oms:SimulationInformation>',
-            f'{i}    </oms:Annotations>',
-            f'{i}  </ssc:Annotation>',
-            f'{i}</ssd:Annotations>']
+    return [
+        f"{i}<ssd:Annotations>",
+        f'{i}  <ssc:Annotation type="{OMS_ANNOTATION_TYPE}">',
+        f"{i}    <oms:Annotations>",
+        f"{i}      <oms:SimulationInformation>",
+        f'{i}        <oms:FixedStepMaster description="{OMS_FIXED_STEP_MASTER}" stepSize="{float(step_size)!r}"/>',
+        f"{i}      </oms:SimulationInformation>",
+        f"{i}    </oms:Annotations>",
+        f"{i}  </ssc:Annotation>",
+        f"{i}</ssd:Annotations>",
+    ]
 
 
-def build_ssd(plant_md, ctrl_md, plant_res: str, ctrl_res: str, stop_time: float = 1800.0,
-              plant_binding: Optional[str] = None, step_size: float = STEP_SIZE) -> str:
+def build_ssd(
+    plant_md,
+    ctrl_md,
+    plant_res: str,
+    ctrl_res: str,
+    stop_time: float = 1800.0,
+    plant_binding: Optional[str] = None,
+    step_size: float = STEP_SIZE,
+) -> str:
     """The SSD text; plant_binding: archive path of an SSV file bound to the plant component;
     step_size: the communication step of OMSimulator's master (:func:`oms_annotation`)."""
     cons = connections_by_name(plant_md, ctrl_md)
@@ -181,41 +197,45 @@ def build_ssd(plant_md, ctrl_md, plant_res: str, ctrl_res: str, stop_time: float
         units.add(unit_of(c_all["v_target"]))
     unit_defs = {u.name: u for u in getattr(plant_md, "unitDefinitions", []) + getattr(ctrl_md, "unitDefinitions", [])}
 
-    L = ['<?xml version="1.0" encoding="UTF-8"?>',
-         f'<ssd:SystemStructureDescription xmlns:ssc="{SSC_NS}" xmlns:ssd="{SSD_NS}" xmlns:oms="{OMS_NS}" version="1.0" '
-         f'name="{SYSTEM_NAME}" generationTool="dht-harness">',
-         f'  <ssd:System name="{SYSTEM_NAME}" description="DHT plant and hybrid control unit, connected by name; '
-         f'input v_target [m/s] is the cycle target speed">',
-         '    <ssd:Connectors>',
-         _connector("v_target", "input", c_all["v_target"], indent="      ")]
+    L = [
+        '<?xml version="1.0" encoding="UTF-8"?>',
+        f'<ssd:SystemStructureDescription xmlns:ssc="{SSC_NS}" xmlns:ssd="{SSD_NS}" xmlns:oms="{OMS_NS}" version="1.0" '
+        f'name="{SYSTEM_NAME}" generationTool="dht-harness">',
+        f'  <ssd:System name="{SYSTEM_NAME}" description="DHT plant and hybrid control unit, connected by name; '
+        f'input v_target [m/s] is the cycle target speed">',
+        "    <ssd:Connectors>",
+        _connector("v_target", "input", c_all["v_target"], indent="      "),
+    ]
     for _elem, name, v in sys_outputs:
         L.append(_connector(name, "output", v, indent="      "))
-    L.append('    </ssd:Connectors>')
-    L.append('    <ssd:Elements>')
+    L.append("    </ssd:Connectors>")
+    L.append("    <ssd:Elements>")
     for elem, res, md_vars in ((CONTROLLER, ctrl_res, c_all), (PLANT, plant_res, p_all)):
         L.append(f'      <ssd:Component name="{elem}" type="application/x-fmu-sharedlibrary" source={quoteattr(res)}>')
-        L.append('        <ssd:Connectors>')
+        L.append("        <ssd:Connectors>")
         for name, kind in comp_conn[elem]:
             L.append(_connector(name, kind, md_vars[name], indent="          "))
-        L.append('        </ssd:Connectors>')
+        L.append("        </ssd:Connectors>")
         if elem == PLANT and plant_binding:
-            L.append('        <ssd:ParameterBindings>')
-            L.append(f'          <ssd:ParameterBinding type="application/x-ssp-parameter-set" '
-                     f'source={quoteattr(plant_binding)}/>')
-            L.append('        </ssd:ParameterBindings>')
-        L.append('      </ssd:Component>')
-    L.append('    </ssd:Elements>')
-    L.append('    <ssd:Connections>')
+            L.append("        <ssd:ParameterBindings>")
+            L.append(
+                f'          <ssd:ParameterBinding type="application/x-ssp-parameter-set" '
+                f"source={quoteattr(plant_binding)}/>"
+            )
+            L.append("        </ssd:ParameterBindings>")
+        L.append("      </ssd:Component>")
+    L.append("    </ssd:Elements>")
+    L.append("    <ssd:Connections>")
     for se, sc, ee, ec in cons:
         start = f'startElement="{se}" ' if se else ""
         L.append(f'      <ssd:Connection {start}startConnector="{sc}" endElement="{ee}" endConnector="{ec}"/>')
     for elem, name, _v in sys_outputs:
         L.append(f'      <ssd:Connection startElement="{elem}" startConnector="{name}" endConnector="{name}"/>')
-    L.append('    </ssd:Connections>')
+    L.append("    </ssd:Connections>")
     L.extend(oms_annotation(step_size))
-    L.append('  </ssd:System>')
+    L.append("  </ssd:System>")
     if units:
-        L.append('  <ssd:Units>')
+        L.append("  <ssd:Units>")
         for u in sorted(units):
             d = unit_defs.get(u)
             bu = getattr(d, "baseUnit", None) if d is not None else None
@@ -229,15 +249,14 @@ def build_ssd(plant_md, ctrl_md, plant_res: str, ctrl_res: str, stop_time: float
                     val = getattr(bu, key, None)
                     if val not in (None, 1.0 if key == "factor" else 0.0):
                         attrs += f' {key}="{val}"'
-            L.append(f'    <ssc:Unit name={quoteattr(u)}><ssc:BaseUnit{attrs}/></ssc:Unit>')
-        L.append('  </ssd:Units>')
+            L.append(f"    <ssc:Unit name={quoteattr(u)}><ssc:BaseUnit{attrs}/></ssc:Unit>")
+        L.append("  </ssd:Units>")
     L.append(f'  <ssd:DefaultExperiment startTime="0.0" stopTime="{float(stop_time)}"/>')
-    L.append('</ssd:SystemStructureDescription>')
+    L.append("</ssd:SystemStructureDescription>")
     return "\n".join(L) + "\n"
 
 
-def write_ssp(plant_fmu: str, controller_fmu: str, out_path: str, stop_time: float = 1800.0,
-              plant_preset=None) -> str:
+def write_ssp(plant_fmu: str, controller_fmu: str, out_path: str, stop_time: float = 1800.0, plant_preset=None) -> str:
     """Write the SSP archive; returns its path.
 
     plant_preset: a checked ``dht_harness.ssv.Preset`` (``ssv.load``); its file is stored
@@ -263,6 +282,7 @@ def write_ssp(plant_fmu: str, controller_fmu: str, out_path: str, stop_time: flo
                 z.write(plant_preset.path, binding)
         # check it the way FMPy reads it (schema validation of the SSD and the bound SSV included)
         from fmpy.ssp.ssd import read_ssd
+
         try:
             read_ssd(tmp, validate=True)
         except Exception as e:
@@ -279,6 +299,7 @@ def binding_parameter_set(ssp_path: str):
     parameter_set argument (names prefixed with the component path, values converted from the SSV
     text), or None when the SSD binds none. simulate_ssp reads bindings but does not apply them."""
     from fmpy.ssp.ssd import Parameter, ParameterSet, read_ssd
+
     ssd = read_ssd(ssp_path, validate=False)
     out = []
 
@@ -294,8 +315,9 @@ def binding_parameter_set(ssp_path: str):
                     elif p.type == "Boolean":
                         value = p.value.strip() in ("true", "1")
                     else:
-                        raise ValueError(f"{ssp_path}: parameter {p.name} of type {p.type} cannot be passed to "
-                                         "simulate_ssp")
+                        raise ValueError(
+                            f"{ssp_path}: parameter {p.name} of type {p.type} cannot be passed to simulate_ssp"
+                        )
                     out.append(Parameter(name=prefix + p.name, type=p.type, value=value))
         for child in getattr(element, "elements", []):
             walk(child, path + child.name + ".")
@@ -304,8 +326,9 @@ def binding_parameter_set(ssp_path: str):
     return ParameterSet(name="bindings", parameters=out) if out else None
 
 
-def simulate(ssp_path: str, v_target, stop_time: float, step_size: float = 0.01, start_time: float = 0.0,
-             plant_params=None):
+def simulate(
+    ssp_path: str, v_target, stop_time: float, step_size: float = 0.01, start_time: float = 0.0, plant_params=None
+):
     """Run the SSP with FMPy's simulate_ssp (a thin convenience; the archive does not need it).
 
     simulate_ssp does not apply the SSD's parameter bindings, so their values are handed to it as
@@ -314,6 +337,7 @@ def simulate(ssp_path: str, v_target, stop_time: float, step_size: float = 0.01,
     """
     from fmpy.ssp.simulation import simulate_ssp
     from fmpy.ssp.ssd import Parameter, ParameterSet
+
     bound = binding_parameter_set(ssp_path)
     params = list(bound.parameters) if bound is not None else []
     if plant_params:
@@ -321,8 +345,14 @@ def simulate(ssp_path: str, v_target, stop_time: float, step_size: float = 0.01,
         params = [p for p in params if p.name not in names]
         params += [Parameter(name=f"{PLANT}.{k}", value=v) for k, v in plant_params.items()]
     pset = ParameterSet(name="start values", parameters=params) if params else None
-    return simulate_ssp(ssp_path, start_time=start_time, stop_time=stop_time, step_size=step_size,
-                        input={"v_target": v_target}, parameter_set=pset)
+    return simulate_ssp(
+        ssp_path,
+        start_time=start_time,
+        stop_time=stop_time,
+        step_size=step_size,
+        input={"v_target": v_target},
+        parameter_set=pset,
+    )
 
 
 def record_from_result(res, h: float = 0.01):
@@ -332,10 +362,21 @@ def record_from_result(res, h: float = 0.01):
     that starts there; they are placed at time + h here.
     """
     import numpy as np
-    cols = {"v_veh": "plant.v_veh", "a_veh": "plant.a_veh", "w_eng": "plant.w_eng", "w_in": "plant.w_in",
-            "T_clutch": "plant.T_clutch", "E_slip": "plant.E_slip", "mode": "controller.mode",
-            "v_target": "controller.v_target", "p_clutch": "plant.p_clutch", "T_eng": "plant.T_eng",
-            "T_isg": "plant.T_isg", "T_tm": "plant.T_tm"}
+
+    cols = {
+        "v_veh": "plant.v_veh",
+        "a_veh": "plant.a_veh",
+        "w_eng": "plant.w_eng",
+        "w_in": "plant.w_in",
+        "T_clutch": "plant.T_clutch",
+        "E_slip": "plant.E_slip",
+        "mode": "controller.mode",
+        "v_target": "controller.v_target",
+        "p_clutch": "plant.p_clutch",
+        "T_eng": "plant.T_eng",
+        "T_isg": "plant.T_isg",
+        "T_tm": "plant.T_tm",
+    }
     names = res.dtype.names
     present = {k: v for k, v in cols.items() if v in names}
     dtype = [("time", np.float64)] + [(k, np.int32 if k == "mode" else np.float64) for k in present]

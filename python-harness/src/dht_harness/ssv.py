@@ -23,6 +23,7 @@ checked against the plant's modelDescription.xml before a run starts:
 Anything else raises :class:`PresetError` (a ``ValueError``) naming the file
 and the parameter; the command line prints it and exits with status 2.
 """
+
 from __future__ import annotations
 
 import hashlib
@@ -44,7 +45,7 @@ _NONFINITE = {"INF", "+INF", "-INF", "NaN"}
 _INT = re.compile(r"[+-]?\d+")
 _BOOL = {"true": True, "1": True, "false": False, "0": False}
 _VALUE_TYPES = ("Real", "Integer", "Boolean", "String", "Enumeration", "Binary")
-I32 = (-2 ** 31, 2 ** 31 - 1)
+I32 = (-(2**31), 2**31 - 1)
 
 
 class PresetError(ValueError):
@@ -54,18 +55,19 @@ class PresetError(ValueError):
 @dataclass
 class SsvParameter:
     name: str
-    type: str            # Real, Integer, Boolean, String, Enumeration or Binary (the SSV element)
-    text: str            # the value attribute as written
+    type: str  # Real, Integer, Boolean, String, Enumeration or Binary (the SSV element)
+    text: str  # the value attribute as written
     unit: Optional[str] = None
 
 
 @dataclass
 class Preset:
     """A parameter file checked against the plant: values to set as start values."""
-    path: str                                   # absolute path of the file
-    name: str                                   # the ParameterSet's name attribute
-    sha256: str                                 # of the file's bytes
-    values: Dict[str, object] = field(default_factory=dict)   # name -> float / int / bool, file order
+
+    path: str  # absolute path of the file
+    name: str  # the ParameterSet's name attribute
+    sha256: str  # of the file's bytes
+    values: Dict[str, object] = field(default_factory=dict)  # name -> float / int / bool, file order
 
     def record(self) -> Dict[str, object]:
         """What a result's metrics.json records of the preset."""
@@ -90,8 +92,7 @@ def resolve(file_or_name: str, option: str = "--plant-params") -> Path:
     if file_or_name in known:
         return known[file_or_name]
     names = ", ".join(known) or "none installed"
-    raise PresetError(f"{option} {file_or_name!r}: no such file, and not the name of a shipped preset "
-                      f"({names})")
+    raise PresetError(f"{option} {file_or_name!r}: no such file, and not the name of a shipped preset ({names})")
 
 
 def read_ssv(path) -> Tuple[str, List[SsvParameter], str]:
@@ -108,8 +109,9 @@ def read_ssv(path) -> Tuple[str, List[SsvParameter], str]:
     except ET.ParseError as e:
         raise PresetError(f"{path}: not well-formed XML: {e}") from None
     if root.tag != _Q + "ParameterSet":
-        raise PresetError(f"{path}: the root element is {_pretty(root.tag)}, not an SSP 1.0 ssv:ParameterSet "
-                          f"(namespace {SSV_NS})")
+        raise PresetError(
+            f"{path}: the root element is {_pretty(root.tag)}, not an SSP 1.0 ssv:ParameterSet (namespace {SSV_NS})"
+        )
     version = (root.get("version") or "").strip()
     if not re.fullmatch(r"1[.][0-9]+(-.*)?", version):
         raise PresetError(f"{path}: ssv:ParameterSet version {root.get('version')!r}; this reader takes SSP 1.x")
@@ -122,7 +124,7 @@ def read_ssv(path) -> Tuple[str, List[SsvParameter], str]:
     params: List[SsvParameter] = []
     seen = set()
     for i, el in enumerate(blocks[0], 1):
-        if not isinstance(el.tag, str):      # comments, processing instructions
+        if not isinstance(el.tag, str):  # comments, processing instructions
             continue
         if el.tag != _Q + "Parameter":
             raise PresetError(f"{path}: unexpected element {_pretty(el.tag)} in ssv:Parameters")
@@ -133,21 +135,23 @@ def read_ssv(path) -> Tuple[str, List[SsvParameter], str]:
             raise PresetError(f"{path}: parameter {name!r} is listed twice")
         seen.add(name)
         values = [c for c in el if isinstance(c.tag, str) and c.tag != _Q + "Annotations"]
-        if len(values) != 1 or not values[0].tag.startswith(_Q) or values[0].tag[len(_Q):] not in _VALUE_TYPES:
+        if len(values) != 1 or not values[0].tag.startswith(_Q) or values[0].tag[len(_Q) :] not in _VALUE_TYPES:
             got = ", ".join(_pretty(c.tag) for c in values) or "nothing"
-            raise PresetError(f"{path}: parameter {name!r}: expected one value element (ssv:Real, ssv:Integer, "
-                              f"ssv:Boolean, ...), found {got}")
+            raise PresetError(
+                f"{path}: parameter {name!r}: expected one value element (ssv:Real, ssv:Integer, "
+                f"ssv:Boolean, ...), found {got}"
+            )
         v = values[0]
         text = v.get("value")
         if text is None:
-            raise PresetError(f"{path}: parameter {name!r}: ssv:{v.tag[len(_Q):]} has no value attribute")
-        params.append(SsvParameter(name, v.tag[len(_Q):], text, v.get("unit")))
+            raise PresetError(f"{path}: parameter {name!r}: ssv:{v.tag[len(_Q) :]} has no value attribute")
+        params.append(SsvParameter(name, v.tag[len(_Q) :], text, v.get("unit")))
     return set_name, params, digest
 
 
 def _pretty(tag: str) -> str:
     if tag.startswith(_Q):
-        return "ssv:" + tag[len(_Q):]
+        return "ssv:" + tag[len(_Q) :]
     return tag
 
 
@@ -163,8 +167,10 @@ def _convert(path: str, p: SsvParameter, v) -> object:
     typ = "Integer" if v.type == "Enumeration" else v.type
     where = f"{path}: parameter {p.name!r}"
     if p.type != typ:
-        raise PresetError(f"{where}: the plant declares it {v.type}, the file gives ssv:{p.type} "
-                          f"(value {p.text!r}); write it as ssv:{typ}")
+        raise PresetError(
+            f"{where}: the plant declares it {v.type}, the file gives ssv:{p.type} "
+            f"(value {p.text!r}); write it as ssv:{typ}"
+        )
     text = p.text.strip()
     if typ == "Real":
         if text in _NONFINITE:
@@ -207,8 +213,10 @@ def plant_parameter(path: str, name: str, model_description, role: str = "plant"
     if v is None:
         raise PresetError(f"{path}: {name!r} is not a variable of the {role} {model}")
     if v.causality != "parameter" or v.variability == "constant":
-        raise PresetError(f"{path}: {name!r} is not a parameter of the {role} {model} "
-                          f"(causality {v.causality}, variability {v.variability})")
+        raise PresetError(
+            f"{path}: {name!r} is not a parameter of the {role} {model} "
+            f"(causality {v.causality}, variability {v.variability})"
+        )
     return v
 
 
@@ -226,6 +234,7 @@ def plant_model_description(plant):
     if not isinstance(plant, (str, os.PathLike)):
         return plant
     from .master import model_description
+
     return model_description(str(plant), "plant")
 
 
@@ -245,13 +254,21 @@ def read_for_controllers(file_or_name: str):
     return str(Path(path).resolve()), name, params, digest
 
 
-def write_ssv(path: str, name: str, values: Dict[str, object], model_description, role: str = "plant",
-              description: str = "", generation_tool: str = "") -> str:
+def write_ssv(
+    path: str,
+    name: str,
+    values: Dict[str, object],
+    model_description,
+    role: str = "plant",
+    description: str = "",
+    generation_tool: str = "",
+) -> str:
     """Write ``values`` (parameter name -> value) as an SSP 1.0 parameter-value file for the FMU of
     ``model_description``, each checked as :func:`check` reads it back (a parameter, inside its min/max;
     the value element of its type, the unit of the model description), atomically."""
     from .master import unit_of
     from .report import atomic_open
+
     ET.register_namespace("ssv", SSV_NS)
     attrs = {"version": "1.0", "name": name}
     if description:

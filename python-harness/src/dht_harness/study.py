@@ -73,6 +73,7 @@ scenario, step, and the engine unless it is FMPy): a rerun takes every finished 
 task that failed is recorded once as failed and not run again. :class:`Runner` runs batches of tasks on one
 client with this cache; :mod:`dht_harness.calibrate` runs its generations through it.
 """
+
 from __future__ import annotations
 
 import csv
@@ -102,8 +103,19 @@ METHODS = ("grid", "random", "lhs", "table")
 MASTERS = ("gauss-seidel", "jacobi")
 ENGINES = ("auto", "native", "fmpy")
 #: the event metrics given as columns of results.csv
-EVENT_COLUMNS = ("t_start", "t_end", "complete", "switch_time_s", "max_abs_jerk", "jerk_min", "jerk_max",
-                 "slip_work_J", "max_accel", "v_start_kmh", "end_reason")
+EVENT_COLUMNS = (
+    "t_start",
+    "t_end",
+    "complete",
+    "switch_time_s",
+    "max_abs_jerk",
+    "jerk_min",
+    "jerk_max",
+    "slip_work_J",
+    "max_accel",
+    "v_start_kmh",
+    "end_reason",
+)
 WORST_KEYS = ("max_abs_jerk", "slip_work_J", "switch_time_s")
 #: FMU log categories enabled in every task (where the FMU declares them): a failed task's row carries
 #: the FMU's own message
@@ -116,31 +128,38 @@ class StudyError(UsageError):
 
 # ----------------------------------------------------------------------------- the specification
 
+
 @dataclass
 class Scenario:
     name: str
-    cycle_arg: Optional[str]             # None: the bundled WLTC
-    cycle: object                        # dht_harness.cycle.Cycle
+    cycle_arg: Optional[str]  # None: the bundled WLTC
+    cycle: object  # dht_harness.cycle.Cycle
     window: Optional[Tuple[float, float]]
-    plant_params: Optional[str]          # the preset name or file as given
-    preset: object                       # ssv.Preset or None
+    plant_params: Optional[str]  # the preset name or file as given
+    preset: object  # ssv.Preset or None
     extra_cmd_delay_s: float
     master: str
 
     def record(self) -> Dict[str, object]:
-        return {"name": self.name, "cycle": self.cycle.name, "cycle_values_sha256": self.cycle.values_sha256,
-                "window_s": list(self.window) if self.window else None, "plant_params": self.plant_params,
-                "plant_params_sha256": self.preset.sha256 if self.preset else None,
-                "extra_cmd_delay_s": self.extra_cmd_delay_s, "master": self.master}
+        return {
+            "name": self.name,
+            "cycle": self.cycle.name,
+            "cycle_values_sha256": self.cycle.values_sha256,
+            "window_s": list(self.window) if self.window else None,
+            "plant_params": self.plant_params,
+            "plant_params_sha256": self.preset.sha256 if self.preset else None,
+            "extra_cmd_delay_s": self.extra_cmd_delay_s,
+            "master": self.master,
+        }
 
 
 @dataclass
 class Task:
     index: int
-    controller: int                      # index into Study.controllers
+    controller: int  # index into Study.controllers
     scenario: int
     sample: int
-    plant_values: Dict[str, object]      # every plant start value set
+    plant_values: Dict[str, object]  # every plant start value set
     controller_values: Dict[str, object]
     key: str = ""
 
@@ -157,16 +176,16 @@ class Study:
     controller_sha256: List[str]
     labels: List[str]
     scenarios: List[Scenario]
-    parameters: List[str]                # "plant.NAME" / "controller.NAME", the sampled ones
-    samples: List[Dict[str, object]]     # address -> value
+    parameters: List[str]  # "plant.NAME" / "controller.NAME", the sampled ones
+    samples: List[Dict[str, object]]  # address -> value
     method: str
     tasks: List[Task] = field(default_factory=list)
     warnings: List[str] = field(default_factory=list)
     columns: List[Column] = field(default_factory=list)
-    link_copies: bool = True             # sampled plant values set the controllers' copies too
-    engine: str = "fmpy"                 # "native" (dht-master serve) or "fmpy"
+    link_copies: bool = True  # sampled plant values set the controllers' copies too
+    engine: str = "fmpy"  # "native" (dht-master serve) or "fmpy"
     master_binary: Optional[str] = None  # the dht-master binary of the native engine
-    timeout_s: Optional[float] = None   # a native task's limit [s] (None: native.TIMEOUT_DEFAULT_S)
+    timeout_s: Optional[float] = None  # a native task's limit [s] (None: native.TIMEOUT_DEFAULT_S)
     plant_md: object = None
     ctrl_mds: List[object] = field(default_factory=list)
 
@@ -175,8 +194,11 @@ def _keys(where: str, table: Mapping, allowed: Sequence[str]):
     extra = [k for k in table if k not in allowed]
     if extra:
         close = difflib.get_close_matches(extra[0], list(allowed), 1)
-        raise StudyError(f"{where}: unknown key {extra[0]!r}" + (f" (did you mean {close[0]!r}?)" if close else "")
-                         + f"; allowed: {', '.join(allowed)}")
+        raise StudyError(
+            f"{where}: unknown key {extra[0]!r}"
+            + (f" (did you mean {close[0]!r}?)" if close else "")
+            + f"; allowed: {', '.join(allowed)}"
+        )
 
 
 def _number(where: str, x) -> float:
@@ -198,6 +220,7 @@ def _file(base: Path, text: str) -> str:
 
 def _sha256(path: str) -> str:
     from .provenance import sha256_file
+
     return sha256_file(path)
 
 
@@ -208,8 +231,9 @@ def _fmu(where: str, base: Path, text: str, role: str) -> str:
     path = _file(base, text)
     if not os.path.isfile(path):
         names = ", ".join(names)
-        raise StudyError(f"{where}: {text!r} is neither an FMU file ({path} does not exist) nor a shipped "
-                         f"{role} ({names})")
+        raise StudyError(
+            f"{where}: {text!r} is neither an FMU file ({path} does not exist) nor a shipped {role} ({names})"
+        )
     return os.path.abspath(path)
 
 
@@ -218,9 +242,11 @@ def _variable(where: str, md, name: str, role: str):
     v = vs.get(name)
     if v is None:
         close = difflib.get_close_matches(name, [n for n, x in vs.items() if x.causality == "parameter"], 3)
-        raise StudyError(f"{where}: {md.modelName} has no parameter {name!r}"
-                         + (f" (did you mean {', '.join(close)}?)" if close else "")
-                         + f"; `dht-harness params` lists the {role}'s parameters")
+        raise StudyError(
+            f"{where}: {md.modelName} has no parameter {name!r}"
+            + (f" (did you mean {', '.join(close)}?)" if close else "")
+            + f"; `dht-harness params` lists the {role}'s parameters"
+        )
     if v.causality != "parameter" or v.variability == "constant":
         raise StudyError(f"{where}: {name} is not a parameter of {md.modelName} (causality {v.causality})")
     return v
@@ -229,6 +255,7 @@ def _variable(where: str, md, name: str, role: str):
 def _checked(where: str, v, value):
     """value as the variable's type, inside its min/max (StudyError otherwise)."""
     from .ssv import PresetError, check_bounds
+
     typ = "Integer" if v.type == "Enumeration" else v.type
     if typ == "Boolean":
         if not isinstance(value, bool):
@@ -251,6 +278,7 @@ def _checked(where: str, v, value):
 def _scenarios(where: str, base: Path, items, plant_md) -> List[Scenario]:
     from . import ssv
     from .cycle import load_cycle
+
     if items is None:
         items = [{}]
     if not isinstance(items, list) or not items or not all(isinstance(s, dict) for s in items):
@@ -276,8 +304,9 @@ def _scenarios(where: str, base: Path, items, plant_md) -> List[Scenario]:
             try:
                 window = parse_window(_str(f"{w}: window", win))
             except UsageError as e:
-                raise StudyError(f"{w}: window {win!r}: expected T0:T1 in seconds ({e})".replace("--window ", "")) \
-                    from None
+                raise StudyError(
+                    f"{w}: window {win!r}: expected T0:T1 in seconds ({e})".replace("--window ", "")
+                ) from None
             if window[1] > cycle.t_end + 1e-9:
                 raise StudyError(f"{w}: window {win!r} ends after the end of the cycle ({cycle.t_end:g} s)")
         preset, pp = None, s.get("plant_params")
@@ -309,9 +338,10 @@ class Column:
     """One sampled quantity: its name (the key under [samples.parameters], a column of results.csv), the
     parameters it sets and how: ``value`` sets each to the sampled number, ``factor`` multiplies each one's
     nominal value (the scenario's preset value, else the FMU's start value) by it."""
+
     name: str
-    targets: List[str]                   # "plant.NAME" / "controller.NAME"
-    kind: str = "value"                  # "value" | "factor"
+    targets: List[str]  # "plant.NAME" / "controller.NAME"
+    kind: str = "value"  # "value" | "factor"
 
     def record(self) -> Dict[str, object]:
         return {"name": self.name, "sets": self.targets, "kind": self.kind}
@@ -339,8 +369,10 @@ def _column(w: str, key: str, spec, plant_md, ctrl_mds) -> Tuple[Column, object]
         targets = list(sets)
         spec = {k: v for k, v in spec.items() if k != "sets"}
     elif not key.startswith(("plant.", "controller.")):
-        raise StudyError(f"{w}: parameter {key!r}: address it as plant.NAME or controller.NAME, or name a "
-                         "group and give the parameters it sets with sets = [...]")
+        raise StudyError(
+            f"{w}: parameter {key!r}: address it as plant.NAME or controller.NAME, or name a "
+            "group and give the parameters it sets with sets = [...]"
+        )
     for a in targets:
         _address(f"{w}: {key}", a, plant_md, ctrl_mds)
     kind = "factor" if isinstance(spec, dict) and "factor" in spec else "value"
@@ -357,8 +389,12 @@ def _samples(where: str, s, plant_md, ctrl_mds) -> Tuple[str, List[Column], List
     method = s.get("method")
     if method not in METHODS:
         raise StudyError(f"{w}: method {method!r}: expected one of {', '.join(METHODS)}")
-    allowed = {"grid": ("method", "parameters"), "random": ("method", "parameters", "n", "seed"),
-               "lhs": ("method", "parameters", "n", "seed"), "table": ("method", "parameters", "rows")}[method]
+    allowed = {
+        "grid": ("method", "parameters"),
+        "random": ("method", "parameters", "n", "seed"),
+        "lhs": ("method", "parameters", "n", "seed"),
+        "table": ("method", "parameters", "rows"),
+    }[method]
     _keys(f"{w} ({method})", s, allowed + ("link_copies",))
     params = s.get("parameters")
     if method == "table":
@@ -447,17 +483,19 @@ def _samples(where: str, s, plant_md, ctrl_mds) -> Tuple[str, List[Column], List
             a_lo, a_hi = _number(f"{w}: {a}: min", spec["min"]), _number(f"{w}: {a}: max", spec["max"])
         if not a_lo < a_hi:
             raise StudyError(f"{w}: {a}: min {a_lo:g} must be below max {a_hi:g}")
-        if c.kind == "value":     # a factor's values are checked per task (they depend on the nominal)
+        if c.kind == "value":  # a factor's values are checked per task (they depend on the nominal)
             for v in all_vars[a]:
                 for x in (a_lo, a_hi):
                     _checked(f"{w}: {a}", v, x)
         lo.append(a_lo)
         hi.append(a_hi)
     import numpy as np
+
     if method == "random":
         u = np.random.default_rng(seed).random((n, len(names)))
     else:
         from scipy.stats import qmc
+
         u = qmc.LatinHypercube(d=len(names), seed=seed).random(n)
     x = np.asarray(lo) + u * (np.asarray(hi) - np.asarray(lo))
     out = []
@@ -474,6 +512,7 @@ def _samples(where: str, s, plant_md, ctrl_mds) -> Tuple[str, List[Column], List
 
 def _labels(mds) -> List[str]:
     from .cli import _labels as lab
+
     return lab([md.modelName for md in mds])
 
 
@@ -482,27 +521,36 @@ def load(path: str, engine_override: Optional[str] = None, extra_keys: Sequence[
     top-level keys the caller reads from ``Study.doc`` (the calibration's)."""
     from . import vehicle
     from .master import FmuError, model_description
+
     p = Path(path)
     where = f"SPEC {path}"
     try:
         raw, doc = vehicle.read_toml(str(path), where, StudyError)
-    except vehicle.VehicleError as e:     # tomllib missing
+    except vehicle.VehicleError as e:  # tomllib missing
         raise StudyError(f"{where}: {e}") from None
-    _keys(where, doc, ("name", "description", "plant", "controllers", "engine", "scenarios", "samples")
-          + tuple(extra_keys))
+    _keys(
+        where,
+        doc,
+        ("name", "description", "plant", "controllers", "engine", "scenarios", "samples") + tuple(extra_keys),
+    )
     base = p.resolve().parent
     for k in ("name", "description"):
         if k in doc:
             _str(f"{where}: {k}", doc[k])
     try:
-        plant = _fmu(f"{where}: plant", base, doc["plant"], "plant") if "plant" in doc else \
-            os.path.abspath(find_fmu("plant"))
+        plant = (
+            _fmu(f"{where}: plant", base, doc["plant"], "plant")
+            if "plant" in doc
+            else os.path.abspath(find_fmu("plant"))
+        )
         ctrls = doc.get("controllers", ["baseline", "coordinated"])
         if not isinstance(ctrls, list) or not ctrls:
-            raise StudyError(f"{where}: controllers must be a list of FMU files or shipped names "
-                             "(baseline, coordinated)")
-        controllers = [_fmu(f"{where}: controllers", base, _str(f"{where}: controllers", c), "controller")
-                       for c in ctrls]
+            raise StudyError(
+                f"{where}: controllers must be a list of FMU files or shipped names (baseline, coordinated)"
+            )
+        controllers = [
+            _fmu(f"{where}: controllers", base, _str(f"{where}: controllers", c), "controller") for c in ctrls
+        ]
         plant_md = model_description(plant, "plant")
         ctrl_mds = [model_description(c, "controller") for c in controllers]
     except FmuError as e:
@@ -515,12 +563,25 @@ def load(path: str, engine_override: Optional[str] = None, extra_keys: Sequence[
     if not isinstance(link, bool):
         raise StudyError(f"{where}: samples: link_copies = {link!r}: give true or false")
     engine = _engine(where, doc.get("engine", "auto"), engine_override)
-    study = Study(path=str(p.resolve()), sha256=hashlib.sha256(raw).hexdigest(), doc=doc,
-                  name=doc.get("name", p.stem), plant=plant, plant_sha256=_sha256(plant),
-                  controllers=controllers, controller_sha256=[_sha256(c) for c in controllers],
-                  labels=_labels(ctrl_mds), scenarios=scenarios, parameters=[c.name for c in columns],
-                  samples=samples, method=method, columns=columns, link_copies=link, engine=engine[0],
-                  master_binary=engine[1])
+    study = Study(
+        path=str(p.resolve()),
+        sha256=hashlib.sha256(raw).hexdigest(),
+        doc=doc,
+        name=doc.get("name", p.stem),
+        plant=plant,
+        plant_sha256=_sha256(plant),
+        controllers=controllers,
+        controller_sha256=[_sha256(c) for c in controllers],
+        labels=_labels(ctrl_mds),
+        scenarios=scenarios,
+        parameters=[c.name for c in columns],
+        samples=samples,
+        method=method,
+        columns=columns,
+        link_copies=link,
+        engine=engine[0],
+        master_binary=engine[1],
+    )
     if engine[2]:
         study.warnings.append(engine[2])
     study.plant_md, study.ctrl_mds = plant_md, ctrl_mds
@@ -545,14 +606,16 @@ def _nominal(v, base: Mapping[str, object]) -> float:
     return float(x)
 
 
-def add_tasks(study: Study, si: int, ki: int, extra: Optional[Mapping[str, object]] = None,
-              into: Optional[List[Task]] = None) -> List[Task]:
+def add_tasks(
+    study: Study, si: int, ki: int, extra: Optional[Mapping[str, object]] = None, into: Optional[List[Task]] = None
+) -> List[Task]:
     """The tasks of scenario si and sample ki, one per controller (checked, keyed), appended to ``into``
     (default study.tasks) and returned; ``extra``: controller start values set on top (calibration
     candidates)."""
     into = study.tasks if into is None else into
     new: List[Task] = []
     from . import vehicle
+
     sc, smp = study.scenarios[si], study.samples[ki]
     plant_md, ctrl_mds = study.plant_md, study.ctrl_mds
     w = f"SPEC {study.path}: scenario {sc.name}, sample {ki + 1}"
@@ -581,8 +644,9 @@ def add_tasks(study: Study, si: int, ki: int, extra: Optional[Mapping[str, objec
     if sc.extra_cmd_delay_s:
         delay = _variable(w, plant_md, "t_cmd_delay", "plant")
         base_delay = float(plant_values.get("t_cmd_delay", delay.start))
-        plant_values["t_cmd_delay"] = _checked(f"{w}: t_cmd_delay {base_delay:g} s + extra_cmd_delay_s",
-                                               delay, base_delay + sc.extra_cmd_delay_s)
+        plant_values["t_cmd_delay"] = _checked(
+            f"{w}: t_cmd_delay {base_delay:g} s + extra_cmd_delay_s", delay, base_delay + sc.extra_cmd_delay_s
+        )
     for ci, md in enumerate(ctrl_mds):
         cv = {}
         for nm, v in vehicle.controller_values(plant_values if study.link_copies else base, plant_md, md).items():
@@ -601,17 +665,26 @@ def _engine(where: str, value, override: Optional[str]) -> Tuple[str, Optional[s
     """(engine, dht-master binary or None, a warning or ""): ``native`` needs the binary; ``auto`` takes
     it when there is one, else FMPy."""
     from . import native
+
     e = override or value
     if e not in ENGINES:
         raise StudyError(f"{where}: engine {e!r}: expected one of {', '.join(ENGINES)}")
     binary = native.find_master() if e in ("native", "auto") else None
     if e == "native" and binary is None:
-        raise StudyError(f"{where}: engine native: no dht-master binary (cargo build --release -p dht-master); "
-                         f"looked at {native.where_looked()}")
+        raise StudyError(
+            f"{where}: engine native: no dht-master binary (cargo build --release -p dht-master); "
+            f"looked at {native.where_looked()}"
+        )
     if e == "auto":
         if binary is None:
-            return "fmpy", None, ("engine auto: no dht-master binary found, the study runs on FMPy "
-                                  "(cargo build --release -p dht-master for the native engine)")
+            return (
+                "fmpy",
+                None,
+                (
+                    "engine auto: no dht-master binary found, the study runs on FMPy "
+                    "(cargo build --release -p dht-master for the native engine)"
+                ),
+            )
         return "native", binary, ""
     return e, binary, ""
 
@@ -619,17 +692,25 @@ def _engine(where: str, value, override: Optional[str]) -> Tuple[str, Optional[s
 def task_key(study: Study, t: Task) -> str:
     """SHA-256 of everything a task's result depends on."""
     sc = study.scenarios[t.scenario]
-    doc = {"format": CACHE_FORMAT, "harness": __version__, "plant_sha256": study.plant_sha256,
-           "controller_sha256": study.controller_sha256[t.controller], "plant_values": t.plant_values,
-           "controller_values": t.controller_values, "cycle_values_sha256": sc.cycle.values_sha256,
-           "window_s": list(sc.window) if sc.window else None, "jacobi": sc.master == "jacobi",
-           "step_s": STEP_DEFAULT_S}
-    if study.engine != "fmpy":     # the engines agree to 1e-9, not bit for bit: each has its own results
+    doc = {
+        "format": CACHE_FORMAT,
+        "harness": __version__,
+        "plant_sha256": study.plant_sha256,
+        "controller_sha256": study.controller_sha256[t.controller],
+        "plant_values": t.plant_values,
+        "controller_values": t.controller_values,
+        "cycle_values_sha256": sc.cycle.values_sha256,
+        "window_s": list(sc.window) if sc.window else None,
+        "jacobi": sc.master == "jacobi",
+        "step_s": STEP_DEFAULT_S,
+    }
+    if study.engine != "fmpy":  # the engines agree to 1e-9, not bit for bit: each has its own results
         doc["engine"] = study.engine
     return hashlib.sha256(json.dumps(doc, sort_keys=True).encode()).hexdigest()
 
 
 # ----------------------------------------------------------------------------- one task (on a worker)
+
 
 @lru_cache(maxsize=16)
 def _fmu_on_worker(path: str, sha256: str) -> str:
@@ -646,8 +727,12 @@ def _fmu_on_worker(path: str, sha256: str) -> str:
 def run_task(spec: Mapping[str, object]) -> Dict[str, object]:
     """One co-simulation and its metrics; failures are returned as status 'failed' with the message."""
     t0 = time.perf_counter()
-    out: Dict[str, object] = {"key": spec["key"], "host": os.uname().nodename, "pid": os.getpid(),
-                              "engine": spec.get("engine", "fmpy")}
+    out: Dict[str, object] = {
+        "key": spec["key"],
+        "host": os.uname().nodename,
+        "pid": os.getpid(),
+        "engine": spec.get("engine", "fmpy"),
+    }
     try:
         plant = _fmu_on_worker(spec["plant"], spec["plant_sha256"])
         ctrl = _fmu_on_worker(spec["controller"], spec["controller_sha256"])
@@ -655,9 +740,16 @@ def run_task(spec: Mapping[str, object]) -> Dict[str, object]:
             out.update(_run_native(spec, plant, ctrl))
         else:
             out.update(_run_fmpy(spec, plant, ctrl))
-    except Exception as e:   # the FMU's (or the master's) message, recorded with the task
-        out.update(status="failed", message=f"{type(e).__name__}: {e}" if not str(e) else str(e),
-                   events=[], paper_event=None, summary=None, engine_stalls=None, cosim_s=None)
+    except Exception as e:  # the FMU's (or the master's) message, recorded with the task
+        out.update(
+            status="failed",
+            message=f"{type(e).__name__}: {e}" if not str(e) else str(e),
+            events=[],
+            paper_event=None,
+            summary=None,
+            engine_stalls=None,
+            cosim_s=None,
+        )
     out["wall_s"] = time.perf_counter() - t0
     return out
 
@@ -665,63 +757,115 @@ def run_task(spec: Mapping[str, object]) -> Dict[str, object]:
 def _run_native(spec: Mapping[str, object], plant: str, ctrl: str) -> Dict[str, object]:
     """One task on this process's ``dht-master serve`` (:mod:`dht_harness.native`)."""
     from . import native
+
     binary = spec.get("master_binary")
     if not binary or not os.path.isfile(binary):
         binary = native.find_master()
         if binary is None:
-            raise native.NativeError(f"no dht-master binary on worker host {os.uname().nodename}; looked at "
-                                     f"{native.where_looked()}")
+            raise native.NativeError(
+                f"no dht-master binary on worker host {os.uname().nodename}; looked at {native.where_looked()}"
+            )
     cycle, window = spec["cycle"], spec["window"]
     wltc = cycle.is_wltc_class3b
-    req = {"id": spec["key"], "plant": plant, "controller": ctrl, "cycle": None if wltc else cycle.source,
-           "window": list(window) if window else None, "jacobi": spec["jacobi"], "h": STEP_DEFAULT_S,
-           "plant_values": spec["plant_values"], "controller_values": spec["controller_values"],
-           "paper_event": wltc}
+    req = {
+        "id": spec["key"],
+        "plant": plant,
+        "controller": ctrl,
+        "cycle": None if wltc else cycle.source,
+        "window": list(window) if window else None,
+        "jacobi": spec["jacobi"],
+        "h": STEP_DEFAULT_S,
+        "plant_values": spec["plant_values"],
+        "controller_values": spec["controller_values"],
+        "paper_event": wltc,
+    }
     r = native.evaluate(binary, req, float(spec.get("timeout_s") or native.TIMEOUT_DEFAULT_S))
     if r.get("status") != "ok":
         raise RuntimeError(r.get("message") or f"dht-master serve: {r}")
     m = r["metrics"]
-    return dict(status="ok", message="", events=m["events"], paper_event=m["paper_event"], summary=m["summary"],
-                engine_stalls=r.get("engine_stalls"), cosim_s=r.get("cosim_s"))
+    return dict(
+        status="ok",
+        message="",
+        events=m["events"],
+        paper_event=m["paper_event"],
+        summary=m["summary"],
+        engine_stalls=r.get("engine_stalls"),
+        cosim_s=r.get("cosim_s"),
+    )
 
 
 def _run_fmpy(spec: Mapping[str, object], plant: str, ctrl: str) -> Dict[str, object]:
     """One task through FMPy (:func:`dht_harness.master.simulate`) and :func:`dht_harness.metrics.evaluate`."""
     from . import metrics
     from .master import simulate
+
     cycle = spec["cycle"]
     window = spec["window"]
     h = STEP_DEFAULT_S
     t_stop = window[1] + h if window else cycle.t_end
-    res = simulate(plant, ctrl, cycle.v_target, t_stop, h=h, plant_params=spec["plant_values"],
-                   controller_params=spec["controller_values"], jacobi=spec["jacobi"],
-                   log_categories=spec.get("log_categories"))
-    m = metrics.evaluate(res.data, res.h, res.road_load, cycle.time_s, cycle.speed_kmh,
-                         t_paper=metrics.PAPER_EVENT_TIME_S if cycle.is_wltc_class3b else None,
-                         window=window)
+    res = simulate(
+        plant,
+        ctrl,
+        cycle.v_target,
+        t_stop,
+        h=h,
+        plant_params=spec["plant_values"],
+        controller_params=spec["controller_values"],
+        jacobi=spec["jacobi"],
+        log_categories=spec.get("log_categories"),
+    )
+    m = metrics.evaluate(
+        res.data,
+        res.h,
+        res.road_load,
+        cycle.time_s,
+        cycle.speed_kmh,
+        t_paper=metrics.PAPER_EVENT_TIME_S if cycle.is_wltc_class3b else None,
+        window=window,
+    )
     data = res.data
     if window:
         data = data[(data["time"] >= window[0] - 1e-9) & (data["time"] <= window[1] + 1e-9)]
     stalls = int(data["n_stall"][-1] - data["n_stall"][0]) if "n_stall" in data.dtype.names else None
-    return dict(status="ok", message="", events=m["events"], paper_event=m["paper_event"],
-                summary=m["summary"], engine_stalls=stalls, cosim_s=res.elapsed_s)
+    return dict(
+        status="ok",
+        message="",
+        events=m["events"],
+        paper_event=m["paper_event"],
+        summary=m["summary"],
+        engine_stalls=stalls,
+        cosim_s=res.elapsed_s,
+    )
 
 
 def _log_categories(path: str) -> List[str]:
     from .master import model_description
+
     declared = {c.name for c in model_description(path).logCategories or []}
     return [c for c in LOG_CATEGORIES if c in declared]
 
 
 def task_payload(study: Study, t: Task) -> Dict[str, object]:
     sc = study.scenarios[t.scenario]
-    return {"log_categories": {"plant": _log_categories(study.plant),
-                               "controller": _log_categories(study.controllers[t.controller])},
-            "key": t.key, "plant": study.plant, "plant_sha256": study.plant_sha256,
-            "controller": study.controllers[t.controller], "controller_sha256": study.controller_sha256[t.controller],
-            "cycle": sc.cycle, "window": sc.window, "jacobi": sc.master == "jacobi",
-            "plant_values": t.plant_values, "controller_values": t.controller_values,
-            "engine": study.engine, "master_binary": study.master_binary, "timeout_s": study.timeout_s}
+    return {
+        "log_categories": {
+            "plant": _log_categories(study.plant),
+            "controller": _log_categories(study.controllers[t.controller]),
+        },
+        "key": t.key,
+        "plant": study.plant,
+        "plant_sha256": study.plant_sha256,
+        "controller": study.controllers[t.controller],
+        "controller_sha256": study.controller_sha256[t.controller],
+        "cycle": sc.cycle,
+        "window": sc.window,
+        "jacobi": sc.master == "jacobi",
+        "plant_values": t.plant_values,
+        "controller_values": t.controller_values,
+        "engine": study.engine,
+        "master_binary": study.master_binary,
+        "timeout_s": study.timeout_s,
+    }
 
 
 # ----------------------------------------------------------------------------- results
@@ -740,15 +884,31 @@ def _cell(x) -> str:
 
 
 def result_columns(study: Study) -> List[str]:
-    return (["task", "key", "controller", "scenario", "cycle", "window", "plant_params", "extra_cmd_delay_s",
-             "master", "sample"] + list(study.parameters)
-            + ["status", "message", "cached", "engine", "event", "events"] + [f"event_{c}" for c in EVENT_COLUMNS]
-            + [f"worst_{k}" for k in WORST_KEYS] + ["engine_stalls", "wall_s", "start_values_json", "events_json"])
+    return (
+        [
+            "task",
+            "key",
+            "controller",
+            "scenario",
+            "cycle",
+            "window",
+            "plant_params",
+            "extra_cmd_delay_s",
+            "master",
+            "sample",
+        ]
+        + list(study.parameters)
+        + ["status", "message", "cached", "engine", "event", "events"]
+        + [f"event_{c}" for c in EVENT_COLUMNS]
+        + [f"worst_{k}" for k in WORST_KEYS]
+        + ["engine_stalls", "wall_s", "start_values_json", "events_json"]
+    )
 
 
 def result_values(study: Study, t: Task, r: Mapping[str, object], cached: bool) -> Dict[str, object]:
     """One row of results, typed (None where there is no value)."""
     from .report import _clean
+
     sc = study.scenarios[t.scenario]
     smp = study.samples[t.sample]
     ev, which = r.get("paper_event"), "paper"
@@ -757,18 +917,31 @@ def result_values(study: Study, t: Task, r: Mapping[str, object], cached: bool) 
     if ev is None:
         which = ""
     summ = r.get("summary") or {}
-    row = {"task": t.index, "key": t.key, "controller": study.labels[t.controller], "scenario": sc.name,
-           "cycle": sc.cycle.name, "window": f"{sc.window[0]:g}:{sc.window[1]:g}" if sc.window else "whole",
-           "plant_params": sc.plant_params or "", "extra_cmd_delay_s": sc.extra_cmd_delay_s, "master": sc.master,
-           "sample": t.sample + 1, **{a: smp[a] for a in study.parameters},
-           "status": r["status"], "message": r.get("message", ""), "cached": cached,
-           "engine": r.get("engine", "fmpy"), "event": which, "events": len(r.get("events") or []),
-           **{f"event_{c}": (ev or {}).get(c) for c in EVENT_COLUMNS},
-           **{f"worst_{k}": (summ.get(k) or {}).get("worst") for k in WORST_KEYS},
-           "engine_stalls": r.get("engine_stalls"), "wall_s": r.get("wall_s"),
-           "start_values_json": json.dumps({"plant": t.plant_values, "controller": t.controller_values},
-                                           sort_keys=True),
-           "events_json": json.dumps(_clean(r.get("events") or []))}
+    row = {
+        "task": t.index,
+        "key": t.key,
+        "controller": study.labels[t.controller],
+        "scenario": sc.name,
+        "cycle": sc.cycle.name,
+        "window": f"{sc.window[0]:g}:{sc.window[1]:g}" if sc.window else "whole",
+        "plant_params": sc.plant_params or "",
+        "extra_cmd_delay_s": sc.extra_cmd_delay_s,
+        "master": sc.master,
+        "sample": t.sample + 1,
+        **{a: smp[a] for a in study.parameters},
+        "status": r["status"],
+        "message": r.get("message", ""),
+        "cached": cached,
+        "engine": r.get("engine", "fmpy"),
+        "event": which,
+        "events": len(r.get("events") or []),
+        **{f"event_{c}": (ev or {}).get(c) for c in EVENT_COLUMNS},
+        **{f"worst_{k}": (summ.get(k) or {}).get("worst") for k in WORST_KEYS},
+        "engine_stalls": r.get("engine_stalls"),
+        "wall_s": r.get("wall_s"),
+        "start_values_json": json.dumps({"plant": t.plant_values, "controller": t.controller_values}, sort_keys=True),
+        "events_json": json.dumps(_clean(r.get("events") or [])),
+    }
     for k, v in row.items():
         if isinstance(v, float) and not math.isfinite(v):
             row[k] = None
@@ -782,6 +955,7 @@ def result_row(study: Study, t: Task, r: Mapping[str, object], cached: bool) -> 
 
 def write_results_csv(study: Study, rows: Sequence[Mapping[str, object]], path: str) -> str:
     from .report import atomic_open
+
     buf = io.StringIO()
     w = csv.DictWriter(buf, fieldnames=result_columns(study), lineterminator="\n")
     w.writeheader()
@@ -798,8 +972,10 @@ def need_pyarrow():
         import pyarrow  # noqa: F401
         import pyarrow.parquet  # noqa: F401
     except ImportError:
-        raise StudyError("--format parquet needs pyarrow: pip install pyarrow "
-                         "(or pip install './python-harness[parquet]'); --format csv needs nothing") from None
+        raise StudyError(
+            "--format parquet needs pyarrow: pip install pyarrow "
+            "(or pip install './python-harness[parquet]'); --format csv needs nothing"
+        ) from None
 
 
 def write_results_parquet(study: Study, rows: Sequence[Mapping[str, object]], path: str) -> str:
@@ -809,12 +985,16 @@ def write_results_parquet(study: Study, rows: Sequence[Mapping[str, object]], pa
     import pyarrow.parquet as pq
 
     from .report import atomic_open
+
     cols = result_columns(study)
     data = {c: [r.get(c) for r in rows] for c in cols}
     for c, xs in data.items():
         nums = [x for x in xs if x is not None]
-        if nums and all(isinstance(x, (int, float)) and not isinstance(x, bool) for x in nums) \
-                and any(isinstance(x, float) for x in nums):
+        if (
+            nums
+            and all(isinstance(x, (int, float)) and not isinstance(x, bool) for x in nums)
+            and any(isinstance(x, float) for x in nums)
+        ):
             data[c] = [None if x is None else float(x) for x in xs]
     table = pa.table(data)
     with atomic_open(path, "wb") as fh:
@@ -840,6 +1020,7 @@ def read_cache(folder: Path, key: str) -> Optional[Dict[str, object]]:
 
 # ----------------------------------------------------------------------------- the cluster and the run
 
+
 def _dashboard(client) -> str:
     try:
         import bokeh  # noqa: F401  (distributed serves its dashboard only with bokeh installed)
@@ -848,8 +1029,9 @@ def _dashboard(client) -> str:
     return client.dashboard_link or "not served"
 
 
-def security(scheduler: Optional[str], ca_file: Optional[str] = None, cert: Optional[str] = None,
-             key: Optional[str] = None):
+def security(
+    scheduler: Optional[str], ca_file: Optional[str] = None, cert: Optional[str] = None, key: Optional[str] = None
+):
     """Dask's Security for a tls:// scheduler from certificate files (None: Dask's configuration,
     distributed.comm.tls.*); StudyError for options that do not fit."""
     given = {"--tls-ca-file": ca_file, "--tls-cert": cert, "--tls-key": key}
@@ -865,33 +1047,41 @@ def security(scheduler: Optional[str], ca_file: Optional[str] = None, cert: Opti
     try:
         from distributed.security import Security
     except ImportError:
-        raise StudyError("a study needs Dask distributed (Python 3.10 or later): pip install 'dask[distributed]'") \
-            from None
+        raise StudyError(
+            "a study needs Dask distributed (Python 3.10 or later): pip install 'dask[distributed]'"
+        ) from None
     return Security(tls_ca_file=ca_file, tls_client_cert=cert, tls_client_key=key, require_encryption=True)
 
 
-def connect(scheduler: Optional[str], workers: Optional[int], dashboard_address: str, verbose: bool = False,
-            security_=None):
+def connect(
+    scheduler: Optional[str], workers: Optional[int], dashboard_address: str, verbose: bool = False, security_=None
+):
     """(client, cluster or None): a LocalCluster on 127.0.0.1, or the existing scheduler (StudyError when it
     cannot be reached)."""
     try:
         from distributed import Client, LocalCluster
     except ImportError:
-        raise StudyError("a study needs Dask distributed (Python 3.10 or later): pip install 'dask[distributed]'") \
-            from None
-    if not verbose:    # distributed sets its loggers to INFO when imported: every scheduler and worker event
+        raise StudyError(
+            "a study needs Dask distributed (Python 3.10 or later): pip install 'dask[distributed]'"
+        ) from None
+    if not verbose:  # distributed sets its loggers to INFO when imported: every scheduler and worker event
         logging.getLogger("distributed").setLevel(logging.WARNING)
     if scheduler:
         try:
             kw = {"security": security_} if security_ is not None else {}
             client = Client(scheduler, timeout="5s", **kw)
         except (OSError, TimeoutError, ValueError, TypeError) as e:
-            raise StudyError(f"--scheduler {scheduler}: cannot reach the scheduler ({e})".replace("\n", " ")) \
-                from None
+            raise StudyError(f"--scheduler {scheduler}: cannot reach the scheduler ({e})".replace("\n", " ")) from None
         return client, None
     n = workers or os.cpu_count() or 1
-    cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True, host="127.0.0.1",
-                           dashboard_address=dashboard_address, silence_logs=logging.ERROR)
+    cluster = LocalCluster(
+        n_workers=n,
+        threads_per_worker=1,
+        processes=True,
+        host="127.0.0.1",
+        dashboard_address=dashboard_address,
+        silence_logs=logging.ERROR,
+    )
     return Client(cluster), cluster
 
 
@@ -907,8 +1097,10 @@ class Counter:
         if not self.enabled or not self.total:
             return
         n = done + cached
-        text = (f"  {self.what}: {n}/{self.total} tasks ({cached} cached, {failed} failed) "
-                f"{time.perf_counter() - self.t0:6.1f} s")
+        text = (
+            f"  {self.what}: {n}/{self.total} tasks ({cached} cached, {failed} failed) "
+            f"{time.perf_counter() - self.t0:6.1f} s"
+        )
         if self.tty:
             sys.stderr.write("\r" + text + ("\n" if n >= self.total else ""))
         elif 10 * n // self.total != self.last:
@@ -921,9 +1113,16 @@ class Runner:
     """Runs tasks on one Dask client (started on first use, kept until :meth:`close`) with the cache of a
     folder; the study and the calibration (every generation) use the same one."""
 
-    def __init__(self, cache: Path, scheduler: Optional[str] = None, workers: Optional[int] = None,
-                 dashboard_address: str = "127.0.0.1:8787", quiet: bool = False, verbose: bool = False,
-                 security_=None):
+    def __init__(
+        self,
+        cache: Path,
+        scheduler: Optional[str] = None,
+        workers: Optional[int] = None,
+        dashboard_address: str = "127.0.0.1:8787",
+        quiet: bool = False,
+        verbose: bool = False,
+        security_=None,
+    ):
         self.cache = cache
         self.cache.mkdir(exist_ok=True)
         self.scheduler, self.workers, self.dashboard_address = scheduler, workers, dashboard_address
@@ -933,19 +1132,28 @@ class Runner:
 
     def _connect(self, name: str, n_tasks: int, n_todo: int, n_cached: int):
         if self.client is None:
-            self.client, self.cluster = connect(self.scheduler, self.workers, self.dashboard_address,
-                                                self.verbose, self.security)
+            self.client, self.cluster = connect(
+                self.scheduler, self.workers, self.dashboard_address, self.verbose, self.security
+            )
             info = self.client.scheduler_info()
-            self.info = {"scheduler": self.client.scheduler.address, "dashboard": _dashboard(self.client),
-                         "workers": len(info.get("workers", {})), "local_cluster": self.cluster is not None}
+            self.info = {
+                "scheduler": self.client.scheduler.address,
+                "dashboard": _dashboard(self.client),
+                "workers": len(info.get("workers", {})),
+                "local_cluster": self.cluster is not None,
+            }
             if not self.quiet:
-                print(f"dht-harness {name}: {n_tasks} task(s), {n_todo} to run, {n_cached} cached; scheduler "
-                      f"{self.info['scheduler']} with {self.info['workers']} worker(s); dashboard "
-                      f"{self.info['dashboard']}", file=sys.stderr)
+                print(
+                    f"dht-harness {name}: {n_tasks} task(s), {n_todo} to run, {n_cached} cached; scheduler "
+                    f"{self.info['scheduler']} with {self.info['workers']} worker(s); dashboard "
+                    f"{self.info['dashboard']}",
+                    file=sys.stderr,
+                )
 
     def results(self, study: Study, tasks: Sequence[Task], name: str = "study"):
         """(key -> result, keys taken from the cache, tasks run now, tasks failed now) for these tasks."""
         from . import report
+
         results: Dict[str, Dict[str, object]] = {}
         from_cache = set()
         todo: Dict[str, Task] = {}
@@ -964,8 +1172,11 @@ class Runner:
         if todo:
             self._connect(name, len(tasks), len(todo), n_cached)
             from distributed import as_completed
-            futures = {self.client.submit(run_task, task_payload(study, t), key=f"dht-task-{k}", pure=False): k
-                       for k, t in todo.items()}
+
+            futures = {
+                self.client.submit(run_task, task_payload(study, t), key=f"dht-task-{k}", pure=False): k
+                for k, t in todo.items()
+            }
             progress(0, 0, n_cached)
             for fut in as_completed(list(futures)):
                 k = futures[fut]
@@ -973,8 +1184,15 @@ class Runner:
                     r = fut.result()
                 else:
                     exc = fut.exception()
-                    r = {"key": k, "status": "failed", "message": f"{type(exc).__name__}: {exc}", "events": [],
-                         "paper_event": None, "summary": None, "engine": study.engine}
+                    r = {
+                        "key": k,
+                        "status": "failed",
+                        "message": f"{type(exc).__name__}: {exc}",
+                        "events": [],
+                        "paper_event": None,
+                        "summary": None,
+                        "engine": study.engine,
+                    }
                 report.write_json(r, str(self.cache / f"{k}.json"))
                 results[k] = r
                 n = sum(1 for t in tasks if t.key == k)
@@ -995,6 +1213,7 @@ class Runner:
 def engine_record(study: Study) -> Dict[str, object]:
     """What study.json records of the engine."""
     from .provenance import sha256_file
+
     rec: Dict[str, object] = {"engine": study.engine}
     if study.engine == "native" and study.master_binary:
         rec["dht_master"] = {"path": study.master_binary, "sha256": sha256_file(study.master_binary)}
@@ -1004,21 +1223,36 @@ def engine_record(study: Study) -> Dict[str, object]:
 
 def provenance_of(study: Study, cluster_info: Mapping[str, object], argv=None) -> Dict[str, object]:
     from . import provenance
+
     fmus = {"plant": provenance.fmu_record(study.plant)}
     for label, c in zip(study.labels, study.controllers):
         fmus[f"controller {label}"] = provenance.fmu_record(c)
     cycles = {s.cycle.values_sha256: s.cycle for s in study.scenarios}
-    return provenance.collect(fmus, next(iter(cycles.values())).record() if len(cycles) == 1 else None,
-                              {"step_size_s": STEP_DEFAULT_S, "cluster": dict(cluster_info),
-                               **engine_record(study)}, study.warnings, argv=argv)
+    return provenance.collect(
+        fmus,
+        next(iter(cycles.values())).record() if len(cycles) == 1 else None,
+        {"step_size_s": STEP_DEFAULT_S, "cluster": dict(cluster_info), **engine_record(study)},
+        study.warnings,
+        argv=argv,
+    )
 
 
-def run(study: Study, out: str, scheduler: Optional[str] = None, workers: Optional[int] = None,
-        dashboard_address: str = "127.0.0.1:8787", quiet: bool = False, argv=None,
-        verbose: bool = False, fmt: str = "csv", security_=None) -> Dict[str, object]:
+def run(
+    study: Study,
+    out: str,
+    scheduler: Optional[str] = None,
+    workers: Optional[int] = None,
+    dashboard_address: str = "127.0.0.1:8787",
+    quiet: bool = False,
+    argv=None,
+    verbose: bool = False,
+    fmt: str = "csv",
+    security_=None,
+) -> Dict[str, object]:
     """Run the study's tasks not in the cache; write results.csv (or .parquet) and study.json; return
     study.json's content."""
     from . import report
+
     if fmt not in FORMATS:
         raise StudyError(f"--format {fmt!r}: expected one of {', '.join(FORMATS)}")
     if fmt == "parquet":
@@ -1034,14 +1268,24 @@ def run(study: Study, out: str, scheduler: Optional[str] = None, workers: Option
     failed_total = sum(1 for t in study.tasks if results[t.key]["status"] == "failed")
     n_cached = sum(1 for t in study.tasks if t.key in from_cache)
     path = write_results(study, rows, outdir, fmt)
-    doc = {"provenance": provenance_of(study, runner.info, argv),
-           "counts": {"tasks": len(study.tasks), "done": done, "failed": failed_total, "cached": n_cached,
-                      "ok": len(study.tasks) - failed_total},
-           "wall_time_s": time.perf_counter() - t_start,
-           "spec": {"file": study.path, "sha256": study.sha256, "content": study.doc},
-           "scenarios": [s.record() for s in study.scenarios], "sampling": study.method,
-           "parameters": study.parameters, "columns": [c.record() for c in study.columns],
-           "link_copies": study.link_copies, "samples": study.samples,
-           "results": os.path.relpath(path, outdir)}
+    doc = {
+        "provenance": provenance_of(study, runner.info, argv),
+        "counts": {
+            "tasks": len(study.tasks),
+            "done": done,
+            "failed": failed_total,
+            "cached": n_cached,
+            "ok": len(study.tasks) - failed_total,
+        },
+        "wall_time_s": time.perf_counter() - t_start,
+        "spec": {"file": study.path, "sha256": study.sha256, "content": study.doc},
+        "scenarios": [s.record() for s in study.scenarios],
+        "sampling": study.method,
+        "parameters": study.parameters,
+        "columns": [c.record() for c in study.columns],
+        "link_copies": study.link_copies,
+        "samples": study.samples,
+        "results": os.path.relpath(path, outdir),
+    }
     report.write_json(doc, str(outdir / "study.json"))
     return doc

@@ -33,6 +33,7 @@ equivalent mass of the driver's inertia feedforward, rounded by its author)
 moves by the change of its formula: ``m_eq = m_eq0 + f(plant) - f(plant
 defaults)``.
 """
+
 from __future__ import annotations
 
 import hashlib
@@ -51,18 +52,20 @@ class VehicleError(PresetError):
 
 def _m_eq(m, J_w, J_ra, J_to_so, J_tm, i2, i0, J_cr, J_isg, i1, J_si_ti, i_g1, r):
     """m plus the rotating inertias reflected to the wheel (wheels and axle, output side, input side in gear 1)."""
-    return m + (J_w + J_ra + (J_to_so + J_tm * i2 ** 2) * i0 ** 2
-                + (J_cr + J_isg * i1 ** 2 + J_si_ti) * i_g1 ** 2 * i0 ** 2) / r ** 2
+    return (
+        m + (J_w + J_ra + (J_to_so + J_tm * i2**2) * i0**2 + (J_cr + J_isg * i1**2 + J_si_ti) * i_g1**2 * i0**2) / r**2
+    )
 
 
 @dataclass(frozen=True)
 class Link:
     """A controller parameter that is a copy of (or computed from) plant parameters."""
+
     controller: str
     plant: Tuple[str, ...]
     formula: Callable[..., float]
-    text: str                 # the formula in words, for messages and docs
-    exact: bool = True        # False: moves by the change of the formula from the plant defaults
+    text: str  # the formula in words, for messages and docs
+    exact: bool = True  # False: moves by the change of the formula from the plant defaults
 
     def value(self, plant_values: Mapping[str, object]) -> float:
         return float(self.formula(*(float(plant_values[n]) for n in self.plant)))
@@ -80,25 +83,49 @@ LINKS: Tuple[Link, ...] = (
     _same("f_roll"),
     _same("rho_air"),
     Link("CdA", ("Cd", "A_front"), lambda cd, a: cd * a, "Cd*A_front"),
-    _same("i1"), _same("i2"), _same("i0"), _same("i_g1", "ig1"), _same("i_g2", "ig2"),
-    _same("T_eng_max"), _same("T_isg_max"), _same("P_isg_max"), _same("T_tm_max"), _same("P_tm_max"),
+    _same("i1"),
+    _same("i2"),
+    _same("i0"),
+    _same("i_g1", "ig1"),
+    _same("i_g2", "ig2"),
+    _same("T_eng_max"),
+    _same("T_isg_max"),
+    _same("P_isg_max"),
+    _same("T_tm_max"),
+    _same("P_tm_max"),
     _same("p_clutch_max"),
-    _same("mu_d", "mu_clutch"), _same("A_c", "A_clutch"), _same("R_c", "R_clutch"), _same("N_c", "N_clutch"),
+    _same("mu_d", "mu_clutch"),
+    _same("A_c", "A_clutch"),
+    _same("R_c", "R_clutch"),
+    _same("N_c", "N_clutch"),
     Link("I1", ("J_e", "J_cl"), lambda a, b: a + b, "J_e + J_cl"),
-    Link("I2", ("J_cr", "J_isg", "i1", "J_si_ti"), lambda cr, isg, i1, si: cr + isg * i1 ** 2 + si,
-         "J_cr + J_isg*i1^2 + J_si_ti"),
-    Link("adrc_b0", ("i1", "J_cr", "J_isg", "J_si_ti"), lambda i1, cr, isg, si: i1 / (cr + isg * i1 ** 2 + si),
-         "i1/I2"),
-    Link("adrc_b0_locked", ("i1", "J_e", "J_cl", "J_cr", "J_isg", "J_si_ti"),
-         lambda i1, e, cl, cr, isg, si: i1 / (e + cl + cr + isg * i1 ** 2 + si), "i1/(I1 + I2)"),
-    Link("m_eq", ("m", "J_w", "J_ra", "J_to_so", "J_tm", "i2", "i0", "J_cr", "J_isg", "i1", "J_si_ti", "i_g1", "r"),
-         _m_eq, "m + (J_w + J_ra + (J_to_so + J_tm*i2^2)*i0^2 + I2*i_g1^2*i0^2)/r^2", exact=False),
+    Link(
+        "I2",
+        ("J_cr", "J_isg", "i1", "J_si_ti"),
+        lambda cr, isg, i1, si: cr + isg * i1**2 + si,
+        "J_cr + J_isg*i1^2 + J_si_ti",
+    ),
+    Link("adrc_b0", ("i1", "J_cr", "J_isg", "J_si_ti"), lambda i1, cr, isg, si: i1 / (cr + isg * i1**2 + si), "i1/I2"),
+    Link(
+        "adrc_b0_locked",
+        ("i1", "J_e", "J_cl", "J_cr", "J_isg", "J_si_ti"),
+        lambda i1, e, cl, cr, isg, si: i1 / (e + cl + cr + isg * i1**2 + si),
+        "i1/(I1 + I2)",
+    ),
+    Link(
+        "m_eq",
+        ("m", "J_w", "J_ra", "J_to_so", "J_tm", "i2", "i0", "J_cr", "J_isg", "i1", "J_si_ti", "i_g1", "r"),
+        _m_eq,
+        "m + (J_w + J_ra + (J_to_so + J_tm*i2^2)*i0^2 + I2*i_g1^2*i0^2)/r^2",
+        exact=False,
+    ),
 )
 
 
 @dataclass
 class Vehicle:
     """A vehicle description file, checked against the plant."""
+
     path: str
     sha256: str
     name: str = ""
@@ -106,8 +133,13 @@ class Vehicle:
     plant_values: Dict[str, object] = field(default_factory=dict)
 
     def record(self) -> Dict[str, object]:
-        return {"file": self.path, "sha256": self.sha256, "name": self.name, "description": self.description,
-                "plant_values": dict(self.plant_values)}
+        return {
+            "file": self.path,
+            "sha256": self.sha256,
+            "name": self.name,
+            "description": self.description,
+            "plant_values": dict(self.plant_values),
+        }
 
 
 def _toml():
@@ -117,8 +149,9 @@ def _toml():
         try:
             import tomli as tomllib  # type: ignore
         except ImportError:
-            raise VehicleError("reading a vehicle file (TOML) needs Python 3.11 (tomllib) or the tomli package")\
-                from None
+            raise VehicleError(
+                "reading a vehicle file (TOML) needs Python 3.11 (tomllib) or the tomli package"
+            ) from None
     return tomllib
 
 
@@ -126,8 +159,9 @@ def _value(where: str, name: str, value, v) -> object:
     typ = "Integer" if v.type == "Enumeration" else v.type
     if typ == "Boolean":
         if not isinstance(value, bool):
-            raise VehicleError(f"{where}: {name} is a Boolean parameter of the plant; write true or false, "
-                               f"not {value!r}")
+            raise VehicleError(
+                f"{where}: {name} is a Boolean parameter of the plant; write true or false, not {value!r}"
+            )
         return value
     if isinstance(value, bool) or not isinstance(value, (int, float)):
         raise VehicleError(f"{where}: {name} = {value!r} is not a number (the plant declares it {v.type})")
@@ -169,8 +203,10 @@ def load(path, plant) -> Vehicle:
     raw, doc = read_toml(path, f"--vehicle {path!r}", VehicleError)
     extra = sorted(set(doc) - {"name", "description", "plant"})
     if extra:
-        raise VehicleError(f"{path}: unknown key(s) {', '.join(extra)}; a vehicle file holds name, description "
-                           "and a [plant] table of plant parameters")
+        raise VehicleError(
+            f"{path}: unknown key(s) {', '.join(extra)}; a vehicle file holds name, description "
+            "and a [plant] table of plant parameters"
+        )
     for key in ("name", "description"):
         if key in doc and not isinstance(doc[key], str):
             raise VehicleError(f"{path}: {key} must be a string")
@@ -184,12 +220,18 @@ def load(path, plant) -> Vehicle:
             raise VehicleError(f"{path}: [plant.{name}] is a table; write {name} = VALUE")
         v = plant_parameter(path, name, md)
         values[name] = _value(path, name, value, v)
-    return Vehicle(path=str(p.resolve()), sha256=hashlib.sha256(raw).hexdigest(), name=doc.get("name", ""),
-                   description=doc.get("description", ""), plant_values=values)
+    return Vehicle(
+        path=str(p.resolve()),
+        sha256=hashlib.sha256(raw).hexdigest(),
+        name=doc.get("name", ""),
+        description=doc.get("description", ""),
+        plant_values=values,
+    )
 
 
 def _defaults(md) -> Dict[str, object]:
     from .provenance import defaults
+
     return defaults(md)
 
 
@@ -211,8 +253,11 @@ def controller_values(plant_values: Mapping[str, object], plant_md, controller_m
     """The controller's linked parameters for these plant values (the plant's defaults where not given);
     only the links whose plant parameters appear in plant_values."""
     full = {**_defaults(plant_md), **plant_values}
-    return {lk.controller: linked_value(lk, full, plant_md, controller_md)
-            for lk in applicable(plant_md, controller_md) if any(n in plant_values for n in lk.plant)}
+    return {
+        lk.controller: linked_value(lk, full, plant_md, controller_md)
+        for lk in applicable(plant_md, controller_md)
+        if any(n in plant_values for n in lk.plant)
+    }
 
 
 def _close(a: float, b: float) -> bool:
@@ -223,14 +268,20 @@ def _g(x) -> str:
     return f"{float(x):.6g}"
 
 
-def check_links(plant_md, plant_values: Mapping[str, object], controller_md,
-                controller_values_: Mapping[str, object], label: str = "") -> List[str]:
+def check_links(
+    plant_md,
+    plant_values: Mapping[str, object],
+    controller_md,
+    controller_values_: Mapping[str, object],
+    label: str = "",
+) -> List[str]:
     """Warnings for each link that a run's start values set on one side (or both) inconsistently.
 
     plant_values / controller_values_: the start values the run sets (not the defaults); a link
     neither of whose sides the run sets is not checked.
     """
     from .master import unit_of
+
     label = label or controller_md.modelName
     p_all = {**_defaults(plant_md), **plant_values}
     c_all = {**_defaults(controller_md), **controller_values_}
@@ -255,15 +306,21 @@ def check_links(plant_md, plant_values: Mapping[str, object], controller_md,
         cu = u(cvars[lk.controller])
         rule = f"{lk.controller} = {lk.text}" if lk.exact else f"{lk.controller} follows {lk.text}"
         if p_set and not c_set:
-            out.append(f"plant {plant_text}, but {label}'s copy {lk.controller} stays {_g(have)}{cu} "
-                       f"(expected {_g(want)}{cu}: {rule}); set both with --vehicle FILE, or "
-                       f"--controller-param {lk.controller}={_g(want)}")
+            out.append(
+                f"plant {plant_text}, but {label}'s copy {lk.controller} stays {_g(have)}{cu} "
+                f"(expected {_g(want)}{cu}: {rule}); set both with --vehicle FILE, or "
+                f"--controller-param {lk.controller}={_g(want)}"
+            )
         elif c_set and not p_set:
-            out.append(f"{label}'s {lk.controller} = {_g(have)}{cu}, but the plant keeps {plant_text} "
-                       f"(which gives {_g(want)}{cu}: {rule})")
+            out.append(
+                f"{label}'s {lk.controller} = {_g(have)}{cu}, but the plant keeps {plant_text} "
+                f"(which gives {_g(want)}{cu}: {rule})"
+            )
         else:
-            out.append(f"{label}'s {lk.controller} = {_g(have)}{cu} does not match plant {plant_text} "
-                       f"(which gives {_g(want)}{cu}: {rule})")
+            out.append(
+                f"{label}'s {lk.controller} = {_g(have)}{cu} does not match plant {plant_text} "
+                f"(which gives {_g(want)}{cu}: {rule})"
+            )
     return out
 
 
@@ -271,13 +328,17 @@ def links_of(name: str, side: str) -> List[str]:
     """Short notes for ``params``: what a parameter is linked to (side 'plant' or 'controller')."""
     if side == "plant":
         return [lk.controller for lk in LINKS if name in lk.plant]
-    return [f"copy of the plant's {lk.text}" if lk.exact else f"follows the plant's {lk.text}"
-            for lk in LINKS if lk.controller == name]
+    return [
+        f"copy of the plant's {lk.text}" if lk.exact else f"follows the plant's {lk.text}"
+        for lk in LINKS
+        if lk.controller == name
+    ]
 
 
 def template(plant) -> str:
     """A vehicle file holding every plant parameter that a controller copies, at its default."""
     from .master import unit_of
+
     md = plant_model_description(plant)
     dflt = _defaults(md)
     pvars = {v.name: v for v in md.modelVariables}
@@ -286,10 +347,14 @@ def template(plant) -> str:
         for n in lk.plant:
             if n in dflt and n not in names:
                 names.append(n)
-    lines = ["# dht-harness vehicle description (dht-harness run/compare --vehicle FILE)",
-             f"# generated from {os.path.basename(getattr(md, 'modelName', 'the plant'))}'s defaults: the plant",
-             "# parameters that the controllers copy; any other plant parameter may be added.",
-             'name = "my vehicle"', "", "[plant]"]
+    lines = [
+        "# dht-harness vehicle description (dht-harness run/compare --vehicle FILE)",
+        f"# generated from {os.path.basename(getattr(md, 'modelName', 'the plant'))}'s defaults: the plant",
+        "# parameters that the controllers copy; any other plant parameter may be added.",
+        'name = "my vehicle"',
+        "",
+        "[plant]",
+    ]
     for n in names:
         v = pvars[n]
         copies = ", ".join(links_of(n, "plant"))

@@ -1,4 +1,5 @@
 """Build the two stand-in FMUs of mock.c (MockPlant.fmu, MockController.fmu) with the system C compiler."""
+
 import os
 import shutil
 import subprocess
@@ -9,40 +10,103 @@ import fmpy
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 
-PLANT_OUT_R = ["v_veh", "a_veh", "x_veh", "w_eng", "w_in", "w_out", "w_wheel", "w_isg", "w_tm", "T_clutch",
-               "T_eng", "T_isg", "T_tm", "T_brake", "T_shaft", "p_clutch", "E_eng", "E_isg", "E_tm", "E_stored",
-               "E_road", "E_brake", "E_slip", "E_damp", "E_merge", "E_residual"]
+PLANT_OUT_R = [
+    "v_veh",
+    "a_veh",
+    "x_veh",
+    "w_eng",
+    "w_in",
+    "w_out",
+    "w_wheel",
+    "w_isg",
+    "w_tm",
+    "T_clutch",
+    "T_eng",
+    "T_isg",
+    "T_tm",
+    "T_brake",
+    "T_shaft",
+    "p_clutch",
+    "E_eng",
+    "E_isg",
+    "E_tm",
+    "E_stored",
+    "E_road",
+    "E_brake",
+    "E_slip",
+    "E_damp",
+    "E_merge",
+    "E_residual",
+]
 PLANT = {
     "out": [(n, "Real", i) for i, n in enumerate(PLANT_OUT_R)]
-    + [("clutch_state", "Integer", 100), ("sync_state", "Integer", 101), ("engine_state", "Integer", 102),
-       ("n_stall", "Integer", 103)],
-    "in": [("T_eng_req", "Real", 30), ("T_isg_req", "Real", 31), ("T_tm_req", "Real", 32),
-           ("p_clutch_cmd", "Real", 33), ("T_brake_req", "Real", 34), ("sync_cmd", "Integer", 110),
-           ("ign_enable", "Boolean", 200)],
+    + [
+        ("clutch_state", "Integer", 100),
+        ("sync_state", "Integer", 101),
+        ("engine_state", "Integer", 102),
+        ("n_stall", "Integer", 103),
+    ],
+    "in": [
+        ("T_eng_req", "Real", 30),
+        ("T_isg_req", "Real", 31),
+        ("T_tm_req", "Real", 32),
+        ("p_clutch_cmd", "Real", 33),
+        ("T_brake_req", "Real", 34),
+        ("sync_cmd", "Integer", 110),
+        ("ign_enable", "Boolean", 200),
+    ],
     # (name, type, vr, start[, min, max]); gear_max and fault_flag are read by nothing (they give the
     # parameter-file checks an Integer with bounds and a Boolean)
-    "par": [("m", "Real", 40, 1889.0, 0.0), ("Cd", "Real", 41, 0.395), ("A", "Real", 42, 2.705),
-            ("f", "Real", 43, 0.014), ("rho", "Real", 44, 1.2), ("g", "Real", 45, 9.81),
-            ("gear_max", "Integer", 112, 2, 1, 2), ("fault_flag", "Boolean", 203, "false")],
+    "par": [
+        ("m", "Real", 40, 1889.0, 0.0),
+        ("Cd", "Real", 41, 0.395),
+        ("A", "Real", 42, 2.705),
+        ("f", "Real", 43, 0.014),
+        ("rho", "Real", 44, 1.2),
+        ("g", "Real", 45, 9.81),
+        ("gear_max", "Integer", 112, 2, 1, 2),
+        ("fault_flag", "Boolean", 203, "false"),
+    ],
 }
 CONTROLLER = {
-    "in": [("v_target", "Real", 0), ("v_veh", "Real", 1), ("a_veh", "Real", 2), ("w_eng", "Real", 3),
-           ("w_in", "Real", 4), ("w_out", "Real", 5), ("p_clutch", "Real", 6), ("T_eng", "Real", 7),
-           ("clutch_state", "Integer", 100), ("sync_state", "Integer", 101), ("engine_state", "Integer", 102)],
-    "out": [("T_eng_req", "Real", 10), ("T_isg_req", "Real", 11), ("T_tm_req", "Real", 12),
-            ("p_clutch_cmd", "Real", 13), ("T_brake_req", "Real", 14), ("T_dem", "Real", 15), ("v_ref", "Real", 16),
-            ("sync_cmd", "Integer", 110), ("mode", "Integer", 111), ("ign_enable", "Boolean", 200)],
+    "in": [
+        ("v_target", "Real", 0),
+        ("v_veh", "Real", 1),
+        ("a_veh", "Real", 2),
+        ("w_eng", "Real", 3),
+        ("w_in", "Real", 4),
+        ("w_out", "Real", 5),
+        ("p_clutch", "Real", 6),
+        ("T_eng", "Real", 7),
+        ("clutch_state", "Integer", 100),
+        ("sync_state", "Integer", 101),
+        ("engine_state", "Integer", 102),
+    ],
+    "out": [
+        ("T_eng_req", "Real", 10),
+        ("T_isg_req", "Real", 11),
+        ("T_tm_req", "Real", 12),
+        ("p_clutch_cmd", "Real", 13),
+        ("T_brake_req", "Real", 14),
+        ("T_dem", "Real", 15),
+        ("v_ref", "Real", 16),
+        ("sync_cmd", "Integer", 110),
+        ("mode", "Integer", 111),
+        ("ign_enable", "Boolean", 200),
+    ],
     "par": [("p_start", "Real", 20, 0.1), ("v_switch", "Real", 21, 24.0 / 3.6)],
 }
 
 
 def _xml(model_id, spec):
     guid = "{" + str(uuid.uuid5(uuid.NAMESPACE_URL, model_id)) + "}"
-    lines = ['<?xml version="1.0" encoding="UTF-8"?>',
-             f'<fmiModelDescription fmiVersion="2.0" modelName="{model_id}" guid="{guid}" '
-             f'variableNamingConvention="flat" numberOfEventIndicators="0">',
-             f'  <CoSimulation modelIdentifier="{model_id}" canHandleVariableCommunicationStepSize="true"/>',
-             '  <ModelVariables>']
+    lines = [
+        '<?xml version="1.0" encoding="UTF-8"?>',
+        f'<fmiModelDescription fmiVersion="2.0" modelName="{model_id}" guid="{guid}" '
+        f'variableNamingConvention="flat" numberOfEventIndicators="0">',
+        f'  <CoSimulation modelIdentifier="{model_id}" canHandleVariableCommunicationStepSize="true"/>',
+        "  <ModelVariables>",
+    ]
     outputs = []
     idx = 0
     for kind, caus in (("par", "parameter"), ("in", "input"), ("out", "output")):
@@ -56,15 +120,22 @@ def _xml(model_id, spec):
                 attr = 'variability="continuous"' if typ == "Real" else 'variability="discrete"'
                 start = ' start="false"' if typ == "Boolean" else ' start="0"'
             else:
-                attr = ('variability="continuous"' if typ == "Real" else 'variability="discrete"') + ' initial="calculated"'
+                attr = (
+                    'variability="continuous"' if typ == "Real" else 'variability="discrete"'
+                ) + ' initial="calculated"'
                 start = ""
                 outputs.append(idx)
-            lines.append(f'    <ScalarVariable name="{name}" valueReference="{vr}" causality="{caus}" {attr}>'
-                         f'<{typ}{start}/></ScalarVariable>')
-    lines.append('  </ModelVariables>')
-    lines.append('  <ModelStructure><Outputs>' + "".join(f'<Unknown index="{i}"/>' for i in outputs)
-                 + '</Outputs></ModelStructure>')
-    lines.append('</fmiModelDescription>')
+            lines.append(
+                f'    <ScalarVariable name="{name}" valueReference="{vr}" causality="{caus}" {attr}>'
+                f"<{typ}{start}/></ScalarVariable>"
+            )
+    lines.append("  </ModelVariables>")
+    lines.append(
+        "  <ModelStructure><Outputs>"
+        + "".join(f'<Unknown index="{i}"/>' for i in outputs)
+        + "</Outputs></ModelStructure>"
+    )
+    lines.append("</fmiModelDescription>")
     return "\n".join(lines)
 
 
@@ -76,10 +147,28 @@ def build(outdir):
     include = os.path.join(os.path.dirname(fmpy.__file__), "c-code")
     os.makedirs(outdir, exist_ok=True)
     out = []
-    for model_id, define, spec in (("MockPlant", "MOCK_PLANT", PLANT), ("MockController", "MOCK_CONTROLLER", CONTROLLER)):
+    for model_id, define, spec in (
+        ("MockPlant", "MOCK_PLANT", PLANT),
+        ("MockController", "MOCK_CONTROLLER", CONTROLLER),
+    ):
         so = os.path.join(outdir, model_id + ".so")
-        subprocess.run([cc, "-O2", "-shared", "-fPIC", f"-D{define}", "-DFMI2_FUNCTION_PREFIX=",
-                        "-I", include, os.path.join(HERE, "mock.c"), "-o", so, "-lm"], check=True)
+        subprocess.run(
+            [
+                cc,
+                "-O2",
+                "-shared",
+                "-fPIC",
+                f"-D{define}",
+                "-DFMI2_FUNCTION_PREFIX=",
+                "-I",
+                include,
+                os.path.join(HERE, "mock.c"),
+                "-o",
+                so,
+                "-lm",
+            ],
+            check=True,
+        )
         fmu = os.path.join(outdir, model_id + ".fmu")
         with zipfile.ZipFile(fmu, "w", zipfile.ZIP_DEFLATED) as z:
             z.writestr("modelDescription.xml", _xml(model_id, spec))
@@ -90,4 +179,5 @@ def build(outdir):
 
 if __name__ == "__main__":
     import sys
+
     print(build(sys.argv[1] if len(sys.argv) > 1 else "/tmp/mockfmu"))
