@@ -175,7 +175,8 @@ def test_front_command_against_the_calibration(tiny, tmp_path, capsys):
             "aggregate 'mean'",
         ),
         (
-            '[calibration]\n[calibration.variables]\nadrc_beta1 = {min = 100.0, max = 300.0}\n[[heldout]]\nwindwo = "1"\n',
+            "[calibration]\n[calibration.variables]\nadrc_beta1 = {min = 100.0, max = 300.0}\n"
+            '[[heldout]]\nwindwo = "1"\n',
             "unknown key 'windwo'",
         ),
         ("[calibration]\npopsize = 3\n", "unknown key 'popsize'"),

@@ -311,7 +311,7 @@ def _expected_columns(plant_md, ctrl_md) -> List[str]:
     )
 
 
-def prepare(args, controllers: Sequence[str], labels: Optional[Sequence[str]] = None) -> Setup:
+def prepare(args, controllers: Sequence[str], labels: Optional[Sequence[str]] = None) -> Setup:  # noqa: C901 (to be split)
     """Check every input of a run before anything is simulated (UsageError and friends: exit status 2)."""
     from . import vehicle
     from .cycle import load_cycle
@@ -710,10 +710,10 @@ def cmd_compare(args) -> int:
     outcomes = [run_one(setup, i, setup.labels[i], args.quiet) for i in range(n)]
     runs = [(o.label, o.doc) for o in outcomes]
     files = [f for o in outcomes for f in o.files]
+    window = f", window {setup.window[0]:g}..{setup.window[1]:g} s" if setup.window else ""
     sections = [
         (
-            f"Whole cycle ({setup.cycle.name}{f', window {setup.window[0]:g}..{setup.window[1]:g} s' if setup.window else ''}), "
-            f"{n} controller{'s' if n > 1 else ''}",
+            f"Whole cycle ({setup.cycle.name}{window}), {n} controller{'s' if n > 1 else ''}",
             report.whole_cycle_table(runs),
         )
     ]

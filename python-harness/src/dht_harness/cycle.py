@@ -147,7 +147,7 @@ def _parse_float(text: str, line: int, column: str, path: str) -> float:
     return value
 
 
-def read_trace_csv(path: Union[str, os.PathLike], name: Optional[str] = None) -> Cycle:
+def read_trace_csv(path: Union[str, os.PathLike], name: Optional[str] = None) -> Cycle:  # noqa: C901 (to be split)
     """Read and check a speed trace CSV (columns time_s, speed_kmh).
 
     Raises CycleError for a missing file, an empty file, missing columns, a

@@ -148,7 +148,7 @@ def oms_annotation(step_size: float = STEP_SIZE, indent: str = "    ") -> List[s
     ]
 
 
-def build_ssd(
+def build_ssd(  # noqa: C901 (to be split)
     plant_md,
     ctrl_md,
     plant_res: str,

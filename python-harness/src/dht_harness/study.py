@@ -379,7 +379,7 @@ def _column(w: str, key: str, spec, plant_md, ctrl_mds) -> Tuple[Column, object]
     return Column(key, targets, kind), spec
 
 
-def _samples(where: str, s, plant_md, ctrl_mds) -> Tuple[str, List[Column], List[Dict[str, object]]]:
+def _samples(where: str, s, plant_md, ctrl_mds) -> Tuple[str, List[Column], List[Dict[str, object]]]:  # noqa: C901 (to be split)
     """(method, the sampled columns, the samples: column name -> number)."""
     if s is None:
         return "none", [], [{}]
