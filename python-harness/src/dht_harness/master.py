@@ -47,7 +47,7 @@ import os
 import shutil
 import time as _time
 from collections import deque
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from functools import lru_cache
 from typing import Callable, Dict, List, Mapping, Optional, Sequence, Tuple
 
@@ -530,224 +530,361 @@ def resolve_road_load(plant: Slave, overrides: Optional[Mapping[str, object]] = 
     return values, source
 
 
+@dataclass
+class SimulationOptions:
+    """The experiment of :func:`simulate` besides the two FMUs, the cycle and the stop time.
+
+    h: communication step [s]. plant_params / controller_params: start values by name, set before
+    initialization. progress(k, n, t): called about 200 times during the run. debug_logging,
+    log_categories (a list for both FMUs or a mapping {"plant": [...], "controller": [...]}),
+    log_sink: see the module's documentation. t_start: start of the co-simulation [s]; the plant
+    starts there at rest.
+
+    jacobi: exchange values Jacobi-style, as FMPy's ``simulate_ssp`` does: at each communication
+    point both FMUs are set from the outputs read after the previous step and then both step, so
+    the plant applies the controller's commands one step late, and the controller gets v_target one
+    step late too. The default (False) is Gauss-Seidel: controller first, then the plant on the
+    commands just computed.
+    """
+
+    h: float = STEP_S
+    plant_params: Optional[Mapping[str, object]] = None
+    controller_params: Optional[Mapping[str, object]] = None
+    progress: Optional[Callable[[int, int, float], None]] = None
+    debug_logging: bool = False
+    jacobi: bool = False
+    t_start: float = 0.0
+    log_categories: object = None
+    log_sink: Optional[Callable[[str, str, str, str], None]] = None
+
+    @classmethod
+    def of(cls, options: Optional[SimulationOptions] = None, **kw) -> SimulationOptions:
+        """``options`` (default: the defaults) with the fields given as keywords replaced."""
+        if options is not None and not isinstance(options, cls):
+            raise TypeError(
+                f"options must be a SimulationOptions, not {type(options).__name__} (give h, ... by keyword)"
+            )
+        return replace(options or cls(), **kw)
+
+    def steps(self, t_stop: float) -> int:
+        """The number of communication steps from t_start to t_stop (ValueError when there is none)."""
+        if not self.h > 0:
+            raise ValueError(f"step size {self.h} s: must be > 0")
+        n = int(round((t_stop - self.t_start) / self.h))
+        if n <= 0:
+            raise ValueError(f"start time {self.t_start} s to stop time {t_stop} s gives no step of {self.h} s")
+        return n
+
+    def categories(self) -> Dict[str, Optional[List[str]]]:
+        """The log categories per role ("plant", "controller"); None where logging stays off."""
+        cats = self.log_categories
+        if not isinstance(cats, Mapping):
+            cats = {"plant": cats, "controller": cats}
+        return {k: list(v) if v else None for k, v in cats.items()}
+
+
+@dataclass
+class Exchange:
+    """The batched value exchange of one communication step, as the step loop calls it.
+
+    p_gets, c_sets, c_gets, p_sets: the plant output reads, the controller input writes, the
+    controller output reads and the plant input writes, each a list of (raw fmi2Get/fmi2Set
+    function, value reference array, length, value buffer), one per type. row: the row buffer
+    the batches read and write; ``row[0]`` is v_target. what: id of each function -> its fmi2
+    name, for the messages of a status other than OK. pattern: the vector lengths per direction
+    and type. The remaining fields are the row's layout, which the result builder reads.
+    """
+
+    p_gets: list
+    c_sets: list
+    c_gets: list
+    p_sets: list
+    row: ctypes.Array
+    what: Dict[int, str] = field(default_factory=dict)
+    pattern: Dict[str, Dict[str, int]] = field(default_factory=dict)
+    plant: Optional[Slave] = None
+    ctrl: Optional[Slave] = None
+    p_out: Dict[str, List[str]] = field(default_factory=dict)  # outputs by type, model description order
+    c_out: Dict[str, List[str]] = field(default_factory=dict)
+    fetch: Dict[str, Dict[str, List[str]]] = field(default_factory=dict)  # role -> type -> fetch order
+    offset: Dict[Tuple[str, str], int] = field(default_factory=dict)  # (role, type) -> first index in the row
+    n_real: int = 0  # Reals of the row (doubles), then n_int C ints
+    n_int: int = 0
+
+
+def _lead(names: List[str], first: List[str]) -> List[str]:
+    """``names`` reordered so that those in ``first`` come first, in the order of ``first``."""
+    return [x for x in first if x in names] + [x for x in names if x not in first]
+
+
+def plan_exchange(plant: Slave, ctrl: Slave, conns: Sequence[Connection]) -> Exchange:
+    """The batches, one fmi2Get/fmi2Set per FMU, type and step: all plant outputs (read), v_target
+    and the connected controller inputs (write), all controller outputs (read), the connected plant
+    inputs (write).
+
+    Nothing is copied between the FMUs: every batch reads or writes a slice of one row buffer, and
+    the outputs are fetched in an order that puts each connected signal where the receiving FMU's
+    batch reads it (the plant outputs that feed the controller first, in the controller's order,
+    right behind v_target; the controller outputs that feed the plant first, in the plant's order).
+    The row buffer is recorded with one copy per step (:class:`Recorder`)."""
+    p_out = plant.by_type(plant.names("output"))
+    c_out = ctrl.by_type(ctrl.names("output"))
+    c_in = ctrl.by_type([c.name for c in conns if c.target == "controller"])
+    p_in = plant.by_type([c.name for c in conns if c.target == "plant"])
+    if V_TARGET not in c_in["Real"]:
+        raise ConnectionError_(f"{os.path.basename(ctrl.path)}: input {V_TARGET!r} is not a Real", ctrl.instance_name)
+    to_c = {t: [nm for nm in c_in[t] if nm != V_TARGET] for t in TYPES}
+    po = {t: _lead(p_out[t], to_c[t]) for t in TYPES}  # plant outputs, fetch order
+    co = {t: _lead(c_out[t], p_in[t]) for t in TYPES}  # controller outputs, fetch order
+    for t in TYPES:  # guaranteed by connect_by_name (same names, same types)
+        assert po[t][: len(to_c[t])] == to_c[t] and co[t][: len(p_in[t])] == p_in[t]
+    # Row: Reals [v_target | plant outputs | controller outputs], then C ints (Integers and
+    # Booleans) [plant Integers | plant Booleans | controller Integers | controller Booleans]
+    off = {("plant", "Real"): 1, ("controller", "Real"): 1 + len(po["Real"])}
+    nr = 1 + len(po["Real"]) + len(co["Real"])
+    ni = 0
+    for who, b in (("plant", po), ("controller", co)):
+        for t in ("Integer", "Boolean"):
+            off[who, t] = ni
+            ni += len(b[t])
+    row = (ctypes.c_double * (nr + (ni + 1) // 2))()
+
+    def batch(s, fn, t, names, start):
+        vr = (ctypes.c_uint * len(names))(*[s.vars[x].valueReference for x in names])
+        byte = start * 8 if t == "Real" else 8 * nr + start * 4
+        return fn[t], vr, len(names), (_ctype[t] * len(names)).from_buffer(row, byte)
+
+    ex = Exchange(
+        p_gets=[batch(plant, plant.f_get, t, po[t], off["plant", t]) for t in TYPES if po[t]],
+        c_sets=[
+            batch(ctrl, ctrl.f_set, t, [V_TARGET] + to_c[t], 0)
+            if t == "Real"
+            else batch(ctrl, ctrl.f_set, t, to_c[t], off["plant", t])
+            for t in TYPES
+            if c_in[t]
+        ],
+        c_gets=[batch(ctrl, ctrl.f_get, t, co[t], off["controller", t]) for t in TYPES if co[t]],
+        p_sets=[batch(plant, plant.f_set, t, p_in[t], off["controller", t]) for t in TYPES if p_in[t]],
+        row=row,
+        pattern={
+            d: {t: len(b[t]) for t in TYPES if b[t]}
+            for d, b in (("plant_get", po), ("controller_set", c_in), ("controller_get", co), ("plant_set", p_in))
+        },
+        plant=plant,
+        ctrl=ctrl,
+        p_out=p_out,
+        c_out=c_out,
+        fetch={"plant": po, "controller": co},
+        offset=off,
+        n_real=nr,
+        n_int=ni,
+    )
+    for s in (plant, ctrl):  # the call's name for a status message (looked up only when a status is not OK)
+        for t in TYPES:
+            ex.what[id(s.f_get[t])] = f"fmi2Get{t}"
+            ex.what[id(s.f_set[t])] = f"fmi2Set{t}"
+    return ex
+
+
+def communication_points(t_start: float, h: float, n: int) -> List[float]:
+    """The n communication points passed to the FMUs, accumulated as t_k = t_(k-1) + h, the way the
+    FMUs advance their own time, so currentCommunicationPoint always equals the end of the last step."""
+    points, acc = [], float(t_start)
+    for _ in range(n):
+        points.append(acc)
+        acc += h
+    return points
+
+
+class Input:
+    """The master's input v_target at the n communication points from t_start (FMPy's Input).
+
+    points: the communication points passed to the FMUs (:func:`communication_points`); times: the
+    recorded time axis (the same to 1e-9 s, rounded); values: v_target at each step, at t_k, or at
+    t_(k-1) with the Jacobi exchange (the controller gets it one step late); as a list in ``list``."""
+
+    def __init__(self, v_target: Callable, t_start: float, h: float, n: int, jacobi: bool = False):
+        self.points = communication_points(t_start, h, n)
+        self.times = np.round(t_start + np.arange(n) * h, 9)
+        self.values = np.asarray(v_target(np.maximum(self.times - h, t_start) if jacobi else self.times), dtype=float)
+        self.list = self.values.tolist()
+
+
+class Recorder:
+    """n rows of the exchange's row buffer, one copy per step: row k at bytes [k size, (k + 1) size)."""
+
+    def __init__(self, row: ctypes.Array, n: int):
+        self.n = n
+        self.size = ctypes.sizeof(row)
+        self.buf = np.empty(n * self.size, dtype=np.uint8)
+        self.view = memoryview(self.buf)
+        self.row_view = memoryview(row).cast("B")
+
+    def reals(self, n_real: int) -> np.ndarray:
+        """The Reals of every row, (n, n_real)."""
+        return np.ndarray((self.n, n_real), np.float64, buffer=self.buf, strides=(self.size, 8))
+
+    def ints(self, n_real: int, n_int: int) -> np.ndarray:
+        """The C ints (Integers and Booleans) of every row, (n, n_int)."""
+        return np.ndarray((self.n, n_int), np.int32, buffer=self.buf, offset=8 * n_real, strides=(self.size, 4))
+
+
+def _run_steps(plant: Slave, ctrl: Slave, ex: Exchange, points, values, h: float, jacobi: bool, rec, o: int) -> int:
+    """Steps at the given communication points with the given v_target values; each step's row goes
+    to ``rec`` (a Recorder's view, from byte ``o``) unless it is None. Returns the next byte."""
+    p_gets, c_sets, c_gets, p_sets, row, what = ex.p_gets, ex.c_sets, ex.c_gets, ex.p_sets, ex.row, ex.what
+    pc, cc = plant.fmu.component, ctrl.fmu.component
+    p_step, c_step = plant.f_doStep, ctrl.f_doStep
+    row_view = memoryview(row).cast("B")
+    sz = len(row_view)
+    for tk, vk in zip(points, values):
+        for f, vr, m, buf in p_gets:
+            if st := f(pc, vr, m, buf):
+                plant.check(f"{what.get(id(f), 'fmi2Get')} at t = {tk:.2f} s", st)
+        row[0] = vk
+        for f, vr, m, buf in c_sets:
+            if st := f(cc, vr, m, buf):
+                ctrl.check(f"{what.get(id(f), 'fmi2Set')} at t = {tk:.2f} s", st)
+        if not jacobi and (st := c_step(cc, tk, h, 1)):
+            ctrl.check(f"fmi2DoStep(t = {tk:.2f} s, h = {h} s)", st)
+        for f, vr, m, buf in c_gets:
+            if st := f(cc, vr, m, buf):
+                ctrl.check(f"{what.get(id(f), 'fmi2Get')} at t = {tk:.2f} s", st)
+        for f, vr, m, buf in p_sets:
+            if st := f(pc, vr, m, buf):
+                plant.check(f"{what.get(id(f), 'fmi2Set')} at t = {tk:.2f} s", st)
+        if jacobi and (st := c_step(cc, tk, h, 1)):
+            ctrl.check(f"fmi2DoStep(t = {tk:.2f} s, h = {h} s)", st)
+        if st := p_step(pc, tk, h, 1):
+            plant.check(f"fmi2DoStep(t = {tk:.2f} s, h = {h} s)", st)
+        if rec is not None:
+            rec[o : o + sz] = row_view
+            o += sz
+    return o
+
+
+def step_loop(
+    plant: Slave,
+    ctrl: Slave,
+    ex: Exchange,
+    points: Sequence[float],
+    values: Sequence[float],
+    h: float,
+    jacobi: bool = False,
+    recorder: Optional[Recorder] = None,
+    progress: Optional[Callable[[int, int, float], None]] = None,
+) -> Tuple[float, float]:
+    """The co-simulation's stepping loop over the communication points (FMPy's simulateCS loop).
+
+    Each step (module documentation): read the plant outputs -> set v_target (``values``) and the
+    controller inputs -> controller doStep -> read the controller outputs -> set the plant inputs
+    -> plant doStep; with ``jacobi`` the controller steps after the plant inputs are set. Every
+    status other than OK goes through the FMU's ``check`` (a warning is logged, an error raises
+    FmuError). The row goes to ``recorder`` when given; ``progress(k, n, t)`` is called about 200
+    times. Returns the wall time and the thread's CPU time of the loop [s]."""
+    n = len(points)
+    chunk = max(1, n // 200) if progress is not None else max(n, 1)
+    rec = recorder.view if recorder is not None else None
+    o = 0
+    c0 = _time.thread_time()
+    t0 = _time.perf_counter()
+    for k0 in range(0, n, chunk):
+        if progress is not None:
+            progress(k0, n, points[k0])
+        o = _run_steps(plant, ctrl, ex, points[k0 : k0 + chunk], values[k0 : k0 + chunk], h, jacobi, rec, o)
+    return _time.perf_counter() - t0, _time.thread_time() - c0
+
+
+def record_table(ex: Exchange, recorder: Recorder, inp: Input) -> Tuple[np.ndarray, Dict[str, str]]:
+    """The recording as a structured array and the unit of each column ("" when none). Columns in
+    the model descriptions' order: time, v_target, plant Reals, controller Reals, plant Integers,
+    plant Booleans, controller Integers, controller Booleans; a controller output with the name of
+    a plant output is ``controller.<name>``."""
+    rec_r = recorder.reals(ex.n_real)
+    rec_i = recorder.ints(ex.n_real, ex.n_int)
+    pos = {}
+    for who, fetch in ex.fetch.items():
+        for t in TYPES:
+            for i, nm in enumerate(fetch[t]):
+                pos[who, nm] = ex.offset[who, t] + i
+    real_cols = [("plant", nm) for nm in ex.p_out["Real"]] + [("controller", nm) for nm in ex.c_out["Real"]]
+    int_cols = [("plant", nm) for nm in ex.p_out["Integer"] + ex.p_out["Boolean"]] + [
+        ("controller", nm) for nm in ex.c_out["Integer"] + ex.c_out["Boolean"]
+    ]
+    dtype = [("time", np.float64), (V_TARGET, np.float64)]
+    seen = {"time", V_TARGET}
+    units = {"time": "s", V_TARGET: unit_of(ex.ctrl.vars[V_TARGET])}
+    fields = []
+    for cols, arr, typ in ((real_cols, rec_r, np.float64), (int_cols, rec_i, np.int32)):
+        for who, nm in cols:
+            key = nm if nm not in seen else f"controller.{nm}"
+            seen.add(key)
+            units[key] = unit_of((ex.plant if who == "plant" else ex.ctrl).vars[nm])
+            dtype.append((key, typ))
+            fields.append((key, arr, pos[who, nm]))
+    data = np.empty(recorder.n, dtype=dtype)
+    data["time"] = inp.times
+    data[V_TARGET] = inp.values
+    for key, arr, i in fields:
+        data[key] = arr[:, i]
+    return data, units
+
+
 def simulate(
     plant_path: str,
     controller_path: str,
     v_target: Callable,
     t_stop: float,
-    h: float = STEP_S,
-    plant_params: Optional[Mapping[str, object]] = None,
-    controller_params: Optional[Mapping[str, object]] = None,
-    progress: Optional[Callable[[int, int, float], None]] = None,
-    debug_logging: bool = False,
-    jacobi: bool = False,
-    t_start: float = 0.0,
-    log_categories=None,
-    log_sink: Optional[Callable[[str, str, str, str], None]] = None,
+    options: Optional[SimulationOptions] = None,
+    **kw,
 ) -> SimulationResult:
     """Co-simulate plant and controller from t_start (default 0) to t_stop with step h.
 
-    jacobi: exchange values Jacobi-style, as FMPy's ``simulate_ssp`` does:
-    at each communication point both FMUs are set from the outputs read
-    after the previous step and then both step, so the plant applies the
-    controller's commands one step late, and the controller gets v_target
-    one step late too. The default (False) is Gauss-Seidel: controller
-    first, then the plant on the commands just computed.
+    options: a :class:`SimulationOptions`; its fields may also be given as keywords (h=...,
+    plant_params=..., controller_params=..., progress=..., debug_logging=..., jacobi=...,
+    t_start=..., log_categories=..., log_sink=...), which replace those of ``options``.
+    The run: :func:`plan_exchange`, :class:`Input`, :func:`step_loop` into a :class:`Recorder`,
+    :func:`record_table`.
 
     v_target: function of time (array) -> m/s, e.g. ``Cycle.v_target``.
-    plant_params / controller_params: start values by name, set before initialization.
-    progress(k, n, t): called about 200 times during the run.
     The plant starts at rest at t_start (its own rule; fmi2SetupExperiment passes t_start);
     for a window use ``simulate(..., t_stop=window[1]).crop(*window)`` (compute metrics first).
-    log_categories / log_sink / debug_logging: see the module's documentation; log_categories is a
-    list for both FMUs or a mapping {"plant": [...], "controller": [...]}.
     """
-    if not h > 0:
-        raise ValueError(f"step size {h} s: must be > 0")
-    n = int(round((t_stop - t_start) / h))
-    if n <= 0:
-        raise ValueError(f"start time {t_start} s to stop time {t_stop} s gives no step of {h} s")
-    plant_params = dict(plant_params or {})
-    controller_params = dict(controller_params or {})
+    opt = SimulationOptions.of(options, **kw)
+    n = opt.steps(t_stop)
+    plant_params = dict(opt.plant_params or {})
+    controller_params = dict(opt.controller_params or {})
+    cats = opt.categories()
     t_setup = _time.perf_counter()
     slaves: List[Slave] = []
     try:
-        cats = (
-            log_categories
-            if isinstance(log_categories, Mapping)
-            else {"plant": log_categories, "controller": log_categories}
-        )
-        cats = {k: list(v) if v else None for k, v in cats.items()}
-        plant = Slave(plant_path, "plant", debug_logging, cats.get("plant"), log_sink)
+        plant = Slave(plant_path, "plant", opt.debug_logging, cats.get("plant"), opt.log_sink)
         slaves.append(plant)
-        ctrl = Slave(controller_path, "controller", debug_logging, cats.get("controller"), log_sink)
+        ctrl = Slave(controller_path, "controller", opt.debug_logging, cats.get("controller"), opt.log_sink)
         slaves.append(ctrl)
         conns, warnings = connect_by_name(plant, ctrl)
         for w in warnings:
             log.warning(w)
         road, road_src = resolve_road_load(plant, plant_params)
         plant_start = {nm: plant.start_value(nm, plant_params) for nm in plant.names("parameter")}
-
-        # Batches, one fmi2Get/fmi2Set per FMU, type and step: all plant outputs (read), v_target
-        # and the connected controller inputs (write), all controller outputs (read), the connected
-        # plant inputs (write). Nothing is copied between the FMUs: every batch reads or writes a
-        # slice of one row buffer, and the outputs are fetched in an order that puts each connected
-        # signal where the receiving FMU's batch reads it (the plant outputs that feed the
-        # controller first, in the controller's order, right behind v_target; the controller
-        # outputs that feed the plant first, in the plant's order). The row buffer is recorded
-        # with one copy per step.
-        p_out = plant.by_type(plant.names("output"))
-        c_out = ctrl.by_type(ctrl.names("output"))
-        c_in = ctrl.by_type([c.name for c in conns if c.target == "controller"])
-        p_in = plant.by_type([c.name for c in conns if c.target == "plant"])
-        if V_TARGET not in c_in["Real"]:
-            raise ConnectionError_(
-                f"{os.path.basename(ctrl.path)}: input {V_TARGET!r} is not a Real", ctrl.instance_name
-            )
-        to_c = {t: [nm for nm in c_in[t] if nm != V_TARGET] for t in TYPES}
-
-        def lead(names, first):
-            return [x for x in first if x in names] + [x for x in names if x not in first]
-
-        po = {t: lead(p_out[t], to_c[t]) for t in TYPES}  # plant outputs, fetch order
-        co = {t: lead(c_out[t], p_in[t]) for t in TYPES}  # controller outputs, fetch order
-        for t in TYPES:  # guaranteed by connect_by_name (same names, same types)
-            assert po[t][: len(to_c[t])] == to_c[t] and co[t][: len(p_in[t])] == p_in[t]
-        # Row: Reals [v_target | plant outputs | controller outputs], then C ints (Integers and
-        # Booleans) [plant Integers | plant Booleans | controller Integers | controller Booleans]
-        off = {("plant", "Real"): 1, ("controller", "Real"): 1 + len(po["Real"])}
-        nr = 1 + len(po["Real"]) + len(co["Real"])
-        ni = 0
-        for who, b in (("plant", po), ("controller", co)):
-            for t in ("Integer", "Boolean"):
-                off[who, t] = ni
-                ni += len(b[t])
-        row = (ctypes.c_double * (nr + (ni + 1) // 2))()
-        sz = ctypes.sizeof(row)
-
-        def batch(s, fn, t, names, start):
-            vr = (ctypes.c_uint * len(names))(*[s.vars[x].valueReference for x in names])
-            byte = start * 8 if t == "Real" else 8 * nr + start * 4
-            return fn[t], vr, len(names), (_ctype[t] * len(names)).from_buffer(row, byte)
-
-        p_gets = [batch(plant, plant.f_get, t, po[t], off["plant", t]) for t in TYPES if po[t]]
-        c_sets = [
-            batch(ctrl, ctrl.f_set, t, [V_TARGET] + to_c[t], 0)
-            if t == "Real"
-            else batch(ctrl, ctrl.f_set, t, to_c[t], off["plant", t])
-            for t in TYPES
-            if c_in[t]
-        ]
-        c_gets = [batch(ctrl, ctrl.f_get, t, co[t], off["controller", t]) for t in TYPES if co[t]]
-        p_sets = [batch(plant, plant.f_set, t, p_in[t], off["controller", t]) for t in TYPES if p_in[t]]
-        # the call's name for a status message, by function object (looked up only when a status is not OK)
-        what = {}
-        for s in (plant, ctrl):
-            for t in TYPES:
-                what[id(s.f_get[t])] = f"fmi2Get{t}"
-                what[id(s.f_set[t])] = f"fmi2Set{t}"
-
-        plant.initialize(t_start, t_stop, plant_params)
-        ctrl.initialize(t_start, t_stop, controller_params)
+        ex = plan_exchange(plant, ctrl, conns)
+        plant.initialize(opt.t_start, t_stop, plant_params)
+        ctrl.initialize(opt.t_start, t_stop, controller_params)
         setup_s = _time.perf_counter() - t_setup
-
-        # communication points accumulated as t_k = t_(k-1) + h, the way the FMUs advance their own
-        # time, so currentCommunicationPoint always equals the end of the last step
-        times = np.empty(n)
-        acc = float(t_start)
-        for k in range(n):
-            times[k] = acc
-            acc += h
-        tl = times.tolist()  # the communication points passed to the FMUs
-        times = np.round(t_start + np.arange(n) * h, 9)  # the recorded time axis (the same to 1e-9 s, tidy)
-        vt = np.asarray(v_target(np.maximum(times - h, t_start) if jacobi else times), dtype=float)
-        vtl = vt.tolist()
-        rec = np.empty(n * sz, dtype=np.uint8)  # row k at bytes [k sz, (k + 1) sz)
-        rec_mv = memoryview(rec)
-        row_mv = memoryview(row).cast("B")
-
-        pc, cc = plant.fmu.component, ctrl.fmu.component
-        p_step, c_step = plant.f_doStep, ctrl.f_doStep
-        chunk = max(1, n // 200) if progress is not None else n
-        o = 0
-
-        c0 = _time.thread_time()
-        t0 = _time.perf_counter()
-        for k0 in range(0, n, chunk):
-            if progress is not None:
-                progress(k0, n, tl[k0])
-            for tk, vk in zip(tl[k0 : k0 + chunk], vtl[k0 : k0 + chunk]):
-                for f, vr, m, buf in p_gets:
-                    st = f(pc, vr, m, buf)
-                    if st:
-                        plant.check(f"{what[id(f)]} at t = {tk:.2f} s", st)
-                row[0] = vk
-                for f, vr, m, buf in c_sets:
-                    st = f(cc, vr, m, buf)
-                    if st:
-                        ctrl.check(f"{what[id(f)]} at t = {tk:.2f} s", st)
-                if not jacobi:
-                    st = c_step(cc, tk, h, 1)
-                    if st:
-                        ctrl.check(f"fmi2DoStep(t = {tk:.2f} s, h = {h} s)", st)
-                for f, vr, m, buf in c_gets:
-                    st = f(cc, vr, m, buf)
-                    if st:
-                        ctrl.check(f"{what[id(f)]} at t = {tk:.2f} s", st)
-                for f, vr, m, buf in p_sets:
-                    st = f(pc, vr, m, buf)
-                    if st:
-                        plant.check(f"{what[id(f)]} at t = {tk:.2f} s", st)
-                if jacobi:
-                    st = c_step(cc, tk, h, 1)
-                    if st:
-                        ctrl.check(f"fmi2DoStep(t = {tk:.2f} s, h = {h} s)", st)
-                st = p_step(pc, tk, h, 1)
-                if st:
-                    plant.check(f"fmi2DoStep(t = {tk:.2f} s, h = {h} s)", st)
-                rec_mv[o : o + sz] = row_mv
-                o += sz
-        elapsed = _time.perf_counter() - t0
-        elapsed_cpu = _time.thread_time() - c0
-        if progress is not None:
-            progress(n, n, t_start + n * h)
+        inp = Input(v_target, opt.t_start, opt.h, n, opt.jacobi)
+        recorder = Recorder(ex.row, n)
+        elapsed, elapsed_cpu = step_loop(
+            plant, ctrl, ex, inp.points, inp.list, opt.h, opt.jacobi, recorder, opt.progress
+        )
+        if opt.progress is not None:
+            opt.progress(n, n, opt.t_start + n * opt.h)
     finally:
         for s in reversed(slaves):
             s.free()
-    fmu_log = {s.instance_name: dict(s.log_counts) for s in slaves}
-
-    # structured array, columns in the model descriptions' order: time, v_target, plant Reals,
-    # controller Reals, plant Integers, plant Booleans, controller Integers, controller Booleans
-    rec_r = np.ndarray((n, nr), np.float64, buffer=rec, strides=(sz, 8))
-    rec_i = np.ndarray((n, ni), np.int32, buffer=rec, offset=8 * nr, strides=(sz, 4))
-    pos = {}
-    for who, fetch in (("plant", po), ("controller", co)):
-        for t in TYPES:
-            for i, nm in enumerate(fetch[t]):
-                pos[who, nm] = off[who, t] + i
-    real_cols = [("plant", nm) for nm in p_out["Real"]] + [("controller", nm) for nm in c_out["Real"]]
-    int_cols = [("plant", nm) for nm in p_out["Integer"] + p_out["Boolean"]] + [
-        ("controller", nm) for nm in c_out["Integer"] + c_out["Boolean"]
-    ]
-    dtype = [("time", np.float64), (V_TARGET, np.float64)]
-    seen = {"time", V_TARGET}
-    units = {"time": "s", V_TARGET: unit_of(ctrl.vars[V_TARGET])}
-    fields = []
-    for cols, arr, typ in ((real_cols, rec_r, np.float64), (int_cols, rec_i, np.int32)):
-        for who, nm in cols:
-            key = nm if nm not in seen else f"controller.{nm}"
-            seen.add(key)
-            units[key] = unit_of((plant if who == "plant" else ctrl).vars[nm])
-            dtype.append((key, typ))
-            fields.append((key, arr, pos[who, nm]))
-    data = np.empty(n, dtype=dtype)
-    data["time"] = times
-    data[V_TARGET] = vt
-    for key, arr, i in fields:
-        data[key] = arr[:, i]
-    res = SimulationResult(
+    data, units = record_table(ex, recorder, inp)
+    return SimulationResult(
         data=data,
-        h=h,
+        h=opt.h,
         plant_path=os.path.abspath(plant_path),
         controller_path=os.path.abspath(controller_path),
         connections=conns,
@@ -760,13 +897,12 @@ def simulate(
         controller_name=os.path.splitext(os.path.basename(controller_path))[0],
         plant_start=plant_start,
         elapsed_cpu_s=elapsed_cpu,
-        t_start=float(t_start),
+        t_start=float(opt.t_start),
         plant_model=plant.md.modelName,
         controller_model=ctrl.md.modelName,
         plant_guid=plant.md.guid,
         controller_guid=ctrl.md.guid,
         log_categories=cats,
-        fmu_log=fmu_log,
+        fmu_log={s.instance_name: dict(s.log_counts) for s in slaves},
         units=units,
     )
-    return res
