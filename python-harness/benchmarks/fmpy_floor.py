@@ -4,13 +4,15 @@ cheapest loop FMPy allows for the same call pattern.
 * harness: ``dht_harness.master.simulate`` of DhtPlant.fmu + a controller FMU over the whole
   cycle (180,000 steps of 10 ms); its ``elapsed_s`` (the stepping loop, recording included) and
   ``elapsed_cpu_s`` (the same loop in CPU time of the thread).
-* floor: two DhtPassthrough.fmu instances stepped by a bare Python loop that makes, per step,
-  exactly the FMI calls the harness makes (the same functions, the same number of
-  fmi2Get/fmi2Set calls per FMU and type, the same vector lengths, two fmi2DoStep), through the
-  same raw ctypes functions of FMPy's FMU2Slave, into ctypes arrays allocated once, checking
-  every status; nothing else (no copies between the FMUs, no recording). The vector lengths come
-  from the real FMUs' model descriptions with the harness's own connection rule, and the value
-  references of the pass-through are repeated to reach them.
+* floor: two DhtPassthrough.fmu instances stepped by the harness's own step loop
+  (``dht_harness.master.step_loop``) without a recorder, making per step exactly the FMI calls
+  the harness makes (the same functions, the same number of fmi2Get/fmi2Set calls per FMU and
+  type, the same vector lengths, two fmi2DoStep), through the same raw ctypes functions of FMPy's
+  FMU2Slave, into ctypes arrays allocated once, checking every status; nothing else (no copies
+  between the FMUs, no recording; v_target, 0, is stored into a one-value row). The vector
+  lengths come from the real FMUs' model descriptions with the harness's own exchange plan
+  (``master.plan_exchange``), and the value references of the pass-through are repeated to
+  reach them.
 
 The two are interleaved in one process (harness, floor, harness, floor, ...; the order
 alternates) and the median of N repetitions is reported, by the wall clock and by the
@@ -28,11 +30,19 @@ import json
 import os
 import statistics
 import sys
-import time
 from itertools import cycle as _cycle, islice
 
 from dht_harness.cycle import load_wltc
-from dht_harness.master import STEP_S, TYPES, V_TARGET, Slave, connect_by_name, simulate
+from dht_harness.master import (
+    STEP_S,
+    Exchange,
+    Slave,
+    communication_points,
+    connect_by_name,
+    plan_exchange,
+    simulate,
+    step_loop,
+)
 
 # value references of DhtPassthrough (tests/passthrough-fmu/src/lib.rs)
 PT_OUT = {"Real": [20, 21, 22, 23, 26, 27], "Integer": [24, 28], "Boolean": [25]}
@@ -46,15 +56,7 @@ def call_pattern(plant_path: str, controller_path: str) -> dict:
     ctrl = Slave(controller_path, "controller")
     try:
         conns, _ = connect_by_name(plant, ctrl)
-        p_out = plant.by_type(plant.names("output"))
-        c_in = ctrl.by_type([c.name for c in conns if c.target == "controller"])
-        c_out = ctrl.by_type(ctrl.names("output"))
-        p_in = plant.by_type([c.name for c in conns if c.target == "plant"])
-        assert V_TARGET in c_in["Real"]
-        return {
-            d: {t: len(b[t]) for t in TYPES if b[t]}
-            for d, b in (("plant_get", p_out), ("controller_set", c_in), ("controller_get", c_out), ("plant_set", p_in))
-        }
+        return plan_exchange(plant, ctrl, conns).pattern
     finally:
         ctrl.free()
         plant.free()
@@ -68,53 +70,23 @@ def _batch(slave: Slave, kind: str, typ: str, n: int):
     return f, vr, n, buf
 
 
-def timed_call_loop(plant: Slave, ctrl: Slave, p_gets, c_sets, c_gets, p_sets, times, h: float):
-    """The harness's per-step call pattern, nothing else: get plant outputs, set controller
-    inputs, controller doStep, get controller outputs, set plant inputs, plant doStep.
-    Each batch is (raw fmi2 function, vr array, n, value buffer). Returns (wall s, CPU s)."""
-    pc, cc = plant.fmu.component, ctrl.fmu.component
-    p_step, c_step = plant.f_doStep, ctrl.f_doStep
-    c0 = time.thread_time()
-    t0 = time.perf_counter()
-    for tk in times:
-        for f, vr, m, buf in p_gets:
-            if f(pc, vr, m, buf):
-                plant.fail("fmi2Get", 3)
-        for f, vr, m, buf in c_sets:
-            if f(cc, vr, m, buf):
-                ctrl.fail("fmi2Set", 3)
-        if c_step(cc, tk, h, 1):
-            ctrl.fail("fmi2DoStep", 3)
-        for f, vr, m, buf in c_gets:
-            if f(cc, vr, m, buf):
-                ctrl.fail("fmi2Get", 3)
-        for f, vr, m, buf in p_sets:
-            if f(pc, vr, m, buf):
-                plant.fail("fmi2Set", 3)
-        if p_step(pc, tk, h, 1):
-            plant.fail("fmi2DoStep", 3)
-    wall = time.perf_counter() - t0
-    return wall, time.thread_time() - c0
-
-
 def floor_run(passthrough: str, pattern: dict, n_steps: int, h: float = STEP_S):
-    """(wall s, thread CPU s) of the bare loop over n_steps with the harness's call pattern on two
-    pass-through FMUs."""
+    """(wall s, thread CPU s) of the harness's step loop (``master.step_loop``, without a recorder)
+    over n_steps with the harness's call pattern on two pass-through FMUs: each batch has its own
+    buffer, so nothing passes between the FMUs but v_target's store into the row."""
     a = Slave(passthrough, "plant")
     b = Slave(passthrough, "controller")
     try:
         a.initialize(0.0, n_steps * h, {})
         b.initialize(0.0, n_steps * h, {})
-        p_gets = [_batch(a, "get", t, n) for t, n in pattern["plant_get"].items()]
-        c_sets = [_batch(b, "set", t, n) for t, n in pattern["controller_set"].items()]
-        c_gets = [_batch(b, "get", t, n) for t, n in pattern["controller_get"].items()]
-        p_sets = [_batch(a, "set", t, n) for t, n in pattern["plant_set"].items()]
-        times = []
-        acc = 0.0
-        for _ in range(n_steps):
-            times.append(acc)
-            acc += h
-        return timed_call_loop(a, b, p_gets, c_sets, c_gets, p_sets, times, h)
+        ex = Exchange(
+            p_gets=[_batch(a, "get", t, n) for t, n in pattern["plant_get"].items()],
+            c_sets=[_batch(b, "set", t, n) for t, n in pattern["controller_set"].items()],
+            c_gets=[_batch(b, "get", t, n) for t, n in pattern["controller_get"].items()],
+            p_sets=[_batch(a, "set", t, n) for t, n in pattern["plant_set"].items()],
+            row=(ctypes.c_double * 1)(),
+        )
+        return step_loop(a, b, ex, communication_points(0.0, h, n_steps), [0.0] * n_steps, h)
     finally:
         b.free()
         a.free()

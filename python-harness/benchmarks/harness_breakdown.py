@@ -3,13 +3,14 @@
 Runs, interleaved and on the real FMUs (DhtPlant + a controller), over the same steps:
 
 * floor   - fmpy_floor.floor_run: the same calls on two DhtPassthrough instances;
-* calls   - only the harness's FMI calls (same functions, batches, vector lengths), no copies,
-            no recording: the FMPy floor with the real models' compute in it;
+* calls   - the harness's step loop (``master.step_loop``) on its own exchange plan without a
+            recorder: its FMI calls (same functions, batches, vector lengths) on the row buffer,
+            v_target = 0, no recording: the FMPy floor with the real models' compute in it;
 * harness - ``dht_harness.master.simulate`` (elapsed_s / elapsed_cpu_s of its stepping loop;
             its loop is copy-free: the batches read and write one row buffer, recorded with
             one copy per step).
 
-harness - calls is the harness's own work per step (the row copy, v_target, the loop);
+harness - calls is the harness's own work per step (the row copy into the recording);
 calls - floor is the real models' compute seen from Python. Each is timed by the wall clock
 and by the thread's CPU clock (``time.thread_time``).
 
@@ -24,53 +25,24 @@ import os
 import statistics
 import sys
 
-import numpy as np
-
 from dht_harness.cycle import load_wltc
-from dht_harness.master import STEP_S, TYPES, Slave, connect_by_name, simulate
+from dht_harness.master import STEP_S, Slave, communication_points, connect_by_name, plan_exchange, simulate, step_loop
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from fmpy_floor import call_pattern, floor_run, timed_call_loop  # noqa: E402
-
-
-def _setup(plant_path, ctrl_path, t_stop):
-    plant = Slave(plant_path, "plant")
-    ctrl = Slave(ctrl_path, "controller")
-    conns, _ = connect_by_name(plant, ctrl)
-    plant.initialize(0.0, t_stop, {})
-    ctrl.initialize(0.0, t_stop, {})
-    return plant, ctrl, conns
-
-
-def _times(n, h):
-    tl, acc = [], 0.0
-    for _ in range(n):
-        tl.append(acc)
-        acc += h
-    return tl, np.round(np.arange(n) * h, 9)
+from fmpy_floor import call_pattern, floor_run  # noqa: E402
 
 
 def calls_only(plant_path, ctrl_path, cycle, n, h=STEP_S):
-    plant, ctrl, conns = _setup(plant_path, ctrl_path, n * h)
+    """(wall s, thread CPU s) of the harness's step loop on the real FMUs without a recorder: the
+    harness's batches on its row buffer (``master.plan_exchange``), v_target = 0."""
+    plant = Slave(plant_path, "plant")
+    ctrl = Slave(ctrl_path, "controller")
     try:
-        p_out = plant.by_type(plant.names("output"))
-        c_in = ctrl.by_type([c.name for c in conns if c.target == "controller"])
-        c_out = ctrl.by_type(ctrl.names("output"))
-        p_in = plant.by_type([c.name for c in conns if c.target == "plant"])
-        mk = lambda s, names, kind: [
-            (
-                (s.f_get if kind == "get" else s.f_set)[t],
-                s.batch(t, names[t]).vr,  # noqa: E731
-                len(names[t]),
-                s.batch(t, names[t]).buf,
-            )
-            for t in TYPES
-            if names[t]
-        ]
-        p_gets, c_sets = mk(plant, p_out, "get"), mk(ctrl, c_in, "set")
-        c_gets, p_sets = mk(ctrl, c_out, "get"), mk(plant, p_in, "set")
-        tl, _ = _times(n, h)
-        return timed_call_loop(plant, ctrl, p_gets, c_sets, c_gets, p_sets, tl, h)
+        conns, _ = connect_by_name(plant, ctrl)
+        ex = plan_exchange(plant, ctrl, conns)
+        plant.initialize(0.0, n * h, {})
+        ctrl.initialize(0.0, n * h, {})
+        return step_loop(plant, ctrl, ex, communication_points(0.0, h, n), [0.0] * n, h)
     finally:
         ctrl.free()
         plant.free()
