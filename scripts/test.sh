@@ -4,6 +4,9 @@
 #   2. check the committed modelDescription/ copies against the code, the
 #      formatting of the Rust sources (cargo fmt --all --check) and the lints
 #      (cargo clippy --workspace --all-targets -- -D warnings: any finding fails),
+#      and the Python harness's lints and formatting (ruff check, ruff format
+#      --check on python-harness: src, tests, benchmarks; configuration in
+#      python-harness/pyproject.toml; any finding fails),
 #   3. run every Rust test of the workspace in release mode,
 #   4. run a short valgrind memory check of the four FMUs (scripts/memcheck.sh),
 #   5. run the Python tests (FMPy validation and co-simulation of dist/*.fmu).
@@ -29,6 +32,10 @@ cargo fmt --all --check
 
 step "cargo clippy --workspace --all-targets -- -D warnings"
 cargo clippy --workspace --all-targets -- -D warnings
+
+step "ruff check and ruff format --check python-harness (python-harness/pyproject.toml)"
+"$PYTHON" -m ruff check python-harness
+"$PYTHON" -m ruff format --check python-harness
 
 read -r -a cargo_test_args <<<"${DHT_CARGO_TEST_ARGS:---workspace}"
 step "cargo test ${cargo_test_args[*]} --release"
