@@ -782,15 +782,19 @@ def _run_native(spec: Mapping[str, object], plant: str, ctrl: str) -> Dict[str, 
     r = native.evaluate(binary, req, float(spec.get("timeout_s") or native.TIMEOUT_DEFAULT_S))
     if r.get("status") != "ok":
         raise RuntimeError(r.get("message") or f"dht-master serve: {r}")
-    m = r["metrics"]
+    return _task_row(r["metrics"], r.get("engine_stalls"), r.get("cosim_s"))
+
+
+def _task_row(m: Mapping[str, object], engine_stalls, cosim_s) -> Dict[str, object]:
+    """The result of a task that ran: its events, paper event and summary from the metrics ``m``."""
     return dict(
         status="ok",
         message="",
         events=m["events"],
         paper_event=m["paper_event"],
         summary=m["summary"],
-        engine_stalls=r.get("engine_stalls"),
-        cosim_s=r.get("cosim_s"),
+        engine_stalls=engine_stalls,
+        cosim_s=cosim_s,
     )
 
 
@@ -827,15 +831,7 @@ def _run_fmpy(spec: Mapping[str, object], plant: str, ctrl: str) -> Dict[str, ob
     if window:
         data = data[(data["time"] >= window[0] - 1e-9) & (data["time"] <= window[1] + 1e-9)]
     stalls = int(data["n_stall"][-1] - data["n_stall"][0]) if "n_stall" in data.dtype.names else None
-    return dict(
-        status="ok",
-        message="",
-        events=m["events"],
-        paper_event=m["paper_event"],
-        summary=m["summary"],
-        engine_stalls=stalls,
-        cosim_s=res.elapsed_s,
-    )
+    return _task_row(m, stalls, res.elapsed_s)
 
 
 def _log_categories(path: str) -> List[str]:
