@@ -1156,183 +1156,174 @@ def _global_options(p: argparse.ArgumentParser, top: bool):
     p.add_argument("--debug", action="store_true", default=d(False), help="show tracebacks and debug messages")
 
 
-def build_parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(
-        prog="dht-harness",
-        description="Co-simulate DhtPlant.fmu with DHT controller FMUs through FMPy over a drive cycle "
-        "(WLTC class 3b by default), evaluate every electric-to-hybrid mode switch (jerk, slip work, "
-        "switch time) and compare the controllers (and, on WLTC class 3b, the paper's figures).",
-        epilog="Examples:\n"
-        "  dht-harness compare                          both controllers, whole WLTC: tables, results/\n"
-        "  dht-harness compare --plant-params ideal     ... on the idealised plant (the README's tables)\n"
-        "  dht-harness compare --controller a.fmu --controller b.fmu --controller c.fmu\n"
-        "  dht-harness run --window 590:620 --output-interval 0.01   one controller, the paper's event\n"
-        "  dht-harness run --cycle ramp.csv --vehicle car.toml       own trace and vehicle\n"
-        "  dht-harness run --start-values plant.m 2100 controller.m_veh 2100\n"
-        "  dht-harness params dist/DhtPlant.fmu         every parameter with unit, start, min, max\n"
-        "  dht-harness ssp --check 620 --plant-params ideal   write dist/DhtSystem.ssp, run it with FMPy\n\n"
-        f"FMUs: --plant/--controller, else ${ENV_FMU_DIR}, ./dist, the checkout's dist/ or the package's "
-        "copy. Exit status: 0 done, 2 bad input or an FMU error, 130 interrupted.",
-        formatter_class=argparse.RawDescriptionHelpFormatter,
+def _plant_opt(sp):
+    sp.add_argument("--plant", metavar="FMU", help=f"plant FMU (default: {FMU_FILES['plant']} found as below)")
+
+
+def _plant_params_opt(sp):
+    sp.add_argument(
+        "--plant-params",
+        metavar="FILE_OR_NAME",
+        help="SSP 1.0 parameter-value file (.ssv) whose values are set as plant start values "
+        "before initialization, or the name of a preset shipped with the harness "
+        "(ideal, realistic); checked against the plant's modelDescription first",
     )
-    p.add_argument("--version", action="version", version=f"%(prog)s {__version__}")
-    _global_options(p, top=True)
-    sub = p.add_subparsers(dest="command", metavar="COMMAND")
 
-    def command(name, **kw):
-        sp = sub.add_parser(name, formatter_class=argparse.RawDescriptionHelpFormatter, **kw)
-        _global_options(sp, top=False)
-        return sp
 
-    def plant_opt(sp):
-        sp.add_argument("--plant", metavar="FMU", help=f"plant FMU (default: {FMU_FILES['plant']} found as below)")
+def _cycle_opts(sp):
+    """The options of the cycle and the experiment."""
+    g = sp.add_argument_group("cycle and experiment (FMPy's option names)")
+    g.add_argument(
+        "--cycle",
+        metavar="CSV",
+        help="own speed trace (columns time_s, speed_kmh) instead of the "
+        "WLTC class 3b trace shipped with the project; the paper's figures are shown only for "
+        "WLTC class 3b, recognised by its samples' checksum",
+    )
+    g.add_argument(
+        "--start-time",
+        type=float,
+        metavar="T0",
+        help="start of the co-simulation [s]; the plant starts there at rest (default: the cycle's first sample, 0)",
+    )
+    g.add_argument("--stop-time", type=float, metavar="T1", help="end [s] (default: the cycle's last sample)")
+    g.add_argument(
+        "--window",
+        metavar="T0:T1",
+        help="simulate from the start time to T1 and record only T0..T1 [s] (events starting inside it)",
+    )
+    g.add_argument(
+        "--step-size",
+        type=float,
+        metavar="H",
+        help=f"communication step [s] (default {STEP_DEFAULT_S:g}; the controllers take whole "
+        "multiples of their 10 ms sample)",
+    )
+    g.add_argument(
+        "--jacobi",
+        action="store_true",
+        help="exchange values Jacobi-style like fmpy.ssp.simulate_ssp (the plant gets the "
+        "commands one step late) instead of controller-then-plant",
+    )
 
-    def plant_params_opt(sp):
-        sp.add_argument(
-            "--plant-params",
-            metavar="FILE_OR_NAME",
-            help="SSP 1.0 parameter-value file (.ssv) whose values are set as plant start values "
-            "before initialization, or the name of a preset shipped with the harness "
-            "(ideal, realistic); checked against the plant's modelDescription first",
-        )
 
-    def sim_opts(sp):
-        g = sp.add_argument_group("cycle and experiment (FMPy's option names)")
-        g.add_argument(
-            "--cycle",
-            metavar="CSV",
-            help="own speed trace (columns time_s, speed_kmh) instead of the "
-            "WLTC class 3b trace shipped with the project; the paper's figures are shown only for "
-            "WLTC class 3b, recognised by its samples' checksum",
-        )
-        g.add_argument(
-            "--start-time",
-            type=float,
-            metavar="T0",
-            help="start of the co-simulation [s]; the plant starts there at rest (default: the cycle's "
-            "first sample, 0)",
-        )
-        g.add_argument("--stop-time", type=float, metavar="T1", help="end [s] (default: the cycle's last sample)")
-        g.add_argument(
-            "--window",
-            metavar="T0:T1",
-            help="simulate from the start time to T1 and record only T0..T1 [s] (events starting inside it)",
-        )
-        g.add_argument(
-            "--step-size",
-            type=float,
-            metavar="H",
-            help=f"communication step [s] (default {STEP_DEFAULT_S:g}; the controllers take whole "
-            "multiples of their 10 ms sample)",
-        )
-        g.add_argument(
-            "--jacobi",
-            action="store_true",
-            help="exchange values Jacobi-style like fmpy.ssp.simulate_ssp (the plant gets the "
-            "commands one step late) instead of controller-then-plant",
-        )
-        g = sp.add_argument_group(
-            "start values (the last wins: --plant-params, --vehicle, --plant-param / "
-            "--controller-param, --start-values)"
-        )
-        plant_params_opt(g)
-        g.add_argument(
-            "--vehicle",
-            metavar="TOML",
-            help="vehicle description file: plant parameters, set together "
-            "with the controllers' copies of them (mass, ratios, clutch, inertias); "
-            "`dht-harness params --vehicle-template` writes one",
-        )
-        g.add_argument(
-            "--plant-param",
-            action="append",
-            metavar="NAME=VALUE",
-            help="plant start value set before initialization (repeatable)",
-        )
-        g.add_argument(
-            "--controller-params",
-            metavar="FILE_OR_NAME",
-            help="SSP 1.0 parameter-value file (.ssv) of controller start values, or the name of one "
-            "shipped with the harness (DhtCoordinatedController-paper, "
-            "DhtCoordinatedController-default); in compare, for every controller that has all "
-            "its parameters",
-        )
-        g.add_argument(
-            "--controller-param",
-            action="append",
-            metavar="NAME=VALUE",
-            help="controller start value (repeatable; in compare, for every controller that has it)",
-        )
-        g.add_argument(
-            "--start-values",
-            nargs="+",
-            metavar="NAME VALUE",
-            help="FMPy style: name-value pairs, names as plant.NAME, controller.NAME or a name only one side has",
-        )
-        g = sp.add_argument_group("outputs")
-        g.add_argument(
-            "--out",
-            default="results",
-            metavar="DIR",
-            help="output folder, checked before the run (default: %(default)s)",
-        )
-        g.add_argument(
-            "--output-interval",
-            type=float,
-            metavar="DT",
-            help=f"CSV row interval [s], a multiple of the step size (default {OUTPUT_INTERVAL_DEFAULT_S:g}; "
-            "the step size for every step); the metrics always use every step",
-        )
-        g.add_argument(
-            "--output-variables",
-            nargs="+",
-            metavar="NAME",
-            help="CSV columns (default: every output of both FMUs and v_target); time is always first",
-        )
-        g.add_argument("--no-csv", action="store_true", help="no CSV of the recording")
-        g.add_argument(
-            "--plots",
-            choices=PLOT_SETS,
-            default="report",
-            help="figures: none; report (default: the whole-cycle overview per controller and the "
-            "comparison of one event); all (plus one figure per E-to-H event and controller)",
-        )
-        g.add_argument("--no-plots", action="store_true", help="same as --plots none")
-        g.add_argument(
-            "--plot-format",
-            choices=("png", "svg", "pdf"),
-            default="png",
-            help="figure file format (default: %(default)s)",
-        )
-        g.add_argument(
-            "--log-categories",
-            metavar="CATS",
-            help="FMU log categories to enable with fmi2SetDebugLogging, comma-separated, or none "
-            f"(default: those of {LOG_CATEGORIES_DEFAULT} that each FMU declares); the messages "
-            "go to <out>/<name>.fmu.log and are summarised after the run",
-        )
-        g.add_argument(
-            "--debug-logging",
-            action="store_true",
-            help="FMPy's switch: instantiate the FMUs with loggingOn (every category, including "
-            "logAll's trace of every FMI call)",
-        )
-        g.add_argument("--fmu-debug", action="store_true", dest="debug_logging", help=argparse.SUPPRESS)
+def _start_value_opts(sp):
+    """The options of the start values."""
+    g = sp.add_argument_group(
+        "start values (the last wins: --plant-params, --vehicle, --plant-param / --controller-param, --start-values)"
+    )
+    _plant_params_opt(g)
+    g.add_argument(
+        "--vehicle",
+        metavar="TOML",
+        help="vehicle description file: plant parameters, set together "
+        "with the controllers' copies of them (mass, ratios, clutch, inertias); "
+        "`dht-harness params --vehicle-template` writes one",
+    )
+    g.add_argument(
+        "--plant-param",
+        action="append",
+        metavar="NAME=VALUE",
+        help="plant start value set before initialization (repeatable)",
+    )
+    g.add_argument(
+        "--controller-params",
+        metavar="FILE_OR_NAME",
+        help="SSP 1.0 parameter-value file (.ssv) of controller start values, or the name of one "
+        "shipped with the harness (DhtCoordinatedController-paper, "
+        "DhtCoordinatedController-default); in compare, for every controller that has all "
+        "its parameters",
+    )
+    g.add_argument(
+        "--controller-param",
+        action="append",
+        metavar="NAME=VALUE",
+        help="controller start value (repeatable; in compare, for every controller that has it)",
+    )
+    g.add_argument(
+        "--start-values",
+        nargs="+",
+        metavar="NAME VALUE",
+        help="FMPy style: name-value pairs, names as plant.NAME, controller.NAME or a name only one side has",
+    )
 
+
+def _output_opts(sp):
+    """The options of the outputs and the FMU log."""
+    g = sp.add_argument_group("outputs")
+    g.add_argument(
+        "--out",
+        default="results",
+        metavar="DIR",
+        help="output folder, checked before the run (default: %(default)s)",
+    )
+    g.add_argument(
+        "--output-interval",
+        type=float,
+        metavar="DT",
+        help=f"CSV row interval [s], a multiple of the step size (default {OUTPUT_INTERVAL_DEFAULT_S:g}; "
+        "the step size for every step); the metrics always use every step",
+    )
+    g.add_argument(
+        "--output-variables",
+        nargs="+",
+        metavar="NAME",
+        help="CSV columns (default: every output of both FMUs and v_target); time is always first",
+    )
+    g.add_argument("--no-csv", action="store_true", help="no CSV of the recording")
+    g.add_argument(
+        "--plots",
+        choices=PLOT_SETS,
+        default="report",
+        help="figures: none; report (default: the whole-cycle overview per controller and the "
+        "comparison of one event); all (plus one figure per E-to-H event and controller)",
+    )
+    g.add_argument("--no-plots", action="store_true", help="same as --plots none")
+    g.add_argument(
+        "--plot-format",
+        choices=("png", "svg", "pdf"),
+        default="png",
+        help="figure file format (default: %(default)s)",
+    )
+    g.add_argument(
+        "--log-categories",
+        metavar="CATS",
+        help="FMU log categories to enable with fmi2SetDebugLogging, comma-separated, or none "
+        f"(default: those of {LOG_CATEGORIES_DEFAULT} that each FMU declares); the messages "
+        "go to <out>/<name>.fmu.log and are summarised after the run",
+    )
+    g.add_argument(
+        "--debug-logging",
+        action="store_true",
+        help="FMPy's switch: instantiate the FMUs with loggingOn (every category, including "
+        "logAll's trace of every FMI call)",
+    )
+    g.add_argument("--fmu-debug", action="store_true", dest="debug_logging", help=argparse.SUPPRESS)
+
+
+def _sim_opts(sp):
+    """The options of run and compare."""
+    _cycle_opts(sp)
+    _start_value_opts(sp)
+    _output_opts(sp)
+
+
+def _run_compare_commands(command):
+    """The commands run and compare."""
     r = command(
         "run",
         help="co-simulate one controller",
         description="Co-simulate the plant with one controller FMU; write <out>/<name>.csv, "
         "<name>.metrics.json, <name>.fmu.log and the figures.",
     )
-    plant_opt(r)
+    _plant_opt(r)
     r.add_argument(
         "--controller",
         metavar="FMU",
         help=f"controller FMU (default: {FMU_FILES['coordinated']} found as for the plant)",
     )
     r.add_argument("--name", help="name of the outputs (default: the controller file's stem)")
-    sim_opts(r)
+    _sim_opts(r)
     r.set_defaults(func=cmd_run)
 
     c = command(
@@ -1343,7 +1334,7 @@ def build_parser() -> argparse.ArgumentParser:
         "the figures. Labels are the controllers' model names (-1, -2 when two coincide). "
         "On WLTC class 3b the paper's figures are compared too.",
     )
-    plant_opt(c)
+    _plant_opt(c)
     c.add_argument(
         "--controller",
         action="append",
@@ -1353,9 +1344,12 @@ def build_parser() -> argparse.ArgumentParser:
         "reductions are given against the baseline's model, else the first)",
     )
     c.add_argument("--baseline", "--coordinated", action="append", dest="controllers", help=argparse.SUPPRESS)
-    sim_opts(c)
+    _sim_opts(c)
     c.set_defaults(func=cmd_compare)
 
+
+def _params_ssp_commands(command):
+    """The commands params and ssp."""
     pa = command(
         "params",
         help="list the parameters of FMUs",
@@ -1377,7 +1371,7 @@ def build_parser() -> argparse.ArgumentParser:
         description="Write an SSP 1.0 archive wiring the plant and a controller by name, with a "
         "top-level input v_target, runnable by fmpy.ssp.simulate_ssp.",
     )
-    plant_opt(s)
+    _plant_opt(s)
     s.add_argument("--controller", metavar="FMU", help=f"default: {FMU_FILES['coordinated']}")
     s.add_argument("--out", metavar="FILE", help="default: DhtSystem.ssp next to the plant FMU found")
     s.add_argument(
@@ -1394,9 +1388,12 @@ def build_parser() -> argparse.ArgumentParser:
         metavar="T0",
         help="with --check: also run the archive from T0 (the plant at rest there; repeatable)",
     )
-    plant_params_opt(s)
+    _plant_params_opt(s)
     s.set_defaults(func=cmd_ssp)
 
+
+def _study_commands(command):
+    """The commands study, calibrate and front."""
     st = command(
         "study",
         help="a study (controllers x scenarios x parameter samples) on Dask distributed",
@@ -1461,6 +1458,39 @@ def build_parser() -> argparse.ArgumentParser:
     fr.add_argument("--controller", metavar="LABEL", help="only this controller's rows")
     fr.add_argument("--out", metavar="FIG.png", help="write the figure (png, svg or pdf)")
     fr.set_defaults(func=cmd_front)
+
+
+def build_parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(
+        prog="dht-harness",
+        description="Co-simulate DhtPlant.fmu with DHT controller FMUs through FMPy over a drive cycle "
+        "(WLTC class 3b by default), evaluate every electric-to-hybrid mode switch (jerk, slip work, "
+        "switch time) and compare the controllers (and, on WLTC class 3b, the paper's figures).",
+        epilog="Examples:\n"
+        "  dht-harness compare                          both controllers, whole WLTC: tables, results/\n"
+        "  dht-harness compare --plant-params ideal     ... on the idealised plant (the README's tables)\n"
+        "  dht-harness compare --controller a.fmu --controller b.fmu --controller c.fmu\n"
+        "  dht-harness run --window 590:620 --output-interval 0.01   one controller, the paper's event\n"
+        "  dht-harness run --cycle ramp.csv --vehicle car.toml       own trace and vehicle\n"
+        "  dht-harness run --start-values plant.m 2100 controller.m_veh 2100\n"
+        "  dht-harness params dist/DhtPlant.fmu         every parameter with unit, start, min, max\n"
+        "  dht-harness ssp --check 620 --plant-params ideal   write dist/DhtSystem.ssp, run it with FMPy\n\n"
+        f"FMUs: --plant/--controller, else ${ENV_FMU_DIR}, ./dist, the checkout's dist/ or the package's "
+        "copy. Exit status: 0 done, 2 bad input or an FMU error, 130 interrupted.",
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    p.add_argument("--version", action="version", version=f"%(prog)s {__version__}")
+    _global_options(p, top=True)
+    sub = p.add_subparsers(dest="command", metavar="COMMAND")
+
+    def command(name, **kw):
+        sp = sub.add_parser(name, formatter_class=argparse.RawDescriptionHelpFormatter, **kw)
+        _global_options(sp, top=False)
+        return sp
+
+    _run_compare_commands(command)
+    _params_ssp_commands(command)
+    _study_commands(command)
     return p
 
 
