@@ -605,9 +605,26 @@ def run_one(setup: Setup, i: int, name: str, quiet: bool, event_figure: bool = F
     jerk = metrics.jerk(data["v_veh"], res.h)
     if setup.window:
         data = data[(data["time"] >= setup.window[0] - 1e-9) & (data["time"] <= setup.window[1] + 1e-9)]
-    m["label"] = label
+    _record_run(setup, i, res, m, data)
+    files = []
+    if not args.no_csv:
+        files.append(_write_run_csv(setup, i, name, res, m, data))
+    if setup.plots != "none":
+        files += _run_figures(setup, name, model, res, m, data, jerk, event_figure)
+    if fmu_log.count:
+        files.append(report.write_text(fmu_log.text(), str(setup.out / f"{name}.fmu.log")))
+    # keep only what a comparison figure needs
+    cols = [c for c in plots.FIGURE_COLUMNS if c in res.data.dtype.names]
+    res.data = res.data[cols].copy()
+    return RunOutcome(label, m, res, jerk, fmu_log, files)
+
+
+def _record_run(setup: Setup, i: int, res, m: dict, data) -> None:
+    """The run's own entries of its metrics document ``m``: files, start values, stalls, times, log."""
+    args = setup.args
+    m["label"] = setup.labels[i]
     m["controller"] = res.controller_path
-    m["controller_model"] = model
+    m["controller_model"] = setup.models[i]
     m["plant"] = res.plant_path
     m["road_load_source"] = res.road_load_source
     setup.plant_start.record(m, args)
@@ -625,42 +642,44 @@ def run_one(setup: Setup, i: int, name: str, quiet: bool, event_figure: bool = F
         "messages": res.fmu_log,
     }
     m["provenance"] = _provenance(setup, i)
-    files = []
-    out = setup.out
-    if not args.no_csv:
-        from . import provenance
 
-        rows = report.every(data, setup.output_interval, setup.window[0] if setup.window else setup.t_start)
-        if setup.output_variables:
-            cols = ["time"] + [c for c in setup.output_variables if c != "time"]
-            rows = rows[cols]
-        head = [
-            f"dht-harness result: {label} ({os.path.basename(controller)}) with "
-            f"{os.path.basename(setup.plant)} on {setup.cycle.name}; one row every {setup.output_interval:g} s "
-            f"of a co-simulation at {setup.h:g} s"
-        ] + provenance.header_lines(m["provenance"])
-        files.append(report.write_csv(rows, str(out / f"{name}.csv"), comments=head, units=res.units))
-    if setup.plots != "none":
-        p_max, ratios = _plot_params(res)
-        ext = setup.plot_format
-        ref = _paper_ref(setup, model)
-        focus = _focus_event(setup, m)
-        evs = m["events"] if setup.plots == "all" else ([focus] if focus and event_figure else [])
-        for em in evs:
-            path = out / "plots" / f"{name}_event{em['index'] + 1:02d}_{em['t_start']:.0f}s.{ext}"
-            plots.event_figure(res.data, jerk, em, name, str(path), p_max, ratios, paper_ref=ref)
-            files.append(str(path))
-        path = out / "plots" / f"{name}_overview.{ext}"
-        # the whole-cycle overview at 0.1 s (a 14-inch figure shows no finer detail; 10 times faster)
-        view = report.every(data, setup.h * max(1, round(0.1 / setup.h)))
-        plots.overview_figure(view, m["events"], name, str(path), cycle_name=setup.cycle.name)
+
+def _write_run_csv(setup: Setup, i: int, name: str, res, m: dict, data) -> str:
+    """<out>/<name>.csv: the recording every --output-interval, with the provenance in its header."""
+    from . import provenance, report
+
+    rows = report.every(data, setup.output_interval, setup.window[0] if setup.window else setup.t_start)
+    if setup.output_variables:
+        cols = ["time"] + [c for c in setup.output_variables if c != "time"]
+        rows = rows[cols]
+    head = [
+        f"dht-harness result: {setup.labels[i]} ({os.path.basename(setup.controllers[i])}) with "
+        f"{os.path.basename(setup.plant)} on {setup.cycle.name}; one row every {setup.output_interval:g} s "
+        f"of a co-simulation at {setup.h:g} s"
+    ] + provenance.header_lines(m["provenance"])
+    return report.write_csv(rows, str(setup.out / f"{name}.csv"), comments=head, units=res.units)
+
+
+def _run_figures(setup: Setup, name: str, model: str, res, m: dict, data, jerk, event_figure: bool) -> List[str]:
+    """The figures of one run (see :func:`run_one`); returns their paths."""
+    from . import plots, report
+
+    files, out = [], setup.out
+    p_max, ratios = _plot_params(res)
+    ext = setup.plot_format
+    ref = _paper_ref(setup, model)
+    focus = _focus_event(setup, m)
+    evs = m["events"] if setup.plots == "all" else ([focus] if focus and event_figure else [])
+    for em in evs:
+        path = out / "plots" / f"{name}_event{em['index'] + 1:02d}_{em['t_start']:.0f}s.{ext}"
+        plots.event_figure(res.data, jerk, em, name, str(path), p_max, ratios, paper_ref=ref)
         files.append(str(path))
-    if fmu_log.count:
-        files.append(report.write_text(fmu_log.text(), str(out / f"{name}.fmu.log")))
-    # keep only what a comparison figure needs
-    cols = [c for c in plots.FIGURE_COLUMNS if c in res.data.dtype.names]
-    res.data = res.data[cols].copy()
-    return RunOutcome(label, m, res, jerk, fmu_log, files)
+    path = out / "plots" / f"{name}_overview.{ext}"
+    # the whole-cycle overview at 0.1 s (a 14-inch figure shows no finer detail; 10 times faster)
+    view = report.every(data, setup.h * max(1, round(0.1 / setup.h)))
+    plots.overview_figure(view, m["events"], name, str(path), cycle_name=setup.cycle.name)
+    files.append(str(path))
+    return files
 
 
 def _log_lines(outcome: RunOutcome) -> List[str]:
@@ -697,8 +716,94 @@ def cmd_run(args) -> int:
     return 0
 
 
+def _compare_doc(setup: Setup, outcomes: Sequence[RunOutcome], ref: int, prov: dict) -> dict:
+    """metrics.json of compare."""
+    from . import metrics
+
+    doc = {
+        "provenance": prov,
+        "cycle": {
+            "name": setup.cycle.name,
+            "source": setup.cycle.source,
+            "window_s": list(setup.window) if setup.window else None,
+            "is_wltc_class3b": setup.wltc,
+        },
+        "plant_preset": setup.plant_start.preset.record() if setup.plant_start.preset else None,
+        "vehicle": setup.plant_start.vehicle.record() if setup.plant_start.vehicle else None,
+        "labels": {o.label: o.doc["controller"] for o in outcomes},
+        "runs": {o.label: o.doc for o in outcomes},
+    }
+    if setup.wltc:
+        r_ev = outcomes[ref].doc["paper_event"]
+        doc["paper_event_comparison"] = {
+            "reference": outcomes[ref].label,
+            "paper": metrics.PAPER,
+            "events": {o.label: o.doc["paper_event"] for o in outcomes},
+            "ours": {
+                o.label: metrics.compare_events(r_ev, o.doc["paper_event"])
+                for k, o in enumerate(outcomes)
+                if k != ref and r_ev and o.doc["paper_event"]
+            },
+        }
+    return doc
+
+
+def _comparison_figure(setup: Setup, outcomes: Sequence[RunOutcome], ref: int) -> Optional[str]:
+    """The comparison of the reference's report event with the others' events within 2 s; its path."""
+    from . import plots
+    from .metrics import PAPER_EVENT_TIME_S
+
+    focus = _focus_event(setup, outcomes[ref].doc)
+    if focus is None:
+        return None
+    cols = []
+    for o, model in zip(outcomes, setup.models):
+        em = (
+            focus
+            if o is outcomes[ref]
+            else min(o.doc["events"] or [None], key=lambda e: abs(e["t_start"] - focus["t_start"]) if e else 0)
+        )
+        if em is not None and abs(em["t_start"] - focus["t_start"]) <= 2.0:
+            cols.append((o.label, o.res.data, o.jerk, em, _paper_ref(setup, model)))
+    p_max, ratios = _plot_params(outcomes[ref].res)
+    stem = "paper_event_comparison" if setup.wltc else "event_comparison"
+    title = (
+        (
+            f"E-to-H switch nearest {PAPER_EVENT_TIME_S} s (the paper's event)"
+            if setup.wltc
+            else f"E-to-H switch at {focus['t_start']:.2f} s ({setup.cycle.name}, the largest max |jerk| of "
+            f"{outcomes[ref].label})"
+        )
+        + ": "
+        + " vs ".join(c[0] for c in cols)
+    )
+    path = setup.out / "plots" / f"{stem}.{setup.plot_format}"
+    plots.comparison_figure(cols, str(path), p_max, ratios, title=title)
+    return str(path)
+
+
+def _summary_md(setup: Setup, prov: dict, doc: dict, text: str) -> str:
+    """summary.md of compare: the command, the FMUs, the preset, the warnings and the tables."""
+    return (
+        f"# dht-harness compare\n\n`{prov['command']}` ({prov['created_utc']}, {prov['host']['name']}; "
+        f"dht-harness {__version__}, FMPy {prov['versions']['fmpy']})\n\n"
+        + "".join(
+            f"- {k}: `{os.path.basename(f['file'])}` sha256 {f['sha256'][:16]}...\n" for k, f in prov["fmus"].items()
+        )
+        + (
+            f"- plant parameters: {doc['plant_preset']['name']} ({doc['plant_preset']['file']})\n"
+            if doc["plant_preset"]
+            else ""
+        )
+        + "".join(f"- warning: {w}\n" for w in setup.warnings)
+        + "\n"
+        + text
+        + "\n"
+    )
+
+
 def cmd_compare(args) -> int:
-    from . import metrics, plots, report
+    from . import report
     from .metrics import PAPER_EVENT_TIME_S
 
     controllers = args.controllers or [find_fmu("baseline"), find_fmu("coordinated")]
@@ -731,75 +836,13 @@ def cmd_compare(args) -> int:
         "plant": prov["fmus"]["plant"],
         **{f"controller {o.label}": o.doc["provenance"]["fmus"]["controller"] for o in outcomes},
     }
-    doc = {
-        "provenance": prov,
-        "cycle": {
-            "name": setup.cycle.name,
-            "source": setup.cycle.source,
-            "window_s": list(setup.window) if setup.window else None,
-            "is_wltc_class3b": setup.wltc,
-        },
-        "plant_preset": setup.plant_start.preset.record() if setup.plant_start.preset else None,
-        "vehicle": setup.plant_start.vehicle.record() if setup.plant_start.vehicle else None,
-        "labels": {o.label: o.doc["controller"] for o in outcomes},
-        "runs": {o.label: o.doc for o in outcomes},
-    }
-    if setup.wltc:
-        r_ev = outcomes[ref].doc["paper_event"]
-        doc["paper_event_comparison"] = {
-            "reference": outcomes[ref].label,
-            "paper": metrics.PAPER,
-            "events": {o.label: o.doc["paper_event"] for o in outcomes},
-            "ours": {
-                o.label: metrics.compare_events(r_ev, o.doc["paper_event"])
-                for k, o in enumerate(outcomes)
-                if k != ref and r_ev and o.doc["paper_event"]
-            },
-        }
+    doc = _compare_doc(setup, outcomes, ref, prov)
     if setup.plots != "none":
-        focus = _focus_event(setup, outcomes[ref].doc)
-        if focus is not None:
-            cols = []
-            for o, model in zip(outcomes, setup.models):
-                em = (
-                    focus
-                    if o is outcomes[ref]
-                    else min(o.doc["events"] or [None], key=lambda e: abs(e["t_start"] - focus["t_start"]) if e else 0)
-                )
-                if em is not None and abs(em["t_start"] - focus["t_start"]) <= 2.0:
-                    cols.append((o.label, o.res.data, o.jerk, em, _paper_ref(setup, model)))
-            p_max, ratios = _plot_params(outcomes[ref].res)
-            stem = "paper_event_comparison" if setup.wltc else "event_comparison"
-            title = (
-                (
-                    f"E-to-H switch nearest {PAPER_EVENT_TIME_S} s (the paper's event)"
-                    if setup.wltc
-                    else f"E-to-H switch at {focus['t_start']:.2f} s ({setup.cycle.name}, the largest max |jerk| of "
-                    f"{outcomes[ref].label})"
-                )
-                + ": "
-                + " vs ".join(c[0] for c in cols)
-            )
-            path = setup.out / "plots" / f"{stem}.{setup.plot_format}"
-            plots.comparison_figure(cols, str(path), p_max, ratios, title=title)
-            files.append(str(path))
+        path = _comparison_figure(setup, outcomes, ref)
+        if path is not None:
+            files.append(path)
     text = "\n\n".join(f"## {title}\n\n{table}" for title, table in sections)
-    md = (
-        f"# dht-harness compare\n\n`{prov['command']}` ({prov['created_utc']}, {prov['host']['name']}; "
-        f"dht-harness {__version__}, FMPy {prov['versions']['fmpy']})\n\n"
-        + "".join(
-            f"- {k}: `{os.path.basename(f['file'])}` sha256 {f['sha256'][:16]}...\n" for k, f in prov["fmus"].items()
-        )
-        + (
-            f"- plant parameters: {doc['plant_preset']['name']} ({doc['plant_preset']['file']})\n"
-            if doc["plant_preset"]
-            else ""
-        )
-        + "".join(f"- warning: {w}\n" for w in setup.warnings)
-        + "\n"
-        + text
-        + "\n"
-    )
+    md = _summary_md(setup, prov, doc, text)
     files.append(report.write_text(md, str(setup.out / "summary.md")))
     files.append(report.write_json(doc, str(setup.out / "metrics.json")))
     print()
