@@ -109,8 +109,6 @@ def assert_same(native, py, path="", tol=REL):
 
 @pytest.mark.parametrize("kind,jacobi", [("coordinated", False), ("baseline", False), ("coordinated", True)])
 def test_window_metrics_and_csv_agree(master_bin, wltc, tmp_path, kind, jacobi):
-    if jacobi and "jacobi" not in simulate.__code__.co_varnames:
-        pytest.skip("this harness has no Jacobi exchange")
     ctrl = CONTROLLERS[kind]
     native = run_native(master_bin, ctrl, tmp_path, WINDOW, jacobi=jacobi)
     py = run_python(ctrl, wltc, tmp_path, WINDOW, jacobi=jacobi)
