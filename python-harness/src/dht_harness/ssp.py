@@ -148,22 +148,17 @@ def oms_annotation(step_size: float = STEP_SIZE, indent: str = "    ") -> List[s
     ]
 
 
-def build_ssd(  # noqa: C901 (to be split)
-    plant_md,
-    ctrl_md,
-    plant_res: str,
-    ctrl_res: str,
-    stop_time: float = 1800.0,
-    plant_binding: Optional[str] = None,
-    step_size: float = STEP_SIZE,
-) -> str:
-    """The SSD text; plant_binding: archive path of an SSV file bound to the plant component;
-    step_size: the communication step of OMSimulator's master (:func:`oms_annotation`)."""
-    cons = connections_by_name(plant_md, ctrl_md)
-    p_all = {v.name: v for v in plant_md.modelVariables}
-    c_all = {v.name: v for v in ctrl_md.modelVariables}
-    units = set()
-    # component connectors: everything that takes part in a connection, plus evaluation outputs
+def _unit_of(v) -> Optional[str]:
+    """A variable's unit, its own or its declared type's."""
+    u = getattr(v, "unit", None)
+    if not u and getattr(v, "declaredType", None) is not None:
+        u = getattr(v.declaredType, "unit", None)
+    return u
+
+
+def _component_connectors(cons, p_all, c_all):
+    """Each component's connectors (everything that takes part in a connection, plus the
+    evaluation outputs) and the system outputs: (connectors by component, system outputs)."""
     comp_conn: Dict[str, List[Tuple[str, str]]] = {PLANT: [], CONTROLLER: []}
     for se, sc, ee, ec in cons:
         if se:
@@ -179,38 +174,50 @@ def build_ssd(  # noqa: C901 (to be split)
             sys_outputs.append((elem, name, md_vars[name]))
             if (name, "output") not in comp_conn[elem]:
                 comp_conn[elem].append((name, "output"))
+    return comp_conn, sys_outputs
 
-    def unit_of(v):
-        u = getattr(v, "unit", None)
-        if not u and getattr(v, "declaredType", None) is not None:
-            u = getattr(v.declaredType, "unit", None)
-        return u
 
-    # units referenced by the connectors written below
+def _units_used(comp_conn, p_all, c_all) -> set:
+    """The units the connectors written refer to."""
+    units = set()
     for elem, lst in comp_conn.items():
         md_vars = p_all if elem == PLANT else c_all
         for name, _kind in lst:
             v = md_vars[name]
-            if _typ(v) == "Real" and unit_of(v):
-                units.add(unit_of(v))
-    if unit_of(c_all["v_target"]):
-        units.add(unit_of(c_all["v_target"]))
-    unit_defs = {u.name: u for u in getattr(plant_md, "unitDefinitions", []) + getattr(ctrl_md, "unitDefinitions", [])}
+            if _typ(v) == "Real" and _unit_of(v):
+                units.add(_unit_of(v))
+    if _unit_of(c_all["v_target"]):
+        units.add(_unit_of(c_all["v_target"]))
+    return units
 
-    L = [
-        '<?xml version="1.0" encoding="UTF-8"?>',
-        f'<ssd:SystemStructureDescription xmlns:ssc="{SSC_NS}" xmlns:ssd="{SSD_NS}" xmlns:oms="{OMS_NS}" version="1.0" '
-        f'name="{SYSTEM_NAME}" generationTool="dht-harness">',
-        f'  <ssd:System name="{SYSTEM_NAME}" description="DHT plant and hybrid control unit, connected by name; '
-        f'input v_target [m/s] is the cycle target speed">',
-        "    <ssd:Connectors>",
-        _connector("v_target", "input", c_all["v_target"], indent="      "),
-    ]
-    for _elem, name, v in sys_outputs:
-        L.append(_connector(name, "output", v, indent="      "))
-    L.append("    </ssd:Connectors>")
-    L.append("    <ssd:Elements>")
-    for elem, res, md_vars in ((CONTROLLER, ctrl_res, c_all), (PLANT, plant_res, p_all)):
+
+def _units_xml(units, unit_defs) -> List[str]:
+    """The ssd:Units block (empty without units)."""
+    if not units:
+        return []
+    L = ["  <ssd:Units>"]
+    for u in sorted(units):
+        d = unit_defs.get(u)
+        bu = getattr(d, "baseUnit", None) if d is not None else None
+        attrs = ""
+        if bu is not None:
+            for key in ("kg", "m", "s", "A", "K", "mol", "cd", "rad"):
+                val = getattr(bu, key, 0)
+                if val:
+                    attrs += f' {key}="{int(val)}"'
+            for key in ("factor", "offset"):
+                val = getattr(bu, key, None)
+                if val not in (None, 1.0 if key == "factor" else 0.0):
+                    attrs += f' {key}="{val}"'
+        L.append(f"    <ssc:Unit name={quoteattr(u)}><ssc:BaseUnit{attrs}/></ssc:Unit>")
+    L.append("  </ssd:Units>")
+    return L
+
+
+def _elements_xml(comp_conn, components, plant_binding: Optional[str]) -> List[str]:
+    """The ssd:Elements block: (name, source, variables) per component."""
+    L = ["    <ssd:Elements>"]
+    for elem, res, md_vars in components:
         L.append(f'      <ssd:Component name="{elem}" type="application/x-fmu-sharedlibrary" source={quoteattr(res)}>')
         L.append("        <ssd:Connectors>")
         for name, kind in comp_conn[elem]:
@@ -225,6 +232,40 @@ def build_ssd(  # noqa: C901 (to be split)
             L.append("        </ssd:ParameterBindings>")
         L.append("      </ssd:Component>")
     L.append("    </ssd:Elements>")
+    return L
+
+
+def build_ssd(
+    plant_md,
+    ctrl_md,
+    plant_res: str,
+    ctrl_res: str,
+    stop_time: float = 1800.0,
+    plant_binding: Optional[str] = None,
+    step_size: float = STEP_SIZE,
+) -> str:
+    """The SSD text; plant_binding: archive path of an SSV file bound to the plant component;
+    step_size: the communication step of OMSimulator's master (:func:`oms_annotation`)."""
+    cons = connections_by_name(plant_md, ctrl_md)
+    p_all = {v.name: v for v in plant_md.modelVariables}
+    c_all = {v.name: v for v in ctrl_md.modelVariables}
+    comp_conn, sys_outputs = _component_connectors(cons, p_all, c_all)
+    units = _units_used(comp_conn, p_all, c_all)
+    unit_defs = {u.name: u for u in getattr(plant_md, "unitDefinitions", []) + getattr(ctrl_md, "unitDefinitions", [])}
+
+    L = [
+        '<?xml version="1.0" encoding="UTF-8"?>',
+        f'<ssd:SystemStructureDescription xmlns:ssc="{SSC_NS}" xmlns:ssd="{SSD_NS}" xmlns:oms="{OMS_NS}" version="1.0" '
+        f'name="{SYSTEM_NAME}" generationTool="dht-harness">',
+        f'  <ssd:System name="{SYSTEM_NAME}" description="DHT plant and hybrid control unit, connected by name; '
+        f'input v_target [m/s] is the cycle target speed">',
+        "    <ssd:Connectors>",
+        _connector("v_target", "input", c_all["v_target"], indent="      "),
+    ]
+    for _elem, name, v in sys_outputs:
+        L.append(_connector(name, "output", v, indent="      "))
+    L.append("    </ssd:Connectors>")
+    L.extend(_elements_xml(comp_conn, ((CONTROLLER, ctrl_res, c_all), (PLANT, plant_res, p_all)), plant_binding))
     L.append("    <ssd:Connections>")
     for se, sc, ee, ec in cons:
         start = f'startElement="{se}" ' if se else ""
@@ -234,23 +275,7 @@ def build_ssd(  # noqa: C901 (to be split)
     L.append("    </ssd:Connections>")
     L.extend(oms_annotation(step_size))
     L.append("  </ssd:System>")
-    if units:
-        L.append("  <ssd:Units>")
-        for u in sorted(units):
-            d = unit_defs.get(u)
-            bu = getattr(d, "baseUnit", None) if d is not None else None
-            attrs = ""
-            if bu is not None:
-                for key in ("kg", "m", "s", "A", "K", "mol", "cd", "rad"):
-                    val = getattr(bu, key, 0)
-                    if val:
-                        attrs += f' {key}="{int(val)}"'
-                for key in ("factor", "offset"):
-                    val = getattr(bu, key, None)
-                    if val not in (None, 1.0 if key == "factor" else 0.0):
-                        attrs += f' {key}="{val}"'
-            L.append(f"    <ssc:Unit name={quoteattr(u)}><ssc:BaseUnit{attrs}/></ssc:Unit>")
-        L.append("  </ssd:Units>")
+    L.extend(_units_xml(units, unit_defs))
     L.append(f'  <ssd:DefaultExperiment startTime="0.0" stopTime="{float(stop_time)}"/>')
     L.append("</ssd:SystemStructureDescription>")
     return "\n".join(L) + "\n"
