@@ -345,19 +345,36 @@ def front_figure(
 # ----------------------------------------------------------------------------- the run
 
 
-def run(
-    cal: Calibration,
-    out: str,
-    scheduler: Optional[str] = None,
-    workers: Optional[int] = None,
-    dashboard_address: str = "127.0.0.1:8787",
-    quiet: bool = False,
-    verbose: bool = False,
-    security_=None,
-    compare_front: Optional[str] = None,
-    argv=None,
-) -> Dict[str, object]:
-    """Optimise, choose, evaluate on the held-out scenarios, write OUT; return calibration.json's content."""
+class _Candidates:
+    """Evaluates candidates on the study's tasks through one runner; keeps every evaluated
+    candidate (generation, x, objectives, faults) and the task counts."""
+
+    def __init__(self, cal: Calibration, runner):
+        self.cal, self.runner = cal, runner
+        self.counts = {"tasks": 0, "run": 0, "cached": 0, "failed": 0}
+        self.evaluated: List[Tuple[int, List[float], List[float], int]] = []
+
+    def evaluate(self, X: Sequence[Sequence[float]], tag: str, record_gen: Optional[int]):
+        study = self.cal.study
+        cands = [dict(zip(self.cal.variables, map(float, x))) for x in X]
+        tasks = [candidate_tasks(study, c) for c in cands]
+        flat = [t for ts in tasks for t in ts]
+        res, cached, done, failed = self.runner.results(study, flat, tag)
+        self.counts["tasks"] += len(flat)
+        self.counts["run"] += done
+        self.counts["failed"] += failed
+        self.counts["cached"] += sum(1 for t in flat if t.key in cached)
+        out_ = []
+        for x, ts in zip(X, tasks):
+            f, bad = candidate_objectives([res[t.key] for t in ts], self.cal.aggregate)
+            out_.append((f, bad))
+            if record_gen is not None:
+                self.evaluated.append((record_gen, [float(v) for v in x], f, bad))
+        return out_
+
+
+def _optimise(cal: Calibration, cands: _Candidates) -> None:
+    """NSGA-II (pymoo) over the calibration's variables, every generation through `cands`."""
     import numpy as np
 
     try:
@@ -367,77 +384,65 @@ def run(
         from pymoo.problems.static import StaticProblem
     except ImportError:
         raise StudyError("dht-harness calibrate needs pymoo: pip install pymoo") from None
-    from . import report
+    problem = Problem(
+        n_var=len(cal.variables),
+        n_obj=len(OBJECTIVES),
+        n_ieq_constr=1,
+        xl=np.array(cal.lower),
+        xu=np.array(cal.upper),
+    )
+    algo = NSGA2(pop_size=cal.pop_size)
+    algo.setup(problem, termination=("n_gen", cal.generations), seed=cal.seed, verbose=False)
+    gen = 0
+    while algo.has_next():
+        pop = algo.ask()
+        X = pop.get("X")
+        gen += 1
+        fs = cands.evaluate(X, f"calibration: generation {gen}/{cal.generations}", gen)
+        big = 1e9  # objectives of a candidate without a complete event: the constraint decides
+        F = np.array([[x if math.isfinite(x) else big for x in f] for f, _ in fs])
+        G = np.array([[float(b)] for _, b in fs])
+        Evaluator().eval(StaticProblem(problem, F=F, G=G), pop)
+        algo.tell(infills=pop)
 
-    t_start = time.perf_counter()
-    compare = None
-    if compare_front:
-        compare = [p for p in study_points(compare_front, cal.aggregate) if p[4] == 0]
-    outdir = Path(report.check_out_dir(out))
-    study = cal.study
-    runner = st.Runner(outdir / "cache", scheduler, workers, dashboard_address, quiet, verbose, security_)
-    counts = {"tasks": 0, "run": 0, "cached": 0, "failed": 0}
-    evaluated: List[Tuple[int, List[float], List[float], int]] = []  # (generation, x, objectives, faults)
 
-    def evaluate(X: Sequence[Sequence[float]], tag: str, record_gen: Optional[int]):
-        cands = [dict(zip(cal.variables, map(float, x))) for x in X]
-        tasks = [candidate_tasks(study, c) for c in cands]
-        flat = [t for ts in tasks for t in ts]
-        res, cached, done, failed = runner.results(study, flat, tag)
-        counts["tasks"] += len(flat)
-        counts["run"] += done
-        counts["failed"] += failed
-        counts["cached"] += sum(1 for t in flat if t.key in cached)
-        out_ = []
-        for x, ts in zip(X, tasks):
-            f, bad = candidate_objectives([res[t.key] for t in ts], cal.aggregate)
-            out_.append((f, bad))
-            if record_gen is not None:
-                evaluated.append((record_gen, [float(v) for v in x], f, bad))
-        return out_
-
-    try:
-        default_f, default_bad = _defaults(runner, study, cal)
-        problem = Problem(
-            n_var=len(cal.variables),
-            n_obj=len(OBJECTIVES),
-            n_ieq_constr=1,
-            xl=np.array(cal.lower),
-            xu=np.array(cal.upper),
+def _front(study, evaluated):
+    """(the feasible candidates, each once; the non-dominated ones, by max |jerk|)."""
+    feas = [e for e in evaluated if e[3] == 0 and all(math.isfinite(v) for v in e[2])]
+    if not feas:
+        raise StudyError(
+            f"SPEC {study.path}: no feasible candidate in {len(evaluated)} evaluated (every one "
+            "had a failed task or an incomplete switch); widen the bounds or run longer"
         )
-        algo = NSGA2(pop_size=cal.pop_size)
-        algo.setup(problem, termination=("n_gen", cal.generations), seed=cal.seed, verbose=False)
-        gen = 0
-        while algo.has_next():
-            pop = algo.ask()
-            X = pop.get("X")
-            gen += 1
-            fs = evaluate(X, f"calibration: generation {gen}/{cal.generations}", gen)
-            big = 1e9  # objectives of a candidate without a complete event: the constraint decides
-            F = np.array([[x if math.isfinite(x) else big for x in f] for f, _ in fs])
-            G = np.array([[float(b)] for _, b in fs])
-            Evaluator().eval(StaticProblem(problem, F=F, G=G), pop)
-            algo.tell(infills=pop)
-        feas = [e for e in evaluated if e[3] == 0 and all(math.isfinite(v) for v in e[2])]
-        if not feas:
-            raise StudyError(
-                f"SPEC {study.path}: no feasible candidate in {len(evaluated)} evaluated (every one "
-                "had a failed task or an incomplete switch); widen the bounds or run longer"
-            )
-        # the front: non-dominated among every feasible candidate (a candidate met twice counts once)
-        uniq: Dict[Tuple[float, ...], Tuple[int, List[float], List[float], int]] = {}
-        for e in feas:
-            uniq.setdefault(tuple(e[1]), e)
-        feas = list(uniq.values())
-        nd = non_dominated([e[2] for e in feas])
-        front = sorted((feas[i] for i in nd), key=lambda e: e[2][0])
-        k, rule = choose([e[2] for e in front], cal.choice, default_f)
-        chosen = dict(zip(cal.variables, front[k][1]))
-        held = _heldout(runner, cal, chosen) if cal.heldout is not None else []
-        cluster = dict(runner.info)
-    finally:
-        runner.close()
+    # the front: non-dominated among every feasible candidate (a candidate met twice counts once)
+    uniq: Dict[Tuple[float, ...], Tuple[int, List[float], List[float], int]] = {}
+    for e in feas:
+        uniq.setdefault(tuple(e[1]), e)
+    feas = list(uniq.values())
+    nd = non_dominated([e[2] for e in feas])
+    return feas, sorted((feas[i] for i in nd), key=lambda e: e[2][0])
 
+
+HELDOUT_COLUMNS = [
+    "scenario",
+    "point",
+    "status",
+    "events",
+    "complete",
+    "worst_max_abs_jerk_m_s3",
+    "median_max_abs_jerk_m_s3",
+    "worst_slip_work_J",
+    "median_slip_work_J",
+    "worst_switch_time_s",
+    "median_switch_time_s",
+]
+
+
+def _write_outputs(outdir: Path, cal: Calibration, r: Dict[str, object], compare, compare_front) -> None:
+    """front.csv, candidates.csv, front.png, chosen.ssv, heldout.csv and heldout.md."""
+    from . import report, ssv
+
+    study, front, k = cal.study, r["front"], r["k"]
     cols = list(cal.variables) + [c for _, c in OBJECTIVES]
     _write_csv(
         outdir / "front.csv",
@@ -447,67 +452,61 @@ def run(
     _write_csv(
         outdir / "candidates.csv",
         cols + ["generation", "faults", "feasible"],
-        [e[1] + e[2] + [e[0], e[3], e[3] == 0] for e in evaluated],
+        [e[1] + e[2] + [e[0], e[3], e[3] == 0] for e in r["evaluated"]],
     )
     label = study.labels[0]
     front_figure(
         str(outdir / "front.png"),
         [e[2] for e in front],
         k,
-        default_f,
+        r["default_f"],
         [p[3] for p in compare] if compare else None,
         compare_label=_compare_label(compare, compare_front),
         label=f"{label} front",
         fmt_title=f"{study.name}: {cal.aggregate} over {len(study.scenarios)} scenario(s) x "
         f"{len(study.samples)} plant sample(s)",
     )
-    from . import ssv
-
     ssv.write_ssv(
         str(outdir / "chosen.ssv"),
         f"{label}-calibrated",
-        chosen,
+        r["chosen"],
         study.ctrl_mds[0],
         role="controller",
-        description=f"dht-harness calibrate {os.path.basename(study.path)}: rule {rule}, "
+        description=f"dht-harness calibrate {os.path.basename(study.path)}: rule {r['rule']}, "
         f"{cal.aggregate} over the scenario set",
         generation_tool=f"dht-harness {st.__version__}",
     )
-    held_cols = [
-        "scenario",
-        "point",
-        "status",
-        "events",
-        "complete",
-        "worst_max_abs_jerk_m_s3",
-        "median_max_abs_jerk_m_s3",
-        "worst_slip_work_J",
-        "median_slip_work_J",
-        "worst_switch_time_s",
-        "median_switch_time_s",
-    ]
-    _write_csv(outdir / "heldout.csv", held_cols, [[h[c] for c in held_cols] for h in held])
-    md = heldout_table(held)
+    held = r["held"]
+    _write_csv(outdir / "heldout.csv", HELDOUT_COLUMNS, [[h[c] for c in HELDOUT_COLUMNS] for h in held])
     with report.atomic_open(str(outdir / "heldout.md"), "w") as fh:
-        fh.write(md + "\n")
-    comparison = None
-    if compare:
-        cf = [p[3] for p in compare]
-        ndc = non_dominated([p[:2] for p in cf])
-        dom = dominance_2d([e[2] for e in front], [cf[i] for i in ndc])
-        comparison = {
-            "file": os.path.abspath(compare_front),
-            "points": len(cf),
-            "front_points": len(ndc),
-            "front_points_dominated": int(sum(dom)),
-            "not_dominated": [
-                dict(zip(("max_abs_jerk_m_s3", "slip_work_J", "switch_time_s"), cf[i]), **compare[i][2])
-                for i, d in zip(ndc, dom)
-                if not d
-            ],
-        }
-    doc = {
-        "provenance": st.provenance_of(study, cluster, argv),
+        fh.write(heldout_table(held) + "\n")
+
+
+def _comparison(compare, front, compare_front) -> Optional[Dict[str, object]]:
+    """How much of another study's (max |jerk|, slip work) front the calibration's front dominates."""
+    if not compare:
+        return None
+    cf = [p[3] for p in compare]
+    ndc = non_dominated([p[:2] for p in cf])
+    dom = dominance_2d([e[2] for e in front], [cf[i] for i in ndc])
+    return {
+        "file": os.path.abspath(compare_front),
+        "points": len(cf),
+        "front_points": len(ndc),
+        "front_points_dominated": int(sum(dom)),
+        "not_dominated": [
+            dict(zip(("max_abs_jerk_m_s3", "slip_work_J", "switch_time_s"), cf[i]), **compare[i][2])
+            for i, d in zip(ndc, dom)
+            if not d
+        ],
+    }
+
+
+def _document(cal: Calibration, r: Dict[str, object], comparison, argv) -> Dict[str, object]:
+    """calibration.json's content."""
+    study = cal.study
+    return {
+        "provenance": st.provenance_of(study, r["cluster"], argv),
         "spec": {"file": study.path, "sha256": study.sha256, "content": study.doc},
         "scenarios": [s.record() for s in study.scenarios],
         "samples": study.samples,
@@ -523,20 +522,74 @@ def run(
         "variables": [{"name": n, "min": a, "max": b} for n, a, b in zip(cal.variables, cal.lower, cal.upper)],
         "objectives": [c for _, c in OBJECTIVES],
         "aggregate": cal.aggregate,
-        "candidates": len(evaluated),
-        "feasible": len(feas),
-        "front_points": len(front),
+        "candidates": len(r["evaluated"]),
+        "feasible": len(r["feasible"]),
+        "front_points": len(r["front"]),
         "defaults": {
-            "objectives": default_f,
-            "faults": default_bad,
+            "objectives": r["default_f"],
+            "faults": r["default_bad"],
             "values": {n: _start(study.ctrl_mds[0], n) for n in cal.variables},
         },
-        "chosen": {"rule": rule, "values": chosen, "objectives": front[k][2]},
-        "heldout": held,
+        "chosen": {"rule": r["rule"], "values": r["chosen"], "objectives": r["front"][r["k"]][2]},
+        "heldout": r["held"],
         "compare_front": comparison,
-        "task_counts": counts,
-        "wall_time_s": time.perf_counter() - t_start,
+        "task_counts": r["counts"],
     }
+
+
+def run(
+    cal: Calibration,
+    out: str,
+    scheduler: Optional[str] = None,
+    workers: Optional[int] = None,
+    dashboard_address: str = "127.0.0.1:8787",
+    quiet: bool = False,
+    verbose: bool = False,
+    security_=None,
+    compare_front: Optional[str] = None,
+    argv=None,
+) -> Dict[str, object]:
+    """Optimise, choose, evaluate on the held-out scenarios, write OUT; return calibration.json's content."""
+    from . import report
+
+    try:
+        import pymoo  # noqa: F401 (refused before any task runs)
+    except ImportError:
+        raise StudyError("dht-harness calibrate needs pymoo: pip install pymoo") from None
+    t_start = time.perf_counter()
+    compare = None
+    if compare_front:
+        compare = [p for p in study_points(compare_front, cal.aggregate) if p[4] == 0]
+    outdir = Path(report.check_out_dir(out))
+    study = cal.study
+    runner = st.Runner(outdir / "cache", scheduler, workers, dashboard_address, quiet, verbose, security_)
+    cands = _Candidates(cal, runner)
+    try:
+        default_f, default_bad = _defaults(runner, study, cal)
+        _optimise(cal, cands)
+        feas, front = _front(study, cands.evaluated)
+        k, rule = choose([e[2] for e in front], cal.choice, default_f)
+        chosen = dict(zip(cal.variables, front[k][1]))
+        held = _heldout(runner, cal, chosen) if cal.heldout is not None else []
+        cluster = dict(runner.info)
+    finally:
+        runner.close()
+    r = {
+        "evaluated": cands.evaluated,
+        "counts": cands.counts,
+        "feasible": feas,
+        "front": front,
+        "k": k,
+        "rule": rule,
+        "chosen": chosen,
+        "held": held,
+        "default_f": default_f,
+        "default_bad": default_bad,
+        "cluster": cluster,
+    }
+    _write_outputs(outdir, cal, r, compare, compare_front)
+    doc = _document(cal, r, _comparison(compare, front, compare_front), argv)
+    doc["wall_time_s"] = time.perf_counter() - t_start
     report.write_json(doc, str(outdir / "calibration.json"))
     return doc
 
