@@ -311,21 +311,8 @@ def _expected_columns(plant_md, ctrl_md) -> List[str]:
     )
 
 
-def prepare(args, controllers: Sequence[str], labels: Optional[Sequence[str]] = None) -> Setup:  # noqa: C901 (to be split)
-    """Check every input of a run before anything is simulated (UsageError and friends: exit status 2)."""
-    from . import vehicle
-    from .cycle import load_cycle
-    from .master import check_log_categories, model_description
-
-    plant = args.plant or find_fmu("plant")
-    plant_md = model_description(plant, "plant")
-    ctrl_mds = [model_description(c, "controller") for c in controllers]
-    models = [md.modelName for md in ctrl_mds]
-    labels = list(labels) if labels else _labels(models)
-
-    pstart = PlantStart(args, plant_md)  # a bad parameter or vehicle file stops here, before any run
-    cycle = load_cycle(args.cycle)
-    # -- times
+def _times(args, cycle):
+    """(window, start time, stop time, step size, output interval) [s], checked against the cycle."""
     window = parse_window(args.window)
     t_first, t_last = float(cycle.time_s[0]), cycle.t_end
     t_start = float(args.start_time) if args.start_time is not None else max(0.0, t_first)
@@ -362,7 +349,11 @@ def prepare(args, controllers: Sequence[str], labels: Optional[Sequence[str]] = 
             f"the plant starts at rest at {t_start:g} s, where the trace asks for "
             f"{3.6 * cycle.v_target(t_start):.1f} km/h"
         )
-    # -- outputs selected
+    return window, t_start, t_stop, h, dt_out
+
+
+def _output_variables(args, controllers, plant_md, ctrl_mds) -> Optional[List[str]]:
+    """The --output-variables, each recorded with every controller."""
     outvars = list(args.output_variables) if args.output_variables else None
     if outvars:
         for c, md in zip(controllers, ctrl_mds):
@@ -375,8 +366,12 @@ def prepare(args, controllers: Sequence[str], labels: Optional[Sequence[str]] = 
                     + (f" (did you mean {', '.join(close)}?)" if close else "")
                     + "; the outputs of both FMUs and v_target are recorded"
                 )
-    # -- start values: --start-values NAME VALUE with plant. / controller. or a name only one side has
-    cparams = parse_params(args.controller_param)
+    return outvars
+
+
+def _split_start_values(args, plant_md, ctrl_mds):
+    """--start-values NAME VALUE with plant. / controller. or a name only one side has:
+    (plant's, controllers')."""
     p_names = {v.name for v in plant_md.modelVariables if v.causality == "parameter"}
     sv_plant, sv_ctrl = {}, {}
     for name, value in parse_start_values(args.start_values):
@@ -396,34 +391,44 @@ def prepare(args, controllers: Sequence[str], labels: Optional[Sequence[str]] = 
                     f"{name!r}; write plant.{name} or controller.{name} (or set both with --vehicle)"
                 )
             (sv_ctrl if in_c else sv_plant)[name] = value
-    pstart.start.set(sv_plant, "--start-values")
-    _check_names(plant_md, list(pstart.values), "plant start value", "plant")
+    return sv_plant, sv_ctrl
+
+
+def _profile_values(args, profile, md, label, n_controllers, sv, warnings) -> None:
+    """The --controller-params file's values into `sv` where they are all this controller's."""
+    from . import ssv as ssv_mod
+
+    ppath, _, pparams, _ = profile
+    names_md = {v.name for v in md.modelVariables}
+    if all(p.name in names_md for p in pparams):
+        sv.set(ssv_mod.check(ppath, pparams, md, "controller"), f"--controller-params {args.controller_params}")
+    elif n_controllers == 1:
+        missing = [p.name for p in pparams if p.name not in names_md]
+        raise UsageError(
+            f"--controller-params {args.controller_params}: {md.modelName} has no parameter {', '.join(missing)}"
+        )
+    else:
+        warnings.append(
+            f"--controller-params {args.controller_params}: not for {label} "
+            "(it lacks some of its parameters); its defaults are used"
+        )
+
+
+def _controller_starts(args, controllers, ctrl_mds, labels, plant_md, pstart, cparams, sv_ctrl):
+    """Each controller's start values (profile, vehicle links, --controller-param, --start-values),
+    checked: (start values per controller, warnings)."""
+    from . import ssv as ssv_mod, vehicle
+
     ctrl_given = {**cparams, **sv_ctrl}
     for name in ctrl_given:
         if not any(any(v.name == name for v in md.modelVariables) for md in ctrl_mds):
             _check_names(ctrl_mds[0], [name], "controller start value", "controller")
-    from . import ssv as ssv_mod
-
     profile = ssv_mod.read_for_controllers(args.controller_params) if getattr(args, "controller_params", None) else None
     starts, warnings = [], []
     for md, label in zip(ctrl_mds, labels):
         sv = StartValues()
         if profile:
-            ppath, _, pparams, _ = profile
-            names_md = {v.name for v in md.modelVariables}
-            if all(p.name in names_md for p in pparams):
-                sv.set(ssv_mod.check(ppath, pparams, md, "controller"), f"--controller-params {args.controller_params}")
-            elif len(controllers) == 1:
-                missing = [p.name for p in pparams if p.name not in names_md]
-                raise UsageError(
-                    f"--controller-params {args.controller_params}: {md.modelName} has no parameter "
-                    f"{', '.join(missing)}"
-                )
-            else:
-                warnings.append(
-                    f"--controller-params {args.controller_params}: not for {label} "
-                    "(it lacks some of its parameters); its defaults are used"
-                )
+            _profile_values(args, profile, md, label, len(controllers), sv, warnings)
         if pstart.vehicle:
             base = {
                 k: v
@@ -441,15 +446,44 @@ def prepare(args, controllers: Sequence[str], labels: Optional[Sequence[str]] = 
             warnings.append(f"{label} has no parameter {', '.join(skipped)}; set for the other controllers only")
         warnings += vehicle.check_links(plant_md, pstart.values, md, sv.values, label)
         starts.append(sv)
-    for w in warnings:
-        warn(w)
-    # -- logging: the categories given (each FMU must declare them), else the default ones each FMU declares
+    return starts, warnings
+
+
+def _log_categories(args, plant_md, ctrl_mds):
+    """The categories given (each FMU must declare them), else the default ones each FMU declares."""
+    from .master import check_log_categories
+
     cats = parse_categories(args.log_categories if args.log_categories is not None else LOG_CATEGORIES_DEFAULT)
     if cats and args.log_categories is not None:
         for md in [plant_md, *ctrl_mds]:
             check_log_categories(md, cats)
     declared = lambda md: [c for c in (cats or []) if c in {x.name for x in md.logCategories or []}]  # noqa: E731
-    log_cats = [{"plant": declared(plant_md), "controller": declared(md)} for md in ctrl_mds] if cats else None
+    return [{"plant": declared(plant_md), "controller": declared(md)} for md in ctrl_mds] if cats else None
+
+
+def prepare(args, controllers: Sequence[str], labels: Optional[Sequence[str]] = None) -> Setup:
+    """Check every input of a run before anything is simulated (UsageError and friends: exit status 2)."""
+    from .cycle import load_cycle
+    from .master import model_description
+
+    plant = args.plant or find_fmu("plant")
+    plant_md = model_description(plant, "plant")
+    ctrl_mds = [model_description(c, "controller") for c in controllers]
+    models = [md.modelName for md in ctrl_mds]
+    labels = list(labels) if labels else _labels(models)
+
+    pstart = PlantStart(args, plant_md)  # a bad parameter or vehicle file stops here, before any run
+    cycle = load_cycle(args.cycle)
+    window, t_start, t_stop, h, dt_out = _times(args, cycle)
+    outvars = _output_variables(args, controllers, plant_md, ctrl_mds)
+    cparams = parse_params(args.controller_param)
+    sv_plant, sv_ctrl = _split_start_values(args, plant_md, ctrl_mds)
+    pstart.start.set(sv_plant, "--start-values")
+    _check_names(plant_md, list(pstart.values), "plant start value", "plant")
+    starts, warnings = _controller_starts(args, controllers, ctrl_mds, labels, plant_md, pstart, cparams, sv_ctrl)
+    for w in warnings:
+        warn(w)
+    log_cats = _log_categories(args, plant_md, ctrl_mds)
     plots = "none" if args.no_plots else args.plots
     from .report import check_out_dir
 
