@@ -374,16 +374,14 @@ class _Candidates:
 
 
 def _optimise(cal: Calibration, cands: _Candidates) -> None:
-    """NSGA-II (pymoo) over the calibration's variables, every generation through `cands`."""
+    """NSGA-II (pymoo, checked by :func:`run`) over the calibration's variables, every generation
+    through `cands`."""
     import numpy as np
+    from pymoo.algorithms.moo.nsga2 import NSGA2
+    from pymoo.core.evaluator import Evaluator
+    from pymoo.core.problem import Problem
+    from pymoo.problems.static import StaticProblem
 
-    try:
-        from pymoo.algorithms.moo.nsga2 import NSGA2
-        from pymoo.core.evaluator import Evaluator
-        from pymoo.core.problem import Problem
-        from pymoo.problems.static import StaticProblem
-    except ImportError:
-        raise StudyError("dht-harness calibrate needs pymoo: pip install pymoo") from None
     problem = Problem(
         n_var=len(cal.variables),
         n_obj=len(OBJECTIVES),
@@ -540,16 +538,13 @@ def _document(cal: Calibration, r: Dict[str, object], comparison, argv) -> Dict[
 def run(
     cal: Calibration,
     out: str,
-    scheduler: Optional[str] = None,
-    workers: Optional[int] = None,
-    dashboard_address: str = "127.0.0.1:8787",
-    quiet: bool = False,
-    verbose: bool = False,
-    security_=None,
+    cluster: Optional[st.ClusterOptions] = None,
     compare_front: Optional[str] = None,
     argv=None,
+    **cluster_kw,
 ) -> Dict[str, object]:
-    """Optimise, choose, evaluate on the held-out scenarios, write OUT; return calibration.json's content."""
+    """Optimise, choose, evaluate on the held-out scenarios, write OUT; return calibration.json's content.
+    The cluster as `cluster`, or as ClusterOptions' fields by keyword."""
     from . import report
 
     try:
@@ -562,7 +557,7 @@ def run(
         compare = [p for p in study_points(compare_front, cal.aggregate) if p[4] == 0]
     outdir = Path(report.check_out_dir(out))
     study = cal.study
-    runner = st.Runner(outdir / "cache", scheduler, workers, dashboard_address, quiet, verbose, security_)
+    runner = st.Runner(outdir / "cache", cluster or st.ClusterOptions(**cluster_kw))
     cands = _Candidates(cal, runner)
     try:
         default_f, default_bad = _defaults(runner, study, cal)

@@ -1033,7 +1033,7 @@ def cmd_study(args) -> int:
             f"{len(study.scenarios)} scenario(s) x {len(study.samples)} sample(s) ({study.method})"
         )
         return 0
-    doc = st.run(study, args.out, fmt=args.format, **_cluster_kwargs(args, security))
+    doc = st.run(study, args.out, _cluster(args, security), getattr(args, "argv", None), fmt=args.format)
     c = doc["counts"]
     print(
         f"study {study.name}: {c['tasks']} task(s) on {study.engine}: {c['done']} run now, {c['cached']} "
@@ -1059,7 +1059,9 @@ def cmd_calibrate(args) -> int:
             f" task(s) + {per} for the defaults + {2 * len(cal.heldout.scenarios) if cal.heldout else 0} held-out"
         )
         return 0
-    doc = cb.run(cal, args.out, compare_front=args.compare_front, **_cluster_kwargs(args, security))
+    doc = cb.run(
+        cal, args.out, _cluster(args, security), compare_front=args.compare_front, argv=getattr(args, "argv", None)
+    )
     names = [c for _, c in cb.OBJECTIVES]
     d, c = doc["defaults"]["objectives"], doc["chosen"]["objectives"]
     print(
@@ -1147,16 +1149,17 @@ def _prepare(study, args):
         print(f"dht-harness: warning: {w}", file=sys.stderr)
 
 
-def _cluster_kwargs(args, security) -> dict:
-    """The keyword arguments of study.run and calibrate.run from the cluster options."""
-    return dict(
+def _cluster(args, security):
+    """study.ClusterOptions from the cluster options."""
+    from . import study as st
+
+    return st.ClusterOptions(
         scheduler=args.scheduler,
         workers=args.workers,
         dashboard_address=args.dashboard_address,
         quiet=args.quiet,
         verbose=bool(args.verbose),
-        security_=security,
-        argv=getattr(args, "argv", None),
+        security=security,
     )
 
 

@@ -1123,32 +1123,36 @@ class Counter:
         sys.stderr.flush()
 
 
+@dataclass(frozen=True)
+class ClusterOptions:
+    """Where and how the tasks run: an existing scheduler's address (else a LocalCluster of `workers`
+    processes, one per core by default), the dashboard's address, progress and log output, Dask's
+    Security for a tls:// scheduler."""
+
+    scheduler: Optional[str] = None
+    workers: Optional[int] = None
+    dashboard_address: str = "127.0.0.1:8787"
+    quiet: bool = False
+    verbose: bool = False
+    security: object = None
+
+
 class Runner:
     """Runs tasks on one Dask client (started on first use, kept until :meth:`close`) with the cache of a
     folder; the study and the calibration (every generation) use the same one."""
 
-    def __init__(
-        self,
-        cache: Path,
-        scheduler: Optional[str] = None,
-        workers: Optional[int] = None,
-        dashboard_address: str = "127.0.0.1:8787",
-        quiet: bool = False,
-        verbose: bool = False,
-        security_=None,
-    ):
+    def __init__(self, cache: Path, cluster: ClusterOptions = ClusterOptions()):
         self.cache = cache
         self.cache.mkdir(exist_ok=True)
-        self.scheduler, self.workers, self.dashboard_address = scheduler, workers, dashboard_address
-        self.quiet, self.verbose, self.security = quiet, verbose, security_
+        self.opts = cluster
+        self.quiet = cluster.quiet
         self.client = self.cluster = None
-        self.info: Dict[str, object] = {"scheduler": scheduler or "LocalCluster", "workers": None}
+        self.info: Dict[str, object] = {"scheduler": cluster.scheduler or "LocalCluster", "workers": None}
 
     def _connect(self, name: str, n_tasks: int, n_todo: int, n_cached: int):
         if self.client is None:
-            self.client, self.cluster = connect(
-                self.scheduler, self.workers, self.dashboard_address, self.verbose, self.security
-            )
+            o = self.opts
+            self.client, self.cluster = connect(o.scheduler, o.workers, o.dashboard_address, o.verbose, o.security)
             info = self.client.scheduler_info()
             self.info = {
                 "scheduler": self.client.scheduler.address,
@@ -1254,17 +1258,13 @@ def provenance_of(study: Study, cluster_info: Mapping[str, object], argv=None) -
 def run(
     study: Study,
     out: str,
-    scheduler: Optional[str] = None,
-    workers: Optional[int] = None,
-    dashboard_address: str = "127.0.0.1:8787",
-    quiet: bool = False,
+    cluster: Optional[ClusterOptions] = None,
     argv=None,
-    verbose: bool = False,
     fmt: str = "csv",
-    security_=None,
+    **cluster_kw,
 ) -> Dict[str, object]:
     """Run the study's tasks not in the cache; write results.csv (or .parquet) and study.json; return
-    study.json's content."""
+    study.json's content. The cluster as `cluster`, or as ClusterOptions' fields by keyword."""
     from . import report
 
     if fmt not in FORMATS:
@@ -1273,7 +1273,7 @@ def run(
         need_pyarrow()
     t_start = time.perf_counter()
     outdir = Path(report.check_out_dir(out))
-    runner = Runner(outdir / "cache", scheduler, workers, dashboard_address, quiet, verbose, security_)
+    runner = Runner(outdir / "cache", cluster or ClusterOptions(**cluster_kw))
     try:
         results, from_cache, done, _ = runner.results(study, study.tasks, f"study {study.name}")
     finally:
