@@ -174,6 +174,54 @@ pub struct BusSignals {
     pub engine_state: i32,
 }
 
+/// The FMI names of [`BusSignals`] (plant outputs, controller inputs), in
+/// the order of the struct's fields.
+pub const BUS_SIGNAL_NAMES: [&str; 12] = [
+    "v_veh_meas",
+    "a_veh_meas",
+    "w_eng_meas",
+    "w_in_meas",
+    "w_out_meas",
+    "p_clutch_meas",
+    "T_eng_meas",
+    "T_isg_meas",
+    "T_tm_meas",
+    "clutch_state_meas",
+    "sync_state_meas",
+    "engine_state_meas",
+];
+
+/// The commands the hybrid control unit sends to the actuators: the
+/// controllers' outputs and the plant's inputs of the same names (SI units).
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct Commands {
+    /// Engine combustion torque request [N.m].
+    pub t_eng_req: f64,
+    /// Ignition / fuel enabled.
+    pub ign_enable: bool,
+    /// ISG torque request at its shaft [N.m].
+    pub t_isg_req: f64,
+    /// TM torque request at its shaft [N.m].
+    pub t_tm_req: f64,
+    /// Clutch C0 pressure command [Pa].
+    pub p_clutch_cmd: f64,
+    /// Synchronizer S0 command (a [`SyncState`] code).
+    pub sync_cmd: i32,
+    /// Friction brake torque request at the wheels [N.m], >= 0.
+    pub t_brake_req: f64,
+}
+
+impl Default for Commands {
+    /// Everything off, S0 in gear 1 (the state an FMU starts in).
+    fn default() -> Self {
+        Commands { t_eng_req: 0.0, ign_enable: false, t_isg_req: 0.0, t_tm_req: 0.0, p_clutch_cmd: 0.0, sync_cmd: SyncState::Gear1.code(), t_brake_req: 0.0 }
+    }
+}
+
+/// The FMI names of [`Commands`] (controller outputs, plant inputs), in the
+/// order of the struct's fields.
+pub const COMMAND_NAMES: [&str; 7] = ["T_eng_req", "ign_enable", "T_isg_req", "T_tm_req", "p_clutch_cmd", "sync_cmd", "T_brake_req"];
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -15,7 +15,7 @@ use crate::loop_delay;
 use crate::mode::{self, Mode, Observations};
 use crate::split;
 use crate::sync_hold;
-use dht_fmi::interface::{BusSignals, ClutchState, SyncState};
+use dht_fmi::interface::{self, BusSignals, ClutchState, SyncState};
 use dht_fmi::{EventLog, SampleClock};
 use serde::{de::DeserializeOwned, Deserialize, Serialize};
 
@@ -32,20 +32,8 @@ pub struct ControllerInputs {
 /// Controller outputs (FMI names in docs/interface.md).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct ControllerOutputs {
-    /// Engine torque request [N.m].
-    pub t_eng_req: f64,
-    /// Ignition / fuel enable.
-    pub ign_enable: bool,
-    /// ISG torque request at its shaft [N.m].
-    pub t_isg_req: f64,
-    /// TM torque request at its shaft [N.m].
-    pub t_tm_req: f64,
-    /// Clutch pressure command [Pa].
-    pub p_clutch_cmd: f64,
-    /// Synchronizer command 0 neutral, 1 gear 1, 2 gear 2.
-    pub sync_cmd: i32,
-    /// Friction brake torque request at the wheels [N.m].
-    pub t_brake_req: f64,
+    /// The actuator commands (the plant's inputs).
+    pub cmd: interface::Commands,
     /// Mode value (see `mode.rs`).
     pub mode: i32,
     /// Driver's wheel-torque demand [N.m].
@@ -56,18 +44,7 @@ pub struct ControllerOutputs {
 
 impl Default for ControllerOutputs {
     fn default() -> Self {
-        ControllerOutputs {
-            t_eng_req: 0.0,
-            ign_enable: false,
-            t_isg_req: 0.0,
-            t_tm_req: 0.0,
-            p_clutch_cmd: 0.0,
-            sync_cmd: 1,
-            t_brake_req: 0.0,
-            mode: 1,
-            t_dem: 0.0,
-            v_ref: 0.0,
-        }
+        ControllerOutputs { cmd: interface::Commands::default(), mode: Mode::Electric.code(), t_dem: 0.0, v_ref: 0.0 }
     }
 }
 
@@ -598,9 +575,9 @@ impl<S: Strategy> Controller<S> {
         self.core.t_switch += h;
         self.core.t_eng_prev = u.bus.t_eng;
         self.write_outputs();
-        let sent = if self.y.ign_enable { self.y.t_eng_req } else { 0.0 };
+        let sent = if self.y.cmd.ign_enable { self.y.cmd.t_eng_req } else { 0.0 };
         self.core.eng_model.update(&p.engine_model, sent, h);
-        self.core.loop_delay.update(&p.loop_delay, u.bus.t_tm, self.y.t_tm_req, h);
+        self.core.loop_delay.update(&p.loop_delay, u.bus.t_tm, self.y.cmd.t_tm_req, h);
     }
 
     fn enter(&mut self, m: Mode) {
@@ -816,13 +793,15 @@ impl<S: Strategy> Controller<S> {
         let lim_isg = dl.isg_limit(self.u.bus.w_in);
         let lim_tm = dl.tm_limit(self.u.bus.w_out);
         self.y = ControllerOutputs {
-            t_eng_req: c.cmd.t_eng.clamp(0.0, dl.t_eng_max),
-            ign_enable: c.cmd.ign,
-            t_isg_req: c.cmd.t_isg.clamp(-lim_isg, lim_isg),
-            t_tm_req: c.cmd.t_tm.clamp(-lim_tm, lim_tm),
-            p_clutch_cmd: c.clutch.p_cmd.clamp(0.0, self.p.clutch.p_max),
-            sync_cmd: c.cmd.sync,
-            t_brake_req: c.cmd.t_brake.max(0.0),
+            cmd: interface::Commands {
+                t_eng_req: c.cmd.t_eng.clamp(0.0, dl.t_eng_max),
+                ign_enable: c.cmd.ign,
+                t_isg_req: c.cmd.t_isg.clamp(-lim_isg, lim_isg),
+                t_tm_req: c.cmd.t_tm.clamp(-lim_tm, lim_tm),
+                p_clutch_cmd: c.clutch.p_cmd.clamp(0.0, self.p.clutch.p_max),
+                sync_cmd: c.cmd.sync,
+                t_brake_req: c.cmd.t_brake.max(0.0),
+            },
             mode: c.mode.code(),
             t_dem: c.t_dem,
             v_ref: c.driver.v_ref,

@@ -38,13 +38,13 @@ macro_rules! controller_vars {
             // Initial outputs (fmi2ExitInitializationMode): the commands of
             // electric drive at rest, constants; v_ref starts at the measured
             // speed (ModelStructure/InitialUnknowns).
-            with_initial_deps(InitialDeps::NONE, real_output("T_eng_req", 20, "N.m", "engine torque request", |m| m.y.t_eng_req)),
-            with_initial_deps(InitialDeps::NONE, bool_output("ign_enable", 21, "ignition / fuel enable", |m| m.y.ign_enable)),
-            with_initial_deps(InitialDeps::NONE, real_output("T_isg_req", 22, "N.m", "ISG torque request at its shaft", |m| m.y.t_isg_req)),
-            with_initial_deps(InitialDeps::NONE, real_output("T_tm_req", 23, "N.m", "TM torque request at its shaft", |m| m.y.t_tm_req)),
-            with_initial_deps(InitialDeps::NONE, real_output("p_clutch_cmd", 24, "Pa", "clutch C0 pressure command", |m| m.y.p_clutch_cmd)),
-            with_initial_deps(InitialDeps::NONE, with_int_type(&interface::SYNC_STATE, int_output("sync_cmd", 25, "S0 command: 0 neutral, 1 gear 1, 2 gear 2", |m| m.y.sync_cmd))),
-            with_initial_deps(InitialDeps::NONE, real_output("T_brake_req", 26, "N.m", "friction brake torque request at the wheels", |m| m.y.t_brake_req)),
+            with_initial_deps(InitialDeps::NONE, real_output("T_eng_req", 20, "N.m", "engine torque request", |m| m.y.cmd.t_eng_req)),
+            with_initial_deps(InitialDeps::NONE, bool_output("ign_enable", 21, "ignition / fuel enable", |m| m.y.cmd.ign_enable)),
+            with_initial_deps(InitialDeps::NONE, real_output("T_isg_req", 22, "N.m", "ISG torque request at its shaft", |m| m.y.cmd.t_isg_req)),
+            with_initial_deps(InitialDeps::NONE, real_output("T_tm_req", 23, "N.m", "TM torque request at its shaft", |m| m.y.cmd.t_tm_req)),
+            with_initial_deps(InitialDeps::NONE, real_output("p_clutch_cmd", 24, "Pa", "clutch C0 pressure command", |m| m.y.cmd.p_clutch_cmd)),
+            with_initial_deps(InitialDeps::NONE, with_int_type(&interface::SYNC_STATE, int_output("sync_cmd", 25, "S0 command: 0 neutral, 1 gear 1, 2 gear 2", |m| m.y.cmd.sync_cmd))),
+            with_initial_deps(InitialDeps::NONE, real_output("T_brake_req", 26, "N.m", "friction brake torque request at the wheels", |m| m.y.cmd.t_brake_req)),
             with_initial_deps(InitialDeps::NONE, with_int_type(&interface::CONTROLLER_MODE, int_output("mode", 27, "operating mode (codes of the type ControllerMode)", |m| m.y.mode))),
             with_initial_deps(InitialDeps::NONE, real_output("T_dem", 28, "N.m", "driver's wheel-torque demand", |m| m.y.t_dem)),
             with_initial_deps(InitialDeps::on(&["v_veh_meas"]), real_output("v_ref", 29, "m/s", "smoothed target speed the driver follows", |m| m.y.v_ref)),
@@ -243,32 +243,13 @@ mod tests {
             assert!(vrs.insert(v.vr), "duplicate value reference {}", v.vr);
             assert!(names.insert(v.name), "duplicate name {}", v.name);
         }
-        for n in [
-            "v_target",
-            "v_veh_meas",
-            "a_veh_meas",
-            "w_eng_meas",
-            "w_in_meas",
-            "w_out_meas",
-            "p_clutch_meas",
-            "T_eng_meas",
-            "clutch_state_meas",
-            "sync_state_meas",
-            "engine_state_meas",
-            "T_isg_meas",
-            "T_tm_meas",
-            "T_eng_req",
-            "ign_enable",
-            "T_isg_req",
-            "T_tm_req",
-            "p_clutch_cmd",
-            "sync_cmd",
-            "T_brake_req",
-            "mode",
-            "T_dem",
-            "v_ref",
-        ] {
-            assert!(names.contains(n), "missing {n}");
+        // the interface of docs/interface.md with the causality a master connects
+        let causality = |n: &str| vars.iter().find(|v| v.name == n).map(|v| v.causality);
+        for n in interface::BUS_SIGNAL_NAMES.iter().chain(&["v_target"]) {
+            assert_eq!(causality(n), Some(Causality::Input), "{n}");
+        }
+        for n in interface::COMMAND_NAMES.iter().chain(&["mode", "T_dem", "v_ref"]) {
+            assert_eq!(causality(n), Some(Causality::Output), "{n}");
         }
         assert!(!names.contains("T_clutch"), "the controller must not read T_clutch");
         // every Real and Integer parameter has both bounds, the default

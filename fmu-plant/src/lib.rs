@@ -147,30 +147,9 @@ impl Default for PlantParams {
     }
 }
 
-/// Inputs set by the controller (SI units; see docs/interface.md).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct PlantInputs {
-    /// Engine combustion torque request [N.m].
-    pub t_eng_req: f64,
-    /// Ignition / fuel enabled.
-    pub ign_enable: bool,
-    /// ISG torque request at its shaft [N.m].
-    pub t_isg_req: f64,
-    /// TM torque request at its shaft [N.m].
-    pub t_tm_req: f64,
-    /// Clutch pressure command [Pa].
-    pub p_clutch_cmd: f64,
-    /// Synchronizer command: 0 neutral, 1 gear 1, 2 gear 2.
-    pub sync_cmd: i32,
-    /// Friction brake torque request at the wheels [N.m], >= 0.
-    pub t_brake_req: f64,
-}
-
-impl Default for PlantInputs {
-    fn default() -> Self {
-        PlantInputs { t_eng_req: 0.0, ign_enable: false, t_isg_req: 0.0, t_tm_req: 0.0, p_clutch_cmd: 0.0, sync_cmd: 1, t_brake_req: 0.0 }
-    }
-}
+/// Inputs set by the controller: the interface's [`interface::Commands`]
+/// (SI units; see docs/interface.md).
+pub type PlantInputs = interface::Commands;
 
 /// Outputs (SI units; see docs/interface.md).
 #[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]

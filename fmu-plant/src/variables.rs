@@ -203,14 +203,14 @@ mod tests {
     #[test]
     fn interface_names_present() {
         let names: Vec<&str> = DhtPlant::variables().iter().map(|v| v.name).collect();
+        let causality = |n: &str| DhtPlant::variables().iter().find(|v| v.name == n).map(|v| v.causality);
+        for n in interface::COMMAND_NAMES {
+            assert_eq!(causality(n), Some(Causality::Input), "{n}");
+        }
+        for n in interface::BUS_SIGNAL_NAMES {
+            assert_eq!(causality(n), Some(Causality::Output), "{n}");
+        }
         for n in [
-            "T_eng_req",
-            "ign_enable",
-            "T_isg_req",
-            "T_tm_req",
-            "p_clutch_cmd",
-            "sync_cmd",
-            "T_brake_req",
             "v_veh",
             "a_veh",
             "x_veh",

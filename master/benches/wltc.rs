@@ -136,9 +136,9 @@ fn record_row(p: &DhtPlant, c: &CoordinatedController, reals: &mut Vec<f64>, int
         y.e_residual,
         y.e_sync,
     ]);
-    let o = &c.y;
-    reals.extend_from_slice(&[o.t_eng_req, o.t_isg_req, o.t_tm_req, o.p_clutch_cmd, o.t_brake_req, o.t_dem, o.v_ref]);
-    ints.extend_from_slice(&[y.clutch_state, y.sync_state, y.engine_state, y.n_stall, o.sync_cmd, o.mode, i32::from(o.ign_enable)]);
+    let (o, u) = (&c.y, &c.y.cmd);
+    reals.extend_from_slice(&[u.t_eng_req, u.t_isg_req, u.t_tm_req, u.p_clutch_cmd, u.t_brake_req, o.t_dem, o.v_ref]);
+    ints.extend_from_slice(&[y.clutch_state, y.sync_state, y.engine_state, y.n_stall, u.sync_cmd, o.mode, i32::from(u.ign_enable)]);
 }
 
 struct DirectRun {
@@ -181,13 +181,7 @@ fn direct_run(times: &[f64], vt: &[f64], time_ctrl: bool) -> DirectRun {
         }
         // row k: plant outputs at t_k, controller outputs from them
         record_row(&p, &c, &mut reals, &mut ints);
-        p.u.t_eng_req = c.y.t_eng_req;
-        p.u.ign_enable = c.y.ign_enable;
-        p.u.t_isg_req = c.y.t_isg_req;
-        p.u.t_tm_req = c.y.t_tm_req;
-        p.u.p_clutch_cmd = c.y.p_clutch_cmd;
-        p.u.sync_cmd = c.y.sync_cmd;
-        p.u.t_brake_req = c.y.t_brake_req;
+        p.u = c.y.cmd;
         p.do_step(t, h, &mut NoLog).expect("plant step");
     }
     let time = clock.stop();

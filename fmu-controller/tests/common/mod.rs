@@ -110,13 +110,7 @@ where
         ctrl.do_step(t, H, &mut NoLog).unwrap();
         let c = ctrl.y;
         let cp = if master == Master::Jacobi { c_prev } else { c };
-        plant.u.t_eng_req = cp.t_eng_req;
-        plant.u.ign_enable = cp.ign_enable;
-        plant.u.t_isg_req = cp.t_isg_req;
-        plant.u.t_tm_req = cp.t_tm_req;
-        plant.u.p_clutch_cmd = cp.p_clutch_cmd;
-        plant.u.sync_cmd = cp.sync_cmd;
-        plant.u.t_brake_req = cp.t_brake_req;
+        plant.u = cp.cmd;
         log.push(Rec {
             t,
             mode: c.mode,
@@ -137,13 +131,13 @@ where
             n_stall: y.n_stall,
             e_slip: y.e_slip,
             t_dem: c.t_dem,
-            t_isg_req: c.t_isg_req,
-            t_tm_req: c.t_tm_req,
-            t_eng_req: c.t_eng_req,
+            t_isg_req: c.cmd.t_isg_req,
+            t_tm_req: c.cmd.t_tm_req,
+            t_eng_req: c.cmd.t_eng_req,
             t_shaft: y.t_shaft,
             w_wheel: y.w_wheel,
             e_residual: y.e_residual,
-            ign: c.ign_enable,
+            ign: c.cmd.ign_enable,
             e_losses: y.e_road + y.e_brake + y.e_slip + y.e_damp + y.e_merge + y.e_sync,
         });
         plant.do_step(t, H, &mut NoLog).unwrap();
