@@ -183,43 +183,60 @@ static BASELINE_VARS: &[Variable<BaselineController>] = controller_vars![
 
 const EXPERIMENT: DefaultExperiment = DefaultExperiment { start_time: 0.0, stop_time: 1800.0, step_size: 0.01 };
 
-impl FmuModel for CoordinatedController {
+/// What tells the two controller FMUs apart: their identity, variable
+/// table and documentation; the rest of [`FmuModel`] is the common
+/// [`Controller`]'s.
+pub trait StrategyFmu: crate::controller::Strategy {
+    /// modelName and modelIdentifier.
+    const MODEL_NAME: &'static str;
+    /// GUID checked by fmi2Instantiate.
+    const GUID: &'static str;
+    /// One-line description for modelDescription.xml.
+    const DESCRIPTION: &'static str;
+    /// The variable table.
+    fn variables() -> &'static [Variable<Controller<Self>>];
+    /// documentation/index.html fragment.
+    fn documentation_html() -> &'static str;
+}
+
+impl StrategyFmu for Coordinated {
     const MODEL_NAME: &'static str = "DhtCoordinatedController";
-    const MODEL_IDENTIFIER: &'static str = "DhtCoordinatedController";
     const GUID: &'static str = "{9d2e7c14-6b3a-4f58-8c07-1e5a3b9d2c02}";
     const DESCRIPTION: &'static str = "DHT hybrid control unit: driver model, torque split and the coordinated E-to-H mode switch (adaptive fuzzy PI engine speed control, ADRC on the ISG, TM torque feedforward)";
-    fn variables() -> &'static [Variable<Self>] {
+    fn variables() -> &'static [Variable<CoordinatedController>] {
         COORDINATED_VARS
-    }
-    fn default_experiment() -> DefaultExperiment {
-        EXPERIMENT
     }
     fn documentation_html() -> &'static str {
         crate::DOC_COORDINATED_HTML
     }
-    fn initialize(&mut self, start_time: f64, log: &mut dyn EventLog) -> Result<(), String> {
-        check_parameter_bounds(self)?;
-        self.init_at(start_time, log)
-    }
-    fn do_step(&mut self, t: f64, h: f64, log: &mut dyn EventLog) -> Result<(), String> {
-        self.step(t, h, log)
-    }
 }
 
-impl FmuModel for BaselineController {
+impl StrategyFmu for Baseline {
     const MODEL_NAME: &'static str = "DhtBaselineController";
-    const MODEL_IDENTIFIER: &'static str = "DhtBaselineController";
     const GUID: &'static str = "{3f8a1b6d-0c4e-4a27-b5d9-6e2f7a8c4d03}";
     const DESCRIPTION: &'static str =
         "DHT hybrid control unit: driver model, torque split and the traditional (baseline) E-to-H mode switch (clutch-only engine start, fixed-gain PI)";
-    fn variables() -> &'static [Variable<Self>] {
+    fn variables() -> &'static [Variable<BaselineController>] {
         BASELINE_VARS
+    }
+    fn documentation_html() -> &'static str {
+        crate::DOC_BASELINE_HTML
+    }
+}
+
+impl<S: StrategyFmu> FmuModel for Controller<S> {
+    const MODEL_NAME: &'static str = S::MODEL_NAME;
+    const MODEL_IDENTIFIER: &'static str = S::MODEL_NAME;
+    const GUID: &'static str = S::GUID;
+    const DESCRIPTION: &'static str = S::DESCRIPTION;
+    fn variables() -> &'static [Variable<Self>] {
+        S::variables()
     }
     fn default_experiment() -> DefaultExperiment {
         EXPERIMENT
     }
     fn documentation_html() -> &'static str {
-        crate::DOC_BASELINE_HTML
+        S::documentation_html()
     }
     fn initialize(&mut self, start_time: f64, log: &mut dyn EventLog) -> Result<(), String> {
         check_parameter_bounds(self)?;
