@@ -24,6 +24,6 @@ fn main() {
         dt / n as f64 * 1e6,
         p.y.v_veh,
         p.y.e_residual,
-        p.y.e_tm
+        p.y.energy.e_tm
     );
 }

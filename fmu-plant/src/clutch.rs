@@ -284,8 +284,8 @@ mod tests {
         // no external torque on segments 1 and 2: momentum is conserved
         let l1 = (i1 + i2) * pl.y.w_in;
         assert!((l1 - l0).abs() < 1e-9 * l0, "momentum {l0} -> {l1}");
-        assert!(pl.y.e_merge >= 0.0);
-        assert!(pl.y.e_residual.abs() < 1e-6 * pl.y.e_slip.max(1.0));
+        assert!(pl.y.energy.e_merge >= 0.0);
+        assert!(pl.y.e_residual.abs() < 1e-6 * pl.y.energy.e_slip.max(1.0));
     }
 
     /// A momentum merge at lock: from a slip substep the speeds cross and
@@ -310,7 +310,7 @@ mod tests {
         assert_eq!(pl.y.clutch_state, 2);
         let l1 = (pl.seg.i1 + pl.seg.i2) * pl.y.w_in;
         assert!((l1 - l0).abs() < 1e-12 * l0, "{l0} {l1}");
-        assert!(pl.y.e_merge > 0.0);
+        assert!(pl.y.energy.e_merge > 0.0);
     }
 
     /// Clutch drag with the synchronizer in gear 1: the vehicle coasting at

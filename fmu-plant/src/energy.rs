@@ -169,14 +169,21 @@ mod tests {
             }
         }
         let y = &pl.y;
-        let moved = y.e_eng.abs() + y.e_isg.abs() + y.e_tm.abs() + y.e_road + y.e_brake + y.e_slip + y.e_damp + y.e_merge;
+        let moved = y.energy.e_eng.abs()
+            + y.energy.e_isg.abs()
+            + y.energy.e_tm.abs()
+            + y.energy.e_road
+            + y.energy.e_brake
+            + y.energy.e_slip
+            + y.energy.e_damp
+            + y.energy.e_merge;
         eprintln!(
             "energy audit: E_eng {:.1} E_isg {:.1} E_tm {:.1} stored {:.1} road {:.1} brake {:.1} slip {:.1} damp {:.3} merge {:.3} residual {:.3e} J (moved {:.1} J, {:.2e} %)",
-            y.e_eng, y.e_isg, y.e_tm, y.e_stored, y.e_road, y.e_brake, y.e_slip, y.e_damp, y.e_merge, y.e_residual, moved, 100.0 * y.e_residual.abs() / moved
+            y.energy.e_eng, y.energy.e_isg, y.energy.e_tm, y.e_stored, y.energy.e_road, y.energy.e_brake, y.energy.e_slip, y.energy.e_damp, y.energy.e_merge, y.e_residual, moved, 100.0 * y.e_residual.abs() / moved
         );
         assert_eq!(phases, [true; 4], "scripted phases not all reached: {phases:?}");
         assert!(y.n_stall == 0);
-        assert!(y.e_slip > 0.0 && y.e_merge > 0.0 && y.e_brake > 0.0);
+        assert!(y.energy.e_slip > 0.0 && y.energy.e_merge > 0.0 && y.energy.e_brake > 0.0);
         assert!(y.e_residual.abs() < 1e-3 * moved, "residual {} of {moved}", y.e_residual);
     }
 }

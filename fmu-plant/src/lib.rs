@@ -174,16 +174,11 @@ pub struct PlantOutputs {
     pub sync_state: i32,
     pub engine_state: i32,
     pub n_stall: i32,
-    pub e_eng: f64,
-    pub e_isg: f64,
-    pub e_tm: f64,
+    /// Cumulative works of the energy audit [J] (the `E_*` outputs).
+    pub energy: EnergyState,
+    /// Stored energy [J].
     pub e_stored: f64,
-    pub e_road: f64,
-    pub e_brake: f64,
-    pub e_slip: f64,
-    pub e_damp: f64,
-    pub e_merge: f64,
-    pub e_sync: f64,
+    /// Audit residual [J].
     pub e_residual: f64,
     /// What the controller reads over the bus (`*_meas` outputs).
     pub meas: Measured,
@@ -473,18 +468,9 @@ impl DhtPlant {
         y.sync_state = s.sync.gear();
         y.engine_state = s.engine.report(dr.w1).code();
         y.n_stall = s.engine.n_stall;
-        let e = &s.energy;
-        y.e_eng = e.e_eng;
-        y.e_isg = e.e_isg;
-        y.e_tm = e.e_tm;
+        y.energy = s.energy;
         y.e_stored = dr.energy(&self.seg, p.driveline.k0);
-        y.e_road = e.e_road;
-        y.e_brake = e.e_brake;
-        y.e_slip = e.e_slip;
-        y.e_damp = e.e_damp;
-        y.e_merge = e.e_merge;
-        y.e_sync = e.e_sync;
-        y.e_residual = e.residual(y.e_stored);
+        y.e_residual = s.energy.residual(y.e_stored);
     }
 
     /// The `*_meas` outputs at the end of a communication step of length
@@ -686,7 +672,7 @@ mod tests {
         let b = scripted(0.0037, 5.0, &mut NoLog);
         assert!((a.y.v_veh - b.y.v_veh).abs() < 0.01 * a.y.v_veh, "{} vs {}", a.y.v_veh, b.y.v_veh);
         assert!((a.y.x_veh - b.y.x_veh).abs() < 0.01 * a.y.x_veh);
-        assert!(b.y.e_residual.abs() < 1e-9 * b.y.e_tm);
+        assert!(b.y.e_residual.abs() < 1e-9 * b.y.energy.e_tm);
     }
 
     #[test]

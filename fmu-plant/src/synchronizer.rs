@@ -358,7 +358,7 @@ mod tests {
         }
         assert!(engaged_at.is_some(), "never engaged");
         assert!((pl.y.w_in - r * pl.y.w_out).abs() < 1e-9);
-        assert!(pl.y.e_merge > 0.0);
+        assert!(pl.y.energy.e_merge > 0.0);
         assert!(pl.y.e_residual.abs() < 1e-6);
     }
 }

@@ -110,7 +110,7 @@ mod tests {
         eprintln!("coast-down 60 s: v {:.4} m/s (ref {:.4}), max |dv| {:.2e} m/s, x {:.2} m (ref {:.2})", pl.y.v_veh, v_ref, max_err, pl.y.x_veh, x_ref);
         assert!(max_err < 2e-3, "max speed error {max_err}");
         assert!((pl.y.x_veh - x_ref).abs() < 0.05, "distance {} vs {x_ref}", pl.y.x_veh);
-        assert!(pl.y.e_residual.abs() < 1e-6 * pl.y.e_road);
+        assert!(pl.y.e_residual.abs() < 1e-6 * pl.y.energy.e_road);
     }
 
     /// The brake stops the car and holds it; no backward creep afterwards,
@@ -149,6 +149,6 @@ mod tests {
             t += 0.01;
         }
         assert_eq!(pl.y.v_veh, 0.0);
-        assert!(pl.y.e_residual.abs() < 1e-6 * pl.y.e_brake);
+        assert!(pl.y.e_residual.abs() < 1e-6 * pl.y.energy.e_brake);
     }
 }

@@ -129,7 +129,7 @@ where
             sync_state: y.sync_state,
             engine_state: y.engine_state,
             n_stall: y.n_stall,
-            e_slip: y.e_slip,
+            e_slip: y.energy.e_slip,
             t_dem: c.t_dem,
             t_isg_req: c.cmd.t_isg_req,
             t_tm_req: c.cmd.t_tm_req,
@@ -138,7 +138,7 @@ where
             w_wheel: y.w_wheel,
             e_residual: y.e_residual,
             ign: c.cmd.ign_enable,
-            e_losses: y.e_road + y.e_brake + y.e_slip + y.e_damp + y.e_merge + y.e_sync,
+            e_losses: y.energy.losses(),
         });
         plant.do_step(t, H, &mut NoLog).unwrap();
     }
