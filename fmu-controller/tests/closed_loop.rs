@@ -94,26 +94,6 @@ fn paper_event_metrics_with(m: Master) {
     assert!((1300.0..=3500.0).contains(&b.slip_work_j), "baseline slip work {:.1} J outside 1.3-3.5 kJ", b.slip_work_j);
 }
 
-#[test]
-#[ignore]
-fn dump_event_coordinated() {
-    let log = cosim(CoordinatedController::default(), 612.0);
-    dump(&log, 606.0, 611.0);
-    for e in events(&log) {
-        print_event("coordinated", &e);
-    }
-}
-
-#[test]
-#[ignore]
-fn dump_event_coordinated_jacobi() {
-    let log = cosim_with(CoordinatedController::default(), 612.0, Master::Jacobi);
-    dump(&log, 606.0, 611.0);
-    for e in events(&log) {
-        print_event("coordinated jacobi", &e);
-    }
-}
-
 /// Metrics of both controllers in both master styles: the paper's event and
 /// the worst over every E-to-H event of the cycle.
 #[test]
@@ -142,16 +122,6 @@ fn master_style_table() {
                 print_event(&format!("  {mname} {name}"), e);
             }
         }
-    }
-}
-
-#[test]
-#[ignore]
-fn dump_event_baseline() {
-    let log = cosim(BaselineController::default(), 612.0);
-    dump(&log, 606.0, 611.0);
-    for e in events(&log) {
-        print_event("baseline", &e);
     }
 }
 
@@ -308,18 +278,27 @@ fn whole_cycle_baseline() {
     print_event("baseline 606.85 s", &e);
 }
 
-/// Dump of the coordinated run over `DHT_DUMP="T0:T1"` (default 495:513 s),
-/// Jacobi with `DHT_JACOBI=1`, `DHT_EXTRA_DELAY` [s] more command delay.
+/// Dump of a run over `DHT_DUMP="T0:T1"` (default the paper's event,
+/// 606:611 s) and its E-to-H events: the coordinated controller, the
+/// baseline with `DHT_BASELINE=1`; Jacobi with `DHT_JACOBI=1`;
+/// `DHT_EXTRA_DELAY` [s] more command delay.
 #[test]
 #[ignore]
 fn dump_window() {
-    let w = std::env::var("DHT_DUMP").unwrap_or_else(|_| "495:513".into());
+    let w = std::env::var("DHT_DUMP").unwrap_or_else(|_| "606:611".into());
     let (t0, t1) = w.split_once(':').map(|(a, b)| (a.parse::<f64>().unwrap(), b.parse::<f64>().unwrap())).expect("DHT_DUMP=T0:T1");
     let m = if std::env::var("DHT_JACOBI").is_ok() { Master::Jacobi } else { Master::GaussSeidel };
     let mut plant = dht_plant::DhtPlant::default();
     plant.p.bus.t_cmd_delay += std::env::var("DHT_EXTRA_DELAY").map_or(0.0, |v| v.parse::<f64>().unwrap());
-    let log = cosim_plant(CoordinatedController::default(), plant, t1 + 2.0, m);
+    let (name, log) = if std::env::var("DHT_BASELINE").is_ok() {
+        ("baseline", cosim_plant(BaselineController::default(), plant, t1 + 1.0, m))
+    } else {
+        ("coordinated", cosim_plant(CoordinatedController::default(), plant, t1 + 1.0, m))
+    };
     dump(&log, t0, t1);
+    for e in events(&log).iter().filter(|e| (t0..=t1).contains(&e.t_start)) {
+        print_event(name, e);
+    }
 }
 
 /// Parameter study: `DHT_SET="name=value,..."` (coordinated parameters by
