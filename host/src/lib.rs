@@ -548,6 +548,26 @@ unsafe impl Send for Instance {}
 
 const BOOL_CHUNK: usize = 64;
 
+/// `get_*` and `set_*` of an FMI type whose values cross the C ABI as
+/// they are (fmi2Real, fmi2Integer, fmi2Boolean): the slices' lengths
+/// checked, the status turned into an [`FmiResult`] named after the C
+/// function.
+macro_rules! direct_values {
+    ($get:ident, $set:ident, $t:ty, $c_get:ident, $c_set:ident) => {
+        #[inline]
+        pub fn $get(&mut self, vr: &[u32], out: &mut [$t]) -> FmiResult {
+            assert_eq!(vr.len(), out.len(), "value references and values differ in length");
+            check(stringify!($c_get), unsafe { (self.fmu.api.$c_get)(self.c, vr.as_ptr(), vr.len(), out.as_mut_ptr()) })
+        }
+
+        #[inline]
+        pub fn $set(&mut self, vr: &[u32], vals: &[$t]) -> FmiResult {
+            assert_eq!(vr.len(), vals.len(), "value references and values differ in length");
+            check(stringify!($c_set), unsafe { (self.fmu.api.$c_set)(self.c, vr.as_ptr(), vr.len(), vals.as_ptr()) })
+        }
+    };
+}
+
 impl Instance {
     pub fn fmu(&self) -> &Arc<Fmu> {
         &self.fmu
@@ -622,29 +642,8 @@ impl Instance {
         check("fmi2DoStep", unsafe { (self.fmu.api.fmi2DoStep)(self.c, t, h, 1) })
     }
 
-    #[inline]
-    pub fn get_real(&mut self, vr: &[u32], out: &mut [f64]) -> FmiResult {
-        assert_eq!(vr.len(), out.len(), "value references and values differ in length");
-        check("fmi2GetReal", unsafe { (self.fmu.api.fmi2GetReal)(self.c, vr.as_ptr(), vr.len(), out.as_mut_ptr()) })
-    }
-
-    #[inline]
-    pub fn set_real(&mut self, vr: &[u32], vals: &[f64]) -> FmiResult {
-        assert_eq!(vr.len(), vals.len(), "value references and values differ in length");
-        check("fmi2SetReal", unsafe { (self.fmu.api.fmi2SetReal)(self.c, vr.as_ptr(), vr.len(), vals.as_ptr()) })
-    }
-
-    #[inline]
-    pub fn get_integer(&mut self, vr: &[u32], out: &mut [i32]) -> FmiResult {
-        assert_eq!(vr.len(), out.len(), "value references and values differ in length");
-        check("fmi2GetInteger", unsafe { (self.fmu.api.fmi2GetInteger)(self.c, vr.as_ptr(), vr.len(), out.as_mut_ptr()) })
-    }
-
-    #[inline]
-    pub fn set_integer(&mut self, vr: &[u32], vals: &[i32]) -> FmiResult {
-        assert_eq!(vr.len(), vals.len(), "value references and values differ in length");
-        check("fmi2SetInteger", unsafe { (self.fmu.api.fmi2SetInteger)(self.c, vr.as_ptr(), vr.len(), vals.as_ptr()) })
-    }
+    direct_values!(get_real, set_real, f64, fmi2GetReal, fmi2SetReal);
+    direct_values!(get_integer, set_integer, i32, fmi2GetInteger, fmi2SetInteger);
 
     /// Booleans, converted through a stack buffer (no allocation).
     pub fn get_boolean(&mut self, vr: &[u32], out: &mut [bool]) -> FmiResult {
@@ -671,19 +670,8 @@ impl Instance {
         Ok(())
     }
 
-    /// Booleans as fmi2Boolean (C int) values, without conversion.
-    #[inline]
-    pub fn get_boolean_raw(&mut self, vr: &[u32], out: &mut [fmi2Boolean]) -> FmiResult {
-        assert_eq!(vr.len(), out.len(), "value references and values differ in length");
-        check("fmi2GetBoolean", unsafe { (self.fmu.api.fmi2GetBoolean)(self.c, vr.as_ptr(), vr.len(), out.as_mut_ptr()) })
-    }
-
-    /// Booleans given as fmi2Boolean (C int) values, without conversion.
-    #[inline]
-    pub fn set_boolean_raw(&mut self, vr: &[u32], vals: &[fmi2Boolean]) -> FmiResult {
-        assert_eq!(vr.len(), vals.len(), "value references and values differ in length");
-        check("fmi2SetBoolean", unsafe { (self.fmu.api.fmi2SetBoolean)(self.c, vr.as_ptr(), vr.len(), vals.as_ptr()) })
-    }
+    // Booleans as fmi2Boolean (C int) values, without conversion.
+    direct_values!(get_boolean_raw, set_boolean_raw, fmi2Boolean, fmi2GetBoolean, fmi2SetBoolean);
 
     pub fn real(&mut self, vr: u32) -> FmiResult<f64> {
         let mut v = [0.0];
