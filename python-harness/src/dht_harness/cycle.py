@@ -28,7 +28,7 @@ import math
 import os
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Dict, Optional, Tuple, Union
+from typing import Dict, List, Optional, Tuple, Union
 
 import numpy as np
 
@@ -147,7 +147,84 @@ def _parse_float(text: str, line: int, column: str, path: str) -> float:
     return value
 
 
-def read_trace_csv(path: Union[str, os.PathLike], name: Optional[str] = None) -> Cycle:  # noqa: C901 (to be split)
+def _open_trace(path: str):
+    """The trace file opened for reading as CSV text; CycleError when it is missing, a folder or unreadable."""
+    if not os.path.exists(path):
+        raise CycleError(f"{path}: file not found")
+    if os.path.isdir(path):
+        raise CycleError(f"{path}: is a directory, not a CSV file")
+    try:
+        return open(path, newline="", encoding="utf-8-sig")
+    except OSError as e:
+        raise CycleError(f"{path}: cannot open: {e.strerror}") from None
+
+
+def _is_blank_or_comment(row: List[str]) -> bool:
+    """A row without content, or one whose first field starts with ``#`` (both skipped)."""
+    return not row or all(not c.strip() for c in row) or row[0].lstrip().startswith("#")
+
+
+def _header_columns(row: List[str], line_no: int, path: str) -> Tuple[List[str], int, int]:
+    """The header's column names and the positions of time_s and speed_kmh; CycleError when one is missing."""
+    header = [c.strip() for c in row]
+    missing = [c for c in ("time_s", "speed_kmh") if c not in header]
+    if missing:
+        raise CycleError(
+            f"{path}, line {line_no}: header {','.join(header)!r} lacks column(s) "
+            f"{', '.join(missing)} (expected time_s,speed_kmh)"
+        )
+    return header, header.index("time_s"), header.index("speed_kmh")
+
+
+def _check_speed(v: float, line_no: int, path: str) -> None:
+    """Refuse a negative speed or one above MAX_SPEED_KMH."""
+    if v < 0.0:
+        raise CycleError(f"{path}, line {line_no}: negative speed {v} km/h")
+    if v > MAX_SPEED_KMH:
+        raise CycleError(
+            f"{path}, line {line_no}: speed {v} km/h is above {MAX_SPEED_KMH:g} km/h (not a drivable trace)"
+        )
+
+
+def _check_step(t: float, v: float, line_no: int, previous: Tuple[float, float, int], path: str) -> None:
+    """Refuse a time that does not increase after the previous sample, or a change of speed above MAX_ACCEL_MS2."""
+    t0, v0, line0 = previous
+    if t <= t0:
+        raise CycleError(
+            f"{path}, line {line_no}: time {t} s does not increase (previous sample {t0} s on line {line0})"
+        )
+    a = (v - v0) / 3.6 / (t - t0)
+    if abs(a) > MAX_ACCEL_MS2:
+        raise CycleError(
+            f"{path}, line {line_no}: {'acceleration' if a > 0 else 'deceleration'} of "
+            f"{abs(a):.3g} m/s^2 from line {line0} ({v0} km/h at {t0} s to {v} km/h at {t} s) "
+            f"is above {MAX_ACCEL_MS2:g} m/s^2 (not a drivable trace)"
+        )
+
+
+def _read_samples(fh, path: str) -> Tuple[Optional[List[str]], List[Tuple[float, float, int]]]:
+    """The header (None when there is none) and the samples (time, speed, line number), each checked as read."""
+    header: Optional[List[str]] = None
+    i_t = i_v = -1
+    samples: List[Tuple[float, float, int]] = []
+    for line_no, row in enumerate(csv.reader(fh), start=1):
+        if _is_blank_or_comment(row):
+            continue
+        if header is None:
+            header, i_t, i_v = _header_columns(row, line_no, path)
+            continue
+        if len(row) <= max(i_t, i_v):
+            raise CycleError(f"{path}, line {line_no}: expected {len(header)} fields, found {len(row)}")
+        t = _parse_float(row[i_t], line_no, "time_s", path)
+        v = _parse_float(row[i_v], line_no, "speed_kmh", path)
+        _check_speed(v, line_no, path)
+        if samples:
+            _check_step(t, v, line_no, samples[-1], path)
+        samples.append((t, v, line_no))
+    return header, samples
+
+
+def read_trace_csv(path: Union[str, os.PathLike], name: Optional[str] = None) -> Cycle:
     """Read and check a speed trace CSV (columns time_s, speed_kmh).
 
     Raises CycleError for a missing file, an empty file, missing columns, a
@@ -157,58 +234,9 @@ def read_trace_csv(path: Union[str, os.PathLike], name: Optional[str] = None) ->
     or fewer than two samples.
     """
     path = os.fspath(path)
-    if not os.path.exists(path):
-        raise CycleError(f"{path}: file not found")
-    if os.path.isdir(path):
-        raise CycleError(f"{path}: is a directory, not a CSV file")
-    times, speeds = [], []
-    header = None
-    i_t = i_v = -1
-    try:
-        fh = open(path, newline="", encoding="utf-8-sig")
-    except OSError as e:
-        raise CycleError(f"{path}: cannot open: {e.strerror}") from None
-    with fh:
+    with _open_trace(path) as fh:
         try:
-            for line_no, row in enumerate(csv.reader(fh), start=1):
-                if not row or all(not c.strip() for c in row) or row[0].lstrip().startswith("#"):
-                    continue
-                if header is None:
-                    header = [c.strip() for c in row]
-                    missing = [c for c in ("time_s", "speed_kmh") if c not in header]
-                    if missing:
-                        raise CycleError(
-                            f"{path}, line {line_no}: header {','.join(header)!r} lacks column(s) "
-                            f"{', '.join(missing)} (expected time_s,speed_kmh)"
-                        )
-                    i_t, i_v = header.index("time_s"), header.index("speed_kmh")
-                    continue
-                if len(row) <= max(i_t, i_v):
-                    raise CycleError(f"{path}, line {line_no}: expected {len(header)} fields, found {len(row)}")
-                t = _parse_float(row[i_t], line_no, "time_s", path)
-                v = _parse_float(row[i_v], line_no, "speed_kmh", path)
-                if v < 0.0:
-                    raise CycleError(f"{path}, line {line_no}: negative speed {v} km/h")
-                if v > MAX_SPEED_KMH:
-                    raise CycleError(
-                        f"{path}, line {line_no}: speed {v} km/h is above {MAX_SPEED_KMH:g} km/h (not a drivable trace)"
-                    )
-                if times and t <= times[-1][0]:
-                    raise CycleError(
-                        f"{path}, line {line_no}: time {t} s does not increase "
-                        f"(previous sample {times[-1][0]} s on line {times[-1][1]})"
-                    )
-                if times:
-                    (t0, line0), v0 = times[-1], speeds[-1]
-                    a = (v - v0) / 3.6 / (t - t0)
-                    if abs(a) > MAX_ACCEL_MS2:
-                        raise CycleError(
-                            f"{path}, line {line_no}: {'acceleration' if a > 0 else 'deceleration'} of "
-                            f"{abs(a):.3g} m/s^2 from line {line0} ({v0} km/h at {t0} s to {v} km/h at {t} s) "
-                            f"is above {MAX_ACCEL_MS2:g} m/s^2 (not a drivable trace)"
-                        )
-                times.append((t, line_no))
-                speeds.append(v)
+            header, samples = _read_samples(fh, path)
         except UnicodeDecodeError:
             raise CycleError(f"{path}: not a text (UTF-8) file") from None
         except csv.Error as e:
@@ -217,12 +245,12 @@ def read_trace_csv(path: Union[str, os.PathLike], name: Optional[str] = None) ->
         raise CycleError(f"{path}: empty file (expected a header time_s,speed_kmh and samples)")
     with open(path, "rb") as fh:
         digest = hashlib.sha256(fh.read()).hexdigest()
-    if len(times) < 2:
-        raise CycleError(f"{path}: {len(times)} sample(s); a trace needs at least two")
+    if len(samples) < 2:
+        raise CycleError(f"{path}: {len(samples)} sample(s); a trace needs at least two")
     return Cycle(
         name=name or Path(path).stem,
-        time_s=np.array([t for t, _ in times], dtype=float),
-        speed_kmh=np.array(speeds, dtype=float),
+        time_s=np.array([t for t, _, _ in samples], dtype=float),
+        speed_kmh=np.array([v for _, v, _ in samples], dtype=float),
         source=os.path.abspath(path),
         file_sha256=digest,
     )
