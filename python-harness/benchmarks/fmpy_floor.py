@@ -30,6 +30,7 @@ import json
 import os
 import statistics
 import sys
+from contextlib import contextmanager
 from itertools import cycle as _cycle, islice
 
 from dht_harness.cycle import load_wltc
@@ -48,18 +49,36 @@ from dht_harness.master import (
 PT_OUT = {"Real": [20, 21, 22, 23, 26, 27], "Integer": [24, 28], "Boolean": [25]}
 PT_IN = {"Real": [10, 11, 12], "Integer": [13], "Boolean": [14]}
 _CT = {"Real": ctypes.c_double, "Integer": ctypes.c_int, "Boolean": ctypes.c_int}
+DEFAULT_DIST = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))), "dist")
+
+
+def benchmark_parser(description: str, reps: int) -> argparse.ArgumentParser:
+    """The command line the benchmarks share: --dist, --controller, --reps (default reps) and --steps."""
+    p = argparse.ArgumentParser(description=description)
+    p.add_argument("--dist", default=DEFAULT_DIST, help="folder of the .fmu files (default: %(default)s)")
+    p.add_argument("--controller", default="DhtCoordinatedController.fmu", help="controller FMU in --dist")
+    p.add_argument("--reps", type=int, default=reps, help="repetitions of each (default: %(default)s)")
+    p.add_argument("--steps", type=int, default=None, help="steps per run (default: the whole WLTC, 180000)")
+    return p
+
+
+@contextmanager
+def slave_pair(plant_path: str, controller_path: str):
+    """The two FMUs instantiated as the roles plant and controller, freed (controller first) on leaving."""
+    plant = Slave(plant_path, "plant")
+    ctrl = Slave(controller_path, "controller")
+    try:
+        yield plant, ctrl
+    finally:
+        ctrl.free()
+        plant.free()
 
 
 def call_pattern(plant_path: str, controller_path: str) -> dict:
     """Vector lengths per step of the harness: {direction: {type: n}} (empty types are not called)."""
-    plant = Slave(plant_path, "plant")
-    ctrl = Slave(controller_path, "controller")
-    try:
+    with slave_pair(plant_path, controller_path) as (plant, ctrl):
         conns, _ = connect_by_name(plant, ctrl)
         return plan_exchange(plant, ctrl, conns).pattern
-    finally:
-        ctrl.free()
-        plant.free()
 
 
 def _batch(slave: Slave, kind: str, typ: str, n: int):
@@ -74,9 +93,7 @@ def floor_run(passthrough: str, pattern: dict, n_steps: int, h: float = STEP_S):
     """(wall s, thread CPU s) of the harness's step loop (``master.step_loop``, without a recorder)
     over n_steps with the harness's call pattern on two pass-through FMUs: each batch has its own
     buffer, so nothing passes between the FMUs but v_target's store into the row."""
-    a = Slave(passthrough, "plant")
-    b = Slave(passthrough, "controller")
-    try:
+    with slave_pair(passthrough, passthrough) as (a, b):
         a.initialize(0.0, n_steps * h, {})
         b.initialize(0.0, n_steps * h, {})
         ex = Exchange(
@@ -87,20 +104,10 @@ def floor_run(passthrough: str, pattern: dict, n_steps: int, h: float = STEP_S):
             row=(ctypes.c_double * 1)(),
         )
         return step_loop(a, b, ex, communication_points(0.0, h, n_steps), [0.0] * n_steps, h)
-    finally:
-        b.free()
-        a.free()
 
 
 def main(argv=None) -> int:
-    here = os.path.dirname(os.path.abspath(__file__))
-    root = os.path.dirname(os.path.dirname(here))
-    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    p.add_argument("--dist", default=os.path.join(root, "dist"), help="folder of the .fmu files (default: %(default)s)")
-    p.add_argument("--controller", default="DhtCoordinatedController.fmu", help="controller FMU in --dist")
-    p.add_argument("--reps", type=int, default=5, help="repetitions of each (default: %(default)s)")
-    p.add_argument("--steps", type=int, default=None, help="steps per run (default: the whole WLTC, 180000)")
-    args = p.parse_args(argv)
+    args = benchmark_parser(__doc__.split("\n\n")[0], reps=5).parse_args(argv)
     plant = os.path.join(args.dist, "DhtPlant.fmu")
     ctrl = os.path.join(args.dist, args.controller)
     pt = os.path.join(args.dist, "DhtPassthrough.fmu")

@@ -19,44 +19,31 @@ and by the thread's CPU clock (``time.thread_time``).
 
 from __future__ import annotations
 
-import argparse
 import json
 import os
 import statistics
 import sys
 
 from dht_harness.cycle import load_wltc
-from dht_harness.master import STEP_S, Slave, communication_points, connect_by_name, plan_exchange, simulate, step_loop
+from dht_harness.master import STEP_S, communication_points, connect_by_name, plan_exchange, simulate, step_loop
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from fmpy_floor import call_pattern, floor_run  # noqa: E402
+from fmpy_floor import benchmark_parser, call_pattern, floor_run, slave_pair  # noqa: E402
 
 
 def calls_only(plant_path, ctrl_path, cycle, n, h=STEP_S):
     """(wall s, thread CPU s) of the harness's step loop on the real FMUs without a recorder: the
     harness's batches on its row buffer (``master.plan_exchange``), v_target = 0."""
-    plant = Slave(plant_path, "plant")
-    ctrl = Slave(ctrl_path, "controller")
-    try:
+    with slave_pair(plant_path, ctrl_path) as (plant, ctrl):
         conns, _ = connect_by_name(plant, ctrl)
         ex = plan_exchange(plant, ctrl, conns)
         plant.initialize(0.0, n * h, {})
         ctrl.initialize(0.0, n * h, {})
         return step_loop(plant, ctrl, ex, communication_points(0.0, h, n), [0.0] * n, h)
-    finally:
-        ctrl.free()
-        plant.free()
 
 
 def main(argv=None) -> int:
-    here = os.path.dirname(os.path.abspath(__file__))
-    root = os.path.dirname(os.path.dirname(here))
-    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    p.add_argument("--dist", default=os.path.join(root, "dist"))
-    p.add_argument("--controller", default="DhtCoordinatedController.fmu")
-    p.add_argument("--reps", type=int, default=3)
-    p.add_argument("--steps", type=int, default=None, help="default: the whole WLTC (180000)")
-    a = p.parse_args(argv)
+    a = benchmark_parser(__doc__.split("\n\n")[0], reps=3).parse_args(argv)
     plant, ctrl = os.path.join(a.dist, "DhtPlant.fmu"), os.path.join(a.dist, a.controller)
     cyc = load_wltc()
     n = a.steps or int(round(cyc.t_end / STEP_S))
