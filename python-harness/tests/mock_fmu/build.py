@@ -4,57 +4,43 @@ import os
 import shutil
 import subprocess
 import uuid
+import xml.etree.ElementTree as ET
 import zipfile
 
 import fmpy
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 
-PLANT_OUT_R = [
-    "v_veh",
-    "a_veh",
-    "x_veh",
-    "w_eng",
-    "w_in",
-    "w_out",
-    "w_wheel",
-    "w_isg",
-    "w_tm",
-    "T_clutch",
-    "T_eng",
-    "T_isg",
-    "T_tm",
-    "T_brake",
-    "T_shaft",
-    "p_clutch",
-    "E_eng",
-    "E_isg",
-    "E_tm",
-    "E_stored",
-    "E_road",
-    "E_brake",
-    "E_slip",
-    "E_damp",
-    "E_merge",
-    "E_residual",
-]
+REPO = os.path.dirname(os.path.dirname(os.path.dirname(HERE)))
+#: The plant's committed modelDescription: the mock plant has its inputs and outputs (names, types, order).
+PLANT_MD = os.path.join(REPO, "modelDescription", "DhtPlant.xml")
+
+
+def plant_interface(path=PLANT_MD):
+    """The plant's inputs and outputs, {causality: [(name, type)]} in document order, without the bus copies *_meas."""
+    io = {"input": [], "output": []}
+    for sv in ET.parse(path).getroot().iter("ScalarVariable"):
+        if sv.get("causality") in io and not sv.get("name").endswith("_meas"):
+            io[sv.get("causality")].append((sv.get("name"), next(iter(sv)).tag))
+    return io
+
+
+def numbered(variables, first):
+    """(name, type, value reference) of each (name, type), grouped by type as in first and numbered from first[type]."""
+    other = {t for _, t in variables} - set(first)
+    if other:
+        raise ValueError(f"mock.c has no value references for the type(s) {', '.join(sorted(other))}")
+    out = []
+    for typ, vr in first.items():
+        out += [(name, typ, vr + k) for k, name in enumerate(n for n, t in variables if t == typ)]
+    return out
+
+
+# mock.c reads and writes the variables by value reference: Reals r[vr], Integers i[vr - 100], Booleans b[vr - 200]
+_PLANT_IO = plant_interface()
 PLANT = {
-    "out": [(n, "Real", i) for i, n in enumerate(PLANT_OUT_R)]
-    + [
-        ("clutch_state", "Integer", 100),
-        ("sync_state", "Integer", 101),
-        ("engine_state", "Integer", 102),
-        ("n_stall", "Integer", 103),
-    ],
-    "in": [
-        ("T_eng_req", "Real", 30),
-        ("T_isg_req", "Real", 31),
-        ("T_tm_req", "Real", 32),
-        ("p_clutch_cmd", "Real", 33),
-        ("T_brake_req", "Real", 34),
-        ("sync_cmd", "Integer", 110),
-        ("ign_enable", "Boolean", 200),
-    ],
+    "out": numbered(_PLANT_IO["output"], {"Real": 0, "Integer": 100}),
+    "in": numbered(_PLANT_IO["input"], {"Real": 30, "Integer": 110, "Boolean": 200}),
     # (name, type, vr, start[, min, max]); gear_max and fault_flag are read by nothing (they give the
     # parameter-file checks an Integer with bounds and a Boolean)
     "par": [
@@ -82,18 +68,11 @@ CONTROLLER = {
         ("sync_state", "Integer", 101),
         ("engine_state", "Integer", 102),
     ],
-    "out": [
-        ("T_eng_req", "Real", 10),
-        ("T_isg_req", "Real", 11),
-        ("T_tm_req", "Real", 12),
-        ("p_clutch_cmd", "Real", 13),
-        ("T_brake_req", "Real", 14),
-        ("T_dem", "Real", 15),
-        ("v_ref", "Real", 16),
-        ("sync_cmd", "Integer", 110),
-        ("mode", "Integer", 111),
-        ("ign_enable", "Boolean", 200),
-    ],
+    # a command for every plant input, and the demanded torque, the reference speed and the mode
+    "out": numbered(
+        _PLANT_IO["input"] + [("T_dem", "Real"), ("v_ref", "Real"), ("mode", "Integer")],
+        {"Real": 10, "Integer": 110, "Boolean": 200},
+    ),
     "par": [("p_start", "Real", 20, 0.1), ("v_switch", "Real", 21, 24.0 / 3.6)],
 }
 

@@ -35,7 +35,8 @@ static double road(const double *p, double v) {
 }
 
 #ifdef MOCK_PLANT
-/* reals: outputs 0..25, inputs 30..34, params 40..45 (m Cd A f rho g) */
+/* reals: outputs 0..26 (the Real outputs of modelDescription/DhtPlant.xml in its order, without the *_meas
+ * copies: build.py numbers them), inputs 30..34, params 40..45 (m Cd A f rho g) */
 static void init_model(Model *m) {
     m->r[40] = 1889; m->r[41] = 0.395; m->r[42] = 2.705; m->r[43] = 0.014; m->r[44] = 1.2; m->r[45] = 9.81;
 }
