@@ -4,29 +4,33 @@ import json
 import os
 import shutil
 import subprocess
-from pathlib import Path
+import sys
 
 import pytest
 
-ROOT = Path(__file__).resolve().parents[2]
-DIST = Path(os.environ.get("DHT_DIST", os.environ.get("DHT_FMU_DIR", ROOT / "dist")))
-FMUS = ("DhtPlant.fmu", "DhtCoordinatedController.fmu", "DhtBaselineController.fmu")
+from _helpers import ROOT, require_fmus
+
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "mock_fmu"))
+import build as mock_build  # noqa: E402
 
 
 @pytest.fixture(scope="session")
 def dist_fmus():
     """The folder of the three FMUs; the test is skipped when one is absent (failed with DHT_REQUIRE_FMUS=1)."""
-    missing = [n for n in FMUS if not (DIST / n).is_file()]
-    if missing:
-        msg = f"{', '.join(missing)} absent from {DIST}: cargo run --release -p packaging"
-        if os.environ.get("DHT_REQUIRE_FMUS") == "1":
-            pytest.fail(msg)
-        pytest.skip(msg)
-    return DIST
+    return require_fmus()
+
+
+@pytest.fixture(scope="module")
+def mocks(tmp_path_factory):
+    """The stand-in FMUs of tests/mock_fmu, (plant, controller), built for each module; skipped without a C compiler."""
+    if not (shutil.which("cc") or shutil.which("gcc")):
+        pytest.skip("no C compiler to build the stand-in FMUs")
+    return mock_build.build(str(tmp_path_factory.mktemp("mock_fmus")))
 
 
 @pytest.fixture(scope="session")
 def master_bin():
+    """The dht-master executable: $DHT_MASTER, else built with cargo (skipped without cargo)."""
     env = os.environ.get("DHT_MASTER")
     if env:
         return env

@@ -21,34 +21,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from _helpers import BASE, COORD, ONE_SECOND, PLANT, harness, require_fmus, run_args
 from dht_harness import cli, plots, report, vehicle
 from dht_harness.cycle import load_wltc, locate_wltc_csv
 from dht_harness.master import FmuError, model_description, simulate
-
-sys.path.insert(0, os.path.join(os.path.dirname(__file__), "mock_fmu"))
-import build as mock_build  # noqa: E402
-
-ROOT = Path(__file__).resolve().parents[2]
-DIST = Path(os.environ.get("DHT_DIST", os.environ.get("DHT_FMU_DIR", ROOT / "dist")))
-PLANT = DIST / "DhtPlant.fmu"
-COORD = DIST / "DhtCoordinatedController.fmu"
-BASE = DIST / "DhtBaselineController.fmu"
-
-
-def need_fmus():
-    missing = [p.name for p in (PLANT, COORD, BASE) if not p.is_file()]
-    if missing:
-        msg = f"{', '.join(missing)} absent from {DIST}: cargo run --release -p packaging"
-        if os.environ.get("DHT_REQUIRE_FMUS") == "1":
-            pytest.fail(msg)
-        pytest.skip(msg)
-
-
-@pytest.fixture(scope="module")
-def mocks(tmp_path_factory):
-    if not (shutil.which("cc") or shutil.which("gcc")):
-        pytest.skip("no C compiler to build the stand-in FMUs")
-    return mock_build.build(str(tmp_path_factory.mktemp("mock_fmus")))
 
 
 def ramp60(tmp_path):
@@ -61,6 +37,7 @@ def ramp60(tmp_path):
 
 
 def mock_run(mocks, out, *extra, command="run"):
+    """The exit status of COMMAND on the stand-in FMUs writing to out (with their controller unless extra names one)."""
     ctrl = ["--controller", mocks[1]] if command in ("run", "compare") and "--controller" not in extra else []
     return cli.main(["-q", command, "--plant", mocks[0], *ctrl, "--out", str(out), *extra])
 
@@ -94,29 +71,15 @@ def test_custom_cycle_gets_no_paper_labels(mocks, tmp_path, capsys, monkeypatch)
 def test_the_wltc_trace_under_another_name_gets_the_paper_table(mocks, tmp_path, capsys):
     f = tmp_path / "copy_of_the_trace.csv"
     shutil.copyfile(locate_wltc_csv(), f)
-    assert (
-        mock_run(
-            mocks,
-            tmp_path / "c",
-            "--cycle",
-            str(f),
-            "--window",
-            "590:620",
-            "--controller",
-            mocks[1],
-            "--plots",
-            "none",
-            command="compare",
-        )
-        == 0
-    )
+    extra = ("--cycle", str(f), "--window", "590:620", "--controller", mocks[1], "--plots", "none")
+    assert mock_run(mocks, tmp_path / "c", *extra, command="compare") == 0
     out = capsys.readouterr().out
     assert "The paper's E-to-H event" in out and "paper baseline (Fig. 13)" in out
 
 
 @pytest.mark.cosim
 def test_paper_band_drawn_only_on_wltc_for_the_papers_models(tmp_path, monkeypatch):
-    need_fmus()
+    require_fmus()
     seen = []
     monkeypatch.setattr(plots, "event_figure", lambda *a, **k: seen.append(k.get("paper_ref")))
     monkeypatch.setattr(plots, "overview_figure", lambda *a, **k: None)
@@ -140,24 +103,8 @@ def test_paper_band_drawn_only_on_wltc_for_the_papers_models(tmp_path, monkeypat
 
 def test_provenance_in_metrics_and_csv(mocks, tmp_path):
     t0 = dt.datetime.now(dt.timezone.utc).replace(microsecond=0)
-    assert (
-        mock_run(
-            mocks,
-            tmp_path,
-            "--window",
-            "0:5",
-            "--plant-param",
-            "m=2100",
-            "--controller-param",
-            "p_start=0.12",
-            "--start-values",
-            "Cd",
-            "0.3",
-            "--plots",
-            "none",
-        )
-        == 0
-    )
+    params = ("--plant-param", "m=2100", "--controller-param", "p_start=0.12", "--start-values", "Cd", "0.3")
+    assert mock_run(mocks, tmp_path, "--window", "0:5", *params, "--plots", "none") == 0
     m = json.loads((tmp_path / "MockController.metrics.json").read_text())
     p = m["provenance"]
     made = dt.datetime.fromisoformat(p["created_utc"].replace("Z", "+00:00"))
@@ -208,25 +155,8 @@ def test_three_controllers_in_one_compare(mocks, tmp_path, capsys):
     second.parent.mkdir()
     shutil.copyfile(mocks[1], second)
     out = tmp_path / "out"
-    rc = cli.main(
-        [
-            "-q",
-            "compare",
-            "--plant",
-            mocks[0],
-            "--controller",
-            mocks[1],
-            "--controller",
-            str(second),
-            "--controller",
-            mocks[1],
-            "--window",
-            "590:620",
-            "--out",
-            str(out),
-        ]
-    )
-    assert rc == 0
+    more = ("--controller", str(second), "--controller", mocks[1])
+    assert harness(mocks[0], mocks[1], *more, "--window", "590:620", "--out", str(out), command="compare") == 0
     labels = ["MockController-1", "MockController-2", "MockController-3"]
     doc = json.loads((out / "metrics.json").read_text())
     assert list(doc["runs"]) == labels
@@ -250,32 +180,19 @@ def test_labels_get_suffixes_only_when_names_collide():
 # ----------------------------------------------------------------------------- 4: atomic results
 
 
+def start_harness(args, **popen):
+    """``python -m dht_harness ARGS`` started as a child process, its stdout and stderr piped as text."""
+    return subprocess.Popen(
+        [sys.executable, "-m", "dht_harness", *args], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, **popen
+    )
+
+
 def test_sigint_leaves_no_result_file_under_its_final_name(mocks, tmp_path):
     out = tmp_path / "out"
     env = dict(os.environ, PYTHONUNBUFFERED="1")
     # every step in the CSV of the whole cycle: a few seconds of writing, interrupted while it writes
-    proc = subprocess.Popen(
-        [
-            sys.executable,
-            "-m",
-            "dht_harness",
-            "-q",
-            "run",
-            "--plant",
-            mocks[0],
-            "--controller",
-            mocks[1],
-            "--out",
-            str(out),
-            "--output-interval",
-            "0.01",
-            "--plots",
-            "none",
-        ],
-        env=env,
-        stdout=subprocess.PIPE,
-        stderr=subprocess.PIPE,
-        text=True,
+    proc = start_harness(
+        run_args(mocks[0], mocks[1], "--out", str(out), "--output-interval", "0.01", "--plots", "none"), env=env
     )
     t0 = time.monotonic()
     partial = []
@@ -294,25 +211,7 @@ def test_sigint_leaves_no_result_file_under_its_final_name(mocks, tmp_path):
 
 def test_sigterm_is_handled_like_sigint(mocks, tmp_path):
     out = tmp_path / "out"
-    proc = subprocess.Popen(
-        [
-            sys.executable,
-            "-m",
-            "dht_harness",
-            "run",
-            "--plant",
-            mocks[0],
-            "--controller",
-            mocks[1],
-            "--out",
-            str(out),
-            "--plots",
-            "none",
-        ],
-        stdout=subprocess.PIPE,
-        stderr=subprocess.PIPE,
-        text=True,
-    )
+    proc = start_harness(run_args(mocks[0], mocks[1], "--out", str(out), "--plots", "none", quiet=False))
     # the progress lines (stderr is not a terminal: one every 10 %) say the co-simulation runs
     first = proc.stderr.readline()
     assert "MockController:" in first and "%" in first, first
@@ -341,24 +240,7 @@ def test_bad_out_is_refused_before_the_run(mocks, tmp_path, capsys, monkeypatch)
 
 @pytest.mark.parametrize("before,after", [(["-q"], []), ([], ["-q"]), (["-v"], ["-q"]), ([], ["-q", "--debug"])])
 def test_options_before_and_after_the_command(mocks, tmp_path, before, after):
-    rc = cli.main(
-        [
-            *before,
-            "run",
-            "--plant",
-            mocks[0],
-            "--controller",
-            mocks[1],
-            "--window",
-            "0:1",
-            "--no-csv",
-            "--plots",
-            "none",
-            "--out",
-            str(tmp_path),
-            *after,
-        ]
-    )
+    rc = cli.main([*before, *run_args(mocks[0], mocks[1], *ONE_SECOND, "--out", str(tmp_path), quiet=False), *after])
     assert rc == 0
     args = cli.build_parser().parse_args([*before, "run", *after])
     assert args.quiet is ("-q" in before + after)
@@ -367,27 +249,9 @@ def test_options_before_and_after_the_command(mocks, tmp_path, before, after):
 
 
 def test_fmpy_style_options(mocks, tmp_path):
-    rc = mock_run(
-        mocks,
-        tmp_path,
-        "--start-time",
-        "590",
-        "--stop-time",
-        "620",
-        "--step-size",
-        "0.02",
-        "--output-interval",
-        "0.04",
-        "--output-variables",
-        "v_veh",
-        "mode",
-        "--start-values",
-        "m",
-        "2000",
-        "--plots",
-        "none",
-    )
-    assert rc == 0
+    times = ("--start-time", "590", "--stop-time", "620", "--step-size", "0.02", "--output-interval", "0.04")
+    outputs = ("--output-variables", "v_veh", "mode", "--start-values", "m", "2000", "--plots", "none")
+    assert mock_run(mocks, tmp_path, *times, *outputs) == 0
     data, meta = report.read_csv(str(tmp_path / "MockController.csv"))
     assert data.dtype.names == ("time", "v_veh", "mode")
     assert data["time"][0] == pytest.approx(590.0) and data["time"][-1] == pytest.approx(619.96)
@@ -486,29 +350,10 @@ def write_vehicle(tmp_path, body, name="car.toml"):
 
 @pytest.mark.cosim
 def test_vehicle_file_sets_both_copies(tmp_path, capsys):
-    need_fmus()
+    require_fmus()
     car = write_vehicle(tmp_path, 'name = "heavy"\n[plant]\nm = 2100.0\nmu_d = 0.10\nmu_s = 0.115\nJ_isg = 0.04\n')
-    rc = cli.main(
-        [
-            "-q",
-            "compare",
-            "--plant",
-            str(PLANT),
-            "--controller",
-            str(BASE),
-            "--controller",
-            str(COORD),
-            "--vehicle",
-            str(car),
-            "--window",
-            "0:1",
-            "--no-csv",
-            "--plots",
-            "none",
-            "--out",
-            str(tmp_path),
-        ]
-    )
+    both = ("--controller", str(COORD), "--vehicle", str(car))
+    rc = harness(PLANT, BASE, *both, *ONE_SECOND, "--out", str(tmp_path), command="compare")
     assert rc == 0
     assert "stays" not in capsys.readouterr().err, "no warning: both copies set"
     doc = json.loads((tmp_path / "metrics.json").read_text())
@@ -546,64 +391,22 @@ def test_vehicle_file_sets_both_copies(tmp_path, capsys):
 
 @pytest.mark.cosim
 def test_one_copy_set_gives_a_warning(tmp_path, capsys):
-    need_fmus()
-    rc = cli.main(
-        [
-            "-q",
-            "run",
-            "--plant",
-            str(PLANT),
-            "--controller",
-            str(COORD),
-            "--plant-param",
-            "m=2100",
-            "--plant-param",
-            "mu_d=0.10",
-            "--plant-param",
-            "mu_s=0.115",
-            "--controller-param",
-            "kp0=2",
-            "--window",
-            "0:1",
-            "--no-csv",
-            "--plots",
-            "none",
-            "--out",
-            str(tmp_path),
-        ]
-    )
-    assert rc == 0
+    require_fmus()
+    params = ("--plant-param", "m=2100", "--plant-param", "mu_d=0.10", "--plant-param", "mu_s=0.115")
+    assert harness(PLANT, COORD, *params, "--controller-param", "kp0=2", *ONE_SECOND, "--out", str(tmp_path)) == 0
     err = capsys.readouterr().err
     assert "copy m_veh stays 1889 kg (expected 2100 kg" in err and "mu_clutch stays 0.12" in err
     assert "m_eq stays 1975 kg" in err
     m = json.loads((tmp_path / "DhtCoordinatedController.metrics.json").read_text())
     assert any("m_veh" in w for w in m["provenance"]["warnings"])
     # and the other way round
-    rc = cli.main(
-        [
-            "-q",
-            "run",
-            "--plant",
-            str(PLANT),
-            "--controller",
-            str(COORD),
-            "--controller-param",
-            "m_veh=2000",
-            "--window",
-            "0:1",
-            "--no-csv",
-            "--plots",
-            "none",
-            "--out",
-            str(tmp_path),
-        ]
-    )
+    rc = harness(PLANT, COORD, "--controller-param", "m_veh=2000", *ONE_SECOND, "--out", str(tmp_path))
     assert rc == 0 and "but the plant keeps m = 1889 kg" in capsys.readouterr().err
 
 
 @pytest.mark.cosim
 def test_the_links_agree_with_the_fmus_defaults():
-    need_fmus()
+    require_fmus()
     p = model_description(str(PLANT))
     for c in (COORD, BASE):
         md = model_description(str(c))
@@ -617,22 +420,8 @@ def test_the_links_agree_with_the_fmus_defaults():
 
 @pytest.mark.cosim
 def test_ambiguous_start_value_asks_for_a_prefix(tmp_path, capsys):
-    need_fmus()
-    rc = cli.main(
-        [
-            "-q",
-            "run",
-            "--plant",
-            str(PLANT),
-            "--controller",
-            str(COORD),
-            "--start-values",
-            "i1",
-            "1.7",
-            "--out",
-            str(tmp_path),
-        ]
-    )
+    require_fmus()
+    rc = harness(PLANT, COORD, "--start-values", "i1", "1.7", "--out", str(tmp_path))
     assert rc == 2 and "write plant.i1 or controller.i1" in capsys.readouterr().err
 
 
@@ -686,7 +475,7 @@ def test_params_lists_every_parameter(mocks, capsys):
 
 @pytest.mark.cosim
 def test_params_of_the_project_fmus_show_units_and_links(capsys):
-    need_fmus()
+    require_fmus()
     assert cli.main(["params", str(PLANT), str(COORD)]) == 0
     out = capsys.readouterr().out
     m = next(line for line in out.splitlines() if line.startswith("m "))
@@ -716,44 +505,14 @@ def test_failed_fmu_is_freed_not_terminated(mocks, tmp_path, caplog):
 
 @pytest.mark.cosim
 def test_fmu_error_message_says_it_once(tmp_path, capsys, caplog):
-    need_fmus()
+    require_fmus()
     with caplog.at_level(logging.DEBUG, logger="dht_harness"):
-        rc = cli.main(
-            [
-                "-q",
-                "run",
-                "--plant",
-                str(PLANT),
-                "--controller",
-                str(COORD),
-                "--plant-param",
-                "m=-5",
-                "--window",
-                "0:1",
-                "--out",
-                str(tmp_path),
-            ]
-        )
+        rc = harness(PLANT, COORD, "--plant-param", "m=-5", "--window", "0:1", "--out", str(tmp_path))
     err = capsys.readouterr().err
     assert rc == 2 and "fmi2SetReal(m) returned Error" in err
     assert "failed with status" not in err and err.count("returned Error") == 1
     # a step the controller refuses (not a multiple of its 10 ms sample): freed without fmi2Terminate
-    rc = cli.main(
-        [
-            "-q",
-            "run",
-            "--plant",
-            str(PLANT),
-            "--controller",
-            str(COORD),
-            "--step-size",
-            "0.015",
-            "--window",
-            "0:1",
-            "--out",
-            str(tmp_path),
-        ]
-    )
+    rc = harness(PLANT, COORD, "--step-size", "0.015", "--window", "0:1", "--out", str(tmp_path))
     err = capsys.readouterr().err
     assert rc == 2 and "fmi2DoStep" in err and "returned Error" in err
     assert "illegal call sequence" not in err + caplog.text
@@ -764,22 +523,8 @@ def test_fmu_error_message_says_it_once(tmp_path, capsys, caplog):
 
 @pytest.mark.cosim
 def test_log_categories_selected_and_summarised(tmp_path, capsys):
-    need_fmus()
-    base = [
-        "-q",
-        "run",
-        "--plant",
-        str(PLANT),
-        "--controller",
-        str(COORD),
-        "--plant-params",
-        "ideal",
-        "--window",
-        "0:25",
-        "--no-csv",
-        "--plots",
-        "none",
-    ]
+    require_fmus()
+    base = run_args(PLANT, COORD, "--plant-params", "ideal", "--window", "0:25", "--no-csv", "--plots", "none")
     assert cli.main(base + ["--out", str(tmp_path / "a"), "--log-categories", "logEvents"]) == 0
     out = capsys.readouterr().out
     assert "FMU log" in out and "mode # -> # at # km/h" in out
@@ -810,21 +555,8 @@ def test_default_outputs_are_light_and_all_on_request(mocks, tmp_path):
     data, _ = report.read_csv(str(d / "MockController-1.csv"))
     assert len(data) == 18000, "one row every 0.1 s over 1800 s"
     assert (d / "summary.md").is_file() and (d / "metrics.json").is_file()
-    assert (
-        mock_run(
-            mocks,
-            tmp_path / "a",
-            "--window",
-            "0:700",
-            "--plots",
-            "all",
-            "--plot-format",
-            "svg",
-            "--output-interval",
-            "0.01",
-        )
-        == 0
-    )
+    everything = ("--window", "0:700", "--plots", "all", "--plot-format", "svg", "--output-interval", "0.01")
+    assert mock_run(mocks, tmp_path / "a", *everything) == 0
     svgs = sorted(p.name for p in (tmp_path / "a" / "plots").iterdir())
     assert all(n.endswith(".svg") for n in svgs) and sum("event" in n for n in svgs) >= 2
     data, _ = report.read_csv(str(tmp_path / "a" / "MockController.csv"))
