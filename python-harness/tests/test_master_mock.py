@@ -7,28 +7,15 @@ variable names and types and are compiled from C with the system compiler
 
 import logging
 import os
-import shutil
-import sys
 import zipfile
 
 import numpy as np
 import pytest
 
+from _helpers import harness
 from dht_harness import cli, metrics, report, ssp
 from dht_harness.cycle import load_wltc
 from dht_harness.master import FmuError, simulate
-
-sys.path.insert(0, os.path.join(os.path.dirname(__file__), "mock_fmu"))
-import build as mock_build  # noqa: E402
-
-
-@pytest.fixture(scope="module")
-def mocks(tmp_path_factory):
-    if not (shutil.which("cc") or shutil.which("gcc")):
-        pytest.skip("no C compiler to build the stand-in FMUs")
-    d = tmp_path_factory.mktemp("mock_fmus")
-    plant, ctrl = mock_build.build(str(d))
-    return plant, ctrl
 
 
 @pytest.fixture(scope="module")
@@ -154,10 +141,7 @@ def test_full_cycle_speed_of_the_master(mocks, wltc):
 
 
 def test_cli_run_window(mocks, tmp_path, capsys):
-    rc = cli.main(
-        ["-q", "run", "--plant", mocks[0], "--controller", mocks[1], "--window", "590:620", "--out", str(tmp_path)]
-    )
-    assert rc == 0
+    assert harness(mocks[0], mocks[1], "--window", "590:620", "--out", str(tmp_path)) == 0
     out = capsys.readouterr().out
     assert "E-to-H events" in out and "event nearest 606.85 s" in out
     csv = tmp_path / "MockController.csv"
@@ -177,35 +161,18 @@ def test_cli_run_window(mocks, tmp_path, capsys):
 def test_cli_errors_are_messages(mocks, tmp_path, capsys):
     bad = tmp_path / "bad.csv"
     bad.write_text("time_s,speed_kmh\n0,0\n1,-4\n")
-    rc = cli.main(
-        ["-q", "run", "--plant", mocks[0], "--controller", mocks[1], "--cycle", str(bad), "--out", str(tmp_path)]
-    )
+    rc = harness(mocks[0], mocks[1], "--cycle", str(bad), "--out", str(tmp_path))
     err = capsys.readouterr().err
     assert rc == 2 and "line 3: negative speed" in err and "Traceback" not in err
-    rc = cli.main(
-        ["-q", "run", "--plant", str(tmp_path / "missing.fmu"), "--controller", mocks[1], "--out", str(tmp_path)]
-    )
+    rc = harness(tmp_path / "missing.fmu", mocks[1], "--out", str(tmp_path))
     err = capsys.readouterr().err
     assert rc == 2 and "FMU not found" in err
-    rc = cli.main(
-        [
-            "-q",
-            "run",
-            "--plant",
-            mocks[0],
-            "--controller",
-            mocks[1],
-            "--out",
-            str(tmp_path),
-            "--controller-param",
-            "p_start=-0.5",
-            "--no-plots",
-            "--no-csv",
-        ]
+    rc = harness(
+        mocks[0], mocks[1], "--out", str(tmp_path), "--controller-param", "p_start=-0.5", "--no-plots", "--no-csv"
     )
     err = capsys.readouterr().err
     assert rc == 2 and "negative clutch pressure command" in err and "Traceback" not in err
-    rc = cli.main(["-q", "run", "--plant", mocks[0], "--controller", mocks[1], "--window", "620:590"])
+    rc = harness(mocks[0], mocks[1], "--window", "620:590")
     assert rc == 2 and "T_START < T_STOP" in capsys.readouterr().err
 
 

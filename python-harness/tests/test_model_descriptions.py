@@ -6,17 +6,13 @@ FMUs), the display units and quantities of the TypeDefinitions, the typed Intege
 harness refuses a non-integer value for an Integer parameter (exit status 2).
 """
 
-import os
 import xml.etree.ElementTree as ET
 import zipfile
-from pathlib import Path
 
 import pytest
 
-from dht_harness import cli
+from _helpers import COORD, DIST, PLANT, ROOT, named_run
 
-ROOT = Path(__file__).resolve().parents[2]
-DIST = Path(os.environ.get("DHT_DIST", os.environ.get("DHT_FMU_DIR", ROOT / "dist")))
 MODELS = ["DhtPlant", "DhtCoordinatedController", "DhtBaselineController"]
 
 
@@ -190,51 +186,12 @@ def test_packaged_fmus_carry_the_committed_description(model):
     ],
 )
 def test_integer_parameter_refuses_a_non_integer(tmp_path, capsys, value, message):
-    plant, controller = DIST / "DhtPlant.fmu", DIST / "DhtCoordinatedController.fmu"
-    if not (plant.is_file() and controller.is_file()):
+    if not (PLANT.is_file() and COORD.is_file()):
         pytest.skip(f"FMUs absent from {DIST}: cargo run --release -p packaging")
-    rc = cli.main(
-        [
-            "-q",
-            "run",
-            "--plant",
-            str(plant),
-            "--controller",
-            str(controller),
-            "--window",
-            "0:1",
-            "--no-plots",
-            "--no-csv",
-            "--out",
-            str(tmp_path / "out"),
-            "--name",
-            "r",
-            "--plant-param",
-            f"sync_start={value}",
-        ]
-    )
+    rc = named_run(PLANT, COORD, tmp_path / "out", "--plant-param", f"sync_start={value}")
     err = capsys.readouterr().err
     assert rc == 2, err
     assert message in err and err.startswith("dht-harness: error: "), err
     # a whole number is accepted, also written as a float
-    rc = cli.main(
-        [
-            "-q",
-            "run",
-            "--plant",
-            str(plant),
-            "--controller",
-            str(controller),
-            "--window",
-            "0:1",
-            "--no-plots",
-            "--no-csv",
-            "--out",
-            str(tmp_path / "ok"),
-            "--name",
-            "r",
-            "--plant-param",
-            "sync_start=2.0",
-        ]
-    )
+    rc = named_run(PLANT, COORD, tmp_path / "ok", "--plant-param", "sync_start=2.0")
     assert rc == 0, capsys.readouterr().err

@@ -7,26 +7,17 @@ compiler); the tests marked cosim use dist/DhtPlant.fmu (skipped when it is abse
 
 import hashlib
 import json
-import os
-import shutil
-import sys
 import zipfile
 from pathlib import Path
 
 import numpy as np
 import pytest
 
+from _helpers import BASE, COORD, DIST, FMUS, PLANT, ROOT, harness, named_run, run_args
 from dht_harness import cli, report, ssp, ssv
 from dht_harness.cycle import load_wltc
 from dht_harness.master import Slave
 
-sys.path.insert(0, os.path.join(os.path.dirname(__file__), "mock_fmu"))
-import build as mock_build  # noqa: E402
-
-ROOT = Path(__file__).resolve().parents[2]
-DIST = Path(os.environ.get("DHT_DIST", os.environ.get("DHT_FMU_DIR", ROOT / "dist")))
-PLANT_FMU = DIST / "DhtPlant.fmu"
-CONTROLLER_FMU = DIST / "DhtCoordinatedController.fmu"
 COMMITTED_MD = ROOT / "modelDescription" / "DhtPlant.xml"
 
 HEAD = (
@@ -64,13 +55,6 @@ def xsd_validate(path):
     schema = etree.XMLSchema(etree.parse(str(xsd)))
     doc = etree.parse(str(path))
     assert schema.validate(doc), f"{path}: {schema.error_log}"
-
-
-@pytest.fixture(scope="module")
-def mocks(tmp_path_factory):
-    if not (shutil.which("cc") or shutil.which("gcc")):
-        pytest.skip("no C compiler to build the stand-in FMUs")
-    return mock_build.build(str(tmp_path_factory.mktemp("mock_fmus")))
 
 
 @pytest.fixture(scope="module")
@@ -224,25 +208,8 @@ def test_missing_file_or_unknown_name(tmp_path):
 
 
 def run_cli(mocks, out, *extra):
-    return cli.main(
-        [
-            "-q",
-            "run",
-            "--plant",
-            mocks[0],
-            "--controller",
-            mocks[1],
-            "--window",
-            "0:2",
-            "--no-plots",
-            "--no-csv",
-            "--out",
-            str(out),
-            "--name",
-            "r",
-            *extra,
-        ]
-    )
+    """The exit status of a two-second run of the stand-in FMUs (no CSV, no figures), its outputs named r in out."""
+    return named_run(mocks[0], mocks[1], out, *extra, window="0:2")
 
 
 def test_cli_applies_the_file_and_records_it(mocks, tmp_path, capsys):
@@ -300,28 +267,9 @@ def test_values_reach_the_fmu_and_overrides_win(mocks, tmp_path):
 def test_the_same_file_drives_the_simulation(mocks, tmp_path):
     """A heavier vehicle accelerates less under the same commands."""
     heavy = write(tmp_path, ssv_text([("m", "Real", "3000.0")]), "heavy.ssv")
+    opts = ("--window", "0:30", "--no-plots", "--out", str(tmp_path))
     for name, extra in (("nominal", []), ("heavy", ["--plant-params", str(heavy)])):
-        assert (
-            cli.main(
-                [
-                    "-q",
-                    "run",
-                    "--plant",
-                    mocks[0],
-                    "--controller",
-                    mocks[1],
-                    "--window",
-                    "0:30",
-                    "--no-plots",
-                    "--out",
-                    str(tmp_path),
-                    "--name",
-                    name,
-                    *extra,
-                ]
-            )
-            == 0
-        )
+        assert harness(mocks[0], mocks[1], *opts, "--name", name, *extra) == 0
     a = report.read_csv(str(tmp_path / "nominal.csv"))[0]
     b = report.read_csv(str(tmp_path / "heavy.csv"))[0]
     assert np.max(np.abs(a["v_veh"] - b["v_veh"])) > 0.01
@@ -444,25 +392,11 @@ def test_simulate_ssp_runs_with_a_binding_and_the_helper_applies_it(mocks, tmp_p
 
 
 def test_cli_ssp_with_a_shipped_preset(tmp_path, capsys):
-    if not (PLANT_FMU.is_file() and CONTROLLER_FMU.is_file()):
-        pytest.skip(f"{PLANT_FMU.name} or {CONTROLLER_FMU.name} absent from {DIST}")
+    if not (PLANT.is_file() and COORD.is_file()):
+        pytest.skip(f"{PLANT.name} or {COORD.name} absent from {DIST}")
     out = tmp_path / "DhtSystem.ssp"
-    assert (
-        cli.main(
-            [
-                "ssp",
-                "--plant",
-                str(PLANT_FMU),
-                "--controller",
-                str(CONTROLLER_FMU),
-                "--out",
-                str(out),
-                "--plant-params",
-                "ideal",
-            ]
-        )
-        == 0
-    )
+    args = run_args(PLANT, COORD, "--out", str(out), "--plant-params", "ideal", command="ssp", quiet=False)
+    assert cli.main(args) == 0
     assert "resources/ideal.ssv" in capsys.readouterr().out
     with zipfile.ZipFile(out) as z:
         assert z.read("resources/ideal.ssv") == ssv.resolve("ideal").read_bytes()
@@ -473,54 +407,34 @@ def test_cli_ssp_with_a_shipped_preset(tmp_path, capsys):
 
 @pytest.mark.cosim
 def test_handmade_file_on_the_project_plant(tmp_path):
-    if not (PLANT_FMU.is_file() and CONTROLLER_FMU.is_file()):
-        pytest.skip(f"{PLANT_FMU.name} or {CONTROLLER_FMU.name} absent from {DIST}: cargo run --release -p packaging")
+    if not (PLANT.is_file() and COORD.is_file()):
+        pytest.skip(f"{PLANT.name} or {COORD.name} absent from {DIST}: cargo run --release -p packaging")
     p = write(tmp_path, ssv_text([("m", "Real", "2100.0", "kg"), ("tau_tm", "Real", "0.025", "s")]))
-    preset = ssv.load(str(p), str(PLANT_FMU))
+    preset = ssv.load(str(p), str(PLANT))
     assert preset.values == {"m": 2100.0, "tau_tm": 0.025}
-    s = Slave(str(PLANT_FMU), "plant")
+    s = Slave(str(PLANT), "plant")
     try:
         s.initialize(0.0, 1.0, preset.values)
         assert s.fmu.getReal([s.vars["m"].valueReference, s.vars["tau_tm"].valueReference]) == [2100.0, 0.025]
     finally:
         s.free()
-    rc = cli.main(
-        [
-            "-q",
-            "run",
-            "--plant",
-            str(PLANT_FMU),
-            "--controller",
-            str(CONTROLLER_FMU),
-            "--window",
-            "0:1",
-            "--no-plots",
-            "--no-csv",
-            "--out",
-            str(tmp_path / "out"),
-            "--name",
-            "r",
-            "--plant-params",
-            str(p),
-        ]
-    )
-    assert rc == 0
+    assert named_run(PLANT, COORD, tmp_path / "out", "--plant-params", str(p)) == 0
     m = json.loads((tmp_path / "out" / "r.metrics.json").read_text())
     assert m["plant_preset"]["values"] == {"m": 2100.0, "tau_tm": 0.025}
     assert m["plant_preset"]["sha256"] == hashlib.sha256(p.read_bytes()).hexdigest()
     # the plant refuses what its modelDescription refuses: a negative lag
     bad = write(tmp_path, ssv_text([("tau_tm", "Real", "-0.01", "s")]), "bad.ssv")
     with pytest.raises(ssv.PresetError, match="below the variable's min"):
-        ssv.load(str(bad), str(PLANT_FMU))
+        ssv.load(str(bad), str(PLANT))
 
 
 @pytest.mark.cosim
 @pytest.mark.parametrize("name", ["ideal", "realistic"])
 def test_shipped_presets_fit_the_packaged_plant(name):
-    if not PLANT_FMU.is_file():
-        pytest.skip(f"{PLANT_FMU.name} absent from {DIST}: cargo run --release -p packaging")
-    preset = ssv.load(name, str(PLANT_FMU))
-    s = Slave(str(PLANT_FMU), "plant")
+    if not PLANT.is_file():
+        pytest.skip(f"{PLANT.name} absent from {DIST}: cargo run --release -p packaging")
+    preset = ssv.load(name, str(PLANT))
+    s = Slave(str(PLANT), "plant")
     try:
         s.initialize(0.0, 1.0, preset.values)  # the FMU accepts every value
     finally:
@@ -529,9 +443,13 @@ def test_shipped_presets_fit_the_packaged_plant(name):
 
 # -- controller profiles (--controller-params), with the packaged FMUs
 
-DIST = Path(__file__).resolve().parents[2] / "dist"
-_real = [DIST / f for f in ("DhtPlant.fmu", "DhtCoordinatedController.fmu", "DhtBaselineController.fmu")]
-needs_fmus = pytest.mark.skipif(not all(p.is_file() for p in _real), reason="packaged FMUs absent from dist/")
+needs_fmus = pytest.mark.skipif(not all((DIST / f).is_file() for f in FMUS), reason="packaged FMUs absent from dist/")
+
+
+def profile_run(controller, out, profile="DhtCoordinatedController-paper"):
+    """The arguments of a quiet one-second run of the project's plant and controller with a controller profile."""
+    quick = ("--window", "0:1", "--no-plots", "--no-csv", "--out", str(out))
+    return run_args(PLANT, controller, *quick, "--controller-params", profile)
 
 
 @pytest.mark.parametrize("name", ["DhtCoordinatedController-paper", "DhtCoordinatedController-default"])
@@ -544,23 +462,7 @@ def test_controller_profiles_are_shipped_and_valid(name):
 
 @needs_fmus
 def test_controller_profile_applied_and_recorded(tmp_path):
-    args = [
-        "-q",
-        "run",
-        "--plant",
-        str(_real[0]),
-        "--controller",
-        str(_real[1]),
-        "--window",
-        "0:1",
-        "--no-plots",
-        "--no-csv",
-        "--out",
-        str(tmp_path / "a"),
-        "--controller-params",
-        "DhtCoordinatedController-paper",
-    ]
-    assert cli.main(args) == 0
+    assert cli.main(profile_run(COORD, tmp_path / "a")) == 0
     (m,) = [json.loads(p.read_text()) for p in (tmp_path / "a").glob("*.metrics.json")]
     sv = m["provenance"]["fmus"]["controller"]["start_values"]
     assert sv["adrc_h0"]["value"] == 0.06 and sv["adrc_t_delay"]["value"] == 0.0
@@ -569,22 +471,6 @@ def test_controller_profile_applied_and_recorded(tmp_path):
 
 @needs_fmus
 def test_controller_profile_refused_for_a_controller_without_its_parameters(tmp_path, capsys):
-    args = [
-        "-q",
-        "run",
-        "--plant",
-        str(_real[0]),
-        "--controller",
-        str(_real[2]),
-        "--window",
-        "0:1",
-        "--no-plots",
-        "--no-csv",
-        "--out",
-        str(tmp_path / "b"),
-        "--controller-params",
-        "DhtCoordinatedController-paper",
-    ]
-    assert cli.main(args) == 2
+    assert cli.main(profile_run(BASE, tmp_path / "b")) == 2
     assert "DhtBaselineController has no parameter" in capsys.readouterr().err
-    assert cli.main([*args[:-1], str(tmp_path / "missing.ssv")]) == 2
+    assert cli.main(profile_run(BASE, tmp_path / "b", str(tmp_path / "missing.ssv"))) == 2
