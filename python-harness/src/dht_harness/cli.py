@@ -1472,6 +1472,15 @@ def _params_ssp_commands(command):
     s.set_defaults(func=cmd_ssp)
 
 
+def _spec_opts(sp, what: str, out: str):
+    """The SPEC.toml argument, --out (default results/<out>) and the cluster options of study and calibrate."""
+    sp.add_argument("spec", metavar="SPEC.toml", help=f"the {what} specification (TOML)")
+    sp.add_argument(
+        "--out", default=os.path.join("results", out), metavar="DIR", help="output folder (default: %(default)s)"
+    )
+    cluster_options(sp)
+
+
 def _study_commands(command):
     """The commands study, calibrate and front."""
     st = command(
@@ -1484,11 +1493,7 @@ def _study_commands(command):
         "rerun recomputes no finished task). The SPEC format: python-harness/README.md, "
         "the examples in studies/.",
     )
-    st.add_argument("spec", metavar="SPEC.toml", help="the study specification (TOML)")
-    st.add_argument(
-        "--out", default=os.path.join("results", "study"), metavar="DIR", help="output folder (default: %(default)s)"
-    )
-    cluster_options(st)
+    _spec_opts(st, "study", "study")
     st.add_argument(
         "--format",
         choices=("csv", "parquet"),
@@ -1507,14 +1512,7 @@ def _study_commands(command):
         "engines, cluster and cache), and write <out>/front.csv, front.png, chosen.ssv, "
         "heldout.csv, heldout.md, calibration.json. Format: python-harness/README.md.",
     )
-    cb.add_argument("spec", metavar="SPEC.toml", help="the calibration specification (TOML)")
-    cb.add_argument(
-        "--out",
-        default=os.path.join("results", "calibrate"),
-        metavar="DIR",
-        help="output folder (default: %(default)s)",
-    )
-    cluster_options(cb)
+    _spec_opts(cb, "calibration", "calibrate")
     cb.add_argument(
         "--compare-front",
         metavar="RESULTS.csv",
