@@ -59,6 +59,26 @@ fn rolling(fmu: &Arc<Fmu>, name: &str, v: f64, setup: impl FnOnce(&mut Instance)
     p
 }
 
+/// Communication time [s] of a run, advanced by one fmi2DoStep of `h` [s]
+/// at a time.
+struct Clock {
+    t: f64,
+    h: f64,
+}
+
+impl Clock {
+    fn new(h: f64) -> Clock {
+        Clock { t: 0.0, h }
+    }
+
+    /// One step from the current time; returns the time after it [s].
+    fn step(&mut self, p: &mut Instance) -> f64 {
+        p.do_step(self.t, self.h).unwrap();
+        self.t += self.h;
+        self.t
+    }
+}
+
 /// A TM torque step at 0.1 s: no motor torque and no wheel-torque change
 /// before t_cmd_delay + t_tm_dead after the step, motor torque right after.
 #[test]
@@ -67,14 +87,13 @@ fn tm_step_waits_for_bus_and_mcu_dead_time() {
     let mut p = rolling(&fmu, "tm", 10.0, |_| {});
     let delay = real(&fmu, &mut p, "t_cmd_delay") + real(&fmu, &mut p, "t_tm_dead");
     assert!((delay - 0.015).abs() < 1e-12, "defaults: 10 ms bus + 5 ms MCU, got {delay}");
-    let mut t: f64 = 0.0;
+    let mut clock = Clock::new(H);
     let (mut shaft0, mut first_torque): (Option<f64>, Option<f64>) = (None, None);
-    while t < 0.3 - 1e-9 {
-        if (t - 0.1).abs() < 1e-9 {
+    while clock.t < 0.3 - 1e-9 {
+        if (clock.t - 0.1).abs() < 1e-9 {
             set_real(&fmu, &mut p, "T_tm_req", 100.0);
         }
-        p.do_step(t, H).unwrap();
-        t += H;
+        let t = clock.step(&mut p);
         let (t_tm, t_sh) = (real(&fmu, &mut p, "T_tm"), real(&fmu, &mut p, "T_shaft"));
         if (t - 0.1).abs() < 1e-9 {
             shaft0 = Some(t_sh);
@@ -103,10 +122,9 @@ fn measured_speed_lags_by_t_meas_delay() {
     assert_eq!(n, 10);
     let (mut w_true, mut w_meas) = (vec![real(&fmu, &mut p, "w_out")], vec![real(&fmu, &mut p, "w_out_meas")]);
     set_real(&fmu, &mut p, "T_tm_req", 150.0);
-    let mut t: f64 = 0.0;
+    let mut clock = Clock::new(H);
     for _ in 0..300 {
-        p.do_step(t, H).unwrap();
-        t += H;
+        clock.step(&mut p);
         w_true.push(real(&fmu, &mut p, "w_out"));
         w_meas.push(real(&fmu, &mut p, "w_out_meas"));
     }
@@ -126,25 +144,23 @@ fn synchronizer_engages_from_neutral_in_0_1_to_0_3_s() {
     let mut p = rolling(&fmu, "sync", 20.0 / 3.6, |_| {});
     let ig = real(&fmu, &mut p, "i_g1");
     p.set_integer(&[fmu.vr("sync_cmd")], &[0]).unwrap();
-    let mut t: f64 = 0.0;
+    let mut clock = Clock::new(H);
     // coast in neutral until the input shaft runs 15 r/min above the gear
     loop {
-        p.do_step(t, H).unwrap();
-        t += H;
+        let t = clock.step(&mut p);
         let dn = (real(&fmu, &mut p, "w_in") - ig * real(&fmu, &mut p, "w_out")) / RPM;
         if int(&fmu, &mut p, "sync_state") == 0 && dn >= 15.0 {
             break;
         }
         assert!(t < 5.0, "never reached 15 r/min in neutral");
     }
-    let t_cmd = t;
+    let t_cmd = clock.t;
     p.set_integer(&[fmu.vr("sync_cmd")], &[1]).unwrap();
     while int(&fmu, &mut p, "sync_state") != 1 {
-        p.do_step(t, H).unwrap();
-        t += H;
+        let t = clock.step(&mut p);
         assert!(t < t_cmd + 1.0, "not engaged 1 s after the command");
     }
-    let dt = t - t_cmd;
+    let dt = clock.t - t_cmd;
     eprintln!("engagement from 15 r/min: {dt:.3} s");
     assert!((0.1..=0.3).contains(&dt), "engagement took {dt:.3} s");
     assert!(real(&fmu, &mut p, "E_residual").abs() < 1e-6 * real(&fmu, &mut p, "E_stored"));
@@ -159,14 +175,13 @@ fn cone_synchronizes_a_large_speed_difference() {
     let mut p = rolling(&fmu, "cone", 30.0 / 3.6, |p| p.set_integer(&[fmu.vr("sync_start")], &[0]).unwrap());
     // the input shaft is at rest: about 1300 r/min below the gear
     p.set_integer(&[fmu.vr("sync_cmd")], &[1]).unwrap();
-    let mut t: f64 = 0.0;
+    let mut clock = Clock::new(H);
     while int(&fmu, &mut p, "sync_state") != 1 {
-        p.do_step(t, H).unwrap();
-        t += H;
+        let t = clock.step(&mut p);
         assert!(t < 3.0, "not engaged after 3 s");
     }
     let e_sync = real(&fmu, &mut p, "E_sync");
-    eprintln!("engagement from standstill of the input shaft: {t:.3} s, cone loss {e_sync:.1} J");
+    eprintln!("engagement from standstill of the input shaft: {:.3} s, cone loss {e_sync:.1} J", clock.t);
     assert!(e_sync > 10.0);
     assert!(real(&fmu, &mut p, "E_residual").abs() < 1e-6 * (e_sync + real(&fmu, &mut p, "E_stored")));
 }
@@ -178,30 +193,27 @@ fn loaded_synchronizer_stays_in_gear() {
     let fmu = fmu();
     let mut p = rolling(&fmu, "held", 30.0 / 3.6, |_| {});
     let i1 = real(&fmu, &mut p, "i1");
-    let mut t: f64 = 0.0;
+    let mut clock = Clock::new(H);
     // ramp to 50 N.m at the input shaft over 1 s (no shuffle excitation)
-    while t < 2.0 {
-        set_real(&fmu, &mut p, "T_isg_req", 50.0 / i1 * t.min(1.0));
-        p.do_step(t, H).unwrap();
-        t += H;
+    while clock.t < 2.0 {
+        set_real(&fmu, &mut p, "T_isg_req", 50.0 / i1 * clock.t.min(1.0));
+        clock.step(&mut p);
     }
     let t_s = real(&fmu, &mut p, "T_sync");
     assert!((t_s - 50.0).abs() < 5.0, "torque through S0 {t_s}");
     p.set_integer(&[fmu.vr("sync_cmd")], &[0]).unwrap();
-    while t < 2.5 {
-        p.do_step(t, H).unwrap();
-        t += H;
+    while clock.t < 2.5 {
+        let t = clock.step(&mut p);
         assert_eq!(int(&fmu, &mut p, "sync_state"), 1, "left gear under {:.1} N.m at {t:.3} s", real(&fmu, &mut p, "T_sync"));
     }
     assert!(p.log_contains("held in gear 1"), "{:?}", p.log());
     set_real(&fmu, &mut p, "T_isg_req", 0.0);
-    let t_unload = t;
+    let t_unload = clock.t;
     while int(&fmu, &mut p, "sync_state") != 0 {
-        p.do_step(t, H).unwrap();
-        t += H;
+        let t = clock.step(&mut p);
         assert!(t < t_unload + 0.3, "still in gear 0.3 s after unloading");
     }
-    eprintln!("neutral {:.3} s after the ISG request went to zero", t - t_unload);
+    eprintln!("neutral {:.3} s after the ISG request went to zero", clock.t - t_unload);
     assert!(real(&fmu, &mut p, "T_sync").abs() <= 10.0);
 }
 
@@ -215,10 +227,9 @@ fn drag_start(fmu: &Arc<Fmu>, name: &str, fault: Option<&str>) -> (i32, f64, f64
     });
     p.set_boolean(&[fmu.vr("ign_enable")], &[true]).unwrap();
     set_real(fmu, &mut p, "p_clutch_cmd", 0.3e6);
-    let (mut t, mut tc_max) = (0.0, 0.0f64);
-    while t < 1.5 {
-        p.do_step(t, 0.01).unwrap();
-        t += 0.01;
+    let (mut clock, mut tc_max) = (Clock::new(0.01), 0.0f64);
+    while clock.t < 1.5 {
+        clock.step(&mut p);
         tc_max = tc_max.max(real(fmu, &mut p, "T_clutch").abs());
     }
     (int(fmu, &mut p, "engine_state"), real(fmu, &mut p, "w_eng"), tc_max, p)
@@ -255,10 +266,9 @@ fn fault_sync_blocked() {
         p.set_boolean(&[fmu.vr("fault_sync_blocked")], &[true]).unwrap();
     });
     p.set_integer(&[fmu.vr("sync_cmd")], &[1]).unwrap();
-    let mut t: f64 = 0.0;
-    while t < 2.0 {
-        p.do_step(t, 0.01).unwrap();
-        t += 0.01;
+    let mut clock = Clock::new(0.01);
+    while clock.t < 2.0 {
+        let t = clock.step(&mut p);
         assert_eq!(int(&fmu, &mut p, "sync_state"), 0, "engaged at {t:.2} s");
     }
     assert!(p.log_contains("fault_sync_blocked"), "{:?}", p.log());
@@ -269,11 +279,10 @@ fn fault_meas_dropout_freezes_the_measured_speeds() {
     let fmu = fmu();
     let mut p = rolling(&fmu, "dropout", 5.0, |p| set_real(&fmu, p, "fault_meas_dropout_t", 0.5));
     set_real(&fmu, &mut p, "T_tm_req", 150.0);
-    let mut t: f64 = 0.0;
+    let mut clock = Clock::new(0.01);
     let (mut frozen, mut moved) = (None, 0.0f64);
-    while t < 1.0 - 1e-9 {
-        p.do_step(t, 0.01).unwrap();
-        t += 0.01;
+    while clock.t < 1.0 - 1e-9 {
+        let t = clock.step(&mut p);
         let (w, wm) = (real(&fmu, &mut p, "w_out"), real(&fmu, &mut p, "w_out_meas"));
         if t >= 0.5 {
             let f = *frozen.get_or_insert(wm);
@@ -291,10 +300,9 @@ fn fault_isg_derate_limits_the_isg() {
     let fmu = fmu();
     let mut p = rolling(&fmu, "derate", 5.0, |p| set_real(&fmu, p, "fault_isg_derate", 0.5));
     set_real(&fmu, &mut p, "T_isg_req", 150.0);
-    let mut t: f64 = 0.0;
-    while t < 0.3 {
-        p.do_step(t, 0.01).unwrap();
-        t += 0.01;
+    let mut clock = Clock::new(0.01);
+    while clock.t < 0.3 {
+        clock.step(&mut p);
     }
     let t_isg = real(&fmu, &mut p, "T_isg");
     assert!((t_isg - 75.0).abs() < 1e-6, "derated ISG torque {t_isg}");
