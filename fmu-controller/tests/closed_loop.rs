@@ -231,8 +231,8 @@ fn whole_cycle_coordinated() {
 /// moved (the sum of all losses) at every step.
 #[test]
 fn energy_audit_closes_over_the_wltc_on_both_presets() {
-    for (name, plant) in [("ideal", dht_plant::DhtPlant::ideal()), ("realistic", dht_plant::DhtPlant::default())] {
-        let log = cosim_plant(CoordinatedController::default(), plant, 1800.0, Master::GaussSeidel);
+    for (name, plant) in PRESETS {
+        let log = cosim_plant(CoordinatedController::default(), plant(), 1800.0, Master::GaussSeidel);
         let last = log.last().unwrap();
         let worst = log.iter().map(|r| r.e_residual.abs() / r.e_losses.max(1.0)).fold(0.0, f64::max);
         println!("{name}: E_residual {:.3e} J of {:.4e} J moved, worst ratio {worst:.2e}", last.e_residual, last.e_losses);
@@ -440,21 +440,23 @@ fn stuck_engine_crank_times_out() {
     }
 }
 
-/// Both controllers over the whole WLTC on both plant presets: the figures
-/// of the README's "realistic plant" paragraph. The baseline must complete
-/// every event without a stall on the realistic plant; the coordinated
-/// controller's figures there are reported, not asserted (its ISG speed
-/// loop is not yet designed for the bus latency).
 /// A plant preset: its name and its constructor.
 type Preset = (&'static str, fn() -> dht_plant::DhtPlant);
 
+/// The plant presets of the reports: the realistic plant (default) and the
+/// idealised one.
+const PRESETS: [Preset; 2] = [("realistic", dht_plant::DhtPlant::default), ("ideal", dht_plant::DhtPlant::ideal)];
+
+/// Both controllers over the whole WLTC on both plant presets: the figures
+/// of the README's preset table. The baseline must complete every event
+/// without a stall on either preset; the coordinated controller's figures
+/// are reported here and held by the whole-cycle tests.
 /// `cargo test --release -p dht-controller --test closed_loop -- --ignored preset_report --nocapture`
 #[test]
 #[ignore = "report: prints the whole-cycle figures on both presets"]
 fn preset_report() {
-    let presets: [Preset; 2] = [("realistic", dht_plant::DhtPlant::default), ("ideal", dht_plant::DhtPlant::ideal)];
     let mut cols = Vec::new();
-    for (preset, plant) in presets {
+    for (preset, plant) in PRESETS {
         cols.push((format!("baseline, {preset}"), CycleSummary::of(&cosim_plant(BaselineController::default(), plant(), 1800.0, Master::GaussSeidel))));
         cols.push((format!("coordinated, {preset}"), CycleSummary::of(&cosim_plant(CoordinatedController::default(), plant(), 1800.0, Master::GaussSeidel))));
     }
@@ -555,9 +557,8 @@ fn coordinated_ahead_under_extra_command_delay() {
 #[test]
 #[ignore = "report: prints the paper profile's figures"]
 fn profile_report() {
-    let presets: [Preset; 2] = [("ideal", dht_plant::DhtPlant::ideal), ("realistic", dht_plant::DhtPlant::default)];
     let mut cols = Vec::new();
-    for (preset, plant) in presets {
+    for &(preset, plant) in PRESETS.iter().rev() {
         for (name, ctrl) in [("paper", dht_controller::profiles::paper()), ("default", CoordinatedController::default())] {
             cols.push((format!("{name} profile, {preset} plant"), CycleSummary::of(&cosim_plant(ctrl, plant(), 1800.0, Master::GaussSeidel))));
         }
