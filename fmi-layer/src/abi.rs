@@ -18,7 +18,7 @@
 #![allow(clippy::missing_safety_doc)]
 
 use crate::ffi::*;
-use crate::instance::{category_bit, emit_raw, Instance, Logger, Snapshot, CAT_EVERY, CAT_WARNING, INSTANCE_MAGIC, SNAPSHOT_MAGIC};
+use crate::instance::{category_bit, emit_raw, Instance, Logger, Scalar, Snapshot, CAT_EVERY, CAT_WARNING, INSTANCE_MAGIC, SNAPSHOT_MAGIC};
 use crate::model::FmuModel;
 use crate::state::{FmiFn, State};
 use std::any::Any;
@@ -59,23 +59,28 @@ unsafe fn on_panic<M: FmuModel>(p: *mut Instance<M>, f: FmiFn, payload: Box<dyn 
     FMI2_FATAL
 }
 
+/// Run `body` on the live instance `p` under `catch_unwind`: a panic logs
+/// "internal error in fmi2X: ..." and makes the instance `Fatal`.
+#[inline]
+unsafe fn guarded<M: FmuModel>(p: *mut Instance<M>, f: FmiFn, body: impl FnOnce(&mut Instance<M>) -> fmi2Status) -> fmi2Status {
+    match catch_unwind(AssertUnwindSafe(|| body(&mut *p))) {
+        Ok(s) => s,
+        Err(payload) => on_panic(p, f, payload),
+    }
+}
+
 /// Check the component and the call sequence, then run `body` under
 /// `catch_unwind`.
 #[inline]
 unsafe fn with_instance<M: FmuModel>(c: fmi2Component, f: FmiFn, body: impl FnOnce(&mut Instance<M>) -> fmi2Status) -> fmi2Status {
     let Some(p) = instance_ptr::<M>(c) else { return FMI2_ERROR };
-    let r = catch_unwind(AssertUnwindSafe(|| {
-        let inst = &mut *p;
+    guarded(p, f, |inst| {
         if !f.allowed_in(inst.layer.state) {
             return inst.illegal_call(f);
         }
         inst.trace(f);
         body(inst)
-    }));
-    match r {
-        Ok(s) => s,
-        Err(payload) => on_panic(p, f, payload),
-    }
+    })
 }
 
 #[inline]
@@ -99,6 +104,13 @@ unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> &'a mut [T] {
 #[cold]
 fn null_arg<M: FmuModel>(inst: &Instance<M>, f: FmiFn, arg: &str) -> fmi2Status {
     inst.fail(f, format_args!("argument '{arg}' is a null pointer"))
+}
+
+/// The serialized form of the live FMU state `s` of `inst`; a refusal is
+/// logged and its status returned.
+unsafe fn serialized<M: FmuModel>(inst: &Instance<M>, f: FmiFn, s: fmi2FMUstate) -> Result<Vec<u8>, fmi2Status> {
+    let p = snapshot_ptr(inst, f, s)?;
+    Instance::<M>::serialize(&*p).map_err(|e| inst.fail(f, format_args!("{e}")))
 }
 
 /// The snapshot behind an fmi2FMUstate, if it is a live state made by
@@ -261,54 +273,18 @@ pub unsafe fn reset<M: FmuModel>(c: fmi2Component) -> fmi2Status {
 // ---------------------------------------------------------------------------
 // Getting and setting values
 
-macro_rules! getter {
-    ($name:ident, $f:expr, $t:ty, $method:ident) => {
-        pub unsafe fn $name<M: FmuModel>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut $t) -> fmi2Status {
-            with_instance::<M>(c, $f, |inst| {
-                if nvr == 0 {
-                    return FMI2_OK;
-                }
-                if vr.is_null() {
-                    return null_arg(inst, $f, "vr");
-                }
-                if value.is_null() {
-                    return null_arg(inst, $f, "value");
-                }
-                inst.$method(slice(vr, nvr), slice_mut(value, nvr))
-            })
-        }
-    };
-}
-
-macro_rules! setter {
-    ($name:ident, $f:expr, $t:ty, $method:ident) => {
-        pub unsafe fn $name<M: FmuModel>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const $t) -> fmi2Status {
-            with_instance::<M>(c, $f, |inst| {
-                if nvr == 0 {
-                    return FMI2_OK;
-                }
-                if vr.is_null() {
-                    return null_arg(inst, $f, "vr");
-                }
-                if value.is_null() {
-                    return null_arg(inst, $f, "value");
-                }
-                inst.$method(slice(vr, nvr), slice(value, nvr))
-            })
-        }
-    };
-}
-
-getter!(get_real, FmiFn::GetReal, fmi2Real, get_real);
-getter!(get_integer, FmiFn::GetInteger, fmi2Integer, get_integer);
-getter!(get_boolean, FmiFn::GetBoolean, fmi2Boolean, get_boolean);
-setter!(set_real, FmiFn::SetReal, fmi2Real, set_real);
-setter!(set_integer, FmiFn::SetInteger, fmi2Integer, set_integer);
-setter!(set_boolean, FmiFn::SetBoolean, fmi2Boolean, set_boolean);
-
-/// There are no String variables: nvr = 0 is fine, any value reference is
-/// an error. Get and Set share the checks; only the function name differs.
-unsafe fn string_access<M: FmuModel>(c: fmi2Component, f: FmiFn, vr: *const fmi2ValueReference, nvr: usize, value_is_null: bool) -> fmi2Status {
+/// The checks every fmi2Get*/fmi2Set* shares: nvr = 0 is fine whatever the
+/// pointers, otherwise `vr` and the value array must be non-null; then
+/// `body` runs with the value references.
+#[inline]
+unsafe fn with_values<M: FmuModel>(
+    c: fmi2Component,
+    f: FmiFn,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value_is_null: bool,
+    body: impl FnOnce(&mut Instance<M>, &[fmi2ValueReference]) -> fmi2Status,
+) -> fmi2Status {
     with_instance::<M>(c, f, |inst| {
         if nvr == 0 {
             return FMI2_OK;
@@ -319,16 +295,56 @@ unsafe fn string_access<M: FmuModel>(c: fmi2Component, f: FmiFn, vr: *const fmi2
         if value_is_null {
             return null_arg(inst, f, "value");
         }
-        inst.string_access(f, slice(vr, nvr))
+        body(inst, slice(vr, nvr))
     })
 }
 
+/// fmi2GetReal/Integer/Boolean for the value type `T`.
+#[inline]
+unsafe fn get_values<M: FmuModel, T: Scalar>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut T::C) -> fmi2Status {
+    with_values::<M>(c, T::GET, vr, nvr, value.is_null(), |inst, vrs| inst.get::<T>(vrs, slice_mut(value, nvr)))
+}
+
+/// fmi2SetReal/Integer/Boolean for the value type `T`.
+#[inline]
+unsafe fn set_values<M: FmuModel, T: Scalar>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const T::C) -> fmi2Status {
+    with_values::<M>(c, T::SET, vr, nvr, value.is_null(), |inst, vrs| inst.set::<T>(vrs, slice(value, nvr)))
+}
+
+pub unsafe fn get_real<M: FmuModel>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Real) -> fmi2Status {
+    get_values::<M, f64>(c, vr, nvr, value)
+}
+
+pub unsafe fn get_integer<M: FmuModel>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Integer) -> fmi2Status {
+    get_values::<M, i32>(c, vr, nvr, value)
+}
+
+pub unsafe fn get_boolean<M: FmuModel>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Boolean) -> fmi2Status {
+    get_values::<M, bool>(c, vr, nvr, value)
+}
+
+pub unsafe fn set_real<M: FmuModel>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Real) -> fmi2Status {
+    set_values::<M, f64>(c, vr, nvr, value)
+}
+
+pub unsafe fn set_integer<M: FmuModel>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Integer) -> fmi2Status {
+    set_values::<M, i32>(c, vr, nvr, value)
+}
+
+pub unsafe fn set_boolean<M: FmuModel>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Boolean) -> fmi2Status {
+    set_values::<M, bool>(c, vr, nvr, value)
+}
+
+/// There are no String variables: nvr = 0 is fine, any value reference is
+/// an error. Get and Set share the checks; only the function name differs.
 pub unsafe fn get_string<M: FmuModel>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2String) -> fmi2Status {
-    string_access::<M>(c, FmiFn::GetString, vr, nvr, value.is_null())
+    let f = FmiFn::GetString;
+    with_values::<M>(c, f, vr, nvr, value.is_null(), |inst, vrs| inst.string_access(f, vrs))
 }
 
 pub unsafe fn set_string<M: FmuModel>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2String) -> fmi2Status {
-    string_access::<M>(c, FmiFn::SetString, vr, nvr, value.is_null())
+    let f = FmiFn::SetString;
+    with_values::<M>(c, f, vr, nvr, value.is_null(), |inst, vrs| inst.string_access(f, vrs))
 }
 
 // ---------------------------------------------------------------------------
@@ -394,16 +410,12 @@ pub unsafe fn serialized_fmu_state_size<M: FmuModel>(c: fmi2Component, state: fm
         if size.is_null() {
             return null_arg(inst, f, "size");
         }
-        let p = match snapshot_ptr(inst, f, state) {
-            Ok(p) => p,
-            Err(s) => return s,
-        };
-        match Instance::<M>::serialize(&*p) {
+        match serialized(inst, f, state) {
             Ok(bytes) => {
                 *size = bytes.len();
                 FMI2_OK
             }
-            Err(e) => inst.fail(f, format_args!("{e}")),
+            Err(s) => s,
         }
     })
 }
@@ -414,13 +426,9 @@ pub unsafe fn serialize_fmu_state<M: FmuModel>(c: fmi2Component, state: fmi2FMUs
         if serialized_state.is_null() {
             return null_arg(inst, f, "serializedState");
         }
-        let p = match snapshot_ptr(inst, f, state) {
-            Ok(p) => p,
-            Err(s) => return s,
-        };
-        let bytes = match Instance::<M>::serialize(&*p) {
+        let bytes = match serialized(inst, f, state) {
             Ok(b) => b,
-            Err(e) => return inst.fail(f, format_args!("{e}")),
+            Err(s) => return s,
         };
         if size < bytes.len() {
             return inst.fail(
@@ -471,11 +479,7 @@ pub unsafe fn de_serialize_fmu_state<M: FmuModel>(c: fmi2Component, serialized_s
 /// Log why `f` is not supported and return fmi2Error (no state change).
 unsafe fn unsupported<M: FmuModel>(c: fmi2Component, f: FmiFn, why: &str) -> fmi2Status {
     let Some(p) = instance_ptr::<M>(c) else { return FMI2_ERROR };
-    let r = catch_unwind(AssertUnwindSafe(|| (*p).fail(f, format_args!("not supported: {why}"))));
-    match r {
-        Ok(s) => s,
-        Err(payload) => on_panic(p, f, payload),
-    }
+    guarded(p, f, |inst| inst.fail(f, format_args!("not supported: {why}")))
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -556,71 +560,65 @@ fn wrong_kind<M: FmuModel>(inst: &Instance<M>, f: FmiFn, kind: fmi2StatusKind) -
     inst.fail(f, format_args!("status kind {kind} ({}) is not defined for this function", status_kind_name(kind)))
 }
 
-pub unsafe fn get_status<M: FmuModel>(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Status) -> fmi2Status {
-    let f = FmiFn::GetStatus;
+/// The checks every fmi2Get*Status shares: the value pointer must be
+/// non-null; then `answer` answers the status kind, `None` for a kind not
+/// defined for the function (refused with fmi2Error).
+#[inline]
+unsafe fn status_query<M: FmuModel>(
+    c: fmi2Component,
+    f: FmiFn,
+    kind: fmi2StatusKind,
+    value_is_null: bool,
+    answer: impl FnOnce(&mut Instance<M>) -> Option<fmi2Status>,
+) -> fmi2Status {
     with_instance::<M>(c, f, |inst| {
-        if value.is_null() {
+        if value_is_null {
             return null_arg(inst, f, "value");
         }
-        match kind {
-            FMI2_DO_STEP_STATUS => not_available(inst, f, kind),
-            _ => wrong_kind(inst, f, kind),
+        match answer(inst) {
+            Some(s) => s,
+            None => wrong_kind(inst, f, kind),
         }
+    })
+}
+
+pub unsafe fn get_status<M: FmuModel>(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Status) -> fmi2Status {
+    let f = FmiFn::GetStatus;
+    status_query::<M>(c, f, kind, value.is_null(), |inst| match kind {
+        FMI2_DO_STEP_STATUS => Some(not_available(inst, f, kind)),
+        _ => None,
     })
 }
 
 pub unsafe fn get_real_status<M: FmuModel>(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Real) -> fmi2Status {
-    let f = FmiFn::GetRealStatus;
-    with_instance::<M>(c, f, |inst| {
-        if value.is_null() {
-            return null_arg(inst, f, "value");
+    status_query::<M>(c, FmiFn::GetRealStatus, kind, value.is_null(), |inst| match kind {
+        FMI2_LAST_SUCCESSFUL_TIME => {
+            *value = inst.layer.time;
+            Some(FMI2_OK)
         }
-        match kind {
-            FMI2_LAST_SUCCESSFUL_TIME => {
-                *value = inst.layer.time;
-                FMI2_OK
-            }
-            _ => wrong_kind(inst, f, kind),
-        }
+        _ => None,
     })
 }
 
 pub unsafe fn get_integer_status<M: FmuModel>(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Integer) -> fmi2Status {
-    let f = FmiFn::GetIntegerStatus;
-    with_instance::<M>(c, f, |inst| {
-        if value.is_null() {
-            return null_arg(inst, f, "value");
-        }
-        wrong_kind(inst, f, kind)
-    })
+    status_query::<M>(c, FmiFn::GetIntegerStatus, kind, value.is_null(), |_| None)
 }
 
 pub unsafe fn get_boolean_status<M: FmuModel>(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Boolean) -> fmi2Status {
-    let f = FmiFn::GetBooleanStatus;
-    with_instance::<M>(c, f, |inst| {
-        if value.is_null() {
-            return null_arg(inst, f, "value");
+    status_query::<M>(c, FmiFn::GetBooleanStatus, kind, value.is_null(), |_| match kind {
+        // The model never asks the master to end the simulation.
+        FMI2_TERMINATED => {
+            *value = FMI2_FALSE;
+            Some(FMI2_OK)
         }
-        match kind {
-            // The model never asks the master to end the simulation.
-            FMI2_TERMINATED => {
-                *value = FMI2_FALSE;
-                FMI2_OK
-            }
-            _ => wrong_kind(inst, f, kind),
-        }
+        _ => None,
     })
 }
 
 pub unsafe fn get_string_status<M: FmuModel>(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2String) -> fmi2Status {
     let f = FmiFn::GetStringStatus;
-    with_instance::<M>(c, f, |inst| {
-        if value.is_null() {
-            return null_arg(inst, f, "value");
-        }
-        match kind {
-            FMI2_PENDING_STATUS => not_available(inst, f, kind),
-            _ => wrong_kind(inst, f, kind),
-        }
+    status_query::<M>(c, f, kind, value.is_null(), |inst| match kind {
+        FMI2_PENDING_STATUS => Some(not_available(inst, f, kind)),
+        _ => None,
     })
 }

@@ -178,7 +178,7 @@ impl Lookup {
 /// comparisons tests "finite and inside the bounds" (NaN and the
 /// infinities fail it, exactly the values the checked path refuses as not
 /// finite or out of bounds; the checked path produces the message).
-struct SetSlot<F> {
+pub(crate) struct SetSlot<F> {
     set: Option<F>,
     states: u8,
     lo: f64,
@@ -226,7 +226,7 @@ impl<F> SetSlot<F> {
 /// bounds, or a model whose value references are too sparse for dense
 /// tables) sends the whole call to the checked path, which reports the
 /// error exactly as before.
-struct FastPath<M> {
+pub(crate) struct FastPath<M> {
     real_get: Box<[Getter<M, f64>]>,
     int_get: Box<[Getter<M, i32>]>,
     bool_get: Box<[Getter<M, bool>]>,
@@ -235,8 +235,13 @@ struct FastPath<M> {
     bool_set: Box<[Setter<M, bool>]>,
 }
 
-type Getter<M, T> = Option<fn(&M) -> T>;
-type Setter<M, T> = SetSlot<fn(&mut M, T)>;
+/// The getter and setter of a variable of type `T` in the variable table.
+pub(crate) type GetFn<M, T> = fn(&M) -> T;
+pub(crate) type SetFn<M, T> = fn(&mut M, T);
+/// A variable's getter and, when it has one, its setter.
+pub(crate) type Access<M, T> = (GetFn<M, T>, Option<SetFn<M, T>>);
+pub(crate) type Getter<M, T> = Option<GetFn<M, T>>;
+pub(crate) type Setter<M, T> = SetSlot<SetFn<M, T>>;
 
 impl<M> FastPath<M> {
     fn build(vars: &[Variable<M>], lookup: &Lookup) -> FastPath<M> {
@@ -283,6 +288,149 @@ impl<M> FastPath<M> {
             }
         }
         f
+    }
+}
+
+/// A value type of fmi2Get*/fmi2Set* (Real, Integer, Boolean): its C type,
+/// the FMI functions and the type name its messages name, its accessor in
+/// the variable table and its tables in [`FastPath`]. [`Instance::get`] and
+/// [`Instance::set`] are written once over it and monomorphized per type.
+pub(crate) trait Scalar: Copy + 'static {
+    /// The C type of the value arrays (fmi2Real, fmi2Integer, fmi2Boolean).
+    type C: Copy;
+    /// The getter and setter functions of the type.
+    const GET: FmiFn;
+    const SET: FmiFn;
+    /// The FMI type name ("... is the Integer variable 'x', not a Real").
+    const NAME: &'static str;
+    /// Getter and setter of a variable of this type, `None` for a variable
+    /// of another type.
+    fn access<M>(a: &Accessor<M>) -> Option<Access<M, Self>>;
+    fn get_table<M>(f: &FastPath<M>) -> &[Getter<M, Self>];
+    fn set_table<M>(f: &FastPath<M>) -> &[Setter<M, Self>];
+    fn to_c(self) -> Self::C;
+    fn from_c(x: Self::C) -> Self;
+    /// The value the checked path of fmi2Set* tests for finiteness and
+    /// against the bounds; `None` for Booleans, which have neither.
+    fn bound_value(x: Self::C) -> Option<f64>;
+
+    /// May the fast path set `x` through slot `s` in the state with bit
+    /// `state`? [`SetSlot::accepts`] for a value with bounds; for a
+    /// Boolean only the states are tested.
+    #[inline(always)]
+    fn fast_accepts<F>(s: &SetSlot<F>, state: u8, x: Self::C) -> bool {
+        match Self::bound_value(x) {
+            Some(v) => s.accepts(state, v),
+            None => s.states & state != 0,
+        }
+    }
+}
+
+impl Scalar for f64 {
+    type C = fmi2Real;
+    const GET: FmiFn = FmiFn::GetReal;
+    const SET: FmiFn = FmiFn::SetReal;
+    const NAME: &'static str = "Real";
+    #[inline(always)]
+    fn access<M>(a: &Accessor<M>) -> Option<Access<M, f64>> {
+        match *a {
+            Accessor::Real { get, set } => Some((get, set)),
+            _ => None,
+        }
+    }
+    #[inline(always)]
+    fn get_table<M>(f: &FastPath<M>) -> &[Getter<M, f64>] {
+        &f.real_get
+    }
+    #[inline(always)]
+    fn set_table<M>(f: &FastPath<M>) -> &[Setter<M, f64>] {
+        &f.real_set
+    }
+    #[inline(always)]
+    fn to_c(self) -> fmi2Real {
+        self
+    }
+    #[inline(always)]
+    fn from_c(x: fmi2Real) -> f64 {
+        x
+    }
+    #[inline(always)]
+    fn bound_value(x: fmi2Real) -> Option<f64> {
+        Some(x)
+    }
+}
+
+impl Scalar for i32 {
+    type C = fmi2Integer;
+    const GET: FmiFn = FmiFn::GetInteger;
+    const SET: FmiFn = FmiFn::SetInteger;
+    const NAME: &'static str = "Integer";
+    #[inline(always)]
+    fn access<M>(a: &Accessor<M>) -> Option<Access<M, i32>> {
+        match *a {
+            Accessor::Integer { get, set } => Some((get, set)),
+            _ => None,
+        }
+    }
+    #[inline(always)]
+    fn get_table<M>(f: &FastPath<M>) -> &[Getter<M, i32>] {
+        &f.int_get
+    }
+    #[inline(always)]
+    fn set_table<M>(f: &FastPath<M>) -> &[Setter<M, i32>] {
+        &f.int_set
+    }
+    #[inline(always)]
+    fn to_c(self) -> fmi2Integer {
+        self
+    }
+    #[inline(always)]
+    fn from_c(x: fmi2Integer) -> i32 {
+        x
+    }
+    /// Always finite: only the bounds can refuse an Integer.
+    #[inline(always)]
+    fn bound_value(x: fmi2Integer) -> Option<f64> {
+        Some(x as f64)
+    }
+}
+
+impl Scalar for bool {
+    type C = fmi2Boolean;
+    const GET: FmiFn = FmiFn::GetBoolean;
+    const SET: FmiFn = FmiFn::SetBoolean;
+    const NAME: &'static str = "Boolean";
+    #[inline(always)]
+    fn access<M>(a: &Accessor<M>) -> Option<Access<M, bool>> {
+        match *a {
+            Accessor::Boolean { get, set } => Some((get, set)),
+            _ => None,
+        }
+    }
+    #[inline(always)]
+    fn get_table<M>(f: &FastPath<M>) -> &[Getter<M, bool>] {
+        &f.bool_get
+    }
+    #[inline(always)]
+    fn set_table<M>(f: &FastPath<M>) -> &[Setter<M, bool>] {
+        &f.bool_set
+    }
+    #[inline(always)]
+    fn to_c(self) -> fmi2Boolean {
+        if self {
+            FMI2_TRUE
+        } else {
+            FMI2_FALSE
+        }
+    }
+    /// Any value other than fmi2False is true.
+    #[inline(always)]
+    fn from_c(x: fmi2Boolean) -> bool {
+        x != FMI2_FALSE
+    }
+    #[inline(always)]
+    fn bound_value(_: fmi2Boolean) -> Option<f64> {
+        None
     }
 }
 
@@ -537,13 +685,16 @@ impl<M: FmuModel> Instance<M> {
         self.fail(f, format_args!("value reference {} is the {:?} variable '{}', not a {wanted}", v.vr, v.var_type(), v.name))
     }
 
+    /// fmi2GetReal/Integer/Boolean. Fast path: one table lookup and one
+    /// getter call per value; a value reference the table does not cover
+    /// sends the whole call to the checked path, which reports the error.
     #[inline]
-    pub(crate) fn get_real(&self, vrs: &[u32], out: &mut [f64]) -> fmi2Status {
-        let t = &self.fast.real_get;
+    pub(crate) fn get<T: Scalar>(&self, vrs: &[u32], out: &mut [T::C]) -> fmi2Status {
+        let t = T::get_table(&self.fast);
         for (&vr, o) in vrs.iter().zip(out.iter_mut()) {
             match t.get(vr as usize) {
-                Some(&Some(g)) => *o = g(&self.model),
-                _ => return self.get_real_checked(vrs, out),
+                Some(&Some(g)) => *o = T::to_c(g(&self.model)),
+                _ => return self.get_checked::<T>(vrs, out),
             }
         }
         FMI2_OK
@@ -551,68 +702,14 @@ impl<M: FmuModel> Instance<M> {
 
     #[cold]
     #[inline(never)]
-    fn get_real_checked(&self, vrs: &[u32], out: &mut [f64]) -> fmi2Status {
+    fn get_checked<T: Scalar>(&self, vrs: &[u32], out: &mut [T::C]) -> fmi2Status {
         for (&vr, o) in vrs.iter().zip(out.iter_mut()) {
             match self.var(vr) {
-                Some(v) => match v.access {
-                    Accessor::Real { get, .. } => *o = get(&self.model),
-                    _ => return self.wrong_type(FmiFn::GetReal, v, "Real"),
+                Some(v) => match T::access(&v.access) {
+                    Some((get, _)) => *o = T::to_c(get(&self.model)),
+                    None => return self.wrong_type(T::GET, v, T::NAME),
                 },
-                None => return self.unknown_vr(FmiFn::GetReal, vr),
-            }
-        }
-        FMI2_OK
-    }
-
-    #[inline]
-    pub(crate) fn get_integer(&self, vrs: &[u32], out: &mut [i32]) -> fmi2Status {
-        let t = &self.fast.int_get;
-        for (&vr, o) in vrs.iter().zip(out.iter_mut()) {
-            match t.get(vr as usize) {
-                Some(&Some(g)) => *o = g(&self.model),
-                _ => return self.get_integer_checked(vrs, out),
-            }
-        }
-        FMI2_OK
-    }
-
-    #[cold]
-    #[inline(never)]
-    fn get_integer_checked(&self, vrs: &[u32], out: &mut [i32]) -> fmi2Status {
-        for (&vr, o) in vrs.iter().zip(out.iter_mut()) {
-            match self.var(vr) {
-                Some(v) => match v.access {
-                    Accessor::Integer { get, .. } => *o = get(&self.model),
-                    _ => return self.wrong_type(FmiFn::GetInteger, v, "Integer"),
-                },
-                None => return self.unknown_vr(FmiFn::GetInteger, vr),
-            }
-        }
-        FMI2_OK
-    }
-
-    #[inline]
-    pub(crate) fn get_boolean(&self, vrs: &[u32], out: &mut [fmi2Boolean]) -> fmi2Status {
-        let t = &self.fast.bool_get;
-        for (&vr, o) in vrs.iter().zip(out.iter_mut()) {
-            match t.get(vr as usize) {
-                Some(&Some(g)) => *o = if g(&self.model) { FMI2_TRUE } else { FMI2_FALSE },
-                _ => return self.get_boolean_checked(vrs, out),
-            }
-        }
-        FMI2_OK
-    }
-
-    #[cold]
-    #[inline(never)]
-    fn get_boolean_checked(&self, vrs: &[u32], out: &mut [fmi2Boolean]) -> fmi2Status {
-        for (&vr, o) in vrs.iter().zip(out.iter_mut()) {
-            match self.var(vr) {
-                Some(v) => match v.access {
-                    Accessor::Boolean { get, .. } => *o = if get(&self.model) { FMI2_TRUE } else { FMI2_FALSE },
-                    _ => return self.wrong_type(FmiFn::GetBoolean, v, "Boolean"),
-                },
-                None => return self.unknown_vr(FmiFn::GetBoolean, vr),
+                None => return self.unknown_vr(T::GET, vr),
             }
         }
         FMI2_OK
@@ -665,118 +762,24 @@ impl<M: FmuModel> Instance<M> {
         Ok(())
     }
 
-    /// Fast path: every value reference known, of this type, settable now,
-    /// the value finite and inside its bounds; otherwise the checked path.
+    /// fmi2SetReal/Integer/Boolean. Fast path: every value reference known,
+    /// of this type, settable now, the value finite and inside its bounds;
+    /// otherwise the checked path.
     #[inline]
-    pub(crate) fn set_real(&mut self, vrs: &[u32], vals: &[f64]) -> fmi2Status {
+    pub(crate) fn set<T: Scalar>(&mut self, vrs: &[u32], vals: &[T::C]) -> fmi2Status {
         let state = self.layer.state.bit();
-        let t = &self.fast.real_set;
+        let t = T::set_table(&self.fast);
         for (&vr, &x) in vrs.iter().zip(vals) {
             match t.get(vr as usize) {
-                Some(s) if s.accepts(state, x) => {}
-                _ => return self.set_real_checked(vrs, vals),
-            }
-        }
-        for (&vr, &x) in vrs.iter().zip(vals) {
-            // SAFETY: the loop above found every value reference in the table.
-            let s = unsafe { t.get_unchecked(vr as usize) };
-            (s.setter())(&mut self.model, x);
-        }
-        FMI2_OK
-    }
-
-    /// Validate every value first, then apply all: a refused call changes
-    /// nothing.
-    #[cold]
-    #[inline(never)]
-    fn set_real_checked(&mut self, vrs: &[u32], vals: &[f64]) -> fmi2Status {
-        let f = FmiFn::SetReal;
-        for (&vr, &x) in vrs.iter().zip(vals) {
-            let Some(v) = self.var(vr) else { return self.unknown_vr(f, vr) };
-            if !matches!(v.access, Accessor::Real { .. }) {
-                return self.wrong_type(f, v, "Real");
-            }
-            if let Err(s) = self.check_settable(f, v) {
-                return s;
-            }
-            if !x.is_finite() {
-                return self.fail(f, format_args!("value {x} for '{}' (value reference {}) is not finite", v.name, v.vr));
-            }
-            if let Err(s) = self.check_bounds(f, v, x) {
-                return s;
-            }
-        }
-        for (&vr, &x) in vrs.iter().zip(vals) {
-            if let Some(Accessor::Real { set: Some(set), .. }) = self.var(vr).map(|v| &v.access) {
-                set(&mut self.model, x);
-            }
-        }
-        FMI2_OK
-    }
-
-    /// Fast path: every value reference known, of this type, settable now,
-    /// the value finite and inside its bounds; otherwise the checked path.
-    #[inline]
-    pub(crate) fn set_integer(&mut self, vrs: &[u32], vals: &[i32]) -> fmi2Status {
-        let state = self.layer.state.bit();
-        let t = &self.fast.int_set;
-        for (&vr, &x) in vrs.iter().zip(vals) {
-            match t.get(vr as usize) {
-                Some(s) if s.accepts(state, x as f64) => {}
-                _ => return self.set_integer_checked(vrs, vals),
-            }
-        }
-        for (&vr, &x) in vrs.iter().zip(vals) {
-            // SAFETY: the loop above found every value reference in the table.
-            let s = unsafe { t.get_unchecked(vr as usize) };
-            (s.setter())(&mut self.model, x);
-        }
-        FMI2_OK
-    }
-
-    /// Validate every value first, then apply all: a refused call changes
-    /// nothing.
-    #[cold]
-    #[inline(never)]
-    fn set_integer_checked(&mut self, vrs: &[u32], vals: &[i32]) -> fmi2Status {
-        let f = FmiFn::SetInteger;
-        for (&vr, &x) in vrs.iter().zip(vals) {
-            let Some(v) = self.var(vr) else { return self.unknown_vr(f, vr) };
-            if !matches!(v.access, Accessor::Integer { .. }) {
-                return self.wrong_type(f, v, "Integer");
-            }
-            if let Err(s) = self.check_settable(f, v) {
-                return s;
-            }
-            if let Err(s) = self.check_bounds(f, v, x as f64) {
-                return s;
-            }
-        }
-        for (&vr, &x) in vrs.iter().zip(vals) {
-            if let Some(Accessor::Integer { set: Some(set), .. }) = self.var(vr).map(|v| &v.access) {
-                set(&mut self.model, x);
-            }
-        }
-        FMI2_OK
-    }
-
-    /// Fast path: every value reference known, of this type, settable now,
-    /// the value finite and inside its bounds; otherwise the checked path.
-    #[inline]
-    pub(crate) fn set_boolean(&mut self, vrs: &[u32], vals: &[fmi2Boolean]) -> fmi2Status {
-        let state = self.layer.state.bit();
-        let t = &self.fast.bool_set;
-        for &vr in vrs {
-            match t.get(vr as usize) {
-                Some(s) if s.states & state != 0 => {}
-                _ => return self.set_boolean_checked(vrs, vals),
+                Some(s) if T::fast_accepts(s, state, x) => {}
+                _ => return self.set_checked::<T>(vrs, vals),
             }
         }
         for (&vr, &x) in vrs.iter().zip(vals) {
             // SAFETY: the loop above found every value reference in the table
             // with a non-zero `states`, so with a setter.
             let s = unsafe { t.get_unchecked(vr as usize) };
-            (s.setter())(&mut self.model, x != FMI2_FALSE);
+            (s.setter())(&mut self.model, T::from_c(x));
         }
         FMI2_OK
     }
@@ -785,20 +788,28 @@ impl<M: FmuModel> Instance<M> {
     /// nothing.
     #[cold]
     #[inline(never)]
-    fn set_boolean_checked(&mut self, vrs: &[u32], vals: &[fmi2Boolean]) -> fmi2Status {
-        let f = FmiFn::SetBoolean;
-        for &vr in vrs {
+    fn set_checked<T: Scalar>(&mut self, vrs: &[u32], vals: &[T::C]) -> fmi2Status {
+        let f = T::SET;
+        for (&vr, &x) in vrs.iter().zip(vals) {
             let Some(v) = self.var(vr) else { return self.unknown_vr(f, vr) };
-            if !matches!(v.access, Accessor::Boolean { .. }) {
-                return self.wrong_type(f, v, "Boolean");
+            if T::access(&v.access).is_none() {
+                return self.wrong_type(f, v, T::NAME);
             }
             if let Err(s) = self.check_settable(f, v) {
                 return s;
             }
+            if let Some(x) = T::bound_value(x) {
+                if !x.is_finite() {
+                    return self.fail(f, format_args!("value {x} for '{}' (value reference {}) is not finite", v.name, v.vr));
+                }
+                if let Err(s) = self.check_bounds(f, v, x) {
+                    return s;
+                }
+            }
         }
         for (&vr, &x) in vrs.iter().zip(vals) {
-            if let Some(Accessor::Boolean { set: Some(set), .. }) = self.var(vr).map(|v| &v.access) {
-                set(&mut self.model, x != FMI2_FALSE);
+            if let Some((_, Some(set))) = self.var(vr).and_then(|v| T::access(&v.access)) {
+                set(&mut self.model, T::from_c(x));
             }
         }
         FMI2_OK
