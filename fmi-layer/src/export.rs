@@ -32,242 +32,109 @@ macro_rules! export_fmu {
                 $crate::abi::get_version()
             }
 
-            #[no_mangle]
-            #[allow(non_snake_case, unsafe_code, clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2SetDebugLogging(c: fmi2Component, loggingOn: fmi2Boolean, nCategories: usize, categories: *const fmi2String) -> fmi2Status {
-                unsafe { $crate::abi::set_debug_logging::<$model>(c, loggingOn, nCategories, categories) }
-            }
+            // C name => body in dht_fmi::abi (C parameters) -> C result.
+            $crate::__export_fmi2_functions! { $model;
+                fmi2SetDebugLogging => set_debug_logging(c: fmi2Component, loggingOn: fmi2Boolean, nCategories: usize, categories: *const fmi2String) -> fmi2Status;
+                fmi2Instantiate => instantiate(
+                    instanceName: fmi2String,
+                    fmuType: fmi2Type,
+                    fmuGUID: fmi2String,
+                    fmuResourceLocation: fmi2String,
+                    functions: *const fmi2CallbackFunctions,
+                    visible: fmi2Boolean,
+                    loggingOn: fmi2Boolean
+                ) -> fmi2Component;
+                fmi2FreeInstance => free_instance(c: fmi2Component);
 
-            #[no_mangle]
-            #[allow(non_snake_case, unsafe_code, clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2Instantiate(
-                instanceName: fmi2String,
-                fmuType: fmi2Type,
-                fmuGUID: fmi2String,
-                fmuResourceLocation: fmi2String,
-                functions: *const fmi2CallbackFunctions,
-                visible: fmi2Boolean,
-                loggingOn: fmi2Boolean,
-            ) -> fmi2Component {
-                unsafe { $crate::abi::instantiate::<$model>(instanceName, fmuType, fmuGUID, fmuResourceLocation, functions, visible, loggingOn) }
-            }
+                fmi2SetupExperiment => setup_experiment(
+                    c: fmi2Component,
+                    toleranceDefined: fmi2Boolean,
+                    tolerance: fmi2Real,
+                    startTime: fmi2Real,
+                    stopTimeDefined: fmi2Boolean,
+                    stopTime: fmi2Real
+                ) -> fmi2Status;
+                fmi2EnterInitializationMode => enter_initialization_mode(c: fmi2Component) -> fmi2Status;
+                fmi2ExitInitializationMode => exit_initialization_mode(c: fmi2Component) -> fmi2Status;
+                fmi2Terminate => terminate(c: fmi2Component) -> fmi2Status;
+                fmi2Reset => reset(c: fmi2Component) -> fmi2Status;
 
-            #[no_mangle]
-            #[allow(non_snake_case, unsafe_code, clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2FreeInstance(c: fmi2Component) {
-                unsafe { $crate::abi::free_instance::<$model>(c) }
-            }
+                fmi2GetReal => get_real(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Real) -> fmi2Status;
+                fmi2GetInteger => get_integer(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Integer) -> fmi2Status;
+                fmi2GetBoolean => get_boolean(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Boolean) -> fmi2Status;
+                fmi2GetString => get_string(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2String) -> fmi2Status;
+                fmi2SetReal => set_real(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Real) -> fmi2Status;
+                fmi2SetInteger => set_integer(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Integer) -> fmi2Status;
+                fmi2SetBoolean => set_boolean(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Boolean) -> fmi2Status;
+                fmi2SetString => set_string(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2String) -> fmi2Status;
 
-            #[no_mangle]
-            #[allow(non_snake_case, unsafe_code, clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2SetupExperiment(
-                c: fmi2Component,
-                toleranceDefined: fmi2Boolean,
-                tolerance: fmi2Real,
-                startTime: fmi2Real,
-                stopTimeDefined: fmi2Boolean,
-                stopTime: fmi2Real,
-            ) -> fmi2Status {
-                unsafe { $crate::abi::setup_experiment::<$model>(c, toleranceDefined, tolerance, startTime, stopTimeDefined, stopTime) }
-            }
+                fmi2GetFMUstate => get_fmu_state(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status;
+                fmi2SetFMUstate => set_fmu_state(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status;
+                fmi2FreeFMUstate => free_fmu_state(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status;
+                fmi2SerializedFMUstateSize => serialized_fmu_state_size(c: fmi2Component, FMUstate: fmi2FMUstate, size: *mut usize) -> fmi2Status;
+                fmi2SerializeFMUstate => serialize_fmu_state(c: fmi2Component, FMUstate: fmi2FMUstate, serializedState: *mut fmi2Byte, size: usize) -> fmi2Status;
+                fmi2DeSerializeFMUstate => de_serialize_fmu_state(
+                    c: fmi2Component,
+                    serializedState: *const fmi2Byte,
+                    size: usize,
+                    FMUstate: *mut fmi2FMUstate
+                ) -> fmi2Status;
 
-            #[no_mangle]
-            #[allow(non_snake_case, unsafe_code, clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
-                unsafe { $crate::abi::enter_initialization_mode::<$model>(c) }
-            }
+                fmi2GetDirectionalDerivative => get_directional_derivative(
+                    c: fmi2Component,
+                    vUnknown_ref: *const fmi2ValueReference,
+                    nUnknown: usize,
+                    vKnown_ref: *const fmi2ValueReference,
+                    nKnown: usize,
+                    dvKnown: *const fmi2Real,
+                    dvUnknown: *mut fmi2Real
+                ) -> fmi2Status;
+                fmi2SetRealInputDerivatives => set_real_input_derivatives(
+                    c: fmi2Component,
+                    vr: *const fmi2ValueReference,
+                    nvr: usize,
+                    order: *const fmi2Integer,
+                    value: *const fmi2Real
+                ) -> fmi2Status;
+                fmi2GetRealOutputDerivatives => get_real_output_derivatives(
+                    c: fmi2Component,
+                    vr: *const fmi2ValueReference,
+                    nvr: usize,
+                    order: *const fmi2Integer,
+                    value: *mut fmi2Real
+                ) -> fmi2Status;
 
-            #[no_mangle]
-            #[allow(non_snake_case, unsafe_code, clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
-                unsafe { $crate::abi::exit_initialization_mode::<$model>(c) }
-            }
-
-            #[no_mangle]
-            #[allow(non_snake_case, unsafe_code, clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
-                unsafe { $crate::abi::terminate::<$model>(c) }
-            }
-
-            #[no_mangle]
-            #[allow(non_snake_case, unsafe_code, clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
-                unsafe { $crate::abi::reset::<$model>(c) }
-            }
-
-            #[no_mangle]
-            #[allow(non_snake_case, unsafe_code, clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2GetReal(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Real) -> fmi2Status {
-                unsafe { $crate::abi::get_real::<$model>(c, vr, nvr, value) }
-            }
-
-            #[no_mangle]
-            #[allow(non_snake_case, unsafe_code, clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2GetInteger(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Integer) -> fmi2Status {
-                unsafe { $crate::abi::get_integer::<$model>(c, vr, nvr, value) }
-            }
-
-            #[no_mangle]
-            #[allow(non_snake_case, unsafe_code, clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2GetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Boolean) -> fmi2Status {
-                unsafe { $crate::abi::get_boolean::<$model>(c, vr, nvr, value) }
-            }
-
-            #[no_mangle]
-            #[allow(non_snake_case, unsafe_code, clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2GetString(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2String) -> fmi2Status {
-                unsafe { $crate::abi::get_string::<$model>(c, vr, nvr, value) }
-            }
-
-            #[no_mangle]
-            #[allow(non_snake_case, unsafe_code, clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2SetReal(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Real) -> fmi2Status {
-                unsafe { $crate::abi::set_real::<$model>(c, vr, nvr, value) }
-            }
-
-            #[no_mangle]
-            #[allow(non_snake_case, unsafe_code, clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2SetInteger(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Integer) -> fmi2Status {
-                unsafe { $crate::abi::set_integer::<$model>(c, vr, nvr, value) }
-            }
-
-            #[no_mangle]
-            #[allow(non_snake_case, unsafe_code, clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2SetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Boolean) -> fmi2Status {
-                unsafe { $crate::abi::set_boolean::<$model>(c, vr, nvr, value) }
-            }
-
-            #[no_mangle]
-            #[allow(non_snake_case, unsafe_code, clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2SetString(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2String) -> fmi2Status {
-                unsafe { $crate::abi::set_string::<$model>(c, vr, nvr, value) }
-            }
-
-            #[no_mangle]
-            #[allow(non_snake_case, unsafe_code, clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2GetFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
-                unsafe { $crate::abi::get_fmu_state::<$model>(c, FMUstate) }
-            }
-
-            #[no_mangle]
-            #[allow(non_snake_case, unsafe_code, clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
-                unsafe { $crate::abi::set_fmu_state::<$model>(c, FMUstate) }
-            }
-
-            #[no_mangle]
-            #[allow(non_snake_case, unsafe_code, clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2FreeFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
-                unsafe { $crate::abi::free_fmu_state::<$model>(c, FMUstate) }
-            }
-
-            #[no_mangle]
-            #[allow(non_snake_case, unsafe_code, clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2SerializedFMUstateSize(c: fmi2Component, FMUstate: fmi2FMUstate, size: *mut usize) -> fmi2Status {
-                unsafe { $crate::abi::serialized_fmu_state_size::<$model>(c, FMUstate, size) }
-            }
-
-            #[no_mangle]
-            #[allow(non_snake_case, unsafe_code, clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2SerializeFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate, serializedState: *mut fmi2Byte, size: usize) -> fmi2Status {
-                unsafe { $crate::abi::serialize_fmu_state::<$model>(c, FMUstate, serializedState, size) }
-            }
-
-            #[no_mangle]
-            #[allow(non_snake_case, unsafe_code, clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2DeSerializeFMUstate(
-                c: fmi2Component,
-                serializedState: *const fmi2Byte,
-                size: usize,
-                FMUstate: *mut fmi2FMUstate,
-            ) -> fmi2Status {
-                unsafe { $crate::abi::de_serialize_fmu_state::<$model>(c, serializedState, size, FMUstate) }
-            }
-
-            #[no_mangle]
-            #[allow(non_snake_case, unsafe_code, clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2GetDirectionalDerivative(
-                c: fmi2Component,
-                vUnknown_ref: *const fmi2ValueReference,
-                nUnknown: usize,
-                vKnown_ref: *const fmi2ValueReference,
-                nKnown: usize,
-                dvKnown: *const fmi2Real,
-                dvUnknown: *mut fmi2Real,
-            ) -> fmi2Status {
-                unsafe { $crate::abi::get_directional_derivative::<$model>(c, vUnknown_ref, nUnknown, vKnown_ref, nKnown, dvKnown, dvUnknown) }
-            }
-
-            #[no_mangle]
-            #[allow(non_snake_case, unsafe_code, clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2SetRealInputDerivatives(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                nvr: usize,
-                order: *const fmi2Integer,
-                value: *const fmi2Real,
-            ) -> fmi2Status {
-                unsafe { $crate::abi::set_real_input_derivatives::<$model>(c, vr, nvr, order, value) }
-            }
-
-            #[no_mangle]
-            #[allow(non_snake_case, unsafe_code, clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2GetRealOutputDerivatives(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                nvr: usize,
-                order: *const fmi2Integer,
-                value: *mut fmi2Real,
-            ) -> fmi2Status {
-                unsafe { $crate::abi::get_real_output_derivatives::<$model>(c, vr, nvr, order, value) }
-            }
-
-            #[no_mangle]
-            #[allow(non_snake_case, unsafe_code, clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2DoStep(
-                c: fmi2Component,
-                currentCommunicationPoint: fmi2Real,
-                communicationStepSize: fmi2Real,
-                noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
-            ) -> fmi2Status {
-                unsafe { $crate::abi::do_step::<$model>(c, currentCommunicationPoint, communicationStepSize, noSetFMUStatePriorToCurrentPoint) }
-            }
-
-            #[no_mangle]
-            #[allow(non_snake_case, unsafe_code, clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
-                unsafe { $crate::abi::cancel_step::<$model>(c) }
-            }
-
-            #[no_mangle]
-            #[allow(non_snake_case, unsafe_code, clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2GetStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Status) -> fmi2Status {
-                unsafe { $crate::abi::get_status::<$model>(c, s, value) }
-            }
-
-            #[no_mangle]
-            #[allow(non_snake_case, unsafe_code, clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2GetRealStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Real) -> fmi2Status {
-                unsafe { $crate::abi::get_real_status::<$model>(c, s, value) }
-            }
-
-            #[no_mangle]
-            #[allow(non_snake_case, unsafe_code, clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2GetIntegerStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Integer) -> fmi2Status {
-                unsafe { $crate::abi::get_integer_status::<$model>(c, s, value) }
-            }
-
-            #[no_mangle]
-            #[allow(non_snake_case, unsafe_code, clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2GetBooleanStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Boolean) -> fmi2Status {
-                unsafe { $crate::abi::get_boolean_status::<$model>(c, s, value) }
-            }
-
-            #[no_mangle]
-            #[allow(non_snake_case, unsafe_code, clippy::not_unsafe_ptr_arg_deref)]
-            pub extern "C" fn fmi2GetStringStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2String) -> fmi2Status {
-                unsafe { $crate::abi::get_string_status::<$model>(c, s, value) }
+                fmi2DoStep => do_step(
+                    c: fmi2Component,
+                    currentCommunicationPoint: fmi2Real,
+                    communicationStepSize: fmi2Real,
+                    noSetFMUStatePriorToCurrentPoint: fmi2Boolean
+                ) -> fmi2Status;
+                fmi2CancelStep => cancel_step(c: fmi2Component) -> fmi2Status;
+                fmi2GetStatus => get_status(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Status) -> fmi2Status;
+                fmi2GetRealStatus => get_real_status(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Real) -> fmi2Status;
+                fmi2GetIntegerStatus => get_integer_status(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Integer) -> fmi2Status;
+                fmi2GetBooleanStatus => get_boolean_status(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Boolean) -> fmi2Status;
+                fmi2GetStringStatus => get_string_status(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2String) -> fmi2Status;
             }
         };
+    };
+}
+
+/// The model-specific `extern "C"` functions of [`export_fmu!`]: for each
+/// entry `fmi2X => body(params) -> result;` a `#[no_mangle]` function
+/// `fmi2X(params) -> result` that calls `dht_fmi::abi::body::<Model>` with
+/// its parameters. Not for direct use.
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __export_fmi2_functions {
+    ($model:ty; $($c_name:ident => $body:ident($($arg:ident: $arg_ty:ty),* $(,)?) $(-> $ret:ty)?;)*) => {
+        $(
+            #[no_mangle]
+            #[allow(non_snake_case, unsafe_code, clippy::not_unsafe_ptr_arg_deref)]
+            pub extern "C" fn $c_name($($arg: $arg_ty),*) $(-> $ret)? {
+                unsafe { $crate::abi::$body::<$model>($($arg),*) }
+            }
+        )*
     };
 }
