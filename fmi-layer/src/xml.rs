@@ -109,6 +109,24 @@ pub fn unit_def(name: &str) -> Option<&'static UnitDef> {
     UNITS.iter().find(|u| u.name == name)
 }
 
+/// The base-unit element of `u` with the tag `tag` (`BaseUnit` in
+/// modelDescription.xml, `ssc:BaseUnit` in SSP files): the non-zero SI
+/// exponents, then the factor unless it is 1, as in
+/// `<BaseUnit s="-1" rad="1" factor="0.10471975511965977"/>`.
+pub fn base_unit_element(tag: &str, u: &UnitDef) -> String {
+    let mut x = format!("<{tag}");
+    for (attr, e) in [("kg", u.kg), ("m", u.m), ("s", u.s), ("A", u.a), ("K", u.k), ("rad", u.rad)] {
+        if e != 0 {
+            let _ = write!(x, " {attr}=\"{e}\"");
+        }
+    }
+    if u.factor != 1.0 {
+        let _ = write!(x, " factor=\"{}\"", format_real(u.factor));
+    }
+    x.push_str("/>");
+    x
+}
+
 /// The declared type of the Real variables with a given unit, written to
 /// TypeDefinitions as `<SimpleType name><Real quantity unit displayUnit
 /// nominal/></SimpleType>` (the variables refer to it with
@@ -471,16 +489,7 @@ fn write_unit_definitions<M>(x: &mut String, vars: &[Variable<M>]) {
     if !units.is_empty() {
         x.push_str("\n  <UnitDefinitions>\n");
         for u in units {
-            let _ = write!(x, "    <Unit name=\"{}\">\n      <BaseUnit", escape(u.name));
-            for (attr, e) in [("kg", u.kg), ("m", u.m), ("s", u.s), ("A", u.a), ("K", u.k), ("rad", u.rad)] {
-                if e != 0 {
-                    let _ = write!(x, " {attr}=\"{e}\"");
-                }
-            }
-            if u.factor != 1.0 {
-                let _ = write!(x, " factor=\"{}\"", format_real(u.factor));
-            }
-            x.push_str("/>\n");
+            let _ = writeln!(x, "    <Unit name=\"{}\">\n      {}", escape(u.name), base_unit_element("BaseUnit", u));
             if let Some(t) = real_type(u.name) {
                 if let Some(f) = display_factor(t) {
                     let _ = writeln!(x, "      <DisplayUnit name=\"{}\" factor=\"{}\"/>", escape(t.display_unit), format_real(f));
@@ -667,18 +676,22 @@ pub(crate) mod tests {
         }
     }
 
-    fn element_order(xml: &str) -> Vec<&str> {
-        let order = [
-            "<CoSimulation",
-            "<UnitDefinitions>",
-            "<LogCategories>",
-            "<DefaultExperiment",
-            "<ModelVariables>",
-            "<ModelStructure>",
-            "<Outputs>",
-            "<InitialUnknowns>",
-        ];
-        let mut found: Vec<(usize, &str)> = order.iter().map(|e| (xml.find(e).expect(e), *e)).collect();
+    /// The elements the XSD orders, in that order.
+    const XSD_ORDER: [&str; 8] = [
+        "<CoSimulation",
+        "<UnitDefinitions>",
+        "<LogCategories>",
+        "<DefaultExperiment",
+        "<ModelVariables>",
+        "<ModelStructure>",
+        "<Outputs>",
+        "<InitialUnknowns>",
+    ];
+
+    /// The elements of [`XSD_ORDER`] in the order they stand in `xml`
+    /// (each must be present).
+    fn element_order(xml: &str) -> Vec<&'static str> {
+        let mut found: Vec<(usize, &str)> = XSD_ORDER.iter().map(|e| (xml.find(e).expect(e), *e)).collect();
         found.sort();
         found.into_iter().map(|(_, e)| e).collect()
     }
@@ -705,19 +718,7 @@ pub(crate) mod tests {
         ] {
             assert!(xml.contains(flag), "{flag}");
         }
-        assert_eq!(
-            element_order(&xml),
-            [
-                "<CoSimulation",
-                "<UnitDefinitions>",
-                "<LogCategories>",
-                "<DefaultExperiment",
-                "<ModelVariables>",
-                "<ModelStructure>",
-                "<Outputs>",
-                "<InitialUnknowns>"
-            ]
-        );
+        assert_eq!(element_order(&xml), XSD_ORDER);
         assert!(xml.contains("<DefaultExperiment startTime=\"0.0\" stopTime=\"10.0\" stepSize=\"0.01\"/>"));
         for cat in ["logEvents", "logStatusWarning", "logStatusError", "logAll"] {
             assert!(xml.contains(&format!("<Category name=\"{cat}\"")));

@@ -11,7 +11,7 @@
 //! exponents (the definitions of [`dht_fmi::xml::UNITS`], the same as in
 //! modelDescription.xml).
 
-use dht_fmi::xml::{escape, unit_def, UNITS};
+use dht_fmi::xml::{base_unit_element, escape, unit_def, UNITS};
 use dht_plant::presets::{ParamValue, Preset};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -82,16 +82,7 @@ pub fn preset_ssv(preset: &Preset) -> Result<String, String> {
     if !used.is_empty() {
         x.push_str("  <ssv:Units>\n");
         for u in used {
-            let _ = write!(x, "    <ssc:Unit name=\"{}\">\n      <ssc:BaseUnit", escape(u.name));
-            for (attr, e) in [("kg", u.kg), ("m", u.m), ("s", u.s), ("A", u.a), ("K", u.k), ("rad", u.rad)] {
-                if e != 0 {
-                    let _ = write!(x, " {attr}=\"{e}\"");
-                }
-            }
-            if u.factor != 1.0 {
-                let _ = write!(x, " factor=\"{}\"", format_real(u.factor)?);
-            }
-            x.push_str("/>\n    </ssc:Unit>\n");
+            let _ = writeln!(x, "    <ssc:Unit name=\"{}\">\n      {}\n    </ssc:Unit>", escape(u.name), base_unit_element("ssc:BaseUnit", u));
         }
         x.push_str("  </ssv:Units>\n");
     }
