@@ -227,20 +227,38 @@ impl<F> SetSlot<F> {
 /// tables) sends the whole call to the checked path, which reports the
 /// error exactly as before.
 pub(crate) struct FastPath<M> {
-    real_get: Box<[Getter<M, f64>]>,
-    int_get: Box<[Getter<M, i32>]>,
-    bool_get: Box<[Getter<M, bool>]>,
-    real_set: Box<[Setter<M, f64>]>,
-    int_set: Box<[Setter<M, i32>]>,
-    bool_set: Box<[Setter<M, bool>]>,
+    real: Tables<M, f64>,
+    int: Tables<M, i32>,
+    boolean: Tables<M, bool>,
 }
 
-/// The getter and setter of a variable of type `T` in the variable table.
+/// The fast-path getters and setters of one value type, indexed by value
+/// reference (`None` / [`SetSlot::NONE`] where no variable of the type is).
+pub(crate) struct Tables<M, T> {
+    get: Box<[Getter<M, T>]>,
+    set: Box<[Setter<M, T>]>,
+}
+
+impl<M, T> Tables<M, T> {
+    fn new(n: usize) -> Tables<M, T> {
+        Tables { get: vec![None; n].into_boxed_slice(), set: vec![SetSlot::NONE; n].into_boxed_slice() }
+    }
+
+    fn insert(&mut self, vr: usize, get: GetFn<M, T>, set: Setter<M, T>) {
+        self.get[vr] = Some(get);
+        self.set[vr] = set;
+    }
+}
+
+/// The getter of a variable of type `T` in the variable table.
 pub(crate) type GetFn<M, T> = fn(&M) -> T;
+/// The setter of a variable of type `T` in the variable table.
 pub(crate) type SetFn<M, T> = fn(&mut M, T);
 /// A variable's getter and, when it has one, its setter.
 pub(crate) type Access<M, T> = (GetFn<M, T>, Option<SetFn<M, T>>);
+/// A fast-path getter entry (`None`: no variable of the type).
 pub(crate) type Getter<M, T> = Option<GetFn<M, T>>;
+/// A fast-path setter entry.
 pub(crate) type Setter<M, T> = SetSlot<SetFn<M, T>>;
 
 impl<M> FastPath<M> {
@@ -249,14 +267,7 @@ impl<M> FastPath<M> {
             Lookup::Dense(t) => t.len(),
             Lookup::Sorted(_) => 0,
         };
-        let mut f = FastPath {
-            real_get: vec![None; n].into_boxed_slice(),
-            int_get: vec![None; n].into_boxed_slice(),
-            bool_get: vec![None; n].into_boxed_slice(),
-            real_set: vec![SetSlot::NONE; n].into_boxed_slice(),
-            int_set: vec![SetSlot::NONE; n].into_boxed_slice(),
-            bool_set: vec![SetSlot::NONE; n].into_boxed_slice(),
-        };
+        let mut f = FastPath { real: Tables::new(n), int: Tables::new(n), boolean: Tables::new(n) };
         if n == 0 {
             return f;
         }
@@ -272,19 +283,10 @@ impl<M> FastPath<M> {
             };
             let (min, max) = (v.min, v.max);
             match v.access {
-                Accessor::Real { get, set } => {
-                    f.real_get[i] = Some(get);
-                    f.real_set[i] = SetSlot::new(set, states, min, max);
-                }
-                Accessor::Integer { get, set } => {
-                    f.int_get[i] = Some(get);
-                    f.int_set[i] = SetSlot::new(set, states, min, max);
-                }
-                Accessor::Boolean { get, set } => {
-                    f.bool_get[i] = Some(get);
-                    // the checked path tests no bounds for Booleans
-                    f.bool_set[i] = SetSlot::new(set, states, None, None);
-                }
+                Accessor::Real { get, set } => f.real.insert(i, get, SetSlot::new(set, states, min, max)),
+                Accessor::Integer { get, set } => f.int.insert(i, get, SetSlot::new(set, states, min, max)),
+                // the checked path tests no bounds for Booleans
+                Accessor::Boolean { get, set } => f.boolean.insert(i, get, SetSlot::new(set, states, None, None)),
             }
         }
         f
@@ -298,7 +300,8 @@ impl<M> FastPath<M> {
 pub(crate) trait Scalar: Copy + 'static {
     /// The C type of the value arrays (fmi2Real, fmi2Integer, fmi2Boolean).
     type C: Copy;
-    /// The getter and setter functions of the type.
+    /// The FMI functions that get and set values of the type
+    /// (fmi2GetReal, fmi2SetReal, ...), named in the messages.
     const GET: FmiFn;
     const SET: FmiFn;
     /// The FMI type name ("... is the Integer variable 'x', not a Real").
@@ -306,9 +309,11 @@ pub(crate) trait Scalar: Copy + 'static {
     /// Getter and setter of a variable of this type, `None` for a variable
     /// of another type.
     fn access<M>(a: &Accessor<M>) -> Option<Access<M, Self>>;
-    fn get_table<M>(f: &FastPath<M>) -> &[Getter<M, Self>];
-    fn set_table<M>(f: &FastPath<M>) -> &[Setter<M, Self>];
+    /// The fast-path tables of the type.
+    fn tables<M>(f: &FastPath<M>) -> &Tables<M, Self>;
+    /// A model value as the host receives it.
     fn to_c(self) -> Self::C;
+    /// A value from the host as the model's setter takes it.
     fn from_c(x: Self::C) -> Self;
     /// The value the checked path of fmi2Set* tests for finiteness and
     /// against the bounds; `None` for Booleans, which have neither.
@@ -339,12 +344,8 @@ impl Scalar for f64 {
         }
     }
     #[inline(always)]
-    fn get_table<M>(f: &FastPath<M>) -> &[Getter<M, f64>] {
-        &f.real_get
-    }
-    #[inline(always)]
-    fn set_table<M>(f: &FastPath<M>) -> &[Setter<M, f64>] {
-        &f.real_set
+    fn tables<M>(f: &FastPath<M>) -> &Tables<M, f64> {
+        &f.real
     }
     #[inline(always)]
     fn to_c(self) -> fmi2Real {
@@ -373,12 +374,8 @@ impl Scalar for i32 {
         }
     }
     #[inline(always)]
-    fn get_table<M>(f: &FastPath<M>) -> &[Getter<M, i32>] {
-        &f.int_get
-    }
-    #[inline(always)]
-    fn set_table<M>(f: &FastPath<M>) -> &[Setter<M, i32>] {
-        &f.int_set
+    fn tables<M>(f: &FastPath<M>) -> &Tables<M, i32> {
+        &f.int
     }
     #[inline(always)]
     fn to_c(self) -> fmi2Integer {
@@ -408,12 +405,8 @@ impl Scalar for bool {
         }
     }
     #[inline(always)]
-    fn get_table<M>(f: &FastPath<M>) -> &[Getter<M, bool>] {
-        &f.bool_get
-    }
-    #[inline(always)]
-    fn set_table<M>(f: &FastPath<M>) -> &[Setter<M, bool>] {
-        &f.bool_set
+    fn tables<M>(f: &FastPath<M>) -> &Tables<M, bool> {
+        &f.boolean
     }
     #[inline(always)]
     fn to_c(self) -> fmi2Boolean {
@@ -690,7 +683,7 @@ impl<M: FmuModel> Instance<M> {
     /// sends the whole call to the checked path, which reports the error.
     #[inline]
     pub(crate) fn get<T: Scalar>(&self, vrs: &[u32], out: &mut [T::C]) -> fmi2Status {
-        let t = T::get_table(&self.fast);
+        let t = &T::tables(&self.fast).get;
         for (&vr, o) in vrs.iter().zip(out.iter_mut()) {
             match t.get(vr as usize) {
                 Some(&Some(g)) => *o = T::to_c(g(&self.model)),
@@ -768,7 +761,7 @@ impl<M: FmuModel> Instance<M> {
     #[inline]
     pub(crate) fn set<T: Scalar>(&mut self, vrs: &[u32], vals: &[T::C]) -> fmi2Status {
         let state = self.layer.state.bit();
-        let t = T::set_table(&self.fast);
+        let t = &T::tables(&self.fast).set;
         for (&vr, &x) in vrs.iter().zip(vals) {
             match t.get(vr as usize) {
                 Some(s) if T::fast_accepts(s, state, x) => {}
