@@ -51,6 +51,9 @@ const DISCARD: i32 = 2;
 const ERROR: i32 = 3;
 const FATAL: i32 = 4;
 
+/// The state machine of fmi-layer/src/state.rs, declared again here on
+/// purpose: the shadow model is an independent oracle of the exporter's
+/// call-sequence rules, not a copy of its code.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum St {
     Instantiated,
@@ -153,6 +156,61 @@ enum Exp {
 
 fn refused(s: impl Into<String>) -> Exp {
     Exp::Refused(s.into())
+}
+
+/// fmi2Get* or fmi2Set*.
+#[derive(Debug, Clone, Copy)]
+enum Access {
+    Get,
+    Set,
+}
+
+/// The C name of the fmi2Get* or fmi2Set* function of `ty`.
+fn access_fn(access: Access, ty: Ty) -> &'static str {
+    match (access, ty) {
+        (Access::Get, Ty::Real) => "fmi2GetReal",
+        (Access::Get, Ty::Integer) => "fmi2GetInteger",
+        (Access::Get, Ty::Boolean) => "fmi2GetBoolean",
+        (Access::Get, Ty::String) => "fmi2GetString",
+        (Access::Set, Ty::Real) => "fmi2SetReal",
+        (Access::Set, Ty::Integer) => "fmi2SetInteger",
+        (Access::Set, Ty::Boolean) => "fmi2SetBoolean",
+        (Access::Set, Ty::String) => "fmi2SetString",
+    }
+}
+
+/// The expected result of a legal fmi2Get*/fmi2Set* call of `n` value
+/// references (`vars`, None: unknown) of type `ty` where the values do not
+/// matter: fmi2OK for none, the refusal of a null `vr` or value array, and
+/// for String (the FMUs have no String variable) the refusal of the first
+/// value reference. `None` where the variables (and values) decide.
+fn access_exp(n: usize, null_vr: bool, null_val: bool, ty: Ty, vars: &[Option<Var>]) -> Option<Exp> {
+    if n == 0 {
+        Some(Exp::Ok)
+    } else if null_vr {
+        Some(refused("argument 'vr' is a null pointer"))
+    } else if null_val {
+        Some(refused("argument 'value' is a null pointer"))
+    } else if ty == Ty::String {
+        Some(match &vars[0] {
+            None => refused("unknown value reference"),
+            Some(_) => refused("not a String"),
+        })
+    } else {
+        None
+    }
+}
+
+/// Expected result of a Get of `vars` (None: unknown vr) of type `ty`.
+fn expect_get(ty: Ty, vars: &[Option<Var>]) -> Exp {
+    for v in vars {
+        match v {
+            None => return refused("unknown value reference"),
+            Some(v) if v.ty != ty => return refused(format!("'{}', not a", v.name)),
+            _ => {}
+        }
+    }
+    Exp::Ok
 }
 
 /// A live FMU state of the current instance and the shadow it holds.
@@ -684,39 +742,12 @@ impl Campaign {
 
     fn get(&mut self) {
         let ty = *self.rng.pick(&[Ty::Real, Ty::Real, Ty::Integer, Ty::Boolean, Ty::String]);
-        let f = match ty {
-            Ty::Real => "fmi2GetReal",
-            Ty::Integer => "fmi2GetInteger",
-            Ty::Boolean => "fmi2GetBoolean",
-            Ty::String => "fmi2GetString",
-        };
+        let f = access_fn(Access::Get, ty);
         let (vrs, vars) = self.pick_vrs(ty);
         let n = vrs.len();
         let null_vr = self.rng.chance(0.05);
         let null_val = self.rng.chance(0.05);
-        let exp = self.illegal(f).unwrap_or_else(|| {
-            if n == 0 {
-                Exp::Ok
-            } else if null_vr {
-                refused("argument 'vr' is a null pointer")
-            } else if null_val {
-                refused("argument 'value' is a null pointer")
-            } else if ty == Ty::String {
-                match &vars[0] {
-                    None => refused("unknown value reference"),
-                    Some(_) => refused("not a String"),
-                }
-            } else {
-                for v in &vars {
-                    match v {
-                        None => return refused("unknown value reference"),
-                        Some(v) if v.ty != ty => return refused(format!("'{}', not a", v.name)),
-                        _ => {}
-                    }
-                }
-                Exp::Ok
-            }
-        });
+        let exp = self.illegal(f).or_else(|| access_exp(n, null_vr, null_val, ty, &vars)).unwrap_or_else(|| expect_get(ty, &vars));
         let ok = matches!(exp, Exp::Ok) && n > 0;
         let mut reals = vec![f64::from_bits(0x7ff4_dead_beef_0000); n];
         let mut ints = vec![0x5a5a_5a5a_i32; n];
@@ -756,12 +787,7 @@ impl Campaign {
 
     fn set(&mut self) {
         let ty = *self.rng.pick(&[Ty::Real, Ty::Real, Ty::Real, Ty::Integer, Ty::Boolean, Ty::String]);
-        let f = match ty {
-            Ty::Real => "fmi2SetReal",
-            Ty::Integer => "fmi2SetInteger",
-            Ty::Boolean => "fmi2SetBoolean",
-            Ty::String => "fmi2SetString",
-        };
+        let f = access_fn(Access::Set, ty);
         let (vrs, vars) = self.pick_vrs(ty);
         let n = vrs.len();
         let reals: Vec<f64> = vars
@@ -789,22 +815,7 @@ impl Campaign {
         let sptr: Vec<*const c_char> = strs.iter().map(|s| s.as_ptr()).collect();
         let null_vr = self.rng.chance(0.05);
         let null_val = self.rng.chance(0.05);
-        let exp = self.illegal(f).unwrap_or_else(|| {
-            if n == 0 {
-                Exp::Ok
-            } else if null_vr {
-                refused("argument 'vr' is a null pointer")
-            } else if null_val {
-                refused("argument 'value' is a null pointer")
-            } else if ty == Ty::String {
-                match &vars[0] {
-                    None => refused("unknown value reference"),
-                    Some(_) => refused("not a String"),
-                }
-            } else {
-                self.expect_set(f, ty, &vars, &reals, &ints)
-            }
-        });
+        let exp = self.illegal(f).or_else(|| access_exp(n, null_vr, null_val, ty, &vars)).unwrap_or_else(|| self.expect_set(f, ty, &vars, &reals, &ints));
         let ok = matches!(exp, Exp::Ok);
         let vrp = if null_vr { null() } else { vrs.as_ptr() };
         let legal = self.illegal(f).is_none();
