@@ -10,14 +10,18 @@ use std::ffi::{c_char, CString};
 use std::ptr::{null, null_mut};
 use std::sync::{Arc, OnceLock};
 
-/// GUID of DhtPassthrough (tests/passthrough-fmu/src/lib.rs).
+/// GUID of DhtPassthrough (tests/passthrough-fmu/src/lib.rs). This GUID and
+/// the value references below are written again here on purpose: the
+/// tests reach the FMU only through its C ABI (a cdylib), with what they
+/// expect declared independently of the FMU's code.
 const GUID: &str = "{5d3c7f0e-2a61-4b8e-9f14-0c6e8a2b7d51}";
 
 const OK: i32 = 0;
 const DISCARD: i32 = 2;
 const ERROR: i32 = 3;
 
-/// Value references of DhtPassthrough.
+/// Value references of DhtPassthrough (deliberately independent of
+/// `dht_passthrough_fmu::vr`, see [`GUID`]).
 mod vr {
     pub const K: u32 = 1;
     pub const DEBUG_PANIC_AT_STEP: u32 = 2;
@@ -109,6 +113,15 @@ fn run(inst: &mut Instance, from: usize, to: usize) -> Vec<Vec<u64>> {
             output_bits(inst)
         })
         .collect()
+}
+
+/// The current state of `inst`, serialized (the FMU state taken for it is
+/// freed again).
+fn serialized_state(inst: &mut Instance) -> Vec<u8> {
+    let s = inst.get_fmu_state().unwrap();
+    let bytes = inst.serialize_fmu_state(&s).unwrap();
+    inst.free_fmu_state(s).unwrap();
+    bytes
 }
 
 #[test]
@@ -629,9 +642,7 @@ fn fmu_state_rollback_is_bit_identical() {
 fn serialized_state_continues_bit_identically_in_a_fresh_instance() {
     let mut a = initialized("serialize-a");
     run(&mut a, 0, 25);
-    let s = a.get_fmu_state().unwrap();
-    let bytes = a.serialize_fmu_state(&s).unwrap();
-    a.free_fmu_state(s).unwrap();
+    let bytes = serialized_state(&mut a);
     let expected = run(&mut a, 25, 60);
 
     let mut b = instance("serialize-b");
@@ -666,9 +677,7 @@ fn serialized_state_continues_bit_identically_in_a_fresh_instance() {
 fn corrupt_truncated_or_foreign_state_blobs_are_refused() {
     let mut inst = initialized("blobs");
     run(&mut inst, 0, 5);
-    let s = inst.get_fmu_state().unwrap();
-    let bytes = inst.serialize_fmu_state(&s).unwrap();
-    inst.free_fmu_state(s).unwrap();
+    let bytes = serialized_state(&mut inst);
     let text = String::from_utf8(bytes.clone()).unwrap();
     assert!(text.starts_with("{\"format\":\"dht-fmi-fmustate\",\"version\":1"), "{text}");
 
