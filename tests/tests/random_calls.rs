@@ -981,6 +981,20 @@ impl Campaign {
         }
     }
 
+    /// Expected result of a legal fmi2GetFMUstate or fmi2FreeFMUstate whose
+    /// `FMUstate` argument points to `p` (a null pointer itself with
+    /// `null_ptr`): a NULL `p` (a new state, nothing to free) and a live
+    /// state are fine, any other `p` is refused.
+    fn state_in_out_exp(null_ptr: bool, p: raw::fmi2FMUstate, live: Option<usize>) -> Exp {
+        if null_ptr {
+            refused("argument 'FMUstate' is a null pointer")
+        } else if !p.is_null() && live.is_none() {
+            refused("not a live FMU state")
+        } else {
+            Exp::Ok
+        }
+    }
+
     fn get_fmu_state(&mut self) {
         let f = "fmi2GetFMUstate";
         // new (null *state), overwrite a live one, null pointer, junk
@@ -995,15 +1009,7 @@ impl Campaign {
             _ => (null_mut(), None),
         };
         let null_ptr = variant == 0;
-        let exp = self.illegal(f).unwrap_or_else(|| {
-            if null_ptr {
-                refused("argument 'FMUstate' is a null pointer")
-            } else if !p.is_null() && live.is_none() {
-                refused("not a live FMU state")
-            } else {
-                Exp::Ok
-            }
-        });
+        let exp = self.illegal(f).unwrap_or_else(|| Self::state_in_out_exp(null_ptr, p, live));
         let ok = matches!(exp, Exp::Ok);
         let pp: *mut raw::fmi2FMUstate = if null_ptr { null_mut() } else { &mut p };
         let got = self.call(f, format!("null_ptr={null_ptr} live={live:?}"), exp, |s| unsafe { (s.api().fmi2GetFMUstate)(s.c(), pp) });
@@ -1052,17 +1058,7 @@ impl Campaign {
         let variant = self.rng.below(10);
         let (mut p, live) = self.pick_state();
         let null_ptr = variant == 0;
-        let exp = self.illegal(f).unwrap_or_else(|| {
-            if null_ptr {
-                refused("argument 'FMUstate' is a null pointer")
-            } else if p.is_null() {
-                Exp::Ok
-            } else if live.is_none() {
-                refused("not a live FMU state")
-            } else {
-                Exp::Ok
-            }
-        });
+        let exp = self.illegal(f).unwrap_or_else(|| Self::state_in_out_exp(null_ptr, p, live));
         let ok = matches!(exp, Exp::Ok);
         let pp: *mut raw::fmi2FMUstate = if null_ptr { null_mut() } else { &mut p };
         let got = self.call(f, format!("null_ptr={null_ptr} live={live:?}"), exp, |s| unsafe { (s.api().fmi2FreeFMUstate)(s.c(), pp) });
