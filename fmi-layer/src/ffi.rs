@@ -1,5 +1,7 @@
 //! C types of the FMI 2.0 interface (fmi2TypesPlatform.h, fmi2FunctionTypes.h)
-//! as seen from the FMU side.
+//! as seen from the FMU side. The importer `dht-host` declares them again on
+//! purpose (its `raw` module), so that the tests check this side against an
+//! independent reading of the standard.
 
 #![allow(non_camel_case_types, non_snake_case)]
 
