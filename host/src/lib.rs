@@ -33,7 +33,9 @@ pub use connect::{connect_by_name, Input};
 pub use model_description::{BaseType, ScalarVariable};
 pub use workspace::{packaged_fmu, workspace_cdylib};
 
-/// The C types and the table of function pointers.
+/// The C types and the table of function pointers of fmi2Functions.h,
+/// declared here independently of dht-fmi on purpose (the importer must
+/// not take the exporter's word for the ABI).
 #[allow(non_snake_case, non_camel_case_types)]
 pub mod raw {
     use std::ffi::{c_char, c_int, c_uint, c_void};

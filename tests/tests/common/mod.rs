@@ -20,6 +20,10 @@ pub const ALL: [&str; 4] = [PASSTHROUGH, PLANT, COORDINATED, BASELINE];
 /// GUID of DhtPassthrough (tests/passthrough-fmu/src/lib.rs).
 pub const PASSTHROUGH_GUID: &str = "{5d3c7f0e-2a61-4b8e-9f14-0c6e8a2b7d51}";
 
+// Type and causality as the tests read them from modelDescription.xml:
+// declared here on purpose, not taken from dht_fmi, so that the conformance
+// tests judge the exporter from the outside (a deliberate oracle copy).
+
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Ty {
     Real,
