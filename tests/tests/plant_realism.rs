@@ -77,6 +77,15 @@ impl Clock {
         self.t += self.h;
         self.t
     }
+
+    /// Steps until the time reaches `t_end` [s], calling `each` with the
+    /// instance and the time after every step.
+    fn until(&mut self, p: &mut Instance, t_end: f64, mut each: impl FnMut(&mut Instance, f64)) {
+        while self.t < t_end {
+            let t = self.step(p);
+            each(p, t);
+        }
+    }
 }
 
 /// A TM torque step at 0.1 s: no motor torque and no wheel-torque change
@@ -227,11 +236,8 @@ fn drag_start(fmu: &Arc<Fmu>, name: &str, fault: Option<&str>) -> (i32, f64, f64
     });
     p.set_boolean(&[fmu.vr("ign_enable")], &[true]).unwrap();
     set_real(fmu, &mut p, "p_clutch_cmd", 0.3e6);
-    let (mut clock, mut tc_max) = (Clock::new(0.01), 0.0f64);
-    while clock.t < 1.5 {
-        clock.step(&mut p);
-        tc_max = tc_max.max(real(fmu, &mut p, "T_clutch").abs());
-    }
+    let mut tc_max = 0.0f64;
+    Clock::new(0.01).until(&mut p, 1.5, |p, _| tc_max = tc_max.max(real(fmu, p, "T_clutch").abs()));
     (int(fmu, &mut p, "engine_state"), real(fmu, &mut p, "w_eng"), tc_max, p)
 }
 
@@ -266,11 +272,7 @@ fn fault_sync_blocked() {
         p.set_boolean(&[fmu.vr("fault_sync_blocked")], &[true]).unwrap();
     });
     p.set_integer(&[fmu.vr("sync_cmd")], &[1]).unwrap();
-    let mut clock = Clock::new(0.01);
-    while clock.t < 2.0 {
-        let t = clock.step(&mut p);
-        assert_eq!(int(&fmu, &mut p, "sync_state"), 0, "engaged at {t:.2} s");
-    }
+    Clock::new(0.01).until(&mut p, 2.0, |p, t| assert_eq!(int(&fmu, p, "sync_state"), 0, "engaged at {t:.2} s"));
     assert!(p.log_contains("fault_sync_blocked"), "{:?}", p.log());
 }
 
@@ -279,18 +281,16 @@ fn fault_meas_dropout_freezes_the_measured_speeds() {
     let fmu = fmu();
     let mut p = rolling(&fmu, "dropout", 5.0, |p| set_real(&fmu, p, "fault_meas_dropout_t", 0.5));
     set_real(&fmu, &mut p, "T_tm_req", 150.0);
-    let mut clock = Clock::new(0.01);
     let (mut frozen, mut moved) = (None, 0.0f64);
-    while clock.t < 1.0 - 1e-9 {
-        let t = clock.step(&mut p);
-        let (w, wm) = (real(&fmu, &mut p, "w_out"), real(&fmu, &mut p, "w_out_meas"));
+    Clock::new(0.01).until(&mut p, 1.0 - 1e-9, |p, t| {
+        let (w, wm) = (real(&fmu, p, "w_out"), real(&fmu, p, "w_out_meas"));
         if t >= 0.5 {
             let f = *frozen.get_or_insert(wm);
             assert_eq!(wm, f, "w_out_meas moved after the dropout at {t:.2} s");
-            assert_eq!(real(&fmu, &mut p, "a_veh_meas"), 0.0, "frozen speed: zero measured acceleration");
+            assert_eq!(real(&fmu, p, "a_veh_meas"), 0.0, "frozen speed: zero measured acceleration");
             moved = moved.max((w - f).abs());
         }
-    }
+    });
     assert!(moved > 1.0, "the true speed must keep moving: {moved}");
     assert!(p.log_contains("fault_meas_dropout_t"), "{:?}", p.log());
 }
@@ -300,10 +300,7 @@ fn fault_isg_derate_limits_the_isg() {
     let fmu = fmu();
     let mut p = rolling(&fmu, "derate", 5.0, |p| set_real(&fmu, p, "fault_isg_derate", 0.5));
     set_real(&fmu, &mut p, "T_isg_req", 150.0);
-    let mut clock = Clock::new(0.01);
-    while clock.t < 0.3 {
-        clock.step(&mut p);
-    }
+    Clock::new(0.01).until(&mut p, 0.3, |_, _| {});
     let t_isg = real(&fmu, &mut p, "T_isg");
     assert!((t_isg - 75.0).abs() < 1e-6, "derated ISG torque {t_isg}");
     assert!(p.log_contains("fault_isg_derate"), "{:?}", p.log());
