@@ -1,8 +1,10 @@
 //! Speed traces: the WLTC class 3b file of the project and user traces, read
 //! and checked like `dht_harness.cycle` does (header with `time_s` and
 //! `speed_kmh`, blank and `#` lines skipped, finite non-negative speeds,
-//! strictly increasing times, at least two samples; the WLTC checksum: 1801
-//! samples at 1 Hz from 0, sum of speeds 83758.6 km/h).
+//! strictly increasing times, at least two samples, a drivable trace: no
+//! speed above [`MAX_SPEED_KMH`], no acceleration or deceleration between
+//! two samples above [`MAX_ACCEL_MS2`]; the WLTC checksum: 1801 samples at
+//! 1 Hz from 0, sum of speeds 83758.6 km/h).
 
 use crate::numeric;
 use std::path::{Path, PathBuf};
@@ -12,6 +14,12 @@ pub const WLTC_SPEED_SUM_KMH: f64 = 83758.6;
 pub const WLTC_FILENAME: &str = "wltc_class3b.csv";
 /// km/h -> m/s, as a factor (the harness multiplies by 1/3.6).
 pub const KMH: f64 = 1.0 / 3.6;
+/// Highest speed of a drivable trace [km/h] (the harness's `MAX_SPEED_KMH`).
+pub const MAX_SPEED_KMH: f64 = 250.0;
+/// Largest acceleration or deceleration between two samples of a drivable
+/// trace [m/s^2] (about 1 g, more than any tyre transmits; the harness's
+/// `MAX_ACCEL_MS2`).
+pub const MAX_ACCEL_MS2: f64 = 10.0;
 
 /// A speed trace: sample times [s] and speeds [km/h].
 #[derive(Debug, Clone)]
@@ -58,6 +66,41 @@ fn parse_num(text: &str, line: usize, col: &str, path: &str) -> Result<f64, Stri
     Ok(v)
 }
 
+/// Refuse a negative speed [km/h] or one above [`MAX_SPEED_KMH`].
+fn check_speed(v: f64, line: usize, path: &str) -> Result<(), String> {
+    if v < 0.0 {
+        return Err(format!("{path}, line {line}: negative speed {v} km/h"));
+    }
+    if v > MAX_SPEED_KMH {
+        return Err(format!("{path}, line {line}: speed {v} km/h is above {MAX_SPEED_KMH} km/h (not a drivable trace)"));
+    }
+    Ok(())
+}
+
+/// Refuse a sample (time [s], speed [km/h], line) whose time does not
+/// increase after the previous one, or whose change of speed from it is
+/// above [`MAX_ACCEL_MS2`].
+fn check_step((t, v, line): (f64, f64, usize), (t0, v0, line0): (f64, f64, usize), path: &str) -> Result<(), String> {
+    if t <= t0 {
+        return Err(format!("{path}, line {line}: time {t} s does not increase (previous sample {t0} s on line {line0})"));
+    }
+    let a = (v - v0) / 3.6 / (t - t0);
+    if a.abs() > MAX_ACCEL_MS2 {
+        let what = if a > 0.0 { "acceleration" } else { "deceleration" };
+        return Err(format!(
+            "{path}, line {line}: {what} of {} m/s^2 from line {line0} ({v0} km/h at {t0} s to {v} km/h at {t} s) is above {MAX_ACCEL_MS2} m/s^2 (not a drivable trace)",
+            three_digits(a.abs())
+        ));
+    }
+    Ok(())
+}
+
+/// `x` >= 1 with three significant digits (as the harness's `{:.3g}`).
+fn three_digits(x: f64) -> String {
+    let decimals = (2 - x.log10().floor() as i32).max(0) as usize;
+    format!("{x:.decimals$}")
+}
+
 /// Read and check a trace CSV (columns `time_s`, `speed_kmh`).
 pub fn read_trace_csv(path: &Path, name: Option<&str>) -> Result<Cycle, String> {
     let p = path.display().to_string();
@@ -85,13 +128,9 @@ pub fn read_trace_csv(path: &Path, name: Option<&str>) -> Result<Cycle, String> 
         }
         let t = parse_num(row[it], line_no, "time_s", &p)?;
         let v = parse_num(row[iv], line_no, "speed_kmh", &p)?;
-        if v < 0.0 {
-            return Err(format!("{p}, line {line_no}: negative speed {v} km/h"));
-        }
-        if let (Some(&tl), Some(&ll)) = (times.last(), lines.last()) {
-            if t <= tl {
-                return Err(format!("{p}, line {line_no}: time {t} s does not increase (previous sample {tl} s on line {ll})"));
-            }
+        check_speed(v, line_no, &p)?;
+        if let (Some(&t0), Some(&v0), Some(&line0)) = (times.last(), speeds.last(), lines.last()) {
+            check_step((t, v, line_no), (t0, v0, line0), &p)?;
         }
         times.push(t);
         speeds.push(v);
@@ -163,5 +202,49 @@ pub fn load_cycle(path: Option<&Path>) -> Result<Cycle, String> {
     match path {
         None => load_wltc(None),
         Some(p) => read_trace_csv(p, None),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `text` written to a fresh file and read.
+    fn read(tag: &str, text: &str) -> Result<Cycle, String> {
+        let path = std::env::temp_dir().join(format!("dht-eval-cycle-{}-{tag}.csv", std::process::id()));
+        std::fs::write(&path, text).unwrap();
+        let r = read_trace_csv(&path, None);
+        let _ = std::fs::remove_file(&path);
+        r
+    }
+
+    /// Each malformed or undrivable trace is refused naming the line and
+    /// the reason (the cases and messages of the harness's test_cycle).
+    #[test]
+    fn bad_traces_are_refused_with_the_line() {
+        for (tag, text, want) in [
+            ("negative", "time_s,speed_kmh\n0,0\n1,-4\n", "line 3: negative speed -4 km/h"),
+            ("fast", "time_s,speed_kmh\n0,0\n1,500\n", "line 3: speed 500 km/h is above 250 km/h (not a drivable trace)"),
+            ("fast2", "time_s,speed_kmh\n0,0\n10,100\n20,251\n", "line 4: speed 251 km/h is above 250 km/h"),
+            ("accel", "time_s,speed_kmh\n0,0\n1,40\n", "line 3: acceleration of 11.1 m/s^2 from line 2 (0 km/h at 0 s to 40 km/h at 1 s) is above 10 m/s^2"),
+            ("decel", "time_s,speed_kmh\n0,100\n1,40\n", "line 3: deceleration of 16.7 m/s^2"),
+            ("fine_step", "# c\ntime_s,speed_kmh\n0,0\n0.01,0.37\n", "line 4: acceleration of 10.3 m/s^2"),
+            ("time", "time_s,speed_kmh\n0,0\n1,1\n1,2\n", "line 4: time 1 s does not increase (previous sample 1 s on line 3)"),
+            ("nan", "time_s,speed_kmh\n0,0\n1,nan\n", "line 3: column 'speed_kmh' is NaN"),
+            ("header", "t,v\n0,0\n", "line 1: header \"t,v\" lacks column time_s or speed_kmh"),
+            ("one", "time_s,speed_kmh\n0,0\n", "1 sample(s); a trace needs at least two"),
+        ] {
+            let e = read(tag, text).expect_err(tag);
+            assert!(e.contains(want), "{tag}: {e}");
+        }
+    }
+
+    /// Exactly 10 m/s^2 and exactly 250 km/h are drivable.
+    #[test]
+    fn the_limits_themselves_are_drivable() {
+        let c = read("limits", "time_s,speed_kmh\n0,0\n1,36\n100,250\n").unwrap();
+        assert_eq!(c.speed_kmh, [0.0, 36.0, 250.0]);
+        assert_eq!(three_digits(11.111), "11.1");
+        assert_eq!(three_digits(105.6), "106");
     }
 }

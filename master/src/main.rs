@@ -104,6 +104,25 @@ fn parse_run(args: &[String]) -> Result<(RunConfig, bool, Option<String>), Strin
     Ok((cfg, quiet, plant_params))
 }
 
+/// The input files and values checked before the run (an error is exit
+/// status 2, as for a bad argument): the drive cycle, a parameter file that
+/// does not fit the plant (its values then become the plant preset), start
+/// values of the wrong type or outside the bounds.
+fn check_inputs(cfg: &mut RunConfig, plant_params: Option<String>) -> Result<(), String> {
+    dht_master::cycle::load_cycle(cfg.cycle.as_deref())?;
+    if let Some(p) = plant_params {
+        cfg.plant_preset = Some(ssv::load(&p, &cfg.plant)?);
+    }
+    for (fmu, values) in [(&cfg.plant, &cfg.options.plant_params), (&cfg.controller, &cfg.options.controller_params)] {
+        if values.is_empty() {
+            continue;
+        }
+        let model = fmu.file_stem().and_then(|s| s.to_str()).unwrap_or("the FMU");
+        ssv::fmu_variables(fmu).and_then(|vars| cosim::check_start_values(&vars, values, model))?;
+    }
+    Ok(())
+}
+
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     match args.first().map(String::as_str) {
@@ -148,26 +167,9 @@ fn main() -> ExitCode {
             return ExitCode::from(2);
         }
     };
-    // a parameter file that does not fit the plant stops here, before the run
-    if let Some(p) = plant_params {
-        match ssv::load(&p, &cfg.plant) {
-            Ok(preset) => cfg.plant_preset = Some(preset),
-            Err(e) => {
-                eprintln!("dht-master: error: {e}");
-                return ExitCode::from(2);
-            }
-        }
-    }
-    // start values of the wrong type or outside the bounds stop here too
-    for (fmu, values) in [(&cfg.plant, &cfg.options.plant_params), (&cfg.controller, &cfg.options.controller_params)] {
-        if values.is_empty() {
-            continue;
-        }
-        let model = fmu.file_stem().and_then(|s| s.to_str()).unwrap_or("the FMU");
-        if let Err(e) = ssv::fmu_variables(fmu).and_then(|vars| cosim::check_start_values(&vars, values, model)) {
-            eprintln!("dht-master: error: {e}");
-            return ExitCode::from(2);
-        }
+    if let Err(e) = check_inputs(&mut cfg, plant_params) {
+        eprintln!("dht-master: error: {e}");
+        return ExitCode::from(2);
     }
     match run(&cfg) {
         Ok(out) => {

@@ -64,39 +64,65 @@ def test_user_trace_accepted(tmp_path):
     assert c.phases == {}
 
 
-@pytest.mark.parametrize(
-    "content, message",
-    [
-        ("", "empty file"),
-        ("\n\n", "empty file"),
-        ("time_s,speed_kmh\n", "0 sample"),
-        ("time_s,speed_kmh\n0,1\n", "1 sample"),
-        ("time,speed\n0,0\n1,1\n", "line 1: .*lacks column.*time_s, speed_kmh"),
-        ("time_s,velocity\n0,0\n1,1\n", "line 1: .*lacks column.*speed_kmh"),
-        ("time_s,speed_kmh\n0,0\n1,abc\n2,3\n", "line 3: column 'speed_kmh' is not a number"),
-        ("time_s,speed_kmh\n0,0\nx,1\n", "line 3: column 'time_s' is not a number"),
-        ("time_s,speed_kmh\n0,0\n1,1\n1,2\n", "line 4: time 1.0 s does not increase .*line 3"),
-        ("time_s,speed_kmh\n0,0\n2,1\n1,2\n", "line 4: time 1.0 s does not increase"),
-        ("time_s,speed_kmh\n0,0\n1,-3\n", "line 3: negative speed"),
-        ("time_s,speed_kmh\n0,0\n1,nan\n", "line 3: column 'speed_kmh' is NaN"),
-        ("time_s,speed_kmh\n0,0\n1,inf\n", "line 3: column 'speed_kmh' is infinite"),
-        ("time_s,speed_kmh\n0,0\n1\n", "line 3: expected 2 fields, found 1"),
-        # not drivable: the line and the value named
-        ("time_s,speed_kmh\n0,0\n1,500\n", "line 3: speed 500.0 km/h is above 250 km/h"),
-        ("time_s,speed_kmh\n0,0\n10,100\n20,251\n", "line 4: speed 251.0 km/h is above 250 km/h"),
-        (
-            "time_s,speed_kmh\n0,0\n1,40\n",
-            r"line 3: acceleration of 11.1 m/s\^2 from line 2 \(0.0 km/h at 0.0 s to 40.0 km/h at 1.0 s\)",
-        ),
-        ("time_s,speed_kmh\n0,50\n1,10\n", r"line 3: deceleration of 11.1 m/s\^2"),
-        ("# c\ntime_s,speed_kmh\n0,0\n0.01,0.37\n", r"line 4: acceleration of 10.3 m/s\^2"),
-    ],
-)
+#: Broken or undrivable traces and the refusal's message (a regular expression).
+BROKEN_TRACES = [
+    ("", "empty file"),
+    ("\n\n", "empty file"),
+    ("time_s,speed_kmh\n", "0 sample"),
+    ("time_s,speed_kmh\n0,1\n", "1 sample"),
+    ("time,speed\n0,0\n1,1\n", "line 1: .*lacks column.*time_s, speed_kmh"),
+    ("time_s,velocity\n0,0\n1,1\n", "line 1: .*lacks column.*speed_kmh"),
+    ("time_s,speed_kmh\n0,0\n1,abc\n2,3\n", "line 3: column 'speed_kmh' is not a number"),
+    ("time_s,speed_kmh\n0,0\nx,1\n", "line 3: column 'time_s' is not a number"),
+    ("time_s,speed_kmh\n0,0\n1,1\n1,2\n", "line 4: time 1.0 s does not increase .*line 3"),
+    ("time_s,speed_kmh\n0,0\n2,1\n1,2\n", "line 4: time 1.0 s does not increase"),
+    ("time_s,speed_kmh\n0,0\n1,-3\n", "line 3: negative speed"),
+    ("time_s,speed_kmh\n0,0\n1,nan\n", "line 3: column 'speed_kmh' is NaN"),
+    ("time_s,speed_kmh\n0,0\n1,inf\n", "line 3: column 'speed_kmh' is infinite"),
+    ("time_s,speed_kmh\n0,0\n1\n", "line 3: expected 2 fields, found 1"),
+    # not drivable: the line and the value named
+    ("time_s,speed_kmh\n0,0\n1,500\n", "line 3: speed 500.0 km/h is above 250 km/h"),
+    ("time_s,speed_kmh\n0,0\n10,100\n20,251\n", "line 4: speed 251.0 km/h is above 250 km/h"),
+    (
+        "time_s,speed_kmh\n0,0\n1,40\n",
+        r"line 3: acceleration of 11.1 m/s\^2 from line 2 \(0.0 km/h at 0.0 s to 40.0 km/h at 1.0 s\)",
+    ),
+    ("time_s,speed_kmh\n0,50\n1,10\n", r"line 3: deceleration of 11.1 m/s\^2"),
+    ("# c\ntime_s,speed_kmh\n0,0\n0.01,0.37\n", r"line 4: acceleration of 10.3 m/s\^2"),
+]
+
+
+@pytest.mark.parametrize("content, message", BROKEN_TRACES)
 def test_broken_trace_refused_with_line(tmp_path, content, message):
     f = tmp_path / "broken.csv"
     f.write_text(content)
     with pytest.raises(CycleError, match=message):
         read_trace_csv(f)
+
+
+@pytest.mark.parametrize("content, message", BROKEN_TRACES)
+def test_native_master_refuses_the_same_traces(tmp_path, content, message):
+    """dht-master (its own reader, dht-eval) refuses every trace the harness refuses, at the same line."""
+    import re
+    import subprocess
+
+    from _helpers import COORD, PLANT, require_fmus
+    from dht_harness import native
+
+    binary = native.find_master()
+    if binary is None:
+        pytest.skip(f"no dht-master binary ({native.where_looked()})")
+    require_fmus()
+    f = tmp_path / "broken.csv"
+    f.write_text(content)
+    with pytest.raises(CycleError) as refused:
+        read_trace_csv(f)
+    cmd = [binary, "run", "--plant", str(PLANT), "--controller", str(COORD), "--cycle", str(f)]
+    r = subprocess.run([*cmd, "--out", str(tmp_path / "out"), "--no-csv", "--quiet"], capture_output=True, text=True)
+    assert r.returncode == 2, r.stderr
+    line = re.search(r"line \d+:", str(refused.value))
+    assert (line.group(0) if line else str(f)) in r.stderr, (str(refused.value), r.stderr)
+    assert not (tmp_path / "out").exists() or not any((tmp_path / "out").iterdir()), "no result files"
 
 
 def test_missing_and_binary_files_refused(tmp_path):
