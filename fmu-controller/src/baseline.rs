@@ -111,7 +111,7 @@ impl Strategy for Baseline {
             _ => {}
         }
         // no TM fill: ISG and TM keep the electric split of the demand
-        let t = split::electric(&p.split, dl, core.t_dem, g, u.bus.w_in, u.bus.w_out);
+        let t = split::electric(&p.split, dl, core.t_dem, g, &u.bus);
         core.cmd.t_isg = t.t_isg;
         core.cmd.t_tm = t.t_tm;
         core.cmd.t_brake = t.t_brake;

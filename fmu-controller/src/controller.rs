@@ -13,7 +13,7 @@ use crate::engine_model;
 use crate::lash;
 use crate::loop_delay;
 use crate::mode::{self, Mode, Observations};
-use crate::split;
+use crate::split::{self, InputSide};
 use crate::sync_hold;
 use dht_fmi::interface::{self, BusSignals, ClutchState, SyncState};
 use dht_fmi::{EventLog, SampleClock};
@@ -388,32 +388,48 @@ pub fn gear_for_speed(p: &mode::Params, v: f64) -> i32 {
 /// reload) at the shared rates of [`RampParams`]: see [`redistribute_at`]
 /// with `eng_tol = 0`.
 pub fn redistribute(core: &mut Core, p: &CommonParams, u: &ControllerInputs, h: f64) -> bool {
-    redistribute_at(core, p, u, h, p.ramp.t_eng_rate, p.ramp.t_isg_rate, 0.0, 0.0)
+    let how = Redistribution { eng_rate: p.ramp.t_eng_rate, isg_rate: p.ramp.t_isg_rate, eng_tol: 0.0, eng_loss: 0.0 };
+    redistribute_at(core, p, u, h, &how)
+}
+
+/// How [`redistribute_at`] moves the requests and when the engine torque
+/// counts as arrived.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Redistribution {
+    /// Rate of the engine request toward its split target [N.m/s].
+    pub eng_rate: f64,
+    /// Rate of the ISG request toward its split target [N.m/s].
+    pub isg_rate: f64,
+    /// Arrival tolerance of the engine's report as a fraction of its target
+    /// [-]; 0: arrived when the report settles.
+    pub eng_tol: f64,
+    /// The engine's own friction below the combustion request [N.m].
+    pub eng_loss: f64,
 }
 
 /// Torque redistribution toward the hybrid split: engine and ISG requests
-/// move to their split targets at `eng_rate`, `isg_rate` [N.m/s], the TM
+/// move to their split targets at `how.eng_rate`, `how.isg_rate`, the TM
 /// fills from the engine's torque report and the ISG command (so the wheel
 /// torque follows the demand however fast the engine ramps). Returns true
 /// when the requests have reached the targets and the engine torque has
-/// arrived: with `eng_tol > 0` when its report (crankshaft torque, the
-/// engine's own friction `eng_loss` [N.m] below the combustion request) is
-/// within `eng_tol*T_eng* + 3 N.m` of `T_eng* - eng_loss`, `T_eng*` its
-/// target share (the 3 N.m cover the spread of the engine's friction
-/// between idle and about 2300 r/min around a constant estimate, which
-/// matters when the target share is small or zero); with `eng_tol = 0` when its report changes slower than
-/// `T_eng_settle_rate`.
-#[allow(clippy::too_many_arguments)]
-pub fn redistribute_at(core: &mut Core, p: &CommonParams, u: &ControllerInputs, h: f64, eng_rate: f64, isg_rate: f64, eng_tol: f64, eng_loss: f64) -> bool {
+/// arrived: with `eng_tol > 0` when its report (crankshaft torque,
+/// `eng_loss` below the combustion request) is within
+/// `eng_tol*T_eng* + 3 N.m` of `T_eng* - eng_loss`, `T_eng*` its target
+/// share (the 3 N.m cover the spread of the engine's friction between idle
+/// and about 2300 r/min around a constant estimate, which matters when the
+/// target share is small or zero); with `eng_tol = 0` when its report
+/// changes slower than `T_eng_settle_rate`.
+pub fn redistribute_at(core: &mut Core, p: &CommonParams, u: &ControllerInputs, h: f64, how: &Redistribution) -> bool {
+    let &Redistribution { eng_rate, isg_rate, eng_tol, eng_loss } = how;
     let dl = &p.driveline;
     let gear = core.gear_target;
     let ig = dl.ig(gear);
-    let tgt = split::hybrid(&p.split, dl, core.t_dem, gear, u.bus.t_eng, u.bus.w_in, u.bus.w_out);
+    let tgt = split::hybrid(&p.split, dl, core.t_dem, gear, &u.bus);
     core.cmd.t_eng = rate_limit(core.cmd.t_eng, tgt.t_eng, eng_rate, h);
     core.cmd.t_isg = rate_limit(core.cmd.t_isg, tgt.t_isg, isg_rate, h);
     let engaged_ig = if u.bus.sync_state == gear { ig } else { 0.0 };
     let t_eng_in = core.eng_fill(p, u);
-    let f = split::fill_tm_and_brake(dl, core.t_dem, engaged_ig, t_eng_in, core.cmd.t_isg, u.bus.w_out);
+    let f = split::fill_tm_and_brake(dl, core.t_dem, InputSide { ig: engaged_ig, t_eng: t_eng_in, t_isg: core.cmd.t_isg }, u.bus.w_out);
     core.cmd.t_tm = f.t_tm;
     core.cmd.t_brake = f.t_brake;
     core.cmd.ign = true;
@@ -621,7 +637,7 @@ impl<S: Strategy> Controller<S> {
         // the ISG drives only through an engaged S0 (after an abort S0 may
         // be in neutral: the TM drives alone)
         let gear = if u.bus.sync_state == SyncState::Gear1 { 1 } else { 0 };
-        let t = split::electric(&p.split, &p.driveline, self.core.t_dem, gear, u.bus.w_in, u.bus.w_out);
+        let t = split::electric(&p.split, &p.driveline, self.core.t_dem, gear, &u.bus);
         let c = &mut self.core;
         c.gear_target = 1;
         c.cmd = Commands { t_eng: 0.0, ign: false, t_isg: t.t_isg, t_tm: t.t_tm, sync: 1, t_brake: t.t_brake };
@@ -633,11 +649,11 @@ impl<S: Strategy> Controller<S> {
         let c = &mut self.core;
         let gear = u.bus.sync_state.max(1);
         c.gear_target = gear;
-        let tgt = split::hybrid(&p.split, &p.driveline, c.t_dem, gear, u.bus.t_eng, u.bus.w_in, u.bus.w_out);
+        let tgt = split::hybrid(&p.split, &p.driveline, c.t_dem, gear, &u.bus);
         c.cmd.t_eng = rate_limit(c.cmd.t_eng, tgt.t_eng, p.ramp.t_eng_rate, h);
         c.cmd.t_isg = rate_limit(c.cmd.t_isg, tgt.t_isg, p.ramp.t_isg_rate, h);
         let t_eng_in = c.eng_fill(&p, &u);
-        let f = split::fill_tm_and_brake(&p.driveline, c.t_dem, p.driveline.ig(gear), t_eng_in, c.cmd.t_isg, u.bus.w_out);
+        let f = split::fill_tm_and_brake(&p.driveline, c.t_dem, InputSide { ig: p.driveline.ig(gear), t_eng: t_eng_in, t_isg: c.cmd.t_isg }, u.bus.w_out);
         c.cmd.t_tm = f.t_tm;
         c.cmd.t_brake = f.t_brake;
         c.cmd.ign = true;
@@ -687,7 +703,7 @@ impl<S: Strategy> Controller<S> {
         let p = self.p;
         let c = &mut self.core;
         c.t_dem = t_ff;
-        let f = split::fill_tm_and_brake(&p.driveline, t_ff, 0.0, 0.0, 0.0, self.u.bus.w_out);
+        let f = split::fill_tm_and_brake(&p.driveline, t_ff, InputSide::NONE, self.u.bus.w_out);
         c.cmd = Commands { t_eng: 0.0, ign: false, t_isg: 0.0, t_tm: f.t_tm, sync: self.u.bus.sync_state.max(1), t_brake: f.t_brake };
         c.clutch.update(&p.clutch, 0.0, f64::INFINITY, h);
     }
@@ -707,7 +723,7 @@ impl<S: Strategy> Controller<S> {
             c.clutch.update(&p.clutch, 0.0, f64::INFINITY, h);
             self.sync_to_gear(1, h);
             let c = &mut self.core;
-            let f = split::fill_tm_and_brake(dl, c.t_dem, 0.0, 0.0, 0.0, u.bus.w_out);
+            let f = split::fill_tm_and_brake(dl, c.t_dem, InputSide::NONE, u.bus.w_out);
             c.cmd.t_tm = f.t_tm;
             c.cmd.t_brake = f.t_brake;
             return;
@@ -742,7 +758,7 @@ impl<S: Strategy> Controller<S> {
         }
         let t_eng_in = c.eng_fill(&p, &u);
         let ig = dl.ig(u.bus.sync_state);
-        let f = split::fill_tm_and_brake(dl, c.t_dem, ig, t_eng_in, c.cmd.t_isg, u.bus.w_out);
+        let f = split::fill_tm_and_brake(dl, c.t_dem, InputSide { ig, t_eng: t_eng_in, t_isg: c.cmd.t_isg }, u.bus.w_out);
         c.cmd.t_tm = f.t_tm;
         c.cmd.t_brake = f.t_brake;
         c.cmd.sync = 1;
@@ -773,7 +789,7 @@ impl<S: Strategy> Controller<S> {
             let lim = dl.isg_limit(u.bus.w_in);
             let t_isg_tgt = (-u.bus.t_eng / dl.i1).clamp(-lim, lim);
             c.cmd.t_isg = rate_limit(c.cmd.t_isg, t_isg_tgt, p.ramp.t_isg_unload_rate, h);
-            let f = split::fill_tm_and_brake(dl, c.t_dem, dl.ig(g_old), c.eng_fill(&p, &u), c.cmd.t_isg, u.bus.w_out);
+            let f = split::fill_tm_and_brake(dl, c.t_dem, InputSide { ig: dl.ig(g_old), t_eng: c.eng_fill(&p, &u), t_isg: c.cmd.t_isg }, u.bus.w_out);
             c.cmd.t_tm = f.t_tm;
             c.cmd.t_brake = f.t_brake;
             c.cmd.sync = if (u.bus.t_eng + dl.i1 * c.cmd.t_isg).abs() < p.ramp.t_unload_tol { SyncState::Neutral.code() } else { g_old };
@@ -782,7 +798,7 @@ impl<S: Strategy> Controller<S> {
         self.sync_to_gear(g_new, h);
         let c = &mut self.core;
         let ig = if u.bus.sync_state == g_new { dl.ig(g_new) } else { 0.0 };
-        let f = split::fill_tm_and_brake(dl, c.t_dem, ig, c.eng_fill(&p, &u), c.cmd.t_isg, u.bus.w_out);
+        let f = split::fill_tm_and_brake(dl, c.t_dem, InputSide { ig, t_eng: c.eng_fill(&p, &u), t_isg: c.cmd.t_isg }, u.bus.w_out);
         c.cmd.t_tm = f.t_tm;
         c.cmd.t_brake = f.t_brake;
     }

@@ -44,11 +44,11 @@
 //! synchronization (with C0 locked: `b0_locked`).
 
 use crate::adrc;
-use crate::controller::{isg_engage_hold, redistribute_at, CommonParams, ControllerInputs, Core, Strategy};
+use crate::controller::{isg_engage_hold, redistribute_at, CommonParams, ControllerInputs, Core, Redistribution, Strategy};
 use crate::driveline::{rate_limit, RPM};
 use crate::fuzzy_pi;
 use crate::mode::Mode;
-use crate::split;
+use crate::split::{self, InputSide};
 use dht_fmi::interface::{ClutchState, SyncState};
 use serde::{Deserialize, Serialize};
 
@@ -226,7 +226,7 @@ impl Coordinated {
     fn unload_to_neutral(&self, core: &mut Core, p: &CommonParams, u: &ControllerInputs, h: f64) {
         let dl = &p.driveline;
         core.cmd.t_isg = rate_limit(core.cmd.t_isg, 0.0, p.ramp.t_isg_unload_rate, h);
-        let f = split::fill_tm_and_brake(dl, core.t_dem, dl.ig(u.bus.sync_state), 0.0, core.cmd.t_isg, u.bus.w_out);
+        let f = split::fill_tm_and_brake(dl, core.t_dem, InputSide { ig: dl.ig(u.bus.sync_state), t_eng: 0.0, t_isg: core.cmd.t_isg }, u.bus.w_out);
         core.cmd.t_tm = f.t_tm;
         core.cmd.t_brake = f.t_brake;
         let unloaded = core.cmd.t_isg == 0.0 && u.bus.t_isg.abs() < self.p.t_isg_neutral_tol;
@@ -311,7 +311,13 @@ impl Strategy for Coordinated {
             }
             Mode::TorqueRedistribution => {
                 core.clutch.update(&p.clutch, p.ramp.p_lock_frac, p.ramp.p_lock_rate, h);
-                core.redistributed = redistribute_at(core, p, u, h, self.p.t_eng_redist_rate, p.ramp.t_isg_rate, self.p.t_eng_done_tol, self.p.t_eng_loss_est);
+                let how = Redistribution {
+                    eng_rate: self.p.t_eng_redist_rate,
+                    isg_rate: p.ramp.t_isg_rate,
+                    eng_tol: self.p.t_eng_done_tol,
+                    eng_loss: self.p.t_eng_loss_est,
+                };
+                core.redistributed = redistribute_at(core, p, u, h, &how);
                 return;
             }
             _ => {}
@@ -321,7 +327,7 @@ impl Strategy for Coordinated {
         }
         // TM feedforward: whole demand in neutral, fill once S0 is engaged
         let (ig_e, t_e) = if u.bus.sync_state == g { (ig, core.eng_fill(p, u)) } else { (0.0, 0.0) };
-        let f = split::fill_tm_and_brake(dl, core.t_dem, ig_e, t_e, core.cmd.t_isg, u.bus.w_out);
+        let f = split::fill_tm_and_brake(dl, core.t_dem, InputSide { ig: ig_e, t_eng: t_e, t_isg: core.cmd.t_isg }, u.bus.w_out);
         core.cmd.t_tm = f.t_tm;
         core.cmd.t_brake = f.t_brake;
     }

@@ -15,6 +15,7 @@
 
 use crate::driveline::Params as Driveline;
 use crate::tm_feedforward::{input_side_wheel_torque, tm_fill};
+use dht_fmi::interface::BusSignals;
 use serde::{Deserialize, Serialize};
 
 /// Output-shaft speed [rad/s] (about 0.9 m/s) below which the TM's
@@ -53,6 +54,24 @@ impl Params {
     }
 }
 
+/// What the input side (engine and ISG through S0) delivers toward the
+/// wheels: `ig*i0*(t_eng + i1*t_isg)`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct InputSide {
+    /// Ratio of the engaged gear [-], 0 while S0 passes no torque.
+    pub ig: f64,
+    /// Engine torque at the input shaft [N.m] (its report, or the fill's
+    /// estimate).
+    pub t_eng: f64,
+    /// ISG torque at its shaft [N.m].
+    pub t_isg: f64,
+}
+
+impl InputSide {
+    /// Nothing through S0 (neutral or unloaded): the TM and the brake alone.
+    pub const NONE: InputSide = InputSide { ig: 0.0, t_eng: 0.0, t_isg: 0.0 };
+}
+
 /// Actuator torque targets of one sample.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct Targets {
@@ -67,17 +86,17 @@ pub struct Targets {
 }
 
 /// The TM torque [N.m] that fills the wheel demand `t_dem` [N.m] left
-/// after the input side (which delivers `ig*i0*(t_eng_actual +
-/// i1*t_isg)`), within its limits at `w_out` [rad/s], and the wheel torque
-/// [N.m] still missing after it (negative: to brake).
-fn tm_and_rest(dl: &Driveline, t_dem: f64, ig: f64, t_eng_actual: f64, t_isg: f64, w_out: f64) -> (f64, f64) {
+/// after the input side `side`, within its limits at `w_out` [rad/s], and
+/// the wheel torque [N.m] still missing after it (negative: to brake).
+fn tm_and_rest(dl: &Driveline, t_dem: f64, side: InputSide, w_out: f64) -> (f64, f64) {
+    let InputSide { ig, t_eng, t_isg } = side;
     let lim_tm = dl.tm_limit(w_out);
-    let t_tm_raw = tm_fill(dl, t_dem, ig, t_eng_actual, t_isg);
+    let t_tm_raw = tm_fill(dl, t_dem, ig, t_eng, t_isg);
     // regeneration fades out near standstill (w_out below REGEN_FADE_W), so
     // a holding demand at rest goes to the friction brake, never backwards
     let lim_regen = lim_tm * (w_out / REGEN_FADE_W).clamp(0.0, 1.0);
     let t_tm = t_tm_raw.clamp(-lim_regen, lim_tm);
-    (t_tm, t_dem - t_tm * dl.i2 * dl.i0 - input_side_wheel_torque(dl, ig, t_eng_actual, t_isg))
+    (t_tm, t_dem - t_tm * dl.i2 * dl.i0 - input_side_wheel_torque(dl, ig, t_eng, t_isg))
 }
 
 /// The friction brake torque [N.m] for the wheel torque `rest` [N.m] still
@@ -91,23 +110,22 @@ fn brake_for(rest: f64) -> f64 {
 }
 
 /// Distribute the wheel demand `t_dem` [N.m] left after the input side
-/// (which delivers `ig*i0*(t_eng_actual + i1*t_isg_fixed)`) to the TM, then
-/// the brake (the TM's limits at `w_out` [rad/s]); the ISG stays at
-/// `t_isg_fixed`.
-pub fn fill_tm_and_brake(dl: &Driveline, t_dem: f64, ig: f64, t_eng_actual: f64, t_isg_fixed: f64, w_out: f64) -> Targets {
-    let (t_tm, rest) = tm_and_rest(dl, t_dem, ig, t_eng_actual, t_isg_fixed, w_out);
-    Targets { t_eng: 0.0, t_isg: t_isg_fixed, t_tm, t_brake: brake_for(rest) }
+/// `side` to the TM, then the brake (the TM's limits at `w_out` [rad/s]);
+/// the ISG stays at `side.t_isg`.
+pub fn fill_tm_and_brake(dl: &Driveline, t_dem: f64, side: InputSide, w_out: f64) -> Targets {
+    let (t_tm, rest) = tm_and_rest(dl, t_dem, side, w_out);
+    Targets { t_eng: 0.0, t_isg: side.t_isg, t_tm, t_brake: brake_for(rest) }
 }
 
 /// Distribute the wheel demand `t_dem` [N.m] left after the input side
-/// (which delivers `ig*i0*(t_eng_actual + i1*t_isg)`) to the TM, then the
-/// ISG on top of `t_isg` (within its limit at `w_in` [rad/s]), then the
-/// brake (the TM's limits at `w_out` [rad/s]).
-pub fn fill_motors_and_brake(dl: &Driveline, t_dem: f64, ig: f64, t_eng_actual: f64, t_isg: f64, w_in: f64, w_out: f64) -> Targets {
-    let (t_tm, mut rest) = tm_and_rest(dl, t_dem, ig, t_eng_actual, t_isg, w_out);
-    let mut t_isg = t_isg;
+/// `side` to the TM, then the ISG on top of `side.t_isg` (within its limit
+/// at the bus's `w_in` [rad/s]), then the brake (the TM's limits at the
+/// bus's `w_out` [rad/s]).
+pub fn fill_motors_and_brake(dl: &Driveline, t_dem: f64, side: InputSide, bus: &BusSignals) -> Targets {
+    let (t_tm, mut rest) = tm_and_rest(dl, t_dem, side, bus.w_out);
+    let InputSide { ig, mut t_isg, .. } = side;
     if ig > 0.0 && rest > 0.0 {
-        let add = (rest / (ig * dl.i0 * dl.i1)).min(dl.isg_limit(w_in) - t_isg).max(0.0);
+        let add = (rest / (ig * dl.i0 * dl.i1)).min(dl.isg_limit(bus.w_in) - t_isg).max(0.0);
         t_isg += add;
         rest -= add * ig * dl.i0 * dl.i1;
     }
@@ -116,10 +134,10 @@ pub fn fill_motors_and_brake(dl: &Driveline, t_dem: f64, ig: f64, t_eng_actual: 
 
 /// Electric drive: the ISG's share of a positive demand through S0, the TM
 /// the rest, the ISG what the TM cannot; regen on the TM, brake.
-pub fn electric(p: &Params, dl: &Driveline, t_dem: f64, gear: i32, w_in: f64, w_out: f64) -> Targets {
+pub fn electric(p: &Params, dl: &Driveline, t_dem: f64, gear: i32, bus: &BusSignals) -> Targets {
     let ig = dl.ig(gear);
-    let t_isg = if t_dem > 0.0 && ig > 0.0 { (p.isg_share_e * t_dem / (ig * dl.i0 * dl.i1)).min(dl.isg_limit(w_in)) } else { 0.0 };
-    fill_motors_and_brake(dl, t_dem, ig, 0.0, t_isg, w_in, w_out)
+    let t_isg = if t_dem > 0.0 && ig > 0.0 { (p.isg_share_e * t_dem / (ig * dl.i0 * dl.i1)).min(dl.isg_limit(bus.w_in)) } else { 0.0 };
+    fill_motors_and_brake(dl, t_dem, InputSide { ig, t_eng: 0.0, t_isg }, bus)
 }
 
 /// Engine torque target [N.m] in hybrid for demand `t_dem` in gear `gear`.
@@ -133,10 +151,10 @@ pub fn engine_target(p: &Params, dl: &Driveline, t_dem: f64, gear: i32) -> f64 {
 }
 
 /// Hybrid drive: engine target from the share rule, TM fills the rest of
-/// what the engine actually delivers (`t_eng_actual`, its torque report),
-/// ISG assists, brake for what regen cannot take.
-pub fn hybrid(p: &Params, dl: &Driveline, t_dem: f64, gear: i32, t_eng_actual: f64, w_in: f64, w_out: f64) -> Targets {
-    let mut t = fill_motors_and_brake(dl, t_dem, dl.ig(gear), t_eng_actual, 0.0, w_in, w_out);
+/// what the engine actually delivers (the bus's `t_eng`, its torque
+/// report), ISG assists, brake for what regen cannot take.
+pub fn hybrid(p: &Params, dl: &Driveline, t_dem: f64, gear: i32, bus: &BusSignals) -> Targets {
+    let mut t = fill_motors_and_brake(dl, t_dem, InputSide { ig: dl.ig(gear), t_eng: bus.t_eng, t_isg: 0.0 }, bus);
     t.t_eng = engine_target(p, dl, t_dem, gear);
     t
 }
@@ -145,14 +163,19 @@ pub fn hybrid(p: &Params, dl: &Driveline, t_dem: f64, gear: i32, t_eng_actual: f
 mod tests {
     use super::*;
 
+    /// Bus signals with the shaft speeds `w_in`, `w_out` [rad/s].
+    fn at(w_in: f64, w_out: f64) -> BusSignals {
+        BusSignals { w_in, w_out, ..BusSignals::default() }
+    }
+
     #[test]
     fn electric_tm_first_then_isg() {
         let dl = Driveline::default();
-        let t = electric(&Params { isg_share_e: 0.0, ..Params::default() }, &dl, 1000.0, 1, 100.0, 60.0);
+        let t = electric(&Params { isg_share_e: 0.0, ..Params::default() }, &dl, 1000.0, 1, &at(100.0, 60.0));
         assert!((t.t_tm * dl.i2 * dl.i0 - 1000.0).abs() < 1e-9);
         assert_eq!(t.t_isg, 0.0);
         // beyond the TM limit the ISG helps
-        let t = electric(&Params { isg_share_e: 0.0, ..Params::default() }, &dl, 2500.0, 1, 100.0, 60.0);
+        let t = electric(&Params { isg_share_e: 0.0, ..Params::default() }, &dl, 2500.0, 1, &at(100.0, 60.0));
         assert_eq!(t.t_tm, 225.0);
         let total = t.t_tm * dl.i2 * dl.i0 + t.t_isg * dl.i1 * dl.ig1 * dl.i0;
         assert!((total - 2500.0).abs() < 1e-6 && t.t_isg > 0.0);
@@ -161,7 +184,7 @@ mod tests {
     #[test]
     fn electric_isg_share() {
         let (p, dl) = (Params::default(), Driveline::default());
-        let t = electric(&p, &dl, 1000.0, 1, 100.0, 60.0);
+        let t = electric(&p, &dl, 1000.0, 1, &at(100.0, 60.0));
         let isg_wheel = t.t_isg * dl.i1 * dl.ig1 * dl.i0;
         assert!((isg_wheel - 200.0).abs() < 1e-9, "{isg_wheel}");
         assert!((t.t_tm * dl.i2 * dl.i0 + isg_wheel - 1000.0).abs() < 1e-9);
@@ -170,13 +193,13 @@ mod tests {
     #[test]
     fn braking_regen_first_then_friction() {
         let dl = Driveline::default();
-        let t = electric(&Params { isg_share_e: 0.0, ..Params::default() }, &dl, -500.0, 1, 100.0, 60.0);
+        let t = electric(&Params { isg_share_e: 0.0, ..Params::default() }, &dl, -500.0, 1, &at(100.0, 60.0));
         assert!(t.t_tm < 0.0 && t.t_brake == 0.0);
         // at standstill the holding demand goes to the brake only
-        let t = electric(&Params { isg_share_e: 0.0, ..Params::default() }, &dl, -300.0, 1, 0.0, 0.0);
+        let t = electric(&Params { isg_share_e: 0.0, ..Params::default() }, &dl, -300.0, 1, &at(0.0, 0.0));
         assert_eq!(t.t_tm, 0.0);
         assert!((t.t_brake - 300.0).abs() < 1e-9);
-        let t = electric(&Params { isg_share_e: 0.0, ..Params::default() }, &dl, -3000.0, 1, 100.0, 60.0);
+        let t = electric(&Params { isg_share_e: 0.0, ..Params::default() }, &dl, -3000.0, 1, &at(100.0, 60.0));
         assert_eq!(t.t_tm, -225.0);
         assert!((t.t_brake - (3000.0 - 225.0 * dl.i2 * dl.i0)).abs() < 1e-6);
     }
@@ -184,7 +207,7 @@ mod tests {
     #[test]
     fn hybrid_engine_share_and_fill() {
         let (p, dl) = (Params::default(), Driveline::default());
-        let t = hybrid(&p, &dl, 1200.0, 1, 100.0, 120.0, 75.0);
+        let t = hybrid(&p, &dl, 1200.0, 1, &BusSignals { t_eng: 100.0, ..at(120.0, 75.0) });
         assert!((t.t_eng - 0.8 * 1200.0 / (dl.ig1 * dl.i0)).abs() < 1e-9);
         let total = t.t_tm * dl.i2 * dl.i0 + 100.0 * dl.ig1 * dl.i0;
         assert!((total - 1200.0).abs() < 1e-6);
