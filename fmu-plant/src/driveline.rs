@@ -168,6 +168,15 @@ pub struct Loads {
     pub c4: f64,
 }
 
+/// One substep to solve: the state at its start, the loads frozen at its
+/// start and its length `h` [s].
+#[derive(Debug, Clone, Copy)]
+pub struct Substep {
+    pub start: DrivelineState,
+    pub loads: Loads,
+    pub h: f64,
+}
+
 /// Clutch and synchronizer configuration of one substep.
 #[derive(Debug, Clone, Copy)]
 pub struct Link {
@@ -243,11 +252,12 @@ struct Body {
     t: f64,
 }
 
-/// Midpoint solve of the output-side body `out` coupled through the half
-/// shaft (final drive `i0`) to the wheel body `wheel`. Returns midpoint
+/// Midpoint solve over `step` of the output-side body `out` coupled
+/// through the half shaft (final drive `i0`) to the wheel body `wheel`. Returns midpoint
 /// speeds (a, b), the midpoint relative speed and the half-shaft torque.
 #[inline]
-fn shaft_mid(i0: f64, sh: &Shaft, out: Body, wheel: Body, st: &DrivelineState, h: f64) -> (f64, f64, f64, f64) {
+fn shaft_mid(i0: f64, sh: &Shaft, out: Body, wheel: Body, step: &Substep) -> (f64, f64, f64, f64) {
+    let (st, h) = (&step.start, step.h);
     let Body { j: j3, t: f3 } = out;
     let Body { j: i4, t: f4 } = wheel;
     let hh = 0.5 * h;
@@ -260,18 +270,20 @@ fn shaft_mid(i0: f64, sh: &Shaft, out: Body, wheel: Body, st: &DrivelineState, h
     (a, b, a / i0 - b, tm)
 }
 
-/// Solve one substep of length `h` [s], with the backlash contact modes.
-pub fn solve(seg: &Segments, d: &DrivelineParams, st: &DrivelineState, ld: &Loads, link: &Link, h: f64) -> Solution {
+/// Solve one substep with the clutch and synchronizer `link`, with the
+/// backlash contact modes.
+pub fn solve(seg: &Segments, d: &DrivelineParams, step: &Substep, link: &Link) -> Solution {
+    let (st, h) = (&step.start, step.h);
     if d.backlash <= 0.0 {
         let sh = Shaft { k: d.k0, c: d.c0, th: st.theta };
-        let mut sol = solve_mode(seg, d, &sh, st, ld, link, h);
+        let mut sol = solve_mode(seg, d, &sh, step, link);
         sol.e_damp = d.c0 * sol.d_mid * sol.d_mid * h;
         return sol;
     }
     let s = st.contact as f64;
     if st.contact != 0 {
         let sh = Shaft { k: d.k0, c: d.c0, th: st.theta - st.offset };
-        let mut sol = solve_mode(seg, d, &sh, st, ld, link, h);
+        let mut sol = solve_mode(seg, d, &sh, step, link);
         if sol.t_sh * s >= 0.0 {
             sol.e_damp = d.c0 * sol.d_mid * sol.d_mid * h;
             let defl = sol.next.theta - st.offset;
@@ -285,7 +297,7 @@ pub fn solve(seg: &Segments, d: &DrivelineParams, st: &DrivelineState, ld: &Load
     }
     // free flight through the backlash (or a contact that would pull)
     let sh = Shaft { k: 0.0, c: 0.0, th: 0.0 };
-    let mut sol = solve_mode(seg, d, &sh, st, ld, link, h);
+    let mut sol = solve_mode(seg, d, &sh, step, link);
     sol.next.contact = 0;
     sol.next.offset = 0.0;
     if st.contact != 0 {
@@ -301,8 +313,9 @@ pub fn solve(seg: &Segments, d: &DrivelineParams, st: &DrivelineState, ld: &Load
     sol
 }
 
-/// Solve one substep of length `h` [s] with the half-shaft mode `sh`.
-fn solve_mode(seg: &Segments, d: &DrivelineParams, sh: &Shaft, st: &DrivelineState, ld: &Loads, link: &Link, h: f64) -> Solution {
+/// Solve one substep with the half-shaft mode `sh`.
+fn solve_mode(seg: &Segments, d: &DrivelineParams, sh: &Shaft, step: &Substep, link: &Link) -> Solution {
+    let (st, ld, h) = (&step.start, &step.loads, step.h);
     let mut n = *st;
     let mut wm = [0.0; 4];
     let tf1;
@@ -345,7 +358,7 @@ fn solve_mode(seg: &Segments, d: &DrivelineParams, sh: &Shaft, st: &DrivelineSta
     // Half shaft and wheel with implicit wheel friction: w4_new is affine
     // in the wheel torque; first without friction, then with the clamped
     // torque that would stop the wheel.
-    let (_, b_free, _, _) = shaft_mid(d.i0, sh, Body { j: j3, t: f3 }, Body { j: seg.i4, t: ld.t4 }, st, h);
+    let (_, b_free, _, _) = shaft_mid(d.i0, sh, Body { j: j3, t: f3 }, Body { j: seg.i4, t: ld.t4 }, step);
     let w4_free = 2.0 * b_free - st.w4;
     let hh = 0.5 * h;
     let beta = hh * (1.0 / (j3 * d.i0 * d.i0) + 1.0 / seg.i4);
@@ -353,7 +366,7 @@ fn solve_mode(seg: &Segments, d: &DrivelineParams, sh: &Shaft, st: &DrivelineSta
     let db_df = hh / seg.i4 * (1.0 - g * hh / seg.i4 / (1.0 + g * beta));
     let t_stop = -w4_free / (2.0 * db_df);
     let (tf4, stuck) = if t_stop.abs() <= ld.c4 { (t_stop, true) } else { (ld.c4.copysign(t_stop), false) };
-    let (a, b, dm, t_sh) = shaft_mid(d.i0, sh, Body { j: j3, t: f3 }, Body { j: seg.i4, t: ld.t4 + tf4 }, st, h);
+    let (a, b, dm, t_sh) = shaft_mid(d.i0, sh, Body { j: j3, t: f3 }, Body { j: seg.i4, t: ld.t4 + tf4 }, step);
     n.w3 = 2.0 * a - st.w3;
     n.w4 = if stuck { 0.0 } else { 2.0 * b - st.w4 };
     n.theta = st.theta + h * dm;
@@ -408,7 +421,7 @@ mod tests {
         let mut crossings = Vec::new();
         let mut last = st.theta;
         for k in 0..5000 {
-            st = solve(&s, &d, &st, &ld, &link, h).next;
+            st = solve(&s, &d, &Substep { start: st, loads: ld, h }, &link).next;
             if last < 0.0 && st.theta >= 0.0 {
                 crossings.push(k as f64 * h);
             }

@@ -41,12 +41,12 @@ use actuator::{sanitize, RPM};
 use bus::{BusParams, BusSignals, DelayLine, Measured};
 use clutch::{ClutchMode, ClutchParams, ClutchState};
 use dht_fmi::{interface, DefaultExperiment, EventLog, FmuModel, Variable};
-use driveline::{DrivelineParams, DrivelineState, Link, Loads, Segments, Solution};
+use driveline::{DrivelineParams, DrivelineState, Link, Loads, Segments, Solution, Substep};
 use energy::EnergyState;
 use engine::{EngineParams, EngineState};
 use motor::{MotorParams, MotorState};
 use serde::{Deserialize, Serialize};
-use synchronizer::{SyncAction, SyncParams, SyncState};
+use synchronizer::{SyncAction, SyncInputs, SyncParams, SyncState};
 use vehicle::{VehicleParams, VehicleState};
 
 /// All parameters of the plant (each one is an FMI parameter; sources in
@@ -298,7 +298,8 @@ impl DhtPlant {
         let seg = &self.seg;
         let p = &self.p.sync;
         let from = st.sync.target;
-        match st.sync.begin_substep(p, cmd, st.drive.w2, st.drive.w3, st.t_sync, h) {
+        let at = SyncInputs { cmd, w_in: st.drive.w2, w_out: st.drive.w3, t_through: st.t_sync };
+        match st.sync.begin_substep(p, &at, h) {
             SyncAction::Stay => {}
             SyncAction::Disengage => log.event(format_args!("t={t:.4} s: synchronizer to neutral (from gear {from})")),
             SyncAction::Held { torque } => {
@@ -406,17 +407,18 @@ impl DhtPlant {
         let cap_s = cl.cap_static(&p.clutch);
         let mut mode = cl.trial_mode(&p.clutch, st0.w1 - st0.w2);
         let slip_link = |dir: i8| Link { locked: false, t_c: dir as f64 * cap_d, ratio, cone };
+        let step = Substep { start: st0, loads, h };
         let mut sol: Solution = match mode {
-            ClutchMode::Open => driveline::solve(&seg, &d, &st0, &loads, &Link { locked: false, t_c: 0.0, ratio, cone }, h),
-            ClutchMode::Slip(dir) => driveline::solve(&seg, &d, &st0, &loads, &slip_link(dir), h),
+            ClutchMode::Open => driveline::solve(&seg, &d, &step, &Link { locked: false, t_c: 0.0, ratio, cone }),
+            ClutchMode::Slip(dir) => driveline::solve(&seg, &d, &step, &slip_link(dir)),
             ClutchMode::Locked => {
-                let s = driveline::solve(&seg, &d, &st0, &loads, &Link { locked: true, t_c: 0.0, ratio, cone }, h);
+                let s = driveline::solve(&seg, &d, &step, &Link { locked: true, t_c: 0.0, ratio, cone });
                 if s.t_c.abs() <= cap_s {
                     s
                 } else {
                     let dir = if s.t_c > 0.0 { 1 } else { -1 };
                     mode = ClutchMode::Slip(dir);
-                    driveline::solve(&seg, &d, &st0, &loads, &slip_link(dir), h)
+                    driveline::solve(&seg, &d, &step, &slip_link(dir))
                 }
             }
         };

@@ -107,6 +107,19 @@ pub struct SyncState {
 /// Time tolerance of the phase timers [s].
 const T_EPS: f64 = 1e-9;
 
+/// What the synchronizer sees at the start of a substep.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SyncInputs {
+    /// The command as it reaches the TCU (a gear, 0 neutral).
+    pub cmd: i32,
+    /// Input shaft speed [rad/s].
+    pub w_in: f64,
+    /// Output shaft speed [rad/s].
+    pub w_out: f64,
+    /// Torque S0 carried in the last substep [N.m].
+    pub t_through: f64,
+}
+
 /// What the synchronizer does at the start of a substep.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum SyncAction {
@@ -165,9 +178,9 @@ impl SyncState {
     }
 
     /// Advance the phases at the start of a substep of length `h` [s] for
-    /// the command `cmd`, the shaft speeds `w_in`, `w_out` [rad/s] and the
-    /// torque `t_through` [N.m] S0 carried in the last substep.
-    pub fn begin_substep(&mut self, p: &SyncParams, cmd: i32, w_in: f64, w_out: f64, t_through: f64, h: f64) -> SyncAction {
+    /// what S0 sees then (`at`).
+    pub fn begin_substep(&mut self, p: &SyncParams, at: &SyncInputs, h: f64) -> SyncAction {
+        let SyncInputs { cmd, w_in, w_out, t_through } = *at;
         let cmd = if p.ratio(cmd).is_some() { cmd } else { 0 };
         match self.phase {
             SyncPhase::Engaged => {
@@ -259,6 +272,11 @@ pub fn merge(j_in: f64, w_in: f64, j_out: f64, w_out: f64, r: f64) -> (f64, f64)
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// What S0 sees: command, input and output shaft speeds [rad/s], torque through it [N.m].
+    fn at(cmd: i32, w_in: f64, w_out: f64, t_through: f64) -> SyncInputs {
+        SyncInputs { cmd, w_in, w_out, t_through }
+    }
     use crate::DhtPlant;
     use dht_fmi::{FmuModel, NoLog};
 
@@ -268,14 +286,14 @@ mod tests {
         let w_out = 100.0;
         let r = p.ratio_gear1;
         let mut s = SyncState::at_start(0);
-        assert_eq!(s.begin_substep(&p, 1, r * w_out + 21.0 * RPM, w_out, 0.0, 1e-3), SyncAction::Stay);
-        assert_eq!(s.begin_substep(&p, 1, r * w_out - 21.0 * RPM, w_out, 0.0, 1e-3), SyncAction::Stay);
-        assert_eq!(s.begin_substep(&p, 1, r * w_out + 19.0 * RPM, w_out, 0.0, 1e-3), SyncAction::Merge { gear: 1, ratio: r, engaged: true });
+        assert_eq!(s.begin_substep(&p, &at(1, r * w_out + 21.0 * RPM, w_out, 0.0), 1e-3), SyncAction::Stay);
+        assert_eq!(s.begin_substep(&p, &at(1, r * w_out - 21.0 * RPM, w_out, 0.0), 1e-3), SyncAction::Stay);
+        assert_eq!(s.begin_substep(&p, &at(1, r * w_out + 19.0 * RPM, w_out, 0.0), 1e-3), SyncAction::Merge { gear: 1, ratio: r, engaged: true });
         assert_eq!(s.gear(), 1);
-        assert_eq!(s.begin_substep(&p, 1, 0.0, w_out, 500.0, 1e-3), SyncAction::Stay);
-        assert_eq!(s.begin_substep(&p, 0, 0.0, w_out, 500.0, 1e-3), SyncAction::Disengage);
+        assert_eq!(s.begin_substep(&p, &at(1, 0.0, w_out, 500.0), 1e-3), SyncAction::Stay);
+        assert_eq!(s.begin_substep(&p, &at(0, 0.0, w_out, 500.0), 1e-3), SyncAction::Disengage);
         let mut g1 = SyncState::at_start(1);
-        assert_eq!(g1.begin_substep(&p, 2, 0.0, w_out, 0.0, 1e-3), SyncAction::Disengage);
+        assert_eq!(g1.begin_substep(&p, &at(2, 0.0, w_out, 0.0), 1e-3), SyncAction::Disengage);
     }
 
     /// Realistic default: travel, then the cone, then the dog; leaving gear
@@ -287,27 +305,27 @@ mod tests {
         let (w_in, w_out) = (100.0 * p.ratio_gear1 + 10.0, 100.0);
         let mut n = 0;
         while s.phase != SyncPhase::Cone {
-            s.begin_substep(&p, 1, w_in, w_out, 0.0, 1e-3);
+            s.begin_substep(&p, &at(1, w_in, w_out, 0.0), 1e-3);
             n += 1;
         }
         assert_eq!(n, (p.t_travel / 1e-3).round() as usize + 1);
         assert_eq!(s.cone_torque(&p), Some((p.ratio_gear1, p.t_cone)));
-        let a = s.begin_substep(&p, 1, 100.0 * p.ratio_gear1 + 0.5 * p.dn_sync * RPM, w_out, 0.0, 1e-3);
+        let a = s.begin_substep(&p, &at(1, 100.0 * p.ratio_gear1 + 0.5 * p.dn_sync * RPM, w_out, 0.0), 1e-3);
         assert_eq!(a, SyncAction::Merge { gear: 1, ratio: p.ratio_gear1, engaged: false });
         assert_eq!(s.gear(), 0, "dog engaging: not reported yet");
         let mut m = 0;
         while s.gear() == 0 {
-            s.begin_substep(&p, 1, 0.0, 0.0, 0.0, 1e-3);
+            s.begin_substep(&p, &at(1, 0.0, 0.0, 0.0), 1e-3);
             m += 1;
         }
         assert_eq!(m, (p.t_dog / 1e-3).round() as usize);
-        assert_eq!(s.begin_substep(&p, 0, 0.0, 0.0, 50.0, 1e-3), SyncAction::Held { torque: 50.0 });
+        assert_eq!(s.begin_substep(&p, &at(0, 0.0, 0.0, 50.0), 1e-3), SyncAction::Held { torque: 50.0 });
         for _ in 0..100 {
-            assert_eq!(s.begin_substep(&p, 0, 0.0, 0.0, 50.0, 1e-3), SyncAction::Stay);
+            assert_eq!(s.begin_substep(&p, &at(0, 0.0, 0.0, 50.0), 1e-3), SyncAction::Stay);
         }
         assert_eq!(s.gear(), 1);
         let mut k = 0;
-        while s.begin_substep(&p, 0, 0.0, 0.0, 0.5 * p.t_release, 1e-3) != SyncAction::Disengage {
+        while s.begin_substep(&p, &at(0, 0.0, 0.0, 0.5 * p.t_release), 1e-3) != SyncAction::Disengage {
             k += 1;
         }
         assert_eq!(k + 1, (p.t_out / 1e-3).round() as usize);

@@ -539,6 +539,9 @@ fn record_columns(p: FetchedOutputs, c: FetchedOutputs) -> (Vec<String>, Vec<Str
 pub struct Cosim {
     pub plant: Instance,
     pub ctrl: Instance,
+    /// The FMU files the instances come from.
+    pub plant_path: PathBuf,
+    pub controller_path: PathBuf,
     pub connections: Vec<Connection>,
     pub warnings: Vec<String>,
     pub road_load: RoadLoad,
@@ -610,6 +613,8 @@ impl Cosim {
         Ok(Cosim {
             plant,
             ctrl,
+            plant_path: plant_path.to_path_buf(),
+            controller_path: controller_path.to_path_buf(),
             connections,
             warnings,
             road_load,
@@ -771,22 +776,14 @@ pub fn simulate(plant_path: &Path, controller_path: &Path, cycle: &Cycle, t_stop
     }
     let t_setup = Instant::now();
     let mut cs = Cosim::new(plant_path, controller_path, opts.debug_logging)?;
-    run_instances(&mut cs, plant_path, controller_path, cycle, t_stop, opts, t_setup)
+    run_instances(&mut cs, cycle, t_stop, opts, t_setup)
 }
 
 /// Initialize the instances of `cs` (freshly instantiated, or after
 /// fmi2Reset), run them from t = 0 to `t_stop` and terminate them; the body
 /// of [`simulate`], for masters that keep their instances between runs
 /// (`dht-master serve`). `t_setup` is when the setup began.
-pub fn run_instances(
-    cs: &mut Cosim,
-    plant_path: &Path,
-    controller_path: &Path,
-    cycle: &Cycle,
-    t_stop: f64,
-    opts: &Options,
-    t_setup: Instant,
-) -> Result<SimResult, String> {
+pub fn run_instances(cs: &mut Cosim, cycle: &Cycle, t_stop: f64, opts: &Options, t_setup: Instant) -> Result<SimResult, String> {
     let h = opts.h;
     let n = step_count(t_stop, h);
     if n == 0 {
@@ -830,12 +827,12 @@ pub fn run_instances(
         eprintln!("dht-master: warning: fmi2Terminate failed: {e}");
     }
 
-    let controller_name = controller_path.file_stem().and_then(|s| s.to_str()).unwrap_or("controller").to_string();
+    let controller_name = cs.controller_path.file_stem().and_then(|s| s.to_str()).unwrap_or("controller").to_string();
     Ok(SimResult {
         record: Record { time: record_times, v_target: vt, real_names: cs.real_names.clone(), int_names: cs.int_names.clone(), reals, ints },
         h,
-        plant_path: absolute(plant_path),
-        controller_path: absolute(controller_path),
+        plant_path: absolute(&cs.plant_path),
+        controller_path: absolute(&cs.controller_path),
         controller_name,
         connections: cs.connections.clone(),
         warnings: cs.warnings.clone(),

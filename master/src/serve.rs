@@ -189,7 +189,7 @@ impl Server {
             jacobi: req.jacobi,
             ..Options::default()
         };
-        let result = cosim::run_instances(&mut cs, &req.plant, &req.controller, &cycle, t_stop, &opts, t_setup)?;
+        let result = cosim::run_instances(&mut cs, &cycle, t_stop, &opts, t_setup)?;
         // kept only after a run that ended well (an instance after fmi2Error is freed)
         self.pairs.insert(key, cs);
         Ok(Outcome { result, reused })
