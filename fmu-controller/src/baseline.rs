@@ -18,7 +18,8 @@
 //! Gear shifts in hybrid synchronize the input shaft with a fixed-gain PI on
 //! the ISG (S0 in neutral, C0 locked) while the TM carries the demand.
 
-use crate::controller::{redistribute, CommonParams, ControllerInputs, Core, Strategy};
+use crate::clutch_pressure::Level;
+use crate::controller::{redistribute, CommonParams, ControllerInputs, Core, ShaftSync, Strategy};
 use crate::mode::Mode;
 use crate::split;
 use serde::{Deserialize, Serialize};
@@ -87,7 +88,7 @@ impl Strategy for Baseline {
                     self.st.i_eng = self.p.t_eng_start;
                 }
                 core.cmd.t_eng = self.p.t_eng_start;
-                core.clutch.crank(&p.clutch, &p.crank, self.p.p_crank_frac, self.p.p_crank_rate, u.bus.w_eng, h);
+                core.clutch.crank(&p.clutch, &p.crank, Level { frac: self.p.p_crank_frac, rate_frac: self.p.p_crank_rate }, u.bus.w_eng, h);
             }
             Mode::SpeedRegulation | Mode::ClutchLock | Mode::SyncEngage => {
                 // fixed-gain PI on the engine speed toward w_in
@@ -98,7 +99,7 @@ impl Strategy for Baseline {
                 }
                 core.cmd.t_eng = (self.p.kp_eng * e + self.st.i_eng).clamp(0.0, self.p.t_eng_pi_max);
                 if core.mode == Mode::SpeedRegulation {
-                    core.clutch.crank(&p.clutch, &p.crank, self.p.p_crank_frac, self.p.p_crank_rate, u.bus.w_eng, h);
+                    core.clutch.crank(&p.clutch, &p.crank, Level { frac: self.p.p_crank_frac, rate_frac: self.p.p_crank_rate }, u.bus.w_eng, h);
                 } else {
                     core.clutch.update(&p.clutch, p.ramp.p_lock_frac, p.ramp.p_lock_rate, h);
                 }
@@ -117,7 +118,8 @@ impl Strategy for Baseline {
         core.cmd.t_brake = t.t_brake;
     }
 
-    fn isg_sync(&mut self, core: &Core, p: &CommonParams, u: &ControllerInputs, dw2: f64, start: bool, h: f64) -> f64 {
+    fn isg_sync(&mut self, core: &Core, p: &CommonParams, u: &ControllerInputs, sync: ShaftSync, h: f64) -> f64 {
+        let ShaftSync { dw2, start } = sync;
         if start {
             self.st.i_isg = core.cmd.t_isg;
         }

@@ -132,6 +132,14 @@ impl CrankParams {
     }
 }
 
+/// A pressure level the command moves to: `frac` of p_max at `rate_frac`
+/// [fraction of p_max per s] (infinite: a step).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Level {
+    pub frac: f64,
+    pub rate_frac: f64,
+}
+
 /// Pressure command state.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
 pub struct State {
@@ -175,13 +183,14 @@ impl State {
         self.p_cmd
     }
 
-    /// Crank pressure with adaptation: toward the strategy's crank level
-    /// `frac` at `rate_frac` (as [`State::update`]); once the command is at
+    /// Crank pressure with adaptation: toward the strategy's crank `level`
+    /// (as [`State::update`]); once the command is at
     /// that level, if the measured engine speed `w_eng` [rad/s] is still
     /// below `c.n_turn` after `c.t_wait`, the target rises at `c.rate` up to
     /// `c.frac_max` while the engine does not turn and holds while it turns.
     /// Returns the command [Pa].
-    pub fn crank(&mut self, p: &Params, c: &CrankParams, frac: f64, rate_frac: f64, w_eng: f64, h: f64) -> f64 {
+    pub fn crank(&mut self, p: &Params, c: &CrankParams, level: Level, w_eng: f64, h: f64) -> f64 {
+        let Level { frac, rate_frac } = level;
         if !self.cranking {
             self.cranking = true;
             self.adapted = false;
@@ -229,7 +238,7 @@ mod tests {
     /// Samples of 10 ms until the adapted target reaches `frac`.
     fn run_crank(s: &mut State, w_eng: impl Fn(usize) -> f64, n: usize) -> Vec<f64> {
         let (p, c) = (Params::default(), CrankParams::default());
-        (0..n).map(|k| s.crank(&p, &c, 0.10, f64::INFINITY, w_eng(k), 0.01) / p.p_max).collect()
+        (0..n).map(|k| s.crank(&p, &c, Level { frac: 0.10, rate_frac: f64::INFINITY }, w_eng(k), 0.01) / p.p_max).collect()
     }
 
     #[test]
@@ -272,12 +281,12 @@ mod tests {
         // wait runs from there
         let mut last = 0.0;
         for k in 0..24 {
-            last = s.crank(&p, &c, 0.12, 1.0, 0.0, 0.01) / p.p_max;
+            last = s.crank(&p, &c, Level { frac: 0.12, rate_frac: 1.0 }, 0.0, 0.01) / p.p_max;
             assert!(last <= 0.12 + 1e-12, "k {k}: {last}");
         }
         assert!((last - 0.12).abs() < 1e-9);
         for _ in 0..4 {
-            last = s.crank(&p, &c, 0.12, 1.0, 0.0, 0.01) / p.p_max;
+            last = s.crank(&p, &c, Level { frac: 0.12, rate_frac: 1.0 }, 0.0, 0.01) / p.p_max;
         }
         assert!(last > 0.12);
     }

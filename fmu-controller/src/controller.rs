@@ -314,10 +314,18 @@ pub trait Strategy: Default + Clone + Send + Serialize + DeserializeOwned + 'sta
     /// Commands of the E-to-H stages 2..6 (`core.mode`), written into
     /// `core.cmd` and `core.clutch`; set `core.redistributed` in stage 6.
     fn e2h_step(&mut self, core: &mut Core, p: &CommonParams, u: &ControllerInputs, h: f64);
-    /// ISG torque [N.m] that brings `dw2 = w_in - ig*w_out` [rad/s] to zero
-    /// with S0 in neutral and C0 locked (gear shifts); `start` on the first
-    /// sample of a synchronization.
-    fn isg_sync(&mut self, core: &Core, p: &CommonParams, u: &ControllerInputs, dw2: f64, start: bool, h: f64) -> f64;
+    /// ISG torque [N.m] that brings the slip `sync.dw2` to zero with S0 in
+    /// neutral and C0 locked (gear shifts).
+    fn isg_sync(&mut self, core: &Core, p: &CommonParams, u: &ControllerInputs, sync: ShaftSync, h: f64) -> f64;
+}
+
+/// A synchronization of the input shaft to a gear (shifts).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ShaftSync {
+    /// Slip across S0, `w_in - ig*w_out` [rad/s].
+    pub dw2: f64,
+    /// The first sample of the synchronization.
+    pub start: bool,
 }
 
 impl Core {
@@ -683,7 +691,7 @@ impl<S: Strategy> Controller<S> {
             self.core.cmd.t_isg = if self.core.shift_phase == ShiftPhase::Engage {
                 isg_engage_hold(&self.core, &p, &u, g, h)
             } else {
-                self.s.isg_sync(&self.core, &p, &u, dw2, start, h)
+                self.s.isg_sync(&self.core, &p, &u, ShaftSync { dw2, start }, h)
             };
             let near = dw2.abs() < p.mode.dn_s0 * RPM;
             if near {

@@ -44,7 +44,8 @@
 //! synchronization (with C0 locked: `b0_locked`).
 
 use crate::adrc;
-use crate::controller::{isg_engage_hold, redistribute_at, CommonParams, ControllerInputs, Core, Redistribution, Strategy};
+use crate::clutch_pressure::Level;
+use crate::controller::{isg_engage_hold, redistribute_at, CommonParams, ControllerInputs, Core, Redistribution, ShaftSync, Strategy};
 use crate::driveline::{rate_limit, RPM};
 use crate::fuzzy_pi;
 use crate::mode::Mode;
@@ -174,15 +175,18 @@ pub struct Coordinated {
     pub st: State,
 }
 
-impl Coordinated {
-    /// ISG torque from the ADRC tracking `setpoint` for dw2 [rad/s].
-    fn adrc_isg(&mut self, p: &CommonParams, u: &ControllerInputs, dw2: f64, setpoint: f64, h: f64) -> f64 {
-        let r = self.p.adrc.r;
-        self.adrc_isg_r(p, u, dw2, setpoint, r, h)
-    }
+/// Where the ADRC's tracking differentiator leads the slip: the setpoint
+/// [rad/s] and the TD speed factor r [rad/s^3] it gets there with.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct TdTarget {
+    setpoint: f64,
+    r: f64,
+}
 
-    /// As [`Self::adrc_isg`] with TD speed factor `r`.
-    fn adrc_isg_r(&mut self, p: &CommonParams, u: &ControllerInputs, dw2: f64, setpoint: f64, r: f64, h: f64) -> f64 {
+impl Coordinated {
+    /// ISG torque from the ADRC bringing dw2 [rad/s] to the target.
+    fn adrc_isg(&mut self, p: &CommonParams, u: &ControllerInputs, dw2: f64, target: TdTarget, h: f64) -> f64 {
+        let TdTarget { setpoint, r } = target;
         let dl = &p.driveline;
         let mut ap = self.p.adrc;
         ap.r = r;
@@ -273,8 +277,8 @@ impl Strategy for Coordinated {
                 if !self.st.adrc_on {
                     self.start_adrc(dw2, core.cmd.t_isg);
                 }
-                core.clutch.crank(&p.clutch, &p.crank, self.p.p_crank_frac, f64::INFINITY, u.bus.w_eng, h);
-                core.cmd.t_isg = self.adrc_isg_r(p, u, dw2, dw2_crank, self.p.r_crank, h);
+                core.clutch.crank(&p.clutch, &p.crank, Level { frac: self.p.p_crank_frac, rate_frac: f64::INFINITY }, u.bus.w_eng, h);
+                core.cmd.t_isg = self.adrc_isg(p, u, dw2, TdTarget { setpoint: dw2_crank, r: self.p.r_crank }, h);
             }
             Mode::SpeedRegulation => {
                 if !self.st.adrc_on {
@@ -283,8 +287,8 @@ impl Strategy for Coordinated {
                 core.cmd.t_eng = self.st.fuzzy.update(&self.p.fuzzy, u.bus.w_in - u.bus.w_eng, 0.0, h);
                 // the crank level (adapted in stage 2 if the engine was slow
                 // to turn) is held until C0 locks
-                core.clutch.crank(&p.clutch, &p.crank, self.p.p_crank_frac, f64::INFINITY, u.bus.w_eng, h);
-                core.cmd.t_isg = self.adrc_isg_r(p, u, dw2, dw2_crank, self.p.r_crank, h);
+                core.clutch.crank(&p.clutch, &p.crank, Level { frac: self.p.p_crank_frac, rate_frac: f64::INFINITY }, u.bus.w_eng, h);
+                core.cmd.t_isg = self.adrc_isg(p, u, dw2, TdTarget { setpoint: dw2_crank, r: self.p.r_crank }, h);
             }
             Mode::ClutchLock => {
                 if std::mem::take(&mut self.st.engaging) {
@@ -294,7 +298,7 @@ impl Strategy for Coordinated {
                 core.cmd.t_eng = self.st.fuzzy.update(&self.p.fuzzy, w_ref - u.bus.w_eng, 0.0, h);
                 core.clutch.update(&p.clutch, p.ramp.p_lock_frac, p.ramp.p_lock_rate, h);
                 let sp = if u.bus.clutch_state == ClutchState::Locked { 0.0 } else { dw2_crank };
-                core.cmd.t_isg = self.adrc_isg(p, u, dw2, sp, h);
+                core.cmd.t_isg = self.adrc_isg(p, u, dw2, TdTarget { setpoint: sp, r: self.p.adrc.r }, h);
             }
             Mode::SyncEngage => {
                 self.st.engaging = true;
@@ -332,11 +336,12 @@ impl Strategy for Coordinated {
         core.cmd.t_brake = f.t_brake;
     }
 
-    fn isg_sync(&mut self, core: &Core, p: &CommonParams, u: &ControllerInputs, dw2: f64, start: bool, h: f64) -> f64 {
+    fn isg_sync(&mut self, core: &Core, p: &CommonParams, u: &ControllerInputs, sync: ShaftSync, h: f64) -> f64 {
+        let ShaftSync { dw2, start } = sync;
         self.st.delay_offset = core.delay_offset(p);
         if start {
             self.start_adrc(dw2, core.cmd.t_isg);
         }
-        self.adrc_isg(p, u, dw2, 0.0, h)
+        self.adrc_isg(p, u, dw2, TdTarget { setpoint: 0.0, r: self.p.adrc.r }, h)
     }
 }
