@@ -392,6 +392,17 @@ pub fn gear_for_speed(p: &mode::Params, v: f64) -> i32 {
     }
 }
 
+/// Margin of the engine torque's arrival test [N.m]: the spread of the
+/// engine's friction between idle and about 2300 r/min around a constant
+/// estimate (see [`redistribute_at`]).
+const ENG_ARRIVED_MARGIN_NM: f64 = 3.0;
+
+/// Mode 8: the engine counts as out when the model's torque is below this
+/// [N.m] with the request ramped out ...
+const ENG_OUT_TORQUE_NM: f64 = 5.0;
+/// ... or this long [s] after the mode began.
+const ENG_OUT_MAX_S: f64 = 1.0;
+
 /// Torque redistribution toward the hybrid split (stage 6 and shift
 /// reload) at the shared rates of [`RampParams`]: see [`redistribute_at`]
 /// with `eng_tol = 0`.
@@ -443,7 +454,7 @@ pub fn redistribute_at(core: &mut Core, p: &CommonParams, u: &ControllerInputs, 
     core.cmd.ign = true;
     core.cmd.sync = gear;
     let arrived = if eng_tol > 0.0 {
-        (u.bus.t_eng - (tgt.t_eng - eng_loss)).abs() <= eng_tol * tgt.t_eng.abs() + 3.0
+        (u.bus.t_eng - (tgt.t_eng - eng_loss)).abs() <= eng_tol * tgt.t_eng.abs() + ENG_ARRIVED_MARGIN_NM
     } else {
         ((u.bus.t_eng - core.t_eng_prev) / h).abs() < p.ramp.t_eng_settle_rate
     };
@@ -750,7 +761,7 @@ impl<S: Strategy> Controller<S> {
         // model says its torque has decayed (not from the report, which may
         // carry compression pulses); the fuel cut is latched for the rest of
         // the mode, so the engine never fires again on the way out
-        let out = (c.cmd.t_eng <= 0.0 && c.eng_model.torque < 5.0) || c.crank_aborted || c.t_in_mode > 1.0;
+        let out = (c.cmd.t_eng <= 0.0 && c.eng_model.torque < ENG_OUT_TORQUE_NM) || c.crank_aborted || c.t_in_mode > ENG_OUT_MAX_S;
         c.fuel_cut |= out;
         if c.fuel_cut {
             c.cmd.ign = false;

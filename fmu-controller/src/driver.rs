@@ -14,6 +14,15 @@
 
 use serde::{Deserialize, Serialize};
 
+/// Gravitational acceleration [m/s^2].
+const G_MS2: f64 = 9.81;
+/// Speed [m/s] below which the rolling resistance of the road-load model
+/// fades to zero (no resistance at rest), and below which the reference
+/// speed counts as standstill.
+const V_ROLL_FADE_MS: f64 = 0.05;
+/// Target speed [m/s] that counts as a stop.
+const V_TARGET_STOP_MS: f64 = 1e-3;
+
 /// Driver parameters.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Params {
@@ -85,7 +94,8 @@ impl Params {
     /// Road-load force [N] at speed `v` [m/s] (flat road).
     #[inline]
     pub fn road_load(&self, v: f64) -> f64 {
-        let roll = if v > 0.05 { self.m_kg * 9.81 * self.f_roll } else { self.m_kg * 9.81 * self.f_roll * (v / 0.05).max(0.0) };
+        let full = self.m_kg * G_MS2 * self.f_roll;
+        let roll = if v > V_ROLL_FADE_MS { full } else { full * (v / V_ROLL_FADE_MS).max(0.0) };
         roll + 0.5 * self.rho_air * self.cda_m2 * v * v.abs()
     }
 }
@@ -142,7 +152,7 @@ impl State {
             self.v_ref = 0.0;
             self.a_ref = self.a_ref.max(0.0);
         }
-        let standstill = v_target <= 1e-3 && self.v_ref < 0.05;
+        let standstill = v_target <= V_TARGET_STOP_MS && self.v_ref < V_ROLL_FADE_MS;
         if standstill {
             self.v_ref = 0.0;
             self.a_ref = 0.0;

@@ -44,10 +44,17 @@ pub const RULES_KI: [[usize; 7]; 7] = [
     [ZO, ZO, PS, PM, PM, PB, PB],
 ];
 
+/// Half width of the universe of discourse [-6, 6] of e, ec and the
+/// outputs (paper section 3.2).
+pub const UNIVERSE: f64 = 6.0;
+
+/// Grid step of the centroid over the universe.
+const CENTROID_STEP: f64 = 0.1;
+
 /// Membership of `x` in set `k` (0..7) of the universe [-6, 6].
 #[inline]
 pub fn membership(k: usize, x: f64) -> f64 {
-    let c = -6.0 + 2.0 * k as f64;
+    let c = -UNIVERSE + 2.0 * k as f64;
     if (k == NB && x <= c) || (k == PB && x >= c) {
         return 1.0;
     }
@@ -58,8 +65,8 @@ pub fn membership(k: usize, x: f64) -> f64 {
 /// `xe`, `xec` are already on the universe. Returns the crisp output in
 /// [-6, 6] (0 when no rule fires).
 pub fn infer(rules: &[[usize; 7]; 7], xe: f64, xec: f64) -> f64 {
-    let xe = xe.clamp(-6.0, 6.0);
-    let xec = xec.clamp(-6.0, 6.0);
+    let xe = xe.clamp(-UNIVERSE, UNIVERSE);
+    let xec = xec.clamp(-UNIVERSE, UNIVERSE);
     // clip level of each output set: max over rules of min(mu_e, mu_ec)
     let mut clip = [0.0f64; 7];
     for (i, row) in rules.iter().enumerate() {
@@ -81,8 +88,9 @@ pub fn infer(rules: &[[usize; 7]; 7], xe: f64, xec: f64) -> f64 {
     // centroid of the aggregated set on a 0.1 grid of [-6, 6]
     let mut num = 0.0;
     let mut den = 0.0;
-    for n in 0..=120 {
-        let d = -6.0 + 0.1 * n as f64;
+    let steps = (2.0 * UNIVERSE / CENTROID_STEP).round() as usize;
+    for n in 0..=steps {
+        let d = -UNIVERSE + CENTROID_STEP * n as f64;
         let mut mu = 0.0f64;
         for (k, &c) in clip.iter().enumerate() {
             if c > 0.0 {

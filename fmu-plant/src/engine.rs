@@ -62,6 +62,14 @@ pub struct EngineParams {
     pub fault_no_fire: bool,
 }
 
+/// Speeds beyond this many `w_breakaway` leave the breakaway term out of
+/// the friction (it has decayed to e^-30 of its size) [-].
+const BREAKAWAY_DECAY_LENGTHS: f64 = 30.0;
+
+/// Times after ignition beyond this many `tau_surge` leave the start surge
+/// out of the torque (it has decayed to e^-20 of its size) [-].
+const SURGE_DECAY_LENGTHS: f64 = 20.0;
+
 impl EngineParams {
     /// Magnitude of the friction torque [N.m] at speed `w` [rad/s].
     #[inline]
@@ -69,7 +77,7 @@ impl EngineParams {
         let wa = w.abs();
         let mut c = self.t_fric0 + self.c_fric * wa;
         let excess = self.t_breakaway - self.t_fric0;
-        if excess > 0.0 && wa < 30.0 * self.w_breakaway {
+        if excess > 0.0 && wa < BREAKAWAY_DECAY_LENGTHS * self.w_breakaway {
             c += excess * (-wa / self.w_breakaway).exp();
         }
         c
@@ -166,7 +174,7 @@ impl EngineState {
             self.t_lag = lag_step(self.t_lag, req, p.tau, h);
             let mut tc = self.t_lag;
             let age = t - self.t_fire;
-            if p.tau_surge > 0.0 && age < 20.0 * p.tau_surge {
+            if p.tau_surge > 0.0 && age < SURGE_DECAY_LENGTHS * p.tau_surge {
                 tc += p.t_surge * (-age / p.tau_surge).exp();
             }
             if w > p.n_max * RPM {

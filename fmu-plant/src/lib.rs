@@ -147,6 +147,10 @@ impl Default for PlantParams {
     }
 }
 
+/// Bound of a motor torque request as received [N.m]: far beyond any
+/// machine (each motor then limits it to its own torque and power curve).
+const MOTOR_REQ_BOUND_NM: f64 = 1e6;
+
 /// Inputs set by the controller: the interface's [`interface::Commands`]
 /// (SI units; see docs/interface.md).
 pub type PlantInputs = interface::Commands;
@@ -271,12 +275,11 @@ impl DhtPlant {
         let p = &self.p;
         let old = self.s.u;
         let u = self.u;
-        let big = 1e6;
         let mut c = PlantInputs {
             t_eng_req: sanitize(u.t_eng_req, old.t_eng_req, 0.0, p.engine.t_max),
             ign_enable: u.ign_enable,
-            t_isg_req: sanitize(u.t_isg_req, old.t_isg_req, -big, big),
-            t_tm_req: sanitize(u.t_tm_req, old.t_tm_req, -big, big),
+            t_isg_req: sanitize(u.t_isg_req, old.t_isg_req, -MOTOR_REQ_BOUND_NM, MOTOR_REQ_BOUND_NM),
+            t_tm_req: sanitize(u.t_tm_req, old.t_tm_req, -MOTOR_REQ_BOUND_NM, MOTOR_REQ_BOUND_NM),
             p_clutch_cmd: sanitize(u.p_clutch_cmd, old.p_clutch_cmd, 0.0, p.clutch.p_max),
             sync_cmd: u.sync_cmd,
             t_brake_req: sanitize(u.t_brake_req, old.t_brake_req, 0.0, f64::MAX),
