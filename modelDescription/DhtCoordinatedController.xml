@@ -704,8 +704,8 @@
       <Real declaredType="AngularJerk" unit="rad/s3" min="1.0" max="10000000.0" start="30000.0"/>
     </ScalarVariable>
     <!-- 133 -->
-    <ScalarVariable name="eng_sync_assist" valueReference="236" description="1: once C0 is locked the fuzzy PI drives the engine toward ig*w_out (helps the ISG synchronize); 0: toward w_in" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" max="1.0" start="1.0"/>
+    <ScalarVariable name="eng_sync_assist" valueReference="236" description="true: once C0 is locked the fuzzy PI drives the engine toward ig*w_out (helps the ISG synchronize); false: toward w_in" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
     </ScalarVariable>
     <!-- 134 -->
     <ScalarVariable name="T_eng_redist_rate" valueReference="237" description="engine request rate in stage 6 (the TM fills from the engine torque report)" causality="parameter" variability="fixed" initial="exact">

@@ -92,12 +92,12 @@ pub struct Params {
     pub t_unload_max: f64,
     /// Engine assists the stage-4 synchronization: once C0 is locked the
     /// fuzzy PI regulates w_eng toward the speed the gear needs, ig*w_out
-    /// (1), instead of w_in (0). Default 1: the engine's torque adds to the
+    /// (true), instead of w_in (false). Default true: the engine's torque adds to the
     /// ISG's in accelerating the locked input shaft, and the engine enters
     /// stage 6 already loaded (paper 3.4: "due to the existence of automatic
     /// speed regulation control, the speed of the three-stage engine was
     /// accelerated").
-    pub eng_sync_assist: f64,
+    pub eng_sync_assist: bool,
     /// Engine request rate in stage 6 [N.m/s]. Default 800 (the shared
     /// hybrid rate is 600): the TM fills demand minus the engine torque the
     /// engine model expects when the TM command acts and the ISG command, so
@@ -117,14 +117,6 @@ pub struct Params {
     pub t_eng_loss_est: f64,
 }
 
-impl Params {
-    /// `eng_sync_assist` as the switch it is (the FMI parameter is a Real,
-    /// 1 on, 0 off).
-    pub fn eng_sync_assist(&self) -> bool {
-        self.eng_sync_assist > 0.5
-    }
-}
-
 impl Default for Params {
     fn default() -> Self {
         let dl = crate::driveline::Params::default();
@@ -140,7 +132,7 @@ impl Default for Params {
             t_eng_start: 20.0,
             t_isg_neutral_tol: 2.0,
             t_unload_max: 0.3,
-            eng_sync_assist: 1.0,
+            eng_sync_assist: true,
             t_eng_redist_rate: 800.0,
             t_eng_done_tol: 0.1,
             t_eng_loss_est: 15.0,
@@ -294,7 +286,7 @@ impl Strategy for Coordinated {
                 if std::mem::take(&mut self.st.engaging) {
                     self.start_adrc(dw2, core.cmd.t_isg);
                 }
-                let w_ref = if u.bus.clutch_state == ClutchState::Locked && self.p.eng_sync_assist() { ig * u.bus.w_out } else { u.bus.w_in };
+                let w_ref = if u.bus.clutch_state == ClutchState::Locked && self.p.eng_sync_assist { ig * u.bus.w_out } else { u.bus.w_in };
                 core.cmd.t_eng = self.st.fuzzy.update(&self.p.fuzzy, w_ref - u.bus.w_eng, 0.0, h);
                 core.clutch.update(&p.clutch, p.ramp.p_lock_frac, p.ramp.p_lock_rate, h);
                 let sp = if u.bus.clutch_state == ClutchState::Locked { 0.0 } else { dw2_crank };

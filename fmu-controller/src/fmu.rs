@@ -163,7 +163,7 @@ static COORDINATED_VARS: &[Variable<CoordinatedController>] = controller_vars![
     rp!("T_isg_neutral_tol", 246, "N.m", 0.0, 500.0, "stage 2: S0 is commanded to neutral once the ISG's own torque report is below this (the TM has taken its share over)", s.p.t_isg_neutral_tol),
     rp!("t_unload_max", 247, "s", 0.0, 10.0, "stage 2: S0 is commanded to neutral after this long even if the ISG report is not yet low (fallback: the dog stays in until the torque through S0 is small)", s.p.t_unload_max),
     rp!("adrc_r_crank", 240, "rad/s3", 1.0, 10000000.0, "ADRC TD speed factor r in stages 2-3 (S0 neutral, C0 slipping: the light input shaft is brought down to n_in_crank fast to cut slip work)", s.p.r_crank),
-    rp!("eng_sync_assist", 236, "", 0.0, 1.0, "1: once C0 is locked the fuzzy PI drives the engine toward ig*w_out (helps the ISG synchronize); 0: toward w_in", s.p.eng_sync_assist),
+    bool_param("eng_sync_assist", 236, "true: once C0 is locked the fuzzy PI drives the engine toward ig*w_out (helps the ISG synchronize); false: toward w_in", |m| m.s.p.eng_sync_assist, |m, v| m.s.p.eng_sync_assist = v),
     rp!("T_eng_redist_rate", 237, "N.m/s", 1.0, 1000000.0, "engine request rate in stage 6 (the TM fills from the engine torque report)", s.p.t_eng_redist_rate),
     rp!("T_eng_done_tol", 238, "", 0.0, 1.0, "stage 6 ends when the engine report is within this fraction of its target share minus T_eng_loss_est (0: report settled below T_eng_settle_rate)", s.p.t_eng_done_tol),
     rp!("adrc_t_delay", 245, "s", 0.0, 1.0, "loop delay the ADRC's observer compensates (whole samples, at most 16): the ESO is fed the control of that long ago and the feedback acts on the state predicted through the controls since; 0: the classical ADRC", s.p.adrc.t_delay),

@@ -31,7 +31,7 @@ pub fn paper() -> CoordinatedController {
     let mut c = CoordinatedController::default();
     c.s.p.adrc.t_delay = 0.0;
     c.s.p.adrc.h0 = 6.0 * TS;
-    c.s.p.eng_sync_assist = 0.0;
+    c.s.p.eng_sync_assist = false;
     c.s.p.n_in_crank = 1034.0;
     c
 }
