@@ -402,6 +402,59 @@ def test_cli_ssp_with_a_shipped_preset(tmp_path, capsys):
         assert z.read("resources/ideal.ssv") == ssv.resolve("ideal").read_bytes()
 
 
+def _ssp_check_rows(out: str):
+    """The rows of the table `dht-harness ssp --check` prints: run label -> (start, switch time, slip, jerk)."""
+    rows = {}
+    for line in out.splitlines():
+        cells = [c.strip() for c in line.strip().strip("|").split("|")]
+        if len(cells) == 6 and cells[0].startswith(("dht-harness", "fmpy")):
+            rows[cells[0]] = tuple(cells[2:])
+    return rows
+
+
+def test_cli_ssp_binds_a_controller_profile_and_simulate_ssp_applies_it(tmp_path, capsys):
+    """--controller-params binds the profile to the controller component; the archive run through FMPy
+    with the bound values gives the harness's Jacobi result with the same profile, not the default one."""
+    if not (PLANT.is_file() and COORD.is_file()):
+        pytest.skip(f"{PLANT.name} or {COORD.name} absent from {DIST}")
+    rows = {}
+    for profile in (None, "DhtCoordinatedController-paper"):
+        out = tmp_path / f"{profile}.ssp"
+        extra = ["--controller-params", profile] if profile else []
+        args = run_args(PLANT, COORD, "--out", str(out), "--check", "25", *extra, command="ssp", quiet=False)
+        assert cli.main(args) == 0
+        text = capsys.readouterr().out
+        rows[profile] = _ssp_check_rows(text)
+        assert (
+            rows[profile]["fmpy.ssp.simulate_ssp from 0 s"]
+            == rows[profile]["dht-harness, Jacobi (like simulate_ssp), from 0 s"]
+        )
+    res = "resources/DhtCoordinatedController-paper.ssv"
+    assert (
+        f"controller parameters bound to {res}" in text
+        and "controller parameters DhtCoordinatedController-paper" in text
+    )
+    with zipfile.ZipFile(out) as z:
+        assert z.read(res) == ssv.resolve("DhtCoordinatedController-paper").read_bytes()
+    ps = {q.name: q.value for q in ssp.binding_parameter_set(str(out)).parameters}
+    profile = ssv.load_controller("DhtCoordinatedController-paper", str(COORD))
+    assert ps == {f"controller.{k}": v for k, v in profile.values.items()}
+    assert ps["controller.eng_sync_assist"] is False
+    jacobi = "dht-harness, Jacobi (like simulate_ssp), from 0 s"
+    assert rows[None][jacobi] != rows["DhtCoordinatedController-paper"][jacobi], "the profile changed nothing"
+
+
+def test_cli_ssp_refuses_a_profile_that_is_not_the_controllers(tmp_path, capsys):
+    if not (PLANT.is_file() and COORD.is_file()):
+        pytest.skip(f"{PLANT.name} or {COORD.name} absent from {DIST}")
+    out = tmp_path / "DhtSystem.ssp"
+    args = run_args(PLANT, COORD, "--out", str(out), "--controller-params", "ideal", command="ssp")
+    assert cli.main(args) == 2
+    err = capsys.readouterr().err
+    assert "ideal" in err and "Traceback" not in err
+    assert not out.exists()
+
+
 # -- the project's plant
 
 

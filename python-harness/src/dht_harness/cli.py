@@ -954,16 +954,20 @@ def cmd_ssp(args) -> int:
     plant = args.plant or find_fmu("plant")
     controller = args.controller or find_fmu("coordinated")
     preset = ssv.load(args.plant_params, plant) if args.plant_params else None
+    profile = ssv.load_controller(args.controller_params, controller) if args.controller_params else None
     out = args.out or str(Path(default_dist()) / "DhtSystem.ssp")
-    path = ssp.write_ssp(plant, controller, out, plant_preset=preset)
-    print(f"wrote {path}" + (f" (plant parameters bound to {ssp.preset_resource(preset)})" if preset else ""))
+    path = ssp.write_ssp(plant, controller, out, plant_preset=preset, controller_preset=profile)
+    files = (("plant", preset), ("controller", profile))
+    bound = [f"{who} parameters bound to {ssp.preset_resource(p)}" for who, p in files if p]
+    print(f"wrote {path}" + (f" ({'; '.join(bound)})" if bound else ""))
     if args.check:
-        _ssp_check(args, path, plant, controller, preset)
+        _ssp_check(args, path, plant, controller, (preset, profile))
     return 0
 
 
-def _ssp_check(args, path, plant, controller, preset):
-    """Run the archive with fmpy.ssp.simulate_ssp and compare the event nearest 606.85 s with the harness."""
+def _ssp_check(args, path, plant, controller, presets):
+    """Run the archive with fmpy.ssp.simulate_ssp and compare the event nearest 606.85 s with the harness
+    (runs with the same plant and controller parameters as the archive binds, ``presets``)."""
     from . import metrics, report, ssp
     from .cycle import load_cycle
     from .master import simulate
@@ -972,7 +976,9 @@ def _ssp_check(args, path, plant, controller, preset):
     t_stop = float(args.check)
     if not 0 < t_stop <= cycle.t_end:
         raise UsageError(f"--check {t_stop:g}: must be inside the cycle (0..{cycle.t_end:g} s)")
+    preset, profile = presets
     values = preset.values if preset else {}
+    ctrl_values = profile.values if profile else {}
     rows = []
 
     def add(label, rec, road, seconds):
@@ -994,7 +1000,9 @@ def _ssp_check(args, path, plant, controller, preset):
 
     road = None
     for jacobi in (False, True):
-        r = simulate(plant, controller, cycle.v_target, t_stop, plant_params=values, jacobi=jacobi)
+        r = simulate(
+            plant, controller, cycle.v_target, t_stop, plant_params=values, controller_params=ctrl_values, jacobi=jacobi
+        )
         road = r.road_load
         add(
             f"dht-harness, {'Jacobi (like simulate_ssp)' if jacobi else 'Gauss-Seidel'}, from 0 s",
@@ -1009,6 +1017,7 @@ def _ssp_check(args, path, plant, controller, preset):
     print(
         f"\nEvent nearest {metrics.PAPER_EVENT_TIME_S} s, 0..{t_stop:g} s, {os.path.basename(controller)}"
         + (f", plant parameters {preset.name}" if preset else ", the plant's own start values")
+        + (f", controller parameters {profile.name}" if profile else "")
         + ":\n"
     )
     print(
@@ -1250,6 +1259,16 @@ def _plant_params_opt(sp):
     )
 
 
+def _controller_params_opt(sp, more: str = ""):
+    sp.add_argument(
+        "--controller-params",
+        metavar="FILE_OR_NAME",
+        help="SSP 1.0 parameter-value file (.ssv) of controller start values, or the name of one "
+        "shipped with the harness (DhtCoordinatedController-paper, "
+        f"DhtCoordinatedController-default){more}",
+    )
+
+
 def _cycle_opts(sp):
     """The options of the cycle and the experiment."""
     g = sp.add_argument_group("cycle and experiment (FMPy's option names)")
@@ -1306,14 +1325,7 @@ def _start_value_opts(sp):
         metavar="NAME=VALUE",
         help="plant start value set before initialization (repeatable)",
     )
-    g.add_argument(
-        "--controller-params",
-        metavar="FILE_OR_NAME",
-        help="SSP 1.0 parameter-value file (.ssv) of controller start values, or the name of one "
-        "shipped with the harness (DhtCoordinatedController-paper, "
-        "DhtCoordinatedController-default); in compare, for every controller that has all "
-        "its parameters",
-    )
+    _controller_params_opt(g, "; in compare, for every controller that has all its parameters")
     g.add_argument(
         "--controller-param",
         action="append",
@@ -1469,6 +1481,7 @@ def _params_ssp_commands(command):
         help="with --check: also run the archive from T0 (the plant at rest there; repeatable)",
     )
     _plant_params_opt(s)
+    _controller_params_opt(s, "; checked against the controller's modelDescription and bound to the controller")
     s.set_defaults(func=cmd_ssp)
 
 

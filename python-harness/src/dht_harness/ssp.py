@@ -34,14 +34,15 @@ from (:func:`oms_annotation`: a weakly coupled system with the fixed-step master
 :data:`STEP_SIZE`); the SSD stays valid SSP 1.0 (``ssc:Annotation`` may hold any element) and
 its root holds only the elements that importer accepts there (System, Units, DefaultExperiment).
 
-Plant parameters (``write_ssp(..., plant_preset=...)``, ``dht-harness ssp
---plant-params``): the SSV file goes into the archive as
-``resources/<stem>.ssv`` and the plant component gets an SSP 1.0 parameter
-binding to it (``ssd:ParameterBindings/ssd:ParameterBinding source=...``).
+Parameters (``write_ssp(..., plant_preset=..., controller_preset=...)``,
+``dht-harness ssp --plant-params``, ``--controller-params``): each SSV file
+goes into the archive as ``resources/<stem>.ssv`` and its component gets an
+SSP 1.0 parameter binding to it
+(``ssd:ParameterBindings/ssd:ParameterBinding source=...``).
 FMPy's ``read_ssd`` reads the binding and validates the file against the SSV
 schema, but ``simulate_ssp`` does not apply bindings: it sets only the
 values of its ``parameter_set`` argument (names prefixed with the
-component, ``plant.m``). :func:`simulate` therefore passes the bound values
+component, ``plant.m``, ``controller.kp0``). :func:`simulate` therefore passes the bound values
 as that argument (:func:`binding_parameter_set`); a plain ``simulate_ssp``
 call on such an archive runs with the FMUs' own start values.
 """
@@ -214,8 +215,9 @@ def _units_xml(units, unit_defs) -> List[str]:
     return L
 
 
-def _elements_xml(comp_conn, components, plant_binding: Optional[str]) -> List[str]:
-    """The ssd:Elements block: (name, source, variables) per component."""
+def _elements_xml(comp_conn, components, bindings: Dict[str, str]) -> List[str]:
+    """The ssd:Elements block: (name, source, variables) per component; ``bindings``: component name -> archive
+    path of the SSV file bound to it."""
     L = ["    <ssd:Elements>"]
     for elem, res, md_vars in components:
         L.append(f'      <ssd:Component name="{elem}" type="application/x-fmu-sharedlibrary" source={quoteattr(res)}>')
@@ -223,11 +225,11 @@ def _elements_xml(comp_conn, components, plant_binding: Optional[str]) -> List[s
         for name, kind in comp_conn[elem]:
             L.append(_connector(name, kind, md_vars[name], indent="          "))
         L.append("        </ssd:Connectors>")
-        if elem == PLANT and plant_binding:
+        if bindings.get(elem):
             L.append("        <ssd:ParameterBindings>")
             L.append(
                 f'          <ssd:ParameterBinding type="application/x-ssp-parameter-set" '
-                f"source={quoteattr(plant_binding)}/>"
+                f"source={quoteattr(bindings[elem])}/>"
             )
             L.append("        </ssd:ParameterBindings>")
         L.append("      </ssd:Component>")
@@ -243,9 +245,10 @@ def build_ssd(
     stop_time: float = 1800.0,
     plant_binding: Optional[str] = None,
     step_size: float = STEP_SIZE,
+    controller_binding: Optional[str] = None,
 ) -> str:
-    """The SSD text; plant_binding: archive path of an SSV file bound to the plant component;
-    step_size: the communication step of OMSimulator's master (:func:`oms_annotation`)."""
+    """The SSD text; plant_binding, controller_binding: archive paths of SSV files bound to the plant and
+    controller components; step_size: the communication step of OMSimulator's master (:func:`oms_annotation`)."""
     cons = connections_by_name(plant_md, ctrl_md)
     p_all = {v.name: v for v in plant_md.modelVariables}
     c_all = {v.name: v for v in ctrl_md.modelVariables}
@@ -265,7 +268,8 @@ def build_ssd(
     for _elem, name, v in sys_outputs:
         L.append(_connector(name, "output", v, indent="      "))
     L.append("    </ssd:Connectors>")
-    L.extend(_elements_xml(comp_conn, ((CONTROLLER, ctrl_res, c_all), (PLANT, plant_res, p_all)), plant_binding))
+    bindings = {PLANT: plant_binding, CONTROLLER: controller_binding}
+    L.extend(_elements_xml(comp_conn, ((CONTROLLER, ctrl_res, c_all), (PLANT, plant_res, p_all)), bindings))
     L.append("    <ssd:Connections>")
     for se, sc, ee, ec in cons:
         start = f'startElement="{se}" ' if se else ""
@@ -281,11 +285,18 @@ def build_ssd(
     return "\n".join(L) + "\n"
 
 
-def write_ssp(plant_fmu: str, controller_fmu: str, out_path: str, stop_time: float = 1800.0, plant_preset=None) -> str:
+def write_ssp(
+    plant_fmu: str,
+    controller_fmu: str,
+    out_path: str,
+    stop_time: float = 1800.0,
+    plant_preset=None,
+    controller_preset=None,
+) -> str:
     """Write the SSP archive; returns its path.
 
-    plant_preset: a checked ``dht_harness.ssv.Preset`` (``ssv.load``); its file is stored
-    as :func:`preset_resource` and bound to the plant component.
+    plant_preset, controller_preset: checked ``dht_harness.ssv.Preset`` objects (``ssv.load``,
+    ``ssv.load_controller``); each file is stored as :func:`preset_resource` and bound to its component.
     """
     for p in (plant_fmu, controller_fmu):
         if not os.path.isfile(p):
@@ -294,8 +305,19 @@ def write_ssp(plant_fmu: str, controller_fmu: str, out_path: str, stop_time: flo
     ctrl_md = read_model_description(controller_fmu, validate=False)
     plant_res = "resources/" + os.path.basename(plant_fmu)
     ctrl_res = "resources/" + os.path.basename(controller_fmu)
-    binding = preset_resource(plant_preset) if plant_preset is not None else None
-    ssd = build_ssd(plant_md, ctrl_md, plant_res, ctrl_res, stop_time, plant_binding=binding)
+    files = {PLANT: plant_preset, CONTROLLER: controller_preset}
+    bound = {elem: (preset_resource(p), p.path) for elem, p in files.items() if p is not None}
+    if len({res for res, _ in bound.values()}) < len(bound):
+        raise ValueError(f"{out_path}: the plant's and the controller's parameter files have the same name")
+    ssd = build_ssd(
+        plant_md,
+        ctrl_md,
+        plant_res,
+        ctrl_res,
+        stop_time,
+        plant_binding=bound.get(PLANT, (None,))[0],
+        controller_binding=bound.get(CONTROLLER, (None,))[0],
+    )
     os.makedirs(os.path.dirname(os.path.abspath(out_path)), exist_ok=True)
     tmp = out_path + ".tmp"
     try:
@@ -303,8 +325,8 @@ def write_ssp(plant_fmu: str, controller_fmu: str, out_path: str, stop_time: flo
             z.writestr("SystemStructure.ssd", ssd)
             z.write(plant_fmu, plant_res)
             z.write(controller_fmu, ctrl_res)
-            if binding:
-                z.write(plant_preset.path, binding)
+            for res, src in bound.values():
+                z.write(src, res)
         # check it the way FMPy reads it (schema validation of the SSD and the bound SSV included)
         from fmpy.ssp.ssd import read_ssd
 

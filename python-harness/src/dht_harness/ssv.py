@@ -246,6 +246,18 @@ def load(file_or_name: str, plant) -> Preset:
     return Preset(path=str(Path(path).resolve()), name=name, sha256=digest, values=values)
 
 
+def load_controller(file_or_name: str, controller) -> Preset:
+    """Resolve, read and check a controller parameter file (a profile) for the controller FMU at ``controller``
+    (a path, or a model description)."""
+    path, name, params, digest = read_for_controllers(file_or_name)
+    md = controller
+    if isinstance(controller, (str, os.PathLike)):
+        from .master import model_description
+
+        md = model_description(str(controller), "controller")
+    return Preset(path=path, name=name, sha256=digest, values=check(path, params, md, "controller"))
+
+
 def read_for_controllers(file_or_name: str):
     """Resolve and read a controller parameter file (a profile) once: (path, name, parameters, SHA-256); each
     controller checks it with ``check(path, params, md, "controller")``."""
