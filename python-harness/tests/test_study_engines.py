@@ -127,6 +127,27 @@ def test_native_crash_or_silence_fails_the_task(tmp_path, body, message):
     assert (tmp_path / "starts.txt").read_text().count("start") == 2
 
 
+def test_fmpy_task_past_the_timeout_fails_with_the_message(tmp_path):
+    """The FMPy engine holds a task to the task timeout between chunks of its steps."""
+    s = st.load(str(spec(tmp_path, '[[scenarios]]\nwindow = "0:120"\n')), "fmpy")
+    s.timeout_s = 0.02
+    for t in s.tasks:
+        t.key = st.task_key(s, t)
+    doc = st.run(s, str(tmp_path / "out"), workers=1, dashboard_address="127.0.0.1:0", quiet=True)
+    assert doc["counts"] == {"tasks": 2, "done": 2, "failed": 2, "cached": 0, "ok": 0}
+    r = rows(tmp_path / "out")
+    assert all(x["status"] == "failed" and "time limit of 0.02 s" in x["message"] for x in r), [x["message"] for x in r]
+
+
+def test_simulate_stops_at_its_timeout_and_not_before():
+    from dht_harness.master import SimulationTimeout, simulate
+
+    plant, ctrl = str(DIST / "DhtPlant.fmu"), str(DIST / "DhtBaselineController.fmu")
+    with pytest.raises(SimulationTimeout, match=r"time limit of 1e-06 s, at t = \d"):
+        simulate(plant, ctrl, lambda t: 0.0 * t, 5.0, timeout_s=1e-6)
+    assert len(simulate(plant, ctrl, lambda t: 0.0 * t, 5.0, timeout_s=60.0).data) == 500
+
+
 def test_server_survives_bad_requests_in_process(master_bin):
     """The client side of native.py against the real binary: an error reply, then a good one, same process."""
     bad = native.evaluate(master_bin, {"id": 1, "plant": "/nonexistent.fmu", "controller": "/nonexistent.fmu"})

@@ -1223,8 +1223,8 @@ def cluster_options(p):
         "--task-timeout",
         type=float,
         metavar="S",
-        help=f"native engine: a task that takes longer fails and its process is restarted "
-        f"(default {TIMEOUT_DEFAULT_S:g} s)",
+        help=f"a task that takes longer fails (native engine: its process is restarted; FMPy engine: "
+        f"checked between steps) (default {TIMEOUT_DEFAULT_S:g} s)",
     )
 
 

@@ -87,6 +87,10 @@ ROAD_LOAD_NAMES = {
 }
 
 
+class SimulationTimeout(RuntimeError):
+    """The stepping loop ran longer than its wall-clock limit (``SimulationOptions.timeout_s``)."""
+
+
 class FmuError(RuntimeError):
     """An FMU could not be loaded, refused a call or failed a step; carries its recent log messages."""
 
@@ -540,6 +544,10 @@ class SimulationOptions:
     log_sink: see the module's documentation. t_start: start of the co-simulation [s]; the plant
     starts there at rest.
 
+    timeout_s: wall-clock limit of the stepping loop [s] (None: none); checked between chunks of
+    about 1/200 of the steps, so a run that is merely slow stops with :class:`SimulationTimeout`
+    (a call that hangs inside an FMU is not interrupted).
+
     jacobi: exchange values Jacobi-style, as FMPy's ``simulate_ssp`` does: at each communication
     point both FMUs are set from the outputs read after the previous step and then both step, so
     the plant applies the controller's commands one step late, and the controller gets v_target one
@@ -556,6 +564,7 @@ class SimulationOptions:
     t_start: float = 0.0
     log_categories: object = None
     log_sink: Optional[Callable[[str, str, str, str], None]] = None
+    timeout_s: Optional[float] = None
 
     @classmethod
     def of(cls, options: Optional[SimulationOptions] = None, **kw) -> SimulationOptions:
@@ -773,6 +782,7 @@ def step_loop(
     jacobi: bool = False,
     recorder: Optional[Recorder] = None,
     progress: Optional[Callable[[int, int, float], None]] = None,
+    timeout_s: Optional[float] = None,
 ) -> Tuple[float, float]:
     """The co-simulation's stepping loop over the communication points (FMPy's simulateCS loop).
 
@@ -781,9 +791,10 @@ def step_loop(
     -> plant doStep; with ``jacobi`` the controller steps after the plant inputs are set. Every
     status other than OK goes through the FMU's ``check`` (a warning is logged, an error raises
     FmuError). The row goes to ``recorder`` when given; ``progress(k, n, t)`` is called about 200
-    times. Returns the wall time and the thread's CPU time of the loop [s]."""
+    times; past ``timeout_s`` [s] of wall time the loop stops with :class:`SimulationTimeout`
+    (checked as often). Returns the wall time and the thread's CPU time of the loop [s]."""
     n = len(points)
-    chunk = max(1, n // 200) if progress is not None else max(n, 1)
+    chunk = max(1, n // 200) if progress is not None or timeout_s is not None else max(n, 1)
     rec = recorder.view if recorder is not None else None
     o = 0
     c0 = _time.thread_time()
@@ -791,6 +802,11 @@ def step_loop(
     for k0 in range(0, n, chunk):
         if progress is not None:
             progress(k0, n, points[k0])
+        if timeout_s is not None and _time.perf_counter() - t0 > timeout_s:
+            raise SimulationTimeout(
+                f"co-simulation stopped after its time limit of {timeout_s:g} s, at t = {points[k0]:.2f} s "
+                f"of {points[0]:g}..{points[-1] + h:g} s"
+            )
         o = _run_steps(plant, ctrl, ex, points[k0 : k0 + chunk], values[k0 : k0 + chunk], h, jacobi, rec, o)
     return _time.perf_counter() - t0, _time.thread_time() - c0
 
@@ -842,7 +858,7 @@ def simulate(
 
     options: a :class:`SimulationOptions`; its fields may also be given as keywords (h=...,
     plant_params=..., controller_params=..., progress=..., debug_logging=..., jacobi=...,
-    t_start=..., log_categories=..., log_sink=...), which replace those of ``options``.
+    t_start=..., log_categories=..., log_sink=..., timeout_s=...), which replace those of ``options``.
     The run: :func:`plan_exchange`, :class:`Input`, :func:`step_loop` into a :class:`Recorder`,
     :func:`record_table`.
 
@@ -874,7 +890,7 @@ def simulate(
         inp = Input(v_target, opt.t_start, opt.h, n, opt.jacobi)
         recorder = Recorder(ex.row, n)
         elapsed, elapsed_cpu = step_loop(
-            plant, ctrl, ex, inp.points, inp.list, opt.h, opt.jacobi, recorder, opt.progress
+            plant, ctrl, ex, inp.points, inp.list, opt.h, opt.jacobi, recorder, opt.progress, opt.timeout_s
         )
         if opt.progress is not None:
             opt.progress(n, n, opt.t_start + n * opt.h)

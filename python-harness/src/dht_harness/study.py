@@ -50,7 +50,9 @@ worker process, its FMU instances reused with fmi2Reset (about ten times faster 
 to FMPy's to 1e-9); ``fmpy`` on :func:`dht_harness.master.simulate`; ``auto`` is native when the
 dht-master binary is found, else FMPy (with a warning). A native task that takes longer than the task
 timeout (``--task-timeout``, default 120 s), or whose process dies, fails with the message; the process
-is started again for the next task.
+is started again for the next task. An FMPy task checks the same timeout between chunks of its steps
+(:class:`dht_harness.master.SimulationTimeout`): a slow run fails with the message, a call that hangs
+inside an FMU is not interrupted.
 
 Paths are relative to the specification's folder. Parameters are addressed
 ``plant.NAME`` or ``controller.NAME`` (a parameter of every controller of the
@@ -818,7 +820,7 @@ def _task_row(m: Mapping[str, object], engine_stalls, cosim_s) -> Dict[str, obje
 
 def _run_fmpy(spec: Mapping[str, object], plant: str, ctrl: str) -> Dict[str, object]:
     """One task through FMPy (:func:`dht_harness.master.simulate`) and :func:`dht_harness.metrics.evaluate`."""
-    from . import metrics
+    from . import metrics, native
     from .master import simulate
 
     cycle = spec["cycle"]
@@ -835,6 +837,7 @@ def _run_fmpy(spec: Mapping[str, object], plant: str, ctrl: str) -> Dict[str, ob
         controller_params=spec["controller_values"],
         jacobi=spec["jacobi"],
         log_categories=spec.get("log_categories"),
+        timeout_s=float(spec.get("timeout_s") or native.TIMEOUT_DEFAULT_S),
     )
     m = metrics.evaluate(
         res.data,
