@@ -4,12 +4,14 @@
 //! external resources): the model's identity and capabilities, the model
 //! author's equations fragment (`M::documentation_html()`), a table of every
 //! variable with the same start values, bounds and units as
-//! modelDescription.xml, and the unit definitions.
+//! modelDescription.xml, the Integer code types with the meaning of their
+//! codes, and the unit definitions.
 
 use crate::model::FmuModel;
 use crate::variables::{VarType, Variable};
 use crate::xml::{
-    causality_name, escape, format_real, has_start, initial_for, type_name, used_units, value_text, variability_name, GENERATION_TOOL, LOG_CATEGORIES,
+    causality_name, escape, format_real, has_start, initial_for, type_name, used_int_types, used_units, value_text, variability_name, GENERATION_TOOL,
+    LOG_CATEGORIES,
 };
 use std::fmt::Write;
 
@@ -39,6 +41,7 @@ pub fn documentation_html<M: FmuModel>() -> String {
     write_identity::<M>(&mut h);
     write_model_fragment::<M>(&mut h);
     write_variables(&mut h, vars, &model);
+    write_int_types(&mut h, vars);
     write_units(&mut h, vars);
     h.push_str("</body>\n</html>\n");
     h
@@ -112,7 +115,10 @@ Start values are those of modelDescription.xml; outputs and locals are calculate
             escape(v.name),
             v.vr,
             variability_name(v.variability),
-            type_name(ty),
+            match v.int_type {
+                Some(t) => format!("{} ({})", type_name(ty), escape(t.name)),
+                None => type_name(ty).to_string(),
+            },
             escape(v.unit),
             escape(&start),
             bound_text(ty, v.min),
@@ -133,6 +139,27 @@ fn start_cell<M>(v: &Variable<M>, model: &M) -> String {
             Ok(Some(initial)) => format!("({initial})"),
             _ => String::new(),
         }
+    }
+}
+
+/// The Integer code types of the table (modelDescription's TypeDefinitions
+/// of `declaredType` Integers) with their range and codes (nothing when no
+/// variable has one).
+fn write_int_types<M>(h: &mut String, vars: &[Variable<M>]) {
+    let types = used_int_types(vars);
+    if !types.is_empty() {
+        h.push_str("<h2>Integer types</h2>\n<table>\n<tr><th>type</th><th>min</th><th>max</th><th>codes</th></tr>\n");
+        for t in types {
+            let _ = writeln!(
+                h,
+                "<tr><td><code>{}</code></td><td class=\"num\">{}</td><td class=\"num\">{}</td><td>{}</td></tr>",
+                escape(t.name),
+                t.min,
+                t.max,
+                escape(t.description)
+            );
+        }
+        h.push_str("</table>\n");
     }
 }
 
@@ -181,6 +208,9 @@ mod tests {
             "<td class=\"name\">k</td><td class=\"num\">10</td><td>parameter</td><td>fixed</td><td>Real</td><td>N.m/rad</td><td class=\"num\">0.1</td><td class=\"num\">0.0</td><td class=\"num\">1000000.0</td><td>stiffness &lt;k&gt; &amp; &quot;friends&quot;</td>"
         ));
         assert!(html.contains("<td class=\"num\">(calculated)</td>"));
+        assert!(html.contains("<td class=\"name\">state</td><td class=\"num\">21</td><td>output</td><td>discrete</td><td>Integer (ToyState)</td>"));
+        assert!(html.contains("<h2>Integer types</h2>"));
+        assert!(html.contains("<tr><td><code>ToyState</code></td><td class=\"num\">0</td><td class=\"num\">2</td><td>0 off, 1 on, 2 broken</td></tr>"));
         assert!(html.contains("<td class=\"num\">1</td><td class=\"num\">9</td>"), "integer bounds");
         assert!(html.contains("speed<br>second line"));
         assert!(html.contains("<code>rpm</code></td><td>0.10471975511965977 &middot; s<sup>-1</sup> &middot; rad</td>"));
