@@ -203,6 +203,18 @@ impl Record {
     }
 }
 
+/// What connecting a plant and a controller found: the connections by
+/// name, the warnings about unconnected variables, and the road load the
+/// metrics use with where each of its values came from.
+#[derive(Debug, Clone)]
+pub struct Wiring {
+    pub connections: Vec<Connection>,
+    pub warnings: Vec<String>,
+    pub road_load: RoadLoad,
+    /// (key, where the value came from), in the order m, Cd, A, f, rho, g.
+    pub road_load_source: Vec<(String, String)>,
+}
+
 /// The outcome of [`simulate`].
 #[derive(Debug, Clone)]
 pub struct SimResult {
@@ -211,11 +223,7 @@ pub struct SimResult {
     pub plant_path: String,
     pub controller_path: String,
     pub controller_name: String,
-    pub connections: Vec<Connection>,
-    pub warnings: Vec<String>,
-    pub road_load: RoadLoad,
-    /// (key, where the value came from), in the order m, Cd, A, f, rho, g.
-    pub road_load_source: Vec<(String, String)>,
+    pub wiring: Wiring,
     /// Wall time of the stepping loop [s].
     pub elapsed_s: f64,
     /// Wall time to load, instantiate and initialize [s].
@@ -542,10 +550,7 @@ pub struct Cosim {
     /// The FMU files the instances come from.
     pub plant_path: PathBuf,
     pub controller_path: PathBuf,
-    pub connections: Vec<Connection>,
-    pub warnings: Vec<String>,
-    pub road_load: RoadLoad,
-    pub road_load_source: Vec<(String, String)>,
+    pub wiring: Wiring,
     p_out: Batches,
     c_in: Batches,
     c_out: Batches,
@@ -615,10 +620,7 @@ impl Cosim {
             ctrl,
             plant_path: plant_path.to_path_buf(),
             controller_path: controller_path.to_path_buf(),
-            connections,
-            warnings,
-            road_load,
-            road_load_source,
+            wiring: Wiring { connections, warnings, road_load, road_load_source },
             p_out,
             c_in,
             c_out,
@@ -635,8 +637,8 @@ impl Cosim {
     /// Set start values and initialize both instances for a run to `t_stop`.
     pub fn initialize(&mut self, t_stop: f64, opts: &Options) -> Result<(), String> {
         let (rl, src) = resolve_road_load(self.plant.fmu(), &opts.plant_params);
-        self.road_load = rl;
-        self.road_load_source = src;
+        self.wiring.road_load = rl;
+        self.wiring.road_load_source = src;
         initialize(&mut self.plant, t_stop, &opts.plant_params)?;
         initialize(&mut self.ctrl, t_stop, &opts.controller_params)
     }
@@ -834,10 +836,7 @@ pub fn run_instances(cs: &mut Cosim, cycle: &Cycle, t_stop: f64, opts: &Options,
         plant_path: absolute(&cs.plant_path),
         controller_path: absolute(&cs.controller_path),
         controller_name,
-        connections: cs.connections.clone(),
-        warnings: cs.warnings.clone(),
-        road_load: cs.road_load,
-        road_load_source: cs.road_load_source.clone(),
+        wiring: cs.wiring.clone(),
         elapsed_s,
         setup_s,
         ctrl_step_ns: ctrl_ns,

@@ -95,10 +95,10 @@ pub fn run(cfg: &RunConfig) -> Result<RunOutput, String> {
         opts.plant_params = ssv::merge(&p.values, &cfg.options.plant_params);
     }
     let res = simulate(&cfg.plant, &cfg.controller, &cycle, t_stop, &opts)?;
-    for w in &res.warnings {
+    for w in &res.wiring.warnings {
         eprintln!("dht-master: warning: {w}");
     }
-    let m = evaluate(&res.record, res.h, &res.road_load, Some((&cycle.time_s, &cycle.speed_kmh)), cfg.window)?;
+    let m = evaluate(&res.record, res.h, &res.wiring.road_load, Some((&cycle.time_s, &cycle.speed_kmh)), cfg.window)?;
     let name = cfg.name.clone().unwrap_or_else(|| res.controller_name.clone());
     let csv = if cfg.write_csv {
         let p = cfg.out.join(format!("{name}.csv"));

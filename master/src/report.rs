@@ -132,7 +132,7 @@ impl<'a> RunDocument<'a> {
             metrics: m,
             controller: &res.controller_path,
             plant: &res.plant_path,
-            road_load_source: Ordered(&res.road_load_source),
+            road_load_source: Ordered(&res.wiring.road_load_source),
             plant_preset: None,
             plant_param_overrides: Ordered(&[]),
             controller_param_overrides: Ordered(&[]),

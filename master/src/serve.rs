@@ -217,7 +217,7 @@ impl Server {
         let out = self.simulate(req)?;
         let res = &out.result;
         let cycle = self.cycle(&req.cycle)?;
-        let mut m = evaluate(&res.record, res.h, &res.road_load, Some((&cycle.time_s, &cycle.speed_kmh)), req.window)?;
+        let mut m = evaluate(&res.record, res.h, &res.wiring.road_load, Some((&cycle.time_s, &cycle.speed_kmh)), req.window)?;
         if !req.paper_event {
             m.paper_event = None;
         }
@@ -229,7 +229,7 @@ impl Server {
             "cosim_s": res.elapsed_s,
             "setup_s": res.setup_s,
             "reused": out.reused,
-            "warnings": res.warnings,
+            "warnings": res.wiring.warnings,
         }))
     }
 }

@@ -65,7 +65,7 @@ fn file_values_reach_the_fmu_and_overrides_win() {
     assert_eq!(cs.plant.real(vm).unwrap(), 2100.0);
     assert_eq!(cs.plant.real(vt).unwrap(), 0.03, "the override wins over the file");
     assert_eq!(cs.plant.integer(vs).unwrap(), 2);
-    assert_eq!(cs.road_load.m, 2100.0);
+    assert_eq!(cs.wiring.road_load.m, 2100.0);
     cs.terminate();
     std::fs::remove_dir_all(&dir).ok();
 }
