@@ -53,6 +53,11 @@ SERVE:
     request format is in master/src/serve.rs. `dht-harness study` starts one per Dask worker
     (engine = \"native\").
 
+EXIT STATUS:
+    0 done; 2 bad arguments or input (an unknown option, a broken or undrivable --cycle trace,
+    a parameter file or start value that does not fit the FMU), before any run; 1 the run failed
+    (an FMU refused a call or a step; the message names it).
+
 Benchmarks: `cargo bench -p dht-master` (see master/BENCHMARKS.md).
 ";
 
