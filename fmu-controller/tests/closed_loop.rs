@@ -281,7 +281,8 @@ fn whole_cycle_baseline() {
 /// Dump of a run over `DHT_DUMP="T0:T1"` (default the paper's event,
 /// 606:611 s) and its E-to-H events: the coordinated controller, the
 /// baseline with `DHT_BASELINE=1`; Jacobi with `DHT_JACOBI=1`;
-/// `DHT_EXTRA_DELAY` [s] more command delay.
+/// `DHT_EXTRA_DELAY` [s] more command delay; `DHT_SET` parameters as in
+/// `parameter_study`.
 #[test]
 #[ignore]
 fn dump_window() {
@@ -290,10 +291,11 @@ fn dump_window() {
     let m = if std::env::var("DHT_JACOBI").is_ok() { Master::Jacobi } else { Master::GaussSeidel };
     let mut plant = dht_plant::DhtPlant::default();
     plant.p.bus.t_cmd_delay += std::env::var("DHT_EXTRA_DELAY").map_or(0.0, |v| v.parse::<f64>().unwrap());
+    let set = std::env::var("DHT_SET").unwrap_or_default();
     let (name, log) = if std::env::var("DHT_BASELINE").is_ok() {
-        ("baseline", cosim_plant(BaselineController::default(), plant, t1 + 1.0, m))
+        ("baseline", cosim_plant(with_params(BaselineController::default(), &set), plant, t1 + 1.0, m))
     } else {
-        ("coordinated", cosim_plant(CoordinatedController::default(), plant, t1 + 1.0, m))
+        ("coordinated", cosim_plant(with_params(CoordinatedController::default(), &set), plant, t1 + 1.0, m))
     };
     dump(&log, t0, t1);
     for e in events(&log).iter().filter(|e| (t0..=t1).contains(&e.t_start)) {
@@ -301,29 +303,35 @@ fn dump_window() {
     }
 }
 
-/// Parameter study: `DHT_SET="name=value,..."` (coordinated parameters by
-/// FMI name) on the paper's event and, with `DHT_CYCLE=1`, the whole cycle,
-/// in both master styles.
+/// `c` with the parameters of `set` ("name=value,...", by FMI name).
+fn with_params<M: dht_fmi::FmuModel>(mut c: M, set: &str) -> M {
+    for kv in set.split(',').filter(|s| !s.is_empty()) {
+        let (k, v) = kv.split_once('=').unwrap();
+        let var = M::variables().iter().find(|x| x.name == k).unwrap_or_else(|| panic!("no variable {k}"));
+        match var.access {
+            dht_fmi::Accessor::Real { set: Some(f), .. } => f(&mut c, v.parse().unwrap()),
+            _ => panic!("{k} is not a settable real"),
+        }
+    }
+    c
+}
+
+/// Parameter study: `DHT_SET="name=value,..."` (parameters by FMI name) of
+/// the coordinated controller, the baseline with `DHT_BASELINE=1`, on the
+/// paper's event and, with `DHT_CYCLE=1`, the whole cycle, in both master
+/// styles.
 #[test]
 #[ignore]
 fn parameter_study() {
-    use dht_fmi::FmuModel;
     let set = std::env::var("DHT_SET").unwrap_or_default();
     let cycle = std::env::var("DHT_CYCLE").is_ok();
-    let mk = || {
-        let mut c = CoordinatedController::default();
-        for kv in set.split(',').filter(|s| !s.is_empty()) {
-            let (k, v) = kv.split_once('=').unwrap();
-            let var = CoordinatedController::variables().iter().find(|x| x.name == k).unwrap_or_else(|| panic!("no variable {k}"));
-            match var.access {
-                dht_fmi::Accessor::Real { set: Some(f), .. } => f(&mut c, v.parse().unwrap()),
-                _ => panic!("{k} is not a settable real"),
-            }
-        }
-        c
-    };
+    let t_end = if cycle { 1800.0 } else { 612.0 };
     for (mname, m) in [("GS", Master::GaussSeidel), ("J", Master::Jacobi)] {
-        let log = cosim_with(mk(), if cycle { 1800.0 } else { 612.0 }, m);
+        let log = if std::env::var("DHT_BASELINE").is_ok() {
+            cosim_with(with_params(BaselineController::default(), &set), t_end, m)
+        } else {
+            cosim_with(with_params(CoordinatedController::default(), &set), t_end, m)
+        };
         let evs = events(&log);
         let e = event_near(&evs, T_PAPER);
         let worst = evs.iter().map(|e| e.max_abs_jerk).fold(0.0, f64::max);
