@@ -557,50 +557,62 @@
       <Real declaredType="TorqueRate" unit="N.m/s" min="1.0" max="1000000.0" start="3000.0"/>
     </ScalarVariable>
     <!-- 100 -->
+    <ScalarVariable name="T_lash_inner" valueReference="199" description="backlash crossing: depth below zero of the inner stage of a falling crossing (tip-out, braking), crossed at dTdt_lash_inner: the delivered torque lags the demand, so the flanks separate after it has passed zero and travel while it goes on below (150: the band&apos;s lower half); 0 off" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Torque" unit="N.m" min="0.0" max="1000.0" start="150.0"/>
+    </ScalarVariable>
+    <!-- 101 -->
+    <ScalarVariable name="dTdt_lash_inner" valueReference="241" description="backlash crossing: largest rate of the demand in the inner stage of a falling crossing, at most dTdt_lash (350: less torque builds up over the free angle, the flanks meet more slowly; only on falling crossings, where holding the demand back costs no speed band)" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="TorqueRate" unit="N.m/s" min="1.0" max="1000000.0" start="350.0"/>
+    </ScalarVariable>
+    <!-- 102 -->
+    <ScalarVariable name="t_lash_ramp" valueReference="242" description="backlash crossing: a higher rate limit (band to exit rate) is reached at no more than (dTdt_lash_exit - dTdt_lash)/t_lash_ramp, not in a step, and the catch-up after the band slows down at that rate as it reaches the driver&apos;s demand: a step in the rate is a step in the jerk, which excites the shuffle just after the flanks have met (0.3 s: longer than one shuffle period, about 0.2 s); 0 steps" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Time" unit="s" min="0.0" max="10.0" start="0.3"/>
+    </ScalarVariable>
+    <!-- 103 -->
     <ScalarVariable name="t_switch_max" valueReference="194" description="a switch still in stages 3-5, or a shift not done, this long after its start aborts to mode 11" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Time" unit="s" min="0.1" max="60.0" start="1.6"/>
     </ScalarVariable>
-    <!-- 101 -->
+    <!-- 104 -->
     <ScalarVariable name="t_sync_max" valueReference="195" description="mode 11 gives up re-engaging S0 after this long and returns to electric drive on the TM alone" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Time" unit="s" min="0.0" max="10.0" start="0.4"/>
     </ScalarVariable>
-    <!-- 102 -->
+    <!-- 105 -->
     <ScalarVariable name="t_sync_hold_loop" valueReference="196" description="S0 engagement: delay of the ISG speed hold&apos;s loop from the speed sample to the ISG torque (10 ms CAN in + 10 ms CAN out + 5 ms MCU dead time + 10 ms MCU lag + half a sample); with pm_sync_hold it sets the gain of the slip feedback" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Time" unit="s" min="0.001" max="1.0" start="0.04"/>
     </ScalarVariable>
-    <!-- 103 -->
+    <!-- 106 -->
     <ScalarVariable name="pm_sync_hold" valueReference="197" description="S0 engagement: phase margin of the ISG speed hold (slip feedback on top of the torque that passes nothing across S0, gain (90 deg - pm)/t_sync_hold_loop * J_in/i1); 90 turns the feedback off" causality="parameter" variability="fixed" initial="exact">
       <Real unit="deg" min="0.0" max="90.0" start="45.0"/>
     </ScalarVariable>
-    <!-- 104 -->
+    <!-- 107 -->
     <ScalarVariable name="p_crank_frac" valueReference="224" description="clutch crank pressure, fraction of p_max" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="1.0" start="0.12"/>
     </ScalarVariable>
-    <!-- 105 -->
+    <!-- 108 -->
     <ScalarVariable name="p_crank_rate" valueReference="230" description="crank pressure ramp rate, fraction of p_max per s" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" max="100.0" start="1.0"/>
     </ScalarVariable>
-    <!-- 106 -->
+    <!-- 109 -->
     <ScalarVariable name="kp_eng" valueReference="231" description="engine speed PI proportional gain" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="RotationalDampingConstant" unit="N.m.s/rad" min="0.0" max="100.0" start="1.0"/>
     </ScalarVariable>
-    <!-- 107 -->
+    <!-- 110 -->
     <ScalarVariable name="ki_eng" valueReference="232" description="engine speed PI integral gain" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="RotationalSpringConstant" unit="N.m/rad" min="0.0" max="1000.0" start="6.0"/>
     </ScalarVariable>
-    <!-- 108 -->
+    <!-- 111 -->
     <ScalarVariable name="T_eng_start" valueReference="227" description="engine request preset at ignition" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Torque" unit="N.m" min="0.0" max="500.0" start="20.0"/>
     </ScalarVariable>
-    <!-- 109 -->
+    <!-- 112 -->
     <ScalarVariable name="T_eng_pi_max" valueReference="233" description="engine speed PI output limit" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Torque" unit="N.m" min="0.0" max="1000.0" start="120.0"/>
     </ScalarVariable>
-    <!-- 110 -->
+    <!-- 113 -->
     <ScalarVariable name="kp_isg" valueReference="234" description="ISG speed-sync PI proportional gain (shifts)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="RotationalDampingConstant" unit="N.m.s/rad" min="0.0" max="1000.0" start="3.0"/>
     </ScalarVariable>
-    <!-- 111 -->
+    <!-- 114 -->
     <ScalarVariable name="ki_isg" valueReference="235" description="ISG speed-sync PI integral gain (shifts)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="RotationalSpringConstant" unit="N.m/rad" min="0.0" max="10000.0" start="20.0"/>
     </ScalarVariable>

@@ -572,154 +572,166 @@
       <Real declaredType="TorqueRate" unit="N.m/s" min="1.0" max="1000000.0" start="3000.0"/>
     </ScalarVariable>
     <!-- 100 -->
+    <ScalarVariable name="T_lash_inner" valueReference="199" description="backlash crossing: depth below zero of the inner stage of a falling crossing (tip-out, braking), crossed at dTdt_lash_inner: the delivered torque lags the demand, so the flanks separate after it has passed zero and travel while it goes on below (150: the band&apos;s lower half); 0 off" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Torque" unit="N.m" min="0.0" max="1000.0" start="150.0"/>
+    </ScalarVariable>
+    <!-- 101 -->
+    <ScalarVariable name="dTdt_lash_inner" valueReference="241" description="backlash crossing: largest rate of the demand in the inner stage of a falling crossing, at most dTdt_lash (350: less torque builds up over the free angle, the flanks meet more slowly; only on falling crossings, where holding the demand back costs no speed band)" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="TorqueRate" unit="N.m/s" min="1.0" max="1000000.0" start="350.0"/>
+    </ScalarVariable>
+    <!-- 102 -->
+    <ScalarVariable name="t_lash_ramp" valueReference="242" description="backlash crossing: a higher rate limit (band to exit rate) is reached at no more than (dTdt_lash_exit - dTdt_lash)/t_lash_ramp, not in a step, and the catch-up after the band slows down at that rate as it reaches the driver&apos;s demand: a step in the rate is a step in the jerk, which excites the shuffle just after the flanks have met (0.3 s: longer than one shuffle period, about 0.2 s); 0 steps" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Time" unit="s" min="0.0" max="10.0" start="0.3"/>
+    </ScalarVariable>
+    <!-- 103 -->
     <ScalarVariable name="t_switch_max" valueReference="194" description="a switch still in stages 3-5, or a shift not done, this long after its start aborts to mode 11" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Time" unit="s" min="0.1" max="60.0" start="1.6"/>
     </ScalarVariable>
-    <!-- 101 -->
+    <!-- 104 -->
     <ScalarVariable name="t_sync_max" valueReference="195" description="mode 11 gives up re-engaging S0 after this long and returns to electric drive on the TM alone" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Time" unit="s" min="0.0" max="10.0" start="0.4"/>
     </ScalarVariable>
-    <!-- 102 -->
+    <!-- 105 -->
     <ScalarVariable name="t_sync_hold_loop" valueReference="196" description="S0 engagement: delay of the ISG speed hold&apos;s loop from the speed sample to the ISG torque (10 ms CAN in + 10 ms CAN out + 5 ms MCU dead time + 10 ms MCU lag + half a sample); with pm_sync_hold it sets the gain of the slip feedback" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Time" unit="s" min="0.001" max="1.0" start="0.04"/>
     </ScalarVariable>
-    <!-- 103 -->
+    <!-- 106 -->
     <ScalarVariable name="pm_sync_hold" valueReference="197" description="S0 engagement: phase margin of the ISG speed hold (slip feedback on top of the torque that passes nothing across S0, gain (90 deg - pm)/t_sync_hold_loop * J_in/i1); 90 turns the feedback off" causality="parameter" variability="fixed" initial="exact">
       <Real unit="deg" min="0.0" max="90.0" start="45.0"/>
     </ScalarVariable>
-    <!-- 104 -->
+    <!-- 107 -->
     <ScalarVariable name="kp0" valueReference="200" description="fuzzy PI base proportional gain Kp0" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="RotationalDampingConstant" unit="N.m.s/rad" min="0.0" max="100.0" start="1.0"/>
     </ScalarVariable>
-    <!-- 105 -->
+    <!-- 108 -->
     <ScalarVariable name="ki0" valueReference="201" description="fuzzy PI base integral gain Ki0" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="RotationalSpringConstant" unit="N.m/rad" min="0.0" max="1000.0" start="6.0"/>
     </ScalarVariable>
-    <!-- 106 -->
+    <!-- 109 -->
     <ScalarVariable name="beta_p" valueReference="202" description="fuzzy PI: Kp = Kp0 + beta_p*dKp" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="RotationalDampingConstant" unit="N.m.s/rad" min="0.0" max="100.0" start="0.1"/>
     </ScalarVariable>
-    <!-- 107 -->
+    <!-- 110 -->
     <ScalarVariable name="beta_i" valueReference="203" description="fuzzy PI: Ki = Ki0 + beta_i*dKi" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="RotationalSpringConstant" unit="N.m/rad" min="0.0" max="1000.0" start="0.5"/>
     </ScalarVariable>
-    <!-- 108 -->
+    <!-- 111 -->
     <ScalarVariable name="k_e" valueReference="204" description="fuzzy quantization factor of e onto [-6, 6]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s/rad" min="0.0" max="100.0" start="0.2"/>
     </ScalarVariable>
-    <!-- 109 -->
+    <!-- 112 -->
     <ScalarVariable name="k_ec" valueReference="205" description="fuzzy quantization factor of ec onto [-6, 6]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s2/rad" min="0.0" max="10.0" start="0.02"/>
     </ScalarVariable>
-    <!-- 110 -->
+    <!-- 113 -->
     <ScalarVariable name="T_eng_fpi_min" valueReference="206" description="fuzzy PI output lower limit" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
-    <!-- 111 -->
+    <!-- 114 -->
     <ScalarVariable name="T_eng_fpi_max" valueReference="207" description="fuzzy PI output upper limit" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Torque" unit="N.m" min="0.0" max="1000.0" start="120.0"/>
     </ScalarVariable>
-    <!-- 112 -->
+    <!-- 115 -->
     <ScalarVariable name="adrc_r" valueReference="210" description="ADRC TD speed factor r" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="AngularJerk" unit="rad/s3" min="1.0" max="10000000.0" start="5000.0"/>
     </ScalarVariable>
-    <!-- 113 -->
+    <!-- 116 -->
     <ScalarVariable name="adrc_h0" valueReference="211" description="ADRC TD filter factor h0 (3 Ts: halves the stage-4 synchronization tail of the paper&apos;s 6 Ts)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Time" unit="s" min="0.0001" max="1.0" start="0.03"/>
     </ScalarVariable>
-    <!-- 114 -->
+    <!-- 117 -->
     <ScalarVariable name="adrc_beta01" valueReference="212" description="ESO gain beta01 (3 w_o, w_o = 40 rad/s)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" max="10000.0" start="120.0"/>
     </ScalarVariable>
-    <!-- 115 -->
+    <!-- 118 -->
     <ScalarVariable name="adrc_beta02" valueReference="213" description="ESO gain beta02 (3 w_o^2)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="10000000.0" start="4800.0"/>
     </ScalarVariable>
-    <!-- 116 -->
+    <!-- 119 -->
     <ScalarVariable name="adrc_beta03" valueReference="214" description="ESO gain beta03 (w_o^3)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="1000000000.0" start="64000.0"/>
     </ScalarVariable>
-    <!-- 117 -->
+    <!-- 120 -->
     <ScalarVariable name="adrc_delta_eso" valueReference="215" description="ESO fal linear segment" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="AngularVelocity" unit="rad/s" min="1e-6" max="100.0" start="1.0"/>
     </ScalarVariable>
-    <!-- 118 -->
+    <!-- 121 -->
     <ScalarVariable name="adrc_beta1" valueReference="216" description="NLSEF gain on e1" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="100000.0" start="200.0"/>
     </ScalarVariable>
-    <!-- 119 -->
+    <!-- 122 -->
     <ScalarVariable name="adrc_beta2" valueReference="217" description="NLSEF gain on e2" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="100000.0" start="25.0"/>
     </ScalarVariable>
-    <!-- 120 -->
+    <!-- 123 -->
     <ScalarVariable name="adrc_a1" valueReference="218" description="NLSEF exponent a1 (0 &lt; a1 &lt; 1)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="1.0" start="0.75"/>
     </ScalarVariable>
-    <!-- 121 -->
+    <!-- 124 -->
     <ScalarVariable name="adrc_a2" valueReference="219" description="NLSEF exponent a2 (&gt; 1)" causality="parameter" variability="fixed" initial="exact">
       <Real min="1.0" max="10.0" start="1.25"/>
     </ScalarVariable>
-    <!-- 122 -->
+    <!-- 125 -->
     <ScalarVariable name="adrc_delta" valueReference="220" description="NLSEF fal linear segment" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="AngularVelocity" unit="rad/s" min="1e-6" max="100.0" start="1.0"/>
     </ScalarVariable>
-    <!-- 123 -->
+    <!-- 126 -->
     <ScalarVariable name="adrc_b0" valueReference="221" description="ADRC b0 with C0 open: i1/I2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s2/N.m" min="0.001" max="10000.0" start="14.600905042960765"/>
     </ScalarVariable>
-    <!-- 124 -->
+    <!-- 127 -->
     <ScalarVariable name="adrc_b0_locked" valueReference="222" description="ADRC b0 with C0 locked: i1/(I1+I2)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s2/N.m" min="0.001" max="10000.0" start="5.922280657312633"/>
     </ScalarVariable>
-    <!-- 125 -->
+    <!-- 128 -->
     <ScalarVariable name="T_isg_rate_max" valueReference="223" description="limit of the ADRC output (ISG torque rate)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="TorqueRate" unit="N.m/s" min="1.0" max="10000000.0" start="5000.0"/>
     </ScalarVariable>
-    <!-- 126 -->
+    <!-- 129 -->
     <ScalarVariable name="p_crank_frac" valueReference="224" description="clutch pressure while cranking, fraction of p_max (paper: 10 %)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="1.0" start="0.1"/>
     </ScalarVariable>
-    <!-- 127 -->
+    <!-- 130 -->
     <ScalarVariable name="n_in_crank" valueReference="225" description="input-shaft speed held by the ISG while cranking" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="AngularVelocity_rpm" unit="rpm" min="0.0" max="6000.0" start="800.0"/>
     </ScalarVariable>
-    <!-- 128 -->
+    <!-- 131 -->
     <ScalarVariable name="k_ff_clutch" valueReference="226" description="weight of the clutch-torque feedforward on the ISG" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="2.0" start="1.0"/>
     </ScalarVariable>
-    <!-- 129 -->
+    <!-- 132 -->
     <ScalarVariable name="T_eng_start" valueReference="227" description="engine request preset at ignition" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Torque" unit="N.m" min="0.0" max="500.0" start="20.0"/>
     </ScalarVariable>
-    <!-- 130 -->
+    <!-- 133 -->
     <ScalarVariable name="T_isg_neutral_tol" valueReference="246" description="stage 2: S0 is commanded to neutral once the ISG&apos;s own torque report is below this (the TM has taken its share over)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Torque" unit="N.m" min="0.0" max="500.0" start="2.0"/>
     </ScalarVariable>
-    <!-- 131 -->
+    <!-- 134 -->
     <ScalarVariable name="t_unload_max" valueReference="247" description="stage 2: S0 is commanded to neutral after this long even if the ISG report is not yet low (fallback: the dog stays in until the torque through S0 is small)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Time" unit="s" min="0.0" max="10.0" start="0.3"/>
     </ScalarVariable>
-    <!-- 132 -->
+    <!-- 135 -->
     <ScalarVariable name="adrc_r_crank" valueReference="240" description="ADRC TD speed factor r in stages 2-3 (S0 neutral, C0 slipping: the light input shaft is brought down to n_in_crank fast to cut slip work)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="AngularJerk" unit="rad/s3" min="1.0" max="10000000.0" start="30000.0"/>
     </ScalarVariable>
-    <!-- 133 -->
+    <!-- 136 -->
     <ScalarVariable name="eng_sync_assist" valueReference="236" description="true: once C0 is locked the fuzzy PI drives the engine toward ig*w_out (helps the ISG synchronize); false: toward w_in" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
-    <!-- 134 -->
+    <!-- 137 -->
     <ScalarVariable name="T_eng_redist_rate" valueReference="237" description="engine request rate in stage 6 (the TM fills from the engine torque report)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="TorqueRate" unit="N.m/s" min="1.0" max="1000000.0" start="800.0"/>
     </ScalarVariable>
-    <!-- 135 -->
+    <!-- 138 -->
     <ScalarVariable name="T_eng_done_tol" valueReference="238" description="stage 6 ends when the engine report is within this fraction of its target share minus T_eng_loss_est (0: report settled below T_eng_settle_rate)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="1.0" start="0.1"/>
     </ScalarVariable>
-    <!-- 136 -->
+    <!-- 139 -->
     <ScalarVariable name="adrc_t_delay" valueReference="245" description="loop delay the ADRC&apos;s observer compensates (whole samples, at most 16): the ESO is fed the control of that long ago and the feedback acts on the state predicted through the controls since; 0: the classical ADRC" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Time" unit="s" min="0.0" max="1.0" start="0.03"/>
     </ScalarVariable>
-    <!-- 137 -->
+    <!-- 140 -->
     <ScalarVariable name="T_eng_loss_est" valueReference="239" description="engine friction estimate: the ECU report (crankshaft torque) lies this much below the combustion request" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Torque" unit="N.m" min="0.0" max="200.0" start="15.0"/>
     </ScalarVariable>

@@ -23,10 +23,11 @@ const REALISTIC_SWITCH_TIME: f64 = 1.3;
 const MIN_SLIP_REDUCTION_REALISTIC: f64 = 0.386;
 const MIN_SLIP_REDUCTION_JACOBI: f64 = 0.30;
 /// Whole cycle: every event's max abs jerk and the median over the events.
-/// The paper's 5.39 m/s^3 is not reached at every event: where the driver
-/// brakes during the torque redistribution the demand crosses the
-/// driveline's backlash inside the switch, and the flanks' impact sets the
-/// event's peak (README, "Whole cycle").
+/// Where the driver brakes during the torque redistribution (near 1145 s)
+/// the demand crosses the driveline's backlash inside the switch, and the
+/// flanks' impact sets the event's peak (README, "Whole cycle"; `lash.rs`
+/// keeps it low); the bound is looser than the paper's 5.39 m/s^3 since
+/// such a peak moves with the history of the cycle.
 const CYCLE_JERK_MAX: f64 = 6.5;
 const CYCLE_JERK_MEDIAN: f64 = 3.0;
 
