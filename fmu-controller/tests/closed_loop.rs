@@ -22,13 +22,13 @@ const REALISTIC_JERK_MAX: f64 = 4.0;
 const REALISTIC_SWITCH_TIME: f64 = 1.3;
 const MIN_SLIP_REDUCTION_REALISTIC: f64 = 0.386;
 const MIN_SLIP_REDUCTION_JACOBI: f64 = 0.30;
-/// Whole cycle: every event's max abs jerk and the median over the events.
-/// Where the driver brakes during the torque redistribution (near 1145 s)
-/// the demand crosses the driveline's backlash inside the switch, and the
-/// flanks' impact sets the event's peak (README, "Whole cycle"; `lash.rs`
-/// keeps it low); the bound is looser than the paper's 5.39 m/s^3 since
-/// such a peak moves with the history of the cycle.
-const CYCLE_JERK_MAX: f64 = 6.5;
+/// Whole cycle: every event's max abs jerk (the paper's worst for the
+/// coordinated control, 5.39 m/s^3) and the median over the events. The
+/// highest peak is where the driver brakes during the torque
+/// redistribution (near 1145 s): the demand crosses the driveline's
+/// backlash inside the switch (README, "Whole cycle"; `lash.rs` keeps the
+/// flanks' impact low).
+const CYCLE_JERK_MAX: f64 = 5.39;
 const CYCLE_JERK_MEDIAN: f64 = 3.0;
 
 /// Times [s] the event spends in modes 2..6 (index 0 = mode 2).
