@@ -11,7 +11,7 @@ whole command (Python start, SPEC check, cluster start, tasks, results):
 4. `fmpy`: K window evaluations (default 100) on the FMPy engine, for the ratio of the engines.
 
 `uptime` is read before and after each run. The table goes to stdout and, with --write-report, between
-the markers of benchmarks/STUDIES.md.
+the markers of benchmarks/STUDIES.md and of the README (its "Studies and calibration" section).
 
     .venv/bin/python python-harness/benchmarks/study_throughput.py --write-report
 """
@@ -145,7 +145,9 @@ def main(argv=None) -> int:
     ap.add_argument("--scaling-tasks", type=int, default=200)
     ap.add_argument("--fmpy-tasks", type=int, default=100)
     ap.add_argument("--only", choices=("window", "scaling", "montecarlo", "fmpy"), action="append")
-    ap.add_argument("--write-report", action="store_true", help=f"write the table into {REPORT.name}")
+    ap.add_argument(
+        "--write-report", action="store_true", help=f"write the table into {REPORT.name} and the README's copy"
+    )
     ap.add_argument(
         "--keep", metavar="DIR", help="write the studies' outputs into DIR (kept) instead of a temporary folder"
     )
@@ -206,12 +208,14 @@ def main(argv=None) -> int:
     table = "\n".join(lines)
     print(table)
     if args.write_report:
-        text = REPORT.read_text()
         pat = re.compile(re.escape(BEGIN) + ".*?" + re.escape(END), re.S)
-        if not pat.search(text):
-            sys.exit(f"{REPORT}: no {BEGIN} ... {END} block")
-        REPORT.write_text(pat.sub(lambda _: f"{BEGIN}\n{table}\n{END}", text))
-        print(f"written into {REPORT}")
+        for report in (REPORT, ROOT / "README.md"):
+            text = report.read_text()
+            if not pat.search(text):
+                sys.exit(f"{report}: no {BEGIN} ... {END} block")
+        for report in (REPORT, ROOT / "README.md"):
+            report.write_text(pat.sub(lambda _: f"{BEGIN}\n{table}\n{END}", report.read_text()))
+            print(f"written into {report}")
     return 0
 
 
