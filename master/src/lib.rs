@@ -80,10 +80,10 @@ pub struct RunOutput {
     pub summary: String,
 }
 
-/// Simulate, evaluate and write `<out>/<name>.csv` and
-/// `<out>/<name>.metrics.json` like `dht-harness run --no-plots`.
-pub fn run(cfg: &RunConfig) -> Result<RunOutput, String> {
-    let cycle = cycle::load_cycle(cfg.cycle.as_deref())?;
+/// Simulate `cycle` (read from `cfg.cycle` with [`cycle::load_cycle`]),
+/// evaluate and write `<out>/<name>.csv` and `<out>/<name>.metrics.json`
+/// like `dht-harness run --no-plots`.
+pub fn run(cfg: &RunConfig, cycle: &cycle::Cycle) -> Result<RunOutput, String> {
     // a window is simulated from 0 (the plant starts at rest) one step
     // beyond its end, so that the record includes t = T1, and cropped
     let t_stop = match cfg.window {
@@ -94,7 +94,7 @@ pub fn run(cfg: &RunConfig) -> Result<RunOutput, String> {
     if let Some(p) = &cfg.plant_preset {
         opts.plant_params = ssv::merge(&p.values, &cfg.options.plant_params);
     }
-    let res = simulate(&cfg.plant, &cfg.controller, &cycle, t_stop, &opts)?;
+    let res = simulate(&cfg.plant, &cfg.controller, cycle, t_stop, &opts)?;
     for w in &res.wiring.warnings {
         eprintln!("dht-master: warning: {w}");
     }

@@ -2,6 +2,7 @@
 //! class 3b through the FMI 2.0 C ABI; see `dht-master --help`.
 
 use dht_master::cosim::{self, ParamValue};
+use dht_master::cycle::{load_cycle, Cycle};
 use dht_master::{default_path, parse_window, run, ssv, Options, RunConfig};
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -110,11 +111,11 @@ fn parse_run(args: &[String]) -> Result<(RunConfig, bool, Option<String>), Strin
 }
 
 /// The input files and values checked before the run (an error is exit
-/// status 2, as for a bad argument): the drive cycle, a parameter file that
-/// does not fit the plant (its values then become the plant preset), start
-/// values of the wrong type or outside the bounds.
-fn check_inputs(cfg: &mut RunConfig, plant_params: Option<String>) -> Result<(), String> {
-    dht_master::cycle::load_cycle(cfg.cycle.as_deref())?;
+/// status 2, as for a bad argument): the drive cycle (returned, read once),
+/// a parameter file that does not fit the plant (its values then become
+/// the plant preset), start values of the wrong type or outside the bounds.
+fn check_inputs(cfg: &mut RunConfig, plant_params: Option<String>) -> Result<Cycle, String> {
+    let cycle = load_cycle(cfg.cycle.as_deref())?;
     if let Some(p) = plant_params {
         cfg.plant_preset = Some(ssv::load(&p, &cfg.plant)?);
     }
@@ -125,7 +126,7 @@ fn check_inputs(cfg: &mut RunConfig, plant_params: Option<String>) -> Result<(),
         let model = fmu.file_stem().and_then(|s| s.to_str()).unwrap_or("the FMU");
         ssv::fmu_variables(fmu).and_then(|vars| cosim::check_start_values(&vars, values, model))?;
     }
-    Ok(())
+    Ok(cycle)
 }
 
 fn main() -> ExitCode {
@@ -172,11 +173,14 @@ fn main() -> ExitCode {
             return ExitCode::from(2);
         }
     };
-    if let Err(e) = check_inputs(&mut cfg, plant_params) {
-        eprintln!("dht-master: error: {e}");
-        return ExitCode::from(2);
-    }
-    match run(&cfg) {
+    let cycle = match check_inputs(&mut cfg, plant_params) {
+        Ok(c) => c,
+        Err(e) => {
+            eprintln!("dht-master: error: {e}");
+            return ExitCode::from(2);
+        }
+    };
+    match run(&cfg, &cycle) {
         Ok(out) => {
             if !quiet {
                 println!("{}", out.summary);
