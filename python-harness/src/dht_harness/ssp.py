@@ -305,9 +305,9 @@ def write_ssp(
     ctrl_md = read_model_description(controller_fmu, validate=False)
     plant_res = "resources/" + os.path.basename(plant_fmu)
     ctrl_res = "resources/" + os.path.basename(controller_fmu)
-    files = {PLANT: plant_preset, CONTROLLER: controller_preset}
-    bound = {elem: (preset_resource(p), p.path) for elem, p in files.items() if p is not None}
-    if len({res for res, _ in bound.values()}) < len(bound):
+    presets = {elem: p for elem, p in ((PLANT, plant_preset), (CONTROLLER, controller_preset)) if p is not None}
+    bound = {elem: preset_resource(p) for elem, p in presets.items()}  # component -> archive path
+    if len(set(bound.values())) < len(bound):
         raise ValueError(f"{out_path}: the plant's and the controller's parameter files have the same name")
     ssd = build_ssd(
         plant_md,
@@ -315,8 +315,8 @@ def write_ssp(
         plant_res,
         ctrl_res,
         stop_time,
-        plant_binding=bound.get(PLANT, (None,))[0],
-        controller_binding=bound.get(CONTROLLER, (None,))[0],
+        plant_binding=bound.get(PLANT),
+        controller_binding=bound.get(CONTROLLER),
     )
     os.makedirs(os.path.dirname(os.path.abspath(out_path)), exist_ok=True)
     tmp = out_path + ".tmp"
@@ -325,8 +325,8 @@ def write_ssp(
             z.writestr("SystemStructure.ssd", ssd)
             z.write(plant_fmu, plant_res)
             z.write(controller_fmu, ctrl_res)
-            for res, src in bound.values():
-                z.write(src, res)
+            for elem, res in bound.items():
+                z.write(presets[elem].path, res)
         # check it the way FMPy reads it (schema validation of the SSD and the bound SSV included)
         from fmpy.ssp.ssd import read_ssd
 
