@@ -229,20 +229,21 @@ def check(path, params: List[SsvParameter], model_description, role: str = "plan
     return out
 
 
-def plant_model_description(plant):
-    """FMPy's model description of ``plant`` (a path of an FMU, or a model description already read)."""
-    if not isinstance(plant, (str, os.PathLike)):
-        return plant
+def fmu_model_description(fmu, role: str = "plant"):
+    """FMPy's model description of ``fmu`` (a path of an FMU, or a model description already read); ``role``
+    names the FMU in a message about a bad file."""
+    if not isinstance(fmu, (str, os.PathLike)):
+        return fmu
     from .master import model_description
 
-    return model_description(str(plant), "plant")
+    return model_description(str(fmu), role)
 
 
 def load(file_or_name: str, plant) -> Preset:
     """Resolve, read and check a parameter file for the plant FMU at ``plant`` (a path, or a model description)."""
     path = resolve(file_or_name)
     name, params, digest = read_ssv(path)
-    values = check(path, params, plant_model_description(plant))
+    values = check(path, params, fmu_model_description(plant))
     return Preset(path=str(Path(path).resolve()), name=name, sha256=digest, values=values)
 
 
@@ -250,11 +251,7 @@ def load_controller(file_or_name: str, controller) -> Preset:
     """Resolve, read and check a controller parameter file (a profile) for the controller FMU at ``controller``
     (a path, or a model description)."""
     path, name, params, digest = read_for_controllers(file_or_name)
-    md = controller
-    if isinstance(controller, (str, os.PathLike)):
-        from .master import model_description
-
-        md = model_description(str(controller), "controller")
+    md = fmu_model_description(controller, "controller")
     return Preset(path=path, name=name, sha256=digest, values=check(path, params, md, "controller"))
 
 

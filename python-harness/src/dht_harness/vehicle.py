@@ -43,7 +43,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Callable, Dict, List, Mapping, Optional, Tuple
 
-from .ssv import PresetError, check_bounds, plant_model_description, plant_parameter
+from .ssv import PresetError, check_bounds, fmu_model_description, plant_parameter
 
 
 class VehicleError(PresetError):
@@ -213,7 +213,7 @@ def load(path, plant) -> Vehicle:
     table = doc.get("plant")
     if not isinstance(table, dict) or not table:
         raise VehicleError(f"{path}: no [plant] table of parameter values")
-    md = plant_model_description(plant)
+    md = fmu_model_description(plant)
     values = {}
     for name, value in table.items():
         if isinstance(value, dict):
@@ -339,7 +339,7 @@ def template(plant) -> str:
     """A vehicle file holding every plant parameter that a controller copies, at its default."""
     from .master import unit_of
 
-    md = plant_model_description(plant)
+    md = fmu_model_description(plant)
     dflt = _defaults(md)
     pvars = {v.name: v for v in md.modelVariables}
     names = []
