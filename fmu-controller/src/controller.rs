@@ -257,6 +257,10 @@ pub struct Core {
     /// Brake blending near standstill (the filtered speed of the regenerative fade).
     #[serde(default)]
     pub blend: blend::State,
+    /// Time in the reload phase of the running shift [s] (bounded by
+    /// `t_redist_max` like stage 6).
+    #[serde(default)]
+    pub t_reload: f64,
 }
 
 impl Default for Core {
@@ -285,6 +289,7 @@ impl Default for Core {
             frames: Default::default(),
             loop_delay: Default::default(),
             blend: blend::State::default(),
+            t_reload: 0.0,
         }
     }
 }
@@ -505,7 +510,7 @@ impl<S: Strategy> Controller<S> {
                 ));
             } else {
                 log.event(format_args!(
-                    "t={t:.2} s: mode {} not done t_switch_max = {} s after its start (S0 {} for gear {}, dn across S0 {:.0} r/min); aborted (mode 11): fuel cut, clutch open, back to electric drive; next attempt after t_crank_retry = {} s",
+                    "t={t:.2} s: mode {} not done t_switch_max = {} s after its start (S0 {} for gear {}, dn across S0 {:.0} r/min); aborted (mode 11): fuel cut (where the engine drives the wheels, once its torque is ramped out), clutch open, back to electric drive; next attempt after t_crank_retry = {} s",
                     self.core.mode.code(),
                     self.p.mode.t_switch_max,
                     self.u.bus.sync_state,
@@ -555,6 +560,11 @@ impl<S: Strategy> Controller<S> {
             crank_timed_out: self.core.crank_timed_out,
             t_switch: self.core.t_switch,
             meas_lost,
+            engaged: match self.core.mode {
+                Mode::SyncEngage => u.bus.sync_state == self.core.gear_target,
+                Mode::Upshift | Mode::Downshift => self.core.shift_phase == ShiftPhase::Reload,
+                _ => false,
+            },
         };
         let next = mode::next(self.core.mode, &obs, &p.mode);
         self.log_mode_events(t, next, &obs, log);
@@ -605,7 +615,11 @@ impl<S: Strategy> Controller<S> {
 
     fn enter(&mut self, m: Mode) {
         let c = &mut self.core;
-        c.crank_aborted = matches!(m, Mode::Abort | Mode::MeasurementLost) || (m == Mode::HybridToElectric && c.mode == Mode::Trigger);
+        // an abort with the engine driving the wheels (C0 locked, S0 in a
+        // gear) ramps the engine out like mode 8 before the fuel cut; one
+        // with the engine off the wheels cuts the fuel and opens C0 at once
+        let engine_on_wheels = self.u.bus.sync_state != SyncState::Neutral && self.u.bus.clutch_state == ClutchState::Locked && c.mode != Mode::Trigger;
+        c.crank_aborted = m == Mode::MeasurementLost || (m == Mode::Abort && !engine_on_wheels) || (m == Mode::HybridToElectric && c.mode == Mode::Trigger);
         if matches!(m, Mode::Trigger | Mode::Upshift | Mode::Downshift) {
             c.t_switch = 0.0;
         }
@@ -722,8 +736,14 @@ impl<S: Strategy> Controller<S> {
     fn hybrid_to_electric(&mut self, h: f64) {
         let (p, u) = (self.p, self.u);
         let dl = &p.driveline;
-        if u.bus.sync_state != SyncState::Gear1 && self.core.shift_phase != ShiftPhase::Reload {
+        // S0 out of gear 1 with the engine off the wheels (in neutral, a
+        // crank abort, or C0 open after the engine was ramped out)
+        let off_wheels = u.bus.sync_state == SyncState::Neutral || self.core.crank_aborted || (self.core.fuel_cut && u.bus.clutch_state == ClutchState::Open);
+        if u.bus.sync_state != SyncState::Gear1 && off_wheels {
             // aborted switch: C0 open, fuel cut, the ISG synchronizes gear 1
+            if self.core.shift_phase == ShiftPhase::Reload {
+                self.core.shift_phase = ShiftPhase::Unload;
+            }
             let c = &mut self.core;
             c.cmd.t_eng = 0.0;
             c.cmd.ign = false;
@@ -768,7 +788,8 @@ impl<S: Strategy> Controller<S> {
         let f = split::fill_tm_and_brake(dl, c.t_dem, InputSide { ig, t_eng: t_eng_in, t_isg: c.cmd.t_isg }, u.bus.w_out);
         c.cmd.t_tm = f.t_tm;
         c.cmd.t_brake = f.t_brake;
-        c.cmd.sync = 1;
+        // S0 stays in the gear the engine drives through until C0 is open
+        c.cmd.sync = u.bus.sync_state.max(1);
     }
 
     /// Modes 9/10: unload S0 (the ISG absorbs the engine torque, the TM
@@ -785,8 +806,15 @@ impl<S: Strategy> Controller<S> {
         c.cmd.ign = true;
         c.clutch.update(&p.clutch, p.ramp.p_lock_frac, p.ramp.p_lock_rate, h);
         if c.shift_phase == ShiftPhase::Reload || (u.bus.sync_state == g_new && c.shift_phase == ShiftPhase::Engage) {
+            if c.shift_phase != ShiftPhase::Reload {
+                c.t_reload = 0.0;
+            }
             c.shift_phase = ShiftPhase::Reload;
-            c.shift_done = redistribute(c, &p, &u, h);
+            // the reload ends when the torques have arrived, at the latest
+            // after t_redist_max (as stage 6): the hybrid mode carries on
+            // from the requests where they are
+            c.shift_done = redistribute(c, &p, &u, h) || c.t_reload >= p.mode.t_redist_max;
+            c.t_reload += h;
             return;
         }
         c.cmd.t_eng = rate_limit(c.cmd.t_eng, 0.0, p.ramp.t_eng_out_rate, h);
@@ -829,5 +857,75 @@ impl<S: Strategy> Controller<S> {
             t_dem: c.t_dem,
             v_ref: c.driver.v_ref,
         };
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{BaselineController, CoordinatedController};
+    use dht_fmi::interface::EngineState;
+    use dht_fmi::NoLog;
+
+    /// A shift late on `t_switch_max` with the engine driving the wheels
+    /// (C0 locked, S0 still in the old gear) aborts to mode 11 without a
+    /// fuel cut in one step: the engine request ramps out at
+    /// `t_eng_out_rate` with the ignition on, and only then is the fuel cut;
+    /// the same shift once S0 has engaged the new gear completes instead.
+    fn late_shift<S: Strategy>(mut c: Controller<S>) {
+        c.init(&mut NoLog).unwrap();
+        let h = c.p.ts;
+        c.u.bus = BusSignals {
+            v_veh: 15.0,
+            w_eng: 200.0,
+            w_in: 200.0,
+            w_out: 150.0,
+            t_eng: 140.0,
+            clutch_state: ClutchState::Locked.code(),
+            sync_state: SyncState::Gear1.code(),
+            engine_state: EngineState::Running.code(),
+            ..Default::default()
+        };
+        c.u.v_target = 15.0;
+        c.core.driver.reset(15.0, 15.0);
+        c.core.mode = Mode::Upshift;
+        c.core.gear_target = 2;
+        c.core.shift_phase = ShiftPhase::Unload;
+        c.core.cmd.t_eng = 140.0;
+        c.core.cmd.ign = true;
+        let engaged = {
+            let mut e = c.clone();
+            e.core.shift_phase = ShiftPhase::Reload;
+            e.core.t_switch = c.p.mode.t_switch_max + 0.1;
+            e
+        };
+        c.core.t_switch = c.p.mode.t_switch_max + 0.1;
+        let mut alive = [0; 5];
+        let mut t = 0.0;
+        let mut t_eng = vec![];
+        for _ in 0..20 {
+            alive.iter_mut().for_each(|a| *a = (*a + 1) % 16);
+            c.u.alive = alive;
+            c.sample(t, &mut NoLog);
+            assert_eq!(c.core.mode, Mode::Abort);
+            t_eng.push((c.core.cmd.t_eng, c.core.cmd.ign));
+            t += h;
+        }
+        let step = c.p.ramp.t_eng_out_rate * h;
+        assert!(t_eng[0].1 && (t_eng[0].0 - (140.0 - step)).abs() < 1e-9, "first sample of the abort: {:?}", t_eng[0]);
+        for w in t_eng.windows(2) {
+            assert!(w[0].0 - w[1].0 <= step + 1e-9, "engine request falls faster than t_eng_out_rate: {t_eng:?}");
+        }
+        let mut e = engaged;
+        e.u.alive = [1; 5];
+        e.u.bus.sync_state = SyncState::Gear2.code();
+        e.sample(0.0, &mut NoLog);
+        assert_ne!(e.core.mode, Mode::Abort, "an engaged shift aborted");
+    }
+
+    #[test]
+    fn late_shift_with_the_engine_on_the_wheels_ramps_out() {
+        late_shift(CoordinatedController::default());
+        late_shift(BaselineController::default());
     }
 }

@@ -115,7 +115,7 @@ macro_rules! doc_common {
 <tr><td>8</td><td>hybrid to electric: engine torque ramped out, fuel cut, C0 open</td></tr>\
 <tr><td>9</td><td>upshift 1-2 in hybrid (C0 locked, TM fills, ISG synchronizes)</td></tr>\
 <tr><td>10</td><td>downshift 2-1 in hybrid</td></tr>\
-<tr><td>11</td><td>switch or shift aborted (crank timeout t_crank_max, or not done within t_switch_max: a fault such as a blocked synchronizer): fuel cut and C0 open at once, S0 back to gear 1 or, after t_sync_max, electric drive on the TM alone; logged</td></tr>\
+<tr><td>11</td><td>switch or shift aborted (crank timeout t_crank_max, or not done within t_switch_max: a fault such as a blocked synchronizer; a switch or shift whose S0 has engaged completes instead): fuel cut and C0 open at once where the engine is off the wheels, after its torque is ramped out (as in mode 8) where it drives them; S0 back to gear 1 or, after t_sync_max, electric drive on the TM alone; logged</td></tr>\
 <tr><td>12</td><td>measurements lost (an ECU's frames missing: its alive counter not advancing for longer than t_frame_lost; sporadic single lost frames keep their last values and never trip it; a plant without counters is not watched): engine off, C0 open, the TM drives on the driver's feedforward alone until every watched counter advances again; logged</td></tr></table>\
 <h2>Thresholds</h2><p>E-to-H at v &gt;= v_e2h = 24.6 km/h with T_dem &gt;= 300 N.m and a_ref &gt;= 0.1 m/s2; H-to-E below v_h2e = 22 km/h in gear 1 (engine 960 r/min); \
 upshift above v_up = 50 km/h (2187 to 1229 r/min), downshift below v_down = 40 km/h (983 to 1749 r/min); abort of an unfinished switch below 15 km/h.</p>\

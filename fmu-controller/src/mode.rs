@@ -13,7 +13,7 @@
 //! | 8 | hybrid to electric: engine torque ramped out, fuel cut, C0 open, S0 in gear 1 | done -> 1 |
 //! | 9 | upshift 1 -> 2 in hybrid (C0 stays locked) | shift done -> 7 |
 //! | 10 | downshift 2 -> 1 in hybrid (C0 stays locked) | shift done -> 7 |
-//! | 11 | switch or shift aborted: fuel cut and C0 opened at once, S0 back to gear 1 (given up after t_sync_max: the TM drives alone) | engine off, C0 open, S0 in gear 1 or given up -> 1 |
+//! | 11 | switch or shift aborted: with the engine off the wheels (S0 in neutral, crank timeout) fuel cut and C0 opened at once; with the engine driving through C0 and S0 its torque ramped out first (as mode 8), then fuel cut and C0 open; S0 back to gear 1 (given up after t_sync_max: the TM drives alone) | engine off, C0 open, S0 in gear 1 or given up -> 1 |
 //! | 12 | measurements lost (the measured speeds frozen, as after a lost CAN frame): engine off, C0 open, the TM drives on the driver's feedforward alone | measurements moving again -> 1 |
 //!
 //! Modes 2..6 go to 8 when the vehicle slows below v_abort. The others
@@ -24,7 +24,9 @@
 //! clutch slipping until it burns); modes 3..5 when the switch has not
 //! reached stage 6 `t_switch_max` after the trigger (for example a
 //! synchronizer that does not engage); modes 9 and 10 when the shift has not
-//! finished within `t_switch_max`. Any mode goes to 12 when an ECU's frames
+//! finished within `t_switch_max`. Once S0 has engaged the target gear the
+//! switch or shift completes (its torques are being reloaded; the reload is
+//! bounded by `t_redist_max` instead). Any mode goes to 12 when an ECU's frames
 //! stay missing longer than `t_frame_lost` (`meas_lost`, from the alive
 //! counters: `frames.rs`).
 
@@ -193,6 +195,10 @@ pub struct Observations {
     pub t_switch: f64,
     /// The measured speeds are frozen (lost CAN frames).
     pub meas_lost: bool,
+    /// S0 has engaged the running switch's or shift's target gear: the
+    /// torques are being reloaded, so the switch completes instead of
+    /// aborting on `t_switch_max`.
+    pub engaged: bool,
 }
 
 /// The transition function (pure).
@@ -204,7 +210,9 @@ pub fn next(mode: Mode, o: &Observations, p: &Params) -> Mode {
     if mode.is_e2h() && o.v < p.v_abort {
         return HybridToElectric;
     }
-    let switch_late = o.t_switch >= p.t_switch_max;
+    // a switch or shift whose synchronizer has engaged completes: an abort
+    // then would cut the torque that is being reloaded
+    let switch_late = o.t_switch >= p.t_switch_max && !o.engaged;
     if switch_late && matches!(mode, SpeedRegulation | ClutchLock | SyncEngage | Upshift | Downshift) {
         return Abort;
     }
@@ -404,6 +412,10 @@ mod tests {
             assert_ne!(next(m, &Observations { t_switch: p.t_switch_max - 0.01, ..late }, &p), Abort, "{m:?}");
         }
         assert_ne!(next(TorqueRedistribution, &late, &p), Abort);
+        // engaged: the reload completes, no abort however late
+        for m in [SyncEngage, Upshift, Downshift] {
+            assert_ne!(next(m, &Observations { engaged: true, ..late }, &p), Abort, "{m:?}");
+        }
         for m in [Electric, Trigger, Hybrid, Upshift, HybridToElectric, Abort] {
             assert_eq!(next(m, &Observations { meas_lost: true, ..obs() }, &p), MeasurementLost);
         }
