@@ -25,7 +25,18 @@
 //! the ISG to absorb; S0 is in neutral in the coordinated crank, so the
 //! clutch torque does not reach the wheels). With the
 //! nominal plant the engine breaks away well inside `t_wait`, so the
-//! adaptation does not act. The crank timeout that aborts a switch whose
+//! adaptation does not act. On a clutch with a fill phase (the realistic
+//! default: 80 ms of chamber fill after the 20 ms dead time) the pressure
+//! builds only about 0.1 s after the command, `t_wait` ends as the engine
+//! breaks away at the coordinated 10 % level, and the adaptation acts in
+//! every coordinated crank (22 of 22 over the WLTC, both exchange orders;
+//! the baseline's 12 % crank in none): there the coordinated crank is this
+//! two-part profile by design, 10 % of p_max and then a rise at `rate` until
+//! the engine turns (about +0.3 % of p_max), which breaks the engine away
+//! sooner and keeps the slip work down (at the paper's event 743 J, against
+//! 1105-1190 J with the crank held at 10 % once the pressure has built). The
+//! log names each use with a count ("the adaptation in k of n cranks"). The
+//! crank timeout that aborts a switch whose
 //! engine never reaches ignition speed is the mode machine's
 //! (`mode::Params::t_crank_max`). The capacity estimate `mu*p*A*R_c*N` (paper
 //! eq. for T_c) is model knowledge used for feedforward only; the controller

@@ -261,6 +261,12 @@ pub struct Core {
     /// `t_redist_max` like stage 6).
     #[serde(default)]
     pub t_reload: f64,
+    /// Cranks since initialization, and how many of them the crank-pressure
+    /// adaptation raised (`clutch_pressure.rs`; counted in the log).
+    #[serde(default)]
+    pub cranks: u32,
+    #[serde(default)]
+    pub cranks_adapted: u32,
 }
 
 impl Default for Core {
@@ -290,6 +296,8 @@ impl Default for Core {
             loop_delay: Default::default(),
             blend: blend::State::default(),
             t_reload: 0.0,
+            cranks: 0,
+            cranks_adapted: 0,
         }
     }
 }
@@ -595,13 +603,16 @@ impl<S: Strategy> Controller<S> {
         let (t_tm, t_brake) = (&mut self.core.cmd.t_tm, &mut self.core.cmd.t_brake);
         self.core.blend.apply(dl, u.bus.w_out, t_tm, t_brake);
         if self.core.clutch.adapted && !adapted_before {
+            self.core.cranks_adapted += 1;
             log.event(format_args!(
-                "t={t:.2} s: engine not turning (w_eng {:.0} r/min < n_crank_turn = {} r/min) {} s after the crank pressure command; crank pressure rising at {} p_max/s up to {} p_max",
+                "t={t:.2} s: engine not turning (w_eng {:.0} r/min < n_crank_turn = {} r/min) {} s after the crank pressure command; crank pressure rising at {} p_max/s up to {} p_max (the adaptation in {} of {} cranks so far)",
                 u.bus.w_eng / RPM,
                 p.crank.n_turn,
                 p.crank.t_wait,
                 p.crank.rate,
-                p.crank.frac_max
+                p.crank.frac_max,
+                self.core.cranks_adapted,
+                self.core.cranks
             ));
         }
         self.core.t_in_mode += h;
@@ -635,6 +646,7 @@ impl<S: Strategy> Controller<S> {
             Mode::Trigger => {
                 c.gear_target = gear_for_speed(&self.p.mode, self.u.bus.v_veh);
                 c.crank_timed_out = false;
+                c.cranks += 1;
             }
             Mode::Upshift => {
                 c.gear_target = 2;
