@@ -670,10 +670,16 @@ impl<S: Strategy> Controller<S> {
         // the ISG drives only through an engaged S0 (after an abort S0 may
         // be in neutral: the TM drives alone)
         let gear = if u.bus.sync_state == SyncState::Gear1 { 1 } else { 0 };
-        let t = split::electric(&p.split, &p.driveline, self.core.t_dem, gear, &u.bus);
+        let dl = &p.driveline;
+        let t = split::electric(&p.split, dl, self.core.t_dem, gear, &u.bus);
         let c = &mut self.core;
+        // the ISG's share moves at t_isg_rate (S0 engaging after an abort at
+        // full load, or mode 8 handing over, would otherwise step it), the
+        // TM and the brake fill around it; out of gear it drives nothing
+        let t_isg = if gear == 1 { rate_limit(c.cmd.t_isg, t.t_isg, p.ramp.t_isg_rate, h) } else { 0.0 };
+        let f = split::fill_tm_and_brake(dl, c.t_dem, InputSide { ig: dl.ig(gear), t_eng: 0.0, t_isg }, u.bus.w_out);
         c.gear_target = 1;
-        c.cmd = Commands { t_eng: 0.0, ign: false, t_isg: t.t_isg, t_tm: t.t_tm, sync: 1, t_brake: t.t_brake };
+        c.cmd = Commands { t_eng: 0.0, ign: false, t_isg, t_tm: f.t_tm, sync: 1, t_brake: f.t_brake };
         c.clutch.update(&p.clutch, 0.0, f64::INFINITY, h);
     }
 

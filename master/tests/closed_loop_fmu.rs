@@ -235,3 +235,31 @@ fn steady_cruise_never_trips_a_fault_mode() {
     let m = evaluate(&res.record, res.h, &res.wiring.road_load, None, None, None).expect("metrics");
     assert_eq!(m.drive.entries_lost, 1, "frames lost from 100 s: mode 12 once");
 }
+
+/// Full-pedal tip-in in electric drive at 60, 80 and 100 km/h
+/// (data/cycles/tipin_*kmh.csv): the E-to-H switch runs with the TM at its
+/// limit. Both controllers: the
+/// worst |jerk| of the whole drive stays below 15 m/s^3. A switch that
+/// aborts at this load returns to electric drive with S0 engaging gear 1
+/// at speed; the ISG then takes its share at `T_isg_rate` instead of in one
+/// step (before: up to 38.5 m/s^3). The targets of a switch at full load
+/// (<= 5.39 m/s^3, no torque hole) are not reached yet: the figures are
+/// printed.
+#[test]
+fn full_load_tip_in_keeps_the_jerk_bounded() {
+    let data = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("..").join("data").join("cycles");
+    let plant = packaged_fmu(PLANT);
+    for v in [60, 80, 100] {
+        let cycle = dht_master::cycle::load_cycle_file(&data.join(format!("tipin_{v}kmh.csv"))).expect("tip-in cycle");
+        for ctrl in [COORDINATED, BASELINE] {
+            let res = simulate(&plant, &packaged_fmu(ctrl), &cycle, cycle.t_end(), &Options::default()).expect("co-simulation");
+            let m = evaluate(&res.record, res.h, &res.wiring.road_load, None, None, None).expect("metrics");
+            let d = &m.drive;
+            println!(
+                "tip-in at {v} km/h, {ctrl}: worst |jerk| {:.2} m/s^3 at {:.2} s ({}), mode 11 entries {}",
+                d.max_abs_jerk, d.t_max_abs_jerk, d.class_max_abs_jerk, d.entries_abort
+            );
+            assert!(d.max_abs_jerk < 15.0, "{ctrl}, tip-in at {v} km/h: |jerk| {:.2} m/s^3 at {:.2} s", d.max_abs_jerk, d.t_max_abs_jerk);
+        }
+    }
+}
