@@ -73,6 +73,12 @@ pub struct Params {
     /// deceleration fades to zero at the end of a stop (0: off).
     #[serde(default)]
     pub j_stop: f64,
+    /// Tip-in / tip-out jerk [m/s^3]: the demand moves by at most
+    /// `j_dem * m_eq * r_wheel` N.m/s (a production pedal filter; a
+    /// full-pedal tip-in otherwise asks about 10 m/s^3 of the car whatever
+    /// the mode). 0: off.
+    #[serde(default)]
+    pub j_dem: f64,
 }
 
 impl Default for Params {
@@ -97,6 +103,9 @@ impl Default for Params {
             // margin for the brake's lag; the reference then lags the trace's
             // steepest stop (1.5 m/s^2) by at most a^2 / (2 j) = 0.56 m/s
             j_stop: 2.0,
+            // the demand's own jerk below the paper's coordinated worst
+            // switch (5.39 m/s^3), so no mode is asked for more
+            j_dem: 5.0,
         }
     }
 }
@@ -112,8 +121,10 @@ impl Params {
         if self.kp < 0.0 || self.ki < 0.0 || self.t_int_max < 0.0 || self.t_lead_s < 0.0 {
             return Err("driver gains, t_lead and T_int_max must be >= 0".into());
         }
-        if !(self.j_stop >= 0.0 && self.j_stop.is_finite()) {
-            return Err(format!("parameter j_stop must be >= 0 (got {})", self.j_stop));
+        for (n, v) in [("j_stop", self.j_stop), ("j_dem", self.j_dem)] {
+            if !(v >= 0.0 && v.is_finite()) {
+                return Err(format!("parameter {n} must be >= 0 (got {v})"));
+            }
         }
         Ok(())
     }
@@ -234,6 +245,12 @@ impl State {
             let a_max = (2.0 * p.j_stop * v.max(0.0)).sqrt();
             t_dem = t_dem.max(-p.r_wheel_m * (p.m_eq_kg * a_max - p.road_load(v.max(0.0))).max(0.0));
         }
+        if p.j_dem > 0.0 {
+            // pedal filter: the demand's rate bounded by the jerk j_dem of the
+            // equivalent mass
+            let step = p.j_dem * p.m_eq_kg * p.r_wheel_m * h;
+            t_dem = t_dem.clamp(self.t_dem_prev - step, self.t_dem_prev + step);
+        }
         self.t_dem_prev = t_dem;
         Output { t_dem, t_ff }
     }
@@ -328,5 +345,29 @@ mod tests {
         assert!(jmax < 2.0 * p.j_stop, "soft-stop jerk {jmax}");
         // the reference reaches rest within a second of the target (7.67 s)
         assert!(t_rest.unwrap() < 7.67 + 1.0, "{t_rest:?}");
+    }
+
+    /// A target that jumps by 30 km/h (a full-pedal tip-in): the demand
+    /// rises at no more than j_dem*m_eq*r_wheel, and without the filter
+    /// (j_dem = 0) it would rise faster.
+    #[test]
+    fn tip_in_demand_rate_is_bounded() {
+        let rate = |p: &Params| {
+            let mut s = State::default();
+            let h = 0.01;
+            s.reset(10.0, 10.0);
+            let mut prev = s.update(p, h, 10.0, 10.0).t_dem;
+            let mut worst: f64 = 0.0;
+            for _ in 0..100 {
+                let t = s.update(p, h, 10.0 + 30.0 / 3.6, 10.0).t_dem;
+                worst = worst.max((t - prev).abs() / h);
+                prev = t;
+            }
+            worst
+        };
+        let p = Params::default();
+        let bound = p.j_dem * p.m_eq_kg * p.r_wheel_m;
+        assert!(rate(&p) <= bound * (1.0 + 1e-9), "{} > {bound} N.m/s", rate(&p));
+        assert!(rate(&Params { j_dem: 0.0, ..p }) > 2.0 * bound);
     }
 }

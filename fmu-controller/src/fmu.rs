@@ -98,6 +98,7 @@ macro_rules! controller_vars {
             rp!("rho_air", 131, "kg/m3", 0.5, 2.0, "air density", p.driver.rho_air),
             rp!("T_hold", 132, "N.m", 0.0, 10000.0, "holding brake torque at standstill", p.driver.t_hold),
             rp!("j_stop", 133, "m/s3", 0.0, 100.0, "soft-stop jerk: the deceleration of a stop fades to zero at rest at this rate, on the reference and at the measured speed (0: off)", p.driver.j_stop),
+            rp!("j_dem", 248, "m/s3", 0.0, 1000.0, "tip-in / tip-out jerk: the driver's demand moves by at most j_dem*m_eq*r_wheel N.m/s (pedal filter; 0: off)", p.driver.j_dem),
             rp!("eng_share", 140, "", 0.0, 1.0, "hybrid split: engine share of the positive demand", p.split.eng_share),
             rp!("T_eng_cap", 141, "N.m", 0.0, 2000.0, "hybrid split: engine torque cap", p.split.t_eng_cap),
             rp!("isg_share_e", 142, "", 0.0, 1.0, "electric split: share of the positive demand the ISG carries through S0 (paper stage 1: ISG and TM drive); the TM the rest, the ISG what the TM cannot", p.split.isg_share_e),
