@@ -470,11 +470,11 @@
       <Real declaredType="Time" unit="s" min="0.0" max="2.0" start="0.08"/>
     </ScalarVariable>
     <!-- 75 -->
-    <ScalarVariable name="mu_d" valueReference="1020" description="clutch dynamic friction coefficient; design suggestion (docs/design.md section 3): wet clutch" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mu_d" valueReference="1020" description="clutch dynamic friction coefficient; design suggestion (docs/design.md section 3): wet clutch" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" min="0.0" max="1.0" start="0.12"/>
     </ScalarVariable>
     <!-- 76 -->
-    <ScalarVariable name="mu_s" valueReference="1021" description="clutch static friction coefficient (&gt;= mu_d); assumption: a wet clutch&apos;s static coefficient is close to its low-slip dynamic one, 1.05*mu_d (ideal preset: 1.15*mu_d)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mu_s" valueReference="1021" description="clutch static friction coefficient (&gt;= mu_d); assumption: a wet clutch&apos;s static coefficient is close to its low-slip dynamic one, 1.05*mu_d (ideal preset: 1.15*mu_d)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" min="0.0" max="1.0" start="0.126"/>
     </ScalarVariable>
     <!-- 77 -->
@@ -670,7 +670,7 @@
       <Real declaredType="Angle" unit="rad" min="0.0" max="0.2" start="0.017453292519943295"/>
     </ScalarVariable>
     <!-- 125 -->
-    <ScalarVariable name="m" valueReference="1100" description="total vehicle mass; paper Table 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="m" valueReference="1100" description="total vehicle mass; paper Table 2" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="Mass" unit="kg" min="0.0" max="100000.0" start="1889.0"/>
     </ScalarVariable>
     <!-- 126 -->
@@ -678,7 +678,7 @@
       <Real declaredType="Length" unit="m" min="0.0" max="2.0" start="0.371"/>
     </ScalarVariable>
     <!-- 127 -->
-    <ScalarVariable name="Cd" valueReference="1102" description="aerodynamic drag coefficient; paper Table 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Cd" valueReference="1102" description="aerodynamic drag coefficient; paper Table 2" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" min="0.0" max="2.0" start="0.395"/>
     </ScalarVariable>
     <!-- 128 -->
@@ -686,11 +686,11 @@
       <Real declaredType="Area" unit="m2" min="0.0" max="20.0" start="2.705"/>
     </ScalarVariable>
     <!-- 129 -->
-    <ScalarVariable name="f_roll" valueReference="1104" description="rolling resistance coefficient; paper Table 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="f_roll" valueReference="1104" description="rolling resistance coefficient; paper Table 2" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" min="0.0" max="0.5" start="0.014"/>
     </ScalarVariable>
     <!-- 130 -->
-    <ScalarVariable name="rho_air" valueReference="1105" description="air density; design suggestion (docs/design.md section 3)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rho_air" valueReference="1105" description="air density; design suggestion (docs/design.md section 3)" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="Density" unit="kg/m3" min="0.0" max="2.0" start="1.2"/>
     </ScalarVariable>
     <!-- 131 -->

@@ -625,6 +625,21 @@ impl FmuModel for DhtPlant {
         Ok(())
     }
 
+    /// Tunable parameters set in step mode (the vehicle mass, the road load,
+    /// the clutch friction; variables.rs): checked as at initialization; the
+    /// segment inertias follow the mass, and the energy audit's reference
+    /// moves by the change of the stored energy the new inertia gives the
+    /// same speeds (a payload change is not a source of the drive), so the
+    /// audit stays closed.
+    fn retune(&mut self, _log: &mut dyn EventLog) -> Result<(), String> {
+        self.validate()?;
+        let k0 = self.p.driveline.k0;
+        let before = self.s.drive.energy(&self.seg, k0);
+        self.seg = Segments::new(&self.p.driveline, &self.p.vehicle);
+        self.s.energy.e_stored0 += self.s.drive.energy(&self.seg, k0) - before;
+        Ok(())
+    }
+
     fn do_step(&mut self, t: f64, h: f64, log: &mut dyn EventLog) -> Result<(), String> {
         if !self.s.initialized {
             self.initialize(t, log)?;
@@ -718,6 +733,39 @@ mod tests {
         assert!((a.y.v_veh - b.y.v_veh).abs() < 0.01 * a.y.v_veh, "{} vs {}", a.y.v_veh, b.y.v_veh);
         assert!((a.y.x_veh - b.y.x_veh).abs() < 0.01 * a.y.x_veh);
         assert!(b.y.e_residual.abs() < 1e-9 * b.y.energy.e_tm);
+    }
+
+    /// A payload added while driving (the mass retuned in step mode): the
+    /// same TM torque accelerates the car less from the next step on, and
+    /// the energy audit stays closed.
+    #[test]
+    fn retuned_mass_acts_from_the_next_step_and_keeps_the_audit_closed() {
+        let run = |m_new: Option<f64>| {
+            let mut pl = DhtPlant::default();
+            pl.initialize(0.0, &mut NoLog).unwrap();
+            pl.u.t_tm_req = 150.0;
+            let mut t = 0.0;
+            for k in 0..600 {
+                if k == 300 {
+                    if let Some(m) = m_new {
+                        pl.p.vehicle.m = m;
+                        pl.retune(&mut NoLog).unwrap();
+                    }
+                }
+                pl.do_step(t, 0.01, &mut NoLog).unwrap();
+                t += 0.01;
+            }
+            (pl.y.v_veh, pl.y.e_residual, pl.y.energy.e_tm)
+        };
+        let (v_same, _, _) = run(None);
+        let m0 = DhtPlant::default().p.vehicle.m;
+        let (v_heavy, residual, e_tm) = run(Some(m0 + 400.0));
+        assert!(v_heavy < v_same - 0.1, "payload: {v_heavy} m/s vs {v_same} m/s");
+        assert!(residual.abs() < 1e-3 * e_tm.abs(), "energy residual {residual} J of {e_tm} J");
+        let mut bad = DhtPlant::default();
+        bad.initialize(0.0, &mut NoLog).unwrap();
+        bad.p.clutch.mu_s = 0.5 * bad.p.clutch.mu_d;
+        assert!(bad.retune(&mut NoLog).is_err(), "mu_s < mu_d accepted");
     }
 
     #[test]

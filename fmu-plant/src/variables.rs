@@ -106,8 +106,8 @@ pub static VARIABLES: &[Variable<M>] = &[
     bool_param("fault_engine_no_fire", 1015, "fault: the engine turns but never fires (logged when it would have fired); off by default", |m| m.p.engine.fault_no_fire, |m, v| m.p.engine.fault_no_fire = v),
     real_param("tau_eng_surge", 1012, "s", Some(0.0), Some(2.0), "decay time of the ignition surge; assumption: the first few firings at 750-1000 rpm", |m| m.p.engine.tau_surge, |m, v| m.p.engine.tau_surge = v),
     // ---- parameters: clutch ----
-    above_min(real_param("mu_d", 1020, "1", Some(0.0), Some(1.0), "clutch dynamic friction coefficient; design suggestion (docs/design.md section 3): wet clutch", |m| m.p.clutch.mu_d, |m, v| m.p.clutch.mu_d = v)),
-    above_min(real_param("mu_s", 1021, "1", Some(0.0), Some(1.0), "clutch static friction coefficient (>= mu_d); assumption: a wet clutch's static coefficient is close to its low-slip dynamic one, 1.05*mu_d (ideal preset: 1.15*mu_d)", |m| m.p.clutch.mu_s, |m, v| m.p.clutch.mu_s = v)),
+    tunable(above_min(real_param("mu_d", 1020, "1", Some(0.0), Some(1.0), "clutch dynamic friction coefficient; design suggestion (docs/design.md section 3): wet clutch", |m| m.p.clutch.mu_d, |m, v| m.p.clutch.mu_d = v))),
+    tunable(above_min(real_param("mu_s", 1021, "1", Some(0.0), Some(1.0), "clutch static friction coefficient (>= mu_d); assumption: a wet clutch's static coefficient is close to its low-slip dynamic one, 1.05*mu_d (ideal preset: 1.15*mu_d)", |m| m.p.clutch.mu_s, |m, v| m.p.clutch.mu_s = v))),
     above_min(real_param("R_c", 1022, "m", Some(0.0), Some(0.5), "clutch equivalent friction radius; design suggestion (docs/design.md section 3)", |m| m.p.clutch.r_c, |m, v| m.p.clutch.r_c = v)),
     above_min(real_param("N_c", 1023, "1", Some(0.0), Some(20.0), "number of clutch friction pairs; design suggestion (docs/design.md section 3)", |m| m.p.clutch.n_f, |m, v| m.p.clutch.n_f = v)),
     above_min(real_param("A_c", 1024, "m2", Some(0.0), Some(0.1), "clutch piston area; design suggestion (docs/design.md section 3) (capacity about 580 N.m at p_max)", |m| m.p.clutch.a_p, |m, v| m.p.clutch.a_p = v)),
@@ -160,12 +160,12 @@ pub static VARIABLES: &[Variable<M>] = &[
     real_param("c0", 1090, "N.m.s/rad", Some(0.0), Some(1e5), "half-shaft damping (both shafts); design suggestion (docs/design.md section 3): damping ratio about 0.1", |m| m.p.driveline.c0, |m, v| m.p.driveline.c0 = v),
     real_param("backlash", 1091, "rad", Some(0.0), Some(0.2), "driveline backlash between output shaft and wheels, total free angle at the wheel side; assumption: about 1 deg for gears, differential and joints of a passenger-car driveline", |m| m.p.driveline.backlash, |m, v| m.p.driveline.backlash = v),
     // ---- parameters: vehicle ----
-    above_min(real_param("m", 1100, "kg", Some(0.0), Some(1e5), "total vehicle mass; paper Table 2", |m| m.p.vehicle.m, |m, v| m.p.vehicle.m = v)),
+    tunable(above_min(real_param("m", 1100, "kg", Some(0.0), Some(1e5), "total vehicle mass; paper Table 2", |m| m.p.vehicle.m, |m, v| m.p.vehicle.m = v))),
     above_min(real_param("r", 1101, "m", Some(0.0), Some(2.0), "wheel rolling radius; paper Table 2", |m| m.p.vehicle.r, |m, v| m.p.vehicle.r = v)),
-    real_param("Cd", 1102, "1", Some(0.0), Some(2.0), "aerodynamic drag coefficient; paper Table 2", |m| m.p.vehicle.cd, |m, v| m.p.vehicle.cd = v),
+    tunable(real_param("Cd", 1102, "1", Some(0.0), Some(2.0), "aerodynamic drag coefficient; paper Table 2", |m| m.p.vehicle.cd, |m, v| m.p.vehicle.cd = v)),
     real_param("A_front", 1103, "m2", Some(0.0), Some(20.0), "frontal area; paper Table 2", |m| m.p.vehicle.a_front, |m, v| m.p.vehicle.a_front = v),
-    real_param("f_roll", 1104, "1", Some(0.0), Some(0.5), "rolling resistance coefficient; paper Table 2", |m| m.p.vehicle.f_roll, |m, v| m.p.vehicle.f_roll = v),
-    real_param("rho_air", 1105, "kg/m3", Some(0.0), Some(2.0), "air density; design suggestion (docs/design.md section 3)", |m| m.p.vehicle.rho, |m, v| m.p.vehicle.rho = v),
+    tunable(real_param("f_roll", 1104, "1", Some(0.0), Some(0.5), "rolling resistance coefficient; paper Table 2", |m| m.p.vehicle.f_roll, |m, v| m.p.vehicle.f_roll = v)),
+    tunable(real_param("rho_air", 1105, "kg/m3", Some(0.0), Some(2.0), "air density; design suggestion (docs/design.md section 3)", |m| m.p.vehicle.rho, |m, v| m.p.vehicle.rho = v)),
     real_param("g", 1106, "m/s2", Some(0.0), Some(20.0), "gravitational acceleration; standard value", |m| m.p.vehicle.g, |m, v| m.p.vehicle.g = v),
     // ---- parameters: bus ----
     real_param("t_cmd_delay", 1110, "s", Some(0.0), Some(0.2), "latency of every command from the HCU to the ECU/MCUs/TCU over CAN, in whole internal substeps; assumption: one 10 ms bus cycle", |m| m.p.bus.t_cmd_delay, |m, v| m.p.bus.t_cmd_delay = v),
