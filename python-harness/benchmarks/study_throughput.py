@@ -5,6 +5,8 @@ whole command (Python start, SPEC check, cluster start, tasks, results):
 
 1. `window`: N evaluations (default 1000) of the paper's window (WLTC class 3b, 590..620 s, simulated
    from 0), the coordinated controller, N random vehicle masses, on the default LocalCluster;
+   `replay`: the same N tasks with `start = "checkpoint"` (the prefix to 585 s run once, every task
+   replayed from both FMUs' serialized states with its own mass, a tunable plant parameter);
 2. `scaling`: the same study with M tasks (default 200) on `--workers 1` and `--workers 2`;
 3. `montecarlo`: studies/montecarlo-wltc.toml (200 paired draws of nine plant factors, both
    controllers, the whole cycle: 400 tasks), default LocalCluster;
@@ -40,11 +42,11 @@ def load_average() -> str:
         return " ".join(fh.read().split()[:3])
 
 
-def window_spec(folder: Path, n: int, engine: str) -> Path:
-    p = folder / f"window-{n}-{engine}.toml"
+def window_spec(folder: Path, n: int, engine: str, start: str = "t0") -> Path:
+    p = folder / f"window-{n}-{engine}-{start}.toml"
     p.write_text(
         f'name = "window-{n}"\ncontrollers = ["coordinated"]\nengine = "{engine}"\n'
-        '[[scenarios]]\nname = "paper-window"\nwindow = "590:620"\n'
+        f'[[scenarios]]\nname = "paper-window"\nwindow = "590:620"\nstart = "{start}"\n'
         f'[samples]\nmethod = "random"\nn = {n}\nseed = 1\n'
         '[samples.parameters]\n"plant.m" = {min = 1750.0, max = 2050.0}\n'
     )
@@ -144,7 +146,7 @@ def main(argv=None) -> int:
     ap.add_argument("--window-tasks", type=int, default=1000)
     ap.add_argument("--scaling-tasks", type=int, default=200)
     ap.add_argument("--fmpy-tasks", type=int, default=100)
-    ap.add_argument("--only", choices=("window", "scaling", "montecarlo", "fmpy"), action="append")
+    ap.add_argument("--only", choices=("window", "replay", "scaling", "montecarlo", "fmpy"), action="append")
     ap.add_argument(
         "--write-report", action="store_true", help=f"write the table into {REPORT.name} and the README's copy"
     )
@@ -161,7 +163,7 @@ def main(argv=None) -> int:
         print(montecarlo_summary(args.montecarlo_summary))
         return 0
     harness = str(Path(sys.executable).with_name("dht-harness"))
-    todo = args.only or ["window", "scaling", "montecarlo", "fmpy"]
+    todo = args.only or ["window", "replay", "scaling", "montecarlo", "fmpy"]
     runs = []
     mc_table = ""
     with tempfile.TemporaryDirectory(prefix="dht-bench-") as tmp:
@@ -169,6 +171,9 @@ def main(argv=None) -> int:
         tmp.mkdir(parents=True, exist_ok=True)
         if "window" in todo:
             runs.append(("window", run_study(harness, window_spec(tmp, args.window_tasks, "native"), tmp / "w")))
+        if "replay" in todo:
+            spec = window_spec(tmp, args.window_tasks, "native", "checkpoint")
+            runs.append(("window, replay from a checkpoint", run_study(harness, spec, tmp / "r")))
         if "scaling" in todo:
             spec = window_spec(tmp, args.scaling_tasks, "native")
             for w in (1, 2):
