@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
-# Memory check of the four FMUs under valgrind: runs the lifecycle example
+# Memory check of the five FMUs under valgrind: runs the lifecycle example
 # (tests/examples/lifecycle.rs: instantiate/setup/init/step/get state/
 # serialize/deserialize/reset/free cycles of DhtPassthrough, DhtPlant,
-# DhtCoordinatedController, DhtBaselineController) under memcheck and fails
-# on any definite or indirect leak and on any invalid access.
+# DhtCoordinatedController, DhtBaselineController, DhtDriveCycle) under
+# memcheck and fails on any definite or indirect leak and on any invalid
+# access.
 #
 #   scripts/memcheck.sh            # CI: 200 cycles per FMU (a few minutes)
 #   scripts/memcheck.sh 5000       # long run (about 25x longer)

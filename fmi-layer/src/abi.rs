@@ -20,6 +20,7 @@
 use crate::ffi::*;
 use crate::instance::{category_bit, emit_raw, Instance, Logger, Scalar, Snapshot, CAT_EVERY, CAT_WARNING, INSTANCE_MAGIC, SNAPSHOT_MAGIC};
 use crate::model::FmuModel;
+use crate::resources::resource_dir;
 use crate::state::{FmiFn, State};
 use std::any::Any;
 use std::ffi::CStr;
@@ -182,7 +183,7 @@ pub unsafe fn instantiate<M: FmuModel>(
     instance_name: fmi2String,
     fmu_type: fmi2Type,
     guid: fmi2String,
-    _resource_location: fmi2String,
+    resource_location: fmi2String,
     functions: *const fmi2CallbackFunctions,
     _visible: fmi2Boolean,
     logging_on: fmi2Boolean,
@@ -221,8 +222,12 @@ pub unsafe fn instantiate<M: FmuModel>(
             );
         }
         let log = Logger::new(logger, env, name, logging_on != FMI2_FALSE);
+        let resources = if resource_location.is_null() { None } else { CStr::from_ptr(resource_location).to_str().ok().and_then(resource_dir) };
         match Instance::<M>::new(log) {
-            Ok(b) => Box::into_raw(b) as fmi2Component,
+            Ok(mut b) => {
+                b.resources = resources;
+                Box::into_raw(b) as fmi2Component
+            }
             Err((log, e)) => {
                 log.error(&format!("fmi2Instantiate: invalid variable table: {e}"));
                 ptr::null_mut()
@@ -335,16 +340,38 @@ pub unsafe fn set_boolean<M: FmuModel>(c: fmi2Component, vr: *const fmi2ValueRef
     set_values::<M, bool>(c, vr, nvr, value)
 }
 
-/// There are no String variables: nvr = 0 is fine, any value reference is
-/// an error. Get and Set share the checks; only the function name differs.
+/// fmi2GetString: pointers to texts the instance keeps until the next
+/// fmi2GetString (FMI 2.0: the master copies them before its next call).
 pub unsafe fn get_string<M: FmuModel>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2String) -> fmi2Status {
     let f = FmiFn::GetString;
-    with_values::<M>(c, f, vr, nvr, value.is_null(), |inst, vrs| inst.string_access(f, vrs))
+    with_values::<M>(c, f, vr, nvr, value.is_null(), |inst, vrs| match inst.get_strings(vrs) {
+        Ok(texts) => {
+            for (o, t) in slice_mut(value, nvr).iter_mut().zip(texts) {
+                *o = t.as_ptr();
+            }
+            FMI2_OK
+        }
+        Err(s) => s,
+    })
 }
 
+/// fmi2SetString: a null or non-UTF-8 text is refused (naming the
+/// variable), like an unknown or mistyped value reference.
 pub unsafe fn set_string<M: FmuModel>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2String) -> fmi2Status {
     let f = FmiFn::SetString;
-    with_values::<M>(c, f, vr, nvr, value.is_null(), |inst, vrs| inst.string_access(f, vrs))
+    with_values::<M>(c, f, vr, nvr, value.is_null(), |inst, vrs| {
+        let texts: Vec<Result<&str, String>> = slice(value, nvr)
+            .iter()
+            .map(|&p| {
+                if p.is_null() {
+                    Err("the string is a null pointer".to_string())
+                } else {
+                    CStr::from_ptr(p).to_str().map_err(|_| "the string is not UTF-8".to_string())
+                }
+            })
+            .collect();
+        inst.set_strings(vrs, &texts)
+    })
 }
 
 // ---------------------------------------------------------------------------

@@ -288,6 +288,8 @@ impl<M> FastPath<M> {
                 Accessor::Integer { get, set } => f.int.insert(i, get, SetSlot::new(set, states, min, max)),
                 // the checked path tests no bounds for Booleans
                 Accessor::Boolean { get, set } => f.boolean.insert(i, get, SetSlot::new(set, states, None, None)),
+                // Strings always take the checked path
+                Accessor::String { .. } => {}
             }
         }
         f
@@ -493,6 +495,13 @@ pub struct Instance<M: FmuModel> {
     /// garbage pointer is refused without being dereferenced; the states
     /// still alive at fmi2FreeInstance are freed with the instance.
     snapshots: Vec<usize>,
+    /// The FMU's resources folder, from fmuResourceLocation (`None` when
+    /// the master gave none or not a `file:` URI); passed to
+    /// [`FmuModel::load_resources`].
+    pub(crate) resources: Option<std::path::PathBuf>,
+    /// The texts the last fmi2GetString returned (valid until the next
+    /// fmi2GetString or fmi2FreeInstance, as FMI 2.0 allows).
+    strings: Vec<CString>,
 }
 
 impl<M: FmuModel> Drop for Instance<M> {
@@ -516,7 +525,17 @@ impl<M: FmuModel> Instance<M> {
             Err(e) => return Err((log, e)),
         };
         let fast = FastPath::build(M::variables(), &lookup);
-        Ok(Box::new(Instance { magic: INSTANCE_MAGIC, layer: Layer::new(), log, lookup, fast, model: M::default(), snapshots: Vec::new() }))
+        Ok(Box::new(Instance {
+            magic: INSTANCE_MAGIC,
+            layer: Layer::new(),
+            log,
+            lookup,
+            fast,
+            model: M::default(),
+            snapshots: Vec::new(),
+            resources: None,
+            strings: Vec::new(),
+        }))
     }
 
     /// Take ownership of a new FMU state; returns the fmi2FMUstate.
@@ -603,7 +622,8 @@ impl<M: FmuModel> Instance<M> {
     pub(crate) fn exit_initialization_mode(&mut self) -> fmi2Status {
         let start = self.layer.start_time;
         let mut ev = Events { log: &self.log, on: self.log.enabled(CAT_EVENTS) };
-        match self.model.initialize(start, &mut ev) {
+        let resources = self.resources.as_deref();
+        match self.model.load_resources(resources, &mut ev).and_then(|()| self.model.initialize(start, &mut ev)) {
             Ok(()) => {
                 self.layer.time = start;
                 self.layer.state = State::StepComplete;
@@ -709,15 +729,47 @@ impl<M: FmuModel> Instance<M> {
         FMI2_OK
     }
 
-    /// There are no String variables: any value reference is an error.
-    pub(crate) fn string_access(&self, f: FmiFn, vrs: &[u32]) -> fmi2Status {
-        match vrs.first() {
-            None => FMI2_OK,
-            Some(&vr) => match self.var(vr) {
-                Some(v) => self.wrong_type(f, v, "String"),
-                None => self.unknown_vr(f, vr),
-            },
+    /// fmi2GetString: the texts stay owned by the instance until the next
+    /// fmi2GetString (a text holding a NUL byte is cut there).
+    pub(crate) fn get_strings(&mut self, vrs: &[u32]) -> Result<&[CString], fmi2Status> {
+        let f = FmiFn::GetString;
+        let mut out = Vec::with_capacity(vrs.len());
+        for &vr in vrs {
+            let Some(v) = self.var(vr) else { return Err(self.unknown_vr(f, vr)) };
+            let Accessor::String { get, .. } = v.access else { return Err(self.wrong_type(f, v, "String")) };
+            let text = get(&self.model);
+            let text = text.split('\0').next().unwrap_or("");
+            out.push(CString::new(text).expect("no NUL byte left"));
         }
+        self.strings = out;
+        Ok(&self.strings)
+    }
+
+    /// fmi2SetString with the texts already read from the C strings
+    /// (`Err(message)` for one that could not be read): every value is
+    /// checked before any is set.
+    pub(crate) fn set_strings(&mut self, vrs: &[u32], vals: &[Result<&str, String>]) -> fmi2Status {
+        let f = FmiFn::SetString;
+        for (&vr, x) in vrs.iter().zip(vals) {
+            let Some(v) = self.var(vr) else { return self.unknown_vr(f, vr) };
+            if !matches!(v.access, Accessor::String { .. }) {
+                return self.wrong_type(f, v, "String");
+            }
+            if let Err(s) = self.check_settable(f, v) {
+                return s;
+            }
+            if let Err(e) = x {
+                return self.fail(f, format_args!("value for '{}' (value reference {}): {e}", v.name, v.vr));
+            }
+        }
+        for (&vr, x) in vrs.iter().zip(vals) {
+            if let (Some(v), Ok(text)) = (self.var(vr), x) {
+                if let Accessor::String { set: Some(set), .. } = v.access {
+                    set(&mut self.model, text);
+                }
+            }
+        }
+        FMI2_OK
     }
 
     /// May variable `v` be set now? Checks causality and variability against

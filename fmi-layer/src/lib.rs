@@ -17,6 +17,7 @@ pub mod variables;
 pub mod xml;
 
 pub mod presets;
+pub mod resources;
 pub use instance::{Instance, LOG_CATEGORIES, STATE_FORMAT, STATE_FORMAT_VERSION};
 pub use model::{DefaultExperiment, EventLog, FmuModel, NoLog};
 pub use sample::SampleClock;

@@ -53,6 +53,16 @@ pub trait FmuModel: Default + Clone + Send + Serialize + DeserializeOwned + 'sta
     /// packaging tool from the table).
     fn documentation_html() -> &'static str;
 
+    /// Called by fmi2ExitInitializationMode before [`FmuModel::initialize`],
+    /// with the FMU's resources folder (the directory behind
+    /// fmuResourceLocation; `None` when the master gave none or not a
+    /// `file:` URI): read the files the model needs (return a message
+    /// naming the file and the problem on error). The default reads
+    /// nothing.
+    fn load_resources(&mut self, _resources: Option<&std::path::Path>, _log: &mut dyn EventLog) -> Result<(), String> {
+        Ok(())
+    }
+
     /// Called by fmi2ExitInitializationMode: validate parameters (return a
     /// message naming the parameter on error) and compute derived
     /// quantities and initial outputs.

@@ -36,9 +36,24 @@ pub enum Variability {
 /// How the ABI reads and writes the value inside the model struct.
 /// `set` is `None` for outputs and locals.
 pub enum Accessor<M> {
-    Real { get: fn(&M) -> f64, set: Option<fn(&mut M, f64)> },
-    Integer { get: fn(&M) -> i32, set: Option<fn(&mut M, i32)> },
-    Boolean { get: fn(&M) -> bool, set: Option<fn(&mut M, bool)> },
+    Real {
+        get: fn(&M) -> f64,
+        set: Option<fn(&mut M, f64)>,
+    },
+    Integer {
+        get: fn(&M) -> i32,
+        set: Option<fn(&mut M, i32)>,
+    },
+    Boolean {
+        get: fn(&M) -> bool,
+        set: Option<fn(&mut M, bool)>,
+    },
+    /// A String (a file name, for example): the getter lends the model's
+    /// text, the setter copies the master's.
+    String {
+        get: fn(&M) -> &str,
+        set: Option<fn(&mut M, &str)>,
+    },
 }
 
 /// The FMI base type of a variable.
@@ -47,6 +62,7 @@ pub enum VarType {
     Real,
     Integer,
     Boolean,
+    String,
 }
 
 /// What the initial value of an output (computed in
@@ -133,11 +149,13 @@ impl<M> Variable<M> {
             Accessor::Real { .. } => VarType::Real,
             Accessor::Integer { .. } => VarType::Integer,
             Accessor::Boolean { .. } => VarType::Boolean,
+            Accessor::String { .. } => VarType::String,
         }
     }
 
-    /// Current value as f64 (Integer and Boolean converted), for XML start
-    /// values and documentation.
+    /// Current value as f64 (Integer and Boolean converted; NaN for a
+    /// String, which has no number), for XML start values and
+    /// documentation.
     pub fn value_f64(&self, m: &M) -> f64 {
         match self.access {
             Accessor::Real { get, .. } => get(m),
@@ -149,6 +167,7 @@ impl<M> Variable<M> {
                     0.0
                 }
             }
+            Accessor::String { .. } => f64::NAN,
         }
     }
 
@@ -157,6 +176,7 @@ impl<M> Variable<M> {
             Accessor::Real { set, .. } => set.is_some(),
             Accessor::Integer { set, .. } => set.is_some(),
             Accessor::Boolean { set, .. } => set.is_some(),
+            Accessor::String { set, .. } => set.is_some(),
         }
     }
 }
@@ -275,6 +295,12 @@ pub const fn bool_param<M>(name: &'static str, vr: u32, description: &'static st
     entry(name, vr, Causality::Parameter, Variability::Fixed, "", None, None, description, Accessor::Boolean { get, set: Some(set) })
 }
 
+/// A String parameter (fixed; a String cannot be tunable here), for
+/// example the name of a file the model reads at initialization.
+pub const fn string_param<M>(name: &'static str, vr: u32, description: &'static str, get: fn(&M) -> &str, set: fn(&mut M, &str)) -> Variable<M> {
+    entry(name, vr, Causality::Parameter, Variability::Fixed, "", None, None, description, Accessor::String { get, set: Some(set) })
+}
+
 /// A discrete Boolean input.
 pub const fn bool_input<M>(name: &'static str, vr: u32, description: &'static str, get: fn(&M) -> bool, set: fn(&mut M, bool)) -> Variable<M> {
     entry(name, vr, Causality::Input, Variability::Discrete, "", None, None, description, Accessor::Boolean { get, set: Some(set) })
@@ -323,7 +349,7 @@ pub fn check_parameter_bounds<M: crate::FmuModel>(m: &M) -> Result<(), String> {
         let x = match v.access {
             Accessor::Real { get, .. } => get(m),
             Accessor::Integer { get, .. } => get(m) as f64,
-            Accessor::Boolean { .. } => continue,
+            Accessor::Boolean { .. } | Accessor::String { .. } => continue,
         };
         let below = v.min.is_some_and(|lo| x < lo || (v.min_exclusive && x == lo));
         let above = v.max.is_some_and(|hi| x > hi);

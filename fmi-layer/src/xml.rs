@@ -233,6 +233,7 @@ pub fn type_name(t: VarType) -> &'static str {
         VarType::Real => "Real",
         VarType::Integer => "Integer",
         VarType::Boolean => "Boolean",
+        VarType::String => "String",
     }
 }
 
@@ -331,8 +332,15 @@ fn check_table<M: FmuModel>(vars: &[Variable<M>]) {
             assert!(v.variability != Variability::Continuous, "variable \"{}\" is {} and must not be continuous", v.name, type_name(ty));
             assert!(v.unit.is_empty(), "variable \"{}\" is {} and cannot carry a unit", v.name, type_name(ty));
         }
-        if ty == VarType::Boolean {
-            assert!(v.min.is_none() && v.max.is_none(), "Boolean variable \"{}\" cannot have min/max", v.name);
+        if matches!(ty, VarType::Boolean | VarType::String) {
+            assert!(v.min.is_none() && v.max.is_none(), "{} variable \"{}\" cannot have min/max", type_name(ty), v.name);
+        }
+        if ty == VarType::String {
+            assert!(
+                v.causality == Causality::Parameter && v.variability == Variability::Fixed,
+                "String variable \"{}\" must be a fixed parameter (the layer sets Strings only before initialization)",
+                v.name
+            );
         }
         if let Some(t) = v.int_type {
             assert!(ty == VarType::Integer, "variable \"{}\" has the Integer type {} but is {}", v.name, t.name, type_name(ty));
@@ -370,6 +378,9 @@ fn write_bounds<M>(out: &mut String, v: &Variable<M>) {
 }
 
 fn start_text<M>(v: &Variable<M>, model: &M) -> String {
+    if v.var_type() == VarType::String {
+        return escape(&value_text(v, model));
+    }
     let x = v.value_f64(model);
     assert!(x.is_finite(), "variable \"{}\": start value {x} is not finite", v.name);
     if let Some(lo) = v.min {
@@ -382,12 +393,14 @@ fn start_text<M>(v: &Variable<M>, model: &M) -> String {
 }
 
 /// The value of `v` in `model` as modelDescription.xml writes a start
-/// value (Reals by [`format_real`], Booleans `true`/`false`).
+/// value (Reals by [`format_real`], Booleans `true`/`false`, Strings as
+/// they are: the caller escapes them).
 pub(crate) fn value_text<M>(v: &Variable<M>, model: &M) -> String {
     match v.access {
         Accessor::Real { get, .. } => format_real(get(model)),
         Accessor::Integer { get, .. } => format!("{}", get(model)),
         Accessor::Boolean { get, .. } => (if get(model) { "true" } else { "false" }).to_string(),
+        Accessor::String { get, .. } => get(model).to_string(),
     }
 }
 
@@ -571,7 +584,7 @@ fn write_model_variables<M>(x: &mut String, vars: &[Variable<M>], model: &M) {
         let declared = match v.var_type() {
             VarType::Real => real_type(v.unit).map(|t| t.name),
             VarType::Integer => v.int_type.map(|t| t.name),
-            VarType::Boolean => None,
+            VarType::Boolean | VarType::String => None,
         };
         if let Some(name) = declared {
             let _ = write!(x, " declaredType=\"{}\"", escape(name));

@@ -29,6 +29,8 @@ pub struct FmuSpec {
     pub model_description: fn() -> String,
     /// documentation/index.html of the model.
     pub documentation: fn() -> String,
+    /// Files under resources/ in the archive (name below resources/, bytes).
+    pub resources: fn() -> Vec<(String, Vec<u8>)>,
 }
 
 impl FmuSpec {
@@ -40,17 +42,36 @@ impl FmuSpec {
             test_only,
             model_description: dht_fmi::xml::model_description::<M>,
             documentation: dht_fmi::docs::documentation_html::<M>,
+            resources: no_resources,
         }
+    }
+
+    /// The spec with the files under resources/ that `resources` gives.
+    pub const fn with_resources(mut self, resources: fn() -> Vec<(String, Vec<u8>)>) -> FmuSpec {
+        self.resources = resources;
+        self
     }
 }
 
-/// Every FMU the workspace builds, in packaging order: the three shipped
+fn no_resources() -> Vec<(String, Vec<u8>)> {
+    Vec::new()
+}
+
+/// The resources of DhtDriveCycle.fmu: the project's WLTC class 3b trace
+/// (data/wltc_class3b.csv, the file the harness and dht-master read), which
+/// the FMU checks against the WLTC checksum when it reads it.
+pub fn drive_cycle_resources() -> Vec<(String, Vec<u8>)> {
+    vec![(dht_eval::cycle::WLTC_FILENAME.to_string(), include_bytes!("../../data/wltc_class3b.csv").to_vec())]
+}
+
+/// Every FMU the workspace builds, in packaging order: the four shipped
 /// FMUs, then the test FMUs. This is the only list of models in the
 /// packaging tool.
 pub const FMUS: &[FmuSpec] = &[
     FmuSpec::of::<dht_plant::DhtPlant>("dht-plant-fmu", false),
     FmuSpec::of::<dht_controller::CoordinatedController>("dht-coordinated-controller", false),
     FmuSpec::of::<dht_controller::BaselineController>("dht-baseline-controller", false),
+    FmuSpec::of::<dht_cycle::DhtDriveCycle>("dht-drive-cycle-fmu", false).with_resources(drive_cycle_resources),
     FmuSpec::of::<passthrough::Passthrough>("dht-passthrough-fmu", true),
 ];
 
@@ -159,11 +180,13 @@ pub fn write_fmu(path: &Path, mut entries: Vec<(String, Vec<u8>)>) -> std::io::R
 
 /// The entries of the `.fmu` of `spec` with the given library bytes.
 pub fn fmu_entries(spec: &FmuSpec, platform: &Platform, library: Vec<u8>) -> Vec<(String, Vec<u8>)> {
-    vec![
+    let mut entries = vec![
         ("modelDescription.xml".to_string(), (spec.model_description)().into_bytes()),
         (platform.archive_binary_path(spec.model_identifier), library),
         ("documentation/index.html".to_string(), (spec.documentation)().into_bytes()),
-    ]
+    ];
+    entries.extend((spec.resources)().into_iter().map(|(name, bytes)| (format!("resources/{name}"), bytes)));
+    entries
 }
 
 /// Path of the committed copy of a model's XML.

@@ -13,9 +13,10 @@ packaging: build the release cdylibs and write the FMI 2.0 Co-Simulation FMUs
 USAGE:
     cargo run --release -p packaging -- [OPTIONS]
 
-Writes DhtPlant.fmu, DhtCoordinatedController.fmu and DhtBaselineController.fmu
-(modelDescription.xml, binaries/<platform>/<modelIdentifier>.<ext>,
-documentation/index.html) into dist/ at the workspace root, and the plant's
+Writes DhtPlant.fmu, DhtCoordinatedController.fmu, DhtBaselineController.fmu
+and DhtDriveCycle.fmu (modelDescription.xml,
+binaries/<platform>/<modelIdentifier>.<ext>, documentation/index.html, and the
+drive cycle's resources/wltc_class3b.csv) into dist/ at the workspace root, and the plant's
 parameter presets as SSP 1.0 parameter-value files (the plant's ideal.ssv and
 realistic.ssv, the coordinated controller's DhtCoordinatedController-paper.ssv and
 -default.ssv) into dist/presets/.

@@ -3,7 +3,9 @@
 Each shipped FMU must pass ``fmpy.validation.validate_fmu`` without a single
 problem, expose its model description and binary for this platform, and
 simulate through ``fmpy.simulate_fmu``: the plant with a TM torque ramp (the
-vehicle moves forward), each controller with a constant target speed.
+vehicle moves forward), each controller with a constant target speed, the
+drive cycle playing the WLTC from its resources (exactly the harness's
+v_target at every output point) and refusing a trace it cannot read.
 
 The FMUs are built by ``cargo run --release -p packaging`` (scripts/test.sh
 does it before running pytest). A missing file skips its tests with a message
@@ -25,7 +27,8 @@ REPO = Path(__file__).resolve().parents[2]
 DIST = Path(os.environ.get("DHT_FMU_DIR", REPO / "dist"))
 PLANT = "DhtPlant"
 CONTROLLERS = ["DhtCoordinatedController", "DhtBaselineController"]
-SHIPPED = [PLANT] + CONTROLLERS
+CYCLE = "DhtDriveCycle"
+SHIPPED = [PLANT] + CONTROLLERS + [CYCLE]
 
 # Test FMUs (cargo run --release -p packaging -- --include-test-fmus) are
 # validated too when present.
@@ -172,3 +175,43 @@ def test_controller_simulates_with_constant_target_speed(model_identifier):
     # the driver asks for positive wheel torque
     assert result["T_dem"][-1] > 0.0
     assert result["p_clutch_cmd"].min() >= 0.0
+
+
+def test_drive_cycle_plays_the_wltc_from_its_resources():
+    from dht_harness.cycle import load_wltc
+
+    path = fmu_path(CYCLE)
+    assert "resources/wltc_class3b.csv" in zipfile.ZipFile(path).namelist()
+    # the output is declared like the controllers' input: m/s, shown in km/h
+    out = var(read_model_description(path), "v_target")
+    inp = var(read_model_description(fmu_path(CONTROLLERS[0])), "v_target")
+    assert out.causality == "output" and inp.causality == "input"
+    for v in (out, inp):
+        assert (v.unit, v.declaredType.name, v.declaredType.displayUnit) == ("m/s", "Velocity", "km/h")
+    result = simulate_fmu(
+        path, stop_time=1800.0, step_size=0.01, output_interval=0.5, output=["v_target", "v_target_accel"]
+    )
+    wltc = load_wltc()
+    assert result["time"][-1] == pytest.approx(1800.0)
+    # the harness's input at the same times (FMPy records the outputs at its communication points)
+    np.testing.assert_array_equal(result["v_target"], wltc.v_target(np.round(result["time"], 9)))
+    assert result["v_target"].max() == pytest.approx(131.3 / 3.6)
+    assert np.all(np.abs(result["v_target_accel"]) < 2.5)
+
+
+def test_drive_cycle_refuses_a_trace_it_cannot_read(tmp_path):
+    from fmpy.fmi1 import FMICallException
+
+    path = fmu_path(CYCLE)
+    bad = tmp_path / "jump.csv"
+    bad.write_text("time_s,speed_kmh\n0,0\n1,200\n")
+    messages = []
+
+    def logger(component, instance, status, category, message):
+        messages.append(message.decode())
+
+    for value, text in [("missing.csv", "file not found"), (str(bad), "m/s^2")]:
+        messages.clear()
+        with pytest.raises(FMICallException):
+            simulate_fmu(path, stop_time=1.0, start_values={"cycle_file": value}, logger=logger)
+        assert any(m.startswith("fmi2ExitInitializationMode: ") and text in m for m in messages), messages

@@ -1,4 +1,4 @@
-"""The modelDescription.xml of the three FMUs (the committed copies under modelDescription/, which
+"""The modelDescription.xml of the four FMUs (the committed copies under modelDescription/, which
 ``cargo run -p packaging -- --check`` keeps equal to what the code generates, and the packaged
 dist/*.fmu when present): every ModelStructure Unknown carries ``dependencies``, every Real and
 Integer parameter has min and max, every unit is declared once (one name per unit across the
@@ -13,7 +13,9 @@ import pytest
 
 from _helpers import COORD, DIST, PLANT, ROOT, named_run
 
-MODELS = ["DhtPlant", "DhtCoordinatedController", "DhtBaselineController"]
+#: the plant and the controllers (their codes and nominal values), then the drive cycle
+VEHICLE_MODELS = ["DhtPlant", "DhtCoordinatedController", "DhtBaselineController"]
+MODELS = VEHICLE_MODELS + ["DhtDriveCycle"]
 
 
 def committed(model):
@@ -22,6 +24,11 @@ def committed(model):
 
 @pytest.fixture(params=MODELS)
 def md(request):
+    return request.param, committed(request.param)
+
+
+@pytest.fixture(params=VEHICLE_MODELS)
+def vehicle_md(request):
     return request.param, committed(request.param)
 
 
@@ -106,8 +113,8 @@ def test_every_unit_is_declared_once_with_one_spelling():
     assert "r/min" not in definition and "rpm" in definition
 
 
-def test_display_units_and_quantities(md):
-    model, root = md
+def test_display_units_and_quantities(vehicle_md):
+    model, root = vehicle_md
     units = units_of(root)
     types = simple_types(root)
     expect = {
@@ -133,8 +140,8 @@ def test_display_units_and_quantities(md):
     assert any(t.find("Real") is not None and t.find("Real").get("nominal") for t in types.values()), model
 
 
-def test_codes_are_typed_integers_with_their_meaning(md):
-    model, root = md
+def test_codes_are_typed_integers_with_their_meaning(vehicle_md):
+    model, root = vehicle_md
     types = simple_types(root)
     codes = {
         "clutch_state": "ClutchState",

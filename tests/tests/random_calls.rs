@@ -1,6 +1,6 @@
 //! Long random sequences of FMI 2.0 calls against each FMU through the C
 //! ABI (DhtPassthrough, DhtPlant, DhtCoordinatedController,
-//! DhtBaselineController), legal and illegal, with random arguments: every
+//! DhtBaselineController, DhtDriveCycle), legal and illegal, with random arguments: every
 //! fmi2 function, null component / array / value / state pointers, NaN,
 //! +-inf and huge values, unknown and mistyped value references, zero,
 //! negative and NaN steps, steps that are not multiples of the controllers'
@@ -185,21 +185,15 @@ fn access_fn(access: Access, ty: Ty) -> &'static str {
 
 /// The expected result of a legal fmi2Get*/fmi2Set* call of `n` value
 /// references (`vars`, None: unknown) of type `ty` where the values do not
-/// matter: fmi2OK for none, the refusal of a null `vr` or value array, and
-/// for String (the FMUs have no String variable) the refusal of the first
-/// value reference. `None` where the variables (and values) decide.
-fn access_exp(n: usize, null_vr: bool, null_val: bool, ty: Ty, vars: &[Option<Var>]) -> Option<Exp> {
+/// matter: fmi2OK for none, the refusal of a null `vr` or value array.
+/// `None` where the variables (and values) decide.
+fn access_exp(n: usize, null_vr: bool, null_val: bool) -> Option<Exp> {
     if n == 0 {
         Some(Exp::Ok)
     } else if null_vr {
         Some(refused("argument 'vr' is a null pointer"))
     } else if null_val {
         Some(refused("argument 'value' is a null pointer"))
-    } else if ty == Ty::String {
-        Some(match &vars[0] {
-            None => refused("unknown value reference"),
-            Some(_) => refused("not a String"),
-        })
     } else {
         None
     }
@@ -487,15 +481,12 @@ impl Campaign {
     }
 
     /// Expected result of a Set of `vals` to `vars` (None: unknown vr).
-    fn expect_set(&self, f: &str, ty: Ty, vars: &[Option<Var>], reals: &[f64], ints: &[i32]) -> Exp {
+    fn expect_set(&self, f: &str, ty: Ty, vars: &[Option<Var>], reals: &[f64], ints: &[i32], strs: &[Option<CString>]) -> Exp {
         let st = self.sh.st;
         for (k, v) in vars.iter().enumerate() {
             let Some(v) = v else { return refused("unknown value reference") };
             if v.ty != ty {
                 return refused(format!("is the {:?} variable '{}', not a", v.ty, v.name));
-            }
-            if ty == Ty::String {
-                unreachable!()
             }
             let settable = match v.causality {
                 Causality::Input => true,
@@ -504,6 +495,9 @@ impl Campaign {
             };
             if !settable {
                 return refused(format!("variable '{}' (value reference {}) is", v.name, v.vr));
+            }
+            if ty == Ty::String && strs[k].is_none() {
+                return refused("the string is a null pointer");
             }
             let x = match ty {
                 Ty::Real => reals[k],
@@ -767,7 +761,7 @@ impl Campaign {
         let n = vrs.len();
         let null_vr = self.rng.chance(0.05);
         let null_val = self.rng.chance(0.05);
-        let exp = self.illegal(f).or_else(|| access_exp(n, null_vr, null_val, ty, &vars)).unwrap_or_else(|| expect_get(ty, &vars));
+        let exp = self.illegal(f).or_else(|| access_exp(n, null_vr, null_val)).unwrap_or_else(|| expect_get(ty, &vars));
         let ok = matches!(exp, Exp::Ok) && n > 0;
         let mut reals = vec![f64::from_bits(0x7ff4_dead_beef_0000); n];
         let mut ints = vec![0x5a5a_5a5a_i32; n];
@@ -794,6 +788,9 @@ impl Campaign {
             }
             if ty == Ty::Real && reals.iter().any(|r| r.to_bits() == 0x7ff4_dead_beef_0000) {
                 fail!(self, "fmi2GetReal left a value unwritten");
+            }
+            if ty == Ty::String && strs.iter().any(|p| p.is_null()) {
+                fail!(self, "fmi2GetString left a value unwritten");
             }
         }
         if !legal || !self.last_exp_ok(got) {
@@ -831,11 +828,14 @@ impl Campaign {
                 _ => 0,
             })
             .collect();
-        let strs: Vec<CString> = (0..n).map(|_| CString::new("text").unwrap()).collect();
-        let sptr: Vec<*const c_char> = strs.iter().map(|s| s.as_ptr()).collect();
+        // the drive cycle's cycle_file: its default, the shipped trace by name, a missing file; now and then a null string
+        let strs: Vec<Option<CString>> = (0..n)
+            .map(|_| if self.rng.chance(0.05) { None } else { Some(CString::new(*self.rng.pick(&["", "wltc_class3b.csv", "missing.csv", "text"])).unwrap()) })
+            .collect();
+        let sptr: Vec<*const c_char> = strs.iter().map(|s| s.as_ref().map_or(null(), |s| s.as_ptr())).collect();
         let null_vr = self.rng.chance(0.05);
         let null_val = self.rng.chance(0.05);
-        let exp = self.illegal(f).or_else(|| access_exp(n, null_vr, null_val, ty, &vars)).unwrap_or_else(|| self.expect_set(f, ty, &vars, &reals, &ints));
+        let exp = self.illegal(f).or_else(|| access_exp(n, null_vr, null_val)).unwrap_or_else(|| self.expect_set(f, ty, &vars, &reals, &ints, &strs));
         let ok = matches!(exp, Exp::Ok);
         let vrp = if null_vr { null() } else { vrs.as_ptr() };
         let legal = self.illegal(f).is_none();
@@ -1478,4 +1478,9 @@ fn random_calls_coordinated_controller() {
 #[test]
 fn random_calls_baseline_controller() {
     campaign(BASELINE);
+}
+
+#[test]
+fn random_calls_drive_cycle() {
+    campaign(CYCLE);
 }

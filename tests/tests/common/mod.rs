@@ -1,5 +1,5 @@
 //! Shared pieces of the conformance tests (random_calls, rollback,
-//! many_instances, determinism, comm_step): loading the four FMUs with
+//! many_instances, determinism, comm_step): loading the five FMUs with
 //! their variable tables (including min/max, from the archive's
 //! modelDescription.xml as dht_host reads it), a seeded PRNG, the plant's open-loop excitation
 //! and a plant + controller co-simulation wired by name (docs/interface.md).
@@ -14,8 +14,9 @@ pub const PASSTHROUGH: &str = "DhtPassthrough";
 pub const PLANT: &str = "DhtPlant";
 pub const COORDINATED: &str = "DhtCoordinatedController";
 pub const BASELINE: &str = "DhtBaselineController";
+pub const CYCLE: &str = "DhtDriveCycle";
 pub const CONTROLLERS: [&str; 2] = [COORDINATED, BASELINE];
-pub const ALL: [&str; 4] = [PASSTHROUGH, PLANT, COORDINATED, BASELINE];
+pub const ALL: [&str; 5] = [PASSTHROUGH, PLANT, COORDINATED, BASELINE, CYCLE];
 
 /// GUID of DhtPassthrough (tests/passthrough-fmu/src/lib.rs).
 pub const PASSTHROUGH_GUID: &str = "{5d3c7f0e-2a61-4b8e-9f14-0c6e8a2b7d51}";
@@ -148,7 +149,7 @@ impl Loaded {
     }
 }
 
-/// Load one of the four FMUs (once per process): the pass-through FMU as
+/// Load one of the five FMUs (once per process): the pass-through FMU as
 /// the workspace cdylib, the others as dist/<id>.fmu (packaged on demand).
 pub fn load(id: &'static str) -> Arc<Loaded> {
     static CACHE: Mutex<Vec<Arc<Loaded>>> = Mutex::new(Vec::new());
