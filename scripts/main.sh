@@ -17,5 +17,5 @@ source scripts/setup-venv.sh
 echo "==> WLTC class 3b: baseline vs coordinated"
 "$PYTHON" -m dht_harness compare "$@"
 
-echo "==> dist/DhtSystem.ssp: plant + coordinated controller for fmpy.ssp.simulate_ssp"
+echo "==> dist/DhtSystem.ssp: plant + coordinated controller + drive cycle for fmpy.ssp.simulate_ssp"
 "$PYTHON" -m dht_harness -q ssp

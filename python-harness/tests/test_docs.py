@@ -56,15 +56,15 @@ def test_generated_blocks_are_filled(readme, needle):
 
 @pytest.mark.cosim
 def test_the_parameter_set_example_of_the_harness_readme_runs(tmp_path, monkeypatch):
-    plant, ctrl = DIST / "DhtPlant.fmu", DIST / "DhtCoordinatedController.fmu"
-    if not (plant.is_file() and ctrl.is_file()):
+    plant, ctrl, cycle = DIST / "DhtPlant.fmu", DIST / "DhtCoordinatedController.fmu", DIST / "DhtDriveCycle.fmu"
+    if not (plant.is_file() and ctrl.is_file() and cycle.is_file()):
         if os.environ.get("DHT_REQUIRE_FMUS") == "1":
             pytest.fail(f"FMUs absent from {DIST}")
         pytest.skip(f"FMUs absent from {DIST}")
     from dht_harness import ssp
 
     (tmp_path / "dist").mkdir()
-    ssp.write_ssp(str(plant), str(ctrl), str(tmp_path / "dist" / "DhtSystem.ssp"))
+    ssp.write_ssp(str(plant), str(ctrl), str(tmp_path / "dist" / "DhtSystem.ssp"), cycle_fmu=str(cycle))
     (tmp_path / "data").mkdir()
     (tmp_path / "data" / "wltc_class3b.csv").write_bytes((ROOT / "data" / "wltc_class3b.csv").read_bytes())
     text = (ROOT / "python-harness" / "README.md").read_text(encoding="utf-8")

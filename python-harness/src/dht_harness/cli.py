@@ -35,6 +35,7 @@ FMU_FILES = {
     "plant": "DhtPlant.fmu",
     "coordinated": "DhtCoordinatedController.fmu",
     "baseline": "DhtBaselineController.fmu",
+    "cycle": "DhtDriveCycle.fmu",
 }
 ENV_FMU_DIR = "DHT_FMU_DIR"
 STEP_DEFAULT_S = 0.01
@@ -977,11 +978,24 @@ def cmd_ssp(args) -> int:
     controller = args.controller or find_fmu("coordinated")
     preset = ssv.load(args.plant_params, plant) if args.plant_params else None
     profile = ssv.load_controller(args.controller_params, controller) if args.controller_params else None
+    cycle_fmu = args.cycle_fmu or find_fmu("cycle")
     out = args.out or str(Path(default_dist()) / "DhtSystem.ssp")
-    path = ssp.write_ssp(plant, controller, out, plant_preset=preset, controller_preset=profile)
+    # a malformed or undrivable --cycle file: CycleError naming the file and the line (exit status 2)
+    path = ssp.write_ssp(
+        plant,
+        controller,
+        out,
+        plant_preset=preset,
+        controller_preset=profile,
+        cycle_fmu=cycle_fmu,
+        cycle_csv=args.cycle,
+    )
     files = (("plant", preset), ("controller", profile))
     bound = [f"{who} parameters bound to {ssp.preset_resource(p)}" for who, p in files if p]
-    print(f"wrote {path}" + (f" ({'; '.join(bound)})" if bound else ""))
+    trace = (
+        f"trace {args.cycle} baked in as {ssp.BAKED_CYCLE_RESOURCE}" if args.cycle else "the cycle FMU's WLTC class 3b"
+    )
+    print(f"wrote {path} ({'; '.join(bound + [trace])})")
     if args.check:
         _ssp_check(args, path, plant, controller, (preset, profile))
     return 0
@@ -994,7 +1008,7 @@ def _ssp_check(args, path, plant, controller, presets):
     from .cycle import load_cycle
     from .master import simulate
 
-    cycle = load_cycle(None)
+    cycle = load_cycle(args.cycle)
     t_stop = float(args.check)
     if not 0 < t_stop <= cycle.t_end:
         raise UsageError(f"--check {t_stop:g}: must be inside the cycle (0..{cycle.t_end:g} s)")
@@ -1501,11 +1515,18 @@ def _params_ssp_commands(command):
     s = command(
         "ssp",
         help="write the SSP system (plant + controller)",
-        description="Write an SSP 1.0 archive wiring the plant and a controller by name, with a "
-        "top-level input v_target, runnable by fmpy.ssp.simulate_ssp.",
+        description="Write an SSP 1.0 archive wiring the plant, a controller and the drive-cycle FMU by "
+        "name (the cycle feeds v_target): it drives itself in fmpy.ssp.simulate_ssp or OMSimulator.",
     )
     _plant_opt(s)
     s.add_argument("--controller", metavar="FMU", help=f"default: {FMU_FILES['coordinated']}")
+    s.add_argument("--cycle-fmu", metavar="FMU", help=f"the drive-cycle FMU (default: {FMU_FILES['cycle']})")
+    s.add_argument(
+        "--cycle",
+        metavar="CSV",
+        help="bake this speed trace (time_s, speed_kmh; checked like every trace) into the archive's copy of the "
+        "cycle FMU, which then plays it instead of WLTC class 3b",
+    )
     s.add_argument("--out", metavar="FILE", help="default: DhtSystem.ssp next to the plant FMU found")
     s.add_argument(
         "--check",

@@ -1,37 +1,48 @@
-"""Write DhtSystem.ssp: the plant and a controller wired by name as an SSP 1.0 system.
+"""Write DhtSystem.ssp: the plant, a controller and the drive cycle wired by name as an SSP 1.0 system.
 
-The archive holds SystemStructure.ssd and the two FMUs under resources/. The
-system has one top-level input connector ``v_target`` [m/s] (the cycle's
-target speed, wired to the controller's input of that name) and a few
-top-level outputs for inspection (vehicle speed and acceleration, mode,
+The archive holds SystemStructure.ssd and the FMUs under resources/. With the
+drive-cycle FMU (DhtDriveCycle.fmu, ``write_ssp(..., cycle_fmu=...)``, what
+``dht-harness ssp`` writes) the system drives itself: the cycle component's
+output ``v_target`` [m/s] is wired by name to the controller's input, so any
+SSP tool runs the car along the trace with no input of its own; the trace is
+the FMU's WLTC class 3b, or a CSV baked into the cycle FMU's copy in the
+archive as ``resources/cycle.csv`` (``cycle_csv=``, ``dht-harness ssp --cycle
+CSV``; the file is checked by dht-eval's reader first). Without a cycle FMU
+the system has a top-level input connector ``v_target`` instead (the cycle's
+target speed, wired to the controller's input of that name). A few
+top-level outputs are there for inspection (vehicle speed and acceleration, mode,
 clutch torque and speeds). Every controller input that has a plant output of
 the same name, and every plant input that has a controller output of the same
 name, is a Connection; the evaluation outputs (the plant's T_clutch, E_slip, the controller's T_dem) are
 declared as component connectors so that SSP tools record them.
 
-FMPy runs it with no code of ours::
+FMPy runs it with no code of ours and no input::
 
-    import numpy as np
     from fmpy.ssp.simulation import simulate_ssp
-    t, v = np.loadtxt('data/wltc_class3b.csv', delimiter=',', skiprows=1, unpack=True)
-    res = simulate_ssp('dist/DhtSystem.ssp', stop_time=620.0, step_size=0.01,
-                       input={'v_target': lambda time: np.interp(time, t, v / 3.6)})
+    res = simulate_ssp('dist/DhtSystem.ssp', stop_time=620.0, step_size=0.01)
 
 What FMPy's simulate_ssp does (fmpy/ssp/simulation.py): it steps the
-components in the order of the Elements (controller, then plant), each one
-reading its inputs from the connector values, and copies outputs along the
-connections only after all components have stepped (Jacobi exchange). So each
-component sees the other's outputs one communication step late: compared to
-the harness's Gauss-Seidel order (controller, then plant with the fresh
-commands), the plant receives the commands 10 ms later and the controller
-gets v_target one step late. Row k of its result holds the values after the
-step that starts at ``time`` (i.e. at time + h). It starts every FMU at rest
+components in the order of the Elements, each one reading its inputs from the
+connector values, and copies outputs along the connections only after all
+components have stepped (Jacobi exchange). So each component sees the
+other's outputs one communication step late: compared to the harness's
+Gauss-Seidel order (controller, then plant with the fresh commands), the
+plant receives the commands 10 ms later. The cycle component's output after
+its step to t_k is v_target(t_k), which the controller reads at its step
+from t_k: the same timing as the harness's Jacobi exchange (docs/design.md
+section 2). A master-side input through the top-level connector (the
+archive without a cycle FMU, ``input={'v_target': f}``) takes one more
+connection hop and reaches the controller one step late. Row k of its
+result holds the values after the step that starts at ``time`` (i.e. at
+time + h). It starts every FMU at rest
 at start_time, which is consistent only where the trace stands still (t = 0,
 or 590 s before the paper's event).
 
 OMSimulator: the system carries the vendor annotation its SSD importer reads the system type
 from (:func:`oms_annotation`: a weakly coupled system with the fixed-step master ``oms-ma`` at
-:data:`STEP_SIZE`); the SSD stays valid SSP 1.0 (``ssc:Annotation`` may hold any element) and
+:data:`STEP_SIZE`), and the DefaultExperiment carries the one its importer reads the result
+settings from (:func:`oms_experiment_annotation`; without it the importer warns "Wrong/deprecated
+content detected"); the SSD stays valid SSP 1.0 (``ssc:Annotation`` may hold any element) and
 its root holds only the elements that importer accepts there (System, Units, DefaultExperiment).
 
 Parameters (``write_ssp(..., plant_preset=..., controller_preset=...)``,
@@ -49,6 +60,7 @@ call on such an archive runs with the FMUs' own start values.
 
 from __future__ import annotations
 
+import io
 import os
 import re
 import zipfile
@@ -72,6 +84,10 @@ STEP_SIZE = 0.01
 SYSTEM_NAME = "DhtSystem"
 PLANT = "plant"
 CONTROLLER = "controller"
+#: the drive-cycle component (DhtDriveCycle.fmu)
+CYCLE = "cycle"
+#: where the cycle FMU finds a trace baked into its copy in the archive (dht_cycle::BAKED_FILENAME)
+BAKED_CYCLE_RESOURCE = "resources/cycle.csv"
 #: plant outputs exposed as component connectors although the controller does not read them
 PLANT_EVALUATION_OUTPUTS = ("T_clutch", "E_slip", "T_eng", "T_isg", "T_tm")
 #: controller outputs exposed the same way: the driver's demand, which the whole-drive metrics read
@@ -95,14 +111,21 @@ def _typ(v):
     return "Integer" if v.type == "Enumeration" else v.type
 
 
-def connections_by_name(plant_md, ctrl_md) -> List[Tuple[str, str, str, str]]:
-    """(start element, start connector, end element, end connector) by the contract's name rule."""
+def connections_by_name(plant_md, ctrl_md, cycle_md=None) -> List[Tuple[str, str, str, str]]:
+    """(start element, start connector, end element, end connector) by the contract's name rule;
+    ``v_target`` from the cycle component's output of that name, or from the system's input
+    connector (start element "") without a cycle."""
     p_out, p_in = _vars(plant_md, "output"), _vars(plant_md, "input")
     c_out, c_in = _vars(ctrl_md, "output"), _vars(ctrl_md, "input")
+    y_out = _vars(cycle_md, "output") if cycle_md is not None else {}
+    if cycle_md is not None and "v_target" not in y_out:
+        raise ValueError("the cycle FMU has no output v_target")
     cons = []
     for name, v in c_in.items():
         if name == "v_target":
-            cons.append(("", "v_target", CONTROLLER, name))
+            if cycle_md is not None and _typ(y_out[name]) != _typ(v):
+                raise ValueError(f"type mismatch on {name}: cycle {y_out[name].type}, controller {v.type}")
+            cons.append((CYCLE if cycle_md is not None else "", "v_target", CONTROLLER, name))
         elif name in p_out:
             if _typ(p_out[name]) != _typ(v):
                 raise ValueError(f"type mismatch on {name}: plant {p_out[name].type}, controller {v.type}")
@@ -151,6 +174,24 @@ def oms_annotation(step_size: float = STEP_SIZE, indent: str = "    ") -> List[s
     ]
 
 
+def oms_experiment_annotation(indent: str = "    ") -> List[str]:
+    """The DefaultExperiment's vendor annotation for OMSimulator: its importer reads the result
+    settings (result file, logging interval, buffer size; no signal filter: every signal) from
+    ``ssd:Annotations/ssc:Annotation[@type="org.openmodelica"]/oms:Annotations/oms:SimulationInformation``
+    there and warns "Wrong/deprecated content detected" when a DefaultExperiment has none."""
+    i = indent
+    return [
+        f"{i}<ssd:Annotations>",
+        f'{i}  <ssc:Annotation type="{OMS_ANNOTATION_TYPE}">',
+        f"{i}    <oms:Annotations>",
+        f'{i}      <oms:SimulationInformation resultFile="{SYSTEM_NAME}_res.mat" loggingInterval="0.0" '
+        'bufferSize="10"/>',
+        f"{i}    </oms:Annotations>",
+        f"{i}  </ssc:Annotation>",
+        f"{i}</ssd:Annotations>",
+    ]
+
+
 def _unit_of(v) -> Optional[str]:
     """A variable's unit, its own or its declared type's."""
     u = getattr(v, "unit", None)
@@ -162,7 +203,7 @@ def _unit_of(v) -> Optional[str]:
 def _component_connectors(cons, p_all, c_all):
     """Each component's connectors (everything that takes part in a connection, plus the
     evaluation outputs) and the system outputs: (connectors by component, system outputs)."""
-    comp_conn: Dict[str, List[Tuple[str, str]]] = {PLANT: [], CONTROLLER: []}
+    comp_conn: Dict[str, List[Tuple[str, str]]] = {PLANT: [], CONTROLLER: [], CYCLE: []}
     for se, sc, ee, ec in cons:
         if se:
             comp_conn[se].append((sc, "output"))
@@ -184,11 +225,11 @@ def _component_connectors(cons, p_all, c_all):
     return comp_conn, sys_outputs
 
 
-def _units_used(comp_conn, p_all, c_all) -> set:
+def _units_used(comp_conn, p_all, c_all, y_all) -> set:
     """The units the connectors written refer to."""
     units = set()
     for elem, lst in comp_conn.items():
-        md_vars = p_all if elem == PLANT else c_all
+        md_vars = {PLANT: p_all, CONTROLLER: c_all, CYCLE: y_all}[elem]
         for name, _kind in lst:
             v = md_vars[name]
             if _typ(v) == "Real" and _unit_of(v):
@@ -252,30 +293,44 @@ def build_ssd(
     plant_binding: Optional[str] = None,
     step_size: float = STEP_SIZE,
     controller_binding: Optional[str] = None,
+    cycle_md=None,
+    cycle_res: Optional[str] = None,
 ) -> str:
     """The SSD text; plant_binding, controller_binding: archive paths of SSV files bound to the plant and
-    controller components; step_size: the communication step of OMSimulator's master (:func:`oms_annotation`)."""
-    cons = connections_by_name(plant_md, ctrl_md)
+    controller components; step_size: the communication step of OMSimulator's master (:func:`oms_annotation`);
+    cycle_md, cycle_res: the drive-cycle FMU's model description and archive path (the system then has no
+    input: the cycle component feeds v_target)."""
+    cons = connections_by_name(plant_md, ctrl_md, cycle_md)
     p_all = {v.name: v for v in plant_md.modelVariables}
     c_all = {v.name: v for v in ctrl_md.modelVariables}
+    y_all = {v.name: v for v in cycle_md.modelVariables} if cycle_md is not None else {}
     comp_conn, sys_outputs = _component_connectors(cons, p_all, c_all)
-    units = _units_used(comp_conn, p_all, c_all)
-    unit_defs = {u.name: u for u in getattr(plant_md, "unitDefinitions", []) + getattr(ctrl_md, "unitDefinitions", [])}
+    units = _units_used(comp_conn, p_all, c_all, y_all)
+    mds = [plant_md, ctrl_md] + ([cycle_md] if cycle_md is not None else [])
+    unit_defs = {u.name: u for md in mds for u in getattr(md, "unitDefinitions", [])}
+    description = (
+        "DHT plant, hybrid control unit and drive cycle, connected by name; the cycle feeds v_target [m/s]"
+        if cycle_md is not None
+        else "DHT plant and hybrid control unit, connected by name; input v_target [m/s] is the cycle target speed"
+    )
 
     L = [
         '<?xml version="1.0" encoding="UTF-8"?>',
         f'<ssd:SystemStructureDescription xmlns:ssc="{SSC_NS}" xmlns:ssd="{SSD_NS}" xmlns:oms="{OMS_NS}" version="1.0" '
         f'name="{SYSTEM_NAME}" generationTool="dht-harness">',
-        f'  <ssd:System name="{SYSTEM_NAME}" description="DHT plant and hybrid control unit, connected by name; '
-        f'input v_target [m/s] is the cycle target speed">',
+        f"  <ssd:System name={quoteattr(SYSTEM_NAME)} description={quoteattr(description)}>",
         "    <ssd:Connectors>",
-        _connector("v_target", "input", c_all["v_target"], indent="      "),
     ]
+    if cycle_md is None:
+        L.append(_connector("v_target", "input", c_all["v_target"], indent="      "))
     for _elem, name, v in sys_outputs:
         L.append(_connector(name, "output", v, indent="      "))
     L.append("    </ssd:Connectors>")
     bindings = {PLANT: plant_binding, CONTROLLER: controller_binding}
-    L.extend(_elements_xml(comp_conn, ((CONTROLLER, ctrl_res, c_all), (PLANT, plant_res, p_all)), bindings))
+    components = [(CONTROLLER, ctrl_res, c_all), (PLANT, plant_res, p_all)]
+    if cycle_md is not None:
+        components.insert(0, (CYCLE, cycle_res, y_all))
+    L.extend(_elements_xml(comp_conn, components, bindings))
     L.append("    <ssd:Connections>")
     for se, sc, ee, ec in cons:
         start = f'startElement="{se}" ' if se else ""
@@ -286,7 +341,9 @@ def build_ssd(
     L.extend(oms_annotation(step_size))
     L.append("  </ssd:System>")
     L.extend(_units_xml(units, unit_defs))
-    L.append(f'  <ssd:DefaultExperiment startTime="0.0" stopTime="{float(stop_time)}"/>')
+    L.append(f'  <ssd:DefaultExperiment startTime="0.0" stopTime="{float(stop_time)}">')
+    L.extend(oms_experiment_annotation())
+    L.append("  </ssd:DefaultExperiment>")
     L.append("</ssd:SystemStructureDescription>")
     return "\n".join(L) + "\n"
 
@@ -298,19 +355,35 @@ def write_ssp(
     stop_time: float = 1800.0,
     plant_preset=None,
     controller_preset=None,
+    cycle_fmu: Optional[str] = None,
+    cycle_csv: Optional[str] = None,
 ) -> str:
     """Write the SSP archive; returns its path.
 
     plant_preset, controller_preset: checked ``dht_harness.ssv.Preset`` objects (``ssv.load``,
     ``ssv.load_controller``); each file is stored as :func:`preset_resource` and bound to its component.
+    cycle_fmu: the drive-cycle FMU, whose output v_target feeds the controller (no system input);
+    cycle_csv: a trace baked into the archive's copy of that FMU as :data:`BAKED_CYCLE_RESOURCE`, which
+    the FMU plays instead of its WLTC (checked first by dht-eval's reader: a malformed or undrivable
+    file raises ``CycleError`` and nothing is written).
     """
-    for p in (plant_fmu, controller_fmu):
+    for p in (plant_fmu, controller_fmu) + ((cycle_fmu,) if cycle_fmu else ()):
         if not os.path.isfile(p):
             raise FileNotFoundError(f"FMU not found: {p}")
+    if cycle_csv is not None and cycle_fmu is None:
+        raise ValueError("a trace to bake (cycle_csv) needs the drive-cycle FMU (cycle_fmu)")
+    cycle_bytes = None
+    if cycle_csv is not None:
+        from .cycle import load_cycle
+
+        load_cycle(cycle_csv)  # the FMU's own reader: refuse here what it would refuse at initialization
+        cycle_bytes = Path(cycle_csv).read_bytes()
     plant_md = read_model_description(plant_fmu, validate=False)
     ctrl_md = read_model_description(controller_fmu, validate=False)
+    cycle_md = read_model_description(cycle_fmu, validate=False) if cycle_fmu else None
     plant_res = "resources/" + os.path.basename(plant_fmu)
     ctrl_res = "resources/" + os.path.basename(controller_fmu)
+    cycle_res = "resources/" + os.path.basename(cycle_fmu) if cycle_fmu else None
     presets = {elem: p for elem, p in ((PLANT, plant_preset), (CONTROLLER, controller_preset)) if p is not None}
     bound = {elem: preset_resource(p) for elem, p in presets.items()}  # component -> archive path
     if len(set(bound.values())) < len(bound):
@@ -323,6 +396,8 @@ def write_ssp(
         stop_time,
         plant_binding=bound.get(PLANT),
         controller_binding=bound.get(CONTROLLER),
+        cycle_md=cycle_md,
+        cycle_res=cycle_res,
     )
     os.makedirs(os.path.dirname(os.path.abspath(out_path)), exist_ok=True)
     tmp = out_path + ".tmp"
@@ -331,6 +406,8 @@ def write_ssp(
             z.writestr("SystemStructure.ssd", ssd)
             z.write(plant_fmu, plant_res)
             z.write(controller_fmu, ctrl_res)
+            if cycle_fmu:
+                z.writestr(cycle_res, _cycle_fmu_bytes(cycle_fmu, cycle_bytes))
             for elem, res in bound.items():
                 z.write(presets[elem].path, res)
         # check it the way FMPy reads it (schema validation of the SSD and the bound SSV included)
@@ -345,6 +422,27 @@ def write_ssp(
         if os.path.exists(tmp):
             os.remove(tmp)
     return out_path
+
+
+def _cycle_fmu_bytes(cycle_fmu: str, trace: Optional[bytes]) -> bytes:
+    """The cycle FMU as stored in the archive: the file itself, or with ``trace`` as
+    :data:`BAKED_CYCLE_RESOURCE` (replacing one the FMU already holds)."""
+    if trace is None:
+        return Path(cycle_fmu).read_bytes()
+    buf = io.BytesIO()
+    with zipfile.ZipFile(cycle_fmu) as src, zipfile.ZipFile(buf, "w", zipfile.ZIP_DEFLATED) as dst:
+        for info in src.infolist():
+            if info.filename != BAKED_CYCLE_RESOURCE:
+                dst.writestr(info, src.read(info.filename))
+        dst.writestr(BAKED_CYCLE_RESOURCE, trace)
+    return buf.getvalue()
+
+
+def has_system_input(ssp_path: str) -> bool:
+    """Whether the archive's system has the top-level input v_target (no cycle component)."""
+    from fmpy.ssp.ssd import read_ssd
+
+    return any(c.kind == "input" and c.name == "v_target" for c in read_ssd(ssp_path, validate=False).system.connectors)
 
 
 def binding_parameter_set(ssp_path: str):
@@ -384,6 +482,8 @@ def simulate(
 ):
     """Run the SSP with FMPy's simulate_ssp (a thin convenience; the archive does not need it).
 
+    v_target: the target speed [m/s] as a function of time for an archive with the top-level input
+    (no cycle component); ignored (may be None) for an archive whose cycle component feeds it.
     simulate_ssp does not apply the SSD's parameter bindings, so their values are handed to it as
     its parameter_set (:func:`binding_parameter_set`), followed by plant_params: start values of
     the plant by name, which win over a bound value of the same name.
@@ -403,7 +503,7 @@ def simulate(
         start_time=start_time,
         stop_time=stop_time,
         step_size=step_size,
-        input={"v_target": v_target},
+        input={"v_target": v_target} if has_system_input(ssp_path) else {},
         parameter_set=pset,
     )
 
