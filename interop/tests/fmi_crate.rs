@@ -147,7 +147,7 @@ fn run_fmi_crate(jacobi: bool) -> Recording {
     let (mut p_rows, mut c_rows) = (Vec::with_capacity(n), Vec::with_capacity(n));
     for k in 0..n {
         let (t, tn) = (times[k], nominal[k]);
-        let vt = cycle.v_target(if jacobi { (tn - h).max(0.0) } else { tn });
+        let vt = cycle.v_target(tn);
         let p = plant.read();
         ctrl.write(|name| if name == V_TARGET { Some(vt) } else { value_of(&plant, &p)(name) });
         let c = if jacobi {

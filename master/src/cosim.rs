@@ -122,7 +122,9 @@ pub struct Options {
     /// Exchange values Jacobi-style, as the harness's `jacobi=True` (and
     /// `fmpy.ssp.simulate_ssp`): both FMUs step from the values of the last
     /// communication point, so the plant receives the controller outputs one
-    /// step later and v_target is sampled at t_k - h.
+    /// step later; v_target is sampled at t_k in both orders (a source known
+    /// at every instant, what DhtDriveCycle.fmu outputs at t_k;
+    /// docs/design.md section 2).
     pub jacobi: bool,
 }
 
@@ -803,7 +805,7 @@ pub fn run_instances(cs: &mut Cosim, cycle: &Cycle, t_stop: f64, opts: &Options,
 
     let times = communication_points(n, h);
     let record_times = nominal_times(n, h);
-    let vt: Vec<f64> = record_times.iter().map(|&t| cycle.v_target(if opts.jacobi { (t - h).max(0.0) } else { t })).collect();
+    let vt: Vec<f64> = record_times.iter().map(|&t| cycle.v_target(t)).collect();
     let (mr, mi) = cs.row_widths();
     let mut reals = Vec::with_capacity(n * mr);
     let mut ints = Vec::with_capacity(n * mi);

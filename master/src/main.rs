@@ -41,7 +41,8 @@ OPTIONS (run):
     --controller-param <NAME=VALUE>
                                   controller start value set before initialization (repeatable)
     --jacobi                      exchange values Jacobi-style like fmpy.ssp.simulate_ssp (both FMUs
-                                  step from the last communication point's values; dht-harness --jacobi)
+                                  step from the last communication point's values, v_target(t_k) as in
+                                  Gauss-Seidel; dht-harness --jacobi)
     --no-csv                      skip the CSV of the recording
     --fmu-debug                   instantiate the FMUs with loggingOn (messages on stderr with DHT_FMU_LOG=1)
     -q, --quiet                   print nothing but errors

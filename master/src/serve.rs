@@ -527,7 +527,7 @@ fn prefix(cs: &mut Cosim, cycle: &Cycle, k: usize, t_stop: f64, opts: &Options) 
         }
         let t = record_times[j];
         if opts.jacobi {
-            cs.step_jacobi(times[j], h, cycle.v_target((t - h).max(0.0)), &mut reals, &mut ints)?;
+            cs.step_jacobi(times[j], h, cycle.v_target(t), &mut reals, &mut ints)?;
         } else {
             cs.step(times[j], h, cycle.v_target(t), &mut reals, &mut ints)?;
         }
@@ -549,7 +549,7 @@ fn run_from(cs: &mut Cosim, cycle: &Cycle, k: usize, n: usize, opts: &Options, s
     let h = opts.h;
     let times = cosim::communication_points(n, h);
     let record_times: Vec<f64> = cosim::nominal_times(n, h).split_off(k);
-    let vt: Vec<f64> = record_times.iter().map(|&t| cycle.v_target(if opts.jacobi { (t - h).max(0.0) } else { t })).collect();
+    let vt: Vec<f64> = record_times.iter().map(|&t| cycle.v_target(t)).collect();
     let (mr, mi) = cs.row_widths();
     let m = n - k;
     let (mut reals, mut ints) = (Vec::with_capacity(m * mr), Vec::with_capacity(m * mi));

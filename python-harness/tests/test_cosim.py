@@ -124,9 +124,10 @@ def test_paper_event_switch_time(runs):
 
 # FMPy's simulate_ssp exchanges values Jacobi-style (fmpy/ssp/simulation.py): both FMUs are set
 # from the outputs read after the previous step, then both step, so the plant applies the
-# controller's commands one 10 ms step later than in the harness's default (Gauss-Seidel) order,
-# and the controller sees v_target one step late. The harness runs the same exchange with
-# simulate(..., jacobi=True), and the SSP run is compared with that reference:
+# controller's commands one 10 ms step later than in the harness's default (Gauss-Seidel) order;
+# the archive's drive-cycle component gives the controller v_target(t_k) at its step from t_k.
+# The harness runs the same exchange with simulate(..., jacobi=True), and the SSP run is compared
+# with that reference:
 # - from t = 0, the same FMUs, the same exchange and the same inputs: the events must agree to one
 #   step in time, and slip work and max |jerk| to 1 % / 2 % (what remains is the order of the
 #   floating-point operations in v_target's interpolation; measured: 0.01 % and 0.13 %);
@@ -175,7 +176,9 @@ def test_jacobi_exchange_keeps_the_coordinated_switch_smooth(runs, jacobi_run):
 @pytest.fixture(scope="module")
 def ssp_file(tmp_path_factory):
     d = tmp_path_factory.mktemp("ssp")
-    return ssp.write_ssp(str(PLANT), str(CONTROLLERS["coordinated"]), str(d / "DhtSystem.ssp"))
+    return ssp.write_ssp(
+        str(PLANT), str(CONTROLLERS["coordinated"]), str(d / "DhtSystem.ssp"), cycle_fmu=str(DIST / "DhtDriveCycle.fmu")
+    )
 
 
 def test_ssp_from_zero_runs_the_paper_event(runs, jacobi_run, wltc, ssp_file):

@@ -550,9 +550,11 @@ class SimulationOptions:
 
     jacobi: exchange values Jacobi-style, as FMPy's ``simulate_ssp`` does: at each communication
     point both FMUs are set from the outputs read after the previous step and then both step, so
-    the plant applies the controller's commands one step late, and the controller gets v_target one
-    step late too. The default (False) is Gauss-Seidel: controller first, then the plant on the
-    commands just computed.
+    the plant applies the controller's commands one step late. The controller gets v_target(t_k)
+    at the step from t_k in both orders: the trace is a source known at every instant, so a Jacobi
+    master samples it at the communication point like every other signal (what DhtDriveCycle.fmu
+    outputs after its step to t_k, docs/design.md section 2). The default (False) is Gauss-Seidel:
+    controller first, then the plant on the commands just computed.
     """
 
     h: float = STEP_S
@@ -709,13 +711,13 @@ class Input:
     """The master's input v_target at the n communication points from t_start (FMPy's Input).
 
     points: the communication points passed to the FMUs (:func:`communication_points`); times: the
-    recorded time axis (the same to 1e-9 s, rounded); values: v_target at each step, at t_k, or at
-    t_(k-1) with the Jacobi exchange (the controller gets it one step late); as a list in ``list``."""
+    recorded time axis (the same to 1e-9 s, rounded); values: v_target(t_k) at each step, in both
+    exchange orders (docs/design.md section 2); as a list in ``list``."""
 
-    def __init__(self, v_target: Callable, t_start: float, h: float, n: int, jacobi: bool = False):
+    def __init__(self, v_target: Callable, t_start: float, h: float, n: int):
         self.points = communication_points(t_start, h, n)
         self.times = np.round(t_start + np.arange(n) * h, 9)
-        self.values = np.asarray(v_target(np.maximum(self.times - h, t_start) if jacobi else self.times), dtype=float)
+        self.values = np.asarray(v_target(self.times), dtype=float)
         self.list = self.values.tolist()
 
 
@@ -887,7 +889,7 @@ def simulate(
         plant.initialize(opt.t_start, t_stop, plant_params)
         ctrl.initialize(opt.t_start, t_stop, controller_params)
         setup_s = _time.perf_counter() - t_setup
-        inp = Input(v_target, opt.t_start, opt.h, n, opt.jacobi)
+        inp = Input(v_target, opt.t_start, opt.h, n)
         recorder = Recorder(ex.row, n)
         elapsed, elapsed_cpu = step_loop(
             plant, ctrl, ex, inp.points, inp.list, opt.h, opt.jacobi, recorder, opt.progress, opt.timeout_s

@@ -1036,7 +1036,7 @@ def _run_fmpy_replay(spec: Mapping[str, object], plant: str, ctrl: str) -> Dict[
     try:
         points = communication_points(0.0, h, n)
         times = np.round(np.arange(n) * h, 9)
-        values = np.asarray(cycle.v_target(np.maximum(times - h, 0.0) if jacobi else times), dtype=float)
+        values = np.asarray(cycle.v_target(times), dtype=float)
         states = _FMPY_STATES.get(key)
         path = Path(cp["state_dir"]) / f"fmpy-{key}.fmustate" if cp.get("state_dir") else None
         if states is None and path is not None:
