@@ -18,7 +18,7 @@
 #![allow(clippy::missing_safety_doc)]
 
 use crate::ffi::*;
-use crate::instance::{category_bit, emit_raw, Instance, Logger, Scalar, Snapshot, CAT_EVERY, CAT_WARNING, INSTANCE_MAGIC, SNAPSHOT_MAGIC};
+use crate::instance::{category_bit, emit_raw, Instance, LogFn, Logger, Scalar, Snapshot, CAT_EVERY, CAT_WARNING, INSTANCE_MAGIC, SNAPSHOT_MAGIC};
 use crate::model::FmuModel;
 use crate::resources::resource_dir;
 use crate::state::{FmiFn, State};
@@ -30,7 +30,7 @@ use std::ptr;
 /// The instance behind `c`, if `c` is non-null and carries the instance
 /// marker.
 #[inline]
-unsafe fn instance_ptr<M: FmuModel>(c: fmi2Component) -> Option<*mut Instance<M>> {
+pub(crate) unsafe fn instance_ptr<M: FmuModel>(c: fmi2Component) -> Option<*mut Instance<M>> {
     let p = c as *mut Instance<M>;
     if p.is_null() || (*p).magic != INSTANCE_MAGIC {
         None
@@ -54,7 +54,7 @@ unsafe fn on_panic<M: FmuModel>(p: *mut Instance<M>, f: FmiFn, payload: Box<dyn 
     let _ = catch_unwind(AssertUnwindSafe(|| {
         let inst = &mut *p;
         inst.layer.state = State::Fatal;
-        inst.log.fatal(&format!("internal error in {}: {}", f.name(), panic_message(&*payload)));
+        inst.log.fatal(&format!("internal error in {}: {}", inst.fn_name(f), panic_message(&*payload)));
         drop(payload);
     }));
     FMI2_FATAL
@@ -63,7 +63,7 @@ unsafe fn on_panic<M: FmuModel>(p: *mut Instance<M>, f: FmiFn, payload: Box<dyn 
 /// Run `body` on the live instance `p` under `catch_unwind`: a panic logs
 /// "internal error in fmi2X: ..." and makes the instance `Fatal`.
 #[inline]
-unsafe fn guarded<M: FmuModel>(p: *mut Instance<M>, f: FmiFn, body: impl FnOnce(&mut Instance<M>) -> fmi2Status) -> fmi2Status {
+pub(crate) unsafe fn guarded<M: FmuModel>(p: *mut Instance<M>, f: FmiFn, body: impl FnOnce(&mut Instance<M>) -> fmi2Status) -> fmi2Status {
     match catch_unwind(AssertUnwindSafe(|| body(&mut *p))) {
         Ok(s) => s,
         Err(payload) => on_panic(p, f, payload),
@@ -73,7 +73,7 @@ unsafe fn guarded<M: FmuModel>(p: *mut Instance<M>, f: FmiFn, body: impl FnOnce(
 /// Check the component and the call sequence, then run `body` under
 /// `catch_unwind`.
 #[inline]
-unsafe fn with_instance<M: FmuModel>(c: fmi2Component, f: FmiFn, body: impl FnOnce(&mut Instance<M>) -> fmi2Status) -> fmi2Status {
+pub(crate) unsafe fn with_instance<M: FmuModel>(c: fmi2Component, f: FmiFn, body: impl FnOnce(&mut Instance<M>) -> fmi2Status) -> fmi2Status {
     let Some(p) = instance_ptr::<M>(c) else { return FMI2_ERROR };
     guarded(p, f, |inst| {
         if !f.allowed_in(inst.layer.state) {
@@ -85,7 +85,7 @@ unsafe fn with_instance<M: FmuModel>(c: fmi2Component, f: FmiFn, body: impl FnOn
 }
 
 #[inline]
-unsafe fn slice<'a, T>(p: *const T, n: usize) -> &'a [T] {
+pub(crate) unsafe fn slice<'a, T>(p: *const T, n: usize) -> &'a [T] {
     if n == 0 {
         &[]
     } else {
@@ -94,7 +94,7 @@ unsafe fn slice<'a, T>(p: *const T, n: usize) -> &'a [T] {
 }
 
 #[inline]
-unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> &'a mut [T] {
+pub(crate) unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> &'a mut [T] {
     if n == 0 {
         &mut []
     } else {
@@ -103,7 +103,7 @@ unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> &'a mut [T] {
 }
 
 #[cold]
-fn null_arg<M: FmuModel>(inst: &Instance<M>, f: FmiFn, arg: &str) -> fmi2Status {
+pub(crate) fn null_arg<M: FmuModel>(inst: &Instance<M>, f: FmiFn, arg: &str) -> fmi2Status {
     inst.fail(f, format_args!("argument '{arg}' is a null pointer"))
 }
 
@@ -197,7 +197,7 @@ pub unsafe fn instantiate<M: FmuModel>(
         let Some(logger) = cb.logger else { return ptr::null_mut() };
         let env = cb.componentEnvironment;
         let refuse = |name: &CStr, msg: String| {
-            emit_raw(logger, env, name, FMI2_ERROR, c"logStatusError", &msg);
+            emit_raw(LogFn::Fmi2(logger), env, name, FMI2_ERROR, c"logStatusError", &msg);
             ptr::null_mut()
         };
         if instance_name.is_null() {
@@ -221,7 +221,7 @@ pub unsafe fn instantiate<M: FmuModel>(
                 format!("fmi2Instantiate: GUID '{}' does not match the GUID '{}' of {}", guid.to_string_lossy(), M::GUID, M::MODEL_IDENTIFIER),
             );
         }
-        let log = Logger::new(logger, env, name, logging_on != FMI2_FALSE);
+        let log = Logger::new(LogFn::Fmi2(logger), env, name, logging_on != FMI2_FALSE);
         let resources = if resource_location.is_null() { None } else { CStr::from_ptr(resource_location).to_str().ok().and_then(resource_dir) };
         match Instance::<M>::new(log) {
             Ok(mut b) => {
@@ -282,7 +282,7 @@ pub unsafe fn reset<M: FmuModel>(c: fmi2Component) -> fmi2Status {
 /// pointers, otherwise `vr` and the value array must be non-null; then
 /// `body` runs with the value references.
 #[inline]
-unsafe fn with_values<M: FmuModel>(
+pub(crate) unsafe fn with_values<M: FmuModel>(
     c: fmi2Component,
     f: FmiFn,
     vr: *const fmi2ValueReference,

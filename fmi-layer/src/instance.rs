@@ -12,8 +12,27 @@ use std::ffi::{CStr, CString};
 use std::fmt;
 
 /// Marks a live `Instance` (checked on every call to catch foreign or freed
-/// component pointers early).
+/// component pointers early). An instance made through either interface
+/// (fmi2Instantiate, fmi3InstantiateCoSimulation) is the same `Instance`;
+/// its `abi` names the functions in its messages.
 pub(crate) const INSTANCE_MAGIC: u64 = 0x4448_5446_4d49_3249;
+
+/// The C interface an instance was made through: the function names its
+/// messages use and how its logger is called.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Abi {
+    Fmi2,
+    Fmi3,
+}
+
+/// The host's logger of either interface.
+#[derive(Clone, Copy)]
+pub(crate) enum LogFn {
+    /// fmi2CallbackLogger (printf-like, with the instance name).
+    Fmi2(fmi2CallbackLogger),
+    /// fmi3LogMessageCallback (a plain message, no instance name).
+    Fmi3(crate::ffi3::fmi3LogMessageCallback),
+}
 /// Marks a live `Snapshot` (an fmi2FMUstate).
 pub(crate) const SNAPSHOT_MAGIC: u64 = 0x4448_5446_4d49_3253;
 
@@ -61,7 +80,7 @@ pub(crate) fn same_time(a: f64, b: f64) -> bool {
 /// The host's logger with its environment and our copy of the instance
 /// name.
 pub(crate) struct Logger {
-    func: fmi2CallbackLogger,
+    func: LogFn,
     env: fmi2ComponentEnvironment,
     name: CString,
     /// Enabled categories (`CAT_*` bits); 0 = debug logging off.
@@ -69,7 +88,7 @@ pub(crate) struct Logger {
 }
 
 impl Logger {
-    pub(crate) fn new(func: fmi2CallbackLogger, env: fmi2ComponentEnvironment, name: &CStr, logging_on: bool) -> Logger {
+    pub(crate) fn new(func: LogFn, env: fmi2ComponentEnvironment, name: &CStr, logging_on: bool) -> Logger {
         Logger { func, env, name: name.to_owned(), categories: if logging_on { CAT_EVERY } else { 0 } }
     }
 
@@ -96,21 +115,26 @@ impl Logger {
     }
 }
 
-pub(crate) fn emit_raw(func: fmi2CallbackLogger, env: fmi2ComponentEnvironment, name: &CStr, status: fmi2Status, category: &CStr, msg: &str) {
+pub(crate) fn emit_raw(func: LogFn, env: fmi2ComponentEnvironment, name: &CStr, status: fmi2Status, category: &CStr, msg: &str) {
     let mut buf = Vec::with_capacity(msg.len() + 8);
     for &b in msg.as_bytes() {
         match b {
-            b'%' => buf.extend_from_slice(b"%%"),
+            // the FMI 2.0 logger is printf-like; the FMI 3.0 one takes the text as it is
+            b'%' if matches!(func, LogFn::Fmi2(_)) => buf.extend_from_slice(b"%%"),
             0 => buf.push(b'?'),
             _ => buf.push(b),
         }
     }
     buf.push(0);
     // SAFETY: `func` is the non-null logger given at instantiate; every
-    // string is NUL-terminated and outlives the call; the message contains
-    // no conversion specification, so no variadic argument is read.
+    // string is NUL-terminated and outlives the call; the FMI 2.0 message
+    // contains no conversion specification, so no variadic argument is read.
+    // fmi3Status has the values of fmi2Status for OK..Fatal.
     unsafe {
-        func(env, name.as_ptr(), status, category.as_ptr(), buf.as_ptr().cast());
+        match func {
+            LogFn::Fmi2(f) => f(env, name.as_ptr(), status, category.as_ptr(), buf.as_ptr().cast()),
+            LogFn::Fmi3(f) => f(env, status, category.as_ptr(), buf.as_ptr().cast()),
+        }
     }
 }
 
@@ -484,6 +508,8 @@ struct BlobBody<M> {
 #[repr(C)]
 pub struct Instance<M: FmuModel> {
     pub(crate) magic: u64,
+    /// The interface the instance was made through (its messages name its functions).
+    pub(crate) abi: Abi,
     pub(crate) layer: Layer,
     pub(crate) log: Logger,
     lookup: Lookup,
@@ -527,6 +553,7 @@ impl<M: FmuModel> Instance<M> {
         let fast = FastPath::build(M::variables(), &lookup);
         Ok(Box::new(Instance {
             magic: INSTANCE_MAGIC,
+            abi: Abi::Fmi2,
             layer: Layer::new(),
             log,
             lookup,
@@ -566,10 +593,19 @@ impl<M: FmuModel> Instance<M> {
         self.layer.state
     }
 
+    /// The C name of `f` in the instance's interface ("fmi2GetReal" or
+    /// "fmi3GetFloat64").
+    pub(crate) fn fn_name(&self, f: FmiFn) -> &'static str {
+        match self.abi {
+            Abi::Fmi2 => f.name(),
+            Abi::Fmi3 => f.name3(),
+        }
+    }
+
     /// Log `"<function>: <message>"` as an error and return fmi2Error.
     #[cold]
     pub(crate) fn fail(&self, f: FmiFn, msg: fmt::Arguments<'_>) -> fmi2Status {
-        self.log.error(&format!("{}: {}", f.name(), msg));
+        self.log.error(&format!("{}: {}", self.fn_name(f), msg));
         FMI2_ERROR
     }
 
@@ -588,7 +624,7 @@ impl<M: FmuModel> Instance<M> {
     #[inline]
     pub(crate) fn trace(&self, f: FmiFn) {
         if self.log.categories & CAT_ALL != 0 {
-            self.log.emit(FMI2_OK, c"logAll", f.name());
+            self.log.emit(FMI2_OK, c"logAll", self.fn_name(f));
         }
     }
 

@@ -5,9 +5,12 @@
 //! functions. All `unsafe` code of the project lives in this crate.
 
 pub mod abi;
+pub mod abi3;
 pub mod docs;
 mod export;
+mod export3;
 pub mod ffi;
+pub mod ffi3;
 pub mod instance;
 pub mod interface;
 pub mod model;
@@ -15,6 +18,7 @@ pub mod sample;
 pub mod state;
 pub mod variables;
 pub mod xml;
+pub mod xml3;
 
 pub mod presets;
 pub mod resources;

@@ -173,6 +173,46 @@ impl FmiFn {
         }
     }
 
+    /// The name of the FMI 3.0 Co-Simulation function that does what `self`
+    /// does (the layer's FMI 3.0 interface shares the call-sequence masks):
+    /// "fmi3GetFloat64" for GetReal, "fmi3GetFMUState" for GetFMUstate, ...;
+    /// the functions FMI 3.0 does not have keep a name saying so.
+    pub const fn name3(self) -> &'static str {
+        match self {
+            FmiFn::GetTypesPlatform => "fmi3GetVersion",
+            FmiFn::GetVersion => "fmi3GetVersion",
+            FmiFn::SetDebugLogging => "fmi3SetDebugLogging",
+            FmiFn::Instantiate => "fmi3InstantiateCoSimulation",
+            FmiFn::FreeInstance => "fmi3FreeInstance",
+            FmiFn::SetupExperiment | FmiFn::EnterInitializationMode => "fmi3EnterInitializationMode",
+            FmiFn::ExitInitializationMode => "fmi3ExitInitializationMode",
+            FmiFn::Terminate => "fmi3Terminate",
+            FmiFn::Reset => "fmi3Reset",
+            FmiFn::GetReal => "fmi3GetFloat64",
+            FmiFn::GetInteger => "fmi3GetInt32",
+            FmiFn::GetBoolean => "fmi3GetBoolean",
+            FmiFn::GetString => "fmi3GetString",
+            FmiFn::SetReal => "fmi3SetFloat64",
+            FmiFn::SetInteger => "fmi3SetInt32",
+            FmiFn::SetBoolean => "fmi3SetBoolean",
+            FmiFn::SetString => "fmi3SetString",
+            FmiFn::GetFMUstate => "fmi3GetFMUState",
+            FmiFn::SetFMUstate => "fmi3SetFMUState",
+            FmiFn::FreeFMUstate => "fmi3FreeFMUState",
+            FmiFn::SerializedFMUstateSize => "fmi3SerializedFMUStateSize",
+            FmiFn::SerializeFMUstate => "fmi3SerializeFMUState",
+            FmiFn::DeSerializeFMUstate => "fmi3DeserializeFMUState",
+            FmiFn::GetDirectionalDerivative => "fmi3GetDirectionalDerivative",
+            FmiFn::SetRealInputDerivatives => "(no FMI 3.0 function: SetRealInputDerivatives)",
+            FmiFn::GetRealOutputDerivatives => "fmi3GetOutputDerivatives",
+            FmiFn::DoStep => "fmi3DoStep",
+            FmiFn::CancelStep => "(no FMI 3.0 function: CancelStep)",
+            FmiFn::GetStatus | FmiFn::GetRealStatus | FmiFn::GetIntegerStatus | FmiFn::GetBooleanStatus | FmiFn::GetStringStatus => {
+                "(no FMI 3.0 function: Get*Status)"
+            }
+        }
+    }
+
     /// States in which the function may be called (bit set of
     /// [`State::bit`]).
     ///

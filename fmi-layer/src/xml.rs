@@ -312,7 +312,7 @@ pub fn escape(s: &str) -> String {
 
 /// Check the table of `M` against the FMI 2.0 rules the generator relies on.
 /// Panics naming the offending variable.
-fn check_table<M: FmuModel>(vars: &[Variable<M>]) {
+pub(crate) fn check_table<M: FmuModel>(vars: &[Variable<M>]) {
     let mut names = HashSet::new();
     let mut vrs = HashSet::new();
     for v in vars {
@@ -364,7 +364,7 @@ fn check_table<M: FmuModel>(vars: &[Variable<M>]) {
     }
 }
 
-fn write_bounds<M>(out: &mut String, v: &Variable<M>) {
+pub(crate) fn write_bounds<M>(out: &mut String, v: &Variable<M>) {
     let ty = v.var_type();
     for (attr, bound) in [("min", v.min), ("max", v.max)] {
         if let Some(b) = bound {
@@ -377,7 +377,7 @@ fn write_bounds<M>(out: &mut String, v: &Variable<M>) {
     }
 }
 
-fn start_text<M>(v: &Variable<M>, model: &M) -> String {
+pub(crate) fn start_text<M>(v: &Variable<M>, model: &M) -> String {
     if v.var_type() == VarType::String {
         return escape(&value_text(v, model));
     }
@@ -497,7 +497,7 @@ fn write_header<M: FmuModel>(x: &mut String) {
 
 /// UnitDefinitions: every unit of the table with its base units and the
 /// display unit of its Real type (nothing when no variable has a unit).
-fn write_unit_definitions<M>(x: &mut String, vars: &[Variable<M>]) {
+pub(crate) fn write_unit_definitions<M>(x: &mut String, vars: &[Variable<M>]) {
     let units = used_units(vars);
     if !units.is_empty() {
         x.push_str("\n  <UnitDefinitions>\n");
@@ -545,7 +545,7 @@ fn write_type_definitions<M>(x: &mut String, vars: &[Variable<M>]) {
 }
 
 /// LogCategories: the layer's [`LOG_CATEGORIES`].
-fn write_log_categories(x: &mut String) {
+pub(crate) fn write_log_categories(x: &mut String) {
     x.push_str("\n  <LogCategories>\n");
     for (name, description) in LOG_CATEGORIES.iter() {
         let _ = writeln!(x, "    <Category name=\"{}\" description=\"{}\"/>", escape(name), escape(description));
@@ -554,7 +554,7 @@ fn write_log_categories(x: &mut String) {
 }
 
 /// DefaultExperiment of `M`; panics unless start < stop and step > 0.
-fn write_default_experiment<M: FmuModel>(x: &mut String) {
+pub(crate) fn write_default_experiment<M: FmuModel>(x: &mut String) {
     let exp = M::default_experiment();
     assert!(exp.start_time < exp.stop_time && exp.step_size > 0.0, "{}: default experiment needs start < stop and step > 0", M::MODEL_IDENTIFIER);
     let _ = writeln!(

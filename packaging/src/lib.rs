@@ -25,8 +25,10 @@ pub struct FmuSpec {
     /// A test FMU (packaged only with `--include-test-fmus`, no committed
     /// modelDescription copy).
     pub test_only: bool,
-    /// modelDescription.xml of the model.
+    /// modelDescription.xml of the model (FMI 2.0).
     pub model_description: fn() -> String,
+    /// modelDescription.xml of the model's FMI 3.0 archive.
+    pub model_description3: fn() -> String,
     /// documentation/index.html of the model.
     pub documentation: fn() -> String,
     /// Files under resources/ in the archive (name below resources/, bytes).
@@ -41,6 +43,7 @@ impl FmuSpec {
             package,
             test_only,
             model_description: dht_fmi::xml::model_description::<M>,
+            model_description3: dht_fmi::xml3::model_description3::<M>,
             documentation: dht_fmi::docs::documentation_html::<M>,
             resources: no_resources,
         }
@@ -146,6 +149,24 @@ impl Platform {
     pub fn archive_binary_path(&self, model_identifier: &str) -> String {
         format!("binaries/{}/{}.{}", self.folder, model_identifier, self.extension)
     }
+
+    /// The FMI 3.0 platform tuple of the FMI 2.0 folder (`x86_64-linux` for
+    /// linux64, ...).
+    pub fn fmi3_tuple(&self) -> &'static str {
+        match self.folder {
+            "linux64" => "x86_64-linux",
+            "linux32" => "x86-linux",
+            "darwin64" => "x86_64-darwin",
+            "darwin32" => "x86-darwin",
+            "win64" => "x86_64-windows",
+            _ => "x86-windows",
+        }
+    }
+
+    /// Path of the binary inside the FMI 3.0 `.fmu`.
+    pub fn archive_binary_path3(&self, model_identifier: &str) -> String {
+        format!("binaries/{}/{}.{}", self.fmi3_tuple(), model_identifier, self.extension)
+    }
 }
 
 /// Write a deterministic `.fmu` (zip, deflate): entries sorted by name, all
@@ -189,9 +210,40 @@ pub fn fmu_entries(spec: &FmuSpec, platform: &Platform, library: Vec<u8>) -> Vec
     entries
 }
 
+/// Folder of the FMI 3.0 archives under the output directory
+/// (`dist/fmi3/<modelIdentifier>.fmu`: the same names as the FMI 2.0 ones).
+pub const FMI3_SUBDIR: &str = "fmi3";
+
+/// The entries of the FMI 3.0 `.fmu` of `spec`: its FMI 3.0
+/// modelDescription.xml and the same library (it exports both interfaces),
+/// documentation and resources.
+pub fn fmu_entries3(spec: &FmuSpec, platform: &Platform, library: Vec<u8>) -> Vec<(String, Vec<u8>)> {
+    let mut entries = vec![
+        ("modelDescription.xml".to_string(), (spec.model_description3)().into_bytes()),
+        (platform.archive_binary_path3(spec.model_identifier), library),
+        ("documentation/index.html".to_string(), (spec.documentation)().into_bytes()),
+    ];
+    entries.extend((spec.resources)().into_iter().map(|(name, bytes)| (format!("resources/{name}"), bytes)));
+    entries
+}
+
 /// Path of the committed copy of a model's XML.
 pub fn committed_model_description(workspace_root: &Path, model_identifier: &str) -> PathBuf {
     workspace_root.join("modelDescription").join(format!("{model_identifier}.xml"))
+}
+
+/// Path of the committed copy of a model's FMI 3.0 XML.
+pub fn committed_model_description3(workspace_root: &Path, model_identifier: &str) -> PathBuf {
+    workspace_root.join("modelDescription").join(FMI3_SUBDIR).join(format!("{model_identifier}.xml"))
+}
+
+/// (committed path, generated text) of every shipped FMU's XML, FMI 2.0
+/// then FMI 3.0.
+fn model_description_files(workspace_root: &Path) -> Vec<(PathBuf, String)> {
+    let specs = selected_fmus(false);
+    let two = specs.iter().map(|s| (committed_model_description(workspace_root, s.model_identifier), (s.model_description)()));
+    let three = specs.iter().map(|s| (committed_model_description3(workspace_root, s.model_identifier), (s.model_description3)()));
+    two.chain(three).collect()
 }
 
 /// The workspace root (compile-time location of this crate's parent).
@@ -240,9 +292,7 @@ pub fn diff_summary(committed: &str, generated: &str, max_lines: usize) -> Optio
 /// Returns one message per FMU whose copy is missing or differs.
 pub fn check_model_descriptions(workspace_root: &Path) -> Vec<String> {
     let mut problems = Vec::new();
-    for spec in selected_fmus(false) {
-        let path = committed_model_description(workspace_root, spec.model_identifier);
-        let generated = (spec.model_description)();
+    for (path, generated) in model_description_files(workspace_root) {
         match std::fs::read_to_string(&path) {
             Err(e) => problems.push(format!("{}: cannot read the committed copy: {e}", path.display())),
             Ok(committed) => {
@@ -258,12 +308,9 @@ pub fn check_model_descriptions(workspace_root: &Path) -> Vec<String> {
 /// Write the committed copies of every shipped FMU's XML; returns the
 /// files that changed.
 pub fn write_model_descriptions(workspace_root: &Path) -> std::io::Result<Vec<PathBuf>> {
-    let dir = workspace_root.join("modelDescription");
-    std::fs::create_dir_all(&dir)?;
+    std::fs::create_dir_all(workspace_root.join("modelDescription").join(FMI3_SUBDIR))?;
     let mut changed = Vec::new();
-    for spec in selected_fmus(false) {
-        let path = committed_model_description(workspace_root, spec.model_identifier);
-        let generated = (spec.model_description)();
+    for (path, generated) in model_description_files(workspace_root) {
         if std::fs::read_to_string(&path).ok().as_deref() != Some(generated.as_str()) {
             std::fs::write(&path, generated)?;
             changed.push(path);

@@ -3,7 +3,10 @@
 //! parameter presets into `dist/presets/`.
 
 use packaging::presets::{self, check_presets, shipped_preset_files};
-use packaging::{check_model_descriptions, fmu_entries, selected_fmus, workspace_root_from_manifest, write_fmu, write_model_descriptions, FmuSpec, Platform};
+use packaging::{
+    check_model_descriptions, fmu_entries, fmu_entries3, selected_fmus, workspace_root_from_manifest, write_fmu, write_model_descriptions, FmuSpec, Platform,
+    FMI3_SUBDIR,
+};
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
 
@@ -16,7 +19,9 @@ USAGE:
 Writes DhtPlant.fmu, DhtCoordinatedController.fmu, DhtBaselineController.fmu
 and DhtDriveCycle.fmu (modelDescription.xml,
 binaries/<platform>/<modelIdentifier>.<ext>, documentation/index.html, and the
-drive cycle's resources/wltc_class3b.csv) into dist/ at the workspace root, and the plant's
+drive cycle's resources/wltc_class3b.csv) into dist/ at the workspace root,
+the FMI 3.0 archives of the same libraries under the same names into
+dist/fmi3/ (binaries/<arch>-<os>/, the FMI 3.0 modelDescription.xml), and the plant's
 parameter presets as SSP 1.0 parameter-value files (the plant's ideal.ssv and
 realistic.ssv, the coordinated controller's DhtCoordinatedController-paper.ssv and
 -default.ssv) into dist/presets/.
@@ -28,11 +33,12 @@ OPTIONS:
     --target <TRIPLE>             build and package for TRIPLE (default: host)
     --include-test-fmus           also package the test FMUs (DhtPassthrough)
     --check                       compare the generated modelDescription.xml of
-                                  every FMU with modelDescription/<id>.xml and
+                                  every FMU with modelDescription/<id>.xml (and
+                                  the FMI 3.0 one with modelDescription/fmi3/<id>.xml) and
                                   the generated presets with the copies in
                                   python-harness/src/dht_harness/presets/, and
                                   exit with status 1 if any differs (no build)
-    --write-model-descriptions    rewrite modelDescription/<id>.xml and the
+    --write-model-descriptions    rewrite modelDescription/<id>.xml, fmi3/<id>.xml and the
                                   committed preset copies from the code (no
                                   build)
     -h, --help                    print this help
@@ -174,9 +180,19 @@ fn package(o: &Options, root: &Path) -> Result<(), String> {
             return Err(format!("{} exports no fmi2DoStep: does package {} invoke dht_fmi::export_fmu!?", lib_path.display(), spec.package));
         }
         let fmu_path = out_dir.join(format!("{}.fmu", spec.model_identifier));
-        write_fmu(&fmu_path, fmu_entries(spec, &platform, library)).map_err(|e| format!("cannot write {}: {e}", fmu_path.display()))?;
+        let has_fmi3 = library.windows(b"fmi3DoStep\0".len()).any(|w| w == b"fmi3DoStep\0");
+        write_fmu(&fmu_path, fmu_entries(spec, &platform, library.clone())).map_err(|e| format!("cannot write {}: {e}", fmu_path.display()))?;
         let size = std::fs::metadata(&fmu_path).map(|m| m.len()).unwrap_or(0);
         println!("{} ({} kB, {})", fmu_path.display(), size.div_ceil(1024), platform.folder);
+        // the FMI 3.0 archive of the same library, when it exports the FMI 3.0 functions (dht_fmi::export_fmu3!)
+        if has_fmi3 && !spec.test_only {
+            let dir3 = out_dir.join(FMI3_SUBDIR);
+            std::fs::create_dir_all(&dir3).map_err(|e| format!("cannot create {}: {e}", dir3.display()))?;
+            let path3 = dir3.join(format!("{}.fmu", spec.model_identifier));
+            write_fmu(&path3, fmu_entries3(spec, &platform, library)).map_err(|e| format!("cannot write {}: {e}", path3.display()))?;
+            let size = std::fs::metadata(&path3).map(|m| m.len()).unwrap_or(0);
+            println!("{} ({} kB, FMI 3.0, {})", path3.display(), size.div_ceil(1024), platform.fmi3_tuple());
+        }
     }
     let preset_dir = out_dir.join(presets::DIST_SUBDIR);
     let preset_files = shipped_preset_files()?;
@@ -203,7 +219,7 @@ fn run() -> Result<ExitCode, String> {
             eprintln!("{p}");
         }
         if problems.is_empty() {
-            println!("modelDescription/: all {} committed copies match the code", selected_fmus(false).len());
+            println!("modelDescription/: all {} committed copies (FMI 2.0 and modelDescription/fmi3/) match the code", 2 * selected_fmus(false).len());
         }
         if preset_problems.is_empty() {
             println!("{}/: all {} committed presets match the code", presets::COMMITTED_DIR, shipped_preset_files()?.len());

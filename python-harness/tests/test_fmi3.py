@@ -1,0 +1,203 @@
+"""The FMI 3.0 Co-Simulation archives (dist/fmi3/*.fmu, the same libraries as the FMI 2.0 ones with
+the FMI 3.0 model description) through FMPy: ``validate_fmu`` finds no problem, the model
+description carries the 2.0 one's variables, units and capabilities, ``simulate_fmu`` of each FMU
+gives the FMI 2.0 archive's result bit for bit, plant + controller coupled by name for 60 s of the
+WLTC through FMI 3.0 give the FMI 2.0 records bit for bit (both controllers), and bad input (a
+wrong instantiation token, a call out of sequence, an unknown value reference, a missing trace) is
+fmi3Error with a log message.
+"""
+
+import os
+import zipfile
+
+import numpy as np
+import pytest
+from fmpy import extract, read_model_description, simulate_fmu
+from fmpy.fmi1 import FMICallException
+from fmpy.fmi2 import FMU2Slave
+from fmpy.fmi3 import FMU3Slave
+from fmpy.validation import validate_fmu
+
+from _helpers import DIST
+from dht_harness.cycle import load_wltc
+
+MODELS = ["DhtPlant", "DhtCoordinatedController", "DhtBaselineController", "DhtDriveCycle"]
+CONTROLLERS = ["DhtCoordinatedController", "DhtBaselineController"]
+
+
+def path(model, version):
+    p = DIST / ("fmi3" if version == 3 else "") / f"{model}.fmu"
+    if not p.is_file():
+        message = f"{p} not found: build it with `cargo run --release -p packaging`"
+        if os.environ.get("DHT_REQUIRE_FMUS") == "1":
+            pytest.fail(message)
+        pytest.skip(message)
+    return str(p)
+
+
+@pytest.mark.parametrize("model", MODELS)
+def test_validate_and_model_description(model):
+    p3 = path(model, 3)
+    assert validate_fmu(p3) == []
+    md3, md2 = read_model_description(p3, validate=True), read_model_description(path(model, 2))
+    assert md3.fmiVersion == "3.0" and md3.guid == md2.guid
+    cs = md3.coSimulation
+    # FMPy keeps the FMI 2.0 attribute names; the XML spells them as FMI 3.0 does
+    assert cs.modelIdentifier == model and cs.canGetAndSetFMUstate and cs.canSerializeFMUstate
+    xml = zipfile.ZipFile(p3).read("modelDescription.xml").decode()
+    assert 'canGetAndSetFMUState="true"' in xml and 'canSerializeFMUState="true"' in xml
+    assert cs.canHandleVariableCommunicationStepSize
+    assert f"binaries/x86_64-linux/{model}.so" in zipfile.ZipFile(p3).namelist()
+    v3 = {v.name: v for v in md3.modelVariables}
+    assert v3.pop("time").causality == "independent"
+    type3 = {"Float64": "Real", "Int32": "Integer", "Boolean": "Boolean", "String": "String"}
+    for v in md2.modelVariables:
+        w = v3.pop(v.name)
+        assert (w.valueReference, w.causality, w.variability, type3[w.type]) == (
+            v.valueReference,
+            v.causality,
+            v.variability,
+            v.type,
+        )
+        assert (w.unit, w.min, w.max) == (v.unit, v.min, v.max), v.name
+        if v.type == "Real" and v.declaredType is not None:
+            assert (w.declaredType.name, w.declaredType.displayUnit) == (
+                v.declaredType.name,
+                v.declaredType.displayUnit,
+            )
+    assert v3 == {}
+    assert sorted(u.variable.name for u in md3.outputs) == sorted(u.variable.name for u in md2.outputs)
+
+
+@pytest.mark.parametrize("model", MODELS)
+def test_simulate_fmu_gives_the_fmi2_result(model):
+    kw = dict(stop_time=3.0, step_size=0.01, output_interval=0.01)
+    r3, r2 = simulate_fmu(path(model, 3), **kw), simulate_fmu(path(model, 2), **kw)
+    assert len(r3) == len(r2) == 301
+    for name in r2.dtype.names:
+        np.testing.assert_array_equal(r3[name], r2[name], err_msg=name)
+
+
+class Slave:
+    """One FMU through FMPy's FMU2Slave or FMU3Slave, with the by-name view the loop needs."""
+
+    def __init__(self, model, version, name):
+        p = path(model, version)
+        self.md = read_model_description(p)
+        self.dir = extract(p)
+        cls = FMU3Slave if version == 3 else FMU2Slave
+        self.fmu = cls(guid=self.md.guid, unzipDirectory=self.dir, modelIdentifier=model, instanceName=name)
+        self.version = version
+        self.fmu.instantiate()
+        if version == 3:
+            self.fmu.enterInitializationMode(startTime=0.0)
+        else:
+            self.fmu.setupExperiment(startTime=0.0)
+            self.fmu.enterInitializationMode()
+        self.fmu.exitInitializationMode()
+        self.vars = {v.name: v for v in self.md.modelVariables}
+
+    def get(self, names):
+        out = {}
+        for n in names:
+            v = self.vars[n]
+            if v.type in ("Real", "Float64"):
+                f = self.fmu.getFloat64 if self.version == 3 else self.fmu.getReal
+            elif v.type in ("Integer", "Int32", "Enumeration"):
+                f = self.fmu.getInt32 if self.version == 3 else self.fmu.getInteger
+            else:
+                f = self.fmu.getBoolean
+            out[n] = f([v.valueReference])[0]
+        return out
+
+    def set(self, values):
+        for n, x in values.items():
+            v = self.vars[n]
+            if v.type in ("Real", "Float64"):
+                (self.fmu.setFloat64 if self.version == 3 else self.fmu.setReal)([v.valueReference], [x])
+            elif v.type in ("Integer", "Int32", "Enumeration"):
+                (self.fmu.setInt32 if self.version == 3 else self.fmu.setInteger)([v.valueReference], [int(x)])
+            else:
+                self.fmu.setBoolean([v.valueReference], [bool(x)])
+
+    def step(self, t, h):
+        self.fmu.doStep(t, h)
+
+    def outputs(self):
+        return [v.name for v in self.md.modelVariables if v.causality == "output"]
+
+    def inputs(self):
+        return [v.name for v in self.md.modelVariables if v.causality == "input"]
+
+    def close(self):
+        self.fmu.terminate()
+        self.fmu.freeInstance()
+
+
+def closed_loop(controller, version, t_stop=60.0, h=0.01):
+    """Gauss-Seidel plant + controller by name on the WLTC (the harness's rule): every output of both FMUs per step."""
+    wltc = load_wltc()
+    plant, ctrl = Slave("DhtPlant", version, "plant"), Slave(controller, version, "controller")
+    p_out, c_out = plant.outputs(), ctrl.outputs()
+    p2c = [n for n in ctrl.inputs() if n in p_out]
+    c2p = [n for n in plant.inputs() if n in c_out]
+    rows, t = [], 0.0
+    for k in range(int(round(t_stop / h))):
+        y = plant.get(p_out)
+        ctrl.set({**{n: y[n] for n in p2c}, "v_target": float(wltc.v_target(round(k * h, 9)))})
+        ctrl.step(t, h)
+        u = ctrl.get(c_out)
+        plant.set({n: u[n] for n in c2p})
+        plant.step(t, h)
+        rows.append(tuple(y.values()) + tuple(u.values()))
+        t += h
+    plant.close()
+    ctrl.close()
+    return rows
+
+
+@pytest.mark.cosim
+@pytest.mark.parametrize("controller", CONTROLLERS)
+def test_closed_loop_through_fmi3_gives_the_fmi2_records(controller):
+    r3, r2 = closed_loop(controller, 3), closed_loop(controller, 2)
+    assert len(r3) == len(r2) == 6000
+    assert np.array_equal(np.array(r3, dtype=float), np.array(r2, dtype=float))
+    assert max(r[0] for r in r3) > 40.0 / 3.6  # the car drives (v_veh is the plant's first output)
+
+
+def test_bad_input_is_fmi3_error_with_a_message(tmp_path):
+    p = path("DhtDriveCycle", 3)
+    md = read_model_description(p)
+    d = extract(p)
+    messages = []
+
+    def log(env, status, category, message):
+        messages.append(message.decode())
+
+    wrong = FMU3Slave(
+        guid="{00000000-0000-0000-0000-000000000000}",
+        unzipDirectory=d,
+        modelIdentifier="DhtDriveCycle",
+        instanceName="x",
+    )
+    with pytest.raises(Exception, match="Failed to instantiate"):
+        wrong.instantiate(logMessage=log)
+    assert any("instantiationToken" in m and "does not match" in m for m in messages), messages
+
+    fmu = FMU3Slave(guid=md.guid, unzipDirectory=d, modelIdentifier="DhtDriveCycle", instanceName="y")
+    fmu.instantiate(logMessage=log)
+    messages.clear()
+    with pytest.raises(FMICallException):
+        fmu.doStep(0.0, 0.01)
+    assert any(m.startswith("fmi3DoStep: illegal call sequence") for m in messages), messages
+    with pytest.raises(FMICallException):
+        fmu.setFloat64([999], [1.0])
+    assert any(m == "fmi3SetFloat64: unknown value reference 999" for m in messages), messages
+    fmu.setString([10], ["missing.csv"])
+    fmu.enterInitializationMode(startTime=0.0)
+    with pytest.raises(FMICallException):
+        fmu.exitInitializationMode()
+    assert any(m.startswith("fmi3ExitInitializationMode: ") and "missing.csv: file not found" in m for m in messages), (
+        messages
+    )
+    fmu.freeInstance()
