@@ -8,7 +8,7 @@
 #      --check on python-harness: src, tests, benchmarks; configuration in
 #      python-harness/pyproject.toml; any finding fails),
 #   3. run every Rust test of the workspace in release mode,
-#   4. run a short valgrind memory check of the four FMUs (scripts/memcheck.sh),
+#   4. run a short valgrind memory check of the FMUs (scripts/memcheck.sh),
 #   5. run the Python tests (FMPy validation and co-simulation of dist/*.fmu).
 # DHT_CARGO_TEST_ARGS replaces `--workspace` in step 3 (for example
 # "-p dht-fmi -p packaging" to test a few crates). Arguments go to pytest.
