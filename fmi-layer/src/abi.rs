@@ -18,8 +18,9 @@
 #![allow(clippy::missing_safety_doc)]
 
 use crate::ffi::*;
-use crate::instance::{category_bit, emit_raw, Instance, Logger, Scalar, Snapshot, CAT_EVERY, CAT_WARNING, INSTANCE_MAGIC, SNAPSHOT_MAGIC};
+use crate::instance::{category_bit, emit_raw, Instance, LogFn, Logger, Scalar, Snapshot, CAT_EVERY, CAT_WARNING, INSTANCE_MAGIC, SNAPSHOT_MAGIC};
 use crate::model::FmuModel;
+use crate::resources::resource_dir;
 use crate::state::{FmiFn, State};
 use std::any::Any;
 use std::ffi::CStr;
@@ -29,7 +30,7 @@ use std::ptr;
 /// The instance behind `c`, if `c` is non-null and carries the instance
 /// marker.
 #[inline]
-unsafe fn instance_ptr<M: FmuModel>(c: fmi2Component) -> Option<*mut Instance<M>> {
+pub(crate) unsafe fn instance_ptr<M: FmuModel>(c: fmi2Component) -> Option<*mut Instance<M>> {
     let p = c as *mut Instance<M>;
     if p.is_null() || (*p).magic != INSTANCE_MAGIC {
         None
@@ -53,7 +54,7 @@ unsafe fn on_panic<M: FmuModel>(p: *mut Instance<M>, f: FmiFn, payload: Box<dyn 
     let _ = catch_unwind(AssertUnwindSafe(|| {
         let inst = &mut *p;
         inst.layer.state = State::Fatal;
-        inst.log.fatal(&format!("internal error in {}: {}", f.name(), panic_message(&*payload)));
+        inst.log.fatal(&format!("internal error in {}: {}", inst.fn_name(f), panic_message(&*payload)));
         drop(payload);
     }));
     FMI2_FATAL
@@ -62,7 +63,7 @@ unsafe fn on_panic<M: FmuModel>(p: *mut Instance<M>, f: FmiFn, payload: Box<dyn 
 /// Run `body` on the live instance `p` under `catch_unwind`: a panic logs
 /// "internal error in fmi2X: ..." and makes the instance `Fatal`.
 #[inline]
-unsafe fn guarded<M: FmuModel>(p: *mut Instance<M>, f: FmiFn, body: impl FnOnce(&mut Instance<M>) -> fmi2Status) -> fmi2Status {
+pub(crate) unsafe fn guarded<M: FmuModel>(p: *mut Instance<M>, f: FmiFn, body: impl FnOnce(&mut Instance<M>) -> fmi2Status) -> fmi2Status {
     match catch_unwind(AssertUnwindSafe(|| body(&mut *p))) {
         Ok(s) => s,
         Err(payload) => on_panic(p, f, payload),
@@ -72,7 +73,7 @@ unsafe fn guarded<M: FmuModel>(p: *mut Instance<M>, f: FmiFn, body: impl FnOnce(
 /// Check the component and the call sequence, then run `body` under
 /// `catch_unwind`.
 #[inline]
-unsafe fn with_instance<M: FmuModel>(c: fmi2Component, f: FmiFn, body: impl FnOnce(&mut Instance<M>) -> fmi2Status) -> fmi2Status {
+pub(crate) unsafe fn with_instance<M: FmuModel>(c: fmi2Component, f: FmiFn, body: impl FnOnce(&mut Instance<M>) -> fmi2Status) -> fmi2Status {
     let Some(p) = instance_ptr::<M>(c) else { return FMI2_ERROR };
     guarded(p, f, |inst| {
         if !f.allowed_in(inst.layer.state) {
@@ -84,7 +85,7 @@ unsafe fn with_instance<M: FmuModel>(c: fmi2Component, f: FmiFn, body: impl FnOn
 }
 
 #[inline]
-unsafe fn slice<'a, T>(p: *const T, n: usize) -> &'a [T] {
+pub(crate) unsafe fn slice<'a, T>(p: *const T, n: usize) -> &'a [T] {
     if n == 0 {
         &[]
     } else {
@@ -93,7 +94,7 @@ unsafe fn slice<'a, T>(p: *const T, n: usize) -> &'a [T] {
 }
 
 #[inline]
-unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> &'a mut [T] {
+pub(crate) unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> &'a mut [T] {
     if n == 0 {
         &mut []
     } else {
@@ -102,7 +103,7 @@ unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> &'a mut [T] {
 }
 
 #[cold]
-fn null_arg<M: FmuModel>(inst: &Instance<M>, f: FmiFn, arg: &str) -> fmi2Status {
+pub(crate) fn null_arg<M: FmuModel>(inst: &Instance<M>, f: FmiFn, arg: &str) -> fmi2Status {
     inst.fail(f, format_args!("argument '{arg}' is a null pointer"))
 }
 
@@ -182,7 +183,7 @@ pub unsafe fn instantiate<M: FmuModel>(
     instance_name: fmi2String,
     fmu_type: fmi2Type,
     guid: fmi2String,
-    _resource_location: fmi2String,
+    resource_location: fmi2String,
     functions: *const fmi2CallbackFunctions,
     _visible: fmi2Boolean,
     logging_on: fmi2Boolean,
@@ -196,7 +197,7 @@ pub unsafe fn instantiate<M: FmuModel>(
         let Some(logger) = cb.logger else { return ptr::null_mut() };
         let env = cb.componentEnvironment;
         let refuse = |name: &CStr, msg: String| {
-            emit_raw(logger, env, name, FMI2_ERROR, c"logStatusError", &msg);
+            emit_raw(LogFn::Fmi2(logger), env, name, FMI2_ERROR, c"logStatusError", &msg);
             ptr::null_mut()
         };
         if instance_name.is_null() {
@@ -220,9 +221,13 @@ pub unsafe fn instantiate<M: FmuModel>(
                 format!("fmi2Instantiate: GUID '{}' does not match the GUID '{}' of {}", guid.to_string_lossy(), M::GUID, M::MODEL_IDENTIFIER),
             );
         }
-        let log = Logger::new(logger, env, name, logging_on != FMI2_FALSE);
+        let log = Logger::new(LogFn::Fmi2(logger), env, name, logging_on != FMI2_FALSE);
+        let resources = if resource_location.is_null() { None } else { CStr::from_ptr(resource_location).to_str().ok().and_then(resource_dir) };
         match Instance::<M>::new(log) {
-            Ok(b) => Box::into_raw(b) as fmi2Component,
+            Ok(mut b) => {
+                b.resources = resources;
+                Box::into_raw(b) as fmi2Component
+            }
             Err((log, e)) => {
                 log.error(&format!("fmi2Instantiate: invalid variable table: {e}"));
                 ptr::null_mut()
@@ -277,7 +282,7 @@ pub unsafe fn reset<M: FmuModel>(c: fmi2Component) -> fmi2Status {
 /// pointers, otherwise `vr` and the value array must be non-null; then
 /// `body` runs with the value references.
 #[inline]
-unsafe fn with_values<M: FmuModel>(
+pub(crate) unsafe fn with_values<M: FmuModel>(
     c: fmi2Component,
     f: FmiFn,
     vr: *const fmi2ValueReference,
@@ -335,16 +340,38 @@ pub unsafe fn set_boolean<M: FmuModel>(c: fmi2Component, vr: *const fmi2ValueRef
     set_values::<M, bool>(c, vr, nvr, value)
 }
 
-/// There are no String variables: nvr = 0 is fine, any value reference is
-/// an error. Get and Set share the checks; only the function name differs.
+/// fmi2GetString: pointers to texts the instance keeps until the next
+/// fmi2GetString (FMI 2.0: the master copies them before its next call).
 pub unsafe fn get_string<M: FmuModel>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2String) -> fmi2Status {
     let f = FmiFn::GetString;
-    with_values::<M>(c, f, vr, nvr, value.is_null(), |inst, vrs| inst.string_access(f, vrs))
+    with_values::<M>(c, f, vr, nvr, value.is_null(), |inst, vrs| match inst.get_strings(vrs) {
+        Ok(texts) => {
+            for (o, t) in slice_mut(value, nvr).iter_mut().zip(texts) {
+                *o = t.as_ptr();
+            }
+            FMI2_OK
+        }
+        Err(s) => s,
+    })
 }
 
+/// fmi2SetString: a null or non-UTF-8 text is refused (naming the
+/// variable), like an unknown or mistyped value reference.
 pub unsafe fn set_string<M: FmuModel>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2String) -> fmi2Status {
     let f = FmiFn::SetString;
-    with_values::<M>(c, f, vr, nvr, value.is_null(), |inst, vrs| inst.string_access(f, vrs))
+    with_values::<M>(c, f, vr, nvr, value.is_null(), |inst, vrs| {
+        let texts: Vec<Result<&str, String>> = slice(value, nvr)
+            .iter()
+            .map(|&p| {
+                if p.is_null() {
+                    Err("the string is a null pointer".to_string())
+                } else {
+                    CStr::from_ptr(p).to_str().map_err(|_| "the string is not UTF-8".to_string())
+                }
+            })
+            .collect();
+        inst.set_strings(vrs, &texts)
+    })
 }
 
 // ---------------------------------------------------------------------------

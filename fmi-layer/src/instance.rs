@@ -12,8 +12,27 @@ use std::ffi::{CStr, CString};
 use std::fmt;
 
 /// Marks a live `Instance` (checked on every call to catch foreign or freed
-/// component pointers early).
+/// component pointers early). An instance made through either interface
+/// (fmi2Instantiate, fmi3InstantiateCoSimulation) is the same `Instance`;
+/// its `abi` names the functions in its messages.
 pub(crate) const INSTANCE_MAGIC: u64 = 0x4448_5446_4d49_3249;
+
+/// The C interface an instance was made through: the function names its
+/// messages use and how its logger is called.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Abi {
+    Fmi2,
+    Fmi3,
+}
+
+/// The host's logger of either interface.
+#[derive(Clone, Copy)]
+pub(crate) enum LogFn {
+    /// fmi2CallbackLogger (printf-like, with the instance name).
+    Fmi2(fmi2CallbackLogger),
+    /// fmi3LogMessageCallback (a plain message, no instance name).
+    Fmi3(crate::ffi3::fmi3LogMessageCallback),
+}
 /// Marks a live `Snapshot` (an fmi2FMUstate).
 pub(crate) const SNAPSHOT_MAGIC: u64 = 0x4448_5446_4d49_3253;
 
@@ -61,7 +80,7 @@ pub(crate) fn same_time(a: f64, b: f64) -> bool {
 /// The host's logger with its environment and our copy of the instance
 /// name.
 pub(crate) struct Logger {
-    func: fmi2CallbackLogger,
+    func: LogFn,
     env: fmi2ComponentEnvironment,
     name: CString,
     /// Enabled categories (`CAT_*` bits); 0 = debug logging off.
@@ -69,7 +88,7 @@ pub(crate) struct Logger {
 }
 
 impl Logger {
-    pub(crate) fn new(func: fmi2CallbackLogger, env: fmi2ComponentEnvironment, name: &CStr, logging_on: bool) -> Logger {
+    pub(crate) fn new(func: LogFn, env: fmi2ComponentEnvironment, name: &CStr, logging_on: bool) -> Logger {
         Logger { func, env, name: name.to_owned(), categories: if logging_on { CAT_EVERY } else { 0 } }
     }
 
@@ -96,21 +115,26 @@ impl Logger {
     }
 }
 
-pub(crate) fn emit_raw(func: fmi2CallbackLogger, env: fmi2ComponentEnvironment, name: &CStr, status: fmi2Status, category: &CStr, msg: &str) {
+pub(crate) fn emit_raw(func: LogFn, env: fmi2ComponentEnvironment, name: &CStr, status: fmi2Status, category: &CStr, msg: &str) {
     let mut buf = Vec::with_capacity(msg.len() + 8);
     for &b in msg.as_bytes() {
         match b {
-            b'%' => buf.extend_from_slice(b"%%"),
+            // the FMI 2.0 logger is printf-like; the FMI 3.0 one takes the text as it is
+            b'%' if matches!(func, LogFn::Fmi2(_)) => buf.extend_from_slice(b"%%"),
             0 => buf.push(b'?'),
             _ => buf.push(b),
         }
     }
     buf.push(0);
     // SAFETY: `func` is the non-null logger given at instantiate; every
-    // string is NUL-terminated and outlives the call; the message contains
-    // no conversion specification, so no variadic argument is read.
+    // string is NUL-terminated and outlives the call; the FMI 2.0 message
+    // contains no conversion specification, so no variadic argument is read.
+    // fmi3Status has the values of fmi2Status for OK..Fatal.
     unsafe {
-        func(env, name.as_ptr(), status, category.as_ptr(), buf.as_ptr().cast());
+        match func {
+            LogFn::Fmi2(f) => f(env, name.as_ptr(), status, category.as_ptr(), buf.as_ptr().cast()),
+            LogFn::Fmi3(f) => f(env, status, category.as_ptr(), buf.as_ptr().cast()),
+        }
     }
 }
 
@@ -288,6 +312,8 @@ impl<M> FastPath<M> {
                 Accessor::Integer { get, set } => f.int.insert(i, get, SetSlot::new(set, states, min, max)),
                 // the checked path tests no bounds for Booleans
                 Accessor::Boolean { get, set } => f.boolean.insert(i, get, SetSlot::new(set, states, None, None)),
+                // Strings always take the checked path
+                Accessor::String { .. } => {}
             }
         }
         f
@@ -482,6 +508,8 @@ struct BlobBody<M> {
 #[repr(C)]
 pub struct Instance<M: FmuModel> {
     pub(crate) magic: u64,
+    /// The interface the instance was made through (its messages name its functions).
+    pub(crate) abi: Abi,
     pub(crate) layer: Layer,
     pub(crate) log: Logger,
     lookup: Lookup,
@@ -493,6 +521,13 @@ pub struct Instance<M: FmuModel> {
     /// garbage pointer is refused without being dereferenced; the states
     /// still alive at fmi2FreeInstance are freed with the instance.
     snapshots: Vec<usize>,
+    /// The FMU's resources folder, from fmuResourceLocation (`None` when
+    /// the master gave none or not a `file:` URI); passed to
+    /// [`FmuModel::load_resources`].
+    pub(crate) resources: Option<std::path::PathBuf>,
+    /// The texts the last fmi2GetString returned (valid until the next
+    /// fmi2GetString or fmi2FreeInstance, as FMI 2.0 allows).
+    strings: Vec<CString>,
 }
 
 impl<M: FmuModel> Drop for Instance<M> {
@@ -516,7 +551,18 @@ impl<M: FmuModel> Instance<M> {
             Err(e) => return Err((log, e)),
         };
         let fast = FastPath::build(M::variables(), &lookup);
-        Ok(Box::new(Instance { magic: INSTANCE_MAGIC, layer: Layer::new(), log, lookup, fast, model: M::default(), snapshots: Vec::new() }))
+        Ok(Box::new(Instance {
+            magic: INSTANCE_MAGIC,
+            abi: Abi::Fmi2,
+            layer: Layer::new(),
+            log,
+            lookup,
+            fast,
+            model: M::default(),
+            snapshots: Vec::new(),
+            resources: None,
+            strings: Vec::new(),
+        }))
     }
 
     /// Take ownership of a new FMU state; returns the fmi2FMUstate.
@@ -547,10 +593,19 @@ impl<M: FmuModel> Instance<M> {
         self.layer.state
     }
 
+    /// The C name of `f` in the instance's interface ("fmi2GetReal" or
+    /// "fmi3GetFloat64").
+    pub(crate) fn fn_name(&self, f: FmiFn) -> &'static str {
+        match self.abi {
+            Abi::Fmi2 => f.name(),
+            Abi::Fmi3 => f.name3(),
+        }
+    }
+
     /// Log `"<function>: <message>"` as an error and return fmi2Error.
     #[cold]
     pub(crate) fn fail(&self, f: FmiFn, msg: fmt::Arguments<'_>) -> fmi2Status {
-        self.log.error(&format!("{}: {}", f.name(), msg));
+        self.log.error(&format!("{}: {}", self.fn_name(f), msg));
         FMI2_ERROR
     }
 
@@ -569,7 +624,7 @@ impl<M: FmuModel> Instance<M> {
     #[inline]
     pub(crate) fn trace(&self, f: FmiFn) {
         if self.log.categories & CAT_ALL != 0 {
-            self.log.emit(FMI2_OK, c"logAll", f.name());
+            self.log.emit(FMI2_OK, c"logAll", self.fn_name(f));
         }
     }
 
@@ -603,7 +658,8 @@ impl<M: FmuModel> Instance<M> {
     pub(crate) fn exit_initialization_mode(&mut self) -> fmi2Status {
         let start = self.layer.start_time;
         let mut ev = Events { log: &self.log, on: self.log.enabled(CAT_EVENTS) };
-        match self.model.initialize(start, &mut ev) {
+        let resources = self.resources.as_deref();
+        match self.model.load_resources(resources, &mut ev).and_then(|()| self.model.initialize(start, &mut ev)) {
             Ok(()) => {
                 self.layer.time = start;
                 self.layer.state = State::StepComplete;
@@ -709,15 +765,47 @@ impl<M: FmuModel> Instance<M> {
         FMI2_OK
     }
 
-    /// There are no String variables: any value reference is an error.
-    pub(crate) fn string_access(&self, f: FmiFn, vrs: &[u32]) -> fmi2Status {
-        match vrs.first() {
-            None => FMI2_OK,
-            Some(&vr) => match self.var(vr) {
-                Some(v) => self.wrong_type(f, v, "String"),
-                None => self.unknown_vr(f, vr),
-            },
+    /// fmi2GetString: the texts stay owned by the instance until the next
+    /// fmi2GetString (a text holding a NUL byte is cut there).
+    pub(crate) fn get_strings(&mut self, vrs: &[u32]) -> Result<&[CString], fmi2Status> {
+        let f = FmiFn::GetString;
+        let mut out = Vec::with_capacity(vrs.len());
+        for &vr in vrs {
+            let Some(v) = self.var(vr) else { return Err(self.unknown_vr(f, vr)) };
+            let Accessor::String { get, .. } = v.access else { return Err(self.wrong_type(f, v, "String")) };
+            let text = get(&self.model);
+            let text = text.split('\0').next().unwrap_or("");
+            out.push(CString::new(text).expect("no NUL byte left"));
         }
+        self.strings = out;
+        Ok(&self.strings)
+    }
+
+    /// fmi2SetString with the texts already read from the C strings
+    /// (`Err(message)` for one that could not be read): every value is
+    /// checked before any is set.
+    pub(crate) fn set_strings(&mut self, vrs: &[u32], vals: &[Result<&str, String>]) -> fmi2Status {
+        let f = FmiFn::SetString;
+        for (&vr, x) in vrs.iter().zip(vals) {
+            let Some(v) = self.var(vr) else { return self.unknown_vr(f, vr) };
+            if !matches!(v.access, Accessor::String { .. }) {
+                return self.wrong_type(f, v, "String");
+            }
+            if let Err(s) = self.check_settable(f, v) {
+                return s;
+            }
+            if let Err(e) = x {
+                return self.fail(f, format_args!("value for '{}' (value reference {}): {e}", v.name, v.vr));
+            }
+        }
+        for (&vr, x) in vrs.iter().zip(vals) {
+            if let (Some(v), Ok(text)) = (self.var(vr), x) {
+                if let Accessor::String { set: Some(set), .. } = v.access {
+                    set(&mut self.model, text);
+                }
+            }
+        }
+        FMI2_OK
     }
 
     /// May variable `v` be set now? Checks causality and variability against

@@ -5,9 +5,12 @@
 //! functions. All `unsafe` code of the project lives in this crate.
 
 pub mod abi;
+pub mod abi3;
 pub mod docs;
 mod export;
+mod export3;
 pub mod ffi;
+pub mod ffi3;
 pub mod instance;
 pub mod interface;
 pub mod model;
@@ -15,8 +18,10 @@ pub mod sample;
 pub mod state;
 pub mod variables;
 pub mod xml;
+pub mod xml3;
 
 pub mod presets;
+pub mod resources;
 pub use instance::{Instance, LOG_CATEGORIES, STATE_FORMAT, STATE_FORMAT_VERSION};
 pub use model::{DefaultExperiment, EventLog, FmuModel, NoLog};
 pub use sample::SampleClock;

@@ -233,6 +233,7 @@ pub fn type_name(t: VarType) -> &'static str {
         VarType::Real => "Real",
         VarType::Integer => "Integer",
         VarType::Boolean => "Boolean",
+        VarType::String => "String",
     }
 }
 
@@ -311,7 +312,7 @@ pub fn escape(s: &str) -> String {
 
 /// Check the table of `M` against the FMI 2.0 rules the generator relies on.
 /// Panics naming the offending variable.
-fn check_table<M: FmuModel>(vars: &[Variable<M>]) {
+pub(crate) fn check_table<M: FmuModel>(vars: &[Variable<M>]) {
     let mut names = HashSet::new();
     let mut vrs = HashSet::new();
     for v in vars {
@@ -331,8 +332,15 @@ fn check_table<M: FmuModel>(vars: &[Variable<M>]) {
             assert!(v.variability != Variability::Continuous, "variable \"{}\" is {} and must not be continuous", v.name, type_name(ty));
             assert!(v.unit.is_empty(), "variable \"{}\" is {} and cannot carry a unit", v.name, type_name(ty));
         }
-        if ty == VarType::Boolean {
-            assert!(v.min.is_none() && v.max.is_none(), "Boolean variable \"{}\" cannot have min/max", v.name);
+        if matches!(ty, VarType::Boolean | VarType::String) {
+            assert!(v.min.is_none() && v.max.is_none(), "{} variable \"{}\" cannot have min/max", type_name(ty), v.name);
+        }
+        if ty == VarType::String {
+            assert!(
+                v.causality == Causality::Parameter && v.variability == Variability::Fixed,
+                "String variable \"{}\" must be a fixed parameter (the layer sets Strings only before initialization)",
+                v.name
+            );
         }
         if let Some(t) = v.int_type {
             assert!(ty == VarType::Integer, "variable \"{}\" has the Integer type {} but is {}", v.name, t.name, type_name(ty));
@@ -356,7 +364,7 @@ fn check_table<M: FmuModel>(vars: &[Variable<M>]) {
     }
 }
 
-fn write_bounds<M>(out: &mut String, v: &Variable<M>) {
+pub(crate) fn write_bounds<M>(out: &mut String, v: &Variable<M>) {
     let ty = v.var_type();
     for (attr, bound) in [("min", v.min), ("max", v.max)] {
         if let Some(b) = bound {
@@ -369,7 +377,10 @@ fn write_bounds<M>(out: &mut String, v: &Variable<M>) {
     }
 }
 
-fn start_text<M>(v: &Variable<M>, model: &M) -> String {
+pub(crate) fn start_text<M>(v: &Variable<M>, model: &M) -> String {
+    if v.var_type() == VarType::String {
+        return escape(&value_text(v, model));
+    }
     let x = v.value_f64(model);
     assert!(x.is_finite(), "variable \"{}\": start value {x} is not finite", v.name);
     if let Some(lo) = v.min {
@@ -382,12 +393,14 @@ fn start_text<M>(v: &Variable<M>, model: &M) -> String {
 }
 
 /// The value of `v` in `model` as modelDescription.xml writes a start
-/// value (Reals by [`format_real`], Booleans `true`/`false`).
+/// value (Reals by [`format_real`], Booleans `true`/`false`, Strings as
+/// they are: the caller escapes them).
 pub(crate) fn value_text<M>(v: &Variable<M>, model: &M) -> String {
     match v.access {
         Accessor::Real { get, .. } => format_real(get(model)),
         Accessor::Integer { get, .. } => format!("{}", get(model)),
         Accessor::Boolean { get, .. } => (if get(model) { "true" } else { "false" }).to_string(),
+        Accessor::String { get, .. } => get(model).to_string(),
     }
 }
 
@@ -484,7 +497,7 @@ fn write_header<M: FmuModel>(x: &mut String) {
 
 /// UnitDefinitions: every unit of the table with its base units and the
 /// display unit of its Real type (nothing when no variable has a unit).
-fn write_unit_definitions<M>(x: &mut String, vars: &[Variable<M>]) {
+pub(crate) fn write_unit_definitions<M>(x: &mut String, vars: &[Variable<M>]) {
     let units = used_units(vars);
     if !units.is_empty() {
         x.push_str("\n  <UnitDefinitions>\n");
@@ -532,7 +545,7 @@ fn write_type_definitions<M>(x: &mut String, vars: &[Variable<M>]) {
 }
 
 /// LogCategories: the layer's [`LOG_CATEGORIES`].
-fn write_log_categories(x: &mut String) {
+pub(crate) fn write_log_categories(x: &mut String) {
     x.push_str("\n  <LogCategories>\n");
     for (name, description) in LOG_CATEGORIES.iter() {
         let _ = writeln!(x, "    <Category name=\"{}\" description=\"{}\"/>", escape(name), escape(description));
@@ -541,7 +554,7 @@ fn write_log_categories(x: &mut String) {
 }
 
 /// DefaultExperiment of `M`; panics unless start < stop and step > 0.
-fn write_default_experiment<M: FmuModel>(x: &mut String) {
+pub(crate) fn write_default_experiment<M: FmuModel>(x: &mut String) {
     let exp = M::default_experiment();
     assert!(exp.start_time < exp.stop_time && exp.step_size > 0.0, "{}: default experiment needs start < stop and step > 0", M::MODEL_IDENTIFIER);
     let _ = writeln!(
@@ -571,7 +584,7 @@ fn write_model_variables<M>(x: &mut String, vars: &[Variable<M>], model: &M) {
         let declared = match v.var_type() {
             VarType::Real => real_type(v.unit).map(|t| t.name),
             VarType::Integer => v.int_type.map(|t| t.name),
-            VarType::Boolean => None,
+            VarType::Boolean | VarType::String => None,
         };
         if let Some(name) = declared {
             let _ = write!(x, " declaredType=\"{}\"", escape(name));
