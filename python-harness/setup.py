@@ -37,6 +37,10 @@ DEPENDENCIES = [
     "matplotlib>=3.5",
     "dask[distributed]>=2024.1; python_version >= '3.10'",
     "pymoo>=0.6.1",
+    # report.html: plotly.js, inlined from the package (no network when the report is opened)
+    "plotly>=5.0",
+    # the studies' sensitivity analysis (method = "morris" / "sobol")
+    "SALib>=1.4.7",
     # the drive cycle reader and the metrics (crate dht-eval), built from this checkout
     f"dht-eval-python @ {EXTENSION.as_uri()}" if (EXTENSION / "pyproject.toml").is_file() else "dht-eval-python",
 ]

@@ -197,7 +197,7 @@ def test_sigint_leaves_no_result_file_under_its_final_name(mocks, tmp_path):
     t0 = time.monotonic()
     partial = []
     while time.monotonic() - t0 < 120 and proc.poll() is None:
-        partial = list(out.glob(".MockController.csv.*.partial")) if out.is_dir() else []
+        partial = list(out.rglob(".MockController.csv.*.partial")) if out.is_dir() else []
         if partial and partial[0].stat().st_size > 100_000:
             break
         time.sleep(0.005)

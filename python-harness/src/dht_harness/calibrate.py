@@ -445,7 +445,8 @@ HELDOUT_COLUMNS = [
 
 
 def _write_outputs(outdir: Path, cal: Calibration, r: Dict[str, object], compare, compare_front) -> None:
-    """front.csv, candidates.csv, front.png, chosen.ssv, heldout.csv and heldout.md."""
+    """front.csv, candidates.csv, front.png, chosen.ssv, heldout.csv, heldout.md and, with a compared
+    front, compare.csv."""
     from . import report, ssv
 
     study, front, k = cal.study, r["front"], r["k"]
@@ -460,6 +461,13 @@ def _write_outputs(outdir: Path, cal: Calibration, r: Dict[str, object], compare
         cols + ["generation", "faults", "feasible"],
         [e[1] + e[2] + [e[0], e[3], e[3] == 0] for e in r["evaluated"]],
     )
+    if compare:
+        # the compared study's points (their non-dominated front on the axes of front.png and report.html)
+        _write_csv(
+            outdir / "compare.csv",
+            ["label", "sample"] + [c for _, c in OBJECTIVES] + ["non_dominated"],
+            _compare_rows(compare),
+        )
     label = study.labels[0]
     front_figure(
         str(outdir / "front.png"),
@@ -486,6 +494,12 @@ def _write_outputs(outdir: Path, cal: Calibration, r: Dict[str, object], compare
     _write_csv(outdir / "heldout.csv", HELDOUT_COLUMNS, [[h[c] for c in HELDOUT_COLUMNS] for h in held])
     with report.atomic_open(str(outdir / "heldout.md"), "w") as fh:
         fh.write(heldout_table(held) + "\n")
+
+
+def _compare_rows(compare) -> List[List[object]]:
+    """compare.csv: one row per point of the compared study (label, sample, objectives, on its front)."""
+    nd = set(non_dominated([p[3][:2] for p in compare]))
+    return [[p[0], p[1], *p[3], i in nd] for i, p in enumerate(compare)]
 
 
 def _comparison(compare, front, compare_front) -> Optional[Dict[str, object]]:
@@ -553,7 +567,7 @@ def run(
 ) -> Dict[str, object]:
     """Optimise, choose, evaluate on the held-out scenarios, write OUT; return calibration.json's content.
     The cluster as `cluster`, or as ClusterOptions' fields by keyword."""
-    from . import report
+    from . import html_report, report
 
     try:
         import pymoo  # noqa: F401 (refused before any task runs)
@@ -590,10 +604,15 @@ def run(
         "default_bad": default_bad,
         "cluster": cluster,
     }
-    _write_outputs(outdir, cal, r, compare, compare_front)
-    doc = _document(cal, r, _comparison(compare, front, compare_front), argv)
-    doc["wall_time_s"] = time.perf_counter() - t_start
-    report.write_json(doc, str(outdir / "calibration.json"))
+    # the set is written into a staging folder and moved into place together (cache/ stays)
+    with report.ResultSet(str(outdir), "calibrate") as rs:
+        stage = Path(rs.staging)
+        _write_outputs(stage, cal, r, compare, compare_front)
+        doc = _document(cal, r, _comparison(compare, front, compare_front), argv)
+        doc["wall_time_s"] = time.perf_counter() - t_start
+        report.write_json(doc, str(stage / "calibration.json"))
+        html_report.write(str(stage))
+        rs.commit()
     return doc
 
 

@@ -1,4 +1,4 @@
-"""Command line: dht-harness run | compare | params | ssp | study | calibrate | front (``dht-harness --help``).
+"""Command line: dht-harness run | compare | params | ssp | study | calibrate | front | report (``dht-harness --help``).
 
 Options follow FMPy's names where FMPy has them (``--start-time``, ``--stop-time``,
 ``--step-size``, ``--output-interval``, ``--output-variables``, ``--start-values``,
@@ -743,6 +743,22 @@ def _files_line(out: Path, files: Sequence[str]) -> str:
     return f"results in {out}: " + ", ".join(rel)
 
 
+def _html_report(folder) -> str:
+    """report.html of a result folder (the HTML page of :mod:`dht_harness.html_report`)."""
+    from . import html_report
+
+    return html_report.write(str(folder))
+
+
+def cmd_report(args) -> int:
+    from . import html_report
+
+    path = html_report.write(args.folder, args.output)
+    size = os.path.getsize(path)
+    print(f"report: {os.path.abspath(path)} ({size / 1e6:.1f} MB, {html_report.folder_kind(args.folder)})")
+    return 0
+
+
 def cmd_run(args) -> int:
     from . import report
 
@@ -751,10 +767,16 @@ def cmd_run(args) -> int:
     if not re.fullmatch(r"[^/\\\0]+", name) or name in (".", ".."):
         raise UsageError(f"--name {name!r}: must be a file name (no folder)")
     setup = prepare(args, [controller], [name])
-    o = run_one(setup, 0, name, args.quiet, event_figure=True)
-    m = o.doc
-    m["cycle"] = {"name": setup.cycle.name, "source": setup.cycle.source}
-    files = o.files + [report.write_json(m, str(setup.out / f"{name}.metrics.json"))]
+    # the run's files are written into a staging folder and moved into place together at the end
+    with report.ResultSet(str(setup.out), f"run {name}") as rs:
+        setup.out = Path(rs.staging)
+        o = run_one(setup, 0, name, args.quiet, event_figure=True)
+        m = o.doc
+        m["cycle"] = {"name": setup.cycle.name, "source": setup.cycle.source}
+        files = o.files + [report.write_json(m, str(setup.out / f"{name}.metrics.json"))]
+        files.append(_html_report(setup.out))
+        files = [rs.final_path(f) for f in files]
+        rs.commit()
     print(report.format_run_summary(name, m, o.res.elapsed_s))
     if m["paper_event"]:
         from .metrics import PAPER_EVENT_TIME_S
@@ -762,7 +784,7 @@ def cmd_run(args) -> int:
         print(f"  event nearest {PAPER_EVENT_TIME_S} s (the paper's): {report.format_event(m['paper_event'])}")
     for line in _log_lines(o):
         print(line)
-    print(_files_line(setup.out, files))
+    print(_files_line(Path(rs.final), files))
     return 0
 
 
@@ -854,10 +876,19 @@ def _summary_md(setup: Setup, prov: dict, doc: dict, text: str) -> str:
 
 def cmd_compare(args) -> int:
     from . import report
-    from .metrics import PAPER_EVENT_TIME_S
 
     controllers = args.controllers or [find_fmu("baseline"), find_fmu("coordinated")]
     setup = prepare(args, controllers)
+    with report.ResultSet(str(setup.out), "compare") as rs:
+        setup.out = Path(rs.staging)
+        return _compare(args, setup, controllers, rs)
+
+
+def _compare(args, setup: Setup, controllers: Sequence[str], rs) -> int:
+    """compare, its set written into the staging folder of ``rs`` and committed."""
+    from . import report
+    from .metrics import PAPER_EVENT_TIME_S
+
     n = len(controllers)
     if not args.quiet:
         for k, (label, c) in enumerate(zip(setup.labels, controllers), 1):
@@ -901,6 +932,9 @@ def cmd_compare(args) -> int:
     md = _summary_md(setup, prov, doc, text)
     files.append(report.write_text(md, str(setup.out / "summary.md")))
     files.append(report.write_json(doc, str(setup.out / "metrics.json")))
+    files.append(_html_report(setup.out))
+    files = [rs.final_path(f) for f in files]
+    rs.commit()
     print()
     print(text.replace("## ", ""))
     for o in outcomes:
@@ -908,7 +942,7 @@ def cmd_compare(args) -> int:
         if lines:
             print(f"\n{o.label}:" + "\n".join([""] + lines))
     print()
-    print(_files_line(setup.out, files))
+    print(_files_line(Path(rs.final), files))
     cosim = sum(o.res.elapsed_s for o in outcomes)
     print(f"wall time {time.perf_counter() - args.t0:.1f} s, of which co-simulation through FMPy {cosim:.1f} s")
     return 0
@@ -1070,7 +1104,7 @@ def cmd_study(args) -> int:
         f"study {study.name}: {c['tasks']} task(s) on {study.engine}: {c['done']} run now, {c['cached']} "
         f"from the cache, {c['ok']} ok, {c['failed']} failed; {doc['wall_time_s']:.1f} s"
     )
-    print(f"results in {os.path.abspath(args.out)}: {doc['results']}, study.json, cache/")
+    print(f"results in {os.path.abspath(args.out)}: {doc['results']}, study.json, report.html, cache/")
     return 0
 
 
@@ -1116,7 +1150,10 @@ def cmd_calibrate(args) -> int:
             f"  compared front: {cf['front_points_dominated']} of its {cf['front_points']} non-dominated point(s) "
             f"dominated in (max |jerk|, slip work) by the calibration front"
         )
-    print(f"results in {os.path.abspath(args.out)}: front.csv, front.png, chosen.ssv, heldout.csv, calibration.json")
+    print(
+        f"results in {os.path.abspath(args.out)}: front.csv, candidates.csv, front.png, chosen.ssv, heldout.csv, "
+        "heldout.md, calibration.json, report.html, cache/"
+    )
     return 0
 
 
@@ -1124,52 +1161,72 @@ def cmd_front(args) -> int:
     from . import calibrate as cb
     from .report import md_table
 
-    pts = cb.study_points(args.results, args.aggregate, args.controller)
+    pts = cb.study_points(args.results, args.aggregate)
+    labels = list(dict.fromkeys(p[0] for p in pts))
+    if args.controller and args.controller not in labels:
+        raise UsageError(
+            f"--controller {args.controller!r}: no such controller in {args.results} (it has {', '.join(labels)})"
+        )
+    if args.controller:
+        pts = [p for p in pts if p[0] == args.controller]
     ok = [p for p in pts if p[4] == 0]
     if not ok:
         raise UsageError(f"{args.results}: no point without a failed task or an incomplete switch")
-    F = [p[3] for p in ok]
-    nd = sorted(cb.non_dominated([f[:2] for f in F]), key=lambda i: F[i][0])
     cal = cb.read_front_csv(args.calibration) if args.calibration else []
-    dom = cb.dominance_2d(cal, [F[i] for i in nd]) if cal else [None] * len(nd)
-    rows = [
-        [
-            ", ".join(f"{k} = {v:.4g}" for k, v in ok[i][2].items()) or f"sample {ok[i][1]}",
-            f"{F[i][0]:.2f}",
-            f"{F[i][1]:.0f}",
-            f"{F[i][2]:.2f}",
-            "" if d is None else ("yes" if d else "no"),
-        ]
-        for i, d in zip(nd, dom)
-    ]
-    print(
-        md_table(
+    # the non-dominated points of each controller
+    per: Dict[str, Tuple[list, list, list]] = {}
+    rows = []
+    for label in dict.fromkeys(p[0] for p in ok):
+        mine = [p for p in ok if p[0] == label]
+        F = [p[3] for p in mine]
+        nd = sorted(cb.non_dominated([f[:2] for f in F]), key=lambda i: F[i][0])
+        texts = [", ".join(f"{k} = {v:.4g}" for k, v in p[2].items()) or f"sample {p[1]}" for p in mine]
+        per[label] = (F, nd, texts)
+        dom = cb.dominance_2d(cal, [F[i] for i in nd]) if cal else [None] * len(nd)
+        rows += [
             [
-                "non-dominated point (jerk, slip work)",
-                f"max |jerk| [m/s^3] ({args.aggregate})",
-                "slip work [J]",
-                "switch time [s]",
-                "dominated by the calibration front",
-            ],
-            rows,
-        )
+                label,
+                texts[i],
+                f"{F[i][0]:.2f}",
+                f"{F[i][1]:.0f}",
+                f"{F[i][2]:.2f}",
+                "" if d is None else ("yes" if d else "no"),
+            ]
+            for i, d in zip(nd, dom)
+        ]
+    table = md_table(
+        [
+            "controller",
+            "non-dominated point (jerk, slip work)",
+            f"max |jerk| [m/s^3] ({args.aggregate})",
+            "slip work [J]",
+            "switch time [s]",
+            "dominated by the calibration front",
+        ],
+        rows,
     )
+    print(table)
     if cal:
+        n_dom = sum(r[-1] == "yes" for r in rows)
         print(
-            f"{sum(bool(d) for d in dom)} of {len(nd)} non-dominated point(s) of {args.results} are dominated in "
+            f"{n_dom} of {len(rows)} non-dominated point(s) of {args.results} are dominated in "
             f"(max |jerk|, slip work) by {args.calibration} ({len(cal)} point(s))"
         )
     if args.out:
+        from . import html_report, report
+
+        page = html_report.front_page(args.results, per, cal, args.calibration, table)
         cb.front_figure(
             args.out,
             cal,
             None,
             None,
-            F,
+            [p[3] for p in ok],
             compare_label=cb._compare_label(ok, args.results),
             label="calibration front" if cal else "",
         )
-        print(f"figure: {os.path.abspath(args.out)}")
+        html = report.write_text(page, str(Path(args.out).with_suffix(".html")))
+        print(f"figure: {os.path.abspath(args.out)}; report: {os.path.abspath(html)}")
     return 0
 
 
@@ -1588,8 +1645,25 @@ def _study_commands(command):
     fr.add_argument("--calibration", metavar="FRONT.csv", help="a calibration's front.csv")
     fr.add_argument("--aggregate", choices=("worst", "p95"), default="worst")
     fr.add_argument("--controller", metavar="LABEL", help="only this controller's rows")
-    fr.add_argument("--out", metavar="FIG.png", help="write the figure (png, svg or pdf)")
+    fr.add_argument(
+        "--out",
+        metavar="FIG.png",
+        help="write the figure (png, svg or pdf) and beside it FIG.html (the interactive page: every "
+        "controller's points and front, the calibration's front, the table)",
+    )
     fr.set_defaults(func=cmd_front)
+
+    rp = command(
+        "report",
+        help="write report.html for an existing result folder",
+        description="Write DIR/report.html (one self-contained page: the tables, the interactive figures, "
+        "the provenance, links to the files) for a folder of results of run, compare, study or "
+        "calibrate. A folder without results, or a result file that does not read, is refused "
+        "(exit 2) and nothing is written.",
+    )
+    rp.add_argument("folder", metavar="DIR", help="a result folder (--out of run, compare, study, calibrate)")
+    rp.add_argument("--output", metavar="HTML", help="write the page there instead of DIR/report.html")
+    rp.set_defaults(func=cmd_report)
 
 
 def build_parser() -> argparse.ArgumentParser:

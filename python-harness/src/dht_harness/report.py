@@ -80,6 +80,99 @@ def check_out_dir(path: str) -> str:
     return p
 
 
+#: the record of the result sets in an output folder: set key -> the files of the set (relative paths)
+SETS_FILE = ".dht-harness-sets.json"
+
+
+@contextlib.contextmanager
+def _signals_deferred():
+    """SIGINT and SIGTERM held back (delivered when the block ends): the block runs to its end."""
+    import signal
+
+    sigs = {signal.SIGINT, signal.SIGTERM}
+    try:
+        old = signal.pthread_sigmask(signal.SIG_BLOCK, sigs)
+    except (AttributeError, ValueError, OSError):  # no pthread_sigmask (Windows) or not the main thread
+        old = None
+    try:
+        yield
+    finally:
+        if old is not None:
+            signal.pthread_sigmask(signal.SIG_SETMASK, old)
+
+
+class ResultSet:
+    """The files of one command, whole or absent in the output folder.
+
+    The command writes into :attr:`staging` (a hidden folder inside the output folder, on the same file
+    system); :meth:`commit` moves every file of it into place, removes the files of the previous set of
+    the same key (``run NAME``, ``compare``, ``study``, ``calibrate``) that the new set does not have,
+    and records the set in ``.dht-harness-sets.json``. The commit runs with SIGINT and SIGTERM held
+    back. Until it, the output folder is untouched: an interrupted command (Ctrl-C, SIGTERM, an error)
+    leaves the previous set whole, and :meth:`discard` (or leaving the ``with`` block by an exception)
+    removes the staging folder. Files of other sets and any other file in the folder are left alone.
+    """
+
+    def __init__(self, out: str, key: str):
+        self.final = check_out_dir(out)
+        self.key = key
+        stem = "".join(c if c.isalnum() or c in "-_" else "-" for c in key)
+        self.staging = tempfile.mkdtemp(prefix=f".{stem}.staging-", dir=self.final)
+        os.makedirs(os.path.join(self.staging, "plots"), exist_ok=True)
+
+    def __enter__(self) -> ResultSet:
+        return self
+
+    def __exit__(self, exc_type, exc, tb):
+        self.discard()
+        return False
+
+    def final_path(self, path: str) -> str:
+        """Where a file written under the staging folder ends up."""
+        rel = os.path.relpath(os.path.abspath(path), self.staging)
+        return path if rel.startswith(os.pardir) else os.path.join(self.final, rel)
+
+    def _files(self) -> List[str]:
+        out = []
+        for root, _, names in os.walk(self.staging):
+            for n in names:
+                out.append(os.path.relpath(os.path.join(root, n), self.staging))
+        return sorted(out)
+
+    def sets(self) -> Dict[str, List[str]]:
+        path = os.path.join(self.final, SETS_FILE)
+        try:
+            with open(path) as fh:
+                doc = json.load(fh)
+            return {str(k): [str(f) for f in v] for k, v in doc.get("sets", {}).items()}
+        except (OSError, ValueError, AttributeError, TypeError):
+            return {}
+
+    def commit(self) -> List[str]:
+        """Move the new set into place (returns its files' final paths)."""
+        new = self._files()
+        with _signals_deferred():
+            sets = self.sets()
+            for rel in new:
+                dst = os.path.join(self.final, rel)
+                os.makedirs(os.path.dirname(dst), exist_ok=True)
+                os.replace(os.path.join(self.staging, rel), dst)
+            keep = set(new)
+            for rel in sets.get(self.key, []):
+                if rel not in keep and not os.path.isabs(rel) and os.pardir not in rel.split(os.sep):
+                    with contextlib.suppress(OSError):
+                        os.unlink(os.path.join(self.final, rel))
+            sets[self.key] = new
+            write_json({"sets": sets}, os.path.join(self.final, SETS_FILE))
+            self.discard()
+        return [os.path.join(self.final, rel) for rel in new]
+
+    def discard(self) -> None:
+        import shutil
+
+        shutil.rmtree(self.staging, ignore_errors=True)
+
+
 # ----------------------------------------------------------------------------- CSV
 
 

@@ -29,11 +29,13 @@ A specification::
     checkpoint_s = 585.0                   # optional: default 5 s before the window's start
 
     [samples]                              # optional: default one sample, nothing changed
-    method = "grid"                        # grid | random | lhs | table
+    method = "grid"                        # grid | random | lhs | table | morris | sobol
     [samples.parameters]
     "plant.m" = [1700.0, 1889.0, 2100.0]   # grid: values, or {min, max, n} (evenly spaced)
     # random / lhs: n = 16, seed = 1 under [samples], and {min = .., max = ..} per parameter
     # table: parameters = ["plant.m", "plant.mu_d"] and rows = [[1800.0, 0.11], ...] under [samples]
+    # morris: n trajectories (n * (k + 1) samples), levels = 4, seed; sobol: n a power of two
+    #   (n * (k + 2) samples), seed; ranges as for lhs; OUT/sensitivity.csv (dht_harness.sensitivity)
     "plant.J_e" = {factor = [0.8, 1.2]}    # a factor of the nominal value (random / lhs: the range;
                                            #   grid: the factors, e.g. [0.9, 1.0, 1.1])
     clutch_friction = {factor = [0.8, 1.2], sets = ["plant.mu_d", "plant.mu_s"]}   # one draw, several
@@ -114,7 +116,7 @@ log = logging.getLogger("dht_harness.study")
 
 #: bumped when a cached result's content changes
 CACHE_FORMAT = 2
-METHODS = ("grid", "random", "lhs", "table")
+METHODS = ("grid", "random", "lhs", "table", "morris", "sobol")
 MASTERS = ("gauss-seidel", "jacobi")
 ENGINES = ("auto", "native", "fmpy")
 #: the event metrics given as columns of results.csv
@@ -454,6 +456,8 @@ def _samples(where: str, s, plant_md, ctrl_mds) -> Tuple[str, List[Column], List
         "random": ("method", "parameters", "n", "seed"),
         "lhs": ("method", "parameters", "n", "seed"),
         "table": ("method", "parameters", "rows"),
+        "morris": ("method", "parameters", "n", "seed", "levels"),
+        "sobol": ("method", "parameters", "n", "seed"),
     }[method]
     _keys(f"{w} ({method})", s, allowed + ("link_copies",))
     names = _sample_names(w, method, s.get("parameters"))
@@ -469,7 +473,49 @@ def _samples(where: str, s, plant_md, ctrl_mds) -> Tuple[str, List[Column], List
     if method == "grid":
         axes = [_grid_axis(w, c, specs[c.name]) for c in cols]
         return method, cols, [dict(zip(names, combo)) for combo in itertools.product(*axes)]
+    if method in ("morris", "sobol"):
+        return method, cols, _sensitivity_samples(w, method, s, cols, specs, all_vars)
     return method, cols, _uniform_samples(w, method, s, cols, specs, all_vars)
+
+
+def sensitivity_design(study: Study):
+    """(factor names, ranges, options, SALib sample matrix) of a study with method morris or sobol."""
+    from . import sensitivity
+
+    s = study.doc["samples"]
+    w = f"SPEC {study.path}: samples"
+    opts = sensitivity.options(w, study.method, s)
+    ranges = [_range_of(w, study.method, c, s["parameters"][c.name]) for c in study.columns]
+    names = [c.name for c in study.columns]
+    return names, ranges, opts, sensitivity.sample(study.method, names, ranges, opts)
+
+
+def _range_of(w: str, method: str, c: Column, spec) -> Tuple[float, float]:
+    if c.kind == "factor":
+        return float(spec["factor"][0]), float(spec["factor"][1])
+    return float(spec["min"]), float(spec["max"])
+
+
+def _sensitivity_samples(w: str, method: str, s, cols: List[Column], specs, all_vars) -> List[Dict[str, object]]:
+    """morris / sobol: SALib's design over each column's range (seeded)."""
+    from . import sensitivity
+
+    try:
+        opts = sensitivity.options(w, method, s)
+        ranges = [_uniform_range(w, method, c, specs[c.name], all_vars[c.name]) for c in cols]
+        x = sensitivity.sample(method, [c.name for c in cols], ranges, opts)
+    except sensitivity.SensitivityError as e:
+        raise StudyError(str(e)) from None
+    out = []
+    for row in x:
+        smp = {}
+        for c, val in zip(cols, row):
+            val = float(val)
+            if c.kind == "value" and all(v.type in ("Integer", "Enumeration") for v in all_vars[c.name]):
+                val = int(round(val))
+            smp[c.name] = val
+        out.append(smp)
+    return out
 
 
 def _sample_names(w: str, method: str, params) -> List[str]:
@@ -1593,7 +1639,20 @@ def run(
     rows = [result_values(study, t, results[t.key], t.key in from_cache) for t in study.tasks]
     failed_total = sum(1 for t in study.tasks if results[t.key]["status"] == "failed")
     n_cached = sum(1 for t in study.tasks if t.key in from_cache)
-    path = write_results(study, rows, outdir, fmt)
+    # the set (results, study.json, report.html) is written into a staging folder and moved into place
+    # together; cache/ stays where it is (one file per task, each written whole)
+    with report.ResultSet(str(outdir), "study") as rs:
+        doc = _write_set(study, Path(rs.staging), rows, runner, argv, fmt, t_start, (done, failed_total, n_cached))
+        rs.commit()
+    return doc
+
+
+def _write_set(study: Study, stage: Path, rows, runner, argv, fmt: str, t_start: float, counts) -> Dict[str, object]:
+    """results.csv (or .parquet), study.json and report.html of a study into the folder ``stage``."""
+    from . import html_report, report
+
+    done, failed_total, n_cached = counts
+    path = write_results(study, rows, stage, fmt)
     doc = {
         "provenance": provenance_of(study, runner.info, argv),
         "counts": {
@@ -1611,7 +1670,14 @@ def run(
         "columns": [c.record() for c in study.columns],
         "link_copies": study.link_copies,
         "samples": study.samples,
-        "results": os.path.relpath(path, outdir),
+        "results": os.path.relpath(path, stage),
     }
-    report.write_json(doc, str(outdir / "study.json"))
+    if study.method in ("morris", "sobol"):
+        from . import sensitivity
+
+        names, ranges, opts, x = sensitivity_design(study)
+        doc["sensitivity"] = sensitivity.analyze(study.method, names, ranges, opts, x, rows)
+        sensitivity.write_csv(doc["sensitivity"], str(stage / "sensitivity.csv"))
+    report.write_json(doc, str(stage / "study.json"))
+    html_report.write(str(stage))
     return doc

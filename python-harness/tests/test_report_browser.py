@@ -1,0 +1,143 @@
+"""report.html in a real browser: headless Chromium opens the report of a small run, compare, study and
+calibration, and finds no console error, the tables, every figure drawn at a non-zero size and a
+screenshot that is not blank.
+
+Needs Debian's chromium and chromium-driver (installed by scripts/system-packages.sh) and selenium (the
+test extras). Without Chromium the tests skip with that message, except where CI or DHT_REQUIRE_BROWSER is
+set: there they fail. DHT_SCREENSHOTS=DIR writes the screenshots there as report-<kind>.png (the README's
+docs/img/ figures: scripts/readme-figures.sh).
+
+The run and compare use the stand-in FMUs (tests/mock_fmu); the study and the calibration the FMUs in
+dist/ (skipped when absent, failed with DHT_REQUIRE_FMUS=1).
+"""
+
+import os
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import _browser
+from _helpers import ROOT, require_fmus
+from dht_harness import cli
+
+#: a screenshot whose pixel values spread less than this is blank (a white page: 0; a report: about 0.2)
+BLANK_STD = 0.05
+
+
+def _need_browser():
+    if _browser.find_browser() is not None:
+        try:
+            import selenium  # noqa: F401
+        except ImportError:
+            msg = "selenium is not installed: pip install './python-harness[test]'"
+        else:
+            return
+    else:
+        msg = "chromium and chromedriver not found (Debian: apt-get install chromium chromium-driver)"
+    if os.environ.get("CI") or os.environ.get("DHT_REQUIRE_BROWSER"):
+        pytest.fail(f"{msg}; the browser test is required here (CI / DHT_REQUIRE_BROWSER set)")
+    pytest.skip(msg)
+
+
+@pytest.fixture(scope="module")
+def browser():
+    _need_browser()
+    drv = _browser.driver(1400, 1000)
+    yield drv
+    drv.quit()
+
+
+def ramp60(folder: Path) -> Path:
+    f = folder / "ramp60.csv"
+    t = np.arange(0, 121)
+    v = np.where(t <= 60, t, 120 - t).astype(float)
+    f.write_text("time_s,speed_kmh\n" + "".join(f"{a},{b}\n" for a, b in zip(t, v)))
+    return f
+
+
+def _study_spec(folder: Path, dist: Path) -> Path:
+    spec = folder / "mini-morris.toml"
+    spec.write_text(
+        f'name = "mini-morris"\nplant = "{dist / "DhtPlant.fmu"}"\ncontrollers = ["baseline", "coordinated"]\n'
+        'engine = "fmpy"\n[[scenarios]]\nname = "paper-event"\nwindow = "590:620"\n'
+        '[samples]\nmethod = "morris"\nn = 2\nseed = 1\n[samples.parameters]\n'
+        '"plant.m" = { min = 1750.0, max = 2050.0 }\n"plant.mu_d" = { factor = [0.9, 1.1] }\n'
+    )
+    return spec
+
+
+def make(kind: str, mocks, base: Path) -> Path:
+    """A small result folder of the kind (its report.html written by the command)."""
+    out = base / kind
+    q = ["-q"]
+    if kind == "run":
+        rc = cli.main(
+            q + ["run", "--plant", mocks[0], "--controller", mocks[1], "--cycle", str(ramp60(base)), "--out", str(out)]
+        )
+    elif kind == "compare":
+        rc = cli.main(
+            q
+            + ["compare", "--plant", mocks[0], "--controller", mocks[1], "--controller", mocks[1]]
+            + ["--cycle", str(ramp60(base)), "--out", str(out)]
+        )
+    elif kind == "study":
+        dist = require_fmus()
+        rc = cli.main(q + ["study", str(_study_spec(base, dist)), "--out", str(out), "--workers", "2"])
+    else:
+        require_fmus()
+        tiny = ROOT / "studies" / "calibrate-tiny.toml"
+        rc = cli.main(q + ["calibrate", str(tiny), "--out", str(out), "--workers", "2", "--engine", "fmpy"])
+    assert rc == 0
+    return out
+
+
+@pytest.mark.parametrize("kind", ["run", "compare", "study", "calibrate"])
+def test_report_in_chromium(browser, mocks, tmp_path, monkeypatch, kind):
+    monkeypatch.chdir(tmp_path)
+    folder = make(kind, mocks, tmp_path)
+    seen = _browser.open_report(browser, str(folder / "report.html"))
+    assert seen["kind"] == kind
+    assert not seen["errors"], seen["errors"]
+    assert seen["tables"] >= 2
+    assert seen["figures"] >= 1 and seen["drawn"] == seen["figures"], seen
+    assert seen["plots"] and all(w > 100 and h > 100 for w, h in seen["plots"]), seen["plots"]
+    # the first figure in view for the screenshot
+    browser.execute_script("var p=document.querySelector('div.plot');p.scrollIntoView();window.scrollBy(0,-90);")
+    shots = os.environ.get("DHT_SCREENSHOTS")
+    path = str(Path(shots) / f"report-{kind}.png") if shots else str(tmp_path / f"report-{kind}.png")
+    png = _browser.screenshot(browser, path)
+    assert _browser.pixel_std(png) > BLANK_STD, "the screenshot is blank"
+    # a blank page for comparison: the threshold separates them
+    browser.get("about:blank")
+    assert _browser.pixel_std(_browser.screenshot(browser)) < BLANK_STD
+
+
+def test_sortable_table_sorts_in_chromium(browser, tmp_path):
+    from selenium.webdriver.common.by import By
+
+    from dht_harness import html_report
+
+    page = html_report.Page("sort", "test", None)
+    page.section("t", html_report.html_table(["name", "n"], [["b", "10"], ["a", "9"], ["c", "-1"]], sortable=True))
+    f = tmp_path / "sort.html"
+    f.write_text(page.render())
+    browser.get(f.as_uri())
+    th = browser.find_elements(By.CSS_SELECTOR, "table.sortable th")[1]
+    col = lambda: [td.text for td in browser.find_elements(By.CSS_SELECTOR, "tbody td:nth-child(2)")]  # noqa: E731
+    th.click()
+    assert col() == ["-1", "9", "10"]  # numbers as numbers
+    th.click()
+    assert col() == ["10", "9", "-1"]
+    assert not [e for e in browser.get_log("browser") if e["level"] == "SEVERE"]
+
+
+def test_no_browser_skips_outside_ci_only(monkeypatch):
+    monkeypatch.setattr(_browser, "find_browser", lambda: None)
+    monkeypatch.delenv("CI", raising=False)
+    monkeypatch.delenv("DHT_REQUIRE_BROWSER", raising=False)
+    with pytest.raises(pytest.skip.Exception, match="chromium and chromedriver not found"):
+        _need_browser()
+    monkeypatch.setenv("CI", "1")
+    with pytest.raises(pytest.fail.Exception, match="required here"):
+        _need_browser()
