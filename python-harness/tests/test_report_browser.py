@@ -83,11 +83,37 @@ def make(kind: str, mocks, base: Path) -> Path:
         )
     elif kind == "study":
         dist = require_fmus()
-        rc = cli.main(q + ["study", str(_study_spec(base, dist)), "--out", str(out), "--workers", "2"])
+        rc = cli.main(
+            q
+            + [
+                "study",
+                str(_study_spec(base, dist)),
+                "--out",
+                str(out),
+                "--workers",
+                "2",
+                "--dashboard-address",
+                "127.0.0.1:0",
+            ]
+        )
     else:
         require_fmus()
         tiny = ROOT / "studies" / "calibrate-tiny.toml"
-        rc = cli.main(q + ["calibrate", str(tiny), "--out", str(out), "--workers", "2", "--engine", "fmpy"])
+        rc = cli.main(
+            q
+            + [
+                "calibrate",
+                str(tiny),
+                "--out",
+                str(out),
+                "--workers",
+                "2",
+                "--dashboard-address",
+                "127.0.0.1:0",
+                "--engine",
+                "fmpy",
+            ]
+        )
     assert rc == 0
     return out
 

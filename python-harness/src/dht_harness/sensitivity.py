@@ -118,6 +118,9 @@ def analyze(
             if bad:
                 skipped.append(f"{ctrl}, {scen}, {metric}: {bad} of {len(y)} task(s) without a value")
                 continue
+            if method == "sobol" and float(np.ptp(y)) == 0.0:
+                skipped.append(f"{ctrl}, {scen}, {metric}: the same value in every task (no variance to share)")
+                continue
             if method == "morris":
                 si = an.analyze(
                     prob, x, y, num_levels=opts["levels"], conf_level=0.95, num_resamples=1000, seed=opts["seed"]
