@@ -14,7 +14,13 @@
 #      damping on and off, extra command delay) and the Monte-Carlo
 #      (target/release/dht-montecarlo --runs 200): each table goes between
 #      the README's markers of the same key, and the Monte-Carlo's tables
-#      between those of master/MONTECARLO.md.
+#      between those of master/MONTECARLO.md;
+#   4. studies/sensitivity.toml (Morris, 200 tasks): the ranking of the
+#      factors for jerk and slip work per controller goes between the
+#      README's markers of the key "sensitivity";
+#   5. the browser test of report.html (python-harness/tests/
+#      test_report_browser.py, headless Chromium) writes its screenshots
+#      docs/img/report-{run,compare,study,calibrate}.png.
 # Arguments are passed on to scripts/main.sh. Review the diff and commit.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
@@ -35,6 +41,9 @@ report --exact coordinated_ahead_under_extra_command_delay >"$report_dir/delay_s
 cargo build --release -p dht-master
 target="${CARGO_TARGET_DIR:-target}"
 "$target/release/dht-montecarlo" --runs 200 --seed 2026 --out "$report_dir/montecarlo.json" -q >"$report_dir/montecarlo"
+
+"$PYTHON" -m dht_harness -q study studies/sensitivity.toml --out results/sensitivity
+DHT_SCREENSHOTS=docs/img DHT_REQUIRE_BROWSER=1 "$PYTHON" -m pytest -q python-harness/tests/test_report_browser.py
 
 REPORT_DIR="$report_dir" SSP_TABLE="$ssp_table" "$PYTHON" - <<'EOF'
 import os
@@ -88,4 +97,8 @@ for key in ("preset_report", "profile_report", "damping_report", "delay_sweep"):
 mc = tables(os.path.join(rd, "montecarlo"))
 splice("README.md", "\n\n".join(mc), "montecarlo")
 splice("master/MONTECARLO.md", "\n\n".join(mc), "montecarlo")
+import json
+from dht_harness.sensitivity import ranking_markdown
+with open("results/sensitivity/study.json") as fh:
+    splice("README.md", ranking_markdown(json.load(fh)["sensitivity"]), "sensitivity")
 EOF

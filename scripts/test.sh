@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
 # The project's test command (README and .ci/run call this script):
+#   0. install the missing system packages (scripts/system-packages.sh),
 #   1. build the release cdylibs and package dist/*.fmu,
 #   2. check the committed modelDescription/ copies against the code, the
 #      formatting of the Rust sources (cargo fmt --all --check) and the lints
@@ -20,6 +21,8 @@
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
+# the missing system packages (libclang-dev, valgrind, python3-venv, chromium, ...), installed with apt-get
+source scripts/system-packages.sh
 source scripts/setup-venv.sh
 
 step() { printf '\n==> %s\n' "$*"; }

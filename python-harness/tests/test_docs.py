@@ -54,6 +54,20 @@ def test_generated_blocks_are_filled(readme, needle):
     assert needle in m.group(1), f"{readme}: run scripts/readme-figures.sh"
 
 
+def test_sensitivity_block_ranks_both_controllers():
+    text = (ROOT / "README.md").read_text(encoding="utf-8")
+    m = re.search(r"<!-- BEGIN generated: sensitivity [^>]*-->\n(.*?)<!-- END generated -->", text, re.S)
+    assert m, "README.md: no sensitivity block (scripts/readme-figures.sh)"
+    rows = [r for r in m.group(1).splitlines() if r.startswith("| Dht")]
+    for ctrl in ("DhtBaselineController", "DhtCoordinatedController"):
+        for metric in ("max_abs_jerk", "slip_work_J"):
+            row = next((r for r in rows if r.startswith(f"| {ctrl} ") and f" {metric} " in r), None)
+            assert row, f"no ranking of {metric} for {ctrl}"
+            assert all(f in row for f in ("plant.m", "plant.mu_d", "plant.tau_clutch", "plant.J_e"))
+    for img in ("run", "compare", "study", "calibrate"):
+        assert f"docs/img/report-{img}.png" in text and (ROOT / "docs" / "img" / f"report-{img}.png").is_file()
+
+
 @pytest.mark.cosim
 def test_the_parameter_set_example_of_the_harness_readme_runs(tmp_path, monkeypatch):
     plant, ctrl = DIST / "DhtPlant.fmu", DIST / "DhtCoordinatedController.fmu"

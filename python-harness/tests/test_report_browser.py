@@ -21,6 +21,8 @@ import _browser
 from _helpers import ROOT, require_fmus
 from dht_harness import cli
 
+#: where the screenshots go (DHT_SCREENSHOTS, relative to the folder pytest started in), else the test's folder
+SHOTS = os.path.abspath(os.environ["DHT_SCREENSHOTS"]) if os.environ.get("DHT_SCREENSHOTS") else None
 #: a screenshot whose pixel values spread less than this is blank (a white page: 0; a report: about 0.2)
 BLANK_STD = 0.05
 
@@ -130,8 +132,7 @@ def test_report_in_chromium(browser, mocks, tmp_path, monkeypatch, kind):
     assert seen["plots"] and all(w > 100 and h > 100 for w, h in seen["plots"]), seen["plots"]
     # the first figure in view for the screenshot
     browser.execute_script("var p=document.querySelector('div.plot');p.scrollIntoView();window.scrollBy(0,-90);")
-    shots = os.environ.get("DHT_SCREENSHOTS")
-    path = str(Path(shots) / f"report-{kind}.png") if shots else str(tmp_path / f"report-{kind}.png")
+    path = str(Path(SHOTS or tmp_path) / f"report-{kind}.png")
     png = _browser.screenshot(browser, path)
     assert _browser.pixel_std(png) > BLANK_STD, "the screenshot is blank"
     # a blank page for comparison: the threshold separates them
