@@ -87,6 +87,8 @@ def tables(path):
 s = sections(open("results/summary.md").read())
 paper = next(v for k, v in s.items() if k.startswith("The paper's"))
 whole = next(v for k, v in s.items() if k.startswith("Whole cycle"))
+# without the wall-time row: it varies from run to run, the README's table does not
+whole = "\n".join(line for line in whole.splitlines() if "wall time" not in line)
 splice("README.md", f"{paper}\n\nWhole cycle, both controllers:\n\n{whole}\n", "scripts/readme-figures.sh")
 drive = next(v for k, v in s.items() if k.startswith("Whole drive"))
 splice("README.md", drive, "whole drive")

@@ -221,6 +221,17 @@ def test_sigterm_is_handled_like_sigint(mocks, tmp_path):
     assert not (out / "MockController.csv").exists() and not (out / "MockController.metrics.json").exists()
 
 
+def test_params_into_a_closed_pipe_is_quiet():
+    require_fmus()
+    # six listings of the plant: more than a pipe's buffer, so the harness writes after the reader left
+    proc = start_harness(["params", *[str(PLANT)] * 6])
+    proc.stdout.readline()
+    proc.stdout.close()  # `| head -1`
+    err = proc.stderr.read()
+    assert proc.wait(timeout=60) == 0, err
+    assert err == ""
+
+
 def test_bad_out_is_refused_before_the_run(mocks, tmp_path, capsys, monkeypatch):
     import dht_harness.master as master
 

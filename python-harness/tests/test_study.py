@@ -288,6 +288,22 @@ def test_failing_task_recorded_once(tmp_path):
     shutil.rmtree(out)
 
 
+def test_study_failures_in_the_last_line_and_all_failed_exits_1(tmp_path, capsys):
+    head = f'controllers = ["{DIST / "DhtCoordinatedController.fmu"}"]\n' + EVENT.replace("590", "600")
+    # mu_d above the plant's mu_s: refused at initialization
+    some = spec(tmp_path, head + '[samples]\nmethod = "table"\nparameters = ["plant.mu_d"]\nrows = [[0.5], [0.12]]\n')
+    opts = ["-q", "--workers", "1", "--dashboard-address", "127.0.0.1:0"]
+    assert cli.main(["study", str(some), "--out", str(tmp_path / "some"), *opts]) == 0
+    last = capsys.readouterr().out.strip().splitlines()[-1]
+    assert last.startswith("dht-harness study: 1 of 2 task(s) failed") and "fmi2ExitInitializationMode" in last
+    every = tmp_path / "every.toml"
+    every.write_text(head + '[samples]\nmethod = "table"\nparameters = ["plant.mu_d"]\nrows = [[0.5], [0.6]]\n')
+    assert cli.main(["study", str(every), "--out", str(tmp_path / "every"), *opts]) == 1
+    last = capsys.readouterr().out.strip().splitlines()[-1]
+    assert last.startswith("dht-harness study: every task failed") and "2 x " in last, last
+    assert (tmp_path / "every" / "results.csv").is_file()  # the failures are recorded
+
+
 # ----------------------------------------------------------------------------- a real cluster, a worker killed
 
 

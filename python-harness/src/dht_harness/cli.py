@@ -12,6 +12,7 @@ result file under its final name that is not complete.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import difflib
 import logging
 import math
@@ -1105,7 +1106,30 @@ def cmd_study(args) -> int:
         f"from the cache, {c['ok']} ok, {c['failed']} failed; {doc['wall_time_s']:.1f} s"
     )
     print(f"results in {os.path.abspath(args.out)}: {doc['results']}, study.json, report.html, cache/")
+    if c["failed"]:
+        print(_failures_line(args.out, doc, c))
+    if c["tasks"] and not c["ok"]:
+        return 1
     return 0
+
+
+def _failures_line(out: str, doc: Mapping, counts: Mapping) -> str:
+    """The last line of a study with failed tasks: how many, and their messages by count."""
+    import csv
+
+    messages: Dict[str, int] = {}
+    path = os.path.join(out, doc["results"])
+    if path.endswith(".csv"):
+        with open(path, newline="") as fh:
+            for r in csv.DictReader(fh):
+                if r["status"] == "failed":
+                    m = (r.get("message") or "").strip().splitlines()
+                    # the same failure in several tasks: without the FMU's temporary folder in the text
+                    key = re.sub(r"\s*\(/[^)]*\)", "", m[0])[:160] if m else "(no message)"
+                    messages[key] = messages.get(key, 0) + 1
+    what = "every task failed" if not counts["ok"] else f"{counts['failed']} of {counts['tasks']} task(s) failed"
+    common = "; ".join(f"{n} x {m}" for m, n in sorted(messages.items(), key=lambda x: -x[1])[:3])
+    return f"dht-harness study: {what} (status failed in {doc['results']})" + (f": {common}" if common else "")
 
 
 def cmd_calibrate(args) -> int:
@@ -1374,8 +1398,8 @@ def _cycle_opts(sp):
         "--step-size",
         type=float,
         metavar="H",
-        help=f"communication step [s] (default {STEP_DEFAULT_S:g}; the controllers take whole "
-        "multiples of their 10 ms sample)",
+        help=f"communication step [s] (default {STEP_DEFAULT_S:g}; the FMUs accept any step: a controller "
+        "runs every 10 ms sample due inside it, the plant integrates at 1 ms)",
     )
     g.add_argument(
         "--jacobi",
@@ -1682,7 +1706,8 @@ def build_parser() -> argparse.ArgumentParser:
         "  dht-harness params dist/DhtPlant.fmu         every parameter with unit, start, min, max\n"
         "  dht-harness ssp --check 620 --plant-params ideal   write dist/DhtSystem.ssp, run it with FMPy\n\n"
         f"FMUs: --plant/--controller, else ${ENV_FMU_DIR}, ./dist, the checkout's dist/ or the package's "
-        "copy. Exit status: 0 done, 2 bad input or an FMU error, 130 interrupted.",
+        "copy. Exit status: 0 done, 1 a study whose every task failed, 2 bad input or an FMU error, "
+        "130 interrupted, 143 terminated.",
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
     p.add_argument("--version", action="version", version=f"%(prog)s {__version__}")
@@ -1752,6 +1777,11 @@ def main(argv: Optional[List[str]] = None) -> int:
     except KeyboardInterrupt:
         print("\ndht-harness: interrupted; results not complete were not written", file=sys.stderr)
         return 130
+    except BrokenPipeError:
+        # the reader of stdout went away (`dht-harness params | head`): nothing more to say
+        with contextlib.suppress(OSError):
+            os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 0
     except (CycleError, FmuError, UsageError, FileNotFoundError, OSError, ValueError) as e:
         if args.debug:
             raise
