@@ -269,6 +269,29 @@ pub fn connect_by_name(plant: &Fmu, ctrl: &Fmu) -> Result<(Vec<Connection>, Vec<
     Ok((conns, warnings))
 }
 
+/// The roles of the two FMUs from their variables, checked before a run: a
+/// plant outputs `v_veh` and does not read `v_target`; a controller reads
+/// `v_target`. An FMU in the other one's place is named as such.
+pub fn check_roles(plant: &[ScalarVariable], ctrl: &[ScalarVariable], plant_file: &str, ctrl_file: &str) -> Result<(), String> {
+    let reads_target = |vars: &[ScalarVariable]| vars.iter().any(|v| v.name == V_TARGET && v.causality == "input");
+    let outputs_speed = |vars: &[ScalarVariable]| vars.iter().any(|v| v.name == "v_veh" && v.causality == "output");
+    let swapped = reads_target(plant) && outputs_speed(ctrl);
+    if reads_target(plant) {
+        return Err(format!(
+            "--plant {plant_file}: reads {V_TARGET:?} as a controller does; a plant outputs v_veh{}",
+            if swapped { format!(" (plant and controller swapped? --controller {ctrl_file} is a plant)") } else { String::new() }
+        ));
+    }
+    if !outputs_speed(plant) {
+        return Err(format!("--plant {plant_file}: has no output v_veh; not a plant of this interface (docs/interface.md)"));
+    }
+    if !reads_target(ctrl) {
+        let what = if outputs_speed(ctrl) { "; it outputs v_veh: a plant given as the controller?" } else { "; it cannot follow a cycle" };
+        return Err(format!("--controller {ctrl_file}: has no input {V_TARGET:?}{what}"));
+    }
+    Ok(())
+}
+
 /// Road-load parameters from the plant's start values (and overrides).
 pub fn resolve_road_load(plant: &Fmu, overrides: &[(String, ParamValue)]) -> (RoadLoad, Vec<(String, String)>) {
     let mut rl = DEFAULT_ROAD_LOAD;

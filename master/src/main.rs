@@ -119,6 +119,10 @@ fn check_inputs(cfg: &mut RunConfig, plant_params: Option<String>) -> Result<Cyc
     if let Some(p) = plant_params {
         cfg.plant_preset = Some(ssv::load(&p, &cfg.plant)?);
     }
+    // the roles from the model descriptions, before anything runs: a controller given as the plant
+    // (or the plant as the controller) would otherwise only show at the evaluation after the run
+    let file = |p: &std::path::Path| p.file_name().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
+    cosim::check_roles(&ssv::fmu_variables(&cfg.plant)?, &ssv::fmu_variables(&cfg.controller)?, &file(&cfg.plant), &file(&cfg.controller))?;
     for (fmu, values) in [(&cfg.plant, &cfg.options.plant_params), (&cfg.controller, &cfg.options.controller_params)] {
         if values.is_empty() {
             continue;

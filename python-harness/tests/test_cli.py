@@ -221,6 +221,37 @@ def test_sigterm_is_handled_like_sigint(mocks, tmp_path):
     assert not (out / "MockController.csv").exists() and not (out / "MockController.metrics.json").exists()
 
 
+@pytest.mark.parametrize(
+    "plant, controllers, message",
+    [
+        (
+            "coord",
+            ["plant"],
+            "--plant DhtCoordinatedController.fmu: DhtCoordinatedController reads v_target as a "
+            "controller does; a plant outputs v_veh (plant and controller swapped? --controller DhtPlant.fmu "
+            "is a plant)",
+        ),
+        ("coord", ["base"], "reads v_target as a controller does"),
+        ("plant", ["plant"], "--controller DhtPlant.fmu: DhtPlant has no input v_target; it outputs v_veh"),
+        ("plant", ["base", "plant"], "--controller DhtPlant.fmu: DhtPlant has no input v_target"),
+    ],
+)
+def test_swapped_fmus_refused_before_the_run(tmp_path, capsys, monkeypatch, plant, controllers, message):
+    import dht_harness.master as master
+
+    require_fmus()
+    fmus = {"plant": PLANT, "coord": COORD, "base": BASE}
+    monkeypatch.setattr(master, "simulate", lambda *a, **k: pytest.fail("simulated although the FMUs are swapped"))
+    command = "compare" if len(controllers) > 1 else "run"
+    argv = ["-q", command, "--plant", str(fmus[plant]), "--window", "0:1", "--out", str(tmp_path / "o")]
+    for c in controllers:
+        argv += ["--controller", str(fmus[c])]
+    assert cli.main(argv) == 2
+    err = capsys.readouterr().err
+    assert message in err and err.count("\n") == 1, err
+    assert not (tmp_path / "o").exists() or not any((tmp_path / "o").iterdir())
+
+
 def test_params_into_a_closed_pipe_is_quiet():
     require_fmus()
     # six listings of the plant: more than a pipe's buffer, so the harness writes after the reader left

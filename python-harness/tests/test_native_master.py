@@ -153,3 +153,19 @@ def test_preset_runs_agree(master_bin, wltc, tmp_path, preset):
     assert (rec["name"], rec["sha256"], rec["values"]) == (p.name, p.sha256, p.values)
     assert Path(rec["file"]).read_bytes() == Path(p.path).read_bytes()
     assert_same({k: native[k] for k in py}, py)
+
+
+@pytest.mark.parametrize(
+    "plant, controller, message",
+    [
+        (CONTROLLERS["coordinated"], PLANT, "plant and controller swapped? --controller DhtPlant.fmu is a plant"),
+        (CONTROLLERS["coordinated"], CONTROLLERS["baseline"], 'reads "v_target" as a controller does'),
+        (PLANT, PLANT, '--controller DhtPlant.fmu: has no input "v_target"; it outputs v_veh'),
+    ],
+)
+def test_native_refuses_swapped_fmus_before_the_run(master_bin, tmp_path, plant, controller, message):
+    out = tmp_path / "o"
+    args = [master_bin, "run", "--plant", str(plant), "--controller", str(controller), "--out", str(out), "-q"]
+    r = subprocess.run(args + ["--window", "0:1"], capture_output=True, text=True)
+    assert r.returncode == 2 and message in r.stderr, r.stderr
+    assert r.stderr.count("\n") == 1 and not out.exists()

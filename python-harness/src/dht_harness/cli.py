@@ -470,11 +470,12 @@ def _log_categories(args, plant_md, ctrl_mds):
 def prepare(args, controllers: Sequence[str], labels: Optional[Sequence[str]] = None) -> Setup:
     """Check every input of a run before anything is simulated (UsageError and friends: exit status 2)."""
     from .cycle import load_cycle
-    from .master import model_description
+    from .master import check_roles, model_description
 
     plant = args.plant or find_fmu("plant")
     plant_md = model_description(plant, "plant")
     ctrl_mds = [model_description(c, "controller") for c in controllers]
+    check_roles(plant, plant_md, controllers, ctrl_mds)  # a controller given as the plant, or the reverse
     models = [md.modelName for md in ctrl_mds]
     labels = list(labels) if labels else _labels(models)
 

@@ -127,6 +127,35 @@ def model_description(path: str, role: str = "fmu"):
         raise FmuError(f"{path}: cannot read modelDescription.xml: {e}", role) from None
 
 
+def check_roles(plant: str, plant_md, controllers: Sequence[str], ctrl_mds) -> None:
+    """The roles from the model descriptions, before a run (FmuError naming the FMU in the wrong place): a
+    plant outputs v_veh and does not read v_target; a controller reads v_target."""
+
+    def reads_target(md):
+        return any(v.name == "v_target" and v.causality == "input" for v in md.modelVariables)
+
+    def outputs_speed(md):
+        return any(v.name == "v_veh" and v.causality == "output" for v in md.modelVariables)
+
+    name = os.path.basename
+    if reads_target(plant_md):
+        plant_given = [name(c) for c, md in zip(controllers, ctrl_mds) if outputs_speed(md)]
+        raise FmuError(
+            f"--plant {name(plant)}: {plant_md.modelName} reads v_target as a controller does; a plant outputs "
+            "v_veh"
+            + (f" (plant and controller swapped? --controller {plant_given[0]} is a plant)" if plant_given else ""),
+            "plant",
+        )
+    if not outputs_speed(plant_md):
+        raise FmuError(
+            f"--plant {name(plant)}: {plant_md.modelName} has no output v_veh: not a plant of this interface"
+        )
+    for c, md in zip(controllers, ctrl_mds):
+        if not reads_target(md):
+            what = "; it outputs v_veh: the plant given as a controller?" if outputs_speed(md) else ""
+            raise FmuError(f"--controller {name(c)}: {md.modelName} has no input v_target{what}", "controller")
+
+
 def unit_of(v) -> str:
     """The unit of an FMPy ModelVariable (its own, else its declared type's; "" when none)."""
     u = getattr(v, "unit", None)

@@ -644,7 +644,7 @@ def load(path: str, engine_override: Optional[str] = None, extra_keys: Sequence[
     """Read, expand and check a specification (StudyError on anything wrong); ``extra_keys``: further
     top-level keys the caller reads from ``Study.doc`` (the calibration's)."""
     from . import vehicle
-    from .master import FmuError, model_description
+    from .master import FmuError, check_roles, model_description
 
     p = Path(path)
     where = f"SPEC {path}"
@@ -677,6 +677,7 @@ def load(path: str, engine_override: Optional[str] = None, extra_keys: Sequence[
         ]
         plant_md = model_description(plant, "plant")
         ctrl_mds = [model_description(c, "controller") for c in controllers]
+        check_roles(plant, plant_md, controllers, ctrl_mds)
     except FmuError as e:
         raise StudyError(f"{where}: {e}") from None
     except UsageError as e:
