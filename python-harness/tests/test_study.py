@@ -249,6 +249,11 @@ def test_smoke_study_and_rerun_from_cache(tmp_path, capsys):
     for (sc, m, c), j in by.items():
         if c == "DhtCoordinatedController":
             assert j < by[sc, m, "DhtBaselineController"]
+    # times without float noise: a switch time is a multiple of the 10 ms step, written as such
+    for x in r:
+        assert len(x["event_switch_time_s"].split(".")[-1]) <= 2, x["event_switch_time_s"]
+        for e in json.loads(x["events_json"]):
+            assert len(repr(e["switch_time_s"]).split(".")[-1]) <= 2, e
     doc = json.loads((out / "study.json").read_text())
     assert doc["counts"] == {"tasks": 12, "done": 12, "failed": 0, "cached": 0, "ok": 12}
     assert doc["provenance"]["fmus"]["plant"]["sha256"] and doc["spec"]["sha256"]

@@ -1275,6 +1275,8 @@ def result_values(study: Study, t: Task, r: Mapping[str, object], cached: bool) 
         ev, which = r["events"][0], "first"
     if ev is None:
         which = ""
+    else:
+        ev = _tidy_times(ev)
     summ = r.get("summary") or {}
     drive = r.get("drive") or {}
     classes = drive.get("classes") or {}
@@ -1298,7 +1300,7 @@ def result_values(study: Study, t: Task, r: Mapping[str, object], cached: bool) 
         "event": which,
         "events": len(r.get("events") or []),
         **{f"event_{c}": (ev or {}).get(c) for c in EVENT_COLUMNS},
-        **{f"worst_{k}": (summ.get(k) or {}).get("worst") for k in WORST_KEYS},
+        **{f"worst_{k}": _tidy_times({k: (summ.get(k) or {}).get("worst")})[k] for k in WORST_KEYS},
         **{f"drive_{k}": drive.get(k) for k in DRIVE_COLUMNS},
         **{
             f"drive_{c}_{k}": (classes.get(c) or {}).get(k) if drive else None
@@ -1308,12 +1310,25 @@ def result_values(study: Study, t: Task, r: Mapping[str, object], cached: bool) 
         "engine_stalls": r.get("engine_stalls"),
         "wall_s": r.get("wall_s"),
         "start_values_json": json.dumps({"plant": t.plant_values, "controller": t.controller_values}, sort_keys=True),
-        "events_json": json.dumps(_clean(r.get("events") or [])),
+        "events_json": json.dumps(_clean([_tidy_times(e) for e in r.get("events") or []])),
     }
     for k, v in row.items():
         if isinstance(v, float) and not math.isfinite(v):
             row[k] = None
     return row
+
+
+#: the time-valued keys of an event [s], written to the nanosecond (a difference of two times of the record,
+#: 607.85 - 606.84, is 1.009999999999991 in floating point: written 1.01)
+TIME_KEYS = ("t_start", "t_end", "switch_time_s", "t_max_abs_jerk")
+
+
+def _tidy_times(ev: Mapping[str, object]) -> Dict[str, object]:
+    out = dict(ev)
+    for k in TIME_KEYS:
+        if isinstance(out.get(k), float) and math.isfinite(out[k]):
+            out[k] = round(out[k], 9)
+    return out
 
 
 def result_row(study: Study, t: Task, r: Mapping[str, object], cached: bool) -> Dict[str, str]:
