@@ -154,6 +154,40 @@ def test_front_command_against_the_calibration(tiny, tmp_path, capsys):
     assert "non-dominated point(s) of" in text and fig.read_text().lstrip().startswith("<?xml")
     pts = cb.study_points(str(out / "results.csv"))
     assert sorted(p[2]["controller.p_lock_rate"] for p in pts) == [2.0, 6.0]
+    page = (tmp_path / "front.html").read_text()
+    assert 'data-report-kind="front"' in page and "DhtBaselineController: non-dominated" in page
+    assert "calibration front (front.csv)" in page
+    # an unknown controller is named as such, with the ones the file has
+    rc = cli.main(["front", str(out / "results.csv"), "--controller", "DhtBaseline", "--out", str(tmp_path / "x.png")])
+    assert rc == 2
+    err = capsys.readouterr().err
+    assert "--controller 'DhtBaseline': no such controller" in err and "DhtBaselineController" in err
+    assert not (tmp_path / "x.png").exists() and not (tmp_path / "x.html").exists()
+
+
+def test_front_figure_one_series_per_controller_legend_beside_the_axes():
+    compare = [[1.0, 100.0, 1.0], [2.0, 50.0, 1.0], [3.0, 60.0, 1.0], [0.5, 200.0, 1.0], [1.5, 80.0, 1.0]]
+    groups = ["A", "A", "A", "B", "B"]
+    for F in ([], [[0.8, 90.0, 1.1], [1.2, 70.0, 1.2]]):
+        fig = cb.front_axes(F, compare=compare, groups=groups, label="calibration front")
+        ax = fig.axes[0]
+        texts = [t.get_text() for t in ax.get_legend().get_texts()]
+        assert texts[:4] == [
+            "A: every point",
+            "A: non-dominated (jerk, slip work)",
+            "B: every point",
+            "B: non-dominated (jerk, slip work)",
+        ]
+        # A's front: (1, 100) and (2, 50); (3, 60) is dominated by (2, 50)
+        line = [ln for ln in ax.get_lines() if ln.get_label() == "A: non-dominated (jerk, slip work)"][0]
+        assert list(line.get_xdata()) == [1.0, 2.0]
+        fig.canvas.draw()
+        r = fig.canvas.get_renderer()
+        right = max(a.get_window_extent(r).x1 for a in fig.axes)  # the axes and the colour bar
+        assert ax.get_legend().get_window_extent(r).x0 >= right - 1, "the legend overlaps the axes"
+        import matplotlib.pyplot as plt
+
+        plt.close(fig)
 
 
 @pytest.mark.parametrize(

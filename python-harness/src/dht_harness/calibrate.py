@@ -292,36 +292,71 @@ def front_figure(
     compare_label: str = "study",
     label: str = "calibration front",
     fmt_title: str = "",
+    groups: Optional[Sequence[str]] = None,
 ):
-    """max |jerk| against slip work: the front's points coloured by switch time, the defaults and the
-    chosen point marked; a study's points and their non-dominated front (in these two objectives) in grey."""
+    """max |jerk| against slip work (see :func:`front_axes`), written to ``path``."""
+    import matplotlib.pyplot as plt
+
+    from .report import atomic_open
+
+    fig = front_axes(F, chosen, default, compare, compare_label, label, fmt_title, groups)
+    fmt = os.path.splitext(path)[1].lstrip(".") or "png"
+    with atomic_open(path, "wb") as fh:
+        fig.savefig(fh, format=fmt, dpi=120, bbox_inches="tight")
+    plt.close(fig)
+    return path
+
+
+def front_axes(
+    F: Sequence[Sequence[float]],
+    chosen: Optional[int] = None,
+    default: Optional[Sequence[float]] = None,
+    compare: Optional[Sequence[Sequence[float]]] = None,
+    compare_label: str = "study",
+    label: str = "calibration front",
+    fmt_title: str = "",
+    groups: Optional[Sequence[str]] = None,
+):
+    """The figure of a front: the front's points coloured by switch time, the defaults and the chosen point
+    marked; a study's points (``compare``) and their non-dominated front in (jerk, slip work), one series
+    and one legend entry per controller when ``groups`` gives each point's controller (else in grey). The
+    legend stands beside the axes, clear of every point."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from .report import atomic_open
-
-    fig, ax = plt.subplots(figsize=(7.5, 5.0))
+    fig, ax = plt.subplots(figsize=(9.5, 5.0))
     if compare:
-        cx = [p[0] for p in compare]
-        cy = [p[1] for p in compare]
-        ax.scatter(cx, cy, s=14, c="0.6", marker="s", label=f"{compare_label}: every point")
-        nd = sorted(non_dominated([p[:2] for p in compare]), key=lambda i: compare[i][0])
-        ax.plot(
-            [compare[i][0] for i in nd],
-            [compare[i][1] for i in nd],
-            "-",
-            color="0.3",
-            marker="s",
-            ms=5,
-            label=f"{compare_label}: non-dominated (jerk, slip work)",
-        )
+        names = list(dict.fromkeys(groups)) if groups else [None]
+        for k, g in enumerate(names):
+            pts = [p for i, p in enumerate(compare) if g is None or groups[i] == g]
+            who = compare_label if g is None else g
+            color = "0.6" if g is None else f"C{k % 10}"
+            ax.scatter(
+                [p[0] for p in pts],
+                [p[1] for p in pts],
+                s=14,
+                c=color,
+                marker="s",
+                alpha=0.6,
+                label=f"{who}: every point",
+            )
+            nd = sorted(non_dominated([p[:2] for p in pts]), key=lambda i: pts[i][0])
+            ax.plot(
+                [pts[i][0] for i in nd],
+                [pts[i][1] for i in nd],
+                "-",
+                color="0.3" if g is None else color,
+                marker="s",
+                ms=5,
+                label=f"{who}: non-dominated (jerk, slip work)",
+            )
     if F:
         sc = ax.scatter(
             [f[0] for f in F], [f[1] for f in F], c=[f[2] for f in F], cmap="viridis", s=30, label=label, zorder=3
         )
-        fig.colorbar(sc, ax=ax, label="switch time [s]")
+        fig.colorbar(sc, ax=ax, label="switch time [s]", pad=0.02)
     if default is not None and all(math.isfinite(x) for x in default[:2]):
         ax.scatter([default[0]], [default[1]], marker="*", s=160, c="tab:red", label="shipped defaults", zorder=4)
     if chosen is not None and F:
@@ -341,13 +376,10 @@ def front_figure(
     if fmt_title:
         ax.set_title(fmt_title, fontsize=9)
     ax.grid(True, alpha=0.3)
-    ax.legend(fontsize=8, loc="upper left")  # both fronts lie low (small slip work) or right
-    fig.tight_layout()
-    fmt = os.path.splitext(path)[1].lstrip(".") or "png"
-    with atomic_open(path, "wb") as fh:
-        fig.savefig(fh, format=fmt, dpi=120)
-    plt.close(fig)
-    return path
+    # beside the axes (and the colour bar): never over a point
+    anchor = 1.25 if F else 1.02
+    ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(anchor, 1.0), borderaxespad=0.0)
+    return fig
 
 
 # ----------------------------------------------------------------------------- the run

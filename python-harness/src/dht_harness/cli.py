@@ -1249,6 +1249,7 @@ def cmd_front(args) -> int:
             [p[3] for p in ok],
             compare_label=cb._compare_label(ok, args.results),
             label="calibration front" if cal else "",
+            groups=[p[0] for p in ok],
         )
         html = report.write_text(page, str(Path(args.out).with_suffix(".html")))
         print(f"figure: {os.path.abspath(args.out)}; report: {os.path.abspath(html)}")
