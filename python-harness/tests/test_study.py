@@ -293,6 +293,41 @@ def test_failing_task_recorded_once(tmp_path):
     shutil.rmtree(out)
 
 
+def test_ctrl_c_on_a_study_prints_one_line(tmp_path):
+    """Ctrl-C in a terminal reaches the whole process group (here: a session of its own, signalled as a
+    group): the workers do not print tracebacks, the command says it was interrupted, nothing is written
+    but the cache."""
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    out = tmp_path / "out"
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "dht_harness", "study", str(SMOKE), "--out", str(out), "--engine", "fmpy"]
+        + ["--workers", "2", "--dashboard-address", "127.0.0.1:0"],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        start_new_session=True,
+    )
+    t0 = time.monotonic()
+    while time.monotonic() - t0 < 120 and proc.poll() is None and not list((out / "cache").glob("*.json")):
+        time.sleep(0.05)
+    assert proc.poll() is None, "the study ended before it could be interrupted"
+    os.killpg(proc.pid, signal.SIGINT)
+    _, err = proc.communicate(timeout=90)
+    assert proc.returncode == 130, err
+    assert "Traceback" not in err and "KeyboardInterrupt" not in err, err
+    after = [
+        ln
+        for ln in err.splitlines()
+        if ln.strip() and not ln.lstrip().startswith(("study smoke:", "dht-harness study"))
+    ]
+    assert after == ["dht-harness: interrupted; results not complete were not written"], err
+    assert not (out / "results.csv").exists() and not (out / "study.json").exists()
+
+
 def test_study_failures_in_the_last_line_and_all_failed_exits_1(tmp_path, capsys):
     head = f'controllers = ["{DIST / "DhtCoordinatedController.fmu"}"]\n' + EVENT.replace("590", "600")
     # mu_d above the plant's mu_s: refused at initialization

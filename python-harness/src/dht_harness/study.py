@@ -91,6 +91,7 @@ client with this cache; :mod:`dht_harness.calibrate` runs its generations throug
 
 from __future__ import annotations
 
+import contextlib
 import csv
 import difflib
 import hashlib
@@ -1457,15 +1458,34 @@ def connect(
             raise StudyError(f"--scheduler {scheduler}: cannot reach the scheduler ({e})".replace("\n", " ")) from None
         return client, None
     n = workers or os.cpu_count() or 1
-    cluster = LocalCluster(
-        n_workers=n,
-        threads_per_worker=1,
-        processes=True,
-        host="127.0.0.1",
-        dashboard_address=dashboard_address,
-        silence_logs=logging.ERROR,
-    )
+    # the worker processes start with SIGINT ignored (inherited): Ctrl-C in a terminal reaches the whole
+    # process group, and only this process acts on it (it closes the cluster); the workers would each
+    # print a traceback
+    with _sigint_ignored():
+        cluster = LocalCluster(
+            n_workers=n,
+            threads_per_worker=1,
+            processes=True,
+            host="127.0.0.1",
+            dashboard_address=dashboard_address,
+            silence_logs=logging.ERROR,
+        )
     return Client(cluster), cluster
+
+
+@contextlib.contextmanager
+def _sigint_ignored():
+    import signal
+
+    try:
+        old = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    except ValueError:  # not the main thread
+        old = None
+    try:
+        yield
+    finally:
+        if old is not None:
+            signal.signal(signal.SIGINT, old)
 
 
 class Counter:
@@ -1595,6 +1615,8 @@ class Runner:
         return results, from_cache, done, failed
 
     def close(self):
+        # the shutdown's own warnings (a worker killed after an interrupted task) are no news to the user
+        logging.getLogger("distributed").setLevel(logging.ERROR)
         if self.client is not None:
             self.client.close()
         if self.cluster is not None:
