@@ -50,13 +50,25 @@ SERVE:
     dht-master serve reads one JSON request per line on stdin (FMU paths, start values, cycle,
     window, exchange order) and answers each with one JSON line on stdout: the metrics document
     of `run` or status \"failed\" with the message. The FMUs of a plant/controller pair are
-    loaded once and their instances reused with fmi2Reset; a failed request frees them. The
-    request format is in master/src/serve.rs. `dht-harness study` starts one per Dask worker
-    (engine = \"native\").
+    loaded once and their instances reused with fmi2Reset; a failed request frees them.
+    `dht-harness study` starts one per Dask worker (engine = \"native\"). A request (only
+    plant and controller required):
+        {\"id\": 7, \"plant\": \"/abs/DhtPlant.fmu\", \"controller\": \"/abs/DhtCoordinatedController.fmu\",
+         \"cycle\": null, \"window\": [590.0, 620.0], \"jacobi\": false, \"h\": 0.01,
+         \"plant_values\": {\"m\": 1800.0}, \"controller_values\": {\"m_veh\": 1800.0},
+         \"paper_event\": true, \"fresh\": false}
+    cycle null: WLTC class 3b, else a trace CSV; window [T0, T1]: simulated from 0 to T1 + h,
+    evaluated T0..T1; paper_event false: no paper's event; fresh true: new instances. Event
+    replay: \"checkpoint_s\": T (in 0..T0), \"state_dir\": DIR (optional), and the tunable values
+    \"tune_plant_values\" / \"tune_controller_values\" set after the states are restored.
+    The reply: {\"id\": 7, \"status\": \"ok\", \"metrics\": {...}, \"engine_stalls\": 0, \"cosim_s\": ..,
+    \"setup_s\": .., \"reused\": true, \"start\": \"t0\"} or {\"id\": 7, \"status\": \"failed\",
+    \"message\": \"...\"}. Every key: master/src/serve.rs and master/README.md.
 
 EXIT STATUS:
     0 done; 2 bad arguments or input (an unknown option, a broken or undrivable --cycle trace,
-    a parameter file or start value that does not fit the FMU), before any run; 1 the run failed
+    a parameter file or start value that does not fit the FMU, a controller given as --plant or
+    the plant as --controller), before any run; 1 the run failed
     (an FMU refused a call or a step; the message names it).
 
 Benchmarks: `cargo bench -p dht-master` (see master/BENCHMARKS.md).
@@ -149,6 +161,10 @@ fn main() -> ExitCode {
         }
         Some("run") => {}
         Some("serve") => {
+            if args[1..].iter().any(|a| a == "-h" || a == "--help") {
+                print!("{HELP}");
+                return ExitCode::SUCCESS;
+            }
             if args.len() > 1 {
                 eprintln!("dht-master: error: serve takes no arguments (requests come on stdin)");
                 return ExitCode::from(2);

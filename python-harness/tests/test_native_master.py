@@ -169,3 +169,13 @@ def test_native_refuses_swapped_fmus_before_the_run(master_bin, tmp_path, plant,
     r = subprocess.run(args + ["--window", "0:1"], capture_output=True, text=True)
     assert r.returncode == 2 and message in r.stderr, r.stderr
     assert r.stderr.count("\n") == 1 and not out.exists()
+
+
+def test_serve_help_exits_0_with_the_request_format(master_bin):
+    for args in (["serve", "--help"], ["serve", "-h"], ["--help"]):
+        r = subprocess.run([master_bin, *args], capture_output=True, text=True)
+        assert r.returncode == 0 and r.stderr == "", (args, r.stderr)
+        for key in ('"plant"', '"controller"', '"window"', '"checkpoint_s"', '"status": "failed"'):
+            assert key in r.stdout, (args, key)
+    r = subprocess.run([master_bin, "serve", "extra"], capture_output=True, text=True)
+    assert r.returncode == 2 and "serve takes no arguments" in r.stderr
