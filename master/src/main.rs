@@ -12,10 +12,15 @@ dht-master: native co-simulation master for the DHT FMUs (FMI 2.0 Co-Simulation,
 
 Loads DhtPlant.fmu and a controller FMU, connects them by name
 (docs/interface.md), runs WLTC class 3b (data/wltc_class3b.csv, checksum
-checked) at 10 ms and writes the same outputs as `dht-harness run --no-plots`:
-<out>/<name>.csv (every output of both FMUs at every step) and
-<out>/<name>.metrics.json (E-to-H events, jerk, slip work, switch time, max
-acceleration, summary, speed band, positive tractive energy).
+checked) at 10 ms and writes <out>/<name>.csv (one header line of FMI names,
+then every output of both FMUs and v_target at every step; no comment lines:
+unlike dht-harness run, no provenance and no units line) and
+<out>/<name>.metrics.json (the metrics of `dht-harness run`: E-to-H events,
+jerk, slip work, switch time, max acceleration, summary, speed band, positive
+tractive energy, the whole drive; the FMU files, the plant preset and the
+start values set; no provenance block: use dht-harness for a result with
+FMU hashes, versions and command line). Controller start values are given
+one by one (--controller-param); there is no --controller-params file.
 
 USAGE:
     dht-master run [OPTIONS]
