@@ -125,3 +125,33 @@ def test_csv_with_comments_and_units_reads_back(tmp_path):
     assert meta["comments"][0] == "made by a test"
     sel = report.every(d, 0.2)
     assert list(sel["time"]) == [0.0, 0.2]
+
+
+def test_overview_event_labels_clear_of_the_title_and_of_each_other(tmp_path, monkeypatch):
+    from dht_harness import plots
+
+    t = np.arange(0.0, 1800.0, 0.1)
+    data = np.zeros(len(t), dtype=[(n, float) for n in ("time", "v_target", "v_veh", "mode")])
+    data["time"], data["v_target"] = t, 10 + 5 * np.sin(t / 50)
+    data["v_veh"], data["mode"] = data["v_target"] + 0.1, 1
+    starts = [100, 103, 106, 109, 112, 400, 405, 800, 1500]  # a burst of close events, a pair, singles
+    ems = [{"index": k, "t_start": s, "t_end": s + 1.0, "complete": True} for k, s in enumerate(starts)]
+    figs = []
+    monkeypatch.setattr(plots, "_save", lambda fig, path: figs.append(fig))
+    plots.overview_figure(data, ems, "x", str(tmp_path / "o.png"), jerk_t=t, jerk=np.zeros(len(t)))
+    fig = figs[0]
+    fig.canvas.draw()
+    r = fig.canvas.get_renderer()
+    top = fig.axes[0]
+    labels = [a.get_window_extent(r) for a in top.texts if a.get_text().isdigit()]
+    assert len(labels) == len(starts)
+    title = fig._suptitle.get_window_extent(r)
+    box = top.get_window_extent(r)
+    for i, a in enumerate(labels):
+        assert a.y1 <= box.y1 + 0.5 and a.y1 < title.y0, "a label reaches into the title"
+        for b in labels[i + 1 :]:
+            assert not a.overlaps(b), "two event labels overlap"
+    assert len(fig.axes) == 4  # speed, deviation, jerk, mode
+    import matplotlib.pyplot as plt
+
+    plt.close(fig)

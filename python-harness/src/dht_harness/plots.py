@@ -362,29 +362,35 @@ def overview_figure(
     ax.set_yticks(range(0, int(max(8, data["mode"].max() + 1))))
     ax.set_ylabel("mode")
     ax.set_xlabel("time [s]")
+    span = float(t[-1] - t[0]) if len(t) > 1 else 1.0
+    level, last = 0, None
     for em in ems:
         for a in (axes[0], axes[1], axes[-1]):
             a.axvspan(em["t_start"], em["t_end"], color="tab:orange" if em["complete"] else "tab:red", alpha=0.35, lw=0)
             a.axvline(em["t_start"], color="tab:orange", lw=0.6, alpha=0.8)
+        # the event's number inside the speed panel, below its top edge (clear of the title); events closer
+        # than 1.5 % of the span apart take the next of four rows, so that no two labels overlap
+        level = (level + 1) % 4 if last is not None and em["t_start"] - last < 0.015 * span else 0
+        last = em["t_start"]
         axes[0].annotate(
-            f"E→H {em['index'] + 1}",
+            f"{em['index'] + 1}",
             (em["t_start"], 1.0),
             xycoords=("data", "axes fraction"),
-            xytext=(0, 2),
+            xytext=(2, -3 - 10 * level),
             textcoords="offset points",
             fontsize=7,
-            rotation=90,
-            va="bottom",
+            va="top",
             color="tab:orange",
+            bbox={"boxstyle": "square,pad=0.1", "fc": "white", "ec": "none", "alpha": 0.8},
         )
     for a in axes:
         a.grid(True, lw=0.3, alpha=0.6)
-    axes[0].legend(fontsize=8, loc="upper left")
+    axes[0].legend(fontsize=8, loc="lower right")
     ncomp = sum(1 for e in ems if e["complete"])
     worst = f", worst |jerk| {drive['max_abs_jerk']:.1f} m/s^3" if drive else ""
     fig.suptitle(
         f"{name}: {cycle_name + ', ' if cycle_name else ''}{len(ems)} E-to-H events ({ncomp} complete), "
-        f"max |v - v_target| {np.max(np.abs(dev)):.2f} km/h{worst}",
+        f"max |v - v_target| {np.max(np.abs(dev)):.2f} km/h{worst} (E-to-H events numbered, shaded)",
         fontsize=11,
         y=0.995,
     )
