@@ -423,7 +423,11 @@ def test_cli_ssp_binds_a_controller_profile_and_simulate_ssp_applies_it(tmp_path
         extra = ["--controller-params", profile] if profile else []
         args = run_args(PLANT, COORD, "--out", str(out), "--check", "25", *extra, command="ssp", quiet=False)
         assert cli.main(args) == 0
-        text = capsys.readouterr().out
+        captured = capsys.readouterr()
+        text = captured.out
+        # progress on stderr: the harness's two runs, then each simulate_ssp run with its time
+        for what in ("Gauss-Seidel 0..25 s:", "Jacobi 0..25 s:", "==> fmpy.ssp.simulate_ssp", "    done in"):
+            assert what in captured.err, (what, captured.err)
         rows[profile] = _ssp_check_rows(text)
         assert (
             rows[profile]["fmpy.ssp.simulate_ssp from 0 s"]

@@ -1057,9 +1057,18 @@ def _ssp_check(args, path, plant, controller, presets):
         )
 
     road = None
+    quiet = getattr(args, "quiet", False)
     for jacobi in (False, True):
+        label = f"{'Jacobi' if jacobi else 'Gauss-Seidel'} 0..{t_stop:g} s"
         r = simulate(
-            plant, controller, cycle.v_target, t_stop, plant_params=values, controller_params=ctrl_values, jacobi=jacobi
+            plant,
+            controller,
+            cycle.v_target,
+            t_stop,
+            plant_params=values,
+            controller_params=ctrl_values,
+            jacobi=jacobi,
+            progress=Progress(label, enabled=not quiet),
         )
         road = r.road_load
         add(
@@ -1070,7 +1079,11 @@ def _ssp_check(args, path, plant, controller, presets):
         )
     for t0 in [0.0] + [float(x) for x in (args.check_from or [])]:
         t = time.perf_counter()
+        if not quiet:  # simulate_ssp reports no progress: say what runs
+            print(f"==> fmpy.ssp.simulate_ssp {os.path.basename(path)} from {t0:g} to {t_stop:g} s", file=sys.stderr)
         res = ssp.simulate(path, cycle.v_target, t_stop, start_time=t0)
+        if not quiet:
+            print(f"    done in {time.perf_counter() - t:.1f} s", file=sys.stderr)
         add(f"fmpy.ssp.simulate_ssp from {t0:g} s", ssp.record_from_result(res), road, time.perf_counter() - t)
     print(
         f"\nEvent nearest {metrics.PAPER_EVENT_TIME_S} s, 0..{t_stop:g} s, {os.path.basename(controller)}"
