@@ -22,7 +22,9 @@ th,td{border:1px solid #ccc;padding:.25em .5em;text-align:left;vertical-align:to
 th{background:#f3f3f3}\
 td.num{text-align:right;font-family:ui-monospace,monospace;white-space:nowrap}\
 code,td.name{font-family:ui-monospace,monospace}\
-tr.parameter td.name{color:#064}tr.input td.name{color:#036}tr.output td.name{color:#630}";
+tr.parameter td.name{color:#064}tr.input td.name{color:#036}tr.output td.name{color:#630}\
+div.wide{overflow-x:auto;max-width:100%}\
+td.name{white-space:nowrap}td.desc{min-width:22em}";
 
 fn bound_text(ty: VarType, b: Option<f64>) -> String {
     match b {
@@ -104,14 +106,16 @@ Start values are those of modelDescription.xml; outputs and locals are calculate
         count(C::Output),
         count(C::Local)
     );
-    h.push_str("<table>\n<tr><th>name</th><th>value reference</th><th>causality</th><th>variability</th><th>type</th><th>unit</th><th>start</th><th>min</th><th>max</th><th>description</th></tr>\n");
+    // the variable table scrolls inside its box when the window is narrower than it, and the descriptions
+    // keep a readable width (not a word per line)
+    h.push_str("<div class=\"wide\"><table>\n<tr><th>name</th><th>value reference</th><th>causality</th><th>variability</th><th>type</th><th>unit</th><th>start</th><th>min</th><th>max</th><th>description</th></tr>\n");
     for v in vars {
         let ty = v.var_type();
         let start = start_cell(v, model);
         let causality = causality_name(v.causality);
         let _ = writeln!(
             h,
-            "<tr class=\"{causality}\"><td class=\"name\">{}</td><td class=\"num\">{}</td><td>{causality}</td><td>{}</td><td>{}</td><td>{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td><td>{}</td></tr>",
+            "<tr class=\"{causality}\"><td class=\"name\">{}</td><td class=\"num\">{}</td><td>{causality}</td><td>{}</td><td>{}</td><td>{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td><td class=\"desc\">{}</td></tr>",
             escape(v.name),
             v.vr,
             variability_name(v.variability),
@@ -126,7 +130,7 @@ Start values are those of modelDescription.xml; outputs and locals are calculate
             escape(v.description).replace("&#10;", "<br>"),
         );
     }
-    h.push_str("</table>\n");
+    h.push_str("</table></div>\n");
 }
 
 /// The start column: the start value of `model` where modelDescription.xml
@@ -205,7 +209,7 @@ mod tests {
             assert!(html.contains(&format!("<td class=\"name\">{}</td>", v.name)), "{}", v.name);
         }
         assert!(html.contains(
-            "<td class=\"name\">k</td><td class=\"num\">10</td><td>parameter</td><td>fixed</td><td>Real</td><td>N.m/rad</td><td class=\"num\">0.1</td><td class=\"num\">0.0</td><td class=\"num\">1000000.0</td><td>stiffness &lt;k&gt; &amp; &quot;friends&quot;</td>"
+            "<td class=\"name\">k</td><td class=\"num\">10</td><td>parameter</td><td>fixed</td><td>Real</td><td>N.m/rad</td><td class=\"num\">0.1</td><td class=\"num\">0.0</td><td class=\"num\">1000000.0</td><td class=\"desc\">stiffness &lt;k&gt; &amp; &quot;friends&quot;</td>"
         ));
         assert!(html.contains("<td class=\"num\">(calculated)</td>"));
         assert!(html.contains("<td class=\"name\">state</td><td class=\"num\">21</td><td>output</td><td>discrete</td><td>Integer (ToyState)</td>"));

@@ -168,3 +168,30 @@ def test_no_browser_skips_outside_ci_only(monkeypatch):
     monkeypatch.setenv("CI", "1")
     with pytest.raises(pytest.fail.Exception, match="required here"):
         _need_browser()
+
+
+@pytest.mark.parametrize("fmu", ["DhtPlant.fmu", "DhtCoordinatedController.fmu", "DhtBaselineController.fmu"])
+def test_fmu_documentation_readable_at_1280_px(browser, tmp_path, fmu):
+    """documentation/index.html of each FMU in a 1280 px window: the page itself does not scroll sideways
+    (the variable table scrolls inside its box), the descriptions keep a readable width."""
+    import zipfile
+
+    from selenium.webdriver.common.by import By
+
+    dist = require_fmus()
+    with zipfile.ZipFile(dist / fmu) as z:
+        z.extract("documentation/index.html", tmp_path)
+    browser.set_window_size(1280, 900)
+    try:
+        browser.get((tmp_path / "documentation" / "index.html").as_uri())
+        page_w, view_w = browser.execute_script(
+            "return [document.documentElement.scrollWidth, document.documentElement.clientWidth]"
+        )
+        assert page_w <= view_w, f"the page is {page_w} px wide in a {view_w} px window"
+        desc = browser.find_elements(By.CSS_SELECTOR, "td.desc")
+        assert desc, "no description cells"
+        widths = sorted(d.size["width"] for d in desc)
+        assert widths[0] >= 250, f"a description column of {widths[0]} px (a word per line)"
+        assert not [e for e in browser.get_log("browser") if e["level"] == "SEVERE"]
+    finally:
+        browser.set_window_size(1400, 1000)
