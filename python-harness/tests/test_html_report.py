@@ -68,6 +68,7 @@ def test_report_of_run_and_compare(folders, kind):
     assert len(over["layout"]["shapes"]) == n_events  # the events shaded
     for name in (f"{next(iter(runs))}.csv", "plots/"):
         assert f'href="{name}' in page
+    assert ".dht-harness-sets.json" not in page and ".staging-" not in page
 
 
 def test_report_command_rewrites_the_page(folders, capsys):

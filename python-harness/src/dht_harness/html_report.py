@@ -384,7 +384,8 @@ def files_html(folder: Path, exclude: Iterable[str] = (REPORT_FILE,)) -> str:
     items = []
     for p in sorted(folder.rglob("*")):
         rel = p.relative_to(folder)
-        if rel.parts[0] == "cache" or rel.name.startswith(".") or str(rel) in skip or not p.is_file():
+        hidden = any(part.startswith(".") for part in rel.parts)  # the record of the sets, a staging folder
+        if rel.parts[0] == "cache" or hidden or str(rel) in skip or not p.is_file():
             continue
         size = p.stat().st_size
         items.append(f'<li><a href="{esc(rel.as_posix())}">{esc(rel.as_posix())}</a> ({size / 1024:.1f} kB)</li>')
