@@ -139,3 +139,19 @@ def test_rerun_replaces_its_set_as_a_whole(mocks, previous):
     # the compare's set and the user's file are untouched
     assert {"notes.txt", "summary.md", "metrics.json", "MockController-1.csv", "MockController-2.csv"} <= now
     assert run_files - now == {f for f in run_files if f.endswith(".csv") or f.startswith("plots/")}
+
+
+def test_staging_left_by_a_killed_command_is_removed_by_the_next(mocks, previous):
+    """SIGKILL leaves its staging folder (nothing can run then); the next run of the same set removes it,
+    and leaves alone the staging folder of a process that still runs."""
+    before = tree(previous)
+    argv = ["-q", *args_of(mocks, previous, "run", "--output-interval", "0.01", "--stop-time", "900")]
+    rc, _ = interrupt_when(argv, previous, lambda: RUN_POINTS["writing the CSV"](previous), signal.SIGKILL)
+    assert rc == -signal.SIGKILL
+    left = list(previous.glob(".run-MockController.staging-*"))
+    assert len(left) == 1 and tree(previous) != before  # the staging folder (with a partial CSV)
+    assert {k: v for k, v in tree(previous).items() if not k.startswith(".run-")} == before
+    alive = previous / f".run-MockController.staging-{os.getpid()}-x"
+    alive.mkdir()
+    assert cli.main(["-q", *args_of(mocks, previous, "run", "--window", "0:30")]) == 0
+    assert not left[0].exists() and alive.is_dir()

@@ -101,6 +101,25 @@ def _signals_deferred():
             signal.pthread_sigmask(signal.SIG_SETMASK, old)
 
 
+def _remove_stale(folder: str, prefix: str) -> None:
+    """Remove the staging folders of this set left by a command that was killed (SIGKILL, a power cut):
+    those whose process (the number after the prefix) no longer runs."""
+    import shutil
+
+    for name in os.listdir(folder):
+        if not name.startswith(prefix):
+            continue
+        pid = name[len(prefix) :].split("-", 1)[0]
+        if not pid.isdigit():
+            continue
+        try:
+            os.kill(int(pid), 0)
+        except ProcessLookupError:
+            shutil.rmtree(os.path.join(folder, name), ignore_errors=True)
+        except OSError:  # it runs (another user's process): not ours to remove
+            pass
+
+
 class ResultSet:
     """The files of one command, whole or absent in the output folder.
 
@@ -117,7 +136,8 @@ class ResultSet:
         self.final = check_out_dir(out)
         self.key = key
         stem = "".join(c if c.isalnum() or c in "-_" else "-" for c in key)
-        self.staging = tempfile.mkdtemp(prefix=f".{stem}.staging-", dir=self.final)
+        _remove_stale(self.final, f".{stem}.staging-")
+        self.staging = tempfile.mkdtemp(prefix=f".{stem}.staging-{os.getpid()}-", dir=self.final)
         os.makedirs(os.path.join(self.staging, "plots"), exist_ok=True)
 
     def __enter__(self) -> ResultSet:
