@@ -197,7 +197,7 @@ def test_sigint_leaves_no_result_file_under_its_final_name(mocks, tmp_path):
     t0 = time.monotonic()
     partial = []
     while time.monotonic() - t0 < 120 and proc.poll() is None:
-        partial = list(out.glob(".MockController.csv.*.partial")) if out.is_dir() else []
+        partial = list(out.rglob(".MockController.csv.*.partial")) if out.is_dir() else []
         if partial and partial[0].stat().st_size > 100_000:
             break
         time.sleep(0.005)
@@ -219,6 +219,48 @@ def test_sigterm_is_handled_like_sigint(mocks, tmp_path):
     _, err = proc.communicate(timeout=60)
     assert proc.returncode == 143, err
     assert not (out / "MockController.csv").exists() and not (out / "MockController.metrics.json").exists()
+
+
+@pytest.mark.parametrize(
+    "plant, controllers, message",
+    [
+        (
+            "coord",
+            ["plant"],
+            "--plant DhtCoordinatedController.fmu: DhtCoordinatedController reads v_target as a "
+            "controller does; a plant outputs v_veh (plant and controller swapped? --controller DhtPlant.fmu "
+            "is a plant)",
+        ),
+        ("coord", ["base"], "reads v_target as a controller does"),
+        ("plant", ["plant"], "--controller DhtPlant.fmu: DhtPlant has no input v_target; it outputs v_veh"),
+        ("plant", ["base", "plant"], "--controller DhtPlant.fmu: DhtPlant has no input v_target"),
+    ],
+)
+def test_swapped_fmus_refused_before_the_run(tmp_path, capsys, monkeypatch, plant, controllers, message):
+    import dht_harness.master as master
+
+    require_fmus()
+    fmus = {"plant": PLANT, "coord": COORD, "base": BASE}
+    monkeypatch.setattr(master, "simulate", lambda *a, **k: pytest.fail("simulated although the FMUs are swapped"))
+    command = "compare" if len(controllers) > 1 else "run"
+    argv = ["-q", command, "--plant", str(fmus[plant]), "--window", "0:1", "--out", str(tmp_path / "o")]
+    for c in controllers:
+        argv += ["--controller", str(fmus[c])]
+    assert cli.main(argv) == 2
+    err = capsys.readouterr().err
+    assert message in err and err.count("\n") == 1, err
+    assert not (tmp_path / "o").exists() or not any((tmp_path / "o").iterdir())
+
+
+def test_params_into_a_closed_pipe_is_quiet():
+    require_fmus()
+    # six listings of the plant: more than a pipe's buffer, so the harness writes after the reader left
+    proc = start_harness(["params", *[str(PLANT)] * 6])
+    proc.stdout.readline()
+    proc.stdout.close()  # `| head -1`
+    err = proc.stderr.read()
+    assert proc.wait(timeout=60) == 0, err
+    assert err == ""
 
 
 def test_bad_out_is_refused_before_the_run(mocks, tmp_path, capsys, monkeypatch):

@@ -249,6 +249,11 @@ def test_smoke_study_and_rerun_from_cache(tmp_path, capsys):
     for (sc, m, c), j in by.items():
         if c == "DhtCoordinatedController":
             assert j < by[sc, m, "DhtBaselineController"]
+    # times without float noise: a switch time is a multiple of the 10 ms step, written as such
+    for x in r:
+        assert len(x["event_switch_time_s"].split(".")[-1]) <= 2, x["event_switch_time_s"]
+        for e in json.loads(x["events_json"]):
+            assert len(repr(e["switch_time_s"]).split(".")[-1]) <= 2, e
     doc = json.loads((out / "study.json").read_text())
     assert doc["counts"] == {"tasks": 12, "done": 12, "failed": 0, "cached": 0, "ok": 12}
     assert doc["provenance"]["fmus"]["plant"]["sha256"] and doc["spec"]["sha256"]
@@ -286,6 +291,57 @@ def test_failing_task_recorded_once(tmp_path):
     assert doc["counts"] == {"tasks": 2, "done": 0, "failed": 1, "cached": 2, "ok": 1}
     assert rows(out)[0]["message"] == bad["message"]
     shutil.rmtree(out)
+
+
+def test_ctrl_c_on_a_study_prints_one_line(tmp_path):
+    """Ctrl-C in a terminal reaches the whole process group (here: a session of its own, signalled as a
+    group): the workers do not print tracebacks, the command says it was interrupted, nothing is written
+    but the cache."""
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    out = tmp_path / "out"
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "dht_harness", "study", str(SMOKE), "--out", str(out), "--engine", "fmpy"]
+        + ["--workers", "2", "--dashboard-address", "127.0.0.1:0"],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        start_new_session=True,
+    )
+    t0 = time.monotonic()
+    while time.monotonic() - t0 < 120 and proc.poll() is None and not list((out / "cache").glob("*.json")):
+        time.sleep(0.05)
+    assert proc.poll() is None, "the study ended before it could be interrupted"
+    os.killpg(proc.pid, signal.SIGINT)
+    _, err = proc.communicate(timeout=90)
+    assert proc.returncode == 130, err
+    assert "Traceback" not in err and "KeyboardInterrupt" not in err, err
+    after = [
+        ln
+        for ln in err.splitlines()
+        if ln.strip() and not ln.lstrip().startswith(("study smoke:", "dht-harness study"))
+    ]
+    assert after == ["dht-harness: interrupted; results not complete were not written"], err
+    assert not (out / "results.csv").exists() and not (out / "study.json").exists()
+
+
+def test_study_failures_in_the_last_line_and_all_failed_exits_1(tmp_path, capsys):
+    head = f'controllers = ["{DIST / "DhtCoordinatedController.fmu"}"]\n' + EVENT.replace("590", "600")
+    # mu_d above the plant's mu_s: refused at initialization
+    some = spec(tmp_path, head + '[samples]\nmethod = "table"\nparameters = ["plant.mu_d"]\nrows = [[0.5], [0.12]]\n')
+    opts = ["-q", "--workers", "1", "--dashboard-address", "127.0.0.1:0"]
+    assert cli.main(["study", str(some), "--out", str(tmp_path / "some"), *opts]) == 0
+    last = capsys.readouterr().out.strip().splitlines()[-1]
+    assert last.startswith("dht-harness study: 1 of 2 task(s) failed") and "fmi2ExitInitializationMode" in last
+    every = tmp_path / "every.toml"
+    every.write_text(head + '[samples]\nmethod = "table"\nparameters = ["plant.mu_d"]\nrows = [[0.5], [0.6]]\n')
+    assert cli.main(["study", str(every), "--out", str(tmp_path / "every"), *opts]) == 1
+    last = capsys.readouterr().out.strip().splitlines()[-1]
+    assert last.startswith("dht-harness study: every task failed") and "2 x " in last, last
+    assert (tmp_path / "every" / "results.csv").is_file()  # the failures are recorded
 
 
 # ----------------------------------------------------------------------------- a real cluster, a worker killed

@@ -292,36 +292,71 @@ def front_figure(
     compare_label: str = "study",
     label: str = "calibration front",
     fmt_title: str = "",
+    groups: Optional[Sequence[str]] = None,
 ):
-    """max |jerk| against slip work: the front's points coloured by switch time, the defaults and the
-    chosen point marked; a study's points and their non-dominated front (in these two objectives) in grey."""
+    """max |jerk| against slip work (see :func:`front_axes`), written to ``path``."""
+    import matplotlib.pyplot as plt
+
+    from .report import atomic_open
+
+    fig = front_axes(F, chosen, default, compare, compare_label, label, fmt_title, groups)
+    fmt = os.path.splitext(path)[1].lstrip(".") or "png"
+    with atomic_open(path, "wb") as fh:
+        fig.savefig(fh, format=fmt, dpi=120, bbox_inches="tight")
+    plt.close(fig)
+    return path
+
+
+def front_axes(
+    F: Sequence[Sequence[float]],
+    chosen: Optional[int] = None,
+    default: Optional[Sequence[float]] = None,
+    compare: Optional[Sequence[Sequence[float]]] = None,
+    compare_label: str = "study",
+    label: str = "calibration front",
+    fmt_title: str = "",
+    groups: Optional[Sequence[str]] = None,
+):
+    """The figure of a front: the front's points coloured by switch time, the defaults and the chosen point
+    marked; a study's points (``compare``) and their non-dominated front in (jerk, slip work), one series
+    and one legend entry per controller when ``groups`` gives each point's controller (else in grey). The
+    legend stands beside the axes, clear of every point."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from .report import atomic_open
-
-    fig, ax = plt.subplots(figsize=(7.5, 5.0))
+    fig, ax = plt.subplots(figsize=(9.5, 5.0))
     if compare:
-        cx = [p[0] for p in compare]
-        cy = [p[1] for p in compare]
-        ax.scatter(cx, cy, s=14, c="0.6", marker="s", label=f"{compare_label}: every point")
-        nd = sorted(non_dominated([p[:2] for p in compare]), key=lambda i: compare[i][0])
-        ax.plot(
-            [compare[i][0] for i in nd],
-            [compare[i][1] for i in nd],
-            "-",
-            color="0.3",
-            marker="s",
-            ms=5,
-            label=f"{compare_label}: non-dominated (jerk, slip work)",
-        )
+        names = list(dict.fromkeys(groups)) if groups else [None]
+        for k, g in enumerate(names):
+            pts = [p for i, p in enumerate(compare) if g is None or groups[i] == g]
+            who = compare_label if g is None else g
+            color = "0.6" if g is None else f"C{k % 10}"
+            ax.scatter(
+                [p[0] for p in pts],
+                [p[1] for p in pts],
+                s=14,
+                c=color,
+                marker="s",
+                alpha=0.6,
+                label=f"{who}: every point",
+            )
+            nd = sorted(non_dominated([p[:2] for p in pts]), key=lambda i: pts[i][0])
+            ax.plot(
+                [pts[i][0] for i in nd],
+                [pts[i][1] for i in nd],
+                "-",
+                color="0.3" if g is None else color,
+                marker="s",
+                ms=5,
+                label=f"{who}: non-dominated (jerk, slip work)",
+            )
     if F:
         sc = ax.scatter(
             [f[0] for f in F], [f[1] for f in F], c=[f[2] for f in F], cmap="viridis", s=30, label=label, zorder=3
         )
-        fig.colorbar(sc, ax=ax, label="switch time [s]")
+        fig.colorbar(sc, ax=ax, label="switch time [s]", pad=0.02)
     if default is not None and all(math.isfinite(x) for x in default[:2]):
         ax.scatter([default[0]], [default[1]], marker="*", s=160, c="tab:red", label="shipped defaults", zorder=4)
     if chosen is not None and F:
@@ -341,13 +376,10 @@ def front_figure(
     if fmt_title:
         ax.set_title(fmt_title, fontsize=9)
     ax.grid(True, alpha=0.3)
-    ax.legend(fontsize=8, loc="upper left")  # both fronts lie low (small slip work) or right
-    fig.tight_layout()
-    fmt = os.path.splitext(path)[1].lstrip(".") or "png"
-    with atomic_open(path, "wb") as fh:
-        fig.savefig(fh, format=fmt, dpi=120)
-    plt.close(fig)
-    return path
+    # beside the axes (and the colour bar): never over a point
+    anchor = 1.25 if F else 1.02
+    ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(anchor, 1.0), borderaxespad=0.0)
+    return fig
 
 
 # ----------------------------------------------------------------------------- the run
@@ -445,7 +477,8 @@ HELDOUT_COLUMNS = [
 
 
 def _write_outputs(outdir: Path, cal: Calibration, r: Dict[str, object], compare, compare_front) -> None:
-    """front.csv, candidates.csv, front.png, chosen.ssv, heldout.csv and heldout.md."""
+    """front.csv, candidates.csv, front.png, chosen.ssv, heldout.csv, heldout.md and, with a compared
+    front, compare.csv."""
     from . import report, ssv
 
     study, front, k = cal.study, r["front"], r["k"]
@@ -460,6 +493,13 @@ def _write_outputs(outdir: Path, cal: Calibration, r: Dict[str, object], compare
         cols + ["generation", "faults", "feasible"],
         [e[1] + e[2] + [e[0], e[3], e[3] == 0] for e in r["evaluated"]],
     )
+    if compare:
+        # the compared study's points (their non-dominated front on the axes of front.png and report.html)
+        _write_csv(
+            outdir / "compare.csv",
+            ["label", "sample"] + [c for _, c in OBJECTIVES] + ["non_dominated"],
+            _compare_rows(compare),
+        )
     label = study.labels[0]
     front_figure(
         str(outdir / "front.png"),
@@ -486,6 +526,12 @@ def _write_outputs(outdir: Path, cal: Calibration, r: Dict[str, object], compare
     _write_csv(outdir / "heldout.csv", HELDOUT_COLUMNS, [[h[c] for c in HELDOUT_COLUMNS] for h in held])
     with report.atomic_open(str(outdir / "heldout.md"), "w") as fh:
         fh.write(heldout_table(held) + "\n")
+
+
+def _compare_rows(compare) -> List[List[object]]:
+    """compare.csv: one row per point of the compared study (label, sample, objectives, on its front)."""
+    nd = set(non_dominated([p[3][:2] for p in compare]))
+    return [[p[0], p[1], *p[3], i in nd] for i, p in enumerate(compare)]
 
 
 def _comparison(compare, front, compare_front) -> Optional[Dict[str, object]]:
@@ -553,7 +599,7 @@ def run(
 ) -> Dict[str, object]:
     """Optimise, choose, evaluate on the held-out scenarios, write OUT; return calibration.json's content.
     The cluster as `cluster`, or as ClusterOptions' fields by keyword."""
-    from . import report
+    from . import html_report, report
 
     try:
         import pymoo  # noqa: F401 (refused before any task runs)
@@ -590,10 +636,15 @@ def run(
         "default_bad": default_bad,
         "cluster": cluster,
     }
-    _write_outputs(outdir, cal, r, compare, compare_front)
-    doc = _document(cal, r, _comparison(compare, front, compare_front), argv)
-    doc["wall_time_s"] = time.perf_counter() - t_start
-    report.write_json(doc, str(outdir / "calibration.json"))
+    # the set is written into a staging folder and moved into place together (cache/ stays)
+    with report.ResultSet(str(outdir), "calibrate") as rs:
+        stage = Path(rs.staging)
+        _write_outputs(stage, cal, r, compare, compare_front)
+        doc = _document(cal, r, _comparison(compare, front, compare_front), argv)
+        doc["wall_time_s"] = time.perf_counter() - t_start
+        report.write_json(doc, str(stage / "calibration.json"))
+        html_report.write(str(stage))
+        rs.commit()
     return doc
 
 

@@ -1,4 +1,4 @@
-"""Command line: dht-harness run | compare | params | ssp | study | calibrate | front (``dht-harness --help``).
+"""Command line: dht-harness run | compare | params | ssp | study | calibrate | front | report (``dht-harness --help``).
 
 Options follow FMPy's names where FMPy has them (``--start-time``, ``--stop-time``,
 ``--step-size``, ``--output-interval``, ``--output-variables``, ``--start-values``,
@@ -12,6 +12,7 @@ result file under its final name that is not complete.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import difflib
 import logging
 import math
@@ -470,11 +471,12 @@ def _log_categories(args, plant_md, ctrl_mds):
 def prepare(args, controllers: Sequence[str], labels: Optional[Sequence[str]] = None) -> Setup:
     """Check every input of a run before anything is simulated (UsageError and friends: exit status 2)."""
     from .cycle import load_cycle
-    from .master import model_description
+    from .master import check_roles, model_description
 
     plant = args.plant or find_fmu("plant")
     plant_md = model_description(plant, "plant")
     ctrl_mds = [model_description(c, "controller") for c in controllers]
+    check_roles(plant, plant_md, controllers, ctrl_mds)  # a controller given as the plant, or the reverse
     models = [md.modelName for md in ctrl_mds]
     labels = list(labels) if labels else _labels(models)
 
@@ -744,6 +746,22 @@ def _files_line(out: Path, files: Sequence[str]) -> str:
     return f"results in {out}: " + ", ".join(rel)
 
 
+def _html_report(folder) -> str:
+    """report.html of a result folder (the HTML page of :mod:`dht_harness.html_report`)."""
+    from . import html_report
+
+    return html_report.write(str(folder))
+
+
+def cmd_report(args) -> int:
+    from . import html_report
+
+    path = html_report.write(args.folder, args.output)
+    size = os.path.getsize(path)
+    print(f"report: {os.path.abspath(path)} ({size / 1e6:.1f} MB, {html_report.folder_kind(args.folder)})")
+    return 0
+
+
 def cmd_run(args) -> int:
     from . import report
 
@@ -752,10 +770,16 @@ def cmd_run(args) -> int:
     if not re.fullmatch(r"[^/\\\0]+", name) or name in (".", ".."):
         raise UsageError(f"--name {name!r}: must be a file name (no folder)")
     setup = prepare(args, [controller], [name])
-    o = run_one(setup, 0, name, args.quiet, event_figure=True)
-    m = o.doc
-    m["cycle"] = {"name": setup.cycle.name, "source": setup.cycle.source}
-    files = o.files + [report.write_json(m, str(setup.out / f"{name}.metrics.json"))]
+    # the run's files are written into a staging folder and moved into place together at the end
+    with report.ResultSet(str(setup.out), f"run {name}") as rs:
+        setup.out = Path(rs.staging)
+        o = run_one(setup, 0, name, args.quiet, event_figure=True)
+        m = o.doc
+        m["cycle"] = {"name": setup.cycle.name, "source": setup.cycle.source}
+        files = o.files + [report.write_json(m, str(setup.out / f"{name}.metrics.json"))]
+        files.append(_html_report(setup.out))
+        files = [rs.final_path(f) for f in files]
+        rs.commit()
     print(report.format_run_summary(name, m, o.res.elapsed_s))
     if m["paper_event"]:
         from .metrics import PAPER_EVENT_TIME_S
@@ -763,7 +787,7 @@ def cmd_run(args) -> int:
         print(f"  event nearest {PAPER_EVENT_TIME_S} s (the paper's): {report.format_event(m['paper_event'])}")
     for line in _log_lines(o):
         print(line)
-    print(_files_line(setup.out, files))
+    print(_files_line(Path(rs.final), files))
     return 0
 
 
@@ -855,10 +879,19 @@ def _summary_md(setup: Setup, prov: dict, doc: dict, text: str) -> str:
 
 def cmd_compare(args) -> int:
     from . import report
-    from .metrics import PAPER_EVENT_TIME_S
 
     controllers = args.controllers or [find_fmu("baseline"), find_fmu("coordinated")]
     setup = prepare(args, controllers)
+    with report.ResultSet(str(setup.out), "compare") as rs:
+        setup.out = Path(rs.staging)
+        return _compare(args, setup, controllers, rs)
+
+
+def _compare(args, setup: Setup, controllers: Sequence[str], rs) -> int:
+    """compare, its set written into the staging folder of ``rs`` and committed."""
+    from . import report
+    from .metrics import PAPER_EVENT_TIME_S
+
     n = len(controllers)
     if not args.quiet:
         for k, (label, c) in enumerate(zip(setup.labels, controllers), 1):
@@ -902,6 +935,9 @@ def cmd_compare(args) -> int:
     md = _summary_md(setup, prov, doc, text)
     files.append(report.write_text(md, str(setup.out / "summary.md")))
     files.append(report.write_json(doc, str(setup.out / "metrics.json")))
+    files.append(_html_report(setup.out))
+    files = [rs.final_path(f) for f in files]
+    rs.commit()
     print()
     print(text.replace("## ", ""))
     for o in outcomes:
@@ -909,7 +945,7 @@ def cmd_compare(args) -> int:
         if lines:
             print(f"\n{o.label}:" + "\n".join([""] + lines))
     print()
-    print(_files_line(setup.out, files))
+    print(_files_line(Path(rs.final), files))
     cosim = sum(o.res.elapsed_s for o in outcomes)
     print(f"wall time {time.perf_counter() - args.t0:.1f} s, of which co-simulation through FMPy {cosim:.1f} s")
     return 0
@@ -1035,9 +1071,18 @@ def _ssp_check(args, path, plant, controller, presets):
         )
 
     road = None
+    quiet = getattr(args, "quiet", False)
     for jacobi in (False, True):
+        label = f"{'Jacobi' if jacobi else 'Gauss-Seidel'} 0..{t_stop:g} s"
         r = simulate(
-            plant, controller, cycle.v_target, t_stop, plant_params=values, controller_params=ctrl_values, jacobi=jacobi
+            plant,
+            controller,
+            cycle.v_target,
+            t_stop,
+            plant_params=values,
+            controller_params=ctrl_values,
+            jacobi=jacobi,
+            progress=Progress(label, enabled=not quiet),
         )
         road = r.road_load
         add(
@@ -1048,7 +1093,11 @@ def _ssp_check(args, path, plant, controller, presets):
         )
     for t0 in [0.0] + [float(x) for x in (args.check_from or [])]:
         t = time.perf_counter()
+        if not quiet:  # simulate_ssp reports no progress: say what runs
+            print(f"==> fmpy.ssp.simulate_ssp {os.path.basename(path)} from {t0:g} to {t_stop:g} s", file=sys.stderr)
         res = ssp.simulate(path, cycle.v_target, t_stop, start_time=t0)
+        if not quiet:
+            print(f"    done in {time.perf_counter() - t:.1f} s", file=sys.stderr)
         add(f"fmpy.ssp.simulate_ssp from {t0:g} s", ssp.record_from_result(res), road, time.perf_counter() - t)
     print(
         f"\nEvent nearest {metrics.PAPER_EVENT_TIME_S} s, 0..{t_stop:g} s, {os.path.basename(controller)}"
@@ -1084,8 +1133,31 @@ def cmd_study(args) -> int:
         f"study {study.name}: {c['tasks']} task(s) on {study.engine}: {c['done']} run now, {c['cached']} "
         f"from the cache, {c['ok']} ok, {c['failed']} failed; {doc['wall_time_s']:.1f} s"
     )
-    print(f"results in {os.path.abspath(args.out)}: {doc['results']}, study.json, cache/")
+    print(f"results in {os.path.abspath(args.out)}: {doc['results']}, study.json, report.html, cache/")
+    if c["failed"]:
+        print(_failures_line(args.out, doc, c))
+    if c["tasks"] and not c["ok"]:
+        return 1
     return 0
+
+
+def _failures_line(out: str, doc: Mapping, counts: Mapping) -> str:
+    """The last line of a study with failed tasks: how many, and their messages by count."""
+    import csv
+
+    messages: Dict[str, int] = {}
+    path = os.path.join(out, doc["results"])
+    if path.endswith(".csv"):
+        with open(path, newline="") as fh:
+            for r in csv.DictReader(fh):
+                if r["status"] == "failed":
+                    m = (r.get("message") or "").strip().splitlines()
+                    # the same failure in several tasks: without the FMU's temporary folder in the text
+                    key = re.sub(r"\s*\(/[^)]*\)", "", m[0])[:160] if m else "(no message)"
+                    messages[key] = messages.get(key, 0) + 1
+    what = "every task failed" if not counts["ok"] else f"{counts['failed']} of {counts['tasks']} task(s) failed"
+    common = "; ".join(f"{n} x {m}" for m, n in sorted(messages.items(), key=lambda x: -x[1])[:3])
+    return f"dht-harness study: {what} (status failed in {doc['results']})" + (f": {common}" if common else "")
 
 
 def cmd_calibrate(args) -> int:
@@ -1130,7 +1202,10 @@ def cmd_calibrate(args) -> int:
             f"  compared front: {cf['front_points_dominated']} of its {cf['front_points']} non-dominated point(s) "
             f"dominated in (max |jerk|, slip work) by the calibration front"
         )
-    print(f"results in {os.path.abspath(args.out)}: front.csv, front.png, chosen.ssv, heldout.csv, calibration.json")
+    print(
+        f"results in {os.path.abspath(args.out)}: front.csv, candidates.csv, front.png, chosen.ssv, heldout.csv, "
+        "heldout.md, calibration.json, report.html, cache/"
+    )
     return 0
 
 
@@ -1138,52 +1213,73 @@ def cmd_front(args) -> int:
     from . import calibrate as cb
     from .report import md_table
 
-    pts = cb.study_points(args.results, args.aggregate, args.controller)
+    pts = cb.study_points(args.results, args.aggregate)
+    labels = list(dict.fromkeys(p[0] for p in pts))
+    if args.controller and args.controller not in labels:
+        raise UsageError(
+            f"--controller {args.controller!r}: no such controller in {args.results} (it has {', '.join(labels)})"
+        )
+    if args.controller:
+        pts = [p for p in pts if p[0] == args.controller]
     ok = [p for p in pts if p[4] == 0]
     if not ok:
         raise UsageError(f"{args.results}: no point without a failed task or an incomplete switch")
-    F = [p[3] for p in ok]
-    nd = sorted(cb.non_dominated([f[:2] for f in F]), key=lambda i: F[i][0])
     cal = cb.read_front_csv(args.calibration) if args.calibration else []
-    dom = cb.dominance_2d(cal, [F[i] for i in nd]) if cal else [None] * len(nd)
-    rows = [
-        [
-            ", ".join(f"{k} = {v:.4g}" for k, v in ok[i][2].items()) or f"sample {ok[i][1]}",
-            f"{F[i][0]:.2f}",
-            f"{F[i][1]:.0f}",
-            f"{F[i][2]:.2f}",
-            "" if d is None else ("yes" if d else "no"),
-        ]
-        for i, d in zip(nd, dom)
-    ]
-    print(
-        md_table(
+    # the non-dominated points of each controller
+    per: Dict[str, Tuple[list, list, list]] = {}
+    rows = []
+    for label in dict.fromkeys(p[0] for p in ok):
+        mine = [p for p in ok if p[0] == label]
+        F = [p[3] for p in mine]
+        nd = sorted(cb.non_dominated([f[:2] for f in F]), key=lambda i: F[i][0])
+        texts = [", ".join(f"{k} = {v:.4g}" for k, v in p[2].items()) or f"sample {p[1]}" for p in mine]
+        per[label] = (F, nd, texts)
+        dom = cb.dominance_2d(cal, [F[i] for i in nd]) if cal else [None] * len(nd)
+        rows += [
             [
-                "non-dominated point (jerk, slip work)",
-                f"max |jerk| [m/s^3] ({args.aggregate})",
-                "slip work [J]",
-                "switch time [s]",
-                "dominated by the calibration front",
-            ],
-            rows,
-        )
+                label,
+                texts[i],
+                f"{F[i][0]:.2f}",
+                f"{F[i][1]:.0f}",
+                f"{F[i][2]:.2f}",
+                "" if d is None else ("yes" if d else "no"),
+            ]
+            for i, d in zip(nd, dom)
+        ]
+    table = md_table(
+        [
+            "controller",
+            "non-dominated point (jerk, slip work)",
+            f"max |jerk| [m/s^3] ({args.aggregate})",
+            "slip work [J]",
+            "switch time [s]",
+            "dominated by the calibration front",
+        ],
+        rows,
     )
+    print(table)
     if cal:
+        n_dom = sum(r[-1] == "yes" for r in rows)
         print(
-            f"{sum(bool(d) for d in dom)} of {len(nd)} non-dominated point(s) of {args.results} are dominated in "
+            f"{n_dom} of {len(rows)} non-dominated point(s) of {args.results} are dominated in "
             f"(max |jerk|, slip work) by {args.calibration} ({len(cal)} point(s))"
         )
     if args.out:
+        from . import html_report, report
+
+        page = html_report.front_page(args.results, per, cal, args.calibration, table)
         cb.front_figure(
             args.out,
             cal,
             None,
             None,
-            F,
+            [p[3] for p in ok],
             compare_label=cb._compare_label(ok, args.results),
             label="calibration front" if cal else "",
+            groups=[p[0] for p in ok],
         )
-        print(f"figure: {os.path.abspath(args.out)}")
+        html = report.write_text(page, str(Path(args.out).with_suffix(".html")))
+        print(f"figure: {os.path.abspath(args.out)}; report: {os.path.abspath(html)}")
     return 0
 
 
@@ -1331,8 +1427,8 @@ def _cycle_opts(sp):
         "--step-size",
         type=float,
         metavar="H",
-        help=f"communication step [s] (default {STEP_DEFAULT_S:g}; the controllers take whole "
-        "multiples of their 10 ms sample)",
+        help=f"communication step [s] (default {STEP_DEFAULT_S:g}; the FMUs accept any step: a controller "
+        "runs every 10 ms sample due inside it, the plant integrates at 1 ms)",
     )
     g.add_argument(
         "--jacobi",
@@ -1609,8 +1705,25 @@ def _study_commands(command):
     fr.add_argument("--calibration", metavar="FRONT.csv", help="a calibration's front.csv")
     fr.add_argument("--aggregate", choices=("worst", "p95"), default="worst")
     fr.add_argument("--controller", metavar="LABEL", help="only this controller's rows")
-    fr.add_argument("--out", metavar="FIG.png", help="write the figure (png, svg or pdf)")
+    fr.add_argument(
+        "--out",
+        metavar="FIG.png",
+        help="write the figure (png, svg or pdf) and beside it FIG.html (the interactive page: every "
+        "controller's points and front, the calibration's front, the table)",
+    )
     fr.set_defaults(func=cmd_front)
+
+    rp = command(
+        "report",
+        help="write report.html for an existing result folder",
+        description="Write DIR/report.html (one self-contained page: the tables, the interactive figures, "
+        "the provenance, links to the files) for a folder of results of run, compare, study or "
+        "calibrate. A folder without results, or a result file that does not read, is refused "
+        "(exit 2) and nothing is written.",
+    )
+    rp.add_argument("folder", metavar="DIR", help="a result folder (--out of run, compare, study, calibrate)")
+    rp.add_argument("--output", metavar="HTML", help="write the page there instead of DIR/report.html")
+    rp.set_defaults(func=cmd_report)
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -1629,7 +1742,8 @@ def build_parser() -> argparse.ArgumentParser:
         "  dht-harness params dist/DhtPlant.fmu         every parameter with unit, start, min, max\n"
         "  dht-harness ssp --check 620 --plant-params ideal   write dist/DhtSystem.ssp, run it with FMPy\n\n"
         f"FMUs: --plant/--controller, else ${ENV_FMU_DIR}, ./dist, the checkout's dist/ or the package's "
-        "copy. Exit status: 0 done, 2 bad input or an FMU error, 130 interrupted.",
+        "copy. Exit status: 0 done, 1 a study whose every task failed, 2 bad input or an FMU error, "
+        "130 interrupted, 143 terminated.",
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
     p.add_argument("--version", action="version", version=f"%(prog)s {__version__}")
@@ -1699,6 +1813,11 @@ def main(argv: Optional[List[str]] = None) -> int:
     except KeyboardInterrupt:
         print("\ndht-harness: interrupted; results not complete were not written", file=sys.stderr)
         return 130
+    except BrokenPipeError:
+        # the reader of stdout went away (`dht-harness params | head`): nothing more to say
+        with contextlib.suppress(OSError):
+            os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 0
     except (CycleError, FmuError, UsageError, FileNotFoundError, OSError, ValueError) as e:
         if args.debug:
             raise

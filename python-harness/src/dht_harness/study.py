@@ -29,11 +29,13 @@ A specification::
     checkpoint_s = 585.0                   # optional: default 5 s before the window's start
 
     [samples]                              # optional: default one sample, nothing changed
-    method = "grid"                        # grid | random | lhs | table
+    method = "grid"                        # grid | random | lhs | table | morris | sobol
     [samples.parameters]
     "plant.m" = [1700.0, 1889.0, 2100.0]   # grid: values, or {min, max, n} (evenly spaced)
     # random / lhs: n = 16, seed = 1 under [samples], and {min = .., max = ..} per parameter
     # table: parameters = ["plant.m", "plant.mu_d"] and rows = [[1800.0, 0.11], ...] under [samples]
+    # morris: n trajectories (n * (k + 1) samples), levels = 4, seed; sobol: n a power of two
+    #   (n * (k + 2) samples), seed; ranges as for lhs; OUT/sensitivity.csv (dht_harness.sensitivity)
     "plant.J_e" = {factor = [0.8, 1.2]}    # a factor of the nominal value (random / lhs: the range;
                                            #   grid: the factors, e.g. [0.9, 1.0, 1.1])
     clutch_friction = {factor = [0.8, 1.2], sets = ["plant.mu_d", "plant.mu_s"]}   # one draw, several
@@ -89,6 +91,7 @@ client with this cache; :mod:`dht_harness.calibrate` runs its generations throug
 
 from __future__ import annotations
 
+import contextlib
 import csv
 import difflib
 import hashlib
@@ -114,7 +117,7 @@ log = logging.getLogger("dht_harness.study")
 
 #: bumped when a cached result's content changes
 CACHE_FORMAT = 2
-METHODS = ("grid", "random", "lhs", "table")
+METHODS = ("grid", "random", "lhs", "table", "morris", "sobol")
 MASTERS = ("gauss-seidel", "jacobi")
 ENGINES = ("auto", "native", "fmpy")
 #: the event metrics given as columns of results.csv
@@ -454,6 +457,8 @@ def _samples(where: str, s, plant_md, ctrl_mds) -> Tuple[str, List[Column], List
         "random": ("method", "parameters", "n", "seed"),
         "lhs": ("method", "parameters", "n", "seed"),
         "table": ("method", "parameters", "rows"),
+        "morris": ("method", "parameters", "n", "seed", "levels"),
+        "sobol": ("method", "parameters", "n", "seed"),
     }[method]
     _keys(f"{w} ({method})", s, allowed + ("link_copies",))
     names = _sample_names(w, method, s.get("parameters"))
@@ -469,7 +474,49 @@ def _samples(where: str, s, plant_md, ctrl_mds) -> Tuple[str, List[Column], List
     if method == "grid":
         axes = [_grid_axis(w, c, specs[c.name]) for c in cols]
         return method, cols, [dict(zip(names, combo)) for combo in itertools.product(*axes)]
+    if method in ("morris", "sobol"):
+        return method, cols, _sensitivity_samples(w, method, s, cols, specs, all_vars)
     return method, cols, _uniform_samples(w, method, s, cols, specs, all_vars)
+
+
+def sensitivity_design(study: Study):
+    """(factor names, ranges, options, SALib sample matrix) of a study with method morris or sobol."""
+    from . import sensitivity
+
+    s = study.doc["samples"]
+    w = f"SPEC {study.path}: samples"
+    opts = sensitivity.options(w, study.method, s)
+    ranges = [_range_of(w, study.method, c, s["parameters"][c.name]) for c in study.columns]
+    names = [c.name for c in study.columns]
+    return names, ranges, opts, sensitivity.sample(study.method, names, ranges, opts)
+
+
+def _range_of(w: str, method: str, c: Column, spec) -> Tuple[float, float]:
+    if c.kind == "factor":
+        return float(spec["factor"][0]), float(spec["factor"][1])
+    return float(spec["min"]), float(spec["max"])
+
+
+def _sensitivity_samples(w: str, method: str, s, cols: List[Column], specs, all_vars) -> List[Dict[str, object]]:
+    """morris / sobol: SALib's design over each column's range (seeded)."""
+    from . import sensitivity
+
+    try:
+        opts = sensitivity.options(w, method, s)
+        ranges = [_uniform_range(w, method, c, specs[c.name], all_vars[c.name]) for c in cols]
+        x = sensitivity.sample(method, [c.name for c in cols], ranges, opts)
+    except sensitivity.SensitivityError as e:
+        raise StudyError(str(e)) from None
+    out = []
+    for row in x:
+        smp = {}
+        for c, val in zip(cols, row):
+            val = float(val)
+            if c.kind == "value" and all(v.type in ("Integer", "Enumeration") for v in all_vars[c.name]):
+                val = int(round(val))
+            smp[c.name] = val
+        out.append(smp)
+    return out
 
 
 def _sample_names(w: str, method: str, params) -> List[str]:
@@ -598,7 +645,7 @@ def load(path: str, engine_override: Optional[str] = None, extra_keys: Sequence[
     """Read, expand and check a specification (StudyError on anything wrong); ``extra_keys``: further
     top-level keys the caller reads from ``Study.doc`` (the calibration's)."""
     from . import vehicle
-    from .master import FmuError, model_description
+    from .master import FmuError, check_roles, model_description
 
     p = Path(path)
     where = f"SPEC {path}"
@@ -631,6 +678,7 @@ def load(path: str, engine_override: Optional[str] = None, extra_keys: Sequence[
         ]
         plant_md = model_description(plant, "plant")
         ctrl_mds = [model_description(c, "controller") for c in controllers]
+        check_roles(plant, plant_md, controllers, ctrl_mds)
     except FmuError as e:
         raise StudyError(f"{where}: {e}") from None
     except UsageError as e:
@@ -1228,6 +1276,8 @@ def result_values(study: Study, t: Task, r: Mapping[str, object], cached: bool) 
         ev, which = r["events"][0], "first"
     if ev is None:
         which = ""
+    else:
+        ev = _tidy_times(ev)
     summ = r.get("summary") or {}
     drive = r.get("drive") or {}
     classes = drive.get("classes") or {}
@@ -1251,7 +1301,7 @@ def result_values(study: Study, t: Task, r: Mapping[str, object], cached: bool) 
         "event": which,
         "events": len(r.get("events") or []),
         **{f"event_{c}": (ev or {}).get(c) for c in EVENT_COLUMNS},
-        **{f"worst_{k}": (summ.get(k) or {}).get("worst") for k in WORST_KEYS},
+        **{f"worst_{k}": _tidy_times({k: (summ.get(k) or {}).get("worst")})[k] for k in WORST_KEYS},
         **{f"drive_{k}": drive.get(k) for k in DRIVE_COLUMNS},
         **{
             f"drive_{c}_{k}": (classes.get(c) or {}).get(k) if drive else None
@@ -1261,12 +1311,25 @@ def result_values(study: Study, t: Task, r: Mapping[str, object], cached: bool) 
         "engine_stalls": r.get("engine_stalls"),
         "wall_s": r.get("wall_s"),
         "start_values_json": json.dumps({"plant": t.plant_values, "controller": t.controller_values}, sort_keys=True),
-        "events_json": json.dumps(_clean(r.get("events") or [])),
+        "events_json": json.dumps(_clean([_tidy_times(e) for e in r.get("events") or []])),
     }
     for k, v in row.items():
         if isinstance(v, float) and not math.isfinite(v):
             row[k] = None
     return row
+
+
+#: the time-valued keys of an event [s], written to the nanosecond (a difference of two times of the record,
+#: 607.85 - 606.84, is 1.009999999999991 in floating point: written 1.01)
+TIME_KEYS = ("t_start", "t_end", "switch_time_s", "t_max_abs_jerk")
+
+
+def _tidy_times(ev: Mapping[str, object]) -> Dict[str, object]:
+    out = dict(ev)
+    for k in TIME_KEYS:
+        if isinstance(out.get(k), float) and math.isfinite(out[k]):
+            out[k] = round(out[k], 9)
+    return out
 
 
 def result_row(study: Study, t: Task, r: Mapping[str, object], cached: bool) -> Dict[str, str]:
@@ -1395,15 +1458,34 @@ def connect(
             raise StudyError(f"--scheduler {scheduler}: cannot reach the scheduler ({e})".replace("\n", " ")) from None
         return client, None
     n = workers or os.cpu_count() or 1
-    cluster = LocalCluster(
-        n_workers=n,
-        threads_per_worker=1,
-        processes=True,
-        host="127.0.0.1",
-        dashboard_address=dashboard_address,
-        silence_logs=logging.ERROR,
-    )
+    # the worker processes start with SIGINT ignored (inherited): Ctrl-C in a terminal reaches the whole
+    # process group, and only this process acts on it (it closes the cluster); the workers would each
+    # print a traceback
+    with _sigint_ignored():
+        cluster = LocalCluster(
+            n_workers=n,
+            threads_per_worker=1,
+            processes=True,
+            host="127.0.0.1",
+            dashboard_address=dashboard_address,
+            silence_logs=logging.ERROR,
+        )
     return Client(cluster), cluster
+
+
+@contextlib.contextmanager
+def _sigint_ignored():
+    import signal
+
+    try:
+        old = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    except ValueError:  # not the main thread
+        old = None
+    try:
+        yield
+    finally:
+        if old is not None:
+            signal.signal(signal.SIGINT, old)
 
 
 class Counter:
@@ -1533,6 +1615,8 @@ class Runner:
         return results, from_cache, done, failed
 
     def close(self):
+        # the shutdown's own warnings (a worker killed after an interrupted task) are no news to the user
+        logging.getLogger("distributed").setLevel(logging.ERROR)
         if self.client is not None:
             self.client.close()
         if self.cluster is not None:
@@ -1593,7 +1677,20 @@ def run(
     rows = [result_values(study, t, results[t.key], t.key in from_cache) for t in study.tasks]
     failed_total = sum(1 for t in study.tasks if results[t.key]["status"] == "failed")
     n_cached = sum(1 for t in study.tasks if t.key in from_cache)
-    path = write_results(study, rows, outdir, fmt)
+    # the set (results, study.json, report.html) is written into a staging folder and moved into place
+    # together; cache/ stays where it is (one file per task, each written whole)
+    with report.ResultSet(str(outdir), "study") as rs:
+        doc = _write_set(study, Path(rs.staging), rows, runner, argv, fmt, t_start, (done, failed_total, n_cached))
+        rs.commit()
+    return doc
+
+
+def _write_set(study: Study, stage: Path, rows, runner, argv, fmt: str, t_start: float, counts) -> Dict[str, object]:
+    """results.csv (or .parquet), study.json and report.html of a study into the folder ``stage``."""
+    from . import html_report, report
+
+    done, failed_total, n_cached = counts
+    path = write_results(study, rows, stage, fmt)
     doc = {
         "provenance": provenance_of(study, runner.info, argv),
         "counts": {
@@ -1611,7 +1708,14 @@ def run(
         "columns": [c.record() for c in study.columns],
         "link_copies": study.link_copies,
         "samples": study.samples,
-        "results": os.path.relpath(path, outdir),
+        "results": os.path.relpath(path, stage),
     }
-    report.write_json(doc, str(outdir / "study.json"))
+    if study.method in ("morris", "sobol"):
+        from . import sensitivity
+
+        names, ranges, opts, x = sensitivity_design(study)
+        doc["sensitivity"] = sensitivity.analyze(study.method, names, ranges, opts, x, rows)
+        sensitivity.write_csv(doc["sensitivity"], str(stage / "sensitivity.csv"))
+    report.write_json(doc, str(stage / "study.json"))
+    html_report.write(str(stage))
     return doc
