@@ -9,7 +9,7 @@
 DHT_VENV="${DHT_VENV:-.venv}"
 if [[ -z "${PYTHON:-}" ]]; then
     # present? (found without importing them: importing FMPy, SciPy and pytest takes a second)
-    if ! "$DHT_VENV/bin/python" -c 'import importlib.util as u, sys; sys.exit(any(u.find_spec(m) is None for m in ("dht_harness", "dht_eval", "fmpy", "pytest", "ruff", "distributed", "pymoo", "maturin")))' >/dev/null 2>&1; then
+    if ! "$DHT_VENV/bin/python" -c 'import importlib.util as u, sys; sys.exit(any(u.find_spec(m) is None for m in ("dht_harness", "dht_eval", "fmpy", "pytest", "ruff", "distributed", "pymoo", "maturin", "plotly", "SALib", "selenium")))' >/dev/null 2>&1; then
         echo "==> setting up the Python harness in $DHT_VENV"
         [[ -x "$DHT_VENV/bin/python" ]] || "${PYTHON_BOOTSTRAP:-python3}" -m venv "$DHT_VENV"
         "$DHT_VENV/bin/python" -m pip install --disable-pip-version-check --quiet --upgrade pip setuptools wheel 'maturin>=1.13,<2'
