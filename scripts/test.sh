@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The project's test command (README and .ci/run call this script):
-#   0. install the missing system packages (scripts/system-packages.sh),
+#   0. name the missing system packages (scripts/system-packages.sh; it
+#      installs none, .ci/run does),
 #   1. build the release cdylibs and package dist/*.fmu,
 #   2. check the committed modelDescription/ copies against the code, the
 #      formatting of the Rust sources (cargo fmt --all --check) and the lints
@@ -21,8 +22,12 @@
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
-# the missing system packages (libclang-dev, valgrind, python3-venv, chromium, ...), installed with apt-get
+# the system packages the tests need (scripts/system-packages.sh); this
+# script installs none: .ci/run does, elsewhere install what it names
 source scripts/system-packages.sh
+if ((${#DHT_MISSING_PACKAGES[@]})); then
+    echo "==> warning: missing system packages: ${DHT_MISSING_PACKAGES[*]} (sudo apt-get install ${DHT_MISSING_PACKAGES[*]}); the steps that need them fail or skip, each saying why" >&2
+fi
 source scripts/setup-venv.sh
 
 step() { printf '\n==> %s\n' "$*"; }

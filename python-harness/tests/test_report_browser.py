@@ -2,8 +2,8 @@
 calibration, and finds no console error, the tables, every figure drawn at a non-zero size and a
 screenshot that is not blank.
 
-Needs Debian's chromium and chromium-driver (installed by scripts/system-packages.sh) and selenium (the
-test extras). Without Chromium the tests skip with that message, except where CI or DHT_REQUIRE_BROWSER is
+Needs Debian's chromium and chromium-driver (.ci/run installs them; scripts/system-packages.sh names
+them when missing) and selenium (the test extras). Without Chromium the tests skip with that message, except where CI or DHT_REQUIRE_BROWSER is
 set: there they fail. DHT_SCREENSHOTS=DIR writes the screenshots there as report-<kind>.png (the README's
 docs/img/ figures: scripts/readme-figures.sh).
 
