@@ -3,9 +3,9 @@ calibration, and finds no console error, the tables, every figure drawn at a non
 screenshot that is not blank.
 
 Needs Debian's chromium and chromium-driver (.ci/run installs them; scripts/system-packages.sh names
-them when missing) and selenium (the test extras). Without Chromium the tests skip with that message, except where CI or DHT_REQUIRE_BROWSER is
-set: there they fail. DHT_SCREENSHOTS=DIR writes the screenshots there as report-<kind>.png (the README's
-docs/img/ figures: scripts/readme-figures.sh).
+them when missing) and selenium (the test extras). Without Chromium the tests skip with that message,
+except where CI or DHT_REQUIRE_BROWSER is set: there they fail. DHT_SCREENSHOTS=DIR writes the
+screenshots there as report-<kind>.png (the README's docs/img/ figures: scripts/readme-figures.sh).
 
 The run and compare use the stand-in FMUs (tests/mock_fmu); the study and the calibration the FMUs in
 dist/ (skipped when absent, failed with DHT_REQUIRE_FMUS=1).
