@@ -359,19 +359,21 @@ pub unsafe fn get_string<M: FmuModel>(c: fmi2Component, vr: *const fmi2ValueRefe
 /// variable), like an unknown or mistyped value reference.
 pub unsafe fn set_string<M: FmuModel>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2String) -> fmi2Status {
     let f = FmiFn::SetString;
-    with_values::<M>(c, f, vr, nvr, value.is_null(), |inst, vrs| {
-        let texts: Vec<Result<&str, String>> = slice(value, nvr)
-            .iter()
-            .map(|&p| {
-                if p.is_null() {
-                    Err("the string is a null pointer".to_string())
-                } else {
-                    CStr::from_ptr(p).to_str().map_err(|_| "the string is not UTF-8".to_string())
-                }
-            })
-            .collect();
-        inst.set_strings(vrs, &texts)
-    })
+    with_values::<M>(c, f, vr, nvr, value.is_null(), |inst, vrs| inst.set_strings(vrs, &texts(slice(value, nvr))))
+}
+
+/// The C strings of an fmi2SetString / fmi3SetString call as text, each a
+/// refusal message where it is a null pointer or not UTF-8.
+pub(crate) unsafe fn texts<'a>(ptrs: &[*const std::ffi::c_char]) -> Vec<Result<&'a str, String>> {
+    ptrs.iter()
+        .map(|&p| {
+            if p.is_null() {
+                Err("the string is a null pointer".to_string())
+            } else {
+                CStr::from_ptr(p).to_str().map_err(|_| "the string is not UTF-8".to_string())
+            }
+        })
+        .collect()
 }
 
 // ---------------------------------------------------------------------------

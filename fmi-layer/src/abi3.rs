@@ -21,7 +21,7 @@
 
 #![allow(clippy::missing_safety_doc, clippy::too_many_arguments)]
 
-use crate::abi::{guarded, instance_ptr, null_arg, slice, slice_mut, with_instance};
+use crate::abi::{guarded, instance_ptr, null_arg, slice, slice_mut, texts, with_instance};
 use crate::ffi::{fmi2Boolean, FMI2_FALSE, FMI2_TRUE};
 use crate::ffi3::*;
 use crate::instance::{emit_raw, Abi, Instance, LogFn, Logger};
@@ -234,19 +234,7 @@ pub unsafe fn get_string<M: FmuModel>(c: fmi3Instance, vr: *const fmi3ValueRefer
 }
 
 pub unsafe fn set_string<M: FmuModel>(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *const fmi3String, n: usize) -> fmi3Status {
-    with_values3::<M>(c, FmiFn::SetString, vr, nvr, values.is_null(), n, |inst, vrs| {
-        let texts: Vec<Result<&str, String>> = slice(values, nvr)
-            .iter()
-            .map(|&p| {
-                if p.is_null() {
-                    Err("the string is a null pointer".to_string())
-                } else {
-                    CStr::from_ptr(p).to_str().map_err(|_| "the string is not UTF-8".to_string())
-                }
-            })
-            .collect();
-        inst.set_strings(vrs, &texts)
-    })
+    with_values3::<M>(c, FmiFn::SetString, vr, nvr, values.is_null(), n, |inst, vrs| inst.set_strings(vrs, &texts(slice(values, nvr))))
 }
 
 /// fmi3Get*/fmi3Set* of a type the FMU has no variable of (Float32, the

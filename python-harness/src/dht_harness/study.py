@@ -497,16 +497,9 @@ def _range_of(w: str, method: str, c: Column, spec) -> Tuple[float, float]:
     return float(spec["min"]), float(spec["max"])
 
 
-def _sensitivity_samples(w: str, method: str, s, cols: List[Column], specs, all_vars) -> List[Dict[str, object]]:
-    """morris / sobol: SALib's design over each column's range (seeded)."""
-    from . import sensitivity
-
-    try:
-        opts = sensitivity.options(w, method, s)
-        ranges = [_uniform_range(w, method, c, specs[c.name], all_vars[c.name]) for c in cols]
-        x = sensitivity.sample(method, [c.name for c in cols], ranges, opts)
-    except sensitivity.SensitivityError as e:
-        raise StudyError(str(e)) from None
+def _rows_to_samples(x, cols: List[Column], all_vars) -> List[Dict[str, object]]:
+    """One sample per row of the design `x`: column name to value, rounded where every variable the column sets
+    is an Integer or Enumeration."""
     out = []
     for row in x:
         smp = {}
@@ -517,6 +510,19 @@ def _sensitivity_samples(w: str, method: str, s, cols: List[Column], specs, all_
             smp[c.name] = val
         out.append(smp)
     return out
+
+
+def _sensitivity_samples(w: str, method: str, s, cols: List[Column], specs, all_vars) -> List[Dict[str, object]]:
+    """morris / sobol: SALib's design over each column's range (seeded)."""
+    from . import sensitivity
+
+    try:
+        opts = sensitivity.options(w, method, s)
+        ranges = [_uniform_range(w, method, c, specs[c.name], all_vars[c.name]) for c in cols]
+        x = sensitivity.sample(method, [c.name for c in cols], ranges, opts)
+    except sensitivity.SensitivityError as e:
+        raise StudyError(str(e)) from None
+    return _rows_to_samples(x, cols, all_vars)
 
 
 def _sample_names(w: str, method: str, params) -> List[str]:
@@ -623,16 +629,7 @@ def _uniform_samples(w: str, method: str, s, cols: List[Column], specs, all_vars
 
         u = qmc.LatinHypercube(d=len(cols), seed=seed).random(n)
     x = np.asarray(lo) + u * (np.asarray(hi) - np.asarray(lo))
-    out = []
-    for row in x:
-        smp = {}
-        for c, val in zip(cols, row):
-            val = float(val)
-            if c.kind == "value" and all(v.type in ("Integer", "Enumeration") for v in all_vars[c.name]):
-                val = int(round(val))
-            smp[c.name] = val
-        out.append(smp)
-    return out
+    return _rows_to_samples(x, cols, all_vars)
 
 
 def _labels(mds) -> List[str]:
