@@ -96,10 +96,14 @@ where
     plant.initialize(0.0, &mut NoLog).unwrap();
     let n = (t_end / H).round() as usize;
     let mut log = Vec::with_capacity(n + 1);
+    // the communication points as the masters step (dht-master, FMPy:
+    // t_k = t_(k-1) + h); v_target and the record on the nominal times
+    // (k h rounded to 1 ns, as the masters sample the trace)
+    let mut t = 0.0;
     for k in 0..n {
-        let t = k as f64 * H;
+        let t_nominal = ((k as f64 * H) * 1e9).round_ties_even() / 1e9;
         let y = plant.y;
-        ctrl.u.v_target = trace.v_target(t);
+        ctrl.u.v_target = trace.v_target(t_nominal);
         ctrl.u.bus = y.meas.bus;
         ctrl.u.alive = y.alive;
         if k == 0 {
@@ -113,7 +117,7 @@ where
         let cp = if master == Master::Jacobi { c_prev } else { c };
         plant.u = cp.cmd;
         log.push(Rec {
-            t,
+            t: t_nominal,
             mode: c.mode,
             v: y.v_veh,
             v_target: ctrl.u.v_target,
@@ -142,6 +146,7 @@ where
             e_losses: y.energy.losses(),
         });
         plant.do_step(t, H, &mut NoLog).unwrap();
+        t += H;
     }
     log
 }
