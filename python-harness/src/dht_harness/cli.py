@@ -1133,7 +1133,7 @@ def cmd_study(args) -> int:
         f"study {study.name}: {c['tasks']} task(s) on {study.engine}: {c['done']} run now, {c['cached']} "
         f"from the cache, {c['ok']} ok, {c['failed']} failed; {doc['wall_time_s']:.1f} s"
     )
-    print(f"results in {os.path.abspath(args.out)}: {doc['results']}, study.json, report.html, cache/")
+    print(f"results in {os.path.abspath(args.out)}: {doc['results']}, summary.md, study.json, report.html, cache/")
     if c["failed"]:
         print(_failures_line(args.out, doc, c))
     if c["tasks"] and not c["ok"]:

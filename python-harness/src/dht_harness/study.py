@@ -23,6 +23,8 @@ A specification::
     cycle = "wltc"                         # "wltc" (default) or a trace CSV (time_s, speed_kmh)
     window = "590:620"                     # T0:T1 (simulated from 0, evaluated T0..T1); default the whole cycle
     plant_params = "realistic"             # optional: preset name or SSV file (--plant-params)
+    controller_params = "DhtCoordinatedController-paper"   # optional: a profile (--controller-params) of
+                                           #   every controller of the study
     extra_cmd_delay_s = [0.0, 0.01]        # added to the plant's t_cmd_delay; a list gives one scenario each
     master = "gauss-seidel"                # or "jacobi"; a list gives one scenario each
     start = "checkpoint"                   # optional, with a window: "t0" (default) or "checkpoint"
@@ -110,7 +112,7 @@ from typing import Dict, List, Mapping, Optional, Sequence, Tuple
 
 import numpy as np
 
-from . import __version__
+from . import __version__, tables
 from .cli import FMU_FILES, STEP_DEFAULT_S, UsageError, find_fmu, parse_window
 
 log = logging.getLogger("dht_harness.study")
@@ -166,6 +168,8 @@ class Scenario:
     master: str
     start: Optional[str] = None  # "t0" or "checkpoint" (None: t0, unless a calibration chooses)
     checkpoint_s: Optional[float] = None  # None: CHECKPOINT_BEFORE_S before the window's start
+    controller_params: Optional[str] = None  # the profile name or file as given
+    controller_presets: List[object] = field(default_factory=list)  # ssv.Preset per controller, or empty
 
     @property
     def replay(self) -> bool:
@@ -189,6 +193,8 @@ class Scenario:
             "master": self.master,
             "start": self.start or "t0",
             "checkpoint_s": self.checkpoint_time,
+            "controller_params": self.controller_params,
+            "controller_params_sha256": self.controller_presets[0].sha256 if self.controller_presets else None,
         }
 
 
@@ -232,6 +238,7 @@ class Study:
     timeout_s: Optional[float] = None  # a native task's limit [s] (None: native.TIMEOUT_DEFAULT_S)
     plant_md: object = None
     ctrl_mds: List[object] = field(default_factory=list)
+    summary: tables.Summary = field(default_factory=tables.Summary)  # the [summary] table: OUT/summary.md
 
 
 def _keys(where: str, table: Mapping, allowed: Sequence[str]):
@@ -337,7 +344,23 @@ def _start(w: str, s: Mapping, window, cycle) -> Tuple[Optional[str], Optional[f
     return start, cp
 
 
-def _scenarios(where: str, base: Path, items, plant_md) -> List[Scenario]:
+def _controller_presets(w: str, base: Path, s: Mapping, ctrl_mds) -> Tuple[Optional[str], List[object]]:
+    """A scenario's controller profile (name or file as given) and its values, checked against each
+    controller of the study (every one must have all its parameters)."""
+    from . import ssv
+
+    cp = s.get("controller_params")
+    if cp is None:
+        return None, []
+    cp = _str(f"{w}: controller_params", cp)
+    given = _file(base, cp)
+    try:
+        return cp, [ssv.load_controller(given if os.path.isfile(given) else cp, md) for md in ctrl_mds]
+    except ssv.PresetError as e:
+        raise StudyError(f"{w}: controller_params: {str(e).replace('--controller-params ', '')}") from None
+
+
+def _scenarios(where: str, base: Path, items, plant_md, ctrl_mds) -> List[Scenario]:
     from . import ssv
     from .cycle import load_cycle
 
@@ -349,7 +372,21 @@ def _scenarios(where: str, base: Path, items, plant_md) -> List[Scenario]:
     cycles: Dict[Optional[str], object] = {}
     for k, s in enumerate(items, 1):
         w = f"{where}: scenario {k}"
-        _keys(w, s, ("name", "cycle", "window", "plant_params", "extra_cmd_delay_s", "master", "start", "checkpoint_s"))
+        _keys(
+            w,
+            s,
+            (
+                "name",
+                "cycle",
+                "window",
+                "plant_params",
+                "controller_params",
+                "extra_cmd_delay_s",
+                "master",
+                "start",
+                "checkpoint_s",
+            ),
+        )
         name = _str(f"{w}: name", s["name"]) if "name" in s else f"scenario{k}"
         c = s.get("cycle", "wltc")
         c = None if _str(f"{w}: cycle", c).lower() == "wltc" else _file(base, c)
@@ -380,6 +417,7 @@ def _scenarios(where: str, base: Path, items, plant_md) -> List[Scenario]:
                 preset = ssv.load(given if os.path.isfile(given) else pp, plant_md)
             except ssv.PresetError as e:
                 raise StudyError(f"{w}: plant_params: {e}") from None
+        cparams, cpresets = _controller_presets(w, base, s, ctrl_mds)
         delays = s.get("extra_cmd_delay_s", 0.0)
         delays = delays if isinstance(delays, list) else [delays]
         masters = s.get("master", "gauss-seidel")
@@ -392,7 +430,7 @@ def _scenarios(where: str, base: Path, items, plant_md) -> List[Scenario]:
         for d, m in itertools.product(delays, masters):
             d = _number(f"{w}: extra_cmd_delay_s", d)
             suffix = (f"+{d * 1000:g}ms" if len(delays) > 1 else "") + (f"-{m}" if len(masters) > 1 else "")
-            out.append(Scenario(name + suffix, c, cycle, window, pp, preset, d, m, start, cp))
+            out.append(Scenario(name + suffix, c, cycle, window, pp, preset, d, m, start, cp, cparams, cpresets))
     return out
 
 
@@ -653,7 +691,8 @@ def load(path: str, engine_override: Optional[str] = None, extra_keys: Sequence[
     _keys(
         where,
         doc,
-        ("name", "description", "plant", "controllers", "engine", "scenarios", "samples") + tuple(extra_keys),
+        ("name", "description", "plant", "controllers", "engine", "scenarios", "samples", "summary")
+        + tuple(extra_keys),
     )
     base = p.resolve().parent
     for k in ("name", "description"):
@@ -680,12 +719,16 @@ def load(path: str, engine_override: Optional[str] = None, extra_keys: Sequence[
         raise StudyError(f"{where}: {e}") from None
     except UsageError as e:
         raise StudyError(f"{where}: {str(e).splitlines()[0]}") from None
-    scenarios = _scenarios(where, base, doc.get("scenarios"), plant_md)
+    scenarios = _scenarios(where, base, doc.get("scenarios"), plant_md, ctrl_mds)
     method, columns, samples = _samples(where, doc.get("samples"), plant_md, ctrl_mds)
     link = (doc.get("samples") or {}).get("link_copies", True)
     if not isinstance(link, bool):
         raise StudyError(f"{where}: samples: link_copies = {link!r}: give true or false")
     engine = _engine(where, doc.get("engine", "auto"), engine_override)
+    try:
+        summary = tables.parse(where, doc.get("summary"), len(samples), _labels(ctrl_mds))
+    except tables.SummaryError as e:
+        raise StudyError(str(e)) from None
     study = Study(
         path=str(p.resolve()),
         sha256=hashlib.sha256(raw).hexdigest(),
@@ -704,6 +747,7 @@ def load(path: str, engine_override: Optional[str] = None, extra_keys: Sequence[
         link_copies=link,
         engine=engine[0],
         master_binary=engine[1],
+        summary=summary,
     )
     if engine[2]:
         study.warnings.append(engine[2])
@@ -779,7 +823,9 @@ def add_tasks(
             float(base.get("t_cmd_delay", pvars["t_cmd_delay"].start)) + sc.extra_cmd_delay_s,
         )
     for ci, md in enumerate(ctrl_mds):
-        cv = {}
+        # the scenario's profile, then the copies of the plant's values, then the sampled values
+        profile = dict(sc.controller_presets[ci].values) if sc.controller_presets else {}
+        cv = dict(profile)
         for nm, v in vehicle.controller_values(plant_values if study.link_copies else base, plant_md, md).items():
             cv[nm] = _checked(f"{w}: {study.labels[ci]}'s {nm} (the copy of the plant's value)", cvars[ci][nm], v)
         cv.update(ctrl_set[ci])
@@ -787,10 +833,13 @@ def add_tasks(
             cv[nm] = _checked(f"{w}: controller.{nm} of {study.labels[ci]}", cvars[ci][nm], v)
         t = Task(len(into), ci, si, ki, plant_values, cv)
         if sc.replay:
-            base_ctrl = {
-                nm: _checked(f"{w}: {study.labels[ci]}'s {nm}", cvars[ci][nm], v)
-                for nm, v in vehicle.controller_values(base, plant_md, md).items()
-            }
+            base_ctrl = dict(profile)
+            base_ctrl.update(
+                {
+                    nm: _checked(f"{w}: {study.labels[ci]}'s {nm}", cvars[ci][nm], v)
+                    for nm, v in vehicle.controller_values(base, plant_md, md).items()
+                }
+            )
             tune_p = {k: v for k, v in plant_values.items() if k not in base_plant or base_plant[k] != v}
             tune_c = {k: v for k, v in cv.items() if k not in base_ctrl or base_ctrl[k] != v}
             tunable = all(pvars[k].variability == "tunable" for k in tune_p) and all(
@@ -1706,6 +1755,7 @@ def _write_set(study: Study, stage: Path, rows, runner, argv, fmt: str, t_start:
         "link_copies": study.link_copies,
         "samples": study.samples,
         "results": os.path.relpath(path, stage),
+        "summary": {**study.summary.record(), "file": "summary.md"},
     }
     if study.method in ("morris", "sobol"):
         from . import sensitivity
@@ -1713,6 +1763,8 @@ def _write_set(study: Study, stage: Path, rows, runner, argv, fmt: str, t_start:
         names, ranges, opts, x = sensitivity_design(study)
         doc["sensitivity"] = sensitivity.analyze(study.method, names, ranges, opts, x, rows)
         sensitivity.write_csv(doc["sensitivity"], str(stage / "sensitivity.csv"))
+    with report.atomic_open(str(stage / "summary.md")) as fh:
+        fh.write(tables.markdown(study, study.summary, rows))
     report.write_json(doc, str(stage / "study.json"))
     html_report.write(str(stage))
     return doc
