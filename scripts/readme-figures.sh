@@ -10,11 +10,10 @@
 #      DhtCoordinatedController_overview.png to docs/img/;
 #   2. dht-harness ssp --check 620 --check-from 590: its table goes between
 #      the markers of python-harness/README.md;
-#   3. the report tests of the controller crate (both presets, both profiles,
-#      damping on and off, extra command delay) and the Monte-Carlo
-#      (target/release/dht-montecarlo --runs 200): each table goes between
-#      the README's markers of the same key, and the Monte-Carlo's tables
-#      between those of master/MONTECARLO.md;
+#   3. the figure studies on dht-harness study (the packaged FMUs, native engine):
+#      studies/{presets,profiles,latency,damping}.toml and the Monte-Carlo
+#      studies/montecarlo-wltc.toml (400 whole-cycle runs); each study's
+#      OUT/summary.md goes between the README's markers of the same key;
 #   4. studies/sensitivity.toml (Morris, 200 tasks): the ranking of the
 #      factors for jerk and slip work per controller goes between the
 #      README's markers of the key "sensitivity";
@@ -31,16 +30,11 @@ ssp_table="$("$PYTHON" -m dht_harness -q ssp --out "${TMPDIR:-/tmp}/dht-readme-f
     --check 620 --check-from 590 | sed -n '/^|/,$p')"
 cp results/plots/paper_event_comparison.png results/plots/DhtCoordinatedController_overview.png docs/img/
 
-report() { cargo test --release -p dht-controller --test closed_loop -- --nocapture --test-threads 1 "$@"; }
 report_dir="$(mktemp -d)"
 trap 'rm -rf "$report_dir"' EXIT
-report --ignored --exact preset_report >"$report_dir/preset_report"
-report --ignored --exact profile_report >"$report_dir/profile_report"
-report --ignored --exact damping_report >"$report_dir/damping_report"
-report --exact coordinated_ahead_under_extra_command_delay >"$report_dir/delay_sweep"
-cargo build --release -p dht-master
-target="${CARGO_TARGET_DIR:-target}"
-"$target/release/dht-montecarlo" --runs 200 --seed 2026 --out "$report_dir/montecarlo.json" -q >"$report_dir/montecarlo"
+for study in presets profiles latency damping montecarlo-wltc; do
+    "$PYTHON" -m dht_harness -q study "studies/$study.toml" --out "$report_dir/$study"
+done
 
 "$PYTHON" -m dht_harness -q study studies/sensitivity.toml --out results/sensitivity
 DHT_SCREENSHOTS=docs/img DHT_REQUIRE_BROWSER=1 "$PYTHON" -m pytest -q python-harness/tests/test_report_browser.py
@@ -69,21 +63,6 @@ def splice(path, generated, key=""):
         fh.write(text)
     print(f"updated {path} ({key or 'first block'})")
 
-def tables(path):
-    """The Markdown tables of a command's output (runs of lines starting with |)."""
-    out, cur = [], []
-    for line in open(path).read().splitlines():
-        if line.startswith("|"):
-            cur.append(line)
-        elif cur:
-            out.append("\n".join(cur))
-            cur = []
-    if cur:
-        out.append("\n".join(cur))
-    if not out:
-        raise SystemExit(f"{path}: no table in the output")
-    return out
-
 s = sections(open("results/summary.md").read())
 paper = next(v for k, v in s.items() if k.startswith("The paper's"))
 whole = next(v for k, v in s.items() if k.startswith("Whole cycle"))
@@ -94,11 +73,9 @@ drive = next(v for k, v in s.items() if k.startswith("Whole drive"))
 splice("README.md", drive, "whole drive")
 splice("python-harness/README.md", os.environ["SSP_TABLE"])
 rd = os.environ["REPORT_DIR"]
-for key in ("preset_report", "profile_report", "damping_report", "delay_sweep"):
-    splice("README.md", tables(os.path.join(rd, key))[0], key)
-mc = tables(os.path.join(rd, "montecarlo"))
-splice("README.md", "\n\n".join(mc), "montecarlo")
-splice("master/MONTECARLO.md", "\n\n".join(mc), "montecarlo")
+for study in ("presets", "profiles", "latency", "damping", "montecarlo-wltc"):
+    with open(os.path.join(rd, study, "summary.md")) as fh:
+        splice("README.md", fh.read(), study)
 import json
 from dht_harness.sensitivity import ranking_markdown
 with open("results/sensitivity/study.json") as fh:

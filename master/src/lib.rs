@@ -147,24 +147,3 @@ pub fn default_path(rel: &str) -> PathBuf {
         p
     }
 }
-
-/// The start values of the plant preset `name` (`ideal` or `realistic`,
-/// owned by the plant crate), as plant parameter overrides.
-pub fn plant_preset(name: &str) -> Result<Vec<(String, cosim::ParamValue)>, String> {
-    use dht_plant::presets::{presets, ParamValue as P};
-    let all = presets();
-    let known: Vec<&str> = all.iter().map(|p| p.name).collect();
-    let preset = all.iter().find(|p| p.name == name).ok_or_else(|| format!("unknown plant preset {name:?} (known: {})", known.join(", ")))?;
-    Ok(preset
-        .values
-        .iter()
-        .map(|(n, v, _)| {
-            let v = match *v {
-                P::Real(x) => cosim::ParamValue::Real(x),
-                P::Integer(i) => cosim::ParamValue::Int(i64::from(i)),
-                P::Boolean(b) => cosim::ParamValue::Bool(b),
-            };
-            (n.to_string(), v)
-        })
-        .collect())
-}

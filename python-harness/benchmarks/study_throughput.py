@@ -81,66 +81,6 @@ def run_study(harness: str, spec: Path, out: Path, *extra: str) -> dict:
     }
 
 
-def montecarlo_summary(path: str) -> str:
-    """Per controller over a Monte-Carlo study's runs: each run reduced as a calibration candidate's task
-    (dht_harness.calibrate.task_point: the worst over its complete E-to-H events), then median / 95th
-    percentile / worst over the runs; and the paired comparison (same sample, both controllers)."""
-    import csv
-    import json
-
-    import numpy as np
-
-    from dht_harness.calibrate import task_point
-
-    with open(path, newline="") as fh:
-        rows = list(csv.DictReader(fh))
-    by = {}
-    for r in rows:
-        p, bad = task_point(r["status"], json.loads(r["events_json"] or "[]"))
-        by.setdefault(r["controller"], {})[r["scenario"], r["sample"]] = (
-            p,
-            bad,
-            int(r["engine_stalls"] or 0),
-            len(json.loads(r["events_json"] or "[]")),
-        )
-    out = [
-        "| controller | runs | runs with every switch complete | E-to-H events (incomplete) | runs with a stall "
-        "| worst max abs jerk per run [m/s3] median / p95 / worst | worst slip work per run [J] median / p95 / "
-        "worst | worst switch time per run [s] median / p95 / worst |",
-        "| --- | --- | --- | --- | --- | --- | --- | --- |",
-    ]
-    for c, runs in by.items():
-        ok = [v for v in runs.values() if v[1] == 0]
-        cells = []
-        for j in range(3):
-            xs = np.array([v[0][j] for v in runs.values()], float)
-            xs = xs[np.isfinite(xs)]
-            cells.append(
-                " / ".join(
-                    f"{x:.2f}" if j != 1 else f"{x:.0f}" for x in (np.median(xs), np.percentile(xs, 95), xs.max())
-                )
-                if len(xs)
-                else ""
-            )
-        n_ev = sum(v[3] for v in runs.values())
-        out.append(
-            f"| {c} | {len(runs)} | {len(ok)} | {n_ev} ({sum(v[1] for v in runs.values())}) | "
-            f"{sum(1 for v in runs.values() if v[2] > 0)} | {cells[0]} | {cells[1]} | {cells[2]} |"
-        )
-    labels = list(by)
-    if len(labels) == 2:
-        a, b = by[labels[0]], by[labels[1]]
-        both = [k for k in a if k in b and a[k][1] == 0 and b[k][1] == 0]
-        for j, name in ((0, "worst max abs jerk"), (1, "worst slip work")):
-            smaller = sum(1 for k in both if b[k][0][j] < a[k][0][j])
-            out.append("")
-            out.append(
-                f"Paired, {name}: {labels[1]} below {labels[0]} in {smaller} of the {len(both)} draws "
-                "where both completed every switch."
-            )
-    return "\n".join(out)
-
-
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--window-tasks", type=int, default=1000)
@@ -153,15 +93,7 @@ def main(argv=None) -> int:
     ap.add_argument(
         "--keep", metavar="DIR", help="write the studies' outputs into DIR (kept) instead of a temporary folder"
     )
-    ap.add_argument(
-        "--montecarlo-summary",
-        metavar="RESULTS.csv",
-        help="only print the per-controller summary of a Monte-Carlo study's results.csv",
-    )
     args = ap.parse_args(argv)
-    if args.montecarlo_summary:
-        print(montecarlo_summary(args.montecarlo_summary))
-        return 0
     harness = str(Path(sys.executable).with_name("dht-harness"))
     todo = args.only or ["window", "replay", "scaling", "montecarlo", "fmpy"]
     runs = []
@@ -180,7 +112,7 @@ def main(argv=None) -> int:
                 runs.append((f"scaling, {w} worker(s)", run_study(harness, spec, tmp / f"s{w}", "--workers", str(w))))
         if "montecarlo" in todo:
             runs.append(("montecarlo", run_study(harness, ROOT / "studies" / "montecarlo-wltc.toml", tmp / "mc")))
-            mc_table = montecarlo_summary(str(tmp / "mc" / "results.csv"))
+            mc_table = (tmp / "mc" / "summary.md").read_text().strip()  # the study's own summary tables
         if "fmpy" in todo:
             runs.append(("fmpy", run_study(harness, window_spec(tmp, args.fmpy_tasks, "fmpy"), tmp / "f")))
     lines = [
