@@ -467,88 +467,16 @@ fn stuck_engine_crank_times_out() {
 /// A plant preset: its name and its constructor.
 type Preset = (&'static str, fn() -> dht_plant::DhtPlant);
 
-/// The plant presets of the reports: the realistic plant (default) and the
-/// idealised one.
+/// The plant presets: the realistic plant (default) and the idealised one.
 const PRESETS: [Preset; 2] = [("realistic", dht_plant::DhtPlant::default), ("ideal", dht_plant::DhtPlant::ideal)];
-
-/// Both controllers over the whole WLTC on both plant presets: the figures
-/// of the README's preset table. The baseline must complete every event
-/// without a stall on either preset; the coordinated controller's figures
-/// are reported here and held by the whole-cycle tests.
-/// `cargo test --release -p dht-controller --test closed_loop -- --ignored preset_report --nocapture`
-#[test]
-#[ignore = "report: prints the whole-cycle figures on both presets"]
-fn preset_report() {
-    let mut cols = Vec::new();
-    for (preset, plant) in PRESETS {
-        cols.push((format!("baseline, {preset}"), CycleSummary::of(&cosim_plant(BaselineController::default(), plant(), 1800.0, Master::GaussSeidel))));
-        cols.push((format!("coordinated, {preset}"), CycleSummary::of(&cosim_plant(CoordinatedController::default(), plant(), 1800.0, Master::GaussSeidel))));
-    }
-    print_summary_table("whole WLTC", &cols);
-    for (name, c) in &cols {
-        if name.starts_with("baseline") {
-            assert_eq!((c.events - c.complete, c.stalls), (0, 0), "{name}");
-        }
-    }
-}
-
-/// Whole-cycle figures of one run: E-to-H events, stalls, the median and
-/// worst max |jerk| over the events, and the paper's event.
-struct CycleSummary {
-    events: usize,
-    complete: usize,
-    stalls: i32,
-    median: f64,
-    worst: f64,
-    paper: Event,
-}
-
-impl CycleSummary {
-    fn of(log: &[Rec]) -> CycleSummary {
-        let evs = events(log);
-        let mut j: Vec<f64> = evs.iter().map(|e| e.max_abs_jerk).collect();
-        j.sort_by(|a, b| a.total_cmp(b));
-        let n = j.len();
-        let median = if n == 0 {
-            f64::NAN
-        } else if n % 2 == 1 {
-            j[n / 2]
-        } else {
-            0.5 * (j[n / 2 - 1] + j[n / 2])
-        };
-        CycleSummary {
-            events: evs.len(),
-            complete: evs.iter().filter(|e| e.complete).count(),
-            stalls: log.last().map_or(0, |r| r.n_stall),
-            median,
-            worst: j.last().copied().unwrap_or(f64::NAN),
-            paper: event_near(&evs, T_PAPER),
-        }
-    }
-}
-
-/// A Markdown table of whole-cycle summaries, one column per run.
-fn print_summary_table(corner: &str, cols: &[(String, CycleSummary)]) {
-    println!();
-    let row = |label: &str, cell: &dyn Fn(&CycleSummary) -> String| {
-        println!("| {label} | {} |", cols.iter().map(|(_, c)| cell(c)).collect::<Vec<_>>().join(" | "));
-    };
-    println!("| {corner} | {} |", cols.iter().map(|(n, _)| n.as_str()).collect::<Vec<_>>().join(" | "));
-    println!("| --- |{}", " --- |".repeat(cols.len()));
-    row("E-to-H events (complete)", &|c| format!("{} ({})", c.events, c.complete));
-    row("engine stalls", &|c| c.stalls.to_string());
-    row("max \\|jerk\\| median / worst [m/s^3]", &|c| format!("{:.2} / {:.2}", c.median, c.worst));
-    row("paper's event: max \\|jerk\\| [m/s^3], slip work [J], switch time [s]", &|c| {
-        format!("{:.2}, {:.1}, {:.2}", c.paper.max_abs_jerk, c.paper.slip_work_j, c.paper.switch_time_s)
-    });
-}
 
 /// Extra command delay on top of the realistic plant's bus latency (0, 10,
 /// ..., 50 ms, set in the plant's `t_cmd_delay`), both controllers with
 /// their default settings (not told the extra delay), under a
 /// Gauss-Seidel and, on top, a Jacobi master (one more step of delay each
 /// way): at the paper's event the coordinated switch's max |jerk| is below
-/// the baseline's at every delay. Prints the README's table.
+/// the baseline's at every delay. Prints its figures (the README's table
+/// of the same runs is studies/latency.toml's, through the FMUs).
 #[test]
 fn coordinated_ahead_under_extra_command_delay() {
     let mut table = String::from(
@@ -572,22 +500,6 @@ fn coordinated_ahead_under_extra_command_delay() {
         }
     }
     print!("{table}");
-}
-
-/// The `paper` profile of the coordinated strategy on both plant presets,
-/// beside the default profile: figures for the README (reported, not
-/// asserted beyond completion).
-/// `cargo test --release -p dht-controller --test closed_loop -- --ignored profile_report --nocapture`
-#[test]
-#[ignore = "report: prints the paper profile's figures"]
-fn profile_report() {
-    let mut cols = Vec::new();
-    for &(preset, plant) in PRESETS.iter().rev() {
-        for (name, ctrl) in [("paper", dht_controller::profiles::paper()), ("default", CoordinatedController::default())] {
-            cols.push((format!("{name} profile, {preset} plant"), CycleSummary::of(&cosim_plant(ctrl, plant(), 1800.0, Master::GaussSeidel))));
-        }
-    }
-    print_summary_table("coordinated controller", &cols);
 }
 
 /// A plant fault: its name and how it changes the plant's parameters.
@@ -643,26 +555,6 @@ fn faults_degrade_safely() {
             }
         }
     }
-}
-
-/// Both controllers with and without the shared active damping (k_ad =
-/// 500 N.m.s/rad, the same parameters for both) on the realistic plant:
-/// the README's damping table.
-/// `cargo test --release -p dht-controller --test closed_loop -- --ignored damping_report --nocapture`
-#[test]
-#[ignore = "report: prints both controllers with and without active damping"]
-fn damping_report() {
-    let mut cols = Vec::new();
-    for k_ad in [0.0, 500.0] {
-        let mut c = CoordinatedController::default();
-        let mut b = BaselineController::default();
-        c.p.damping.k = k_ad;
-        b.p.damping.k = k_ad;
-        let label = if k_ad > 0.0 { format!("k_ad = {k_ad}") } else { "damping off".to_string() };
-        cols.push((format!("baseline, {label}"), CycleSummary::of(&cosim(b, 1800.0))));
-        cols.push((format!("coordinated, {label}"), CycleSummary::of(&cosim(c, 1800.0))));
-    }
-    print_summary_table("realistic plant, whole WLTC", &cols);
 }
 
 /// Hybrid to electric (mode 8) over the whole WLTC on the realistic plant,

@@ -364,21 +364,20 @@ impl DhtPlant {
     }
 
     /// Log the faults of ISG and clutch the first time they act.
-    fn log_faults(&mut self, t: f64, ud: &PlantInputs, w_isg: f64, log: &mut dyn EventLog) {
-        let p = &self.p;
-        if p.fault_isg_derate < 1.0 && !self.s.isg_derate_logged {
+    fn log_faults(p: &PlantParams, s: &mut PlantState, t: f64, ud: &PlantInputs, w_isg: f64, log: &mut dyn EventLog) {
+        if p.fault_isg_derate < 1.0 && !s.isg_derate_logged {
             let lim = p.isg.torque_limit(w_isg) * p.fault_isg_derate;
             if ud.t_isg_req.abs() > lim {
-                self.s.isg_derate_logged = true;
+                s.isg_derate_logged = true;
                 log.event(format_args!(
                     "t={t:.4} s: fault_isg_derate = {}: ISG torque limited to {lim:.1} N.m (request {:.1} N.m)",
                     p.fault_isg_derate, ud.t_isg_req
                 ));
             }
         }
-        if p.clutch.fault_stuck_open && !self.s.clutch_fault_logged && self.s.clutch.p >= p.clutch.p_open {
-            self.s.clutch_fault_logged = true;
-            log.event(format_args!("t={t:.4} s: fault_clutch_stuck_open: clutch carries no torque at {:.0} kPa", self.s.clutch.p / 1e3));
+        if p.clutch.fault_stuck_open && !s.clutch_fault_logged && s.clutch.p >= p.clutch.p_open {
+            s.clutch_fault_logged = true;
+            log.event(format_args!("t={t:.4} s: fault_clutch_stuck_open: clutch carries no torque at {:.0} kPa", s.clutch.p / 1e3));
         }
     }
 
@@ -410,7 +409,7 @@ impl DhtPlant {
     fn substep(&mut self, t: f64, h: f64, log: &mut dyn EventLog) {
         let u = self.delayed_inputs(t);
         self.sync_update(t, h, u.sync_cmd, log);
-        let p = self.p;
+        let p = &self.p;
         let seg = self.seg;
         let d = p.driveline;
         let st0 = self.s.drive;
@@ -421,7 +420,7 @@ impl DhtPlant {
         let t_tm = self.s.tm.update(&p.tm, t, d.i2 * st0.w3, h, 1.0);
         self.s.clutch.update_pressure(&p.clutch, t, h);
         let t_brake = if p.brake.is_instant() { u.t_brake_req } else { self.s.brake.update(&p.brake, t, h) };
-        self.log_faults(t, &u, d.i1 * st0.w2, log);
+        Self::log_faults(p, &mut self.s, t, &u, d.i1 * st0.w2, log);
         let c_roll = p.vehicle.rolling_torque();
         let loads = Loads { t1: el.t_src, c1: el.c_fric, t2: d.i1 * t_isg, t3: d.i2 * t_tm, t4: -p.vehicle.aero_torque(st0.w4), c4: t_brake + c_roll };
         let ratio = self.s.sync.coupled_ratio(&p.sync);
