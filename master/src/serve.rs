@@ -222,7 +222,8 @@ pub struct Checkpoint {
 #[derive(Default)]
 pub struct Server {
     pairs: HashMap<(PathBuf, PathBuf), Cosim>,
-    cycles: HashMap<Option<PathBuf>, Cycle>,
+    /// Cycle file (None: WLTC class 3b) -> the cycle and the SHA-256 of its samples.
+    cycles: HashMap<Option<PathBuf>, (Cycle, String)>,
     /// FMU file -> (length, modification time, SHA-256).
     fmu_sha: HashMap<PathBuf, (u64, Option<std::time::SystemTime>, String)>,
     checkpoints: HashMap<String, Checkpoint>,
@@ -269,9 +270,15 @@ impl Server {
     }
 
     fn cycle(&mut self, path: &Option<PathBuf>) -> Result<&Cycle, String> {
+        Ok(&self.cycle_and_sha256(path)?.0)
+    }
+
+    /// The cycle and the SHA-256 of its samples (hashed once per file).
+    fn cycle_and_sha256(&mut self, path: &Option<PathBuf>) -> Result<&(Cycle, String), String> {
         if !self.cycles.contains_key(path) {
             let c = load_cycle(path.as_deref())?;
-            self.cycles.insert(path.clone(), c);
+            let sha = c.values_sha256();
+            self.cycles.insert(path.clone(), (c, sha));
         }
         Ok(&self.cycles[path])
     }
@@ -293,15 +300,16 @@ impl Server {
     }
 
     /// The key of a request's checkpoint and the FMUs' SHA-256s.
-    fn checkpoint_key(&mut self, req: &Request, cycle: &Cycle, k: usize) -> Result<(String, String, String), String> {
+    fn checkpoint_key(&mut self, req: &Request, k: usize) -> Result<(String, String, String), String> {
         let (ps, cs) = (self.fmu_sha256(&req.plant)?, self.fmu_sha256(&req.controller)?);
+        let cycle_sha = self.cycle_and_sha256(&req.cycle)?.1.clone();
         let doc = json!({
             "format": STATE_FILE_FORMAT,
             "plant_sha256": ps,
             "controller_sha256": cs,
             "plant_values": sorted(&req.plant_values),
             "controller_values": sorted(&req.controller_values),
-            "cycle_values_sha256": cycle.values_sha256(),
+            "cycle_values_sha256": cycle_sha,
             "jacobi": req.jacobi,
             "h_bits": req.h.to_bits(),
             "checkpoint_step": k,
@@ -386,7 +394,7 @@ impl Server {
                 return Err(format!("{}: {} not tunable: such a task runs from t = 0 (without checkpoint_s)", fmu.model_identifier(), bad.join(", ")));
             }
         }
-        let (ckey, plant_sha, ctrl_sha) = self.checkpoint_key(req, &cycle, k)?;
+        let (ckey, plant_sha, ctrl_sha) = self.checkpoint_key(req, k)?;
         let mut warnings = Vec::new();
         // the stop time of the prefix's initialization, kept in the states
         let t_stop_states = cycle.t_end() + h;
