@@ -1,8 +1,8 @@
 //! The shared core of both controllers: inputs, outputs, common parameters,
 //! the sample loop, the driver, the mode machine and the modes that do not
 //! depend on the strategy (1 electric, 7 hybrid, 8 hybrid-to-electric,
-//! 9/10 gear shifts). The strategy ([`Strategy`], `coordinated.rs` and
-//! `baseline.rs`) provides the E-to-H stages 2..6 and the ISG speed
+//! 9/10 gear shifts). The strategy ([`Strategy`], `strategy/coordinated/`
+//! and `strategy/baseline.rs`) provides the E-to-H stages 2..6 and the ISG speed
 //! synchronization used by the shifts.
 
 use crate::blend;

@@ -3,9 +3,9 @@
 //! gain, threshold, fuzzy scaling factor and ADRC coefficient is a
 //! parameter with its default from `Default`.
 
-use crate::baseline::Baseline;
 use crate::controller::Controller;
-use crate::coordinated::Coordinated;
+use crate::strategy::baseline::Baseline;
+use crate::strategy::coordinated::Coordinated;
 use dht_fmi::*;
 
 pub type CoordinatedController = Controller<Coordinated>;

@@ -6,11 +6,11 @@
 //!   coordinated switch (adaptive fuzzy PI on the engine, ADRC on the ISG,
 //!   TM torque feedforward; a loop-delay compensating ADRC observer,
 //!   engine-assisted input-shaft synchronization and a stage-6 end on the
-//!   engine's reported torque), `coordinated.rs`, with the profiles
-//!   `paper` and `default` (`profiles.rs`);
+//!   engine's reported torque), `strategy/coordinated/` (its ADRC and fuzzy
+//!   PI there too), with the profiles `paper` and `default` (`profiles.rs`);
 //! - [`BaselineController`] (`DhtBaselineController`): the paper's
 //!   "traditional" switch (clutch-only engine start, fixed-gain PI, S0 in
-//!   gear, no ADRC, no TM fill), `baseline.rs`.
+//!   gear, no ADRC, no TM fill), `strategy/baseline.rs`.
 //!
 //! # Modes (`mode` output)
 //! 1 electric drive; 2 trigger / cranking (aborts to 11 if the engine has
@@ -77,24 +77,20 @@
 //! the plant's clutch torque).
 #![forbid(unsafe_code)]
 
-pub mod adrc;
-pub mod baseline;
 pub mod blend;
 pub mod clutch_pressure;
 pub mod controller;
-pub mod coordinated;
 pub mod damping;
 pub mod driveline;
 pub mod driver;
 pub mod engine_model;
 pub mod fmu;
 pub mod frames;
-pub mod fuzzy_pi;
 pub mod lash;
 pub mod loop_delay;
 pub mod mode;
-pub mod profiles;
 pub mod split;
+pub mod strategy;
 pub mod sync_hold;
 pub mod tm_feedforward;
 

@@ -50,7 +50,7 @@ pub fn plant_preset_files() -> Result<Vec<(String, String)>, String> {
 
 /// The coordinated controller's profiles as files.
 pub fn controller_profile_files() -> Result<Vec<(String, String)>, String> {
-    preset_files(&dht_controller::profiles::profiles())
+    preset_files(&dht_controller::strategy::coordinated::profiles::profiles())
 }
 
 /// Every parameter file the project ships: the plant's presets and the

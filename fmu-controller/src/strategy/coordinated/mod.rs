@@ -43,11 +43,13 @@
 //! Gear shifts in hybrid use the same ADRC for the ISG speed
 //! synchronization (with C0 locked: `b0_locked`).
 
-use crate::adrc;
+pub mod adrc;
+pub mod fuzzy_pi;
+pub mod profiles;
+
 use crate::clutch_pressure::Level;
 use crate::controller::{isg_engage_hold, redistribute_at, CommonParams, ControllerInputs, Core, Redistribution, ShaftSync, Strategy};
 use crate::driveline::{rate_limit, RPM};
-use crate::fuzzy_pi;
 use crate::mode::Mode;
 use crate::split::{self, InputSide};
 use dht_fmi::interface::{ClutchState, SyncState};

@@ -9,7 +9,7 @@
 //! the classical *second-order* ADRC on this first-order object; its ESO model
 //! `y'' = z3 + b0*u` is consistent with `b0 = i1/I2` [rad/s^2 per N.m] when the
 //! control `u` is the ISG torque *rate* [N.m/s]: the caller integrates `u` into
-//! the torque command (see `coordinated.rs`). The integrator gives the loop
+//! the torque command (see `strategy/coordinated/mod.rs`). The integrator gives the loop
 //! integral action against the clutch torque, and `z2` estimates `dy/dt`, so
 //! `(i1*T_isg - I2*z2)` estimates the clutch torque without reading it.
 //!
