@@ -271,7 +271,7 @@ impl Drop for TempDir {
 }
 
 /// The value of attribute `name` in the first `<element ...>` tag of `xml`.
-fn xml_attr(xml: &str, element: &str, name: &str) -> Option<String> {
+pub fn xml_attr(xml: &str, element: &str, name: &str) -> Option<String> {
     let start = xml.find(&format!("<{element}"))?;
     let tag = &xml[start..start + xml[start..].find('>')?];
     let pat = format!(" {name}=\"");

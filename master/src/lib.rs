@@ -16,9 +16,13 @@
 //!   NumPy/SciPy routines the metrics need) and `dht_eval::sha256`,
 //!   re-exported; the master owns none of them;
 //! - [`report`]: CSV and JSON writers;
-//! - [`ssv`]: plant parameter files (SSP 1.0 SSV, the packaging tool's
-//!   presets): found by name, read and checked by `dht_eval::ssv` against
-//!   the plant's modelDescription, merged with the explicit overrides;
+//! - [`provenance`]: how a result was made (FMU hashes, start values and
+//!   their sources, command line, version, cycle, experiment), in the
+//!   format of the harness's provenance block and CSV header;
+//! - [`ssv`]: plant and controller parameter files (SSP 1.0 SSV, the
+//!   packaging tool's presets and profiles): found by name, read and
+//!   checked by `dht_eval::ssv` against the FMU's modelDescription, merged
+//!   with the explicit overrides;
 //! - [`run`]: one run from options to files (the `run` subcommand);
 //! - [`serve`]: JSON-lines evaluation server for studies (the `serve`
 //!   subcommand), instances kept between requests and reset.
@@ -26,6 +30,7 @@
 pub mod cosim;
 pub use dht_eval::{cycle, numeric, sha256};
 pub mod metrics;
+pub mod provenance;
 pub mod report;
 pub mod serve;
 pub mod ssv;
@@ -68,6 +73,12 @@ pub struct RunConfig {
     /// A parameter file checked against the plant ([`ssv::load`]): its
     /// values are set as plant start values before the overrides.
     pub plant_preset: Option<ssv::Preset>,
+    /// A parameter file checked against the controller
+    /// ([`ssv::load_controller`]): its values are set as controller start
+    /// values before `options.controller_params`.
+    pub controller_preset: Option<ssv::Preset>,
+    /// The command line, recorded in the provenance block.
+    pub argv: Vec<String>,
 }
 
 /// The outcome of [`run`].
@@ -90,33 +101,55 @@ pub fn run(cfg: &RunConfig, cycle: &cycle::Cycle) -> Result<RunOutput, String> {
         Some((_, t1)) => t1 + STEP_S,
         None => cycle.t_end(),
     };
-    let mut opts = cfg.options.clone();
-    if let Some(p) = &cfg.plant_preset {
-        opts.plant_params = ssv::merge(&p.values, &cfg.options.plant_params);
-    }
+    let plant_values = provenance::sourced(cfg.plant_preset.as_ref(), "--plant-params", &cfg.options.plant_params, "--plant-param");
+    let ctrl_values = provenance::sourced(cfg.controller_preset.as_ref(), "--controller-params", &cfg.options.controller_params, "--controller-param");
+    let values = |v: &[(String, cosim::ParamValue, String)]| v.iter().map(|(n, x, _)| (n.clone(), x.clone())).collect();
+    let opts = Options { plant_params: values(&plant_values), controller_params: values(&ctrl_values), ..cfg.options.clone() };
+    let fmus =
+        provenance::Fmus { plant: provenance::fmu_record(&cfg.plant, &plant_values)?, controller: provenance::fmu_record(&cfg.controller, &ctrl_values)? };
     let res = simulate(&cfg.plant, &cfg.controller, cycle, t_stop, &opts)?;
     for w in &res.wiring.warnings {
         eprintln!("dht-master: warning: {w}");
     }
     let m = evaluate(&res.record, res.h, &res.wiring.road_load, Some((&cycle.time_s, &cycle.speed_kmh)), cfg.window, Some(metrics::PAPER_EVENT_TIME_S))?;
     let name = cfg.name.clone().unwrap_or_else(|| res.controller_name.clone());
+    let experiment = provenance::Experiment {
+        start_time_s: 0.0,
+        stop_time_s: t_stop,
+        step_size_s: res.h,
+        window_s: cfg.window.map(|(a, b)| [a, b]),
+        output_interval_s: res.h,
+        exchange: if cfg.options.jacobi { provenance::JACOBI } else { provenance::GAUSS_SEIDEL },
+        log_categories: (!cfg.options.debug_logging).then_some("default"),
+    };
+    let prov = provenance::Provenance::new(&cfg.argv, fmus, cycle.record(), experiment, res.wiring.warnings.clone());
     let csv = if cfg.write_csv {
         let p = cfg.out.join(format!("{name}.csv"));
         let rec = match cfg.window {
             Some((a, b)) => res.record.crop(a, b),
             None => res.record.clone(),
         };
-        report::write_csv(&rec, &p).map_err(|e| format!("{}: {e}", p.display()))?;
+        let file = |p: &Path| p.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+        let mut head = vec![format!(
+            "dht-master result: {} ({}) with {} on {}; one row every {} s of a co-simulation at {} s",
+            res.controller_name,
+            file(&cfg.controller),
+            file(&cfg.plant),
+            cycle.name,
+            dht_eval::pyfmt::general(res.h, 6),
+            dht_eval::pyfmt::general(res.h, 6)
+        )];
+        head.extend(prov.header_lines());
+        let units = csv_units(&rec, &cfg.plant, &cfg.controller)?;
+        report::write_csv(&rec, &p, &head, Some(&units)).map_err(|e| format!("{}: {e}", p.display()))?;
         Some(p)
     } else {
         None
     };
     let json = cfg.out.join(format!("{name}.metrics.json"));
-    let doc = report::RunDocument::new(&m, &res, &cycle.name, &cycle.source).with_parameters(
-        cfg.plant_preset.as_ref(),
-        &cfg.options.plant_params,
-        &cfg.options.controller_params,
-    );
+    let doc = report::RunDocument::new(&m, &res, &cycle.name, &cycle.source)
+        .with_parameters(cfg.plant_preset.as_ref(), cfg.controller_preset.as_ref(), &cfg.options.plant_params, &cfg.options.controller_params)
+        .with_provenance(&prov);
     report::write_json(&doc, &json).map_err(|e| format!("{}: {e}", json.display()))?;
     let mut summary = report::format_run_summary(&name, &m, Some(res.elapsed_s));
     if let Some(pe) = &m.paper_event {
@@ -126,6 +159,26 @@ pub fn run(cfg: &RunConfig, cycle: &cycle::Cycle) -> Result<RunOutput, String> {
         ));
     }
     Ok(RunOutput { result: res, metrics: m, name, csv, json, summary })
+}
+
+/// The unit of each column of the CSV of `rec` ("" where the variable has
+/// none): `time` in s, `v_target` and the others as the FMUs declare them
+/// (a `controller.` column the controller's variable).
+fn csv_units(rec: &cosim::Record, plant: &Path, controller: &Path) -> Result<Vec<String>, String> {
+    let (pv, cv) = (ssv::fmu_variables(plant)?, ssv::fmu_variables(controller)?);
+    let unit = |vars: &[dht_host::ScalarVariable], n: &str| vars.iter().find(|v| v.name == n).map(|v| v.unit.clone().unwrap_or_default());
+    Ok(report::csv_columns(rec)
+        .iter()
+        .map(|c| match c.as_str() {
+            "time" => "s".to_string(),
+            "v_target" => unit(&cv, c).unwrap_or_default(),
+            _ => match c.strip_prefix("controller.") {
+                Some(n) => unit(&cv, n),
+                None => unit(&pv, c).or_else(|| unit(&cv, c)),
+            }
+            .unwrap_or_default(),
+        })
+        .collect())
 }
 
 /// The checkout this crate belongs to (for default paths).

@@ -12,15 +12,22 @@ dht-master: native co-simulation master for the DHT FMUs (FMI 2.0 Co-Simulation,
 
 Loads DhtPlant.fmu and a controller FMU, connects them by name
 (docs/interface.md), runs WLTC class 3b (data/wltc_class3b.csv, checksum
-checked) at 10 ms and writes <out>/<name>.csv (one header line of FMI names,
-then every output of both FMUs and v_target at every step; no comment lines:
-unlike dht-harness run, no provenance and no units line) and
-<out>/<name>.metrics.json (the metrics of `dht-harness run`: E-to-H events,
-jerk, slip work, switch time, max acceleration, summary, speed band, positive
-tractive energy, the whole drive; the FMU files, the plant preset and the
-start values set; no provenance block: use dht-harness for a result with
-FMU hashes, versions and command line). Controller start values are given
-one by one (--controller-param); there is no --controller-params file.
+checked) at 10 ms and writes, like dht-harness run:
+  <out>/<name>.csv           '#' comment lines (what the file is, then the provenance block below,
+                             then '# units: ...' with the unit of each column), the header line of
+                             FMI names, then every output of both FMUs and v_target at every step;
+                             pandas.read_csv(path, comment='#') and dht_harness.report.read_csv read it
+  <out>/<name>.metrics.json  the metrics of `dht-harness run` (E-to-H events, jerk, slip work, switch
+                             time, max acceleration, summary, speed band, positive tractive energy,
+                             the whole drive), the FMU files, the parameter files (plant_preset,
+                             controller_preset: file, name, SHA-256, values), the explicit start
+                             values, and the block \"provenance\": created_utc, host, command, argv,
+                             working_directory, versions (dht-master), fmus (plant and controller:
+                             file, sha256, guid, model_name, generation_tool, start_values that
+                             differ from the FMU's defaults with value, default, unit and source),
+                             cycle (name, source, file and samples SHA-256), experiment (step size,
+                             stop time, window, output interval, exchange order), warnings
+Both files are written to a temporary file and renamed into place when complete.
 
 USAGE:
     dht-master run [OPTIONS]
@@ -43,8 +50,15 @@ OPTIONS (run):
                                   (names, types, min/max) before the run
     --plant-param <NAME=VALUE>    plant start value set before initialization (repeatable; wins
                                   over --plant-params)
+    --controller-params <FILE_OR_NAME>
+                                  SSP 1.0 parameter-value file (.ssv) of controller start values, or
+                                  the name of a shipped profile (DhtCoordinatedController-paper,
+                                  DhtCoordinatedController-default: dist/presets/<name>.ssv, else the
+                                  harness's copy); checked against the controller's modelDescription
+                                  before the run
     --controller-param <NAME=VALUE>
-                                  controller start value set before initialization (repeatable)
+                                  controller start value set before initialization (repeatable; wins
+                                  over --controller-params)
     --jacobi                      exchange values Jacobi-style like fmpy.ssp.simulate_ssp (both FMUs
                                   step from the last communication point's values, v_target(t_k) as in
                                   Gauss-Seidel; dht-harness --jacobi)
@@ -85,8 +99,9 @@ fn parse_param(s: &str) -> Result<(String, ParamValue), String> {
     Ok((k.trim().to_string(), ParamValue::parse(v).map_err(|e| format!("parameter override {s:?}: {e}"))?))
 }
 
-/// The parsed `run` arguments: the configuration, quiet, the `--plant-params` value.
-fn parse_run(args: &[String]) -> Result<(RunConfig, bool, Option<String>), String> {
+/// The parsed `run` arguments: the configuration, quiet, the `--plant-params`
+/// and `--controller-params` values.
+fn parse_run(args: &[String]) -> Result<(RunConfig, bool, [Option<String>; 2]), String> {
     let mut cfg = RunConfig {
         plant: default_path("dist/DhtPlant.fmu"),
         controller: default_path("dist/DhtCoordinatedController.fmu"),
@@ -97,9 +112,11 @@ fn parse_run(args: &[String]) -> Result<(RunConfig, bool, Option<String>), Strin
         write_csv: true,
         options: Options::default(),
         plant_preset: None,
+        controller_preset: None,
+        argv: std::env::args().collect(),
     };
     let mut quiet = false;
-    let mut plant_params = None;
+    let (mut plant_params, mut controller_params) = (None, None);
     let mut it = args.iter();
     while let Some(a) = it.next() {
         let (key, inline) = match a.split_once('=') {
@@ -116,6 +133,7 @@ fn parse_run(args: &[String]) -> Result<(RunConfig, bool, Option<String>), Strin
             "--name" => cfg.name = Some(value()?),
             "--plant-params" => plant_params = Some(value()?),
             "--plant-param" => cfg.options.plant_params.push(parse_param(&value()?)?),
+            "--controller-params" => controller_params = Some(value()?),
             "--controller-param" => cfg.options.controller_params.push(parse_param(&value()?)?),
             "--no-csv" => cfg.write_csv = false,
             "--no-plots" => {} // accepted for command-line compatibility with dht-harness
@@ -125,17 +143,21 @@ fn parse_run(args: &[String]) -> Result<(RunConfig, bool, Option<String>), Strin
             other => return Err(format!("unknown argument {other:?} (see --help)")),
         }
     }
-    Ok((cfg, quiet, plant_params))
+    Ok((cfg, quiet, [plant_params, controller_params]))
 }
 
 /// The input files and values checked before the run (an error is exit
 /// status 2, as for a bad argument): the drive cycle (returned, read once),
-/// a parameter file that does not fit the plant (its values then become
-/// the plant preset), start values of the wrong type or outside the bounds.
-fn check_inputs(cfg: &mut RunConfig, plant_params: Option<String>) -> Result<Cycle, String> {
+/// a parameter file that does not fit the plant or the controller (its
+/// values then become the preset), start values of the wrong type or
+/// outside the bounds.
+fn check_inputs(cfg: &mut RunConfig, [plant_params, controller_params]: [Option<String>; 2]) -> Result<Cycle, String> {
     let cycle = load_cycle(cfg.cycle.as_deref())?;
     if let Some(p) = plant_params {
         cfg.plant_preset = Some(ssv::load(&p, &cfg.plant)?);
+    }
+    if let Some(p) = controller_params {
+        cfg.controller_preset = Some(ssv::load_controller(&p, &cfg.controller)?);
     }
     // the roles from the model descriptions, before anything runs: a controller given as the plant
     // (or the plant as the controller) would otherwise only show at the evaluation after the run
@@ -192,14 +214,14 @@ fn main() -> ExitCode {
         print!("{HELP}");
         return ExitCode::SUCCESS;
     }
-    let (mut cfg, quiet, plant_params) = match parse_run(&args[1..]) {
+    let (mut cfg, quiet, param_files) = match parse_run(&args[1..]) {
         Ok(x) => x,
         Err(e) => {
             eprintln!("dht-master: error: {e}");
             return ExitCode::from(2);
         }
     };
-    let cycle = match check_inputs(&mut cfg, plant_params) {
+    let cycle = match check_inputs(&mut cfg, param_files) {
         Ok(c) => c,
         Err(e) => {
             eprintln!("dht-master: error: {e}");

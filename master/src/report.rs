@@ -1,10 +1,14 @@
 //! Outputs of a run, in the formats of `dht_harness.report`: the CSV of the
-//! recording (header = FMI names; `time` as `%.3f`, Reals as `%.7g`,
-//! Integers and Booleans as `%d`, like `numpy.savetxt`) and the metrics
-//! JSON (the document of `dht-harness run`).
+//! recording (`#` comment lines: what it is, the provenance block and the
+//! units of the columns; then the header of FMI names; `time` as `%.3f`,
+//! Reals as `%.7g`, Integers and Booleans as `%d`, like `numpy.savetxt`)
+//! and the metrics JSON (the document of `dht-harness run`). Both are
+//! written to a temporary file in the folder and renamed into place once
+//! complete: an interrupted run leaves no half-written result file.
 
 use crate::cosim::{ParamValue, Record, SimResult};
 use crate::metrics::Metrics;
+use crate::provenance::Provenance;
 use crate::ssv::Preset;
 use serde::ser::{Serialize, SerializeMap, Serializer};
 use std::fmt::Write as _;
@@ -53,17 +57,51 @@ fn trim_zeros(s: &str) -> &str {
     }
 }
 
-/// Write the record as CSV.
-pub fn write_csv(rec: &Record, path: &Path) -> std::io::Result<()> {
-    if let Some(d) = path.parent() {
-        std::fs::create_dir_all(d)?;
+/// Create `path` through a temporary file in its folder, renamed to `path`
+/// once `write` has written all of it (removed on an error).
+fn write_atomically(path: &Path, write: impl FnOnce(&mut std::io::BufWriter<std::fs::File>) -> std::io::Result<()>) -> std::io::Result<()> {
+    let dir = path.parent().filter(|d| !d.as_os_str().is_empty()).unwrap_or(Path::new("."));
+    std::fs::create_dir_all(dir)?;
+    let base = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+    let tmp = dir.join(format!(".{base}.{}.partial", std::process::id()));
+    let result = std::fs::File::create(&tmp).and_then(|f| {
+        let mut w = std::io::BufWriter::with_capacity(1 << 20, f);
+        write(&mut w)?;
+        w.flush()
+    });
+    match result.and_then(|()| std::fs::rename(&tmp, path)) {
+        Ok(()) => Ok(()),
+        Err(e) => {
+            let _ = std::fs::remove_file(&tmp);
+            Err(e)
+        }
     }
-    let f = std::fs::File::create(path)?;
-    let mut w = std::io::BufWriter::with_capacity(1 << 20, f);
+}
+
+/// The column names of the CSV of `rec`: time, v_target, the Reals, the
+/// Integers and Booleans.
+pub fn csv_columns(rec: &Record) -> Vec<String> {
     let mut head = vec!["time".to_string(), "v_target".to_string()];
     head.extend(rec.real_names.iter().cloned());
     head.extend(rec.int_names.iter().cloned());
-    writeln!(w, "{}", head.join(","))?;
+    head
+}
+
+/// Write the record as CSV: `comments` first, each as a `# ` line, then,
+/// with `units` (one per column of [`csv_columns`]), the line
+/// `# units: ...`, then the header.
+pub fn write_csv(rec: &Record, path: &Path, comments: &[String], units: Option<&[String]>) -> std::io::Result<()> {
+    write_atomically(path, |w| write_csv_to(rec, w, comments, units))
+}
+
+fn write_csv_to(rec: &Record, w: &mut impl Write, comments: &[String], units: Option<&[String]>) -> std::io::Result<()> {
+    for c in comments {
+        writeln!(w, "# {c}")?;
+    }
+    if let Some(u) = units {
+        writeln!(w, "# units: {}", u.join(","))?;
+    }
+    writeln!(w, "{}", csv_columns(rec).join(","))?;
     let (mr, mi) = (rec.real_names.len(), rec.int_names.len());
     let mut line = String::with_capacity(1024);
     for k in 0..rec.len() {
@@ -81,7 +119,12 @@ pub fn write_csv(rec: &Record, path: &Path) -> std::io::Result<()> {
         line.push('\n');
         w.write_all(line.as_bytes())?;
     }
-    w.flush()
+    Ok(())
+}
+
+/// `serialize_with` of a field of (name, value) pairs: a JSON object in their order.
+pub fn ordered<S: Serializer, V: Serialize>(v: &[(String, V)], s: S) -> Result<S::Ok, S::Error> {
+    Ordered(v).serialize(s)
 }
 
 /// Pairs serialized as a JSON object in their order.
@@ -120,10 +163,14 @@ pub struct RunDocument<'a> {
     road_load_source: Ordered<'a, String>,
     /// The parameter file of `--plant-params` (null without one).
     plant_preset: Option<&'a Preset>,
+    /// The parameter file of `--controller-params` (null without one).
+    controller_preset: Option<&'a Preset>,
     plant_param_overrides: Ordered<'a, ParamValue>,
     controller_param_overrides: Ordered<'a, ParamValue>,
     wall_time_s: WallTime,
     cycle: CycleInfo<'a>,
+    /// How the result was made (null when not given).
+    provenance: Option<&'a Provenance>,
 }
 
 impl<'a> RunDocument<'a> {
@@ -134,38 +181,45 @@ impl<'a> RunDocument<'a> {
             plant: &res.plant_path,
             road_load_source: Ordered(&res.wiring.road_load_source),
             plant_preset: None,
+            controller_preset: None,
             plant_param_overrides: Ordered(&[]),
             controller_param_overrides: Ordered(&[]),
             wall_time_s: WallTime { setup: res.setup_s, stepping: res.elapsed_s, steps: res.record.len() },
             cycle: CycleInfo { name: cycle_name, source: cycle_source },
+            provenance: None,
         }
     }
 
-    /// Record the parameter file and the explicit overrides (as the harness
+    /// Record the parameter files and the explicit overrides (as the harness
     /// does: `plant_preset`, `plant_param_overrides`,
-    /// `controller_param_overrides`).
+    /// `controller_param_overrides`; and `controller_preset`).
     pub fn with_parameters(
         mut self,
         preset: Option<&'a Preset>,
+        controller_preset: Option<&'a Preset>,
         plant_overrides: &'a [(String, ParamValue)],
         controller_overrides: &'a [(String, ParamValue)],
     ) -> Self {
         self.plant_preset = preset;
+        self.controller_preset = controller_preset;
         self.plant_param_overrides = Ordered(plant_overrides);
         self.controller_param_overrides = Ordered(controller_overrides);
+        self
+    }
+
+    /// Record the provenance block.
+    pub fn with_provenance(mut self, provenance: &'a Provenance) -> Self {
+        self.provenance = Some(provenance);
         self
     }
 }
 
 /// Write a JSON document (2-space indent, NaN as null, newline at the end).
 pub fn write_json<T: Serialize>(doc: &T, path: &Path) -> std::io::Result<()> {
-    if let Some(d) = path.parent() {
-        std::fs::create_dir_all(d)?;
-    }
-    let mut w = std::io::BufWriter::new(std::fs::File::create(path)?);
-    serde_json::to_writer_pretty(&mut w, doc).map_err(std::io::Error::other)?;
-    w.write_all(b"\n")?;
-    w.flush()
+    write_atomically(path, |w| {
+        serde_json::to_writer_pretty(&mut *w, doc).map_err(std::io::Error::other)?;
+        w.write_all(b"\n")
+    })
 }
 
 fn opt(x: Option<f64>, prec: usize) -> String {

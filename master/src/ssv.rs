@@ -1,7 +1,9 @@
-//! Plant parameter files: SSP 1.0 parameter-value files (SSV), the format
-//! of the presets the packaging tool writes (`dist/presets/ideal.ssv`,
-//! `realistic.ssv`), applied as start values of the plant before
-//! initialization (`dht-master run --plant-params FILE_OR_NAME`).
+//! Parameter files: SSP 1.0 parameter-value files (SSV), the format of the
+//! presets the packaging tool writes (`dist/presets/ideal.ssv`,
+//! `realistic.ssv`, the controller profiles
+//! `DhtCoordinatedController-paper.ssv`, ...), applied as start values of
+//! the plant or of the controller before initialization (`dht-master run
+//! --plant-params FILE_OR_NAME`, `--controller-params FILE_OR_NAME`).
 //!
 //! The file is read and checked by [`dht_eval::ssv`] (the reader the
 //! Python harness uses too, with the same messages) against the plant's
@@ -32,12 +34,12 @@ pub struct Preset {
     pub name: String,
     pub sha256: String,
     /// (name, value) in file order.
-    #[serde(serialize_with = "ordered")]
+    #[serde(serialize_with = "crate::report::ordered")]
     pub values: Vec<(String, ParamValue)>,
-}
-
-fn ordered<S: serde::Serializer>(v: &[(String, ParamValue)], s: S) -> Result<S::Ok, S::Error> {
-    serde::Serialize::serialize(&crate::report::Ordered(v), s)
+    /// The option's value as given (a path or a preset name): the source
+    /// of the values in the provenance block.
+    #[serde(skip)]
+    pub given: String,
 }
 
 fn type_name(t: BaseType) -> &'static str {
@@ -77,7 +79,13 @@ fn start_value(v: format::ParamValue) -> ParamValue {
 /// (name, value) of every parameter of `file`, checked against the plant's
 /// variables (`model`: its name, for messages).
 pub fn check(file: &SsvFile, vars: &[ScalarVariable], model: &str) -> Result<Vec<(String, ParamValue)>, String> {
-    let values = format::check(&file.path, &file.parameters, &variables(vars), "plant", model)?;
+    check_as(file, vars, "plant", model)
+}
+
+/// [`check`] against the variables of the FMU of `role` ("plant" or
+/// "controller", for messages).
+pub fn check_as(file: &SsvFile, vars: &[ScalarVariable], role: &str, model: &str) -> Result<Vec<(String, ParamValue)>, String> {
+    let values = format::check(&file.path, &file.parameters, &variables(vars), role, model)?;
     Ok(values.into_iter().map(|(n, v)| (n, start_value(v))).collect())
 }
 
@@ -90,12 +98,17 @@ pub fn preset_dirs() -> Vec<PathBuf> {
 /// The file `file_or_name` names: an existing path, else `<name>.ssv` in
 /// [`preset_dirs`].
 pub fn resolve(file_or_name: &str) -> Result<PathBuf, String> {
+    resolve_for("--plant-params", file_or_name)
+}
+
+/// [`resolve`] for the command-line option `option` (named in messages).
+pub fn resolve_for(option: &str, file_or_name: &str) -> Result<PathBuf, String> {
     let p = PathBuf::from(file_or_name);
     if p.is_file() {
         return Ok(p);
     }
     if p.exists() {
-        return Err(format!("--plant-params {}: not a file", dht_eval::pyfmt::str_repr(file_or_name)));
+        return Err(format!("{option} {}: not a file", dht_eval::pyfmt::str_repr(file_or_name)));
     }
     let plain = !file_or_name.is_empty() && !file_or_name.contains(['/', '\\']) && !file_or_name.ends_with(".ssv");
     let mut known: Vec<String> = Vec::new();
@@ -116,7 +129,7 @@ pub fn resolve(file_or_name: &str) -> Result<PathBuf, String> {
     }
     known.sort();
     Err(format!(
-        "--plant-params {}: no such file, and not the name of a shipped preset ({})",
+        "{option} {}: no such file, and not the name of a shipped preset ({})",
         dht_eval::pyfmt::str_repr(file_or_name),
         if known.is_empty() { "none found; run `cargo run --release -p packaging`".to_string() } else { known.join(", ") }
     ))
@@ -125,6 +138,12 @@ pub fn resolve(file_or_name: &str) -> Result<PathBuf, String> {
 /// The ScalarVariables of the modelDescription.xml inside a `.fmu` (the
 /// reader `dht_host` loads FMUs with), without loading its binary.
 pub fn fmu_variables(fmu: &Path) -> Result<Vec<ScalarVariable>, String> {
+    let xml = fmu_model_description(fmu)?;
+    dht_host::model_description::scalar_variables(&xml).map_err(|e| format!("{}: modelDescription.xml: {e}", fmu.display()))
+}
+
+/// The text of the modelDescription.xml inside a `.fmu`.
+pub fn fmu_model_description(fmu: &Path) -> Result<String, String> {
     let file = std::fs::File::open(fmu).map_err(|e| format!("FMU not found: {} ({e})", fmu.display()))?;
     let mut zip = zip::ZipArchive::new(file).map_err(|e| format!("{}: not an FMU archive: {e}", fmu.display()))?;
     let mut xml = String::new();
@@ -132,18 +151,28 @@ pub fn fmu_variables(fmu: &Path) -> Result<Vec<ScalarVariable>, String> {
         .map_err(|e| format!("{}: no modelDescription.xml: {e}", fmu.display()))?
         .read_to_string(&mut xml)
         .map_err(|e| format!("{}: cannot read modelDescription.xml: {e}", fmu.display()))?;
-    dht_host::model_description::scalar_variables(&xml).map_err(|e| format!("{}: modelDescription.xml: {e}", fmu.display()))
+    Ok(xml)
 }
 
 /// Resolve, read and check a parameter file for the plant FMU at `plant`.
 pub fn load(file_or_name: &str, plant: &Path) -> Result<Preset, String> {
-    let path = resolve(file_or_name)?;
+    load_for("plant", "--plant-params", file_or_name, plant)
+}
+
+/// Resolve, read and check a controller parameter file (a profile such as
+/// `DhtCoordinatedController-paper`) for the controller FMU at `controller`.
+pub fn load_controller(file_or_name: &str, controller: &Path) -> Result<Preset, String> {
+    load_for("controller", "--controller-params", file_or_name, controller)
+}
+
+fn load_for(role: &str, option: &str, file_or_name: &str, fmu: &Path) -> Result<Preset, String> {
+    let path = resolve_for(option, file_or_name)?;
     let file = read_ssv(&path)?;
-    let vars = fmu_variables(plant)?;
-    let model = plant.file_stem().and_then(|s| s.to_str()).unwrap_or("plant");
-    let values = check(&file, &vars, model)?;
+    let vars = fmu_variables(fmu)?;
+    let model = fmu.file_stem().and_then(|s| s.to_str()).unwrap_or(role);
+    let values = check_as(&file, &vars, role, model)?;
     let abs = std::path::absolute(&path).unwrap_or(path);
-    Ok(Preset { file: abs.display().to_string(), name: file.name, sha256: file.sha256, values })
+    Ok(Preset { file: abs.display().to_string(), name: file.name, sha256: file.sha256, values, given: file_or_name.to_string() })
 }
 
 /// The start values of a run: the preset's, each replaced by an override of

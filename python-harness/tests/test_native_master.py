@@ -83,7 +83,7 @@ def run_python(controller, cycle, out_dir, window=None, csv=True, jacobi=False, 
     m = metrics.evaluate(res.data, res.h, res.road_load, cycle.time_s, cycle.speed_kmh, window=window)
     if csv:
         data = res.crop(*window).data if window else res.data
-        report.write_csv(data, str(out_dir / "python.csv"))
+        report.write_csv(data, str(out_dir / "python.csv"), units=res.units)
     # through JSON like the files the CLI writes (NaN -> null)
     return json.loads(json.dumps(report._clean(m)))
 
@@ -120,11 +120,15 @@ def test_window_metrics_and_csv_agree(master_bin, wltc, tmp_path, kind, jacobi):
     assert_same({k: native[k] for k in py}, py)
     assert py["events"], "the window should hold an E-to-H event"
 
-    with open(tmp_path / "native.csv") as a, open(tmp_path / "python.csv") as b:
-        ha, hb = a.readline(), b.readline()
-        assert ha == hb, "CSV headers differ"
-    na = np.loadtxt(tmp_path / "native.csv", delimiter=",", skiprows=1)
-    nb = np.loadtxt(tmp_path / "python.csv", delimiter=",", skiprows=1)
+    # the same columns with the same units; the native header's comment lines are the harness's provenance
+    (da, info_a), (db, info_b) = report.read_csv(tmp_path / "native.csv"), report.read_csv(tmp_path / "python.csv")
+    assert da.dtype.names == db.dtype.names, "CSV headers differ"
+    assert info_a["units"] == info_b["units"] and info_b["units"]["v_veh"] == "m/s", "CSV units differ"
+    comments = info_a["comments"]
+    assert comments[0].startswith("dht-master result: ") and comments[1].startswith("created: "), comments[:2]
+    assert any(c.startswith("command: dht-master run ") for c in comments), comments
+    na = np.column_stack([da[n] for n in da.dtype.names])
+    nb = np.column_stack([db[n] for n in db.dtype.names])
     assert na.shape == nb.shape
     assert na[0, 0] == WINDOW[0] and na[-1, 0] == WINDOW[1]
     # as written with %.7g: equal to the 7th significant digit

@@ -681,7 +681,7 @@ fn only(a: &Args, s: &Setup, run: usize) -> Result<(), String> {
             }
             if let Some(dir) = &a.csv {
                 let p = dir.join(format!("{name}_run{run}.csv"));
-                write_csv(&res.record, &p).map_err(|e| format!("{}: {e}", p.display()))?;
+                write_csv(&res.record, &p, &[], None).map_err(|e| format!("{}: {e}", p.display()))?;
                 println!("  recording in {}", p.display());
             }
         }
