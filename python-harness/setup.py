@@ -14,12 +14,20 @@ first).
 
 The drive cycle reader and the metrics are dht-eval's (crate eval/), used through the
 Python extension module dht_eval: the distribution dht-eval-python of ../eval/python/,
-built by maturin (cargo) when pip installs the harness. It is a direct reference to that
-folder, found from this file's location, so `pip install ./python-harness` works from any
-folder; the other dependencies are listed here too (pyproject.toml declares them dynamic).
+built by maturin (cargo). It is required by name and version (the workspace's version,
+read from ../Cargo.toml in a checkout), not by a file:// reference: such a reference
+would be recorded in the installed package's metadata with the path of the build tree,
+and would tie the wheel to that folder. Install both from the checkout in one command,
+from any folder (pip builds the extension first and satisfies the requirement with it):
+
+    pip install ./eval/python ./python-harness
+
+(scripts/setup-venv.sh does so). The other dependencies are listed here too
+(pyproject.toml declares them dynamic).
 """
 
 import os
+import re
 import shutil
 from pathlib import Path
 
@@ -27,7 +35,19 @@ from setuptools import setup
 from setuptools.command.build_py import build_py
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-EXTENSION = Path(HERE).resolve().parent / "eval" / "python"
+WORKSPACE_MANIFEST = Path(HERE).resolve().parent / "Cargo.toml"
+
+
+def extension_requirement() -> str:
+    """dht-eval-python==<the Cargo workspace's version> in a checkout, else unpinned."""
+    if WORKSPACE_MANIFEST.is_file():
+        text = WORKSPACE_MANIFEST.read_text(encoding="utf-8")
+        section = re.search(r"^\[workspace\.package\]\s*$(.*?)(?=^\[|\Z)", text, re.M | re.S)
+        version = section and re.search(r'^version\s*=\s*"([^"]+)"', section.group(1), re.M)
+        if version:
+            return f"dht-eval-python=={version.group(1)}"
+    return "dht-eval-python"
+
 
 DEPENDENCIES = [
     "fmpy>=0.3.20",
@@ -41,8 +61,8 @@ DEPENDENCIES = [
     "plotly>=5.0",
     # the studies' sensitivity analysis (method = "morris" / "sobol")
     "SALib>=1.4.7",
-    # the drive cycle reader and the metrics (crate dht-eval), built from this checkout
-    f"dht-eval-python @ {EXTENSION.as_uri()}" if (EXTENSION / "pyproject.toml").is_file() else "dht-eval-python",
+    # the drive cycle reader and the metrics (crate dht-eval): pip install ./eval/python ./python-harness
+    extension_requirement(),
 ]
 TRACE = os.path.join(HERE, os.pardir, "data", "wltc_class3b.csv")
 README = os.path.join(HERE, os.pardir, "data", "README.md")

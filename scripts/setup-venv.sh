@@ -13,8 +13,9 @@ if [[ -z "${PYTHON:-}" ]]; then
         echo "==> setting up the Python harness in $DHT_VENV"
         [[ -x "$DHT_VENV/bin/python" ]] || "${PYTHON_BOOTSTRAP:-python3}" -m venv "$DHT_VENV"
         "$DHT_VENV/bin/python" -m pip install --disable-pip-version-check --quiet --upgrade pip setuptools wheel 'maturin>=1.13,<2'
-        # the harness as an editable install; pip builds its dependency dht-eval-python (eval/python) with maturin
-        "$DHT_VENV/bin/python" -m pip install --disable-pip-version-check --quiet -e 'python-harness[test]'
+        # the harness as an editable install, with its dependency dht-eval-python (eval/python, required by
+        # name and version) in the same command: pip builds it with maturin and installs it first
+        "$DHT_VENV/bin/python" -m pip install --disable-pip-version-check --quiet ./eval/python -e 'python-harness[test]'
     fi
     # the extension is an ordinary (non-editable) install: rebuilt and reinstalled on every call, so
     # that no run tests an extension older than the Rust sources (cargo rebuilds only what changed:
