@@ -150,3 +150,24 @@ def test_morris_study_end_to_end(tmp_path, capsys, dist_fmus):
     assert float(mine["mu_star"]) == pytest.approx(np.mean(np.abs(effects)), rel=1e-6)
     page = (out / "report.html").read_text()
     assert "Sensitivity (morris)" in page and "Morris mu*" in page
+
+
+@pytest.mark.parametrize(
+    "spec_file,method,tasks",
+    [("sensitivity.toml", "morris", 2 * 20 * (4 + 1)), ("sensitivity-sobol.toml", "sobol", 2 * 16 * (4 + 2))],
+)
+def test_shipped_sensitivity_specs_plan_their_tasks(dist_fmus, spec_file, method, tasks):
+    """studies/sensitivity.toml (Morris) and studies/sensitivity-sobol.toml (Sobol): both parse, plan the task
+    count their comments state (at most 300) over the same four factors and ranges, both controllers."""
+    from pathlib import Path
+
+    studies = Path(__file__).resolve().parents[2] / "studies"
+    s = st.load(str(studies / spec_file))
+    assert s.method == method and len(s.tasks) == tasks <= 300
+    assert len(s.controllers) == 2 and [sc.window for sc in s.scenarios] == [(590.0, 620.0)]
+    morris = st.load(str(studies / "sensitivity.toml"))
+    assert s.parameters == morris.parameters and len(s.parameters) == 4
+    assert s.doc["samples"]["parameters"] == morris.doc["samples"]["parameters"]
+    for name, (lo, hi) in {"plant.m": (1750.0, 2050.0), "plant.J_e": (0.13, 0.18)}.items():
+        values = [x[name] for x in s.samples]
+        assert lo <= min(values) < max(values) <= hi, name
