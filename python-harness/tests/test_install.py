@@ -36,7 +36,11 @@ def installed(tmp_path_factory):
         pytest.skip(why)
     work = tmp_path_factory.mktemp("install")
     wheels = work / "wheels"
-    env = dict(os.environ, PATH=f"{Path(sys.executable).parent}{os.pathsep}{os.environ.get('PATH', '')}")
+    # setuptools' build folder outside the checkout (python-harness/build/ would keep files between builds)
+    cfg = work / "setup.cfg"
+    cfg.write_text(f"[build]\nbuild_base = {work / 'build'}\n")
+    path = f"{Path(sys.executable).parent}{os.pathsep}{os.environ.get('PATH', '')}"
+    env = dict(os.environ, PATH=path, DIST_EXTRA_CONFIG=str(cfg))
     pip = [sys.executable, "-m", "pip", "--disable-pip-version-check"]
     subprocess.run(
         [*pip, "wheel", "-q", "--no-deps", "--no-build-isolation", "--no-index", "--wheel-dir", str(wheels)]
