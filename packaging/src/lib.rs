@@ -377,6 +377,41 @@ mod tests {
         assert!(d.contains("+ x") && d.contains("+ y") && d.contains("... 1 more"), "{d}");
     }
 
+    /// The equations of the documentation pages are MathML: every `<math>`
+    /// element is well-formed XML of MathML Core elements with its plain
+    /// form as `alttext`; the plant's page holds its equations of motion, the
+    /// controllers' their formulas.
+    #[test]
+    fn documentation_equations_are_well_formed_mathml() {
+        const MATHML: [&str; 9] = ["math", "mi", "mn", "mo", "mrow", "msub", "msup", "mfrac", "msqrt"];
+        for f in FMUS.iter().filter(|f| !f.test_only) {
+            let html = (f.documentation)();
+            let (mut rest, mut n) = (html.as_str(), 0);
+            while let Some(i) = rest.find("<math") {
+                let end = i + rest[i..].find("</math>").unwrap_or_else(|| panic!("{}: an unclosed <math>", f.model_identifier)) + "</math>".len();
+                let doc = roxmltree::Document::parse(&rest[i..end]).unwrap_or_else(|e| panic!("{}: {e}: {}", f.model_identifier, &rest[i..end]));
+                let root = doc.root_element();
+                assert!(root.attribute("alttext").is_some_and(|t| !t.is_empty()), "{}: no alttext: {}", f.model_identifier, &rest[i..end]);
+                assert!(matches!(root.attribute("display"), None | Some("block")));
+                for el in root.descendants().filter(|d| d.is_element()) {
+                    assert!(MATHML.contains(&el.tag_name().name()), "{}: <{}>", f.model_identifier, el.tag_name().name());
+                }
+                n += 1;
+                rest = &rest[end..];
+            }
+            let least = match f.model_identifier {
+                "DhtPlant" => 15,
+                "DhtCoordinatedController" => 3,
+                "DhtBaselineController" => 2,
+                _ => 0,
+            };
+            assert!(n >= least, "{}: {n} equations, expected at least {least}", f.model_identifier);
+            if f.model_identifier == "DhtPlant" {
+                assert!(html.contains("alttext=\"I1*dw_eng/dt = T_eng - T_clutch\""));
+            }
+        }
+    }
+
     #[test]
     fn model_identifiers_and_packages_are_unique() {
         let mut ids = std::collections::HashSet::new();

@@ -173,9 +173,9 @@ def test_no_browser_skips_outside_ci_only(monkeypatch):
 @pytest.mark.parametrize("fmu", ["DhtPlant.fmu", "DhtCoordinatedController.fmu", "DhtBaselineController.fmu"])
 def test_fmu_documentation_readable_at_1280_px(browser, tmp_path, fmu):
     """documentation/index.html of each FMU in a 1280 px window: the page itself does not scroll sideways
-    (the variable table scrolls inside its box), the descriptions keep a readable width; the plant's equations
-    are MathML that Chromium lays out as mathematics (every <math> of non-zero size, a fraction taller than a
-    letter: numerator over denominator, not one line of text)."""
+    (the variable table scrolls inside its box), the descriptions keep a readable width; the equations are
+    MathML that Chromium lays out as mathematics (every <math> of non-zero size, laid out as math, the first
+    fraction's numerator above its denominator, not beside it on one line of text)."""
     import zipfile
 
     from selenium.webdriver.common.by import By
@@ -195,17 +195,18 @@ def test_fmu_documentation_readable_at_1280_px(browser, tmp_path, fmu):
         widths = sorted(d.size["width"] for d in desc)
         assert widths[0] >= 250, f"a description column of {widths[0]} px (a word per line)"
         maths = browser.find_elements(By.TAG_NAME, "math")
-        if fmu == "DhtPlant.fmu":
-            assert len(maths) >= 12, f"{len(maths)} MathML equations"
-            empty = [m.get_attribute("alttext") for m in maths if m.size["width"] <= 0 or m.size["height"] <= 0]
-            assert not empty, f"equations rendered with no size: {empty}"
-            display = browser.execute_script("return getComputedStyle(document.querySelector('math')).display")
-            assert "math" in display, f"<math> is laid out as {display!r}, not as MathML"
-            frac_h, letter_h = browser.execute_script(
-                "const h = s => document.querySelector(s).getBoundingClientRect().height;"
-                "return [h('mfrac'), h('mfrac mi')]"
+        least = {"DhtPlant.fmu": 15, "DhtCoordinatedController.fmu": 3, "DhtBaselineController.fmu": 2}[fmu]
+        assert len(maths) >= least, f"{len(maths)} MathML equations, expected at least {least}"
+        empty = [m.get_attribute("alttext") for m in maths if m.size["width"] <= 0 or m.size["height"] <= 0]
+        assert not empty, f"equations rendered with no size: {empty}"
+        display = browser.execute_script("return getComputedStyle(document.querySelector('math')).display")
+        assert "math" in display, f"<math> is laid out as {display!r}, not as MathML"
+        if fmu != "DhtBaselineController.fmu":  # its formulas have no fraction
+            num_bottom, den_top = browser.execute_script(
+                "const f = document.querySelector('mfrac');"
+                "return [f.children[0].getBoundingClientRect().bottom, f.children[1].getBoundingClientRect().top]"
             )
-            assert frac_h > 1.6 * letter_h > 0, f"a fraction {frac_h} px high, a letter {letter_h} px"
+            assert num_bottom <= den_top + 0.5, f"numerator down to {num_bottom} px, denominator from {den_top} px"
         assert not [e for e in browser.get_log("browser") if e["level"] == "SEVERE"]
     finally:
         browser.set_window_size(1400, 1000)
