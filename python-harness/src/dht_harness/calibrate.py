@@ -49,6 +49,7 @@ scenarios), ``calibration.json`` (provenance, specification, settings, every fig
 from __future__ import annotations
 
 import csv
+import importlib.metadata
 import io
 import json
 import math
@@ -58,7 +59,10 @@ from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Dict, List, Mapping, Optional, Sequence, Tuple
 
-from . import study as st
+import numpy as np
+
+from . import html_report, report, ssv, study as st
+from .report import atomic_open, md_table
 from .study import StudyError
 
 AGGREGATES = ("worst", "p95")
@@ -101,7 +105,6 @@ def task_point(status: str, events: Sequence[Mapping[str, object]]) -> Tuple[Lis
 def aggregate(points: Sequence[Sequence[float]], how: str) -> List[float]:
     """Each objective over tasks: the worst (max) or the 95th percentile (NumPy's linear interpolation);
     NaN values (tasks without a complete event) are left out (they count as faults)."""
-    import numpy as np
 
     out = []
     for j in range(len(OBJECTIVES)):
@@ -212,7 +215,7 @@ def load(path: str, engine_override: Optional[str] = None) -> Calibration:
     heldout = None
     if "heldout" in study.doc:
         items = study.doc["heldout"]
-        sc = st._scenarios(f"{where}: heldout", Path(study.path).parent, items, study.plant_md)
+        sc = st._scenarios(f"{where}: heldout", Path(study.path).parent, items, study.plant_md, study.ctrl_mds)
         heldout = replace(study, scenarios=sc, samples=[{}], columns=[], parameters=[], tasks=[], method="none")
     return Calibration(study, heldout, names, lo, hi, how, pop, gens, seed, rule)
 
@@ -230,7 +233,6 @@ def candidate_tasks(study: st.Study, values: Mapping[str, float]) -> List[st.Tas
 
 
 def _write_csv(path: Path, header: Sequence[str], rows: Sequence[Sequence[object]]) -> str:
-    from .report import atomic_open
 
     buf = io.StringIO()
     w = csv.writer(buf, lineterminator="\n")
@@ -296,8 +298,6 @@ def front_figure(
 ):
     """max |jerk| against slip work (see :func:`front_axes`), written to ``path``."""
     import matplotlib.pyplot as plt
-
-    from .report import atomic_open
 
     fig = front_axes(F, chosen, default, compare, compare_label, label, fmt_title, groups)
     fmt = os.path.splitext(path)[1].lstrip(".") or "png"
@@ -416,7 +416,6 @@ class _Candidates:
 def _optimise(cal: Calibration, cands: _Candidates) -> None:
     """NSGA-II (pymoo, checked by :func:`run`) over the calibration's variables, every generation
     through `cands`."""
-    import numpy as np
     from pymoo.algorithms.moo.nsga2 import NSGA2
     from pymoo.core.evaluator import Evaluator
     from pymoo.core.problem import Problem
@@ -479,7 +478,6 @@ HELDOUT_COLUMNS = [
 def _write_outputs(outdir: Path, cal: Calibration, r: Dict[str, object], compare, compare_front) -> None:
     """front.csv, candidates.csv, front.png, chosen.ssv, heldout.csv, heldout.md and, with a compared
     front, compare.csv."""
-    from . import report, ssv
 
     study, front, k = cal.study, r["front"], r["k"]
     cols = list(cal.variables) + [c for _, c in OBJECTIVES]
@@ -599,7 +597,6 @@ def run(
 ) -> Dict[str, object]:
     """Optimise, choose, evaluate on the held-out scenarios, write OUT; return calibration.json's content.
     The cluster as `cluster`, or as ClusterOptions' fields by keyword."""
-    from . import html_report, report
 
     try:
         import pymoo  # noqa: F401 (refused before any task runs)
@@ -657,9 +654,7 @@ def _compare_label(compare, path) -> str:
 
 def _version(mod: str) -> Optional[str]:
     try:
-        from importlib.metadata import version
-
-        return version(mod)
+        return importlib.metadata.version(mod)
     except Exception:
         return None
 
@@ -702,7 +697,6 @@ def _heldout(runner: st.Runner, cal: Calibration, chosen: Mapping[str, float]) -
 
 
 def heldout_table(held: Sequence[Mapping[str, object]]) -> str:
-    from .report import md_table
 
     rows = []
     for h in held:
