@@ -28,6 +28,7 @@
 //!   subcommand), instances kept between requests and reset.
 
 pub mod cosim;
+pub mod json;
 pub use dht_eval::{cycle, numeric, sha256};
 pub mod metrics;
 pub mod provenance;

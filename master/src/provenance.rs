@@ -17,7 +17,7 @@
 //!   exchange order) and the `warnings` of the wiring.
 
 use crate::cosim::ParamValue;
-use crate::report::ordered;
+use crate::json::ordered;
 use dht_eval::cycle::CycleRecord;
 use dht_eval::pyfmt::{float_repr, general};
 use dht_host::{BaseType, ScalarVariable};

@@ -7,10 +7,11 @@
 //! complete: an interrupted run leaves no half-written result file.
 
 use crate::cosim::{ParamValue, Record, SimResult};
+use crate::json::Ordered;
 use crate::metrics::Metrics;
 use crate::provenance::Provenance;
 use crate::ssv::Preset;
-use serde::ser::{Serialize, SerializeMap, Serializer};
+use serde::ser::Serialize;
 use std::fmt::Write as _;
 use std::io::Write;
 use std::path::Path;
@@ -120,24 +121,6 @@ fn write_csv_to(rec: &Record, w: &mut impl Write, comments: &[String], units: Op
         w.write_all(line.as_bytes())?;
     }
     Ok(())
-}
-
-/// `serialize_with` of a field of (name, value) pairs: a JSON object in their order.
-pub fn ordered<S: Serializer, V: Serialize>(v: &[(String, V)], s: S) -> Result<S::Ok, S::Error> {
-    Ordered(v).serialize(s)
-}
-
-/// Pairs serialized as a JSON object in their order.
-pub struct Ordered<'a, V>(pub &'a [(String, V)]);
-
-impl<V: Serialize> Serialize for Ordered<'_, V> {
-    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        let mut m = s.serialize_map(Some(self.0.len()))?;
-        for (k, v) in self.0 {
-            m.serialize_entry(k, v)?;
-        }
-        m.end()
-    }
 }
 
 #[derive(serde::Serialize)]

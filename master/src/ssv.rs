@@ -34,7 +34,7 @@ pub struct Preset {
     pub name: String,
     pub sha256: String,
     /// (name, value) in file order.
-    #[serde(serialize_with = "crate::report::ordered")]
+    #[serde(serialize_with = "crate::json::ordered")]
     pub values: Vec<(String, ParamValue)>,
     /// The option's value as given (a path or a preset name): the source
     /// of the values in the provenance block.
