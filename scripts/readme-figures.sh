@@ -3,9 +3,11 @@
 # none is typed by hand:
 #   1. scripts/main.sh: builds dist/, runs both controllers over the whole
 #      WLTC class 3b on the plant's realistic default and writes
-#      results/summary.md; its whole-cycle table and the paper's table go
-#      between the "BEGIN generated" / "END generated" markers of README.md,
-#      its whole-drive table between those of the key "whole drive",
+#      results/summary.md; the paper's table goes between the
+#      "BEGIN generated" / "END generated" markers "headline" of README.md,
+#      it and the whole-cycle table between the first markers of
+#      docs/results.md, its whole-drive table between those of the key
+#      "whole drive" there,
 #      and results/plots/paper_event_comparison.png and
 #      DhtCoordinatedController_overview.png to docs/img/;
 #   2. dht-harness ssp --check 620 --check-from 590: its table goes between
@@ -13,7 +15,8 @@
 #   3. the figure studies on dht-harness study (the packaged FMUs, native engine):
 #      studies/{presets,profiles,latency,damping}.toml and the Monte-Carlo
 #      studies/montecarlo-wltc.toml (400 whole-cycle runs); each study's
-#      OUT/summary.md goes between the README's markers of the same key;
+#      OUT/summary.md goes between the markers of the same key in
+#      docs/results.md;
 #   4. studies/sensitivity.toml (Morris, 200 tasks): the ranking of the
 #      factors for jerk and slip work per controller goes between the
 #      README's markers of the key "sensitivity";
@@ -68,14 +71,15 @@ paper = next(v for k, v in s.items() if k.startswith("The paper's"))
 whole = next(v for k, v in s.items() if k.startswith("Whole cycle"))
 # without the wall-time row: it varies from run to run, the README's table does not
 whole = "\n".join(line for line in whole.splitlines() if "wall time" not in line)
-splice("README.md", f"{paper}\n\nWhole cycle, both controllers:\n\n{whole}\n", "scripts/readme-figures.sh")
+splice("README.md", paper, "headline")
+splice("docs/results.md", f"{paper}\n\nWhole cycle, both controllers:\n\n{whole}\n", "scripts/readme-figures.sh")
 drive = next(v for k, v in s.items() if k.startswith("Whole drive"))
-splice("README.md", drive, "whole drive")
+splice("docs/results.md", drive, "whole drive")
 splice("python-harness/README.md", os.environ["SSP_TABLE"])
 rd = os.environ["REPORT_DIR"]
 for study in ("presets", "profiles", "latency", "damping", "montecarlo-wltc"):
     with open(os.path.join(rd, study, "summary.md")) as fh:
-        splice("README.md", fh.read(), study)
+        splice("docs/results.md", fh.read(), study)
 import json
 from dht_harness.sensitivity import ranking_markdown
 with open("results/sensitivity/study.json") as fh:

@@ -36,6 +36,7 @@ def test_relative_links_of_the_readmes_resolve():
         ROOT / "python-harness" / "README.md",
         ROOT / "docs" / "design.md",
         ROOT / "docs" / "interface.md",
+        ROOT / "docs" / "results.md",
     ]:
         for target in re.findall(r"\]\(([^)#]+)\)", p.read_text(encoding="utf-8")):
             if "://" in target:
@@ -45,7 +46,11 @@ def test_relative_links_of_the_readmes_resolve():
 
 @pytest.mark.parametrize(
     "readme,needle",
-    [("README.md", "paper baseline (Fig. 13)"), ("python-harness/README.md", "fmpy.ssp.simulate_ssp from 0 s")],
+    [
+        ("README.md", "paper baseline (Fig. 13)"),
+        ("docs/results.md", "paper baseline (Fig. 13)"),
+        ("python-harness/README.md", "fmpy.ssp.simulate_ssp from 0 s"),
+    ],
 )
 def test_generated_blocks_are_filled(readme, needle):
     text = (ROOT / readme).read_text(encoding="utf-8")
