@@ -22,7 +22,7 @@ import numpy as np
 import pytest
 
 from _helpers import BASE, COORD, ONE_SECOND, PLANT, harness, require_fmus, run_args
-from dht_harness import cli, plots, report, vehicle
+from dht_harness import cli, fmus, plots, report, vehicle
 from dht_harness.cycle import load_wltc, locate_wltc_csv
 from dht_harness.master import FmuError, model_description, simulate
 
@@ -173,8 +173,8 @@ def test_three_controllers_in_one_compare(mocks, tmp_path, capsys):
 
 
 def test_labels_get_suffixes_only_when_names_collide():
-    assert cli._labels(["A", "B", "A"]) == ["A-1", "B", "A-2"]
-    assert cli._labels(["A", "B"]) == ["A", "B"]
+    assert fmus.labels(["A", "B", "A"]) == ["A-1", "B", "A-2"]
+    assert fmus.labels(["A", "B"]) == ["A", "B"]
 
 
 # ----------------------------------------------------------------------------- 4: atomic results
@@ -357,23 +357,23 @@ def test_help_of_every_command(capsys):
 
 
 def test_fmus_found_from_another_folder_through_the_environment(mocks, tmp_path, monkeypatch, capsys):
-    fmus = tmp_path / "my_fmus"
-    fmus.mkdir()
-    shutil.copyfile(mocks[0], fmus / "DhtPlant.fmu")
-    shutil.copyfile(mocks[1], fmus / "DhtCoordinatedController.fmu")
+    fmu_dir = tmp_path / "my_fmus"
+    fmu_dir.mkdir()
+    shutil.copyfile(mocks[0], fmu_dir / "DhtPlant.fmu")
+    shutil.copyfile(mocks[1], fmu_dir / "DhtCoordinatedController.fmu")
     elsewhere = tmp_path / "elsewhere"
     elsewhere.mkdir()
     monkeypatch.chdir(elsewhere)
-    monkeypatch.setenv(cli.ENV_FMU_DIR, str(fmus))
+    monkeypatch.setenv(fmus.ENV_FMU_DIR, str(fmu_dir))
     assert cli.main(["-q", "run", "--window", "0:1", "--plots", "none", "--no-csv"]) == 0
     m = json.loads((elsewhere / "results" / "DhtCoordinatedController.metrics.json").read_text())
-    assert m["plant"] == str(fmus / "DhtPlant.fmu")
+    assert m["plant"] == str(fmu_dir / "DhtPlant.fmu")
 
 
 def test_missing_fmus_name_every_place_looked(tmp_path, monkeypatch, capsys):
     monkeypatch.chdir(tmp_path)
-    monkeypatch.setenv(cli.ENV_FMU_DIR, str(tmp_path / "none"))
-    monkeypatch.setattr(cli, "repo_root", lambda: None)
+    monkeypatch.setenv(fmus.ENV_FMU_DIR, str(tmp_path / "none"))
+    monkeypatch.setattr(fmus, "repo_root", lambda: None)
     assert cli.main(["-q", "run", "--window", "0:1"]) == 2
     err = capsys.readouterr().err
     assert "DhtCoordinatedController.fmu not found" in err

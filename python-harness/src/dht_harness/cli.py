@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import argparse
 import contextlib
+import csv
 import difflib
 import logging
 import math
@@ -25,32 +26,41 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Dict, List, Mapping, Optional, Sequence, Tuple
 
-import dht_eval
-
-from . import __version__
+from . import (
+    __version__,
+    calibrate as cb,
+    html_report,
+    metrics,
+    plots,
+    provenance,
+    report,
+    ssp,
+    ssv,
+    ssv as ssv_mod,
+    study as st,
+    vehicle,
+)
+from .cycle import CycleError, load_cycle
+from .fmus import ENV_FMU_DIR, FMU_FILES, default_dist, find_fmu, labels as _labels
+from .master import FmuError, check_log_categories, check_roles, model_description, simulate, unit_of
+from .metrics import PAPER_EVENT_TIME_S
+from .native import TIMEOUT_DEFAULT_S
+from .options import (
+    COMFORT_JERK_DEFAULT_MPS3,
+    LOG_CATEGORIES_DEFAULT,
+    LOG_LINES_KEPT,
+    OUTPUT_INTERVAL_DEFAULT_S,
+    PLOT_SETS,
+    STEP_DEFAULT_S,
+    UsageError,
+    parse_categories,
+    parse_params,
+    parse_start_values,
+    parse_window,
+)
+from .report import check_out_dir, md_table
 
 log = logging.getLogger("dht_harness")
-
-#: the FMUs of this project, by role
-FMU_FILES = {
-    "plant": "DhtPlant.fmu",
-    "coordinated": "DhtCoordinatedController.fmu",
-    "baseline": "DhtBaselineController.fmu",
-    "cycle": "DhtDriveCycle.fmu",
-}
-ENV_FMU_DIR = "DHT_FMU_DIR"
-STEP_DEFAULT_S = 0.01
-OUTPUT_INTERVAL_DEFAULT_S = 0.1
-#: the comfort threshold of the whole-drive episodes [m/s^3] (dht-eval's default)
-COMFORT_JERK_DEFAULT_MPS3 = dht_eval.DRIVE_COMFORT_MPS3
-LOG_CATEGORIES_DEFAULT = "logEvents,logStatusWarning,logStatusError"
-PLOT_SETS = ("none", "report", "all")
-#: messages kept in memory for the FMU log file of a run (the rest are counted)
-LOG_LINES_KEPT = 200_000
-
-
-class UsageError(Exception):
-    pass
 
 
 def warn(message: str) -> None:
@@ -60,106 +70,6 @@ def warn(message: str) -> None:
 
 class Terminated(KeyboardInterrupt):
     """SIGTERM, handled like Ctrl-C (results not complete are not left behind)."""
-
-
-# ----------------------------------------------------------------------------- where the FMUs are
-
-
-def repo_root() -> Optional[Path]:
-    """The checkout this package lives in (a folder holding Cargo.toml and data/), if any."""
-    for p in Path(__file__).resolve().parents:
-        if (p / "Cargo.toml").is_file() and (p / "data").is_dir():
-            return p
-    return None
-
-
-def fmu_search_path() -> List[Tuple[Path, str]]:
-    """Folders searched for the project's FMUs, in order, with why each is searched."""
-    out = []
-    env = os.environ.get(ENV_FMU_DIR)
-    if env:
-        out.append((Path(env), f"${ENV_FMU_DIR}"))
-    out.append((Path("dist"), "dist/ in the current folder"))
-    root = repo_root()
-    if root is not None:
-        out.append((root / "dist", "the checkout's dist/"))
-    out.append((Path(__file__).resolve().parent / "fmus", "installed with the package"))
-    return out
-
-
-def find_fmu(role: str) -> str:
-    """The project FMU of a role (plant, coordinated, baseline) from :func:`fmu_search_path`."""
-    name = FMU_FILES[role]
-    tried = []
-    for folder, why in fmu_search_path():
-        p = folder / name
-        if p.is_file():
-            return str(p)
-        tried.append(f"{p} ({why})")
-    raise UsageError(
-        f"{name} not found; looked in:\n  "
-        + "\n  ".join(tried)
-        + f"\nbuild it with `cargo run --release -p packaging` in the checkout, set ${ENV_FMU_DIR} to "
-        "the folder holding it, or give the file (--plant / --controller)"
-    )
-
-
-def default_dist() -> str:
-    """Where `ssp` writes DhtSystem.ssp by default: next to the plant FMU found."""
-    try:
-        return str(Path(find_fmu("plant")).parent)
-    except UsageError:
-        return "dist"
-
-
-# ----------------------------------------------------------------------------- small parsers
-
-
-def parse_value(text: str, what: str):
-    v = text.strip()
-    if v.lower() in ("true", "false"):
-        return v.lower() == "true"
-    try:
-        return int(v) if v.lstrip("+-").isdigit() else float(v)
-    except ValueError:
-        raise UsageError(f"{what}: {v!r} is not a number or true/false") from None
-
-
-def parse_params(items: Optional[Sequence[str]]) -> Dict[str, object]:
-    out: Dict[str, object] = {}
-    for item in items or []:
-        if "=" not in item:
-            raise UsageError(f"parameter override {item!r} is not NAME=VALUE")
-        k, v = item.split("=", 1)
-        out[k.strip()] = parse_value(v, f"parameter override {item!r}")
-    return out
-
-
-def parse_start_values(items: Optional[Sequence[str]]) -> List[Tuple[str, object]]:
-    """FMPy's --start-values NAME VALUE [NAME VALUE ...]."""
-    items = list(items or [])
-    if len(items) % 2:
-        raise UsageError(f"--start-values takes NAME VALUE pairs; {items[-1]!r} has no value")
-    return [(n, parse_value(v, f"--start-values {n}")) for n, v in zip(items[::2], items[1::2])]
-
-
-def parse_window(text: Optional[str]) -> Optional[Tuple[float, float]]:
-    if text is None:
-        return None
-    parts = text.replace(",", ":").split(":")
-    try:
-        a, b = (float(p) for p in parts)
-    except ValueError:
-        raise UsageError(f"--window {text!r}: expected T_START:T_STOP in seconds, e.g. 590:620") from None
-    if not (0 <= a < b):
-        raise UsageError(f"--window {text!r}: need 0 <= T_START < T_STOP")
-    return a, b
-
-
-def parse_categories(text: Optional[str]) -> Optional[List[str]]:
-    if text is None or text.strip().lower() in ("", "none"):
-        return None
-    return [c.strip() for c in text.split(",") if c.strip()]
 
 
 class Progress:
@@ -212,7 +122,6 @@ class PlantStart:
     the vehicle file of --vehicle, --plant-param, --start-values plant.NAME."""
 
     def __init__(self, args, plant):
-        from . import ssv, vehicle
 
         self.overrides = parse_params(getattr(args, "plant_param", None))
         file_or_name = getattr(args, "plant_params", None)
@@ -298,16 +207,6 @@ class Setup:
             else "Gauss-Seidel (controller, then the plant on the new commands)",
             "log_categories": None if self.args.debug_logging else (self.args.log_categories or "default"),
         }
-
-
-def _labels(models: Sequence[str]) -> List[str]:
-    """Model names, with -1, -2, ... on the names that occur more than once."""
-    seen: Dict[str, int] = {}
-    out = []
-    for m in models:
-        seen[m] = seen.get(m, 0) + 1
-        out.append(m if models.count(m) == 1 else f"{m}-{seen[m]}")
-    return out
 
 
 def _expected_columns(plant_md, ctrl_md) -> List[str]:
@@ -403,7 +302,6 @@ def _split_start_values(args, plant_md, ctrl_mds):
 
 def _profile_values(args, profile, md, label, n_controllers, sv, warnings) -> None:
     """The --controller-params file's values into `sv` where they are all this controller's."""
-    from . import ssv as ssv_mod
 
     ppath, _, pparams, _ = profile
     names_md = {v.name for v in md.modelVariables}
@@ -424,7 +322,6 @@ def _profile_values(args, profile, md, label, n_controllers, sv, warnings) -> No
 def _controller_starts(args, controllers, ctrl_mds, labels, plant_md, pstart, cparams, sv_ctrl):
     """Each controller's start values (profile, vehicle links, --controller-param, --start-values),
     checked: (start values per controller, warnings)."""
-    from . import ssv as ssv_mod, vehicle
 
     ctrl_given = {**cparams, **sv_ctrl}
     for name in ctrl_given:
@@ -458,7 +355,6 @@ def _controller_starts(args, controllers, ctrl_mds, labels, plant_md, pstart, cp
 
 def _log_categories(args, plant_md, ctrl_mds):
     """The categories given (each FMU must declare them), else the default ones each FMU declares."""
-    from .master import check_log_categories
 
     cats = parse_categories(args.log_categories if args.log_categories is not None else LOG_CATEGORIES_DEFAULT)
     if cats and args.log_categories is not None:
@@ -470,8 +366,6 @@ def _log_categories(args, plant_md, ctrl_mds):
 
 def prepare(args, controllers: Sequence[str], labels: Optional[Sequence[str]] = None) -> Setup:
     """Check every input of a run before anything is simulated (UsageError and friends: exit status 2)."""
-    from .cycle import load_cycle
-    from .master import check_roles, model_description
 
     plant = args.plant or find_fmu("plant")
     plant_md = model_description(plant, "plant")
@@ -493,7 +387,6 @@ def prepare(args, controllers: Sequence[str], labels: Optional[Sequence[str]] = 
         warn(w)
     log_cats = _log_categories(args, plant_md, ctrl_mds)
     plots = "none" if args.no_plots else args.plots
-    from .report import check_out_dir
 
     out = Path(check_out_dir(args.out))
     return Setup(
@@ -579,7 +472,6 @@ def _plot_params(res):
 
 
 def _paper_ref(setup: Setup, model: str):
-    from . import plots
 
     return plots.paper_reference(model) if setup.wltc else None
 
@@ -593,7 +485,6 @@ def _focus_event(setup: Setup, m) -> Optional[dict]:
 
 
 def _provenance(setup: Setup, i: int):
-    from . import provenance
 
     ctrl_sv = setup.controller_starts[i]
     fmus = {
@@ -610,8 +501,6 @@ def run_one(setup: Setup, i: int, name: str, quiet: bool, event_figure: bool = F
 
     Figures: the overview, with event_figure the one of the report's event (:func:`_focus_event`),
     with --plots all one per event."""
-    from . import metrics, plots, report
-    from .master import simulate
 
     args = setup.args
     controller, label, model = setup.controllers[i], setup.labels[i], setup.models[i]
@@ -689,7 +578,6 @@ def _record_run(setup: Setup, i: int, res, m: dict, data) -> None:
 
 def _write_run_csv(setup: Setup, i: int, name: str, res, m: dict, data) -> str:
     """<out>/<name>.csv: the recording every --output-interval, with the provenance in its header."""
-    from . import provenance, report
 
     rows = report.every(data, setup.output_interval, setup.window[0] if setup.window else setup.t_start)
     if setup.output_variables:
@@ -705,7 +593,6 @@ def _write_run_csv(setup: Setup, i: int, name: str, res, m: dict, data) -> str:
 
 def _run_figures(setup: Setup, name: str, model: str, res, m: dict, data, jerk, event_figure: bool) -> List[str]:
     """The figures of one run (see :func:`run_one`); returns their paths."""
-    from . import plots, report
 
     files, out = [], setup.out
     p_max, ratios = _plot_params(res)
@@ -748,13 +635,11 @@ def _files_line(out: Path, files: Sequence[str]) -> str:
 
 def _html_report(folder) -> str:
     """report.html of a result folder (the HTML page of :mod:`dht_harness.html_report`)."""
-    from . import html_report
 
     return html_report.write(str(folder))
 
 
 def cmd_report(args) -> int:
-    from . import html_report
 
     path = html_report.write(args.folder, args.output)
     size = os.path.getsize(path)
@@ -763,7 +648,6 @@ def cmd_report(args) -> int:
 
 
 def cmd_run(args) -> int:
-    from . import report
 
     controller = args.controller or find_fmu("coordinated")
     name = args.name or Path(controller).stem
@@ -782,8 +666,6 @@ def cmd_run(args) -> int:
         rs.commit()
     print(report.format_run_summary(name, m, o.res.elapsed_s))
     if m["paper_event"]:
-        from .metrics import PAPER_EVENT_TIME_S
-
         print(f"  event nearest {PAPER_EVENT_TIME_S} s (the paper's): {report.format_event(m['paper_event'])}")
     for line in _log_lines(o):
         print(line)
@@ -793,7 +675,6 @@ def cmd_run(args) -> int:
 
 def _compare_doc(setup: Setup, outcomes: Sequence[RunOutcome], ref: int, prov: dict) -> dict:
     """metrics.json of compare."""
-    from . import metrics
 
     doc = {
         "provenance": prov,
@@ -825,8 +706,6 @@ def _compare_doc(setup: Setup, outcomes: Sequence[RunOutcome], ref: int, prov: d
 
 def _comparison_figure(setup: Setup, outcomes: Sequence[RunOutcome], ref: int) -> Optional[str]:
     """The comparison of the reference's report event with the others' events within 2 s; its path."""
-    from . import plots
-    from .metrics import PAPER_EVENT_TIME_S
 
     focus = _focus_event(setup, outcomes[ref].doc)
     if focus is None:
@@ -878,7 +757,6 @@ def _summary_md(setup: Setup, prov: dict, doc: dict, text: str) -> str:
 
 
 def cmd_compare(args) -> int:
-    from . import report
 
     controllers = args.controllers or [find_fmu("baseline"), find_fmu("coordinated")]
     setup = prepare(args, controllers)
@@ -889,8 +767,6 @@ def cmd_compare(args) -> int:
 
 def _compare(args, setup: Setup, controllers: Sequence[str], rs) -> int:
     """compare, its set written into the staging folder of ``rs`` and committed."""
-    from . import report
-    from .metrics import PAPER_EVENT_TIME_S
 
     n = len(controllers)
     if not args.quiet:
@@ -955,8 +831,6 @@ def _compare(args, setup: Setup, controllers: Sequence[str], rs) -> int:
 
 
 def cmd_params(args) -> int:
-    from . import vehicle
-    from .master import model_description, unit_of
 
     paths = args.fmus or [find_fmu(r) for r in ("plant", "coordinated", "baseline")]
     if args.vehicle_template:
@@ -1008,7 +882,6 @@ def cmd_params(args) -> int:
 
 
 def cmd_ssp(args) -> int:
-    from . import ssp, ssv
 
     plant = args.plant or find_fmu("plant")
     controller = args.controller or find_fmu("coordinated")
@@ -1040,9 +913,6 @@ def cmd_ssp(args) -> int:
 def _ssp_check(args, path, plant, controller, presets):
     """Run the archive with fmpy.ssp.simulate_ssp and compare the event nearest 606.85 s with the harness
     (runs with the same plant and controller parameters as the archive binds, ``presets``)."""
-    from . import metrics, report, ssp
-    from .cycle import load_cycle
-    from .master import simulate
 
     cycle = load_cycle(args.cycle)
     t_stop = float(args.check)
@@ -1116,7 +986,6 @@ def _ssp_check(args, path, plant, controller, presets):
 
 
 def cmd_study(args) -> int:
-    from . import study as st
 
     security = check_cluster_options(args)
     study = st.load(args.spec, args.engine)  # every check of the specification, before anything runs
@@ -1143,7 +1012,6 @@ def cmd_study(args) -> int:
 
 def _failures_line(out: str, doc: Mapping, counts: Mapping) -> str:
     """The last line of a study with failed tasks: how many, and their messages by count."""
-    import csv
 
     messages: Dict[str, int] = {}
     path = os.path.join(out, doc["results"])
@@ -1161,7 +1029,6 @@ def _failures_line(out: str, doc: Mapping, counts: Mapping) -> str:
 
 
 def cmd_calibrate(args) -> int:
-    from . import calibrate as cb
 
     security = check_cluster_options(args)
     if args.compare_front:
@@ -1210,8 +1077,6 @@ def cmd_calibrate(args) -> int:
 
 
 def cmd_front(args) -> int:
-    from . import calibrate as cb
-    from .report import md_table
 
     pts = cb.study_points(args.results, args.aggregate)
     labels = list(dict.fromkeys(p[0] for p in pts))
@@ -1265,8 +1130,6 @@ def cmd_front(args) -> int:
             f"(max |jerk|, slip work) by {args.calibration} ({len(cal)} point(s))"
         )
     if args.out:
-        from . import html_report, report
-
         page = html_report.front_page(args.results, per, cal, args.calibration, table)
         cb.front_figure(
             args.out,
@@ -1292,7 +1155,6 @@ def _prepare(study, args):
 
 def _cluster(args, security):
     """study.ClusterOptions from the cluster options."""
-    from . import study as st
 
     return st.ClusterOptions(
         scheduler=args.scheduler,
@@ -1306,7 +1168,6 @@ def _cluster(args, security):
 
 def check_cluster_options(args):
     """The checks of the cluster options study and calibrate share (UsageError); Dask's Security or None."""
-    from . import study as st
 
     if args.scheduler and not re.match(r"^(tcp|tls|inproc|ucx|ws|wss)://", args.scheduler):
         raise UsageError(f"--scheduler {args.scheduler!r}: expected an address such as tcp://HOST:PORT")
@@ -1321,7 +1182,6 @@ def check_cluster_options(args):
 
 def cluster_options(p):
     """The options of a run on Dask (study, calibrate)."""
-    from .native import TIMEOUT_DEFAULT_S
 
     p.add_argument(
         "--scheduler",
@@ -1794,8 +1654,6 @@ def main(argv: Optional[List[str]] = None) -> int:
     if args.command is None:
         parser.print_help()
         return 2
-    from .cycle import CycleError
-    from .master import FmuError
 
     def on_term(signum, frame):
         raise Terminated()

@@ -68,6 +68,8 @@ except Exception:  # pragma: no cover - platform without the proxy library
 
 from fmpy import calloc, free
 
+from .metrics import DEFAULT_ROAD_LOAD
+
 log = logging.getLogger("dht_harness.master")
 
 STEP_S = 0.01
@@ -556,8 +558,6 @@ def resolve_road_load(plant: Slave, overrides: Optional[Mapping[str, object]] = 
                     source[key] = f"plant parameter {cand}" + (" (override)" if overrides and cand in overrides else "")
                     break
         else:
-            from .metrics import DEFAULT_ROAD_LOAD
-
             values[key] = DEFAULT_ROAD_LOAD[key]
             source[key] = "default (not a plant parameter)"
     return values, source

@@ -26,6 +26,8 @@ import time
 from pathlib import Path
 from typing import Dict, List, Optional, Tuple
 
+from .fmus import repo_root
+
 ENV_MASTER = "DHT_MASTER"
 #: the default time a task may take on the native engine [s]
 TIMEOUT_DEFAULT_S = 120.0
@@ -37,7 +39,6 @@ class NativeError(RuntimeError):
 
 def search_path() -> List[Tuple[Path, str]]:
     """Candidate dht-master binaries, in order, with why each is looked at."""
-    from .cli import repo_root
 
     out = []
     env = os.environ.get(ENV_MASTER)

@@ -28,6 +28,7 @@ import sys
 from typing import Dict, List, Mapping, Optional, Sequence
 
 from . import __version__
+from .master import model_description, unit_of
 
 
 def sha256_file(path: str) -> str:
@@ -72,7 +73,6 @@ def fmu_record(
     path: str, start_values: Optional[Mapping[str, object]] = None, sources: Optional[Mapping[str, str]] = None
 ) -> Dict[str, object]:
     """File, SHA-256, GUID, model name and the start values that differ from the FMU's defaults."""
-    from .master import model_description, unit_of
 
     md = model_description(path)
     dflt = defaults(md)

@@ -25,6 +25,8 @@ import contextlib
 import json
 import math
 import os
+import shutil
+import signal
 import tempfile
 from typing import Dict, List, Mapping, Optional, Sequence, Tuple
 
@@ -87,7 +89,6 @@ SETS_FILE = ".dht-harness-sets.json"
 @contextlib.contextmanager
 def _signals_deferred():
     """SIGINT and SIGTERM held back (delivered when the block ends): the block runs to its end."""
-    import signal
 
     sigs = {signal.SIGINT, signal.SIGTERM}
     try:
@@ -104,7 +105,6 @@ def _signals_deferred():
 def _remove_stale(folder: str, prefix: str) -> None:
     """Remove the staging folders of this set left by a command that was killed (SIGKILL, a power cut):
     those whose process (the number after the prefix) no longer runs."""
-    import shutil
 
     for name in os.listdir(folder):
         if not name.startswith(prefix):
@@ -188,7 +188,6 @@ class ResultSet:
         return [os.path.join(self.final, rel) for rel in new]
 
     def discard(self) -> None:
-        import shutil
 
         shutil.rmtree(self.staging, ignore_errors=True)
 

@@ -19,10 +19,14 @@ study says which in its note.
 
 from __future__ import annotations
 
+import csv
+import io
 import math
 from typing import Dict, List, Mapping, Sequence, Tuple
 
 import numpy as np
+
+from .report import atomic_open, md_table
 
 METHODS = ("morris", "sobol")
 #: the metrics analysed: results column -> name in sensitivity.csv
@@ -178,10 +182,6 @@ def ranking(indices: Sequence[Mapping[str, object]], key: str) -> Dict[str, Dict
 
 def write_csv(block: Mapping[str, object], path: str) -> str:
     """sensitivity.csv: one row per controller, scenario, metric and factor."""
-    import csv
-    import io
-
-    from .report import atomic_open
 
     cols = ["controller", "scenario", "metric", "factor", *COLUMNS[str(block["method"])]]
     buf = io.StringIO()
@@ -196,7 +196,6 @@ def write_csv(block: Mapping[str, object], path: str) -> str:
 
 def ranking_markdown(block: Mapping[str, object], metrics: Sequence[str] = ("max_abs_jerk", "slip_work_J")) -> str:
     """A Markdown table of the factors ranked per controller for the given metrics (mu* or ST, with its value)."""
-    from .report import md_table
 
     method = str(block["method"])
     key = "mu_star" if method == "morris" else "ST"

@@ -68,7 +68,10 @@ from pathlib import Path
 from typing import Dict, List, Optional, Tuple
 from xml.sax.saxutils import quoteattr
 
+import numpy as np
 from fmpy import read_model_description
+
+from .cycle import load_cycle
 
 SSD_NS = "http://ssp-standard.org/SSP1/SystemStructureDescription"
 SSC_NS = "http://ssp-standard.org/SSP1/SystemStructureCommon"
@@ -374,8 +377,6 @@ def write_ssp(
         raise ValueError("a trace to bake (cycle_csv) needs the drive-cycle FMU (cycle_fmu)")
     cycle_bytes = None
     if cycle_csv is not None:
-        from .cycle import load_cycle
-
         load_cycle(cycle_csv)  # the FMU's own reader: refuse here what it would refuse at initialization
         cycle_bytes = Path(cycle_csv).read_bytes()
     plant_md = read_model_description(plant_fmu, validate=False)
@@ -514,7 +515,6 @@ def record_from_result(res, h: float = 0.01):
     simulate_ssp stores, in the row labelled ``time``, the values after the step
     that starts there; they are placed at time + h here.
     """
-    import numpy as np
 
     cols = {
         "v_veh": "plant.v_veh",

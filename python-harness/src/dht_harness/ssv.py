@@ -40,6 +40,8 @@ from typing import Dict, List, Optional, Tuple
 
 import dht_eval as _ext
 
+from .master import model_description, unit_of
+
 SSV_NS = _ext.SSV_NS
 #: the presets shipped with the package (committed copies of dist/presets/)
 PRESET_DIR = Path(__file__).resolve().parent / "presets"
@@ -108,7 +110,6 @@ def _text(x) -> Optional[str]:
 def variable(v) -> Tuple:
     """The plain description of an FMPy ModelVariable dht-eval checks against: (name, causality, variability,
     type, min, max, unit), min, max and unit its own or else its declared type's."""
-    from .master import unit_of
 
     dt = getattr(v, "declaredType", None)
 
@@ -166,7 +167,6 @@ def fmu_model_description(fmu, role: str = "plant"):
     names the FMU in a message about a bad file."""
     if not isinstance(fmu, (str, os.PathLike)):
         return fmu
-    from .master import model_description
 
     return model_description(str(fmu), role)
 

@@ -103,17 +103,39 @@ import json
 import logging
 import math
 import os
+import signal
 import sys
 import time
 from dataclasses import dataclass, field
 from functools import lru_cache
 from pathlib import Path
+from types import SimpleNamespace
 from typing import Dict, List, Mapping, Optional, Sequence, Tuple
 
 import numpy as np
 
-from . import __version__, tables
-from .cli import FMU_FILES, STEP_DEFAULT_S, UsageError, find_fmu, parse_window
+from . import __version__, html_report, metrics, native, provenance, report, sensitivity, ssv, tables, vehicle
+from .cycle import load_cycle
+from .fmus import FMU_FILES, find_fmu, labels as _model_labels
+from .master import (
+    FmuError,
+    Recorder,
+    SimulationOptions,
+    Slave,
+    check_roles,
+    communication_points,
+    connect_by_name,
+    model_description,
+    plan_exchange,
+    record_table,
+    resolve_road_load,
+    simulate,
+    step_loop,
+)
+from .options import STEP_DEFAULT_S, UsageError, parse_window
+from .provenance import sha256_file
+from .report import _clean, atomic_open
+from .ssv import PresetError, check_bounds
 
 log = logging.getLogger("dht_harness.study")
 
@@ -270,7 +292,6 @@ def _file(base: Path, text: str) -> str:
 
 
 def _sha256(path: str) -> str:
-    from .provenance import sha256_file
 
     return sha256_file(path)
 
@@ -305,7 +326,6 @@ def _variable(where: str, md, name: str, role: str):
 
 def _checked(where: str, v, value):
     """value as the variable's type, inside its min/max (StudyError otherwise)."""
-    from .ssv import PresetError, check_bounds
 
     typ = "Integer" if v.type == "Enumeration" else v.type
     if typ == "Boolean":
@@ -347,7 +367,6 @@ def _start(w: str, s: Mapping, window, cycle) -> Tuple[Optional[str], Optional[f
 def _controller_presets(w: str, base: Path, s: Mapping, ctrl_mds) -> Tuple[Optional[str], List[object]]:
     """A scenario's controller profile (name or file as given) and its values, checked against each
     controller of the study (every one must have all its parameters)."""
-    from . import ssv
 
     cp = s.get("controller_params")
     if cp is None:
@@ -361,8 +380,6 @@ def _controller_presets(w: str, base: Path, s: Mapping, ctrl_mds) -> Tuple[Optio
 
 
 def _scenarios(where: str, base: Path, items, plant_md, ctrl_mds) -> List[Scenario]:
-    from . import ssv
-    from .cycle import load_cycle
 
     if items is None:
         items = [{}]
@@ -519,7 +536,6 @@ def _samples(where: str, s, plant_md, ctrl_mds) -> Tuple[str, List[Column], List
 
 def sensitivity_design(study: Study):
     """(factor names, ranges, options, SALib sample matrix) of a study with method morris or sobol."""
-    from . import sensitivity
 
     s = study.doc["samples"]
     w = f"SPEC {study.path}: samples"
@@ -552,7 +568,6 @@ def _rows_to_samples(x, cols: List[Column], all_vars) -> List[Dict[str, object]]
 
 def _sensitivity_samples(w: str, method: str, s, cols: List[Column], specs, all_vars) -> List[Dict[str, object]]:
     """morris / sobol: SALib's design over each column's range (seeded)."""
-    from . import sensitivity
 
     try:
         opts = sensitivity.options(w, method, s)
@@ -658,7 +673,6 @@ def _uniform_samples(w: str, method: str, s, cols: List[Column], specs, all_vars
     ranges = [_uniform_range(w, method, c, specs[c.name], all_vars[c.name]) for c in cols]
     lo = [r[0] for r in ranges]
     hi = [r[1] for r in ranges]
-    import numpy as np
 
     if method == "random":
         u = np.random.default_rng(seed).random((n, len(cols)))
@@ -671,16 +685,13 @@ def _uniform_samples(w: str, method: str, s, cols: List[Column], specs, all_vars
 
 
 def _labels(mds) -> List[str]:
-    from .cli import _labels as lab
-
-    return lab([md.modelName for md in mds])
+    """The controllers' labels: their model names (numbered where one occurs twice)."""
+    return _model_labels([md.modelName for md in mds])
 
 
 def load(path: str, engine_override: Optional[str] = None, extra_keys: Sequence[str] = ()) -> Study:
     """Read, expand and check a specification (StudyError on anything wrong); ``extra_keys``: further
     top-level keys the caller reads from ``Study.doc`` (the calibration's)."""
-    from . import vehicle
-    from .master import FmuError, check_roles, model_description
 
     p = Path(path)
     where = f"SPEC {path}"
@@ -781,7 +792,6 @@ def add_tasks(
     candidates)."""
     into = study.tasks if into is None else into
     new: List[Task] = []
-    from . import vehicle
 
     sc, smp = study.scenarios[si], study.samples[ki]
     plant_md, ctrl_mds = study.plant_md, study.ctrl_mds
@@ -858,7 +868,6 @@ def add_tasks(
 def _engine(where: str, value, override: Optional[str]) -> Tuple[str, Optional[str], str]:
     """(engine, dht-master binary or None, a warning or ""): ``native`` needs the binary; ``auto`` takes
     it when there is one, else FMPy."""
-    from . import native
 
     e = override or value
     if e not in ENGINES:
@@ -957,7 +966,6 @@ def run_task(spec: Mapping[str, object]) -> Dict[str, object]:
 
 def _run_native(spec: Mapping[str, object], plant: str, ctrl: str) -> Dict[str, object]:
     """One task on this process's ``dht-master serve`` (:mod:`dht_harness.native`)."""
-    from . import native
 
     binary = spec.get("master_binary")
     if not binary or not os.path.isfile(binary):
@@ -1080,7 +1088,6 @@ def _state_file_write(path: Path, key: str, plant_sha: str, ctrl_sha: str, state
 
 def _fmpy_pair(spec: Mapping[str, object], plant: str, ctrl: str):
     """(plant Slave, controller Slave, Exchange) kept in this worker process for replays."""
-    from .master import Slave, connect_by_name, plan_exchange
 
     k = (plant, ctrl)
     if k not in _FMPY_PAIRS:
@@ -1100,10 +1107,6 @@ def _run_fmpy_replay(spec: Mapping[str, object], plant: str, ctrl: str) -> Dict[
     """One task replayed from its checkpoint on FMPy: the prefix run once per checkpoint key in this
     process (or read from the state file), both states restored (fmi2DeSerializeFMUstate +
     fmi2SetFMUstate), the tuned values set in step mode, the steps to the window's end."""
-    from types import SimpleNamespace
-
-    from . import metrics, native
-    from .master import Recorder, SimulationOptions, communication_points, record_table, resolve_road_load, step_loop
 
     cycle, window, cp = spec["cycle"], spec["window"], spec["checkpoint"]
     h = STEP_DEFAULT_S
@@ -1194,8 +1197,6 @@ def _run_fmpy_replay(spec: Mapping[str, object], plant: str, ctrl: str) -> Dict[
 
 def _run_fmpy(spec: Mapping[str, object], plant: str, ctrl: str) -> Dict[str, object]:
     """One task through FMPy (:func:`dht_harness.master.simulate`) and :func:`dht_harness.metrics.evaluate`."""
-    from . import metrics, native
-    from .master import simulate
 
     if spec.get("checkpoint"):
         return _run_fmpy_replay(spec, plant, ctrl)
@@ -1232,7 +1233,6 @@ def _run_fmpy(spec: Mapping[str, object], plant: str, ctrl: str) -> Dict[str, ob
 
 
 def _log_categories(path: str) -> List[str]:
-    from .master import model_description
 
     declared = {c.name for c in model_description(path).logCategories or []}
     return [c for c in LOG_CATEGORIES if c in declared]
@@ -1313,7 +1313,6 @@ def result_columns(study: Study) -> List[str]:
 
 def result_values(study: Study, t: Task, r: Mapping[str, object], cached: bool) -> Dict[str, object]:
     """One row of results, typed (None where there is no value)."""
-    from .report import _clean
 
     sc = study.scenarios[t.scenario]
     smp = study.samples[t.sample]
@@ -1384,7 +1383,6 @@ def result_row(study: Study, t: Task, r: Mapping[str, object], cached: bool) -> 
 
 
 def write_results_csv(study: Study, rows: Sequence[Mapping[str, object]], path: str) -> str:
-    from .report import atomic_open
 
     buf = io.StringIO()
     w = csv.DictWriter(buf, fieldnames=result_columns(study), lineterminator="\n")
@@ -1413,8 +1411,6 @@ def write_results_parquet(study: Study, rows: Sequence[Mapping[str, object]], pa
     need_pyarrow()
     import pyarrow as pa
     import pyarrow.parquet as pq
-
-    from .report import atomic_open
 
     cols = result_columns(study)
     data = {c: [r.get(c) for r in rows] for c in cols}
@@ -1521,7 +1517,6 @@ def connect(
 
 @contextlib.contextmanager
 def _sigint_ignored():
-    import signal
 
     try:
         old = signal.signal(signal.SIGINT, signal.SIG_IGN)
@@ -1605,7 +1600,6 @@ class Runner:
 
     def results(self, study: Study, tasks: Sequence[Task], name: str = "study"):
         """(key -> result, keys taken from the cache, tasks run now, tasks failed now) for these tasks."""
-        from . import report
 
         results: Dict[str, Dict[str, object]] = {}
         from_cache = set()
@@ -1672,7 +1666,6 @@ class Runner:
 
 def engine_record(study: Study) -> Dict[str, object]:
     """What study.json records of the engine."""
-    from .provenance import sha256_file
 
     rec: Dict[str, object] = {"engine": study.engine}
     if study.engine == "native" and study.master_binary:
@@ -1682,7 +1675,6 @@ def engine_record(study: Study) -> Dict[str, object]:
 
 
 def provenance_of(study: Study, cluster_info: Mapping[str, object], argv=None) -> Dict[str, object]:
-    from . import provenance
 
     fmus = {"plant": provenance.fmu_record(study.plant)}
     for label, c in zip(study.labels, study.controllers):
@@ -1707,7 +1699,6 @@ def run(
 ) -> Dict[str, object]:
     """Run the study's tasks not in the cache; write results.csv (or .parquet) and study.json; return
     study.json's content. The cluster as `cluster`, or as ClusterOptions' fields by keyword."""
-    from . import report
 
     if fmt not in FORMATS:
         raise StudyError(f"--format {fmt!r}: expected one of {', '.join(FORMATS)}")
@@ -1733,7 +1724,6 @@ def run(
 
 def _write_set(study: Study, stage: Path, rows, runner, argv, fmt: str, t_start: float, counts) -> Dict[str, object]:
     """results.csv (or .parquet), study.json and report.html of a study into the folder ``stage``."""
-    from . import html_report, report
 
     done, failed_total, n_cached = counts
     path = write_results(study, rows, stage, fmt)
@@ -1758,8 +1748,6 @@ def _write_set(study: Study, stage: Path, rows, runner, argv, fmt: str, t_start:
         "summary": {**study.summary.record(), "file": "summary.md"},
     }
     if study.method in ("morris", "sobol"):
-        from . import sensitivity
-
         names, ranges, opts, x = sensitivity_design(study)
         doc["sensitivity"] = sensitivity.analyze(study.method, names, ranges, opts, x, rows)
         sensitivity.write_csv(doc["sensitivity"], str(stage / "sensitivity.csv"))

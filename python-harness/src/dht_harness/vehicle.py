@@ -43,6 +43,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Callable, Dict, List, Mapping, Optional, Tuple
 
+from .master import unit_of
+from .provenance import defaults
 from .ssv import PresetError, check_bounds, fmu_model_description, plant_parameter
 
 
@@ -230,7 +232,6 @@ def load(path, plant) -> Vehicle:
 
 
 def _defaults(md) -> Dict[str, object]:
-    from .provenance import defaults
 
     return defaults(md)
 
@@ -280,7 +281,6 @@ def check_links(
     plant_values / controller_values_: the start values the run sets (not the defaults); a link
     neither of whose sides the run sets is not checked.
     """
-    from .master import unit_of
 
     label = label or controller_md.modelName
     p_all = {**_defaults(plant_md), **plant_values}
@@ -337,7 +337,6 @@ def links_of(name: str, side: str) -> List[str]:
 
 def template(plant) -> str:
     """A vehicle file holding every plant parameter that a controller copies, at its default."""
-    from .master import unit_of
 
     md = fmu_model_description(plant)
     dflt = _defaults(md)
