@@ -294,7 +294,7 @@
       <Real declaredType="Velocity" unit="m/s"/>
     </ScalarVariable>
     <!-- 29 -->
-    <ScalarVariable name="Ts" valueReference="100" description="sample period of the control law (the gains are designed for 10 ms); any communication step is accepted: a doStep runs every sample due in [t, t+h) at start time + k*Ts with the inputs held (several in a long step, none in a short one), the outputs hold the last sample" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Ts" valueReference="100" description="sample period of the control law" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Time" unit="s" min="0.001" max="0.1" start="0.01"/>
     </ScalarVariable>
     <!-- 30 -->
@@ -418,7 +418,7 @@
       <Real declaredType="Torque" unit="N.m" min="0.0" max="10000.0" start="300.0"/>
     </ScalarVariable>
     <!-- 60 -->
-    <ScalarVariable name="j_stop" valueReference="133" description="soft-stop jerk: the deceleration of a stop fades to zero at rest at this rate, on the reference and at the measured speed (0: off)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="j_stop" valueReference="133" description="soft-stop jerk" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="Jerk" unit="m/s3" min="0.0" max="100.0" start="2.0"/>
     </ScalarVariable>
     <!-- 61 -->
@@ -434,7 +434,7 @@
       <Real declaredType="Torque" unit="N.m" min="0.0" max="2000.0" start="180.0"/>
     </ScalarVariable>
     <!-- 64 -->
-    <ScalarVariable name="isg_share_e" valueReference="142" description="electric split: share of the positive demand the ISG carries through S0 (paper stage 1: ISG and TM drive); the TM the rest, the ISG what the TM cannot" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="isg_share_e" valueReference="142" description="electric split" causality="parameter" variability="tunable" initial="exact">
       <Real min="0.0" max="1.0" start="0.2"/>
     </ScalarVariable>
     <!-- 65 -->
@@ -490,7 +490,7 @@
       <Real declaredType="Time" unit="s" min="0.01" max="30.0" start="1.5"/>
     </ScalarVariable>
     <!-- 78 -->
-    <ScalarVariable name="t_crank_max" valueReference="163" description="crank timeout: mode 2 aborts to mode 11 (clutch open, engine off, back to electric) when the engine has not fired this long after the trigger (nominal stage 2 about 0.45 s; bounds a failed crank to about 10 kJ of slip work)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="t_crank_max" valueReference="163" description="crank timeout" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="Time" unit="s" min="0.1" max="30.0" start="1.5"/>
     </ScalarVariable>
     <!-- 79 -->
@@ -498,7 +498,7 @@
       <Real declaredType="Time" unit="s" min="0.02" max="10.0" start="0.1"/>
     </ScalarVariable>
     <!-- 80 -->
-    <ScalarVariable name="t_crank_retry" valueReference="164" description="minimum dwell in electric after a crank timeout before the next E-to-H attempt (instead of t_min_electric): a stuck engine costs up to 15-20 kJ of slip work per attempt" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="t_crank_retry" valueReference="164" description="minimum dwell in electric after a crank timeout before the next E-to-H attempt" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="Time" unit="s" min="0.0" max="600.0" start="20.0"/>
     </ScalarVariable>
     <!-- 81 -->
@@ -530,7 +530,7 @@
       <Real min="0.0" max="1.0" start="1.0"/>
     </ScalarVariable>
     <!-- 88 -->
-    <ScalarVariable name="T_release_rate" valueReference="165" description="mode 8 after the fuel cut: rate at which the clutch capacity falls once it has dropped to release_margin times the engine&apos;s reported drag (plus 10 N.m), so the TM takes the drag over as the clutch lets go" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="T_release_rate" valueReference="165" description="mode 8 after the fuel cut" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="TorqueRate" unit="N.m/s" min="1.0" max="1000000.0" start="200.0"/>
     </ScalarVariable>
     <!-- 89 -->
@@ -542,7 +542,7 @@
       <Real unit="1/s" min="0.01" max="1000.0" start="4.0"/>
     </ScalarVariable>
     <!-- 91 -->
-    <ScalarVariable name="t_crank_wait" valueReference="178" description="crank-pressure adaptation: time after the command reached p_crank_frac before the pressure rises if the engine is not turning (nominal engine turns within 0.05-0.14 s; hydraulics 20 ms dead time + 30 ms lag)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="t_crank_wait" valueReference="178" description="crank-pressure adaptation" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="Time" unit="s" min="0.0" max="5.0" start="0.15"/>
     </ScalarVariable>
     <!-- 92 -->
@@ -550,15 +550,15 @@
       <Real declaredType="AngularVelocity_rpm" unit="rpm" min="0.0" max="1000.0" start="30.0"/>
     </ScalarVariable>
     <!-- 93 -->
-    <ScalarVariable name="p_crank_rise_rate" valueReference="180" description="crank-pressure adaptation: rise rate of the crank pressure while the engine does not turn, fraction of p_max per s (1.5 % per 50 ms hydraulic delay: small overshoot of the breakaway level; 10 % to 25 % in 0.5 s)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="p_crank_rise_rate" valueReference="180" description="crank-pressure adaptation" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1/s" min="0.0" max="100.0" start="0.3"/>
     </ScalarVariable>
     <!-- 94 -->
-    <ScalarVariable name="p_crank_max_frac" valueReference="181" description="crank-pressure adaptation: ceiling of the adapted crank pressure, fraction of p_max (25 %: 147 N.m nominal, about 3 x the 50 N.m breakaway + compression torque)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="p_crank_max_frac" valueReference="181" description="crank-pressure adaptation" causality="parameter" variability="tunable" initial="exact">
       <Real min="0.0" max="1.0" start="0.25"/>
     </ScalarVariable>
     <!-- 95 -->
-    <ScalarVariable name="k_ad" valueReference="182" description="active driveline damping on the TM, both strategies alike (wheel side): T_tm += -k_ad*(w_out/i0 - v_veh/r_wheel)/(i2*i0) from S0 engagement in stage 6 until t_ad_hold into hybrid; 0 off (default: designed for no loop delay it sustains the shuffle beyond about 20 ms of extra command delay)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="k_ad" valueReference="182" description="active driveline damping on the TM, both strategies alike" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="RotationalDampingConstant" unit="N.m.s/rad" min="0.0" max="10000.0" start="0.0"/>
     </ScalarVariable>
     <!-- 96 -->
@@ -582,7 +582,7 @@
       <Real declaredType="Time" unit="s" min="0.0" max="2.0" start="0.1"/>
     </ScalarVariable>
     <!-- 101 -->
-    <ScalarVariable name="t_fill_ahead" valueReference="188" description="TM fill horizon: the fill counts on the model&apos;s engine torque this long after the sample, when the TM command acts (10 ms CAN + 5 ms MCU dead time + half its lag)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="t_fill_ahead" valueReference="188" description="TM fill horizon" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="Time" unit="s" min="0.0" max="1.0" start="0.02"/>
     </ScalarVariable>
     <!-- 102 -->
@@ -590,11 +590,11 @@
       <Real declaredType="Time" unit="s" min="0.0" max="1.0" start="0.01"/>
     </ScalarVariable>
     <!-- 103 -->
-    <ScalarVariable name="t_loop_nominal" valueReference="190" description="loop round trip (TM command to its torque report) the delay-compensation parameters (adrc_t_delay, t_fill_ahead) are set for; the online estimate&apos;s offset from it (either sign) is added to them" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="t_loop_nominal" valueReference="190" description="loop round trip" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="Time" unit="s" min="0.0" max="1.0" start="0.04"/>
     </ScalarVariable>
     <!-- 104 -->
-    <ScalarVariable name="t_loop_forget" valueReference="191" description="forgetting time of the online loop-delay estimate (matches the TM&apos;s torque report against the commands sent); 0 turns the adaptation off" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="t_loop_forget" valueReference="191" description="forgetting time of the online loop-delay estimate" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="Time" unit="s" min="0.01" max="1000.0" start="2.0"/>
     </ScalarVariable>
     <!-- 105 -->
@@ -602,23 +602,23 @@
       <Real declaredType="Torque" unit="N.m" min="0.0" max="1000.0" start="150.0"/>
     </ScalarVariable>
     <!-- 106 -->
-    <ScalarVariable name="dTdt_lash" valueReference="193" description="backlash crossing: largest rate of the wheel-torque demand inside the band (1000 N.m/s: the 1 deg free angle is crossed in about 70 ms); 0 off" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="dTdt_lash" valueReference="193" description="backlash crossing" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="TorqueRate" unit="N.m/s" min="0.0" max="1000000.0" start="1000.0"/>
     </ScalarVariable>
     <!-- 107 -->
-    <ScalarVariable name="dTdt_lash_exit" valueReference="198" description="backlash crossing: largest rate at which the limited demand catches up with the driver&apos;s after leaving the band (instead of a step onto the flanks that have just met)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="dTdt_lash_exit" valueReference="198" description="backlash crossing" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="TorqueRate" unit="N.m/s" min="1.0" max="1000000.0" start="3000.0"/>
     </ScalarVariable>
     <!-- 108 -->
-    <ScalarVariable name="T_lash_inner" valueReference="199" description="backlash crossing: depth below zero of the inner stage of a falling crossing (tip-out, braking), crossed at dTdt_lash_inner: the delivered torque lags the demand, so the flanks separate after it has passed zero and travel while it goes on below (150: the band&apos;s lower half); 0 off" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="T_lash_inner" valueReference="199" description="backlash crossing" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="Torque" unit="N.m" min="0.0" max="1000.0" start="150.0"/>
     </ScalarVariable>
     <!-- 109 -->
-    <ScalarVariable name="dTdt_lash_inner" valueReference="241" description="backlash crossing: largest rate of the demand in the inner stage of a falling crossing, at most dTdt_lash (350: less torque builds up over the free angle, the flanks meet more slowly; only on falling crossings, where holding the demand back costs no speed band)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="dTdt_lash_inner" valueReference="241" description="backlash crossing" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="TorqueRate" unit="N.m/s" min="1.0" max="1000000.0" start="350.0"/>
     </ScalarVariable>
     <!-- 110 -->
-    <ScalarVariable name="t_lash_ramp" valueReference="242" description="backlash crossing: a higher rate limit (band to exit rate) is reached at no more than (dTdt_lash_exit - dTdt_lash)/t_lash_ramp, not in a step, and the catch-up after the band slows down at that rate as it reaches the driver&apos;s demand: a step in the rate is a step in the jerk, which excites the shuffle just after the flanks have met (0.3 s: longer than one shuffle period, about 0.2 s); 0 steps" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="t_lash_ramp" valueReference="242" description="backlash crossing" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="Time" unit="s" min="0.0" max="10.0" start="0.3"/>
     </ScalarVariable>
     <!-- 111 -->
@@ -630,11 +630,11 @@
       <Real declaredType="Time" unit="s" min="0.0" max="10.0" start="0.4"/>
     </ScalarVariable>
     <!-- 113 -->
-    <ScalarVariable name="t_sync_hold_loop" valueReference="196" description="S0 engagement: delay of the ISG speed hold&apos;s loop from the speed sample to the ISG torque (10 ms CAN in + 10 ms CAN out + 5 ms MCU dead time + 10 ms MCU lag + half a sample); with pm_sync_hold it sets the gain of the slip feedback" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="t_sync_hold_loop" valueReference="196" description="S0 engagement" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="Time" unit="s" min="0.001" max="1.0" start="0.04"/>
     </ScalarVariable>
     <!-- 114 -->
-    <ScalarVariable name="pm_sync_hold" valueReference="197" description="S0 engagement: phase margin of the ISG speed hold (slip feedback on top of the torque that passes nothing across S0, gain (90 deg - pm)/t_sync_hold_loop * J_in/i1); 90 turns the feedback off" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="pm_sync_hold" valueReference="197" description="S0 engagement" causality="parameter" variability="tunable" initial="exact">
       <Real unit="deg" min="0.0" max="90.0" start="45.0"/>
     </ScalarVariable>
     <!-- 115 -->
@@ -746,11 +746,11 @@
       <Real declaredType="Torque" unit="N.m" min="0.0" max="500.0" start="2.0"/>
     </ScalarVariable>
     <!-- 142 -->
-    <ScalarVariable name="t_unload_max" valueReference="247" description="stage 2: S0 is commanded to neutral after this long even if the ISG report is not yet low (fallback: the dog stays in until the torque through S0 is small)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="t_unload_max" valueReference="247" description="stage 2" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="Time" unit="s" min="0.0" max="10.0" start="0.3"/>
     </ScalarVariable>
     <!-- 143 -->
-    <ScalarVariable name="adrc_r_crank" valueReference="240" description="ADRC TD speed factor r in stages 2-3 (S0 neutral, C0 slipping: the light input shaft is brought down to n_in_crank fast to cut slip work)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="adrc_r_crank" valueReference="240" description="ADRC TD speed factor r in stages 2-3" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="AngularJerk" unit="rad/s3" min="1.0" max="10000000.0" start="30000.0"/>
     </ScalarVariable>
     <!-- 144 -->
@@ -762,11 +762,11 @@
       <Real declaredType="TorqueRate" unit="N.m/s" min="1.0" max="1000000.0" start="800.0"/>
     </ScalarVariable>
     <!-- 146 -->
-    <ScalarVariable name="T_eng_done_tol" valueReference="238" description="stage 6 ends when the engine report is within this fraction of its target share minus T_eng_loss_est (0: report settled below T_eng_settle_rate)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="T_eng_done_tol" valueReference="238" description="stage 6 ends when the engine report is within this fraction of its target share minus T_eng_loss_est" causality="parameter" variability="tunable" initial="exact">
       <Real min="0.0" max="1.0" start="0.1"/>
     </ScalarVariable>
     <!-- 147 -->
-    <ScalarVariable name="adrc_t_delay" valueReference="245" description="loop delay the ADRC&apos;s observer compensates (whole samples, at most 16): the ESO is fed the control of that long ago and the feedback acts on the state predicted through the controls since; 0: the classical ADRC" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="adrc_t_delay" valueReference="245" description="loop delay the ADRC&apos;s observer compensates" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="Time" unit="s" min="0.0" max="1.0" start="0.03"/>
     </ScalarVariable>
     <!-- 148 -->

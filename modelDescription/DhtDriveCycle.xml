@@ -65,7 +65,7 @@
       <Real declaredType="Acceleration" unit="m/s2"/>
     </ScalarVariable>
     <!-- 3 -->
-    <ScalarVariable name="cycle_file" valueReference="10" description="speed trace (CSV with columns time_s [s] and speed_kmh [km/h]): empty for the archive&apos;s own (resources/cycle.csv if present, else resources/wltc_class3b.csv, checked against the WLTC class 3b checksum), a path relative to resources/, or an absolute path" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="cycle_file" valueReference="10" description="speed trace" causality="parameter" variability="fixed" initial="exact">
       <String start=""/>
     </ScalarVariable>
     <!-- 4 -->

@@ -174,7 +174,7 @@
 
   <ModelVariables>
     <!-- 1 -->
-    <ScalarVariable name="T_eng_req" valueReference="1" description="engine combustion torque request (effective after firing, dead time + lag, limited to 0..T_eng_max; the engine&apos;s own friction is subtracted)" causality="input" variability="continuous">
+    <ScalarVariable name="T_eng_req" valueReference="1" description="engine combustion torque request" causality="input" variability="continuous">
       <Real declaredType="Torque" unit="N.m" start="0.0"/>
     </ScalarVariable>
     <!-- 2 -->
@@ -242,7 +242,7 @@
       <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <!-- 18 -->
-    <ScalarVariable name="T_eng" valueReference="110" description="true engine crankshaft torque delivered (combustion minus friction and compression; negative while cranking; evaluation only: the controller reads the ECU&apos;s report T_eng_meas)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="T_eng" valueReference="110" description="true engine crankshaft torque delivered" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <!-- 19 -->
@@ -330,7 +330,7 @@
       <Real declaredType="Velocity" unit="m/s"/>
     </ScalarVariable>
     <!-- 40 -->
-    <ScalarVariable name="a_veh_meas" valueReference="141" description="measured vehicle acceleration (ESC): r times the difference quotient of the measured wheel speed over the frame cycle t_can_frame (over the communication step when t_can_frame = 0)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="a_veh_meas" valueReference="141" description="measured vehicle acceleration" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Acceleration" unit="m/s2"/>
     </ScalarVariable>
     <!-- 41 -->
@@ -350,19 +350,19 @@
       <Real declaredType="Pressure" unit="Pa"/>
     </ScalarVariable>
     <!-- 45 -->
-    <ScalarVariable name="T_eng_meas" valueReference="146" description="ECU engine torque report, t_meas_delay old: model-based estimate (combustion torque model times 1 + T_eng_report_err, minus friction model, no compression pulses) or, with T_eng_report_estimated = false, the true crankshaft torque" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="T_eng_meas" valueReference="146" description="ECU engine torque report, t_meas_delay old" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <!-- 46 -->
-    <ScalarVariable name="T_isg_meas" valueReference="147" description="ISG torque report of its MCU, t_meas_delay old: its estimate T_isg*(1 + T_isg_report_err) + T_isg_report_offset, not the true torque" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="T_isg_meas" valueReference="147" description="ISG torque report of its MCU, t_meas_delay old" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <!-- 47 -->
-    <ScalarVariable name="T_tm_meas" valueReference="148" description="TM torque report of its MCU, t_meas_delay old: its estimate T_tm*(1 + T_tm_report_err) + T_tm_report_offset, not the true torque" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="T_tm_meas" valueReference="148" description="TM torque report of its MCU, t_meas_delay old" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <!-- 48 -->
-    <ScalarVariable name="clutch_state_meas" valueReference="149" description="the TCU&apos;s clutch state (codes of clutch_state), t_meas_delay old: inferred from its measured slip and pressure (clutch_state_inferred), or the true state" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="clutch_state_meas" valueReference="149" description="the TCU&apos;s clutch state" causality="output" variability="discrete" initial="calculated">
       <Integer declaredType="ClutchState" min="0" max="2"/>
     </ScalarVariable>
     <!-- 49 -->
@@ -374,7 +374,7 @@
       <Integer declaredType="EngineState" min="0" max="2"/>
     </ScalarVariable>
     <!-- 51 -->
-    <ScalarVariable name="alive_ecu" valueReference="152" description="alive counter of the engine ECU&apos;s last frame received (w_eng_meas, T_eng_meas, engine_state_meas): frame k carries k mod 16; not advancing = frame lost" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="alive_ecu" valueReference="152" description="alive counter of the engine ECU&apos;s last frame received" causality="output" variability="discrete" initial="calculated">
       <Integer declaredType="AliveCounter" min="0" max="15"/>
     </ScalarVariable>
     <!-- 52 -->
@@ -386,11 +386,11 @@
       <Integer declaredType="AliveCounter" min="0" max="15"/>
     </ScalarVariable>
     <!-- 54 -->
-    <ScalarVariable name="alive_tcu" valueReference="155" description="alive counter of the TCU&apos;s last frame received (w_in_meas, w_out_meas, p_clutch_meas, clutch_state_meas, sync_state_meas): frame k carries k mod 16; not advancing = frame lost" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="alive_tcu" valueReference="155" description="alive counter of the TCU&apos;s last frame received" causality="output" variability="discrete" initial="calculated">
       <Integer declaredType="AliveCounter" min="0" max="15"/>
     </ScalarVariable>
     <!-- 55 -->
-    <ScalarVariable name="alive_esc" valueReference="156" description="alive counter of the brake/ESC unit&apos;s last frame received (v_veh_meas, a_veh_meas): frame k carries k mod 16; not advancing = frame lost" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="alive_esc" valueReference="156" description="alive counter of the brake/ESC unit&apos;s last frame received" causality="output" variability="discrete" initial="calculated">
       <Integer declaredType="AliveCounter" min="0" max="15"/>
     </ScalarVariable>
     <!-- 56 -->
@@ -438,11 +438,11 @@
       <Real declaredType="AngularVelocity" unit="rad/s" min="0.0" max="100.0" start="3.0"/>
     </ScalarVariable>
     <!-- 67 -->
-    <ScalarVariable name="T_eng_comp" valueReference="1008" description="amplitude of the compression pulses (twice a revolution) while not firing; assumption: four-cylinder engine, mean-zero pulses of about 20 N.m" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="T_eng_comp" valueReference="1008" description="amplitude of the compression pulses" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Torque" unit="N.m" min="0.0" max="200.0" start="20.0"/>
     </ScalarVariable>
     <!-- 68 -->
-    <ScalarVariable name="t_eng_dead" valueReference="1009" description="engine torque dead time; design suggestion (docs/design.md section 3): 50-100 ms, lower end (intake-to-power delay at idle speeds)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="t_eng_dead" valueReference="1009" description="engine torque dead time" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Time" unit="s" min="0.0" max="1.0" start="0.05"/>
     </ScalarVariable>
     <!-- 69 -->
@@ -450,11 +450,11 @@
       <Real declaredType="Time" unit="s" min="0.0" max="2.0" start="0.1"/>
     </ScalarVariable>
     <!-- 70 -->
-    <ScalarVariable name="T_eng_surge" valueReference="1011" description="ignition torque surge at the first firing, decaying exponentially; assumption: start enrichment of the first firings (the paper&apos;s test shows a surge at ignition)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="T_eng_surge" valueReference="1011" description="ignition torque surge at the first firing, decaying exponentially" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Torque" unit="N.m" min="0.0" max="500.0" start="30.0"/>
     </ScalarVariable>
     <!-- 71 -->
-    <ScalarVariable name="T_eng_report_err" valueReference="1013" description="relative error of the ECU&apos;s combustion torque estimate in T_eng_meas; assumption: an ECU torque model is accurate to a few percent, a 3 % overestimate" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="T_eng_report_err" valueReference="1013" description="relative error of the ECU&apos;s combustion torque estimate in T_eng_meas" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="-0.5" max="0.5" start="0.03"/>
     </ScalarVariable>
     <!-- 72 -->
@@ -474,7 +474,7 @@
       <Real unit="1" min="0.0" max="1.0" start="0.12"/>
     </ScalarVariable>
     <!-- 76 -->
-    <ScalarVariable name="mu_s" valueReference="1021" description="clutch static friction coefficient (&gt;= mu_d); assumption: a wet clutch&apos;s static coefficient is close to its low-slip dynamic one, 1.05*mu_d (ideal preset: 1.15*mu_d)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="mu_s" valueReference="1021" description="clutch static friction coefficient" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" min="0.0" max="1.0" start="0.126"/>
     </ScalarVariable>
     <!-- 77 -->
@@ -502,11 +502,11 @@
       <Real declaredType="Time" unit="s" min="0.0" max="1.0" start="0.03"/>
     </ScalarVariable>
     <!-- 83 -->
-    <ScalarVariable name="t_clutch_fill" valueReference="1029" description="fill time of the empty clutch piston chamber: no torque until filled, drains at the same rate below p_clutch_open; assumption: 50-150 ms for a wet clutch without a fast-fill pulse, 80 ms" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="t_clutch_fill" valueReference="1029" description="fill time of the empty clutch piston chamber" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Time" unit="s" min="0.0" max="1.0" start="0.08"/>
     </ScalarVariable>
     <!-- 84 -->
-    <ScalarVariable name="k_mu_clutch" valueReference="1030" description="relative rise of the slipping friction coefficient from zero to high slip, mu(dw) = mu_d*(1 + k_mu_clutch*(1 - exp(-|dw|/w_mu_clutch))); assumption: wet paper friction material in ATF has a positive mu-slip gradient, +15 %" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="k_mu_clutch" valueReference="1030" description="relative rise of the slipping friction coefficient from zero to high slip..." causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.0" max="2.0" start="0.15"/>
     </ScalarVariable>
     <!-- 85 -->
@@ -518,7 +518,7 @@
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- 87 -->
-    <ScalarVariable name="p_clutch_open" valueReference="1028" description="pressure below which the clutch is open; assumption: pressure taken as effective above the return spring, 1 kPa is about 0.05 N.m" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="p_clutch_open" valueReference="1028" description="pressure below which the clutch is open" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Pressure" unit="Pa" min="0.0" max="100000.0" start="1000.0"/>
     </ScalarVariable>
     <!-- 88 -->
@@ -538,11 +538,11 @@
       <Real declaredType="Time" unit="s" min="0.0" max="1.0" start="0.01"/>
     </ScalarVariable>
     <!-- 92 -->
-    <ScalarVariable name="t_isg_dead" valueReference="1048" description="ISG torque dead time in its MCU; assumption: half a 10 ms MCU/CAN task period (vehicle-level torque commands run at 5-10 ms periods, Walters et al., SAE 2014-01-0305)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="t_isg_dead" valueReference="1048" description="ISG torque dead time in its MCU" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Time" unit="s" min="0.0" max="0.1" start="0.005"/>
     </ScalarVariable>
     <!-- 93 -->
-    <ScalarVariable name="dTdt_isg_max" valueReference="1049" description="ISG torque-rate limit of its MCU; assumption: 8000 N.m/s, within the 5000-10000 N.m/s of PMSM drives (ideal preset: 1e9, no limit)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="dTdt_isg_max" valueReference="1049" description="ISG torque-rate limit of its MCU" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="TorqueRate" unit="N.m/s" min="1.0" max="1000000000.0" start="8000.0"/>
     </ScalarVariable>
     <!-- 94 -->
@@ -586,11 +586,11 @@
       <Real declaredType="AngularVelocity_rpm" unit="rpm" min="0.0" max="1000.0" start="20.0"/>
     </ScalarVariable>
     <!-- 104 -->
-    <ScalarVariable name="t_sync_travel" valueReference="1066" description="fork travel of S0 from neutral to the cone; assumption: a synchronizer shift takes 0.1-0.3 s in all, 80 ms of it fork travel" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="t_sync_travel" valueReference="1066" description="fork travel of S0 from neutral to the cone" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Time" unit="s" min="0.0" max="1.0" start="0.08"/>
     </ScalarVariable>
     <!-- 105 -->
-    <ScalarVariable name="T_sync_cone" valueReference="1067" description="cone friction torque capacity of S0 at the input shaft (0: no cone, the gear engages below dn_sync); assumption: single cone, 800 N axial force, mu 0.1, 40 mm radius, 6.5 deg cone angle: about 30 N.m" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="T_sync_cone" valueReference="1067" description="cone friction torque capacity of S0 at the input shaft" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Torque" unit="N.m" min="0.0" max="1000.0" start="30.0"/>
     </ScalarVariable>
     <!-- 106 -->
@@ -598,7 +598,7 @@
       <Real declaredType="Time" unit="s" min="0.0" max="1.0" start="0.04"/>
     </ScalarVariable>
     <!-- 107 -->
-    <ScalarVariable name="T_sync_release" valueReference="1069" description="largest torque through S0 (at the input shaft) at which the dog can leave gear; assumption: 10 N.m (ideal preset: 1e6, any torque)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="T_sync_release" valueReference="1069" description="largest torque through S0" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Torque" unit="N.m" min="0.0" max="1000000.0" start="10.0"/>
     </ScalarVariable>
     <!-- 108 -->
@@ -666,7 +666,7 @@
       <Real declaredType="RotationalDampingConstant" unit="N.m.s/rad" min="0.0" max="100000.0" start="60.0"/>
     </ScalarVariable>
     <!-- 124 -->
-    <ScalarVariable name="backlash" valueReference="1091" description="driveline backlash between output shaft and wheels, total free angle at the wheel side; assumption: about 1 deg for gears, differential and joints of a passenger-car driveline" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="backlash" valueReference="1091" description="driveline backlash between output shaft and wheels, total free angle at the wheel side" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Angle" unit="rad" min="0.0" max="0.2" start="0.017453292519943295"/>
     </ScalarVariable>
     <!-- 125 -->
@@ -698,7 +698,7 @@
       <Real declaredType="Acceleration" unit="m/s2" min="0.0" max="20.0" start="9.81"/>
     </ScalarVariable>
     <!-- 132 -->
-    <ScalarVariable name="t_cmd_delay" valueReference="1110" description="latency of every command from the HCU to the ECU/MCUs/TCU over CAN, in whole internal substeps; assumption: one 10 ms bus cycle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="t_cmd_delay" valueReference="1110" description="latency of every command from the HCU to the ECU/MCUs/TCU over CAN, in whole internal substeps" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Time" unit="s" min="0.0" max="0.2" start="0.01"/>
     </ScalarVariable>
     <!-- 133 -->
@@ -706,11 +706,11 @@
       <Real declaredType="Time" unit="s" min="0.0" max="0.2" start="0.01"/>
     </ScalarVariable>
     <!-- 134 -->
-    <ScalarVariable name="fault_meas_dropout_t" valueReference="1112" description="fault: from this time on every frame to the HCU is lost: all *_meas outputs and the alive_* counters freeze at their last values (logged); negative: off (default -1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="fault_meas_dropout_t" valueReference="1112" description="fault" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Time" unit="s" min="-1.0" max="1000000.0" start="-1.0"/>
     </ScalarVariable>
     <!-- 135 -->
-    <ScalarVariable name="h_int" valueReference="1120" description="internal fixed step (a communication step that is not a multiple gets a shorter last substep); docs/design.md: 1 ms or less; at least 10 us so a step cannot turn into an endless loop" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="h_int" valueReference="1120" description="internal fixed step" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Time" unit="s" min="1e-5" max="0.001" start="0.001"/>
     </ScalarVariable>
     <!-- 136 -->
@@ -722,99 +722,99 @@
       <Integer declaredType="SyncState" min="0" max="2" start="1"/>
     </ScalarVariable>
     <!-- 138 -->
-    <ScalarVariable name="t_brake_dead" valueReference="1130" description="friction brake dead time from the request reaching the brake unit to the first pressure rise (valve switching, pad clearance); assumption: 25 ms, within the 20-30 ms of an ESC hydraulic unit or electric brake booster (Reif (ed.), Brakes, Brake Control and Driver Assistance Systems, Springer Vieweg 2014) (ideal preset: 0)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="t_brake_dead" valueReference="1130" description="friction brake dead time from the request reaching the brake unit to the first pressure rise" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Time" unit="s" min="0.0" max="0.2" start="0.025"/>
     </ScalarVariable>
     <!-- 139 -->
-    <ScalarVariable name="tau_brake" valueReference="1131" description="first-order lag of the applied brake torque (caliper and line volume filling); assumption: 70 ms, within 50-100 ms: an active brake booster builds its initial pressure within 100 ms (Volvo DSTC service information) (ideal preset: 0)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tau_brake" valueReference="1131" description="first-order lag of the applied brake torque" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Time" unit="s" min="0.0" max="1.0" start="0.07"/>
     </ScalarVariable>
     <!-- 140 -->
-    <ScalarVariable name="dTdt_brake_max" valueReference="1132" description="largest rate of change of the applied brake torque, rising and falling (0: no limit); assumption: 30000 N.m/s, about 430 bar/s at about 70 N.m/bar for the four brakes, a 1 g braking torque in about 0.25 s as an electric brake booster builds it (Reif (ed.), Brakes, Brake Control and Driver Assistance Systems, Springer Vieweg 2014) (ideal preset: 0)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="dTdt_brake_max" valueReference="1132" description="largest rate of change of the applied brake torque, rising and falling" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="TorqueRate" unit="N.m/s" min="0.0" max="1000000000.0" start="30000.0"/>
     </ScalarVariable>
     <!-- 141 -->
-    <ScalarVariable name="t_can_frame" valueReference="1140" description="cycle of the measurement frames each ECU sends to the HCU, one frame per ECU and cycle at the start time plus whole cycles (0: a frame at every communication point; else at least h_int); assumption: 10 ms, the cycle of powertrain CAN frames of speeds and torques (SAE J1939-71 sends the engine speed frame EEC1 every 10-20 ms) (ideal preset: 0)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="t_can_frame" valueReference="1140" description="cycle of the measurement frames each ECU sends to the HCU..." causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Time" unit="s" min="0.0" max="0.1" start="0.01"/>
     </ScalarVariable>
     <!-- 142 -->
-    <ScalarVariable name="frame_loss_p" valueReference="1141" description="fault: probability that a measurement frame is lost, drawn per frame and ECU (seeded by noise_seed): the HCU keeps that frame&apos;s signals and alive counter; off (0) by default" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="frame_loss_p" valueReference="1141" description="fault" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.0" max="1.0" start="0.0"/>
     </ScalarVariable>
     <!-- 143 -->
-    <ScalarVariable name="noise_seed" valueReference="1142" description="seed of the plant&apos;s random draws (SplitMix64; frame losses and sensor noise, one stream each): the same seed gives the same run bit for bit; assumption: 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="noise_seed" valueReference="1142" description="seed of the plant&apos;s random draws" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="2147483647" start="1"/>
     </ScalarVariable>
     <!-- 144 -->
-    <ScalarVariable name="T_isg_report_err" valueReference="1150" description="relative error of the ISG MCU&apos;s torque estimate in T_isg_meas = T_isg*(1 + T_isg_report_err) + T_isg_report_offset; assumption: an inverter estimates its torque from the phase currents and a flux-linkage map to within a few percent (magnet temperature, saturation), +2 % (default and ideal preset: 0; the hcu preset sets the assumption)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="T_isg_report_err" valueReference="1150" description="relative error of the ISG MCU&apos;s torque estimate in T_isg_meas = T_isg*(1 + T_isg_report_err) + T_isg_report_offset" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="-0.5" max="0.5" start="0.0"/>
     </ScalarVariable>
     <!-- 145 -->
-    <ScalarVariable name="T_isg_report_offset" valueReference="1151" description="offset of the ISG MCU&apos;s torque estimate in T_isg_meas; assumption: a current-sensor offset, +0.5 N.m (default and ideal preset: 0; the hcu preset sets the assumption)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="T_isg_report_offset" valueReference="1151" description="offset of the ISG MCU&apos;s torque estimate in T_isg_meas" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Torque" unit="N.m" min="-50.0" max="50.0" start="0.0"/>
     </ScalarVariable>
     <!-- 146 -->
-    <ScalarVariable name="T_tm_report_err" valueReference="1152" description="relative error of the TM MCU&apos;s torque estimate in T_tm_meas = T_tm*(1 + T_tm_report_err) + T_tm_report_offset; assumption as T_isg_report_err, -2 % (the two MCUs err independently) (default and ideal preset: 0; the hcu preset sets the assumption)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="T_tm_report_err" valueReference="1152" description="relative error of the TM MCU&apos;s torque estimate in T_tm_meas = T_tm*(1 + T_tm_report_err) + T_tm_report_offset" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="-0.5" max="0.5" start="0.0"/>
     </ScalarVariable>
     <!-- 147 -->
-    <ScalarVariable name="T_tm_report_offset" valueReference="1153" description="offset of the TM MCU&apos;s torque estimate in T_tm_meas; assumption as T_isg_report_offset, -0.5 N.m (default and ideal preset: 0; the hcu preset sets the assumption)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="T_tm_report_offset" valueReference="1153" description="offset of the TM MCU&apos;s torque estimate in T_tm_meas" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Torque" unit="N.m" min="-50.0" max="50.0" start="0.0"/>
     </ScalarVariable>
     <!-- 148 -->
-    <ScalarVariable name="res_w_eng" valueReference="1160" description="resolution of the engine speed w_eng_meas (crank sensor of the engine ECU): x_meas = res*round((x + noise)/res), 0: off; assumption: 1 r/min, a passenger-car ECU&apos;s engine-speed signal (SAE J1939-71 scales the engine speed of EEC1 at 0.125 r/min per bit) (default and ideal preset: 0; the hcu preset sets the assumption)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="res_w_eng" valueReference="1160" description="resolution of the engine speed w_eng_meas" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="AngularVelocity_rpm" unit="rpm" min="0.0" max="100.0" start="0.0"/>
     </ScalarVariable>
     <!-- 149 -->
-    <ScalarVariable name="res_w_in" valueReference="1161" description="resolution of the input-shaft speed w_in_meas (from the ISG&apos;s resolver): x_meas = res*round((x + noise)/res), 0: off; assumption: 0.5 r/min, the speed from a resolver-to-digital converter (default and ideal preset: 0; the hcu preset sets the assumption)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="res_w_in" valueReference="1161" description="resolution of the input-shaft speed w_in_meas" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="AngularVelocity_rpm" unit="rpm" min="0.0" max="100.0" start="0.0"/>
     </ScalarVariable>
     <!-- 150 -->
-    <ScalarVariable name="res_w_out" valueReference="1162" description="resolution of the output-shaft speed w_out_meas (from the TM&apos;s resolver): x_meas = res*round((x + noise)/res), 0: off; assumption: 0.5 r/min, as res_w_in (default and ideal preset: 0; the hcu preset sets the assumption)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="res_w_out" valueReference="1162" description="resolution of the output-shaft speed w_out_meas" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="AngularVelocity_rpm" unit="rpm" min="0.0" max="100.0" start="0.0"/>
     </ScalarVariable>
     <!-- 151 -->
-    <ScalarVariable name="res_v_veh" valueReference="1163" description="resolution of the vehicle speed v_veh_meas (wheel speed sensors of the ESC): x_meas = res*round((x + noise)/res), 0: off; assumption: 0.01 km/h, the usual scaling of the wheel and vehicle speed signals of an ESC frame (default and ideal preset: 0; the hcu preset sets the assumption)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="res_v_veh" valueReference="1163" description="resolution of the vehicle speed v_veh_meas" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Velocity_kmh" unit="km/h" min="0.0" max="10.0" start="0.0"/>
     </ScalarVariable>
     <!-- 152 -->
-    <ScalarVariable name="res_p_clutch" valueReference="1164" description="resolution of the clutch pressure p_clutch_meas (pressure sensor of the TCU): x_meas = res*round((x + noise)/res), 0: off; assumption: 1 kPa, a 12-bit sample of a 0-4 MPa pressure transducer (default and ideal preset: 0; the hcu preset sets the assumption)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="res_p_clutch" valueReference="1164" description="resolution of the clutch pressure p_clutch_meas" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Pressure" unit="Pa" min="0.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
     <!-- 153 -->
-    <ScalarVariable name="sigma_w_eng" valueReference="1165" description="standard deviation of the Gaussian noise on the engine speed w_eng_meas (crank sensor of the engine ECU), one draw per frame from the seeded generator (noise_seed), 0: off; assumption: 0.5 r/min, crank-tooth timing jitter, small beside the resolution (default and ideal preset: 0; the hcu preset sets the assumption)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="sigma_w_eng" valueReference="1165" description="standard deviation of the Gaussian noise on the engine speed w_eng_meas" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="AngularVelocity_rpm" unit="rpm" min="0.0" max="100.0" start="0.0"/>
     </ScalarVariable>
     <!-- 154 -->
-    <ScalarVariable name="sigma_w_in" valueReference="1166" description="standard deviation of the Gaussian noise on the input-shaft speed w_in_meas (from the ISG&apos;s resolver), one draw per frame from the seeded generator (noise_seed), 0: off; assumption: 0.25 r/min, small beside the resolution (default and ideal preset: 0; the hcu preset sets the assumption)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="sigma_w_in" valueReference="1166" description="standard deviation of the Gaussian noise on the input-shaft speed w_in_meas" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="AngularVelocity_rpm" unit="rpm" min="0.0" max="100.0" start="0.0"/>
     </ScalarVariable>
     <!-- 155 -->
-    <ScalarVariable name="sigma_w_out" valueReference="1167" description="standard deviation of the Gaussian noise on the output-shaft speed w_out_meas (from the TM&apos;s resolver), one draw per frame from the seeded generator (noise_seed), 0: off; assumption: 0.25 r/min, small beside the resolution (default and ideal preset: 0; the hcu preset sets the assumption)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="sigma_w_out" valueReference="1167" description="standard deviation of the Gaussian noise on the output-shaft speed w_out_meas" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="AngularVelocity_rpm" unit="rpm" min="0.0" max="100.0" start="0.0"/>
     </ScalarVariable>
     <!-- 156 -->
-    <ScalarVariable name="sigma_v_veh" valueReference="1168" description="standard deviation of the Gaussian noise on the vehicle speed v_veh_meas (wheel speed sensors of the ESC), one draw per frame from the seeded generator (noise_seed), 0: off; assumption: 0.005 km/h, small beside the resolution (default and ideal preset: 0; the hcu preset sets the assumption)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="sigma_v_veh" valueReference="1168" description="standard deviation of the Gaussian noise on the vehicle speed v_veh_meas" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Velocity_kmh" unit="km/h" min="0.0" max="10.0" start="0.0"/>
     </ScalarVariable>
     <!-- 157 -->
-    <ScalarVariable name="sigma_p_clutch" valueReference="1169" description="standard deviation of the Gaussian noise on the clutch pressure p_clutch_meas (pressure sensor of the TCU), one draw per frame from the seeded generator (noise_seed), 0: off; assumption: 0.5 kPa, small beside the resolution (default and ideal preset: 0; the hcu preset sets the assumption)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="sigma_p_clutch" valueReference="1169" description="standard deviation of the Gaussian noise on the clutch pressure p_clutch_meas" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Pressure" unit="Pa" min="0.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
     <!-- 158 -->
-    <ScalarVariable name="clutch_state_inferred" valueReference="1170" description="clutch_state_meas is the TCU&apos;s inference from its measurements (true: open below p_clutch_kiss, locked after |w_eng_meas - w_in_meas| stayed below dn_clutch_lock for t_clutch_lock_debounce, slipping else) or the true state (false: the default and the ideal preset; true: the hcu preset); the true state stays the output clutch_state" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="clutch_state_inferred" valueReference="1170" description="clutch_state_meas is the TCU&apos;s inference from its measurements" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- 159 -->
-    <ScalarVariable name="dn_clutch_lock" valueReference="1171" description="measured slip below which the TCU counts the clutch C0 as locked; assumption: 10 r/min, a few times the speed signals&apos; resolution and noise" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="dn_clutch_lock" valueReference="1171" description="measured slip below which the TCU counts the clutch C0 as locked" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="AngularVelocity_rpm" unit="rpm" min="0.0" max="500.0" start="10.0"/>
     </ScalarVariable>
     <!-- 160 -->
-    <ScalarVariable name="t_clutch_lock_debounce" valueReference="1172" description="time the measured slip must stay below dn_clutch_lock before the TCU reports the clutch locked; assumption: 40 ms, four frames" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="t_clutch_lock_debounce" valueReference="1172" description="time the measured slip must stay below dn_clutch_lock before the TCU reports the clutch locked" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Time" unit="s" min="0.0" max="1.0" start="0.04"/>
     </ScalarVariable>
     <!-- 161 -->
-    <ScalarVariable name="p_clutch_kiss" valueReference="1173" description="kiss-point pressure: below it (measured) the TCU reports the clutch open; assumption: 5 kPa, about 2.5 N.m of capacity, ten times the pressure sensor&apos;s noise" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="p_clutch_kiss" valueReference="1173" description="kiss-point pressure" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Pressure" unit="Pa" min="0.0" max="1000000.0" start="5000.0"/>
     </ScalarVariable>
   </ModelVariables>

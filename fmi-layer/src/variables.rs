@@ -112,6 +112,30 @@ pub struct IntegerType {
     pub max: i32,
 }
 
+/// Longest variable description in modelDescription.xml [characters].
+pub const SUMMARY_MAX: usize = 120;
+
+/// The one-line summary of a variable's description that
+/// modelDescription.xml carries (a tool shows it in a table cell; the FMU's
+/// documentation/index.html carries the whole text): the description itself
+/// when it has at most [`SUMMARY_MAX`] characters, else its text up to the
+/// first clause break (" (", ": ", "; ") within that length, else up to its
+/// last ", " or space within it, closed by "...".
+pub fn summary(description: &str) -> std::borrow::Cow<'_, str> {
+    if description.chars().count() <= SUMMARY_MAX {
+        return description.into();
+    }
+    let head: String = description.chars().take(SUMMARY_MAX - 3).collect();
+    let first_break = [" (", ": ", "; "].iter().filter_map(|b| head.find(b)).min();
+    match first_break {
+        Some(k) if k > 0 => head[..k].to_string().into(),
+        _ => {
+            let k = head.rfind(", ").or_else(|| head.rfind(' ')).unwrap_or(head.len());
+            format!("{}...", &head[..k]).into()
+        }
+    }
+}
+
 /// One entry of the variable table.
 pub struct Variable<M> {
     /// FMI name (the contract names of docs/design.md section 2 are kept exactly).
@@ -389,5 +413,21 @@ mod tests {
         assert_eq!(TOY_VARS[1].var_type(), VarType::Real);
         toy.y = -1.0;
         assert_eq!(TOY_VARS[1].value_f64(&toy), -1.0);
+    }
+
+    #[test]
+    fn summary_is_one_line_of_the_description() {
+        assert_eq!(summary("ISG torque request at the ISG shaft"), "ISG torque request at the ISG shaft");
+        let long = format!("engine torque request (effective after firing, {})", "dead time and lag ".repeat(8));
+        assert_eq!(summary(&long), "engine torque request");
+        let colon = format!("ECU engine torque report: {}", "an estimate ".repeat(12));
+        assert_eq!(summary(&colon), "ECU engine torque report");
+        // no clause break within the limit: cut at the last comma or space, marked
+        let plain = "word ".repeat(40);
+        let s = summary(&plain);
+        assert!(s.ends_with("...") && s.chars().count() <= SUMMARY_MAX && plain.starts_with(s.trim_end_matches("...")), "{s}");
+        // a description at the limit stays whole
+        let exact = "x".repeat(SUMMARY_MAX);
+        assert_eq!(summary(&exact), exact.as_str());
     }
 }

@@ -17,7 +17,7 @@
 //! that a master rejects.
 
 use crate::model::FmuModel;
-use crate::variables::{Accessor, Causality, IntegerType, VarType, Variability, Variable};
+use crate::variables::{summary, Accessor, Causality, IntegerType, VarType, Variability, Variable};
 use std::collections::HashSet;
 use std::fmt::Write;
 
@@ -574,7 +574,7 @@ fn write_model_variables<M>(x: &mut String, vars: &[Variable<M>], model: &M) {
         let index = i + 1;
         let _ = write!(x, "    <!-- {index} -->\n    <ScalarVariable name=\"{}\" valueReference=\"{}\"", escape(v.name), v.vr);
         if !v.description.is_empty() {
-            let _ = write!(x, " description=\"{}\"", escape(v.description));
+            let _ = write!(x, " description=\"{}\"", escape(&summary(v.description)));
         }
         let _ = write!(x, " causality=\"{}\" variability=\"{}\"", causality_name(v.causality), variability_name(v.variability));
         if let Ok(Some(initial)) = initial_for(v.causality, v.variability) {

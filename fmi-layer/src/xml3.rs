@@ -10,7 +10,7 @@
 //! requires, at value reference [`TIME_VR`].
 
 use crate::model::FmuModel;
-use crate::variables::{Causality, VarType, Variable};
+use crate::variables::{summary, Causality, VarType, Variable};
 use crate::xml::{
     causality_name, check_table, display_factor, escape, format_real, has_start, initial_dependencies, initial_for, real_type, start_text, used_int_types,
     used_real_types, variability_name, write_bounds, write_default_experiment, write_log_categories, write_unit_definitions, GENERATION_TOOL,
@@ -63,7 +63,7 @@ pub fn model_description3<M: FmuModel>() -> String {
         let ty = v.var_type();
         let _ = write!(x, "    <{} name=\"{}\" valueReference=\"{}\"", type_name3(ty), escape(v.name), v.vr);
         if !v.description.is_empty() {
-            let _ = write!(x, " description=\"{}\"", escape(v.description));
+            let _ = write!(x, " description=\"{}\"", escape(&summary(v.description)));
         }
         let _ = write!(x, " causality=\"{}\" variability=\"{}\"", causality_name(v.causality), variability_name(v.variability));
         if let Ok(Some(initial)) = initial_for(v.causality, v.variability) {

@@ -53,7 +53,7 @@
     <Float64 name="time" valueReference="0" description="simulation time" causality="independent" variability="continuous" declaredType="Time" unit="s"/>
     <Float64 name="v_target" valueReference="1" description="target speed of the trace at the FMU&apos;s time (linear interpolation, held outside the trace)" causality="output" variability="continuous" initial="calculated" declaredType="Velocity" unit="m/s"/>
     <Float64 name="v_target_accel" valueReference="2" description="slope of the trace at the FMU&apos;s time (0 outside the trace)" causality="output" variability="continuous" initial="calculated" declaredType="Acceleration" unit="m/s2"/>
-    <String name="cycle_file" valueReference="10" description="speed trace (CSV with columns time_s [s] and speed_kmh [km/h]): empty for the archive&apos;s own (resources/cycle.csv if present, else resources/wltc_class3b.csv, checked against the WLTC class 3b checksum), a path relative to resources/, or an absolute path" causality="parameter" variability="fixed" initial="exact"><Start value=""/></String>
+    <String name="cycle_file" valueReference="10" description="speed trace" causality="parameter" variability="fixed" initial="exact"><Start value=""/></String>
     <Float64 name="cycle_t_end" valueReference="20" description="time of the trace&apos;s last sample (the output is held after it)" causality="local" variability="continuous" initial="calculated" declaredType="Time" unit="s"/>
   </ModelVariables>
 
