@@ -1,24 +1,31 @@
-//! `dht-host`: a small FMI 2.0 Co-Simulation importer over `libloading`.
+//! `dht-host`: a small FMI 2.0 and FMI 3.0 Co-Simulation importer over
+//! `libloading`.
 //!
-//! Its C declarations ([`raw`]) are its own, written from the FMI 2.0
-//! standard headers, not taken from the exporter (`dht-fmi`): the tests
-//! that load the project's FMUs through this host check the exporter's C
-//! types against an independent reading of the standard.
+//! Its C declarations ([`raw`], [`raw3`]) are its own, written from the FMI
+//! 2.0 and 3.0 standard headers, not taken from the exporter (`dht-fmi`): the
+//! tests that load the project's FMUs through this host check the
+//! exporter's C types against an independent reading of the standard.
 //!
-//! [`Fmu::load`] opens a `.fmu` (unzipped into a temporary directory) or a
-//! shared library directly and resolves the 34 `fmi2*` functions;
-//! [`Instance`] is a thin, allocation-free wrapper for the usual calls, and
-//! [`Instance::api`] / [`Instance::component`] give the raw function
-//! pointers for tests that must pass invalid arguments.
+//! [`Fmu::load`] opens a `.fmu` (unzipped into a temporary directory; the
+//! version is the modelDescription's `fmiVersion`) or a shared library
+//! directly (FMI 2.0; [`Fmu::load_library`] names the version) and resolves
+//! the `fmi2*` or `fmi3*` functions; [`Instance`] is a thin,
+//! allocation-free wrapper for the usual calls, the same methods for both
+//! versions (an FMI 3.0 instance: `get_real` is fmi3GetFloat64,
+//! `get_integer` fmi3GetInt32, `setup_experiment` keeps the times for
+//! fmi3EnterInitializationMode), and [`Instance::api`] / [`Instance::api3`] /
+//! [`Instance::component`] give the raw function pointers for tests that
+//! must pass invalid arguments.
 //!
 //! The logger given to every instance records its messages into a
 //! thread-safe list owned by that instance (reached through the
-//! `componentEnvironment` pointer), together with the environment pointer
-//! it was called with, so tests can check both.
+//! `componentEnvironment` / `instanceEnvironment` pointer), together with
+//! the environment pointer it was called with, so tests can check both.
 //!
-//! Limitation: Rust cannot define a C variadic function, so the logger
-//! reads only the `message` argument and treats it as printf format without
-//! arguments ("%%" becomes "%"). The project's FMUs always log that way.
+//! Limitation: Rust cannot define a C variadic function, so the FMI 2.0
+//! logger reads only the `message` argument and treats it as printf format
+//! without arguments ("%%" becomes "%"). The project's FMUs always log that
+//! way. (FMI 3.0's logger has no format.)
 
 use std::ffi::{c_char, c_int, c_void, CStr, CString};
 use std::fmt;
@@ -30,8 +37,8 @@ pub mod connect;
 pub mod model_description;
 pub mod workspace;
 pub use connect::{connect_by_name, Input};
-pub use model_description::{BaseType, ScalarVariable};
-pub use workspace::{packaged_fmu, workspace_cdylib};
+pub use model_description::{BaseType, FmiVersion, ScalarVariable};
+pub use workspace::{packaged_fmu, packaged_fmu3, packaged_fmu_of, workspace_cdylib};
 
 /// The C types and the table of function pointers of fmi2Functions.h,
 /// declared here independently of dht-fmi on purpose (the importer must
@@ -167,6 +174,125 @@ pub mod raw {
     }
 }
 
+/// The C types and the functions of FMI 3.0 Co-Simulation that this host
+/// calls (fmi3FunctionTypes.h), declared independently of dht-fmi.
+#[allow(non_snake_case, non_camel_case_types)]
+pub mod raw3 {
+    use std::ffi::{c_char, c_int, c_void};
+
+    pub type fmi3Instance = *mut c_void;
+    pub type fmi3InstanceEnvironment = *mut c_void;
+    pub type fmi3FMUState = *mut c_void;
+    pub type fmi3ValueReference = u32;
+    pub type fmi3Float64 = f64;
+    pub type fmi3Int32 = i32;
+    pub type fmi3Int64 = i64;
+    /// C99 `bool`.
+    pub type fmi3Boolean = bool;
+    pub type fmi3String = *const c_char;
+    pub type fmi3Byte = u8;
+    pub type fmi3Status = c_int;
+
+    pub type LogMessage = unsafe extern "C" fn(fmi3InstanceEnvironment, fmi3Status, fmi3String, fmi3String);
+    pub type IntermediateUpdate = unsafe extern "C" fn(fmi3InstanceEnvironment, f64, bool, bool, bool, bool, *mut bool, *mut f64);
+
+    type I = fmi3Instance;
+    type Vr = *const fmi3ValueReference;
+    type St = fmi3Status;
+
+    /// The FMI 3.0 functions this host uses.
+    #[derive(Clone, Copy)]
+    pub struct Api {
+        pub fmi3GetVersion: unsafe extern "C" fn() -> fmi3String,
+        pub fmi3SetDebugLogging: unsafe extern "C" fn(I, fmi3Boolean, usize, *const fmi3String) -> St,
+        pub fmi3InstantiateCoSimulation: unsafe extern "C" fn(
+            fmi3String,
+            fmi3String,
+            fmi3String,
+            fmi3Boolean,
+            fmi3Boolean,
+            fmi3Boolean,
+            fmi3Boolean,
+            Vr,
+            usize,
+            fmi3InstanceEnvironment,
+            Option<LogMessage>,
+            Option<IntermediateUpdate>,
+        ) -> I,
+        pub fmi3FreeInstance: unsafe extern "C" fn(I),
+        pub fmi3EnterInitializationMode: unsafe extern "C" fn(I, fmi3Boolean, f64, f64, fmi3Boolean, f64) -> St,
+        pub fmi3ExitInitializationMode: unsafe extern "C" fn(I) -> St,
+        pub fmi3Terminate: unsafe extern "C" fn(I) -> St,
+        pub fmi3Reset: unsafe extern "C" fn(I) -> St,
+        pub fmi3GetFloat64: unsafe extern "C" fn(I, Vr, usize, *mut f64, usize) -> St,
+        pub fmi3GetInt32: unsafe extern "C" fn(I, Vr, usize, *mut fmi3Int32, usize) -> St,
+        pub fmi3GetInt64: unsafe extern "C" fn(I, Vr, usize, *mut fmi3Int64, usize) -> St,
+        pub fmi3GetBoolean: unsafe extern "C" fn(I, Vr, usize, *mut fmi3Boolean, usize) -> St,
+        pub fmi3GetString: unsafe extern "C" fn(I, Vr, usize, *mut fmi3String, usize) -> St,
+        pub fmi3SetFloat64: unsafe extern "C" fn(I, Vr, usize, *const f64, usize) -> St,
+        pub fmi3SetInt32: unsafe extern "C" fn(I, Vr, usize, *const fmi3Int32, usize) -> St,
+        pub fmi3SetInt64: unsafe extern "C" fn(I, Vr, usize, *const fmi3Int64, usize) -> St,
+        pub fmi3SetBoolean: unsafe extern "C" fn(I, Vr, usize, *const fmi3Boolean, usize) -> St,
+        pub fmi3SetString: unsafe extern "C" fn(I, Vr, usize, *const fmi3String, usize) -> St,
+        pub fmi3GetFMUState: unsafe extern "C" fn(I, *mut fmi3FMUState) -> St,
+        pub fmi3SetFMUState: unsafe extern "C" fn(I, fmi3FMUState) -> St,
+        pub fmi3FreeFMUState: unsafe extern "C" fn(I, *mut fmi3FMUState) -> St,
+        pub fmi3SerializedFMUStateSize: unsafe extern "C" fn(I, fmi3FMUState, *mut usize) -> St,
+        pub fmi3SerializeFMUState: unsafe extern "C" fn(I, fmi3FMUState, *mut fmi3Byte, usize) -> St,
+        pub fmi3DeserializeFMUState: unsafe extern "C" fn(I, *const fmi3Byte, usize, *mut fmi3FMUState) -> St,
+        pub fmi3DoStep: unsafe extern "C" fn(I, f64, f64, fmi3Boolean, *mut bool, *mut bool, *mut bool, *mut f64) -> St,
+    }
+
+    impl Api {
+        /// Resolve every function from `lib`.
+        ///
+        /// # Safety
+        /// `lib` must be an FMI 3.0 binary whose symbols have the standard
+        /// signatures; the pointers are valid while `lib` stays loaded.
+        pub unsafe fn load(lib: &libloading::Library) -> Result<Api, libloading::Error> {
+            macro_rules! sym {
+                ($name:ident) => {
+                    *lib.get(concat!(stringify!($name), "\0").as_bytes())?
+                };
+            }
+            Ok(Api {
+                fmi3GetVersion: sym!(fmi3GetVersion),
+                fmi3SetDebugLogging: sym!(fmi3SetDebugLogging),
+                fmi3InstantiateCoSimulation: sym!(fmi3InstantiateCoSimulation),
+                fmi3FreeInstance: sym!(fmi3FreeInstance),
+                fmi3EnterInitializationMode: sym!(fmi3EnterInitializationMode),
+                fmi3ExitInitializationMode: sym!(fmi3ExitInitializationMode),
+                fmi3Terminate: sym!(fmi3Terminate),
+                fmi3Reset: sym!(fmi3Reset),
+                fmi3GetFloat64: sym!(fmi3GetFloat64),
+                fmi3GetInt32: sym!(fmi3GetInt32),
+                fmi3GetInt64: sym!(fmi3GetInt64),
+                fmi3GetBoolean: sym!(fmi3GetBoolean),
+                fmi3GetString: sym!(fmi3GetString),
+                fmi3SetFloat64: sym!(fmi3SetFloat64),
+                fmi3SetInt32: sym!(fmi3SetInt32),
+                fmi3SetInt64: sym!(fmi3SetInt64),
+                fmi3SetBoolean: sym!(fmi3SetBoolean),
+                fmi3SetString: sym!(fmi3SetString),
+                fmi3GetFMUState: sym!(fmi3GetFMUState),
+                fmi3SetFMUState: sym!(fmi3SetFMUState),
+                fmi3FreeFMUState: sym!(fmi3FreeFMUState),
+                fmi3SerializedFMUStateSize: sym!(fmi3SerializedFMUStateSize),
+                fmi3SerializeFMUState: sym!(fmi3SerializeFMUState),
+                fmi3DeserializeFMUState: sym!(fmi3DeserializeFMUState),
+                fmi3DoStep: sym!(fmi3DoStep),
+            })
+        }
+    }
+}
+
+/// The function table of a loaded FMU, by version.
+#[derive(Clone, Copy)]
+enum Functions {
+    V2(Api),
+    V3(raw3::Api),
+}
+
 use raw::*;
 
 /// fmi2Status.
@@ -282,13 +408,15 @@ fn xml_attr(xml: &str, element: &str, name: &str) -> Option<String> {
 
 /// A loaded FMU binary.
 pub struct Fmu {
-    api: Api,
+    api: Functions,
     // Field order matters: the library is unloaded before its directory is
     // removed.
     _lib: libloading::Library,
     _dir: Option<TempDir>,
     model_identifier: String,
     guid: Option<String>,
+    /// fmuResourceLocation: a `file:` URI (FMI 2.0) or a native path with a
+    /// trailing separator (FMI 3.0).
     resource_uri: Option<CString>,
     binary: PathBuf,
     variables: Vec<ScalarVariable>,
@@ -296,19 +424,28 @@ pub struct Fmu {
 }
 
 impl Fmu {
-    /// Load a `.fmu` archive (unzipped into a temporary directory, binary
-    /// `binaries/linux64/<modelIdentifier>.so`) or a shared library. For a
-    /// bare library the GUID is unknown and must be given to
+    /// Load a `.fmu` archive (unzipped into a temporary directory; FMI 2.0
+    /// or 3.0 by the modelDescription's `fmiVersion`, binary
+    /// `binaries/linux64/<modelIdentifier>.so` or
+    /// `binaries/x86_64-linux/<modelIdentifier>.so`) or an FMI 2.0 shared
+    /// library. For a bare library the GUID is unknown and must be given to
     /// [`Fmu::instantiate_with`].
     pub fn load(path: impl AsRef<Path>) -> Result<Arc<Fmu>, LoadError> {
         let path = path.as_ref();
         if path.extension().is_some_and(|e| e == "fmu") {
             Self::load_archive(path)
         } else {
-            let stem = path.file_stem().and_then(|s| s.to_str()).unwrap_or("");
-            let id = stem.strip_prefix("lib").unwrap_or(stem).to_string();
-            Self::open(path.to_path_buf(), None, id, None, None)
+            Self::load_library(path, FmiVersion::V2)
         }
+    }
+
+    /// Load a bare shared library through its FMI `version` functions (the
+    /// project's libraries export both).
+    pub fn load_library(path: impl AsRef<Path>, version: FmiVersion) -> Result<Arc<Fmu>, LoadError> {
+        let path = path.as_ref();
+        let stem = path.file_stem().and_then(|s| s.to_str()).unwrap_or("");
+        let id = stem.strip_prefix("lib").unwrap_or(stem).to_string();
+        Self::open(path.to_path_buf(), version, None, id, None, None)
     }
 
     fn load_archive(path: &Path) -> Result<Arc<Fmu>, LoadError> {
@@ -318,27 +455,49 @@ impl Fmu {
         let mut zip = zip::ZipArchive::new(file).map_err(LoadError::Zip)?;
         zip.extract(&dir.0).map_err(LoadError::Zip)?;
         let xml = std::fs::read_to_string(dir.0.join("modelDescription.xml"))?;
+        let version = FmiVersion::of(&xml).map_err(LoadError::ModelDescription)?;
         let id = xml_attr(&xml, "CoSimulation", "modelIdentifier")
             .ok_or_else(|| LoadError::ModelDescription("no CoSimulation element with a modelIdentifier".into()))?;
-        let guid = xml_attr(&xml, "fmiModelDescription", "guid").ok_or_else(|| LoadError::ModelDescription("no guid attribute".into()))?;
-        let variables = model_description::scalar_variables(&xml).map_err(LoadError::ModelDescription)?;
-        let model_structure = model_description::model_structure(&xml).map_err(LoadError::ModelDescription)?;
-        let so = dir.0.join("binaries").join("linux64").join(format!("{id}.so"));
+        let (token, platform) = match version {
+            FmiVersion::V2 => ("guid", "linux64"),
+            FmiVersion::V3 => ("instantiationToken", "x86_64-linux"),
+        };
+        let guid = xml_attr(&xml, "fmiModelDescription", token).ok_or_else(|| LoadError::ModelDescription(format!("no {token} attribute")))?;
+        let variables = model_description::variables(&xml).map_err(LoadError::ModelDescription)?;
+        let model_structure = match version {
+            FmiVersion::V2 => model_description::model_structure(&xml),
+            FmiVersion::V3 => model_description::model_structure3(&xml, &variables),
+        }
+        .map_err(LoadError::ModelDescription)?;
+        let so = dir.0.join("binaries").join(platform).join(format!("{id}.so"));
         let res = dir.0.join("resources");
-        let uri = CString::new(format!("file://{}/", res.display())).ok();
-        let mut fmu = Self::open(so, Some(guid), id, uri, Some(dir))?;
+        let uri = match version {
+            FmiVersion::V2 => CString::new(format!("file://{}/", res.display())).ok(),
+            FmiVersion::V3 => CString::new(format!("{}/", res.display())).ok(),
+        };
+        let mut fmu = Self::open(so, version, Some(guid), id, uri, Some(dir))?;
         let f = Arc::get_mut(&mut fmu).expect("fresh Arc");
         f.variables = variables;
         f.model_structure = model_structure;
         Ok(fmu)
     }
 
-    fn open(so: PathBuf, guid: Option<String>, model_identifier: String, resource_uri: Option<CString>, dir: Option<TempDir>) -> Result<Arc<Fmu>, LoadError> {
+    fn open(
+        so: PathBuf,
+        version: FmiVersion,
+        guid: Option<String>,
+        model_identifier: String,
+        resource_uri: Option<CString>,
+        dir: Option<TempDir>,
+    ) -> Result<Arc<Fmu>, LoadError> {
         // SAFETY: loading an FMU binary runs its initialisers; FMUs are
         // trusted code here. The symbols are checked against the standard
         // names, their signatures are the standard's.
         let lib = unsafe { libloading::Library::new(&so) }.map_err(LoadError::Library)?;
-        let api = unsafe { Api::load(&lib) }.map_err(LoadError::Library)?;
+        let api = match version {
+            FmiVersion::V2 => Functions::V2(unsafe { Api::load(&lib) }.map_err(LoadError::Library)?),
+            FmiVersion::V3 => Functions::V3(unsafe { raw3::Api::load(&lib) }.map_err(LoadError::Library)?),
+        };
         Ok(Arc::new(Fmu {
             api,
             _lib: lib,
@@ -352,20 +511,47 @@ impl Fmu {
         }))
     }
 
+    /// The FMI version whose functions this FMU was loaded with.
+    pub fn fmi_version(&self) -> FmiVersion {
+        match self.api {
+            Functions::V2(_) => FmiVersion::V2,
+            Functions::V3(_) => FmiVersion::V3,
+        }
+    }
+
+    /// The FMI 2.0 functions.
+    ///
+    /// # Panics
+    /// For an FMU loaded as FMI 3.0 (see [`Fmu::api3`]).
     pub fn api(&self) -> &Api {
-        &self.api
+        match &self.api {
+            Functions::V2(a) => a,
+            Functions::V3(_) => panic!("{} is loaded as FMI 3.0: it has no FMI 2.0 function table", self.model_identifier),
+        }
+    }
+
+    /// The FMI 3.0 functions.
+    ///
+    /// # Panics
+    /// For an FMU loaded as FMI 2.0 (see [`Fmu::api`]).
+    pub fn api3(&self) -> &raw3::Api {
+        match &self.api {
+            Functions::V3(a) => a,
+            Functions::V2(_) => panic!("{} is loaded as FMI 2.0: it has no FMI 3.0 function table", self.model_identifier),
+        }
     }
 
     pub fn model_identifier(&self) -> &str {
         &self.model_identifier
     }
 
-    /// The GUID from modelDescription.xml (`None` for a bare library).
+    /// The GUID (FMI 2.0) or instantiationToken (FMI 3.0) from
+    /// modelDescription.xml (`None` for a bare library).
     pub fn guid(&self) -> Option<&str> {
         self.guid.as_deref()
     }
 
-    /// The ScalarVariables of the modelDescription (empty for a bare library).
+    /// The variables of the modelDescription (empty for a bare library).
     pub fn variables(&self) -> &[ScalarVariable] {
         &self.variables
     }
@@ -390,12 +576,21 @@ impl Fmu {
         &self.binary
     }
 
+    /// fmi2GetTypesPlatform; FMI 3.0 has none ("default" is its only one).
     pub fn types_platform(&self) -> String {
-        unsafe { CStr::from_ptr((self.api.fmi2GetTypesPlatform)()) }.to_string_lossy().into_owned()
+        match &self.api {
+            Functions::V2(a) => unsafe { CStr::from_ptr((a.fmi2GetTypesPlatform)()) }.to_string_lossy().into_owned(),
+            Functions::V3(_) => "default".into(),
+        }
     }
 
+    /// fmi2GetVersion or fmi3GetVersion.
     pub fn version(&self) -> String {
-        unsafe { CStr::from_ptr((self.api.fmi2GetVersion)()) }.to_string_lossy().into_owned()
+        let p = match &self.api {
+            Functions::V2(a) => unsafe { (a.fmi2GetVersion)() },
+            Functions::V3(a) => unsafe { (a.fmi3GetVersion)() },
+        };
+        unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned()
     }
 
     /// Instantiate for Co-Simulation with the GUID of the modelDescription,
@@ -405,17 +600,38 @@ impl Fmu {
         self.instantiate_with(name, &guid, false)
     }
 
-    /// Instantiate for Co-Simulation with an explicit GUID.
+    /// Instantiate for Co-Simulation with an explicit GUID (FMI 3.0: the
+    /// instantiationToken; no event mode, no early return).
     pub fn instantiate_with(self: &Arc<Self>, name: &str, guid: &str, logging_on: bool) -> Result<Instance, LoadError> {
-        let sink = Box::new(LogSink::new());
+        let sink = Box::new(LogSink::named(name));
         let callbacks = Box::new(sink.callbacks());
         let guid_c = CString::new(guid).map_err(|e| LoadError::Instantiate(e.to_string()))?;
         // The FMU must copy the name: the buffer is scribbled over and freed
         // right after the call.
         let mut name_buf = CString::new(name).map_err(|e| LoadError::Instantiate(e.to_string()))?.into_bytes_with_nul();
         let res = self.resource_uri.as_ref().map_or(std::ptr::null(), |u| u.as_ptr());
-        let c =
-            unsafe { (self.api.fmi2Instantiate)(name_buf.as_ptr().cast(), FMI2_CO_SIMULATION, guid_c.as_ptr(), res, &*callbacks, 0, c_int::from(logging_on)) };
+        let c = match &self.api {
+            Functions::V2(a) => unsafe {
+                (a.fmi2Instantiate)(name_buf.as_ptr().cast(), FMI2_CO_SIMULATION, guid_c.as_ptr(), res, &*callbacks, 0, c_int::from(logging_on))
+            },
+            Functions::V3(a) => unsafe {
+                let env = &*sink as *const LogSink as *mut c_void;
+                (a.fmi3InstantiateCoSimulation)(
+                    name_buf.as_ptr().cast(),
+                    guid_c.as_ptr(),
+                    res,
+                    false,
+                    logging_on,
+                    false,
+                    false,
+                    std::ptr::null(),
+                    0,
+                    env,
+                    Some(log_callback3),
+                    None,
+                )
+            },
+        };
         let n = name_buf.len();
         name_buf[..n - 1].fill(b'#');
         drop(name_buf);
@@ -423,7 +639,7 @@ impl Fmu {
             let msgs: Vec<String> = sink.records().into_iter().map(|r| r.message).collect();
             return Err(LoadError::Instantiate(msgs.join("; ")));
         }
-        Ok(Instance { fmu: Arc::clone(self), c, sink, _callbacks: callbacks })
+        Ok(Instance { fmu: Arc::clone(self), c, sink, _callbacks: callbacks, experiment: (0.0, None), last_time: 0.0 })
     }
 }
 
@@ -432,6 +648,8 @@ impl Fmu {
 pub struct LogRecord {
     /// The componentEnvironment pointer the FMU passed.
     pub env: usize,
+    /// The instance name the FMU passed (FMI 2.0), or the one it was
+    /// instantiated with (FMI 3.0, whose logger has no name argument).
     pub instance_name: String,
     pub status: Status,
     pub category: String,
@@ -443,12 +661,18 @@ const SINK_MAGIC: u64 = 0x4c4f_4753_494e_4b31;
 /// The per-instance message list behind componentEnvironment.
 pub struct LogSink {
     magic: u64,
+    name: String,
     records: Mutex<Vec<LogRecord>>,
 }
 
 impl LogSink {
     pub fn new() -> LogSink {
-        LogSink { magic: SINK_MAGIC, records: Mutex::new(Vec::new()) }
+        LogSink::named("")
+    }
+
+    /// A sink for the instance `name` (the name of its FMI 3.0 records).
+    pub fn named(name: &str) -> LogSink {
+        LogSink { magic: SINK_MAGIC, name: name.to_string(), records: Mutex::new(Vec::new()) }
     }
 
     pub fn records(&self) -> Vec<LogRecord> {
@@ -469,6 +693,12 @@ impl LogSink {
             stepFinished: None,
             componentEnvironment: self as *const LogSink as *mut c_void,
         }
+    }
+
+    /// The FMI 3.0 logger recording into the sink given as
+    /// instanceEnvironment (for raw calls of fmi3InstantiateCoSimulation).
+    pub fn log_message3() -> raw3::LogMessage {
+        log_callback3
     }
 
     fn push(&self, r: LogRecord) {
@@ -498,23 +728,29 @@ fn lossy(p: *const c_char) -> String {
     }
 }
 
-unsafe extern "C" fn log_callback(env: fmi2ComponentEnvironment, instance_name: fmi2String, status: fmi2Status, category: fmi2String, message: fmi2String) {
-    let r = LogRecord {
-        env: env as usize,
-        instance_name: lossy(instance_name),
-        status: Status::from_raw(status),
-        category: lossy(category),
-        message: lossy(message).replace("%%", "%"),
-    };
+/// Record `r` (its instance name from the sink when `name` is None) into
+/// the sink behind `env`, or the stray list.
+unsafe fn record(env: *mut c_void, name: Option<String>, status: Status, category: String, message: String) {
+    let sink = env as *const LogSink;
+    let ours = !sink.is_null() && (*sink).magic == SINK_MAGIC;
+    let instance_name = name.unwrap_or_else(|| if ours { (*sink).name.clone() } else { String::new() });
+    let r = LogRecord { env: env as usize, instance_name, status, category, message };
     if std::env::var_os("DHT_FMU_LOG").is_some() {
         eprintln!("[{}] {:?} {}: {}", r.instance_name, r.status, r.category, r.message);
     }
-    let sink = env as *const LogSink;
-    if !sink.is_null() && (*sink).magic == SINK_MAGIC {
+    if ours {
         (*sink).push(r);
     } else {
         STRAY.lock().unwrap_or_else(|e| e.into_inner()).push(r);
     }
+}
+
+unsafe extern "C" fn log_callback(env: fmi2ComponentEnvironment, instance_name: fmi2String, status: fmi2Status, category: fmi2String, message: fmi2String) {
+    record(env, Some(lossy(instance_name)), Status::from_raw(status), lossy(category), lossy(message).replace("%%", "%"));
+}
+
+unsafe extern "C" fn log_callback3(env: raw3::fmi3InstanceEnvironment, status: raw3::fmi3Status, category: raw3::fmi3String, message: raw3::fmi3String) {
+    record(env, None, Status::from_raw(status), lossy(category), lossy(message));
 }
 
 unsafe extern "C" fn calloc_callback(n: usize, size: usize) -> *mut c_void {
@@ -542,6 +778,11 @@ pub struct Instance {
     c: fmi2Component,
     sink: Box<LogSink>,
     _callbacks: Box<CallbackFunctions>,
+    /// FMI 3.0: start and stop time of `setup_experiment`, passed to
+    /// fmi3EnterInitializationMode.
+    experiment: (f64, Option<f64>),
+    /// FMI 3.0: lastSuccessfulTime of the last fmi3DoStep.
+    last_time: f64,
 }
 
 // SAFETY: an FMI instance may be used from any thread as long as calls are
@@ -551,21 +792,37 @@ unsafe impl Send for Instance {}
 const BOOL_CHUNK: usize = 64;
 
 /// `get_*` and `set_*` of an FMI type whose values cross the C ABI as
-/// they are (fmi2Real, fmi2Integer, fmi2Boolean): the slices' lengths
-/// checked, the status turned into an [`FmiResult`] named after the C
-/// function.
+/// they are (fmi2Real / fmi3Float64, fmi2Integer / fmi3Int32): the slices'
+/// lengths checked, the status turned into an [`FmiResult`] named after
+/// the C function.
 macro_rules! direct_values {
-    ($get:ident, $set:ident, $t:ty, $c_get:ident, $c_set:ident) => {
+    ($get:ident, $set:ident, $t:ty, $c_get:ident, $c_set:ident, $c3_get:ident, $c3_set:ident) => {
         #[inline]
         pub fn $get(&mut self, vr: &[u32], out: &mut [$t]) -> FmiResult {
             assert_eq!(vr.len(), out.len(), "value references and values differ in length");
-            check(stringify!($c_get), unsafe { (self.fmu.api.$c_get)(self.c, vr.as_ptr(), vr.len(), out.as_mut_ptr()) })
+            match &self.fmu.api {
+                Functions::V2(a) => check(stringify!($c_get), unsafe { (a.$c_get)(self.c, vr.as_ptr(), vr.len(), out.as_mut_ptr()) }),
+                Functions::V3(a) => check(stringify!($c3_get), unsafe { (a.$c3_get)(self.c, vr.as_ptr(), vr.len(), out.as_mut_ptr(), out.len()) }),
+            }
         }
 
         #[inline]
         pub fn $set(&mut self, vr: &[u32], vals: &[$t]) -> FmiResult {
             assert_eq!(vr.len(), vals.len(), "value references and values differ in length");
-            check(stringify!($c_set), unsafe { (self.fmu.api.$c_set)(self.c, vr.as_ptr(), vr.len(), vals.as_ptr()) })
+            match &self.fmu.api {
+                Functions::V2(a) => check(stringify!($c_set), unsafe { (a.$c_set)(self.c, vr.as_ptr(), vr.len(), vals.as_ptr()) }),
+                Functions::V3(a) => check(stringify!($c3_set), unsafe { (a.$c3_set)(self.c, vr.as_ptr(), vr.len(), vals.as_ptr(), vals.len()) }),
+            }
+        }
+    };
+}
+
+/// Call the FMI 2.0 or 3.0 function of the instance: `v2!(self, a => expr)`.
+macro_rules! by_version {
+    ($self:ident, $f2:literal, $a2:ident => $e2:expr, $f3:literal, $a3:ident => $e3:expr) => {
+        match &$self.fmu.api {
+            Functions::V2($a2) => check($f2, unsafe { $e2 }),
+            Functions::V3($a3) => check($f3, unsafe { $e3 }),
         }
     };
 }
@@ -575,12 +832,22 @@ impl Instance {
         &self.fmu
     }
 
-    /// The raw function pointers.
+    /// The raw FMI 2.0 function pointers (panics for an FMI 3.0 instance).
     pub fn api(&self) -> &Api {
-        &self.fmu.api
+        self.fmu.api()
     }
 
-    /// The raw fmi2Component.
+    /// The raw FMI 3.0 function pointers (panics for an FMI 2.0 instance).
+    pub fn api3(&self) -> &raw3::Api {
+        self.fmu.api3()
+    }
+
+    /// The FMI version of the instance's functions.
+    pub fn fmi_version(&self) -> FmiVersion {
+        self.fmu.fmi_version()
+    }
+
+    /// The raw fmi2Component / fmi3Instance.
     pub fn component(&self) -> fmi2Component {
         self.c
     }
@@ -609,19 +876,33 @@ impl Instance {
         let owned: Vec<CString> = categories.iter().map(|c| CString::new(*c).expect("category without NUL")).collect();
         let ptrs: Vec<*const c_char> = owned.iter().map(|c| c.as_ptr()).collect();
         let p = if ptrs.is_empty() { std::ptr::null() } else { ptrs.as_ptr() };
-        check("fmi2SetDebugLogging", unsafe { (self.fmu.api.fmi2SetDebugLogging)(self.c, c_int::from(on), ptrs.len(), p) })
+        by_version!(self, "fmi2SetDebugLogging", a => (a.fmi2SetDebugLogging)(self.c, c_int::from(on), ptrs.len(), p),
+            "fmi3SetDebugLogging", a => (a.fmi3SetDebugLogging)(self.c, on, ptrs.len(), p))
     }
 
+    /// fmi2SetupExperiment; FMI 3.0 has none: the times are kept for
+    /// fmi3EnterInitializationMode.
     pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> FmiResult {
-        check("fmi2SetupExperiment", unsafe { (self.fmu.api.fmi2SetupExperiment)(self.c, 0, 0.0, start, c_int::from(stop.is_some()), stop.unwrap_or(0.0)) })
+        match &self.fmu.api {
+            Functions::V2(a) => {
+                check("fmi2SetupExperiment", unsafe { (a.fmi2SetupExperiment)(self.c, 0, 0.0, start, c_int::from(stop.is_some()), stop.unwrap_or(0.0)) })
+            }
+            Functions::V3(_) => {
+                self.experiment = (start, stop);
+                Ok(())
+            }
+        }
     }
 
     pub fn enter_initialization_mode(&mut self) -> FmiResult {
-        check("fmi2EnterInitializationMode", unsafe { (self.fmu.api.fmi2EnterInitializationMode)(self.c) })
+        let (start, stop) = self.experiment;
+        by_version!(self, "fmi2EnterInitializationMode", a => (a.fmi2EnterInitializationMode)(self.c),
+            "fmi3EnterInitializationMode", a => (a.fmi3EnterInitializationMode)(self.c, false, 0.0, start, stop.is_some(), stop.unwrap_or(0.0)))
     }
 
     pub fn exit_initialization_mode(&mut self) -> FmiResult {
-        check("fmi2ExitInitializationMode", unsafe { (self.fmu.api.fmi2ExitInitializationMode)(self.c) })
+        by_version!(self, "fmi2ExitInitializationMode", a => (a.fmi2ExitInitializationMode)(self.c),
+            "fmi3ExitInitializationMode", a => (a.fmi3ExitInitializationMode)(self.c))
     }
 
     /// SetupExperiment, EnterInitializationMode, ExitInitializationMode.
@@ -632,48 +913,126 @@ impl Instance {
     }
 
     pub fn terminate(&mut self) -> FmiResult {
-        check("fmi2Terminate", unsafe { (self.fmu.api.fmi2Terminate)(self.c) })
+        by_version!(self, "fmi2Terminate", a => (a.fmi2Terminate)(self.c), "fmi3Terminate", a => (a.fmi3Terminate)(self.c))
     }
 
     pub fn reset(&mut self) -> FmiResult {
-        check("fmi2Reset", unsafe { (self.fmu.api.fmi2Reset)(self.c) })
+        by_version!(self, "fmi2Reset", a => (a.fmi2Reset)(self.c), "fmi3Reset", a => (a.fmi3Reset)(self.c))
     }
 
+    /// One communication step (FMI 3.0: noSetFMUStatePriorToCurrentPoint
+    /// false, the lastSuccessfulTime kept for [`Instance::last_successful_time`];
+    /// an early return is an error, as this host never allows one).
     #[inline]
     pub fn do_step(&mut self, t: f64, h: f64) -> FmiResult {
-        check("fmi2DoStep", unsafe { (self.fmu.api.fmi2DoStep)(self.c, t, h, 1) })
+        match &self.fmu.api {
+            Functions::V2(a) => check("fmi2DoStep", unsafe { (a.fmi2DoStep)(self.c, t, h, 1) }),
+            Functions::V3(a) => {
+                let (mut event, mut terminate, mut early) = (false, false, false);
+                let s = unsafe { (a.fmi3DoStep)(self.c, t, h, false, &mut event, &mut terminate, &mut early, &mut self.last_time) };
+                check("fmi3DoStep", s)?;
+                if early {
+                    return Err(FmiError { function: "fmi3DoStep", status: Status::Discard });
+                }
+                Ok(())
+            }
+        }
     }
 
-    direct_values!(get_real, set_real, f64, fmi2GetReal, fmi2SetReal);
-    direct_values!(get_integer, set_integer, i32, fmi2GetInteger, fmi2SetInteger);
+    direct_values!(get_real, set_real, f64, fmi2GetReal, fmi2SetReal, fmi3GetFloat64, fmi3SetFloat64);
+    direct_values!(get_integer, set_integer, i32, fmi2GetInteger, fmi2SetInteger, fmi3GetInt32, fmi3SetInt32);
+
+    /// Int64 values (FMI 3.0 only: Int64 and Enumeration variables).
+    pub fn get_int64(&mut self, vr: &[u32], out: &mut [i64]) -> FmiResult {
+        assert_eq!(vr.len(), out.len(), "value references and values differ in length");
+        check("fmi3GetInt64", unsafe { (self.fmu.api3().fmi3GetInt64)(self.c, vr.as_ptr(), vr.len(), out.as_mut_ptr(), out.len()) })
+    }
+
+    /// Int64 values (FMI 3.0 only: Int64 and Enumeration variables).
+    pub fn set_int64(&mut self, vr: &[u32], vals: &[i64]) -> FmiResult {
+        assert_eq!(vr.len(), vals.len(), "value references and values differ in length");
+        check("fmi3SetInt64", unsafe { (self.fmu.api3().fmi3SetInt64)(self.c, vr.as_ptr(), vr.len(), vals.as_ptr(), vals.len()) })
+    }
+
+    /// Booleans as any type convertible from and to `bool`, through a
+    /// stack buffer of the version's C type (no allocation).
+    fn get_booleans<T: Copy>(&mut self, vr: &[u32], out: &mut [T], from: impl Fn(bool) -> T) -> FmiResult {
+        assert_eq!(vr.len(), out.len(), "value references and values differ in length");
+        match &self.fmu.api {
+            Functions::V2(a) => {
+                let mut buf = [0 as fmi2Boolean; BOOL_CHUNK];
+                for (vrs, outs) in vr.chunks(BOOL_CHUNK).zip(out.chunks_mut(BOOL_CHUNK)) {
+                    check("fmi2GetBoolean", unsafe { (a.fmi2GetBoolean)(self.c, vrs.as_ptr(), vrs.len(), buf.as_mut_ptr()) })?;
+                    for (o, &b) in outs.iter_mut().zip(&buf) {
+                        *o = from(b != 0);
+                    }
+                }
+            }
+            Functions::V3(a) => {
+                let mut buf = [false; BOOL_CHUNK];
+                for (vrs, outs) in vr.chunks(BOOL_CHUNK).zip(out.chunks_mut(BOOL_CHUNK)) {
+                    check("fmi3GetBoolean", unsafe { (a.fmi3GetBoolean)(self.c, vrs.as_ptr(), vrs.len(), buf.as_mut_ptr(), vrs.len()) })?;
+                    for (o, &b) in outs.iter_mut().zip(&buf) {
+                        *o = from(b);
+                    }
+                }
+            }
+        }
+        Ok(())
+    }
+
+    fn set_booleans<T: Copy>(&mut self, vr: &[u32], vals: &[T], to: impl Fn(T) -> bool) -> FmiResult {
+        assert_eq!(vr.len(), vals.len(), "value references and values differ in length");
+        match &self.fmu.api {
+            Functions::V2(a) => {
+                let mut buf = [0 as fmi2Boolean; BOOL_CHUNK];
+                for (vrs, ins) in vr.chunks(BOOL_CHUNK).zip(vals.chunks(BOOL_CHUNK)) {
+                    for (b, &v) in buf.iter_mut().zip(ins) {
+                        *b = c_int::from(to(v));
+                    }
+                    check("fmi2SetBoolean", unsafe { (a.fmi2SetBoolean)(self.c, vrs.as_ptr(), vrs.len(), buf.as_ptr()) })?;
+                }
+            }
+            Functions::V3(a) => {
+                let mut buf = [false; BOOL_CHUNK];
+                for (vrs, ins) in vr.chunks(BOOL_CHUNK).zip(vals.chunks(BOOL_CHUNK)) {
+                    for (b, &v) in buf.iter_mut().zip(ins) {
+                        *b = to(v);
+                    }
+                    check("fmi3SetBoolean", unsafe { (a.fmi3SetBoolean)(self.c, vrs.as_ptr(), vrs.len(), buf.as_ptr(), vrs.len()) })?;
+                }
+            }
+        }
+        Ok(())
+    }
 
     /// Booleans, converted through a stack buffer (no allocation).
     pub fn get_boolean(&mut self, vr: &[u32], out: &mut [bool]) -> FmiResult {
-        assert_eq!(vr.len(), out.len(), "value references and values differ in length");
-        let mut buf = [0 as fmi2Boolean; BOOL_CHUNK];
-        for (vrs, outs) in vr.chunks(BOOL_CHUNK).zip(out.chunks_mut(BOOL_CHUNK)) {
-            check("fmi2GetBoolean", unsafe { (self.fmu.api.fmi2GetBoolean)(self.c, vrs.as_ptr(), vrs.len(), buf.as_mut_ptr()) })?;
-            for (o, &b) in outs.iter_mut().zip(&buf) {
-                *o = b != 0;
-            }
-        }
-        Ok(())
+        self.get_booleans(vr, out, |b| b)
     }
 
     pub fn set_boolean(&mut self, vr: &[u32], vals: &[bool]) -> FmiResult {
-        assert_eq!(vr.len(), vals.len(), "value references and values differ in length");
-        let mut buf = [0 as fmi2Boolean; BOOL_CHUNK];
-        for (vrs, ins) in vr.chunks(BOOL_CHUNK).zip(vals.chunks(BOOL_CHUNK)) {
-            for (b, &v) in buf.iter_mut().zip(ins) {
-                *b = c_int::from(v);
-            }
-            check("fmi2SetBoolean", unsafe { (self.fmu.api.fmi2SetBoolean)(self.c, vrs.as_ptr(), vrs.len(), buf.as_ptr()) })?;
-        }
-        Ok(())
+        self.set_booleans(vr, vals, |b| b)
     }
 
-    // Booleans as fmi2Boolean (C int) values, without conversion.
-    direct_values!(get_boolean_raw, set_boolean_raw, fmi2Boolean, fmi2GetBoolean, fmi2SetBoolean);
+    /// Booleans as fmi2Boolean (C int) values: passed as they are to FMI
+    /// 2.0 (any int, as a test of the FMU's reading may need), converted
+    /// from and to `bool` for FMI 3.0 (non-zero is true).
+    pub fn get_boolean_raw(&mut self, vr: &[u32], out: &mut [fmi2Boolean]) -> FmiResult {
+        if let Functions::V2(a) = &self.fmu.api {
+            assert_eq!(vr.len(), out.len(), "value references and values differ in length");
+            return check("fmi2GetBoolean", unsafe { (a.fmi2GetBoolean)(self.c, vr.as_ptr(), vr.len(), out.as_mut_ptr()) });
+        }
+        self.get_booleans(vr, out, c_int::from)
+    }
+
+    pub fn set_boolean_raw(&mut self, vr: &[u32], vals: &[fmi2Boolean]) -> FmiResult {
+        if let Functions::V2(a) = &self.fmu.api {
+            assert_eq!(vr.len(), vals.len(), "value references and values differ in length");
+            return check("fmi2SetBoolean", unsafe { (a.fmi2SetBoolean)(self.c, vr.as_ptr(), vr.len(), vals.as_ptr()) });
+        }
+        self.set_booleans(vr, vals, |b| b != 0)
+    }
 
     pub fn real(&mut self, vr: u32) -> FmiResult<f64> {
         let mut v = [0.0];
@@ -695,47 +1054,62 @@ impl Instance {
 
     pub fn get_fmu_state(&mut self) -> FmiResult<FmuState> {
         let mut s: fmi2FMUstate = std::ptr::null_mut();
-        check("fmi2GetFMUstate", unsafe { (self.fmu.api.fmi2GetFMUstate)(self.c, &mut s) })?;
+        by_version!(self, "fmi2GetFMUstate", a => (a.fmi2GetFMUstate)(self.c, &mut s), "fmi3GetFMUState", a => (a.fmi3GetFMUState)(self.c, &mut s))?;
         Ok(FmuState(s))
     }
 
     /// Overwrite a state obtained earlier with the current state.
     pub fn update_fmu_state(&mut self, state: &mut FmuState) -> FmiResult {
-        check("fmi2GetFMUstate", unsafe { (self.fmu.api.fmi2GetFMUstate)(self.c, &mut state.0) })
+        by_version!(self, "fmi2GetFMUstate", a => (a.fmi2GetFMUstate)(self.c, &mut state.0),
+            "fmi3GetFMUState", a => (a.fmi3GetFMUState)(self.c, &mut state.0))
     }
 
     pub fn set_fmu_state(&mut self, state: &FmuState) -> FmiResult {
-        check("fmi2SetFMUstate", unsafe { (self.fmu.api.fmi2SetFMUstate)(self.c, state.0) })
+        by_version!(self, "fmi2SetFMUstate", a => (a.fmi2SetFMUstate)(self.c, state.0), "fmi3SetFMUState", a => (a.fmi3SetFMUState)(self.c, state.0))
     }
 
     pub fn free_fmu_state(&mut self, mut state: FmuState) -> FmiResult {
-        check("fmi2FreeFMUstate", unsafe { (self.fmu.api.fmi2FreeFMUstate)(self.c, &mut state.0) })
+        by_version!(self, "fmi2FreeFMUstate", a => (a.fmi2FreeFMUstate)(self.c, &mut state.0),
+            "fmi3FreeFMUState", a => (a.fmi3FreeFMUState)(self.c, &mut state.0))
     }
 
     pub fn serialize_fmu_state(&mut self, state: &FmuState) -> FmiResult<Vec<u8>> {
         let mut size = 0usize;
-        check("fmi2SerializedFMUstateSize", unsafe { (self.fmu.api.fmi2SerializedFMUstateSize)(self.c, state.0, &mut size) })?;
+        by_version!(self, "fmi2SerializedFMUstateSize", a => (a.fmi2SerializedFMUstateSize)(self.c, state.0, &mut size),
+            "fmi3SerializedFMUStateSize", a => (a.fmi3SerializedFMUStateSize)(self.c, state.0, &mut size))?;
         let mut buf = vec![0u8; size];
-        check("fmi2SerializeFMUstate", unsafe { (self.fmu.api.fmi2SerializeFMUstate)(self.c, state.0, buf.as_mut_ptr().cast(), size) })?;
+        by_version!(self, "fmi2SerializeFMUstate", a => (a.fmi2SerializeFMUstate)(self.c, state.0, buf.as_mut_ptr().cast(), size),
+            "fmi3SerializeFMUState", a => (a.fmi3SerializeFMUState)(self.c, state.0, buf.as_mut_ptr(), size))?;
         Ok(buf)
     }
 
     pub fn deserialize_fmu_state(&mut self, bytes: &[u8]) -> FmiResult<FmuState> {
         let mut s: fmi2FMUstate = std::ptr::null_mut();
-        check("fmi2DeSerializeFMUstate", unsafe { (self.fmu.api.fmi2DeSerializeFMUstate)(self.c, bytes.as_ptr().cast(), bytes.len(), &mut s) })?;
+        by_version!(self, "fmi2DeSerializeFMUstate", a => (a.fmi2DeSerializeFMUstate)(self.c, bytes.as_ptr().cast(), bytes.len(), &mut s),
+            "fmi3DeserializeFMUState", a => (a.fmi3DeserializeFMUState)(self.c, bytes.as_ptr(), bytes.len(), &mut s))?;
         Ok(FmuState(s))
     }
 
+    /// fmi2GetRealStatus(fmi2LastSuccessfulTime); FMI 3.0: the
+    /// lastSuccessfulTime of the last fmi3DoStep (0 before any).
     pub fn last_successful_time(&mut self) -> FmiResult<f64> {
-        let mut t = 0.0;
-        check("fmi2GetRealStatus", unsafe { (self.fmu.api.fmi2GetRealStatus)(self.c, FMI2_LAST_SUCCESSFUL_TIME, &mut t) })?;
-        Ok(t)
+        match &self.fmu.api {
+            Functions::V2(a) => {
+                let mut t = 0.0;
+                check("fmi2GetRealStatus", unsafe { (a.fmi2GetRealStatus)(self.c, FMI2_LAST_SUCCESSFUL_TIME, &mut t) })?;
+                Ok(t)
+            }
+            Functions::V3(_) => Ok(self.last_time),
+        }
     }
 }
 
 impl Drop for Instance {
     fn drop(&mut self) {
-        unsafe { (self.fmu.api.fmi2FreeInstance)(self.c) };
+        match &self.fmu.api {
+            Functions::V2(a) => unsafe { (a.fmi2FreeInstance)(self.c) },
+            Functions::V3(a) => unsafe { (a.fmi3FreeInstance)(self.c) },
+        }
     }
 }
 

@@ -6,6 +6,8 @@
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
 
+use crate::FmiVersion;
+
 /// Path of the cdylib of workspace package `package` (library name
 /// `lib_name`), built with `cargo build -p <package>` into the target
 /// directory of the running test executable (once per process). Override
@@ -47,9 +49,24 @@ pub fn workspace_cdylib(package: &str, lib_name: &str) -> PathBuf {
 /// the packaging tool is run once (`cargo run --release -p packaging`) so
 /// that `cargo test --workspace` works from a fresh clone.
 pub fn packaged_fmu(model_identifier: &str) -> PathBuf {
+    packaged_fmu_of(model_identifier, FmiVersion::V2)
+}
+
+/// Path of the packaged FMI 3.0 `dist/fmi3/<model_identifier>.fmu` (made
+/// by the same packaging run as [`packaged_fmu`]).
+pub fn packaged_fmu3(model_identifier: &str) -> PathBuf {
+    packaged_fmu_of(model_identifier, FmiVersion::V3)
+}
+
+/// [`packaged_fmu`] or [`packaged_fmu3`] by `version`.
+pub fn packaged_fmu_of(model_identifier: &str, version: FmiVersion) -> PathBuf {
     static PACKAGED: Mutex<bool> = Mutex::new(false);
     let dist = std::env::var_os("DHT_DIST").map(PathBuf::from).unwrap_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("..").join("dist"));
-    let fmu = dist.join(format!("{model_identifier}.fmu"));
+    let folder = match version {
+        FmiVersion::V2 => dist.clone(),
+        FmiVersion::V3 => dist.join("fmi3"),
+    };
+    let fmu = folder.join(format!("{model_identifier}.fmu"));
     let mut packaged = PACKAGED.lock().unwrap_or_else(|e| e.into_inner());
     if !fmu.exists() && !*packaged {
         let manifest = Path::new(env!("CARGO_MANIFEST_DIR")).join("..").join("Cargo.toml");

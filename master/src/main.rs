@@ -1,5 +1,5 @@
 //! `dht-master`: co-simulate DhtPlant.fmu with a controller FMU over WLTC
-//! class 3b through the FMI 2.0 C ABI; see `dht-master --help`.
+//! class 3b through the FMI 2.0 or 3.0 C ABI; see `dht-master --help`.
 
 use dht_master::cosim::{self, ParamValue};
 use dht_master::cycle::{load_cycle, Cycle};
@@ -8,7 +8,7 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 const HELP: &str = "\
-dht-master: native co-simulation master for the DHT FMUs (FMI 2.0 Co-Simulation, C ABI)
+dht-master: native co-simulation master for the DHT FMUs (FMI 2.0 or 3.0 Co-Simulation, C ABI)
 
 Loads DhtPlant.fmu and a controller FMU, connects them by name
 (docs/interface.md), runs WLTC class 3b (data/wltc_class3b.csv, checksum
@@ -30,6 +30,10 @@ USAGE:
 OPTIONS (run):
     --plant <FMU>                 plant FMU (default: dist/DhtPlant.fmu)
     --controller <FMU>            controller FMU (default: dist/DhtCoordinatedController.fmu)
+    --fmi-version <2|3>           FMI version of the default FMUs (3: dist/fmi3/DhtPlant.fmu and
+                                  dist/fmi3/DhtCoordinatedController.fmu); an FMU given by path is
+                                  run through the version of its modelDescription (fmiVersion), and
+                                  one of another version than --fmi-version is refused
     --cycle <CSV>                 own speed trace (columns time_s, speed_kmh) instead of WLTC class 3b
     --window <T0:T1>              record only T0..T1 s (the run starts at t = 0 with the plant at
                                   rest and is cropped afterwards; metrics of the events starting
@@ -87,6 +91,7 @@ fn parse_param(s: &str) -> Result<(String, ParamValue), String> {
 
 /// The parsed `run` arguments: the configuration, quiet, the `--plant-params` value.
 fn parse_run(args: &[String]) -> Result<(RunConfig, bool, Option<String>), String> {
+    let (mut explicit, mut fmi_version) = ([false; 2], None);
     let mut cfg = RunConfig {
         plant: default_path("dist/DhtPlant.fmu"),
         controller: default_path("dist/DhtCoordinatedController.fmu"),
@@ -108,8 +113,9 @@ fn parse_run(args: &[String]) -> Result<(RunConfig, bool, Option<String>), Strin
         };
         let mut value = || -> Result<String, String> { inline.clone().or_else(|| it.next().cloned()).ok_or_else(|| format!("{key} needs a value")) };
         match key {
-            "--plant" => cfg.plant = PathBuf::from(value()?),
-            "--controller" => cfg.controller = PathBuf::from(value()?),
+            "--plant" => (cfg.plant, explicit[0]) = (PathBuf::from(value()?), true),
+            "--controller" => (cfg.controller, explicit[1]) = (PathBuf::from(value()?), true),
+            "--fmi-version" => fmi_version = Some(parse_fmi_version(&value()?)?),
             "--cycle" => cfg.cycle = Some(PathBuf::from(value()?)),
             "--window" => cfg.window = Some(parse_window(&value()?)?),
             "--out" => cfg.out = PathBuf::from(value()?),
@@ -125,7 +131,35 @@ fn parse_run(args: &[String]) -> Result<(RunConfig, bool, Option<String>), Strin
             other => return Err(format!("unknown argument {other:?} (see --help)")),
         }
     }
+    if let Some(v) = fmi_version {
+        select_fmi_version(&mut cfg, v, explicit)?;
+    }
     Ok((cfg, quiet, plant_params))
+}
+
+fn parse_fmi_version(s: &str) -> Result<dht_host::FmiVersion, String> {
+    match s {
+        "2" | "2.0" => Ok(dht_host::FmiVersion::V2),
+        "3" | "3.0" => Ok(dht_host::FmiVersion::V3),
+        _ => Err(format!("--fmi-version {s:?}: 2 or 3")),
+    }
+}
+
+/// `--fmi-version`: the default FMUs of that version (dist/fmi3/ for 3);
+/// an FMU given by path must be of that version.
+fn select_fmi_version(cfg: &mut RunConfig, v: dht_host::FmiVersion, explicit: [bool; 2]) -> Result<(), String> {
+    let dir = if v == dht_host::FmiVersion::V3 { "dist/fmi3" } else { "dist" };
+    for (path, given, stem) in [(&mut cfg.plant, explicit[0], "DhtPlant"), (&mut cfg.controller, explicit[1], "DhtCoordinatedController")] {
+        if !given {
+            *path = default_path(&format!("{dir}/{stem}.fmu"));
+        } else if path.exists() {
+            let found = ssv::fmu_version(path)?;
+            if found != v {
+                return Err(format!("{}: an FMI {found} FMU, not FMI {v} as --fmi-version asks", path.display()));
+            }
+        }
+    }
+    Ok(())
 }
 
 /// The input files and values checked before the run (an error is exit

@@ -122,9 +122,8 @@ pub fn resolve(file_or_name: &str) -> Result<PathBuf, String> {
     ))
 }
 
-/// The ScalarVariables of the modelDescription.xml inside a `.fmu` (the
-/// reader `dht_host` loads FMUs with), without loading its binary.
-pub fn fmu_variables(fmu: &Path) -> Result<Vec<ScalarVariable>, String> {
+/// The modelDescription.xml inside a `.fmu`, without loading its binary.
+fn model_description(fmu: &Path) -> Result<String, String> {
     let file = std::fs::File::open(fmu).map_err(|e| format!("FMU not found: {} ({e})", fmu.display()))?;
     let mut zip = zip::ZipArchive::new(file).map_err(|e| format!("{}: not an FMU archive: {e}", fmu.display()))?;
     let mut xml = String::new();
@@ -132,7 +131,19 @@ pub fn fmu_variables(fmu: &Path) -> Result<Vec<ScalarVariable>, String> {
         .map_err(|e| format!("{}: no modelDescription.xml: {e}", fmu.display()))?
         .read_to_string(&mut xml)
         .map_err(|e| format!("{}: cannot read modelDescription.xml: {e}", fmu.display()))?;
-    dht_host::model_description::scalar_variables(&xml).map_err(|e| format!("{}: modelDescription.xml: {e}", fmu.display()))
+    Ok(xml)
+}
+
+/// The variables of the modelDescription.xml (FMI 2.0 or 3.0) inside a
+/// `.fmu` (the reader `dht_host` loads FMUs with), without loading its
+/// binary.
+pub fn fmu_variables(fmu: &Path) -> Result<Vec<ScalarVariable>, String> {
+    dht_host::model_description::variables(&model_description(fmu)?).map_err(|e| format!("{}: modelDescription.xml: {e}", fmu.display()))
+}
+
+/// The FMI version of a `.fmu` (its modelDescription's `fmiVersion`).
+pub fn fmu_version(fmu: &Path) -> Result<dht_host::FmiVersion, String> {
+    dht_host::FmiVersion::of(&model_description(fmu)?).map_err(|e| format!("{}: modelDescription.xml: {e}", fmu.display()))
 }
 
 /// Resolve, read and check a parameter file for the plant FMU at `plant`.

@@ -20,6 +20,7 @@ from fmpy.validation import validate_fmu
 
 from _helpers import DIST
 from dht_harness.cycle import load_wltc
+from dht_harness.master import simulate
 
 MODELS = ["DhtPlant", "DhtCoordinatedController", "DhtBaselineController", "DhtDriveCycle"]
 CONTROLLERS = ["DhtCoordinatedController", "DhtBaselineController"]
@@ -201,3 +202,53 @@ def test_bad_input_is_fmi3_error_with_a_message(tmp_path):
         messages
     )
     fmu.freeInstance()
+
+
+@pytest.mark.cosim
+@pytest.mark.parametrize("controller", CONTROLLERS)
+def test_harness_master_runs_fmi3_like_fmi2(controller):
+    """dht_harness.master.simulate loads the FMI 3.0 archives itself (FMU3Slave, the fmi3 functions in
+    the same batches and step loop): 90 s of the WLTC, both exchange orders, give the FMI 2.0 record
+    byte for byte (every column, its name and its unit)."""
+    wltc = load_wltc()
+    for jacobi in (False, True):
+        r3, r2 = (
+            simulate(path("DhtPlant", v), path(controller, v), wltc.v_target, 90.0, jacobi=jacobi) for v in (3, 2)
+        )
+        assert r3.data.dtype.names == r2.data.dtype.names and r3.units == r2.units
+        assert len(r3.data) == 9000 and r3.data.tobytes() == r2.data.tobytes(), (controller, jacobi)
+        assert r3.data["v_veh"].max() > 40.0 / 3.6 and r3.plant_guid == r2.plant_guid
+
+
+def _csv_rows(p):
+    """The lines of a result CSV without its comment lines (provenance: FMU paths and hashes)."""
+    return [line for line in p.read_text().splitlines() if not line.startswith("#")]
+
+
+@pytest.mark.cosim
+def test_fmi_version_option_of_both_masters(tmp_path, master_bin, monkeypatch):
+    """``--fmi-version 3`` of dht-harness run and dht-master run picks dist/fmi3/ and writes the CSV of
+    the FMI 2.0 run (90 s); an FMI 2.0 FMU given by path with --fmi-version 3 is refused (exit 2)."""
+    import subprocess
+
+    from dht_harness import cli
+
+    path("DhtPlant", 3), path("DhtCoordinatedController", 3)
+    monkeypatch.setenv("DHT_FMU_DIR", str(DIST))
+    for v in ("2", "3"):
+        args = ["-q", "run", "--fmi-version", v, "--window", "0:90", "--plots", "none", "--out", str(tmp_path / v)]
+        assert cli.main([*args, "--name", "r"]) == 0
+        subprocess.run(
+            [master_bin, "run", "--fmi-version", v, "--window", "0:90", "-q", "--out", str(tmp_path / v)], check=True
+        )
+    assert _csv_rows(tmp_path / "3" / "r.csv") == _csv_rows(tmp_path / "2" / "r.csv")
+    native = [(tmp_path / v / "DhtCoordinatedController.csv").read_bytes() for v in ("3", "2")]
+    assert len(native[0]) > 100_000 and native[0] == native[1]
+    fmi2_plant = str(DIST / "DhtPlant.fmu")
+    assert cli.main(["-q", "run", "--fmi-version", "3", "--plant", fmi2_plant, "--window", "0:1", "--no-csv"]) == 2
+    p = subprocess.run(
+        [master_bin, "run", "--fmi-version", "3", "--plant", fmi2_plant, "--out", str(tmp_path / "x")],
+        capture_output=True,
+        text=True,
+    )
+    assert p.returncode == 2 and "not FMI 3.0 as --fmi-version asks" in p.stderr, p.stderr

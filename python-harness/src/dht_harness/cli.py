@@ -87,9 +87,10 @@ def fmu_search_path() -> List[Tuple[Path, str]]:
     return out
 
 
-def find_fmu(role: str) -> str:
-    """The project FMU of a role (plant, coordinated, baseline) from :func:`fmu_search_path`."""
-    name = FMU_FILES[role]
+def find_fmu(role: str, fmi_version: Optional[int] = None) -> str:
+    """The project FMU of a role (plant, coordinated, baseline) from :func:`fmu_search_path`; with
+    ``fmi_version`` 3 the FMI 3.0 one (``fmi3/`` inside each folder)."""
+    name = FMU_FILES[role] if fmi_version != 3 else f"fmi3/{FMU_FILES[role]}"
     tried = []
     for folder, why in fmu_search_path():
         p = folder / name
@@ -473,9 +474,15 @@ def prepare(args, controllers: Sequence[str], labels: Optional[Sequence[str]] = 
     from .cycle import load_cycle
     from .master import check_roles, model_description
 
-    plant = args.plant or find_fmu("plant")
+    plant = args.plant or find_fmu("plant", args.fmi_version)
     plant_md = model_description(plant, "plant")
     ctrl_mds = [model_description(c, "controller") for c in controllers]
+    if args.fmi_version:  # an FMU given by path must be of the version asked for
+        for path, md in [(plant, plant_md)] + list(zip(controllers, ctrl_mds)):
+            if md.fmiVersion != f"{args.fmi_version}.0":
+                raise UsageError(
+                    f"{path}: an FMI {md.fmiVersion} FMU, not FMI {args.fmi_version}.0 as --fmi-version asks"
+                )
     check_roles(plant, plant_md, controllers, ctrl_mds)  # a controller given as the plant, or the reverse
     models = [md.modelName for md in ctrl_mds]
     labels = list(labels) if labels else _labels(models)
@@ -765,7 +772,7 @@ def cmd_report(args) -> int:
 def cmd_run(args) -> int:
     from . import report
 
-    controller = args.controller or find_fmu("coordinated")
+    controller = args.controller or find_fmu("coordinated", args.fmi_version)
     name = args.name or Path(controller).stem
     if not re.fullmatch(r"[^/\\\0]+", name) or name in (".", ".."):
         raise UsageError(f"--name {name!r}: must be a file name (no folder)")
@@ -880,7 +887,10 @@ def _summary_md(setup: Setup, prov: dict, doc: dict, text: str) -> str:
 def cmd_compare(args) -> int:
     from . import report
 
-    controllers = args.controllers or [find_fmu("baseline"), find_fmu("coordinated")]
+    controllers = args.controllers or [
+        find_fmu("baseline", args.fmi_version),
+        find_fmu("coordinated", args.fmi_version),
+    ]
     setup = prepare(args, controllers)
     with report.ResultSet(str(setup.out), "compare") as rs:
         setup.out = Path(rs.staging)
@@ -1546,6 +1556,14 @@ def _output_opts(sp):
 
 def _sim_opts(sp):
     """The options of run and compare."""
+    sp.add_argument(
+        "--fmi-version",
+        type=int,
+        choices=(2, 3),
+        help="FMI version of the FMUs found by default (3: the FMI 3.0 ones in fmi3/ of the folders "
+        "below); an FMU given by path runs through the version of its modelDescription, and one of "
+        "another version than --fmi-version is refused",
+    )
     _cycle_opts(sp)
     _start_value_opts(sp)
     _output_opts(sp)

@@ -1,4 +1,4 @@
-"""Co-simulation master for DhtPlant.fmu and a controller FMU (FMI 2.0 Co-Simulation, through FMPy).
+"""Co-simulation master for DhtPlant.fmu and a controller FMU (FMI 2.0 or 3.0 Co-Simulation, through FMPy).
 
 Connections are made by name (docs/interface.md): every controller input whose
 name equals a plant output is fed from it, every plant input whose name equals
@@ -36,6 +36,12 @@ and is counted per category in :attr:`SimulationResult.fmu_log`.
 
 After an FMU returned fmi2Error or fmi2Fatal it is only freed (fmi2FreeInstance),
 never terminated: FMI 2.0 allows no fmi2Terminate in those states.
+
+FMI 3.0 FMUs (fmiVersion="3.0" in the archive's modelDescription) run through the same
+batches and step loop: :class:`Slave` loads them with FMPy's FMU3Slave and gives the loop
+functions of the FMI 2.0 signatures (fmi3GetFloat64 and fmi3GetInt32 with nValues, the
+Booleans converted between the row's C ints and fmi3Boolean, fmi3DoStep with its output
+flags); the names in the messages are the fmi3 ones.
 """
 
 from __future__ import annotations
@@ -60,6 +66,7 @@ from fmpy.fmi2 import (
     fmi2CallbackFunctions,
     fmi2CallbackLoggerTYPE,
 )
+from fmpy.fmi3 import FMU3Slave, fmi3Boolean, fmi3Float64
 
 try:  # FMPy's native proxy formats the variadic log message before it reaches Python
     from fmpy.logging import addLoggerProxy
@@ -74,6 +81,11 @@ STEP_S = 0.01
 V_TARGET = "v_target"
 
 _STATUS = ["OK", "Warning", "Discard", "Error", "Fatal", "Pending"]
+# FMPy's setter of each exchange type, by FMI version
+_SETTERS = {
+    "fmi2": {"Real": "setReal", "Integer": "setInteger", "Boolean": "setBoolean"},
+    "fmi3": {"Real": "setFloat64", "Integer": "setInt32", "Boolean": "setBoolean"},
+}
 _LEVEL = [logging.INFO, logging.WARNING, logging.WARNING, logging.ERROR, logging.CRITICAL, logging.INFO]
 
 #: Candidate names of the plant's road-load parameters (first match wins).
@@ -111,7 +123,18 @@ class ConnectionError_(FmuError):
 
 @lru_cache(maxsize=32)
 def _read_md(path: str, mtime: float, size: int):
-    return read_model_description(path, validate=False)
+    md = read_model_description(path, validate=False)
+    if md.fmiVersion == "3.0":
+        # the exchange types under their FMI 2.0 names (Float64 Real, Int32 Integer), so that every
+        # reader of v.type (connections, batches, start values, SSV checks) treats both versions alike
+        for v in md.modelVariables:
+            v.type = _FMI2_TYPE.get(v.type, v.type)
+    return md
+
+
+# FMI 3.0 variable types -> the FMI 2.0 exchange type the harness uses for them
+_FMI2_TYPE = {"Float64": "Real", "Int32": "Integer"}
+_FMI3_NAME = {"Real": "Float64", "Integer": "Int32"}
 
 
 def model_description(path: str, role: str = "fmu"):
@@ -221,8 +244,42 @@ class _Batch:
         self.index = {nm: i for i, nm in enumerate(names)}
 
 
+def _fmi3_functions(raw: Callable) -> Tuple[dict, dict, Callable]:
+    """The FMI 3.0 functions of one FMU as the step loop calls FMI 2.0's: get/set by type with
+    (instance, vr, n, buffer), the Booleans through a C bool buffer, and doStep(instance, t, h, flag)."""
+    f_get = {"Real": raw("fmi3GetFloat64"), "Integer": raw("fmi3GetInt32")}
+    f_set = {"Real": raw("fmi3SetFloat64"), "Integer": raw("fmi3SetInt32")}
+    get_b, set_b, step = raw("fmi3GetBoolean"), raw("fmi3SetBoolean"), raw("fmi3DoStep")
+
+    def with_n(f):
+        return lambda c, vr, n, buf: f(c, vr, n, buf, n)
+
+    def get_bool(c, vr, n, buf):
+        tmp = (ctypes.c_bool * max(n, 1))()
+        st = get_b(c, vr, n, tmp, n)
+        buf[:n] = tmp[:n]
+        return st
+
+    def set_bool(c, vr, n, buf):
+        return set_b(c, vr, n, (ctypes.c_bool * max(n, 1))(*buf[:n]), n)
+
+    flags = (fmi3Boolean(), fmi3Boolean(), fmi3Boolean(), fmi3Float64())
+    refs = tuple(ctypes.byref(x) for x in flags)
+
+    def do_step(c, t, h, no_set_prior):
+        st = step(c, t, h, bool(no_set_prior), *refs)
+        return st if st or not flags[2].value else 2  # an early return (never allowed) as fmi3Discard
+
+    return (
+        {"Real": with_n(f_get["Real"]), "Integer": with_n(f_get["Integer"]), "Boolean": get_bool},
+        {"Real": with_n(f_set["Real"]), "Integer": with_n(f_set["Integer"]), "Boolean": set_bool},
+        do_step,
+    )
+
+
 class Slave:
-    """One FMI 2.0 Co-Simulation FMU loaded with FMPy: model description, instance, logger, raw calls."""
+    """One FMI 2.0 or 3.0 Co-Simulation FMU loaded with FMPy: model description, instance, logger, raw
+    calls (``fmi``: "fmi2" or "fmi3", the prefix of the function names in messages)."""
 
     def __init__(
         self,
@@ -244,8 +301,11 @@ class Slave:
         self.instantiated = False
         self.initialized = False
         self.md = model_description(self.path, instance_name)
-        if self.md.fmiVersion != "2.0":
-            raise FmuError(f"{self.path}: FMI version {self.md.fmiVersion}, this master runs FMI 2.0", instance_name)
+        if self.md.fmiVersion not in ("2.0", "3.0"):
+            raise FmuError(
+                f"{self.path}: FMI version {self.md.fmiVersion}, this master runs FMI 2.0 and 3.0", instance_name
+            )
+        self.fmi = "fmi3" if self.md.fmiVersion == "3.0" else "fmi2"
         if self.md.coSimulation is None:
             raise FmuError(f"{self.path}: the FMU does not support Co-Simulation", instance_name)
         if log_categories:
@@ -253,7 +313,7 @@ class Slave:
         self.vars = {v.name: v for v in self.md.modelVariables}
         try:
             self.unzipdir = extract(self.path)
-            self.fmu = FMU2Slave(
+            self.fmu = (FMU3Slave if self.fmi == "fmi3" else FMU2Slave)(
                 guid=self.md.guid,
                 unzipDirectory=self.unzipdir,
                 modelIdentifier=self.md.coSimulation.modelIdentifier,
@@ -264,6 +324,20 @@ class Slave:
             raise FmuError(f"{self.path}: cannot load the FMU's binary: {e}", instance_name) from None
         fns = getattr(self.fmu, "_functions", {})
         raw = lambda name: fns.get(name) or getattr(self.fmu.dll, name)  # noqa: E731
+        if self.fmi == "fmi3":
+            self.f_get, self.f_set, self.f_doStep = _fmi3_functions(raw)
+            self._log3 = lambda env, status, category, message: self._logger(env, None, status, category, message)
+            try:
+                self.fmu.instantiate(loggingOn=debug_logging, logMessage=self._log3)
+            except Exception as e:
+                self.free()
+                raise FmuError(
+                    f"{self.path}: fmi3InstantiateCoSimulation failed: {e}", instance_name, self.messages
+                ) from None
+            self.instantiated = True
+            if log_categories and not debug_logging:
+                self.call("fmi3SetDebugLogging", self.fmu.setDebugLogging, True, list(log_categories))
+            return
         self.f_get = {"Real": raw("fmi2GetReal"), "Integer": raw("fmi2GetInteger"), "Boolean": raw("fmi2GetBoolean")}
         self.f_set = {"Real": raw("fmi2SetReal"), "Integer": raw("fmi2SetInteger"), "Boolean": raw("fmi2SetBoolean")}
         self.f_doStep = raw("fmi2DoStep")
@@ -376,12 +450,8 @@ class Slave:
                 )
             typ = "Integer" if v.type == "Enumeration" else v.type
             x = self._typed(v, typ, value)
-            if typ == "Real":
-                self.call(f"fmi2SetReal({name})", self.fmu.setReal, [v.valueReference], [x])
-            elif typ == "Integer":
-                self.call(f"fmi2SetInteger({name})", self.fmu.setInteger, [v.valueReference], [x])
-            else:
-                self.call(f"fmi2SetBoolean({name})", self.fmu.setBoolean, [v.valueReference], [x])
+            fn = _SETTERS[self.fmi][typ]
+            self.call(f"{self.fmi}{fn[0].upper()}{fn[1:]}({name})", getattr(self.fmu, fn), [v.valueReference], [x])
 
     def _typed(self, v, typ: str, value):
         """``value`` as the type of ``v``: a Real a number, an Integer a whole number of 32 bits (1.5 is
@@ -428,11 +498,17 @@ class Slave:
 
     # -- lifecycle
     def initialize(self, start_time: float, stop_time: Optional[float], params: Mapping[str, object]):
-        self.call("fmi2SetupExperiment", self.fmu.setupExperiment, None, start_time, stop_time)
-        if params:
-            self.set_start_values(params)
-        self.call("fmi2EnterInitializationMode", self.fmu.enterInitializationMode)
-        self.call("fmi2ExitInitializationMode", self.fmu.exitInitializationMode)
+        if self.fmi == "fmi3":  # no fmi3SetupExperiment: the times go to fmi3EnterInitializationMode
+            if params:
+                self.set_start_values(params)
+            enter = self.fmu.enterInitializationMode
+            self.call("fmi3EnterInitializationMode", enter, None, start_time, stop_time)
+        else:
+            self.call("fmi2SetupExperiment", self.fmu.setupExperiment, None, start_time, stop_time)
+            if params:
+                self.set_start_values(params)
+            self.call("fmi2EnterInitializationMode", self.fmu.enterInitializationMode)
+        self.call(f"{self.fmi}ExitInitializationMode", self.fmu.exitInitializationMode)
         self.initialized = True
 
     def free(self):
@@ -721,8 +797,9 @@ def plan_exchange(plant: Slave, ctrl: Slave, conns: Sequence[Connection]) -> Exc
     )
     for s in (plant, ctrl):  # the call's name for a status message (looked up only when a status is not OK)
         for t in TYPES:
-            ex.what[id(s.f_get[t])] = f"fmi2Get{t}"
-            ex.what[id(s.f_set[t])] = f"fmi2Set{t}"
+            c_type = _FMI3_NAME.get(t, t) if s.fmi == "fmi3" else t
+            ex.what[id(s.f_get[t])] = f"{s.fmi}Get{c_type}"
+            ex.what[id(s.f_set[t])] = f"{s.fmi}Set{c_type}"
     return ex
 
 
@@ -786,7 +863,7 @@ def _run_steps(plant: Slave, ctrl: Slave, ex: Exchange, points, values, h: float
             if st := f(cc, vr, m, buf):
                 ctrl.check(f"{what.get(id(f), 'fmi2Set')} at t = {tk:.2f} s", st)
         if not jacobi and (st := c_step(cc, tk, h, 1)):
-            ctrl.check(f"fmi2DoStep(t = {tk:.2f} s, h = {h} s)", st)
+            ctrl.check(f"{ctrl.fmi}DoStep(t = {tk:.2f} s, h = {h} s)", st)
         for f, vr, m, buf in c_gets:
             if st := f(cc, vr, m, buf):
                 ctrl.check(f"{what.get(id(f), 'fmi2Get')} at t = {tk:.2f} s", st)
@@ -794,9 +871,9 @@ def _run_steps(plant: Slave, ctrl: Slave, ex: Exchange, points, values, h: float
             if st := f(pc, vr, m, buf):
                 plant.check(f"{what.get(id(f), 'fmi2Set')} at t = {tk:.2f} s", st)
         if jacobi and (st := c_step(cc, tk, h, 1)):
-            ctrl.check(f"fmi2DoStep(t = {tk:.2f} s, h = {h} s)", st)
+            ctrl.check(f"{ctrl.fmi}DoStep(t = {tk:.2f} s, h = {h} s)", st)
         if st := p_step(pc, tk, h, 1):
-            plant.check(f"fmi2DoStep(t = {tk:.2f} s, h = {h} s)", st)
+            plant.check(f"{plant.fmi}DoStep(t = {tk:.2f} s, h = {h} s)", st)
         if rec is not None:
             rec[o : o + sz] = row_view
             o += sz
