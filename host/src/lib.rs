@@ -1090,8 +1090,9 @@ impl Instance {
         Ok(FmuState(s))
     }
 
-    /// fmi2GetRealStatus(fmi2LastSuccessfulTime); FMI 3.0: the
-    /// lastSuccessfulTime of the last fmi3DoStep (0 before any).
+    /// fmi2GetRealStatus(fmi2LastSuccessfulTime); FMI 3.0 (no status
+    /// functions): the lastSuccessfulTime of this instance's last
+    /// fmi3DoStep (0 before any; a restored FMU state does not change it).
     pub fn last_successful_time(&mut self) -> FmiResult<f64> {
         match &self.fmu.api {
             Functions::V2(a) => {

@@ -21,8 +21,8 @@ fn whole_cycle(plant: &Loaded, ctrl: &Loaded, name: &str) -> Vec<u64> {
 
 /// A second, independent load of an FMU archive.
 fn reload(l: &Loaded) -> Loaded {
-    let fmu = Fmu::load(dht_host::packaged_fmu(l.id)).unwrap();
-    Loaded { id: l.id, fmu: Arc::clone(&fmu), guid: l.guid.clone(), vars: l.vars.clone() }
+    let fmu = Fmu::load(dht_host::packaged_fmu_of(l.id, l.version)).unwrap();
+    Loaded { id: l.id, version: l.version, fmu: Arc::clone(&fmu), guid: l.guid.clone(), vars: l.vars.clone() }
 }
 
 fn deterministic(id: &'static str) {

@@ -4,11 +4,14 @@
 //! stepped alternately) and one open-loop plant, i.e. 20 instances alive at
 //! once, over the first 300 s of the WLTC (open-loop plant: its 10 s
 //! excitation). Every per-step record hash is compared with the reference
-//! run alone before the threads start.
+//! run alone before the threads start, and every message an instance logs
+//! carries that instance's environment pointer. The same body runs through
+//! the FMI 2.0 and the FMI 3.0 interface.
 
 mod common;
 
 use common::*;
+use dht_host::FmiVersion;
 use std::sync::{Arc, Barrier};
 
 const STEPS: usize = 30_000;
@@ -24,10 +27,9 @@ fn open_loop_reference(l: &Loaded, name: &str) -> Vec<u64> {
         .collect()
 }
 
-#[test]
-fn instances_in_threads_match_a_lone_instance_bit_for_bit() {
-    let plant = load(PLANT);
-    let ctrls = [load(COORDINATED), load(BASELINE)];
+fn instances_in_threads(version: FmiVersion) {
+    let plant = load_as(PLANT, version);
+    let ctrls = [load_as(COORDINATED, version), load_as(BASELINE, version)];
     let reference: Vec<Vec<u64>> = ctrls.iter().map(|c| CoSim::new(&plant, c, "alone").run_hashed(STEPS)).collect();
     let open_ref = open_loop_reference(&plant, "alone-open");
     let reference = Arc::new(reference);
@@ -56,7 +58,10 @@ fn instances_in_threads_match_a_lone_instance_bit_for_bit() {
                     }
                 }
                 for s in &sims {
-                    assert!(s.plant.log().iter().all(|r| r.instance_name.starts_with(&format!("t{n}-"))));
+                    for inst in [&s.plant, &s.ctrl] {
+                        let env = inst.environment() as usize;
+                        assert!(inst.log().iter().all(|r| r.instance_name.starts_with(&format!("t{n}-")) && r.env == env));
+                    }
                 }
             })
         })
@@ -64,7 +69,11 @@ fn instances_in_threads_match_a_lone_instance_bit_for_bit() {
     for h in handles {
         h.join().expect("a thread failed");
     }
-    eprintln!("{THREADS} threads x (2 plant+controller pairs + 1 open-loop plant), {STEPS} steps each: {:.2} s", t0.elapsed().as_secs_f64());
+    eprintln!("FMI {version}: {THREADS} threads x (2 plant+controller pairs + 1 open-loop plant), {STEPS} steps each: {:.2} s", t0.elapsed().as_secs_f64());
+}
+
+crate::abi_tests! {
+    instances_in_threads_match_a_lone_instance_bit_for_bit, fmi3_instances_in_threads_match_a_lone_instance_bit_for_bit => instances_in_threads();
 }
 
 /// The pass-through FMU: 8 instances in 4 threads with inputs depending on

@@ -14,12 +14,16 @@
 //! unknown whose value then differs from the default initialization must
 //! list it. A parameter value the model's initialization refuses (a
 //! cross-check between parameters) is skipped and counted.
+//!
+//! Both checks run over the FMI 2.0 and the FMI 3.0 archive (the FMI 3.0
+//! ModelStructure names value references; dht_host reads it as indices of
+//! the FMI 3.0 variable list).
 
 mod common;
 
 use common::*;
 use dht_host::model_description::Unknown;
-use dht_host::{BaseType, Instance, ScalarVariable};
+use dht_host::{BaseType, FmiVersion, Instance, ScalarVariable};
 
 /// Every output (by ModelStructure index) as bits.
 fn read(inst: &mut Instance, vars: &[ScalarVariable], unknowns: &[Unknown]) -> Vec<u64> {
@@ -84,8 +88,8 @@ fn steps(inst: &mut Instance, mut t: f64, n: usize) -> f64 {
     t
 }
 
-fn outputs_independent_of_inputs(id: &'static str) {
-    let l = load(id);
+fn outputs_independent_of_inputs(id: &'static str, version: FmiVersion) {
+    let l = load_as(id, version);
     let vars = l.fmu.variables();
     let ms = l.fmu.model_structure();
     assert!(!ms.outputs.is_empty(), "{id}: no ModelStructure/Outputs");
@@ -135,8 +139,8 @@ fn outputs_independent_of_inputs(id: &'static str) {
     eprintln!("{id}: {} outputs unchanged by setting each of {} inputs", ms.outputs.len(), inputs.len());
 }
 
-fn initial_unknowns_list_their_knowns(id: &'static str) {
-    let l = load(id);
+fn initial_unknowns_list_their_knowns(id: &'static str, version: FmiVersion) {
+    let l = load_as(id, version);
     let vars = l.fmu.variables();
     let ms = l.fmu.model_structure();
     assert!(!ms.initial_unknowns.is_empty(), "{id}: no ModelStructure/InitialUnknowns");
@@ -185,32 +189,12 @@ fn initial_unknowns_list_their_knowns(id: &'static str) {
     eprintln!("{id}: {probed} knowns probed at initialization, {} values refused by the model: {refused:?}", refused.len());
 }
 
-#[test]
-fn plant_outputs_do_not_depend_directly_on_inputs() {
-    outputs_independent_of_inputs(PLANT);
-}
-
-#[test]
-fn coordinated_outputs_do_not_depend_directly_on_inputs() {
-    outputs_independent_of_inputs(COORDINATED);
-}
-
-#[test]
-fn baseline_outputs_do_not_depend_directly_on_inputs() {
-    outputs_independent_of_inputs(BASELINE);
-}
-
-#[test]
-fn plant_initial_unknowns_list_their_knowns() {
-    initial_unknowns_list_their_knowns(PLANT);
-}
-
-#[test]
-fn coordinated_initial_unknowns_list_their_knowns() {
-    initial_unknowns_list_their_knowns(COORDINATED);
-}
-
-#[test]
-fn baseline_initial_unknowns_list_their_knowns() {
-    initial_unknowns_list_their_knowns(BASELINE);
+crate::abi_tests! {
+    plant_outputs_do_not_depend_directly_on_inputs, fmi3_plant_outputs_do_not_depend_directly_on_inputs => outputs_independent_of_inputs(PLANT);
+    coordinated_outputs_do_not_depend_directly_on_inputs, fmi3_coordinated_outputs_do_not_depend_directly_on_inputs
+        => outputs_independent_of_inputs(COORDINATED);
+    baseline_outputs_do_not_depend_directly_on_inputs, fmi3_baseline_outputs_do_not_depend_directly_on_inputs => outputs_independent_of_inputs(BASELINE);
+    plant_initial_unknowns_list_their_knowns, fmi3_plant_initial_unknowns_list_their_knowns => initial_unknowns_list_their_knowns(PLANT);
+    coordinated_initial_unknowns_list_their_knowns, fmi3_coordinated_initial_unknowns_list_their_knowns => initial_unknowns_list_their_knowns(COORDINATED);
+    baseline_initial_unknowns_list_their_knowns, fmi3_baseline_initial_unknowns_list_their_knowns => initial_unknowns_list_their_knowns(BASELINE);
 }

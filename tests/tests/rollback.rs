@@ -12,11 +12,14 @@
 //! Controllers: plant + controller co-simulated on the WLTC; both states
 //! saved in the middle of an E-to-H mode switch (mode 2..6), same checks
 //! for the pair.
+//!
+//! Every check runs through the FMI 2.0 and the FMI 3.0 interface (the
+//! same body; dht_host calls fmi2GetFMUstate or fmi3GetFMUState...).
 
 mod common;
 
 use common::*;
-use dht_host::Instance;
+use dht_host::{FmiVersion, Instance};
 
 const H: f64 = 0.01;
 
@@ -55,9 +58,8 @@ fn transplant(l: &Loaded, inst: &mut Instance, name: &str) -> Instance {
     fresh
 }
 
-#[test]
-fn plant_rollback_and_serialization_are_bit_identical() {
-    let l = load(PLANT);
+fn plant_rollback(version: FmiVersion) {
+    let l = load_as(PLANT, version);
     let (clutch, engine) = (l.vr("clutch_state"), l.vr("engine_state"));
     // (first step at or after which to save, wanted clutch state, wanted
     // engine state); the save step is the first one from there in that
@@ -83,7 +85,10 @@ fn plant_rollback_and_serialization_are_bit_identical() {
         let state = p.inst.get_fmu_state().unwrap();
         let first = run_plant(&mut p, k_save, k_save + 300);
         p.inst.set_fmu_state(&state).unwrap();
-        assert_eq!(p.inst.last_successful_time().unwrap(), (k_save - 1) as f64 * H + H);
+        if version == FmiVersion::V2 {
+            // fmi2GetRealStatus (FMI 3.0 has no status functions: its lastSuccessfulTime is fmi3DoStep's)
+            assert_eq!(p.inst.last_successful_time().unwrap(), (k_save - 1) as f64 * H + H);
+        }
         let again = run_plant(&mut p, k_save, k_save + 300);
         assert_same(&format!("plant rollback at step {k_save}"), &first, &again);
 
@@ -124,9 +129,9 @@ fn run_cosim(cs: &mut CoSim, n: usize) -> Vec<Vec<u64>> {
         .collect()
 }
 
-fn controller_rollback(id: &'static str) {
-    let plant = load(PLANT);
-    let ctrl = load(id);
+fn controller_rollback(id: &'static str, version: FmiVersion) {
+    let plant = load_as(PLANT, version);
+    let ctrl = load_as(id, version);
     let k_save = e2h_step(&plant, &ctrl, 60_000);
     let mut cs = CoSim::new(&plant, &ctrl, "rb");
     for _ in 0..k_save {
@@ -134,7 +139,7 @@ fn controller_rollback(id: &'static str) {
     }
     let t_save = cs.t;
     let mode = cs.ctrl.integer(ctrl.vr("mode")).unwrap();
-    eprintln!("{id}: states saved at t = {t_save:.2} s in mode {mode}");
+    eprintln!("{id} (FMI {version}): states saved at t = {t_save:.2} s in mode {mode}");
     let sp = cs.plant.get_fmu_state().unwrap();
     let sc = cs.ctrl.get_fmu_state().unwrap();
     let first = run_cosim(&mut cs, 500);
@@ -158,12 +163,10 @@ fn controller_rollback(id: &'static str) {
     assert_same(&format!("{id}: co-simulation deserialized"), &first, &third);
 }
 
-#[test]
-fn coordinated_controller_rollback_and_serialization_are_bit_identical() {
-    controller_rollback(COORDINATED);
-}
-
-#[test]
-fn baseline_controller_rollback_and_serialization_are_bit_identical() {
-    controller_rollback(BASELINE);
+crate::abi_tests! {
+    plant_rollback_and_serialization_are_bit_identical, fmi3_plant_rollback_and_serialization_are_bit_identical => plant_rollback();
+    coordinated_controller_rollback_and_serialization_are_bit_identical, fmi3_coordinated_controller_rollback_and_serialization_are_bit_identical
+        => controller_rollback(COORDINATED);
+    baseline_controller_rollback_and_serialization_are_bit_identical, fmi3_baseline_controller_rollback_and_serialization_are_bit_identical
+        => controller_rollback(BASELINE);
 }

@@ -7,7 +7,7 @@
 #![allow(dead_code)]
 
 use dht_eval::cycle::{load_wltc, Cycle};
-use dht_host::{packaged_fmu, workspace_cdylib, BaseType, Fmu, Instance, ScalarVariable};
+use dht_host::{packaged_fmu_of, workspace_cdylib, BaseType, FmiVersion, Fmu, Instance, ScalarVariable};
 use std::sync::{Arc, Mutex, OnceLock};
 
 pub const PASSTHROUGH: &str = "DhtPassthrough";
@@ -119,9 +119,15 @@ fn passthrough_vars() -> Vec<Var> {
     ]
 }
 
+/// Both interfaces the conformance tests run over (each test body once per
+/// version: the same calls through dht_host's FMI 2.0 or FMI 3.0 functions).
+pub const VERSIONS: [FmiVersion; 2] = [FmiVersion::V2, FmiVersion::V3];
+
 /// A loaded FMU with its GUID and variables.
 pub struct Loaded {
     pub id: &'static str,
+    /// The interface it was loaded through.
+    pub version: FmiVersion,
     pub fmu: Arc<Fmu>,
     pub guid: String,
     pub vars: Vec<Var>,
@@ -149,24 +155,34 @@ impl Loaded {
     }
 }
 
-/// Load one of the five FMUs (once per process): the pass-through FMU as
-/// the workspace cdylib, the others as dist/<id>.fmu (packaged on demand).
+/// Load one of the five FMUs through FMI 2.0 (see [`load_as`]).
 pub fn load(id: &'static str) -> Arc<Loaded> {
+    load_as(id, FmiVersion::V2)
+}
+
+/// Load one of the five FMUs through the FMI `version` interface (once per
+/// process and version): the pass-through FMU as the workspace cdylib
+/// (FMI 2.0 only), the others as dist/<id>.fmu or dist/fmi3/<id>.fmu
+/// (packaged on demand).
+pub fn load_as(id: &'static str, version: FmiVersion) -> Arc<Loaded> {
     static CACHE: Mutex<Vec<Arc<Loaded>>> = Mutex::new(Vec::new());
     // Serialize the loading: packaging runs at most once.
     let mut cache = CACHE.lock().unwrap_or_else(|e| e.into_inner());
-    if let Some(l) = cache.iter().find(|l| l.id == id) {
+    if let Some(l) = cache.iter().find(|l| l.id == id && l.version == version) {
         return Arc::clone(l);
     }
     let loaded = if id == PASSTHROUGH {
+        assert_eq!(version, FmiVersion::V2, "the pass-through FMU exports FMI 2.0 only");
         let so = workspace_cdylib("dht-passthrough-fmu", "dht_passthrough_fmu");
-        Loaded { id, fmu: Fmu::load(so).expect("load the pass-through FMU"), guid: PASSTHROUGH_GUID.into(), vars: passthrough_vars() }
+        let fmu = Fmu::load(so).expect("load the pass-through FMU");
+        Loaded { id, version, fmu, guid: PASSTHROUGH_GUID.into(), vars: passthrough_vars() }
     } else {
-        let path = packaged_fmu(id);
+        let path = packaged_fmu_of(id, version);
         let fmu = Fmu::load(&path).unwrap_or_else(|e| panic!("load {}: {e}", path.display()));
+        assert_eq!(fmu.fmi_version(), version, "{}", path.display());
         let guid = fmu.guid().expect("GUID").to_string();
         let vars = vars_of(fmu.variables());
-        Loaded { id, fmu, guid, vars }
+        Loaded { id, version, fmu, guid, vars }
     };
     let l = Arc::new(loaded);
     cache.push(Arc::clone(&l));
@@ -453,4 +469,24 @@ pub fn hash(words: &[u64]) -> u64 {
 /// Index of the first element where two traces differ.
 pub fn first_difference<T: PartialEq>(a: &[T], b: &[T]) -> Option<usize> {
     a.iter().zip(b).position(|(x, y)| x != y).or(if a.len() == b.len() { None } else { Some(a.len().min(b.len())) })
+}
+
+/// Two `#[test]`s running one body over both interfaces: `abi_tests! {
+/// name_fmi2, name_fmi3 => body(args); }` calls `body(args,
+/// FmiVersion::V2)` and `body(args, FmiVersion::V3)`.
+#[macro_export]
+macro_rules! abi_tests {
+    ($($fmi2:ident, $fmi3:ident => $body:ident($($arg:expr),* $(,)?);)*) => {
+        $(
+            #[test]
+            fn $fmi2() {
+                $body($($arg,)* dht_host::FmiVersion::V2)
+            }
+
+            #[test]
+            fn $fmi3() {
+                $body($($arg,)* dht_host::FmiVersion::V3)
+            }
+        )*
+    };
 }
