@@ -3,9 +3,18 @@
 //! every illegal call or bad argument returns the documented status with a
 //! log line naming the function, the process lives on, and legal calls
 //! still work afterwards.
+//!
+//! The tests of call sequences, value references, causality, bounds,
+//! steps, model errors, panics and FMU states run through the FMI 2.0 and
+//! the FMI 3.0 interface of the same library (one body per test; the
+//! messages name the fmi2 or fmi3 function); the FMI 2.0-only functions
+//! (fmi2SetupExperiment, the status queries, fmi2GetString) and the raw
+//! null-pointer checks stay FMI 2.0 (tests/fmi3_abi.rs has the FMI 3.0 ones).
+
+mod common;
 
 use dht_host::raw::{self, CallbackFunctions};
-use dht_host::{workspace_cdylib, Fmu, Instance, LogSink, Status};
+use dht_host::{workspace_cdylib, FmiError, FmiVersion, Fmu, Instance, LogSink, Status};
 use std::ffi::{c_char, CString};
 use std::ptr::{null, null_mut};
 use std::sync::{Arc, OnceLock};
@@ -46,22 +55,63 @@ mod vr {
 const OUTPUTS: [u32; 6] = [vr::Y1, vr::Y2, vr::Y3, vr::Y_K, vr::X_INT, vr::T_END];
 
 fn fmu() -> Arc<Fmu> {
-    static FMU: OnceLock<Arc<Fmu>> = OnceLock::new();
-    FMU.get_or_init(|| {
-        let so = workspace_cdylib("dht-passthrough-fmu", "dht_passthrough_fmu");
-        Fmu::load(so).expect("load the pass-through FMU")
-    })
-    .clone()
+    fmu_as(FmiVersion::V2)
+}
+
+/// The pass-through library loaded through its FMI `version` functions.
+fn fmu_as(version: FmiVersion) -> Arc<Fmu> {
+    static FMU: [OnceLock<Arc<Fmu>>; 2] = [OnceLock::new(), OnceLock::new()];
+    FMU[(version == FmiVersion::V3) as usize]
+        .get_or_init(|| {
+            let so = workspace_cdylib("dht-passthrough-fmu", "dht_passthrough_fmu");
+            Fmu::load_library(so, version).expect("load the pass-through FMU")
+        })
+        .clone()
 }
 
 fn instance(name: &str) -> Instance {
-    fmu().instantiate_with(name, GUID, false).expect("instantiate")
+    instance_as(name, FmiVersion::V2)
+}
+
+fn instance_as(name: &str, version: FmiVersion) -> Instance {
+    fmu_as(version).instantiate_with(name, GUID, false).expect("instantiate")
 }
 
 fn initialized(name: &str) -> Instance {
-    let mut inst = instance(name);
+    initialized_as(name, FmiVersion::V2)
+}
+
+fn initialized_as(name: &str, version: FmiVersion) -> Instance {
+    let mut inst = instance_as(name, version);
     inst.initialize(0.0, None).expect("initialize");
     inst
+}
+
+/// The name of the FMI 2.0 function `f2` in the version of `inst`
+/// (fmi2GetReal is fmi3GetFloat64, fmi2GetFMUstate fmi3GetFMUState, ...).
+fn fname(inst: &Instance, f2: &'static str) -> String {
+    if inst.fmi_version() == FmiVersion::V2 {
+        return f2.to_string();
+    }
+    match f2 {
+        "fmi2GetReal" => "fmi3GetFloat64".into(),
+        "fmi2SetReal" => "fmi3SetFloat64".into(),
+        "fmi2GetInteger" => "fmi3GetInt32".into(),
+        "fmi2SetInteger" => "fmi3SetInt32".into(),
+        "fmi2DeSerializeFMUstate" => "fmi3DeserializeFMUState".into(),
+        _ => f2.replacen("fmi2", "fmi3", 1).replace("FMUstate", "FMUState"),
+    }
+}
+
+/// The call was refused (fmi2Error / fmi3Error) and the last message names
+/// the function the host called (by version) and contains `text`.
+#[track_caller]
+fn assert_err<T: std::fmt::Debug>(r: Result<T, FmiError>, inst: &Instance, text: &str) {
+    let e = r.expect_err(text);
+    assert_eq!(e.status, Status::Error, "{} must return an error ({text})", e.function);
+    assert_logged(inst, e.function, text);
+    let last = inst.log().pop().unwrap();
+    assert_eq!((last.status, last.category.as_str()), (Status::Error, "logStatusError"));
 }
 
 /// The last log message, which must name `function` and contain `text`.
@@ -162,31 +212,24 @@ fn legal_sequence_copies_inputs_to_outputs() {
     assert!(inst.log().is_empty(), "a legal run logs nothing: {:?}", inst.log());
 }
 
-#[test]
-fn illegal_call_sequences_are_refused_naming_function_and_state() {
-    let mut inst = instance("sequence");
-    let (api, c) = (*inst.api(), inst.component());
-    unsafe {
-        let mut y = [0.0];
-        assert_refused(&inst, (api.fmi2DoStep)(c, 0.0, 0.1, 0), "fmi2DoStep", "illegal call sequence in state Instantiated");
-        assert_refused(&inst, (api.fmi2GetReal)(c, &vr::Y1, 1, y.as_mut_ptr()), "fmi2GetReal", "in state Instantiated");
-        assert_refused(&inst, (api.fmi2ExitInitializationMode)(c), "fmi2ExitInitializationMode", "in state Instantiated");
-        assert_refused(&inst, (api.fmi2Terminate)(c), "fmi2Terminate", "in state Instantiated");
-        let mut st = 0;
-        assert_refused(&inst, (api.fmi2GetStatus)(c, raw::FMI2_DO_STEP_STATUS, &mut st), "fmi2GetStatus", "in state Instantiated");
-        assert_eq!((api.fmi2EnterInitializationMode)(c), OK);
-        assert_refused(&inst, (api.fmi2SetupExperiment)(c, 0, 0.0, 0.0, 0, 0.0), "fmi2SetupExperiment", "in state InitializationMode");
-        assert_refused(&inst, (api.fmi2DoStep)(c, 0.0, 0.1, 0), "fmi2DoStep", "in state InitializationMode");
-        assert_refused(&inst, (api.fmi2EnterInitializationMode)(c), "fmi2EnterInitializationMode", "in state InitializationMode");
-        assert_eq!((api.fmi2ExitInitializationMode)(c), OK);
-        assert_refused(&inst, (api.fmi2EnterInitializationMode)(c), "fmi2EnterInitializationMode", "in state StepComplete");
-        assert_refused(&inst, (api.fmi2ExitInitializationMode)(c), "fmi2ExitInitializationMode", "in state StepComplete");
-        assert_eq!((api.fmi2DoStep)(c, 0.0, 0.1, 0), OK);
-        assert_eq!((api.fmi2Terminate)(c), OK);
-        assert_refused(&inst, (api.fmi2DoStep)(c, 0.1, 0.1, 0), "fmi2DoStep", "illegal call sequence in state Terminated");
-        assert_refused(&inst, (api.fmi2SetReal)(c, &vr::U1, 1, &1.0), "fmi2SetReal", "in state Terminated");
-        assert_refused(&inst, (api.fmi2Terminate)(c), "fmi2Terminate", "in state Terminated");
-    }
+fn illegal_call_sequences(version: FmiVersion) {
+    let mut inst = instance_as("sequence", version);
+    let mut y = [0.0];
+    assert_err(inst.do_step(0.0, 0.1), &inst, "illegal call sequence in state Instantiated");
+    assert_err(inst.get_real(&[vr::Y1], &mut y), &inst, "in state Instantiated");
+    assert_err(inst.exit_initialization_mode(), &inst, "in state Instantiated");
+    assert_err(inst.terminate(), &inst, "in state Instantiated");
+    inst.enter_initialization_mode().unwrap();
+    assert_err(inst.do_step(0.0, 0.1), &inst, "in state InitializationMode");
+    assert_err(inst.enter_initialization_mode(), &inst, "in state InitializationMode");
+    inst.exit_initialization_mode().unwrap();
+    assert_err(inst.enter_initialization_mode(), &inst, "in state StepComplete");
+    assert_err(inst.exit_initialization_mode(), &inst, "in state StepComplete");
+    inst.do_step(0.0, 0.1).unwrap();
+    inst.terminate().unwrap();
+    assert_err(inst.do_step(0.1, 0.1), &inst, "illegal call sequence in state Terminated");
+    assert_err(inst.set_real(&[vr::U1], &[1.0]), &inst, "in state Terminated");
+    assert_err(inst.terminate(), &inst, "in state Terminated");
     // Refused calls changed nothing: the legal sequence still works.
     inst.reset().unwrap();
     inst.initialize(0.0, None).unwrap();
@@ -195,9 +238,40 @@ fn illegal_call_sequences_are_refused_naming_function_and_state() {
     assert_eq!(inst.real(vr::Y1).unwrap(), 3.0);
 }
 
+crate::abi_tests! {
+    illegal_call_sequences_are_refused_naming_function_and_state, fmi3_illegal_call_sequences_are_refused_naming_function_and_state
+        => illegal_call_sequences();
+    refused_calls_leave_the_instance_usable, fmi3_refused_calls_leave_the_instance_usable => refused_calls_leave_it_usable();
+    unknown_and_mistyped_value_references_are_refused, fmi3_unknown_and_mistyped_value_references_are_refused => unknown_and_mistyped_vrs();
+    setting_follows_causality_variability_and_state, fmi3_setting_follows_causality_variability_and_state => setting_rules();
+    bounds_and_non_finite_values_are_refused_atomically, fmi3_bounds_and_non_finite_values_are_refused_atomically => bounds_and_non_finite();
+    step_size_communication_point_and_stop_time_are_checked, fmi3_step_size_communication_point_and_stop_time_are_checked => step_checks();
+    model_error_moves_to_the_error_state_until_reset, fmi3_model_error_moves_to_the_error_state_until_reset => model_error();
+    panic_inside_the_model_is_fatal_and_the_process_lives, fmi3_panic_inside_the_model_is_fatal_and_the_process_lives => model_panic();
+    fmu_state_rollback_is_bit_identical, fmi3_fmu_state_rollback_is_bit_identical => state_rollback();
+    serialized_state_continues_bit_identically_in_a_fresh_instance, fmi3_serialized_state_continues_bit_identically_in_a_fresh_instance
+        => serialized_state_continues();
+    corrupt_truncated_or_foreign_state_blobs_are_refused, fmi3_corrupt_truncated_or_foreign_state_blobs_are_refused => corrupt_blobs();
+}
+
+/// The FMI 2.0-only parts of the call-sequence rules: fmi2SetupExperiment
+/// and fmi2GetStatus, through the raw functions.
 #[test]
-fn refused_calls_leave_the_instance_usable() {
-    let mut inst = initialized("refused");
+fn fmi2_only_call_sequences_are_refused_naming_function_and_state() {
+    let inst = instance("sequence-fmi2");
+    let (api, c) = (*inst.api(), inst.component());
+    unsafe {
+        let mut st = 0;
+        assert_refused(&inst, (api.fmi2GetStatus)(c, raw::FMI2_DO_STEP_STATUS, &mut st), "fmi2GetStatus", "in state Instantiated");
+        assert_eq!((api.fmi2EnterInitializationMode)(c), OK);
+        assert_refused(&inst, (api.fmi2SetupExperiment)(c, 0, 0.0, 0.0, 0, 0.0), "fmi2SetupExperiment", "in state InitializationMode");
+        assert_eq!((api.fmi2ExitInitializationMode)(c), OK);
+        assert_refused(&inst, (api.fmi2SetupExperiment)(c, 0, 0.0, 0.0, 0, 0.0), "fmi2SetupExperiment", "in state StepComplete");
+    }
+}
+
+fn refused_calls_leave_it_usable(version: FmiVersion) {
+    let mut inst = initialized_as("refused", version);
     let e = inst.do_step(0.0, -1.0).unwrap_err();
     assert_eq!(e.status, Status::Error);
     let e = inst.set_real(&[vr::Y1], &[1.0]).unwrap_err();
@@ -355,88 +429,59 @@ fn instantiate_refuses_bad_arguments_and_logs_why() {
     unsafe { (fmu().api().fmi2FreeInstance)(c) };
 }
 
-#[test]
-fn unknown_and_mistyped_value_references_are_refused() {
-    let inst = initialized("types");
-    let (api, c) = (*inst.api(), inst.component());
-    let mut r = [0.0];
-    let mut i = [0];
-    let mut s: *const c_char = null();
-    unsafe {
-        assert_refused(&inst, (api.fmi2GetReal)(c, &99, 1, r.as_mut_ptr()), "fmi2GetReal", "unknown value reference 99");
-        assert_refused(&inst, (api.fmi2SetReal)(c, &1_000_000, 1, r.as_ptr()), "fmi2SetReal", "unknown value reference 1000000");
-        assert_refused(
-            &inst,
-            (api.fmi2GetReal)(c, &vr::I_OUT, 1, r.as_mut_ptr()),
-            "fmi2GetReal",
-            "value reference 24 is the Integer variable 'i_out', not a Real",
-        );
-        assert_refused(&inst, (api.fmi2GetInteger)(c, &vr::Y1, 1, i.as_mut_ptr()), "fmi2GetInteger", "the Real variable 'y1', not a Integer");
-        assert_refused(&inst, (api.fmi2GetBoolean)(c, &vr::I_OUT, 1, i.as_mut_ptr()), "fmi2GetBoolean", "'i_out', not a Boolean");
-        assert_refused(&inst, (api.fmi2SetReal)(c, &vr::I_IN, 1, &1.0), "fmi2SetReal", "Integer variable 'i_in'");
-        assert_refused(&inst, (api.fmi2SetInteger)(c, &vr::B_IN, 1, &1), "fmi2SetInteger", "Boolean variable 'b_in'");
-        assert_refused(&inst, (api.fmi2SetBoolean)(c, &vr::U1, 1, &1), "fmi2SetBoolean", "Real variable 'u1'");
-        assert_refused(&inst, (api.fmi2GetString)(c, &vr::U1, 1, &mut s), "fmi2GetString", "'u1', not a String");
-        assert_refused(&inst, (api.fmi2GetString)(c, &77, 1, &mut s), "fmi2GetString", "unknown value reference 77");
-        assert_refused(&inst, (api.fmi2SetString)(c, &77, 1, &s), "fmi2SetString", "unknown value reference 77");
+fn unknown_and_mistyped_vrs(version: FmiVersion) {
+    let mut inst = initialized_as("types", version);
+    let (mut r, mut i, mut b) = ([0.0], [0], [false]);
+    assert_err(inst.get_real(&[99], &mut r), &inst, "unknown value reference 99");
+    assert_err(inst.set_real(&[1_000_000], &r), &inst, "unknown value reference 1000000");
+    assert_err(inst.get_real(&[vr::I_OUT], &mut r), &inst, "value reference 24 is the Integer variable 'i_out', not a Real");
+    assert_err(inst.get_integer(&[vr::Y1], &mut i), &inst, "the Real variable 'y1', not a Integer");
+    assert_err(inst.get_boolean(&[vr::I_OUT], &mut b), &inst, "'i_out', not a Boolean");
+    assert_err(inst.set_real(&[vr::I_IN], &[1.0]), &inst, "Integer variable 'i_in'");
+    assert_err(inst.set_integer(&[vr::B_IN], &[1]), &inst, "Boolean variable 'b_in'");
+    assert_err(inst.set_boolean(&[vr::U1], &[true]), &inst, "Real variable 'u1'");
+    if version == FmiVersion::V2 {
+        let (api, c) = (*inst.api(), inst.component());
+        let mut s: *const c_char = null();
+        unsafe {
+            assert_refused(&inst, (api.fmi2GetString)(c, &vr::U1, 1, &mut s), "fmi2GetString", "'u1', not a String");
+            assert_refused(&inst, (api.fmi2GetString)(c, &77, 1, &mut s), "fmi2GetString", "unknown value reference 77");
+            assert_refused(&inst, (api.fmi2SetString)(c, &77, 1, &s), "fmi2SetString", "unknown value reference 77");
+        }
     }
 }
 
-#[test]
-fn setting_follows_causality_variability_and_state() {
-    let mut inst = instance("causality");
+fn setting_rules(version: FmiVersion) {
+    let mut inst = instance_as("causality", version);
     // Parameters and inputs before and during initialization.
     inst.set_real(&[vr::K, vr::U1], &[3.0, 1.0]).unwrap();
     inst.set_integer(&[vr::DEBUG_FAIL_AT_STEP], &[0]).unwrap();
     inst.enter_initialization_mode().unwrap();
     inst.set_real(&[vr::K], &[4.0]).unwrap();
     inst.exit_initialization_mode().unwrap();
-    let (api, c) = (*inst.api(), inst.component());
-    unsafe {
-        assert_refused(
-            &inst,
-            (api.fmi2SetReal)(c, &vr::K, 1, &5.0),
-            "fmi2SetReal",
-            "variable 'k' (value reference 1) is a fixed parameter and cannot be set in state StepComplete",
-        );
-        assert_refused(&inst, (api.fmi2SetReal)(c, &vr::Y1, 1, &5.0), "fmi2SetReal", "variable 'y1' (value reference 20) is an output");
-        assert_refused(&inst, (api.fmi2SetReal)(c, &vr::U_SUM, 1, &5.0), "fmi2SetReal", "variable 'u_sum' (value reference 30) is a local variable");
-        assert_refused(&inst, (api.fmi2SetInteger)(c, &vr::I_OUT, 1, &5), "fmi2SetInteger", "'i_out' (value reference 24) is an output");
-        assert_refused(&inst, (api.fmi2SetBoolean)(c, &vr::B_OUT, 1, &1), "fmi2SetBoolean", "'b_out' (value reference 25) is an output");
-        assert_refused(
-            &inst,
-            (api.fmi2SetInteger)(c, &vr::DEBUG_PANIC_AT_STEP, 1, &1),
-            "fmi2SetInteger",
-            "'debug_panic_at_step' (value reference 2) is a fixed parameter",
-        );
-    }
+    assert_err(inst.set_real(&[vr::K], &[5.0]), &inst, "variable 'k' (value reference 1) is a fixed parameter and cannot be set in state StepComplete");
+    assert_err(inst.set_real(&[vr::Y1], &[5.0]), &inst, "variable 'y1' (value reference 20) is an output");
+    assert_err(inst.set_real(&[vr::U_SUM], &[5.0]), &inst, "variable 'u_sum' (value reference 30) is a local variable");
+    assert_err(inst.set_integer(&[vr::I_OUT], &[5]), &inst, "'i_out' (value reference 24) is an output");
+    assert_err(inst.set_boolean(&[vr::B_OUT], &[true]), &inst, "'b_out' (value reference 25) is an output");
+    assert_err(inst.set_integer(&[vr::DEBUG_PANIC_AT_STEP], &[1]), &inst, "'debug_panic_at_step' (value reference 2) is a fixed parameter");
     inst.set_real(&[vr::U1], &[2.0]).unwrap();
     inst.do_step(0.0, 0.1).unwrap();
     assert_eq!(inst.real(vr::K).unwrap(), 4.0);
     assert_eq!(inst.real(vr::Y_K).unwrap(), 8.0);
 }
 
-#[test]
-fn bounds_and_non_finite_values_are_refused_atomically() {
-    let mut inst = instance("bounds");
-    let (api, c) = (*inst.api(), inst.component());
-    unsafe {
-        assert_refused(&inst, (api.fmi2SetReal)(c, &vr::K, 1, &10.5), "fmi2SetReal", "value 10.5 for 'k' (value reference 1) is above its maximum 10");
-        assert_refused(&inst, (api.fmi2SetReal)(c, &vr::K, 1, &-11.0), "fmi2SetReal", "is below its minimum -10");
-        assert_refused(
-            &inst,
-            (api.fmi2SetInteger)(c, &vr::I_IN, 1, &1001),
-            "fmi2SetInteger",
-            "value 1001 for 'i_in' (value reference 13) is above its maximum 1000",
-        );
-        assert_refused(&inst, (api.fmi2SetInteger)(c, &vr::DEBUG_FAIL_AT_STEP, 1, &-1), "fmi2SetInteger", "below its minimum 0");
-        assert_refused(&inst, (api.fmi2SetReal)(c, &vr::U1, 1, &f64::NAN), "fmi2SetReal", "value NaN for 'u1' (value reference 10) is not finite");
-        assert_refused(&inst, (api.fmi2SetReal)(c, &vr::U2, 1, &f64::INFINITY), "fmi2SetReal", "value inf for 'u2'");
-        assert_refused(&inst, (api.fmi2SetReal)(c, &vr::K, 1, &f64::NEG_INFINITY), "fmi2SetReal", "for 'k' (value reference 1) is not finite");
-        // One bad value refuses the whole call: u1 keeps its value.
-        let vrs = [vr::U1, vr::K];
-        assert_refused(&inst, (api.fmi2SetReal)(c, vrs.as_ptr(), 2, [7.0, 99.0].as_ptr()), "fmi2SetReal", "'k'");
-    }
+fn bounds_and_non_finite(version: FmiVersion) {
+    let mut inst = instance_as("bounds", version);
+    assert_err(inst.set_real(&[vr::K], &[10.5]), &inst, "value 10.5 for 'k' (value reference 1) is above its maximum 10");
+    assert_err(inst.set_real(&[vr::K], &[-11.0]), &inst, "is below its minimum -10");
+    assert_err(inst.set_integer(&[vr::I_IN], &[1001]), &inst, "value 1001 for 'i_in' (value reference 13) is above its maximum 1000");
+    assert_err(inst.set_integer(&[vr::DEBUG_FAIL_AT_STEP], &[-1]), &inst, "below its minimum 0");
+    assert_err(inst.set_real(&[vr::U1], &[f64::NAN]), &inst, "value NaN for 'u1' (value reference 10) is not finite");
+    assert_err(inst.set_real(&[vr::U2], &[f64::INFINITY]), &inst, "value inf for 'u2'");
+    assert_err(inst.set_real(&[vr::K], &[f64::NEG_INFINITY]), &inst, "for 'k' (value reference 1) is not finite");
+    // One bad value refuses the whole call: u1 keeps its value.
+    assert_err(inst.set_real(&[vr::U1, vr::K], &[7.0, 99.0]), &inst, "'k'");
     inst.set_real(&[vr::K], &[10.0]).unwrap();
     inst.set_real(&[vr::K], &[-10.0]).unwrap();
     inst.initialize(0.0, None).unwrap();
@@ -444,58 +489,61 @@ fn bounds_and_non_finite_values_are_refused_atomically() {
     assert_eq!(inst.real(vr::K).unwrap(), -10.0);
 }
 
-#[test]
-fn step_size_communication_point_and_stop_time_are_checked() {
-    let mut inst = instance("steps");
+fn step_checks(version: FmiVersion) {
+    let mut inst = instance_as("steps", version);
     inst.initialize(0.0, Some(0.25)).unwrap();
-    let (api, c) = (*inst.api(), inst.component());
-    unsafe {
-        for h in [0.0, -0.1, f64::NAN, f64::INFINITY] {
-            assert_refused(&inst, (api.fmi2DoStep)(c, 0.0, h, 0), "fmi2DoStep", "communicationStepSize");
-            assert_logged(&inst, "fmi2DoStep", "must be finite and greater than 0");
-        }
-        assert_refused(&inst, (api.fmi2DoStep)(c, f64::NAN, 0.1, 0), "fmi2DoStep", "currentCommunicationPoint NaN is not finite");
-        assert_eq!((api.fmi2DoStep)(c, 0.0, 0.1, 0), OK);
-        assert_refused(&inst, (api.fmi2DoStep)(c, 0.2, 0.1, 0), "fmi2DoStep", "currentCommunicationPoint 0.2 differs from the end of the last step 0.1");
-        assert_refused(&inst, (api.fmi2DoStep)(c, 0.0, 0.1, 0), "fmi2DoStep", "currentCommunicationPoint 0 differs from the end of the last step 0.1");
-        // Within the relative tolerance.
-        assert_eq!((api.fmi2DoStep)(c, 0.1 + 1e-13, 0.1, 1), OK);
-        let t = inst.last_successful_time().unwrap();
-        assert!((t - 0.2).abs() < 1e-12);
-        assert_refused(&inst, (api.fmi2DoStep)(c, t, 0.1, 0), "fmi2DoStep", "ends after the stop time 0.25");
-        assert_eq!((api.fmi2DoStep)(c, t, 0.05, 0), OK);
+    for h in [0.0, -0.1, f64::NAN, f64::INFINITY] {
+        assert_err(inst.do_step(0.0, h), &inst, "communicationStepSize");
+        assert_logged(&inst, &fname(&inst, "fmi2DoStep"), "must be finite and greater than 0");
     }
-    let mut inst = instance("setup");
-    let e = inst.setup_experiment(1.0, Some(0.5)).unwrap_err();
-    assert_eq!(e.status, Status::Error);
-    assert_logged(&inst, "fmi2SetupExperiment", "stopTime 0.5 must be finite and not before startTime 1");
-    assert!(inst.setup_experiment(f64::NAN, None).is_err());
-    assert_logged(&inst, "fmi2SetupExperiment", "startTime NaN is not finite");
+    assert_err(inst.do_step(f64::NAN, 0.1), &inst, "currentCommunicationPoint NaN is not finite");
+    inst.do_step(0.0, 0.1).unwrap();
+    assert_err(inst.do_step(0.2, 0.1), &inst, "currentCommunicationPoint 0.2 differs from the end of the last step 0.1");
+    assert_err(inst.do_step(0.0, 0.1), &inst, "currentCommunicationPoint 0 differs from the end of the last step 0.1");
+    // Within the relative tolerance.
+    inst.do_step(0.1 + 1e-13, 0.1).unwrap();
+    let t = inst.last_successful_time().unwrap();
+    assert!((t - 0.2).abs() < 1e-12);
+    assert_err(inst.do_step(t, 0.1), &inst, "ends after the stop time 0.25");
+    inst.do_step(t, 0.05).unwrap();
+    let mut inst = instance_as("setup", version);
+    if version == FmiVersion::V2 {
+        let e = inst.setup_experiment(1.0, Some(0.5)).unwrap_err();
+        assert_eq!(e.status, Status::Error);
+        assert_logged(&inst, "fmi2SetupExperiment", "stopTime 0.5 must be finite and not before startTime 1");
+        assert!(inst.setup_experiment(f64::NAN, None).is_err());
+        assert_logged(&inst, "fmi2SetupExperiment", "startTime NaN is not finite");
+    } else {
+        // the experiment's times come with fmi3EnterInitializationMode
+        inst.setup_experiment(1.0, Some(0.5)).unwrap();
+        assert_err(inst.enter_initialization_mode(), &inst, "stopTime 0.5 must be finite and not before startTime 1");
+        inst.setup_experiment(f64::NAN, None).unwrap();
+        assert_err(inst.enter_initialization_mode(), &inst, "startTime NaN is not finite");
+    }
     inst.initialize(2.0, None).unwrap();
-    assert_eq!(inst.last_successful_time().unwrap(), 2.0);
+    if version == FmiVersion::V2 {
+        assert_eq!(inst.last_successful_time().unwrap(), 2.0);
+    }
     assert!(inst.do_step(0.0, 0.1).is_err(), "the first step starts at the start time");
     inst.do_step(2.0, 0.1).unwrap();
     assert_eq!(inst.real(vr::T_END).unwrap(), 2.1);
 }
 
-#[test]
-fn model_error_moves_to_the_error_state_until_reset() {
-    let mut inst = instance("model-error");
+fn model_error(version: FmiVersion) {
+    let mut inst = instance_as("model-error", version);
     inst.set_integer(&[vr::DEBUG_FAIL_AT_STEP], &[2]).unwrap();
     inst.initialize(0.0, None).unwrap();
     inst.set_real(&[vr::U1], &[1.5]).unwrap();
     inst.do_step(0.0, 0.1).unwrap();
     let e = inst.do_step(0.1, 0.1).unwrap_err();
     assert_eq!(e.status, Status::Error);
-    assert_logged(&inst, "fmi2DoStep", "failed: debug_fail_at_step = 2 reached");
+    assert_logged(&inst, &fname(&inst, "fmi2DoStep"), "failed: debug_fail_at_step = 2 reached");
     // Only inspection and recovery now.
     assert_eq!(inst.real(vr::Y1).unwrap(), 1.5);
     inst.do_step(0.1, 0.1).unwrap_err();
-    assert_logged(&inst, "fmi2DoStep", "illegal call sequence in state Error");
-    inst.set_real(&[vr::U1], &[1.0]).unwrap_err();
-    assert_logged(&inst, "fmi2SetReal", "in state Error");
-    inst.terminate().unwrap_err();
-    assert_logged(&inst, "fmi2Terminate", "in state Error");
+    assert_logged(&inst, &fname(&inst, "fmi2DoStep"), "illegal call sequence in state Error");
+    assert_err(inst.set_real(&[vr::U1], &[1.0]), &inst, "in state Error");
+    assert_err(inst.terminate(), &inst, "in state Error");
     let s = inst.get_fmu_state().unwrap();
     inst.free_fmu_state(s).unwrap();
     inst.reset().unwrap();
@@ -505,9 +553,8 @@ fn model_error_moves_to_the_error_state_until_reset() {
     assert_eq!(inst.integer(vr::N_STEPS).unwrap(), 2);
 }
 
-#[test]
-fn panic_inside_the_model_is_fatal_and_the_process_lives() {
-    let mut inst = instance("panics");
+fn model_panic(version: FmiVersion) {
+    let mut inst = instance_as("panics", version);
     inst.set_integer(&[vr::DEBUG_PANIC_AT_STEP], &[3]).unwrap();
     inst.initialize(0.0, None).unwrap();
     inst.do_step(0.0, 0.1).unwrap();
@@ -516,15 +563,14 @@ fn panic_inside_the_model_is_fatal_and_the_process_lives() {
     assert_eq!(e.status, Status::Fatal);
     let last = inst.log().pop().unwrap();
     assert_eq!(last.status, Status::Fatal);
-    assert!(last.message.starts_with("internal error in fmi2DoStep: debug_panic_at_step = 3 reached"), "{}", last.message);
+    let want = format!("internal error in {}: debug_panic_at_step = 3 reached", fname(&inst, "fmi2DoStep"));
+    assert!(last.message.starts_with(&want), "{}", last.message);
     // Nothing but freeing is allowed any more.
-    assert_eq!(inst.real(vr::Y1).unwrap_err().status, Status::Error);
-    assert_logged(&inst, "fmi2GetReal", "illegal call sequence in state Fatal");
-    assert_eq!(inst.reset().unwrap_err().status, Status::Error);
-    assert_logged(&inst, "fmi2Reset", "in state Fatal");
+    assert_err(inst.real(vr::Y1), &inst, "illegal call sequence in state Fatal");
+    assert_err(inst.reset(), &inst, "in state Fatal");
     drop(inst);
     // Other instances are unaffected.
-    let mut other = initialized("after-panic");
+    let mut other = initialized_as("after-panic", version);
     other.do_step(0.0, 0.1).unwrap();
     other.do_step(0.1, 0.1).unwrap();
     other.do_step(0.2, 0.1).unwrap();
@@ -610,15 +656,17 @@ fn two_instances_in_two_threads_are_independent() {
     assert!((results[1].2 - 2.0 * results[0].2).abs() < 1e-9 * results[1].2);
 }
 
-#[test]
-fn fmu_state_rollback_is_bit_identical() {
-    let mut inst = initialized("rollback");
+fn state_rollback(version: FmiVersion) {
+    let mut inst = initialized_as("rollback", version);
     run(&mut inst, 0, 10);
     let t10 = inst.last_successful_time().unwrap();
     let mut state = inst.get_fmu_state().unwrap();
     let first = run(&mut inst, 10, 30);
     inst.set_fmu_state(&state).unwrap();
-    assert_eq!(inst.last_successful_time().unwrap().to_bits(), t10.to_bits());
+    if version == FmiVersion::V2 {
+        // fmi2GetRealStatus (FMI 3.0 has no status functions)
+        assert_eq!(inst.last_successful_time().unwrap().to_bits(), t10.to_bits());
+    }
     let again = run(&mut inst, 10, 30);
     assert_eq!(first, again);
     // Overwrite the state in place and roll back to step 30.
@@ -628,29 +676,30 @@ fn fmu_state_rollback_is_bit_identical() {
     assert_eq!(run(&mut inst, 30, 40), tail);
     inst.free_fmu_state(state).unwrap();
     // Restoring a state taken in Instantiated returns there.
-    let mut fresh = instance("rollback-2");
+    let mut fresh = instance_as("rollback-2", version);
     let s0 = fresh.get_fmu_state().unwrap();
     fresh.initialize(0.0, None).unwrap();
     fresh.do_step(0.0, 0.1).unwrap();
     fresh.set_fmu_state(&s0).unwrap();
-    fresh.do_step(0.1, 0.1).unwrap_err();
-    assert_logged(&fresh, "fmi2DoStep", "in state Instantiated");
+    assert_err(fresh.do_step(0.1, 0.1), &fresh, "in state Instantiated");
     fresh.free_fmu_state(s0).unwrap();
 }
 
-#[test]
-fn serialized_state_continues_bit_identically_in_a_fresh_instance() {
-    let mut a = initialized("serialize-a");
+fn serialized_state_continues(version: FmiVersion) {
+    let mut a = initialized_as("serialize-a", version);
     run(&mut a, 0, 25);
     let bytes = serialized_state(&mut a);
     let expected = run(&mut a, 25, 60);
 
-    let mut b = instance("serialize-b");
+    let mut b = instance_as("serialize-b", version);
     let s = b.deserialize_fmu_state(&bytes).unwrap();
     b.set_fmu_state(&s).unwrap();
     b.free_fmu_state(s).unwrap();
     assert_eq!(run(&mut b, 25, 60), expected);
 
+    if version == FmiVersion::V3 {
+        return; // the raw buffer checks below: FMI 2.0 (tests/fmi3_abi.rs serializes through FMI 3.0)
+    }
     // A larger buffer than needed is padded and still reads back.
     let s = b.get_fmu_state().unwrap();
     let (api, c) = (*b.api(), b.component());
@@ -673,9 +722,8 @@ fn serialized_state_continues_bit_identically_in_a_fresh_instance() {
     b.free_fmu_state(s).unwrap();
 }
 
-#[test]
-fn corrupt_truncated_or_foreign_state_blobs_are_refused() {
-    let mut inst = initialized("blobs");
+fn corrupt_blobs(version: FmiVersion) {
+    let mut inst = initialized_as("blobs", version);
     run(&mut inst, 0, 5);
     let bytes = serialized_state(&mut inst);
     let text = String::from_utf8(bytes.clone()).unwrap();
@@ -691,9 +739,7 @@ fn corrupt_truncated_or_foreign_state_blobs_are_refused() {
         (text.replace("\"n_steps\":5", "\"n_steps\":\"five\"").into_bytes(), "corrupt serialized FMU state"),
     ];
     for (blob, msg) in cases {
-        let e = inst.deserialize_fmu_state(&blob).unwrap_err();
-        assert_eq!(e.status, Status::Error);
-        assert_logged(&inst, "fmi2DeSerializeFMUstate", msg);
+        assert_err(inst.deserialize_fmu_state(&blob), &inst, msg);
     }
     // The instance is untouched and goes on.
     run(&mut inst, 5, 8);

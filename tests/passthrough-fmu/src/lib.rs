@@ -10,6 +10,10 @@
 //! of the layer: `debug_panic_at_step = n` panics inside the n-th
 //! `fmi2DoStep`, `debug_fail_at_step = n` makes the n-th step return an
 //! error. Both are 0 (off) by default.
+//!
+//! The library exports the FMI 2.0 and the FMI 3.0 functions (as the
+//! shipped FMUs do), so that tests/fmi_misuse.rs runs its checks through
+//! both; it is loaded as a bare library and never packaged.
 
 #![deny(unsafe_code)]
 
@@ -185,3 +189,4 @@ impl FmuModel for Passthrough {
 }
 
 dht_fmi::export_fmu!(Passthrough);
+dht_fmi::export_fmu3!(Passthrough);
