@@ -10,7 +10,9 @@
 //! fmi3InstantiateCoSimulation (without event mode), fmi3FreeInstance,
 //! fmi3EnterInitializationMode (with the experiment's times),
 //! fmi3ExitInitializationMode, fmi3Terminate, fmi3Reset,
-//! fmi3Get/SetFloat64, Int32, Boolean, String, the FMU state functions and
+//! fmi3Get/SetFloat64, Int32 (the Int32 variables), Int64 (the Enumeration
+//! variables: the mode and state codes), Boolean, String, the FMU state
+//! functions and
 //! fmi3DoStep (never returning early). Every other function logs why it is
 //! not supported and returns fmi3Error; Model Exchange and Scheduled
 //! Execution instantiation return NULL with a message.
@@ -193,11 +195,71 @@ pub unsafe fn set_float64<M: FmuModel>(c: fmi3Instance, vr: *const fmi3ValueRefe
 }
 
 pub unsafe fn get_int32<M: FmuModel>(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *mut fmi3Int32, n: usize) -> fmi3Status {
-    with_values3::<M>(c, FmiFn::GetInteger, vr, nvr, values.is_null(), n, |inst, vrs| inst.get::<i32>(vrs, slice_mut(values, nvr)))
+    let f = FmiFn::GetInteger;
+    with_values3::<M>(c, f, vr, nvr, values.is_null(), n, |inst, vrs| match inst.integer_kind_refusal(f, vrs, false) {
+        Some(s) => s,
+        None => inst.get::<i32>(vrs, slice_mut(values, nvr)),
+    })
 }
 
 pub unsafe fn set_int32<M: FmuModel>(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *const fmi3Int32, n: usize) -> fmi3Status {
-    with_values3::<M>(c, FmiFn::SetInteger, vr, nvr, values.is_null(), n, |inst, vrs| inst.set::<i32>(vrs, slice(values, nvr)))
+    let f = FmiFn::SetInteger;
+    with_values3::<M>(c, f, vr, nvr, values.is_null(), n, |inst, vrs| match inst.integer_kind_refusal(f, vrs, false) {
+        Some(s) => s,
+        None => inst.set::<i32>(vrs, slice(values, nvr)),
+    })
+}
+
+/// `body` with the instance's messages naming fmi3GetInt64 / fmi3SetInt64
+/// for its Get/SetInteger masks.
+unsafe fn as_int64<M: FmuModel>(c: fmi3Instance, body: impl FnOnce() -> fmi3Status) -> fmi3Status {
+    let Some(p) = instance_ptr::<M>(c) else { return FMI3_ERROR };
+    (*p).int64 = true;
+    let s = body();
+    (*p).int64 = false;
+    s
+}
+
+/// fmi3GetInt64: the Enumeration variables (their codes, widened).
+pub unsafe fn get_int64<M: FmuModel>(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *mut fmi3Int64, n: usize) -> fmi3Status {
+    let f = FmiFn::GetInteger;
+    as_int64::<M>(c, || {
+        with_values3::<M>(c, f, vr, nvr, values.is_null(), n, |inst, vrs| {
+            if let Some(s) = inst.integer_kind_refusal(f, vrs, true) {
+                return s;
+            }
+            let mut tmp = vec![0i32; nvr];
+            let s = inst.get::<i32>(vrs, &mut tmp);
+            if s == FMI3_OK {
+                for (o, x) in slice_mut(values, nvr).iter_mut().zip(tmp) {
+                    *o = i64::from(x);
+                }
+            }
+            s
+        })
+    })
+}
+
+/// fmi3SetInt64: the Enumeration variables; a value outside the 32-bit
+/// range of the codes is refused before anything is set.
+pub unsafe fn set_int64<M: FmuModel>(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *const fmi3Int64, n: usize) -> fmi3Status {
+    let f = FmiFn::SetInteger;
+    as_int64::<M>(c, || {
+        with_values3::<M>(c, f, vr, nvr, values.is_null(), n, |inst, vrs| {
+            if let Some(s) = inst.integer_kind_refusal(f, vrs, true) {
+                return s;
+            }
+            let vals = slice(values, nvr);
+            let mut tmp = Vec::with_capacity(nvr);
+            for (&r, &x) in vrs.iter().zip(vals) {
+                match i32::try_from(x) {
+                    Ok(v) => tmp.push(v),
+                    Err(_) => return inst.fail(f, format_args!("value {x} for value reference {r} is outside the codes' 32-bit range")),
+                }
+            }
+            inst.set::<i32>(vrs, &tmp)
+        })
+    })
 }
 
 /// fmi3Boolean is C99 `bool`: converted from and to the layer's fmi2Boolean.
@@ -238,7 +300,7 @@ pub unsafe fn set_string<M: FmuModel>(c: fmi3Instance, vr: *const fmi3ValueRefer
 }
 
 /// fmi3Get*/fmi3Set* of a type the FMU has no variable of (Float32, the
-/// 8-, 16- and 64-bit integers, Binary, Clock): fmi3OK for none, else
+/// 8- and 16-bit and the unsigned integers, Binary, Clock): fmi3OK for none, else
 /// fmi3Error naming the first value reference. `f` gives the call-sequence
 /// mask (a Get or a Set).
 pub unsafe fn no_such_type<M: FmuModel>(c: fmi3Instance, f: FmiFn, name: &'static str, ty: &str, vr: *const fmi3ValueReference, nvr: usize) -> fmi3Status {

@@ -90,7 +90,7 @@ macro_rules! export_fmu3 {
                 fmi3GetUInt32(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *mut fmi3UInt32, nValues: usize) -> fmi3Status
                     => $crate::abi3::no_such_type::<$model>(instance, FmiFn::GetInteger, "fmi3GetUInt32", "UInt32", vr, nvr);
                 fmi3GetInt64(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *mut fmi3Int64, nValues: usize) -> fmi3Status
-                    => $crate::abi3::no_such_type::<$model>(instance, FmiFn::GetInteger, "fmi3GetInt64", "Int64", vr, nvr);
+                    => $crate::abi3::get_int64::<$model>(instance, vr, nvr, values, nValues);
                 fmi3GetUInt64(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *mut fmi3UInt64, nValues: usize) -> fmi3Status
                     => $crate::abi3::no_such_type::<$model>(instance, FmiFn::GetInteger, "fmi3GetUInt64", "UInt64", vr, nvr);
                 fmi3GetBinary(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, valueSizes: *mut usize, values: *mut fmi3Binary, nValues: usize) -> fmi3Status
@@ -110,7 +110,7 @@ macro_rules! export_fmu3 {
                 fmi3SetUInt32(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *const fmi3UInt32, nValues: usize) -> fmi3Status
                     => $crate::abi3::no_such_type::<$model>(instance, FmiFn::SetInteger, "fmi3SetUInt32", "UInt32", vr, nvr);
                 fmi3SetInt64(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *const fmi3Int64, nValues: usize) -> fmi3Status
-                    => $crate::abi3::no_such_type::<$model>(instance, FmiFn::SetInteger, "fmi3SetInt64", "Int64", vr, nvr);
+                    => $crate::abi3::set_int64::<$model>(instance, vr, nvr, values, nValues);
                 fmi3SetUInt64(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *const fmi3UInt64, nValues: usize) -> fmi3Status
                     => $crate::abi3::no_such_type::<$model>(instance, FmiFn::SetInteger, "fmi3SetUInt64", "UInt64", vr, nvr);
                 fmi3SetBinary(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, valueSizes: *const usize, values: *const fmi3Binary, nValues: usize) -> fmi3Status

@@ -6,7 +6,7 @@
 use crate::ffi::*;
 use crate::model::{EventLog, FmuModel};
 use crate::state::{FmiFn, State};
-use crate::variables::{Accessor, Causality, Variability, Variable};
+use crate::variables::{Accessor, Causality, VarType, Variability, Variable};
 use serde::{Deserialize, Serialize};
 use std::ffi::{CStr, CString};
 use std::fmt;
@@ -510,6 +510,9 @@ pub struct Instance<M: FmuModel> {
     pub(crate) magic: u64,
     /// The interface the instance was made through (its messages name its functions).
     pub(crate) abi: Abi,
+    /// FMI 3.0: the current Get/SetInteger call is fmi3GetInt64 /
+    /// fmi3SetInt64 (the Enumeration variables), which its messages name.
+    pub(crate) int64: bool,
     pub(crate) layer: Layer,
     pub(crate) log: Logger,
     lookup: Lookup,
@@ -554,6 +557,7 @@ impl<M: FmuModel> Instance<M> {
         Ok(Box::new(Instance {
             magic: INSTANCE_MAGIC,
             abi: Abi::Fmi2,
+            int64: false,
             layer: Layer::new(),
             log,
             lookup,
@@ -596,10 +600,27 @@ impl<M: FmuModel> Instance<M> {
     /// The C name of `f` in the instance's interface ("fmi2GetReal" or
     /// "fmi3GetFloat64").
     pub(crate) fn fn_name(&self, f: FmiFn) -> &'static str {
-        match self.abi {
-            Abi::Fmi2 => f.name(),
-            Abi::Fmi3 => f.name3(),
+        match (self.abi, f) {
+            (Abi::Fmi2, _) => f.name(),
+            (Abi::Fmi3, FmiFn::GetInteger) if self.int64 => "fmi3GetInt64",
+            (Abi::Fmi3, FmiFn::SetInteger) if self.int64 => "fmi3SetInt64",
+            (Abi::Fmi3, _) => f.name3(),
         }
+    }
+
+    /// FMI 3.0 access of Integer variables by kind: fmi3Get/SetInt32 reads
+    /// and writes the Int32 ones, fmi3Get/SetInt64 the Enumeration ones
+    /// ([`crate::xml3::is_enumeration3`]). The refusal of the first
+    /// Integer variable of the other kind in `vrs`, if any (unknown value
+    /// references and other types are left to [`Instance::get`] and
+    /// [`Instance::set`]).
+    pub(crate) fn integer_kind_refusal(&self, f: FmiFn, vrs: &[u32], enumeration: bool) -> Option<fmi2Status> {
+        let v = vrs.iter().filter_map(|&vr| self.var(vr)).find(|v| v.var_type() == VarType::Integer && crate::xml3::is_enumeration3(v) != enumeration)?;
+        Some(if enumeration {
+            self.fail(f, format_args!("value reference {} is the Int32 variable '{}', not an Enumeration (use fmi3GetInt32 / fmi3SetInt32)", v.vr, v.name))
+        } else {
+            self.fail(f, format_args!("value reference {} is the Enumeration variable '{}', not an Int32 (use fmi3GetInt64 / fmi3SetInt64)", v.vr, v.name))
+        })
     }
 
     /// Log `"<function>: <message>"` as an error and return fmi2Error.

@@ -130,18 +130,44 @@ pub static CONTROLLER_MODE: IntegerType = IntegerType {
     description: "operating mode: 1 electric drive; 2 E-to-H trigger and engine cranking; 3 engine speed regulation; 4 clutch C0 locking and input-shaft synchronization; 5 synchronizer S0 engaging; 6 torque redistribution; 7 hybrid drive; 8 hybrid to electric; 9 upshift 1-2 in hybrid; 10 downshift 2-1 in hybrid; 11 switch or shift aborted (fuel cut, C0 open, S0 back to gear 1); 12 measurements lost (the TM drives on the driver's feedforward)",
     min: 1,
     max: 12,
+    items: &[
+        "electric",
+        "trigger",
+        "speedRegulation",
+        "clutchLock",
+        "syncEngage",
+        "torqueRedistribution",
+        "hybrid",
+        "hybridToElectric",
+        "upshift",
+        "downshift",
+        "abort",
+        "measurementLost",
+    ],
 };
 
 /// Clutch C0 state (plant `clutch_state`, controller `clutch_state_meas`).
-pub static CLUTCH_STATE: IntegerType = IntegerType { name: "ClutchState", description: "clutch C0 state: 0 open, 1 slipping, 2 locked", min: 0, max: 2 };
+pub static CLUTCH_STATE: IntegerType =
+    IntegerType { name: "ClutchState", description: "clutch C0 state: 0 open, 1 slipping, 2 locked", min: 0, max: 2, items: &["open", "slipping", "locked"] };
 
 /// Synchronizer S0 state or command (`sync_state`, `sync_cmd`,
 /// `sync_start`).
-pub static SYNC_STATE: IntegerType = IntegerType { name: "SyncState", description: "synchronizer S0 position: 0 neutral, 1 gear 1, 2 gear 2", min: 0, max: 2 };
+pub static SYNC_STATE: IntegerType = IntegerType {
+    name: "SyncState",
+    description: "synchronizer S0 position: 0 neutral, 1 gear 1, 2 gear 2",
+    min: 0,
+    max: 2,
+    items: &["neutral", "gear1", "gear2"],
+};
 
 /// Engine state (plant `engine_state`, controller `engine_state_meas`).
-pub static ENGINE_STATE: IntegerType =
-    IntegerType { name: "EngineState", description: "engine state: 0 stopped, 1 turning without combustion, 2 running", min: 0, max: 2 };
+pub static ENGINE_STATE: IntegerType = IntegerType {
+    name: "EngineState",
+    description: "engine state: 0 stopped, 1 turning without combustion, 2 running",
+    min: 0,
+    max: 2,
+    items: &["stopped", "turning", "running"],
+};
 
 /// The signals the hybrid control unit receives over the bus: the plant's
 /// `*_meas` outputs and the controllers' inputs of the same names (SI

@@ -104,12 +104,25 @@ impl InitialDeps {
 /// TypeDefinitions as `<SimpleType name description><Integer min max/>`
 /// and used by the variables declared with it ([`with_int_type`]). The
 /// description gives the meaning of every code.
+///
+/// With `items` (the name of every code from `min` to `max`, in order) the
+/// type is an enumeration in FMI 3.0: an `EnumerationType` with one `Item`
+/// per code, its variables `Enumeration` variables, read and written with
+/// fmi3GetInt64 / fmi3SetInt64. FMI 2.0 keeps the Integer type.
 #[derive(Debug, PartialEq, Eq)]
 pub struct IntegerType {
     pub name: &'static str,
     pub description: &'static str,
     pub min: i32,
     pub max: i32,
+    pub items: &'static [&'static str],
+}
+
+impl IntegerType {
+    /// An enumeration in FMI 3.0 (see [`IntegerType::items`]).
+    pub fn is_enumeration(&self) -> bool {
+        !self.items.is_empty()
+    }
 }
 
 /// One entry of the variable table.

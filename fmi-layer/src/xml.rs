@@ -409,6 +409,14 @@ pub(crate) fn value_text<M>(v: &Variable<M>, model: &M) -> String {
 pub fn used_int_types<M>(vars: &[Variable<M>]) -> Vec<&'static IntegerType> {
     let mut out: Vec<&'static IntegerType> = Vec::new();
     for t in vars.iter().filter_map(|v| v.int_type) {
+        assert!(
+            t.items.is_empty() || t.items.len() as i64 == i64::from(t.max) - i64::from(t.min) + 1,
+            "Integer type {}: {} item names for the codes {}..={}",
+            t.name,
+            t.items.len(),
+            t.min,
+            t.max
+        );
         match out.iter().find(|u| u.name == t.name) {
             Some(u) => assert!(*u == t, "two Integer types are named {}", t.name),
             None => out.push(t),
@@ -653,7 +661,7 @@ pub(crate) mod tests {
         }
     }
 
-    static TOY_STATE: IntegerType = IntegerType { name: "ToyState", description: "0 off, 1 on, 2 broken", min: 0, max: 2 };
+    static TOY_STATE: IntegerType = IntegerType { name: "ToyState", description: "0 off, 1 on, 2 broken", min: 0, max: 2, items: &["off", "on", "broken"] };
 
     static TOY_VARS: &[Variable<Toy>] = &[
         real_param("k", 10, "N.m/rad", Some(0.0), Some(1e6), "stiffness <k> & \"friends\"", |m| m.k, |m, v| m.k = v),

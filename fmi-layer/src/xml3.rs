@@ -1,9 +1,12 @@
 //! modelDescription.xml of FMI 3.0 Co-Simulation, generated from the same
 //! variable table as the FMI 2.0 one ([`crate::xml`]): the same units and
 //! display units, declared types (`Float64Type` with quantity, unit,
-//! display unit and nominal; the code types as `Int32Type` with their
-//! range and the meaning of every code), log categories, default
-//! experiment, variables (`Float64`, `Int32`, `Boolean`, `String` with the
+//! display unit and nominal; the code types with item names, the modes
+//! and states, as `EnumerationType` with one `Item` per code, the others as
+//! `Int32Type` with their range and the meaning of every code), log
+//! categories, default experiment, variables (`Float64`, `Int32`,
+//! `Enumeration` (FMI 3.0 reads and writes them with fmi3GetInt64 /
+//! fmi3SetInt64), `Boolean`, `String` with the
 //! same value references, causalities, variabilities, bounds and start
 //! values) and ModelStructure (the same dependencies, by value reference as
 //! FMI 3.0 writes them), plus the independent variable `time` FMI 3.0
@@ -20,13 +23,20 @@ use std::fmt::Write;
 /// Value reference of the independent variable `time` [s] (no table uses 0).
 pub const TIME_VR: u32 = 0;
 
-fn type_name3(t: VarType) -> &'static str {
-    match t {
+fn type_name3<M>(v: &Variable<M>) -> &'static str {
+    match v.var_type() {
         VarType::Real => "Float64",
+        VarType::Integer if is_enumeration3(v) => "Enumeration",
         VarType::Integer => "Int32",
         VarType::Boolean => "Boolean",
         VarType::String => "String",
     }
+}
+
+/// Whether `v` is an Enumeration variable in FMI 3.0 (an Integer of a code
+/// type with item names).
+pub fn is_enumeration3<M>(v: &Variable<M>) -> bool {
+    v.var_type() == VarType::Integer && v.int_type.is_some_and(|t| t.is_enumeration())
 }
 
 /// The complete FMI 3.0 modelDescription.xml of `M`. Panics when the table
@@ -61,7 +71,7 @@ pub fn model_description3<M: FmuModel>() -> String {
     let _ = writeln!(x, "    <Float64 name=\"time\" valueReference=\"{TIME_VR}\" description=\"simulation time\" causality=\"independent\" variability=\"continuous\" declaredType=\"Time\" unit=\"s\"/>");
     for v in vars {
         let ty = v.var_type();
-        let _ = write!(x, "    <{} name=\"{}\" valueReference=\"{}\"", type_name3(ty), escape(v.name), v.vr);
+        let _ = write!(x, "    <{} name=\"{}\" valueReference=\"{}\"", type_name3(v), escape(v.name), v.vr);
         if !v.description.is_empty() {
             let _ = write!(x, " description=\"{}\"", escape(v.description));
         }
@@ -120,7 +130,15 @@ fn write_type_definitions3<M>(x: &mut String, vars: &[Variable<M>]) {
         x.push_str("/>\n");
     }
     for t in used_int_types(vars) {
-        let _ = writeln!(x, "    <Int32Type name=\"{}\" description=\"{}\" min=\"{}\" max=\"{}\"/>", escape(t.name), escape(t.description), t.min, t.max);
+        if t.is_enumeration() {
+            let _ = writeln!(x, "    <EnumerationType name=\"{}\" description=\"{}\">", escape(t.name), escape(t.description));
+            for (value, item) in (t.min..).zip(t.items) {
+                let _ = writeln!(x, "      <Item name=\"{}\" value=\"{value}\"/>", escape(item));
+            }
+            x.push_str("    </EnumerationType>\n");
+        } else {
+            let _ = writeln!(x, "    <Int32Type name=\"{}\" description=\"{}\" min=\"{}\" max=\"{}\"/>", escape(t.name), escape(t.description), t.min, t.max);
+        }
     }
     x.push_str("  </TypeDefinitions>\n");
 }

@@ -14,6 +14,7 @@ pub static ALIVE: IntegerType = IntegerType {
     description: "rolling alive counter of a CAN frame, 0 .. 15: frame k since the start carries k mod 16 (the start frame 0); the HCU keeps the counter of the last frame received",
     min: 0,
     max: 15,
+    items: &[],
 };
 
 /// Phase of the synchronizer S0 (local `sync_phase`).
@@ -22,6 +23,7 @@ pub static SYNC_PHASE: IntegerType = IntegerType {
     description: "synchronizer S0 phase: 0 neutral, 1 fork travel, 2 cone synchronizing, 3 dog engaging, 4 engaged",
     min: 0,
     max: 4,
+    items: &["neutral", "forkTravel", "coneSynchronizing", "dogEngaging", "engaged"],
 };
 
 pub static VARIABLES: &[Variable<M>] = &[

@@ -421,6 +421,9 @@ pub struct Fmu {
     binary: PathBuf,
     variables: Vec<ScalarVariable>,
     model_structure: model_description::ModelStructure,
+    /// FMI 3.0: the value references of the Enumeration variables (sorted),
+    /// which `get_integer` / `set_integer` reach through fmi3Get/SetInt64.
+    enumerations: Vec<u32>,
 }
 
 impl Fmu {
@@ -477,6 +480,10 @@ impl Fmu {
         };
         let mut fmu = Self::open(so, version, Some(guid), id, uri, Some(dir))?;
         let f = Arc::get_mut(&mut fmu).expect("fresh Arc");
+        if version == FmiVersion::V3 {
+            f.enumerations = variables.iter().filter(|v| v.base_type == BaseType::Enumeration).map(|v| v.vr).collect();
+            f.enumerations.sort_unstable();
+        }
         f.variables = variables;
         f.model_structure = model_structure;
         Ok(fmu)
@@ -508,6 +515,7 @@ impl Fmu {
             binary: so,
             variables: Vec::new(),
             model_structure: Default::default(),
+            enumerations: Vec::new(),
         }))
     }
 
@@ -940,7 +948,70 @@ impl Instance {
     }
 
     direct_values!(get_real, set_real, f64, fmi2GetReal, fmi2SetReal, fmi3GetFloat64, fmi3SetFloat64);
-    direct_values!(get_integer, set_integer, i32, fmi2GetInteger, fmi2SetInteger, fmi3GetInt32, fmi3SetInt32);
+    /// Integer values: fmi2GetInteger; FMI 3.0: fmi3GetInt32, and for the
+    /// Enumeration variables of the modelDescription fmi3GetInt64 (a batch
+    /// mixing both kinds is split into runs of one kind, through a stack
+    /// buffer: no allocation).
+    pub fn get_integer(&mut self, vr: &[u32], out: &mut [i32]) -> FmiResult {
+        if !self.has_enumeration(vr) {
+            return self.get_int32(vr, out);
+        }
+        assert_eq!(vr.len(), out.len(), "value references and values differ in length");
+        let mut buf = [0i64; BOOL_CHUNK];
+        let mut i = 0;
+        while i < vr.len() {
+            let kind = self.is_enumeration(vr[i]);
+            let n = vr[i..].iter().take(BOOL_CHUNK).take_while(|&&r| self.is_enumeration(r) == kind).count();
+            let (vrs, outs) = (&vr[i..i + n], &mut out[i..i + n]);
+            if kind {
+                self.get_int64(vrs, &mut buf[..n])?;
+                for (o, &x) in outs.iter_mut().zip(&buf) {
+                    *o = i32::try_from(x).map_err(|_| FmiError { function: "fmi3GetInt64", status: Status::Error })?;
+                }
+            } else {
+                self.get_int32(vrs, outs)?;
+            }
+            i += n;
+        }
+        Ok(())
+    }
+
+    /// Integer values: fmi2SetInteger; FMI 3.0 as [`Instance::get_integer`].
+    pub fn set_integer(&mut self, vr: &[u32], vals: &[i32]) -> FmiResult {
+        if !self.has_enumeration(vr) {
+            return self.set_int32(vr, vals);
+        }
+        assert_eq!(vr.len(), vals.len(), "value references and values differ in length");
+        let mut buf = [0i64; BOOL_CHUNK];
+        let mut i = 0;
+        while i < vr.len() {
+            let kind = self.is_enumeration(vr[i]);
+            let n = vr[i..].iter().take(BOOL_CHUNK).take_while(|&&r| self.is_enumeration(r) == kind).count();
+            if kind {
+                for (b, &x) in buf.iter_mut().zip(&vals[i..i + n]) {
+                    *b = i64::from(x);
+                }
+                self.set_int64(&vr[i..i + n], &buf[..n])?;
+            } else {
+                self.set_int32(&vr[i..i + n], &vals[i..i + n])?;
+            }
+            i += n;
+        }
+        Ok(())
+    }
+
+    #[inline]
+    fn is_enumeration(&self, vr: u32) -> bool {
+        self.fmu.enumerations.binary_search(&vr).is_ok()
+    }
+
+    #[inline]
+    fn has_enumeration(&self, vr: &[u32]) -> bool {
+        !self.fmu.enumerations.is_empty() && vr.iter().any(|&r| self.is_enumeration(r))
+    }
+
+    // fmi2GetInteger / fmi3GetInt32 as they are
+    direct_values!(get_int32, set_int32, i32, fmi2GetInteger, fmi2SetInteger, fmi3GetInt32, fmi3SetInt32);
 
     /// Int64 values (FMI 3.0 only: Int64 and Enumeration variables).
     pub fn get_int64(&mut self, vr: &[u32], out: &mut [i64]) -> FmiResult {

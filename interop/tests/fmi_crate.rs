@@ -16,12 +16,16 @@
 //!
 //! The FMI 3.0 run reads a copy of each archive whose `<Float64>` variables
 //! carry no `unit`, `displayUnit`, `quantity`, `nominal`, `unbounded` or
-//! `relativeQuantity` attribute: fmi-schema 0.7.0 (the `fmi` crate's
-//! schema reader) declares none of these attributes of the FMI 3.0
-//! standard's Float64 variable and parses strictly, so it refuses the
-//! shipped modelDescription ("UnknownField { name: \"FmiFloat64\", field:
-//! \"unit\" }"). The binary, the instantiation token, the value references
-//! and the ModelStructure of the copy are those of the archive.
+//! `relativeQuantity` attribute and whose `<Enumeration>` variables are
+//! written `<Int64>`: fmi-schema 0.7.0 (the `fmi` crate's schema reader)
+//! declares none of these attributes of the FMI 3.0 standard's Float64
+//! variable and has no Enumeration variable, and parses strictly, so it
+//! refuses the shipped modelDescription ("UnknownField { name:
+//! \"FmiFloat64\", field: \"unit\" }"). An Enumeration is read and written
+//! with fmi3GetInt64 / fmi3SetInt64, as the Int64 of the copy is, so the
+//! crate's calls are those the standard prescribes for the archive. The
+//! binary, the instantiation token, the value references and the
+//! ModelStructure of the copy are those of the archive.
 //!
 //! Building the `fmi` crate needs libclang (Debian: libclang-dev), for the
 //! bindings of its `fmi-sys` dependency.
@@ -44,6 +48,8 @@ enum Ty {
     Real,
     Integer,
     Boolean,
+    /// FMI 3.0: an Enumeration (fmi3GetInt64), exchanged as the Integer of FMI 2.0.
+    Int64,
 }
 
 /// What the test calls on an instance of the fmi crate, FMI 2.0 or 3.0
@@ -74,6 +80,7 @@ impl Io for fmi::fmi2::instance::InstanceCS {
                 self.get_boolean(&[vr], &mut v).map_err(e)?;
                 (v[0] != 0) as i32 as f64
             }
+            Ty::Int64 => return Err("FMI 2.0 has no Int64".into()),
         })
     }
 
@@ -82,6 +89,7 @@ impl Io for fmi::fmi2::instance::InstanceCS {
             Ty::Real => self.set_real(&[vr], &[x]),
             Ty::Integer => self.set_integer(&[vr], &[x as i32]),
             Ty::Boolean => self.set_boolean(&[vr], &[x as i32]),
+            Ty::Int64 => return Err("FMI 2.0 has no Int64".into()),
         }
         .map(|_| ())
         .map_err(|e| e.to_string())
@@ -115,6 +123,11 @@ impl Io for fmi::fmi3::instance::InstanceCS {
                 self.get_boolean(&[vr], &mut v).map_err(e)?;
                 v[0] as i32 as f64
             }
+            Ty::Int64 => {
+                let mut v = [0];
+                self.get_int64(&[vr], &mut v).map_err(e)?;
+                v[0] as f64
+            }
         })
     }
 
@@ -123,6 +136,7 @@ impl Io for fmi::fmi3::instance::InstanceCS {
             Ty::Real => self.set_float64(&[vr], &[x]),
             Ty::Integer => self.set_int32(&[vr], &[x as i32]),
             Ty::Boolean => self.set_boolean(&[vr], &[x != 0.0]),
+            Ty::Int64 => self.set_int64(&[vr], &[x as i64]),
         }
         .map(|_| ())
         .map_err(|e| e.to_string())
@@ -184,6 +198,7 @@ fn side3(import: &Fmi3Import, name: &str) -> Side<fmi::fmi3::instance::InstanceC
             let (a, t): (&dyn AbstractVariableTrait, _) = match v {
                 Variable::Float64(x) => (x, Some(Ty::Real)),
                 Variable::Int32(x) => (x, Some(Ty::Integer)),
+                Variable::Int64(x) => (x, Some(Ty::Int64)),
                 Variable::Boolean(x) => (x, Some(Ty::Boolean)),
                 Variable::String(x) => (x, None),
                 other => panic!("unexpected type: {other:?}"),
@@ -278,7 +293,9 @@ fn without_float64_units(xml: &str) -> String {
 fn readable_by_fmi_schema_07(fmu: &std::path::Path) -> std::path::PathBuf {
     use std::io::{Read, Write};
     let mut zin = zip::ZipArchive::new(std::fs::File::open(fmu).expect("open the FMU")).expect("an FMU archive");
-    let out = std::env::temp_dir().join(format!("dht-interop-{}-{}", std::process::id(), fmu.file_name().unwrap().to_string_lossy()));
+    static COPIES: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
+    let n = COPIES.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    let out = std::env::temp_dir().join(format!("dht-interop-{}-{n}-{}", std::process::id(), fmu.file_name().unwrap().to_string_lossy()));
     let mut zout = zip::ZipWriter::new(std::fs::File::create(&out).expect("create the copy"));
     let mut changed = false;
     for i in 0..zin.len() {
@@ -288,7 +305,7 @@ fn readable_by_fmi_schema_07(fmu: &std::path::Path) -> std::path::PathBuf {
         f.read_to_end(&mut bytes).expect("read an entry");
         if name == "modelDescription.xml" {
             let xml = String::from_utf8(bytes).expect("UTF-8 modelDescription.xml");
-            let fixed = without_float64_units(&xml);
+            let fixed = without_float64_units(&xml).replace("<Enumeration ", "<Int64 ");
             changed = fixed != xml;
             bytes = fixed.into_bytes();
         }

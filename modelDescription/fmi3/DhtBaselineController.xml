@@ -108,10 +108,35 @@
     <Float64Type name="RotationalDampingConstant" quantity="RotationalDampingConstant" unit="N.m.s/rad"/>
     <Float64Type name="Pressure" quantity="Pressure" unit="Pa" displayUnit="bar" nominal="1000000.0"/>
     <Float64Type name="Power" quantity="Power" unit="W" nominal="100000.0"/>
-    <Int32Type name="ClutchState" description="clutch C0 state: 0 open, 1 slipping, 2 locked" min="0" max="2"/>
-    <Int32Type name="SyncState" description="synchronizer S0 position: 0 neutral, 1 gear 1, 2 gear 2" min="0" max="2"/>
-    <Int32Type name="EngineState" description="engine state: 0 stopped, 1 turning without combustion, 2 running" min="0" max="2"/>
-    <Int32Type name="ControllerMode" description="operating mode: 1 electric drive; 2 E-to-H trigger and engine cranking; 3 engine speed regulation; 4 clutch C0 locking and input-shaft synchronization; 5 synchronizer S0 engaging; 6 torque redistribution; 7 hybrid drive; 8 hybrid to electric; 9 upshift 1-2 in hybrid; 10 downshift 2-1 in hybrid; 11 switch or shift aborted (fuel cut, C0 open, S0 back to gear 1); 12 measurements lost (the TM drives on the driver&apos;s feedforward)" min="1" max="12"/>
+    <EnumerationType name="ClutchState" description="clutch C0 state: 0 open, 1 slipping, 2 locked">
+      <Item name="open" value="0"/>
+      <Item name="slipping" value="1"/>
+      <Item name="locked" value="2"/>
+    </EnumerationType>
+    <EnumerationType name="SyncState" description="synchronizer S0 position: 0 neutral, 1 gear 1, 2 gear 2">
+      <Item name="neutral" value="0"/>
+      <Item name="gear1" value="1"/>
+      <Item name="gear2" value="2"/>
+    </EnumerationType>
+    <EnumerationType name="EngineState" description="engine state: 0 stopped, 1 turning without combustion, 2 running">
+      <Item name="stopped" value="0"/>
+      <Item name="turning" value="1"/>
+      <Item name="running" value="2"/>
+    </EnumerationType>
+    <EnumerationType name="ControllerMode" description="operating mode: 1 electric drive; 2 E-to-H trigger and engine cranking; 3 engine speed regulation; 4 clutch C0 locking and input-shaft synchronization; 5 synchronizer S0 engaging; 6 torque redistribution; 7 hybrid drive; 8 hybrid to electric; 9 upshift 1-2 in hybrid; 10 downshift 2-1 in hybrid; 11 switch or shift aborted (fuel cut, C0 open, S0 back to gear 1); 12 measurements lost (the TM drives on the driver&apos;s feedforward)">
+      <Item name="electric" value="1"/>
+      <Item name="trigger" value="2"/>
+      <Item name="speedRegulation" value="3"/>
+      <Item name="clutchLock" value="4"/>
+      <Item name="syncEngage" value="5"/>
+      <Item name="torqueRedistribution" value="6"/>
+      <Item name="hybrid" value="7"/>
+      <Item name="hybridToElectric" value="8"/>
+      <Item name="upshift" value="9"/>
+      <Item name="downshift" value="10"/>
+      <Item name="abort" value="11"/>
+      <Item name="measurementLost" value="12"/>
+    </EnumerationType>
   </TypeDefinitions>
 
   <LogCategories>
@@ -133,9 +158,9 @@
     <Float64 name="w_out_meas" valueReference="6" description="measured AMT output shaft speed" causality="input" variability="continuous" declaredType="AngularVelocity" unit="rad/s" start="0.0"/>
     <Float64 name="p_clutch_meas" valueReference="7" description="measured clutch C0 pressure" causality="input" variability="continuous" declaredType="Pressure" unit="Pa" start="0.0"/>
     <Float64 name="T_eng_meas" valueReference="8" description="engine torque report of the ECU" causality="input" variability="continuous" declaredType="Torque" unit="N.m" start="0.0"/>
-    <Int32 name="clutch_state_meas" valueReference="9" description="measured C0 state: 0 open, 1 slipping, 2 locked" causality="input" variability="discrete" declaredType="ClutchState" min="0" max="2" start="0"/>
-    <Int32 name="sync_state_meas" valueReference="10" description="measured S0 state: 0 neutral, 1 gear 1, 2 gear 2" causality="input" variability="discrete" declaredType="SyncState" min="0" max="2" start="0"/>
-    <Int32 name="engine_state_meas" valueReference="11" description="measured engine state: 0 stopped, 1 turning unfired, 2 running" causality="input" variability="discrete" declaredType="EngineState" min="0" max="2" start="0"/>
+    <Enumeration name="clutch_state_meas" valueReference="9" description="measured C0 state: 0 open, 1 slipping, 2 locked" causality="input" variability="discrete" declaredType="ClutchState" min="0" max="2" start="0"/>
+    <Enumeration name="sync_state_meas" valueReference="10" description="measured S0 state: 0 neutral, 1 gear 1, 2 gear 2" causality="input" variability="discrete" declaredType="SyncState" min="0" max="2" start="0"/>
+    <Enumeration name="engine_state_meas" valueReference="11" description="measured engine state: 0 stopped, 1 turning unfired, 2 running" causality="input" variability="discrete" declaredType="EngineState" min="0" max="2" start="0"/>
     <Float64 name="T_isg_meas" valueReference="12" description="ISG torque report of its MCU" causality="input" variability="continuous" declaredType="Torque" unit="N.m" start="0.0"/>
     <Float64 name="T_tm_meas" valueReference="13" description="TM torque report of its MCU" causality="input" variability="continuous" declaredType="Torque" unit="N.m" start="0.0"/>
     <Int32 name="alive_ecu" valueReference="14" description="alive counter of the engine ECU&apos;s frame (plant alive_ecu): not advancing = frame lost" causality="input" variability="discrete" min="0" max="15" start="0"/>
@@ -148,9 +173,9 @@
     <Float64 name="T_isg_req" valueReference="22" description="ISG torque request at its shaft" causality="output" variability="continuous" initial="calculated" declaredType="Torque" unit="N.m"/>
     <Float64 name="T_tm_req" valueReference="23" description="TM torque request at its shaft" causality="output" variability="continuous" initial="calculated" declaredType="Torque" unit="N.m"/>
     <Float64 name="p_clutch_cmd" valueReference="24" description="clutch C0 pressure command" causality="output" variability="continuous" initial="calculated" declaredType="Pressure" unit="Pa"/>
-    <Int32 name="sync_cmd" valueReference="25" description="S0 command: 0 neutral, 1 gear 1, 2 gear 2" causality="output" variability="discrete" initial="calculated" declaredType="SyncState" min="0" max="2"/>
+    <Enumeration name="sync_cmd" valueReference="25" description="S0 command: 0 neutral, 1 gear 1, 2 gear 2" causality="output" variability="discrete" initial="calculated" declaredType="SyncState" min="0" max="2"/>
     <Float64 name="T_brake_req" valueReference="26" description="friction brake torque request at the wheels" causality="output" variability="continuous" initial="calculated" declaredType="Torque" unit="N.m"/>
-    <Int32 name="mode" valueReference="27" description="operating mode (codes of the type ControllerMode)" causality="output" variability="discrete" initial="calculated" declaredType="ControllerMode" min="1" max="12"/>
+    <Enumeration name="mode" valueReference="27" description="operating mode (codes of the type ControllerMode)" causality="output" variability="discrete" initial="calculated" declaredType="ControllerMode" min="1" max="12"/>
     <Float64 name="T_dem" valueReference="28" description="driver&apos;s wheel-torque demand" causality="output" variability="continuous" initial="calculated" declaredType="Torque" unit="N.m"/>
     <Float64 name="v_ref" valueReference="29" description="smoothed target speed the driver follows" causality="output" variability="continuous" initial="calculated" declaredType="Velocity" unit="m/s"/>
     <Float64 name="Ts" valueReference="100" description="sample period of the control law (the gains are designed for 10 ms); any communication step is accepted: a doStep runs every sample due in [t, t+h) at start time + k*Ts with the inputs held (several in a long step, none in a short one), the outputs hold the last sample" causality="parameter" variability="fixed" initial="exact" declaredType="Time" unit="s" min="0.001" max="0.1" start="0.01"/>

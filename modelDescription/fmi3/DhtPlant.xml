@@ -108,11 +108,29 @@
     <Float64Type name="Pressure" quantity="Pressure" unit="Pa" displayUnit="bar" nominal="1000000.0"/>
     <Float64Type name="Energy" quantity="Energy" unit="J" nominal="1000000.0"/>
     <Float64Type name="Power" quantity="Power" unit="W" nominal="100000.0"/>
-    <Int32Type name="SyncState" description="synchronizer S0 position: 0 neutral, 1 gear 1, 2 gear 2" min="0" max="2"/>
-    <Int32Type name="ClutchState" description="clutch C0 state: 0 open, 1 slipping, 2 locked" min="0" max="2"/>
-    <Int32Type name="EngineState" description="engine state: 0 stopped, 1 turning without combustion, 2 running" min="0" max="2"/>
+    <EnumerationType name="SyncState" description="synchronizer S0 position: 0 neutral, 1 gear 1, 2 gear 2">
+      <Item name="neutral" value="0"/>
+      <Item name="gear1" value="1"/>
+      <Item name="gear2" value="2"/>
+    </EnumerationType>
+    <EnumerationType name="ClutchState" description="clutch C0 state: 0 open, 1 slipping, 2 locked">
+      <Item name="open" value="0"/>
+      <Item name="slipping" value="1"/>
+      <Item name="locked" value="2"/>
+    </EnumerationType>
+    <EnumerationType name="EngineState" description="engine state: 0 stopped, 1 turning without combustion, 2 running">
+      <Item name="stopped" value="0"/>
+      <Item name="turning" value="1"/>
+      <Item name="running" value="2"/>
+    </EnumerationType>
     <Int32Type name="AliveCounter" description="rolling alive counter of a CAN frame, 0 .. 15: frame k since the start carries k mod 16 (the start frame 0); the HCU keeps the counter of the last frame received" min="0" max="15"/>
-    <Int32Type name="SyncPhase" description="synchronizer S0 phase: 0 neutral, 1 fork travel, 2 cone synchronizing, 3 dog engaging, 4 engaged" min="0" max="4"/>
+    <EnumerationType name="SyncPhase" description="synchronizer S0 phase: 0 neutral, 1 fork travel, 2 cone synchronizing, 3 dog engaging, 4 engaged">
+      <Item name="neutral" value="0"/>
+      <Item name="forkTravel" value="1"/>
+      <Item name="coneSynchronizing" value="2"/>
+      <Item name="dogEngaging" value="3"/>
+      <Item name="engaged" value="4"/>
+    </EnumerationType>
   </TypeDefinitions>
 
   <LogCategories>
@@ -131,7 +149,7 @@
     <Float64 name="T_isg_req" valueReference="3" description="ISG torque request at the ISG shaft" causality="input" variability="continuous" declaredType="Torque" unit="N.m" start="0.0"/>
     <Float64 name="T_tm_req" valueReference="4" description="TM torque request at the TM shaft" causality="input" variability="continuous" declaredType="Torque" unit="N.m" start="0.0"/>
     <Float64 name="p_clutch_cmd" valueReference="5" description="clutch C0 pressure command (0 .. p_clutch_max)" causality="input" variability="continuous" declaredType="Pressure" unit="Pa" start="0.0"/>
-    <Int32 name="sync_cmd" valueReference="6" description="synchronizer S0 command: 0 neutral, 1 gear 1, 2 gear 2" causality="input" variability="discrete" declaredType="SyncState" min="0" max="2" start="1"/>
+    <Enumeration name="sync_cmd" valueReference="6" description="synchronizer S0 command: 0 neutral, 1 gear 1, 2 gear 2" causality="input" variability="discrete" declaredType="SyncState" min="0" max="2" start="1"/>
     <Float64 name="T_brake_req" valueReference="7" description="friction brake torque request at the wheels (total, &gt;= 0)" causality="input" variability="continuous" declaredType="Torque" unit="N.m" start="0.0"/>
     <Float64 name="v_veh" valueReference="100" description="vehicle speed r*w_wheel" causality="output" variability="continuous" initial="calculated" declaredType="Velocity" unit="m/s"/>
     <Float64 name="a_veh" valueReference="101" description="vehicle acceleration: mean wheel acceleration over the last communication step, r*(w_wheel(t+h) - w_wheel(t))/h" causality="output" variability="continuous" initial="calculated" declaredType="Acceleration" unit="m/s2"/>
@@ -149,9 +167,9 @@
     <Float64 name="T_brake" valueReference="113" description="friction brake torque applied at the wheels (magnitude)" causality="output" variability="continuous" initial="calculated" declaredType="Torque" unit="N.m"/>
     <Float64 name="T_shaft" valueReference="114" description="half-shaft torque (both shafts) k0*theta0 + c0*dtheta0/dt" causality="output" variability="continuous" initial="calculated" declaredType="Torque" unit="N.m"/>
     <Float64 name="p_clutch" valueReference="115" description="actual clutch pressure after dead time and lag" causality="output" variability="continuous" initial="calculated" declaredType="Pressure" unit="Pa"/>
-    <Int32 name="clutch_state" valueReference="116" description="clutch C0: 0 open, 1 slipping, 2 locked" causality="output" variability="discrete" initial="calculated" declaredType="ClutchState" min="0" max="2"/>
-    <Int32 name="sync_state" valueReference="117" description="synchronizer S0: 0 neutral, 1 gear 1, 2 gear 2" causality="output" variability="discrete" initial="calculated" declaredType="SyncState" min="0" max="2"/>
-    <Int32 name="engine_state" valueReference="118" description="engine: 0 stopped, 1 turning without combustion, 2 running" causality="output" variability="discrete" initial="calculated" declaredType="EngineState" min="0" max="2"/>
+    <Enumeration name="clutch_state" valueReference="116" description="clutch C0: 0 open, 1 slipping, 2 locked" causality="output" variability="discrete" initial="calculated" declaredType="ClutchState" min="0" max="2"/>
+    <Enumeration name="sync_state" valueReference="117" description="synchronizer S0: 0 neutral, 1 gear 1, 2 gear 2" causality="output" variability="discrete" initial="calculated" declaredType="SyncState" min="0" max="2"/>
+    <Enumeration name="engine_state" valueReference="118" description="engine: 0 stopped, 1 turning without combustion, 2 running" causality="output" variability="discrete" initial="calculated" declaredType="EngineState" min="0" max="2"/>
     <Int32 name="n_stall" valueReference="119" description="number of engine stalls since start" causality="output" variability="discrete" initial="calculated"/>
     <Float64 name="E_eng" valueReference="120" description="cumulative engine crankshaft work" causality="output" variability="continuous" initial="calculated" declaredType="Energy" unit="J"/>
     <Float64 name="E_isg" valueReference="121" description="cumulative ISG shaft work" causality="output" variability="continuous" initial="calculated" declaredType="Energy" unit="J"/>
@@ -173,16 +191,16 @@
     <Float64 name="T_eng_meas" valueReference="146" description="ECU engine torque report, t_meas_delay old: model-based estimate (combustion torque model times 1 + T_eng_report_err, minus friction model, no compression pulses) or, with T_eng_report_estimated = false, the true crankshaft torque" causality="output" variability="continuous" initial="calculated" declaredType="Torque" unit="N.m"/>
     <Float64 name="T_isg_meas" valueReference="147" description="ISG torque report of its MCU, t_meas_delay old: its estimate T_isg*(1 + T_isg_report_err) + T_isg_report_offset, not the true torque" causality="output" variability="continuous" initial="calculated" declaredType="Torque" unit="N.m"/>
     <Float64 name="T_tm_meas" valueReference="148" description="TM torque report of its MCU, t_meas_delay old: its estimate T_tm*(1 + T_tm_report_err) + T_tm_report_offset, not the true torque" causality="output" variability="continuous" initial="calculated" declaredType="Torque" unit="N.m"/>
-    <Int32 name="clutch_state_meas" valueReference="149" description="the TCU&apos;s clutch state (codes of clutch_state), t_meas_delay old: inferred from its measured slip and pressure (clutch_state_inferred), or the true state" causality="output" variability="discrete" initial="calculated" declaredType="ClutchState" min="0" max="2"/>
-    <Int32 name="sync_state_meas" valueReference="150" description="measured synchronizer state (codes of sync_state), t_meas_delay old" causality="output" variability="discrete" initial="calculated" declaredType="SyncState" min="0" max="2"/>
-    <Int32 name="engine_state_meas" valueReference="151" description="measured engine state (codes of engine_state), t_meas_delay old" causality="output" variability="discrete" initial="calculated" declaredType="EngineState" min="0" max="2"/>
+    <Enumeration name="clutch_state_meas" valueReference="149" description="the TCU&apos;s clutch state (codes of clutch_state), t_meas_delay old: inferred from its measured slip and pressure (clutch_state_inferred), or the true state" causality="output" variability="discrete" initial="calculated" declaredType="ClutchState" min="0" max="2"/>
+    <Enumeration name="sync_state_meas" valueReference="150" description="measured synchronizer state (codes of sync_state), t_meas_delay old" causality="output" variability="discrete" initial="calculated" declaredType="SyncState" min="0" max="2"/>
+    <Enumeration name="engine_state_meas" valueReference="151" description="measured engine state (codes of engine_state), t_meas_delay old" causality="output" variability="discrete" initial="calculated" declaredType="EngineState" min="0" max="2"/>
     <Int32 name="alive_ecu" valueReference="152" description="alive counter of the engine ECU&apos;s last frame received (w_eng_meas, T_eng_meas, engine_state_meas): frame k carries k mod 16; not advancing = frame lost" causality="output" variability="discrete" initial="calculated" declaredType="AliveCounter" min="0" max="15"/>
     <Int32 name="alive_mcu_isg" valueReference="153" description="alive counter of the ISG MCU&apos;s last frame received (T_isg_meas): frame k carries k mod 16; not advancing = frame lost" causality="output" variability="discrete" initial="calculated" declaredType="AliveCounter" min="0" max="15"/>
     <Int32 name="alive_mcu_tm" valueReference="154" description="alive counter of the TM MCU&apos;s last frame received (T_tm_meas): frame k carries k mod 16; not advancing = frame lost" causality="output" variability="discrete" initial="calculated" declaredType="AliveCounter" min="0" max="15"/>
     <Int32 name="alive_tcu" valueReference="155" description="alive counter of the TCU&apos;s last frame received (w_in_meas, w_out_meas, p_clutch_meas, clutch_state_meas, sync_state_meas): frame k carries k mod 16; not advancing = frame lost" causality="output" variability="discrete" initial="calculated" declaredType="AliveCounter" min="0" max="15"/>
     <Int32 name="alive_esc" valueReference="156" description="alive counter of the brake/ESC unit&apos;s last frame received (v_veh_meas, a_veh_meas): frame k carries k mod 16; not advancing = frame lost" causality="output" variability="discrete" initial="calculated" declaredType="AliveCounter" min="0" max="15"/>
     <Float64 name="T_sync" valueReference="200" description="synchronizer S0 torque at the input shaft (0 in neutral)" causality="local" variability="continuous" initial="calculated" declaredType="Torque" unit="N.m"/>
-    <Int32 name="sync_phase" valueReference="201" description="synchronizer S0 phase: 0 neutral, 1 fork travel, 2 cone synchronizing, 3 dog engaging, 4 engaged" causality="local" variability="discrete" initial="calculated" declaredType="SyncPhase" min="0" max="4"/>
+    <Enumeration name="sync_phase" valueReference="201" description="synchronizer S0 phase: 0 neutral, 1 fork travel, 2 cone synchronizing, 3 dog engaging, 4 engaged" causality="local" variability="discrete" initial="calculated" declaredType="SyncPhase" min="0" max="4"/>
     <Float64 name="clutch_fill" valueReference="202" description="fill fraction of the clutch C0 piston chamber (1: plates touching, pressure acts)" causality="local" variability="continuous" initial="calculated" unit="1"/>
     <Float64 name="T_eng_max" valueReference="1000" description="engine maximum torque; paper Table 1" causality="parameter" variability="fixed" initial="exact" declaredType="Torque" unit="N.m" min="0.0" max="1000.0" start="210.0"/>
     <Float64 name="n_ign" valueReference="1001" description="ignition speed; paper Section 3.4 (751 rpm)" causality="parameter" variability="fixed" initial="exact" declaredType="AngularVelocity_rpm" unit="rpm" min="0.0" max="3000.0" start="751.0"/>
@@ -262,7 +280,7 @@
     <Float64 name="fault_meas_dropout_t" valueReference="1112" description="fault: from this time on every frame to the HCU is lost: all *_meas outputs and the alive_* counters freeze at their last values (logged); negative: off (default -1)" causality="parameter" variability="fixed" initial="exact" declaredType="Time" unit="s" min="-1.0" max="1000000.0" start="-1.0"/>
     <Float64 name="h_int" valueReference="1120" description="internal fixed step (a communication step that is not a multiple gets a shorter last substep); docs/design.md: 1 ms or less; at least 10 us so a step cannot turn into an endless loop" causality="parameter" variability="fixed" initial="exact" declaredType="Time" unit="s" min="1e-5" max="0.001" start="0.001"/>
     <Float64 name="v_start" valueReference="1121" description="vehicle speed at the start time (driveline turning with it, half shaft untwisted); assumption: at rest" causality="parameter" variability="fixed" initial="exact" declaredType="Velocity" unit="m/s" min="0.0" max="70.0" start="0.0"/>
-    <Int32 name="sync_start" valueReference="1122" description="synchronizer state at the start time (0 neutral, 1, 2); assumption: gear 1 as in electric drive" causality="parameter" variability="fixed" initial="exact" declaredType="SyncState" min="0" max="2" start="1"/>
+    <Enumeration name="sync_start" valueReference="1122" description="synchronizer state at the start time (0 neutral, 1, 2); assumption: gear 1 as in electric drive" causality="parameter" variability="fixed" initial="exact" declaredType="SyncState" min="0" max="2" start="1"/>
     <Float64 name="t_brake_dead" valueReference="1130" description="friction brake dead time from the request reaching the brake unit to the first pressure rise (valve switching, pad clearance); assumption: 25 ms, within the 20-30 ms of an ESC hydraulic unit or electric brake booster (Reif (ed.), Brakes, Brake Control and Driver Assistance Systems, Springer Vieweg 2014) (ideal preset: 0)" causality="parameter" variability="fixed" initial="exact" declaredType="Time" unit="s" min="0.0" max="0.2" start="0.025"/>
     <Float64 name="tau_brake" valueReference="1131" description="first-order lag of the applied brake torque (caliper and line volume filling); assumption: 70 ms, within 50-100 ms: an active brake booster builds its initial pressure within 100 ms (Volvo DSTC service information) (ideal preset: 0)" causality="parameter" variability="fixed" initial="exact" declaredType="Time" unit="s" min="0.0" max="1.0" start="0.07"/>
     <Float64 name="dTdt_brake_max" valueReference="1132" description="largest rate of change of the applied brake torque, rising and falling (0: no limit); assumption: 30000 N.m/s, about 430 bar/s at about 70 N.m/bar for the four brakes, a 1 g braking torque in about 0.25 s as an electric brake booster builds it (Reif (ed.), Brakes, Brake Control and Driver Assistance Systems, Springer Vieweg 2014) (ideal preset: 0)" causality="parameter" variability="fixed" initial="exact" declaredType="TorqueRate" unit="N.m/s" min="0.0" max="1000000000.0" start="30000.0"/>

@@ -36,6 +36,22 @@ def path(model, version):
     return str(p)
 
 
+def test_mode_and_state_codes_are_enumerations():
+    """The controllers' mode and every clutch, synchronizer and engine state code are Enumeration
+    variables in FMI 3.0 (Integer in FMI 2.0), the alive counters stay Int32."""
+    want = {
+        "DhtPlant": ["clutch_state", "sync_state", "engine_state", "sync_cmd", "sync_phase"],
+        "DhtCoordinatedController": ["mode", "sync_cmd", "clutch_state_meas", "sync_state_meas", "engine_state_meas"],
+        "DhtBaselineController": ["mode", "sync_cmd", "clutch_state_meas", "sync_state_meas", "engine_state_meas"],
+    }
+    for model, names in want.items():
+        v3 = {v.name: v for v in read_model_description(path(model, 3)).modelVariables}
+        v2 = {v.name: v for v in read_model_description(path(model, 2)).modelVariables}
+        assert [v3[n].type for n in names] == ["Enumeration"] * len(names), model
+        assert [v2[n].type for n in names] == ["Integer"] * len(names), model
+        assert {v.type for n, v in v3.items() if n.startswith("alive_")} == {"Int32"}, model
+
+
 @pytest.mark.parametrize("model", MODELS)
 def test_validate_and_model_description(model):
     p3 = path(model, 3)
@@ -51,7 +67,7 @@ def test_validate_and_model_description(model):
     assert f"binaries/x86_64-linux/{model}.so" in zipfile.ZipFile(p3).namelist()
     v3 = {v.name: v for v in md3.modelVariables}
     assert v3.pop("time").causality == "independent"
-    type3 = {"Float64": "Real", "Int32": "Integer", "Boolean": "Boolean", "String": "String"}
+    type3 = {"Float64": "Real", "Int32": "Integer", "Enumeration": "Integer", "Boolean": "Boolean", "String": "String"}
     for v in md2.modelVariables:
         w = v3.pop(v.name)
         assert (w.valueReference, w.causality, w.variability, type3[w.type]) == (
@@ -61,6 +77,10 @@ def test_validate_and_model_description(model):
             v.type,
         )
         assert (w.unit, w.min, w.max) == (v.unit, v.min, v.max), v.name
+        if w.type == "Enumeration":  # a code type with one item per code of the FMI 2.0 Integer's range
+            assert v.declaredType.name == w.declaredType.name, v.name
+            values = [item.value for item in w.declaredType.items]
+            assert values == [str(c) for c in range(int(v.min), int(v.max) + 1)], (v.name, values)
         if v.type == "Real" and v.declaredType is not None:
             assert (w.declaredType.name, w.declaredType.displayUnit) == (
                 v.declaredType.name,
@@ -104,7 +124,9 @@ class Slave:
             v = self.vars[n]
             if v.type in ("Real", "Float64"):
                 f = self.fmu.getFloat64 if self.version == 3 else self.fmu.getReal
-            elif v.type in ("Integer", "Int32", "Enumeration"):
+            elif v.type == "Enumeration" and self.version == 3:
+                f = self.fmu.getInt64
+            elif v.type in ("Integer", "Int32"):
                 f = self.fmu.getInt32 if self.version == 3 else self.fmu.getInteger
             else:
                 f = self.fmu.getBoolean
@@ -116,7 +138,9 @@ class Slave:
             v = self.vars[n]
             if v.type in ("Real", "Float64"):
                 (self.fmu.setFloat64 if self.version == 3 else self.fmu.setReal)([v.valueReference], [x])
-            elif v.type in ("Integer", "Int32", "Enumeration"):
+            elif v.type == "Enumeration" and self.version == 3:
+                self.fmu.setInt64([v.valueReference], [int(x)])
+            elif v.type in ("Integer", "Int32"):
                 (self.fmu.setInt32 if self.version == 3 else self.fmu.setInteger)([v.valueReference], [int(x)])
             else:
                 self.fmu.setBoolean([v.valueReference], [bool(x)])

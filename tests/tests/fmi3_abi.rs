@@ -47,6 +47,8 @@ type GetF64 = unsafe extern "C" fn(Inst, *const Vr, usize, *mut f64, usize) -> S
 type SetF64 = unsafe extern "C" fn(Inst, *const Vr, usize, *const f64, usize) -> Status;
 type GetI32 = unsafe extern "C" fn(Inst, *const Vr, usize, *mut i32, usize) -> Status;
 type SetI32 = unsafe extern "C" fn(Inst, *const Vr, usize, *const i32, usize) -> Status;
+type GetI64 = unsafe extern "C" fn(Inst, *const Vr, usize, *mut i64, usize) -> Status;
+type SetI64 = unsafe extern "C" fn(Inst, *const Vr, usize, *const i64, usize) -> Status;
 type GetBool = unsafe extern "C" fn(Inst, *const Vr, usize, *mut bool, usize) -> Status;
 type SetBool = unsafe extern "C" fn(Inst, *const Vr, usize, *const bool, usize) -> Status;
 type DoStep = unsafe extern "C" fn(Inst, f64, f64, bool, *mut bool, *mut bool, *mut bool, *mut f64) -> Status;
@@ -73,6 +75,8 @@ struct Api3 {
     set_f64: SetF64,
     get_i32: GetI32,
     set_i32: SetI32,
+    get_i64: GetI64,
+    set_i64: SetI64,
     get_bool: GetBool,
     set_bool: SetBool,
     do_step: DoStep,
@@ -106,6 +110,8 @@ impl Api3 {
                 set_f64: sym!(b"fmi3SetFloat64"),
                 get_i32: sym!(b"fmi3GetInt32"),
                 set_i32: sym!(b"fmi3SetInt32"),
+                get_i64: sym!(b"fmi3GetInt64"),
+                set_i64: sym!(b"fmi3SetInt64"),
                 get_bool: sym!(b"fmi3GetBoolean"),
                 set_bool: sym!(b"fmi3SetBoolean"),
                 do_step: sym!(b"fmi3DoStep"),
@@ -203,24 +209,61 @@ fn inputs_at(l: &Loaded, k: usize) -> Inputs {
     (rv, rx, iv, ix, bv, bx)
 }
 
-/// Every output after each of `n` steps from step `k0`, through FMI 3.0.
+/// The value references of the Enumeration variables of the FMI 3.0
+/// archive of `l` (read and written with fmi3Get/SetInt64).
+fn enumerations(l: &Loaded) -> Vec<u32> {
+    let l3 = load_as(l.id, dht_host::FmiVersion::V3);
+    l3.fmu.variables().iter().filter(|v| v.base_type == dht_host::BaseType::Enumeration).map(|v| v.vr).collect()
+}
+
+/// `vrs` split into (Int32 positions, their vrs, Enumeration positions, their vrs).
+fn split(vrs: &[u32], enums: &[u32]) -> (Vec<usize>, Vec<u32>, Vec<usize>, Vec<u32>) {
+    let (mut p32, mut v32, mut p64, mut v64) = (vec![], vec![], vec![], vec![]);
+    for (k, &vr) in vrs.iter().enumerate() {
+        if enums.contains(&vr) {
+            p64.push(k);
+            v64.push(vr);
+        } else {
+            p32.push(k);
+            v32.push(vr);
+        }
+    }
+    (p32, v32, p64, v64)
+}
+
+/// Every output after each of `n` steps from step `k0`, through FMI 3.0
+/// (the Integers through fmi3GetInt32, the Enumerations through fmi3GetInt64).
 fn run3(i: &mut I3, l: &Loaded, k0: usize, n: usize) -> Vec<u64> {
     let (ro, io, bo) = (l.outputs(Ty::Real), l.outputs(Ty::Integer), l.outputs(Ty::Boolean));
+    let enums = enumerations(l);
+    let (op32, ov32, op64, ov64) = split(&io, &enums);
     let mut out = Vec::new();
     let mut t = (0..k0).fold(0.0, |t, _| t + 0.01);
     for k in k0..k0 + n {
         let (rv, rx, iv, ix, bv, bx) = inputs_at(l, k);
+        let (ip32, iv32, ip64, iv64) = split(&iv, &enums);
+        let ix32: Vec<i32> = ip32.iter().map(|&p| ix[p]).collect();
+        let ix64: Vec<i64> = ip64.iter().map(|&p| i64::from(ix[p])).collect();
         let (mut r, mut n_, mut b) = (vec![0.0; ro.len()], vec![0; io.len()], vec![false; bo.len()]);
+        let (mut o32, mut o64) = (vec![0i32; ov32.len()], vec![0i64; ov64.len()]);
         let (mut ev, mut term, mut early, mut last) = (true, true, true, f64::NAN);
         // SAFETY: a live instance; arrays of the given lengths.
         unsafe {
             assert_eq!((i.api.set_f64)(i.c, rv.as_ptr(), rv.len(), rx.as_ptr(), rx.len()), OK, "{:?}", i.log());
-            assert_eq!((i.api.set_i32)(i.c, iv.as_ptr(), iv.len(), ix.as_ptr(), ix.len()), OK, "{:?}", i.log());
+            assert_eq!((i.api.set_i32)(i.c, iv32.as_ptr(), iv32.len(), ix32.as_ptr(), ix32.len()), OK, "{:?}", i.log());
+            assert_eq!((i.api.set_i64)(i.c, iv64.as_ptr(), iv64.len(), ix64.as_ptr(), ix64.len()), OK, "{:?}", i.log());
             assert_eq!((i.api.set_bool)(i.c, bv.as_ptr(), bv.len(), bx.as_ptr(), bx.len()), OK, "{:?}", i.log());
             assert_eq!((i.api.do_step)(i.c, t, 0.01, true, &mut ev, &mut term, &mut early, &mut last), OK, "{:?}", i.log());
             assert_eq!((i.api.get_f64)(i.c, ro.as_ptr(), ro.len(), r.as_mut_ptr(), r.len()), OK);
-            assert_eq!((i.api.get_i32)(i.c, io.as_ptr(), io.len(), n_.as_mut_ptr(), n_.len()), OK);
+            assert_eq!((i.api.get_i32)(i.c, ov32.as_ptr(), ov32.len(), o32.as_mut_ptr(), o32.len()), OK, "{:?}", i.log());
+            assert_eq!((i.api.get_i64)(i.c, ov64.as_ptr(), ov64.len(), o64.as_mut_ptr(), o64.len()), OK, "{:?}", i.log());
             assert_eq!((i.api.get_bool)(i.c, bo.as_ptr(), bo.len(), b.as_mut_ptr(), b.len()), OK);
+        }
+        for (&p, &x) in op32.iter().zip(&o32) {
+            n_[p] = x;
+        }
+        for (&p, &x) in op64.iter().zip(&o64) {
+            n_[p] = i32::try_from(x).expect("a code in the 32-bit range");
         }
         t += 0.01;
         assert!(!ev && !term && !early && last == t, "step {k}: {ev} {term} {early} {last}");
@@ -374,5 +417,50 @@ fn bad_calls_are_fmi3_error_with_a_message() {
         assert_eq!((api.do_step)(i.c, 0.0, 0.01, true, &mut ev, &mut term, &mut early, &mut last), OK);
         assert_eq!(last, 0.01);
         assert_eq!((api.get_f64)(i.c, [1u32, 2].as_ptr(), 2, y.as_mut_ptr(), 2), OK);
+    }
+}
+
+/// The controller's `mode` is an Enumeration in FMI 3.0: fmi3GetInt64
+/// reads it (the FMI 2.0 Integer's code), fmi3GetInt32 refuses it naming
+/// fmi3GetInt64; fmi3GetInt64 refuses the Int32 alive counter of the
+/// plant's frames on the controller's side, fmi3SetInt64 a value outside
+/// the 32-bit range, and an unknown value reference: fmi3Error with a
+/// message naming fmi3GetInt64 / fmi3SetInt64, and the instance goes on.
+#[test]
+fn enumerations_are_int64_and_int32_is_refused_for_them() {
+    let l = load(COORDINATED);
+    let l3 = load_as(COORDINATED, dht_host::FmiVersion::V3);
+    let api = Api3::load(&l);
+    let var3 = |name: &str| l3.fmu.variable(name).unwrap_or_else(|| panic!("no {name}")).clone();
+    let mode = var3("mode");
+    assert_eq!(mode.base_type, dht_host::BaseType::Enumeration);
+    let sync_cmd = var3("sync_cmd");
+    assert_eq!(sync_cmd.base_type, dht_host::BaseType::Enumeration);
+    let alive = l3.fmu.variables().iter().find(|v| v.base_type == dht_host::BaseType::Integer).expect("an Int32 variable").clone();
+    let mut i = I3::new(&api, &l, "enum");
+    i.init();
+    let mut two = dht_host::Fmu::load(dht_host::packaged_fmu(COORDINATED)).unwrap().instantiate("enum-fmi2").unwrap();
+    two.initialize(0.0, None).unwrap();
+    let (mut x64, mut x32) = ([0i64], [0i32]);
+    // SAFETY: a live instance; arrays of the given lengths.
+    unsafe {
+        assert_eq!((api.get_i64)(i.c, &mode.vr, 1, x64.as_mut_ptr(), 1), OK, "{:?}", i.log());
+        assert_eq!(x64[0], i64::from(two.integer(mode.vr).unwrap()));
+        assert_eq!((api.get_i32)(i.c, &mode.vr, 1, x32.as_mut_ptr(), 1), ERROR);
+        assert!(
+            i.logged(&format!("fmi3GetInt32: value reference {} is the Enumeration variable 'mode', not an Int32 (use fmi3GetInt64", mode.vr)),
+            "{:?}",
+            i.log()
+        );
+        assert_eq!((api.get_i64)(i.c, &alive.vr, 1, x64.as_mut_ptr(), 1), ERROR);
+        assert!(i.logged(&format!("fmi3GetInt64: value reference {} is the Int32 variable '{}', not an Enumeration", alive.vr, alive.name)), "{:?}", i.log());
+        assert_eq!((api.get_i64)(i.c, &999, 1, x64.as_mut_ptr(), 1), ERROR);
+        assert!(i.logged("fmi3GetInt64: unknown value reference 999"), "{:?}", i.log());
+        assert_eq!((api.set_i64)(i.c, &mode.vr, 1, &(1i64 << 40), 1), ERROR);
+        assert!(i.logged("fmi3SetInt64: value 1099511627776 for value reference"), "{:?}", i.log());
+        assert_eq!((api.set_i32)(i.c, &mode.vr, 1, &1, 1), ERROR);
+        assert!(i.logged("fmi3SetInt32: value reference"), "{:?}", i.log());
+        // the instance goes on: reading the mode again works
+        assert_eq!((api.get_i64)(i.c, &mode.vr, 1, x64.as_mut_ptr(), 1), OK);
     }
 }

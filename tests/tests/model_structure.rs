@@ -33,7 +33,7 @@ fn read(inst: &mut Instance, vars: &[ScalarVariable], unknowns: &[Unknown]) -> V
             let v = &vars[u.index - 1];
             match v.base_type {
                 BaseType::Real => inst.real(v.vr).unwrap().to_bits(),
-                BaseType::Integer => inst.integer(v.vr).unwrap() as u32 as u64,
+                BaseType::Integer | BaseType::Enumeration => inst.integer(v.vr).unwrap() as u32 as u64,
                 BaseType::Boolean => inst.boolean(v.vr).unwrap() as u64,
                 t => panic!("{}: unexpected type {t:?}", v.name),
             }
@@ -54,7 +54,7 @@ fn other_value(v: &ScalarVariable, x: f64) -> Option<f64> {
     let (lo, hi) = (num(&v.min).unwrap_or(f64::NEG_INFINITY), num(&v.max).unwrap_or(f64::INFINITY));
     let candidates: Vec<f64> = match v.base_type {
         BaseType::Boolean => vec![1.0 - x],
-        BaseType::Integer => vec![x + 1.0, x - 1.0],
+        BaseType::Integer | BaseType::Enumeration => vec![x + 1.0, x - 1.0],
         _ => vec![x * 1.1, x * 0.9, x + 0.5, x - 0.5, x + 0.5 * (hi - x), x - 0.5 * (x - lo)],
     };
     candidates.into_iter().find(|c| c.is_finite() && *c != x && *c >= lo && *c <= hi)
@@ -63,7 +63,7 @@ fn other_value(v: &ScalarVariable, x: f64) -> Option<f64> {
 fn set(inst: &mut Instance, v: &ScalarVariable, x: f64) -> Result<(), String> {
     match v.base_type {
         BaseType::Real => inst.set_real(&[v.vr], &[x]),
-        BaseType::Integer => inst.set_integer(&[v.vr], &[x as i32]),
+        BaseType::Integer | BaseType::Enumeration => inst.set_integer(&[v.vr], &[x as i32]),
         BaseType::Boolean => inst.set_boolean(&[v.vr], &[x != 0.0]),
         t => panic!("{}: unexpected type {t:?}", v.name),
     }
@@ -73,7 +73,7 @@ fn set(inst: &mut Instance, v: &ScalarVariable, x: f64) -> Result<(), String> {
 fn get(inst: &mut Instance, v: &ScalarVariable) -> f64 {
     match v.base_type {
         BaseType::Real => inst.real(v.vr).unwrap(),
-        BaseType::Integer => inst.integer(v.vr).unwrap() as f64,
+        BaseType::Integer | BaseType::Enumeration => inst.integer(v.vr).unwrap() as f64,
         BaseType::Boolean => inst.boolean(v.vr).unwrap() as u8 as f64,
         t => panic!("{}: unexpected type {t:?}", v.name),
     }

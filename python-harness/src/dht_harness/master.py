@@ -244,12 +244,65 @@ class _Batch:
         self.index = {nm: i for i, nm in enumerate(names)}
 
 
-def _fmi3_functions(raw: Callable) -> Tuple[dict, dict, Callable]:
+def _fmi3_integers(get32: Callable, set32: Callable, get64: Callable, set64: Callable, enumerations) -> Tuple:
+    """get/set of Integer batches with (instance, vr, n, buffer of C ints): fmi3GetInt32 for the Int32
+    variables and fmi3GetInt64 for those in ``enumerations`` (the Enumeration variables), each batch split
+    once (by the address of its vr array) into the two kinds."""
+    plans: Dict[int, object] = {}
+
+    def plan(vr, n):
+        key = ctypes.addressof(vr)
+        if key not in plans:
+            k64 = [i for i in range(n) if vr[i] in enumerations]
+            k32 = [i for i in range(n) if vr[i] not in enumerations]
+            plans[key] = None
+            if k64:
+                v32 = (ctypes.c_uint * max(len(k32), 1))(*[vr[i] for i in k32])
+                v64 = (ctypes.c_uint * len(k64))(*[vr[i] for i in k64])
+                plans[key] = (k32, v32, (ctypes.c_int32 * max(len(k32), 1))(), k64, v64, (ctypes.c_int64 * len(k64))())
+        return plans[key]
+
+    def get_int(c, vr, n, buf):
+        p = plan(vr, n)
+        if p is None:
+            return get32(c, vr, n, buf, n)
+        k32, vr32, b32, k64, vr64, b64 = p
+        st = get32(c, vr32, len(k32), b32, len(k32)) if k32 else 0
+        if st > 1:  # worse than fmi3Warning: the values are undefined
+            return st
+        st = max(st, get64(c, vr64, len(k64), b64, len(k64)))
+        for j, i in enumerate(k32):
+            buf[i] = b32[j]
+        for j, i in enumerate(k64):
+            buf[i] = b64[j]
+        return st
+
+    def set_int(c, vr, n, buf):
+        p = plan(vr, n)
+        if p is None:
+            return set32(c, vr, n, buf, n)
+        k32, vr32, b32, k64, vr64, b64 = p
+        for j, i in enumerate(k32):
+            b32[j] = buf[i]
+        for j, i in enumerate(k64):
+            b64[j] = buf[i]
+        st = set32(c, vr32, len(k32), b32, len(k32)) if k32 else 0
+        return st if st > 1 else max(st, set64(c, vr64, len(k64), b64, len(k64)))
+
+    return get_int, set_int
+
+
+def _fmi3_functions(raw: Callable, enumerations=frozenset()) -> Tuple[dict, dict, Callable]:
     """The FMI 3.0 functions of one FMU as the step loop calls FMI 2.0's: get/set by type with
-    (instance, vr, n, buffer), the Booleans through a C bool buffer, and doStep(instance, t, h, flag)."""
+    (instance, vr, n, buffer), the Booleans through a C bool buffer, the Integers through fmi3GetInt32
+    and, for the value references in ``enumerations`` (the Enumeration variables), fmi3GetInt64
+    (:func:`_fmi3_integers`), and doStep(instance, t, h, flag)."""
     f_get = {"Real": raw("fmi3GetFloat64"), "Integer": raw("fmi3GetInt32")}
     f_set = {"Real": raw("fmi3SetFloat64"), "Integer": raw("fmi3SetInt32")}
     get_b, set_b, step = raw("fmi3GetBoolean"), raw("fmi3SetBoolean"), raw("fmi3DoStep")
+    get_int, set_int = _fmi3_integers(
+        f_get["Integer"], f_set["Integer"], raw("fmi3GetInt64"), raw("fmi3SetInt64"), enumerations
+    )
 
     def with_n(f):
         return lambda c, vr, n, buf: f(c, vr, n, buf, n)
@@ -271,8 +324,8 @@ def _fmi3_functions(raw: Callable) -> Tuple[dict, dict, Callable]:
         return st if st or not flags[2].value else 2  # an early return (never allowed) as fmi3Discard
 
     return (
-        {"Real": with_n(f_get["Real"]), "Integer": with_n(f_get["Integer"]), "Boolean": get_bool},
-        {"Real": with_n(f_set["Real"]), "Integer": with_n(f_set["Integer"]), "Boolean": set_bool},
+        {"Real": with_n(f_get["Real"]), "Integer": get_int, "Boolean": get_bool},
+        {"Real": with_n(f_set["Real"]), "Integer": set_int, "Boolean": set_bool},
         do_step,
     )
 
@@ -325,7 +378,8 @@ class Slave:
         fns = getattr(self.fmu, "_functions", {})
         raw = lambda name: fns.get(name) or getattr(self.fmu.dll, name)  # noqa: E731
         if self.fmi == "fmi3":
-            self.f_get, self.f_set, self.f_doStep = _fmi3_functions(raw)
+            enums = frozenset(v.valueReference for v in self.md.modelVariables if v.type == "Enumeration")
+            self.f_get, self.f_set, self.f_doStep = _fmi3_functions(raw, enums)
             self._log3 = lambda env, status, category, message: self._logger(env, None, status, category, message)
             try:
                 self.fmu.instantiate(loggingOn=debug_logging, logMessage=self._log3)
@@ -450,7 +504,7 @@ class Slave:
                 )
             typ = "Integer" if v.type == "Enumeration" else v.type
             x = self._typed(v, typ, value)
-            fn = _SETTERS[self.fmi][typ]
+            fn = "setInt64" if self.fmi == "fmi3" and v.type == "Enumeration" else _SETTERS[self.fmi][typ]
             self.call(f"{self.fmi}{fn[0].upper()}{fn[1:]}({name})", getattr(self.fmu, fn), [v.valueReference], [x])
 
     def _typed(self, v, typ: str, value):
