@@ -93,14 +93,7 @@ fn fname(inst: &Instance, f2: &'static str) -> String {
     if inst.fmi_version() == FmiVersion::V2 {
         return f2.to_string();
     }
-    match f2 {
-        "fmi2GetReal" => "fmi3GetFloat64".into(),
-        "fmi2SetReal" => "fmi3SetFloat64".into(),
-        "fmi2GetInteger" => "fmi3GetInt32".into(),
-        "fmi2SetInteger" => "fmi3SetInt32".into(),
-        "fmi2DeSerializeFMUstate" => "fmi3DeserializeFMUState".into(),
-        _ => f2.replacen("fmi2", "fmi3", 1).replace("FMUstate", "FMUState"),
-    }
+    common::fmi3_name(f2)
 }
 
 /// The call was refused (fmi2Error / fmi3Error) and the last message names

@@ -19,6 +19,19 @@
 //! a message naming the function with the reason. The process must not
 //! crash or abort.
 //!
+//! The same campaign runs through the FMI 3.0 interface of each FMU
+//! (`fmi3_random_calls_*`): every call goes through [`Fns`], which calls
+//! the fmi3 function of the same meaning (fmi3GetFloat64 for fmi2GetReal,
+//! fmi3GetInt32 or, at random, fmi3GetInt64 for fmi2GetInteger, C `bool`
+//! for fmi2Boolean, fmi3DoStep with its output flags, fmi3EnterInitializationMode
+//! with the shadow's start time...), and the shadow expects the messages to
+//! name the fmi3 function. FMI 3.0 has no fmi2SetupExperiment, status
+//! queries, input or output derivatives, fmi2CancelStep or fmi2Instantiate:
+//! those draws become the nominal next call there (tests/fmi3_abi.rs covers
+//! the FMI 3.0 instantiation refusals and null pointers); the time after a
+//! step is checked against fmi3DoStep's lastSuccessfulTime; an Int32 read of
+//! an Enumeration (or an Int64 read of an Int32) must be refused.
+//!
 //! CI runs 10,000 calls per FMU with a fixed seed. A long campaign:
 //!
 //! ```text
@@ -41,7 +54,7 @@ mod common;
 
 use common::*;
 use dht_host::raw::{self, CallbackFunctions};
-use dht_host::{Instance, LogRecord, LogSink, Status};
+use dht_host::{raw3, FmiVersion, Instance, LogRecord, LogSink, Status};
 use std::ffi::{c_char, c_int, CStr, CString};
 use std::ptr::{null, null_mut};
 use std::sync::Arc;
@@ -187,13 +200,13 @@ fn access_fn(access: Access, ty: Ty) -> &'static str {
 /// references (`vars`, None: unknown) of type `ty` where the values do not
 /// matter: fmi2OK for none, the refusal of a null `vr` or value array.
 /// `None` where the variables (and values) decide.
-fn access_exp(n: usize, null_vr: bool, null_val: bool) -> Option<Exp> {
+fn access_exp(n: usize, null_vr: bool, null_val: bool, v3: bool) -> Option<Exp> {
     if n == 0 {
         Some(Exp::Ok)
     } else if null_vr {
-        Some(refused("argument 'vr' is a null pointer"))
+        Some(refused(if v3 { "argument 'valueReferences' is a null pointer" } else { "argument 'vr' is a null pointer" }))
     } else if null_val {
-        Some(refused("argument 'value' is a null pointer"))
+        Some(refused(if v3 { "argument 'values' is a null pointer" } else { "argument 'value' is a null pointer" }))
     } else {
         None
     }
@@ -223,6 +236,201 @@ struct Blob {
     shadow: Shadow,
 }
 
+/// The raw functions the campaign calls, FMI 2.0 shaped (fmi2Component,
+/// fmi2Boolean as C int): for an FMI 3.0 instance each call goes to the
+/// fmi3 function of the same meaning, the arguments converted (nValues =
+/// nValueReferences, C `bool` buffers, Int64 buffers for Enumerations).
+#[derive(Clone, Copy)]
+enum Fns {
+    V2(raw::Api),
+    V3(raw3::Api),
+}
+
+type C = raw::fmi2Component;
+type Vrp = *const u32;
+
+/// `out` (n values, or null) through a temporary buffer of `T`, converted
+/// back with `back` after `call`.
+unsafe fn through<T: Copy + Default, U>(n: usize, out: *mut U, call: impl FnOnce(*mut T) -> i32, back: impl Fn(T) -> U) -> i32 {
+    if out.is_null() {
+        return call(null_mut());
+    }
+    let mut tmp = vec![T::default(); n.max(1)];
+    let s = call(tmp.as_mut_ptr());
+    for (k, &x) in tmp.iter().take(n).enumerate() {
+        *out.add(k) = back(x);
+    }
+    s
+}
+
+/// `vals` (n values, or null) converted to a temporary buffer for `call`.
+unsafe fn converted<T, U: Copy>(n: usize, vals: *const U, conv: impl Fn(U) -> T, call: impl FnOnce(*const T) -> i32) -> i32 {
+    if vals.is_null() {
+        return call(null());
+    }
+    let tmp: Vec<T> = (0..n).map(|k| conv(*vals.add(k))).collect();
+    call(tmp.as_ptr())
+}
+
+impl Fns {
+    fn v3(&self) -> bool {
+        matches!(self, Fns::V3(_))
+    }
+
+    unsafe fn version(&self) -> String {
+        let p = match self {
+            Fns::V2(a) => (a.fmi2GetVersion)(),
+            Fns::V3(a) => (a.fmi3GetVersion)(),
+        };
+        CStr::from_ptr(p).to_string_lossy().into_owned()
+    }
+
+    unsafe fn set_debug_logging(&self, c: C, on: c_int, n: usize, arr: *const *const c_char) -> i32 {
+        match self {
+            Fns::V2(a) => (a.fmi2SetDebugLogging)(c, on, n, arr),
+            Fns::V3(a) => (a.fmi3SetDebugLogging)(c, on != 0, n, arr),
+        }
+    }
+
+    /// fmi2EnterInitializationMode, or fmi3EnterInitializationMode with the
+    /// experiment's times (FMI 3.0 has no fmi2SetupExperiment).
+    unsafe fn enter_initialization_mode(&self, c: C, start: f64, stop: Option<f64>) -> i32 {
+        match self {
+            Fns::V2(a) => (a.fmi2EnterInitializationMode)(c),
+            Fns::V3(a) => (a.fmi3EnterInitializationMode)(c, false, 0.0, start, stop.is_some(), stop.unwrap_or(0.0)),
+        }
+    }
+
+    unsafe fn simple(&self, f: &str, c: C) -> i32 {
+        match (self, f) {
+            (Fns::V2(a), "fmi2ExitInitializationMode") => (a.fmi2ExitInitializationMode)(c),
+            (Fns::V2(a), "fmi2Terminate") => (a.fmi2Terminate)(c),
+            (Fns::V2(a), "fmi2Reset") => (a.fmi2Reset)(c),
+            (Fns::V3(a), "fmi2ExitInitializationMode") => (a.fmi3ExitInitializationMode)(c),
+            (Fns::V3(a), "fmi2Terminate") => (a.fmi3Terminate)(c),
+            (Fns::V3(a), "fmi2Reset") => (a.fmi3Reset)(c),
+            _ => unreachable!("{f}"),
+        }
+    }
+
+    unsafe fn get_real(&self, c: C, vr: Vrp, n: usize, out: *mut f64) -> i32 {
+        match self {
+            Fns::V2(a) => (a.fmi2GetReal)(c, vr, n, out),
+            Fns::V3(a) => (a.fmi3GetFloat64)(c, vr, n, out, n),
+        }
+    }
+
+    /// fmi2GetInteger; FMI 3.0: fmi3GetInt64 with `int64`, else fmi3GetInt32.
+    unsafe fn get_integer(&self, c: C, vr: Vrp, n: usize, out: *mut i32, int64: bool) -> i32 {
+        match self {
+            Fns::V2(a) => (a.fmi2GetInteger)(c, vr, n, out),
+            Fns::V3(a) if int64 => through(n, out, |p: *mut i64| (a.fmi3GetInt64)(c, vr, n, p, n), |x| x as i32),
+            Fns::V3(a) => (a.fmi3GetInt32)(c, vr, n, out, n),
+        }
+    }
+
+    unsafe fn get_boolean(&self, c: C, vr: Vrp, n: usize, out: *mut c_int) -> i32 {
+        match self {
+            Fns::V2(a) => (a.fmi2GetBoolean)(c, vr, n, out),
+            Fns::V3(a) => through(n, out, |p: *mut bool| (a.fmi3GetBoolean)(c, vr, n, p, n), c_int::from),
+        }
+    }
+
+    unsafe fn get_string(&self, c: C, vr: Vrp, n: usize, out: *mut *const c_char) -> i32 {
+        match self {
+            Fns::V2(a) => (a.fmi2GetString)(c, vr, n, out),
+            Fns::V3(a) => (a.fmi3GetString)(c, vr, n, out, n),
+        }
+    }
+
+    unsafe fn set_real(&self, c: C, vr: Vrp, n: usize, vals: *const f64) -> i32 {
+        match self {
+            Fns::V2(a) => (a.fmi2SetReal)(c, vr, n, vals),
+            Fns::V3(a) => (a.fmi3SetFloat64)(c, vr, n, vals, n),
+        }
+    }
+
+    unsafe fn set_integer(&self, c: C, vr: Vrp, n: usize, vals: *const i32, int64: bool) -> i32 {
+        match self {
+            Fns::V2(a) => (a.fmi2SetInteger)(c, vr, n, vals),
+            Fns::V3(a) if int64 => converted(n, vals, i64::from, |p| (a.fmi3SetInt64)(c, vr, n, p, n)),
+            Fns::V3(a) => (a.fmi3SetInt32)(c, vr, n, vals, n),
+        }
+    }
+
+    unsafe fn set_boolean(&self, c: C, vr: Vrp, n: usize, vals: *const c_int) -> i32 {
+        match self {
+            Fns::V2(a) => (a.fmi2SetBoolean)(c, vr, n, vals),
+            Fns::V3(a) => converted(n, vals, |b: c_int| b != 0, |p| (a.fmi3SetBoolean)(c, vr, n, p, n)),
+        }
+    }
+
+    unsafe fn set_string(&self, c: C, vr: Vrp, n: usize, vals: *const *const c_char) -> i32 {
+        match self {
+            Fns::V2(a) => (a.fmi2SetString)(c, vr, n, vals),
+            Fns::V3(a) => (a.fmi3SetString)(c, vr, n, vals, n),
+        }
+    }
+
+    /// fmi2DoStep; FMI 3.0: fmi3DoStep, `last` its lastSuccessfulTime (and
+    /// NaN when it reported an event, a stop or an early return: never expected).
+    unsafe fn do_step(&self, c: C, t: f64, h: f64, nsp: c_int, last: &mut f64) -> i32 {
+        match self {
+            Fns::V2(a) => (a.fmi2DoStep)(c, t, h, nsp),
+            Fns::V3(a) => {
+                let (mut ev, mut term, mut early) = (true, true, true);
+                let s = (a.fmi3DoStep)(c, t, h, nsp != 0, &mut ev, &mut term, &mut early, last);
+                if ev || term || early {
+                    *last = f64::NAN;
+                }
+                s
+            }
+        }
+    }
+
+    unsafe fn get_fmu_state(&self, c: C, pp: *mut raw::fmi2FMUstate) -> i32 {
+        match self {
+            Fns::V2(a) => (a.fmi2GetFMUstate)(c, pp),
+            Fns::V3(a) => (a.fmi3GetFMUState)(c, pp),
+        }
+    }
+
+    unsafe fn set_fmu_state(&self, c: C, p: raw::fmi2FMUstate) -> i32 {
+        match self {
+            Fns::V2(a) => (a.fmi2SetFMUstate)(c, p),
+            Fns::V3(a) => (a.fmi3SetFMUState)(c, p),
+        }
+    }
+
+    unsafe fn free_fmu_state(&self, c: C, pp: *mut raw::fmi2FMUstate) -> i32 {
+        match self {
+            Fns::V2(a) => (a.fmi2FreeFMUstate)(c, pp),
+            Fns::V3(a) => (a.fmi3FreeFMUState)(c, pp),
+        }
+    }
+
+    unsafe fn serialized_size(&self, c: C, p: raw::fmi2FMUstate, sp: *mut usize) -> i32 {
+        match self {
+            Fns::V2(a) => (a.fmi2SerializedFMUstateSize)(c, p, sp),
+            Fns::V3(a) => (a.fmi3SerializedFMUStateSize)(c, p, sp),
+        }
+    }
+
+    unsafe fn serialize(&self, c: C, p: raw::fmi2FMUstate, bp: *mut c_char, len: usize) -> i32 {
+        match self {
+            Fns::V2(a) => (a.fmi2SerializeFMUstate)(c, p, bp, len),
+            Fns::V3(a) => (a.fmi3SerializeFMUState)(c, p, bp.cast(), len),
+        }
+    }
+
+    unsafe fn deserialize(&self, c: C, bp: *const c_char, n: usize, pp: *mut raw::fmi2FMUstate) -> i32 {
+        match self {
+            Fns::V2(a) => (a.fmi2DeSerializeFMUstate)(c, bp, n, pp),
+            Fns::V3(a) => (a.fmi3DeserializeFMUState)(c, bp.cast(), n, pp),
+        }
+    }
+}
+
 struct Campaign {
     l: Arc<Loaded>,
     /// A second FMU whose blobs are foreign here.
@@ -247,6 +455,12 @@ struct Campaign {
     _other: Instance,
     other_state: raw::fmi2FMUstate,
     findings: Vec<String>,
+    /// The interface's functions.
+    fns: Fns,
+    /// FMI 3.0: the value references of the Enumeration variables.
+    enums: Vec<u32>,
+    /// FMI 3.0: the current Integer call is fmi3GetInt64 / fmi3SetInt64.
+    int64_call: bool,
 }
 
 macro_rules! fail {
@@ -261,6 +475,11 @@ macro_rules! fail {
 
 impl Campaign {
     fn new(l: Arc<Loaded>, foreign_blob: Vec<u8>, seed: u64) -> Campaign {
+        let fns = match l.version {
+            FmiVersion::V2 => Fns::V2(*l.fmu.api()),
+            FmiVersion::V3 => Fns::V3(*l.fmu.api3()),
+        };
+        let enums: Vec<u32> = l.fmu.variables().iter().filter(|v| v.base_type == dht_host::BaseType::Enumeration).map(|v| v.vr).collect();
         let ts_vr = l.vars.iter().find(|v| v.name == "Ts" && l.is_controller()).map(|v| v.vr);
         let ts_default = ts_vr.map_or(0.0, |_| l.var("Ts").start.unwrap());
         let mut other = l.instantiate("other");
@@ -286,6 +505,9 @@ impl Campaign {
             _other: other,
             other_state,
             findings: Vec::new(),
+            fns,
+            enums,
+            int64_call: false,
         };
         c.instantiate_good();
         c
@@ -299,8 +521,42 @@ impl Campaign {
         self.inst().component()
     }
 
+    /// The FMI 2.0 functions (the FMI 2.0-only draws).
     fn api(&self) -> raw::Api {
         *self.l.fmu.api()
+    }
+
+    fn v3(&self) -> bool {
+        self.fns.v3()
+    }
+
+    /// The C name of the FMI 2.0 function `f` in this campaign's interface.
+    fn name(&self, f: &str) -> String {
+        if self.v3() && self.int64_call && f == "fmi2GetInteger" {
+            "fmi3GetInt64".into()
+        } else if self.v3() && self.int64_call && f == "fmi2SetInteger" {
+            "fmi3SetInt64".into()
+        } else if self.v3() {
+            fmi3_name(f)
+        } else {
+            f.to_string()
+        }
+    }
+
+    /// FMI 3.0: the refusal of an Integer access of the wrong kind
+    /// (fmi3GetInt32 of an Enumeration, fmi3GetInt64 of an Int32), which
+    /// the layer checks before the other value checks.
+    fn kind_refusal(&self, ty: Ty, int64: bool, vars: &[Option<Var>]) -> Option<Exp> {
+        if !self.v3() || ty != Ty::Integer {
+            return None;
+        }
+        vars.iter().flatten().find(|v| v.ty == Ty::Integer && self.enums.contains(&v.vr) != int64).map(|_| {
+            if int64 {
+                refused("not an Enumeration")
+            } else {
+                refused("not an Int32")
+            }
+        })
     }
 
     fn note(&mut self, what: String) {
@@ -331,6 +587,7 @@ impl Campaign {
     /// Check status and log of the call `f` against `exp`; returns the
     /// status (after applying the error transitions to the shadow).
     fn check(&mut self, f: &str, got: i32, exp: Exp, log: &[LogRecord]) -> i32 {
+        let f = &self.name(f);
         let errors: Vec<&LogRecord> = log.iter().filter(|r| r.category == "logStatusError").collect();
         let cnt = self.counts.entry(f.to_string()).or_default();
         cnt[(got.clamp(0, 4)) as usize] += 1;
@@ -396,7 +653,7 @@ impl Campaign {
     /// Run one raw call, collect the log lines it produced, check.
     fn call(&mut self, f: &str, desc: String, exp: Exp, body: impl FnOnce(&Self) -> i32) -> i32 {
         self.calls += 1;
-        self.note(format!("{f}({desc}) expecting {exp:?} in {}", self.sh.st.name()));
+        self.note(format!("{}({desc}) expecting {exp:?} in {}", self.name(f), self.sh.st.name()));
         let _ = self.inst().take_log();
         let got = body(self);
         let log = self.inst().take_log();
@@ -555,6 +812,11 @@ impl Campaign {
 
     fn one(&mut self) {
         let r = self.rng.below(1000);
+        // FMI 3.0 has no fmi2SetupExperiment, status queries, derivatives,
+        // fmi2CancelStep or fmi2Instantiate: the nominal next call instead
+        if self.v3() && matches!(r, 30..=69 | 800..=914 | 930..=944) {
+            return self.nominal();
+        }
         // Steer toward deep states: a legal nominal call when the shadow is
         // not yet stepping.
         match r {
@@ -601,8 +863,15 @@ impl Campaign {
     }
 
     fn platform(&mut self) {
-        let api = self.api();
         self.calls += 1;
+        if self.v3() {
+            let v = unsafe { self.fns.version() };
+            if v != "3.0" {
+                fail!(self, "fmi3GetVersion {v:?}");
+            }
+            return;
+        }
+        let api = self.api();
         let p = unsafe { CStr::from_ptr((api.fmi2GetTypesPlatform)()) }.to_str().unwrap().to_string();
         let v = unsafe { CStr::from_ptr((api.fmi2GetVersion)()) }.to_str().unwrap().to_string();
         if p != "default" || v != "2.0" {
@@ -642,7 +911,7 @@ impl Campaign {
         });
         let arr = if null_array { null() } else { ptrs.as_ptr() };
         let arr = if n == 0 && self.rng.chance(0.5) { null() } else { arr };
-        self.call(f, format!("on={on} n={n} null_array={null_array} {owned:?}"), exp, |s| unsafe { (s.api().fmi2SetDebugLogging)(s.c(), on, n, arr) });
+        self.call(f, format!("on={on} n={n} null_array={null_array} {owned:?}"), exp, |s| unsafe { s.fns.set_debug_logging(s.c(), on, n, arr) });
     }
 
     fn setup_experiment(&mut self) {
@@ -694,14 +963,9 @@ impl Campaign {
         });
         let legal = self.illegal(f).is_none();
         let got = self.call(f, String::new(), exp, |s| unsafe {
-            let api = s.api();
-            let c = s.c();
             match f {
-                "fmi2EnterInitializationMode" => (api.fmi2EnterInitializationMode)(c),
-                "fmi2ExitInitializationMode" => (api.fmi2ExitInitializationMode)(c),
-                "fmi2Terminate" => (api.fmi2Terminate)(c),
-                "fmi2Reset" => (api.fmi2Reset)(c),
-                _ => unreachable!(),
+                "fmi2EnterInitializationMode" => s.fns.enter_initialization_mode(s.c(), s.sh.start, s.sh.stop),
+                _ => s.fns.simple(f, s.c()),
             }
         });
         if !legal {
@@ -761,24 +1025,29 @@ impl Campaign {
         let n = vrs.len();
         let null_vr = self.rng.chance(0.05);
         let null_val = self.rng.chance(0.05);
-        let exp = self.illegal(f).or_else(|| access_exp(n, null_vr, null_val)).unwrap_or_else(|| expect_get(ty, &vars));
+        let int64 = self.v3() && self.rng.chance(0.5);
+        let exp = self
+            .illegal(f)
+            .or_else(|| access_exp(n, null_vr, null_val, self.v3()))
+            .or_else(|| self.kind_refusal(ty, int64, &vars))
+            .unwrap_or_else(|| expect_get(ty, &vars));
         let ok = matches!(exp, Exp::Ok) && n > 0;
         let mut reals = vec![f64::from_bits(0x7ff4_dead_beef_0000); n];
         let mut ints = vec![0x5a5a_5a5a_i32; n];
         let mut strs: Vec<*const c_char> = vec![null(); n];
         let vrp = if null_vr { null() } else { vrs.as_ptr() };
         let legal = self.illegal(f).is_none();
-        let got = self.call(f, format!("{vrs:?} null_vr={null_vr} null_val={null_val}"), exp, |s| unsafe {
-            let (api, c) = (s.api(), s.c());
+        self.int64_call = int64 && ty == Ty::Integer;
+        let got = self.call(f, format!("{vrs:?} null_vr={null_vr} null_val={null_val} int64={int64}"), exp, |s| unsafe {
+            let (fns, c) = (s.fns, s.c());
             match ty {
-                Ty::Real => (api.fmi2GetReal)(c, vrp, n, if null_val { null_mut() } else { reals.as_mut_ptr() }),
-                Ty::Integer | Ty::Boolean => {
-                    let g = if ty == Ty::Integer { api.fmi2GetInteger } else { api.fmi2GetBoolean };
-                    g(c, vrp, n, if null_val { null_mut() } else { ints.as_mut_ptr() })
-                }
-                Ty::String => (api.fmi2GetString)(c, vrp, n, if null_val { null_mut() } else { strs.as_mut_ptr() }),
+                Ty::Real => fns.get_real(c, vrp, n, if null_val { null_mut() } else { reals.as_mut_ptr() }),
+                Ty::Integer => fns.get_integer(c, vrp, n, if null_val { null_mut() } else { ints.as_mut_ptr() }, int64),
+                Ty::Boolean => fns.get_boolean(c, vrp, n, if null_val { null_mut() } else { ints.as_mut_ptr() }),
+                Ty::String => fns.get_string(c, vrp, n, if null_val { null_mut() } else { strs.as_mut_ptr() }),
             }
         });
+        self.int64_call = false;
         if ok && got == OK {
             if ty == Ty::Boolean && ints.iter().any(|&b| b != 0 && b != 1) {
                 fail!(self, "fmi2GetBoolean returned {ints:?} (not fmi2True/fmi2False)");
@@ -835,19 +1104,26 @@ impl Campaign {
         let sptr: Vec<*const c_char> = strs.iter().map(|s| s.as_ref().map_or(null(), |s| s.as_ptr())).collect();
         let null_vr = self.rng.chance(0.05);
         let null_val = self.rng.chance(0.05);
-        let exp = self.illegal(f).or_else(|| access_exp(n, null_vr, null_val)).unwrap_or_else(|| self.expect_set(f, ty, &vars, &reals, &ints, &strs));
+        let int64 = self.v3() && self.rng.chance(0.5);
+        let exp = self
+            .illegal(f)
+            .or_else(|| access_exp(n, null_vr, null_val, self.v3()))
+            .or_else(|| self.kind_refusal(ty, int64, &vars))
+            .unwrap_or_else(|| self.expect_set(f, ty, &vars, &reals, &ints, &strs));
         let ok = matches!(exp, Exp::Ok);
         let vrp = if null_vr { null() } else { vrs.as_ptr() };
         let legal = self.illegal(f).is_none();
-        let got = self.call(f, format!("{vrs:?} reals={reals:?} ints={ints:?} nulls={null_vr}/{null_val}"), exp, |s| unsafe {
-            let (api, c) = (s.api(), s.c());
+        self.int64_call = int64 && ty == Ty::Integer;
+        let got = self.call(f, format!("{vrs:?} reals={reals:?} ints={ints:?} nulls={null_vr}/{null_val} int64={int64}"), exp, |s| unsafe {
+            let (fns, c) = (s.fns, s.c());
             match ty {
-                Ty::Real => (api.fmi2SetReal)(c, vrp, n, if null_val { null() } else { reals.as_ptr() }),
-                Ty::Integer => (api.fmi2SetInteger)(c, vrp, n, if null_val { null() } else { ints.as_ptr() }),
-                Ty::Boolean => (api.fmi2SetBoolean)(c, vrp, n, if null_val { null() } else { ints.as_ptr() }),
-                Ty::String => (api.fmi2SetString)(c, vrp, n, if null_val { null() } else { sptr.as_ptr() }),
+                Ty::Real => fns.set_real(c, vrp, n, if null_val { null() } else { reals.as_ptr() }),
+                Ty::Integer => fns.set_integer(c, vrp, n, if null_val { null() } else { ints.as_ptr() }, int64),
+                Ty::Boolean => fns.set_boolean(c, vrp, n, if null_val { null() } else { ints.as_ptr() }),
+                Ty::String => fns.set_string(c, vrp, n, if null_val { null() } else { sptr.as_ptr() }),
             }
         });
+        self.int64_call = false;
         if ok && got == OK && n > 0 {
             self.apply_set(&vars, &reals, &ints);
         }
@@ -943,11 +1219,17 @@ impl Campaign {
         });
         let ok = matches!(exp, Exp::Ok);
         let nsp = self.rng.chance(0.5) as c_int;
-        let got = self.call(f, format!("t={t:e} h={h:e} (time {:e})", self.sh.time), exp, |s| unsafe { (s.api().fmi2DoStep)(s.c(), t, h, nsp) });
+        let mut last = f64::NAN;
+        let got = self.call(f, format!("t={t:e} h={h:e} (time {:e})", self.sh.time), exp, |s| unsafe { s.fns.do_step(s.c(), t, h, nsp, &mut last) });
         if ok && got == OK {
             self.sh.time = t + h;
             self.sh.n_steps += 1;
-            if self.rng.chance(0.2) {
+            if self.v3() {
+                // fmi3DoStep's lastSuccessfulTime (no event, stop or early return)
+                if last.to_bits() != self.sh.time.to_bits() {
+                    fail!(self, "fmi3DoStep: lastSuccessfulTime {last:e} != shadow {:e}", self.sh.time);
+                }
+            } else if self.rng.chance(0.2) {
                 self.check_time();
             }
         } else if got != FATAL {
@@ -957,6 +1239,9 @@ impl Campaign {
 
     /// fmi2GetRealStatus(fmi2LastSuccessfulTime) equals the shadow time.
     fn check_time(&mut self) {
+        if self.v3() {
+            return; // no status queries in FMI 3.0: fmi3DoStep's lastSuccessfulTime is checked at every step
+        }
         let mut t = f64::NAN;
         let exp = self.illegal("fmi2GetRealStatus").unwrap_or(Exp::Ok);
         let ok = matches!(exp, Exp::Ok);
@@ -1032,7 +1317,7 @@ impl Campaign {
         let exp = self.illegal(f).unwrap_or_else(|| Self::state_in_out_exp(null_ptr, p, live));
         let ok = matches!(exp, Exp::Ok);
         let pp: *mut raw::fmi2FMUstate = if null_ptr { null_mut() } else { &mut p };
-        let got = self.call(f, format!("null_ptr={null_ptr} live={live:?}"), exp, |s| unsafe { (s.api().fmi2GetFMUstate)(s.c(), pp) });
+        let got = self.call(f, format!("null_ptr={null_ptr} live={live:?}"), exp, |s| unsafe { s.fns.get_fmu_state(s.c(), pp) });
         if ok && got == OK {
             match live {
                 Some(k) => {
@@ -1056,7 +1341,7 @@ impl Campaign {
         let (p, live) = self.pick_state();
         let exp = self.illegal(f).or_else(|| Self::state_exp(p, live)).unwrap_or(Exp::Ok);
         let ok = matches!(exp, Exp::Ok);
-        let got = self.call(f, format!("live={live:?}"), exp, |s| unsafe { (s.api().fmi2SetFMUstate)(s.c(), p) });
+        let got = self.call(f, format!("live={live:?}"), exp, |s| unsafe { s.fns.set_fmu_state(s.c(), p) });
         if ok && got == OK {
             self.sh = self.states[live.unwrap()].shadow.clone();
             if self.rng.chance(0.5) {
@@ -1081,7 +1366,7 @@ impl Campaign {
         let exp = self.illegal(f).unwrap_or_else(|| Self::state_in_out_exp(null_ptr, p, live));
         let ok = matches!(exp, Exp::Ok);
         let pp: *mut raw::fmi2FMUstate = if null_ptr { null_mut() } else { &mut p };
-        let got = self.call(f, format!("null_ptr={null_ptr} live={live:?}"), exp, |s| unsafe { (s.api().fmi2FreeFMUstate)(s.c(), pp) });
+        let got = self.call(f, format!("null_ptr={null_ptr} live={live:?}"), exp, |s| unsafe { s.fns.free_fmu_state(s.c(), pp) });
         if ok && got == OK {
             if !p.is_null() {
                 fail!(self, "fmi2FreeFMUstate did not set *FMUstate to NULL");
@@ -1114,8 +1399,7 @@ impl Campaign {
         let ok = matches!(exp, Exp::Ok);
         let mut size = usize::MAX;
         let sp: *mut usize = if null_size { null_mut() } else { &mut size };
-        let got =
-            self.call_serialize(f, format!("live={live:?} null_size={null_size}"), exp, |s| unsafe { (s.api().fmi2SerializedFMUstateSize)(s.c(), p, sp) });
+        let got = self.call_serialize(f, format!("live={live:?} null_size={null_size}"), exp, |s| unsafe { s.fns.serialized_size(s.c(), p, sp) });
         if !(ok && got == OK) {
             return;
         }
@@ -1139,8 +1423,7 @@ impl Campaign {
         });
         let ok = matches!(exp, Exp::Ok);
         let bp: *mut c_char = if null_buf { null_mut() } else { buf.as_mut_ptr().cast() };
-        let got = self
-            .call_serialize(f, format!("size={size} len={len} null_buf={null_buf}"), exp, |s| unsafe { (s.api().fmi2SerializeFMUstate)(s.c(), p, bp, len) });
+        let got = self.call_serialize(f, format!("size={size} len={len} null_buf={null_buf}"), exp, |s| unsafe { s.fns.serialize(s.c(), p, bp, len) });
         if ok && got == OK {
             let shadow = self.states[live.unwrap()].shadow.clone();
             self.blobs.push(Blob { bytes: buf, shadow });
@@ -1235,9 +1518,8 @@ impl Campaign {
         let bp: *const c_char = if null_buf { null() } else { bytes.as_ptr().cast() };
         let pp: *mut raw::fmi2FMUstate = if null_ptr { null_mut() } else { &mut p };
         let n = bytes.len();
-        let got = self.call(f, format!("variant={variant} len={n} live={live:?} nulls={null_buf}/{null_ptr}"), exp, |s| unsafe {
-            (s.api().fmi2DeSerializeFMUstate)(s.c(), bp, n, pp)
-        });
+        let got = self
+            .call(f, format!("variant={variant} len={n} live={live:?} nulls={null_buf}/{null_ptr}"), exp, |s| unsafe { s.fns.deserialize(s.c(), bp, n, pp) });
         if ok && got == OK {
             let shadow = shadow.unwrap();
             match live {
@@ -1361,7 +1643,7 @@ impl Campaign {
         if self.rng.chance(0.5) {
             while let Some(s) = self.states.pop() {
                 let mut p = s.ptr;
-                let got = unsafe { (self.api().fmi2FreeFMUstate)(self.c(), &mut p) };
+                let got = unsafe { self.fns.free_fmu_state(self.c(), &mut p) };
                 if got != OK || !p.is_null() {
                     fail!(self, "fmi2FreeFMUstate before fmi2FreeInstance returned {got}");
                 }
@@ -1428,11 +1710,11 @@ fn foreign_blob(id: &str) -> Vec<u8> {
     b
 }
 
-fn campaign(id: &'static str) {
+fn campaign(id: &'static str, version: FmiVersion) {
     let calls = env_u64("DHT_RANDOM_CALLS", 10_000);
     let base = env_u64("DHT_RANDOM_SEED", 0x00c0_ffee);
     let seed = base ^ hash(&id.bytes().map(u64::from).collect::<Vec<_>>());
-    let l = load(id);
+    let l = load_as(id, version);
     let blob = foreign_blob(id);
     let mut c = Campaign::new(l, blob, seed);
     let t0 = std::time::Instant::now();
@@ -1442,14 +1724,14 @@ fn campaign(id: &'static str) {
     // Leave nothing behind: states, then the instance.
     while let Some(s) = c.states.pop() {
         let mut p = s.ptr;
-        assert_eq!(unsafe { (c.api().fmi2FreeFMUstate)(c.c(), &mut p) }, OK);
+        assert_eq!(unsafe { c.fns.free_fmu_state(c.c(), &mut p) }, OK);
     }
     c.inst = None;
     assert!(dht_host::stray_log_records().is_empty(), "log records with a wrong componentEnvironment");
     let per: Vec<String> =
         c.counts.iter().map(|(f, n)| format!("{}: {}", f.trim_start_matches("fmi2"), n.iter().map(|x| x.to_string()).collect::<Vec<_>>().join("/"))).collect();
     eprintln!(
-        "{id}: {} calls (seed {seed:#x}) in {:.2} s, {} instances; per function ok/warning/discard/error/fatal: {}",
+        "{id} (FMI {version}): {} calls (seed {seed:#x}) in {:.2} s, {} instances; per function ok/warning/discard/error/fatal: {}",
         c.calls,
         t0.elapsed().as_secs_f64(),
         c.n_instances,
@@ -1460,27 +1742,10 @@ fn campaign(id: &'static str) {
     }
 }
 
-#[test]
-fn random_calls_passthrough() {
-    campaign(PASSTHROUGH);
-}
-
-#[test]
-fn random_calls_plant() {
-    campaign(PLANT);
-}
-
-#[test]
-fn random_calls_coordinated_controller() {
-    campaign(COORDINATED);
-}
-
-#[test]
-fn random_calls_baseline_controller() {
-    campaign(BASELINE);
-}
-
-#[test]
-fn random_calls_drive_cycle() {
-    campaign(CYCLE);
+crate::abi_tests! {
+    random_calls_passthrough, fmi3_random_calls_passthrough => campaign(PASSTHROUGH);
+    random_calls_plant, fmi3_random_calls_plant => campaign(PLANT);
+    random_calls_coordinated_controller, fmi3_random_calls_coordinated_controller => campaign(COORDINATED);
+    random_calls_baseline_controller, fmi3_random_calls_baseline_controller => campaign(BASELINE);
+    random_calls_drive_cycle, fmi3_random_calls_drive_cycle => campaign(CYCLE);
 }

@@ -162,7 +162,7 @@ pub fn load(id: &'static str) -> Arc<Loaded> {
 
 /// Load one of the five FMUs through the FMI `version` interface (once per
 /// process and version): the pass-through FMU as the workspace cdylib
-/// (FMI 2.0 only), the others as dist/<id>.fmu or dist/fmi3/<id>.fmu
+/// (through its FMI 2.0 or 3.0 functions), the others as dist/<id>.fmu or dist/fmi3/<id>.fmu
 /// (packaged on demand).
 pub fn load_as(id: &'static str, version: FmiVersion) -> Arc<Loaded> {
     static CACHE: Mutex<Vec<Arc<Loaded>>> = Mutex::new(Vec::new());
@@ -172,16 +172,18 @@ pub fn load_as(id: &'static str, version: FmiVersion) -> Arc<Loaded> {
         return Arc::clone(l);
     }
     let loaded = if id == PASSTHROUGH {
-        assert_eq!(version, FmiVersion::V2, "the pass-through FMU exports FMI 2.0 only");
         let so = workspace_cdylib("dht-passthrough-fmu", "dht_passthrough_fmu");
-        let fmu = Fmu::load(so).expect("load the pass-through FMU");
+        let fmu = Fmu::load_library(so, version).expect("load the pass-through FMU");
         Loaded { id, version, fmu, guid: PASSTHROUGH_GUID.into(), vars: passthrough_vars() }
     } else {
         let path = packaged_fmu_of(id, version);
         let fmu = Fmu::load(&path).unwrap_or_else(|e| panic!("load {}: {e}", path.display()));
         assert_eq!(fmu.fmi_version(), version, "{}", path.display());
         let guid = fmu.guid().expect("GUID").to_string();
-        let vars = vars_of(fmu.variables());
+        // FMI 3.0's independent variable `time` is no variable of the
+        // tables (the layer does not serve its value reference)
+        let vars =
+            vars_of(fmu.variables()).into_iter().filter(|v| !(version == FmiVersion::V3 && v.name == "time" && v.causality == Causality::Other)).collect();
         Loaded { id, version, fmu, guid, vars }
     };
     let l = Arc::new(loaded);
@@ -489,4 +491,18 @@ macro_rules! abi_tests {
             }
         )*
     };
+}
+
+/// The name of the FMI 2.0 function `f2` in FMI 3.0 (fmi2GetReal is
+/// fmi3GetFloat64, fmi2GetInteger fmi3GetInt32, fmi2GetFMUstate
+/// fmi3GetFMUState, fmi2DeSerializeFMUstate fmi3DeserializeFMUState, ...).
+pub fn fmi3_name(f2: &str) -> String {
+    match f2 {
+        "fmi2GetReal" => "fmi3GetFloat64".into(),
+        "fmi2SetReal" => "fmi3SetFloat64".into(),
+        "fmi2GetInteger" => "fmi3GetInt32".into(),
+        "fmi2SetInteger" => "fmi3SetInt32".into(),
+        "fmi2DeSerializeFMUstate" => "fmi3DeserializeFMUState".into(),
+        _ => f2.replacen("fmi2", "fmi3", 1).replace("FMUstate", "FMUState"),
+    }
 }
