@@ -29,6 +29,7 @@ use crate::ffi3::*;
 use crate::instance::{emit_raw, Abi, Instance, LogFn, Logger};
 use crate::model::FmuModel;
 use crate::state::FmiFn;
+use crate::xml3::TIME_VR;
 use std::ffi::CStr;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::path::PathBuf;
@@ -186,12 +187,39 @@ unsafe fn with_values3<M: FmuModel>(
     })
 }
 
+/// fmi3GetFloat64; the independent variable `time` (value reference
+/// [`TIME_VR`]) reads the instance's time (the start time before the first
+/// step, then the end of the last one).
 pub unsafe fn get_float64<M: FmuModel>(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *mut fmi3Float64, n: usize) -> fmi3Status {
-    with_values3::<M>(c, FmiFn::GetReal, vr, nvr, values.is_null(), n, |inst, vrs| inst.get::<f64>(vrs, slice_mut(values, nvr)))
+    with_values3::<M>(c, FmiFn::GetReal, vr, nvr, values.is_null(), n, |inst, vrs| {
+        let out = slice_mut(values, nvr);
+        if !vrs.contains(&TIME_VR) {
+            return inst.get::<f64>(vrs, out);
+        }
+        for (k, &r) in vrs.iter().enumerate() {
+            if r == TIME_VR {
+                out[k] = inst.layer.time;
+            } else {
+                let s = inst.get::<f64>(&vrs[k..=k], &mut out[k..=k]);
+                if s != FMI3_OK {
+                    return s;
+                }
+            }
+        }
+        FMI3_OK
+    })
 }
 
+/// fmi3SetFloat64; the independent variable `time` is refused (the time
+/// advances with fmi3DoStep only).
 pub unsafe fn set_float64<M: FmuModel>(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *const fmi3Float64, n: usize) -> fmi3Status {
-    with_values3::<M>(c, FmiFn::SetReal, vr, nvr, values.is_null(), n, |inst, vrs| inst.set::<f64>(vrs, slice(values, nvr)))
+    let f = FmiFn::SetReal;
+    with_values3::<M>(c, f, vr, nvr, values.is_null(), n, |inst, vrs| {
+        if vrs.contains(&TIME_VR) {
+            return inst.fail(f, format_args!("variable 'time' (value reference {TIME_VR}) is the independent variable and cannot be set"));
+        }
+        inst.set::<f64>(vrs, slice(values, nvr))
+    })
 }
 
 pub unsafe fn get_int32<M: FmuModel>(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *mut fmi3Int32, n: usize) -> fmi3Status {

@@ -464,3 +464,32 @@ fn enumerations_are_int64_and_int32_is_refused_for_them() {
         assert_eq!((api.get_i64)(i.c, &mode.vr, 1, x64.as_mut_ptr(), 1), OK);
     }
 }
+
+/// FMI 3.0's independent variable `time` (value reference 0): fmi3GetFloat64
+/// reads the start time after initialization and the end of each step
+/// (fmusim reads it so), alone or among other value references;
+/// fmi3SetFloat64 refuses it with a message and changes nothing.
+#[test]
+fn the_independent_variable_time_is_readable_and_not_settable() {
+    let l = load(CYCLE);
+    let api = Api3::load(&l);
+    let mut i = I3::new(&api, &l, "time");
+    i.init();
+    let v_target = l.vr("v_target");
+    let (mut ev, mut term, mut early, mut last) = (false, false, false, 0.0);
+    let mut y = [f64::NAN; 3];
+    // SAFETY: a live instance; arrays of the given lengths.
+    unsafe {
+        assert_eq!((api.get_f64)(i.c, [0u32].as_ptr(), 1, y.as_mut_ptr(), 1), OK, "{:?}", i.log());
+        assert_eq!(y[0], 0.0);
+        for k in 0..3 {
+            assert_eq!((api.do_step)(i.c, k as f64 * 0.5, 0.5, true, &mut ev, &mut term, &mut early, &mut last), OK);
+        }
+        assert_eq!((api.get_f64)(i.c, [v_target, 0, v_target].as_ptr(), 3, y.as_mut_ptr(), 3), OK, "{:?}", i.log());
+        assert_eq!((y[1], y[0].to_bits()), (1.5, y[2].to_bits()));
+        assert_eq!((api.set_f64)(i.c, [0u32].as_ptr(), 1, [7.0].as_ptr(), 1), ERROR);
+        assert!(i.logged("fmi3SetFloat64: variable 'time' (value reference 0) is the independent variable and cannot be set"), "{:?}", i.log());
+        assert_eq!((api.get_f64)(i.c, [0u32].as_ptr(), 1, y.as_mut_ptr(), 1), OK);
+        assert_eq!(y[0], 1.5);
+    }
+}

@@ -30,7 +30,17 @@
 //! those draws become the nominal next call there (tests/fmi3_abi.rs covers
 //! the FMI 3.0 instantiation refusals and null pointers); the time after a
 //! step is checked against fmi3DoStep's lastSuccessfulTime; an Int32 read of
-//! an Enumeration (or an Int64 read of an Int32) must be refused.
+//! an Enumeration (or an Int64 read of an Int32) must be refused; the
+//! independent variable `time` is read with fmi3GetFloat64 only and never
+//! set. Its seed is drawn from the FMU's name and "fmi3" (a stream of its
+//! own).
+//!
+//! Known finding (not fixed here): long campaigns make both controllers
+//! panic inside a step (fmi2Fatal / fmi3Fatal, "min > max, or either was
+//! NaN") after an input was set to a finite extreme such as -1.8e308, e.g.
+//! `DHT_RANDOM_CALLS=300000 DHT_RANDOM_SEED=12345` for
+//! random_calls_coordinated_controller; the inputs have no bounds and the
+//! controllers' state overflows to NaN.
 //!
 //! CI runs 10,000 calls per FMU with a fixed seed. A long campaign:
 //!
@@ -543,6 +553,17 @@ impl Campaign {
         }
     }
 
+    /// FMI 3.0's independent variable `time` (value reference 0) is served
+    /// by fmi3GetFloat64 only: an access of another type sees an unknown
+    /// value reference.
+    fn time_as_seen(&self, ty: Ty, vars: &mut [Option<Var>]) {
+        if self.v3() && ty != Ty::Real {
+            for v in vars.iter_mut().filter(|v| v.as_ref().is_some_and(|v| v.vr == 0)) {
+                *v = None;
+            }
+        }
+    }
+
     /// FMI 3.0: the refusal of an Integer access of the wrong kind
     /// (fmi3GetInt32 of an Enumeration, fmi3GetInt64 of an Int32), which
     /// the layer checks before the other value checks.
@@ -1021,7 +1042,8 @@ impl Campaign {
     fn get(&mut self) {
         let ty = *self.rng.pick(&[Ty::Real, Ty::Real, Ty::Integer, Ty::Boolean, Ty::String]);
         let f = access_fn(Access::Get, ty);
-        let (vrs, vars) = self.pick_vrs(ty);
+        let (vrs, mut vars) = self.pick_vrs(ty);
+        self.time_as_seen(ty, &mut vars);
         let n = vrs.len();
         let null_vr = self.rng.chance(0.05);
         let null_val = self.rng.chance(0.05);
@@ -1074,7 +1096,8 @@ impl Campaign {
     fn set(&mut self) {
         let ty = *self.rng.pick(&[Ty::Real, Ty::Real, Ty::Real, Ty::Integer, Ty::Boolean, Ty::String]);
         let f = access_fn(Access::Set, ty);
-        let (vrs, vars) = self.pick_vrs(ty);
+        let (vrs, mut vars) = self.pick_vrs(ty);
+        self.time_as_seen(ty, &mut vars);
         let n = vrs.len();
         let reals: Vec<f64> = vars
             .iter()
@@ -1108,6 +1131,7 @@ impl Campaign {
         let exp = self
             .illegal(f)
             .or_else(|| access_exp(n, null_vr, null_val, self.v3()))
+            .or_else(|| (self.v3() && ty == Ty::Real && vrs.contains(&0)).then(|| refused("is the independent variable and cannot be set")))
             .or_else(|| self.kind_refusal(ty, int64, &vars))
             .unwrap_or_else(|| self.expect_set(f, ty, &vars, &reals, &ints, &strs));
         let ok = matches!(exp, Exp::Ok);
@@ -1713,7 +1737,9 @@ fn foreign_blob(id: &str) -> Vec<u8> {
 fn campaign(id: &'static str, version: FmiVersion) {
     let calls = env_u64("DHT_RANDOM_CALLS", 10_000);
     let base = env_u64("DHT_RANDOM_SEED", 0x00c0_ffee);
-    let seed = base ^ hash(&id.bytes().map(u64::from).collect::<Vec<_>>());
+    // FMI 2.0: the seed of the FMU's name; FMI 3.0: of its name and "fmi3" (a stream of its own)
+    let tag = if version == FmiVersion::V3 { format!("{id}fmi3") } else { id.to_string() };
+    let seed = base ^ hash(&tag.bytes().map(u64::from).collect::<Vec<_>>());
     let l = load_as(id, version);
     let blob = foreign_blob(id);
     let mut c = Campaign::new(l, blob, seed);

@@ -174,16 +174,18 @@ pub fn load_as(id: &'static str, version: FmiVersion) -> Arc<Loaded> {
     let loaded = if id == PASSTHROUGH {
         let so = workspace_cdylib("dht-passthrough-fmu", "dht_passthrough_fmu");
         let fmu = Fmu::load_library(so, version).expect("load the pass-through FMU");
-        Loaded { id, version, fmu, guid: PASSTHROUGH_GUID.into(), vars: passthrough_vars() }
+        let mut vars = passthrough_vars();
+        if version == FmiVersion::V3 {
+            // FMI 3.0's independent variable, at the layer's value reference 0
+            vars.insert(0, Var { name: "time".into(), vr: 0, ty: Ty::Real, causality: Causality::Other, fixed: false, min: None, max: None, start: None });
+        }
+        Loaded { id, version, fmu, guid: PASSTHROUGH_GUID.into(), vars }
     } else {
         let path = packaged_fmu_of(id, version);
         let fmu = Fmu::load(&path).unwrap_or_else(|e| panic!("load {}: {e}", path.display()));
         assert_eq!(fmu.fmi_version(), version, "{}", path.display());
         let guid = fmu.guid().expect("GUID").to_string();
-        // FMI 3.0's independent variable `time` is no variable of the
-        // tables (the layer does not serve its value reference)
-        let vars =
-            vars_of(fmu.variables()).into_iter().filter(|v| !(version == FmiVersion::V3 && v.name == "time" && v.causality == Causality::Other)).collect();
+        let vars = vars_of(fmu.variables());
         Loaded { id, version, fmu, guid, vars }
     };
     let l = Arc::new(loaded);
