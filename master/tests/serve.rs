@@ -2,8 +2,10 @@
 //! fmi2Reset give bit-identical records to fresh ones (also after a run with
 //! other start values in between, and after a failed request), and a bad
 //! request line is answered with an error reply, the server going on.
+//! FMI 3.0 archives (dist/fmi3/) are served the same way, with the FMI
+//! 2.0 archives' replies.
 
-use dht_host::packaged_fmu;
+use dht_host::{packaged_fmu, packaged_fmu_of, FmiVersion};
 use dht_master::serve::{serve, Request, Server};
 use serde_json::Value;
 use std::io::Cursor;
@@ -175,4 +177,29 @@ fn bad_checkpoints_and_untunable_values_are_refused() {
     assert!(fixed["message"].as_str().unwrap().contains("i1 not tunable"), "{fixed}");
     let bad = server.handle(&request("DhtCoordinatedController", "[10.0, 40.0]", r#", "checkpoint_s": 8.0, "tune_controller_values": {"v_e2h": 30.0}"#));
     assert_eq!(bad["status"], "failed", "{bad}");
+}
+
+/// A request for the FMI 3.0 archives gets the reply of the same request
+/// for the FMI 2.0 ones (the metrics of the window, exactly), and so do a
+/// request on reset instances and a replay from a checkpoint (FMU states
+/// serialized through fmi3SerializeFMUState).
+#[test]
+fn fmi3_archives_are_served_with_the_replies_of_fmi2() {
+    let line = |v: FmiVersion, extra: &str| {
+        let (p, c) = (packaged_fmu_of("DhtPlant", v), packaged_fmu_of("DhtCoordinatedController", v));
+        format!(r#"{{"id": 1, "plant": {:?}, "controller": {:?}, "window": [10.0, 40.0]{extra}}}"#, p.display().to_string(), c.display().to_string())
+    };
+    let mut server = Server::new();
+    let two = server.handle(&line(FmiVersion::V2, ""));
+    assert_eq!(two["status"], "ok", "{two}");
+    assert!(!two["metrics"]["events"].as_array().unwrap().is_empty(), "{two}");
+    for extra in ["", r#", "checkpoint_s": 8.0"#] {
+        let first = server.handle(&line(FmiVersion::V3, extra));
+        let again = server.handle(&line(FmiVersion::V3, extra));
+        for r in [&first, &again] {
+            assert_eq!(r["status"], "ok", "{r}");
+            assert_eq!(r["metrics"], two["metrics"], "FMI 3.0 {extra}");
+        }
+        assert_eq!(again["reused"], true, "{again}");
+    }
 }
