@@ -31,10 +31,10 @@ def need_fmus(dist_fmus):
     return dist_fmus
 
 
-def spec(tmp_path, values):
+def spec(tmp_path, values, folder=DIST):
     p = tmp_path / "replay.toml"
     p.write_text(
-        f'plant = "{DIST / "DhtPlant.fmu"}"\ncontrollers = ["{DIST / "DhtCoordinatedController.fmu"}"]\n'
+        f'plant = "{folder / "DhtPlant.fmu"}"\ncontrollers = ["{folder / "DhtCoordinatedController.fmu"}"]\n'
         '[[scenarios]]\nname = "t0"\nwindow = "590:620"\n'
         '[[scenarios]]\nname = "cp"\nwindow = "590:620"\nstart = "checkpoint"\n'
         f'[samples]\nmethod = "grid"\n[samples.parameters]\n"controller.v_up" = {values!r}\n'
@@ -52,11 +52,14 @@ def rows(out):
     return out
 
 
+@pytest.mark.parametrize("fmi", ["2", "3"])
 @pytest.mark.parametrize("engine", ["native", "fmpy"])
-def test_replay_without_change_is_the_run_from_zero_and_v_up_does_not_move_the_event(tmp_path, master_bin, engine):
+def test_replay_without_change_is_the_run_from_zero_and_v_up_does_not_move_the_event(tmp_path, master_bin, engine, fmi):
+    """Both engines, on the FMI 2.0 archives and on the FMI 3.0 ones (dist/fmi3/: the states serialized
+    through FMI 3.0)."""
     n = 20 if engine == "native" else 3
     values = [V_UP] + [13.0 + 0.1 * k for k in range(n - 1)]
-    s = st.load(str(spec(tmp_path, values)), engine)
+    s = st.load(str(spec(tmp_path, values, DIST / "fmi3" if fmi == "3" else DIST)), engine)
     s.master_binary = master_bin
     doc = st.run(s, str(tmp_path / "out"), workers=2, dashboard_address="127.0.0.1:0", quiet=True)
     assert doc["counts"]["ok"] == 2 * n
@@ -74,7 +77,7 @@ def test_replay_without_change_is_the_run_from_zero_and_v_up_does_not_move_the_e
             assert r[k] == cp[0][k], (r["controller.v_up"], k)
     spread = {k: sorted(float(r[k]) for r in t0) for k in ("event_max_abs_jerk", "event_slip_work_J")}
     print(
-        f"{engine}: from t = 0 over {n} values of v_up: "
+        f"{engine}, FMI {fmi}: from t = 0 over {n} values of v_up: "
         + ", ".join(f"{k} {v[0]:.4g}..{v[-1]:.4g}" for k, v in spread.items())
     )
 

@@ -550,6 +550,26 @@ class Slave:
         except (TypeError, ValueError):
             return v.start
 
+    # -- FMU states (FMPy spells the FMI 2.0 and 3.0 functions differently)
+    def serialized_state(self) -> bytes:
+        """The current FMU state, serialized (the state taken for it freed again)."""
+        v3 = self.fmi == "fmi3"
+        st = (self.fmu.getFMUState if v3 else self.fmu.getFMUstate)()
+        try:
+            return bytes((self.fmu.serializeFMUState if v3 else self.fmu.serializeFMUstate)(st))
+        finally:
+            (self.fmu.freeFMUState if v3 else self.fmu.freeFMUstate)(st)
+
+    def restore_state(self, blob: bytes) -> None:
+        """Set the FMU state serialized in ``blob``; the instance counts as initialized."""
+        v3 = self.fmi == "fmi3"
+        st = (self.fmu.deserializeFMUState if v3 else self.fmu.deSerializeFMUstate)(blob)
+        try:
+            (self.fmu.setFMUState if v3 else self.fmu.setFMUstate)(st)
+        finally:
+            (self.fmu.freeFMUState if v3 else self.fmu.freeFMUstate)(st)
+        self.initialized = True
+
     # -- lifecycle
     def initialize(self, start_time: float, stop_time: Optional[float], params: Mapping[str, object]):
         if self.fmi == "fmi3":  # no fmi3SetupExperiment: the times go to fmi3EnterInitializationMode

@@ -1089,25 +1089,17 @@ def _run_fmpy_replay(spec: Mapping[str, object], plant: str, ctrl: str) -> Dict[
         if states is None:
             for sl, vals in ((ps, cp["plant_values"]), (cs, cp["controller_values"])):
                 if sl.initialized:
-                    sl.call("fmi2Reset", sl.fmu.reset)
+                    sl.call(f"{sl.fmi}Reset", sl.fmu.reset)
                 sl.initialize(0.0, cycle.t_end + h, vals)
             step_loop(ps, cs, ex, points[:k], values[:k].tolist(), h, jacobi)
-            got = []
-            for sl in (ps, cs):
-                st = sl.fmu.getFMUstate()
-                got.append(bytes(sl.fmu.serializeFMUstate(st)))
-                sl.fmu.freeFMUstate(st)
-            states = (got[0], got[1])
+            states = (ps.serialized_state(), cs.serialized_state())
             if path is not None:
                 _state_file_write(path, key, spec["plant_sha256"], spec["controller_sha256"], states)
         if len(_FMPY_STATES) >= 64:
             _FMPY_STATES.clear()
         _FMPY_STATES[key] = states
         for sl, b in ((ps, states[0]), (cs, states[1])):
-            st = sl.fmu.deSerializeFMUstate(b)
-            sl.fmu.setFMUstate(st)
-            sl.fmu.freeFMUstate(st)
-            sl.initialized = True
+            sl.restore_state(b)
         ps.set_start_values(cp["tune_plant_values"])
         cs.set_start_values(cp["tune_controller_values"])
         rec = Recorder(ex.row, n - k)
