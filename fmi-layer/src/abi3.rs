@@ -10,7 +10,9 @@
 //! fmi3InstantiateCoSimulation (without event mode), fmi3FreeInstance,
 //! fmi3EnterInitializationMode (with the experiment's times),
 //! fmi3ExitInitializationMode, fmi3Terminate, fmi3Reset,
-//! fmi3Get/SetFloat64, Int32, Boolean, String, the FMU state functions and
+//! fmi3Get/SetFloat64, Int32 (the Int32 variables), Int64 (the Enumeration
+//! variables: the mode and state codes), Boolean, String, the FMU state
+//! functions and
 //! fmi3DoStep (never returning early). Every other function logs why it is
 //! not supported and returns fmi3Error; Model Exchange and Scheduled
 //! Execution instantiation return NULL with a message.
@@ -27,6 +29,7 @@ use crate::ffi3::*;
 use crate::instance::{emit_raw, Abi, Instance, LogFn, Logger};
 use crate::model::FmuModel;
 use crate::state::FmiFn;
+use crate::xml3::TIME_VR;
 use std::ffi::CStr;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::path::PathBuf;
@@ -184,20 +187,107 @@ unsafe fn with_values3<M: FmuModel>(
     })
 }
 
+/// fmi3GetFloat64; the independent variable `time` (value reference
+/// [`TIME_VR`]) reads the instance's time (the start time before the first
+/// step, then the end of the last one).
 pub unsafe fn get_float64<M: FmuModel>(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *mut fmi3Float64, n: usize) -> fmi3Status {
-    with_values3::<M>(c, FmiFn::GetReal, vr, nvr, values.is_null(), n, |inst, vrs| inst.get::<f64>(vrs, slice_mut(values, nvr)))
+    with_values3::<M>(c, FmiFn::GetReal, vr, nvr, values.is_null(), n, |inst, vrs| {
+        let out = slice_mut(values, nvr);
+        if !vrs.contains(&TIME_VR) {
+            return inst.get::<f64>(vrs, out);
+        }
+        for (k, &r) in vrs.iter().enumerate() {
+            if r == TIME_VR {
+                out[k] = inst.layer.time;
+            } else {
+                let s = inst.get::<f64>(&vrs[k..=k], &mut out[k..=k]);
+                if s != FMI3_OK {
+                    return s;
+                }
+            }
+        }
+        FMI3_OK
+    })
 }
 
+/// fmi3SetFloat64; the independent variable `time` is refused (the time
+/// advances with fmi3DoStep only).
 pub unsafe fn set_float64<M: FmuModel>(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *const fmi3Float64, n: usize) -> fmi3Status {
-    with_values3::<M>(c, FmiFn::SetReal, vr, nvr, values.is_null(), n, |inst, vrs| inst.set::<f64>(vrs, slice(values, nvr)))
+    let f = FmiFn::SetReal;
+    with_values3::<M>(c, f, vr, nvr, values.is_null(), n, |inst, vrs| {
+        if vrs.contains(&TIME_VR) {
+            return inst.fail(f, format_args!("variable 'time' (value reference {TIME_VR}) is the independent variable and cannot be set"));
+        }
+        inst.set::<f64>(vrs, slice(values, nvr))
+    })
 }
 
 pub unsafe fn get_int32<M: FmuModel>(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *mut fmi3Int32, n: usize) -> fmi3Status {
-    with_values3::<M>(c, FmiFn::GetInteger, vr, nvr, values.is_null(), n, |inst, vrs| inst.get::<i32>(vrs, slice_mut(values, nvr)))
+    let f = FmiFn::GetInteger;
+    with_values3::<M>(c, f, vr, nvr, values.is_null(), n, |inst, vrs| match inst.integer_kind_refusal(f, vrs, false) {
+        Some(s) => s,
+        None => inst.get::<i32>(vrs, slice_mut(values, nvr)),
+    })
 }
 
 pub unsafe fn set_int32<M: FmuModel>(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *const fmi3Int32, n: usize) -> fmi3Status {
-    with_values3::<M>(c, FmiFn::SetInteger, vr, nvr, values.is_null(), n, |inst, vrs| inst.set::<i32>(vrs, slice(values, nvr)))
+    let f = FmiFn::SetInteger;
+    with_values3::<M>(c, f, vr, nvr, values.is_null(), n, |inst, vrs| match inst.integer_kind_refusal(f, vrs, false) {
+        Some(s) => s,
+        None => inst.set::<i32>(vrs, slice(values, nvr)),
+    })
+}
+
+/// `body` with the instance's messages naming fmi3GetInt64 / fmi3SetInt64
+/// for its Get/SetInteger masks.
+unsafe fn as_int64<M: FmuModel>(c: fmi3Instance, body: impl FnOnce() -> fmi3Status) -> fmi3Status {
+    let Some(p) = instance_ptr::<M>(c) else { return FMI3_ERROR };
+    (*p).int64 = true;
+    let s = body();
+    (*p).int64 = false;
+    s
+}
+
+/// fmi3GetInt64: the Enumeration variables (their codes, widened).
+pub unsafe fn get_int64<M: FmuModel>(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *mut fmi3Int64, n: usize) -> fmi3Status {
+    let f = FmiFn::GetInteger;
+    as_int64::<M>(c, || {
+        with_values3::<M>(c, f, vr, nvr, values.is_null(), n, |inst, vrs| {
+            if let Some(s) = inst.integer_kind_refusal(f, vrs, true) {
+                return s;
+            }
+            let mut tmp = vec![0i32; nvr];
+            let s = inst.get::<i32>(vrs, &mut tmp);
+            if s == FMI3_OK {
+                for (o, x) in slice_mut(values, nvr).iter_mut().zip(tmp) {
+                    *o = i64::from(x);
+                }
+            }
+            s
+        })
+    })
+}
+
+/// fmi3SetInt64: the Enumeration variables; a value outside the 32-bit
+/// range of the codes is refused before anything is set.
+pub unsafe fn set_int64<M: FmuModel>(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *const fmi3Int64, n: usize) -> fmi3Status {
+    let f = FmiFn::SetInteger;
+    as_int64::<M>(c, || {
+        with_values3::<M>(c, f, vr, nvr, values.is_null(), n, |inst, vrs| {
+            if let Some(s) = inst.integer_kind_refusal(f, vrs, true) {
+                return s;
+            }
+            let vals = slice(values, nvr);
+            let mut tmp = Vec::with_capacity(nvr);
+            for (&r, &x) in vrs.iter().zip(vals) {
+                match i32::try_from(x) {
+                    Ok(v) => tmp.push(v),
+                    Err(_) => return inst.fail(f, format_args!("value {x} for value reference {r} is outside the codes' 32-bit range")),
+                }
+            }
+            inst.set::<i32>(vrs, &tmp)
+        })
+    })
 }
 
 /// fmi3Boolean is C99 `bool`: converted from and to the layer's fmi2Boolean.
@@ -238,7 +328,7 @@ pub unsafe fn set_string<M: FmuModel>(c: fmi3Instance, vr: *const fmi3ValueRefer
 }
 
 /// fmi3Get*/fmi3Set* of a type the FMU has no variable of (Float32, the
-/// 8-, 16- and 64-bit integers, Binary, Clock): fmi3OK for none, else
+/// 8- and 16-bit and the unsigned integers, Binary, Clock): fmi3OK for none, else
 /// fmi3Error naming the first value reference. `f` gives the call-sequence
 /// mask (a Get or a Set).
 pub unsafe fn no_such_type<M: FmuModel>(c: fmi3Instance, f: FmiFn, name: &'static str, ty: &str, vr: *const fmi3ValueReference, nvr: usize) -> fmi3Status {

@@ -135,14 +135,19 @@ pub fn resolve_for(option: &str, file_or_name: &str) -> Result<PathBuf, String> 
     ))
 }
 
-/// The ScalarVariables of the modelDescription.xml inside a `.fmu` (the
-/// reader `dht_host` loads FMUs with), without loading its binary.
+/// The variables of the modelDescription.xml (FMI 2.0 or 3.0) inside a
+/// `.fmu` (the reader `dht_host` loads FMUs with), without loading its
+/// binary.
 pub fn fmu_variables(fmu: &Path) -> Result<Vec<ScalarVariable>, String> {
-    let xml = fmu_model_description(fmu)?;
-    dht_host::model_description::scalar_variables(&xml).map_err(|e| format!("{}: modelDescription.xml: {e}", fmu.display()))
+    dht_host::model_description::variables(&fmu_model_description(fmu)?).map_err(|e| format!("{}: modelDescription.xml: {e}", fmu.display()))
 }
 
-/// The text of the modelDescription.xml inside a `.fmu`.
+/// The FMI version of a `.fmu` (its modelDescription's `fmiVersion`).
+pub fn fmu_version(fmu: &Path) -> Result<dht_host::FmiVersion, String> {
+    dht_host::FmiVersion::of(&fmu_model_description(fmu)?).map_err(|e| format!("{}: modelDescription.xml: {e}", fmu.display()))
+}
+
+/// The text of the modelDescription.xml inside a `.fmu`, without loading its binary.
 pub fn fmu_model_description(fmu: &Path) -> Result<String, String> {
     let file = std::fs::File::open(fmu).map_err(|e| format!("FMU not found: {} ({e})", fmu.display()))?;
     let mut zip = zip::ZipArchive::new(file).map_err(|e| format!("{}: not an FMU archive: {e}", fmu.display()))?;

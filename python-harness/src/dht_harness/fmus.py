@@ -40,9 +40,10 @@ def fmu_search_path() -> List[Tuple[Path, str]]:
     return out
 
 
-def find_fmu(role: str) -> str:
-    """The project FMU of a role (plant, coordinated, baseline) from :func:`fmu_search_path`."""
-    name = FMU_FILES[role]
+def find_fmu(role: str, fmi_version: Optional[int] = None) -> str:
+    """The project FMU of a role (plant, coordinated, baseline) from :func:`fmu_search_path`; with
+    ``fmi_version`` 3 the FMI 3.0 one (``fmi3/`` inside each folder)."""
+    name = FMU_FILES[role] if fmi_version != 3 else f"fmi3/{FMU_FILES[role]}"
     tried = []
     for folder, why in fmu_search_path():
         p = folder / name
