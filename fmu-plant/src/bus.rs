@@ -249,6 +249,12 @@ impl<T: Copy> DelayLine<T> {
         DelayLine { buf: vec![v0; n], head: 0 }
     }
 
+    /// `n = 0`: `push` returns what it is given.
+    #[inline]
+    pub fn is_passthrough(&self) -> bool {
+        self.buf.is_empty()
+    }
+
     /// Push `v`, return the value `n` pushes old.
     #[inline]
     pub fn push(&mut self, v: T) -> T {

@@ -224,7 +224,8 @@ struct PlantState {
     cmd_line: DelayLine<PlantInputs>,
     /// Measurement latency line (values as they reach the HCU).
     meas_line: DelayLine<Measured>,
-    /// Measurement leaving the line at the last substep.
+    /// Measurement leaving the line at the last substep (without a
+    /// latency: the one taken for the last frames sent).
     meas_out: Measured,
     /// The measurement frames and what the HCU received of them.
     frames: Frames,
@@ -428,11 +429,11 @@ impl DhtPlant {
 
         // Clutch stick/slip: try, check, fall back.
         let cl = &self.s.clutch;
-        let cap_d = cl.cap_dynamic(&p.clutch, st0.w1 - st0.w2);
         let cap_s = cl.cap_static(&p.clutch);
         let mut mode = cl.trial_mode(&p.clutch, st0.w1 - st0.w2);
         let locking = cl.mode != ClutchMode::Locked && st0.w1 != st0.w2;
-        let slip_link = |dir: i8| Link { locked: false, t_c: dir as f64 * cap_d, ratio, cone };
+        // the dynamic capacity (mu with the slip speed) only for a slipping substep
+        let slip_link = |dir: i8| Link { locked: false, t_c: dir as f64 * cl.cap_dynamic(&p.clutch, st0.w1 - st0.w2), ratio, cone };
         let step = Substep { start: st0, loads, h };
         let mut sol: Solution = match mode {
             ClutchMode::Open => driveline::solve(&seg, &d, &step, &Link { locked: false, t_c: 0.0, ratio, cone }),
@@ -480,10 +481,18 @@ impl DhtPlant {
         self.y.t_eng = loads.t1 + sol.tf1;
         self.y.t_isg = t_isg;
         self.y.t_tm = t_tm;
-        let m = self.measure(self.y.t_eng);
-        self.s.meas_out = self.s.meas_line.push(m);
+        // With a measurement latency every substep's measurement enters the
+        // line; without one it is taken only when frames go out.
+        let latency = !self.s.meas_line.is_passthrough();
+        if latency {
+            let m = self.measure(self.y.t_eng);
+            self.s.meas_out = self.s.meas_line.push(m);
+        }
         if p.bus.t_frame > 0.0 {
             if let Some(t_f) = self.s.frames.due(&p.bus, t + h, p.h_int) {
+                if !latency {
+                    self.s.meas_out = self.measure(self.y.t_eng);
+                }
                 self.send_frames(t_f, p.bus.t_frame, log);
             }
         }
@@ -535,6 +544,10 @@ impl DhtPlant {
     /// the measurement leaving the latency line.
     fn update_measurements(&mut self, t_end: f64, h: f64, log: &mut dyn EventLog) {
         if self.p.bus.t_frame == 0.0 {
+            if self.s.meas_line.is_passthrough() {
+                // the state is still that of the last substep's end
+                self.s.meas_out = self.measure(self.y.t_eng);
+            }
             self.send_frames(t_end, h, log);
         }
         self.y.meas = self.s.frames.view;
