@@ -238,6 +238,20 @@ struct PlantState {
     t_brake: f64,
 }
 
+/// Switches of the parameters that every substep of a communication step
+/// asks, decided once per step (parameters change only between steps).
+#[derive(Debug, Clone, Copy)]
+struct StepPlan {
+    /// The brake acts at once (no dead time, lag or rate limit).
+    brake_instant: bool,
+}
+
+impl StepPlan {
+    fn of(p: &PlantParams) -> Self {
+        StepPlan { brake_instant: p.brake.is_instant() }
+    }
+}
+
 /// The plant model.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct DhtPlant {
@@ -352,13 +366,19 @@ impl DhtPlant {
 
     /// The inputs as they reach the ECU/MCUs/TCU in the substep from `t`:
     /// through the bus latency line, into the actuators' dead times.
-    fn delayed_inputs(&mut self, t: f64) -> PlantInputs {
+    /// `prev`: what reached them in the previous substep of this
+    /// communication step; the dead times already end with those values
+    /// (pushing a value equal to the last one is no change).
+    fn delayed_inputs(&mut self, t: f64, plan: &StepPlan, prev: Option<&PlantInputs>) -> PlantInputs {
         let ud = self.s.cmd_line.push(self.s.u);
+        if prev == Some(&ud) {
+            return ud;
+        }
         self.s.engine.req.push(t, ud.t_eng_req);
         self.s.clutch.cmd.push(t, ud.p_clutch_cmd);
         self.s.isg.req.push(t, ud.t_isg_req);
         self.s.tm.req.push(t, ud.t_tm_req);
-        if !self.p.brake.is_instant() {
+        if !plan.brake_instant {
             self.s.brake.req.push(t, ud.t_brake_req);
         }
         ud
@@ -406,13 +426,15 @@ impl DhtPlant {
         }
     }
 
-    /// One internal substep from `t` of length `h`.
-    fn substep(&mut self, t: f64, h: f64, log: &mut dyn EventLog) {
-        let u = self.delayed_inputs(t);
+    /// One internal substep from `t` of length `h`; `prev`: the inputs as
+    /// they reached the actuators in the previous substep of this
+    /// communication step. Returns the inputs as they reached them now.
+    fn substep(&mut self, t: f64, h: f64, plan: &StepPlan, prev: Option<&PlantInputs>, log: &mut dyn EventLog) -> PlantInputs {
+        let u = self.delayed_inputs(t, plan, prev);
         self.sync_update(t, h, u.sync_cmd, log);
         let p = &self.p;
         let seg = self.seg;
-        let d = p.driveline;
+        let d = &p.driveline;
         let st0 = self.s.drive;
 
         // Actuators (values frozen over the substep).
@@ -420,7 +442,7 @@ impl DhtPlant {
         let t_isg = self.s.isg.update(&p.isg, t, d.i1 * st0.w2, h, p.fault_isg_derate);
         let t_tm = self.s.tm.update(&p.tm, t, d.i2 * st0.w3, h, 1.0);
         self.s.clutch.update_pressure(&p.clutch, t, h);
-        let t_brake = if p.brake.is_instant() { u.t_brake_req } else { self.s.brake.update(&p.brake, t, h) };
+        let t_brake = if plan.brake_instant { u.t_brake_req } else { self.s.brake.update(&p.brake, t, h) };
         Self::log_faults(p, &mut self.s, t, &u, d.i1 * st0.w2, log);
         let c_roll = p.vehicle.rolling_torque();
         let loads = Loads { t1: el.t_src, c1: el.c_fric, t2: d.i1 * t_isg, t3: d.i2 * t_tm, t4: -p.vehicle.aero_torque(st0.w4), c4: t_brake + c_roll };
@@ -436,11 +458,11 @@ impl DhtPlant {
         let slip_link = |dir: i8| Link { locked: false, t_c: dir as f64 * cl.cap_dynamic(&p.clutch, st0.w1 - st0.w2), ratio, cone };
         let step = Substep { start: st0, loads, h };
         let mut sol: Solution = match mode {
-            ClutchMode::Open => driveline::solve(&seg, &d, &step, &Link { locked: false, t_c: 0.0, ratio, cone }),
-            ClutchMode::Slip(dir) => driveline::solve(&seg, &d, &step, &slip_link(dir)),
+            ClutchMode::Open => driveline::solve(&seg, d, &step, &Link { locked: false, t_c: 0.0, ratio, cone }),
+            ClutchMode::Slip(dir) => driveline::solve(&seg, d, &step, &slip_link(dir)),
             ClutchMode::Locked => {
                 let lock = Link { locked: true, t_c: 0.0, ratio, cone };
-                let s = driveline::solve(&seg, &d, &step, &lock);
+                let s = driveline::solve(&seg, d, &step, &lock);
                 if s.t_c.abs() <= cap_s {
                     if locking {
                         // the slip was below the lock threshold at the start:
@@ -448,14 +470,14 @@ impl DhtPlant {
                         // locked substep solved from the merged speeds
                         let mut merged = st0;
                         self.s.energy.e_merge += clutch::merge_speeds(&seg, ratio, &mut merged);
-                        driveline::solve(&seg, &d, &Substep { start: merged, ..step }, &lock)
+                        driveline::solve(&seg, d, &Substep { start: merged, ..step }, &lock)
                     } else {
                         s
                     }
                 } else {
                     let dir = if s.t_c > 0.0 { 1 } else { -1 };
                     mode = ClutchMode::Slip(dir);
-                    driveline::solve(&seg, &d, &step, &slip_link(dir))
+                    driveline::solve(&seg, d, &step, &slip_link(dir))
                 }
             }
         };
@@ -496,6 +518,7 @@ impl DhtPlant {
                 self.send_frames(t_f, p.bus.t_frame, log);
             }
         }
+        u
     }
 
     /// Every ECU sends its frame at `t_f` [s], `dt` [s] after the previous
@@ -668,11 +691,13 @@ impl FmuModel for DhtPlant {
             rem = 0.0;
         }
         let n = n_full as u64;
+        let plan = StepPlan::of(&self.p);
+        let mut reached = None;
         for k in 0..n {
-            self.substep(t + k as f64 * h_int, h_int, log);
+            reached = Some(self.substep(t + k as f64 * h_int, h_int, &plan, reached.as_ref(), log));
         }
         if rem > 0.0 {
-            self.substep(t + n as f64 * h_int, rem, log);
+            self.substep(t + n as f64 * h_int, rem, &plan, reached.as_ref(), log);
         }
         self.update_outputs(w4_prev, h);
         self.update_measurements(t + h, h, log);
