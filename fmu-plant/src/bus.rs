@@ -179,14 +179,24 @@ impl SplitMix64 {
         SplitMix64 { state: (seed as u32 as u64) ^ ((stream as u64) << 32) }
     }
 
+    /// Golden-ratio increment of the state per draw.
+    const GAMMA: u64 = 0x9E37_79B9_7F4A_7C15;
+
     /// The next 64 random bits.
     #[inline]
     pub fn next_u64(&mut self) -> u64 {
-        self.state = self.state.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        self.state = self.state.wrapping_add(Self::GAMMA);
         let mut z = self.state;
         z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
         z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
         z ^ (z >> 31)
+    }
+
+    /// Advance the stream past `n` draws without computing them (the
+    /// state after `n` calls of [`next_u64`](Self::next_u64)).
+    #[inline]
+    pub fn skip(&mut self, n: u64) {
+        self.state = self.state.wrapping_add(n.wrapping_mul(Self::GAMMA));
     }
 
     /// Uniform in [0, 1), 53 random bits.
@@ -409,8 +419,14 @@ impl Frames {
         self.sent += 1;
         let counter = (self.sent % ALIVE_MOD) as i32;
         let dropout = p.fault_meas_dropout_t >= 0.0 && t_f + T_EPS >= p.fault_meas_dropout_t;
+        // no random loss: the stream moves past the draws uncomputed (a
+        // uniform in [0, 1) is never below 0)
+        let random_loss = p.frame_loss_p > 0.0;
+        if !random_loss {
+            self.rng.skip(N_ECU as u64);
+        }
         for ecu in Ecu::ALL {
-            let lost = self.rng.uniform() < p.frame_loss_p;
+            let lost = random_loss && self.rng.uniform() < p.frame_loss_p;
             if !(lost || dropout) {
                 self.view.take_frame(ecu, &m);
                 self.alive[ecu as usize] = counter;
@@ -468,6 +484,12 @@ mod tests {
         let mean = (0..n).map(|_| g.uniform()).sum::<f64>() / n as f64;
         assert!((mean - 0.5).abs() < 3.0 * (1.0 / 12.0f64 / n as f64).sqrt() * 1.5, "{mean}");
         assert_ne!(SplitMix64::new(7, 1).next_u64(), SplitMix64::new(8, 1).next_u64());
+        let (mut drawn, mut skipped) = (SplitMix64::new(7, 1), SplitMix64::new(7, 1));
+        for _ in 0..5 {
+            drawn.next_u64();
+        }
+        skipped.skip(5);
+        assert_eq!(drawn, skipped);
         assert_ne!(SplitMix64::new(7, 1).next_u64(), SplitMix64::new(7, 2).next_u64());
     }
 

@@ -457,30 +457,26 @@ impl DhtPlant {
         // the dynamic capacity (mu with the slip speed) only for a slipping substep
         let slip_link = |dir: i8| Link { locked: false, t_c: dir as f64 * cl.cap_dynamic(&p.clutch, st0.w1 - st0.w2), ratio, cone };
         let step = Substep { start: st0, loads, h };
+        let lock = Link { locked: true, t_c: 0.0, ratio, cone };
         let mut sol: Solution = match mode {
             ClutchMode::Open => driveline::solve(&seg, d, &step, &Link { locked: false, t_c: 0.0, ratio, cone }),
             ClutchMode::Slip(dir) => driveline::solve(&seg, d, &step, &slip_link(dir)),
-            ClutchMode::Locked => {
-                let lock = Link { locked: true, t_c: 0.0, ratio, cone };
-                let s = driveline::solve(&seg, d, &step, &lock);
-                if s.t_c.abs() <= cap_s {
-                    if locking {
-                        // the slip was below the lock threshold at the start:
-                        // merged at constant momentum (booked), then the
-                        // locked substep solved from the merged speeds
-                        let mut merged = st0;
-                        self.s.energy.e_merge += clutch::merge_speeds(&seg, ratio, &mut merged);
-                        driveline::solve(&seg, d, &Substep { start: merged, ..step }, &lock)
-                    } else {
-                        s
-                    }
-                } else {
-                    let dir = if s.t_c > 0.0 { 1 } else { -1 };
-                    mode = ClutchMode::Slip(dir);
-                    driveline::solve(&seg, d, &step, &slip_link(dir))
-                }
-            }
+            ClutchMode::Locked => driveline::solve(&seg, d, &step, &lock),
         };
+        if mode == ClutchMode::Locked {
+            if sol.t_c.abs() > cap_s {
+                let dir = if sol.t_c > 0.0 { 1 } else { -1 };
+                mode = ClutchMode::Slip(dir);
+                sol = driveline::solve(&seg, d, &step, &slip_link(dir));
+            } else if locking {
+                // the slip was below the lock threshold at the start:
+                // merged at constant momentum (booked), then the locked
+                // substep solved from the merged speeds
+                let mut merged = st0;
+                self.s.energy.e_merge += clutch::merge_speeds(&seg, ratio, &mut merged);
+                sol = driveline::solve(&seg, d, &Substep { start: merged, ..step }, &lock);
+            }
+        }
 
         let brake_share = self.s.energy.book(&loads, &sol, t_brake, !matches!(mode, ClutchMode::Locked), h);
         let [w1m, _, _, w4m] = sol.wm;
