@@ -78,7 +78,8 @@ impl EngineParams {
         let mut c = self.t_fric0 + self.c_fric * wa;
         let excess = self.t_breakaway - self.t_fric0;
         if excess > 0.0 && wa < BREAKAWAY_DECAY_LENGTHS * self.w_breakaway {
-            c += excess * (-wa / self.w_breakaway).exp();
+            // at standstill exp(-0) = 1 exactly: the whole excess
+            c += if wa == 0.0 { excess } else { excess * (-wa / self.w_breakaway).exp() };
         }
         c
     }

@@ -179,6 +179,7 @@ impl SyncState {
 
     /// Advance the phases at the start of a substep of length `h` [s] for
     /// what S0 sees then (`at`).
+    #[inline]
     pub fn begin_substep(&mut self, p: &SyncParams, at: &SyncInputs, h: f64) -> SyncAction {
         let SyncInputs { cmd, w_in, w_out, t_through } = *at;
         let cmd = if p.ratio(cmd).is_some() { cmd } else { 0 };
