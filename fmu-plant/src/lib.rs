@@ -236,6 +236,11 @@ struct PlantState {
     t_sync: f64,
     /// Brake torque applied in the last substep (magnitude) [N.m].
     t_brake: f64,
+    /// The inputs as they reached the actuators in the previous substep of
+    /// the current communication step (None at a step's start; a shortcut
+    /// within one step, not part of the state).
+    #[serde(skip)]
+    reached: Option<PlantInputs>,
 }
 
 /// Switches of the parameters that every substep of a communication step
@@ -366,14 +371,15 @@ impl DhtPlant {
 
     /// The inputs as they reach the ECU/MCUs/TCU in the substep from `t`:
     /// through the bus latency line, into the actuators' dead times.
-    /// `prev`: what reached them in the previous substep of this
-    /// communication step; the dead times already end with those values
-    /// (pushing a value equal to the last one is no change).
-    fn delayed_inputs(&mut self, t: f64, plan: &StepPlan, prev: Option<&PlantInputs>) -> PlantInputs {
+    /// When the same values reached them in the previous substep of this
+    /// communication step, the dead times already end with them (pushing a
+    /// value equal to the last one is no change).
+    fn delayed_inputs(&mut self, t: f64, plan: &StepPlan) -> PlantInputs {
         let ud = self.s.cmd_line.push(self.s.u);
-        if prev == Some(&ud) {
+        if self.s.reached == Some(ud) {
             return ud;
         }
+        self.s.reached = Some(ud);
         self.s.engine.req.push(t, ud.t_eng_req);
         self.s.clutch.cmd.push(t, ud.p_clutch_cmd);
         self.s.isg.req.push(t, ud.t_isg_req);
@@ -426,11 +432,9 @@ impl DhtPlant {
         }
     }
 
-    /// One internal substep from `t` of length `h`; `prev`: the inputs as
-    /// they reached the actuators in the previous substep of this
-    /// communication step. Returns the inputs as they reached them now.
-    fn substep(&mut self, t: f64, h: f64, plan: &StepPlan, prev: Option<&PlantInputs>, log: &mut dyn EventLog) -> PlantInputs {
-        let u = self.delayed_inputs(t, plan, prev);
+    /// One internal substep from `t` of length `h`.
+    fn substep(&mut self, t: f64, h: f64, plan: &StepPlan, log: &mut dyn EventLog) {
+        let u = self.delayed_inputs(t, plan);
         self.sync_update(t, h, u.sync_cmd, log);
         let p = &self.p;
         let seg = self.seg;
@@ -514,7 +518,6 @@ impl DhtPlant {
                 self.send_frames(t_f, p.bus.t_frame, log);
             }
         }
-        u
     }
 
     /// Every ECU sends its frame at `t_f` [s], `dt` [s] after the previous
@@ -688,12 +691,12 @@ impl FmuModel for DhtPlant {
         }
         let n = n_full as u64;
         let plan = StepPlan::of(&self.p);
-        let mut reached = None;
+        self.s.reached = None;
         for k in 0..n {
-            reached = Some(self.substep(t + k as f64 * h_int, h_int, &plan, reached.as_ref(), log));
+            self.substep(t + k as f64 * h_int, h_int, &plan, log);
         }
         if rem > 0.0 {
-            self.substep(t + n as f64 * h_int, rem, &plan, reached.as_ref(), log);
+            self.substep(t + n as f64 * h_int, rem, &plan, log);
         }
         self.update_outputs(w4_prev, h);
         self.update_measurements(t + h, h, log);
