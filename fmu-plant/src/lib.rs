@@ -457,17 +457,16 @@ impl DhtPlant {
         let cl = &self.s.clutch;
         let cap_s = cl.cap_static(&p.clutch);
         let mut mode = cl.trial_mode(&p.clutch, st0.w1 - st0.w2);
-        let locking = cl.mode != ClutchMode::Locked && st0.w1 != st0.w2;
+        let locking = !matches!(cl.mode, ClutchMode::Locked) && st0.w1 != st0.w2;
         // the dynamic capacity (mu with the slip speed) only for a slipping substep
         let slip_link = |dir: i8| Link { locked: false, t_c: dir as f64 * cl.cap_dynamic(&p.clutch, st0.w1 - st0.w2), ratio, cone };
         let step = Substep { start: st0, loads, h };
-        let lock = Link { locked: true, t_c: 0.0, ratio, cone };
         let mut sol: Solution = match mode {
             ClutchMode::Open => driveline::solve(&seg, d, &step, &Link { locked: false, t_c: 0.0, ratio, cone }),
             ClutchMode::Slip(dir) => driveline::solve(&seg, d, &step, &slip_link(dir)),
-            ClutchMode::Locked => driveline::solve(&seg, d, &step, &lock),
+            ClutchMode::Locked => driveline::solve(&seg, d, &step, &Link { locked: true, t_c: 0.0, ratio, cone }),
         };
-        if mode == ClutchMode::Locked {
+        if matches!(mode, ClutchMode::Locked) {
             if sol.t_c.abs() > cap_s {
                 let dir = if sol.t_c > 0.0 { 1 } else { -1 };
                 mode = ClutchMode::Slip(dir);
@@ -478,7 +477,7 @@ impl DhtPlant {
                 // substep solved from the merged speeds
                 let mut merged = st0;
                 self.s.energy.e_merge += clutch::merge_speeds(&seg, ratio, &mut merged);
-                sol = driveline::solve(&seg, d, &Substep { start: merged, ..step }, &lock);
+                sol = driveline::solve(&seg, d, &Substep { start: merged, ..step }, &Link { locked: true, t_c: 0.0, ratio, cone });
             }
         }
 
