@@ -249,11 +249,15 @@ struct PlantState {
 struct StepPlan {
     /// The brake acts at once (no dead time, lag or rate limit).
     brake_instant: bool,
+    /// A fault of the ISG or the clutch is set (it may have to be logged).
+    faults: bool,
+    /// The frames follow their own bus cycle (`t_can_frame` > 0).
+    frames_timed: bool,
 }
 
 impl StepPlan {
     fn of(p: &PlantParams) -> Self {
-        StepPlan { brake_instant: p.brake.is_instant() }
+        StepPlan { brake_instant: p.brake.is_instant(), faults: p.fault_isg_derate < 1.0 || p.clutch.fault_stuck_open, frames_timed: p.bus.t_frame > 0.0 }
     }
 }
 
@@ -447,7 +451,9 @@ impl DhtPlant {
         let t_tm = self.s.tm.update(&p.tm, t, d.i2 * st0.w3, h, 1.0);
         self.s.clutch.update_pressure(&p.clutch, t, h);
         let t_brake = if plan.brake_instant { u.t_brake_req } else { self.s.brake.update(&p.brake, t, h) };
-        Self::log_faults(p, &mut self.s, t, &u, d.i1 * st0.w2, log);
+        if plan.faults {
+            Self::log_faults(p, &mut self.s, t, &u, d.i1 * st0.w2, log);
+        }
         let c_roll = p.vehicle.rolling_torque();
         let loads = Loads { t1: el.t_src, c1: el.c_fric, t2: d.i1 * t_isg, t3: d.i2 * t_tm, t4: -p.vehicle.aero_torque(st0.w4), c4: t_brake + c_roll };
         let ratio = self.s.sync.coupled_ratio(&p.sync);
@@ -509,7 +515,7 @@ impl DhtPlant {
             let m = self.measure(self.y.t_eng);
             self.s.meas_out = self.s.meas_line.push(m);
         }
-        if p.bus.t_frame > 0.0 {
+        if plan.frames_timed {
             if let Some(t_f) = self.s.frames.due(&p.bus, t + h, p.h_int) {
                 if !latency {
                     self.s.meas_out = self.measure(self.y.t_eng);
