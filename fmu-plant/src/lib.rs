@@ -224,7 +224,8 @@ struct PlantState {
     cmd_line: DelayLine<PlantInputs>,
     /// Measurement latency line (values as they reach the HCU).
     meas_line: DelayLine<Measured>,
-    /// Measurement leaving the line at the last substep.
+    /// Measurement leaving the line at the last substep (without a
+    /// latency: the one taken for the last frames sent).
     meas_out: Measured,
     /// The measurement frames and what the HCU received of them.
     frames: Frames,
@@ -235,6 +236,29 @@ struct PlantState {
     t_sync: f64,
     /// Brake torque applied in the last substep (magnitude) [N.m].
     t_brake: f64,
+    /// The inputs as they reached the actuators in the previous substep of
+    /// the current communication step (None at a step's start; a shortcut
+    /// within one step, not part of the state).
+    #[serde(skip)]
+    reached: Option<PlantInputs>,
+}
+
+/// Switches of the parameters that every substep of a communication step
+/// asks, decided once per step (parameters change only between steps).
+#[derive(Debug, Clone, Copy)]
+struct StepPlan {
+    /// The brake acts at once (no dead time, lag or rate limit).
+    brake_instant: bool,
+    /// A fault of the ISG or the clutch is set (it may have to be logged).
+    faults: bool,
+    /// The frames follow their own bus cycle (`t_can_frame` > 0).
+    frames_timed: bool,
+}
+
+impl StepPlan {
+    fn of(p: &PlantParams) -> Self {
+        StepPlan { brake_instant: p.brake.is_instant(), faults: p.fault_isg_derate < 1.0 || p.clutch.fault_stuck_open, frames_timed: p.bus.t_frame > 0.0 }
+    }
 }
 
 /// The plant model.
@@ -351,13 +375,20 @@ impl DhtPlant {
 
     /// The inputs as they reach the ECU/MCUs/TCU in the substep from `t`:
     /// through the bus latency line, into the actuators' dead times.
-    fn delayed_inputs(&mut self, t: f64) -> PlantInputs {
+    /// When the same values reached them in the previous substep of this
+    /// communication step, the dead times already end with them (pushing a
+    /// value equal to the last one is no change).
+    fn delayed_inputs(&mut self, t: f64, plan: &StepPlan) -> PlantInputs {
         let ud = self.s.cmd_line.push(self.s.u);
+        if self.s.reached == Some(ud) {
+            return ud;
+        }
+        self.s.reached = Some(ud);
         self.s.engine.req.push(t, ud.t_eng_req);
         self.s.clutch.cmd.push(t, ud.p_clutch_cmd);
         self.s.isg.req.push(t, ud.t_isg_req);
         self.s.tm.req.push(t, ud.t_tm_req);
-        if !self.p.brake.is_instant() {
+        if !plan.brake_instant {
             self.s.brake.req.push(t, ud.t_brake_req);
         }
         ud
@@ -406,12 +437,12 @@ impl DhtPlant {
     }
 
     /// One internal substep from `t` of length `h`.
-    fn substep(&mut self, t: f64, h: f64, log: &mut dyn EventLog) {
-        let u = self.delayed_inputs(t);
+    fn substep(&mut self, t: f64, h: f64, plan: &StepPlan, log: &mut dyn EventLog) {
+        let u = self.delayed_inputs(t, plan);
         self.sync_update(t, h, u.sync_cmd, log);
         let p = &self.p;
         let seg = self.seg;
-        let d = p.driveline;
+        let d = &p.driveline;
         let st0 = self.s.drive;
 
         // Actuators (values frozen over the substep).
@@ -419,8 +450,10 @@ impl DhtPlant {
         let t_isg = self.s.isg.update(&p.isg, t, d.i1 * st0.w2, h, p.fault_isg_derate);
         let t_tm = self.s.tm.update(&p.tm, t, d.i2 * st0.w3, h, 1.0);
         self.s.clutch.update_pressure(&p.clutch, t, h);
-        let t_brake = if p.brake.is_instant() { u.t_brake_req } else { self.s.brake.update(&p.brake, t, h) };
-        Self::log_faults(p, &mut self.s, t, &u, d.i1 * st0.w2, log);
+        let t_brake = if plan.brake_instant { u.t_brake_req } else { self.s.brake.update(&p.brake, t, h) };
+        if plan.faults {
+            Self::log_faults(p, &mut self.s, t, &u, d.i1 * st0.w2, log);
+        }
         let c_roll = p.vehicle.rolling_torque();
         let loads = Loads { t1: el.t_src, c1: el.c_fric, t2: d.i1 * t_isg, t3: d.i2 * t_tm, t4: -p.vehicle.aero_torque(st0.w4), c4: t_brake + c_roll };
         let ratio = self.s.sync.coupled_ratio(&p.sync);
@@ -428,36 +461,31 @@ impl DhtPlant {
 
         // Clutch stick/slip: try, check, fall back.
         let cl = &self.s.clutch;
-        let cap_d = cl.cap_dynamic(&p.clutch, st0.w1 - st0.w2);
         let cap_s = cl.cap_static(&p.clutch);
         let mut mode = cl.trial_mode(&p.clutch, st0.w1 - st0.w2);
-        let locking = cl.mode != ClutchMode::Locked && st0.w1 != st0.w2;
-        let slip_link = |dir: i8| Link { locked: false, t_c: dir as f64 * cap_d, ratio, cone };
+        let locking = !matches!(cl.mode, ClutchMode::Locked) && st0.w1 != st0.w2;
+        // the dynamic capacity (mu with the slip speed) only for a slipping substep
+        let slip_link = |dir: i8| Link { locked: false, t_c: dir as f64 * cl.cap_dynamic(&p.clutch, st0.w1 - st0.w2), ratio, cone };
         let step = Substep { start: st0, loads, h };
         let mut sol: Solution = match mode {
-            ClutchMode::Open => driveline::solve(&seg, &d, &step, &Link { locked: false, t_c: 0.0, ratio, cone }),
-            ClutchMode::Slip(dir) => driveline::solve(&seg, &d, &step, &slip_link(dir)),
-            ClutchMode::Locked => {
-                let lock = Link { locked: true, t_c: 0.0, ratio, cone };
-                let s = driveline::solve(&seg, &d, &step, &lock);
-                if s.t_c.abs() <= cap_s {
-                    if locking {
-                        // the slip was below the lock threshold at the start:
-                        // merged at constant momentum (booked), then the
-                        // locked substep solved from the merged speeds
-                        let mut merged = st0;
-                        self.s.energy.e_merge += clutch::merge_speeds(&seg, ratio, &mut merged);
-                        driveline::solve(&seg, &d, &Substep { start: merged, ..step }, &lock)
-                    } else {
-                        s
-                    }
-                } else {
-                    let dir = if s.t_c > 0.0 { 1 } else { -1 };
-                    mode = ClutchMode::Slip(dir);
-                    driveline::solve(&seg, &d, &step, &slip_link(dir))
-                }
-            }
+            ClutchMode::Open => driveline::solve(&seg, d, &step, &Link { locked: false, t_c: 0.0, ratio, cone }),
+            ClutchMode::Slip(dir) => driveline::solve(&seg, d, &step, &slip_link(dir)),
+            ClutchMode::Locked => driveline::solve(&seg, d, &step, &Link { locked: true, t_c: 0.0, ratio, cone }),
         };
+        if matches!(mode, ClutchMode::Locked) {
+            if sol.t_c.abs() > cap_s {
+                let dir = if sol.t_c > 0.0 { 1 } else { -1 };
+                mode = ClutchMode::Slip(dir);
+                sol = driveline::solve(&seg, d, &step, &slip_link(dir));
+            } else if locking {
+                // the slip was below the lock threshold at the start:
+                // merged at constant momentum (booked), then the locked
+                // substep solved from the merged speeds
+                let mut merged = st0;
+                self.s.energy.e_merge += clutch::merge_speeds(&seg, ratio, &mut merged);
+                sol = driveline::solve(&seg, d, &Substep { start: merged, ..step }, &Link { locked: true, t_c: 0.0, ratio, cone });
+            }
+        }
 
         let brake_share = self.s.energy.book(&loads, &sol, t_brake, !matches!(mode, ClutchMode::Locked), h);
         let [w1m, _, _, w4m] = sol.wm;
@@ -480,10 +508,18 @@ impl DhtPlant {
         self.y.t_eng = loads.t1 + sol.tf1;
         self.y.t_isg = t_isg;
         self.y.t_tm = t_tm;
-        let m = self.measure(self.y.t_eng);
-        self.s.meas_out = self.s.meas_line.push(m);
-        if p.bus.t_frame > 0.0 {
+        // With a measurement latency every substep's measurement enters the
+        // line; without one it is taken only when frames go out.
+        let latency = !self.s.meas_line.is_passthrough();
+        if latency {
+            let m = self.measure(self.y.t_eng);
+            self.s.meas_out = self.s.meas_line.push(m);
+        }
+        if plan.frames_timed {
             if let Some(t_f) = self.s.frames.due(&p.bus, t + h, p.h_int) {
+                if !latency {
+                    self.s.meas_out = self.measure(self.y.t_eng);
+                }
                 self.send_frames(t_f, p.bus.t_frame, log);
             }
         }
@@ -535,6 +571,10 @@ impl DhtPlant {
     /// the measurement leaving the latency line.
     fn update_measurements(&mut self, t_end: f64, h: f64, log: &mut dyn EventLog) {
         if self.p.bus.t_frame == 0.0 {
+            if self.s.meas_line.is_passthrough() {
+                // the state is still that of the last substep's end
+                self.s.meas_out = self.measure(self.y.t_eng);
+            }
             self.send_frames(t_end, h, log);
         }
         self.y.meas = self.s.frames.view;
@@ -655,11 +695,13 @@ impl FmuModel for DhtPlant {
             rem = 0.0;
         }
         let n = n_full as u64;
+        let plan = StepPlan::of(&self.p);
+        self.s.reached = None;
         for k in 0..n {
-            self.substep(t + k as f64 * h_int, h_int, log);
+            self.substep(t + k as f64 * h_int, h_int, &plan, log);
         }
         if rem > 0.0 {
-            self.substep(t + n as f64 * h_int, rem, log);
+            self.substep(t + n as f64 * h_int, rem, &plan, log);
         }
         self.update_outputs(w4_prev, h);
         self.update_measurements(t + h, h, log);
