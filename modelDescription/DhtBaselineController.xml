@@ -168,7 +168,7 @@
   <ModelVariables>
     <!-- 1 -->
     <ScalarVariable name="v_target" valueReference="1" description="cycle target speed (from the master)" causality="input" variability="continuous">
-      <Real declaredType="Velocity" unit="m/s" start="0.0"/>
+      <Real declaredType="Velocity" unit="m/s" min="0.0" max="69.44444444444444" start="0.0"/>
     </ScalarVariable>
     <!-- 2 -->
     <ScalarVariable name="v_veh_meas" valueReference="2" description="measured vehicle speed (plant v_veh_meas)" causality="input" variability="continuous">

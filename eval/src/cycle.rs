@@ -36,8 +36,9 @@ pub const WLTC_VALUES_SHA256: &str = "17e58f0639f3ae03d597a25317cce21bfbbd70dc82
 pub const WLTC_PHASES: [(&str, (usize, usize)); 4] = [("low", (0, 589)), ("medium", (590, 1022)), ("high", (1023, 1477)), ("extra-high", (1478, 1800))];
 /// km/h -> m/s, as a factor (speeds are multiplied by 1/3.6).
 pub const KMH: f64 = 1.0 / 3.6;
-/// Highest speed of a drivable trace [km/h].
-pub const MAX_SPEED_KMH: f64 = 250.0;
+/// Highest speed of a drivable trace [km/h] (the interface's, which the
+/// controllers' `v_target` input declares).
+pub const MAX_SPEED_KMH: f64 = dht_fmi::interface::V_TARGET_MAX_KMH;
 /// Largest acceleration or deceleration between two samples of a drivable
 /// trace [m/s^2] (about 1 g, more than any tyre transmits).
 pub const MAX_ACCEL_MS2: f64 = 10.0;

@@ -225,6 +225,15 @@ pub const fn with_initial_deps<M>(deps: InitialDeps, mut v: Variable<M>) -> Vari
     v
 }
 
+/// `v` (an input) with the range of values it can physically take
+/// (`min ..= max`): fmi2SetReal / fmi3SetFloat64 refuse a value outside it
+/// with a message, and modelDescription.xml declares it.
+pub const fn with_range<M>(min: f64, max: f64, mut v: Variable<M>) -> Variable<M> {
+    v.min = Some(min);
+    v.max = Some(max);
+    v
+}
+
 /// `v` typed with the Integer code type `t`: the variable's bounds become
 /// the type's (`t.min ..= t.max`), checked when it is set, and
 /// modelDescription.xml declares it with `declaredType` (TypeDefinitions

@@ -8,6 +8,10 @@ use crate::strategy::baseline::Baseline;
 use crate::strategy::coordinated::Coordinated;
 use dht_fmi::*;
 
+/// The fastest cycle target speed the controllers take [m/s]
+/// (`interface::V_TARGET_MAX_KMH`, the drive-cycle readers' limit).
+const V_TARGET_MAX: f64 = interface::V_TARGET_MAX_KMH / 3.6;
+
 pub type CoordinatedController = Controller<Coordinated>;
 pub type BaselineController = Controller<Baseline>;
 
@@ -35,7 +39,8 @@ macro_rules! rf {
 macro_rules! controller_vars {
     ($($extra:expr),* $(,)?) => {
         &[
-            real_input("v_target", 1, "m/s", "cycle target speed (from the master)", |m| m.u.v_target, |m, v| m.u.v_target = v),
+            // a target the driver model can follow: 0 to the drive-cycle readers' limit
+            with_range(0.0, V_TARGET_MAX, real_input("v_target", 1, "m/s", "cycle target speed (from the master)", |m| m.u.v_target, |m, v| m.u.v_target = v)),
             real_input("v_veh_meas", 2, "m/s", "measured vehicle speed (plant v_veh_meas)", |m| m.u.bus.v_veh, |m, v| m.u.bus.v_veh = v),
             real_input("a_veh_meas", 3, "m/s2", "measured vehicle acceleration (plant a_veh_meas)", |m| m.u.bus.a_veh, |m, v| m.u.bus.a_veh = v),
             real_input("w_eng_meas", 4, "rad/s", "measured engine / clutch driving side speed", |m| m.u.bus.w_eng, |m, v| m.u.bus.w_eng = v),

@@ -163,7 +163,7 @@
 
   <ModelVariables>
     <Float64 name="time" valueReference="0" description="simulation time" causality="independent" variability="continuous" declaredType="Time" unit="s"/>
-    <Float64 name="v_target" valueReference="1" description="cycle target speed (from the master)" causality="input" variability="continuous" declaredType="Velocity" unit="m/s" start="0.0"/>
+    <Float64 name="v_target" valueReference="1" description="cycle target speed (from the master)" causality="input" variability="continuous" declaredType="Velocity" unit="m/s" min="0.0" max="69.44444444444444" start="0.0"/>
     <Float64 name="v_veh_meas" valueReference="2" description="measured vehicle speed (plant v_veh_meas)" causality="input" variability="continuous" declaredType="Velocity" unit="m/s" start="0.0"/>
     <Float64 name="a_veh_meas" valueReference="3" description="measured vehicle acceleration (plant a_veh_meas)" causality="input" variability="continuous" declaredType="Acceleration" unit="m/s2" start="0.0"/>
     <Float64 name="w_eng_meas" valueReference="4" description="measured engine / clutch driving side speed" causality="input" variability="continuous" declaredType="AngularVelocity" unit="rad/s" start="0.0"/>

@@ -35,12 +35,12 @@
 //! set. Its seed is drawn from the FMU's name and "fmi3" (a stream of its
 //! own).
 //!
-//! Known finding (not fixed here): long campaigns make both controllers
-//! panic inside a step (fmi2Fatal / fmi3Fatal, "min > max, or either was
-//! NaN") after an input was set to a finite extreme such as -1.8e308, e.g.
-//! `DHT_RANDOM_CALLS=300000 DHT_RANDOM_SEED=12345` for
-//! random_calls_coordinated_controller; the inputs have no bounds and the
-//! controllers' state overflows to NaN.
+//! A finding of a long campaign (`DHT_RANDOM_CALLS=300000
+//! DHT_RANDOM_SEED=12345`, random_calls_coordinated_controller): a finite
+//! extreme target speed (v_target = -1.8e308) overflowed the controllers'
+//! driver model into NaN and panicked inside the step (fmi2Fatal); v_target
+//! is now declared 0 .. 250 km/h and refused outside it
+//! (tests/controller_inputs.rs), and that campaign passes.
 //!
 //! CI runs 10,000 calls per FMU with a fixed seed. A long campaign:
 //!
