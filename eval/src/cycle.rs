@@ -33,7 +33,8 @@ pub const WLTC_NAME: &str = "WLTC class 3b";
 /// SHA-256 of the samples ([`Cycle::values_sha256`]) of data/wltc_class3b.csv.
 pub const WLTC_VALUES_SHA256: &str = "17e58f0639f3ae03d597a25317cce21bfbbd70dc82450c29f961db716970d118";
 /// Phases of WLTC class 3b as inclusive sample-index (= second) ranges.
-pub const WLTC_PHASES: [(&str, (usize, usize)); 4] = [("low", (0, 589)), ("medium", (590, 1022)), ("high", (1023, 1477)), ("extra-high", (1478, 1800))];
+pub const WLTC_PHASES: [(&str, (usize, usize)); 4] =
+    [("low", (0, 589)), ("medium", (590, 1022)), ("high", (1023, 1477)), ("extra-high", (1478, 1800))];
 /// km/h -> m/s, as a factor (speeds are multiplied by 1/3.6).
 pub const KMH: f64 = 1.0 / 3.6;
 /// Highest speed of a drivable trace [km/h] (the interface's, which the
@@ -77,7 +78,14 @@ pub struct CycleRecord {
 
 impl Cycle {
     /// A trace of at least one sample, its speeds in m/s derived.
-    pub fn new(name: String, time_s: Vec<f64>, speed_kmh: Vec<f64>, source: String, phases: Vec<(String, (usize, usize))>, file_sha256: String) -> Cycle {
+    pub fn new(
+        name: String,
+        time_s: Vec<f64>,
+        speed_kmh: Vec<f64>,
+        source: String,
+        phases: Vec<(String, (usize, usize))>,
+        file_sha256: String,
+    ) -> Cycle {
         let speed_ms = speed_kmh.iter().map(|v| v * KMH).collect();
         Cycle { name, time_s, speed_kmh, source, speed_ms, phases, file_sha256 }
     }
@@ -264,7 +272,10 @@ fn csv_rows(text: &str) -> Result<Vec<Vec<String>>, String> {
                     S::EatCrnl => match c {
                         None => state = S::StartRecord,
                         Some('\n') | Some('\r') => {}
-                        Some(_) => return Err("new-line character seen in unquoted field - do you need to open the file with newline=''?".into()),
+                        Some(_) => return Err(
+                            "new-line character seen in unquoted field - do you need to open the file with newline=''?"
+                                .into(),
+                        ),
                     },
                     S::StartRecord => unreachable!("left above"),
                 }
@@ -285,7 +296,11 @@ fn csv_rows(text: &str) -> Result<Vec<Vec<String>>, String> {
 /// Python's `os.path.abspath`: joined to the current directory, `.` and
 /// `..` resolved by name (no symbolic link followed).
 fn abspath(path: &Path) -> PathBuf {
-    let joined = if path.is_absolute() { path.to_path_buf() } else { std::env::current_dir().map(|d| d.join(path)).unwrap_or_else(|_| path.to_path_buf()) };
+    let joined = if path.is_absolute() {
+        path.to_path_buf()
+    } else {
+        std::env::current_dir().map(|d| d.join(path)).unwrap_or_else(|_| path.to_path_buf())
+    };
     let mut out = PathBuf::new();
     for c in joined.components() {
         match c {
@@ -309,7 +324,8 @@ fn strerror(e: &std::io::Error) -> String {
 }
 
 fn parse_num(text: &str, line: usize, col: &str, path: &str) -> Result<f64, String> {
-    let v = parse_float(text).ok_or_else(|| format!("{path}, line {line}: column '{col}' is not a number: {}", str_repr(strip(text))))?;
+    let v = parse_float(text)
+        .ok_or_else(|| format!("{path}, line {line}: column '{col}' is not a number: {}", str_repr(strip(text))))?;
     if v.is_nan() {
         return Err(format!("{path}, line {line}: column '{col}' is NaN"));
     }
@@ -325,7 +341,11 @@ fn check_speed(v: f64, line: usize, path: &str) -> Result<(), String> {
         return Err(format!("{path}, line {line}: negative speed {} km/h", float_repr(v)));
     }
     if v > MAX_SPEED_KMH {
-        return Err(format!("{path}, line {line}: speed {} km/h is above {} km/h (not a drivable trace)", float_repr(v), general(MAX_SPEED_KMH, 6)));
+        return Err(format!(
+            "{path}, line {line}: speed {} km/h is above {} km/h (not a drivable trace)",
+            float_repr(v),
+            general(MAX_SPEED_KMH, 6)
+        ));
     }
     Ok(())
 }
@@ -336,7 +356,11 @@ fn check_speed(v: f64, line: usize, path: &str) -> Result<(), String> {
 fn check_step((t, v, line): (f64, f64, usize), (t0, v0, line0): (f64, f64, usize), path: &str) -> Result<(), String> {
     let r = float_repr;
     if t <= t0 {
-        return Err(format!("{path}, line {line}: time {} s does not increase (previous sample {} s on line {line0})", r(t), r(t0)));
+        return Err(format!(
+            "{path}, line {line}: time {} s does not increase (previous sample {} s on line {line0})",
+            r(t),
+            r(t0)
+        ));
     }
     let a = (v - v0) / 3.6 / (t - t0);
     if a.abs() > MAX_ACCEL_MS2 {
@@ -367,7 +391,11 @@ fn header_columns(row: &[String], line: usize, path: &str) -> Result<(usize, usi
     let missing: Vec<&str> = ["time_s", "speed_kmh"].into_iter().filter(|c| find(c).is_none()).collect();
     match (find("time_s"), find("speed_kmh")) {
         (Some(it), Some(iv)) => Ok((it, iv, header.len())),
-        _ => Err(format!("{path}, line {line}: header {} lacks column(s) {} (expected time_s,speed_kmh)", str_repr(&header.join(",")), missing.join(", "))),
+        _ => Err(format!(
+            "{path}, line {line}: header {} lacks column(s) {} (expected time_s,speed_kmh)",
+            str_repr(&header.join(",")),
+            missing.join(", ")
+        )),
     }
 }
 
@@ -432,11 +460,18 @@ pub fn check_wltc(c: &Cycle) -> Result<(), String> {
     if c.time_s.windows(2).any(off) || c.time_s[0] != 0.0 {
         // the first step off 1 s (the first step when the steps are fine but the start is not 0)
         let k = c.time_s.windows(2).position(off).unwrap_or(0);
-        return Err(format!("{where_}: WLTC class 3b is sampled at 1 Hz from t = 0; sample {} is at {} s", k + 1, float_repr(c.time_s[k + 1])));
+        return Err(format!(
+            "{where_}: WLTC class 3b is sampled at 1 Hz from t = 0; sample {} is at {} s",
+            k + 1,
+            float_repr(c.time_s[k + 1])
+        ));
     }
     let s = c.speed_sum_kmh();
     if (s - WLTC_SPEED_SUM_KMH).abs() > 0.05 {
-        return Err(format!("{where_}: checksum mismatch: sum of speeds {s:.1} km/h, expected {} km/h", float_repr(WLTC_SPEED_SUM_KMH)));
+        return Err(format!(
+            "{where_}: checksum mismatch: sum of speeds {s:.1} km/h, expected {} km/h",
+            float_repr(WLTC_SPEED_SUM_KMH)
+        ));
     }
     Ok(())
 }
@@ -540,7 +575,9 @@ mod tests {
         assert!(read("binary", b"\xff\xfe\x00\x81\x00garbage").unwrap_err().ends_with(": not a text (UTF-8) file"));
         let dir = std::env::temp_dir();
         assert!(read_trace_csv(&dir, None).unwrap_err().ends_with(": is a directory, not a CSV file"));
-        assert!(read_trace_csv(&dir.join("dht-eval-no-such-file.csv"), None).unwrap_err().ends_with(": file not found"));
+        assert!(read_trace_csv(&dir.join("dht-eval-no-such-file.csv"), None)
+            .unwrap_err()
+            .ends_with(": file not found"));
     }
 
     /// Exactly 10 m/s^2 and exactly 250 km/h are drivable.
@@ -585,7 +622,8 @@ mod tests {
         assert!(r.is_wltc_class3b && r.samples == 1801 && r.file_sha256.as_deref().is_some_and(|h| h.len() == 64));
         // the same samples, columns swapped, another name: WLTC class 3b
         let text = std::fs::read_to_string(locate_wltc_csv().unwrap()).unwrap();
-        let swapped: String = text.lines().skip(1).map(|l| l.split(',').rev().collect::<Vec<_>>().join(",") + "\n").collect();
+        let swapped: String =
+            text.lines().skip(1).map(|l| l.split(',').rev().collect::<Vec<_>>().join(",") + "\n").collect();
         let path = std::env::temp_dir().join(format!("dht-eval-cycle-{}-swapped.csv", std::process::id()));
         std::fs::write(&path, format!("# my copy\nspeed_kmh,time_s\n{swapped}")).unwrap();
         let u = load_cycle(Some(&path));

@@ -70,16 +70,24 @@ pub struct DriveOptions {
 
 impl Default for DriveOptions {
     fn default() -> Self {
-        DriveOptions { comfort_mps3: COMFORT_MPS3, merge_gap_s: MERGE_GAP_S, v_rest_kmh: V_REST_KMH, tip_delta_nm: TIP_DELTA_NM }
+        DriveOptions {
+            comfort_mps3: COMFORT_MPS3,
+            merge_gap_s: MERGE_GAP_S,
+            v_rest_kmh: V_REST_KMH,
+            tip_delta_nm: TIP_DELTA_NM,
+        }
     }
 }
 
 impl DriveOptions {
     /// Refuse a setting that is not finite and positive, naming it.
     pub fn check(&self) -> Result<(), String> {
-        for (name, v) in
-            [("comfort_mps3", self.comfort_mps3), ("merge_gap_s", self.merge_gap_s), ("v_rest_kmh", self.v_rest_kmh), ("tip_delta_nm", self.tip_delta_nm)]
-        {
+        for (name, v) in [
+            ("comfort_mps3", self.comfort_mps3),
+            ("merge_gap_s", self.merge_gap_s),
+            ("v_rest_kmh", self.v_rest_kmh),
+            ("tip_delta_nm", self.tip_delta_nm),
+        ] {
             if !(v.is_finite() && v > 0.0) {
                 return Err(format!("whole-drive evaluation: {name} = {v} is not a finite positive number"));
             }
@@ -188,7 +196,12 @@ impl Drive {
         );
         let by: Vec<String> = CLASSES
             .iter()
-            .filter_map(|c| self.classes.get(*c).filter(|s| s.count > 0).map(|s| format!("{c} {} ({:.2})", s.count, s.worst.unwrap_or(f64::NAN))))
+            .filter_map(|c| {
+                self.classes
+                    .get(*c)
+                    .filter(|s| s.count > 0)
+                    .map(|s| format!("{c} {} ({:.2})", s.count, s.worst.unwrap_or(f64::NAN)))
+            })
             .collect();
         if !by.is_empty() {
             out.push_str(&format!("\n  episodes by cause, count (worst |jerk| m/s^3): {}", by.join(", ")));
@@ -295,7 +308,13 @@ impl Causes {
 
     fn classify(&self, s: &DriveSignals, (k0, k1): (usize, usize), tip_delta: f64) -> &'static str {
         let (t0, t1) = (s.t[k0], s.t[k1]);
-        for (class, spans) in [("abort", &self.abort), ("lost", &self.lost), ("e2h", &self.e2h), ("h2e", &self.h2e), ("shift", &self.shift)] {
+        for (class, spans) in [
+            ("abort", &self.abort),
+            ("lost", &self.lost),
+            ("e2h", &self.e2h),
+            ("h2e", &self.h2e),
+            ("shift", &self.shift),
+        ] {
             if overlaps(spans, t0, t1) {
                 return class;
             }
@@ -312,7 +331,8 @@ impl Causes {
         if (k0..=k1).all(|k| self.at_rest[k]) {
             return "stop";
         }
-        let (lo, hi) = s.t_dem[kc..=k1].iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &x| (lo.min(x), hi.max(x)));
+        let (lo, hi) =
+            s.t_dem[kc..=k1].iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &x| (lo.min(x), hi.max(x)));
         if hi - lo > tip_delta {
             return "tip";
         }
@@ -409,15 +429,22 @@ pub fn evaluate_drive(s: &DriveSignals, h: f64, o: &DriveOptions) -> Result<Driv
             }
         })
         .collect();
-    let classes = CLASSES.iter().map(|&c| (c.to_string(), class_stats(&episodes.iter().filter(|e| e.class == c).collect::<Vec<_>>()))).collect();
+    let classes = CLASSES
+        .iter()
+        .map(|&c| (c.to_string(), class_stats(&episodes.iter().filter(|e| e.class == c).collect::<Vec<_>>())))
+        .collect();
     let finite = (0..s.t.len()).filter(|&k| s.j[k].is_finite());
     let kj = finite.clone().fold(None, |b: Option<usize>, k| match b {
         Some(b) if s.j[b].abs() >= s.j[k].abs() => Some(b),
         _ => Some(k),
     });
-    let seconds_above = SECONDS_ABOVE_MPS3.iter().map(|&thr| (key(thr), finite.clone().filter(|&k| s.j[k].abs() > thr).count() as f64 * h)).collect();
+    let seconds_above = SECONDS_ABOVE_MPS3
+        .iter()
+        .map(|&thr| (key(thr), finite.clone().filter(|&k| s.j[k].abs() > thr).count() as f64 * h))
+        .collect();
     let t_worst = kj.map_or(f64::NAN, |k| s.t[k]);
-    let class_max_abs_jerk = episodes.iter().find(|e| e.t_max_abs_jerk == t_worst).map_or("-", |e| e.class.as_str()).to_string();
+    let class_max_abs_jerk =
+        episodes.iter().find(|e| e.t_max_abs_jerk == t_worst).map_or("-", |e| e.class.as_str()).to_string();
     let kv = (0..s.v.len()).fold(0, |b, k| if s.v[k] < s.v[b] { k } else { b });
     let rolls_back = s.v[kv] < 0.0;
     let (reversals, rest_s) = brake_chatter(s, h, v_rest);
@@ -516,7 +543,8 @@ mod tests {
         let classes: Vec<&str> = d.episodes.iter().map(|e| e.class.as_str()).collect();
         assert_eq!(classes, ["launch", "e2h", "stop"], "{:#?}", d.episodes);
         // the filter passes these slow pulses within 2 %
-        for (e, want, t_peak) in [(&d.episodes[0], 4.0, 2.5), (&d.episodes[1], 6.0, 15.6), (&d.episodes[2], 3.0, 34.5)] {
+        for (e, want, t_peak) in [(&d.episodes[0], 4.0, 2.5), (&d.episodes[1], 6.0, 15.6), (&d.episodes[2], 3.0, 34.5)]
+        {
             assert!((e.max_abs_jerk - want).abs() < 0.02 * want, "{e:?}");
             assert!((e.t_max_abs_jerk - t_peak).abs() < 0.25, "{e:?}");
         }

@@ -9,14 +9,16 @@
 
 use crate::drive::{evaluate_drive, Drive, DriveOptions, DriveSignals};
 use crate::metrics::{
-    event_metrics, find_events, jerk, nearest_event, positive_tractive_energy, speed_band, summarize, EventMetrics, RoadLoad, Signals, SpeedBand, Summary,
+    event_metrics, find_events, jerk, nearest_event, positive_tractive_energy, speed_band, summarize, EventMetrics,
+    RoadLoad, Signals, SpeedBand, Summary,
 };
 use crate::record::Columns;
 use serde::Serialize;
 
 /// The Real columns [`evaluate`] reads (`E_slip` only when present); a
 /// record's owner lends at least these.
-pub const REAL_COLUMNS: &[&str] = &["v_veh", "a_veh", "v_target", "T_clutch", "w_eng", "w_in", "E_slip", "T_dem", "T_brake_req"];
+pub const REAL_COLUMNS: &[&str] =
+    &["v_veh", "a_veh", "v_target", "T_clutch", "w_eng", "w_in", "E_slip", "T_dem", "T_brake_req"];
 /// The Integer columns [`evaluate`] reads.
 pub const INT_COLUMNS: &[&str] = &["mode"];
 
@@ -59,7 +61,12 @@ fn span(t: &[f64], t0: f64, t1: f64) -> std::ops::Range<usize> {
 
 /// Refuse a step, a road load, a trace or a window that cannot be
 /// evaluated.
-fn check_inputs(h: f64, road_load: &RoadLoad, trace: Option<(&[f64], &[f64])>, window: Option<(f64, f64)>) -> Result<(), String> {
+fn check_inputs(
+    h: f64,
+    road_load: &RoadLoad,
+    trace: Option<(&[f64], &[f64])>,
+    window: Option<(f64, f64)>,
+) -> Result<(), String> {
     if !(h.is_finite() && h > 0.0) {
         return Err(format!("the step h must be a positive number of seconds, not {h}"));
     }
@@ -79,7 +86,12 @@ fn check_inputs(h: f64, road_load: &RoadLoad, trace: Option<(&[f64], &[f64])>, w
             return Err("the trace holds a value that is not a finite number".into());
         }
         if let Some(k) = tt.windows(2).position(|w| w[1] <= w[0]) {
-            return Err(format!("the trace's times do not increase strictly: sample {} is {} s, sample {k} {} s", k + 1, tt[k + 1], tt[k]));
+            return Err(format!(
+                "the trace's times do not increase strictly: sample {} is {} s, sample {k} {} s",
+                k + 1,
+                tt[k + 1],
+                tt[k]
+            ));
         }
     }
     if let Some((w0, w1)) = window {
@@ -275,11 +287,16 @@ mod tests {
         let r = record();
         let reals: Vec<(&str, &[f64])> = r.reals.iter().map(|(n, v)| (*n, &v[..])).collect();
         let cols = Columns::new(&r.t, &reals, &[]).unwrap();
-        assert_eq!(evaluate(&cols, 0.01, &DEFAULT_ROAD_LOAD, None, None, None).unwrap_err(), "the record has no column mode");
+        assert_eq!(
+            evaluate(&cols, 0.01, &DEFAULT_ROAD_LOAD, None, None, None).unwrap_err(),
+            "the record has no column mode"
+        );
         let ints = [("mode", &r.mode[..])];
         let cols = Columns::new(&r.t, &reals, &ints).unwrap();
         assert!(evaluate(&cols, 0.0, &DEFAULT_ROAD_LOAD, None, None, None).unwrap_err().contains("step h"));
         let (tt, tv) = ([0.0, 1.0], [0.0]);
-        assert!(evaluate(&cols, 0.01, &DEFAULT_ROAD_LOAD, Some((&tt, &tv)), None, None).unwrap_err().contains("2 times and 1 speeds"));
+        assert!(evaluate(&cols, 0.01, &DEFAULT_ROAD_LOAD, Some((&tt, &tv)), None, None)
+            .unwrap_err()
+            .contains("2 times and 1 speeds"));
     }
 }

@@ -382,7 +382,11 @@ pub fn speed_band(t: &[f64], v: &[f64], v_target: &[f64], trace: Option<(&[f64],
             let (a, b, idx) = if walking {
                 (w_lo.upto(ti - tol), w_hi.upto(ti + tol), w_at.before(ti))
             } else {
-                (tt.partition_point(|&x| x <= ti - tol), tt.partition_point(|&x| x <= ti + tol), tt.partition_point(|&x| x < ti))
+                (
+                    tt.partition_point(|&x| x <= ti - tol),
+                    tt.partition_point(|&x| x <= ti + tol),
+                    tt.partition_point(|&x| x < ti),
+                )
             };
             let (l, r) = (numeric::interp_at(ti - tol, tt, tv, a), numeric::interp_at(ti + tol, tt, tv, b));
             let (mut lo, mut hi) = (l.min(r), l.max(r));

@@ -244,7 +244,13 @@ pub fn lfilter_zi(b: &[f64; 3], a: &[f64; 3]) -> [f64; 2] {
 /// Direct form II transposed filter of second order (scipy.signal.lfilter
 /// with a[0] = 1) over `x` into `y`, from the state `z`; returns the final
 /// state.
-pub fn lfilter(b: &[f64; 3], a: &[f64; 3], x: impl Iterator<Item = f64>, mut z: [f64; 2], y: &mut Vec<f64>) -> [f64; 2] {
+pub fn lfilter(
+    b: &[f64; 3],
+    a: &[f64; 3],
+    x: impl Iterator<Item = f64>,
+    mut z: [f64; 2],
+    y: &mut Vec<f64>,
+) -> [f64; 2] {
     for xn in x {
         let yn = z[0] + b[0] * xn;
         z[0] = z[1] + xn * b[1] - yn * a[1];

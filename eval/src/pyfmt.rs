@@ -23,7 +23,11 @@ pub fn lstrip(s: &str) -> &str {
 /// literal grammar), at least one digit.
 fn digits(s: &str) -> bool {
     let b = s.as_bytes();
-    !b.is_empty() && b[0].is_ascii_digit() && b[b.len() - 1].is_ascii_digit() && b.iter().all(|c| c.is_ascii_digit() || *c == b'_') && !s.contains("__")
+    !b.is_empty()
+        && b[0].is_ascii_digit()
+        && b[b.len() - 1].is_ascii_digit()
+        && b.iter().all(|c| c.is_ascii_digit() || *c == b'_')
+        && !s.contains("__")
 }
 
 /// Python's `float(text)` for ASCII digits: surrounding whitespace,
@@ -50,7 +54,9 @@ pub fn parse_float(text: &str) -> Option<f64> {
         None => (body, None),
     };
     let ok_mantissa = match mantissa.split_once('.') {
-        Some((int, frac)) => (int.is_empty() || digits(int)) && (frac.is_empty() || digits(frac)) && !(int.is_empty() && frac.is_empty()),
+        Some((int, frac)) => {
+            (int.is_empty() || digits(int)) && (frac.is_empty() || digits(frac)) && !(int.is_empty() && frac.is_empty())
+        }
         None => digits(mantissa),
     };
     let ok_exponent = exponent.is_none_or(|e| digits(e.strip_prefix(['+', '-']).unwrap_or(e)));
@@ -154,7 +160,12 @@ pub fn str_repr(s: &str) -> String {
                 out.push(c);
             }
             ' ' => out.push(' '),
-            c if c.is_control() || is_space(c) || ('\u{200b}'..='\u{200f}').contains(&c) || ('\u{2028}'..='\u{202e}').contains(&c) || c == '\u{feff}' => {
+            c if c.is_control()
+                || is_space(c)
+                || ('\u{200b}'..='\u{200f}').contains(&c)
+                || ('\u{2028}'..='\u{202e}').contains(&c)
+                || c == '\u{feff}' =>
+            {
                 let n = c as u32;
                 if n < 0x100 {
                     out.push_str(&format!("\\x{n:02x}"));

@@ -15,7 +15,11 @@ pub struct Columns<'a> {
 impl<'a> Columns<'a> {
     /// The view over `time` and the named columns; refused when a column's
     /// length differs from the time column's or a name is given twice.
-    pub fn new(time: &'a [f64], reals: &'a [(&'a str, &'a [f64])], ints: &'a [(&'a str, &'a [i32])]) -> Result<Columns<'a>, String> {
+    pub fn new(
+        time: &'a [f64],
+        reals: &'a [(&'a str, &'a [f64])],
+        ints: &'a [(&'a str, &'a [i32])],
+    ) -> Result<Columns<'a>, String> {
         let n = time.len();
         let names = reals.iter().map(|(c, v)| (*c, v.len())).chain(ints.iter().map(|(c, v)| (*c, v.len())));
         let mut seen: Vec<&str> = Vec::new();
@@ -88,7 +92,12 @@ impl<'a> Columns<'a> {
             return Err(format!("the record's time column is not finite at sample {k}: {}", t[k]));
         }
         if let Some(k) = t.windows(2).position(|w| w[1] <= w[0]) {
-            return Err(format!("the record's time column does not increase strictly: sample {} is {} s, sample {k} {} s", k + 1, t[k + 1], t[k]));
+            return Err(format!(
+                "the record's time column does not increase strictly: sample {} is {} s, sample {k} {} s",
+                k + 1,
+                t[k + 1],
+                t[k]
+            ));
         }
         Ok(())
     }
@@ -125,7 +134,10 @@ mod tests {
 
         let short = [1.0];
         let bad = [("v_veh", &short[..])];
-        assert_eq!(Columns::new(&t, &bad, &[]).unwrap_err(), "the record's column v_veh has 1 samples, its time column 3");
+        assert_eq!(
+            Columns::new(&t, &bad, &[]).unwrap_err(),
+            "the record's column v_veh has 1 samples, its time column 3"
+        );
         let twice = [("v_veh", &v[..]), ("v_veh", &v[..])];
         assert!(Columns::new(&t, &twice, &[]).unwrap_err().contains("twice"));
 
@@ -136,6 +148,9 @@ mod tests {
         assert!(Columns::new(&nan_t, &[], &[]).unwrap().check_time().unwrap_err().contains("not finite at sample 1"));
         let nan_v = [1.0, f64::NAN, 3.0];
         let r = [("v_veh", &nan_v[..])];
-        assert_eq!(Columns::new(&t, &r, &[]).unwrap().check_no_nan("v_veh").unwrap_err(), "the record's column v_veh is NaN at sample 1 (t = 0.01 s)");
+        assert_eq!(
+            Columns::new(&t, &r, &[]).unwrap().check_no_nan("v_veh").unwrap_err(),
+            "the record's column v_veh is NaN at sample 1 (t = 0.01 s)"
+        );
     }
 }

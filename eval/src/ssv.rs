@@ -114,30 +114,45 @@ pub fn parse_ssv(path: &Path, raw: &[u8]) -> Result<SsvFile, String> {
     let doc = roxmltree::Document::parse(text).map_err(|e| bad(path, format!("not well-formed XML: {e}")))?;
     let root = doc.root_element();
     if root.tag_name().namespace() != Some(SSV_NS) || root.tag_name().name() != "ParameterSet" {
-        return Err(bad(path, format!("the root element is {}, not an SSP 1.0 ssv:ParameterSet (namespace {SSV_NS})", pretty(root))));
+        return Err(bad(
+            path,
+            format!("the root element is {}, not an SSP 1.0 ssv:ParameterSet (namespace {SSV_NS})", pretty(root)),
+        ));
     }
-    let version = root.attribute("version").ok_or_else(|| bad(path, "ssv:ParameterSet has no version attribute; this reader takes SSP 1.x"))?;
+    let version = root
+        .attribute("version")
+        .ok_or_else(|| bad(path, "ssv:ParameterSet has no version attribute; this reader takes SSP 1.x"))?;
     if !is_version_1(strip(version)) {
         return Err(bad(path, format!("ssv:ParameterSet version {}; this reader takes SSP 1.x", str_repr(version))));
     }
     let name = root.attribute("name").ok_or_else(|| bad(path, "ssv:ParameterSet has no name attribute"))?.to_string();
-    let is_ssv = |n: &roxmltree::Node, local: &str| n.is_element() && n.tag_name().namespace() == Some(SSV_NS) && n.tag_name().name() == local;
+    let is_ssv = |n: &roxmltree::Node, local: &str| {
+        n.is_element() && n.tag_name().namespace() == Some(SSV_NS) && n.tag_name().name() == local
+    };
     let blocks: Vec<_> = root.children().filter(|n| is_ssv(n, "Parameters")).collect();
     if blocks.len() != 1 {
-        return Err(bad(path, format!("ssv:ParameterSet needs exactly one ssv:Parameters element, has {}", blocks.len())));
+        return Err(bad(
+            path,
+            format!("ssv:ParameterSet needs exactly one ssv:Parameters element, has {}", blocks.len()),
+        ));
     }
     let mut parameters: Vec<Parameter> = Vec::new();
     for (i, el) in blocks[0].children().filter(|n| n.is_element()).enumerate() {
         if !is_ssv(&el, "Parameter") {
             return Err(bad(path, format!("unexpected element {} in ssv:Parameters", pretty(el))));
         }
-        let pname = el.attribute("name").filter(|n| !n.is_empty()).ok_or_else(|| bad(path, format!("ssv:Parameter number {} has no name", i + 1)))?;
+        let pname = el
+            .attribute("name")
+            .filter(|n| !n.is_empty())
+            .ok_or_else(|| bad(path, format!("ssv:Parameter number {} has no name", i + 1)))?;
         if parameters.iter().any(|p| p.name == pname) {
             return Err(bad(path, format!("parameter {} is listed twice", str_repr(pname))));
         }
         let values: Vec<_> = el.children().filter(|n| n.is_element() && !is_ssv(n, "Annotations")).collect();
         let kind = match values.as_slice() {
-            [v] if v.tag_name().namespace() == Some(SSV_NS) => VALUE_TYPES.iter().copied().find(|t| *t == v.tag_name().name()),
+            [v] if v.tag_name().namespace() == Some(SSV_NS) => {
+                VALUE_TYPES.iter().copied().find(|t| *t == v.tag_name().name())
+            }
             _ => None,
         };
         let Some(kind) = kind else {
@@ -152,8 +167,15 @@ pub fn parse_ssv(path: &Path, raw: &[u8]) -> Result<SsvFile, String> {
             ));
         };
         let v = values[0];
-        let text = v.attribute("value").ok_or_else(|| bad(path, format!("parameter {}: ssv:{kind} has no value attribute", str_repr(pname))))?;
-        parameters.push(Parameter { name: pname.to_string(), kind, text: text.to_string(), unit: v.attribute("unit").map(str::to_string) });
+        let text = v
+            .attribute("value")
+            .ok_or_else(|| bad(path, format!("parameter {}: ssv:{kind} has no value attribute", str_repr(pname))))?;
+        parameters.push(Parameter {
+            name: pname.to_string(),
+            kind,
+            text: text.to_string(),
+            unit: v.attribute("unit").map(str::to_string),
+        });
     }
     Ok(SsvFile { path: path.to_path_buf(), name, sha256, parameters })
 }
@@ -218,12 +240,26 @@ fn element_of(type_name: &str) -> &str {
 /// The variable `name` of the model, which must be a parameter (causality
 /// `parameter`, not constant); `role` (plant, controller) and `model` (its
 /// name) name the model in the message.
-pub fn parameter<'a>(path: &Path, name: &str, variables: &'a [Variable], role: &str, model: &str) -> Result<&'a Variable, String> {
-    let v = variables.iter().find(|v| v.name == name).ok_or_else(|| bad(path, format!("{} is not a variable of the {role} {model}", str_repr(name))))?;
+pub fn parameter<'a>(
+    path: &Path,
+    name: &str,
+    variables: &'a [Variable],
+    role: &str,
+    model: &str,
+) -> Result<&'a Variable, String> {
+    let v = variables
+        .iter()
+        .find(|v| v.name == name)
+        .ok_or_else(|| bad(path, format!("{} is not a variable of the {role} {model}", str_repr(name))))?;
     if v.causality != "parameter" || v.variability == "constant" {
         return Err(bad(
             path,
-            format!("{} is not a parameter of the {role} {model} (causality {}, variability {})", str_repr(name), v.causality, v.variability),
+            format!(
+                "{} is not a parameter of the {role} {model} (causality {}, variability {})",
+                str_repr(name),
+                v.causality,
+                v.variability
+            ),
         ));
     }
     Ok(v)
@@ -254,7 +290,11 @@ fn convert(path: &Path, p: &Parameter, v: &Variable, role: &str) -> Result<Param
     let typ = element_of(declared);
     let where_ = bad(path, format!("parameter {}", str_repr(&p.name)));
     if p.kind != typ {
-        return Err(format!("{where_}: the {role} declares it {declared}, the file gives ssv:{} (value {}); write it as ssv:{typ}", p.kind, str_repr(&p.text)));
+        return Err(format!(
+            "{where_}: the {role} declares it {declared}, the file gives ssv:{} (value {}); write it as ssv:{typ}",
+            p.kind,
+            str_repr(&p.text)
+        ));
     }
     let text = strip(&p.text);
     let (value, x) = match typ {
@@ -265,9 +305,14 @@ fn convert(path: &Path, p: &Parameter, v: &Variable, role: &str) -> Result<Param
             if !is_decimal_double(text) {
                 return Err(format!("{where_}: value {} is not a number (xs:double)", str_repr(&p.text)));
             }
-            let x: f64 = text.parse().map_err(|_| format!("{where_}: value {} is not a number (xs:double)", str_repr(&p.text)))?;
+            let x: f64 = text
+                .parse()
+                .map_err(|_| format!("{where_}: value {} is not a number (xs:double)", str_repr(&p.text)))?;
             if !x.is_finite() {
-                return Err(format!("{where_}: value {} is not finite (outside the range of a double)", str_repr(&p.text)));
+                return Err(format!(
+                    "{where_}: value {} is not finite (outside the range of a double)",
+                    str_repr(&p.text)
+                ));
             }
             (ParamValue::Real(x), x)
         }
@@ -275,7 +320,9 @@ fn convert(path: &Path, p: &Parameter, v: &Variable, role: &str) -> Result<Param
             if !is_integer(text) {
                 return Err(format!("{where_}: value {} is not an integer", str_repr(&p.text)));
             }
-            let i: i32 = text.parse().map_err(|_| format!("{where_}: value {} does not fit a 32-bit Integer", str_repr(&p.text)))?;
+            let i: i32 = text
+                .parse()
+                .map_err(|_| format!("{where_}: value {} does not fit a 32-bit Integer", str_repr(&p.text)))?;
             (ParamValue::Integer(i), f64::from(i))
         }
         "Boolean" => {
@@ -294,8 +341,17 @@ fn convert(path: &Path, p: &Parameter, v: &Variable, role: &str) -> Result<Param
 /// (name, value) of every parameter read from the file at `path`, in
 /// file order, checked against the variables of the model (`role`: plant,
 /// controller; `model`: its name, for messages).
-pub fn check(path: &Path, parameters: &[Parameter], variables: &[Variable], role: &str, model: &str) -> Result<Vec<(String, ParamValue)>, String> {
-    parameters.iter().map(|p| Ok((p.name.clone(), convert(path, p, parameter(path, &p.name, variables, role, model)?, role)?))).collect()
+pub fn check(
+    path: &Path,
+    parameters: &[Parameter],
+    variables: &[Variable],
+    role: &str,
+    model: &str,
+) -> Result<Vec<(String, ParamValue)>, String> {
+    parameters
+        .iter()
+        .map(|p| Ok((p.name.clone(), convert(path, p, parameter(path, &p.name, variables, role, model)?, role)?)))
+        .collect()
 }
 
 /// Text of a Real that parses back to exactly `x` (an xs:double lexical
@@ -334,11 +390,22 @@ pub fn checked_values(
         let typ = element_of(&v.type_name);
         let wrong = || format!("{where_}: the {role} declares it {}, the value given is {given}", v.type_name);
         let value = match (typ, *value) {
-            ("Real", ParamValue::Real(_)) | ("Integer", ParamValue::Integer(_)) | ("Boolean", ParamValue::Boolean(_)) => *value,
+            ("Real", ParamValue::Real(_))
+            | ("Integer", ParamValue::Integer(_))
+            | ("Boolean", ParamValue::Boolean(_)) => *value,
             ("Real", ParamValue::Integer(i)) => ParamValue::Real(f64::from(i)),
-            ("Integer", ParamValue::Real(x)) if x.fract() == 0.0 && x >= f64::from(i32::MIN) && x <= f64::from(i32::MAX) => ParamValue::Integer(x as i32),
+            ("Integer", ParamValue::Real(x))
+                if x.fract() == 0.0 && x >= f64::from(i32::MIN) && x <= f64::from(i32::MAX) =>
+            {
+                ParamValue::Integer(x as i32)
+            }
             ("Real" | "Integer" | "Boolean", _) => return Err(wrong()),
-            _ => return Err(format!("{where_}: the {role}'s variable has type {}, which presets cannot set", v.type_name)),
+            _ => {
+                return Err(format!(
+                    "{where_}: the {role}'s variable has type {}, which presets cannot set",
+                    v.type_name
+                ))
+            }
         };
         let text = value_text(value)?;
         match value {
@@ -357,10 +424,19 @@ pub fn checked_values(
 /// unit) in the order given (unit "" for none; Integers and Booleans carry
 /// none). Refused: a name twice, a non-finite Real, a unit that
 /// [`dht_fmi::xml::UNITS`] does not define.
-pub fn document(name: &str, description: &str, generation_tool: &str, values: &[(&str, ParamValue, &str)]) -> Result<String, String> {
+pub fn document(
+    name: &str,
+    description: &str,
+    generation_tool: &str,
+    values: &[(&str, ParamValue, &str)],
+) -> Result<String, String> {
     let mut x = String::new();
     x.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
-    let _ = write!(x, "<ssv:ParameterSet xmlns:ssv=\"{SSV_NS}\" xmlns:ssc=\"{SSC_NS}\" version=\"1.0\" name=\"{}\"", escape(name));
+    let _ = write!(
+        x,
+        "<ssv:ParameterSet xmlns:ssv=\"{SSV_NS}\" xmlns:ssc=\"{SSC_NS}\" version=\"1.0\" name=\"{}\"",
+        escape(name)
+    );
     for (attr, text) in [("description", description), ("generationTool", generation_tool)] {
         if !text.is_empty() {
             let _ = write!(x, " {attr}=\"{}\"", escape(text));
@@ -377,7 +453,11 @@ pub fn document(name: &str, description: &str, generation_tool: &str, values: &[
         match value {
             ParamValue::Real(_) if !unit.is_empty() => {
                 if unit_def(unit).is_none() {
-                    return Err(format!("parameter {}: unit {} is not in dht_fmi::xml::UNITS", str_repr(pname), str_repr(unit)));
+                    return Err(format!(
+                        "parameter {}: unit {} is not in dht_fmi::xml::UNITS",
+                        str_repr(pname),
+                        str_repr(unit)
+                    ));
                 }
                 units.push(*unit);
                 let _ = writeln!(x, "      <ssv:Real value=\"{text}\" unit=\"{}\"/>", escape(unit));
@@ -400,7 +480,12 @@ pub fn document(name: &str, description: &str, generation_tool: &str, values: &[
     if !used.is_empty() {
         x.push_str("  <ssv:Units>\n");
         for u in used {
-            let _ = writeln!(x, "    <ssc:Unit name=\"{}\">\n      {}\n    </ssc:Unit>", escape(u.name), base_unit_element("ssc:BaseUnit", u));
+            let _ = writeln!(
+                x,
+                "    <ssc:Unit name=\"{}\">\n      {}\n    </ssc:Unit>",
+                escape(u.name),
+                base_unit_element("ssc:BaseUnit", u)
+            );
         }
         x.push_str("  </ssv:Units>\n");
     }
@@ -484,9 +569,14 @@ mod tests {
 
     #[test]
     fn good_file_gives_typed_values_in_file_order() {
-        let text =
-            doc(&[("tau", "Real", "0.025"), ("m", "Real", " 1.5E3 "), ("gear", "Integer", "+1"), ("mode", "Integer", "2"), ("fault", "Boolean", "true")])
-                .replace("<ssv:Parameters>\n", "<ssv:Parameters>\n<!-- a comment -->\n");
+        let text = doc(&[
+            ("tau", "Real", "0.025"),
+            ("m", "Real", " 1.5E3 "),
+            ("gear", "Integer", "+1"),
+            ("mode", "Integer", "2"),
+            ("fault", "Boolean", "true"),
+        ])
+        .replace("<ssv:Parameters>\n", "<ssv:Parameters>\n<!-- a comment -->\n");
         let (f, v) = load_text(&text).unwrap();
         assert_eq!(f.name, "t");
         assert_eq!(f.sha256, crate::sha256::sha256_hex(text.as_bytes()));
@@ -573,7 +663,10 @@ mod tests {
         let e = read_ssv(Path::new("/nonexistent/x.ssv")).unwrap_err();
         assert_eq!(e, "/nonexistent/x.ssv: cannot read: No such file or directory");
         // annotations beside the value and a byte-order mark are fine
-        let text = format!("\u{feff}{}", p("<ssv:Parameter name=\"m\"><ssv:Real value=\"2\"/><ssv:Annotations/></ssv:Parameter>"));
+        let text = format!(
+            "\u{feff}{}",
+            p("<ssv:Parameter name=\"m\"><ssv:Real value=\"2\"/><ssv:Annotations/></ssv:Parameter>")
+        );
         assert_eq!(load_text(&text).unwrap().1, [("m".to_string(), ParamValue::Real(2.0))]);
     }
 
@@ -635,7 +728,8 @@ mod tests {
             ("t2", ParamValue::Real(0.1), "s"),
         ]);
         let f = parse_ssv(Path::new("w.ssv"), text.as_bytes()).unwrap();
-        let short: Vec<(&str, &str, &str)> = f.parameters.iter().map(|p| (p.name.as_str(), p.kind, p.text.as_str())).collect();
+        let short: Vec<(&str, &str, &str)> =
+            f.parameters.iter().map(|p| (p.name.as_str(), p.kind, p.text.as_str())).collect();
         assert_eq!(
             short,
             [
@@ -651,8 +745,13 @@ mod tests {
         assert_eq!(f.parameters[5].unit, None, "a Real without unit has no unit attribute");
         // in the order of UNITS, each once
         assert_eq!(units_of(&text), ["rpm", "s"]);
-        assert!(text.contains("<ssc:Unit name=\"rpm\">\n      <ssc:BaseUnit s=\"-1\" rad=\"1\" factor=\"0.10471975511965977\"/>"));
-        assert!(text.contains(" description=\"a &lt;test&gt; &amp; &quot;quotes&quot;\" generationTool=\"dht test\">"), "{text}");
+        assert!(text.contains(
+            "<ssc:Unit name=\"rpm\">\n      <ssc:BaseUnit s=\"-1\" rad=\"1\" factor=\"0.10471975511965977\"/>"
+        ));
+        assert!(
+            text.contains(" description=\"a &lt;test&gt; &amp; &quot;quotes&quot;\" generationTool=\"dht test\">"),
+            "{text}"
+        );
         let doc = roxmltree::Document::parse(&text).unwrap();
         assert_eq!(doc.root_element().attribute("description"), Some("a <test> & \"quotes\""));
         // no units: no Units element (the schema wants at least one Unit inside)
@@ -679,7 +778,11 @@ mod tests {
     fn checked_values_are_what_check_reads_back() {
         let given = |v: &[(&str, ParamValue)]| v.iter().map(|(n, x)| (n.to_string(), *x)).collect::<Vec<_>>();
         let path = Path::new("chosen.ssv");
-        let values = given(&[("tau", ParamValue::Integer(1)), ("gear", ParamValue::Real(2.0)), ("fault", ParamValue::Boolean(false))]);
+        let values = given(&[
+            ("tau", ParamValue::Integer(1)),
+            ("gear", ParamValue::Real(2.0)),
+            ("fault", ParamValue::Boolean(false)),
+        ]);
         let out = checked_values(path, &values, &plant(), "plant", "P").unwrap();
         assert_eq!(
             out,
@@ -696,9 +799,15 @@ mod tests {
         for (values, msg) in [
             (given(&[("no_such", ParamValue::Real(1.0))]), "chosen.ssv: 'no_such' is not a variable of the plant P"),
             (given(&[("v_veh", ParamValue::Real(1.0))]), "'v_veh' is not a parameter of the plant P"),
-            (given(&[("tau", ParamValue::Real(1.5))]), "chosen.ssv: parameter 'tau': value 1.5 is above the variable's max 1.0"),
+            (
+                given(&[("tau", ParamValue::Real(1.5))]),
+                "chosen.ssv: parameter 'tau': value 1.5 is above the variable's max 1.0",
+            ),
             (given(&[("gear", ParamValue::Integer(-1))]), "parameter 'gear': value -1 is below the variable's min 0"),
-            (given(&[("gear", ParamValue::Real(1.5))]), "parameter 'gear': the plant declares it Integer, the value given is 1.5"),
+            (
+                given(&[("gear", ParamValue::Real(1.5))]),
+                "parameter 'gear': the plant declares it Integer, the value given is 1.5",
+            ),
             (given(&[("fault", ParamValue::Real(1.0))]), "the plant declares it Boolean, the value given is 1.0"),
             (given(&[("m", ParamValue::Boolean(true))]), "the plant declares it Real, the value given is true"),
             (given(&[("m", ParamValue::Real(f64::NAN))]), "parameter 'm': non-finite value NaN"),

@@ -18,7 +18,10 @@
 #![allow(clippy::missing_safety_doc)]
 
 use crate::ffi::*;
-use crate::instance::{category_bit, emit_raw, Instance, LogFn, Logger, Scalar, Snapshot, CAT_EVERY, CAT_WARNING, INSTANCE_MAGIC, SNAPSHOT_MAGIC};
+use crate::instance::{
+    category_bit, emit_raw, Instance, LogFn, Logger, Scalar, Snapshot, CAT_EVERY, CAT_WARNING, INSTANCE_MAGIC,
+    SNAPSHOT_MAGIC,
+};
 use crate::model::FmuModel;
 use crate::resources::resource_dir;
 use crate::state::{FmiFn, State};
@@ -63,7 +66,11 @@ unsafe fn on_panic<M: FmuModel>(p: *mut Instance<M>, f: FmiFn, payload: Box<dyn 
 /// Run `body` on the live instance `p` under `catch_unwind`: a panic logs
 /// "internal error in fmi2X: ..." and makes the instance `Fatal`.
 #[inline]
-pub(crate) unsafe fn guarded<M: FmuModel>(p: *mut Instance<M>, f: FmiFn, body: impl FnOnce(&mut Instance<M>) -> fmi2Status) -> fmi2Status {
+pub(crate) unsafe fn guarded<M: FmuModel>(
+    p: *mut Instance<M>,
+    f: FmiFn,
+    body: impl FnOnce(&mut Instance<M>) -> fmi2Status,
+) -> fmi2Status {
     match catch_unwind(AssertUnwindSafe(|| body(&mut *p))) {
         Ok(s) => s,
         Err(payload) => on_panic(p, f, payload),
@@ -73,7 +80,11 @@ pub(crate) unsafe fn guarded<M: FmuModel>(p: *mut Instance<M>, f: FmiFn, body: i
 /// Check the component and the call sequence, then run `body` under
 /// `catch_unwind`.
 #[inline]
-pub(crate) unsafe fn with_instance<M: FmuModel>(c: fmi2Component, f: FmiFn, body: impl FnOnce(&mut Instance<M>) -> fmi2Status) -> fmi2Status {
+pub(crate) unsafe fn with_instance<M: FmuModel>(
+    c: fmi2Component,
+    f: FmiFn,
+    body: impl FnOnce(&mut Instance<M>) -> fmi2Status,
+) -> fmi2Status {
     let Some(p) = instance_ptr::<M>(c) else { return FMI2_ERROR };
     guarded(p, f, |inst| {
         if !f.allowed_in(inst.layer.state) {
@@ -117,7 +128,11 @@ unsafe fn serialized<M: FmuModel>(inst: &Instance<M>, f: FmiFn, s: fmi2FMUstate)
 /// The snapshot behind an fmi2FMUstate, if it is a live state made by
 /// this instance. Membership is checked before the pointer is read, so a
 /// freed, foreign or garbage pointer is refused without being dereferenced.
-unsafe fn snapshot_ptr<M: FmuModel>(inst: &Instance<M>, f: FmiFn, s: fmi2FMUstate) -> Result<*mut Snapshot<M>, fmi2Status> {
+unsafe fn snapshot_ptr<M: FmuModel>(
+    inst: &Instance<M>,
+    f: FmiFn,
+    s: fmi2FMUstate,
+) -> Result<*mut Snapshot<M>, fmi2Status> {
     let p = s as *mut Snapshot<M>;
     if p.is_null() {
         return Err(null_arg(inst, f, "FMUstate"));
@@ -148,7 +163,12 @@ pub fn get_version() -> fmi2String {
     c"2.0".as_ptr()
 }
 
-pub unsafe fn set_debug_logging<M: FmuModel>(c: fmi2Component, logging_on: fmi2Boolean, n_categories: usize, categories: *const fmi2String) -> fmi2Status {
+pub unsafe fn set_debug_logging<M: FmuModel>(
+    c: fmi2Component,
+    logging_on: fmi2Boolean,
+    n_categories: usize,
+    categories: *const fmi2String,
+) -> fmi2Status {
     let f = FmiFn::SetDebugLogging;
     with_instance::<M>(c, f, |inst| {
         let bits = if n_categories == 0 {
@@ -208,8 +228,15 @@ pub unsafe fn instantiate<M: FmuModel>(
             return refuse(name, "fmi2Instantiate: argument 'instanceName' is empty".into());
         }
         if fmu_type != FMI2_CO_SIMULATION {
-            let what = if fmu_type == FMI2_MODEL_EXCHANGE { "fmi2ModelExchange".to_string() } else { format!("the invalid value {fmu_type}") };
-            return refuse(name, format!("fmi2Instantiate: fmuType is {what}; {} supports Co-Simulation only", M::MODEL_IDENTIFIER));
+            let what = if fmu_type == FMI2_MODEL_EXCHANGE {
+                "fmi2ModelExchange".to_string()
+            } else {
+                format!("the invalid value {fmu_type}")
+            };
+            return refuse(
+                name,
+                format!("fmi2Instantiate: fmuType is {what}; {} supports Co-Simulation only", M::MODEL_IDENTIFIER),
+            );
         }
         if guid.is_null() {
             return refuse(name, "fmi2Instantiate: argument 'fmuGUID' is a null pointer".into());
@@ -218,11 +245,20 @@ pub unsafe fn instantiate<M: FmuModel>(
         if guid.to_bytes() != M::GUID.as_bytes() {
             return refuse(
                 name,
-                format!("fmi2Instantiate: GUID '{}' does not match the GUID '{}' of {}", guid.to_string_lossy(), M::GUID, M::MODEL_IDENTIFIER),
+                format!(
+                    "fmi2Instantiate: GUID '{}' does not match the GUID '{}' of {}",
+                    guid.to_string_lossy(),
+                    M::GUID,
+                    M::MODEL_IDENTIFIER
+                ),
             );
         }
         let log = Logger::new(LogFn::Fmi2(logger), env, name, logging_on != FMI2_FALSE);
-        let resources = if resource_location.is_null() { None } else { CStr::from_ptr(resource_location).to_str().ok().and_then(resource_dir) };
+        let resources = if resource_location.is_null() {
+            None
+        } else {
+            CStr::from_ptr(resource_location).to_str().ok().and_then(resource_dir)
+        };
         match Instance::<M>::new(log) {
             Ok(mut b) => {
                 b.resources = resources;
@@ -256,7 +292,9 @@ pub unsafe fn setup_experiment<M: FmuModel>(
     stop_time_defined: fmi2Boolean,
     stop_time: fmi2Real,
 ) -> fmi2Status {
-    with_instance::<M>(c, FmiFn::SetupExperiment, |inst| inst.setup_experiment(start_time, stop_time_defined != FMI2_FALSE, stop_time))
+    with_instance::<M>(c, FmiFn::SetupExperiment, |inst| {
+        inst.setup_experiment(start_time, stop_time_defined != FMI2_FALSE, stop_time)
+    })
 }
 
 pub unsafe fn enter_initialization_mode<M: FmuModel>(c: fmi2Component) -> fmi2Status {
@@ -306,43 +344,88 @@ pub(crate) unsafe fn with_values<M: FmuModel>(
 
 /// fmi2GetReal/Integer/Boolean for the value type `T`.
 #[inline]
-unsafe fn get_values<M: FmuModel, T: Scalar>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut T::C) -> fmi2Status {
+unsafe fn get_values<M: FmuModel, T: Scalar>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut T::C,
+) -> fmi2Status {
     with_values::<M>(c, T::GET, vr, nvr, value.is_null(), |inst, vrs| inst.get::<T>(vrs, slice_mut(value, nvr)))
 }
 
 /// fmi2SetReal/Integer/Boolean for the value type `T`.
 #[inline]
-unsafe fn set_values<M: FmuModel, T: Scalar>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const T::C) -> fmi2Status {
+unsafe fn set_values<M: FmuModel, T: Scalar>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const T::C,
+) -> fmi2Status {
     with_values::<M>(c, T::SET, vr, nvr, value.is_null(), |inst, vrs| inst.set::<T>(vrs, slice(value, nvr)))
 }
 
-pub unsafe fn get_real<M: FmuModel>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Real) -> fmi2Status {
+pub unsafe fn get_real<M: FmuModel>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Real,
+) -> fmi2Status {
     get_values::<M, f64>(c, vr, nvr, value)
 }
 
-pub unsafe fn get_integer<M: FmuModel>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Integer) -> fmi2Status {
+pub unsafe fn get_integer<M: FmuModel>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Integer,
+) -> fmi2Status {
     get_values::<M, i32>(c, vr, nvr, value)
 }
 
-pub unsafe fn get_boolean<M: FmuModel>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Boolean) -> fmi2Status {
+pub unsafe fn get_boolean<M: FmuModel>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
     get_values::<M, bool>(c, vr, nvr, value)
 }
 
-pub unsafe fn set_real<M: FmuModel>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Real) -> fmi2Status {
+pub unsafe fn set_real<M: FmuModel>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Real,
+) -> fmi2Status {
     set_values::<M, f64>(c, vr, nvr, value)
 }
 
-pub unsafe fn set_integer<M: FmuModel>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Integer) -> fmi2Status {
+pub unsafe fn set_integer<M: FmuModel>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Integer,
+) -> fmi2Status {
     set_values::<M, i32>(c, vr, nvr, value)
 }
 
-pub unsafe fn set_boolean<M: FmuModel>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Boolean) -> fmi2Status {
+pub unsafe fn set_boolean<M: FmuModel>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Boolean,
+) -> fmi2Status {
     set_values::<M, bool>(c, vr, nvr, value)
 }
 
 /// fmi2GetString: pointers to texts the instance keeps until the next
 /// fmi2GetString (FMI 2.0: the master copies them before its next call).
-pub unsafe fn get_string<M: FmuModel>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2String) -> fmi2Status {
+pub unsafe fn get_string<M: FmuModel>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2String,
+) -> fmi2Status {
     let f = FmiFn::GetString;
     with_values::<M>(c, f, vr, nvr, value.is_null(), |inst, vrs| match inst.get_strings(vrs) {
         Ok(texts) => {
@@ -357,7 +440,12 @@ pub unsafe fn get_string<M: FmuModel>(c: fmi2Component, vr: *const fmi2ValueRefe
 
 /// fmi2SetString: a null or non-UTF-8 text is refused (naming the
 /// variable), like an unknown or mistyped value reference.
-pub unsafe fn set_string<M: FmuModel>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2String) -> fmi2Status {
+pub unsafe fn set_string<M: FmuModel>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2String,
+) -> fmi2Status {
     let f = FmiFn::SetString;
     with_values::<M>(c, f, vr, nvr, value.is_null(), |inst, vrs| inst.set_strings(vrs, &texts(slice(value, nvr))))
 }
@@ -433,7 +521,11 @@ pub unsafe fn free_fmu_state<M: FmuModel>(c: fmi2Component, state: *mut fmi2FMUs
     })
 }
 
-pub unsafe fn serialized_fmu_state_size<M: FmuModel>(c: fmi2Component, state: fmi2FMUstate, size: *mut usize) -> fmi2Status {
+pub unsafe fn serialized_fmu_state_size<M: FmuModel>(
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    size: *mut usize,
+) -> fmi2Status {
     let f = FmiFn::SerializedFMUstateSize;
     with_instance::<M>(c, f, |inst| {
         if size.is_null() {
@@ -449,7 +541,12 @@ pub unsafe fn serialized_fmu_state_size<M: FmuModel>(c: fmi2Component, state: fm
     })
 }
 
-pub unsafe fn serialize_fmu_state<M: FmuModel>(c: fmi2Component, state: fmi2FMUstate, serialized_state: *mut fmi2Byte, size: usize) -> fmi2Status {
+pub unsafe fn serialize_fmu_state<M: FmuModel>(
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    serialized_state: *mut fmi2Byte,
+    size: usize,
+) -> fmi2Status {
     let f = FmiFn::SerializeFMUstate;
     with_instance::<M>(c, f, |inst| {
         if serialized_state.is_null() {
@@ -477,7 +574,12 @@ pub unsafe fn serialize_fmu_state<M: FmuModel>(c: fmi2Component, state: fmi2FMUs
     })
 }
 
-pub unsafe fn de_serialize_fmu_state<M: FmuModel>(c: fmi2Component, serialized_state: *const fmi2Byte, size: usize, state: *mut fmi2FMUstate) -> fmi2Status {
+pub unsafe fn de_serialize_fmu_state<M: FmuModel>(
+    c: fmi2Component,
+    serialized_state: *const fmi2Byte,
+    size: usize,
+    state: *mut fmi2FMUstate,
+) -> fmi2Status {
     let f = FmiFn::DeSerializeFMUstate;
     with_instance::<M>(c, f, |inst| {
         if serialized_state.is_null() {
@@ -521,7 +623,11 @@ pub unsafe fn get_directional_derivative<M: FmuModel>(
     _dv_known: *const fmi2Real,
     _dv_unknown: *mut fmi2Real,
 ) -> fmi2Status {
-    unsupported::<M>(c, FmiFn::GetDirectionalDerivative, "the FMU does not provide directional derivatives (providesDirectionalDerivative=false)")
+    unsupported::<M>(
+        c,
+        FmiFn::GetDirectionalDerivative,
+        "the FMU does not provide directional derivatives (providesDirectionalDerivative=false)",
+    )
 }
 
 pub unsafe fn set_real_input_derivatives<M: FmuModel>(
@@ -531,7 +637,11 @@ pub unsafe fn set_real_input_derivatives<M: FmuModel>(
     _order: *const fmi2Integer,
     _value: *const fmi2Real,
 ) -> fmi2Status {
-    unsupported::<M>(c, FmiFn::SetRealInputDerivatives, "inputs are held constant over a step (canInterpolateInputs=false)")
+    unsupported::<M>(
+        c,
+        FmiFn::SetRealInputDerivatives,
+        "inputs are held constant over a step (canInterpolateInputs=false)",
+    )
 }
 
 pub unsafe fn get_real_output_derivatives<M: FmuModel>(
@@ -541,11 +651,19 @@ pub unsafe fn get_real_output_derivatives<M: FmuModel>(
     _order: *const fmi2Integer,
     _value: *mut fmi2Real,
 ) -> fmi2Status {
-    unsupported::<M>(c, FmiFn::GetRealOutputDerivatives, "output derivatives are not provided (maxOutputDerivativeOrder=0)")
+    unsupported::<M>(
+        c,
+        FmiFn::GetRealOutputDerivatives,
+        "output derivatives are not provided (maxOutputDerivativeOrder=0)",
+    )
 }
 
 pub unsafe fn cancel_step<M: FmuModel>(c: fmi2Component) -> fmi2Status {
-    unsupported::<M>(c, FmiFn::CancelStep, "fmi2DoStep is synchronous and never returns fmi2Pending (canRunAsynchronuously=false)")
+    unsupported::<M>(
+        c,
+        FmiFn::CancelStep,
+        "fmi2DoStep is synchronous and never returns fmi2Pending (canRunAsynchronuously=false)",
+    )
 }
 
 // ---------------------------------------------------------------------------
@@ -578,7 +696,11 @@ fn not_available<M: FmuModel>(inst: &Instance<M>, f: FmiFn, kind: fmi2StatusKind
         inst.log.emit(
             FMI2_DISCARD,
             c"logStatusWarning",
-            &format!("{}: {} is not available: fmi2DoStep is synchronous and never returns fmi2Pending", f.name(), status_kind_name(kind)),
+            &format!(
+                "{}: {} is not available: fmi2DoStep is synchronous and never returns fmi2Pending",
+                f.name(),
+                status_kind_name(kind)
+            ),
         );
     }
     FMI2_DISCARD
@@ -629,11 +751,19 @@ pub unsafe fn get_real_status<M: FmuModel>(c: fmi2Component, kind: fmi2StatusKin
     })
 }
 
-pub unsafe fn get_integer_status<M: FmuModel>(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Integer) -> fmi2Status {
+pub unsafe fn get_integer_status<M: FmuModel>(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    value: *mut fmi2Integer,
+) -> fmi2Status {
     status_query::<M>(c, FmiFn::GetIntegerStatus, kind, value.is_null(), |_| None)
 }
 
-pub unsafe fn get_boolean_status<M: FmuModel>(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Boolean) -> fmi2Status {
+pub unsafe fn get_boolean_status<M: FmuModel>(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
     status_query::<M>(c, FmiFn::GetBooleanStatus, kind, value.is_null(), |_| match kind {
         // The model never asks the master to end the simulation.
         FMI2_TERMINATED => {
@@ -644,7 +774,11 @@ pub unsafe fn get_boolean_status<M: FmuModel>(c: fmi2Component, kind: fmi2Status
     })
 }
 
-pub unsafe fn get_string_status<M: FmuModel>(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2String) -> fmi2Status {
+pub unsafe fn get_string_status<M: FmuModel>(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    value: *mut fmi2String,
+) -> fmi2Status {
     let f = FmiFn::GetStringStatus;
     status_query::<M>(c, f, kind, value.is_null(), |inst| match kind {
         FMI2_PENDING_STATUS => Some(not_available(inst, f, kind)),

@@ -39,7 +39,12 @@ pub fn get_version() -> *const std::ffi::c_char {
     c"3.0".as_ptr()
 }
 
-pub unsafe fn set_debug_logging<M: FmuModel>(c: fmi3Instance, logging_on: fmi3Boolean, n: usize, categories: *const fmi3String) -> fmi3Status {
+pub unsafe fn set_debug_logging<M: FmuModel>(
+    c: fmi3Instance,
+    logging_on: fmi3Boolean,
+    n: usize,
+    categories: *const fmi3String,
+) -> fmi3Status {
     crate::abi::set_debug_logging::<M>(c, if logging_on { FMI2_TRUE } else { FMI2_FALSE }, n, categories)
 }
 
@@ -104,10 +109,17 @@ pub unsafe fn instantiate_co_simulation<M: FmuModel>(
         if event_mode_used {
             return refuse(
                 name,
-                format!("fmi3InstantiateCoSimulation: eventModeUsed is true; {} has no event mode (hasEventMode=\"false\")", M::MODEL_IDENTIFIER),
+                format!(
+                    "fmi3InstantiateCoSimulation: eventModeUsed is true; {} has no event mode (hasEventMode=\"false\")",
+                    M::MODEL_IDENTIFIER
+                ),
             );
         }
-        let resources = if resource_path.is_null() { None } else { CStr::from_ptr(resource_path).to_str().ok().and_then(resources_of) };
+        let resources = if resource_path.is_null() {
+            None
+        } else {
+            CStr::from_ptr(resource_path).to_str().ok().and_then(resources_of)
+        };
         let log = Logger::new(logger, env, name, logging_on);
         match Instance::<M>::new(log) {
             Ok(mut b) => {
@@ -150,9 +162,11 @@ pub unsafe fn enter_initialization_mode<M: FmuModel>(
     stop_time_defined: fmi3Boolean,
     stop_time: fmi3Float64,
 ) -> fmi3Status {
-    with_instance::<M>(c, FmiFn::EnterInitializationMode, |inst| match inst.setup_experiment(start_time, stop_time_defined, stop_time) {
-        FMI3_OK => inst.enter_initialization_mode(),
-        s => s,
+    with_instance::<M>(c, FmiFn::EnterInitializationMode, |inst| {
+        match inst.setup_experiment(start_time, stop_time_defined, stop_time) {
+            FMI3_OK => inst.enter_initialization_mode(),
+            s => s,
+        }
     })
 }
 
@@ -172,7 +186,10 @@ unsafe fn with_values3<M: FmuModel>(
 ) -> fmi3Status {
     with_instance::<M>(c, f, |inst| {
         if n_values != nvr {
-            return inst.fail(f, format_args!("nValues = {n_values} differs from nValueReferences = {nvr} (every variable is a scalar)"));
+            return inst.fail(
+                f,
+                format_args!("nValues = {n_values} differs from nValueReferences = {nvr} (every variable is a scalar)"),
+            );
         }
         if nvr == 0 {
             return FMI3_OK;
@@ -190,7 +207,13 @@ unsafe fn with_values3<M: FmuModel>(
 /// fmi3GetFloat64; the independent variable `time` (value reference
 /// [`TIME_VR`]) reads the instance's time (the start time before the first
 /// step, then the end of the last one).
-pub unsafe fn get_float64<M: FmuModel>(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *mut fmi3Float64, n: usize) -> fmi3Status {
+pub unsafe fn get_float64<M: FmuModel>(
+    c: fmi3Instance,
+    vr: *const fmi3ValueReference,
+    nvr: usize,
+    values: *mut fmi3Float64,
+    n: usize,
+) -> fmi3Status {
     with_values3::<M>(c, FmiFn::GetReal, vr, nvr, values.is_null(), n, |inst, vrs| {
         let out = slice_mut(values, nvr);
         if !vrs.contains(&TIME_VR) {
@@ -212,17 +235,34 @@ pub unsafe fn get_float64<M: FmuModel>(c: fmi3Instance, vr: *const fmi3ValueRefe
 
 /// fmi3SetFloat64; the independent variable `time` is refused (the time
 /// advances with fmi3DoStep only).
-pub unsafe fn set_float64<M: FmuModel>(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *const fmi3Float64, n: usize) -> fmi3Status {
+pub unsafe fn set_float64<M: FmuModel>(
+    c: fmi3Instance,
+    vr: *const fmi3ValueReference,
+    nvr: usize,
+    values: *const fmi3Float64,
+    n: usize,
+) -> fmi3Status {
     let f = FmiFn::SetReal;
     with_values3::<M>(c, f, vr, nvr, values.is_null(), n, |inst, vrs| {
         if vrs.contains(&TIME_VR) {
-            return inst.fail(f, format_args!("variable 'time' (value reference {TIME_VR}) is the independent variable and cannot be set"));
+            return inst.fail(
+                f,
+                format_args!(
+                    "variable 'time' (value reference {TIME_VR}) is the independent variable and cannot be set"
+                ),
+            );
         }
         inst.set::<f64>(vrs, slice(values, nvr))
     })
 }
 
-pub unsafe fn get_int32<M: FmuModel>(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *mut fmi3Int32, n: usize) -> fmi3Status {
+pub unsafe fn get_int32<M: FmuModel>(
+    c: fmi3Instance,
+    vr: *const fmi3ValueReference,
+    nvr: usize,
+    values: *mut fmi3Int32,
+    n: usize,
+) -> fmi3Status {
     let f = FmiFn::GetInteger;
     with_values3::<M>(c, f, vr, nvr, values.is_null(), n, |inst, vrs| match inst.integer_kind_refusal(f, vrs, false) {
         Some(s) => s,
@@ -230,7 +270,13 @@ pub unsafe fn get_int32<M: FmuModel>(c: fmi3Instance, vr: *const fmi3ValueRefere
     })
 }
 
-pub unsafe fn set_int32<M: FmuModel>(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *const fmi3Int32, n: usize) -> fmi3Status {
+pub unsafe fn set_int32<M: FmuModel>(
+    c: fmi3Instance,
+    vr: *const fmi3ValueReference,
+    nvr: usize,
+    values: *const fmi3Int32,
+    n: usize,
+) -> fmi3Status {
     let f = FmiFn::SetInteger;
     with_values3::<M>(c, f, vr, nvr, values.is_null(), n, |inst, vrs| match inst.integer_kind_refusal(f, vrs, false) {
         Some(s) => s,
@@ -249,7 +295,13 @@ unsafe fn as_int64<M: FmuModel>(c: fmi3Instance, body: impl FnOnce() -> fmi3Stat
 }
 
 /// fmi3GetInt64: the Enumeration variables (their codes, widened).
-pub unsafe fn get_int64<M: FmuModel>(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *mut fmi3Int64, n: usize) -> fmi3Status {
+pub unsafe fn get_int64<M: FmuModel>(
+    c: fmi3Instance,
+    vr: *const fmi3ValueReference,
+    nvr: usize,
+    values: *mut fmi3Int64,
+    n: usize,
+) -> fmi3Status {
     let f = FmiFn::GetInteger;
     as_int64::<M>(c, || {
         with_values3::<M>(c, f, vr, nvr, values.is_null(), n, |inst, vrs| {
@@ -270,7 +322,13 @@ pub unsafe fn get_int64<M: FmuModel>(c: fmi3Instance, vr: *const fmi3ValueRefere
 
 /// fmi3SetInt64: the Enumeration variables; a value outside the 32-bit
 /// range of the codes is refused before anything is set.
-pub unsafe fn set_int64<M: FmuModel>(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *const fmi3Int64, n: usize) -> fmi3Status {
+pub unsafe fn set_int64<M: FmuModel>(
+    c: fmi3Instance,
+    vr: *const fmi3ValueReference,
+    nvr: usize,
+    values: *const fmi3Int64,
+    n: usize,
+) -> fmi3Status {
     let f = FmiFn::SetInteger;
     as_int64::<M>(c, || {
         with_values3::<M>(c, f, vr, nvr, values.is_null(), n, |inst, vrs| {
@@ -282,7 +340,12 @@ pub unsafe fn set_int64<M: FmuModel>(c: fmi3Instance, vr: *const fmi3ValueRefere
             for (&r, &x) in vrs.iter().zip(vals) {
                 match i32::try_from(x) {
                     Ok(v) => tmp.push(v),
-                    Err(_) => return inst.fail(f, format_args!("value {x} for value reference {r} is outside the codes' 32-bit range")),
+                    Err(_) => {
+                        return inst.fail(
+                            f,
+                            format_args!("value {x} for value reference {r} is outside the codes' 32-bit range"),
+                        )
+                    }
                 }
             }
             inst.set::<i32>(vrs, &tmp)
@@ -291,7 +354,13 @@ pub unsafe fn set_int64<M: FmuModel>(c: fmi3Instance, vr: *const fmi3ValueRefere
 }
 
 /// fmi3Boolean is C99 `bool`: converted from and to the layer's fmi2Boolean.
-pub unsafe fn get_boolean<M: FmuModel>(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *mut fmi3Boolean, n: usize) -> fmi3Status {
+pub unsafe fn get_boolean<M: FmuModel>(
+    c: fmi3Instance,
+    vr: *const fmi3ValueReference,
+    nvr: usize,
+    values: *mut fmi3Boolean,
+    n: usize,
+) -> fmi3Status {
     with_values3::<M>(c, FmiFn::GetBoolean, vr, nvr, values.is_null(), n, |inst, vrs| {
         let mut tmp: Vec<fmi2Boolean> = vec![FMI2_FALSE; nvr];
         let s = inst.get::<bool>(vrs, &mut tmp);
@@ -304,14 +373,27 @@ pub unsafe fn get_boolean<M: FmuModel>(c: fmi3Instance, vr: *const fmi3ValueRefe
     })
 }
 
-pub unsafe fn set_boolean<M: FmuModel>(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *const fmi3Boolean, n: usize) -> fmi3Status {
+pub unsafe fn set_boolean<M: FmuModel>(
+    c: fmi3Instance,
+    vr: *const fmi3ValueReference,
+    nvr: usize,
+    values: *const fmi3Boolean,
+    n: usize,
+) -> fmi3Status {
     with_values3::<M>(c, FmiFn::SetBoolean, vr, nvr, values.is_null(), n, |inst, vrs| {
-        let tmp: Vec<fmi2Boolean> = slice(values, nvr).iter().map(|&b| if b { FMI2_TRUE } else { FMI2_FALSE }).collect();
+        let tmp: Vec<fmi2Boolean> =
+            slice(values, nvr).iter().map(|&b| if b { FMI2_TRUE } else { FMI2_FALSE }).collect();
         inst.set::<bool>(vrs, &tmp)
     })
 }
 
-pub unsafe fn get_string<M: FmuModel>(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *mut fmi3String, n: usize) -> fmi3Status {
+pub unsafe fn get_string<M: FmuModel>(
+    c: fmi3Instance,
+    vr: *const fmi3ValueReference,
+    nvr: usize,
+    values: *mut fmi3String,
+    n: usize,
+) -> fmi3Status {
     with_values3::<M>(c, FmiFn::GetString, vr, nvr, values.is_null(), n, |inst, vrs| match inst.get_strings(vrs) {
         Ok(texts) => {
             for (o, t) in slice_mut(values, nvr).iter_mut().zip(texts) {
@@ -323,15 +405,30 @@ pub unsafe fn get_string<M: FmuModel>(c: fmi3Instance, vr: *const fmi3ValueRefer
     })
 }
 
-pub unsafe fn set_string<M: FmuModel>(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *const fmi3String, n: usize) -> fmi3Status {
-    with_values3::<M>(c, FmiFn::SetString, vr, nvr, values.is_null(), n, |inst, vrs| inst.set_strings(vrs, &texts(slice(values, nvr))))
+pub unsafe fn set_string<M: FmuModel>(
+    c: fmi3Instance,
+    vr: *const fmi3ValueReference,
+    nvr: usize,
+    values: *const fmi3String,
+    n: usize,
+) -> fmi3Status {
+    with_values3::<M>(c, FmiFn::SetString, vr, nvr, values.is_null(), n, |inst, vrs| {
+        inst.set_strings(vrs, &texts(slice(values, nvr)))
+    })
 }
 
 /// fmi3Get*/fmi3Set* of a type the FMU has no variable of (Float32, the
 /// 8- and 16-bit and the unsigned integers, Binary, Clock): fmi3OK for none, else
 /// fmi3Error naming the first value reference. `f` gives the call-sequence
 /// mask (a Get or a Set).
-pub unsafe fn no_such_type<M: FmuModel>(c: fmi3Instance, f: FmiFn, name: &'static str, ty: &str, vr: *const fmi3ValueReference, nvr: usize) -> fmi3Status {
+pub unsafe fn no_such_type<M: FmuModel>(
+    c: fmi3Instance,
+    f: FmiFn,
+    name: &'static str,
+    ty: &str,
+    vr: *const fmi3ValueReference,
+    nvr: usize,
+) -> fmi3Status {
     with_instance::<M>(c, f, |inst| {
         if nvr == 0 {
             return FMI3_OK;
@@ -356,7 +453,11 @@ pub unsafe fn do_step<M: FmuModel>(
 ) -> fmi3Status {
     let f = FmiFn::DoStep;
     with_instance::<M>(c, f, |inst| {
-        for (p, name) in [(event_handling_needed, "eventHandlingNeeded"), (terminate_simulation, "terminateSimulation"), (early_return, "earlyReturn")] {
+        for (p, name) in [
+            (event_handling_needed, "eventHandlingNeeded"),
+            (terminate_simulation, "terminateSimulation"),
+            (early_return, "earlyReturn"),
+        ] {
             if p.is_null() {
                 return null_arg(inst, f, name);
             }

@@ -10,8 +10,8 @@
 use crate::model::FmuModel;
 use crate::variables::{VarType, Variable};
 use crate::xml::{
-    causality_name, escape, format_real, has_start, initial_for, type_name, used_int_types, used_units, value_text, variability_name, GENERATION_TOOL,
-    LOG_CATEGORIES,
+    causality_name, escape, format_real, has_start, initial_for, type_name, used_int_types, used_units, value_text,
+    variability_name, GENERATION_TOOL, LOG_CATEGORIES,
 };
 use std::fmt::Write;
 
@@ -65,8 +65,12 @@ fn write_head<M: FmuModel>(h: &mut String) {
 fn write_identity<M: FmuModel>(h: &mut String) {
     let exp = M::default_experiment();
     h.push_str("<table>\n");
-    let exp_text =
-        format!("start {} s, stop {} s, communication step {} s", format_real(exp.start_time), format_real(exp.stop_time), format_real(exp.step_size));
+    let exp_text = format!(
+        "start {} s, stop {} s, communication step {} s",
+        format_real(exp.start_time),
+        format_real(exp.stop_time),
+        format_real(exp.step_size)
+    );
     for (k, v) in [
         ("FMI version", "2.0 Co-Simulation".to_string()),
         ("modelIdentifier", M::MODEL_IDENTIFIER.to_string()),

@@ -42,8 +42,16 @@ pub const FMI3_FATAL: fmi3Status = 4;
 /// `fmi3LogMessageCallback`: the message is passed as it is (not a format).
 pub type fmi3LogMessageCallback = unsafe extern "C" fn(fmi3InstanceEnvironment, fmi3Status, fmi3String, fmi3String);
 /// `fmi3IntermediateUpdateCallback` (never called: providesIntermediateUpdate="false").
-pub type fmi3IntermediateUpdateCallback =
-    unsafe extern "C" fn(fmi3InstanceEnvironment, fmi3Float64, fmi3Boolean, fmi3Boolean, fmi3Boolean, fmi3Boolean, *mut fmi3Boolean, *mut fmi3Float64);
+pub type fmi3IntermediateUpdateCallback = unsafe extern "C" fn(
+    fmi3InstanceEnvironment,
+    fmi3Float64,
+    fmi3Boolean,
+    fmi3Boolean,
+    fmi3Boolean,
+    fmi3Boolean,
+    *mut fmi3Boolean,
+    *mut fmi3Float64,
+);
 pub type fmi3ClockUpdateCallback = unsafe extern "C" fn(fmi3InstanceEnvironment);
 pub type fmi3LockPreemptionCallback = unsafe extern "C" fn();
 pub type fmi3UnlockPreemptionCallback = unsafe extern "C" fn();

@@ -115,7 +115,14 @@ impl Logger {
     }
 }
 
-pub(crate) fn emit_raw(func: LogFn, env: fmi2ComponentEnvironment, name: &CStr, status: fmi2Status, category: &CStr, msg: &str) {
+pub(crate) fn emit_raw(
+    func: LogFn,
+    env: fmi2ComponentEnvironment,
+    name: &CStr,
+    status: fmi2Status,
+    category: &CStr,
+    msg: &str,
+) {
     let mut buf = Vec::with_capacity(msg.len() + 8);
     for &b in msg.as_bytes() {
         match b {
@@ -167,7 +174,10 @@ impl Lookup {
         pairs.sort_unstable();
         for w in pairs.windows(2) {
             if w[0].0 == w[1].0 {
-                return Err(format!("value reference {} used by '{}' and '{}'", w[0].0, vars[w[0].1 as usize].name, vars[w[1].1 as usize].name));
+                return Err(format!(
+                    "value reference {} used by '{}' and '{}'",
+                    w[0].0, vars[w[0].1 as usize].name, vars[w[1].1 as usize].name
+                ));
             }
         }
         let max_vr = pairs.last().map_or(0, |p| p.0 as usize);
@@ -615,7 +625,10 @@ impl<M: FmuModel> Instance<M> {
     /// references and other types are left to [`Instance::get`] and
     /// [`Instance::set`]).
     pub(crate) fn integer_kind_refusal(&self, f: FmiFn, vrs: &[u32], enumeration: bool) -> Option<fmi2Status> {
-        let v = vrs.iter().filter_map(|&vr| self.var(vr)).find(|v| v.var_type() == VarType::Integer && crate::xml3::is_enumeration3(v) != enumeration)?;
+        let v = vrs
+            .iter()
+            .filter_map(|&vr| self.var(vr))
+            .find(|v| v.var_type() == VarType::Integer && crate::xml3::is_enumeration3(v) != enumeration)?;
         Some(if enumeration {
             self.fail(f, format_args!("value reference {} is the Int32 variable '{}', not an Enumeration (use fmi3GetInt32 / fmi3SetInt32)", v.vr, v.name))
         } else {
@@ -710,7 +723,10 @@ impl<M: FmuModel> Instance<M> {
             return self.fail(f, format_args!("communicationStepSize {h} must be finite and greater than 0"));
         }
         if !same_time(t, self.layer.time) {
-            return self.fail(f, format_args!("currentCommunicationPoint {t} differs from the end of the last step {}", self.layer.time));
+            return self.fail(
+                f,
+                format_args!("currentCommunicationPoint {t} differs from the end of the last step {}", self.layer.time),
+            );
         }
         let end = t + h;
         if !(end > t && end.is_finite()) {
@@ -753,7 +769,10 @@ impl<M: FmuModel> Instance<M> {
 
     #[cold]
     fn wrong_type(&self, f: FmiFn, v: &Variable<M>, wanted: &str) -> fmi2Status {
-        self.fail(f, format_args!("value reference {} is the {:?} variable '{}', not a {wanted}", v.vr, v.var_type(), v.name))
+        self.fail(
+            f,
+            format_args!("value reference {} is the {:?} variable '{}', not a {wanted}", v.vr, v.var_type(), v.name),
+        )
     }
 
     /// fmi2GetReal/Integer/Boolean. Fast path: one table lookup and one
@@ -835,7 +854,10 @@ impl<M: FmuModel> Instance<M> {
         let state = self.layer.state;
         let ok = match v.causality {
             Causality::Input => true,
-            Causality::Parameter => v.variability == Variability::Tunable || matches!(state, State::Instantiated | State::InitializationMode),
+            Causality::Parameter => {
+                v.variability == Variability::Tunable
+                    || matches!(state, State::Instantiated | State::InitializationMode)
+            }
             Causality::Output | Causality::Local => false,
         };
         if ok && v.is_settable() {
@@ -848,18 +870,30 @@ impl<M: FmuModel> Instance<M> {
             (Causality::Output, _) => "an output",
             (Causality::Local, _) => "a local variable",
         };
-        Err(self.fail(f, format_args!("variable '{}' (value reference {}) is {what} and cannot be set in state {state}", v.name, v.vr)))
+        Err(self.fail(
+            f,
+            format_args!(
+                "variable '{}' (value reference {}) is {what} and cannot be set in state {state}",
+                v.name, v.vr
+            ),
+        ))
     }
 
     fn check_bounds(&self, f: FmiFn, v: &Variable<M>, x: f64) -> Result<(), fmi2Status> {
         if let Some(min) = v.min {
             if x < min {
-                return Err(self.fail(f, format_args!("value {x} for '{}' (value reference {}) is below its minimum {min}", v.name, v.vr)));
+                return Err(self.fail(
+                    f,
+                    format_args!("value {x} for '{}' (value reference {}) is below its minimum {min}", v.name, v.vr),
+                ));
             }
         }
         if let Some(max) = v.max {
             if x > max {
-                return Err(self.fail(f, format_args!("value {x} for '{}' (value reference {}) is above its maximum {max}", v.name, v.vr)));
+                return Err(self.fail(
+                    f,
+                    format_args!("value {x} for '{}' (value reference {}) is above its maximum {max}", v.name, v.vr),
+                ));
             }
         }
         Ok(())
@@ -903,7 +937,8 @@ impl<M: FmuModel> Instance<M> {
             }
             if let Some(x) = T::bound_value(x) {
                 if !x.is_finite() {
-                    return self.fail(f, format_args!("value {x} for '{}' (value reference {}) is not finite", v.name, v.vr));
+                    return self
+                        .fail(f, format_args!("value {x} for '{}' (value reference {}) is not finite", v.name, v.vr));
                 }
                 if let Err(s) = self.check_bounds(f, v, x) {
                     return s;
@@ -911,7 +946,10 @@ impl<M: FmuModel> Instance<M> {
             }
         }
         let retune = self.layer.state == State::StepComplete
-            && vrs.iter().any(|&vr| self.var(vr).is_some_and(|v| v.causality == Causality::Parameter && v.variability == Variability::Tunable));
+            && vrs.iter().any(|&vr| {
+                self.var(vr)
+                    .is_some_and(|v| v.causality == Causality::Parameter && v.variability == Variability::Tunable)
+            });
         if retune {
             // checked on a copy: a refused value changes nothing
             let mut m = self.model.clone();
@@ -967,9 +1005,13 @@ impl<M: FmuModel> Instance<M> {
     }
 
     pub(crate) fn deserialize(bytes: &[u8]) -> Result<Snapshot<M>, String> {
-        let header: BlobHeader = serde_json::from_slice(bytes).map_err(|e| format!("not a serialized FMU state of this layer (truncated or corrupt: {e})"))?;
+        let header: BlobHeader = serde_json::from_slice(bytes)
+            .map_err(|e| format!("not a serialized FMU state of this layer (truncated or corrupt: {e})"))?;
         if header.format != STATE_FORMAT || header.version != STATE_FORMAT_VERSION {
-            return Err(format!("state format '{}' version {} is not '{STATE_FORMAT}' version {STATE_FORMAT_VERSION}", header.format, header.version));
+            return Err(format!(
+                "state format '{}' version {} is not '{STATE_FORMAT}' version {STATE_FORMAT_VERSION}",
+                header.format, header.version
+            ));
         }
         if header.guid != M::GUID || header.model_identifier != M::MODEL_IDENTIFIER {
             return Err(format!(
@@ -980,7 +1022,8 @@ impl<M: FmuModel> Instance<M> {
                 M::GUID
             ));
         }
-        let body: BlobBody<M> = serde_json::from_slice(bytes).map_err(|e| format!("corrupt serialized FMU state: {e}"))?;
+        let body: BlobBody<M> =
+            serde_json::from_slice(bytes).map_err(|e| format!("corrupt serialized FMU state: {e}"))?;
         // Only states an instance can be in when fmi2GetFMUstate is allowed.
         if body.layer.state == State::Fatal {
             return Err("corrupt serialized FMU state: it claims the state Fatal, which no FMU state \
@@ -989,7 +1032,10 @@ impl<M: FmuModel> Instance<M> {
         }
         if let Some(stop) = body.layer.stop_time {
             if stop < body.layer.start_time {
-                return Err(format!("corrupt serialized FMU state: stop time {stop} is before the start time {}", body.layer.start_time));
+                return Err(format!(
+                    "corrupt serialized FMU state: stop time {stop} is before the start time {}",
+                    body.layer.start_time
+                ));
             }
         }
         Ok(Snapshot { magic: SNAPSHOT_MAGIC, guid: M::GUID, layer: body.layer, model: body.model })

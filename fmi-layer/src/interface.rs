@@ -115,7 +115,10 @@ coded_enum! {
 impl Mode {
     /// True in the E-to-H stages 2..6.
     pub fn is_e2h(self) -> bool {
-        matches!(self, Mode::Trigger | Mode::SpeedRegulation | Mode::ClutchLock | Mode::SyncEngage | Mode::TorqueRedistribution)
+        matches!(
+            self,
+            Mode::Trigger | Mode::SpeedRegulation | Mode::ClutchLock | Mode::SyncEngage | Mode::TorqueRedistribution
+        )
     }
 
     /// True for the FMI value of an E-to-H stage (2..6).
@@ -152,8 +155,13 @@ pub static CONTROLLER_MODE: IntegerType = IntegerType {
 };
 
 /// Clutch C0 state (plant `clutch_state`, controller `clutch_state_meas`).
-pub static CLUTCH_STATE: IntegerType =
-    IntegerType { name: "ClutchState", description: "clutch C0 state: 0 open, 1 slipping, 2 locked", min: 0, max: 2, items: &["open", "slipping", "locked"] };
+pub static CLUTCH_STATE: IntegerType = IntegerType {
+    name: "ClutchState",
+    description: "clutch C0 state: 0 open, 1 slipping, 2 locked",
+    min: 0,
+    max: 2,
+    items: &["open", "slipping", "locked"],
+};
 
 /// Synchronizer S0 state or command (`sync_state`, `sync_cmd`,
 /// `sync_start`).
@@ -245,13 +253,22 @@ pub struct Commands {
 impl Default for Commands {
     /// Everything off, S0 in gear 1 (the state an FMU starts in).
     fn default() -> Self {
-        Commands { t_eng_req: 0.0, ign_enable: false, t_isg_req: 0.0, t_tm_req: 0.0, p_clutch_cmd: 0.0, sync_cmd: SyncState::Gear1.code(), t_brake_req: 0.0 }
+        Commands {
+            t_eng_req: 0.0,
+            ign_enable: false,
+            t_isg_req: 0.0,
+            t_tm_req: 0.0,
+            p_clutch_cmd: 0.0,
+            sync_cmd: SyncState::Gear1.code(),
+            t_brake_req: 0.0,
+        }
     }
 }
 
 /// The FMI names of [`Commands`] (controller outputs, plant inputs), in the
 /// order of the struct's fields.
-pub const COMMAND_NAMES: [&str; 7] = ["T_eng_req", "ign_enable", "T_isg_req", "T_tm_req", "p_clutch_cmd", "sync_cmd", "T_brake_req"];
+pub const COMMAND_NAMES: [&str; 7] =
+    ["T_eng_req", "ign_enable", "T_isg_req", "T_tm_req", "p_clutch_cmd", "sync_cmd", "T_brake_req"];
 
 #[cfg(test)]
 mod tests {

@@ -38,7 +38,10 @@ pub fn values_of<M: FmuModel>(m: &M, names: &[&str]) -> Vec<(&'static str, Param
                 Accessor::Real { get, .. } => ParamValue::Real(get(m)),
                 Accessor::Integer { get, .. } => ParamValue::Integer(get(m)),
                 Accessor::Boolean { get, .. } => ParamValue::Boolean(get(m)),
-                Accessor::String { .. } => panic!("preset parameter {name} of {} is a String; presets hold numbers and Booleans only", M::MODEL_NAME),
+                Accessor::String { .. } => panic!(
+                    "preset parameter {name} of {} is a String; presets hold numbers and Booleans only",
+                    M::MODEL_NAME
+                ),
             };
             (v.name, val, v.unit)
         })

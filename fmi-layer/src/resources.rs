@@ -69,7 +69,9 @@ mod tests {
         assert_eq!(resource_dir("file:///tmp/x/resources"), Some(PathBuf::from("/tmp/x/resources")));
         assert_eq!(resource_dir("file://localhost/tmp/a%20b"), Some(PathBuf::from("/tmp/a b")));
         assert_eq!(resource_dir("file:/tmp/r"), Some(PathBuf::from("/tmp/r")));
-        for bad in ["", "/tmp/r", "http://h/r", "file://host/r", "file:relative", "file:///a%2", "file:///a%zz", "file:///%ff"] {
+        for bad in
+            ["", "/tmp/r", "http://h/r", "file://host/r", "file:relative", "file:///a%2", "file:///a%zz", "file:///%ff"]
+        {
             assert_eq!(resource_dir(bad), None, "{bad}");
         }
     }

@@ -38,7 +38,14 @@ impl State {
         }
     }
 
-    pub const ALL: [State; 6] = [State::Instantiated, State::InitializationMode, State::StepComplete, State::Terminated, State::Error, State::Fatal];
+    pub const ALL: [State; 6] = [
+        State::Instantiated,
+        State::InitializationMode,
+        State::StepComplete,
+        State::Terminated,
+        State::Error,
+        State::Fatal,
+    ];
 }
 
 impl fmt::Display for State {
@@ -207,9 +214,11 @@ impl FmiFn {
             FmiFn::GetRealOutputDerivatives => "fmi3GetOutputDerivatives",
             FmiFn::DoStep => "fmi3DoStep",
             FmiFn::CancelStep => "(no FMI 3.0 function: CancelStep)",
-            FmiFn::GetStatus | FmiFn::GetRealStatus | FmiFn::GetIntegerStatus | FmiFn::GetBooleanStatus | FmiFn::GetStringStatus => {
-                "(no FMI 3.0 function: Get*Status)"
-            }
+            FmiFn::GetStatus
+            | FmiFn::GetRealStatus
+            | FmiFn::GetIntegerStatus
+            | FmiFn::GetBooleanStatus
+            | FmiFn::GetStringStatus => "(no FMI 3.0 function: Get*Status)",
         }
     }
 
@@ -233,7 +242,11 @@ impl FmiFn {
             FmiFn::Reset => NOT_FATAL,
             FmiFn::GetReal | FmiFn::GetInteger | FmiFn::GetBoolean | FmiFn::GetString => INIT | STEP | TERM | ERR,
             FmiFn::SetReal | FmiFn::SetInteger | FmiFn::SetBoolean | FmiFn::SetString => INST | INIT | STEP,
-            FmiFn::GetFMUstate | FmiFn::SetFMUstate | FmiFn::SerializedFMUstateSize | FmiFn::SerializeFMUstate | FmiFn::DeSerializeFMUstate => NOT_FATAL,
+            FmiFn::GetFMUstate
+            | FmiFn::SetFMUstate
+            | FmiFn::SerializedFMUstateSize
+            | FmiFn::SerializeFMUstate
+            | FmiFn::DeSerializeFMUstate => NOT_FATAL,
             FmiFn::FreeFMUstate => NOT_FATAL | FATAL,
             FmiFn::GetDirectionalDerivative => INIT | STEP | TERM | ERR,
             FmiFn::SetRealInputDerivatives => INST | INIT | STEP,
@@ -241,7 +254,11 @@ impl FmiFn {
             FmiFn::DoStep => STEP,
             // Only in stepInProgress, which never occurs.
             FmiFn::CancelStep => 0,
-            FmiFn::GetStatus | FmiFn::GetRealStatus | FmiFn::GetIntegerStatus | FmiFn::GetBooleanStatus | FmiFn::GetStringStatus => STEP | TERM,
+            FmiFn::GetStatus
+            | FmiFn::GetRealStatus
+            | FmiFn::GetIntegerStatus
+            | FmiFn::GetBooleanStatus
+            | FmiFn::GetStringStatus => STEP | TERM,
         }
     }
 

@@ -285,7 +285,17 @@ pub const fn real_param<M>(
     get: fn(&M) -> f64,
     set: fn(&mut M, f64),
 ) -> Variable<M> {
-    entry(name, vr, Causality::Parameter, Variability::Fixed, unit, min, max, description, Accessor::Real { get, set: Some(set) })
+    entry(
+        name,
+        vr,
+        Causality::Parameter,
+        Variability::Fixed,
+        unit,
+        min,
+        max,
+        description,
+        Accessor::Real { get, set: Some(set) },
+    )
 }
 
 /// A continuous Real input.
@@ -297,12 +307,38 @@ pub const fn real_input<M>(
     get: fn(&M) -> f64,
     set: fn(&mut M, f64),
 ) -> Variable<M> {
-    entry(name, vr, Causality::Input, Variability::Continuous, unit, None, None, description, Accessor::Real { get, set: Some(set) })
+    entry(
+        name,
+        vr,
+        Causality::Input,
+        Variability::Continuous,
+        unit,
+        None,
+        None,
+        description,
+        Accessor::Real { get, set: Some(set) },
+    )
 }
 
 /// A continuous Real output.
-pub const fn real_output<M>(name: &'static str, vr: u32, unit: &'static str, description: &'static str, get: fn(&M) -> f64) -> Variable<M> {
-    entry(name, vr, Causality::Output, Variability::Continuous, unit, None, None, description, Accessor::Real { get, set: None })
+pub const fn real_output<M>(
+    name: &'static str,
+    vr: u32,
+    unit: &'static str,
+    description: &'static str,
+    get: fn(&M) -> f64,
+) -> Variable<M> {
+    entry(
+        name,
+        vr,
+        Causality::Output,
+        Variability::Continuous,
+        unit,
+        None,
+        None,
+        description,
+        Accessor::Real { get, set: None },
+    )
 }
 
 /// A discrete Integer input (for example a synchronizer command).
@@ -315,12 +351,32 @@ pub const fn int_input<M>(
     get: fn(&M) -> i32,
     set: fn(&mut M, i32),
 ) -> Variable<M> {
-    entry(name, vr, Causality::Input, Variability::Discrete, "", min, max, description, Accessor::Integer { get, set: Some(set) })
+    entry(
+        name,
+        vr,
+        Causality::Input,
+        Variability::Discrete,
+        "",
+        min,
+        max,
+        description,
+        Accessor::Integer { get, set: Some(set) },
+    )
 }
 
 /// A discrete Integer output (for example a mode or state code).
 pub const fn int_output<M>(name: &'static str, vr: u32, description: &'static str, get: fn(&M) -> i32) -> Variable<M> {
-    entry(name, vr, Causality::Output, Variability::Discrete, "", None, None, description, Accessor::Integer { get, set: None })
+    entry(
+        name,
+        vr,
+        Causality::Output,
+        Variability::Discrete,
+        "",
+        None,
+        None,
+        description,
+        Accessor::Integer { get, set: None },
+    )
 }
 
 /// An Integer parameter (fixed).
@@ -333,28 +389,101 @@ pub const fn int_param<M>(
     get: fn(&M) -> i32,
     set: fn(&mut M, i32),
 ) -> Variable<M> {
-    entry(name, vr, Causality::Parameter, Variability::Fixed, "", min, max, description, Accessor::Integer { get, set: Some(set) })
+    entry(
+        name,
+        vr,
+        Causality::Parameter,
+        Variability::Fixed,
+        "",
+        min,
+        max,
+        description,
+        Accessor::Integer { get, set: Some(set) },
+    )
 }
 
 /// A Boolean parameter (fixed).
-pub const fn bool_param<M>(name: &'static str, vr: u32, description: &'static str, get: fn(&M) -> bool, set: fn(&mut M, bool)) -> Variable<M> {
-    entry(name, vr, Causality::Parameter, Variability::Fixed, "", None, None, description, Accessor::Boolean { get, set: Some(set) })
+pub const fn bool_param<M>(
+    name: &'static str,
+    vr: u32,
+    description: &'static str,
+    get: fn(&M) -> bool,
+    set: fn(&mut M, bool),
+) -> Variable<M> {
+    entry(
+        name,
+        vr,
+        Causality::Parameter,
+        Variability::Fixed,
+        "",
+        None,
+        None,
+        description,
+        Accessor::Boolean { get, set: Some(set) },
+    )
 }
 
 /// A String parameter (fixed; a String cannot be tunable here), for
 /// example the name of a file the model reads at initialization.
-pub const fn string_param<M>(name: &'static str, vr: u32, description: &'static str, get: fn(&M) -> &str, set: fn(&mut M, &str)) -> Variable<M> {
-    entry(name, vr, Causality::Parameter, Variability::Fixed, "", None, None, description, Accessor::String { get, set: Some(set) })
+pub const fn string_param<M>(
+    name: &'static str,
+    vr: u32,
+    description: &'static str,
+    get: fn(&M) -> &str,
+    set: fn(&mut M, &str),
+) -> Variable<M> {
+    entry(
+        name,
+        vr,
+        Causality::Parameter,
+        Variability::Fixed,
+        "",
+        None,
+        None,
+        description,
+        Accessor::String { get, set: Some(set) },
+    )
 }
 
 /// A discrete Boolean input.
-pub const fn bool_input<M>(name: &'static str, vr: u32, description: &'static str, get: fn(&M) -> bool, set: fn(&mut M, bool)) -> Variable<M> {
-    entry(name, vr, Causality::Input, Variability::Discrete, "", None, None, description, Accessor::Boolean { get, set: Some(set) })
+pub const fn bool_input<M>(
+    name: &'static str,
+    vr: u32,
+    description: &'static str,
+    get: fn(&M) -> bool,
+    set: fn(&mut M, bool),
+) -> Variable<M> {
+    entry(
+        name,
+        vr,
+        Causality::Input,
+        Variability::Discrete,
+        "",
+        None,
+        None,
+        description,
+        Accessor::Boolean { get, set: Some(set) },
+    )
 }
 
 /// A discrete Boolean output.
-pub const fn bool_output<M>(name: &'static str, vr: u32, description: &'static str, get: fn(&M) -> bool) -> Variable<M> {
-    entry(name, vr, Causality::Output, Variability::Discrete, "", None, None, description, Accessor::Boolean { get, set: None })
+pub const fn bool_output<M>(
+    name: &'static str,
+    vr: u32,
+    description: &'static str,
+    get: fn(&M) -> bool,
+) -> Variable<M> {
+    entry(
+        name,
+        vr,
+        Causality::Output,
+        Variability::Discrete,
+        "",
+        None,
+        None,
+        description,
+        Accessor::Boolean { get, set: None },
+    )
 }
 
 /// Every constructor's entry: no Integer type, the default [`InitialDeps`].
@@ -420,8 +549,10 @@ mod tests {
         y: f64,
     }
 
-    static TOY_VARS: &[Variable<Toy>] =
-        &[real_param("k", 1, "N.m/rad", Some(0.0), None, "stiffness", |m| m.k, |m, v| m.k = v), real_output("y", 2, "rad", "angle", |m| m.y)];
+    static TOY_VARS: &[Variable<Toy>] = &[
+        real_param("k", 1, "N.m/rad", Some(0.0), None, "stiffness", |m| m.k, |m, v| m.k = v),
+        real_output("y", 2, "rad", "angle", |m| m.y),
+    ];
 
     #[test]
     fn table_reads_and_writes_through_accessors() {
@@ -447,7 +578,10 @@ mod tests {
         // no clause break within the limit: cut at the last comma or space, marked
         let plain = "word ".repeat(40);
         let s = summary(&plain);
-        assert!(s.ends_with("...") && s.chars().count() <= SUMMARY_MAX && plain.starts_with(s.trim_end_matches("...")), "{s}");
+        assert!(
+            s.ends_with("...") && s.chars().count() <= SUMMARY_MAX && plain.starts_with(s.trim_end_matches("...")),
+            "{s}"
+        );
         // a description at the limit stays whole
         let exact = "x".repeat(SUMMARY_MAX);
         assert_eq!(summary(&exact), exact.as_str());

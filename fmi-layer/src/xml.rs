@@ -146,7 +146,13 @@ pub struct RealType {
     pub nominal: Option<f64>,
 }
 
-const fn rt(unit: &'static str, name: &'static str, quantity: &'static str, display_unit: &'static str, nominal: Option<f64>) -> RealType {
+const fn rt(
+    unit: &'static str,
+    name: &'static str,
+    quantity: &'static str,
+    display_unit: &'static str,
+    nominal: Option<f64>,
+) -> RealType {
     RealType { unit, name, quantity, display_unit, nominal }
 }
 
@@ -254,7 +260,11 @@ pub fn initial_for(c: Causality, v: Variability) -> Result<Option<&'static str>,
         (C::Input, V::Discrete | V::Continuous) => Ok(None),
         (C::Output, V::Discrete | V::Continuous) => Ok(Some("calculated")),
         (C::Local, _) => Ok(Some("calculated")),
-        _ => Err(format!("causality=\"{}\" with variability=\"{}\" is not allowed by FMI 2.0", causality_name(c), variability_name(v))),
+        _ => Err(format!(
+            "causality=\"{}\" with variability=\"{}\" is not allowed by FMI 2.0",
+            causality_name(c),
+            variability_name(v)
+        )),
     }
 }
 
@@ -281,7 +291,10 @@ pub fn format_real(x: f64) -> String {
 
 /// An f64 bound of an Integer variable as i32 text; panics unless integral.
 fn format_int_bound(name: &str, what: &str, x: f64) -> String {
-    assert!(x.is_finite() && x.fract() == 0.0 && x >= i32::MIN as f64 && x <= i32::MAX as f64, "Integer variable \"{name}\": {what} {x} is not an i32");
+    assert!(
+        x.is_finite() && x.fract() == 0.0 && x >= i32::MIN as f64 && x <= i32::MAX as f64,
+        "Integer variable \"{name}\": {what} {x} is not an i32"
+    );
     format!("{}", x as i32)
 }
 
@@ -329,11 +342,21 @@ pub(crate) fn check_table<M: FmuModel>(vars: &[Variable<M>]) {
         }
         let ty = v.var_type();
         if ty != VarType::Real {
-            assert!(v.variability != Variability::Continuous, "variable \"{}\" is {} and must not be continuous", v.name, type_name(ty));
+            assert!(
+                v.variability != Variability::Continuous,
+                "variable \"{}\" is {} and must not be continuous",
+                v.name,
+                type_name(ty)
+            );
             assert!(v.unit.is_empty(), "variable \"{}\" is {} and cannot carry a unit", v.name, type_name(ty));
         }
         if matches!(ty, VarType::Boolean | VarType::String) {
-            assert!(v.min.is_none() && v.max.is_none(), "{} variable \"{}\" cannot have min/max", type_name(ty), v.name);
+            assert!(
+                v.min.is_none() && v.max.is_none(),
+                "{} variable \"{}\" cannot have min/max",
+                type_name(ty),
+                v.name
+            );
         }
         if ty == VarType::String {
             assert!(
@@ -343,7 +366,13 @@ pub(crate) fn check_table<M: FmuModel>(vars: &[Variable<M>]) {
             );
         }
         if let Some(t) = v.int_type {
-            assert!(ty == VarType::Integer, "variable \"{}\" has the Integer type {} but is {}", v.name, t.name, type_name(ty));
+            assert!(
+                ty == VarType::Integer,
+                "variable \"{}\" has the Integer type {} but is {}",
+                v.name,
+                t.name,
+                type_name(ty)
+            );
             assert!(t.min <= t.max, "Integer type {}: min {} > max {}", t.name, t.min, t.max);
         }
         if !v.unit.is_empty() && unit_def(v.unit).is_none() {
@@ -443,10 +472,9 @@ pub fn used_units<M>(vars: &[Variable<M>]) -> Vec<&'static UnitDef> {
 pub fn initial_dependencies<M>(vars: &[Variable<M>], v: &Variable<M>) -> Vec<usize> {
     let deps = v.initial_deps;
     for name in deps.knowns {
-        let known = vars
-            .iter()
-            .find(|k| k.name == *name)
-            .unwrap_or_else(|| panic!("output \"{}\": initial dependency \"{name}\" is not a variable of the table", v.name));
+        let known = vars.iter().find(|k| k.name == *name).unwrap_or_else(|| {
+            panic!("output \"{}\": initial dependency \"{name}\" is not a variable of the table", v.name)
+        });
         assert!(
             matches!(known.causality, Causality::Input | Causality::Parameter),
             "output \"{}\": initial dependency \"{name}\" is {}, not an input or parameter",
@@ -513,7 +541,12 @@ pub(crate) fn write_unit_definitions<M>(x: &mut String, vars: &[Variable<M>]) {
             let _ = writeln!(x, "    <Unit name=\"{}\">\n      {}", escape(u.name), base_unit_element("BaseUnit", u));
             if let Some(t) = real_type(u.name) {
                 if let Some(f) = display_factor(t) {
-                    let _ = writeln!(x, "      <DisplayUnit name=\"{}\" factor=\"{}\"/>", escape(t.display_unit), format_real(f));
+                    let _ = writeln!(
+                        x,
+                        "      <DisplayUnit name=\"{}\" factor=\"{}\"/>",
+                        escape(t.display_unit),
+                        format_real(f)
+                    );
                 }
             }
             x.push_str("    </Unit>\n");
@@ -564,7 +597,11 @@ pub(crate) fn write_log_categories(x: &mut String) {
 /// DefaultExperiment of `M`; panics unless start < stop and step > 0.
 pub(crate) fn write_default_experiment<M: FmuModel>(x: &mut String) {
     let exp = M::default_experiment();
-    assert!(exp.start_time < exp.stop_time && exp.step_size > 0.0, "{}: default experiment needs start < stop and step > 0", M::MODEL_IDENTIFIER);
+    assert!(
+        exp.start_time < exp.stop_time && exp.step_size > 0.0,
+        "{}: default experiment needs start < stop and step > 0",
+        M::MODEL_IDENTIFIER
+    );
     let _ = writeln!(
         x,
         "\n  <DefaultExperiment startTime=\"{}\" stopTime=\"{}\" stepSize=\"{}\"/>",
@@ -580,11 +617,21 @@ fn write_model_variables<M>(x: &mut String, vars: &[Variable<M>], model: &M) {
     x.push_str("\n  <ModelVariables>\n");
     for (i, v) in vars.iter().enumerate() {
         let index = i + 1;
-        let _ = write!(x, "    <!-- {index} -->\n    <ScalarVariable name=\"{}\" valueReference=\"{}\"", escape(v.name), v.vr);
+        let _ = write!(
+            x,
+            "    <!-- {index} -->\n    <ScalarVariable name=\"{}\" valueReference=\"{}\"",
+            escape(v.name),
+            v.vr
+        );
         if !v.description.is_empty() {
             let _ = write!(x, " description=\"{}\"", escape(&summary(v.description)));
         }
-        let _ = write!(x, " causality=\"{}\" variability=\"{}\"", causality_name(v.causality), variability_name(v.variability));
+        let _ = write!(
+            x,
+            " causality=\"{}\" variability=\"{}\"",
+            causality_name(v.causality),
+            variability_name(v.variability)
+        );
         if let Ok(Some(initial)) = initial_for(v.causality, v.variability) {
             let _ = write!(x, " initial=\"{initial}\"");
         }
@@ -616,7 +663,8 @@ fn write_model_variables<M>(x: &mut String, vars: &[Variable<M>], model: &M) {
 /// with the knowns its initial value is computed from. Neither list may
 /// be empty, so both are left out when the model has no outputs.
 fn write_model_structure<M>(x: &mut String, vars: &[Variable<M>]) {
-    let outputs: Vec<usize> = vars.iter().enumerate().filter(|(_, v)| v.causality == Causality::Output).map(|(i, _)| i + 1).collect();
+    let outputs: Vec<usize> =
+        vars.iter().enumerate().filter(|(_, v)| v.causality == Causality::Output).map(|(i, _)| i + 1).collect();
     if outputs.is_empty() {
         x.push_str("\n  <ModelStructure/>\n");
     } else {
@@ -661,7 +709,13 @@ pub(crate) mod tests {
         }
     }
 
-    static TOY_STATE: IntegerType = IntegerType { name: "ToyState", description: "0 off, 1 on, 2 broken", min: 0, max: 2, items: &["off", "on", "broken"] };
+    static TOY_STATE: IntegerType = IntegerType {
+        name: "ToyState",
+        description: "0 off, 1 on, 2 broken",
+        min: 0,
+        max: 2,
+        items: &["off", "on", "broken"],
+    };
 
     static TOY_VARS: &[Variable<Toy>] = &[
         real_param("k", 10, "N.m/rad", Some(0.0), Some(1e6), "stiffness <k> & \"friends\"", |m| m.k, |m, v| m.k = v),
@@ -758,7 +812,9 @@ pub(crate) mod tests {
         assert!(xml.contains(
             "<Unit name=\"rad/s\">\n      <BaseUnit s=\"-1\" rad=\"1\"/>\n      <DisplayUnit name=\"rpm\" factor=\"9.54929658551372\"/>\n    </Unit>"
         ));
-        assert!(xml.contains("<Unit name=\"rpm\">\n      <BaseUnit s=\"-1\" rad=\"1\" factor=\"0.10471975511965977\"/>\n    </Unit>"));
+        assert!(xml.contains(
+            "<Unit name=\"rpm\">\n      <BaseUnit s=\"-1\" rad=\"1\" factor=\"0.10471975511965977\"/>\n    </Unit>"
+        ));
         assert!(xml.contains("<Unit name=\"J\">\n      <BaseUnit kg=\"1\" m=\"2\" s=\"-2\"/>"));
         assert_eq!(xml.matches("<Unit name=").count(), 4);
     }
@@ -857,8 +913,14 @@ pub(crate) mod tests {
             assert!(units.insert(t.unit), "unit {} has two types", t.unit);
             let u = unit_def(t.unit).unwrap_or_else(|| panic!("type {}: unit {} not in UNITS", t.name, t.unit));
             if !t.display_unit.is_empty() {
-                let d = unit_def(t.display_unit).unwrap_or_else(|| panic!("display unit {} not in UNITS", t.display_unit));
-                assert_eq!((u.kg, u.m, u.s, u.a, u.k, u.rad), (d.kg, d.m, d.s, d.a, d.k, d.rad), "{}: display unit of another dimension", t.name);
+                let d =
+                    unit_def(t.display_unit).unwrap_or_else(|| panic!("display unit {} not in UNITS", t.display_unit));
+                assert_eq!(
+                    (u.kg, u.m, u.s, u.a, u.k, u.rad),
+                    (d.kg, d.m, d.s, d.a, d.k, d.rad),
+                    "{}: display unit of another dimension",
+                    t.name
+                );
             }
             assert!(t.nominal.is_none_or(|n| n > 0.0 && n.is_finite()));
         }
@@ -867,7 +929,12 @@ pub(crate) mod tests {
         for (i, a) in REAL_TYPES.iter().enumerate() {
             for b in &REAL_TYPES[i + 1..] {
                 let (ua, ub) = (unit_def(a.unit).unwrap(), unit_def(b.unit).unwrap());
-                assert!(!(a.quantity == b.quantity && *ua == UnitDef { name: ua.name, ..*ub }), "{} and {} are the same unit", a.unit, b.unit);
+                assert!(
+                    !(a.quantity == b.quantity && *ua == UnitDef { name: ua.name, ..*ub }),
+                    "{} and {} are the same unit",
+                    a.unit,
+                    b.unit
+                );
             }
         }
         let f = |u| display_factor(real_type(u).unwrap()).unwrap();
@@ -888,7 +955,12 @@ pub(crate) mod tests {
             ),
             "{td}"
         );
-        assert!(td.contains("<SimpleType name=\"Energy\">\n      <Real quantity=\"Energy\" unit=\"J\" nominal=\"1000000.0\"/>"), "{td}");
+        assert!(
+            td.contains(
+                "<SimpleType name=\"Energy\">\n      <Real quantity=\"Energy\" unit=\"J\" nominal=\"1000000.0\"/>"
+            ),
+            "{td}"
+        );
         assert!(
             td.contains("<SimpleType name=\"ToyState\" description=\"0 off, 1 on, 2 broken\">\n      <Integer min=\"0\" max=\"2\"/>\n    </SimpleType>"),
             "{td}"
@@ -1005,7 +1077,13 @@ pub(crate) mod tests {
     #[test]
     #[should_panic(expected = "initial dependency \"b\" is output, not an input or parameter")]
     fn refuses_initial_dependency_on_an_output() {
-        bad_model!(DepOnOutput, &[with_initial_deps(InitialDeps::on(&["b"]), real_output("a", 1, "m", "", |m| m.a)), real_output("b", 2, "m", "", |m| m.b)]);
+        bad_model!(
+            DepOnOutput,
+            &[
+                with_initial_deps(InitialDeps::on(&["b"]), real_output("a", 1, "m", "", |m| m.a)),
+                real_output("b", 2, "m", "", |m| m.b)
+            ]
+        );
         model_description::<DepOnOutput>();
     }
 

@@ -15,8 +15,9 @@
 use crate::model::FmuModel;
 use crate::variables::{summary, Causality, VarType, Variable};
 use crate::xml::{
-    causality_name, check_table, display_factor, escape, format_real, has_start, initial_dependencies, initial_for, real_type, start_text, used_int_types,
-    used_real_types, variability_name, write_bounds, write_default_experiment, write_log_categories, write_unit_definitions, GENERATION_TOOL,
+    causality_name, check_table, display_factor, escape, format_real, has_start, initial_dependencies, initial_for,
+    real_type, start_text, used_int_types, used_real_types, variability_name, write_bounds, write_default_experiment,
+    write_log_categories, write_unit_definitions, GENERATION_TOOL,
 };
 use std::fmt::Write;
 
@@ -45,7 +46,11 @@ pub fn is_enumeration3<M>(v: &Variable<M>) -> bool {
 pub fn model_description3<M: FmuModel>() -> String {
     let vars = M::variables();
     check_table::<M>(vars);
-    assert!(vars.iter().all(|v| v.vr != TIME_VR), "{}: value reference {TIME_VR} is the FMI 3.0 independent variable time", M::MODEL_IDENTIFIER);
+    assert!(
+        vars.iter().all(|v| v.vr != TIME_VR),
+        "{}: value reference {TIME_VR} is the FMI 3.0 independent variable time",
+        M::MODEL_IDENTIFIER
+    );
     let model = M::default();
     let mut x = String::with_capacity(256 * vars.len() + 4096);
     x.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
@@ -75,7 +80,12 @@ pub fn model_description3<M: FmuModel>() -> String {
         if !v.description.is_empty() {
             let _ = write!(x, " description=\"{}\"", escape(&summary(v.description)));
         }
-        let _ = write!(x, " causality=\"{}\" variability=\"{}\"", causality_name(v.causality), variability_name(v.variability));
+        let _ = write!(
+            x,
+            " causality=\"{}\" variability=\"{}\"",
+            causality_name(v.causality),
+            variability_name(v.variability)
+        );
         if let Ok(Some(initial)) = initial_for(v.causality, v.variability) {
             let _ = write!(x, " initial=\"{initial}\"");
         }
@@ -120,7 +130,13 @@ fn write_type_definitions3<M>(x: &mut String, vars: &[Variable<M>]) {
         reals.insert(0, real_type("s").expect("the Time type"));
     }
     for t in reals {
-        let _ = write!(x, "    <Float64Type name=\"{}\" quantity=\"{}\" unit=\"{}\"", escape(t.name), escape(t.quantity), escape(t.unit));
+        let _ = write!(
+            x,
+            "    <Float64Type name=\"{}\" quantity=\"{}\" unit=\"{}\"",
+            escape(t.name),
+            escape(t.quantity),
+            escape(t.unit)
+        );
         if display_factor(t).is_some() {
             let _ = write!(x, " displayUnit=\"{}\"", escape(t.display_unit));
         }
@@ -131,13 +147,25 @@ fn write_type_definitions3<M>(x: &mut String, vars: &[Variable<M>]) {
     }
     for t in used_int_types(vars) {
         if t.is_enumeration() {
-            let _ = writeln!(x, "    <EnumerationType name=\"{}\" description=\"{}\">", escape(t.name), escape(t.description));
+            let _ = writeln!(
+                x,
+                "    <EnumerationType name=\"{}\" description=\"{}\">",
+                escape(t.name),
+                escape(t.description)
+            );
             for (value, item) in (t.min..).zip(t.items) {
                 let _ = writeln!(x, "      <Item name=\"{}\" value=\"{value}\"/>", escape(item));
             }
             x.push_str("    </EnumerationType>\n");
         } else {
-            let _ = writeln!(x, "    <Int32Type name=\"{}\" description=\"{}\" min=\"{}\" max=\"{}\"/>", escape(t.name), escape(t.description), t.min, t.max);
+            let _ = writeln!(
+                x,
+                "    <Int32Type name=\"{}\" description=\"{}\" min=\"{}\" max=\"{}\"/>",
+                escape(t.name),
+                escape(t.description),
+                t.min,
+                t.max
+            );
         }
     }
     x.push_str("  </TypeDefinitions>\n");

@@ -45,8 +45,11 @@ struct Toy {
     n: i32,
 }
 
-static TOY_VARS: &[Variable<Toy>] =
-    &[real_input("u", 0, "1", "input", |m| m.u, |m, v| m.u = v), real_output("y", 1, "1", "integral of u", |m| m.y), int_output("n", 2, "steps", |m| m.n)];
+static TOY_VARS: &[Variable<Toy>] = &[
+    real_input("u", 0, "1", "input", |m| m.u, |m, v| m.u = v),
+    real_output("y", 1, "1", "integral of u", |m| m.y),
+    int_output("n", 2, "steps", |m| m.n),
+];
 
 impl FmuModel for Toy {
     const MODEL_NAME: &'static str = "Toy";
@@ -77,7 +80,13 @@ impl FmuModel for Toy {
 
 static MESSAGES: std::sync::Mutex<Vec<String>> = std::sync::Mutex::new(Vec::new());
 
-unsafe extern "C" fn logger(_env: *mut c_void, _name: *const c_char, _status: c_int, _category: *const c_char, message: *const c_char) {
+unsafe extern "C" fn logger(
+    _env: *mut c_void,
+    _name: *const c_char,
+    _status: c_int,
+    _category: *const c_char,
+    message: *const c_char,
+) {
     MESSAGES.lock().unwrap().push(CStr::from_ptr(message).to_string_lossy().into_owned());
 }
 
@@ -86,7 +95,13 @@ fn callbacks() -> fmi2CallbackFunctions {
     // The layer never passes variadic arguments, so a non-variadic logger
     // is called correctly (as by every ctypes host).
     let l: fmi2CallbackLogger = unsafe { std::mem::transmute::<Plain, fmi2CallbackLogger>(logger) };
-    fmi2CallbackFunctions { logger: Some(l), allocateMemory: None, freeMemory: None, stepFinished: None, componentEnvironment: std::ptr::null_mut() }
+    fmi2CallbackFunctions {
+        logger: Some(l),
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: std::ptr::null_mut(),
+    }
 }
 
 #[test]

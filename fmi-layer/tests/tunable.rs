@@ -28,7 +28,16 @@ impl Default for Gain {
 
 static VARS: &[Variable<Gain>] = &[
     tunable(real_param("k", 1, "1", Some(0.0), Some(10.0), "gain", |m| m.k, |m, v| m.k = v)),
-    tunable(real_param("k_max", 2, "1", Some(0.0), Some(10.0), "cross-check: k <= k_max", |m| m.k_max, |m, v| m.k_max = v)),
+    tunable(real_param(
+        "k_max",
+        2,
+        "1",
+        Some(0.0),
+        Some(10.0),
+        "cross-check: k <= k_max",
+        |m| m.k_max,
+        |m, v| m.k_max = v,
+    )),
     real_param("fixed", 3, "1", Some(0.0), Some(10.0), "fixed", |m| m.fixed, |m, v| m.fixed = v),
     real_output("y", 4, "1", "sum of 2 k per step", |m| m.y),
 ];
@@ -72,14 +81,26 @@ impl FmuModel for Gain {
 
 static MESSAGES: std::sync::Mutex<Vec<String>> = std::sync::Mutex::new(Vec::new());
 
-unsafe extern "C" fn logger(_env: *mut c_void, _name: *const c_char, _status: c_int, _category: *const c_char, message: *const c_char) {
+unsafe extern "C" fn logger(
+    _env: *mut c_void,
+    _name: *const c_char,
+    _status: c_int,
+    _category: *const c_char,
+    message: *const c_char,
+) {
     MESSAGES.lock().unwrap().push(CStr::from_ptr(message).to_string_lossy().into_owned());
 }
 
 fn callbacks() -> fmi2CallbackFunctions {
     type Plain = unsafe extern "C" fn(*mut c_void, *const c_char, c_int, *const c_char, *const c_char);
     let l: fmi2CallbackLogger = unsafe { std::mem::transmute::<Plain, fmi2CallbackLogger>(logger) };
-    fmi2CallbackFunctions { logger: Some(l), allocateMemory: None, freeMemory: None, stepFinished: None, componentEnvironment: std::ptr::null_mut() }
+    fmi2CallbackFunctions {
+        logger: Some(l),
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: std::ptr::null_mut(),
+    }
 }
 
 fn logged(text: &str) -> bool {
@@ -112,7 +133,11 @@ fn tunable_parameters_are_checked_in_step_mode_and_act_at_the_next_step() {
         // the cross-check of the initialization: refused with the model's message, nothing changed
         assert_eq!(abi::set_real::<Gain>(c, [1u32, 2].as_ptr(), 2, [6.0, 9.0].as_ptr()), FMI2_OK);
         assert_eq!(abi::set_real::<Gain>(c, [2u32].as_ptr(), 1, &4.0), FMI2_ERROR);
-        assert!(logged("fmi2SetReal: tunable parameter refused at t = 0.2: parameter k = 6 must be <= k_max = 4"), "{:?}", MESSAGES.lock().unwrap());
+        assert!(
+            logged("fmi2SetReal: tunable parameter refused at t = 0.2: parameter k = 6 must be <= k_max = 4"),
+            "{:?}",
+            MESSAGES.lock().unwrap()
+        );
         let mut k = [0.0; 2];
         assert_eq!(abi::get_real::<Gain>(c, [1u32, 2].as_ptr(), 2, k.as_mut_ptr()), FMI2_OK);
         assert_eq!(k, [6.0, 9.0]);
@@ -121,7 +146,9 @@ fn tunable_parameters_are_checked_in_step_mode_and_act_at_the_next_step() {
         assert_eq!(y(c), 20.0);
         // a fixed parameter stays refused in step mode
         assert_eq!(abi::set_real::<Gain>(c, [3u32].as_ptr(), 1, &1.0), FMI2_ERROR);
-        assert!(logged("variable 'fixed' (value reference 3) is a fixed parameter and cannot be set in state StepComplete"));
+        assert!(logged(
+            "variable 'fixed' (value reference 3) is a fixed parameter and cannot be set in state StepComplete"
+        ));
         abi::free_instance::<Gain>(c);
     }
 }

@@ -68,7 +68,13 @@ impl Default for Params {
 
 impl Params {
     pub fn validate(&self) -> Result<(), String> {
-        for (n, v) in [("p_clutch_max", self.p_max), ("mu_clutch", self.mu), ("A_clutch", self.area), ("R_clutch", self.radius), ("N_clutch", self.n_surf)] {
+        for (n, v) in [
+            ("p_clutch_max", self.p_max),
+            ("mu_clutch", self.mu),
+            ("A_clutch", self.area),
+            ("R_clutch", self.radius),
+            ("N_clutch", self.n_surf),
+        ] {
             if !(v > 0.0 && v.is_finite()) {
                 return Err(format!("parameter {n} must be > 0 (got {v})"));
             }
@@ -190,7 +196,8 @@ impl State {
     #[inline]
     fn move_to(&mut self, p: &Params, frac: f64, rate_frac: f64, h: f64) -> f64 {
         let target = frac.clamp(0.0, 1.0) * p.p_max;
-        self.p_cmd = if rate_frac.is_finite() { rate_limit(self.p_cmd, target, rate_frac * p.p_max, h) } else { target };
+        self.p_cmd =
+            if rate_frac.is_finite() { rate_limit(self.p_cmd, target, rate_frac * p.p_max, h) } else { target };
         self.p_cmd
     }
 
@@ -249,7 +256,9 @@ mod tests {
     /// Samples of 10 ms until the adapted target reaches `frac`.
     fn run_crank(s: &mut State, w_eng: impl Fn(usize) -> f64, n: usize) -> Vec<f64> {
         let (p, c) = (Params::default(), CrankParams::default());
-        (0..n).map(|k| s.crank(&p, &c, Level { frac: 0.10, rate_frac: f64::INFINITY }, w_eng(k), 0.01) / p.p_max).collect()
+        (0..n)
+            .map(|k| s.crank(&p, &c, Level { frac: 0.10, rate_frac: f64::INFINITY }, w_eng(k), 0.01) / p.p_max)
+            .collect()
     }
 
     #[test]

@@ -443,7 +443,12 @@ pub fn redistribute_at(core: &mut Core, p: &CommonParams, u: &ControllerInputs, 
     core.cmd.t_isg = rate_limit(core.cmd.t_isg, tgt.t_isg, isg_rate, h);
     let engaged_ig = if u.bus.sync_state == gear { ig } else { 0.0 };
     let t_eng_in = core.eng_fill(p, u);
-    let f = split::fill_tm_and_brake(dl, core.t_dem, InputSide { ig: engaged_ig, t_eng: t_eng_in, t_isg: core.cmd.t_isg }, u.bus.w_out);
+    let f = split::fill_tm_and_brake(
+        dl,
+        core.t_dem,
+        InputSide { ig: engaged_ig, t_eng: t_eng_in, t_isg: core.cmd.t_isg },
+        u.bus.w_out,
+    );
     core.cmd.t_tm = f.t_tm;
     core.cmd.t_brake = f.t_brake;
     core.cmd.ign = true;
@@ -453,7 +458,10 @@ pub fn redistribute_at(core: &mut Core, p: &CommonParams, u: &ControllerInputs, 
     } else {
         ((u.bus.t_eng - core.t_eng_prev) / h).abs() < p.ramp.t_eng_settle_rate
     };
-    (core.cmd.t_eng - tgt.t_eng).abs() < 1e-6 && (core.cmd.t_isg - tgt.t_isg).abs() < 1e-6 && arrived && core.t_in_mode > 0.0
+    (core.cmd.t_eng - tgt.t_eng).abs() < 1e-6
+        && (core.cmd.t_isg - tgt.t_isg).abs() < 1e-6
+        && arrived
+        && core.t_in_mode > 0.0
 }
 
 /// The controller: shared core plus a strategy.
@@ -536,7 +544,9 @@ impl<S: Strategy> Controller<S> {
             ));
         }
         if self.core.mode == Mode::MeasurementLost && next != Mode::MeasurementLost {
-            log.event(format_args!("t={t:.2} s: frames received again (every alive counter advancing): back to electric drive"));
+            log.event(format_args!(
+                "t={t:.2} s: frames received again (every alive counter advancing): back to electric drive"
+            ));
         }
     }
 
@@ -577,7 +587,12 @@ impl<S: Strategy> Controller<S> {
         let next = mode::next(self.core.mode, &obs, &p.mode);
         self.log_mode_events(t, next, &obs, log);
         if next != self.core.mode {
-            log.event(format_args!("t={t:.2} s: mode {} -> {} at {:.2} km/h", self.core.mode.code(), next.code(), u.bus.v_veh * 3.6));
+            log.event(format_args!(
+                "t={t:.2} s: mode {} -> {} at {:.2} km/h",
+                self.core.mode.code(),
+                next.code(),
+                u.bus.v_veh * 3.6
+            ));
             self.enter(next);
         } else {
             self.core.entered = false;
@@ -593,7 +608,10 @@ impl<S: Strategy> Controller<S> {
             _ => {
                 self.s.e2h_step(&mut self.core, &p, &u, h);
                 // active damping from S0 engagement on (both strategies)
-                if self.core.mode == Mode::TorqueRedistribution && u.bus.sync_state == self.core.gear_target && p.damping.k > 0.0 {
+                if self.core.mode == Mode::TorqueRedistribution
+                    && u.bus.sync_state == self.core.gear_target
+                    && p.damping.k > 0.0
+                {
                     self.core.cmd.t_tm += self.core.damping(&p, &u, 1.0, h);
                 }
             }
@@ -629,8 +647,12 @@ impl<S: Strategy> Controller<S> {
         // an abort with the engine driving the wheels (C0 locked, S0 in a
         // gear) ramps the engine out like mode 8 before the fuel cut; one
         // with the engine off the wheels cuts the fuel and opens C0 at once
-        let engine_on_wheels = self.u.bus.sync_state != SyncState::Neutral && self.u.bus.clutch_state == ClutchState::Locked && c.mode != Mode::Trigger;
-        c.crank_aborted = m == Mode::MeasurementLost || (m == Mode::Abort && !engine_on_wheels) || (m == Mode::HybridToElectric && c.mode == Mode::Trigger);
+        let engine_on_wheels = self.u.bus.sync_state != SyncState::Neutral
+            && self.u.bus.clutch_state == ClutchState::Locked
+            && c.mode != Mode::Trigger;
+        c.crank_aborted = m == Mode::MeasurementLost
+            || (m == Mode::Abort && !engine_on_wheels)
+            || (m == Mode::HybridToElectric && c.mode == Mode::Trigger);
         if matches!(m, Mode::Trigger | Mode::Upshift | Mode::Downshift) {
             c.t_switch = 0.0;
         }
@@ -692,7 +714,12 @@ impl<S: Strategy> Controller<S> {
         c.cmd.t_eng = rate_limit(c.cmd.t_eng, tgt.t_eng, p.ramp.t_eng_rate, h);
         c.cmd.t_isg = rate_limit(c.cmd.t_isg, tgt.t_isg, p.ramp.t_isg_rate, h);
         let t_eng_in = c.eng_fill(&p, &u);
-        let f = split::fill_tm_and_brake(&p.driveline, c.t_dem, InputSide { ig: p.driveline.ig(gear), t_eng: t_eng_in, t_isg: c.cmd.t_isg }, u.bus.w_out);
+        let f = split::fill_tm_and_brake(
+            &p.driveline,
+            c.t_dem,
+            InputSide { ig: p.driveline.ig(gear), t_eng: t_eng_in, t_isg: c.cmd.t_isg },
+            u.bus.w_out,
+        );
         c.cmd.t_tm = f.t_tm;
         c.cmd.t_brake = f.t_brake;
         c.cmd.ign = true;
@@ -743,7 +770,14 @@ impl<S: Strategy> Controller<S> {
         let c = &mut self.core;
         c.t_dem = t_ff;
         let f = split::fill_tm_and_brake(&p.driveline, t_ff, InputSide::NONE, self.u.bus.w_out);
-        c.cmd = Commands { t_eng: 0.0, ign: false, t_isg: 0.0, t_tm: f.t_tm, sync: self.u.bus.sync_state.max(1), t_brake: f.t_brake };
+        c.cmd = Commands {
+            t_eng: 0.0,
+            ign: false,
+            t_isg: 0.0,
+            t_tm: f.t_tm,
+            sync: self.u.bus.sync_state.max(1),
+            t_brake: f.t_brake,
+        };
         c.clutch.update(&p.clutch, 0.0, f64::INFINITY, h);
     }
 
@@ -756,7 +790,9 @@ impl<S: Strategy> Controller<S> {
         let dl = &p.driveline;
         // S0 out of gear 1 with the engine off the wheels (in neutral, a
         // crank abort, or C0 open after the engine was ramped out)
-        let off_wheels = u.bus.sync_state == SyncState::Neutral || self.core.crank_aborted || (self.core.fuel_cut && u.bus.clutch_state == ClutchState::Open);
+        let off_wheels = u.bus.sync_state == SyncState::Neutral
+            || self.core.crank_aborted
+            || (self.core.fuel_cut && u.bus.clutch_state == ClutchState::Open);
         if u.bus.sync_state != SyncState::Gear1 && off_wheels {
             // aborted switch: C0 open, fuel cut, the ISG synchronizes gear 1
             if self.core.shift_phase == ShiftPhase::Reload {
@@ -787,7 +823,9 @@ impl<S: Strategy> Controller<S> {
         // model says its torque has decayed (not from the report, which may
         // carry compression pulses); the fuel cut is latched for the rest of
         // the mode, so the engine never fires again on the way out
-        let out = (c.cmd.t_eng <= 0.0 && c.eng_model.torque < ENG_OUT_TORQUE_NM) || c.crank_aborted || c.t_in_mode > ENG_OUT_MAX_S;
+        let out = (c.cmd.t_eng <= 0.0 && c.eng_model.torque < ENG_OUT_TORQUE_NM)
+            || c.crank_aborted
+            || c.t_in_mode > ENG_OUT_MAX_S;
         c.fuel_cut |= out;
         if c.fuel_cut {
             c.cmd.ign = false;
@@ -795,7 +833,12 @@ impl<S: Strategy> Controller<S> {
             if c.crank_aborted {
                 c.clutch.update(&p.clutch, 0.0, f64::INFINITY, h);
             } else {
-                c.clutch.release(&p.clutch, p.ramp.release_margin * u.bus.t_eng.abs() + RELEASE_OFFSET_NM, p.ramp.t_release_rate, h);
+                c.clutch.release(
+                    &p.clutch,
+                    p.ramp.release_margin * u.bus.t_eng.abs() + RELEASE_OFFSET_NM,
+                    p.ramp.t_release_rate,
+                    h,
+                );
             }
         } else {
             c.cmd.ign = true;
@@ -803,7 +846,8 @@ impl<S: Strategy> Controller<S> {
         }
         let t_eng_in = c.eng_fill(&p, &u);
         let ig = dl.ig(u.bus.sync_state);
-        let f = split::fill_tm_and_brake(dl, c.t_dem, InputSide { ig, t_eng: t_eng_in, t_isg: c.cmd.t_isg }, u.bus.w_out);
+        let f =
+            split::fill_tm_and_brake(dl, c.t_dem, InputSide { ig, t_eng: t_eng_in, t_isg: c.cmd.t_isg }, u.bus.w_out);
         c.cmd.t_tm = f.t_tm;
         c.cmd.t_brake = f.t_brake;
         // S0 stays in the gear the engine drives through until C0 is open
@@ -842,16 +886,30 @@ impl<S: Strategy> Controller<S> {
             let lim = dl.isg_limit(u.bus.w_in);
             let t_isg_tgt = (-u.bus.t_eng / dl.i1).clamp(-lim, lim);
             c.cmd.t_isg = rate_limit(c.cmd.t_isg, t_isg_tgt, p.ramp.t_isg_unload_rate, h);
-            let f = split::fill_tm_and_brake(dl, c.t_dem, InputSide { ig: dl.ig(g_old), t_eng: c.eng_fill(&p, &u), t_isg: c.cmd.t_isg }, u.bus.w_out);
+            let f = split::fill_tm_and_brake(
+                dl,
+                c.t_dem,
+                InputSide { ig: dl.ig(g_old), t_eng: c.eng_fill(&p, &u), t_isg: c.cmd.t_isg },
+                u.bus.w_out,
+            );
             c.cmd.t_tm = f.t_tm;
             c.cmd.t_brake = f.t_brake;
-            c.cmd.sync = if (u.bus.t_eng + dl.i1 * c.cmd.t_isg).abs() < p.ramp.t_unload_tol { SyncState::Neutral.code() } else { g_old };
+            c.cmd.sync = if (u.bus.t_eng + dl.i1 * c.cmd.t_isg).abs() < p.ramp.t_unload_tol {
+                SyncState::Neutral.code()
+            } else {
+                g_old
+            };
             return;
         }
         self.sync_to_gear(g_new, h);
         let c = &mut self.core;
         let ig = if u.bus.sync_state == g_new { dl.ig(g_new) } else { 0.0 };
-        let f = split::fill_tm_and_brake(dl, c.t_dem, InputSide { ig, t_eng: c.eng_fill(&p, &u), t_isg: c.cmd.t_isg }, u.bus.w_out);
+        let f = split::fill_tm_and_brake(
+            dl,
+            c.t_dem,
+            InputSide { ig, t_eng: c.eng_fill(&p, &u), t_isg: c.cmd.t_isg },
+            u.bus.w_out,
+        );
         c.cmd.t_tm = f.t_tm;
         c.cmd.t_brake = f.t_brake;
     }

@@ -112,7 +112,13 @@ impl Default for Params {
 
 impl Params {
     pub fn validate(&self) -> Result<(), String> {
-        let pos = [("tau_ref", self.tau_ref_s), ("tau_slope", self.tau_slope_s), ("m_eq", self.m_eq_kg), ("m_veh", self.m_kg), ("r_wheel", self.r_wheel_m)];
+        let pos = [
+            ("tau_ref", self.tau_ref_s),
+            ("tau_slope", self.tau_slope_s),
+            ("m_eq", self.m_eq_kg),
+            ("m_veh", self.m_kg),
+            ("r_wheel", self.r_wheel_m),
+        ];
         for (n, v) in pos {
             if !(v > 0.0 && v.is_finite()) {
                 return Err(format!("parameter {n} must be > 0 (got {v})"));

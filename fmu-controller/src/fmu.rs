@@ -338,9 +338,21 @@ mod tests {
 
     #[test]
     fn tunable_parameters_are_the_control_law_s_and_checked_like_at_initialization() {
-        let tun = |vars: &[Variable<CoordinatedController>], n: &str| vars.iter().find(|v| v.name == n).map(|v| v.variability);
+        let tun = |vars: &[Variable<CoordinatedController>], n: &str| {
+            vars.iter().find(|v| v.name == n).map(|v| v.variability)
+        };
         let vars = CoordinatedController::variables();
-        for n in ["adrc_beta1", "adrc_beta2", "beta_p", "k_e", "p_crank_frac", "p_lock_rate", "v_up", "t_min_hybrid", "m_veh"] {
+        for n in [
+            "adrc_beta1",
+            "adrc_beta2",
+            "beta_p",
+            "k_e",
+            "p_crank_frac",
+            "p_lock_rate",
+            "v_up",
+            "t_min_hybrid",
+            "m_veh",
+        ] {
             assert_eq!(tun(vars, n), Some(Variability::Tunable), "{n}");
         }
         for n in ["Ts", "i1", "ig1", "I2", "T_tm_max", "p_clutch_max", "r_wheel", "eng_sync_assist"] {
@@ -413,7 +425,14 @@ mod tests {
         assert!(CoordinatedController::documentation_html().contains("upshift"));
         assert!(BaselineController::documentation_html().contains("v_h2e"));
         for d in [CoordinatedController::documentation_html(), BaselineController::documentation_html()] {
-            for n in ["t_crank_wait", "n_crank_turn", "p_crank_rise_rate", "p_crank_max_frac", "t_crank_max", "t_crank_retry"] {
+            for n in [
+                "t_crank_wait",
+                "n_crank_turn",
+                "p_crank_rise_rate",
+                "p_crank_max_frac",
+                "t_crank_max",
+                "t_crank_retry",
+            ] {
                 assert!(d.contains(n), "documentation misses {n}");
             }
         }

@@ -213,7 +213,10 @@ mod tests {
         assert!(down.iter().any(|&(t, r)| t < -p.t_zone && (r - p.rate_exit).abs() < 1e-6), "reaches the exit rate");
         // rising: the band's rate all through, the inner stage is below zero
         let up = crossing(&p, -400.0, 600.0, h);
-        assert!(up.iter().filter(|(t, _)| (-p.t_zone..p.t_zone).contains(t)).all(|&(t, r)| (r - p.rate).abs() < 1e-6 || t + r * h >= p.t_zone));
+        assert!(up
+            .iter()
+            .filter(|(t, _)| (-p.t_zone..p.t_zone).contains(t))
+            .all(|&(t, r)| (r - p.rate).abs() < 1e-6 || t + r * h >= p.t_zone));
         // the falling crossing of the band takes longer than the rising one
         let in_band = |v: &[(f64, f64)]| v.iter().filter(|(t, _)| t.abs() < p.t_zone).count();
         assert!(in_band(&down) > in_band(&up) + 10, "{} {}", in_band(&down), in_band(&up));

@@ -65,7 +65,8 @@ impl State {
                 let e = report - self.cmd[l];
                 *c += a * (e * e - *c);
             }
-            let (lmin, cmin) = self.cost.iter().enumerate().fold((0, f64::INFINITY), |b, (l, &c)| if c < b.1 { (l, c) } else { b });
+            let (lmin, cmin) =
+                self.cost.iter().enumerate().fold((0, f64::INFINITY), |b, (l, &c)| if c < b.1 { (l, c) } else { b });
             let cmax = self.cost.iter().cloned().fold(0.0, f64::max);
             if cmax - cmin > MIN_SPREAD {
                 // cmd[0] is the command sent one sample ago
@@ -99,7 +100,8 @@ mod tests {
         let p = Params::default();
         let h = 0.01;
         let mut s = State::default();
-        let cmds: Vec<f64> = (0..600).map(|k| 50.0 * (k as f64 * 0.07).sin() + if k % 97 < 40 { 30.0 } else { 0.0 }).collect();
+        let cmds: Vec<f64> =
+            (0..600).map(|k| 50.0 * (k as f64 * 0.07).sin() + if k % 97 < 40 { 30.0 } else { 0.0 }).collect();
         for k in 0..cmds.len() {
             let report = if k >= 6 { cmds[k - 6] } else { 0.0 };
             s.update(&p, report, cmds[k], h);

@@ -158,7 +158,10 @@ impl Params {
             return Err(format!("parameter t_frame_lost must be > 0 (got {})", self.t_frame_lost));
         }
         if !(self.t_switch_max > 0.0 && self.t_sync_max >= 0.0) {
-            return Err(format!("parameters t_switch_max must be > 0 and t_sync_max >= 0 (got {}, {})", self.t_switch_max, self.t_sync_max));
+            return Err(format!(
+                "parameters t_switch_max must be > 0 and t_sync_max >= 0 (got {}, {})",
+                self.t_switch_max, self.t_sync_max
+            ));
         }
         Ok(())
     }
@@ -240,7 +243,10 @@ pub fn next(mode: Mode, o: &Observations, p: &Params) -> Mode {
             }
         }
         HybridToElectric => {
-            if o.engine_state != EngineState::Running && o.clutch_state == ClutchState::Open && o.sync_state == SyncState::Gear1 {
+            if o.engine_state != EngineState::Running
+                && o.clutch_state == ClutchState::Open
+                && o.sync_state == SyncState::Gear1
+            {
                 Electric
             } else {
                 HybridToElectric
@@ -367,13 +373,19 @@ mod tests {
         let neutral = Observations { sync_state: 0, t_in_mode: 1.0, dn_s0: 10.0, ..locked };
         assert_eq!(next(SyncEngage, &neutral, &p), SyncEngage);
         assert_eq!(next(SyncEngage, &Observations { sync_state: 1, t_in_mode: 0.0, ..locked }, &p), SyncEngage);
-        assert_eq!(next(SyncEngage, &Observations { sync_state: 1, t_in_mode: 0.02, ..locked }, &p), TorqueRedistribution);
+        assert_eq!(
+            next(SyncEngage, &Observations { sync_state: 1, t_in_mode: 0.02, ..locked }, &p),
+            TorqueRedistribution
+        );
         // the slip leaves the window (hysteresis DN_S0_RESYNC) before S0 is in: back to synchronizing
         let edge = DN_S0_RESYNC * p.dn_s0;
         assert_eq!(next(SyncEngage, &Observations { sync_state: 0, dn_s0: edge - 1.0, ..locked }, &p), SyncEngage);
         assert_eq!(next(SyncEngage, &Observations { sync_state: 0, dn_s0: edge + 1.0, ..locked }, &p), ClutchLock);
         assert_eq!(next(TorqueRedistribution, &Observations { t_in_mode: 0.1, ..locked }, &p), TorqueRedistribution);
-        assert_eq!(next(TorqueRedistribution, &Observations { t_in_mode: 0.1, redistributed: true, ..locked }, &p), Hybrid);
+        assert_eq!(
+            next(TorqueRedistribution, &Observations { t_in_mode: 0.1, redistributed: true, ..locked }, &p),
+            Hybrid
+        );
         assert_eq!(next(TorqueRedistribution, &Observations { t_in_mode: 1.5, ..locked }, &p), Hybrid);
     }
 
@@ -382,12 +394,18 @@ mod tests {
         let p = Params::default();
         let cranking = Observations { t_in_mode: 1.0, t_switch: 1.0, engine_state: 1, sync_state: 0, ..obs() };
         assert_eq!(next(Trigger, &cranking, &p), Trigger);
-        assert_eq!(next(Trigger, &Observations { t_in_mode: p.t_crank_max - 0.01, engine_state: 0, ..cranking }, &p), Trigger);
+        assert_eq!(
+            next(Trigger, &Observations { t_in_mode: p.t_crank_max - 0.01, engine_state: 0, ..cranking }, &p),
+            Trigger
+        );
         // engine stopped or turning but not fired at the timeout: abort
         assert_eq!(next(Trigger, &Observations { t_in_mode: p.t_crank_max, engine_state: 0, ..cranking }, &p), Abort);
         assert_eq!(next(Trigger, &Observations { t_in_mode: p.t_crank_max, ..cranking }, &p), Abort);
         // fired at the same sample: the switch goes on
-        assert_eq!(next(Trigger, &Observations { t_in_mode: p.t_crank_max, engine_state: 2, ..cranking }, &p), SpeedRegulation);
+        assert_eq!(
+            next(Trigger, &Observations { t_in_mode: p.t_crank_max, engine_state: 2, ..cranking }, &p),
+            SpeedRegulation
+        );
         // back to electric once the engine is off, C0 open and S0 in gear 1,
         // or without S0 after t_sync_max
         let aborted = Observations { engine_state: 0, clutch_state: 0, sync_state: 1, t_in_mode: 0.1, ..obs() };
@@ -396,7 +414,10 @@ mod tests {
         assert_eq!(next(Abort, &aborted, &p), Electric);
         // the next attempt waits t_crank_retry in electric drive
         assert_eq!(next(Electric, &Observations { t_in_mode: 5.0, crank_timed_out: true, ..obs() }, &p), Electric);
-        assert_eq!(next(Electric, &Observations { t_in_mode: p.t_crank_retry, crank_timed_out: true, ..obs() }, &p), Trigger);
+        assert_eq!(
+            next(Electric, &Observations { t_in_mode: p.t_crank_retry, crank_timed_out: true, ..obs() }, &p),
+            Trigger
+        );
         let short = Params { t_crank_max: 0.5, ..p };
         assert_eq!(next(Trigger, &Observations { t_in_mode: 0.5, ..cranking }, &short), Abort);
     }
@@ -453,8 +474,14 @@ mod tests {
         assert_eq!(next(Downshift, &Observations { shift_done: true, ..obs() }, &p), Hybrid);
         let h2e = Observations { engine_state: 2, clutch_state: 2, ..obs() };
         assert_eq!(next(HybridToElectric, &h2e, &p), HybridToElectric);
-        assert_eq!(next(HybridToElectric, &Observations { engine_state: 1, clutch_state: 1, ..obs() }, &p), HybridToElectric);
-        assert_eq!(next(HybridToElectric, &Observations { engine_state: 1, clutch_state: 0, sync_state: 0, ..obs() }, &p), HybridToElectric);
+        assert_eq!(
+            next(HybridToElectric, &Observations { engine_state: 1, clutch_state: 1, ..obs() }, &p),
+            HybridToElectric
+        );
+        assert_eq!(
+            next(HybridToElectric, &Observations { engine_state: 1, clutch_state: 0, sync_state: 0, ..obs() }, &p),
+            HybridToElectric
+        );
         assert_eq!(next(HybridToElectric, &Observations { engine_state: 1, clutch_state: 0, ..obs() }, &p), Electric);
     }
 }

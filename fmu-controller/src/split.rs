@@ -133,7 +133,11 @@ pub fn fill_motors_and_brake(dl: &Driveline, t_dem: f64, side: InputSide, bus: &
 /// the rest, the ISG what the TM cannot; regen on the TM, brake.
 pub fn electric(p: &Params, dl: &Driveline, t_dem: f64, gear: i32, bus: &BusSignals) -> Targets {
     let ig = dl.ig(gear);
-    let t_isg = if t_dem > 0.0 && ig > 0.0 { (p.isg_share_e * t_dem / (ig * dl.i0 * dl.i1)).min(dl.isg_limit(bus.w_in)) } else { 0.0 };
+    let t_isg = if t_dem > 0.0 && ig > 0.0 {
+        (p.isg_share_e * t_dem / (ig * dl.i0 * dl.i1)).min(dl.isg_limit(bus.w_in))
+    } else {
+        0.0
+    };
     fill_motors_and_brake(dl, t_dem, InputSide { ig, t_eng: 0.0, t_isg }, bus)
 }
 

@@ -84,12 +84,29 @@ fn paper_event_metrics_with(m: Master) {
     let red_j = 1.0 - c.max_abs_jerk / b.max_abs_jerk;
     let red_w = 1.0 - c.slip_work_j / b.slip_work_j;
     let dt = c.switch_time_s - b.switch_time_s;
-    println!("reductions: jerk {:.1} %, slip work {:.1} %; switch time difference {dt:+.2} s", 100.0 * red_j, 100.0 * red_w);
+    println!(
+        "reductions: jerk {:.1} %, slip work {:.1} %; switch time difference {dt:+.2} s",
+        100.0 * red_j,
+        100.0 * red_w
+    );
     assert!(c.complete && b.complete, "switch incomplete");
-    assert!((c.t_start - T_PAPER).abs() <= 0.5 && (b.t_start - T_PAPER).abs() <= 0.5, "events start at {:.2} / {:.2} s", c.t_start, b.t_start);
-    assert!(c.max_abs_jerk <= REALISTIC_JERK_MAX, "coordinated max abs jerk {:.2} > {REALISTIC_JERK_MAX}", c.max_abs_jerk);
+    assert!(
+        (c.t_start - T_PAPER).abs() <= 0.5 && (b.t_start - T_PAPER).abs() <= 0.5,
+        "events start at {:.2} / {:.2} s",
+        c.t_start,
+        b.t_start
+    );
+    assert!(
+        c.max_abs_jerk <= REALISTIC_JERK_MAX,
+        "coordinated max abs jerk {:.2} > {REALISTIC_JERK_MAX}",
+        c.max_abs_jerk
+    );
     assert!(c.slip_work_j <= PAPER_SLIP_WORK, "coordinated slip work {:.1} J > {PAPER_SLIP_WORK}", c.slip_work_j);
-    assert!(c.switch_time_s <= REALISTIC_SWITCH_TIME + 1e-9, "coordinated switch time {:.2} s > {REALISTIC_SWITCH_TIME}", c.switch_time_s);
+    assert!(
+        c.switch_time_s <= REALISTIC_SWITCH_TIME + 1e-9,
+        "coordinated switch time {:.2} s > {REALISTIC_SWITCH_TIME}",
+        c.switch_time_s
+    );
     assert!(red_j >= MIN_JERK_REDUCTION, "jerk reduction {:.1} % < 73.8 %", 100.0 * red_j);
     if m == Master::Jacobi {
         let median_slip = |evs: Vec<Event>| {
@@ -99,9 +116,19 @@ fn paper_event_metrics_with(m: Master) {
         };
         let red_med = 1.0 - median_slip(events(&lc)) / median_slip(events(&lb));
         println!("Jacobi: median slip work reduction over the run's switches {:.1} %", 100.0 * red_med);
-        assert!(red_med >= MIN_SLIP_REDUCTION_JACOBI, "median slip work reduction {:.1} % < {:.1} %", 100.0 * red_med, 100.0 * MIN_SLIP_REDUCTION_JACOBI);
+        assert!(
+            red_med >= MIN_SLIP_REDUCTION_JACOBI,
+            "median slip work reduction {:.1} % < {:.1} %",
+            100.0 * red_med,
+            100.0 * MIN_SLIP_REDUCTION_JACOBI
+        );
     } else {
-        assert!(red_w >= MIN_SLIP_REDUCTION_REALISTIC, "slip work reduction {:.1} % < {:.1} %", 100.0 * red_w, 100.0 * MIN_SLIP_REDUCTION_REALISTIC);
+        assert!(
+            red_w >= MIN_SLIP_REDUCTION_REALISTIC,
+            "slip work reduction {:.1} % < {:.1} %",
+            100.0 * red_w,
+            100.0 * MIN_SLIP_REDUCTION_REALISTIC
+        );
     }
     // the baseline is a traditional switch as in the paper's Figure 13
     assert!((10.0..=40.0).contains(&b.max_abs_jerk), "baseline max abs jerk {:.2} outside 10-40 m/s3", b.max_abs_jerk);
@@ -116,13 +143,16 @@ fn paper_event_metrics_with(m: Master) {
 #[ignore]
 fn master_style_table() {
     for (mname, m) in [("Gauss-Seidel", Master::GaussSeidel), ("Jacobi", Master::Jacobi)] {
-        let runs: [(&str, Vec<Rec>); 2] =
-            [("coordinated", cosim_with(CoordinatedController::default(), 1800.0, m)), ("baseline", cosim_with(BaselineController::default(), 1800.0, m))];
+        let runs: [(&str, Vec<Rec>); 2] = [
+            ("coordinated", cosim_with(CoordinatedController::default(), 1800.0, m)),
+            ("baseline", cosim_with(BaselineController::default(), 1800.0, m)),
+        ];
         for (name, log) in &runs {
             let evs = events(log);
             let e = event_near(&evs, T_PAPER);
             print_event(&format!("{mname} {name} paper"), &e);
-            let worst = evs.iter().cloned().max_by(|a, b| a.max_abs_jerk.partial_cmp(&b.max_abs_jerk).unwrap()).unwrap();
+            let worst =
+                evs.iter().cloned().max_by(|a, b| a.max_abs_jerk.partial_cmp(&b.max_abs_jerk).unwrap()).unwrap();
             let wm = evs.iter().map(|e| e.slip_work_j).fold(0.0, f64::max);
             let stm = evs.iter().map(|e| e.switch_time_s).fold(0.0, f64::max);
             let (viol, _) = band_violation(log);
@@ -163,7 +193,15 @@ fn coordinated_window_to_620s() {
             break;
         }
     }
-    let expected = [Mode::Electric, Mode::Trigger, Mode::SpeedRegulation, Mode::ClutchLock, Mode::SyncEngage, Mode::TorqueRedistribution, Mode::Hybrid];
+    let expected = [
+        Mode::Electric,
+        Mode::Trigger,
+        Mode::SpeedRegulation,
+        Mode::ClutchLock,
+        Mode::SyncEngage,
+        Mode::TorqueRedistribution,
+        Mode::Hybrid,
+    ];
     assert_eq!(seq, expected.map(Mode::code), "mode sequence");
     assert_eq!(log.last().unwrap().n_stall, 0, "engine stalled");
     let (viol, tv) = band_violation(&log);
@@ -195,8 +233,16 @@ fn whole_cycle<C: FnOnce() -> Vec<Rec>>(name: &str, run: C) -> Vec<Event> {
     let rpm = 30.0 / std::f64::consts::PI;
     for r in &log {
         assert!(r.w_eng * rpm < 6500.0, "{name}: engine overspeed at {:.2}", r.t);
-        assert!(r.w_in * 1.644 * rpm <= 12000.0 && r.w_out * 2.024 * rpm <= 12000.0, "{name}: motor overspeed at {:.2}", r.t);
-        assert!(r.t_isg.abs() <= 150.0 + 1e-6 && r.t_tm.abs() <= 225.0 + 1e-6 && r.t_eng_req <= 210.0, "{name}: torque limit at {:.2}", r.t);
+        assert!(
+            r.w_in * 1.644 * rpm <= 12000.0 && r.w_out * 2.024 * rpm <= 12000.0,
+            "{name}: motor overspeed at {:.2}",
+            r.t
+        );
+        assert!(
+            r.t_isg.abs() <= 150.0 + 1e-6 && r.t_tm.abs() <= 225.0 + 1e-6 && r.t_eng_req <= 210.0,
+            "{name}: torque limit at {:.2}",
+            r.t
+        );
     }
     evs
 }
@@ -209,11 +255,17 @@ fn whole_cycle<C: FnOnce() -> Vec<Rec>>(name: &str, run: C) -> Vec<Event> {
 #[test]
 fn whole_cycle_coordinated() {
     for (mname, m) in [("Gauss-Seidel", Master::GaussSeidel), ("Jacobi", Master::Jacobi)] {
-        let evs = whole_cycle(&format!("coordinated {mname}"), || cosim_with(CoordinatedController::default(), 1800.0, m));
+        let evs =
+            whole_cycle(&format!("coordinated {mname}"), || cosim_with(CoordinatedController::default(), 1800.0, m));
         let base = events(&cosim_with(BaselineController::default(), 1800.0, m));
         for e in &evs {
             let b = event_near(&base, e.t_start);
-            assert!(e.max_abs_jerk <= CYCLE_JERK_MAX, "coordinated {mname}: jerk {:.2} at event {:.2} s", e.max_abs_jerk, e.t_start);
+            assert!(
+                e.max_abs_jerk <= CYCLE_JERK_MAX,
+                "coordinated {mname}: jerk {:.2} at event {:.2} s",
+                e.max_abs_jerk,
+                e.t_start
+            );
             if (b.t_start - e.t_start).abs() < 0.5 {
                 assert!(
                     e.max_abs_jerk < b.max_abs_jerk,
@@ -238,7 +290,10 @@ fn whole_cycle_coordinated() {
             js.last().unwrap(),
             evs.iter().filter(|e| e.slip_work_j > PAPER_SLIP_WORK).count()
         );
-        assert!(median <= CYCLE_JERK_MEDIAN, "coordinated {mname}: median max abs jerk {median:.2} > {CYCLE_JERK_MEDIAN}");
+        assert!(
+            median <= CYCLE_JERK_MEDIAN,
+            "coordinated {mname}: median max abs jerk {median:.2} > {CYCLE_JERK_MEDIAN}"
+        );
     }
 }
 
@@ -251,7 +306,10 @@ fn energy_audit_closes_over_the_wltc_on_both_presets() {
         let log = cosim_plant(CoordinatedController::default(), plant(), 1800.0, Master::GaussSeidel);
         let last = log.last().unwrap();
         let worst = log.iter().map(|r| r.e_residual.abs() / r.e_losses.max(1.0)).fold(0.0, f64::max);
-        println!("{name}: E_residual {:.3e} J of {:.4e} J moved, worst ratio {worst:.2e}", last.e_residual, last.e_losses);
+        println!(
+            "{name}: E_residual {:.3e} J of {:.4e} J moved, worst ratio {worst:.2e}",
+            last.e_residual, last.e_losses
+        );
         assert!(last.e_losses > 1e6, "{name}: a whole cycle moves megajoules");
         assert!(worst < 1e-6, "{name}: audit residual ratio {worst:e}");
     }
@@ -274,9 +332,19 @@ fn one_step_delay_coordinated() {
     let e = event_near(&evs, T_PAPER);
     print_event("coordinated jacobi 606.85 s", &e);
     print_event("baseline jacobi 606.85 s", &eb);
-    assert!((e.t_start - T_PAPER).abs() <= 0.5 && e.complete, "paper event at {:.2} s complete {}", e.t_start, e.complete);
+    assert!(
+        (e.t_start - T_PAPER).abs() <= 0.5 && e.complete,
+        "paper event at {:.2} s complete {}",
+        e.t_start,
+        e.complete
+    );
     assert!(e.max_abs_jerk <= PAPER_JERK_MAX, "one-step delay: max abs jerk {:.2} > {PAPER_JERK_MAX}", e.max_abs_jerk);
-    assert!(e.max_abs_jerk < eb.max_abs_jerk, "one-step delay: max abs jerk {:.2} not below the baseline's {:.2}", e.max_abs_jerk, eb.max_abs_jerk);
+    assert!(
+        e.max_abs_jerk < eb.max_abs_jerk,
+        "one-step delay: max abs jerk {:.2} not below the baseline's {:.2}",
+        e.max_abs_jerk,
+        eb.max_abs_jerk
+    );
     assert!(evs.len() >= 3, "too few E-to-H events");
     for e in &evs {
         assert!(e.complete, "one-step delay: event at {:.2} s incomplete", e.t_start);
@@ -303,7 +371,8 @@ fn whole_cycle_baseline() {
 #[ignore]
 fn dump_window() {
     let w = std::env::var("DHT_DUMP").unwrap_or_else(|_| "606:611".into());
-    let (t0, t1) = w.split_once(':').map(|(a, b)| (a.parse::<f64>().unwrap(), b.parse::<f64>().unwrap())).expect("DHT_DUMP=T0:T1");
+    let (t0, t1) =
+        w.split_once(':').map(|(a, b)| (a.parse::<f64>().unwrap(), b.parse::<f64>().unwrap())).expect("DHT_DUMP=T0:T1");
     let m = if std::env::var("DHT_JACOBI").is_ok() { Master::Jacobi } else { Master::GaussSeidel };
     let mut plant = dht_plant::DhtPlant::default();
     plant.p.bus.t_cmd_delay += std::env::var("DHT_EXTRA_DELAY").map_or(0.0, |v| v.parse::<f64>().unwrap());
@@ -357,13 +426,14 @@ fn parameter_study() {
         js.sort_by(|a, b| a.partial_cmp(b).unwrap());
         let median = if js.len() % 2 == 1 { js[js.len() / 2] } else { 0.5 * (js[js.len() / 2 - 1] + js[js.len() / 2]) };
         let j = jerk(&log);
-        let (j8, t8) =
-            log.iter()
-                .zip(&j)
-                .filter(|(r, _)| r.mode == Mode::HybridToElectric)
-                .map(|(r, j)| (j.abs(), r.t))
-                .fold((0.0, 0.0), |a, b| if b.0 > a.0 { b } else { a });
-        let worst_at = evs.iter().max_by(|a, b| a.max_abs_jerk.partial_cmp(&b.max_abs_jerk).unwrap()).map_or(0.0, |e| e.t_start);
+        let (j8, t8) = log
+            .iter()
+            .zip(&j)
+            .filter(|(r, _)| r.mode == Mode::HybridToElectric)
+            .map(|(r, j)| (j.abs(), r.t))
+            .fold((0.0, 0.0), |a, b| if b.0 > a.0 { b } else { a });
+        let worst_at =
+            evs.iter().max_by(|a, b| a.max_abs_jerk.partial_cmp(&b.max_abs_jerk).unwrap()).map_or(0.0, |e| e.t_start);
         let wmax = evs.iter().map(|e| e.slip_work_j).fold(0.0, f64::max);
         let tmax = evs.iter().map(|e| e.switch_time_s).fold(0.0, f64::max);
         println!(
@@ -427,8 +497,14 @@ fn low_clutch_friction_crank_adapts() {
 fn stuck_engine_crank_times_out() {
     for (name, log) in [
         // to 152 s: the recovery from the third attempt (at 146.8 s) included
-        ("coordinated", cosim_plant(CoordinatedController::default(), plant_off_nominal(1.0, 400.0), 152.0, Master::GaussSeidel)),
-        ("baseline", cosim_plant(BaselineController::default(), plant_off_nominal(1.0, 400.0), 152.0, Master::GaussSeidel)),
+        (
+            "coordinated",
+            cosim_plant(CoordinatedController::default(), plant_off_nominal(1.0, 400.0), 152.0, Master::GaussSeidel),
+        ),
+        (
+            "baseline",
+            cosim_plant(BaselineController::default(), plant_off_nominal(1.0, 400.0), 152.0, Master::GaussSeidel),
+        ),
     ] {
         let p_max = dht_controller::CommonParams::default().clutch.p_max;
         let t_crank_max = dht_controller::CommonParams::default().mode.t_crank_max;
@@ -437,7 +513,12 @@ fn stuck_engine_crank_times_out() {
         for e in &evs {
             // from mode 2 to mode 8 within the timeout (+ the S0 unload)
             assert!(!e.complete, "{name}: switch at {:.2} s completed", e.t_start);
-            assert!(e.switch_time_s <= t_crank_max + 0.02, "{name}: attempt at {:.2} s ran {:.2} s", e.t_start, e.switch_time_s);
+            assert!(
+                e.switch_time_s <= t_crank_max + 0.02,
+                "{name}: attempt at {:.2} s ran {:.2} s",
+                e.t_start,
+                e.switch_time_s
+            );
             // the pressure reaches the 25 % ceiling: at most about 20 kJ
             assert!(e.slip_work_j < 25e3, "{name}: attempt at {:.2} s slip work {:.0} J", e.t_start, e.slip_work_j);
             // back in electric drive within 2 s of the abort, C0 open
@@ -454,7 +535,12 @@ fn stuck_engine_crank_times_out() {
         // at most one attempt per t_crank_retry
         let t_retry = dht_controller::CommonParams::default().mode.t_crank_retry;
         for w in evs.windows(2) {
-            assert!(w[1].t_start - w[0].t_end >= t_retry, "{name}: attempts at {:.2} and {:.2} s", w[0].t_start, w[1].t_start);
+            assert!(
+                w[1].t_start - w[0].t_end >= t_retry,
+                "{name}: attempts at {:.2} and {:.2} s",
+                w[0].t_start,
+                w[1].t_start
+            );
         }
         assert!(evs.len() >= 2, "{name}: {} attempts in 150 s", evs.len());
         let last = log.last().unwrap();
@@ -495,8 +581,18 @@ fn coordinated_ahead_under_extra_command_delay() {
                 "| {extra_ms} | {mname} | {:.2} | {:.2} | {:.0} | {:.0} | {:.2} |\n",
                 b.max_abs_jerk, c.max_abs_jerk, b.slip_work_j, c.slip_work_j, c.switch_time_s
             );
-            assert!(c.complete && b.complete, "{extra_ms} ms {mname}: incomplete switch (coordinated {}, baseline {})", c.complete, b.complete);
-            assert!(c.max_abs_jerk < b.max_abs_jerk, "{extra_ms} ms {mname}: coordinated {:.2} not below baseline {:.2}", c.max_abs_jerk, b.max_abs_jerk);
+            assert!(
+                c.complete && b.complete,
+                "{extra_ms} ms {mname}: incomplete switch (coordinated {}, baseline {})",
+                c.complete,
+                b.complete
+            );
+            assert!(
+                c.max_abs_jerk < b.max_abs_jerk,
+                "{extra_ms} ms {mname}: coordinated {:.2} not below baseline {:.2}",
+                c.max_abs_jerk,
+                b.max_abs_jerk
+            );
         }
     }
     print!("{table}");
@@ -526,7 +622,9 @@ fn faults_degrade_safely() {
             ("coordinated", cosim_plant(CoordinatedController::default(), plant.clone(), 800.0, Master::GaussSeidel)),
             ("baseline", cosim_plant(BaselineController::default(), plant.clone(), 800.0, Master::GaussSeidel)),
         ] {
-            let drivable = |m: i32| Mode::try_from(m).is_ok_and(|m| matches!(m, Mode::Electric | Mode::Hybrid | Mode::MeasurementLost));
+            let drivable = |m: i32| {
+                Mode::try_from(m).is_ok_and(|m| matches!(m, Mode::Electric | Mode::Hybrid | Mode::MeasurementLost))
+            };
             let mut start = None;
             let (mut worst, mut aborts) = (0.0f64, 0);
             for w in log.windows(2) {
@@ -549,7 +647,10 @@ fn faults_degrade_safely() {
             assert_eq!(stalls, 0, "{fault}, {name}: engine stalled");
             assert!(err < 5.0, "{fault}, {name}: speed {err:.1} km/h off the trace");
             if fault.starts_with("fault_meas") {
-                assert!(log.iter().any(|r| r.mode == Mode::MeasurementLost), "{fault}, {name}: lost measurements not reported in mode 12");
+                assert!(
+                    log.iter().any(|r| r.mode == Mode::MeasurementLost),
+                    "{fault}, {name}: lost measurements not reported in mode 12"
+                );
             } else if fault != "fault_isg_derate = 0.3" {
                 assert!(aborts > 0, "{fault}, {name}: no abort reported in mode 11");
             }

@@ -86,7 +86,10 @@ impl DhtDriveCycle {
     /// Rust use); the trace must pass the reader's checks of a trace's form
     /// only insofar as it has two samples and increasing times.
     pub fn set_trace(&mut self, time_s: Vec<f64>, speed_kmh: Vec<f64>) -> Result<(), String> {
-        if time_s.len() != speed_kmh.len() || time_s.len() < 2 || time_s.windows(2).any(|w| w[1].partial_cmp(&w[0]) != Some(std::cmp::Ordering::Greater)) {
+        if time_s.len() != speed_kmh.len()
+            || time_s.len() < 2
+            || time_s.windows(2).any(|w| w[1].partial_cmp(&w[0]) != Some(std::cmp::Ordering::Greater))
+        {
             return Err("a trace needs at least two samples with increasing times".into());
         }
         let c = Cycle::new(String::new(), time_s, speed_kmh, String::new(), Vec::new(), String::new());
@@ -130,8 +133,11 @@ impl DhtDriveCycle {
         let x = trace_time(t);
         self.v_target = numeric::interp(x, &self.time_s, &self.speed_ms);
         let j = self.time_s.partition_point(|&s| s <= x);
-        self.v_target_accel =
-            if j == 0 || j >= self.time_s.len() { 0.0 } else { (self.speed_ms[j] - self.speed_ms[j - 1]) / (self.time_s[j] - self.time_s[j - 1]) };
+        self.v_target_accel = if j == 0 || j >= self.time_s.len() {
+            0.0
+        } else {
+            (self.speed_ms[j] - self.speed_ms[j - 1]) / (self.time_s[j] - self.time_s[j - 1])
+        };
     }
 }
 
@@ -164,7 +170,8 @@ impl FmuModel for DhtDriveCycle {
     const MODEL_NAME: &'static str = "DhtDriveCycle";
     const MODEL_IDENTIFIER: &'static str = "DhtDriveCycle";
     const GUID: &'static str = "{8c2e5d17-4b9a-4f06-a3d1-6e0b7c92f845}";
-    const DESCRIPTION: &'static str = "Drive cycle: a speed trace (WLTC class 3b by default) played as the target speed v_target";
+    const DESCRIPTION: &'static str =
+        "Drive cycle: a speed trace (WLTC class 3b by default) played as the target speed v_target";
 
     fn variables() -> &'static [Variable<Self>] {
         VARIABLES
@@ -181,7 +188,14 @@ impl FmuModel for DhtDriveCycle {
     fn load_resources(&mut self, resources: Option<&Path>, log: &mut dyn EventLog) -> Result<(), String> {
         let (path, wltc) = self.trace_path(resources)?;
         let c = if wltc { cycle::load_wltc_file(&path)? } else { cycle::load_cycle_file(&path)? };
-        log.event(format_args!("trace {} ({}): {} samples, {} s to {} s", c.name, c.source, c.time_s.len(), c.time_s[0], c.t_end()));
+        log.event(format_args!(
+            "trace {} ({}): {} samples, {} s to {} s",
+            c.name,
+            c.source,
+            c.time_s.len(),
+            c.time_s[0],
+            c.t_end()
+        ));
         self.use_cycle(&c);
         Ok(())
     }

@@ -553,12 +553,30 @@ mod tests {
     fn tcu_infers_the_clutch_state() {
         let p = TcuParams { inferred: true, dn_lock: 10.0, t_debounce: 0.04, p_kiss: 5e3 };
         let mut f = Frames::default();
-        let b = |p_clutch: f64, dn_rpm: f64| BusSignals { p_clutch, w_eng: 100.0 + dn_rpm * RPM, w_in: 100.0, ..BusSignals::default() };
+        let b = |p_clutch: f64, dn_rpm: f64| BusSignals {
+            p_clutch,
+            w_eng: 100.0 + dn_rpm * RPM,
+            w_in: 100.0,
+            ..BusSignals::default()
+        };
         assert_eq!(f.tcu_clutch_state(&p, &b(4e3, 0.0), 0.01), ClutchState::Open);
         assert_eq!(f.tcu_clutch_state(&p, &b(2e5, 50.0), 0.01), ClutchState::Slipping);
         let states: Vec<ClutchState> = (0..5).map(|_| f.tcu_clutch_state(&p, &b(2e5, 5.0), 0.01)).collect();
-        assert_eq!(states, [ClutchState::Slipping, ClutchState::Slipping, ClutchState::Slipping, ClutchState::Locked, ClutchState::Locked]);
-        assert_eq!(f.tcu_clutch_state(&p, &b(2e5, -12.0), 0.01), ClutchState::Slipping, "slip again: the debounce restarts");
+        assert_eq!(
+            states,
+            [
+                ClutchState::Slipping,
+                ClutchState::Slipping,
+                ClutchState::Slipping,
+                ClutchState::Locked,
+                ClutchState::Locked
+            ]
+        );
+        assert_eq!(
+            f.tcu_clutch_state(&p, &b(2e5, -12.0), 0.01),
+            ClutchState::Slipping,
+            "slip again: the debounce restarts"
+        );
         assert_eq!(f.tcu_clutch_state(&p, &b(2e5, 0.0), 0.01), ClutchState::Slipping);
     }
 

@@ -105,7 +105,12 @@ impl ClutchMode {
 /// it through `ratio`) are merged at constant angular momentum. Returns the
 /// kinetic energy the merge dissipates [J], `None` when the clutch does not
 /// lock.
-pub fn lock_on_zero_slip(mode: ClutchMode, seg: &Segments, ratio: Option<f64>, next: &mut DrivelineState) -> Option<f64> {
+pub fn lock_on_zero_slip(
+    mode: ClutchMode,
+    seg: &Segments,
+    ratio: Option<f64>,
+    next: &mut DrivelineState,
+) -> Option<f64> {
     let ClutchMode::Slip(dir) = mode else { return None };
     let dw = next.w1 - next.w2;
     let crossed = dir as f64 * dw <= 0.0;
@@ -320,7 +325,11 @@ mod tests {
         assert_eq!(pl.y.w_eng, pl.y.w_in);
         assert!(pl.y.energy.e_merge > e_merge, "the merge is booked");
         let scale = pl.seg.i1 * w_in * W_LOCK_EPS;
-        assert!(pl.y.e_residual.abs() < 1e-6 * scale, "residual {} J (the unbooked slip: about {scale} J)", pl.y.e_residual);
+        assert!(
+            pl.y.e_residual.abs() < 1e-6 * scale,
+            "residual {} J (the unbooked slip: about {scale} J)",
+            pl.y.e_residual
+        );
     }
 
     /// A momentum merge at lock: from a slip substep the speeds cross and
@@ -388,8 +397,13 @@ mod tests {
         // equivalent inertia at the wheel with S0 in gear, clutch slipping
         let j_eq = pl.seg.i4 + (pl.seg.i3 + ig * ig * pl.seg.i2) * i0 * i0;
         let a_expected = a_free + tc * ig * i0 / j_eq * pl.p.vehicle.r;
-        eprintln!("a_free {a_free:.4} m/s2, a_drag {a_drag:.4} m/s2, expected {a_expected:.4} m/s2, T_clutch {tc:.2} N.m");
+        eprintln!(
+            "a_free {a_free:.4} m/s2, a_drag {a_drag:.4} m/s2, expected {a_expected:.4} m/s2, T_clutch {tc:.2} N.m"
+        );
         assert!(a_drag < a_free - 0.05);
-        assert!((a_drag - a_expected).abs() < 0.1 * (a_expected - a_free).abs(), "drag deceleration {a_drag} vs {a_expected}");
+        assert!(
+            (a_drag - a_expected).abs() < 0.1 * (a_expected - a_free).abs(),
+            "drag deceleration {a_drag} vs {a_expected}"
+        );
     }
 }

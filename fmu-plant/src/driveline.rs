@@ -137,7 +137,11 @@ impl DrivelineState {
     #[inline]
     pub fn energy(&self, s: &Segments, k0: f64) -> f64 {
         let d = self.deflection();
-        0.5 * (s.i1 * self.w1 * self.w1 + s.i2 * self.w2 * self.w2 + s.i3 * self.w3 * self.w3 + s.i4 * self.w4 * self.w4 + k0 * d * d)
+        0.5 * (s.i1 * self.w1 * self.w1
+            + s.i2 * self.w2 * self.w2
+            + s.i3 * self.w3 * self.w3
+            + s.i4 * self.w4 * self.w4
+            + k0 * d * d)
     }
 
     /// Half-shaft torque [N.m].

@@ -225,7 +225,10 @@ impl EngineState {
         } else if ign && w >= p.n_ign * RPM && p.fault_no_fire {
             if !self.fault_logged {
                 self.fault_logged = true;
-                log.event(format_args!("t={t:.4} s: fault_engine_no_fire: engine at {:.0} rpm with ignition on does not fire", w / RPM));
+                log.event(format_args!(
+                    "t={t:.4} s: fault_engine_no_fire: engine at {:.0} rpm with ignition on does not fire",
+                    w / RPM
+                ));
             }
         } else if ign && w >= p.n_ign * RPM {
             self.running = true;

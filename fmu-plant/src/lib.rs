@@ -110,8 +110,26 @@ impl Default for PlantParams {
                 w_mu: 50.0,
                 fault_stuck_open: false,
             },
-            isg: MotorParams { t_max: 150.0, p_max: 55e3, n_max: 12000.0, tau: 0.01, dead_time: 0.005, rate_max: 8000.0, report_err: 0.0, report_offset: 0.0 },
-            tm: MotorParams { t_max: 225.0, p_max: 130e3, n_max: 12000.0, tau: 0.01, dead_time: 0.005, rate_max: 8000.0, report_err: 0.0, report_offset: 0.0 },
+            isg: MotorParams {
+                t_max: 150.0,
+                p_max: 55e3,
+                n_max: 12000.0,
+                tau: 0.01,
+                dead_time: 0.005,
+                rate_max: 8000.0,
+                report_err: 0.0,
+                report_offset: 0.0,
+            },
+            tm: MotorParams {
+                t_max: 225.0,
+                p_max: 130e3,
+                n_max: 12000.0,
+                tau: 0.01,
+                dead_time: 0.005,
+                rate_max: 8000.0,
+                report_err: 0.0,
+                report_offset: 0.0,
+            },
             sync: SyncParams {
                 ratio_gear1: 1.553,
                 ratio_gear2: 0.873,
@@ -257,7 +275,11 @@ struct StepPlan {
 
 impl StepPlan {
     fn of(p: &PlantParams) -> Self {
-        StepPlan { brake_instant: p.brake.is_instant(), faults: p.fault_isg_derate < 1.0 || p.clutch.fault_stuck_open, frames_timed: p.bus.t_frame > 0.0 }
+        StepPlan {
+            brake_instant: p.brake.is_instant(),
+            faults: p.fault_isg_derate < 1.0 || p.clutch.fault_stuck_open,
+            frames_timed: p.bus.t_frame > 0.0,
+        }
     }
 }
 
@@ -275,8 +297,13 @@ pub struct DhtPlant {
 impl Default for DhtPlant {
     fn default() -> Self {
         let p = PlantParams::default();
-        let mut m =
-            DhtPlant { p, u: PlantInputs::default(), y: PlantOutputs::default(), s: PlantState::default(), seg: Segments::new(&p.driveline, &p.vehicle) };
+        let mut m = DhtPlant {
+            p,
+            u: PlantInputs::default(),
+            y: PlantOutputs::default(),
+            s: PlantState::default(),
+            seg: Segments::new(&p.driveline, &p.vehicle),
+        };
         m.s.sync = SyncState::at_start(p.sync_start);
         m.s.u = m.u;
         m.update_outputs(0.0, 1.0);
@@ -301,13 +328,22 @@ impl DhtPlant {
             return Err(format!("parameter mu_s = {} must be >= mu_d = {}", p.clutch.mu_s, p.clutch.mu_d));
         }
         if p.engine.t_breakaway < p.engine.t_fric0 || !p.engine.t_breakaway.is_finite() {
-            return Err(format!("parameter T_eng_breakaway = {} must be >= T_eng_fric0 = {}", p.engine.t_breakaway, p.engine.t_fric0));
+            return Err(format!(
+                "parameter T_eng_breakaway = {} must be >= T_eng_fric0 = {}",
+                p.engine.t_breakaway, p.engine.t_fric0
+            ));
         }
         if p.engine.n_stall >= p.engine.n_ign {
-            return Err(format!("parameter n_stall_limit = {} must be below n_ign = {}", p.engine.n_stall, p.engine.n_ign));
+            return Err(format!(
+                "parameter n_stall_limit = {} must be below n_ign = {}",
+                p.engine.n_stall, p.engine.n_ign
+            ));
         }
         if p.bus.t_frame > 0.0 && p.bus.t_frame < p.h_int {
-            return Err(format!("parameter t_can_frame = {} s must be 0 or at least h_int = {} s", p.bus.t_frame, p.h_int));
+            return Err(format!(
+                "parameter t_can_frame = {} s must be 0 or at least h_int = {} s",
+                p.bus.t_frame, p.h_int
+            ));
         }
         Ok(())
     }
@@ -331,7 +367,12 @@ impl DhtPlant {
             log.event(format_args!("t={t:.4} s: invalid sync_cmd {} ignored", c.sync_cmd));
             c.sync_cmd = old.sync_cmd;
         }
-        if !(u.t_eng_req.is_finite() && u.t_isg_req.is_finite() && u.t_tm_req.is_finite() && u.p_clutch_cmd.is_finite() && u.t_brake_req.is_finite()) {
+        if !(u.t_eng_req.is_finite()
+            && u.t_isg_req.is_finite()
+            && u.t_tm_req.is_finite()
+            && u.p_clutch_cmd.is_finite()
+            && u.t_brake_req.is_finite())
+        {
             log.event(format_args!("t={t:.4} s: non-finite input replaced by its last value"));
         }
         self.s.u = c;
@@ -408,7 +449,10 @@ impl DhtPlant {
         }
         if p.clutch.fault_stuck_open && !s.clutch_fault_logged && s.clutch.p >= p.clutch.p_open {
             s.clutch_fault_logged = true;
-            log.event(format_args!("t={t:.4} s: fault_clutch_stuck_open: clutch carries no torque at {:.0} kPa", s.clutch.p / 1e3));
+            log.event(format_args!(
+                "t={t:.4} s: fault_clutch_stuck_open: clutch carries no torque at {:.0} kPa",
+                s.clutch.p / 1e3
+            ));
         }
     }
 
@@ -455,7 +499,14 @@ impl DhtPlant {
             Self::log_faults(p, &mut self.s, t, &u, d.i1 * st0.w2, log);
         }
         let c_roll = p.vehicle.rolling_torque();
-        let loads = Loads { t1: el.t_src, c1: el.c_fric, t2: d.i1 * t_isg, t3: d.i2 * t_tm, t4: -p.vehicle.aero_torque(st0.w4), c4: t_brake + c_roll };
+        let loads = Loads {
+            t1: el.t_src,
+            c1: el.c_fric,
+            t2: d.i1 * t_isg,
+            t3: d.i2 * t_tm,
+            t4: -p.vehicle.aero_torque(st0.w4),
+            c4: t_brake + c_roll,
+        };
         let ratio = self.s.sync.coupled_ratio(&p.sync);
         let cone = self.s.sync.cone_torque(&p.sync);
 
@@ -465,7 +516,8 @@ impl DhtPlant {
         let mut mode = cl.trial_mode(&p.clutch, st0.w1 - st0.w2);
         let locking = !matches!(cl.mode, ClutchMode::Locked) && st0.w1 != st0.w2;
         // the dynamic capacity (mu with the slip speed) only for a slipping substep
-        let slip_link = |dir: i8| Link { locked: false, t_c: dir as f64 * cl.cap_dynamic(&p.clutch, st0.w1 - st0.w2), ratio, cone };
+        let slip_link =
+            |dir: i8| Link { locked: false, t_c: dir as f64 * cl.cap_dynamic(&p.clutch, st0.w1 - st0.w2), ratio, cone };
         let step = Substep { start: st0, loads, h };
         let mut sol: Solution = match mode {
             ClutchMode::Open => driveline::solve(&seg, d, &step, &Link { locked: false, t_c: 0.0, ratio, cone }),
@@ -483,7 +535,12 @@ impl DhtPlant {
                 // substep solved from the merged speeds
                 let mut merged = st0;
                 self.s.energy.e_merge += clutch::merge_speeds(&seg, ratio, &mut merged);
-                sol = driveline::solve(&seg, d, &Substep { start: merged, ..step }, &Link { locked: true, t_c: 0.0, ratio, cone });
+                sol = driveline::solve(
+                    &seg,
+                    d,
+                    &Substep { start: merged, ..step },
+                    &Link { locked: true, t_c: 0.0, ratio, cone },
+                );
             }
         }
 
@@ -601,7 +658,8 @@ impl DhtPlant {
     pub(crate) fn set_speeds_for_test(&mut self, w_eng: f64, w_in: f64) {
         self.s.drive.w1 = w_eng;
         self.s.drive.w2 = w_in;
-        self.s.energy.e_stored0 = self.s.drive.energy(&self.seg, self.p.driveline.k0) - (self.s.energy.sources() - self.s.energy.losses());
+        self.s.energy.e_stored0 =
+            self.s.drive.energy(&self.seg, self.p.driveline.k0) - (self.s.energy.sources() - self.s.energy.losses());
         self.update_outputs(self.s.drive.w4, 1.0);
     }
 
@@ -756,7 +814,13 @@ mod tests {
         let mut ev = Events::default();
         let pl = scripted(0.01, 5.0, &mut ev);
         let all = ev.0.join("\n");
-        for what in ["synchronizer to neutral", "clutch slipping", "engine fired", "clutch locked", "synchronizer engaged gear 1"] {
+        for what in [
+            "synchronizer to neutral",
+            "clutch slipping",
+            "engine fired",
+            "clutch locked",
+            "synchronizer engaged gear 1",
+        ] {
             assert!(all.contains(what), "no '{what}' event in:\n{all}");
         }
         assert_eq!(pl.y.sync_state, 1);
@@ -825,7 +889,11 @@ mod tests {
             pl.do_step(t, 0.01, &mut ev).unwrap();
             t += 0.01;
         }
-        let vals: Vec<f64> = DhtPlant::variables().iter().filter(|v| v.causality != dht_fmi::Causality::Input).map(|v| v.value_f64(&pl)).collect();
+        let vals: Vec<f64> = DhtPlant::variables()
+            .iter()
+            .filter(|v| v.causality != dht_fmi::Causality::Input)
+            .map(|v| v.value_f64(&pl))
+            .collect();
         assert!(vals.iter().all(|x| x.is_finite()));
         assert!((pl.y.t_tm - 50.0).abs() < 1e-6, "last good request kept");
         assert_eq!(pl.y.sync_state, 1);

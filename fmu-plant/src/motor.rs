@@ -101,7 +101,16 @@ mod tests {
     use super::*;
 
     fn tm() -> MotorParams {
-        MotorParams { t_max: 225.0, p_max: 130e3, n_max: 12000.0, tau: 0.01, dead_time: 0.0, rate_max: 1e9, report_err: 0.0, report_offset: 0.0 }
+        MotorParams {
+            t_max: 225.0,
+            p_max: 130e3,
+            n_max: 12000.0,
+            tau: 0.01,
+            dead_time: 0.0,
+            rate_max: 1e9,
+            report_err: 0.0,
+            report_offset: 0.0,
+        }
     }
 
     fn run(p: &MotorParams, s: &mut MotorState, req: f64, t0: f64, n: usize) -> f64 {

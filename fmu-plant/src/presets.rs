@@ -136,7 +136,8 @@ const HCU_TM_REPORT: (f64, f64) = (-0.02, -0.5);
 /// The sensors of the `hcu` preset: resolution (1 r/min crank sensor,
 /// 0.5 r/min resolvers, 0.01 km/h wheel speed, 1 kPa) and noise of half of
 /// it (the order of `SensorParams`).
-const HCU_SENSORS: SensorParams = SensorParams { res: [1.0, 0.5, 0.5, 0.01, 1000.0], sigma: [0.5, 0.25, 0.25, 0.005, 500.0] };
+const HCU_SENSORS: SensorParams =
+    SensorParams { res: [1.0, 0.5, 0.5, 0.01, 1000.0], sigma: [0.5, 0.25, 0.25, 0.005, 500.0] };
 
 /// The presets, `ideal` first, then the default `realistic`, then `hcu`.
 pub fn presets() -> Vec<Preset> {

@@ -289,7 +289,10 @@ mod tests {
         let mut s = SyncState::at_start(0);
         assert_eq!(s.begin_substep(&p, &at(1, r * w_out + 21.0 * RPM, w_out, 0.0), 1e-3), SyncAction::Stay);
         assert_eq!(s.begin_substep(&p, &at(1, r * w_out - 21.0 * RPM, w_out, 0.0), 1e-3), SyncAction::Stay);
-        assert_eq!(s.begin_substep(&p, &at(1, r * w_out + 19.0 * RPM, w_out, 0.0), 1e-3), SyncAction::Merge { gear: 1, ratio: r, engaged: true });
+        assert_eq!(
+            s.begin_substep(&p, &at(1, r * w_out + 19.0 * RPM, w_out, 0.0), 1e-3),
+            SyncAction::Merge { gear: 1, ratio: r, engaged: true }
+        );
         assert_eq!(s.gear(), 1);
         assert_eq!(s.begin_substep(&p, &at(1, 0.0, w_out, 500.0), 1e-3), SyncAction::Stay);
         assert_eq!(s.begin_substep(&p, &at(0, 0.0, w_out, 500.0), 1e-3), SyncAction::Disengage);
@@ -350,7 +353,10 @@ mod tests {
     /// the merge loss booked.
     #[test]
     fn plant_engages_only_when_synchronous() {
-        let mut pl = DhtPlant { p: crate::PlantParams { v_start: 5.0, sync_start: 0, ..crate::PlantParams::ideal() }, ..DhtPlant::default() };
+        let mut pl = DhtPlant {
+            p: crate::PlantParams { v_start: 5.0, sync_start: 0, ..crate::PlantParams::ideal() },
+            ..DhtPlant::default()
+        };
         pl.initialize(0.0, &mut NoLog).unwrap();
         pl.u.sync_cmd = 0;
         pl.do_step(0.0, 0.01, &mut NoLog).unwrap();

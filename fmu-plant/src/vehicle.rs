@@ -108,7 +108,10 @@ mod tests {
                 max_err = max_err.max((pl.y.v_veh - v_ref).abs());
             }
         }
-        eprintln!("coast-down 60 s: v {:.4} m/s (ref {:.4}), max |dv| {:.2e} m/s, x {:.2} m (ref {:.2})", pl.y.v_veh, v_ref, max_err, pl.y.x_veh, x_ref);
+        eprintln!(
+            "coast-down 60 s: v {:.4} m/s (ref {:.4}), max |dv| {:.2e} m/s, x {:.2} m (ref {:.2})",
+            pl.y.v_veh, v_ref, max_err, pl.y.x_veh, x_ref
+        );
         assert!(max_err < 2e-3, "max speed error {max_err}");
         assert!((pl.y.x_veh - x_ref).abs() < 0.05, "distance {} vs {x_ref}", pl.y.x_veh);
         assert!(pl.y.e_residual.abs() < 1e-6 * pl.y.energy.e_road);

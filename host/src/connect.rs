@@ -70,16 +70,32 @@ mod tests {
 
     #[test]
     fn inputs_in_order_with_their_sources() {
-        let from = [var("a", 1, "output", BaseType::Real), var("m", 2, "output", BaseType::Enumeration), var("p", 3, "parameter", BaseType::Real)];
-        let to = [var("m", 10, "input", BaseType::Integer), var("p", 11, "input", BaseType::Real), var("a", 12, "input", BaseType::Real)];
+        let from = [
+            var("a", 1, "output", BaseType::Real),
+            var("m", 2, "output", BaseType::Enumeration),
+            var("p", 3, "parameter", BaseType::Real),
+        ];
+        let to = [
+            var("m", 10, "input", BaseType::Integer),
+            var("p", 11, "input", BaseType::Real),
+            var("a", 12, "input", BaseType::Real),
+        ];
         let inputs = connect_by_name(&from, &to).unwrap();
         let got: Vec<_> = inputs.iter().map(|i| (i.name.as_str(), i.base_type, i.vr, i.source_vr)).collect();
-        assert_eq!(got, [("m", BaseType::Integer, 10, Some(2)), ("p", BaseType::Real, 11, None), ("a", BaseType::Real, 12, Some(1))]);
+        assert_eq!(
+            got,
+            [
+                ("m", BaseType::Integer, 10, Some(2)),
+                ("p", BaseType::Real, 11, None),
+                ("a", BaseType::Real, 12, Some(1))
+            ]
+        );
     }
 
     #[test]
     fn refuses_a_type_mismatch_and_strings() {
-        let e = connect_by_name(&[var("a", 1, "output", BaseType::Boolean)], &[var("a", 2, "input", BaseType::Real)]).unwrap_err();
+        let e = connect_by_name(&[var("a", 1, "output", BaseType::Boolean)], &[var("a", 2, "input", BaseType::Real)])
+            .unwrap_err();
         assert!(e.contains("type mismatch on a"), "{e}");
         assert!(connect_by_name(&[], &[var("s", 2, "input", BaseType::String)]).is_err());
     }

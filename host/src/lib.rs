@@ -89,7 +89,15 @@ pub mod raw {
         pub fmi2GetTypesPlatform: unsafe extern "C" fn() -> fmi2String,
         pub fmi2GetVersion: unsafe extern "C" fn() -> fmi2String,
         pub fmi2SetDebugLogging: unsafe extern "C" fn(C, fmi2Boolean, usize, *const fmi2String) -> St,
-        pub fmi2Instantiate: unsafe extern "C" fn(fmi2String, fmi2Type, fmi2String, fmi2String, *const CallbackFunctions, fmi2Boolean, fmi2Boolean) -> C,
+        pub fmi2Instantiate: unsafe extern "C" fn(
+            fmi2String,
+            fmi2Type,
+            fmi2String,
+            fmi2String,
+            *const CallbackFunctions,
+            fmi2Boolean,
+            fmi2Boolean,
+        ) -> C,
         pub fmi2FreeInstance: unsafe extern "C" fn(C),
         pub fmi2SetupExperiment: unsafe extern "C" fn(C, fmi2Boolean, fmi2Real, fmi2Real, fmi2Boolean, fmi2Real) -> St,
         pub fmi2EnterInitializationMode: unsafe extern "C" fn(C) -> St,
@@ -110,7 +118,8 @@ pub mod raw {
         pub fmi2SerializedFMUstateSize: unsafe extern "C" fn(C, fmi2FMUstate, *mut usize) -> St,
         pub fmi2SerializeFMUstate: unsafe extern "C" fn(C, fmi2FMUstate, *mut fmi2Byte, usize) -> St,
         pub fmi2DeSerializeFMUstate: unsafe extern "C" fn(C, *const fmi2Byte, usize, *mut fmi2FMUstate) -> St,
-        pub fmi2GetDirectionalDerivative: unsafe extern "C" fn(C, Vr, usize, Vr, usize, *const fmi2Real, *mut fmi2Real) -> St,
+        pub fmi2GetDirectionalDerivative:
+            unsafe extern "C" fn(C, Vr, usize, Vr, usize, *const fmi2Real, *mut fmi2Real) -> St,
         pub fmi2SetRealInputDerivatives: unsafe extern "C" fn(C, Vr, usize, *const fmi2Integer, *const fmi2Real) -> St,
         pub fmi2GetRealOutputDerivatives: unsafe extern "C" fn(C, Vr, usize, *const fmi2Integer, *mut fmi2Real) -> St,
         pub fmi2DoStep: unsafe extern "C" fn(C, fmi2Real, fmi2Real, fmi2Boolean) -> St,
@@ -194,7 +203,8 @@ pub mod raw3 {
     pub type fmi3Status = c_int;
 
     pub type LogMessage = unsafe extern "C" fn(fmi3InstanceEnvironment, fmi3Status, fmi3String, fmi3String);
-    pub type IntermediateUpdate = unsafe extern "C" fn(fmi3InstanceEnvironment, f64, bool, bool, bool, bool, *mut bool, *mut f64);
+    pub type IntermediateUpdate =
+        unsafe extern "C" fn(fmi3InstanceEnvironment, f64, bool, bool, bool, bool, *mut bool, *mut f64);
 
     type I = fmi3Instance;
     type Vr = *const fmi3ValueReference;
@@ -384,7 +394,11 @@ impl TempDir {
     fn new(stem: &str) -> std::io::Result<TempDir> {
         static COUNTER: AtomicU64 = AtomicU64::new(0);
         let nanos = std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map_or(0, |d| d.subsec_nanos());
-        let dir = std::env::temp_dir().join(format!("dht-fmu-{stem}-{}-{}-{nanos}", std::process::id(), COUNTER.fetch_add(1, Ordering::Relaxed)));
+        let dir = std::env::temp_dir().join(format!(
+            "dht-fmu-{stem}-{}-{}-{nanos}",
+            std::process::id(),
+            COUNTER.fetch_add(1, Ordering::Relaxed)
+        ));
         std::fs::create_dir_all(&dir)?;
         Ok(TempDir(dir))
     }
@@ -401,7 +415,8 @@ pub fn xml_attr(xml: &str, element: &str, name: &str) -> Option<String> {
     let start = xml.find(&format!("<{element}"))?;
     let tag = &xml[start..start + xml[start..].find('>')?];
     let pat = format!(" {name}=\"");
-    let i = tag.find(&pat).or_else(|| tag.find(&format!("\n{name}=\"")).or_else(|| tag.find(&format!("\t{name}=\""))))?;
+    let i =
+        tag.find(&pat).or_else(|| tag.find(&format!("\n{name}=\"")).or_else(|| tag.find(&format!("\t{name}=\""))))?;
     let rest = &tag[i + pat.len()..];
     Some(rest[..rest.find('"')?].to_string())
 }
@@ -465,7 +480,8 @@ impl Fmu {
             FmiVersion::V2 => ("guid", "linux64"),
             FmiVersion::V3 => ("instantiationToken", "x86_64-linux"),
         };
-        let guid = xml_attr(&xml, "fmiModelDescription", token).ok_or_else(|| LoadError::ModelDescription(format!("no {token} attribute")))?;
+        let guid = xml_attr(&xml, "fmiModelDescription", token)
+            .ok_or_else(|| LoadError::ModelDescription(format!("no {token} attribute")))?;
         let variables = model_description::variables(&xml).map_err(LoadError::ModelDescription)?;
         let model_structure = match version {
             FmiVersion::V2 => model_description::model_structure(&xml),
@@ -534,7 +550,9 @@ impl Fmu {
     pub fn api(&self) -> &Api {
         match &self.api {
             Functions::V2(a) => a,
-            Functions::V3(_) => panic!("{} is loaded as FMI 3.0: it has no FMI 2.0 function table", self.model_identifier),
+            Functions::V3(_) => {
+                panic!("{} is loaded as FMI 3.0: it has no FMI 2.0 function table", self.model_identifier)
+            }
         }
     }
 
@@ -545,7 +563,9 @@ impl Fmu {
     pub fn api3(&self) -> &raw3::Api {
         match &self.api {
             Functions::V3(a) => a,
-            Functions::V2(_) => panic!("{} is loaded as FMI 2.0: it has no FMI 3.0 function table", self.model_identifier),
+            Functions::V2(_) => {
+                panic!("{} is loaded as FMI 2.0: it has no FMI 3.0 function table", self.model_identifier)
+            }
         }
     }
 
@@ -620,7 +640,15 @@ impl Fmu {
         let res = self.resource_uri.as_ref().map_or(std::ptr::null(), |u| u.as_ptr());
         let c = match &self.api {
             Functions::V2(a) => unsafe {
-                (a.fmi2Instantiate)(name_buf.as_ptr().cast(), FMI2_CO_SIMULATION, guid_c.as_ptr(), res, &*callbacks, 0, c_int::from(logging_on))
+                (a.fmi2Instantiate)(
+                    name_buf.as_ptr().cast(),
+                    FMI2_CO_SIMULATION,
+                    guid_c.as_ptr(),
+                    res,
+                    &*callbacks,
+                    0,
+                    c_int::from(logging_on),
+                )
             },
             Functions::V3(a) => unsafe {
                 let env = &*sink as *const LogSink as *mut c_void;
@@ -753,11 +781,28 @@ unsafe fn record(env: *mut c_void, name: Option<String>, status: Status, categor
     }
 }
 
-unsafe extern "C" fn log_callback(env: fmi2ComponentEnvironment, instance_name: fmi2String, status: fmi2Status, category: fmi2String, message: fmi2String) {
-    record(env, Some(lossy(instance_name)), Status::from_raw(status), lossy(category), lossy(message).replace("%%", "%"));
+unsafe extern "C" fn log_callback(
+    env: fmi2ComponentEnvironment,
+    instance_name: fmi2String,
+    status: fmi2Status,
+    category: fmi2String,
+    message: fmi2String,
+) {
+    record(
+        env,
+        Some(lossy(instance_name)),
+        Status::from_raw(status),
+        lossy(category),
+        lossy(message).replace("%%", "%"),
+    );
 }
 
-unsafe extern "C" fn log_callback3(env: raw3::fmi3InstanceEnvironment, status: raw3::fmi3Status, category: raw3::fmi3String, message: raw3::fmi3String) {
+unsafe extern "C" fn log_callback3(
+    env: raw3::fmi3InstanceEnvironment,
+    status: raw3::fmi3Status,
+    category: raw3::fmi3String,
+    message: raw3::fmi3String,
+) {
     record(env, None, Status::from_raw(status), lossy(category), lossy(message));
 }
 
@@ -809,8 +854,12 @@ macro_rules! direct_values {
         pub fn $get(&mut self, vr: &[u32], out: &mut [$t]) -> FmiResult {
             assert_eq!(vr.len(), out.len(), "value references and values differ in length");
             match &self.fmu.api {
-                Functions::V2(a) => check(stringify!($c_get), unsafe { (a.$c_get)(self.c, vr.as_ptr(), vr.len(), out.as_mut_ptr()) }),
-                Functions::V3(a) => check(stringify!($c3_get), unsafe { (a.$c3_get)(self.c, vr.as_ptr(), vr.len(), out.as_mut_ptr(), out.len()) }),
+                Functions::V2(a) => {
+                    check(stringify!($c_get), unsafe { (a.$c_get)(self.c, vr.as_ptr(), vr.len(), out.as_mut_ptr()) })
+                }
+                Functions::V3(a) => check(stringify!($c3_get), unsafe {
+                    (a.$c3_get)(self.c, vr.as_ptr(), vr.len(), out.as_mut_ptr(), out.len())
+                }),
             }
         }
 
@@ -818,8 +867,12 @@ macro_rules! direct_values {
         pub fn $set(&mut self, vr: &[u32], vals: &[$t]) -> FmiResult {
             assert_eq!(vr.len(), vals.len(), "value references and values differ in length");
             match &self.fmu.api {
-                Functions::V2(a) => check(stringify!($c_set), unsafe { (a.$c_set)(self.c, vr.as_ptr(), vr.len(), vals.as_ptr()) }),
-                Functions::V3(a) => check(stringify!($c3_set), unsafe { (a.$c3_set)(self.c, vr.as_ptr(), vr.len(), vals.as_ptr(), vals.len()) }),
+                Functions::V2(a) => {
+                    check(stringify!($c_set), unsafe { (a.$c_set)(self.c, vr.as_ptr(), vr.len(), vals.as_ptr()) })
+                }
+                Functions::V3(a) => check(stringify!($c3_set), unsafe {
+                    (a.$c3_set)(self.c, vr.as_ptr(), vr.len(), vals.as_ptr(), vals.len())
+                }),
             }
         }
     };
@@ -892,9 +945,9 @@ impl Instance {
     /// fmi3EnterInitializationMode.
     pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> FmiResult {
         match &self.fmu.api {
-            Functions::V2(a) => {
-                check("fmi2SetupExperiment", unsafe { (a.fmi2SetupExperiment)(self.c, 0, 0.0, start, c_int::from(stop.is_some()), stop.unwrap_or(0.0)) })
-            }
+            Functions::V2(a) => check("fmi2SetupExperiment", unsafe {
+                (a.fmi2SetupExperiment)(self.c, 0, 0.0, start, c_int::from(stop.is_some()), stop.unwrap_or(0.0))
+            }),
             Functions::V3(_) => {
                 self.experiment = (start, stop);
                 Ok(())
@@ -937,7 +990,9 @@ impl Instance {
             Functions::V2(a) => check("fmi2DoStep", unsafe { (a.fmi2DoStep)(self.c, t, h, 1) }),
             Functions::V3(a) => {
                 let (mut event, mut terminate, mut early) = (false, false, false);
-                let s = unsafe { (a.fmi3DoStep)(self.c, t, h, false, &mut event, &mut terminate, &mut early, &mut self.last_time) };
+                let s = unsafe {
+                    (a.fmi3DoStep)(self.c, t, h, false, &mut event, &mut terminate, &mut early, &mut self.last_time)
+                };
                 check("fmi3DoStep", s)?;
                 if early {
                     return Err(FmiError { function: "fmi3DoStep", status: Status::Discard });
@@ -1016,13 +1071,17 @@ impl Instance {
     /// Int64 values (FMI 3.0 only: Int64 and Enumeration variables).
     pub fn get_int64(&mut self, vr: &[u32], out: &mut [i64]) -> FmiResult {
         assert_eq!(vr.len(), out.len(), "value references and values differ in length");
-        check("fmi3GetInt64", unsafe { (self.fmu.api3().fmi3GetInt64)(self.c, vr.as_ptr(), vr.len(), out.as_mut_ptr(), out.len()) })
+        check("fmi3GetInt64", unsafe {
+            (self.fmu.api3().fmi3GetInt64)(self.c, vr.as_ptr(), vr.len(), out.as_mut_ptr(), out.len())
+        })
     }
 
     /// Int64 values (FMI 3.0 only: Int64 and Enumeration variables).
     pub fn set_int64(&mut self, vr: &[u32], vals: &[i64]) -> FmiResult {
         assert_eq!(vr.len(), vals.len(), "value references and values differ in length");
-        check("fmi3SetInt64", unsafe { (self.fmu.api3().fmi3SetInt64)(self.c, vr.as_ptr(), vr.len(), vals.as_ptr(), vals.len()) })
+        check("fmi3SetInt64", unsafe {
+            (self.fmu.api3().fmi3SetInt64)(self.c, vr.as_ptr(), vr.len(), vals.as_ptr(), vals.len())
+        })
     }
 
     /// Booleans as any type convertible from and to `bool`, through a
@@ -1033,7 +1092,9 @@ impl Instance {
             Functions::V2(a) => {
                 let mut buf = [0 as fmi2Boolean; BOOL_CHUNK];
                 for (vrs, outs) in vr.chunks(BOOL_CHUNK).zip(out.chunks_mut(BOOL_CHUNK)) {
-                    check("fmi2GetBoolean", unsafe { (a.fmi2GetBoolean)(self.c, vrs.as_ptr(), vrs.len(), buf.as_mut_ptr()) })?;
+                    check("fmi2GetBoolean", unsafe {
+                        (a.fmi2GetBoolean)(self.c, vrs.as_ptr(), vrs.len(), buf.as_mut_ptr())
+                    })?;
                     for (o, &b) in outs.iter_mut().zip(&buf) {
                         *o = from(b != 0);
                     }
@@ -1042,7 +1103,9 @@ impl Instance {
             Functions::V3(a) => {
                 let mut buf = [false; BOOL_CHUNK];
                 for (vrs, outs) in vr.chunks(BOOL_CHUNK).zip(out.chunks_mut(BOOL_CHUNK)) {
-                    check("fmi3GetBoolean", unsafe { (a.fmi3GetBoolean)(self.c, vrs.as_ptr(), vrs.len(), buf.as_mut_ptr(), vrs.len()) })?;
+                    check("fmi3GetBoolean", unsafe {
+                        (a.fmi3GetBoolean)(self.c, vrs.as_ptr(), vrs.len(), buf.as_mut_ptr(), vrs.len())
+                    })?;
                     for (o, &b) in outs.iter_mut().zip(&buf) {
                         *o = from(b);
                     }
@@ -1061,7 +1124,9 @@ impl Instance {
                     for (b, &v) in buf.iter_mut().zip(ins) {
                         *b = c_int::from(to(v));
                     }
-                    check("fmi2SetBoolean", unsafe { (a.fmi2SetBoolean)(self.c, vrs.as_ptr(), vrs.len(), buf.as_ptr()) })?;
+                    check("fmi2SetBoolean", unsafe {
+                        (a.fmi2SetBoolean)(self.c, vrs.as_ptr(), vrs.len(), buf.as_ptr())
+                    })?;
                 }
             }
             Functions::V3(a) => {
@@ -1070,7 +1135,9 @@ impl Instance {
                     for (b, &v) in buf.iter_mut().zip(ins) {
                         *b = to(v);
                     }
-                    check("fmi3SetBoolean", unsafe { (a.fmi3SetBoolean)(self.c, vrs.as_ptr(), vrs.len(), buf.as_ptr(), vrs.len()) })?;
+                    check("fmi3SetBoolean", unsafe {
+                        (a.fmi3SetBoolean)(self.c, vrs.as_ptr(), vrs.len(), buf.as_ptr(), vrs.len())
+                    })?;
                 }
             }
         }
@@ -1092,7 +1159,9 @@ impl Instance {
     pub fn get_boolean_raw(&mut self, vr: &[u32], out: &mut [fmi2Boolean]) -> FmiResult {
         if let Functions::V2(a) = &self.fmu.api {
             assert_eq!(vr.len(), out.len(), "value references and values differ in length");
-            return check("fmi2GetBoolean", unsafe { (a.fmi2GetBoolean)(self.c, vr.as_ptr(), vr.len(), out.as_mut_ptr()) });
+            return check("fmi2GetBoolean", unsafe {
+                (a.fmi2GetBoolean)(self.c, vr.as_ptr(), vr.len(), out.as_mut_ptr())
+            });
         }
         self.get_booleans(vr, out, c_int::from)
     }
@@ -1100,7 +1169,9 @@ impl Instance {
     pub fn set_boolean_raw(&mut self, vr: &[u32], vals: &[fmi2Boolean]) -> FmiResult {
         if let Functions::V2(a) = &self.fmu.api {
             assert_eq!(vr.len(), vals.len(), "value references and values differ in length");
-            return check("fmi2SetBoolean", unsafe { (a.fmi2SetBoolean)(self.c, vr.as_ptr(), vr.len(), vals.as_ptr()) });
+            return check("fmi2SetBoolean", unsafe {
+                (a.fmi2SetBoolean)(self.c, vr.as_ptr(), vr.len(), vals.as_ptr())
+            });
         }
         self.set_booleans(vr, vals, |b| b != 0)
     }
@@ -1168,7 +1239,9 @@ impl Instance {
         match &self.fmu.api {
             Functions::V2(a) => {
                 let mut t = 0.0;
-                check("fmi2GetRealStatus", unsafe { (a.fmi2GetRealStatus)(self.c, FMI2_LAST_SUCCESSFUL_TIME, &mut t) })?;
+                check("fmi2GetRealStatus", unsafe {
+                    (a.fmi2GetRealStatus)(self.c, FMI2_LAST_SUCCESSFUL_TIME, &mut t)
+                })?;
                 Ok(t)
             }
             Functions::V3(_) => Ok(self.last_time),

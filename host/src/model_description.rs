@@ -195,18 +195,22 @@ pub fn variables3(xml: &str) -> Result<Vec<ScalarVariable>, String> {
             "Boolean" => BaseType::Boolean,
             "String" => BaseType::String,
             "Enumeration" => BaseType::Enumeration,
-            t => return Err(format!("{name}: type {t} is not supported (Float64, Int32, Boolean, String, Enumeration)")),
+            t => {
+                return Err(format!("{name}: type {t} is not supported (Float64, Int32, Boolean, String, Enumeration)"))
+            }
         };
         let vr = attr(tag, "valueReference")
             .ok_or_else(|| format!("{name}: no valueReference"))?
             .parse::<u32>()
             .map_err(|e| format!("{name}: valueReference: {e}"))?;
-        let start = attr(tag, "start").or_else(|| body.find("<Start").and_then(|j| attr(&body[j..j + tag_len(&body[j..])?], "value")));
+        let start = attr(tag, "start")
+            .or_else(|| body.find("<Start").and_then(|j| attr(&body[j..j + tag_len(&body[j..])?], "value")));
         out.push(ScalarVariable {
             name,
             vr,
             causality: attr(tag, "causality").unwrap_or_else(|| "local".into()),
-            variability: attr(tag, "variability").unwrap_or_else(|| if base_type == BaseType::Real { "continuous" } else { "discrete" }.into()),
+            variability: attr(tag, "variability")
+                .unwrap_or_else(|| if base_type == BaseType::Real { "continuous" } else { "discrete" }.into()),
             base_type,
             start,
             unit: attr(tag, "unit"),
@@ -242,13 +246,17 @@ fn unknowns(xml: &str, element: &str) -> Result<Vec<Unknown>, String> {
     let mut out = Vec::new();
     for piece in body.split("<Unknown").skip(1) {
         let tag = &piece[..piece.find('>').ok_or("unterminated Unknown")?];
-        let index =
-            attr(tag, "index").ok_or_else(|| format!("{element}: Unknown without index"))?.parse::<usize>().map_err(|e| format!("{element}: index: {e}"))?;
+        let index = attr(tag, "index")
+            .ok_or_else(|| format!("{element}: Unknown without index"))?
+            .parse::<usize>()
+            .map_err(|e| format!("{element}: index: {e}"))?;
         let dependencies = match attr(tag, "dependencies") {
             None => None,
             Some(list) => Some(
                 list.split_whitespace()
-                    .map(|d| d.parse::<usize>().map_err(|e| format!("{element}: Unknown {index}: dependency {d:?}: {e}")))
+                    .map(|d| {
+                        d.parse::<usize>().map_err(|e| format!("{element}: Unknown {index}: dependency {d:?}: {e}"))
+                    })
                     .collect::<Result<Vec<_>, _>>()?,
             ),
         };
@@ -264,7 +272,11 @@ fn unknowns(xml: &str, element: &str) -> Result<Vec<Unknown>, String> {
 pub fn model_structure3(xml: &str, variables: &[ScalarVariable]) -> Result<ModelStructure, String> {
     let index = |vr: &str| -> Result<usize, String> {
         let vr = vr.parse::<u32>().map_err(|e| format!("ModelStructure: value reference {vr:?}: {e}"))?;
-        variables.iter().position(|v| v.vr == vr).map(|i| i + 1).ok_or_else(|| format!("ModelStructure: no variable has value reference {vr}"))
+        variables
+            .iter()
+            .position(|v| v.vr == vr)
+            .map(|i| i + 1)
+            .ok_or_else(|| format!("ModelStructure: no variable has value reference {vr}"))
     };
     let mut ms = ModelStructure::default();
     for (tag, _) in children(xml, "ModelStructure")? {
@@ -346,13 +358,20 @@ mod tests {
                 ("on", 3, BaseType::Boolean, Some("true"))
             ]
         );
-        assert_eq!((v[1].min.as_deref(), v[1].max.as_deref(), v[1].causality.as_str()), (Some("1"), Some("12"), "output"));
+        assert_eq!(
+            (v[1].min.as_deref(), v[1].max.as_deref(), v[1].causality.as_str()),
+            (Some("1"), Some("12"), "output")
+        );
         assert_eq!(v[3].variability, "discrete");
         let ms = model_structure3(xml, &v).unwrap();
         assert_eq!(ms.outputs, [Unknown { index: 2, dependencies: Some(vec![4]) }]);
         assert_eq!(ms.initial_unknowns, [Unknown { index: 2, dependencies: None }]);
-        assert!(model_structure3(r#"<ModelStructure><Output valueReference="99"/></ModelStructure>"#, &v).unwrap_err().contains("99"));
-        assert!(variables3("<ModelVariables><UInt8 name=\"u\" valueReference=\"1\"/></ModelVariables>").unwrap_err().contains("UInt8"));
+        assert!(model_structure3(r#"<ModelStructure><Output valueReference="99"/></ModelStructure>"#, &v)
+            .unwrap_err()
+            .contains("99"));
+        assert!(variables3("<ModelVariables><UInt8 name=\"u\" valueReference=\"1\"/></ModelVariables>")
+            .unwrap_err()
+            .contains("UInt8"));
         assert!(FmiVersion::of(r#"<fmiModelDescription fmiVersion="1.0">"#).unwrap_err().contains("1.0"));
         assert_eq!(FmiVersion::of(r#"<fmiModelDescription fmiVersion="2.0">"#), Ok(FmiVersion::V2));
     }
@@ -369,7 +388,10 @@ mod tests {
     </InitialUnknowns>
   </ModelStructure>"#;
         let ms = model_structure(xml).unwrap();
-        assert_eq!(ms.outputs, [Unknown { index: 3, dependencies: Some(vec![]) }, Unknown { index: 4, dependencies: None }]);
+        assert_eq!(
+            ms.outputs,
+            [Unknown { index: 3, dependencies: Some(vec![]) }, Unknown { index: 4, dependencies: None }]
+        );
         assert_eq!(ms.initial_unknowns, [Unknown { index: 3, dependencies: Some(vec![1, 2]) }]);
         assert!(model_structure("<x/>").unwrap().outputs.is_empty());
         assert!(model_structure(r#"<ModelStructure><Outputs><Unknown index="a"/></Outputs></ModelStructure>"#).is_err());

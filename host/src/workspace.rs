@@ -26,13 +26,24 @@ pub fn workspace_cdylib(package: &str, lib_name: &str) -> PathBuf {
     }
     // <target>/<profile>/deps/<test executable>
     let exe = std::env::current_exe().expect("path of the test executable");
-    let profile_dir = exe.parent().and_then(|d| if d.ends_with("deps") { d.parent() } else { Some(d) }).expect("target directory").to_path_buf();
+    let profile_dir = exe
+        .parent()
+        .and_then(|d| if d.ends_with("deps") { d.parent() } else { Some(d) })
+        .expect("target directory")
+        .to_path_buf();
     let target_dir = profile_dir.parent().expect("target directory").to_path_buf();
     let release = profile_dir.file_name().is_some_and(|n| n == "release");
     let manifest = Path::new(env!("CARGO_MANIFEST_DIR")).join("..").join("Cargo.toml");
     let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
     let mut cmd = std::process::Command::new(cargo);
-    cmd.arg("build").arg("--quiet").arg("-p").arg(package).arg("--manifest-path").arg(&manifest).arg("--target-dir").arg(&target_dir);
+    cmd.arg("build")
+        .arg("--quiet")
+        .arg("-p")
+        .arg(package)
+        .arg("--manifest-path")
+        .arg(&manifest)
+        .arg("--target-dir")
+        .arg(&target_dir);
     if release {
         cmd.arg("--release");
     }
@@ -61,7 +72,9 @@ pub fn packaged_fmu3(model_identifier: &str) -> PathBuf {
 /// [`packaged_fmu`] or [`packaged_fmu3`] by `version`.
 pub fn packaged_fmu_of(model_identifier: &str, version: FmiVersion) -> PathBuf {
     static PACKAGED: Mutex<bool> = Mutex::new(false);
-    let dist = std::env::var_os("DHT_DIST").map(PathBuf::from).unwrap_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("..").join("dist"));
+    let dist = std::env::var_os("DHT_DIST")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("..").join("dist"));
     let folder = match version {
         FmiVersion::V2 => dist.clone(),
         FmiVersion::V3 => dist.join("fmi3"),

@@ -179,7 +179,13 @@ fn side2(import: &Fmi2Import, name: &str) -> Side<fmi::fmi2::instance::InstanceC
     let of = |c: Causality| -> Vars {
         md.get_model_variables()
             .filter(|v| v.causality == c)
-            .map(|v| (v.name.clone(), v.value_reference, ty(&v.elem).unwrap_or_else(|| panic!("{}: unexpected type", v.name))))
+            .map(|v| {
+                (
+                    v.name.clone(),
+                    v.value_reference,
+                    ty(&v.elem).unwrap_or_else(|| panic!("{}: unexpected type", v.name)),
+                )
+            })
             .collect()
     };
     let (outputs, inputs) = (of(Causality::Output), of(Causality::Input));
@@ -210,11 +216,15 @@ fn side3(import: &Fmi3Import, name: &str) -> Side<fmi::fmi3::instance::InstanceC
             .iter()
             .map(typed)
             .filter(|v| v.3 == c)
-            .map(|(t, name, vr, _)| (name.clone(), vr, t.unwrap_or_else(|| panic!("{name}: a String is not exchanged"))))
+            .map(|(t, name, vr, _)| {
+                (name.clone(), vr, t.unwrap_or_else(|| panic!("{name}: a String is not exchanged")))
+            })
             .collect()
     };
     let (outputs, inputs) = (of(Causality3::Output), of(Causality3::Input));
-    let mut inst = import.instantiate_cs(name, false, false, false, false, &[]).unwrap_or_else(|e| panic!("{name}: instantiate: {e}"));
+    let mut inst = import
+        .instantiate_cs(name, false, false, false, false, &[])
+        .unwrap_or_else(|e| panic!("{name}: instantiate: {e}"));
     inst.enter_initialization_mode(None, 0.0, Some(T_STOP)).expect("fmi3EnterInitializationMode");
     inst.exit_initialization_mode().expect("fmi3ExitInitializationMode");
     Side { inst, outputs, inputs }
@@ -263,7 +273,8 @@ struct Recording {
 /// communication point and the controller's after its step (Gauss-Seidel)
 /// or before it (Jacobi), as dht-master records them.
 /// The attributes of an FMI 3.0 Float64 variable that fmi-schema 0.7.0 does not know.
-const UNKNOWN_TO_FMI_SCHEMA_07: [&str; 6] = ["unit", "displayUnit", "quantity", "nominal", "unbounded", "relativeQuantity"];
+const UNKNOWN_TO_FMI_SCHEMA_07: [&str; 6] =
+    ["unit", "displayUnit", "quantity", "nominal", "unbounded", "relativeQuantity"];
 
 /// `xml` without the attributes [`UNKNOWN_TO_FMI_SCHEMA_07`] in its
 /// `<Float64 ...>` tags (every other byte kept).
@@ -295,7 +306,11 @@ fn readable_by_fmi_schema_07(fmu: &std::path::Path) -> std::path::PathBuf {
     let mut zin = zip::ZipArchive::new(std::fs::File::open(fmu).expect("open the FMU")).expect("an FMU archive");
     static COPIES: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
     let n = COPIES.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-    let out = std::env::temp_dir().join(format!("dht-interop-{}-{n}-{}", std::process::id(), fmu.file_name().unwrap().to_string_lossy()));
+    let out = std::env::temp_dir().join(format!(
+        "dht-interop-{}-{n}-{}",
+        std::process::id(),
+        fmu.file_name().unwrap().to_string_lossy()
+    ));
     let mut zout = zip::ZipWriter::new(std::fs::File::create(&out).expect("create the copy"));
     let mut changed = false;
     for i in 0..zin.len() {
@@ -377,7 +392,8 @@ fn run_sides<I: Io>(mut plant: Side<I>, mut ctrl: Side<I>, jacobi: bool) -> Reco
 }
 
 fn agrees_with_dht_master(version: FmiVersion, jacobi: bool) {
-    let Recording { plant_names: p_names, ctrl_names: c_names, plant_rows: p_rows, ctrl_rows: c_rows } = run_fmi_crate(version, jacobi);
+    let Recording { plant_names: p_names, ctrl_names: c_names, plant_rows: p_rows, ctrl_rows: c_rows } =
+        run_fmi_crate(version, jacobi);
     let cycle = load_wltc(None).unwrap();
     let opts = Options { jacobi, ..Options::default() };
     let (plant, ctrl) = (packaged_fmu_of("DhtPlant", version), packaged_fmu_of("DhtCoordinatedController", version));
@@ -401,7 +417,12 @@ fn agrees_with_dht_master(version: FmiVersion, jacobi: bool) {
                 if d > worst.0 {
                     worst = (d, name.clone(), k);
                 }
-                assert_eq!(a.to_bits(), b.to_bits(), "{order}: {name} at step {k} (t = {:.2} s): fmi crate {a}, dht-master {b}", rec.time[k]);
+                assert_eq!(
+                    a.to_bits(),
+                    b.to_bits(),
+                    "{order}: {name} at step {k} (t = {:.2} s): fmi crate {a}, dht-master {b}",
+                    rec.time[k]
+                );
             }
         }
     }

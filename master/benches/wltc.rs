@@ -138,7 +138,15 @@ fn record_row(p: &DhtPlant, c: &CoordinatedController, reals: &mut Vec<f64>, int
     ]);
     let (o, u) = (&c.y, &c.y.cmd);
     reals.extend_from_slice(&[u.t_eng_req, u.t_isg_req, u.t_tm_req, u.p_clutch_cmd, u.t_brake_req, o.t_dem, o.v_ref]);
-    ints.extend_from_slice(&[y.clutch_state, y.sync_state, y.engine_state, y.n_stall, u.sync_cmd, o.mode, i32::from(u.ign_enable)]);
+    ints.extend_from_slice(&[
+        y.clutch_state,
+        y.sync_state,
+        y.engine_state,
+        y.n_stall,
+        u.sync_cmd,
+        o.mode,
+        i32::from(u.ign_enable),
+    ]);
 }
 
 struct DirectRun {
@@ -195,7 +203,13 @@ fn direct_run(times: &[f64], vt: &[f64], time_ctrl: bool) -> DirectRun {
 
 type Plain = unsafe extern "C" fn(*mut c_void, *const c_char, c_int, *const c_char, *const c_char);
 
-unsafe extern "C" fn quiet_logger(_: *mut c_void, _: *const c_char, status: c_int, _: *const c_char, msg: *const c_char) {
+unsafe extern "C" fn quiet_logger(
+    _: *mut c_void,
+    _: *const c_char,
+    status: c_int,
+    _: *const c_char,
+    msg: *const c_char,
+) {
     if status >= FMI2_ERROR {
         eprintln!("FMU error: {}", std::ffi::CStr::from_ptr(msg).to_string_lossy());
     }
@@ -205,7 +219,13 @@ fn callbacks() -> fmi2CallbackFunctions {
     // The layer never passes variadic arguments, so a non-variadic logger is
     // called correctly (as by every ctypes host).
     let l: fmi2CallbackLogger = unsafe { std::mem::transmute::<Plain, fmi2CallbackLogger>(quiet_logger) };
-    fmi2CallbackFunctions { logger: Some(l), allocateMemory: None, freeMemory: None, stepFinished: None, componentEnvironment: std::ptr::null_mut() }
+    fmi2CallbackFunctions {
+        logger: Some(l),
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: std::ptr::null_mut(),
+    }
 }
 
 unsafe fn instantiate<M: FmuModel>(cb: &fmi2CallbackFunctions, name: &str) -> fmi2Component {
@@ -245,7 +265,8 @@ struct AbiWiring {
 }
 
 fn scalar_variables<M: FmuModel>() -> Vec<ScalarVariable> {
-    dht_host::model_description::scalar_variables(&dht_fmi::xml::model_description::<M>()).unwrap_or_else(|e| panic!("{}: {e}", M::MODEL_IDENTIFIER))
+    dht_host::model_description::scalar_variables(&dht_fmi::xml::model_description::<M>())
+        .unwrap_or_else(|e| panic!("{}: {e}", M::MODEL_IDENTIFIER))
 }
 
 fn is_output_of(v: &ScalarVariable, t: BaseType) -> bool {
@@ -257,21 +278,35 @@ impl AbiWiring {
         let (p, c) = (scalar_variables::<P>(), scalar_variables::<C>());
         let to_c = connect_by_name(&p, &c).expect("plant -> controller");
         let to_p = connect_by_name(&c, &p).expect("controller -> plant");
-        let of = |inputs: &[Input], t: BaseType| -> Vec<Input> { inputs.iter().filter(|i| i.base_type == t).cloned().collect() };
-        let fed = |inputs: &[Input]| -> Vec<u32> { inputs.iter().map(|i| i.source_vr.unwrap_or_else(|| panic!("input {} has no source", i.name))).collect() };
+        let of = |inputs: &[Input], t: BaseType| -> Vec<Input> {
+            inputs.iter().filter(|i| i.base_type == t).cloned().collect()
+        };
+        let fed = |inputs: &[Input]| -> Vec<u32> {
+            inputs.iter().map(|i| i.source_vr.unwrap_or_else(|| panic!("input {} has no source", i.name))).collect()
+        };
         let (c_in_r, c_in_i) = (of(&to_c, BaseType::Real), of(&to_c, BaseType::Integer));
         assert!(of(&to_c, BaseType::Boolean).is_empty(), "the loop feeds the controller no Boolean");
         let (master, from_plant): (Vec<Input>, Vec<Input>) = c_in_r.into_iter().partition(|i| i.source_vr.is_none());
         assert!(master.len() == 1 && master[0].name == V_TARGET, "the master feeds the controller {V_TARGET} only");
         let p_in: [Vec<Input>; 3] = [BaseType::Real, BaseType::Integer, BaseType::Boolean].map(|t| of(&to_p, t));
         let read: Vec<u32> = to_c.iter().filter_map(|i| i.source_vr).collect();
-        let p_out = |t: BaseType| -> Vec<u32> { p.iter().filter(|v| is_output_of(v, t) && !read.contains(&v.vr)).map(|v| v.vr).collect() };
+        let p_out = |t: BaseType| -> Vec<u32> {
+            p.iter().filter(|v| is_output_of(v, t) && !read.contains(&v.vr)).map(|v| v.vr).collect()
+        };
         let c_out = |inputs: &[Input], t: BaseType| -> Vec<u32> {
             let first = fed(inputs);
-            first.iter().copied().chain(c.iter().filter(|v| is_output_of(v, t) && !first.contains(&v.vr)).map(|v| v.vr)).collect()
+            first
+                .iter()
+                .copied()
+                .chain(c.iter().filter(|v| is_output_of(v, t) && !first.contains(&v.vr)).map(|v| v.vr))
+                .collect()
         };
         let p_out_r = p_out(BaseType::Real);
-        assert_eq!(p.iter().find(|v| v.vr == p_out_r[0]).map(|v| v.name.as_str()), Some("v_veh"), "v_end reads the first recorded Real");
+        assert_eq!(
+            p.iter().find(|v| v.vr == p_out_r[0]).map(|v| v.name.as_str()),
+            Some("v_veh"),
+            "v_end reads the first recorded Real"
+        );
         AbiWiring {
             p_out_i: p_out(BaseType::Integer),
             p_out_r,
@@ -306,8 +341,10 @@ fn abi_run(times: &[f64], vt: &[f64]) -> AbiRun {
     let w = AbiWiring::new::<P, C>();
     let (mut por, mut poi) = (vec![0.0f64; w.p_out_r.len()], vec![0i32; w.p_out_i.len()]);
     let (mut cir, mut cii) = (vec![0.0f64; w.c_in_r.len()], vec![0i32; w.c_in_i.len()]);
-    let (mut cor, mut coi, mut cob) = (vec![0.0f64; w.c_out_r.len()], vec![0i32; w.c_out_i.len()], vec![0i32; w.c_out_b.len()]);
-    let (mut pir, mut pii, mut pib) = (vec![0.0f64; w.p_in_r.len()], vec![0i32; w.p_in_i.len()], vec![0i32; w.p_in_b.len()]);
+    let (mut cor, mut coi, mut cob) =
+        (vec![0.0f64; w.c_out_r.len()], vec![0i32; w.c_out_i.len()], vec![0i32; w.c_out_b.len()]);
+    let (mut pir, mut pii, mut pib) =
+        (vec![0.0f64; w.p_in_r.len()], vec![0i32; w.p_in_i.len()], vec![0i32; w.p_in_b.len()]);
     let n = times.len();
     let mut reals = Vec::with_capacity(n * (por.len() + cor.len()));
     let mut ints = Vec::with_capacity(n * (poi.len() + coi.len() + cob.len()));
@@ -463,7 +500,9 @@ fn args() -> Args {
 }
 
 fn load_avg() -> String {
-    std::fs::read_to_string("/proc/loadavg").map(|s| s.split_whitespace().take(3).collect::<Vec<_>>().join(" ")).unwrap_or_default()
+    std::fs::read_to_string("/proc/loadavg")
+        .map(|s| s.split_whitespace().take(3).collect::<Vec<_>>().join(" "))
+        .unwrap_or_default()
 }
 
 fn native(plant: &Path, ctrl: &Path, cycle: &Cycle, time_ctrl: bool) -> dht_master::SimResult {
@@ -781,7 +820,9 @@ fn report_d(n: usize, d: &DirectRun, na: &NativeAllocs) {
 /// and the single runs.
 fn report_runs(il: &Interleaved, d: &DirectRun, abi: &AbiRun, py: Option<&serde_json::Value>) {
     let (v_native, x_native) = il.check;
-    let same = v_native.to_bits() == d.v_last_row.to_bits() && x_native.to_bits() == d.x_last_row.to_bits() && abi.v_end.to_bits() == d.v_end.to_bits();
+    let same = v_native.to_bits() == d.v_last_row.to_bits()
+        && x_native.to_bits() == d.x_last_row.to_bits()
+        && abi.v_end.to_bits() == d.v_end.to_bits();
     println!(
         "trajectory check: last recorded v_veh {v_native} (C ABI) / {} (direct), x_veh {x_native} / {}; final v_veh {} (in-process ABI) / {} (direct): {}",
         d.v_last_row,
@@ -791,7 +832,12 @@ fn report_runs(il: &Interleaved, d: &DirectRun, abi: &AbiRun, py: Option<&serde_
         if same { "identical" } else { "DIFFERENT" }
     );
     let list = |v: &[Timing]| v.iter().map(|t| format!("{:.3}/{:.3}", t.wall, t.cpu)).collect::<Vec<_>>().join(" ");
-    println!("runs (wall/CPU s): native {}; direct {}; in-process ABI {}", list(&il.native), list(&il.direct), list(&il.abi));
+    println!(
+        "runs (wall/CPU s): native {}; direct {}; in-process ABI {}",
+        list(&il.native),
+        list(&il.direct),
+        list(&il.abi)
+    );
     if let Some(p) = py {
         println!("runs (s): harness {}; floor {}", p["harness_s"], p["floor_s"]);
         println!("runs (CPU s): harness {}; floor {}", p["harness_cpu_s"], p["floor_cpu_s"]);

@@ -130,7 +130,14 @@ pub struct Options {
 
 impl Default for Options {
     fn default() -> Self {
-        Options { h: STEP_S, plant_params: Vec::new(), controller_params: Vec::new(), debug_logging: false, time_controller_steps: false, jacobi: false }
+        Options {
+            h: STEP_S,
+            plant_params: Vec::new(),
+            controller_params: Vec::new(),
+            debug_logging: false,
+            time_controller_steps: false,
+            jacobi: false,
+        }
     }
 }
 
@@ -192,7 +199,8 @@ impl Record {
 
     /// Rows with `t0 - 1e-9 <= time <= t1 + 1e-9`.
     pub fn crop(&self, t0: f64, t1: f64) -> Record {
-        let sel: Vec<usize> = (0..self.len()).filter(|&k| self.time[k] >= t0 - 1e-9 && self.time[k] <= t1 + 1e-9).collect();
+        let sel: Vec<usize> =
+            (0..self.len()).filter(|&k| self.time[k] >= t0 - 1e-9 && self.time[k] <= t1 + 1e-9).collect();
         let (mr, mi) = (self.real_names.len(), self.int_names.len());
         Record {
             time: sel.iter().map(|&k| self.time[k]).collect(),
@@ -243,8 +251,14 @@ fn names(fmu: &Fmu, causality: &str) -> Vec<String> {
 /// The connection rule of docs/interface.md (dht_host's rule in both
 /// directions; the master feeds `v_target`): (connections, warnings).
 pub fn connect_by_name(plant: &Fmu, ctrl: &Fmu) -> Result<(Vec<Connection>, Vec<String>), String> {
-    let (c_in, p_in) = (dht_host::connect_by_name(plant.variables(), ctrl.variables()), dht_host::connect_by_name(ctrl.variables(), plant.variables()));
-    let (c_in, p_in) = (c_in.map_err(|e| format!("plant -> controller: {e}"))?, p_in.map_err(|e| format!("controller -> plant: {e}"))?);
+    let (c_in, p_in) = (
+        dht_host::connect_by_name(plant.variables(), ctrl.variables()),
+        dht_host::connect_by_name(ctrl.variables(), plant.variables()),
+    );
+    let (c_in, p_in) = (
+        c_in.map_err(|e| format!("plant -> controller: {e}"))?,
+        p_in.map_err(|e| format!("controller -> plant: {e}"))?,
+    );
     let (mut conns, mut warnings) = (Vec::new(), Vec::new());
     if !c_in.iter().any(|i| i.name == V_TARGET) {
         return Err(format!("the controller has no input {V_TARGET:?}; it cannot follow a cycle"));
@@ -258,14 +272,20 @@ pub fn connect_by_name(plant: &Fmu, ctrl: &Fmu) -> Result<(Vec<Connection>, Vec<
                 warnings.push("the controller reads T_clutch, which the contract reserves for evaluation".into());
             }
         } else {
-            warnings.push(format!("controller input {} has no plant output of that name; it keeps its start value", i.name));
+            warnings.push(format!(
+                "controller input {} has no plant output of that name; it keeps its start value",
+                i.name
+            ));
         }
     }
     for i in &p_in {
         if i.source_vr.is_some() {
             conns.push(Connection { name: i.name.clone(), typ: i.base_type, source: "controller", target: "plant" });
         } else {
-            warnings.push(format!("plant input {} has no controller output of that name; it keeps its start value", i.name));
+            warnings.push(format!(
+                "plant input {} has no controller output of that name; it keeps its start value",
+                i.name
+            ));
         }
     }
     Ok((conns, warnings))
@@ -274,21 +294,36 @@ pub fn connect_by_name(plant: &Fmu, ctrl: &Fmu) -> Result<(Vec<Connection>, Vec<
 /// The roles of the two FMUs from their variables, checked before a run: a
 /// plant outputs `v_veh` and does not read `v_target`; a controller reads
 /// `v_target`. An FMU in the other one's place is named as such.
-pub fn check_roles(plant: &[ScalarVariable], ctrl: &[ScalarVariable], plant_file: &str, ctrl_file: &str) -> Result<(), String> {
+pub fn check_roles(
+    plant: &[ScalarVariable],
+    ctrl: &[ScalarVariable],
+    plant_file: &str,
+    ctrl_file: &str,
+) -> Result<(), String> {
     let reads_target = |vars: &[ScalarVariable]| vars.iter().any(|v| v.name == V_TARGET && v.causality == "input");
     let outputs_speed = |vars: &[ScalarVariable]| vars.iter().any(|v| v.name == "v_veh" && v.causality == "output");
     let swapped = reads_target(plant) && outputs_speed(ctrl);
     if reads_target(plant) {
         return Err(format!(
             "--plant {plant_file}: reads {V_TARGET:?} as a controller does; a plant outputs v_veh{}",
-            if swapped { format!(" (plant and controller swapped? --controller {ctrl_file} is a plant)") } else { String::new() }
+            if swapped {
+                format!(" (plant and controller swapped? --controller {ctrl_file} is a plant)")
+            } else {
+                String::new()
+            }
         ));
     }
     if !outputs_speed(plant) {
-        return Err(format!("--plant {plant_file}: has no output v_veh; not a plant of this interface (docs/interface.md)"));
+        return Err(format!(
+            "--plant {plant_file}: has no output v_veh; not a plant of this interface (docs/interface.md)"
+        ));
     }
     if !reads_target(ctrl) {
-        let what = if outputs_speed(ctrl) { "; it outputs v_veh: a plant given as the controller?" } else { "; it cannot follow a cycle" };
+        let what = if outputs_speed(ctrl) {
+            "; it outputs v_veh: a plant given as the controller?"
+        } else {
+            "; it cannot follow a cycle"
+        };
         return Err(format!("--controller {ctrl_file}: has no input {V_TARGET:?}{what}"));
     }
     Ok(())
@@ -376,7 +411,11 @@ struct Batches {
 
 impl Batches {
     fn new(fmu: &Fmu, names: &[Vec<String>; 3], offs: [usize; 3]) -> Batches {
-        Batches { real: Batch::new(fmu, &names[0], offs[0]), int: Batch::new(fmu, &names[1], offs[1]), boolean: Batch::new(fmu, &names[2], offs[2]) }
+        Batches {
+            real: Batch::new(fmu, &names[0], offs[0]),
+            int: Batch::new(fmu, &names[1], offs[1]),
+            boolean: Batch::new(fmu, &names[2], offs[2]),
+        }
     }
 
     #[inline]
@@ -434,7 +473,10 @@ pub enum StartValue {
 /// variable.
 pub fn start_value(v: &ScalarVariable, value: &ParamValue) -> Result<StartValue, String> {
     if v.causality != "parameter" && v.causality != "input" && v.variability != "tunable" {
-        return Err(format!("{} has causality {}; only parameters and inputs can be given start values", v.name, v.causality));
+        return Err(format!(
+            "{} has causality {}; only parameters and inputs can be given start values",
+            v.name, v.causality
+        ));
     }
     let bad = |e: String| format!("{} {}: {e}", v.causality, v.name);
     Ok(match base_type(v)? {
@@ -449,7 +491,8 @@ pub fn start_value(v: &ScalarVariable, value: &ParamValue) -> Result<StartValue,
 /// inside its min/max. `model` names the FMU in the message.
 pub fn check_start_values(vars: &[ScalarVariable], values: &[(String, ParamValue)], model: &str) -> Result<(), String> {
     for (name, value) in values {
-        let v = vars.iter().find(|v| v.name == *name).ok_or_else(|| format!("no variable named {name:?} in {model}"))?;
+        let v =
+            vars.iter().find(|v| v.name == *name).ok_or_else(|| format!("no variable named {name:?} in {model}"))?;
         let x = match start_value(v, value)? {
             StartValue::Real(x) => x,
             StartValue::Integer(i) => i as f64,
@@ -471,7 +514,8 @@ pub fn check_start_values(vars: &[ScalarVariable], values: &[(String, ParamValue
 pub fn set_start_values(inst: &mut Instance, values: &[(String, ParamValue)]) -> Result<(), String> {
     let fmu = Arc::clone(inst.fmu());
     for (name, value) in values {
-        let v = fmu.variable(name).ok_or_else(|| format!("no variable named {name:?} in {}", fmu.model_identifier()))?;
+        let v =
+            fmu.variable(name).ok_or_else(|| format!("no variable named {name:?} in {}", fmu.model_identifier()))?;
         let r = match start_value(v, value)? {
             StartValue::Real(x) => inst.set_real(&[v.vr], &[x]),
             StartValue::Integer(i) => inst.set_integer(&[v.vr], &[i]),
@@ -544,10 +588,15 @@ fn record_columns(p: FetchedOutputs, c: FetchedOutputs) -> (Vec<String>, Vec<Str
         key
     };
     let real_names: Vec<String> = p_out[0].iter().chain(&c_out[0]).map(&mut unique).collect();
-    let int_names: Vec<String> = p_out[1].iter().chain(&p_out[2]).chain(&c_out[1]).chain(&c_out[2]).map(&mut unique).collect();
+    let int_names: Vec<String> =
+        p_out[1].iter().chain(&p_out[2]).chain(&c_out[1]).chain(&c_out[2]).map(&mut unique).collect();
     // positions in an appended row (the Real row without v_target)
     let pos = |fetch: &[String], n: &String, off: usize| off + fetch.iter().position(|x| x == n).expect("fetched");
-    let perm_r: Vec<usize> = p_out[0].iter().map(|n| pos(&po[0], n, pr - 1)).chain(c_out[0].iter().map(|n| pos(&co[0], n, cr - 1))).collect();
+    let perm_r: Vec<usize> = p_out[0]
+        .iter()
+        .map(|n| pos(&po[0], n, pr - 1))
+        .chain(c_out[0].iter().map(|n| pos(&co[0], n, cr - 1)))
+        .collect();
     let perm_i: Vec<usize> = p_out[1]
         .iter()
         .map(|n| pos(&po[1], n, pi))
@@ -606,7 +655,8 @@ impl Cosim {
         let ctrl = inst(&cf, "controller", controller_path)?;
         let (connections, warnings) = connect_by_name(&pf, &cf)?;
         let (road_load, road_load_source) = resolve_road_load(&pf, &[]);
-        let into = |t: &str| -> Vec<String> { connections.iter().filter(|c| c.target == t).map(|c| c.name.clone()).collect() };
+        let into =
+            |t: &str| -> Vec<String> { connections.iter().filter(|c| c.target == t).map(|c| c.name.clone()).collect() };
         // by type, in the model descriptions' order
         let p_out_m = split_by_type(&pf, &names(&pf, "output"))?;
         let c_out_m = split_by_type(&cf, &names(&cf, "output"))?;
@@ -615,13 +665,16 @@ impl Cosim {
         if !c_in_m[0].iter().any(|n| n == V_TARGET) {
             return Err(format!("{}: input {V_TARGET:?} is not a Real", controller_path.display()));
         }
-        let to_c: [Vec<String>; 3] = std::array::from_fn(|t| c_in_m[t].iter().filter(|n| *n != V_TARGET).cloned().collect());
+        let to_c: [Vec<String>; 3] =
+            std::array::from_fn(|t| c_in_m[t].iter().filter(|n| *n != V_TARGET).cloned().collect());
         // fetch orders
         let po: [Vec<String>; 3] = std::array::from_fn(|t| lead(&p_out_m[t], &to_c[t]));
         let co: [Vec<String>; 3] = std::array::from_fn(|t| lead(&c_out_m[t], &p_in_m[t]));
         for t in 0..3 {
             // guaranteed by connect_by_name (same names, same types)
-            if po[t][..to_c[t].len().min(po[t].len())] != to_c[t][..] || co[t][..p_in_m[t].len().min(co[t].len())] != p_in_m[t][..] {
+            if po[t][..to_c[t].len().min(po[t].len())] != to_c[t][..]
+                || co[t][..p_in_m[t].len().min(co[t].len())] != p_in_m[t][..]
+            {
                 return Err("internal error: a connected signal is not an output of its source".into());
             }
         }
@@ -744,7 +797,14 @@ impl Cosim {
     /// its outputs of the last step, feed the plant, then step the controller
     /// and the plant; appends the row (fetch order).
     #[inline]
-    pub fn step_jacobi(&mut self, t: f64, h: f64, vt: f64, reals: &mut Vec<f64>, ints: &mut Vec<i32>) -> Result<(), String> {
+    pub fn step_jacobi(
+        &mut self,
+        t: f64,
+        h: f64,
+        vt: f64,
+        reals: &mut Vec<f64>,
+        ints: &mut Vec<i32>,
+    ) -> Result<(), String> {
         if let Err(e) = self.p_out.get(&mut self.plant, &mut self.row_r, &mut self.row_i) {
             return Err(fmi_failure(&self.plant, &format!("fmi2Get at t = {t:.2} s"), e));
         }
@@ -802,7 +862,13 @@ impl Cosim {
 
 /// Co-simulate plant and controller from t = 0 to `t_stop` with step
 /// `opts.h`, the controller following `cycle`.
-pub fn simulate(plant_path: &Path, controller_path: &Path, cycle: &Cycle, t_stop: f64, opts: &Options) -> Result<SimResult, String> {
+pub fn simulate(
+    plant_path: &Path,
+    controller_path: &Path,
+    cycle: &Cycle,
+    t_stop: f64,
+    opts: &Options,
+) -> Result<SimResult, String> {
     let h = opts.h;
     let n = step_count(t_stop, h);
     if n == 0 {
@@ -817,7 +883,13 @@ pub fn simulate(plant_path: &Path, controller_path: &Path, cycle: &Cycle, t_stop
 /// fmi2Reset), run them from t = 0 to `t_stop` and terminate them; the body
 /// of [`simulate`], for masters that keep their instances between runs
 /// (`dht-master serve`). `t_setup` is when the setup began.
-pub fn run_instances(cs: &mut Cosim, cycle: &Cycle, t_stop: f64, opts: &Options, t_setup: Instant) -> Result<SimResult, String> {
+pub fn run_instances(
+    cs: &mut Cosim,
+    cycle: &Cycle,
+    t_stop: f64,
+    opts: &Options,
+    t_setup: Instant,
+) -> Result<SimResult, String> {
     let h = opts.h;
     let n = step_count(t_stop, h);
     if n == 0 {
@@ -863,7 +935,14 @@ pub fn run_instances(cs: &mut Cosim, cycle: &Cycle, t_stop: f64, opts: &Options,
 
     let controller_name = cs.controller_path.file_stem().and_then(|s| s.to_str()).unwrap_or("controller").to_string();
     Ok(SimResult {
-        record: Record { time: record_times, v_target: vt, real_names: cs.real_names.clone(), int_names: cs.int_names.clone(), reals, ints },
+        record: Record {
+            time: record_times,
+            v_target: vt,
+            real_names: cs.real_names.clone(),
+            int_names: cs.int_names.clone(),
+            reals,
+            ints,
+        },
         h,
         plant_path: absolute(&cs.plant_path),
         controller_path: absolute(&cs.controller_path),

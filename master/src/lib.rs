@@ -102,17 +102,33 @@ pub fn run(cfg: &RunConfig, cycle: &cycle::Cycle) -> Result<RunOutput, String> {
         Some((_, t1)) => t1 + STEP_S,
         None => cycle.t_end(),
     };
-    let plant_values = provenance::sourced(cfg.plant_preset.as_ref(), "--plant-params", &cfg.options.plant_params, "--plant-param");
-    let ctrl_values = provenance::sourced(cfg.controller_preset.as_ref(), "--controller-params", &cfg.options.controller_params, "--controller-param");
+    let plant_values =
+        provenance::sourced(cfg.plant_preset.as_ref(), "--plant-params", &cfg.options.plant_params, "--plant-param");
+    let ctrl_values = provenance::sourced(
+        cfg.controller_preset.as_ref(),
+        "--controller-params",
+        &cfg.options.controller_params,
+        "--controller-param",
+    );
     let values = |v: &[(String, cosim::ParamValue, String)]| v.iter().map(|(n, x, _)| (n.clone(), x.clone())).collect();
-    let opts = Options { plant_params: values(&plant_values), controller_params: values(&ctrl_values), ..cfg.options.clone() };
-    let fmus =
-        provenance::Fmus { plant: provenance::fmu_record(&cfg.plant, &plant_values)?, controller: provenance::fmu_record(&cfg.controller, &ctrl_values)? };
+    let opts =
+        Options { plant_params: values(&plant_values), controller_params: values(&ctrl_values), ..cfg.options.clone() };
+    let fmus = provenance::Fmus {
+        plant: provenance::fmu_record(&cfg.plant, &plant_values)?,
+        controller: provenance::fmu_record(&cfg.controller, &ctrl_values)?,
+    };
     let res = simulate(&cfg.plant, &cfg.controller, cycle, t_stop, &opts)?;
     for w in &res.wiring.warnings {
         eprintln!("dht-master: warning: {w}");
     }
-    let m = evaluate(&res.record, res.h, &res.wiring.road_load, Some((&cycle.time_s, &cycle.speed_kmh)), cfg.window, Some(metrics::PAPER_EVENT_TIME_S))?;
+    let m = evaluate(
+        &res.record,
+        res.h,
+        &res.wiring.road_load,
+        Some((&cycle.time_s, &cycle.speed_kmh)),
+        cfg.window,
+        Some(metrics::PAPER_EVENT_TIME_S),
+    )?;
     let name = cfg.name.clone().unwrap_or_else(|| res.controller_name.clone());
     let experiment = provenance::Experiment {
         start_time_s: 0.0,
@@ -149,7 +165,12 @@ pub fn run(cfg: &RunConfig, cycle: &cycle::Cycle) -> Result<RunOutput, String> {
     };
     let json = cfg.out.join(format!("{name}.metrics.json"));
     let doc = report::RunDocument::new(&m, &res, &cycle.name, &cycle.source)
-        .with_parameters(cfg.plant_preset.as_ref(), cfg.controller_preset.as_ref(), &cfg.options.plant_params, &cfg.options.controller_params)
+        .with_parameters(
+            cfg.plant_preset.as_ref(),
+            cfg.controller_preset.as_ref(),
+            &cfg.options.plant_params,
+            &cfg.options.controller_params,
+        )
         .with_provenance(&prov);
     report::write_json(&doc, &json).map_err(|e| format!("{}: {e}", json.display()))?;
     let mut summary = report::format_run_summary(&name, &m, Some(res.elapsed_s));
@@ -167,7 +188,9 @@ pub fn run(cfg: &RunConfig, cycle: &cycle::Cycle) -> Result<RunOutput, String> {
 /// (a `controller.` column the controller's variable).
 fn csv_units(rec: &cosim::Record, plant: &Path, controller: &Path) -> Result<Vec<String>, String> {
     let (pv, cv) = (ssv::fmu_variables(plant)?, ssv::fmu_variables(controller)?);
-    let unit = |vars: &[dht_host::ScalarVariable], n: &str| vars.iter().find(|v| v.name == n).map(|v| v.unit.clone().unwrap_or_default());
+    let unit = |vars: &[dht_host::ScalarVariable], n: &str| {
+        vars.iter().find(|v| v.name == n).map(|v| v.unit.clone().unwrap_or_default())
+    };
     Ok(report::csv_columns(rec)
         .iter()
         .map(|c| match c.as_str() {

@@ -128,7 +128,9 @@ fn parse_run(args: &[String]) -> Result<(RunConfig, bool, [Option<String>; 2]), 
             Some((k, v)) if k.starts_with("--") => (k, Some(v.to_string())),
             _ => (a.as_str(), None),
         };
-        let mut value = || -> Result<String, String> { inline.clone().or_else(|| it.next().cloned()).ok_or_else(|| format!("{key} needs a value")) };
+        let mut value = || -> Result<String, String> {
+            inline.clone().or_else(|| it.next().cloned()).ok_or_else(|| format!("{key} needs a value"))
+        };
         match key {
             "--plant" => (cfg.plant, explicit[0]) = (PathBuf::from(value()?), true),
             "--controller" => (cfg.controller, explicit[1]) = (PathBuf::from(value()?), true),
@@ -167,7 +169,9 @@ fn parse_fmi_version(s: &str) -> Result<dht_host::FmiVersion, String> {
 /// an FMU given by path must be of that version.
 fn select_fmi_version(cfg: &mut RunConfig, v: dht_host::FmiVersion, explicit: [bool; 2]) -> Result<(), String> {
     let dir = if v == dht_host::FmiVersion::V3 { "dist/fmi3" } else { "dist" };
-    for (path, given, stem) in [(&mut cfg.plant, explicit[0], "DhtPlant"), (&mut cfg.controller, explicit[1], "DhtCoordinatedController")] {
+    for (path, given, stem) in
+        [(&mut cfg.plant, explicit[0], "DhtPlant"), (&mut cfg.controller, explicit[1], "DhtCoordinatedController")]
+    {
         if !given {
             *path = default_path(&format!("{dir}/{stem}.fmu"));
         } else if path.exists() {
@@ -196,7 +200,12 @@ fn check_inputs(cfg: &mut RunConfig, [plant_params, controller_params]: [Option<
     // the roles from the model descriptions, before anything runs: a controller given as the plant
     // (or the plant as the controller) would otherwise only show at the evaluation after the run
     let file = |p: &std::path::Path| p.file_name().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
-    cosim::check_roles(&ssv::fmu_variables(&cfg.plant)?, &ssv::fmu_variables(&cfg.controller)?, &file(&cfg.plant), &file(&cfg.controller))?;
+    cosim::check_roles(
+        &ssv::fmu_variables(&cfg.plant)?,
+        &ssv::fmu_variables(&cfg.controller)?,
+        &file(&cfg.plant),
+        &file(&cfg.controller),
+    )?;
     for (fmu, values) in [(&cfg.plant, &cfg.options.plant_params), (&cfg.controller, &cfg.options.controller_params)] {
         if values.is_empty() {
             continue;

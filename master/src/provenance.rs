@@ -110,7 +110,8 @@ pub fn sourced(
     crate::ssv::merge(file_values, overrides)
         .into_iter()
         .map(|(n, v)| {
-            let source = if overrides.iter().any(|(o, _)| *o == n) { override_option.to_string() } else { from_file.clone() };
+            let source =
+                if overrides.iter().any(|(o, _)| *o == n) { override_option.to_string() } else { from_file.clone() };
             (n, v, source)
         })
         .collect()
@@ -140,7 +141,8 @@ fn as_f64(v: &ParamValue) -> f64 {
 /// differ from the FMU's defaults.
 pub fn fmu_record(fmu: &Path, values: &[(String, ParamValue, String)]) -> Result<FmuRecord, String> {
     let xml = crate::ssv::fmu_model_description(fmu)?;
-    let vars = dht_host::model_description::scalar_variables(&xml).map_err(|e| format!("{}: modelDescription.xml: {e}", fmu.display()))?;
+    let vars = dht_host::model_description::scalar_variables(&xml)
+        .map_err(|e| format!("{}: modelDescription.xml: {e}", fmu.display()))?;
     let bytes = std::fs::read(fmu).map_err(|e| format!("{}: {e}", fmu.display()))?;
     let attr = |name: &str| dht_host::xml_attr(&xml, "fmiModelDescription", name).unwrap_or_default();
     let mut start_values = Vec::new();
@@ -175,7 +177,11 @@ fn shell_quote(a: &str) -> String {
 
 /// The command line as a shell would take it back (program by its file name).
 pub fn command_line(argv: &[String]) -> String {
-    let prog = argv.first().and_then(|p| Path::new(p).file_name()).map(|n| n.to_string_lossy().into_owned()).unwrap_or_else(|| "dht-master".into());
+    let prog = argv
+        .first()
+        .and_then(|p| Path::new(p).file_name())
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_else(|| "dht-master".into());
     std::iter::once(prog).chain(argv.iter().skip(1).map(|a| shell_quote(a))).collect::<Vec<_>>().join(" ")
 }
 
@@ -201,7 +207,9 @@ fn read_trimmed(path: &str) -> Option<String> {
 
 /// The machine's name and platform (`Linux-<release>-x86_64`).
 pub fn host() -> Host {
-    let name = read_trimmed("/proc/sys/kernel/hostname").or_else(|| read_trimmed("/etc/hostname")).unwrap_or_else(|| "unknown".into());
+    let name = read_trimmed("/proc/sys/kernel/hostname")
+        .or_else(|| read_trimmed("/etc/hostname"))
+        .unwrap_or_else(|| "unknown".into());
     let os = read_trimmed("/proc/sys/kernel/ostype").unwrap_or_else(|| std::env::consts::OS.to_string());
     let platform = match read_trimmed("/proc/sys/kernel/osrelease") {
         Some(r) => format!("{os}-{r}-{}", std::env::consts::ARCH),
@@ -212,7 +220,13 @@ pub fn host() -> Host {
 
 impl Provenance {
     /// The block of a run now, on this machine, from the command line `argv`.
-    pub fn new(argv: &[String], fmus: Fmus, cycle: CycleRecord, experiment: Experiment, warnings: Vec<String>) -> Provenance {
+    pub fn new(
+        argv: &[String],
+        fmus: Fmus,
+        cycle: CycleRecord,
+        experiment: Experiment,
+        warnings: Vec<String>,
+    ) -> Provenance {
         let now = std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map_or(0, |d| d.as_secs());
         Provenance {
             created_utc: iso_utc(now),
@@ -235,7 +249,10 @@ impl Provenance {
             format!("created: {} on {} ({})", self.created_utc, self.host.name, self.host.platform),
             format!("command: {}", self.command),
             format!("working directory: {}", self.working_directory),
-            format!("versions: {}", self.versions.iter().map(|(k, v)| format!("{k} {v}")).collect::<Vec<_>>().join(", ")),
+            format!(
+                "versions: {}",
+                self.versions.iter().map(|(k, v)| format!("{k} {v}")).collect::<Vec<_>>().join(", ")
+            ),
         ];
         for (role, f) in [("plant", &self.fmus.plant), ("controller", &self.fmus.controller)] {
             let base = Path::new(&f.file).file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
@@ -243,7 +260,11 @@ impl Provenance {
             for (name, sv) in &f.start_values {
                 let unit = if sv.unit.is_empty() || sv.unit == "1" { String::new() } else { format!(" {}", sv.unit) };
                 let src = if sv.source.is_empty() { String::new() } else { format!(", from {}", sv.source) };
-                out.push(format!("  {role}.{name} = {}{unit} (FMU default {}{src})", value_text(Some(&sv.value)), value_text(sv.default.as_ref())));
+                out.push(format!(
+                    "  {role}.{name} = {}{unit} (FMU default {}{src})",
+                    value_text(Some(&sv.value)),
+                    value_text(sv.default.as_ref())
+                ));
             }
         }
         let c = &self.cycle;
@@ -299,19 +320,30 @@ mod tests {
 
     #[test]
     fn command_line_is_quoted_like_shlex() {
-        let argv: Vec<String> = ["/x/target/release/dht-master", "run", "--out", "a b", "--name=it's"].iter().map(|s| s.to_string()).collect();
+        let argv: Vec<String> = ["/x/target/release/dht-master", "run", "--out", "a b", "--name=it's"]
+            .iter()
+            .map(|s| s.to_string())
+            .collect();
         assert_eq!(command_line(&argv), "dht-master run --out 'a b' '--name=it'\"'\"'s'");
     }
 
     #[test]
     fn sources_follow_the_merge() {
         let p = |n: &str, x: f64| (n.to_string(), ParamValue::Real(x));
-        let preset =
-            crate::ssv::Preset { file: "/f.ssv".into(), name: "f".into(), sha256: String::new(), values: vec![p("a", 1.0), p("b", 2.0)], given: "f".into() };
+        let preset = crate::ssv::Preset {
+            file: "/f.ssv".into(),
+            name: "f".into(),
+            sha256: String::new(),
+            values: vec![p("a", 1.0), p("b", 2.0)],
+            given: "f".into(),
+        };
         let s = sourced(Some(&preset), "--plant-params", &[p("b", 3.0)], "--plant-param");
         assert_eq!(
             s,
-            [("a".to_string(), ParamValue::Real(1.0), "--plant-params f".to_string()), ("b".to_string(), ParamValue::Real(3.0), "--plant-param".to_string())]
+            [
+                ("a".to_string(), ParamValue::Real(1.0), "--plant-params f".to_string()),
+                ("b".to_string(), ParamValue::Real(3.0), "--plant-param".to_string())
+            ]
         );
         assert_eq!(sourced(None, "--plant-params", &[], "--plant-param"), []);
     }

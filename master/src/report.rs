@@ -60,7 +60,10 @@ fn trim_zeros(s: &str) -> &str {
 
 /// Create `path` through a temporary file in its folder, renamed to `path`
 /// once `write` has written all of it (removed on an error).
-fn write_atomically(path: &Path, write: impl FnOnce(&mut std::io::BufWriter<std::fs::File>) -> std::io::Result<()>) -> std::io::Result<()> {
+fn write_atomically(
+    path: &Path,
+    write: impl FnOnce(&mut std::io::BufWriter<std::fs::File>) -> std::io::Result<()>,
+) -> std::io::Result<()> {
     let dir = path.parent().filter(|d| !d.as_os_str().is_empty()).unwrap_or(Path::new("."));
     std::fs::create_dir_all(dir)?;
     let base = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
@@ -95,7 +98,12 @@ pub fn write_csv(rec: &Record, path: &Path, comments: &[String], units: Option<&
     write_atomically(path, |w| write_csv_to(rec, w, comments, units))
 }
 
-fn write_csv_to(rec: &Record, w: &mut impl Write, comments: &[String], units: Option<&[String]>) -> std::io::Result<()> {
+fn write_csv_to(
+    rec: &Record,
+    w: &mut impl Write,
+    comments: &[String],
+    units: Option<&[String]>,
+) -> std::io::Result<()> {
     for c in comments {
         writeln!(w, "# {c}")?;
     }
@@ -219,8 +227,17 @@ pub fn format_run_summary(name: &str, m: &Metrics, elapsed_s: Option<f64>) -> St
     if !s.incomplete_at_s.is_empty() {
         out.push_str(&format!(" (incomplete at {:?} s)", s.incomplete_at_s));
     }
-    for (label, st, p) in [("max |jerk| [m/s^3]", &s.max_abs_jerk, 2), ("slip work [J]", &s.slip_work_j, 0), ("switch time [s]", &s.switch_time_s, 2)] {
-        out.push_str(&format!("\n  {label}: median {}, worst {} (event at {} s)", opt(st.median, p), opt(st.worst, p), opt(st.worst_at_s, 2)));
+    for (label, st, p) in [
+        ("max |jerk| [m/s^3]", &s.max_abs_jerk, 2),
+        ("slip work [J]", &s.slip_work_j, 0),
+        ("switch time [s]", &s.switch_time_s, 2),
+    ] {
+        out.push_str(&format!(
+            "\n  {label}: median {}, worst {} (event at {} s)",
+            opt(st.median, p),
+            opt(st.worst, p),
+            opt(st.worst_at_s, 2)
+        ));
     }
     let b = &m.speed_band;
     out.push_str(&format!("\n  speed: max |v - v_target| = {:.2} km/h at {:.2} s", b.max_dev_kmh, b.t_max_dev_s));
@@ -233,7 +250,10 @@ pub fn format_run_summary(name: &str, m: &Metrics, elapsed_s: Option<f64>) -> St
     }
     out.push_str(&format!("\n  positive tractive energy at the wheels: {:.3} kWh", m.positive_tractive_energy_kwh));
     if let Some(r) = m.positive_tractive_energy_trace_kwh {
-        out.push_str(&format!(" (target trace {r:.3} kWh, {:+.1} %)", 100.0 * (m.positive_tractive_energy_kwh / r - 1.0)));
+        out.push_str(&format!(
+            " (target trace {r:.3} kWh, {:+.1} %)",
+            100.0 * (m.positive_tractive_energy_kwh / r - 1.0)
+        ));
     }
     out.push('\n');
     out.push_str(&m.drive.summary());

@@ -131,7 +131,8 @@ fn values(doc: &Map<String, Value>, key: &str) -> Result<Vec<(String, ParamValue
 impl Request {
     /// Parse one request line (an error names what is wrong).
     pub fn parse(line: &str) -> Result<Request, (Value, String)> {
-        let doc: Value = serde_json::from_str(line).map_err(|e| (Value::Null, format!("bad request: not JSON ({e})")))?;
+        let doc: Value =
+            serde_json::from_str(line).map_err(|e| (Value::Null, format!("bad request: not JSON ({e})")))?;
         let Value::Object(doc) = doc else { return Err((Value::Null, "bad request: not a JSON object".into())) };
         let id = doc.get("id").cloned().unwrap_or(Value::Null);
         let fail = |m: String| (id.clone(), format!("bad request: {m}"));
@@ -179,7 +180,9 @@ impl Request {
             match window {
                 None => return Err(fail(format!("checkpoint_s = {t}: a checkpoint needs a window"))),
                 Some((t0, _)) if !(0.0..=t0).contains(&t) => {
-                    return Err(fail(format!("checkpoint_s = {t} s: the checkpoint must lie in 0..{t0} s, before the window's start")))
+                    return Err(fail(format!(
+                        "checkpoint_s = {t} s: the checkpoint must lie in 0..{t0} s, before the window's start"
+                    )))
                 }
                 _ => {}
             }
@@ -261,7 +264,11 @@ fn sorted(values: &[(String, ParamValue)]) -> Vec<(String, ParamValue)> {
 
 /// The variables of `values` that are not tunable parameters of `fmu`.
 fn untunable(fmu: &dht_host::Fmu, values: &[(String, ParamValue)]) -> Vec<String> {
-    values.iter().filter(|(n, _)| !fmu.variable(n).is_some_and(|v| v.causality == "parameter" && v.variability == "tunable")).map(|(n, _)| n.clone()).collect()
+    values
+        .iter()
+        .filter(|(n, _)| !fmu.variable(n).is_some_and(|v| v.causality == "parameter" && v.variability == "tunable"))
+        .map(|(n, _)| n.clone())
+        .collect()
 }
 
 impl Server {
@@ -372,7 +379,9 @@ impl Server {
     /// memory, disk, or a prefix run now), set the tuned values, run to the
     /// window's end.
     fn replay(&mut self, req: &Request) -> Result<Outcome, String> {
-        let (Some(t_cp), Some((t0, t1))) = (req.checkpoint_s, req.window) else { return Err("internal error: replay without a checkpoint".into()) };
+        let (Some(t_cp), Some((t0, t1))) = (req.checkpoint_s, req.window) else {
+            return Err("internal error: replay without a checkpoint".into());
+        };
         let cycle = self.cycle(&req.cycle)?.clone();
         if t_cp > cycle.t_end() {
             return Err(format!("checkpoint_s = {t_cp} s lies after the end of the cycle ({} s)", cycle.t_end()));
@@ -381,25 +390,40 @@ impl Server {
         let k = cosim::step_count(t_cp, h);
         let n = cosim::step_count(t1 + h, h);
         if k as f64 * h > t0 + 1e-9 {
-            return Err(format!("checkpoint_s = {t_cp} s: its communication point {} s lies after the window's start {t0} s", k as f64 * h));
+            return Err(format!(
+                "checkpoint_s = {t_cp} s: its communication point {} s lies after the window's start {t0} s",
+                k as f64 * h
+            ));
         }
         let t_setup = Instant::now();
         let (mut cs, reused) = self.instances(req)?;
-        for (inst, vals, tune) in [(&cs.plant, &req.plant_values, &req.tune_plant_values), (&cs.ctrl, &req.controller_values, &req.tune_controller_values)] {
+        for (inst, vals, tune) in [
+            (&cs.plant, &req.plant_values, &req.tune_plant_values),
+            (&cs.ctrl, &req.controller_values, &req.tune_controller_values),
+        ] {
             let fmu = inst.fmu();
             cosim::check_start_values(fmu.variables(), vals, fmu.model_identifier())?;
             cosim::check_start_values(fmu.variables(), tune, fmu.model_identifier())?;
             let bad = untunable(fmu, tune);
             if !bad.is_empty() {
-                return Err(format!("{}: {} not tunable: such a task runs from t = 0 (without checkpoint_s)", fmu.model_identifier(), bad.join(", ")));
+                return Err(format!(
+                    "{}: {} not tunable: such a task runs from t = 0 (without checkpoint_s)",
+                    fmu.model_identifier(),
+                    bad.join(", ")
+                ));
             }
         }
         let (ckey, plant_sha, ctrl_sha) = self.checkpoint_key(req, k)?;
         let mut warnings = Vec::new();
         // the stop time of the prefix's initialization, kept in the states
         let t_stop_states = cycle.t_end() + h;
-        let opts =
-            Options { h, plant_params: req.plant_values.clone(), controller_params: req.controller_values.clone(), jacobi: req.jacobi, ..Options::default() };
+        let opts = Options {
+            h,
+            plant_params: req.plant_values.clone(),
+            controller_params: req.controller_values.clone(),
+            jacobi: req.jacobi,
+            ..Options::default()
+        };
         let mut source = "memory";
         let mut cp = self.checkpoints.get(&ckey).cloned();
         if cp.is_none() {
@@ -479,7 +503,14 @@ impl Server {
         let out = self.simulate(req)?;
         let res = &out.result;
         let cycle = self.cycle(&req.cycle)?;
-        let mut m = evaluate(&res.record, res.h, &res.wiring.road_load, Some((&cycle.time_s, &cycle.speed_kmh)), req.window, Some(PAPER_EVENT_TIME_S))?;
+        let mut m = evaluate(
+            &res.record,
+            res.h,
+            &res.wiring.road_load,
+            Some((&cycle.time_s, &cycle.speed_kmh)),
+            req.window,
+            Some(PAPER_EVENT_TIME_S),
+        )?;
         if !req.paper_event {
             m.paper_event = None;
         }
@@ -553,7 +584,14 @@ fn prefix(cs: &mut Cosim, cycle: &Cycle, k: usize, t_stop: f64, opts: &Options) 
 
 /// Steps k..n of a run on restored instances (the communication points
 /// accumulated from 0 as in a run from t = 0), recorded and terminated.
-fn run_from(cs: &mut Cosim, cycle: &Cycle, k: usize, n: usize, opts: &Options, setup_s: f64) -> Result<SimResult, String> {
+fn run_from(
+    cs: &mut Cosim,
+    cycle: &Cycle,
+    k: usize,
+    n: usize,
+    opts: &Options,
+    setup_s: f64,
+) -> Result<SimResult, String> {
     let h = opts.h;
     let times = cosim::communication_points(n, h);
     let record_times: Vec<f64> = cosim::nominal_times(n, h).split_off(k);
@@ -596,7 +634,13 @@ fn state_file(dir: &std::path::Path, key: &str) -> PathBuf {
 /// SHA-256s, the step, each state's length and SHA-256), then the plant's
 /// and the controller's serialized states. Written to a temporary file and
 /// renamed (workers may write the same key at once).
-fn write_state_file(dir: &std::path::Path, key: &str, plant_sha: &str, ctrl_sha: &str, c: &Checkpoint) -> std::io::Result<()> {
+fn write_state_file(
+    dir: &std::path::Path,
+    key: &str,
+    plant_sha: &str,
+    ctrl_sha: &str,
+    c: &Checkpoint,
+) -> std::io::Result<()> {
     std::fs::create_dir_all(dir)?;
     let header = json!({
         "format": STATE_FILE_FORMAT,
@@ -620,7 +664,13 @@ fn write_state_file(dir: &std::path::Path, key: &str, plant_sha: &str, ctrl_sha:
 
 /// The checkpoint of a file written by [`write_state_file`]; Ok(None) when
 /// there is none, Err(warning) when it does not match (it is recomputed).
-fn read_state_file(dir: &std::path::Path, key: &str, plant_sha: &str, ctrl_sha: &str, k: usize) -> Result<Option<Checkpoint>, String> {
+fn read_state_file(
+    dir: &std::path::Path,
+    key: &str,
+    plant_sha: &str,
+    ctrl_sha: &str,
+    k: usize,
+) -> Result<Option<Checkpoint>, String> {
     let path = state_file(dir, key);
     let bytes = match std::fs::read(&path) {
         Ok(b) => b,
@@ -644,7 +694,9 @@ fn read_state_file(dir: &std::path::Path, key: &str, plant_sha: &str, ctrl_sha: 
         return Err(bad("truncated or too long"));
     }
     let (p, c) = body.split_at(lp);
-    if crate::sha256::sha256_hex(p) != s("plant_state_sha256") || crate::sha256::sha256_hex(c) != s("controller_state_sha256") {
+    if crate::sha256::sha256_hex(p) != s("plant_state_sha256")
+        || crate::sha256::sha256_hex(c) != s("controller_state_sha256")
+    {
         return Err(bad("its content does not match its SHA-256 (corrupt)"));
     }
     Ok(Some(Checkpoint { k, plant: p.to_vec(), controller: c.to_vec() }))

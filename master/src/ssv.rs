@@ -84,7 +84,12 @@ pub fn check(file: &SsvFile, vars: &[ScalarVariable], model: &str) -> Result<Vec
 
 /// [`check`] against the variables of the FMU of `role` ("plant" or
 /// "controller", for messages).
-pub fn check_as(file: &SsvFile, vars: &[ScalarVariable], role: &str, model: &str) -> Result<Vec<(String, ParamValue)>, String> {
+pub fn check_as(
+    file: &SsvFile,
+    vars: &[ScalarVariable],
+    role: &str,
+    model: &str,
+) -> Result<Vec<(String, ParamValue)>, String> {
     let values = format::check(&file.path, &file.parameters, &variables(vars), role, model)?;
     Ok(values.into_iter().map(|(n, v)| (n, start_value(v))).collect())
 }
@@ -131,7 +136,11 @@ pub fn resolve_for(option: &str, file_or_name: &str) -> Result<PathBuf, String> 
     Err(format!(
         "{option} {}: no such file, and not the name of a shipped preset ({})",
         dht_eval::pyfmt::str_repr(file_or_name),
-        if known.is_empty() { "none found; run `cargo run --release -p packaging`".to_string() } else { known.join(", ") }
+        if known.is_empty() {
+            "none found; run `cargo run --release -p packaging`".to_string()
+        } else {
+            known.join(", ")
+        }
     ))
 }
 
@@ -139,12 +148,14 @@ pub fn resolve_for(option: &str, file_or_name: &str) -> Result<PathBuf, String> 
 /// `.fmu` (the reader `dht_host` loads FMUs with), without loading its
 /// binary.
 pub fn fmu_variables(fmu: &Path) -> Result<Vec<ScalarVariable>, String> {
-    dht_host::model_description::variables(&fmu_model_description(fmu)?).map_err(|e| format!("{}: modelDescription.xml: {e}", fmu.display()))
+    dht_host::model_description::variables(&fmu_model_description(fmu)?)
+        .map_err(|e| format!("{}: modelDescription.xml: {e}", fmu.display()))
 }
 
 /// The FMI version of a `.fmu` (its modelDescription's `fmiVersion`).
 pub fn fmu_version(fmu: &Path) -> Result<dht_host::FmiVersion, String> {
-    dht_host::FmiVersion::of(&fmu_model_description(fmu)?).map_err(|e| format!("{}: modelDescription.xml: {e}", fmu.display()))
+    dht_host::FmiVersion::of(&fmu_model_description(fmu)?)
+        .map_err(|e| format!("{}: modelDescription.xml: {e}", fmu.display()))
 }
 
 /// The text of the modelDescription.xml inside a `.fmu`, without loading its binary.
@@ -177,13 +188,20 @@ fn load_for(role: &str, option: &str, file_or_name: &str, fmu: &Path) -> Result<
     let model = fmu.file_stem().and_then(|s| s.to_str()).unwrap_or(role);
     let values = check_as(&file, &vars, role, model)?;
     let abs = std::path::absolute(&path).unwrap_or(path);
-    Ok(Preset { file: abs.display().to_string(), name: file.name, sha256: file.sha256, values, given: file_or_name.to_string() })
+    Ok(Preset {
+        file: abs.display().to_string(),
+        name: file.name,
+        sha256: file.sha256,
+        values,
+        given: file_or_name.to_string(),
+    })
 }
 
 /// The start values of a run: the preset's, each replaced by an override of
 /// the same name, then the other overrides (explicit values win).
 pub fn merge(preset: &[(String, ParamValue)], overrides: &[(String, ParamValue)]) -> Vec<(String, ParamValue)> {
-    let mut out: Vec<(String, ParamValue)> = preset.iter().filter(|(n, _)| !overrides.iter().any(|(o, _)| o == n)).cloned().collect();
+    let mut out: Vec<(String, ParamValue)> =
+        preset.iter().filter(|(n, _)| !overrides.iter().any(|(o, _)| o == n)).cloned().collect();
     out.extend(overrides.iter().cloned());
     out
 }
@@ -219,8 +237,11 @@ mod tests {
         let text = |body: &str| {
             format!("<ssv:ParameterSet xmlns:ssv=\"{SSV_NS}\" version=\"1.0\" name=\"t\"><ssv:Parameters>{body}</ssv:Parameters></ssv:ParameterSet>")
         };
-        let p = |n: &str, t: &str, v: &str| format!("<ssv:Parameter name=\"{n}\"><ssv:{t} value=\"{v}\"/></ssv:Parameter>");
-        let body = [p("m", "Real", "1500"), p("gear", "Integer", "2"), p("mode", "Integer", "3"), p("fault", "Boolean", "0")].concat();
+        let p =
+            |n: &str, t: &str, v: &str| format!("<ssv:Parameter name=\"{n}\"><ssv:{t} value=\"{v}\"/></ssv:Parameter>");
+        let body =
+            [p("m", "Real", "1500"), p("gear", "Integer", "2"), p("mode", "Integer", "3"), p("fault", "Boolean", "0")]
+                .concat();
         let f = dht_eval::ssv::parse_ssv(Path::new("t.ssv"), text(&body).as_bytes()).unwrap();
         assert_eq!(
             check(&f, &vars, "P").unwrap(),
@@ -232,7 +253,10 @@ mod tests {
             ]
         );
         let f = dht_eval::ssv::parse_ssv(Path::new("t.ssv"), text(&p("gear", "Integer", "3")).as_bytes()).unwrap();
-        assert_eq!(check(&f, &vars, "P").unwrap_err(), "t.ssv: parameter 'gear': value 3 is above the variable's max 2");
+        assert_eq!(
+            check(&f, &vars, "P").unwrap_err(),
+            "t.ssv: parameter 'gear': value 3 is above the variable's max 2"
+        );
         let f = dht_eval::ssv::parse_ssv(Path::new("t.ssv"), text(&p("x", "Real", "1")).as_bytes()).unwrap();
         assert_eq!(check(&f, &vars, "P").unwrap_err(), "t.ssv: 'x' is not a variable of the plant P");
     }

@@ -55,7 +55,15 @@ fn cosim(ctrl: &str, t_stop: f64, window: Option<(f64, f64)>) -> Run {
     let (plant, ctrl_path) = (packaged_fmu(PLANT), packaged_fmu(ctrl));
     let res = simulate(&plant, &ctrl_path, &cycle, t_stop, &Options::default()).expect("co-simulation");
     assert!(res.wiring.warnings.is_empty(), "{ctrl}: wiring warnings {:?}", res.wiring.warnings);
-    let m = evaluate(&res.record, res.h, &res.wiring.road_load, Some((&cycle.time_s, &cycle.speed_kmh)), window, Some(PAPER_EVENT_TIME_S)).expect("metrics");
+    let m = evaluate(
+        &res.record,
+        res.h,
+        &res.wiring.road_load,
+        Some((&cycle.time_s, &cycle.speed_kmh)),
+        window,
+        Some(PAPER_EVENT_TIME_S),
+    )
+    .expect("metrics");
     println!("{}", format_run_summary(ctrl, &m, Some(res.elapsed_s)));
     Run { res, m }
 }
@@ -134,7 +142,11 @@ fn window_check(ctrl: &str) {
 fn assert_limits(name: &str, r: &Run) {
     let plant = Fmu::load(packaged_fmu(PLANT)).expect("load the plant");
     let start = |n: &str| -> f64 {
-        plant.variable(n).and_then(|v| v.start.as_deref()).and_then(|s| s.trim().parse().ok()).unwrap_or_else(|| panic!("plant parameter {n}"))
+        plant
+            .variable(n)
+            .and_then(|v| v.start.as_deref())
+            .and_then(|s| s.trim().parse().ok())
+            .unwrap_or_else(|| panic!("plant parameter {n}"))
     };
     let n_eng_max = start("n_eng_max");
     assert_eq!(start("T_eng_max"), T_ENG_MAX, "plant T_eng_max");
@@ -171,7 +183,16 @@ fn print_events(name: &str, m: &Metrics) {
     for e in &m.events {
         println!(
             "| {} | {:.2} | {} | {:.2} | {:.2} | {:.2} | {:.2} | {:.1} | {:.2} | {:.1} |",
-            e.index, e.t_start, e.complete, e.switch_time_s, e.jerk_min, e.jerk_max, e.max_abs_jerk, e.slip_work_j, e.max_accel, e.v_start_kmh
+            e.index,
+            e.t_start,
+            e.complete,
+            e.switch_time_s,
+            e.jerk_min,
+            e.jerk_max,
+            e.max_abs_jerk,
+            e.slip_work_j,
+            e.max_accel,
+            e.v_start_kmh
         );
     }
 }
@@ -184,7 +205,11 @@ fn whole_cycle_check(ctrl: &str) {
     assert!(s.count >= 3, "{ctrl}: only {} E-to-H events on the WLTC", s.count);
     assert_eq!(s.complete, s.count, "{ctrl}: incomplete E-to-H events at {:?} s", s.incomplete_at_s);
     let pe = r.m.paper_event.as_ref().expect("paper event");
-    assert!((pe.t_start - PAPER_EVENT_TIME_S).abs() <= 0.5, "{ctrl}: event nearest 606.85 s starts at {:.2} s", pe.t_start);
+    assert!(
+        (pe.t_start - PAPER_EVENT_TIME_S).abs() <= 0.5,
+        "{ctrl}: event nearest 606.85 s starts at {:.2} s",
+        pe.t_start
+    );
     assert_in_band(ctrl, &r.m);
     assert_no_stall(ctrl, &r);
     assert_limits(ctrl, &r);
@@ -222,15 +247,23 @@ fn steady_cruise_never_trips_a_fault_mode() {
     for v in [10, 30, 50, 80, 100, 130] {
         let cycle = dht_master::cycle::load_cycle_file(&data.join(format!("cruise_{v}kmh.csv"))).expect("cruise cycle");
         for ctrl in [COORDINATED, BASELINE] {
-            let res = simulate(&plant, &packaged_fmu(ctrl), &cycle, cycle.t_end(), &Options::default()).expect("co-simulation");
+            let res = simulate(&plant, &packaged_fmu(ctrl), &cycle, cycle.t_end(), &Options::default())
+                .expect("co-simulation");
             let m = evaluate(&res.record, res.h, &res.wiring.road_load, None, None, None).expect("metrics");
             let d = &m.drive;
             println!("{v} km/h, {ctrl}: mode 11 entries {}, mode 12 entries {}", d.entries_abort, d.entries_lost);
-            assert_eq!((d.entries_abort, d.entries_lost), (0, 0), "{ctrl} on a {v} km/h cruise: entries into modes 11 / 12");
+            assert_eq!(
+                (d.entries_abort, d.entries_lost),
+                (0, 0),
+                "{ctrl} on a {v} km/h cruise: entries into modes 11 / 12"
+            );
         }
     }
     let cycle = dht_master::cycle::load_cycle_file(&data.join("cruise_50kmh.csv")).expect("cruise cycle");
-    let opts = Options { plant_params: vec![("fault_meas_dropout_t".into(), dht_master::cosim::ParamValue::Real(100.0))], ..Options::default() };
+    let opts = Options {
+        plant_params: vec![("fault_meas_dropout_t".into(), dht_master::cosim::ParamValue::Real(100.0))],
+        ..Options::default()
+    };
     let res = simulate(&plant, &packaged_fmu(COORDINATED), &cycle, cycle.t_end(), &opts).expect("co-simulation");
     let m = evaluate(&res.record, res.h, &res.wiring.road_load, None, None, None).expect("metrics");
     assert_eq!(m.drive.entries_lost, 1, "frames lost from 100 s: mode 12 once");
@@ -252,14 +285,20 @@ fn full_load_tip_in_keeps_the_jerk_bounded() {
     for v in [60, 80, 100] {
         let cycle = dht_master::cycle::load_cycle_file(&data.join(format!("tipin_{v}kmh.csv"))).expect("tip-in cycle");
         for ctrl in [COORDINATED, BASELINE] {
-            let res = simulate(&plant, &packaged_fmu(ctrl), &cycle, cycle.t_end(), &Options::default()).expect("co-simulation");
+            let res = simulate(&plant, &packaged_fmu(ctrl), &cycle, cycle.t_end(), &Options::default())
+                .expect("co-simulation");
             let m = evaluate(&res.record, res.h, &res.wiring.road_load, None, None, None).expect("metrics");
             let d = &m.drive;
             println!(
                 "tip-in at {v} km/h, {ctrl}: worst |jerk| {:.2} m/s^3 at {:.2} s ({}), mode 11 entries {}",
                 d.max_abs_jerk, d.t_max_abs_jerk, d.class_max_abs_jerk, d.entries_abort
             );
-            assert!(d.max_abs_jerk < 15.0, "{ctrl}, tip-in at {v} km/h: |jerk| {:.2} m/s^3 at {:.2} s", d.max_abs_jerk, d.t_max_abs_jerk);
+            assert!(
+                d.max_abs_jerk < 15.0,
+                "{ctrl}, tip-in at {v} km/h: |jerk| {:.2} m/s^3 at {:.2} s",
+                d.max_abs_jerk,
+                d.t_max_abs_jerk
+            );
         }
     }
 }

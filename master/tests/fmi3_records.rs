@@ -39,12 +39,24 @@ fn assert_identical(ctrl: &str, jacobi: bool) {
     assert_eq!(bits(&r2.v_target), bits(&r3.v_target), "{what}: v_target");
     let nr = r2.real_names.len();
     if let Some(k) = r2.reals.iter().zip(&r3.reals).position(|(a, b)| a.to_bits() != b.to_bits()) {
-        panic!("{what}: {} differs at t = {} s: FMI 2.0 {} FMI 3.0 {}", r2.real_names[k % nr], r2.time[k / nr], r2.reals[k], r3.reals[k]);
+        panic!(
+            "{what}: {} differs at t = {} s: FMI 2.0 {} FMI 3.0 {}",
+            r2.real_names[k % nr],
+            r2.time[k / nr],
+            r2.reals[k],
+            r3.reals[k]
+        );
     }
     assert_eq!(r2.reals.len(), r3.reals.len(), "{what}: Real values");
     let ni = r2.int_names.len();
     if let Some(k) = r2.ints.iter().zip(&r3.ints).position(|(a, b)| a != b) {
-        panic!("{what}: {} differs at t = {} s: FMI 2.0 {} FMI 3.0 {}", r2.int_names[k % ni], r2.time[k / ni], r2.ints[k], r3.ints[k]);
+        panic!(
+            "{what}: {} differs at t = {} s: FMI 2.0 {} FMI 3.0 {}",
+            r2.int_names[k % ni],
+            r2.time[k / ni],
+            r2.ints[k],
+            r3.ints[k]
+        );
     }
     assert_eq!(r2.ints.len(), r3.ints.len(), "{what}: Integer values");
     // the run did something: the car moved

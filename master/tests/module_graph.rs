@@ -14,7 +14,12 @@ fn graph() -> BTreeMap<String, BTreeSet<String>> {
         if p.extension().is_some_and(|x| x == "rs") {
             let name = p.file_stem().unwrap().to_string_lossy().into_owned();
             // the code without its comments (a doc link is not a dependency)
-            let code: String = std::fs::read_to_string(&p).expect("read").lines().map(|l| l.split("//").next().unwrap_or("")).collect::<Vec<_>>().join("\n");
+            let code: String = std::fs::read_to_string(&p)
+                .expect("read")
+                .lines()
+                .map(|l| l.split("//").next().unwrap_or(""))
+                .collect::<Vec<_>>()
+                .join("\n");
             mods.insert(name, code);
         }
     }
@@ -37,7 +42,12 @@ fn graph() -> BTreeMap<String, BTreeSet<String>> {
 
 /// A circle of the graph, if any.
 fn circle(g: &BTreeMap<String, BTreeSet<String>>) -> Option<Vec<String>> {
-    fn visit(m: &str, g: &BTreeMap<String, BTreeSet<String>>, open: &mut Vec<String>, done: &mut BTreeSet<String>) -> Option<Vec<String>> {
+    fn visit(
+        m: &str,
+        g: &BTreeMap<String, BTreeSet<String>>,
+        open: &mut Vec<String>,
+        done: &mut BTreeSet<String>,
+    ) -> Option<Vec<String>> {
         open.push(m.to_string());
         for n in g.get(m).into_iter().flatten() {
             if let Some(i) = open.iter().position(|x| x == n) {
@@ -77,7 +87,9 @@ fn no_module_circle() {
 
 #[test]
 fn the_check_finds_a_circle() {
-    let g: BTreeMap<String, BTreeSet<String>> =
-        [("a", &["b"][..]), ("b", &["a"][..])].into_iter().map(|(m, e)| (m.to_string(), e.iter().map(|s| s.to_string()).collect())).collect();
+    let g: BTreeMap<String, BTreeSet<String>> = [("a", &["b"][..]), ("b", &["a"][..])]
+        .into_iter()
+        .map(|(m, e)| (m.to_string(), e.iter().map(|s| s.to_string()).collect()))
+        .collect();
     assert_eq!(circle(&g), Some(vec!["a".to_string(), "b".to_string(), "a".to_string()]));
 }

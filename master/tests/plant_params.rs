@@ -49,12 +49,20 @@ fn file_values_reach_the_fmu_and_overrides_win() {
     let plant = packaged_fmu("DhtPlant");
     let dir = temp_dir("apply");
     let file = dir.join("handmade.ssv");
-    std::fs::write(&file, doc(&[("m", "Real", "2100.0"), ("tau_tm", "Real", "0.025"), ("sync_start", "Integer", "2")])).unwrap();
+    std::fs::write(&file, doc(&[("m", "Real", "2100.0"), ("tau_tm", "Real", "0.025"), ("sync_start", "Integer", "2")]))
+        .unwrap();
     let preset = ssv::load(file.to_str().unwrap(), &plant).unwrap();
     assert_eq!(preset.name, "handmade");
     assert_eq!(preset.sha256, dht_master::sha256::sha256_hex(&std::fs::read(&file).unwrap()));
     let expect = |n: &str, v: ParamValue| (n.to_string(), v);
-    assert_eq!(preset.values, [expect("m", ParamValue::Real(2100.0)), expect("tau_tm", ParamValue::Real(0.025)), expect("sync_start", ParamValue::Int(2))]);
+    assert_eq!(
+        preset.values,
+        [
+            expect("m", ParamValue::Real(2100.0)),
+            expect("tau_tm", ParamValue::Real(0.025)),
+            expect("sync_start", ParamValue::Int(2))
+        ]
+    );
     // the merged start values as `run` sets them, read back from the initialized plant
     let overrides = vec![expect("tau_tm", ParamValue::Real(0.03))];
     let opts = Options { plant_params: ssv::merge(&preset.values, &overrides), ..Options::default() };

@@ -26,7 +26,11 @@ fn run(out: &Path, controller: &Path, plant: &Path) {
 fn without_created_line(csv: &[u8]) -> Vec<u8> {
     let text = std::str::from_utf8(csv).expect("UTF-8 CSV");
     let head: Vec<&str> = text.lines().take_while(|l| l.starts_with('#')).collect();
-    assert_eq!(head.iter().filter(|l| l.starts_with("# created: ")).count(), 1, "one created line in the header: {head:?}");
+    assert_eq!(
+        head.iter().filter(|l| l.starts_with("# created: ")).count(),
+        1,
+        "one created line in the header: {head:?}"
+    );
     let mut out = Vec::with_capacity(csv.len());
     for line in text.split_inclusive('\n') {
         if !line.starts_with("# created: ") {
@@ -76,7 +80,9 @@ fn two_whole_cycle_runs_write_identical_result_files() {
         let csv_b = without_created_line(&std::fs::read(b.join("run.csv")).unwrap());
         assert!(csv_a.len() > 1_000_000, "{id}: CSV of {} bytes is too short for the whole cycle", csv_a.len());
         assert!(csv_a == csv_b, "{id}: the two result CSVs differ");
-        let json = |p: &Path| -> serde_json::Value { without_clock(serde_json::from_slice(&std::fs::read(p.join("run.metrics.json")).unwrap()).unwrap()) };
+        let json = |p: &Path| -> serde_json::Value {
+            without_clock(serde_json::from_slice(&std::fs::read(p.join("run.metrics.json")).unwrap()).unwrap())
+        };
         let (ja, jb) = (json(&a), json(&b));
         assert!(ja.get("events").is_some() || ja.get("summary").is_some(), "{id}: metrics JSON has no events");
         assert_eq!(ja, jb, "{id}: the two metrics files differ beyond their timings");

@@ -46,19 +46,36 @@ fn sha256_of(p: &Path) -> String {
 fn metrics_hold_the_provenance_block() {
     let dir = temp_dir("prov");
     let out = dir.join("out");
-    let o = dht_master(&["--plant-params", "ideal", "--plant-param", "m=2000", "--controller-param", "n_in_crank=900", "--jacobi"], &out);
+    let o = dht_master(
+        &["--plant-params", "ideal", "--plant-param", "m=2000", "--controller-param", "n_in_crank=900", "--jacobi"],
+        &out,
+    );
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let m = metrics(&out);
     let p = &m["provenance"];
     // the harness's keys (dht_harness.provenance.collect)
-    for k in ["created_utc", "host", "command", "argv", "working_directory", "versions", "fmus", "cycle", "experiment", "warnings"] {
+    for k in [
+        "created_utc",
+        "host",
+        "command",
+        "argv",
+        "working_directory",
+        "versions",
+        "fmus",
+        "cycle",
+        "experiment",
+        "warnings",
+    ] {
         assert!(p.get(k).is_some(), "provenance has no {k}: {p}");
     }
     let created = p["created_utc"].as_str().unwrap();
     assert!(created.len() == 20 && created.ends_with('Z') && created.as_bytes()[10] == b'T', "{created}");
     assert_eq!(p["versions"]["dht-master"], env!("CARGO_PKG_VERSION"));
     let cmd = p["command"].as_str().unwrap();
-    assert!(cmd.starts_with("dht-master run --plant ") && cmd.contains("--plant-params ideal") && cmd.ends_with("--jacobi"), "{cmd}");
+    assert!(
+        cmd.starts_with("dht-master run --plant ") && cmd.contains("--plant-params ideal") && cmd.ends_with("--jacobi"),
+        "{cmd}"
+    );
     assert_eq!(p["argv"].as_array().unwrap().last().unwrap(), "--jacobi");
     for (role, id) in [("plant", "DhtPlant"), ("controller", "DhtCoordinatedController")] {
         let f = &p["fmus"][role];
@@ -75,7 +92,8 @@ fn metrics_hold_the_provenance_block() {
     assert_eq!(sv["m"]["source"], "--plant-param");
     assert!(sv["m"]["default"].as_f64().unwrap() != 2000.0);
     // the ideal preset's values that differ from the FMU's defaults, from the file
-    let from_file: Vec<_> = sv.as_object().unwrap().iter().filter(|(_, v)| v["source"] == "--plant-params ideal").collect();
+    let from_file: Vec<_> =
+        sv.as_object().unwrap().iter().filter(|(_, v)| v["source"] == "--plant-params ideal").collect();
     assert!(!from_file.is_empty(), "{sv}");
     for (n, v) in &from_file {
         let same = match (v["value"].as_f64(), v["default"].as_f64()) {
@@ -85,7 +103,10 @@ fn metrics_hold_the_provenance_block() {
         assert!(!same, "{n}: a value equal to the default is listed: {v}");
     }
     let c = &p["fmus"]["controller"]["start_values"]["n_in_crank"];
-    assert_eq!((c["value"].as_i64(), c["unit"].as_str(), c["source"].as_str()), (Some(900), Some("rpm"), Some("--controller-param")));
+    assert_eq!(
+        (c["value"].as_i64(), c["unit"].as_str(), c["source"].as_str()),
+        (Some(900), Some("rpm"), Some("--controller-param"))
+    );
     let cy = &p["cycle"];
     assert_eq!(cy["name"], "WLTC class 3b");
     assert_eq!(cy["is_wltc_class3b"], true);
@@ -126,7 +147,13 @@ fn csv_header_holds_provenance_and_units() {
     ] {
         assert!(has(prefix), "no line {prefix:?} in\n{}", comments.join("\n"));
     }
-    assert!(comments.iter().any(|l| l.starts_with("#   plant.m = 2000 kg (FMU default ") && l.ends_with(", from --plant-param)")), "{}", comments.join("\n"));
+    assert!(
+        comments
+            .iter()
+            .any(|l| l.starts_with("#   plant.m = 2000 kg (FMU default ") && l.ends_with(", from --plant-param)")),
+        "{}",
+        comments.join("\n")
+    );
     let sha = sha256_of(&packaged_fmu("DhtPlant"));
     assert!(comments.iter().any(|l| l.contains(&format!("sha256 {sha}"))));
     // the units line, last before the header: one field per column
@@ -134,7 +161,10 @@ fn csv_header_holds_provenance_and_units() {
     let (u, h): (Vec<&str>, Vec<&str>) = (units.split(',').collect(), header.split(',').collect());
     assert_eq!(u.len(), h.len());
     let unit = |c: &str| u[h.iter().position(|x| *x == c).unwrap_or_else(|| panic!("no column {c}"))];
-    assert_eq!((h[0], unit("time"), unit("v_target"), unit("v_veh"), unit("T_eng"), unit("E_slip")), ("time", "s", "m/s", "m/s", "N.m", "J"));
+    assert_eq!(
+        (h[0], unit("time"), unit("v_target"), unit("v_veh"), unit("T_eng"), unit("E_slip")),
+        ("time", "s", "m/s", "m/s", "N.m", "J")
+    );
     // the rows follow: the first at the window's start
     assert!(text.lines().nth(comments.len() + 1).unwrap().starts_with("590.000,"));
     std::fs::remove_dir_all(&dir).ok();
@@ -157,14 +187,20 @@ fn controller_profiles_load_by_name_and_change_the_run() {
     assert!(!values.is_empty());
     assert!(m0["controller_preset"].is_null() && m0.get("controller_preset").is_some());
     let sv = &m["provenance"]["fmus"]["controller"]["start_values"];
-    assert!(sv.as_object().unwrap().values().all(|v| v["source"] == "--controller-params DhtCoordinatedController-paper"), "{sv}");
+    assert!(
+        sv.as_object().unwrap().values().all(|v| v["source"] == "--controller-params DhtCoordinatedController-paper"),
+        "{sv}"
+    );
     // the values reach the controller: the paper's event runs differently
     assert_ne!(m0["paper_event"]["max_abs_jerk"], m["paper_event"]["max_abs_jerk"]);
     // an explicit value wins over the file's
     let (name, v) = values.iter().find(|(_, v)| v.is_f64()).expect("a Real in the profile");
     let other = v.as_f64().unwrap() * 1.1;
     let arg = format!("{name}={other}");
-    let o = dht_master(&["--controller-params", "DhtCoordinatedController-paper", "--controller-param", &arg], &dir.join("both"));
+    let o = dht_master(
+        &["--controller-params", "DhtCoordinatedController-paper", "--controller-param", &arg],
+        &dir.join("both"),
+    );
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let s = &metrics(&dir.join("both"))["provenance"]["fmus"]["controller"]["start_values"][name.as_str()];
     assert_eq!((s["value"].as_f64(), s["source"].as_str()), (Some(other), Some("--controller-param")));
@@ -184,7 +220,10 @@ fn bad_controller_parameter_files_stop_the_command_before_the_run() {
     let broken = dir.join("broken.ssv").display().to_string();
     let plant_file = dir.join("plant.ssv").display().to_string();
     for (arg, msg) in [
-        ("DhtCoordinatedController-nope", "--controller-params 'DhtCoordinatedController-nope': no such file, and not the name of a shipped preset ("),
+        (
+            "DhtCoordinatedController-nope",
+            "--controller-params 'DhtCoordinatedController-nope': no such file, and not the name of a shipped preset (",
+        ),
         (broken.as_str(), "not well-formed XML"),
         (plant_file.as_str(), "'m' is not a variable of the controller"),
         ("realistic", "is not a variable of the controller"),

@@ -13,7 +13,11 @@ use std::process::{Command, Stdio};
 
 fn request(ctrl: &str, window: &str, extra: &str) -> String {
     let (p, c) = (packaged_fmu("DhtPlant"), packaged_fmu(ctrl));
-    format!(r#"{{"id": 1, "plant": {:?}, "controller": {:?}, "window": {window}{extra}}}"#, p.display().to_string(), c.display().to_string())
+    format!(
+        r#"{{"id": 1, "plant": {:?}, "controller": {:?}, "window": {window}{extra}}}"#,
+        p.display().to_string(),
+        c.display().to_string()
+    )
 }
 
 #[test]
@@ -26,9 +30,12 @@ fn reset_instances_give_the_records_of_fresh_ones() {
     let again = server.simulate(&base).unwrap();
     assert!(again.reused, "the second request reuses the instances");
     // other start values in between: the reset must undo them
-    let heavy =
-        Request::parse(&request("DhtCoordinatedController", "[0.0, 40.0]", r#", "plant_values": {"m": 2100.0}, "controller_values": {"m_veh": 2100.0}"#))
-            .unwrap();
+    let heavy = Request::parse(&request(
+        "DhtCoordinatedController",
+        "[0.0, 40.0]",
+        r#", "plant_values": {"m": 2100.0}, "controller_values": {"m_veh": 2100.0}"#,
+    ))
+    .unwrap();
     let other = server.simulate(&heavy).unwrap();
     assert!(other.reused);
     assert_ne!(other.result.record.reals, fresh.result.record.reals, "the heavier car must run differently");
@@ -78,9 +85,11 @@ fn bad_lines_get_error_replies() {
     .join("\n");
     let mut out = Vec::new();
     serve(Cursor::new(input), &mut out).unwrap();
-    let replies: Vec<Value> = String::from_utf8(out).unwrap().lines().map(|l| serde_json::from_str(l).unwrap()).collect();
+    let replies: Vec<Value> =
+        String::from_utf8(out).unwrap().lines().map(|l| serde_json::from_str(l).unwrap()).collect();
     assert_eq!(replies.len(), 7, "one reply per non-empty line");
-    let expect = ["not JSON", "not a JSON object", "no controller FMU", "unknown key \"colour\"", "window", "nonexistent"];
+    let expect =
+        ["not JSON", "not a JSON object", "no controller FMU", "unknown key \"colour\"", "window", "nonexistent"];
     for (r, e) in replies.iter().zip(expect) {
         assert_eq!(r["status"], "failed", "{r}");
         assert!(r["message"].as_str().unwrap().contains(e), "{r} should say {e}");
@@ -93,7 +102,12 @@ fn bad_lines_get_error_replies() {
 #[test]
 fn the_binary_serves_until_end_of_input() {
     use std::io::Write;
-    let mut child = Command::new(env!("CARGO_BIN_EXE_dht-master")).arg("serve").stdin(Stdio::piped()).stdout(Stdio::piped()).spawn().unwrap();
+    let mut child = Command::new(env!("CARGO_BIN_EXE_dht-master"))
+        .arg("serve")
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .spawn()
+        .unwrap();
     let lines = format!("garbage\n{}\n", request("DhtCoordinatedController", "[0.0, 1.0]", ""));
     child.stdin.take().unwrap().write_all(lines.as_bytes()).unwrap();
     let out = child.wait_with_output().unwrap();
@@ -119,9 +133,17 @@ fn a_replay_from_a_checkpoint_gives_the_window_of_the_run_from_zero_bit_for_bit(
     let _ = std::fs::remove_dir_all(&dir);
     let state_dir = format!(r#", "state_dir": {:?}"#, dir.display().to_string());
     // the first E-to-H switch of the WLTC starts in 10..40 s
-    let full = Request::parse(&request("DhtCoordinatedController", "[10.0, 40.0]", r#", "plant_values": {"t_cmd_delay": 0.02}"#)).unwrap();
-    let replay_line =
-        request("DhtCoordinatedController", "[10.0, 40.0]", &format!(r#", "plant_values": {{"t_cmd_delay": 0.02}}, "checkpoint_s": 8.0{state_dir}"#));
+    let full = Request::parse(&request(
+        "DhtCoordinatedController",
+        "[10.0, 40.0]",
+        r#", "plant_values": {"t_cmd_delay": 0.02}"#,
+    ))
+    .unwrap();
+    let replay_line = request(
+        "DhtCoordinatedController",
+        "[10.0, 40.0]",
+        &format!(r#", "plant_values": {{"t_cmd_delay": 0.02}}, "checkpoint_s": 8.0{state_dir}"#),
+    );
     let replay = Request::parse(&replay_line).unwrap();
     let a = server.simulate(&full).unwrap();
     let b = server.simulate(&replay).unwrap();
@@ -137,7 +159,11 @@ fn a_replay_from_a_checkpoint_gives_the_window_of_the_run_from_zero_bit_for_bit(
     let mut other = Server::new();
     let d = other.handle(&replay_line);
     assert_eq!(d["checkpoint"]["source"], "disk", "{d}");
-    let full_reply = server.handle(&request("DhtCoordinatedController", "[10.0, 40.0]", r#", "plant_values": {"t_cmd_delay": 0.02}"#));
+    let full_reply = server.handle(&request(
+        "DhtCoordinatedController",
+        "[10.0, 40.0]",
+        r#", "plant_values": {"t_cmd_delay": 0.02}"#,
+    ));
     assert_eq!(full_reply["start"], "t0");
     assert!(!full_reply["metrics"]["events"].as_array().unwrap().is_empty(), "{full_reply}");
     assert_eq!(d["start"], "checkpoint");
@@ -152,7 +178,11 @@ fn a_replay_from_a_checkpoint_gives_the_window_of_the_run_from_zero_bit_for_bit(
     assert_eq!(tuned["checkpoint"]["source"], "memory");
     assert_ne!(tuned["metrics"]["events"], d["metrics"]["events"], "another NLSEF gain changes the switch");
     // a corrupt state file is recomputed with a warning
-    let file = std::fs::read_dir(&dir).unwrap().map(|e| e.unwrap().path()).find(|p| p.extension().is_some_and(|e| e == "fmustate")).unwrap();
+    let file = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .find(|p| p.extension().is_some_and(|e| e == "fmustate"))
+        .unwrap();
     let mut bytes = std::fs::read(&file).unwrap();
     let last = bytes.len() - 10;
     bytes[last] ^= 0x55;
@@ -173,9 +203,17 @@ fn bad_checkpoints_and_untunable_values_are_refused() {
     assert_eq!(neg["status"], "failed");
     let no_window = server.handle(&request("DhtCoordinatedController", "null", r#", "checkpoint_s": 5.0"#));
     assert!(no_window["message"].as_str().unwrap().contains("needs a window"), "{no_window}");
-    let fixed = server.handle(&request("DhtCoordinatedController", "[10.0, 40.0]", r#", "checkpoint_s": 8.0, "tune_controller_values": {"i1": 3.0}"#));
+    let fixed = server.handle(&request(
+        "DhtCoordinatedController",
+        "[10.0, 40.0]",
+        r#", "checkpoint_s": 8.0, "tune_controller_values": {"i1": 3.0}"#,
+    ));
     assert!(fixed["message"].as_str().unwrap().contains("i1 not tunable"), "{fixed}");
-    let bad = server.handle(&request("DhtCoordinatedController", "[10.0, 40.0]", r#", "checkpoint_s": 8.0, "tune_controller_values": {"v_e2h": 30.0}"#));
+    let bad = server.handle(&request(
+        "DhtCoordinatedController",
+        "[10.0, 40.0]",
+        r#", "checkpoint_s": 8.0, "tune_controller_values": {"v_e2h": 30.0}"#,
+    ));
     assert_eq!(bad["status"], "failed", "{bad}");
 }
 
@@ -187,7 +225,11 @@ fn bad_checkpoints_and_untunable_values_are_refused() {
 fn fmi3_archives_are_served_with_the_replies_of_fmi2() {
     let line = |v: FmiVersion, extra: &str| {
         let (p, c) = (packaged_fmu_of("DhtPlant", v), packaged_fmu_of("DhtCoordinatedController", v));
-        format!(r#"{{"id": 1, "plant": {:?}, "controller": {:?}, "window": [10.0, 40.0]{extra}}}"#, p.display().to_string(), c.display().to_string())
+        format!(
+            r#"{{"id": 1, "plant": {:?}, "controller": {:?}, "window": [10.0, 40.0]{extra}}}"#,
+            p.display().to_string(),
+            c.display().to_string()
+        )
     };
     let mut server = Server::new();
     let two = server.handle(&line(FmiVersion::V2, ""));

@@ -241,8 +241,12 @@ pub fn committed_model_description3(workspace_root: &Path, model_identifier: &st
 /// then FMI 3.0.
 fn model_description_files(workspace_root: &Path) -> Vec<(PathBuf, String)> {
     let specs = selected_fmus(false);
-    let two = specs.iter().map(|s| (committed_model_description(workspace_root, s.model_identifier), (s.model_description)()));
-    let three = specs.iter().map(|s| (committed_model_description3(workspace_root, s.model_identifier), (s.model_description3)()));
+    let two = specs
+        .iter()
+        .map(|s| (committed_model_description(workspace_root, s.model_identifier), (s.model_description)()));
+    let three = specs
+        .iter()
+        .map(|s| (committed_model_description3(workspace_root, s.model_identifier), (s.model_description3)()));
     two.chain(three).collect()
 }
 
@@ -388,13 +392,26 @@ mod tests {
             let html = (f.documentation)();
             let (mut rest, mut n) = (html.as_str(), 0);
             while let Some(i) = rest.find("<math") {
-                let end = i + rest[i..].find("</math>").unwrap_or_else(|| panic!("{}: an unclosed <math>", f.model_identifier)) + "</math>".len();
-                let doc = roxmltree::Document::parse(&rest[i..end]).unwrap_or_else(|e| panic!("{}: {e}: {}", f.model_identifier, &rest[i..end]));
+                let end = i
+                    + rest[i..].find("</math>").unwrap_or_else(|| panic!("{}: an unclosed <math>", f.model_identifier))
+                    + "</math>".len();
+                let doc = roxmltree::Document::parse(&rest[i..end])
+                    .unwrap_or_else(|e| panic!("{}: {e}: {}", f.model_identifier, &rest[i..end]));
                 let root = doc.root_element();
-                assert!(root.attribute("alttext").is_some_and(|t| !t.is_empty()), "{}: no alttext: {}", f.model_identifier, &rest[i..end]);
+                assert!(
+                    root.attribute("alttext").is_some_and(|t| !t.is_empty()),
+                    "{}: no alttext: {}",
+                    f.model_identifier,
+                    &rest[i..end]
+                );
                 assert!(matches!(root.attribute("display"), None | Some("block")));
                 for el in root.descendants().filter(|d| d.is_element()) {
-                    assert!(MATHML.contains(&el.tag_name().name()), "{}: <{}>", f.model_identifier, el.tag_name().name());
+                    assert!(
+                        MATHML.contains(&el.tag_name().name()),
+                        "{}: <{}>",
+                        f.model_identifier,
+                        el.tag_name().name()
+                    );
                 }
                 n += 1;
                 rest = &rest[end..];

@@ -4,8 +4,8 @@
 
 use packaging::presets::{self, check_presets, shipped_preset_files};
 use packaging::{
-    check_model_descriptions, fmu_entries, fmu_entries3, selected_fmus, workspace_root_from_manifest, write_fmu, write_model_descriptions, FmuSpec, Platform,
-    FMI3_SUBDIR,
+    check_model_descriptions, fmu_entries, fmu_entries3, selected_fmus, workspace_root_from_manifest, write_fmu,
+    write_model_descriptions, FmuSpec, Platform, FMI3_SUBDIR,
 };
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
@@ -64,7 +64,9 @@ fn parse_args(args: impl Iterator<Item = String>) -> Result<Option<Options>, Str
             Some((k, v)) if k.starts_with("--") => (k.to_string(), Some(v.to_string())),
             _ => (arg.clone(), None),
         };
-        let mut value = |name: &str| -> Result<String, String> { inline.clone().or_else(|| args.next()).ok_or_else(|| format!("{name} needs a value")) };
+        let mut value = |name: &str| -> Result<String, String> {
+            inline.clone().or_else(|| args.next()).ok_or_else(|| format!("{name} needs a value"))
+        };
         match key.as_str() {
             "-h" | "--help" => return Ok(None),
             "--out-dir" => o.out_dir = Some(PathBuf::from(value("--out-dir")?)),
@@ -102,7 +104,8 @@ fn cargo_metadata(root: &Path) -> Result<Metadata, String> {
     if !out.status.success() {
         return Err(format!("cargo metadata failed:\n{}", String::from_utf8_lossy(&out.stderr)));
     }
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).map_err(|e| format!("cannot parse cargo metadata: {e}"))?;
+    let v: serde_json::Value =
+        serde_json::from_slice(&out.stdout).map_err(|e| format!("cannot parse cargo metadata: {e}"))?;
     let target_directory = v["target_directory"].as_str().ok_or("cargo metadata has no target_directory")?.into();
     let mut cdylibs = Vec::new();
     for p in v["packages"].as_array().into_iter().flatten() {
@@ -173,15 +176,25 @@ fn package(o: &Options, root: &Path) -> Result<(), String> {
             .map(|(_, name)| name.clone())
             .ok_or_else(|| format!("package {} has no cdylib target", spec.package))?;
         let lib_path = release.join(platform.built_library_name(&lib_name));
-        let library = std::fs::read(&lib_path)
-            .map_err(|e| format!("cannot read {} ({e}){}", lib_path.display(), if o.skip_build { "; build it first or drop --skip-build" } else { "" }))?;
+        let library = std::fs::read(&lib_path).map_err(|e| {
+            format!(
+                "cannot read {} ({e}){}",
+                lib_path.display(),
+                if o.skip_build { "; build it first or drop --skip-build" } else { "" }
+            )
+        })?;
         // A cdylib without `export_fmu!` builds fine but is no FMU.
         if !library.windows(b"fmi2DoStep\0".len()).any(|w| w == b"fmi2DoStep\0") {
-            return Err(format!("{} exports no fmi2DoStep: does package {} invoke dht_fmi::export_fmu!?", lib_path.display(), spec.package));
+            return Err(format!(
+                "{} exports no fmi2DoStep: does package {} invoke dht_fmi::export_fmu!?",
+                lib_path.display(),
+                spec.package
+            ));
         }
         let fmu_path = out_dir.join(format!("{}.fmu", spec.model_identifier));
         let has_fmi3 = library.windows(b"fmi3DoStep\0".len()).any(|w| w == b"fmi3DoStep\0");
-        write_fmu(&fmu_path, fmu_entries(spec, &platform, library.clone())).map_err(|e| format!("cannot write {}: {e}", fmu_path.display()))?;
+        write_fmu(&fmu_path, fmu_entries(spec, &platform, library.clone()))
+            .map_err(|e| format!("cannot write {}: {e}", fmu_path.display()))?;
         let size = std::fs::metadata(&fmu_path).map(|m| m.len()).unwrap_or(0);
         println!("{} ({} kB, {})", fmu_path.display(), size.div_ceil(1024), platform.folder);
         // the FMI 3.0 archive of the same library, when it exports the FMI 3.0 functions (dht_fmi::export_fmu3!)
@@ -189,14 +202,16 @@ fn package(o: &Options, root: &Path) -> Result<(), String> {
             let dir3 = out_dir.join(FMI3_SUBDIR);
             std::fs::create_dir_all(&dir3).map_err(|e| format!("cannot create {}: {e}", dir3.display()))?;
             let path3 = dir3.join(format!("{}.fmu", spec.model_identifier));
-            write_fmu(&path3, fmu_entries3(spec, &platform, library)).map_err(|e| format!("cannot write {}: {e}", path3.display()))?;
+            write_fmu(&path3, fmu_entries3(spec, &platform, library))
+                .map_err(|e| format!("cannot write {}: {e}", path3.display()))?;
             let size = std::fs::metadata(&path3).map(|m| m.len()).unwrap_or(0);
             println!("{} ({} kB, FMI 3.0, {})", path3.display(), size.div_ceil(1024), platform.fmi3_tuple());
         }
     }
     let preset_dir = out_dir.join(presets::DIST_SUBDIR);
     let preset_files = shipped_preset_files()?;
-    presets::write_files(&preset_dir, &preset_files).map_err(|e| format!("cannot write {}: {e}", preset_dir.display()))?;
+    presets::write_files(&preset_dir, &preset_files)
+        .map_err(|e| format!("cannot write {}: {e}", preset_dir.display()))?;
     for (name, _) in &preset_files {
         println!("{}", preset_dir.join(name).display());
     }
@@ -219,10 +234,17 @@ fn run() -> Result<ExitCode, String> {
             eprintln!("{p}");
         }
         if problems.is_empty() {
-            println!("modelDescription/: all {} committed copies (FMI 2.0 and modelDescription/fmi3/) match the code", 2 * selected_fmus(false).len());
+            println!(
+                "modelDescription/: all {} committed copies (FMI 2.0 and modelDescription/fmi3/) match the code",
+                2 * selected_fmus(false).len()
+            );
         }
         if preset_problems.is_empty() {
-            println!("{}/: all {} committed presets match the code", presets::COMMITTED_DIR, shipped_preset_files()?.len());
+            println!(
+                "{}/: all {} committed presets match the code",
+                presets::COMMITTED_DIR,
+                shipped_preset_files()?.len()
+            );
         }
         if problems.is_empty() && preset_problems.is_empty() {
             return Ok(ExitCode::SUCCESS);
@@ -235,12 +257,14 @@ fn run() -> Result<ExitCode, String> {
         return Ok(ExitCode::FAILURE);
     }
     if o.write_model_descriptions {
-        let mut changed = write_model_descriptions(&root).map_err(|e| format!("cannot write modelDescription/: {e}"))?;
+        let mut changed =
+            write_model_descriptions(&root).map_err(|e| format!("cannot write modelDescription/: {e}"))?;
         if changed.is_empty() {
             println!("modelDescription/ already up to date");
         }
         let dir = presets::committed_dir(&root);
-        let preset_changed = presets::write_files(&dir, &shipped_preset_files()?).map_err(|e| format!("cannot write {}: {e}", dir.display()))?;
+        let preset_changed = presets::write_files(&dir, &shipped_preset_files()?)
+            .map_err(|e| format!("cannot write {}: {e}", dir.display()))?;
         if preset_changed.is_empty() {
             println!("{}/ already up to date", presets::COMMITTED_DIR);
         }
@@ -274,7 +298,10 @@ mod tests {
 
     #[test]
     fn parses_options() {
-        let o = parse(&["--out-dir", "/tmp/x", "--skip-build", "--include-test-fmus", "--target=x86_64-pc-windows-gnu"]).unwrap().unwrap();
+        let o =
+            parse(&["--out-dir", "/tmp/x", "--skip-build", "--include-test-fmus", "--target=x86_64-pc-windows-gnu"])
+                .unwrap()
+                .unwrap();
         assert_eq!(o.out_dir.as_deref(), Some(std::path::Path::new("/tmp/x")));
         assert!(o.skip_build && o.include_test_fmus && !o.check);
         assert_eq!(o.target.as_deref(), Some("x86_64-pc-windows-gnu"));

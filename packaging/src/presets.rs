@@ -24,7 +24,8 @@ pub const GENERATION_TOOL: &str = concat!("dht packaging ", env!("CARGO_PKG_VERS
 
 /// The SSV document of one preset.
 pub fn preset_ssv(preset: &Preset) -> Result<String, String> {
-    dht_eval::ssv::document(preset.name, preset.description, GENERATION_TOOL, &preset.values).map_err(|e| format!("preset {}: {e}", preset.name))
+    dht_eval::ssv::document(preset.name, preset.description, GENERATION_TOOL, &preset.values)
+        .map_err(|e| format!("preset {}: {e}", preset.name))
 }
 
 /// (file name, SSV text) of every preset, in the order of `presets`.
@@ -63,8 +64,13 @@ pub fn shipped_preset_files() -> Result<Vec<(String, String)>, String> {
 
 /// The `.ssv` files in `dir` (empty when it does not exist).
 fn ssv_files_in(dir: &Path) -> Vec<String> {
-    let mut names: Vec<String> =
-        std::fs::read_dir(dir).into_iter().flatten().flatten().filter_map(|e| e.file_name().into_string().ok()).filter(|n| n.ends_with(".ssv")).collect();
+    let mut names: Vec<String> = std::fs::read_dir(dir)
+        .into_iter()
+        .flatten()
+        .flatten()
+        .filter_map(|e| e.file_name().into_string().ok())
+        .filter(|n| n.ends_with(".ssv"))
+        .collect();
     names.sort();
     names
 }
@@ -160,7 +166,12 @@ mod tests {
         assert!(preset_files(&[bad]).is_err());
         assert!(preset_files(&[preset(vec![]), preset(vec![])]).unwrap_err().contains("two presets"));
         let text = preset_ssv(&preset(vec![])).unwrap();
-        assert!(text.contains(&format!("description=\"a &lt;test&gt; &amp; &quot;quotes&quot;\" generationTool=\"{GENERATION_TOOL}\">")), "{text}");
+        assert!(
+            text.contains(&format!(
+                "description=\"a &lt;test&gt; &amp; &quot;quotes&quot;\" generationTool=\"{GENERATION_TOOL}\">"
+            )),
+            "{text}"
+        );
     }
 
     /// The files generated from the plant: one per preset, every value a

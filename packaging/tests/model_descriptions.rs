@@ -9,13 +9,18 @@ use packaging::{check_model_descriptions, committed_model_description, selected_
 fn committed_model_descriptions_match_the_code() {
     let root = workspace_root_from_manifest();
     let problems = check_model_descriptions(&root);
-    assert!(problems.is_empty(), "{}\nrun `cargo run --release -p packaging -- --write-model-descriptions` and commit modelDescription/", problems.join("\n"));
+    assert!(
+        problems.is_empty(),
+        "{}\nrun `cargo run --release -p packaging -- --write-model-descriptions` and commit modelDescription/",
+        problems.join("\n")
+    );
 }
 
 #[test]
 fn every_shipped_fmu_has_a_committed_copy_and_no_stray_copies_exist() {
     let root = workspace_root_from_manifest();
-    let expected: Vec<_> = selected_fmus(false).iter().map(|f| committed_model_description(&root, f.model_identifier)).collect();
+    let expected: Vec<_> =
+        selected_fmus(false).iter().map(|f| committed_model_description(&root, f.model_identifier)).collect();
     for path in &expected {
         assert!(path.is_file(), "{} is missing", path.display());
     }

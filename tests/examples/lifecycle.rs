@@ -25,14 +25,16 @@ fn cycle(l: &Loaded, k: usize) {
     inst.setup_experiment(0.0, Some(100.0)).unwrap();
     inst.enter_initialization_mode().unwrap();
     inst.exit_initialization_mode().unwrap();
-    let inputs: Vec<u32> = l.vars.iter().filter(|v| v.ty == Ty::Real && v.causality == Causality::Input).map(|v| v.vr).collect();
+    let inputs: Vec<u32> =
+        l.vars.iter().filter(|v| v.ty == Ty::Real && v.causality == Causality::Input).map(|v| v.vr).collect();
     let outs = l.outputs(Ty::Real);
     let mut y = vec![0.0; outs.len()];
     let mut t = 0.0;
     let h = 0.01;
     let mut step = |inst: &mut dht_host::Instance, n: usize, t: &mut f64| {
         for j in 0..n {
-            let u: Vec<f64> = inputs.iter().enumerate().map(|(i, _)| ((j + i) as f64 * 0.1).sin().abs() * 5.0).collect();
+            let u: Vec<f64> =
+                inputs.iter().enumerate().map(|(i, _)| ((j + i) as f64 * 0.1).sin().abs() * 5.0).collect();
             inst.set_real(&inputs, &u).unwrap();
             inst.do_step(*t, h).unwrap();
             *t += h;
@@ -57,7 +59,17 @@ fn cycle(l: &Loaded, k: usize) {
         let sink = dht_host::LogSink::new();
         let cb = sink.callbacks();
         let api = *l.fmu.api();
-        let c = unsafe { (api.fmi2Instantiate)(c"bad".as_ptr(), raw::FMI2_CO_SIMULATION, c"{wrong}".as_ptr(), std::ptr::null(), &cb, 0, 0) };
+        let c = unsafe {
+            (api.fmi2Instantiate)(
+                c"bad".as_ptr(),
+                raw::FMI2_CO_SIMULATION,
+                c"{wrong}".as_ptr(),
+                std::ptr::null(),
+                &cb,
+                0,
+                0,
+            )
+        };
         assert!(c.is_null() && !sink.take().is_empty());
     }
     inst.reset().unwrap();

@@ -71,8 +71,18 @@ fn plant_run(l: &Loaded, h: f64) -> Vec<Vec<f64>> {
 #[test]
 fn plant_results_agree_across_communication_steps() {
     let l = load(PLANT);
-    let reals: Vec<String> = l.vars.iter().filter(|v| v.ty == Ty::Real && v.causality == Causality::Output).map(|v| v.name.clone()).collect();
-    let ints: Vec<String> = l.vars.iter().filter(|v| v.ty == Ty::Integer && v.causality == Causality::Output).map(|v| v.name.clone()).collect();
+    let reals: Vec<String> = l
+        .vars
+        .iter()
+        .filter(|v| v.ty == Ty::Real && v.causality == Causality::Output)
+        .map(|v| v.name.clone())
+        .collect();
+    let ints: Vec<String> = l
+        .vars
+        .iter()
+        .filter(|v| v.ty == Ty::Integer && v.causality == Causality::Output)
+        .map(|v| v.name.clone())
+        .collect();
     let base = plant_run(&l, 0.02);
     for h in [0.005, 0.01] {
         let other = plant_run(&l, h);
@@ -91,17 +101,34 @@ fn plant_results_agree_across_communication_steps() {
                 if d > worst.0 {
                     worst = (d, name.clone(), k);
                 }
-                assert!(d <= 1e-9, "h = {h}: {name} at t = {:.2} s: {} vs {} (20 ms), relative deviation {d:e}", (k + 1) as f64 * 0.02, b[i], a[i]);
+                assert!(
+                    d <= 1e-9,
+                    "h = {h}: {name} at t = {:.2} s: {} vs {} (20 ms), relative deviation {d:e}",
+                    (k + 1) as f64 * 0.02,
+                    b[i],
+                    a[i]
+                );
             }
         }
         for (j, name) in ints.iter().enumerate() {
             let i = reals.len() + j;
             for (k, (a, b)) in base.iter().zip(&other).enumerate() {
                 // Integers were stored as bit patterns of u64.
-                assert_eq!(a[i].to_bits() as u32 as i32, b[i].to_bits() as u32 as i32, "h = {h}: {name} at t = {:.2} s", (k + 1) as f64 * 0.02);
+                assert_eq!(
+                    a[i].to_bits() as u32 as i32,
+                    b[i].to_bits() as u32 as i32,
+                    "h = {h}: {name} at t = {:.2} s",
+                    (k + 1) as f64 * 0.02
+                );
             }
         }
-        eprintln!("h = {} ms vs 20 ms: largest relative deviation {:e} ({} at t = {:.2} s)", h * 1e3, worst.0, worst.1, (worst.2 + 1) as f64 * 0.02);
+        eprintln!(
+            "h = {} ms vs 20 ms: largest relative deviation {:e} ({} at t = {:.2} s)",
+            h * 1e3,
+            worst.0,
+            worst.1,
+            (worst.2 + 1) as f64 * 0.02
+        );
     }
 }
 
@@ -116,7 +143,9 @@ struct Trace {
 }
 
 fn closed_loop_inputs(ctrl: &Loaded, t_end: f64) -> Trace {
-    let inputs = |ty| ctrl.vars.iter().filter(|v| v.ty == ty && v.causality == Causality::Input).map(|v| v.vr).collect::<Vec<_>>();
+    let inputs = |ty| {
+        ctrl.vars.iter().filter(|v| v.ty == ty && v.causality == Causality::Input).map(|v| v.vr).collect::<Vec<_>>()
+    };
     let (real_vrs, int_vrs) = (inputs(Ty::Real), inputs(Ty::Integer));
     assert!(inputs(Ty::Boolean).is_empty(), "{}: Boolean inputs are not recorded", ctrl.id);
     let mut cs = CoSim::new(&load(PLANT), ctrl, "trace");
@@ -165,7 +194,11 @@ impl Replay {
         self.inst.get_real(&self.outs.0, &mut r).unwrap();
         self.inst.get_integer(&self.outs.1, &mut i).unwrap();
         self.inst.get_boolean(&self.outs.2, &mut b).unwrap();
-        r.iter().map(|x| x.to_bits()).chain(i.iter().map(|&x| x as u32 as u64)).chain(b.iter().map(|&x| x as u64)).collect()
+        r.iter()
+            .map(|x| x.to_bits())
+            .chain(i.iter().map(|&x| x as u32 as u64))
+            .chain(b.iter().map(|&x| x as u64))
+            .collect()
     }
 }
 
@@ -206,7 +239,11 @@ fn replay_against_10ms(l: &Loaded, trace: &Trace, h_ms: usize) -> usize {
         if (j + 1) % per_block == 0 {
             let y = c.outputs();
             if y != blocks[block] {
-                panic!("{}: h = {h_ms} ms: outputs at t = {t} differ from the 10 ms run at {} s", l.id, (block + 1) as f64 * g_ms as f64 * 1e-3);
+                panic!(
+                    "{}: h = {h_ms} ms: outputs at t = {t} differ from the 10 ms run at {} s",
+                    l.id,
+                    (block + 1) as f64 * g_ms as f64 * 1e-3
+                );
             }
         }
     }
@@ -214,7 +251,12 @@ fn replay_against_10ms(l: &Loaded, trace: &Trace, h_ms: usize) -> usize {
         // the last step to the end: crosses no sample instant
         let rest = t_end - t;
         c.step(trace, (n / per_block).saturating_sub(1) * per_block_ref, t, rest);
-        assert_eq!(c.outputs(), *blocks.last().unwrap(), "{}: h = {h_ms} ms: the last step of {rest:e} s changed the outputs", l.id);
+        assert_eq!(
+            c.outputs(),
+            *blocks.last().unwrap(),
+            "{}: h = {h_ms} ms: the last step of {rest:e} s changed the outputs",
+            l.id
+        );
         eprintln!("{}: h = {h_ms} ms: t += h ended at {t:?}, last step {rest:e} s", l.id);
     }
     assert!(c.inst.log().is_empty(), "{:?}", c.inst.log());
@@ -311,7 +353,11 @@ fn controller_steps(id: &'static str) {
         let e = c.do_step(0.01, h).unwrap_err();
         assert_eq!(e.status, dht_host::Status::Error, "{id}: h = {h}");
         let last = c.log().pop().expect("a log line");
-        assert!(last.message.starts_with("fmi2DoStep: ") && last.message.contains("communicationStepSize"), "{id}: h = {h}: {}", last.message);
+        assert!(
+            last.message.starts_with("fmi2DoStep: ") && last.message.contains("communicationStepSize"),
+            "{id}: h = {h}: {}",
+            last.message
+        );
         assert_eq!(last.category, "logStatusError");
         // a refused argument: the instance continues
         c.do_step(0.01, 0.01).unwrap();

@@ -20,7 +20,12 @@ fn refuses_targets_outside_the_range(version: FmiVersion) {
             assert!(inst.set_real(&[vr], &[bad]).is_err(), "{id}: v_target = {bad} accepted");
             let log = inst.log();
             let last = log.last().expect("a message");
-            assert!(last.message.contains("'v_target'") && (last.message.contains("maximum") || last.message.contains("minimum")), "{id}: {}", last.message);
+            assert!(
+                last.message.contains("'v_target'")
+                    && (last.message.contains("maximum") || last.message.contains("minimum")),
+                "{id}: {}",
+                last.message
+            );
         }
         // usable afterwards: a drive up to 250 km/h steps
         let mut t = 0.0;

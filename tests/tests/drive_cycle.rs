@@ -131,7 +131,11 @@ fn bad_input_is_an_error_with_a_message() {
     inst.setup_experiment(0.0, None).unwrap();
     inst.enter_initialization_mode().unwrap();
     assert!(inst.exit_initialization_mode().is_err());
-    assert!(inst.log_contains("fmi2ExitInitializationMode: ") && inst.log_contains("missing.csv: file not found"), "{:?}", inst.log());
+    assert!(
+        inst.log_contains("fmi2ExitInitializationMode: ") && inst.log_contains("missing.csv: file not found"),
+        "{:?}",
+        inst.log()
+    );
     // an undrivable trace given by its path
     let dir = std::env::temp_dir().join(format!("dht-tests-cycle-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
@@ -156,7 +160,11 @@ fn bad_input_is_an_error_with_a_message() {
     // a null string, a String set after initialization, an unknown value reference, a step before initialization
     let mut inst = l.instantiate("calls");
     assert_eq!(set_string(&mut inst, file, None), 3);
-    assert!(inst.log_contains("fmi2SetString: value for 'cycle_file' (value reference 10): the string is a null pointer"), "{:?}", inst.log());
+    assert!(
+        inst.log_contains("fmi2SetString: value for 'cycle_file' (value reference 10): the string is a null pointer"),
+        "{:?}",
+        inst.log()
+    );
     assert!(inst.do_step(0.0, H).is_err());
     assert!(inst.log_contains("fmi2DoStep: illegal call sequence"), "{:?}", inst.log());
     assert!(inst.set_real(&[999], &[1.0]).is_err());
@@ -189,5 +197,10 @@ fn no_resource_location_is_an_error() {
         (api.fmi2FreeInstance)(c);
     }
     let log = sink.records();
-    assert!(log.iter().any(|r| r.status == Status::Error && r.message.starts_with("fmi2ExitInitializationMode: no resources folder")), "{log:?}");
+    assert!(
+        log.iter()
+            .any(|r| r.status == Status::Error
+                && r.message.starts_with("fmi2ExitInitializationMode: no resources folder")),
+        "{log:?}"
+    );
 }

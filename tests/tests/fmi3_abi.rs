@@ -40,7 +40,8 @@ type Instantiate = unsafe extern "C" fn(
     Option<LogCb>,
     Option<unsafe extern "C" fn()>,
 ) -> Inst;
-type InstantiateMe = unsafe extern "C" fn(*const c_char, *const c_char, *const c_char, bool, bool, *mut c_void, Option<LogCb>) -> Inst;
+type InstantiateMe =
+    unsafe extern "C" fn(*const c_char, *const c_char, *const c_char, bool, bool, *mut c_void, Option<LogCb>) -> Inst;
 type EnterInit = unsafe extern "C" fn(Inst, bool, f64, f64, bool, f64) -> Status;
 type Simple = unsafe extern "C" fn(Inst) -> Status;
 type GetF64 = unsafe extern "C" fn(Inst, *const Vr, usize, *mut f64, usize) -> Status;
@@ -151,7 +152,22 @@ impl<'a> I3<'a> {
         let res = CString::new(format!("{}/", res.display())).unwrap();
         let env = &*log as *const Log as *mut c_void;
         // SAFETY: valid strings, logger and environment that outlive the instance.
-        let c = unsafe { (api.instantiate)(name.as_ptr(), token.as_ptr(), res.as_ptr(), false, false, false, false, null(), 0, env, Some(logger), None) };
+        let c = unsafe {
+            (api.instantiate)(
+                name.as_ptr(),
+                token.as_ptr(),
+                res.as_ptr(),
+                false,
+                false,
+                false,
+                false,
+                null(),
+                0,
+                env,
+                Some(logger),
+                None,
+            )
+        };
         assert!(!c.is_null(), "fmi3InstantiateCoSimulation failed: {:?}", log.lock().unwrap());
         I3 { api, c, log }
     }
@@ -253,10 +269,25 @@ fn run3(i: &mut I3, l: &Loaded, k0: usize, n: usize) -> Vec<u64> {
             assert_eq!((i.api.set_i32)(i.c, iv32.as_ptr(), iv32.len(), ix32.as_ptr(), ix32.len()), OK, "{:?}", i.log());
             assert_eq!((i.api.set_i64)(i.c, iv64.as_ptr(), iv64.len(), ix64.as_ptr(), ix64.len()), OK, "{:?}", i.log());
             assert_eq!((i.api.set_bool)(i.c, bv.as_ptr(), bv.len(), bx.as_ptr(), bx.len()), OK, "{:?}", i.log());
-            assert_eq!((i.api.do_step)(i.c, t, 0.01, true, &mut ev, &mut term, &mut early, &mut last), OK, "{:?}", i.log());
+            assert_eq!(
+                (i.api.do_step)(i.c, t, 0.01, true, &mut ev, &mut term, &mut early, &mut last),
+                OK,
+                "{:?}",
+                i.log()
+            );
             assert_eq!((i.api.get_f64)(i.c, ro.as_ptr(), ro.len(), r.as_mut_ptr(), r.len()), OK);
-            assert_eq!((i.api.get_i32)(i.c, ov32.as_ptr(), ov32.len(), o32.as_mut_ptr(), o32.len()), OK, "{:?}", i.log());
-            assert_eq!((i.api.get_i64)(i.c, ov64.as_ptr(), ov64.len(), o64.as_mut_ptr(), o64.len()), OK, "{:?}", i.log());
+            assert_eq!(
+                (i.api.get_i32)(i.c, ov32.as_ptr(), ov32.len(), o32.as_mut_ptr(), o32.len()),
+                OK,
+                "{:?}",
+                i.log()
+            );
+            assert_eq!(
+                (i.api.get_i64)(i.c, ov64.as_ptr(), ov64.len(), o64.as_mut_ptr(), o64.len()),
+                OK,
+                "{:?}",
+                i.log()
+            );
             assert_eq!((i.api.get_bool)(i.c, bo.as_ptr(), bo.len(), b.as_mut_ptr(), b.len()), OK);
         }
         for (&p, &x) in op32.iter().zip(&o32) {
@@ -383,15 +414,61 @@ fn bad_calls_are_fmi3_error_with_a_message() {
     let env = &*log as *const Log as *mut c_void;
     // SAFETY: valid or deliberately wrong arguments of the declared types; no instance is made.
     unsafe {
-        assert!((api.instantiate)(c"x".as_ptr(), c"{wrong}".as_ptr(), null(), false, false, false, false, null(), 0, env, None, None).is_null());
+        assert!((api.instantiate)(
+            c"x".as_ptr(),
+            c"{wrong}".as_ptr(),
+            null(),
+            false,
+            false,
+            false,
+            false,
+            null(),
+            0,
+            env,
+            None,
+            None
+        )
+        .is_null());
         let token = CString::new(l.guid.as_str()).unwrap();
-        assert!((api.instantiate)(c"x".as_ptr(), c"{wrong}".as_ptr(), null(), false, false, false, false, null(), 0, env, Some(logger), None).is_null());
-        assert!((api.instantiate)(c"x".as_ptr(), token.as_ptr(), null(), false, false, true, false, null(), 0, env, Some(logger), None).is_null());
+        assert!((api.instantiate)(
+            c"x".as_ptr(),
+            c"{wrong}".as_ptr(),
+            null(),
+            false,
+            false,
+            false,
+            false,
+            null(),
+            0,
+            env,
+            Some(logger),
+            None
+        )
+        .is_null());
+        assert!((api.instantiate)(
+            c"x".as_ptr(),
+            token.as_ptr(),
+            null(),
+            false,
+            false,
+            true,
+            false,
+            null(),
+            0,
+            env,
+            Some(logger),
+            None
+        )
+        .is_null());
         assert!((api.instantiate_me)(c"x".as_ptr(), token.as_ptr(), null(), false, false, env, Some(logger)).is_null());
         assert_eq!((api.do_step)(null_mut(), 0.0, 0.01, true, null_mut(), null_mut(), null_mut(), null_mut()), ERROR);
     }
     let msgs = log.lock().unwrap().clone();
-    for text in ["fmi3InstantiateCoSimulation: instantiationToken '{wrong}' does not match", "eventModeUsed is true", "fmi3InstantiateModelExchange: "] {
+    for text in [
+        "fmi3InstantiateCoSimulation: instantiationToken '{wrong}' does not match",
+        "eventModeUsed is true",
+        "fmi3InstantiateModelExchange: ",
+    ] {
         assert!(msgs.iter().any(|m| m.contains(text)), "{text:?} not in {msgs:?}");
     }
 
@@ -436,7 +513,13 @@ fn enumerations_are_int64_and_int32_is_refused_for_them() {
     assert_eq!(mode.base_type, dht_host::BaseType::Enumeration);
     let sync_cmd = var3("sync_cmd");
     assert_eq!(sync_cmd.base_type, dht_host::BaseType::Enumeration);
-    let alive = l3.fmu.variables().iter().find(|v| v.base_type == dht_host::BaseType::Integer).expect("an Int32 variable").clone();
+    let alive = l3
+        .fmu
+        .variables()
+        .iter()
+        .find(|v| v.base_type == dht_host::BaseType::Integer)
+        .expect("an Int32 variable")
+        .clone();
     let mut i = I3::new(&api, &l, "enum");
     i.init();
     let mut two = dht_host::Fmu::load(dht_host::packaged_fmu(COORDINATED)).unwrap().instantiate("enum-fmi2").unwrap();
@@ -448,12 +531,22 @@ fn enumerations_are_int64_and_int32_is_refused_for_them() {
         assert_eq!(x64[0], i64::from(two.integer(mode.vr).unwrap()));
         assert_eq!((api.get_i32)(i.c, &mode.vr, 1, x32.as_mut_ptr(), 1), ERROR);
         assert!(
-            i.logged(&format!("fmi3GetInt32: value reference {} is the Enumeration variable 'mode', not an Int32 (use fmi3GetInt64", mode.vr)),
+            i.logged(&format!(
+                "fmi3GetInt32: value reference {} is the Enumeration variable 'mode', not an Int32 (use fmi3GetInt64",
+                mode.vr
+            )),
             "{:?}",
             i.log()
         );
         assert_eq!((api.get_i64)(i.c, &alive.vr, 1, x64.as_mut_ptr(), 1), ERROR);
-        assert!(i.logged(&format!("fmi3GetInt64: value reference {} is the Int32 variable '{}', not an Enumeration", alive.vr, alive.name)), "{:?}", i.log());
+        assert!(
+            i.logged(&format!(
+                "fmi3GetInt64: value reference {} is the Int32 variable '{}', not an Enumeration",
+                alive.vr, alive.name
+            )),
+            "{:?}",
+            i.log()
+        );
         assert_eq!((api.get_i64)(i.c, &999, 1, x64.as_mut_ptr(), 1), ERROR);
         assert!(i.logged("fmi3GetInt64: unknown value reference 999"), "{:?}", i.log());
         assert_eq!((api.set_i64)(i.c, &mode.vr, 1, &(1i64 << 40), 1), ERROR);
@@ -488,7 +581,13 @@ fn the_independent_variable_time_is_readable_and_not_settable() {
         assert_eq!((api.get_f64)(i.c, [v_target, 0, v_target].as_ptr(), 3, y.as_mut_ptr(), 3), OK, "{:?}", i.log());
         assert_eq!((y[1], y[0].to_bits()), (1.5, y[2].to_bits()));
         assert_eq!((api.set_f64)(i.c, [0u32].as_ptr(), 1, [7.0].as_ptr(), 1), ERROR);
-        assert!(i.logged("fmi3SetFloat64: variable 'time' (value reference 0) is the independent variable and cannot be set"), "{:?}", i.log());
+        assert!(
+            i.logged(
+                "fmi3SetFloat64: variable 'time' (value reference 0) is the independent variable and cannot be set"
+            ),
+            "{:?}",
+            i.log()
+        );
         assert_eq!((api.get_f64)(i.c, [0u32].as_ptr(), 1, y.as_mut_ptr(), 1), OK);
         assert_eq!(y[0], 1.5);
     }

@@ -255,11 +255,26 @@ fn fmi2_only_call_sequences_are_refused_naming_function_and_state() {
     let (api, c) = (*inst.api(), inst.component());
     unsafe {
         let mut st = 0;
-        assert_refused(&inst, (api.fmi2GetStatus)(c, raw::FMI2_DO_STEP_STATUS, &mut st), "fmi2GetStatus", "in state Instantiated");
+        assert_refused(
+            &inst,
+            (api.fmi2GetStatus)(c, raw::FMI2_DO_STEP_STATUS, &mut st),
+            "fmi2GetStatus",
+            "in state Instantiated",
+        );
         assert_eq!((api.fmi2EnterInitializationMode)(c), OK);
-        assert_refused(&inst, (api.fmi2SetupExperiment)(c, 0, 0.0, 0.0, 0, 0.0), "fmi2SetupExperiment", "in state InitializationMode");
+        assert_refused(
+            &inst,
+            (api.fmi2SetupExperiment)(c, 0, 0.0, 0.0, 0, 0.0),
+            "fmi2SetupExperiment",
+            "in state InitializationMode",
+        );
         assert_eq!((api.fmi2ExitInitializationMode)(c), OK);
-        assert_refused(&inst, (api.fmi2SetupExperiment)(c, 0, 0.0, 0.0, 0, 0.0), "fmi2SetupExperiment", "in state StepComplete");
+        assert_refused(
+            &inst,
+            (api.fmi2SetupExperiment)(c, 0, 0.0, 0.0, 0, 0.0),
+            "fmi2SetupExperiment",
+            "in state StepComplete",
+        );
     }
 }
 
@@ -333,8 +348,18 @@ fn null_arguments_are_refused_with_a_message() {
     let mut r = [0.0; 2];
     let mut i = [0; 2];
     unsafe {
-        assert_refused(&inst, (api.fmi2GetReal)(c, null(), 2, r.as_mut_ptr()), "fmi2GetReal", "argument 'vr' is a null pointer");
-        assert_refused(&inst, (api.fmi2GetReal)(c, v.as_ptr(), 2, null_mut()), "fmi2GetReal", "argument 'value' is a null pointer");
+        assert_refused(
+            &inst,
+            (api.fmi2GetReal)(c, null(), 2, r.as_mut_ptr()),
+            "fmi2GetReal",
+            "argument 'vr' is a null pointer",
+        );
+        assert_refused(
+            &inst,
+            (api.fmi2GetReal)(c, v.as_ptr(), 2, null_mut()),
+            "fmi2GetReal",
+            "argument 'value' is a null pointer",
+        );
         assert_refused(&inst, (api.fmi2SetReal)(c, null(), 2, r.as_ptr()), "fmi2SetReal", "argument 'vr'");
         assert_refused(&inst, (api.fmi2SetReal)(c, v.as_ptr(), 2, null()), "fmi2SetReal", "argument 'value'");
         assert_refused(&inst, (api.fmi2GetInteger)(c, null(), 1, i.as_mut_ptr()), "fmi2GetInteger", "argument 'vr'");
@@ -347,9 +372,19 @@ fn null_arguments_are_refused_with_a_message() {
         assert_eq!((api.fmi2SetReal)(c, null(), 0, null()), OK);
         assert_eq!((api.fmi2GetString)(c, null(), 0, null_mut()), OK);
         assert_eq!((api.fmi2SetString)(c, null(), 0, null()), OK);
-        assert_refused(&inst, (api.fmi2SetDebugLogging)(c, 1, 2, null()), "fmi2SetDebugLogging", "argument 'categories'");
+        assert_refused(
+            &inst,
+            (api.fmi2SetDebugLogging)(c, 1, 2, null()),
+            "fmi2SetDebugLogging",
+            "argument 'categories'",
+        );
         let cats = [null::<c_char>()];
-        assert_refused(&inst, (api.fmi2SetDebugLogging)(c, 1, 1, cats.as_ptr()), "fmi2SetDebugLogging", "categories[0] is a null pointer");
+        assert_refused(
+            &inst,
+            (api.fmi2SetDebugLogging)(c, 1, 1, cats.as_ptr()),
+            "fmi2SetDebugLogging",
+            "categories[0] is a null pointer",
+        );
         assert_refused(&inst, (api.fmi2GetFMUstate)(c, null_mut()), "fmi2GetFMUstate", "argument 'FMUstate'");
         assert_refused(&inst, (api.fmi2SetFMUstate)(c, null_mut()), "fmi2SetFMUstate", "argument 'FMUstate'");
         assert_refused(&inst, (api.fmi2FreeFMUstate)(c, null_mut()), "fmi2FreeFMUstate", "argument 'FMUstate'");
@@ -357,19 +392,50 @@ fn null_arguments_are_refused_with_a_message() {
         assert_eq!((api.fmi2FreeFMUstate)(c, &mut none), OK, "freeing a null state is a no-op");
         let mut st: raw::fmi2FMUstate = null_mut();
         assert_eq!((api.fmi2GetFMUstate)(c, &mut st), OK);
-        assert_refused(&inst, (api.fmi2SerializedFMUstateSize)(c, st, null_mut()), "fmi2SerializedFMUstateSize", "argument 'size'");
-        assert_refused(&inst, (api.fmi2SerializeFMUstate)(c, st, null_mut(), 10), "fmi2SerializeFMUstate", "argument 'serializedState'");
-        assert_refused(&inst, (api.fmi2DeSerializeFMUstate)(c, null(), 10, &mut none), "fmi2DeSerializeFMUstate", "argument 'serializedState'");
+        assert_refused(
+            &inst,
+            (api.fmi2SerializedFMUstateSize)(c, st, null_mut()),
+            "fmi2SerializedFMUstateSize",
+            "argument 'size'",
+        );
+        assert_refused(
+            &inst,
+            (api.fmi2SerializeFMUstate)(c, st, null_mut(), 10),
+            "fmi2SerializeFMUstate",
+            "argument 'serializedState'",
+        );
+        assert_refused(
+            &inst,
+            (api.fmi2DeSerializeFMUstate)(c, null(), 10, &mut none),
+            "fmi2DeSerializeFMUstate",
+            "argument 'serializedState'",
+        );
         let b = [b' ' as c_char; 4];
-        assert_refused(&inst, (api.fmi2DeSerializeFMUstate)(c, b.as_ptr(), 4, null_mut()), "fmi2DeSerializeFMUstate", "argument 'FMUstate'");
-        assert_refused(&inst, (api.fmi2GetRealStatus)(c, raw::FMI2_LAST_SUCCESSFUL_TIME, null_mut()), "fmi2GetRealStatus", "argument 'value'");
+        assert_refused(
+            &inst,
+            (api.fmi2DeSerializeFMUstate)(c, b.as_ptr(), 4, null_mut()),
+            "fmi2DeSerializeFMUstate",
+            "argument 'FMUstate'",
+        );
+        assert_refused(
+            &inst,
+            (api.fmi2GetRealStatus)(c, raw::FMI2_LAST_SUCCESSFUL_TIME, null_mut()),
+            "fmi2GetRealStatus",
+            "argument 'value'",
+        );
         assert_eq!((api.fmi2FreeFMUstate)(c, &mut st), OK);
         assert!(st.is_null(), "fmi2FreeFMUstate clears the pointer");
     }
     inst.do_step(0.0, 0.1).unwrap();
 }
 
-fn raw_instantiate(sink: &LogSink, name: *const c_char, fmu_type: i32, guid: *const c_char, callbacks: *const CallbackFunctions) -> raw::fmi2Component {
+fn raw_instantiate(
+    sink: &LogSink,
+    name: *const c_char,
+    fmu_type: i32,
+    guid: *const c_char,
+    callbacks: *const CallbackFunctions,
+) -> raw::fmi2Component {
     let fmu = fmu();
     let _ = sink;
     unsafe { (fmu.api().fmi2Instantiate)(name, fmu_type, guid, null(), callbacks, 0, 0) }
@@ -427,7 +493,11 @@ fn unknown_and_mistyped_vrs(version: FmiVersion) {
     let (mut r, mut i, mut b) = ([0.0], [0], [false]);
     assert_err(inst.get_real(&[99], &mut r), &inst, "unknown value reference 99");
     assert_err(inst.set_real(&[1_000_000], &r), &inst, "unknown value reference 1000000");
-    assert_err(inst.get_real(&[vr::I_OUT], &mut r), &inst, "value reference 24 is the Integer variable 'i_out', not a Real");
+    assert_err(
+        inst.get_real(&[vr::I_OUT], &mut r),
+        &inst,
+        "value reference 24 is the Integer variable 'i_out', not a Real",
+    );
     assert_err(inst.get_integer(&[vr::Y1], &mut i), &inst, "the Real variable 'y1', not a Integer");
     assert_err(inst.get_boolean(&[vr::I_OUT], &mut b), &inst, "'i_out', not a Boolean");
     assert_err(inst.set_real(&[vr::I_IN], &[1.0]), &inst, "Integer variable 'i_in'");
@@ -438,7 +508,12 @@ fn unknown_and_mistyped_vrs(version: FmiVersion) {
         let mut s: *const c_char = null();
         unsafe {
             assert_refused(&inst, (api.fmi2GetString)(c, &vr::U1, 1, &mut s), "fmi2GetString", "'u1', not a String");
-            assert_refused(&inst, (api.fmi2GetString)(c, &77, 1, &mut s), "fmi2GetString", "unknown value reference 77");
+            assert_refused(
+                &inst,
+                (api.fmi2GetString)(c, &77, 1, &mut s),
+                "fmi2GetString",
+                "unknown value reference 77",
+            );
             assert_refused(&inst, (api.fmi2SetString)(c, &77, 1, &s), "fmi2SetString", "unknown value reference 77");
         }
     }
@@ -452,12 +527,20 @@ fn setting_rules(version: FmiVersion) {
     inst.enter_initialization_mode().unwrap();
     inst.set_real(&[vr::K], &[4.0]).unwrap();
     inst.exit_initialization_mode().unwrap();
-    assert_err(inst.set_real(&[vr::K], &[5.0]), &inst, "variable 'k' (value reference 1) is a fixed parameter and cannot be set in state StepComplete");
+    assert_err(
+        inst.set_real(&[vr::K], &[5.0]),
+        &inst,
+        "variable 'k' (value reference 1) is a fixed parameter and cannot be set in state StepComplete",
+    );
     assert_err(inst.set_real(&[vr::Y1], &[5.0]), &inst, "variable 'y1' (value reference 20) is an output");
     assert_err(inst.set_real(&[vr::U_SUM], &[5.0]), &inst, "variable 'u_sum' (value reference 30) is a local variable");
     assert_err(inst.set_integer(&[vr::I_OUT], &[5]), &inst, "'i_out' (value reference 24) is an output");
     assert_err(inst.set_boolean(&[vr::B_OUT], &[true]), &inst, "'b_out' (value reference 25) is an output");
-    assert_err(inst.set_integer(&[vr::DEBUG_PANIC_AT_STEP], &[1]), &inst, "'debug_panic_at_step' (value reference 2) is a fixed parameter");
+    assert_err(
+        inst.set_integer(&[vr::DEBUG_PANIC_AT_STEP], &[1]),
+        &inst,
+        "'debug_panic_at_step' (value reference 2) is a fixed parameter",
+    );
     inst.set_real(&[vr::U1], &[2.0]).unwrap();
     inst.do_step(0.0, 0.1).unwrap();
     assert_eq!(inst.real(vr::K).unwrap(), 4.0);
@@ -466,9 +549,17 @@ fn setting_rules(version: FmiVersion) {
 
 fn bounds_and_non_finite(version: FmiVersion) {
     let mut inst = instance_as("bounds", version);
-    assert_err(inst.set_real(&[vr::K], &[10.5]), &inst, "value 10.5 for 'k' (value reference 1) is above its maximum 10");
+    assert_err(
+        inst.set_real(&[vr::K], &[10.5]),
+        &inst,
+        "value 10.5 for 'k' (value reference 1) is above its maximum 10",
+    );
     assert_err(inst.set_real(&[vr::K], &[-11.0]), &inst, "is below its minimum -10");
-    assert_err(inst.set_integer(&[vr::I_IN], &[1001]), &inst, "value 1001 for 'i_in' (value reference 13) is above its maximum 1000");
+    assert_err(
+        inst.set_integer(&[vr::I_IN], &[1001]),
+        &inst,
+        "value 1001 for 'i_in' (value reference 13) is above its maximum 1000",
+    );
     assert_err(inst.set_integer(&[vr::DEBUG_FAIL_AT_STEP], &[-1]), &inst, "below its minimum 0");
     assert_err(inst.set_real(&[vr::U1], &[f64::NAN]), &inst, "value NaN for 'u1' (value reference 10) is not finite");
     assert_err(inst.set_real(&[vr::U2], &[f64::INFINITY]), &inst, "value inf for 'u2'");
@@ -491,7 +582,11 @@ fn step_checks(version: FmiVersion) {
     }
     assert_err(inst.do_step(f64::NAN, 0.1), &inst, "currentCommunicationPoint NaN is not finite");
     inst.do_step(0.0, 0.1).unwrap();
-    assert_err(inst.do_step(0.2, 0.1), &inst, "currentCommunicationPoint 0.2 differs from the end of the last step 0.1");
+    assert_err(
+        inst.do_step(0.2, 0.1),
+        &inst,
+        "currentCommunicationPoint 0.2 differs from the end of the last step 0.1",
+    );
     assert_err(inst.do_step(0.0, 0.1), &inst, "currentCommunicationPoint 0 differs from the end of the last step 0.1");
     // Within the relative tolerance.
     inst.do_step(0.1 + 1e-13, 0.1).unwrap();
@@ -587,7 +682,10 @@ fn logger_gets_the_exact_environment_and_a_copied_name() {
         assert_eq!(r.env, inst.environment() as usize, "componentEnvironment of {r:?}");
         assert_eq!(r.instance_name, name);
     }
-    assert!(log.iter().any(|r| r.message == "fmi2SetDebugLogging: unknown log category 'no-such-category 5%'"), "{log:?}");
+    assert!(
+        log.iter().any(|r| r.message == "fmi2SetDebugLogging: unknown log category 'no-such-category 5%'"),
+        "{log:?}"
+    );
     assert!(log.iter().any(|r| r.category == "logEvents" && r.message.contains("b_in changed to true")), "{log:?}");
     assert!(dht_host::stray_log_records().is_empty());
 }
@@ -726,8 +824,14 @@ fn corrupt_blobs(version: FmiVersion) {
         (bytes[..bytes.len() / 2].to_vec(), "truncated or corrupt"),
         (b"\x00\x01garbage".to_vec(), "truncated or corrupt"),
         (Vec::new(), "truncated or corrupt"),
-        (text.replace(GUID, "{11111111-2222-3333-4444-555555555555}").into_bytes(), "state belongs to model 'DhtPassthrough' (GUID {11111111"),
-        (text.replace("\"model_identifier\":\"DhtPassthrough\"", "\"model_identifier\":\"DhtPlant\"").into_bytes(), "state belongs to model 'DhtPlant'"),
+        (
+            text.replace(GUID, "{11111111-2222-3333-4444-555555555555}").into_bytes(),
+            "state belongs to model 'DhtPassthrough' (GUID {11111111",
+        ),
+        (
+            text.replace("\"model_identifier\":\"DhtPassthrough\"", "\"model_identifier\":\"DhtPlant\"").into_bytes(),
+            "state belongs to model 'DhtPlant'",
+        ),
         (text.replace("\"version\":1", "\"version\":2").into_bytes(), "version 2 is not"),
         (text.replace("\"n_steps\":5", "\"n_steps\":\"five\"").into_bytes(), "corrupt serialized FMU state"),
     ];
@@ -744,7 +848,12 @@ fn foreign_fmu_state_pointer_is_refused() {
     let mut junk = [0u64; 16];
     let (api, c) = (*inst.api(), inst.component());
     unsafe {
-        assert_refused(&inst, (api.fmi2SetFMUstate)(c, junk.as_mut_ptr().cast()), "fmi2SetFMUstate", "FMUstate is not a live FMU state of this FMU");
+        assert_refused(
+            &inst,
+            (api.fmi2SetFMUstate)(c, junk.as_mut_ptr().cast()),
+            "fmi2SetFMUstate",
+            "FMUstate is not a live FMU state of this FMU",
+        );
         let mut p: raw::fmi2FMUstate = junk.as_mut_ptr().cast();
         assert_refused(&inst, (api.fmi2FreeFMUstate)(c, &mut p), "fmi2FreeFMUstate", "not a live FMU state");
     }
@@ -765,7 +874,12 @@ fn unsupported_functions_log_why_and_return_error() {
             "fmi2GetDirectionalDerivative",
             "not supported",
         );
-        assert_refused(&inst, (api.fmi2SetRealInputDerivatives)(c, v.as_ptr(), 1, order.as_ptr(), r.as_ptr()), "fmi2SetRealInputDerivatives", "not supported");
+        assert_refused(
+            &inst,
+            (api.fmi2SetRealInputDerivatives)(c, v.as_ptr(), 1, order.as_ptr(), r.as_ptr()),
+            "fmi2SetRealInputDerivatives",
+            "not supported",
+        );
         assert_refused(
             &inst,
             (api.fmi2GetRealOutputDerivatives)(c, v.as_ptr(), 1, order.as_ptr(), r.as_mut_ptr()),
@@ -801,7 +915,12 @@ fn status_queries() {
             "status kind 0 (fmi2DoStepStatus) is not defined",
         );
         let mut r = 0.0;
-        assert_refused(&inst, (api.fmi2GetRealStatus)(c, 42, &mut r), "fmi2GetRealStatus", "status kind 42 (an invalid fmi2StatusKind)");
+        assert_refused(
+            &inst,
+            (api.fmi2GetRealStatus)(c, 42, &mut r),
+            "fmi2GetRealStatus",
+            "status kind 42 (an invalid fmi2StatusKind)",
+        );
         assert_refused(&inst, (api.fmi2GetStatus)(c, raw::FMI2_TERMINATED, &mut st), "fmi2GetStatus", "fmi2Terminated");
     }
     inst.terminate().unwrap();

@@ -41,7 +41,8 @@ fn instances_in_threads(version: FmiVersion) {
             let (plant, ctrls) = (Arc::clone(&plant), ctrls.clone());
             let (reference, open_ref, barrier) = (Arc::clone(&reference), Arc::clone(&open_ref), Arc::clone(&barrier));
             std::thread::spawn(move || {
-                let mut sims: Vec<CoSim> = ctrls.iter().map(|c| CoSim::new(&plant, c, &format!("t{n}-{}", c.id))).collect();
+                let mut sims: Vec<CoSim> =
+                    ctrls.iter().map(|c| CoSim::new(&plant, c, &format!("t{n}-{}", c.id))).collect();
                 let mut open = OpenLoopPlant::new(&plant, &format!("t{n}-open"));
                 barrier.wait();
                 for k in 0..STEPS {
@@ -50,7 +51,11 @@ fn instances_in_threads(version: FmiVersion) {
                         let i = (j + n) % sims.len();
                         sims[i].step();
                         let h = hash(&sims[i].record());
-                        assert_eq!(h, reference[i][k], "thread {n}, {}: step {k} differs from the lone run", ctrls[i].id);
+                        assert_eq!(
+                            h, reference[i][k],
+                            "thread {n}, {}: step {k} differs from the lone run",
+                            ctrls[i].id
+                        );
                     }
                     if k < open_ref.len() {
                         open.step(k as f64 * 0.01, 0.01);
@@ -60,7 +65,10 @@ fn instances_in_threads(version: FmiVersion) {
                 for s in &sims {
                     for inst in [&s.plant, &s.ctrl] {
                         let env = inst.environment() as usize;
-                        assert!(inst.log().iter().all(|r| r.instance_name.starts_with(&format!("t{n}-")) && r.env == env));
+                        assert!(inst
+                            .log()
+                            .iter()
+                            .all(|r| r.instance_name.starts_with(&format!("t{n}-")) && r.env == env));
                     }
                 }
             })

@@ -96,7 +96,12 @@ fn outputs_independent_of_inputs(id: &'static str, version: FmiVersion) {
     for u in &ms.outputs {
         let v = &vars[u.index - 1];
         assert_eq!(v.causality, "output", "{id}: Outputs lists {} ({})", v.name, v.causality);
-        assert_eq!(u.dependencies.as_deref(), Some(&[][..]), "{id}: output {} must be declared dependencies=\"\"", v.name);
+        assert_eq!(
+            u.dependencies.as_deref(),
+            Some(&[][..]),
+            "{id}: output {} must be declared dependencies=\"\"",
+            v.name
+        );
     }
     let inputs: Vec<&ScalarVariable> = vars.iter().filter(|v| v.causality == "input").collect();
     assert!(!inputs.is_empty(), "{id}: no inputs");
@@ -135,7 +140,10 @@ fn outputs_independent_of_inputs(id: &'static str, version: FmiVersion) {
     // command bus delays them by t_cmd_delay).
     steps(&mut inst, t, 10);
     let after = read(&mut inst, vars, &ms.outputs);
-    assert_ne!(after, unperturbed, "{id}: the perturbed inputs changed no output even after a doStep (the probe is vacuous)");
+    assert_ne!(
+        after, unperturbed,
+        "{id}: the perturbed inputs changed no output even after a doStep (the probe is vacuous)"
+    );
     eprintln!("{id}: {} outputs unchanged by setting each of {} inputs", ms.outputs.len(), inputs.len());
 }
 
@@ -147,7 +155,11 @@ fn initial_unknowns_list_their_knowns(id: &'static str, version: FmiVersion) {
     let deps: Vec<&[usize]> = ms
         .initial_unknowns
         .iter()
-        .map(|u| u.dependencies.as_deref().unwrap_or_else(|| panic!("{id}: initial unknown {} has no dependencies attribute", vars[u.index - 1].name)))
+        .map(|u| {
+            u.dependencies.as_deref().unwrap_or_else(|| {
+                panic!("{id}: initial unknown {} has no dependencies attribute", vars[u.index - 1].name)
+            })
+        })
         .collect();
     for d in &deps {
         for &k in d.iter() {
@@ -186,7 +198,10 @@ fn initial_unknowns_list_their_knowns(id: &'static str, version: FmiVersion) {
         }
     }
     assert!(probed > 0, "{id}: nothing probed");
-    eprintln!("{id}: {probed} knowns probed at initialization, {} values refused by the model: {refused:?}", refused.len());
+    eprintln!(
+        "{id}: {probed} knowns probed at initialization, {} values refused by the model: {refused:?}",
+        refused.len()
+    );
 }
 
 crate::abi_tests! {

@@ -227,7 +227,12 @@ fn loaded_synchronizer_stays_in_gear() {
     p.set_integer(&[fmu.vr("sync_cmd")], &[0]).unwrap();
     while clock.t < 2.5 {
         let t = clock.step(&mut p);
-        assert_eq!(int(&fmu, &mut p, "sync_state"), 1, "left gear under {:.1} N.m at {t:.3} s", real(&fmu, &mut p, "T_sync"));
+        assert_eq!(
+            int(&fmu, &mut p, "sync_state"),
+            1,
+            "left gear under {:.1} N.m at {t:.3} s",
+            real(&fmu, &mut p, "T_sync")
+        );
     }
     assert!(p.log_contains("held in gear 1"), "{:?}", p.log());
     set_real(&fmu, &mut p, "T_isg_req", 0.0);
@@ -264,14 +269,21 @@ fn drag_start(fmu: &Arc<Fmu>, name: &str, fault: Option<&str>) -> (i32, f64, f64
 fn tcu_infers_the_clutch_state() {
     let fmu = fmu();
     let record = |name: &str, inferred: bool| {
-        let mut p = rolling(&fmu, name, 40.0 / 3.6, |p| p.set_boolean(&[fmu.vr("clutch_state_inferred")], &[inferred]).unwrap());
+        let mut p = rolling(&fmu, name, 40.0 / 3.6, |p| {
+            p.set_boolean(&[fmu.vr("clutch_state_inferred")], &[inferred]).unwrap()
+        });
         p.set_boolean(&[fmu.vr("ign_enable")], &[true]).unwrap();
         set_real(&fmu, &mut p, "p_clutch_cmd", 0.3e6);
         let params = ["dn_clutch_lock", "t_clutch_lock_debounce", "p_clutch_kiss"].map(|n| real(&fmu, &mut p, n));
         let mut rows = Vec::new();
         Clock::new(0.01).until(&mut p, 1.5, |p, _| {
             let dn = (real(&fmu, p, "w_eng_meas") - real(&fmu, p, "w_in_meas")).abs() / RPM;
-            rows.push((int(&fmu, p, "clutch_state"), int(&fmu, p, "clutch_state_meas"), dn, real(&fmu, p, "p_clutch_meas")));
+            rows.push((
+                int(&fmu, p, "clutch_state"),
+                int(&fmu, p, "clutch_state_meas"),
+                dn,
+                real(&fmu, p, "p_clutch_meas"),
+            ));
         });
         (params, rows)
     };
@@ -339,8 +351,27 @@ fn fault_sync_blocked() {
 /// Every output of the HCU's frames: the `*_meas` signals and the alive
 /// counters.
 fn frame_outputs(fmu: &Fmu) -> (Vec<u32>, Vec<u32>) {
-    let reals = ["v_veh_meas", "a_veh_meas", "w_eng_meas", "w_in_meas", "w_out_meas", "p_clutch_meas", "T_eng_meas", "T_isg_meas", "T_tm_meas"];
-    let ints = ["clutch_state_meas", "sync_state_meas", "engine_state_meas", "alive_ecu", "alive_mcu_isg", "alive_mcu_tm", "alive_tcu", "alive_esc"];
+    let reals = [
+        "v_veh_meas",
+        "a_veh_meas",
+        "w_eng_meas",
+        "w_in_meas",
+        "w_out_meas",
+        "p_clutch_meas",
+        "T_eng_meas",
+        "T_isg_meas",
+        "T_tm_meas",
+    ];
+    let ints = [
+        "clutch_state_meas",
+        "sync_state_meas",
+        "engine_state_meas",
+        "alive_ecu",
+        "alive_mcu_isg",
+        "alive_mcu_tm",
+        "alive_tcu",
+        "alive_esc",
+    ];
     (reals.iter().map(|n| fmu.vr(n)).collect(), ints.iter().map(|n| fmu.vr(n)).collect())
 }
 
@@ -390,7 +421,12 @@ const FRAME_SIGNALS: [&[&str]; 5] = [
 /// change at every frame) over `steps` communication steps of 10 ms (one
 /// frame each), with `setup` before initialization: per step, per ECU,
 /// (alive counter, the frame's signals as bit patterns).
-fn cruise_frames(fmu: &Arc<Fmu>, name: &str, steps: usize, setup: impl FnOnce(&mut Instance)) -> Vec<Vec<(i32, Vec<u64>)>> {
+fn cruise_frames(
+    fmu: &Arc<Fmu>,
+    name: &str,
+    steps: usize,
+    setup: impl FnOnce(&mut Instance),
+) -> Vec<Vec<(i32, Vec<u64>)>> {
     let mut p = rolling(fmu, name, 60.0 / 3.6, setup);
     let value = |p: &mut Instance, n: &str| -> u64 {
         let v = fmu.vr(n);
@@ -411,7 +447,11 @@ fn cruise_frames(fmu: &Arc<Fmu>, name: &str, steps: usize, setup: impl FnOnce(&m
         set_real(fmu, &mut p, "T_tm_req", 45.0 + 20.0 * (k as f64 * 0.013).sin());
         set_real(fmu, &mut p, "T_isg_req", 5.0 * (k as f64 * 0.017).sin());
         clock.step(&mut p);
-        out.push((0..5).map(|e| (int(fmu, &mut p, ALIVE[e]), FRAME_SIGNALS[e].iter().map(|n| value(&mut p, n)).collect())).collect());
+        out.push(
+            (0..5)
+                .map(|e| (int(fmu, &mut p, ALIVE[e]), FRAME_SIGNALS[e].iter().map(|n| value(&mut p, n)).collect()))
+                .collect(),
+        );
     }
     out
 }
@@ -478,7 +518,10 @@ fn sensor_resolution_and_noise() {
     for ((mean, sd, _, off_grid), (res, sigma)) in [w, v].into_iter().zip([(0.5, 0.25), (0.01, 0.005)]) {
         let expected = (sigma * sigma + res * res / 12.0f64).sqrt();
         assert!(off_grid < 1e-6, "a measurement {off_grid} resolutions off the grid");
-        assert!(mean.abs() < 0.1 * expected && (sd - expected).abs() < 0.1 * expected, "mean {mean}, sd {sd}, expected {expected}");
+        assert!(
+            mean.abs() < 0.1 * expected && (sd - expected).abs() < 0.1 * expected,
+            "mean {mean}, sd {sd}, expected {expected}"
+        );
     }
     let [w, v] = sensor_errors(&fmu, "rounding", |p| {
         apply_preset(&fmu, p, "hcu");
@@ -562,7 +605,8 @@ fn mcu_torque_reports_are_estimates() {
     set_real(&fmu, &mut p, "T_isg_req", 20.0);
     Clock::new(0.01).until(&mut p, 0.5, |_, _| {});
     for m in ["isg", "tm"] {
-        let (err, off) = (real(&fmu, &mut p, &format!("T_{m}_report_err")), real(&fmu, &mut p, &format!("T_{m}_report_offset")));
+        let (err, off) =
+            (real(&fmu, &mut p, &format!("T_{m}_report_err")), real(&fmu, &mut p, &format!("T_{m}_report_offset")));
         assert!((0.01..=0.05).contains(&err.abs()) && off.abs() <= 1.0 && off != 0.0, "{m}: defaults {err}, {off} N.m");
         let (t, t_meas) = (real(&fmu, &mut p, &format!("T_{m}")), real(&fmu, &mut p, &format!("T_{m}_meas")));
         assert!(t.abs() > 10.0, "{m}: torque {t}");
@@ -579,8 +623,12 @@ fn mcu_torque_reports_are_estimates() {
 fn brake_step_waits_for_dead_time_and_lag() {
     let fmu = fmu();
     let mut p = rolling(&fmu, "brake", 10.0, |_| {});
-    let (bus, dead, tau, rate) =
-        (real(&fmu, &mut p, "t_cmd_delay"), real(&fmu, &mut p, "t_brake_dead"), real(&fmu, &mut p, "tau_brake"), real(&fmu, &mut p, "dTdt_brake_max"));
+    let (bus, dead, tau, rate) = (
+        real(&fmu, &mut p, "t_cmd_delay"),
+        real(&fmu, &mut p, "t_brake_dead"),
+        real(&fmu, &mut p, "tau_brake"),
+        real(&fmu, &mut p, "dTdt_brake_max"),
+    );
     assert!((0.02..=0.03).contains(&dead) && (0.05..=0.1).contains(&tau), "defaults: dead time {dead} s, lag {tau} s");
     let step = 500.0;
     assert!(step / tau < rate, "the rate limit {rate} N.m/s would bind");
@@ -635,12 +683,19 @@ fn brake_holds_the_car_at_standstill() {
         assert!(real(&fmu, p, "x_veh").abs() < 1e-12, "x_veh {} m at {t:.2} s", real(&fmu, p, "x_veh"));
     });
     let t_sh = real(&fmu, &mut p, "T_shaft");
-    assert!((t_sh - 100.0 * i2 * i0).abs() < 0.05 * 100.0 * i2 * i0, "the TM torque reaches the wheels: T_shaft {t_sh:.1} N.m");
+    assert!(
+        (t_sh - 100.0 * i2 * i0).abs() < 0.05 * 100.0 * i2 * i0,
+        "the TM torque reaches the wheels: T_shaft {t_sh:.1} N.m"
+    );
     // the wheel friction holding the shaft torque is shared between the
     // brake and the rolling resistance in proportion to their capacities
-    let c_roll = real(&fmu, &mut p, "m") * real(&fmu, &mut p, "g") * real(&fmu, &mut p, "f_roll") * real(&fmu, &mut p, "r");
+    let c_roll =
+        real(&fmu, &mut p, "m") * real(&fmu, &mut p, "g") * real(&fmu, &mut p, "f_roll") * real(&fmu, &mut p, "r");
     let share = t_sh * 1500.0 / (1500.0 + c_roll);
-    assert!((real(&fmu, &mut p, "T_brake") - share).abs() < 0.01 * share, "the brake holds its share {share:.1} N.m of the shaft torque");
+    assert!(
+        (real(&fmu, &mut p, "T_brake") - share).abs() < 0.01 * share,
+        "the brake holds its share {share:.1} N.m of the shaft torque"
+    );
     set_real(&fmu, &mut p, "T_brake_req", 0.0);
     let mut v_min = 0.0f64;
     clock.until(&mut p, 5.0, |p, _| v_min = v_min.min(real(&fmu, p, "v_veh")));

@@ -124,7 +124,11 @@ fn allowed(f: &str, s: St) -> bool {
         "fmi2SetReal" | "fmi2SetInteger" | "fmi2SetBoolean" | "fmi2SetString" => {
             matches!(s, Instantiated | InitializationMode | StepComplete)
         }
-        "fmi2GetStatus" | "fmi2GetRealStatus" | "fmi2GetIntegerStatus" | "fmi2GetBooleanStatus" | "fmi2GetStringStatus" => {
+        "fmi2GetStatus"
+        | "fmi2GetRealStatus"
+        | "fmi2GetIntegerStatus"
+        | "fmi2GetBooleanStatus"
+        | "fmi2GetStringStatus" => {
             matches!(s, StepComplete | Terminated)
         }
         _ => panic!("no mask for {f}"),
@@ -156,7 +160,17 @@ struct Shadow {
 
 impl Shadow {
     fn fresh(ts: f64) -> Shadow {
-        Shadow { st: Instantiated, time: 0.0, start: 0.0, stop: None, ts, n_steps: 0, panic_at: 0, fail_at: 0, params_changed: false }
+        Shadow {
+            st: Instantiated,
+            time: 0.0,
+            start: 0.0,
+            stop: None,
+            ts,
+            n_steps: 0,
+            panic_at: 0,
+            fail_at: 0,
+            params_changed: false,
+        }
     }
 }
 
@@ -214,7 +228,11 @@ fn access_exp(n: usize, null_vr: bool, null_val: bool, v3: bool) -> Option<Exp> 
     if n == 0 {
         Some(Exp::Ok)
     } else if null_vr {
-        Some(refused(if v3 { "argument 'valueReferences' is a null pointer" } else { "argument 'vr' is a null pointer" }))
+        Some(refused(if v3 {
+            "argument 'valueReferences' is a null pointer"
+        } else {
+            "argument 'vr' is a null pointer"
+        }))
     } else if null_val {
         Some(refused(if v3 { "argument 'values' is a null pointer" } else { "argument 'value' is a null pointer" }))
     } else {
@@ -261,7 +279,12 @@ type Vrp = *const u32;
 
 /// `out` (n values, or null) through a temporary buffer of `T`, converted
 /// back with `back` after `call`.
-unsafe fn through<T: Copy + Default, U>(n: usize, out: *mut U, call: impl FnOnce(*mut T) -> i32, back: impl Fn(T) -> U) -> i32 {
+unsafe fn through<T: Copy + Default, U>(
+    n: usize,
+    out: *mut U,
+    call: impl FnOnce(*mut T) -> i32,
+    back: impl Fn(T) -> U,
+) -> i32 {
     if out.is_null() {
         return call(null_mut());
     }
@@ -274,7 +297,12 @@ unsafe fn through<T: Copy + Default, U>(n: usize, out: *mut U, call: impl FnOnce
 }
 
 /// `vals` (n values, or null) converted to a temporary buffer for `call`.
-unsafe fn converted<T, U: Copy>(n: usize, vals: *const U, conv: impl Fn(U) -> T, call: impl FnOnce(*const T) -> i32) -> i32 {
+unsafe fn converted<T, U: Copy>(
+    n: usize,
+    vals: *const U,
+    conv: impl Fn(U) -> T,
+    call: impl FnOnce(*const T) -> i32,
+) -> i32 {
     if vals.is_null() {
         return call(null());
     }
@@ -489,7 +517,8 @@ impl Campaign {
             FmiVersion::V2 => Fns::V2(*l.fmu.api()),
             FmiVersion::V3 => Fns::V3(*l.fmu.api3()),
         };
-        let enums: Vec<u32> = l.fmu.variables().iter().filter(|v| v.base_type == dht_host::BaseType::Enumeration).map(|v| v.vr).collect();
+        let enums: Vec<u32> =
+            l.fmu.variables().iter().filter(|v| v.base_type == dht_host::BaseType::Enumeration).map(|v| v.vr).collect();
         let ts_vr = l.vars.iter().find(|v| v.name == "Ts" && l.is_controller()).map(|v| v.vr);
         let ts_default = ts_vr.map_or(0.0, |_| l.var("Ts").start.unwrap());
         let mut other = l.instantiate("other");
@@ -628,7 +657,9 @@ impl Campaign {
             }
             Exp::Refused(text) | Exp::ModelError(text) if matches!(got, ERROR) => {
                 let prefix = format!("{f}: ");
-                let hit = errors.iter().any(|r| r.status == Status::Error && r.message.starts_with(&prefix) && r.message.contains(&text));
+                let hit = errors
+                    .iter()
+                    .any(|r| r.status == Status::Error && r.message.starts_with(&prefix) && r.message.contains(&text));
                 if !hit {
                     fail!(self, "{f} returned fmi2Error but no logStatusError message '{prefix}...{text}...': {log:?}");
                 }
@@ -721,10 +752,36 @@ impl Campaign {
     /// A Real for `v`: mostly plausible, sometimes extreme or non-finite.
     fn real_for(&mut self, v: &Var) -> f64 {
         if v.name == "h_int" && self.l.id == PLANT {
-            return *self.rng.pick(&[1e-3, 5e-4, 2.5e-4, 1e-4, 2e-3, 1e-12, 1e-300, 0.0, -1e-3, f64::NAN, f64::INFINITY, 1e300]);
+            return *self.rng.pick(&[
+                1e-3,
+                5e-4,
+                2.5e-4,
+                1e-4,
+                2e-3,
+                1e-12,
+                1e-300,
+                0.0,
+                -1e-3,
+                f64::NAN,
+                f64::INFINITY,
+                1e300,
+            ]);
         }
         if v.name == "Ts" && self.l.is_controller() {
-            return *self.rng.pick(&[0.01, 0.01, 0.005, 0.02, 0.03, 1e-12, 1e-300, 0.0, -0.01, f64::NAN, f64::NEG_INFINITY, 1e300]);
+            return *self.rng.pick(&[
+                0.01,
+                0.01,
+                0.005,
+                0.02,
+                0.03,
+                1e-12,
+                1e-300,
+                0.0,
+                -0.01,
+                f64::NAN,
+                f64::NEG_INFINITY,
+                1e300,
+            ]);
         }
         let start = v.start.unwrap_or(0.0);
         match self.rng.below(20) {
@@ -759,7 +816,15 @@ impl Campaign {
     }
 
     /// Expected result of a Set of `vals` to `vars` (None: unknown vr).
-    fn expect_set(&self, f: &str, ty: Ty, vars: &[Option<Var>], reals: &[f64], ints: &[i32], strs: &[Option<CString>]) -> Exp {
+    fn expect_set(
+        &self,
+        f: &str,
+        ty: Ty,
+        vars: &[Option<Var>],
+        reals: &[f64],
+        ints: &[i32],
+        strs: &[Option<CString>],
+    ) -> Exp {
         let st = self.sh.st;
         for (k, v) in vars.iter().enumerate() {
             let Some(v) = v else { return refused("unknown value reference") };
@@ -919,7 +984,9 @@ impl Campaign {
             } else if null_array {
                 refused("argument 'categories' is a null pointer")
             } else if let Some(i) = ptrs.iter().position(|p| p.is_null()) {
-                let first_bad = ptrs[..i].iter().position(|&p| !names[..4].contains(&unsafe { CStr::from_ptr(p) }.to_str().unwrap()));
+                let first_bad = ptrs[..i]
+                    .iter()
+                    .position(|&p| !names[..4].contains(&unsafe { CStr::from_ptr(p) }.to_str().unwrap()));
                 match first_bad {
                     Some(_) => refused("unknown log category"),
                     None => refused(format!("categories[{i}] is a null pointer")),
@@ -932,7 +999,9 @@ impl Campaign {
         });
         let arr = if null_array { null() } else { ptrs.as_ptr() };
         let arr = if n == 0 && self.rng.chance(0.5) { null() } else { arr };
-        self.call(f, format!("on={on} n={n} null_array={null_array} {owned:?}"), exp, |s| unsafe { s.fns.set_debug_logging(s.c(), on, n, arr) });
+        self.call(f, format!("on={on} n={n} null_array={null_array} {owned:?}"), exp, |s| unsafe {
+            s.fns.set_debug_logging(s.c(), on, n, arr)
+        });
     }
 
     fn setup_experiment(&mut self) {
@@ -1060,15 +1129,18 @@ impl Campaign {
         let vrp = if null_vr { null() } else { vrs.as_ptr() };
         let legal = self.illegal(f).is_none();
         self.int64_call = int64 && ty == Ty::Integer;
-        let got = self.call(f, format!("{vrs:?} null_vr={null_vr} null_val={null_val} int64={int64}"), exp, |s| unsafe {
-            let (fns, c) = (s.fns, s.c());
-            match ty {
-                Ty::Real => fns.get_real(c, vrp, n, if null_val { null_mut() } else { reals.as_mut_ptr() }),
-                Ty::Integer => fns.get_integer(c, vrp, n, if null_val { null_mut() } else { ints.as_mut_ptr() }, int64),
-                Ty::Boolean => fns.get_boolean(c, vrp, n, if null_val { null_mut() } else { ints.as_mut_ptr() }),
-                Ty::String => fns.get_string(c, vrp, n, if null_val { null_mut() } else { strs.as_mut_ptr() }),
-            }
-        });
+        let got =
+            self.call(f, format!("{vrs:?} null_vr={null_vr} null_val={null_val} int64={int64}"), exp, |s| unsafe {
+                let (fns, c) = (s.fns, s.c());
+                match ty {
+                    Ty::Real => fns.get_real(c, vrp, n, if null_val { null_mut() } else { reals.as_mut_ptr() }),
+                    Ty::Integer => {
+                        fns.get_integer(c, vrp, n, if null_val { null_mut() } else { ints.as_mut_ptr() }, int64)
+                    }
+                    Ty::Boolean => fns.get_boolean(c, vrp, n, if null_val { null_mut() } else { ints.as_mut_ptr() }),
+                    Ty::String => fns.get_string(c, vrp, n, if null_val { null_mut() } else { strs.as_mut_ptr() }),
+                }
+            });
         self.int64_call = false;
         if ok && got == OK {
             if ty == Ty::Boolean && ints.iter().any(|&b| b != 0 && b != 1) {
@@ -1122,7 +1194,13 @@ impl Campaign {
             .collect();
         // the drive cycle's cycle_file: its default, the shipped trace by name, a missing file; now and then a null string
         let strs: Vec<Option<CString>> = (0..n)
-            .map(|_| if self.rng.chance(0.05) { None } else { Some(CString::new(*self.rng.pick(&["", "wltc_class3b.csv", "missing.csv", "text"])).unwrap()) })
+            .map(|_| {
+                if self.rng.chance(0.05) {
+                    None
+                } else {
+                    Some(CString::new(*self.rng.pick(&["", "wltc_class3b.csv", "missing.csv", "text"])).unwrap())
+                }
+            })
             .collect();
         let sptr: Vec<*const c_char> = strs.iter().map(|s| s.as_ref().map_or(null(), |s| s.as_ptr())).collect();
         let null_vr = self.rng.chance(0.05);
@@ -1131,22 +1209,30 @@ impl Campaign {
         let exp = self
             .illegal(f)
             .or_else(|| access_exp(n, null_vr, null_val, self.v3()))
-            .or_else(|| (self.v3() && ty == Ty::Real && vrs.contains(&0)).then(|| refused("is the independent variable and cannot be set")))
+            .or_else(|| {
+                (self.v3() && ty == Ty::Real && vrs.contains(&0))
+                    .then(|| refused("is the independent variable and cannot be set"))
+            })
             .or_else(|| self.kind_refusal(ty, int64, &vars))
             .unwrap_or_else(|| self.expect_set(f, ty, &vars, &reals, &ints, &strs));
         let ok = matches!(exp, Exp::Ok);
         let vrp = if null_vr { null() } else { vrs.as_ptr() };
         let legal = self.illegal(f).is_none();
         self.int64_call = int64 && ty == Ty::Integer;
-        let got = self.call(f, format!("{vrs:?} reals={reals:?} ints={ints:?} nulls={null_vr}/{null_val} int64={int64}"), exp, |s| unsafe {
-            let (fns, c) = (s.fns, s.c());
-            match ty {
-                Ty::Real => fns.set_real(c, vrp, n, if null_val { null() } else { reals.as_ptr() }),
-                Ty::Integer => fns.set_integer(c, vrp, n, if null_val { null() } else { ints.as_ptr() }, int64),
-                Ty::Boolean => fns.set_boolean(c, vrp, n, if null_val { null() } else { ints.as_ptr() }),
-                Ty::String => fns.set_string(c, vrp, n, if null_val { null() } else { sptr.as_ptr() }),
-            }
-        });
+        let got = self.call(
+            f,
+            format!("{vrs:?} reals={reals:?} ints={ints:?} nulls={null_vr}/{null_val} int64={int64}"),
+            exp,
+            |s| unsafe {
+                let (fns, c) = (s.fns, s.c());
+                match ty {
+                    Ty::Real => fns.set_real(c, vrp, n, if null_val { null() } else { reals.as_ptr() }),
+                    Ty::Integer => fns.set_integer(c, vrp, n, if null_val { null() } else { ints.as_ptr() }, int64),
+                    Ty::Boolean => fns.set_boolean(c, vrp, n, if null_val { null() } else { ints.as_ptr() }),
+                    Ty::String => fns.set_string(c, vrp, n, if null_val { null() } else { sptr.as_ptr() }),
+                }
+            },
+        );
         self.int64_call = false;
         if ok && got == OK && n > 0 {
             self.apply_set(&vars, &reals, &ints);
@@ -1244,7 +1330,9 @@ impl Campaign {
         let ok = matches!(exp, Exp::Ok);
         let nsp = self.rng.chance(0.5) as c_int;
         let mut last = f64::NAN;
-        let got = self.call(f, format!("t={t:e} h={h:e} (time {:e})", self.sh.time), exp, |s| unsafe { s.fns.do_step(s.c(), t, h, nsp, &mut last) });
+        let got = self.call(f, format!("t={t:e} h={h:e} (time {:e})", self.sh.time), exp, |s| unsafe {
+            s.fns.do_step(s.c(), t, h, nsp, &mut last)
+        });
         if ok && got == OK {
             self.sh.time = t + h;
             self.sh.n_steps += 1;
@@ -1341,7 +1429,8 @@ impl Campaign {
         let exp = self.illegal(f).unwrap_or_else(|| Self::state_in_out_exp(null_ptr, p, live));
         let ok = matches!(exp, Exp::Ok);
         let pp: *mut raw::fmi2FMUstate = if null_ptr { null_mut() } else { &mut p };
-        let got = self.call(f, format!("null_ptr={null_ptr} live={live:?}"), exp, |s| unsafe { s.fns.get_fmu_state(s.c(), pp) });
+        let got = self
+            .call(f, format!("null_ptr={null_ptr} live={live:?}"), exp, |s| unsafe { s.fns.get_fmu_state(s.c(), pp) });
         if ok && got == OK {
             match live {
                 Some(k) => {
@@ -1390,7 +1479,8 @@ impl Campaign {
         let exp = self.illegal(f).unwrap_or_else(|| Self::state_in_out_exp(null_ptr, p, live));
         let ok = matches!(exp, Exp::Ok);
         let pp: *mut raw::fmi2FMUstate = if null_ptr { null_mut() } else { &mut p };
-        let got = self.call(f, format!("null_ptr={null_ptr} live={live:?}"), exp, |s| unsafe { s.fns.free_fmu_state(s.c(), pp) });
+        let got = self
+            .call(f, format!("null_ptr={null_ptr} live={live:?}"), exp, |s| unsafe { s.fns.free_fmu_state(s.c(), pp) });
         if ok && got == OK {
             if !p.is_null() {
                 fail!(self, "fmi2FreeFMUstate did not set *FMUstate to NULL");
@@ -1410,20 +1500,19 @@ impl Campaign {
         // Size first.
         let f = "fmi2SerializedFMUstateSize";
         let null_size = self.rng.chance(0.05);
-        let exp =
-            self.illegal(f).unwrap_or_else(
-                || {
-                    if null_size {
-                        refused("argument 'size' is a null pointer")
-                    } else {
-                        Self::state_exp(p, live).unwrap_or(Exp::Ok)
-                    }
-                },
-            );
+        let exp = self.illegal(f).unwrap_or_else(|| {
+            if null_size {
+                refused("argument 'size' is a null pointer")
+            } else {
+                Self::state_exp(p, live).unwrap_or(Exp::Ok)
+            }
+        });
         let ok = matches!(exp, Exp::Ok);
         let mut size = usize::MAX;
         let sp: *mut usize = if null_size { null_mut() } else { &mut size };
-        let got = self.call_serialize(f, format!("live={live:?} null_size={null_size}"), exp, |s| unsafe { s.fns.serialized_size(s.c(), p, sp) });
+        let got = self.call_serialize(f, format!("live={live:?} null_size={null_size}"), exp, |s| unsafe {
+            s.fns.serialized_size(s.c(), p, sp)
+        });
         if !(ok && got == OK) {
             return;
         }
@@ -1447,7 +1536,9 @@ impl Campaign {
         });
         let ok = matches!(exp, Exp::Ok);
         let bp: *mut c_char = if null_buf { null_mut() } else { buf.as_mut_ptr().cast() };
-        let got = self.call_serialize(f, format!("size={size} len={len} null_buf={null_buf}"), exp, |s| unsafe { s.fns.serialize(s.c(), p, bp, len) });
+        let got = self.call_serialize(f, format!("size={size} len={len} null_buf={null_buf}"), exp, |s| unsafe {
+            s.fns.serialize(s.c(), p, bp, len)
+        });
         if ok && got == OK {
             let shadow = self.states[live.unwrap()].shadow.clone();
             self.blobs.push(Blob { bytes: buf, shadow });
@@ -1469,7 +1560,9 @@ impl Campaign {
         let _ = self.inst().take_log();
         let got = body(self);
         let log = self.inst().take_log();
-        if got == ERROR && log.iter().any(|r| r.message.starts_with(&format!("{f}: ")) && r.message.contains("non-finite")) {
+        if got == ERROR
+            && log.iter().any(|r| r.message.starts_with(&format!("{f}: ")) && r.message.contains("non-finite"))
+        {
             let msg = log.last().unwrap().message.clone();
             if self.findings.len() < 3 {
                 self.findings.push(msg);
@@ -1542,8 +1635,12 @@ impl Campaign {
         let bp: *const c_char = if null_buf { null() } else { bytes.as_ptr().cast() };
         let pp: *mut raw::fmi2FMUstate = if null_ptr { null_mut() } else { &mut p };
         let n = bytes.len();
-        let got = self
-            .call(f, format!("variant={variant} len={n} live={live:?} nulls={null_buf}/{null_ptr}"), exp, |s| unsafe { s.fns.deserialize(s.c(), bp, n, pp) });
+        let got = self.call(
+            f,
+            format!("variant={variant} len={n} live={live:?} nulls={null_buf}/{null_ptr}"),
+            exp,
+            |s| unsafe { s.fns.deserialize(s.c(), bp, n, pp) },
+        );
         if ok && got == OK {
             let shadow = shadow.unwrap();
             match live {
@@ -1559,7 +1656,12 @@ impl Campaign {
         let mut r = [0.0];
         let order = [1];
         let null_args = self.rng.chance(0.5);
-        let f = ["fmi2GetDirectionalDerivative", "fmi2SetRealInputDerivatives", "fmi2GetRealOutputDerivatives", "fmi2CancelStep"][k];
+        let f = [
+            "fmi2GetDirectionalDerivative",
+            "fmi2SetRealInputDerivatives",
+            "fmi2GetRealOutputDerivatives",
+            "fmi2CancelStep",
+        ][k];
         // Not supported in any state: no call-sequence check, always the reason.
         self.call(f, format!("null_args={null_args}"), refused("not supported"), |s| unsafe {
             let (api, c) = (s.api(), s.c());
@@ -1578,7 +1680,13 @@ impl Campaign {
         let k = self.rng.below(5);
         let kind = *self.rng.pick(&[0, 1, 2, 3, 2, -1, 99]);
         let null_val = self.rng.chance(0.1);
-        let f = ["fmi2GetStatus", "fmi2GetRealStatus", "fmi2GetIntegerStatus", "fmi2GetBooleanStatus", "fmi2GetStringStatus"][k];
+        let f = [
+            "fmi2GetStatus",
+            "fmi2GetRealStatus",
+            "fmi2GetIntegerStatus",
+            "fmi2GetBooleanStatus",
+            "fmi2GetStringStatus",
+        ][k];
         let exp = self.illegal(f).unwrap_or_else(|| {
             if null_val {
                 return refused("argument 'value' is a null pointer");
@@ -1673,7 +1781,11 @@ impl Campaign {
                 }
             }
         }
-        self.note(format!("fmi2FreeInstance in {} with {} live states; fmi2Instantiate", self.sh.st.name(), self.states.len()));
+        self.note(format!(
+            "fmi2FreeInstance in {} with {} live states; fmi2Instantiate",
+            self.sh.st.name(),
+            self.states.len()
+        ));
         self.inst = None;
         self.instantiate_good();
     }
@@ -1689,19 +1801,20 @@ impl Campaign {
         let blank = CString::new("  ").unwrap();
         let k = self.rng.below(8);
         self.note(format!("bad fmi2Instantiate #{k}"));
-        let (n, ty, g, cbp, text): (*const c_char, c_int, *const c_char, *const CallbackFunctions, Option<&str>) = match k {
-            0 => (null(), raw::FMI2_CO_SIMULATION, guid.as_ptr(), &cb, Some("'instanceName' is a null pointer")),
-            1 => (blank.as_ptr(), raw::FMI2_CO_SIMULATION, guid.as_ptr(), &cb, Some("'instanceName' is empty")),
-            2 => (name.as_ptr(), raw::FMI2_MODEL_EXCHANGE, guid.as_ptr(), &cb, Some("supports Co-Simulation only")),
-            3 => (name.as_ptr(), 7, guid.as_ptr(), &cb, Some("invalid value 7")),
-            4 => (name.as_ptr(), raw::FMI2_CO_SIMULATION, null(), &cb, Some("'fmuGUID' is a null pointer")),
-            5 => (name.as_ptr(), raw::FMI2_CO_SIMULATION, wrong.as_ptr(), &cb, Some("does not match the GUID")),
-            6 => (name.as_ptr(), raw::FMI2_CO_SIMULATION, guid.as_ptr(), null(), None),
-            _ => {
-                cb.logger = None;
-                (name.as_ptr(), raw::FMI2_CO_SIMULATION, guid.as_ptr(), &cb, None)
-            }
-        };
+        let (n, ty, g, cbp, text): (*const c_char, c_int, *const c_char, *const CallbackFunctions, Option<&str>) =
+            match k {
+                0 => (null(), raw::FMI2_CO_SIMULATION, guid.as_ptr(), &cb, Some("'instanceName' is a null pointer")),
+                1 => (blank.as_ptr(), raw::FMI2_CO_SIMULATION, guid.as_ptr(), &cb, Some("'instanceName' is empty")),
+                2 => (name.as_ptr(), raw::FMI2_MODEL_EXCHANGE, guid.as_ptr(), &cb, Some("supports Co-Simulation only")),
+                3 => (name.as_ptr(), 7, guid.as_ptr(), &cb, Some("invalid value 7")),
+                4 => (name.as_ptr(), raw::FMI2_CO_SIMULATION, null(), &cb, Some("'fmuGUID' is a null pointer")),
+                5 => (name.as_ptr(), raw::FMI2_CO_SIMULATION, wrong.as_ptr(), &cb, Some("does not match the GUID")),
+                6 => (name.as_ptr(), raw::FMI2_CO_SIMULATION, guid.as_ptr(), null(), None),
+                _ => {
+                    cb.logger = None;
+                    (name.as_ptr(), raw::FMI2_CO_SIMULATION, guid.as_ptr(), &cb, None)
+                }
+            };
         let c = unsafe { (api.fmi2Instantiate)(n, ty, g, null(), cbp, 0, 0) };
         if !c.is_null() {
             unsafe { (api.fmi2FreeInstance)(c) };
@@ -1710,7 +1823,9 @@ impl Campaign {
         let log = sink.take();
         match text {
             Some(t) => {
-                if !log.iter().any(|r| r.status == Status::Error && r.message.starts_with("fmi2Instantiate: ") && r.message.contains(t)) {
+                if !log.iter().any(|r| {
+                    r.status == Status::Error && r.message.starts_with("fmi2Instantiate: ") && r.message.contains(t)
+                }) {
                     fail!(self, "bad fmi2Instantiate #{k}: expected a message with {t:?}, got {log:?}");
                 }
             }
@@ -1754,8 +1869,17 @@ fn campaign(id: &'static str, version: FmiVersion) {
     }
     c.inst = None;
     assert!(dht_host::stray_log_records().is_empty(), "log records with a wrong componentEnvironment");
-    let per: Vec<String> =
-        c.counts.iter().map(|(f, n)| format!("{}: {}", f.trim_start_matches("fmi2"), n.iter().map(|x| x.to_string()).collect::<Vec<_>>().join("/"))).collect();
+    let per: Vec<String> = c
+        .counts
+        .iter()
+        .map(|(f, n)| {
+            format!(
+                "{}: {}",
+                f.trim_start_matches("fmi2"),
+                n.iter().map(|x| x.to_string()).collect::<Vec<_>>().join("/")
+            )
+        })
+        .collect();
     eprintln!(
         "{id} (FMI {version}): {} calls (seed {seed:#x}) in {:.2} s, {} instances; per function ok/warning/discard/error/fatal: {}",
         c.calls,

@@ -19,7 +19,9 @@ use dht_eval::drive::{Drive, DriveOptions};
 use dht_eval::evaluate::{self as ev, INT_COLUMNS, REAL_COLUMNS};
 use dht_eval::metrics::{self as m, RoadLoad, DEFAULT_ROAD_LOAD};
 use dht_eval::record::Columns;
-use numpy::{IntoPyArray, PyArray1, PyArrayDescrMethods, PyArrayMethods, PyReadonlyArray1, PyUntypedArray, PyUntypedArrayMethods};
+use numpy::{
+    IntoPyArray, PyArray1, PyArrayDescrMethods, PyArrayMethods, PyReadonlyArray1, PyUntypedArray, PyUntypedArrayMethods,
+};
 use pyo3::create_exception;
 use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
@@ -52,7 +54,11 @@ fn as_ndarray<'py>(obj: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyUntypedArra
 
 /// A one-dimensional array of `T` (converted with `astype` from another
 /// numeric dtype); `what` names it in the refusal.
-fn typed<'py, T: numpy::Element>(obj: &Bound<'py, PyAny>, what: &str, dtype: &str) -> PyResult<Bound<'py, PyArray1<T>>> {
+fn typed<'py, T: numpy::Element>(
+    obj: &Bound<'py, PyAny>,
+    what: &str,
+    dtype: &str,
+) -> PyResult<Bound<'py, PyArray1<T>>> {
     let a = as_ndarray(obj)?;
     if a.ndim() != 1 {
         return Err(value_err(format!("{what} must be one-dimensional, not of shape {:?}", a.shape())));
@@ -101,7 +107,9 @@ fn col<T: numpy::Element + Copy>(arr: Bound<'_, PyArray1<T>>) -> PyResult<Col<'_
 /// in one pass over its rows (copying field by field would walk the whole
 /// record once per column); None for any other array.
 #[allow(clippy::type_complexity)]
-fn record_columns<'py>(data: &Bound<'py, PyAny>) -> PyResult<Option<(Vec<(String, Col<'py, f64>)>, Vec<(String, Col<'py, i32>)>)>> {
+fn record_columns<'py>(
+    data: &Bound<'py, PyAny>,
+) -> PyResult<Option<(Vec<(String, Col<'py, f64>)>, Vec<(String, Col<'py, i32>)>)>> {
     let Ok(arr) = data.cast::<PyUntypedArray>() else { return Ok(None) };
     let dtype = data.getattr("dtype")?;
     let fields = dtype.getattr("fields")?;
@@ -117,18 +125,23 @@ fn record_columns<'py>(data: &Bound<'py, PyAny>) -> PyResult<Option<(Vec<(String
         let (kind, size, native): (String, usize, bool) =
             (fd.getattr("kind")?.extract()?, fd.getattr("itemsize")?.extract()?, fd.getattr("isnative")?.extract()?);
         let integer = INT_COLUMNS.contains(&name);
-        let ok = native && offset + size <= itemsize && if integer { matches!(kind.as_str(), "i") && size == 4 } else { kind == "f" && size == 8 };
+        let ok = native
+            && offset + size <= itemsize
+            && if integer { matches!(kind.as_str(), "i") && size == 4 } else { kind == "f" && size == 8 };
         if !ok {
             return Ok(None);
         }
         want.push((name.to_string(), offset, integer));
     }
-    let bytes = data.call_method1("view", (data.py().import("numpy")?.getattr("uint8")?,))?.cast_into::<PyArray1<u8>>()?;
+    let bytes =
+        data.call_method1("view", (data.py().import("numpy")?.getattr("uint8")?,))?.cast_into::<PyArray1<u8>>()?;
     let ro = bytes.readonly();
     let b = ro.as_slice().map_err(|e| value_err(format!("the record's bytes: {e}")))?;
     let n = arr.len();
-    let mut reals: Vec<(String, usize, Vec<f64>)> = want.iter().filter(|w| !w.2).map(|(nm, o, _)| (nm.clone(), *o, Vec::with_capacity(n))).collect();
-    let mut ints: Vec<(String, usize, Vec<i32>)> = want.iter().filter(|w| w.2).map(|(nm, o, _)| (nm.clone(), *o, Vec::with_capacity(n))).collect();
+    let mut reals: Vec<(String, usize, Vec<f64>)> =
+        want.iter().filter(|w| !w.2).map(|(nm, o, _)| (nm.clone(), *o, Vec::with_capacity(n))).collect();
+    let mut ints: Vec<(String, usize, Vec<i32>)> =
+        want.iter().filter(|w| w.2).map(|(nm, o, _)| (nm.clone(), *o, Vec::with_capacity(n))).collect();
     data.py().detach(|| {
         for row in b.chunks_exact(itemsize) {
             for (_, o, v) in reals.iter_mut() {
@@ -139,7 +152,10 @@ fn record_columns<'py>(data: &Bound<'py, PyAny>) -> PyResult<Option<(Vec<(String
             }
         }
     });
-    Ok(Some((reals.into_iter().map(|(nm, _, v)| (nm, Col::Owned(v))).collect(), ints.into_iter().map(|(nm, _, v)| (nm, Col::Owned(v))).collect())))
+    Ok(Some((
+        reals.into_iter().map(|(nm, _, v)| (nm, Col::Owned(v))).collect(),
+        ints.into_iter().map(|(nm, _, v)| (nm, Col::Owned(v))).collect(),
+    )))
 }
 
 fn reals<'py>(obj: &Bound<'py, PyAny>, what: &str) -> PyResult<Col<'py, f64>> {
@@ -166,14 +182,19 @@ fn road_load(obj: Option<&Bound<'_, PyAny>>) -> PyResult<RoadLoad> {
     let Some(obj) = obj.filter(|o| !o.is_none()) else { return Ok(DEFAULT_ROAD_LOAD) };
     let mut p = DEFAULT_ROAD_LOAD;
     for key in RoadLoad::KEYS {
-        let v = obj.get_item(key).map_err(|_| value_err(format!("the road load has no {key:?} (it needs {})", RoadLoad::KEYS.join(", "))))?;
+        let v = obj
+            .get_item(key)
+            .map_err(|_| value_err(format!("the road load has no {key:?} (it needs {})", RoadLoad::KEYS.join(", "))))?;
         *p.slot(key) = v.extract::<f64>().map_err(|_| value_err(format!("road load {key:?} is not a number: {v}")))?;
     }
     Ok(p)
 }
 
 /// (times [s], speeds [km/h]) of a trace, both given or neither.
-fn trace<'py>(t: Option<&Bound<'py, PyAny>>, v: Option<&Bound<'py, PyAny>>) -> PyResult<Option<(Col<'py, f64>, Col<'py, f64>)>> {
+fn trace<'py>(
+    t: Option<&Bound<'py, PyAny>>,
+    v: Option<&Bound<'py, PyAny>>,
+) -> PyResult<Option<(Col<'py, f64>, Col<'py, f64>)>> {
     match (optional_reals(t, "trace_t")?, optional_reals(v, "trace_v_kmh")?) {
         (Some(a), Some(b)) => Ok(Some((a, b))),
         _ => Ok(None),
@@ -247,10 +268,12 @@ fn evaluate<'py>(
         },
     };
     for (k, v) in by_name.iter() {
-        let name: String = k.extract().map_err(|_| PyTypeError::new_err(format!("column names must be strings, not {k}")))?;
+        let name: String =
+            k.extract().map_err(|_| PyTypeError::new_err(format!("column names must be strings, not {k}")))?;
         // an Integer column by its name (mode), else by its dtype unless evaluate reads it as Real
         let arr = as_ndarray(&v)?;
-        let integer = INT_COLUMNS.contains(&name.as_str()) || (matches!(arr.dtype().kind(), b'i' | b'u' | b'b') && !REAL_COLUMNS.contains(&name.as_str()));
+        let integer = INT_COLUMNS.contains(&name.as_str())
+            || (matches!(arr.dtype().kind(), b'i' | b'u' | b'b') && !REAL_COLUMNS.contains(&name.as_str()));
         if name == "time" {
             time = Some(reals(&v, "column time")?);
         } else if integer {
@@ -283,9 +306,14 @@ fn drive_options(d: Option<&Bound<'_, PyDict>>) -> PyResult<DriveOptions> {
             "merge_gap_s" => &mut o.merge_gap_s,
             "v_rest_kmh" => &mut o.v_rest_kmh,
             "tip_delta_nm" => &mut o.tip_delta_nm,
-            _ => return Err(value_err(format!("whole-drive evaluation: unknown setting {key:?} (comfort_mps3, merge_gap_s, v_rest_kmh, tip_delta_nm)"))),
+            _ => {
+                return Err(value_err(format!(
+                "whole-drive evaluation: unknown setting {key:?} (comfort_mps3, merge_gap_s, v_rest_kmh, tip_delta_nm)"
+            )))
+            }
         };
-        *slot = v.extract().map_err(|_| value_err(format!("whole-drive evaluation: {key} must be a number, not {v}")))?;
+        *slot =
+            v.extract().map_err(|_| value_err(format!("whole-drive evaluation: {key} must be a number, not {v}")))?;
     }
     o.check().map_err(value_err)?;
     Ok(o)
@@ -295,7 +323,8 @@ fn drive_options(d: Option<&Bound<'_, PyDict>>) -> PyResult<DriveOptions> {
 /// (dht-eval's `Drive::summary`, as `dht-master run` prints them).
 #[pyfunction]
 fn drive_summary(drive: &Bound<'_, PyAny>) -> PyResult<String> {
-    let d: Drive = depythonize(drive).map_err(|e| value_err(format!("not a whole-drive block of a metrics document: {e}")))?;
+    let d: Drive =
+        depythonize(drive).map_err(|e| value_err(format!("not a whole-drive block of a metrics document: {e}")))?;
     Ok(d.summary())
 }
 
@@ -418,15 +447,27 @@ fn event_metrics<'py>(
     let (t, v, j) = (reals(t, "t")?, reals(v, "v")?, reals(j, "j")?);
     let (tc, we, wi, a) = (reals(T_clutch, "T_clutch")?, reals(w_eng, "w_eng")?, reals(w_in, "w_in")?, reals(a, "a")?);
     let es = optional_reals(E_slip, "E_slip")?;
-    let mut named =
-        vec![("t", t.slice()), ("v", v.slice()), ("j", j.slice()), ("T_clutch", tc.slice()), ("w_eng", we.slice()), ("w_in", wi.slice()), ("a", a.slice())];
+    let mut named = vec![
+        ("t", t.slice()),
+        ("v", v.slice()),
+        ("j", j.slice()),
+        ("T_clutch", tc.slice()),
+        ("w_eng", we.slice()),
+        ("w_in", wi.slice()),
+        ("a", a.slice()),
+    ];
     if let Some(e) = &es {
         named.push(("E_slip", e.slice()));
     }
     same_len(&named)?;
     let e = event.get().to_rust();
     if e.k_end >= t.slice().len() || e.k_start > e.k_end {
-        return Err(value_err(format!("the event's samples {}..{} are not in the record of {} samples", e.k_start, e.k_end, t.slice().len())));
+        return Err(value_err(format!(
+            "the event's samples {}..{} are not in the record of {} samples",
+            e.k_start,
+            e.k_end,
+            t.slice().len()
+        )));
     }
     let sig = m::Signals {
         t: t.slice(),
@@ -453,7 +494,12 @@ fn summarize<'py>(py: Python<'py>, events: &Bound<'py, PyAny>) -> PyResult<Bound
 /// W = integral of |T_clutch (w_eng - w_in)| dt [J] (trapezoidal).
 #[pyfunction]
 #[allow(non_snake_case)]
-fn slip_work(T_clutch: &Bound<'_, PyAny>, w_eng: &Bound<'_, PyAny>, w_in: &Bound<'_, PyAny>, t: &Bound<'_, PyAny>) -> PyResult<f64> {
+fn slip_work(
+    T_clutch: &Bound<'_, PyAny>,
+    w_eng: &Bound<'_, PyAny>,
+    w_in: &Bound<'_, PyAny>,
+    t: &Bound<'_, PyAny>,
+) -> PyResult<f64> {
     let (tc, we, wi, t) = (reals(T_clutch, "T_clutch")?, reals(w_eng, "w_eng")?, reals(w_in, "w_in")?, reals(t, "t")?);
     same_len(&[("t", t.slice()), ("T_clutch", tc.slice()), ("w_eng", we.slice()), ("w_in", wi.slice())])?;
     Ok(m::slip_work(tc.slice(), we.slice(), wi.slice(), t.slice()))
@@ -479,7 +525,11 @@ fn speed_band<'py>(
     let tr = trace(trace_t, trace_v_kmh)?;
     if let Some((a, b)) = &tr {
         if a.slice().len() != b.slice().len() || a.slice().len() < 2 {
-            return Err(value_err(format!("the trace has {} times and {} speeds (at least two each)", a.slice().len(), b.slice().len())));
+            return Err(value_err(format!(
+                "the trace has {} times and {} speeds (at least two each)",
+                a.slice().len(),
+                b.slice().len()
+            )));
         }
     }
     let band = m::speed_band(t.slice(), v.slice(), vt.slice(), tr.as_ref().map(|(a, b)| (a.slice(), b.slice())));
@@ -489,7 +539,11 @@ fn speed_band<'py>(
 /// Road load F = m g f + 0.5 rho Cd A v^2 [N] at each speed [m/s].
 #[pyfunction]
 #[pyo3(signature = (v, road_load=None))]
-fn road_force<'py>(py: Python<'py>, v: &Bound<'py, PyAny>, road_load: Option<&Bound<'py, PyAny>>) -> PyResult<Bound<'py, PyAny>> {
+fn road_force<'py>(
+    py: Python<'py>,
+    v: &Bound<'py, PyAny>,
+    road_load: Option<&Bound<'py, PyAny>>,
+) -> PyResult<Bound<'py, PyAny>> {
     let p = self::road_load(road_load)?;
     if let (Err(_), Ok(x)) = (v.cast::<PyUntypedArray>(), v.extract::<f64>()) {
         return Ok(PyFloat::new(py, m::road_force(x, &p)).into_any());
@@ -501,7 +555,11 @@ fn road_force<'py>(py: Python<'py>, v: &Bound<'py, PyAny>, road_load: Option<&Bo
 /// Sum over steps of max(0, (m a + F_road) v) dt [kWh].
 #[pyfunction]
 #[pyo3(signature = (t, v, road_load=None))]
-fn positive_tractive_energy(t: &Bound<'_, PyAny>, v: &Bound<'_, PyAny>, road_load: Option<&Bound<'_, PyAny>>) -> PyResult<f64> {
+fn positive_tractive_energy(
+    t: &Bound<'_, PyAny>,
+    v: &Bound<'_, PyAny>,
+    road_load: Option<&Bound<'_, PyAny>>,
+) -> PyResult<f64> {
     let p = self::road_load(road_load)?;
     let (t, v) = (reals(t, "t")?, reals(v, "v")?);
     same_len(&[("t", t.slice()), ("v", v.slice())])?;
@@ -664,7 +722,13 @@ impl Cycle {
     }
 
     fn __repr__(&self) -> String {
-        format!("Cycle(name={:?}, samples={}, t_end={}, source={:?})", self.inner.name, self.inner.time_s.len(), self.inner.t_end(), self.inner.source)
+        format!(
+            "Cycle(name={:?}, samples={}, t_end={}, source={:?})",
+            self.inner.name,
+            self.inner.time_s.len(),
+            self.inner.t_end(),
+            self.inner.source
+        )
     }
 
     /// Pickled as its constructor's arguments (the studies send cycles to their workers).

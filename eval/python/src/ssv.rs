@@ -18,7 +18,12 @@ use pyo3::types::{PyBool, PyInt};
 use pyo3::IntoPyObjectExt;
 use std::path::PathBuf;
 
-create_exception!(dht_eval, SsvError, PyValueError, "An SSV parameter file (or values meant for one) that a model cannot take.");
+create_exception!(
+    dht_eval,
+    SsvError,
+    PyValueError,
+    "An SSV parameter file (or values meant for one) that a model cannot take."
+);
 
 fn ssv_err(e: String) -> PyErr {
     SsvError::new_err(e)
@@ -38,11 +43,9 @@ fn variables(v: Vec<VariableTuple>) -> Vec<Variable> {
 }
 
 fn parameter((name, kind, text, unit): ParameterTuple) -> PyResult<Parameter> {
-    let kind = VALUE_TYPES
-        .iter()
-        .copied()
-        .find(|t| *t == kind)
-        .ok_or_else(|| PyValueError::new_err(format!("{kind:?} is not an SSV value element ({})", VALUE_TYPES.join(", "))))?;
+    let kind = VALUE_TYPES.iter().copied().find(|t| *t == kind).ok_or_else(|| {
+        PyValueError::new_err(format!("{kind:?} is not an SSV value element ({})", VALUE_TYPES.join(", ")))
+    })?;
     Ok(Parameter { name, kind, text, unit })
 }
 
@@ -64,9 +67,12 @@ fn from_python(name: &str, obj: &Bound<'_, PyAny>) -> PyResult<ParamValue> {
         let i: i64 = obj.extract()?;
         return Ok(i32::try_from(i).map(ParamValue::Integer).unwrap_or(ParamValue::Real(i as f64)));
     }
-    obj.extract::<f64>()
-        .map(ParamValue::Real)
-        .map_err(|_| PyTypeError::new_err(format!("{name}: {} is not a number or a bool", obj.repr().map(|r| r.to_string()).unwrap_or_default())))
+    obj.extract::<f64>().map(ParamValue::Real).map_err(|_| {
+        PyTypeError::new_err(format!(
+            "{name}: {} is not a number or a bool",
+            obj.repr().map(|r| r.to_string()).unwrap_or_default()
+        ))
+    })
 }
 
 /// (ParameterSet name, parameters in file order, SHA-256 of the bytes) of
@@ -130,7 +136,8 @@ fn ssv_write(
     let given = values.iter().map(|(n, v)| Ok((n.clone(), from_python(n, v)?))).collect::<PyResult<Vec<_>>>()?;
     let checked = ssv::checked_values(&path, &given, &self::variables(variables), role, model).map_err(ssv_err)?;
     let refs: Vec<(&str, ParamValue, &str)> = checked.iter().map(|(n, v, u)| (n.as_str(), *v, u.as_str())).collect();
-    let text = ssv::document(name, description, generation_tool, &refs).map_err(|e| ssv_err(format!("{}: {e}", path.display())))?;
+    let text = ssv::document(name, description, generation_tool, &refs)
+        .map_err(|e| ssv_err(format!("{}: {e}", path.display())))?;
     ssv::write_atomic(&path, &text).map_err(ssv_err)
 }
 

@@ -45,7 +45,16 @@ pub struct Params {
 
 impl Default for Params {
     fn default() -> Self {
-        Params { p_crank_frac: 0.12, p_crank_rate: 1.0, kp_eng: 1.0, ki_eng: 6.0, t_eng_start: 20.0, t_eng_pi_max: 120.0, kp_isg: 3.0, ki_isg: 20.0 }
+        Params {
+            p_crank_frac: 0.12,
+            p_crank_rate: 1.0,
+            kp_eng: 1.0,
+            ki_eng: 6.0,
+            t_eng_start: 20.0,
+            t_eng_pi_max: 120.0,
+            kp_isg: 3.0,
+            ki_isg: 20.0,
+        }
     }
 }
 
@@ -88,7 +97,13 @@ impl Strategy for Baseline {
                     self.st.i_eng = self.p.t_eng_start;
                 }
                 core.cmd.t_eng = self.p.t_eng_start;
-                core.clutch.crank(&p.clutch, &p.crank, Level { frac: self.p.p_crank_frac, rate_frac: self.p.p_crank_rate }, u.bus.w_eng, h);
+                core.clutch.crank(
+                    &p.clutch,
+                    &p.crank,
+                    Level { frac: self.p.p_crank_frac, rate_frac: self.p.p_crank_rate },
+                    u.bus.w_eng,
+                    h,
+                );
             }
             Mode::SpeedRegulation | Mode::ClutchLock | Mode::SyncEngage => {
                 // fixed-gain PI on the engine speed toward w_in
@@ -99,7 +114,13 @@ impl Strategy for Baseline {
                 }
                 core.cmd.t_eng = (self.p.kp_eng * e + self.st.i_eng).clamp(0.0, self.p.t_eng_pi_max);
                 if core.mode == Mode::SpeedRegulation {
-                    core.clutch.crank(&p.clutch, &p.crank, Level { frac: self.p.p_crank_frac, rate_frac: self.p.p_crank_rate }, u.bus.w_eng, h);
+                    core.clutch.crank(
+                        &p.clutch,
+                        &p.crank,
+                        Level { frac: self.p.p_crank_frac, rate_frac: self.p.p_crank_rate },
+                        u.bus.w_eng,
+                        h,
+                    );
                 } else {
                     core.clutch.update(&p.clutch, p.ramp.p_lock_frac, p.ramp.p_lock_rate, h);
                 }

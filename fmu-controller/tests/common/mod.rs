@@ -156,10 +156,20 @@ where
 pub fn events(log: &[Rec]) -> Vec<Event> {
     let col = |f: fn(&Rec) -> f64| -> Vec<f64> { log.iter().map(f).collect() };
     let (t, v) = (col(|r| r.t), col(|r| r.v));
-    let (t_clutch, w_eng, w_in, a, e_slip) = (col(|r| r.t_clutch), col(|r| r.w_eng), col(|r| r.w_in), col(|r| r.a), col(|r| r.e_slip));
+    let (t_clutch, w_eng, w_in, a, e_slip) =
+        (col(|r| r.t_clutch), col(|r| r.w_eng), col(|r| r.w_in), col(|r| r.a), col(|r| r.e_slip));
     let mode: Vec<i32> = log.iter().map(|r| r.mode).collect();
     let j = metrics::jerk(&v, H);
-    let s = metrics::Signals { t: &t, v: &v, j: &j, t_clutch: &t_clutch, w_eng: &w_eng, w_in: &w_in, a: &a, e_slip: Some(&e_slip) };
+    let s = metrics::Signals {
+        t: &t,
+        v: &v,
+        j: &j,
+        t_clutch: &t_clutch,
+        w_eng: &w_eng,
+        w_in: &w_in,
+        a: &a,
+        e_slip: Some(&e_slip),
+    };
     metrics::find_events(&mode, &t).iter().map(|e| metrics::event_metrics(e, &s)).collect()
 }
 

@@ -18,8 +18,8 @@
 #![deny(unsafe_code)]
 
 use dht_fmi::{
-    as_local, bool_input, bool_output, int_input, int_output, int_param, real_input, real_output, real_param, with_initial_deps, DefaultExperiment, EventLog,
-    FmuModel, InitialDeps, Variable,
+    as_local, bool_input, bool_output, int_input, int_output, int_param, real_input, real_output, real_param,
+    with_initial_deps, DefaultExperiment, EventLog, FmuModel, InitialDeps, Variable,
 };
 use serde::{Deserialize, Serialize};
 
@@ -137,16 +137,22 @@ static VARIABLES: &[Variable<Passthrough>] = &[
     with_initial_deps(InitialDeps::on(&["i_in"]), int_output("i_out", vr::I_OUT, "i_in", |m| m.i_out)),
     with_initial_deps(InitialDeps::on(&["b_in"]), bool_output("b_out", vr::B_OUT, "b_in", |m| m.b_out)),
     with_initial_deps(InitialDeps::NONE, real_output("x_int", vr::X_INT, "s", "integral of u1 over time", |m| m.x_int)),
-    with_initial_deps(InitialDeps::NONE, real_output("t_end", vr::T_END, "s", "time at the end of the last step", |m| m.t_end)),
+    with_initial_deps(
+        InitialDeps::NONE,
+        real_output("t_end", vr::T_END, "s", "time at the end of the last step", |m| m.t_end),
+    ),
     with_initial_deps(InitialDeps::NONE, int_output("n_steps", vr::N_STEPS, "number of steps taken", |m| m.n_steps)),
-    as_local(real_output("u_sum", vr::U_SUM, "1", "u1 + u2 + u3 (a local variable, readable, never settable)", |m| m.u1 + m.u2 + m.u3)),
+    as_local(real_output("u_sum", vr::U_SUM, "1", "u1 + u2 + u3 (a local variable, readable, never settable)", |m| {
+        m.u1 + m.u2 + m.u3
+    })),
 ];
 
 impl FmuModel for Passthrough {
     const MODEL_NAME: &'static str = "DhtPassthrough";
     const MODEL_IDENTIFIER: &'static str = "DhtPassthrough";
     const GUID: &'static str = "{5d3c7f0e-2a61-4b8e-9f14-0c6e8a2b7d51}";
-    const DESCRIPTION: &'static str = "Pass-through test model: inputs copied to outputs (FMI layer tests and call-overhead floor)";
+    const DESCRIPTION: &'static str =
+        "Pass-through test model: inputs copied to outputs (FMI layer tests and call-overhead floor)";
 
     fn variables() -> &'static [Variable<Self>] {
         VARIABLES

@@ -95,7 +95,16 @@ pub fn vars_of(vars: &[ScalarVariable]) -> Vec<Var> {
 /// The variable table of DhtPassthrough (tests/passthrough-fmu/src/lib.rs),
 /// which is loaded as a bare library without modelDescription.xml.
 fn passthrough_vars() -> Vec<Var> {
-    let v = |name: &str, vr, ty, causality, fixed, min, max, start| Var { name: name.into(), vr, ty, causality, fixed, min, max, start };
+    let v = |name: &str, vr, ty, causality, fixed, min, max, start| Var {
+        name: name.into(),
+        vr,
+        ty,
+        causality,
+        fixed,
+        min,
+        max,
+        start,
+    };
     use Causality::*;
     vec![
         v("k", 1, Ty::Real, Parameter, true, Some(-10.0), Some(10.0), Some(1.0)),
@@ -177,7 +186,19 @@ pub fn load_as(id: &'static str, version: FmiVersion) -> Arc<Loaded> {
         let mut vars = passthrough_vars();
         if version == FmiVersion::V3 {
             // FMI 3.0's independent variable, at the layer's value reference 0
-            vars.insert(0, Var { name: "time".into(), vr: 0, ty: Ty::Real, causality: Causality::Other, fixed: false, min: None, max: None, start: None });
+            vars.insert(
+                0,
+                Var {
+                    name: "time".into(),
+                    vr: 0,
+                    ty: Ty::Real,
+                    causality: Causality::Other,
+                    fixed: false,
+                    min: None,
+                    max: None,
+                    start: None,
+                },
+            );
         }
         Loaded { id, version, fmu, guid: PASSTHROUGH_GUID.into(), vars }
     } else {
@@ -305,7 +326,9 @@ impl OpenLoopPlant {
     /// Set the inputs for time `t` and step by `h`.
     pub fn step(&mut self, t: f64, h: f64) {
         let u = plant_excitation(t, self.p_max);
-        self.inst.set_real(&self.u_real, &[u.t_eng_req, u.t_isg_req, u.t_tm_req, u.p_clutch_cmd, u.t_brake_req]).unwrap();
+        self.inst
+            .set_real(&self.u_real, &[u.t_eng_req, u.t_isg_req, u.t_tm_req, u.p_clutch_cmd, u.t_brake_req])
+            .unwrap();
         self.inst.set_boolean(&[self.ign], &[u.ign]).unwrap();
         self.inst.set_integer(&[self.sync], &[u.sync_cmd]).unwrap();
         self.inst.do_step(t, h).unwrap();
@@ -350,7 +373,8 @@ struct Links {
 /// The connections by name (dht_host's rule) from `from` to `to`.
 fn link(from: &Loaded, to: &Loaded) -> Links {
     let mut l = Links::default();
-    let inputs = dht_host::connect_by_name(from.fmu.variables(), to.fmu.variables()).unwrap_or_else(|e| panic!("{} -> {}: {e}", from.id, to.id));
+    let inputs = dht_host::connect_by_name(from.fmu.variables(), to.fmu.variables())
+        .unwrap_or_else(|e| panic!("{} -> {}: {e}", from.id, to.id));
     for i in inputs {
         let Some(src) = i.source_vr else { continue };
         let pair = match i.base_type {

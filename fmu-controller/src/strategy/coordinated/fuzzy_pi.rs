@@ -234,7 +234,8 @@ mod tests {
 
     #[test]
     fn pi_gains_adapt_and_limits_hold() {
-        let p = Params { kp0: 1.0, ki0: 1.0, beta_p: 0.1, beta_i: 0.1, k_e: 1.0, k_ec: 0.0001, u_min: -10.0, u_max: 10.0 };
+        let p =
+            Params { kp0: 1.0, ki0: 1.0, beta_p: 0.1, beta_i: 0.1, k_e: 1.0, k_ec: 0.0001, u_min: -10.0, u_max: 10.0 };
         let mut s = State::default();
         // large negative error: dKp PB-ish -> Kp > Kp0, dKi NB-ish -> Ki < Ki0
         s.update(&p, -6.0, 0.0, 0.01);

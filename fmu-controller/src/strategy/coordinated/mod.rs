@@ -48,7 +48,9 @@ pub mod fuzzy_pi;
 pub mod profiles;
 
 use crate::clutch_pressure::Level;
-use crate::controller::{isg_engage_hold, redistribute_at, CommonParams, ControllerInputs, Core, Redistribution, ShaftSync, Strategy};
+use crate::controller::{
+    isg_engage_hold, redistribute_at, CommonParams, ControllerInputs, Core, Redistribution, ShaftSync, Strategy,
+};
 use crate::driveline::{rate_limit, RPM};
 use crate::mode::Mode;
 use crate::split::{self, InputSide};
@@ -123,7 +125,16 @@ impl Default for Params {
     fn default() -> Self {
         let dl = crate::driveline::Params::default();
         Params {
-            fuzzy: fuzzy_pi::Params { kp0: 1.0, ki0: 6.0, beta_p: 0.1, beta_i: 0.5, k_e: 0.2, k_ec: 0.02, u_min: 0.0, u_max: 120.0 },
+            fuzzy: fuzzy_pi::Params {
+                kp0: 1.0,
+                ki0: 6.0,
+                beta_p: 0.1,
+                beta_i: 0.5,
+                k_e: 0.2,
+                k_ec: 0.02,
+                u_min: 0.0,
+                u_max: 120.0,
+            },
             adrc: adrc::Params { b0: dl.i1 / dl.inertia_2, t_delay: 0.03, ..Default::default() },
             b0_locked: dl.i1 / (dl.inertia_1 + dl.inertia_2),
             t_isg_rate_max: 5000.0,
@@ -224,11 +235,20 @@ impl Coordinated {
     fn unload_to_neutral(&self, core: &mut Core, p: &CommonParams, u: &ControllerInputs, h: f64) {
         let dl = &p.driveline;
         core.cmd.t_isg = rate_limit(core.cmd.t_isg, 0.0, p.ramp.t_isg_unload_rate, h);
-        let f = split::fill_tm_and_brake(dl, core.t_dem, InputSide { ig: dl.ig(u.bus.sync_state), t_eng: 0.0, t_isg: core.cmd.t_isg }, u.bus.w_out);
+        let f = split::fill_tm_and_brake(
+            dl,
+            core.t_dem,
+            InputSide { ig: dl.ig(u.bus.sync_state), t_eng: 0.0, t_isg: core.cmd.t_isg },
+            u.bus.w_out,
+        );
         core.cmd.t_tm = f.t_tm;
         core.cmd.t_brake = f.t_brake;
         let unloaded = core.cmd.t_isg == 0.0 && u.bus.t_isg.abs() < self.p.t_isg_neutral_tol;
-        core.cmd.sync = if unloaded || core.t_in_mode >= self.p.t_unload_max { SyncState::Neutral.code() } else { u.bus.sync_state };
+        core.cmd.sync = if unloaded || core.t_in_mode >= self.p.t_unload_max {
+            SyncState::Neutral.code()
+        } else {
+            u.bus.sync_state
+        };
         core.clutch.update(&p.clutch, 0.0, f64::INFINITY, h);
     }
 }
@@ -271,7 +291,13 @@ impl Strategy for Coordinated {
                 if !self.st.adrc_on {
                     self.start_adrc(dw2, core.cmd.t_isg);
                 }
-                core.clutch.crank(&p.clutch, &p.crank, Level { frac: self.p.p_crank_frac, rate_frac: f64::INFINITY }, u.bus.w_eng, h);
+                core.clutch.crank(
+                    &p.clutch,
+                    &p.crank,
+                    Level { frac: self.p.p_crank_frac, rate_frac: f64::INFINITY },
+                    u.bus.w_eng,
+                    h,
+                );
                 core.cmd.t_isg = self.adrc_isg(p, u, dw2, TdTarget { setpoint: dw2_crank, r: self.p.r_crank }, h);
             }
             Mode::SpeedRegulation => {
@@ -281,14 +307,24 @@ impl Strategy for Coordinated {
                 core.cmd.t_eng = self.st.fuzzy.update(&self.p.fuzzy, u.bus.w_in - u.bus.w_eng, 0.0, h);
                 // the crank level (adapted in stage 2 if the engine was slow
                 // to turn) is held until C0 locks
-                core.clutch.crank(&p.clutch, &p.crank, Level { frac: self.p.p_crank_frac, rate_frac: f64::INFINITY }, u.bus.w_eng, h);
+                core.clutch.crank(
+                    &p.clutch,
+                    &p.crank,
+                    Level { frac: self.p.p_crank_frac, rate_frac: f64::INFINITY },
+                    u.bus.w_eng,
+                    h,
+                );
                 core.cmd.t_isg = self.adrc_isg(p, u, dw2, TdTarget { setpoint: dw2_crank, r: self.p.r_crank }, h);
             }
             Mode::ClutchLock => {
                 if std::mem::take(&mut self.st.engaging) {
                     self.start_adrc(dw2, core.cmd.t_isg);
                 }
-                let w_ref = if u.bus.clutch_state == ClutchState::Locked && self.p.eng_sync_assist { ig * u.bus.w_out } else { u.bus.w_in };
+                let w_ref = if u.bus.clutch_state == ClutchState::Locked && self.p.eng_sync_assist {
+                    ig * u.bus.w_out
+                } else {
+                    u.bus.w_in
+                };
                 core.cmd.t_eng = self.st.fuzzy.update(&self.p.fuzzy, w_ref - u.bus.w_eng, 0.0, h);
                 core.clutch.update(&p.clutch, p.ramp.p_lock_frac, p.ramp.p_lock_rate, h);
                 let sp = if u.bus.clutch_state == ClutchState::Locked { 0.0 } else { dw2_crank };
@@ -325,7 +361,12 @@ impl Strategy for Coordinated {
         }
         // TM feedforward: whole demand in neutral, fill once S0 is engaged
         let (ig_e, t_e) = if u.bus.sync_state == g { (ig, core.eng_fill(p, u)) } else { (0.0, 0.0) };
-        let f = split::fill_tm_and_brake(dl, core.t_dem, InputSide { ig: ig_e, t_eng: t_e, t_isg: core.cmd.t_isg }, u.bus.w_out);
+        let f = split::fill_tm_and_brake(
+            dl,
+            core.t_dem,
+            InputSide { ig: ig_e, t_eng: t_e, t_isg: core.cmd.t_isg },
+            u.bus.w_out,
+        );
         core.cmd.t_tm = f.t_tm;
         core.cmd.t_brake = f.t_brake;
     }
