@@ -425,3 +425,14 @@ def test_worker_killed_mid_study(tmp_path):
     doc = json.loads((out / "study.json").read_text())
     assert doc["counts"]["done"] == n and doc["counts"]["ok"] == n
     assert doc["provenance"]["experiment"]["cluster"]["local_cluster"] is False
+
+
+def test_chunks_cover_every_task_once_in_order():
+    keys = [f"k{i}" for i in range(1000)]
+    for workers, size in ((2, st.CHUNK_MAX), (None, 1), (64, 3)):
+        cs = st.chunks(keys, workers)
+        assert [k for c in cs for k in c] == keys
+        assert max(len(c) for c in cs) == size
+        if workers:
+            assert len(cs) >= st.CHUNKS_PER_WORKER * workers or size == st.CHUNK_MAX
+    assert st.chunks(keys[:3], 2) == [["k0"], ["k1"], ["k2"]]

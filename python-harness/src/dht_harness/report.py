@@ -280,9 +280,10 @@ def _clean(obj):
     return obj
 
 
-def write_json(obj, path: str) -> str:
+def write_json(obj, path: str, indent: Optional[int] = 2) -> str:
+    """``obj`` as JSON (NaN and infinities as null), written whole or not at all; ``indent`` None: compact."""
     with atomic_open(path, "w") as fh:
-        json.dump(_clean(obj), fh, indent=2)
+        json.dump(_clean(obj), fh, indent=indent)
         fh.write("\n")
     return path
 

@@ -964,6 +964,24 @@ def run_task(spec: Mapping[str, object]) -> Dict[str, object]:
     return out
 
 
+def run_tasks(specs: Sequence[Mapping[str, object]]) -> List[Dict[str, object]]:
+    """The tasks of one chunk, one after the other on this worker (each as :func:`run_task`)."""
+    return [run_task(s) for s in specs]
+
+
+#: tasks per Dask task at most, and chunks per worker at least (for balance): a chunk of several tasks
+#: pays the scheduler's and the transfer's cost per task once
+CHUNK_MAX = 16
+CHUNKS_PER_WORKER = 4
+
+
+def chunks(items: Sequence, workers: Optional[int]) -> List[List]:
+    """``items`` cut into runs of consecutive items: at least CHUNKS_PER_WORKER per worker, at most CHUNK_MAX
+    items each (one each when the worker count is unknown)."""
+    size = max(1, min(CHUNK_MAX, len(items) // (CHUNKS_PER_WORKER * workers))) if workers else 1
+    return [list(items[i : i + size]) for i in range(0, len(items), size)]
+
+
 def _run_native(spec: Mapping[str, object], plant: str, ctrl: str) -> Dict[str, object]:
     """One task on this process's ``dht-master serve`` (:mod:`dht_harness.native`)."""
 
@@ -1612,36 +1630,43 @@ class Runner:
             self._connect(name, len(tasks), len(todo), n_cached)
             from distributed import as_completed
 
+            keys = list(todo)
             futures = {
                 self.client.submit(
-                    run_task,
-                    task_payload(study, t, str((self.cache / "states").resolve())),
-                    key=f"dht-task-{k}",
+                    run_tasks,
+                    [task_payload(study, todo[k], str((self.cache / "states").resolve())) for k in chunk],
+                    key=f"dht-tasks-{chunk[0]}-{len(chunk)}",
                     pure=False,
-                ): k
-                for k, t in todo.items()
+                ): chunk
+                for chunk in chunks(keys, self.info.get("workers"))
             }
+            per_key: Dict[str, int] = {}  # tasks of the same inputs share one run
+            for t in tasks:
+                per_key[t.key] = per_key.get(t.key, 0) + 1
             progress(0, 0, n_cached)
             for fut in as_completed(list(futures)):
-                k = futures[fut]
+                chunk = futures[fut]
                 if fut.status == "finished":
-                    r = fut.result()
+                    rs = fut.result()
                 else:
                     exc = fut.exception()
-                    r = {
-                        "key": k,
-                        "status": "failed",
-                        "message": f"{type(exc).__name__}: {exc}",
-                        "events": [],
-                        "paper_event": None,
-                        "summary": None,
-                        "engine": study.engine,
-                    }
-                report.write_json(r, str(self.cache / f"{k}.json"))
-                results[k] = r
-                n = sum(1 for t in tasks if t.key == k)
-                done += n
-                failed += n if r["status"] == "failed" else 0
+                    rs = [
+                        {
+                            "key": k,
+                            "status": "failed",
+                            "message": f"{type(exc).__name__}: {exc}",
+                            "events": [],
+                            "paper_event": None,
+                            "summary": None,
+                            "engine": study.engine,
+                        }
+                        for k in chunk
+                    ]
+                for k, r in zip(chunk, rs):
+                    report.write_json(r, str(self.cache / f"{k}.json"), indent=None)
+                    results[k] = r
+                    done += per_key[k]
+                    failed += per_key[k] if r["status"] == "failed" else 0
                 progress(done, failed, n_cached)
                 fut.release()
         return results, from_cache, done, failed
