@@ -266,8 +266,9 @@ def test_fmi_version_option_of_both_masters(tmp_path, master_bin, monkeypatch):
             [master_bin, "run", "--fmi-version", v, "--window", "0:90", "-q", "--out", str(tmp_path / v)], check=True
         )
     assert _csv_rows(tmp_path / "3" / "r.csv") == _csv_rows(tmp_path / "2" / "r.csv")
-    native = [(tmp_path / v / "DhtCoordinatedController.csv").read_bytes() for v in ("3", "2")]
-    assert len(native[0]) > 100_000 and native[0] == native[1]
+    # dht-master's CSV has its provenance in comment lines too (FMU paths and hashes differ)
+    native = [_csv_rows(tmp_path / v / "DhtCoordinatedController.csv") for v in ("3", "2")]
+    assert len(native[0]) == 9002 and native[0] == native[1], "FMI 3.0 and 2.0 records of dht-master differ"
     fmi2_plant = str(DIST / "DhtPlant.fmu")
     assert cli.main(["-q", "run", "--fmi-version", "3", "--plant", fmi2_plant, "--window", "0:1", "--no-csv"]) == 2
     p = subprocess.run(
