@@ -546,276 +546,276 @@
       <Real declaredType="TorqueRate" unit="N.m/s" min="1.0" max="1000000000.0" start="8000.0"/>
     </ScalarVariable>
     <!-- 94 -->
-    <ScalarVariable name="fault_isg_derate" valueReference="1050" description="fault: ISG torque capability factor (1 healthy; logged when it first limits a request)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0.0" max="1.0" start="1.0"/>
-    </ScalarVariable>
-    <!-- 95 -->
-    <ScalarVariable name="T_tm_max" valueReference="1044" description="TM maximum torque; paper Table 1" causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="Torque" unit="N.m" min="0.0" max="2000.0" start="225.0"/>
-    </ScalarVariable>
-    <!-- 96 -->
-    <ScalarVariable name="P_tm_max" valueReference="1045" description="TM maximum power; assumption: 130 kW, base speed about 5500 rpm, typical P3 traction motor of this torque class" causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="Power" unit="W" min="0.0" max="1000000.0" start="130000.0"/>
-    </ScalarVariable>
-    <!-- 97 -->
-    <ScalarVariable name="n_tm_max" valueReference="1046" description="TM maximum speed (zero torque above); paper Table 1" causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="AngularVelocity_rpm" unit="rpm" min="0.0" max="30000.0" start="12000.0"/>
-    </ScalarVariable>
-    <!-- 98 -->
-    <ScalarVariable name="tau_tm" valueReference="1047" description="TM torque lag; design suggestion (docs/design.md section 3): 10 ms" causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="Time" unit="s" min="0.0" max="1.0" start="0.01"/>
-    </ScalarVariable>
-    <!-- 99 -->
-    <ScalarVariable name="t_tm_dead" valueReference="1051" description="TM torque dead time in its MCU; assumption as t_isg_dead" causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="Time" unit="s" min="0.0" max="0.1" start="0.005"/>
-    </ScalarVariable>
-    <!-- 100 -->
-    <ScalarVariable name="dTdt_tm_max" valueReference="1052" description="TM torque-rate limit of its MCU; assumption as dTdt_isg_max" causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="TorqueRate" unit="N.m/s" min="1.0" max="1000000000.0" start="8000.0"/>
-    </ScalarVariable>
-    <!-- 101 -->
-    <ScalarVariable name="i_g1" valueReference="1060" description="AMT gear 1 ratio; paper Table 1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0.0" max="20.0" start="1.553"/>
-    </ScalarVariable>
-    <!-- 102 -->
-    <ScalarVariable name="i_g2" valueReference="1061" description="AMT gear 2 ratio; paper Table 1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0.0" max="20.0" start="0.873"/>
-    </ScalarVariable>
-    <!-- 103 -->
-    <ScalarVariable name="dn_sync" valueReference="1062" description="largest speed difference across S0 at which a gear engages; paper Section 3.4 (20 rpm)" causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="AngularVelocity_rpm" unit="rpm" min="0.0" max="1000.0" start="20.0"/>
-    </ScalarVariable>
-    <!-- 104 -->
-    <ScalarVariable name="t_sync_travel" valueReference="1066" description="fork travel of S0 from neutral to the cone" causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="Time" unit="s" min="0.0" max="1.0" start="0.08"/>
-    </ScalarVariable>
-    <!-- 105 -->
-    <ScalarVariable name="T_sync_cone" valueReference="1067" description="cone friction torque capacity of S0 at the input shaft" causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="Torque" unit="N.m" min="0.0" max="1000.0" start="30.0"/>
-    </ScalarVariable>
-    <!-- 106 -->
-    <ScalarVariable name="t_sync_dog" valueReference="1068" description="dog engagement time of S0 after synchronism; assumption: 40 ms" causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="Time" unit="s" min="0.0" max="1.0" start="0.04"/>
-    </ScalarVariable>
-    <!-- 107 -->
-    <ScalarVariable name="T_sync_release" valueReference="1069" description="largest torque through S0" causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="Torque" unit="N.m" min="0.0" max="1000000.0" start="10.0"/>
-    </ScalarVariable>
-    <!-- 108 -->
-    <ScalarVariable name="t_sync_out" valueReference="1070" description="sleeve travel out of gear once unloaded; assumption: 20 ms" causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="Time" unit="s" min="0.0" max="1.0" start="0.02"/>
-    </ScalarVariable>
-    <!-- 109 -->
-    <ScalarVariable name="fault_sync_blocked" valueReference="1071" description="fault: the S0 sleeve never passes the blocker, no gear engages (logged); off by default" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="false"/>
-    </ScalarVariable>
-    <!-- 110 -->
-    <ScalarVariable name="i1" valueReference="1063" description="ISG reduction ratio; paper Table 1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0.0" max="20.0" start="1.644"/>
-    </ScalarVariable>
-    <!-- 111 -->
-    <ScalarVariable name="i2" valueReference="1064" description="TM reduction ratio; paper Table 1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0.0" max="20.0" start="2.024"/>
-    </ScalarVariable>
-    <!-- 112 -->
-    <ScalarVariable name="i0" valueReference="1065" description="final drive ratio; paper Table 2" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0.0" max="20.0" start="3.941"/>
-    </ScalarVariable>
-    <!-- 113 -->
-    <ScalarVariable name="J_e" valueReference="1080" description="engine and flywheel inertia; design suggestion (docs/design.md section 3): cranks 0-751 rpm in about 0.3 s at 58 N.m" causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="MomentOfInertia" unit="kg.m2" min="0.0" max="100.0" start="0.15"/>
-    </ScalarVariable>
-    <!-- 114 -->
-    <ScalarVariable name="J_cl" valueReference="1081" description="clutch driving disc inertia; design suggestion (docs/design.md section 3)" causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="MomentOfInertia" unit="kg.m2" min="0.0" max="100.0" start="0.015"/>
-    </ScalarVariable>
-    <!-- 115 -->
-    <ScalarVariable name="J_cr" valueReference="1082" description="clutch driven disc inertia; design suggestion (docs/design.md section 3)" causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="MomentOfInertia" unit="kg.m2" min="0.0" max="100.0" start="0.008"/>
-    </ScalarVariable>
-    <!-- 116 -->
-    <ScalarVariable name="J_isg" valueReference="1083" description="ISG rotor inertia (J_m1, reflected with i1^2); design suggestion (docs/design.md section 3)" causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="MomentOfInertia" unit="kg.m2" min="0.0" max="100.0" start="0.035"/>
-    </ScalarVariable>
-    <!-- 117 -->
-    <ScalarVariable name="J_si_ti" valueReference="1084" description="input shaft plus transmission input inertia J_si + J_ti; design suggestion (docs/design.md section 3)" causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="MomentOfInertia" unit="kg.m2" min="0.0" max="100.0" start="0.01"/>
-    </ScalarVariable>
-    <!-- 118 -->
-    <ScalarVariable name="J_to_so" valueReference="1085" description="transmission output plus output shaft inertia J_to + J_so; design suggestion (docs/design.md section 3)" causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="MomentOfInertia" unit="kg.m2" min="0.0" max="100.0" start="0.018"/>
-    </ScalarVariable>
-    <!-- 119 -->
-    <ScalarVariable name="J_tm" valueReference="1086" description="TM rotor inertia (J_m2, reflected with i2^2); design suggestion (docs/design.md section 3)" causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="MomentOfInertia" unit="kg.m2" min="0.0" max="100.0" start="0.05"/>
-    </ScalarVariable>
-    <!-- 120 -->
-    <ScalarVariable name="J_ra" valueReference="1087" description="rear axle / differential inertia; design suggestion (docs/design.md section 3)" causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="MomentOfInertia" unit="kg.m2" min="0.0" max="100.0" start="0.08"/>
-    </ScalarVariable>
-    <!-- 121 -->
-    <ScalarVariable name="J_w" valueReference="1088" description="inertia of the four wheels; design suggestion (docs/design.md section 3): 4 x 1.1" causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="MomentOfInertia" unit="kg.m2" min="0.0" max="100.0" start="4.4"/>
-    </ScalarVariable>
-    <!-- 122 -->
-    <ScalarVariable name="k0" valueReference="1089" description="half-shaft stiffness (both shafts); design suggestion (docs/design.md section 3): shuffle mode 5-9 Hz" causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="RotationalSpringConstant" unit="N.m/rad" min="0.0" max="10000000.0" start="12000.0"/>
-    </ScalarVariable>
-    <!-- 123 -->
-    <ScalarVariable name="c0" valueReference="1090" description="half-shaft damping (both shafts); design suggestion (docs/design.md section 3): damping ratio about 0.1" causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="RotationalDampingConstant" unit="N.m.s/rad" min="0.0" max="100000.0" start="60.0"/>
-    </ScalarVariable>
-    <!-- 124 -->
-    <ScalarVariable name="backlash" valueReference="1091" description="driveline backlash between output shaft and wheels, total free angle at the wheel side" causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="Angle" unit="rad" min="0.0" max="0.2" start="0.017453292519943295"/>
-    </ScalarVariable>
-    <!-- 125 -->
-    <ScalarVariable name="m" valueReference="1100" description="total vehicle mass; paper Table 2" causality="parameter" variability="tunable" initial="exact">
-      <Real declaredType="Mass" unit="kg" min="0.0" max="100000.0" start="1889.0"/>
-    </ScalarVariable>
-    <!-- 126 -->
-    <ScalarVariable name="r" valueReference="1101" description="wheel rolling radius; paper Table 2" causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="Length" unit="m" min="0.0" max="2.0" start="0.371"/>
-    </ScalarVariable>
-    <!-- 127 -->
-    <ScalarVariable name="Cd" valueReference="1102" description="aerodynamic drag coefficient; paper Table 2" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1" min="0.0" max="2.0" start="0.395"/>
-    </ScalarVariable>
-    <!-- 128 -->
-    <ScalarVariable name="A_front" valueReference="1103" description="frontal area; paper Table 2" causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="Area" unit="m2" min="0.0" max="20.0" start="2.705"/>
-    </ScalarVariable>
-    <!-- 129 -->
-    <ScalarVariable name="f_roll" valueReference="1104" description="rolling resistance coefficient; paper Table 2" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1" min="0.0" max="0.5" start="0.014"/>
-    </ScalarVariable>
-    <!-- 130 -->
-    <ScalarVariable name="rho_air" valueReference="1105" description="air density; design suggestion (docs/design.md section 3)" causality="parameter" variability="tunable" initial="exact">
-      <Real declaredType="Density" unit="kg/m3" min="0.0" max="2.0" start="1.2"/>
-    </ScalarVariable>
-    <!-- 131 -->
-    <ScalarVariable name="g" valueReference="1106" description="gravitational acceleration; standard value" causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="Acceleration" unit="m/s2" min="0.0" max="20.0" start="9.81"/>
-    </ScalarVariable>
-    <!-- 132 -->
-    <ScalarVariable name="t_cmd_delay" valueReference="1110" description="latency of every command from the HCU to the ECU/MCUs/TCU over CAN, in whole internal substeps" causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="Time" unit="s" min="0.0" max="0.2" start="0.01"/>
-    </ScalarVariable>
-    <!-- 133 -->
-    <ScalarVariable name="t_meas_delay" valueReference="1111" description="age of every *_meas output the HCU reads over CAN, in whole internal substeps; assumption: one 10 ms bus cycle" causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="Time" unit="s" min="0.0" max="0.2" start="0.01"/>
-    </ScalarVariable>
-    <!-- 134 -->
-    <ScalarVariable name="fault_meas_dropout_t" valueReference="1112" description="fault" causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="Time" unit="s" min="-1.0" max="1000000.0" start="-1.0"/>
-    </ScalarVariable>
-    <!-- 135 -->
-    <ScalarVariable name="h_int" valueReference="1120" description="internal fixed step" causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="Time" unit="s" min="1e-5" max="0.001" start="0.001"/>
-    </ScalarVariable>
-    <!-- 136 -->
-    <ScalarVariable name="v_start" valueReference="1121" description="vehicle speed at the start time (driveline turning with it, half shaft untwisted); assumption: at rest" causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="Velocity" unit="m/s" min="0.0" max="70.0" start="0.0"/>
-    </ScalarVariable>
-    <!-- 137 -->
-    <ScalarVariable name="sync_start" valueReference="1122" description="synchronizer state at the start time (0 neutral, 1, 2); assumption: gear 1 as in electric drive" causality="parameter" variability="fixed" initial="exact">
-      <Integer declaredType="SyncState" min="0" max="2" start="1"/>
-    </ScalarVariable>
-    <!-- 138 -->
-    <ScalarVariable name="t_brake_dead" valueReference="1130" description="friction brake dead time from the request reaching the brake unit to the first pressure rise" causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="Time" unit="s" min="0.0" max="0.2" start="0.025"/>
-    </ScalarVariable>
-    <!-- 139 -->
-    <ScalarVariable name="tau_brake" valueReference="1131" description="first-order lag of the applied brake torque" causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="Time" unit="s" min="0.0" max="1.0" start="0.07"/>
-    </ScalarVariable>
-    <!-- 140 -->
-    <ScalarVariable name="dTdt_brake_max" valueReference="1132" description="largest rate of change of the applied brake torque, rising and falling" causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="TorqueRate" unit="N.m/s" min="0.0" max="1000000000.0" start="30000.0"/>
-    </ScalarVariable>
-    <!-- 141 -->
-    <ScalarVariable name="t_can_frame" valueReference="1140" description="cycle of the measurement frames each ECU sends to the HCU..." causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="Time" unit="s" min="0.0" max="0.1" start="0.01"/>
-    </ScalarVariable>
-    <!-- 142 -->
-    <ScalarVariable name="frame_loss_p" valueReference="1141" description="fault" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0.0" max="1.0" start="0.0"/>
-    </ScalarVariable>
-    <!-- 143 -->
-    <ScalarVariable name="noise_seed" valueReference="1142" description="seed of the plant&apos;s random draws" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="2147483647" start="1"/>
-    </ScalarVariable>
-    <!-- 144 -->
     <ScalarVariable name="T_isg_report_err" valueReference="1150" description="relative error of the ISG MCU&apos;s torque estimate in T_isg_meas = T_isg*(1 + T_isg_report_err) + T_isg_report_offset" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="-0.5" max="0.5" start="0.0"/>
     </ScalarVariable>
-    <!-- 145 -->
+    <!-- 95 -->
     <ScalarVariable name="T_isg_report_offset" valueReference="1151" description="offset of the ISG MCU&apos;s torque estimate in T_isg_meas" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Torque" unit="N.m" min="-50.0" max="50.0" start="0.0"/>
     </ScalarVariable>
-    <!-- 146 -->
+    <!-- 96 -->
+    <ScalarVariable name="T_tm_max" valueReference="1044" description="TM maximum torque; paper Table 1" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Torque" unit="N.m" min="0.0" max="2000.0" start="225.0"/>
+    </ScalarVariable>
+    <!-- 97 -->
+    <ScalarVariable name="P_tm_max" valueReference="1045" description="TM maximum power; assumption: 130 kW, base speed about 5500 rpm, typical P3 traction motor of this torque class" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Power" unit="W" min="0.0" max="1000000.0" start="130000.0"/>
+    </ScalarVariable>
+    <!-- 98 -->
+    <ScalarVariable name="n_tm_max" valueReference="1046" description="TM maximum speed (zero torque above); paper Table 1" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="AngularVelocity_rpm" unit="rpm" min="0.0" max="30000.0" start="12000.0"/>
+    </ScalarVariable>
+    <!-- 99 -->
+    <ScalarVariable name="tau_tm" valueReference="1047" description="TM torque lag; design suggestion (docs/design.md section 3): 10 ms" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Time" unit="s" min="0.0" max="1.0" start="0.01"/>
+    </ScalarVariable>
+    <!-- 100 -->
+    <ScalarVariable name="t_tm_dead" valueReference="1051" description="TM torque dead time in its MCU; assumption as t_isg_dead" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Time" unit="s" min="0.0" max="0.1" start="0.005"/>
+    </ScalarVariable>
+    <!-- 101 -->
+    <ScalarVariable name="dTdt_tm_max" valueReference="1052" description="TM torque-rate limit of its MCU; assumption as dTdt_isg_max" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="TorqueRate" unit="N.m/s" min="1.0" max="1000000000.0" start="8000.0"/>
+    </ScalarVariable>
+    <!-- 102 -->
     <ScalarVariable name="T_tm_report_err" valueReference="1152" description="relative error of the TM MCU&apos;s torque estimate in T_tm_meas = T_tm*(1 + T_tm_report_err) + T_tm_report_offset" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="-0.5" max="0.5" start="0.0"/>
     </ScalarVariable>
-    <!-- 147 -->
+    <!-- 103 -->
     <ScalarVariable name="T_tm_report_offset" valueReference="1153" description="offset of the TM MCU&apos;s torque estimate in T_tm_meas" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Torque" unit="N.m" min="-50.0" max="50.0" start="0.0"/>
     </ScalarVariable>
-    <!-- 148 -->
+    <!-- 104 -->
+    <ScalarVariable name="i_g1" valueReference="1060" description="AMT gear 1 ratio; paper Table 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" max="20.0" start="1.553"/>
+    </ScalarVariable>
+    <!-- 105 -->
+    <ScalarVariable name="i_g2" valueReference="1061" description="AMT gear 2 ratio; paper Table 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" max="20.0" start="0.873"/>
+    </ScalarVariable>
+    <!-- 106 -->
+    <ScalarVariable name="dn_sync" valueReference="1062" description="largest speed difference across S0 at which a gear engages; paper Section 3.4 (20 rpm)" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="AngularVelocity_rpm" unit="rpm" min="0.0" max="1000.0" start="20.0"/>
+    </ScalarVariable>
+    <!-- 107 -->
+    <ScalarVariable name="t_sync_travel" valueReference="1066" description="fork travel of S0 from neutral to the cone" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Time" unit="s" min="0.0" max="1.0" start="0.08"/>
+    </ScalarVariable>
+    <!-- 108 -->
+    <ScalarVariable name="T_sync_cone" valueReference="1067" description="cone friction torque capacity of S0 at the input shaft" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Torque" unit="N.m" min="0.0" max="1000.0" start="30.0"/>
+    </ScalarVariable>
+    <!-- 109 -->
+    <ScalarVariable name="t_sync_dog" valueReference="1068" description="dog engagement time of S0 after synchronism; assumption: 40 ms" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Time" unit="s" min="0.0" max="1.0" start="0.04"/>
+    </ScalarVariable>
+    <!-- 110 -->
+    <ScalarVariable name="T_sync_release" valueReference="1069" description="largest torque through S0" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Torque" unit="N.m" min="0.0" max="1000000.0" start="10.0"/>
+    </ScalarVariable>
+    <!-- 111 -->
+    <ScalarVariable name="t_sync_out" valueReference="1070" description="sleeve travel out of gear once unloaded; assumption: 20 ms" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Time" unit="s" min="0.0" max="1.0" start="0.02"/>
+    </ScalarVariable>
+    <!-- 112 -->
+    <ScalarVariable name="fault_sync_blocked" valueReference="1071" description="fault: the S0 sleeve never passes the blocker, no gear engages (logged); off by default" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- 113 -->
+    <ScalarVariable name="i1" valueReference="1063" description="ISG reduction ratio; paper Table 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" max="20.0" start="1.644"/>
+    </ScalarVariable>
+    <!-- 114 -->
+    <ScalarVariable name="i2" valueReference="1064" description="TM reduction ratio; paper Table 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" max="20.0" start="2.024"/>
+    </ScalarVariable>
+    <!-- 115 -->
+    <ScalarVariable name="i0" valueReference="1065" description="final drive ratio; paper Table 2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" max="20.0" start="3.941"/>
+    </ScalarVariable>
+    <!-- 116 -->
+    <ScalarVariable name="J_e" valueReference="1080" description="engine and flywheel inertia; design suggestion (docs/design.md section 3): cranks 0-751 rpm in about 0.3 s at 58 N.m" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="MomentOfInertia" unit="kg.m2" min="0.0" max="100.0" start="0.15"/>
+    </ScalarVariable>
+    <!-- 117 -->
+    <ScalarVariable name="J_cl" valueReference="1081" description="clutch driving disc inertia; design suggestion (docs/design.md section 3)" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="MomentOfInertia" unit="kg.m2" min="0.0" max="100.0" start="0.015"/>
+    </ScalarVariable>
+    <!-- 118 -->
+    <ScalarVariable name="J_cr" valueReference="1082" description="clutch driven disc inertia; design suggestion (docs/design.md section 3)" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="MomentOfInertia" unit="kg.m2" min="0.0" max="100.0" start="0.008"/>
+    </ScalarVariable>
+    <!-- 119 -->
+    <ScalarVariable name="J_isg" valueReference="1083" description="ISG rotor inertia (J_m1, reflected with i1^2); design suggestion (docs/design.md section 3)" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="MomentOfInertia" unit="kg.m2" min="0.0" max="100.0" start="0.035"/>
+    </ScalarVariable>
+    <!-- 120 -->
+    <ScalarVariable name="J_si_ti" valueReference="1084" description="input shaft plus transmission input inertia J_si + J_ti; design suggestion (docs/design.md section 3)" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="MomentOfInertia" unit="kg.m2" min="0.0" max="100.0" start="0.01"/>
+    </ScalarVariable>
+    <!-- 121 -->
+    <ScalarVariable name="J_to_so" valueReference="1085" description="transmission output plus output shaft inertia J_to + J_so; design suggestion (docs/design.md section 3)" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="MomentOfInertia" unit="kg.m2" min="0.0" max="100.0" start="0.018"/>
+    </ScalarVariable>
+    <!-- 122 -->
+    <ScalarVariable name="J_tm" valueReference="1086" description="TM rotor inertia (J_m2, reflected with i2^2); design suggestion (docs/design.md section 3)" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="MomentOfInertia" unit="kg.m2" min="0.0" max="100.0" start="0.05"/>
+    </ScalarVariable>
+    <!-- 123 -->
+    <ScalarVariable name="J_ra" valueReference="1087" description="rear axle / differential inertia; design suggestion (docs/design.md section 3)" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="MomentOfInertia" unit="kg.m2" min="0.0" max="100.0" start="0.08"/>
+    </ScalarVariable>
+    <!-- 124 -->
+    <ScalarVariable name="J_w" valueReference="1088" description="inertia of the four wheels; design suggestion (docs/design.md section 3): 4 x 1.1" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="MomentOfInertia" unit="kg.m2" min="0.0" max="100.0" start="4.4"/>
+    </ScalarVariable>
+    <!-- 125 -->
+    <ScalarVariable name="k0" valueReference="1089" description="half-shaft stiffness (both shafts); design suggestion (docs/design.md section 3): shuffle mode 5-9 Hz" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="RotationalSpringConstant" unit="N.m/rad" min="0.0" max="10000000.0" start="12000.0"/>
+    </ScalarVariable>
+    <!-- 126 -->
+    <ScalarVariable name="c0" valueReference="1090" description="half-shaft damping (both shafts); design suggestion (docs/design.md section 3): damping ratio about 0.1" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="RotationalDampingConstant" unit="N.m.s/rad" min="0.0" max="100000.0" start="60.0"/>
+    </ScalarVariable>
+    <!-- 127 -->
+    <ScalarVariable name="backlash" valueReference="1091" description="driveline backlash between output shaft and wheels, total free angle at the wheel side" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Angle" unit="rad" min="0.0" max="0.2" start="0.017453292519943295"/>
+    </ScalarVariable>
+    <!-- 128 -->
+    <ScalarVariable name="m" valueReference="1100" description="total vehicle mass; paper Table 2" causality="parameter" variability="tunable" initial="exact">
+      <Real declaredType="Mass" unit="kg" min="0.0" max="100000.0" start="1889.0"/>
+    </ScalarVariable>
+    <!-- 129 -->
+    <ScalarVariable name="r" valueReference="1101" description="wheel rolling radius; paper Table 2" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Length" unit="m" min="0.0" max="2.0" start="0.371"/>
+    </ScalarVariable>
+    <!-- 130 -->
+    <ScalarVariable name="Cd" valueReference="1102" description="aerodynamic drag coefficient; paper Table 2" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" min="0.0" max="2.0" start="0.395"/>
+    </ScalarVariable>
+    <!-- 131 -->
+    <ScalarVariable name="A_front" valueReference="1103" description="frontal area; paper Table 2" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Area" unit="m2" min="0.0" max="20.0" start="2.705"/>
+    </ScalarVariable>
+    <!-- 132 -->
+    <ScalarVariable name="f_roll" valueReference="1104" description="rolling resistance coefficient; paper Table 2" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" min="0.0" max="0.5" start="0.014"/>
+    </ScalarVariable>
+    <!-- 133 -->
+    <ScalarVariable name="rho_air" valueReference="1105" description="air density; design suggestion (docs/design.md section 3)" causality="parameter" variability="tunable" initial="exact">
+      <Real declaredType="Density" unit="kg/m3" min="0.0" max="2.0" start="1.2"/>
+    </ScalarVariable>
+    <!-- 134 -->
+    <ScalarVariable name="g" valueReference="1106" description="gravitational acceleration; standard value" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Acceleration" unit="m/s2" min="0.0" max="20.0" start="9.81"/>
+    </ScalarVariable>
+    <!-- 135 -->
+    <ScalarVariable name="t_cmd_delay" valueReference="1110" description="latency of every command from the HCU to the ECU/MCUs/TCU over CAN, in whole internal substeps" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Time" unit="s" min="0.0" max="0.2" start="0.01"/>
+    </ScalarVariable>
+    <!-- 136 -->
+    <ScalarVariable name="t_meas_delay" valueReference="1111" description="age of every *_meas output the HCU reads over CAN, in whole internal substeps; assumption: one 10 ms bus cycle" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Time" unit="s" min="0.0" max="0.2" start="0.01"/>
+    </ScalarVariable>
+    <!-- 137 -->
+    <ScalarVariable name="fault_meas_dropout_t" valueReference="1112" description="fault" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Time" unit="s" min="-1.0" max="1000000.0" start="-1.0"/>
+    </ScalarVariable>
+    <!-- 138 -->
+    <ScalarVariable name="t_can_frame" valueReference="1140" description="cycle of the measurement frames each ECU sends to the HCU..." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Time" unit="s" min="0.0" max="0.1" start="0.01"/>
+    </ScalarVariable>
+    <!-- 139 -->
+    <ScalarVariable name="frame_loss_p" valueReference="1141" description="fault" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" max="1.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- 140 -->
+    <ScalarVariable name="noise_seed" valueReference="1142" description="seed of the plant&apos;s random draws" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="2147483647" start="1"/>
+    </ScalarVariable>
+    <!-- 141 -->
     <ScalarVariable name="res_w_eng" valueReference="1160" description="resolution of the engine speed w_eng_meas" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="AngularVelocity_rpm" unit="rpm" min="0.0" max="100.0" start="0.0"/>
     </ScalarVariable>
-    <!-- 149 -->
+    <!-- 142 -->
     <ScalarVariable name="res_w_in" valueReference="1161" description="resolution of the input-shaft speed w_in_meas" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="AngularVelocity_rpm" unit="rpm" min="0.0" max="100.0" start="0.0"/>
     </ScalarVariable>
-    <!-- 150 -->
+    <!-- 143 -->
     <ScalarVariable name="res_w_out" valueReference="1162" description="resolution of the output-shaft speed w_out_meas" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="AngularVelocity_rpm" unit="rpm" min="0.0" max="100.0" start="0.0"/>
     </ScalarVariable>
-    <!-- 151 -->
+    <!-- 144 -->
     <ScalarVariable name="res_v_veh" valueReference="1163" description="resolution of the vehicle speed v_veh_meas" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Velocity_kmh" unit="km/h" min="0.0" max="10.0" start="0.0"/>
     </ScalarVariable>
-    <!-- 152 -->
+    <!-- 145 -->
     <ScalarVariable name="res_p_clutch" valueReference="1164" description="resolution of the clutch pressure p_clutch_meas" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Pressure" unit="Pa" min="0.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
-    <!-- 153 -->
+    <!-- 146 -->
     <ScalarVariable name="sigma_w_eng" valueReference="1165" description="standard deviation of the Gaussian noise on the engine speed w_eng_meas" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="AngularVelocity_rpm" unit="rpm" min="0.0" max="100.0" start="0.0"/>
     </ScalarVariable>
-    <!-- 154 -->
+    <!-- 147 -->
     <ScalarVariable name="sigma_w_in" valueReference="1166" description="standard deviation of the Gaussian noise on the input-shaft speed w_in_meas" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="AngularVelocity_rpm" unit="rpm" min="0.0" max="100.0" start="0.0"/>
     </ScalarVariable>
-    <!-- 155 -->
+    <!-- 148 -->
     <ScalarVariable name="sigma_w_out" valueReference="1167" description="standard deviation of the Gaussian noise on the output-shaft speed w_out_meas" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="AngularVelocity_rpm" unit="rpm" min="0.0" max="100.0" start="0.0"/>
     </ScalarVariable>
-    <!-- 156 -->
+    <!-- 149 -->
     <ScalarVariable name="sigma_v_veh" valueReference="1168" description="standard deviation of the Gaussian noise on the vehicle speed v_veh_meas" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Velocity_kmh" unit="km/h" min="0.0" max="10.0" start="0.0"/>
     </ScalarVariable>
-    <!-- 157 -->
+    <!-- 150 -->
     <ScalarVariable name="sigma_p_clutch" valueReference="1169" description="standard deviation of the Gaussian noise on the clutch pressure p_clutch_meas" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Pressure" unit="Pa" min="0.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
-    <!-- 158 -->
+    <!-- 151 -->
     <ScalarVariable name="clutch_state_inferred" valueReference="1170" description="clutch_state_meas is the TCU&apos;s inference from its measurements" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <!-- 159 -->
+    <!-- 152 -->
     <ScalarVariable name="dn_clutch_lock" valueReference="1171" description="measured slip below which the TCU counts the clutch C0 as locked" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="AngularVelocity_rpm" unit="rpm" min="0.0" max="500.0" start="10.0"/>
     </ScalarVariable>
-    <!-- 160 -->
+    <!-- 153 -->
     <ScalarVariable name="t_clutch_lock_debounce" valueReference="1172" description="time the measured slip must stay below dn_clutch_lock before the TCU reports the clutch locked" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Time" unit="s" min="0.0" max="1.0" start="0.04"/>
     </ScalarVariable>
-    <!-- 161 -->
+    <!-- 154 -->
     <ScalarVariable name="p_clutch_kiss" valueReference="1173" description="kiss-point pressure" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Pressure" unit="Pa" min="0.0" max="1000000.0" start="5000.0"/>
+    </ScalarVariable>
+    <!-- 155 -->
+    <ScalarVariable name="t_brake_dead" valueReference="1130" description="friction brake dead time from the request reaching the brake unit to the first pressure rise" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Time" unit="s" min="0.0" max="0.2" start="0.025"/>
+    </ScalarVariable>
+    <!-- 156 -->
+    <ScalarVariable name="tau_brake" valueReference="1131" description="first-order lag of the applied brake torque" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Time" unit="s" min="0.0" max="1.0" start="0.07"/>
+    </ScalarVariable>
+    <!-- 157 -->
+    <ScalarVariable name="dTdt_brake_max" valueReference="1132" description="largest rate of change of the applied brake torque, rising and falling" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="TorqueRate" unit="N.m/s" min="0.0" max="1000000000.0" start="30000.0"/>
+    </ScalarVariable>
+    <!-- 158 -->
+    <ScalarVariable name="fault_isg_derate" valueReference="1050" description="fault: ISG torque capability factor (1 healthy; logged when it first limits a request)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" max="1.0" start="1.0"/>
+    </ScalarVariable>
+    <!-- 159 -->
+    <ScalarVariable name="h_int" valueReference="1120" description="internal fixed step" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Time" unit="s" min="1e-5" max="0.001" start="0.001"/>
+    </ScalarVariable>
+    <!-- 160 -->
+    <ScalarVariable name="v_start" valueReference="1121" description="vehicle speed at the start time (driveline turning with it, half shaft untwisted); assumption: at rest" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Velocity" unit="m/s" min="0.0" max="70.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- 161 -->
+    <ScalarVariable name="sync_start" valueReference="1122" description="synchronizer state at the start time (0 neutral, 1, 2); assumption: gear 1 as in electric drive" causality="parameter" variability="fixed" initial="exact">
+      <Integer declaredType="SyncState" min="0" max="2" start="1"/>
     </ScalarVariable>
   </ModelVariables>
 

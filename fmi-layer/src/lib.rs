@@ -14,6 +14,7 @@ pub mod ffi3;
 pub mod instance;
 pub mod interface;
 pub mod model;
+pub mod params;
 pub mod sample;
 pub mod state;
 pub mod variables;

@@ -33,10 +33,11 @@
 //! roll-back.
 
 use crate::actuator::{lag_step, DeadTime};
+use crate::presets::IDEAL;
 use serde::{Deserialize, Serialize};
 
 /// Brake hydraulics parameters.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
 pub struct BrakeParams {
     /// Dead time between the request reaching the brake unit and the
     /// first pressure rise [s].
@@ -45,6 +46,27 @@ pub struct BrakeParams {
     pub tau: f64,
     /// Largest rate of change of the applied torque [N.m/s]; 0: no limit.
     pub rate_max: f64,
+}
+
+dht_fmi::parameter_table! {
+    /// The FMI parameters of the friction brake hydraulics: name, value reference, unit, bounds,
+    /// default, preset values and the source of the default.
+    pub BrakeTable: BrakeParams {
+        dead_time = 0.025, real("t_brake_dead", 1130, "s", 0.0, 0.2).preset(IDEAL, 0.0),
+            "friction brake dead time from the request reaching the brake unit to the first pressure rise (valve \
+            switching, pad clearance); assumption: 25 ms, within the 20-30 ms of an ESC hydraulic unit or electric \
+            brake booster (Reif (ed.), Brakes, Brake Control and Driver Assistance Systems, Springer Vieweg 2014) \
+            (ideal preset: 0)";
+        tau = 0.07, real("tau_brake", 1131, "s", 0.0, 1.0).preset(IDEAL, 0.0),
+            "first-order lag of the applied brake torque (caliper and line volume filling); assumption: 70 ms, within \
+            50-100 ms: an active brake booster builds its initial pressure within 100 ms (Volvo DSTC service \
+            information) (ideal preset: 0)";
+        rate_max = 30000.0, real("dTdt_brake_max", 1132, "N.m/s", 0.0, 1e9).preset(IDEAL, 0.0),
+            "largest rate of change of the applied brake torque, rising and falling (0: no limit); assumption: 30000 \
+            N.m/s, about 430 bar/s at about 70 N.m/bar for the four brakes, a 1 g braking torque in about 0.25 s as an \
+            electric brake booster builds it (Reif (ed.), Brakes, Brake Control and Driver Assistance Systems, \
+            Springer Vieweg 2014) (ideal preset: 0)";
+    }
 }
 
 impl BrakeParams {

@@ -52,12 +52,13 @@
 //! (the time counted at its frames), slipping otherwise. The true state
 //! stays the evaluation output `clutch_state`.
 
+use crate::presets::{HCU, IDEAL};
 pub use dht_fmi::interface::BusSignals;
 use dht_fmi::interface::ClutchState;
 use serde::{Deserialize, Serialize};
 
 /// Bus parameters.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
 pub struct BusParams {
     /// Command latency HCU -> ECU/MCU/TCU [s].
     pub t_cmd_delay: f64,
@@ -80,8 +81,92 @@ pub struct BusParams {
     pub tcu: TcuParams,
 }
 
+dht_fmi::parameter_table! {
+    /// The FMI parameters of the CAN bus, the measurement frames, the sensors and the TCU's clutch state: name, value reference, unit, bounds,
+    /// default, preset values and the source of the default.
+    pub BusTable: BusParams {
+        t_cmd_delay = 0.01, real("t_cmd_delay", 1110, "s", 0.0, 0.2).preset(IDEAL, 0.0),
+            "latency of every command from the HCU to the ECU/MCUs/TCU over CAN, in whole internal substeps; \
+            assumption: one 10 ms bus cycle";
+        t_meas_delay = 0.01, real("t_meas_delay", 1111, "s", 0.0, 0.2).preset(IDEAL, 0.0),
+            "age of every *_meas output the HCU reads over CAN, in whole internal substeps; assumption: one 10 ms bus \
+            cycle";
+        fault_meas_dropout_t = -1.0, real("fault_meas_dropout_t", 1112, "s", -1.0, 1e6).in_presets(),
+            "fault: from this time on every frame to the HCU is lost: all *_meas outputs and the alive_* counters \
+            freeze at their last values (logged); negative: off (default -1)";
+        t_frame = 0.01, real("t_can_frame", 1140, "s", 0.0, 0.1).preset(IDEAL, 0.0),
+            "cycle of the measurement frames each ECU sends to the HCU, one frame per ECU and cycle at the start time \
+            plus whole cycles (0: a frame at every communication point; else at least h_int); assumption: 10 ms, the \
+            cycle of powertrain CAN frames of speeds and torques (SAE J1939-71 sends the engine speed frame EEC1 every \
+            10-20 ms) (ideal preset: 0)";
+        frame_loss_p = 0.0, real("frame_loss_p", 1141, "1", 0.0, 1.0).in_presets(),
+            "fault: probability that a measurement frame is lost, drawn per frame and ECU (seeded by noise_seed): the \
+            HCU keeps that frame's signals and alive counter; off (0) by default";
+        noise_seed = 1, integer("noise_seed", 1142).range(0.0, 2147483647.0),
+            "seed of the plant's random draws (SplitMix64; frame losses and sensor noise, one stream each): the same \
+            seed gives the same run bit for bit; assumption: 1";
+        sensors.res[Sensor::WEng as usize] = 0.0, real("res_w_eng", 1160, "rpm", 0.0, 100.0).preset(HCU, 1.0),
+            "resolution of the engine speed w_eng_meas (crank sensor of the engine ECU): x_meas = res*round((x + \
+            noise)/res), 0: off; assumption: 1 r/min, a passenger-car ECU's engine-speed signal (SAE J1939-71 scales \
+            the engine speed of EEC1 at 0.125 r/min per bit) (default and ideal preset: 0; the hcu preset sets the \
+            assumption)";
+        sensors.res[Sensor::WIn as usize] = 0.0, real("res_w_in", 1161, "rpm", 0.0, 100.0).preset(HCU, 0.5),
+            "resolution of the input-shaft speed w_in_meas (from the ISG's resolver): x_meas = res*round((x + \
+            noise)/res), 0: off; assumption: 0.5 r/min, the speed from a resolver-to-digital converter (default and \
+            ideal preset: 0; the hcu preset sets the assumption)";
+        sensors.res[Sensor::WOut as usize] = 0.0, real("res_w_out", 1162, "rpm", 0.0, 100.0).preset(HCU, 0.5),
+            "resolution of the output-shaft speed w_out_meas (from the TM's resolver): x_meas = res*round((x + \
+            noise)/res), 0: off; assumption: 0.5 r/min, as res_w_in (default and ideal preset: 0; the hcu preset sets \
+            the assumption)";
+        sensors.res[Sensor::VVeh as usize] = 0.0, real("res_v_veh", 1163, "km/h", 0.0, 10.0).preset(HCU, 0.01),
+            "resolution of the vehicle speed v_veh_meas (wheel speed sensors of the ESC): x_meas = res*round((x + \
+            noise)/res), 0: off; assumption: 0.01 km/h, the usual scaling of the wheel and vehicle speed signals of an \
+            ESC frame (default and ideal preset: 0; the hcu preset sets the assumption)";
+        sensors.res[Sensor::PClutch as usize] = 0.0, real("res_p_clutch", 1164, "Pa", 0.0, 1e5).preset(HCU, 1000.0),
+            "resolution of the clutch pressure p_clutch_meas (pressure sensor of the TCU): x_meas = res*round((x + \
+            noise)/res), 0: off; assumption: 1 kPa, a 12-bit sample of a 0-4 MPa pressure transducer (default and \
+            ideal preset: 0; the hcu preset sets the assumption)";
+        sensors.sigma[Sensor::WEng as usize] = 0.0, real("sigma_w_eng", 1165, "rpm", 0.0, 100.0).preset(HCU, 0.5),
+            "standard deviation of the Gaussian noise on the engine speed w_eng_meas (crank sensor of the engine ECU), \
+            one draw per frame from the seeded generator (noise_seed), 0: off; assumption: 0.5 r/min, crank-tooth \
+            timing jitter, small beside the resolution (default and ideal preset: 0; the hcu preset sets the \
+            assumption)";
+        sensors.sigma[Sensor::WIn as usize] = 0.0, real("sigma_w_in", 1166, "rpm", 0.0, 100.0).preset(HCU, 0.25),
+            "standard deviation of the Gaussian noise on the input-shaft speed w_in_meas (from the ISG's resolver), one \
+            draw per frame from the seeded generator (noise_seed), 0: off; assumption: 0.25 r/min, small beside the \
+            resolution (default and ideal preset: 0; the hcu preset sets the assumption)";
+        sensors.sigma[Sensor::WOut as usize] = 0.0, real("sigma_w_out", 1167, "rpm", 0.0, 100.0).preset(HCU, 0.25),
+            "standard deviation of the Gaussian noise on the output-shaft speed w_out_meas (from the TM's resolver), \
+            one draw per frame from the seeded generator (noise_seed), 0: off; assumption: 0.25 r/min, small beside \
+            the resolution (default and ideal preset: 0; the hcu preset sets the assumption)";
+        sensors.sigma[Sensor::VVeh as usize] = 0.0, real("sigma_v_veh", 1168, "km/h", 0.0, 10.0).preset(HCU, 0.005),
+            "standard deviation of the Gaussian noise on the vehicle speed v_veh_meas (wheel speed sensors of the ESC), \
+            one draw per frame from the seeded generator (noise_seed), 0: off; assumption: 0.005 km/h, small beside \
+            the resolution (default and ideal preset: 0; the hcu preset sets the assumption)";
+        sensors.sigma[Sensor::PClutch as usize] = 0.0, real("sigma_p_clutch", 1169, "Pa", 0.0, 1e5)
+            .preset(HCU, 500.0),
+            "standard deviation of the Gaussian noise on the clutch pressure p_clutch_meas (pressure sensor of the \
+            TCU), one draw per frame from the seeded generator (noise_seed), 0: off; assumption: 0.5 kPa, small beside \
+            the resolution (default and ideal preset: 0; the hcu preset sets the assumption)";
+        tcu.inferred = false, boolean("clutch_state_inferred", 1170).preset(IDEAL, false).preset(HCU, true),
+            "clutch_state_meas is the TCU's inference from its measurements (true: open below p_clutch_kiss, locked \
+            after |w_eng_meas - w_in_meas| stayed below dn_clutch_lock for t_clutch_lock_debounce, slipping else) or \
+            the true state (false: the default and the ideal preset; true: the hcu preset); the true state stays the \
+            output clutch_state";
+        tcu.dn_lock = 10.0, real("dn_clutch_lock", 1171, "rpm", 0.0, 500.0).in_presets(),
+            "measured slip below which the TCU counts the clutch C0 as locked; assumption: 10 r/min, a few times the \
+            speed signals' resolution and noise";
+        tcu.t_debounce = 0.04, real("t_clutch_lock_debounce", 1172, "s", 0.0, 1.0).in_presets(),
+            "time the measured slip must stay below dn_clutch_lock before the TCU reports the clutch locked; \
+            assumption: 40 ms, four frames";
+        tcu.p_kiss = 5e3, real("p_clutch_kiss", 1173, "Pa", 0.0, 1e6).in_presets(),
+            "kiss-point pressure: below it (measured) the TCU reports the clutch open; assumption: 5 kPa, about 2.5 N.m \
+            of capacity, ten times the pressure sensor's noise";
+    }
+}
+
 /// How the TCU infers the clutch state it reports (`clutch_state_meas`).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
 pub struct TcuParams {
     /// Infer the state from the measurements (false: the true state).
     pub inferred: bool,

@@ -23,12 +23,13 @@
 
 use crate::actuator::{lag_step, DeadTime, RPM};
 use crate::driveline::{DrivelineState, Segments};
+use crate::presets::IDEAL;
 use dht_fmi::interface;
 use dht_fmi::EventLog;
 use serde::{Deserialize, Serialize};
 
 /// Clutch parameters.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
 pub struct ClutchParams {
     /// Dynamic friction coefficient [-].
     pub mu_d: f64,
@@ -56,6 +57,45 @@ pub struct ClutchParams {
     pub w_mu: f64,
     /// Fault: the clutch carries no torque whatever the pressure.
     pub fault_stuck_open: bool,
+}
+
+dht_fmi::parameter_table! {
+    /// The FMI parameters of the clutch C0: name, value reference, unit, bounds,
+    /// default, preset values and the source of the default.
+    pub ClutchTable: ClutchParams {
+        mu_d = 0.12, real("mu_d", 1020, "1", 0.0, 1.0).above_min().tunable(),
+            "clutch dynamic friction coefficient; design suggestion (docs/design.md section 3): wet clutch";
+        mu_s = 0.126, real("mu_s", 1021, "1", 0.0, 1.0).above_min().tunable().preset(IDEAL, 0.138),
+            "clutch static friction coefficient (>= mu_d); assumption: a wet clutch's static coefficient is close to \
+            its low-slip dynamic one, 1.05*mu_d (ideal preset: 1.15*mu_d)";
+        r_c = 0.085, real("R_c", 1022, "m", 0.0, 0.5).above_min(),
+            "clutch equivalent friction radius; design suggestion (docs/design.md section 3)";
+        n_f = 6.0, real("N_c", 1023, "1", 0.0, 20.0).above_min(),
+            "number of clutch friction pairs; design suggestion (docs/design.md section 3)";
+        a_p = 8e-3, real("A_c", 1024, "m2", 0.0, 0.1).above_min(),
+            "clutch piston area; design suggestion (docs/design.md section 3) (capacity about 580 N.m at p_max)";
+        p_max = 1.2e6, real("p_clutch_max", 1025, "Pa", 0.0, 1e7).above_min(),
+            "maximum clutch pressure; design suggestion (docs/design.md section 3)";
+        dead_time = 0.02, real("t_clutch_dead", 1026, "s", 0.0, 1.0),
+            "clutch hydraulic dead time; design suggestion (docs/design.md section 3): 20 ms";
+        tau = 0.03, real("tau_clutch", 1027, "s", 0.0, 1.0),
+            "clutch hydraulic first-order lag; design suggestion (docs/design.md section 3): 30 ms";
+        t_fill = 0.08, real("t_clutch_fill", 1029, "s", 0.0, 1.0).preset(IDEAL, 0.0),
+            "fill time of the empty clutch piston chamber: no torque until filled, drains at the same rate below \
+            p_clutch_open; assumption: 50-150 ms for a wet clutch without a fast-fill pulse, 80 ms";
+        k_mu = 0.15, real("k_mu_clutch", 1030, "1", 0.0, 2.0).preset(IDEAL, 0.0),
+            "relative rise of the slipping friction coefficient from zero to high slip, mu(dw) = mu_d*(1 + \
+            k_mu_clutch*(1 - exp(-|dw|/w_mu_clutch))); assumption: wet paper friction material in ATF has a positive \
+            mu-slip gradient, +15 %";
+        w_mu = 50.0, real("w_mu_clutch", 1031, "rad/s", 1e-3, 1e4),
+            "slip speed over which the friction coefficient rises; assumption: about 500 rpm";
+        fault_stuck_open = false, boolean("fault_clutch_stuck_open", 1032).in_presets(),
+            "fault: the clutch carries no torque whatever the pressure (logged when pressure first acts); off by \
+            default";
+        p_open = 1.0e3, real("p_clutch_open", 1028, "Pa", 0.0, 1e5).above_min(),
+            "pressure below which the clutch is open; assumption: pressure taken as effective above the return spring, \
+            1 kPa is about 0.05 N.m";
+    }
 }
 
 impl ClutchParams {

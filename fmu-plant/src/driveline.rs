@@ -42,12 +42,13 @@
 //! clamped to the capacity): they hold at standstill and never reverse the
 //! motion.
 
+use crate::presets::IDEAL;
 use crate::vehicle::VehicleParams;
 use serde::{Deserialize, Serialize};
 
 /// Driveline parameters (inertias [kg.m^2], ratios [-], shaft stiffness
 /// [N.m/rad] and damping [N.m.s/rad]).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
 pub struct DrivelineParams {
     /// Engine and flywheel (with accessories).
     pub j_e: f64,
@@ -80,6 +81,45 @@ pub struct DrivelineParams {
     /// Backlash between output shaft and wheels, total free angle at the
     /// wheel side [rad].
     pub backlash: f64,
+}
+
+dht_fmi::parameter_table! {
+    /// The FMI parameters of the driveline (inertias, ratios, half shafts, backlash): name, value reference, unit, bounds,
+    /// default, preset values and the source of the default.
+    pub DrivelineTable: DrivelineParams {
+        i1 = 1.644, real("i1", 1063, "1", 0.0, 20.0).above_min(),
+            "ISG reduction ratio; paper Table 1";
+        i2 = 2.024, real("i2", 1064, "1", 0.0, 20.0).above_min(),
+            "TM reduction ratio; paper Table 1";
+        i0 = 3.941, real("i0", 1065, "1", 0.0, 20.0).above_min(),
+            "final drive ratio; paper Table 2";
+        j_e = 0.15, real("J_e", 1080, "kg.m2", 0.0, 100.0).above_min(),
+            "engine and flywheel inertia; design suggestion (docs/design.md section 3): cranks 0-751 rpm in about 0.3 s \
+            at 58 N.m";
+        j_cl = 0.015, real("J_cl", 1081, "kg.m2", 0.0, 100.0).above_min(),
+            "clutch driving disc inertia; design suggestion (docs/design.md section 3)";
+        j_cr = 0.008, real("J_cr", 1082, "kg.m2", 0.0, 100.0).above_min(),
+            "clutch driven disc inertia; design suggestion (docs/design.md section 3)";
+        j_m1 = 0.035, real("J_isg", 1083, "kg.m2", 0.0, 100.0).above_min(),
+            "ISG rotor inertia (J_m1, reflected with i1^2); design suggestion (docs/design.md section 3)";
+        j_si_ti = 0.01, real("J_si_ti", 1084, "kg.m2", 0.0, 100.0).above_min(),
+            "input shaft plus transmission input inertia J_si + J_ti; design suggestion (docs/design.md section 3)";
+        j_to_so = 0.018, real("J_to_so", 1085, "kg.m2", 0.0, 100.0).above_min(),
+            "transmission output plus output shaft inertia J_to + J_so; design suggestion (docs/design.md section 3)";
+        j_m2 = 0.05, real("J_tm", 1086, "kg.m2", 0.0, 100.0).above_min(),
+            "TM rotor inertia (J_m2, reflected with i2^2); design suggestion (docs/design.md section 3)";
+        j_ra = 0.08, real("J_ra", 1087, "kg.m2", 0.0, 100.0).above_min(),
+            "rear axle / differential inertia; design suggestion (docs/design.md section 3)";
+        j_w = 4.4, real("J_w", 1088, "kg.m2", 0.0, 100.0).above_min(),
+            "inertia of the four wheels; design suggestion (docs/design.md section 3): 4 x 1.1";
+        k0 = 12000.0, real("k0", 1089, "N.m/rad", 0.0, 1e7).above_min(),
+            "half-shaft stiffness (both shafts); design suggestion (docs/design.md section 3): shuffle mode 5-9 Hz";
+        c0 = 60.0, real("c0", 1090, "N.m.s/rad", 0.0, 1e5),
+            "half-shaft damping (both shafts); design suggestion (docs/design.md section 3): damping ratio about 0.1";
+        backlash = 1.0f64.to_radians(), real("backlash", 1091, "rad", 0.0, 0.2).preset(IDEAL, 0.0),
+            "driveline backlash between output shaft and wheels, total free angle at the wheel side; assumption: about \
+            1 deg for gears, differential and joints of a passenger-car driveline";
+    }
 }
 
 /// Segment inertias [kg.m^2] derived from the parameters.

@@ -17,6 +17,7 @@
 //! - stall: a running engine falling below n_stall stops firing.
 
 use crate::actuator::{lag_step, DeadTime, RPM};
+use crate::presets::IDEAL;
 use dht_fmi::{interface, EventLog};
 use serde::{Deserialize, Serialize};
 
@@ -25,7 +26,7 @@ use serde::{Deserialize, Serialize};
 const W_TURNING: f64 = 1e-6;
 
 /// Engine parameters (inertia J_e lives in the driveline parameters).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
 pub struct EngineParams {
     /// Maximum combustion torque [N.m].
     pub t_max: f64,
@@ -60,6 +61,53 @@ pub struct EngineParams {
     pub report_err: f64,
     /// Fault: the engine turns but never fires.
     pub fault_no_fire: bool,
+}
+
+dht_fmi::parameter_table! {
+    /// The FMI parameters of the engine: name, value reference, unit, bounds,
+    /// default, preset values and the source of the default.
+    pub EngineTable: EngineParams {
+        t_max = 210.0, real("T_eng_max", 1000, "N.m", 0.0, 1000.0).above_min(),
+            "engine maximum torque; paper Table 1";
+        n_ign = 751.0, real("n_ign", 1001, "rpm", 0.0, 3000.0).above_min(),
+            "ignition speed; paper Section 3.4 (751 rpm)";
+        n_stall = 400.0, real("n_stall_limit", 1002, "rpm", 0.0, 2000.0),
+            "a running engine below this speed stalls; assumption: typical stall speed of a passenger-car gasoline \
+            engine";
+        n_max = 6500.0, real("n_eng_max", 1003, "rpm", 0.0, 12000.0).above_min(),
+            "rev limiter: no combustion torque above; assumption: usual gasoline engine limit";
+        t_fric0 = 12.0, real("T_eng_fric0", 1004, "N.m", 0.0, 200.0),
+            "engine friction at low speed; design suggestion (docs/design.md section 3): 12-14 N.m below 750 rpm";
+        c_fric = 0.02, real("c_eng_fric", 1005, "N.m.s/rad", 0.0, 10.0),
+            "speed-proportional engine friction/pumping loss; assumption: gives 13.6 N.m at 750 rpm and about 25 N.m at \
+            6000 rpm";
+        t_breakaway = 30.0, real("T_eng_breakaway", 1006, "N.m", 0.0, 500.0),
+            "engine breakaway friction at standstill (total); design suggestion (docs/design.md section 3): 20-40 N.m, \
+            middle chosen";
+        w_breakaway = 3.0, real("w_eng_breakaway", 1007, "rad/s", 0.0, 100.0).above_min(),
+            "speed over which the breakaway excess decays; assumption: about 30 rpm";
+        t_comp = 20.0, real("T_eng_comp", 1008, "N.m", 0.0, 200.0),
+            "amplitude of the compression pulses (twice a revolution) while not firing; assumption: four-cylinder \
+            engine, mean-zero pulses of about 20 N.m";
+        dead_time = 0.05, real("t_eng_dead", 1009, "s", 0.0, 1.0),
+            "engine torque dead time; design suggestion (docs/design.md section 3): 50-100 ms, lower end \
+            (intake-to-power delay at idle speeds)";
+        tau = 0.1, real("tau_eng", 1010, "s", 0.0, 2.0),
+            "engine torque first-order lag; design suggestion (docs/design.md section 3): 0.1 s";
+        t_surge = 30.0, real("T_eng_surge", 1011, "N.m", 0.0, 500.0),
+            "ignition torque surge at the first firing, decaying exponentially; assumption: start enrichment of the \
+            first firings (the paper's test shows a surge at ignition)";
+        report_err = 0.03, real("T_eng_report_err", 1013, "1", -0.5, 0.5).preset(IDEAL, 0.0),
+            "relative error of the ECU's combustion torque estimate in T_eng_meas; assumption: an ECU torque model is \
+            accurate to a few percent, a 3 % overestimate";
+        report_estimated = true, boolean("T_eng_report_estimated", 1014).preset(IDEAL, false),
+            "T_eng_meas is the ECU's model-based estimate (true) or the true crankshaft torque (false: the ideal \
+            preset)";
+        fault_no_fire = false, boolean("fault_engine_no_fire", 1015).in_presets(),
+            "fault: the engine turns but never fires (logged when it would have fired); off by default";
+        tau_surge = 0.08, real("tau_eng_surge", 1012, "s", 0.0, 2.0),
+            "decay time of the ignition surge; assumption: the first few firings at 750-1000 rpm";
+    }
 }
 
 /// Speeds beyond this many `w_breakaway` leave the breakaway term out of

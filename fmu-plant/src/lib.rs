@@ -39,17 +39,18 @@ mod variables;
 pub mod vehicle;
 
 use actuator::{sanitize, RPM};
-use brake::{BrakeParams, BrakeState};
-use bus::{BusParams, BusSignals, DelayLine, Frames, Measured, SensorParams, Sent, TcuParams, N_ECU};
-use clutch::{ClutchMode, ClutchParams, ClutchState};
+use brake::{BrakeParams, BrakeState, BrakeTable};
+use bus::{BusParams, BusSignals, BusTable, DelayLine, Frames, Measured, Sent, N_ECU};
+use clutch::{ClutchMode, ClutchParams, ClutchState, ClutchTable};
+use dht_fmi::params::ParamTable;
 use dht_fmi::{interface, DefaultExperiment, EventLog, FmuModel, Variable};
-use driveline::{DrivelineParams, DrivelineState, Link, Loads, Segments, Solution, Substep};
+use driveline::{DrivelineParams, DrivelineState, DrivelineTable, Link, Loads, Segments, Solution, Substep};
 use energy::EnergyState;
-use engine::{EngineParams, EngineState};
-use motor::{MotorParams, MotorState};
+use engine::{EngineParams, EngineState, EngineTable};
+use motor::{IsgTable, MotorParams, MotorState, TmTable};
 use serde::{Deserialize, Serialize};
-use synchronizer::{SyncAction, SyncInputs, SyncParams, SyncState};
-use vehicle::{VehicleParams, VehicleState};
+use synchronizer::{SyncAction, SyncInputs, SyncParams, SyncState, SyncTable};
+use vehicle::{VehicleParams, VehicleState, VehicleTable};
 
 /// All parameters of the plant (each one is an FMI parameter; sources in
 /// the variable table).
@@ -74,108 +75,43 @@ pub struct PlantParams {
     pub sync_start: i32,
 }
 
+dht_fmi::parameter_table! {
+    /// The FMI parameters of the plant as a whole (simulation, start state, the ISG derating fault): name, value reference, unit, bounds,
+    /// default, preset values and the source of the default.
+    pub PlantTable: PlantParams {
+        fault_isg_derate = 1.0, real("fault_isg_derate", 1050, "1", 0.0, 1.0).in_presets(),
+            "fault: ISG torque capability factor (1 healthy; logged when it first limits a request)";
+        h_int = 1e-3, real("h_int", 1120, "s", 1e-5, 1e-3),
+            "internal fixed step (a communication step that is not a multiple gets a shorter last substep); \
+            docs/design.md: 1 ms or less; at least 10 us so a step cannot turn into an endless loop";
+        v_start = 0.0, real("v_start", 1121, "m/s", 0.0, 70.0),
+            "vehicle speed at the start time (driveline turning with it, half shaft untwisted); assumption: at rest";
+        sync_start = 1, integer("sync_start", 1122).int_type(&interface::SYNC_STATE),
+            "synchronizer state at the start time (0 neutral, 1, 2); assumption: gear 1 as in electric drive";
+    }
+}
+
 impl Default for PlantParams {
+    /// Every parameter at the default its component declares.
     fn default() -> Self {
-        PlantParams {
-            engine: EngineParams {
-                t_max: 210.0,
-                n_ign: 751.0,
-                n_stall: 400.0,
-                n_max: 6500.0,
-                t_fric0: 12.0,
-                c_fric: 0.02,
-                t_breakaway: 30.0,
-                w_breakaway: 3.0,
-                t_comp: 20.0,
-                dead_time: 0.05,
-                tau: 0.1,
-                t_surge: 30.0,
-                tau_surge: 0.08,
-                report_estimated: true,
-                report_err: 0.03,
-                fault_no_fire: false,
-            },
-            clutch: ClutchParams {
-                mu_d: 0.12,
-                mu_s: 0.126,
-                r_c: 0.085,
-                n_f: 6.0,
-                a_p: 8e-3,
-                p_max: 1.2e6,
-                dead_time: 0.02,
-                tau: 0.03,
-                p_open: 1.0e3,
-                t_fill: 0.08,
-                k_mu: 0.15,
-                w_mu: 50.0,
-                fault_stuck_open: false,
-            },
-            isg: MotorParams {
-                t_max: 150.0,
-                p_max: 55e3,
-                n_max: 12000.0,
-                tau: 0.01,
-                dead_time: 0.005,
-                rate_max: 8000.0,
-                report_err: 0.0,
-                report_offset: 0.0,
-            },
-            tm: MotorParams {
-                t_max: 225.0,
-                p_max: 130e3,
-                n_max: 12000.0,
-                tau: 0.01,
-                dead_time: 0.005,
-                rate_max: 8000.0,
-                report_err: 0.0,
-                report_offset: 0.0,
-            },
-            sync: SyncParams {
-                ratio_gear1: 1.553,
-                ratio_gear2: 0.873,
-                dn_sync: 20.0,
-                t_travel: 0.08,
-                t_cone: 30.0,
-                t_dog: 0.04,
-                t_release: 10.0,
-                t_out: 0.02,
-                fault_blocked: false,
-            },
-            driveline: DrivelineParams {
-                j_e: 0.15,
-                j_cl: 0.015,
-                j_cr: 0.008,
-                j_m1: 0.035,
-                j_si_ti: 0.01,
-                j_to_so: 0.018,
-                j_m2: 0.05,
-                j_ra: 0.08,
-                j_w: 4.4,
-                i1: 1.644,
-                i2: 2.024,
-                i0: 3.941,
-                k0: 12000.0,
-                c0: 60.0,
-                backlash: 1.0f64.to_radians(),
-            },
-            vehicle: VehicleParams { m: 1889.0, r: 0.371, cd: 0.395, a_front: 2.705, f_roll: 0.014, rho: 1.2, g: 9.81 },
-            brake: BrakeParams { dead_time: 0.025, tau: 0.07, rate_max: 30000.0 },
-            bus: BusParams {
-                t_cmd_delay: 0.01,
-                t_meas_delay: 0.01,
-                fault_meas_dropout_t: -1.0,
-                t_frame: 0.01,
-                frame_loss_p: 0.0,
-                noise_seed: 1,
-                // w_eng [rpm], w_in, w_out [rpm], v_veh [km/h], p_clutch [Pa]
-                sensors: SensorParams { res: [0.0; 5], sigma: [0.0; 5] },
-                tcu: TcuParams { inferred: false, dn_lock: 10.0, t_debounce: 0.04, p_kiss: 5e3 },
-            },
-            fault_isg_derate: 1.0,
-            h_int: 1e-3,
+        let mut p = PlantParams {
+            engine: EngineTable::defaults(),
+            clutch: ClutchTable::defaults(),
+            isg: IsgTable::defaults(),
+            tm: TmTable::defaults(),
+            sync: SyncTable::defaults(),
+            driveline: DrivelineTable::defaults(),
+            vehicle: VehicleTable::defaults(),
+            brake: BrakeTable::defaults(),
+            bus: BusTable::defaults(),
+            // set by PlantTable below
+            fault_isg_derate: 0.0,
+            h_int: 0.0,
             v_start: 0.0,
-            sync_start: 1,
-        }
+            sync_start: 0,
+        };
+        PlantTable::set_defaults(&mut p);
+        p
     }
 }
 
@@ -682,7 +618,8 @@ impl FmuModel for DhtPlant {
         "P2+P3 two-speed DHT hybrid vehicle: engine, wet clutch C0, ISG, synchronizer S0, TM, final drive, compliant half shafts, road load, friction brake";
 
     fn variables() -> &'static [Variable<Self>] {
-        variables::VARIABLES
+        static TABLE: std::sync::OnceLock<Vec<Variable<DhtPlant>>> = std::sync::OnceLock::new();
+        TABLE.get_or_init(variables::table)
     }
 
     fn default_experiment() -> DefaultExperiment {

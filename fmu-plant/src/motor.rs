@@ -13,10 +13,11 @@
 //! few percent, a current-sensor offset adds a constant).
 
 use crate::actuator::{lag_step, DeadTime, RPM};
+use crate::presets::{HCU, IDEAL, NO_RATE_LIMIT};
 use serde::{Deserialize, Serialize};
 
 /// Electric machine parameters.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
 pub struct MotorParams {
     /// Maximum torque at the motor shaft [N.m].
     pub t_max: f64,
@@ -34,6 +35,63 @@ pub struct MotorParams {
     pub report_err: f64,
     /// Offset of the MCU's torque report [N.m].
     pub report_offset: f64,
+}
+
+dht_fmi::parameter_table! {
+    /// The FMI parameters of the ISG (P2 motor): name, value reference, unit, bounds,
+    /// default, preset values and the source of the default.
+    pub IsgTable: MotorParams {
+        t_max = 150.0, real("T_isg_max", 1040, "N.m", 0.0, 2000.0).above_min(),
+            "ISG maximum torque; paper Table 1";
+        p_max = 55e3, real("P_isg_max", 1041, "W", 0.0, 1e6).above_min(),
+            "ISG maximum power; assumption: 55 kW, base speed 3500 rpm, typical P2 ISG of this torque class";
+        n_max = 12000.0, real("n_isg_max", 1042, "rpm", 0.0, 30000.0).above_min(),
+            "ISG maximum speed (zero torque above); paper Table 1";
+        tau = 0.01, real("tau_isg", 1043, "s", 0.0, 1.0).in_presets(),
+            "ISG torque lag; design suggestion (docs/design.md section 3): 10 ms";
+        dead_time = 0.005, real("t_isg_dead", 1048, "s", 0.0, 0.1).preset(IDEAL, 0.0),
+            "ISG torque dead time in its MCU; assumption: half a 10 ms MCU/CAN task period (vehicle-level torque \
+            commands run at 5-10 ms periods, Walters et al., SAE 2014-01-0305)";
+        rate_max = 8000.0, real("dTdt_isg_max", 1049, "N.m/s", 1.0, 1e9).preset(IDEAL, NO_RATE_LIMIT),
+            "ISG torque-rate limit of its MCU; assumption: 8000 N.m/s, within the 5000-10000 N.m/s of PMSM drives \
+            (ideal preset: 1e9, no limit)";
+        report_err = 0.0, real("T_isg_report_err", 1150, "1", -0.5, 0.5).preset(IDEAL, 0.0).preset(HCU, 0.02),
+            "relative error of the ISG MCU's torque estimate in T_isg_meas = T_isg*(1 + T_isg_report_err) + \
+            T_isg_report_offset; assumption: an inverter estimates its torque from the phase currents and a \
+            flux-linkage map to within a few percent (magnet temperature, saturation), +2 % (default and ideal preset: \
+            0; the hcu preset sets the assumption)";
+        report_offset = 0.0, real("T_isg_report_offset", 1151, "N.m", -50.0, 50.0)
+            .preset(IDEAL, 0.0).preset(HCU, 0.5),
+            "offset of the ISG MCU's torque estimate in T_isg_meas; assumption: a current-sensor offset, +0.5 N.m \
+            (default and ideal preset: 0; the hcu preset sets the assumption)";
+    }
+}
+dht_fmi::parameter_table! {
+    /// The FMI parameters of the TM (P3 traction motor): name, value reference, unit, bounds,
+    /// default, preset values and the source of the default.
+    pub TmTable: MotorParams {
+        t_max = 225.0, real("T_tm_max", 1044, "N.m", 0.0, 2000.0).above_min(),
+            "TM maximum torque; paper Table 1";
+        p_max = 130e3, real("P_tm_max", 1045, "W", 0.0, 1e6).above_min(),
+            "TM maximum power; assumption: 130 kW, base speed about 5500 rpm, typical P3 traction motor of this torque \
+            class";
+        n_max = 12000.0, real("n_tm_max", 1046, "rpm", 0.0, 30000.0).above_min(),
+            "TM maximum speed (zero torque above); paper Table 1";
+        tau = 0.01, real("tau_tm", 1047, "s", 0.0, 1.0).in_presets(),
+            "TM torque lag; design suggestion (docs/design.md section 3): 10 ms";
+        dead_time = 0.005, real("t_tm_dead", 1051, "s", 0.0, 0.1).preset(IDEAL, 0.0),
+            "TM torque dead time in its MCU; assumption as t_isg_dead";
+        rate_max = 8000.0, real("dTdt_tm_max", 1052, "N.m/s", 1.0, 1e9).preset(IDEAL, NO_RATE_LIMIT),
+            "TM torque-rate limit of its MCU; assumption as dTdt_isg_max";
+        report_err = 0.0, real("T_tm_report_err", 1152, "1", -0.5, 0.5).preset(IDEAL, 0.0).preset(HCU, -0.02),
+            "relative error of the TM MCU's torque estimate in T_tm_meas = T_tm*(1 + T_tm_report_err) + \
+            T_tm_report_offset; assumption as T_isg_report_err, -2 % (the two MCUs err independently) (default and \
+            ideal preset: 0; the hcu preset sets the assumption)";
+        report_offset = 0.0, real("T_tm_report_offset", 1153, "N.m", -50.0, 50.0)
+            .preset(IDEAL, 0.0).preset(HCU, -0.5),
+            "offset of the TM MCU's torque estimate in T_tm_meas; assumption as T_isg_report_offset, -0.5 N.m (default \
+            and ideal preset: 0; the hcu preset sets the assumption)";
+    }
 }
 
 impl MotorParams {

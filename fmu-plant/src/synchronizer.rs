@@ -23,10 +23,11 @@
 //! that no drive reaches).
 
 use crate::actuator::RPM;
+use crate::presets::{ANY_TORQUE, IDEAL};
 use serde::{Deserialize, Serialize};
 
 /// Synchronizer parameters.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
 pub struct SyncParams {
     /// Gear 1 ratio w_in/w_out [-].
     pub ratio_gear1: f64,
@@ -47,6 +48,34 @@ pub struct SyncParams {
     pub t_out: f64,
     /// Fault: the sleeve never passes the blocker (no gear engages).
     pub fault_blocked: bool,
+}
+
+dht_fmi::parameter_table! {
+    /// The FMI parameters of the synchronizer S0 and the AMT gears: name, value reference, unit, bounds,
+    /// default, preset values and the source of the default.
+    pub SyncTable: SyncParams {
+        ratio_gear1 = 1.553, real("i_g1", 1060, "1", 0.0, 20.0).above_min(),
+            "AMT gear 1 ratio; paper Table 1";
+        ratio_gear2 = 0.873, real("i_g2", 1061, "1", 0.0, 20.0).above_min(),
+            "AMT gear 2 ratio; paper Table 1";
+        dn_sync = 20.0, real("dn_sync", 1062, "rpm", 0.0, 1000.0).above_min(),
+            "largest speed difference across S0 at which a gear engages; paper Section 3.4 (20 rpm)";
+        t_travel = 0.08, real("t_sync_travel", 1066, "s", 0.0, 1.0).preset(IDEAL, 0.0),
+            "fork travel of S0 from neutral to the cone; assumption: a synchronizer shift takes 0.1-0.3 s in all, 80 ms \
+            of it fork travel";
+        t_cone = 30.0, real("T_sync_cone", 1067, "N.m", 0.0, 1000.0).preset(IDEAL, 0.0),
+            "cone friction torque capacity of S0 at the input shaft (0: no cone, the gear engages below dn_sync); \
+            assumption: single cone, 800 N axial force, mu 0.1, 40 mm radius, 6.5 deg cone angle: about 30 N.m";
+        t_dog = 0.04, real("t_sync_dog", 1068, "s", 0.0, 1.0).preset(IDEAL, 0.0),
+            "dog engagement time of S0 after synchronism; assumption: 40 ms";
+        t_release = 10.0, real("T_sync_release", 1069, "N.m", 0.0, 1e6).preset(IDEAL, ANY_TORQUE),
+            "largest torque through S0 (at the input shaft) at which the dog can leave gear; assumption: 10 N.m (ideal \
+            preset: 1e6, any torque)";
+        t_out = 0.02, real("t_sync_out", 1070, "s", 0.0, 1.0).preset(IDEAL, 0.0),
+            "sleeve travel out of gear once unloaded; assumption: 20 ms";
+        fault_blocked = false, boolean("fault_sync_blocked", 1071).in_presets(),
+            "fault: the S0 sleeve never passes the blocker, no gear engages (logged); off by default";
+    }
 }
 
 impl SyncParams {

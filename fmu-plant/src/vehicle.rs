@@ -15,7 +15,7 @@
 use serde::{Deserialize, Serialize};
 
 /// Vehicle parameters.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
 pub struct VehicleParams {
     /// Total mass [kg].
     pub m: f64,
@@ -31,6 +31,27 @@ pub struct VehicleParams {
     pub rho: f64,
     /// Gravitational acceleration [m/s^2].
     pub g: f64,
+}
+
+dht_fmi::parameter_table! {
+    /// The FMI parameters of the vehicle and its road load: name, value reference, unit, bounds,
+    /// default, preset values and the source of the default.
+    pub VehicleTable: VehicleParams {
+        m = 1889.0, real("m", 1100, "kg", 0.0, 1e5).above_min().tunable(),
+            "total vehicle mass; paper Table 2";
+        r = 0.371, real("r", 1101, "m", 0.0, 2.0).above_min(),
+            "wheel rolling radius; paper Table 2";
+        cd = 0.395, real("Cd", 1102, "1", 0.0, 2.0).tunable(),
+            "aerodynamic drag coefficient; paper Table 2";
+        a_front = 2.705, real("A_front", 1103, "m2", 0.0, 20.0),
+            "frontal area; paper Table 2";
+        f_roll = 0.014, real("f_roll", 1104, "1", 0.0, 0.5).tunable(),
+            "rolling resistance coefficient; paper Table 2";
+        rho = 1.2, real("rho_air", 1105, "kg/m3", 0.0, 2.0).tunable(),
+            "air density; design suggestion (docs/design.md section 3)";
+        g = 9.81, real("g", 1106, "m/s2", 0.0, 20.0),
+            "gravitational acceleration; standard value";
+    }
 }
 
 impl VehicleParams {
