@@ -229,3 +229,74 @@ mod tests {
         assert_eq!(documentation_html::<Toy>(), documentation_html::<Toy>());
     }
 }
+
+/// The parameters of `M` as a Markdown section (docs/parameters.md): one
+/// row per parameter with its unit, default, the value of every preset
+/// that differs from the default (a column per preset that differs
+/// anywhere), bounds, variability, value reference and description. The
+/// defaults are read from `M::default()` like modelDescription.xml's start
+/// values, the preset values from `presets`.
+pub fn parameters_markdown<M: FmuModel>(presets: &[crate::presets::Preset]) -> String {
+    let model = M::default();
+    let params: Vec<&Variable<M>> =
+        M::variables().iter().filter(|v| v.causality == crate::variables::Causality::Parameter).collect();
+    let default_of = |v: &Variable<M>| value_text(v, &model);
+    let preset_text = |p: &crate::presets::Preset, v: &Variable<M>| {
+        p.values.iter().find(|(n, _, _)| *n == v.name).map(|(_, x, _)| param_value_text(*x))
+    };
+    let differs = |p: &crate::presets::Preset, v: &Variable<M>| preset_text(p, v).is_some_and(|x| x != default_of(v));
+    let columns: Vec<&crate::presets::Preset> =
+        presets.iter().filter(|p| params.iter().any(|v| differs(p, v))).collect();
+    let mut h = String::new();
+    let _ = writeln!(h, "## {}\n\n{}\n", M::MODEL_NAME, md_cell(M::DESCRIPTION));
+    if !columns.is_empty() {
+        h.push_str("A preset's column shows its value where it differs from the default:");
+        for p in &columns {
+            let _ = write!(h, " `{}` ({}),", p.name, md_cell(p.description));
+        }
+        h.pop();
+        h.push_str(".\n\n");
+    }
+    h.push_str("| name | unit | default |");
+    columns.iter().for_each(|p| {
+        let _ = write!(h, " {} |", p.name);
+    });
+    h.push_str(" min | max | variability | value reference | description |\n|---|---|---|");
+    columns.iter().for_each(|_| h.push_str("---|"));
+    h.push_str("---|---|---|---|---|\n");
+    for v in params {
+        let ty = v.var_type();
+        let _ = write!(h, "| `{}` | {} | {} |", v.name, v.unit, default_of(v));
+        for p in &columns {
+            let cell = if differs(p, v) { preset_text(p, v).unwrap_or_default() } else { String::new() };
+            let _ = write!(h, " {cell} |");
+        }
+        let min = match (v.min, v.min_exclusive) {
+            (Some(_), true) => format!("> {}", bound_text(ty, v.min)),
+            _ => bound_text(ty, v.min),
+        };
+        let _ = writeln!(
+            h,
+            " {min} | {} | {} | {} | {} |",
+            bound_text(ty, v.max),
+            variability_name(v.variability),
+            v.vr,
+            md_cell(v.description)
+        );
+    }
+    h
+}
+
+/// A preset value as modelDescription.xml writes a start value.
+fn param_value_text(v: crate::presets::ParamValue) -> String {
+    match v {
+        crate::presets::ParamValue::Real(x) => format_real(x),
+        crate::presets::ParamValue::Integer(i) => i.to_string(),
+        crate::presets::ParamValue::Boolean(b) => b.to_string(),
+    }
+}
+
+/// Text for a Markdown table cell: `|` escaped, line breaks as spaces.
+fn md_cell(text: &str) -> String {
+    text.replace('|', "\\|").replace('\n', " ")
+}

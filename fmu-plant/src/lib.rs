@@ -8,8 +8,10 @@
 //!
 //! One module per component (`bus`, `engine`, `clutch`, `motor`,
 //! `synchronizer`, `driveline`, `vehicle`, `brake`, `energy`), each with its
-//! parameters, state and update; `presets` holds the `ideal` and
-//! `realistic` parameter sets; this file holds the model struct, the
+//! parameters (declared once, in its `parameter_table!`: FMI name, value
+//! reference, unit, bounds, default, preset values, source), state and
+//! update; `presets` names the `ideal`, `realistic` and `hcu` parameter
+//! sets that those rows define; this file holds the model struct, the
 //! substep loop and the mode logic. Direct Rust use:
 //!
 //! ```

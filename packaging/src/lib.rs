@@ -6,6 +6,7 @@
 //!
 //! The binary (`cargo run --release -p packaging -- --help`) drives it.
 
+use dht_fmi::presets::Preset;
 use dht_fmi::FmuModel;
 use std::fmt::Write as _;
 use std::io::Write as _;
@@ -33,6 +34,11 @@ pub struct FmuSpec {
     pub documentation: fn() -> String,
     /// Files under resources/ in the archive (name below resources/, bytes).
     pub resources: fn() -> Vec<(String, Vec<u8>)>,
+    /// The model's named parameter sets (presets, profiles), shipped as
+    /// SSP parameter-value files.
+    pub presets: fn() -> Vec<Preset>,
+    /// The model's section of docs/parameters.md, with the columns of the given presets.
+    pub parameters_doc: fn(&[Preset]) -> String,
 }
 
 impl FmuSpec {
@@ -46,7 +52,15 @@ impl FmuSpec {
             model_description3: dht_fmi::xml3::model_description3::<M>,
             documentation: dht_fmi::docs::documentation_html::<M>,
             resources: no_resources,
+            presets: no_presets,
+            parameters_doc: dht_fmi::docs::parameters_markdown::<M>,
         }
+    }
+
+    /// The spec with the named parameter sets that `presets` gives.
+    pub const fn with_presets(mut self, presets: fn() -> Vec<Preset>) -> FmuSpec {
+        self.presets = presets;
+        self
     }
 
     /// The spec with the files under resources/ that `resources` gives.
@@ -57,6 +71,10 @@ impl FmuSpec {
 }
 
 fn no_resources() -> Vec<(String, Vec<u8>)> {
+    Vec::new()
+}
+
+fn no_presets() -> Vec<Preset> {
     Vec::new()
 }
 
@@ -71,8 +89,9 @@ pub fn drive_cycle_resources() -> Vec<(String, Vec<u8>)> {
 /// FMUs, then the test FMUs. This is the only list of models in the
 /// packaging tool.
 pub const FMUS: &[FmuSpec] = &[
-    FmuSpec::of::<dht_plant::DhtPlant>("dht-plant-fmu", false),
-    FmuSpec::of::<dht_controller::CoordinatedController>("dht-coordinated-controller", false),
+    FmuSpec::of::<dht_plant::DhtPlant>("dht-plant-fmu", false).with_presets(dht_plant::presets::presets),
+    FmuSpec::of::<dht_controller::CoordinatedController>("dht-coordinated-controller", false)
+        .with_presets(dht_controller::strategy::coordinated::profiles::profiles),
     FmuSpec::of::<dht_controller::BaselineController>("dht-baseline-controller", false),
     FmuSpec::of::<dht_cycle::DhtDriveCycle>("dht-drive-cycle-fmu", false).with_resources(drive_cycle_resources),
     FmuSpec::of::<passthrough::Passthrough>("dht-passthrough-fmu", true),
@@ -237,8 +256,31 @@ pub fn committed_model_description3(workspace_root: &Path, model_identifier: &st
     workspace_root.join("modelDescription").join(FMI3_SUBDIR).join(format!("{model_identifier}.xml"))
 }
 
-/// (committed path, generated text) of every shipped FMU's XML, FMI 2.0
-/// then FMI 3.0.
+/// Path of the generated parameter tables below the workspace root.
+pub const PARAMETERS_DOC: &str = "docs/parameters.md";
+
+/// docs/parameters.md: the parameters of every shipped model, read from
+/// the variable tables, with the columns of each model's presets.
+pub fn parameters_doc() -> String {
+    let mut s = String::from(
+        "# Parameters of the FMUs\n\n\
+         Generated from the models' variable tables (the plant's parameters are declared beside their component, \
+         in the `parameter_table!` of each module of fmu-plant/src/) by \
+         `cargo run --release -p packaging -- --write-model-descriptions`; the test command's \
+         `packaging --check` fails when this file is out of date. Do not edit it by hand. Every value is in the \
+         parameter's unit; the default is the start value of modelDescription.xml; `> min` is an exclusive \
+         lower bound. A parameter's description names the source of its default; the FMU's \
+         documentation/index.html lists the same table with every other variable.\n",
+    );
+    for spec in selected_fmus(false) {
+        s.push('\n');
+        s.push_str(&(spec.parameters_doc)(&(spec.presets)()));
+    }
+    s
+}
+
+/// (committed path, generated text) of every file generated from the code:
+/// every shipped FMU's XML, FMI 2.0 then FMI 3.0, and docs/parameters.md.
 fn model_description_files(workspace_root: &Path) -> Vec<(PathBuf, String)> {
     let specs = selected_fmus(false);
     let two = specs
@@ -247,7 +289,7 @@ fn model_description_files(workspace_root: &Path) -> Vec<(PathBuf, String)> {
     let three = specs
         .iter()
         .map(|s| (committed_model_description3(workspace_root, s.model_identifier), (s.model_description3)()));
-    two.chain(three).collect()
+    two.chain(three).chain([(workspace_root.join(PARAMETERS_DOC), parameters_doc())]).collect()
 }
 
 /// The workspace root (compile-time location of this crate's parent).

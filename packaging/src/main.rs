@@ -36,11 +36,12 @@ OPTIONS:
                                   every FMU with modelDescription/<id>.xml (and
                                   the FMI 3.0 one with modelDescription/fmi3/<id>.xml) and
                                   the generated presets with the copies in
-                                  python-harness/src/dht_harness/presets/, and
+                                  python-harness/src/dht_harness/presets/ and the
+                                  parameter tables with docs/parameters.md, and
                                   exit with status 1 if any differs (no build)
-    --write-model-descriptions    rewrite modelDescription/<id>.xml, fmi3/<id>.xml and the
-                                  committed preset copies from the code (no
-                                  build)
+    --write-model-descriptions    rewrite modelDescription/<id>.xml, fmi3/<id>.xml,
+                                  docs/parameters.md and the committed preset
+                                  copies from the code (no build)
     -h, --help                    print this help
 
 The target directory is taken from `cargo metadata` (CARGO_TARGET_DIR and
@@ -235,8 +236,9 @@ fn run() -> Result<ExitCode, String> {
         }
         if problems.is_empty() {
             println!(
-                "modelDescription/: all {} committed copies (FMI 2.0 and modelDescription/fmi3/) match the code",
-                2 * selected_fmus(false).len()
+                "modelDescription/ and {}: all {} committed copies (FMI 2.0, modelDescription/fmi3/, the parameter tables) match the code",
+                packaging::PARAMETERS_DOC,
+                2 * selected_fmus(false).len() + 1
             );
         }
         if preset_problems.is_empty() {
@@ -250,7 +252,7 @@ fn run() -> Result<ExitCode, String> {
             return Ok(ExitCode::SUCCESS);
         }
         eprintln!(
-            "{} modelDescription file(s) and {} preset file(s) out of date: run `cargo run --release -p packaging -- --write-model-descriptions`",
+            "{} generated file(s) (modelDescription/, docs/parameters.md) and {} preset file(s) out of date: run `cargo run --release -p packaging -- --write-model-descriptions`",
             problems.len(),
             preset_problems.len()
         );

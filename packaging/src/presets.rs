@@ -49,16 +49,14 @@ pub fn plant_preset_files() -> Result<Vec<(String, String)>, String> {
     preset_files(&dht_plant::presets::presets())
 }
 
-/// The coordinated controller's profiles as files.
-pub fn controller_profile_files() -> Result<Vec<(String, String)>, String> {
-    preset_files(&dht_controller::strategy::coordinated::profiles::profiles())
-}
-
-/// Every parameter file the project ships: the plant's presets and the
-/// coordinated controller's profiles.
+/// Every parameter file the project ships: the named parameter sets of
+/// every shipped FMU (the plant's presets, the coordinated controller's
+/// profiles), in packaging order.
 pub fn shipped_preset_files() -> Result<Vec<(String, String)>, String> {
-    let mut all = plant_preset_files()?;
-    all.extend(controller_profile_files()?);
+    let mut all = Vec::new();
+    for spec in crate::selected_fmus(false) {
+        all.extend(preset_files(&(spec.presets)())?);
+    }
     Ok(all)
 }
 
