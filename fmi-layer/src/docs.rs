@@ -196,40 +196,6 @@ fn write_units<M>(h: &mut String, vars: &[Variable<M>]) {
     }
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::xml::tests::Toy;
-
-    #[test]
-    fn page_is_self_contained_and_lists_every_variable() {
-        let html = documentation_html::<Toy>();
-        assert!(html.starts_with("<!DOCTYPE html>"));
-        assert!(html.ends_with("</html>\n"));
-        assert!(!html.contains("src=") && !html.contains("href="), "no external resources");
-        assert!(html.contains("<title>Toy &amp; Co</title>"));
-        assert!(html.contains("<p>y = k u</p>"), "model fragment included verbatim");
-        for v in Toy::variables() {
-            assert!(html.contains(&format!("<td class=\"name\">{}</td>", v.name)), "{}", v.name);
-        }
-        assert!(html.contains(
-            "<td class=\"name\">k</td><td class=\"num\">10</td><td>parameter</td><td>fixed</td><td>Real</td><td>N.m/rad</td><td class=\"num\">0.1</td><td class=\"num\">0.0</td><td class=\"num\">1000000.0</td><td class=\"desc\">stiffness &lt;k&gt; &amp; &quot;friends&quot;</td>"
-        ));
-        assert!(html.contains("<td class=\"num\">(calculated)</td>"));
-        assert!(html.contains("<td class=\"name\">state</td><td class=\"num\">21</td><td>output</td><td>discrete</td><td>Integer (ToyState)</td>"));
-        assert!(html.contains("<h2>Integer types</h2>"));
-        assert!(html.contains("<tr><td><code>ToyState</code></td><td class=\"num\">0</td><td class=\"num\">2</td><td>0 off, 1 on, 2 broken</td></tr>"));
-        assert!(html.contains("<td class=\"num\">1</td><td class=\"num\">9</td>"), "integer bounds");
-        assert!(html.contains("speed<br>second line"));
-        assert!(html.contains("<code>rpm</code></td><td>0.10471975511965977 &middot; s<sup>-1</sup> &middot; rad</td>"));
-    }
-
-    #[test]
-    fn page_is_deterministic() {
-        assert_eq!(documentation_html::<Toy>(), documentation_html::<Toy>());
-    }
-}
-
 /// The parameters of `M` as a Markdown section (docs/parameters.md): one
 /// row per parameter with its unit, default, the value of every preset
 /// that differs from the default (a column per preset that differs
@@ -299,4 +265,56 @@ fn param_value_text(v: crate::presets::ParamValue) -> String {
 /// Text for a Markdown table cell: `|` escaped, line breaks as spaces.
 fn md_cell(text: &str) -> String {
     text.replace('|', "\\|").replace('\n', " ")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::xml::tests::Toy;
+
+    #[test]
+    fn page_is_self_contained_and_lists_every_variable() {
+        let html = documentation_html::<Toy>();
+        assert!(html.starts_with("<!DOCTYPE html>"));
+        assert!(html.ends_with("</html>\n"));
+        assert!(!html.contains("src=") && !html.contains("href="), "no external resources");
+        assert!(html.contains("<title>Toy &amp; Co</title>"));
+        assert!(html.contains("<p>y = k u</p>"), "model fragment included verbatim");
+        for v in Toy::variables() {
+            assert!(html.contains(&format!("<td class=\"name\">{}</td>", v.name)), "{}", v.name);
+        }
+        assert!(html.contains(
+            "<td class=\"name\">k</td><td class=\"num\">10</td><td>parameter</td><td>fixed</td><td>Real</td><td>N.m/rad</td><td class=\"num\">0.1</td><td class=\"num\">0.0</td><td class=\"num\">1000000.0</td><td class=\"desc\">stiffness &lt;k&gt; &amp; &quot;friends&quot;</td>"
+        ));
+        assert!(html.contains("<td class=\"num\">(calculated)</td>"));
+        assert!(html.contains("<td class=\"name\">state</td><td class=\"num\">21</td><td>output</td><td>discrete</td><td>Integer (ToyState)</td>"));
+        assert!(html.contains("<h2>Integer types</h2>"));
+        assert!(html.contains("<tr><td><code>ToyState</code></td><td class=\"num\">0</td><td class=\"num\">2</td><td>0 off, 1 on, 2 broken</td></tr>"));
+        assert!(html.contains("<td class=\"num\">1</td><td class=\"num\">9</td>"), "integer bounds");
+        assert!(html.contains("speed<br>second line"));
+        assert!(html.contains("<code>rpm</code></td><td>0.10471975511965977 &middot; s<sup>-1</sup> &middot; rad</td>"));
+    }
+
+    /// One row per parameter, a column only for a preset that differs
+    /// from the default somewhere, the table's `|` escaped.
+    #[test]
+    fn parameter_table_in_markdown() {
+        use crate::presets::{ParamValue, Preset};
+        let same =
+            Preset { name: "same", description: "as the default", values: vec![("k", ParamValue::Real(0.1), "")] };
+        let stiff = Preset { name: "stiff", description: "stiffer", values: vec![("k", ParamValue::Real(2.0), "")] };
+        let md = parameters_markdown::<Toy>(&[same, stiff]);
+        assert!(md.starts_with("## Toy & Co\n"), "{md}");
+        assert!(md.contains("| name | unit | default | stiff | min |"), "{md}");
+        assert!(!md.contains("| same |"), "{md}");
+        assert!(md.contains("| `k` | N.m/rad | 0.1 | 2.0 | 0.0 | 1000000.0 | fixed | 10 |"), "{md}");
+        let params = Toy::variables().iter().filter(|v| v.causality == crate::variables::Causality::Parameter).count();
+        assert_eq!(md.lines().filter(|l| l.starts_with("| `")).count(), params);
+        assert_eq!(md_cell("|dw| > 0"), "\\|dw\\| > 0");
+    }
+
+    #[test]
+    fn page_is_deterministic() {
+        assert_eq!(documentation_html::<Toy>(), documentation_html::<Toy>());
+    }
 }
