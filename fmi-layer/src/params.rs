@@ -8,14 +8,14 @@
 //! ```
 //! use dht_fmi::params::{real, Part, ParamTable};
 //!
-//! #[derive(Debug, Default, Clone, Copy, PartialEq)]
+//! #[derive(Debug, Clone, Copy, PartialEq)]
 //! pub struct SpringParams {
 //!     /// Stiffness [N/m].
 //!     pub k: f64,
 //! }
 //! dht_fmi::parameter_table! {
 //!     /// The spring's parameters.
-//!     pub SpringTable: SpringParams {
+//!     pub SpringTable: SpringParams + Default {
 //!         k = 1000.0, real("k_spring", 1000, "N/m", 0.0, 1e6).above_min().tunable().preset("stiff", 5000.0),
 //!             "spring stiffness; assumption";
 //!     }
@@ -26,7 +26,7 @@
 //!     fn part(&self) -> &SpringParams { &self.spring }
 //!     fn part_mut(&mut self) -> &mut SpringParams { &mut self.spring }
 //! }
-//! assert_eq!(SpringTable::defaults().k, 1000.0);
+//! assert_eq!(SpringParams::default().k, 1000.0);
 //! let rows = SpringTable::declare::<Model>();
 //! assert_eq!(rows[0].variable.name, "k_spring");
 //! assert_eq!(rows[0].value_in("stiff"), Some(dht_fmi::presets::ParamValue::Real(5000.0)));
@@ -43,9 +43,8 @@ pub trait ParamTable: Sized {
     type Params;
     /// Set every declared parameter of `p` to its default.
     fn set_defaults(p: &mut Self::Params);
-    /// The struct with every declared parameter at its default: the
-    /// struct's `Default` (all zero) for a field that is not declared (the
-    /// owner's tests check that every field is).
+    /// The struct with every declared parameter at its default (the
+    /// struct's own `Default` for a field the table does not declare).
     fn defaults() -> Self::Params
     where
         Self::Params: Default,
@@ -279,12 +278,61 @@ pub fn declared<M, F: Field>(
 /// Declare the parameters of a component, one row per field, next to its
 /// struct: `field = default, spec, "one-line description";` where `spec`
 /// is [`real`], [`integer`] or [`boolean`] refined by the methods of
-/// [`Spec`], and `field` may be a path into nested fields or an element
-/// (`sensors.res[0]`). Makes a unit type `NameTable` implementing [`ParamTable`]
-/// for the struct; the model implements [`Part<NameTable>`](Part) to say where
-/// it keeps the struct. See the module documentation for an example.
+/// [`Spec`]. Makes a unit type `NameTable` implementing [`ParamTable`] for
+/// the struct; the model implements [`Part<NameTable>`](Part) to say where
+/// it keeps the struct. Two forms:
+///
+/// - `pub NameTable: Params + Default { rows }`: every field of the struct
+///   has a row (the compiler checks it) and the table implements the
+///   struct's `Default` from the rows' defaults. A row may leave out the
+///   spec and description (`field = default;`): a field that is not a
+///   parameter itself (a nested struct with its own table);
+/// - `pub NameTable: Params { rows }`: the rows set fields of a struct
+///   whose `Default` is the struct's own; a row's field may be a path into
+///   nested fields or an element (`sensors.res[0]`). For a struct of which
+///   a model holds several instances, each with its table (two motors), or
+///   that holds other tables' structs.
+///
+/// See the module documentation for an example.
 #[macro_export]
 macro_rules! parameter_table {
+    (
+        $(#[$meta:meta])*
+        $vis:vis $table:ident : $params:ident + Default {
+            $( $field:ident = $default:expr $(, $spec:expr, $desc:literal)? ; )*
+        }
+    ) => {
+        $(#[$meta])*
+        $vis struct $table;
+
+        impl ::core::default::Default for $params {
+            /// Every field at the default of its row in the parameter table.
+            fn default() -> Self {
+                $params { $( $field: $default, )* }
+            }
+        }
+
+        impl $crate::params::ParamTable for $table {
+            type Params = $params;
+
+            fn set_defaults(p: &mut $params) {
+                *p = <$params as ::core::default::Default>::default();
+            }
+
+            fn declare<M: $crate::params::Part<Self>>() -> ::std::vec::Vec<$crate::params::Declared<M>> {
+                #[allow(unused_imports)]
+                use $crate::params::*;
+                ::std::vec![$($(
+                    $crate::params::declared(
+                        $spec,
+                        $desc,
+                        |m: &M| <M as $crate::params::Part<$table>>::part(m).$field,
+                        |m: &mut M, v| <M as $crate::params::Part<$table>>::part_mut(m).$field = v,
+                    ),
+                )?)*]
+            }
+        }
+    };
     (
         $(#[$meta:meta])*
         $vis:vis $table:ident : $params:ty {

@@ -37,7 +37,7 @@ use crate::presets::IDEAL;
 use serde::{Deserialize, Serialize};
 
 /// Brake hydraulics parameters.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct BrakeParams {
     /// Dead time between the request reaching the brake unit and the
     /// first pressure rise [s].
@@ -51,7 +51,7 @@ pub struct BrakeParams {
 dht_fmi::parameter_table! {
     /// The FMI parameters of the friction brake hydraulics: name, value reference, unit, bounds,
     /// default, preset values and the source of the default.
-    pub BrakeTable: BrakeParams {
+    pub BrakeTable: BrakeParams + Default {
         dead_time = 0.025, real("t_brake_dead", 1130, "s", 0.0, 0.2).preset(IDEAL, 0.0),
             "friction brake dead time from the request reaching the brake unit to the first pressure rise (valve \
             switching, pad clearance); assumption: 25 ms, within the 20-30 ms of an ESC hydraulic unit or electric \

@@ -29,7 +29,7 @@ use dht_fmi::EventLog;
 use serde::{Deserialize, Serialize};
 
 /// Clutch parameters.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct ClutchParams {
     /// Dynamic friction coefficient [-].
     pub mu_d: f64,
@@ -62,7 +62,7 @@ pub struct ClutchParams {
 dht_fmi::parameter_table! {
     /// The FMI parameters of the clutch C0: name, value reference, unit, bounds,
     /// default, preset values and the source of the default.
-    pub ClutchTable: ClutchParams {
+    pub ClutchTable: ClutchParams + Default {
         mu_d = 0.12, real("mu_d", 1020, "1", 0.0, 1.0).above_min().tunable(),
             "clutch dynamic friction coefficient; design suggestion (docs/design.md section 3): wet clutch";
         mu_s = 0.126, real("mu_s", 1021, "1", 0.0, 1.0).above_min().tunable().preset(IDEAL, 0.138),

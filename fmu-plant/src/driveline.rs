@@ -48,7 +48,7 @@ use serde::{Deserialize, Serialize};
 
 /// Driveline parameters (inertias [kg.m^2], ratios [-], shaft stiffness
 /// [N.m/rad] and damping [N.m.s/rad]).
-#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct DrivelineParams {
     /// Engine and flywheel (with accessories).
     pub j_e: f64,
@@ -86,7 +86,7 @@ pub struct DrivelineParams {
 dht_fmi::parameter_table! {
     /// The FMI parameters of the driveline (inertias, ratios, half shafts, backlash): name, value reference, unit, bounds,
     /// default, preset values and the source of the default.
-    pub DrivelineTable: DrivelineParams {
+    pub DrivelineTable: DrivelineParams + Default {
         i1 = 1.644, real("i1", 1063, "1", 0.0, 20.0).above_min(),
             "ISG reduction ratio; paper Table 1";
         i2 = 2.024, real("i2", 1064, "1", 0.0, 20.0).above_min(),

@@ -26,7 +26,7 @@ use serde::{Deserialize, Serialize};
 const W_TURNING: f64 = 1e-6;
 
 /// Engine parameters (inertia J_e lives in the driveline parameters).
-#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct EngineParams {
     /// Maximum combustion torque [N.m].
     pub t_max: f64,
@@ -66,7 +66,7 @@ pub struct EngineParams {
 dht_fmi::parameter_table! {
     /// The FMI parameters of the engine: name, value reference, unit, bounds,
     /// default, preset values and the source of the default.
-    pub EngineTable: EngineParams {
+    pub EngineTable: EngineParams + Default {
         t_max = 210.0, real("T_eng_max", 1000, "N.m", 0.0, 1000.0).above_min(),
             "engine maximum torque; paper Table 1";
         n_ign = 751.0, real("n_ign", 1001, "rpm", 0.0, 3000.0).above_min(),

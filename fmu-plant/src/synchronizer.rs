@@ -27,7 +27,7 @@ use crate::presets::{ANY_TORQUE, IDEAL};
 use serde::{Deserialize, Serialize};
 
 /// Synchronizer parameters.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct SyncParams {
     /// Gear 1 ratio w_in/w_out [-].
     pub ratio_gear1: f64,
@@ -53,7 +53,7 @@ pub struct SyncParams {
 dht_fmi::parameter_table! {
     /// The FMI parameters of the synchronizer S0 and the AMT gears: name, value reference, unit, bounds,
     /// default, preset values and the source of the default.
-    pub SyncTable: SyncParams {
+    pub SyncTable: SyncParams + Default {
         ratio_gear1 = 1.553, real("i_g1", 1060, "1", 0.0, 20.0).above_min(),
             "AMT gear 1 ratio; paper Table 1";
         ratio_gear2 = 0.873, real("i_g2", 1061, "1", 0.0, 20.0).above_min(),

@@ -15,7 +15,7 @@
 use serde::{Deserialize, Serialize};
 
 /// Vehicle parameters.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct VehicleParams {
     /// Total mass [kg].
     pub m: f64,
@@ -36,7 +36,7 @@ pub struct VehicleParams {
 dht_fmi::parameter_table! {
     /// The FMI parameters of the vehicle and its road load: name, value reference, unit, bounds,
     /// default, preset values and the source of the default.
-    pub VehicleTable: VehicleParams {
+    pub VehicleTable: VehicleParams + Default {
         m = 1889.0, real("m", 1100, "kg", 0.0, 1e5).above_min().tunable(),
             "total vehicle mass; paper Table 2";
         r = 0.371, real("r", 1101, "m", 0.0, 2.0).above_min(),
