@@ -364,3 +364,70 @@ macro_rules! parameter_table {
         }
     };
 }
+
+/// Check that each of `rows` sets exactly one number or Boolean of the
+/// serde form `params(m)` of a model's parameters, that no two rows set the
+/// same one, and that every one has its row (a field a component adds
+/// without declaring it fails here), but the fields `not_parameters` (their
+/// paths in the serde form, `.a.b[2]`). `model` makes a fresh model. For
+/// the owners' tests; the message names the parameters.
+pub fn check_declared_once<M>(
+    rows: &[Declared<M>],
+    model: impl Fn() -> M,
+    params: impl Fn(&M) -> serde_json::Value,
+    not_parameters: &[&str],
+) -> Result<(), String> {
+    fn leaves(path: String, v: serde_json::Value, out: &mut Vec<(String, serde_json::Value)>) {
+        match v {
+            serde_json::Value::Object(o) => o.into_iter().for_each(|(k, x)| leaves(format!("{path}.{k}"), x, out)),
+            serde_json::Value::Array(a) => {
+                a.into_iter().enumerate().for_each(|(i, x)| leaves(format!("{path}[{i}]"), x, out))
+            }
+            x => out.push((path, x)),
+        }
+    }
+    let flat = |m: &M| {
+        let mut out = Vec::new();
+        leaves(String::new(), params(m), &mut out);
+        out
+    };
+    let before = flat(&model());
+    let mut owner = std::collections::HashMap::new();
+    for d in rows {
+        let mut m = model();
+        let name = d.variable.name;
+        match d.variable.access {
+            Accessor::Real { get, set: Some(set) } => {
+                let x = get(&m);
+                set(&mut m, x + 0.125)
+            }
+            Accessor::Integer { get, set: Some(set) } => {
+                let x = get(&m);
+                set(&mut m, x + 1)
+            }
+            Accessor::Boolean { get, set: Some(set) } => {
+                let x = get(&m);
+                set(&mut m, !x)
+            }
+            _ => return Err(format!("{name}: a parameter without a setter")),
+        }
+        let after = flat(&m);
+        let changed: Vec<&String> = after.iter().zip(&before).filter(|(a, b)| a != b).map(|(a, _)| &a.0).collect();
+        if changed.len() != 1 {
+            return Err(format!("{name} sets {changed:?}, not exactly one field"));
+        }
+        if let Some(other) = owner.insert(changed[0].clone(), name) {
+            return Err(format!("{name} and {other} set the same field {}", changed[0]));
+        }
+    }
+    let undeclared: Vec<&String> = before
+        .iter()
+        .map(|(p, _)| p)
+        .filter(|p| !owner.contains_key(*p) && !not_parameters.contains(&p.as_str()))
+        .collect();
+    if undeclared.is_empty() {
+        Ok(())
+    } else {
+        Err(format!("fields without a parameter row: {undeclared:?}"))
+    }
+}

@@ -60,9 +60,20 @@ pub struct Params {
     pub n_surf: f64,
 }
 
-impl Default for Params {
-    fn default() -> Self {
-        Params { p_max: 1.2e6, mu: 0.12, area: 8e-3, radius: 0.085, n_surf: 6.0 }
+dht_fmi::parameter_table! {
+    /// The FMI parameters of the clutch capacity estimate: default, name, value reference, unit, bounds,
+    /// variability and description; the struct's `Default`.
+    pub ClutchTable: Params + Default {
+        p_max = 1.2e6, real("p_clutch_max", 113, "Pa", 10000.0, 10000000.0),
+            "clutch maximum pressure";
+        mu = 0.12, real("mu_clutch", 114, "", 0.01, 1.0),
+            "clutch friction coefficient for the capacity estimate";
+        area = 8e-3, real("A_clutch", 115, "m2", 0.0001, 0.1),
+            "clutch piston area";
+        radius = 0.085, real("R_clutch", 116, "m", 0.01, 0.5),
+            "clutch mean friction radius";
+        n_surf = 6.0, real("N_clutch", 117, "", 1.0, 20.0),
+            "number of clutch friction surfaces";
     }
 }
 
@@ -129,9 +140,23 @@ pub struct CrankParams {
     pub frac_max: f64,
 }
 
-impl Default for CrankParams {
-    fn default() -> Self {
-        CrankParams { t_wait: 0.15, n_turn: 30.0, rate: 0.3, frac_max: 0.25 }
+dht_fmi::parameter_table! {
+    /// The FMI parameters of the crank-pressure adaptation: default, name, value reference, unit, bounds,
+    /// variability and description; the struct's `Default`.
+    pub CrankTable: CrankParams + Default {
+        t_wait = 0.15, real("t_crank_wait", 178, "s", 0.0, 5.0).tunable(),
+            "crank-pressure adaptation: time after the command reached p_crank_frac before the pressure rises if the \
+            engine is not turning (nominal engine turns within 0.05-0.14 s; hydraulics 20 ms dead time + 30 ms lag)";
+        n_turn = 30.0, real("n_crank_turn", 179, "rpm", 0.0, 1000.0).tunable(),
+            "crank-pressure adaptation: engine counts as turning from this measured speed (far below the 751 rpm \
+            ignition speed)";
+        rate = 0.3, real("p_crank_rise_rate", 180, "1/s", 0.0, 100.0).tunable(),
+            "crank-pressure adaptation: rise rate of the crank pressure while the engine does not turn, fraction of \
+            p_max per s (1.5 % per 50 ms hydraulic delay: small overshoot of the breakaway level; 10 % to 25 % in 0.5 \
+            s)";
+        frac_max = 0.25, real("p_crank_max_frac", 181, "", 0.0, 1.0).tunable(),
+            "crank-pressure adaptation: ceiling of the adapted crank pressure, fraction of p_max (25 %: 147 N.m \
+            nominal, about 3 x the 50 N.m breakaway + compression torque)";
     }
 }
 

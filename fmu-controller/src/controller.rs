@@ -96,20 +96,32 @@ fn default_release_margin() -> f64 {
     3.0
 }
 
-impl Default for RampParams {
-    fn default() -> Self {
-        RampParams {
-            t_eng_rate: 600.0,
-            t_isg_rate: 300.0,
-            t_eng_out_rate: 400.0,
-            t_eng_settle_rate: 80.0,
-            t_unload_tol: 5.0,
-            t_isg_unload_rate: 3000.0,
-            p_lock_frac: 1.0,
-            p_lock_rate: 4.0,
-            t_release_rate: default_release_rate(),
-            release_margin: default_release_margin(),
-        }
+dht_fmi::parameter_table! {
+    /// The FMI parameters of the torque and pressure ramps of the switches: default, name, value reference,
+    /// unit, bounds, variability and description; the struct's `Default`.
+    pub RampTable: RampParams + Default {
+        t_eng_rate = 600.0, real("T_eng_rate", 170, "N.m/s", 1.0, 1000000.0).tunable(),
+            "engine request rate in redistribution and hybrid";
+        t_isg_rate = 300.0, real("T_isg_rate", 171, "N.m/s", 1.0, 1000000.0).tunable(),
+            "ISG request rate in redistribution and hybrid";
+        t_eng_out_rate = 400.0, real("T_eng_out_rate", 172, "N.m/s", 1.0, 1000000.0).tunable(),
+            "engine request rate when ramping out";
+        t_eng_settle_rate = 80.0, real("T_eng_settle_rate", 173, "N.m/s", 0.0, 100000.0).tunable(),
+            "engine torque settled below this rate of its report";
+        t_unload_tol = 5.0, real("T_unload_tol", 174, "N.m", 0.0, 500.0).tunable(),
+            "S0 to neutral when the input-side torque is below this";
+        t_isg_unload_rate = 3000.0, real("T_isg_unload_rate", 175, "N.m/s", 1.0, 1000000.0).tunable(),
+            "ISG unloading rate before neutral";
+        p_lock_frac = 1.0, real("p_lock_frac", 176, "", 0.0, 1.0).tunable(),
+            "clutch pressure when locked, fraction of p_max";
+        p_lock_rate = 4.0, real("p_lock_rate", 177, "1/s", 0.01, 1000.0).tunable(),
+            "pressure rise rate to lock, fraction of p_max per s";
+        t_release_rate = default_release_rate(), real("T_release_rate", 165, "N.m/s", 1.0, 1000000.0).tunable(),
+            "mode 8 after the fuel cut: rate at which the clutch capacity falls once it has dropped to release_margin \
+            times the engine's reported drag (plus 10 N.m), so the TM takes the drag over as the clutch lets go";
+        release_margin = default_release_margin(), real("release_margin", 166, "", 0.0, 100.0).tunable(),
+            "mode 8 after the fuel cut: multiple of the engine's reported drag the clutch still carries when the \
+            release ramp starts";
     }
 }
 
@@ -143,23 +155,26 @@ pub struct CommonParams {
     pub sync_hold: sync_hold::Params,
 }
 
-impl Default for CommonParams {
-    fn default() -> Self {
-        CommonParams {
-            ts: 0.01,
-            driveline: Default::default(),
-            clutch: Default::default(),
-            crank: Default::default(),
-            driver: Default::default(),
-            split: Default::default(),
-            mode: Default::default(),
-            ramp: Default::default(),
-            engine_model: Default::default(),
-            damping: Default::default(),
-            lash: Default::default(),
-            loop_delay: Default::default(),
-            sync_hold: Default::default(),
-        }
+dht_fmi::parameter_table! {
+    /// The FMI parameters of both strategies that belong to no part: default, name, value reference, unit,
+    /// bounds, variability and description; the struct's `Default`.
+    pub CommonTable: CommonParams + Default {
+        ts = 0.01, real("Ts", 100, "s", 1e-3, 0.1),
+            "sample period of the control law (the gains are designed for 10 ms); any communication step is accepted: a \
+            doStep runs every sample due in [t, t+h) at start time + k*Ts with the inputs held (several in a long \
+            step, none in a short one), the outputs hold the last sample";
+        driveline = Default::default();
+        clutch = Default::default();
+        crank = Default::default();
+        driver = Default::default();
+        split = Default::default();
+        mode = Default::default();
+        ramp = Default::default();
+        engine_model = Default::default();
+        damping = Default::default();
+        lash = Default::default();
+        loop_delay = Default::default();
+        sync_hold = Default::default();
     }
 }
 

@@ -32,9 +32,20 @@ pub struct Params {
     pub t_max: f64,
 }
 
-impl Default for Params {
-    fn default() -> Self {
-        Params { k: 0.0, t_lead: 0.02, t_hold: 1.5, t_max: 30.0 }
+dht_fmi::parameter_table! {
+    /// The FMI parameters of the active driveline damping: default, name, value reference, unit, bounds,
+    /// variability and description; the struct's `Default`.
+    pub DampingTable: Params + Default {
+        k = 0.0, real("k_ad", 182, "N.m.s/rad", 0.0, 10000.0).tunable(),
+            "active driveline damping on the TM, both strategies alike (wheel side): T_tm += -k_ad*(w_out/i0 - \
+            v_veh/r_wheel)/(i2*i0) from S0 engagement in stage 6 until t_ad_hold into hybrid; 0 off (default: designed \
+            for no loop delay it sustains the shuffle beyond about 20 ms of extra command delay)";
+        t_lead = 0.02, real("t_ad_lead", 183, "s", 0.0, 1.0).tunable(),
+            "phase lead of the active damping signal (extrapolation of the twist rate by its backward difference)";
+        t_hold = 1.5, real("t_ad_hold", 184, "s", 0.0, 10.0).tunable(),
+            "active damping stays on this long in hybrid after an E-to-H switch (linear fade over the last half)";
+        t_max = 30.0, real("T_ad_max", 185, "N.m", 0.0, 500.0).tunable(),
+            "limit of the active damping torque at the TM shaft";
     }
 }
 

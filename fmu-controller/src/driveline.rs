@@ -37,23 +37,35 @@ pub struct Params {
     pub w_motor_max: f64,
 }
 
-impl Default for Params {
-    fn default() -> Self {
-        Params {
-            i1: 1.644,
-            i2: 2.024,
-            ig1: 1.553,
-            ig2: 0.873,
-            i0: 3.941,
-            inertia_1: 0.15 + 0.015,
-            inertia_2: 0.008 + 0.035 * 1.644 * 1.644 + 0.01,
-            t_eng_max: 210.0,
-            t_isg_max: 150.0,
-            p_isg_max: 55e3,
-            t_tm_max: 225.0,
-            p_tm_max: 130e3,
-            w_motor_max: 12000.0 * RPM,
-        }
+dht_fmi::parameter_table! {
+    /// The FMI parameters of the hardware the controller is built for: default, name, value reference,
+    /// unit, bounds, variability and description; the struct's `Default`.
+    pub DrivelineTable: Params + Default {
+        i1 = 1.644, real("i1", 101, "", 0.1, 20.0),
+            "ISG reduction (paper Table 1)";
+        i2 = 2.024, real("i2", 102, "", 0.1, 20.0),
+            "TM reduction (paper Table 1)";
+        ig1 = 1.553, real("ig1", 103, "", 0.1, 20.0),
+            "AMT gear 1 (paper Table 1)";
+        ig2 = 0.873, real("ig2", 104, "", 0.1, 20.0),
+            "AMT gear 2 (paper Table 1)";
+        i0 = 3.941, real("i0", 105, "", 0.1, 20.0),
+            "final drive (paper Table 2)";
+        inertia_1 = 0.15 + 0.015, real("I1", 106, "kg.m2", 0.0001, 10.0),
+            "engine side inertia J_e + J_cl (plant default)";
+        inertia_2 = 0.008 + 0.035 * 1.644 * 1.644 + 0.01, real("I2", 107, "kg.m2", 0.0001, 10.0),
+            "input side inertia J_cr + J_m1*i1^2 + J_si + J_ti (plant default)";
+        t_eng_max = 210.0, real("T_eng_max", 108, "N.m", 1.0, 2000.0),
+            "engine torque limit (paper Table 1)";
+        t_isg_max = 150.0, real("T_isg_max", 109, "N.m", 1.0, 2000.0),
+            "ISG torque limit (paper Table 1)";
+        p_isg_max = 55e3, real("P_isg_max", 110, "W", 1000.0, 1000000.0),
+            "ISG power limit (plant assumption)";
+        t_tm_max = 225.0, real("T_tm_max", 111, "N.m", 1.0, 2000.0),
+            "TM torque limit (paper Table 1)";
+        p_tm_max = 130e3, real("P_tm_max", 112, "W", 1000.0, 1000000.0),
+            "TM power limit (plant assumption)";
+        w_motor_max = 12000.0 * RPM;
     }
 }
 

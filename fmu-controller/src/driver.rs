@@ -81,32 +81,49 @@ pub struct Params {
     pub j_dem: f64,
 }
 
-impl Default for Params {
-    fn default() -> Self {
-        Params {
-            tau_ref_s: 0.35,
-            tau_slope_s: 0.2,
-            t_lead_s: 0.7,
-            kp: 700.0,
-            ki: 350.0,
-            t_int_max: 600.0,
-            // 1889 kg + wheels 4.48/r^2 (33 kg) + output side 0.223*i0^2/r^2
-            // (25 kg) + input side in gear 1 (about 30 kg).
-            m_eq_kg: 1975.0,
-            m_kg: 1889.0,
-            r_wheel_m: 0.371,
-            f_roll: 0.014,
-            cda_m2: 0.395 * 2.705,
-            rho_air: 1.2,
-            t_hold: 300.0,
-            // a comfort bound of the jerk (docs/design.md 5b, 2.5 m/s^3) with
-            // margin for the brake's lag; the reference then lags the trace's
-            // steepest stop (1.5 m/s^2) by at most a^2 / (2 j) = 0.56 m/s
-            j_stop: 2.0,
-            // the demand's own jerk below the paper's coordinated worst
-            // switch (5.39 m/s^3), so no mode is asked for more
-            j_dem: 5.0,
-        }
+dht_fmi::parameter_table! {
+    /// The FMI parameters of the driver model: default, name, value reference, unit, bounds, variability
+    /// and description; the struct's `Default`.
+    pub DriverTable: Params + Default {
+        tau_ref_s = 0.35, real("tau_ref", 120, "s", 0.01, 10.0).tunable(),
+            "driver reference filter time constant (critically damped)";
+        tau_slope_s = 0.2, real("tau_slope", 121, "s", 0.001, 10.0).tunable(),
+            "low-pass of the target slope estimate";
+        t_lead_s = 0.7, real("t_lead", 122, "s", 0.0, 10.0).tunable(),
+            "lead on the target slope (2*tau_ref: no ramp lag)";
+        kp = 700.0, real("kp_drv", 123, "N.m.s/m", 0.0, 100000.0).tunable(),
+            "driver speed PI proportional gain (wheel torque)";
+        ki = 350.0, real("ki_drv", 124, "N.m/m", 0.0, 100000.0).tunable(),
+            "driver speed PI integral gain (wheel torque)";
+        t_int_max = 600.0, real("T_int_max_drv", 125, "N.m", 0.0, 10000.0).tunable(),
+            "driver integral clamp";
+        // 1889 kg + wheels 4.48/r^2 (33 kg) + output side 0.223*i0^2/r^2
+        // (25 kg) + input side in gear 1 (about 30 kg).
+        m_eq_kg = 1975.0, real("m_eq", 126, "kg", 100.0, 100000.0).tunable(),
+            "equivalent mass of the inertia feedforward";
+        m_kg = 1889.0, real("m_veh", 127, "kg", 100.0, 100000.0).tunable(),
+            "vehicle mass for the road-load feedforward (paper Table 2)";
+        r_wheel_m = 0.371, real("r_wheel", 128, "m", 0.1, 2.0),
+            "wheel radius (paper Table 2)";
+        f_roll = 0.014, real("f_roll", 129, "", 0.0, 0.5).tunable(),
+            "rolling resistance coefficient (paper Table 2)";
+        cda_m2 = 0.395 * 2.705, real("CdA", 130, "m2", 0.0, 20.0).tunable(),
+            "drag coefficient times frontal area (paper Table 2)";
+        rho_air = 1.2, real("rho_air", 131, "kg/m3", 0.5, 2.0).tunable(),
+            "air density";
+        t_hold = 300.0, real("T_hold", 132, "N.m", 0.0, 10000.0).tunable(),
+            "holding brake torque at standstill";
+        // a comfort bound of the jerk (docs/design.md 5b, 2.5 m/s^3) with
+        // margin for the brake's lag; the reference then lags the trace's
+        // steepest stop (1.5 m/s^2) by at most a^2 / (2 j) = 0.56 m/s
+        j_stop = 2.0, real("j_stop", 133, "m/s3", 0.0, 100.0).tunable(),
+            "soft-stop jerk: the deceleration of a stop fades to zero at rest at this rate, on the reference and at the \
+            measured speed (0: off)";
+        // the demand's own jerk below the paper's coordinated worst
+        // switch (5.39 m/s^3), so no mode is asked for more
+        j_dem = 5.0, real("j_dem", 248, "m/s3", 0.0, 1000.0).tunable(),
+            "tip-in / tip-out jerk: the driver's demand moves by at most j_dem*m_eq*r_wheel N.m/s (pedal filter; 0: \
+            off)";
     }
 }
 

@@ -38,13 +38,24 @@ pub struct Params {
     pub t_report_age: f64,
 }
 
-impl Default for Params {
-    fn default() -> Self {
+dht_fmi::parameter_table! {
+    /// The FMI parameters of the engine response model of the TM fill: default, name, value reference,
+    /// unit, bounds, variability and description; the struct's `Default`.
+    pub EngineModelTable: Params + Default {
         // 10 ms CAN + 50 ms engine dead time; 0.1 s lag (the plant's
         // defaults); the TM acts about 20 ms after the sample (10 ms CAN,
         // 5 ms MCU dead time, half its 10 ms lag); the report is one bus
         // cycle old
-        Params { t_dead: 0.06, tau: 0.1, t_ahead: 0.02, t_report_age: 0.01 }
+        t_dead = 0.06, real("t_eng_model_dead", 186, "s", 0.0, 1.0).tunable(),
+            "engine model of the TM fill: request-to-torque dead time (10 ms CAN + the engine's 50 ms)";
+        tau = 0.1, real("tau_eng_model", 187, "s", 0.0, 2.0).tunable(),
+            "engine model of the TM fill: first-order lag of the engine torque";
+        t_ahead = 0.02, real("t_fill_ahead", 188, "s", 0.0, 1.0).tunable(),
+            "TM fill horizon: the fill counts on the model's engine torque this long after the sample, when the TM \
+            command acts (10 ms CAN + 5 ms MCU dead time + half its lag)";
+        t_report_age = 0.01, real("t_report_age", 189, "s", 0.0, 1.0).tunable(),
+            "age of the ECU's torque report when the HCU reads it (the fill corrects the model by the report at that \
+            age)";
     }
 }
 

@@ -64,8 +64,10 @@ fn default_rate_exit() -> f64 {
     3000.0
 }
 
-impl Default for Params {
-    fn default() -> Self {
+dht_fmi::parameter_table! {
+    /// The FMI parameters of the backlash crossing of the demand: default, name, value reference, unit,
+    /// bounds, variability and description; the struct's `Default`.
+    pub LashTable: Params + Default {
         // 1000 N.m/s: the 1 deg free angle is crossed in about 70 ms; slower
         // crossings in both directions (600 N.m/s) meet the flanks more
         // gently but hold the demand back long enough to leave the +-2 km/h
@@ -81,14 +83,27 @@ impl Default for Params {
         // for 300..500 N.m/s, 100..150 N.m and 0.3..0.4 s in both exchange
         // orders, where the band alone gives 5.9..6.2 and the ramp alone as
         // much; a 0.25 s ramp takes the jerk of mode 8 above 3 m/s^3
-        Params {
-            t_zone: 150.0,
-            rate: 1000.0,
-            rate_exit: default_rate_exit(),
-            t_inner: default_t_inner(),
-            rate_inner: default_rate_inner(),
-            t_ramp: default_t_ramp(),
-        }
+        t_zone = 150.0, real("T_lash_zone", 192, "N.m", 0.0, 1000.0).tunable(),
+            "backlash crossing: half width of the band around zero wheel torque in which the demand's rate is limited";
+        rate = 1000.0, real("dTdt_lash", 193, "N.m/s", 0.0, 1000000.0).tunable(),
+            "backlash crossing: largest rate of the wheel-torque demand inside the band (1000 N.m/s: the 1 deg free \
+            angle is crossed in about 70 ms); 0 off";
+        rate_exit = default_rate_exit(), real("dTdt_lash_exit", 198, "N.m/s", 1.0, 1000000.0).tunable(),
+            "backlash crossing: largest rate at which the limited demand catches up with the driver's after leaving the \
+            band (instead of a step onto the flanks that have just met)";
+        t_inner = default_t_inner(), real("T_lash_inner", 199, "N.m", 0.0, 1000.0).tunable(),
+            "backlash crossing: depth below zero of the inner stage of a falling crossing (tip-out, braking), crossed \
+            at dTdt_lash_inner: the delivered torque lags the demand, so the flanks separate after it has passed zero \
+            and travel while it goes on below (150: the band's lower half); 0 off";
+        rate_inner = default_rate_inner(), real("dTdt_lash_inner", 241, "N.m/s", 1.0, 1000000.0).tunable(),
+            "backlash crossing: largest rate of the demand in the inner stage of a falling crossing, at most dTdt_lash \
+            (350: less torque builds up over the free angle, the flanks meet more slowly; only on falling crossings, \
+            where holding the demand back costs no speed band)";
+        t_ramp = default_t_ramp(), real("t_lash_ramp", 242, "s", 0.0, 10.0).tunable(),
+            "backlash crossing: a higher rate limit (band to exit rate) is reached at no more than (dTdt_lash_exit - \
+            dTdt_lash)/t_lash_ramp, not in a step, and the catch-up after the band slows down at that rate as it \
+            reaches the driver's demand: a step in the rate is a step in the jerk, which excites the shuffle just \
+            after the flanks have met (0.3 s: longer than one shuffle period, about 0.2 s); 0 steps";
     }
 }
 

@@ -24,11 +24,18 @@ pub struct Params {
     pub t_forget: f64,
 }
 
-impl Default for Params {
-    fn default() -> Self {
+dht_fmi::parameter_table! {
+    /// The FMI parameters of the online loop-delay estimate: default, name, value reference, unit, bounds,
+    /// variability and description; the struct's `Default`.
+    pub LoopDelayTable: Params + Default {
         // the realistic plant's round trip as the estimator sees it
         // (10 ms CAN out, 5 ms MCU dead time, 10 ms lag, 10 ms CAN back)
-        Params { t_nominal: 0.04, t_forget: 2.0 }
+        t_nominal = 0.04, real("t_loop_nominal", 190, "s", 0.0, 1.0).tunable(),
+            "loop round trip (TM command to its torque report) the delay-compensation parameters (adrc_t_delay, \
+            t_fill_ahead) are set for; the online estimate's offset from it (either sign) is added to them";
+        t_forget = 2.0, real("t_loop_forget", 191, "s", 0.01, 1000.0).tunable(),
+            "forgetting time of the online loop-delay estimate (matches the TM's torque report against the commands \
+            sent); 0 turns the adaptation off";
     }
 }
 

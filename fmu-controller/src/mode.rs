@@ -118,28 +118,49 @@ fn default_t_sync_max() -> f64 {
     0.4
 }
 
-impl Default for Params {
-    fn default() -> Self {
-        Params {
-            v_e2h: 24.6 / 3.6,
-            a_e2h: 0.1,
-            t_dem_e2h: 300.0,
-            t_min_electric: 2.0,
-            v_h2e: 22.0 / 3.6,
-            v_abort: 15.0 / 3.6,
-            v_up: 50.0 / 3.6,
-            v_down: 40.0 / 3.6,
-            t_min_hybrid: 1.0,
-            dn_c0: 20.0,
-            dn_s0: 20.0,
-            t_sync_settle: 0.02,
-            t_redist_max: 1.5,
-            t_crank_max: 1.5,
-            t_crank_retry: 20.0,
-            t_switch_max: default_t_switch_max(),
-            t_sync_max: default_t_sync_max(),
-            t_frame_lost: default_t_frame_lost(),
-        }
+dht_fmi::parameter_table! {
+    /// The FMI parameters of the mode logic: default, name, value reference, unit, bounds, variability and
+    /// description; the struct's `Default`.
+    pub ModeTable: Params + Default {
+        v_e2h = 24.6 / 3.6, real("v_e2h", 150, "m/s", 0.0, 25.0).tunable(),
+            "E-to-H speed threshold (24.6 km/h: WLTC crossing at 606.85 s)";
+        a_e2h = 0.1, real("a_e2h", 151, "m/s2", -5.0, 5.0).tunable(),
+            "E-to-H minimum reference acceleration";
+        t_dem_e2h = 300.0, real("T_dem_e2h", 152, "N.m", 0.0, 10000.0).tunable(),
+            "E-to-H minimum wheel-torque demand";
+        t_min_electric = 2.0, real("t_min_electric", 153, "s", 0.0, 600.0).tunable(),
+            "minimum dwell in electric before E-to-H";
+        v_h2e = 22.0 / 3.6, real("v_h2e", 154, "m/s", 0.0, 25.0).tunable(),
+            "H-to-E below this speed in gear 1 (22 km/h, engine 960 rpm)";
+        v_abort = 15.0 / 3.6, real("v_abort", 155, "m/s", 0.0, 25.0).tunable(),
+            "abort an unfinished E-to-H below this speed";
+        v_up = 50.0 / 3.6, real("v_up", 156, "m/s", 0.0, 35.0).tunable(),
+            "upshift 1-2 above this speed (50 km/h)";
+        v_down = 40.0 / 3.6, real("v_down", 157, "m/s", 0.0, 35.0).tunable(),
+            "downshift 2-1 below this speed (40 km/h)";
+        t_min_hybrid = 1.0, real("t_min_hybrid", 158, "s", 0.0, 600.0).tunable(),
+            "minimum dwell in hybrid before a shift or H-to-E";
+        dn_c0 = 20.0, real("dn_c0", 159, "rpm", 1.0, 500.0).tunable(),
+            "clutch lock threshold (paper: 20 rpm)";
+        dn_s0 = 20.0, real("dn_s0", 160, "rpm", 1.0, 500.0).tunable(),
+            "synchronizer engage threshold (paper: 20 rpm)";
+        t_sync_settle = 0.02, real("t_sync_settle", 161, "s", 0.0, 5.0).tunable(),
+            "S0 engaged this long before redistribution";
+        t_redist_max = 1.5, real("t_redist_max", 162, "s", 0.01, 30.0).tunable(),
+            "maximum duration of the redistribution";
+        t_crank_max = 1.5, real("t_crank_max", 163, "s", 0.1, 30.0).tunable(),
+            "crank timeout: mode 2 aborts to mode 11 (clutch open, engine off, back to electric) when the engine has \
+            not fired this long after the trigger (nominal stage 2 about 0.45 s; bounds a failed crank to about 10 kJ \
+            of slip work)";
+        t_crank_retry = 20.0, real("t_crank_retry", 164, "s", 0.0, 600.0).tunable(),
+            "minimum dwell in electric after a crank timeout before the next E-to-H attempt (instead of \
+            t_min_electric): a stuck engine costs up to 15-20 kJ of slip work per attempt";
+        t_switch_max = default_t_switch_max(), real("t_switch_max", 194, "s", 0.1, 60.0).tunable(),
+            "a switch still in stages 3-5, or a shift not done, this long after its start aborts to mode 11";
+        t_sync_max = default_t_sync_max(), real("t_sync_max", 195, "s", 0.0, 10.0).tunable(),
+            "mode 11 gives up re-engaging S0 after this long and returns to electric drive on the TM alone";
+        t_frame_lost = default_t_frame_lost(), real("t_frame_lost", 167, "s", 0.02, 10.0).tunable(),
+            "an ECU's frames missing (alive counter not advancing) this long: measurements lost, mode 12";
     }
 }
 

@@ -32,11 +32,19 @@ pub struct Params {
     pub isg_share_e: f64,
 }
 
-impl Default for Params {
-    fn default() -> Self {
+dht_fmi::parameter_table! {
+    /// The FMI parameters of the torque split: default, name, value reference, unit, bounds, variability
+    /// and description; the struct's `Default`.
+    pub SplitTable: Params + Default {
         // ISG share 0.2: both machines drive in electric as the paper's
         // stage 1 has it, the TM (shortest path, larger machine) most
-        Params { eng_share: 0.8, t_eng_cap: 180.0, isg_share_e: 0.2 }
+        eng_share = 0.8, real("eng_share", 140, "", 0.0, 1.0).tunable(),
+            "hybrid split: engine share of the positive demand";
+        t_eng_cap = 180.0, real("T_eng_cap", 141, "N.m", 0.0, 2000.0).tunable(),
+            "hybrid split: engine torque cap";
+        isg_share_e = 0.2, real("isg_share_e", 142, "", 0.0, 1.0).tunable(),
+            "electric split: share of the positive demand the ISG carries through S0 (paper stage 1: ISG and TM drive); \
+            the TM the rest, the ISG what the TM cannot";
     }
 }
 

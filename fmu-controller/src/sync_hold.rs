@@ -35,11 +35,19 @@ pub struct Params {
     pub pm_deg: f64,
 }
 
-impl Default for Params {
-    fn default() -> Self {
+dht_fmi::parameter_table! {
+    /// The FMI parameters of the input-shaft speed hold while S0 engages: default, name, value reference,
+    /// unit, bounds, variability and description; the struct's `Default`.
+    pub SyncHoldTable: Params + Default {
         // 10 ms CAN in + 10 ms CAN out + 5 ms MCU dead time + 10 ms MCU lag
         // + 5 ms (half the 10 ms sample)
-        Params { t_loop: 0.04, pm_deg: 45.0 }
+        t_loop = 0.04, real("t_sync_hold_loop", 196, "s", 0.001, 1.0).tunable(),
+            "S0 engagement: delay of the ISG speed hold's loop from the speed sample to the ISG torque (10 ms CAN in + \
+            10 ms CAN out + 5 ms MCU dead time + 10 ms MCU lag + half a sample); with pm_sync_hold it sets the gain of \
+            the slip feedback";
+        pm_deg = 45.0, real("pm_sync_hold", 197, "deg", 0.0, 90.0).tunable(),
+            "S0 engagement: phase margin of the ISG speed hold (slip feedback on top of the torque that passes nothing \
+            across S0, gain (90 deg - pm)/t_sync_hold_loop * J_in/i1); 90 turns the feedback off";
     }
 }
 

@@ -156,57 +156,12 @@ mod tests {
     use super::*;
     use dht_fmi::FmuModel;
 
-    /// Every number and Boolean of `PlantParams` as (path, value), from its serde form.
-    fn leaves(p: &crate::PlantParams) -> Vec<(String, serde_json::Value)> {
-        fn walk(path: String, v: serde_json::Value, out: &mut Vec<(String, serde_json::Value)>) {
-            match v {
-                serde_json::Value::Object(o) => o.into_iter().for_each(|(k, x)| walk(format!("{path}.{k}"), x, out)),
-                serde_json::Value::Array(a) => {
-                    a.into_iter().enumerate().for_each(|(i, x)| walk(format!("{path}[{i}]"), x, out))
-                }
-                x => out.push((path, x)),
-            }
-        }
-        let mut out = Vec::new();
-        walk(String::new(), serde_json::to_value(p).unwrap(), &mut out);
-        out
-    }
-
     /// Each parameter row sets exactly one field of `PlantParams`, no two
-    /// rows the same one, and every field has its row: a field a component
-    /// adds without declaring it (left at the struct's all-zero `Default`)
-    /// fails here.
+    /// rows the same one, and every field has its row.
     #[test]
     fn every_parameter_field_is_declared_once() {
-        let base = DhtPlant::default();
-        let before = leaves(&base.p);
-        let mut owner = std::collections::HashMap::new();
-        for d in parameters() {
-            let mut m = DhtPlant::default();
-            match d.variable.access {
-                Accessor::Real { get, set: Some(set) } => {
-                    let x = get(&m);
-                    set(&mut m, x + 0.125)
-                }
-                Accessor::Integer { get, set: Some(set) } => {
-                    let x = get(&m);
-                    set(&mut m, x + 1)
-                }
-                Accessor::Boolean { get, set: Some(set) } => {
-                    let x = get(&m);
-                    set(&mut m, !x)
-                }
-                _ => panic!("{}: a parameter without a setter", d.variable.name),
-            }
-            let changed: Vec<_> =
-                leaves(&m.p).into_iter().zip(&before).filter(|(a, b)| a != *b).map(|(a, _)| a.0).collect();
-            assert_eq!(changed.len(), 1, "{} sets {changed:?}", d.variable.name);
-            if let Some(other) = owner.insert(changed[0].clone(), d.variable.name) {
-                panic!("{} and {other} set the same field {}", d.variable.name, changed[0]);
-            }
-        }
-        let undeclared: Vec<_> = before.iter().filter(|(path, _)| !owner.contains_key(path)).collect();
-        assert!(undeclared.is_empty(), "fields without a parameter row: {undeclared:?}");
+        let params = |m: &DhtPlant| serde_json::to_value(m.p).unwrap();
+        dht_fmi::params::check_declared_once(&parameters(), DhtPlant::default, params, &[]).unwrap();
     }
 
     /// The preset values are of the presets the plant ships.

@@ -264,8 +264,9 @@ pub const PARAMETERS_DOC: &str = "docs/parameters.md";
 pub fn parameters_doc() -> String {
     let mut s = String::from(
         "# Parameters of the FMUs\n\n\
-         Generated from the models' variable tables (the plant's parameters are declared beside their component, \
-         in the `parameter_table!` of each module of fmu-plant/src/) by \
+         Generated from the models' variable tables (every parameter is declared beside the struct of its \
+         component or controller part, in the `parameter_table!` of its module in fmu-plant/src/ or \
+         fmu-controller/src/) by \
          `cargo run --release -p packaging -- --write-model-descriptions`; the test command's \
          `packaging --check` fails when this file is out of date. Do not edit it by hand. Every value is in the \
          parameter's unit; the default is the start value of modelDescription.xml; `> min` is an exclusive \

@@ -43,18 +43,26 @@ pub struct Params {
     pub ki_isg: f64,
 }
 
-impl Default for Params {
-    fn default() -> Self {
-        Params {
-            p_crank_frac: 0.12,
-            p_crank_rate: 1.0,
-            kp_eng: 1.0,
-            ki_eng: 6.0,
-            t_eng_start: 20.0,
-            t_eng_pi_max: 120.0,
-            kp_isg: 3.0,
-            ki_isg: 20.0,
-        }
+dht_fmi::parameter_table! {
+    /// The FMI parameters of the baseline strategy: default, name, value reference, unit, bounds,
+    /// variability and description; the struct's `Default`.
+    pub BaselineTable: Params + Default {
+        p_crank_frac = 0.12, real("p_crank_frac", 224, "", 0.0, 1.0).tunable(),
+            "clutch crank pressure, fraction of p_max";
+        p_crank_rate = 1.0, real("p_crank_rate", 230, "1/s", 0.0, 100.0).tunable(),
+            "crank pressure ramp rate, fraction of p_max per s";
+        kp_eng = 1.0, real("kp_eng", 231, "N.m.s/rad", 0.0, 100.0).tunable(),
+            "engine speed PI proportional gain";
+        ki_eng = 6.0, real("ki_eng", 232, "N.m/rad", 0.0, 1000.0).tunable(),
+            "engine speed PI integral gain";
+        t_eng_start = 20.0, real("T_eng_start", 227, "N.m", 0.0, 500.0).tunable(),
+            "engine request preset at ignition";
+        t_eng_pi_max = 120.0, real("T_eng_pi_max", 233, "N.m", 0.0, 1000.0).tunable(),
+            "engine speed PI output limit";
+        kp_isg = 3.0, real("kp_isg", 234, "N.m.s/rad", 0.0, 1000.0).tunable(),
+            "ISG speed-sync PI proportional gain (shifts)";
+        ki_isg = 20.0, real("ki_isg", 235, "N.m/rad", 0.0, 10000.0).tunable(),
+            "ISG speed-sync PI integral gain (shifts)";
     }
 }
 

@@ -23,6 +23,7 @@
 //! and the feedback acts on the observer's state predicted forward through
 //! the controls still in flight.
 
+use super::profiles::PAPER;
 use serde::{Deserialize, Serialize};
 
 /// sign with sign(0) = 0.
@@ -104,15 +105,19 @@ pub struct Params {
 /// Largest loop delay the observer compensates, in samples.
 pub const MAX_DELAY_SAMPLES: usize = 16;
 
-impl Default for Params {
-    fn default() -> Self {
-        let h: f64 = 0.01;
-        // ESO gains by observer bandwidth w_o = 40 rad/s in the linear
-        // segment |e| <= delta_eso = 1 rad/s (3 w_o, 3 w_o^2, w_o^3):
-        // Han's h-based gains (1/h, 1/(1.6 h^1.5), 2/(8.6 h^2.2) = 100, 625,
-        // 5843 for h = 0.01 s) assume unit-scale errors; with the tens of
-        // rad/s of this loop they make the observer several times too slow.
-        let w_o: f64 = 40.0;
+/// Sample period the ADRC's defaults are designed for [s].
+const H_DESIGN_S: f64 = 0.01;
+/// Observer bandwidth of the default ESO gains [rad/s]: in the linear
+/// segment |e| <= delta_eso = 1 rad/s the gains are 3 w_o, 3 w_o^2, w_o^3.
+/// Han's h-based gains (1/h, 1/(1.6 h^1.5), 2/(8.6 h^2.2) = 100, 625, 5843
+/// for h = 0.01 s) assume unit-scale errors; with the tens of rad/s of this
+/// loop they make the observer several times too slow.
+const W_O_RAD_S: f64 = 40.0;
+
+dht_fmi::parameter_table! {
+    /// The FMI parameters of the ISG's ADRC: default, name, value reference, unit, bounds, variability and
+    /// description; the struct's `Default`.
+    pub AdrcTable: Params + Default {
         // TD: r = 5000 rad/s^3 and h0 = 3 h. Near the setpoint fhan is linear
         // and the TD a critically damped filter of time constant h0; with the
         // paper's h0 = 6 h (60 ms) that tail alone takes about 0.26 s to
@@ -124,21 +129,39 @@ impl Default for Params {
         // r = 5000 bounds the TD's peak rate, about sqrt(r*|dw2|) = 430
         // rad/s^2 from 37 rad/s, i.e. about 73 N.m of ISG torque on the
         // locked shaft (limit 150 N.m).
-        Params {
-            r: 5000.0,
-            h0: 3.0 * h,
-            beta01: 3.0 * w_o,
-            beta02: 3.0 * w_o * w_o,
-            beta03: w_o * w_o * w_o,
-            delta_eso: 1.0,
-            beta1: 200.0,
-            beta2: 25.0,
-            a1: 0.75,
-            a2: 1.25,
-            delta: 1.0,
-            b0: 14.6,
-            t_delay: 0.0,
-        }
+        r = 5000.0, real("adrc_r", 210, "rad/s3", 1.0, 10000000.0).tunable(),
+            "ADRC TD speed factor r";
+        h0 = 3.0 * H_DESIGN_S, real("adrc_h0", 211, "s", 0.0001, 1.0).tunable().preset(PAPER, 6.0 * H_DESIGN_S),
+            "ADRC TD filter factor h0 (3 Ts: halves the stage-4 synchronization tail of the paper's 6 Ts)";
+        beta01 = 3.0 * W_O_RAD_S, real("adrc_beta01", 212, "1/s", 0.0, 10000.0).tunable(),
+            "ESO gain beta01 (3 w_o, w_o = 40 rad/s)";
+        beta02 = 3.0 * W_O_RAD_S * W_O_RAD_S, real("adrc_beta02", 213, "", 0.0, 10000000.0).tunable(),
+            "ESO gain beta02 (3 w_o^2)";
+        beta03 = W_O_RAD_S * W_O_RAD_S * W_O_RAD_S, real("adrc_beta03", 214, "", 0.0, 1000000000.0).tunable(),
+            "ESO gain beta03 (w_o^3)";
+        delta_eso = 1.0, real("adrc_delta_eso", 215, "rad/s", 1e-06, 100.0).tunable(),
+            "ESO fal linear segment";
+        beta1 = 200.0, real("adrc_beta1", 216, "", 0.0, 100000.0).tunable(),
+            "NLSEF gain on e1";
+        beta2 = 25.0, real("adrc_beta2", 217, "", 0.0, 100000.0).tunable(),
+            "NLSEF gain on e2";
+        a1 = 0.75, real("adrc_a1", 218, "", 0.0, 1.0).tunable(),
+            "NLSEF exponent a1 (0 < a1 < 1)";
+        a2 = 1.25, real("adrc_a2", 219, "", 1.0, 10.0).tunable(),
+            "NLSEF exponent a2 (> 1)";
+        delta = 1.0, real("adrc_delta", 220, "rad/s", 1e-06, 100.0).tunable(),
+            "NLSEF fal linear segment";
+        // the ISG on the input shaft with C0 open: i1/I2 of the controller's driveline
+        b0 = {
+            let dl = crate::driveline::Params::default();
+            dl.i1 / dl.inertia_2
+        },
+            real("adrc_b0", 221, "rad/s2/N.m", 0.001, 10000.0).tunable(),
+            "ADRC b0 with C0 open: i1/I2";
+        // the realistic plant's loop (bus both ways, MCU dead time and lag)
+        t_delay = 0.03, real("adrc_t_delay", 245, "s", 0.0, 1.0).tunable().preset(PAPER, 0.0),
+            "loop delay the ADRC's observer compensates (whole samples, at most 16): the ESO is fed the control of that \
+            long ago and the feedback acts on the state predicted through the controls since; 0: the classical ADRC";
     }
 }
 
@@ -332,7 +355,8 @@ mod tests {
     /// disturbance is recovered as d_est = z2 - b*T, and the loop rejects it.
     #[test]
     fn eso_recovers_a_step_disturbance_on_a_first_order_plant() {
-        let p = Params::default();
+        // the classical ADRC: this plant has no loop delay
+        let p = Params { t_delay: 0.0, ..Params::default() };
         let h = 0.01;
         let b = p.b0;
         let mut s = State::default();

@@ -128,6 +128,29 @@ pub struct Params {
     pub u_max: f64,
 }
 
+dht_fmi::parameter_table! {
+    /// The FMI parameters of the engine speed fuzzy PI of the coordinated strategy: default, name, value
+    /// reference, unit, bounds, variability and description; the struct's `Default`.
+    pub FuzzyTable: Params + Default {
+        kp0 = 1.0, real("kp0", 200, "N.m.s/rad", 0.0, 100.0).tunable(),
+            "fuzzy PI base proportional gain Kp0";
+        ki0 = 6.0, real("ki0", 201, "N.m/rad", 0.0, 1000.0).tunable(),
+            "fuzzy PI base integral gain Ki0";
+        beta_p = 0.1, real("beta_p", 202, "N.m.s/rad", 0.0, 100.0).tunable(),
+            "fuzzy PI: Kp = Kp0 + beta_p*dKp";
+        beta_i = 0.5, real("beta_i", 203, "N.m/rad", 0.0, 1000.0).tunable(),
+            "fuzzy PI: Ki = Ki0 + beta_i*dKi";
+        k_e = 0.2, real("k_e", 204, "s/rad", 0.0, 100.0).tunable(),
+            "fuzzy quantization factor of e onto [-6, 6]";
+        k_ec = 0.02, real("k_ec", 205, "s2/rad", 0.0, 10.0).tunable(),
+            "fuzzy quantization factor of ec onto [-6, 6]";
+        u_min = 0.0, real("T_eng_fpi_min", 206, "N.m", -1000.0, 1000.0).tunable(),
+            "fuzzy PI output lower limit";
+        u_max = 120.0, real("T_eng_fpi_max", 207, "N.m", 0.0, 1000.0).tunable(),
+            "fuzzy PI output upper limit";
+    }
+}
+
 impl Params {
     pub fn validate(&self, name: &str) -> Result<(), String> {
         if self.u_max.partial_cmp(&self.u_min) != Some(std::cmp::Ordering::Greater) {

@@ -55,6 +55,7 @@ use crate::driveline::{rate_limit, RPM};
 use crate::mode::Mode;
 use crate::split::{self, InputSide};
 use dht_fmi::interface::{ClutchState, SyncState};
+use profiles::PAPER;
 use serde::{Deserialize, Serialize};
 
 /// Parameters of the coordinated strategy.
@@ -121,35 +122,47 @@ pub struct Params {
     pub t_eng_loss_est: f64,
 }
 
-impl Default for Params {
-    fn default() -> Self {
-        let dl = crate::driveline::Params::default();
-        Params {
-            fuzzy: fuzzy_pi::Params {
-                kp0: 1.0,
-                ki0: 6.0,
-                beta_p: 0.1,
-                beta_i: 0.5,
-                k_e: 0.2,
-                k_ec: 0.02,
-                u_min: 0.0,
-                u_max: 120.0,
-            },
-            adrc: adrc::Params { b0: dl.i1 / dl.inertia_2, t_delay: 0.03, ..Default::default() },
-            b0_locked: dl.i1 / (dl.inertia_1 + dl.inertia_2),
-            t_isg_rate_max: 5000.0,
-            p_crank_frac: 0.10,
-            n_in_crank: 800.0,
-            r_crank: 30000.0,
-            k_ff_clutch: 1.0,
-            t_eng_start: 20.0,
-            t_isg_neutral_tol: 2.0,
-            t_unload_max: 0.3,
-            eng_sync_assist: true,
-            t_eng_redist_rate: 800.0,
-            t_eng_done_tol: 0.1,
-            t_eng_loss_est: 15.0,
-        }
+dht_fmi::parameter_table! {
+    /// The FMI parameters of the coordinated strategy: default, name, value reference, unit, bounds,
+    /// variability and description; the struct's `Default`.
+    pub CoordinatedTable: Params + Default {
+        fuzzy = fuzzy_pi::Params::default();
+        adrc = adrc::Params::default();
+        b0_locked = {
+            let dl = crate::driveline::Params::default();
+            dl.i1 / (dl.inertia_1 + dl.inertia_2)
+        },
+            real("adrc_b0_locked", 222, "rad/s2/N.m", 0.001, 10000.0).tunable(),
+            "ADRC b0 with C0 locked: i1/(I1+I2)";
+        t_isg_rate_max = 5000.0, real("T_isg_rate_max", 223, "N.m/s", 1.0, 10000000.0).tunable(),
+            "limit of the ADRC output (ISG torque rate)";
+        p_crank_frac = 0.10, real("p_crank_frac", 224, "", 0.0, 1.0).tunable(),
+            "clutch pressure while cranking, fraction of p_max (paper: 10 %)";
+        n_in_crank = 800.0, real("n_in_crank", 225, "rpm", 0.0, 6000.0).tunable().preset(PAPER, 1034.0),
+            "input-shaft speed held by the ISG while cranking";
+        r_crank = 30000.0, real("adrc_r_crank", 240, "rad/s3", 1.0, 10000000.0).tunable(),
+            "ADRC TD speed factor r in stages 2-3 (S0 neutral, C0 slipping: the light input shaft is brought down to \
+            n_in_crank fast to cut slip work)";
+        k_ff_clutch = 1.0, real("k_ff_clutch", 226, "", 0.0, 2.0).tunable(),
+            "weight of the clutch-torque feedforward on the ISG";
+        t_eng_start = 20.0, real("T_eng_start", 227, "N.m", 0.0, 500.0).tunable(),
+            "engine request preset at ignition";
+        t_isg_neutral_tol = 2.0, real("T_isg_neutral_tol", 246, "N.m", 0.0, 500.0).tunable(),
+            "stage 2: S0 is commanded to neutral once the ISG's own torque report is below this (the TM has taken its \
+            share over)";
+        t_unload_max = 0.3, real("t_unload_max", 247, "s", 0.0, 10.0).tunable(),
+            "stage 2: S0 is commanded to neutral after this long even if the ISG report is not yet low (fallback: the \
+            dog stays in until the torque through S0 is small)";
+        eng_sync_assist = true, boolean("eng_sync_assist", 236).preset(PAPER, false),
+            "true: once C0 is locked the fuzzy PI drives the engine toward ig*w_out (helps the ISG synchronize); false: \
+            toward w_in";
+        t_eng_redist_rate = 800.0, real("T_eng_redist_rate", 237, "N.m/s", 1.0, 1000000.0).tunable(),
+            "engine request rate in stage 6 (the TM fills from the engine torque report)";
+        t_eng_done_tol = 0.1, real("T_eng_done_tol", 238, "", 0.0, 1.0).tunable(),
+            "stage 6 ends when the engine report is within this fraction of its target share minus T_eng_loss_est (0: \
+            report settled below T_eng_settle_rate)";
+        t_eng_loss_est = 15.0, real("T_eng_loss_est", 239, "N.m", 0.0, 200.0).tunable(),
+            "engine friction estimate: the ECU report (crankshaft torque) lies this much below the combustion request";
     }
 }
 

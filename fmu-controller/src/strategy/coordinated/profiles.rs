@@ -17,36 +17,42 @@
 //! model of the TM fill, the backlash crossing, the damping switch, which
 //! the baseline has too).
 
+use crate::fmu::coordinated_parameters;
 use crate::CoordinatedController;
 pub use dht_fmi::presets::{ParamValue, Preset};
 
-/// The parameters that tell the two profiles apart.
-pub const PROFILE_NAMES: &[&str] = &["adrc_t_delay", "adrc_h0", "eng_sync_assist", "n_in_crank"];
+/// Name of the paper's profile; its values are the `.preset(PAPER, ..)` of
+/// the parameter rows (adrc.rs, mod.rs).
+pub const PAPER: &str = "DhtCoordinatedController-paper";
+/// Name of the shipped defaults as a profile.
+pub const DEFAULT: &str = "DhtCoordinatedController-default";
 
-/// Ts of the paper's ADRC [s].
-const TS: f64 = 0.01;
+/// The parameters that tell the two profiles apart: those with a value in
+/// the paper's profile, in the order of the variable table.
+pub fn profile_names() -> Vec<&'static str> {
+    coordinated_parameters().into_iter().filter(|d| d.in_presets).map(|d| d.variable.name).collect()
+}
 
 /// The coordinated controller with the `paper` profile.
 pub fn paper() -> CoordinatedController {
     let mut c = CoordinatedController::default();
-    c.s.p.adrc.t_delay = 0.0;
-    c.s.p.adrc.h0 = 6.0 * TS;
-    c.s.p.eng_sync_assist = false;
-    c.s.p.n_in_crank = 1034.0;
+    for d in coordinated_parameters() {
+        d.apply(&mut c, PAPER);
+    }
     c
 }
 
 /// Both profiles, `paper` first.
 pub fn profiles() -> Vec<Preset> {
-    let names = PROFILE_NAMES;
+    let names = &profile_names();
     vec![
         Preset {
-            name: "DhtCoordinatedController-paper",
+            name: PAPER,
             description: "the paper's coordinated switch as written: classical ADRC, h0 = 6 Ts, no engine assist, input shaft held at about 1034 r/min while cranking",
             values: dht_fmi::presets::values_of(&paper(), names),
         },
         Preset {
-            name: "DhtCoordinatedController-default",
+            name: DEFAULT,
             description: "the shipped defaults: ADRC observer compensating a 30 ms loop delay, h0 = 3 Ts, engine-assisted synchronization, input shaft held at 800 r/min while cranking",
             values: dht_fmi::presets::values_of(&CoordinatedController::default(), names),
         },
