@@ -206,7 +206,7 @@ pub struct Loads {
     pub t2: f64,
     /// TM torque reflected to the output shaft, i2*T_tm [N.m].
     pub t3: f64,
-    /// Smooth wheel load (minus aerodynamic drag torque) [N.m].
+    /// Smooth wheel load (minus the aerodynamic drag and grade torques) [N.m].
     pub t4: f64,
     /// Wheel friction capacity (brake + rolling resistance) [N.m].
     pub c4: f64,

@@ -209,6 +209,10 @@ struct StepPlan {
     faults: bool,
     /// The frames follow their own bus cycle (`t_can_frame` > 0).
     frames_timed: bool,
+    /// Rolling resistance torque at the wheels [N.m] (`VehicleParams::rolling_torque`).
+    t_roll: f64,
+    /// Gravity along the road at the wheels [N.m] (`VehicleParams::grade_torque`).
+    t_grade: f64,
 }
 
 impl StepPlan {
@@ -217,6 +221,8 @@ impl StepPlan {
             brake_instant: p.brake.is_instant(),
             faults: p.fault_isg_derate < 1.0 || p.clutch.fault_stuck_open,
             frames_timed: p.bus.t_frame > 0.0,
+            t_roll: p.vehicle.rolling_torque(),
+            t_grade: p.vehicle.grade_torque(),
         }
     }
 }
@@ -436,14 +442,13 @@ impl DhtPlant {
         if plan.faults {
             Self::log_faults(p, &mut self.s, t, &u, d.i1 * st0.w2, log);
         }
-        let c_roll = p.vehicle.rolling_torque();
         let loads = Loads {
             t1: el.t_src,
             c1: el.c_fric,
             t2: d.i1 * t_isg,
             t3: d.i2 * t_tm,
-            t4: -p.vehicle.aero_torque(st0.w4),
-            c4: t_brake + c_roll,
+            t4: -p.vehicle.aero_torque(st0.w4) - plan.t_grade,
+            c4: t_brake + plan.t_roll,
         };
         let ratio = self.s.sync.coupled_ratio(&p.sync);
         let cone = self.s.sync.cone_torque(&p.sync);

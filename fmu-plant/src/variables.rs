@@ -70,7 +70,7 @@ fn signals() -> Vec<Variable<M>> {
         real_output("E_isg", 121, "J", "cumulative ISG shaft work", |m| m.y.energy.e_isg),
         real_output("E_tm", 122, "J", "cumulative TM shaft work", |m| m.y.energy.e_tm),
         real_output("E_stored", 123, "J", "kinetic energy of all inertias and the vehicle plus half-shaft spring energy", |m| m.y.e_stored),
-        real_output("E_road", 124, "J", "cumulative road-load loss (aerodynamic drag and rolling resistance)", |m| m.y.energy.e_road),
+        real_output("E_road", 124, "J", "cumulative road-load work: aerodynamic drag, rolling resistance and the grade (negative while rolling downhill)", |m| m.y.energy.e_road),
         real_output("E_brake", 125, "J", "cumulative friction brake loss", |m| m.y.energy.e_brake),
         real_output("E_slip", 126, "J", "cumulative clutch slip loss", |m| m.y.energy.e_slip),
         real_output("E_damp", 127, "J", "cumulative half-shaft damping loss", |m| m.y.energy.e_damp),

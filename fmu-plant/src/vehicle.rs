@@ -1,9 +1,12 @@
 //! Vehicle body and wheels: road load and friction brake (paper Table 2).
 //!
-//! Road load at the wheels F = m*g*f + 0.5*rho*Cd*A*v^2:
+//! Road load at the wheels F = m*g*(f*cos(a) + sin(a)) + 0.5*rho*Cd*A*v^2
+//! on a road of grade tan(a):
 //! - aerodynamic drag 0.5*rho*Cd*A*v*|v| is a smooth torque r*F_aero
 //!   opposing the motion;
-//! - rolling resistance m*g*f*r and the friction brake T_brake (the torque
+//! - gravity along the road m*g*sin(a)*r is a smooth torque against the
+//!   forward direction (uphill; with it downhill);
+//! - rolling resistance m*g*f*cos(a)*r and the friction brake T_brake (the torque
 //!   the brake hydraulics apply, `brake`) act as one Coulomb-type wheel
 //!   friction of capacity T_brake + m*g*f*r, solved
 //!   implicitly by the driveline (the torque that would stop the wheel
@@ -31,6 +34,8 @@ pub struct VehicleParams {
     pub rho: f64,
     /// Gravitational acceleration [m/s^2].
     pub g: f64,
+    /// Road grade [-]: rise over run, positive uphill.
+    pub grade: f64,
 }
 
 dht_fmi::parameter_table! {
@@ -51,6 +56,9 @@ dht_fmi::parameter_table! {
             "air density; design suggestion (docs/design.md section 3)";
         g = 9.81, real("g", 1106, "m/s2", 0.0, 20.0),
             "gravitational acceleration; standard value";
+        grade = 0.0, real("grade", 1107, "1", -0.3, 0.3).tunable(),
+            "road grade, rise over run, positive uphill: gravity along the road and the rolling resistance's normal \
+            force follow its angle; assumption: a flat road, as the WLTC is driven";
     }
 }
 
@@ -63,10 +71,28 @@ impl VehicleParams {
         0.5 * self.rho * self.cd * self.a_front * v * v.abs() * self.r
     }
 
-    /// Rolling resistance torque magnitude at the wheels [N.m].
+    /// Rolling resistance torque magnitude at the wheels [N.m], on the
+    /// normal force of the grade.
     #[inline]
     pub fn rolling_torque(&self) -> f64 {
-        self.m * self.g * self.f_roll * self.r
+        self.m * self.g * self.f_roll * self.cos_grade() * self.r
+    }
+
+    /// Torque of gravity along the road at the wheels [N.m], against the
+    /// forward direction uphill (a smooth load: the wheel sees minus this).
+    #[inline]
+    pub fn grade_torque(&self) -> f64 {
+        self.m * self.g * self.grade.atan().sin() * self.r
+    }
+
+    /// Cosine of the road's angle (1 on a flat road).
+    #[inline]
+    fn cos_grade(&self) -> f64 {
+        if self.grade == 0.0 {
+            1.0
+        } else {
+            self.grade.atan().cos()
+        }
     }
 }
 
@@ -136,6 +162,49 @@ mod tests {
         assert!(max_err < 2e-3, "max speed error {max_err}");
         assert!((pl.y.x_veh - x_ref).abs() < 0.05, "distance {} vs {x_ref}", pl.y.x_veh);
         assert!(pl.y.e_residual.abs() < 1e-6 * pl.y.energy.e_road);
+    }
+
+    /// On a 10 % grade the brake holds the car once its torque has built;
+    /// released, the car
+    /// rolls back with the acceleration gravity minus rolling resistance
+    /// gives the coupled inertia (an independent formula), and the energy
+    /// audit stays closed with the grade's work booked in E_road.
+    #[test]
+    fn grade_holds_on_the_brake_and_rolls_back_without_it() {
+        let mut pl = DhtPlant::default();
+        pl.p.vehicle.grade = 0.1;
+        pl.p.sync_start = 0;
+        pl.initialize(0.0, &mut NoLog).unwrap();
+        pl.u.sync_cmd = 0;
+        pl.u.t_brake_req = 3000.0;
+        let mut t = 0.0;
+        // the car rolls back while the brake pressure builds (dead time
+        // and lag), then stands
+        for k in 0..200 {
+            pl.do_step(t, 0.01, &mut NoLog).unwrap();
+            t += 0.01;
+            assert!(k < 50 || pl.y.v_veh.abs() < 1e-12, "moves on the brake at {t} s: {}", pl.y.v_veh);
+        }
+        pl.u.t_brake_req = 0.0;
+        for _ in 0..200 {
+            pl.do_step(t, 0.01, &mut NoLog).unwrap();
+            t += 0.01;
+        }
+        let vp = pl.p.vehicle;
+        let s = pl.seg;
+        let i0 = pl.p.driveline.i0;
+        let m_eff = (s.i4 + s.i3 * i0 * i0) / (vp.r * vp.r);
+        let a = vp.grade.atan();
+        let drive = vp.m * vp.g * (a.sin() - vp.f_roll * a.cos());
+        // from rest after the brake's release (its lag and dead time end well within the first 0.5 s)
+        let v = pl.y.v_veh;
+        assert!(v < -0.5, "does not roll back: {v}");
+        let a_meas = pl.y.a_veh;
+        let a_ref = -(drive - 0.5 * vp.rho * vp.cd * vp.a_front * v * v) / m_eff;
+        assert!((a_meas - a_ref).abs() < 0.02 * a_ref.abs(), "a {a_meas} against {a_ref}");
+        let moved = pl.y.energy.e_road.abs() + pl.y.energy.e_brake;
+        assert!(pl.y.e_residual.abs() < 1e-6 * moved, "residual {} of {moved}", pl.y.e_residual);
+        assert!(pl.y.energy.e_road < 0.0, "rolling downhill the grade gives energy: {}", pl.y.energy.e_road);
     }
 
     /// The brake stops the car and holds it; no backward creep afterwards,
