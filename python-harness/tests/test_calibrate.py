@@ -13,7 +13,8 @@ from pathlib import Path
 
 import pytest
 
-from dht_harness import calibrate as cb, cli, ssv
+from dht_harness import cli, ssv
+from dht_harness.calibrate import calibration as cb
 
 ROOT = Path(__file__).resolve().parents[2]
 DIST = Path(os.environ.get("DHT_DIST", os.environ.get("DHT_FMU_DIR", ROOT / "dist")))

@@ -22,9 +22,10 @@ import numpy as np
 import pytest
 
 from _helpers import BASE, COORD, ONE_SECOND, PLANT, harness, require_fmus, run_args
-from dht_harness import cli, fmus, plots, report, vehicle
+from dht_harness import cli, fmus, vehicle
 from dht_harness.cycle import load_wltc, locate_wltc_csv
 from dht_harness.master import FmuError, model_description, simulate
+from dht_harness.report import outputs as report, plots
 
 
 def ramp60(tmp_path):

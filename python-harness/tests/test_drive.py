@@ -7,7 +7,9 @@ import math
 import numpy as np
 import pytest
 
-from dht_harness import metrics, report, study
+from dht_harness import metrics
+from dht_harness.report import outputs as report
+from dht_harness.study import results
 
 H = 0.01
 
@@ -101,10 +103,10 @@ def test_table_summary_and_study_columns():
     assert "5.99 at 10.8 s (e2h)" in table.splitlines()[2]
     text = metrics.drive_summary(m["drive"])
     assert "worst |jerk| 5.99 m/s^3 at 10.80 s (e2h)" in text and "launch 1 (4.00)" in text
-    row = study._drive_row(m["drive"])
+    row = results._drive_row(m["drive"])
     assert row["episodes"] == 3 and row["classes"]["stop"]["count"] == 1
-    cols = [f"drive_{c}_{k}" for c in study.DRIVE_CLASSES for k in ("worst", "count")]
-    assert len(cols) == 2 * len(study.DRIVE_CLASSES) == 18
+    cols = [f"drive_{c}_{k}" for c in results.DRIVE_CLASSES for k in ("worst", "count")]
+    assert len(cols) == 2 * len(results.DRIVE_CLASSES) == 18
 
 
 @pytest.mark.parametrize(

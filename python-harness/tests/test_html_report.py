@@ -10,7 +10,8 @@ import re
 import numpy as np
 import pytest
 
-from dht_harness import cli, html_report
+from dht_harness import cli
+from dht_harness.report import html_report
 
 
 def ramp60(tmp_path):

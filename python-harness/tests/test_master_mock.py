@@ -13,9 +13,10 @@ import numpy as np
 import pytest
 
 from _helpers import harness
-from dht_harness import cli, metrics, report, ssp
+from dht_harness import cli, metrics, ssp
 from dht_harness.cycle import load_wltc
 from dht_harness.master import FmuError, simulate
+from dht_harness.report import outputs as report
 
 
 @pytest.fixture(scope="module")

@@ -21,9 +21,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from dht_harness import metrics, report
+from dht_harness import metrics
 from dht_harness.cycle import load_wltc
 from dht_harness.master import STEP_S, simulate
+from dht_harness.report import outputs as report
 
 ROOT = Path(__file__).resolve().parents[2]
 DIST = Path(os.environ.get("DHT_DIST", os.environ.get("DHT_FMU_DIR", ROOT / "dist")))

@@ -14,9 +14,11 @@ import numpy as np
 import pytest
 
 from _helpers import BASE, COORD, DIST, FMUS, PLANT, ROOT, harness, named_run, run_args
-from dht_harness import cli, report, ssp, ssv
+from dht_harness import cli, ssp, ssv
 from dht_harness.cycle import load_wltc
 from dht_harness.master import Slave
+from dht_harness.report import outputs as report
+from dht_harness.run.setup import PlantStart
 
 COMMITTED_MD = ROOT / "modelDescription" / "DhtPlant.xml"
 
@@ -246,7 +248,7 @@ def test_values_reach_the_fmu_and_overrides_win(mocks, tmp_path):
             ]
         ),
     )
-    start = cli.PlantStart(
+    start = PlantStart(
         cli.build_parser().parse_args(
             ["run", "--plant", mocks[0], "--plant-params", str(p), "--plant-param", "g=9.81"]
         ),

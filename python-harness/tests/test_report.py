@@ -4,7 +4,7 @@ import json
 
 import numpy as np
 
-from dht_harness import report
+from dht_harness.report import outputs as report
 
 BASE = {
     "t_start": 606.84,
@@ -128,7 +128,7 @@ def test_csv_with_comments_and_units_reads_back(tmp_path):
 
 
 def test_overview_event_labels_clear_of_the_title_and_of_each_other(tmp_path, monkeypatch):
-    from dht_harness import plots
+    from dht_harness.report import plots
 
     t = np.arange(0.0, 1800.0, 0.1)
     data = np.zeros(len(t), dtype=[(n, float) for n in ("time", "v_target", "v_veh", "mode")])

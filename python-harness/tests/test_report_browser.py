@@ -143,7 +143,7 @@ def test_report_in_chromium(browser, mocks, tmp_path, monkeypatch, kind):
 def test_sortable_table_sorts_in_chromium(browser, tmp_path):
     from selenium.webdriver.common.by import By
 
-    from dht_harness import html_report
+    from dht_harness.report import html_report
 
     page = html_report.Page("sort", "test", None)
     page.section("t", html_report.html_table(["name", "n"], [["b", "10"], ["a", "9"], ["c", "-1"]], sortable=True))

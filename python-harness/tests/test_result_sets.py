@@ -16,7 +16,8 @@ from pathlib import Path
 
 import pytest
 
-from dht_harness import cli, html_report
+from dht_harness import cli
+from dht_harness.report import html_report
 
 SETS = ".dht-harness-sets.json"
 

@@ -10,7 +10,8 @@ import math
 import numpy as np
 import pytest
 
-from dht_harness import cli, sensitivity, study as st
+from dht_harness import cli, study as st
+from dht_harness.study import sensitivity
 
 
 def spec(tmp_path, samples: str, plant: str = "", name: str = "s.toml"):

@@ -13,6 +13,7 @@ from pathlib import Path
 import pytest
 
 from dht_harness import cli, study as st
+from dht_harness.study import engines
 
 ROOT = Path(__file__).resolve().parents[2]
 DIST = Path(os.environ.get("DHT_DIST", os.environ.get("DHT_FMU_DIR", ROOT / "dist")))
@@ -53,7 +54,7 @@ def test_shipped_specs_expand():
         s = st.load(str(ROOT / "studies" / f"{name}.toml"))
         assert len(s.tasks) == n, name
         assert len({t.index for t in s.tasks}) == n
-    from dht_harness import calibrate
+    from dht_harness.calibrate import calibration as calibrate
 
     for name in ("calibrate", "calibrate-tiny"):
         c = calibrate.load(str(ROOT / "studies" / f"{name}.toml"))
@@ -429,10 +430,10 @@ def test_worker_killed_mid_study(tmp_path):
 
 def test_chunks_cover_every_task_once_in_order():
     keys = [f"k{i}" for i in range(1000)]
-    for workers, size in ((2, st.CHUNK_MAX), (None, 1), (64, 3)):
-        cs = st.chunks(keys, workers)
+    for workers, size in ((2, engines.CHUNK_MAX), (None, 1), (64, 3)):
+        cs = engines.chunks(keys, workers)
         assert [k for c in cs for k in c] == keys
         assert max(len(c) for c in cs) == size
         if workers:
-            assert len(cs) >= st.CHUNKS_PER_WORKER * workers or size == st.CHUNK_MAX
-    assert st.chunks(keys[:3], 2) == [["k0"], ["k1"], ["k2"]]
+            assert len(cs) >= engines.CHUNKS_PER_WORKER * workers or size == engines.CHUNK_MAX
+    assert engines.chunks(keys[:3], 2) == [["k0"], ["k1"], ["k2"]]

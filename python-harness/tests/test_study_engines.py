@@ -16,6 +16,7 @@ from pathlib import Path
 import pytest
 
 from dht_harness import cli, native, study as st
+from dht_harness.study import cache
 
 ROOT = Path(__file__).resolve().parents[2]
 DIST = Path(os.environ.get("DHT_DIST", os.environ.get("DHT_FMU_DIR", ROOT / "dist")))
@@ -118,7 +119,7 @@ def test_native_crash_or_silence_fails_the_task(tmp_path, body, message):
     s = st.load(str(spec(tmp_path, '[[scenarios]]\nwindow = "0:1"\n')), "fmpy")
     s.engine, s.master_binary, s.timeout_s = "native", fake_master(tmp_path, body), 1.0
     for t in s.tasks:
-        t.key = st.task_key(s, t)
+        t.key = cache.task_key(s, t)
     doc = st.run(s, str(tmp_path / "out"), workers=1, dashboard_address="127.0.0.1:0", quiet=True)
     assert doc["counts"] == {"tasks": 2, "done": 2, "failed": 2, "cached": 0, "ok": 0}
     r = rows(tmp_path / "out")
@@ -132,7 +133,7 @@ def test_fmpy_task_past_the_timeout_fails_with_the_message(tmp_path):
     s = st.load(str(spec(tmp_path, '[[scenarios]]\nwindow = "0:120"\n')), "fmpy")
     s.timeout_s = 0.02
     for t in s.tasks:
-        t.key = st.task_key(s, t)
+        t.key = cache.task_key(s, t)
     doc = st.run(s, str(tmp_path / "out"), workers=1, dashboard_address="127.0.0.1:0", quiet=True)
     assert doc["counts"] == {"tasks": 2, "done": 2, "failed": 2, "cached": 0, "ok": 0}
     r = rows(tmp_path / "out")

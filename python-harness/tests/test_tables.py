@@ -12,7 +12,8 @@ from types import SimpleNamespace as NS
 import numpy as np
 import pytest
 
-from dht_harness import cli, study as st, tables
+from dht_harness import cli, study as st
+from dht_harness.study import summary as tables
 
 ROOT = Path(__file__).resolve().parents[2]
 LABELS = ["DhtBaselineController", "DhtCoordinatedController"]

@@ -26,7 +26,7 @@ from typing import Dict, List, Mapping, Sequence, Tuple
 
 import numpy as np
 
-from .report import atomic_open, md_table
+from ..report.outputs import atomic_open, md_table
 
 METHODS = ("morris", "sobol")
 #: the metrics analysed: results column -> name in sensitivity.csv

@@ -17,8 +17,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from .metrics import PAPER  # noqa: E402
-from .report import BASELINE_MODEL, COORDINATED_MODEL, atomic_open  # noqa: E402
+from ..metrics import PAPER  # noqa: E402
+from .outputs import BASELINE_MODEL, COORDINATED_MODEL, atomic_open  # noqa: E402
 
 FORMATS = ("png", "svg", "pdf")
 #: the recorded columns the event panels draw (the rest of a record may be dropped before plotting)

@@ -32,7 +32,7 @@ from typing import Dict, List, Mapping, Optional, Sequence, Tuple
 
 import numpy as np
 
-from .metrics import PAPER, PAPER_EVENT_TIME_S, drive_summary, reduction_pct
+from ..metrics import PAPER, PAPER_EVENT_TIME_S, drive_summary, reduction_pct
 
 _UMASK = os.umask(0)
 os.umask(_UMASK)

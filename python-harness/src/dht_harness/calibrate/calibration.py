@@ -1,50 +1,5 @@
-"""Calibration: multi-objective optimisation of a controller's parameters over a scenario set, on the study
-machinery (:mod:`dht_harness.study`: the same SPEC keys, tasks, checks, cache, Dask client and engines).
-
-``dht-harness calibrate SPEC.toml --out OUT`` reads a study specification with one controller and two
-more keys::
-
-    controllers = ["coordinated"]          # exactly one: the controller tuned
-    [[scenarios]] ...                      # the optimisation's scenario set (study scenarios)
-    [samples] ...                          # optional: plant spread samples (study samples), crossed with them
-
-    [calibration]
-    aggregate = "worst"                    # or "p95": each objective over the scenario set's tasks
-    pop_size = 16                          # NSGA-II population
-    generations = 10
-    seed = 1
-    choice = "utopia"                      # or "jerk-within-default-slip" (see below)
-    [calibration.variables]                # controller parameters (Real), bounds inside the FMU's min/max
-    adrc_beta1 = { min = 100.0, max = 400.0 }
-
-    [[heldout]]                            # held-out scenarios (study scenario keys), nominal plant
-    name = "wltc"                          # e.g. the whole WLTC: the events the optimisation did not see
-    extra_cmd_delay_s = 0.02
-
-The optimiser is pymoo's NSGA-II (Deb et al. 2002) with its default operators (SBX crossover, polynomial
-mutation), three objectives to minimise and one constraint. A candidate is evaluated as one task per
-scenario and plant sample (the candidate's values set on top of the controller's start values); per task
-the worst over its complete E-to-H events of max |jerk| [m/s^3], slip work [J] and switch time [s], then
-the worst (or the 95th percentile) over the tasks. A window scenario replays from its checkpoint by default
-(``start = "checkpoint"`` of :mod:`dht_harness.study`, ``start = "t0"`` in the scenario runs from t = 0): the
-candidates' values are tunable, so every candidate meets the event from the same state, not from a history
-its own values changed; the held-out figures come from runs from t = 0. The constraint counts the
-candidate's failed tasks, tasks without an E-to-H event and incomplete events: a candidate is feasible only with none.
-
-The front is the non-dominated set of every feasible candidate evaluated (all generations). The chosen
-point: ``utopia`` (default) takes the front's point nearest the utopia point after scaling each objective
-to [0, 1] over the front (Euclidean distance); ``jerk-within-default-slip`` the front's smallest max
-|jerk| among the points whose slip work is at most the shipped defaults' (else ``utopia``).
-
-Outputs in OUT (atomic): ``front.csv`` (the front: variables and objectives, the chosen point marked),
-``candidates.csv`` (every candidate evaluated, with generation and feasibility), ``front.png`` (max |jerk|
-against slip work, colour the switch time; the shipped defaults and the chosen point marked; with
-``--compare-front STUDY/results.csv`` a study's points and their non-dominated front on the same axes),
-``chosen.ssv`` (the chosen values as an SSP 1.0 parameter-value file for ``--controller-params``),
-``heldout.csv`` and ``heldout.md`` (the chosen point against the shipped defaults on the held-out
-scenarios), ``calibration.json`` (provenance, specification, settings, every figure) and ``cache/``
-(the study cache: a rerun with the same seed recomputes nothing).
-"""
+"""A calibration: its specification, the objectives and the front, NSGA-II over the study machinery, the
+held-out check and the outputs."""
 
 from __future__ import annotations
 
@@ -61,20 +16,31 @@ from typing import Dict, List, Mapping, Optional, Sequence, Tuple
 
 import numpy as np
 
-from . import html_report, report, ssv, study as st
-from .report import atomic_open, md_table
-from .study import StudyError
+from .. import __version__, ssv
+from ..report import html_report, outputs as report
+from ..report.outputs import atomic_open, md_table
+from ..study import spec
+from ..study.checks import StudyError, _checked, _keys, _number, _variable
+from ..study.cluster import ClusterOptions, Runner
+from ..study.execute import provenance_of
+from ..study.model import Study, Task
+from ..study.results import _cell
+from ..study.spec import _scenarios, add_tasks
 
 AGGREGATES = ("worst", "p95")
+
+
 CHOICES = ("utopia", "jerk-within-default-slip")
+
+
 #: the objectives, in order: (key of the event metrics, column name with unit)
 OBJECTIVES = (("max_abs_jerk", "max_abs_jerk_m_s3"), ("slip_work_J", "slip_work_J"), ("switch_time_s", "switch_time_s"))
 
 
 @dataclass
 class Calibration:
-    study: st.Study  # the optimisation's scenarios x samples, the one controller
-    heldout: Optional[st.Study]  # the held-out scenarios (nominal plant), or None
+    study: Study  # the optimisation's scenarios x samples, the one controller
+    heldout: Optional[Study]  # the held-out scenarios (nominal plant), or None
     variables: List[str]
     lower: List[float]
     upper: List[float]
@@ -83,9 +49,6 @@ class Calibration:
     generations: int
     seed: int
     choice: str
-
-
-# ----------------------------------------------------------------------------- objectives (one owner)
 
 
 def task_point(status: str, events: Sequence[Mapping[str, object]]) -> Tuple[List[float], int]:
@@ -156,9 +119,6 @@ def choose(F: Sequence[Sequence[float]], rule: str, default: Sequence[float]) ->
     return min(range(len(F)), key=lambda i: dist(F[i])), "utopia" if rule.startswith("utopia") else rule
 
 
-# ----------------------------------------------------------------------------- the specification
-
-
 def _int(where: str, x, lo: int) -> int:
     if isinstance(x, bool) or not isinstance(x, int) or x < lo:
         raise StudyError(f"{where}: {x!r}: expected a whole number >= {lo}")
@@ -167,7 +127,7 @@ def _int(where: str, x, lo: int) -> int:
 
 def load(path: str, engine_override: Optional[str] = None) -> Calibration:
     """Read and check a calibration SPEC (StudyError, one line, on anything wrong)."""
-    study = st.load(path, engine_override, extra_keys=("calibration", "heldout"))
+    study = spec.load(path, engine_override, extra_keys=("calibration", "heldout"))
     where = f"SPEC {path}"
     if len(study.controllers) != 1:
         raise StudyError(f"{where}: a calibration tunes one controller; controllers lists {len(study.controllers)}")
@@ -175,7 +135,7 @@ def load(path: str, engine_override: Optional[str] = None) -> Calibration:
     if not isinstance(cal, dict):
         raise StudyError(f"{where}: no [calibration] table (variables, aggregate, pop_size, generations, ...)")
     w = f"{where}: calibration"
-    st._keys(w, cal, ("variables", "aggregate", "pop_size", "generations", "seed", "choice"))
+    _keys(w, cal, ("variables", "aggregate", "pop_size", "generations", "seed", "choice"))
     how = cal.get("aggregate", "worst")
     if how not in AGGREGATES:
         raise StudyError(f"{w}: aggregate {how!r}: expected one of {', '.join(AGGREGATES)}")
@@ -191,19 +151,22 @@ def load(path: str, engine_override: Optional[str] = None) -> Calibration:
     md = study.ctrl_mds[0]
     names, lo, hi = [], [], []
     for n, b in var.items():
-        v = st._variable(f"{w}: variables", md, n, "controller")
+        v = _variable(f"{w}: variables", md, n, "controller")
         if v.type != "Real":
             raise StudyError(f"{w}: variables: {n} is a {v.type}; the optimiser tunes Real parameters")
         if not isinstance(b, dict):
             raise StudyError(f"{w}: variables: {n} = {b!r}: give {{min = .., max = ..}}")
-        st._keys(f"{w}: variables: {n}", b, ("min", "max"))
+        _keys(f"{w}: variables: {n}", b, ("min", "max"))
         if "min" not in b or "max" not in b:
             raise StudyError(f"{w}: variables: {n}: give min and max")
-        a, z = st._number(f"{w}: variables: {n}: min", b["min"]), st._number(f"{w}: variables: {n}: max", b["max"])
+        a, z = (
+            _number(f"{w}: variables: {n}: min", b["min"]),
+            _number(f"{w}: variables: {n}: max", b["max"]),
+        )
         if not a < z:
             raise StudyError(f"{w}: variables: {n}: min {a:g} must be below max {z:g}")
         for x in (a, z):
-            st._checked(f"{w}: variables: {n}", v, x)
+            _checked(f"{w}: variables: {n}", v, x)
         names.append(n)
         lo.append(a)
         hi.append(z)
@@ -215,21 +178,18 @@ def load(path: str, engine_override: Optional[str] = None) -> Calibration:
     heldout = None
     if "heldout" in study.doc:
         items = study.doc["heldout"]
-        sc = st._scenarios(f"{where}: heldout", Path(study.path).parent, items, study.plant_md, study.ctrl_mds)
+        sc = _scenarios(f"{where}: heldout", Path(study.path).parent, items, study.plant_md, study.ctrl_mds)
         heldout = replace(study, scenarios=sc, samples=[{}], columns=[], parameters=[], tasks=[], method="none")
     return Calibration(study, heldout, names, lo, hi, how, pop, gens, seed, rule)
 
 
-def candidate_tasks(study: st.Study, values: Mapping[str, float]) -> List[st.Task]:
+def candidate_tasks(study: Study, values: Mapping[str, float]) -> List[Task]:
     """The tasks of one candidate: every scenario x sample of the study with the values set."""
-    out: List[st.Task] = []
+    out: List[Task] = []
     for si in range(len(study.scenarios)):
         for ki in range(len(study.samples)):
-            st.add_tasks(study, si, ki, values, into=out)
+            add_tasks(study, si, ki, values, into=out)
     return out
-
-
-# ----------------------------------------------------------------------------- outputs
 
 
 def _write_csv(path: Path, header: Sequence[str], rows: Sequence[Sequence[object]]) -> str:
@@ -238,7 +198,7 @@ def _write_csv(path: Path, header: Sequence[str], rows: Sequence[Sequence[object
     w = csv.writer(buf, lineterminator="\n")
     w.writerow(header)
     for r in rows:
-        w.writerow([st._cell(x) for x in r])
+        w.writerow([_cell(x) for x in r])
     with atomic_open(str(path), "w", newline="") as fh:
         fh.write(buf.getvalue())
     return str(path)
@@ -382,9 +342,6 @@ def front_axes(
     return fig
 
 
-# ----------------------------------------------------------------------------- the run
-
-
 class _Candidates:
     """Evaluates candidates on the study's tasks through one runner; keeps every evaluated
     candidate (generation, x, objectives, faults) and the task counts."""
@@ -518,7 +475,7 @@ def _write_outputs(outdir: Path, cal: Calibration, r: Dict[str, object], compare
         role="controller",
         description=f"dht-harness calibrate {os.path.basename(study.path)}: rule {r['rule']}, "
         f"{cal.aggregate} over the scenario set",
-        generation_tool=f"dht-harness {st.__version__}",
+        generation_tool=f"dht-harness {__version__}",
     )
     held = r["held"]
     _write_csv(outdir / "heldout.csv", HELDOUT_COLUMNS, [[h[c] for c in HELDOUT_COLUMNS] for h in held])
@@ -556,7 +513,7 @@ def _document(cal: Calibration, r: Dict[str, object], comparison, argv) -> Dict[
     """calibration.json's content."""
     study = cal.study
     return {
-        "provenance": st.provenance_of(study, r["cluster"], argv),
+        "provenance": provenance_of(study, r["cluster"], argv),
         "spec": {"file": study.path, "sha256": study.sha256, "content": study.doc},
         "scenarios": [s.record() for s in study.scenarios],
         "samples": study.samples,
@@ -590,7 +547,7 @@ def _document(cal: Calibration, r: Dict[str, object], comparison, argv) -> Dict[
 def run(
     cal: Calibration,
     out: str,
-    cluster: Optional[st.ClusterOptions] = None,
+    cluster: Optional[ClusterOptions] = None,
     compare_front: Optional[str] = None,
     argv=None,
     **cluster_kw,
@@ -608,7 +565,7 @@ def run(
         compare = [p for p in study_points(compare_front, cal.aggregate) if p[4] == 0]
     outdir = Path(report.check_out_dir(out))
     study = cal.study
-    runner = st.Runner(outdir / "cache", cluster or st.ClusterOptions(**cluster_kw))
+    runner = Runner(outdir / "cache", cluster or ClusterOptions(**cluster_kw))
     cands = _Candidates(cal, runner)
     try:
         default_f, default_bad = _defaults(runner, study, cal)
@@ -664,13 +621,13 @@ def _start(md, name: str) -> Optional[float]:
     return float(v.start) if v.start is not None else None
 
 
-def _defaults(runner: st.Runner, study: st.Study, cal: Calibration) -> Tuple[List[float], int]:
+def _defaults(runner: Runner, study: Study, cal: Calibration) -> Tuple[List[float], int]:
     tasks = candidate_tasks(study, {})
     res, _, _, _ = runner.results(study, tasks, "calibration: shipped defaults")
     return candidate_objectives([res[t.key] for t in tasks], cal.aggregate)
 
 
-def _heldout(runner: st.Runner, cal: Calibration, chosen: Mapping[str, float]) -> List[Dict[str, object]]:
+def _heldout(runner: Runner, cal: Calibration, chosen: Mapping[str, float]) -> List[Dict[str, object]]:
     h = cal.heldout
     out = []
     points = (("shipped defaults", {}), ("chosen", chosen))

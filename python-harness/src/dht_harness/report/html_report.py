@@ -27,7 +27,8 @@ from typing import Dict, Iterable, List, Mapping, Optional, Sequence, Tuple
 
 import numpy as np
 
-from . import __version__, report
+from .. import __version__
+from . import outputs as report
 
 REPORT_FILE = "report.html"
 #: at most this many points per trace of the whole-cycle overview (the CSV rows are decimated)
