@@ -9,7 +9,7 @@ directly (see dht_harness.cycle.locate_wltc_csv).
 
 The project's three FMUs, when `cargo run --release -p packaging` has put them
 into ../dist/, are copied into dht_harness/fmus/: the installed package's
-default FMUs (dht_harness.cli.fmu_search_path; $DHT_FMU_DIR and ./dist come
+default FMUs (dht_harness.fmus.fmu_search_path; $DHT_FMU_DIR and ./dist come
 first).
 
 The drive cycle reader and the metrics are dht-eval's (crate eval/), used through the

@@ -81,7 +81,7 @@ for study in ("presets", "profiles", "latency", "damping", "montecarlo-wltc"):
     with open(os.path.join(rd, study, "summary.md")) as fh:
         splice("docs/results.md", fh.read(), study)
 import json
-from dht_harness.sensitivity import ranking_markdown
+from dht_harness.study.sensitivity import ranking_markdown
 with open("results/sensitivity/study.json") as fh:
     splice("README.md", ranking_markdown(json.load(fh)["sensitivity"]), "sensitivity")
 EOF

@@ -1,4 +1,4 @@
-"""A study's summary tables (dht_harness.tables, OUT/summary.md): each layout on rows with known figures,
+"""A study's summary tables (dht_harness.study.summary, OUT/summary.md): each layout on rows with known figures,
 the [summary] table's refusals, and the shipped figure studies' specifications.
 
 The layouts are checked on hand-made rows (no FMU needed); the refusals and the shipped specs need the

@@ -6,9 +6,7 @@ import os
 from pathlib import Path
 from typing import Dict, Tuple
 
-from ..options import (
-    UsageError,
-)
+from ..options import UsageError
 from ..report import html_report, outputs as report
 from ..report.outputs import md_table
 from ..study.commands import _cluster, _prepare, check_cluster_options

@@ -131,7 +131,7 @@ def esc(x) -> str:
 
 
 def md_to_html(md: str, sortable: bool = False) -> str:
-    """A Markdown pipe table of :func:`dht_harness.report.md_table` as an HTML table (other text as a paragraph)."""
+    """A Markdown pipe table of :func:`.outputs.md_table` as an HTML table (other text as a paragraph)."""
     lines = [ln.strip() for ln in md.strip().splitlines() if ln.strip()]
     if not lines or not lines[0].startswith("|"):
         return f"<p>{esc(md)}</p>"

@@ -1,6 +1,6 @@
 """Figures (Matplotlib, Agg backend; PNG, SVG or PDF by the file's extension): per-event panels
 after the paper's Figures 13/14, the whole-cycle overview, and the side-by-side comparison of one
-event across controllers. Files are written atomically (:func:`dht_harness.report.atomic_open`).
+event across controllers. Files are written atomically (:func:`dht_harness.report.outputs.atomic_open`).
 
 The paper's jerk band (Fig. 13 / Fig. 14) is drawn only when the caller passes it
 (:func:`paper_reference`): the command line does so for WLTC class 3b, for the controllers whose

@@ -15,10 +15,7 @@ from ..cycle import load_cycle
 from ..fmus import default_dist, find_fmu
 from ..master import model_description, simulate, unit_of
 from ..metrics import PAPER_EVENT_TIME_S
-from ..options import (
-    STEP_DEFAULT_S,
-    UsageError,
-)
+from ..options import STEP_DEFAULT_S, UsageError
 from ..report import html_report, outputs as report, plots
 from .cosim import Progress, RunOutcome, _focus_event, _paper_ref, _plot_params, _provenance, run_one
 from .setup import Setup, prepare
@@ -36,7 +33,7 @@ def _files_line(out: Path, files: Sequence[str]) -> str:
 
 
 def _html_report(folder) -> str:
-    """report.html of a result folder (the HTML page of :mod:`dht_harness.html_report`)."""
+    """report.html of a result folder (the HTML page of :mod:`dht_harness.report.html_report`)."""
 
     return html_report.write(str(folder))
 

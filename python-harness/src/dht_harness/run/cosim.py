@@ -11,9 +11,7 @@ from typing import Dict, List, Optional, Tuple
 
 from .. import metrics, provenance
 from ..master import simulate
-from ..options import (
-    LOG_LINES_KEPT,
-)
+from ..options import LOG_LINES_KEPT
 from ..report import outputs as report, plots
 from .setup import Setup
 

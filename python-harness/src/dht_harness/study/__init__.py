@@ -37,7 +37,7 @@ A specification::
     # random / lhs: n = 16, seed = 1 under [samples], and {min = .., max = ..} per parameter
     # table: parameters = ["plant.m", "plant.mu_d"] and rows = [[1800.0, 0.11], ...] under [samples]
     # morris: n trajectories (n * (k + 1) samples), levels = 4, seed; sobol: n a power of two
-    #   (n * (k + 2) samples), seed; ranges as for lhs; OUT/sensitivity.csv (dht_harness.sensitivity)
+    #   (n * (k + 2) samples), seed; ranges as for lhs; OUT/sensitivity.csv (dht_harness.study.sensitivity)
     "plant.J_e" = {factor = [0.8, 1.2]}    # a factor of the nominal value (random / lhs: the range;
                                            #   grid: the factors, e.g. [0.9, 1.0, 1.1])
     clutch_friction = {factor = [0.8, 1.2], sets = ["plant.mu_d", "plant.mu_s"]}   # one draw, several

@@ -8,9 +8,7 @@ import re
 import sys
 from typing import Dict, Mapping
 
-from ..options import (
-    UsageError,
-)
+from ..options import UsageError
 from . import cluster, execute, results, spec
 
 

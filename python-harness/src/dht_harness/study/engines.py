@@ -9,17 +9,14 @@ from functools import lru_cache
 from typing import Dict, List, Mapping, Optional, Sequence
 
 from .. import metrics, native
-from ..master import (
-    model_description,
-    simulate,
-)
+from ..master import model_description, simulate
 from ..options import STEP_DEFAULT_S
 from .checks import _sha256
 from .model import Study, Task
 from .replay import _run_fmpy_replay
 from .results import _task_row
 
-log = logging.getLogger("dht_harness")
+log = logging.getLogger("dht_harness.study")
 
 
 #: FMU log categories enabled in every task (where the FMU declares them): a failed task's row carries

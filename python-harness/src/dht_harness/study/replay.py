@@ -27,7 +27,7 @@ from ..master import (
 from ..options import STEP_DEFAULT_S
 from .results import _task_row
 
-log = logging.getLogger("dht_harness")
+log = logging.getLogger("dht_harness.study")
 
 
 #: this worker process's FMPy instances of each (plant, controller) pair and checkpoint states

@@ -11,11 +11,7 @@ from typing import Dict, List, Mapping, Optional, Sequence, Tuple
 from .. import native, ssv, vehicle
 from ..cycle import load_cycle
 from ..fmus import find_fmu, labels as _model_labels
-from ..master import (
-    FmuError,
-    check_roles,
-    model_description,
-)
+from ..master import FmuError, check_roles, model_description
 from ..options import UsageError, parse_window
 from . import summary as tables
 from .cache import task_key

@@ -26,7 +26,7 @@ Every table the README shows is the summary of a shipped study (``studies/``) ru
 
 Controllers are named by their short label (``coordinated`` for DhtCoordinatedController) in ``columns``
 and ``rows``, by their model name in ``distribution``. The metrics are those of the study's rows
-(:func:`dht_harness.study.result_values`: the paper's event on WLTC class 3b, else the first event).
+(:func:`dht_harness.study.results.result_values`: the paper's event on WLTC class 3b, else the first event).
 """
 
 from __future__ import annotations
@@ -291,7 +291,7 @@ def _paired(study, s: Summary, tasks, figs) -> str:
 
 
 def markdown(study, summary: Summary, rows: Sequence[Mapping[str, object]]) -> str:
-    """The summary table(s) of a study's rows (:func:`dht_harness.study.result_values`, in task order)."""
+    """The summary table(s) of a study's rows (:func:`dht_harness.study.results.result_values`, in task order)."""
     tasks = study.tasks
     if len(rows) != len(tasks):
         raise ValueError(f"{len(rows)} rows for {len(tasks)} tasks")
