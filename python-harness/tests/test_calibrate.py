@@ -14,7 +14,17 @@ from pathlib import Path
 import pytest
 
 from dht_harness import cli, ssv
-from dht_harness.calibrate import calibration as cb
+from dht_harness.calibrate.front import (
+    OBJECTIVES,
+    aggregate,
+    choose,
+    dominance_2d,
+    front_axes,
+    non_dominated,
+    study_points,
+    task_point,
+)
+from dht_harness.calibrate.spec import candidate_tasks, load as load_calibration
 
 ROOT = Path(__file__).resolve().parents[2]
 DIST = Path(os.environ.get("DHT_DIST", os.environ.get("DHT_FMU_DIR", ROOT / "dist")))
@@ -26,27 +36,27 @@ TINY = ROOT / "studies" / "calibrate-tiny.toml"
 
 def test_task_point_and_aggregate():
     ev = lambda j, w, s, c=True: {"max_abs_jerk": j, "slip_work_J": w, "switch_time_s": s, "complete": c}  # noqa: E731
-    assert cb.task_point("ok", [ev(3.0, 900.0, 1.1), ev(5.0, 800.0, 1.3)]) == ([5.0, 900.0, 1.3], 0)
-    assert cb.task_point("ok", [ev(3.0, 900.0, 1.1), ev(9.0, 9.0, 9.0, False)]) == ([3.0, 900.0, 1.1], 1)
-    p, bad = cb.task_point("failed", [])
+    assert task_point("ok", [ev(3.0, 900.0, 1.1), ev(5.0, 800.0, 1.3)]) == ([5.0, 900.0, 1.3], 0)
+    assert task_point("ok", [ev(3.0, 900.0, 1.1), ev(9.0, 9.0, 9.0, False)]) == ([3.0, 900.0, 1.1], 1)
+    p, bad = task_point("failed", [])
     assert bad == 1 and all(math.isnan(x) for x in p)
-    assert cb.task_point("ok", [])[1] == 1
+    assert task_point("ok", [])[1] == 1
     pts = [[float(k), 10.0 * k, 0.1 * k] for k in range(1, 21)]
-    assert cb.aggregate(pts, "worst") == [20.0, 200.0, 2.0]
-    assert cb.aggregate(pts, "p95") == pytest.approx([19.05, 190.5, 1.905])
-    assert cb.aggregate([[math.nan] * 3, [1.0, 2.0, 3.0]], "worst") == [1.0, 2.0, 3.0]
+    assert aggregate(pts, "worst") == [20.0, 200.0, 2.0]
+    assert aggregate(pts, "p95") == pytest.approx([19.05, 190.5, 1.905])
+    assert aggregate([[math.nan] * 3, [1.0, 2.0, 3.0]], "worst") == [1.0, 2.0, 3.0]
 
 
 def test_front_choice_and_dominance():
     F = [[1.0, 10.0, 1.0], [2.0, 5.0, 1.0], [3.0, 3.0, 1.0], [3.0, 11.0, 2.0], [2.0, 5.0, 1.0]]
-    assert cb.non_dominated(F) == [0, 1, 2, 4]  # [3] is dominated by [0]; equal points kept
+    assert non_dominated(F) == [0, 1, 2, 4]  # [3] is dominated by [0]; equal points kept
     front = [F[i] for i in (0, 1, 2)]
-    assert cb.choose(front, "utopia", [9.0, 9.0, 9.0]) == (1, "utopia")
+    assert choose(front, "utopia", [9.0, 9.0, 9.0]) == (1, "utopia")
     # the smallest jerk with slip work at most the defaults' 6 J
-    assert cb.choose(front, "jerk-within-default-slip", [9.0, 6.0, 9.0]) == (1, "jerk-within-default-slip")
-    k, rule = cb.choose(front, "jerk-within-default-slip", [9.0, 1.0, 9.0])
+    assert choose(front, "jerk-within-default-slip", [9.0, 6.0, 9.0]) == (1, "jerk-within-default-slip")
+    k, rule = choose(front, "jerk-within-default-slip", [9.0, 1.0, 9.0])
     assert k == 1 and rule.startswith("utopia")
-    assert cb.dominance_2d(front, [[2.5, 6.0], [0.5, 20.0], [1.0, 10.0]]) == [True, False, False]
+    assert dominance_2d(front, [[2.5, 6.0], [0.5, 20.0], [1.0, 10.0]]) == [True, False, False]
 
 
 # ----------------------------------------------------------------------------- end to end
@@ -73,8 +83,8 @@ def test_tiny_calibration_outputs(tiny):
     front = read(tiny / "front.csv")
     assert len(front) == doc["front_points"] >= 1
     assert [r["chosen"] for r in front].count("true") == 1
-    F = [[float(r[c]) for _, c in cb.OBJECTIVES] for r in front]
-    assert cb.non_dominated(F) == list(range(len(F)))  # nothing on it dominated
+    F = [[float(r[c]) for _, c in OBJECTIVES] for r in front]
+    assert non_dominated(F) == list(range(len(F)))  # nothing on it dominated
     bounds = {v["name"]: (v["min"], v["max"]) for v in doc["variables"]}
     for r in front:
         for n, (lo, hi) in bounds.items():
@@ -118,10 +128,8 @@ def test_chosen_ssv_is_accepted_by_the_fmu(tiny, tmp_path):
     )
     m = json.loads(next(out.glob("*.metrics.json")).read_text())
     # the run with the file gives the event of the calibration's task of these values on the nominal scenario
-    cal = cb.load(str(TINY))
-    task = next(
-        t for t in cb.candidate_tasks(cal.study, values) if cal.study.scenarios[t.scenario].extra_cmd_delay_s == 0
-    )
+    cal = load_calibration(str(TINY))
+    task = next(t for t in candidate_tasks(cal.study, values) if cal.study.scenarios[t.scenario].extra_cmd_delay_s == 0)
     cached = json.loads((tiny / "cache" / f"{task.key}.json").read_text())
     assert m["events"] and cached["events"]
     for k in ("t_start", "max_abs_jerk", "slip_work_J", "switch_time_s"):
@@ -153,7 +161,7 @@ def test_front_command_against_the_calibration(tiny, tmp_path, capsys):
     text = capsys.readouterr().out
     assert "controller.p_lock_rate = 2" in text or "controller.p_lock_rate = 6" in text
     assert "non-dominated point(s) of" in text and fig.read_text().lstrip().startswith("<?xml")
-    pts = cb.study_points(str(out / "results.csv"))
+    pts = study_points(str(out / "results.csv"))
     assert sorted(p[2]["controller.p_lock_rate"] for p in pts) == [2.0, 6.0]
     page = (tmp_path / "front.html").read_text()
     assert 'data-report-kind="front"' in page and "DhtBaselineController: non-dominated" in page
@@ -170,7 +178,7 @@ def test_front_figure_one_series_per_controller_legend_beside_the_axes():
     compare = [[1.0, 100.0, 1.0], [2.0, 50.0, 1.0], [3.0, 60.0, 1.0], [0.5, 200.0, 1.0], [1.5, 80.0, 1.0]]
     groups = ["A", "A", "A", "B", "B"]
     for F in ([], [[0.8, 90.0, 1.1], [1.2, 70.0, 1.2]]):
-        fig = cb.front_axes(F, compare=compare, groups=groups, label="calibration front")
+        fig = front_axes(F, compare=compare, groups=groups, label="calibration front")
         ax = fig.axes[0]
         texts = [t.get_text() for t in ax.get_legend().get_texts()]
         assert texts[:4] == [

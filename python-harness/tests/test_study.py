@@ -54,7 +54,7 @@ def test_shipped_specs_expand():
         s = st.load(str(ROOT / "studies" / f"{name}.toml"))
         assert len(s.tasks) == n, name
         assert len({t.index for t in s.tasks}) == n
-    from dht_harness.calibrate import calibration as calibrate
+    from dht_harness.calibrate import spec as calibrate
 
     for name in ("calibrate", "calibrate-tiny"):
         c = calibrate.load(str(ROOT / "studies" / f"{name}.toml"))

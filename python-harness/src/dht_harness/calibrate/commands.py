@@ -10,15 +10,15 @@ from ..options import UsageError
 from ..report import html_report, outputs as report
 from ..report.outputs import md_table
 from ..study.commands import _cluster, _prepare, check_cluster_options
-from . import calibration
+from . import front, optimise, spec
 
 
 def cmd_calibrate(args) -> int:
 
     security = check_cluster_options(args)
     if args.compare_front:
-        calibration.study_points(args.compare_front)  # a file that is no study's results: one line, exit 2
-    cal = calibration.load(args.spec, args.engine)  # every check of the specification, before anything runs
+        front.study_points(args.compare_front)  # a file that is no study's results: one line, exit 2
+    cal = spec.load(args.spec, args.engine)  # every check of the specification, before anything runs
     _prepare(cal.study, args)
     per = len(cal.study.scenarios) * len(cal.study.samples)
     if args.check:
@@ -28,10 +28,10 @@ def cmd_calibrate(args) -> int:
             f" task(s) + {per} for the defaults + {2 * len(cal.heldout.scenarios) if cal.heldout else 0} held-out"
         )
         return 0
-    doc = calibration.run(
+    doc = optimise.run(
         cal, args.out, _cluster(args, security), compare_front=args.compare_front, argv=getattr(args, "argv", None)
     )
-    names = [c for _, c in calibration.OBJECTIVES]
+    names = [c for _, c in front.OBJECTIVES]
     d, c = doc["defaults"]["objectives"], doc["chosen"]["objectives"]
     print(
         f"calibrate {cal.study.name}: {doc['candidates']} candidate(s), {doc['feasible']} feasible, front of "
@@ -47,7 +47,7 @@ def cmd_calibrate(args) -> int:
         + ", ".join(f"{k} = {v:.6g}" for k, v in doc["chosen"]["values"].items())
     )
     if doc["heldout"]:
-        print(calibration.heldout_table(doc["heldout"]))
+        print(optimise.heldout_table(doc["heldout"]))
     if doc["compare_front"]:
         cf = doc["compare_front"]
         print(
@@ -63,7 +63,7 @@ def cmd_calibrate(args) -> int:
 
 def cmd_front(args) -> int:
 
-    pts = calibration.study_points(args.results, args.aggregate)
+    pts = front.study_points(args.results, args.aggregate)
     labels = list(dict.fromkeys(p[0] for p in pts))
     if args.controller and args.controller not in labels:
         raise UsageError(
@@ -74,17 +74,17 @@ def cmd_front(args) -> int:
     ok = [p for p in pts if p[4] == 0]
     if not ok:
         raise UsageError(f"{args.results}: no point without a failed task or an incomplete switch")
-    cal = calibration.read_front_csv(args.calibration) if args.calibration else []
+    cal = front.read_front_csv(args.calibration) if args.calibration else []
     # the non-dominated points of each controller
     per: Dict[str, Tuple[list, list, list]] = {}
     rows = []
     for label in dict.fromkeys(p[0] for p in ok):
         mine = [p for p in ok if p[0] == label]
         F = [p[3] for p in mine]
-        nd = sorted(calibration.non_dominated([f[:2] for f in F]), key=lambda i: F[i][0])
+        nd = sorted(front.non_dominated([f[:2] for f in F]), key=lambda i: F[i][0])
         texts = [", ".join(f"{k} = {v:.4g}" for k, v in p[2].items()) or f"sample {p[1]}" for p in mine]
         per[label] = (F, nd, texts)
-        dom = calibration.dominance_2d(cal, [F[i] for i in nd]) if cal else [None] * len(nd)
+        dom = front.dominance_2d(cal, [F[i] for i in nd]) if cal else [None] * len(nd)
         rows += [
             [
                 label,
@@ -116,13 +116,13 @@ def cmd_front(args) -> int:
         )
     if args.out:
         page = html_report.front_page(args.results, per, cal, args.calibration, table)
-        calibration.front_figure(
+        front.front_figure(
             args.out,
             cal,
             None,
             None,
             [p[3] for p in ok],
-            compare_label=calibration._compare_label(ok, args.results),
+            compare_label=front._compare_label(ok, args.results),
             label="calibration front" if cal else "",
             groups=[p[0] for p in ok],
         )

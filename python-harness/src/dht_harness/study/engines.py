@@ -17,8 +17,6 @@ from .replay import _run_fmpy_replay
 from .results import _task_row
 
 log = logging.getLogger("dht_harness.study")
-
-
 #: FMU log categories enabled in every task (where the FMU declares them): a failed task's row carries
 #: the FMU's own message
 LOG_CATEGORIES = ("logStatusError", "logStatusWarning")
@@ -75,8 +73,6 @@ def run_tasks(specs: Sequence[Mapping[str, object]]) -> List[Dict[str, object]]:
 #: tasks per Dask task at most, and chunks per worker at least (for balance): a chunk of several tasks
 #: pays the scheduler's and the transfer's cost per task once
 CHUNK_MAX = 16
-
-
 CHUNKS_PER_WORKER = 4
 
 

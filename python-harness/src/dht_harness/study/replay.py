@@ -28,15 +28,9 @@ from ..options import STEP_DEFAULT_S
 from .results import _task_row
 
 log = logging.getLogger("dht_harness.study")
-
-
 #: this worker process's FMPy instances of each (plant, controller) pair and checkpoint states
 _FMPY_PAIRS: Dict[Tuple[str, str], object] = {}
-
-
 _FMPY_STATES: Dict[str, Tuple[bytes, bytes]] = {}
-
-
 STATE_FILE_FORMAT = "dht-harness-fmpy-checkpoint-1"
 
 

@@ -30,12 +30,8 @@ EVENT_COLUMNS = (
 
 
 WORST_KEYS = ("max_abs_jerk", "slip_work_J", "switch_time_s")
-
-
 #: the whole-drive figures given as columns of results.csv (the metrics' drive block, docs/design.md 5b)
 DRIVE_COLUMNS = ("max_abs_jerk", "rollback_kmh", "brake_chatter_per_s", "entries_abort", "entries_lost")
-
-
 #: the causes of whole-drive episodes, each a column group (worst |jerk|, count) of results.csv
 DRIVE_CLASSES = ("stop", "launch", "tip", "e2h", "h2e", "shift", "abort", "lost", "cruise")
 

@@ -20,11 +20,7 @@ from .model import Column, Scenario, Study, Task
 from .sampling import _samples
 
 MASTERS = ("gauss-seidel", "jacobi")
-
-
 ENGINES = ("auto", "native", "fmpy")
-
-
 STARTS = ("t0", "checkpoint")
 
 
