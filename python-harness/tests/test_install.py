@@ -97,3 +97,17 @@ def test_the_extension_is_required_by_name_and_version(installed):
     version = next(line.split(":", 1)[1].strip() for line in ext_meta.splitlines() if line.startswith("Version:"))
     assert str(reqs[0].specifier) == f"=={version}", "the harness should pin the extension of its checkout"
     assert reqs[0].specifier.contains(version)
+
+
+def test_every_module_and_preset_is_installed(installed):
+    """The subpackages (run/, study/, calibrate/, report/) and the presets are in the wheel."""
+    site, _ = installed
+    src = ROOT / "python-harness" / "src"
+    shipped = lambda base: {  # noqa: E731
+        p.relative_to(base).as_posix()
+        for p in (base / "dht_harness").rglob("*")
+        if p.suffix in (".py", ".ssv") and "__pycache__" not in p.parts
+    }
+    want = shipped(src)
+    assert {"dht_harness/study/spec.py", "dht_harness/run/setup.py", "dht_harness/presets/ideal.ssv"} <= want
+    assert want - shipped(site) == set()
