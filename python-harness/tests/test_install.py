@@ -54,11 +54,20 @@ def installed(tmp_path_factory):
     py = fresh / "bin" / "python"
     whls = sorted(str(p) for p in wheels.glob("*.whl"))
     assert len(whls) == 2, whls
-    subprocess.run([*pip, "--python", str(py), "install", "-q", "--no-deps", "--no-index", *whls], cwd=work, check=True)
+    # the fresh venv sees no checkout: without PYTHONPATH (pip would take a source tree's egg-info on it
+    # for an installed dht-harness)
+    fresh_env = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}
+    subprocess.run(
+        [*pip, "--python", str(py), "install", "-q", "--no-deps", "--no-index", *whls],
+        cwd=work,
+        env=fresh_env,
+        check=True,
+    )
     site = subprocess.run(
         [str(py), "-c", "import sysconfig; print(sysconfig.get_paths()['purelib'])"],
         capture_output=True,
         text=True,
+        env=fresh_env,
         check=True,
     ).stdout.strip()
     return Path(site), fresh
