@@ -54,11 +54,20 @@ def installed(tmp_path_factory):
     py = fresh / "bin" / "python"
     whls = sorted(str(p) for p in wheels.glob("*.whl"))
     assert len(whls) == 2, whls
-    subprocess.run([*pip, "--python", str(py), "install", "-q", "--no-deps", "--no-index", *whls], cwd=work, check=True)
+    # the fresh venv sees no checkout: without PYTHONPATH (pip would take a source tree's egg-info on it
+    # for an installed dht-harness)
+    fresh_env = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}
+    subprocess.run(
+        [*pip, "--python", str(py), "install", "-q", "--no-deps", "--no-index", *whls],
+        cwd=work,
+        env=fresh_env,
+        check=True,
+    )
     site = subprocess.run(
         [str(py), "-c", "import sysconfig; print(sysconfig.get_paths()['purelib'])"],
         capture_output=True,
         text=True,
+        env=fresh_env,
         check=True,
     ).stdout.strip()
     return Path(site), fresh
@@ -97,3 +106,17 @@ def test_the_extension_is_required_by_name_and_version(installed):
     version = next(line.split(":", 1)[1].strip() for line in ext_meta.splitlines() if line.startswith("Version:"))
     assert str(reqs[0].specifier) == f"=={version}", "the harness should pin the extension of its checkout"
     assert reqs[0].specifier.contains(version)
+
+
+def test_every_module_and_preset_is_installed(installed):
+    """The subpackages (run/, study/, calibrate/, report/) and the presets are in the wheel."""
+    site, _ = installed
+    src = ROOT / "python-harness" / "src"
+    shipped = lambda base: {  # noqa: E731
+        p.relative_to(base).as_posix()
+        for p in (base / "dht_harness").rglob("*")
+        if p.suffix in (".py", ".ssv") and "__pycache__" not in p.parts
+    }
+    want = shipped(src)
+    assert {"dht_harness/study/spec.py", "dht_harness/run/setup.py", "dht_harness/presets/ideal.ssv"} <= want
+    assert want - shipped(site) == set()

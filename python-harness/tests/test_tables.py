@@ -1,4 +1,4 @@
-"""A study's summary tables (dht_harness.tables, OUT/summary.md): each layout on rows with known figures,
+"""A study's summary tables (dht_harness.study.summary, OUT/summary.md): each layout on rows with known figures,
 the [summary] table's refusals, and the shipped figure studies' specifications.
 
 The layouts are checked on hand-made rows (no FMU needed); the refusals and the shipped specs need the
@@ -12,7 +12,8 @@ from types import SimpleNamespace as NS
 import numpy as np
 import pytest
 
-from dht_harness import cli, study as st, tables
+from dht_harness import cli, study as st
+from dht_harness.study import summary as tables
 
 ROOT = Path(__file__).resolve().parents[2]
 LABELS = ["DhtBaselineController", "DhtCoordinatedController"]

@@ -27,7 +27,8 @@ from typing import Dict, Iterable, List, Mapping, Optional, Sequence, Tuple
 
 import numpy as np
 
-from . import __version__, report
+from .. import __version__
+from . import outputs as report
 
 REPORT_FILE = "report.html"
 #: at most this many points per trace of the whole-cycle overview (the CSV rows are decimated)
@@ -130,7 +131,7 @@ def esc(x) -> str:
 
 
 def md_to_html(md: str, sortable: bool = False) -> str:
-    """A Markdown pipe table of :func:`dht_harness.report.md_table` as an HTML table (other text as a paragraph)."""
+    """A Markdown pipe table of :func:`.outputs.md_table` as an HTML table (other text as a paragraph)."""
     lines = [ln.strip() for ln in md.strip().splitlines() if ln.strip()]
     if not lines or not lines[0].startswith("|"):
         return f"<p>{esc(md)}</p>"
