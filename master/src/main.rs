@@ -16,7 +16,7 @@ checked) at 10 ms and writes, like dht-harness run:
   <out>/<name>.csv           '#' comment lines (what the file is, then the provenance block below,
                              then '# units: ...' with the unit of each column), the header line of
                              FMI names, then every output of both FMUs and v_target at every step;
-                             pandas.read_csv(path, comment='#') and dht_harness.report.read_csv read it
+                             pandas.read_csv(path, comment='#') and dht_harness.report.outputs.read_csv read it
   <out>/<name>.metrics.json  the metrics of `dht-harness run` (E-to-H events, jerk, slip work, switch
                              time, max acceleration, summary, speed band, positive tractive energy,
                              the whole drive), the FMU files, the parameter files (plant_preset,

@@ -1,4 +1,4 @@
-//! Outputs of a run, in the formats of `dht_harness.report`: the CSV of the
+//! Outputs of a run, in the formats of `dht_harness.report.outputs`: the CSV of the
 //! recording (`#` comment lines: what it is, the provenance block and the
 //! units of the columns; then the header of FMI names; `time` as `%.3f`,
 //! Reals as `%.7g`, Integers and Booleans as `%d`, like `numpy.savetxt`)
