@@ -366,7 +366,8 @@ fn check_step((t, v, line): (f64, f64, usize), (t0, v0, line0): (f64, f64, usize
     if a.abs() > MAX_ACCEL_MS2 {
         let what = if a > 0.0 { "acceleration" } else { "deceleration" };
         return Err(format!(
-            "{path}, line {line}: {what} of {} m/s^2 from line {line0} ({} km/h at {} s to {} km/h at {} s) is above {} m/s^2 (not a drivable trace)",
+            "{path}, line {line}: {what} of {} m/s^2 from line {line0} ({} km/h at {} s to {} km/h at {} s) is above \
+                {} m/s^2 (not a drivable trace)",
             general(a.abs(), 3),
             r(v0),
             r(t0),
@@ -551,21 +552,37 @@ mod tests {
             ("blank", "\n\n", "empty file"),
             ("zero", "time_s,speed_kmh\n", "0 sample(s); a trace needs at least two"),
             ("negative", "time_s,speed_kmh\n0,0\n1,-4\n", "line 3: negative speed -4.0 km/h"),
-            ("fast", "time_s,speed_kmh\n0,0\n1,500\n", "line 3: speed 500.0 km/h is above 250 km/h (not a drivable trace)"),
+            (
+                "fast",
+                "time_s,speed_kmh\n0,0\n1,500\n",
+                "line 3: speed 500.0 km/h is above 250 km/h (not a drivable \
+                trace)",
+            ),
             ("fast2", "time_s,speed_kmh\n0,0\n10,100\n20,251\n", "line 4: speed 251.0 km/h is above 250 km/h"),
             (
                 "accel",
                 "time_s,speed_kmh\n0,0\n1,40\n",
-                "line 3: acceleration of 11.1 m/s^2 from line 2 (0.0 km/h at 0.0 s to 40.0 km/h at 1.0 s) is above 10 m/s^2",
+                "line 3: acceleration of 11.1 m/s^2 from line 2 (0.0 km/h at 0.0 s to 40.0 km/h at 1.0 s) is above 10 \
+                    m/s^2",
             ),
             ("decel", "time_s,speed_kmh\n0,100\n1,40\n", "line 3: deceleration of 16.7 m/s^2"),
             ("fine_step", "# c\ntime_s,speed_kmh\n0,0\n0.01,0.37\n", "line 4: acceleration of 10.3 m/s^2"),
-            ("time", "time_s,speed_kmh\n0,0\n1,1\n1,2\n", "line 4: time 1.0 s does not increase (previous sample 1.0 s on line 3)"),
+            (
+                "time",
+                "time_s,speed_kmh\n0,0\n1,1\n1,2\n",
+                "line 4: time 1.0 s does not increase (previous sample 1.0 s \
+                on line 3)",
+            ),
             ("nan", "time_s,speed_kmh\n0,0\n1,nan\n", "line 3: column 'speed_kmh' is NaN"),
             ("inf", "time_s,speed_kmh\n0,0\n1,inf\n", "line 3: column 'speed_kmh' is infinite"),
             ("abc", "time_s,speed_kmh\n0,0\n1, abc \n", "line 3: column 'speed_kmh' is not a number: 'abc'"),
             ("fields", "time_s,speed_kmh\n0,0\n1\n", "line 3: expected 2 fields, found 1"),
-            ("header", "t,v\n0,0\n", "line 1: header 't,v' lacks column(s) time_s, speed_kmh (expected time_s,speed_kmh)"),
+            (
+                "header",
+                "t,v\n0,0\n",
+                "line 1: header 't,v' lacks column(s) time_s, speed_kmh (expected \
+                time_s,speed_kmh)",
+            ),
             ("header2", "time_s,velocity\n0,0\n", "lacks column(s) speed_kmh (expected"),
             ("one", "time_s,speed_kmh\n0,0\n", "1 sample(s); a trace needs at least two"),
         ] {
@@ -593,7 +610,9 @@ mod tests {
     fn csv_as_python_reads_it() {
         let c = read(
             "quoted",
-            "\u{feff}# mine\r\n\"speed_kmh\",time_s,\"note, with comma\"\r\n\"0\",0,\"a\"\"b\"\r\n\r\n10.5,2,\"two\nlines\"\r20,4.5,x\n".as_bytes(),
+            "\u{feff}# mine\r\n\"speed_kmh\",time_s,\"note, with \
+                comma\"\r\n\"0\",0,\"a\"\"b\"\r\n\r\n10.5,2,\"two\nlines\"\r20,4.5,x\n"
+                .as_bytes(),
         )
         .unwrap();
         assert_eq!(c.time_s, [0.0, 2.0, 4.5]);

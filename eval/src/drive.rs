@@ -167,7 +167,11 @@ pub struct Drive {
 
 /// One-line definitions of the figures, by their names in [`Drive`].
 pub const DEFINITIONS: [(&str, &str); 10] = [
-    ("max_abs_jerk", "largest |jerk| of the whole record [m/s^3] (10 Hz Butterworth filtfilt, second difference); class_max_abs_jerk: its episode's cause"),
+    (
+        "max_abs_jerk",
+        "largest |jerk| of the whole record [m/s^3] (10 Hz Butterworth filtfilt, second difference); \
+        class_max_abs_jerk: its episode's cause",
+    ),
     ("seconds_above", "seconds with |jerk| above 2.5, 5.39 and 10 m/s^3"),
     ("rollback_kmh", "lowest vehicle speed [km/h] when below zero (0 when the car never rolls back)"),
     ("rest_s", "seconds with |v_veh| at or below v_rest_kmh"),
@@ -176,7 +180,11 @@ pub const DEFINITIONS: [(&str, &str); 10] = [
     ("entries_lost", "entries into mode 12 (measurements lost)"),
     ("episodes", "maximal runs with |jerk| > comfort_mps3, runs merge_gap_s apart joined, classified by cause"),
     ("classes", "per cause: count, worst, median, p95 of the episodes' worst |jerk|, seconds above the threshold"),
-    ("class order", "abort, lost, e2h, h2e, shift (mode spans widened by 0.5 s before, 1 s after), stop, launch, tip, cruise"),
+    (
+        "class order",
+        "abort, lost, e2h, h2e, shift (mode spans widened by 0.5 s before, 1 s after), stop, launch, tip, \
+        cruise",
+    ),
 ];
 
 impl Drive {
@@ -184,7 +192,8 @@ impl Drive {
     pub fn summary(&self) -> String {
         let sa = |k: f64| self.seconds_above.get(&key(k)).copied().unwrap_or(f64::NAN);
         let mut out = format!(
-            "  whole drive: worst |jerk| {:.2} m/s^3 at {:.2} s ({}); seconds above 2.5 / 5.39 / 10 m/s^3: {:.2} / {:.2} / {:.2}; {} episodes above {} m/s^3",
+            "  whole drive: worst |jerk| {:.2} m/s^3 at {:.2} s ({}); seconds above 2.5 / 5.39 / 10 m/s^3: {:.2} / \
+                {:.2} / {:.2}; {} episodes above {} m/s^3",
             self.max_abs_jerk,
             self.t_max_abs_jerk,
             self.class_max_abs_jerk,
@@ -207,7 +216,8 @@ impl Drive {
             out.push_str(&format!("\n  episodes by cause, count (worst |jerk| m/s^3): {}", by.join(", ")));
         }
         out.push_str(&format!(
-            "\n  roll-back {:.2} km/h; brake chatter at rest {:.1} reversals/s ({:.1} s at rest); entries into mode 11: {}, mode 12: {}",
+            "\n  roll-back {:.2} km/h; brake chatter at rest {:.1} reversals/s ({:.1} s at rest); entries into mode \
+                11: {}, mode 12: {}",
             self.rollback_kmh, self.brake_chatter_per_s, self.rest_s, self.entries_abort, self.entries_lost
         ));
         out

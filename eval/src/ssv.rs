@@ -549,7 +549,9 @@ mod tests {
         ]
     }
 
-    const HEAD: &str = "<?xml version=\"1.0\"?>\n<ssv:ParameterSet xmlns:ssv=\"http://ssp-standard.org/SSP1/SystemStructureParameterValues\" version=\"1.0\" name=\"t\">\n<ssv:Parameters>\n";
+    const HEAD: &str = "<?xml version=\"1.0\"?>\n<ssv:ParameterSet \
+        xmlns:ssv=\"http://ssp-standard.org/SSP1/SystemStructureParameterValues\" version=\"1.0\" \
+            name=\"t\">\n<ssv:Parameters>\n";
     const TAIL: &str = "</ssv:Parameters>\n</ssv:ParameterSet>\n";
 
     fn doc(params: &[(&str, &str, &str)]) -> String {
@@ -602,12 +604,24 @@ mod tests {
         type Params<'a> = &'a [(&'a str, &'a str, &'a str)];
         let cases: &[(Params, &str)] = &[
             (&[("no_such", "Real", "1")], "f.ssv: 'no_such' is not a variable of the plant P"),
-            (&[("v_veh", "Real", "1")], "'v_veh' is not a parameter of the plant P (causality output, variability continuous)"),
-            (&[("fault", "Real", "1.0")], "parameter 'fault': the plant declares it Boolean, the file gives ssv:Real (value '1.0'); write it as ssv:Boolean"),
+            (
+                &[("v_veh", "Real", "1")],
+                "'v_veh' is not a parameter of the plant P (causality output, variability \
+                continuous)",
+            ),
+            (
+                &[("fault", "Real", "1.0")],
+                "parameter 'fault': the plant declares it Boolean, the file gives ssv:Real \
+                (value '1.0'); write it as ssv:Boolean",
+            ),
             (&[("m", "Boolean", "true")], "the plant declares it Real, the file gives ssv:Boolean"),
             (&[("gear", "Real", "2.0")], "the plant declares it Integer, the file gives ssv:Real"),
             (&[("m", "Integer", "1500")], "the plant declares it Real, the file gives ssv:Integer"),
-            (&[("mode", "Real", "1")], "the plant declares it Enumeration, the file gives ssv:Real (value '1'); write it as ssv:Integer"),
+            (
+                &[("mode", "Real", "1")],
+                "the plant declares it Enumeration, the file gives ssv:Real (value '1'); write \
+                it as ssv:Integer",
+            ),
             (&[("label", "String", "x")], "the plant's variable has type String, which presets cannot set"),
             (&[("gear", "Integer", "1.5")], "value '1.5' is not an integer"),
             (&[("gear", "Integer", "4294967297")], "value '4294967297' does not fit a 32-bit Integer"),
@@ -642,17 +656,38 @@ mod tests {
             (p("<ssv:Parameter name=\"m\"><ssv:Real value=\"1\"/>\n"), "not well-formed XML"),
             (
                 "<ParameterSet version=\"1.0\" name=\"x\"><Parameters/></ParameterSet>".to_string(),
-                "the root element is ParameterSet, not an SSP 1.0 ssv:ParameterSet (namespace http://ssp-standard.org/SSP1/SystemStructureParameterValues)",
+                "the root element is ParameterSet, not an SSP 1.0 ssv:ParameterSet (namespace \
+                    http://ssp-standard.org/SSP1/SystemStructureParameterValues)",
             ),
-            (HEAD.replace("version=\"1.0\"", "version=\"2.0\"") + TAIL, "ssv:ParameterSet version '2.0'; this reader takes SSP 1.x"),
+            (
+                HEAD.replace("version=\"1.0\"", "version=\"2.0\"") + TAIL,
+                "ssv:ParameterSet version '2.0'; this reader \
+                takes SSP 1.x",
+            ),
             (HEAD.replace(" version=\"1.0\" name", " name") + TAIL, "ssv:ParameterSet has no version attribute"),
             (HEAD.replace(" name=\"t\"", "") + TAIL, "ssv:ParameterSet has no name attribute"),
-            (HEAD.replace("<ssv:Parameters>\n", "") + "</ssv:ParameterSet>", "exactly one ssv:Parameters element, has 0"),
+            (
+                HEAD.replace("<ssv:Parameters>\n", "") + "</ssv:ParameterSet>",
+                "exactly one ssv:Parameters element, has \
+                0",
+            ),
             (p("<ssv:Parameter><ssv:Real value=\"1\"/></ssv:Parameter>"), "ssv:Parameter number 1 has no name"),
-            (p("<ssv:Parameter name=\"m\"/>"), "parameter 'm': expected one value element (ssv:Real, ssv:Integer, ssv:Boolean, ...), found nothing"),
-            (p("<ssv:Parameter name=\"m\"><ssv:Real/></ssv:Parameter>"), "parameter 'm': ssv:Real has no value attribute"),
+            (
+                p("<ssv:Parameter name=\"m\"/>"),
+                "parameter 'm': expected one value element (ssv:Real, ssv:Integer, \
+                ssv:Boolean, ...), found nothing",
+            ),
+            (
+                p("<ssv:Parameter name=\"m\"><ssv:Real/></ssv:Parameter>"),
+                "parameter 'm': ssv:Real has no value \
+                attribute",
+            ),
             (p("<ssv:Parameter name=\"m\"><Real value=\"1\"/></ssv:Parameter>"), "found Real"),
-            (p("<ssv:Parameter name=\"m\"><x:Real xmlns:x=\"urn:x\" value=\"1\"/></ssv:Parameter>"), "found {urn:x}Real"),
+            (
+                p("<ssv:Parameter name=\"m\"><x:Real xmlns:x=\"urn:x\" value=\"1\"/></ssv:Parameter>"),
+                "found \
+                {urn:x}Real",
+            ),
             (p("<ssv:Parameter name=\"m\"><ssv:String value=\"a\"/></ssv:Parameter>"), "the file gives ssv:String"),
             (p("<ssv:Thing name=\"m\"/>"), "unexpected element ssv:Thing in ssv:Parameters"),
         ];

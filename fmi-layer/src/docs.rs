@@ -15,7 +15,8 @@ use crate::xml::{
 };
 use std::fmt::Write;
 
-const STYLE: &str = "body{font-family:system-ui,-apple-system,'Segoe UI',sans-serif;max-width:75em;margin:2em auto;padding:0 1em;line-height:1.45;color:#222}\
+const STYLE: &str = "body{font-family:system-ui,-apple-system,'Segoe UI',sans-serif;max-width:75em;margin:2em \
+    auto;padding:0 1em;line-height:1.45;color:#222}\
 h1,h2{border-bottom:1px solid #ccc;padding-bottom:.2em}\
 table{border-collapse:collapse;margin:1em 0;font-size:.92em}\
 th,td{border:1px solid #ccc;padding:.25em .5em;text-align:left;vertical-align:top}\
@@ -55,7 +56,8 @@ fn write_head<M: FmuModel>(h: &mut String) {
     let title = escape(M::MODEL_NAME);
     let _ = write!(
         h,
-        "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>{title}</title>\n<style>{STYLE}</style>\n</head>\n<body>\n<h1>{title}</h1>\n<p>{}</p>\n",
+        "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta \
+            charset=\"utf-8\">\n<title>{title}</title>\n<style>{STYLE}</style>\n</head>\n<body>\n<h1>{title}</h1>\n<p>{}</p>\n",
         escape(M::DESCRIPTION)
     );
 }
@@ -77,7 +79,12 @@ fn write_identity<M: FmuModel>(h: &mut String) {
         ("GUID", M::GUID.to_string()),
         ("generation tool", GENERATION_TOOL.to_string()),
         ("default experiment", exp_text),
-        ("capabilities", "variable communication step size, get/set and serialize FMU state; no input interpolation, no directional derivatives".to_string()),
+        (
+            "capabilities",
+            "variable communication step size, get/set and serialize FMU state; no input interpolation, \
+            no directional derivatives"
+                .to_string(),
+        ),
         ("log categories", LOG_CATEGORIES.iter().map(|(name, _)| *name).collect::<Vec<_>>().join(", ")),
     ] {
         let _ = writeln!(h, "<tr><th>{}</th><td>{}</td></tr>", escape(k), escape(&v));
@@ -102,8 +109,10 @@ fn write_variables<M>(h: &mut String, vars: &[Variable<M>], model: &M) {
     use crate::variables::Causality as C;
     let _ = writeln!(
         h,
-        "<h2>Variables</h2>\n<p>{} variables: {} parameters, {} inputs, {} outputs, {} locals. Value references are unique over all types. \
-Start values are those of modelDescription.xml; outputs and locals are calculated by the model during initialization.</p>",
+        "<h2>Variables</h2>\n<p>{} variables: {} parameters, {} inputs, {} outputs, {} locals. Value references are \
+            unique over all types. \
+Start values are those of modelDescription.xml; outputs and locals are calculated by the model during \
+    initialization.</p>",
         vars.len(),
         count(C::Parameter),
         count(C::Input),
@@ -112,14 +121,17 @@ Start values are those of modelDescription.xml; outputs and locals are calculate
     );
     // the variable table scrolls inside its box when the window is narrower than it, and the descriptions
     // keep a readable width (not a word per line)
-    h.push_str("<div class=\"wide\"><table>\n<tr><th>name</th><th>value reference</th><th>causality</th><th>variability</th><th>type</th><th>unit</th><th>start</th><th>min</th><th>max</th><th>description</th></tr>\n");
+    h.push_str("<div class=\"wide\"><table>\n<tr><th>name</th><th>value \
+        reference</th><th>causality</th><th>variability</th><th>type</th><th>unit</th><th>start</th><th>min</th><th>max</th><th>description</th></tr>\n");
     for v in vars {
         let ty = v.var_type();
         let start = start_cell(v, model);
         let causality = causality_name(v.causality);
         let _ = writeln!(
             h,
-            "<tr class=\"{causality}\"><td class=\"name\">{}</td><td class=\"num\">{}</td><td>{causality}</td><td>{}</td><td>{}</td><td>{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td><td class=\"desc\">{}</td></tr>",
+            "<tr class=\"{causality}\"><td class=\"name\">{}</td><td \
+                class=\"num\">{}</td><td>{causality}</td><td>{}</td><td>{}</td><td>{}</td><td class=\"num\">{}</td><td \
+                    class=\"num\">{}</td><td class=\"num\">{}</td><td class=\"desc\">{}</td></tr>",
             escape(v.name),
             v.vr,
             variability_name(v.variability),
@@ -284,15 +296,27 @@ mod tests {
             assert!(html.contains(&format!("<td class=\"name\">{}</td>", v.name)), "{}", v.name);
         }
         assert!(html.contains(
-            "<td class=\"name\">k</td><td class=\"num\">10</td><td>parameter</td><td>fixed</td><td>Real</td><td>N.m/rad</td><td class=\"num\">0.1</td><td class=\"num\">0.0</td><td class=\"num\">1000000.0</td><td class=\"desc\">stiffness &lt;k&gt; &amp; &quot;friends&quot;</td>"
+            "<td class=\"name\">k</td><td \
+                class=\"num\">10</td><td>parameter</td><td>fixed</td><td>Real</td><td>N.m/rad</td><td \
+                    class=\"num\">0.1</td><td class=\"num\">0.0</td><td class=\"num\">1000000.0</td><td \
+                        class=\"desc\">stiffness &lt;k&gt; &amp; &quot;friends&quot;</td>"
         ));
         assert!(html.contains("<td class=\"num\">(calculated)</td>"));
-        assert!(html.contains("<td class=\"name\">state</td><td class=\"num\">21</td><td>output</td><td>discrete</td><td>Integer (ToyState)</td>"));
+        assert!(html.contains(
+            "<td class=\"name\">state</td><td \
+            class=\"num\">21</td><td>output</td><td>discrete</td><td>Integer (ToyState)</td>"
+        ));
         assert!(html.contains("<h2>Integer types</h2>"));
-        assert!(html.contains("<tr><td><code>ToyState</code></td><td class=\"num\">0</td><td class=\"num\">2</td><td>0 off, 1 on, 2 broken</td></tr>"));
+        assert!(html.contains(
+            "<tr><td><code>ToyState</code></td><td class=\"num\">0</td><td class=\"num\">2</td><td>0 \
+            off, 1 on, 2 broken</td></tr>"
+        ));
         assert!(html.contains("<td class=\"num\">1</td><td class=\"num\">9</td>"), "integer bounds");
         assert!(html.contains("speed<br>second line"));
-        assert!(html.contains("<code>rpm</code></td><td>0.10471975511965977 &middot; s<sup>-1</sup> &middot; rad</td>"));
+        assert!(html.contains(
+            "<code>rpm</code></td><td>0.10471975511965977 &middot; s<sup>-1</sup> &middot; \
+            rad</td>"
+        ));
     }
 
     /// One row per parameter, a column only for a preset that differs

@@ -16,8 +16,8 @@ macro_rules! export_fmu {
     ($model:ty) => {
         const _: () = {
             use $crate::ffi::{
-                fmi2Boolean, fmi2Byte, fmi2CallbackFunctions, fmi2Component, fmi2FMUstate, fmi2Integer, fmi2Real, fmi2Status, fmi2StatusKind, fmi2String,
-                fmi2Type, fmi2ValueReference,
+                fmi2Boolean, fmi2Byte, fmi2CallbackFunctions, fmi2Component, fmi2FMUstate, fmi2Integer, fmi2Real,
+                fmi2Status, fmi2StatusKind, fmi2String, fmi2Type, fmi2ValueReference,
             };
 
             #[no_mangle]
@@ -34,7 +34,8 @@ macro_rules! export_fmu {
 
             // C name => body in dht_fmi::abi (C parameters) -> C result.
             $crate::__export_fmi2_functions! { $model;
-                fmi2SetDebugLogging => set_debug_logging(c: fmi2Component, loggingOn: fmi2Boolean, nCategories: usize, categories: *const fmi2String) -> fmi2Status;
+                fmi2SetDebugLogging => set_debug_logging(c: fmi2Component, loggingOn: fmi2Boolean, nCategories: usize,
+                    categories: *const fmi2String) -> fmi2Status;
                 fmi2Instantiate => instantiate(
                     instanceName: fmi2String,
                     fmuType: fmi2Type,
@@ -59,20 +60,30 @@ macro_rules! export_fmu {
                 fmi2Terminate => terminate(c: fmi2Component) -> fmi2Status;
                 fmi2Reset => reset(c: fmi2Component) -> fmi2Status;
 
-                fmi2GetReal => get_real(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Real) -> fmi2Status;
-                fmi2GetInteger => get_integer(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Integer) -> fmi2Status;
-                fmi2GetBoolean => get_boolean(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Boolean) -> fmi2Status;
-                fmi2GetString => get_string(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2String) -> fmi2Status;
-                fmi2SetReal => set_real(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Real) -> fmi2Status;
-                fmi2SetInteger => set_integer(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Integer) -> fmi2Status;
-                fmi2SetBoolean => set_boolean(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Boolean) -> fmi2Status;
-                fmi2SetString => set_string(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2String) -> fmi2Status;
+                fmi2GetReal => get_real(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize,
+                    value: *mut fmi2Real) -> fmi2Status;
+                fmi2GetInteger => get_integer(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize,
+                    value: *mut fmi2Integer) -> fmi2Status;
+                fmi2GetBoolean => get_boolean(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize,
+                    value: *mut fmi2Boolean) -> fmi2Status;
+                fmi2GetString => get_string(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize,
+                    value: *mut fmi2String) -> fmi2Status;
+                fmi2SetReal => set_real(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize,
+                    value: *const fmi2Real) -> fmi2Status;
+                fmi2SetInteger => set_integer(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize,
+                    value: *const fmi2Integer) -> fmi2Status;
+                fmi2SetBoolean => set_boolean(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize,
+                    value: *const fmi2Boolean) -> fmi2Status;
+                fmi2SetString => set_string(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize,
+                    value: *const fmi2String) -> fmi2Status;
 
                 fmi2GetFMUstate => get_fmu_state(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status;
                 fmi2SetFMUstate => set_fmu_state(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status;
                 fmi2FreeFMUstate => free_fmu_state(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status;
-                fmi2SerializedFMUstateSize => serialized_fmu_state_size(c: fmi2Component, FMUstate: fmi2FMUstate, size: *mut usize) -> fmi2Status;
-                fmi2SerializeFMUstate => serialize_fmu_state(c: fmi2Component, FMUstate: fmi2FMUstate, serializedState: *mut fmi2Byte, size: usize) -> fmi2Status;
+                fmi2SerializedFMUstateSize => serialized_fmu_state_size(c: fmi2Component, FMUstate: fmi2FMUstate,
+                    size: *mut usize) -> fmi2Status;
+                fmi2SerializeFMUstate => serialize_fmu_state(c: fmi2Component, FMUstate: fmi2FMUstate,
+                    serializedState: *mut fmi2Byte, size: usize) -> fmi2Status;
                 fmi2DeSerializeFMUstate => de_serialize_fmu_state(
                     c: fmi2Component,
                     serializedState: *const fmi2Byte,
@@ -112,10 +123,14 @@ macro_rules! export_fmu {
                 ) -> fmi2Status;
                 fmi2CancelStep => cancel_step(c: fmi2Component) -> fmi2Status;
                 fmi2GetStatus => get_status(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Status) -> fmi2Status;
-                fmi2GetRealStatus => get_real_status(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Real) -> fmi2Status;
-                fmi2GetIntegerStatus => get_integer_status(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Integer) -> fmi2Status;
-                fmi2GetBooleanStatus => get_boolean_status(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Boolean) -> fmi2Status;
-                fmi2GetStringStatus => get_string_status(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2String) -> fmi2Status;
+                fmi2GetRealStatus => get_real_status(c: fmi2Component, s: fmi2StatusKind,
+                    value: *mut fmi2Real) -> fmi2Status;
+                fmi2GetIntegerStatus => get_integer_status(c: fmi2Component, s: fmi2StatusKind,
+                    value: *mut fmi2Integer) -> fmi2Status;
+                fmi2GetBooleanStatus => get_boolean_status(c: fmi2Component, s: fmi2StatusKind,
+                    value: *mut fmi2Boolean) -> fmi2Status;
+                fmi2GetStringStatus => get_string_status(c: fmi2Component, s: fmi2StatusKind,
+                    value: *mut fmi2String) -> fmi2Status;
             }
         };
     };

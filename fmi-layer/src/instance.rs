@@ -630,9 +630,23 @@ impl<M: FmuModel> Instance<M> {
             .filter_map(|&vr| self.var(vr))
             .find(|v| v.var_type() == VarType::Integer && crate::xml3::is_enumeration3(v) != enumeration)?;
         Some(if enumeration {
-            self.fail(f, format_args!("value reference {} is the Int32 variable '{}', not an Enumeration (use fmi3GetInt32 / fmi3SetInt32)", v.vr, v.name))
+            self.fail(
+                f,
+                format_args!(
+                    "value reference {} is the Int32 variable '{}', not an Enumeration (use \
+                fmi3GetInt32 / fmi3SetInt32)",
+                    v.vr, v.name
+                ),
+            )
         } else {
-            self.fail(f, format_args!("value reference {} is the Enumeration variable '{}', not an Int32 (use fmi3GetInt64 / fmi3SetInt64)", v.vr, v.name))
+            self.fail(
+                f,
+                format_args!(
+                    "value reference {} is the Enumeration variable '{}', not an Int32 (use \
+                fmi3GetInt64 / fmi3SetInt64)",
+                    v.vr, v.name
+                ),
+            )
         })
     }
 

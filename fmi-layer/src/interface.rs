@@ -135,7 +135,12 @@ pub const V_TARGET_MAX_KMH: f64 = 250.0;
 /// The controller's operating mode (`mode` output).
 pub static CONTROLLER_MODE: IntegerType = IntegerType {
     name: "ControllerMode",
-    description: "operating mode: 1 electric drive; 2 E-to-H trigger and engine cranking; 3 engine speed regulation; 4 clutch C0 locking and input-shaft synchronization; 5 synchronizer S0 engaging; 6 torque redistribution; 7 hybrid drive; 8 hybrid to electric; 9 upshift 1-2 in hybrid; 10 downshift 2-1 in hybrid; 11 switch or shift aborted (fuel cut, C0 open, S0 back to gear 1); 12 measurements lost (the TM drives on the driver's feedforward)",
+    description:
+        "operating mode: 1 electric drive; 2 E-to-H trigger and engine cranking; 3 engine speed regulation; 4 \
+        clutch C0 locking and input-shaft synchronization; 5 synchronizer S0 engaging; 6 torque redistribution; 7 \
+            hybrid drive; 8 hybrid to electric; 9 upshift 1-2 in hybrid; 10 downshift 2-1 in hybrid; 11 switch or \
+                shift aborted (fuel cut, C0 open, S0 back to gear 1); 12 measurements lost (the TM drives on the \
+                    driver's feedforward)",
     min: 1,
     max: 12,
     items: &[

@@ -64,7 +64,8 @@ impl SampleClock {
         let upto = x.ceil();
         if upto.is_nan() || upto > MAX_SAMPLE_INDEX as f64 {
             return Err(format!(
-                "a step ending at {end} s would reach sample {upto} of Ts = {ts} s from {} s, beyond the {MAX_SAMPLE_INDEX} samples the clock counts",
+                "a step ending at {end} s would reach sample {upto} of Ts = {ts} s from {} s, beyond the \
+                    {MAX_SAMPLE_INDEX} samples the clock counts",
                 self.t0
             ));
         }

@@ -376,7 +376,11 @@ pub(crate) fn check_table<M: FmuModel>(vars: &[Variable<M>]) {
             assert!(t.min <= t.max, "Integer type {}: min {} > max {}", t.name, t.min, t.max);
         }
         if !v.unit.is_empty() && unit_def(v.unit).is_none() {
-            panic!("variable \"{}\" uses unit \"{}\" which is not in dht_fmi::xml::UNITS; add it with its base-unit exponents", v.name, v.unit);
+            panic!(
+                "variable \"{}\" uses unit \"{}\" which is not in dht_fmi::xml::UNITS; add it with its base-unit \
+                exponents",
+                v.name, v.unit
+            );
         }
         if let (Some(lo), Some(hi)) = (v.min, v.max) {
             assert!(lo <= hi, "variable \"{}\": min {lo} > max {hi}", v.name);
@@ -810,7 +814,8 @@ pub(crate) mod tests {
         let xml = model_description::<Toy>();
         assert!(xml.contains("<Unit name=\"N.m/rad\">\n      <BaseUnit kg=\"1\" m=\"2\" s=\"-2\" rad=\"-1\"/>"));
         assert!(xml.contains(
-            "<Unit name=\"rad/s\">\n      <BaseUnit s=\"-1\" rad=\"1\"/>\n      <DisplayUnit name=\"rpm\" factor=\"9.54929658551372\"/>\n    </Unit>"
+            "<Unit name=\"rad/s\">\n      <BaseUnit s=\"-1\" rad=\"1\"/>\n      <DisplayUnit name=\"rpm\" \
+                factor=\"9.54929658551372\"/>\n    </Unit>"
         ));
         assert!(xml.contains(
             "<Unit name=\"rpm\">\n      <BaseUnit s=\"-1\" rad=\"1\" factor=\"0.10471975511965977\"/>\n    </Unit>"
@@ -823,20 +828,43 @@ pub(crate) mod tests {
     fn scalar_variables_follow_the_fmi2_initial_table() {
         let xml = model_description::<Toy>();
         assert!(xml.contains(
-            "<ScalarVariable name=\"k\" valueReference=\"10\" description=\"stiffness &lt;k&gt; &amp; &quot;friends&quot;\" causality=\"parameter\" variability=\"fixed\" initial=\"exact\">\n      <Real declaredType=\"RotationalSpringConstant\" unit=\"N.m/rad\" min=\"0.0\" max=\"1000000.0\" start=\"0.1\"/>"
+            "<ScalarVariable name=\"k\" valueReference=\"10\" description=\"stiffness &lt;k&gt; &amp; \
+                &quot;friends&quot;\" causality=\"parameter\" variability=\"fixed\" initial=\"exact\">\n      <Real \
+                    declaredType=\"RotationalSpringConstant\" unit=\"N.m/rad\" min=\"0.0\" max=\"1000000.0\" \
+                        start=\"0.1\"/>"
         ));
-        assert!(xml.contains("causality=\"parameter\" variability=\"fixed\" initial=\"exact\">\n      <Integer min=\"1\" max=\"9\" start=\"3\"/>"));
         assert!(xml.contains(
-            "name=\"u\" valueReference=\"1\" description=\"speed &apos;request&apos;\" causality=\"input\" variability=\"continuous\">\n      <Real declaredType=\"AngularVelocity_rpm\" unit=\"rpm\" start=\"-2.5e-7\"/>"
+            "causality=\"parameter\" variability=\"fixed\" initial=\"exact\">\n      <Integer \
+            min=\"1\" max=\"9\" start=\"3\"/>"
         ));
-        assert!(xml.contains("name=\"cmd\" valueReference=\"2\" description=\"command\" causality=\"input\" variability=\"discrete\">\n      <Integer min=\"0\" max=\"2\" start=\"1\"/>"));
+        assert!(xml.contains(
+            "name=\"u\" valueReference=\"1\" description=\"speed &apos;request&apos;\" causality=\"input\" \
+                variability=\"continuous\">\n      <Real declaredType=\"AngularVelocity_rpm\" unit=\"rpm\" \
+                    start=\"-2.5e-7\"/>"
+        ));
+        assert!(xml.contains(
+            "name=\"cmd\" valueReference=\"2\" description=\"command\" causality=\"input\" \
+            variability=\"discrete\">\n      <Integer min=\"0\" max=\"2\" start=\"1\"/>"
+        ));
         assert!(xml.contains("causality=\"input\" variability=\"discrete\">\n      <Boolean start=\"true\"/>"));
         assert!(xml.contains(
-            "name=\"y\" valueReference=\"20\" description=\"speed&#10;second line\" causality=\"output\" variability=\"continuous\" initial=\"calculated\">\n      <Real declaredType=\"AngularVelocity\" unit=\"rad/s\"/>"
+            "name=\"y\" valueReference=\"20\" description=\"speed&#10;second line\" causality=\"output\" \
+                variability=\"continuous\" initial=\"calculated\">\n      <Real declaredType=\"AngularVelocity\" \
+                    unit=\"rad/s\"/>"
         ));
-        assert!(xml.contains("name=\"state\" valueReference=\"21\" description=\"state\" causality=\"output\" variability=\"discrete\" initial=\"calculated\">\n      <Integer declaredType=\"ToyState\" min=\"0\" max=\"2\"/>"));
-        assert!(xml.contains("name=\"locked\" valueReference=\"22\" causality=\"output\" variability=\"discrete\" initial=\"calculated\">\n      <Boolean/>"));
-        assert!(xml.contains("name=\"e\" valueReference=\"30\" description=\"energy\" causality=\"local\" variability=\"continuous\" initial=\"calculated\">\n      <Real declaredType=\"Energy\" unit=\"J\"/>"));
+        assert!(xml.contains(
+            "name=\"state\" valueReference=\"21\" description=\"state\" causality=\"output\" \
+            variability=\"discrete\" initial=\"calculated\">\n      <Integer declaredType=\"ToyState\" min=\"0\" \
+                max=\"2\"/>"
+        ));
+        assert!(xml.contains(
+            "name=\"locked\" valueReference=\"22\" causality=\"output\" variability=\"discrete\" \
+            initial=\"calculated\">\n      <Boolean/>"
+        ));
+        assert!(xml.contains(
+            "name=\"e\" valueReference=\"30\" description=\"energy\" causality=\"local\" \
+            variability=\"continuous\" initial=\"calculated\">\n      <Real declaredType=\"Energy\" unit=\"J\"/>"
+        ));
         // inputs never carry initial; outputs and locals never carry start
         for block in xml.split("<ScalarVariable").skip(1) {
             let block = &block[..block.find("</ScalarVariable>").unwrap()];
@@ -855,11 +883,13 @@ pub(crate) mod tests {
         let xml = model_description::<Toy>();
         let ms = &xml[xml.find("<ModelStructure>").unwrap()..];
         // Step Mode: computed in doStep, no direct dependency on an input.
-        let outputs = "<Outputs>\n      <Unknown index=\"6\" dependencies=\"\"/>\n      <Unknown index=\"7\" dependencies=\"\"/>\n      <Unknown index=\"8\" dependencies=\"\"/>\n    </Outputs>";
+        let outputs = "<Outputs>\n      <Unknown index=\"6\" dependencies=\"\"/>\n      <Unknown index=\"7\" \
+            dependencies=\"\"/>\n      <Unknown index=\"8\" dependencies=\"\"/>\n    </Outputs>";
         assert!(ms.contains(outputs), "{ms}");
         // Initialization: y from u and k (ascending), state constant,
         // locked (default) from every parameter (k, n).
-        let initial = "<InitialUnknowns>\n      <Unknown index=\"6\" dependencies=\"1 3\"/>\n      <Unknown index=\"7\" dependencies=\"\"/>\n      <Unknown index=\"8\" dependencies=\"1 2\"/>\n    </InitialUnknowns>";
+        let initial = "<InitialUnknowns>\n      <Unknown index=\"6\" dependencies=\"1 3\"/>\n      <Unknown \
+            index=\"7\" dependencies=\"\"/>\n      <Unknown index=\"8\" dependencies=\"1 2\"/>\n    </InitialUnknowns>";
         assert!(ms.contains(initial), "{ms}");
         assert_eq!(ms.matches("<Unknown").count(), 6);
     }
@@ -951,7 +981,8 @@ pub(crate) mod tests {
         let td = &xml[xml.find("<TypeDefinitions>").unwrap()..xml.find("</TypeDefinitions>").unwrap()];
         assert!(
             td.contains(
-                "<SimpleType name=\"AngularVelocity\">\n      <Real quantity=\"AngularVelocity\" unit=\"rad/s\" displayUnit=\"rpm\"/>\n    </SimpleType>"
+                "<SimpleType name=\"AngularVelocity\">\n      <Real quantity=\"AngularVelocity\" unit=\"rad/s\" \
+                    displayUnit=\"rpm\"/>\n    </SimpleType>"
             ),
             "{td}"
         );
@@ -962,7 +993,10 @@ pub(crate) mod tests {
             "{td}"
         );
         assert!(
-            td.contains("<SimpleType name=\"ToyState\" description=\"0 off, 1 on, 2 broken\">\n      <Integer min=\"0\" max=\"2\"/>\n    </SimpleType>"),
+            td.contains(
+                "<SimpleType name=\"ToyState\" description=\"0 off, 1 on, 2 broken\">\n      <Integer \
+                min=\"0\" max=\"2\"/>\n    </SimpleType>"
+            ),
             "{td}"
         );
         assert_eq!(td.matches("<SimpleType").count(), 5, "{td}");

@@ -73,7 +73,11 @@ pub fn model_description3<M: FmuModel>() -> String {
     write_log_categories(&mut x);
     write_default_experiment::<M>(&mut x);
     x.push_str("\n  <ModelVariables>\n");
-    let _ = writeln!(x, "    <Float64 name=\"time\" valueReference=\"{TIME_VR}\" description=\"simulation time\" causality=\"independent\" variability=\"continuous\" declaredType=\"Time\" unit=\"s\"/>");
+    let _ = writeln!(
+        x,
+        "    <Float64 name=\"time\" valueReference=\"{TIME_VR}\" description=\"simulation time\" \
+        causality=\"independent\" variability=\"continuous\" declaredType=\"Time\" unit=\"s\"/>"
+    );
     for v in vars {
         let ty = v.var_type();
         let _ = write!(x, "    <{} name=\"{}\" valueReference=\"{}\"", type_name3(v), escape(v.name), v.vr);

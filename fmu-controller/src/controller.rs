@@ -160,7 +160,8 @@ dht_fmi::parameter_table! {
     /// bounds, variability and description; the struct's `Default`.
     pub CommonTable: CommonParams + Default {
         ts = 0.01, real("Ts", 100, "s", 1e-3, 0.1),
-            "sample period of the control law (the gains are designed for 10 ms); any communication step is accepted: a \
+            "sample period of the control law (the gains are designed for 10 ms); any communication step is accepted: \
+                a \
             doStep runs every sample due in [t, t+h) at start time + k*Ts with the inputs held (several in a long \
             step, none in a short one), the outputs hold the last sample";
         driveline = Default::default();
@@ -533,7 +534,9 @@ impl<S: Strategy> Controller<S> {
         if next == Mode::Abort && self.core.mode != Mode::Abort {
             if self.core.mode == Mode::Trigger {
                 log.event(format_args!(
-                    "t={t:.2} s: crank timeout: the engine did not fire within t_crank_max = {} s (w_eng {:.0} r/min, clutch pressure command {:.0} kPa); E-to-H aborted (mode 11), clutch open, engine off, back to electric drive; next attempt after t_crank_retry = {} s",
+                    "t={t:.2} s: crank timeout: the engine did not fire within t_crank_max = {} s (w_eng {:.0} r/min, \
+                        clutch pressure command {:.0} kPa); E-to-H aborted (mode 11), clutch open, engine off, back to \
+                            electric drive; next attempt after t_crank_retry = {} s",
                     self.p.mode.t_crank_max,
                     self.u.bus.w_eng / RPM,
                     self.core.clutch.p_cmd / 1e3,
@@ -541,7 +544,10 @@ impl<S: Strategy> Controller<S> {
                 ));
             } else {
                 log.event(format_args!(
-                    "t={t:.2} s: mode {} not done t_switch_max = {} s after its start (S0 {} for gear {}, dn across S0 {:.0} r/min); aborted (mode 11): fuel cut (where the engine drives the wheels, once its torque is ramped out), clutch open, back to electric drive; next attempt after t_crank_retry = {} s",
+                    "t={t:.2} s: mode {} not done t_switch_max = {} s after its start (S0 {} for gear {}, dn across S0 \
+                        {:.0} r/min); aborted (mode 11): fuel cut (where the engine drives the wheels, once its torque \
+                            is ramped out), clutch open, back to electric drive; next attempt after t_crank_retry = {} \
+                                s",
                     self.core.mode.code(),
                     self.p.mode.t_switch_max,
                     self.u.bus.sync_state,
@@ -554,7 +560,8 @@ impl<S: Strategy> Controller<S> {
         if next == Mode::MeasurementLost && self.core.mode != Mode::MeasurementLost {
             let t_lost = self.p.mode.t_frame_lost;
             log.event(format_args!(
-                "t={t:.2} s: frames lost: {} not advancing for more than t_frame_lost = {t_lost} s: mode 12, engine off, clutch open, the TM drives on the driver's feedforward alone",
+                "t={t:.2} s: frames lost: {} not advancing for more than t_frame_lost = {t_lost} s: mode 12, engine \
+                    off, clutch open, the TM drives on the driver's feedforward alone",
                 self.core.frames.lost_ecu(t_lost).unwrap_or("an alive counter")
             ));
         }
@@ -638,7 +645,9 @@ impl<S: Strategy> Controller<S> {
         if self.core.clutch.adapted && !adapted_before {
             self.core.cranks_adapted += 1;
             log.event(format_args!(
-                "t={t:.2} s: engine not turning (w_eng {:.0} r/min < n_crank_turn = {} r/min) {} s after the crank pressure command; crank pressure rising at {} p_max/s up to {} p_max (the adaptation in {} of {} cranks so far)",
+                "t={t:.2} s: engine not turning (w_eng {:.0} r/min < n_crank_turn = {} r/min) {} s after the crank \
+                    pressure command; crank pressure rising at {} p_max/s up to {} p_max (the adaptation in {} of {} \
+                        cranks so far)",
                 u.bus.w_eng / RPM,
                 p.crank.n_turn,
                 p.crank.t_wait,

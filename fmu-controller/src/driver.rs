@@ -117,7 +117,8 @@ dht_fmi::parameter_table! {
         // margin for the brake's lag; the reference then lags the trace's
         // steepest stop (1.5 m/s^2) by at most a^2 / (2 j) = 0.56 m/s
         j_stop = 2.0, real("j_stop", 133, "m/s3", 0.0, 100.0).tunable(),
-            "soft-stop jerk: the deceleration of a stop fades to zero at rest at this rate, on the reference and at the \
+            "soft-stop jerk: the deceleration of a stop fades to zero at rest at this rate, on the reference and at \
+                the \
             measured speed (0: off)";
         // the demand's own jerk below the paper's coordinated worst
         // switch (5.39 m/s^3), so no mode is asked for more

@@ -367,7 +367,8 @@ pub trait StrategyFmu: crate::controller::Strategy {
 impl StrategyFmu for Coordinated {
     const MODEL_NAME: &'static str = "DhtCoordinatedController";
     const GUID: &'static str = "{9d2e7c14-6b3a-4f58-8c07-1e5a3b9d2c02}";
-    const DESCRIPTION: &'static str = "DHT hybrid control unit: driver model, torque split and the coordinated E-to-H mode switch (adaptive fuzzy PI engine speed control, ADRC on the ISG, TM torque feedforward)";
+    const DESCRIPTION: &'static str = "DHT hybrid control unit: driver model, torque split and the coordinated E-to-H \
+        mode switch (adaptive fuzzy PI engine speed control, ADRC on the ISG, TM torque feedforward)";
     fn variables() -> &'static [Variable<CoordinatedController>] {
         static TABLE: OnceLock<Vec<Variable<CoordinatedController>>> = OnceLock::new();
         TABLE.get_or_init(|| table(coordinated_parameters()))
@@ -381,7 +382,8 @@ impl StrategyFmu for Baseline {
     const MODEL_NAME: &'static str = "DhtBaselineController";
     const GUID: &'static str = "{3f8a1b6d-0c4e-4a27-b5d9-6e2f7a8c4d03}";
     const DESCRIPTION: &'static str =
-        "DHT hybrid control unit: driver model, torque split and the traditional (baseline) E-to-H mode switch (clutch-only engine start, fixed-gain PI)";
+        "DHT hybrid control unit: driver model, torque split and the traditional (baseline) E-to-H mode switch \
+            (clutch-only engine start, fixed-gain PI)";
     fn variables() -> &'static [Variable<BaselineController>] {
         static TABLE: OnceLock<Vec<Variable<BaselineController>>> = OnceLock::new();
         TABLE.get_or_init(|| table(baseline_parameters()))

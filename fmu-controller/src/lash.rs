@@ -89,7 +89,8 @@ dht_fmi::parameter_table! {
             "backlash crossing: largest rate of the wheel-torque demand inside the band (1000 N.m/s: the 1 deg free \
             angle is crossed in about 70 ms); 0 off";
         rate_exit = default_rate_exit(), real("dTdt_lash_exit", 198, "N.m/s", 1.0, 1000000.0).tunable(),
-            "backlash crossing: largest rate at which the limited demand catches up with the driver's after leaving the \
+            "backlash crossing: largest rate at which the limited demand catches up with the driver's after leaving \
+                the \
             band (instead of a step onto the flanks that have just met)";
         t_inner = default_t_inner(), real("T_lash_inner", 199, "N.m", 0.0, 1000.0).tunable(),
             "backlash crossing: depth below zero of the inner stage of a falling crossing (tip-out, braking), crossed \

@@ -111,36 +111,89 @@ macro_rules! doc_common {
 <tr><td>8</td><td>hybrid to electric: engine torque ramped out, fuel cut, C0 open</td></tr>\
 <tr><td>9</td><td>upshift 1-2 in hybrid (C0 locked, TM fills, ISG synchronizes)</td></tr>\
 <tr><td>10</td><td>downshift 2-1 in hybrid</td></tr>\
-<tr><td>11</td><td>switch or shift aborted (crank timeout t_crank_max, or not done within t_switch_max: a fault such as a blocked synchronizer; a switch or shift whose S0 has engaged completes instead): fuel cut and C0 open at once where the engine is off the wheels, after its torque is ramped out (as in mode 8) where it drives them; S0 back to gear 1 or, after t_sync_max, electric drive on the TM alone; logged</td></tr>\
-<tr><td>12</td><td>measurements lost (an ECU's frames missing: its alive counter not advancing for longer than t_frame_lost; sporadic single lost frames keep their last values and never trip it; a plant without counters is not watched): engine off, C0 open, the TM drives on the driver's feedforward alone until every watched counter advances again; logged</td></tr></table>\
-<h2>Thresholds</h2><p>E-to-H at v &gt;= v_e2h = 24.6 km/h with T_dem &gt;= 300 N.m and a_ref &gt;= 0.1 m/s2; H-to-E below v_h2e = 22 km/h in gear 1 (engine 960 r/min); \
-upshift above v_up = 50 km/h (2187 to 1229 r/min), downshift below v_down = 40 km/h (983 to 1749 r/min); abort of an unfinished switch below 15 km/h.</p>\
-<h2>Crank-pressure adaptation and crank timeout</h2><p>The crank pressure starts at the strategy's p_crank_frac; if the measured engine speed is still below n_crank_turn = 30 r/min t_crank_wait = 0.15 s after the command reached that level (nominal engine: 0.05-0.14 s; hydraulics 20 ms dead time + 30 ms lag), it rises at p_crank_rise_rate = 0.3 p_max/s up to p_crank_max_frac = 25 % of p_max while the engine does not turn, and is held once it turns (until C0 locks). It covers a clutch friction coefficient below nominal (10 % of p_max transmits 58.75 N.m nominal, 47 N.m at 80 % of mu, against up to 50 N.m breakaway plus compression torque). \
-If the engine has not fired t_crank_max = 1.5 s after the trigger, mode 2 aborts to mode 11 (C0 open and fuel cut at once) and back to electric drive, with a logged event, so a crank that cannot succeed does not burn the clutch; the next attempt waits t_crank_retry = 20 s in electric drive (instead of t_min_electric).</p>\
-<h2>Driver</h2><p>Critically damped second-order reference filter (tau_ref) of the target with a lead on its low-passed slope, PI on the speed error plus road-load and inertia feedforward, giving the wheel-torque demand T_dem, whose rate a pedal filter bounds at <math alttext='j_dem*m_eq*r_wheel'><msub><mi>j</mi><mi>dem</mi></msub><mo>·</mo><msub><mi>m</mi><mi>eq</mi></msub><mo>·</mo><msub><mi>r</mi><mi>wheel</mi></msub></math> (j_dem = 5 m/s3). Soft stop: while the target falls to rest the reference's deceleration stays within <math alttext='sqrt(2 j_stop v)'><msqrt><mn>2</mn><msub><mi>j</mi><mi>stop</mi></msub><mi>v</mi></msqrt></math>, taken at the step's end speed, and the braking demand within the same bound at the measured speed (less the road load), so that the car comes to rest with no deceleration left; at rest the holding demand T_hold takes over from the stop's braking demand at 1500 N.m/s. Brake blending: the TM's regeneration fades out below 0.9 m/s of the measured vehicle speed (magnitude, low-passed 50 ms; the friction brake takes what it gives up) in every mode, never on the signed output-shaft speed, which swings on the half-shaft at rest.</p>\
-<h2>Split</h2><p>Electric (paper stage 1, ISG and TM drive): the ISG carries isg_share_e = 20 % of a positive demand through S0, the TM the rest, the ISG what the TM cannot; with S0 out of gear the TM alone. Hybrid: engine eng_share of the demand (capped at T_eng_cap), TM fills from the engine torque it can count on when its command acts (an engine response model, t_eng_model_dead + tau_eng_model, corrected by the ECU report: see engine_model.rs), ISG assists. Braking: TM regeneration first, friction brake for the rest.</p>\
-<h2>Shared by both strategies</h2><p>The ISG is held at the torque that passes nothing across S0, with a slip feedback whose gain follows from the loop delay (t_sync_hold_loop, pm_sync_hold), while the sleeve travels and the dog engages (stage 5 and shifts); the wheel-torque demand crosses a band of +-T_lash_zone around zero at no more than dTdt_lash (dTdt_lash_inner down to T_lash_inner below zero on a falling crossing, where the flanks separate and travel) and catches up with the driver's after the band at dTdt_lash_exit, reached along a ramp (t_lash_ramp) so as not to excite the shuffle (driveline backlash); the TM fill counts on the engine torque within the clutch's capacity at the measured pressure (a releasing clutch hands the engine's drag over gradually); an online estimate of the loop delay from the TM's torque report (t_loop_nominal, t_loop_forget) extends the delay compensation when the bus is slower than calibrated; active driveline damping on the TM (k_ad, off by default); the fuel cut of mode 8 is latched once the engine model says the engine torque has decayed, and the clutch is then released along a capacity ramp from release_margin times the engine's reported drag at T_release_rate.</p>\
-<h2>Sampling</h2><p>A sampled-data system: sample k of the control law is due at start time + k*Ts (Ts 1 ms to 100 ms, default 10 ms), and any communication step is accepted. A doStep from t to t+h runs every sample due in [t, t+h), in order, with the inputs set before the step held over it: none for a step that crosses no sample instant, several for a long one; between samples the outputs hold the last sample's values. A sample instant within round-off of t+h (1e-9*max(1,|t|), at most Ts/100) belongs to the next step, so a master accumulating t += h, and a last step of a few 1e-12 s to the stop time, meet the same samples as the 10 ms run. The controller never reads the plant's clutch torque.</p>"
+<tr><td>11</td><td>switch or shift aborted (crank timeout t_crank_max, or not done within t_switch_max: a fault such \
+    as a blocked synchronizer; a switch or shift whose S0 has engaged completes instead): fuel cut and C0 open at once \
+        where the engine is off the wheels, after its torque is ramped out (as in mode 8) where it drives them; S0 \
+            back to gear 1 or, after t_sync_max, electric drive on the TM alone; logged</td></tr>\
+<tr><td>12</td><td>measurements lost (an ECU's frames missing: its alive counter not advancing for longer than \
+    t_frame_lost; sporadic single lost frames keep their last values and never trip it; a plant without counters is \
+        not watched): engine off, C0 open, the TM drives on the driver's feedforward alone until every watched counter \
+            advances again; logged</td></tr></table>\
+<h2>Thresholds</h2><p>E-to-H at v &gt;= v_e2h = 24.6 km/h with T_dem &gt;= 300 N.m and a_ref &gt;= 0.1 m/s2; H-to-E \
+    below v_h2e = 22 km/h in gear 1 (engine 960 r/min); \
+upshift above v_up = 50 km/h (2187 to 1229 r/min), downshift below v_down = 40 km/h (983 to 1749 r/min); abort of an \
+    unfinished switch below 15 km/h.</p>\
+<h2>Crank-pressure adaptation and crank timeout</h2><p>The crank pressure starts at the strategy's p_crank_frac; if \
+    the measured engine speed is still below n_crank_turn = 30 r/min t_crank_wait = 0.15 s after the command reached \
+        that level (nominal engine: 0.05-0.14 s; hydraulics 20 ms dead time + 30 ms lag), it rises at \
+            p_crank_rise_rate = 0.3 p_max/s up to p_crank_max_frac = 25 % of p_max while the engine does not turn, and \
+                is held once it turns (until C0 locks). It covers a clutch friction coefficient below nominal (10 % of \
+                    p_max transmits 58.75 N.m nominal, 47 N.m at 80 % of mu, against up to 50 N.m breakaway plus \
+                        compression torque). \
+If the engine has not fired t_crank_max = 1.5 s after the trigger, mode 2 aborts to mode 11 (C0 open and fuel cut at \
+    once) and back to electric drive, with a logged event, so a crank that cannot succeed does not burn the clutch; \
+        the next attempt waits t_crank_retry = 20 s in electric drive (instead of t_min_electric).</p>\
+<h2>Driver</h2><p>Critically damped second-order reference filter (tau_ref) of the target with a lead on its \
+    low-passed slope, PI on the speed error plus road-load and inertia feedforward, giving the wheel-torque demand \
+        T_dem, whose rate a pedal filter bounds at <math \
+            alttext='j_dem*m_eq*r_wheel'><msub><mi>j</mi><mi>dem</mi></msub><mo>·</mo><msub><mi>m</mi><mi>eq</mi></msub><mo>·</mo><msub><mi>r</mi><mi>wheel</mi></msub></math> (j_dem = 5 m/s3). Soft stop: while the target falls to rest the reference's deceleration stays within <math alttext='sqrt(2 j_stop v)'><msqrt><mn>2</mn><msub><mi>j</mi><mi>stop</mi></msub><mi>v</mi></msqrt></math>, taken at the step's end speed, and the braking demand within the same bound at the measured speed (less the road load), so that the car comes to rest with no deceleration left; at rest the holding demand T_hold takes over from the stop's braking demand at 1500 N.m/s. Brake blending: the TM's regeneration fades out below 0.9 m/s of the measured vehicle speed (magnitude, low-passed 50 ms; the friction brake takes what it gives up) in every mode, never on the signed output-shaft speed, which swings on the half-shaft at rest.</p>\
+<h2>Split</h2><p>Electric (paper stage 1, ISG and TM drive): the ISG carries isg_share_e = 20 % of a positive demand \
+    through S0, the TM the rest, the ISG what the TM cannot; with S0 out of gear the TM alone. Hybrid: engine \
+        eng_share of the demand (capped at T_eng_cap), TM fills from the engine torque it can count on when its \
+            command acts (an engine response model, t_eng_model_dead + tau_eng_model, corrected by the ECU report: see \
+                engine_model.rs), ISG assists. Braking: TM regeneration first, friction brake for the rest.</p>\
+<h2>Shared by both strategies</h2><p>The ISG is held at the torque that passes nothing across S0, with a slip feedback \
+    whose gain follows from the loop delay (t_sync_hold_loop, pm_sync_hold), while the sleeve travels and the dog \
+        engages (stage 5 and shifts); the wheel-torque demand crosses a band of +-T_lash_zone around zero at no more \
+            than dTdt_lash (dTdt_lash_inner down to T_lash_inner below zero on a falling crossing, where the flanks \
+                separate and travel) and catches up with the driver's after the band at dTdt_lash_exit, reached along \
+                    a ramp (t_lash_ramp) so as not to excite the shuffle (driveline backlash); the TM fill counts on \
+                        the engine torque within the clutch's capacity at the measured pressure (a releasing clutch hands the engine's drag over gradually); an online estimate of the loop delay from the TM's torque report (t_loop_nominal, t_loop_forget) extends the delay compensation when the bus is slower than calibrated; active driveline damping on the TM (k_ad, off by default); the fuel cut of mode 8 is latched once the engine model says the engine torque has decayed, and the clutch is then released along a capacity ramp from release_margin times the engine's reported drag at T_release_rate.</p>\
+<h2>Sampling</h2><p>A sampled-data system: sample k of the control law is due at start time + k*Ts (Ts 1 ms to 100 ms, \
+    default 10 ms), and any communication step is accepted. A doStep from t to t+h runs every sample due in [t, t+h), \
+        in order, with the inputs set before the step held over it: none for a step that crosses no sample instant, \
+            several for a long one; between samples the outputs hold the last sample's values. A sample instant within \
+                round-off of t+h (1e-9*max(1,|t|), at most Ts/100) belongs to the next step, so a master accumulating \
+                    t += h, and a last step of a few 1e-12 s to the stop time, meet the same samples as the 10 ms run. \
+                        The controller never reads the plant's clutch torque.</p>"
     };
 }
 
 /// Documentation fragment of the coordinated controller.
 pub const DOC_COORDINATED_HTML: &str = concat!(
-    "<h1>DhtCoordinatedController</h1><p>Coordinated E-to-H switch after Zhang et al., Actuators 2026, 15(4), 217, Sections 3.1-3.4: ",
-    "stage 2 unloads the ISG, puts S0 in neutral, lets the TM carry the demand (feedforward) and cranks the engine with C0 at 10 % of p_max while the ISG (ADRC, TD r = adrc_r_crank = 30000 rad/s3) lowers the input shaft fast to n_in_crank = 800 r/min and holds it; ",
-    "stage 3 regulates the engine speed with an adaptive fuzzy PI (7 sets, Mamdani, centroid); stage 4 locks C0 and the ADRC (TD with fhan, h0 = 3 Ts, r = 5000 rad/s3; third-order ESO with fal, gains from a 40 rad/s observer bandwidth; NLSEF; output = ISG torque rate, <math alttext='b0 = i1/I2'><msub><mi>b</mi><mn>0</mn></msub><mo>=</mo><mfrac><mrow><msub><mi>i</mi><mn>1</mn></msub></mrow><mrow><msub><mi>I</mi><mn>2</mn></msub></mrow></mfrac></math>) brings w_in - ig*w_out to zero, ",
-    "while the fuzzy PI drives the engine toward ig*w_out once C0 is locked (eng_sync_assist = true), so engine and ISG accelerate the input shaft together; ",
-    "stage 5 engages S0 with the ISG held at the torque that passes nothing across it; stage 6 raises the engine request at T_eng_redist_rate = 800 N.m/s while the TM fills the demand minus the engine torque of the engine model and the ISG command, and ends when the requests are at their targets and the engine report is within T_eng_done_tol = 10 % of its target share minus T_eng_loss_est = 15 N.m (engine friction: the report is crankshaft torque). ",
+    "<h1>DhtCoordinatedController</h1><p>Coordinated E-to-H switch after Zhang et al., Actuators 2026, 15(4), 217, \
+        Sections 3.1-3.4: ",
+    "stage 2 unloads the ISG, puts S0 in neutral, lets the TM carry the demand (feedforward) and cranks the engine \
+        with C0 at 10 % of p_max while the ISG (ADRC, TD r = adrc_r_crank = 30000 rad/s3) lowers the input shaft fast \
+            to n_in_crank = 800 r/min and holds it; ",
+    "stage 3 regulates the engine speed with an adaptive fuzzy PI (7 sets, Mamdani, centroid); stage 4 locks C0 and \
+        the ADRC (TD with fhan, h0 = 3 Ts, r = 5000 rad/s3; third-order ESO with fal, gains from a 40 rad/s observer \
+            bandwidth; NLSEF; output = ISG torque rate, <math alttext='b0 = \
+                i1/I2'><msub><mi>b</mi><mn>0</mn></msub><mo>=</mo><mfrac><mrow><msub><mi>i</mi><mn>1</mn></msub></mrow><mrow><msub><mi>I</mi><mn>2</mn></msub></mrow></mfrac></math>) brings w_in - ig*w_out to zero, ",
+    "while the fuzzy PI drives the engine toward ig*w_out once C0 is locked (eng_sync_assist = true), so engine and \
+        ISG accelerate the input shaft together; ",
+    "stage 5 engages S0 with the ISG held at the torque that passes nothing across it; stage 6 raises the engine \
+        request at T_eng_redist_rate = 800 N.m/s while the TM fills the demand minus the engine torque of the engine \
+            model and the ISG command, and ends when the requests are at their targets and the engine report is within \
+                T_eng_done_tol = 10 % of its target share minus T_eng_loss_est = 15 N.m (engine friction: the report \
+                    is crankshaft torque). ",
     "The ADRC runs at the 10 ms sample; its output is the ISG torque rate, integrated into the torque command. ",
-    "Its observer compensates the loop delay (adrc_t_delay = 30 ms, plus the online estimate's offset from the nominal loop, either sign): the ESO is fed the control of that long ago and the feedback acts on the state predicted through the controls still in flight. ",
-    "Stage 2 hands the ISG's share over to the TM and commands S0 to neutral once the ISG's own torque report is below T_isg_neutral_tol (after t_unload_max at the latest). ",
-    "Profiles (SSP parameter files beside the FMU): DhtCoordinatedController-paper.ssv (the paper's settings: classical ADRC, h0 = 6 Ts, no engine assist, input shaft at 1034 r/min while cranking) and DhtCoordinatedController-default.ssv (these defaults).</p>",
+    "Its observer compensates the loop delay (adrc_t_delay = 30 ms, plus the online estimate's offset from the nominal \
+        loop, either sign): the ESO is fed the control of that long ago and the feedback acts on the state predicted \
+            through the controls still in flight. ",
+    "Stage 2 hands the ISG's share over to the TM and commands S0 to neutral once the ISG's own torque report is below \
+        T_isg_neutral_tol (after t_unload_max at the latest). ",
+    "Profiles (SSP parameter files beside the FMU): DhtCoordinatedController-paper.ssv (the paper's settings: \
+        classical ADRC, h0 = 6 Ts, no engine assist, input shaft at 1034 r/min while cranking) and \
+            DhtCoordinatedController-default.ssv (these defaults).</p>",
     doc_common!()
 );
 
 /// Documentation fragment of the baseline controller.
 pub const DOC_BASELINE_HTML: &str = concat!(
-    "<h1>DhtBaselineController</h1><p>Traditional E-to-H switch (paper Section 3.4): S0 stays in gear, the clutch alone drags the engine up to the input-shaft speed (pressure ramp to p_crank_frac), ",
-    "a fixed-gain PI regulates the engine speed after firing, C0 locks at 20 r/min; no ADRC, no TM torque fill; torque redistribution afterwards.</p>",
+    "<h1>DhtBaselineController</h1><p>Traditional E-to-H switch (paper Section 3.4): S0 stays in gear, the clutch \
+        alone drags the engine up to the input-shaft speed (pressure ramp to p_crank_frac), ",
+    "a fixed-gain PI regulates the engine speed after firing, C0 locks at 20 r/min; no ADRC, no TM torque fill; torque \
+        redistribution afterwards.</p>",
     doc_common!()
 );

@@ -43,7 +43,8 @@ dht_fmi::parameter_table! {
         t_eng_cap = 180.0, real("T_eng_cap", 141, "N.m", 0.0, 2000.0).tunable(),
             "hybrid split: engine torque cap";
         isg_share_e = 0.2, real("isg_share_e", 142, "", 0.0, 1.0).tunable(),
-            "electric split: share of the positive demand the ISG carries through S0 (paper stage 1: ISG and TM drive); \
+            "electric split: share of the positive demand the ISG carries through S0 (paper stage 1: ISG and TM \
+                drive); \
             the TM the rest, the ISG what the TM cannot";
     }
 }

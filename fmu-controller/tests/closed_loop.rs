@@ -48,13 +48,26 @@ fn stage_times(log: &[Rec], e: &Event) -> [f64; 5] {
 
 fn print_table(rows: &[(&str, Event, [f64; 5])]) {
     println!(
-        "| controller | start [s] | switch [s] | jerk min | jerk max | max abs jerk [m/s3] | slip work [J] | a_max [m/s2] | stage 2 | 3 | 4 | 5 | 6 [s] |"
+        "| controller | start [s] | switch [s] | jerk min | jerk max | max abs jerk [m/s3] | slip work [J] | a_max \
+            [m/s2] | stage 2 | 3 | 4 | 5 | 6 [s] |"
     );
     println!("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |");
     for (name, e, st) in rows {
         println!(
-            "| {name} | {:.2} | {:.2} | {:.2} | {:.2} | {:.2} | {:.1} | {:.2} | {:.2} | {:.2} | {:.2} | {:.2} | {:.2} |",
-            e.t_start, e.switch_time_s, e.jerk_min, e.jerk_max, e.max_abs_jerk, e.slip_work_j, e.max_accel, st[0], st[1], st[2], st[3], st[4]
+            "| {name} | {:.2} | {:.2} | {:.2} | {:.2} | {:.2} | {:.1} | {:.2} | {:.2} | {:.2} | {:.2} | {:.2} | {:.2} \
+                |",
+            e.t_start,
+            e.switch_time_s,
+            e.jerk_min,
+            e.jerk_max,
+            e.max_abs_jerk,
+            e.slip_work_j,
+            e.max_accel,
+            st[0],
+            st[1],
+            st[2],
+            st[3],
+            st[4]
         );
     }
 }
@@ -157,7 +170,8 @@ fn master_style_table() {
             let stm = evs.iter().map(|e| e.switch_time_s).fold(0.0, f64::max);
             let (viol, _) = band_violation(log);
             println!(
-                "{mname} {name}: {} events, all complete {}, worst max|j| {:.2} at {:.2} s, slip up to {wm:.1} J, switch up to {stm:.2} s, band {viol:.2} km/h, stalls {}",
+                "{mname} {name}: {} events, all complete {}, worst max|j| {:.2} at {:.2} s, slip up to {wm:.1} J, \
+                    switch up to {stm:.2} s, band {viol:.2} km/h, stalls {}",
                 evs.len(),
                 evs.iter().all(|e| e.complete),
                 worst.max_abs_jerk,
@@ -282,7 +296,8 @@ fn whole_cycle_coordinated() {
         let st: Vec<f64> = evs.iter().map(|e| e.switch_time_s).collect();
         let wm = evs.iter().map(|e| e.slip_work_j).fold(0.0, f64::max);
         println!(
-            "coordinated {mname} summary: {} events, switch time {:.2}..{:.2} s (mean {:.2}), max abs jerk median {median:.2} up to {:.2} m/s3, slip work up to {wm:.1} J, {} above {PAPER_SLIP_WORK} J",
+            "coordinated {mname} summary: {} events, switch time {:.2}..{:.2} s (mean {:.2}), max abs jerk median \
+                {median:.2} up to {:.2} m/s3, slip work up to {wm:.1} J, {} above {PAPER_SLIP_WORK} J",
             evs.len(),
             st.iter().cloned().fold(f64::INFINITY, f64::min),
             st.iter().cloned().fold(0.0, f64::max),
@@ -437,7 +452,9 @@ fn parameter_study() {
         let wmax = evs.iter().map(|e| e.slip_work_j).fold(0.0, f64::max);
         let tmax = evs.iter().map(|e| e.switch_time_s).fold(0.0, f64::max);
         println!(
-            "{mname}: paper max|j| {:.2} [{:.2}, {:.2}] slip {:.1} switch {:.2} | {} events median {median:.2} worst {worst:.2} at {worst_at:.1} slip<={wmax:.0} t<={tmax:.2} mode8 {j8:.2} at {t8:.2} complete {} band {viol:.2} |dv| {plain:.2} at {t_plain:.1} stall {}",
+            "{mname}: paper max|j| {:.2} [{:.2}, {:.2}] slip {:.1} switch {:.2} | {} events median {median:.2} worst \
+                {worst:.2} at {worst_at:.1} slip<={wmax:.0} t<={tmax:.2} mode8 {j8:.2} at {t8:.2} complete {} band \
+                    {viol:.2} |dv| {plain:.2} at {t_plain:.1} stall {}",
             e.max_abs_jerk,
             e.jerk_min,
             e.jerk_max,
@@ -566,7 +583,9 @@ const PRESETS: [Preset; 2] = [("realistic", dht_plant::DhtPlant::default), ("ide
 #[test]
 fn coordinated_ahead_under_extra_command_delay() {
     let mut table = String::from(
-        "\n| extra command delay [ms] | master | baseline max abs jerk [m/s3] | coordinated max abs jerk [m/s3] | baseline slip work [J] | coordinated slip work [J] | coordinated switch time [s] |\n| --- | --- | --- | --- | --- | --- | --- |\n",
+        "\n| extra command delay [ms] | master | baseline max abs jerk [m/s3] | coordinated max abs jerk [m/s3] | \
+            baseline slip work [J] | coordinated slip work [J] | coordinated switch time [s] |\n| --- | --- | --- | \
+                --- | --- | --- | --- |\n",
     );
     for extra_ms in [0, 10, 20, 30, 40, 50] {
         for (mname, m) in [("Gauss-Seidel", Master::GaussSeidel), ("Jacobi", Master::Jacobi)] {
@@ -642,7 +661,10 @@ fn faults_degrade_safely() {
             assert!(start.is_none(), "{fault}, {name}: ends in mode {}", log.last().unwrap().mode);
             let err = log.iter().map(|r| (r.v - r.v_target).abs() * 3.6).fold(0.0, f64::max);
             let stalls = log.last().unwrap().n_stall;
-            println!("{fault}, {name}: longest switch or abort {worst:.2} s, {aborts} aborts (mode 11), max |v - v_target| {err:.1} km/h, {stalls} stalls");
+            println!(
+                "{fault}, {name}: longest switch or abort {worst:.2} s, {aborts} aborts (mode 11), max |v - \
+                v_target| {err:.1} km/h, {stalls} stalls"
+            );
             assert!(worst <= 2.0 + 1e-9, "{fault}, {name}: {worst:.2} s to a drivable mode");
             assert_eq!(stalls, 0, "{fault}, {name}: engine stalled");
             assert!(err < 5.0, "{fault}, {name}: speed {err:.1} km/h off the trace");
@@ -693,7 +715,10 @@ fn hybrid_to_electric_cuts_fuel_once() {
             }
             jmax = jmax.max(j[k].abs());
         }
-        println!("{name}: {entries} H-to-E events, {cuts} fuel cuts inside mode 8, {refires} re-fires, max |jerk| in mode 8 {jmax:.2} m/s3");
+        println!(
+            "{name}: {entries} H-to-E events, {cuts} fuel cuts inside mode 8, {refires} re-fires, max |jerk| in \
+            mode 8 {jmax:.2} m/s3"
+        );
         assert!(entries >= 10, "{name}: {entries} H-to-E events");
         assert!(cuts <= entries, "{name}: {cuts} fuel cuts for {entries} events");
         assert_eq!(refires, 0, "{name}: the engine fired again in mode 8");

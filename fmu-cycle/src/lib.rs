@@ -113,7 +113,8 @@ impl DhtDriveCycle {
         }
         let Some(dir) = resources else {
             return Err(format!(
-                "no resources folder (fmuResourceLocation was not given or is not a file: URI), so the trace {} cannot be found; \
+                "no resources folder (fmuResourceLocation was not given or is not a file: URI), so the trace {} cannot \
+                    be found; \
                  give an absolute path in cycle_file",
                 if name.is_empty() { format!("resources/{WLTC_FILENAME}") } else { format!("resources/{name}") }
             ));
@@ -142,27 +143,55 @@ impl DhtDriveCycle {
 }
 
 static VARIABLES: &[Variable<DhtDriveCycle>] = &[
-    real_output("v_target", 1, "m/s", "target speed of the trace at the FMU's time (linear interpolation, held outside the trace)", |m| m.v_target),
-    real_output("v_target_accel", 2, "m/s2", "slope of the trace at the FMU's time (0 outside the trace)", |m| m.v_target_accel),
+    real_output(
+        "v_target",
+        1,
+        "m/s",
+        "target speed of the trace at the FMU's time (linear interpolation, held outside \
+        the trace)",
+        |m| m.v_target,
+    ),
+    real_output(
+        "v_target_accel",
+        2,
+        "m/s2",
+        "slope of the trace at the FMU's time (0 outside the \
+        trace)",
+        |m| m.v_target_accel,
+    ),
     string_param(
         "cycle_file",
         10,
-        "speed trace (CSV with columns time_s [s] and speed_kmh [km/h]): empty for the archive's own (resources/cycle.csv if present, \
-         else resources/wltc_class3b.csv, checked against the WLTC class 3b checksum), a path relative to resources/, or an absolute path",
+        "speed trace (CSV with columns time_s [s] and speed_kmh [km/h]): empty for the archive's own \
+            (resources/cycle.csv if present, \
+         else resources/wltc_class3b.csv, checked against the WLTC class 3b checksum), a path relative to resources/, \
+             or an absolute path",
         |m| m.cycle_file.as_str(),
         |m, v| m.cycle_file = v.to_string(),
     ),
-    as_local(real_output("cycle_t_end", 20, "s", "time of the trace's last sample (the output is held after it)", |m| m.t_end)),
+    as_local(real_output(
+        "cycle_t_end",
+        20,
+        "s",
+        "time of the trace's last sample (the output is held after \
+        it)",
+        |m| m.t_end,
+    )),
 ];
 
-const HTML: &str = "<h2>Model</h2>\n<p>Plays a speed trace as the target speed <code>v_target</code> [m/s] of the DHT controllers. \
+const HTML: &str = "<h2>Model</h2>\n<p>Plays a speed trace as the target speed <code>v_target</code> [m/s] of the DHT \
+    controllers. \
 The trace is a CSV file with the columns <code>time_s</code> [s] and <code>speed_kmh</code> [km/h], read at \
-fmi2ExitInitializationMode by the project's cycle reader (dht-eval) with its checks (form, speeds within 0..250 km/h, increasing \
-times, accelerations below 10 m/s<sup>2</sup>, at least two samples); the shipped WLTC class 3b must also pass its checksum. \
+fmi2ExitInitializationMode by the project's cycle reader (dht-eval) with its checks (form, speeds within 0..250 km/h, \
+    increasing \
+times, accelerations below 10 m/s<sup>2</sup>, at least two samples); the shipped WLTC class 3b must also pass its \
+    checksum. \
 <code>cycle_file</code> empty plays <code>resources/cycle.csv</code> when the archive holds one, else \
-<code>resources/wltc_class3b.csv</code>; a relative path names a file under <code>resources/</code>, an absolute path any file. \
+<code>resources/wltc_class3b.csv</code>; a relative path names a file under <code>resources/</code>, an absolute path \
+    any file. \
 A trace that is missing or refused makes fmi2ExitInitializationMode return fmi2Error with the reader's message.</p>\n\
-<p>v_target(t) is the linear interpolation of the trace in m/s at t rounded to the microsecond grid, held before the first and \
+<p>v_target(t) is the linear interpolation of the trace in m/s at t rounded to the microsecond grid, held before the \
+    first and \
 after the last sample: exactly the value the project's masters (dht-harness, dht-master) feed the controllers at the \
 communication point t. <code>v_target_accel</code> is the slope of the segment holding t (0 outside the trace).</p>\n";
 

@@ -132,7 +132,8 @@ dht_fmi::parameter_table! {
             timing jitter, small beside the resolution (default and ideal preset: 0; the hcu preset sets the \
             assumption)";
         sensors.sigma[Sensor::WIn as usize] = 0.0, real("sigma_w_in", 1166, "rpm", 0.0, 100.0).preset(HCU, 0.25),
-            "standard deviation of the Gaussian noise on the input-shaft speed w_in_meas (from the ISG's resolver), one \
+            "standard deviation of the Gaussian noise on the input-shaft speed w_in_meas (from the ISG's resolver), \
+                one \
             draw per frame from the seeded generator (noise_seed), 0: off; assumption: 0.25 r/min, small beside the \
             resolution (default and ideal preset: 0; the hcu preset sets the assumption)";
         sensors.sigma[Sensor::WOut as usize] = 0.0, real("sigma_w_out", 1167, "rpm", 0.0, 100.0).preset(HCU, 0.25),
@@ -140,7 +141,8 @@ dht_fmi::parameter_table! {
             one draw per frame from the seeded generator (noise_seed), 0: off; assumption: 0.25 r/min, small beside \
             the resolution (default and ideal preset: 0; the hcu preset sets the assumption)";
         sensors.sigma[Sensor::VVeh as usize] = 0.0, real("sigma_v_veh", 1168, "km/h", 0.0, 10.0).preset(HCU, 0.005),
-            "standard deviation of the Gaussian noise on the vehicle speed v_veh_meas (wheel speed sensors of the ESC), \
+            "standard deviation of the Gaussian noise on the vehicle speed v_veh_meas (wheel speed sensors of the \
+                ESC), \
             one draw per frame from the seeded generator (noise_seed), 0: off; assumption: 0.005 km/h, small beside \
             the resolution (default and ideal preset: 0; the hcu preset sets the assumption)";
         sensors.sigma[Sensor::PClutch as usize] = 0.0, real("sigma_p_clutch", 1169, "Pa", 0.0, 1e5)
@@ -160,7 +162,8 @@ dht_fmi::parameter_table! {
             "time the measured slip must stay below dn_clutch_lock before the TCU reports the clutch locked; \
             assumption: 40 ms, four frames";
         tcu.p_kiss = 5e3, real("p_clutch_kiss", 1173, "Pa", 0.0, 1e6).in_presets(),
-            "kiss-point pressure: below it (measured) the TCU reports the clutch open; assumption: 5 kPa, about 2.5 N.m \
+            "kiss-point pressure: below it (measured) the TCU reports the clutch open; assumption: 5 kPa, about 2.5 \
+                N.m \
             of capacity, ten times the pressure sensor's noise";
     }
 }

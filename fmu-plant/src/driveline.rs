@@ -94,7 +94,8 @@ dht_fmi::parameter_table! {
         i0 = 3.941, real("i0", 1065, "1", 0.0, 20.0).above_min(),
             "final drive ratio; paper Table 2";
         j_e = 0.15, real("J_e", 1080, "kg.m2", 0.0, 100.0).above_min(),
-            "engine and flywheel inertia; design suggestion (docs/design.md section 3): cranks 0-751 rpm in about 0.3 s \
+            "engine and flywheel inertia; design suggestion (docs/design.md section 3): cranks 0-751 rpm in about 0.3 \
+                s \
             at 58 N.m";
         j_cl = 0.015, real("J_cl", 1081, "kg.m2", 0.0, 100.0).above_min(),
             "clutch driving disc inertia; design suggestion (docs/design.md section 3)";

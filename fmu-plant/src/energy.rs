@@ -178,8 +178,20 @@ mod tests {
             + y.energy.e_damp
             + y.energy.e_merge;
         eprintln!(
-            "energy audit: E_eng {:.1} E_isg {:.1} E_tm {:.1} stored {:.1} road {:.1} brake {:.1} slip {:.1} damp {:.3} merge {:.3} residual {:.3e} J (moved {:.1} J, {:.2e} %)",
-            y.energy.e_eng, y.energy.e_isg, y.energy.e_tm, y.e_stored, y.energy.e_road, y.energy.e_brake, y.energy.e_slip, y.energy.e_damp, y.energy.e_merge, y.e_residual, moved, 100.0 * y.e_residual.abs() / moved
+            "energy audit: E_eng {:.1} E_isg {:.1} E_tm {:.1} stored {:.1} road {:.1} brake {:.1} slip {:.1} damp \
+                {:.3} merge {:.3} residual {:.3e} J (moved {:.1} J, {:.2e} %)",
+            y.energy.e_eng,
+            y.energy.e_isg,
+            y.energy.e_tm,
+            y.e_stored,
+            y.energy.e_road,
+            y.energy.e_brake,
+            y.energy.e_slip,
+            y.energy.e_damp,
+            y.energy.e_merge,
+            y.e_residual,
+            moved,
+            100.0 * y.e_residual.abs() / moved
         );
         assert_eq!(phases, [true; 4], "scripted phases not all reached: {phases:?}");
         assert!(y.n_stall == 0);

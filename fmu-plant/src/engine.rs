@@ -79,7 +79,8 @@ dht_fmi::parameter_table! {
         t_fric0 = 12.0, real("T_eng_fric0", 1004, "N.m", 0.0, 200.0),
             "engine friction at low speed; design suggestion (docs/design.md section 3): 12-14 N.m below 750 rpm";
         c_fric = 0.02, real("c_eng_fric", 1005, "N.m.s/rad", 0.0, 10.0),
-            "speed-proportional engine friction/pumping loss; assumption: gives 13.6 N.m at 750 rpm and about 25 N.m at \
+            "speed-proportional engine friction/pumping loss; assumption: gives 13.6 N.m at 750 rpm and about 25 N.m \
+                at \
             6000 rpm";
         t_breakaway = 30.0, real("T_eng_breakaway", 1006, "N.m", 0.0, 500.0),
             "engine breakaway friction at standstill (total); design suggestion (docs/design.md section 3): 20-40 N.m, \

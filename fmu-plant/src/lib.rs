@@ -333,10 +333,15 @@ impl DhtPlant {
         match st.sync.begin_substep(p, &at, h) {
             SyncAction::Stay => {}
             SyncAction::Disengage => log.event(format_args!("t={t:.4} s: synchronizer to neutral (from gear {from})")),
-            SyncAction::Held { torque } => {
-                log.event(format_args!("t={t:.4} s: synchronizer held in gear {from}: {torque:.1} N.m through S0 above T_sync_release = {} N.m", p.t_release))
-            }
-            SyncAction::Blocked { gear } => log.event(format_args!("t={t:.4} s: fault_sync_blocked: gear {gear} does not engage")),
+            SyncAction::Held { torque } => log.event(format_args!(
+                "t={t:.4} s: synchronizer held in gear {from}: {torque:.1} N.m through S0 above \
+                    T_sync_release = {} N.m",
+                p.t_release
+            )),
+            SyncAction::Blocked { gear } => log.event(format_args!(
+                "t={t:.4} s: fault_sync_blocked: gear {gear} does \
+                not engage"
+            )),
             SyncAction::Engaged { gear } => log.event(format_args!("t={t:.4} s: synchronizer engaged gear {gear}")),
             SyncAction::Merge { gear, ratio, engaged } => {
                 let locked = st.clutch.mode == ClutchMode::Locked;
@@ -352,7 +357,10 @@ impl DhtPlant {
                 if engaged {
                     log.event(format_args!("t={t:.4} s: synchronizer engaged gear {gear} at dn = {dn:.1} rpm"));
                 } else {
-                    log.event(format_args!("t={t:.4} s: synchronizer synchronous with gear {gear} at dn = {dn:.1} rpm, dog engaging"));
+                    log.event(format_args!(
+                        "t={t:.4} s: synchronizer synchronous with gear {gear} at dn = {dn:.1} rpm, \
+                        dog engaging"
+                    ));
                 }
             }
         }
@@ -532,7 +540,8 @@ impl DhtPlant {
         if self.s.frames.send(&self.p.bus, t_f, dt, self.p.vehicle.r, &m) == Sent::DropoutBegins {
             let v = &self.s.frames.view.bus;
             log.event(format_args!(
-                "t={t_f:.4} s: fault_meas_dropout_t: every frame to the HCU lost from now on, measurements and alive counters frozen (v_veh_meas {:.3} m/s, w_eng_meas {:.1} rad/s)",
+                "t={t_f:.4} s: fault_meas_dropout_t: every frame to the HCU lost from now on, measurements and alive \
+                    counters frozen (v_veh_meas {:.3} m/s, w_eng_meas {:.1} rad/s)",
                 v.v_veh, v.w_eng
             ));
         }
@@ -622,7 +631,8 @@ impl FmuModel for DhtPlant {
     const MODEL_IDENTIFIER: &'static str = "DhtPlant";
     const GUID: &'static str = "{5b0f4a8e-2c71-4d3a-9e61-7a2d8c4f1b01}";
     const DESCRIPTION: &'static str =
-        "P2+P3 two-speed DHT hybrid vehicle: engine, wet clutch C0, ISG, synchronizer S0, TM, final drive, compliant half shafts, road load, friction brake";
+        "P2+P3 two-speed DHT hybrid vehicle: engine, wet clutch C0, ISG, synchronizer S0, TM, final drive, compliant \
+            half shafts, road load, friction brake";
 
     fn variables() -> &'static [Variable<Self>] {
         static TABLE: std::sync::OnceLock<Vec<Variable<DhtPlant>>> = std::sync::OnceLock::new();

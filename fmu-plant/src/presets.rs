@@ -72,17 +72,21 @@ pub fn presets() -> Vec<Preset> {
         Preset {
             name: IDEAL,
             description:
-                "idealised DhtPlant: no bus latency, exact engine torque report, instant synchronizer and brake, no clutch fill, no backlash, no faults",
+                "idealised DhtPlant: no bus latency, exact engine torque report, instant synchronizer and brake, no \
+                    clutch fill, no backlash, no faults",
             values: values_of(PlantParams::ideal()),
         },
         Preset {
             name: REALISTIC,
-            description: "DhtPlant defaults: CAN latency and frames with alive counters, motor and ECU dynamics, synchronizer phases, clutch fill, backlash, brake hydraulics, no faults",
+            description: "DhtPlant defaults: CAN latency and frames with alive counters, motor and ECU dynamics, \
+                synchronizer phases, clutch fill, backlash, brake hydraulics, no faults",
             values: values_of(PlantParams::default()),
         },
         Preset {
             name: HCU,
-            description: "realistic DhtPlant with the HCU's measurements as a production HCU receives them: MCU torque estimates with their error, sensor resolution and noise, the clutch state the TCU infers",
+            description:
+                "realistic DhtPlant with the HCU's measurements as a production HCU receives them: MCU torque \
+                estimates with their error, sensor resolution and noise, the clutch state the TCU infers",
             values: values_of(PlantParams::hcu()),
         },
     ]

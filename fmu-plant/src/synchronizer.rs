@@ -61,7 +61,8 @@ dht_fmi::parameter_table! {
         dn_sync = 20.0, real("dn_sync", 1062, "rpm", 0.0, 1000.0).above_min(),
             "largest speed difference across S0 at which a gear engages; paper Section 3.4 (20 rpm)";
         t_travel = 0.08, real("t_sync_travel", 1066, "s", 0.0, 1.0).preset(IDEAL, 0.0),
-            "fork travel of S0 from neutral to the cone; assumption: a synchronizer shift takes 0.1-0.3 s in all, 80 ms \
+            "fork travel of S0 from neutral to the cone; assumption: a synchronizer shift takes 0.1-0.3 s in all, 80 \
+                ms \
             of it fork travel";
         t_cone = 30.0, real("T_sync_cone", 1067, "N.m", 0.0, 1000.0).preset(IDEAL, 0.0),
             "cone friction torque capacity of S0 at the input shaft (0: no cone, the gear engages below dn_sync); \

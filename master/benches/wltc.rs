@@ -703,7 +703,8 @@ fn report_a(n: usize, il: &Interleaved) {
     let per_rep: Vec<f64> = t_native.iter().zip(t_direct).map(|(a, b)| a.cpu / b.cpu).collect();
     let ratio_rep = median(&per_rep);
     println!(
-        "| a. native master, C ABI (.fmu, dlopen): stepping loop, wall / thread CPU | {mn:.3} s / {cn:.3} s ({:.2} us/step CPU) | {} | <= 0.5 s | {} |",
+        "| a. native master, C ABI (.fmu, dlopen): stepping loop, wall / thread CPU | {mn:.3} s / {cn:.3} s ({:.2} \
+            us/step CPU) | {} | <= 0.5 s | {} |",
         cn / n as f64 * 1e6,
         t_native.len(),
         if mn <= 0.5 {
@@ -715,7 +716,8 @@ fn report_a(n: usize, il: &Interleaved) {
         }
     );
     println!(
-        "| a. direct Rust calls (rlibs, same wiring and recording), wall / CPU | {md:.3} s / {cd:.3} s ({:.2} us/step CPU) | {} | | C ABI / direct = **{:.3}** CPU ({:.3} wall; per-repetition CPU ratio {:.3}) (aim <= 1.1) |",
+        "| a. direct Rust calls (rlibs, same wiring and recording), wall / CPU | {md:.3} s / {cd:.3} s ({:.2} us/step \
+            CPU) | {} | | C ABI / direct = **{:.3}** CPU ({:.3} wall; per-repetition CPU ratio {:.3}) (aim <= 1.1) |",
         cd / n as f64 * 1e6,
         t_direct.len(),
         cn / cd,
@@ -723,7 +725,8 @@ fn report_a(n: usize, il: &Interleaved) {
         ratio_rep
     );
     println!(
-        "| a. FMI layer in-process (dht_fmi::abi generics, no dlopen), wall / CPU | {mabi:.3} s / {cabi:.3} s | {} | | in-process ABI / direct = {:.3} CPU |",
+        "| a. FMI layer in-process (dht_fmi::abi generics, no dlopen), wall / CPU | {mabi:.3} s / {cabi:.3} s | {} | | \
+            in-process ABI / direct = {:.3} CPU |",
         t_abi.len(),
         cabi / cd
     );
@@ -744,8 +747,12 @@ fn report_b(py: Option<&serde_json::Value>, breakdown: Option<&serde_json::Value
         if hm <= 10.0 { "met" } else { "NOT met" }
     );
     println!(
-        "| b. FMPy floor, same {} calls/step on DhtPassthrough, wall / CPU | {fm:.3} s / {fc:.3} s | {} | | harness / floor = **{:.3}** wall, {:.3} CPU (aim <= 1.3) |",
-        p["calls_per_step"], p["reps"], hm / fm, hc / fc
+        "| b. FMPy floor, same {} calls/step on DhtPassthrough, wall / CPU | {fm:.3} s / {fc:.3} s | {} | | harness / \
+            floor = **{:.3}** wall, {:.3} CPU (aim <= 1.3) |",
+        p["calls_per_step"],
+        p["reps"],
+        hm / fm,
+        hc / fc
     );
     if let Some(b) = breakdown {
         report_breakdown(b);
@@ -755,7 +762,8 @@ fn report_b(py: Option<&serde_json::Value>, breakdown: Option<&serde_json::Value
 fn report_breakdown(b: &serde_json::Value) {
     let g = |k: &str| b[k].as_f64().unwrap_or(f64::NAN);
     println!(
-        "| b'. breakdown run (harness_breakdown.py, one process, interleaved): FMPy floor, wall / CPU | {:.3} s / {:.3} s | {} | | 1 |",
+        "| b'. breakdown run (harness_breakdown.py, one process, interleaved): FMPy floor, wall / CPU | {:.3} s / \
+            {:.3} s | {} | | 1 |",
         g("floor_median_s"),
         g("floor_cpu_median_s"),
         b["reps"]
@@ -779,7 +787,8 @@ fn breakdown_vs_floor(b: &serde_json::Value, label: &str, key: &str) {
 
 fn report_c(da: &Dist, dd: &Dist) {
     println!(
-        "| c. controller doStep via C ABI (median / 99th / 99.9th / max) | {} / {} / {} / {} us | {} calls | 99.9th <= 5 us | {} ({} calls > 5 us) |",
+        "| c. controller doStep via C ABI (median / 99th / 99.9th / max) | {} / {} / {} / {} us | {} calls | 99.9th <= \
+            5 us | {} ({} calls > 5 us) |",
         us(da.median),
         us(da.p99),
         us(da.p999),
@@ -789,7 +798,8 @@ fn report_c(da: &Dist, dd: &Dist) {
         da.over_5us
     );
     println!(
-        "| c. controller do_step direct (median / 99th / 99.9th / max) | {} / {} / {} / {} us | {} calls | | {} calls > 5 us |",
+        "| c. controller do_step direct (median / 99th / 99.9th / max) | {} / {} / {} / {} us | {} calls | | {} calls \
+            > 5 us |",
         us(dd.median),
         us(dd.p99),
         us(dd.p999),
@@ -801,17 +811,20 @@ fn report_c(da: &Dist, dd: &Dist) {
 
 fn report_d(n: usize, d: &DirectRun, na: &NativeAllocs) {
     println!(
-        "| d. heap allocations, direct models (plant + controller do_step) | {} in {n} steps | 1 | 0 | {:.4} per step |",
+        "| d. heap allocations, direct models (plant + controller do_step) | {} in {n} steps | 1 | 0 | {:.4} per step \
+            |",
         d.allocs,
         d.allocs as f64 / n as f64
     );
     println!(
-        "| d. heap allocations, FMI layer + models in-process (get/set/doStep) | {} in {n} steps | 1 | 0 | {:.4} per step |",
+        "| d. heap allocations, FMI layer + models in-process (get/set/doStep) | {} in {n} steps | 1 | 0 | {:.4} per \
+            step |",
         na.abi.allocs,
         na.abi.allocs as f64 / n as f64
     );
     println!(
-        "| d. heap allocations, native master loop (host side; FMU side in the .so, see d. above) | {} in {n} steps | 1 | 0 | whole `simulate` incl. setup and record: {} |",
+        "| d. heap allocations, native master loop (host side; FMU side in the .so, see d. above) | {} in {n} steps | \
+            1 | 0 | whole `simulate` incl. setup and record: {} |",
         na.in_loop, na.total,
     );
 }
@@ -824,7 +837,8 @@ fn report_runs(il: &Interleaved, d: &DirectRun, abi: &AbiRun, py: Option<&serde_
         && x_native.to_bits() == d.x_last_row.to_bits()
         && abi.v_end.to_bits() == d.v_end.to_bits();
     println!(
-        "trajectory check: last recorded v_veh {v_native} (C ABI) / {} (direct), x_veh {x_native} / {}; final v_veh {} (in-process ABI) / {} (direct): {}",
+        "trajectory check: last recorded v_veh {v_native} (C ABI) / {} (direct), x_veh {x_native} / {}; final v_veh {} \
+            (in-process ABI) / {} (direct): {}",
         d.v_last_row,
         d.x_last_row,
         abi.v_end,

@@ -176,7 +176,8 @@ pub fn run(cfg: &RunConfig, cycle: &cycle::Cycle) -> Result<RunOutput, String> {
     let mut summary = report::format_run_summary(&name, &m, Some(res.elapsed_s));
     if let Some(pe) = &m.paper_event {
         summary.push_str(&format!(
-            "\n  event nearest 606.85 s: start {:.2} s, switch {:.2} s, jerk [{:.2}, {:.2}] m/s^3, slip work {:.1} J, max accel {:.2} m/s^2",
+            "\n  event nearest 606.85 s: start {:.2} s, switch {:.2} s, jerk [{:.2}, {:.2}] m/s^3, slip work {:.1} J, \
+                max accel {:.2} m/s^2",
             pe.t_start, pe.switch_time_s, pe.jerk_min, pe.jerk_max, pe.slip_work_j, pe.max_accel
         ));
     }

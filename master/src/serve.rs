@@ -494,7 +494,8 @@ impl Server {
             Ok(Err(message)) => json!({"id": id, "status": "failed", "message": message}),
             Err(_) => {
                 self.pairs.clear();
-                json!({"id": id, "status": "failed", "message": "internal error in dht-master serve (panic); instances freed"})
+                json!({"id": id, "status": "failed", "message": "internal error in dht-master serve (panic); instances \
+                    freed"})
             }
         }
     }

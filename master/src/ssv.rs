@@ -235,7 +235,10 @@ mod tests {
             var("fault", BaseType::Boolean, None, None),
         ];
         let text = |body: &str| {
-            format!("<ssv:ParameterSet xmlns:ssv=\"{SSV_NS}\" version=\"1.0\" name=\"t\"><ssv:Parameters>{body}</ssv:Parameters></ssv:ParameterSet>")
+            format!(
+                "<ssv:ParameterSet xmlns:ssv=\"{SSV_NS}\" version=\"1.0\" \
+                name=\"t\"><ssv:Parameters>{body}</ssv:Parameters></ssv:ParameterSet>"
+            )
         };
         let p =
             |n: &str, t: &str, v: &str| format!("<ssv:Parameter name=\"{n}\"><ssv:{t} value=\"{v}\"/></ssv:Parameter>");

@@ -124,7 +124,8 @@ fn window_check(ctrl: &str) {
     assert_eq!(modes, vec![1, 2, 3, 4, 5, 6, 7], "{ctrl}: mode sequence in the window");
     let e = r.m.paper_event.as_ref().expect("an E-to-H event in the window");
     println!(
-        "{ctrl}: event at {:.2} s: switch {:.2} s, jerk [{:.2}, {:.2}] m/s^3, slip work {:.1} J, max accel {:.2} m/s^2, {}",
+        "{ctrl}: event at {:.2} s: switch {:.2} s, jerk [{:.2}, {:.2}] m/s^3, slip work {:.1} J, max accel {:.2} \
+            m/s^2, {}",
         e.t_start, e.switch_time_s, e.jerk_min, e.jerk_max, e.slip_work_j, e.max_accel, e.end_reason
     );
     assert_eq!(r.m.events.len(), 1, "{ctrl}: events starting in the window");
@@ -165,7 +166,8 @@ fn assert_limits(name: &str, r: &Run) {
     let (nt, tnt) = peak(&w_tm, |x| (x * RPM).abs());
     let (tt, ttt) = peak(&t_tm, f64::abs);
     println!(
-        "{name}: peaks: engine {ne:.0} r/min ({tne:.2} s), {te:.1} N.m ({tte:.2} s); ISG {ni:.0} r/min ({tni:.2} s), {ti:.1} N.m ({tti:.2} s); TM {nt:.0} r/min ({tnt:.2} s), {tt:.1} N.m ({ttt:.2} s)"
+        "{name}: peaks: engine {ne:.0} r/min ({tne:.2} s), {te:.1} N.m ({tte:.2} s); ISG {ni:.0} r/min ({tni:.2} s), \
+            {ti:.1} N.m ({tti:.2} s); TM {nt:.0} r/min ({tnt:.2} s), {tt:.1} N.m ({ttt:.2} s)"
     );
     assert!(ne <= n_eng_max, "{name}: engine speed {ne:.0} r/min > {n_eng_max} at {tne:.2} s");
     assert!(te <= T_ENG_MAX + TORQUE_TOL, "{name}: engine torque {te:.2} N.m > {T_ENG_MAX} at {tte:.2} s");
@@ -177,7 +179,8 @@ fn assert_limits(name: &str, r: &Run) {
 
 fn print_events(name: &str, m: &Metrics) {
     println!(
-        "| {name} event | start [s] | complete | switch [s] | jerk min | jerk max | max abs jerk [m/s3] | slip work [J] | max accel [m/s2] | v start [km/h] |"
+        "| {name} event | start [s] | complete | switch [s] | jerk min | jerk max | max abs jerk [m/s3] | slip work \
+            [J] | max accel [m/s2] | v start [km/h] |"
     );
     println!("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |");
     for e in &m.events {

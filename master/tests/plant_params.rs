@@ -12,7 +12,9 @@ use dht_master::Options;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-const HEAD: &str = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<ssv:ParameterSet xmlns:ssv=\"http://ssp-standard.org/SSP1/SystemStructureParameterValues\" version=\"1.0\" name=\"handmade\">\n  <ssv:Parameters>\n";
+const HEAD: &str = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<ssv:ParameterSet \
+    xmlns:ssv=\"http://ssp-standard.org/SSP1/SystemStructureParameterValues\" version=\"1.0\" \
+        name=\"handmade\">\n  <ssv:Parameters>\n";
 const TAIL: &str = "  </ssv:Parameters>\n</ssv:ParameterSet>\n";
 
 fn doc(params: &[(&str, &str, &str)]) -> String {

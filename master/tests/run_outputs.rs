@@ -131,7 +131,10 @@ fn csv_header_holds_provenance_and_units() {
     let comments: Vec<&str> = text.lines().take_while(|l| l.starts_with('#')).collect();
     let header = text.lines().nth(comments.len()).unwrap();
     assert!(
-        comments[0].starts_with("# dht-master result: DhtCoordinatedController (DhtCoordinatedController.fmu) with DhtPlant.fmu on WLTC class 3b"),
+        comments[0].starts_with(
+            "# dht-master result: DhtCoordinatedController (DhtCoordinatedController.fmu) with \
+            DhtPlant.fmu on WLTC class 3b"
+        ),
         "{}",
         comments[0]
     );
@@ -215,7 +218,9 @@ fn controller_profiles_load_by_name_and_change_the_run() {
 fn bad_controller_parameter_files_stop_the_command_before_the_run() {
     let dir = temp_dir("bad");
     std::fs::write(dir.join("broken.ssv"), "<ssv:ParameterSet").unwrap();
-    let wrong = "<ssv:ParameterSet xmlns:ssv=\"http://ssp-standard.org/SSP1/SystemStructureParameterValues\" version=\"1.0\" name=\"w\"><ssv:Parameters><ssv:Parameter name=\"m\"><ssv:Real value=\"1500\"/></ssv:Parameter></ssv:Parameters></ssv:ParameterSet>";
+    let wrong = "<ssv:ParameterSet xmlns:ssv=\"http://ssp-standard.org/SSP1/SystemStructureParameterValues\" \
+        version=\"1.0\" name=\"w\"><ssv:Parameters><ssv:Parameter name=\"m\"><ssv:Real \
+            value=\"1500\"/></ssv:Parameter></ssv:Parameters></ssv:ParameterSet>";
     std::fs::write(dir.join("plant.ssv"), wrong).unwrap();
     let broken = dir.join("broken.ssv").display().to_string();
     let plant_file = dir.join("plant.ssv").display().to_string();

@@ -146,7 +146,10 @@ impl Platform {
         } else if triple.contains("-windows") {
             ("win", "", "dll")
         } else {
-            return Err(format!("target {triple}: operating system has no FMI 2.0 platform name (only Windows, Linux and macOS are defined)"));
+            return Err(format!(
+                "target {triple}: operating system has no FMI 2.0 platform name (only Windows, Linux \
+                and macOS are defined)"
+            ));
         };
         let folder = match (os, bits) {
             ("linux", 64) => "linux64",
@@ -314,7 +317,8 @@ pub fn diff_summary(committed: &str, generated: &str, max_lines: usize) -> Optio
     let mut s = String::new();
     let _ = writeln!(
         s,
-        "  committed {} lines, generated {} lines; differing block at line {}: {} committed line(s) replaced by {} generated line(s)",
+        "  committed {} lines, generated {} lines; differing block at line {}: {} committed line(s) replaced by {} \
+            generated line(s)",
         a.len(),
         b.len(),
         prefix + 1,

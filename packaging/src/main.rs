@@ -217,7 +217,10 @@ fn package(o: &Options, root: &Path) -> Result<(), String> {
         println!("{}", preset_dir.join(name).display());
     }
     for problem in check_model_descriptions(root).into_iter().chain(check_presets(root)) {
-        eprintln!("packaging: warning: {problem}  (run `cargo run --release -p packaging -- --write-model-descriptions` and commit)");
+        eprintln!(
+            "packaging: warning: {problem}  (run `cargo run --release -p packaging -- \
+            --write-model-descriptions` and commit)"
+        );
     }
     Ok(())
 }
@@ -236,7 +239,8 @@ fn run() -> Result<ExitCode, String> {
         }
         if problems.is_empty() {
             println!(
-                "modelDescription/ and {}: all {} committed copies (FMI 2.0, modelDescription/fmi3/, the parameter tables) match the code",
+                "modelDescription/ and {}: all {} committed copies (FMI 2.0, modelDescription/fmi3/, the parameter \
+                    tables) match the code",
                 packaging::PARAMETERS_DOC,
                 2 * selected_fmus(false).len() + 1
             );
@@ -252,7 +256,8 @@ fn run() -> Result<ExitCode, String> {
             return Ok(ExitCode::SUCCESS);
         }
         eprintln!(
-            "{} generated file(s) (modelDescription/, docs/parameters.md) and {} preset file(s) out of date: run `cargo run --release -p packaging -- --write-model-descriptions`",
+            "{} generated file(s) (modelDescription/, docs/parameters.md) and {} preset file(s) out of date: run \
+                `cargo run --release -p packaging -- --write-model-descriptions`",
             problems.len(),
             preset_problems.len()
         );

@@ -279,7 +279,10 @@ fn controller_matches_10ms_run(id: &'static str) {
     assert!(modes.contains(&7) && modes.contains(&4), "{id}: the replay should pass E-to-H switches: modes {modes:?}");
     for h_ms in [10, 4, 15, 50] {
         let compared = replay_against_10ms(&l, &trace, h_ms);
-        eprintln!("{id}: h = {h_ms} ms with t += h over {t_end} s: {compared} common instants, all outputs bit-identical to the 10 ms run");
+        eprintln!(
+            "{id}: h = {h_ms} ms with t += h over {t_end} s: {compared} common instants, all outputs \
+            bit-identical to the 10 ms run"
+        );
     }
 }
 

@@ -77,7 +77,11 @@ fn instances_in_threads(version: FmiVersion) {
     for h in handles {
         h.join().expect("a thread failed");
     }
-    eprintln!("FMI {version}: {THREADS} threads x (2 plant+controller pairs + 1 open-loop plant), {STEPS} steps each: {:.2} s", t0.elapsed().as_secs_f64());
+    eprintln!(
+        "FMI {version}: {THREADS} threads x (2 plant+controller pairs + 1 open-loop plant), {STEPS} steps each: \
+        {:.2} s",
+        t0.elapsed().as_secs_f64()
+    );
 }
 
 crate::abi_tests! {

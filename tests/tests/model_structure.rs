@@ -130,7 +130,8 @@ fn outputs_independent_of_inputs(id: &'static str, version: FmiVersion) {
             assert_eq!(
                 now[k],
                 before[k],
-                "{id}: output {} changed when input {} was set to {y} without a doStep, but is declared dependencies=\"\"",
+                "{id}: output {} changed when input {} was set to {y} without a doStep, but is declared \
+                    dependencies=\"\"",
                 vars[u.index - 1].name,
                 v.name
             );
@@ -189,7 +190,8 @@ fn initial_unknowns_list_their_knowns(id: &'static str, version: FmiVersion) {
             if now[k] != base[k] {
                 assert!(
                     deps[k].contains(&index),
-                    "{id}: the initial value of {} changes with {} {} = {y}, but its InitialUnknowns dependencies do not list it (declare it in the variable table with with_initial_deps)",
+                    "{id}: the initial value of {} changes with {} {} = {y}, but its InitialUnknowns dependencies do \
+                        not list it (declare it in the variable table with with_initial_deps)",
                     vars[u.index - 1].name,
                     known.causality,
                     known.name

@@ -514,7 +514,11 @@ fn sensor_errors(fmu: &Arc<Fmu>, name: &str, setup: impl FnOnce(&mut Instance)) 
 fn sensor_resolution_and_noise() {
     let fmu = fmu();
     let [w, v] = sensor_errors(&fmu, "noise", |p| apply_preset(&fmu, p, "hcu"));
-    eprintln!("w_out_meas - w_out: mean {:.3} sd {:.3} max {:.3} r/min; v_veh_meas - v_veh: mean {:.4} sd {:.4} max {:.4} km/h", w.0, w.1, w.2, v.0, v.1, v.2);
+    eprintln!(
+        "w_out_meas - w_out: mean {:.3} sd {:.3} max {:.3} r/min; v_veh_meas - v_veh: mean {:.4} sd {:.4} max \
+        {:.4} km/h",
+        w.0, w.1, w.2, v.0, v.1, v.2
+    );
     for ((mean, sd, _, off_grid), (res, sigma)) in [w, v].into_iter().zip([(0.5, 0.25), (0.01, 0.005)]) {
         let expected = (sigma * sigma + res * res / 12.0f64).sqrt();
         assert!(off_grid < 1e-6, "a measurement {off_grid} resolutions off the grid");

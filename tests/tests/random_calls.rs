@@ -1881,7 +1881,8 @@ fn campaign(id: &'static str, version: FmiVersion) {
         })
         .collect();
     eprintln!(
-        "{id} (FMI {version}): {} calls (seed {seed:#x}) in {:.2} s, {} instances; per function ok/warning/discard/error/fatal: {}",
+        "{id} (FMI {version}): {} calls (seed {seed:#x}) in {:.2} s, {} instances; per function \
+            ok/warning/discard/error/fatal: {}",
         c.calls,
         t0.elapsed().as_secs_f64(),
         c.n_instances,

@@ -201,7 +201,8 @@ pub fn max_plain_error(log: &[Rec]) -> (f64, f64) {
 
 pub fn print_event(name: &str, e: &Event) {
     println!(
-        "{name}: start {:.2} s end {:.2} s switch {:.2} s complete {} jerk [{:.2}, {:.2}] max|j| {:.2} m/s3 slip {:.1} J a_max {:.2} m/s2",
+        "{name}: start {:.2} s end {:.2} s switch {:.2} s complete {} jerk [{:.2}, {:.2}] max|j| {:.2} m/s3 slip {:.1} \
+            J a_max {:.2} m/s2",
         e.t_start, e.t_end, e.switch_time_s, e.complete, e.jerk_min, e.jerk_max, e.max_abs_jerk, e.slip_work_j, e.max_accel
     );
 }
@@ -218,7 +219,8 @@ pub fn dump(log: &[Rec], t0: f64, t1: f64) {
     for (k, r) in log.iter().enumerate() {
         if r.t >= t0 && r.t <= t1 {
             println!(
-                "{:.2} m{} v{:.3} a{:.2} j{:.1} ne{:.0} ni{:.0} ngo{:.0} tw{:.2} Tsh{:.0} Tc{:.1} Te{:.1}/{:.1} Ti{:.1}/{:.1} Tt{:.1}/{:.1} cs{} ss{} Td{:.0}",
+                "{:.2} m{} v{:.3} a{:.2} j{:.1} ne{:.0} ni{:.0} ngo{:.0} tw{:.2} Tsh{:.0} Tc{:.1} Te{:.1}/{:.1} \
+                    Ti{:.1}/{:.1} Tt{:.1}/{:.1} cs{} ss{} Td{:.0}",
                 r.t,
                 r.mode,
                 r.v,

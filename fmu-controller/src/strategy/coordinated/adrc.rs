@@ -160,7 +160,8 @@ dht_fmi::parameter_table! {
             "ADRC b0 with C0 open: i1/I2";
         // the realistic plant's loop (bus both ways, MCU dead time and lag)
         t_delay = 0.03, real("adrc_t_delay", 245, "s", 0.0, 1.0).tunable().preset(PAPER, 0.0),
-            "loop delay the ADRC's observer compensates (whole samples, at most 16): the ESO is fed the control of that \
+            "loop delay the ADRC's observer compensates (whole samples, at most 16): the ESO is fed the control of \
+                that \
             long ago and the feedback acts on the state predicted through the controls since; 0: the classical ADRC";
     }
 }

@@ -154,7 +154,8 @@ dht_fmi::parameter_table! {
             "stage 2: S0 is commanded to neutral after this long even if the ISG report is not yet low (fallback: the \
             dog stays in until the torque through S0 is small)";
         eng_sync_assist = true, boolean("eng_sync_assist", 236).preset(PAPER, false),
-            "true: once C0 is locked the fuzzy PI drives the engine toward ig*w_out (helps the ISG synchronize); false: \
+            "true: once C0 is locked the fuzzy PI drives the engine toward ig*w_out (helps the ISG synchronize); \
+                false: \
             toward w_in";
         t_eng_redist_rate = 800.0, real("T_eng_redist_rate", 237, "N.m/s", 1.0, 1000000.0).tunable(),
             "engine request rate in stage 6 (the TM fills from the engine torque report)";

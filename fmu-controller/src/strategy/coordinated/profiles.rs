@@ -48,12 +48,14 @@ pub fn profiles() -> Vec<Preset> {
     vec![
         Preset {
             name: PAPER,
-            description: "the paper's coordinated switch as written: classical ADRC, h0 = 6 Ts, no engine assist, input shaft held at about 1034 r/min while cranking",
+            description: "the paper's coordinated switch as written: classical ADRC, h0 = 6 Ts, no engine assist, \
+                input shaft held at about 1034 r/min while cranking",
             values: dht_fmi::presets::values_of(&paper(), names),
         },
         Preset {
             name: DEFAULT,
-            description: "the shipped defaults: ADRC observer compensating a 30 ms loop delay, h0 = 3 Ts, engine-assisted synchronization, input shaft held at 800 r/min while cranking",
+            description: "the shipped defaults: ADRC observer compensating a 30 ms loop delay, h0 = 3 Ts, \
+                engine-assisted synchronization, input shaft held at 800 r/min while cranking",
             values: dht_fmi::presets::values_of(&CoordinatedController::default(), names),
         },
     ]
