@@ -82,7 +82,11 @@ impl VehicleParams {
     /// forward direction uphill (a smooth load: the wheel sees minus this).
     #[inline]
     pub fn grade_torque(&self) -> f64 {
-        self.m * self.g * self.grade.atan().sin() * self.r
+        if self.grade == 0.0 {
+            0.0
+        } else {
+            self.m * self.g * self.grade.atan().sin() * self.r
+        }
     }
 
     /// Cosine of the road's angle (1 on a flat road).
