@@ -107,15 +107,15 @@ impl Params {
 pub struct CrankParams {
     /// Time [s] the engine may take to start turning after the command
     /// reached the crank level, before the pressure rises. Default 0.15:
-    /// longer than the hydraulics need to build the crank pressure (20 ms
-    /// dead time + 3 x 30 ms lag to 95 %) plus the time the nominal engine
-    /// takes from breakaway to `n_turn`: over the 22 E-to-H switches of the
-    /// nominal WLTC the engine reaches 30 r/min 0.05-0.14 s after the
-    /// command (depending on its resting crank angle, i.e. on the
-    /// compression torque to overcome), so the adaptation does not act on a
-    /// nominal plant (0.12 s would act once); short enough that a stuck
-    /// engine costs little slip work (about 4 kW at the input-shaft speed
-    /// of 800 r/min).
+    /// longer than the idealised hydraulics (20 ms dead time + 3 x 30 ms
+    /// lag to 95 %) plus the time the engine takes from breakaway to
+    /// `n_turn` (0.05-0.14 s after the command over the 22 E-to-H switches
+    /// of the WLTC on a clutch without a fill phase), so the adaptation does
+    /// not act there; short enough that a stuck engine costs little slip
+    /// work (about 4 kW at the input-shaft speed of 800 r/min). With the
+    /// realistic plant's 80 ms chamber fill the pressure has only just built
+    /// when the wait ends, and the rise that follows is the coordinated
+    /// crank's second part in every switch (module docs).
     pub t_wait: f64,
     /// Engine speed [r/min] (measured `w_eng`) from which the engine counts
     /// as turning. Default 30: clearly above standstill and the speed noise
@@ -146,7 +146,8 @@ dht_fmi::parameter_table! {
     pub CrankTable: CrankParams + Default {
         t_wait = 0.15, real("t_crank_wait", 178, "s", 0.0, 5.0).tunable(),
             "crank-pressure adaptation: time after the command reached p_crank_frac before the pressure rises if the \
-            engine is not turning (nominal engine turns within 0.05-0.14 s; hydraulics 20 ms dead time + 30 ms lag)";
+            engine is not turning (0.05-0.14 s on a clutch without a fill phase; on the realistic plant, whose fill \
+            delays the pressure, the rise follows in every coordinated crank)";
         n_turn = 30.0, real("n_crank_turn", 179, "rpm", 0.0, 1000.0).tunable(),
             "crank-pressure adaptation: engine counts as turning from this measured speed (far below the 751 rpm \
             ignition speed)";
