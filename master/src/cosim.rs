@@ -18,7 +18,7 @@
 //!   the controller outputs computed from them (all outputs of both FMUs).
 
 use crate::cycle::Cycle;
-use dht_host::{BaseType, FmiError, Fmu, Instance, ScalarVariable};
+use dht_host::{BaseType, FmiError, FmiVersion, Fmu, Instance, ScalarVariable};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 use std::time::Instant;
@@ -448,6 +448,7 @@ impl Batches {
 }
 
 fn fmi_failure(inst: &Instance, what: &str, e: FmiError) -> String {
+    let what = in_version(inst.fmi_version(), what);
     let mut msg = format!("{} ({}): {what}: {e}", inst.fmu().model_identifier(), inst.fmu().binary_path().display());
     let log = inst.log();
     if !log.is_empty() {
@@ -457,6 +458,19 @@ fn fmi_failure(inst: &Instance, what: &str, e: FmiError) -> String {
         }
     }
     msg
+}
+
+/// The FMI 2.0 function name `what` begins with, as the function of the
+/// FMI version `v` that dht-host calls for it (FMI 3.0 has no
+/// SetupExperiment: its times go to fmi3EnterInitializationMode).
+fn in_version(v: FmiVersion, what: &str) -> String {
+    match (v, what.strip_prefix("fmi2")) {
+        (FmiVersion::V3, Some(rest)) if rest.starts_with("SetupExperiment") => {
+            format!("fmi3EnterInitializationMode (start and stop time){}", &rest["SetupExperiment".len()..])
+        }
+        (FmiVersion::V3, Some(rest)) => format!("fmi3{rest}"),
+        _ => what.to_string(),
+    }
 }
 
 /// A start value converted to the type of its variable.
@@ -952,4 +966,22 @@ pub fn run_instances(
         setup_s,
         ctrl_step_ns: ctrl_ns,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn failures_name_the_function_of_the_fmi_version() {
+        let at = "fmi2DoStep(t = 1.00 s, h = 0.01 s)";
+        assert_eq!(in_version(FmiVersion::V2, at), at);
+        assert_eq!(in_version(FmiVersion::V3, at), "fmi3DoStep(t = 1.00 s, h = 0.01 s)");
+        assert_eq!(in_version(FmiVersion::V3, "fmi2Get at t = 2.00 s"), "fmi3Get at t = 2.00 s");
+        assert_eq!(
+            in_version(FmiVersion::V3, "fmi2SetupExperiment"),
+            "fmi3EnterInitializationMode (start and stop time)"
+        );
+        assert_eq!(in_version(FmiVersion::V3, "reading the outputs"), "reading the outputs");
+    }
 }
