@@ -197,10 +197,28 @@ impl Record {
         Some(self.ints.iter().skip(j).step_by(m).copied().collect())
     }
 
+    /// The value of the Integer column `name` in row `k`.
+    pub fn int_at(&self, name: &str, k: usize) -> Option<i32> {
+        let j = self.int_names.iter().position(|n| n == name)?;
+        self.ints.get(k * self.int_names.len() + j).copied()
+    }
+
+    /// Whether row `k` lies in the window `t0 .. t1` of [`Record::crop`].
+    #[inline]
+    pub fn in_window(&self, k: usize, t0: f64, t1: f64) -> bool {
+        self.time[k] >= t0 - 1e-9 && self.time[k] <= t1 + 1e-9
+    }
+
+    /// The first and the last row in the window `t0 .. t1` (None when no row is).
+    pub fn window_rows(&self, t0: f64, t1: f64) -> Option<(usize, usize)> {
+        let first = (0..self.len()).find(|&k| self.in_window(k, t0, t1))?;
+        let last = (0..self.len()).rev().find(|&k| self.in_window(k, t0, t1))?;
+        Some((first, last))
+    }
+
     /// Rows with `t0 - 1e-9 <= time <= t1 + 1e-9`.
     pub fn crop(&self, t0: f64, t1: f64) -> Record {
-        let sel: Vec<usize> =
-            (0..self.len()).filter(|&k| self.time[k] >= t0 - 1e-9 && self.time[k] <= t1 + 1e-9).collect();
+        let sel: Vec<usize> = (0..self.len()).filter(|&k| self.in_window(k, t0, t1)).collect();
         let (mr, mi) = (self.real_names.len(), self.int_names.len());
         Record {
             time: sel.iter().map(|&k| self.time[k]).collect(),

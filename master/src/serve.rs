@@ -706,11 +706,13 @@ fn read_state_file(
 /// Stalls counted by the plant's `n_stall` over the window (the whole run
 /// without one); None when the plant has no such output.
 pub fn engine_stalls(res: &SimResult, window: Option<(f64, f64)>) -> Option<i64> {
-    let n = match window {
-        Some((a, b)) => res.record.crop(a, b).int("n_stall")?,
-        None => res.record.int("n_stall")?,
+    let r = &res.record;
+    let (first, last) = match window {
+        Some((a, b)) => r.window_rows(a, b)?,
+        None if r.is_empty() => return None,
+        None => (0, r.len() - 1),
     };
-    Some(i64::from(*n.last()?) - i64::from(n[0]))
+    Some(i64::from(r.int_at("n_stall", last)?) - i64::from(r.int_at("n_stall", first)?))
 }
 
 /// Serve requests from `input` until its end, replies to `output`.
