@@ -431,3 +431,31 @@ pub fn check_declared_once<M>(
         Err(format!("fields without a parameter row: {undeclared:?}"))
     }
 }
+
+/// Say where a model keeps the struct of each parameter table: one
+/// [`Part`] implementation per `Table => path.to.field;`, for the model
+/// type with the generics in brackets (`[]` for none):
+///
+/// ```ignore
+/// dht_fmi::parameter_parts! {
+///     [S: Strategy] Controller<S> {
+///         DriverTable => p.driver;
+///     }
+/// }
+/// ```
+#[macro_export]
+macro_rules! parameter_parts {
+    ($generics:tt $model:ty { $($table:ty => $($field:ident).+;)* }) => {
+        $( $crate::parameter_parts!(@one $generics $model, $table, $($field).+); )*
+    };
+    (@one [$($generics:tt)*] $model:ty, $table:ty, $($field:ident).+) => {
+        impl<$($generics)*> $crate::params::Part<$table> for $model {
+            fn part(&self) -> &<$table as $crate::params::ParamTable>::Params {
+                &self.$($field).+
+            }
+            fn part_mut(&mut self) -> &mut <$table as $crate::params::ParamTable>::Params {
+                &mut self.$($field).+
+            }
+        }
+    };
+}

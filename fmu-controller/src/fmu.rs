@@ -18,7 +18,7 @@ use crate::strategy::coordinated::adrc::AdrcTable;
 use crate::strategy::coordinated::fuzzy_pi::FuzzyTable;
 use crate::strategy::coordinated::{Coordinated, CoordinatedTable};
 use crate::sync_hold::SyncHoldTable;
-use dht_fmi::params::{Declared, ParamTable, Part};
+use dht_fmi::params::{Declared, ParamTable};
 use dht_fmi::*;
 use std::sync::OnceLock;
 
@@ -245,24 +245,8 @@ fn signals<S: Strategy>() -> Vec<Variable<Controller<S>>> {
     ]
 }
 
-/// Where a controller keeps the parameters of each table.
-macro_rules! parts {
-    ($generics:tt $model:ty { $($table:ty => $($field:ident).+;)* }) => {
-        $( parts!(@one $generics $model, $table, $($field).+); )*
-    };
-    (@one [$($generics:tt)*] $model:ty, $table:ty, $($field:ident).+) => {
-        impl<$($generics)*> Part<$table> for $model {
-            fn part(&self) -> &<$table as ParamTable>::Params {
-                &self.$($field).+
-            }
-            fn part_mut(&mut self) -> &mut <$table as ParamTable>::Params {
-                &mut self.$($field).+
-            }
-        }
-    };
-}
-
-parts! {
+// Where a controller keeps the parameters of each table.
+dht_fmi::parameter_parts! {
     [S: Strategy] Controller<S> {
         CommonTable => p;
         DrivelineTable => p.driveline;
@@ -279,14 +263,14 @@ parts! {
         SyncHoldTable => p.sync_hold;
     }
 }
-parts! {
+dht_fmi::parameter_parts! {
     [] CoordinatedController {
         FuzzyTable => s.p.fuzzy;
         AdrcTable => s.p.adrc;
         CoordinatedTable => s.p;
     }
 }
-parts! {
+dht_fmi::parameter_parts! {
     [] BaselineController {
         BaselineTable => s.p;
     }

@@ -11,7 +11,7 @@ use crate::motor::{IsgTable, TmTable};
 use crate::synchronizer::SyncTable;
 use crate::vehicle::VehicleTable;
 use crate::{DhtPlant, PlantTable};
-use dht_fmi::params::{Declared, ParamTable, Part};
+use dht_fmi::params::{Declared, ParamTable};
 use dht_fmi::*;
 
 type M = DhtPlant;
@@ -361,31 +361,20 @@ fn signals() -> Vec<Variable<M>> {
     ]
 }
 
-/// Where the plant keeps the parameters of each table.
-macro_rules! parts {
-    ($($table:ty => $($field:ident).+;)*) => {$(
-        impl Part<$table> for DhtPlant {
-            fn part(&self) -> &<$table as ParamTable>::Params {
-                &self.$($field).+
-            }
-            fn part_mut(&mut self) -> &mut <$table as ParamTable>::Params {
-                &mut self.$($field).+
-            }
-        }
-    )*};
-}
-
-parts! {
-    EngineTable => p.engine;
-    ClutchTable => p.clutch;
-    IsgTable => p.isg;
-    TmTable => p.tm;
-    SyncTable => p.sync;
-    DrivelineTable => p.driveline;
-    VehicleTable => p.vehicle;
-    BusTable => p.bus;
-    BrakeTable => p.brake;
-    PlantTable => p;
+// Where the plant keeps the parameters of each table.
+dht_fmi::parameter_parts! {
+    [] DhtPlant {
+        EngineTable => p.engine;
+        ClutchTable => p.clutch;
+        IsgTable => p.isg;
+        TmTable => p.tm;
+        SyncTable => p.sync;
+        DrivelineTable => p.driveline;
+        VehicleTable => p.vehicle;
+        BusTable => p.bus;
+        BrakeTable => p.brake;
+        PlantTable => p;
+    }
 }
 
 /// Every parameter of the plant, as its component declares it, in the
