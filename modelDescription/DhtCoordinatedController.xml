@@ -5,7 +5,7 @@
   guid="{9d2e7c14-6b3a-4f58-8c07-1e5a3b9d2c02}"
   description="DHT hybrid control unit: driver model, torque split and the coordinated E-to-H mode switch (adaptive fuzzy PI engine speed control, ADRC on the ISG, TM torque feedforward)"
   version="0.1.0"
-  generationTool="dht-fmi 0.1.0"
+  generationTool="dht fmi-layer 0.1.0"
   variableNamingConvention="flat"
   numberOfEventIndicators="0">
 

@@ -5,7 +5,7 @@
   guid="{8c2e5d17-4b9a-4f06-a3d1-6e0b7c92f845}"
   description="Drive cycle: a speed trace (WLTC class 3b by default) played as the target speed v_target"
   version="0.1.0"
-  generationTool="dht-fmi 0.1.0"
+  generationTool="dht fmi-layer 0.1.0"
   variableNamingConvention="flat"
   numberOfEventIndicators="0">
 

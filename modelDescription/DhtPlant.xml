@@ -5,7 +5,7 @@
   guid="{5b0f4a8e-2c71-4d3a-9e61-7a2d8c4f1b01}"
   description="P2+P3 two-speed DHT hybrid vehicle: engine, wet clutch C0, ISG, synchronizer S0, TM, final drive, compliant half shafts, road load, friction brake"
   version="0.1.0"
-  generationTool="dht-fmi 0.1.0"
+  generationTool="dht fmi-layer 0.1.0"
   variableNamingConvention="flat"
   numberOfEventIndicators="0">
 

@@ -12,7 +12,7 @@ into ../dist/, are copied into dht_harness/fmus/: the installed package's
 default FMUs (dht_harness.fmus.fmu_search_path; $DHT_FMU_DIR and ./dist come
 first).
 
-The drive cycle reader and the metrics are dht-eval's (crate eval/), used through the
+The drive cycle reader and the metrics are the eval crate's (crate eval/), used through the
 Python extension module dht_eval: the distribution dht-eval-python of ../eval/python/,
 built by maturin (cargo). It is required by name and version (the workspace's version,
 read from ../Cargo.toml in a checkout), not by a file:// reference: such a reference
@@ -61,7 +61,7 @@ DEPENDENCIES = [
     "plotly>=5.0",
     # the studies' sensitivity analysis (method = "morris" / "sobol")
     "SALib>=1.4.7",
-    # the drive cycle reader and the metrics (crate dht-eval): pip install ./eval/python ./python-harness
+    # the drive cycle reader and the metrics (crate eval): pip install ./eval/python ./python-harness
     extension_requirement(),
 ]
 TRACE = os.path.join(HERE, os.pardir, "data", "wltc_class3b.csv")

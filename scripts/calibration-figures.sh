@@ -10,7 +10,7 @@
 #      held-out table and the front comparison into README.md (between the markers
 #      "BEGIN generated: calibration" and the END marker after them).
 # Needs dist/ (cargo run --release -p packaging) and, for the native engine, target/release/dht-master
-# (cargo build --release -p dht-master). Arguments go to both dht-harness commands (e.g. --workers 2).
+# (cargo build --release -p master). Arguments go to both dht-harness commands (e.g. --workers 2).
 # Review the diff and commit.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."

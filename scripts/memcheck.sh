@@ -20,11 +20,11 @@ cd "$(dirname "${BASH_SOURCE[0]}")/.."
 cycles="${1:-200}"
 command -v valgrind >/dev/null || { echo "valgrind not found (apt-get install -y valgrind)" >&2; exit 2; }
 
-cargo build --release -p dht-tests --example lifecycle -p dht-passthrough-fmu
+cargo build --release -p tests --example lifecycle -p tests-passthrough-fmu
 target="${CARGO_TARGET_DIR:-target}"
 exe="$target/release/examples/lifecycle"
-export DHT_DHT_PASSTHROUGH_FMU_SO="$PWD/$target/release/libdht_passthrough_fmu.so"
-[[ "$target" = /* ]] && export DHT_DHT_PASSTHROUGH_FMU_SO="$target/release/libdht_passthrough_fmu.so"
+export DHT_TESTS_PASSTHROUGH_FMU_SO="$PWD/$target/release/libtests_passthrough_fmu.so"
+[[ "$target" = /* ]] && export DHT_TESTS_PASSTHROUGH_FMU_SO="$target/release/libtests_passthrough_fmu.so"
 # Package the FMUs once outside valgrind if they are missing.
 "$exe" 1 >/dev/null
 

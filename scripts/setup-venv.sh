@@ -3,7 +3,7 @@
 # Python virtual environment $DHT_VENV (default .venv at the repository root)
 # exists and holds the harness with its test extras (FMPy, NumPy, SciPy,
 # Matplotlib, Dask distributed, pymoo, pytest, ruff) and maturin, and that its
-# dht_eval extension (the drive cycle reader and the metrics, crate dht-eval,
+# dht_eval extension (the drive cycle reader and the metrics, crate eval,
 # built by maturin from eval/python) is built from this checkout's Rust
 # sources. Sets PYTHON to its interpreter unless PYTHON is set.
 DHT_VENV="${DHT_VENV:-.venv}"

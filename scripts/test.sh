@@ -13,7 +13,7 @@
 #   4. run a short valgrind memory check of the FMUs (scripts/memcheck.sh),
 #   5. run the Python tests (FMPy validation and co-simulation of dist/*.fmu).
 # DHT_CARGO_TEST_ARGS replaces `--workspace` in step 3 (for example
-# "-p dht-fmi -p packaging" to test a few crates). Arguments go to pytest.
+# "-p fmi-layer -p packaging" to test a few crates). Arguments go to pytest.
 # Python: $PYTHON if set, else the venv of scripts/setup-venv.sh (.venv at the
 # repository root, created with the harness and its test extras if missing; its
 # dht_eval extension, crate eval/python, rebuilt from this checkout by maturin).

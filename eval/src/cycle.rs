@@ -39,7 +39,7 @@ pub const WLTC_PHASES: [(&str, (usize, usize)); 4] =
 pub const KMH: f64 = 1.0 / 3.6;
 /// Highest speed of a drivable trace [km/h] (the interface's, which the
 /// controllers' `v_target` input declares).
-pub const MAX_SPEED_KMH: f64 = dht_fmi::interface::V_TARGET_MAX_KMH;
+pub const MAX_SPEED_KMH: f64 = fmi_layer::interface::V_TARGET_MAX_KMH;
 /// Largest acceleration or deceleration between two samples of a drivable
 /// trace [m/s^2] (about 1 g, more than any tyre transmits).
 pub const MAX_ACCEL_MS2: f64 = 10.0;

@@ -30,7 +30,7 @@
 //!   modes 11 and 12.
 
 use crate::numeric;
-use dht_fmi::interface::Mode;
+use fmi_layer::interface::Mode;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 

@@ -1,4 +1,4 @@
-//! `dht-eval`: the one implementation of what a run is measured against and
+//! `eval`: the one implementation of what a run is measured against and
 //! how, for `dht-master` and (through the `dht_eval` Python extension of
 //! eval/python/) the Python harness:
 //!

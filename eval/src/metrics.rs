@@ -15,7 +15,7 @@
 //!   positive tractive energy at the wheels.
 
 use crate::numeric;
-use dht_fmi::interface::Mode;
+use fmi_layer::interface::Mode;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 

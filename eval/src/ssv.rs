@@ -23,7 +23,7 @@
 //! [`document`] writes a file: Reals in Rust's shortest round-trip form
 //! (a reader that parses the text as an IEEE double gets the value bit for
 //! bit), every unit a Real names declared in `ssv:Units` with its SI
-//! base-unit exponents (the definitions of [`dht_fmi::xml::UNITS`], as in
+//! base-unit exponents (the definitions of [`fmi_layer::xml::UNITS`], as in
 //! modelDescription.xml). [`checked_values`] first holds values meant for
 //! a model against its variables, as [`check`] reads them back.
 //!
@@ -33,8 +33,8 @@
 //! same message.
 
 use crate::pyfmt::{str_repr, strip};
-pub use dht_fmi::presets::ParamValue;
-use dht_fmi::xml::{base_unit_element, escape, unit_def, UNITS};
+pub use fmi_layer::presets::ParamValue;
+use fmi_layer::xml::{base_unit_element, escape, unit_def, UNITS};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
@@ -423,7 +423,7 @@ pub fn checked_values(
 /// `generation_tool` (attributes left out when empty) and (name, value,
 /// unit) in the order given (unit "" for none; Integers and Booleans carry
 /// none). Refused: a name twice, a non-finite Real, a unit that
-/// [`dht_fmi::xml::UNITS`] does not define.
+/// [`fmi_layer::xml::UNITS`] does not define.
 pub fn document(
     name: &str,
     description: &str,
@@ -454,7 +454,7 @@ pub fn document(
             ParamValue::Real(_) if !unit.is_empty() => {
                 if unit_def(unit).is_none() {
                     return Err(format!(
-                        "parameter {}: unit {} is not in dht_fmi::xml::UNITS",
+                        "parameter {}: unit {} is not in fmi_layer::xml::UNITS",
                         str_repr(pname),
                         str_repr(unit)
                     ));
@@ -804,7 +804,7 @@ mod tests {
             assert!(e.contains("parameter 'x': non-finite"), "{e}");
         }
         let e = document("t", "", "", &[("x", ParamValue::Real(1.0), "furlong")]).unwrap_err();
-        assert!(e.contains("unit 'furlong' is not in dht_fmi::xml::UNITS"), "{e}");
+        assert!(e.contains("unit 'furlong' is not in fmi_layer::xml::UNITS"), "{e}");
         let twice = [("x", ParamValue::Real(1.0), "s"), ("x", ParamValue::Real(2.0), "s")];
         assert_eq!(document("t", "", "", &twice).unwrap_err(), "parameter 'x' is listed twice");
     }

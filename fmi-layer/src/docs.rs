@@ -57,7 +57,8 @@ fn write_head<M: FmuModel>(h: &mut String) {
     let _ = write!(
         h,
         "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta \
-            charset=\"utf-8\">\n<title>{title}</title>\n<style>{STYLE}</style>\n</head>\n<body>\n<h1>{title}</h1>\n<p>{}</p>\n",
+            charset=\"utf-8\">\n<title>{title}</title>\n<style>{STYLE}</style>\n</head>\n<body>\n<h1>{title}</h1>\
+                \n<p>{}</p>\n",
         escape(M::DESCRIPTION)
     );
 }
@@ -121,8 +122,11 @@ Start values are those of modelDescription.xml; outputs and locals are calculate
     );
     // the variable table scrolls inside its box when the window is narrower than it, and the descriptions
     // keep a readable width (not a word per line)
-    h.push_str("<div class=\"wide\"><table>\n<tr><th>name</th><th>value \
-        reference</th><th>causality</th><th>variability</th><th>type</th><th>unit</th><th>start</th><th>min</th><th>max</th><th>description</th></tr>\n");
+    h.push_str(
+        "<div class=\"wide\"><table>\n<tr><th>name</th><th>value \
+        reference</th><th>causality</th><th>variability</th><th>type</th><th>unit</th><th>start</th><th>min</th>\
+            <th>max</th><th>description</th></tr>\n",
+    );
     for v in vars {
         let ty = v.var_type();
         let start = start_cell(v, model);

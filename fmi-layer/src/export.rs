@@ -6,11 +6,11 @@
 /// once, at the root of a `cdylib` crate:
 ///
 /// ```ignore
-/// dht_fmi::export_fmu!(dht_plant::DhtPlant);
+/// fmi_layer::export_fmu!(fmu_plant::DhtPlant);
 /// ```
 ///
 /// Each function is a one-line wrapper around the generic body in
-/// [`dht_fmi::abi`](crate::abi); the model crate itself needs no `unsafe`.
+/// [`fmi_layer::abi`](crate::abi); the model crate itself needs no `unsafe`.
 #[macro_export]
 macro_rules! export_fmu {
     ($model:ty) => {
@@ -32,7 +32,7 @@ macro_rules! export_fmu {
                 $crate::abi::get_version()
             }
 
-            // C name => body in dht_fmi::abi (C parameters) -> C result.
+            // C name => body in fmi_layer::abi (C parameters) -> C result.
             $crate::__export_fmi2_functions! { $model;
                 fmi2SetDebugLogging => set_debug_logging(c: fmi2Component, loggingOn: fmi2Boolean, nCategories: usize,
                     categories: *const fmi2String) -> fmi2Status;
@@ -138,7 +138,7 @@ macro_rules! export_fmu {
 
 /// The model-specific `extern "C"` functions of [`export_fmu!`]: for each
 /// entry `fmi2X => body(params) -> result;` a `#[no_mangle]` function
-/// `fmi2X(params) -> result` that calls `dht_fmi::abi::body::<Model>` with
+/// `fmi2X(params) -> result` that calls `fmi_layer::abi::body::<Model>` with
 /// its parameters. Not for direct use.
 #[doc(hidden)]
 #[macro_export]

@@ -1,5 +1,5 @@
 //! C types of the FMI 2.0 interface (fmi2TypesPlatform.h, fmi2FunctionTypes.h)
-//! as seen from the FMU side. The importer `dht-host` declares them again on
+//! as seen from the FMU side. The importer `host` declares them again on
 //! purpose (its `raw` module), so that the tests check this side against an
 //! independent reading of the standard.
 

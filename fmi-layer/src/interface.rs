@@ -128,7 +128,7 @@ impl Mode {
 }
 
 /// Highest speed of a drive cycle [km/h]: the drive-cycle readers refuse a
-/// trace above it (dht-eval) and the controllers' input `v_target` is
+/// trace above it (eval) and the controllers' input `v_target` is
 /// declared up to it.
 pub const V_TARGET_MAX_KMH: f64 = 250.0;
 

@@ -6,14 +6,14 @@
 //! are read from these rows.
 //!
 //! ```
-//! use dht_fmi::params::{real, Part, ParamTable};
+//! use fmi_layer::params::{real, Part, ParamTable};
 //!
 //! #[derive(Debug, Clone, Copy, PartialEq)]
 //! pub struct SpringParams {
 //!     /// Stiffness [N/m].
 //!     pub k: f64,
 //! }
-//! dht_fmi::parameter_table! {
+//! fmi_layer::parameter_table! {
 //!     /// The spring's parameters.
 //!     pub SpringTable: SpringParams + Default {
 //!         k = 1000.0, real("k_spring", 1000, "N/m", 0.0, 1e6).above_min().tunable().preset("stiff", 5000.0),
@@ -29,7 +29,7 @@
 //! assert_eq!(SpringParams::default().k, 1000.0);
 //! let rows = SpringTable::declare::<Model>();
 //! assert_eq!(rows[0].variable.name, "k_spring");
-//! assert_eq!(rows[0].value_in("stiff"), Some(dht_fmi::presets::ParamValue::Real(5000.0)));
+//! assert_eq!(rows[0].value_in("stiff"), Some(fmi_layer::presets::ParamValue::Real(5000.0)));
 //! ```
 
 use crate::presets::ParamValue;
@@ -437,7 +437,7 @@ pub fn check_declared_once<M>(
 /// type with the generics in brackets (`[]` for none):
 ///
 /// ```ignore
-/// dht_fmi::parameter_parts! {
+/// fmi_layer::parameter_parts! {
 ///     [S: Strategy] Controller<S> {
 ///         DriverTable => p.driver;
 ///     }

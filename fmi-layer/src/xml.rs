@@ -22,7 +22,7 @@ use std::collections::HashSet;
 use std::fmt::Write;
 
 /// Version of the generating crate, written into `generationTool`.
-pub const GENERATION_TOOL: &str = concat!("dht-fmi ", env!("CARGO_PKG_VERSION"));
+pub const GENERATION_TOOL: &str = concat!("dht fmi-layer ", env!("CARGO_PKG_VERSION"));
 
 /// Log categories declared in modelDescription.xml (name, description):
 /// exactly those the ABI filters on.
@@ -377,7 +377,7 @@ pub(crate) fn check_table<M: FmuModel>(vars: &[Variable<M>]) {
         }
         if !v.unit.is_empty() && unit_def(v.unit).is_none() {
             panic!(
-                "variable \"{}\" uses unit \"{}\" which is not in dht_fmi::xml::UNITS; add it with its base-unit \
+                "variable \"{}\" uses unit \"{}\" which is not in fmi_layer::xml::UNITS; add it with its base-unit \
                 exponents",
                 v.name, v.unit
             );
@@ -520,7 +520,9 @@ fn write_header<M: FmuModel>(x: &mut String) {
     x.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
     let _ = writeln!(
         x,
-        "<fmiModelDescription\n  fmiVersion=\"2.0\"\n  modelName=\"{}\"\n  guid=\"{}\"\n  description=\"{}\"\n  version=\"{}\"\n  generationTool=\"{}\"\n  variableNamingConvention=\"flat\"\n  numberOfEventIndicators=\"0\">",
+        "<fmiModelDescription\n  fmiVersion=\"2.0\"\n  modelName=\"{}\"\n  guid=\"{}\"\n  description=\"{}\"\
+            \n  version=\"{}\"\n  generationTool=\"{}\"\n  variableNamingConvention=\"flat\"\
+            \n  numberOfEventIndicators=\"0\">",
         escape(M::MODEL_NAME),
         escape(M::GUID),
         escape(M::DESCRIPTION),
@@ -530,7 +532,11 @@ fn write_header<M: FmuModel>(x: &mut String) {
 
     let _ = writeln!(
         x,
-        "\n  <CoSimulation\n    modelIdentifier=\"{}\"\n    canHandleVariableCommunicationStepSize=\"true\"\n    canInterpolateInputs=\"false\"\n    maxOutputDerivativeOrder=\"0\"\n    canRunAsynchronuously=\"false\"\n    canBeInstantiatedOnlyOncePerProcess=\"false\"\n    canNotUseMemoryManagementFunctions=\"true\"\n    canGetAndSetFMUstate=\"true\"\n    canSerializeFMUstate=\"true\"\n    providesDirectionalDerivative=\"false\"/>",
+        "\n  <CoSimulation\n    modelIdentifier=\"{}\"\n    canHandleVariableCommunicationStepSize=\"true\"\
+            \n    canInterpolateInputs=\"false\"\n    maxOutputDerivativeOrder=\"0\"\
+            \n    canRunAsynchronuously=\"false\"\n    canBeInstantiatedOnlyOncePerProcess=\"false\"\
+            \n    canNotUseMemoryManagementFunctions=\"true\"\n    canGetAndSetFMUstate=\"true\"\
+            \n    canSerializeFMUstate=\"true\"\n    providesDirectionalDerivative=\"false\"/>",
         escape(M::MODEL_IDENTIFIER)
     );
 }
@@ -782,7 +788,7 @@ pub(crate) mod tests {
         assert!(xml.contains("fmiVersion=\"2.0\""));
         assert!(xml.contains("modelName=\"Toy &amp; Co\""));
         assert!(xml.contains("description=\"toy &lt;model&gt;\""));
-        assert!(xml.contains(&format!("generationTool=\"dht-fmi {}\"", env!("CARGO_PKG_VERSION"))));
+        assert!(xml.contains(&format!("generationTool=\"dht fmi-layer {}\"", env!("CARGO_PKG_VERSION"))));
         assert!(!xml.contains("generationDateAndTime"));
         for flag in [
             "modelIdentifier=\"Toy\"",
@@ -1049,7 +1055,7 @@ pub(crate) mod tests {
     }
 
     #[test]
-    #[should_panic(expected = "uses unit \"furlong\" which is not in dht_fmi::xml::UNITS")]
+    #[should_panic(expected = "uses unit \"furlong\" which is not in fmi_layer::xml::UNITS")]
     fn refuses_unknown_unit() {
         bad_model!(UnknownUnit, &[real_output("a", 1, "furlong", "", |m| m.a)]);
         model_description::<UnknownUnit>();

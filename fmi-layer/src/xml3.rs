@@ -56,7 +56,8 @@ pub fn model_description3<M: FmuModel>() -> String {
     x.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
     let _ = writeln!(
         x,
-        "<fmiModelDescription\n  fmiVersion=\"3.0\"\n  modelName=\"{}\"\n  instantiationToken=\"{}\"\n  description=\"{}\"\n  version=\"{}\"\n  generationTool=\"{}\"\n  variableNamingConvention=\"flat\">",
+        "<fmiModelDescription\n  fmiVersion=\"3.0\"\n  modelName=\"{}\"\n  instantiationToken=\"{}\"\
+            \n  description=\"{}\"\n  version=\"{}\"\n  generationTool=\"{}\"\n  variableNamingConvention=\"flat\">",
         escape(M::MODEL_NAME),
         escape(M::GUID),
         escape(M::DESCRIPTION),
@@ -65,7 +66,12 @@ pub fn model_description3<M: FmuModel>() -> String {
     );
     let _ = writeln!(
         x,
-        "\n  <CoSimulation\n    modelIdentifier=\"{}\"\n    canHandleVariableCommunicationStepSize=\"true\"\n    canGetAndSetFMUState=\"true\"\n    canSerializeFMUState=\"true\"\n    providesDirectionalDerivatives=\"false\"\n    providesAdjointDerivatives=\"false\"\n    canBeInstantiatedOnlyOncePerProcess=\"false\"\n    maxOutputDerivativeOrder=\"0\"\n    providesIntermediateUpdate=\"false\"\n    hasEventMode=\"false\"\n    canReturnEarlyAfterIntermediateUpdate=\"false\"/>",
+        "\n  <CoSimulation\n    modelIdentifier=\"{}\"\n    canHandleVariableCommunicationStepSize=\"true\"\
+            \n    canGetAndSetFMUState=\"true\"\n    canSerializeFMUState=\"true\"\
+            \n    providesDirectionalDerivatives=\"false\"\n    providesAdjointDerivatives=\"false\"\
+            \n    canBeInstantiatedOnlyOncePerProcess=\"false\"\n    maxOutputDerivativeOrder=\"0\"\
+            \n    providesIntermediateUpdate=\"false\"\n    hasEventMode=\"false\"\
+            \n    canReturnEarlyAfterIntermediateUpdate=\"false\"/>",
         escape(M::MODEL_IDENTIFIER)
     );
     write_unit_definitions(&mut x, vars);

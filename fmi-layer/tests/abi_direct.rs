@@ -2,9 +2,9 @@
 //! path of fmi2DoStep and fmi2Get/Set* allocates nothing when logging is
 //! off, and the layer's lifecycle works without loading a shared library.
 
-use dht_fmi::abi;
-use dht_fmi::ffi::*;
-use dht_fmi::{int_output, real_input, real_output, DefaultExperiment, EventLog, FmuModel, Variable};
+use fmi_layer::abi;
+use fmi_layer::ffi::*;
+use fmi_layer::{int_output, real_input, real_output, DefaultExperiment, EventLog, FmuModel, Variable};
 use serde::{Deserialize, Serialize};
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;

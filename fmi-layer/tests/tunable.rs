@@ -3,9 +3,9 @@
 //! bounds and the model's cross-checks (`FmuModel::retune`) and, when
 //! refused, leaves the model as it was; a fixed one stays refused.
 
-use dht_fmi::abi;
-use dht_fmi::ffi::*;
-use dht_fmi::{real_output, real_param, tunable, DefaultExperiment, EventLog, FmuModel, Variable};
+use fmi_layer::abi;
+use fmi_layer::ffi::*;
+use fmi_layer::{real_output, real_param, tunable, DefaultExperiment, EventLog, FmuModel, Variable};
 use serde::{Deserialize, Serialize};
 use std::ffi::{c_char, c_int, c_void, CStr};
 use std::ptr::null;
@@ -44,7 +44,7 @@ static VARS: &[Variable<Gain>] = &[
 
 impl Gain {
     fn check(&mut self) -> Result<(), String> {
-        dht_fmi::check_parameter_bounds(self)?;
+        fmi_layer::check_parameter_bounds(self)?;
         if self.k > self.k_max {
             return Err(format!("parameter k = {} must be <= k_max = {}", self.k, self.k_max));
         }

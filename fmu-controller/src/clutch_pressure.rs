@@ -60,7 +60,7 @@ pub struct Params {
     pub n_surf: f64,
 }
 
-dht_fmi::parameter_table! {
+fmi_layer::parameter_table! {
     /// The FMI parameters of the clutch capacity estimate: default, name, value reference, unit, bounds,
     /// variability and description; the struct's `Default`.
     pub ClutchTable: Params + Default {
@@ -140,7 +140,7 @@ pub struct CrankParams {
     pub frac_max: f64,
 }
 
-dht_fmi::parameter_table! {
+fmi_layer::parameter_table! {
     /// The FMI parameters of the crank-pressure adaptation: default, name, value reference, unit, bounds,
     /// variability and description; the struct's `Default`.
     pub CrankTable: CrankParams + Default {

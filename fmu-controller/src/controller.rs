@@ -17,8 +17,8 @@ use crate::loop_delay;
 use crate::mode::{self, Mode, Observations};
 use crate::split::{self, InputSide};
 use crate::sync_hold;
-use dht_fmi::interface::{self, BusSignals, ClutchState, SyncState};
-use dht_fmi::{EventLog, SampleClock};
+use fmi_layer::interface::{self, BusSignals, ClutchState, SyncState};
+use fmi_layer::{EventLog, SampleClock};
 use serde::{de::DeserializeOwned, Deserialize, Serialize};
 
 /// Controller inputs (FMI names in docs/interface.md): the master's target
@@ -96,7 +96,7 @@ fn default_release_margin() -> f64 {
     3.0
 }
 
-dht_fmi::parameter_table! {
+fmi_layer::parameter_table! {
     /// The FMI parameters of the torque and pressure ramps of the switches: default, name, value reference,
     /// unit, bounds, variability and description; the struct's `Default`.
     pub RampTable: RampParams + Default {
@@ -155,7 +155,7 @@ pub struct CommonParams {
     pub sync_hold: sync_hold::Params,
 }
 
-dht_fmi::parameter_table! {
+fmi_layer::parameter_table! {
     /// The FMI parameters of both strategies that belong to no part: default, name, value reference, unit,
     /// bounds, variability and description; the struct's `Default`.
     pub CommonTable: CommonParams + Default {
@@ -181,7 +181,7 @@ dht_fmi::parameter_table! {
 
 impl CommonParams {
     /// The relations between parameters (the bounds of each are in the
-    /// variable table, `fmu.rs`, checked by `dht_fmi::check_parameter_bounds`).
+    /// variable table, `fmu.rs`, checked by `fmi_layer::check_parameter_bounds`).
     pub fn validate(&self) -> Result<(), String> {
         self.clutch.validate()?;
         self.crank.validate()?;
@@ -517,7 +517,7 @@ impl<S: Strategy> Controller<S> {
     /// for a step that crosses no sample instant, several for a long one);
     /// the outputs hold the last sample's values. A sample instant within
     /// round-off of `t + h` belongs to the next step
-    /// ([`dht_fmi::sample::sample_tolerance`]).
+    /// ([`fmi_layer::sample::sample_tolerance`]).
     pub fn step(&mut self, t: f64, h: f64, log: &mut dyn EventLog) -> Result<(), String> {
         let ts = self.p.ts;
         for k in self.core.clock.advance(t + h, ts)? {
@@ -964,8 +964,8 @@ impl<S: Strategy> Controller<S> {
 mod tests {
     use super::*;
     use crate::{BaselineController, CoordinatedController};
-    use dht_fmi::interface::EngineState;
-    use dht_fmi::NoLog;
+    use fmi_layer::interface::EngineState;
+    use fmi_layer::NoLog;
 
     /// A shift late on `t_switch_max` with the engine driving the wheels
     /// (C0 locked, S0 still in the old gear) aborts to mode 11 without a

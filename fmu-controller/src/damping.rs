@@ -32,7 +32,7 @@ pub struct Params {
     pub t_max: f64,
 }
 
-dht_fmi::parameter_table! {
+fmi_layer::parameter_table! {
     /// The FMI parameters of the active driveline damping: default, name, value reference, unit, bounds,
     /// variability and description; the struct's `Default`.
     pub DampingTable: Params + Default {

@@ -37,7 +37,7 @@ pub struct Params {
     pub w_motor_max: f64,
 }
 
-dht_fmi::parameter_table! {
+fmi_layer::parameter_table! {
     /// The FMI parameters of the hardware the controller is built for: default, name, value reference,
     /// unit, bounds, variability and description; the struct's `Default`.
     pub DrivelineTable: Params + Default {

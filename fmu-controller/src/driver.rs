@@ -81,7 +81,7 @@ pub struct Params {
     pub j_dem: f64,
 }
 
-dht_fmi::parameter_table! {
+fmi_layer::parameter_table! {
     /// The FMI parameters of the driver model: default, name, value reference, unit, bounds, variability
     /// and description; the struct's `Default`.
     pub DriverTable: Params + Default {

@@ -38,7 +38,7 @@ pub struct Params {
     pub t_report_age: f64,
 }
 
-dht_fmi::parameter_table! {
+fmi_layer::parameter_table! {
     /// The FMI parameters of the engine response model of the TM fill: default, name, value reference,
     /// unit, bounds, variability and description; the struct's `Default`.
     pub EngineModelTable: Params + Default {

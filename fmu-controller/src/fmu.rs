@@ -18,8 +18,8 @@ use crate::strategy::coordinated::adrc::AdrcTable;
 use crate::strategy::coordinated::fuzzy_pi::FuzzyTable;
 use crate::strategy::coordinated::{Coordinated, CoordinatedTable};
 use crate::sync_hold::SyncHoldTable;
-use dht_fmi::params::{Declared, ParamTable};
-use dht_fmi::*;
+use fmi_layer::params::{Declared, ParamTable};
+use fmi_layer::*;
 use std::sync::OnceLock;
 
 /// The fastest cycle target speed the controllers take [m/s]
@@ -246,7 +246,7 @@ fn signals<S: Strategy>() -> Vec<Variable<Controller<S>>> {
 }
 
 // Where a controller keeps the parameters of each table.
-dht_fmi::parameter_parts! {
+fmi_layer::parameter_parts! {
     [S: Strategy] Controller<S> {
         CommonTable => p;
         DrivelineTable => p.driveline;
@@ -263,14 +263,14 @@ dht_fmi::parameter_parts! {
         SyncHoldTable => p.sync_hold;
     }
 }
-dht_fmi::parameter_parts! {
+fmi_layer::parameter_parts! {
     [] CoordinatedController {
         FuzzyTable => s.p.fuzzy;
         AdrcTable => s.p.adrc;
         CoordinatedTable => s.p;
     }
 }
-dht_fmi::parameter_parts! {
+fmi_layer::parameter_parts! {
     [] BaselineController {
         BaselineTable => s.p;
     }
@@ -417,10 +417,10 @@ mod tests {
         let fixed = ["[0].driveline.w_motor_max"];
         let both = |m: &CoordinatedController| serde_json::json!([m.p, m.s.p]);
         let rows = coordinated_parameters();
-        dht_fmi::params::check_declared_once(&rows, CoordinatedController::default, both, &fixed).unwrap();
+        fmi_layer::params::check_declared_once(&rows, CoordinatedController::default, both, &fixed).unwrap();
         let both = |m: &BaselineController| serde_json::json!([m.p, m.s.p]);
         let rows = baseline_parameters();
-        dht_fmi::params::check_declared_once(&rows, BaselineController::default, both, &fixed).unwrap();
+        fmi_layer::params::check_declared_once(&rows, BaselineController::default, both, &fixed).unwrap();
     }
 
     fn check<M: FmuModel>() {
@@ -441,7 +441,7 @@ mod tests {
         }
         assert!(!names.contains("T_clutch"), "the controller must not read T_clutch");
         // every Real and Integer parameter has both bounds, the default
-        // inside them (dht_fmi::check_parameter_bounds at initialization)
+        // inside them (fmi_layer::check_parameter_bounds at initialization)
         for v in vars.iter().filter(|v| v.causality == Causality::Parameter && v.var_type() != VarType::Boolean) {
             assert!(v.min.is_some() && v.max.is_some(), "parameter {} needs min and max", v.name);
         }

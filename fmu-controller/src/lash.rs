@@ -64,7 +64,7 @@ fn default_rate_exit() -> f64 {
     3000.0
 }
 
-dht_fmi::parameter_table! {
+fmi_layer::parameter_table! {
     /// The FMI parameters of the backlash crossing of the demand: default, name, value reference, unit,
     /// bounds, variability and description; the struct's `Default`.
     pub LashTable: Params + Default {

@@ -55,13 +55,13 @@
 //! Every parameter has a min and a max in the variable table (`fmu.rs`,
 //! physically sensible ranges: speed thresholds at most 25 m/s or 35 m/s,
 //! so a value meant in km/h is refused); fmi2ExitInitializationMode refuses
-//! a value outside them (`dht_fmi::check_parameter_bounds`) before the
+//! a value outside them (`fmi_layer::check_parameter_bounds`) before the
 //! strategy's own cross-checks. `mode` is the typed Integer
 //! `ControllerMode` (1..12, every code described).
 //!
 //! # Sampling
 //! A sampled-data system with its own sample clock
-//! ([`dht_fmi::SampleClock`]): sample k of the control law is due at
+//! ([`fmi_layer::SampleClock`]): sample k of the control law is due at
 //! start time + k*`Ts` (10 ms by default, 1 ms to 100 ms allowed), and any
 //! communication step is accepted (`canHandleVariableCommunicationStepSize`
 //! holds in fact): a doStep from t to t + h runs every sample due in
@@ -136,7 +136,16 @@ If the engine has not fired t_crank_max = 1.5 s after the trigger, mode 2 aborts
 <h2>Driver</h2><p>Critically damped second-order reference filter (tau_ref) of the target with a lead on its \
     low-passed slope, PI on the speed error plus road-load and inertia feedforward, giving the wheel-torque demand \
         T_dem, whose rate a pedal filter bounds at <math \
-            alttext='j_dem*m_eq*r_wheel'><msub><mi>j</mi><mi>dem</mi></msub><mo>·</mo><msub><mi>m</mi><mi>eq</mi></msub><mo>·</mo><msub><mi>r</mi><mi>wheel</mi></msub></math> (j_dem = 5 m/s3). Soft stop: while the target falls to rest the reference's deceleration stays within <math alttext='sqrt(2 j_stop v)'><msqrt><mn>2</mn><msub><mi>j</mi><mi>stop</mi></msub><mi>v</mi></msqrt></math>, taken at the step's end speed, and the braking demand within the same bound at the measured speed (less the road load), so that the car comes to rest with no deceleration left; at rest the holding demand T_hold takes over from the stop's braking demand at 1500 N.m/s. Brake blending: the TM's regeneration fades out below 0.9 m/s of the measured vehicle speed (magnitude, low-passed 50 ms; the friction brake takes what it gives up) in every mode, never on the signed output-shaft speed, which swings on the half-shaft at rest.</p>\
+            alttext='j_dem*m_eq*r_wheel'><msub><mi>j</mi><mi>dem</mi></msub><mo>·</mo><msub><mi>m</mi><mi>eq</mi>\
+                </msub><mo>·</mo><msub><mi>r</mi><mi>wheel</mi></msub></math> (j_dem = 5 m/s3). Soft stop: while \
+                the target falls to rest the reference's deceleration stays within <math alttext='sqrt(2 j_stop \
+                v)'><msqrt><mn>2</mn><msub><mi>j</mi><mi>stop</mi></msub><mi>v</mi></msqrt></math>, taken at the \
+                step's end speed, and the braking demand within the same bound at the measured speed (less the \
+                road load), so that the car comes to rest with no deceleration left; at rest the holding demand \
+                T_hold takes over from the stop's braking demand at 1500 N.m/s. Brake blending: the TM's \
+                regeneration fades out below 0.9 m/s of the measured vehicle speed (magnitude, low-passed 50 ms; \
+                the friction brake takes what it gives up) in every mode, never on the signed output-shaft speed, \
+                which swings on the half-shaft at rest.</p>\
 <h2>Split</h2><p>Electric (paper stage 1, ISG and TM drive): the ISG carries isg_share_e = 20 % of a positive demand \
     through S0, the TM the rest, the ISG what the TM cannot; with S0 out of gear the TM alone. Hybrid: engine \
         eng_share of the demand (capped at T_eng_cap), TM fills from the engine torque it can count on when its \
@@ -148,7 +157,13 @@ If the engine has not fired t_crank_max = 1.5 s after the trigger, mode 2 aborts
             than dTdt_lash (dTdt_lash_inner down to T_lash_inner below zero on a falling crossing, where the flanks \
                 separate and travel) and catches up with the driver's after the band at dTdt_lash_exit, reached along \
                     a ramp (t_lash_ramp) so as not to excite the shuffle (driveline backlash); the TM fill counts on \
-                        the engine torque within the clutch's capacity at the measured pressure (a releasing clutch hands the engine's drag over gradually); an online estimate of the loop delay from the TM's torque report (t_loop_nominal, t_loop_forget) extends the delay compensation when the bus is slower than calibrated; active driveline damping on the TM (k_ad, off by default); the fuel cut of mode 8 is latched once the engine model says the engine torque has decayed, and the clutch is then released along a capacity ramp from release_margin times the engine's reported drag at T_release_rate.</p>\
+                        the engine torque within the clutch's capacity at the measured pressure (a releasing \
+                            clutch hands the engine's drag over gradually); an online estimate of the loop delay \
+                            from the TM's torque report (t_loop_nominal, t_loop_forget) extends the delay \
+                            compensation when the bus is slower than calibrated; active driveline damping on the \
+                            TM (k_ad, off by default); the fuel cut of mode 8 is latched once the engine model \
+                            says the engine torque has decayed, and the clutch is then released along a capacity \
+                            ramp from release_margin times the engine's reported drag at T_release_rate.</p>\
 <h2>Sampling</h2><p>A sampled-data system: sample k of the control law is due at start time + k*Ts (Ts 1 ms to 100 ms, \
     default 10 ms), and any communication step is accepted. A doStep from t to t+h runs every sample due in [t, t+h), \
         in order, with the inputs set before the step held over it: none for a step that crosses no sample instant, \
@@ -169,7 +184,9 @@ pub const DOC_COORDINATED_HTML: &str = concat!(
     "stage 3 regulates the engine speed with an adaptive fuzzy PI (7 sets, Mamdani, centroid); stage 4 locks C0 and \
         the ADRC (TD with fhan, h0 = 3 Ts, r = 5000 rad/s3; third-order ESO with fal, gains from a 40 rad/s observer \
             bandwidth; NLSEF; output = ISG torque rate, <math alttext='b0 = \
-                i1/I2'><msub><mi>b</mi><mn>0</mn></msub><mo>=</mo><mfrac><mrow><msub><mi>i</mi><mn>1</mn></msub></mrow><mrow><msub><mi>I</mi><mn>2</mn></msub></mrow></mfrac></math>) brings w_in - ig*w_out to zero, ",
+                i1/I2'><msub><mi>b</mi><mn>0</mn></msub><mo>=</mo><mfrac><mrow><msub><mi>i</mi><mn>1</mn></msub>\
+                    </mrow><mrow><msub><mi>I</mi><mn>2</mn></msub></mrow></mfrac></math>) brings w_in - ig*w_out \
+                    to zero, ",
     "while the fuzzy PI drives the engine toward ig*w_out once C0 is locked (eng_sync_assist = true), so engine and \
         ISG accelerate the input shaft together; ",
     "stage 5 engages S0 with the ISG held at the torque that passes nothing across it; stage 6 raises the engine \

@@ -24,7 +24,7 @@ pub struct Params {
     pub t_forget: f64,
 }
 
-dht_fmi::parameter_table! {
+fmi_layer::parameter_table! {
     /// The FMI parameters of the online loop-delay estimate: default, name, value reference, unit, bounds,
     /// variability and description; the struct's `Default`.
     pub LoopDelayTable: Params + Default {

@@ -1,20 +1,29 @@
 //! The mode machine: a plain enum and a pure transition function
 //! (paper Section 3.4 list of stages; docs/design.md sections 2 and 4).
 //!
-//! | value | mode | leaves when |
-//! | --- | --- | --- |
-//! | 1 | electric drive: C0 open, S0 in gear 1, TM (+ISG) | v >= v_e2h, a_ref >= a_e2h, T_dem >= T_dem_e2h, after t_min_electric (t_crank_retry after an abort) -> 2 |
-//! | 2 | trigger / cranking: C0 at low pressure drags the engine | engine fired -> 3; not fired within t_crank_max -> 11 (crank timeout) |
-//! | 3 | engine speed regulation toward w_in | abs(dn across C0) < dn_c0 -> 4 |
-//! | 4 | C0 locking, input shaft brought to ig*w_out | C0 locked and abs(dn across S0) < dn_s0 -> 5 |
-//! | 5 | S0 engaging | S0 engaged in the target gear for t_sync_settle -> 6 |
-//! | 6 | torque redistribution to engine + ISG + TM | redistribution done or t_redist_max -> 7 |
-//! | 7 | hybrid drive: C0 locked, S0 in gear | v < v_h2e (gear 1) -> 8; gear 1 and v > v_up -> 9; gear 2 and v < v_down -> 10 |
-//! | 8 | hybrid to electric: engine torque ramped out, fuel cut, C0 open, S0 in gear 1 | done -> 1 |
-//! | 9 | upshift 1 -> 2 in hybrid (C0 stays locked) | shift done -> 7 |
-//! | 10 | downshift 2 -> 1 in hybrid (C0 stays locked) | shift done -> 7 |
-//! | 11 | switch or shift aborted: with the engine off the wheels (S0 in neutral, crank timeout) fuel cut and C0 opened at once; with the engine driving through C0 and S0 its torque ramped out first (as mode 8), then fuel cut and C0 open; S0 back to gear 1 (given up after t_sync_max: the TM drives alone) | engine off, C0 open, S0 in gear 1 or given up -> 1 |
-//! | 12 | measurements lost (the measured speeds frozen, as after a lost CAN frame): engine off, C0 open, the TM drives on the driver's feedforward alone | measurements moving again -> 1 |
+//! - 1, electric drive: C0 open, S0 in gear 1, TM (+ISG). Leaves when: v >= v_e2h, a_ref >= a_e2h,
+//!   T_dem >= T_dem_e2h, after t_min_electric (t_crank_retry after an abort) -> 2.
+//! - 2, trigger / cranking: C0 at low pressure drags the engine. Leaves when: engine fired -> 3;
+//!   not fired within t_crank_max -> 11 (crank timeout).
+//! - 3, engine speed regulation toward w_in. Leaves when: abs(dn across C0) < dn_c0 -> 4.
+//! - 4, C0 locking, input shaft brought to ig*w_out. Leaves when: C0 locked and abs(dn across S0) <
+//!   dn_s0 -> 5.
+//! - 5, S0 engaging. Leaves when: S0 engaged in the target gear for t_sync_settle -> 6.
+//! - 6, torque redistribution to engine + ISG + TM. Leaves when: redistribution done or
+//!   t_redist_max -> 7.
+//! - 7, hybrid drive: C0 locked, S0 in gear. Leaves when: v < v_h2e (gear 1) -> 8; gear 1 and v >
+//!   v_up -> 9; gear 2 and v < v_down -> 10.
+//! - 8, hybrid to electric: engine torque ramped out, fuel cut, C0 open, S0 in gear 1. Leaves when:
+//!   done -> 1.
+//! - 9, upshift 1 -> 2 in hybrid (C0 stays locked). Leaves when: shift done -> 7.
+//! - 10, downshift 2 -> 1 in hybrid (C0 stays locked). Leaves when: shift done -> 7.
+//! - 11, switch or shift aborted: with the engine off the wheels (S0 in neutral, crank timeout)
+//!   fuel cut and C0 opened at once; with the engine driving through C0 and S0 its torque ramped out
+//!   first (as mode 8), then fuel cut and C0 open; S0 back to gear 1 (given up after t_sync_max: the
+//!   TM drives alone). Leaves when: engine off, C0 open, S0 in gear 1 or given up -> 1.
+//! - 12, measurements lost (the measured speeds frozen, as after a lost CAN frame): engine off, C0
+//!   open, the TM drives on the driver's feedforward alone. Leaves when: measurements moving again ->
+//!   1.
 //!
 //! Modes 2..6 go to 8 when the vehicle slows below v_abort. The others
 //! abort to 11, so that a fault never leaves the car without drive: mode 2
@@ -30,12 +39,12 @@
 //! stay missing longer than `t_frame_lost` (`meas_lost`, from the alive
 //! counters: `frames.rs`).
 
-use dht_fmi::interface::{ClutchState, EngineState, SyncState};
+use fmi_layer::interface::{ClutchState, EngineState, SyncState};
 use serde::{Deserialize, Serialize};
 
 /// Operating mode: the interface's vocabulary (`code()` gives the FMI
 /// `mode` value).
-pub use dht_fmi::interface::Mode;
+pub use fmi_layer::interface::Mode;
 
 /// S0 goes back from engaging to synchronizing when the slip exceeds this
 /// multiple of `dn_s0` before it is in (the engagement window's hysteresis).
@@ -118,7 +127,7 @@ fn default_t_sync_max() -> f64 {
     0.4
 }
 
-dht_fmi::parameter_table! {
+fmi_layer::parameter_table! {
     /// The FMI parameters of the mode logic: default, name, value reference, unit, bounds, variability and
     /// description; the struct's `Default`.
     pub ModeTable: Params + Default {

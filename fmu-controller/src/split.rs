@@ -17,7 +17,7 @@
 
 use crate::driveline::Params as Driveline;
 use crate::tm_feedforward::{input_side_wheel_torque, tm_fill};
-use dht_fmi::interface::BusSignals;
+use fmi_layer::interface::BusSignals;
 use serde::{Deserialize, Serialize};
 
 /// Split parameters.
@@ -32,7 +32,7 @@ pub struct Params {
     pub isg_share_e: f64,
 }
 
-dht_fmi::parameter_table! {
+fmi_layer::parameter_table! {
     /// The FMI parameters of the torque split: default, name, value reference, unit, bounds, variability
     /// and description; the struct's `Default`.
     pub SplitTable: Params + Default {

@@ -35,7 +35,7 @@ pub struct Params {
     pub pm_deg: f64,
 }
 
-dht_fmi::parameter_table! {
+fmi_layer::parameter_table! {
     /// The FMI parameters of the input-shaft speed hold while S0 engages: default, name, value reference,
     /// unit, bounds, variability and description; the struct's `Default`.
     pub SyncHoldTable: Params + Default {

@@ -1,10 +1,10 @@
-//! Closed-loop co-simulation of both controllers with dht-plant (its
+//! Closed-loop co-simulation of both controllers with fmu-plant (its
 //! realistic default: bus latency, motor and ECU dynamics, synchronizer
 //! phases, clutch fill, backlash) at 10 ms.
 mod common;
 use common::*;
-use dht_controller::{BaselineController, CoordinatedController};
-use dht_fmi::interface::{EngineState, Mode};
+use fmi_layer::interface::{EngineState, Mode};
+use fmu_controller::{BaselineController, CoordinatedController};
 
 /// Paper Figure 14 / Section 3.4 figures for the coordinated switch at
 /// 606.85 s, and its reductions against the traditional method.
@@ -389,7 +389,7 @@ fn dump_window() {
     let (t0, t1) =
         w.split_once(':').map(|(a, b)| (a.parse::<f64>().unwrap(), b.parse::<f64>().unwrap())).expect("DHT_DUMP=T0:T1");
     let m = if std::env::var("DHT_JACOBI").is_ok() { Master::Jacobi } else { Master::GaussSeidel };
-    let mut plant = dht_plant::DhtPlant::default();
+    let mut plant = fmu_plant::DhtPlant::default();
     plant.p.bus.t_cmd_delay += std::env::var("DHT_EXTRA_DELAY").map_or(0.0, |v| v.parse::<f64>().unwrap());
     let set = std::env::var("DHT_SET").unwrap_or_default();
     let (name, log) = if std::env::var("DHT_BASELINE").is_ok() {
@@ -404,12 +404,12 @@ fn dump_window() {
 }
 
 /// `c` with the parameters of `set` ("name=value,...", by FMI name).
-fn with_params<M: dht_fmi::FmuModel>(mut c: M, set: &str) -> M {
+fn with_params<M: fmi_layer::FmuModel>(mut c: M, set: &str) -> M {
     for kv in set.split(',').filter(|s| !s.is_empty()) {
         let (k, v) = kv.split_once('=').unwrap();
         let var = M::variables().iter().find(|x| x.name == k).unwrap_or_else(|| panic!("no variable {k}"));
         match var.access {
-            dht_fmi::Accessor::Real { set: Some(f), .. } => f(&mut c, v.parse().unwrap()),
+            fmi_layer::Accessor::Real { set: Some(f), .. } => f(&mut c, v.parse().unwrap()),
             _ => panic!("{k} is not a settable real"),
         }
     }
@@ -469,8 +469,8 @@ fn parameter_study() {
 
 /// A plant with the clutch friction coefficient scaled by `f` (mu_d and
 /// mu_s) and the engine's breakaway friction set to `t_breakaway` [N.m].
-fn plant_off_nominal(f: f64, t_breakaway: f64) -> dht_plant::DhtPlant {
-    let mut p = dht_plant::DhtPlant::default();
+fn plant_off_nominal(f: f64, t_breakaway: f64) -> fmu_plant::DhtPlant {
+    let mut p = fmu_plant::DhtPlant::default();
     p.p.clutch.mu_d *= f;
     p.p.clutch.mu_s *= f;
     p.p.engine.t_breakaway = t_breakaway;
@@ -523,8 +523,8 @@ fn stuck_engine_crank_times_out() {
             cosim_plant(BaselineController::default(), plant_off_nominal(1.0, 400.0), 152.0, Master::GaussSeidel),
         ),
     ] {
-        let p_max = dht_controller::CommonParams::default().clutch.p_max;
-        let t_crank_max = dht_controller::CommonParams::default().mode.t_crank_max;
+        let p_max = fmu_controller::CommonParams::default().clutch.p_max;
+        let t_crank_max = fmu_controller::CommonParams::default().mode.t_crank_max;
         let evs = events(&log);
         assert!(!evs.is_empty(), "{name}: no E-to-H attempt");
         for e in &evs {
@@ -550,7 +550,7 @@ fn stuck_engine_crank_times_out() {
             );
         }
         // at most one attempt per t_crank_retry
-        let t_retry = dht_controller::CommonParams::default().mode.t_crank_retry;
+        let t_retry = fmu_controller::CommonParams::default().mode.t_crank_retry;
         for w in evs.windows(2) {
             assert!(
                 w[1].t_start - w[0].t_end >= t_retry,
@@ -568,10 +568,10 @@ fn stuck_engine_crank_times_out() {
 }
 
 /// A plant preset: its name and its constructor.
-type Preset = (&'static str, fn() -> dht_plant::DhtPlant);
+type Preset = (&'static str, fn() -> fmu_plant::DhtPlant);
 
 /// The plant presets: the realistic plant (default) and the idealised one.
-const PRESETS: [Preset; 2] = [("realistic", dht_plant::DhtPlant::default), ("ideal", dht_plant::DhtPlant::ideal)];
+const PRESETS: [Preset; 2] = [("realistic", fmu_plant::DhtPlant::default), ("ideal", fmu_plant::DhtPlant::ideal)];
 
 /// Extra command delay on top of the realistic plant's bus latency (0, 10,
 /// ..., 50 ms, set in the plant's `t_cmd_delay`), both controllers with
@@ -590,7 +590,7 @@ fn coordinated_ahead_under_extra_command_delay() {
     for extra_ms in [0, 10, 20, 30, 40, 50] {
         for (mname, m) in [("Gauss-Seidel", Master::GaussSeidel), ("Jacobi", Master::Jacobi)] {
             let plant = || {
-                let mut p = dht_plant::DhtPlant::default();
+                let mut p = fmu_plant::DhtPlant::default();
                 p.p.bus.t_cmd_delay += extra_ms as f64 * 1e-3;
                 p
             };
@@ -618,7 +618,7 @@ fn coordinated_ahead_under_extra_command_delay() {
 }
 
 /// A plant fault: its name and how it changes the plant's parameters.
-type Fault = (&'static str, fn(&mut dht_plant::PlantParams));
+type Fault = (&'static str, fn(&mut fmu_plant::PlantParams));
 
 /// The plant's faults, each on alone over the first 800 s of the cycle,
 /// both controllers: every switch or shift completes or aborts (mode 11,
@@ -635,7 +635,7 @@ fn faults_degrade_safely() {
         ("fault_isg_derate = 0.3", |p| p.fault_isg_derate = 0.3),
     ];
     for (fault, set) in faults {
-        let mut plant = dht_plant::DhtPlant::default();
+        let mut plant = fmu_plant::DhtPlant::default();
         set(&mut plant.p);
         for (name, log) in [
             ("coordinated", cosim_plant(CoordinatedController::default(), plant.clone(), 800.0, Master::GaussSeidel)),

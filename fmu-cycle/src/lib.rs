@@ -2,7 +2,7 @@
 //! `v_target` [m/s], so that a system of FMUs (dist/DhtSystem.ssp) drives
 //! itself without a master-side input.
 //!
-//! The trace is read at fmi2ExitInitializationMode by dht-eval's cycle
+//! The trace is read at fmi2ExitInitializationMode by the eval crate's cycle
 //! reader (the one reader of the project: CSV form, drivability, and the
 //! WLTC class 3b checksum for the shipped trace) from the file the String
 //! parameter `cycle_file` names:
@@ -17,7 +17,7 @@
 //! The output at the FMU's time t is what the project's masters feed the
 //! controllers at the communication point t: the trace's linear
 //! interpolation in m/s, held before the first and after the last sample
-//! (`dht_eval::cycle::Cycle::v_target`), evaluated at t rounded to the
+//! (`eval::cycle::Cycle::v_target`), evaluated at t rounded to the
 //! microsecond grid. The masters evaluate it at the nominal time
 //! `round(k h, 9 decimals)` while the FMUs advance their time as
 //! `t_(k-1) + h` (which drifts by up to 1.5e-9 s from `k h` over the WLTC
@@ -28,18 +28,18 @@
 //! controller could use (the project's controllers do not read it).
 //!
 //! ```
-//! use dht_fmi::FmuModel;
-//! let mut c = dht_cycle::DhtDriveCycle::default();
+//! use fmi_layer::FmuModel;
+//! let mut c = fmu_cycle::DhtDriveCycle::default();
 //! c.set_trace(vec![0.0, 10.0], vec![0.0, 36.0]).unwrap();
-//! c.initialize(0.0, &mut dht_fmi::NoLog).unwrap();
-//! c.do_step(0.0, 5.0, &mut dht_fmi::NoLog).unwrap();
+//! c.initialize(0.0, &mut fmi_layer::NoLog).unwrap();
+//! c.do_step(0.0, 5.0, &mut fmi_layer::NoLog).unwrap();
 //! assert_eq!(c.v_target(), 5.0);
 //! ```
 #![forbid(unsafe_code)]
 
-use dht_eval::cycle::{self, Cycle, WLTC_FILENAME};
-use dht_eval::numeric;
-use dht_fmi::{as_local, real_output, string_param, DefaultExperiment, EventLog, FmuModel, Variable};
+use eval::cycle::{self, Cycle, WLTC_FILENAME};
+use eval::numeric;
+use fmi_layer::{as_local, real_output, string_param, DefaultExperiment, EventLog, FmuModel, Variable};
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 
@@ -182,7 +182,7 @@ static VARIABLES: &[Variable<DhtDriveCycle>] = &[
 const HTML: &str = "<h2>Model</h2>\n<p>Plays a speed trace as the target speed <code>v_target</code> [m/s] of the DHT \
     controllers. \
 The trace is a CSV file with the columns <code>time_s</code> [s] and <code>speed_kmh</code> [km/h], read at \
-fmi2ExitInitializationMode by the project's cycle reader (dht-eval) with its checks (form, speeds within 0..250 km/h, \
+fmi2ExitInitializationMode by the project's cycle reader (eval) with its checks (form, speeds within 0..250 km/h, \
     increasing \
 times, accelerations below 10 m/s<sup>2</sup>, at least two samples); the shipped WLTC class 3b must also pass its \
     checksum. \
@@ -247,7 +247,7 @@ impl FmuModel for DhtDriveCycle {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use dht_fmi::NoLog;
+    use fmi_layer::NoLog;
 
     fn wltc_dir() -> PathBuf {
         cycle::locate_wltc_csv().unwrap().parent().unwrap().to_path_buf()

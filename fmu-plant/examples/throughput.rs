@@ -1,8 +1,8 @@
 //! Time 180,000 communication steps of 10 ms (30 simulated minutes, 10
 //! substeps each) with varying inputs: `cargo run --release --example
-//! throughput -p dht-plant`.
-use dht_fmi::{FmuModel, NoLog};
-use dht_plant::DhtPlant;
+//! throughput -p fmu-plant`.
+use fmi_layer::{FmuModel, NoLog};
+use fmu_plant::DhtPlant;
 
 fn main() {
     let mut p = DhtPlant::default();

@@ -48,7 +48,7 @@ pub struct BrakeParams {
     pub rate_max: f64,
 }
 
-dht_fmi::parameter_table! {
+fmi_layer::parameter_table! {
     /// The FMI parameters of the friction brake hydraulics: name, value reference, unit, bounds,
     /// default, preset values and the source of the default.
     pub BrakeTable: BrakeParams + Default {

@@ -53,8 +53,8 @@
 //! stays the evaluation output `clutch_state`.
 
 use crate::presets::{HCU, IDEAL};
-pub use dht_fmi::interface::BusSignals;
-use dht_fmi::interface::ClutchState;
+pub use fmi_layer::interface::BusSignals;
+use fmi_layer::interface::ClutchState;
 use serde::{Deserialize, Serialize};
 
 /// Bus parameters.
@@ -81,9 +81,9 @@ pub struct BusParams {
     pub tcu: TcuParams,
 }
 
-dht_fmi::parameter_table! {
-    /// The FMI parameters of the CAN bus, the measurement frames, the sensors and the TCU's clutch state: name, value reference, unit, bounds,
-    /// default, preset values and the source of the default.
+fmi_layer::parameter_table! {
+    /// The FMI parameters of the CAN bus, the measurement frames, the sensors and the TCU's clutch state: name,
+    /// value reference, unit, bounds, default, preset values and the source of the default.
     pub BusTable: BusParams {
         t_cmd_delay = 0.01, real("t_cmd_delay", 1110, "s", 0.0, 0.2).preset(IDEAL, 0.0),
             "latency of every command from the HCU to the ECU/MCUs/TCU over CAN, in whole internal substeps; \

@@ -24,8 +24,8 @@
 use crate::actuator::{lag_step, DeadTime, RPM};
 use crate::driveline::{DrivelineState, Segments};
 use crate::presets::IDEAL;
-use dht_fmi::interface;
-use dht_fmi::EventLog;
+use fmi_layer::interface;
+use fmi_layer::EventLog;
 use serde::{Deserialize, Serialize};
 
 /// Clutch parameters.
@@ -59,7 +59,7 @@ pub struct ClutchParams {
     pub fault_stuck_open: bool,
 }
 
-dht_fmi::parameter_table! {
+fmi_layer::parameter_table! {
     /// The FMI parameters of the clutch C0: name, value reference, unit, bounds,
     /// default, preset values and the source of the default.
     pub ClutchTable: ClutchParams + Default {
@@ -280,7 +280,7 @@ mod tests {
     use super::*;
     use crate::actuator::RPM;
     use crate::DhtPlant;
-    use dht_fmi::{FmuModel, NoLog};
+    use fmi_layer::{FmuModel, NoLog};
 
     #[test]
     fn capacity_matches_design_numbers() {

@@ -83,9 +83,9 @@ pub struct DrivelineParams {
     pub backlash: f64,
 }
 
-dht_fmi::parameter_table! {
-    /// The FMI parameters of the driveline (inertias, ratios, half shafts, backlash): name, value reference, unit, bounds,
-    /// default, preset values and the source of the default.
+fmi_layer::parameter_table! {
+    /// The FMI parameters of the driveline (inertias, ratios, half shafts, backlash): name, value reference, unit,
+    /// bounds, default, preset values and the source of the default.
     pub DrivelineTable: DrivelineParams + Default {
         i1 = 1.644, real("i1", 1063, "1", 0.0, 20.0).above_min(),
             "ISG reduction ratio; paper Table 1";

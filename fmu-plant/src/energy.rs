@@ -78,7 +78,7 @@ impl EnergyState {
 mod tests {
     use crate::actuator::RPM;
     use crate::DhtPlant;
-    use dht_fmi::{FmuModel, NoLog};
+    use fmi_layer::{FmuModel, NoLog};
 
     /// The inputs of the scripted run at `t` [s]; marks in `phases` the
     /// phases reached (C0 locked, S0 in gear 1, hybrid drive, stopped).
@@ -97,8 +97,8 @@ mod tests {
             u.ign_enable = true;
             let w_in_target = 1100.0 * RPM;
             u.t_isg_req = (5.0 * (w_in_target - pl.y.w_in)).clamp(-150.0, 150.0);
-            u.t_eng_req = if pl.y.engine_state == dht_fmi::interface::EngineState::Running { 20.0 } else { 0.0 };
-            if pl.y.clutch_state == dht_fmi::interface::ClutchState::Locked {
+            u.t_eng_req = if pl.y.engine_state == fmi_layer::interface::EngineState::Running { 20.0 } else { 0.0 };
+            if pl.y.clutch_state == fmi_layer::interface::ClutchState::Locked {
                 phases[0] = true;
                 u.p_clutch_cmd = pl.p.clutch.p_max;
             }
@@ -108,7 +108,7 @@ mod tests {
             u.t_isg_req = (10.0 * (w_sync - pl.y.w_in) + 15.0).clamp(-150.0, 150.0);
             u.t_eng_req = 14.0;
             u.sync_cmd = 1;
-            if pl.y.sync_state == dht_fmi::interface::SyncState::Gear1 {
+            if pl.y.sync_state == fmi_layer::interface::SyncState::Gear1 {
                 phases[1] = true;
             }
         } else if t < 24.0 {

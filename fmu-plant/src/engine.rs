@@ -18,7 +18,7 @@
 
 use crate::actuator::{lag_step, DeadTime, RPM};
 use crate::presets::IDEAL;
-use dht_fmi::{interface, EventLog};
+use fmi_layer::{interface, EventLog};
 use serde::{Deserialize, Serialize};
 
 /// Crankshaft speed [rad/s] above which the engine counts as turning: its
@@ -63,7 +63,7 @@ pub struct EngineParams {
     pub fault_no_fire: bool,
 }
 
-dht_fmi::parameter_table! {
+fmi_layer::parameter_table! {
     /// The FMI parameters of the engine: name, value reference, unit, bounds,
     /// default, preset values and the source of the default.
     pub EngineTable: EngineParams + Default {
@@ -316,7 +316,7 @@ impl EngineState {
 mod tests {
     use super::*;
     use crate::DhtPlant;
-    use dht_fmi::{FmuModel, NoLog};
+    use fmi_layer::{FmuModel, NoLog};
 
     fn params() -> EngineParams {
         DhtPlant::default().p.engine
@@ -399,10 +399,10 @@ mod tests {
         let mut t_lock = None;
         while t < t_start + 3.0 {
             step(&mut pl, &mut t);
-            if t_fire.is_none() && pl.y.engine_state == dht_fmi::interface::EngineState::Running {
+            if t_fire.is_none() && pl.y.engine_state == fmi_layer::interface::EngineState::Running {
                 t_fire = Some(t - t_start);
             }
-            if t_fire.is_some() && t_lock.is_none() && pl.y.clutch_state == dht_fmi::interface::ClutchState::Locked {
+            if t_fire.is_some() && t_lock.is_none() && pl.y.clutch_state == fmi_layer::interface::ClutchState::Locked {
                 t_lock = Some(t - t_start);
             }
         }

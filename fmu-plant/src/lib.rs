@@ -15,12 +15,12 @@
 //! substep loop and the mode logic. Direct Rust use:
 //!
 //! ```
-//! use dht_fmi::FmuModel;
-//! let mut p = dht_plant::DhtPlant::default();
-//! p.initialize(0.0, &mut dht_fmi::NoLog).unwrap();
+//! use fmi_layer::FmuModel;
+//! let mut p = fmu_plant::DhtPlant::default();
+//! p.initialize(0.0, &mut fmi_layer::NoLog).unwrap();
 //! p.u.t_tm_req = 50.0;
 //! for k in 0..100 {
-//!     p.do_step(k as f64 * 0.01, 0.01, &mut dht_fmi::NoLog).unwrap();
+//!     p.do_step(k as f64 * 0.01, 0.01, &mut fmi_layer::NoLog).unwrap();
 //! }
 //! assert!(p.y.v_veh > 0.1);
 //! ```
@@ -44,11 +44,11 @@ use actuator::{sanitize, RPM};
 use brake::{BrakeParams, BrakeState, BrakeTable};
 use bus::{BusParams, BusSignals, BusTable, DelayLine, Frames, Measured, Sent, N_ECU};
 use clutch::{ClutchMode, ClutchParams, ClutchState, ClutchTable};
-use dht_fmi::params::ParamTable;
-use dht_fmi::{interface, DefaultExperiment, EventLog, FmuModel, Variable};
 use driveline::{DrivelineParams, DrivelineState, DrivelineTable, Link, Loads, Segments, Solution, Substep};
 use energy::EnergyState;
 use engine::{EngineParams, EngineState, EngineTable};
+use fmi_layer::params::ParamTable;
+use fmi_layer::{interface, DefaultExperiment, EventLog, FmuModel, Variable};
 use motor::{IsgTable, MotorParams, MotorState, TmTable};
 use serde::{Deserialize, Serialize};
 use synchronizer::{SyncAction, SyncInputs, SyncParams, SyncState, SyncTable};
@@ -77,9 +77,9 @@ pub struct PlantParams {
     pub sync_start: i32,
 }
 
-dht_fmi::parameter_table! {
-    /// The FMI parameters of the plant as a whole (simulation, start state, the ISG derating fault): name, value reference, unit, bounds,
-    /// default, preset values and the source of the default.
+fmi_layer::parameter_table! {
+    /// The FMI parameters of the plant as a whole (simulation, start state, the ISG derating fault): name, value
+    /// reference, unit, bounds, default, preset values and the source of the default.
     pub PlantTable: PlantParams {
         fault_isg_derate = 1.0, real("fault_isg_derate", 1050, "1", 0.0, 1.0).in_presets(),
             "fault: ISG torque capability factor (1 healthy; logged when it first limits a request)";
@@ -266,7 +266,7 @@ impl DhtPlant {
     /// (`variables.rs`), then the relations between parameters;
     /// the message names the FMI parameter.
     pub fn validate(&self) -> Result<(), String> {
-        dht_fmi::check_parameter_bounds(self)?;
+        fmi_layer::check_parameter_bounds(self)?;
         let p = &self.p;
         if p.clutch.mu_s < p.clutch.mu_d {
             return Err(format!("parameter mu_s = {} must be >= mu_d = {}", p.clutch.mu_s, p.clutch.mu_d));
@@ -724,7 +724,7 @@ impl FmuModel for DhtPlant {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use dht_fmi::NoLog;
+    use fmi_layer::NoLog;
 
     /// Collects the event messages.
     #[derive(Default)]
@@ -845,7 +845,7 @@ mod tests {
         }
         let vals: Vec<f64> = DhtPlant::variables()
             .iter()
-            .filter(|v| v.causality != dht_fmi::Causality::Input)
+            .filter(|v| v.causality != fmi_layer::Causality::Input)
             .map(|v| v.value_f64(&pl))
             .collect();
         assert!(vals.iter().all(|x| x.is_finite()));

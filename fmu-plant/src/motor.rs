@@ -37,7 +37,7 @@ pub struct MotorParams {
     pub report_offset: f64,
 }
 
-dht_fmi::parameter_table! {
+fmi_layer::parameter_table! {
     /// The FMI parameters of the ISG (P2 motor): name, value reference, unit, bounds,
     /// default, preset values and the source of the default.
     pub IsgTable: MotorParams {
@@ -66,7 +66,7 @@ dht_fmi::parameter_table! {
             (default and ideal preset: 0; the hcu preset sets the assumption)";
     }
 }
-dht_fmi::parameter_table! {
+fmi_layer::parameter_table! {
     /// The FMI parameters of the TM (P3 traction motor): name, value reference, unit, bounds,
     /// default, preset values and the source of the default.
     pub TmTable: MotorParams {

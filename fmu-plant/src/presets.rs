@@ -14,7 +14,7 @@
 //! so loading one after the other switches cleanly between them.
 
 use crate::{variables, DhtPlant, PlantParams};
-pub use dht_fmi::presets::{ParamValue, Preset};
+pub use fmi_layer::presets::{ParamValue, Preset};
 
 /// Name of the idealised preset (the conditions of the paper's simulation).
 pub const IDEAL: &str = "ideal";
@@ -63,7 +63,7 @@ impl PlantParams {
 
 /// Read the preset parameters of `params` through the variable table.
 fn values_of(params: PlantParams) -> Vec<(&'static str, ParamValue, &'static str)> {
-    dht_fmi::presets::values_of(&DhtPlant { p: params, ..DhtPlant::default() }, &preset_names())
+    fmi_layer::presets::values_of(&DhtPlant { p: params, ..DhtPlant::default() }, &preset_names())
 }
 
 /// The presets, `ideal` first, then the default `realistic`, then `hcu`.
@@ -95,7 +95,7 @@ pub fn presets() -> Vec<Preset> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use dht_fmi::{Causality, FmuModel};
+    use fmi_layer::{Causality, FmuModel};
 
     #[test]
     fn preset_names_are_parameters_and_unique() {

@@ -50,7 +50,7 @@ pub struct SyncParams {
     pub fault_blocked: bool,
 }
 
-dht_fmi::parameter_table! {
+fmi_layer::parameter_table! {
     /// The FMI parameters of the synchronizer S0 and the AMT gears: name, value reference, unit, bounds,
     /// default, preset values and the source of the default.
     pub SyncTable: SyncParams + Default {
@@ -309,7 +309,7 @@ mod tests {
         SyncInputs { cmd, w_in, w_out, t_through }
     }
     use crate::DhtPlant;
-    use dht_fmi::{FmuModel, NoLog};
+    use fmi_layer::{FmuModel, NoLog};
 
     #[test]
     fn ideal_refuses_above_20_rpm_and_engages_below() {
@@ -406,7 +406,7 @@ mod tests {
         for _ in 0..200 {
             pl.do_step(t, 0.01, &mut NoLog).unwrap();
             t += 0.01;
-            if pl.y.sync_state == dht_fmi::interface::SyncState::Gear1 {
+            if pl.y.sync_state == fmi_layer::interface::SyncState::Gear1 {
                 engaged_at = Some(t);
                 break;
             }

@@ -11,8 +11,8 @@ use crate::motor::{IsgTable, TmTable};
 use crate::synchronizer::SyncTable;
 use crate::vehicle::VehicleTable;
 use crate::{DhtPlant, PlantTable};
-use dht_fmi::params::{Declared, ParamTable};
-use dht_fmi::*;
+use fmi_layer::params::{Declared, ParamTable};
+use fmi_layer::*;
 
 type M = DhtPlant;
 
@@ -362,7 +362,7 @@ fn signals() -> Vec<Variable<M>> {
 }
 
 // Where the plant keeps the parameters of each table.
-dht_fmi::parameter_parts! {
+fmi_layer::parameter_parts! {
     [] DhtPlant {
         EngineTable => p.engine;
         ClutchTable => p.clutch;
@@ -401,14 +401,14 @@ pub fn table() -> Vec<Variable<M>> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use dht_fmi::FmuModel;
+    use fmi_layer::FmuModel;
 
     /// Each parameter row sets exactly one field of `PlantParams`, no two
     /// rows the same one, and every field has its row.
     #[test]
     fn every_parameter_field_is_declared_once() {
         let params = |m: &DhtPlant| serde_json::to_value(m.p).unwrap();
-        dht_fmi::params::check_declared_once(&parameters(), DhtPlant::default, params, &[]).unwrap();
+        fmi_layer::params::check_declared_once(&parameters(), DhtPlant::default, params, &[]).unwrap();
     }
 
     /// The preset values are of the presets the plant ships.
@@ -448,7 +448,7 @@ mod tests {
     /// causality/variability pair of the table.
     #[test]
     fn model_description_generates() {
-        let xml = dht_fmi::xml::model_description::<DhtPlant>();
+        let xml = fmi_layer::xml::model_description::<DhtPlant>();
         assert!(xml.contains("modelName=\"DhtPlant\""));
         assert!(xml.contains("name=\"T_clutch\""));
         assert!(xml.contains("rpm"));

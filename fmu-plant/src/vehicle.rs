@@ -38,7 +38,7 @@ pub struct VehicleParams {
     pub grade: f64,
 }
 
-dht_fmi::parameter_table! {
+fmi_layer::parameter_table! {
     /// The FMI parameters of the vehicle and its road load: name, value reference, unit, bounds,
     /// default, preset values and the source of the default.
     pub VehicleTable: VehicleParams + Default {
@@ -118,7 +118,7 @@ impl VehicleState {
 #[cfg(test)]
 mod tests {
     use crate::DhtPlant;
-    use dht_fmi::{FmuModel, NoLog};
+    use fmi_layer::{FmuModel, NoLog};
 
     /// Coast-down from 100 km/h, clutch open, S0 neutral, no torques: the
     /// plant must match an independent fine RK4 integration of

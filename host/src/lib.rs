@@ -1,8 +1,8 @@
-//! `dht-host`: a small FMI 2.0 and FMI 3.0 Co-Simulation importer over
+//! `host`: a small FMI 2.0 and FMI 3.0 Co-Simulation importer over
 //! `libloading`.
 //!
 //! Its C declarations ([`raw`], [`raw3`]) are its own, written from the FMI
-//! 2.0 and 3.0 standard headers, not taken from the exporter (`dht-fmi`): the
+//! 2.0 and 3.0 standard headers, not taken from the exporter (`fmi-layer`): the
 //! tests that load the project's FMUs through this host check the
 //! exporter's C types against an independent reading of the standard.
 //!
@@ -41,7 +41,7 @@ pub use model_description::{BaseType, FmiVersion, ScalarVariable};
 pub use workspace::{packaged_fmu, packaged_fmu3, packaged_fmu_of, workspace_cdylib};
 
 /// The C types and the table of function pointers of fmi2Functions.h,
-/// declared here independently of dht-fmi on purpose (the importer must
+/// declared here independently of fmi-layer on purpose (the importer must
 /// not take the exporter's word for the ABI).
 #[allow(non_snake_case, non_camel_case_types)]
 pub mod raw {
@@ -184,7 +184,7 @@ pub mod raw {
 }
 
 /// The C types and the functions of FMI 3.0 Co-Simulation that this host
-/// calls (fmi3FunctionTypes.h), declared independently of dht-fmi.
+/// calls (fmi3FunctionTypes.h), declared independently of fmi-layer.
 #[allow(non_snake_case, non_camel_case_types)]
 pub mod raw3 {
     use std::ffi::{c_char, c_int, c_void};
@@ -957,8 +957,12 @@ impl Instance {
 
     pub fn enter_initialization_mode(&mut self) -> FmiResult {
         let (start, stop) = self.experiment;
-        by_version!(self, "fmi2EnterInitializationMode", a => (a.fmi2EnterInitializationMode)(self.c),
-            "fmi3EnterInitializationMode", a => (a.fmi3EnterInitializationMode)(self.c, false, 0.0, start, stop.is_some(), stop.unwrap_or(0.0)))
+        by_version!(
+            self,
+            "fmi2EnterInitializationMode", a => (a.fmi2EnterInitializationMode)(self.c),
+            "fmi3EnterInitializationMode", a => (a.fmi3EnterInitializationMode)(
+                self.c, false, 0.0, start, stop.is_some(), stop.unwrap_or(0.0))
+        )
     }
 
     pub fn exit_initialization_mode(&mut self) -> FmiResult {
@@ -974,7 +978,11 @@ impl Instance {
     }
 
     pub fn terminate(&mut self) -> FmiResult {
-        by_version!(self, "fmi2Terminate", a => (a.fmi2Terminate)(self.c), "fmi3Terminate", a => (a.fmi3Terminate)(self.c))
+        by_version!(
+            self,
+            "fmi2Terminate", a => (a.fmi2Terminate)(self.c),
+            "fmi3Terminate", a => (a.fmi3Terminate)(self.c)
+        )
     }
 
     pub fn reset(&mut self) -> FmiResult {
@@ -1196,7 +1204,11 @@ impl Instance {
 
     pub fn get_fmu_state(&mut self) -> FmiResult<FmuState> {
         let mut s: fmi2FMUstate = std::ptr::null_mut();
-        by_version!(self, "fmi2GetFMUstate", a => (a.fmi2GetFMUstate)(self.c, &mut s), "fmi3GetFMUState", a => (a.fmi3GetFMUState)(self.c, &mut s))?;
+        by_version!(
+            self,
+            "fmi2GetFMUstate", a => (a.fmi2GetFMUstate)(self.c, &mut s),
+            "fmi3GetFMUState", a => (a.fmi3GetFMUState)(self.c, &mut s)
+        )?;
         Ok(FmuState(s))
     }
 
@@ -1207,7 +1219,11 @@ impl Instance {
     }
 
     pub fn set_fmu_state(&mut self, state: &FmuState) -> FmiResult {
-        by_version!(self, "fmi2SetFMUstate", a => (a.fmi2SetFMUstate)(self.c, state.0), "fmi3SetFMUState", a => (a.fmi3SetFMUState)(self.c, state.0))
+        by_version!(
+            self,
+            "fmi2SetFMUstate", a => (a.fmi2SetFMUstate)(self.c, state.0),
+            "fmi3SetFMUState", a => (a.fmi3SetFMUState)(self.c, state.0)
+        )
     }
 
     pub fn free_fmu_state(&mut self, mut state: FmuState) -> FmiResult {
@@ -1220,15 +1236,22 @@ impl Instance {
         by_version!(self, "fmi2SerializedFMUstateSize", a => (a.fmi2SerializedFMUstateSize)(self.c, state.0, &mut size),
             "fmi3SerializedFMUStateSize", a => (a.fmi3SerializedFMUStateSize)(self.c, state.0, &mut size))?;
         let mut buf = vec![0u8; size];
-        by_version!(self, "fmi2SerializeFMUstate", a => (a.fmi2SerializeFMUstate)(self.c, state.0, buf.as_mut_ptr().cast(), size),
-            "fmi3SerializeFMUState", a => (a.fmi3SerializeFMUState)(self.c, state.0, buf.as_mut_ptr(), size))?;
+        by_version!(
+            self,
+            "fmi2SerializeFMUstate", a => (a.fmi2SerializeFMUstate)(self.c, state.0, buf.as_mut_ptr().cast(), size),
+            "fmi3SerializeFMUState", a => (a.fmi3SerializeFMUState)(self.c, state.0, buf.as_mut_ptr(), size)
+        )?;
         Ok(buf)
     }
 
     pub fn deserialize_fmu_state(&mut self, bytes: &[u8]) -> FmiResult<FmuState> {
         let mut s: fmi2FMUstate = std::ptr::null_mut();
-        by_version!(self, "fmi2DeSerializeFMUstate", a => (a.fmi2DeSerializeFMUstate)(self.c, bytes.as_ptr().cast(), bytes.len(), &mut s),
-            "fmi3DeserializeFMUState", a => (a.fmi3DeserializeFMUState)(self.c, bytes.as_ptr(), bytes.len(), &mut s))?;
+        by_version!(
+            self,
+            "fmi2DeSerializeFMUstate", a => (a.fmi2DeSerializeFMUstate)(
+                self.c, bytes.as_ptr().cast(), bytes.len(), &mut s),
+            "fmi3DeserializeFMUState", a => (a.fmi3DeserializeFMUState)(self.c, bytes.as_ptr(), bytes.len(), &mut s)
+        )?;
         Ok(FmuState(s))
     }
 

@@ -182,7 +182,7 @@ fn children<'a>(xml: &'a str, element: &str) -> Result<Vec<(&'a str, &'a str)>, 
 
 /// Every variable of the FMI 3.0 `xml`, in document order: Float64 read
 /// as Real, Int32 as Integer, Boolean, String (start from its `<Start>`)
-/// and Enumeration; an error for any other type (dht-host exchanges no
+/// and Enumeration; an error for any other type (host exchanges no
 /// other).
 pub fn variables3(xml: &str) -> Result<Vec<ScalarVariable>, String> {
     let mut out = Vec::new();
@@ -337,7 +337,8 @@ mod tests {
   <ModelVariables>
     <Float64 name="time" valueReference="0" causality="independent" variability="continuous"/>
     <!-- a comment -->
-    <Int32 name="mode" valueReference="7" description="a &gt; b" causality="output" variability="discrete" min="1" max="12"/>
+    <Int32 name="mode" valueReference="7" description="a &gt; b" causality="output" variability="discrete"
+      min="1" max="12"/>
     <String name="file" valueReference="10" causality="parameter" variability="fixed"><Start value="x.csv"/></String>
     <Boolean name="on" valueReference="3" causality="input" start="true"/>
   </ModelVariables>
@@ -394,6 +395,7 @@ mod tests {
         );
         assert_eq!(ms.initial_unknowns, [Unknown { index: 3, dependencies: Some(vec![1, 2]) }]);
         assert!(model_structure("<x/>").unwrap().outputs.is_empty());
-        assert!(model_structure(r#"<ModelStructure><Outputs><Unknown index="a"/></Outputs></ModelStructure>"#).is_err());
+        let bad_index = r#"<ModelStructure><Outputs><Unknown index="a"/></Outputs></ModelStructure>"#;
+        assert!(model_structure(bad_index).is_err());
     }
 }

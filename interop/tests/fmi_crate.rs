@@ -10,7 +10,7 @@
 //! (Gauss-Seidel: controller, then plant with the fresh commands; Jacobi:
 //! both on the values of the last step), with the communication points
 //! accumulated as t += h, and every output is compared with the same run
-//! of `dht-master` (the project's own host, `dht_host`, through the same
+//! of `dht-master` (the project's own host, `host`, through the same
 //! FMI version, under the same schedule): every value identical bit for
 //! bit.
 //!
@@ -30,9 +30,6 @@
 //! Building the `fmi` crate needs libclang (Debian: libclang-dev), for the
 //! bindings of its `fmi-sys` dependency.
 
-use dht_host::{packaged_fmu_of, FmiVersion};
-use dht_master::cosim::{communication_points, nominal_times, simulate, step_count, Options, STEP_S, V_TARGET};
-use dht_master::cycle::load_wltc;
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation as _, Common as _};
 use fmi::fmi2::schema::{Causality, ScalarVariableElement};
@@ -40,6 +37,9 @@ use fmi::fmi3::import::Fmi3Import;
 use fmi::fmi3::schema::{AbstractVariableTrait, Causality as Causality3, Variable};
 use fmi::fmi3::{CoSimulation as _, Common as _, Fmi3Model, GetSet as _};
 use fmi::traits::FmiImport;
+use host::{packaged_fmu_of, FmiVersion};
+use master::cosim::{communication_points, nominal_times, simulate, step_count, Options, STEP_S, V_TARGET};
+use master::cycle::load_wltc;
 
 const T_STOP: f64 = 60.0;
 

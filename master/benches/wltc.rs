@@ -1,10 +1,10 @@
 //! Benchmarks of the whole WLTC class 3b (180,000 steps of 10 ms), plant +
 //! coordinated controller, reported side by side in one run
-//! (`cargo bench -p dht-master`; method in master/BENCHMARKS.md):
+//! (`cargo bench -p master`; method in master/BENCHMARKS.md):
 //!
 //! a. native master through the C ABI (the packaged .fmu files, dlopen'ed)
-//!    against the same models stepped by direct Rust calls (dht-plant and
-//!    dht-controller as rlibs, same wiring, same recording), interleaved,
+//!    against the same models stepped by direct Rust calls (fmu-plant and
+//!    fmu-controller as rlibs, same wiring, same recording), interleaved,
 //!    median of N;
 //! b. the Python harness (FMPy) against FMPy's floor for the same call
 //!    pattern (python-harness/benchmarks/fmpy_floor.py, run as a child
@@ -15,7 +15,7 @@
 //! d. heap allocations per step after initialization, counted by the
 //!    counting global allocator of this binary: in the direct rlib models,
 //!    in the FMI layer + models run in-process through the generic ABI
-//!    functions of dht-fmi (the code the .so files export), and in the
+//!    functions of fmi-layer (the code the .so files export), and in the
 //!    native master's own loop.
 //!
 //! Options (after `--`): `--reps N` (default 7), `--python-reps N`
@@ -24,14 +24,14 @@
 //! `--no-breakdown` (skip python-harness/benchmarks/harness_breakdown.py);
 //! `--only native|direct|abi --steps N` runs one loop once (for callgrind).
 
-use dht_controller::CoordinatedController;
-use dht_fmi::ffi::*;
-use dht_fmi::{abi, FmuModel, NoLog};
-use dht_host::connect::exchange_type;
-use dht_host::{connect_by_name, BaseType, Input, ScalarVariable};
-use dht_master::cosim::{communication_points, nominal_times, simulate, Options, STEP_S, V_TARGET};
-use dht_master::cycle::{load_wltc, Cycle};
-use dht_plant::DhtPlant;
+use fmi_layer::ffi::*;
+use fmi_layer::{abi, FmuModel, NoLog};
+use fmu_controller::CoordinatedController;
+use fmu_plant::DhtPlant;
+use host::connect::exchange_type;
+use host::{connect_by_name, BaseType, Input, ScalarVariable};
+use master::cosim::{communication_points, nominal_times, simulate, Options, STEP_S, V_TARGET};
+use master::cycle::{load_wltc, Cycle};
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::ffi::{c_char, c_int, c_void, CString};
 use std::path::{Path, PathBuf};
@@ -240,7 +240,7 @@ unsafe fn instantiate<M: FmuModel>(cb: &fmi2CallbackFunctions, name: &str) -> fm
 }
 
 /// Value references of the in-process ABI run, from the models' own
-/// modelDescription.xml (dht_fmi's generator) and dht_host's connection
+/// modelDescription.xml (fmi_layer's generator) and host's connection
 /// rule: what the plant sends the controller, what the controller sends
 /// back, and the plant's other outputs (recorded).
 struct AbiWiring {
@@ -265,7 +265,7 @@ struct AbiWiring {
 }
 
 fn scalar_variables<M: FmuModel>() -> Vec<ScalarVariable> {
-    dht_host::model_description::scalar_variables(&dht_fmi::xml::model_description::<M>())
+    host::model_description::scalar_variables(&fmi_layer::xml::model_description::<M>())
         .unwrap_or_else(|e| panic!("{}: {e}", M::MODEL_IDENTIFIER))
 }
 
@@ -330,7 +330,7 @@ struct AbiRun {
     v_end: f64,
 }
 
-/// The co-simulation through the generic ABI functions of dht-fmi in this
+/// The co-simulation through the generic ABI functions of fmi-layer in this
 /// process (the code behind the exported fmi2* symbols, without dlopen).
 #[inline(never)]
 fn abi_run(times: &[f64], vt: &[f64]) -> AbiRun {
@@ -449,7 +449,7 @@ struct Args {
 }
 
 fn args() -> Args {
-    let root = dht_master::repo_root();
+    let root = master::repo_root();
     let mut a = Args {
         reps: 7,
         python_reps: 5,
@@ -505,16 +505,16 @@ fn load_avg() -> String {
         .unwrap_or_default()
 }
 
-fn native(plant: &Path, ctrl: &Path, cycle: &Cycle, time_ctrl: bool) -> dht_master::SimResult {
+fn native(plant: &Path, ctrl: &Path, cycle: &Cycle, time_ctrl: bool) -> master::SimResult {
     let opts = Options { time_controller_steps: time_ctrl, ..Options::default() };
     simulate(plant, ctrl, cycle, cycle.t_end(), &opts).unwrap_or_else(|e| panic!("native master: {e}"))
 }
 
 /// The native master's stepping loop (`Cosim::step`, the loop of
-/// `dht_master::simulate`) over `times` on an initialized Cosim: (timing,
+/// `master::simulate`) over `times` on an initialized Cosim: (timing,
 /// allocations made, last recorded v_veh and x_veh).
 #[inline(never)]
-fn native_loop(cs: &mut dht_master::cosim::Cosim, times: &[f64], vt: &[f64]) -> (Timing, u64, f64, f64) {
+fn native_loop(cs: &mut master::cosim::Cosim, times: &[f64], vt: &[f64]) -> (Timing, u64, f64, f64) {
     let (mr, mi) = cs.row_widths();
     let n = times.len();
     let mut reals = Vec::with_capacity(n * mr);
@@ -534,7 +534,7 @@ fn native_loop(cs: &mut dht_master::cosim::Cosim, times: &[f64], vt: &[f64]) -> 
 /// A fresh native co-simulation (load, instantiate, initialize) stepped over
 /// the whole cycle.
 fn native_run(plant: &Path, ctrl: &Path, cycle: &Cycle, times: &[f64], vt: &[f64]) -> (Timing, u64, f64, f64) {
-    let mut cs = dht_master::cosim::Cosim::new(plant, ctrl, false).unwrap_or_else(|e| panic!("{e}"));
+    let mut cs = master::cosim::Cosim::new(plant, ctrl, false).unwrap_or_else(|e| panic!("{e}"));
     cs.initialize(cycle.t_end(), &Options::default()).unwrap_or_else(|e| panic!("{e}"));
     native_loop(&mut cs, times, vt)
 }
@@ -577,7 +577,7 @@ fn setup(dist: &Path) -> Setup {
         assert!(f.is_file(), "{} not found: cargo run --release -p packaging -- --include-test-fmus", f.display());
     }
     let cycle = load_wltc(None).expect("WLTC class 3b");
-    let n = dht_master::cosim::step_count(cycle.t_end(), STEP_S);
+    let n = master::cosim::step_count(cycle.t_end(), STEP_S);
     let times = communication_points(n, STEP_S);
     let vt: Vec<f64> = nominal_times(times.len(), STEP_S).iter().map(|&t| cycle.v_target(t)).collect();
     let cpus = std::thread::available_parallelism().map_or(0, |n| n.get());
@@ -654,7 +654,7 @@ struct NativeAllocs {
     total: u64,
     in_loop: u64,
     /// The result of the counted `simulate`, dropped at the end of the bench.
-    res: dht_master::SimResult,
+    res: master::SimResult,
 }
 
 fn native_allocs(s: &Setup) -> NativeAllocs {
@@ -669,7 +669,7 @@ fn native_allocs(s: &Setup) -> NativeAllocs {
 /// b. One script of python-harness/benchmarks run as a child process: the
 /// JSON of its last stdout line.
 fn run_py(a: &Args, script: &str, reps: usize) -> Option<serde_json::Value> {
-    let script = dht_master::repo_root().join("python-harness/benchmarks").join(script);
+    let script = master::repo_root().join("python-harness/benchmarks").join(script);
     eprintln!("wltc bench: {} {} --reps {reps}", a.python_bin.display(), script.display());
     let out = std::process::Command::new(&a.python_bin)
         .arg(&script)
@@ -725,7 +725,8 @@ fn report_a(n: usize, il: &Interleaved) {
         ratio_rep
     );
     println!(
-        "| a. FMI layer in-process (dht_fmi::abi generics, no dlopen), wall / CPU | {mabi:.3} s / {cabi:.3} s | {} | | \
+        "| a. FMI layer in-process (fmi_layer::abi generics, no dlopen), wall / CPU | {mabi:.3} s / \
+            {cabi:.3} s | {} | | \
             in-process ABI / direct = {:.3} CPU |",
         t_abi.len(),
         cabi / cd

@@ -1,5 +1,5 @@
 //! Co-simulation of DhtPlant.fmu and a controller FMU through the FMI 2.0
-//! C ABI (the importer `dht_host`), mirroring `dht_harness.master`:
+//! C ABI (the importer `host`), mirroring `dht_harness.master`:
 //!
 //! - connections by name (docs/interface.md): every controller input whose
 //!   name equals a plant output is fed from it, every plant input whose name
@@ -18,7 +18,7 @@
 //!   the controller outputs computed from them (all outputs of both FMUs).
 
 use crate::cycle::Cycle;
-use dht_host::{BaseType, FmiError, FmiVersion, Fmu, Instance, ScalarVariable};
+use host::{BaseType, FmiError, FmiVersion, Fmu, Instance, ScalarVariable};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 use std::time::Instant;
@@ -37,7 +37,7 @@ pub const ROAD_LOAD_NAMES: [(&str, &[&str]); 6] = [
     ("g", &["g", "g_grav", "gravity"]),
 ];
 
-pub use dht_eval::metrics::{RoadLoad, DEFAULT_ROAD_LOAD};
+pub use eval::metrics::{RoadLoad, DEFAULT_ROAD_LOAD};
 
 /// A start value given on the command line (`NAME=VALUE`) or by a
 /// parameter file ([`crate::ssv`]); in JSON the bare value.
@@ -260,18 +260,18 @@ pub struct SimResult {
     pub ctrl_step_ns: Vec<u32>,
 }
 
-use dht_host::connect::exchange_type as base_type;
+use host::connect::exchange_type as base_type;
 
 fn names(fmu: &Fmu, causality: &str) -> Vec<String> {
     fmu.variables().iter().filter(|v| v.causality == causality).map(|v| v.name.clone()).collect()
 }
 
-/// The connection rule of docs/interface.md (dht_host's rule in both
+/// The connection rule of docs/interface.md (host's rule in both
 /// directions; the master feeds `v_target`): (connections, warnings).
 pub fn connect_by_name(plant: &Fmu, ctrl: &Fmu) -> Result<(Vec<Connection>, Vec<String>), String> {
     let (c_in, p_in) = (
-        dht_host::connect_by_name(plant.variables(), ctrl.variables()),
-        dht_host::connect_by_name(ctrl.variables(), plant.variables()),
+        host::connect_by_name(plant.variables(), ctrl.variables()),
+        host::connect_by_name(ctrl.variables(), plant.variables()),
     );
     let (c_in, p_in) = (
         c_in.map_err(|e| format!("plant -> controller: {e}"))?,
@@ -479,7 +479,7 @@ fn fmi_failure(inst: &Instance, what: &str, e: FmiError) -> String {
 }
 
 /// The FMI 2.0 function name `what` begins with, as the function of the
-/// FMI version `v` that dht-host calls for it (FMI 3.0 has no
+/// FMI version `v` that host calls for it (FMI 3.0 has no
 /// SetupExperiment: its times go to fmi3EnterInitializationMode).
 fn in_version(v: FmiVersion, what: &str) -> String {
     match (v, what.strip_prefix("fmi2")) {

@@ -1,19 +1,19 @@
 //! dht-master: a native co-simulation master for the project's FMUs.
 //!
 //! It loads `DhtPlant.fmu` and a controller FMU through the FMI 2.0 C ABI
-//! (the importer [`dht_host`]), connects them by name, runs WLTC class 3b
+//! (the importer [`host`]), connects them by name, runs WLTC class 3b
 //! (or a window of it) at 10 ms and writes the same result CSV and metrics
 //! JSON as the Python harness (`dht-harness run`), with the same
 //! definitions computed to the same floating-point results.
 //!
 //! - [`cosim`]: the by-name wiring and the batched, allocation-free step loop;
 //! - [`metrics`]: [`evaluate`], which lends the columns of a run's
-//!   [`cosim::Record`] to `dht_eval::evaluate` (jerk, E-to-H events, slip
+//!   [`cosim::Record`] to `eval::evaluate` (jerk, E-to-H events, slip
 //!   work, summary, speed band, positive tractive energy: [`Metrics`]; the
-//!   definitions of `dht_eval::metrics` re-exported here);
-//! - [`cycle`], [`numeric`], [`sha256`]: `dht_eval::cycle` (trace loading
-//!   and checks, v_target by linear interpolation), `dht_eval::numeric` (the
-//!   NumPy/SciPy routines the metrics need) and `dht_eval::sha256`,
+//!   definitions of `eval::metrics` re-exported here);
+//! - [`cycle`], [`numeric`], [`sha256`]: `eval::cycle` (trace loading
+//!   and checks, v_target by linear interpolation), `eval::numeric` (the
+//!   NumPy/SciPy routines the metrics need) and `eval::sha256`,
 //!   re-exported; the master owns none of them;
 //! - [`report`]: CSV and JSON writers;
 //! - [`provenance`]: how a result was made (FMU hashes, start values and
@@ -21,7 +21,7 @@
 //!   format of the harness's provenance block and CSV header;
 //! - [`ssv`]: plant and controller parameter files (SSP 1.0 SSV, the
 //!   packaging tool's presets and profiles): found by name, read and
-//!   checked by `dht_eval::ssv` against the FMU's modelDescription, merged
+//!   checked by `eval::ssv` against the FMU's modelDescription, merged
 //!   with the explicit overrides;
 //! - [`run`]: one run from options to files (the `run` subcommand);
 //! - [`serve`]: JSON-lines evaluation server for studies (the `serve`
@@ -29,7 +29,7 @@
 
 pub mod cosim;
 pub mod json;
-pub use dht_eval::{cycle, numeric, sha256};
+pub use eval::{cycle, numeric, sha256};
 pub mod metrics;
 pub mod provenance;
 pub mod report;
@@ -153,8 +153,8 @@ pub fn run(cfg: &RunConfig, cycle: &cycle::Cycle) -> Result<RunOutput, String> {
             file(&cfg.controller),
             file(&cfg.plant),
             cycle.name,
-            dht_eval::pyfmt::general(res.h, 6),
-            dht_eval::pyfmt::general(res.h, 6)
+            eval::pyfmt::general(res.h, 6),
+            eval::pyfmt::general(res.h, 6)
         )];
         head.extend(prov.header_lines());
         let units = csv_units(&rec, &cfg.plant, &cfg.controller)?;
@@ -189,7 +189,7 @@ pub fn run(cfg: &RunConfig, cycle: &cycle::Cycle) -> Result<RunOutput, String> {
 /// (a `controller.` column the controller's variable).
 fn csv_units(rec: &cosim::Record, plant: &Path, controller: &Path) -> Result<Vec<String>, String> {
     let (pv, cv) = (ssv::fmu_variables(plant)?, ssv::fmu_variables(controller)?);
-    let unit = |vars: &[dht_host::ScalarVariable], n: &str| {
+    let unit = |vars: &[host::ScalarVariable], n: &str| {
         vars.iter().find(|v| v.name == n).map(|v| v.unit.clone().unwrap_or_default())
     };
     Ok(report::csv_columns(rec)

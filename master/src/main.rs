@@ -1,9 +1,9 @@
 //! `dht-master`: co-simulate DhtPlant.fmu with a controller FMU over WLTC
 //! class 3b through the FMI 2.0 or 3.0 C ABI; see `dht-master --help`.
 
-use dht_master::cosim::{self, ParamValue};
-use dht_master::cycle::{load_cycle, Cycle};
-use dht_master::{default_path, parse_window, run, ssv, Options, RunConfig};
+use master::cosim::{self, ParamValue};
+use master::cycle::{load_cycle, Cycle};
+use master::{default_path, parse_window, run, ssv, Options, RunConfig};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -95,7 +95,7 @@ EXIT STATUS:
     the plant as --controller), before any run; 1 the run failed
     (an FMU refused a call or a step; the message names it).
 
-Benchmarks: `cargo bench -p dht-master` (see master/BENCHMARKS.md).
+Benchmarks: `cargo bench -p master` (see master/BENCHMARKS.md).
 ";
 
 fn parse_param(s: &str) -> Result<(String, ParamValue), String> {
@@ -157,18 +157,18 @@ fn parse_run(args: &[String]) -> Result<(RunConfig, bool, [Option<String>; 2]), 
     Ok((cfg, quiet, [plant_params, controller_params]))
 }
 
-fn parse_fmi_version(s: &str) -> Result<dht_host::FmiVersion, String> {
+fn parse_fmi_version(s: &str) -> Result<host::FmiVersion, String> {
     match s {
-        "2" | "2.0" => Ok(dht_host::FmiVersion::V2),
-        "3" | "3.0" => Ok(dht_host::FmiVersion::V3),
+        "2" | "2.0" => Ok(host::FmiVersion::V2),
+        "3" | "3.0" => Ok(host::FmiVersion::V3),
         _ => Err(format!("--fmi-version {s:?}: 2 or 3")),
     }
 }
 
 /// `--fmi-version`: the default FMUs of that version (dist/fmi3/ for 3);
 /// an FMU given by path must be of that version.
-fn select_fmi_version(cfg: &mut RunConfig, v: dht_host::FmiVersion, explicit: [bool; 2]) -> Result<(), String> {
-    let dir = if v == dht_host::FmiVersion::V3 { "dist/fmi3" } else { "dist" };
+fn select_fmi_version(cfg: &mut RunConfig, v: host::FmiVersion, explicit: [bool; 2]) -> Result<(), String> {
+    let dir = if v == host::FmiVersion::V3 { "dist/fmi3" } else { "dist" };
     for (path, given, stem) in
         [(&mut cfg.plant, explicit[0], "DhtPlant"), (&mut cfg.controller, explicit[1], "DhtCoordinatedController")]
     {
@@ -240,7 +240,7 @@ fn main() -> ExitCode {
                 eprintln!("dht-master: error: serve takes no arguments (requests come on stdin)");
                 return ExitCode::from(2);
             }
-            return match dht_master::serve::serve_stdio() {
+            return match master::serve::serve_stdio() {
                 Ok(()) => ExitCode::SUCCESS,
                 Err(e) => {
                     eprintln!("dht-master: error: serve: {e}");

@@ -1,16 +1,16 @@
 //! The metrics of a recording of the master: `dht_eval` owns them (the
-//! definitions of `dht_eval::metrics`, re-exported here, and
-//! `dht_eval::evaluate`); [`evaluate`] lends the columns of a [`Record`]
-//! to `dht_eval::evaluate::evaluate` as a `dht_eval::record::Columns`.
+//! definitions of `eval::metrics`, re-exported here, and
+//! `eval::evaluate`); [`evaluate`] lends the columns of a [`Record`]
+//! to `eval::evaluate::evaluate` as a `eval::record::Columns`.
 
-pub use dht_eval::evaluate::Metrics;
-pub use dht_eval::metrics::*;
+pub use eval::evaluate::Metrics;
+pub use eval::metrics::*;
 
 use crate::cosim::Record;
-use dht_eval::evaluate::{INT_COLUMNS, REAL_COLUMNS};
-use dht_eval::record::Columns;
+use eval::evaluate::{INT_COLUMNS, REAL_COLUMNS};
+use eval::record::Columns;
 
-/// Evaluate a record (`dht_eval::evaluate::evaluate` over the columns it
+/// Evaluate a record (`eval::evaluate::evaluate` over the columns it
 /// reads, the paper's event nearest `t_paper`).
 pub fn evaluate(
     rec: &Record,
@@ -26,5 +26,5 @@ pub fn evaluate(
     let reals: Vec<(&str, &[f64])> = reals.iter().map(|(n, c)| (*n, &c[..])).collect();
     let ints: Vec<(&str, &[i32])> = ints.iter().map(|(n, c)| (*n, &c[..])).collect();
     let cols = Columns::new(&rec.time, &reals, &ints)?;
-    dht_eval::evaluate::evaluate(&cols, h, road_load, trace, window, t_paper)
+    eval::evaluate::evaluate(&cols, h, road_load, trace, window, t_paper)
 }

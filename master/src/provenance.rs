@@ -11,16 +11,16 @@
 //!   file, GUID, modelName, generationTool and the start values set that
 //!   differ from the FMU's own defaults (`start_values`, name -> {value,
 //!   default, unit, source});
-//! - `cycle` (`dht_eval::cycle::CycleRecord`: name, source, checksums of the
+//! - `cycle` (`eval::cycle::CycleRecord`: name, source, checksums of the
 //!   file and of the samples, samples, first and last time), the
 //!   `experiment` (start and stop time, step size, window, output interval,
 //!   exchange order) and the `warnings` of the wiring.
 
 use crate::cosim::ParamValue;
 use crate::json::ordered;
-use dht_eval::cycle::CycleRecord;
-use dht_eval::pyfmt::{float_repr, general};
-use dht_host::{BaseType, ScalarVariable};
+use eval::cycle::CycleRecord;
+use eval::pyfmt::{float_repr, general};
+use host::{BaseType, ScalarVariable};
 use serde::Serialize;
 use std::path::Path;
 
@@ -141,10 +141,10 @@ fn as_f64(v: &ParamValue) -> f64 {
 /// differ from the FMU's defaults.
 pub fn fmu_record(fmu: &Path, values: &[(String, ParamValue, String)]) -> Result<FmuRecord, String> {
     let xml = crate::ssv::fmu_model_description(fmu)?;
-    let vars = dht_host::model_description::scalar_variables(&xml)
+    let vars = host::model_description::scalar_variables(&xml)
         .map_err(|e| format!("{}: modelDescription.xml: {e}", fmu.display()))?;
     let bytes = std::fs::read(fmu).map_err(|e| format!("{}: {e}", fmu.display()))?;
-    let attr = |name: &str| dht_host::xml_attr(&xml, "fmiModelDescription", name).unwrap_or_default();
+    let attr = |name: &str| host::xml_attr(&xml, "fmiModelDescription", name).unwrap_or_default();
     let mut start_values = Vec::new();
     for (name, value, source) in values {
         let var = vars.iter().find(|v| v.name == *name);
@@ -157,7 +157,7 @@ pub fn fmu_record(fmu: &Path, values: &[(String, ParamValue, String)]) -> Result
     }
     Ok(FmuRecord {
         file: std::path::absolute(fmu).unwrap_or(fmu.to_path_buf()).display().to_string(),
-        sha256: dht_eval::sha256::sha256_hex(&bytes),
+        sha256: eval::sha256::sha256_hex(&bytes),
         guid: attr("guid"),
         model_name: attr("modelName"),
         generation_tool: attr("generationTool"),

@@ -263,7 +263,7 @@ fn sorted(values: &[(String, ParamValue)]) -> Vec<(String, ParamValue)> {
 }
 
 /// The variables of `values` that are not tunable parameters of `fmu`.
-fn untunable(fmu: &dht_host::Fmu, values: &[(String, ParamValue)]) -> Vec<String> {
+fn untunable(fmu: &host::Fmu, values: &[(String, ParamValue)]) -> Vec<String> {
     values
         .iter()
         .filter(|(n, _)| !fmu.variable(n).is_some_and(|v| v.causality == "parameter" && v.variability == "tunable"))

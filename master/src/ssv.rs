@@ -5,21 +5,21 @@
 //! the plant or of the controller before initialization (`dht-master run
 //! --plant-params FILE_OR_NAME`, `--controller-params FILE_OR_NAME`).
 //!
-//! The file is read and checked by [`dht_eval::ssv`] (the reader the
+//! The file is read and checked by [`eval::ssv`] (the reader the
 //! Python harness uses too, with the same messages) against the plant's
 //! variables as the importer reads them from its modelDescription.xml
-//! ([`fmu_variables`], handed over as [`dht_eval::ssv::Variable`]s). What
+//! ([`fmu_variables`], handed over as [`eval::ssv::Variable`]s). What
 //! stays here is the master's part: where a preset name is looked for, the
 //! values as start values of a run, and the record of the file (its
 //! SHA-256 among them) with the run.
 
 use crate::cosim::ParamValue;
-use dht_eval::ssv::{self as format, Variable};
-use dht_host::{BaseType, ScalarVariable};
+use eval::ssv::{self as format, Variable};
+use host::{BaseType, ScalarVariable};
 use std::io::Read;
 use std::path::{Path, PathBuf};
 
-pub use dht_eval::ssv::{read_ssv, SsvFile, SSV_NS};
+pub use eval::ssv::{read_ssv, SsvFile, SSV_NS};
 
 /// Where the packaging tool writes the presets (relative to the checkout).
 pub const DIST_PRESETS: &str = "dist/presets";
@@ -113,7 +113,7 @@ pub fn resolve_for(option: &str, file_or_name: &str) -> Result<PathBuf, String> 
         return Ok(p);
     }
     if p.exists() {
-        return Err(format!("{option} {}: not a file", dht_eval::pyfmt::str_repr(file_or_name)));
+        return Err(format!("{option} {}: not a file", eval::pyfmt::str_repr(file_or_name)));
     }
     let plain = !file_or_name.is_empty() && !file_or_name.contains(['/', '\\']) && !file_or_name.ends_with(".ssv");
     let mut known: Vec<String> = Vec::new();
@@ -135,7 +135,7 @@ pub fn resolve_for(option: &str, file_or_name: &str) -> Result<PathBuf, String> 
     known.sort();
     Err(format!(
         "{option} {}: no such file, and not the name of a shipped preset ({})",
-        dht_eval::pyfmt::str_repr(file_or_name),
+        eval::pyfmt::str_repr(file_or_name),
         if known.is_empty() {
             "none found; run `cargo run --release -p packaging`".to_string()
         } else {
@@ -145,16 +145,16 @@ pub fn resolve_for(option: &str, file_or_name: &str) -> Result<PathBuf, String> 
 }
 
 /// The variables of the modelDescription.xml (FMI 2.0 or 3.0) inside a
-/// `.fmu` (the reader `dht_host` loads FMUs with), without loading its
+/// `.fmu` (the reader `host` loads FMUs with), without loading its
 /// binary.
 pub fn fmu_variables(fmu: &Path) -> Result<Vec<ScalarVariable>, String> {
-    dht_host::model_description::variables(&fmu_model_description(fmu)?)
+    host::model_description::variables(&fmu_model_description(fmu)?)
         .map_err(|e| format!("{}: modelDescription.xml: {e}", fmu.display()))
 }
 
 /// The FMI version of a `.fmu` (its modelDescription's `fmiVersion`).
-pub fn fmu_version(fmu: &Path) -> Result<dht_host::FmiVersion, String> {
-    dht_host::FmiVersion::of(&fmu_model_description(fmu)?)
+pub fn fmu_version(fmu: &Path) -> Result<host::FmiVersion, String> {
+    host::FmiVersion::of(&fmu_model_description(fmu)?)
         .map_err(|e| format!("{}: modelDescription.xml: {e}", fmu.display()))
 }
 
@@ -245,7 +245,7 @@ mod tests {
         let body =
             [p("m", "Real", "1500"), p("gear", "Integer", "2"), p("mode", "Integer", "3"), p("fault", "Boolean", "0")]
                 .concat();
-        let f = dht_eval::ssv::parse_ssv(Path::new("t.ssv"), text(&body).as_bytes()).unwrap();
+        let f = eval::ssv::parse_ssv(Path::new("t.ssv"), text(&body).as_bytes()).unwrap();
         assert_eq!(
             check(&f, &vars, "P").unwrap(),
             [
@@ -255,12 +255,12 @@ mod tests {
                 ("fault".to_string(), ParamValue::Bool(false)),
             ]
         );
-        let f = dht_eval::ssv::parse_ssv(Path::new("t.ssv"), text(&p("gear", "Integer", "3")).as_bytes()).unwrap();
+        let f = eval::ssv::parse_ssv(Path::new("t.ssv"), text(&p("gear", "Integer", "3")).as_bytes()).unwrap();
         assert_eq!(
             check(&f, &vars, "P").unwrap_err(),
             "t.ssv: parameter 'gear': value 3 is above the variable's max 2"
         );
-        let f = dht_eval::ssv::parse_ssv(Path::new("t.ssv"), text(&p("x", "Real", "1")).as_bytes()).unwrap();
+        let f = eval::ssv::parse_ssv(Path::new("t.ssv"), text(&p("x", "Real", "1")).as_bytes()).unwrap();
         assert_eq!(check(&f, &vars, "P").unwrap_err(), "t.ssv: 'x' is not a variable of the plant P");
     }
 

@@ -19,12 +19,12 @@
 //! The FMUs are release builds either way, so the tests run in a few
 //! seconds in debug too.
 
-use dht_host::{packaged_fmu, Fmu};
-use dht_master::cosim::SimResult;
-use dht_master::cycle::{load_wltc, Cycle};
-use dht_master::metrics::{Metrics, PAPER_EVENT_TIME_S};
-use dht_master::report::format_run_summary;
-use dht_master::{evaluate, simulate, Options, STEP_S};
+use host::{packaged_fmu, Fmu};
+use master::cosim::SimResult;
+use master::cycle::{load_wltc, Cycle};
+use master::metrics::{Metrics, PAPER_EVENT_TIME_S};
+use master::report::format_run_summary;
+use master::{evaluate, simulate, Options, STEP_S};
 
 const PLANT: &str = "DhtPlant";
 const COORDINATED: &str = "DhtCoordinatedController";
@@ -248,7 +248,7 @@ fn steady_cruise_never_trips_a_fault_mode() {
     let data = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("..").join("data").join("cycles");
     let plant = packaged_fmu(PLANT);
     for v in [10, 30, 50, 80, 100, 130] {
-        let cycle = dht_master::cycle::load_cycle_file(&data.join(format!("cruise_{v}kmh.csv"))).expect("cruise cycle");
+        let cycle = master::cycle::load_cycle_file(&data.join(format!("cruise_{v}kmh.csv"))).expect("cruise cycle");
         for ctrl in [COORDINATED, BASELINE] {
             let res = simulate(&plant, &packaged_fmu(ctrl), &cycle, cycle.t_end(), &Options::default())
                 .expect("co-simulation");
@@ -262,9 +262,9 @@ fn steady_cruise_never_trips_a_fault_mode() {
             );
         }
     }
-    let cycle = dht_master::cycle::load_cycle_file(&data.join("cruise_50kmh.csv")).expect("cruise cycle");
+    let cycle = master::cycle::load_cycle_file(&data.join("cruise_50kmh.csv")).expect("cruise cycle");
     let opts = Options {
-        plant_params: vec![("fault_meas_dropout_t".into(), dht_master::cosim::ParamValue::Real(100.0))],
+        plant_params: vec![("fault_meas_dropout_t".into(), master::cosim::ParamValue::Real(100.0))],
         ..Options::default()
     };
     let res = simulate(&plant, &packaged_fmu(COORDINATED), &cycle, cycle.t_end(), &opts).expect("co-simulation");
@@ -286,7 +286,7 @@ fn full_load_tip_in_keeps_the_jerk_bounded() {
     let data = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("..").join("data").join("cycles");
     let plant = packaged_fmu(PLANT);
     for v in [60, 80, 100] {
-        let cycle = dht_master::cycle::load_cycle_file(&data.join(format!("tipin_{v}kmh.csv"))).expect("tip-in cycle");
+        let cycle = master::cycle::load_cycle_file(&data.join(format!("tipin_{v}kmh.csv"))).expect("tip-in cycle");
         for ctrl in [COORDINATED, BASELINE] {
             let res = simulate(&plant, &packaged_fmu(ctrl), &cycle, cycle.t_end(), &Options::default())
                 .expect("co-simulation");

@@ -1,5 +1,5 @@
 //! FMI 3.0 against FMI 2.0 through dht-master: the packaged plant with each
-//! packaged controller, both loaded from `dist/fmi3/` (dht-host's FMI 3.0
+//! packaged controller, both loaded from `dist/fmi3/` (host's FMI 3.0
 //! functions) and from `dist/` (FMI 2.0), co-simulated over the first 90 s
 //! of WLTC class 3b (the first accelerations, stops and E-to-H switches of
 //! the low phase), in both exchange orders: the records are identical bit
@@ -9,10 +9,10 @@
 //! The whole cycle is compared the same way by hand (see
 //! master/README.md: `dht-master run --fmi-version 3`).
 
-use dht_host::{packaged_fmu_of, FmiVersion, Fmu};
-use dht_master::cosim::Record;
-use dht_master::cycle::load_wltc;
-use dht_master::{simulate, Options};
+use host::{packaged_fmu_of, FmiVersion, Fmu};
+use master::cosim::Record;
+use master::cycle::load_wltc;
+use master::{simulate, Options};
 
 const T_STOP: f64 = 90.0;
 

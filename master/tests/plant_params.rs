@@ -5,10 +5,10 @@
 //! presets load by name, and a file that does not fit the plant's
 //! modelDescription stops the command with status 2 before any run.
 
-use dht_host::packaged_fmu;
-use dht_master::cosim::{Cosim, ParamValue};
-use dht_master::ssv;
-use dht_master::Options;
+use host::packaged_fmu;
+use master::cosim::{Cosim, ParamValue};
+use master::ssv;
+use master::Options;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -55,7 +55,7 @@ fn file_values_reach_the_fmu_and_overrides_win() {
         .unwrap();
     let preset = ssv::load(file.to_str().unwrap(), &plant).unwrap();
     assert_eq!(preset.name, "handmade");
-    assert_eq!(preset.sha256, dht_master::sha256::sha256_hex(&std::fs::read(&file).unwrap()));
+    assert_eq!(preset.sha256, master::sha256::sha256_hex(&std::fs::read(&file).unwrap()));
     let expect = |n: &str, v: ParamValue| (n.to_string(), v);
     assert_eq!(
         preset.values,
@@ -94,7 +94,7 @@ fn run_records_the_file_and_its_checksum() {
     let p = &m["plant_preset"];
     assert_eq!(p["file"], std::path::absolute(&file).unwrap().display().to_string());
     assert_eq!(p["name"], "handmade");
-    assert_eq!(p["sha256"], dht_master::sha256::sha256_hex(text.as_bytes()));
+    assert_eq!(p["sha256"], master::sha256::sha256_hex(text.as_bytes()));
     assert_eq!(p["values"], serde_json::json!({"m": 2100.0, "tau_tm": 0.025}));
     assert_eq!(m["plant_param_overrides"], serde_json::json!({"m": 2200}));
     assert_eq!(m["controller_param_overrides"], serde_json::json!({}));

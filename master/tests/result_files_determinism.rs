@@ -65,9 +65,9 @@ fn without_timings(v: serde_json::Value) -> serde_json::Value {
 
 #[test]
 fn two_whole_cycle_runs_write_identical_result_files() {
-    let plant = dht_host::packaged_fmu("DhtPlant");
+    let plant = host::packaged_fmu("DhtPlant");
     for id in ["DhtCoordinatedController", "DhtBaselineController"] {
-        let controller = dht_host::packaged_fmu(id);
+        let controller = host::packaged_fmu(id);
         let base: PathBuf = std::env::temp_dir().join(format!("dht-determinism-{}-{id}", std::process::id()));
         let (out, a, b) = (base.join("out"), base.join("a"), base.join("b"));
         let _ = std::fs::remove_dir_all(&base);

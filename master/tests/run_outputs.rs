@@ -8,7 +8,7 @@
 //! or name that does not fit stops the command with status 2 before
 //! anything is written.
 
-use dht_host::packaged_fmu;
+use host::packaged_fmu;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
@@ -39,7 +39,7 @@ fn metrics(out: &Path) -> serde_json::Value {
 }
 
 fn sha256_of(p: &Path) -> String {
-    dht_master::sha256::sha256_hex(&std::fs::read(p).unwrap())
+    master::sha256::sha256_hex(&std::fs::read(p).unwrap())
 }
 
 #[test]
@@ -84,7 +84,7 @@ fn metrics_hold_the_provenance_block() {
         assert_eq!(f["sha256"], sha256_of(&fmu), "{role}");
         assert_eq!(f["model_name"], id);
         assert!(f["guid"].as_str().unwrap().starts_with('{'), "{role}: {f}");
-        assert!(f["generation_tool"].as_str().unwrap().starts_with("dht-fmi"), "{role}: {f}");
+        assert!(f["generation_tool"].as_str().unwrap().starts_with("dht fmi-layer"), "{role}: {f}");
     }
     let sv = &p["fmus"]["plant"]["start_values"];
     assert_eq!(sv["m"]["value"], 2000);

@@ -5,8 +5,8 @@
 //! FMI 3.0 archives (dist/fmi3/) are served the same way, with the FMI
 //! 2.0 archives' replies.
 
-use dht_host::{packaged_fmu, packaged_fmu_of, FmiVersion};
-use dht_master::serve::{serve, Request, Server};
+use host::{packaged_fmu, packaged_fmu_of, FmiVersion};
+use master::serve::{serve, Request, Server};
 use serde_json::Value;
 use std::io::Cursor;
 use std::process::{Command, Stdio};
@@ -121,7 +121,7 @@ fn the_binary_serves_until_end_of_input() {
 }
 
 /// The rows of `r`'s record in `t0..=t1`, as bits.
-fn window_bits(r: &dht_master::SimResult, t0: f64, t1: f64) -> (Vec<u64>, Vec<i32>, Vec<u64>) {
+fn window_bits(r: &master::SimResult, t0: f64, t1: f64) -> (Vec<u64>, Vec<i32>, Vec<u64>) {
     let w = r.record.crop(t0, t1);
     (w.reals.iter().map(|x| x.to_bits()).collect(), w.ints, w.time.iter().map(|x| x.to_bits()).collect())
 }
@@ -172,7 +172,13 @@ fn a_replay_from_a_checkpoint_gives_the_window_of_the_run_from_zero_bit_for_bit(
     let tuned = server.handle(&request(
         "DhtCoordinatedController",
         "[10.0, 40.0]",
-        &format!(r#", "plant_values": {{"t_cmd_delay": 0.02}}, "checkpoint_s": 8.0{state_dir}, "tune_controller_values": {{"adrc_beta1": 150.0}}"#),
+        &format!(
+            concat!(
+                r#", "plant_values": {{"t_cmd_delay": 0.02}}, "checkpoint_s": 8.0{state_dir}, "#,
+                r#""tune_controller_values": {{"adrc_beta1": 150.0}}"#
+            ),
+            state_dir = state_dir
+        ),
     ));
     assert_eq!(tuned["status"], "ok", "{tuned}");
     assert_eq!(tuned["checkpoint"]["source"], "memory");

@@ -5,7 +5,7 @@
   instantiationToken="{3f8a1b6d-0c4e-4a27-b5d9-6e2f7a8c4d03}"
   description="DHT hybrid control unit: driver model, torque split and the traditional (baseline) E-to-H mode switch (clutch-only engine start, fixed-gain PI)"
   version="0.1.0"
-  generationTool="dht-fmi 0.1.0"
+  generationTool="dht fmi-layer 0.1.0"
   variableNamingConvention="flat">
 
   <CoSimulation

@@ -6,8 +6,8 @@
 //!
 //! The binary (`cargo run --release -p packaging -- --help`) drives it.
 
-use dht_fmi::presets::Preset;
-use dht_fmi::FmuModel;
+use fmi_layer::presets::Preset;
+use fmi_layer::FmuModel;
 use std::fmt::Write as _;
 use std::io::Write as _;
 use std::path::{Path, PathBuf};
@@ -48,12 +48,12 @@ impl FmuSpec {
             model_identifier: M::MODEL_IDENTIFIER,
             package,
             test_only,
-            model_description: dht_fmi::xml::model_description::<M>,
-            model_description3: dht_fmi::xml3::model_description3::<M>,
-            documentation: dht_fmi::docs::documentation_html::<M>,
+            model_description: fmi_layer::xml::model_description::<M>,
+            model_description3: fmi_layer::xml3::model_description3::<M>,
+            documentation: fmi_layer::docs::documentation_html::<M>,
             resources: no_resources,
             presets: no_presets,
-            parameters_doc: dht_fmi::docs::parameters_markdown::<M>,
+            parameters_doc: fmi_layer::docs::parameters_markdown::<M>,
         }
     }
 
@@ -82,22 +82,22 @@ fn no_presets() -> Vec<Preset> {
 /// (data/wltc_class3b.csv, the file the harness and dht-master read), which
 /// the FMU checks against the WLTC checksum when it reads it.
 pub fn drive_cycle_resources() -> Vec<(String, Vec<u8>)> {
-    vec![(dht_eval::cycle::WLTC_FILENAME.to_string(), include_bytes!("../../data/wltc_class3b.csv").to_vec())]
+    vec![(eval::cycle::WLTC_FILENAME.to_string(), include_bytes!("../../data/wltc_class3b.csv").to_vec())]
 }
 
 /// Every FMU the workspace builds, in packaging order: the four shipped
 /// FMUs, then the test FMUs. This is the only list of models in the
 /// packaging tool.
 pub const FMUS: &[FmuSpec] = &[
-    FmuSpec::of::<dht_plant::DhtPlant>("dht-plant-fmu", false).with_presets(dht_plant::presets::presets),
-    FmuSpec::of::<dht_controller::CoordinatedController>("dht-coordinated-controller", false)
-        .with_presets(dht_controller::strategy::coordinated::profiles::profiles),
-    FmuSpec::of::<dht_controller::BaselineController>("dht-baseline-controller", false),
-    FmuSpec::of::<dht_cycle::DhtDriveCycle>("dht-drive-cycle-fmu", false).with_resources(drive_cycle_resources),
-    FmuSpec::of::<passthrough::Passthrough>("dht-passthrough-fmu", true),
+    FmuSpec::of::<fmu_plant::DhtPlant>("fmu-plant-fmu", false).with_presets(fmu_plant::presets::presets),
+    FmuSpec::of::<fmu_controller::CoordinatedController>("fmu-controller-coordinated", false)
+        .with_presets(fmu_controller::strategy::coordinated::profiles::profiles),
+    FmuSpec::of::<fmu_controller::BaselineController>("fmu-controller-baseline", false),
+    FmuSpec::of::<fmu_cycle::DhtDriveCycle>("fmu-cycle-fmu", false).with_resources(drive_cycle_resources),
+    FmuSpec::of::<passthrough::Passthrough>("tests-passthrough-fmu", true),
 ];
 
-/// The pass-through test model. `dht-passthrough-fmu` builds only a cdylib,
+/// The pass-through test model. `tests-passthrough-fmu` builds only a cdylib,
 /// which cargo cannot link as a dependency, so its source is compiled here
 /// as a module to read the variable table (the `fmi2*` symbols its
 /// `export_fmu!` emits are unused in this binary). Replace by a dependency
@@ -378,7 +378,7 @@ mod tests {
     fn platform_folders_follow_fmi2() {
         let p = Platform::from_target_triple("x86_64-unknown-linux-gnu").unwrap();
         assert_eq!(p.folder, "linux64");
-        assert_eq!(p.built_library_name("dht_plant_fmu"), "libdht_plant_fmu.so");
+        assert_eq!(p.built_library_name("fmu_plant_fmu"), "libfmu_plant_fmu.so");
         assert_eq!(p.archive_binary_path("DhtPlant"), "binaries/linux64/DhtPlant.so");
         assert_eq!(Platform::from_target_triple("i686-unknown-linux-gnu").unwrap().folder, "linux32");
         let mac = Platform::from_target_triple("x86_64-apple-darwin").unwrap();

@@ -187,7 +187,7 @@ fn package(o: &Options, root: &Path) -> Result<(), String> {
         // A cdylib without `export_fmu!` builds fine but is no FMU.
         if !library.windows(b"fmi2DoStep\0".len()).any(|w| w == b"fmi2DoStep\0") {
             return Err(format!(
-                "{} exports no fmi2DoStep: does package {} invoke dht_fmi::export_fmu!?",
+                "{} exports no fmi2DoStep: does package {} invoke fmi_layer::export_fmu!?",
                 lib_path.display(),
                 spec.package
             ));
@@ -198,7 +198,7 @@ fn package(o: &Options, root: &Path) -> Result<(), String> {
             .map_err(|e| format!("cannot write {}: {e}", fmu_path.display()))?;
         let size = std::fs::metadata(&fmu_path).map(|m| m.len()).unwrap_or(0);
         println!("{} ({} kB, {})", fmu_path.display(), size.div_ceil(1024), platform.folder);
-        // the FMI 3.0 archive of the same library, when it exports the FMI 3.0 functions (dht_fmi::export_fmu3!)
+        // the FMI 3.0 archive of the same library, when it exports the FMI 3.0 functions (fmi_layer::export_fmu3!)
         if has_fmi3 && !spec.test_only {
             let dir3 = out_dir.join(FMI3_SUBDIR);
             std::fs::create_dir_all(&dir3).map_err(|e| format!("cannot create {}: {e}", dir3.display()))?;

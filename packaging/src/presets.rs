@@ -1,17 +1,17 @@
-//! The plant's presets ([`dht_plant::presets::presets`]) and the
+//! The plant's presets ([`fmu_plant::presets::presets`]) and the
 //! coordinated controller's profiles as SSP 1.0 parameter-value files (SSV,
 //! `SystemStructureParameterValues`): one `<name>.ssv` per preset, written
 //! into `dist/presets/` by every packaging run and committed under
 //! [`COMMITTED_DIR`] (the copies the Python harness ships), where `--check`
 //! compares them with the code like the modelDescription copies.
 //!
-//! The document is [`dht_eval::ssv::document`]'s, the writer of the format's
+//! The document is [`eval::ssv::document`]'s, the writer of the format's
 //! owner: Reals in Rust's shortest round-trip form (read back bit for bit),
 //! every unit a Real names declared in `ssv:Units` with its SI base-unit
-//! exponents (the definitions of `dht_fmi::xml::UNITS`, the same as in
+//! exponents (the definitions of `fmi_layer::xml::UNITS`, the same as in
 //! modelDescription.xml).
 
-use dht_plant::presets::Preset;
+use fmu_plant::presets::Preset;
 use std::path::{Path, PathBuf};
 
 /// The committed copies, relative to the workspace root (package data of
@@ -24,7 +24,7 @@ pub const GENERATION_TOOL: &str = concat!("dht packaging ", env!("CARGO_PKG_VERS
 
 /// The SSV document of one preset.
 pub fn preset_ssv(preset: &Preset) -> Result<String, String> {
-    dht_eval::ssv::document(preset.name, preset.description, GENERATION_TOOL, &preset.values)
+    eval::ssv::document(preset.name, preset.description, GENERATION_TOOL, &preset.values)
         .map_err(|e| format!("preset {}: {e}", preset.name))
 }
 
@@ -46,7 +46,7 @@ pub fn preset_files(presets: &[Preset]) -> Result<Vec<(String, String)>, String>
 
 /// The plant's presets as files.
 pub fn plant_preset_files() -> Result<Vec<(String, String)>, String> {
-    preset_files(&dht_plant::presets::presets())
+    preset_files(&fmu_plant::presets::presets())
 }
 
 /// Every parameter file the project ships: the named parameter sets of
@@ -136,9 +136,9 @@ pub fn check_presets(workspace_root: &Path) -> Vec<String> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use dht_fmi::{Causality, FmuModel, VarType};
-    use dht_plant::presets::ParamValue;
-    use dht_plant::DhtPlant;
+    use fmi_layer::{Causality, FmuModel, VarType};
+    use fmu_plant::presets::ParamValue;
+    use fmu_plant::DhtPlant;
 
     fn preset(values: Vec<(&'static str, ParamValue, &'static str)>) -> Preset {
         Preset { name: "test", description: "a <test> & \"quotes\"", values }
@@ -147,7 +147,7 @@ mod tests {
     /// (name, type, value text, unit) of every ssv:Parameter, read back
     /// with the format's reader.
     fn read_back(text: &str) -> Vec<(String, String, String, Option<String>)> {
-        let f = dht_eval::ssv::parse_ssv(Path::new("preset.ssv"), text.as_bytes()).expect("an SSV file");
+        let f = eval::ssv::parse_ssv(Path::new("preset.ssv"), text.as_bytes()).expect("an SSV file");
         f.parameters.into_iter().map(|p| (p.name, p.kind.to_string(), p.text, p.unit)).collect()
     }
 
@@ -177,7 +177,7 @@ mod tests {
     /// back to the preset's value; both presets list the same names.
     #[test]
     fn plant_presets_are_valid_for_the_plant() {
-        let presets = dht_plant::presets::presets();
+        let presets = fmu_plant::presets::presets();
         let files = plant_preset_files().unwrap();
         let stems: Vec<&str> = files.iter().map(|(f, _)| f.strip_suffix(".ssv").unwrap()).collect();
         assert!(stems.contains(&"ideal") && stems.contains(&"realistic"), "{stems:?}");

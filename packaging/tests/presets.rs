@@ -1,5 +1,5 @@
 //! The committed preset files python-harness/src/dht_harness/presets/*.ssv
-//! are what the code generates from `dht_plant::presets::presets()`: a
+//! are what the code generates from `fmu_plant::presets::presets()`: a
 //! change of a preset or of the preset parameter list without regenerating
 //! them (`cargo run --release -p packaging -- --write-model-descriptions`)
 //! fails here.

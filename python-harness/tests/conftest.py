@@ -44,7 +44,7 @@ def master_bin():
             "--release",
             "-q",
             "-p",
-            "dht-master",
+            "master",
             "--message-format=json",
             "--manifest-path",
             str(ROOT / "Cargo.toml"),
@@ -60,4 +60,4 @@ def master_bin():
             continue
         if msg.get("reason") == "compiler-artifact" and msg.get("executable") and msg["target"]["name"] == "dht-master":
             return msg["executable"]
-    pytest.fail("cargo build -p dht-master produced no dht-master executable")
+    pytest.fail("cargo build -p master produced no dht-master executable")

@@ -1,5 +1,5 @@
 """Cycle loading: the shipped WLTC class 3b trace, its checksum and phases, user traces and their refusal
-(dht-eval's reader, through the dht_eval extension: the one dht-master reads traces with too)."""
+(the eval crate's reader, through the dht_eval extension: the one dht-master reads traces with too)."""
 
 import numpy as np
 import pytest

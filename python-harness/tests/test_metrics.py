@@ -1,4 +1,4 @@
-"""The metrics (dht-eval's, through the dht_eval extension) on synthetic signals with answers known by
+"""The metrics (the eval crate's, through the dht_eval extension) on synthetic signals with answers known by
 hand: the test oracles that do not depend on the implementation."""
 
 import numpy as np

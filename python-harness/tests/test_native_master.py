@@ -3,11 +3,11 @@
 Both masters drive the same deterministic FMUs (dist/) with the same inputs (v_target by linear
 interpolation of the same trace at the same communication points, the same step order and
 connections), so their records must agree, and with them the metrics, which both compute with
-the same code (dht-eval; here through the dht_eval extension): what these tests compare is the
+the same code (eval; here through the dht_eval extension): what these tests compare is the
 two masters' records, through the metrics (to 1e-9 relative, with an absolute floor of 1e-9)
 and the CSV (the same header and the same values as written, 7 significant digits).
 
-The binary is $DHT_MASTER, or built with ``cargo build --release -p dht-master`` (honouring
+The binary is $DHT_MASTER, or built with ``cargo build --release -p master`` (honouring
 $CARGO_TARGET_DIR). FMUs from $DHT_DIST (default dist/); tests skip when they or cargo are
 missing.
 """

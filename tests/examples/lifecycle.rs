@@ -2,7 +2,7 @@
 //! valgrind (scripts/memcheck.sh):
 //!
 //! ```text
-//! cargo run --release -p dht-tests --example lifecycle -- [CYCLES]
+//! cargo run --release -p tests --example lifecycle -- [CYCLES]
 //! ```
 //!
 //! One cycle per FMU: instantiate, setupExperiment, enter/exit
@@ -18,7 +18,7 @@
 mod common;
 
 use common::*;
-use dht_host::raw;
+use host::raw;
 
 fn cycle(l: &Loaded, k: usize) {
     let mut inst = l.instantiate(&format!("cycle-{k}"));
@@ -31,7 +31,7 @@ fn cycle(l: &Loaded, k: usize) {
     let mut y = vec![0.0; outs.len()];
     let mut t = 0.0;
     let h = 0.01;
-    let mut step = |inst: &mut dht_host::Instance, n: usize, t: &mut f64| {
+    let mut step = |inst: &mut host::Instance, n: usize, t: &mut f64| {
         for j in 0..n {
             let u: Vec<f64> =
                 inputs.iter().enumerate().map(|(i, _)| ((j + i) as f64 * 0.1).sin().abs() * 5.0).collect();
@@ -56,7 +56,7 @@ fn cycle(l: &Loaded, k: usize) {
     inst.free_fmu_state(s2).unwrap();
     if k.is_multiple_of(10) {
         assert!(inst.deserialize_fmu_state(b"{\"format\":\"dht-fmi-fmustate\",\"version\":1,garbage").is_err());
-        let sink = dht_host::LogSink::new();
+        let sink = host::LogSink::new();
         let cb = sink.callbacks();
         let api = *l.fmu.api();
         let c = unsafe {
@@ -84,11 +84,11 @@ fn cycle(l: &Loaded, k: usize) {
 
 fn main() {
     let cycles: usize = std::env::args().nth(1).and_then(|a| a.parse().ok()).unwrap_or(1000);
-    let key = "DHT_DHT_PASSTHROUGH_FMU_SO";
+    let key = "DHT_TESTS_PASSTHROUGH_FMU_SO";
     if std::env::var_os(key).is_none() {
         // target/<profile>/examples/lifecycle -> target/<profile>/
         let exe = std::env::current_exe().unwrap();
-        let so = exe.parent().and_then(|d| d.parent()).unwrap().join("libdht_passthrough_fmu.so");
+        let so = exe.parent().and_then(|d| d.parent()).unwrap().join("libtests_passthrough_fmu.so");
         std::env::set_var(key, so);
     }
     for id in ALL {

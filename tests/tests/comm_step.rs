@@ -165,7 +165,7 @@ fn closed_loop_inputs(ctrl: &Loaded, t_end: f64) -> Trace {
 
 /// A controller instance fed from a [`Trace`].
 struct Replay {
-    inst: dht_host::Instance,
+    inst: host::Instance,
     outs: (Vec<u32>, Vec<u32>, Vec<u32>),
 }
 
@@ -354,7 +354,7 @@ fn controller_steps(id: &'static str) {
         c.initialize(0.0, None).unwrap();
         c.do_step(0.0, 0.01).unwrap();
         let e = c.do_step(0.01, h).unwrap_err();
-        assert_eq!(e.status, dht_host::Status::Error, "{id}: h = {h}");
+        assert_eq!(e.status, host::Status::Error, "{id}: h = {h}");
         let last = c.log().pop().expect("a log line");
         assert!(
             last.message.starts_with("fmi2DoStep: ") && last.message.contains("communicationStepSize"),
@@ -370,7 +370,7 @@ fn controller_steps(id: &'static str) {
     c.initialize(0.0, None).unwrap();
     c.do_step(0.0, 0.01).unwrap();
     let e = c.do_step(0.01, f64::MAX).unwrap_err();
-    assert_eq!(e.status, dht_host::Status::Error);
+    assert_eq!(e.status, host::Status::Error);
     let last = c.log().pop().expect("a log line");
     assert!(last.message.starts_with("fmi2DoStep: ") && last.message.contains("samples"), "{id}: {}", last.message);
     c.do_step(0.01, 0.01).unwrap_err();

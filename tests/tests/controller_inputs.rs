@@ -8,7 +8,7 @@
 mod common;
 
 use common::*;
-use dht_host::FmiVersion;
+use host::FmiVersion;
 
 fn refuses_targets_outside_the_range(version: FmiVersion) {
     for id in CONTROLLERS {
@@ -39,5 +39,6 @@ fn refuses_targets_outside_the_range(version: FmiVersion) {
 }
 
 crate::abi_tests! {
-    v_target_outside_its_range_is_refused_fmi2, v_target_outside_its_range_is_refused_fmi3 => refuses_targets_outside_the_range();
+    v_target_outside_its_range_is_refused_fmi2,
+        v_target_outside_its_range_is_refused_fmi3 => refuses_targets_outside_the_range();
 }

@@ -9,7 +9,7 @@
 mod common;
 
 use common::*;
-use dht_host::Fmu;
+use host::Fmu;
 use std::sync::Arc;
 
 fn whole_cycle(plant: &Loaded, ctrl: &Loaded, name: &str) -> Vec<u64> {
@@ -21,7 +21,7 @@ fn whole_cycle(plant: &Loaded, ctrl: &Loaded, name: &str) -> Vec<u64> {
 
 /// A second, independent load of an FMU archive.
 fn reload(l: &Loaded) -> Loaded {
-    let fmu = Fmu::load(dht_host::packaged_fmu_of(l.id, l.version)).unwrap();
+    let fmu = Fmu::load(host::packaged_fmu_of(l.id, l.version)).unwrap();
     Loaded { id: l.id, version: l.version, fmu: Arc::clone(&fmu), guid: l.guid.clone(), vars: l.vars.clone() }
 }
 

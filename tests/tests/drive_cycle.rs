@@ -9,8 +9,8 @@
 mod common;
 
 use common::*;
-use dht_eval::cycle::load_wltc;
-use dht_host::{raw, Instance, LogSink, Status};
+use eval::cycle::load_wltc;
+use host::{raw, Instance, LogSink, Status};
 use std::ffi::{c_char, CString};
 use std::sync::Arc;
 

@@ -1,7 +1,7 @@
 //! The FMI 3.0 interface of the four shipped FMUs through raw C calls (the
 //! library of each packaged FMU, which exports both interfaces; the
 //! fmi3 signatures declared here from the standard's header), against the
-//! FMI 2.0 interface through `dht_host`:
+//! FMI 2.0 interface through `host`:
 //!
 //! - the same call sequence (initialize, every input set to the same seeded
 //!   values, step, every output read) through both interfaces gives the same
@@ -91,7 +91,7 @@ struct Api3 {
 
 impl Api3 {
     fn load(l: &Loaded) -> Api3 {
-        // SAFETY: the FMU's own library (already loaded by dht_host); the
+        // SAFETY: the FMU's own library (already loaded by host); the
         // symbols have the signatures of the FMI 3.0 header.
         unsafe {
             let lib = libloading::Library::new(l.fmu.binary_path()).expect("load the library");
@@ -228,8 +228,8 @@ fn inputs_at(l: &Loaded, k: usize) -> Inputs {
 /// The value references of the Enumeration variables of the FMI 3.0
 /// archive of `l` (read and written with fmi3Get/SetInt64).
 fn enumerations(l: &Loaded) -> Vec<u32> {
-    let l3 = load_as(l.id, dht_host::FmiVersion::V3);
-    l3.fmu.variables().iter().filter(|v| v.base_type == dht_host::BaseType::Enumeration).map(|v| v.vr).collect()
+    let l3 = load_as(l.id, host::FmiVersion::V3);
+    l3.fmu.variables().iter().filter(|v| v.base_type == host::BaseType::Enumeration).map(|v| v.vr).collect()
 }
 
 /// `vrs` split into (Int32 positions, their vrs, Enumeration positions, their vrs).
@@ -305,8 +305,8 @@ fn run3(i: &mut I3, l: &Loaded, k0: usize, n: usize) -> Vec<u64> {
     out
 }
 
-/// The same through FMI 2.0 (dht_host).
-fn run2(i: &mut dht_host::Instance, l: &Loaded, k0: usize, n: usize) -> Vec<u64> {
+/// The same through FMI 2.0 (host).
+fn run2(i: &mut host::Instance, l: &Loaded, k0: usize, n: usize) -> Vec<u64> {
     let (ro, io, bo) = (l.outputs(Ty::Real), l.outputs(Ty::Integer), l.outputs(Ty::Boolean));
     let mut out = Vec::new();
     let mut t = (0..k0).fold(0.0, |t, _| t + 0.01);
@@ -506,23 +506,18 @@ fn bad_calls_are_fmi3_error_with_a_message() {
 #[test]
 fn enumerations_are_int64_and_int32_is_refused_for_them() {
     let l = load(COORDINATED);
-    let l3 = load_as(COORDINATED, dht_host::FmiVersion::V3);
+    let l3 = load_as(COORDINATED, host::FmiVersion::V3);
     let api = Api3::load(&l);
     let var3 = |name: &str| l3.fmu.variable(name).unwrap_or_else(|| panic!("no {name}")).clone();
     let mode = var3("mode");
-    assert_eq!(mode.base_type, dht_host::BaseType::Enumeration);
+    assert_eq!(mode.base_type, host::BaseType::Enumeration);
     let sync_cmd = var3("sync_cmd");
-    assert_eq!(sync_cmd.base_type, dht_host::BaseType::Enumeration);
-    let alive = l3
-        .fmu
-        .variables()
-        .iter()
-        .find(|v| v.base_type == dht_host::BaseType::Integer)
-        .expect("an Int32 variable")
-        .clone();
+    assert_eq!(sync_cmd.base_type, host::BaseType::Enumeration);
+    let alive =
+        l3.fmu.variables().iter().find(|v| v.base_type == host::BaseType::Integer).expect("an Int32 variable").clone();
     let mut i = I3::new(&api, &l, "enum");
     i.init();
-    let mut two = dht_host::Fmu::load(dht_host::packaged_fmu(COORDINATED)).unwrap().instantiate("enum-fmi2").unwrap();
+    let mut two = host::Fmu::load(host::packaged_fmu(COORDINATED)).unwrap().instantiate("enum-fmi2").unwrap();
     two.initialize(0.0, None).unwrap();
     let (mut x64, mut x32) = ([0i64], [0i32]);
     // SAFETY: a live instance; arrays of the given lengths.

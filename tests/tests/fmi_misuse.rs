@@ -13,8 +13,8 @@
 
 mod common;
 
-use dht_host::raw::{self, CallbackFunctions};
-use dht_host::{workspace_cdylib, FmiError, FmiVersion, Fmu, Instance, LogSink, Status};
+use host::raw::{self, CallbackFunctions};
+use host::{workspace_cdylib, FmiError, FmiVersion, Fmu, Instance, LogSink, Status};
 use std::ffi::{c_char, CString};
 use std::ptr::{null, null_mut};
 use std::sync::{Arc, OnceLock};
@@ -30,7 +30,7 @@ const DISCARD: i32 = 2;
 const ERROR: i32 = 3;
 
 /// Value references of DhtPassthrough (deliberately independent of
-/// `dht_passthrough_fmu::vr`, see [`GUID`]).
+/// `tests_passthrough_fmu::vr`, see [`GUID`]).
 mod vr {
     pub const K: u32 = 1;
     pub const DEBUG_PANIC_AT_STEP: u32 = 2;
@@ -63,7 +63,7 @@ fn fmu_as(version: FmiVersion) -> Arc<Fmu> {
     static FMU: [OnceLock<Arc<Fmu>>; 2] = [OnceLock::new(), OnceLock::new()];
     FMU[(version == FmiVersion::V3) as usize]
         .get_or_init(|| {
-            let so = workspace_cdylib("dht-passthrough-fmu", "dht_passthrough_fmu");
+            let so = workspace_cdylib("tests-passthrough-fmu", "tests_passthrough_fmu");
             Fmu::load_library(so, version).expect("load the pass-through FMU")
         })
         .clone()
@@ -232,19 +232,29 @@ fn illegal_call_sequences(version: FmiVersion) {
 }
 
 crate::abi_tests! {
-    illegal_call_sequences_are_refused_naming_function_and_state, fmi3_illegal_call_sequences_are_refused_naming_function_and_state
+    illegal_call_sequences_are_refused_naming_function_and_state,
+        fmi3_illegal_call_sequences_are_refused_naming_function_and_state
         => illegal_call_sequences();
-    refused_calls_leave_the_instance_usable, fmi3_refused_calls_leave_the_instance_usable => refused_calls_leave_it_usable();
-    unknown_and_mistyped_value_references_are_refused, fmi3_unknown_and_mistyped_value_references_are_refused => unknown_and_mistyped_vrs();
-    setting_follows_causality_variability_and_state, fmi3_setting_follows_causality_variability_and_state => setting_rules();
-    bounds_and_non_finite_values_are_refused_atomically, fmi3_bounds_and_non_finite_values_are_refused_atomically => bounds_and_non_finite();
-    step_size_communication_point_and_stop_time_are_checked, fmi3_step_size_communication_point_and_stop_time_are_checked => step_checks();
-    model_error_moves_to_the_error_state_until_reset, fmi3_model_error_moves_to_the_error_state_until_reset => model_error();
-    panic_inside_the_model_is_fatal_and_the_process_lives, fmi3_panic_inside_the_model_is_fatal_and_the_process_lives => model_panic();
+    refused_calls_leave_the_instance_usable,
+        fmi3_refused_calls_leave_the_instance_usable => refused_calls_leave_it_usable();
+    unknown_and_mistyped_value_references_are_refused,
+        fmi3_unknown_and_mistyped_value_references_are_refused => unknown_and_mistyped_vrs();
+    setting_follows_causality_variability_and_state,
+        fmi3_setting_follows_causality_variability_and_state => setting_rules();
+    bounds_and_non_finite_values_are_refused_atomically,
+        fmi3_bounds_and_non_finite_values_are_refused_atomically => bounds_and_non_finite();
+    step_size_communication_point_and_stop_time_are_checked,
+        fmi3_step_size_communication_point_and_stop_time_are_checked => step_checks();
+    model_error_moves_to_the_error_state_until_reset,
+        fmi3_model_error_moves_to_the_error_state_until_reset => model_error();
+    panic_inside_the_model_is_fatal_and_the_process_lives,
+        fmi3_panic_inside_the_model_is_fatal_and_the_process_lives => model_panic();
     fmu_state_rollback_is_bit_identical, fmi3_fmu_state_rollback_is_bit_identical => state_rollback();
-    serialized_state_continues_bit_identically_in_a_fresh_instance, fmi3_serialized_state_continues_bit_identically_in_a_fresh_instance
+    serialized_state_continues_bit_identically_in_a_fresh_instance,
+        fmi3_serialized_state_continues_bit_identically_in_a_fresh_instance
         => serialized_state_continues();
-    corrupt_truncated_or_foreign_state_blobs_are_refused, fmi3_corrupt_truncated_or_foreign_state_blobs_are_refused => corrupt_blobs();
+    corrupt_truncated_or_foreign_state_blobs_are_refused,
+        fmi3_corrupt_truncated_or_foreign_state_blobs_are_refused => corrupt_blobs();
 }
 
 /// The FMI 2.0-only parts of the call-sequence rules: fmi2SetupExperiment
@@ -687,7 +697,7 @@ fn logger_gets_the_exact_environment_and_a_copied_name() {
         "{log:?}"
     );
     assert!(log.iter().any(|r| r.category == "logEvents" && r.message.contains("b_in changed to true")), "{log:?}");
-    assert!(dht_host::stray_log_records().is_empty());
+    assert!(host::stray_log_records().is_empty());
 }
 
 #[test]

@@ -11,7 +11,7 @@
 mod common;
 
 use common::*;
-use dht_host::FmiVersion;
+use host::FmiVersion;
 use std::sync::{Arc, Barrier};
 
 const STEPS: usize = 30_000;
@@ -85,7 +85,8 @@ fn instances_in_threads(version: FmiVersion) {
 }
 
 crate::abi_tests! {
-    instances_in_threads_match_a_lone_instance_bit_for_bit, fmi3_instances_in_threads_match_a_lone_instance_bit_for_bit => instances_in_threads();
+    instances_in_threads_match_a_lone_instance_bit_for_bit,
+        fmi3_instances_in_threads_match_a_lone_instance_bit_for_bit => instances_in_threads();
 }
 
 /// The pass-through FMU: 8 instances in 4 threads with inputs depending on

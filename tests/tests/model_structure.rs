@@ -16,14 +16,14 @@
 //! cross-check between parameters) is skipped and counted.
 //!
 //! Both checks run over the FMI 2.0 and the FMI 3.0 archive (the FMI 3.0
-//! ModelStructure names value references; dht_host reads it as indices of
+//! ModelStructure names value references; host reads it as indices of
 //! the FMI 3.0 variable list).
 
 mod common;
 
 use common::*;
-use dht_host::model_description::Unknown;
-use dht_host::{BaseType, FmiVersion, Instance, ScalarVariable};
+use host::model_description::Unknown;
+use host::{BaseType, FmiVersion, Instance, ScalarVariable};
 
 /// Every output (by ModelStructure index) as bits.
 fn read(inst: &mut Instance, vars: &[ScalarVariable], unknowns: &[Unknown]) -> Vec<u64> {
@@ -207,11 +207,16 @@ fn initial_unknowns_list_their_knowns(id: &'static str, version: FmiVersion) {
 }
 
 crate::abi_tests! {
-    plant_outputs_do_not_depend_directly_on_inputs, fmi3_plant_outputs_do_not_depend_directly_on_inputs => outputs_independent_of_inputs(PLANT);
+    plant_outputs_do_not_depend_directly_on_inputs,
+        fmi3_plant_outputs_do_not_depend_directly_on_inputs => outputs_independent_of_inputs(PLANT);
     coordinated_outputs_do_not_depend_directly_on_inputs, fmi3_coordinated_outputs_do_not_depend_directly_on_inputs
         => outputs_independent_of_inputs(COORDINATED);
-    baseline_outputs_do_not_depend_directly_on_inputs, fmi3_baseline_outputs_do_not_depend_directly_on_inputs => outputs_independent_of_inputs(BASELINE);
-    plant_initial_unknowns_list_their_knowns, fmi3_plant_initial_unknowns_list_their_knowns => initial_unknowns_list_their_knowns(PLANT);
-    coordinated_initial_unknowns_list_their_knowns, fmi3_coordinated_initial_unknowns_list_their_knowns => initial_unknowns_list_their_knowns(COORDINATED);
-    baseline_initial_unknowns_list_their_knowns, fmi3_baseline_initial_unknowns_list_their_knowns => initial_unknowns_list_their_knowns(BASELINE);
+    baseline_outputs_do_not_depend_directly_on_inputs,
+        fmi3_baseline_outputs_do_not_depend_directly_on_inputs => outputs_independent_of_inputs(BASELINE);
+    plant_initial_unknowns_list_their_knowns,
+        fmi3_plant_initial_unknowns_list_their_knowns => initial_unknowns_list_their_knowns(PLANT);
+    coordinated_initial_unknowns_list_their_knowns,
+        fmi3_coordinated_initial_unknowns_list_their_knowns => initial_unknowns_list_their_knowns(COORDINATED);
+    baseline_initial_unknowns_list_their_knowns,
+        fmi3_baseline_initial_unknowns_list_their_knowns => initial_unknowns_list_their_knowns(BASELINE);
 }

@@ -6,7 +6,7 @@
 //! default plant), the clutch gets 10 % of its maximum pressure, ignition is enabled;
 //! the engine must crank to 751 r/min, fire, and the clutch must lock.
 
-use dht_host::{packaged_fmu, Fmu};
+use host::{packaged_fmu, Fmu};
 
 const RPM: f64 = std::f64::consts::PI / 30.0;
 

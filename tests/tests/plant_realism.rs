@@ -6,8 +6,8 @@
 //! Every run uses 1 ms communication steps (the internal step), so the
 //! delays can be read off sample by sample.
 
-use dht_host::{packaged_fmu, Fmu, Instance};
-use dht_plant::presets::{presets, ParamValue};
+use fmu_plant::presets::{presets, ParamValue};
+use host::{packaged_fmu, Fmu, Instance};
 use std::sync::Arc;
 
 const RPM: f64 = std::f64::consts::PI / 30.0;

@@ -46,7 +46,7 @@
 //!
 //! ```text
 //! DHT_RANDOM_CALLS=10000000 DHT_RANDOM_SEED=12345 \
-//!     cargo test --release -p dht-tests --test random_calls -- --nocapture
+//!     cargo test --release -p tests --test random_calls -- --nocapture
 //! ```
 //!
 //! `DHT_RANDOM_CALLS` is the number of calls per FMU, `DHT_RANDOM_SEED` the
@@ -63,8 +63,8 @@
 mod common;
 
 use common::*;
-use dht_host::raw::{self, CallbackFunctions};
-use dht_host::{raw3, FmiVersion, Instance, LogRecord, LogSink, Status};
+use host::raw::{self, CallbackFunctions};
+use host::{raw3, FmiVersion, Instance, LogRecord, LogSink, Status};
 use std::ffi::{c_char, c_int, CStr, CString};
 use std::ptr::{null, null_mut};
 use std::sync::Arc;
@@ -518,7 +518,7 @@ impl Campaign {
             FmiVersion::V3 => Fns::V3(*l.fmu.api3()),
         };
         let enums: Vec<u32> =
-            l.fmu.variables().iter().filter(|v| v.base_type == dht_host::BaseType::Enumeration).map(|v| v.vr).collect();
+            l.fmu.variables().iter().filter(|v| v.base_type == host::BaseType::Enumeration).map(|v| v.vr).collect();
         let ts_vr = l.vars.iter().find(|v| v.name == "Ts" && l.is_controller()).map(|v| v.vr);
         let ts_default = ts_vr.map_or(0.0, |_| l.var("Ts").start.unwrap());
         let mut other = l.instantiate("other");
@@ -1192,7 +1192,8 @@ impl Campaign {
                 _ => 0,
             })
             .collect();
-        // the drive cycle's cycle_file: its default, the shipped trace by name, a missing file; now and then a null string
+        // the drive cycle's cycle_file: its default, the shipped trace by name, a missing file; now and then a
+        // null string
         let strs: Vec<Option<CString>> = (0..n)
             .map(|_| {
                 if self.rng.chance(0.05) {
@@ -1868,7 +1869,7 @@ fn campaign(id: &'static str, version: FmiVersion) {
         assert_eq!(unsafe { c.fns.free_fmu_state(c.c(), &mut p) }, OK);
     }
     c.inst = None;
-    assert!(dht_host::stray_log_records().is_empty(), "log records with a wrong componentEnvironment");
+    assert!(host::stray_log_records().is_empty(), "log records with a wrong componentEnvironment");
     let per: Vec<String> = c
         .counts
         .iter()

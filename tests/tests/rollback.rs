@@ -14,12 +14,12 @@
 //! for the pair.
 //!
 //! Every check runs through the FMI 2.0 and the FMI 3.0 interface (the
-//! same body; dht_host calls fmi2GetFMUstate or fmi3GetFMUState...).
+//! same body; host calls fmi2GetFMUstate or fmi3GetFMUState...).
 
 mod common;
 
 use common::*;
-use dht_host::{FmiVersion, Instance};
+use host::{FmiVersion, Instance};
 
 const H: f64 = 0.01;
 
@@ -164,9 +164,12 @@ fn controller_rollback(id: &'static str, version: FmiVersion) {
 }
 
 crate::abi_tests! {
-    plant_rollback_and_serialization_are_bit_identical, fmi3_plant_rollback_and_serialization_are_bit_identical => plant_rollback();
-    coordinated_controller_rollback_and_serialization_are_bit_identical, fmi3_coordinated_controller_rollback_and_serialization_are_bit_identical
+    plant_rollback_and_serialization_are_bit_identical,
+        fmi3_plant_rollback_and_serialization_are_bit_identical => plant_rollback();
+    coordinated_controller_rollback_and_serialization_are_bit_identical,
+        fmi3_coordinated_controller_rollback_and_serialization_are_bit_identical
         => controller_rollback(COORDINATED);
-    baseline_controller_rollback_and_serialization_are_bit_identical, fmi3_baseline_controller_rollback_and_serialization_are_bit_identical
+    baseline_controller_rollback_and_serialization_are_bit_identical,
+        fmi3_baseline_controller_rollback_and_serialization_are_bit_identical
         => controller_rollback(BASELINE);
 }

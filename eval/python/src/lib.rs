@@ -1,4 +1,4 @@
-//! `dht_eval`: the Python module of dht-eval (built by maturin from
+//! `dht_eval`: the Python module of eval (built by maturin from
 //! eval/python/pyproject.toml, installed with the harness). It gives the
 //! Python harness the one implementation of the drive cycle reader and of
 //! the metrics: `dht_harness.cycle` and `dht_harness.metrics` are thin
@@ -11,14 +11,14 @@
 //! computations run without the GIL.
 //!
 //! Refusals: a bad trace raises `CycleError` (a `ValueError`), a bad
-//! record or argument `ValueError`, both with dht-eval's message.
+//! record or argument `ValueError`, both with the eval crate's message.
 #![forbid(unsafe_code)]
 
-use dht_eval::cycle as cyc;
-use dht_eval::drive::{Drive, DriveOptions};
-use dht_eval::evaluate::{self as ev, INT_COLUMNS, REAL_COLUMNS};
-use dht_eval::metrics::{self as m, RoadLoad, DEFAULT_ROAD_LOAD};
-use dht_eval::record::Columns;
+use eval::cycle as cyc;
+use eval::drive::{Drive, DriveOptions};
+use eval::evaluate::{self as ev, INT_COLUMNS, REAL_COLUMNS};
+use eval::metrics::{self as m, RoadLoad, DEFAULT_ROAD_LOAD};
+use eval::record::Columns;
 use numpy::{
     IntoPyArray, PyArray1, PyArrayDescrMethods, PyArrayMethods, PyReadonlyArray1, PyUntypedArray, PyUntypedArrayMethods,
 };
@@ -215,7 +215,10 @@ fn trace<'py>(
 /// block also reads the columns `T_dem` and `T_brake_req`).
 /// Returns the metrics document (dict) of `dht_harness.metrics.evaluate`.
 #[pyfunction]
-#[pyo3(signature = (columns, h, road_load=None, trace_t=None, trace_v_kmh=None, t_paper=Some(m::PAPER_EVENT_TIME_S), window=None, drive=None))]
+#[pyo3(signature = (
+    columns, h, road_load=None, trace_t=None, trace_v_kmh=None,
+    t_paper=Some(m::PAPER_EVENT_TIME_S), window=None, drive=None
+))]
 #[allow(clippy::too_many_arguments)]
 fn evaluate<'py>(
     py: Python<'py>,
@@ -320,7 +323,7 @@ fn drive_options(d: Option<&Bound<'_, PyDict>>) -> PyResult<DriveOptions> {
 }
 
 /// The lines a master prints of a metrics document's `drive` block
-/// (dht-eval's `Drive::summary`, as `dht-master run` prints them).
+/// (the eval crate's `Drive::summary`, as `dht-master run` prints them).
 #[pyfunction]
 fn drive_summary(drive: &Bound<'_, PyAny>) -> PyResult<String> {
     let d: Drive =
@@ -811,7 +814,7 @@ fn dht_eval_module(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("EVALUATE_INT_COLUMNS", PyList::new(py, INT_COLUMNS)?)?;
     m.add("DEFAULT_ROAD_LOAD", pythonize(py, &DEFAULT_ROAD_LOAD)?)?;
     m.add("PAPER_EVENT_TIME_S", m::PAPER_EVENT_TIME_S)?;
-    m.add("DRIVE_COMFORT_MPS3", dht_eval::drive::COMFORT_MPS3)?;
+    m.add("DRIVE_COMFORT_MPS3", eval::drive::COMFORT_MPS3)?;
     m.add("JERK_CUTOFF_HZ", m::JERK_CUTOFF_HZ)?;
     m.add("WINDOW_BEFORE_S", m::WINDOW_BEFORE_S)?;
     m.add("WINDOW_AFTER_S", m::WINDOW_AFTER_S)?;

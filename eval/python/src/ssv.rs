@@ -1,4 +1,4 @@
-//! The SSV functions of the module (`dht_eval::ssv`): SSP 1.0
+//! The SSV functions of the module (`eval::ssv`): SSP 1.0
 //! parameter-value files read, checked against a model's variables and
 //! written, for `dht_harness.ssv` (which finds the shipped presets, turns
 //! FMPy's model description into the plain variables and raises its
@@ -8,9 +8,9 @@
 //! min, max, unit), min, max and unit as written or None; a parameter of a
 //! file as (name, value element, value text, unit or None); a value as a
 //! float (Real), an int (Integer) or a bool (Boolean). Refusals raise
-//! `SsvError` (a `ValueError`) with dht-eval's message.
+//! `SsvError` (a `ValueError`) with the eval crate's message.
 
-use dht_eval::ssv::{self, ParamValue, Parameter, Variable, VALUE_TYPES};
+use eval::ssv::{self, ParamValue, Parameter, Variable, VALUE_TYPES};
 use pyo3::create_exception;
 use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;

@@ -1,8 +1,8 @@
 //! DhtCoordinatedController.fmu binary: the FMI 2.0 and FMI 3.0 Co-Simulation C ABIs of
-//! [`dht_controller::CoordinatedController`], emitted by
-//! `dht_fmi::export_fmu!` and `dht_fmi::export_fmu3!`. The only `unsafe` code is inside the macros'
+//! [`fmu_controller::CoordinatedController`], emitted by
+//! `fmi_layer::export_fmu!` and `fmi_layer::export_fmu3!`. The only `unsafe` code is inside the macros'
 //! wrappers (allowed there locally).
 #![deny(unsafe_code)]
 
-dht_fmi::export_fmu!(dht_controller::CoordinatedController);
-dht_fmi::export_fmu3!(dht_controller::CoordinatedController);
+fmi_layer::export_fmu!(fmu_controller::CoordinatedController);
+fmi_layer::export_fmu3!(fmu_controller::CoordinatedController);

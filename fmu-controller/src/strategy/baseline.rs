@@ -43,7 +43,7 @@ pub struct Params {
     pub ki_isg: f64,
 }
 
-dht_fmi::parameter_table! {
+fmi_layer::parameter_table! {
     /// The FMI parameters of the baseline strategy: default, name, value reference, unit, bounds,
     /// variability and description; the struct's `Default`.
     pub BaselineTable: Params + Default {

@@ -1,15 +1,15 @@
-//! Co-simulation of a controller with dht-plant in Rust, evaluated with
-//! dht-eval (the drive cycle and the metrics of docs/design.md section 5).
+//! Co-simulation of a controller with fmu-plant in Rust, evaluated with
+//! eval (the drive cycle and the metrics of docs/design.md section 5).
 #![allow(dead_code)]
 
-use dht_controller::{Controller, Strategy};
-pub use dht_eval::metrics::{EventMetrics as Event, PAPER_EVENT_TIME_S as T_PAPER};
-use dht_eval::{
+pub use eval::metrics::{EventMetrics as Event, PAPER_EVENT_TIME_S as T_PAPER};
+use eval::{
     cycle::{self, Cycle},
     metrics,
 };
-use dht_fmi::{FmuModel, NoLog};
-use dht_plant::DhtPlant;
+use fmi_layer::{FmuModel, NoLog};
+use fmu_controller::{Controller, Strategy};
+use fmu_plant::DhtPlant;
 
 pub const H: f64 = 0.01;
 
@@ -203,7 +203,15 @@ pub fn print_event(name: &str, e: &Event) {
     println!(
         "{name}: start {:.2} s end {:.2} s switch {:.2} s complete {} jerk [{:.2}, {:.2}] max|j| {:.2} m/s3 slip {:.1} \
             J a_max {:.2} m/s2",
-        e.t_start, e.t_end, e.switch_time_s, e.complete, e.jerk_min, e.jerk_max, e.max_abs_jerk, e.slip_work_j, e.max_accel
+        e.t_start,
+        e.t_end,
+        e.switch_time_s,
+        e.complete,
+        e.jerk_min,
+        e.jerk_max,
+        e.max_abs_jerk,
+        e.slip_work_j,
+        e.max_accel
     );
 }
 

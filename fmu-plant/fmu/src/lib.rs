@@ -1,7 +1,7 @@
 //! DhtPlant.fmu binary: the FMI 2.0 and FMI 3.0 Co-Simulation C ABIs of
-//! [`dht_plant::DhtPlant`], emitted by `dht_fmi::export_fmu!` and `dht_fmi::export_fmu3!`. The only
+//! [`fmu_plant::DhtPlant`], emitted by `fmi_layer::export_fmu!` and `fmi_layer::export_fmu3!`. The only
 //! `unsafe` code is inside the macro's wrappers (allowed there locally).
 #![deny(unsafe_code)]
 
-dht_fmi::export_fmu!(dht_plant::DhtPlant);
-dht_fmi::export_fmu3!(dht_plant::DhtPlant);
+fmi_layer::export_fmu!(fmu_plant::DhtPlant);
+fmi_layer::export_fmu3!(fmu_plant::DhtPlant);

@@ -21,7 +21,7 @@ and only then do the harness's outputs compare with the paper.
 
 The reader, its checks and messages, the :class:`Cycle` (its arrays as NumPy
 arrays, ``v_target``, ``record()``, phases, checksums) and :class:`CycleError`
-(a ``ValueError``) are dht-eval's (crate eval/, ``dht_eval.cycle``), the same
+(a ``ValueError``) are the eval crate's (crate eval/, ``dht_eval.cycle``), the same
 code that ``dht-master`` reads traces with, through the extension module
 ``dht_eval``; this module only finds the package's copy of the WLTC trace.
 """

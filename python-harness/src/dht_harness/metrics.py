@@ -1,6 +1,6 @@
 """Mode-switch quality metrics (docs/design.md, "Metrics"; paper Section 3.4, equations 18-19).
 
-The metrics are dht-eval's (crate eval/: ``dht_eval::metrics`` and ``dht_eval::evaluate``),
+The metrics are the eval crate's (crate eval/: ``eval::metrics`` and ``eval::evaluate``),
 the one implementation that ``dht-master`` computes them with too, used here through the
 extension module ``dht_eval``; the functions of this module are thin wrappers over it. They
 take plain NumPy arrays sampled at the communication step h (10 ms), so they apply to
@@ -122,7 +122,7 @@ def evaluate(
     drive: Optional[Mapping[str, float]] = None,
 ) -> dict:
     """All metrics of one recording (a structured array with time, v_veh, a_veh, v_target, mode, T_clutch,
-    w_eng, w_in, T_dem, T_brake_req and optionally E_slip), as dht-eval's ``evaluate`` computes them.
+    w_eng, w_in, T_dem, T_brake_req and optionally E_slip), as the eval crate's ``evaluate`` computes them.
 
     ``paper_event`` is the event nearest t_paper (the paper's event on WLTC class 3b); None when
     t_paper is None (any other cycle) or there is no event.
@@ -131,7 +131,7 @@ def evaluate(
     window (t_start, t_stop) only the events starting inside it are reported
     and the speed band, the tractive energy and the whole-drive block are
     computed over the window. ``drive`` sets the whole-drive evaluation (docs/design.md 5b: any of
-    comfort_mps3, merge_gap_s, v_rest_kmh, tip_delta_nm; dht-eval's defaults otherwise). ValueError for a
+    comfort_mps3, merge_gap_s, v_rest_kmh, tip_delta_nm; the eval crate's defaults otherwise). ValueError for a
     record that cannot be evaluated (a missing column, a NaN in time, v_veh, T_dem or T_brake_req, a time
     that does not increase).
     """
@@ -142,7 +142,7 @@ def evaluate(
 
 
 def drive_summary(drive: Mapping) -> str:
-    """The lines ``run`` prints of a metrics document's whole-drive block (dht-eval's, as dht-master prints them)."""
+    """The lines ``run`` prints of a metrics document's whole-drive block (the eval crate's, as dht-master prints them)."""
     return dht_eval.drive_summary(drive)
 
 

@@ -10,7 +10,7 @@ A reply that does not come within the timeout, or a process that exits, fails th
 message (the process is killed and the next task starts a new one): never a hang.
 
 The binary: ``$DHT_MASTER``, else ``dht-master`` in ``$CARGO_TARGET_DIR/release/``, in the
-checkout's ``target/release/`` (after ``cargo build --release -p dht-master``), or on ``PATH``.
+checkout's ``target/release/`` (after ``cargo build --release -p master``), or on ``PATH``.
 """
 
 from __future__ import annotations

@@ -10,7 +10,7 @@ import dht_eval
 
 STEP_DEFAULT_S = 0.01
 OUTPUT_INTERVAL_DEFAULT_S = 0.1
-#: the comfort threshold of the whole-drive episodes [m/s^3] (dht-eval's default)
+#: the comfort threshold of the whole-drive episodes [m/s^3] (the eval crate's default)
 COMFORT_JERK_DEFAULT_MPS3 = dht_eval.DRIVE_COMFORT_MPS3
 LOG_CATEGORIES_DEFAULT = "logEvents,logStatusWarning,logStatusError"
 PLOT_SETS = ("none", "report", "all")

@@ -7,7 +7,7 @@ output ``v_target`` [m/s] is wired by name to the controller's input, so any
 SSP tool runs the car along the trace with no input of its own; the trace is
 the FMU's WLTC class 3b, or a CSV baked into the cycle FMU's copy in the
 archive as ``resources/cycle.csv`` (``cycle_csv=``, ``dht-harness ssp --cycle
-CSV``; the file is checked by dht-eval's reader first). Without a cycle FMU
+CSV``; the file is checked by the eval crate's reader first). Without a cycle FMU
 the system has a top-level input connector ``v_target`` instead (the cycle's
 target speed, wired to the controller's input of that name). A few
 top-level outputs are there for inspection (vehicle speed and acceleration, mode,
@@ -89,7 +89,7 @@ PLANT = "plant"
 CONTROLLER = "controller"
 #: the drive-cycle component (DhtDriveCycle.fmu)
 CYCLE = "cycle"
-#: where the cycle FMU finds a trace baked into its copy in the archive (dht_cycle::BAKED_FILENAME)
+#: where the cycle FMU finds a trace baked into its copy in the archive (fmu_cycle::BAKED_FILENAME)
 BAKED_CYCLE_RESOURCE = "resources/cycle.csv"
 #: plant outputs exposed as component connectors although the controller does not read them
 PLANT_EVALUATION_OUTPUTS = ("T_clutch", "E_slip", "T_eng", "T_isg", "T_tm")
@@ -367,7 +367,7 @@ def write_ssp(
     ``ssv.load_controller``); each file is stored as :func:`preset_resource` and bound to its component.
     cycle_fmu: the drive-cycle FMU, whose output v_target feeds the controller (no system input);
     cycle_csv: a trace baked into the archive's copy of that FMU as :data:`BAKED_CYCLE_RESOURCE`, which
-    the FMU plays instead of its WLTC (checked first by dht-eval's reader: a malformed or undrivable
+    the FMU plays instead of its WLTC (checked first by the eval crate's reader: a malformed or undrivable
     file raises ``CycleError`` and nothing is written).
     """
     for p in (plant_fmu, controller_fmu) + ((cycle_fmu,) if cycle_fmu else ()):

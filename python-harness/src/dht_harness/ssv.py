@@ -1,14 +1,14 @@
 """Plant parameter presets and controller profiles: SSP 1.0 parameter-value files (SSV).
 
 The packaging tool writes the plant's presets (``ideal.ssv``, ``realistic.ssv``,
-generated from ``dht_plant::presets``) and the coordinated controller's profiles
+generated from ``fmu_plant::presets``) and the coordinated controller's profiles
 into ``dist/presets/``; the same files are shipped with this package
 (``dht_harness/presets/``) and checked against the code by
 ``cargo run -p packaging -- --check``. ``--plant-params`` and
 ``--controller-params`` take one of their names or the path of any SSV file.
 
 An SSV file is applied as start values of an FMU, before initialization. It is
-read, checked and written by dht-eval (``eval/src/ssv.rs``, through the
+read, checked and written by eval (``eval/src/ssv.rs``, through the
 ``dht_eval`` extension module), the reader the native master uses too, with the
 same messages. Before a run starts it is checked against the FMU's
 modelDescription.xml:
@@ -24,8 +24,8 @@ modelDescription.xml:
 - the value lies inside the variable's ``min``/``max``.
 
 What stays here: finding the shipped presets, turning FMPy's model description
-into the plain variable description dht-eval checks against (:func:`variables`),
-and raising :class:`PresetError` (a ``ValueError``) with dht-eval's message,
+into the plain variable description eval checks against (:func:`variables`),
+and raising :class:`PresetError` (a ``ValueError``) with the eval crate's message,
 which names the file and the parameter; the command line prints it and exits
 with status 2.
 """
@@ -53,7 +53,7 @@ class PresetError(ValueError):
 
 @contextlib.contextmanager
 def _refusals():
-    """dht-eval's refusals (SsvError) as PresetError, with the same message."""
+    """The eval crate's refusals (SsvError) as PresetError, with the same message."""
     try:
         yield
     except _ext.SsvError as e:
@@ -108,7 +108,7 @@ def _text(x) -> Optional[str]:
 
 
 def variable(v) -> Tuple:
-    """The plain description of an FMPy ModelVariable dht-eval checks against: (name, causality, variability,
+    """The plain description of an FMPy ModelVariable eval checks against: (name, causality, variability,
     type, min, max, unit), min, max and unit its own or else its declared type's."""
 
     dt = getattr(v, "declaredType", None)

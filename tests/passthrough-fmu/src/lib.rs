@@ -17,7 +17,7 @@
 
 #![deny(unsafe_code)]
 
-use dht_fmi::{
+use fmi_layer::{
     as_local, bool_input, bool_output, int_input, int_output, int_param, real_input, real_output, real_param,
     with_initial_deps, DefaultExperiment, EventLog, FmuModel, InitialDeps, Variable,
 };
@@ -194,5 +194,5 @@ impl FmuModel for Passthrough {
     }
 }
 
-dht_fmi::export_fmu!(Passthrough);
-dht_fmi::export_fmu3!(Passthrough);
+fmi_layer::export_fmu!(Passthrough);
+fmi_layer::export_fmu3!(Passthrough);

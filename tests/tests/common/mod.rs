@@ -1,13 +1,13 @@
 //! Shared pieces of the conformance tests (random_calls, rollback,
 //! many_instances, determinism, comm_step): loading the five FMUs with
 //! their variable tables (including min/max, from the archive's
-//! modelDescription.xml as dht_host reads it), a seeded PRNG, the plant's open-loop excitation
+//! modelDescription.xml as host reads it), a seeded PRNG, the plant's open-loop excitation
 //! and a plant + controller co-simulation wired by name (docs/interface.md).
 
 #![allow(dead_code)]
 
-use dht_eval::cycle::{load_wltc, Cycle};
-use dht_host::{packaged_fmu_of, workspace_cdylib, BaseType, FmiVersion, Fmu, Instance, ScalarVariable};
+use eval::cycle::{load_wltc, Cycle};
+use host::{packaged_fmu_of, workspace_cdylib, BaseType, FmiVersion, Fmu, Instance, ScalarVariable};
 use std::sync::{Arc, Mutex, OnceLock};
 
 pub const PASSTHROUGH: &str = "DhtPassthrough";
@@ -22,7 +22,7 @@ pub const ALL: [&str; 5] = [PASSTHROUGH, PLANT, COORDINATED, BASELINE, CYCLE];
 pub const PASSTHROUGH_GUID: &str = "{5d3c7f0e-2a61-4b8e-9f14-0c6e8a2b7d51}";
 
 // Type and causality as the tests read them from modelDescription.xml:
-// declared here on purpose, not taken from dht_fmi, so that the conformance
+// declared here on purpose, not taken from fmi_layer, so that the conformance
 // tests judge the exporter from the outside (a deliberate oracle copy).
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -56,7 +56,7 @@ pub struct Var {
     pub start: Option<f64>,
 }
 
-/// The variables of a model description (as dht_host reads it) with the
+/// The variables of a model description (as host reads it) with the
 /// numbers the shadow model of the tests needs: type, causality,
 /// variability, min, max and numeric start.
 pub fn vars_of(vars: &[ScalarVariable]) -> Vec<Var> {
@@ -129,7 +129,7 @@ fn passthrough_vars() -> Vec<Var> {
 }
 
 /// Both interfaces the conformance tests run over (each test body once per
-/// version: the same calls through dht_host's FMI 2.0 or FMI 3.0 functions).
+/// version: the same calls through host's FMI 2.0 or FMI 3.0 functions).
 pub const VERSIONS: [FmiVersion; 2] = [FmiVersion::V2, FmiVersion::V3];
 
 /// A loaded FMU with its GUID and variables.
@@ -181,7 +181,7 @@ pub fn load_as(id: &'static str, version: FmiVersion) -> Arc<Loaded> {
         return Arc::clone(l);
     }
     let loaded = if id == PASSTHROUGH {
-        let so = workspace_cdylib("dht-passthrough-fmu", "dht_passthrough_fmu");
+        let so = workspace_cdylib("tests-passthrough-fmu", "tests_passthrough_fmu");
         let fmu = Fmu::load_library(so, version).expect("load the pass-through FMU");
         let mut vars = passthrough_vars();
         if version == FmiVersion::V3 {
@@ -370,10 +370,10 @@ struct Links {
     boolean: (Vec<u32>, Vec<u32>),
 }
 
-/// The connections by name (dht_host's rule) from `from` to `to`.
+/// The connections by name (host's rule) from `from` to `to`.
 fn link(from: &Loaded, to: &Loaded) -> Links {
     let mut l = Links::default();
-    let inputs = dht_host::connect_by_name(from.fmu.variables(), to.fmu.variables())
+    let inputs = host::connect_by_name(from.fmu.variables(), to.fmu.variables())
         .unwrap_or_else(|e| panic!("{} -> {}: {e}", from.id, to.id));
     for i in inputs {
         let Some(src) = i.source_vr else { continue };
@@ -508,12 +508,12 @@ macro_rules! abi_tests {
         $(
             #[test]
             fn $fmi2() {
-                $body($($arg,)* dht_host::FmiVersion::V2)
+                $body($($arg,)* host::FmiVersion::V2)
             }
 
             #[test]
             fn $fmi3() {
-                $body($($arg,)* dht_host::FmiVersion::V3)
+                $body($($arg,)* host::FmiVersion::V3)
             }
         )*
     };

@@ -114,7 +114,7 @@ const H_DESIGN_S: f64 = 0.01;
 /// loop they make the observer several times too slow.
 const W_O_RAD_S: f64 = 40.0;
 
-dht_fmi::parameter_table! {
+fmi_layer::parameter_table! {
     /// The FMI parameters of the ISG's ADRC: default, name, value reference, unit, bounds, variability and
     /// description; the struct's `Default`.
     pub AdrcTable: Params + Default {

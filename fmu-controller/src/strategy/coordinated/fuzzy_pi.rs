@@ -128,7 +128,7 @@ pub struct Params {
     pub u_max: f64,
 }
 
-dht_fmi::parameter_table! {
+fmi_layer::parameter_table! {
     /// The FMI parameters of the engine speed fuzzy PI of the coordinated strategy: default, name, value
     /// reference, unit, bounds, variability and description; the struct's `Default`.
     pub FuzzyTable: Params + Default {

@@ -54,7 +54,7 @@ use crate::controller::{
 use crate::driveline::{rate_limit, RPM};
 use crate::mode::Mode;
 use crate::split::{self, InputSide};
-use dht_fmi::interface::{ClutchState, SyncState};
+use fmi_layer::interface::{ClutchState, SyncState};
 use profiles::PAPER;
 use serde::{Deserialize, Serialize};
 
@@ -122,7 +122,7 @@ pub struct Params {
     pub t_eng_loss_est: f64,
 }
 
-dht_fmi::parameter_table! {
+fmi_layer::parameter_table! {
     /// The FMI parameters of the coordinated strategy: default, name, value reference, unit, bounds,
     /// variability and description; the struct's `Default`.
     pub CoordinatedTable: Params + Default {

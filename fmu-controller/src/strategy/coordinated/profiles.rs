@@ -19,7 +19,7 @@
 
 use crate::fmu::coordinated_parameters;
 use crate::CoordinatedController;
-pub use dht_fmi::presets::{ParamValue, Preset};
+pub use fmi_layer::presets::{ParamValue, Preset};
 
 /// Name of the paper's profile; its values are the `.preset(PAPER, ..)` of
 /// the parameter rows (adrc.rs, mod.rs).
@@ -50,13 +50,13 @@ pub fn profiles() -> Vec<Preset> {
             name: PAPER,
             description: "the paper's coordinated switch as written: classical ADRC, h0 = 6 Ts, no engine assist, \
                 input shaft held at about 1034 r/min while cranking",
-            values: dht_fmi::presets::values_of(&paper(), names),
+            values: fmi_layer::presets::values_of(&paper(), names),
         },
         Preset {
             name: DEFAULT,
             description: "the shipped defaults: ADRC observer compensating a 30 ms loop delay, h0 = 3 Ts, \
                 engine-assisted synchronization, input shaft held at 800 r/min while cranking",
-            values: dht_fmi::presets::values_of(&CoordinatedController::default(), names),
+            values: fmi_layer::presets::values_of(&CoordinatedController::default(), names),
         },
     ]
 }
@@ -64,7 +64,7 @@ pub fn profiles() -> Vec<Preset> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use dht_fmi::FmuModel;
+    use fmi_layer::FmuModel;
 
     #[test]
     fn profiles_differ_and_validate() {
@@ -72,7 +72,7 @@ mod tests {
         assert_eq!(p.len(), 2);
         assert_ne!(p[0].values, p[1].values);
         let mut c = paper();
-        assert!(c.init(&mut dht_fmi::NoLog).is_ok());
+        assert!(c.init(&mut fmi_layer::NoLog).is_ok());
         assert!(CoordinatedController::variables().iter().any(|v| v.name == "adrc_t_delay"));
     }
 }

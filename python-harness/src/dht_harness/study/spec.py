@@ -320,7 +320,7 @@ def _engine(where: str, value, override: Optional[str]) -> Tuple[str, Optional[s
     binary = native.find_master() if e in ("native", "auto") else None
     if e == "native" and binary is None:
         raise StudyError(
-            f"{where}: engine native: no dht-master binary (cargo build --release -p dht-master); "
+            f"{where}: engine native: no dht-master binary (cargo build --release -p master); "
             f"looked at {native.where_looked()}"
         )
     if e == "auto":
@@ -330,7 +330,7 @@ def _engine(where: str, value, override: Optional[str]) -> Tuple[str, Optional[s
                 None,
                 (
                     "engine auto: no dht-master binary found, the study runs on FMPy "
-                    "(cargo build --release -p dht-master for the native engine)"
+                    "(cargo build --release -p master for the native engine)"
                 ),
             )
         return "native", binary, ""
