@@ -387,15 +387,21 @@ impl From<std::io::Error> for LoadError {
     }
 }
 
+/// Prefix of the folders an archive is unpacked into, in the temporary
+/// directory: `dht-fmu-<model>-<pid>-<n>-<nanos>`.
+const TEMP_PREFIX: &str = "dht-fmu-";
+
 /// A temporary directory removed on drop.
 struct TempDir(PathBuf);
 
 impl TempDir {
     fn new(stem: &str) -> std::io::Result<TempDir> {
         static COUNTER: AtomicU64 = AtomicU64::new(0);
+        static SWEPT: std::sync::Once = std::sync::Once::new();
+        SWEPT.call_once(|| remove_stale_unpacked(&std::env::temp_dir()));
         let nanos = std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map_or(0, |d| d.subsec_nanos());
         let dir = std::env::temp_dir().join(format!(
-            "dht-fmu-{stem}-{}-{}-{nanos}",
+            "{TEMP_PREFIX}{stem}-{}-{}-{nanos}",
             std::process::id(),
             COUNTER.fetch_add(1, Ordering::Relaxed)
         ));
@@ -407,6 +413,34 @@ impl TempDir {
 impl Drop for TempDir {
     fn drop(&mut self) {
         let _ = std::fs::remove_dir_all(&self.0);
+    }
+}
+
+/// The process id in an unpacked folder's name `dht-fmu-<model>-<pid>-<n>-<nanos>`
+/// (model identifiers may hold dashes: the pid is the third field from the end).
+fn unpacked_owner(name: &str) -> Option<u32> {
+    let rest = name.strip_prefix(TEMP_PREFIX)?;
+    let mut fields = rest.rsplitn(4, '-');
+    let (_nanos, _n, pid, _model) = (fields.next()?, fields.next()?, fields.next()?, fields.next()?);
+    pid.parse().ok()
+}
+
+/// Remove the unpacked folders in `dir` left by processes that ended without
+/// dropping their FMUs (killed, or an FMU kept in a static until exit).
+/// Linux only: a process is known to be gone when /proc has no entry for it;
+/// elsewhere nothing is removed. Folders of live processes are never touched.
+fn remove_stale_unpacked(dir: &Path) {
+    let proc_dir = Path::new("/proc");
+    if !cfg!(target_os = "linux") || !proc_dir.join("self").exists() {
+        return;
+    }
+    let Ok(entries) = std::fs::read_dir(dir) else { return };
+    for entry in entries.flatten() {
+        let name = entry.file_name();
+        let Some(pid) = name.to_str().and_then(unpacked_owner) else { continue };
+        if pid != std::process::id() && !proc_dir.join(pid.to_string()).exists() {
+            let _ = std::fs::remove_dir_all(entry.path());
+        }
     }
 }
 
@@ -1284,6 +1318,31 @@ impl Drop for Instance {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn unpacked_folders_of_ended_processes_are_removed() {
+        assert_eq!(unpacked_owner("dht-fmu-DhtPlant-4242-0-123"), Some(4242));
+        assert_eq!(unpacked_owner("dht-fmu-My-Model-17-3-9"), Some(17));
+        assert_eq!(unpacked_owner("dht-fmu-x"), None);
+        assert_eq!(unpacked_owner("other-DhtPlant-4242-0-123"), None);
+        let dir = std::env::temp_dir().join(format!("host-sweep-test-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        // a pid above the kernel's limit (2^22) belongs to no process
+        let gone = dir.join("dht-fmu-DhtPlant-4999999-0-1");
+        let mine = dir.join(format!("dht-fmu-DhtPlant-{}-0-1", std::process::id()));
+        let live = dir.join("dht-fmu-DhtPlant-1-0-1");
+        let foreign = dir.join("unrelated-4999999-0-1");
+        for d in [&gone, &mine, &live, &foreign] {
+            std::fs::create_dir_all(d.join("binaries")).unwrap();
+        }
+        remove_stale_unpacked(&dir);
+        let exists = |d: &Path| d.exists();
+        if cfg!(target_os = "linux") {
+            assert!(!exists(&gone), "the folder of an ended process stays");
+        }
+        assert!(exists(&mine) && exists(&live) && exists(&foreign));
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
 
     #[test]
     fn reads_attributes_of_the_first_matching_tag() {

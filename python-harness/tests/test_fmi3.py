@@ -8,6 +8,7 @@ fmi3Error with a log message.
 """
 
 import os
+import shutil
 import zipfile
 
 import numpy as np
@@ -157,6 +158,7 @@ class Slave:
     def close(self):
         self.fmu.terminate()
         self.fmu.freeInstance()
+        shutil.rmtree(self.dir, ignore_errors=True)
 
 
 def closed_loop(controller, version, t_stop=60.0, h=0.01):
@@ -193,7 +195,7 @@ def test_closed_loop_through_fmi3_gives_the_fmi2_records(controller):
 def test_bad_input_is_fmi3_error_with_a_message(tmp_path):
     p = path("DhtDriveCycle", 3)
     md = read_model_description(p)
-    d = extract(p)
+    d = extract(p, unzipdir=tmp_path / "fmu")
     messages = []
 
     def log(env, status, category, message):

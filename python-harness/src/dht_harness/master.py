@@ -51,6 +51,7 @@ import logging
 import math
 import os
 import shutil
+import tempfile
 import time as _time
 from collections import deque
 from dataclasses import dataclass, field, replace
@@ -206,6 +207,47 @@ def check_log_categories(md, categories: Sequence[str], path: str = "") -> List[
 _ctype = {"Real": ctypes.c_double, "Integer": ctypes.c_int, "Boolean": ctypes.c_int}
 _nptype = {"Real": np.float64, "Integer": np.int32, "Boolean": np.int32}
 TYPES = ("Real", "Integer", "Boolean")
+
+
+#: prefix of the folders FMUs are unpacked into: ``dht-harness-fmu-<pid>-<random>`` in the temporary directory
+UNPACK_PREFIX = "dht-harness-fmu-"
+_unpack_swept = False
+
+
+def _process_ended(pid: int) -> bool:
+    """True only when no process ``pid`` runs (POSIX; elsewhere never known, so False)."""
+    if os.name != "posix":
+        return False
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return True
+    except OSError:
+        return False
+    return False
+
+
+def remove_stale_unpacked(folder: str) -> None:
+    """Remove the unpacked FMUs in ``folder`` of processes that ended without freeing them (a killed worker);
+    the folders of live processes are never touched."""
+    try:
+        names = os.listdir(folder)
+    except OSError:
+        return
+    for name in names:
+        pid = name[len(UNPACK_PREFIX) :].split("-", 1)[0] if name.startswith(UNPACK_PREFIX) else ""
+        if pid.isdigit() and int(pid) != os.getpid() and _process_ended(int(pid)):
+            shutil.rmtree(os.path.join(folder, name), ignore_errors=True)
+
+
+def unpack(path: str) -> str:
+    """Unpack an FMU into a new folder of this process (removed by :meth:`FmuSlave.free`), after removing
+    once per process what ended processes left behind."""
+    global _unpack_swept
+    if not _unpack_swept:
+        _unpack_swept = True
+        remove_stale_unpacked(tempfile.gettempdir())
+    return extract(path, unzipdir=tempfile.mkdtemp(prefix=f"{UNPACK_PREFIX}{os.getpid()}-"))
 
 
 # FMPy's native logger proxy keeps a single static target (the last callback registered), so all
@@ -367,7 +409,7 @@ class Slave:
             check_log_categories(self.md, log_categories, self.path)
         self.vars = {v.name: v for v in self.md.modelVariables}
         try:
-            self.unzipdir = extract(self.path)
+            self.unzipdir = unpack(self.path)
             self.fmu = (FMU3Slave if self.fmi == "fmi3" else FMU2Slave)(
                 guid=self.md.guid,
                 unzipDirectory=self.unzipdir,

@@ -142,7 +142,7 @@ def evaluate(
 
 
 def drive_summary(drive: Mapping) -> str:
-    """The lines ``run`` prints of a metrics document's whole-drive block (the eval crate's, as dht-master prints them)."""
+    """The lines ``run`` prints of a metrics document's whole-drive block (as dht-master prints them)."""
     return dht_eval.drive_summary(drive)
 
 
