@@ -1,5 +1,5 @@
 """Build hook: ship the project's WLTC class 3b trace (and the FMUs, when built) inside the wheel,
-and depend on the dht_eval extension of the same checkout.
+and build the dht_eval extension of the same checkout into it.
 
 The single copy of the trace lives in the repository's data/ folder. When a
 wheel or a regular (non-editable) install is built from a checkout, the file is
@@ -13,41 +13,20 @@ default FMUs (dht_harness.fmus.fmu_search_path; $DHT_FMU_DIR and ./dist come
 first).
 
 The drive cycle reader and the metrics are the eval crate's (crate eval/), used through the
-Python extension module dht_eval: the distribution dht-eval-python of ../eval/python/,
-built by maturin (cargo). It is required by name and version (the workspace's version,
-read from ../Cargo.toml in a checkout), not by a file:// reference: such a reference
-would be recorded in the installed package's metadata with the path of the build tree,
-and would tie the wheel to that folder. Install both from the checkout in one command,
-from any folder (pip builds the extension first and satisfies the requirement with it):
-
-    pip install ./eval/python ./python-harness
-
-(scripts/setup-venv.sh does so). The other dependencies are listed here too
-(pyproject.toml declares them dynamic).
+Python extension module dht_eval (crate eval-python of ../eval/python/, PyO3). It is built by
+setuptools-rust (cargo) into this package's wheel, so that `pip install ./python-harness` from
+any folder installs the harness whole; an editable install builds it in place (src/). The other
+dependencies are listed here too (pyproject.toml declares them dynamic).
 """
 
 import os
-import re
 import shutil
-from pathlib import Path
 
 from setuptools import setup
 from setuptools.command.build_py import build_py
+from setuptools_rust import Binding, RustExtension, Strip
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-WORKSPACE_MANIFEST = Path(HERE).resolve().parent / "Cargo.toml"
-
-
-def extension_requirement() -> str:
-    """dht-eval-python==<the Cargo workspace's version> in a checkout, else unpinned."""
-    if WORKSPACE_MANIFEST.is_file():
-        text = WORKSPACE_MANIFEST.read_text(encoding="utf-8")
-        section = re.search(r"^\[workspace\.package\]\s*$(.*?)(?=^\[|\Z)", text, re.M | re.S)
-        version = section and re.search(r'^version\s*=\s*"([^"]+)"', section.group(1), re.M)
-        if version:
-            return f"dht-eval-python=={version.group(1)}"
-    return "dht-eval-python"
-
 
 DEPENDENCIES = [
     "fmpy>=0.3.20",
@@ -61,8 +40,6 @@ DEPENDENCIES = [
     "plotly>=5.0",
     # the studies' sensitivity analysis (method = "morris" / "sobol")
     "SALib>=1.4.7",
-    # the drive cycle reader and the metrics (crate eval): pip install ./eval/python ./python-harness
-    extension_requirement(),
 ]
 TRACE = os.path.join(HERE, os.pardir, "data", "wltc_class3b.csv")
 README = os.path.join(HERE, os.pardir, "data", "README.md")
@@ -87,4 +64,21 @@ class BuildPyWithCycle(build_py):
                 shutil.copyfile(os.path.join(DIST, f), os.path.join(target, f))
 
 
-setup(cmdclass={"build_py": BuildPyWithCycle}, install_requires=DEPENDENCIES)
+#: the dht_eval extension: a release build, stripped (no debug information, which would name the
+#: build folder), one module for CPython 3.9 and later (pyo3's abi3-py39 feature)
+EXTENSION = RustExtension(
+    "dht_eval",
+    path=os.path.join(os.pardir, "eval", "python", "Cargo.toml"),
+    binding=Binding.PyO3,
+    debug=False,
+    strip=Strip.All,
+    py_limited_api="auto",
+)
+
+setup(
+    cmdclass={"build_py": BuildPyWithCycle},
+    install_requires=DEPENDENCIES,
+    rust_extensions=[EXTENSION],
+    # the wheel's tag says so: cp39-abi3
+    options={"bdist_wheel": {"py_limited_api": "cp39"}},
+)

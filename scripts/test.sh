@@ -16,7 +16,7 @@
 # "-p fmi-layer -p packaging" to test a few crates). Arguments go to pytest.
 # Python: $PYTHON if set, else the venv of scripts/setup-venv.sh (.venv at the
 # repository root, created with the harness and its test extras if missing; its
-# dht_eval extension, crate eval/python, rebuilt from this checkout by maturin).
+# dht_eval extension, crate eval/python, rebuilt from this checkout by setuptools-rust).
 # The extension is a workspace member: steps 2 and 3 format, lint and build it
 # with the rest (PyO3's extension-module feature: no libpython needed).
 set -euo pipefail

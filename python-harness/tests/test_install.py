@@ -1,12 +1,14 @@
-"""A regular (not editable) install of the harness from another folder, offline: the wheels pip builds for
-``pip install ./eval/python ./python-harness`` (``pip wheel`` of both folders, run elsewhere, no build isolation,
-no index), installed into a fresh virtual environment, hold no path of the build tree (the checkout) in any
-installed file or in the dist-info, and the harness requires the extension by name and version, which the
-installed extension satisfies (no ``file://`` reference, which pip would record with the checkout's path).
+"""A regular (not editable) install of the harness from another folder, offline: the one wheel pip builds for
+``pip install ./python-harness`` (``pip wheel`` of the folder, run elsewhere, no build isolation, no index),
+installed into a fresh virtual environment, holds the dht_eval extension (built by setuptools-rust), and no
+installed file and nothing in the dist-info names the build tree (the checkout); the harness requires no other
+distribution of this project.
 
-Needs cargo (maturin builds the extension; cached builds take seconds) and maturin in this environment.
+Needs cargo (setuptools-rust builds the extension with it; cached builds take seconds) and setuptools-rust in
+this environment.
 """
 
+import importlib.util
 import os
 import shutil
 import subprocess
@@ -21,16 +23,15 @@ ROOT = Path(__file__).resolve().parents[2]
 
 def _needs():
     if shutil.which("cargo") is None:
-        return "cargo is not on PATH (maturin builds the dht_eval extension with it)"
-    bin_dir = Path(sys.executable).parent
-    if shutil.which("maturin", path=f"{bin_dir}{os.pathsep}{os.environ.get('PATH', '')}") is None:
-        return "maturin is not installed here (scripts/setup-venv.sh installs it)"
+        return "cargo is not on PATH (setuptools-rust builds the dht_eval extension with it)"
+    if importlib.util.find_spec("setuptools_rust") is None:
+        return "setuptools-rust is not installed here (scripts/setup-venv.sh installs it)"
     return None
 
 
 @pytest.fixture(scope="module")
 def installed(tmp_path_factory):
-    """(site-packages of a fresh venv holding both wheels, the venv, the wheel folder)."""
+    """(site-packages of a fresh venv holding the harness's wheel, the venv)."""
     why = _needs()
     if why:
         pytest.skip(why)
@@ -44,7 +45,7 @@ def installed(tmp_path_factory):
     pip = [sys.executable, "-m", "pip", "--disable-pip-version-check"]
     subprocess.run(
         [*pip, "wheel", "-q", "--no-deps", "--no-build-isolation", "--no-index", "--wheel-dir", str(wheels)]
-        + [str(ROOT / "eval" / "python"), str(ROOT / "python-harness")],
+        + [str(ROOT / "python-harness")],
         cwd=work,
         env=env,
         check=True,
@@ -53,7 +54,7 @@ def installed(tmp_path_factory):
     venv.create(fresh, with_pip=False)
     py = fresh / "bin" / "python"
     whls = sorted(str(p) for p in wheels.glob("*.whl"))
-    assert len(whls) == 2, whls
+    assert len(whls) == 1 and "-abi3-" in whls[0], whls
     # the fresh venv sees no checkout: without PYTHONPATH (pip would take a source tree's egg-info on it
     # for an installed dht-harness)
     fresh_env = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}
@@ -74,9 +75,9 @@ def installed(tmp_path_factory):
 
 
 def _installed_files(site: Path, fresh: Path):
-    """The files of the two distributions: their packages, dist-info folders and the dht-harness script."""
+    """The files of the distribution: its package, the extension, the dist-info folder and the dht-harness script."""
     tops = [p for p in site.iterdir() if p.name.startswith(("dht_harness", "dht_eval"))]
-    assert {p.name.split("-")[0] for p in tops} >= {"dht_harness", "dht_eval", "dht_eval_python"}, tops
+    assert {p.name.split("-")[0].split(".")[0] for p in tops} == {"dht_harness", "dht_eval"}, tops
     files = [f for t in tops for f in ([t] if t.is_file() else t.rglob("*")) if f.is_file()]
     return files + [fresh / "bin" / "dht-harness"]
 
@@ -92,20 +93,26 @@ def test_no_path_of_the_build_tree_is_installed(installed):
     assert not hits, f"installed files naming the build tree {ROOT}: {hits}"
 
 
-def test_the_extension_is_required_by_name_and_version(installed):
-    site, _ = installed
+def test_the_extension_is_in_the_wheel_and_nothing_else_is_required(installed):
+    site, fresh = installed
     from packaging.requirements import Requirement
 
     meta = next(site.glob("dht_harness-*.dist-info")) / "METADATA"
     prefix = "Requires-Dist:"
     lines = [line[len(prefix) :].strip() for line in meta.read_text().splitlines() if line.startswith(prefix)]
     assert not any("file:" in line or "@" in line for line in lines), lines
-    reqs = [r for r in map(Requirement, lines) if r.name == "dht-eval-python"]
-    assert len(reqs) == 1 and reqs[0].url is None, reqs
-    ext_meta = (next(site.glob("dht_eval_python-*.dist-info")) / "METADATA").read_text()
-    version = next(line.split(":", 1)[1].strip() for line in ext_meta.splitlines() if line.startswith("Version:"))
-    assert str(reqs[0].specifier) == f"=={version}", "the harness should pin the extension of its checkout"
-    assert reqs[0].specifier.contains(version)
+    names = {Requirement(line).name for line in lines}
+    assert not {n for n in names if n.startswith("dht")}, names
+    assert [p.name for p in site.glob("dht_eval*.so")] == ["dht_eval.abi3.so"]
+    # the module loads in the fresh environment (its functions need NumPy, which --no-deps left out)
+    out = subprocess.run(
+        [str(fresh / "bin" / "python"), "-c", "import dht_eval; print(dht_eval.__file__)"],
+        capture_output=True,
+        text=True,
+        env={k: v for k, v in os.environ.items() if k != "PYTHONPATH"},
+        cwd=fresh,
+    )
+    assert out.returncode == 0 and out.stdout.strip().startswith(str(site)), out
 
 
 def test_every_module_and_preset_is_installed(installed):

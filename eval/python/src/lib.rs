@@ -1,5 +1,5 @@
-//! `dht_eval`: the Python module of eval (built by maturin from
-//! eval/python/pyproject.toml, installed with the harness). It gives the
+//! `dht_eval`: the Python module of eval (built by setuptools-rust from
+//! python-harness/setup.py into the harness's package). It gives the
 //! Python harness the one implementation of the drive cycle reader and of
 //! the metrics: `dht_harness.cycle` and `dht_harness.metrics` are thin
 //! wrappers over it.
