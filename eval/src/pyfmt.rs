@@ -113,31 +113,48 @@ pub fn float_repr(x: f64) -> String {
     format!("{sign}{body}")
 }
 
-/// Python's `format(x, f".{precision}g")` for a finite `x`.
+/// Python's `format(x, f".{precision}g")` (= `"%.{precision}g" % x`, what
+/// `numpy.savetxt` writes): `nan`, `inf`, `-inf` for the others.
 pub fn general(x: f64, precision: usize) -> String {
-    let p = precision.max(1);
+    let mut s = String::with_capacity(16);
+    write_general(&mut s, x, precision);
+    s
+}
+
+/// [`general`], appended to `out` (for writers of many numbers).
+pub fn write_general(out: &mut String, x: f64, precision: usize) {
+    use std::fmt::Write as _;
     if !x.is_finite() {
-        return float_repr(x);
+        out.push_str(if x.is_nan() { "nan" } else if x > 0.0 { "inf" } else { "-inf" });
+        return;
     }
     if x == 0.0 {
-        return if x.is_sign_negative() { "-0".into() } else { "0".into() };
+        out.push_str(if x.is_sign_negative() { "-0" } else { "0" });
+        return;
     }
+    let p = precision.max(1);
     // rounded to p significant digits first: the exponent is that of the rounded value
-    let e = format!("{:.*e}", p - 1, x);
-    let (m, exp) = e.split_once('e').expect("exponent");
-    let exp: i32 = exp.parse().expect("exponent digits");
+    let mut e = String::with_capacity(24);
+    let _ = write!(e, "{:.*e}", p - 1, x);
+    let epos = e.rfind('e').expect("exponent");
+    let exp: i32 = e[epos + 1..].parse().expect("exponent digits");
     if exp < -4 || exp >= p as i32 {
-        let (sign, m) = m.strip_prefix('-').map_or(("", m), |r| ("-", r));
-        let all = m.replace('.', "");
-        let trimmed = all.trim_end_matches('0');
-        return format!("{sign}{}", scientific(if trimmed.is_empty() { "0" } else { trimmed }, exp));
-    }
-    let decimals = (p as i32 - 1 - exp).max(0) as usize;
-    let f = format!("{x:.decimals$}");
-    if f.contains('.') {
-        f.trim_end_matches('0').trim_end_matches('.').to_string()
+        out.push_str(trim_fraction_zeros(&e[..epos]));
+        let _ = write!(out, "e{}{:02}", if exp < 0 { '-' } else { '+' }, exp.unsigned_abs());
     } else {
-        f
+        let start = out.len();
+        let _ = write!(out, "{:.*}", (p as i32 - 1 - exp) as usize, x);
+        let kept = trim_fraction_zeros(&out[start..]).len();
+        out.truncate(start + kept);
+    }
+}
+
+/// `s` without the trailing zeros of its fraction (and a bare point).
+fn trim_fraction_zeros(s: &str) -> &str {
+    if s.contains('.') {
+        s.trim_end_matches('0').trim_end_matches('.')
+    } else {
+        s
     }
 }
 
@@ -236,6 +253,30 @@ mod tests {
         ] {
             assert_eq!(general(x, 3), want, "{x}");
         }
+        // "%.7g", as numpy.savetxt writes the result CSVs
+        for (x, want) in [
+            (0.0, "0"),
+            (-0.0, "-0"),
+            (300.0, "300"),
+            (-300.0, "-300"),
+            (1.0 / 3.0, "0.3333333"),
+            (1234567.0, "1234567"),
+            (12345678.0, "1.234568e+07"),
+            (0.0001, "0.0001"),
+            (0.00001234, "1.234e-05"),
+            (9.9999999, "10"),
+            (999999.95, "999999.9"), // 999999.949999... in binary
+            (9999999.5, "1e+07"),
+            (1e100, "1e+100"),
+            (f64::NAN, "nan"),
+            (-f64::NAN, "nan"),
+            (f64::NEG_INFINITY, "-inf"),
+        ] {
+            assert_eq!(general(x, 7), want, "{x}");
+        }
+        let mut out = String::from("a,");
+        write_general(&mut out, 2.50, 7);
+        assert_eq!(out, "a,2.5");
         assert_eq!(str_repr("abc"), "'abc'");
         assert_eq!(str_repr("a'b"), "\"a'b\"");
         assert_eq!(str_repr("a'\"b"), "'a\\'\"b'");

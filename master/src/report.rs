@@ -11,52 +11,11 @@ use crate::json::Ordered;
 use crate::metrics::Metrics;
 use crate::provenance::Provenance;
 use crate::ssv::Preset;
+use eval::pyfmt::write_general;
 use serde::ser::Serialize;
 use std::fmt::Write as _;
 use std::io::Write;
 use std::path::Path;
-
-/// C's `printf("%.{p}g", x)` (no `#` flag: trailing zeros removed).
-pub fn fmt_g(out: &mut String, x: f64, p: usize) {
-    if x.is_nan() {
-        out.push_str(if x.is_sign_negative() { "-nan" } else { "nan" });
-        return;
-    }
-    if x.is_infinite() {
-        out.push_str(if x < 0.0 { "-inf" } else { "inf" });
-        return;
-    }
-    if x == 0.0 {
-        out.push_str(if x.is_sign_negative() { "-0" } else { "0" });
-        return;
-    }
-    let p = p.max(1);
-    // exponent after rounding to p significant digits
-    let mut e = String::with_capacity(24);
-    let _ = write!(e, "{:.*e}", p - 1, x);
-    let epos = e.rfind('e').expect("exponent");
-    let exp: i32 = e[epos + 1..].parse().expect("exponent digits");
-    if exp < -4 || exp >= p as i32 {
-        let mant = trim_zeros(&e[..epos]);
-        out.push_str(mant);
-        out.push('e');
-        out.push(if exp < 0 { '-' } else { '+' });
-        let _ = write!(out, "{:02}", exp.unsigned_abs());
-    } else {
-        let prec = (p as i32 - 1 - exp) as usize;
-        let mut f = String::with_capacity(24);
-        let _ = write!(f, "{:.*}", prec, x);
-        out.push_str(trim_zeros(&f));
-    }
-}
-
-fn trim_zeros(s: &str) -> &str {
-    if s.contains('.') {
-        s.trim_end_matches('0').trim_end_matches('.')
-    } else {
-        s
-    }
-}
 
 /// Create `path` through a temporary file in its folder, renamed to `path`
 /// once `write` has written all of it (removed on an error).
@@ -117,10 +76,10 @@ fn write_csv_to(
         line.clear();
         let _ = write!(line, "{:.3}", rec.time[k]);
         line.push(',');
-        fmt_g(&mut line, rec.v_target[k], 7);
+        write_general(&mut line, rec.v_target[k], 7);
         for &x in &rec.reals[k * mr..(k + 1) * mr] {
             line.push(',');
-            fmt_g(&mut line, x, 7);
+            write_general(&mut line, x, 7);
         }
         for &i in &rec.ints[k * mi..(k + 1) * mi] {
             let _ = write!(line, ",{i}");
@@ -263,31 +222,3 @@ pub fn format_run_summary(name: &str, m: &Metrics, elapsed_s: Option<f64>) -> St
     out
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    fn g(x: f64) -> String {
-        let mut s = String::new();
-        fmt_g(&mut s, x, 7);
-        s
-    }
-
-    #[test]
-    fn percent_g_like_c() {
-        assert_eq!(g(0.0), "0");
-        assert_eq!(g(-0.0), "-0");
-        assert_eq!(g(300.0), "300");
-        assert_eq!(g(-300.0), "-300");
-        assert_eq!(g(1.0 / 3.0), "0.3333333");
-        assert_eq!(g(1234567.0), "1234567");
-        assert_eq!(g(12345678.0), "1.234568e+07");
-        assert_eq!(g(0.0001), "0.0001");
-        assert_eq!(g(0.00001234), "1.234e-05");
-        assert_eq!(g(9.9999999), "10");
-        assert_eq!(g(999999.95), "999999.9"); // 999999.949999... in binary
-        assert_eq!(g(9999999.5), "1e+07");
-        assert_eq!(g(1e100), "1e+100");
-        assert_eq!(g(f64::NAN), "nan");
-    }
-}
