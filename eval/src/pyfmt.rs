@@ -125,7 +125,13 @@ pub fn general(x: f64, precision: usize) -> String {
 pub fn write_general(out: &mut String, x: f64, precision: usize) {
     use std::fmt::Write as _;
     if !x.is_finite() {
-        out.push_str(if x.is_nan() { "nan" } else if x > 0.0 { "inf" } else { "-inf" });
+        out.push_str(if x.is_nan() {
+            "nan"
+        } else if x > 0.0 {
+            "inf"
+        } else {
+            "-inf"
+        });
         return;
     }
     if x == 0.0 {

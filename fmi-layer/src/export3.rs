@@ -182,14 +182,14 @@ macro_rules! export_fmu3 {
                 fmi3GetNumberOfVariableDependencies(instance: fmi3Instance, valueReference: fmi3ValueReference,
                     nDependencies: *mut usize) -> fmi3Status
                     => $crate::abi3::unsupported::<$model>(instance, "fmi3GetNumberOfVariableDependencies", "the \
-        dependencies are those of ModelStructure in modelDescription.xml");
+    dependencies are those of ModelStructure in modelDescription.xml");
                 fmi3GetVariableDependencies(instance: fmi3Instance, dependent: fmi3ValueReference,
                     elementIndicesOfDependent: *mut usize,
                     independents: *mut fmi3ValueReference, elementIndicesOfIndependents: *mut usize,
                         dependencyKinds: *mut fmi3DependencyKind,
                     nDependencies: usize) -> fmi3Status
                     => $crate::abi3::unsupported::<$model>(instance, "fmi3GetVariableDependencies", "the dependencies \
-        are those of ModelStructure in modelDescription.xml");
+    are those of ModelStructure in modelDescription.xml");
 
                 fmi3GetFMUState(instance: fmi3Instance,
                     FMUState: *mut fmi3FMUState) -> fmi3Status => $crate::abi::get_fmu_state::<$model>(instance,
@@ -214,19 +214,19 @@ macro_rules! export_fmu3 {
                     nKnowns: usize, seed: *const fmi3Float64, nSeed: usize, sensitivity: *mut fmi3Float64,
                         nSensitivity: usize) -> fmi3Status
                     => $crate::abi3::unsupported::<$model>(instance, "fmi3GetDirectionalDerivative", "the FMU does not \
-        provide directional derivatives (providesDirectionalDerivatives=\"false\")");
+    provide directional derivatives (providesDirectionalDerivatives=\"false\")");
                 fmi3GetAdjointDerivative(instance: fmi3Instance, unknowns: *const fmi3ValueReference,
                     nUnknowns: usize, knowns: *const fmi3ValueReference,
                     nKnowns: usize, seed: *const fmi3Float64, nSeed: usize, sensitivity: *mut fmi3Float64,
                         nSensitivity: usize) -> fmi3Status
                     => $crate::abi3::unsupported::<$model>(instance, "fmi3GetAdjointDerivative", "the FMU does not \
-        provide adjoint derivatives (providesAdjointDerivatives=\"false\")");
+    provide adjoint derivatives (providesAdjointDerivatives=\"false\")");
                 fmi3EnterConfigurationMode(instance: fmi3Instance) -> fmi3Status
                     => $crate::abi3::unsupported::<$model>(instance, "fmi3EnterConfigurationMode", "the FMU has no \
-        structural parameters");
+    structural parameters");
                 fmi3ExitConfigurationMode(instance: fmi3Instance) -> fmi3Status
                     => $crate::abi3::unsupported::<$model>(instance, "fmi3ExitConfigurationMode", "the FMU has no \
-        structural parameters");
+    structural parameters");
                 fmi3GetIntervalDecimal(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
                     intervals: *mut fmi3Float64, qualifiers: *mut fmi3IntervalQualifier) -> fmi3Status
                     => $crate::abi3::unsupported::<$model>(instance, "fmi3GetIntervalDecimal", "the FMU has no clocks");
@@ -234,7 +234,7 @@ macro_rules! export_fmu3 {
                     counters: *mut fmi3UInt64, resolutions: *mut fmi3UInt64,
                     qualifiers: *mut fmi3IntervalQualifier) -> fmi3Status
                     => $crate::abi3::unsupported::<$model>(instance, "fmi3GetIntervalFraction", "the FMU has no \
-        clocks");
+    clocks");
                 fmi3GetShiftDecimal(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
                     shifts: *mut fmi3Float64) -> fmi3Status
                     => $crate::abi3::unsupported::<$model>(instance, "fmi3GetShiftDecimal", "the FMU has no clocks");
@@ -247,7 +247,7 @@ macro_rules! export_fmu3 {
                 fmi3SetIntervalFraction(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
                     counters: *const fmi3UInt64, resolutions: *const fmi3UInt64) -> fmi3Status
                     => $crate::abi3::unsupported::<$model>(instance, "fmi3SetIntervalFraction", "the FMU has no \
-        clocks");
+    clocks");
                 fmi3SetShiftDecimal(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
                     shifts: *const fmi3Float64) -> fmi3Status
                     => $crate::abi3::unsupported::<$model>(instance, "fmi3SetShiftDecimal", "the FMU has no clocks");
@@ -256,60 +256,60 @@ macro_rules! export_fmu3 {
                     => $crate::abi3::unsupported::<$model>(instance, "fmi3SetShiftFraction", "the FMU has no clocks");
                 fmi3EvaluateDiscreteStates(instance: fmi3Instance) -> fmi3Status
                     => $crate::abi3::unsupported::<$model>(instance, "fmi3EvaluateDiscreteStates", "the FMU has no \
-        event mode");
+    event mode");
                 fmi3UpdateDiscreteStates(instance: fmi3Instance, discreteStatesNeedUpdate: *mut fmi3Boolean,
                     terminateSimulation: *mut fmi3Boolean,
                     nominalsOfContinuousStatesChanged: *mut fmi3Boolean,
                         valuesOfContinuousStatesChanged: *mut fmi3Boolean,
                     nextEventTimeDefined: *mut fmi3Boolean, nextEventTime: *mut fmi3Float64) -> fmi3Status
                     => $crate::abi3::unsupported::<$model>(instance, "fmi3UpdateDiscreteStates", "the FMU has no event \
-        mode");
+    mode");
 
                 fmi3EnterContinuousTimeMode(instance: fmi3Instance) -> fmi3Status
                     => $crate::abi3::unsupported::<$model>(instance, "fmi3EnterContinuousTimeMode", "Model Exchange is \
-        not supported");
+    not supported");
                 fmi3CompletedIntegratorStep(instance: fmi3Instance, noSetFMUStatePriorToCurrentPoint: fmi3Boolean,
                     enterEventMode: *mut fmi3Boolean,
                     terminateSimulation: *mut fmi3Boolean) -> fmi3Status
                     => $crate::abi3::unsupported::<$model>(instance, "fmi3CompletedIntegratorStep", "Model Exchange is \
-        not supported");
+    not supported");
                 fmi3SetTime(instance: fmi3Instance, time: fmi3Float64) -> fmi3Status
                     => $crate::abi3::unsupported::<$model>(instance, "fmi3SetTime", "Model Exchange is not supported");
                 fmi3SetContinuousStates(instance: fmi3Instance, continuousStates: *const fmi3Float64,
                     nContinuousStates: usize) -> fmi3Status
                     => $crate::abi3::unsupported::<$model>(instance, "fmi3SetContinuousStates", "Model Exchange is not \
-        supported");
+    supported");
                 fmi3GetContinuousStateDerivatives(instance: fmi3Instance, derivatives: *mut fmi3Float64,
                     nContinuousStates: usize) -> fmi3Status
                     => $crate::abi3::unsupported::<$model>(instance, "fmi3GetContinuousStateDerivatives", "Model \
-        Exchange is not supported");
+    Exchange is not supported");
                 fmi3GetEventIndicators(instance: fmi3Instance, eventIndicators: *mut fmi3Float64,
                     nEventIndicators: usize) -> fmi3Status
                     => $crate::abi3::unsupported::<$model>(instance, "fmi3GetEventIndicators", "Model Exchange is not \
-        supported");
+    supported");
                 fmi3GetContinuousStates(instance: fmi3Instance, continuousStates: *mut fmi3Float64,
                     nContinuousStates: usize) -> fmi3Status
                     => $crate::abi3::unsupported::<$model>(instance, "fmi3GetContinuousStates", "Model Exchange is not \
-        supported");
+    supported");
                 fmi3GetNominalsOfContinuousStates(instance: fmi3Instance, nominals: *mut fmi3Float64,
                     nContinuousStates: usize) -> fmi3Status
                     => $crate::abi3::unsupported::<$model>(instance, "fmi3GetNominalsOfContinuousStates", "Model \
-        Exchange is not supported");
+    Exchange is not supported");
                 fmi3GetNumberOfEventIndicators(instance: fmi3Instance, nEventIndicators: *mut usize) -> fmi3Status
                     => $crate::abi3::unsupported::<$model>(instance, "fmi3GetNumberOfEventIndicators", "Model Exchange \
-        is not supported");
+    is not supported");
                 fmi3GetNumberOfContinuousStates(instance: fmi3Instance, nContinuousStates: *mut usize) -> fmi3Status
                     => $crate::abi3::unsupported::<$model>(instance, "fmi3GetNumberOfContinuousStates", "Model \
-        Exchange is not supported");
+    Exchange is not supported");
 
                 fmi3EnterStepMode(instance: fmi3Instance) -> fmi3Status
                     => $crate::abi3::unsupported::<$model>(instance, "fmi3EnterStepMode", "without event mode \
-        fmi3ExitInitializationMode enters Step Mode itself");
+    fmi3ExitInitializationMode enters Step Mode itself");
                 fmi3GetOutputDerivatives(instance: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize,
                     orders: *const fmi3Int32, values: *mut fmi3Float64,
                     nValues: usize) -> fmi3Status
                     => $crate::abi3::unsupported::<$model>(instance, "fmi3GetOutputDerivatives", "output derivatives \
-        are not provided (maxOutputDerivativeOrder=\"0\")");
+    are not provided (maxOutputDerivativeOrder=\"0\")");
                 fmi3DoStep(instance: fmi3Instance, currentCommunicationPoint: fmi3Float64,
                     communicationStepSize: fmi3Float64,
                     noSetFMUStatePriorToCurrentPoint: fmi3Boolean, eventHandlingNeeded: *mut fmi3Boolean,
@@ -321,7 +321,7 @@ macro_rules! export_fmu3 {
                 fmi3ActivateModelPartition(instance: fmi3Instance, clockReference: fmi3ValueReference,
                     activationTime: fmi3Float64) -> fmi3Status
                     => $crate::abi3::unsupported::<$model>(instance, "fmi3ActivateModelPartition", "Scheduled \
-        Execution is not supported");
+    Execution is not supported");
             }
         };
     };

@@ -221,4 +221,3 @@ pub fn format_run_summary(name: &str, m: &Metrics, elapsed_s: Option<f64>) -> St
     }
     out
 }
-
