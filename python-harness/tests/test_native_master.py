@@ -86,7 +86,7 @@ def run_python(controller, cycle, out_dir, window=None, csv=True, jacobi=False, 
         data = res.crop(*window).data if window else res.data
         report.write_csv(data, str(out_dir / "python.csv"), units=res.units)
     # through JSON like the files the CLI writes (NaN -> null)
-    return json.loads(json.dumps(report._clean(m)))
+    return json.loads(json.dumps(report.clean_value(m)))
 
 
 def assert_same(native, py, path="", tol=REL):

@@ -9,7 +9,7 @@ from typing import Dict, Tuple
 from ..options import UsageError
 from ..report import html_report, outputs as report
 from ..report.outputs import md_table
-from ..study.commands import _cluster, _prepare, check_cluster_options
+from ..study.commands import check_cluster_options, make_cluster, prepare_study
 from . import front, optimise, spec
 
 
@@ -19,7 +19,7 @@ def cmd_calibrate(args) -> int:
     if args.compare_front:
         front.study_points(args.compare_front)  # a file that is no study's results: one line, exit 2
     cal = spec.load(args.spec, args.engine)  # every check of the specification, before anything runs
-    _prepare(cal.study, args)
+    prepare_study(cal.study, args)
     per = len(cal.study.scenarios) * len(cal.study.samples)
     if args.check:
         print(
@@ -29,7 +29,7 @@ def cmd_calibrate(args) -> int:
         )
         return 0
     doc = optimise.run(
-        cal, args.out, _cluster(args, security), compare_front=args.compare_front, argv=getattr(args, "argv", None)
+        cal, args.out, make_cluster(args, security), compare_front=args.compare_front, argv=getattr(args, "argv", None)
     )
     names = [c for _, c in front.OBJECTIVES]
     d, c = doc["defaults"]["objectives"], doc["chosen"]["objectives"]

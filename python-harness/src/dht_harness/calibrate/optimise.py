@@ -21,7 +21,7 @@ from ..study.checks import StudyError
 from ..study.cluster import ClusterOptions, Runner
 from ..study.execute import provenance_of
 from ..study.model import Study
-from ..study.results import _cell
+from ..study.results import cell_text
 from .front import (
     OBJECTIVES,
     _compare_label,
@@ -41,7 +41,7 @@ def _write_csv(path: Path, header: Sequence[str], rows: Sequence[Sequence[object
     w = csv.writer(buf, lineterminator="\n")
     w.writerow(header)
     for r in rows:
-        w.writerow([_cell(x) for x in r])
+        w.writerow([cell_text(x) for x in r])
     with atomic_open(str(path), "w", newline="") as fh:
         fh.write(buf.getvalue())
     return str(path)

@@ -8,9 +8,9 @@ from pathlib import Path
 from typing import List, Mapping, Optional
 
 from ..study import spec as study_spec
-from ..study.checks import StudyError, _checked, _keys, _number, _variable
+from ..study.checks import StudyError, check_keys, check_number, check_value, check_variable
 from ..study.model import Study, Task
-from ..study.spec import _scenarios, add_tasks
+from ..study.spec import add_tasks, parse_scenarios
 
 AGGREGATES = ("worst", "p95")
 CHOICES = ("utopia", "jerk-within-default-slip")
@@ -46,7 +46,7 @@ def load(path: str, engine_override: Optional[str] = None) -> Calibration:
     if not isinstance(cal, dict):
         raise StudyError(f"{where}: no [calibration] table (variables, aggregate, pop_size, generations, ...)")
     w = f"{where}: calibration"
-    _keys(w, cal, ("variables", "aggregate", "pop_size", "generations", "seed", "choice"))
+    check_keys(w, cal, ("variables", "aggregate", "pop_size", "generations", "seed", "choice"))
     how = cal.get("aggregate", "worst")
     if how not in AGGREGATES:
         raise StudyError(f"{w}: aggregate {how!r}: expected one of {', '.join(AGGREGATES)}")
@@ -62,22 +62,22 @@ def load(path: str, engine_override: Optional[str] = None) -> Calibration:
     md = study.ctrl_mds[0]
     names, lo, hi = [], [], []
     for n, b in var.items():
-        v = _variable(f"{w}: variables", md, n, "controller")
+        v = check_variable(f"{w}: variables", md, n, "controller")
         if v.type != "Real":
             raise StudyError(f"{w}: variables: {n} is a {v.type}; the optimiser tunes Real parameters")
         if not isinstance(b, dict):
             raise StudyError(f"{w}: variables: {n} = {b!r}: give {{min = .., max = ..}}")
-        _keys(f"{w}: variables: {n}", b, ("min", "max"))
+        check_keys(f"{w}: variables: {n}", b, ("min", "max"))
         if "min" not in b or "max" not in b:
             raise StudyError(f"{w}: variables: {n}: give min and max")
         a, z = (
-            _number(f"{w}: variables: {n}: min", b["min"]),
-            _number(f"{w}: variables: {n}: max", b["max"]),
+            check_number(f"{w}: variables: {n}: min", b["min"]),
+            check_number(f"{w}: variables: {n}: max", b["max"]),
         )
         if not a < z:
             raise StudyError(f"{w}: variables: {n}: min {a:g} must be below max {z:g}")
         for x in (a, z):
-            _checked(f"{w}: variables: {n}", v, x)
+            check_value(f"{w}: variables: {n}", v, x)
         names.append(n)
         lo.append(a)
         hi.append(z)
@@ -89,7 +89,7 @@ def load(path: str, engine_override: Optional[str] = None) -> Calibration:
     heldout = None
     if "heldout" in study.doc:
         items = study.doc["heldout"]
-        sc = _scenarios(f"{where}: heldout", Path(study.path).parent, items, study.plant_md, study.ctrl_mds)
+        sc = parse_scenarios(f"{where}: heldout", Path(study.path).parent, items, study.plant_md, study.ctrl_mds)
         heldout = replace(study, scenarios=sc, samples=[{}], columns=[], parameters=[], tasks=[], method="none")
     return Calibration(study, heldout, names, lo, hi, how, pop, gens, seed, rule)
 

@@ -264,12 +264,12 @@ def every(data: np.ndarray, interval: float, t0: Optional[float] = None) -> np.n
 # ----------------------------------------------------------------------------- JSON
 
 
-def _clean(obj):
+def clean_value(obj):
     """JSON-safe copy: NaN/inf -> None, NumPy scalars -> Python."""
     if isinstance(obj, dict):
-        return {str(k): _clean(v) for k, v in obj.items()}
+        return {str(k): clean_value(v) for k, v in obj.items()}
     if isinstance(obj, (list, tuple)):
-        return [_clean(v) for v in obj]
+        return [clean_value(v) for v in obj]
     if isinstance(obj, (np.floating, float)):
         x = float(obj)
         return None if not math.isfinite(x) else x
@@ -283,7 +283,7 @@ def _clean(obj):
 def write_json(obj, path: str, indent: Optional[int] = 2) -> str:
     """``obj`` as JSON (NaN and infinities as null), written whole or not at all; ``indent`` None: compact."""
     with atomic_open(path, "w") as fh:
-        json.dump(_clean(obj), fh, indent=indent)
+        json.dump(clean_value(obj), fh, indent=indent)
         fh.write("\n")
     return path
 

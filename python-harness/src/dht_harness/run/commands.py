@@ -17,7 +17,7 @@ from ..master import model_description, simulate, unit_of
 from ..metrics import PAPER_EVENT_TIME_S
 from ..options import STEP_DEFAULT_S, UsageError
 from ..report import html_report, outputs as report, plots
-from .cosim import Progress, RunOutcome, _focus_event, _paper_ref, _plot_params, _provenance, run_one
+from .cosim import Progress, RunOutcome, focus_event, paper_reference_of, plot_params, run_one, run_provenance
 from .setup import Setup, prepare
 
 
@@ -98,7 +98,7 @@ def _compare_doc(setup: Setup, outcomes: Sequence[RunOutcome], ref: int, prov: d
 def _comparison_figure(setup: Setup, outcomes: Sequence[RunOutcome], ref: int) -> Optional[str]:
     """The comparison of the reference's report event with the others' events within 2 s; its path."""
 
-    focus = _focus_event(setup, outcomes[ref].doc)
+    focus = focus_event(setup, outcomes[ref].doc)
     if focus is None:
         return None
     cols = []
@@ -109,8 +109,8 @@ def _comparison_figure(setup: Setup, outcomes: Sequence[RunOutcome], ref: int) -
             else min(o.doc["events"] or [None], key=lambda e: abs(e["t_start"] - focus["t_start"]) if e else 0)
         )
         if em is not None and abs(em["t_start"] - focus["t_start"]) <= 2.0:
-            cols.append((o.label, o.res.data, o.jerk, em, _paper_ref(setup, model)))
-    p_max, ratios = _plot_params(outcomes[ref].res)
+            cols.append((o.label, o.res.data, o.jerk, em, paper_reference_of(setup, model)))
+    p_max, ratios = plot_params(outcomes[ref].res)
     stem = "paper_event_comparison" if setup.wltc else "event_comparison"
     title = (
         (
@@ -191,7 +191,7 @@ def _compare(args, setup: Setup, controllers: Sequence[str], rs) -> int:
         )
     sections.append(("Every E-to-H event (events within 2 s of each other side by side)", report.event_table(runs)))
     ref = report.reference_index(setup.models)
-    prov = _provenance(setup, ref)
+    prov = run_provenance(setup, ref)
     prov["fmus"] = {
         "plant": prov["fmus"]["plant"],
         **{f"controller {o.label}": o.doc["provenance"]["fmus"]["controller"] for o in outcomes},

@@ -94,19 +94,19 @@ class RunOutcome:
     files: List[str]
 
 
-def _plot_params(res):
+def plot_params(res):
     """p_max and gear ratios from the plant's parameters (defaults where absent)."""
     ps = res.plant_start
     num = lambda k, d: float(ps[k]) if isinstance(ps.get(k), (int, float)) else d  # noqa: E731
     return num("p_clutch_max", 1.2e6), {1: num("i_g1", 1.553), 2: num("i_g2", 0.873)}
 
 
-def _paper_ref(setup: Setup, model: str):
+def paper_reference_of(setup: Setup, model: str):
 
     return plots.paper_reference(model) if setup.wltc else None
 
 
-def _focus_event(setup: Setup, m) -> Optional[dict]:
+def focus_event(setup: Setup, m) -> Optional[dict]:
     """The event a report figure shows: the paper's on WLTC class 3b, else the one with the largest max |jerk|."""
     if m.get("paper_event"):
         return m["paper_event"]
@@ -114,7 +114,7 @@ def _focus_event(setup: Setup, m) -> Optional[dict]:
     return max(evs, key=lambda e: e["max_abs_jerk"]) if evs else (m["events"][0] if m["events"] else None)
 
 
-def _provenance(setup: Setup, i: int):
+def run_provenance(setup: Setup, i: int):
 
     ctrl_sv = setup.controller_starts[i]
     fmus = {
@@ -129,7 +129,7 @@ def _provenance(setup: Setup, i: int):
 def run_one(setup: Setup, i: int, name: str, quiet: bool, event_figure: bool = False) -> RunOutcome:
     """Simulate controller i, evaluate, write its CSV, figures and FMU log; returns the outcome.
 
-    Figures: the overview, with event_figure the one of the report's event (:func:`_focus_event`),
+    Figures: the overview, with event_figure the one of the report's event (:func:`focus_event`),
     with --plots all one per event."""
 
     args = setup.args
@@ -203,7 +203,7 @@ def _record_run(setup: Setup, i: int, res, m: dict, data) -> None:
         else (setup.log_categories[i] if setup.log_categories else None),
         "messages": res.fmu_log,
     }
-    m["provenance"] = _provenance(setup, i)
+    m["provenance"] = run_provenance(setup, i)
 
 
 def _write_run_csv(setup: Setup, i: int, name: str, res, m: dict, data) -> str:
@@ -225,10 +225,10 @@ def _run_figures(setup: Setup, name: str, model: str, res, m: dict, data, jerk, 
     """The figures of one run (see :func:`run_one`); returns their paths."""
 
     files, out = [], setup.out
-    p_max, ratios = _plot_params(res)
+    p_max, ratios = plot_params(res)
     ext = setup.plot_format
-    ref = _paper_ref(setup, model)
-    focus = _focus_event(setup, m)
+    ref = paper_reference_of(setup, model)
+    focus = focus_event(setup, m)
     evs = m["events"] if setup.plots == "all" else ([focus] if focus and event_figure else [])
     for em in evs:
         path = out / "plots" / f"{name}_event{em['index'] + 1:02d}_{em['t_start']:.0f}s.{ext}"

@@ -18,7 +18,7 @@ class StudyError(UsageError):
     """A specification (or scheduler) that cannot be used; one line, exit status 2."""
 
 
-def _keys(where: str, table: Mapping, allowed: Sequence[str]):
+def check_keys(where: str, table: Mapping, allowed: Sequence[str]):
     extra = [k for k in table if k not in allowed]
     if extra:
         close = difflib.get_close_matches(extra[0], list(allowed), 1)
@@ -29,33 +29,33 @@ def _keys(where: str, table: Mapping, allowed: Sequence[str]):
         )
 
 
-def _number(where: str, x) -> float:
+def check_number(where: str, x) -> float:
     if isinstance(x, bool) or not isinstance(x, (int, float)) or not math.isfinite(float(x)):
         raise StudyError(f"{where}: {x!r} is not a finite number")
     return float(x)
 
 
-def _str(where: str, x) -> str:
+def check_str(where: str, x) -> str:
     if not isinstance(x, str) or not x:
         raise StudyError(f"{where}: expected a non-empty string, got {x!r}")
     return x
 
 
-def _file(base: Path, text: str) -> str:
+def resolve_file(base: Path, text: str) -> str:
     p = Path(text).expanduser()
     return str(p if p.is_absolute() else base / p)
 
 
-def _sha256(path: str) -> str:
+def sha256_of(path: str) -> str:
 
     return sha256_file(path)
 
 
-def _fmu(where: str, base: Path, text: str, role: str) -> str:
+def check_fmu(where: str, base: Path, text: str, role: str) -> str:
     names = ["plant"] if role == "plant" else [r for r in FMU_FILES if r != "plant"]
     if text in names:
         return os.path.abspath(find_fmu(text))
-    path = _file(base, text)
+    path = resolve_file(base, text)
     if not os.path.isfile(path):
         names = ", ".join(names)
         raise StudyError(
@@ -64,7 +64,7 @@ def _fmu(where: str, base: Path, text: str, role: str) -> str:
     return os.path.abspath(path)
 
 
-def _variable(where: str, md, name: str, role: str):
+def check_variable(where: str, md, name: str, role: str):
     vs = {v.name: v for v in md.modelVariables}
     v = vs.get(name)
     if v is None:
@@ -79,7 +79,7 @@ def _variable(where: str, md, name: str, role: str):
     return v
 
 
-def _checked(where: str, v, value):
+def check_value(where: str, v, value):
     """value as the variable's type, inside its min/max (StudyError otherwise)."""
 
     typ = "Integer" if v.type == "Enumeration" else v.type
@@ -87,7 +87,7 @@ def _checked(where: str, v, value):
         if not isinstance(value, bool):
             raise StudyError(f"{where}: {v.name} is a Boolean; give true or false, not {value!r}")
         return value
-    x = _number(where, value)
+    x = check_number(where, value)
     if typ == "Integer":
         if not x.is_integer():
             raise StudyError(f"{where}: {v.name} is an Integer; {value!r} is not a whole number")

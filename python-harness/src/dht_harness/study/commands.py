@@ -16,14 +16,14 @@ def cmd_study(args) -> int:
 
     security = check_cluster_options(args)
     study = spec.load(args.spec, args.engine)  # every check of the specification, before anything runs
-    _prepare(study, args)
+    prepare_study(study, args)
     if args.check:
         print(
             f"{study.path}: {len(study.tasks)} task(s) = {len(study.controllers)} controller(s) x "
             f"{len(study.scenarios)} scenario(s) x {len(study.samples)} sample(s) ({study.method})"
         )
         return 0
-    doc = execute.run(study, args.out, _cluster(args, security), getattr(args, "argv", None), fmt=args.format)
+    doc = execute.run(study, args.out, make_cluster(args, security), getattr(args, "argv", None), fmt=args.format)
     c = doc["counts"]
     print(
         f"study {study.name}: {c['tasks']} task(s) on {study.engine}: {c['done']} run now, {c['cached']} "
@@ -55,14 +55,14 @@ def _failures_line(out: str, doc: Mapping, counts: Mapping) -> str:
     return f"dht-harness study: {what} (status failed in {doc['results']})" + (f": {common}" if common else "")
 
 
-def _prepare(study, args):
+def prepare_study(study, args):
     """The task timeout of the options on a loaded study; its warnings on stderr."""
     study.timeout_s = args.task_timeout
     for w in study.warnings:
         print(f"dht-harness: warning: {w}", file=sys.stderr)
 
 
-def _cluster(args, security):
+def make_cluster(args, security):
     """study.ClusterOptions from the cluster options."""
 
     return cluster.ClusterOptions(

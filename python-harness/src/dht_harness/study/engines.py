@@ -11,10 +11,10 @@ from typing import Dict, List, Mapping, Optional, Sequence
 from .. import metrics, native
 from ..master import model_description, simulate
 from ..options import STEP_DEFAULT_S
-from .checks import _sha256
+from .checks import sha256_of
 from .model import Study, Task
-from .replay import _run_fmpy_replay
-from .results import _task_row
+from .replay import run_fmpy_replay
+from .results import task_row
 
 log = logging.getLogger("dht_harness.study")
 #: FMU log categories enabled in every task (where the FMU declares them): a failed task's row carries
@@ -28,7 +28,7 @@ def _fmu_on_worker(path: str, sha256: str) -> str:
     worker on another machine must see the same file)."""
     if not os.path.isfile(path):
         raise FileNotFoundError(f"{path}: not found on worker host {os.uname().nodename}")
-    got = _sha256(path)
+    got = sha256_of(path)
     if got != sha256:
         raise ValueError(f"{path}: SHA-256 {got[:16]}... on this worker, {sha256[:16]}... on the client")
     return path
@@ -123,14 +123,14 @@ def _run_native(spec: Mapping[str, object], plant: str, ctrl: str) -> Dict[str, 
     for w in r.get("warnings") or []:
         if "checkpoint" in w:
             log.warning("%s", w)
-    return _task_row(r["metrics"], r.get("engine_stalls"), r.get("cosim_s"), r.get("start", "t0"))
+    return task_row(r["metrics"], r.get("engine_stalls"), r.get("cosim_s"), r.get("start", "t0"))
 
 
 def _run_fmpy(spec: Mapping[str, object], plant: str, ctrl: str) -> Dict[str, object]:
     """One task through FMPy (:func:`dht_harness.master.simulate`) and :func:`dht_harness.metrics.evaluate`."""
 
     if spec.get("checkpoint"):
-        return _run_fmpy_replay(spec, plant, ctrl)
+        return run_fmpy_replay(spec, plant, ctrl)
     cycle = spec["cycle"]
     window = spec["window"]
     h = STEP_DEFAULT_S
@@ -160,7 +160,7 @@ def _run_fmpy(spec: Mapping[str, object], plant: str, ctrl: str) -> Dict[str, ob
     if window:
         data = data[(data["time"] >= window[0] - 1e-9) & (data["time"] <= window[1] + 1e-9)]
     stalls = int(data["n_stall"][-1] - data["n_stall"][0]) if "n_stall" in data.dtype.names else None
-    return _task_row(m, stalls, res.elapsed_s)
+    return task_row(m, stalls, res.elapsed_s)
 
 
 def _log_categories(path: str) -> List[str]:

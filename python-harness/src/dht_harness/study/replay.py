@@ -25,7 +25,7 @@ from ..master import (
     step_loop,
 )
 from ..options import STEP_DEFAULT_S
-from .results import _task_row
+from .results import task_row
 
 log = logging.getLogger("dht_harness.study")
 #: this worker process's FMPy instances of each (plant, controller) pair and checkpoint states
@@ -102,7 +102,7 @@ def _fmpy_pair(spec: Mapping[str, object], plant: str, ctrl: str):
     return _FMPY_PAIRS[k]
 
 
-def _run_fmpy_replay(spec: Mapping[str, object], plant: str, ctrl: str) -> Dict[str, object]:
+def run_fmpy_replay(spec: Mapping[str, object], plant: str, ctrl: str) -> Dict[str, object]:
     """One task replayed from its checkpoint on FMPy: the prefix run once per checkpoint key in this
     process (or read from the state file), both states restored (fmi2DeSerializeFMUstate +
     fmi2SetFMUstate), the tuned values set in step mode, the steps to the window's end."""
@@ -183,4 +183,4 @@ def _run_fmpy_replay(spec: Mapping[str, object], plant: str, ctrl: str) -> Dict[
     )
     data = data[(data["time"] >= window[0] - 1e-9) & (data["time"] <= window[1] + 1e-9)]
     stalls = int(data["n_stall"][-1] - data["n_stall"][0]) if "n_stall" in data.dtype.names else None
-    return _task_row(m, stalls, elapsed, "checkpoint")
+    return task_row(m, stalls, elapsed, "checkpoint")

@@ -9,7 +9,7 @@ import math
 from pathlib import Path
 from typing import Dict, List, Mapping, Optional, Sequence
 
-from ..report.outputs import _clean, atomic_open
+from ..report.outputs import atomic_open, clean_value
 from .checks import StudyError
 from .model import Study, Task
 
@@ -36,7 +36,7 @@ DRIVE_COLUMNS = ("max_abs_jerk", "rollback_kmh", "brake_chatter_per_s", "entries
 DRIVE_CLASSES = ("stop", "launch", "tip", "e2h", "h2e", "shift", "abort", "lost", "cruise")
 
 
-def _task_row(m: Mapping[str, object], engine_stalls, cosim_s, start: str = "t0") -> Dict[str, object]:
+def task_row(m: Mapping[str, object], engine_stalls, cosim_s, start: str = "t0") -> Dict[str, object]:
     """The result of a task that ran: its events, paper event and summary from the metrics ``m``."""
     return dict(
         start=start,
@@ -61,7 +61,7 @@ def _drive_row(d: Optional[Mapping[str, object]]) -> Optional[Dict[str, object]]
 FORMATS = ("csv", "parquet")
 
 
-def _cell(x) -> str:
+def cell_text(x) -> str:
     if x is None:
         return ""
     if isinstance(x, bool):
@@ -140,7 +140,7 @@ def result_values(study: Study, t: Task, r: Mapping[str, object], cached: bool) 
         "engine_stalls": r.get("engine_stalls"),
         "wall_s": r.get("wall_s"),
         "start_values_json": json.dumps({"plant": t.plant_values, "controller": t.controller_values}, sort_keys=True),
-        "events_json": json.dumps(_clean([_tidy_times(e) for e in r.get("events") or []])),
+        "events_json": json.dumps(clean_value([_tidy_times(e) for e in r.get("events") or []])),
     }
     for k, v in row.items():
         if isinstance(v, float) and not math.isfinite(v):
@@ -163,7 +163,7 @@ def _tidy_times(ev: Mapping[str, object]) -> Dict[str, object]:
 
 def result_row(study: Study, t: Task, r: Mapping[str, object], cached: bool) -> Dict[str, str]:
     """One row of results.csv (text cells)."""
-    return {k: _cell(v) for k, v in result_values(study, t, r, cached).items()}
+    return {k: cell_text(v) for k, v in result_values(study, t, r, cached).items()}
 
 
 def write_results_csv(study: Study, rows: Sequence[Mapping[str, object]], path: str) -> str:
@@ -172,7 +172,7 @@ def write_results_csv(study: Study, rows: Sequence[Mapping[str, object]], path: 
     w = csv.DictWriter(buf, fieldnames=result_columns(study), lineterminator="\n")
     w.writeheader()
     for r in rows:
-        w.writerow({k: _cell(v) for k, v in r.items()})
+        w.writerow({k: cell_text(v) for k, v in r.items()})
     with atomic_open(path, "w", newline="") as fh:
         fh.write(buf.getvalue())
     return path

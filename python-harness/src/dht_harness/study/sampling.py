@@ -9,7 +9,7 @@ from typing import Dict, List, Tuple
 import numpy as np
 
 from . import sensitivity
-from .checks import StudyError, _checked, _keys, _number, _variable
+from .checks import StudyError, check_keys, check_number, check_value, check_variable
 from .model import Column, Study
 
 METHODS = ("grid", "random", "lhs", "table", "morris", "sobol")
@@ -19,9 +19,9 @@ def _address(where: str, a: str, plant_md, ctrl_mds) -> List[object]:
     """The variables an address names (the plant's, or every controller's)."""
     side, _, nm = a.partition(".")
     if side == "plant" and nm:
-        return [_variable(f"{where}: {a}", plant_md, nm, "plant")]
+        return [check_variable(f"{where}: {a}", plant_md, nm, "plant")]
     if side == "controller" and nm:
-        return [_variable(f"{where}: {a}", md, nm, "controller") for md in ctrl_mds]
+        return [check_variable(f"{where}: {a}", md, nm, "controller") for md in ctrl_mds]
     raise StudyError(f"{where}: parameter {a!r}: address it as plant.NAME or controller.NAME")
 
 
@@ -47,7 +47,7 @@ def _column(w: str, key: str, spec, plant_md, ctrl_mds) -> Tuple[Column, object]
     return Column(key, targets, kind), spec
 
 
-def _samples(where: str, s, plant_md, ctrl_mds) -> Tuple[str, List[Column], List[Dict[str, object]]]:
+def parse_samples(where: str, s, plant_md, ctrl_mds) -> Tuple[str, List[Column], List[Dict[str, object]]]:
     """(method, the sampled columns, the samples: column name -> number)."""
     if s is None:
         return "none", [], [{}]
@@ -65,7 +65,7 @@ def _samples(where: str, s, plant_md, ctrl_mds) -> Tuple[str, List[Column], List
         "morris": ("method", "parameters", "n", "seed", "levels"),
         "sobol": ("method", "parameters", "n", "seed"),
     }[method]
-    _keys(f"{w} ({method})", s, allowed + ("link_copies",))
+    check_keys(f"{w} ({method})", s, allowed + ("link_copies",))
     names = _sample_names(w, method, s.get("parameters"))
     if method == "table":
         return method, *_table_samples(w, names, s.get("rows"), plant_md, ctrl_mds)
@@ -160,29 +160,29 @@ def _grid_axis(w: str, c: Column, spec) -> List[object]:
     """A grid column's values: a list, {values = [...]}, {factor = [...]} or {min, max, n}."""
     a = c.name
     if isinstance(spec, dict) and c.kind == "factor":
-        _keys(f"{w}: {a}", spec, ("factor",))
+        check_keys(f"{w}: {a}", spec, ("factor",))
         spec = spec["factor"]
         if not isinstance(spec, list):
             raise StudyError(f"{w}: {a}: a grid's factor is a list of factors, e.g. [0.8, 1.0, 1.2]")
     elif isinstance(spec, dict) and "values" in spec:
-        _keys(f"{w}: {a}", spec, ("values",))
+        check_keys(f"{w}: {a}", spec, ("values",))
         spec = spec["values"]
         if not isinstance(spec, list):
             raise StudyError(f"{w}: {a}: values must be a list")
     if isinstance(spec, dict):
-        _keys(f"{w}: {a}", spec, ("min", "max", "n", "values", "factor"))
+        check_keys(f"{w}: {a}", spec, ("min", "max", "n", "values", "factor"))
         if not all(k in spec for k in ("min", "max", "n")):
             raise StudyError(f"{w}: {a}: a grid range needs min, max and n")
         n = spec["n"]
         if isinstance(n, bool) or not isinstance(n, int) or n < 1:
             raise StudyError(f"{w}: {a}: n = {n!r}: the sample count must be a whole number >= 1")
-        lo, hi = _number(f"{w}: {a}: min", spec["min"]), _number(f"{w}: {a}: max", spec["max"])
+        lo, hi = check_number(f"{w}: {a}: min", spec["min"]), check_number(f"{w}: {a}: max", spec["max"])
         return [lo] if n == 1 else [lo + (hi - lo) * i / (n - 1) for i in range(n)]
     if isinstance(spec, list):
         if not spec:
             raise StudyError(f"{w}: {a}: no values (a sample count of zero)")
         if c.kind == "factor":
-            spec = [_number(f"{w}: {a}: factor", x) for x in spec]
+            spec = [check_number(f"{w}: {a}: factor", x) for x in spec]
         return list(spec)
     raise StudyError(f"{w}: {a}: a grid takes a list of values, {{min, max, n}} or {{factor = [...]}}")
 
@@ -193,22 +193,22 @@ def _uniform_range(w: str, method: str, c: Column, spec, variables) -> Tuple[flo
     if not isinstance(spec, dict):
         raise StudyError(f"{w}: {a}: {method} takes {{min = .., max = ..}} or {{factor = [LO, HI]}}")
     if c.kind == "factor":
-        _keys(f"{w}: {a}", spec, ("factor",))
+        check_keys(f"{w}: {a}", spec, ("factor",))
         f = spec["factor"]
         if not isinstance(f, list) or len(f) != 2:
             raise StudyError(f"{w}: {a}: factor = {f!r}: give the range [LO, HI]")
-        lo, hi = _number(f"{w}: {a}: factor", f[0]), _number(f"{w}: {a}: factor", f[1])
+        lo, hi = check_number(f"{w}: {a}: factor", f[0]), check_number(f"{w}: {a}: factor", f[1])
     else:
-        _keys(f"{w}: {a}", spec, ("min", "max"))
+        check_keys(f"{w}: {a}", spec, ("min", "max"))
         if "min" not in spec or "max" not in spec:
             raise StudyError(f"{w}: {a}: give min and max")
-        lo, hi = _number(f"{w}: {a}: min", spec["min"]), _number(f"{w}: {a}: max", spec["max"])
+        lo, hi = check_number(f"{w}: {a}: min", spec["min"]), check_number(f"{w}: {a}: max", spec["max"])
     if not lo < hi:
         raise StudyError(f"{w}: {a}: min {lo:g} must be below max {hi:g}")
     if c.kind == "value":  # a factor's values are checked per task (they depend on the nominal)
         for v in variables:
             for x in (lo, hi):
-                _checked(f"{w}: {a}", v, x)
+                check_value(f"{w}: {a}", v, x)
     return lo, hi
 
 

@@ -15,9 +15,19 @@ from ..master import FmuError, check_roles, model_description
 from ..options import UsageError, parse_window
 from . import summary as tables
 from .cache import task_key
-from .checks import StudyError, _checked, _file, _fmu, _keys, _number, _sha256, _str, _variable
+from .checks import (
+    StudyError,
+    check_fmu,
+    check_keys,
+    check_number,
+    check_str,
+    check_value,
+    check_variable,
+    resolve_file,
+    sha256_of,
+)
 from .model import Column, Scenario, Study, Task
-from .sampling import _samples
+from .sampling import parse_samples
 
 MASTERS = ("gauss-seidel", "jacobi")
 ENGINES = ("auto", "native", "fmpy")
@@ -30,7 +40,7 @@ def _start(w: str, s: Mapping, window, cycle) -> Tuple[Optional[str], Optional[f
     if start is not None and start not in STARTS:
         raise StudyError(f"{w}: start {start!r}: expected {' or '.join(STARTS)}")
     if cp is not None:
-        cp = _number(f"{w}: checkpoint_s", cp)
+        cp = check_number(f"{w}: checkpoint_s", cp)
         if window is None:
             raise StudyError(f"{w}: checkpoint_s needs a window (a replay evaluates a window)")
         if not 0.0 <= cp <= cycle.t_end:
@@ -49,15 +59,15 @@ def _controller_presets(w: str, base: Path, s: Mapping, ctrl_mds) -> Tuple[Optio
     cp = s.get("controller_params")
     if cp is None:
         return None, []
-    cp = _str(f"{w}: controller_params", cp)
-    given = _file(base, cp)
+    cp = check_str(f"{w}: controller_params", cp)
+    given = resolve_file(base, cp)
     try:
         return cp, [ssv.load_controller(given if os.path.isfile(given) else cp, md) for md in ctrl_mds]
     except ssv.PresetError as e:
         raise StudyError(f"{w}: controller_params: {str(e).replace('--controller-params ', '')}") from None
 
 
-def _scenarios(where: str, base: Path, items, plant_md, ctrl_mds) -> List[Scenario]:
+def parse_scenarios(where: str, base: Path, items, plant_md, ctrl_mds) -> List[Scenario]:
 
     if items is None:
         items = [{}]
@@ -67,7 +77,7 @@ def _scenarios(where: str, base: Path, items, plant_md, ctrl_mds) -> List[Scenar
     cycles: Dict[Optional[str], object] = {}
     for k, s in enumerate(items, 1):
         w = f"{where}: scenario {k}"
-        _keys(
+        check_keys(
             w,
             s,
             (
@@ -82,9 +92,9 @@ def _scenarios(where: str, base: Path, items, plant_md, ctrl_mds) -> List[Scenar
                 "checkpoint_s",
             ),
         )
-        name = _str(f"{w}: name", s["name"]) if "name" in s else f"scenario{k}"
+        name = check_str(f"{w}: name", s["name"]) if "name" in s else f"scenario{k}"
         c = s.get("cycle", "wltc")
-        c = None if _str(f"{w}: cycle", c).lower() == "wltc" else _file(base, c)
+        c = None if check_str(f"{w}: cycle", c).lower() == "wltc" else resolve_file(base, c)
         if c not in cycles:
             try:
                 cycles[c] = load_cycle(c)
@@ -96,7 +106,7 @@ def _scenarios(where: str, base: Path, items, plant_md, ctrl_mds) -> List[Scenar
             window = None
         else:
             try:
-                window = parse_window(_str(f"{w}: window", win))
+                window = parse_window(check_str(f"{w}: window", win))
             except UsageError as e:
                 raise StudyError(
                     f"{w}: window {win!r}: expected T0:T1 in seconds ({e})".replace("--window ", "")
@@ -106,8 +116,8 @@ def _scenarios(where: str, base: Path, items, plant_md, ctrl_mds) -> List[Scenar
         start, cp = _start(w, s, window, cycle)
         preset, pp = None, s.get("plant_params")
         if pp is not None:
-            pp = _str(f"{w}: plant_params", pp)
-            given = _file(base, pp)
+            pp = check_str(f"{w}: plant_params", pp)
+            given = resolve_file(base, pp)
             try:
                 preset = ssv.load(given if os.path.isfile(given) else pp, plant_md)
             except ssv.PresetError as e:
@@ -123,7 +133,7 @@ def _scenarios(where: str, base: Path, items, plant_md, ctrl_mds) -> List[Scenar
             if m not in MASTERS:
                 raise StudyError(f"{w}: master {m!r}: expected {' or '.join(MASTERS)}")
         for d, m in itertools.product(delays, masters):
-            d = _number(f"{w}: extra_cmd_delay_s", d)
+            d = check_number(f"{w}: extra_cmd_delay_s", d)
             suffix = (f"+{d * 1000:g}ms" if len(delays) > 1 else "") + (f"-{m}" if len(masters) > 1 else "")
             out.append(Scenario(name + suffix, c, cycle, window, pp, preset, d, m, start, cp, cparams, cpresets))
     return out
@@ -144,7 +154,7 @@ def load(path: str, engine_override: Optional[str] = None, extra_keys: Sequence[
         raw, doc = vehicle.read_toml(str(path), where, StudyError)
     except vehicle.VehicleError as e:  # tomllib missing
         raise StudyError(f"{where}: {e}") from None
-    _keys(
+    check_keys(
         where,
         doc,
         ("name", "description", "plant", "controllers", "engine", "scenarios", "samples", "summary")
@@ -153,10 +163,10 @@ def load(path: str, engine_override: Optional[str] = None, extra_keys: Sequence[
     base = p.resolve().parent
     for k in ("name", "description"):
         if k in doc:
-            _str(f"{where}: {k}", doc[k])
+            check_str(f"{where}: {k}", doc[k])
     try:
         plant = (
-            _fmu(f"{where}: plant", base, doc["plant"], "plant")
+            check_fmu(f"{where}: plant", base, doc["plant"], "plant")
             if "plant" in doc
             else os.path.abspath(find_fmu("plant"))
         )
@@ -166,7 +176,7 @@ def load(path: str, engine_override: Optional[str] = None, extra_keys: Sequence[
                 f"{where}: controllers must be a list of FMU files or shipped names (baseline, coordinated)"
             )
         controllers = [
-            _fmu(f"{where}: controllers", base, _str(f"{where}: controllers", c), "controller") for c in ctrls
+            check_fmu(f"{where}: controllers", base, check_str(f"{where}: controllers", c), "controller") for c in ctrls
         ]
         plant_md = model_description(plant, "plant")
         ctrl_mds = [model_description(c, "controller") for c in controllers]
@@ -175,8 +185,8 @@ def load(path: str, engine_override: Optional[str] = None, extra_keys: Sequence[
         raise StudyError(f"{where}: {e}") from None
     except UsageError as e:
         raise StudyError(f"{where}: {str(e).splitlines()[0]}") from None
-    scenarios = _scenarios(where, base, doc.get("scenarios"), plant_md, ctrl_mds)
-    method, columns, samples = _samples(where, doc.get("samples"), plant_md, ctrl_mds)
+    scenarios = parse_scenarios(where, base, doc.get("scenarios"), plant_md, ctrl_mds)
+    method, columns, samples = parse_samples(where, doc.get("samples"), plant_md, ctrl_mds)
     link = (doc.get("samples") or {}).get("link_copies", True)
     if not isinstance(link, bool):
         raise StudyError(f"{where}: samples: link_copies = {link!r}: give true or false")
@@ -191,9 +201,9 @@ def load(path: str, engine_override: Optional[str] = None, extra_keys: Sequence[
         doc=doc,
         name=doc.get("name", p.stem),
         plant=plant,
-        plant_sha256=_sha256(plant),
+        plant_sha256=sha256_of(plant),
         controllers=controllers,
-        controller_sha256=[_sha256(c) for c in controllers],
+        controller_sha256=[sha256_of(c) for c in controllers],
         labels=_labels(ctrl_mds),
         scenarios=scenarios,
         parameters=[c.name for c in columns],
@@ -252,7 +262,7 @@ def add_tasks(
         if c.kind == "factor" and v.type in ("Integer", "Enumeration"):
             y = int(round(y))
         how = f"{c.name} = {x!r}" + (f" x nominal {_nominal(v, base_values):g}" if c.kind == "factor" else "")
-        return _checked(f"{w}: {how}: {v.name}", v, y)
+        return check_value(f"{w}: {how}: {v.name}", v, y)
 
     for c in study.columns:
         x = smp[c.name]
@@ -264,15 +274,15 @@ def add_tasks(
                 for ci in range(len(ctrl_mds)):
                     ctrl_set[ci][nm] = value(c, cvars[ci][nm], x, {})
     if sc.extra_cmd_delay_s:
-        delay = _variable(w, plant_md, "t_cmd_delay", "plant")
+        delay = check_variable(w, plant_md, "t_cmd_delay", "plant")
         base_delay = float(plant_values.get("t_cmd_delay", delay.start))
-        plant_values["t_cmd_delay"] = _checked(
+        plant_values["t_cmd_delay"] = check_value(
             f"{w}: t_cmd_delay {base_delay:g} s + extra_cmd_delay_s", delay, base_delay + sc.extra_cmd_delay_s
         )
     # the scenario's own values (no sample, no candidate): a checkpoint's prefix runs with them
     base_plant = dict(base)
     if "t_cmd_delay" in plant_values and sc.extra_cmd_delay_s:
-        base_plant["t_cmd_delay"] = _checked(
+        base_plant["t_cmd_delay"] = check_value(
             f"{w}: t_cmd_delay + extra_cmd_delay_s",
             pvars["t_cmd_delay"],
             float(base.get("t_cmd_delay", pvars["t_cmd_delay"].start)) + sc.extra_cmd_delay_s,
@@ -282,16 +292,16 @@ def add_tasks(
         profile = dict(sc.controller_presets[ci].values) if sc.controller_presets else {}
         cv = dict(profile)
         for nm, v in vehicle.controller_values(plant_values if study.link_copies else base, plant_md, md).items():
-            cv[nm] = _checked(f"{w}: {study.labels[ci]}'s {nm} (the copy of the plant's value)", cvars[ci][nm], v)
+            cv[nm] = check_value(f"{w}: {study.labels[ci]}'s {nm} (the copy of the plant's value)", cvars[ci][nm], v)
         cv.update(ctrl_set[ci])
         for nm, v in (extra or {}).items():
-            cv[nm] = _checked(f"{w}: controller.{nm} of {study.labels[ci]}", cvars[ci][nm], v)
+            cv[nm] = check_value(f"{w}: controller.{nm} of {study.labels[ci]}", cvars[ci][nm], v)
         t = Task(len(into), ci, si, ki, plant_values, cv)
         if sc.replay:
             base_ctrl = dict(profile)
             base_ctrl.update(
                 {
-                    nm: _checked(f"{w}: {study.labels[ci]}'s {nm}", cvars[ci][nm], v)
+                    nm: check_value(f"{w}: {study.labels[ci]}'s {nm}", cvars[ci][nm], v)
                     for nm, v in vehicle.controller_values(base, plant_md, md).items()
                 }
             )
