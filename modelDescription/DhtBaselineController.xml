@@ -623,34 +623,38 @@
       <Real unit="deg" min="0.0" max="90.0" start="45.0"/>
     </ScalarVariable>
     <!-- 115 -->
+    <ScalarVariable name="t_jerk_path" valueReference="249" description="wheel-torque path of both controllers" causality="parameter" variability="tunable" initial="exact">
+      <Real declaredType="Time" unit="s" min="0.0" max="5.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- 116 -->
     <ScalarVariable name="p_crank_frac" valueReference="224" description="clutch crank pressure, fraction of p_max" causality="parameter" variability="tunable" initial="exact">
       <Real min="0.0" max="1.0" start="0.12"/>
     </ScalarVariable>
-    <!-- 116 -->
+    <!-- 117 -->
     <ScalarVariable name="p_crank_rate" valueReference="230" description="crank pressure ramp rate, fraction of p_max per s" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1/s" min="0.0" max="100.0" start="1.0"/>
     </ScalarVariable>
-    <!-- 117 -->
+    <!-- 118 -->
     <ScalarVariable name="kp_eng" valueReference="231" description="engine speed PI proportional gain" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="RotationalDampingConstant" unit="N.m.s/rad" min="0.0" max="100.0" start="1.0"/>
     </ScalarVariable>
-    <!-- 118 -->
+    <!-- 119 -->
     <ScalarVariable name="ki_eng" valueReference="232" description="engine speed PI integral gain" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="RotationalSpringConstant" unit="N.m/rad" min="0.0" max="1000.0" start="6.0"/>
     </ScalarVariable>
-    <!-- 119 -->
+    <!-- 120 -->
     <ScalarVariable name="T_eng_start" valueReference="227" description="engine request preset at ignition" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="Torque" unit="N.m" min="0.0" max="500.0" start="20.0"/>
     </ScalarVariable>
-    <!-- 120 -->
+    <!-- 121 -->
     <ScalarVariable name="T_eng_pi_max" valueReference="233" description="engine speed PI output limit" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="Torque" unit="N.m" min="0.0" max="1000.0" start="120.0"/>
     </ScalarVariable>
-    <!-- 121 -->
+    <!-- 122 -->
     <ScalarVariable name="kp_isg" valueReference="234" description="ISG speed-sync PI proportional gain (shifts)" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="RotationalDampingConstant" unit="N.m.s/rad" min="0.0" max="1000.0" start="3.0"/>
     </ScalarVariable>
-    <!-- 122 -->
+    <!-- 123 -->
     <ScalarVariable name="ki_isg" valueReference="235" description="ISG speed-sync PI integral gain (shifts)" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="RotationalSpringConstant" unit="N.m/rad" min="0.0" max="10000.0" start="20.0"/>
     </ScalarVariable>

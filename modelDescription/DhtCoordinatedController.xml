@@ -638,138 +638,142 @@
       <Real unit="deg" min="0.0" max="90.0" start="45.0"/>
     </ScalarVariable>
     <!-- 115 -->
+    <ScalarVariable name="t_jerk_path" valueReference="249" description="wheel-torque path of both controllers" causality="parameter" variability="tunable" initial="exact">
+      <Real declaredType="Time" unit="s" min="0.0" max="5.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- 116 -->
     <ScalarVariable name="kp0" valueReference="200" description="fuzzy PI base proportional gain Kp0" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="RotationalDampingConstant" unit="N.m.s/rad" min="0.0" max="100.0" start="1.0"/>
     </ScalarVariable>
-    <!-- 116 -->
+    <!-- 117 -->
     <ScalarVariable name="ki0" valueReference="201" description="fuzzy PI base integral gain Ki0" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="RotationalSpringConstant" unit="N.m/rad" min="0.0" max="1000.0" start="6.0"/>
     </ScalarVariable>
-    <!-- 117 -->
+    <!-- 118 -->
     <ScalarVariable name="beta_p" valueReference="202" description="fuzzy PI: Kp = Kp0 + beta_p*dKp" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="RotationalDampingConstant" unit="N.m.s/rad" min="0.0" max="100.0" start="0.1"/>
     </ScalarVariable>
-    <!-- 118 -->
+    <!-- 119 -->
     <ScalarVariable name="beta_i" valueReference="203" description="fuzzy PI: Ki = Ki0 + beta_i*dKi" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="RotationalSpringConstant" unit="N.m/rad" min="0.0" max="1000.0" start="0.5"/>
     </ScalarVariable>
-    <!-- 119 -->
+    <!-- 120 -->
     <ScalarVariable name="k_e" valueReference="204" description="fuzzy quantization factor of e onto [-6, 6]" causality="parameter" variability="tunable" initial="exact">
       <Real unit="s/rad" min="0.0" max="100.0" start="0.2"/>
     </ScalarVariable>
-    <!-- 120 -->
+    <!-- 121 -->
     <ScalarVariable name="k_ec" valueReference="205" description="fuzzy quantization factor of ec onto [-6, 6]" causality="parameter" variability="tunable" initial="exact">
       <Real unit="s2/rad" min="0.0" max="10.0" start="0.02"/>
     </ScalarVariable>
-    <!-- 121 -->
+    <!-- 122 -->
     <ScalarVariable name="T_eng_fpi_min" valueReference="206" description="fuzzy PI output lower limit" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
-    <!-- 122 -->
+    <!-- 123 -->
     <ScalarVariable name="T_eng_fpi_max" valueReference="207" description="fuzzy PI output upper limit" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="Torque" unit="N.m" min="0.0" max="1000.0" start="120.0"/>
     </ScalarVariable>
-    <!-- 123 -->
+    <!-- 124 -->
     <ScalarVariable name="adrc_r" valueReference="210" description="ADRC TD speed factor r" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="AngularJerk" unit="rad/s3" min="1.0" max="10000000.0" start="5000.0"/>
     </ScalarVariable>
-    <!-- 124 -->
+    <!-- 125 -->
     <ScalarVariable name="adrc_h0" valueReference="211" description="ADRC TD filter factor h0 (3 Ts: halves the stage-4 synchronization tail of the paper&apos;s 6 Ts)" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="Time" unit="s" min="0.0001" max="1.0" start="0.03"/>
     </ScalarVariable>
-    <!-- 125 -->
+    <!-- 126 -->
     <ScalarVariable name="adrc_beta01" valueReference="212" description="ESO gain beta01 (3 w_o, w_o = 40 rad/s)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1/s" min="0.0" max="10000.0" start="120.0"/>
     </ScalarVariable>
-    <!-- 126 -->
+    <!-- 127 -->
     <ScalarVariable name="adrc_beta02" valueReference="213" description="ESO gain beta02 (3 w_o^2)" causality="parameter" variability="tunable" initial="exact">
       <Real min="0.0" max="10000000.0" start="4800.0"/>
     </ScalarVariable>
-    <!-- 127 -->
+    <!-- 128 -->
     <ScalarVariable name="adrc_beta03" valueReference="214" description="ESO gain beta03 (w_o^3)" causality="parameter" variability="tunable" initial="exact">
       <Real min="0.0" max="1000000000.0" start="64000.0"/>
     </ScalarVariable>
-    <!-- 128 -->
+    <!-- 129 -->
     <ScalarVariable name="adrc_delta_eso" valueReference="215" description="ESO fal linear segment" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="AngularVelocity" unit="rad/s" min="1e-6" max="100.0" start="1.0"/>
     </ScalarVariable>
-    <!-- 129 -->
+    <!-- 130 -->
     <ScalarVariable name="adrc_beta1" valueReference="216" description="NLSEF gain on e1" causality="parameter" variability="tunable" initial="exact">
       <Real min="0.0" max="100000.0" start="200.0"/>
     </ScalarVariable>
-    <!-- 130 -->
+    <!-- 131 -->
     <ScalarVariable name="adrc_beta2" valueReference="217" description="NLSEF gain on e2" causality="parameter" variability="tunable" initial="exact">
       <Real min="0.0" max="100000.0" start="25.0"/>
     </ScalarVariable>
-    <!-- 131 -->
+    <!-- 132 -->
     <ScalarVariable name="adrc_a1" valueReference="218" description="NLSEF exponent a1 (0 &lt; a1 &lt; 1)" causality="parameter" variability="tunable" initial="exact">
       <Real min="0.0" max="1.0" start="0.75"/>
     </ScalarVariable>
-    <!-- 132 -->
+    <!-- 133 -->
     <ScalarVariable name="adrc_a2" valueReference="219" description="NLSEF exponent a2 (&gt; 1)" causality="parameter" variability="tunable" initial="exact">
       <Real min="1.0" max="10.0" start="1.25"/>
     </ScalarVariable>
-    <!-- 133 -->
+    <!-- 134 -->
     <ScalarVariable name="adrc_delta" valueReference="220" description="NLSEF fal linear segment" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="AngularVelocity" unit="rad/s" min="1e-6" max="100.0" start="1.0"/>
     </ScalarVariable>
-    <!-- 134 -->
+    <!-- 135 -->
     <ScalarVariable name="adrc_b0" valueReference="221" description="ADRC b0 with C0 open: i1/I2" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad/s2/N.m" min="0.001" max="10000.0" start="14.600905042960765"/>
     </ScalarVariable>
-    <!-- 135 -->
+    <!-- 136 -->
     <ScalarVariable name="adrc_t_delay" valueReference="245" description="loop delay the ADRC&apos;s observer compensates" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="Time" unit="s" min="0.0" max="1.0" start="0.03"/>
     </ScalarVariable>
-    <!-- 136 -->
+    <!-- 137 -->
     <ScalarVariable name="adrc_b0_locked" valueReference="222" description="ADRC b0 with C0 locked: i1/(I1+I2)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad/s2/N.m" min="0.001" max="10000.0" start="5.922280657312633"/>
     </ScalarVariable>
-    <!-- 137 -->
+    <!-- 138 -->
     <ScalarVariable name="T_isg_rate_max" valueReference="223" description="limit of the ADRC output (ISG torque rate)" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="TorqueRate" unit="N.m/s" min="1.0" max="10000000.0" start="5000.0"/>
     </ScalarVariable>
-    <!-- 138 -->
+    <!-- 139 -->
     <ScalarVariable name="p_crank_frac" valueReference="224" description="clutch pressure while cranking, fraction of p_max (paper: 10 %)" causality="parameter" variability="tunable" initial="exact">
       <Real min="0.0" max="1.0" start="0.1"/>
     </ScalarVariable>
-    <!-- 139 -->
+    <!-- 140 -->
     <ScalarVariable name="n_in_crank" valueReference="225" description="input-shaft speed held by the ISG while cranking" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="AngularVelocity_rpm" unit="rpm" min="0.0" max="6000.0" start="800.0"/>
     </ScalarVariable>
-    <!-- 140 -->
+    <!-- 141 -->
     <ScalarVariable name="adrc_r_crank" valueReference="240" description="ADRC TD speed factor r in stages 2-3" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="AngularJerk" unit="rad/s3" min="1.0" max="10000000.0" start="30000.0"/>
     </ScalarVariable>
-    <!-- 141 -->
+    <!-- 142 -->
     <ScalarVariable name="k_ff_clutch" valueReference="226" description="weight of the clutch-torque feedforward on the ISG" causality="parameter" variability="tunable" initial="exact">
       <Real min="0.0" max="2.0" start="1.0"/>
     </ScalarVariable>
-    <!-- 142 -->
+    <!-- 143 -->
     <ScalarVariable name="T_eng_start" valueReference="227" description="engine request preset at ignition" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="Torque" unit="N.m" min="0.0" max="500.0" start="20.0"/>
     </ScalarVariable>
-    <!-- 143 -->
+    <!-- 144 -->
     <ScalarVariable name="T_isg_neutral_tol" valueReference="246" description="stage 2: S0 is commanded to neutral once the ISG&apos;s own torque report is below this (the TM has taken its share over)" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="Torque" unit="N.m" min="0.0" max="500.0" start="2.0"/>
     </ScalarVariable>
-    <!-- 144 -->
+    <!-- 145 -->
     <ScalarVariable name="t_unload_max" valueReference="247" description="stage 2" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="Time" unit="s" min="0.0" max="10.0" start="0.3"/>
     </ScalarVariable>
-    <!-- 145 -->
+    <!-- 146 -->
     <ScalarVariable name="eng_sync_assist" valueReference="236" description="true: once C0 is locked the fuzzy PI drives the engine toward ig*w_out (helps the ISG synchronize); false: toward w_in" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
-    <!-- 146 -->
+    <!-- 147 -->
     <ScalarVariable name="T_eng_redist_rate" valueReference="237" description="engine request rate in stage 6 (the TM fills from the engine torque report)" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="TorqueRate" unit="N.m/s" min="1.0" max="1000000.0" start="800.0"/>
     </ScalarVariable>
-    <!-- 147 -->
+    <!-- 148 -->
     <ScalarVariable name="T_eng_done_tol" valueReference="238" description="stage 6 ends when the engine report is within this fraction of its target share minus T_eng_loss_est" causality="parameter" variability="tunable" initial="exact">
       <Real min="0.0" max="1.0" start="0.1"/>
     </ScalarVariable>
-    <!-- 148 -->
+    <!-- 149 -->
     <ScalarVariable name="T_eng_loss_est" valueReference="239" description="engine friction estimate: the ECU report (crankshaft torque) lies this much below the combustion request" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="Torque" unit="N.m" min="0.0" max="200.0" start="15.0"/>
     </ScalarVariable>

@@ -17,6 +17,7 @@ use crate::loop_delay;
 use crate::mode::{self, Mode, Observations};
 use crate::split::{self, InputSide};
 use crate::sync_hold;
+use crate::torque_path;
 use fmi_layer::interface::{self, BusSignals, ClutchState, SyncState};
 use fmi_layer::{EventLog, SampleClock};
 use serde::{de::DeserializeOwned, Deserialize, Serialize};
@@ -153,6 +154,9 @@ pub struct CommonParams {
     /// Input-shaft speed hold while S0 engages (`sync_hold.rs`).
     #[serde(default)]
     pub sync_hold: sync_hold::Params,
+    /// Jerk-limited wheel-torque path (`torque_path.rs`).
+    #[serde(default)]
+    pub path: torque_path::Params,
 }
 
 fmi_layer::parameter_table! {
@@ -176,6 +180,7 @@ fmi_layer::parameter_table! {
         lash = Default::default();
         loop_delay = Default::default();
         sync_hold = Default::default();
+        path = Default::default();
     }
 }
 
@@ -188,6 +193,7 @@ impl CommonParams {
         self.driver.validate()?;
         self.split.validate()?;
         self.mode.validate()?;
+        self.path.validate()?;
         Ok(())
     }
 }
@@ -228,8 +234,17 @@ pub struct Core {
     pub entered: bool,
     /// Gear the switch or shift aims at.
     pub gear_target: i32,
-    /// Wheel-torque demand of this sample [N.m].
+    /// Wheel torque the split distributes this sample [N.m]: the
+    /// jerk-limited path (`torque_path.rs`) of the driver's demand
+    /// `t_drv` within what the drive delivers in its mode, through the
+    /// backlash crossing (`lash.rs`).
     pub t_dem: f64,
+    /// The driver's wheel-torque demand [N.m] (the `T_dem` output).
+    #[serde(default)]
+    pub t_drv: f64,
+    /// The wheel-torque path.
+    #[serde(default)]
+    pub path: torque_path::State,
     /// Backlash crossing of the demand (`lash.rs`).
     #[serde(default)]
     pub lash: lash::State,
@@ -294,6 +309,8 @@ impl Default for Core {
             entered: true,
             gear_target: 1,
             t_dem: 0.0,
+            t_drv: 0.0,
+            path: Default::default(),
             lash: Default::default(),
             cmd: Commands { sync: 1, ..Default::default() },
             clutch: Default::default(),
@@ -320,6 +337,15 @@ impl Default for Core {
 
 /// What a strategy provides. Everything else is shared.
 pub trait Strategy: Default + Clone + Send + Serialize + DeserializeOwned + 'static {
+    /// S0 goes to neutral in the E-to-H stages 2..5 (until it engages the
+    /// target gear): the TM alone drives the wheels then.
+    const NEUTRAL_IN_SWITCH: bool;
+    /// The gear an E-to-H switch at speed `v` [m/s] aims at, with S0 in
+    /// `sync_state`.
+    fn e2h_gear(&self, p: &mode::Params, v: f64, sync_state: i32) -> i32 {
+        let _ = sync_state;
+        gear_for_speed(p, v)
+    }
     /// Validate the strategy's parameters.
     fn validate(&self) -> Result<(), String>;
     /// Commands of the E-to-H stages 2..6 (`core.mode`), written into
@@ -579,7 +605,6 @@ impl<S: Strategy> Controller<S> {
         let u = self.u;
         let dl = &p.driveline;
         let d = self.core.driver.update(&p.driver, h, u.v_target, u.bus.v_veh);
-        self.core.t_dem = p.lash.limit(&mut self.core.lash, self.core.t_dem, d.t_dem, h);
 
         // mode machine (pure transition)
         let meas_lost = self.core.frames.update(&u.alive, p.mode.t_frame_lost, h);
@@ -619,6 +644,16 @@ impl<S: Strategy> Controller<S> {
         } else {
             self.core.entered = false;
         }
+
+        // the wheel torque the split distributes: the jerk-limited path of the
+        // demand within what the drive delivers in this mode (torque_path.rs),
+        // then the backlash crossing (lash.rs, last: the crossing's rates are
+        // what reaches the flanks)
+        self.core.t_drv = d.t_dem;
+        let cap = self.deliverable();
+        let rate_max = p.driver.j_dem * p.driver.m_eq_kg * p.driver.r_wheel_m;
+        let path = self.core.path.update(&p.path, d.t_dem.min(cap), d.t_dem, rate_max, h);
+        self.core.t_dem = p.lash.limit(&mut self.core.lash, self.core.t_dem, path, h);
 
         let adapted_before = self.core.clutch.adapted;
         match self.core.mode {
@@ -690,7 +725,7 @@ impl<S: Strategy> Controller<S> {
         c.shift_done = false;
         match m {
             Mode::Trigger => {
-                c.gear_target = gear_for_speed(&self.p.mode, self.u.bus.v_veh);
+                c.gear_target = self.s.e2h_gear(&self.p.mode, self.u.bus.v_veh, self.u.bus.sync_state);
                 c.crank_timed_out = false;
                 c.cranks += 1;
             }
@@ -708,6 +743,37 @@ impl<S: Strategy> Controller<S> {
                 c.fuel_cut = false;
             }
             _ => {}
+        }
+    }
+
+    /// Wheel torque [N.m] the drive delivers in the current mode, the
+    /// limit of the torque path (`torque_path.rs`): in electric drive the
+    /// TM and, with S0 in gear, the ISG at their limits; in the E-to-H
+    /// stages 2..5 the TM alone where the strategy puts S0 in neutral
+    /// (until S0 engages the target gear), else the TM and the ISG; in
+    /// stage 6 the TM, the ISG and the engine torque the fill counts on;
+    /// unbounded in the other modes.
+    fn deliverable(&self) -> f64 {
+        let (p, u, c) = (&self.p, &self.u, &self.core);
+        let dl = &p.driveline;
+        let tm = dl.tm_limit(u.bus.w_out) * dl.i2 * dl.i0;
+        let isg = |gear: i32| dl.isg_limit(u.bus.w_in) * dl.i1 * dl.ig(gear) * dl.i0;
+        let g = c.gear_target;
+        let engaged = u.bus.sync_state == g;
+        let eng = if engaged { c.eng_fill(p, u).max(0.0) * dl.ig(g) * dl.i0 } else { 0.0 };
+        match c.mode {
+            Mode::Electric => tm + isg(u.bus.sync_state),
+            Mode::Trigger | Mode::SpeedRegulation | Mode::ClutchLock | Mode::SyncEngage => {
+                if !S::NEUTRAL_IN_SWITCH {
+                    tm + isg(u.bus.sync_state)
+                } else if c.mode == Mode::SyncEngage && engaged {
+                    tm + isg(g) + eng
+                } else {
+                    tm
+                }
+            }
+            Mode::TorqueRedistribution => tm + isg(u.bus.sync_state) + eng,
+            _ => f64::INFINITY,
         }
     }
 
@@ -793,6 +859,7 @@ impl<S: Strategy> Controller<S> {
         let p = self.p;
         let c = &mut self.core;
         c.t_dem = t_ff;
+        c.path.reset(t_ff);
         let f = split::fill_tm_and_brake(&p.driveline, t_ff, InputSide::NONE, self.u.bus.w_out);
         c.cmd = Commands {
             t_eng: 0.0,
@@ -954,7 +1021,7 @@ impl<S: Strategy> Controller<S> {
                 t_brake_req: c.cmd.t_brake.max(0.0),
             },
             mode: c.mode.code(),
-            t_dem: c.t_dem,
+            t_dem: c.t_drv,
             v_ref: c.driver.v_ref,
         };
     }

@@ -18,6 +18,7 @@ use crate::strategy::coordinated::adrc::AdrcTable;
 use crate::strategy::coordinated::fuzzy_pi::FuzzyTable;
 use crate::strategy::coordinated::{Coordinated, CoordinatedTable};
 use crate::sync_hold::SyncHoldTable;
+use crate::torque_path::TorquePathTable;
 use fmi_layer::params::{Declared, ParamTable};
 use fmi_layer::*;
 use std::sync::OnceLock;
@@ -261,6 +262,7 @@ fmi_layer::parameter_parts! {
         LoopDelayTable => p.loop_delay;
         LashTable => p.lash;
         SyncHoldTable => p.sync_hold;
+        TorquePathTable => p.path;
     }
 }
 fmi_layer::parameter_parts! {
@@ -291,6 +293,7 @@ fn common_parameters<S: Strategy>() -> Vec<Declared<Controller<S>>> {
     rows.extend(LoopDelayTable::declare());
     rows.extend(LashTable::declare());
     rows.extend(SyncHoldTable::declare());
+    rows.extend(TorquePathTable::declare());
     rows
 }
 

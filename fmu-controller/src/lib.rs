@@ -93,6 +93,7 @@ pub mod split;
 pub mod strategy;
 pub mod sync_hold;
 pub mod tm_feedforward;
+pub mod torque_path;
 
 pub use controller::{CommonParams, Controller, ControllerInputs, ControllerOutputs, Strategy};
 pub use fmu::{BaselineController, CoordinatedController};

@@ -264,6 +264,7 @@
     <Float64 name="t_lash_ramp" valueReference="242" description="backlash crossing" causality="parameter" variability="tunable" initial="exact" declaredType="Time" unit="s" min="0.0" max="10.0" start="0.3"/>
     <Float64 name="t_sync_hold_loop" valueReference="196" description="S0 engagement" causality="parameter" variability="tunable" initial="exact" declaredType="Time" unit="s" min="0.001" max="1.0" start="0.04"/>
     <Float64 name="pm_sync_hold" valueReference="197" description="S0 engagement" causality="parameter" variability="tunable" initial="exact" unit="deg" min="0.0" max="90.0" start="45.0"/>
+    <Float64 name="t_jerk_path" valueReference="249" description="wheel-torque path of both controllers" causality="parameter" variability="tunable" initial="exact" declaredType="Time" unit="s" min="0.0" max="5.0" start="0.0"/>
     <Float64 name="p_crank_frac" valueReference="224" description="clutch crank pressure, fraction of p_max" causality="parameter" variability="tunable" initial="exact" min="0.0" max="1.0" start="0.12"/>
     <Float64 name="p_crank_rate" valueReference="230" description="crank pressure ramp rate, fraction of p_max per s" causality="parameter" variability="tunable" initial="exact" unit="1/s" min="0.0" max="100.0" start="1.0"/>
     <Float64 name="kp_eng" valueReference="231" description="engine speed PI proportional gain" causality="parameter" variability="tunable" initial="exact" declaredType="RotationalDampingConstant" unit="N.m.s/rad" min="0.0" max="100.0" start="1.0"/>

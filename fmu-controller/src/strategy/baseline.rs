@@ -83,6 +83,8 @@ pub struct Baseline {
 }
 
 impl Strategy for Baseline {
+    const NEUTRAL_IN_SWITCH: bool = false;
+
     fn validate(&self) -> Result<(), String> {
         let q = &self.p;
         if !(q.p_crank_frac > 0.0 && q.p_crank_frac <= 1.0 && q.p_crank_rate > 0.0) {

@@ -245,10 +245,18 @@ impl Coordinated {
 impl Coordinated {
     /// Stage 2 with S0 still in gear: the ISG unloads, the TM takes over
     /// the demand, then S0 goes to neutral on the torque the ISG reports
-    /// (not on its command), or after `t_unload_max`.
+    /// (not on its command), or after `t_unload_max`. The ISG keeps the
+    /// part of the torque path above the TM's limit at the measured speed
+    /// (the path falls to that limit along its jerk bound, `torque_path.rs`),
+    /// so the wheel torque does not drop in one step when the demand is
+    /// beyond the TM's reserve; S0 goes to neutral only once the TM carries
+    /// the whole path.
     fn unload_to_neutral(&self, core: &mut Core, p: &CommonParams, u: &ControllerInputs, h: f64) {
         let dl = &p.driveline;
-        core.cmd.t_isg = rate_limit(core.cmd.t_isg, 0.0, p.ramp.t_isg_unload_rate, h);
+        let ig_now = dl.ig(u.bus.sync_state);
+        let over_tm = (core.t_dem - dl.tm_limit(u.bus.w_out) * dl.i2 * dl.i0).max(0.0);
+        let keep = if ig_now > 0.0 { (over_tm / (ig_now * dl.i0 * dl.i1)).min(dl.isg_limit(u.bus.w_in)) } else { 0.0 };
+        core.cmd.t_isg = rate_limit(core.cmd.t_isg, keep, p.ramp.t_isg_unload_rate, h);
         let f = split::fill_tm_and_brake(
             dl,
             core.t_dem,
@@ -258,7 +266,7 @@ impl Coordinated {
         core.cmd.t_tm = f.t_tm;
         core.cmd.t_brake = f.t_brake;
         let unloaded = core.cmd.t_isg == 0.0 && u.bus.t_isg.abs() < self.p.t_isg_neutral_tol;
-        core.cmd.sync = if unloaded || core.t_in_mode >= self.p.t_unload_max {
+        core.cmd.sync = if unloaded || (core.t_in_mode >= self.p.t_unload_max && keep == 0.0) {
             SyncState::Neutral.code()
         } else {
             u.bus.sync_state
@@ -268,6 +276,8 @@ impl Coordinated {
 }
 
 impl Strategy for Coordinated {
+    const NEUTRAL_IN_SWITCH: bool = true;
+
     fn validate(&self) -> Result<(), String> {
         self.p.fuzzy.validate("fuzzy PI")?;
         self.p.adrc.validate()?;
