@@ -85,6 +85,16 @@ pub struct Baseline {
 impl Strategy for Baseline {
     const NEUTRAL_IN_SWITCH: bool = false;
 
+    /// S0 stays in the gear it is in (the traditional switch never takes it
+    /// out); above the upshift speed the hybrid mode shifts afterwards.
+    fn e2h_gear(&self, p: &crate::mode::Params, v: f64, sync_state: i32) -> i32 {
+        if sync_state == 1 || sync_state == 2 {
+            sync_state
+        } else {
+            crate::controller::gear_for_speed(p, v)
+        }
+    }
+
     fn validate(&self) -> Result<(), String> {
         let q = &self.p;
         if !(q.p_crank_frac > 0.0 && q.p_crank_frac <= 1.0 && q.p_crank_rate > 0.0) {
