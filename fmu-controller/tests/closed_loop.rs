@@ -728,3 +728,47 @@ fn hybrid_to_electric_cuts_fuel_once() {
         assert!(jmax <= limit, "{name}: max |jerk| {jmax:.2} m/s3 in mode 8");
     }
 }
+
+/// Full-pedal tip-ins in electric drive (data/cycles/tipin_*kmh.csv) with
+/// the jerk-limited torque path on (`t_jerk_path` = 0.2 s, both
+/// controllers; `torque_path.rs`): the demand runs far beyond what the TM
+/// alone delivers while S0 is in neutral. Every coordinated switch
+/// completes with max abs jerk at most the paper's 5.39 m/s3 (7.2-7.3
+/// without the path) and below the baseline's at the same tip-in, and
+/// neither controller aborts (mode 11). At 100 km/h under Jacobi the
+/// coordinated stage 4 does not close the last slip across S0 within
+/// `t_switch_max` (docs/design.md section 4), so that case is run under
+/// Gauss-Seidel only.
+#[test]
+fn high_load_tip_ins() {
+    let cases = [
+        ("tipin_60kmh", Master::GaussSeidel),
+        ("tipin_60kmh", Master::Jacobi),
+        ("tipin_80kmh", Master::GaussSeidel),
+        ("tipin_80kmh", Master::Jacobi),
+        ("tipin_100kmh", Master::GaussSeidel),
+    ];
+    for (name, m) in cases {
+        let trace = test_cycle(name);
+        let t_end = trace.t_end();
+        let (mut c, mut b) = (CoordinatedController::default(), BaselineController::default());
+        c.p.path.t_jerk = 0.2;
+        b.p.path.t_jerk = 0.2;
+        let lc = cosim_trace(c, fmu_plant::DhtPlant::default(), &trace, t_end, m);
+        let lb = cosim_trace(b, fmu_plant::DhtPlant::default(), &trace, t_end, m);
+        let (ec, eb) = (events(&lc), events(&lb));
+        assert!(!ec.is_empty() && ec.len() == eb.len(), "{name} {m:?}: {} and {} events", ec.len(), eb.len());
+        for (c, b) in ec.iter().zip(&eb) {
+            println!(
+                "{name} {m:?}: coordinated {:.2} m/s3 in {:.2} s, baseline {:.2} m/s3 in {:.2} s",
+                c.max_abs_jerk, c.switch_time_s, b.max_abs_jerk, b.switch_time_s
+            );
+            assert!(c.complete && b.complete, "{name} {m:?}: incomplete switch at {:.2} s", c.t_start);
+            assert!(c.max_abs_jerk <= PAPER_JERK_MAX, "{name} {m:?}: {:.2} m/s3", c.max_abs_jerk);
+            assert!(c.max_abs_jerk < b.max_abs_jerk, "{name} {m:?}: not below the baseline");
+        }
+        for (who, log) in [("coordinated", &lc), ("baseline", &lb)] {
+            assert!(!log.iter().any(|r| r.mode == Mode::Abort.code()), "{name} {m:?}: {who} aborted");
+        }
+    }
+}

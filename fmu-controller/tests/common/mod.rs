@@ -88,11 +88,31 @@ where
 
 /// Co-simulate from 0 to `t_end` [s] with a given (uninitialized) plant,
 /// for example with parameters off nominal.
-pub fn cosim_plant<S: Strategy>(mut ctrl: Controller<S>, mut plant: DhtPlant, t_end: f64, master: Master) -> Vec<Rec>
+pub fn cosim_plant<S: Strategy>(ctrl: Controller<S>, plant: DhtPlant, t_end: f64, master: Master) -> Vec<Rec>
 where
     Controller<S>: FmuModel,
 {
-    let trace = wltc();
+    cosim_trace(ctrl, plant, &wltc(), t_end, master)
+}
+
+/// A test cycle of data/cycles (`name` without the extension).
+pub fn test_cycle(name: &str) -> Cycle {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../data/cycles").join(format!("{name}.csv"));
+    cycle::read_trace_csv(&path, Some(name)).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+}
+
+/// Co-simulate the speed trace `trace` from 0 to `t_end` [s] with a given
+/// (uninitialized) plant and the exchange of `master`.
+pub fn cosim_trace<S: Strategy>(
+    mut ctrl: Controller<S>,
+    mut plant: DhtPlant,
+    trace: &Cycle,
+    t_end: f64,
+    master: Master,
+) -> Vec<Rec>
+where
+    Controller<S>: FmuModel,
+{
     plant.initialize(0.0, &mut NoLog).unwrap();
     let n = (t_end / H).round() as usize;
     let mut log = Vec::with_capacity(n + 1);
