@@ -11,7 +11,7 @@ import sys
 import time
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Dict, Optional, Sequence
+from typing import Dict, Optional, Sequence, Tuple
 
 from ..report import outputs as report
 from .cache import read_cache
@@ -191,8 +191,6 @@ class Runner:
         progress = Counter(len(tasks), not self.quiet, name)
         if todo:
             self._connect(name, len(tasks), len(todo), n_cached)
-            from distributed import as_completed
-
             keys = list(todo)
             futures = {
                 self.client.submit(
@@ -207,38 +205,65 @@ class Runner:
             for t in tasks:
                 per_key[t.key] = per_key.get(t.key, 0) + 1
             progress(0, 0, n_cached)
-            for fut in as_completed(list(futures)):
-                chunk = futures[fut]
-                if fut.status == "finished":
-                    rs = fut.result()
-                else:
-                    exc = fut.exception()
-                    rs = [
-                        {
-                            "key": k,
-                            "status": "failed",
-                            "message": f"{type(exc).__name__}: {exc}",
-                            "events": [],
-                            "paper_event": None,
-                            "summary": None,
-                            "engine": study.engine,
-                        }
-                        for k in chunk
-                    ]
-                for k, r in zip(chunk, rs):
-                    report.write_json(r, str(self.cache / f"{k}.json"), indent=None)
-                    results[k] = r
-                    done += per_key[k]
-                    failed += per_key[k] if r["status"] == "failed" else 0
-                progress(done, failed, n_cached)
-                fut.release()
+            try:
+                done, failed = self._gather(futures, results, per_key, progress, n_cached, study)
+            except KeyboardInterrupt:
+                # Ctrl-C reaches the workers too: what the scheduler then says of the tasks it lost (keys it
+                # could not gather from a worker that is gone) is no news to the user, who asked for it
+                _quieten_distributed(logging.CRITICAL)
+                raise
         return results, from_cache, done, failed
+
+    def _gather(self, futures, results, per_key, progress, n_cached, study) -> Tuple[int, int]:
+        """Collect the chunks as they finish, each result (or its chunk's failure) into the cache; (done, failed)."""
+        from distributed import as_completed
+
+        done = failed = 0
+        for fut in as_completed(list(futures)):
+            chunk = futures[fut]
+            if fut.status == "finished":
+                rs = fut.result()
+            else:
+                exc = fut.exception()
+                rs = [
+                    {
+                        "key": k,
+                        "status": "failed",
+                        "message": f"{type(exc).__name__}: {exc}",
+                        "events": [],
+                        "paper_event": None,
+                        "summary": None,
+                        "engine": study.engine,
+                    }
+                    for k in chunk
+                ]
+            for k, r in zip(chunk, rs):
+                report.write_json(r, str(self.cache / f"{k}.json"), indent=None)
+                results[k] = r
+                done += per_key[k]
+                failed += per_key[k] if r["status"] == "failed" else 0
+            progress(done, failed, n_cached)
+            fut.release()
+        return done, failed
 
     def close(self):
         # the shutdown's own warnings (a worker killed after an interrupted task) are no news to the user
-        logging.getLogger("distributed").setLevel(logging.ERROR)
+        _quieten_distributed(logging.ERROR)
         if self.client is not None:
             self.client.close()
         if self.cluster is not None:
             self.cluster.close()
         self.client = self.cluster = None
+
+
+def _quieten_distributed(level: int) -> None:
+    """Let Dask's loggers (``distributed`` and those below it that have a level of their own) through only from
+    ``level`` on, never lowering a level set before."""
+    own = [
+        n
+        for n, lg in list(logging.root.manager.loggerDict.items())
+        if n.startswith("distributed.") and isinstance(lg, logging.Logger) and lg.level != logging.NOTSET
+    ]
+    for name in ["distributed", *own]:
+        logger = logging.getLogger(name)
+        logger.setLevel(max(level, logger.getEffectiveLevel()))
