@@ -317,6 +317,7 @@ fn shaft_mid(i0: f64, sh: &Shaft, out: Body, wheel: Body, step: &Substep) -> (f6
 
 /// Solve one substep with the clutch and synchronizer `link`, with the
 /// backlash contact modes.
+#[inline(always)]
 pub fn solve(seg: &Segments, d: &DrivelineParams, step: &Substep, link: &Link) -> Solution {
     let (st, h) = (&step.start, step.h);
     if d.backlash <= 0.0 {
@@ -359,6 +360,7 @@ pub fn solve(seg: &Segments, d: &DrivelineParams, step: &Substep, link: &Link) -
 }
 
 /// Solve one substep with the half-shaft mode `sh`.
+#[inline(always)]
 fn solve_mode(seg: &Segments, d: &DrivelineParams, sh: &Shaft, step: &Substep, link: &Link) -> Solution {
     let (st, ld, h) = (&step.start, &step.loads, step.h);
     let mut n = *st;

@@ -287,6 +287,22 @@ impl EngineState {
         }
     }
 
+    /// What the ECU's reports are made from (see [`EcuView`]).
+    #[inline]
+    pub fn ecu(&self) -> EcuView {
+        EcuView { running: self.running, t_lag: self.t_lag }
+    }
+}
+
+/// The part of the engine's state its ECU reports from: whether it fires
+/// and its combustion torque model's value (the lagged request) [N.m].
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+pub struct EcuView {
+    pub running: bool,
+    pub t_lag: f64,
+}
+
+impl EcuView {
     /// The ECU's torque report [N.m] at crank speed `w` [rad/s] (DESIGN
     /// section 3a): its combustion torque model (the lagged request, without
     /// the ignition surge, zero above the rev limiter) scaled by

@@ -46,7 +46,7 @@ use bus::{BusParams, BusSignals, BusTable, DelayLine, Frames, Measured, Sent, N_
 use clutch::{ClutchMode, ClutchParams, ClutchState, ClutchTable};
 use driveline::{DrivelineParams, DrivelineState, DrivelineTable, Link, Loads, Segments, Solution, Substep};
 use energy::EnergyState;
-use engine::{EngineParams, EngineState, EngineTable};
+use engine::{EcuView, EngineParams, EngineState, EngineTable};
 use fmi_layer::params::ParamTable;
 use fmi_layer::{interface, DefaultExperiment, EventLog, FmuModel, Variable};
 use motor::{IsgTable, MotorParams, MotorState, TmTable};
@@ -178,11 +178,12 @@ struct PlantState {
     u: PlantInputs,
     /// Command latency line (inputs as they reach the ECU/MCUs/TCU).
     cmd_line: DelayLine<PlantInputs>,
-    /// Measurement latency line (values as they reach the HCU).
-    meas_line: DelayLine<Measured>,
+    /// Measurement latency line (the state the HCU's values are taken
+    /// from, as it reaches the HCU).
+    meas_line: DelayLine<Sensed>,
     /// Measurement leaving the line at the last substep (without a
     /// latency: the one taken for the last frames sent).
-    meas_out: Measured,
+    meas_out: Sensed,
     /// The measurement frames and what the HCU received of them.
     frames: Frames,
     /// Faults logged once: ISG derate, clutch stuck open.
@@ -197,6 +198,26 @@ struct PlantState {
     /// within one step, not part of the state).
     #[serde(skip)]
     reached: Option<PlantInputs>,
+}
+
+/// What the sensors and ECUs measure at a substep's end, before any
+/// estimate: [`DhtPlant::measured`] makes the HCU's values of it when a frame
+/// goes out (the latency line carries this, so that the estimates are made
+/// only for the substeps whose values reach the HCU).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+struct Sensed {
+    drive: DrivelineState,
+    /// Clutch pressure [Pa].
+    p_clutch: f64,
+    /// Engine torque at the crankshaft [N.m].
+    t_eng: f64,
+    /// What the engine's ECU reports from.
+    ecu: EcuView,
+    /// Delivered ISG and TM torques [N.m].
+    t_isg: f64,
+    t_tm: f64,
+    clutch_state: i32,
+    sync_state: i32,
 }
 
 /// Switches of the parameters that every substep of a communication step
@@ -372,6 +393,10 @@ impl DhtPlant {
     /// communication step, the dead times already end with them (pushing a
     /// value equal to the last one is no change).
     fn delayed_inputs(&mut self, t: f64, plan: &StepPlan) -> PlantInputs {
+        if let (true, Some(ud)) = (self.s.cmd_line.is_passthrough(), self.s.reached) {
+            // without a latency the inputs change only at communication points
+            return ud;
+        }
         let ud = self.s.cmd_line.push(self.s.u);
         if self.s.reached == Some(ud) {
             return ud;
@@ -408,10 +433,25 @@ impl DhtPlant {
         }
     }
 
-    /// The measurement the HCU would read now (before the bus latency).
-    fn measure(&self, t_eng_true: f64) -> Measured {
+    /// What is measured now, with the engine torque `t_eng_true` [N.m].
+    #[inline]
+    fn sense(&self, t_eng_true: f64) -> Sensed {
         let s = &self.s;
-        let dr = &s.drive;
+        Sensed {
+            drive: s.drive,
+            p_clutch: s.clutch.p,
+            t_eng: t_eng_true,
+            ecu: s.engine.ecu(),
+            t_isg: s.isg.t,
+            t_tm: s.tm.t,
+            clutch_state: s.clutch.mode.state().code(),
+            sync_state: s.sync.gear(),
+        }
+    }
+
+    /// The measurement the HCU reads of `m` (before the bus latency).
+    fn measured(&self, m: &Sensed) -> Measured {
+        let dr = &m.drive;
         let p = &self.p;
         Measured {
             w_wheel: dr.w4,
@@ -421,13 +461,13 @@ impl DhtPlant {
                 w_eng: dr.w1,
                 w_in: dr.w2,
                 w_out: dr.w3,
-                p_clutch: s.clutch.p,
-                t_eng: if p.engine.report_estimated { s.engine.torque_estimate(&p.engine, dr.w1) } else { t_eng_true },
-                t_isg: p.isg.report(s.isg.t),
-                t_tm: p.tm.report(s.tm.t),
-                clutch_state: s.clutch.mode.state().code(),
-                sync_state: s.sync.gear(),
-                engine_state: s.engine.report(dr.w1).code(),
+                p_clutch: m.p_clutch,
+                t_eng: if p.engine.report_estimated { m.ecu.torque_estimate(&p.engine, dr.w1) } else { m.t_eng },
+                t_isg: p.isg.report(m.t_isg),
+                t_tm: p.tm.report(m.t_tm),
+                clutch_state: m.clutch_state,
+                sync_state: m.sync_state,
+                engine_state: m.ecu.report(dr.w1).code(),
             },
         }
     }
@@ -520,13 +560,13 @@ impl DhtPlant {
         // line; without one it is taken only when frames go out.
         let latency = !self.s.meas_line.is_passthrough();
         if latency {
-            let m = self.measure(self.y.t_eng);
+            let m = self.sense(self.y.t_eng);
             self.s.meas_out = self.s.meas_line.push(m);
         }
         if plan.frames_timed {
             if let Some(t_f) = self.s.frames.due(&p.bus, t + h, p.h_int) {
                 if !latency {
-                    self.s.meas_out = self.measure(self.y.t_eng);
+                    self.s.meas_out = self.sense(self.y.t_eng);
                 }
                 self.send_frames(t_f, p.bus.t_frame, log);
             }
@@ -536,7 +576,7 @@ impl DhtPlant {
     /// Every ECU sends its frame at `t_f` [s], `dt` [s] after the previous
     /// one, with the measurement leaving the latency line now.
     fn send_frames(&mut self, t_f: f64, dt: f64, log: &mut dyn EventLog) {
-        let m = self.s.meas_out;
+        let m = self.measured(&self.s.meas_out);
         if self.s.frames.send(&self.p.bus, t_f, dt, self.p.vehicle.r, &m) == Sent::DropoutBegins {
             let v = &self.s.frames.view.bus;
             log.event(format_args!(
@@ -567,7 +607,7 @@ impl DhtPlant {
         y.p_clutch = s.clutch.p;
         y.clutch_state = s.clutch.mode.state().code();
         y.sync_state = s.sync.gear();
-        y.engine_state = s.engine.report(dr.w1).code();
+        y.engine_state = s.engine.ecu().report(dr.w1).code();
         y.n_stall = s.engine.n_stall;
         y.energy = s.energy;
         y.e_stored = dr.energy(&self.seg, p.driveline.k0);
@@ -582,7 +622,7 @@ impl DhtPlant {
         if self.p.bus.t_frame == 0.0 {
             if self.s.meas_line.is_passthrough() {
                 // the state is still that of the last substep's end
-                self.s.meas_out = self.measure(self.y.t_eng);
+                self.s.meas_out = self.sense(self.y.t_eng);
             }
             self.send_frames(t_end, h, log);
         }
@@ -668,9 +708,10 @@ impl FmuModel for DhtPlant {
         self.y = PlantOutputs::default();
         self.update_outputs(w4, 1.0);
         self.y.a_veh = 0.0;
-        let m0 = self.measure(0.0);
-        self.s.meas_line = DelayLine::new(BusParams::substeps(p.bus.t_meas_delay, p.h_int), m0);
-        self.s.meas_out = m0;
+        let s0 = self.sense(0.0);
+        self.s.meas_line = DelayLine::new(BusParams::substeps(p.bus.t_meas_delay, p.h_int), s0);
+        self.s.meas_out = s0;
+        let m0 = self.measured(&s0);
         self.s.frames = Frames::new(start_time, m0, p.bus.noise_seed);
         self.y.meas = m0;
         Ok(())

@@ -143,7 +143,7 @@ impl MotorState {
     /// `h` [s] at motor speed `w` [rad/s], with the torque capability scaled
     /// by `derate` (1 = healthy); the request enters the dead time through
     /// `req.push`. Returns the delivered torque [N.m].
-    #[inline]
+    #[inline(always)]
     pub fn update(&mut self, p: &MotorParams, t_now: f64, w: f64, h: f64, derate: f64) -> f64 {
         let lim = p.torque_limit(w) * derate;
         let target = self.req.value_at(t_now, p.dead_time).clamp(-lim, lim);
