@@ -334,37 +334,42 @@ impl Ecu {
 /// Range of the alive counters: 0..ALIVE_MOD-1.
 pub const ALIVE_MOD: u64 = 16;
 
-/// A fixed delay of `n` pushes: `push` returns the value pushed `n` calls
-/// earlier (the initial value until then). `n = 0` passes values through.
+/// A fixed delay of `n` pushes: after a push, `out` is the value pushed
+/// `n` calls earlier (the initial value until then); `n = 0` passes values
+/// through. The line keeps `n + 1` values and writes in place, so that
+/// neither a push nor a look at the output copies more than one value.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct DelayLine<T> {
     buf: Vec<T>,
+    /// Index of the oldest value, the next one overwritten.
     head: usize,
 }
 
 impl<T: Copy> DelayLine<T> {
     pub fn new(n: usize, v0: T) -> Self {
-        DelayLine { buf: vec![v0; n], head: 0 }
+        DelayLine { buf: vec![v0; n + 1], head: 0 }
     }
 
-    /// `n = 0`: `push` returns what it is given.
+    /// `n = 0`: `out` is the value just pushed.
     #[inline]
     pub fn is_passthrough(&self) -> bool {
-        self.buf.is_empty()
+        self.buf.len() == 1
     }
 
-    /// Push `v`, return the value `n` pushes old.
+    /// Push `v` (the oldest value is dropped).
     #[inline]
-    pub fn push(&mut self, v: T) -> T {
-        if self.buf.is_empty() {
-            return v;
-        }
-        let old = std::mem::replace(&mut self.buf[self.head], v);
+    pub fn push(&mut self, v: T) {
+        self.buf[self.head] = v;
         self.head += 1;
         if self.head == self.buf.len() {
             self.head = 0;
         }
-        old
+    }
+
+    /// The value pushed `n` pushes before the last one.
+    #[inline]
+    pub fn out(&self) -> &T {
+        &self.buf[self.head]
     }
 }
 
@@ -554,10 +559,17 @@ mod tests {
     #[test]
     fn delay_line_delays_by_n_pushes() {
         let mut d = DelayLine::new(3, 0);
-        let out: Vec<i32> = (1..=6).map(|k| d.push(k)).collect();
+        let out: Vec<i32> = (1..=6)
+            .map(|k| {
+                d.push(k);
+                *d.out()
+            })
+            .collect();
         assert_eq!(out, vec![0, 0, 0, 1, 2, 3]);
         let mut z = DelayLine::new(0, 0);
-        assert_eq!(z.push(7), 7);
+        assert!(z.is_passthrough());
+        z.push(7);
+        assert_eq!(*z.out(), 7);
     }
 
     /// The reference output of SplitMix64 for seed 1234567 (Vigna's

@@ -179,11 +179,10 @@ struct PlantState {
     /// Command latency line (inputs as they reach the ECU/MCUs/TCU).
     cmd_line: DelayLine<PlantInputs>,
     /// Measurement latency line (the state the HCU's values are taken
-    /// from, as it reaches the HCU).
+    /// from, as it reaches the HCU); its output is the measurement leaving
+    /// it at the last substep (without a latency: the one taken for the
+    /// last frames sent).
     meas_line: DelayLine<Sensed>,
-    /// Measurement leaving the line at the last substep (without a
-    /// latency: the one taken for the last frames sent).
-    meas_out: Sensed,
     /// The measurement frames and what the HCU received of them.
     frames: Frames,
     /// Faults logged once: ISG derate, clutch stuck open.
@@ -206,7 +205,8 @@ struct PlantState {
 /// only for the substeps whose values reach the HCU).
 #[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
 struct Sensed {
-    drive: DrivelineState,
+    /// Speeds of engine, input shaft, output shaft and wheels [rad/s].
+    w: [f64; 4],
     /// Clutch pressure [Pa].
     p_clutch: f64,
     /// Engine torque at the crankshaft [N.m].
@@ -397,7 +397,8 @@ impl DhtPlant {
             // without a latency the inputs change only at communication points
             return ud;
         }
-        let ud = self.s.cmd_line.push(self.s.u);
+        self.s.cmd_line.push(self.s.u);
+        let ud = *self.s.cmd_line.out();
         if self.s.reached == Some(ud) {
             return ud;
         }
@@ -438,7 +439,7 @@ impl DhtPlant {
     fn sense(&self, t_eng_true: f64) -> Sensed {
         let s = &self.s;
         Sensed {
-            drive: s.drive,
+            w: [s.drive.w1, s.drive.w2, s.drive.w3, s.drive.w4],
             p_clutch: s.clutch.p,
             t_eng: t_eng_true,
             ecu: s.engine.ecu(),
@@ -451,23 +452,23 @@ impl DhtPlant {
 
     /// The measurement the HCU reads of `m` (before the bus latency).
     fn measured(&self, m: &Sensed) -> Measured {
-        let dr = &m.drive;
+        let [w_eng, w_in, w_out, w_wheel] = m.w;
         let p = &self.p;
         Measured {
-            w_wheel: dr.w4,
+            w_wheel,
             bus: BusSignals {
-                v_veh: p.vehicle.r * dr.w4,
+                v_veh: p.vehicle.r * w_wheel,
                 a_veh: 0.0,
-                w_eng: dr.w1,
-                w_in: dr.w2,
-                w_out: dr.w3,
+                w_eng,
+                w_in,
+                w_out,
                 p_clutch: m.p_clutch,
-                t_eng: if p.engine.report_estimated { m.ecu.torque_estimate(&p.engine, dr.w1) } else { m.t_eng },
+                t_eng: if p.engine.report_estimated { m.ecu.torque_estimate(&p.engine, w_eng) } else { m.t_eng },
                 t_isg: p.isg.report(m.t_isg),
                 t_tm: p.tm.report(m.t_tm),
                 clutch_state: m.clutch_state,
                 sync_state: m.sync_state,
-                engine_state: m.ecu.report(dr.w1).code(),
+                engine_state: m.ecu.report(w_eng).code(),
             },
         }
     }
@@ -561,12 +562,13 @@ impl DhtPlant {
         let latency = !self.s.meas_line.is_passthrough();
         if latency {
             let m = self.sense(self.y.t_eng);
-            self.s.meas_out = self.s.meas_line.push(m);
+            self.s.meas_line.push(m);
         }
         if plan.frames_timed {
             if let Some(t_f) = self.s.frames.due(&p.bus, t + h, p.h_int) {
                 if !latency {
-                    self.s.meas_out = self.sense(self.y.t_eng);
+                    let m = self.sense(self.y.t_eng);
+                    self.s.meas_line.push(m);
                 }
                 self.send_frames(t_f, p.bus.t_frame, log);
             }
@@ -576,7 +578,7 @@ impl DhtPlant {
     /// Every ECU sends its frame at `t_f` [s], `dt` [s] after the previous
     /// one, with the measurement leaving the latency line now.
     fn send_frames(&mut self, t_f: f64, dt: f64, log: &mut dyn EventLog) {
-        let m = self.measured(&self.s.meas_out);
+        let m = self.measured(self.s.meas_line.out());
         if self.s.frames.send(&self.p.bus, t_f, dt, self.p.vehicle.r, &m) == Sent::DropoutBegins {
             let v = &self.s.frames.view.bus;
             log.event(format_args!(
@@ -622,7 +624,8 @@ impl DhtPlant {
         if self.p.bus.t_frame == 0.0 {
             if self.s.meas_line.is_passthrough() {
                 // the state is still that of the last substep's end
-                self.s.meas_out = self.sense(self.y.t_eng);
+                let m = self.sense(self.y.t_eng);
+                self.s.meas_line.push(m);
             }
             self.send_frames(t_end, h, log);
         }
@@ -710,7 +713,6 @@ impl FmuModel for DhtPlant {
         self.y.a_veh = 0.0;
         let s0 = self.sense(0.0);
         self.s.meas_line = DelayLine::new(BusParams::substeps(p.bus.t_meas_delay, p.h_int), s0);
-        self.s.meas_out = s0;
         let m0 = self.measured(&s0);
         self.s.frames = Frames::new(start_time, m0, p.bus.noise_seed);
         self.y.meas = m0;
