@@ -601,8 +601,7 @@ impl<S: Strategy> Controller<S> {
     /// One controller sample at time `t` [s].
     pub fn sample(&mut self, t: f64, log: &mut dyn EventLog) {
         let h = self.p.ts;
-        let p = self.p;
-        let u = self.u;
+        let (p, u) = (&self.p, &self.u);
         let dl = &p.driveline;
         let d = self.core.driver.update(&p.driver, h, u.v_target, u.bus.v_veh);
 
@@ -649,6 +648,7 @@ impl<S: Strategy> Controller<S> {
         // demand within what the drive delivers in this mode (torque_path.rs),
         // then the backlash crossing (lash.rs, last: the crossing's rates are
         // what reaches the flanks)
+        let (p, u) = (&self.p, &self.u);
         self.core.t_drv = d.t_dem;
         let cap = self.deliverable();
         let rate_max = p.driver.j_dem * p.driver.m_eq_kg * p.driver.r_wheel_m;
@@ -674,6 +674,8 @@ impl<S: Strategy> Controller<S> {
             }
         }
         // brake blending near standstill (every mode; blend.rs)
+        let (p, u) = (&self.p, &self.u);
+        let dl = &p.driveline;
         self.core.blend.update(u.bus.v_veh, h);
         let (t_tm, t_brake) = (&mut self.core.cmd.t_tm, &mut self.core.cmd.t_brake);
         self.core.blend.apply(dl, u.bus.w_out, t_tm, t_brake);
@@ -697,8 +699,8 @@ impl<S: Strategy> Controller<S> {
         self.core.t_eng_prev = u.bus.t_eng;
         self.write_outputs();
         let sent = if self.y.cmd.ign_enable { self.y.cmd.t_eng_req } else { 0.0 };
-        self.core.eng_model.update(&p.engine_model, sent, h);
-        self.core.loop_delay.update(&p.loop_delay, u.bus.t_tm, self.y.cmd.t_tm_req, h);
+        self.core.eng_model.update(&self.p.engine_model, sent, h);
+        self.core.loop_delay.update(&self.p.loop_delay, self.u.bus.t_tm, self.y.cmd.t_tm_req, h);
     }
 
     fn enter(&mut self, m: Mode) {
@@ -796,7 +798,7 @@ impl<S: Strategy> Controller<S> {
     }
 
     fn hybrid(&mut self, h: f64) {
-        let (p, u) = (self.p, self.u);
+        let (p, u) = (&self.p, &self.u);
         let c = &mut self.core;
         let gear = u.bus.sync_state.max(1);
         c.gear_target = gear;
