@@ -373,6 +373,89 @@ impl<T: Copy> DelayLine<T> {
     }
 }
 
+/// A fixed delay of `n` substeps on a value that changes only now and
+/// then (the plant's inputs, set at communication points): it keeps the
+/// changes with the substep they come out at, not a value per substep.
+/// `send` gives the value of the substeps from now on, `next` advances one
+/// substep and returns the value coming out then: what `send` was given
+/// `n` substeps earlier. At most `n + 1` changes are pending, so the line
+/// never allocates after `new`.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct ChangeLine<T> {
+    n: u64,
+    /// Pending changes: the substep count each comes out at, and its value
+    /// (ring buffer of `n + 1` slots).
+    pending: Vec<(u64, T)>,
+    head: usize,
+    len: usize,
+    /// Substeps done.
+    k: u64,
+    /// The value sent last.
+    sent: T,
+    /// The value coming out at the last substep.
+    out: T,
+    /// `next` has not run yet (its first value counts as a change).
+    fresh: bool,
+}
+
+impl<T: Copy + PartialEq> ChangeLine<T> {
+    pub fn new(n: usize, v0: T) -> Self {
+        ChangeLine {
+            n: n as u64,
+            pending: vec![(0, v0); n + 1],
+            head: 0,
+            len: 0,
+            k: 0,
+            sent: v0,
+            out: v0,
+            fresh: true,
+        }
+    }
+
+    /// The value is `v` from the next substep on.
+    #[inline]
+    pub fn send(&mut self, v: T) {
+        if v == self.sent {
+            return;
+        }
+        self.sent = v;
+        let cap = self.pending.len();
+        let due = self.k + self.n;
+        if self.len > 0 {
+            // a change coming out at the same substep as the last one replaces it
+            let last = (self.head + self.len - 1) % cap;
+            if self.pending[last].0 == due {
+                self.pending[last].1 = v;
+                return;
+            }
+        }
+        self.pending[(self.head + self.len) % cap] = (due, v);
+        self.len += 1;
+    }
+
+    /// Advance one substep: the value coming out now, and whether it
+    /// differs from the last substep's (true at the first substep).
+    #[inline]
+    pub fn next(&mut self) -> (T, bool) {
+        let mut changed = std::mem::take(&mut self.fresh);
+        while self.len > 0 && self.pending[self.head].0 <= self.k {
+            let v = self.pending[self.head].1;
+            changed |= v != self.out;
+            self.out = v;
+            self.head = (self.head + 1) % self.pending.len();
+            self.len -= 1;
+        }
+        self.k += 1;
+        (self.out, changed)
+    }
+}
+
+impl<T: Copy + Default + PartialEq> Default for ChangeLine<T> {
+    fn default() -> Self {
+        ChangeLine::new(0, T::default())
+    }
+}
+
 impl<T: Copy + Default> Default for DelayLine<T> {
     fn default() -> Self {
         DelayLine::new(0, T::default())
@@ -570,6 +653,30 @@ mod tests {
         assert!(z.is_passthrough());
         z.push(7);
         assert_eq!(*z.out(), 7);
+    }
+
+    /// The change line gives what a delay line of every substep's value
+    /// gives, for values held over steps of 1 to 4 substeps.
+    #[test]
+    fn change_line_is_a_delay_line_of_held_values() {
+        for n in [0usize, 1, 3, 10] {
+            let mut d = DelayLine::new(n, 0);
+            let mut c = ChangeLine::new(n, 0);
+            let mut prev = 0;
+            let mut k = 0;
+            for (step, len) in [1usize, 4, 2, 1, 1, 3, 4, 1, 2, 2, 4, 1].iter().cycle().take(60).enumerate() {
+                let v = [5, 5, 7, 0, 7, 7, 9][step % 7];
+                c.send(v);
+                for _ in 0..*len {
+                    d.push(v);
+                    let (out, changed) = c.next();
+                    assert_eq!(out, *d.out(), "n {n} substep {k}");
+                    assert_eq!(changed, k == 0 || out != prev, "n {n} substep {k}");
+                    prev = out;
+                    k += 1;
+                }
+            }
+        }
     }
 
     /// The reference output of SplitMix64 for seed 1234567 (Vigna's

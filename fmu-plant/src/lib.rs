@@ -42,7 +42,7 @@ pub mod vehicle;
 
 use actuator::{sanitize, RPM};
 use brake::{BrakeParams, BrakeState, BrakeTable};
-use bus::{BusParams, BusSignals, BusTable, DelayLine, Frames, Measured, Sent, N_ECU};
+use bus::{BusParams, BusSignals, BusTable, ChangeLine, DelayLine, Frames, Measured, Sent, N_ECU};
 use clutch::{ClutchMode, ClutchParams, ClutchState, ClutchTable};
 use driveline::{DrivelineParams, DrivelineState, DrivelineTable, Link, Loads, Segments, Solution, Substep};
 use energy::EnergyState;
@@ -177,7 +177,7 @@ struct PlantState {
     /// Sanitized inputs as set at the last communication point.
     u: PlantInputs,
     /// Command latency line (inputs as they reach the ECU/MCUs/TCU).
-    cmd_line: DelayLine<PlantInputs>,
+    cmd_line: ChangeLine<PlantInputs>,
     /// Measurement latency line (the state the HCU's values are taken
     /// from, as it reaches the HCU); its output is the measurement leaving
     /// it at the last substep (without a latency: the one taken for the
@@ -192,11 +192,6 @@ struct PlantState {
     t_sync: f64,
     /// Brake torque applied in the last substep (magnitude) [N.m].
     t_brake: f64,
-    /// The inputs as they reached the actuators in the previous substep of
-    /// the current communication step (None at a step's start; a shortcut
-    /// within one step, not part of the state).
-    #[serde(skip)]
-    reached: Option<PlantInputs>,
 }
 
 /// What the sensors and ECUs measure at a substep's end, before any
@@ -388,27 +383,18 @@ impl DhtPlant {
     }
 
     /// The inputs as they reach the ECU/MCUs/TCU in the substep from `t`:
-    /// through the bus latency line, into the actuators' dead times.
-    /// When the same values reached them in the previous substep of this
-    /// communication step, the dead times already end with them (pushing a
-    /// value equal to the last one is no change).
+    /// through the bus latency line, into the actuators' dead times (when
+    /// they change).
     fn delayed_inputs(&mut self, t: f64, plan: &StepPlan) -> PlantInputs {
-        if let (true, Some(ud)) = (self.s.cmd_line.is_passthrough(), self.s.reached) {
-            // without a latency the inputs change only at communication points
-            return ud;
-        }
-        self.s.cmd_line.push(self.s.u);
-        let ud = *self.s.cmd_line.out();
-        if self.s.reached == Some(ud) {
-            return ud;
-        }
-        self.s.reached = Some(ud);
-        self.s.engine.req.push(t, ud.t_eng_req);
-        self.s.clutch.cmd.push(t, ud.p_clutch_cmd);
-        self.s.isg.req.push(t, ud.t_isg_req);
-        self.s.tm.req.push(t, ud.t_tm_req);
-        if !plan.brake_instant {
-            self.s.brake.req.push(t, ud.t_brake_req);
+        let (ud, changed) = self.s.cmd_line.next();
+        if changed {
+            self.s.engine.req.push(t, ud.t_eng_req);
+            self.s.clutch.cmd.push(t, ud.p_clutch_cmd);
+            self.s.isg.req.push(t, ud.t_isg_req);
+            self.s.tm.req.push(t, ud.t_tm_req);
+            if !plan.brake_instant {
+                self.s.brake.req.push(t, ud.t_brake_req);
+            }
         }
         ud
     }
@@ -705,7 +691,7 @@ impl FmuModel for DhtPlant {
         }
         s.energy.e_stored0 = s.drive.energy(&self.seg, p.driveline.k0);
         s.u = PlantInputs { sync_cmd: p.sync_start, ..PlantInputs::default() };
-        s.cmd_line = DelayLine::new(BusParams::substeps(p.bus.t_cmd_delay, p.h_int), s.u);
+        s.cmd_line = ChangeLine::new(BusParams::substeps(p.bus.t_cmd_delay, p.h_int), s.u);
         s.initialized = true;
         self.s = s;
         self.y = PlantOutputs::default();
@@ -751,7 +737,7 @@ impl FmuModel for DhtPlant {
         }
         let n = n_full as u64;
         let plan = StepPlan::of(&self.p);
-        self.s.reached = None;
+        self.s.cmd_line.send(self.s.u);
         for k in 0..n {
             self.substep(t + k as f64 * h_int, h_int, &plan, log);
         }
