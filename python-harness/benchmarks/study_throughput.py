@@ -10,7 +10,8 @@ whole command (Python start, SPEC check, cluster start, tasks, results):
 2. `scaling`: the same study with M tasks (default 200) on `--workers 1` and `--workers 2`;
 3. `montecarlo`: studies/montecarlo-wltc.toml (200 paired draws of nine plant factors, both
    controllers, the whole cycle: 400 tasks), default LocalCluster;
-4. `fmpy`: K window evaluations (default 100) on the FMPy engine, for the ratio of the engines.
+4. `fmpy`: K window evaluations (default 100) on the FMPy engine, for the ratio of the engines;
+   `fmpy-replay`: R window evaluations (default 1000) on the FMPy engine replayed from a checkpoint.
 
 `uptime` is read before and after each run. The table goes to stdout and, with --write-report, between
 the markers of benchmarks/STUDIES.md and of the README (its "Studies and calibration" section).
@@ -81,12 +82,46 @@ def run_study(harness: str, spec: Path, out: Path, *extra: str) -> dict:
     }
 
 
+def results_table(runs: list) -> list:
+    """The table rows of `runs` (name, result) and the replay and scaling ratios below it."""
+    lines = [
+        "| run | engine | tasks (ok) | workers | wall time of the command [s] | of which the study [s] "
+        "| tasks/s | load average before -> after |",
+        "| --- | --- | --- | --- | ---: | ---: | ---: | --- |",
+    ]
+    for name, r in runs:
+        lines.append(
+            f"| {name}: {r['spec']} | {r['engine']} | {r['tasks']} ({r['ok']}) | {r['workers']} | "
+            f"{r['wall_s']:.1f} | {r['study_wall_s']:.1f} | {r['tasks'] / r['wall_s']:.1f} | "
+            f"{r['load_before']} -> {r['load_after']} |"
+        )
+    by = dict(runs)
+    t0, rp = by.get("window"), by.get("window, replay from a checkpoint")
+    if t0 and rp and t0["tasks"] == rp["tasks"]:
+        lines.append("")
+        lines.append(
+            f"Replay: from t = 0 / replayed = {t0['wall_s'] / rp['wall_s']:.1f}x on the whole command, "
+            f"{t0['study_wall_s'] / rp['study_wall_s']:.1f}x on the study's own wall time ({rp['tasks']} tasks each)."
+        )
+    sc = {n: r for n, r in runs if n.startswith("scaling")}
+    if len(sc) == 2:
+        one, two = sc["scaling, 1 worker(s)"], sc["scaling, 2 worker(s)"]
+        lines.append("")
+        lines.append(
+            f"Scaling: 2 workers / 1 worker = {one['wall_s'] / two['wall_s']:.2f}x on the whole command, "
+            f"{one['study_wall_s'] / two['study_wall_s']:.2f}x on the study's own wall time."
+        )
+    return lines
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--window-tasks", type=int, default=1000)
     ap.add_argument("--scaling-tasks", type=int, default=200)
     ap.add_argument("--fmpy-tasks", type=int, default=100)
-    ap.add_argument("--only", choices=("window", "replay", "scaling", "montecarlo", "fmpy"), action="append")
+    ap.add_argument("--fmpy-replay-tasks", type=int, default=1000)
+    kinds = ("window", "replay", "scaling", "montecarlo", "fmpy", "fmpy-replay")
+    ap.add_argument("--only", choices=kinds, action="append")
     ap.add_argument(
         "--write-report", action="store_true", help=f"write the table into {REPORT.name} and the README's copy"
     )
@@ -95,7 +130,7 @@ def main(argv=None) -> int:
     )
     args = ap.parse_args(argv)
     harness = str(Path(sys.executable).with_name("dht-harness"))
-    todo = args.only or ["window", "replay", "scaling", "montecarlo", "fmpy"]
+    todo = args.only or list(kinds)
     runs = []
     mc_table = ""
     with tempfile.TemporaryDirectory(prefix="dht-bench-") as tmp:
@@ -115,25 +150,10 @@ def main(argv=None) -> int:
             mc_table = (tmp / "mc" / "summary.md").read_text().strip()  # the study's own summary tables
         if "fmpy" in todo:
             runs.append(("fmpy", run_study(harness, window_spec(tmp, args.fmpy_tasks, "fmpy"), tmp / "f")))
-    lines = [
-        "| run | engine | tasks (ok) | workers | wall time of the command [s] | of which the study [s] "
-        "| tasks/s | load average before -> after |",
-        "| --- | --- | --- | --- | ---: | ---: | ---: | --- |",
-    ]
-    for name, r in runs:
-        lines.append(
-            f"| {name}: {r['spec']} | {r['engine']} | {r['tasks']} ({r['ok']}) | {r['workers']} | "
-            f"{r['wall_s']:.1f} | {r['study_wall_s']:.1f} | {r['tasks'] / r['wall_s']:.1f} | "
-            f"{r['load_before']} -> {r['load_after']} |"
-        )
-    sc = {n: r for n, r in runs if n.startswith("scaling")}
-    if len(sc) == 2:
-        one, two = sc["scaling, 1 worker(s)"], sc["scaling, 2 worker(s)"]
-        lines.append("")
-        lines.append(
-            f"Scaling: 2 workers / 1 worker = {one['wall_s'] / two['wall_s']:.2f}x on the whole command, "
-            f"{one['study_wall_s'] / two['study_wall_s']:.2f}x on the study's own wall time."
-        )
+        if "fmpy-replay" in todo:
+            spec = window_spec(tmp, args.fmpy_replay_tasks, "fmpy", "checkpoint")
+            runs.append(("fmpy, replay from a checkpoint", run_study(harness, spec, tmp / "fr")))
+    lines = results_table(runs)
     host = os.uname()
     lines.append("")
     lines.append(
