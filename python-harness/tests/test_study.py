@@ -436,4 +436,7 @@ def test_chunks_cover_every_task_once_in_order():
         assert max(len(c) for c in cs) == size
         if workers:
             assert len(cs) >= engines.CHUNKS_PER_WORKER * workers or size == engines.CHUNK_MAX
+            sizes = [len(c) for c in cs]
+            assert sizes == sorted(sizes, reverse=True), "largest first"
+            assert sizes[-engines.CHUNKS_PER_WORKER * workers :] == [1] * (engines.CHUNKS_PER_WORKER * workers)
     assert engines.chunks(keys[:3], 2) == [["k0"], ["k1"], ["k2"]]

@@ -77,10 +77,19 @@ CHUNKS_PER_WORKER = 4
 
 
 def chunks(items: Sequence, workers: Optional[int]) -> List[List]:
-    """``items`` cut into runs of consecutive items: at least CHUNKS_PER_WORKER per worker, at most CHUNK_MAX
-    items each (one each when the worker count is unknown)."""
-    size = max(1, min(CHUNK_MAX, len(items) // (CHUNKS_PER_WORKER * workers))) if workers else 1
-    return [list(items[i : i + size]) for i in range(0, len(items), size)]
+    """``items`` cut into runs of consecutive items of decreasing size (one each when the worker count is
+    unknown): each run is the items left over CHUNKS_PER_WORKER per worker, at most CHUNK_MAX and at least
+    one, so that there are at least CHUNKS_PER_WORKER runs per worker and the last runs are single items.
+    Dask starts the runs in the order they are submitted, so the workers run out of work within about one
+    task of each other (with runs of one size, the last run can keep one worker busy alone)."""
+    if not workers:
+        return [[x] for x in items]
+    out, i = [], 0
+    while i < len(items):
+        size = max(1, min(CHUNK_MAX, (len(items) - i) // (CHUNKS_PER_WORKER * workers)))
+        out.append(list(items[i : i + size]))
+        i += size
+    return out
 
 
 def _run_native(spec: Mapping[str, object], plant: str, ctrl: str) -> Dict[str, object]:
