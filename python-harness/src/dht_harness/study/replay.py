@@ -31,6 +31,9 @@ log = logging.getLogger("dht_harness.study")
 #: this worker process's FMPy instances of each (plant, controller) pair and checkpoint states
 _FMPY_PAIRS: Dict[Tuple[str, str], object] = {}
 _FMPY_STATES: Dict[str, Tuple[bytes, bytes]] = {}
+#: the communication points, recorded times and v_target values of a replay, per (cycle, step, steps):
+#: every task of a group has the same
+_FMPY_AXES: Dict[Tuple[str, float, int], Tuple[list, np.ndarray, np.ndarray]] = {}
 STATE_FILE_FORMAT = "dht-harness-fmpy-checkpoint-1"
 
 
@@ -102,6 +105,18 @@ def _fmpy_pair(spec: Mapping[str, object], plant: str, ctrl: str):
     return _FMPY_PAIRS[k]
 
 
+def _axes(cycle, h: float, n: int) -> Tuple[list, np.ndarray, np.ndarray]:
+    """The n communication points from 0, the recorded times and v_target at them (kept per process)."""
+    key = (cycle.values_sha256, h, n)
+    axes = _FMPY_AXES.get(key)
+    if axes is None:
+        if len(_FMPY_AXES) >= 8:
+            _FMPY_AXES.clear()
+        times = np.round(np.arange(n) * h, 9)
+        axes = _FMPY_AXES[key] = (communication_points(0.0, h, n), times, np.asarray(cycle.v_target(times), float))
+    return axes
+
+
 def run_fmpy_replay(spec: Mapping[str, object], plant: str, ctrl: str) -> Dict[str, object]:
     """One task replayed from its checkpoint on FMPy: the prefix run once per checkpoint key in this
     process (or read from the state file), both states restored (fmi2DeSerializeFMUstate +
@@ -130,9 +145,7 @@ def run_fmpy_replay(spec: Mapping[str, object], plant: str, ctrl: str) -> Dict[s
     ).hexdigest()
     ps, cs, ex = _fmpy_pair(spec, plant, ctrl)
     try:
-        points = communication_points(0.0, h, n)
-        times = np.round(np.arange(n) * h, 9)
-        values = np.asarray(cycle.v_target(times), dtype=float)
+        points, times, values = _axes(cycle, h, n)
         states = _FMPY_STATES.get(key)
         path = Path(cp["state_dir"]) / f"fmpy-{key}.fmustate" if cp.get("state_dir") else None
         if states is None and path is not None:
