@@ -400,16 +400,7 @@ pub struct ChangeLine<T> {
 
 impl<T: Copy + PartialEq> ChangeLine<T> {
     pub fn new(n: usize, v0: T) -> Self {
-        ChangeLine {
-            n: n as u64,
-            pending: vec![(0, v0); n + 1],
-            head: 0,
-            len: 0,
-            k: 0,
-            sent: v0,
-            out: v0,
-            fresh: true,
-        }
+        ChangeLine { n: n as u64, pending: vec![(0, v0); n + 1], head: 0, len: 0, k: 0, sent: v0, out: v0, fresh: true }
     }
 
     /// The value is `v` from the next substep on.
