@@ -487,174 +487,178 @@
       <Real declaredType="Time" unit="s" min="0.1" max="60.0" start="1.6"/>
     </ScalarVariable>
     <!-- 81 -->
+    <ScalarVariable name="t_engage_max" valueReference="250" description="a switch or shift past t_switch_max whose sleeve has been moving into the target gear" causality="parameter" variability="tunable" initial="exact">
+      <Real declaredType="Time" unit="s" min="0.0" max="10.0" start="0.3"/>
+    </ScalarVariable>
+    <!-- 82 -->
     <ScalarVariable name="t_sync_max" valueReference="195" description="mode 11 gives up re-engaging S0 after this long and returns to electric drive on the TM alone" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="Time" unit="s" min="0.0" max="10.0" start="0.4"/>
     </ScalarVariable>
-    <!-- 82 -->
+    <!-- 83 -->
     <ScalarVariable name="t_frame_lost" valueReference="167" description="an ECU&apos;s frames missing (alive counter not advancing) this long: measurements lost, mode 12" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="Time" unit="s" min="0.02" max="10.0" start="0.1"/>
     </ScalarVariable>
-    <!-- 83 -->
+    <!-- 84 -->
     <ScalarVariable name="T_eng_rate" valueReference="170" description="engine request rate in redistribution and hybrid" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="TorqueRate" unit="N.m/s" min="1.0" max="1000000.0" start="600.0"/>
     </ScalarVariable>
-    <!-- 84 -->
+    <!-- 85 -->
     <ScalarVariable name="T_isg_rate" valueReference="171" description="ISG request rate in redistribution and hybrid" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="TorqueRate" unit="N.m/s" min="1.0" max="1000000.0" start="300.0"/>
     </ScalarVariable>
-    <!-- 85 -->
+    <!-- 86 -->
     <ScalarVariable name="T_eng_out_rate" valueReference="172" description="engine request rate when ramping out" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="TorqueRate" unit="N.m/s" min="1.0" max="1000000.0" start="400.0"/>
     </ScalarVariable>
-    <!-- 86 -->
+    <!-- 87 -->
     <ScalarVariable name="T_eng_settle_rate" valueReference="173" description="engine torque settled below this rate of its report" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="TorqueRate" unit="N.m/s" min="0.0" max="100000.0" start="80.0"/>
     </ScalarVariable>
-    <!-- 87 -->
+    <!-- 88 -->
     <ScalarVariable name="T_unload_tol" valueReference="174" description="S0 to neutral when the input-side torque is below this" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="Torque" unit="N.m" min="0.0" max="500.0" start="5.0"/>
     </ScalarVariable>
-    <!-- 88 -->
+    <!-- 89 -->
     <ScalarVariable name="T_isg_unload_rate" valueReference="175" description="ISG unloading rate before neutral" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="TorqueRate" unit="N.m/s" min="1.0" max="1000000.0" start="3000.0"/>
     </ScalarVariable>
-    <!-- 89 -->
+    <!-- 90 -->
     <ScalarVariable name="p_lock_frac" valueReference="176" description="clutch pressure when locked, fraction of p_max" causality="parameter" variability="tunable" initial="exact">
       <Real min="0.0" max="1.0" start="1.0"/>
     </ScalarVariable>
-    <!-- 90 -->
+    <!-- 91 -->
     <ScalarVariable name="p_lock_rate" valueReference="177" description="pressure rise rate to lock, fraction of p_max per s" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1/s" min="0.01" max="1000.0" start="4.0"/>
     </ScalarVariable>
-    <!-- 91 -->
+    <!-- 92 -->
     <ScalarVariable name="T_release_rate" valueReference="165" description="mode 8 after the fuel cut" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="TorqueRate" unit="N.m/s" min="1.0" max="1000000.0" start="200.0"/>
     </ScalarVariable>
-    <!-- 92 -->
+    <!-- 93 -->
     <ScalarVariable name="release_margin" valueReference="166" description="mode 8 after the fuel cut: multiple of the engine&apos;s reported drag the clutch still carries when the release ramp starts" causality="parameter" variability="tunable" initial="exact">
       <Real min="0.0" max="100.0" start="3.0"/>
     </ScalarVariable>
-    <!-- 93 -->
+    <!-- 94 -->
     <ScalarVariable name="t_crank_wait" valueReference="178" description="crank-pressure adaptation" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="Time" unit="s" min="0.0" max="5.0" start="0.15"/>
     </ScalarVariable>
-    <!-- 94 -->
+    <!-- 95 -->
     <ScalarVariable name="n_crank_turn" valueReference="179" description="crank-pressure adaptation: engine counts as turning from this measured speed (far below the 751 rpm ignition speed)" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="AngularVelocity_rpm" unit="rpm" min="0.0" max="1000.0" start="30.0"/>
     </ScalarVariable>
-    <!-- 95 -->
+    <!-- 96 -->
     <ScalarVariable name="p_crank_rise_rate" valueReference="180" description="crank-pressure adaptation" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1/s" min="0.0" max="100.0" start="0.3"/>
     </ScalarVariable>
-    <!-- 96 -->
+    <!-- 97 -->
     <ScalarVariable name="p_crank_max_frac" valueReference="181" description="crank-pressure adaptation" causality="parameter" variability="tunable" initial="exact">
       <Real min="0.0" max="1.0" start="0.25"/>
     </ScalarVariable>
-    <!-- 97 -->
+    <!-- 98 -->
     <ScalarVariable name="k_ad" valueReference="182" description="active driveline damping on the TM, both strategies alike" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="RotationalDampingConstant" unit="N.m.s/rad" min="0.0" max="10000.0" start="0.0"/>
     </ScalarVariable>
-    <!-- 98 -->
+    <!-- 99 -->
     <ScalarVariable name="t_ad_lead" valueReference="183" description="phase lead of the active damping signal (extrapolation of the twist rate by its backward difference)" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="Time" unit="s" min="0.0" max="1.0" start="0.02"/>
     </ScalarVariable>
-    <!-- 99 -->
+    <!-- 100 -->
     <ScalarVariable name="t_ad_hold" valueReference="184" description="active damping stays on this long in hybrid after an E-to-H switch (linear fade over the last half)" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="Time" unit="s" min="0.0" max="10.0" start="1.5"/>
     </ScalarVariable>
-    <!-- 100 -->
+    <!-- 101 -->
     <ScalarVariable name="T_ad_max" valueReference="185" description="limit of the active damping torque at the TM shaft" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="Torque" unit="N.m" min="0.0" max="500.0" start="30.0"/>
     </ScalarVariable>
-    <!-- 101 -->
+    <!-- 102 -->
     <ScalarVariable name="t_eng_model_dead" valueReference="186" description="engine model of the TM fill: request-to-torque dead time (10 ms CAN + the engine&apos;s 50 ms)" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="Time" unit="s" min="0.0" max="1.0" start="0.06"/>
     </ScalarVariable>
-    <!-- 102 -->
+    <!-- 103 -->
     <ScalarVariable name="tau_eng_model" valueReference="187" description="engine model of the TM fill: first-order lag of the engine torque" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="Time" unit="s" min="0.0" max="2.0" start="0.1"/>
     </ScalarVariable>
-    <!-- 103 -->
+    <!-- 104 -->
     <ScalarVariable name="t_fill_ahead" valueReference="188" description="TM fill horizon" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="Time" unit="s" min="0.0" max="1.0" start="0.02"/>
     </ScalarVariable>
-    <!-- 104 -->
+    <!-- 105 -->
     <ScalarVariable name="t_report_age" valueReference="189" description="age of the ECU&apos;s torque report when the HCU reads it (the fill corrects the model by the report at that age)" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="Time" unit="s" min="0.0" max="1.0" start="0.01"/>
     </ScalarVariable>
-    <!-- 105 -->
+    <!-- 106 -->
     <ScalarVariable name="t_loop_nominal" valueReference="190" description="loop round trip" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="Time" unit="s" min="0.0" max="1.0" start="0.04"/>
     </ScalarVariable>
-    <!-- 106 -->
+    <!-- 107 -->
     <ScalarVariable name="t_loop_forget" valueReference="191" description="forgetting time of the online loop-delay estimate" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="Time" unit="s" min="0.01" max="1000.0" start="2.0"/>
     </ScalarVariable>
-    <!-- 107 -->
+    <!-- 108 -->
     <ScalarVariable name="T_lash_zone" valueReference="192" description="backlash crossing: half width of the band around zero wheel torque in which the demand&apos;s rate is limited" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="Torque" unit="N.m" min="0.0" max="1000.0" start="150.0"/>
     </ScalarVariable>
-    <!-- 108 -->
+    <!-- 109 -->
     <ScalarVariable name="dTdt_lash" valueReference="193" description="backlash crossing" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="TorqueRate" unit="N.m/s" min="0.0" max="1000000.0" start="1000.0"/>
     </ScalarVariable>
-    <!-- 109 -->
+    <!-- 110 -->
     <ScalarVariable name="dTdt_lash_exit" valueReference="198" description="backlash crossing" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="TorqueRate" unit="N.m/s" min="1.0" max="1000000.0" start="3000.0"/>
     </ScalarVariable>
-    <!-- 110 -->
+    <!-- 111 -->
     <ScalarVariable name="T_lash_inner" valueReference="199" description="backlash crossing" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="Torque" unit="N.m" min="0.0" max="1000.0" start="150.0"/>
     </ScalarVariable>
-    <!-- 111 -->
+    <!-- 112 -->
     <ScalarVariable name="dTdt_lash_inner" valueReference="241" description="backlash crossing" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="TorqueRate" unit="N.m/s" min="1.0" max="1000000.0" start="350.0"/>
     </ScalarVariable>
-    <!-- 112 -->
+    <!-- 113 -->
     <ScalarVariable name="t_lash_ramp" valueReference="242" description="backlash crossing" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="Time" unit="s" min="0.0" max="10.0" start="0.3"/>
     </ScalarVariable>
-    <!-- 113 -->
+    <!-- 114 -->
     <ScalarVariable name="t_sync_hold_loop" valueReference="196" description="S0 engagement" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="Time" unit="s" min="0.001" max="1.0" start="0.04"/>
     </ScalarVariable>
-    <!-- 114 -->
+    <!-- 115 -->
     <ScalarVariable name="pm_sync_hold" valueReference="197" description="S0 engagement" causality="parameter" variability="tunable" initial="exact">
       <Real unit="deg" min="0.0" max="90.0" start="45.0"/>
     </ScalarVariable>
-    <!-- 115 -->
+    <!-- 116 -->
     <ScalarVariable name="t_jerk_path" valueReference="249" description="wheel-torque path of both controllers" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="Time" unit="s" min="0.0" max="5.0" start="0.0"/>
     </ScalarVariable>
-    <!-- 116 -->
+    <!-- 117 -->
     <ScalarVariable name="p_crank_frac" valueReference="224" description="clutch crank pressure, fraction of p_max" causality="parameter" variability="tunable" initial="exact">
       <Real min="0.0" max="1.0" start="0.12"/>
     </ScalarVariable>
-    <!-- 117 -->
+    <!-- 118 -->
     <ScalarVariable name="p_crank_rate" valueReference="230" description="crank pressure ramp rate, fraction of p_max per s" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1/s" min="0.0" max="100.0" start="1.0"/>
     </ScalarVariable>
-    <!-- 118 -->
+    <!-- 119 -->
     <ScalarVariable name="kp_eng" valueReference="231" description="engine speed PI proportional gain" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="RotationalDampingConstant" unit="N.m.s/rad" min="0.0" max="100.0" start="1.0"/>
     </ScalarVariable>
-    <!-- 119 -->
+    <!-- 120 -->
     <ScalarVariable name="ki_eng" valueReference="232" description="engine speed PI integral gain" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="RotationalSpringConstant" unit="N.m/rad" min="0.0" max="1000.0" start="6.0"/>
     </ScalarVariable>
-    <!-- 120 -->
+    <!-- 121 -->
     <ScalarVariable name="T_eng_start" valueReference="227" description="engine request preset at ignition" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="Torque" unit="N.m" min="0.0" max="500.0" start="20.0"/>
     </ScalarVariable>
-    <!-- 121 -->
+    <!-- 122 -->
     <ScalarVariable name="T_eng_pi_max" valueReference="233" description="engine speed PI output limit" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="Torque" unit="N.m" min="0.0" max="1000.0" start="120.0"/>
     </ScalarVariable>
-    <!-- 122 -->
+    <!-- 123 -->
     <ScalarVariable name="kp_isg" valueReference="234" description="ISG speed-sync PI proportional gain (shifts)" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="RotationalDampingConstant" unit="N.m.s/rad" min="0.0" max="1000.0" start="3.0"/>
     </ScalarVariable>
-    <!-- 123 -->
+    <!-- 124 -->
     <ScalarVariable name="ki_isg" valueReference="235" description="ISG speed-sync PI integral gain (shifts)" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="RotationalSpringConstant" unit="N.m/rad" min="0.0" max="10000.0" start="20.0"/>
     </ScalarVariable>

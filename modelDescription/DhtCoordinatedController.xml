@@ -502,278 +502,282 @@
       <Real declaredType="Time" unit="s" min="0.1" max="60.0" start="1.6"/>
     </ScalarVariable>
     <!-- 81 -->
+    <ScalarVariable name="t_engage_max" valueReference="250" description="a switch or shift past t_switch_max whose sleeve has been moving into the target gear" causality="parameter" variability="tunable" initial="exact">
+      <Real declaredType="Time" unit="s" min="0.0" max="10.0" start="0.3"/>
+    </ScalarVariable>
+    <!-- 82 -->
     <ScalarVariable name="t_sync_max" valueReference="195" description="mode 11 gives up re-engaging S0 after this long and returns to electric drive on the TM alone" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="Time" unit="s" min="0.0" max="10.0" start="0.4"/>
     </ScalarVariable>
-    <!-- 82 -->
+    <!-- 83 -->
     <ScalarVariable name="t_frame_lost" valueReference="167" description="an ECU&apos;s frames missing (alive counter not advancing) this long: measurements lost, mode 12" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="Time" unit="s" min="0.02" max="10.0" start="0.1"/>
     </ScalarVariable>
-    <!-- 83 -->
+    <!-- 84 -->
     <ScalarVariable name="T_eng_rate" valueReference="170" description="engine request rate in redistribution and hybrid" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="TorqueRate" unit="N.m/s" min="1.0" max="1000000.0" start="600.0"/>
     </ScalarVariable>
-    <!-- 84 -->
+    <!-- 85 -->
     <ScalarVariable name="T_isg_rate" valueReference="171" description="ISG request rate in redistribution and hybrid" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="TorqueRate" unit="N.m/s" min="1.0" max="1000000.0" start="300.0"/>
     </ScalarVariable>
-    <!-- 85 -->
+    <!-- 86 -->
     <ScalarVariable name="T_eng_out_rate" valueReference="172" description="engine request rate when ramping out" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="TorqueRate" unit="N.m/s" min="1.0" max="1000000.0" start="400.0"/>
     </ScalarVariable>
-    <!-- 86 -->
+    <!-- 87 -->
     <ScalarVariable name="T_eng_settle_rate" valueReference="173" description="engine torque settled below this rate of its report" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="TorqueRate" unit="N.m/s" min="0.0" max="100000.0" start="80.0"/>
     </ScalarVariable>
-    <!-- 87 -->
+    <!-- 88 -->
     <ScalarVariable name="T_unload_tol" valueReference="174" description="S0 to neutral when the input-side torque is below this" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="Torque" unit="N.m" min="0.0" max="500.0" start="5.0"/>
     </ScalarVariable>
-    <!-- 88 -->
+    <!-- 89 -->
     <ScalarVariable name="T_isg_unload_rate" valueReference="175" description="ISG unloading rate before neutral" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="TorqueRate" unit="N.m/s" min="1.0" max="1000000.0" start="3000.0"/>
     </ScalarVariable>
-    <!-- 89 -->
+    <!-- 90 -->
     <ScalarVariable name="p_lock_frac" valueReference="176" description="clutch pressure when locked, fraction of p_max" causality="parameter" variability="tunable" initial="exact">
       <Real min="0.0" max="1.0" start="1.0"/>
     </ScalarVariable>
-    <!-- 90 -->
+    <!-- 91 -->
     <ScalarVariable name="p_lock_rate" valueReference="177" description="pressure rise rate to lock, fraction of p_max per s" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1/s" min="0.01" max="1000.0" start="4.0"/>
     </ScalarVariable>
-    <!-- 91 -->
+    <!-- 92 -->
     <ScalarVariable name="T_release_rate" valueReference="165" description="mode 8 after the fuel cut" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="TorqueRate" unit="N.m/s" min="1.0" max="1000000.0" start="200.0"/>
     </ScalarVariable>
-    <!-- 92 -->
+    <!-- 93 -->
     <ScalarVariable name="release_margin" valueReference="166" description="mode 8 after the fuel cut: multiple of the engine&apos;s reported drag the clutch still carries when the release ramp starts" causality="parameter" variability="tunable" initial="exact">
       <Real min="0.0" max="100.0" start="3.0"/>
     </ScalarVariable>
-    <!-- 93 -->
+    <!-- 94 -->
     <ScalarVariable name="t_crank_wait" valueReference="178" description="crank-pressure adaptation" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="Time" unit="s" min="0.0" max="5.0" start="0.15"/>
     </ScalarVariable>
-    <!-- 94 -->
+    <!-- 95 -->
     <ScalarVariable name="n_crank_turn" valueReference="179" description="crank-pressure adaptation: engine counts as turning from this measured speed (far below the 751 rpm ignition speed)" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="AngularVelocity_rpm" unit="rpm" min="0.0" max="1000.0" start="30.0"/>
     </ScalarVariable>
-    <!-- 95 -->
+    <!-- 96 -->
     <ScalarVariable name="p_crank_rise_rate" valueReference="180" description="crank-pressure adaptation" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1/s" min="0.0" max="100.0" start="0.3"/>
     </ScalarVariable>
-    <!-- 96 -->
+    <!-- 97 -->
     <ScalarVariable name="p_crank_max_frac" valueReference="181" description="crank-pressure adaptation" causality="parameter" variability="tunable" initial="exact">
       <Real min="0.0" max="1.0" start="0.25"/>
     </ScalarVariable>
-    <!-- 97 -->
+    <!-- 98 -->
     <ScalarVariable name="k_ad" valueReference="182" description="active driveline damping on the TM, both strategies alike" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="RotationalDampingConstant" unit="N.m.s/rad" min="0.0" max="10000.0" start="0.0"/>
     </ScalarVariable>
-    <!-- 98 -->
+    <!-- 99 -->
     <ScalarVariable name="t_ad_lead" valueReference="183" description="phase lead of the active damping signal (extrapolation of the twist rate by its backward difference)" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="Time" unit="s" min="0.0" max="1.0" start="0.02"/>
     </ScalarVariable>
-    <!-- 99 -->
+    <!-- 100 -->
     <ScalarVariable name="t_ad_hold" valueReference="184" description="active damping stays on this long in hybrid after an E-to-H switch (linear fade over the last half)" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="Time" unit="s" min="0.0" max="10.0" start="1.5"/>
     </ScalarVariable>
-    <!-- 100 -->
+    <!-- 101 -->
     <ScalarVariable name="T_ad_max" valueReference="185" description="limit of the active damping torque at the TM shaft" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="Torque" unit="N.m" min="0.0" max="500.0" start="30.0"/>
     </ScalarVariable>
-    <!-- 101 -->
+    <!-- 102 -->
     <ScalarVariable name="t_eng_model_dead" valueReference="186" description="engine model of the TM fill: request-to-torque dead time (10 ms CAN + the engine&apos;s 50 ms)" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="Time" unit="s" min="0.0" max="1.0" start="0.06"/>
     </ScalarVariable>
-    <!-- 102 -->
+    <!-- 103 -->
     <ScalarVariable name="tau_eng_model" valueReference="187" description="engine model of the TM fill: first-order lag of the engine torque" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="Time" unit="s" min="0.0" max="2.0" start="0.1"/>
     </ScalarVariable>
-    <!-- 103 -->
+    <!-- 104 -->
     <ScalarVariable name="t_fill_ahead" valueReference="188" description="TM fill horizon" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="Time" unit="s" min="0.0" max="1.0" start="0.02"/>
     </ScalarVariable>
-    <!-- 104 -->
+    <!-- 105 -->
     <ScalarVariable name="t_report_age" valueReference="189" description="age of the ECU&apos;s torque report when the HCU reads it (the fill corrects the model by the report at that age)" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="Time" unit="s" min="0.0" max="1.0" start="0.01"/>
     </ScalarVariable>
-    <!-- 105 -->
+    <!-- 106 -->
     <ScalarVariable name="t_loop_nominal" valueReference="190" description="loop round trip" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="Time" unit="s" min="0.0" max="1.0" start="0.04"/>
     </ScalarVariable>
-    <!-- 106 -->
+    <!-- 107 -->
     <ScalarVariable name="t_loop_forget" valueReference="191" description="forgetting time of the online loop-delay estimate" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="Time" unit="s" min="0.01" max="1000.0" start="2.0"/>
     </ScalarVariable>
-    <!-- 107 -->
+    <!-- 108 -->
     <ScalarVariable name="T_lash_zone" valueReference="192" description="backlash crossing: half width of the band around zero wheel torque in which the demand&apos;s rate is limited" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="Torque" unit="N.m" min="0.0" max="1000.0" start="150.0"/>
     </ScalarVariable>
-    <!-- 108 -->
+    <!-- 109 -->
     <ScalarVariable name="dTdt_lash" valueReference="193" description="backlash crossing" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="TorqueRate" unit="N.m/s" min="0.0" max="1000000.0" start="1000.0"/>
     </ScalarVariable>
-    <!-- 109 -->
+    <!-- 110 -->
     <ScalarVariable name="dTdt_lash_exit" valueReference="198" description="backlash crossing" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="TorqueRate" unit="N.m/s" min="1.0" max="1000000.0" start="3000.0"/>
     </ScalarVariable>
-    <!-- 110 -->
+    <!-- 111 -->
     <ScalarVariable name="T_lash_inner" valueReference="199" description="backlash crossing" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="Torque" unit="N.m" min="0.0" max="1000.0" start="150.0"/>
     </ScalarVariable>
-    <!-- 111 -->
+    <!-- 112 -->
     <ScalarVariable name="dTdt_lash_inner" valueReference="241" description="backlash crossing" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="TorqueRate" unit="N.m/s" min="1.0" max="1000000.0" start="350.0"/>
     </ScalarVariable>
-    <!-- 112 -->
+    <!-- 113 -->
     <ScalarVariable name="t_lash_ramp" valueReference="242" description="backlash crossing" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="Time" unit="s" min="0.0" max="10.0" start="0.3"/>
     </ScalarVariable>
-    <!-- 113 -->
+    <!-- 114 -->
     <ScalarVariable name="t_sync_hold_loop" valueReference="196" description="S0 engagement" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="Time" unit="s" min="0.001" max="1.0" start="0.04"/>
     </ScalarVariable>
-    <!-- 114 -->
+    <!-- 115 -->
     <ScalarVariable name="pm_sync_hold" valueReference="197" description="S0 engagement" causality="parameter" variability="tunable" initial="exact">
       <Real unit="deg" min="0.0" max="90.0" start="45.0"/>
     </ScalarVariable>
-    <!-- 115 -->
+    <!-- 116 -->
     <ScalarVariable name="t_jerk_path" valueReference="249" description="wheel-torque path of both controllers" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="Time" unit="s" min="0.0" max="5.0" start="0.0"/>
     </ScalarVariable>
-    <!-- 116 -->
+    <!-- 117 -->
     <ScalarVariable name="kp0" valueReference="200" description="fuzzy PI base proportional gain Kp0" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="RotationalDampingConstant" unit="N.m.s/rad" min="0.0" max="100.0" start="1.0"/>
     </ScalarVariable>
-    <!-- 117 -->
+    <!-- 118 -->
     <ScalarVariable name="ki0" valueReference="201" description="fuzzy PI base integral gain Ki0" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="RotationalSpringConstant" unit="N.m/rad" min="0.0" max="1000.0" start="6.0"/>
     </ScalarVariable>
-    <!-- 118 -->
+    <!-- 119 -->
     <ScalarVariable name="beta_p" valueReference="202" description="fuzzy PI: Kp = Kp0 + beta_p*dKp" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="RotationalDampingConstant" unit="N.m.s/rad" min="0.0" max="100.0" start="0.1"/>
     </ScalarVariable>
-    <!-- 119 -->
+    <!-- 120 -->
     <ScalarVariable name="beta_i" valueReference="203" description="fuzzy PI: Ki = Ki0 + beta_i*dKi" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="RotationalSpringConstant" unit="N.m/rad" min="0.0" max="1000.0" start="0.5"/>
     </ScalarVariable>
-    <!-- 120 -->
+    <!-- 121 -->
     <ScalarVariable name="k_e" valueReference="204" description="fuzzy quantization factor of e onto [-6, 6]" causality="parameter" variability="tunable" initial="exact">
       <Real unit="s/rad" min="0.0" max="100.0" start="0.2"/>
     </ScalarVariable>
-    <!-- 121 -->
+    <!-- 122 -->
     <ScalarVariable name="k_ec" valueReference="205" description="fuzzy quantization factor of ec onto [-6, 6]" causality="parameter" variability="tunable" initial="exact">
       <Real unit="s2/rad" min="0.0" max="10.0" start="0.02"/>
     </ScalarVariable>
-    <!-- 122 -->
+    <!-- 123 -->
     <ScalarVariable name="T_eng_fpi_min" valueReference="206" description="fuzzy PI output lower limit" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="Torque" unit="N.m" min="-1000.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
-    <!-- 123 -->
+    <!-- 124 -->
     <ScalarVariable name="T_eng_fpi_max" valueReference="207" description="fuzzy PI output upper limit" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="Torque" unit="N.m" min="0.0" max="1000.0" start="120.0"/>
     </ScalarVariable>
-    <!-- 124 -->
+    <!-- 125 -->
     <ScalarVariable name="adrc_r" valueReference="210" description="ADRC TD speed factor r" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="AngularJerk" unit="rad/s3" min="1.0" max="10000000.0" start="5000.0"/>
     </ScalarVariable>
-    <!-- 125 -->
+    <!-- 126 -->
     <ScalarVariable name="adrc_h0" valueReference="211" description="ADRC TD filter factor h0 (3 Ts: halves the stage-4 synchronization tail of the paper&apos;s 6 Ts)" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="Time" unit="s" min="0.0001" max="1.0" start="0.03"/>
     </ScalarVariable>
-    <!-- 126 -->
+    <!-- 127 -->
     <ScalarVariable name="adrc_beta01" valueReference="212" description="ESO gain beta01 (3 w_o, w_o = 40 rad/s)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1/s" min="0.0" max="10000.0" start="120.0"/>
     </ScalarVariable>
-    <!-- 127 -->
+    <!-- 128 -->
     <ScalarVariable name="adrc_beta02" valueReference="213" description="ESO gain beta02 (3 w_o^2)" causality="parameter" variability="tunable" initial="exact">
       <Real min="0.0" max="10000000.0" start="4800.0"/>
     </ScalarVariable>
-    <!-- 128 -->
+    <!-- 129 -->
     <ScalarVariable name="adrc_beta03" valueReference="214" description="ESO gain beta03 (w_o^3)" causality="parameter" variability="tunable" initial="exact">
       <Real min="0.0" max="1000000000.0" start="64000.0"/>
     </ScalarVariable>
-    <!-- 129 -->
+    <!-- 130 -->
     <ScalarVariable name="adrc_delta_eso" valueReference="215" description="ESO fal linear segment" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="AngularVelocity" unit="rad/s" min="1e-6" max="100.0" start="1.0"/>
     </ScalarVariable>
-    <!-- 130 -->
+    <!-- 131 -->
     <ScalarVariable name="adrc_beta1" valueReference="216" description="NLSEF gain on e1" causality="parameter" variability="tunable" initial="exact">
       <Real min="0.0" max="100000.0" start="200.0"/>
     </ScalarVariable>
-    <!-- 131 -->
+    <!-- 132 -->
     <ScalarVariable name="adrc_beta2" valueReference="217" description="NLSEF gain on e2" causality="parameter" variability="tunable" initial="exact">
       <Real min="0.0" max="100000.0" start="25.0"/>
     </ScalarVariable>
-    <!-- 132 -->
+    <!-- 133 -->
     <ScalarVariable name="adrc_a1" valueReference="218" description="NLSEF exponent a1 (0 &lt; a1 &lt; 1)" causality="parameter" variability="tunable" initial="exact">
       <Real min="0.0" max="1.0" start="0.75"/>
     </ScalarVariable>
-    <!-- 133 -->
+    <!-- 134 -->
     <ScalarVariable name="adrc_a2" valueReference="219" description="NLSEF exponent a2 (&gt; 1)" causality="parameter" variability="tunable" initial="exact">
       <Real min="1.0" max="10.0" start="1.25"/>
     </ScalarVariable>
-    <!-- 134 -->
+    <!-- 135 -->
     <ScalarVariable name="adrc_delta" valueReference="220" description="NLSEF fal linear segment" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="AngularVelocity" unit="rad/s" min="1e-6" max="100.0" start="1.0"/>
     </ScalarVariable>
-    <!-- 135 -->
+    <!-- 136 -->
     <ScalarVariable name="adrc_b0" valueReference="221" description="ADRC b0 with C0 open: i1/I2" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad/s2/N.m" min="0.001" max="10000.0" start="14.600905042960765"/>
     </ScalarVariable>
-    <!-- 136 -->
+    <!-- 137 -->
     <ScalarVariable name="adrc_t_delay" valueReference="245" description="loop delay the ADRC&apos;s observer compensates" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="Time" unit="s" min="0.0" max="1.0" start="0.03"/>
     </ScalarVariable>
-    <!-- 137 -->
+    <!-- 138 -->
     <ScalarVariable name="adrc_b0_locked" valueReference="222" description="ADRC b0 with C0 locked: i1/(I1+I2)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad/s2/N.m" min="0.001" max="10000.0" start="5.922280657312633"/>
     </ScalarVariable>
-    <!-- 138 -->
+    <!-- 139 -->
     <ScalarVariable name="T_isg_rate_max" valueReference="223" description="limit of the ADRC output (ISG torque rate)" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="TorqueRate" unit="N.m/s" min="1.0" max="10000000.0" start="5000.0"/>
     </ScalarVariable>
-    <!-- 139 -->
+    <!-- 140 -->
     <ScalarVariable name="p_crank_frac" valueReference="224" description="clutch pressure while cranking, fraction of p_max (paper: 10 %)" causality="parameter" variability="tunable" initial="exact">
       <Real min="0.0" max="1.0" start="0.1"/>
     </ScalarVariable>
-    <!-- 140 -->
+    <!-- 141 -->
     <ScalarVariable name="n_in_crank" valueReference="225" description="input-shaft speed held by the ISG while cranking" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="AngularVelocity_rpm" unit="rpm" min="0.0" max="6000.0" start="800.0"/>
     </ScalarVariable>
-    <!-- 141 -->
+    <!-- 142 -->
     <ScalarVariable name="adrc_r_crank" valueReference="240" description="ADRC TD speed factor r in stages 2-3" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="AngularJerk" unit="rad/s3" min="1.0" max="10000000.0" start="30000.0"/>
     </ScalarVariable>
-    <!-- 142 -->
+    <!-- 143 -->
     <ScalarVariable name="k_ff_clutch" valueReference="226" description="weight of the clutch-torque feedforward on the ISG" causality="parameter" variability="tunable" initial="exact">
       <Real min="0.0" max="2.0" start="1.0"/>
     </ScalarVariable>
-    <!-- 143 -->
+    <!-- 144 -->
     <ScalarVariable name="T_eng_start" valueReference="227" description="engine request preset at ignition" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="Torque" unit="N.m" min="0.0" max="500.0" start="20.0"/>
     </ScalarVariable>
-    <!-- 144 -->
+    <!-- 145 -->
     <ScalarVariable name="T_isg_neutral_tol" valueReference="246" description="stage 2: S0 is commanded to neutral once the ISG&apos;s own torque report is below this (the TM has taken its share over)" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="Torque" unit="N.m" min="0.0" max="500.0" start="2.0"/>
     </ScalarVariable>
-    <!-- 145 -->
+    <!-- 146 -->
     <ScalarVariable name="t_unload_max" valueReference="247" description="stage 2" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="Time" unit="s" min="0.0" max="10.0" start="0.3"/>
     </ScalarVariable>
-    <!-- 146 -->
+    <!-- 147 -->
     <ScalarVariable name="eng_sync_assist" valueReference="236" description="true: once C0 is locked the fuzzy PI drives the engine toward ig*w_out (helps the ISG synchronize); false: toward w_in" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
-    <!-- 147 -->
+    <!-- 148 -->
     <ScalarVariable name="T_eng_redist_rate" valueReference="237" description="engine request rate in stage 6 (the TM fills from the engine torque report)" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="TorqueRate" unit="N.m/s" min="1.0" max="1000000.0" start="800.0"/>
     </ScalarVariable>
-    <!-- 148 -->
+    <!-- 149 -->
     <ScalarVariable name="T_eng_done_tol" valueReference="238" description="stage 6 ends when the engine report is within this fraction of its target share minus T_eng_loss_est" causality="parameter" variability="tunable" initial="exact">
       <Real min="0.0" max="1.0" start="0.1"/>
     </ScalarVariable>
-    <!-- 149 -->
+    <!-- 150 -->
     <ScalarVariable name="T_eng_loss_est" valueReference="239" description="engine friction estimate: the ECU report (crankshaft torque) lies this much below the combustion request" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="Torque" unit="N.m" min="0.0" max="200.0" start="15.0"/>
     </ScalarVariable>

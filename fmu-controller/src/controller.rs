@@ -279,6 +279,10 @@ pub struct Core {
     /// Time since the running switch or shift started [s].
     #[serde(default)]
     pub t_switch: f64,
+    /// Time S0 has been moving into the target gear with the slip inside
+    /// the engagement window [s] (`mode::Observations::t_engaging`).
+    #[serde(default)]
+    pub t_engaging: f64,
     /// Watch on the frames' alive counters (lost CAN frames).
     #[serde(default)]
     pub frames: frames::Watch,
@@ -325,6 +329,7 @@ impl Default for Core {
             damper: Default::default(),
             fuel_cut: false,
             t_switch: 0.0,
+            t_engaging: 0.0,
             frames: Default::default(),
             loop_delay: Default::default(),
             blend: blend::State::default(),
@@ -569,11 +574,12 @@ impl<S: Strategy> Controller<S> {
                     self.p.mode.t_crank_retry
                 ));
             } else {
+                let waited = if obs.t_engaging > 0.0 { " (S0 engaging for t_engage_max)" } else { "" };
                 log.event(format_args!(
-                    "t={t:.2} s: mode {} not done t_switch_max = {} s after its start (S0 {} for gear {}, dn across S0 \
-                        {:.0} r/min); aborted (mode 11): fuel cut (where the engine drives the wheels, once its torque \
-                            is ramped out), clutch open, back to electric drive; next attempt after t_crank_retry = {} \
-                                s",
+                    "t={t:.2} s: mode {} not done t_switch_max = {} s after its start{waited} (S0 {} for gear {}, dn \
+                        across S0 {:.0} r/min); aborted (mode 11): fuel cut (where the engine drives the wheels, once \
+                            its torque is ramped out), clutch open, back to electric drive; next attempt after \
+                                t_crank_retry = {} s",
                     self.core.mode.code(),
                     self.p.mode.t_switch_max,
                     self.u.bus.sync_state,
@@ -582,6 +588,23 @@ impl<S: Strategy> Controller<S> {
                     self.p.mode.t_crank_retry
                 ));
             }
+        }
+        let (m, h) = (&self.p.mode, self.p.ts);
+        if m.waits_for_engagement(obs.t_engaging)
+            && !obs.engaged
+            && obs.t_switch >= m.t_switch_max
+            && obs.t_switch - h < m.t_switch_max
+        {
+            log.event(format_args!(
+                "t={t:.2} s: mode {} at t_switch_max = {} s with S0 engaging gear {} for {:.2} s (dn across S0 {:.0} \
+                    r/min): waited for up to t_engage_max = {} s of engagement",
+                self.core.mode.code(),
+                m.t_switch_max,
+                self.core.gear_target,
+                obs.t_engaging,
+                obs.dn_s0,
+                m.t_engage_max
+            ));
         }
         if next == Mode::MeasurementLost && self.core.mode != Mode::MeasurementLost {
             let t_lost = self.p.mode.t_frame_lost;
@@ -608,6 +631,13 @@ impl<S: Strategy> Controller<S> {
         // mode machine (pure transition)
         let meas_lost = self.core.frames.update(&u.alive, p.mode.t_frame_lost, h);
         let ig_t = dl.ig(self.core.gear_target);
+        let dn_s0 = (u.bus.w_in - ig_t * u.bus.w_out).abs() / RPM;
+        let engaging = match self.core.mode {
+            Mode::SyncEngage => u.bus.sync_state != self.core.gear_target,
+            Mode::Upshift | Mode::Downshift => self.core.shift_phase == ShiftPhase::Engage,
+            _ => false,
+        } && dn_s0 <= mode::DN_S0_RESYNC * p.mode.dn_s0;
+        self.core.t_engaging = if engaging { self.core.t_engaging + h } else { 0.0 };
         let obs = Observations {
             v: u.bus.v_veh,
             a_ref: self.core.driver.a_ref,
@@ -618,7 +648,7 @@ impl<S: Strategy> Controller<S> {
             sync_state: u.bus.sync_state,
             gear_target: self.core.gear_target,
             dn_c0: (u.bus.w_eng - u.bus.w_in).abs() / RPM,
-            dn_s0: (u.bus.w_in - ig_t * u.bus.w_out).abs() / RPM,
+            dn_s0,
             redistributed: self.core.redistributed,
             shift_done: self.core.shift_done,
             crank_timed_out: self.core.crank_timed_out,
@@ -629,6 +659,7 @@ impl<S: Strategy> Controller<S> {
                 Mode::Upshift | Mode::Downshift => self.core.shift_phase == ShiftPhase::Reload,
                 _ => false,
             },
+            t_engaging: self.core.t_engaging,
         };
         let next = mode::next(self.core.mode, &obs, &p.mode);
         self.log_mode_events(t, next, &obs, log);

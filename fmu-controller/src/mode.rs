@@ -35,7 +35,12 @@
 //! synchronizer that does not engage); modes 9 and 10 when the shift has not
 //! finished within `t_switch_max`. Once S0 has engaged the target gear the
 //! switch or shift completes (its torques are being reloaded; the reload is
-//! bounded by `t_redist_max` instead). Any mode goes to 12 when an ECU's frames
+//! bounded by `t_redist_max` instead). One whose sleeve is on its way into
+//! the target gear when `t_switch_max` runs out (mode 5, or a shift
+//! engaging, with the slip across S0 inside the engagement window), for
+//! less than `t_engage_max` so far, waits for it until then: aborting
+//! would pull the sleeve back out of a gear it is about to engage, while a
+//! sleeve on its way longer than that is blocked. Any mode goes to 12 when an ECU's frames
 //! stay missing longer than `t_frame_lost` (`meas_lost`, from the alive
 //! counters: `frames.rs`).
 
@@ -104,6 +109,14 @@ pub struct Params {
     /// electric drive a fault costs at most 2 s.
     #[serde(default = "default_t_switch_max")]
     pub t_switch_max: f64,
+    /// A switch or shift past `t_switch_max` whose sleeve has been moving
+    /// into the target gear (slip across S0 inside the engagement window)
+    /// for less than this waits for it until then [s]. Default 0.3: on the
+    /// realistic plant the sleeve travel, the cone, the dog and the report
+    /// coming back take about 0.15 s (mode 5 of the WLTC switches, 0.15 to
+    /// 0.17 s), doubled.
+    #[serde(default = "default_t_engage_max")]
+    pub t_engage_max: f64,
     /// Mode 11 gives up re-engaging S0 after this long and returns to
     /// electric drive on the TM alone [s].
     #[serde(default = "default_t_sync_max")]
@@ -121,6 +134,10 @@ fn default_t_frame_lost() -> f64 {
 
 fn default_t_switch_max() -> f64 {
     1.6
+}
+
+fn default_t_engage_max() -> f64 {
+    0.3
 }
 
 fn default_t_sync_max() -> f64 {
@@ -166,6 +183,10 @@ fmi_layer::parameter_table! {
             t_min_electric): a stuck engine costs up to 15-20 kJ of slip work per attempt";
         t_switch_max = default_t_switch_max(), real("t_switch_max", 194, "s", 0.1, 60.0).tunable(),
             "a switch still in stages 3-5, or a shift not done, this long after its start aborts to mode 11";
+        t_engage_max = default_t_engage_max(), real("t_engage_max", 250, "s", 0.0, 10.0).tunable(),
+            "a switch or shift past t_switch_max whose sleeve has been moving into the target gear (slip across S0 \
+            inside the engagement window) for less than this waits for it until then (realistic plant: sleeve, cone, \
+            dog and report about 0.15 s)";
         t_sync_max = default_t_sync_max(), real("t_sync_max", 195, "s", 0.0, 10.0).tunable(),
             "mode 11 gives up re-engaging S0 after this long and returns to electric drive on the TM alone";
         t_frame_lost = default_t_frame_lost(), real("t_frame_lost", 167, "s", 0.02, 10.0).tunable(),
@@ -174,6 +195,13 @@ fmi_layer::parameter_table! {
 }
 
 impl Params {
+    /// A switch or shift past `t_switch_max` whose sleeve has been on its
+    /// way into the target gear for `t_engaging` [s] waits for it.
+    #[inline]
+    pub fn waits_for_engagement(&self, t_engaging: f64) -> bool {
+        t_engaging > 0.0 && t_engaging < self.t_engage_max
+    }
+
     pub fn validate(&self) -> Result<(), String> {
         if !(self.v_e2h > self.v_h2e && self.v_h2e > self.v_abort && self.v_abort >= 0.0) {
             return Err("mode thresholds need v_e2h > v_h2e > v_abort >= 0".into());
@@ -187,10 +215,10 @@ impl Params {
         if !(self.t_frame_lost > 0.0 && self.t_frame_lost.is_finite()) {
             return Err(format!("parameter t_frame_lost must be > 0 (got {})", self.t_frame_lost));
         }
-        if !(self.t_switch_max > 0.0 && self.t_sync_max >= 0.0) {
+        if !(self.t_switch_max > 0.0 && self.t_sync_max >= 0.0 && self.t_engage_max >= 0.0) {
             return Err(format!(
-                "parameters t_switch_max must be > 0 and t_sync_max >= 0 (got {}, {})",
-                self.t_switch_max, self.t_sync_max
+                "parameters t_switch_max must be > 0, t_sync_max and t_engage_max >= 0 (got {}, {}, {})",
+                self.t_switch_max, self.t_sync_max, self.t_engage_max
             ));
         }
         Ok(())
@@ -232,6 +260,10 @@ pub struct Observations {
     /// torques are being reloaded, so the switch completes instead of
     /// aborting on `t_switch_max`.
     pub engaged: bool,
+    /// How long S0 has been moving into that gear with the slip across it
+    /// inside the engagement window (mode 5 before the engagement is
+    /// reported, a shift's engage phase) [s]; 0 when it is not.
+    pub t_engaging: f64,
 }
 
 /// The transition function (pure).
@@ -245,7 +277,7 @@ pub fn next(mode: Mode, o: &Observations, p: &Params) -> Mode {
     }
     // a switch or shift whose synchronizer has engaged completes: an abort
     // then would cut the torque that is being reloaded
-    let switch_late = o.t_switch >= p.t_switch_max && !o.engaged;
+    let switch_late = o.t_switch >= p.t_switch_max && !o.engaged && !p.waits_for_engagement(o.t_engaging);
     if switch_late && matches!(mode, SpeedRegulation | ClutchLock | SyncEngage | Upshift | Downshift) {
         return Abort;
     }
@@ -466,6 +498,12 @@ mod tests {
         // engaged: the reload completes, no abort however late
         for m in [SyncEngage, Upshift, Downshift] {
             assert_ne!(next(m, &Observations { engaged: true, ..late }, &p), Abort, "{m:?}");
+        }
+        // a sleeve on its way for less than t_engage_max: waited for
+        for m in [SyncEngage, Upshift, Downshift] {
+            let engaging = Observations { t_engaging: 0.05, dn_s0: 5.0, ..late };
+            assert_ne!(next(m, &engaging, &p), Abort, "{m:?}");
+            assert_eq!(next(m, &Observations { t_engaging: p.t_engage_max, ..engaging }, &p), Abort, "{m:?}");
         }
         for m in [Electric, Trigger, Hybrid, Upshift, HybridToElectric, Abort] {
             assert_eq!(next(m, &Observations { meas_lost: true, ..obs() }, &p), MeasurementLost);

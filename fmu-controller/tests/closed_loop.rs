@@ -738,7 +738,10 @@ fn hybrid_to_electric_cuts_fuel_once() {
 /// neither controller aborts (mode 11). At 100 km/h under Jacobi the
 /// coordinated stage 4 does not close the last slip across S0 within
 /// `t_switch_max` (docs/design.md section 4), so that case is run under
-/// Gauss-Seidel only.
+/// Gauss-Seidel only. data/cycles/e2h_90pct_tm.csv asks for the switch
+/// while accelerating at 2 m/s^2, the demand beyond the TM's limit, and
+/// the 1-2 upshift follows at full load (under Jacobi the baseline's
+/// upshift reaches `t_switch_max` with the dog engaging: `t_engage_max`).
 #[test]
 fn high_load_tip_ins() {
     let cases = [
@@ -747,6 +750,8 @@ fn high_load_tip_ins() {
         ("tipin_80kmh", Master::GaussSeidel),
         ("tipin_80kmh", Master::Jacobi),
         ("tipin_100kmh", Master::GaussSeidel),
+        ("e2h_90pct_tm", Master::GaussSeidel),
+        ("e2h_90pct_tm", Master::Jacobi),
     ];
     for (name, m) in cases {
         let trace = test_cycle(name);
