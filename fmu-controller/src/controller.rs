@@ -694,13 +694,13 @@ impl<S: Strategy> Controller<S> {
             Mode::MeasurementLost => self.measurement_lost(d.t_ff, h),
             Mode::Upshift | Mode::Downshift => self.shift(h),
             _ => {
-                self.s.e2h_step(&mut self.core, &p, &u, h);
+                self.s.e2h_step(&mut self.core, p, u, h);
                 // active damping from S0 engagement on (both strategies)
                 if self.core.mode == Mode::TorqueRedistribution
                     && u.bus.sync_state == self.core.gear_target
                     && p.damping.k > 0.0
                 {
-                    self.core.cmd.t_tm += self.core.damping(&p, &u, 1.0, h);
+                    self.core.cmd.t_tm += self.core.damping(p, u, 1.0, h);
                 }
             }
         }
@@ -836,7 +836,7 @@ impl<S: Strategy> Controller<S> {
         let tgt = split::hybrid(&p.split, &p.driveline, c.t_dem, gear, &u.bus);
         c.cmd.t_eng = rate_limit(c.cmd.t_eng, tgt.t_eng, p.ramp.t_eng_rate, h);
         c.cmd.t_isg = rate_limit(c.cmd.t_isg, tgt.t_isg, p.ramp.t_isg_rate, h);
-        let t_eng_in = c.eng_fill(&p, &u);
+        let t_eng_in = c.eng_fill(p, u);
         let f = split::fill_tm_and_brake(
             &p.driveline,
             c.t_dem,
@@ -850,7 +850,7 @@ impl<S: Strategy> Controller<S> {
         c.clutch.update(&p.clutch, p.ramp.p_lock_frac, p.ramp.p_lock_rate, h);
         let c = &mut self.core;
         match c.damper.hold_weight(&p.damping, c.t_in_mode) {
-            Some(w) if u.bus.sync_state == c.gear_target => c.cmd.t_tm += c.damping(&p, &u, w, h),
+            Some(w) if u.bus.sync_state == c.gear_target => c.cmd.t_tm += c.damping(p, u, w, h),
             _ => c.damper.on = false,
         }
     }

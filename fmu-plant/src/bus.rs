@@ -376,7 +376,7 @@ impl<T: Copy> DelayLine<T> {
 /// A fixed delay of `n` substeps on a value that changes only now and
 /// then (the plant's inputs, set at communication points): it keeps the
 /// changes with the substep they come out at, not a value per substep.
-/// `send` gives the value of the substeps from now on, `next` advances one
+/// `send` gives the value of the substeps from now on, `advance` moves one
 /// substep and returns the value coming out then: what `send` was given
 /// `n` substeps earlier. At most `n + 1` changes are pending, so the line
 /// never allocates after `new`.
@@ -394,7 +394,7 @@ pub struct ChangeLine<T> {
     sent: T,
     /// The value coming out at the last substep.
     out: T,
-    /// `next` has not run yet (its first value counts as a change).
+    /// `advance` has not run yet (its first value counts as a change).
     fresh: bool,
 }
 
@@ -427,7 +427,7 @@ impl<T: Copy + PartialEq> ChangeLine<T> {
     /// Advance one substep: the value coming out now, and whether it
     /// differs from the last substep's (true at the first substep).
     #[inline]
-    pub fn next(&mut self) -> (T, bool) {
+    pub fn advance(&mut self) -> (T, bool) {
         let mut changed = std::mem::take(&mut self.fresh);
         while self.len > 0 && self.pending[self.head].0 <= self.k {
             let v = self.pending[self.head].1;
@@ -660,7 +660,7 @@ mod tests {
                 c.send(v);
                 for _ in 0..*len {
                     d.push(v);
-                    let (out, changed) = c.next();
+                    let (out, changed) = c.advance();
                     assert_eq!(out, *d.out(), "n {n} substep {k}");
                     assert_eq!(changed, k == 0 || out != prev, "n {n} substep {k}");
                     prev = out;

@@ -386,7 +386,7 @@ impl DhtPlant {
     /// through the bus latency line, into the actuators' dead times (when
     /// they change).
     fn delayed_inputs(&mut self, t: f64, plan: &StepPlan) -> PlantInputs {
-        let (ud, changed) = self.s.cmd_line.next();
+        let (ud, changed) = self.s.cmd_line.advance();
         if changed {
             self.s.engine.req.push(t, ud.t_eng_req);
             self.s.clutch.cmd.push(t, ud.p_clutch_cmd);
