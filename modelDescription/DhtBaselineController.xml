@@ -487,7 +487,7 @@
       <Real declaredType="Time" unit="s" min="0.1" max="60.0" start="1.6"/>
     </ScalarVariable>
     <!-- 81 -->
-    <ScalarVariable name="t_engage_max" valueReference="250" description="a switch or shift past t_switch_max whose sleeve has been moving into the target gear" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="t_engage_max" valueReference="251" description="a switch or shift past t_switch_max whose sleeve has been moving into the target gear" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="Time" unit="s" min="0.0" max="10.0" start="0.3"/>
     </ScalarVariable>
     <!-- 82 -->

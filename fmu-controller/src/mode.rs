@@ -183,7 +183,7 @@ fmi_layer::parameter_table! {
             t_min_electric): a stuck engine costs up to 15-20 kJ of slip work per attempt";
         t_switch_max = default_t_switch_max(), real("t_switch_max", 194, "s", 0.1, 60.0).tunable(),
             "a switch still in stages 3-5, or a shift not done, this long after its start aborts to mode 11";
-        t_engage_max = default_t_engage_max(), real("t_engage_max", 250, "s", 0.0, 10.0).tunable(),
+        t_engage_max = default_t_engage_max(), real("t_engage_max", 251, "s", 0.0, 10.0).tunable(),
             "a switch or shift past t_switch_max whose sleeve has been moving into the target gear (slip across S0 \
             inside the engagement window) for less than this waits for it until then (realistic plant: sleeve, cone, \
             dog and report about 0.15 s)";
