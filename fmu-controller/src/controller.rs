@@ -407,13 +407,15 @@ pub fn output_shaft_accel(p: &CommonParams, u: &ControllerInputs) -> f64 {
 
 /// ISG command while S0 engages gear `g`: ramped at `T_isg_unload_rate`
 /// toward the torque that passes nothing across S0
-/// (`driveline::Params::isg_hold_torque`) with the slip held near zero
+/// (`driveline::Params::isg_hold_torque`, with `t_eng_in` [N.m] the engine
+/// torque at the input shaft it counts on: the report, or the TM fill's
+/// estimate while the engine request ramps) with the slip held near zero
 /// until S0 is in (`sync_hold.rs`), within the ISG's limit.
-pub fn isg_engage_hold(core: &Core, p: &CommonParams, u: &ControllerInputs, g: i32, h: f64) -> f64 {
+pub fn isg_engage_hold(core: &Core, p: &CommonParams, u: &ControllerInputs, g: i32, t_eng_in: f64, h: f64) -> f64 {
     let dl = &p.driveline;
     let lim = dl.isg_limit(u.bus.w_in);
     let locked = u.bus.clutch_state == ClutchState::Locked;
-    let hold = dl.isg_hold_torque(dl.ig(g), output_shaft_accel(p, u), locked, u.bus.t_eng);
+    let hold = dl.isg_hold_torque(dl.ig(g), output_shaft_accel(p, u), locked, t_eng_in);
     let slip = u.bus.w_in - dl.ig(g) * u.bus.w_out;
     let k = p.sync_hold.gain(dl.input_inertia(locked), dl.i1, core.delay_offset(p));
     rate_limit(core.cmd.t_isg, (hold - k * slip).clamp(-lim, lim), p.ramp.t_isg_unload_rate, h)
@@ -837,7 +839,7 @@ impl<S: Strategy> Controller<S> {
                 self.core.shift_phase = ShiftPhase::Synchronize;
             }
             self.core.cmd.t_isg = if self.core.shift_phase == ShiftPhase::Engage {
-                isg_engage_hold(&self.core, &p, &u, g, h)
+                isg_engage_hold(&self.core, &p, &u, g, u.bus.t_eng, h)
             } else {
                 self.s.isg_sync(&self.core, &p, &u, ShaftSync { dw2, start }, h)
             };

@@ -363,7 +363,7 @@ impl Strategy for Coordinated {
                     // torque that passes nothing across S0 (the cone closes
                     // what remains), so the engagement puts no torque step
                     // on the wheels however late the bus delivers it
-                    core.cmd.t_isg = isg_engage_hold(core, p, u, g, h);
+                    core.cmd.t_isg = isg_engage_hold(core, p, u, g, u.bus.t_eng, h);
                 }
                 core.cmd.sync = g;
             }
