@@ -742,40 +742,52 @@
       <Real declaredType="AngularVelocity_rpm" unit="rpm" min="0.0" max="6000.0" start="800.0"/>
     </ScalarVariable>
     <!-- 141 -->
+    <ScalarVariable name="dn_crank_lead" valueReference="252" description="stage 2" causality="parameter" variability="tunable" initial="exact">
+      <Real declaredType="AngularVelocity_rpm" unit="rpm" min="0.0" max="6000.0" start="300.0"/>
+    </ScalarVariable>
+    <!-- 142 -->
+    <ScalarVariable name="n_crank_min" valueReference="253" description="stage 2: lowest input-shaft speed of the led crank (dn_crank_lead &gt; 0)" causality="parameter" variability="tunable" initial="exact">
+      <Real declaredType="AngularVelocity_rpm" unit="rpm" min="0.0" max="6000.0" start="650.0"/>
+    </ScalarVariable>
+    <!-- 143 -->
     <ScalarVariable name="adrc_r_crank" valueReference="240" description="ADRC TD speed factor r in stages 2-3" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="AngularJerk" unit="rad/s3" min="1.0" max="10000000.0" start="30000.0"/>
     </ScalarVariable>
-    <!-- 142 -->
+    <!-- 144 -->
     <ScalarVariable name="k_ff_clutch" valueReference="226" description="weight of the clutch-torque feedforward on the ISG" causality="parameter" variability="tunable" initial="exact">
       <Real min="0.0" max="2.0" start="1.0"/>
     </ScalarVariable>
-    <!-- 143 -->
+    <!-- 145 -->
     <ScalarVariable name="T_eng_start" valueReference="227" description="engine request preset at ignition" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="Torque" unit="N.m" min="0.0" max="500.0" start="20.0"/>
     </ScalarVariable>
-    <!-- 144 -->
+    <!-- 146 -->
     <ScalarVariable name="T_isg_neutral_tol" valueReference="246" description="stage 2: S0 is commanded to neutral once the ISG&apos;s own torque report is below this (the TM has taken its share over)" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="Torque" unit="N.m" min="0.0" max="500.0" start="2.0"/>
     </ScalarVariable>
-    <!-- 145 -->
+    <!-- 147 -->
     <ScalarVariable name="t_unload_max" valueReference="247" description="stage 2" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="Time" unit="s" min="0.0" max="10.0" start="0.3"/>
     </ScalarVariable>
-    <!-- 146 -->
+    <!-- 148 -->
     <ScalarVariable name="eng_sync_assist" valueReference="236" description="true: once C0 is locked the fuzzy PI drives the engine toward ig*w_out (helps the ISG synchronize); false: toward w_in" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
-    <!-- 147 -->
+    <!-- 149 -->
     <ScalarVariable name="T_eng_redist_rate" valueReference="237" description="engine request rate in stage 6 (the TM fills from the engine torque report)" causality="parameter" variability="tunable" initial="exact">
-      <Real declaredType="TorqueRate" unit="N.m/s" min="1.0" max="1000000.0" start="800.0"/>
+      <Real declaredType="TorqueRate" unit="N.m/s" min="1.0" max="1000000.0" start="600.0"/>
     </ScalarVariable>
-    <!-- 148 -->
+    <!-- 150 -->
     <ScalarVariable name="T_eng_done_tol" valueReference="238" description="stage 6 ends when the engine report is within this fraction of its target share minus T_eng_loss_est" causality="parameter" variability="tunable" initial="exact">
       <Real min="0.0" max="1.0" start="0.1"/>
     </ScalarVariable>
-    <!-- 149 -->
+    <!-- 151 -->
     <ScalarVariable name="T_eng_loss_est" valueReference="239" description="engine friction estimate: the ECU report (crankshaft torque) lies this much below the combustion request" causality="parameter" variability="tunable" initial="exact">
       <Real declaredType="Torque" unit="N.m" min="0.0" max="200.0" start="15.0"/>
+    </ScalarVariable>
+    <!-- 152 -->
+    <ScalarVariable name="eng_engage_preload" valueReference="250" description="stage 5" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
     </ScalarVariable>
   </ModelVariables>
 

@@ -34,7 +34,9 @@
 //! two-part profile by design, 10 % of p_max and then a rise at `rate` until
 //! the engine turns (about +0.3 % of p_max), which breaks the engine away
 //! sooner and keeps the slip work down (at the paper's event 743 J, against
-//! 1105-1190 J with the crank held at 10 % once the pressure has built). The
+//! 1105-1190 J with the crank held at 10 % once the pressure has built,
+//! both with the input shaft held at `n_in_crank`; still 22 of 22 with the
+//! coordinated led crank, `dn_crank_lead`). The
 //! log names each use with a count ("the adaptation in k of n cranks"). The
 //! crank timeout that aborts a switch whose
 //! engine never reaches ignition speed is the mode machine's

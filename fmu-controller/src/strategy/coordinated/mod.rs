@@ -8,13 +8,22 @@
 //!    has not started turning `t_crank_wait` after the command, for example
 //!    with a clutch friction coefficient below nominal; the crank times out
 //!    to mode 11 after `t_crank_max`); the ISG under ADRC
-//!    lowers the input shaft to `n_in_crank` (the paper's "ISG speed dropped
-//!    rapidly"; TD speed factor `r_crank`, faster than in stage 4 because
-//!    the shaft alone is light), which cuts slip speed and slip work, and
-//!    holds it against
-//!    the clutch drag (Section 3.2; feedforward of the clutch torque
+//!    lowers the input shaft (the paper's "ISG speed dropped rapidly"; TD
+//!    speed factor `r_crank`, faster than in stage 4 because the shaft
+//!    alone is light), which cuts slip speed and slip work, and holds it
+//!    against the clutch drag (Section 3.2; feedforward of the clutch torque
 //!    estimated from the measured pressure, the paper's "feedforward
-//!    compensation" of T0);
+//!    compensation" of T0): led crank (`dn_crank_lead` = 300 r/min, not in
+//!    the paper) at the measured engine speed plus the lead, between
+//!    `n_crank_min` (650 r/min) and `n_in_crank` (800 r/min), so the shaft
+//!    rises with the engine and the slip speed across C0
+//!    stays near the lead instead of falling from `n_in_crank` to zero (the
+//!    slip work of the WLTC switches falls from a median of about 990 J to
+//!    about 660 J); with a demand beyond what the TM alone delivers (S0 in
+//!    neutral, a full-pedal tip-in) the shaft is held at `n_in_crank` (the
+//!    led crank moved the switch's end into the hybrid drive's catch-up of
+//!    the torque deficit there: 6.1 m/s^3 at the 80 km/h tip-in against 5.0,
+//!    and aborted the 100 km/h one in stage 4);
 //! 3. the engine fires at 751 r/min; the adaptive fuzzy PI (Section 3.1)
 //!    drives w_eng toward w_in;
 //! 4. abs(dn across C0) < 20 r/min: C0 locks (pressure ramp); the ADRC
@@ -23,12 +32,24 @@
 //!    the gear needs (`eng_sync_assist`), so engine and ISG accelerate the
 //!    shaft together (the ADRC's ESO takes the engine torque as part of the
 //!    total disturbance) and the engine enters stage 6 already loaded;
-//! 5. abs(dn across S0) < 20 r/min: S0 engages, the ISG command is held;
+//! 5. abs(dn across S0) < 20 r/min: S0 engages; while the sleeve travels
+//!    the ISG holds the torque that passes nothing across S0 and the engine
+//!    request already rises toward its hybrid share at `t_eng_redist_rate`
+//!    (`eng_engage_preload`, within 70 % of what the ISG can hold against
+//!    it; the hold counts on the engine torque of the TM fill's engine
+//!    model, which leads the lagging report), so the engine's dead time and
+//!    lag overlap the 0.15 s of sleeve travel, cone and dog instead of
+//!    following them (stage 6 of the WLTC switches: median 0.27 s -> 0.13 s);
 //! 6. torques redistributed to engine + ISG + TM (`controller::
-//!    redistribute_at`): the engine request rises at `t_eng_redist_rate`
-//!    (800 N.m/s), the TM fills the demand minus the engine's torque
-//!    report and the ISG command, so the wheel torque stays on the demand
-//!    however the engine responds; the stage ends when the requests are at
+//!    redistribute_at`): the engine request rises on at `t_eng_redist_rate`
+//!    (600 N.m/s), the ISG request moves to its share at the shared
+//!    `T_isg_rate` (300 N.m/s; a faster handover of the torque it held
+//!    against the preloaded engine, 2000 N.m/s, left the WLTC figures as
+//!    they were and made 16-27 m/s^3 at a full-pedal tip-in), the TM
+//!    fills the demand minus the
+//!    engine's torque model and the ISG command, so the wheel torque stays
+//!    on the demand however the engine responds; the stage ends when the
+//!    requests are at
 //!    their split targets and the engine report is within `t_eng_done_tol`
 //!    (10 %) of its target share minus the friction estimate
 //!    `t_eng_loss_est` (the ECU reports crankshaft torque). From S0
@@ -58,6 +79,11 @@ use fmi_layer::interface::{ClutchState, SyncState};
 use profiles::PAPER;
 use serde::{Deserialize, Serialize};
 
+/// Stage 5: the engine preload stays within this share of the torque the
+/// ISG can hold against it at the input shaft (the rest is the slip
+/// control's reserve).
+const PRELOAD_ISG_SHARE: f64 = 0.7;
+
 /// Parameters of the coordinated strategy.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Params {
@@ -73,6 +99,25 @@ pub struct Params {
     pub p_crank_frac: f64,
     /// Input-shaft speed held while cranking [r/min] (at most ig*w_out).
     pub n_in_crank: f64,
+    /// Led crank (stage 2, module docs): the ISG holds the input shaft this
+    /// much above the measured engine speed [r/min], within `n_crank_min`
+    /// and `n_in_crank`; 0: the shaft held at `n_in_crank`
+    /// throughout (the paper's profile). The clutch's slip power is its
+    /// torque times the slip speed, so the slip work of the engine's run-up
+    /// shrinks with the lead. Default 300, chosen on the WLTC with the
+    /// 30 ms latency runs and the full-pedal tip-ins as checks: 250 / 300 /
+    /// 350 (with `n_crank_min` 650 r/min) gave a median slip work of
+    /// 665 / 663 / 716 J and a median switch time of 1.000 / 0.975 /
+    /// 0.985 s; 350 (and 400 with `n_crank_min` 700) aborted the 100 km/h
+    /// tip-in in stage 4 (the engine's speed assist overshooting against
+    /// the ISG's small torque at that speed).
+    pub dn_crank_lead: f64,
+    /// Lowest input-shaft speed of the led crank [r/min]. Default 650: the
+    /// ISG brings the shaft down before the clutch bites (the TD's drop, not
+    /// the lead, sets the slip speed of the first samples); 600 gave a
+    /// lower slip work (587 J median at a lead of 300) but the 80 km/h
+    /// tip-in's max |jerk| 6.4 m/s^3, 700 gave 757 J.
+    pub n_crank_min: f64,
     /// ADRC TD speed factor r in stages 2-3 [rad/s^3], while the ISG lowers
     /// and holds the input shaft with S0 in neutral and C0 slipping: the
     /// shaft alone (I2) is light, so the ISG can bring it down to
@@ -103,12 +148,14 @@ pub struct Params {
     /// speed regulation control, the speed of the three-stage engine was
     /// accelerated").
     pub eng_sync_assist: bool,
-    /// Engine request rate in stage 6 [N.m/s]. Default 800 (the shared
-    /// hybrid rate is 600): the TM fills demand minus the engine torque the
-    /// engine model expects when the TM command acts and the ISG command, so
-    /// the wheel torque does not follow the engine's ramp; what the model
-    /// misses grows with the rate (the whole-cycle median of max |jerk| is
-    /// lower at 800 than at 1200 on the realistic plant).
+    /// Engine request rate in stages 5 (`eng_engage_preload`) and 6 [N.m/s].
+    /// Default 600 (the shared hybrid rate): the TM fills demand minus the
+    /// engine torque the engine model expects when the TM command acts and
+    /// the ISG command, so the wheel torque does not follow the engine's
+    /// ramp; what the model misses grows with the rate. With the stage-5
+    /// preload, 600 / 800 / 1200 gave a WLTC median of max |jerk| of
+    /// 1.34 / 1.70 / 1.85 m/s^3 (30 ms latency: 3.86 / 4.87 / 5.85) and a
+    /// median switch time of 0.980 / 0.970 / 0.960 s (the led crank off).
     pub t_eng_redist_rate: f64,
     /// Stage 6 ends when the requests have reached their split targets and
     /// the engine's torque report is within this fraction of its target
@@ -120,6 +167,14 @@ pub struct Params {
     /// Engine friction and pumping loss estimate [N.m]: the ECU's torque
     /// report is crankshaft torque, this much below the combustion request.
     pub t_eng_loss_est: f64,
+    /// Stage 5: the engine request already moves toward its hybrid share
+    /// at `t_eng_redist_rate` while S0 engages (true), the ISG holding the
+    /// torque that passes nothing across S0 against the engine torque the
+    /// TM fill's engine model expects; false: the engine request holds
+    /// until S0 is in. Default true: the sleeve's travel, cone and dog
+    /// phases (about 0.15 s) cover the engine's dead time and most of its
+    /// lag, so the engine torque has largely arrived when stage 6 begins.
+    pub eng_engage_preload: bool,
 }
 
 fmi_layer::parameter_table! {
@@ -140,6 +195,11 @@ fmi_layer::parameter_table! {
             "clutch pressure while cranking, fraction of p_max (paper: 10 %)";
         n_in_crank = 800.0, real("n_in_crank", 225, "rpm", 0.0, 6000.0).tunable().preset(PAPER, 1034.0),
             "input-shaft speed held by the ISG while cranking";
+        dn_crank_lead = 300.0, real("dn_crank_lead", 252, "rpm", 0.0, 6000.0).tunable().preset(PAPER, 0.0),
+            "stage 2: the ISG leads the input shaft this much above the measured engine speed, at most n_in_crank (0: \
+            shaft held at n_in_crank)";
+        n_crank_min = 650.0, real("n_crank_min", 253, "rpm", 0.0, 6000.0).tunable(),
+            "stage 2: lowest input-shaft speed of the led crank (dn_crank_lead > 0)";
         r_crank = 30000.0, real("adrc_r_crank", 240, "rad/s3", 1.0, 10000000.0).tunable(),
             "ADRC TD speed factor r in stages 2-3 (S0 neutral, C0 slipping: the light input shaft is brought down to \
             n_in_crank fast to cut slip work)";
@@ -157,13 +217,16 @@ fmi_layer::parameter_table! {
             "true: once C0 is locked the fuzzy PI drives the engine toward ig*w_out (helps the ISG synchronize); \
                 false: \
             toward w_in";
-        t_eng_redist_rate = 800.0, real("T_eng_redist_rate", 237, "N.m/s", 1.0, 1000000.0).tunable(),
+        t_eng_redist_rate = 600.0, real("T_eng_redist_rate", 237, "N.m/s", 1.0, 1000000.0).tunable(),
             "engine request rate in stage 6 (the TM fills from the engine torque report)";
         t_eng_done_tol = 0.1, real("T_eng_done_tol", 238, "", 0.0, 1.0).tunable(),
             "stage 6 ends when the engine report is within this fraction of its target share minus T_eng_loss_est (0: \
             report settled below T_eng_settle_rate)";
         t_eng_loss_est = 15.0, real("T_eng_loss_est", 239, "N.m", 0.0, 200.0).tunable(),
             "engine friction estimate: the ECU report (crankshaft torque) lies this much below the combustion request";
+        eng_engage_preload = true, boolean("eng_engage_preload", 250).preset(PAPER, false),
+            "stage 5: the engine request moves toward its hybrid share while S0 engages, the ISG holding S0 free of \
+            torque against the engine model's torque (false: the engine request holds until S0 is in)";
     }
 }
 
@@ -287,6 +350,11 @@ impl Strategy for Coordinated {
         if !(self.p.p_crank_frac > 0.0 && self.p.p_crank_frac <= 1.0) {
             return Err("p_crank_frac must be in (0, 1]".into());
         }
+        for (n, v) in [("dn_crank_lead", self.p.dn_crank_lead), ("n_crank_min", self.p.n_crank_min)] {
+            if !(v >= 0.0 && v.is_finite()) {
+                return Err(format!("{n} must be finite and >= 0 (got {v})"));
+            }
+        }
         if !(self.p.t_eng_done_tol >= 0.0 && self.p.t_eng_loss_est >= 0.0) {
             return Err("T_eng_done_tol and T_eng_loss_est must be >= 0".into());
         }
@@ -299,7 +367,17 @@ impl Strategy for Coordinated {
         let g = core.gear_target;
         let ig = dl.ig(g);
         let dw2 = u.bus.w_in - ig * u.bus.w_out;
-        let dw2_crank = (self.p.n_in_crank * RPM - ig * u.bus.w_out).min(0.0);
+        // crank speed of the input shaft: n_in_crank, or, with a lead, the
+        // engine's measured speed plus the lead (the shaft rises with the
+        // engine, so the slip speed across C0 stays near the lead)
+        let tm_carries = core.t_dem <= dl.tm_limit(u.bus.w_out) * dl.i2 * dl.i0;
+        let n_crank = if self.p.dn_crank_lead > 0.0 && tm_carries {
+            (u.bus.w_eng / RPM + self.p.dn_crank_lead)
+                .clamp(self.p.n_crank_min.min(self.p.n_in_crank), self.p.n_in_crank)
+        } else {
+            self.p.n_in_crank
+        };
+        let dw2_crank = (n_crank * RPM - ig * u.bus.w_out).min(0.0);
         core.cmd.ign = true;
         match core.mode {
             Mode::Trigger => {
@@ -357,13 +435,28 @@ impl Strategy for Coordinated {
             Mode::SyncEngage => {
                 self.st.engaging = true;
                 core.clutch.update(&p.clutch, p.ramp.p_lock_frac, p.ramp.p_lock_rate, h);
+                let preload = self.p.eng_engage_preload && u.bus.clutch_state == ClutchState::Locked;
+                if preload {
+                    // the engine's torque rises toward its share while the
+                    // sleeve travels (its dead time and lag overlap the
+                    // engagement instead of following it), at most what the
+                    // ISG can hold off S0 with a reserve for the slip control
+                    let t_hold = PRELOAD_ISG_SHARE * dl.isg_limit(u.bus.w_in) * dl.i1;
+                    let t_eng = split::engine_target(&p.split, dl, core.t_dem, g).min(t_hold);
+                    core.cmd.t_eng = rate_limit(core.cmd.t_eng, t_eng, self.p.t_eng_redist_rate, h);
+                }
                 if u.bus.sync_state != g {
                     // the ADRC has brought dn within the window; while the
                     // sleeve travels and the dog engages the ISG holds the
                     // torque that passes nothing across S0 (the cone closes
                     // what remains), so the engagement puts no torque step
-                    // on the wheels however late the bus delivers it
-                    core.cmd.t_isg = isg_engage_hold(core, p, u, g, u.bus.t_eng, h);
+                    // on the wheels however late the bus delivers it; with
+                    // the engine ramping it counts on the engine torque the
+                    // TM fill expects when the commands act (the report
+                    // lags the ramp), so the fill and the hold agree when
+                    // S0 engages
+                    let t_eng_in = if preload { core.eng_fill(p, u) } else { u.bus.t_eng };
+                    core.cmd.t_isg = isg_engage_hold(core, p, u, g, t_eng_in, h);
                 }
                 core.cmd.sync = g;
             }

@@ -6,12 +6,15 @@
 //!   Figure 14 give them: classical ADRC (no loop-delay compensation), TD
 //!   filter factor h0 = 6 Ts, no engine assist in the synchronization, the
 //!   input shaft held at the speed the paper regulates the engine to
-//!   (about 1034 r/min) while cranking;
+//!   (about 1034 r/min) while cranking, the engine's torque raised only
+//!   once S0 is in (stage 6);
 //! - `default` (the shipped defaults): our extensions, each a parameter:
 //!   the observer compensates a 30 ms loop delay (`adrc_t_delay`), h0 = 3 Ts
 //!   (a shorter synchronization tail), the engine assists the ISG once C0 is
-//!   locked (`eng_sync_assist`), the input shaft held at 800 r/min while
-//!   cranking (less slip work).
+//!   locked (`eng_sync_assist`), the input shaft led 300 r/min above the
+//!   engine's speed while cranking, at most 800 r/min (`dn_crank_lead`,
+//!   less slip work), the engine's torque rising while S0 engages
+//!   (`eng_engage_preload`, a shorter stage 6).
 //!
 //! Both profiles share everything else (the driver, the split, the engine
 //! model of the TM fill, the backlash crossing, the damping switch, which
@@ -49,13 +52,14 @@ pub fn profiles() -> Vec<Preset> {
         Preset {
             name: PAPER,
             description: "the paper's coordinated switch as written: classical ADRC, h0 = 6 Ts, no engine assist, \
-                input shaft held at about 1034 r/min while cranking",
+                input shaft held at about 1034 r/min while cranking, engine torque raised once S0 is in",
             values: fmi_layer::presets::values_of(&paper(), names),
         },
         Preset {
             name: DEFAULT,
             description: "the shipped defaults: ADRC observer compensating a 30 ms loop delay, h0 = 3 Ts, \
-                engine-assisted synchronization, input shaft held at 800 r/min while cranking",
+                engine-assisted synchronization, input shaft led 300 r/min above the engine (at most 800 r/min) \
+                while cranking, engine torque rising while S0 engages",
             values: fmi_layer::presets::values_of(&CoordinatedController::default(), names),
         },
     ]
