@@ -39,11 +39,9 @@
 //! steps by more than a*h in one sample (launches from rest excepted),
 //! and the WLTC's switch figures respond to any such change
 //! chaotically (a crank's slip work moves with the angle the engine last
-//! stopped at, `tests/closed_loop.rs`): with
-//! t_jerk_path between 0.19 and 0.21 s the paper's event's slip work lies
-//! between 843 and 1082 J (733 J without the path) and the median switch
-//! jerk between 1.88 and 1.94 m/s^3, so the WLTC figures of the README would move past their
-//! documented values at random. docs/design.md section 4 has the figures.
+//! stopped at, `tests/closed_loop.rs`), and with 30 ms of bus latency each
+//! way the worst WLTC switch under Jacobi rises from 13.8 to 22.3 m/s^3;
+//! docs/design.md section 4 has the figures.
 
 use serde::{Deserialize, Serialize};
 
