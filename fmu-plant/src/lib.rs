@@ -436,6 +436,13 @@ impl DhtPlant {
         }
     }
 
+    /// Put what is measured now into the measurement latency line.
+    #[inline]
+    fn take_measurement(&mut self) {
+        let m = self.sense(self.y.t_eng);
+        self.s.meas_line.push(m);
+    }
+
     /// The measurement the HCU reads of `m` (before the bus latency).
     fn measured(&self, m: &Sensed) -> Measured {
         let [w_eng, w_in, w_out, w_wheel] = m.w;
@@ -547,16 +554,14 @@ impl DhtPlant {
         // line; without one it is taken only when frames go out.
         let latency = !self.s.meas_line.is_passthrough();
         if latency {
-            let m = self.sense(self.y.t_eng);
-            self.s.meas_line.push(m);
+            self.take_measurement();
         }
         if plan.frames_timed {
-            if let Some(t_f) = self.s.frames.due(&p.bus, t + h, p.h_int) {
+            if let Some(t_f) = self.s.frames.due(&self.p.bus, t + h, self.p.h_int) {
                 if !latency {
-                    let m = self.sense(self.y.t_eng);
-                    self.s.meas_line.push(m);
+                    self.take_measurement();
                 }
-                self.send_frames(t_f, p.bus.t_frame, log);
+                self.send_frames(t_f, self.p.bus.t_frame, log);
             }
         }
     }
@@ -610,8 +615,7 @@ impl DhtPlant {
         if self.p.bus.t_frame == 0.0 {
             if self.s.meas_line.is_passthrough() {
                 // the state is still that of the last substep's end
-                let m = self.sense(self.y.t_eng);
-                self.s.meas_line.push(m);
+                self.take_measurement();
             }
             self.send_frames(t_end, h, log);
         }

@@ -10,14 +10,12 @@ from pathlib import Path
 from types import SimpleNamespace
 from typing import Dict, Mapping, Optional, Tuple
 
-import numpy as np
-
 from .. import metrics, native
 from ..master import (
+    Input,
     Recorder,
     SimulationOptions,
     Slave,
-    communication_points,
     connect_by_name,
     plan_exchange,
     record_table,
@@ -31,9 +29,9 @@ log = logging.getLogger("dht_harness.study")
 #: this worker process's FMPy instances of each (plant, controller) pair and checkpoint states
 _FMPY_PAIRS: Dict[Tuple[str, str], object] = {}
 _FMPY_STATES: Dict[str, Tuple[bytes, bytes]] = {}
-#: the communication points, recorded times and v_target values of a replay, per (cycle, step, steps):
-#: every task of a group has the same
-_FMPY_AXES: Dict[Tuple[str, float, int], Tuple[list, np.ndarray, np.ndarray]] = {}
+#: the master's input (communication points, recorded times, v_target) of a replay, per (cycle, step,
+#: steps): every task of a group has the same
+_FMPY_INPUTS: Dict[Tuple[str, float, int], Input] = {}
 STATE_FILE_FORMAT = "dht-harness-fmpy-checkpoint-1"
 
 
@@ -105,16 +103,15 @@ def _fmpy_pair(spec: Mapping[str, object], plant: str, ctrl: str):
     return _FMPY_PAIRS[k]
 
 
-def _axes(cycle, h: float, n: int) -> Tuple[list, np.ndarray, np.ndarray]:
-    """The n communication points from 0, the recorded times and v_target at them (kept per process)."""
+def _input(cycle, h: float, n: int) -> Input:
+    """The master's input of the n steps from 0 (kept per process)."""
     key = (cycle.values_sha256, h, n)
-    axes = _FMPY_AXES.get(key)
-    if axes is None:
-        if len(_FMPY_AXES) >= 8:
-            _FMPY_AXES.clear()
-        times = np.round(np.arange(n) * h, 9)
-        axes = _FMPY_AXES[key] = (communication_points(0.0, h, n), times, np.asarray(cycle.v_target(times), float))
-    return axes
+    inp = _FMPY_INPUTS.get(key)
+    if inp is None:
+        if len(_FMPY_INPUTS) >= 8:
+            _FMPY_INPUTS.clear()
+        inp = _FMPY_INPUTS[key] = Input(cycle.v_target, 0.0, h, n)
+    return inp
 
 
 def run_fmpy_replay(spec: Mapping[str, object], plant: str, ctrl: str) -> Dict[str, object]:
@@ -145,7 +142,7 @@ def run_fmpy_replay(spec: Mapping[str, object], plant: str, ctrl: str) -> Dict[s
     ).hexdigest()
     ps, cs, ex = _fmpy_pair(spec, plant, ctrl)
     try:
-        points, times, values = _axes(cycle, h, n)
+        inp = _input(cycle, h, n)
         states = _FMPY_STATES.get(key)
         path = Path(cp["state_dir"]) / f"fmpy-{key}.fmustate" if cp.get("state_dir") else None
         if states is None and path is not None:
@@ -155,7 +152,7 @@ def run_fmpy_replay(spec: Mapping[str, object], plant: str, ctrl: str) -> Dict[s
                 if sl.initialized:
                     sl.call(f"{sl.fmi}Reset", sl.fmu.reset)
                 sl.initialize(0.0, cycle.t_end + h, vals)
-            step_loop(ps, cs, ex, points[:k], values[:k].tolist(), h, jacobi)
+            step_loop(ps, cs, ex, inp.points[:k], inp.list[:k], h, jacobi)
             states = (ps.serialized_state(), cs.serialized_state())
             if path is not None:
                 _state_file_write(path, key, spec["plant_sha256"], spec["controller_sha256"], states)
@@ -171,14 +168,14 @@ def run_fmpy_replay(spec: Mapping[str, object], plant: str, ctrl: str) -> Dict[s
             ps,
             cs,
             ex,
-            points[k:],
-            values[k:].tolist(),
+            inp.points[k:],
+            inp.list[k:],
             h,
             jacobi,
             rec,
             timeout_s=float(spec.get("timeout_s") or native.TIMEOUT_DEFAULT_S),
         )
-        data, _ = record_table(ex, rec, SimpleNamespace(times=times[k:], values=values[k:]))
+        data, _ = record_table(ex, rec, SimpleNamespace(times=inp.times[k:], values=inp.values[k:]))
     except Exception:
         _FMPY_PAIRS.pop((plant, ctrl), None)
         for sl in (cs, ps):
